@@ -1,0 +1,48 @@
+# geovm: a Gmsh-compatible mesh generator running .geo/.pos scripts on a bytecode VM.
+# Top-level build: one library per folder, the geovm executable in build/bin, tests under tests/.
+cmake_minimum_required(VERSION 3.20)
+project(geovm VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# The Gmsh version geovm reports to scripts (GMSH_MAJOR_VERSION etc.) and -version.
+set(GEOVM_GMSH_VERSION "4.12.0")
+
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+endif()
+
+# Dependencies: Debian packages only (scripts/install-deps installs them).
+find_package(fmt REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_program(RE2C_EXECUTABLE re2c REQUIRED)
+find_program(LEMON_EXECUTABLE lemon REQUIRED)
+find_file(LEMON_TEMPLATE lempar.c PATHS /usr/share/lemon /usr/local/share/lemon /usr/share/sqlite3 REQUIRED)
+find_path(TETGEN_INCLUDE_DIR tetgen.h PATHS /usr/include /usr/include/tetgen REQUIRED)
+find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+
+# Material beside the project (spec, conformance corpus, benchmarks).
+set(GEOVM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the project")
+
+add_subdirectory(common)
+add_subdirectory(geometry)
+add_subdirectory(mesh)
+add_subdirectory(post)
+add_subdirectory(vm)
+add_subdirectory(stdlib)
+add_subdirectory(lang)
+add_subdirectory(repl)
+add_subdirectory(app)
+
+enable_testing()
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_subdirectory(tests)

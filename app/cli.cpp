@@ -1,0 +1,279 @@
+// Parsing of the gmsh-compatible command line (see cli.h).
+#include "app/cli.h"
+
+#include <cstdlib>
+#include <functional>
+
+#include <fmt/format.h>
+
+namespace geovm {
+namespace {
+
+struct FormatName {
+  const char* name;
+  int format;          // Mesh.Format
+  double mshVersion;   // Mesh.MshFileVersion, 0 when the name does not set it
+};
+
+// -format names, as gmsh spells them, with Mesh.Format's numbers.
+constexpr FormatName kFormats[] = {
+    {"auto", 10, 0},   {"msh", 1, 0},      {"msh1", 1, 1.0},   {"msh2", 1, 2.2},
+    {"msh22", 1, 2.2}, {"msh3", 1, 3.0},   {"msh4", 1, 4.1},   {"msh40", 1, 4.0},
+    {"msh41", 1, 4.1}, {"unv", 2, 0},      {"vtk", 16, 0},     {"wrl", 19, 0},
+    {"mail", 21, 0},   {"stl", 27, 0},     {"p3d", 28, 0},     {"mesh", 30, 0},
+    {"bdf", 31, 0},    {"cgns", 32, 0},    {"med", 33, 0},     {"diff", 34, 0},
+    {"ir3", 38, 0},    {"inp", 39, 0},     {"ply2", 40, 0},    {"celum", 41, 0},
+    {"su2", 42, 0},    {"x3d", 43, 0},     {"dat", 44, 0},     {"neu", 49, 0},
+    {"m", 50, 0},      {"key", 51, 0},
+};
+
+struct AlgoName {
+  const char* name;
+  const char* option;
+  int value;
+};
+
+// -algo names and the option each one sets.
+constexpr AlgoName kAlgos[] = {
+    {"auto", "Mesh.Algorithm", 2},      {"meshadapt", "Mesh.Algorithm", 1},
+    {"del2d", "Mesh.Algorithm", 5},     {"front2d", "Mesh.Algorithm", 6},
+    {"bamg", "Mesh.Algorithm", 7},      {"delquad", "Mesh.Algorithm", 8},
+    {"pack", "Mesh.Algorithm", 9},      {"quadqs", "Mesh.Algorithm", 11},
+    {"initial2d", "Mesh.Algorithm", 3}, {"del3d", "Mesh.Algorithm3D", 1},
+    {"front3d", "Mesh.Algorithm3D", 4}, {"mmg3d", "Mesh.Algorithm3D", 7},
+    {"hxt", "Mesh.Algorithm3D", 10},    {"initial3d", "Mesh.Algorithm3D", 3},
+};
+
+using Args = std::vector<std::string>;
+using Action = std::function<bool(CommandLine&, const Args&, std::string&)>;
+
+struct Flag {
+  const char* name;
+  int nargs;
+  const char* argHelp;
+  const char* help;
+  Action action;
+};
+
+bool toNumber(const std::string& s, double& v) {
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return !s.empty() && end && *end == '\0';
+}
+
+// A flag that sets a number option from its argument.
+Action numberOption(const char* option) {
+  return [option](CommandLine& cl, const Args& a, std::string& err) {
+    double v;
+    if (!toNumber(a[0], v)) {
+      err = fmt::format("'{}' is not a number", a[0]);
+      return false;
+    }
+    cl.numberOptions.emplace_back(option, v);
+    return true;
+  };
+}
+
+// A flag without argument that sets a number option to a fixed value.
+Action setOption(const char* option, double value) {
+  return [option, value](CommandLine& cl, const Args&, std::string&) {
+    cl.numberOptions.emplace_back(option, value);
+    return true;
+  };
+}
+
+Action meshDim(int d) {
+  return [d](CommandLine& cl, const Args&, std::string&) {
+    cl.meshDim = d;
+    return true;
+  };
+}
+
+Action setBool(bool CommandLine::*member) {
+  return [member](CommandLine& cl, const Args&, std::string&) {
+    cl.*member = true;
+    return true;
+  };
+}
+
+const std::vector<Flag>& flags() {
+  static const std::vector<Flag> table = {
+      {"-0", 0, "", "Output model, then exit", meshDim(0)},
+      {"-1", 0, "", "Perform 1D mesh generation, then exit", meshDim(1)},
+      {"-2", 0, "", "Perform 2D mesh generation, then exit", meshDim(2)},
+      {"-3", 0, "", "Perform 3D mesh generation, then exit", meshDim(3)},
+      {"-save", 0, "", "Save mesh, then exit", setBool(&CommandLine::save)},
+      {"-o", 1, "file", "Specify output file name",
+       [](CommandLine& cl, const Args& a, std::string&) { cl.output = a[0]; return true; }},
+      {"-format", 1, "string", "Select output mesh format (Mesh.Format)",
+       [](CommandLine& cl, const Args& a, std::string& err) {
+         auto opts = formatOptions(a[0]);
+         if (!opts) {
+           err = fmt::format("unknown mesh format '{}' (valid formats: {})", a[0], formatNames());
+           return false;
+         }
+         cl.format = a[0];
+         for (auto& o : *opts) cl.numberOptions.push_back(o);
+         return true;
+       }},
+      {"-bin", 0, "", "Create binary files when possible (Mesh.Binary)", setOption("Mesh.Binary", 1)},
+      {"-save_all", 0, "", "Save all elements (Mesh.SaveAll)", setOption("Mesh.SaveAll", 1)},
+      {"-algo", 1, "string",
+       "Select mesh algorithm: auto, meshadapt, del2d, front2d, delquad, pack, initial2d, del3d, "
+       "front3d, mmg3d, hxt, initial3d (Mesh.Algorithm and Mesh.Algorithm3D)",
+       [](CommandLine& cl, const Args& a, std::string& err) {
+         for (const auto& al : kAlgos)
+           if (a[0] == al.name) {
+             cl.numberOptions.emplace_back(al.option, al.value);
+             return true;
+           }
+         std::string names;
+         for (const auto& al : kAlgos) names += std::string(names.empty() ? "" : ", ") + al.name;
+         err = fmt::format("unknown mesh algorithm '{}' (valid: {})", a[0], names);
+         return false;
+       }},
+      {"-order", 1, "int", "Set mesh order (Mesh.ElementOrder)", numberOption("Mesh.ElementOrder")},
+      {"-optimize", 0, "", "Optimize quality of tetrahedral elements (Mesh.Optimize)",
+       setOption("Mesh.Optimize", 1)},
+      {"-clscale", 1, "value", "Set mesh element size factor (Mesh.MeshSizeFactor)",
+       numberOption("Mesh.MeshSizeFactor")},
+      {"-clmin", 1, "value", "Set minimum mesh element size (Mesh.MeshSizeMin)",
+       numberOption("Mesh.MeshSizeMin")},
+      {"-clmax", 1, "value", "Set maximum mesh element size (Mesh.MeshSizeMax)",
+       numberOption("Mesh.MeshSizeMax")},
+      {"-clcurv", 1, "value",
+       "Compute mesh element size from curvature (Mesh.MeshSizeFromCurvature)",
+       numberOption("Mesh.MeshSizeFromCurvature")},
+      {"-smooth", 1, "int", "Set number of mesh smoothing steps (Mesh.Smoothing)",
+       numberOption("Mesh.Smoothing")},
+      {"-tol", 1, "value", "Set geometrical tolerance (Geometry.Tolerance)",
+       numberOption("Geometry.Tolerance")},
+      {"-nt", 1, "int", "Set number of threads (General.NumThreads)",
+       numberOption("General.NumThreads")},
+      {"-v", 1, "int", "Set verbosity level (General.Verbosity)",
+       [](CommandLine& cl, const Args& a, std::string& err) {
+         double v;
+         if (!toNumber(a[0], v)) {
+           err = fmt::format("'{}' is not a number", a[0]);
+           return false;
+         }
+         cl.verbosity = int(v);
+         cl.numberOptions.emplace_back("General.Verbosity", v);
+         return true;
+       }},
+      {"-setnumber", 2, "name value", "Set constant or option number name=value",
+       [](CommandLine& cl, const Args& a, std::string& err) {
+         double v;
+         if (!toNumber(a[1], v)) {
+           err = fmt::format("-setnumber {}: '{}' is not a number", a[0], a[1]);
+           return false;
+         }
+         cl.setNumbers.emplace_back(a[0], v);
+         return true;
+       }},
+      {"-setstring", 2, "name value", "Set constant or option string name=value",
+       [](CommandLine& cl, const Args& a, std::string&) {
+         cl.setStrings.emplace_back(a[0], a[1]);
+         return true;
+       }},
+      {"-string", 1, "\"string\"", "Parse command string at startup",
+       [](CommandLine& cl, const Args& a, std::string&) { cl.strings.push_back(a[0]); return true; }},
+      {"-parse_and_exit", 0, "", "Parse input files, then exit", setBool(&CommandLine::exitAfterParse)},
+      {"-", 0, "", "Parse input files, then exit", setBool(&CommandLine::exitAfterParse)},
+      {"-check_syntax", 0, "", "Check the syntax of the input files, run nothing",
+       setBool(&CommandLine::checkSyntax)},
+      {"-dump_ast", 0, "", "Print the syntax tree of the input files", setBool(&CommandLine::dumpAst)},
+      {"-dump_bytecode", 0, "", "Print the bytecode of the input files",
+       setBool(&CommandLine::dumpBytecode)},
+      {"-repl", 0, "", "Start the interactive session (after running the input files)",
+       setBool(&CommandLine::repl)},
+      {"-allow_system_call", 0, "", "Let scripts run SystemCall, NonBlockingSystemCall, OnelabRun",
+       setBool(&CommandLine::allowSystemCall)},
+      {"-log", 1, "filename", "Log all messages to filename",
+       [](CommandLine& cl, const Args& a, std::string&) { cl.logFile = a[0]; return true; }},
+      {"-nopopup", 0, "", "Don't popup dialog windows in scripts (General.NoPopup)",
+       setOption("General.NoPopup", 1)},
+      {"-info", 0, "", "Show detailed version information", setBool(&CommandLine::showInfo)},
+      {"-version", 0, "", "Show version number", setBool(&CommandLine::showVersion)},
+      {"--version", 0, "", "Show version number", setBool(&CommandLine::showVersion)},
+      {"-help", 0, "", "Show command line usage", setBool(&CommandLine::showHelp)},
+      {"--help", 0, "", "Show command line usage", setBool(&CommandLine::showHelp)},
+      {"-h", 0, "", "Show command line usage", setBool(&CommandLine::showHelp)},
+  };
+  return table;
+}
+
+}  // namespace
+
+std::optional<std::vector<std::pair<std::string, double>>> formatOptions(const std::string& name) {
+  for (const auto& f : kFormats)
+    if (name == f.name) {
+      std::vector<std::pair<std::string, double>> v{{"Mesh.Format", f.format}};
+      if (f.mshVersion > 0) v.emplace_back("Mesh.MshFileVersion", f.mshVersion);
+      return v;
+    }
+  return std::nullopt;
+}
+
+std::string formatNames() {
+  std::string s;
+  for (const auto& f : kFormats) s += std::string(s.empty() ? "" : ", ") + f.name;
+  return s;
+}
+
+bool parseCommandLine(int argc, char** argv, CommandLine& cl, std::string& error) {
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg.size() < 2 || arg[0] != '-') {
+      if (arg == "-") {
+        cl.exitAfterParse = true;
+        continue;
+      }
+      cl.files.push_back(arg);
+      continue;
+    }
+    const Flag* flag = nullptr;
+    for (const auto& f : flags())
+      if (arg == f.name) flag = &f;
+    if (!flag) {
+      error = fmt::format("Unknown option '{}' (valid options: {})", arg, validFlagList());
+      return false;
+    }
+    if (i + flag->nargs >= argc) {
+      error = fmt::format("Option '{}' needs {} argument{} ({})", arg, flag->nargs,
+                          flag->nargs > 1 ? "s" : "", flag->argHelp);
+      return false;
+    }
+    Args a(argv + i + 1, argv + i + 1 + flag->nargs);
+    i += flag->nargs;
+    std::string err;
+    if (!flag->action(cl, a, err)) {
+      error = fmt::format("Option '{}': {}", arg, err);
+      return false;
+    }
+  }
+  return true;
+}
+
+std::string validFlagList() {
+  std::string s;
+  for (const auto& f : flags()) s += std::string(s.empty() ? "" : ", ") + f.name;
+  return s;
+}
+
+std::string usageText() {
+  std::string s =
+      "geovm, a Gmsh-compatible mesh generator running .geo and .pos scripts\n"
+      "Usage: geovm [options] [files]\n"
+      "  .geo files are run as scripts; .msh and .pos files are merged.\n"
+      "  With no file on a terminal, geovm starts an interactive session; without a\n"
+      "  terminal, it reads a script from standard input.\n"
+      "Options:\n";
+  for (const auto& f : flags()) {
+    std::string left = std::string(f.name) + (f.nargs ? std::string(" ") + f.argHelp : "");
+    s += fmt::format("  {:<22} {}\n", left, f.help);
+  }
+  return s;
+}
+
+}  // namespace geovm

@@ -1,0 +1,92 @@
+#!/usr/bin/env python3
+"""Times geovm against gmsh side by side, in one run, on the benchmark scripts of
+../shared/bench (and any given .geo file), and prints the time ratios.
+
+  bench/run.py [--geovm build/bin/geovm] [--gmsh gmsh] [--repeat 3] [--filter REGEX] [files...]
+
+Each script is run the way its kind needs (interpreter and geometry scripts with
+-parse_and_exit, 2D and 3D scripts with -2 or -3 and an output mesh), the best of
+--repeat wall-clock times is kept for each program, and the ratio gmsh/geovm is
+printed (above 1: geovm is faster). A run that fails is reported, never timed."""
+import argparse, os, re, shutil, subprocess, sys, tempfile, time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+SHARED = os.path.join(os.path.dirname(ROOT), 'shared', 'bench')
+
+# How each shared benchmark is run: the flags after the file name.
+MODES = {
+    'loop.geo': ['-parse_and_exit'],
+    'lists.geo': ['-parse_and_exit'],
+    'points.geo': ['-parse_and_exit'],
+    'square2d.geo': ['-2'],
+    'plate_holes.geo': ['-2'],
+    'cube3d.geo': ['-3'],
+    'sphere_box.geo': ['-3'],
+    'hex_layers.geo': ['-3'],
+}
+
+
+def flags_for(path):
+    name = os.path.basename(path)
+    if name in MODES: return MODES[name]
+    head = open(path, errors='replace').readline()
+    m = re.search(r'bench:\s*(.*)$', head)  # a file may say "// bench: -2 -algo del2d"
+    return m.group(1).split() if m else ['-parse_and_exit']
+
+
+def time_one(cmd, cwd, repeat, timeout):
+    best, out = None, ''
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        try:
+            p = subprocess.run(cmd, cwd=cwd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                               stderr=subprocess.STDOUT, timeout=timeout)
+        except subprocess.TimeoutExpired:
+            return None, f'timeout after {timeout}s'
+        dt = time.perf_counter() - t0
+        out = p.stdout.decode('utf-8', 'replace')
+        if p.returncode != 0 or re.search(r'^Error\s*:', out, re.M):
+            first = next((l for l in out.splitlines() if l.startswith('Error')), f'exit {p.returncode}')
+            return None, first[:120]
+        best = dt if best is None else min(best, dt)
+    return best, out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('--geovm', default=os.path.join(ROOT, 'build', 'bin', 'geovm'))
+    ap.add_argument('--gmsh', default='gmsh')
+    ap.add_argument('--repeat', type=int, default=3)
+    ap.add_argument('--timeout', type=float, default=600)
+    ap.add_argument('--filter')
+    ap.add_argument('--extra', default='', help='extra flags given to both programs')
+    ap.add_argument('files', nargs='*')
+    a = ap.parse_args()
+    files = a.files or sorted(os.path.join(SHARED, f) for f in os.listdir(SHARED) if f.endswith('.geo'))
+    if a.filter: files = [f for f in files if re.search(a.filter, f)]
+    if not shutil.which(a.gmsh):
+        sys.exit(f'no {a.gmsh} on the PATH (apt-get install gmsh)')
+    work = tempfile.mkdtemp(prefix='bench-')
+    print(f'{"script":<18} {"flags":<28} {"gmsh s":>9} {"geovm s":>9} {"ratio":>8}')
+    for f in files:
+        flags = flags_for(f) + a.extra.split()
+        src = os.path.join(work, os.path.basename(f))
+        shutil.copy(f, src)
+        res = {}
+        for prog, exe in (('gmsh', a.gmsh), ('geovm', a.geovm)):
+            cmd = [exe, os.path.basename(f)] + flags + ['-nt', '1']
+            if '-2' in flags or '-3' in flags: cmd += ['-o', f'{prog}.msh']
+            res[prog] = time_one(cmd, work, a.repeat, a.timeout)
+        g, v = res['gmsh'][0], res['geovm'][0]
+        gs = f'{g:9.3f}' if g is not None else f'{"failed":>9}'
+        vs = f'{v:9.3f}' if v is not None else f'{"failed":>9}'
+        ratio = f'{g / v:7.1f}x' if g and v else f'{"-":>8}'
+        print(f'{os.path.basename(f):<18} {" ".join(flags):<28} {gs} {vs} {ratio}')
+        for prog in ('gmsh', 'geovm'):
+            if res[prog][0] is None: print(f'    {prog}: {res[prog][1]}')
+    shutil.rmtree(work, ignore_errors=True)
+
+
+if __name__ == '__main__':
+    main()

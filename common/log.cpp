@@ -1,0 +1,79 @@
+// Implementation of the logger (see log.h).
+#include "common/log.h"
+
+#include <iostream>
+
+namespace geovm {
+
+std::string formatLoc(const SourceLoc& loc) {
+  std::string s;
+  if (!loc.file.empty()) s += fmt::format("'{}'", loc.file);
+  if (loc.line > 0) s += fmt::format("{}line {}", s.empty() ? "" : ", ", loc.line);
+  if (loc.line > 0 && loc.column > 0) s += fmt::format(", column {}", loc.column);
+  if (!s.empty()) s += ": ";
+  return s;
+}
+
+Log::Log() = default;
+
+Log::~Log() {
+  if (logFile_) std::fclose(logFile_);
+}
+
+bool Log::openLogFile(const std::string& path) {
+  if (logFile_) std::fclose(logFile_);
+  logFile_ = std::fopen(path.c_str(), "w");
+  return logFile_ != nullptr;
+}
+
+void Log::emit(LogLevel level, std::string_view prefix, std::string_view msg) {
+  bool isErr = level == LogLevel::Error || level == LogLevel::Warning;
+  std::string line;
+  line.reserve(prefix.size() + msg.size());
+  line.append(prefix).append(msg);
+  if (logFile_) {
+    std::fwrite(line.data(), 1, line.size(), logFile_);
+    std::fputc('\n', logFile_);
+    std::fflush(logFile_);
+  }
+  if (verbosity_ < int(level)) return;
+  if (sink_) {
+    sink_(line, isErr);
+    return;
+  }
+  if (isErr) {
+    std::fflush(stdout);  // keep the order of stdout and stderr lines on a terminal
+    std::fwrite(line.data(), 1, line.size(), stderr);
+    std::fputc('\n', stderr);
+    std::fflush(stderr);
+  } else {
+    std::fwrite(line.data(), 1, line.size(), stdout);
+    std::fputc('\n', stdout);
+  }
+}
+
+void Log::error(std::string_view msg) {
+  ++errors_;
+  emit(LogLevel::Error, "Error   : ", msg);
+}
+
+void Log::error(const SourceLoc& loc, std::string_view msg) {
+  error(formatLoc(loc) + std::string(msg));
+}
+
+void Log::warning(std::string_view msg) {
+  ++warnings_;
+  emit(LogLevel::Warning, "Warning : ", msg);
+}
+
+void Log::warning(const SourceLoc& loc, std::string_view msg) {
+  warning(formatLoc(loc) + std::string(msg));
+}
+
+void Log::info(std::string_view msg) { emit(LogLevel::Info, "Info    : ", msg); }
+
+void Log::debug(std::string_view msg) { emit(LogLevel::Debug, "Debug   : ", msg); }
+
+void Log::direct(std::string_view text) { emit(LogLevel::Direct, "", text); }
+
+}  // namespace geovm

@@ -1,0 +1,22 @@
+# Tests: every subfolder with a CMakeLists.txt is a test suite (GoogleTest binaries and
+# script-driven tests), registered with CTest.
+
+# geovm_add_gtest(NAME SOURCES... LIBS libs...): a GoogleTest binary registered with CTest.
+function(geovm_add_gtest name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    GEOVM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    GEOVM_SHARED_DIR="${GEOVM_SHARED_DIR}"
+    GEOVM_BIN="$<TARGET_FILE:geovm>")
+  add_dependencies(${name} geovm)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+endfunction()
+
+file(GLOB suites RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+list(SORT suites)
+foreach(s ${suites})
+  get_filename_component(d ${s} DIRECTORY)
+  add_subdirectory(${d})
+endforeach()

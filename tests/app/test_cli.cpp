@@ -1,0 +1,107 @@
+// Tests of command-line parsing: gmsh's flags, their options, and errors.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "app/cli.h"
+
+using namespace geovm;
+
+namespace {
+bool parse(std::vector<const char*> args, CommandLine& cl, std::string& err) {
+  args.insert(args.begin(), "geovm");
+  return parseCommandLine(int(args.size()), const_cast<char**>(args.data()), cl, err);
+}
+double numberOption(const CommandLine& cl, const std::string& name) {
+  double v = -12345;
+  for (auto& [n, x] : cl.numberOptions)
+    if (n == name) v = x;
+  return v;
+}
+}  // namespace
+
+TEST(Cli, FilesAndBatchMeshing) {
+  CommandLine cl;
+  std::string err;
+  ASSERT_TRUE(parse({"a.geo", "-2", "-o", "out.msh", "b.msh", "-save_all", "-bin"}, cl, err)) << err;
+  EXPECT_EQ(cl.files, (std::vector<std::string>{"a.geo", "b.msh"}));
+  EXPECT_EQ(cl.meshDim, 2);
+  EXPECT_EQ(cl.output, "out.msh");
+  EXPECT_EQ(numberOption(cl, "Mesh.SaveAll"), 1);
+  EXPECT_EQ(numberOption(cl, "Mesh.Binary"), 1);
+}
+
+TEST(Cli, FormatNamesSetMeshFormatAndVersion) {
+  CommandLine cl;
+  std::string err;
+  ASSERT_TRUE(parse({"-format", "msh22"}, cl, err));
+  EXPECT_EQ(numberOption(cl, "Mesh.Format"), 1);
+  EXPECT_DOUBLE_EQ(numberOption(cl, "Mesh.MshFileVersion"), 2.2);
+  CommandLine cl2;
+  ASSERT_TRUE(parse({"-format", "vtk"}, cl2, err));
+  EXPECT_EQ(numberOption(cl2, "Mesh.Format"), 16);
+  CommandLine cl3;
+  EXPECT_FALSE(parse({"-format", "xyz"}, cl3, err));
+  EXPECT_NE(err.find("unknown mesh format 'xyz'"), std::string::npos) << err;
+  EXPECT_NE(err.find("msh41"), std::string::npos) << err;
+}
+
+TEST(Cli, SizeAndAlgorithmFlags) {
+  CommandLine cl;
+  std::string err;
+  ASSERT_TRUE(parse({"-clscale", "0.5", "-clmin", "0.01", "-clmax", "2", "-order", "2", "-algo",
+                     "del2d", "-algo", "hxt", "-nt", "4", "-optimize"},
+                    cl, err))
+      << err;
+  EXPECT_EQ(numberOption(cl, "Mesh.MeshSizeFactor"), 0.5);
+  EXPECT_EQ(numberOption(cl, "Mesh.MeshSizeMin"), 0.01);
+  EXPECT_EQ(numberOption(cl, "Mesh.MeshSizeMax"), 2);
+  EXPECT_EQ(numberOption(cl, "Mesh.ElementOrder"), 2);
+  EXPECT_EQ(numberOption(cl, "Mesh.Algorithm"), 5);
+  EXPECT_EQ(numberOption(cl, "Mesh.Algorithm3D"), 10);
+  EXPECT_EQ(numberOption(cl, "General.NumThreads"), 4);
+  EXPECT_EQ(numberOption(cl, "Mesh.Optimize"), 1);
+  CommandLine bad;
+  EXPECT_FALSE(parse({"-algo", "fastest"}, bad, err));
+  EXPECT_NE(err.find("unknown mesh algorithm 'fastest'"), std::string::npos);
+}
+
+TEST(Cli, SetNumberSetStringString) {
+  CommandLine cl;
+  std::string err;
+  ASSERT_TRUE(parse({"-setnumber", "lc", "0.1", "-setstring", "name", "x y", "-string",
+                     "Mesh.Algorithm=5;", "-v", "2", "-"},
+                    cl, err));
+  ASSERT_EQ(cl.setNumbers.size(), 1u);
+  EXPECT_EQ(cl.setNumbers[0].first, "lc");
+  EXPECT_EQ(cl.setNumbers[0].second, 0.1);
+  ASSERT_EQ(cl.setStrings.size(), 1u);
+  EXPECT_EQ(cl.setStrings[0].second, "x y");
+  EXPECT_EQ(cl.strings.at(0), "Mesh.Algorithm=5;");
+  EXPECT_EQ(cl.verbosity.value_or(-1), 2);
+  EXPECT_TRUE(cl.exitAfterParse);
+}
+
+TEST(Cli, Errors) {
+  std::string err;
+  CommandLine a;
+  EXPECT_FALSE(parse({"-bogus"}, a, err));
+  EXPECT_NE(err.find("Unknown option '-bogus'"), std::string::npos);
+  EXPECT_NE(err.find("-setnumber"), std::string::npos) << "lists the valid flags";
+  CommandLine b;
+  EXPECT_FALSE(parse({"-o"}, b, err));
+  EXPECT_NE(err.find("needs 1 argument"), std::string::npos) << err;
+  CommandLine c;
+  EXPECT_FALSE(parse({"-setnumber", "x", "abc"}, c, err));
+  EXPECT_NE(err.find("'abc' is not a number"), std::string::npos) << err;
+  CommandLine d;
+  EXPECT_FALSE(parse({"-clscale", "1e"}, d, err));
+}
+
+TEST(Cli, UsageListsEveryFlag) {
+  std::string u = usageText();
+  for (auto f : {"-0", "-3", "-o", "-format", "-bin", "-save_all", "-setnumber", "-setstring",
+                 "-string", "-parse_and_exit", "-v", "-nt", "-clscale", "-clmin", "-clmax",
+                 "-order", "-algo", "-optimize", "-log", "-info", "-version", "-help"})
+    EXPECT_NE(u.find(std::string("  ") + f + " "), std::string::npos) << f;
+}

@@ -1,0 +1,53 @@
+// End-to-end tests of the geovm binary's command line: version, help, and the errors
+// for unknown flags, missing and unreadable files (clear message, exit status 1).
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <fstream>
+
+#include "support/process.h"
+
+using namespace geovm::test;
+
+TEST(Driver, Version) {
+  auto r = run(geovmBin() + " -version");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.out, "4.12.0\n");
+}
+
+TEST(Driver, Help) {
+  auto r = run(geovmBin() + " -help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("Usage: geovm [options] [files]"), std::string::npos);
+  EXPECT_NE(r.out.find("-setnumber name value"), std::string::npos);
+}
+
+TEST(Driver, UnknownFlag) {
+  auto r = run(geovmBin() + " -frobnicate");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err.rfind("Error   : Unknown option '-frobnicate' (valid options: -0, -1", 0), 0u)
+      << r.err;
+}
+
+TEST(Driver, MissingFile) {
+  auto r = run(geovmBin() + " no-such-file.geo -0");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, "Error   : Cannot open file 'no-such-file.geo': No such file or directory\n");
+}
+
+TEST(Driver, UnreadableFile) {
+  std::string dir = tempDir();
+  EXPECT_EQ(mkdir((dir + "/adir.geo").c_str(), 0755), 0);
+  auto r = run(geovmBin() + " adir.geo -0", dir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, "Error   : Cannot read file 'adir.geo'\n");
+}
+
+TEST(Driver, LogFileGetsMessages) {
+  std::string dir = tempDir();
+  auto r = run(geovmBin() + " -log run.log missing.geo", dir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(readFile(dir + "/run.log").find("Error   : Cannot open file 'missing.geo'"),
+            std::string::npos);
+}

@@ -1,0 +1,1 @@
+geovm_add_gtest(test_common SOURCES test_log.cpp test_atomic_file.cpp LIBS common)
