@@ -32,6 +32,23 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 # Material beside the project (spec, conformance corpus, benchmarks).
 set(GEOVM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the project")
 
+# geovm_module(NAME DEPS libs...): the library of one folder, made of every .cpp/.c in
+# it (an interface library while the folder has no source yet).
+function(geovm_module name)
+  cmake_parse_arguments(M "" "" "DEPS;SOURCES" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
+  list(APPEND srcs ${M_SOURCES})
+  if(srcs)
+    add_library(${name} STATIC ${srcs})
+    target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+    target_link_libraries(${name} PUBLIC ${M_DEPS})
+  else()
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+    target_link_libraries(${name} INTERFACE ${M_DEPS})
+  endif()
+endfunction()
+
 add_subdirectory(common)
 add_subdirectory(geometry)
 add_subdirectory(mesh)

@@ -1,3 +1,2 @@
-# mesh: the mesh data model, the 1D/2D/3D meshers, size fields and mesh file formats.
-add_library(mesh INTERFACE)
-target_link_libraries(mesh INTERFACE common geometry)
+# mesh: the mesh data model, exact predicates, the 1D/2D/3D meshers, size fields and mesh file formats.
+geovm_module(mesh DEPS common geometry ${TETGEN_LIBRARY})

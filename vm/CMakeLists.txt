@@ -1,3 +1,2 @@
-# vm: values, the instruction set, the bytecode interpreter and the native-function interface.
-add_library(vm INTERFACE)
-target_link_libraries(vm INTERFACE common)
+# vm: values, the instruction set (opcodes.def), the bytecode interpreter and the native-function interface.
+geovm_module(vm DEPS common)
