@@ -1,0 +1,153 @@
+// The entities of the built-in CAD kernel (Gmsh's "GEO" boundary representation):
+// points, curves, curve loops, surfaces, surface loops, volumes and physical groups,
+// with the meshing attributes scripts attach to them and the extrusion record the
+// mesh module reads to extrude meshes. Entities refer to each other by signed tags.
+#pragma once
+#include <Eigen/Dense>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace geovm::geo {
+
+using Vec3 = Eigen::Vector3d;
+using Mat4 = Eigen::Matrix4d;
+
+// An entity reference: dimension 0..3 and a tag, signed where orientation matters.
+struct DimTag {
+  int dim = 0;
+  int tag = 0;
+  friend bool operator==(const DimTag&, const DimTag&) = default;
+};
+
+enum class CurveType { Line, Circle, Ellipse, Spline, BSpline, Bezier };
+enum class SurfaceType { Plane, Ruled /* 4-sided filling */, Triangle /* 3-sided filling */ };
+enum class ExtrudeKind { Translate, Rotate, TranslateRotate };
+
+// The geometric transform of an extrusion: where a point goes at fraction `frac` of
+// the extrusion (0 = source, 1 = top). Rotation is about `axis` through `point`.
+struct ExtrudeTransform {
+  ExtrudeKind kind = ExtrudeKind::Translate;
+  Vec3 translation = Vec3::Zero();
+  Vec3 axis = Vec3::UnitZ();
+  Vec3 point = Vec3::Zero();
+  double angle = 0.;
+  Vec3 apply(const Vec3& p, double frac) const;
+};
+
+// The mesh part of an extrusion (`Layers`, `Recombine`, `QuadTriNoNewVerts`, ...).
+struct ExtrudeLayers {
+  bool enabled = false;            // a Layers{} clause was given
+  std::vector<int> numElements;    // elements per layer
+  std::vector<double> heights;     // cumulated normalised heights, last is 1
+  bool recombine = false;
+  int quadToTri = 0;               // 0 none, else Gmsh's QuadTri mode number
+  bool scaleLast = false;          // ScaleLastLayer
+};
+
+// What an extrusion made: for an extruded entity (a lateral curve/surface or the
+// volume) the source is the entity of dimension one lower it was swept from; for the
+// top ("copied") entity, the source is the entity of the same dimension it copies.
+struct ExtrusionInfo {
+  enum Mode { Extruded, Copied };
+  Mode mode = Extruded;
+  ExtrudeTransform transform;
+  int source = 0;  // signed tag
+  ExtrudeLayers layers;
+};
+
+struct TransfiniteCurve {
+  int numPoints = 0;
+  int distribution = 1;  // 1 Progression, 2 Bump, 3 Beta; negative when set on the reversed curve
+  double coef = 1.;
+};
+
+struct Point {
+  int tag = 0;
+  Vec3 x = Vec3::Zero();
+  double lc = 0.;  // mesh size at the point (the 4th coordinate), 0 if none
+};
+
+// Circle/ellipse data derived from the control points (start, centre, [major], end):
+// angle t runs from t1 to t2; the local frame maps to the world through `frame`.
+struct ArcData {
+  double t1 = 0., t2 = 0., incl = 0., f1 = 0., f2 = 0.;
+  Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();  // columns: u, v, normal
+  Vec3 center = Vec3::Zero();
+};
+
+struct Curve {
+  int tag = 0;
+  CurveType type = CurveType::Line;
+  std::vector<int> ctrl;  // control point tags, as given
+  int beg = 0, end = 0;   // end point tags
+  Vec3 planeNormal = Vec3::UnitZ();  // for arcs whose points are colinear
+  ArcData arc;                       // valid for Circle/Ellipse
+  std::optional<ExtrusionInfo> extrude;
+  std::optional<TransfiniteCurve> transfinite;
+  bool reverseMesh = false;
+};
+
+struct CurveLoop {
+  int tag = 0;
+  std::vector<int> curves;  // signed curve tags, in loop order
+};
+
+struct SurfaceLoop {
+  int tag = 0;
+  std::vector<int> surfaces;  // signed surface tags
+};
+
+struct TransfiniteSurface {
+  std::string arrangement = "Left";  // Left, Right, Alternate(d), AlternateLeft, ...
+  std::vector<int> corners;          // point tags, empty for automatic
+};
+
+struct Surface {
+  int tag = 0;
+  SurfaceType type = SurfaceType::Plane;
+  std::vector<int> curves;   // signed boundary curve tags ("generatrices"), outer loop then holes
+  int inSphereCenter = 0;    // point tag of `In Sphere{}`, 0 if none
+  std::optional<ExtrusionInfo> extrude;
+  std::optional<TransfiniteSurface> transfinite;
+  bool recombine = false;
+  double recombineAngle = 45.;
+  int meshAlgorithm = 0;
+  int meshSizeFromBoundary = -1;
+  int smoothing = -1;  // Smoother Surface{} = n
+  bool reverseMesh = false;
+};
+
+struct Volume {
+  int tag = 0;
+  std::vector<int> surfaces;      // surface tags (positive)
+  std::vector<int> orientations;  // +1/-1, one per surface
+  std::optional<ExtrusionInfo> extrude;
+  std::optional<std::vector<int>> transfinite;  // corner point tags (empty = automatic)
+  bool recombine = false;
+  int meshAlgorithm = 0;
+};
+
+struct PhysicalGroup {
+  int dim = 0;
+  int tag = 0;
+  std::string name;
+  std::vector<int> entities;  // tags as given (signed)
+};
+
+// `Periodic Curve/Surface {slaves} = {masters} Affine|Translate|Rotate ...`.
+struct PeriodicLink {
+  int dim = 1;
+  int slave = 0;
+  int master = 0;  // signed: the sign gives the relative orientation
+  std::vector<double> affine;  // 16 numbers, row-major 4x4, empty if none given
+};
+
+// `Compound Curve/Surface{...}`: entities meshed as one.
+struct Compound {
+  int dim = 1;
+  std::vector<int> tags;
+};
+
+}  // namespace geovm::geo

@@ -1,0 +1,68 @@
+// Evaluators of the kernel's curves and surfaces: self-contained snapshots (control
+// point coordinates copied in) built by Model::curveGeom / Model::surfaceGeom, so the
+// mesher can evaluate them quickly and without touching the model. Parametrisations
+// are Gmsh's: curves on [0,1], surfaces on [0,1]^2 except plane surfaces, which are
+// parametrised by a frame of their plane (origin + two orthonormal axes).
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "geometry/entities.h"
+
+namespace geovm::geo {
+
+class CurveGeom {
+ public:
+  CurveType type = CurveType::Line;
+  std::vector<Vec3> cp;    // control points in curve order (of the positive curve)
+  bool periodic = false;   // first and last control point are the same point
+  bool reversed = false;   // evaluates the curve backwards (negative tag)
+  ArcData arc;
+
+  double umin() const { return 0.; }
+  double umax() const { return 1.; }
+  Vec3 point(double u) const;
+  Vec3 d1(double u) const;  // dP/du
+  Vec3 d2(double u) const;  // d2P/du2
+  // Parameter of the point of the curve nearest to p (Newton from the best sample).
+  double project(const Vec3& p, Vec3* closest = nullptr) const;
+
+ private:
+  // Evaluates the positive curve: derivative order 0, 1 or 2.
+  Vec3 eval(double u, int order) const;
+  Vec3 evalPiecewise(double u, int order) const;
+  Vec3 evalBSpline(double u, int order) const;
+  Vec3 evalBezier(double u, int order) const;
+};
+
+class SurfaceGeom {
+ public:
+  enum class Kind { Plane, Ruled, Triangle, Extruded };
+  Kind kind = Kind::Plane;
+  // Plane: point = origin + u * axisU + v * axisV.
+  Vec3 origin = Vec3::Zero(), axisU = Vec3::UnitX(), axisV = Vec3::UnitY(), normalVec = Vec3::UnitZ();
+  double u0 = 0., u1 = 1., v0 = 0., v1 = 1.;  // parameter range
+  // Ruled/Triangle: the (oriented) boundary curves; `sphere` set when the patch is
+  // projected onto a sphere of centre `center` (circle arcs with a common centre).
+  std::vector<CurveGeom> curves;
+  bool sphere = false;
+  Vec3 center = Vec3::Zero();
+  bool oldTriangle = false;
+  // Extruded: the source curve swept by `transform`; `sourceIndex` is its position
+  // in the boundary (0..3), which fixes how (u, v) map to (curve, fraction).
+  int sourceIndex = 0;
+  ExtrudeTransform transform;
+
+  Vec3 point(double u, double v) const;
+  Vec3 du(double u, double v) const;
+  Vec3 dv(double u, double v) const;
+  Vec3 normal(double u, double v) const;  // unit normal du x dv
+  // (u, v) of the point of the surface nearest to p.
+  Eigen::Vector2d project(const Vec3& p) const;
+
+ private:
+  Vec3 ruledPoint(double u, double v) const;
+  Vec3 extrudedPoint(double u, double v) const;
+};
+
+}  // namespace geovm::geo

@@ -1,0 +1,638 @@
+// Model: entity creation with Gmsh's checks and counters, curve loop sorting, arc
+// set-up, look-ups, the evaluators handed to the mesher, physical groups and the
+// meshing attributes. Transformations, extrusion and coherence are in ops.cpp,
+// topological and metric queries in queries.cpp.
+#include "geometry/model.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace geovm::geo {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& msg) { throw ScriptError(msg); }
+
+const char* curveWord(CurveType t) {
+  switch (t) {
+    case CurveType::Line: return "line";
+    case CurveType::Circle: return "circle";
+    case CurveType::Ellipse: return "ellipse";
+    case CurveType::Spline: return "spline";
+    case CurveType::BSpline: return "bspline";
+    case CurveType::Bezier: return "bezier curve";
+  }
+  return "curve";
+}
+
+int sign(int x) { return x < 0 ? -1 : 1; }
+
+// Gmsh's angle normalisation to [0, 2 Pi] (2 Pi itself is kept).
+double angle02pi(double a) {
+  const double dp = 2 * M_PI;
+  while (a > dp || a < 0.) a += a > 0 ? -dp : dp;
+  return a;
+}
+
+double clampedAsin(double x) { return x >= 1. ? M_PI / 2 : x <= -1. ? -M_PI / 2 : std::asin(x); }
+
+}  // namespace
+
+Model::Model() = default;
+
+// ---------------------------------------------------------------------------------
+// Look-ups
+
+// The entity `tag` of map `m`, or a "Unknown <word> <tag>" error.
+template <class Map>
+const typename Map::mapped_type& findOrFail(const Map& m, int tag, const char* word) {
+  auto it = m.find(tag);
+  if (it == m.end()) fail(fmt::format("Unknown {} {}", word, tag));
+  return it->second;
+}
+
+const Point& Model::point(int tag) const { return findOrFail(points_, tag, "point"); }
+Point& Model::pointRef(int tag) { return const_cast<Point&>(point(tag)); }
+const Curve& Model::curve(int tag) const { return findOrFail(curves_, std::abs(tag), "curve"); }
+Curve& Model::curveRef(int tag) { return const_cast<Curve&>(curve(tag)); }
+const CurveLoop& Model::curveLoop(int tag) const {
+  return findOrFail(curveLoops_, std::abs(tag), "curve loop");
+}
+const Surface& Model::surface(int tag) const { return findOrFail(surfaces_, std::abs(tag), "surface"); }
+Surface& Model::surfaceRef(int tag) { return const_cast<Surface&>(surface(tag)); }
+const SurfaceLoop& Model::surfaceLoop(int tag) const {
+  return findOrFail(surfaceLoops_, std::abs(tag), "surface loop");
+}
+const Volume& Model::volume(int tag) const { return findOrFail(volumes_, std::abs(tag), "volume"); }
+Volume& Model::volumeRef(int tag) { return const_cast<Volume&>(volume(tag)); }
+
+bool Model::exists(int dim, int tag) const {
+  switch (dim) {
+    case 0: return points_.count(tag) > 0;
+    case 1: return curves_.count(std::abs(tag)) > 0;
+    case 2: return surfaces_.count(std::abs(tag)) > 0;
+    case 3: return volumes_.count(std::abs(tag)) > 0;
+    case -1: return curveLoops_.count(std::abs(tag)) > 0;
+    case -2: return surfaceLoops_.count(std::abs(tag)) > 0;
+  }
+  return false;
+}
+
+std::vector<int> Model::tags(int dim) const {
+  std::vector<int> out;
+  auto collect = [&](const auto& m) {
+    out.reserve(m.size());
+    for (const auto& [t, e] : m) out.push_back(t);
+  };
+  switch (dim) {
+    case 0: collect(points_); break;
+    case 1: collect(curves_); break;
+    case 2: collect(surfaces_); break;
+    case 3: collect(volumes_); break;
+    case -1: collect(curveLoops_); break;
+    case -2: collect(surfaceLoops_); break;
+  }
+  return out;
+}
+
+int Model::curveBegin(int t) const {
+  const Curve& c = curve(t);
+  return t > 0 ? c.beg : c.end;
+}
+int Model::curveEnd(int t) const {
+  const Curve& c = curve(t);
+  return t > 0 ? c.end : c.beg;
+}
+
+// ---------------------------------------------------------------------------------
+// Tags
+
+void Model::bumpMax(int dim, int tag) { maxTag_[dim + 2] = std::max(maxTag_[dim + 2], tag); }
+
+int Model::newTag(TagKind kind, const GeoSettings& s) const {
+  auto region = [&] {
+    int t = 0;
+    for (int d = -2; d <= 3; d++)
+      if (d) t = std::max(t, maxTag(d) + 1);
+    return std::max(t, maxPhysical_ + 1);
+  };
+  switch (kind) {
+    case TagKind::Point: return maxTag(0) + 1;
+    case TagKind::Curve: return s.oldNewReg ? region() : maxTag(1) + 1;
+    case TagKind::CurveLoop: return s.oldNewReg ? region() : maxTag(-1) + 1;
+    case TagKind::Surface: return s.oldNewReg ? region() : maxTag(2) + 1;
+    case TagKind::SurfaceLoop: return s.oldNewReg ? region() : maxTag(-2) + 1;
+    case TagKind::Volume: return s.oldNewReg ? region() : maxTag(3) + 1;
+    case TagKind::Region: return region();
+    case TagKind::Physical: return s.oldNewReg ? region() : maxPhysical_ + 1;
+  }
+  return 0;
+}
+
+// ---------------------------------------------------------------------------------
+// Creation
+
+void Model::addPoint(int tag, const Vec3& x, double lc) {
+  if (points_.count(tag)) fail(fmt::format("GEO point with tag {} already exists", tag));
+  points_.emplace_hint(points_.end(), tag, Point{tag, x, lc});
+  bumpMax(0, tag);
+}
+
+// Circle/ellipse frame and angles from (start, centre, [major], end), as Gmsh's
+// EndCurve computes them (frame: start direction, its normal in the plane, normal).
+void Model::finishCurve(Curve& c, bool check, bool expert) {
+  if (c.type != CurveType::Circle && c.type != CurveType::Ellipse) return;
+  if (c.ctrl.size() != 3 && c.ctrl.size() != 4) return;
+  const bool hasMajor = c.ctrl.size() == 4;
+  const Vec3 pc = point(c.ctrl[1]).x;
+  const Vec3 d0 = point(c.ctrl[0]).x - pc;
+  const Vec3 d2 = point(c.ctrl.back()).x - pc;
+  const Vec3 d3 = hasMajor ? Vec3(point(c.ctrl[2]).x - pc) : Vec3::Zero();
+  const double l0 = d0.norm(), l2 = d2.norm();
+  Vec3 e0 = l0 > 0 ? Vec3(d0 / l0) : d0, e2 = l2 > 0 ? Vec3(d2 / l2) : d2;
+  Vec3 n = e0.cross(e2);
+  bool valid = n.norm() >= 1e-15;
+  if (valid) {
+    n.normalize();
+    valid = !(std::abs(n[0]) < 1e-5 && std::abs(n[1]) < 1e-5 && std::abs(n[2]) < 1e-5);
+  }
+  if (!valid) n = c.planeNormal.normalized();
+  Vec3 m = n.cross(e0);
+  if (m.norm() > 0) m.normalize();
+  Eigen::Matrix3d rows;
+  rows.row(0) = e0;
+  rows.row(1) = m;
+  rows.row(2) = n;
+  const Vec3 v0 = rows * d0, v2 = rows * d2, v3 = rows * d3;
+  const double R = std::hypot(v0.x(), v0.y()), R2 = std::hypot(v2.x(), v2.y());
+  if (check && (!R || !R2)) fail(fmt::format("Zero radius in circle or ellipse with tag {}", c.tag));
+  if (check && !hasMajor && std::abs((R - R2) / (R + R2)) > 0.1)
+    fail(fmt::format("Control points of circle with tag {} are not cocircular: R1={:g}, R2={:g}",
+                     c.tag, R, R2));
+  double A1, A3, A4 = 0., f1 = R, f2 = R;
+  if (hasMajor) {
+    A4 = angle02pi(std::atan2(v3.y(), v3.x()));
+    const double ca = std::cos(A4), sa = std::sin(A4);
+    const double x1 = v0.x() * ca + v0.y() * sa, y1 = -v0.x() * sa + v0.y() * ca;
+    const double x3 = v2.x() * ca + v2.y() * sa, y3 = -v2.x() * sa + v2.y() * ca;
+    // Semi-axes from x^2/f1^2 + y^2/f2^2 = 1 at both end points.
+    const double det = x1 * x1 * y3 * y3 - y1 * y1 * x3 * x3;
+    const double a = det ? (y3 * y3 - y1 * y1) / det : 0., b = det ? (x1 * x1 - x3 * x3) / det : 0.;
+    if (a <= 0 || b <= 0) {
+      if (check) fail(fmt::format("Ellipse with tag {} is wrong", c.tag));
+      A1 = A3 = 0.;
+    } else {
+      f1 = std::sqrt(1. / a);
+      f2 = std::sqrt(1. / b);
+      A1 = x1 < 0 ? -clampedAsin(y1 / f2) + A4 + M_PI : clampedAsin(y1 / f2) + A4;
+      A3 = x3 < 0 ? -clampedAsin(y3 / f2) + A4 + M_PI : clampedAsin(y3 / f2) + A4;
+    }
+  } else {
+    A1 = std::atan2(v0.y(), v0.x());
+    A3 = std::atan2(v2.y(), v2.x());
+  }
+  A1 = angle02pi(A1);
+  A3 = angle02pi(A3);
+  if (A1 >= A3) A3 += 2 * M_PI;
+  c.arc = ArcData{A1, A3, A4, f1, f2, rows.transpose(), pc};
+  if (check && !expert && A3 - A1 > 1.01 * M_PI)
+    fail(fmt::format("Circle or ellipse arc {} greater than Pi (angle={:g})", c.tag, A3 - A1));
+}
+
+// A new curve's tag is free and its points exist.
+static void checkNewCurve(const Model& m, int tag, CurveType type, const std::vector<int>& pts) {
+  if (m.exists(1, tag)) fail(fmt::format("GEO curve with tag {} already exists", tag));
+  if (pts.size() < 2) fail(fmt::format("{} {} needs at least 2 points", curveWord(type), tag));
+  for (int p : pts)
+    if (!m.exists(0, p)) fail(fmt::format("Unknown point {} in {} {}", p, curveWord(type), tag));
+}
+
+void Model::addCurve(int tag, CurveType type, const std::vector<int>& pts) {
+  checkNewCurve(*this, tag, type, pts);
+  Curve c;
+  c.tag = tag;
+  c.type = type;
+  c.ctrl = pts;
+  c.beg = pts.front();
+  c.end = pts.back();
+  curves_.emplace_hint(curves_.end(), tag, std::move(c));
+  bumpMax(1, tag);
+}
+
+void Model::addCircleArc(int tag, int start, int center, int end, const Vec3* normal,
+                         const GeoSettings& s) {
+  addEllipseArc(tag, start, center, -1, end, normal, s);
+}
+
+void Model::addEllipseArc(int tag, int start, int center, int major, int end, const Vec3* normal,
+                          const GeoSettings& s) {
+  const bool circle = major < 0;
+  const CurveType type = circle ? CurveType::Circle : CurveType::Ellipse;
+  std::vector<int> pts = circle ? std::vector<int>{start, center, end}
+                                : std::vector<int>{start, center, major, end};
+  checkNewCurve(*this, tag, type, pts);
+  Curve c;
+  c.tag = tag;
+  c.type = type;
+  c.ctrl = pts;
+  c.beg = start;
+  c.end = end;
+  if (normal) c.planeNormal = *normal;
+  finishCurve(c, true, s.expertMode);
+  curves_.emplace(tag, std::move(c));
+  bumpMax(1, tag);
+}
+
+void Model::addCompoundSpline(int tag, CurveType type, const std::vector<int>& curves,
+                              int intervals) {
+  if (intervals < 1) fail(fmt::format("Compound spline {}: need at least 1 interval", tag));
+  // Sample each curve (oriented as given), sharing the end points between curves.
+  std::vector<int> pts;
+  for (std::size_t i = 0; i < curves.size(); i++) {
+    CurveGeom g = curveGeom(curves[i]);
+    if (i == 0) pts.push_back(curveBegin(curves[i]));
+    for (int j = 1; j < intervals; j++) {
+      int t = maxTag(0) + 1;
+      addPoint(t, g.point(double(j) / intervals), 0.);
+      pts.push_back(t);
+    }
+    pts.push_back(curveEnd(curves[i]));
+  }
+  addCurve(tag, type, pts);
+}
+
+void Model::addCurveLoop(int tag, const std::vector<int>& curves, bool reorient) {
+  if (curveLoops_.count(std::abs(tag)))
+    fail(fmt::format("GEO curve loop with tag {} already exists", tag));
+  if (curves.empty()) fail(fmt::format("Curve loop {} has no curves", tag));
+  for (int c : curves)
+    if (!curves_.count(std::abs(c))) fail(fmt::format("Unknown curve {} in curve loop {}", c, tag));
+  // Chain the curves as Gmsh does: each next curve is the first remaining one starting
+  // where the current one ends; a chain closing on itself starts a sub-loop.
+  std::vector<int> rest(curves.begin() + 1, curves.end()), out{curves[0]};
+  int first = curves[0], cur = curves[0];
+  while (!rest.empty()) {
+    bool found = false;
+    for (std::size_t i = 0; i < rest.size(); i++) {
+      int c2 = rest[i];
+      if (reorient && curveEnd(cur) == curveEnd(c2)) c2 = -c2;
+      if (curveEnd(cur) != curveBegin(c2)) continue;
+      out.push_back(c2);
+      rest.erase(rest.begin() + i);
+      cur = c2;
+      if (curveEnd(c2) == curveBegin(first) && !rest.empty()) {
+        first = cur = rest[0];
+        out.push_back(cur);
+        rest.erase(rest.begin());
+      }
+      found = true;
+      break;
+    }
+    if (!found) fail(fmt::format("Curve loop {} is not closed (curve {} does not connect)", tag, rest[0]));
+  }
+  if (curveEnd(cur) != curveBegin(first)) fail(fmt::format("Curve loop {} is not closed", tag));
+  curveLoops_[std::abs(tag)] = CurveLoop{std::abs(tag), out};
+  bumpMax(-1, std::abs(tag));
+}
+
+// Boundary curves of a surface from its loops: the first loop as oriented by its sign,
+// the following ones (holes) reversed.
+void Model::setSurfaceCurves(Surface& s, const std::vector<int>& loops) {
+  s.curves.clear();
+  for (std::size_t i = 0; i < loops.size(); i++) {
+    const int il = loops[i];
+    auto it = curveLoops_.find(std::abs(il));
+    if (it == curveLoops_.end())
+      fail(fmt::format("Unknown curve loop {} in surface {}", il, s.tag));
+    const std::vector<int>& cs = it->second.curves;
+    const bool forward = (i == 0 && il > 0) || (i != 0 && il < 0);
+    const int f = sign(il) * (i ? -1 : 1);
+    if (forward)
+      for (int c : cs) s.curves.push_back(c * f);
+    else
+      for (auto r = cs.rbegin(); r != cs.rend(); ++r) s.curves.push_back(*r * f);
+  }
+}
+
+void Model::addPlaneSurface(int tag, const std::vector<int>& loops) {
+  if (surfaces_.count(tag)) fail(fmt::format("GEO surface with tag {} already exists", tag));
+  if (loops.empty()) fail(fmt::format("Plane surface {} needs at least one curve loop", tag));
+  Surface s;
+  s.tag = tag;
+  s.type = SurfaceType::Plane;
+  setSurfaceCurves(s, loops);
+  surfaces_.emplace(tag, std::move(s));
+  bumpMax(2, tag);
+}
+
+void Model::addSurfaceFilling(int tag, const std::vector<int>& loops, int sphereCenter) {
+  if (surfaces_.count(tag)) fail(fmt::format("GEO surface with tag {} already exists", tag));
+  if (loops.empty()) fail(fmt::format("Surface {} needs a curve loop", tag));
+  const std::size_t n = curveLoop(loops[0]).curves.size();
+  if (n != 3 && n != 4)
+    fail(fmt::format("Surface {} has {} curves: filling needs 3 or 4", tag, n));
+  if (sphereCenter && !points_.count(sphereCenter))
+    fail(fmt::format("Unknown sphere center point {} in surface {}", sphereCenter, tag));
+  Surface s;
+  s.tag = tag;
+  s.type = n == 4 ? SurfaceType::Ruled : SurfaceType::Triangle;
+  setSurfaceCurves(s, loops);
+  s.inSphereCenter = sphereCenter;
+  surfaces_.emplace(tag, std::move(s));
+  bumpMax(2, tag);
+}
+
+void Model::addSurfaceLoop(int tag, const std::vector<int>& surfaces) {
+  if (surfaceLoops_.count(std::abs(tag)))
+    fail(fmt::format("GEO surface loop with tag {} already exists", tag));
+  for (int s : surfaces)
+    if (!surfaces_.count(std::abs(s)))
+      fail(fmt::format("Unknown surface {} in surface loop {}", s, tag));
+  surfaceLoops_[std::abs(tag)] = SurfaceLoop{std::abs(tag), surfaces};
+  bumpMax(-2, std::abs(tag));
+}
+
+void Model::addVolume(int tag, const std::vector<int>& shells) {
+  if (volumes_.count(tag)) fail(fmt::format("GEO volume with tag {} already exists", tag));
+  Volume v;
+  v.tag = tag;
+  for (std::size_t i = 0; i < shells.size(); i++) {
+    auto it = surfaceLoops_.find(std::abs(shells[i]));
+    if (it == surfaceLoops_.end())
+      fail(fmt::format("Unknown surface loop {} in volume {}", shells[i], tag));
+    for (int s : it->second.surfaces) {
+      v.surfaces.push_back(std::abs(s));
+      v.orientations.push_back(sign(s) * sign(shells[i]) * (i ? -1 : 1));
+    }
+  }
+  volumes_.emplace(tag, std::move(v));
+  bumpMax(3, tag);
+}
+
+// ---------------------------------------------------------------------------------
+// Evaluators
+
+CurveGeom Model::curveGeom(int signedTag) const {
+  const Curve& c = curve(signedTag);
+  CurveGeom g;
+  g.type = c.type;
+  g.reversed = signedTag < 0;
+  g.periodic = c.beg == c.end;
+  g.arc = c.arc;
+  if (c.type != CurveType::Circle && c.type != CurveType::Ellipse) {
+    g.cp.reserve(c.ctrl.size());
+    for (int p : c.ctrl) g.cp.push_back(point(p).x);
+  }
+  return g;
+}
+
+// Gmsh's plane of a plane surface: normal from the first non-degenerate triangle of
+// boundary samples (each curve at 0.333 and 0.666 of its range), in-plane axes
+// derived from it and a coordinate axis, origin on the plane on the dominant axis.
+void Model::computePlane(const Surface& s, SurfaceGeom& g) const {
+  std::vector<Vec3> pts;
+  for (int c : s.curves) {
+    CurveGeom cg = curveGeom(std::abs(c));
+    pts.push_back(cg.point(0.333));
+    pts.push_back(cg.point(0.666));
+  }
+  BoundingBox all = boundingBox();
+  double lc = all.empty() ? 1. : (all.max - all.min).norm();
+  if (lc == 0.) lc = 1.;
+  Vec3 res = Vec3::Zero(), p0 = pts.empty() ? Vec3::Zero() : pts[0];
+  bool ok = false;
+  for (std::size_t i = 2; i < pts.size() && !ok; i++) {
+    Vec3 n = (pts[1] - pts[0]).cross(pts[i] - pts[0]);
+    if (n.norm() > std::sqrt(1e-8) * lc) res = n, ok = true;
+  }
+  if (!ok && pts.size() >= 3) {
+    // Least-squares plane of the samples.
+    Vec3 mean = Vec3::Zero();
+    for (const Vec3& p : pts) mean += p;
+    mean /= double(pts.size());
+    Eigen::MatrixXd U(pts.size(), 3);
+    for (std::size_t i = 0; i < pts.size(); i++) U.row(i) = (pts[i] - mean).transpose();
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(U, Eigen::ComputeFullV);
+    res = svd.matrixV().col(2);
+    p0 = mean;
+  }
+  if (res.norm() == 0.) res = Vec3::UnitZ();
+  Vec3 ex = Vec3::Zero();
+  if (res[0] == 0.) ex[0] = 1.;
+  else if (res[1] == 0.) ex[1] = 1.;
+  else ex[2] = 1.;
+  Vec3 t1 = res.cross(ex).normalized();
+  Vec3 t2 = t1.cross(res).normalized();
+  const double d = res.dot(p0);
+  Vec3 o = Vec3::Zero();
+  const Vec3 a = res.cwiseAbs();
+  if (a[0] >= a[1] && a[0] >= a[2]) o[0] = d / res[0];
+  else if (a[1] >= a[0] && a[1] >= a[2]) o[1] = d / res[1];
+  else o[2] = d / res[2];
+  g.origin = o;
+  g.axisU = t1;
+  g.axisV = t2;
+  g.normalVec = t1.cross(t2).normalized();
+  // Parameter range: the boundary's extent in the plane frame.
+  double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
+  for (int c : s.curves) {
+    CurveGeom cg = curveGeom(std::abs(c));
+    for (int k = 0; k <= 32; k++) {
+      Eigen::Vector2d uv = g.project(cg.point(k / 32.));
+      u0 = std::min(u0, uv[0]), u1 = std::max(u1, uv[0]);
+      v0 = std::min(v0, uv[1]), v1 = std::max(v1, uv[1]);
+    }
+  }
+  if (u0 <= u1) g.u0 = u0, g.u1 = u1, g.v0 = v0, g.v1 = v1;
+}
+
+SurfaceGeom Model::surfaceGeom(int tag) const {
+  const Surface& s = surface(tag);
+  SurfaceGeom g;
+  if (s.type == SurfaceType::Plane) {
+    g.kind = SurfaceGeom::Kind::Plane;
+    computePlane(s, g);
+    return g;
+  }
+  g.kind = s.type == SurfaceType::Ruled ? SurfaceGeom::Kind::Ruled : SurfaceGeom::Kind::Triangle;
+  for (int c : s.curves) g.curves.push_back(curveGeom(c));
+  if (s.extrude && s.extrude->mode == ExtrusionInfo::Extruded) {
+    for (std::size_t i = 0; i < s.curves.size() && i < 4; i++)
+      if (s.curves[i] == s.extrude->source) {
+        g.kind = SurfaceGeom::Kind::Extruded;
+        g.sourceIndex = static_cast<int>(i);
+        g.transform = s.extrude->transform;
+        return g;
+      }
+  }
+  // Filling bounded by circle arcs of one centre (not all in one plane): on a sphere.
+  const std::size_t n = std::min<std::size_t>(s.curves.size(), 4);
+  if (s.inSphereCenter) {
+    g.sphere = true;
+    g.center = point(s.inSphereCenter).x;
+  } else {
+    bool sphere = n > 0;
+    int centre = 0;
+    for (std::size_t i = 0; i < n && sphere; i++) {
+      const Curve& c = curve(s.curves[i]);
+      if (c.type != CurveType::Circle) sphere = false;
+      else if (i == 0) centre = c.ctrl[1];
+      else if (c.ctrl[1] != centre) sphere = false;
+    }
+    if (sphere) {
+      bool plane = true;
+      const Vec3 n0 = curve(s.curves[0]).arc.frame.col(2);
+      for (std::size_t i = 1; i < n; i++) plane &= curve(s.curves[i]).arc.frame.col(2) == n0;
+      if (!plane) g.sphere = true, g.center = point(centre).x;
+    }
+  }
+  return g;
+}
+
+// ---------------------------------------------------------------------------------
+// Physical groups
+
+int Model::physicalTagForName(int dim, const std::string& name) {
+  const int t = ++maxPhysical_;
+  for (const auto& [key, g] : physicals_)
+    if (key.first == dim && g.name == name) return g.tag;
+  return t;
+}
+
+void Model::setPhysical(int dim, int tag, const std::vector<int>& ents, PhysicalOp op,
+                        const std::string& name) {
+  static const char* words[] = {"point", "curve", "surface", "volume"};
+  auto key = std::make_pair(dim, tag);
+  auto it = physicals_.find(key);
+  if (op == PhysicalOp::Set) {
+    if (it != physicals_.end())
+      fail(fmt::format("Physical {} {} already exists", words[dim], tag));
+    PhysicalGroup& g = physicals_[key];
+    g.dim = dim, g.tag = tag;
+    if (name.size()) g.name = name;
+    g.entities.insert(g.entities.end(), ents.begin(), ents.end());
+  } else if (op == PhysicalOp::Add) {
+    PhysicalGroup& g = physicals_[key];
+    g.dim = dim, g.tag = tag;
+    if (name.size()) g.name = name;
+    for (int e : ents)
+      if (std::find(g.entities.begin(), g.entities.end(), e) == g.entities.end())
+        g.entities.push_back(e);
+  } else {
+    if (it == physicals_.end()) fail(fmt::format("Unknown physical {} {}", words[dim], tag));
+    auto& v = it->second.entities;
+    for (int e : ents) v.erase(std::remove(v.begin(), v.end(), e), v.end());
+    if (v.empty()) physicals_.erase(it);  // as Gmsh: an emptied group disappears
+  }
+  maxPhysical_ = std::max(maxPhysical_, tag);
+}
+
+void Model::removePhysical(int dim, int tag) { physicals_.erase({dim, tag}); }
+void Model::removePhysicals() { physicals_.clear(); }
+
+// ---------------------------------------------------------------------------------
+// Meshing attributes
+
+std::vector<int> Model::setMeshSize(const std::vector<int>& pts, double lc) {
+  std::vector<int> missing;
+  for (int p : pts) {
+    auto it = points_.find(p);
+    if (it == points_.end()) missing.push_back(p);
+    else it->second.lc = lc;
+  }
+  return missing;
+}
+
+std::vector<int> Model::setTransfiniteCurve(const std::vector<int>& cs, int numPoints,
+                                            int distribution, double coef) {
+  std::vector<int> missing;
+  for (int c : cs) {
+    auto it = curves_.find(std::abs(c));
+    if (it == curves_.end()) {
+      missing.push_back(c);
+      continue;
+    }
+    it->second.transfinite = TransfiniteCurve{numPoints, sign(c) * distribution, coef};
+  }
+  return missing;
+}
+
+void Model::setTransfiniteSurface(int tag, const std::string& arrangement,
+                                  const std::vector<int>& corners) {
+  for (int p : corners) point(p);
+  surfaceRef(tag).transfinite = TransfiniteSurface{arrangement, corners};
+}
+
+void Model::setTransfiniteVolume(int tag, const std::vector<int>& corners) {
+  for (int p : corners) point(p);
+  volumeRef(tag).transfinite = corners;
+}
+
+void Model::setRecombine(int dim, int tag, bool on, double angle) {
+  if (dim == 2) {
+    Surface& s = surfaceRef(tag);
+    s.recombine = on;
+    s.recombineAngle = angle;
+  } else if (dim == 3) {
+    volumeRef(tag).recombine = on;
+  } else {
+    fail("Recombine applies to surfaces and volumes");
+  }
+}
+
+void Model::setMeshAlgorithm(int tag, int algo) { surfaceRef(tag).meshAlgorithm = algo; }
+void Model::setMeshSizeFromBoundary(int tag, int v) { surfaceRef(tag).meshSizeFromBoundary = v; }
+void Model::setSmoothing(int tag, int n) { surfaceRef(tag).smoothing = n; }
+
+void Model::setReverseMesh(int dim, int tag, bool on) {
+  if (dim == 1) curveRef(tag).reverseMesh = on;
+  else if (dim == 2) surfaceRef(tag).reverseMesh = on;
+  else fail("ReverseMesh applies to curves and surfaces");
+}
+
+void Model::addPeriodic(int dim, const std::vector<int>& slaves, const std::vector<int>& masters,
+                        const std::vector<double>& affine) {
+  if (slaves.size() != masters.size())
+    fail(fmt::format("Periodic: {} slave and {} master entities", slaves.size(), masters.size()));
+  if (!affine.empty() && affine.size() != 16) fail("Periodic: the affine map needs 16 numbers");
+  for (std::size_t i = 0; i < slaves.size(); i++) {
+    if (!exists(dim, slaves[i])) fail(fmt::format("Unknown entity {} in Periodic", slaves[i]));
+    if (!exists(dim, masters[i])) fail(fmt::format("Unknown entity {} in Periodic", masters[i]));
+    periodic_.push_back(PeriodicLink{dim, std::abs(slaves[i]), masters[i], affine});
+  }
+}
+
+void Model::embed(int dim, const std::vector<int>& tags, int hostDim, int host) {
+  if (!exists(hostDim, host)) fail(fmt::format("Unknown {} {}", hostDim == 2 ? "surface" : "volume", host));
+  if (dim >= hostDim) fail("An embedded entity must have a lower dimension than its host");
+  auto& list = embedded_[{hostDim, host}];
+  for (int t : tags) {
+    if (!exists(dim, t))
+      fail(fmt::format("Unknown {} {} embedded in {} {}", dim == 0 ? "point" : dim == 1 ? "curve" : "surface",
+                       t, hostDim == 2 ? "surface" : "volume", host));
+    if (std::find(list.begin(), list.end(), DimTag{dim, t}) == list.end()) list.push_back({dim, t});
+  }
+}
+
+void Model::removeEmbedded(const std::vector<DimTag>& hosts) {
+  if (hosts.empty()) embedded_.clear();
+  for (const DimTag& h : hosts) embedded_.erase({h.dim, std::abs(h.tag)});
+}
+
+void Model::setVisibility(const std::vector<DimTag>& ents, bool visible) {
+  for (const DimTag& e : ents) {
+    if (visible) hidden_.erase({e.dim, std::abs(e.tag)});
+    else hidden_.insert({e.dim, std::abs(e.tag)});
+  }
+}
+
+void Model::setAllVisible(bool visible) {
+  hidden_.clear();
+  if (!visible)
+    for (int d = 0; d <= 3; d++)
+      for (int t : tags(d)) hidden_.insert({d, t});
+}
+
+}  // namespace geovm::geo

@@ -1,0 +1,237 @@
+// The built-in CAD kernel's model: a boundary representation with Gmsh's tags,
+// orientations, numbering counters and behaviour, owned by the session (no globals).
+//
+// API for the stdlib natives, one call per script command (all tags are script tags;
+// errors are geovm::ScriptError without location, warnings go to the Log passed in):
+//
+//   Point(t) = {x,y,z,lc};               addPoint(t, {x,y,z}, lc)
+//   Line(t) = {p1,p2,...};               addCurve(t, CurveType::Line, pts)
+//   Spline / BSpline / Bezier            addCurve(t, CurveType::Spline|BSpline|Bezier, pts)
+//   Circle(t) = {start,centre,end};      addCircleArc(t, start, centre, end[, normal])
+//   Ellipse(t) = {s,c,[major,]e};        addEllipseArc(t, s, c, major (=s if omitted), e)
+//   Compound Spline/BSpline(t)=.. Using n addCompoundSpline(t, type, curves, n)
+//   Curve Loop / Line Loop(t) = {...};   addCurveLoop(t, curves)
+//   Plane Surface(t) = {loops};          addPlaneSurface(t, loops)
+//   Surface(t) = {loop} [In Sphere{p}];  addSurfaceFilling(t, loops, p)
+//   Surface Loop(t) = {...};             addSurfaceLoop(t, surfaces)
+//   Volume(t) = {shells};                addVolume(t, shells)
+//   newp newl/newc newll/newcl news      newTag(TagKind::..., settings)
+//     newsl newv newreg
+//   SetMaxTag / counters                 setMaxTag(dim, tag), maxTag(dim)
+//   Translate/Rotate/Dilate/Symmetry/Affine {..}{entities}
+//                                        transform(entities, Affine::..., settings, log)
+//   Duplicata{...}                       copy(entities) (then transform the copies)
+//   Extrude {...}{entities [Layers..]}   extrude(entities, ExtrudeTransform, layers, settings, log)
+//   Coherence;                           coherence(settings)
+//   Delete{...}; Recursive Delete{...}   remove(entities, recursive)
+//   Delete;                              clear()
+//   Boundary / CombinedBoundary          boundary(entities, combined)
+//   PointsOf{...}                        pointsOf(entities)
+//   Point{t} (coordinates)               point(t).x
+//   BoundingBox{...}                     boundingBox(entities)
+//   Point/Curve/... In BoundingBox{..}   entitiesInBox(min, max, dim)
+//   Mass / CenterOfMass                  mass(dim, tag), centerOfMass(dim, tag)
+//   Point{:}, Curve{:}, ...              tags(dim)
+//   Physical X(t|"name"[,t]) =/+=/-= {}  physicalTagForName(), setPhysical(dim, tag, ents, op)
+//   Delete Physicals;                    removePhysicals()
+//   Transfinite / Recombine / Periodic / MeshAlgorithm / MeshSizeFromBoundary /
+//   Smoother / Compound / ReverseMesh / In Surface|Volume / Hide / Show / Characteristic
+//   Length / names                       the attribute setters below (mesh module reads them)
+//   Intersect Curve{..} Surface{s}       intersectCurvesWithSurface(curves, s)
+//   Split Curve{c} Point{..}             splitCurve(c, points, settings)
+//
+// The mesh module evaluates geometry through curveGeom(signed tag) and surfaceGeom(tag)
+// (geometry/geom.h) and reads the attributes through the entity accessors.
+#pragma once
+#include <array>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "common/log.h"
+#include "common/source_loc.h"
+#include "geometry/entities.h"
+#include "geometry/geom.h"
+#include "geometry/settings.h"
+
+namespace geovm::geo {
+
+// The automatic-tag functions of scripts.
+enum class TagKind { Point, Curve, CurveLoop, Surface, SurfaceLoop, Volume, Region, Physical };
+
+// A 3x4 affine map (row-major) applied to point coordinates.
+using AffineMap = std::array<double, 12>;
+
+// The affine maps of Gmsh's transformation commands.
+struct Affine {
+  static AffineMap translation(const Vec3& t);
+  // Gmsh builds its rotation matrix from the axis by Gram-Schmidt; rotating about an
+  // axis through `p` is translate(-p), rotate, translate(p) (three steps, like Gmsh).
+  static AffineMap rotation(const Vec3& axis, double angle);
+  static AffineMap dilation(const Vec3& center, const Vec3& factors);
+  static AffineMap symmetry(double a, double b, double c, double d);
+  static Vec3 apply(const AffineMap& m, const Vec3& x);
+};
+
+struct BoundingBox {
+  Vec3 min = Vec3::Constant(1e300), max = Vec3::Constant(-1e300);
+  bool empty() const { return min.x() > max.x(); }
+  void add(const Vec3& p) { min = min.cwiseMin(p), max = max.cwiseMax(p); }
+};
+
+enum class PhysicalOp { Set, Add, Remove };
+
+class Model {
+ public:
+  Model();
+
+  // ---- creation ----------------------------------------------------------------
+  void addPoint(int tag, const Vec3& x, double lc = 0.);
+  void addCurve(int tag, CurveType type, const std::vector<int>& points);
+  void addCircleArc(int tag, int start, int center, int end, const Vec3* normal = nullptr,
+                    const GeoSettings& s = GeoSettings());
+  void addEllipseArc(int tag, int start, int center, int major, int end,
+                     const Vec3* normal = nullptr, const GeoSettings& s = GeoSettings());
+  // Samples `intervals` intervals on each curve (new points) and passes a spline through.
+  void addCompoundSpline(int tag, CurveType type, const std::vector<int>& curves, int intervals);
+  // Sorts the curves into a chain (Gmsh's order); throws for an open or broken loop.
+  void addCurveLoop(int tag, const std::vector<int>& curves, bool reorient = false);
+  void addPlaneSurface(int tag, const std::vector<int>& loops);
+  void addSurfaceFilling(int tag, const std::vector<int>& loops, int sphereCenter = 0);
+  void addSurfaceLoop(int tag, const std::vector<int>& surfaces);
+  void addVolume(int tag, const std::vector<int>& shells);
+
+  // ---- tags ----------------------------------------------------------------------
+  int newTag(TagKind kind, const GeoSettings& s) const;
+  // Counters per dimension: -2 surface loops, -1 curve loops, 0..3 entities.
+  int maxTag(int dim) const { return maxTag_[dim + 2]; }
+  void setMaxTag(int dim, int tag) { maxTag_[dim + 2] = tag; }
+  int maxPhysicalTag() const { return maxPhysical_; }
+  std::vector<int> tags(int dim) const;  // all tags of a dimension, ascending
+  bool exists(int dim, int tag) const;
+
+  // ---- transformations (applied in place, each point once) ----------------------
+  void transform(const std::vector<DimTag>& ents, const AffineMap& m, const GeoSettings& s);
+  void translate(const std::vector<DimTag>& ents, const Vec3& t, const GeoSettings& s);
+  void rotate(const std::vector<DimTag>& ents, const Vec3& axis, const Vec3& p, double angle,
+              const GeoSettings& s);
+  void dilate(const std::vector<DimTag>& ents, const Vec3& c, const Vec3& f, const GeoSettings& s);
+  void symmetry(const std::vector<DimTag>& ents, double a, double b, double c, double d,
+                const GeoSettings& s);
+  // Duplicata: copies with new tags (Gmsh's order of allocation); returns the copies.
+  std::vector<DimTag> copy(const std::vector<DimTag>& ents, const GeoSettings& s = GeoSettings());
+  // Extrude: for each entity, its top, the extruded entity, then (if
+  // Geometry.ExtrudeReturnLateralEntities) the lateral entities.
+  std::vector<DimTag> extrude(const std::vector<DimTag>& ents, const ExtrudeTransform& t,
+                              const ExtrudeLayers* layers, const GeoSettings& s, Log& log);
+  // Coherence: merges points closer than Geometry.Tolerance (relative to the model
+  // size), then identical curves, then identical surfaces (lowest tag kept).
+  void coherence(const GeoSettings& s);
+
+  // ---- deletion -----------------------------------------------------------------
+  // Entities still used by a higher-dimensional one are kept, as in Gmsh.
+  void remove(const std::vector<DimTag>& ents, bool recursive);
+  void clear();
+
+  // ---- queries ------------------------------------------------------------------
+  std::vector<DimTag> boundary(const std::vector<DimTag>& ents, bool combined) const;
+  std::vector<int> pointsOf(const std::vector<DimTag>& ents) const;  // sorted point tags
+  BoundingBox boundingBox(const std::vector<DimTag>& ents) const;
+  BoundingBox boundingBox() const;  // of all points
+  std::vector<int> entitiesInBox(const Vec3& min, const Vec3& max, int dim) const;
+  double mass(int dim, int tag) const;          // length, area or volume
+  Vec3 centerOfMass(int dim, int tag) const;
+
+  const Point& point(int tag) const;
+  const Curve& curve(int tag) const;  // |tag|
+  const CurveLoop& curveLoop(int tag) const;
+  const Surface& surface(int tag) const;
+  const SurfaceLoop& surfaceLoop(int tag) const;
+  const Volume& volume(int tag) const;
+  const std::map<int, Point>& points() const { return points_; }
+  const std::map<int, Curve>& curves() const { return curves_; }
+  const std::map<int, Surface>& surfaces() const { return surfaces_; }
+  const std::map<int, Volume>& volumes() const { return volumes_; }
+  // Begin/end point of a signed curve.
+  int curveBegin(int signedTag) const;
+  int curveEnd(int signedTag) const;
+
+  // Evaluators (snapshots, see geom.h). A negative curve tag gives the reversed curve.
+  CurveGeom curveGeom(int signedTag) const;
+  SurfaceGeom surfaceGeom(int tag) const;
+
+  // ---- physical groups and names ----------------------------------------------
+  // Tag of the group named `name` in `dim`, allocating one (Gmsh bumps the physical
+  // counter on every named reference, existing or not).
+  int physicalTagForName(int dim, const std::string& name);
+  void setPhysical(int dim, int tag, const std::vector<int>& ents, PhysicalOp op,
+                   const std::string& name = "");
+  void removePhysical(int dim, int tag);
+  void removePhysicals();
+  const std::map<std::pair<int, int>, PhysicalGroup>& physicals() const { return physicals_; }
+  void setEntityName(int dim, int tag, const std::string& name) { names_[{dim, tag}] = name; }
+  const std::map<std::pair<int, int>, std::string>& entityNames() const { return names_; }
+
+  // ---- meshing attributes ------------------------------------------------------
+  // List setters return the tags they did not find (stdlib warns about them).
+  std::vector<int> setMeshSize(const std::vector<int>& points, double lc);
+  // distribution: 1 Progression, 2 Bump, 3 Beta; stored negated for a negative tag.
+  std::vector<int> setTransfiniteCurve(const std::vector<int>& curves, int numPoints,
+                                       int distribution, double coef);
+  void setTransfiniteSurface(int tag, const std::string& arrangement,
+                             const std::vector<int>& corners);
+  void setTransfiniteVolume(int tag, const std::vector<int>& corners);
+  void setRecombine(int dim, int tag, bool on, double angle = 45.);
+  void setMeshAlgorithm(int tag, int algo);
+  void setMeshSizeFromBoundary(int tag, int value);
+  void setSmoothing(int tag, int n);
+  void setReverseMesh(int dim, int tag, bool on);
+  void addPeriodic(int dim, const std::vector<int>& slaves, const std::vector<int>& masters,
+                   const std::vector<double>& affine);
+  const std::vector<PeriodicLink>& periodic() const { return periodic_; }
+  void addCompound(int dim, const std::vector<int>& tags) { compounds_.push_back({dim, tags}); }
+  const std::vector<Compound>& compounds() const { return compounds_; }
+  // `Point|Curve|Surface{...} In Surface|Volume{host}`.
+  void embed(int dim, const std::vector<int>& tags, int hostDim, int host);
+  // `Delete Embedded {...}` (all when `hosts` is empty).
+  void removeEmbedded(const std::vector<DimTag>& hosts);
+  const std::map<std::pair<int, int>, std::vector<DimTag>>& embedded() const { return embedded_; }
+  void setVisibility(const std::vector<DimTag>& ents, bool visible);
+  void setAllVisible(bool visible);
+  bool hidden(int dim, int tag) const { return hidden_.count({dim, tag}) > 0; }
+
+  // Intersect Curve{..} Surface{s}: new points where the curves cross the surface.
+  std::vector<int> intersectCurvesWithSurface(const std::vector<int>& curves, int surface);
+  // Split Curve{c} Point{..}: replaces c (Line, Spline or BSpline) by pieces.
+  std::vector<int> splitCurve(int curve, const std::vector<int>& points, const GeoSettings& s);
+
+ private:
+  friend class ModelOps;
+  Point& pointRef(int tag);
+  Curve& curveRef(int tag);
+  Surface& surfaceRef(int tag);
+  Volume& volumeRef(int tag);
+  void bumpMax(int dim, int tag);
+  // Recomputes derived curve data (arc frame and angles); throws on bad arcs.
+  void finishCurve(Curve& c, bool check = true, bool expert = false);
+  void setSurfaceCurves(Surface& s, const std::vector<int>& loops);
+  void computePlane(const Surface& s, SurfaceGeom& g) const;
+
+  std::map<int, Point> points_;
+  std::map<int, Curve> curves_;  // positive tags; -t is the reversed curve
+  std::map<int, CurveLoop> curveLoops_;
+  std::map<int, Surface> surfaces_;
+  std::map<int, SurfaceLoop> surfaceLoops_;
+  std::map<int, Volume> volumes_;
+  std::map<std::pair<int, int>, PhysicalGroup> physicals_;
+  std::map<std::pair<int, int>, std::string> names_;
+  std::vector<PeriodicLink> periodic_;
+  std::vector<Compound> compounds_;
+  std::map<std::pair<int, int>, std::vector<DimTag>> embedded_;
+  std::set<std::pair<int, int>> hidden_;
+  int maxTag_[6] = {0, 0, 0, 0, 0, 0};
+  int maxPhysical_ = 0;
+};
+
+}  // namespace geovm::geo

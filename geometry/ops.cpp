@@ -1,0 +1,714 @@
+// Model operations that create or move many entities at once, following Gmsh's
+// built-in kernel step by step so that tags, orders and signs come out the same:
+// affine transformations (each point moved once per pass), Duplicata copies,
+// extrusion of points, curves and surfaces, Coherence, and deletion.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "geometry/model.h"
+
+namespace geovm::geo {
+
+namespace {
+[[noreturn]] void fail(const std::string& msg) { throw ScriptError(msg); }
+int sign(int x) { return x < 0 ? -1 : 1; }
+
+// Control points of the reversed curve (ellipses keep their major-axis point third).
+std::vector<int> reversedCtrl(const Curve& c) {
+  if (c.type == CurveType::Ellipse && c.ctrl.size() == 4)
+    return {c.ctrl[3], c.ctrl[1], c.ctrl[2], c.ctrl[0]};
+  return {c.ctrl.rbegin(), c.ctrl.rend()};
+}
+}  // namespace
+
+// ---------------------------------------------------------------------------------
+// Affine maps (3x4, row-major: x' = M [x y z 1]^T)
+
+AffineMap Affine::translation(const Vec3& t) { return {1, 0, 0, t[0], 0, 1, 0, t[1], 0, 0, 1, t[2]}; }
+
+AffineMap Affine::rotation(const Vec3& axis, double alpha) {
+  // Orthonormal frame (axis, t1, t2) from a coordinate axis by Gram-Schmidt; the
+  // matrix is P^T R P with R the rotation about the first frame axis.
+  Vec3 a = axis, t1, t2;
+  if (a[0] != 0.) t1 = {0, 1, 0}, t2 = {0, 0, 1};
+  else if (a[1] != 0.) t1 = {1, 0, 0}, t2 = {0, 0, 1};
+  else t1 = {1, 0, 0}, t2 = {0, 1, 0};
+  a /= a.norm();
+  t1 = t2.cross(a);
+  t1 /= t1.norm();
+  t2 = a.cross(t1);
+  t2 /= t2.norm();
+  double P[3][3] = {{a[0], a[1], a[2]}, {t1[0], t1[1], t1[2]}, {t2[0], t2[1], t2[2]}};
+  const double c = std::cos(alpha), s = std::sin(alpha);
+  double R[3][3] = {{1., 0., 0.}, {0., c, -s}, {0., s, c}};
+  double I[3][3], M[3][3];
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      I[i][j] = 0.;
+      for (int k = 0; k < 3; k++) I[i][j] += P[k][i] * R[k][j];
+    }
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      M[i][j] = 0.;
+      for (int k = 0; k < 3; k++) M[i][j] += I[i][k] * P[k][j];
+    }
+  return {M[0][0], M[0][1], M[0][2], 0, M[1][0], M[1][1], M[1][2], 0, M[2][0], M[2][1], M[2][2], 0};
+}
+
+AffineMap Affine::dilation(const Vec3& c, const Vec3& f) {
+  return {f[0], 0, 0, c[0] * (1 - f[0]), 0, f[1], 0, c[1] * (1 - f[1]), 0, 0, f[2], c[2] * (1 - f[2])};
+}
+
+AffineMap Affine::symmetry(double a, double b, double c, double d) {
+  double p = a * a + b * b + c * c;
+  if (!p) p = 1e-12;
+  const double F = -2.0 / p;
+  return {1. + a * a * F, a * b * F,      a * c * F,      a * d * F,
+          a * b * F,      1. + b * b * F, b * c * F,      b * d * F,
+          a * c * F,      b * c * F,      1. + c * c * F, c * d * F};
+}
+
+Vec3 Affine::apply(const AffineMap& m, const Vec3& x) {
+  Vec3 r;
+  for (int i = 0; i < 3; i++) {
+    double s = 0.;
+    s += m[4 * i] * x[0];
+    s += m[4 * i + 1] * x[1];
+    s += m[4 * i + 2] * x[2];
+    s += m[4 * i + 3];
+    r[i] = s;
+  }
+  return r;
+}
+
+// The steps of an extrusion transform as Gmsh applies them (fraction 1).
+static std::vector<AffineMap> extrusionSteps(const ExtrudeTransform& t, double frac = 1.) {
+  if (t.kind == ExtrudeKind::Translate) return {Affine::translation(t.translation * frac)};
+  std::vector<AffineMap> s{Affine::translation(-t.point), Affine::rotation(t.axis, t.angle * frac),
+                           Affine::translation(t.point)};
+  if (t.kind == ExtrudeKind::TranslateRotate) s.push_back(Affine::translation(t.translation * frac));
+  return s;
+}
+
+// ---------------------------------------------------------------------------------
+// ModelOps: the step-by-step machinery, with access to the model's internals.
+
+class ModelOps {
+ public:
+  explicit ModelOps(Model& m) : m_(m) {}
+
+  // Points moved by a transformation of `ents` (each once), in Gmsh's visiting order.
+  std::vector<int> pointsToMove(const std::vector<DimTag>& ents) {
+    std::vector<int> out;
+    std::unordered_map<int, bool> seen;
+    auto add = [&](int p) {
+      if (!seen[p]) seen[p] = true, out.push_back(p);
+    };
+    auto curve = [&](int c) {
+      const Curve& cv = m_.curve(c);
+      add(cv.beg);
+      add(cv.end);
+      for (int p : cv.ctrl) add(p);
+    };
+    auto surface = [&](int s) {
+      for (int c : m_.surface(s).curves) curve(c);
+    };
+    for (const DimTag& e : ents) {
+      switch (e.dim) {
+        case 0: m_.point(e.tag), add(e.tag); break;
+        case 1: curve(e.tag); break;
+        case 2: surface(e.tag); break;
+        case 3:
+          for (int s : m_.volume(e.tag).surfaces) surface(s);
+          break;
+        default: fail(fmt::format("Cannot transform an entity of dimension {}", e.dim));
+      }
+    }
+    return out;
+  }
+
+  // Applies the passes in order; then refreshes the arcs through moved points.
+  void applyPasses(const std::vector<DimTag>& ents, const std::vector<AffineMap>& passes) {
+    std::vector<int> pts = pointsToMove(ents);
+    for (const AffineMap& m : passes)
+      for (int p : pts) {
+        Point& pt = m_.points_.at(p);
+        pt.x = Affine::apply(m, pt.x);
+      }
+    refreshArcs(pts);
+  }
+
+  void refreshArcs(const std::vector<int>& moved) {
+    if (moved.empty()) return;
+    std::unordered_map<int, bool> set;
+    for (int p : moved) set[p] = true;
+    for (auto& [t, c] : m_.curves_) {
+      if (c.type != CurveType::Circle && c.type != CurveType::Ellipse) continue;
+      for (int p : c.ctrl)
+        if (set.count(p)) {
+          m_.finishCurve(c, false);
+          break;
+        }
+    }
+  }
+
+  // Gmsh's DuplicateVertex / DuplicateCurve / DuplicateSurface / DuplicateVolume.
+  int dupPoint(int p, const GeoSettings&) {
+    const Point src = m_.point(p);
+    const int t = m_.maxTag(0) + 1;
+    m_.addPoint(t, src.x, src.lc);
+    return t;
+  }
+
+  int dupCurve(int signedTag, const GeoSettings& s) {
+    const Curve src = m_.curve(signedTag);
+    Curve c;
+    c.tag = m_.newTag(TagKind::Curve, s);
+    c.type = src.type;
+    c.ctrl = signedTag > 0 ? src.ctrl : reversedCtrl(src);
+    c.beg = signedTag > 0 ? src.beg : src.end;
+    c.end = signedTag > 0 ? src.end : src.beg;
+    c.planeNormal = src.planeNormal;
+    if (s.copyMeshingMethod) {
+      c.transfinite = src.transfinite;
+      if (c.transfinite && signedTag < 0) c.transfinite->distribution *= -1;
+      c.reverseMesh = src.reverseMesh;
+    }
+    m_.bumpMax(1, c.tag);
+    // Every control point is copied, then the end points once more (Coherence merges them).
+    for (int& p : c.ctrl) p = dupPoint(p, s);
+    c.beg = dupPoint(c.beg, s);
+    c.end = dupPoint(c.end, s);
+    m_.finishCurve(c, false);
+    const int tag = c.tag;
+    m_.curves_[tag] = std::move(c);
+    return tag;
+  }
+
+  int dupSurface(int tag, const GeoSettings& s) {
+    const Surface src = m_.surface(tag);
+    Surface c;
+    c.tag = m_.newTag(TagKind::Surface, s);
+    c.type = src.type;
+    if (s.copyMeshingMethod) {
+      c.recombine = src.recombine, c.recombineAngle = src.recombineAngle;
+      c.reverseMesh = src.reverseMesh, c.meshAlgorithm = src.meshAlgorithm;
+      c.meshSizeFromBoundary = src.meshSizeFromBoundary;
+      if (src.transfinite && src.transfinite->corners.empty()) c.transfinite = src.transfinite;
+    }
+    m_.bumpMax(2, c.tag);
+    const int t = c.tag;
+    m_.surfaces_[t] = c;
+    std::vector<int> curves;
+    for (int cv : src.curves) curves.push_back(dupCurve(cv, s));
+    m_.surfaces_[t].curves = curves;
+    return t;
+  }
+
+  int dupVolume(int tag, const GeoSettings& s) {
+    const Volume src = m_.volume(tag);
+    Volume v;
+    v.tag = m_.newTag(TagKind::Volume, s);
+    v.orientations = src.orientations;
+    if (s.copyMeshingMethod) {
+      v.recombine = src.recombine;
+      if (src.transfinite && src.transfinite->empty()) v.transfinite = src.transfinite;
+    }
+    m_.bumpMax(3, v.tag);
+    const int t = v.tag;
+    m_.volumes_[t] = v;
+    std::vector<int> surfs;
+    for (int sf : src.surfaces) surfs.push_back(dupSurface(sf, s));
+    m_.volumes_[t].surfaces = surfs;
+    return t;
+  }
+
+  // Old-style Coherence; returns what was merged into what (removed -> kept, signed
+  // for curves).
+  struct Remap {
+    std::unordered_map<int, int> points, curves, surfaces;
+  };
+  Remap coherence(const GeoSettings& s);
+
+  // Extrusion of one entity; see Model::extrude. `final` runs Coherence (when
+  // AutoCoherence is set) and maps the returned top through it.
+  int extrudePoint(int p, const ExtrudeTransform& t, const ExtrudeLayers* layers, bool final,
+                   const GeoSettings& s, int* body);
+  int extrudeCurve(int c, const ExtrudeTransform& t, const ExtrudeLayers* layers, bool final,
+                   const GeoSettings& s, Log& log, int* body);
+  int extrudeSurface(int sf, const ExtrudeTransform& t, const ExtrudeLayers* layers,
+                     const GeoSettings& s, Log& log, int* body);
+
+  ExtrusionInfo info(ExtrusionInfo::Mode mode, const ExtrudeTransform& t, int source,
+                     const ExtrudeLayers* layers) {
+    ExtrusionInfo e;
+    e.mode = mode;
+    e.transform = t;
+    e.source = source;
+    if (layers) e.layers = *layers;
+    return e;
+  }
+
+  double tolerance(const GeoSettings& s) {
+    BoundingBox b = m_.boundingBox();
+    double lc = b.empty() ? 1. : (b.max - b.min).norm();
+    if (lc == 0.) lc = 1.;
+    return s.tolerance * lc;
+  }
+
+  bool samePosition(int a, int b, double eps) {
+    Vec3 d = m_.point(a).x - m_.point(b).x;
+    return std::abs(d[0]) <= eps && std::abs(d[1]) <= eps && std::abs(d[2]) <= eps;
+  }
+
+ private:
+  Model& m_;
+};
+
+// ---------------------------------------------------------------------------------
+// Coherence
+
+ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
+  Remap r;
+  const double eps = tolerance(s);
+  // 1. Points: the first point (lowest tag) of each position is kept.
+  {
+    const double h = eps > 0 ? 2 * eps : 1e-300;
+    struct Key {
+      long long x, y, z;
+      bool operator==(const Key&) const = default;
+    };
+    struct Hash {
+      std::size_t operator()(const Key& k) const {
+        return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
+      }
+    };
+    std::unordered_map<Key, std::vector<int>, Hash> grid;
+    auto cell = [&](double v) { return static_cast<long long>(std::floor(v / h)); };
+    for (const auto& [t, p] : m_.points_) {
+      Key k{cell(p.x[0]), cell(p.x[1]), cell(p.x[2])};
+      int found = 0;
+      for (int dx = -1; dx <= 1 && !found; dx++)
+        for (int dy = -1; dy <= 1 && !found; dy++)
+          for (int dz = -1; dz <= 1 && !found; dz++) {
+            auto it = grid.find(Key{k.x + dx, k.y + dy, k.z + dz});
+            if (it == grid.end()) continue;
+            for (int q : it->second)
+              if (samePosition(q, t, eps)) {
+                found = q;
+                break;
+              }
+          }
+      if (found) r.points[t] = found;
+      else grid[k].push_back(t);
+    }
+    if (!r.points.empty()) {
+      auto mp = [&](int& p) {
+        auto it = r.points.find(p);
+        if (it != r.points.end()) p = it->second;
+      };
+      std::vector<int> touched;
+      for (auto& [t, c] : m_.curves_) {
+        mp(c.beg), mp(c.end);
+        for (int& p : c.ctrl) mp(p);
+        if (c.extrude && c.extrude->mode == ExtrusionInfo::Extruded) mp(c.extrude->source);
+      }
+      for (auto& [t, sf] : m_.surfaces_) {
+        if (sf.transfinite)
+          for (int& p : sf.transfinite->corners) mp(p);
+        if (sf.inSphereCenter) mp(sf.inSphereCenter);
+      }
+      for (auto& [t, v] : m_.volumes_)
+        if (v.transfinite)
+          for (int& p : *v.transfinite) mp(p);
+      for (auto& [k, g] : m_.physicals_)
+        if (k.first == 0)
+          for (int& p : g.entities) mp(p);
+      for (auto& [k, list] : m_.embedded_)
+        for (DimTag& e : list)
+          if (e.dim == 0) mp(e.tag);
+      for (auto& [from, to] : r.points) {
+        m_.points_.erase(from);
+        touched.push_back(to);
+      }
+      if (s.oldNewReg) m_.setMaxTag(0, m_.points_.empty() ? 0 : m_.points_.rbegin()->first);
+      refreshArcs(touched);
+    }
+  }
+  // 2. Curves: same kind and same control points (either orientation).
+  {
+    auto key = [&](const Curve& c, bool rev) {
+      const bool arc = c.type == CurveType::Circle || c.type == CurveType::Ellipse;
+      std::vector<int> k{arc ? -1 : int(c.type)};
+      std::vector<int> cp = rev ? reversedCtrl(c) : c.ctrl;
+      k.insert(k.end(), cp.begin(), cp.end());
+      return k;
+    };
+    std::map<std::vector<int>, int> seen;
+    for (const auto& [t, c] : m_.curves_) {
+      auto it = seen.find(key(c, false));
+      if (it != seen.end()) {
+        r.curves[t] = it->second;
+        continue;
+      }
+      seen.emplace(key(c, false), t);
+      seen.emplace(key(c, true), -t);
+    }
+    if (!r.curves.empty()) {
+      auto mc = [&](int& c) {
+        auto it = r.curves.find(std::abs(c));
+        if (it != r.curves.end()) c = sign(c) * it->second;
+      };
+      for (auto& [from, to] : r.curves) m_.curves_.erase(from);
+      if (s.oldNewReg) m_.setMaxTag(1, m_.curves_.empty() ? 0 : m_.curves_.rbegin()->first);
+      for (auto& [t, c] : m_.curves_)
+        if (c.extrude && c.extrude->mode == ExtrusionInfo::Copied) mc(c.extrude->source);
+      for (auto& [t, sf] : m_.surfaces_) {
+        for (int& c : sf.curves) mc(c);
+        if (sf.extrude && sf.extrude->mode == ExtrusionInfo::Extruded) mc(sf.extrude->source);
+      }
+      for (auto& [k, g] : m_.physicals_)
+        if (k.first == 1)
+          for (int& c : g.entities) mc(c);
+      for (auto& [k, list] : m_.embedded_)
+        for (DimTag& e : list)
+          if (e.dim == 1) mc(e.tag);
+    }
+  }
+  // 3. Surfaces: the same set of boundary curves.
+  {
+    std::map<std::vector<int>, int> seen;
+    for (const auto& [t, sf] : m_.surfaces_) {
+      if (sf.curves.empty()) continue;
+      std::vector<int> k;
+      for (int c : sf.curves) k.push_back(std::abs(c));
+      std::sort(k.begin(), k.end());
+      auto it = seen.find(k);
+      if (it != seen.end()) r.surfaces[t] = it->second;
+      else seen.emplace(k, t);
+    }
+    if (!r.surfaces.empty()) {
+      auto ms = [&](int& x) {
+        auto it = r.surfaces.find(std::abs(x));
+        if (it != r.surfaces.end()) x = sign(x) * it->second;
+      };
+      for (auto& [from, to] : r.surfaces) m_.surfaces_.erase(from);
+      if (s.oldNewReg) m_.setMaxTag(2, m_.surfaces_.empty() ? 0 : m_.surfaces_.rbegin()->first);
+      for (auto& [t, sf] : m_.surfaces_)
+        if (sf.extrude && sf.extrude->mode == ExtrusionInfo::Copied) ms(sf.extrude->source);
+      for (auto& [t, v] : m_.volumes_) {
+        for (int& x : v.surfaces) ms(x);
+        if (v.extrude && v.extrude->mode == ExtrusionInfo::Extruded) ms(v.extrude->source);
+      }
+      for (auto& [k, g] : m_.physicals_)
+        if (k.first == 2)
+          for (int& x : g.entities) ms(x);
+      for (auto& [k, list] : m_.embedded_)
+        for (DimTag& e : list)
+          if (e.dim == 2) ms(e.tag);
+    }
+  }
+  return r;
+}
+
+// ---------------------------------------------------------------------------------
+// Extrusion
+
+int ModelOps::extrudePoint(int p, const ExtrudeTransform& t, const ExtrudeLayers* layers,
+                           bool final, const GeoSettings& s, int* body) {
+  *body = 0;
+  m_.point(p);
+  int top = dupPoint(p, s);
+  Curve c;
+  if (t.kind != ExtrudeKind::TranslateRotate) {
+    applyPasses({{0, top}}, extrusionSteps(t));
+    if (samePosition(p, top, tolerance(s))) return p;  // on the axis: no curve
+    c.tag = m_.newTag(TagKind::Curve, s);
+    m_.bumpMax(1, c.tag);
+    if (t.kind == ExtrudeKind::Translate) {
+      c.type = CurveType::Line;
+      c.ctrl = {p, top};
+    } else {
+      // Circle arc about the projection of the point on the axis.
+      const int centre = dupPoint(p, s);
+      const Vec3 a = t.axis.normalized(), x = m_.point(p).x;
+      const double d = (x - t.point).dot(a);
+      m_.points_.at(centre).x = t.point + d * a;
+      c.type = CurveType::Circle;
+      c.ctrl = {p, centre, top};
+    }
+  } else {
+    // A spline through ExtrudeSplinePoints successive partial screw motions.
+    c.tag = m_.newTag(TagKind::Curve, s);
+    m_.bumpMax(1, c.tag);
+    c.type = CurveType::Spline;
+    c.ctrl = {p};
+    const int n = s.extrudeSplinePoints;
+    const double d = n ? n : 1;
+    ExtrudeTransform step = t;
+    step.angle = t.angle / d;
+    step.translation = t.translation / d;
+    for (int i = 0; i < n; i++) {
+      if (i) top = dupPoint(top, s);
+      applyPasses({{0, top}}, extrusionSteps(step));
+      c.ctrl.push_back(top);
+    }
+  }
+  c.beg = p;
+  c.end = top;
+  c.extrude = info(ExtrusionInfo::Extruded, t, p, layers);
+  m_.finishCurve(c, true, s.expertMode);
+  const int bodyTag = c.tag;
+  m_.curves_[bodyTag] = std::move(c);
+  *body = bodyTag;
+  if (s.autoCoherence && final) {
+    Remap r = coherence(s);
+    if (r.points.count(top)) top = r.points[top];
+    if (r.curves.count(bodyTag)) *body = 0;
+  }
+  return top;
+}
+
+int ModelOps::extrudeCurve(int c, const ExtrudeTransform& t, const ExtrudeLayers* layers,
+                           bool final, const GeoSettings& s, Log& log, int* body) {
+  *body = 0;
+  const int beg = m_.curveBegin(c), end = m_.curveEnd(c);
+  if (beg == end)
+    log.warning("Extrusion of periodic curves is not supported with the built-in kernel");
+  int top = dupCurve(c, s);
+  m_.curves_.at(top).extrude = info(ExtrusionInfo::Copied, t, c, layers);
+  applyPasses({{1, top}}, extrusionSteps(t));
+  int cb = 0, ce = 0;
+  extrudePoint(beg, t, layers, false, s, &cb);
+  extrudePoint(end, t, layers, false, s, &ce);
+  if (!cb && !ce) return c;
+  Surface sf;
+  sf.tag = m_.newTag(TagKind::Surface, s);
+  sf.type = (cb && ce) ? SurfaceType::Ruled : SurfaceType::Triangle;
+  sf.extrude = info(ExtrusionInfo::Extruded, t, c, layers);
+  if (!cb) sf.curves = {c, ce, -top};
+  else if (!ce) sf.curves = {-top, -cb, c};
+  else sf.curves = {c, ce, -top, -cb};
+  m_.bumpMax(2, sf.tag);
+  const int bodyTag = sf.tag;
+  m_.surfaces_[bodyTag] = std::move(sf);
+  *body = bodyTag;
+  if (s.autoCoherence && final) {
+    Remap r = coherence(s);
+    if (r.curves.count(top)) top = r.curves[top];
+    if (r.surfaces.count(bodyTag)) *body = 0;
+  }
+  return top;
+}
+
+int ModelOps::extrudeSurface(int is, const ExtrudeTransform& t, const ExtrudeLayers* layers,
+                             const GeoSettings& s, Log& log, int* body) {
+  const Surface src = m_.surface(is);
+  int top = dupSurface(std::abs(is), s);
+  Surface& chap = m_.surfaces_.at(top);
+  chap.extrude = info(ExtrusionInfo::Copied, t, is, layers);
+  for (std::size_t i = 0; i < chap.curves.size(); i++)
+    m_.curves_.at(chap.curves[i]).extrude = info(ExtrusionInfo::Copied, t, src.curves[i], layers);
+  // The volume counter ignores Geometry.OldNewReg here (Gmsh keeps volume tags low).
+  Volume v;
+  v.tag = m_.maxTag(3) + 1;
+  m_.bumpMax(3, v.tag);
+  v.extrude = info(ExtrusionInfo::Extruded, t, is, layers);
+  v.surfaces = {std::abs(is), top};
+  v.orientations = {-1, 1};
+  for (int c : src.curves) {
+    int lateral = 0;
+    extrudeCurve(c, t, layers, false, s, log, &lateral);
+    if (lateral) {
+      v.surfaces.push_back(lateral);
+      v.orientations.push_back(sign(c));
+    }
+  }
+  applyPasses({{2, top}}, extrusionSteps(t));
+  // The top gets a new tag, allocated after the lateral surfaces.
+  Surface moved = std::move(m_.surfaces_.at(top));
+  m_.surfaces_.erase(top);
+  const int newTop = m_.newTag(TagKind::Surface, s);
+  moved.tag = newTop;
+  m_.setMaxTag(2, newTop);
+  m_.surfaces_[newTop] = std::move(moved);
+  v.surfaces[1] = newTop;
+  top = newTop;
+  const int volTag = v.tag;
+  m_.volumes_[volTag] = std::move(v);
+  *body = volTag;
+  if (s.autoCoherence) {
+    Remap r = coherence(s);
+    if (r.surfaces.count(top)) top = r.surfaces[top];
+  }
+  return top;
+}
+
+// ---------------------------------------------------------------------------------
+// Model entry points
+
+void Model::transform(const std::vector<DimTag>& ents, const AffineMap& m, const GeoSettings& s) {
+  ModelOps ops(*this);
+  ops.applyPasses(ents, {m});
+  if (s.autoCoherence) ops.coherence(s);
+}
+
+void Model::translate(const std::vector<DimTag>& ents, const Vec3& t, const GeoSettings& s) {
+  transform(ents, Affine::translation(t), s);
+}
+
+void Model::rotate(const std::vector<DimTag>& ents, const Vec3& axis, const Vec3& p, double angle,
+                   const GeoSettings& s) {
+  ModelOps ops(*this);
+  ops.applyPasses(ents, {Affine::translation(-p), Affine::rotation(axis, angle), Affine::translation(p)});
+  if (s.autoCoherence) ops.coherence(s);
+}
+
+void Model::dilate(const std::vector<DimTag>& ents, const Vec3& c, const Vec3& f,
+                   const GeoSettings& s) {
+  transform(ents, Affine::dilation(c, f), s);
+}
+
+void Model::symmetry(const std::vector<DimTag>& ents, double a, double b, double c, double d,
+                     const GeoSettings& s) {
+  transform(ents, Affine::symmetry(a, b, c, d), s);
+}
+
+std::vector<DimTag> Model::copy(const std::vector<DimTag>& ents, const GeoSettings& s) {
+  ModelOps ops(*this);
+  ops.pointsToMove(ents);  // validates the entities before anything is created
+  std::vector<DimTag> out;
+  for (const DimTag& e : ents) {
+    switch (e.dim) {
+      case 0: out.push_back({0, ops.dupPoint(e.tag, s)}); break;
+      case 1: out.push_back({1, ops.dupCurve(e.tag, s)}); break;
+      case 2: out.push_back({2, ops.dupSurface(std::abs(e.tag), s)}); break;
+      case 3: out.push_back({3, ops.dupVolume(std::abs(e.tag), s)}); break;
+    }
+  }
+  return out;
+}
+
+std::vector<DimTag> Model::extrude(const std::vector<DimTag>& ents, const ExtrudeTransform& t,
+                                   const ExtrudeLayers* layers, const GeoSettings& s, Log& log) {
+  ModelOps ops(*this);
+  std::vector<DimTag> out;
+  for (const DimTag& e : ents) {
+    int body = 0;
+    if (e.dim == 0) {
+      int top = ops.extrudePoint(e.tag, t, layers, true, s, &body);
+      out.push_back({0, top});
+      if (body) out.push_back({1, body});
+    } else if (e.dim == 1) {
+      curve(e.tag);
+      int top = ops.extrudeCurve(e.tag, t, layers, true, s, log, &body);
+      out.push_back({1, top});
+      if (body) {
+        out.push_back({2, body});
+        if (s.extrudeReturnLateral)
+          for (int c : surface(body).curves)
+            if (std::abs(c) != std::abs(e.tag) && std::abs(c) != std::abs(top)) out.push_back({1, c});
+      }
+    } else if (e.dim == 2) {
+      surface(e.tag);
+      int top = ops.extrudeSurface(e.tag, t, layers, s, log, &body);
+      out.push_back({2, top});
+      out.push_back({3, body});
+      if (s.extrudeReturnLateral)
+        for (int sf : volume(body).surfaces)
+          if (std::abs(sf) != std::abs(e.tag) && std::abs(sf) != std::abs(top)) out.push_back({2, sf});
+    } else {
+      fail(fmt::format("Cannot extrude an entity of dimension {}", e.dim));
+    }
+  }
+  return out;
+}
+
+void Model::coherence(const GeoSettings& s) { ModelOps(*this).coherence(s); }
+
+// ---------------------------------------------------------------------------------
+// Deletion: an entity still on the boundary of another one stays (as Gmsh).
+
+void Model::remove(const std::vector<DimTag>& ents, bool recursive) {
+  // Use counts, so that a recursive delete frees the boundary of what it removes.
+  std::unordered_map<int, int> pointUse, curveUse, surfaceUse;
+  for (const auto& [t, c] : curves_)
+    for (int p : c.ctrl) pointUse[p]++;
+  for (const auto& [t, sf] : surfaces_)
+    for (int c : sf.curves) curveUse[std::abs(c)]++;
+  for (const auto& [t, v] : volumes_)
+    for (int sf : v.surfaces) surfaceUse[std::abs(sf)]++;
+  auto lower = [&](int dim, int tag) {
+    if (maxTag(dim) == tag) setMaxTag(dim, tag - 1);
+  };
+  auto delPoint = [&](int p) {
+    if (!points_.count(p) || pointUse[p] > 0) return;
+    lower(0, p);
+    points_.erase(p);
+  };
+  auto delCurve = [&](int c, bool rec) {
+    auto it = curves_.find(std::abs(c));
+    if (it == curves_.end() || curveUse[std::abs(c)] > 0) return;
+    lower(1, it->first);
+    std::set<int> pts(it->second.ctrl.begin(), it->second.ctrl.end());
+    pts.insert(it->second.beg);
+    pts.insert(it->second.end);
+    for (int p : it->second.ctrl) pointUse[p]--;
+    curves_.erase(it);
+    if (rec)
+      for (int p : pts) delPoint(p);
+  };
+  auto delSurface = [&](int sTag, bool rec) {
+    auto it = surfaces_.find(std::abs(sTag));
+    if (it == surfaces_.end() || surfaceUse[std::abs(sTag)] > 0) return;
+    lower(2, it->first);
+    std::set<int> cs;
+    for (int c : it->second.curves) cs.insert(std::abs(c)), curveUse[std::abs(c)]--;
+    std::set<int> pts;
+    for (int c : cs) {
+      const Curve& cv = curves_.at(c);
+      pts.insert(cv.ctrl.begin(), cv.ctrl.end());
+      pts.insert(cv.beg), pts.insert(cv.end);
+    }
+    surfaces_.erase(it);
+    if (rec) {
+      for (int c : cs) delCurve(c, false);
+      for (int p : pts) delPoint(p);
+    }
+  };
+  auto delVolume = [&](int vTag, bool rec) {
+    auto it = volumes_.find(std::abs(vTag));
+    if (it == volumes_.end()) return;
+    lower(3, it->first);
+    std::set<int> ss(it->second.surfaces.begin(), it->second.surfaces.end()), cs, pts;
+    for (int sf : it->second.surfaces) surfaceUse[sf]--;
+    for (int sf : ss)
+      for (int c : surfaces_.at(sf).curves) {
+        cs.insert(std::abs(c));
+        const Curve& cv = curves_.at(std::abs(c));
+        pts.insert(cv.ctrl.begin(), cv.ctrl.end());
+        pts.insert(cv.beg), pts.insert(cv.end);
+      }
+    volumes_.erase(it);
+    if (rec) {
+      for (int sf : ss) delSurface(sf, false);
+      for (int c : cs) delCurve(c, false);
+      for (int p : pts) delPoint(p);
+    }
+  };
+  for (const DimTag& e : ents) {
+    switch (e.dim) {
+      case 0: delPoint(e.tag); break;
+      case 1: delCurve(e.tag, recursive); break;
+      case 2: delSurface(e.tag, recursive); break;
+      case 3: delVolume(e.tag, recursive); break;
+    }
+  }
+}
+
+void Model::clear() { *this = Model(); }
+
+}  // namespace geovm::geo

@@ -1,0 +1,339 @@
+// Model queries: oriented boundaries (Boundary, CombinedBoundary, PointsOf), bounding
+// boxes, entities in a box, mass and centre of mass by quadrature, and the two
+// commands that compute new entities from geometry (Intersect Curve, Split Curve).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "geometry/model.h"
+
+namespace geovm::geo {
+
+namespace {
+[[noreturn]] void fail(const std::string& msg) { throw ScriptError(msg); }
+
+// 5-point Gauss-Legendre rule on [0,1].
+const double kGx[5] = {0.04691007703066800, 0.2307653449471585, 0.5, 0.7692346550528415,
+                       0.9530899229693320};
+const double kGw[5] = {0.1184634425280945, 0.2393143352496832, 0.2844444444444444,
+                       0.2393143352496832, 0.1184634425280945};
+
+// Integrates f over [0,1] with n sub-intervals.
+template <class F>
+void integrate1(int n, F f) {
+  for (int i = 0; i < n; i++)
+    for (int g = 0; g < 5; g++) f((i + kGx[g]) / n, kGw[g] / n);
+}
+
+// Area moments of a closed polygon (Green's theorem): integrals of 1, u, v, u^2, uv, v^2.
+struct Moments {
+  double m[6] = {0, 0, 0, 0, 0, 0};
+};
+Moments polygonMoments(const std::vector<Eigen::Vector2d>& p) {
+  Moments r;
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; i++) {
+    const Eigen::Vector2d a = p[i], b = p[(i + 1) % n];
+    const double c = a.x() * b.y() - b.x() * a.y();
+    r.m[0] += c / 2;
+    r.m[1] += c * (a.x() + b.x()) / 6;
+    r.m[2] += c * (a.y() + b.y()) / 6;
+    r.m[3] += c * (a.x() * a.x() + a.x() * b.x() + b.x() * b.x()) / 12;
+    r.m[4] += c * (a.x() * b.y() + 2 * a.x() * a.y() + 2 * b.x() * b.y() + b.x() * a.y()) / 24;
+    r.m[5] += c * (a.y() * a.y() + a.y() * b.y() + b.y() * b.y()) / 12;
+  }
+  return r;
+}
+// Polygon moments of a plane surface in its frame: each closed loop of boundary
+// curves (outer, then holes oriented the other way) sampled finely.
+Moments planeMoments(const Model& m, int tag, const SurfaceGeom& g) {
+  Moments total;
+  std::vector<Eigen::Vector2d> poly;
+  int loopStart = 0;
+  const std::vector<int>& cs = m.surface(tag).curves;
+  for (std::size_t i = 0; i < cs.size(); i++) {
+    if (poly.empty()) loopStart = m.curveBegin(cs[i]);
+    CurveGeom cg = m.curveGeom(cs[i]);
+    for (int k = 0; k < 256; k++) poly.push_back(g.project(cg.point(k / 256.)));
+    if (m.curveEnd(cs[i]) == loopStart || i + 1 == cs.size()) {
+      Moments mo = polygonMoments(poly);
+      for (int k = 0; k < 6; k++) total.m[k] += mo.m[k];
+      poly.clear();
+    }
+  }
+  return total;
+}
+}  // namespace
+
+std::vector<DimTag> Model::boundary(const std::vector<DimTag>& ents, bool combined) const {
+  std::vector<DimTag> out;
+  for (const DimTag& e : ents) {
+    const int s = e.tag < 0 ? -1 : 1;
+    switch (e.dim) {
+      case 1: {
+        const Curve& c = curve(e.tag);
+        out.push_back({0, s > 0 ? c.beg : c.end});
+        out.push_back({0, s > 0 ? c.end : c.beg});
+        break;
+      }
+      case 2:
+        for (int c : surface(e.tag).curves) out.push_back({1, s * c});
+        break;
+      case 3: {
+        const Volume& v = volume(e.tag);
+        for (std::size_t i = 0; i < v.surfaces.size(); i++)
+          out.push_back({2, s * v.orientations[i] * v.surfaces[i]});
+        break;
+      }
+      case 0: point(e.tag); break;
+      default: fail(fmt::format("Boundary: bad dimension {}", e.dim));
+    }
+  }
+  if (!combined) return out;
+  // Entities that occur once (shared ones cancel), by increasing tag.
+  std::map<std::pair<int, int>, std::pair<int, int>> count;  // (dim,|tag|) -> (n, signed)
+  for (const DimTag& d : out) {
+    auto& c = count[{d.dim, std::abs(d.tag)}];
+    if (!c.first) c.second = d.tag;
+    c.first++;
+  }
+  std::vector<DimTag> res;
+  for (const auto& [k, c] : count)
+    if (c.first == 1) res.push_back({k.first, c.second});
+  return res;
+}
+
+std::vector<int> Model::pointsOf(const std::vector<DimTag>& ents) const {
+  std::set<int> pts;
+  std::vector<DimTag> cur = ents;
+  while (!cur.empty()) {
+    std::vector<DimTag> next;
+    for (const DimTag& e : cur) {
+      if (e.dim == 0) pts.insert(std::abs(e.tag));
+      else
+        for (const DimTag& b : boundary({e}, false)) next.push_back(b);
+    }
+    cur.swap(next);
+  }
+  return {pts.begin(), pts.end()};
+}
+
+BoundingBox Model::boundingBox() const {
+  BoundingBox b;
+  for (const auto& [t, p] : points_) b.add(p.x);
+  return b;
+}
+
+BoundingBox Model::boundingBox(const std::vector<DimTag>& ents) const {
+  BoundingBox b;
+  std::set<int> curves;
+  for (const DimTag& e : ents) {
+    if (e.dim == 0) b.add(point(e.tag).x);
+    else if (e.dim == 1) curves.insert(std::abs(e.tag));
+    else
+      for (const DimTag& c : boundary({e}, false)) {
+        if (c.dim == 1) curves.insert(std::abs(c.tag));
+        else
+          for (const DimTag& cc : boundary({c}, false)) curves.insert(std::abs(cc.tag));
+      }
+  }
+  for (int c : curves) {
+    CurveGeom g = curveGeom(c);
+    const int n = 20;  // like Gmsh, curves are sampled
+    for (int i = 0; i < n; i++) b.add(g.point(double(i) / (n - 1)));
+  }
+  return b;
+}
+
+std::vector<int> Model::entitiesInBox(const Vec3& mn, const Vec3& mx, int dim) const {
+  std::vector<int> out;
+  const double eps = 1e-10 * std::max(1., (mx - mn).norm());
+  for (int t : tags(dim)) {
+    BoundingBox b = boundingBox({{dim, t}});
+    if (b.empty()) continue;
+    if ((b.min.array() >= mn.array() - eps).all() && (b.max.array() <= mx.array() + eps).all())
+      out.push_back(t);
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------
+// Mass and centre of mass
+
+// Integral of 1 and of x over an entity (length, area or volume measure).
+static void integrals(const Model& m, int dim, int tag, double& mass, Vec3& first) {
+  mass = 0.;
+  first = Vec3::Zero();
+  if (dim == 0) {
+    first = m.point(tag).x;
+    return;
+  }
+  if (dim == 1) {
+    CurveGeom g = m.curveGeom(tag);
+    integrate1(64, [&](double u, double w) {
+      double l = g.d1(u).norm() * w;
+      mass += l;
+      first += l * g.point(u);
+    });
+    return;
+  }
+  if (dim == 2) {
+    SurfaceGeom g = m.surfaceGeom(tag);
+    if (g.kind == SurfaceGeom::Kind::Plane) {
+      Moments mo = planeMoments(m, tag, g);
+      const double a = mo.m[0], s = a < 0 ? -1 : 1;
+      mass = std::abs(a);
+      first = s * (g.origin * a + g.axisU * mo.m[1] + g.axisV * mo.m[2]);
+      return;
+    }
+    const bool tri = g.kind == SurfaceGeom::Kind::Triangle;
+    integrate1(16, [&](double u, double wu) {
+      integrate1(16, [&](double t, double wv) {
+        const double v = tri ? t * u : t, jac = tri ? u : 1.;
+        const double dA = g.du(u, v).cross(g.dv(u, v)).norm() * wu * wv * jac;
+        mass += dA;
+        first += dA * g.point(u, v);
+      });
+    });
+    return;
+  }
+  // Volume: divergence theorem over the oriented boundary surfaces.
+  const Volume& v = m.volume(tag);
+  for (std::size_t i = 0; i < v.surfaces.size(); i++) {
+    const int ori = v.orientations[i];
+    SurfaceGeom g = m.surfaceGeom(v.surfaces[i]);
+    if (g.kind == SurfaceGeom::Kind::Plane) {
+      Moments mo = planeMoments(m, v.surfaces[i], g);
+      // Signed by the loop orientation: n dA = (axisU x axisV) du dv.
+      const Vec3 n = g.axisU.cross(g.axisV) * ori;
+      const double a = mo.m[0];
+      mass += g.origin.dot(n) * a;  // x.n is constant on the plane
+      for (int k = 0; k < 3; k++) {
+        const double o = g.origin[k], p = g.axisU[k], q = g.axisV[k];
+        const double x2 = o * o * a + 2 * o * p * mo.m[1] + 2 * o * q * mo.m[2] + p * p * mo.m[3] +
+                          2 * p * q * mo.m[4] + q * q * mo.m[5];
+        first[k] += 0.5 * x2 * n[k];
+      }
+      continue;
+    }
+    const bool tri = g.kind == SurfaceGeom::Kind::Triangle;
+    integrate1(16, [&](double u, double wu) {
+      integrate1(16, [&](double t, double wv) {
+        const double vv = tri ? t * u : t, jac = (tri ? u : 1.) * wu * wv * ori;
+        const Vec3 x = g.point(u, vv), n = g.du(u, vv).cross(g.dv(u, vv)) * jac;
+        mass += x.dot(n);
+        for (int k = 0; k < 3; k++) first[k] += 0.5 * x[k] * x[k] * n[k];
+      });
+    });
+  }
+  mass /= 3.;
+}
+
+double Model::mass(int dim, int tag) const {
+  double mass;
+  Vec3 first;
+  integrals(*this, dim, tag, mass, first);
+  return mass;
+}
+
+Vec3 Model::centerOfMass(int dim, int tag) const {
+  double mass;
+  Vec3 first;
+  integrals(*this, dim, tag, mass, first);
+  return dim == 0 || mass == 0. ? first : Vec3(first / mass);
+}
+
+// ---------------------------------------------------------------------------------
+// Intersect Curve / Split Curve
+
+std::vector<int> Model::intersectCurvesWithSurface(const std::vector<int>& curves, int sTag) {
+  SurfaceGeom sg = surfaceGeom(sTag);
+  std::vector<int> out;
+  for (int c : curves) {
+    CurveGeom cg = curveGeom(c);
+    // Newton on S(u,v) - C(t) = 0 from the middle of both parametrisations.
+    Eigen::Vector3d x(0.5, 0.5, 0.5);
+    if (sg.kind == SurfaceGeom::Kind::Plane)
+      x.head<2>() = Eigen::Vector2d((sg.u0 + sg.u1) / 2, (sg.v0 + sg.v1) / 2);
+    bool ok = false;
+    for (int it = 0; it < 100; it++) {
+      Vec3 r = sg.point(x[0], x[1]) - cg.point(x[2]);
+      if (r.norm() < 1e-12 * std::max(1., cg.point(x[2]).norm())) {
+        ok = true;
+        break;
+      }
+      Eigen::Matrix3d J;
+      J.col(0) = sg.du(x[0], x[1]);
+      J.col(1) = sg.dv(x[0], x[1]);
+      J.col(2) = -cg.d1(x[2]);
+      if (std::abs(J.determinant()) < 1e-300) break;
+      x -= J.partialPivLu().solve(r);
+    }
+    if (!ok || x[2] < -1e-9 || x[2] > 1 + 1e-9) continue;
+    const Curve& cv = curve(c);
+    const double lb = point(curveBegin(c)).lc, le = point(curveEnd(c)).lc;
+    const int t = maxTag(0) + 1;
+    (void)cv;
+    addPoint(t, cg.point(x[2]), (1 - x[2]) * lb + x[2] * le);
+    out.push_back(t);
+  }
+  return out;
+}
+
+std::vector<int> Model::splitCurve(int cTag, const std::vector<int>& breaks, const GeoSettings& s) {
+  const Curve c = curve(cTag);
+  if (c.type != CurveType::Line && c.type != CurveType::Spline && c.type != CurveType::BSpline)
+    fail(fmt::format("Cannot split curve {}: only lines, splines and bsplines can be split", cTag));
+  std::set<int> br(breaks.begin(), breaks.end());
+  const bool periodic = c.beg == c.end;
+  bool firstPeriodic = true, lastPeriodic = false;
+  std::vector<int> piece, made;
+  auto create = [&] {
+    const int t = newTag(TagKind::Curve, s);
+    addCurve(t, c.type, piece);
+    made.push_back(t);
+  };
+  const int n = static_cast<int>(c.ctrl.size());
+  for (int i = 0; i < n; i++) {
+    const int p = c.ctrl[i];
+    piece.push_back(p);
+    if (br.count(p) && piece.size() > 1) {
+      if (lastPeriodic) break;
+      if (!(periodic && firstPeriodic)) create();
+      firstPeriodic = false;
+      piece = {p};
+    }
+    if (i == n - 1 && periodic && !firstPeriodic) {
+      i = 0;
+      lastPeriodic = true;
+    }
+  }
+  if (piece.size() > 1) create();
+  // Replace the curve by its pieces in surfaces (reversed for -c) and physical groups.
+  for (auto& [t, sf] : surfaces_) {
+    std::vector<int> out;
+    for (int g : sf.curves) {
+      if (g == std::abs(cTag)) out.insert(out.end(), made.begin(), made.end());
+      else if (g == -std::abs(cTag))
+        for (auto it = made.rbegin(); it != made.rend(); ++it) out.push_back(-*it);
+      else out.push_back(g);
+    }
+    sf.curves = out;
+  }
+  for (auto& [k, g] : physicals_) {
+    if (k.first != 1) continue;
+    std::vector<int> out;
+    for (int e : g.entities) {
+      if (e == std::abs(cTag)) out.insert(out.end(), made.begin(), made.end());
+      else out.push_back(e);
+    }
+    g.entities = out;
+  }
+  if (maxTag(1) == std::abs(cTag)) setMaxTag(1, std::abs(cTag) - 1);
+  curves_.erase(std::abs(cTag));
+  return made;
+}
+
+}  // namespace geovm::geo
