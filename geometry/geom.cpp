@@ -268,18 +268,23 @@ Vec3 SurfaceGeom::point(double u, double v) const {
   }
 }
 
+// Second-order finite difference of f on [0,1] at t (one-sided at the ends).
+template <class F>
+static Vec3 difference(F f, double t) {
+  const double h = 1e-6;
+  if (t - h < 0.) return (-3. * f(t) + 4. * f(t + h) - f(t + 2 * h)) / (2 * h);
+  if (t + h > 1.) return (3. * f(t) - 4. * f(t - h) + f(t - 2 * h)) / (2 * h);
+  return (f(t + h) - f(t - h)) / (2 * h);
+}
+
 Vec3 SurfaceGeom::du(double u, double v) const {
   if (kind == Kind::Plane) return axisU;
-  const double h = 1e-6;
-  double a = std::max(u - h, 0.), b = std::min(u + h, 1.);
-  return (point(b, v) - point(a, v)) / (b - a);
+  return difference([&](double x) { return point(x, v); }, u);
 }
 
 Vec3 SurfaceGeom::dv(double u, double v) const {
   if (kind == Kind::Plane) return axisV;
-  const double h = 1e-6;
-  double a = std::max(v - h, 0.), b = std::min(v + h, 1.);
-  return (point(u, b) - point(u, a)) / (b - a);
+  return difference([&](double x) { return point(u, x); }, v);
 }
 
 Vec3 SurfaceGeom::normal(double u, double v) const {
