@@ -7,7 +7,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <unordered_map>
 
 namespace geovm::geo {
 
@@ -211,13 +213,12 @@ static void checkNewCurve(const Model& m, int tag, CurveType type, const std::ve
 
 void Model::addCurve(int tag, CurveType type, const std::vector<int>& pts) {
   checkNewCurve(*this, tag, type, pts);
-  Curve c;
+  Curve& c = curves_.try_emplace(curves_.end(), tag)->second;
   c.tag = tag;
   c.type = type;
   c.ctrl = pts;
   c.beg = pts.front();
   c.end = pts.back();
-  curves_.emplace_hint(curves_.end(), tag, std::move(c));
   bumpMax(1, tag);
 }
 
@@ -269,28 +270,63 @@ void Model::addCurveLoop(int tag, const std::vector<int>& curves, bool reorient)
   if (curves.empty()) fail(fmt::format("Curve loop {} has no curves", tag));
   for (int c : curves)
     if (!curves_.count(std::abs(c))) fail(fmt::format("Unknown curve {} in curve loop {}", c, tag));
-  // Chain the curves as Gmsh does: each next curve is the first remaining one starting
-  // where the current one ends; a chain closing on itself starts a sub-loop.
-  std::vector<int> rest(curves.begin() + 1, curves.end()), out{curves[0]};
+  // Chain the curves as Gmsh does: the next curve is the first remaining one (in the
+  // given order) starting where the current one ends (with `reorient`, also one
+  // ending there, reversed); a chain closing on itself starts a sub-loop. Indexed by
+  // end points so that long loops chain in O(n log n).
+  const int n = static_cast<int>(curves.size());
+  // Candidate indices sorted by (end point, index); `taken` marks used ones and each
+  // point's run is consumed from its front (amortised O(log n) per look-up).
+  struct Index {
+    std::vector<std::pair<int, int>> keys;  // (point, curve index)
+    std::vector<std::size_t> head;          // per run start: first maybe-free entry
+  };
+  auto makeIndex = [&](bool byBegin) {
+    Index x;
+    x.keys.reserve(n);
+    for (int i = 1; i < n; i++)
+      x.keys.push_back({byBegin ? curveBegin(curves[i]) : curveEnd(curves[i]), i});
+    std::sort(x.keys.begin(), x.keys.end());
+    x.head.resize(x.keys.size());
+    for (std::size_t k = 0; k < x.keys.size(); k++) x.head[k] = k;
+    return x;
+  };
+  Index byBegin = makeIndex(true), byEnd = reorient ? makeIndex(false) : Index();
+  std::vector<char> taken(n, 0);
+  taken[0] = 1;
+  int left = n - 1, nextFree = 1;
+  auto firstIn = [&](Index& x, int point) {
+    auto it = std::lower_bound(x.keys.begin(), x.keys.end(), std::make_pair(point, 0));
+    if (it == x.keys.end() || it->first != point) return INT_MAX;
+    const std::size_t g = it - x.keys.begin();
+    std::size_t& k = x.head[g];
+    while (k < x.keys.size() && x.keys[k].first == point && taken[x.keys[k].second]) k++;
+    return k < x.keys.size() && x.keys[k].first == point ? x.keys[k].second : INT_MAX;
+  };
+  auto firstFree = [&] {
+    while (taken[nextFree]) nextFree++;
+    return nextFree;
+  };
+  std::vector<int> out{curves[0]};
+  out.reserve(n);
   int first = curves[0], cur = curves[0];
-  while (!rest.empty()) {
-    bool found = false;
-    for (std::size_t i = 0; i < rest.size(); i++) {
-      int c2 = rest[i];
-      if (reorient && curveEnd(cur) == curveEnd(c2)) c2 = -c2;
-      if (curveEnd(cur) != curveBegin(c2)) continue;
-      out.push_back(c2);
-      rest.erase(rest.begin() + i);
-      cur = c2;
-      if (curveEnd(c2) == curveBegin(first) && !rest.empty()) {
-        first = cur = rest[0];
-        out.push_back(cur);
-        rest.erase(rest.begin());
-      }
-      found = true;
-      break;
+  while (left > 0) {
+    const int end = curveEnd(cur);
+    const int ib = firstIn(byBegin, end), ie = reorient ? firstIn(byEnd, end) : INT_MAX;
+    if (ib == INT_MAX && ie == INT_MAX)
+      fail(fmt::format("Curve loop {} is not closed (curve {} does not connect)", tag,
+                       curves[firstFree()]));
+    const int i = std::min(ib, ie);
+    const int c2 = ie < ib ? -curves[i] : curves[i];
+    taken[i] = 1, left--;
+    out.push_back(c2);
+    cur = c2;
+    if (curveEnd(c2) == curveBegin(first) && left > 0) {
+      const int j = firstFree();
+      taken[j] = 1, left--;
+      first = cur = curves[j];
+      out.push_back(cur);
     }
-    if (!found) fail(fmt::format("Curve loop {} is not closed (curve {} does not connect)", tag, rest[0]));
   }
   if (curveEnd(cur) != curveBegin(first)) fail(fmt::format("Curve loop {} is not closed", tag));
   curveLoops_[std::abs(tag)] = CurveLoop{std::abs(tag), out};
