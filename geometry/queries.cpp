@@ -78,13 +78,13 @@ std::vector<DimTag> Model::boundary(const std::vector<DimTag>& ents, bool combin
         out.push_back({0, s > 0 ? c.end : c.beg});
         break;
       }
-      case 2:
-        for (int c : surface(e.tag).curves) out.push_back({1, s * c});
+      case 2:  // as Gmsh, the sign of a surface or volume tag is ignored
+        for (int c : surface(e.tag).curves) out.push_back({1, c});
         break;
       case 3: {
         const Volume& v = volume(e.tag);
         for (std::size_t i = 0; i < v.surfaces.size(); i++)
-          out.push_back({2, s * v.orientations[i] * v.surfaces[i]});
+          out.push_back({2, v.orientations[i] * v.surfaces[i]});
         break;
       }
       case 0: point(e.tag); break;

@@ -123,6 +123,8 @@ TEST_F(Fixture, BoundaryAndDuplicata) {
   twoSquares(m);
   EXPECT_EQ(tagsOf(m.boundary({{1, 1}}, false)), (std::vector<int>{1, 2}));
   EXPECT_EQ(tagsOf(m.boundary({{2, 1}, {2, 2}}, true)), (std::vector<int>{1, 3, 4, 5, 6, 7}));
+  // gmsh: CombinedBoundary of one surface is its boundary sorted by tag, signed.
+  EXPECT_EQ(tagsOf(m.boundary({{2, 2}}, true)), (std::vector<int>{-2, 5, 6, 7}));
   auto d = m.copy({{2, 1}}, s);
   m.translate(d, {0, 0, 1}, s);
   EXPECT_EQ(tagsOf(d), (std::vector<int>{8}));
@@ -191,7 +193,10 @@ TEST_F(Fixture, CurveLoopsAndHoles) {
   m.addCurveLoop(12, {5, 6, 7});
   m.addPlaneSurface(3, {10, 12});
   EXPECT_EQ(tagsOf(m.boundary({{2, 3}}, false)), (std::vector<int>{1, 2, 3, 4, -7, -6, -5}));
-  EXPECT_EQ(tagsOf(m.boundary({{2, -3}}, false)), (std::vector<int>{-1, -2, -3, -4, 7, 6, 5}));
+  // gmsh: Boundary{Surface{-12};} is Boundary{Surface{12};}; Boundary{Curve{-12};} is
+  // end point then start point.
+  EXPECT_EQ(tagsOf(m.boundary({{2, -3}}, false)), (std::vector<int>{1, 2, 3, 4, -7, -6, -5}));
+  EXPECT_EQ(tagsOf(m.boundary({{1, -2}}, false)), (std::vector<int>{3, 2}));
   EXPECT_THROW(m.addCurveLoop(13, {1, 2, 4}), ScriptError);
   try {
     m.addCurveLoop(14, {1, 2, 3});
@@ -325,4 +330,15 @@ TEST_F(Fixture, Transformations) {
   // Moving a line moves its points once each.
   m.translate({{1, 1}, {1, 4}}, {0, 0, 10}, s);
   EXPECT_EQ(m.point(1).x, Vec3(0, 0, 10));
+}
+
+// Point(1)={0,0,0}; Point(2)={1000,1000,0}; Point(3)={1e-6,0,0}; Point(4)={0,1e-3,0};
+// Coherence;  gmsh keeps 1 2 4: the tolerance is Geometry.Tolerance times the model size.
+TEST_F(Fixture, CoherenceToleranceIsRelativeToModelSize) {
+  m.addPoint(1, {0, 0, 0});
+  m.addPoint(2, {1000, 1000, 0});
+  m.addPoint(3, {1e-6, 0, 0});
+  m.addPoint(4, {0, 1e-3, 0});
+  m.coherence(s);
+  EXPECT_EQ(m.tags(0), (std::vector<int>{1, 2, 4}));
 }
