@@ -342,3 +342,54 @@ TEST_F(Fixture, CoherenceToleranceIsRelativeToModelSize) {
   m.coherence(s);
   EXPECT_EQ(m.tags(0), (std::vector<int>{1, 2, 4}));
 }
+
+// The geometry of tutorial t3 (t1's rectangle: Curve Loop(1) = {4,1,-2,3}), then
+// a[] = Extrude {0,0,h} {Surface{1}; Layers{{8,2},{0.5,1}};}     -> 28 1 15 19 23 27
+// b[] = Extrude {{0,1,0},{-0.1,0,0.1},-Pi/2} {Surface{28}; ...}  -> 50 2 37 41 45 49
+// c[] = Extrude {{-2h,0,0},{1,0,0},{0,0.15,0.25},Pi/2} {Surface{50}; ...}
+//                                                              -> 72 3 59 63 67 71
+// then newp=96 newl=73 news=73 newv=73; Boundary{Volume{3};} = -50 72 59 63 67 71;
+// PointsOf{Surface{72};} = 39 40 44 48; Point{39} = (-0.3, 0.2, 0.4),
+// Point{48} = (-0.3, 0.09999999999999995, 0.4).
+TEST_F(Fixture, TutorialT3Extrusions) {
+  const double lc = 1e-2, h = 0.1;
+  m.addPoint(1, {0, 0, 0}, lc);
+  m.addPoint(2, {.1, 0, 0}, lc);
+  m.addPoint(3, {.1, .3, 0}, lc);
+  m.addPoint(4, {0, .3, 0}, lc);
+  m.addCurve(1, CurveType::Line, {1, 2});
+  m.addCurve(2, CurveType::Line, {3, 2});
+  m.addCurve(3, CurveType::Line, {3, 4});
+  m.addCurve(4, CurveType::Line, {4, 1});
+  m.addCurveLoop(1, {4, 1, -2, 3});
+  m.addPlaneSurface(1, {1});
+  m.setPhysical(1, 5, {1, 2, 4}, PhysicalOp::Set);
+  int named = m.physicalTagForName(2, "My surface");
+  m.setPhysical(2, named, {1}, PhysicalOp::Set, "My surface");
+  ExtrudeTransform up;
+  up.translation = {0, 0, h};
+  ExtrudeLayers l1;
+  l1.enabled = true, l1.numElements = {8, 2}, l1.heights = {0.5, 1};
+  EXPECT_EQ(tagsOf(m.extrude({{2, 1}}, up, &l1, s, log)), (std::vector<int>{28, 1, 15, 19, 23, 27}));
+  ExtrudeTransform rot;
+  rot.kind = ExtrudeKind::Rotate;
+  rot.axis = {0, 1, 0};
+  rot.point = {-0.1, 0, 0.1};
+  rot.angle = -M_PI / 2;
+  EXPECT_EQ(tagsOf(m.extrude({{2, 28}}, rot, nullptr, s, log)), (std::vector<int>{50, 2, 37, 41, 45, 49}));
+  ExtrudeTransform twist;
+  twist.kind = ExtrudeKind::TranslateRotate;
+  twist.translation = {-2 * h, 0, 0};
+  twist.axis = {1, 0, 0};
+  twist.point = {0, 0.15, 0.25};
+  twist.angle = M_PI / 2;
+  auto out = m.extrude({{2, 50}}, twist, nullptr, s, log);
+  EXPECT_EQ(tagsOf(out), (std::vector<int>{72, 3, 59, 63, 67, 71}));
+  EXPECT_EQ(m.newTag(TagKind::Point, s), 96);
+  EXPECT_EQ(m.newTag(TagKind::Curve, s), 73);
+  EXPECT_EQ(m.newTag(TagKind::Volume, s), 73);
+  EXPECT_EQ(tagsOf(m.boundary({{3, 3}}, false)), (std::vector<int>{-50, 72, 59, 63, 67, 71}));
+  EXPECT_EQ(m.pointsOf({{2, 72}}), (std::vector<int>{39, 40, 44, 48}));
+  EXPECT_NEAR((m.point(39).x - Vec3(-0.3, 0.2, 0.4)).norm(), 0, 1e-15);
+  EXPECT_NEAR((m.point(48).x - Vec3(-0.3, 0.09999999999999995, 0.4)).norm(), 0, 1e-15);
+}
