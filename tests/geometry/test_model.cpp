@@ -393,3 +393,47 @@ TEST_F(Fixture, TutorialT3Extrusions) {
   EXPECT_NEAR((m.point(39).x - Vec3(-0.3, 0.2, 0.4)).norm(), 0, 1e-15);
   EXPECT_NEAR((m.point(48).x - Vec3(-0.3, 0.09999999999999995, 0.4)).norm(), 0, 1e-15);
 }
+
+// k.geo (unit square surface 1):
+// s[] = Symmetry {1,0,0,0} { Duplicata{ Surface{1}; } };  -> 5, newp=11 newl=9,
+//   Boundary{Surface{5};} = 6 7 8 4 (the copy of line 4 is line 4 itself);
+// e[] = Extrude {0,0,1} { Surface{1}; };
+// v[] = Rotate {{0,0,1},{0,0,0},Pi/2} { Duplicata{ Volume{e[1]}; } };  -> 31,
+//   newp=47 newl=58 newv=58, Boundary{Volume{31};} = -5 37 29 47 52 57;
+// d[] = Dilate {{0,0,0},{2,3,1}} { Duplicata{ Curve{1}; } };  -> 58, PointsOf = 1 48,
+//   Point{48} = (2,0,0); Delete{Curve{58};} -> newp=49 newl=58;
+// Recursive Delete{Volume{31};} -> newp=49 newl=58 news=58 newv=58.
+TEST_F(Fixture, DuplicataTransformsAndDeletes) {
+  unitSquare(m);
+  m.addCurveLoop(1, {1, 2, 3, 4});
+  m.addPlaneSurface(1, {1});
+  auto sym = m.copy({{2, 1}}, s);
+  m.symmetry(sym, 1, 0, 0, 0, s);
+  EXPECT_EQ(tagsOf(sym), (std::vector<int>{5}));
+  EXPECT_EQ(m.newTag(TagKind::Point, s), 11);
+  EXPECT_EQ(m.newTag(TagKind::Curve, s), 9);
+  EXPECT_EQ(tagsOf(m.boundary({{2, 5}}, false)), (std::vector<int>{6, 7, 8, 4}));
+  ExtrudeTransform up;
+  up.translation = {0, 0, 1};
+  auto e = m.extrude({{2, 1}}, up, nullptr, s, log);
+  auto v = m.copy({e[1]}, s);
+  m.rotate(v, {0, 0, 1}, {0, 0, 0}, M_PI / 2, s);
+  EXPECT_EQ(tagsOf(v), (std::vector<int>{31}));
+  EXPECT_EQ(m.newTag(TagKind::Point, s), 47);
+  EXPECT_EQ(m.newTag(TagKind::Curve, s), 58);
+  EXPECT_EQ(m.newTag(TagKind::Volume, s), 58);
+  EXPECT_EQ(tagsOf(m.boundary({{3, 31}}, false)), (std::vector<int>{-5, 37, 29, 47, 52, 57}));
+  auto d = m.copy({{1, 1}}, s);
+  m.dilate(d, {0, 0, 0}, {2, 3, 1}, s);
+  EXPECT_EQ(tagsOf(d), (std::vector<int>{58}));
+  EXPECT_EQ(m.pointsOf({{1, 58}}), (std::vector<int>{1, 48}));
+  EXPECT_EQ(m.point(48).x, Vec3(2, 0, 0));
+  m.remove({{1, 58}}, false);
+  EXPECT_EQ(m.newTag(TagKind::Point, s), 49);
+  EXPECT_EQ(m.newTag(TagKind::Curve, s), 58);
+  m.remove({{3, 31}}, true);
+  EXPECT_EQ(m.newTag(TagKind::Point, s), 49);
+  EXPECT_EQ(m.newTag(TagKind::Surface, s), 58);
+  EXPECT_EQ(m.newTag(TagKind::Volume, s), 58);
+  EXPECT_FALSE(m.exists(3, 31));
+}
