@@ -67,6 +67,21 @@ struct Point {
   int tag = 0;
   Vec3 x = Vec3::Zero();
   double lc = 0.;  // mesh size at the point (the 4th coordinate), 0 if none
+  int onSurface = 0;                             // tag of the PolarSphere it lies on, 0 if none
+  Eigen::Vector2d param = Eigen::Vector2d::Zero();  // its (u, v) there
+};
+
+// `PolarSphere(tag) = {centre, p}`: a sphere parametrised by the stereographic
+// projection from its south pole; points created after it are given in its (u, v).
+struct PolarSphere {
+  int tag = 0;
+  Vec3 center = Vec3::Zero();
+  double radius = 1.;
+  Vec3 point(double u, double v) const {
+    const double r2 = u * u + v * v;
+    return center + Vec3(-2 * radius * u / (1 + r2), -2 * radius * v / (1 + r2),
+                         radius * (1 - r2) / (1 + r2));
+  }
 };
 
 // Circle/ellipse data derived from the control points (start, centre, [major], end):

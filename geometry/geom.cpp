@@ -187,11 +187,54 @@ Vec3 CurveGeom::eval(double u, int order) const {
   return Vec3::Zero();
 }
 
-Vec3 CurveGeom::point(double u) const { return eval(reversed ? 1. - u : u, 0); }
+// On a surface, Gmsh's BSpline is the uniform cubic B-spline of its parameters with
+// the end points repeated (not the end-interpolating variant of 3D BSplines).
+Vec3 CurveGeom::evalBSplineOnSurface(double u) const {
+  const int n = static_cast<int>(cp.size());
+  const int segs = n + (periodic ? -1 : 1);
+  double t;
+  const int i = segment(u, segs, t);
+  Vec3 r = Vec3::Zero();
+  const double t2 = t * t, t3 = t2 * t;
+  const double w[4] = {(-t3 + 3 * t2 - 3 * t + 1) / 6, (3 * t3 - 6 * t2 + 4) / 6,
+                       (-3 * t3 + 3 * t2 + 3 * t + 1) / 6, t3 / 6};
+  for (int j = 0; j < 4; j++) {
+    int k;
+    if (periodic) {
+      k = (i - 1 + j) % (n - 1);
+      if (k < 0) k += n - 1;
+    } else {
+      k = std::clamp(i - 2 + j, 0, n - 1);
+    }
+    r += w[j] * cp[k];
+  }
+  return r;
+}
+
+Vec3 CurveGeom::point(double u) const {
+  const double x = reversed ? 1. - u : u;
+  if (!sphere) return eval(x, 0);
+  const Vec3 p = type == CurveType::BSpline ? evalBSplineOnSurface(x) : eval(x, 0);
+  return sphere->point(p.x(), p.y());
+}
+
+// Derivatives of curves on a sphere by finite differences of the mapped points.
+static Vec3 fdCurve(const CurveGeom& g, double u, int order) {
+  const double h = order == 1 ? 1e-6 : 1e-4;
+  auto f = [&](double x) { return order == 1 ? g.point(x) : g.d1(x); };
+  if (u - h < 0.) return (-3. * f(u) + 4. * f(u + h) - f(u + 2 * h)) / (2 * h);
+  if (u + h > 1.) return (3. * f(u) - 4. * f(u - h) + f(u - 2 * h)) / (2 * h);
+  return (f(u + h) - f(u - h)) / (2 * h);
+}
+
 Vec3 CurveGeom::d1(double u) const {
+  if (sphere) return fdCurve(*this, u, 1);
   return reversed ? Vec3(-eval(1. - u, 1)) : eval(u, 1);
 }
-Vec3 CurveGeom::d2(double u) const { return eval(reversed ? 1. - u : u, 2); }
+Vec3 CurveGeom::d2(double u) const {
+  if (sphere) return fdCurve(*this, u, 2);
+  return eval(reversed ? 1. - u : u, 2);
+}
 
 double CurveGeom::project(const Vec3& p, Vec3* closest) const {
   // Best of a sampling, then Newton on (P(u) - p) . P'(u) = 0, kept in [0,1].
@@ -263,6 +306,7 @@ Vec3 SurfaceGeom::extrudedPoint(double u, double v) const {
 Vec3 SurfaceGeom::point(double u, double v) const {
   switch (kind) {
     case Kind::Plane: return origin + u * axisU + v * axisV;
+    case Kind::OnSphere: return polarSphere.point(u, v);
     case Kind::Extruded: return extrudedPoint(u, v);
     default: return ruledPoint(u, v);
   }
@@ -296,6 +340,11 @@ Vec3 SurfaceGeom::normal(double u, double v) const {
 
 Eigen::Vector2d SurfaceGeom::project(const Vec3& p) const {
   if (kind == Kind::Plane) return {(p - origin).dot(axisU), (p - origin).dot(axisV)};
+  if (kind == Kind::OnSphere) {
+    // Inverse stereographic projection (from the south pole).
+    const Vec3 q = (p - polarSphere.center) / polarSphere.radius;
+    return {-q.x() / (1 + q.z()), -q.y() / (1 + q.z())};
+  }
   // Best sample of a grid, then Gauss-Newton on the tangent plane, kept in range.
   const int n = 24;
   double bu = 0.5, bv = 0.5, bd = 1e300;

@@ -5,6 +5,7 @@
 // parametrised by a frame of their plane (origin + two orthonormal axes).
 #pragma once
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "geometry/entities.h"
@@ -18,6 +19,9 @@ class CurveGeom {
   bool periodic = false;   // first and last control point are the same point
   bool reversed = false;   // evaluates the curve backwards (negative tag)
   ArcData arc;
+  // A curve whose points all lie on a PolarSphere is interpolated in the sphere's
+  // (u, v) (cp then holds (u, v, 0)) and mapped onto it.
+  std::optional<PolarSphere> sphere;
 
   double umin() const { return 0.; }
   double umax() const { return 1.; }
@@ -32,12 +36,13 @@ class CurveGeom {
   Vec3 eval(double u, int order) const;
   Vec3 evalPiecewise(double u, int order) const;
   Vec3 evalBSpline(double u, int order) const;
+  Vec3 evalBSplineOnSurface(double u) const;
   Vec3 evalBezier(double u, int order) const;
 };
 
 class SurfaceGeom {
  public:
-  enum class Kind { Plane, Ruled, Triangle, Extruded };
+  enum class Kind { Plane, Ruled, Triangle, Extruded, OnSphere };
   Kind kind = Kind::Plane;
   // Plane: point = origin + u * axisU + v * axisV.
   Vec3 origin = Vec3::Zero(), axisU = Vec3::UnitX(), axisV = Vec3::UnitY(), normalVec = Vec3::UnitZ();
@@ -52,6 +57,8 @@ class SurfaceGeom {
   // in the boundary (0..3), which fixes how (u, v) map to (curve, fraction).
   int sourceIndex = 0;
   ExtrudeTransform transform;
+  // OnSphere: a plane surface drawn in the (u, v) of a PolarSphere.
+  PolarSphere polarSphere;
 
   Vec3 point(double u, double v) const;
   Vec3 du(double u, double v) const;

@@ -138,8 +138,35 @@ int Model::newTag(TagKind kind, const GeoSettings& s) const {
 
 void Model::addPoint(int tag, const Vec3& x, double lc) {
   if (points_.count(tag)) fail(fmt::format("GEO point with tag {} already exists", tag));
-  points_.emplace_hint(points_.end(), tag, Point{tag, x, lc});
+  Point& p = points_.try_emplace(points_.end(), tag)->second;
+  p.tag = tag;
+  p.lc = lc;
+  if (currentSurface_) {
+    // On a PolarSphere the coordinates given are its (u, v).
+    p.onSurface = currentSurface_;
+    p.param = {x.x(), x.y()};
+    p.x = spheres_.at(currentSurface_).point(x.x(), x.y());
+  } else {
+    p.x = x;
+  }
   bumpMax(0, tag);
+}
+
+void Model::addPolarSphere(int tag, int center, int pointOnSphere) {
+  if (spheres_.count(tag)) fail(fmt::format("Polar sphere {} already exists", tag));
+  const Vec3 c = point(center).x;
+  spheres_[tag] = PolarSphere{tag, c, (point(pointOnSphere).x - c).norm()};
+  currentSurface_ = tag;
+}
+
+int Model::commonSphere(const std::vector<int>& pts) const {
+  int s = -1;
+  for (int p : pts) {
+    const int on = point(p).onSurface;
+    if (s < 0) s = on;
+    else if (s != on) return 0;
+  }
+  return s < 0 ? 0 : s;
 }
 
 // Circle/ellipse frame and angles from (start, centre, [major], end), as Gmsh's
@@ -419,7 +446,12 @@ CurveGeom Model::curveGeom(int signedTag) const {
   g.arc = c.arc;
   if (c.type != CurveType::Circle && c.type != CurveType::Ellipse) {
     g.cp.reserve(c.ctrl.size());
-    for (int p : c.ctrl) g.cp.push_back(point(p).x);
+    const int on = spheres_.empty() ? 0 : commonSphere(c.ctrl);
+    if (on) g.sphere = spheres_.at(on);
+    for (int p : c.ctrl) {
+      const Point& pt = point(p);
+      g.cp.push_back(on ? Vec3(pt.param.x(), pt.param.y(), 0.) : pt.x);
+    }
   }
   return g;
 }
@@ -488,6 +520,22 @@ SurfaceGeom Model::surfaceGeom(int tag) const {
   const Surface& s = surface(tag);
   SurfaceGeom g;
   if (s.type == SurfaceType::Plane) {
+    // A surface bounded by curves on one PolarSphere is that sphere's patch.
+    if (!spheres_.empty()) {
+      std::vector<int> pts;
+      for (int c : s.curves) pts.insert(pts.end(), curve(c).ctrl.begin(), curve(c).ctrl.end());
+      if (int on = commonSphere(pts)) {
+        g.kind = SurfaceGeom::Kind::OnSphere;
+        g.polarSphere = spheres_.at(on);
+        g.u0 = g.v0 = 1e300, g.u1 = g.v1 = -1e300;
+        for (int p : pts) {
+          const Eigen::Vector2d& uv = point(p).param;
+          g.u0 = std::min(g.u0, uv.x()), g.u1 = std::max(g.u1, uv.x());
+          g.v0 = std::min(g.v0, uv.y()), g.v1 = std::max(g.v1, uv.y());
+        }
+        return g;
+      }
+    }
     g.kind = SurfaceGeom::Kind::Plane;
     computePlane(s, g);
     return g;

@@ -15,6 +15,7 @@
 //   Surface(t) = {loop} [In Sphere{p}];  addSurfaceFilling(t, loops, p)
 //   Surface Loop(t) = {...};             addSurfaceLoop(t, surfaces)
 //   Volume(t) = {shells};                addVolume(t, shells)
+//   PolarSphere(t) = {c, p};             addPolarSphere(t, c, p) (later points are on it)
 //   newp newl/newc newll/newcl news      newTag(TagKind::..., settings)
 //     newsl newv newreg
 //   SetMaxTag / counters                 setMaxTag(dim, tag), maxTag(dim)
@@ -101,6 +102,10 @@ class Model {
   void addSurfaceFilling(int tag, const std::vector<int>& loops, int sphereCenter = 0);
   void addSurfaceLoop(int tag, const std::vector<int>& surfaces);
   void addVolume(int tag, const std::vector<int>& shells);
+  // PolarSphere(t) = {centre, p}: later points are (u, v) coordinates on this sphere.
+  void addPolarSphere(int tag, int center, int pointOnSphere);
+  int currentSurface() const { return currentSurface_; }  // 0 when points are 3D
+  const std::map<int, PolarSphere>& polarSpheres() const { return spheres_; }
 
   // ---- tags ----------------------------------------------------------------------
   int newTag(TagKind kind, const GeoSettings& s) const;
@@ -230,6 +235,10 @@ class Model {
   std::vector<Compound> compounds_;
   std::map<std::pair<int, int>, std::vector<DimTag>> embedded_;
   std::set<std::pair<int, int>> hidden_;
+  std::map<int, PolarSphere> spheres_;
+  int currentSurface_ = 0;
+  // The sphere all the points lie on (0 if none or mixed).
+  int commonSphere(const std::vector<int>& points) const;
   int maxTag_[6] = {0, 0, 0, 0, 0, 0};
   int maxPhysical_ = 0;
 };

@@ -226,3 +226,50 @@ TEST(Curves, ClosedCurvesArePeriodic) {
     expectNear(g.d1(0), g.d1(1), 1e-12);
   }
 }
+
+// ps2.geo: Point(1)={0,0,0}; Point(2)={2,0,0}; PolarSphere(1) = {1,2};
+// Point(3..7) = {0.1,0.2},{0.3,0.2},{0.2,0.4},{0.35,0.5},{0.05,0.6} (on the sphere);
+// Line(1)={3,4}; BSpline(2)={4,6,7,5}; Spline(3)={5,7,3}; Transfinite Curve{1,2,3}=4.
+// gmsh: Point{3} = (-0.3809523809523809, -0.7619047619047619, 1.809523809523809), and
+// the mesh nodes below (curve, u, x, y, z).
+TEST(Curves, CurvesOnPolarSphere) {
+  Model m;
+  m.addPoint(1, {0, 0, 0}, 0.5);
+  m.addPoint(2, {2, 0, 0}, 0.5);
+  m.addPolarSphere(1, 1, 2);
+  const double uv[][2] = {{0.1, 0.2}, {0.3, 0.2}, {0.2, 0.4}, {0.35, 0.5}, {0.05, 0.6}};
+  for (int i = 0; i < 5; i++) m.addPoint(3 + i, {uv[i][0], uv[i][1], 0}, 0.5);
+  EXPECT_NEAR((m.point(3).x - Vec3(-0.3809523809523809, -0.7619047619047619, 1.809523809523809)).norm(),
+              0, 1e-15);
+  m.addCurve(1, CurveType::Line, {3, 4});
+  m.addCurve(2, CurveType::BSpline, {4, 6, 7, 5});
+  m.addCurve(3, CurveType::Spline, {5, 7, 3});
+  const CurveNode nodes[] = {
+      {1, 0.3256582590918503, -0.6188945242213619, -0.7495771009449965, 1.747885504724983},
+      {1, 0.6580150739719877, -0.84709053807317, -0.7315021687650857, 1.657510843825428},
+      {2, 0.3425808110955708, -0.9979365331149718, -1.277840920047661, 1.171001818498254},
+      {2, 0.5399458019237706, -0.4932330976977796, -1.657977874568336, 1.003907604701407},
+      {3, 0.379372223733162, -0.2130574631243189, -1.748722702502818, 0.9468766694550408},
+      {3, 0.790198891061511, -0.2365244882053322, -1.369955568688966, 1.437803152833272},
+  };
+  for (const CurveNode& n : nodes) {
+    SCOPED_TRACE(::testing::Message() << "curve " << n.curve << " u=" << n.u);
+    CurveGeom g = m.curveGeom(n.curve);
+    expectNear(g.point(n.u), Vec3(n.x, n.y, n.z), 1e-9);
+    EXPECT_NEAR(g.project(Vec3(n.x, n.y, n.z)), n.u, 1e-7);
+    // Tangent to the sphere of radius 2 around the origin.
+    EXPECT_NEAR(g.d1(n.u).dot(g.point(n.u)), 0., 1e-6);
+  }
+  // A plane surface drawn on the sphere is the sphere patch, parametrised by (u, v).
+  m.addCurve(4, CurveType::Line, {4, 5});
+  m.addCurve(5, CurveType::Line, {5, 3});
+  m.addCurveLoop(1, {1, 4, 5});
+  m.addPlaneSurface(1, {1});
+  SurfaceGeom s = m.surfaceGeom(1);
+  EXPECT_EQ(s.kind, SurfaceGeom::Kind::OnSphere);
+  expectNear(s.point(0.1, 0.2), m.point(3).x, 1e-15);
+  Eigen::Vector2d back = s.project(m.point(4).x);
+  EXPECT_NEAR(back.x(), 0.3, 1e-14);
+  EXPECT_NEAR(back.y(), 0.2, 1e-14);
+  EXPECT_NEAR(s.normal(0.2, 0.3).cross(s.point(0.2, 0.3).normalized()).norm(), 0, 1e-6);
+}
