@@ -49,6 +49,14 @@ int segment(double u, int n, double& t) {
   return i;
 }
 
+// Control point j (0..3) of B-spline segment i of n points: wrapped for closed curves,
+// clamped (after shifting by `openShift`) for open ones.
+int controlIndex(int i, int j, int n, bool periodic, int openShift) {
+  if (!periodic) return std::clamp(i + j + openShift, 0, n - 1);
+  int k = (i - 1 + j) % (n - 1);
+  return k < 0 ? k + n - 1 : k;
+}
+
 }  // namespace
 
 Vec3 CurveGeom::evalPiecewise(double u, int order) const {
@@ -104,16 +112,7 @@ Vec3 CurveGeom::evalBSpline(double u, int order) const {
   double t;
   int i = segment(u, segs, t);
   Vec3 v[4];
-  for (int j = 0; j < 4; j++) {
-    int k;
-    if (periodic) {
-      k = (i - 1 + j) % (n - 1);
-      if (k < 0) k += n - 1;
-    } else {
-      k = std::clamp(i + j, 0, n - 1);
-    }
-    v[j] = cp[k];
-  }
+  for (int j = 0; j < 4; j++) v[j] = cp[controlIndex(i, j, n, periodic, 0)];
   const Basis* m = &kUniform;
   double sign = 1.;
   if (!periodic) {
@@ -198,16 +197,7 @@ Vec3 CurveGeom::evalBSplineOnSurface(double u) const {
   const double t2 = t * t, t3 = t2 * t;
   const double w[4] = {(-t3 + 3 * t2 - 3 * t + 1) / 6, (3 * t3 - 6 * t2 + 4) / 6,
                        (-3 * t3 + 3 * t2 + 3 * t + 1) / 6, t3 / 6};
-  for (int j = 0; j < 4; j++) {
-    int k;
-    if (periodic) {
-      k = (i - 1 + j) % (n - 1);
-      if (k < 0) k += n - 1;
-    } else {
-      k = std::clamp(i - 2 + j, 0, n - 1);
-    }
-    r += w[j] * cp[k];
-  }
+  for (int j = 0; j < 4; j++) r += w[j] * cp[controlIndex(i, j, n, periodic, -2)];
   return r;
 }
 
