@@ -437,3 +437,23 @@ TEST_F(Fixture, DuplicataTransformsAndDeletes) {
   EXPECT_EQ(m.newTag(TagKind::Volume, s), 58);
   EXPECT_FALSE(m.exists(3, 31));
 }
+
+// As ExtrudeSurfaceTranslation with Geometry.OldNewReg = 0 (each counter separate):
+// gmsh gives 7 1 3 4 5 6; Boundary{Surface{7};} = 5 6 7 8; Boundary{Surface{3};} =
+// 1 11 -5 -10; curves 1..8 10 11 14 17; surfaces 1 3 4 5 6 7; a second extrusion of
+// line 1 gives 5.
+TEST_F(Fixture, ExtrudeWithSeparateCounters) {
+  s.oldNewReg = 0;
+  unitSquare(m);
+  m.addCurveLoop(1, {1, 2, 3, 4});
+  m.addPlaneSurface(1, {1});
+  ExtrudeTransform t;
+  t.translation = {0, 0, 1};
+  EXPECT_EQ(tagsOf(m.extrude({{2, 1}}, t, nullptr, s, log)), (std::vector<int>{7, 1, 3, 4, 5, 6}));
+  EXPECT_EQ(tagsOf(m.boundary({{2, 7}}, false)), (std::vector<int>{5, 6, 7, 8}));
+  EXPECT_EQ(tagsOf(m.boundary({{2, 3}}, false)), (std::vector<int>{1, 11, -5, -10}));
+  EXPECT_EQ(m.tags(1), (std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8, 10, 11, 14, 17}));
+  EXPECT_EQ(m.tags(2), (std::vector<int>{1, 3, 4, 5, 6, 7}));
+  EXPECT_EQ(m.tags(0), (std::vector<int>{1, 2, 3, 4, 5, 6, 10, 14}));
+  EXPECT_EQ(tagsOf(m.extrude({{1, 1}}, t, nullptr, s, log)), (std::vector<int>{5}));
+}
