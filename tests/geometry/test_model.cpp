@@ -457,3 +457,74 @@ TEST_F(Fixture, ExtrudeWithSeparateCounters) {
   EXPECT_EQ(m.tags(0), (std::vector<int>{1, 2, 3, 4, 5, 6, 10, 14}));
   EXPECT_EQ(tagsOf(m.extrude({{1, 1}}, t, nullptr, s, log)), (std::vector<int>{5}));
 }
+
+// Tutorial t2 (on t1's rectangle), command by command. gmsh prints "New surfaces '12'
+// and '17'", and its $Entities list the tags below; Point 5 ends at
+// (0.05656854249492381, 0.3848528137423857, 0); then newp=114 newl=152 newv=152.
+TEST_F(Fixture, TutorialT2) {
+  const double lc = 1e-2;
+  m.addPoint(1, {0, 0, 0}, lc);
+  m.addPoint(2, {.1, 0, 0}, lc);
+  m.addPoint(3, {.1, .3, 0}, lc);
+  m.addPoint(4, {0, .3, 0}, lc);
+  m.addCurve(1, CurveType::Line, {1, 2});
+  m.addCurve(2, CurveType::Line, {3, 2});
+  m.addCurve(3, CurveType::Line, {3, 4});
+  m.addCurve(4, CurveType::Line, {4, 1});
+  m.addCurveLoop(1, {4, 1, -2, 3});
+  m.addPlaneSurface(1, {1});
+  m.setPhysical(1, 5, {1, 2, 4}, PhysicalOp::Set);
+  m.setPhysical(2, m.physicalTagForName(2, "My surface"), {1}, PhysicalOp::Set, "My surface");
+  m.addPoint(5, {0, .4, 0}, lc);
+  m.addCurve(5, CurveType::Line, {4, 5});
+  m.translate({{0, 5}}, {-0.02, 0, 0}, s);
+  m.rotate({{0, 5}}, {0, 0, 1}, {0, 0.3, 0}, -M_PI / 4, s);
+  auto d = m.copy({{0, 3}}, s);
+  m.translate(d, {0, 0.05, 0}, s);
+  EXPECT_EQ(tagsOf(d), (std::vector<int>{6}));
+  m.addCurve(7, CurveType::Line, {3, 6});
+  m.addCurve(8, CurveType::Line, {6, 5});
+  m.addCurveLoop(10, {5, -8, -7, 3});
+  m.addPlaneSurface(11, {10});
+  auto news = m.copy({{2, 1}, {2, 11}}, s);
+  m.translate(news, {0.12, 0, 0}, s);
+  EXPECT_EQ(tagsOf(news), (std::vector<int>{12, 17}));
+  m.addPoint(100, {0., 0.3, 0.12}, lc);
+  m.addPoint(101, {0.1, 0.3, 0.12}, lc);
+  m.addPoint(102, {0.1, 0.35, 0.12}, lc);
+  const Vec3 xyz = m.point(5).x;
+  EXPECT_EQ(xyz[0], 0.05656854249492381);
+  EXPECT_EQ(xyz[1], 0.3848528137423857);
+  m.addPoint(103, {xyz[0], xyz[1], 0.12}, lc);
+  const int lines[][3] = {{110, 4, 100}, {111, 3, 101}, {112, 6, 102}, {113, 5, 103},
+                          {114, 103, 100}, {115, 100, 101}, {116, 101, 102}, {117, 102, 103}};
+  for (const auto& l : lines) m.addCurve(l[0], CurveType::Line, {l[1], l[2]});
+  m.addCurveLoop(118, {115, -111, 3, 110});
+  m.addPlaneSurface(119, {118});
+  m.addCurveLoop(120, {111, 116, -112, -7});
+  m.addPlaneSurface(121, {120});
+  m.addCurveLoop(122, {112, 117, -113, -8});
+  m.addPlaneSurface(123, {122});
+  m.addCurveLoop(124, {114, -110, 5, 113});
+  m.addPlaneSurface(125, {124});
+  m.addCurveLoop(126, {115, 116, 117, 114});
+  m.addPlaneSurface(127, {126});
+  m.addSurfaceLoop(128, {127, 119, 121, 123, 125, 11});
+  m.addVolume(129, {128});
+  ExtrudeTransform up;
+  up.translation = {0, 0, 0.12};
+  m.extrude({{2, news[1].tag}}, up, nullptr, s, log);
+  EXPECT_EQ(m.tags(0), (std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8, 12, 16, 24, 28, 100, 101, 102,
+                                         103, 104, 105, 109, 113}));
+  EXPECT_EQ(m.tags(1), (std::vector<int>{1, 2, 3, 4, 5, 7, 8, 13, 14, 15, 16, 18, 19, 20, 110,
+                                         111, 112, 113, 114, 115, 116, 117, 131, 132, 133, 134,
+                                         136, 137, 141, 145}));
+  EXPECT_EQ(m.tags(2), (std::vector<int>{1, 11, 12, 17, 119, 121, 123, 125, 127, 138, 142, 146,
+                                         150, 151}));
+  EXPECT_EQ(m.tags(3), (std::vector<int>{129, 130}));
+  EXPECT_EQ(tagsOf(m.boundary({{3, 130}}, false)), (std::vector<int>{-17, 151, 138, 142, 146, 150}));
+  EXPECT_EQ(tagsOf(m.boundary({{3, 129}}, false)), (std::vector<int>{127, 119, 121, 123, 125, 11}));
+  EXPECT_EQ(m.newTag(TagKind::Point, s), 114);
+  EXPECT_EQ(m.newTag(TagKind::Curve, s), 152);
+  EXPECT_EQ(m.newTag(TagKind::Volume, s), 152);
+}
