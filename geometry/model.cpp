@@ -149,6 +149,7 @@ void Model::addPoint(int tag, const Vec3& x, double lc) {
   } else {
     p.x = x;
   }
+  if (bboxValid_) bbox_.add(p.x);
   bumpMax(0, tag);
 }
 

@@ -143,7 +143,7 @@ class Model {
   std::vector<DimTag> boundary(const std::vector<DimTag>& ents, bool combined) const;
   std::vector<int> pointsOf(const std::vector<DimTag>& ents) const;  // sorted point tags
   BoundingBox boundingBox(const std::vector<DimTag>& ents) const;
-  BoundingBox boundingBox() const;  // of all points
+  BoundingBox boundingBox() const;  // of all points (cached)
   std::vector<int> entitiesInBox(const Vec3& min, const Vec3& max, int dim) const;
   double mass(int dim, int tag) const;          // length, area or volume
   Vec3 centerOfMass(int dim, int tag) const;
@@ -236,6 +236,10 @@ class Model {
   std::map<std::pair<int, int>, std::vector<DimTag>> embedded_;
   std::set<std::pair<int, int>> hidden_;
   std::map<int, PolarSphere> spheres_;
+  // Bounding box of all points, kept while points are only added.
+  mutable BoundingBox bbox_;
+  mutable bool bboxValid_ = false;
+  void pointsMoved() { bboxValid_ = false; }
   int currentSurface_ = 0;
   // The sphere all the points lie on (0 if none or mixed).
   int commonSphere(const std::vector<int>& points) const;

@@ -133,6 +133,7 @@ class ModelOps {
   // Applies the passes in order; then refreshes the arcs through moved points.
   void applyPasses(const std::vector<DimTag>& ents, const std::vector<AffineMap>& passes) {
     std::vector<int> pts = pointsToMove(ents);
+    m_.pointsMoved();
     for (const AffineMap& m : passes)
       for (int p : pts) {
         Point& pt = m_.points_.at(p);
@@ -330,6 +331,7 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
       for (auto& [k, list] : m_.embedded_)
         for (DimTag& e : list)
           if (e.dim == 0) mp(e.tag);
+      m_.pointsMoved();
       for (auto& [from, to] : r.points) {
         m_.points_.erase(from);
         touched.push_back(to);
@@ -437,6 +439,7 @@ int ModelOps::extrudePoint(int p, const ExtrudeTransform& t, const ExtrudeLayers
       const Vec3 a = t.axis.normalized(), x = m_.point(p).x;
       const double d = (x - t.point).dot(a);
       m_.points_.at(centre).x = t.point + d * a;
+      m_.pointsMoved();
       c.type = CurveType::Circle;
       c.ctrl = {p, centre, top};
     }
@@ -646,6 +649,7 @@ void Model::remove(const std::vector<DimTag>& ents, bool recursive) {
   };
   auto delPoint = [&](int p) {
     if (!points_.count(p) || pointUse[p] > 0) return;
+    pointsMoved();
     lower(0, p);
     points_.erase(p);
   };

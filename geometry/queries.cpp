@@ -121,9 +121,12 @@ std::vector<int> Model::pointsOf(const std::vector<DimTag>& ents) const {
 }
 
 BoundingBox Model::boundingBox() const {
-  BoundingBox b;
-  for (const auto& [t, p] : points_) b.add(p.x);
-  return b;
+  if (!bboxValid_) {
+    bbox_ = BoundingBox();
+    for (const auto& [t, p] : points_) bbox_.add(p.x);
+    bboxValid_ = true;
+  }
+  return bbox_;
 }
 
 BoundingBox Model::boundingBox(const std::vector<DimTag>& ents) const {
