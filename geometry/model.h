@@ -19,10 +19,18 @@
 //   newp newl/newc newll/newcl news      newTag(TagKind::..., settings)
 //     newsl newv newreg
 //   SetMaxTag / counters                 setMaxTag(dim, tag), maxTag(dim)
-//   Translate/Rotate/Dilate/Symmetry/Affine {..}{entities}
-//                                        transform(entities, Affine::..., settings, log)
-//   Duplicata{...}                       copy(entities) (then transform the copies)
-//   Extrude {...}{entities [Layers..]}   extrude(entities, ExtrudeTransform, layers, settings, log)
+//   Translate {v}{ents}                  translate(ents, v, settings)
+//   Rotate {{axis},{point},angle}{ents}  rotate(ents, axis, point, angle, settings)
+//   Dilate {{c},f | {fx,fy,fz}}{ents}    dilate(ents, c, {fx,fy,fz}, settings)
+//   Symmetry {a,b,c,d}{ents}             symmetry(ents, a, b, c, d, settings)
+//   Affine {m11..m34}{ents}              transform(ents, AffineMap, settings)
+//     (each runs Coherence afterwards when Geometry.AutoCoherence is set)
+//   T {..}{Duplicata{ents}}              copies = copy(ents, settings); then T on copies;
+//                                        the script's result is `copies`
+//   Extrude {v}{ents}                    extrude(ents, {Translate, v}, layers, settings, log)
+//   Extrude {{axis},{point},angle}{..}   extrude(ents, {Rotate, ...}, ...)
+//   Extrude {v,{axis},{point},angle}{..} extrude(ents, {TranslateRotate, ...}, ...)
+//     with Layers/Recombine/QuadTriNoNewVerts: pass an ExtrudeLayers (else nullptr)
 //   Coherence;                           coherence(settings)
 //   Delete{...}; Recursive Delete{...}   remove(entities, recursive)
 //   Delete;                              clear()
@@ -32,12 +40,13 @@
 //   BoundingBox{...}                     boundingBox(entities)
 //   Point/Curve/... In BoundingBox{..}   entitiesInBox(min, max, dim)
 //   Mass / CenterOfMass                  mass(dim, tag), centerOfMass(dim, tag)
+//   Characteristic Length / MeshSize     setMeshSize(points, lc)
 //   Point{:}, Curve{:}, ...              tags(dim)
 //   Physical X(t|"name"[,t]) =/+=/-= {}  physicalTagForName(), setPhysical(dim, tag, ents, op)
 //   Delete Physicals;                    removePhysicals()
 //   Transfinite / Recombine / Periodic / MeshAlgorithm / MeshSizeFromBoundary /
-//   Smoother / Compound / ReverseMesh / In Surface|Volume / Hide / Show / Characteristic
-//   Length / names                       the attribute setters below (mesh module reads them)
+//   Smoother / Compound / ReverseMesh / In Surface|Volume / Delete Embedded / Hide /
+//   Show / entity names                  the attribute setters below (mesh module reads them)
 //   Intersect Curve{..} Surface{s}       intersectCurvesWithSurface(curves, s)
 //   Split Curve{c} Point{..}             splitCurve(c, points, settings)
 //
