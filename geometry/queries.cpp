@@ -232,6 +232,9 @@ static void integrals(const Model& m, int dim, int tag, double& mass, Vec3& firs
     });
   }
   mass /= 3.;
+  // Gmsh's orientations are consistent but not always outward (they follow the
+  // extrusion direction): a negative result is the inward-oriented closed surface.
+  if (mass < 0) mass = -mass, first = -first;
 }
 
 double Model::mass(int dim, int tag) const {

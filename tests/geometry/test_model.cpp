@@ -100,6 +100,9 @@ TEST_F(Fixture, ExtrudeSurfaceTranslation) {
   // msh $Entities: curve 17 of the lateral surface 17 is 2 16 -7 -12
   EXPECT_EQ(m.surface(17).curves, (std::vector<int>{2, 16, -7, -12}));
   EXPECT_EQ(m.point(10).x, Vec3(1, 1, 1));
+  EXPECT_NEAR(m.mass(3, 1), 1., 1e-12);
+  EXPECT_NEAR((m.centerOfMass(3, 1) - Vec3(0.5, 0.5, 0.5)).norm(), 0., 1e-12);
+  EXPECT_NEAR(m.mass(1, 11), 1., 1e-12);
   // Extruding an edge of the bottom again only finds the existing top edge.
   auto again = m.extrude({{1, 1}}, t, nullptr, s, log);
   EXPECT_EQ(tagsOf(again), (std::vector<int>{6}));
@@ -527,4 +530,36 @@ TEST_F(Fixture, TutorialT2) {
   EXPECT_EQ(m.newTag(TagKind::Point, s), 114);
   EXPECT_EQ(m.newTag(TagKind::Curve, s), 152);
   EXPECT_EQ(m.newTag(TagKind::Volume, s), 152);
+}
+
+// ax.geo: the unit square in the xz plane, edge 4 on the z axis, revolved by Pi/2:
+// Extrude {{0,0,1},{0,0,0},Pi/2} {Surface{1};} = 21 1 12 16 19 (edge 4 makes no
+// surface); Boundary{Surface{12};} = 1 11 -6 (3-sided); Boundary{Surface{19};} =
+// -8 -15 3; points 1 2 3 4 6 10; curves 1 2 3 4 6 7 8 11 15; newp=11 newl=22.
+TEST_F(Fixture, RevolutionTouchingTheAxis) {
+  m.addPoint(1, {0, 0, 0}, 0.1);
+  m.addPoint(2, {1, 0, 0}, 0.1);
+  m.addPoint(3, {1, 0, 1}, 0.1);
+  m.addPoint(4, {0, 0, 1}, 0.1);
+  for (int i = 0; i < 4; i++) m.addCurve(1 + i, CurveType::Line, {1 + i, 1 + (i + 1) % 4});
+  m.addCurveLoop(1, {1, 2, 3, 4});
+  m.addPlaneSurface(1, {1});
+  ExtrudeTransform rot;
+  rot.kind = ExtrudeKind::Rotate;
+  rot.angle = M_PI / 2;
+  auto out = m.extrude({{2, 1}}, rot, nullptr, s, log);
+  EXPECT_EQ(tagsOf(out), (std::vector<int>{21, 1, 12, 16, 19}));
+  EXPECT_EQ(tagsOf(m.boundary({{3, 1}}, false)), (std::vector<int>{-1, 21, 12, 16, 19}));
+  EXPECT_EQ(tagsOf(m.boundary({{2, 12}}, false)), (std::vector<int>{1, 11, -6}));
+  EXPECT_EQ(tagsOf(m.boundary({{2, 19}}, false)), (std::vector<int>{-8, -15, 3}));
+  EXPECT_EQ(m.surface(12).type, SurfaceType::Triangle);
+  EXPECT_EQ(m.tags(0), (std::vector<int>{1, 2, 3, 4, 6, 10}));
+  EXPECT_EQ(m.tags(1), (std::vector<int>{1, 2, 3, 4, 6, 7, 8, 11, 15}));
+  EXPECT_EQ(m.newTag(TagKind::Point, s), 11);
+  EXPECT_EQ(m.newTag(TagKind::Curve, s), 22);
+  // The 3-sided lateral surface is the exact quarter disc swept by edge 1.
+  SurfaceGeom g = m.surfaceGeom(12);
+  EXPECT_NEAR((g.point(0.5, 0.5) - Vec3(0.5 * std::cos(M_PI / 4), 0.5 * std::sin(M_PI / 4), 0)).norm(),
+              0, 1e-14);
+  EXPECT_NEAR(m.mass(3, 1), M_PI / 4, 1e-6);  // quarter of a unit cylinder
 }
