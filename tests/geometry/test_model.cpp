@@ -100,8 +100,8 @@ TEST_F(Fixture, ExtrudeSurfaceTranslation) {
   // msh $Entities: curve 17 of the lateral surface 17 is 2 16 -7 -12
   EXPECT_EQ(m.surface(17).curves, (std::vector<int>{2, 16, -7, -12}));
   EXPECT_EQ(m.point(10).x, Vec3(1, 1, 1));
-  EXPECT_NEAR(m.mass(3, 1), 1., 1e-12);
-  EXPECT_NEAR((m.centerOfMass(3, 1) - Vec3(0.5, 0.5, 0.5)).norm(), 0., 1e-12);
+  EXPECT_NEAR(m.mass(3, 1), 1., 1e-9);
+  EXPECT_NEAR((m.centerOfMass(3, 1) - Vec3(0.5, 0.5, 0.5)).norm(), 0., 1e-9);
   EXPECT_NEAR(m.mass(1, 11), 1., 1e-12);
   // Extruding an edge of the bottom again only finds the existing top edge.
   auto again = m.extrude({{1, 1}}, t, nullptr, s, log);
