@@ -4,7 +4,6 @@
 // mesh module reads to extrude meshes. Entities refer to each other by signed tags.
 #pragma once
 #include <Eigen/Dense>
-
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,12 +37,12 @@ struct ExtrudeTransform {
 
 // The mesh part of an extrusion (`Layers`, `Recombine`, `QuadTriNoNewVerts`, ...).
 struct ExtrudeLayers {
-  bool enabled = false;            // a Layers{} clause was given
-  std::vector<int> numElements;    // elements per layer
-  std::vector<double> heights;     // cumulated normalised heights, last is 1
+  bool enabled = false;          // a Layers{} clause was given
+  std::vector<int> numElements;  // elements per layer
+  std::vector<double> heights;   // cumulated normalised heights, last is 1
   bool recombine = false;
-  int quadToTri = 0;               // 0 none, else Gmsh's QuadTri mode number
-  bool scaleLast = false;          // ScaleLastLayer
+  int quadToTri = 0;       // 0 none, else Gmsh's QuadTri mode number
+  bool scaleLast = false;  // ScaleLastLayer
 };
 
 // What an extrusion made: for an extruded entity (a lateral curve/surface or the
@@ -66,8 +65,8 @@ struct TransfiniteCurve {
 struct Point {
   int tag = 0;
   Vec3 x = Vec3::Zero();
-  double lc = 0.;  // mesh size at the point (the 4th coordinate), 0 if none
-  int onSurface = 0;                             // tag of the PolarSphere it lies on, 0 if none
+  double lc = 0.;     // mesh size at the point (the 4th coordinate), 0 if none
+  int onSurface = 0;  // tag of the PolarSphere it lies on, 0 if none
   Eigen::Vector2d param = Eigen::Vector2d::Zero();  // its (u, v) there
 };
 
@@ -95,8 +94,8 @@ struct ArcData {
 struct Curve {
   int tag = 0;
   CurveType type = CurveType::Line;
-  std::vector<int> ctrl;  // control point tags, as given
-  int beg = 0, end = 0;   // end point tags
+  std::vector<int> ctrl;             // control point tags, as given
+  int beg = 0, end = 0;              // end point tags
   Vec3 planeNormal = Vec3::UnitZ();  // for arcs whose points are colinear
   ArcData arc;                       // valid for Circle/Ellipse
   std::optional<ExtrusionInfo> extrude;
@@ -122,8 +121,8 @@ struct TransfiniteSurface {
 struct Surface {
   int tag = 0;
   SurfaceType type = SurfaceType::Plane;
-  std::vector<int> curves;   // signed boundary curve tags ("generatrices"), outer loop then holes
-  int inSphereCenter = 0;    // point tag of `In Sphere{}`, 0 if none
+  std::vector<int> curves;  // signed boundary curve tags ("generatrices"), outer loop then holes
+  int inSphereCenter = 0;   // point tag of `In Sphere{}`, 0 if none
   std::optional<ExtrusionInfo> extrude;
   std::optional<TransfiniteSurface> transfinite;
   bool recombine = false;
@@ -155,7 +154,7 @@ struct PhysicalGroup {
 struct PeriodicLink {
   int dim = 1;
   int slave = 0;
-  int master = 0;  // signed: the sign gives the relative orientation
+  int master = 0;              // signed: the sign gives the relative orientation
   std::vector<double> affine;  // 16 numbers, row-major 4x4, empty if none given
 };
 

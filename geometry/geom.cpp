@@ -90,12 +90,14 @@ const Basis kLinear = {{0, 0, 0, 0}, {0, 0, 0, 0}, {-1, 1, 0, 0}, {1, 0, 0, 0}};
 const Basis kQuadratic = {{0, 0, 0, 0}, {1, -2, 1, 0}, {-2, 2, 0, 0}, {1, 0, 0, 0}};
 const Basis kCubic = {{-1, 3, -3, 1}, {3, -6, 3, 0}, {-3, 3, 0, 0}, {1, 0, 0, 0}};
 const Basis kFirst5 = {{-1, 7. / 4, -1, 1. / 4}, {3, -4.5, 1.5, 0}, {-3, 3, 0, 0}, {1, 0, 0, 0}};
-const Basis kFirst6 = {{-1, 7. / 4, -11. / 12, 2. / 12}, {3, -4.5, 1.5, 0}, {-3, 3, 0, 0}, {1, 0, 0, 0}};
+const Basis kFirst6 = {
+    {-1, 7. / 4, -11. / 12, 2. / 12}, {3, -4.5, 1.5, 0}, {-3, 3, 0, 0}, {1, 0, 0, 0}};
 const Basis kSecond6 = {{-1. / 4, 7. / 12, -7. / 12, 1. / 4},
                         {3. / 4, -5. / 4, 1. / 2, 0},
                         {-3. / 4, 1. / 4, 1. / 2, 0},
                         {1. / 4, 7. / 12, 1. / 6, 0}};
-const Basis kFirstN = {{-1, 7. / 4, -11. / 12, 1. / 6}, {3, -4.5, 1.5, 0}, {-3, 3, 0, 0}, {1, 0, 0, 0}};
+const Basis kFirstN = {
+    {-1, 7. / 4, -11. / 12, 1. / 6}, {3, -4.5, 1.5, 0}, {-3, 3, 0, 0}, {1, 0, 0, 0}};
 const Basis kSecond7 = {{-1. / 4, 7. / 12, -1. / 2, 1. / 6},
                         {3. / 4, -5. / 4, 1. / 2, 0},
                         {-3. / 4, 1. / 4, 1. / 2, 0},
@@ -132,9 +134,12 @@ Vec3 CurveGeom::evalBSpline(double u, int order) const {
     }
   }
   double T[4];
-  if (order == 0) T[0] = t * t * t, T[1] = t * t, T[2] = t, T[3] = 1;
-  else if (order == 1) T[0] = 3 * t * t, T[1] = 2 * t, T[2] = 1, T[3] = 0;
-  else T[0] = 6 * t, T[1] = 2, T[2] = 0, T[3] = 0;
+  if (order == 0)
+    T[0] = t * t * t, T[1] = t * t, T[2] = t, T[3] = 1;
+  else if (order == 1)
+    T[0] = 3 * t * t, T[1] = 2 * t, T[2] = 1, T[3] = 0;
+  else
+    T[0] = 6 * t, T[1] = 2, T[2] = 0, T[3] = 0;
   Vec3 r = Vec3::Zero();
   for (int j = 0; j < 4; j++) {
     double w = 0;
@@ -163,9 +168,12 @@ Vec3 CurveGeom::evalBezier(double u, int order) const {
 Vec3 CurveGeom::eval(double u, int order) const {
   switch (type) {
     case CurveType::Line:
-    case CurveType::Spline: return evalPiecewise(u, order);
-    case CurveType::BSpline: return evalBSpline(u, order);
-    case CurveType::Bezier: return evalBezier(u, order);
+    case CurveType::Spline:
+      return evalPiecewise(u, order);
+    case CurveType::BSpline:
+      return evalBSpline(u, order);
+    case CurveType::Bezier:
+      return evalBezier(u, order);
     case CurveType::Circle:
     case CurveType::Ellipse: {
       const double w = arc.t2 - arc.t1;
@@ -286,19 +294,27 @@ Vec3 SurfaceGeom::ruledPoint(double u, double v) const {
 Vec3 SurfaceGeom::extrudedPoint(double u, double v) const {
   const CurveGeom& c = curves[sourceIndex];
   switch (sourceIndex) {
-    case 0: return transform.apply(c.point(u), v);
-    case 1: return transform.apply(c.point(v), 1. - u);
-    case 2: return transform.apply(c.point(1. - u), 1. - v);
-    default: return transform.apply(c.point(1. - v), u);
+    case 0:
+      return transform.apply(c.point(u), v);
+    case 1:
+      return transform.apply(c.point(v), 1. - u);
+    case 2:
+      return transform.apply(c.point(1. - u), 1. - v);
+    default:
+      return transform.apply(c.point(1. - v), u);
   }
 }
 
 Vec3 SurfaceGeom::point(double u, double v) const {
   switch (kind) {
-    case Kind::Plane: return origin + u * axisU + v * axisV;
-    case Kind::OnSphere: return polarSphere.point(u, v);
-    case Kind::Extruded: return extrudedPoint(u, v);
-    default: return ruledPoint(u, v);
+    case Kind::Plane:
+      return origin + u * axisU + v * axisV;
+    case Kind::OnSphere:
+      return polarSphere.point(u, v);
+    case Kind::Extruded:
+      return extrudedPoint(u, v);
+    default:
+      return ruledPoint(u, v);
   }
 }
 

@@ -15,9 +15,9 @@ namespace geovm::geo {
 class CurveGeom {
  public:
   CurveType type = CurveType::Line;
-  std::vector<Vec3> cp;    // control points in curve order (of the positive curve)
-  bool periodic = false;   // first and last control point are the same point
-  bool reversed = false;   // evaluates the curve backwards (negative tag)
+  std::vector<Vec3> cp;   // control points in curve order (of the positive curve)
+  bool periodic = false;  // first and last control point are the same point
+  bool reversed = false;  // evaluates the curve backwards (negative tag)
   ArcData arc;
   // A curve whose points all lie on a PolarSphere is interpolated in the sphere's
   // (u, v) (cp then holds (u, v, 0)) and mapped onto it.
@@ -45,7 +45,8 @@ class SurfaceGeom {
   enum class Kind { Plane, Ruled, Triangle, Extruded, OnSphere };
   Kind kind = Kind::Plane;
   // Plane: point = origin + u * axisU + v * axisV.
-  Vec3 origin = Vec3::Zero(), axisU = Vec3::UnitX(), axisV = Vec3::UnitY(), normalVec = Vec3::UnitZ();
+  Vec3 origin = Vec3::Zero(), axisU = Vec3::UnitX(), axisV = Vec3::UnitY(),
+       normalVec = Vec3::UnitZ();
   double u0 = 0., u1 = 1., v0 = 0., v1 = 1.;  // parameter range
   // Ruled/Triangle: the (oriented) boundary curves; `sphere` set when the patch is
   // projected onto a sphere of centre `center` (circle arcs with a common centre).

@@ -17,16 +17,10 @@ namespace {
 
 [[noreturn]] void fail(const std::string& msg) { throw ScriptError(msg); }
 
+// The word naming a curve of this type in messages ("Unknown point 7 in line 3").
 const char* curveWord(CurveType t) {
-  switch (t) {
-    case CurveType::Line: return "line";
-    case CurveType::Circle: return "circle";
-    case CurveType::Ellipse: return "ellipse";
-    case CurveType::Spline: return "spline";
-    case CurveType::BSpline: return "bspline";
-    case CurveType::Bezier: return "bezier curve";
-  }
-  return "curve";
+  static const char* words[] = {"line", "circle", "ellipse", "spline", "bspline", "bezier curve"};
+  return words[static_cast<int>(t)];
 }
 
 int sign(int x) { return x < 0 ? -1 : 1; }
@@ -62,7 +56,9 @@ Curve& Model::curveRef(int tag) { return const_cast<Curve&>(curve(tag)); }
 const CurveLoop& Model::curveLoop(int tag) const {
   return findOrFail(curveLoops_, std::abs(tag), "curve loop");
 }
-const Surface& Model::surface(int tag) const { return findOrFail(surfaces_, std::abs(tag), "surface"); }
+const Surface& Model::surface(int tag) const {
+  return findOrFail(surfaces_, std::abs(tag), "surface");
+}
 Surface& Model::surfaceRef(int tag) { return const_cast<Surface&>(surface(tag)); }
 const SurfaceLoop& Model::surfaceLoop(int tag) const {
   return findOrFail(surfaceLoops_, std::abs(tag), "surface loop");
@@ -72,12 +68,18 @@ Volume& Model::volumeRef(int tag) { return const_cast<Volume&>(volume(tag)); }
 
 bool Model::exists(int dim, int tag) const {
   switch (dim) {
-    case 0: return points_.count(tag) > 0;
-    case 1: return curves_.count(std::abs(tag)) > 0;
-    case 2: return surfaces_.count(std::abs(tag)) > 0;
-    case 3: return volumes_.count(std::abs(tag)) > 0;
-    case -1: return curveLoops_.count(std::abs(tag)) > 0;
-    case -2: return surfaceLoops_.count(std::abs(tag)) > 0;
+    case 0:
+      return points_.count(tag) > 0;
+    case 1:
+      return curves_.count(std::abs(tag)) > 0;
+    case 2:
+      return surfaces_.count(std::abs(tag)) > 0;
+    case 3:
+      return volumes_.count(std::abs(tag)) > 0;
+    case -1:
+      return curveLoops_.count(std::abs(tag)) > 0;
+    case -2:
+      return surfaceLoops_.count(std::abs(tag)) > 0;
   }
   return false;
 }
@@ -89,12 +91,24 @@ std::vector<int> Model::tags(int dim) const {
     for (const auto& [t, e] : m) out.push_back(t);
   };
   switch (dim) {
-    case 0: collect(points_); break;
-    case 1: collect(curves_); break;
-    case 2: collect(surfaces_); break;
-    case 3: collect(volumes_); break;
-    case -1: collect(curveLoops_); break;
-    case -2: collect(surfaceLoops_); break;
+    case 0:
+      collect(points_);
+      break;
+    case 1:
+      collect(curves_);
+      break;
+    case 2:
+      collect(surfaces_);
+      break;
+    case 3:
+      collect(volumes_);
+      break;
+    case -1:
+      collect(curveLoops_);
+      break;
+    case -2:
+      collect(surfaceLoops_);
+      break;
   }
   return out;
 }
@@ -121,14 +135,22 @@ int Model::newTag(TagKind kind, const GeoSettings& s) const {
     return std::max(t, maxPhysical_ + 1);
   };
   switch (kind) {
-    case TagKind::Point: return maxTag(0) + 1;
-    case TagKind::Curve: return s.oldNewReg ? region() : maxTag(1) + 1;
-    case TagKind::CurveLoop: return s.oldNewReg ? region() : maxTag(-1) + 1;
-    case TagKind::Surface: return s.oldNewReg ? region() : maxTag(2) + 1;
-    case TagKind::SurfaceLoop: return s.oldNewReg ? region() : maxTag(-2) + 1;
-    case TagKind::Volume: return s.oldNewReg ? region() : maxTag(3) + 1;
-    case TagKind::Region: return region();
-    case TagKind::Physical: return s.oldNewReg ? region() : maxPhysical_ + 1;
+    case TagKind::Point:
+      return maxTag(0) + 1;
+    case TagKind::Curve:
+      return s.oldNewReg ? region() : maxTag(1) + 1;
+    case TagKind::CurveLoop:
+      return s.oldNewReg ? region() : maxTag(-1) + 1;
+    case TagKind::Surface:
+      return s.oldNewReg ? region() : maxTag(2) + 1;
+    case TagKind::SurfaceLoop:
+      return s.oldNewReg ? region() : maxTag(-2) + 1;
+    case TagKind::Volume:
+      return s.oldNewReg ? region() : maxTag(3) + 1;
+    case TagKind::Region:
+      return region();
+    case TagKind::Physical:
+      return s.oldNewReg ? region() : maxPhysical_ + 1;
   }
   return 0;
 }
@@ -164,8 +186,10 @@ int Model::commonSphere(const std::vector<int>& pts) const {
   int s = -1;
   for (int p : pts) {
     const int on = point(p).onSurface;
-    if (s < 0) s = on;
-    else if (s != on) return 0;
+    if (s < 0)
+      s = on;
+    else if (s != on)
+      return 0;
   }
   return s < 0 ? 0 : s;
 }
@@ -197,7 +221,8 @@ void Model::finishCurve(Curve& c, bool check, bool expert) {
   rows.row(2) = n;
   const Vec3 v0 = rows * d0, v2 = rows * d2, v3 = rows * d3;
   const double R = std::hypot(v0.x(), v0.y()), R2 = std::hypot(v2.x(), v2.y());
-  if (check && (!R || !R2)) fail(fmt::format("Zero radius in circle or ellipse with tag {}", c.tag));
+  if (check && (!R || !R2))
+    fail(fmt::format("Zero radius in circle or ellipse with tag {}", c.tag));
   if (check && !hasMajor && std::abs((R - R2) / (R + R2)) > 0.1)
     fail(fmt::format("Control points of circle with tag {} are not cocircular: R1={:g}, R2={:g}",
                      c.tag, R, R2));
@@ -259,8 +284,8 @@ void Model::addEllipseArc(int tag, int start, int center, int major, int end, co
                           const GeoSettings& s) {
   const bool circle = major < 0;
   const CurveType type = circle ? CurveType::Circle : CurveType::Ellipse;
-  std::vector<int> pts = circle ? std::vector<int>{start, center, end}
-                                : std::vector<int>{start, center, major, end};
+  std::vector<int> pts =
+      circle ? std::vector<int>{start, center, end} : std::vector<int>{start, center, major, end};
   checkNewCurve(*this, tag, type, pts);
   Curve c;
   c.tag = tag;
@@ -395,8 +420,7 @@ void Model::addSurfaceFilling(int tag, const std::vector<int>& loops, int sphere
   if (surfaces_.count(tag)) fail(fmt::format("GEO surface with tag {} already exists", tag));
   if (loops.empty()) fail(fmt::format("Surface {} needs a curve loop", tag));
   const std::size_t n = curveLoop(loops[0]).curves.size();
-  if (n != 3 && n != 4)
-    fail(fmt::format("Surface {} has {} curves: filling needs 3 or 4", tag, n));
+  if (n != 3 && n != 4) fail(fmt::format("Surface {} has {} curves: filling needs 3 or 4", tag, n));
   if (sphereCenter && !points_.count(sphereCenter))
     fail(fmt::format("Unknown sphere center point {} in surface {}", sphereCenter, tag));
   Surface s;
@@ -489,17 +513,23 @@ void Model::computePlane(const Surface& s, SurfaceGeom& g) const {
   }
   if (res.norm() == 0.) res = Vec3::UnitZ();
   Vec3 ex = Vec3::Zero();
-  if (res[0] == 0.) ex[0] = 1.;
-  else if (res[1] == 0.) ex[1] = 1.;
-  else ex[2] = 1.;
+  if (res[0] == 0.)
+    ex[0] = 1.;
+  else if (res[1] == 0.)
+    ex[1] = 1.;
+  else
+    ex[2] = 1.;
   Vec3 t1 = res.cross(ex).normalized();
   Vec3 t2 = t1.cross(res).normalized();
   const double d = res.dot(p0);
   Vec3 o = Vec3::Zero();
   const Vec3 a = res.cwiseAbs();
-  if (a[0] >= a[1] && a[0] >= a[2]) o[0] = d / res[0];
-  else if (a[1] >= a[0] && a[1] >= a[2]) o[1] = d / res[1];
-  else o[2] = d / res[2];
+  if (a[0] >= a[1] && a[0] >= a[2])
+    o[0] = d / res[0];
+  else if (a[1] >= a[0] && a[1] >= a[2])
+    o[1] = d / res[1];
+  else
+    o[2] = d / res[2];
   g.origin = o;
   g.axisU = t1;
   g.axisV = t2;
@@ -562,9 +592,12 @@ SurfaceGeom Model::surfaceGeom(int tag) const {
     int centre = 0;
     for (std::size_t i = 0; i < n && sphere; i++) {
       const Curve& c = curve(s.curves[i]);
-      if (c.type != CurveType::Circle) sphere = false;
-      else if (i == 0) centre = c.ctrl[1];
-      else if (c.ctrl[1] != centre) sphere = false;
+      if (c.type != CurveType::Circle)
+        sphere = false;
+      else if (i == 0)
+        centre = c.ctrl[1];
+      else if (c.ctrl[1] != centre)
+        sphere = false;
     }
     if (sphere) {
       bool plane = true;
@@ -592,8 +625,7 @@ void Model::setPhysical(int dim, int tag, const std::vector<int>& ents, Physical
   auto key = std::make_pair(dim, tag);
   auto it = physicals_.find(key);
   if (op == PhysicalOp::Set) {
-    if (it != physicals_.end())
-      fail(fmt::format("Physical {} {} already exists", words[dim], tag));
+    if (it != physicals_.end()) fail(fmt::format("Physical {} {} already exists", words[dim], tag));
     PhysicalGroup& g = physicals_[key];
     g.dim = dim, g.tag = tag;
     if (name.size()) g.name = name;
@@ -624,8 +656,10 @@ std::vector<int> Model::setMeshSize(const std::vector<int>& pts, double lc) {
   std::vector<int> missing;
   for (int p : pts) {
     auto it = points_.find(p);
-    if (it == points_.end()) missing.push_back(p);
-    else it->second.lc = lc;
+    if (it == points_.end())
+      missing.push_back(p);
+    else
+      it->second.lc = lc;
   }
   return missing;
 }
@@ -672,9 +706,12 @@ void Model::setMeshSizeFromBoundary(int tag, int v) { surfaceRef(tag).meshSizeFr
 void Model::setSmoothing(int tag, int n) { surfaceRef(tag).smoothing = n; }
 
 void Model::setReverseMesh(int dim, int tag, bool on) {
-  if (dim == 1) curveRef(tag).reverseMesh = on;
-  else if (dim == 2) surfaceRef(tag).reverseMesh = on;
-  else fail("ReverseMesh applies to curves and surfaces");
+  if (dim == 1)
+    curveRef(tag).reverseMesh = on;
+  else if (dim == 2)
+    surfaceRef(tag).reverseMesh = on;
+  else
+    fail("ReverseMesh applies to curves and surfaces");
 }
 
 void Model::addPeriodic(int dim, const std::vector<int>& slaves, const std::vector<int>& masters,
@@ -690,12 +727,16 @@ void Model::addPeriodic(int dim, const std::vector<int>& slaves, const std::vect
 }
 
 void Model::embed(int dim, const std::vector<int>& tags, int hostDim, int host) {
-  if (!exists(hostDim, host)) fail(fmt::format("Unknown {} {}", hostDim == 2 ? "surface" : "volume", host));
+  if (!exists(hostDim, host))
+    fail(fmt::format("Unknown {} {}", hostDim == 2 ? "surface" : "volume", host));
   if (dim >= hostDim) fail("An embedded entity must have a lower dimension than its host");
   auto& list = embedded_[{hostDim, host}];
   for (int t : tags) {
     if (!exists(dim, t))
-      fail(fmt::format("Unknown {} {} embedded in {} {}", dim == 0 ? "point" : dim == 1 ? "curve" : "surface",
+      fail(fmt::format("Unknown {} {} embedded in {} {}",
+                       dim == 0   ? "point"
+                       : dim == 1 ? "curve"
+                                  : "surface",
                        t, hostDim == 2 ? "surface" : "volume", host));
     if (std::find(list.begin(), list.end(), DimTag{dim, t}) == list.end()) list.push_back({dim, t});
   }
@@ -708,8 +749,10 @@ void Model::removeEmbedded(const std::vector<DimTag>& hosts) {
 
 void Model::setVisibility(const std::vector<DimTag>& ents, bool visible) {
   for (const DimTag& e : ents) {
-    if (visible) hidden_.erase({e.dim, std::abs(e.tag)});
-    else hidden_.insert({e.dim, std::abs(e.tag)});
+    if (visible)
+      hidden_.erase({e.dim, std::abs(e.tag)});
+    else
+      hidden_.insert({e.dim, std::abs(e.tag)});
   }
 }
 

@@ -154,7 +154,7 @@ class Model {
   BoundingBox boundingBox(const std::vector<DimTag>& ents) const;
   BoundingBox boundingBox() const;  // of all points (cached)
   std::vector<int> entitiesInBox(const Vec3& min, const Vec3& max, int dim) const;
-  double mass(int dim, int tag) const;          // length, area or volume
+  double mass(int dim, int tag) const;  // length, area or volume
   Vec3 centerOfMass(int dim, int tag) const;
 
   const Point& point(int tag) const;

@@ -27,15 +27,20 @@ std::vector<int> reversedCtrl(const Curve& c) {
 // ---------------------------------------------------------------------------------
 // Affine maps (3x4, row-major: x' = M [x y z 1]^T)
 
-AffineMap Affine::translation(const Vec3& t) { return {1, 0, 0, t[0], 0, 1, 0, t[1], 0, 0, 1, t[2]}; }
+AffineMap Affine::translation(const Vec3& t) {
+  return {1, 0, 0, t[0], 0, 1, 0, t[1], 0, 0, 1, t[2]};
+}
 
 AffineMap Affine::rotation(const Vec3& axis, double alpha) {
   // Orthonormal frame (axis, t1, t2) from a coordinate axis by Gram-Schmidt; the
   // matrix is P^T R P with R the rotation about the first frame axis.
   Vec3 a = axis, t1, t2;
-  if (a[0] != 0.) t1 = {0, 1, 0}, t2 = {0, 0, 1};
-  else if (a[1] != 0.) t1 = {1, 0, 0}, t2 = {0, 0, 1};
-  else t1 = {1, 0, 0}, t2 = {0, 1, 0};
+  if (a[0] != 0.)
+    t1 = {0, 1, 0}, t2 = {0, 0, 1};
+  else if (a[1] != 0.)
+    t1 = {1, 0, 0}, t2 = {0, 0, 1};
+  else
+    t1 = {1, 0, 0}, t2 = {0, 1, 0};
   a /= a.norm();
   t1 = t2.cross(a);
   t1 /= t1.norm();
@@ -59,16 +64,16 @@ AffineMap Affine::rotation(const Vec3& axis, double alpha) {
 }
 
 AffineMap Affine::dilation(const Vec3& c, const Vec3& f) {
-  return {f[0], 0, 0, c[0] * (1 - f[0]), 0, f[1], 0, c[1] * (1 - f[1]), 0, 0, f[2], c[2] * (1 - f[2])};
+  return {f[0], 0, 0,    c[0] * (1 - f[0]), 0, f[1], 0, c[1] * (1 - f[1]),
+          0,    0, f[2], c[2] * (1 - f[2])};
 }
 
 AffineMap Affine::symmetry(double a, double b, double c, double d) {
   double p = a * a + b * b + c * c;
   if (!p) p = 1e-12;
   const double F = -2.0 / p;
-  return {1. + a * a * F, a * b * F,      a * c * F,      a * d * F,
-          a * b * F,      1. + b * b * F, b * c * F,      b * d * F,
-          a * c * F,      b * c * F,      1. + c * c * F, c * d * F};
+  return {1. + a * a * F, a * b * F, a * c * F, a * d * F, a * b * F,      1. + b * b * F,
+          b * c * F,      b * d * F, a * c * F, b * c * F, 1. + c * c * F, c * d * F};
 }
 
 Vec3 Affine::apply(const AffineMap& m, const Vec3& x) {
@@ -89,7 +94,8 @@ static std::vector<AffineMap> extrusionSteps(const ExtrudeTransform& t, double f
   if (t.kind == ExtrudeKind::Translate) return {Affine::translation(t.translation * frac)};
   std::vector<AffineMap> s{Affine::translation(-t.point), Affine::rotation(t.axis, t.angle * frac),
                            Affine::translation(t.point)};
-  if (t.kind == ExtrudeKind::TranslateRotate) s.push_back(Affine::translation(t.translation * frac));
+  if (t.kind == ExtrudeKind::TranslateRotate)
+    s.push_back(Affine::translation(t.translation * frac));
   return s;
 }
 
@@ -118,13 +124,20 @@ class ModelOps {
     };
     for (const DimTag& e : ents) {
       switch (e.dim) {
-        case 0: m_.point(e.tag), add(e.tag); break;
-        case 1: curve(e.tag); break;
-        case 2: surface(e.tag); break;
+        case 0:
+          m_.point(e.tag), add(e.tag);
+          break;
+        case 1:
+          curve(e.tag);
+          break;
+        case 2:
+          surface(e.tag);
+          break;
         case 3:
           for (int s : m_.volume(e.tag).surfaces) surface(s);
           break;
-        default: fail(fmt::format("Cannot transform an entity of dimension {}", e.dim));
+        default:
+          fail(fmt::format("Cannot transform an entity of dimension {}", e.dim));
       }
     }
     return out;
@@ -303,8 +316,10 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
                 break;
               }
           }
-      if (found) r.points[t] = found;
-      else grid[k].push_back(t);
+      if (found)
+        r.points[t] = found;
+      else
+        grid[k].push_back(t);
     }
     if (!r.points.empty()) {
       auto mp = [&](int& p) {
@@ -389,8 +404,10 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
       for (int c : sf.curves) k.push_back(std::abs(c));
       std::sort(k.begin(), k.end());
       auto it = seen.find(k);
-      if (it != seen.end()) r.surfaces[t] = it->second;
-      else seen.emplace(k, t);
+      if (it != seen.end())
+        r.surfaces[t] = it->second;
+      else
+        seen.emplace(k, t);
     }
     if (!r.surfaces.empty()) {
       auto ms = [&](int& x) {
@@ -492,9 +509,12 @@ int ModelOps::extrudeCurve(int c, const ExtrudeTransform& t, const ExtrudeLayers
   sf.tag = m_.newTag(TagKind::Surface, s);
   sf.type = (cb && ce) ? SurfaceType::Ruled : SurfaceType::Triangle;
   sf.extrude = info(ExtrusionInfo::Extruded, t, c, layers);
-  if (!cb) sf.curves = {c, ce, -top};
-  else if (!ce) sf.curves = {-top, -cb, c};
-  else sf.curves = {c, ce, -top, -cb};
+  if (!cb)
+    sf.curves = {c, ce, -top};
+  else if (!ce)
+    sf.curves = {-top, -cb, c};
+  else
+    sf.curves = {c, ce, -top, -cb};
   m_.bumpMax(2, sf.tag);
   const int bodyTag = sf.tag;
   m_.surfaces_[bodyTag] = std::move(sf);
@@ -566,7 +586,8 @@ void Model::translate(const std::vector<DimTag>& ents, const Vec3& t, const GeoS
 void Model::rotate(const std::vector<DimTag>& ents, const Vec3& axis, const Vec3& p, double angle,
                    const GeoSettings& s) {
   ModelOps ops(*this);
-  ops.applyPasses(ents, {Affine::translation(-p), Affine::rotation(axis, angle), Affine::translation(p)});
+  ops.applyPasses(ents,
+                  {Affine::translation(-p), Affine::rotation(axis, angle), Affine::translation(p)});
   if (s.autoCoherence) ops.coherence(s);
 }
 
@@ -586,10 +607,18 @@ std::vector<DimTag> Model::copy(const std::vector<DimTag>& ents, const GeoSettin
   std::vector<DimTag> out;
   for (const DimTag& e : ents) {
     switch (e.dim) {
-      case 0: out.push_back({0, ops.dupPoint(e.tag, s)}); break;
-      case 1: out.push_back({1, ops.dupCurve(e.tag, s)}); break;
-      case 2: out.push_back({2, ops.dupSurface(std::abs(e.tag), s)}); break;
-      case 3: out.push_back({3, ops.dupVolume(std::abs(e.tag), s)}); break;
+      case 0:
+        out.push_back({0, ops.dupPoint(e.tag, s)});
+        break;
+      case 1:
+        out.push_back({1, ops.dupCurve(e.tag, s)});
+        break;
+      case 2:
+        out.push_back({2, ops.dupSurface(std::abs(e.tag), s)});
+        break;
+      case 3:
+        out.push_back({3, ops.dupVolume(std::abs(e.tag), s)});
+        break;
     }
   }
   return out;
@@ -613,7 +642,8 @@ std::vector<DimTag> Model::extrude(const std::vector<DimTag>& ents, const Extrud
         out.push_back({2, body});
         if (s.extrudeReturnLateral)
           for (int c : surface(body).curves)
-            if (std::abs(c) != std::abs(e.tag) && std::abs(c) != std::abs(top)) out.push_back({1, c});
+            if (std::abs(c) != std::abs(e.tag) && std::abs(c) != std::abs(top))
+              out.push_back({1, c});
       }
     } else if (e.dim == 2) {
       surface(e.tag);
@@ -622,7 +652,8 @@ std::vector<DimTag> Model::extrude(const std::vector<DimTag>& ents, const Extrud
       out.push_back({3, body});
       if (s.extrudeReturnLateral)
         for (int sf : volume(body).surfaces)
-          if (std::abs(sf) != std::abs(e.tag) && std::abs(sf) != std::abs(top)) out.push_back({2, sf});
+          if (std::abs(sf) != std::abs(e.tag) && std::abs(sf) != std::abs(top))
+            out.push_back({2, sf});
     } else {
       fail(fmt::format("Cannot extrude an entity of dimension {}", e.dim));
     }
@@ -705,10 +736,18 @@ void Model::remove(const std::vector<DimTag>& ents, bool recursive) {
   };
   for (const DimTag& e : ents) {
     switch (e.dim) {
-      case 0: delPoint(e.tag); break;
-      case 1: delCurve(e.tag, recursive); break;
-      case 2: delSurface(e.tag, recursive); break;
-      case 3: delVolume(e.tag, recursive); break;
+      case 0:
+        delPoint(e.tag);
+        break;
+      case 1:
+        delCurve(e.tag, recursive);
+        break;
+      case 2:
+        delSurface(e.tag, recursive);
+        break;
+      case 3:
+        delVolume(e.tag, recursive);
+        break;
     }
   }
 }

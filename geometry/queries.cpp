@@ -87,8 +87,11 @@ std::vector<DimTag> Model::boundary(const std::vector<DimTag>& ents, bool combin
           out.push_back({2, v.orientations[i] * v.surfaces[i]});
         break;
       }
-      case 0: point(e.tag); break;
-      default: fail(fmt::format("Boundary: bad dimension {}", e.dim));
+      case 0:
+        point(e.tag);
+        break;
+      default:
+        fail(fmt::format("Boundary: bad dimension {}", e.dim));
     }
   }
   if (!combined) return out;
@@ -111,7 +114,8 @@ std::vector<int> Model::pointsOf(const std::vector<DimTag>& ents) const {
   while (!cur.empty()) {
     std::vector<DimTag> next;
     for (const DimTag& e : cur) {
-      if (e.dim == 0) pts.insert(std::abs(e.tag));
+      if (e.dim == 0)
+        pts.insert(std::abs(e.tag));
       else
         for (const DimTag& b : boundary({e}, false)) next.push_back(b);
     }
@@ -133,11 +137,14 @@ BoundingBox Model::boundingBox(const std::vector<DimTag>& ents) const {
   BoundingBox b;
   std::set<int> curves;
   for (const DimTag& e : ents) {
-    if (e.dim == 0) b.add(point(e.tag).x);
-    else if (e.dim == 1) curves.insert(std::abs(e.tag));
+    if (e.dim == 0)
+      b.add(point(e.tag).x);
+    else if (e.dim == 1)
+      curves.insert(std::abs(e.tag));
     else
       for (const DimTag& c : boundary({e}, false)) {
-        if (c.dim == 1) curves.insert(std::abs(c.tag));
+        if (c.dim == 1)
+          curves.insert(std::abs(c.tag));
         else
           for (const DimTag& cc : boundary({c}, false)) curves.insert(std::abs(cc.tag));
       }
@@ -321,10 +328,12 @@ std::vector<int> Model::splitCurve(int cTag, const std::vector<int>& breaks, con
   for (auto& [t, sf] : surfaces_) {
     std::vector<int> out;
     for (int g : sf.curves) {
-      if (g == std::abs(cTag)) out.insert(out.end(), made.begin(), made.end());
+      if (g == std::abs(cTag))
+        out.insert(out.end(), made.begin(), made.end());
       else if (g == -std::abs(cTag))
         for (auto it = made.rbegin(); it != made.rend(); ++it) out.push_back(-*it);
-      else out.push_back(g);
+      else
+        out.push_back(g);
     }
     sf.curves = out;
   }
@@ -332,8 +341,10 @@ std::vector<int> Model::splitCurve(int cTag, const std::vector<int>& breaks, con
     if (k.first != 1) continue;
     std::vector<int> out;
     for (int e : g.entities) {
-      if (e == std::abs(cTag)) out.insert(out.end(), made.begin(), made.end());
-      else out.push_back(e);
+      if (e == std::abs(cTag))
+        out.insert(out.end(), made.begin(), made.end());
+      else
+        out.push_back(e);
     }
     g.entities = out;
   }

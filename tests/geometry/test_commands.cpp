@@ -17,7 +17,8 @@ namespace {
 // Point(6) = {4,3,0}; Point(7) = {0,3,0}; Line(2)={5,6}; Line(3)={6,7}; Line(4)={7,1};
 // Curve Loop(1) = {1,2,3,4}; Plane Surface(1) = {1}; Physical Curve(10) = {1,2};
 void spGeo(Model& m) {
-  const double p[][3] = {{0, 0, 0}, {1, 0, 0}, {2, 0.5, 0}, {3, 0, 0}, {4, 1, 0}, {4, 3, 0}, {0, 3, 0}};
+  const double p[][3] = {{0, 0, 0}, {1, 0, 0}, {2, 0.5, 0}, {3, 0, 0},
+                         {4, 1, 0}, {4, 3, 0}, {0, 3, 0}};
   for (int i = 0; i < 7; i++) m.addPoint(i + 1, {p[i][0], p[i][1], p[i][2]});
   m.addCurve(1, CurveType::Spline, {1, 2, 3, 4, 5});
   m.addCurve(2, CurveType::Line, {5, 6});

@@ -28,9 +28,9 @@ struct CurveNode {
 //   BSpline(11)={1..9}; BSpline(12)={1,2,3,4,5,6,7,1}; Bezier(13)={1..5};
 //   Circle(14)={11,10,13}; Transfinite Curve{:} = 6;
 void curvesGeo(Model& m) {
-  const double p[][3] = {{0, 0, 0},   {1, 0, 0},     {1, 1, 0}, {2, 0.5, 0.3}, {3, 1, 0},
-                         {3.5, 2, 0.5}, {2.5, 3, 0}, {1, 2.5, 1}, {0.5, 1.5, 0}, {0, 0, 1},
-                         {2, 0, 1},   {0, 1.5, 1},   {-1.2, 1.2, 1.3}, {1.5, 0.5, 1}, {0, 2, 1}};
+  const double p[][3] = {{0, 0, 0},     {1, 0, 0},   {1, 1, 0},        {2, 0.5, 0.3}, {3, 1, 0},
+                         {3.5, 2, 0.5}, {2.5, 3, 0}, {1, 2.5, 1},      {0.5, 1.5, 0}, {0, 0, 1},
+                         {2, 0, 1},     {0, 1.5, 1}, {-1.2, 1.2, 1.3}, {1.5, 0.5, 1}, {0, 2, 1}};
   for (int i = 0; i < 15; i++) m.addPoint(i + 1, {p[i][0], p[i][1], p[i][2]});
   m.addCurve(1, CurveType::Line, {1, 2});
   m.addCircleArc(2, 11, 10, 15);
@@ -239,8 +239,9 @@ TEST(Curves, CurvesOnPolarSphere) {
   m.addPolarSphere(1, 1, 2);
   const double uv[][2] = {{0.1, 0.2}, {0.3, 0.2}, {0.2, 0.4}, {0.35, 0.5}, {0.05, 0.6}};
   for (int i = 0; i < 5; i++) m.addPoint(3 + i, {uv[i][0], uv[i][1], 0}, 0.5);
-  EXPECT_NEAR((m.point(3).x - Vec3(-0.3809523809523809, -0.7619047619047619, 1.809523809523809)).norm(),
-              0, 1e-15);
+  EXPECT_NEAR(
+      (m.point(3).x - Vec3(-0.3809523809523809, -0.7619047619047619, 1.809523809523809)).norm(), 0,
+      1e-15);
   m.addCurve(1, CurveType::Line, {3, 4});
   m.addCurve(2, CurveType::BSpline, {4, 6, 7, 5});
   m.addCurve(3, CurveType::Spline, {5, 7, 3});

@@ -254,8 +254,8 @@ TEST_F(Fixture, CoherenceMergesPointsCurvesSurfaces) {
   unitSquare(m);
   m.addCurveLoop(1, {1, 2, 3, 4});
   m.addPlaneSurface(1, {1});
-  m.addPoint(5, {1, 0, 1e-12});  // same place as 2
-  m.addPoint(6, {1, 1, 0});      // same place as 3
+  m.addPoint(5, {1, 0, 1e-12});            // same place as 2
+  m.addPoint(6, {1, 1, 0});                // same place as 3
   m.addCurve(5, CurveType::Line, {6, 5});  // becomes -2
   m.addCurve(6, CurveType::Line, {1, 5});  // becomes 1
   m.addCurve(7, CurveType::Line, {6, 4});  // becomes 3
@@ -373,13 +373,15 @@ TEST_F(Fixture, TutorialT3Extrusions) {
   up.translation = {0, 0, h};
   ExtrudeLayers l1;
   l1.enabled = true, l1.numElements = {8, 2}, l1.heights = {0.5, 1};
-  EXPECT_EQ(tagsOf(m.extrude({{2, 1}}, up, &l1, s, log)), (std::vector<int>{28, 1, 15, 19, 23, 27}));
+  EXPECT_EQ(tagsOf(m.extrude({{2, 1}}, up, &l1, s, log)),
+            (std::vector<int>{28, 1, 15, 19, 23, 27}));
   ExtrudeTransform rot;
   rot.kind = ExtrudeKind::Rotate;
   rot.axis = {0, 1, 0};
   rot.point = {-0.1, 0, 0.1};
   rot.angle = -M_PI / 2;
-  EXPECT_EQ(tagsOf(m.extrude({{2, 28}}, rot, nullptr, s, log)), (std::vector<int>{50, 2, 37, 41, 45, 49}));
+  EXPECT_EQ(tagsOf(m.extrude({{2, 28}}, rot, nullptr, s, log)),
+            (std::vector<int>{50, 2, 37, 41, 45, 49}));
   ExtrudeTransform twist;
   twist.kind = ExtrudeKind::TranslateRotate;
   twist.translation = {-2 * h, 0, 0};
@@ -499,7 +501,7 @@ TEST_F(Fixture, TutorialT2) {
   EXPECT_EQ(xyz[0], 0.05656854249492381);
   EXPECT_EQ(xyz[1], 0.3848528137423857);
   m.addPoint(103, {xyz[0], xyz[1], 0.12}, lc);
-  const int lines[][3] = {{110, 4, 100}, {111, 3, 101}, {112, 6, 102}, {113, 5, 103},
+  const int lines[][3] = {{110, 4, 100},   {111, 3, 101},   {112, 6, 102},   {113, 5, 103},
                           {114, 103, 100}, {115, 100, 101}, {116, 101, 102}, {117, 102, 103}};
   for (const auto& l : lines) m.addCurve(l[0], CurveType::Line, {l[1], l[2]});
   m.addCurveLoop(118, {115, -111, 3, 110});
@@ -517,15 +519,16 @@ TEST_F(Fixture, TutorialT2) {
   ExtrudeTransform up;
   up.translation = {0, 0, 0.12};
   m.extrude({{2, news[1].tag}}, up, nullptr, s, log);
-  EXPECT_EQ(m.tags(0), (std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8, 12, 16, 24, 28, 100, 101, 102,
-                                         103, 104, 105, 109, 113}));
-  EXPECT_EQ(m.tags(1), (std::vector<int>{1, 2, 3, 4, 5, 7, 8, 13, 14, 15, 16, 18, 19, 20, 110,
-                                         111, 112, 113, 114, 115, 116, 117, 131, 132, 133, 134,
-                                         136, 137, 141, 145}));
-  EXPECT_EQ(m.tags(2), (std::vector<int>{1, 11, 12, 17, 119, 121, 123, 125, 127, 138, 142, 146,
-                                         150, 151}));
+  EXPECT_EQ(m.tags(0), (std::vector<int>{1,  2,  3,   4,   5,   6,   7,   8,   12,  16,
+                                         24, 28, 100, 101, 102, 103, 104, 105, 109, 113}));
+  EXPECT_EQ(m.tags(1), (std::vector<int>{1,   2,   3,   4,   5,   7,   8,   13,  14,  15,
+                                         16,  18,  19,  20,  110, 111, 112, 113, 114, 115,
+                                         116, 117, 131, 132, 133, 134, 136, 137, 141, 145}));
+  EXPECT_EQ(m.tags(2),
+            (std::vector<int>{1, 11, 12, 17, 119, 121, 123, 125, 127, 138, 142, 146, 150, 151}));
   EXPECT_EQ(m.tags(3), (std::vector<int>{129, 130}));
-  EXPECT_EQ(tagsOf(m.boundary({{3, 130}}, false)), (std::vector<int>{-17, 151, 138, 142, 146, 150}));
+  EXPECT_EQ(tagsOf(m.boundary({{3, 130}}, false)),
+            (std::vector<int>{-17, 151, 138, 142, 146, 150}));
   EXPECT_EQ(tagsOf(m.boundary({{3, 129}}, false)), (std::vector<int>{127, 119, 121, 123, 125, 11}));
   EXPECT_EQ(m.newTag(TagKind::Point, s), 114);
   EXPECT_EQ(m.newTag(TagKind::Curve, s), 152);
@@ -559,7 +562,8 @@ TEST_F(Fixture, RevolutionTouchingTheAxis) {
   EXPECT_EQ(m.newTag(TagKind::Curve, s), 22);
   // The 3-sided lateral surface is the exact quarter disc swept by edge 1.
   SurfaceGeom g = m.surfaceGeom(12);
-  EXPECT_NEAR((g.point(0.5, 0.5) - Vec3(0.5 * std::cos(M_PI / 4), 0.5 * std::sin(M_PI / 4), 0)).norm(),
-              0, 1e-14);
+  EXPECT_NEAR(
+      (g.point(0.5, 0.5) - Vec3(0.5 * std::cos(M_PI / 4), 0.5 * std::sin(M_PI / 4), 0)).norm(), 0,
+      1e-14);
   EXPECT_NEAR(m.mass(3, 1), M_PI / 4, 1e-6);  // quarter of a unit cylinder
 }
