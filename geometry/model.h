@@ -167,6 +167,9 @@ class Model {
   const std::map<int, Curve>& curves() const { return curves_; }
   const std::map<int, Surface>& surfaces() const { return surfaces_; }
   const std::map<int, Volume>& volumes() const { return volumes_; }
+  // A surface's boundary curves split into closed loops (outer loop first, then the
+  // holes, each oriented as stored).
+  std::vector<std::vector<int>> surfaceBoundaryLoops(int tag) const;
   // Begin/end point of a signed curve.
   int curveBegin(int signedTag) const;
   int curveEnd(int signedTag) const;

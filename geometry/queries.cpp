@@ -50,22 +50,31 @@ Moments polygonMoments(const std::vector<Eigen::Vector2d>& p) {
 // curves (outer, then holes oriented the other way) sampled finely.
 Moments planeMoments(const Model& m, int tag, const SurfaceGeom& g) {
   Moments total;
-  std::vector<Eigen::Vector2d> poly;
-  int loopStart = 0;
-  const std::vector<int>& cs = m.surface(tag).curves;
-  for (std::size_t i = 0; i < cs.size(); i++) {
-    if (poly.empty()) loopStart = m.curveBegin(cs[i]);
-    CurveGeom cg = m.curveGeom(cs[i]);
-    for (int k = 0; k < 256; k++) poly.push_back(g.project(cg.point(k / 256.)));
-    if (m.curveEnd(cs[i]) == loopStart || i + 1 == cs.size()) {
-      Moments mo = polygonMoments(poly);
-      for (int k = 0; k < 6; k++) total.m[k] += mo.m[k];
-      poly.clear();
+  for (const std::vector<int>& loop : m.surfaceBoundaryLoops(tag)) {
+    std::vector<Eigen::Vector2d> poly;
+    for (int c : loop) {
+      CurveGeom cg = m.curveGeom(c);
+      for (int k = 0; k < 256; k++) poly.push_back(g.project(cg.point(k / 256.)));
     }
+    Moments mo = polygonMoments(poly);
+    for (int k = 0; k < 6; k++) total.m[k] += mo.m[k];
   }
   return total;
 }
 }  // namespace
+
+std::vector<std::vector<int>> Model::surfaceBoundaryLoops(int tag) const {
+  std::vector<std::vector<int>> loops;
+  int start = 0;
+  for (int c : surface(tag).curves) {
+    if (loops.empty() || (!loops.back().empty() && curveEnd(loops.back().back()) == start)) {
+      loops.emplace_back();
+      start = curveBegin(c);
+    }
+    loops.back().push_back(c);
+  }
+  return loops;
+}
 
 std::vector<DimTag> Model::boundary(const std::vector<DimTag>& ents, bool combined) const {
   std::vector<DimTag> out;

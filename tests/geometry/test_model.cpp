@@ -196,6 +196,7 @@ TEST_F(Fixture, CurveLoopsAndHoles) {
   m.addCurveLoop(12, {5, 6, 7});
   m.addPlaneSurface(3, {10, 12});
   EXPECT_EQ(tagsOf(m.boundary({{2, 3}}, false)), (std::vector<int>{1, 2, 3, 4, -7, -6, -5}));
+  EXPECT_EQ(m.surfaceBoundaryLoops(3), (std::vector<std::vector<int>>{{1, 2, 3, 4}, {-7, -6, -5}}));
   // gmsh: Boundary{Surface{-12};} is Boundary{Surface{12};}; Boundary{Curve{-12};} is
   // end point then start point.
   EXPECT_EQ(tagsOf(m.boundary({{2, -3}}, false)), (std::vector<int>{1, 2, 3, 4, -7, -6, -5}));
