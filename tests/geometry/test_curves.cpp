@@ -274,3 +274,16 @@ TEST(Curves, CurvesOnPolarSphere) {
   EXPECT_NEAR(back.y(), 0.2, 1e-14);
   EXPECT_NEAR(s.normal(0.2, 0.3).cross(s.point(0.2, 0.3).normalized()).norm(), 0, 1e-6);
 }
+
+// Point(1)={1,0,0}; Point(2)={0,0,0}; Point(3)={-1,0,0};
+// Circle(1) = {1,2,3} Plane{0,-1,0}; Transfinite Curve{1} = 3;  gmsh's middle node:
+// u = 0.5000000014722025 at (-4.62506049552981e-09, 0, 1).
+TEST(Curves, HalfCircleWithPlane) {
+  Model m;
+  m.addPoint(1, {1, 0, 0});
+  m.addPoint(2, {0, 0, 0});
+  m.addPoint(3, {-1, 0, 0});
+  const Vec3 n(0, -1, 0);
+  m.addCircleArc(1, 1, 2, 3, &n);
+  expectNear(m.curveGeom(1).point(0.5000000014722025), Vec3(-4.62506049552981e-09, 0, 1), 1e-12);
+}
