@@ -25,7 +25,7 @@
 //   Symmetry {a,b,c,d}{ents}             symmetry(ents, a, b, c, d, settings)
 //   Affine {m11..m34}{ents}              transform(ents, AffineMap, settings)
 //     (each runs Coherence afterwards when Geometry.AutoCoherence is set)
-//   T {..}{Duplicata{ents}}              copies = copy(ents, settings); then T on copies;
+//   T {..}{Duplicata{ents}}              copies = copy(ents, settings), then T on copies;
 //                                        the script's result is `copies`
 //   Extrude {v}{ents}                    extrude(ents, {Translate, v}, layers, settings, log)
 //   Extrude {{axis},{point},angle}{..}   extrude(ents, {Rotate, ...}, ...)
@@ -134,7 +134,7 @@ class Model {
   void symmetry(const std::vector<DimTag>& ents, double a, double b, double c, double d,
                 const GeoSettings& s);
   // Duplicata: copies with new tags (Gmsh's order of allocation); returns the copies.
-  std::vector<DimTag> copy(const std::vector<DimTag>& ents, const GeoSettings& s = GeoSettings());
+  std::vector<DimTag> copy(const std::vector<DimTag>& ents, const GeoSettings& s);
   // Extrude: for each entity, its top, the extruded entity, then (if
   // Geometry.ExtrudeReturnLateralEntities) the lateral entities.
   std::vector<DimTag> extrude(const std::vector<DimTag>& ents, const ExtrudeTransform& t,
