@@ -1,0 +1,25 @@
+// The front end's public entry points: parse a .geo/.pos file or a string into a
+// Program (lang/ast.h), reporting the first syntax error through the Log, and print
+// a Program as an indented tree (-dump_ast).
+#pragma once
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "common/log.h"
+#include "lang/ast.h"
+
+namespace geovm::lang {
+
+// Parses the file at `path`. On a syntax error (or an unreadable file) logs
+// "Error   : 'file', line L, column C: <message>" followed by the source line and a
+// caret, and returns null.
+std::unique_ptr<Program> parseFile(const std::string& path, Log& log);
+
+// Parses `text`; `name` is the file name used in messages ("<string>" by default).
+std::unique_ptr<Program> parseString(std::string_view text, const std::string& name, Log& log);
+
+// The indented, stable tree printed by `geovm -dump_ast`.
+std::string dumpAst(const Program& program);
+
+}  // namespace geovm::lang
