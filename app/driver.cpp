@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "app/version.h"
+#include "lang/parser.h"
 
 namespace geovm {
 namespace {
@@ -34,6 +35,21 @@ std::string extensionOf(const std::string& path) {
   auto dot = path.find_last_of('.');
   if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
   return path.substr(dot);
+}
+
+// -check_syntax and -dump_ast: parse every input file and run nothing. Returns 1 if
+// any file has a syntax error.
+int checkSyntax(const CommandLine& cl, Log& log) {
+  int status = 0;
+  for (const auto& f : cl.files) {
+    auto program = lang::parseFile(f, log);
+    if (!program) {
+      status = 1;
+      continue;
+    }
+    if (cl.dumpAst) std::fputs(lang::dumpAst(*program).c_str(), stdout);
+  }
+  return status;
 }
 
 }  // namespace
@@ -62,6 +78,7 @@ int runDriver(const CommandLine& cl, Log& log) {
 
   for (const auto& f : cl.files)
     if (!checkReadable(f, log)) return 1;
+  if (cl.checkSyntax || cl.dumpAst) return checkSyntax(cl, log);
 
   bool stdinIsTerminal = isatty(0);
   if (cl.files.empty() && cl.strings.empty() && (cl.repl || stdinIsTerminal)) {

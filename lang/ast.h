@@ -601,7 +601,11 @@ struct Command : Stmt {
   ExprList operands;          // unbraced operands of simple commands (Mesh 2; Merge "f";)
   List<Block*> blocks;        // braced groups of items, in order
   List<Clause> clauses;       // trailing clauses, in order
-  std::string_view word;      // an identifier argument (Field type, Plugin name, Delete x)
+  std::string_view word;      // an identifier argument (Field type, Plugin name, Delete x,
+                              // Struct name with its NS:: prefix)
+  List<ListLit*> lists;       // further braced expression lists after `args`:
+                              // Fillet{v..}{c..}{r..} → args [v..], lists [{c..}, {r..}]
+  OnelabOptions options;      // Struct members: Struct S [ Type 1, Name "x", Enum, A ];
 };
 
 // ---------------------------------------------------------------------------------------

@@ -1,0 +1,738 @@
+// The node builders called by the grammar actions (see parse_state.h): each allocates
+// and fills AST nodes in the arena, sets their source spans, and applies the few
+// syntactic normalisations documented in lang/AST.md (canonical phrases, braced
+// right-hand sides unpacked, groups told apart as expression lists or blocks).
+#include "lang/parse_state.h"
+
+#include <charconv>
+#include <cstdlib>
+
+#include "lang/grammar.h"
+
+namespace geovm::lang {
+namespace {
+
+// Canonical phrases that are not just the keywords' canonical spellings joined.
+struct PhraseFix {
+  const char* from;
+  const char* to;
+};
+constexpr PhraseFix kPhraseFixes[] = {
+    {"Ruled Surface", "Surface"},
+    {"Characteristic Length", "MeshSize"},
+    {"Compound Line", "Compound Curve"},
+};
+
+}  // namespace
+
+std::string_view ParseState::intern(std::string_view s) {
+  char* p = static_cast<char*>(a.alloc(s.size() + 1, 1));
+  std::memcpy(p, s.data(), s.size());
+  p[s.size()] = 0;
+  return {p, s.size()};
+}
+
+// ---------------------------------------------------------------------------------------
+// Expressions
+
+Expr* ParseState::number(const Token& t) {
+  auto* n = mk<Number>(loc(t));
+  n->text = t.view();
+  const char* b = t.text;
+  const char* e = t.text + t.textLen;
+  auto r = std::from_chars(b, e, n->value);
+  if (r.ec != std::errc() || r.ptr != e) n->value = std::strtod(std::string(b, e).c_str(), nullptr);
+  return n;
+}
+
+Expr* ParseState::string(const Token& t) {
+  auto* s = mk<String>(loc(t));
+  s->text = t.view();
+  s->singleQuoted = t.singleQuoted;
+  return s;
+}
+
+Name* ParseState::name(const Token& id, const Token* ns) {
+  Name* n = a.make<Name>();
+  n->base = id.view();
+  n->loc = ns ? join(*ns, id) : loc(id);
+  if (ns) n->ns = ns->view();
+  return n;
+}
+
+Name* ParseState::tilde(Name* n, Expr* e, const Token& close) {
+  n->tildes.push(a, e);
+  n->loc = join(n->loc, close);
+  return n;
+}
+
+VarRef* ParseState::var(Name* n, Subscript s, bool paren, Expr* index, const Token* close) {
+  auto* v = mk<VarRef>(close ? join(n->loc, *close) : n->loc);
+  v->name = *n;
+  v->paren = paren;
+  v->sub = s;
+  if (s == Subscript::Index && index->kind == Kind::ListLit) {
+    v->sub = Subscript::Indices;
+    v->indices = index->as<ListLit>()->items;
+  } else {
+    v->index = index;
+  }
+  return v;
+}
+
+Expr* ParseState::unary(UnOp op, const Token& t, Expr* e) {
+  if (op == UnOp::Neg && e->kind == Kind::Number) {  // fold "-1" into the literal
+    auto* n = e->as<Number>();
+    n->value = -n->value;
+    n->loc = join(loc(t), n->loc);
+    n->text = prog->textOf(n->loc);
+    return n;
+  }
+  auto* u = mk<Unary>(join(loc(t), e->loc));
+  u->op = op;
+  u->operand = e;
+  return u;
+}
+
+Expr* ParseState::binary(BinOp op, Expr* l, Expr* r) {
+  auto* b = mk<Binary>(join(l->loc, r->loc));
+  b->op = op;
+  b->lhs = l;
+  b->rhs = r;
+  return b;
+}
+
+Expr* ParseState::ternary(Expr* c, Expr* x, Expr* y) {
+  auto* t = mk<Ternary>(join(c->loc, y->loc));
+  t->cond = c;
+  t->then = x;
+  t->otherwise = y;
+  return t;
+}
+
+Expr* ParseState::hash(const Token& h, Expr* e) {
+  Loc l = join(loc(h), e->loc);
+  if (auto* v = e->as<VarRef>(); v && v->sub == Subscript::All) {
+    auto* s = mk<ListSize>(l);
+    s->name = v->name;
+    return s;
+  }
+  if (auto* o = e->as<OptionRef>(); o && o->sub == Subscript::All) {
+    auto* s = mk<ListSize>(l);
+    s->member = o;
+    return s;
+  }
+  auto* c = mk<Call>(l);  // `#2` in NameStruct(#2): the structure index
+  c->name = "#";
+  c->args.push(a, e);
+  return c;
+}
+
+Expr* ParseState::scopedIndex(const Token& ns, Expr* e) {
+  auto* c = mk<Call>(join(loc(ns), e->loc));  // NS::#2 in NameStruct[NS::#2]
+  c->name = "::#";
+  auto* v = mk<VarRef>(loc(ns));
+  v->name.base = ns.view();
+  v->name.loc = loc(ns);
+  c->args.push(a, v);
+  c->args.push(a, e);
+  return c;
+}
+
+Expr* ParseState::call(const Token& f, ExprList* args, bool square, const Token& close) {
+  auto* c = mk<Call>(join(f, close));
+  c->name = f.view();
+  c->args = *args;
+  c->square = square;
+  return c;
+}
+
+Expr* ParseState::listLit(const Token& open, ExprList* items, const Token& close) {
+  auto* l = mk<ListLit>(join(open, close));
+  l->items = *items;
+  return l;
+}
+
+Expr* ParseState::range(Expr* from, Expr* to, Expr* step) {
+  auto* r = mk<Range>(join(from->loc, (step ? step : to)->loc));
+  r->from = from;
+  r->to = to;
+  r->step = step;
+  return r;
+}
+
+OptionRef* ParseState::option(const Token& cat, const Token* arg, Expr* index, const Token& word) {
+  auto* o = mk<OptionRef>(join(cat, word));
+  o->category = cat.view();
+  o->index = index;
+  if (arg) {
+    o->arg = arg->view();
+    return o;  // Plugin(Name).Option: the caller appends the option word
+  }
+  o->path.push(a, word.view());
+  return o;
+}
+
+OptionRef* ParseState::optionOfName(Name* n, Expr* index, const Token& word) {
+  auto* o = mk<OptionRef>(join(n->loc, word));
+  o->ns = n->ns;
+  o->category = n->base;
+  o->index = index;
+  o->path.push(a, word.view());
+  return o;
+}
+
+OptionRef* ParseState::optionOfExpr(const Token* ns, const Token& f, ExprList* args,
+                                    const Token& word) {
+  auto* o = mk<OptionRef>(join(ns ? *ns : f, word));
+  if (ns) o->ns = ns->view();
+  auto* c = mk<Call>(join(f, word));
+  c->name = f.view();
+  c->args = *args;
+  c->square = true;
+  o->categoryExpr = c;
+  o->path.push(a, word.view());
+  return o;
+}
+
+OptionRef* ParseState::optionPath(OptionRef* o, const Token& word) {
+  o->path.push(a, word.view());
+  o->loc = join(o->loc, word);
+  return o;
+}
+
+OptionRef* ParseState::optionSub(OptionRef* o, Subscript s, bool paren, Expr* index,
+                                 const Token& close) {
+  o->sub = s;
+  o->paren = paren;
+  o->subIndex = index;
+  o->loc = join(o->loc, close);
+  return o;
+}
+
+Expr* ParseState::entity(const Phrase* p, EntArgs* args) {
+  auto* q = mk<EntityQuery>(join(p->loc, args->loc));
+  q->phrase = p->canonical;
+  q->all = args->all;
+  q->args = args->list;
+  return q;
+}
+
+EntArgs* ParseState::entArgs(const Token& open, ExprList* l, bool all, const Token& close) {
+  EntArgs* e = a.make<EntArgs>();
+  if (l) e->list = *l;
+  e->all = all;
+  e->loc = join(open, close);
+  return e;
+}
+
+Expr* ParseState::onelabDefine(const Token& kw, ExprList* values, OnelabOptions* opts,
+                               const Token& close) {
+  auto* d = mk<OnelabDefine>(join(kw, close));
+  d->isString = kw.view() == "DefineString";
+  if (values->size == 1) {
+    d->value = (*values)[0];
+  } else {  // several values: a list
+    auto* l = mk<ListLit>(join((*values)[0]->loc, values->back()->loc));
+    l->items = *values;
+    d->value = l;
+  }
+  if (opts) d->options = *opts;
+  return d;
+}
+
+OnelabOption* ParseState::onelabOption(const Token& name, Expr* value) {
+  OnelabOption& o = *a.make<OnelabOption>();
+  o.name = name.view();
+  o.value = value;
+  o.loc = value ? join(loc(name), value->loc) : loc(name);
+  return &o;
+}
+
+OnelabOption* ParseState::onelabChoices(const Token& name, ExprList* keys, ExprList* values,
+                                        const Token& close) {
+  OnelabOption& o = *a.make<OnelabOption>();
+  o.name = name.view();
+  o.choiceKeys = *keys;
+  o.choiceValues = *values;
+  o.loc = join(name, close);
+  return &o;
+}
+
+Expr* ParseState::commandExpr(Command* c) {
+  auto* e = mk<CommandExpr>(c->loc);
+  e->command = c;
+  return e;
+}
+
+// ---------------------------------------------------------------------------------------
+// Phrases
+
+Phrase* ParseState::phrase(const Token& t) {
+  return a.make<Phrase>(Phrase{t.view(), t.canonical(), loc(t)});
+}
+
+Phrase* ParseState::phrase(const Phrase* p, const Token& t) {
+  Phrase& r = *a.make<Phrase>();
+  r.loc = join(p->loc, t);
+  r.spelling = intern(std::string(p->spelling) + " " + std::string(t.view()));
+  std::string canon = std::string(p->canonical) + " " + std::string(t.canonical());
+  for (const auto& f : kPhraseFixes)
+    if (canon == f.from) canon = f.to;
+  r.canonical = canon == r.spelling ? r.spelling : intern(canon);
+  return &r;
+}
+
+// ---------------------------------------------------------------------------------------
+// Groups and clauses
+
+Group* ParseState::groupItem(Group* g, Expr* e, BlockItem* item) {
+  if (!g) g = a.make<Group>();
+  g->items.push(a, GroupItem{e, item});
+  return g;
+}
+
+Group* ParseState::group(const Token& open, Group* g, const Token& close) {
+  if (!g) g = a.make<Group>();
+  g->loc = join(open, close);
+  return g;
+}
+
+Group* ParseState::groupAll(const Token& open, const Token& close) {
+  Group* g = a.make<Group>();
+  g->all = true;
+  g->loc = join(open, close);
+  return g;
+}
+
+namespace {
+// A group is a block (of entity items) when an item is followed by ';' or when it
+// holds a block-only item; otherwise it is an expression list.
+bool isBlock(const Group* g) {
+  if (g->hasSemicolon) return true;
+  for (const auto& it : g->items)
+    if (it.item) return true;
+  return false;
+}
+}  // namespace
+
+BlockItem* ParseState::blockItem(const Token& kw, const Token* kw2, Group* g, Expr* e) {
+  BlockItem* b = a.make<BlockItem>();
+  b->loc = loc(kw);
+  if (kw.view() == "Using" && kw2) {  // Using Index[e] / Using View[e]
+    b->kind = intern("Using " + std::string(kw2->view()));
+  } else {
+    b->kind = kw.canonical();
+    if (kw2) b->word = kw2->canonical();
+  }
+  if (e) {
+    b->hasList = true;
+    b->list.push(a, e);
+    b->loc = join(b->loc, e->loc);
+  }
+  if (g) {
+    b->loc = join(b->loc, g->loc);
+    if (isBlock(g)) {  // Duplicata { Point{1}; }
+      Block* nested = a.make<Block>();
+      for (const auto& it : g->items) {
+        if (it.item) {
+          nested->push(a, *it.item);
+          continue;
+        }
+        BlockItem x;
+        x.loc = it.expr->loc;
+        if (auto* q = it.expr->as<EntityQuery>()) {
+          x.kind = q->phrase;
+          x.all = q->all;
+          x.hasList = true;
+          x.list = q->args;
+        } else if (auto* c = it.expr->as<CommandExpr>()) {
+          x.kind = c->command->phrase;
+          x.command = c->command;
+        } else {
+          x.kind = "";
+          x.hasList = true;
+          x.list.push(a, it.expr);
+        }
+        nested->push(a, x);
+      }
+      b->nested = nested;
+    } else {  // Layers{..}: an expression list
+      b->hasList = true;
+      for (const auto& it : g->items) b->list.push(a, it.expr);
+    }
+  }
+  return b;
+}
+
+Clause* ParseState::clause(const Phrase* p, ExprList* args, bool braced, const Loc& end) {
+  Clause& c = *a.make<Clause>();
+  c.name = p->canonical;
+  if (args) c.args = *args;
+  c.braced = braced;
+  c.loc = join(p->loc, end);
+  return &c;
+}
+
+Clause* ParseState::clauseOfEnt(const Token& in, const Phrase* p, EntArgs* args) {
+  Clause& c = *a.make<Clause>();
+  c.name = intern("In " + std::string(p->canonical));
+  c.args = args->list;
+  c.braced = true;
+  c.loc = join(loc(in), args->loc);
+  return &c;
+}
+
+Clause* ParseState::usingClause(const Token& u, Expr* e) {
+  Clause& c = *a.make<Clause>();
+  c.loc = join(loc(u), e->loc);
+  if (auto* q = e->as<EntityQuery>()) {  // Using Point{..} (OpenCASCADE surface filling)
+    c.name = intern("Using " + std::string(q->phrase));
+    c.args = q->args;
+    c.braced = true;
+    return &c;
+  }
+  c.name = "Using";  // Compound Spline(1) = {..} Using 5;
+  c.args.push(a, e);
+  return &c;
+}
+
+// ---------------------------------------------------------------------------------------
+// Commands
+
+Command* ParseState::command(const Phrase* p) {
+  auto* c = mk<Command>(p->loc);
+  c->spelling = p->spelling;
+  c->phrase = p->canonical;
+  if (c->phrase == "Curve") c->phrase = "Line";  // Line(1) and Curve(1) define segments
+  return c;
+}
+
+Command* ParseState::cmdTags(Command* c, Bracket b, ExprList* tags, const Token& close) {
+  c->tagBracket = b;
+  c->tags = *tags;
+  c->loc = join(c->loc, close);
+  return c;
+}
+
+Command* ParseState::cmdArgs(Command* c, EntArgs* args) {
+  c->hasArgs = true;
+  c->argsAll = args->all;
+  c->args = args->list;
+  c->loc = join(c->loc, args->loc);
+  return c;
+}
+
+Command* ParseState::cmdRhs(Command* c, AssignOp op, Expr* e) {
+  c->op = op;
+  if (!e) return c;
+  if (auto* l = e->as<ListLit>()) {
+    c->rhsBraced = true;
+    c->rhs = l->items;
+  } else {
+    c->rhs.push(a, e);
+  }
+  c->loc = join(c->loc, e->loc);
+  return c;
+}
+
+Command* ParseState::cmdRhsGroups(Command* c, AssignOp op, List<Group*>* groups) {
+  c->op = op;
+  if (groups->size == 1 && !isBlock((*groups)[0]) && !(*groups)[0]->all) {
+    c->rhsBraced = true;
+    for (const auto& it : (*groups)[0]->items) c->rhs.push(a, it.expr);
+    c->loc = join(c->loc, (*groups)[0]->loc);
+    return c;
+  }
+  return cmdGroups(c, groups);
+}
+
+Command* ParseState::cmdRhsStrings(Command* c, AssignOp op, ExprList* strings) {
+  c->op = op;
+  c->rhs = *strings;
+  c->loc = join(c->loc, strings->back()->loc);
+  return c;
+}
+
+// Sorts the braced groups of a command: the first expression-list group (when no
+// block came before it) is `args`, further expression lists go to `lists`, blocks to
+// `blocks`.
+Command* ParseState::cmdGroups(Command* c, List<Group*>* groups) {
+  for (Group* g : *groups) {
+    c->loc = join(c->loc, g->loc);
+    if (isBlock(g)) {
+      BlockItem* holder = blockItemFromGroup(g);
+      c->blocks.push(a, holder->nested);
+      continue;
+    }
+    ExprList l;
+    for (const auto& it : g->items) l.push(a, it.expr);
+    if (!c->hasArgs && c->blocks.empty() && c->lists.empty()) {
+      c->hasArgs = true;
+      c->argsAll = g->all;
+      c->args = l;
+    } else {
+      auto* ll = mk<ListLit>(g->loc);
+      ll->items = l;
+      c->lists.push(a, ll);
+    }
+  }
+  return c;
+}
+
+BlockItem* ParseState::blockItemFromGroup(Group* g) {
+  Token t{};
+  t.p = prog->source.data() + g->loc.begin;
+  t.line = g->loc.line;
+  t.col = g->loc.col;
+  t.text = t.canon = "";
+  return blockItem(t, nullptr, g, nullptr);
+}
+
+Command* ParseState::cmdOperands(Command* c, ExprList* ops) {
+  c->operands = *ops;
+  if (!ops->empty()) c->loc = join(c->loc, ops->back()->loc);
+  return c;
+}
+
+Command* ParseState::cmdClauses(Command* c, List<Clause>* cl) {
+  if (!cl) return c;
+  for (const Clause& x : *cl) {
+    c->clauses.push(a, x);
+    c->loc = join(c->loc, x.loc);
+  }
+  return c;
+}
+
+Command* ParseState::cmdWord(Command* c, const Token& w) {
+  c->word = w.view();
+  c->loc = join(c->loc, w);
+  // Delete Model; Delete Meshes; ... are phrases of their own.
+  if (c->phrase == "Delete") {
+    static constexpr const char* kDeleteWhat[] = {"Model", "Meshes", "Physicals", "Variables",
+                                                  "Options", "Empty"};
+    for (const char* w2 : kDeleteWhat)
+      if (c->word == w2) {
+        c->phrase = c->spelling = intern("Delete " + std::string(c->word));
+        c->word = {};
+      }
+  }
+  return c;
+}
+
+Command* ParseState::cmdWordText(Command* c, const Loc& span) {
+  c->word = prog->textOf(span);
+  c->loc = join(c->loc, span);
+  return c;
+}
+
+Command* ParseState::cmdOptions(Command* c, OnelabOptions* opts) {
+  c->options = *opts;
+  return c;
+}
+
+Command* ParseState::cmdEnd(Command* c, const Token& end) { return cmdEnd(c, loc(end)); }
+
+Command* ParseState::cmdEnd(Command* c, const Loc& end) {
+  c->loc = join(c->loc, end);
+  return c;
+}
+
+Command* ParseState::cmdFinishTarget(Command* c) {
+  // `Point{1} In Surface{2};` → phrase "Point In Surface", rhs [2].
+  // `Intersect Curve{1} Surface{2}` / `Split Curve{1} Point{2,3}` keep the second list in
+  // a clause named after its entity ("Surface", "Point").
+  if (c->clauses.size == 1 && c->op == AssignOp::None && c->clauses[0].name.substr(0, 3) == "In " &&
+      (c->phrase == "Point" || c->phrase == "Line" || c->phrase == "Surface")) {
+    std::string ent = c->phrase == "Line" ? "Curve" : std::string(c->phrase);
+    c->phrase = intern(ent + " " + std::string(c->clauses[0].name));
+    c->rhs = c->clauses[0].args;
+    c->rhsBraced = true;
+    c->clauses = List<Clause>();
+  } else if (c->phrase == "Line" && c->hasArgs) {
+    c->phrase = "Curve";  // Curve{..} targets (not definitions) keep the entity name
+  }
+  return c;
+}
+
+// ---------------------------------------------------------------------------------------
+// Statements
+
+Stmt* ParseState::assign(VarRef* v, AssignOp op, Expr* e, const Token& semi) {
+  auto* s = mk<Assign>(join(v->loc, semi));
+  s->target = v;
+  s->op = op;
+  s->value = e;
+  return s;
+}
+
+Stmt* ParseState::incdec(Expr* target, bool inc, const Token& semi) {
+  auto* s = mk<IncDec>(join(target->loc, semi));
+  s->target = target;
+  s->increment = inc;
+  return s;
+}
+
+Stmt* ParseState::optAssign(OptionRef* o, AssignOp op, Expr* e, const Token& semi) {
+  auto* s = mk<OptionAssign>(join(o->loc, semi));
+  s->target = o;
+  s->op = op;
+  s->value = e;
+  return s;
+}
+
+IfBranch ParseState::ifBranch(const Token& kw, Expr* cond, StmtList* body) {
+  IfBranch b;
+  b.cond = cond;
+  b.body = *body;
+  b.loc = loc(kw);
+  return b;
+}
+
+ElsePart* ParseState::elsePart(const Token* kw, StmtList* body) {
+  ElsePart* e = a.make<ElsePart>();
+  if (kw) {
+    e->present = true;
+    e->body = *body;
+    e->loc = loc(*kw);
+  }
+  return e;
+}
+
+Stmt* ParseState::ifStmt(const Token& kw, Expr* cond, StmtList* body, List<IfBranch>* elifs,
+                         ElsePart* els, const Token& end) {
+  auto* s = mk<If>(join(kw, end));
+  s->branches.push(a, ifBranch(kw, cond, body));
+  for (const IfBranch& b : *elifs) s->branches.push(a, b);
+  s->hasElse = els->present;
+  s->elseBody = els->body;
+  s->elseLoc = els->loc;
+  return s;
+}
+
+Stmt* ParseState::forRange(const Token& kw, Expr* from, Expr* to, Expr* step, StmtList* body,
+                           const Token& end) {
+  auto* s = mk<For>(join(kw, end));
+  s->from = from;
+  s->to = to;
+  s->step = step;
+  s->body = *body;
+  return s;
+}
+
+Stmt* ParseState::forIn(const Token& kw, Name* var, Expr* list, StmtList* body, const Token& end) {
+  auto* s = mk<For>(join(kw, end));
+  s->var = var;
+  s->body = *body;
+  auto* l = list->as<ListLit>();
+  if (l && l->items.size == 1 && l->items[0]->kind == Kind::Range) {
+    auto* r = l->items[0]->as<Range>();
+    s->from = r->from;
+    s->to = r->to;
+    s->step = r->step;
+  } else {
+    s->list = list;
+  }
+  return s;
+}
+
+Stmt* ParseState::macro(const Token& kw, Expr* name, StmtList* body, const Token& end) {
+  auto* s = mk<MacroDef>(join(kw, end));
+  s->name = name;
+  s->isFunction = kw.view() == "Function";
+  s->body = *body;
+  return s;
+}
+
+Stmt* ParseState::callMacro(const Token& kw, Expr* name, const Token& semi) {
+  auto* s = mk<CallMacro>(join(kw, semi));
+  s->name = name;
+  return s;
+}
+
+Stmt* ParseState::include(const Token& kw, Expr* path, const Token& semi) {
+  auto* s = mk<Include>(join(kw, semi));
+  s->path = path;
+  return s;
+}
+
+Stmt* ParseState::exitStmt(const Token& kw, Expr* code, const Token& semi) {
+  auto* s = mk<Exit>(join(kw, semi));
+  s->code = code;
+  return s;
+}
+
+Stmt* ParseState::abortStmt(const Token& kw, const Token& semi) {
+  return mk<Abort>(join(kw, semi));
+}
+
+Stmt* ParseState::print(const Token& kw, ExprList* args, Redirect r, Expr* file,
+                        const Token& semi) {
+  auto* s = mk<Print>(join(kw, semi));
+  s->command = kw.view();
+  s->format = (*args)[0];
+  for (uint32_t i = 1; i < args->size; ++i) s->args.push(a, (*args)[i]);
+  s->redirect = r;
+  s->file = file;
+  return s;
+}
+
+Stmt* ParseState::defineConstant(const Token& kw, List<ConstItem>* items, const Token& semi) {
+  auto* s = mk<DefineConstant>(join(kw, semi));
+  s->undefine = kw.view() == "UndefineConstant";
+  s->items = *items;
+  return s;
+}
+
+ConstItem* ParseState::constItem(Name* n, bool isList, Expr* value, OnelabOptions* opts,
+                                 const Loc& end) {
+  ConstItem& c = *a.make<ConstItem>();
+  c.name = *n;
+  c.isList = isList;
+  c.value = value;
+  if (opts) c.options = *opts;
+  c.loc = join(n->loc, end);
+  return &c;
+}
+
+ConstItem* ParseState::constValues(Name* n, bool isList, ExprList* values, OnelabOptions* opts,
+                                  const Token& close) {
+  Expr* v = (*values)[0];
+  if (isList || values->size > 1) {
+    auto* l = mk<ListLit>(join(v->loc, values->back()->loc));
+    l->items = *values;
+    v = l;
+  }
+  return constItem(n, isList, v, opts, loc(close));
+}
+
+Stmt* ParseState::viewDef(const Token& kw, Expr* name, List<ViewItem>* items, const Token& semi) {
+  auto* s = mk<ViewDef>(join(kw, semi));
+  s->name = name;
+  s->items = *items;
+  return s;
+}
+
+ViewItem* ParseState::viewItem(const Token& type, ExprList* coords, ExprList* values,
+                               const Token& semi) {
+  ViewItem& v = *a.make<ViewItem>();
+  v.type = type.view();
+  v.coords = *coords;
+  v.values = *values;
+  v.loc = join(type, semi);
+  return &v;
+}
+
+ViewItem* ParseState::viewLists(const Token& type, ExprList* lists, const Token& semi) {
+  ViewItem& v = *a.make<ViewItem>();
+  v.type = type.view();
+  if (lists->size == 1 && type.view() == "TIME") {
+    v.values = (*lists)[0]->as<ListLit>()->items;  // TIME{t0, t1, ..}
+  } else {
+    v.values = *lists;
+  }
+  v.loc = join(type, semi);
+  return &v;
+}
+
+}  // namespace geovm::lang

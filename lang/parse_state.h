@@ -1,0 +1,172 @@
+// The parser's state (lemon %extra_context) and the node builders the grammar actions
+// call. Actions stay one line: each calls one builder here. Builders only allocate and
+// fill AST nodes in the Program's arena; nothing is evaluated.
+#pragma once
+#include <string>
+#include <string_view>
+
+#include "lang/ast.h"
+#include "lang/lexer.h"
+
+namespace geovm::lang {
+
+// A keyword phrase being built: "Plane Surface", "Physical Curve" ...
+struct Phrase {
+  std::string_view spelling;   // as written, single-spaced
+  std::string_view canonical;  // canonical spelling (keyword canonicals joined)
+  Loc loc;
+};
+
+// One item of a braced group before it is known whether the group is an expression
+// list (`{1, 2}`) or a block of entity items (`{ Point{1}; Layers{2}; }`).
+struct GroupItem {
+  Expr* expr = nullptr;       // an expression item (entity queries included)
+  BlockItem* item = nullptr;  // a block-only item (Layers, Recombine, Duplicata, Delete...)
+};
+struct Group {
+  List<GroupItem> items;
+  bool hasSemicolon = false;  // some item was followed by ';'
+  bool all = false;           // `{:}`
+  Loc loc;
+};
+// The braces after an entity word: `{1, 2}` or `{:}`.
+struct EntArgs {
+  ExprList list;
+  bool all = false;
+  Loc loc;
+};
+// The Else part of an If.
+struct ElsePart {
+  bool present = false;
+  StmtList body;
+  Loc loc;
+};
+
+struct ParseState {
+  Program* prog;
+  Arena& a;
+  // Syntax error state (set by %syntax_error).
+  bool failed = false;
+  Token errTok{};
+  int errMajor = -1;
+
+  explicit ParseState(Program* p) : prog(p), a(p->arena) {}
+
+  // --- locations
+  Loc loc(const Token& t) const {
+    uint32_t off = uint32_t(t.p - prog->source.data());
+    return Loc{off, off + t.len, t.line, t.col};
+  }
+  static Loc join(const Loc& b, const Loc& e) { return Loc{b.begin, e.end, b.line, b.col}; }
+  Loc join(const Loc& b, const Token& e) const { return join(b, loc(e)); }
+  Loc join(const Token& b, const Token& e) const { return join(loc(b), loc(e)); }
+  template <class T>
+  T* mk(const Loc& l) {
+    T* n = a.make<T>();
+    n->loc = l;
+    return n;
+  }
+  template <class T>
+  List<T>* list() {
+    return a.make<List<T>>();
+  }
+  template <class T>
+  List<T>* list(const T& first) {
+    auto* l = a.make<List<T>>();
+    l->push(a, first);
+    return l;
+  }
+  template <class T>
+  List<T>* append(List<T>* l, const T& v) {
+    l->push(a, v);
+    return l;
+  }
+
+  // --- expressions
+  Expr* number(const Token& t);
+  Expr* string(const Token& t);
+  Name* name(const Token& id, const Token* ns = nullptr);
+  Name* tilde(Name* n, Expr* e, const Token& close);
+  VarRef* var(Name* n, Subscript s, bool paren, Expr* index, const Token* close);
+  Expr* unary(UnOp op, const Token& t, Expr* e);
+  Expr* binary(BinOp op, Expr* l, Expr* r);
+  Expr* ternary(Expr* c, Expr* a, Expr* b);
+  Expr* hash(const Token& h, Expr* e);
+  Expr* scopedIndex(const Token& ns, Expr* e);
+  Expr* call(const Token& f, ExprList* args, bool square, const Token& close);
+  Expr* listLit(const Token& open, ExprList* items, const Token& close);
+  Expr* range(Expr* from, Expr* to, Expr* step);
+  OptionRef* option(const Token& cat, const Token* nsTok, Expr* index, const Token& word);
+  OptionRef* optionOfName(Name* n, Expr* index, const Token& word);
+  OptionRef* optionOfExpr(const Token* ns, const Token& f, ExprList* args, const Token& word);
+  OptionRef* optionPath(OptionRef* o, const Token& word);
+  OptionRef* optionSub(OptionRef* o, Subscript s, bool paren, Expr* index, const Token& close);
+  Expr* entity(const Phrase* p, EntArgs* args);
+  EntArgs* entArgs(const Token& open, ExprList* l, bool all, const Token& close);
+  Expr* onelabDefine(const Token& kw, ExprList* values, OnelabOptions* opts, const Token& close);
+  OnelabOption* onelabOption(const Token& name, Expr* value);
+  OnelabOption* onelabChoices(const Token& name, ExprList* keys, ExprList* values,
+                             const Token& close);
+  Expr* commandExpr(Command* c);
+
+  // --- phrases
+  Phrase* phrase(const Token& t);
+  Phrase* phrase(const Phrase* p, const Token& t);
+
+  // --- groups, clauses
+  Group* group(const Token& open, Group* g, const Token& close);
+  Group* groupAll(const Token& open, const Token& close);
+  Group* groupItem(Group* g, Expr* e, BlockItem* item);
+  GroupItem* gitem(Expr* e, BlockItem* item) { return a.make<GroupItem>(GroupItem{e, item}); }
+  BlockItem* blockItem(const Token& kw, const Token* kw2, Group* g, Expr* e);
+  Clause* clause(const Phrase* p, ExprList* args, bool braced, const Loc& end);
+  Clause* clauseOfEnt(const Token& in, const Phrase* p, EntArgs* args);
+  Clause* usingClause(const Token& u, Expr* e);
+
+  // --- commands
+  Command* command(const Phrase* p);
+  Command* cmdTags(Command* c, Bracket b, ExprList* tags, const Token& close);
+  Command* cmdArgs(Command* c, EntArgs* args);
+  Command* cmdRhs(Command* c, AssignOp op, Expr* e);
+  Command* cmdRhsGroups(Command* c, AssignOp op, List<Group*>* groups);
+  Command* cmdRhsStrings(Command* c, AssignOp op, ExprList* strings);
+  Command* cmdGroups(Command* c, List<Group*>* groups);
+  BlockItem* blockItemFromGroup(Group* g);
+  Command* cmdOperands(Command* c, ExprList* ops);
+  Command* cmdClauses(Command* c, List<Clause>* cl);
+  Command* cmdWord(Command* c, const Token& w);
+  Command* cmdWordText(Command* c, const Loc& span);
+  Command* cmdOptions(Command* c, OnelabOptions* opts);
+  Command* cmdEnd(Command* c, const Token& end);
+  Command* cmdEnd(Command* c, const Loc& end);
+  // `Point{1} In Surface{2};` and `Intersect Curve{..} Surface{..}` phrase fix-ups.
+  Command* cmdFinishTarget(Command* c);
+
+  // --- statements
+  Stmt* assign(VarRef* v, AssignOp op, Expr* e, const Token& semi);
+  Stmt* incdec(Expr* target, bool inc, const Token& semi);
+  Stmt* optAssign(OptionRef* o, AssignOp op, Expr* e, const Token& semi);
+  Stmt* ifStmt(const Token& kw, Expr* cond, StmtList* body, List<IfBranch>* elifs, ElsePart* els,
+               const Token& end);
+  IfBranch ifBranch(const Token& kw, Expr* cond, StmtList* body);
+  ElsePart* elsePart(const Token* kw, StmtList* body);
+  Stmt* forRange(const Token& kw, Expr* from, Expr* to, Expr* step, StmtList* body, const Token& end);
+  Stmt* forIn(const Token& kw, Name* var, Expr* list, StmtList* body, const Token& end);
+  Stmt* macro(const Token& kw, Expr* name, StmtList* body, const Token& end);
+  Stmt* callMacro(const Token& kw, Expr* name, const Token& semi);
+  Stmt* include(const Token& kw, Expr* path, const Token& semi);
+  Stmt* exitStmt(const Token& kw, Expr* code, const Token& semi);
+  Stmt* abortStmt(const Token& kw, const Token& semi);
+  Stmt* print(const Token& kw, ExprList* args, Redirect r, Expr* file, const Token& semi);
+  Stmt* defineConstant(const Token& kw, List<ConstItem>* items, const Token& semi);
+  ConstItem* constItem(Name* n, bool isList, Expr* value, OnelabOptions* opts, const Loc& end);
+  ConstItem* constValues(Name* n, bool isList, ExprList* values, OnelabOptions* opts,
+                        const Token& close);
+  Stmt* viewDef(const Token& kw, Expr* name, List<ViewItem>* items, const Token& semi);
+  ViewItem* viewItem(const Token& type, ExprList* coords, ExprList* values, const Token& semi);
+  ViewItem* viewLists(const Token& type, ExprList* lists, const Token& semi);
+
+  std::string_view intern(std::string_view s);
+};
+
+}  // namespace geovm::lang

@@ -1,0 +1,217 @@
+// The front end's driver (see parser.h): reads the file, runs the lexer, feeds the
+// tokens to the lemon parser and reports the first syntax error with its line, column,
+// source line and caret. Two small lexical decisions live here rather than in the
+// grammar (see lang/AST.md): ONELAB option names after top-level commas inside
+// DefineConstant/DefineNumber/DefineString/Struct brackets become OPTNAME tokens, and
+// the opening For/If/Macro keywords are tracked so an unexpected end of file is
+// reported at the unclosed block's opening line.
+#include "lang/parser.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "lang/grammar.h"
+#include "lang/lexer.h"
+#include "lang/parse_state.h"
+
+// The lemon parser's entry points (generated into grammar.c++ without a header).
+void* geoParseAlloc(void* (*mallocProc)(size_t), geovm::lang::ParseState* ps);
+void geoParseFree(void* p, void (*freeProc)(void*));
+void geoParse(void* p, int major, geovm::lang::Token minor);
+
+namespace geovm::lang {
+namespace {
+
+// Tracks where the word after a comma is a ONELAB option name (see the file comment).
+class OptionNames {
+ public:
+  // Returns the token code to give the parser for `code`.
+  int filter(int code, const Token& t) {
+    bool word = code != TK_STRING && code != TK_NUMBER && t.textLen > 0 &&
+                (std::isalpha(static_cast<unsigned char>(t.text[0])) || t.text[0] == '_');
+    int out = nextIsOption_ && word ? TK_OPTNAME : code;
+    nextIsOption_ = false;
+    switch (code) {
+      case TK_DEFINECONSTANT:
+      case TK_UNDEFINECONSTANT: pending_ = kDefineConstant; break;
+      case TK_DEFINENUMBER:
+      case TK_DEFINESTRING: pending_ = kDefineNumber; break;
+      case TK_STRUCT: pending_ = kStruct; break;
+      case TK_LBRACKET:
+        if (pending_) {
+          contexts_.push_back({pending_, delims_.size()});
+          nextIsOption_ = pending_ == kStruct;
+          pending_ = kNone;
+        }
+        delims_.push_back('[');
+        break;
+      case TK_LPAREN: delims_.push_back('('); break;
+      case TK_LBRACE: delims_.push_back('{'); break;
+      case TK_RPAREN:
+      case TK_RBRACKET:
+      case TK_RBRACE:
+        if (!delims_.empty()) delims_.pop_back();
+        if (!contexts_.empty() && delims_.size() == contexts_.back().depth) contexts_.pop_back();
+        break;
+      case TK_COMMA:
+        if (!contexts_.empty()) {
+          const Context& c = contexts_.back();
+          size_t rel = delims_.size() - c.depth;
+          if (c.kind == kDefineConstant)
+            nextIsOption_ = rel == 2 && delims_.back() == '{';
+          else
+            nextIsOption_ = rel == 1;
+        }
+        break;
+      default: break;
+    }
+    return out;
+  }
+
+ private:
+  enum Kind { kNone, kDefineConstant, kDefineNumber, kStruct };
+  struct Context {
+    Kind kind;
+    size_t depth;  // number of open delimiters before the context's '['
+  };
+  Kind pending_ = kNone;
+  bool nextIsOption_ = false;
+  std::vector<char> delims_;
+  std::vector<Context> contexts_;
+};
+
+// The text of line `line` (1-based) of the buffer.
+std::string_view sourceLine(const Program& p, uint32_t line) {
+  const char* b = p.source.data();
+  const char* e = b + p.source.size() - 1;  // without the NUL
+  uint32_t l = 1;
+  while (b < e && l < line) {
+    if (*b++ == '\n') ++l;
+  }
+  const char* s = b;
+  while (b < e && *b != '\n' && *b != '\r') ++b;
+  return {s, size_t(b - s)};
+}
+
+// Logs "Error   : 'file', line L, column C: msg", the source line and a caret.
+void reportError(const Program& p, uint32_t line, uint32_t col, const std::string& msg, Log& log) {
+  std::string text = msg;
+  std::string_view src = sourceLine(p, line);
+  text += "\n";
+  text += src;
+  text += "\n";
+  for (uint32_t i = 0; i + 1 < col && i < src.size(); ++i) text += src[i] == '\t' ? '\t' : ' ';
+  text += "^";
+  log.error(SourceLoc{p.file, int(line), int(col)}, text);
+}
+
+const char* blockName(int code) {
+  switch (code) {
+    case TK_FOR: return "For";
+    case TK_IF: return "If";
+    default: return "Macro";
+  }
+}
+
+bool closes(int open, int close) {
+  return (open == TK_FOR && close == TK_ENDFOR) || (open == TK_IF && close == TK_ENDIF) ||
+         (open == TK_MACRO && close == TK_RETURN);
+}
+
+// Runs the lexer and the parser over prog->source. Returns false after logging the
+// first error.
+bool runParser(Program* prog, Log& log) {
+  ParseState ps(prog);
+  Lexer lex(prog->source.data(), prog->source.size() - 1);
+  void* parser = geoParseAlloc(std::malloc, &ps);
+  OptionNames options;
+  struct Open {
+    int code;
+    uint32_t line, col;
+    std::string_view spelling;
+  };
+  std::vector<Open> open;
+  Token t{};
+  bool ok = true;
+  for (;;) {
+    int code = lex.next(t);
+    if (code < 0) {
+      reportError(*prog, t.line, t.col, lex.error(), log);
+      ok = false;
+      break;
+    }
+    if (code == 0) {
+      uint32_t line, col;
+      lex.endPosition(line, col);
+      t = Token{};
+      t.p = prog->source.data() + prog->source.size() - 1;
+      t.line = line;
+      t.col = col;
+      t.text = t.canon = "";
+      geoParse(parser, 0, t);
+      if (ps.failed) {
+        if (!open.empty())
+          reportError(*prog, open.back().line, open.back().col,
+                      std::string("unclosed ") + std::string(open.back().spelling), log);
+        else
+          reportError(*prog, line, col, "unexpected end of file", log);
+        ok = false;
+      }
+      break;
+    }
+    code = options.filter(code, t);
+    if (code == TK_FOR || code == TK_IF || code == TK_MACRO)
+      open.push_back({code, t.line, t.col, code == TK_MACRO ? t.view() : blockName(code)});
+    else if (!open.empty() && closes(open.back().code, code))
+      open.pop_back();
+    geoParse(parser, code, t);
+    if (ps.failed) {
+      std::string near(ps.errTok.raw());
+      if (near.size() > 40) near = near.substr(0, 40) + "...";
+      reportError(*prog, ps.errTok.line, ps.errTok.col, "syntax error near '" + near + "'", log);
+      ok = false;
+      break;
+    }
+  }
+  geoParseFree(parser, std::free);
+  return ok;
+}
+
+}  // namespace
+
+std::unique_ptr<Program> parseString(std::string_view text, const std::string& name, Log& log) {
+  auto prog = std::make_unique<Program>();
+  prog->file = name;
+  prog->source.reserve(text.size() + 1);
+  prog->source.assign(text.begin(), text.end());
+  prog->source.push_back('\0');
+  if (!runParser(prog.get(), log)) return nullptr;
+  return prog;
+}
+
+std::unique_ptr<Program> parseFile(const std::string& path, Log& log) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) {
+    log.errorf("Cannot open file '{}'", path);
+    return nullptr;
+  }
+  auto prog = std::make_unique<Program>();
+  prog->file = path;
+  char buf[1 << 16];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) prog->source.insert(prog->source.end(), buf, buf + n);
+  bool bad = std::ferror(f);
+  std::fclose(f);
+  if (bad) {
+    log.errorf("Cannot read file '{}'", path);
+    return nullptr;
+  }
+  prog->source.push_back('\0');
+  if (!runParser(prog.get(), log)) return nullptr;
+  return prog;
+}
+
+}  // namespace geovm::lang
