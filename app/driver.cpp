@@ -42,6 +42,7 @@ std::string extensionOf(const std::string& path) {
 int checkSyntax(const CommandLine& cl, Log& log) {
   int status = 0;
   for (const auto& f : cl.files) {
+    if (!lang::isScriptFile(f)) continue;  // a data file (mesh, MSH post format)
     auto program = lang::parseFile(f, log);
     if (!program) {
       status = 1;

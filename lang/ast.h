@@ -175,11 +175,12 @@ using ExprList = List<Expr*>;
 using StmtList = List<Stmt*>;
 
 // Operators of Unary/Binary and of assignments.
-enum class UnOp : uint8_t { Neg, Not, Plus };
+// PostInc/PostDec: `x++` / `x--` used as values (`Point(p++) = ..`): the old value, then x changes.
+enum class UnOp : uint8_t { Neg, Not, Plus, PostInc, PostDec };
 enum class BinOp : uint8_t { Add, Sub, Mul, Div, Mod, Pow, Lt, Gt, Le, Ge, Eq, Ne, And, Or };
 // `=`, `+=`, `-=`, `*=`, `/=`. (Commands use Assign, Add, Sub only: `Physical Curve(1) += {..}`.)
 enum class AssignOp : uint8_t { None, Assign, Add, Sub, Mul, Div };
-const char* unOpName(UnOp);      // "-", "!", "+"
+const char* unOpName(UnOp);      // "-", "!", "+", "++", "--"
 const char* binOpName(BinOp);    // "+", "&&", "^", ...
 const char* assignOpName(AssignOp);  // "", "=", "+=", ...
 
@@ -318,12 +319,15 @@ struct OptionRef : Expr {
   Expr* subIndex = nullptr;
 };
 
-// An entity query used as a value. `phrase` is canonical:
+// An entity query used as a value (`name` set for `Surface "*"`: entities by name pattern).
+// `phrase` is canonical:
 //   "Point" "Curve" "Surface" "Volume"                  Point{1}: coordinates; Curve{1}: name
 //   "Physical Point" .. "Physical Volume"               entities of a physical group / name
 //   "Point In BoundingBox" .. "Volume In BoundingBox"   entities in a box
 //   "BoundingBox Point" .. "BoundingBox Volume"         the box of entities
 //   "Mass Curve"/"CenterOfMass Surface"/"MatrixOfInertia Volume" ...
+//   "Color Volume" ...                                  the color of entities
+//   "Parent Surface" ...                                parent entities (partitioning)
 // `all` for `{:}`; otherwise `args` holds the braced list. Old spellings are canonical
 // ("Line"→"Curve", "Physical Line"→"Physical Curve").
 struct EntityQuery : Expr {
@@ -332,6 +336,7 @@ struct EntityQuery : Expr {
   std::string_view phrase;
   bool all = false;
   ExprList args;
+  Expr* name = nullptr;  // `Surface "*"`, `Physical Volume "a"`: a String, args empty
 };
 
 // A ONELAB option inside DefineConstant / DefineNumber / DefineString:
@@ -475,6 +480,7 @@ struct Abort : Stmt {
 // or a bare `x` (UndefineConstant; value null).
 struct ConstItem {
   Name name;
+  struct String* onelabName = nullptr;  // UndefineConstant["Parameters/x"]: a ONELAB name
   bool isList = false;
   Expr* value = nullptr;
   OnelabOptions options;

@@ -14,7 +14,7 @@ static const char* const kKindNames[] = {GEOVM_AST_KINDS(GEOVM_AST_NAME)};
 const char* kindName(Kind k) { return kKindNames[int(k)]; }
 
 const char* unOpName(UnOp op) {
-  static const char* const n[] = {"-", "!", "+"};
+  static const char* const n[] = {"-", "!", "+", "++", "--"};
   return n[int(op)];
 }
 const char* binOpName(BinOp op) {
@@ -211,6 +211,7 @@ class Dumper {
         auto* q = n->as<EntityQuery>();
         line(d, "EntityQuery " + quote(q->phrase) + (q->all ? " all" : ""));
         for (const Expr* e : q->args) node(e, d + 1);
+        field(d + 1, "name", q->name);
         break;
       }
       case Kind::OnelabDefine: {
@@ -295,7 +296,10 @@ class Dumper {
         auto* s = n->as<DefineConstant>();
         line(d, std::string(s->undefine ? "UndefineConstant" : "DefineConstant") + at(s->loc));
         for (const ConstItem& c : s->items) {
-          line(d + 1, "constant " + nameText(c.name) + (c.isList ? "[]" : ""));
+          if (c.onelabName)
+            line(d + 1, "constant \"" + str(c.onelabName->text) + "\"");
+          else
+            line(d + 1, "constant " + nameText(c.name) + (c.isList ? "[]" : ""));
           name(d + 2, c.name);
           field(d + 2, "value", c.value);
           options(d + 2, c.options);

@@ -65,7 +65,7 @@ program ::= stmts(L). { ps->prog->body = *L; }
 
 %type stmts {StmtList*}
 stmts(A) ::= . { A = ps->list<Stmt*>(); }
-stmts(A) ::= stmts(A) stmt(S). { if (S) A->push(ps->a, S); }
+stmts(A) ::= stmts(A) stmt(S). { if (S) A->push(ps->a, S); ps->checkBlocks(); }
 
 %type stmt {Stmt*}
 stmt(A) ::= SEMI. { A = nullptr; }
@@ -123,15 +123,16 @@ stmt(A) ::= UNDEFINECONSTANT(K) LBRACKET dcitems(L) RBRACKET SEMI(S). { A = ps->
 %type dcitems {List<ConstItem>*}
 dcitems(A) ::= dcitem(I). { A = ps->list<ConstItem>(*I); }
 dcitems(A) ::= dcitems(A) COMMA dcitem(I). { A->push(ps->a, *I); }
-dcitems(A) ::= dcitems(A) COMMA. { }
+dcitems(A) ::= dcitems(A) dcitem(I). { A->push(ps->a, *I); }
 %type dcitem {ConstItem*}
 dcitem(A) ::= name(N). { A = ps->constItem(N, false, nullptr, nullptr, N->loc); }
+dcitem(A) ::= STRING(S). { A = ps->constNamed(S); }
 dcitem(A) ::= name(N) ASSIGN expr(E). { A = ps->constItem(N, false, E, nullptr, E->loc); }
-dcitem(A) ::= name(N) ASSIGN LBRACE items(V) COMMA onelabopts(O) RBRACE(R). { A = ps->constValues(N, false, V, O, R); }
+dcitem(A) ::= name(N) ASSIGN LBRACE gitems(V) COMMA onelabopts(O) RBRACE(R). { A = ps->constValues(N, false, V, O, R); }
 dcitem(A) ::= name(N) LBRACKET RBRACKET ASSIGN expr(E). { A = ps->constItem(N, true, E, nullptr, E->loc); }
 dcitem(A) ::= name(N) LPAREN RPAREN ASSIGN expr(E). { A = ps->constItem(N, true, E, nullptr, E->loc); }
-dcitem(A) ::= name(N) LBRACKET RBRACKET ASSIGN LBRACE items(V) COMMA onelabopts(O) RBRACE(R). { A = ps->constValues(N, true, V, O, R); }
-dcitem(A) ::= name(N) LPAREN RPAREN ASSIGN LBRACE items(V) COMMA onelabopts(O) RBRACE(R). { A = ps->constValues(N, true, V, O, R); }
+dcitem(A) ::= name(N) LBRACKET RBRACKET ASSIGN LBRACE gitems(V) COMMA onelabopts(O) RBRACE(R). { A = ps->constValues(N, true, V, O, R); }
+dcitem(A) ::= name(N) LPAREN RPAREN ASSIGN LBRACE gitems(V) COMMA onelabopts(O) RBRACE(R). { A = ps->constValues(N, true, V, O, R); }
 
 %type onelabopts {OnelabOptions*}
 onelabopts(A) ::= onelabopt(O). { A = ps->list<OnelabOption>(*O); }
@@ -160,19 +161,24 @@ defhead(A) ::= DEFWORD(T) ENT(U). { A = ps->phrase(ps->phrase(T), U); }
 defhead(A) ::= COMPOUND(T) DEFWORD(U). { A = ps->phrase(ps->phrase(T), U); }
 defhead(A) ::= COMPOUND(T) ENT(U). { A = ps->phrase(ps->phrase(T), U); }
 defhead(A) ::= SPHERE(T). { A = ps->phrase(T); }
+defhead(A) ::= POLARSPHERE(T). { A = ps->phrase(T); }
+defhead(A) ::= IDENT(T) IDENT(U). { A = ps->phrase(ps->phrase(T), U); }
+defhead(A) ::= IDENT(T) PLANE(U). { A = ps->phrase(ps->phrase(T), U); }
+defhead(A) ::= IDENT(T) SPHERE(U). { A = ps->phrase(ps->phrase(T), U); }
+defhead(A) ::= IDENT(T) DEFWORD(U). { A = ps->phrase(ps->phrase(T), U); }
 defhead(A) ::= SPHERE(T) POLARSPHERE(U). { A = ps->phrase(ps->phrase(T), U); }
 defhead(A) ::= PARAMETRIC(T) ENT(U). { A = ps->phrase(ps->phrase(T), U); }
 
-stmt(A) ::= defhead(H) LPAREN(L) optitems(T) RPAREN(R) aop(O) defrhs(D) clauses(C) SEMI(S). { A = ps->cmdEnd(ps->cmdClauses(ps->cmdRhsGroups(ps->cmdTags(ps->command(H), Bracket::Paren, T, R), O, D), C), S); (void)L; }
+stmt(A) ::= defhead(H) LPAREN(L) optitems(T) RPAREN(R) aop(O) defrhs(D) clauses(C) SEMI(S). { A = ps->cmdEnd(ps->cmdClauses(ps->cmdDefRhs(ps->cmdTags(ps->command(H), Bracket::Paren, T, R), O, D), C), S); (void)L; }
 stmt(A) ::= defhead(H) LPAREN optitems(T) RPAREN(R) aop(O) strings(D) SEMI(S). { A = ps->cmdEnd(ps->cmdRhsStrings(ps->cmdTags(ps->command(H), Bracket::Paren, T, R), O, D), S); }
-stmt(A) ::= defhead(H) LPAREN optitems(T) RPAREN(R) aop(O) varref(D) clauses(C) SEMI(S). { A = ps->cmdEnd(ps->cmdClauses(ps->cmdRhs(ps->cmdTags(ps->command(H), Bracket::Paren, T, R), O, D), C), S); }
 // Boolean operations with an explicit tag: BooleanUnion(3) = {..}{..};
-stmt(A) ::= VALUECMD(H) LPAREN optitems(T) RPAREN(R) aop(O) defrhs(D) clauses(C) SEMI(S). { A = ps->cmdEnd(ps->cmdClauses(ps->cmdRhsGroups(ps->cmdTags(ps->command(ps->phrase(H)), Bracket::Paren, T, R), O, D), C), S); }
+stmt(A) ::= VALUECMD(H) LPAREN optitems(T) RPAREN(R) aop(O) defrhs(D) clauses(C) SEMI(S). { A = ps->cmdEnd(ps->cmdClauses(ps->cmdDefRhs(ps->cmdTags(ps->command(ps->phrase(H)), Bracket::Paren, T, R), O, D), C), S); }
 
-%type defrhs {List<Group*>*}
-defrhs(A) ::= groups(G). { A = G; }
+%type defrhs {DefRhs*}
+defrhs(A) ::= expr(E). { A = ps->defRhs(E, nullptr); }
+defrhs(A) ::= braced(F) groups(G). { A = ps->defRhs(ps->bracedExpr(F), G); }
 %type strings {ExprList*}
-strings(A) ::= STRING(S). { A = ps->list<Expr*>(ps->string(S)); }
+strings(A) ::= STRING(S) STRING(T). { A = ps->list<Expr*>(ps->string(S)); A->push(ps->a, ps->string(T)); }
 strings(A) ::= strings(A) STRING(S). { A->push(ps->a, ps->string(S)); }
 
 // ---------------------------------------------------------------------------------------
@@ -186,11 +192,23 @@ thead(A) ::= MESHCMD(T) ENT(U). { A = ps->phrase(ps->phrase(T), U); }
 thead(A) ::= RECOMBINE(T) ENT(U). { A = ps->phrase(ps->phrase(T), U); }
 thead(A) ::= COMPOUND(T) ENT(U). { A = ps->phrase(ps->phrase(T), U); }
 thead(A) ::= CHARACTERISTIC(T) IDENT(U). { A = ps->phrase(ps->phrase(T), U); }
+thead(A) ::= IDENT(T) IDENT(U). { A = ps->phrase(ps->phrase(T), U); }
 
 stmt(A) ::= thead(H) entargs(T) clauses(C) SEMI(S). { A = ps->cmdFinishTarget(ps->cmdEnd(ps->cmdClauses(ps->cmdArgs(ps->command(H), T), C), S)); }
 stmt(A) ::= thead(H) entargs(T) aop(O) expr(E) clauses(C) SEMI(S). { A = ps->cmdFinishTarget(ps->cmdEnd(ps->cmdClauses(ps->cmdRhs(ps->cmdArgs(ps->command(H), T), O, E), C), S)); }
-// SetMaxTag Point(10);
-stmt(A) ::= MESHCMD(H) ENT(U) LPAREN optitems(T) RPAREN(R) SEMI(S). { A = ps->cmdEnd(ps->cmdTags(ps->command(ps->phrase(ps->phrase(H), U)), Bracket::Paren, T, R), S); }
+// Old parenthesised targets and SetMaxTag: Transfinite Surface(1) = {..}; Recombine Surface(2);
+%type ptarget {Phrase*}
+ptarget(A) ::= MESHCMD(T) ENT(U). { A = ps->phrase(ps->phrase(T), U); }
+ptarget(A) ::= RECOMBINE(T) ENT(U). { A = ps->phrase(ps->phrase(T), U); }
+stmt(A) ::= ptarget(H) LPAREN optitems(T) RPAREN(R) clauses(C) SEMI(S). { A = ps->cmdEnd(ps->cmdClauses(ps->cmdTags(ps->command(H), Bracket::Paren, T, R), C), S); }
+stmt(A) ::= ptarget(H) LPAREN optitems(T) RPAREN(R) aop(O) expr(E) clauses(C) SEMI(S). { A = ps->cmdEnd(ps->cmdClauses(ps->cmdRhs(ps->cmdTags(ps->command(H), Bracket::Paren, T, R), O, E), C), S); }
+// Periodic Surface 28 {11, 10} = 6 {1, 4};
+%type ptag {Expr*}
+ptag(A) ::= NUMBER(T). { A = ps->number(T); }
+ptag(A) ::= varref(V). { A = V; }
+stmt(A) ::= ptarget(H) ptag(P) entargs(T) ASSIGN ptag(Q) entargs(W) SEMI(S). { A = ps->cmdEnd(ps->periodicOld(ps->command(H), P, T, Q, W), S); }
+// Recombine Surface s; (an unbraced single target)
+stmt(A) ::= ptarget(H) ptag(P) clauses(C) SEMI(S). { A = ps->cmdEnd(ps->cmdClauses(ps->cmdArgs(ps->command(H), ps->entArgsOf(P)), C), S); }
 
 // ---------------------------------------------------------------------------------------
 // Family 3: commands with braced groups. Value commands also appear in expressions.
@@ -198,6 +216,7 @@ stmt(A) ::= MESHCMD(H) ENT(U) LPAREN optitems(T) RPAREN(R) SEMI(S). { A = ps->cm
 %type valuecmd {Command*}
 valuecmd(A) ::= VALUECMD(H) groups(G) valueclauses(C). { A = ps->cmdClauses(ps->cmdGroups(ps->command(ps->phrase(H)), G), C); }
 valuecmd(A) ::= DEFWORD(H) groups(G). { A = ps->cmdGroups(ps->command(ps->phrase(H)), G); }
+valuecmd(A) ::= RULED(K) DEFWORD(H) groups(G). { A = ps->cmdGroups(ps->command(ps->phrase(ps->phrase(K), H)), G); }
 valuecmd(A) ::= VALUECMD(H) LPAREN optitems(T) RPAREN(R). { A = ps->cmdTags(ps->command(ps->phrase(H)), Bracket::Paren, T, R); }
 valuecmd(A) ::= VALUECMD(H) ENT(U) entargs(T) ENT(V) entargs(W). { A = ps->cmdFinishTarget(ps->cmdClauses(ps->cmdArgs(ps->command(ps->phrase(ps->phrase(H), U)), T), ps->list<Clause>(*ps->clause(ps->phrase(V), &W->list, true, W->loc)))); }
 valuecmd(A) ::= STRUCT(H) name(N) LBRACKET onelabopts(O) RBRACKET(R). { A = ps->cmdEnd(ps->cmdOptions(ps->cmdWordText(ps->command(ps->phrase(H)), N->loc), O), R); }
@@ -235,6 +254,7 @@ stmt(A) ::= SIMPLECMD(H) SEMI(S). { A = ps->cmdEnd(ps->command(ps->phrase(H)), S
 stmt(A) ::= SIMPLECMD(H) items(L) SEMI(S). { A = ps->cmdEnd(ps->cmdOperands(ps->command(ps->phrase(H)), L), S); }
 stmt(A) ::= SIMPLECMD(H) MESH(M) SEMI(S). { A = ps->cmdEnd(ps->command(ps->phrase(ps->phrase(H), M)), S); }
 stmt(A) ::= SIMPLECMD(H) VIEW(V) LBRACKET expr(I) RBRACKET(R) SEMI(S). { A = ps->cmdEnd(ps->cmdTags(ps->command(ps->phrase(ps->phrase(H), V)), Bracket::Square, ps->list<Expr*>(I), R), S); }
+stmt(A) ::= SIMPLECMD(H) VIEW(V) LBRACKET expr(I) COMMA expr(J) RBRACKET(R) SEMI(S). { A = ps->cmdEnd(ps->cmdTags(ps->command(ps->phrase(ps->phrase(H), V)), Bracket::Square, ps->append(ps->list<Expr*>(I), J), R), S); }
 stmt(A) ::= SIMPLECMD(H) VIEW(V) LBRACKET expr(I) RBRACKET(R) items(L) SEMI(S). { A = ps->cmdEnd(ps->cmdOperands(ps->cmdTags(ps->command(ps->phrase(ps->phrase(H), V)), Bracket::Square, ps->list<Expr*>(I), R), L), S); }
 stmt(A) ::= MESH(H) SEMI(S). { A = ps->cmdEnd(ps->command(ps->phrase(H)), S); }
 stmt(A) ::= MESH(H) items(L) SEMI(S). { A = ps->cmdEnd(ps->cmdOperands(ps->command(ps->phrase(H)), L), S); }
@@ -298,7 +318,9 @@ expr(A) ::= expr(L) OR expr(R). { A = ps->binary(BinOp::Or, L, R); }
 expr(A) ::= expr(C) QUESTION expr(T) COLON expr(E). { A = ps->ternary(C, T, E); }
 expr(A) ::= FUNC(F) LPAREN optitems(L) RPAREN(R). { A = ps->call(F, L, false, R); }
 expr(A) ::= FUNC(F) LBRACKET optitems(L) RBRACKET(R). { A = ps->call(F, L, true, R); }
-expr(A) ::= LBRACE(L) optitems(I) RBRACE(R). { A = ps->listLit(L, I, R); }
+expr(A) ::= braced(G). { A = ps->bracedExpr(G); }
+expr(A) ::= varref(V) PLUSPLUS(T). { A = ps->postfix(UnOp::PostInc, V, T); }
+expr(A) ::= varref(V) MINUSMINUS(T). { A = ps->postfix(UnOp::PostDec, V, T); }
 expr(A) ::= entquery(E). { A = E; }
 expr(A) ::= valuecmd(C). { A = ps->commandExpr(C); }
 expr(A) ::= DEFINENUMBER(K) LBRACKET items(V) RBRACKET(R). { A = ps->onelabDefine(K, V, nullptr, R); }
@@ -356,6 +378,9 @@ optref(A) ::= optbase(A) LBRACKET expr(E) RBRACKET(R). { ps->optionSub(A, Subscr
 entquery(A) ::= ENT(T) entargs(L). { A = ps->entity(ps->phrase(T), L); }
 entquery(A) ::= PHYSICAL(P) ENT(T) entargs(L). { A = ps->entity(ps->phrase(ps->phrase(P), T), L); }
 entquery(A) ::= BOUNDINGBOX(P) ENT(T) entargs(L). { A = ps->entity(ps->phrase(ps->phrase(P), T), L); }
+entquery(A) ::= COLOR(P) ENT(T) entargs(L). { A = ps->entity(ps->phrase(ps->phrase(P), T), L); }
+entquery(A) ::= ENT(T) STRING(S). { A = ps->entityByName(ps->phrase(T), S); }
+entquery(A) ::= PHYSICAL(P) ENT(T) STRING(S). { A = ps->entityByName(ps->phrase(ps->phrase(P), T), S); }
 entquery(A) ::= MASSWORD(P) ENT(T) entargs(L). { A = ps->entity(ps->phrase(ps->phrase(P), T), L); }
 entquery(A) ::= ENT(T) IN(I) BOUNDINGBOX(B) entargs(L). { A = ps->entity(ps->phrase(ps->phrase(ps->phrase(T), I), B), L); }
 %type entargs {EntArgs*}
@@ -366,11 +391,11 @@ entargs(A) ::= LBRACE(L) COLON RBRACE(R). { A = ps->entArgs(L, nullptr, true, R)
 // Braced groups: expression lists or blocks of entity items, told apart after parsing.
 
 %type groups {List<Group*>*}
-groups(A) ::= group(G). { A = ps->list<Group*>(G); }
-groups(A) ::= groups(A) group(G). { A->push(ps->a, G); }
-%type group {Group*}
-group(A) ::= LBRACE(L) gitems(G) RBRACE(R). { A = ps->group(L, G, R); }
-group(A) ::= LBRACE(L) RBRACE(R). { A = ps->group(L, nullptr, R); }
+groups(A) ::= braced(G). { A = ps->list<Group*>(G); }
+groups(A) ::= groups(A) braced(G). { A->push(ps->a, G); }
+%type braced {Group*}
+braced(A) ::= LBRACE(L) gitems(G) RBRACE(R). { A = ps->group(L, G, R); }
+braced(A) ::= LBRACE(L) RBRACE(R). { A = ps->group(L, nullptr, R); }
 %type gitems {Group*}
 gitems(A) ::= gitem(I). { A = ps->groupItem(nullptr, I->expr, I->item); }
 gitems(A) ::= gitems(A) COMMA gitem(I). { ps->groupItem(A, I->expr, I->item); }
@@ -378,8 +403,8 @@ gitems(A) ::= gitems(A) SEMI gitem(I). { A->hasSemicolon = true; ps->groupItem(A
 gitems(A) ::= gitems(A) SEMI. { A->hasSemicolon = true; }
 %type gitem {GroupItem*}
 gitem(A) ::= item(E). { A = ps->gitem(E, nullptr); }
-gitem(A) ::= DUPLICATA(K) group(G). { A = ps->gitem(nullptr, ps->blockItem(K, nullptr, G, nullptr)); }
-gitem(A) ::= LAYERS(K) group(G). { A = ps->gitem(nullptr, ps->blockItem(K, nullptr, G, nullptr)); }
+gitem(A) ::= DUPLICATA(K) braced(G). { A = ps->gitem(nullptr, ps->blockItem(K, nullptr, G, nullptr)); }
+gitem(A) ::= LAYERS(K) braced(G). { A = ps->gitem(nullptr, ps->blockItem(K, nullptr, G, nullptr)); }
 gitem(A) ::= RECOMBINE(K). { A = ps->gitem(nullptr, ps->blockItem(K, nullptr, nullptr, nullptr)); }
 gitem(A) ::= RECOMBINE(K) expr(E). { A = ps->gitem(nullptr, ps->blockItem(K, nullptr, nullptr, E)); }
 gitem(A) ::= QUADTRI(K). { A = ps->gitem(nullptr, ps->blockItem(K, nullptr, nullptr, nullptr)); }
@@ -403,6 +428,9 @@ clause(A) ::= USING(U) DEFWORD(W) entargs(T). { A = ps->clause(ps->phrase(ps->ph
 clause(A) ::= IN(I) SPHERE(S) entargs(T). { A = ps->clause(ps->phrase(ps->phrase(I), S), &T->list, true, T->loc); }
 clause(A) ::= IN(I) ENT(S) entargs(T). { A = ps->clauseOfEnt(I, ps->phrase(S), T); }
 clause(A) ::= IDENT(W). { A = ps->clause(ps->phrase(W), nullptr, false, ps->loc(W)); }
+clause(A) ::= IDENT(W) entargs(T). { A = ps->clause(ps->phrase(W), &T->list, true, T->loc); }
+clause(A) ::= IDENT(W) NUMBER(N). { A = ps->clause(ps->phrase(W), ps->list<Expr*>(ps->number(N)), false, ps->loc(N)); }
+clause(A) ::= PLANE(W) entargs(T). { A = ps->clause(ps->phrase(W), &T->list, true, T->loc); }
 clause(A) ::= VALUECMD(W) entargs(T). { A = ps->clause(ps->phrase(W), &T->list, true, T->loc); }
 
 // ---------------------------------------------------------------------------------------

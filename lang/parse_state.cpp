@@ -23,6 +23,15 @@ constexpr PhraseFix kPhraseFixes[] = {
     {"Compound Line", "Compound Curve"},
 };
 
+// A group is a block (of entity items) when an item is followed by ';' or when it
+// holds a block-only item; otherwise it is an expression list.
+bool isBlock(const Group* g) {
+  if (g->hasSemicolon) return true;
+  for (const auto& it : g->items)
+    if (it.item) return true;
+  return false;
+}
+
 }  // namespace
 
 std::string_view ParseState::intern(std::string_view s) {
@@ -259,6 +268,41 @@ OnelabOption* ParseState::onelabChoices(const Token& name, ExprList* keys, ExprL
   return &o;
 }
 
+Expr* ParseState::bracedExpr(Group* g) {
+  auto* l = mk<ListLit>(g->loc);
+  for (const auto& it : g->items)
+    if (it.expr) l->items.push(a, it.expr);
+  if (isBlock(g)) blockExprs.emplace_back(l, g);
+  return l;
+}
+
+void ParseState::checkBlocks() {
+  if (blockExprs.empty() || failed) return;
+  const Loc& l = blockExprs.front().first->loc;
+  failed = true;
+  errTok = Token{};
+  errTok.p = prog->source.data() + l.begin;
+  errTok.len = 1;
+  errTok.line = l.line;
+  errTok.col = l.col;
+  errTok.text = errTok.canon = errTok.p;
+  errTok.textLen = errTok.canonLen = 1;
+}
+
+Expr* ParseState::postfix(UnOp op, VarRef* v, const Token& t) {
+  auto* u = mk<Unary>(join(v->loc, t));
+  u->op = op;
+  u->operand = v;
+  return u;
+}
+
+Expr* ParseState::entityByName(const Phrase* p, const Token& name) {
+  auto* q = mk<EntityQuery>(join(p->loc, name));
+  q->phrase = p->canonical;
+  q->name = string(name);
+  return q;
+}
+
 Expr* ParseState::commandExpr(Command* c) {
   auto* e = mk<CommandExpr>(c->loc);
   e->command = c;
@@ -304,17 +348,6 @@ Group* ParseState::groupAll(const Token& open, const Token& close) {
   g->loc = join(open, close);
   return g;
 }
-
-namespace {
-// A group is a block (of entity items) when an item is followed by ';' or when it
-// holds a block-only item; otherwise it is an expression list.
-bool isBlock(const Group* g) {
-  if (g->hasSemicolon) return true;
-  for (const auto& it : g->items)
-    if (it.item) return true;
-  return false;
-}
-}  // namespace
 
 BlockItem* ParseState::blockItem(const Token& kw, const Token* kw2, Group* g, Expr* e) {
   BlockItem* b = a.make<BlockItem>();
@@ -436,15 +469,56 @@ Command* ParseState::cmdRhs(Command* c, AssignOp op, Expr* e) {
   return c;
 }
 
-Command* ParseState::cmdRhsGroups(Command* c, AssignOp op, List<Group*>* groups) {
+DefRhs* ParseState::defRhs(Expr* first, List<Group*>* more) {
+  DefRhs* r = a.make<DefRhs>();
+  r->expr = first;
+  r->groups = more;
+  return r;
+}
+
+// `= expr` (a braced list is unpacked into rhs with rhsBraced), or `= {..}{..}` /
+// `= { Volume{1}; Delete; }`: braced groups sorted by cmdGroups.
+Command* ParseState::cmdDefRhs(Command* c, AssignOp op, DefRhs* rhs) {
+  Group* first = nullptr;
+  for (size_t i = 0; i < blockExprs.size(); ++i)
+    if (blockExprs[i].first == rhs->expr) {
+      first = blockExprs[i].second;
+      blockExprs.erase(blockExprs.begin() + long(i));
+      break;
+    }
+  if (!first && !rhs->groups) return cmdRhs(c, op, rhs->expr);
   c->op = op;
-  if (groups->size == 1 && !isBlock((*groups)[0]) && !(*groups)[0]->all) {
-    c->rhsBraced = true;
-    for (const auto& it : (*groups)[0]->items) c->rhs.push(a, it.expr);
-    c->loc = join(c->loc, (*groups)[0]->loc);
-    return c;
+  List<Group*>* all = list<Group*>();
+  if (first) {
+    all->push(a, first);
+  } else {  // `{..}` followed by more groups: rebuild the first group from the list
+    Group* g = a.make<Group>();
+    g->loc = rhs->expr->loc;
+    for (Expr* e : rhs->expr->as<ListLit>()->items) g->items.push(a, GroupItem{e, nullptr});
+    all->push(a, g);
   }
-  return cmdGroups(c, groups);
+  if (rhs->groups)
+    for (Group* g : *rhs->groups) all->push(a, g);
+  return cmdGroups(c, all);
+}
+
+Command* ParseState::periodicOld(Command* c, Expr* tag, EntArgs* bnd, Expr* masterTag,
+                                 EntArgs* masterBnd) {
+  // Periodic Surface 28 {11, 10} = 6 {1, 4}: tags [28], args [11, 10], op =, rhs [6],
+  // clause "Boundary" [1, 4].
+  c->tagBracket = Bracket::None;
+  c->tags.push(a, tag);
+  cmdArgs(c, bnd);
+  c->op = AssignOp::Assign;
+  c->rhs.push(a, masterTag);
+  Clause cl;
+  cl.name = "Boundary";
+  cl.args = masterBnd->list;
+  cl.braced = true;
+  cl.loc = masterBnd->loc;
+  c->clauses.push(a, cl);
+  c->loc = join(c->loc, masterBnd->loc);
+  return c;
 }
 
 Command* ParseState::cmdRhsStrings(Command* c, AssignOp op, ExprList* strings) {
@@ -695,8 +769,12 @@ ConstItem* ParseState::constItem(Name* n, bool isList, Expr* value, OnelabOption
   return &c;
 }
 
-ConstItem* ParseState::constValues(Name* n, bool isList, ExprList* values, OnelabOptions* opts,
-                                  const Token& close) {
+ConstItem* ParseState::constValues(Name* n, bool isList, Group* group, OnelabOptions* opts,
+                                   const Token& close) {
+  ExprList* values = list<Expr*>();
+  for (const auto& it : group->items)
+    if (it.expr) values->push(a, it.expr);
+  if (values->empty()) values->push(a, mk<ListLit>(group->loc));
   Expr* v = (*values)[0];
   if (isList || values->size > 1) {
     auto* l = mk<ListLit>(join(v->loc, values->back()->loc));
@@ -704,6 +782,20 @@ ConstItem* ParseState::constValues(Name* n, bool isList, ExprList* values, Onela
     v = l;
   }
   return constItem(n, isList, v, opts, loc(close));
+}
+
+ConstItem* ParseState::constNamed(const Token& s) {
+  ConstItem& c = *a.make<ConstItem>();
+  c.onelabName = static_cast<String*>(string(s));
+  c.loc = loc(s);
+  return &c;
+}
+
+EntArgs* ParseState::entArgsOf(Expr* single) {
+  EntArgs* e = a.make<EntArgs>();
+  e->list.push(a, single);
+  e->loc = single->loc;
+  return e;
 }
 
 Stmt* ParseState::viewDef(const Token& kw, Expr* name, List<ViewItem>* items, const Token& semi) {

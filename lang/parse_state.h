@@ -4,6 +4,8 @@
 #pragma once
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "lang/ast.h"
 #include "lang/lexer.h"
@@ -34,6 +36,12 @@ struct EntArgs {
   ExprList list;
   bool all = false;
   Loc loc;
+};
+// The right-hand side of a definition: one expression, or braced groups
+// (`BooleanUnion(3) = {Volume{1}; Delete;}{Volume{2};}`).
+struct DefRhs {
+  Expr* expr = nullptr;
+  List<Group*>* groups = nullptr;  // when the first expression was followed by more groups
 };
 // The Else part of an If.
 struct ElsePart {
@@ -108,6 +116,13 @@ struct ParseState {
   OnelabOption* onelabChoices(const Token& name, ExprList* keys, ExprList* values,
                              const Token& close);
   Expr* commandExpr(Command* c);
+  Expr* bracedExpr(Group* g);
+  Expr* postfix(UnOp op, VarRef* v, const Token& t);
+  Expr* entityByName(const Phrase* p, const Token& name);
+  // Braced groups used as expressions that turned out to be entity blocks: they are
+  // only valid as definition right-hand sides; checkBlocks() reports any left over.
+  std::vector<std::pair<Expr*, Group*>> blockExprs;
+  void checkBlocks();
 
   // --- phrases
   Phrase* phrase(const Token& t);
@@ -128,7 +143,9 @@ struct ParseState {
   Command* cmdTags(Command* c, Bracket b, ExprList* tags, const Token& close);
   Command* cmdArgs(Command* c, EntArgs* args);
   Command* cmdRhs(Command* c, AssignOp op, Expr* e);
-  Command* cmdRhsGroups(Command* c, AssignOp op, List<Group*>* groups);
+  Command* cmdDefRhs(Command* c, AssignOp op, DefRhs* rhs);
+  DefRhs* defRhs(Expr* first, List<Group*>* more);
+  Command* periodicOld(Command* c, Expr* tag, EntArgs* bnd, Expr* masterTag, EntArgs* masterBnd);
   Command* cmdRhsStrings(Command* c, AssignOp op, ExprList* strings);
   Command* cmdGroups(Command* c, List<Group*>* groups);
   BlockItem* blockItemFromGroup(Group* g);
@@ -160,8 +177,10 @@ struct ParseState {
   Stmt* print(const Token& kw, ExprList* args, Redirect r, Expr* file, const Token& semi);
   Stmt* defineConstant(const Token& kw, List<ConstItem>* items, const Token& semi);
   ConstItem* constItem(Name* n, bool isList, Expr* value, OnelabOptions* opts, const Loc& end);
-  ConstItem* constValues(Name* n, bool isList, ExprList* values, OnelabOptions* opts,
+  ConstItem* constValues(Name* n, bool isList, Group* values, OnelabOptions* opts,
                         const Token& close);
+  ConstItem* constNamed(const Token& s);
+  EntArgs* entArgsOf(Expr* single);
   Stmt* viewDef(const Token& kw, Expr* name, List<ViewItem>* items, const Token& semi);
   ViewItem* viewItem(const Token& type, ExprList* coords, ExprList* values, const Token& semi);
   ViewItem* viewLists(const Token& type, ExprList* lists, const Token& semi);

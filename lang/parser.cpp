@@ -7,6 +7,7 @@
 // reported at the unclosed block's opening line.
 #include "lang/parser.h"
 
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -181,6 +182,16 @@ bool runParser(Program* prog, Log& log) {
 }
 
 }  // namespace
+
+bool isScriptFile(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return true;  // let parseFile report it
+  int c;
+  while ((c = std::fgetc(f)) != EOF && std::isspace(c)) {
+  }
+  std::fclose(f);
+  return c != '$';
+}
 
 std::unique_ptr<Program> parseString(std::string_view text, const std::string& name, Log& log) {
   auto prog = std::make_unique<Program>();

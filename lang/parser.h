@@ -19,6 +19,10 @@ std::unique_ptr<Program> parseFile(const std::string& path, Log& log);
 // Parses `text`; `name` is the file name used in messages ("<string>" by default).
 std::unique_ptr<Program> parseString(std::string_view text, const std::string& name, Log& log);
 
+// False when the file is a data file rather than a script: it starts with '$'
+// (MSH meshes and MSH-style post-processing files such as "$PostFormat").
+bool isScriptFile(const std::string& path);
+
 // The indented, stable tree printed by `geovm -dump_ast`.
 std::string dumpAst(const Program& program);
 
