@@ -31,6 +31,7 @@
 #include <cstring>
 #include <memory>
 #include <new>
+#include <type_traits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,24 +41,18 @@
 namespace geovm::lang {
 
 // ---------------------------------------------------------------------------------------
-// Memory: a bump arena. Blocks are freed all at once when the arena dies.
+// Memory: a bump arena. Blocks grow geometrically (64 KiB up to 8 MiB; large blocks are
+// backed by transparent huge pages where available) and are freed all at once when the
+// arena dies.
 class Arena {
  public:
   Arena() = default;
   Arena(const Arena&) = delete;
   Arena& operator=(const Arena&) = delete;
-  ~Arena() {
-    for (char* b : blocks_) ::operator delete(b);
-  }
+  ~Arena();
   void* alloc(size_t n, size_t align = alignof(std::max_align_t)) {
     size_t p = (used_ + align - 1) & ~(align - 1);
-    if (cur_ == nullptr || p + n > cap_) {
-      size_t sz = n > kBlock / 2 ? n + align : kBlock;
-      cur_ = static_cast<char*>(::operator new(sz));
-      blocks_.push_back(cur_);
-      cap_ = sz;
-      p = 0;
-    }
+    if (p + n > cap_) return grow(n, align);
     used_ = p + n;
     return cur_ + p;
   }
@@ -69,8 +64,12 @@ class Arena {
   size_t blockCount() const { return blocks_.size(); }
 
  private:
-  static constexpr size_t kBlock = 64 * 1024;
-  std::vector<char*> blocks_;
+  void* grow(size_t n, size_t align);  // starts a new block (lang/ast.cpp)
+  struct BlockInfo {
+    char* p;
+    size_t size;
+  };
+  std::vector<BlockInfo> blocks_;
   char* cur_ = nullptr;
   size_t used_ = 0, cap_ = 0;
 };

@@ -397,11 +397,11 @@ groups(A) ::= groups(A) braced(G). { A->push(ps->a, G); }
 braced(A) ::= LBRACE(L) gitems(G) RBRACE(R). { A = ps->group(L, G, R); }
 braced(A) ::= LBRACE(L) RBRACE(R). { A = ps->group(L, nullptr, R); }
 %type gitems {Group*}
-gitems(A) ::= gitem(I). { A = ps->groupItem(nullptr, I->expr, I->item); }
-gitems(A) ::= gitems(A) COMMA gitem(I). { ps->groupItem(A, I->expr, I->item); }
-gitems(A) ::= gitems(A) SEMI gitem(I). { A->hasSemicolon = true; ps->groupItem(A, I->expr, I->item); }
+gitems(A) ::= gitem(I). { A = ps->groupItem(nullptr, I.expr, I.item); }
+gitems(A) ::= gitems(A) COMMA gitem(I). { ps->groupItem(A, I.expr, I.item); }
+gitems(A) ::= gitems(A) SEMI gitem(I). { A->hasSemicolon = true; ps->groupItem(A, I.expr, I.item); }
 gitems(A) ::= gitems(A) SEMI. { A->hasSemicolon = true; }
-%type gitem {GroupItem*}
+%type gitem {GroupItem}
 gitem(A) ::= item(E). { A = ps->gitem(E, nullptr); }
 gitem(A) ::= DUPLICATA(K) braced(G). { A = ps->gitem(nullptr, ps->blockItem(K, nullptr, G, nullptr)); }
 gitem(A) ::= LAYERS(K) braced(G). { A = ps->gitem(nullptr, ps->blockItem(K, nullptr, G, nullptr)); }

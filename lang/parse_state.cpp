@@ -25,12 +25,7 @@ constexpr PhraseFix kPhraseFixes[] = {
 
 // A group is a block (of entity items) when an item is followed by ';' or when it
 // holds a block-only item; otherwise it is an expression list.
-bool isBlock(const Group* g) {
-  if (g->hasSemicolon) return true;
-  for (const auto& it : g->items)
-    if (it.item) return true;
-  return false;
-}
+bool isBlock(const Group* g) { return g->hasSemicolon || g->hasItems; }
 
 }  // namespace
 
@@ -270,8 +265,12 @@ OnelabOption* ParseState::onelabChoices(const Token& name, ExprList* keys, ExprL
 
 Expr* ParseState::bracedExpr(Group* g) {
   auto* l = mk<ListLit>(g->loc);
-  for (const auto& it : g->items)
-    if (it.expr) l->items.push(a, it.expr);
+  if (!g->hasItems) {
+    l->items = g->exprs;  // shared, never grown again
+  } else {
+    for (const auto& it : g->mixed)
+      if (it.expr) l->items.push(a, it.expr);
+  }
   if (isBlock(g)) blockExprs.emplace_back(l, g);
   return l;
 }
@@ -332,7 +331,14 @@ Phrase* ParseState::phrase(const Phrase* p, const Token& t) {
 
 Group* ParseState::groupItem(Group* g, Expr* e, BlockItem* item) {
   if (!g) g = a.make<Group>();
-  g->items.push(a, GroupItem{e, item});
+  if (item && !g->hasItems) {  // switch to the mixed representation
+    g->hasItems = true;
+    for (Expr* x : g->exprs) g->mixed.push(a, GroupItem{x, nullptr});
+  }
+  if (g->hasItems)
+    g->mixed.push(a, GroupItem{e, item});
+  else
+    g->exprs.push(a, e);
   return g;
 }
 
@@ -367,7 +373,10 @@ BlockItem* ParseState::blockItem(const Token& kw, const Token* kw2, Group* g, Ex
     b->loc = join(b->loc, g->loc);
     if (isBlock(g)) {  // Duplicata { Point{1}; }
       Block* nested = a.make<Block>();
-      for (const auto& it : g->items) {
+      List<GroupItem> items = g->mixed;
+      if (!g->hasItems)
+        for (Expr* x : g->exprs) items.push(a, GroupItem{x, nullptr});
+      for (const auto& it : items) {
         if (it.item) {
           nested->push(a, *it.item);
           continue;
@@ -392,7 +401,7 @@ BlockItem* ParseState::blockItem(const Token& kw, const Token* kw2, Group* g, Ex
       b->nested = nested;
     } else {  // Layers{..}: an expression list
       b->hasList = true;
-      for (const auto& it : g->items) b->list.push(a, it.expr);
+      b->list = g->exprs;
     }
   }
   return b;
@@ -494,7 +503,7 @@ Command* ParseState::cmdDefRhs(Command* c, AssignOp op, DefRhs* rhs) {
   } else {  // `{..}` followed by more groups: rebuild the first group from the list
     Group* g = a.make<Group>();
     g->loc = rhs->expr->loc;
-    for (Expr* e : rhs->expr->as<ListLit>()->items) g->items.push(a, GroupItem{e, nullptr});
+    g->exprs = rhs->expr->as<ListLit>()->items;
     all->push(a, g);
   }
   if (rhs->groups)
@@ -539,8 +548,7 @@ Command* ParseState::cmdGroups(Command* c, List<Group*>* groups) {
       c->blocks.push(a, holder->nested);
       continue;
     }
-    ExprList l;
-    for (const auto& it : g->items) l.push(a, it.expr);
+    ExprList l = g->exprs;
     if (!c->hasArgs && c->blocks.empty() && c->lists.empty()) {
       c->hasArgs = true;
       c->argsAll = g->all;
@@ -772,8 +780,7 @@ ConstItem* ParseState::constItem(Name* n, bool isList, Expr* value, OnelabOption
 ConstItem* ParseState::constValues(Name* n, bool isList, Group* group, OnelabOptions* opts,
                                    const Token& close) {
   ExprList* values = list<Expr*>();
-  for (const auto& it : group->items)
-    if (it.expr) values->push(a, it.expr);
+  for (Expr* x : group->exprs) values->push(a, x);
   if (values->empty()) values->push(a, mk<ListLit>(group->loc));
   Expr* v = (*values)[0];
   if (isList || values->size > 1) {

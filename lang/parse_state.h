@@ -21,14 +21,16 @@ struct Phrase {
 
 // One item of a braced group before it is known whether the group is an expression
 // list (`{1, 2}`) or a block of entity items (`{ Point{1}; Layers{2}; }`).
-struct GroupItem {
-  Expr* expr = nullptr;       // an expression item (entity queries included)
-  BlockItem* item = nullptr;  // a block-only item (Layers, Recombine, Duplicata, Delete...)
+struct GroupItem {  // trivial: it is a lemon value type
+  Expr* expr;        // an expression item (entity queries included), or null
+  BlockItem* item;   // a block-only item (Layers, Recombine, Duplicata, Delete...)
 };
 struct Group {
-  List<GroupItem> items;
-  bool hasSemicolon = false;  // some item was followed by ';'
-  bool all = false;           // `{:}`
+  ExprList exprs;            // the items while all are expressions (the common case)
+  List<GroupItem> mixed;     // all items in order, once a block-only item was seen
+  bool hasItems = false;     // some item is block-only (then `mixed` is used)
+  bool hasSemicolon = false; // some item was followed by ';'
+  bool all = false;          // `{:}`
   Loc loc;
 };
 // The braces after an entity word: `{1, 2}` or `{:}`.
@@ -132,7 +134,7 @@ struct ParseState {
   Group* group(const Token& open, Group* g, const Token& close);
   Group* groupAll(const Token& open, const Token& close);
   Group* groupItem(Group* g, Expr* e, BlockItem* item);
-  GroupItem* gitem(Expr* e, BlockItem* item) { return a.make<GroupItem>(GroupItem{e, item}); }
+  static GroupItem gitem(Expr* e, BlockItem* item) { return GroupItem{e, item}; }
   BlockItem* blockItem(const Token& kw, const Token* kw2, Group* g, Expr* e);
   Clause* clause(const Phrase* p, ExprList* args, bool braced, const Loc& end);
   Clause* clauseOfEnt(const Token& in, const Phrase* p, EntArgs* args);

@@ -211,6 +211,11 @@ std::unique_ptr<Program> parseFile(const std::string& path, Log& log) {
   }
   auto prog = std::make_unique<Program>();
   prog->file = path;
+  if (std::fseek(f, 0, SEEK_END) == 0) {
+    long size = std::ftell(f);
+    if (size > 0) prog->source.reserve(size_t(size) + 1);
+    std::rewind(f);
+  }
   char buf[1 << 16];
   size_t n;
   while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) prog->source.insert(prog->source.end(), buf, buf + n);
