@@ -200,8 +200,8 @@ stmt(A) ::= thead(H) entargs(T) aop(O) expr(E) clauses(C) SEMI(S). { A = ps->cmd
 %type ptarget {Phrase*}
 ptarget(A) ::= MESHCMD(T) ENT(U). { A = ps->phrase(ps->phrase(T), U); }
 ptarget(A) ::= RECOMBINE(T) ENT(U). { A = ps->phrase(ps->phrase(T), U); }
-stmt(A) ::= ptarget(H) LPAREN optitems(T) RPAREN(R) clauses(C) SEMI(S). { A = ps->cmdEnd(ps->cmdClauses(ps->cmdTags(ps->command(H), Bracket::Paren, T, R), C), S); }
-stmt(A) ::= ptarget(H) LPAREN optitems(T) RPAREN(R) aop(O) expr(E) clauses(C) SEMI(S). { A = ps->cmdEnd(ps->cmdClauses(ps->cmdRhs(ps->cmdTags(ps->command(H), Bracket::Paren, T, R), O, E), C), S); }
+stmt(A) ::= ptarget(H) LPAREN optitems(T) RPAREN(R) clauses(C) SEMI(S). { A = ps->cmdEnd(ps->cmdClauses(ps->cmdParenTarget(ps->cmdTags(ps->command(H), Bracket::Paren, T, R)), C), S); }
+stmt(A) ::= ptarget(H) LPAREN optitems(T) RPAREN(R) aop(O) expr(E) clauses(C) SEMI(S). { A = ps->cmdEnd(ps->cmdClauses(ps->cmdRhs(ps->cmdParenTarget(ps->cmdTags(ps->command(H), Bracket::Paren, T, R)), O, E), C), S); }
 // Periodic Surface 28 {11, 10} = 6 {1, 4};
 %type ptag {Expr*}
 ptag(A) ::= NUMBER(T). { A = ps->number(T); }
@@ -253,6 +253,8 @@ color(A) ::= LBRACE(L) items(I) RBRACE(R). { A = ps->listLit(L, I, R); }
 stmt(A) ::= SIMPLECMD(H) SEMI(S). { A = ps->cmdEnd(ps->command(ps->phrase(H)), S); }
 stmt(A) ::= SIMPLECMD(H) items(L) SEMI(S). { A = ps->cmdEnd(ps->cmdOperands(ps->command(ps->phrase(H)), L), S); }
 stmt(A) ::= SIMPLECMD(H) MESH(M) SEMI(S). { A = ps->cmdEnd(ps->command(ps->phrase(ps->phrase(H), M)), S); }
+stmt(A) ::= SIMPLECMD(H) SIMPLECMD(M) SEMI(S). { A = ps->cmdEnd(ps->command(ps->phrase(ps->phrase(H), M)), S); }
+stmt(A) ::= SIMPLECMD(H) ENT(M) ptag(P) SEMI(S). { A = ps->cmdEnd(ps->cmdOperands(ps->command(ps->phrase(ps->phrase(H), M)), ps->list<Expr*>(P)), S); }
 stmt(A) ::= SIMPLECMD(H) VIEW(V) LBRACKET expr(I) RBRACKET(R) SEMI(S). { A = ps->cmdEnd(ps->cmdTags(ps->command(ps->phrase(ps->phrase(H), V)), Bracket::Square, ps->list<Expr*>(I), R), S); }
 stmt(A) ::= SIMPLECMD(H) VIEW(V) LBRACKET expr(I) COMMA expr(J) RBRACKET(R) SEMI(S). { A = ps->cmdEnd(ps->cmdTags(ps->command(ps->phrase(ps->phrase(H), V)), Bracket::Square, ps->append(ps->list<Expr*>(I), J), R), S); }
 stmt(A) ::= SIMPLECMD(H) VIEW(V) LBRACKET expr(I) RBRACKET(R) items(L) SEMI(S). { A = ps->cmdEnd(ps->cmdOperands(ps->cmdTags(ps->command(ps->phrase(ps->phrase(H), V)), Bracket::Square, ps->list<Expr*>(I), R), L), S); }

@@ -27,6 +27,13 @@ constexpr PhraseFix kPhraseFixes[] = {
 // holds a block-only item; otherwise it is an expression list.
 bool isBlock(const Group* g) { return g->hasSemicolon || g->hasItems; }
 
+// True if an expression group holds entity queries or commands (a transform list).
+bool holdsEntities(const Group* g) {
+  for (const Expr* e : g->exprs)
+    if (e->kind == Kind::EntityQuery || e->kind == Kind::CommandExpr) return true;
+  return false;
+}
+
 }  // namespace
 
 std::string_view ParseState::intern(std::string_view s) {
@@ -276,9 +283,13 @@ Expr* ParseState::bracedExpr(Group* g) {
 }
 
 void ParseState::checkBlocks() {
-  if (blockExprs.empty() || failed) return;
-  const Loc& l = blockExprs.front().first->loc;
+  if (!blockExprs.empty()) errorAt(blockExprs.front().first->loc);
+}
+
+void ParseState::errorAt(const Loc& l) {
+  if (failed) return;
   failed = true;
+  errMajor = kBuilderError;
   errTok = Token{};
   errTok.p = prog->source.data() + l.begin;
   errTok.len = 1;
@@ -371,7 +382,7 @@ BlockItem* ParseState::blockItem(const Token& kw, const Token* kw2, Group* g, Ex
   }
   if (g) {
     b->loc = join(b->loc, g->loc);
-    if (isBlock(g)) {  // Duplicata { Point{1}; }
+    if (isBlock(g) || holdsEntities(g) || kw.textLen == 0) {  // Duplicata { Point{1}; }
       Block* nested = a.make<Block>();
       List<GroupItem> items = g->mixed;
       if (!g->hasItems)
@@ -540,22 +551,25 @@ Command* ParseState::cmdRhsStrings(Command* c, AssignOp op, ExprList* strings) {
 // Sorts the braced groups of a command: the first expression-list group (when no
 // block came before it) is `args`, further expression lists go to `lists`, blocks to
 // `blocks`.
+// Sorts the braced groups of a command: the first expression-list group (when no
+// block came before it) is `args`, later groups are blocks when they hold entity items
+// (`;`-separated, block-only items, entity queries or nested commands, or are empty
+// after a block: `BooleanFragments{..}{ }`), other expression lists go to `lists`.
 Command* ParseState::cmdGroups(Command* c, List<Group*>* groups) {
   for (Group* g : *groups) {
     c->loc = join(c->loc, g->loc);
-    if (isBlock(g)) {
+    bool first = !c->hasArgs && c->blocks.empty() && c->lists.empty();
+    bool block = isBlock(g) || (!first && (holdsEntities(g) || (g->exprs.empty() && !c->blocks.empty())));
+    if (block) {
       BlockItem* holder = blockItemFromGroup(g);
-      c->blocks.push(a, holder->nested);
-      continue;
-    }
-    ExprList l = g->exprs;
-    if (!c->hasArgs && c->blocks.empty() && c->lists.empty()) {
+      c->blocks.push(a, holder->nested ? holder->nested : a.make<Block>());
+    } else if (first) {
       c->hasArgs = true;
       c->argsAll = g->all;
-      c->args = l;
+      c->args = g->exprs;
     } else {
       auto* ll = mk<ListLit>(g->loc);
-      ll->items = l;
+      ll->items = g->exprs;
       c->lists.push(a, ll);
     }
   }
@@ -569,6 +583,17 @@ BlockItem* ParseState::blockItemFromGroup(Group* g) {
   t.col = g->loc.col;
   t.text = t.canon = "";
   return blockItem(t, nullptr, g, nullptr);
+}
+
+// `Transfinite Surface(1) = {..};`, `Recombine Surface(2);`: the old parenthesised
+// target list is stored as `args` like `{..}`; SetMaxTag Point(n) keeps its tag.
+Command* ParseState::cmdParenTarget(Command* c) {
+  if (c->phrase.substr(0, 9) == "SetMaxTag") return c;
+  c->hasArgs = true;
+  c->args = c->tags;
+  c->tags = ExprList();
+  c->tagBracket = Bracket::None;
+  return c;
 }
 
 Command* ParseState::cmdOperands(Command* c, ExprList* ops) {
@@ -628,6 +653,7 @@ Command* ParseState::cmdFinishTarget(Command* c) {
       (c->phrase == "Point" || c->phrase == "Line" || c->phrase == "Surface")) {
     std::string ent = c->phrase == "Line" ? "Curve" : std::string(c->phrase);
     c->phrase = intern(ent + " " + std::string(c->clauses[0].name));
+    c->spelling = intern(std::string(c->spelling) + " " + std::string(c->clauses[0].name));
     c->rhs = c->clauses[0].args;
     c->rhsBraced = true;
     c->clauses = List<Clause>();
@@ -641,6 +667,8 @@ Command* ParseState::cmdFinishTarget(Command* c) {
 // Statements
 
 Stmt* ParseState::assign(VarRef* v, AssignOp op, Expr* e, const Token& semi) {
+  // One element takes one value: `l(2) = {1, 2};` is a syntax error, as in Gmsh.
+  if (v->sub == Subscript::Index && e->kind == Kind::ListLit) errorAt(e->loc);
   auto* s = mk<Assign>(join(v->loc, semi));
   s->target = v;
   s->op = op;

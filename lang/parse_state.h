@@ -125,6 +125,9 @@ struct ParseState {
   // only valid as definition right-hand sides; checkBlocks() reports any left over.
   std::vector<std::pair<Expr*, Group*>> blockExprs;
   void checkBlocks();
+  // A syntax error found by a builder (reported as "syntax error near" the text at `l`).
+  static constexpr int kBuilderError = -2;
+  void errorAt(const Loc& l);
 
   // --- phrases
   Phrase* phrase(const Token& t);
@@ -151,6 +154,7 @@ struct ParseState {
   Command* cmdRhsStrings(Command* c, AssignOp op, ExprList* strings);
   Command* cmdGroups(Command* c, List<Group*>* groups);
   BlockItem* blockItemFromGroup(Group* g);
+  Command* cmdParenTarget(Command* c);
   Command* cmdOperands(Command* c, ExprList* ops);
   Command* cmdClauses(Command* c, List<Clause>* cl);
   Command* cmdWord(Command* c, const Token& w);

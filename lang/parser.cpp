@@ -109,6 +109,13 @@ void reportError(const Program& p, uint32_t line, uint32_t col, const std::strin
   log.error(SourceLoc{p.file, int(line), int(col)}, text);
 }
 
+// "syntax error near 'TOKEN'" at the token.
+void reportNear(const Program& p, const Token& t, Log& log) {
+  std::string near(t.raw());
+  if (near.size() > 40) near = near.substr(0, 40) + "...";
+  reportError(p, t.line, t.col, "syntax error near '" + near + "'", log);
+}
+
 const char* blockName(int code) {
   switch (code) {
     case TK_FOR: return "For";
@@ -154,7 +161,9 @@ bool runParser(Program* prog, Log& log) {
       t.text = t.canon = "";
       geoParse(parser, 0, t);
       if (ps.failed) {
-        if (!open.empty())
+        if (ps.errMajor == ParseState::kBuilderError)
+          reportNear(*prog, ps.errTok, log);
+        else if (!open.empty())
           reportError(*prog, open.back().line, open.back().col,
                       std::string("unclosed ") + std::string(open.back().spelling), log);
         else
@@ -170,9 +179,14 @@ bool runParser(Program* prog, Log& log) {
       open.pop_back();
     geoParse(parser, code, t);
     if (ps.failed) {
-      std::string near(ps.errTok.raw());
-      if (near.size() > 40) near = near.substr(0, 40) + "...";
-      reportError(*prog, ps.errTok.line, ps.errTok.col, "syntax error near '" + near + "'", log);
+      // A closing keyword that does not close the innermost open block: report the
+      // block left open, at its opening line.
+      bool closing = code == TK_ENDFOR || code == TK_ENDIF || code == TK_RETURN;
+      if (ps.errMajor == code && closing && !open.empty() && !closes(open.back().code, code))
+        reportError(*prog, open.back().line, open.back().col,
+                    std::string("unclosed ") + std::string(open.back().spelling), log);
+      else
+        reportNear(*prog, ps.errTok, log);
       ok = false;
       break;
     }

@@ -1,0 +1,3 @@
+// expect error line 3, column 7: syntax error near 'Surfac'
+Line(1) = {1, 2};
+Plane Surfac(1) = {1};

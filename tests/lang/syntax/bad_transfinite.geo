@@ -1,0 +1,2 @@
+// expect error line 2, column 44: syntax error near '1.2'
+Transfinite Curve{1} = 10 Using Progresion 1.2;

@@ -1,0 +1,3 @@
+// expect error line 3, column 5: unexpected character '$'
+x = 1;
+y = $z;

@@ -1,0 +1,3 @@
+// expect error line 2, column 1: syntax error near 'Else'
+Else
+x = 1;

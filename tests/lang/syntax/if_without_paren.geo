@@ -1,0 +1,4 @@
+// expect error line 2, column 4: syntax error near 'x'
+If x > 1
+  y = 2;
+EndIf

@@ -1,0 +1,2 @@
+// expect error line 2, column 7: syntax error near '='
+Point = 3;

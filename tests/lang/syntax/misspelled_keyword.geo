@@ -1,0 +1,3 @@
+// expect error line 3, column 11: syntax error near '{'
+Point(1) = {0, 0, 0};
+Pint(2) = {1, 0, 0};

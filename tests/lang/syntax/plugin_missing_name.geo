@@ -1,0 +1,2 @@
+// expect error line 2, column 8: syntax error near ')'
+Plugin().Run;

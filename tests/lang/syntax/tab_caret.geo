@@ -1,0 +1,3 @@
+// expect error line 3, column 6: syntax error near '='
+x = 1;
+	y = = 2;

@@ -1,0 +1,4 @@
+// expect error line 3, column 1: unclosed For
+x = 0;
+For (1:10)
+  x += 1;

@@ -1,0 +1,3 @@
+// expect error line 2, column 1: unclosed Macro
+Macro M
+  x = 1;

@@ -1,0 +1,4 @@
+// expect error line 3, column 13: syntax error near '1'
+View "v" {
+  SP(0,0,0) 1;
+};

@@ -1,0 +1,5 @@
+// expect error line 5, column 1: syntax error near 'x'
+View "v" {
+  SP(0,0,0){1};
+}
+x = 1;
