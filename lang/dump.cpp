@@ -125,6 +125,13 @@ class Dumper {
   }
 
   void node(const Node* n, int d) {
+    if (n->isExpr())
+      expr(n, d);
+    else
+      stmt(n, d);
+  }
+
+  void expr(const Node* n, int d) {
     switch (n->kind) {
       case Kind::Number: line(d, "Number " + str(n->as<Number>()->text)); break;
       case Kind::String: {
@@ -222,6 +229,12 @@ class Dumper {
         break;
       }
       case Kind::CommandExpr: command(n->as<CommandExpr>()->command, d); break;
+      default: break;
+    }
+  }
+
+  void stmt(const Node* n, int d) {
+    switch (n->kind) {
       case Kind::Assign: {
         auto* a = n->as<Assign>();
         line(d, std::string("Assign ") + assignOpName(a->op) + at(a->loc));
@@ -327,6 +340,7 @@ class Dumper {
         break;
       }
       case Kind::Command: command(n->as<Command>(), d); break;
+      default: break;
     }
   }
 };
