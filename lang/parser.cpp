@@ -31,6 +31,13 @@ class OptionNames {
  public:
   // Returns the token code to give the parser for `code`.
   int filter(int code, const Token& t) {
+    // Fast path: outside any ONELAB context only the opening keywords matter.
+    if (contexts_.empty() && pending_ == kNone) {
+      if (code != TK_DEFINECONSTANT && code != TK_UNDEFINECONSTANT && code != TK_DEFINENUMBER &&
+          code != TK_DEFINESTRING && code != TK_STRUCT)
+        return code;
+      delims_.clear();
+    }
     bool word = code != TK_STRING && code != TK_NUMBER && t.textLen > 0 &&
                 (std::isalpha(static_cast<unsigned char>(t.text[0])) || t.text[0] == '_');
     int out = nextIsOption_ && word ? TK_OPTNAME : code;
@@ -225,10 +232,14 @@ std::unique_ptr<Program> parseFile(const std::string& path, Log& log) {
   }
   auto prog = std::make_unique<Program>();
   prog->file = path;
+  // Read the whole file straight into the buffer (its size first), then any rest.
   if (std::fseek(f, 0, SEEK_END) == 0) {
     long size = std::ftell(f);
-    if (size > 0) prog->source.reserve(size_t(size) + 1);
     std::rewind(f);
+    if (size > 0) {
+      prog->source.resize(size_t(size));
+      prog->source.resize(std::fread(prog->source.data(), 1, size_t(size), f));
+    }
   }
   char buf[1 << 16];
   size_t n;
