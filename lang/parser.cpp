@@ -138,7 +138,8 @@ bool closes(int open, int close) {
 
 // Runs the lexer and the parser over prog->source. Returns false after logging the
 // first error.
-bool runParser(Program* prog, Log& log) {
+bool runParser(Program* prog, Log& log, bool* incomplete) {
+  if (incomplete) *incomplete = false;
   ParseState ps(prog);
   Lexer lex(prog->source.data(), prog->source.size() - 1);
   void* parser = geoParseAlloc(std::malloc, &ps);
@@ -154,6 +155,8 @@ bool runParser(Program* prog, Log& log) {
   for (;;) {
     int code = lex.next(t);
     if (code < 0) {
+      if (incomplete)
+        *incomplete = lex.error() == "unterminated string" || lex.error() == "unterminated comment";
       reportError(*prog, t.line, t.col, lex.error(), log);
       ok = false;
       break;
@@ -175,6 +178,7 @@ bool runParser(Program* prog, Log& log) {
                       std::string("unclosed ") + std::string(open.back().spelling), log);
         else
           reportError(*prog, line, col, "unexpected end of file", log);
+        if (incomplete) *incomplete = ps.errMajor != ParseState::kBuilderError;
         ok = false;
       }
       break;
@@ -214,13 +218,14 @@ bool isScriptFile(const std::string& path) {
   return c != '$';
 }
 
-std::unique_ptr<Program> parseString(std::string_view text, const std::string& name, Log& log) {
+std::unique_ptr<Program> parseString(std::string_view text, const std::string& name, Log& log,
+                                     bool* incomplete) {
   auto prog = std::make_unique<Program>();
   prog->file = name;
   prog->source.reserve(text.size() + 1);
   prog->source.assign(text.begin(), text.end());
   prog->source.push_back('\0');
-  if (!runParser(prog.get(), log)) return nullptr;
+  if (!runParser(prog.get(), log, incomplete)) return nullptr;
   return prog;
 }
 
@@ -251,7 +256,7 @@ std::unique_ptr<Program> parseFile(const std::string& path, Log& log) {
     return nullptr;
   }
   prog->source.push_back('\0');
-  if (!runParser(prog.get(), log)) return nullptr;
+  if (!runParser(prog.get(), log, nullptr)) return nullptr;
   return prog;
 }
 

@@ -16,8 +16,12 @@ namespace geovm::lang {
 // caret, and returns null.
 std::unique_ptr<Program> parseFile(const std::string& path, Log& log);
 
-// Parses `text`; `name` is the file name used in messages ("<string>" by default).
-std::unique_ptr<Program> parseString(std::string_view text, const std::string& name, Log& log);
+// Parses `text`; `name` is the file name used in messages (e.g. "<string>"). When
+// `incomplete` is given it is set to true if the error is only that the text ended too
+// early (unexpected end of file, unclosed For/If/Macro, unterminated string or
+// comment): the REPL then asks for more lines.
+std::unique_ptr<Program> parseString(std::string_view text, const std::string& name, Log& log,
+                                     bool* incomplete = nullptr);
 
 // False when the file is a data file rather than a script: it starts with '$'
 // (MSH meshes and MSH-style post-processing files such as "$PostFormat").

@@ -272,3 +272,17 @@ TEST(Parser, UnterminatedString) {
   EXPECT_EQ(firstError("Printf(\"abc);\nx = 1;\n"),
             "Error   : 't.geo', line 1, column 8: unterminated string\nPrintf(\"abc);\n       ^");
 }
+
+TEST(Parser, IncompleteInputForTheRepl) {
+  Log log;
+  log.setSink([](std::string_view, bool) {});
+  bool incomplete = false;
+  EXPECT_EQ(parseString("For i In {1:2}\n  x = i;\n", "<stdin>", log, &incomplete), nullptr);
+  EXPECT_TRUE(incomplete);
+  EXPECT_EQ(parseString("s = \"abc", "<stdin>", log, &incomplete), nullptr);
+  EXPECT_TRUE(incomplete);
+  EXPECT_EQ(parseString("x = 1 +* 2;", "<stdin>", log, &incomplete), nullptr);
+  EXPECT_FALSE(incomplete);
+  EXPECT_NE(parseString("x = 1;", "<stdin>", log, &incomplete), nullptr);
+  EXPECT_FALSE(incomplete);
+}
