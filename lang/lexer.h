@@ -9,22 +9,24 @@
 
 namespace geovm::lang {
 
-// A token as the grammar sees it. `text` points into the source buffer (for a string
-// literal: its contents without the quotes). For keywords, `canon` is the canonical
-// spelling (e.g. "Curve" for Line), otherwise equal to `text`.
+// A token as the grammar sees it (32 bytes: the parser copies it on every shift).
+// view() is its text, a view into the source buffer (for a string literal: its contents
+// without the quotes). For keywords, canonical() is the canonical spelling (e.g. "Curve"
+// for Line), otherwise the text.
 struct Token {
-  const char* p;         // start of the token in the buffer (the quote for strings)
-  uint32_t len;          // length of the whole token in the buffer
-  uint32_t line, col;    // 1-based position of p
-  const char* text;      // token text (string contents for strings)
-  uint32_t textLen;
-  const char* canon;     // canonical keyword spelling (static), or == text
-  uint32_t canonLen;
-  bool singleQuoted;
+  const char* p;      // start of the token in the buffer (the quote for strings)
+  const char* canon;  // canonical keyword spelling (static storage), or null
+  uint32_t len;       // length of the whole token in the buffer
+  uint32_t line, col; // 1-based position of p
+  uint16_t canonLen;
+  char quote;         // '"' or '\'' for string literals, 0 otherwise
 
-  std::string_view view() const { return {text, textLen}; }
-  std::string_view canonical() const { return {canon, canonLen}; }
+  std::string_view view() const {
+    return quote ? std::string_view(p + 1, len - 2) : std::string_view(p, len);
+  }
+  std::string_view canonical() const { return canon ? std::string_view(canon, canonLen) : view(); }
   std::string_view raw() const { return {p, len}; }
+  bool singleQuoted() const { return quote == '\''; }
 };
 
 // One entry of the keyword table.

@@ -16,8 +16,8 @@ void Lexer::countNewlines(const char* from, const char* to) {
 int Lexer::fail(Token& t, const char* at, std::string msg) {
   t.p = at;
   t.len = 1;
-  t.text = at;
-  t.textLen = 1;
+  t.canon = nullptr;
+  t.quote = 0;
   error_ = std::move(msg);
   return -1;
 }
@@ -34,13 +34,12 @@ int Lexer::next(Token& t) {
     t.p = start;
     t.line = line_;
     t.col = uint32_t(start - lineStart_) + 1;
-    t.singleQuoted = false;
-#define TOK(code)                                     \
-  do {                                                \
-    t.len = uint32_t(cur_ - start);                   \
-    t.text = t.canon = start;                         \
-    t.textLen = t.canonLen = t.len;                   \
-    return code;                                      \
+    t.quote = 0;
+    t.canon = nullptr;
+#define TOK(code)                   \
+  do {                              \
+    t.len = uint32_t(cur_ - start); \
+    return code;                    \
   } while (0)
     /*!re2c
       re2c:define:YYCTYPE = "unsigned char";
@@ -87,23 +86,17 @@ int Lexer::next(Token& t) {
         }
         ++cur_;
         t.len = uint32_t(cur_ - start);
-        t.text = t.canon = start + 1;
-        t.textLen = t.canonLen = t.len - 2;
-        t.singleQuoted = q == '\'';
+        t.quote = q;
         return TK_STRING;
       }
       number { TOK(TK_NUMBER); }
       word {
         t.len = uint32_t(cur_ - start);
-        t.text = start;
-        t.textLen = t.len;
         if (const Keyword* k = findKeyword(std::string_view(start, t.len))) {
           t.canon = k->canonical;
-          t.canonLen = uint32_t(std::char_traits<char>::length(k->canonical));
+          t.canonLen = uint16_t(std::char_traits<char>::length(k->canonical));
           return k->token;
         }
-        t.canon = start;
-        t.canonLen = t.len;
         return TK_IDENT;
       }
       ";" { TOK(TK_SEMI); }
@@ -144,9 +137,6 @@ int Lexer::next(Token& t) {
       ">=" { TOK(TK_GE); }
       ">>" { TOK(TK_GTGT); }
       * {
-        t.len = 1;
-        t.text = t.canon = start;
-        t.textLen = t.canonLen = 1;
         return fail(t, start, std::string("unexpected character '") + std::string(start, 1) + "'");
       }
     */

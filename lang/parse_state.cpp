@@ -49,8 +49,8 @@ std::string_view ParseState::intern(std::string_view s) {
 Expr* ParseState::number(const Token& t) {
   auto* n = mk<Number>(loc(t));
   n->text = t.view();
-  const char* b = t.text;
-  const char* e = t.text + t.textLen;
+  const char* b = t.p;
+  const char* e = t.p + t.len;
   auto r = std::from_chars(b, e, n->value);
   if (r.ec != std::errc() || r.ptr != e) n->value = std::strtod(std::string(b, e).c_str(), nullptr);
   return n;
@@ -59,7 +59,7 @@ Expr* ParseState::number(const Token& t) {
 Expr* ParseState::string(const Token& t) {
   auto* s = mk<String>(loc(t));
   s->text = t.view();
-  s->singleQuoted = t.singleQuoted;
+  s->singleQuoted = t.singleQuoted();
   return s;
 }
 
@@ -295,8 +295,7 @@ void ParseState::errorAt(const Loc& l) {
   errTok.len = 1;
   errTok.line = l.line;
   errTok.col = l.col;
-  errTok.text = errTok.canon = errTok.p;
-  errTok.textLen = errTok.canonLen = 1;
+
 }
 
 Expr* ParseState::postfix(UnOp op, VarRef* v, const Token& t) {
@@ -382,7 +381,7 @@ BlockItem* ParseState::blockItem(const Token& kw, const Token* kw2, Group* g, Ex
   }
   if (g) {
     b->loc = join(b->loc, g->loc);
-    if (isBlock(g) || holdsEntities(g) || kw.textLen == 0) {  // Duplicata { Point{1}; }
+    if (isBlock(g) || holdsEntities(g) || kw.len == 0) {  // Duplicata { Point{1}; }
       Block* nested = a.make<Block>();
       List<GroupItem> items = g->mixed;
       if (!g->hasItems)
@@ -581,7 +580,6 @@ BlockItem* ParseState::blockItemFromGroup(Group* g) {
   t.p = prog->source.data() + g->loc.begin;
   t.line = g->loc.line;
   t.col = g->loc.col;
-  t.text = t.canon = "";
   return blockItem(t, nullptr, g, nullptr);
 }
 

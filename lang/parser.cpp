@@ -38,8 +38,8 @@ class OptionNames {
         return code;
       delims_.clear();
     }
-    bool word = code != TK_STRING && code != TK_NUMBER && t.textLen > 0 &&
-                (std::isalpha(static_cast<unsigned char>(t.text[0])) || t.text[0] == '_');
+    bool word = code != TK_STRING && code != TK_NUMBER && t.len > 0 &&
+                (std::isalpha(static_cast<unsigned char>(t.p[0])) || t.p[0] == '_');
     int out = nextIsOption_ && word ? TK_OPTNAME : code;
     nextIsOption_ = false;
     switch (code) {
@@ -168,7 +168,6 @@ bool runParser(Program* prog, Log& log, bool* incomplete) {
       t.p = prog->source.data() + prog->source.size() - 1;
       t.line = line;
       t.col = col;
-      t.text = t.canon = "";
       geoParse(parser, 0, t);
       if (ps.failed) {
         if (ps.errMajor == ParseState::kBuilderError)
