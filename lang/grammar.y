@@ -252,6 +252,9 @@ color(A) ::= LBRACE(L) items(I) RBRACE(R). { A = ps->listLit(L, I, R); }
 
 stmt(A) ::= SIMPLECMD(H) SEMI(S). { A = ps->cmdEnd(ps->command(ps->phrase(H)), S); }
 stmt(A) ::= SIMPLECMD(H) items(L) SEMI(S). { A = ps->cmdEnd(ps->cmdOperands(ps->command(ps->phrase(H)), L), S); }
+// Homology ({dims}) {{domain}, {subdomain}};  TransformMesh {matrix} { Surface{1}; };
+stmt(A) ::= SIMPLECMD(H) LPAREN expr(E) RPAREN(R) entargs(T) SEMI(S). { A = ps->cmdEnd(ps->cmdArgs(ps->cmdTags(ps->command(ps->phrase(H)), Bracket::Paren, ps->list<Expr*>(E), R), T), S); }
+stmt(A) ::= SIMPLECMD(H) braced(F) groups(G) SEMI(S). { A = ps->cmdEnd(ps->cmdGroups(ps->command(ps->phrase(H)), ps->concat(ps->list<Group*>(F), G)), S); }
 stmt(A) ::= SIMPLECMD(H) MESH(M) SEMI(S). { A = ps->cmdEnd(ps->command(ps->phrase(ps->phrase(H), M)), S); }
 stmt(A) ::= SIMPLECMD(H) SIMPLECMD(M) SEMI(S). { A = ps->cmdEnd(ps->command(ps->phrase(ps->phrase(H), M)), S); }
 stmt(A) ::= SIMPLECMD(H) ENT(M) ptag(P) SEMI(S). { A = ps->cmdEnd(ps->cmdOperands(ps->command(ps->phrase(ps->phrase(H), M)), ps->list<Expr*>(P)), S); }

@@ -87,6 +87,11 @@ struct ParseState {
     return l;
   }
   template <class T>
+  List<T>* concat(List<T>* l, const List<T>* more) {
+    for (const T& v : *more) l->push(a, v);
+    return l;
+  }
+  template <class T>
   List<T>* append(List<T>* l, const T& v) {
     l->push(a, v);
     return l;

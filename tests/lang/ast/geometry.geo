@@ -76,6 +76,10 @@ Hide {:}
 Recursive Hide { Volume{1}; }
 Show { Curve{1}; }
 Show "*";
+Show {:}
+BSpline(20) = {1, 2, 3, 1};
+Compound BSpline(21) = {1, 2} Using 10;
+BooleanIntersection(22) = { Volume{1}; Delete; };
 Sphere PolarSphere(1) = {1, 2};
 Parametric Surface(2) = "u" "v" "0";
 Coordinates Surface 1;
