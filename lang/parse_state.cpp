@@ -63,8 +63,21 @@ Expr* ParseState::string(const Token& t) {
   return s;
 }
 
+// Every Name the grammar builds lives inside the VarRef that will usually hold it, so
+// var() reuses that node instead of copying the Name into a new one (a VarRef's
+// offset of `name` is computed once: VarRef is not standard-layout for offsetof).
+namespace {
+size_t nameOffsetInVarRef() {
+  static const size_t offset = [] {
+    VarRef v;
+    return size_t(reinterpret_cast<char*>(&v.name) - reinterpret_cast<char*>(&v));
+  }();
+  return offset;
+}
+}  // namespace
+
 Name* ParseState::name(const Token& id, const Token* ns) {
-  Name* n = a.make<Name>();
+  Name* n = &a.make<VarRef>()->name;
   n->base = id.view();
   n->loc = ns ? join(*ns, id) : loc(id);
   if (ns) n->ns = ns->view();
@@ -78,8 +91,8 @@ Name* ParseState::tilde(Name* n, Expr* e, const Token& close) {
 }
 
 VarRef* ParseState::var(Name* n, Subscript s, bool paren, Expr* index, const Token* close) {
-  auto* v = mk<VarRef>(close ? join(n->loc, *close) : n->loc);
-  v->name = *n;
+  auto* v = reinterpret_cast<VarRef*>(reinterpret_cast<char*>(n) - nameOffsetInVarRef());
+  v->loc = close ? join(n->loc, *close) : n->loc;
   v->paren = paren;
   v->sub = s;
   if (s == Subscript::Index && index->kind == Kind::ListLit) {
