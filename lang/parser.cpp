@@ -7,7 +7,12 @@
 // reported at the unclosed block's opening line.
 #include "lang/parser.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -229,31 +234,43 @@ std::unique_ptr<Program> parseString(std::string_view text, const std::string& n
 }
 
 std::unique_ptr<Program> parseFile(const std::string& path, Log& log) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) {
+  int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) {
     log.errorf("Cannot open file '{}'", path);
     return nullptr;
   }
   auto prog = std::make_unique<Program>();
   prog->file = path;
-  // Read the whole file straight into the buffer (its size first), then any rest.
-  if (std::fseek(f, 0, SEEK_END) == 0) {
-    long size = std::ftell(f);
-    std::rewind(f);
-    if (size > 0) {
-      prog->source.resize(size_t(size));
-      prog->source.resize(std::fread(prog->source.data(), 1, size_t(size), f));
-    }
+  // Read straight into the buffer (no stdio copy): the size first, then any rest.
+  struct stat st;
+  size_t size = fstat(fd, &st) == 0 && st.st_size > 0 ? size_t(st.st_size) : 0;
+  prog->source.reserve(size + 1);
+  prog->source.resize(size);
+  size_t used = 0;
+  bool bad = false;
+  while (used < size) {
+    ssize_t n = ::read(fd, prog->source.data() + used, size - used);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) bad = true;
+    if (n <= 0) break;
+    used += size_t(n);
   }
-  char buf[1 << 16];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) prog->source.insert(prog->source.end(), buf, buf + n);
-  bool bad = std::ferror(f);
-  std::fclose(f);
+  prog->source.resize(used);
+  char buf[1 << 16];  // whatever the size did not announce (pipes, growing files)
+  for (ssize_t n; !bad && (n = ::read(fd, buf, sizeof buf)) != 0;) {
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      bad = true;
+      break;
+    }
+    prog->source.insert(prog->source.end(), buf, buf + n);
+  }
+  ::close(fd);
   if (bad) {
     log.errorf("Cannot read file '{}'", path);
     return nullptr;
   }
+  prog->source.reserve(prog->source.size() + 1);
   prog->source.push_back('\0');
   if (!runParser(prog.get(), log, nullptr)) return nullptr;
   return prog;
