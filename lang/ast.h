@@ -364,7 +364,7 @@ struct Command;
 // `Extrude {..} {..}`, `BooleanUnion{..}{..}`, `Translate{..}{..}`, `Boundary{..}`,
 // `CombinedBoundary{..}`, `PointsOf{..}`, `Intersect Curve{..} Surface{..}`,
 // `Split Curve{..} Point{..}`, `ShapeFromFile("f")`, `Struct S [..]`, `Fillet{..}{..}{..}`,
-// `ThruSections{..}`, `Duplicata{..}` (phrase "Duplicata"), ...
+// `ThruSections{..}`, `Ruled ThruSections{..}`, ...
 struct CommandExpr : Expr {
   static constexpr Kind K = Kind::CommandExpr;
   CommandExpr() : Expr(K) {}
