@@ -237,6 +237,7 @@ OptionRef* ParseState::optionSub(OptionRef* o, Subscript s, bool paren, Expr* in
 Expr* ParseState::entity(const Phrase* p, EntArgs* args) {
   auto* q = mk<EntityQuery>(join(p->loc, args->loc));
   q->phrase = p->canonical;
+  release(p);
   q->all = args->all;
   q->args = args->list;
   return q;
@@ -321,6 +322,7 @@ Expr* ParseState::postfix(UnOp op, VarRef* v, const Token& t) {
 Expr* ParseState::entityByName(const Phrase* p, const Token& name) {
   auto* q = mk<EntityQuery>(join(p->loc, name));
   q->phrase = p->canonical;
+  release(p);
   q->name = string(name);
   return q;
 }
@@ -335,17 +337,20 @@ Expr* ParseState::commandExpr(Command* c) {
 // Phrases
 
 Phrase* ParseState::phrase(const Token& t) {
-  return a.make<Phrase>(Phrase{t.view(), t.canonical(), loc(t)});
+  Phrase* p = newPhrase();
+  *p = Phrase{t.view(), t.canonical(), loc(t)};
+  return p;
 }
 
 Phrase* ParseState::phrase(const Phrase* p, const Token& t) {
-  Phrase& r = *a.make<Phrase>();
+  Phrase& r = *newPhrase();
   r.loc = join(p->loc, t);
   r.spelling = intern(std::string(p->spelling) + " " + std::string(t.view()));
   std::string canon = std::string(p->canonical) + " " + std::string(t.canonical());
   for (const auto& f : kPhraseFixes)
     if (canon == f.from) canon = f.to;
   r.canonical = canon == r.spelling ? r.spelling : intern(canon);
+  release(p);
   return &r;
 }
 
@@ -436,6 +441,7 @@ Clause* ParseState::clause(const Phrase* p, ExprList* args, bool braced, const L
   if (args) c.args = *args;
   c.braced = braced;
   c.loc = join(p->loc, end);
+  release(p);
   return &c;
 }
 
@@ -445,6 +451,7 @@ Clause* ParseState::clauseOfEnt(const Token& in, const Phrase* p, EntArgs* args)
   c.args = args->list;
   c.braced = true;
   c.loc = join(loc(in), args->loc);
+  release(p);
   return &c;
 }
 
@@ -469,6 +476,7 @@ Command* ParseState::command(const Phrase* p) {
   auto* c = mk<Command>(p->loc);
   c->spelling = p->spelling;
   c->phrase = p->canonical;
+  release(p);
   if (c->phrase == "Curve") c->phrase = "Line";  // Line(1) and Curve(1) define segments
   return c;
 }

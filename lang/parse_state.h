@@ -197,6 +197,18 @@ struct ParseState {
   ViewItem* viewLists(const Token& type, ExprList* lists, const Token& semi);
 
   std::string_view intern(std::string_view s);
+
+ private:
+  // Phrases are consumed exactly once (by command, entity, clause or a longer phrase):
+  // consumed ones are recycled, so a 200,000-line script does not keep 200,000 of them.
+  std::vector<Phrase*> freePhrases_;
+  Phrase* newPhrase() {
+    if (freePhrases_.empty()) return a.make<Phrase>();
+    Phrase* p = freePhrases_.back();
+    freePhrases_.pop_back();
+    return p;
+  }
+  void release(const Phrase* p) { freePhrases_.push_back(const_cast<Phrase*>(p)); }
 };
 
 }  // namespace geovm::lang
