@@ -407,7 +407,9 @@ gitems(A) ::= gitems(A) COMMA gitem(I). { ps->groupItem(A, I.expr, I.item); }
 gitems(A) ::= gitems(A) SEMI gitem(I). { A->hasSemicolon = true; ps->groupItem(A, I.expr, I.item); }
 gitems(A) ::= gitems(A) SEMI. { A->hasSemicolon = true; }
 %type gitem {GroupItem}
-gitem(A) ::= item(E). { A = ps->gitem(E, nullptr); }
+gitem(A) ::= expr(E). { A = ps->gitem(E, nullptr); }
+gitem(A) ::= expr(F) COLON expr(T). { A = ps->gitem(ps->range(F, T, nullptr), nullptr); }
+gitem(A) ::= expr(F) COLON expr(T) COLON expr(S). { A = ps->gitem(ps->range(F, T, S), nullptr); }
 gitem(A) ::= DUPLICATA(K) braced(G). { A = ps->gitem(nullptr, ps->blockItem(K, nullptr, G, nullptr)); }
 gitem(A) ::= LAYERS(K) braced(G). { A = ps->gitem(nullptr, ps->blockItem(K, nullptr, G, nullptr)); }
 gitem(A) ::= RECOMBINE(K). { A = ps->gitem(nullptr, ps->blockItem(K, nullptr, nullptr, nullptr)); }
