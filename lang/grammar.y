@@ -174,7 +174,7 @@ stmt(A) ::= defhead(H) LPAREN optitems(T) RPAREN(R) aop(O) strings(D) SEMI(S). {
 // Boolean operations with an explicit tag: BooleanUnion(3) = {..}{..};
 stmt(A) ::= VALUECMD(H) LPAREN optitems(T) RPAREN(R) aop(O) defrhs(D) clauses(C) SEMI(S). { A = ps->cmdEnd(ps->cmdClauses(ps->cmdDefRhs(ps->cmdTags(ps->command(ps->phrase(H)), Bracket::Paren, T, R), O, D), C), S); }
 
-%type defrhs {DefRhs*}
+%type defrhs {DefRhs}
 defrhs(A) ::= expr(E). { A = ps->defRhs(E, nullptr); }
 defrhs(A) ::= braced(F) groups(G). { A = ps->defRhs(ps->bracedExpr(F), G); }
 %type strings {ExprList*}

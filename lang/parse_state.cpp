@@ -509,16 +509,10 @@ Command* ParseState::cmdRhs(Command* c, AssignOp op, Expr* e) {
   return c;
 }
 
-DefRhs* ParseState::defRhs(Expr* first, List<Group*>* more) {
-  DefRhs* r = a.make<DefRhs>();
-  r->expr = first;
-  r->groups = more;
-  return r;
-}
-
 // `= expr` (a braced list is unpacked into rhs with rhsBraced), or `= {..}{..}` /
 // `= { Volume{1}; Delete; }`: braced groups sorted by cmdGroups.
-Command* ParseState::cmdDefRhs(Command* c, AssignOp op, DefRhs* rhs) {
+Command* ParseState::cmdDefRhs(Command* c, AssignOp op, const DefRhs& r) {
+  const DefRhs* rhs = &r;
   Group* first = nullptr;
   for (size_t i = 0; i < blockExprs.size(); ++i)
     if (blockExprs[i].first == rhs->expr) {

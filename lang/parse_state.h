@@ -41,9 +41,9 @@ struct EntArgs {
 };
 // The right-hand side of a definition: one expression, or braced groups
 // (`BooleanUnion(3) = {Volume{1}; Delete;}{Volume{2};}`).
-struct DefRhs {
-  Expr* expr = nullptr;
-  List<Group*>* groups = nullptr;  // when the first expression was followed by more groups
+struct DefRhs {  // trivial: a lemon value type
+  Expr* expr;
+  List<Group*>* groups;  // when the first expression was followed by more groups, or null
 };
 // The Else part of an If.
 struct ElsePart {
@@ -153,8 +153,8 @@ struct ParseState {
   Command* cmdTags(Command* c, Bracket b, ExprList* tags, const Token& close);
   Command* cmdArgs(Command* c, EntArgs* args);
   Command* cmdRhs(Command* c, AssignOp op, Expr* e);
-  Command* cmdDefRhs(Command* c, AssignOp op, DefRhs* rhs);
-  DefRhs* defRhs(Expr* first, List<Group*>* more);
+  Command* cmdDefRhs(Command* c, AssignOp op, const DefRhs& rhs);
+  static DefRhs defRhs(Expr* first, List<Group*>* more) { return DefRhs{first, more}; }
   Command* periodicOld(Command* c, Expr* tag, EntArgs* bnd, Expr* masterTag, EntArgs* masterBnd);
   Command* cmdRhsStrings(Command* c, AssignOp op, ExprList* strings);
   Command* cmdGroups(Command* c, List<Group*>* groups);
