@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,7 @@ TEST(Corpus, EveryScriptParses) {
   auto files = corpusScripts();
   ASSERT_GT(files.size(), 300u) << "corpus not found under " << kCorpus;
   int parsed = 0;
+  bool sawDeliberate = false;
   for (const auto& f : files) {
     if (!lang::isScriptFile(f)) continue;  // MSH-format post-processing data
     Log log;
@@ -46,6 +48,7 @@ TEST(Corpus, EveryScriptParses) {
     bool deliberate = f.size() > kDeliberate.size() &&
                       f.compare(f.size() - kDeliberate.size(), kDeliberate.size(), kDeliberate) == 0;
     if (deliberate) {
+      sawDeliberate = true;
       EXPECT_EQ(p, nullptr) << f;
       EXPECT_NE(errors.find("', line 3, column"), std::string::npos) << errors;
       continue;
@@ -57,6 +60,19 @@ TEST(Corpus, EveryScriptParses) {
     }
   }
   EXPECT_GT(parsed, 300);
+  if (!sawDeliberate) std::cout << "note: " << kDeliberate << " is not in this corpus\n";
+}
+
+// `geovm -check_syntax` over the whole corpus in one run (the deliberate error aside).
+TEST(Corpus, CheckSyntaxOverTheCorpus) {
+  auto files = corpusScripts();
+  ASSERT_GT(files.size(), 300u);
+  std::string cmd = test::geovmBin() + " -check_syntax";
+  for (const auto& f : files)
+    if (f.find(kDeliberate) == std::string::npos) cmd += " '" + f + "'";
+  auto r = test::run(cmd);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");
 }
 
 TEST(Corpus, CheckSyntaxCommandLine) {
