@@ -285,14 +285,18 @@ OnelabOption* ParseState::onelabChoices(const Token& name, ExprList* keys, ExprL
 }
 
 Expr* ParseState::bracedExpr(Group* g) {
-  auto* l = mk<ListLit>(g->loc);
+  ListLit* l = newListLit();
+  l->loc = g->loc;
   if (!g->hasItems) {
     l->items = g->exprs;  // shared, never grown again
   } else {
     for (const auto& it : g->mixed)
       if (it.expr) l->items.push(a, it.expr);
   }
-  if (isBlock(g)) blockExprs.emplace_back(l, g);
+  if (isBlock(g))
+    blockExprs.emplace_back(l, g);
+  else
+    freeGroups_.push_back(g);  // only its items live on, in the ListLit
   return l;
 }
 
@@ -358,7 +362,7 @@ Phrase* ParseState::phrase(const Phrase* p, const Token& t) {
 // Groups and clauses
 
 Group* ParseState::groupItem(Group* g, Expr* e, BlockItem* item) {
-  if (!g) g = a.make<Group>();
+  if (!g) g = newGroup();
   if (item && !g->hasItems) {  // switch to the mixed representation
     g->hasItems = true;
     for (Expr* x : g->exprs) g->mixed.push(a, GroupItem{x, nullptr});
@@ -371,7 +375,7 @@ Group* ParseState::groupItem(Group* g, Expr* e, BlockItem* item) {
 }
 
 Group* ParseState::group(const Token& open, Group* g, const Token& close) {
-  if (!g) g = a.make<Group>();
+  if (!g) g = newGroup();
   g->loc = join(open, close);
   return g;
 }
@@ -502,6 +506,9 @@ Command* ParseState::cmdRhs(Command* c, AssignOp op, Expr* e) {
   if (auto* l = e->as<ListLit>()) {
     c->rhsBraced = true;
     c->rhs = l->items;
+    bool pending = false;  // an entity block still to be reported keeps its node
+    for (const auto& b : blockExprs) pending |= b.first == l;
+    if (!pending) freeListLits_.push_back(l);  // unpacked: the node itself is dead
   } else {
     c->rhs.push(a, e);
   }
@@ -562,9 +569,6 @@ Command* ParseState::cmdRhsStrings(Command* c, AssignOp op, ExprList* strings) {
   return c;
 }
 
-// Sorts the braced groups of a command: the first expression-list group (when no
-// block came before it) is `args`, further expression lists go to `lists`, blocks to
-// `blocks`.
 // Sorts the braced groups of a command: the first expression-list group (when no
 // block came before it) is `args`, later groups are blocks when they hold entity items
 // (`;`-separated, block-only items, entity queries or nested commands, or are empty

@@ -209,6 +209,24 @@ struct ParseState {
     return p;
   }
   void release(const Phrase* p) { freePhrases_.push_back(const_cast<Phrase*>(p)); }
+  // Likewise the Group of a braced list once it became a ListLit, and a ListLit once
+  // a command unpacked it into its rhs (their item arrays live on, shared).
+  std::vector<Group*> freeGroups_;
+  std::vector<ListLit*> freeListLits_;
+  Group* newGroup() {
+    if (freeGroups_.empty()) return a.make<Group>();
+    Group* g = freeGroups_.back();
+    freeGroups_.pop_back();
+    *g = Group();
+    return g;
+  }
+  ListLit* newListLit() {
+    if (freeListLits_.empty()) return a.make<ListLit>();
+    ListLit* l = freeListLits_.back();
+    freeListLits_.pop_back();
+    *l = ListLit();
+    return l;
+  }
 };
 
 }  // namespace geovm::lang
