@@ -199,34 +199,25 @@ struct ParseState {
   std::string_view intern(std::string_view s);
 
  private:
-  // Phrases are consumed exactly once (by command, entity, clause or a longer phrase):
-  // consumed ones are recycled, so a 200,000-line script does not keep 200,000 of them.
+  // Node recycling. Phrases are consumed exactly once (by command, entity, clause or a
+  // longer phrase); the Group of a braced list is dead once it became a ListLit, and a
+  // ListLit once a command unpacked it into its rhs (their item arrays live on, shared).
+  // Dead ones go to a pool, so a 200,000-line script does not keep 200,000 of each.
   std::vector<Phrase*> freePhrases_;
-  Phrase* newPhrase() {
-    if (freePhrases_.empty()) return a.make<Phrase>();
-    Phrase* p = freePhrases_.back();
-    freePhrases_.pop_back();
-    return p;
-  }
-  void release(const Phrase* p) { freePhrases_.push_back(const_cast<Phrase*>(p)); }
-  // Likewise the Group of a braced list once it became a ListLit, and a ListLit once
-  // a command unpacked it into its rhs (their item arrays live on, shared).
   std::vector<Group*> freeGroups_;
   std::vector<ListLit*> freeListLits_;
-  Group* newGroup() {
-    if (freeGroups_.empty()) return a.make<Group>();
-    Group* g = freeGroups_.back();
-    freeGroups_.pop_back();
-    *g = Group();
-    return g;
+  template <class T>
+  T* reuse(std::vector<T*>& pool) {
+    if (pool.empty()) return a.make<T>();
+    T* x = pool.back();
+    pool.pop_back();
+    *x = T();
+    return x;
   }
-  ListLit* newListLit() {
-    if (freeListLits_.empty()) return a.make<ListLit>();
-    ListLit* l = freeListLits_.back();
-    freeListLits_.pop_back();
-    *l = ListLit();
-    return l;
-  }
+  Phrase* newPhrase() { return reuse(freePhrases_); }
+  Group* newGroup() { return reuse(freeGroups_); }
+  ListLit* newListLit() { return reuse(freeListLits_); }
+  void release(const Phrase* p) { freePhrases_.push_back(const_cast<Phrase*>(p)); }
 };
 
 }  // namespace geovm::lang
