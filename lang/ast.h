@@ -132,7 +132,7 @@ struct Loc {
   X(MacroDef)    /* Macro name .. Return, Function name .. Return */                       \
   X(CallMacro)   /* Call name; Call "name"; Call Str; */                                   \
   X(Include)     /* Include "file"; */                                                     \
-  X(Return)      /* Return (only seen inside MacroDef bodies; kept for the compiler) */    \
+  X(Return)      /* not produced by the parser: Return closes its MacroDef */               \
   X(Exit)        /* Exit; Exit 2; */                                                       \
   X(Abort)       /* Abort; */                                                              \
   X(DefineConstant) /* DefineConstant[..]; UndefineConstant[..]; */                        \
