@@ -1,0 +1,33 @@
+// File-name helpers shared by the modules: the directory of a path and the resolution of
+// a script's relative paths against the directory of the running file (as Gmsh does for
+// Include, Merge, Printf > file, ListFromFile...).
+#pragma once
+#include <string>
+
+namespace geovm {
+
+// "a/b/" for "a/b/c.geo", "" when there is no directory part.
+inline std::string dirName(const std::string& path) {
+  auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? "" : path.substr(0, slash + 1);
+}
+
+// `path` relative to the directory of `currentFile` (absolute paths unchanged; a pseudo
+// file such as "<string>" or "<stdin>" resolves against the working directory).
+inline std::string resolvePath(const std::string& path, const std::string& currentFile) {
+  if (path.empty() || path[0] == '/') return path;
+  if (currentFile.empty() || currentFile[0] == '<') return path;
+  return dirName(currentFile) + path;
+}
+
+// The extension of a file name, with its dot, lower-cased (".geo"), "" if none.
+inline std::string extensionOf(const std::string& path) {
+  auto slash = path.find_last_of('/');
+  auto dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string e = path.substr(dot);
+  for (auto& c : e) c = char(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return e;
+}
+
+}  // namespace geovm

@@ -1,0 +1,127 @@
+// Gmsh-compatible printf formatting (see format.h).
+#include "stdlib/format.h"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include "common/source_loc.h"
+
+namespace geovm::stdlib {
+namespace {
+
+// One argument after flattening: a number or a string.
+struct Arg {
+  bool isStr;
+  double num;
+  std::string str;
+};
+
+std::vector<Arg> flatten(std::span<const vm::Value> args) {
+  std::vector<Arg> out;
+  for (const auto& v : args) {
+    switch (v.type()) {
+      case vm::Type::Num: out.push_back({false, v.num(), {}}); break;
+      case vm::Type::NumList:
+        for (double d : v.numList()) out.push_back({false, d, {}});
+        break;
+      case vm::Type::Str: out.push_back({true, 0, v.str()}); break;
+      case vm::Type::StrList:
+        for (const auto& s : v.strList()) out.push_back({true, 0, s});
+        break;
+      default: break;
+    }
+  }
+  return out;
+}
+
+std::string cformat(const std::string& spec, auto... value) {
+  int n = std::snprintf(nullptr, 0, spec.c_str(), value...);
+  std::string out(size_t(n > 0 ? n : 0), '\0');
+  std::snprintf(out.data(), out.size() + 1, spec.c_str(), value...);
+  return out;
+}
+
+// Formats one conversion `spec` ("%5.2f", "%d"...) of conversion character `conv`.
+std::string convert(std::string spec, char conv, const Arg& a) {
+  if (conv == 's') {
+    if (a.isStr) return cformat(spec, a.str.c_str());
+    spec.back() = 'g';
+    return cformat(spec, a.num);
+  }
+  if (a.isStr) throw ScriptError(fmt::format("'%{}' needs a number, got the string \"{}\"", conv, a.str));
+  if (std::strchr("diouxXc", conv)) {
+    // drop any length modifier, then use long long (or int for %c)
+    std::string head = spec.substr(0, spec.size() - 1);
+    while (!head.empty() && std::strchr("hlLqjzt", head.back())) head.pop_back();
+    if (conv == 'c') return cformat(head + "c", int(a.num));
+    if (conv == 'd' || conv == 'i') return cformat(head + "ll" + conv, (long long)a.num);
+    return cformat(head + "ll" + conv, (unsigned long long)(long long)a.num);
+  }
+  return cformat(spec, a.num);
+}
+
+// Without arguments the format is printed as is, "%%" becoming "%".
+std::string noArguments(const std::string& f) {
+  std::string out;
+  for (size_t i = 0; i < f.size(); ++i) {
+    if (f[i] == '%' && i + 1 < f.size() && f[i + 1] == '%') {
+      out += '%';
+      ++i;
+    } else if (!(f[i] == '%' && i + 1 == f.size())) {
+      out += f[i];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string formatValues(const std::string& format, std::span<const vm::Value> values,
+                         const char* command) {
+  std::vector<Arg> args = flatten(values);
+  if (args.empty()) return noArguments(format);
+  if (format.find('%') == std::string::npos) {
+    std::string out = format;
+    for (size_t i = 0; i < args.size(); ++i) {
+      if (args[i].isStr)
+        out += fmt::format(" [{}]{}", i, args[i].str);
+      else
+        out += cformat(fmt::format(" [{}]%g", i), args[i].num);
+    }
+    return out;
+  }
+  std::string out;
+  size_t next = 0;
+  for (size_t i = 0; i < format.size(); ++i) {
+    char c = format[i];
+    if (c != '%') {
+      out += c;
+      continue;
+    }
+    if (i + 1 < format.size() && format[i + 1] == '%') {
+      out += '%';
+      ++i;
+      continue;
+    }
+    size_t j = i + 1;
+    while (j < format.size() && std::strchr("-+ #0123456789.hlLqjzt'", format[j])) ++j;
+    if (j >= format.size() || !std::strchr("diouxXeEfFgGaAcs", format[j])) {
+      out += format.substr(i, j - i);  // not a conversion: kept as written
+      i = j - 1;
+      continue;
+    }
+    if (next >= args.size()) throw ScriptError(fmt::format("Too few arguments in {}", command));
+    out += convert(format.substr(i, j - i + 1), format[j], args[next++]);
+    i = j;
+  }
+  if (next < args.size()) {
+    size_t extra = args.size() - next;
+    throw ScriptError(fmt::format("{} extra argument{} in {}", extra, extra == 1 ? "" : "s", command));
+  }
+  return out;
+}
+
+}  // namespace geovm::stdlib

@@ -1,0 +1,30 @@
+// Every native table, listed in one place, and the argument helpers (see natives.h).
+#include "stdlib/natives.h"
+
+#include <fmt/format.h>
+
+#include "stdlib/session.h"
+
+namespace geovm::stdlib {
+
+void registerAllNatives(vm::VM& vm) {
+  vm.registerNatives(mathNatives());
+  vm.registerNatives(listNatives());
+  vm.registerNatives(stringNatives());
+  vm.registerNatives(commandNatives());
+  // Geometry, mesh and post-processing natives are registered here as those modules land.
+}
+
+double argNum(std::span<vm::Value> a, size_t i, const char* fn) { return vm::toNumber(a[i], fn); }
+
+std::string argStr(std::span<vm::Value> a, size_t i, const char* fn) {
+  const vm::Value& v = a[i];
+  if (v.isStrList()) {
+    std::string s;
+    for (size_t k = 0; k < v.strList().size(); ++k) s += (k ? "\n" : "") + v.strList()[k];
+    return s;
+  }
+  return vm::toString(v, fn);
+}
+
+}  // namespace geovm::stdlib

@@ -1,0 +1,24 @@
+// The per-module native tables and the helpers natives share to read their arguments.
+// registerAllNatives (natives.cpp) lists every table in one place.
+#pragma once
+#include <span>
+#include <string>
+#include <vector>
+
+#include "common/paths.h"
+#include "vm/native.h"
+#include "vm/vm.h"
+
+namespace geovm::stdlib {
+
+std::span<const vm::NativeReg> mathNatives();     // Sin, Sqrt, Atan2, Rand, Abs...
+std::span<const vm::NativeReg> listNatives();     // Unique, LinSpace, Find, ListFromFile...
+std::span<const vm::NativeReg> stringNatives();   // StrCat, Sprintf, StrSub, DirName...
+std::span<const vm::NativeReg> commandNatives();  // Printf, Error, Exit, DefineConstant...
+
+// Argument helpers: the number / string at position i, with "Name: ..." errors.
+double argNum(std::span<vm::Value> a, size_t i, const char* fn);
+// A string argument; a list of strings (Str(a, b)) is joined with newlines.
+std::string argStr(std::span<vm::Value> a, size_t i, const char* fn);
+
+}  // namespace geovm::stdlib

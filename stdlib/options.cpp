@@ -1,0 +1,163 @@
+// The option database (see options.h), filled from the generated option table.
+#include "stdlib/options.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+
+namespace geovm::stdlib {
+namespace {
+
+const OptionDef kOptionTable[] = {
+#include "stdlib/options_table.inc"
+};
+
+struct ColorName {
+  const char* name;  // lower case
+  uint32_t packed;
+};
+const ColorName kColors[] = {
+#include "stdlib/colors_table.inc"
+};
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (auto& c : out) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+[[noreturn]] void fail(const std::string& msg) { throw ScriptError(msg); }
+
+}  // namespace
+
+uint32_t packColor(int r, int g, int b, int a) {
+  auto c = [](int x) { return uint32_t(std::clamp(x, 0, 255)); };
+  return c(r) | c(g) << 8 | c(b) << 16 | c(a) << 24;
+}
+
+bool findColorName(std::string_view name, uint32_t& packed) {
+  std::string l = lower(name);
+  for (const auto& c : kColors)
+    if (l == c.name) {
+      packed = c.packed;
+      return true;
+    }
+  return false;
+}
+
+Options::Options() {
+  for (const auto& d : kOptionTable) {
+    index_.emplace(d.name, int(defs_.size()));
+    defs_.push_back(d);
+  }
+  resetToDefaults();
+}
+
+void Options::resetToDefaults() {
+  values_.numbers.assign(defs_.size(), 0);
+  values_.strings.assign(defs_.size(), "");
+  for (size_t i = 0; i < defs_.size(); ++i) {
+    const auto& d = defs_[i];
+    if (d.type == OptType::Number) values_.numbers[i] = d.number;
+    if (d.type == OptType::Color) values_.numbers[i] = d.color;
+    if (d.type == OptType::String) values_.strings[i] = d.string;
+  }
+  for (auto& v : views_) v = values_;
+}
+
+int Options::find(std::string_view name) const {
+  auto it = index_.find(std::string(name));
+  return it == index_.end() ? -1 : it->second;
+}
+
+std::string Options::name(int id) const { return defs_[id].name; }
+
+bool Options::isViewOption(int id) const { return std::string_view(defs_[id].name).starts_with("View."); }
+
+int Options::require(std::string_view name) const {
+  int id = find(name);
+  if (id < 0) fail(fmt::format("Unknown option '{}'", name));
+  return id;
+}
+
+const Options::Values& Options::valuesFor(int id, int view) const {
+  if (view < 0) return values_;
+  if (!isViewOption(id)) fail(fmt::format("'{}' is not a view option", defs_[id].name));
+  if (view >= int(views_.size()))
+    fail(fmt::format("View[{}] does not exist ({} view{})", view, views_.size(),
+                     views_.size() == 1 ? "" : "s"));
+  return views_[view];
+}
+
+vm::Value Options::load(const Values& vals, int id) const {
+  if (defs_[id].type == OptType::String) return vm::Value::makeStr(vals.strings[id]);
+  return vals.numbers[id];
+}
+
+vm::Value Options::get(int id, int view) const { return load(valuesFor(id, view), id); }
+
+// Stores a script value: numbers for number options, strings for string options, and for
+// colors a packed number, {r, g, b[, a]} or an X11 color name.
+void Options::store(Values& vals, int id, const vm::Value& v) const {
+  const auto& d = defs_[id];
+  switch (d.type) {
+    case OptType::String:
+      vals.strings[id] = vm::toString(v, d.name);
+      return;
+    case OptType::Number:
+      vals.numbers[id] = vm::toNumber(v, d.name);
+      return;
+    case OptType::Color: {
+      if (v.isStr()) {
+        uint32_t c;
+        if (!findColorName(v.str(), c)) fail(fmt::format("Unknown color '{}'", v.str()));
+        vals.numbers[id] = c;
+      } else if (v.isNumList()) {
+        const auto& l = v.numList();
+        if (l.size() != 3 && l.size() != 4)
+          fail(fmt::format("A color needs 3 or 4 components, not {}", l.size()));
+        vals.numbers[id] = packColor(int(l[0]), int(l[1]), int(l[2]), l.size() == 4 ? int(l[3]) : 255);
+      } else {
+        vals.numbers[id] = uint32_t(vm::toNumber(v, d.name));
+      }
+      return;
+    }
+  }
+}
+
+void Options::set(int id, int view, const vm::Value& v) {
+  Values& vals = const_cast<Values&>(valuesFor(id, view));
+  store(vals, id, v);
+}
+
+double Options::number(std::string_view name) const {
+  int id = require(name);
+  if (defs_[id].type == OptType::String) fail(fmt::format("Option '{}' is a string", name));
+  return values_.numbers[id];
+}
+
+const std::string& Options::string(std::string_view name) const {
+  int id = require(name);
+  if (defs_[id].type != OptType::String) fail(fmt::format("Option '{}' is not a string", name));
+  return values_.strings[id];
+}
+
+uint32_t Options::color(std::string_view name) const { return uint32_t(number(name)); }
+
+void Options::setNumber(std::string_view name, double v) { set(require(name), -1, v); }
+
+void Options::setString(std::string_view name, const std::string& v) {
+  set(require(name), -1, vm::Value::makeStr(v));
+}
+
+int Options::addView() {
+  views_.push_back(values_);
+  return int(views_.size()) - 1;
+}
+
+void Options::removeView(int index) {
+  if (index >= 0 && index < int(views_.size())) views_.erase(views_.begin() + index);
+}
+
+}  // namespace geovm::stdlib

@@ -1,0 +1,63 @@
+// The session: everything one geovm run works on, passed explicitly (no globals). It
+// owns the option database, the VM (with its global variables, macros and natives) and
+// the ONELAB parameters, and refers to the Log. The geometry model, the mesh and the
+// post-processing views belong here too; the modules that implement them add their
+// members in the marked place.
+#pragma once
+#include <functional>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "common/log.h"
+#include "stdlib/options.h"
+#include "vm/vm.h"
+
+namespace geovm::stdlib {
+
+// A ONELAB parameter (DefineConstant with options, DefineNumber, SetNumber...).
+struct OnelabParam {
+  vm::Value value;
+  std::map<std::string, vm::Value> attributes;  // Name, Min, Max, Choices, ReadOnly...
+};
+
+class Session {
+ public:
+  explicit Session(Log& log);
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  // The session of a VM (natives get the VM).
+  static Session& of(vm::VM& vm) { return *static_cast<Session*>(vm.host()); }
+
+  Log& log;
+  Options options;
+  vm::VM vm;
+  std::map<std::string, OnelabParam> onelab;  // by ONELAB name ("var1", "Parameters/a")
+
+  bool allowSystemCall = false;  // -allow_system_call
+  bool interactive = false;      // GetValue asks only in an interactive session
+  std::mt19937 rng{0};           // Rand()
+
+  // -setnumber/-setstring: an option when the name is one ("Mesh.Algorithm"), else a
+  // variable defined before the scripts run (DefineConstant keeps it; a plain
+  // assignment overwrites it with a warning).
+  void setNumberFromCommandLine(const std::string& name, double v);
+  void setStringFromCommandLine(const std::string& name, const std::string& v);
+
+  // Readers of data files by extension (".msh", ".pos", ".step"...), used by Merge and
+  // the command line; the mesh, post and CAD modules register theirs here.
+  using Reader = std::function<void(Session&, const std::string& path)>;
+  std::map<std::string, Reader> readers;
+  // Merges a data file with its reader; without one, a "not supported yet" error.
+  void mergeDataFile(const std::string& path);
+
+  // --- The model, mesh and views live here (added by the geometry, mesh and post
+  // modules). Nothing yet.
+};
+
+// Registers every native table in the VM (stdlib/natives.cpp).
+void registerAllNatives(vm::VM& vm);
+
+}  // namespace geovm::stdlib

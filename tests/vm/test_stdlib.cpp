@@ -1,0 +1,61 @@
+// Unit tests of stdlib: Gmsh-style formatting and the option database.
+#include <gtest/gtest.h>
+
+#include "stdlib/format.h"
+#include "stdlib/options.h"
+#include "stdlib/session.h"
+
+namespace geovm::stdlib {
+namespace {
+
+using vm::Value;
+
+std::string fmt1(const std::string& f, std::vector<Value> v) { return formatValues(f, v, "Printf"); }
+
+TEST(Format, LikeGmsh) {
+  EXPECT_EQ(fmt1("%g", {1. / 3}), "0.333333");
+  EXPECT_EQ(fmt1("x", {Value::makeNumList({1, 2})}), "x [0]1 [1]2");
+  EXPECT_EQ(fmt1("%g and %g", {Value::makeNumList({1, 2})}), "1 and 2");
+  EXPECT_EQ(fmt1("%d", {2.7}), "2");
+  EXPECT_EQ(fmt1("50%%", {}), "50%");
+  EXPECT_EQ(fmt1("%s=%g", {Value::makeStr("a"), 1.}), "a=1");
+  EXPECT_THROW(fmt1("%g", {1., 2.}), ScriptError);
+  EXPECT_THROW(fmt1("%g %g", {1.}), ScriptError);
+}
+
+TEST(Options, DefaultsTypesAndViews) {
+  Options o;
+  EXPECT_EQ(o.number("Mesh.Algorithm"), 6);
+  EXPECT_EQ(o.string("General.DefaultFileName"), "untitled.geo");
+  EXPECT_EQ(o.color("General.Color.Background"), packColor(255, 255, 255));
+  o.setNumber("Mesh.Algorithm", 5);
+  EXPECT_EQ(o.number("Mesh.Algorithm"), 5);
+  EXPECT_THROW(o.number("Mesh.Nope"), ScriptError);
+  int id = o.find("View.NbIso");
+  ASSERT_GE(id, 0);
+  o.set(id, -1, 7.);
+  int v = o.addView();
+  EXPECT_EQ(o.get(id, v).num(), 7);
+  o.set(id, v, 3.);
+  EXPECT_EQ(o.get(id, -1).num(), 7);
+  EXPECT_THROW(o.get(id, 5), ScriptError);
+  o.resetToDefaults();
+  EXPECT_EQ(o.number("Mesh.Algorithm"), 6);
+  uint32_t red;
+  ASSERT_TRUE(findColorName("Red", red));
+  EXPECT_EQ(red, packColor(255, 0, 0));
+}
+
+TEST(Session, CommandLineNumbers) {
+  Log log;
+  Session s(log);
+  s.setNumberFromCommandLine("Mesh.Algorithm", 8);
+  s.setNumberFromCommandLine("a", 5);
+  EXPECT_EQ(s.options.number("Mesh.Algorithm"), 8);
+  ASSERT_NE(s.vm.lookup("a"), nullptr);
+  EXPECT_EQ(s.vm.lookup("a")->num(), 5);
+  EXPECT_TRUE(s.vm.global(s.vm.slot("a")).fromCommandLine);
+}
+
+}  // namespace
+}  // namespace geovm::stdlib

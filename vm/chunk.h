@@ -1,0 +1,63 @@
+// A chunk of bytecode: the instructions of one script file or one macro body, its
+// constant pool, the macro bodies defined in it, and a line table that gives every
+// instruction its source file, line and column. Also the disassembler
+// (geovm -dump_bytecode).
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/source_loc.h"
+#include "vm/value.h"
+
+namespace geovm::vm {
+
+enum class Op : uint32_t {
+#define OP(name, nops, effect, doc) name,
+#include "vm/opcodes.def"
+#undef OP
+  COUNT_
+};
+
+// Number of operand words of an opcode, and its name.
+int operandCount(Op op);
+const char* opName(Op op);
+
+// Bit 31 of a global-slot or macro-name operand: the name is popped from the stack.
+constexpr uint32_t kDynamicSlot = 0x80000000u;
+// The variable operand of a For loop without a loop variable.
+constexpr uint32_t kNoVariable = 0xffffffffu;
+
+struct Chunk {
+  std::string name;  // "<main>" for a file, the macro's name for a body
+  std::string file;  // the source file, as the user named it
+  std::vector<uint32_t> code;
+  std::vector<Value> constants;
+  std::vector<std::shared_ptr<Chunk>> children;  // macro bodies defined in this chunk
+  int numRegisters = 0;                          // loop registers (3 per nested For)
+
+  struct LinePos {
+    uint32_t offset;  // first word of the instruction
+    int line, column;
+  };
+  std::vector<LinePos> lines;  // one entry per instruction, by increasing offset
+
+  // Appends an instruction at the given source position; returns its offset.
+  uint32_t emit(Op op, int line, int column);
+  void operand(uint32_t w) { code.push_back(w); }
+  uint32_t addConstant(Value v);
+  uint32_t addStringConstant(const std::string& s);  // shares equal strings
+  // Source position of the instruction at (or containing) `offset`.
+  SourceLoc locAt(uint32_t offset) const;
+};
+
+// Names the global slots in a disassembly (the VM knows the names).
+using SlotNamer = std::string (*)(const void* ctx, uint32_t slot);
+
+// Readable listing of `chunk` and its macro bodies; `source` (the file's lines, may be
+// empty) interleaves the source lines. Used by -dump_bytecode and the golden tests.
+std::string disassemble(const Chunk& chunk, const std::vector<std::string>& source,
+                        SlotNamer namer = nullptr, const void* ctx = nullptr);
+
+}  // namespace geovm::vm

@@ -1,0 +1,859 @@
+// The interpreter (see vm.h): variable access with Gmsh's list semantics and the
+// dispatch loop, a switch or, with GCC and Clang, computed goto, both expanded from
+// vm/opcodes.def.
+#include "vm/vm.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace geovm::vm {
+namespace {
+
+constexpr size_t kStackSize = 1 << 16;
+constexpr size_t kMaxDepth = 200;
+const char* kOpSymbols[] = {"=", "+=", "-=", "*=", "/="};
+
+[[noreturn]] void fail(const std::string& msg) { throw ScriptError(msg); }
+
+const char* binarySymbol(Op op) {
+  switch (op) {
+    case Op::ADD: return "+";
+    case Op::SUB: return "-";
+    case Op::MUL: return "*";
+    case Op::DIV: return "/";
+    case Op::MOD: return "%";
+    case Op::POW: return "^";
+    case Op::EQ: return "==";
+    case Op::NE: return "!=";
+    case Op::LT: return "<";
+    case Op::LE: return "<=";
+    case Op::GT: return ">";
+    case Op::GE: return ">=";
+    case Op::AND: return "&&";
+    case Op::OR: return "||";
+    default: return "?";
+  }
+}
+
+inline double arith(Op op, double a, double b) {
+  switch (op) {
+    case Op::ADD: return a + b;
+    case Op::SUB: return a - b;
+    case Op::MUL: return a * b;
+    case Op::DIV: return a / b;
+    case Op::MOD: return double((long long)a % (long long)b);
+    case Op::POW: return std::pow(a, b);
+    case Op::EQ: return a == b;
+    case Op::NE: return a != b;
+    case Op::LT: return a < b;
+    case Op::LE: return a <= b;
+    case Op::GT: return a > b;
+    case Op::GE: return a >= b;
+    case Op::AND: return a && b;
+    case Op::OR: return a || b;
+    default: return 0;
+  }
+}
+
+// The slow path of binary operators: lists item by item (with a number or a list of
+// the same size), strings rejected.
+Value arithValues(Op op, const Value& a, const Value& b) {
+  if (a.isString() || b.isString() || a.isNil() || b.isNil())
+    fail(fmt::format("Operator '{}' needs numbers, got {} and {}", binarySymbol(op),
+                     typeName(a.type()), typeName(b.type())));
+  if (a.isNum() && b.isNum()) return arith(op, a.num(), b.num());
+  std::vector<double> out;
+  if (a.isNumList() && b.isNumList()) {
+    if (a.numList().size() != b.numList().size())
+      fail(fmt::format("Operator '{}' on lists of different sizes ({} and {})", binarySymbol(op),
+                       a.numList().size(), b.numList().size()));
+    for (size_t i = 0; i < a.numList().size(); ++i)
+      out.push_back(arith(op, a.numList()[i], b.numList()[i]));
+  } else if (a.isNumList()) {
+    for (double x : a.numList()) out.push_back(arith(op, x, b.num()));
+  } else {
+    for (double x : b.numList()) out.push_back(arith(op, a.num(), x));
+  }
+  return Value::makeNumList(std::move(out));
+}
+
+// Division and remainder (of the integer parts, as Gmsh's '%'): zero divisors are errors.
+Value divide(Op op, const Value& a, const Value& b) {
+  auto check = [op](double x, double y) {
+    if ((op == Op::DIV && y == 0) || (op == Op::MOD && (long long)y == 0))
+      fail(fmt::format("Division by zero in '{:g} {} {:g}'", x, binarySymbol(op), y));
+  };
+  if (a.isNum() && b.isNum()) {
+    check(a.num(), b.num());
+    return arith(op, a.num(), b.num());
+  }
+  if (b.isNum()) check(a.isNum() ? a.num() : 0, b.num());
+  if (b.isNumList())
+    for (double y : b.numList()) check(a.isNum() ? a.num() : 0, y);
+  return arithValues(op, a, b);
+}
+
+Value unaryValue(bool neg, const Value& a) {
+  auto f = [neg](double x) { return neg ? -x : double(!x); };
+  if (a.isNum()) return f(a.num());
+  if (a.isNumList()) {
+    std::vector<double> out;
+    for (double x : a.numList()) out.push_back(f(x));
+    return Value::makeNumList(std::move(out));
+  }
+  fail(fmt::format("Operator '{}' needs a number, got {}", neg ? "-" : "!", typeName(a.type())));
+}
+
+// a:b with a unit step towards b, as Gmsh builds it.
+Value range(double a, double b) {
+  std::vector<double> out;
+  if (a <= b)
+    for (double d = a; d <= b; d += 1.) out.push_back(d);
+  else
+    for (double d = a; d >= b; d -= 1.) out.push_back(d);
+  return Value::makeNumList(std::move(out));
+}
+
+Value rangeStep(double a, double b, double s) {
+  if (s == 0 || (a < b && s < 0) || (a > b && s > 0))
+    fail(fmt::format("Wrong increment in '{}:{}:{}'", a, b, s));
+  std::vector<double> out;
+  if (s > 0)
+    for (double d = a; d <= b + s * 1e-10; d += s) out.push_back(d);
+  else
+    for (double d = a; d >= b + s * 1e-10; d += s) out.push_back(d);
+  return Value::makeNumList(std::move(out));
+}
+
+// Builds one list from n stack items (numbers, strings or lists of either).
+Value buildList(std::span<const Value> items) {
+  bool strings = false;
+  for (const auto& v : items)
+    if (v.isString()) strings = true;
+  if (strings) {
+    std::vector<std::string> out;
+    for (const auto& v : items) {
+      if (!v.isString()) fail(fmt::format("A list mixes strings and {}", typeName(v.type())));
+      auto s = v.toStrVector();
+      out.insert(out.end(), s.begin(), s.end());
+    }
+    return Value::makeStrList(std::move(out));
+  }
+  return Value::makeNumList(flattenNumbers(items, "List"));
+}
+
+int toIndex(const Value& v) {
+  double d = toNumber(v, "Index");
+  return int(d);
+}
+
+double applyOp(int op, double cur, double v) {
+  switch (op) {
+    case 1: return cur + v;
+    case 2: return cur - v;
+    case 3: return cur * v;
+    case 4: return cur / v;
+    default: return v;
+  }
+}
+
+}  // namespace
+
+double toNumber(const Value& v, const char* what) {
+  if (v.isNum()) return v.num();
+  if (v.isNumList() && v.numList().size() == 1) return v.numList()[0];
+  if (v.isNumList())
+    fail(fmt::format("{}: a list of {} numbers where a number is needed", what, v.numList().size()));
+  fail(fmt::format("{}: {} where a number is needed", what, typeName(v.type())));
+}
+
+const std::string& toString(const Value& v, const char* what) {
+  if (v.isStr()) return v.str();
+  if (v.isStrList() && v.strList().size() == 1) return v.strList()[0];
+  fail(fmt::format("{}: {} where a string is needed", what, typeName(v.type())));
+}
+
+std::vector<double> flattenNumbers(std::span<const Value> items, const char* what) {
+  std::vector<double> out;
+  for (const auto& v : items) {
+    if (v.isNum())
+      out.push_back(v.num());
+    else if (v.isNumList())
+      out.insert(out.end(), v.numList().begin(), v.numList().end());
+    else
+      fail(fmt::format("{}: {} where a number is needed", what, typeName(v.type())));
+  }
+  return out;
+}
+
+VM::VM(Log& log) : log_(log), stack_(kStackSize) {
+  sp_ = stack_.data();
+  frames_.reserve(kMaxDepth + 2);  // frames are referred to while nested calls push more
+}
+VM::~VM() = default;
+
+uint32_t VM::slot(std::string_view name) {
+  auto it = slots_.find(std::string(name));
+  if (it != slots_.end()) return it->second;
+  uint32_t s = uint32_t(globals_.size());
+  globals_.push_back({std::string(name), Value(), false});
+  slots_.emplace(std::string(name), s);
+  return s;
+}
+
+int VM::findSlot(std::string_view name) const {
+  auto it = slots_.find(std::string(name));
+  return it == slots_.end() ? -1 : int(it->second);
+}
+
+const Value* VM::lookup(std::string_view name) const {
+  int s = findSlot(name);
+  if (s < 0 || globals_[s].value.isNil()) return nullptr;
+  return &globals_[s].value;
+}
+
+void VM::define(std::string_view name, Value v, bool fromCommandLine) {
+  Global& g = globals_[slot(name)];
+  g.value = std::move(v);
+  g.fromCommandLine = fromCommandLine;
+}
+
+void VM::deleteAllVariables() {
+  for (auto& g : globals_) {
+    g.value = Value();
+    g.fromCommandLine = false;
+  }
+}
+
+void VM::registerNatives(std::span<const NativeReg> table) {
+  for (const auto& r : table) {
+    nativeIndex_[r.name] = int(natives_.size());
+    natives_.push_back(r);
+  }
+}
+
+int VM::findNative(std::string_view name) const {
+  auto it = nativeIndex_.find(std::string(name));
+  return it == nativeIndex_.end() ? -1 : it->second;
+}
+
+void VM::defineMacro(const std::string& name, std::shared_ptr<const Chunk> body) {
+  macros_[name] = std::move(body);
+}
+
+std::string VM::slotName(const void* vm, uint32_t slot) {
+  const VM* self = static_cast<const VM*>(vm);
+  return slot < self->globals_.size() ? self->globals_[slot].name : "?";
+}
+
+SourceLoc VM::currentLoc() const {
+  if (frames_.empty()) return {};
+  const Frame& f = frames_.back();
+  return f.chunk->locAt(uint32_t(f.insn - f.chunk->code.data()));
+}
+
+std::string VM::currentFile() const { return frames_.empty() ? "" : frames_.back().chunk->file; }
+
+uint32_t VM::dynamicSlot(Value name) { return slot(toString(name, "Variable name")); }
+
+void VM::unknownVariable(uint32_t s) const {
+  fail(fmt::format("Unknown variable '{}'", globals_[s].name));
+}
+
+Value VM::getScalar(uint32_t s) const {
+  const Value& v = globals_[s].value;
+  switch (v.type()) {
+    case Type::Nil: unknownVariable(s);
+    case Type::NumList:
+      if (v.numList().empty()) fail(fmt::format("Empty list '{}' used as a number", globals_[s].name));
+      return v.numList()[0];
+    case Type::StrList:
+      if (v.strList().empty()) fail(fmt::format("Empty list '{}' used as a string", globals_[s].name));
+      return Value::makeStr(v.strList()[0]);
+    default: return v;
+  }
+}
+
+Value VM::getList(uint32_t s) const {
+  const Value& v = globals_[s].value;
+  if (v.isNil()) unknownVariable(s);
+  if (v.isNum()) return Value::makeNumList({v.num()});
+  if (v.isStr()) return Value::makeStrList({v.str()});
+  return v;
+}
+
+Value VM::getIndex(uint32_t s, const Value& index) const {
+  const Value& v = globals_[s].value;
+  int i = toIndex(index);
+  size_t n = 0;
+  switch (v.type()) {
+    case Type::Nil: unknownVariable(s);
+    case Type::Num: n = 1; if (i == 0) return v; break;
+    case Type::Str: n = 1; if (i == 0) return v; break;
+    case Type::NumList:
+      n = v.numList().size();
+      if (i >= 0 && size_t(i) < n) return v.numList()[i];
+      break;
+    case Type::StrList:
+      n = v.strList().size();
+      if (i >= 0 && size_t(i) < n) return Value::makeStr(v.strList()[i]);
+      break;
+  }
+  fail(fmt::format("Index {} out of range in '{}' ({} item{})", i, globals_[s].name, n,
+                   n == 1 ? "" : "s"));
+}
+
+Value VM::getSublist(uint32_t s, const Value& indices) const {
+  auto idx = flattenNumbers(std::span(&indices, 1), "Index");
+  const Value& v = globals_[s].value;
+  if (v.isString()) {
+    std::vector<std::string> out;
+    for (double d : idx) out.push_back(toString(getIndex(s, d), "Index"));
+    return Value::makeStrList(std::move(out));
+  }
+  std::vector<double> out;
+  for (double d : idx) out.push_back(getIndex(s, d).num());
+  return Value::makeNumList(std::move(out));
+}
+
+double VM::getSize(uint32_t s) const {
+  const Value& v = globals_[s].value;
+  switch (v.type()) {
+    case Type::Nil: unknownVariable(s);
+    case Type::NumList: return double(v.numList().size());
+    case Type::StrList: return double(v.strList().size());
+    default: return 1;
+  }
+}
+
+void VM::checkOverwrite(Global& g) {
+  if (!g.fromCommandLine) return;
+  g.fromCommandLine = false;
+  log_.warning(currentLoc(), fmt::format("'{}' given on the command line is overwritten by the script",
+                                         g.name));
+}
+
+// Assignment with Gmsh's semantics: `x = v` creates a number, a string or (for more than
+// one item, or the list form `x[] = ...`) a list; += and -= append to and remove from
+// lists; other operators need numbers.
+void VM::assign(uint32_t s, int op, bool listForm, Value v) {
+  Global& g = globals_[s];
+  Value& cur = g.value;
+  if (v.isNil()) fail("Assignment of nothing");
+  if (op == 0) {
+    checkOverwrite(g);
+    bool list = listForm || cur.isNumList() || cur.isStrList();
+    if (v.isNumList() && v.numList().size() == 1 && !list)
+      cur = v.numList()[0];
+    else if (v.isStrList() && v.strList().size() == 1 && !list)
+      cur = Value::makeStr(v.strList()[0]);
+    else if (list && v.isNum())
+      cur = Value::makeNumList({v.num()});
+    else if (list && v.isStr())
+      cur = Value::makeStrList({v.str()});
+    else
+      cur = std::move(v);
+    return;
+  }
+  if (cur.isNil()) {
+    if (!(listForm && (op == 1 || op == 2))) unknownVariable(s);
+    cur = v.isString() ? Value::makeStrList({}) : Value::makeNumList({});
+  }
+  if (cur.isString() || v.isString()) {
+    if (op != 1 || !cur.isString() || !v.isString())
+      fail(fmt::format("Operator '{}' on '{}' needs numbers", kOpSymbols[op], g.name));
+    if (cur.isStr()) cur = Value::makeStrList({cur.str()});
+    auto add = v.toStrVector();
+    auto& l = cur.mutableStrList();
+    l.insert(l.end(), add.begin(), add.end());
+    return;
+  }
+  if (cur.isNumList() || listForm) {
+    if (cur.isNum()) cur = Value::makeNumList({cur.num()});
+    if (op == 1) {
+      auto& l = cur.mutableNumList();
+      if (v.isNum())
+        l.push_back(v.num());
+      else
+        l.insert(l.end(), v.numList().begin(), v.numList().end());
+    } else if (op == 2) {
+      auto& l = cur.mutableNumList();
+      for (double x : v.toNumVector()) {
+        auto it = std::find(l.begin(), l.end(), x);
+        if (it != l.end()) l.erase(it);
+      }
+    } else {
+      fail(fmt::format("Operators *= and /= are not available for lists ('{}')", g.name));
+    }
+    return;
+  }
+  double x = toNumber(v, kOpSymbols[op]);
+  cur.setNum(applyOp(op, cur.num(), x));
+}
+
+void VM::assignIndex(uint32_t s, int op, const Value& index, const Value& v) {
+  Global& g = globals_[s];
+  Value& cur = g.value;
+  int i = toIndex(index);
+  if (i < 0) fail(fmt::format("Negative index {} in '{}'", i, g.name));
+  if (v.isString()) {
+    if (op != 0) fail(fmt::format("Operator '{}' on a string item of '{}'", kOpSymbols[op], g.name));
+    if (cur.isNil()) cur = Value::makeStrList({});
+    if (cur.isStr()) cur = Value::makeStrList({cur.str()});
+    if (!cur.isStrList()) fail(fmt::format("Variable '{}' is not a list of strings", g.name));
+    auto& l = cur.mutableStrList();
+    if (l.size() < size_t(i) + 1) l.resize(i + 1);
+    l[i] = v.str();
+    return;
+  }
+  double x = toNumber(v, "Assignment");
+  if (cur.isNil()) {
+    if (op != 0) unknownVariable(s);
+    cur = Value::makeNumList({});
+  }
+  if (cur.isNum()) {
+    if (i == 0) {
+      cur.setNum(applyOp(op, cur.num(), x));
+      return;
+    }
+    cur = Value::makeNumList({cur.num()});
+  }
+  if (!cur.isNumList()) fail(fmt::format("Variable '{}' is not a list of numbers", g.name));
+  auto& l = cur.mutableNumList();
+  if (l.size() < size_t(i) + 1) l.resize(i + 1, 0.);
+  l[i] = applyOp(op, l[i], x);
+}
+
+void VM::assignItems(uint32_t s, int op, const Value& indices, const Value& values) {
+  auto idx = flattenNumbers(std::span(&indices, 1), "Index");
+  if (values.isString()) {
+    auto vs = values.toStrVector();
+    if (vs.size() != idx.size()) fail("Incompatible array dimensions in affectation");
+    for (size_t k = 0; k < idx.size(); ++k) assignIndex(s, op, idx[k], Value::makeStr(vs[k]));
+    return;
+  }
+  auto vs = flattenNumbers(std::span(&values, 1), "Assignment");
+  if (vs.size() != idx.size())
+    fail(fmt::format("Incompatible array dimensions in affectation ({} indices, {} values)",
+                     idx.size(), vs.size()));
+  for (size_t k = 0; k < idx.size(); ++k) assignIndex(s, op, idx[k], vs[k]);
+}
+
+void VM::callMacro(const std::string& name) {
+  auto it = macros_.find(name);
+  if (it == macros_.end()) fail(fmt::format("Unknown macro '{}'", name));
+  if (frames_.size() >= kMaxDepth) fail(fmt::format("Too many nested calls (calling '{}')", name));
+  auto body = it->second;  // keeps the body alive if it redefines itself
+  execute(*body);
+}
+
+void VM::run(std::shared_ptr<const Chunk> chunk) {
+  alive_.push_back(chunk);
+  Value* base = sp_;
+  try {
+    execute(*chunk);
+  } catch (...) {
+    while (sp_ > base) *--sp_ = Value();
+    throw;
+  }
+}
+
+#if defined(__GNUC__) || defined(__clang__)
+#define GEOVM_COMPUTED_GOTO 1
+#else
+#define GEOVM_COMPUTED_GOTO 0
+#endif
+
+// The dispatch loop. `insn` is the instruction being executed (for error locations),
+// `ip` its next word; the value stack grows from sp_.
+void VM::execute(const Chunk& chunk) {
+  const uint32_t* const code = chunk.code.data();
+  const uint32_t* ip = code;
+  const uint32_t* insn = ip;
+  const Value* k = chunk.constants.data();
+  double regsLocal[48];
+  std::vector<double> regsHeap;
+  double* regs = regsLocal;
+  if (chunk.numRegisters > 48) {
+    regsHeap.resize(chunk.numRegisters);
+    regs = regsHeap.data();
+  }
+  if (frames_.size() >= kMaxDepth) fail("Too many nested calls or includes");
+  Value* sp = sp_;
+  Value* const spMax = stack_.data() + kStackSize - 8;
+  frames_.push_back({&chunk, ip});
+  Frame& frame = frames_.back();
+  size_t depth = frames_.size();
+
+#define PUSH(v)                                                     \
+  do {                                                              \
+    if (sp >= spMax) fail("Value stack overflow (expression too large)"); \
+    *sp++ = (v);                                                    \
+  } while (0)
+#define POP() std::move(*--sp)
+#define READ_SLOT(g, word) \
+  uint32_t g = (word);      \
+  if (g & kDynamicSlot) g = dynamicSlot(POP())
+#define SYNC() (frame.insn = insn, sp_ = sp)
+#define RESYNC() (sp = sp_)
+
+  try {
+#if GEOVM_COMPUTED_GOTO
+    static void* const kLabels[] = {
+#define OP(name, nops, effect, doc) &&op_##name,
+#include "vm/opcodes.def"
+#undef OP
+    };
+#define CASE(name) op_##name:
+#define NEXT                   \
+  do {                         \
+    insn = ip;                 \
+    goto* kLabels[*ip++];      \
+  } while (0)
+    NEXT;
+#else
+#define CASE(name) case Op::name:
+#define NEXT break
+    for (;;) {
+      insn = ip;
+      switch (Op(*ip++)) {
+#endif
+
+    CASE(CONST) {
+      PUSH(k[*ip++]);
+      NEXT;
+    }
+    CASE(POP) {
+      *--sp = Value();
+      NEXT;
+    }
+    CASE(GET) {
+      READ_SLOT(g, *ip++);
+      const Value& v = globals_[g].value;
+      if (v.isNum()) {
+        PUSH(v.num());
+      } else {
+        PUSH(getScalar(g));
+      }
+      NEXT;
+    }
+    CASE(GET_LIST) {
+      READ_SLOT(g, *ip++);
+      PUSH(getList(g));
+      NEXT;
+    }
+    CASE(GET_INDEX) {
+      READ_SLOT(g, *ip++);
+      const Value& v = globals_[g].value;
+      Value& i = sp[-1];
+      if (v.isNumList() && i.isNum()) {
+        int n = int(i.num());
+        if (n >= 0 && size_t(n) < v.numList().size()) {
+          i.setNum(v.numList()[n]);
+          NEXT;
+        }
+      }
+      i = getIndex(g, i);
+      NEXT;
+    }
+    CASE(GET_SUBLIST) {
+      READ_SLOT(g, *ip++);
+      sp[-1] = getSublist(g, sp[-1]);
+      NEXT;
+    }
+    CASE(GET_SIZE) {
+      READ_SLOT(g, *ip++);
+      PUSH(getSize(g));
+      NEXT;
+    }
+    CASE(EXISTS) {
+      READ_SLOT(g, *ip++);
+      PUSH(globals_[g].value.isNil() ? 0. : 1.);
+      NEXT;
+    }
+    CASE(ASSIGN) {
+      READ_SLOT(g, ip[0]);
+      int op = int(ip[1]);
+      bool listForm = ip[2];
+      ip += 3;
+      Value& cur = globals_[g].value;
+      Value& v = sp[-1];
+      if (cur.isNum() && v.isNum() && !listForm && !globals_[g].fromCommandLine) {
+        cur.setNum(applyOp(op, cur.num(), v.num()));
+        *--sp = Value();
+        NEXT;
+      }
+      Value x = POP();
+      assign(g, op, listForm, std::move(x));
+      NEXT;
+    }
+    CASE(ASSIGN_INDEX) {
+      READ_SLOT(g, ip[0]);
+      int op = int(ip[1]);
+      ip += 2;
+      Value v = POP();
+      Value i = POP();
+      assignIndex(g, op, i, v);
+      NEXT;
+    }
+    CASE(ASSIGN_ITEMS) {
+      READ_SLOT(g, ip[0]);
+      int op = int(ip[1]);
+      ip += 2;
+      Value v = POP();
+      Value i = POP();
+      assignItems(g, op, i, v);
+      NEXT;
+    }
+    CASE(TILDE) {
+      double i = toNumber(sp[-1], "~{}");
+      std::string name = toString(sp[-2], "~{}") + "_" + std::to_string((long long)i);
+      *--sp = Value();
+      sp[-1] = Value::makeStr(std::move(name));
+      NEXT;
+    }
+    CASE(FOR_COUNTER) {
+      PUSH(regs[*ip++]);
+      NEXT;
+    }
+    CASE(UNDEFINE) {
+      READ_SLOT(g, *ip++);
+      globals_[g].value = Value();
+      NEXT;
+    }
+#define BINARY(name)                                                  \
+  CASE(name) {                                                        \
+    Value& a = sp[-2];                                                \
+    Value& b = sp[-1];                                                \
+    if (a.isNum() && b.isNum()) {                                     \
+      a.setNum(arith(Op::name, a.num(), b.num()));                    \
+    } else {                                                          \
+      a = arithValues(Op::name, a, b);                                \
+    }                                                                 \
+    *--sp = Value();                                                  \
+    NEXT;                                                             \
+  }
+    BINARY(ADD)
+    BINARY(SUB)
+    BINARY(MUL)
+    CASE(DIV) {
+      Value& a = sp[-2];
+      Value& b = sp[-1];
+      if (a.isNum() && b.isNum() && b.num() != 0) {
+        a.setNum(a.num() / b.num());
+      } else {
+        a = divide(Op::DIV, a, b);
+      }
+      *--sp = Value();
+      NEXT;
+    }
+    CASE(MOD) {
+      Value& a = sp[-2];
+      Value& b = sp[-1];
+      a = divide(Op::MOD, a, b);
+      *--sp = Value();
+      NEXT;
+    }
+    BINARY(POW)
+    BINARY(EQ)
+    BINARY(NE)
+    BINARY(LT)
+    BINARY(LE)
+    BINARY(GT)
+    BINARY(GE)
+    BINARY(AND)
+    BINARY(OR)
+#undef BINARY
+    CASE(NEG) {
+      Value& a = sp[-1];
+      if (a.isNum())
+        a.setNum(-a.num());
+      else
+        a = unaryValue(true, a);
+      NEXT;
+    }
+    CASE(NOT) {
+      Value& a = sp[-1];
+      if (a.isNum())
+        a.setNum(!a.num());
+      else
+        a = unaryValue(false, a);
+      NEXT;
+    }
+    CASE(LIST) {
+      uint32_t n = *ip++;
+      Value l = buildList(std::span<const Value>(sp - n, n));
+      for (uint32_t i = 0; i < n; ++i) *--sp = Value();
+      PUSH(std::move(l));
+      NEXT;
+    }
+    CASE(RANGE) {
+      double b = toNumber(sp[-1], "Range");
+      double a = toNumber(sp[-2], "Range");
+      *--sp = Value();
+      sp[-1] = range(a, b);
+      NEXT;
+    }
+    CASE(RANGE_STEP) {
+      double s = toNumber(sp[-1], "Range");
+      double b = toNumber(sp[-2], "Range");
+      double a = toNumber(sp[-3], "Range");
+      *--sp = Value();
+      *--sp = Value();
+      sp[-1] = rangeStep(a, b, s);
+      NEXT;
+    }
+    CASE(INDEX) {
+      Value i = POP();
+      Value& l = sp[-1];
+      int n = toIndex(i);
+      size_t size = l.isNumList() ? l.numList().size() : l.isStrList() ? l.strList().size() : 1;
+      if (n < 0 || size_t(n) >= size)
+        fail(fmt::format("Index {} out of range ({} item{})", n, size, size == 1 ? "" : "s"));
+      if (l.isNumList())
+        l = l.numList()[n];
+      else if (l.isStrList())
+        l = Value::makeStr(l.strList()[n]);
+      NEXT;
+    }
+    CASE(JUMP) {
+      int32_t off = int32_t(*ip++);
+      ip += off;
+      NEXT;
+    }
+    CASE(JUMP_FALSE) {
+      int32_t off = int32_t(*ip++);
+      Value c = POP();
+      if (toNumber(c, "Condition") == 0) ip += off;
+      NEXT;
+    }
+    CASE(FOR_INIT) {
+      uint32_t r = ip[0], g = ip[1];
+      int32_t off = int32_t(ip[2]);
+      ip += 3;
+      double s = toNumber(sp[-1], "For");
+      double b = toNumber(sp[-2], "For");
+      double a = toNumber(sp[-3], "For");
+      for (int i = 0; i < 3; ++i) *--sp = Value();
+      if (s == 0) fail("For loop with a zero step");
+      regs[r] = a, regs[r + 1] = b, regs[r + 2] = s;
+      if ((s > 0 && a <= b) || (s < 0 && a >= b)) {
+        if (g != kNoVariable) globals_[g].value.setNum(a);
+      } else {
+        ip += off;
+      }
+      NEXT;
+    }
+    CASE(FOR_NEXT) {
+      uint32_t r = ip[0], g = ip[1];
+      int32_t off = int32_t(ip[2]);
+      ip += 3;
+      double x = regs[r] += regs[r + 2];
+      double s = regs[r + 2], b = regs[r + 1];
+      if ((s > 0 && x <= b) || (s < 0 && x >= b)) {
+        if (g != kNoVariable) globals_[g].value.setNum(x);
+        ip += off;
+      }
+      NEXT;
+    }
+    CASE(CALL_NATIVE) {
+      uint32_t i = ip[0], n = ip[1];
+      ip += 2;
+      const NativeReg& nat = natives_[i];
+      if (int(n) < nat.minArgs || (nat.maxArgs >= 0 && int(n) > nat.maxArgs)) {
+        std::string want = nat.minArgs == nat.maxArgs ? fmt::format("{}", nat.minArgs)
+                           : nat.maxArgs < 0      ? fmt::format("at least {}", nat.minArgs)
+                                                  : fmt::format("{} to {}", nat.minArgs, nat.maxArgs);
+        fail(fmt::format("'{}' takes {} argument{}, not {}", nat.name, want,
+                         nat.maxArgs == 1 && nat.minArgs == 1 ? "" : "s", n));
+      }
+      SYNC();
+      Value result = nat.fn(*this, std::span<Value>(sp - n, n));
+      for (uint32_t j = 0; j < n; ++j) *--sp = Value();
+      PUSH(std::move(result));
+      NEXT;
+    }
+    CASE(DEF_MACRO) {
+      uint32_t name = ip[0], c = ip[1];
+      ip += 2;
+      defineMacro(k[name].str(), chunk.children[c]);
+      NEXT;
+    }
+    CASE(CALL_MACRO) {
+      uint32_t w = *ip++;
+      std::string name = (w & kDynamicSlot) ? toString(POP(), "Call") : k[w].str();
+      SYNC();
+      callMacro(name);
+      RESYNC();
+      NEXT;
+    }
+    CASE(INCLUDE) {
+      std::string path = toString(POP(), "Include");
+      SYNC();
+      if (!includeHook_) fail("Include is not available here");
+      includeHook_(*this, path, chunk.locAt(uint32_t(insn - code)));
+      RESYNC();
+      NEXT;
+    }
+    CASE(MERGE) {
+      std::string path = toString(POP(), "Merge");
+      SYNC();
+      if (!mergeHook_) fail("Merge is not available here");
+      mergeHook_(*this, path, chunk.locAt(uint32_t(insn - code)));
+      RESYNC();
+      NEXT;
+    }
+    CASE(OPT_GET) {
+      uint32_t id = ip[0], view = ip[1];
+      ip += 2;
+      int v = view ? toIndex(POP()) : -1;
+      SYNC();
+      PUSH(options_->get(int(id), v));
+      NEXT;
+    }
+    CASE(OPT_SET) {
+      uint32_t id = ip[0], view = ip[1], op = ip[2];
+      ip += 3;
+      Value x = POP();
+      int v = view ? toIndex(POP()) : -1;
+      SYNC();
+      if (op != 0) {
+        double cur = toNumber(options_->get(int(id), v), options_->name(int(id)).c_str());
+        x = applyOp(int(op), cur, toNumber(x, options_->name(int(id)).c_str()));
+      }
+      options_->set(int(id), v, x);
+      NEXT;
+    }
+    CASE(FAIL) { fail(k[*ip].str()); }
+    CASE(RETURN) {
+      sp_ = sp;
+      frames_.resize(depth - 1);
+      return;
+    }
+#if !GEOVM_COMPUTED_GOTO
+      default: fail("Bad opcode");
+      }
+    }
+#endif
+  } catch (ScriptError& e) {
+    e.setLocIfUnknown(chunk.locAt(uint32_t(insn - code)));
+    sp_ = sp;
+    frames_.resize(depth - 1);
+    throw;
+  } catch (...) {
+    sp_ = sp;
+    frames_.resize(depth - 1);
+    throw;
+  }
+#undef PUSH
+#undef POP
+#undef READ_SLOT
+#undef SYNC
+#undef RESYNC
+#undef CASE
+#undef NEXT
+}
+
+}  // namespace geovm::vm
