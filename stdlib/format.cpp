@@ -12,24 +12,24 @@
 namespace geovm::stdlib {
 namespace {
 
-// One argument after flattening: a number or a string.
+// One argument after flattening: a number or a string (pointing into the values).
 struct Arg {
   bool isStr;
   double num;
-  std::string str;
+  const std::string* str;
 };
 
 std::vector<Arg> flatten(std::span<const vm::Value> args) {
   std::vector<Arg> out;
   for (const auto& v : args) {
     switch (v.type()) {
-      case vm::Type::Num: out.push_back({false, v.num(), {}}); break;
+      case vm::Type::Num: out.push_back({false, v.num(), nullptr}); break;
       case vm::Type::NumList:
-        for (double d : v.numList()) out.push_back({false, d, {}});
+        for (double d : v.numList()) out.push_back({false, d, nullptr});
         break;
-      case vm::Type::Str: out.push_back({true, 0, v.str()}); break;
+      case vm::Type::Str: out.push_back({true, 0, &v.str()}); break;
       case vm::Type::StrList:
-        for (const auto& s : v.strList()) out.push_back({true, 0, s});
+        for (const auto& s : v.strList()) out.push_back({true, 0, &s});
         break;
       default: break;
     }
@@ -38,8 +38,11 @@ std::vector<Arg> flatten(std::span<const vm::Value> args) {
 }
 
 std::string cformat(const std::string& spec, auto... value) {
-  int n = std::snprintf(nullptr, 0, spec.c_str(), value...);
-  std::string out(size_t(n > 0 ? n : 0), '\0');
+  char buf[256];
+  int n = std::snprintf(buf, sizeof buf, spec.c_str(), value...);
+  if (n < 0) return "";
+  if (size_t(n) < sizeof buf) return std::string(buf, size_t(n));
+  std::string out(size_t(n), '\0');
   std::snprintf(out.data(), out.size() + 1, spec.c_str(), value...);
   return out;
 }
@@ -47,11 +50,11 @@ std::string cformat(const std::string& spec, auto... value) {
 // Formats one conversion `spec` ("%5.2f", "%d"...) of conversion character `conv`.
 std::string convert(std::string spec, char conv, const Arg& a) {
   if (conv == 's') {
-    if (a.isStr) return cformat(spec, a.str.c_str());
+    if (a.isStr) return cformat(spec, a.str->c_str());
     spec.back() = 'g';
     return cformat(spec, a.num);
   }
-  if (a.isStr) throw ScriptError(fmt::format("'%{}' needs a number, got the string \"{}\"", conv, a.str));
+  if (a.isStr) throw ScriptError(fmt::format("'%{}' needs a number, got the string \"{}\"", conv, *a.str));
   if (std::strchr("diouxXc", conv)) {
     // drop any length modifier, then use long long (or int for %c)
     std::string head = spec.substr(0, spec.size() - 1);
@@ -87,7 +90,7 @@ std::string formatValues(const std::string& format, std::span<const vm::Value> v
     std::string out = format;
     for (size_t i = 0; i < args.size(); ++i) {
       if (args[i].isStr)
-        out += fmt::format(" [{}]{}", i, args[i].str);
+        out += fmt::format(" [{}]{}", i, *args[i].str);
       else
         out += cformat(fmt::format(" [{}]%g", i), args[i].num);
     }

@@ -73,6 +73,13 @@ class Value {
     type_ = Type::Num;
     num_ = n;
   }
+  // Fast paths of the interpreter: `initNum` on a value known to be Nil or a number,
+  // `clearNum` on a value known to be a number (no heap object to release).
+  void initNum(double n) {
+    type_ = Type::Num;
+    num_ = n;
+  }
+  void clearNum() { type_ = Type::Nil; }
 
   Type type() const { return type_; }
   bool isNil() const { return type_ == Type::Nil; }
@@ -97,9 +104,11 @@ class Value {
 
  private:
   explicit Value(Obj* o) : type_(o->type), obj_(o) {}
-  void release() {
-    if (obj_ && --obj_->rc == 0) freeObj(obj_);
-    obj_ = nullptr;
+  [[gnu::always_inline]] void release() {
+    if (obj_) {
+      if (--obj_->rc == 0) freeObj(obj_);
+      obj_ = nullptr;
+    }
   }
   Type type_ = Type::Nil;
   double num_ = 0;

@@ -11,7 +11,7 @@
 namespace geovm::vm {
 namespace {
 
-constexpr size_t kStackSize = 1 << 16;
+constexpr size_t kStackSize = 1 << 13;  // values; the compiler splits longer lists
 constexpr size_t kMaxDepth = 200;
 const char* kOpSymbols[] = {"=", "+=", "-=", "*=", "/="};
 
@@ -243,9 +243,12 @@ void VM::defineMacro(const std::string& name, std::shared_ptr<const Chunk> body)
   macros_[name] = std::move(body);
 }
 
-std::string VM::slotName(const void* vm, uint32_t slot) {
-  const VM* self = static_cast<const VM*>(vm);
-  return slot < self->globals_.size() ? self->globals_[slot].name : "?";
+std::string VM::VMNames::slot(uint32_t s) const {
+  return s < vm->globals_.size() ? vm->globals_[s].name : "?";
+}
+
+std::string VM::VMNames::native(uint32_t i) const {
+  return i < vm->natives_.size() ? vm->natives_[i].name : "?";
 }
 
 SourceLoc VM::currentLoc() const {
@@ -393,6 +396,25 @@ void VM::assign(uint32_t s, int op, bool listForm, Value v) {
   cur.setNum(applyOp(op, cur.num(), x));
 }
 
+// l[] += {items}: numbers go straight into the list; anything else takes assign().
+void VM::append(uint32_t s, std::span<Value> items) {
+  Value& cur = globals_[s].value;
+  bool numbers = cur.isNumList() || cur.isNil();
+  for (const auto& v : items) numbers = numbers && v.isNumeric();
+  if (!numbers) {
+    assign(s, 1, true, buildList(items));
+    return;
+  }
+  if (cur.isNil()) cur = Value::makeNumList({});
+  auto& l = cur.mutableNumList();
+  for (const auto& v : items) {
+    if (v.isNum())
+      l.push_back(v.num());
+    else
+      l.insert(l.end(), v.numList().begin(), v.numList().end());
+  }
+}
+
 void VM::assignIndex(uint32_t s, int op, const Value& index, const Value& v) {
   Global& g = globals_[s];
   Value& cur = g.value;
@@ -466,12 +488,11 @@ void VM::run(std::shared_ptr<const Chunk> chunk) {
 #define GEOVM_COMPUTED_GOTO 0
 #endif
 
-// The dispatch loop. `insn` is the instruction being executed (for error locations),
-// `ip` its next word; the value stack grows from sp_.
+// The dispatch loop. `ip` is the next word to read (so ip - 1 lies inside the current
+// instruction, which locates errors); the value stack grows from sp_.
 void VM::execute(const Chunk& chunk) {
   const uint32_t* const code = chunk.code.data();
-  const uint32_t* ip = code;
-  const uint32_t* insn = ip;
+  const uint32_t* ip = code;  // errors are located at ip - 1: inside the current instruction
   const Value* k = chunk.constants.data();
   double regsLocal[48];
   std::vector<double> regsHeap;
@@ -496,7 +517,7 @@ void VM::execute(const Chunk& chunk) {
 #define READ_SLOT(g, word) \
   uint32_t g = (word);      \
   if (g & kDynamicSlot) g = dynamicSlot(POP())
-#define SYNC() (frame.insn = insn, sp_ = sp)
+#define SYNC() (frame.insn = ip - 1, sp_ = sp)
 #define RESYNC() (sp = sp_)
 
   try {
@@ -507,22 +528,22 @@ void VM::execute(const Chunk& chunk) {
 #undef OP
     };
 #define CASE(name) op_##name:
-#define NEXT                   \
-  do {                         \
-    insn = ip;                 \
-    goto* kLabels[*ip++];      \
-  } while (0)
+#define NEXT goto* kLabels[*ip++]
     NEXT;
 #else
 #define CASE(name) case Op::name:
 #define NEXT break
     for (;;) {
-      insn = ip;
       switch (Op(*ip++)) {
 #endif
 
     CASE(CONST) {
-      PUSH(k[*ip++]);
+      const Value& c = k[*ip++];
+      if (c.isNum() && sp < spMax) {
+        (sp++)->initNum(c.num());
+      } else {
+        PUSH(c);
+      }
       NEXT;
     }
     CASE(POP) {
@@ -532,8 +553,8 @@ void VM::execute(const Chunk& chunk) {
     CASE(GET) {
       READ_SLOT(g, *ip++);
       const Value& v = globals_[g].value;
-      if (v.isNum()) {
-        PUSH(v.num());
+      if (v.isNum() && sp < spMax) {
+        (sp++)->initNum(v.num());
       } else {
         PUSH(getScalar(g));
       }
@@ -581,8 +602,8 @@ void VM::execute(const Chunk& chunk) {
       Value& cur = globals_[g].value;
       Value& v = sp[-1];
       if (cur.isNum() && v.isNum() && !listForm && !globals_[g].fromCommandLine) {
-        cur.setNum(applyOp(op, cur.num(), v.num()));
-        *--sp = Value();
+        cur.initNum(applyOp(op, cur.num(), v.num()));
+        (--sp)->clearNum();
         NEXT;
       }
       Value x = POP();
@@ -618,6 +639,14 @@ void VM::execute(const Chunk& chunk) {
       PUSH(regs[*ip++]);
       NEXT;
     }
+    CASE(APPEND) {
+      READ_SLOT(g, ip[0]);
+      uint32_t n = ip[1];
+      ip += 2;
+      append(g, std::span<Value>(sp - n, n));
+      for (uint32_t i = 0; i < n; ++i) *--sp = Value();
+      NEXT;
+    }
     CASE(UNDEFINE) {
       READ_SLOT(g, *ip++);
       globals_[g].value = Value();
@@ -628,10 +657,11 @@ void VM::execute(const Chunk& chunk) {
     Value& a = sp[-2];                                                \
     Value& b = sp[-1];                                                \
     if (a.isNum() && b.isNum()) {                                     \
-      a.setNum(arith(Op::name, a.num(), b.num()));                    \
-    } else {                                                          \
-      a = arithValues(Op::name, a, b);                                \
+      a.initNum(arith(Op::name, a.num(), b.num()));                   \
+      (--sp)->clearNum();                                             \
+      NEXT;                                                           \
     }                                                                 \
+    a = arithValues(Op::name, a, b);                                  \
     *--sp = Value();                                                  \
     NEXT;                                                             \
   }
@@ -666,6 +696,28 @@ void VM::execute(const Chunk& chunk) {
     BINARY(AND)
     BINARY(OR)
 #undef BINARY
+#define BINARY_K(name, base)                                          \
+  CASE(name) {                                                        \
+    Value& a = sp[-1];                                                \
+    const Value& b = k[*ip++];                                        \
+    if (a.isNum()) {                                                  \
+      a.initNum(arith(Op::base, a.num(), b.num()));                   \
+      NEXT;                                                           \
+    }                                                                 \
+    a = arithValues(Op::base, a, b);                                  \
+    NEXT;                                                             \
+  }
+    BINARY_K(ADD_K, ADD)
+    BINARY_K(SUB_K, SUB)
+    BINARY_K(MUL_K, MUL)
+    BINARY_K(DIV_K, DIV)
+    BINARY_K(EQ_K, EQ)
+    BINARY_K(NE_K, NE)
+    BINARY_K(LT_K, LT)
+    BINARY_K(LE_K, LE)
+    BINARY_K(GT_K, GT)
+    BINARY_K(GE_K, GE)
+#undef BINARY_K
     CASE(NEG) {
       Value& a = sp[-1];
       if (a.isNum())
@@ -725,6 +777,11 @@ void VM::execute(const Chunk& chunk) {
     }
     CASE(JUMP_FALSE) {
       int32_t off = int32_t(*ip++);
+      if (sp[-1].isNum()) {
+        (--sp)->clearNum();
+        if (sp->num() == 0) ip += off;
+        NEXT;
+      }
       Value c = POP();
       if (toNumber(c, "Condition") == 0) ip += off;
       NEXT;
@@ -793,7 +850,7 @@ void VM::execute(const Chunk& chunk) {
       std::string path = toString(POP(), "Include");
       SYNC();
       if (!includeHook_) fail("Include is not available here");
-      includeHook_(*this, path, chunk.locAt(uint32_t(insn - code)));
+      includeHook_(*this, path, chunk.locAt(uint32_t(ip - 1 - code)));
       RESYNC();
       NEXT;
     }
@@ -801,7 +858,7 @@ void VM::execute(const Chunk& chunk) {
       std::string path = toString(POP(), "Merge");
       SYNC();
       if (!mergeHook_) fail("Merge is not available here");
-      mergeHook_(*this, path, chunk.locAt(uint32_t(insn - code)));
+      mergeHook_(*this, path, chunk.locAt(uint32_t(ip - 1 - code)));
       RESYNC();
       NEXT;
     }
@@ -838,7 +895,7 @@ void VM::execute(const Chunk& chunk) {
     }
 #endif
   } catch (ScriptError& e) {
-    e.setLocIfUnknown(chunk.locAt(uint32_t(insn - code)));
+    e.setLocIfUnknown(chunk.locAt(uint32_t(ip - 1 - code)));
     sp_ = sp;
     frames_.resize(depth - 1);
     throw;
