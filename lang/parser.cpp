@@ -31,6 +31,13 @@ class OptionNames {
  public:
   // Returns the token code to give the parser for `code`.
   int filter(int code, const Token& t) {
+    // Fast path: outside any ONELAB context only the opening keywords matter.
+    if (contexts_.empty() && pending_ == kNone) {
+      if (code != TK_DEFINECONSTANT && code != TK_UNDEFINECONSTANT && code != TK_DEFINENUMBER &&
+          code != TK_DEFINESTRING && code != TK_STRUCT)
+        return code;
+      delims_.clear();
+    }
     bool word = code != TK_STRING && code != TK_NUMBER && t.textLen > 0 &&
                 (std::isalpha(static_cast<unsigned char>(t.text[0])) || t.text[0] == '_');
     int out = nextIsOption_ && word ? TK_OPTNAME : code;
@@ -109,6 +116,13 @@ void reportError(const Program& p, uint32_t line, uint32_t col, const std::strin
   log.error(SourceLoc{p.file, int(line), int(col)}, text);
 }
 
+// "syntax error near 'TOKEN'" at the token.
+void reportNear(const Program& p, const Token& t, Log& log) {
+  std::string near(t.raw());
+  if (near.size() > 40) near = near.substr(0, 40) + "...";
+  reportError(p, t.line, t.col, "syntax error near '" + near + "'", log);
+}
+
 const char* blockName(int code) {
   switch (code) {
     case TK_FOR: return "For";
@@ -124,7 +138,8 @@ bool closes(int open, int close) {
 
 // Runs the lexer and the parser over prog->source. Returns false after logging the
 // first error.
-bool runParser(Program* prog, Log& log) {
+bool runParser(Program* prog, Log& log, bool* incomplete) {
+  if (incomplete) *incomplete = false;
   ParseState ps(prog);
   Lexer lex(prog->source.data(), prog->source.size() - 1);
   void* parser = geoParseAlloc(std::malloc, &ps);
@@ -140,6 +155,8 @@ bool runParser(Program* prog, Log& log) {
   for (;;) {
     int code = lex.next(t);
     if (code < 0) {
+      if (incomplete)
+        *incomplete = lex.error() == "unterminated string" || lex.error() == "unterminated comment";
       reportError(*prog, t.line, t.col, lex.error(), log);
       ok = false;
       break;
@@ -154,11 +171,14 @@ bool runParser(Program* prog, Log& log) {
       t.text = t.canon = "";
       geoParse(parser, 0, t);
       if (ps.failed) {
-        if (!open.empty())
+        if (ps.errMajor == ParseState::kBuilderError)
+          reportNear(*prog, ps.errTok, log);
+        else if (!open.empty())
           reportError(*prog, open.back().line, open.back().col,
                       std::string("unclosed ") + std::string(open.back().spelling), log);
         else
           reportError(*prog, line, col, "unexpected end of file", log);
+        if (incomplete) *incomplete = ps.errMajor != ParseState::kBuilderError;
         ok = false;
       }
       break;
@@ -170,9 +190,14 @@ bool runParser(Program* prog, Log& log) {
       open.pop_back();
     geoParse(parser, code, t);
     if (ps.failed) {
-      std::string near(ps.errTok.raw());
-      if (near.size() > 40) near = near.substr(0, 40) + "...";
-      reportError(*prog, ps.errTok.line, ps.errTok.col, "syntax error near '" + near + "'", log);
+      // A closing keyword that does not close the innermost open block: report the
+      // block left open, at its opening line.
+      bool closing = code == TK_ENDFOR || code == TK_ENDIF || code == TK_RETURN;
+      if (ps.errMajor == code && closing && !open.empty() && !closes(open.back().code, code))
+        reportError(*prog, open.back().line, open.back().col,
+                    std::string("unclosed ") + std::string(open.back().spelling), log);
+      else
+        reportNear(*prog, ps.errTok, log);
       ok = false;
       break;
     }
@@ -193,13 +218,14 @@ bool isScriptFile(const std::string& path) {
   return c != '$';
 }
 
-std::unique_ptr<Program> parseString(std::string_view text, const std::string& name, Log& log) {
+std::unique_ptr<Program> parseString(std::string_view text, const std::string& name, Log& log,
+                                     bool* incomplete) {
   auto prog = std::make_unique<Program>();
   prog->file = name;
   prog->source.reserve(text.size() + 1);
   prog->source.assign(text.begin(), text.end());
   prog->source.push_back('\0');
-  if (!runParser(prog.get(), log)) return nullptr;
+  if (!runParser(prog.get(), log, incomplete)) return nullptr;
   return prog;
 }
 
@@ -211,6 +237,15 @@ std::unique_ptr<Program> parseFile(const std::string& path, Log& log) {
   }
   auto prog = std::make_unique<Program>();
   prog->file = path;
+  // Read the whole file straight into the buffer (its size first), then any rest.
+  if (std::fseek(f, 0, SEEK_END) == 0) {
+    long size = std::ftell(f);
+    std::rewind(f);
+    if (size > 0) {
+      prog->source.resize(size_t(size));
+      prog->source.resize(std::fread(prog->source.data(), 1, size_t(size), f));
+    }
+  }
   char buf[1 << 16];
   size_t n;
   while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) prog->source.insert(prog->source.end(), buf, buf + n);
@@ -221,7 +256,7 @@ std::unique_ptr<Program> parseFile(const std::string& path, Log& log) {
     return nullptr;
   }
   prog->source.push_back('\0');
-  if (!runParser(prog.get(), log)) return nullptr;
+  if (!runParser(prog.get(), log, nullptr)) return nullptr;
   return prog;
 }
 
