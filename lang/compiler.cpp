@@ -329,6 +329,11 @@ void Compiler::generalCommand(const Command& c) {
     emitWith(Op::UNDEFINE, c.loc, {vm_.slot(c.word)});
     return;
   }
+  if (phrase == "Struct") {
+    structDefinition(c);
+    emit(Op::POP, c.loc);
+    return;
+  }
   if (phrase == "Merge") {
     if (c.operands.size != 1) fail(c.loc, "Merge needs one file name");
     expr(c.operands[0]);
@@ -341,6 +346,24 @@ void Compiler::generalCommand(const Command& c) {
   for (const char* n : kGui)
     if (phrase == n) return;
   notImplemented(c.loc, c.spelling.empty() ? phrase : c.spelling);
+}
+
+// Struct NS::S (Append) [ member value, Enum, NAME, ... ]: cmd.Struct(name, append,
+// member, value...), a member without value passing nothing (Nil).
+void Compiler::structDefinition(const Command& c) {
+  emitWith(Op::CONST, c.loc, {chunk_.addStringConstant(std::string(c.word))});
+  bool append = false;
+  for (const Clause& cl : c.clauses)
+    if (cl.name == "Append") append = true;
+  emitWith(Op::CONST, c.loc, {chunk_.addConstant(append ? 1. : 0.)});
+  for (const OnelabOption& o : c.options) {
+    emitWith(Op::CONST, o.loc, {chunk_.addStringConstant(std::string(o.name))});
+    if (o.value)
+      expr(o.value);
+    else
+      emitWith(Op::CONST, o.loc, {chunk_.addConstant(vm::Value())});
+  }
+  callNative("cmd.Struct", 2 + 2 * c.options.size, c.loc);
 }
 
 }  // namespace geovm::lang

@@ -152,7 +152,9 @@ void Compiler::expr(const Expr* e) {
     case Kind::ListSize: {
       const ListSize& s = *e->as<ListSize>();
       if (s.member) {
-        notImplemented(s.loc, "Struct");
+        structName(*s.member);
+        emitWith(Op::CONST, s.loc, {chunk_.addStringConstant(memberName(*s.member))});
+        callNative("struct.Size", 2, s.loc);
         return;
       }
       variableOp(Op::GET_SIZE, s.name, s.loc, {});
@@ -202,6 +204,10 @@ void Compiler::expr(const Expr* e) {
     }
     case Kind::CommandExpr: {
       const Command* c = e->as<CommandExpr>()->command;
+      if (c->phrase == "Struct") {
+        structDefinition(*c);
+        return;
+      }
       notImplemented(e->loc, c->spelling.empty() ? c->phrase : c->spelling);
       return;
     }
@@ -313,11 +319,9 @@ void Compiler::range(const Range& r) {
 bool Compiler::specialCall(const Call& c) {
   std::string_view n = c.name;
   const VarRef* first = c.args.empty() ? nullptr : c.args[0]->as<VarRef>();
+  if (structCall(c)) return true;
   if (n == "Exists" && c.args.size == 1) {
-    if (!first) {
-      notImplemented(c.loc, "Exists of a Struct member");
-      return true;
-    }
+    if (!first) fail(c.loc, "Exists needs a variable name");
     variableOp(Op::EXISTS, first->name, c.loc, {});
     return true;
   }
@@ -385,19 +389,9 @@ void Compiler::call(const Call& c) {
 // run-time error that explains why there is none.
 int Compiler::optionId(const OptionRef& o, uint32_t& view) {
   view = 0;
-  if (o.categoryExpr || !o.ns.empty()) {
-    notImplemented(o.loc, "Struct");
-    return -1;
-  }
-  bool known = false;
-  for (const char* c : kOptionCategories)
-    if (o.category == c) known = true;
-  if (!known) {
-    if (o.category == "Field" || o.category == "Plugin")
-      notImplemented(o.loc, fmt::format("{} options", o.category));
-    else
-      notImplemented(o.loc, fmt::format("Struct (member access '{}.{}')", o.category,
-                                        o.path.empty() ? "" : o.path[0]));
+  if (isStructRef(o)) fail(o.loc, "Structure members cannot be assigned");
+  if (o.category == "Field" || o.category == "Plugin") {
+    notImplemented(o.loc, fmt::format("{} options", o.category));
     return -1;
   }
   std::string name(o.category);
@@ -416,6 +410,10 @@ int Compiler::optionId(const OptionRef& o, uint32_t& view) {
 }
 
 void Compiler::optionLoad(const OptionRef& o) {
+  if (isStructRef(o)) {
+    structLoad(o);
+    return;
+  }
   uint32_t view;
   int id = optionId(o, view);
   if (id < 0) return;
@@ -433,6 +431,95 @@ void Compiler::optionStore(const OptionRef& o, AssignOp op, const Expr* value, c
   else
     expr(value);
   emitWith(Op::OPT_SET, loc, {uint32_t(id), view, uint32_t(assignOp(op))});
+}
+
+// Structures (Struct): a dotted reference whose first word is not an option category.
+bool Compiler::isStructRef(const OptionRef& o) const {
+  if (o.categoryExpr || !o.ns.empty()) return true;
+  for (const char* c : kOptionCategories)
+    if (o.category == c) return false;
+  return o.category != "Field" && o.category != "Plugin";
+}
+
+void Compiler::structName(const OptionRef& o) {
+  std::string prefix = o.ns.empty() ? "" : fmt::format("{}::", o.ns);
+  if (!o.categoryExpr) {
+    emitWith(Op::CONST, o.loc, {chunk_.addStringConstant(prefix + std::string(o.category))});
+    return;
+  }
+  // NS::S2N[expr].m: the structure named by the string
+  const Call* c = o.categoryExpr->as<Call>();
+  bool s2n = c && (c->name == "S2N" || c->name == "StringToName") && c->args.size == 1;
+  if (!prefix.empty()) emitWith(Op::CONST, o.loc, {chunk_.addStringConstant(prefix)});
+  expr(s2n ? c->args[0] : o.categoryExpr);
+  if (!prefix.empty()) callNative("StrCat", 2, o.loc);
+}
+
+std::string Compiler::memberName(const OptionRef& o) const {
+  std::string m;
+  for (std::string_view p : o.path) m += fmt::format("{}{}", m.empty() ? "" : ".", p);
+  return m;
+}
+
+void Compiler::structLoad(const OptionRef& o) {
+  structName(o);
+  emitWith(Op::CONST, o.loc, {chunk_.addStringConstant(memberName(o))});
+  if (o.sub == Subscript::Index) {
+    expr(o.subIndex);
+    callNative("struct.Item", 3, o.loc);
+  } else {
+    callNative("struct.Get", 2, o.loc);
+  }
+}
+
+// Built-in functions about structures: Exists/GetForced of a member, DimNameSpace,
+// NameStruct(#i) / NameStruct[NS::#i].
+bool Compiler::structCall(const Call& c) {
+  std::string_view n = c.name;
+  const OptionRef* m = c.args.empty() ? nullptr : c.args[0]->as<OptionRef>();
+  if (n == "Exists" && c.args.size == 1 && m && isStructRef(*m)) {
+    structName(*m);
+    emitWith(Op::CONST, c.loc, {chunk_.addStringConstant(memberName(*m))});
+    callNative("struct.Exists", 2, c.loc);
+    return true;
+  }
+  if (n == "GetForced" && (c.args.size == 1 || c.args.size == 2) && m && isStructRef(*m)) {
+    structName(*m);
+    emitWith(Op::CONST, c.loc, {chunk_.addStringConstant(memberName(*m))});
+    bool indexed = m->sub == Subscript::Index;
+    emitWith(Op::CONST, c.loc, {chunk_.addConstant(indexed ? 1. : 0.)});
+    if (indexed)
+      expr(m->subIndex);
+    else
+      emitWith(Op::CONST, c.loc, {chunk_.addConstant(0.)});
+    if (c.args.size == 2)
+      expr(c.args[1]);
+    else
+      emitWith(Op::CONST, c.loc, {chunk_.addConstant(0.)});
+    callNative("struct.GetForced", 5, c.loc);
+    return true;
+  }
+  if (n == "DimNameSpace" && c.args.size <= 1) {
+    if (c.args.size == 1) {
+      const VarRef* v = c.args[0]->as<VarRef>();
+      if (!v) fail(c.loc, "DimNameSpace needs a namespace name");
+      emitWith(Op::CONST, c.loc, {chunk_.addStringConstant(std::string(v->name.base))});
+    }
+    callNative("struct.DimNameSpace", c.args.size, c.loc);
+    return true;
+  }
+  if (n == "NameStruct" && c.args.size == 1) {
+    const Call* h = c.args[0]->as<Call>();
+    if (!h || (h->name != "#" && h->name != "::#"))
+      fail(c.loc, "NameStruct needs #index or NS::#index");
+    std::string ns;
+    if (h->name == "::#") ns = std::string(h->args[0]->as<VarRef>()->name.base);
+    emitWith(Op::CONST, c.loc, {chunk_.addStringConstant(ns)});
+    expr(h->args[h->args.size - 1]);
+    callNative("struct.NameStruct", 2, c.loc);
+    return true;
+  }
+  return false;
 }
 
 }  // namespace geovm::lang

@@ -42,6 +42,7 @@ class Compiler {
   uint32_t onelabOptions(const OnelabOptions& opts);
   void print(const Print& p);
   void generalCommand(const Command& c);
+  void structDefinition(const Command& c);  // pushes the tag
 
   // Expressions (compiler_expr.cpp).
   void expr(const Expr* e);
@@ -56,6 +57,11 @@ class Compiler {
   void optionLoad(const OptionRef& o);
   void optionStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc);
   int optionId(const OptionRef& o, uint32_t& view);
+  bool isStructRef(const OptionRef& o) const;
+  void structName(const OptionRef& o);  // pushes "NS::S"
+  std::string memberName(const OptionRef& o) const;
+  void structLoad(const OptionRef& o);
+  bool structCall(const Call& c);
   // Pushes the name of a variable (for dynamic names and DefineConstant).
   void nameString(const Name& n);
   bool isStatic(const Name& n) const { return n.tildes.empty(); }

@@ -12,6 +12,7 @@ void registerAllNatives(vm::VM& vm) {
   vm.registerNatives(listNatives());
   vm.registerNatives(stringNatives());
   vm.registerNatives(commandNatives());
+  vm.registerNatives(structNatives());
   // Geometry, mesh and post-processing natives are registered here as those modules land.
 }
 

@@ -15,6 +15,9 @@ std::span<const vm::NativeReg> mathNatives();     // Sin, Sqrt, Atan2, Rand, Abs
 std::span<const vm::NativeReg> listNatives();     // Unique, LinSpace, Find, ListFromFile...
 std::span<const vm::NativeReg> stringNatives();   // StrCat, Sprintf, StrSub, DirName...
 std::span<const vm::NativeReg> commandNatives();  // Printf, Error, Exit, DefineConstant...
+std::span<const vm::NativeReg> structNatives();   // Struct, members, DimNameSpace, NameStruct
+// The tag of structure `name`, for a structure's name read as a variable.
+bool structTag(vm::VM& vm, const std::string& name, vm::Value& out);
 
 // Argument helpers: the number / string at position i, with "Name: ..." errors.
 double argNum(std::span<vm::Value> a, size_t i, const char* fn);

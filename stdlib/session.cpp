@@ -4,12 +4,14 @@
 #include <fmt/format.h>
 
 #include "common/paths.h"
+#include "stdlib/natives.h"
 
 namespace geovm::stdlib {
 Session::Session(Log& l) : log(l), vm(l) {
   vm.setHost(this);
   vm.setOptions(&options);
   registerAllNatives(vm);
+  vm.setNameFallback([](vm::VM& v, const std::string& name, vm::Value& out) { return structTag(v, name, out); });
 }
 
 void Session::setNumberFromCommandLine(const std::string& name, double v) {

@@ -12,6 +12,7 @@
 
 #include "common/log.h"
 #include "stdlib/options.h"
+#include "stdlib/structs.h"
 #include "vm/vm.h"
 
 namespace geovm::stdlib {
@@ -35,6 +36,7 @@ class Session {
   Options options;
   vm::VM vm;
   std::map<std::string, OnelabParam> onelab;  // by ONELAB name ("var1", "Parameters/a")
+  Structures structures;                      // Struct NS::S [..]
 
   bool allowSystemCall = false;  // -allow_system_call
   bool interactive = false;      // GetValue asks only in an interactive session

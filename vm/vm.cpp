@@ -265,10 +265,14 @@ void VM::unknownVariable(uint32_t s) const {
   fail(fmt::format("Unknown variable '{}'", globals_[s].name));
 }
 
-Value VM::getScalar(uint32_t s) const {
+Value VM::getScalar(uint32_t s) {
   const Value& v = globals_[s].value;
   switch (v.type()) {
-    case Type::Nil: unknownVariable(s);
+    case Type::Nil: {
+      Value out;
+      if (nameFallback_ && nameFallback_(*this, globals_[s].name, out)) return out;
+      unknownVariable(s);
+    }
     case Type::NumList:
       if (v.numList().empty()) fail(fmt::format("Empty list '{}' used as a number", globals_[s].name));
       return v.numList()[0];

@@ -78,6 +78,10 @@ class VM {
   void defineMacro(const std::string& name, std::shared_ptr<const Chunk> body);
   bool hasMacro(const std::string& name) const { return macros_.count(name) != 0; }
 
+  // Consulted when an undefined name is read as a scalar (a Struct's name is its tag).
+  using NameFallback = std::function<bool(VM&, const std::string& name, Value& out)>;
+  void setNameFallback(NameFallback f) { nameFallback_ = std::move(f); }
+
   void setOptions(OptionAccess* o) { options_ = o; }
   OptionAccess* options() const { return options_; }
 
@@ -108,7 +112,7 @@ class VM {
   uint32_t dynamicSlot(Value name);
   void callMacro(const std::string& name);
   [[noreturn]] void unknownVariable(uint32_t slot) const;
-  Value getScalar(uint32_t slot) const;
+  Value getScalar(uint32_t slot);
   Value getList(uint32_t slot) const;
   Value getIndex(uint32_t slot, const Value& index) const;
   Value getSublist(uint32_t slot, const Value& indices) const;
@@ -137,6 +141,7 @@ class VM {
   std::vector<std::shared_ptr<const Chunk>> alive_;
   OptionAccess* options_ = nullptr;
   FileHook includeHook_, mergeHook_;
+  NameFallback nameFallback_;
   std::vector<Frame> frames_;
   std::vector<Value> stack_;
   Value* sp_ = nullptr;
