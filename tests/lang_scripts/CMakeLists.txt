@@ -6,3 +6,4 @@ add_test(NAME lang_scripts
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/lang/run_tests.py
           --bin $<TARGET_FILE:geovm> --dir ${CMAKE_SOURCE_DIR}/tests/lang)
 set_tests_properties(lang_scripts PROPERTIES TIMEOUT 600)
+geovm_add_gtest(test_runner SOURCES test_runner.cpp LIBS lang stdlib)
