@@ -21,6 +21,37 @@ const ColorName kColors[] = {
 #include "stdlib/colors_table.inc"
 };
 
+// Older names Gmsh still accepts for renamed options.
+constexpr std::pair<const char*, const char*> kAliases[] = {
+    {"Mesh.CharacteristicLengthFactor", "Mesh.MeshSizeFactor"},
+    {"Mesh.CharacteristicLengthMin", "Mesh.MeshSizeMin"},
+    {"Mesh.CharacteristicLengthMax", "Mesh.MeshSizeMax"},
+    {"Mesh.CharacteristicLengthFromPoints", "Mesh.MeshSizeFromPoints"},
+    {"Mesh.CharacteristicLengthFromCurvature", "Mesh.MeshSizeFromCurvature"},
+    {"Mesh.CharacteristicLengthExtendFromBoundary", "Mesh.MeshSizeExtendFromBoundary"},
+    {"Mesh.CharacteristicLengthFromParametricPoints", "Mesh.MeshSizeFromParametricPoints"},
+    {"Mesh.MinimumCurvePoints", "Mesh.MinimumCurveNodes"},
+    {"Mesh.MinimumCirclePoints", "Mesh.MinimumCircleNodes"},
+    {"Mesh.Points", "Mesh.Nodes"},
+    {"Mesh.PointNumbers", "Mesh.NodeLabels"},
+    {"Mesh.PointSize", "Mesh.NodeSize"},
+    {"Mesh.PointType", "Mesh.NodeType"},
+    {"Mesh.LineNumbers", "Mesh.LineLabels"},
+    {"Mesh.SurfaceNumbers", "Mesh.SurfaceLabels"},
+    {"Mesh.VolumeNumbers", "Mesh.VolumeLabels"},
+    {"Mesh.Color.Points", "Mesh.Color.Nodes"},
+    {"Mesh.Color.PointsSup", "Mesh.Color.NodesSup"},
+    {"Geometry.Lines", "Geometry.Curves"},
+    {"Geometry.LineNumbers", "Geometry.CurveLabels"},
+    {"Geometry.LineWidth", "Geometry.CurveWidth"},
+    {"Geometry.LineType", "Geometry.CurveType"},
+    {"Geometry.CurveNumbers", "Geometry.CurveLabels"},
+    {"Geometry.PointNumbers", "Geometry.PointLabels"},
+    {"Geometry.SurfaceNumbers", "Geometry.SurfaceLabels"},
+    {"Geometry.VolumeNumbers", "Geometry.VolumeLabels"},
+    {"Geometry.Color.Lines", "Geometry.Color.Curves"},
+};
+
 std::string lower(std::string_view s) {
   std::string out(s);
   for (auto& c : out) c = char(std::tolower(static_cast<unsigned char>(c)));
@@ -68,7 +99,10 @@ void Options::resetToDefaults() {
 
 int Options::find(std::string_view name) const {
   auto it = index_.find(std::string(name));
-  return it == index_.end() ? -1 : it->second;
+  if (it != index_.end()) return it->second;
+  for (const auto& [old, current] : kAliases)
+    if (name == old) return find(current);
+  return -1;
 }
 
 std::string Options::name(int id) const { return defs_[id].name; }
