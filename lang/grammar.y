@@ -252,6 +252,9 @@ color(A) ::= LBRACE(L) items(I) RBRACE(R). { A = ps->listLit(L, I, R); }
 
 stmt(A) ::= SIMPLECMD(H) SEMI(S). { A = ps->cmdEnd(ps->command(ps->phrase(H)), S); }
 stmt(A) ::= SIMPLECMD(H) items(L) SEMI(S). { A = ps->cmdEnd(ps->cmdOperands(ps->command(ps->phrase(H)), L), S); }
+// Homology ({dims}) {{domain}, {subdomain}};  TransformMesh {matrix} { Surface{1}; };
+stmt(A) ::= SIMPLECMD(H) LPAREN expr(E) RPAREN(R) entargs(T) SEMI(S). { A = ps->cmdEnd(ps->cmdArgs(ps->cmdTags(ps->command(ps->phrase(H)), Bracket::Paren, ps->list<Expr*>(E), R), T), S); }
+stmt(A) ::= SIMPLECMD(H) braced(F) groups(G) SEMI(S). { A = ps->cmdEnd(ps->cmdGroups(ps->command(ps->phrase(H)), ps->concat(ps->list<Group*>(F), G)), S); }
 stmt(A) ::= SIMPLECMD(H) MESH(M) SEMI(S). { A = ps->cmdEnd(ps->command(ps->phrase(ps->phrase(H), M)), S); }
 stmt(A) ::= SIMPLECMD(H) SIMPLECMD(M) SEMI(S). { A = ps->cmdEnd(ps->command(ps->phrase(ps->phrase(H), M)), S); }
 stmt(A) ::= SIMPLECMD(H) ENT(M) ptag(P) SEMI(S). { A = ps->cmdEnd(ps->cmdOperands(ps->command(ps->phrase(ps->phrase(H), M)), ps->list<Expr*>(P)), S); }
@@ -404,7 +407,9 @@ gitems(A) ::= gitems(A) COMMA gitem(I). { ps->groupItem(A, I.expr, I.item); }
 gitems(A) ::= gitems(A) SEMI gitem(I). { A->hasSemicolon = true; ps->groupItem(A, I.expr, I.item); }
 gitems(A) ::= gitems(A) SEMI. { A->hasSemicolon = true; }
 %type gitem {GroupItem}
-gitem(A) ::= item(E). { A = ps->gitem(E, nullptr); }
+gitem(A) ::= expr(E). { A = ps->gitem(E, nullptr); }
+gitem(A) ::= expr(F) COLON expr(T). { A = ps->gitem(ps->range(F, T, nullptr), nullptr); }
+gitem(A) ::= expr(F) COLON expr(T) COLON expr(S). { A = ps->gitem(ps->range(F, T, S), nullptr); }
 gitem(A) ::= DUPLICATA(K) braced(G). { A = ps->gitem(nullptr, ps->blockItem(K, nullptr, G, nullptr)); }
 gitem(A) ::= LAYERS(K) braced(G). { A = ps->gitem(nullptr, ps->blockItem(K, nullptr, G, nullptr)); }
 gitem(A) ::= RECOMBINE(K). { A = ps->gitem(nullptr, ps->blockItem(K, nullptr, nullptr, nullptr)); }

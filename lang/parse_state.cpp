@@ -49,8 +49,8 @@ std::string_view ParseState::intern(std::string_view s) {
 Expr* ParseState::number(const Token& t) {
   auto* n = mk<Number>(loc(t));
   n->text = t.view();
-  const char* b = t.text;
-  const char* e = t.text + t.textLen;
+  const char* b = t.p;
+  const char* e = t.p + t.len;
   auto r = std::from_chars(b, e, n->value);
   if (r.ec != std::errc() || r.ptr != e) n->value = std::strtod(std::string(b, e).c_str(), nullptr);
   return n;
@@ -59,12 +59,25 @@ Expr* ParseState::number(const Token& t) {
 Expr* ParseState::string(const Token& t) {
   auto* s = mk<String>(loc(t));
   s->text = t.view();
-  s->singleQuoted = t.singleQuoted;
+  s->singleQuoted = t.singleQuoted();
   return s;
 }
 
+// Every Name the grammar builds lives inside the VarRef that will usually hold it, so
+// var() reuses that node instead of copying the Name into a new one (a VarRef's
+// offset of `name` is computed once: VarRef is not standard-layout for offsetof).
+namespace {
+size_t nameOffsetInVarRef() {
+  static const size_t offset = [] {
+    VarRef v;
+    return size_t(reinterpret_cast<char*>(&v.name) - reinterpret_cast<char*>(&v));
+  }();
+  return offset;
+}
+}  // namespace
+
 Name* ParseState::name(const Token& id, const Token* ns) {
-  Name* n = a.make<Name>();
+  Name* n = &a.make<VarRef>()->name;
   n->base = id.view();
   n->loc = ns ? join(*ns, id) : loc(id);
   if (ns) n->ns = ns->view();
@@ -78,8 +91,8 @@ Name* ParseState::tilde(Name* n, Expr* e, const Token& close) {
 }
 
 VarRef* ParseState::var(Name* n, Subscript s, bool paren, Expr* index, const Token* close) {
-  auto* v = mk<VarRef>(close ? join(n->loc, *close) : n->loc);
-  v->name = *n;
+  auto* v = reinterpret_cast<VarRef*>(reinterpret_cast<char*>(n) - nameOffsetInVarRef());
+  v->loc = close ? join(n->loc, *close) : n->loc;
   v->paren = paren;
   v->sub = s;
   if (s == Subscript::Index && index->kind == Kind::ListLit) {
@@ -224,6 +237,7 @@ OptionRef* ParseState::optionSub(OptionRef* o, Subscript s, bool paren, Expr* in
 Expr* ParseState::entity(const Phrase* p, EntArgs* args) {
   auto* q = mk<EntityQuery>(join(p->loc, args->loc));
   q->phrase = p->canonical;
+  release(p);
   q->all = args->all;
   q->args = args->list;
   return q;
@@ -295,8 +309,7 @@ void ParseState::errorAt(const Loc& l) {
   errTok.len = 1;
   errTok.line = l.line;
   errTok.col = l.col;
-  errTok.text = errTok.canon = errTok.p;
-  errTok.textLen = errTok.canonLen = 1;
+
 }
 
 Expr* ParseState::postfix(UnOp op, VarRef* v, const Token& t) {
@@ -309,6 +322,7 @@ Expr* ParseState::postfix(UnOp op, VarRef* v, const Token& t) {
 Expr* ParseState::entityByName(const Phrase* p, const Token& name) {
   auto* q = mk<EntityQuery>(join(p->loc, name));
   q->phrase = p->canonical;
+  release(p);
   q->name = string(name);
   return q;
 }
@@ -323,17 +337,20 @@ Expr* ParseState::commandExpr(Command* c) {
 // Phrases
 
 Phrase* ParseState::phrase(const Token& t) {
-  return a.make<Phrase>(Phrase{t.view(), t.canonical(), loc(t)});
+  Phrase* p = newPhrase();
+  *p = Phrase{t.view(), t.canonical(), loc(t)};
+  return p;
 }
 
 Phrase* ParseState::phrase(const Phrase* p, const Token& t) {
-  Phrase& r = *a.make<Phrase>();
+  Phrase& r = *newPhrase();
   r.loc = join(p->loc, t);
   r.spelling = intern(std::string(p->spelling) + " " + std::string(t.view()));
   std::string canon = std::string(p->canonical) + " " + std::string(t.canonical());
   for (const auto& f : kPhraseFixes)
     if (canon == f.from) canon = f.to;
   r.canonical = canon == r.spelling ? r.spelling : intern(canon);
+  release(p);
   return &r;
 }
 
@@ -382,7 +399,7 @@ BlockItem* ParseState::blockItem(const Token& kw, const Token* kw2, Group* g, Ex
   }
   if (g) {
     b->loc = join(b->loc, g->loc);
-    if (isBlock(g) || holdsEntities(g) || kw.textLen == 0) {  // Duplicata { Point{1}; }
+    if (isBlock(g) || holdsEntities(g) || kw.len == 0) {  // Duplicata { Point{1}; }
       Block* nested = a.make<Block>();
       List<GroupItem> items = g->mixed;
       if (!g->hasItems)
@@ -424,6 +441,7 @@ Clause* ParseState::clause(const Phrase* p, ExprList* args, bool braced, const L
   if (args) c.args = *args;
   c.braced = braced;
   c.loc = join(p->loc, end);
+  release(p);
   return &c;
 }
 
@@ -433,6 +451,7 @@ Clause* ParseState::clauseOfEnt(const Token& in, const Phrase* p, EntArgs* args)
   c.args = args->list;
   c.braced = true;
   c.loc = join(loc(in), args->loc);
+  release(p);
   return &c;
 }
 
@@ -457,6 +476,7 @@ Command* ParseState::command(const Phrase* p) {
   auto* c = mk<Command>(p->loc);
   c->spelling = p->spelling;
   c->phrase = p->canonical;
+  release(p);
   if (c->phrase == "Curve") c->phrase = "Line";  // Line(1) and Curve(1) define segments
   return c;
 }
@@ -581,7 +601,6 @@ BlockItem* ParseState::blockItemFromGroup(Group* g) {
   t.p = prog->source.data() + g->loc.begin;
   t.line = g->loc.line;
   t.col = g->loc.col;
-  t.text = t.canon = "";
   return blockItem(t, nullptr, g, nullptr);
 }
 
