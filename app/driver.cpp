@@ -7,8 +7,6 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <iostream>
-#include <iterator>
 
 #include "app/version.h"
 #include "common/paths.h"
@@ -56,7 +54,9 @@ void runInputs(const CommandLine& cl, lang::Runner& runner) {
   for (size_t i = 0; i < cl.strings.size(); ++i) runner.runString(cl.strings[i], "<string>");
   for (const auto& f : cl.files) runner.mergeFile(f);
   if (cl.files.empty() && cl.strings.empty() && !isatty(0)) {
-    std::string code((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
+    std::string code;
+    char buf[65536];
+    for (size_t n; (n = std::fread(buf, 1, sizeof buf, stdin)) > 0;) code.append(buf, n);
     runner.runString(code, "<stdin>");
   }
 }

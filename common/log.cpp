@@ -1,7 +1,7 @@
 // Implementation of the logger (see log.h).
 #include "common/log.h"
 
-#include <iostream>
+#include <cstdio>
 
 namespace geovm {
 

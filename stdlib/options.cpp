@@ -77,13 +77,7 @@ bool findColorName(std::string_view name, uint32_t& packed) {
   return false;
 }
 
-Options::Options() {
-  for (const auto& d : kOptionTable) {
-    index_.emplace(d.name, int(defs_.size()));
-    defs_.push_back(d);
-  }
-  resetToDefaults();
-}
+Options::Options() : defs_(kOptionTable) { resetToDefaults(); }
 
 void Options::resetToDefaults() {
   values_.numbers.assign(defs_.size(), 0);
@@ -98,8 +92,9 @@ void Options::resetToDefaults() {
 }
 
 int Options::find(std::string_view name) const {
-  auto it = index_.find(std::string(name));
-  if (it != index_.end()) return it->second;
+  auto it = std::lower_bound(defs_.begin(), defs_.end(), name,
+                             [](const OptionDef& d, std::string_view n) { return d.name < n; });
+  if (it != defs_.end() && it->name == name) return int(it - defs_.begin());
   for (const auto& [old, current] : kAliases)
     if (name == old) return find(current);
   return -1;

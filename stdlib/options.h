@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
-#include <unordered_map>
+#include <span>
 #include <vector>
 
 #include "vm/vm.h"
@@ -70,8 +70,7 @@ class Options : public vm::OptionAccess {
   vm::Value load(const Values& vals, int id) const;
   const Values& valuesFor(int id, int view) const;
 
-  std::vector<OptionDef> defs_;
-  std::unordered_map<std::string, int> index_;
+  std::span<const OptionDef> defs_;  // the generated table, sorted by name
   Values values_;
   std::vector<Values> views_;
 };

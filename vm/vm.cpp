@@ -11,7 +11,7 @@
 namespace geovm::vm {
 namespace {
 
-constexpr size_t kStackSize = 1 << 13;  // values; the compiler splits longer lists
+constexpr size_t kStackSize = 1 << 12;  // values; the compiler splits longer lists
 constexpr size_t kMaxDepth = 200;
 const char* kOpSymbols[] = {"=", "+=", "-=", "*=", "/="};
 
