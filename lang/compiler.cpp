@@ -179,14 +179,33 @@ void Compiler::ifStatement(const If& s) {
       for (uint32_t at : ends) patchJump(at, here());
       return;
     }
-    expr(b.cond);
-    uint32_t skip = emitJump(Op::JUMP_FALSE, b.loc);
+    uint32_t skip = jumpUnless(b.cond, b.loc);
     statements(b.body);
     if (!last) ends.push_back(emitJump(Op::JUMP, b.loc));
     patchJump(skip, here());
   }
   if (s.hasElse) statements(s.elseBody);
   for (uint32_t at : ends) patchJump(at, here());
+}
+
+// Evaluates a condition and jumps (to be patched) when it is false; a comparison with a
+// constant (If (x > 2)) is one instruction.
+uint32_t Compiler::jumpUnless(const Expr* cond, const Loc& loc) {
+  const Binary* b = cond->as<Binary>();
+  auto k = b ? constant(b->rhs) : std::nullopt;
+  if (b && k && (b->op == BinOp::Lt || b->op == BinOp::Le || b->op == BinOp::Gt ||
+                 b->op == BinOp::Ge || b->op == BinOp::Eq || b->op == BinOp::Ne)) {
+    expr(b->lhs);
+    static const Op kCmp[] = {Op::LT, Op::GT, Op::LE, Op::GE, Op::EQ, Op::NE};
+    Op cmp = kCmp[int(b->op) - int(BinOp::Lt)];
+    uint32_t at = emit(Op::JUMP_CMP_K, b->loc);
+    chunk_.operand(uint32_t(cmp));
+    chunk_.operand(chunk_.addConstant(*k));
+    chunk_.operand(0);
+    return at;
+  }
+  expr(cond);
+  return emitJump(Op::JUMP_FALSE, loc);
 }
 
 // For loops: a range loop keeps its counter, end and step in three registers; a loop

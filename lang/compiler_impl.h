@@ -36,6 +36,7 @@ class Compiler {
   void assignment(const Assign& a);
   void incDec(const IncDec& s);
   void ifStatement(const If& s);
+  uint32_t jumpUnless(const Expr* cond, const Loc& loc);  // returns the jump to patch
   void forLoop(const For& f);
   void macroDef(const MacroDef& m);
   void defineConstant(const DefineConstant& d);

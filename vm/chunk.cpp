@@ -58,6 +58,8 @@ std::string operandText(const Chunk& c, Op op, const uint32_t* w, uint32_t next,
     case Op::ASSIGN_INDEX: case Op::ASSIGN_ITEMS:
       return fmt::format("{} {}", slotText(w[0], names), kAssignOps[w[1]]);
     case Op::JUMP: case Op::JUMP_FALSE: return off(w[0]);
+    case Op::JUMP_CMP_K:
+      return fmt::format("unless {} {} {}", opName(Op(w[0])), constantText(c.constants[w[1]]), off(w[2]));
     case Op::FOR_INIT: case Op::FOR_NEXT:
       return fmt::format("r{} {} {}", w[0], slotText(w[1], names), off(w[2]));
     case Op::DEF_MACRO: return fmt::format("{} ; {}", w[0], constantText(c.constants[w[0]]));

@@ -790,6 +790,24 @@ void VM::execute(const Chunk& chunk) {
       if (toNumber(c, "Condition") == 0) ip += off;
       NEXT;
     }
+    CASE(JUMP_CMP_K) {
+      Op cmp = Op(ip[0]);
+      const Value& kv = k[ip[1]];
+      int32_t off = int32_t(ip[2]);
+      ip += 3;
+      Value& a = sp[-1];
+      double r;
+      if (a.isNum()) {
+        r = arith(cmp, a.num(), kv.num());
+        (--sp)->clearNum();
+      } else {
+        Value c = arithValues(cmp, a, kv);
+        *--sp = Value();
+        r = toNumber(c, "Condition");
+      }
+      if (r == 0) ip += off;
+      NEXT;
+    }
     CASE(FOR_INIT) {
       uint32_t r = ip[0], g = ip[1];
       int32_t off = int32_t(ip[2]);
@@ -814,7 +832,13 @@ void VM::execute(const Chunk& chunk) {
       double x = regs[r] += regs[r + 2];
       double s = regs[r + 2], b = regs[r + 1];
       if ((s > 0 && x <= b) || (s < 0 && x >= b)) {
-        if (g != kNoVariable) globals_[g].value.setNum(x);
+        if (g != kNoVariable) {
+          Value& v = globals_[g].value;
+          if (v.isNum())
+            v.initNum(x);
+          else
+            v.setNum(x);
+        }
         ip += off;
       }
       NEXT;
