@@ -41,9 +41,9 @@ struct EntArgs {
 };
 // The right-hand side of a definition: one expression, or braced groups
 // (`BooleanUnion(3) = {Volume{1}; Delete;}{Volume{2};}`).
-struct DefRhs {
-  Expr* expr = nullptr;
-  List<Group*>* groups = nullptr;  // when the first expression was followed by more groups
+struct DefRhs {  // trivial: a lemon value type
+  Expr* expr;
+  List<Group*>* groups;  // when the first expression was followed by more groups, or null
 };
 // The Else part of an If.
 struct ElsePart {
@@ -153,8 +153,8 @@ struct ParseState {
   Command* cmdTags(Command* c, Bracket b, ExprList* tags, const Token& close);
   Command* cmdArgs(Command* c, EntArgs* args);
   Command* cmdRhs(Command* c, AssignOp op, Expr* e);
-  Command* cmdDefRhs(Command* c, AssignOp op, DefRhs* rhs);
-  DefRhs* defRhs(Expr* first, List<Group*>* more);
+  Command* cmdDefRhs(Command* c, AssignOp op, const DefRhs& rhs);
+  static DefRhs defRhs(Expr* first, List<Group*>* more) { return DefRhs{first, more}; }
   Command* periodicOld(Command* c, Expr* tag, EntArgs* bnd, Expr* masterTag, EntArgs* masterBnd);
   Command* cmdRhsStrings(Command* c, AssignOp op, ExprList* strings);
   Command* cmdGroups(Command* c, List<Group*>* groups);
@@ -199,15 +199,24 @@ struct ParseState {
   std::string_view intern(std::string_view s);
 
  private:
-  // Phrases are consumed exactly once (by command, entity, clause or a longer phrase):
-  // consumed ones are recycled, so a 200,000-line script does not keep 200,000 of them.
+  // Node recycling. Phrases are consumed exactly once (by command, entity, clause or a
+  // longer phrase); the Group of a braced list is dead once it became a ListLit, and a
+  // ListLit once a command unpacked it into its rhs (their item arrays live on, shared).
+  // Dead ones go to a pool, so a 200,000-line script does not keep 200,000 of each.
   std::vector<Phrase*> freePhrases_;
-  Phrase* newPhrase() {
-    if (freePhrases_.empty()) return a.make<Phrase>();
-    Phrase* p = freePhrases_.back();
-    freePhrases_.pop_back();
-    return p;
+  std::vector<Group*> freeGroups_;
+  std::vector<ListLit*> freeListLits_;
+  template <class T>
+  T* reuse(std::vector<T*>& pool) {
+    if (pool.empty()) return a.make<T>();
+    T* x = pool.back();
+    pool.pop_back();
+    *x = T();
+    return x;
   }
+  Phrase* newPhrase() { return reuse(freePhrases_); }
+  Group* newGroup() { return reuse(freeGroups_); }
+  ListLit* newListLit() { return reuse(freeListLits_); }
   void release(const Phrase* p) { freePhrases_.push_back(const_cast<Phrase*>(p)); }
 };
 
