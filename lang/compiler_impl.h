@@ -43,6 +43,7 @@ class Compiler {
   uint32_t onelabOptions(const OnelabOptions& opts);
   void print(const Print& p);
   void generalCommand(const Command& c);
+  bool moduleCommand(const Command& c);
   void structDefinition(const Command& c);  // pushes the tag
 
   // Expressions (compiler_expr.cpp).
