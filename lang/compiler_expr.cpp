@@ -245,7 +245,10 @@ bool Compiler::predefined(const VarRef& v) {
     }
   for (const char* n : kNewTags)
     if (v.name.base == n) {
-      notImplemented(v.loc, n);
+      if (vm_.findNative(n) >= 0)
+        callNative(n, 0, v.loc);  // registered by the geometry module
+      else
+        notImplemented(v.loc, n);
       return true;
     }
   return false;
