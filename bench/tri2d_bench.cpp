@@ -1,0 +1,71 @@
+// Benchmark of the 2D triangulation kernel (mesh/delaunay2d.h), one core:
+//   - Delaunay triangulation of N random points in the unit square (points per second);
+//   - the unit square of /work/shared/bench/square2d.geo (4 lines of 500 segments, size
+//     0.002, about 580,000 triangles) meshed with Frontal-Delaunay and with Delaunay
+//     refinement: triangles per second, min and mean gamma.
+// Build and run: cmake --build build --target bench_tri2d && build/bin/bench_tri2d [N] [segs]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+
+#include "mesh/delaunay2d.h"
+
+using namespace geovm::mesh;
+
+namespace {
+
+double now() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+// The unit square's boundary with `n` equal segments per side, counter-clockwise.
+Tri2DInput square(int n) {
+  Tri2DInput in;
+  const double c[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+  for (int s = 0; s < 4; ++s)
+    for (int i = 0; i < n; ++i) {
+      const double t = double(i) / n;
+      in.xy.push_back(c[s][0] + t * (c[s + 1][0] - c[s][0]));
+      in.xy.push_back(c[s][1] + t * (c[s + 1][1] - c[s][1]));
+    }
+  const int m = 4 * n;
+  for (int i = 0; i < m; ++i) {
+    in.segments.push_back(i);
+    in.segments.push_back((i + 1) % m);
+  }
+  return in;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int npts = argc > 1 ? std::atoi(argv[1]) : 1000000;
+  const int segs = argc > 2 ? std::atoi(argv[2]) : 500;
+  {
+    std::mt19937_64 rng(1);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<double> xy(2 * size_t(npts));
+    for (double& v : xy) v = u(rng);
+    const double t0 = now();
+    const Tri2DMesh m = delaunay2D(xy);
+    const double dt = now() - t0;
+    std::printf("delaunay2D   %9d points  %9zu triangles  %.3f s  %10.0f points/s\n", npts,
+                m.tris.size() / 3, dt, npts / dt);
+  }
+  for (Tri2DAlgorithm algo : {Tri2DAlgorithm::Frontal, Tri2DAlgorithm::Delaunay}) {
+    const Tri2DInput in = square(segs);
+    Tri2DOptions opt;
+    opt.algorithm = algo;
+    const double t0 = now();
+    const Tri2DMesh m = triangulate2D(in, opt);
+    const double dt = now() - t0;
+    const QualityStats q = qualityStats(m.xy, m.tris);
+    std::printf("%-12s %9zu nodes   %9lld triangles  %.3f s  %10.0f triangles/s  gamma min %.4f mean %.4f  (%lld refused)\n",
+                algo == Tri2DAlgorithm::Frontal ? "frontal" : "delaunay", m.xy.size() / 2,
+                (long long)q.count, dt, q.count / dt, q.minGamma, q.meanGamma,
+                (long long)m.rejectedPoints);
+  }
+  return 0;
+}

@@ -1,0 +1,217 @@
+// Drivers of the 2D triangulation kernel (see delaunay2d.h): build the Delaunay
+// triangulation of the input points inside a bounding triangle, recover the segments,
+// classify the domain, refine and optimise, then extract the inside triangles.
+#include "mesh/delaunay2d.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "mesh/predicates.h"
+#include "mesh/tri2d_refine.h"
+
+namespace geovm::mesh {
+namespace {
+
+using tri2d::Triangulation;
+
+void checkSegments(const std::vector<int>& segs, int n, const char* what) {
+  if (segs.size() % 2) throw Tri2DError(fmt::format("{}: odd number of indices", what));
+  for (int v : segs)
+    if (v < 0 || v >= n) throw Tri2DError(fmt::format("{}: node index {} out of range", what, v));
+}
+
+// Base size of each input point: given, else the mean length of its segments (inf: none).
+std::vector<double> inputSizes(const Tri2DInput& in, int n) {
+  std::vector<double> sum(n, 0.0), cnt(n, 0.0);
+  for (const std::vector<int>* segs : {&in.segments, &in.embeddedSegments}) {
+    for (size_t i = 0; i + 1 < segs->size(); i += 2) {
+      const int a = (*segs)[i], b = (*segs)[i + 1];
+      const double l = std::hypot(in.xy[2 * a] - in.xy[2 * b], in.xy[2 * a + 1] - in.xy[2 * b + 1]);
+      sum[a] += l;
+      sum[b] += l;
+      cnt[a] += 1;
+      cnt[b] += 1;
+    }
+  }
+  std::vector<double> h(n, std::numeric_limits<double>::infinity());
+  for (int v = 0; v < n; ++v) {
+    if (v < int(in.pointSize.size()) && in.pointSize[v] > 0)
+      h[v] = in.pointSize[v];
+    else if (cnt[v] > 0)
+      h[v] = sum[v] / cnt[v];
+  }
+  return h;
+}
+
+// Points without a size take the mean size of their sized neighbours in the triangulation.
+void fillMissingSizes(const Triangulation& T, std::vector<double>& h, int n) {
+  std::vector<double> sum(n, 0.0), cnt(n, 0.0);
+  for (int t = 0; t < T.numTriangleSlots(); ++t) {
+    if (T.reg[t] == tri2d::kDead) continue;
+    for (int i = 0; i < 3; ++i) {
+      const int a = T.tv[3 * t + i], b = T.tv[3 * t + (i + 1) % 3];
+      if (a >= n || b >= n) continue;
+      if (!std::isfinite(h[a]) && std::isfinite(h[b])) sum[a] += h[b], cnt[a] += 1;
+      if (!std::isfinite(h[b]) && std::isfinite(h[a])) sum[b] += h[a], cnt[b] += 1;
+    }
+  }
+  for (int v = 0; v < n; ++v)
+    if (!std::isfinite(h[v]) && cnt[v] > 0) h[v] = sum[v] / cnt[v];
+}
+
+// Inside triangles, with the bounding triangle's vertices removed from the numbering.
+Tri2DMesh extract(const Triangulation& T, int n) {
+  Tri2DMesh out;
+  const int nv = T.numVertices();
+  out.xy.reserve(2 * (nv - 3));
+  out.xy.insert(out.xy.end(), T.xy.begin(), T.xy.begin() + 2 * n);
+  out.xy.insert(out.xy.end(), T.xy.begin() + 2 * (n + 3), T.xy.end());
+  for (int t = 0; t < T.numTriangleSlots(); ++t) {
+    if (T.reg[t] != tri2d::kInside) continue;
+    for (int i = 0; i < 3; ++i) {
+      const int v = T.tv[3 * t + i];
+      out.tris.push_back(v < n ? v : v - 3);
+    }
+  }
+  return out;
+}
+
+// Convex hull of a triangulation's points, counter-clockwise, with the points lying on hull
+// edges: Andrew's monotone chain over the vertices adjacent to the bounding triangle (every
+// point on the hull has an incident triangle outside the hull, hence a bounding vertex).
+std::vector<int> convexHull(const Triangulation& T, int n) {
+  std::vector<int> order;
+  for (int t = 0; t < T.numTriangleSlots(); ++t) {
+    if (T.reg[t] == tri2d::kDead) continue;
+    const int* v = &T.tv[3 * t];
+    if (v[0] < n && v[1] < n && v[2] < n) continue;
+    for (int i = 0; i < 3; ++i)
+      if (v[i] < n) order.push_back(v[i]);
+  }
+  const std::vector<double>& xy = T.xy;
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return xy[2 * a] < xy[2 * b] || (xy[2 * a] == xy[2 * b] && xy[2 * a + 1] < xy[2 * b + 1]);
+  });
+  order.erase(std::unique(order.begin(), order.end()), order.end());
+  if (order.size() < 3) throw Tri2DError("fewer than 3 distinct points");
+  std::vector<int> hull;
+  auto chain = [&](auto begin, auto end) {
+    const size_t base = hull.size();
+    for (auto it = begin; it != end; ++it) {
+      while (hull.size() >= base + 2 &&
+             orient2d(&xy[2 * hull[hull.size() - 2]], &xy[2 * hull.back()], &xy[2 * *it]) < 0)
+        hull.pop_back();
+      hull.push_back(*it);
+    }
+    hull.pop_back();  // the last point starts the other chain
+  };
+  chain(order.begin(), order.end());
+  chain(order.rbegin(), order.rend());
+  double area2 = 0;
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const int a = hull[i], b = hull[(i + 1) % hull.size()];
+    area2 += xy[2 * a] * xy[2 * b + 1] - xy[2 * b] * xy[2 * a + 1];
+  }
+  if (!(area2 > 0)) throw Tri2DError("all points are collinear");
+  return hull;
+}
+
+// The Delaunay triangulation of the points inside a bounding triangle (vertices n..n+2);
+// dupOf[v] is the earlier point that point v coincides with, or -1.
+void initialDelaunay(Triangulation& T, const std::vector<double>& xy, std::vector<int>& dupOf) {
+  const int n = int(xy.size() / 2);
+  for (double c : xy)
+    if (!std::isfinite(c)) throw Tri2DError("a point coordinate is not finite");
+  T.xy = xy;
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (int v = 0; v < n; ++v) {
+    x0 = std::min(x0, xy[2 * v]);
+    x1 = std::max(x1, xy[2 * v]);
+    y0 = std::min(y0, xy[2 * v + 1]);
+    y1 = std::max(y1, xy[2 * v + 1]);
+  }
+  T.initBoundingTriangle(x0, y0, x1, y1);
+  std::vector<std::pair<int, int>> dups;
+  T.insertAll(0, n, &dups);
+  dupOf.assign(n, -1);
+  for (auto [v, w] : dups) dupOf[v] = w;
+}
+
+// Recovers the boundary and embedded segments and classifies the triangles.
+void constrain(Triangulation& T, const std::vector<int>& segs, const std::vector<int>& emb,
+               const std::vector<int>& dupOf) {
+  auto canon = [&](int v) { return dupOf[v] >= 0 ? dupOf[v] : v; };
+  T.buildVertexTri();
+  for (size_t i = 0; i < segs.size(); i += 2)
+    T.recoverSegment(canon(segs[i]), canon(segs[i + 1]), tri2d::kBoundary);
+  for (size_t i = 0; i < emb.size(); i += 2)
+    T.recoverSegment(canon(emb[i]), canon(emb[i + 1]), tri2d::kEmbedded);
+  T.classify();
+  T.trackVertexTri = false;
+}
+
+}  // namespace
+
+Tri2DMesh triangulate2D(const Tri2DInput& in, const Tri2DOptions& opt) {
+  if (in.xy.size() % 2) throw Tri2DError("odd number of point coordinates");
+  const int n = int(in.xy.size() / 2);
+  if (n < 3) throw Tri2DError("fewer than 3 points");
+  checkSegments(in.segments, n, "boundary segments");
+  checkSegments(in.embeddedSegments, n, "embedded segments");
+  Triangulation T;
+  std::vector<int> dupOf;
+  initialDelaunay(T, in.xy, dupOf);
+  constrain(T, in.segments, in.embeddedSegments, dupOf);
+  tri2d::RefineStats rs;
+  if (opt.refine) {
+    tri2d::SizeField S;
+    S.opt = &opt;
+    std::vector<double> h = inputSizes(in, n);
+    fillMissingSizes(T, h, n);
+    for (int v = 0; v < n; ++v) S.set(v, in.xy[2 * v], in.xy[2 * v + 1], h[v] * opt.sizeFactor);
+    S.h.resize(n + 3, std::numeric_limits<double>::infinity());
+    S.m.resize(3 * (n + 3), 0.0);
+    rs = tri2d::refine(T, S, opt);
+    if (opt.optimizeSwaps) tri2d::qualitySwaps(T, S, 20 * int64_t(T.numVertices()));
+    for (int k = 0; k < opt.smoothingSteps; ++k) {
+      tri2d::laplaceSmooth(T, S, n + 3);
+      if (opt.optimizeSwaps) tri2d::qualitySwaps(T, S, 20 * int64_t(T.numVertices()));
+    }
+    if (opt.smoothingSteps > 0) {
+      for (int k = 0; k < 3; ++k) {
+        tri2d::optimizeWorst(T, S, n + 3, 0.9);
+        if (opt.optimizeSwaps) tri2d::qualitySwaps(T, S, 20 * int64_t(T.numVertices()));
+      }
+    }
+  }
+  Tri2DMesh out = extract(T, n);
+  out.duplicateOf = std::move(dupOf);
+  out.hitPointLimit = rs.hitLimit;
+  out.rejectedPoints = rs.rejected;
+  return out;
+}
+
+Tri2DMesh delaunay2D(const std::vector<double>& xy) {
+  if (xy.size() % 2) throw Tri2DError("odd number of point coordinates");
+  const int n = int(xy.size() / 2);
+  if (n < 3) throw Tri2DError("fewer than 3 points");
+  Triangulation T;
+  std::vector<int> dupOf;
+  initialDelaunay(T, xy, dupOf);
+  const std::vector<int> hull = convexHull(T, n);
+  std::vector<int> segs;
+  for (size_t i = 0; i < hull.size(); ++i) {
+    segs.push_back(hull[i]);
+    segs.push_back(hull[(i + 1) % hull.size()]);
+  }
+  constrain(T, segs, {}, dupOf);
+  Tri2DMesh out = extract(T, n);
+  out.duplicateOf = std::move(dupOf);
+  return out;
+}
+
+}  // namespace geovm::mesh

@@ -1,0 +1,85 @@
+// The 2D triangulation kernel's public interface: Delaunay triangulation of a point set,
+// constrained Delaunay triangulation of a domain bounded by fixed segments (with holes,
+// embedded points and embedded segments), and its refinement to a size field by Delaunay
+// refinement (Gmsh's "Delaunay", algorithm 5) or Frontal-Delaunay (algorithm 6, after
+// Rebay), followed by optional edge swaps and Laplacian smoothing.
+// Everything works on flat arrays of 2D (parameter-space) coordinates; the caller drives it
+// with callbacks for the size field and, on curved surfaces, a 2x2 metric.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "mesh/tri2d_core.h"
+
+namespace geovm::mesh {
+
+// A 2D domain: points, boundary segments and embedded constraints.
+struct Tri2DInput {
+  std::vector<double> xy;               // 2 per point
+  std::vector<int> segments;            // 2 per boundary segment: closed loops (outer + holes)
+  std::vector<int> embeddedSegments;    // 2 per segment kept inside the domain
+  // Target size at each input point (<= 0 or missing: the mean length of the point's
+  // boundary segments). Input points in no segment are embedded points.
+  std::vector<double> pointSize;
+};
+
+enum class Tri2DAlgorithm { Delaunay, Frontal };
+
+struct Tri2DOptions {
+  Tri2DAlgorithm algorithm = Tri2DAlgorithm::Frontal;
+  bool refine = true;  // false: the constrained Delaunay triangulation of the input only
+  // Target size at a parameter point (empty: none). Returning <= 0 means "no constraint".
+  std::function<double(double u, double v)> size;
+  // Optional metric m = {m11, m12, m22} at a parameter point: lengths are measured as
+  // sqrt(d^T M d) and the target length in the metric is 1 (so an isotropic size h is
+  // M = I / h^2). When given, it replaces `size` and the boundary sizes for refinement.
+  std::function<void(double u, double v, double m[3])> metric;
+  bool extendFromBoundary = true;  // interpolate the boundary sizes (Mesh.MeshSizeExtendFromBoundary)
+  double sizeFactor = 1.0;         // Mesh.MeshSizeFactor
+  double minSize = 0.0, maxSize = 1e22;
+  int smoothingSteps = 1;          // Mesh.Smoothing: Laplacian passes after refinement
+  bool optimizeSwaps = true;       // quality edge swaps after refinement
+  int64_t maxPoints = 100000000;   // refinement stops (with a flag) beyond this many points
+};
+
+struct Tri2DMesh {
+  std::vector<double> xy;  // 2 per node: the input points first, unchanged, then new nodes
+  std::vector<int> tris;   // 3 per triangle, counter-clockwise
+  std::vector<int> duplicateOf;  // per input point: -1, or the earlier point it coincides with
+  bool hitPointLimit = false;
+  int64_t rejectedPoints = 0;      // refinement points refused (outside, encroaching, ...)
+};
+
+// Constrained Delaunay triangulation of the domain, refined as the options say. Throws
+// Tri2DError on invalid input (a node on a segment, crossing segments, open loops).
+Tri2DMesh triangulate2D(const Tri2DInput& in, const Tri2DOptions& opt);
+
+// Delaunay triangulation of a point set (its convex hull). Throws Tri2DError when all
+// points are collinear.
+Tri2DMesh delaunay2D(const std::vector<double>& xy);
+
+// Triangle quality gamma = 2 * inradius / circumradius (1: equilateral, 0: degenerate).
+double triangleGamma(const double* a, const double* b, const double* c);
+struct QualityStats {
+  double minGamma = 0, meanGamma = 0;
+  int64_t count = 0;
+};
+QualityStats qualityStats(const std::vector<double>& xy, const std::vector<int>& tris);
+
+// What checkTriangulation verifies.
+struct CheckSpec {
+  std::vector<int> boundary;  // 2 per segment: must be exactly the edges used by one triangle
+  std::vector<int> embedded;  // 2 per segment: must be interior edges
+  double expectedArea = -1;   // > 0: total area must match to 1e-12 relative
+  bool delaunay = true;       // every free edge locally (constrained) Delaunay
+};
+// Checks a triangulation's invariants: every edge shared by at most two triangles (exactly
+// two unless it is a boundary segment), boundary edges equal to the given segments, all
+// triangles strictly counter-clockwise (exact orient2d), the area, the (constrained)
+// Delaunay property. Returns "" when valid, else a description of the first problems.
+std::string checkTriangulation(const std::vector<double>& xy, const std::vector<int>& tris,
+                               const CheckSpec& spec);
+
+}  // namespace geovm::mesh

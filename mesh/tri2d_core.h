@@ -1,0 +1,121 @@
+// The 2D triangulation data structure of the Delaunay kernel (internal to mesh/): flat
+// arrays of triangles (3 vertex indices and 3 neighbour "corners" each, a corner being
+// 3 * triangle + local index of the opposite vertex), a free list for deleted triangles,
+// Bowyer-Watson insertion with a stochastic visibility walk, edge flips, spatial sorting
+// (BRIO rounds in Hilbert order), constrained edge recovery and inside/outside
+// classification. All decisions use the exact predicates of mesh/predicates.h.
+#pragma once
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace geovm::mesh {
+
+// Bad input to the 2D triangulator (e.g. intersecting constraints, a node on a segment).
+struct Tri2DError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+namespace tri2d {
+
+// Constraint kinds of an edge (stored on both of its corners).
+enum : uint8_t { kFree = 0, kBoundary = 1, kEmbedded = 2 };
+// Region of a triangle.
+enum : int8_t { kDead = -1, kOutside = 0, kInside = 1 };
+
+inline int nextC(int c) { return c % 3 == 2 ? c - 2 : c + 1; }
+inline int prevC(int c) { return c % 3 == 0 ? c + 2 : c - 1; }
+
+// One edge of a Bowyer-Watson cavity's boundary: vertices a -> b (counter-clockwise seen
+// from inside the cavity), the corner across it outside the cavity (-1: none) and its mark.
+struct CavityEdge {
+  int a, b, outer;
+  uint8_t cons;
+  int inner;  // the cavity triangle it belongs to
+};
+
+class Triangulation {
+ public:
+  std::vector<double> xy;    // 2 per vertex
+  std::vector<int> tv;       // 3 per triangle: vertices, counter-clockwise
+  std::vector<int> tn;       // 3 per triangle: corner across the edge opposite each vertex
+  std::vector<uint8_t> tc;   // 3 per triangle: constraint mark of the edge opposite each vertex
+  std::vector<int8_t> reg;   // per triangle: kDead, kOutside, kInside
+  std::vector<int> vt;       // per vertex: one incident triangle (only while trackVertexTri)
+  bool trackVertexTri = false;
+  int superV = -1;           // first of the 3 vertices of the bounding triangle
+  int last = 0;              // a live triangle near the last operation (walk start)
+
+  // Filled by findCavity / commitCavity: the deleted triangles, the cavity boundary and the
+  // triangles made by the last insertion.
+  std::vector<int> cavity, created;
+  std::vector<CavityEdge> boundary;
+
+  int numVertices() const { return int(xy.size() / 2); }
+  int numTriangleSlots() const { return int(reg.size()); }
+  const double* p(int v) const { return &xy[2 * v]; }
+  int addVertex(double x, double y);
+  void reserveTriangles(int n);
+
+  // Adds the 3 vertices of a triangle enclosing the box and makes it the only triangle.
+  void initBoundingTriangle(double xmin, double ymin, double xmax, double ymax);
+  // Inserts vertices [first, end) in BRIO/Hilbert order (no constraints yet). Vertices
+  // that duplicate an existing one are recorded in duplicates as (vertex, existing).
+  void insertAll(int first, int end, std::vector<std::pair<int, int>>* duplicates);
+
+  // The triangle containing point q (inside or on its boundary), walking from triangle
+  // `start`. With stopAtConstraint, returns -1 instead of crossing a constrained edge.
+  int locate(const double* q, int start, bool stopAtConstraint);
+  // Why an insertion was refused.
+  enum class Refusal { None, Duplicate, OnConstraint, Encroaches, NotVisible };
+  // Computes the cavity of point q found in triangle t (into cavity/boundary) without
+  // changing the mesh. With `refining` (constraints present), the cavity is shrunk until
+  // it is star-shaped from q, and a point inside the diametral circle of a constrained edge
+  // of the cavity boundary is refused.
+  Refusal findCavity(const double* q, int t, bool refining);
+  // Replaces the cavity by the fan of triangles around vertex v (into created).
+  void commitCavity(int v);
+  // findCavity + commitCavity for a vertex already added. Returns the refusal.
+  Refusal insertVertex(int v, int t);
+
+  // Flips the edge of corner c (both triangles must form a strictly convex quad). After the
+  // flip, corner c's triangle and its neighbour are the two new triangles.
+  void flip(int c);
+  bool isConvexQuad(int c) const;
+  // True if the edge of corner c is free and violates the (constrained) Delaunay criterion.
+  bool shouldFlipDelaunay(int c) const;
+  // Lawson flips from a stack of corners until every free edge is locally Delaunay.
+  void legalize(std::vector<int>& stack);
+
+  void buildVertexTri();
+  // The corner of v in the triangle having edge v->w counter-clockwise (the edge itself is
+  // the corner's prevC), or -1 when v-w is not an edge.
+  int findEdge(int v, int w) const;
+  // Makes segment a-b an edge of the triangulation (flips) and marks it. Throws Tri2DError
+  // when a vertex lies on the segment or a constrained edge crosses it.
+  void recoverSegment(int a, int b, uint8_t kind);
+  // Region of every triangle: inside when an odd number of kBoundary edges separate it from
+  // the bounding triangle's vertices. Triangles touching the bounding vertices are outside.
+  void classify();
+
+  double inCircleSign(int t, const double* q, int64_t qid) const;
+
+ private:
+  std::vector<int> free_, mark_, excl_, vscratch_, stack_;
+  int stamp_ = 0;
+  uint64_t rng_ = 0x9E3779B97F4A7C15ull;
+  int newTriangle();
+  unsigned nextRandom() {
+    rng_ ^= rng_ << 13;
+    rng_ ^= rng_ >> 7;
+    rng_ ^= rng_ << 17;
+    return unsigned(rng_ >> 32);
+  }
+};
+
+// Hilbert-curve index of (x, y) quantised on a 2^16 x 2^16 grid of the box.
+uint32_t hilbertKey(double x, double y, double x0, double y0, double scale);
+
+}  // namespace tri2d
+}  // namespace geovm::mesh

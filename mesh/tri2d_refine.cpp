@@ -1,0 +1,331 @@
+// Refinement of a classified 2D constrained Delaunay triangulation to a size field:
+// Delaunay refinement (the circumcentre of the worst triangle, largest size-normalised
+// circumradius first) and Frontal-Delaunay after Rebay (points placed in front of the
+// accepted region so that new triangles are near-equilateral). Boundary segments are never
+// split: points that encroach on them or fall outside the domain are refused.
+#include "mesh/tri2d_refine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+#include "mesh/predicates.h"
+
+namespace geovm::mesh::tri2d {
+
+void SizeField::set(int v, double x, double y, double hExt) {
+  if (size_t(v) >= h.size()) {
+    h.resize(size_t(v) + 1, 0.0);
+    m.resize(3 * (size_t(v) + 1), 0.0);
+  }
+  double s = std::numeric_limits<double>::infinity();
+  if (opt->extendFromBoundary && hExt > 0) s = hExt;
+  if (opt->size) {
+    const double u = opt->size(x, y);
+    if (u > 0) s = std::min(s, u * opt->sizeFactor);
+  }
+  s = std::clamp(s, opt->minSize, opt->maxSize);
+  h[v] = s;
+  if (opt->metric) {
+    opt->metric(x, y, &m[3 * v]);
+  } else {
+    m[3 * v] = m[3 * v + 2] = 1.0 / (s * s);
+    m[3 * v + 1] = 0.0;
+  }
+}
+
+namespace {
+
+double metricLen2(const double* m, double dx, double dy) {
+  if (!m) return dx * dx + dy * dy;
+  return m[0] * dx * dx + 2.0 * m[1] * dx * dy + m[2] * dy * dy;
+}
+
+// Area and edge lengths of abc measured in metric m.
+void metricShape(const double* a, const double* b, const double* c, const double* m,
+                 double& area, double& la, double& lb, double& lc) {
+  const double cr = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+  const double det = m ? std::max(0.0, m[0] * m[2] - m[1] * m[1]) : 1.0;
+  area = 0.5 * cr * std::sqrt(det);
+  la = std::sqrt(metricLen2(m, c[0] - b[0], c[1] - b[1]));
+  lb = std::sqrt(metricLen2(m, c[0] - a[0], c[1] - a[1]));
+  lc = std::sqrt(metricLen2(m, b[0] - a[0], b[1] - a[1]));
+}
+
+}  // namespace
+
+double gammaMetric(const double* a, const double* b, const double* c, const double* m) {
+  double area, la, lb, lc;
+  metricShape(a, b, c, m, area, la, lb, lc);
+  const double den = (la + lb + lc) * la * lb * lc;
+  if (!(area > 0) || !(den > 0)) return 0.0;
+  return 16.0 * area * area / den;
+}
+
+double shapeQuality(const double* a, const double* b, const double* c, const double* m) {
+  const double cr = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+  const double den = metricLen2(m, c[0] - b[0], c[1] - b[1]) +
+                     metricLen2(m, c[0] - a[0], c[1] - a[1]) + metricLen2(m, b[0] - a[0], b[1] - a[1]);
+  const double det = m ? std::sqrt(std::max(0.0, m[0] * m[2] - m[1] * m[1])) : 1.0;
+  return den > 0 ? 2.0 * std::sqrt(3.0) * cr * det / den : 0.0;
+}
+
+double radiusRatio(const double* a, const double* b, const double* c, const double* m) {
+  double area, la, lb, lc;
+  metricShape(a, b, c, m, area, la, lb, lc);
+  if (!(area > 0)) return std::numeric_limits<double>::infinity();
+  return std::sqrt(3.0) * la * lb * lc / (4.0 * area);
+}
+
+namespace {
+
+// Triangles whose size-normalised circumradius is below this are good enough (an
+// equilateral triangle with edges of the target size has 1).
+constexpr double kLimit = 1.2247448713915890;  // sqrt(3/2)
+
+// A refinement point closer than this (in units of the target size) to a vertex is refused.
+constexpr double kTooClose = 0.6;
+
+enum : uint8_t { kWaiting = 0, kActive = 1, kAccepted = 2 };
+
+struct Item {
+  double key;
+  int tri;
+  uint32_t ver;
+  bool operator<(const Item& o) const { return key < o.key; }
+};
+
+class Refiner {
+ public:
+  Refiner(Triangulation& t, SizeField& s, const Tri2DOptions& o) : T(t), S(s), opt(o) {}
+  RefineStats run();
+
+ private:
+  Triangulation& T;
+  SizeField& S;
+  const Tri2DOptions& opt;
+  std::vector<uint32_t> ver_;
+  std::vector<uint8_t> state_;
+  std::vector<double> ratio_;
+  std::priority_queue<Item> heap_;
+  RefineStats stats_;
+  bool frontal_ = false;
+
+  void meanMetric(int t, double mm[3]) const;
+  double computeRatio(int t) const;
+  void grow();
+  bool isFrontEdge(int c) const;
+  void push(int t) { heap_.push({ratio_[t], t, ver_[t]}); }
+  void classifyNew(int t);
+  int tryInsert(const double q[2], int start);
+  void frontalPoint(int t, int c, double out[2]) const;
+  void circumcentre(int t, double out[2]) const;
+};
+
+void Refiner::meanMetric(int t, double mm[3]) const {
+  mm[0] = mm[1] = mm[2] = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double* m = &S.m[3 * T.tv[3 * t + i]];
+    for (int k = 0; k < 3; ++k) mm[k] += m[k] / 3.0;
+  }
+}
+
+double Refiner::computeRatio(int t) const {
+  double mm[3];
+  meanMetric(t, mm);
+  return radiusRatio(T.p(T.tv[3 * t]), T.p(T.tv[3 * t + 1]), T.p(T.tv[3 * t + 2]), mm);
+}
+
+void Refiner::grow() {
+  const size_t n = T.numTriangleSlots();
+  if (ver_.size() < n) {
+    ver_.resize(n, 0);
+    state_.resize(n, kWaiting);
+    ratio_.resize(n, 0.0);
+  }
+}
+
+// A front edge: a constrained edge, or one shared with an accepted or foreign triangle.
+bool Refiner::isFrontEdge(int c) const {
+  const int o = T.tn[c];
+  if (T.tc[c] != kFree || o < 0) return true;
+  const int u = o / 3;
+  return T.reg[u] != kInside || state_[u] == kAccepted;
+}
+
+// State of a new (or re-examined) inside triangle; active triangles go on the heap.
+void Refiner::classifyNew(int t) {
+  if (ratio_[t] < kLimit) {
+    state_[t] = kAccepted;
+    return;
+  }
+  if (!frontal_) {
+    state_[t] = kActive;
+    push(t);
+    return;
+  }
+  for (int i = 0; i < 3; ++i) {
+    if (isFrontEdge(3 * t + i)) {
+      state_[t] = kActive;
+      push(t);
+      return;
+    }
+  }
+  state_[t] = kWaiting;
+}
+
+// Circumcentre of t in its mean metric: the point at equal metric distance from its vertices.
+void Refiner::circumcentre(int t, double out[2]) const {
+  double m[3];
+  meanMetric(t, m);
+  const double* a = T.p(T.tv[3 * t]);
+  const double* b = T.p(T.tv[3 * t + 1]);
+  const double* c = T.p(T.tv[3 * t + 2]);
+  // (x - a)^T M (x - a) = (x - b)^T M (x - b): 2 (b-a)^T M y = |b-a|_M^2 with y = x - a.
+  const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
+  const double r1x = m[0] * ux + m[1] * uy, r1y = m[1] * ux + m[2] * uy;
+  const double r2x = m[0] * vx + m[1] * vy, r2y = m[1] * vx + m[2] * vy;
+  const double s1 = 0.5 * (r1x * ux + r1y * uy), s2 = 0.5 * (r2x * vx + r2y * vy);
+  const double det = r1x * r2y - r1y * r2x;
+  out[0] = a[0] + (s1 * r2y - s2 * r1y) / det;
+  out[1] = a[1] + (r1x * s2 - r2x * s1) / det;
+}
+
+// Rebay's point for active triangle t in front of the edge of corner c, computed in the
+// space where t's mean metric is the identity (x' = F x, F^T F = M).
+void Refiner::frontalPoint(int t, int c, double out[2]) const {
+  double m[3];
+  meanMetric(t, m);
+  const double f00 = std::sqrt(m[0]), f01 = m[1] / f00;
+  const double f11 = std::sqrt(std::max(1e-300, m[2] - f01 * f01));
+  auto map = [&](const double* x, double* y) {
+    y[0] = f00 * x[0] + f01 * x[1];
+    y[1] = f11 * x[1];
+  };
+  double a[2], b[2], k[2];
+  map(T.p(T.tv[nextC(c)]), a);
+  map(T.p(T.tv[prevC(c)]), b);
+  map(T.p(T.tv[c]), k);
+  const double ex = b[0] - a[0], ey = b[1] - a[1];
+  const double len = std::sqrt(ex * ex + ey * ey), p = 0.5 * len;
+  const double nx = -ey / len, ny = ex / len;  // towards the triangle (it is on the left)
+  const double mx = 0.5 * (a[0] + b[0]), my = 0.5 * (a[1] + b[1]);
+  // Signed distance q from the edge midpoint to the circumcentre along n.
+  const double kx = k[0] - mx, ky = k[1] - my;
+  const double kn = kx * nx + ky * ny, ke = kx * (ex / len) + ky * (ey / len);
+  const double q = (ke * ke + kn * kn - p * p) / (2.0 * kn);
+  double rho = std::max(1.0 / std::sqrt(3.0), p);
+  double d;
+  if (q > 0) {
+    rho = std::min(rho, (p * p + q * q) / (2.0 * q));
+    d = rho + std::sqrt(std::max(0.0, rho * rho - p * p));
+  } else {
+    d = std::min(rho + std::sqrt(std::max(0.0, rho * rho - p * p)),
+                 0.9 * (q + std::sqrt(q * q + p * p)));
+  }
+  const double X = mx + d * nx, Y = my + d * ny;
+  out[1] = Y / f11;
+  out[0] = (X - f01 * out[1]) / f00;
+}
+
+// Inserts point q if it lies inside the domain, reachable from triangle `start` without
+// crossing a constraint, and does not encroach on a constrained edge. Returns the vertex.
+int Refiner::tryInsert(const double q[2], int start) {
+  if (!std::isfinite(q[0]) || !std::isfinite(q[1])) return -1;
+  const int lt = T.locate(q, start, true);
+  if (lt < 0 || T.reg[lt] != kInside) return -1;
+  if (T.findCavity(q, lt, true) != Triangulation::Refusal::None) return -1;
+  // The interpolated size: barycentric weights in the containing triangle.
+  const int* tv = &T.tv[3 * lt];
+  double w[3], hs = 0, ws = 0;
+  for (int i = 0; i < 3; ++i) {
+    w[i] = std::max(0.0, orient2d(T.p(tv[(i + 1) % 3]), T.p(tv[(i + 2) % 3]), q));
+    ws += w[i];
+  }
+  for (int i = 0; i < 3; ++i) hs += (ws > 0 ? w[i] / ws : 1.0 / 3.0) * S.h[tv[i]];
+  // A point much closer to a cavity vertex than the local size would make a poor triangle.
+  const double* mq = &S.m[3 * tv[0]];
+  for (const CavityEdge& e : T.boundary) {
+    const double* a = T.p(e.a);
+    if (metricLen2(mq, a[0] - q[0], a[1] - q[1]) < kTooClose * kTooClose) return -1;
+  }
+  const int v = T.addVertex(q[0], q[1]);
+  S.set(v, q[0], q[1], hs);
+  T.commitCavity(v);
+  grow();
+  for (int t : T.created) {
+    ++ver_[t];
+    ratio_[t] = computeRatio(t);
+  }
+  return v;
+}
+
+RefineStats Refiner::run() {
+  frontal_ = opt.algorithm == Tri2DAlgorithm::Frontal;
+  grow();
+  for (int t = 0; t < T.numTriangleSlots(); ++t) {
+    if (T.reg[t] == kInside) ratio_[t] = computeRatio(t);
+  }
+  for (int t = 0; t < T.numTriangleSlots(); ++t) {
+    if (T.reg[t] == kInside && ratio_[t] < kLimit) state_[t] = kAccepted;
+  }
+  for (int t = 0; t < T.numTriangleSlots(); ++t) {
+    if (T.reg[t] == kInside && state_[t] != kAccepted) classifyNew(t);
+  }
+  while (!heap_.empty()) {
+    const Item it = heap_.top();
+    heap_.pop();
+    const int t = it.tri;
+    if (T.reg[t] != kInside || ver_[t] != it.ver || state_[t] != kActive) continue;
+    if (T.numVertices() >= opt.maxPoints) {
+      stats_.hitLimit = true;
+      break;
+    }
+    double q[2];
+    if (frontal_) {
+      int c = 3 * t;
+      while (c < 3 * t + 3 && !isFrontEdge(c)) ++c;
+      frontalPoint(t, c, q);
+    } else {
+      circumcentre(t, q);
+    }
+    const int v = tryInsert(q, t);
+    if (v < 0 || (T.reg[t] == kInside && ver_[t] == it.ver)) {
+      // Refused, or t survived the insertion: give t up so that the loop progresses.
+      if (v < 0) ++stats_.rejected;
+      if (T.reg[t] == kInside && ver_[t] == it.ver) state_[t] = kAccepted;
+      if (v < 0) {
+        if (frontal_) {
+          for (int i = 0; i < 3; ++i) {
+            const int o = T.tn[3 * t + i];
+            if (o >= 0 && T.reg[o / 3] == kInside && state_[o / 3] == kWaiting) classifyNew(o / 3);
+          }
+        }
+        continue;
+      }
+    }
+    for (int n : T.created) state_[n] = kWaiting;
+    for (int n : T.created) classifyNew(n);
+    if (frontal_) {
+      // Waiting triangles around the new ones may have joined the front.
+      for (int n : T.created) {
+        if (state_[n] != kAccepted) continue;
+        for (int i = 0; i < 3; ++i) {
+          const int o = T.tn[3 * n + i];
+          if (o >= 0 && T.reg[o / 3] == kInside && state_[o / 3] == kWaiting) classifyNew(o / 3);
+        }
+      }
+    }
+  }
+  return stats_;
+}
+
+}  // namespace
+
+RefineStats refine(Triangulation& t, SizeField& size, const Tri2DOptions& opt) {
+  Refiner r(t, size, opt);
+  return r.run();
+}
+
+}  // namespace geovm::mesh::tri2d

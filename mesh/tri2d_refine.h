@@ -1,0 +1,48 @@
+// Internal interface of the 2D refinement and optimisation passes (tri2d_refine.cpp,
+// tri2d_quality.cpp): the per-vertex size field and the passes that work on a classified
+// constrained Delaunay triangulation.
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "mesh/delaunay2d.h"
+#include "mesh/tri2d_core.h"
+
+namespace geovm::mesh::tri2d {
+
+// The size field at the triangulation's vertices: an isotropic size h (interpolated for new
+// points) and the metric used to measure lengths, M = {m11, m12, m22}.
+struct SizeField {
+  const Tri2DOptions* opt = nullptr;
+  std::vector<double> h;   // per vertex
+  std::vector<double> m;   // 3 per vertex
+  // Sets vertex v's size from the callbacks and, when extending from the boundary, from the
+  // interpolated size hInterp (<= 0 or inf: none).
+  void set(int v, double x, double y, double hInterp);
+};
+
+// Metric-aware quality of triangle abc under metric m (nullptr: Euclidean): 2 r / R.
+double gammaMetric(const double* a, const double* b, const double* c, const double* m);
+// Circumradius of abc in metric m, normalised so an equilateral triangle of unit metric
+// edges has 1.
+double radiusRatio(const double* a, const double* b, const double* c, const double* m);
+
+struct RefineStats {
+  bool hitLimit = false;
+  int64_t rejected = 0;
+};
+RefineStats refine(Triangulation& t, SizeField& size, const Tri2DOptions& opt);
+
+// Shape quality 4 sqrt(3) A / sum of squared edge lengths in metric m (nullptr: Euclidean).
+double shapeQuality(const double* a, const double* b, const double* c, const double* m);
+// Quality edge swaps of free inside edges that raise the worse of the two triangles'
+// shape qualities (a work list from the poor triangles); returns the flip count.
+int64_t qualitySwaps(Triangulation& t, const SizeField& size, int64_t maxFlips);
+// Moves the free vertices of triangles of shape quality below `below` to the best of a few
+// candidate positions (maximising the worst quality of their star).
+void optimizeWorst(Triangulation& t, const SizeField& size, int firstFree, double below);
+// One Laplacian smoothing pass over vertices >= firstFree (never the input points).
+void laplaceSmooth(Triangulation& t, const SizeField& size, int firstFree);
+
+}  // namespace geovm::mesh::tri2d
