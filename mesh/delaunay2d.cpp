@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -64,18 +65,27 @@ void fillMissingSizes(const Triangulation& T, std::vector<double>& h, int n) {
 }
 
 // Inside triangles, with the bounding triangle's vertices removed from the numbering.
+// Inside triangles; the input points keep their numbers, the bounding triangle's vertices
+// and unreferenced new vertices are dropped from the numbering.
 Tri2DMesh extract(const Triangulation& T, int n) {
   Tri2DMesh out;
   const int nv = T.numVertices();
-  out.xy.reserve(2 * (nv - 3));
-  out.xy.insert(out.xy.end(), T.xy.begin(), T.xy.begin() + 2 * n);
-  out.xy.insert(out.xy.end(), T.xy.begin() + 2 * (n + 3), T.xy.end());
+  std::vector<int> num(nv, -1);
+  for (int v = 0; v < n; ++v) num[v] = v;
+  for (int t = 0; t < T.numTriangleSlots(); ++t)
+    if (T.reg[t] == tri2d::kInside)
+      for (int i = 0; i < 3; ++i) num[T.tv[3 * t + i]] = 0;
+  out.xy.assign(T.xy.begin(), T.xy.begin() + 2 * n);
+  for (int v = n + 3; v < nv; ++v) {
+    if (num[v] < 0) continue;
+    num[v] = int(out.xy.size() / 2);
+    out.xy.push_back(T.xy[2 * v]);
+    out.xy.push_back(T.xy[2 * v + 1]);
+  }
+  for (int v = 0; v < n; ++v) num[v] = v;
   for (int t = 0; t < T.numTriangleSlots(); ++t) {
     if (T.reg[t] != tri2d::kInside) continue;
-    for (int i = 0; i < 3; ++i) {
-      const int v = T.tv[3 * t + i];
-      out.tris.push_back(v < n ? v : v - 3);
-    }
+    for (int i = 0; i < 3; ++i) out.tris.push_back(num[T.tv[3 * t + i]]);
   }
   return out;
 }
@@ -162,10 +172,15 @@ Tri2DMesh triangulate2D(const Tri2DInput& in, const Tri2DOptions& opt) {
   if (n < 3) throw Tri2DError("fewer than 3 points");
   checkSegments(in.segments, n, "boundary segments");
   checkSegments(in.embeddedSegments, n, "embedded segments");
+  auto clock = [] { return std::chrono::duration<double>(
+                        std::chrono::steady_clock::now().time_since_epoch()).count(); };
+  const double t0 = clock();
   Triangulation T;
   std::vector<int> dupOf;
   initialDelaunay(T, in.xy, dupOf);
   constrain(T, in.segments, in.embeddedSegments, dupOf);
+  const double t1 = clock();
+  double t2 = t1;
   tri2d::RefineStats rs;
   if (opt.refine) {
     tri2d::SizeField S;
@@ -176,19 +191,30 @@ Tri2DMesh triangulate2D(const Tri2DInput& in, const Tri2DOptions& opt) {
     S.h.resize(n + 3, std::numeric_limits<double>::infinity());
     S.m.resize(3 * (n + 3), 0.0);
     rs = tri2d::refine(T, S, opt);
-    if (opt.optimizeSwaps) tri2d::qualitySwaps(T, S, 20 * int64_t(T.numVertices()));
+    t2 = clock();
+    const int64_t maxFlips = 20 * int64_t(T.numVertices());
+    if (opt.optimizeSwaps) {
+      tri2d::qualitySwaps(T, S, maxFlips, 0.95);
+      tri2d::removeLowValence(T, S, n + 3);
+      tri2d::qualitySwaps(T, S, maxFlips, 0.9);
+    }
     for (int k = 0; k < opt.smoothingSteps; ++k) {
       tri2d::laplaceSmooth(T, S, n + 3);
-      if (opt.optimizeSwaps) tri2d::qualitySwaps(T, S, 20 * int64_t(T.numVertices()));
+      if (opt.optimizeSwaps) tri2d::qualitySwaps(T, S, maxFlips, 0.95);
     }
     if (opt.smoothingSteps > 0) {
+      // Then the few worst triangles, with their own swaps.
       for (int k = 0; k < 3; ++k) {
         tri2d::optimizeWorst(T, S, n + 3, 0.9);
-        if (opt.optimizeSwaps) tri2d::qualitySwaps(T, S, 20 * int64_t(T.numVertices()));
+        if (opt.optimizeSwaps) tri2d::qualitySwaps(T, S, maxFlips, 0.8);
       }
     }
   }
+  const double t3 = clock();
   Tri2DMesh out = extract(T, n);
+  out.seconds[0] = t1 - t0;
+  out.seconds[1] = t2 - t1;
+  out.seconds[2] = t3 - t2;
   out.duplicateOf = std::move(dupOf);
   out.hitPointLimit = rs.hitLimit;
   out.rejectedPoints = rs.rejected;

@@ -50,6 +50,7 @@ struct Tri2DMesh {
   std::vector<int> duplicateOf;  // per input point: -1, or the earlier point it coincides with
   bool hitPointLimit = false;
   int64_t rejectedPoints = 0;      // refinement points refused (outside, encroaching, ...)
+  double seconds[3] = {0, 0, 0};   // wall time: constrained triangulation, refinement, optimisation
 };
 
 // Constrained Delaunay triangulation of the domain, refined as the options say. Throws

@@ -23,6 +23,7 @@ void Triangulation::reserveTriangles(int n) {
   tc.reserve(3 * size_t(n));
   reg.reserve(n);
   mark_.reserve(n);
+  excl_.reserve(n);
 }
 
 int Triangulation::newTriangle() {
@@ -178,8 +179,8 @@ Triangulation::Refusal Triangulation::findCavity(const double* q, int t0, bool r
       for (int i = 0; i < 3; ++i) {
         const int c = 3 * t + i, o = tn[c];
         if (o >= 0 && mark_[o / 3] == stamp_) continue;
-        if (o >= 0 && tc[c] == kFree && excl_[o / 3] != exclStamp &&
-            inCircleSign(o / 3, q, qid) > 0) {
+        if (o >= 0 && tc[c] == kFree && inCircleSign(o / 3, q, qid) > 0 &&
+            (round == 0 || excl_[o / 3] != exclStamp)) {
           mark_[o / 3] = stamp_;
           stack_.push_back(o / 3);
           continue;
@@ -295,6 +296,29 @@ void Triangulation::flip(int c) {
     vt[q] = vt[b] = u;
   }
   last = t;
+}
+
+void Triangulation::removeDegree3Vertex(int c0) {
+  const int c1 = nextC(tn[nextC(c0)]), c2 = nextC(tn[nextC(c1)]);
+  const int t0 = c0 / 3;
+  const int x0 = tv[nextC(c0)], x1 = tv[nextC(c1)], x2 = tv[nextC(c2)];
+  const int o0 = tn[c0], o1 = tn[c1], o2 = tn[c2];
+  const uint8_t k0 = tc[c0], k1 = tc[c1], k2 = tc[c2];
+  // t0 becomes (x0, x1, x2); the edge opposite each x_i is the outer edge of the next one.
+  const int vs[3] = {x0, x1, x2}, os[3] = {o1, o2, o0};
+  const uint8_t ks[3] = {k1, k2, k0};
+  for (int i = 0; i < 3; ++i) {
+    tv[3 * t0 + i] = vs[i];
+    tn[3 * t0 + i] = os[i];
+    tc[3 * t0 + i] = ks[i];
+    if (os[i] >= 0) tn[os[i]] = 3 * t0 + i;
+  }
+  for (int c : {c1, c2}) {
+    reg[c / 3] = kDead;
+    free_.push_back(c / 3);
+  }
+  if (trackVertexTri) vt[x0] = vt[x1] = vt[x2] = t0;
+  last = t0;
 }
 
 void Triangulation::legalize(std::vector<int>& stack) {

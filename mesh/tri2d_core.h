@@ -83,6 +83,9 @@ class Triangulation {
   // flip, corner c's triangle and its neighbour are the two new triangles.
   void flip(int c);
   bool isConvexQuad(int c) const;
+  // Removes the vertex of corner c, which must have exactly 3 incident triangles (all
+  // free spokes): they become one triangle (in c's slot). The vertex stays unreferenced.
+  void removeDegree3Vertex(int c);
   // True if the edge of corner c is free and violates the (constrained) Delaunay criterion.
   bool shouldFlipDelaunay(int c) const;
   // Lawson flips from a stack of corners until every free edge is locally Delaunay.

@@ -44,12 +44,9 @@ double quality(const Triangulation& t, const SizeField& s, int a, int b, int c) 
   return shapeQuality(t.p(a), t.p(b), t.p(c), m);
 }
 
-// Edges whose worse triangle is at least this good are left alone by the swaps.
-constexpr double kSwapBelow = 0.95;
-
 }  // namespace
 
-int64_t qualitySwaps(Triangulation& t, const SizeField& s, int64_t maxFlips) {
+int64_t qualitySwaps(Triangulation& t, const SizeField& s, int64_t maxFlips, double below) {
   std::vector<float> q(t.numTriangleSlots(), 1.0f);
   std::vector<int> stack;
   auto triQ = [&](int tri) {
@@ -58,7 +55,7 @@ int64_t qualitySwaps(Triangulation& t, const SizeField& s, int64_t maxFlips) {
   for (int tri = 0; tri < t.numTriangleSlots(); ++tri) {
     if (t.reg[tri] != kInside) continue;
     q[tri] = float(triQ(tri));
-    if (q[tri] < kSwapBelow)
+    if (q[tri] < below)
       for (int i = 0; i < 3; ++i) stack.push_back(3 * tri + i);
   }
   int64_t flips = 0;
@@ -69,7 +66,7 @@ int64_t qualitySwaps(Triangulation& t, const SizeField& s, int64_t maxFlips) {
     if (t.reg[tri] != kInside || o < 0 || t.tc[c] != kFree || t.reg[o / 3] != kInside) continue;
     const int u = o / 3;
     const double before = std::min(q[tri], q[u]);
-    if (before >= kSwapBelow) continue;
+    if (before >= below) continue;
     const int p = t.tv[c], a = t.tv[nextC(c)], b = t.tv[prevC(c)], w = t.tv[o];
     const double q1 = quality(t, s, p, a, w), q2 = quality(t, s, w, b, p);
     if (std::min(q1, q2) <= before + 1e-6 || !t.isConvexQuad(c)) continue;
@@ -132,35 +129,119 @@ double starQuality(Triangulation& t, const SizeField& s, const VertexStars& st, 
 
 void laplaceSmooth(Triangulation& t, const SizeField& s, int firstFree) {
   const VertexStars st(t);
+  std::vector<float> q(t.numTriangleSlots(), 1.0f);  // cached triangle qualities
+  auto triQ = [&](int tri) {
+    return float(quality(t, s, t.tv[3 * tri], t.tv[3 * tri + 1], t.tv[3 * tri + 2]));
+  };
+  for (int tri = 0; tri < t.numTriangleSlots(); ++tri)
+    if (t.reg[tri] == kInside) q[tri] = triQ(tri);
   for (int v = firstFree; v < t.numVertices(); ++v) {
     const int b = st.start[v], e = st.start[v + 1];
     if (e - b < 3) continue;
-    double cx = 0, cy = 0;
+    double cx = 0, cy = 0, worst = 1.0;
     for (int k = b; k < e; ++k) {
       const int c = st.inc[k];
       const int a = t.tv[nextC(c)], w = t.tv[prevC(c)];
       cx += t.xy[2 * a] + t.xy[2 * w];
       cy += t.xy[2 * a + 1] + t.xy[2 * w + 1];
+      worst = std::min(worst, double(q[c / 3]));
     }
     cx /= 2.0 * (e - b);
     cy /= 2.0 * (e - b);
-    const double worst = starQuality(t, s, st, v, t.xy[2 * v], t.xy[2 * v + 1], -2.0);
     if (starQuality(t, s, st, v, cx, cy, worst) > worst) {
       t.xy[2 * v] = cx;
       t.xy[2 * v + 1] = cy;
+      for (int k = b; k < e; ++k) q[st.inc[k] / 3] = triQ(st.inc[k] / 3);
     }
   }
 }
 
+int64_t removeLowValence(Triangulation& t, const SizeField& s, int firstFree) {
+  const VertexStars st(t);
+  std::vector<uint8_t> touched(t.numTriangleSlots(), 0);
+  int64_t removed = 0;
+  auto triQ = [&](int a, int b, int c) {
+    return orient2d(t.p(a), t.p(b), t.p(c)) > 0 ? quality(t, s, a, b, c) : -1.0;
+  };
+  for (int v = firstFree; v < t.numVertices(); ++v) {
+    const int deg = st.start[v + 1] - st.start[v];
+    if (deg != 3 && deg != 4) continue;
+    // The star, counter-clockwise, from the CSR corner (skip if anything changed nearby).
+    int c = st.inc[st.start[v]];
+    std::vector<int> star;
+    bool ok = true;
+    for (int k = 0; k < 5 && ok; ++k) {
+      if (t.reg[c / 3] != kInside || touched[c / 3] || t.tv[c] != v) ok = false;
+      star.push_back(c);
+      const int o = t.tn[nextC(c)];
+      if (o < 0) ok = false;
+      else c = nextC(o);
+      if (ok && c == star[0]) break;
+    }
+    if (!ok || int(star.size()) != deg || c != star[0]) continue;
+    int x[4];
+    double now = 1.0;
+    for (int k = 0; k < deg; ++k) {
+      x[k] = t.tv[nextC(star[k])];
+      now = std::min(now, quality(t, s, v, x[k], t.tv[prevC(star[k])]));
+    }
+    int diag = -1;  // degree 4: 0 for the diagonal x0-x2, 1 for x1-x3
+    double best = now;
+    if (deg == 3) {
+      const double q = triQ(x[0], x[1], x[2]);
+      if (q > best) best = q, diag = 0;
+    } else {
+      for (int d = 0; d < 2; ++d) {
+        const int a = x[d], b = x[d + 1], c2 = x[(d + 2) % 4], e = x[(d + 3) % 4];
+        const double q = std::min(triQ(a, b, c2), triQ(a, c2, e));
+        if (q > best + 1e-9) best = q, diag = d;
+      }
+    }
+    if (diag < 0) continue;
+    for (int sc : star) touched[sc / 3] = 1;
+    int cv = star[0];
+    if (deg == 4) {
+      // Flip one of the two spokes ending at the far ends of the chosen diagonal's
+      // complement (v-x[diag+1] or v-x[diag+3]) to reach degree 3.
+      int flipped = -1;
+      for (int k : {diag + 1, (diag + 3) % 4}) {
+        const int spoke = nextC(star[(k + 3) % 4]);  // edge v-x[k] in the triangle (v, x[k-1], x[k])
+        if (t.isConvexQuad(spoke)) {
+          flipped = spoke;
+          break;
+        }
+      }
+      if (flipped < 0) continue;
+      const int t1 = flipped / 3, t2 = t.tn[flipped] / 3;
+      t.flip(flipped);
+      cv = -1;
+      for (int tri : {t1, t2})
+        for (int i = 0; i < 3; ++i)
+          if (t.tv[3 * tri + i] == v) cv = 3 * tri + i;
+    }
+    t.removeDegree3Vertex(cv);
+    ++removed;
+  }
+  return removed;
+}
+
 void optimizeWorst(Triangulation& t, const SizeField& s, int firstFree, double below) {
   const VertexStars st(t);
-  std::vector<int> todo;
+  // The worst triangles below the threshold (at most 1% of them, worst first).
+  std::vector<std::pair<float, int>> bad;
+  int live = 0;
   for (int tri = 0; tri < t.numTriangleSlots(); ++tri) {
     if (t.reg[tri] != kInside) continue;
-    if (quality(t, s, t.tv[3 * tri], t.tv[3 * tri + 1], t.tv[3 * tri + 2]) >= below) continue;
-    for (int i = 0; i < 3; ++i)
-      if (t.tv[3 * tri + i] >= firstFree) todo.push_back(t.tv[3 * tri + i]);
+    ++live;
+    const double q = quality(t, s, t.tv[3 * tri], t.tv[3 * tri + 1], t.tv[3 * tri + 2]);
+    if (q < below) bad.push_back({float(q), tri});
   }
+  const size_t keep = std::min(bad.size(), size_t(std::max(1000, live / 100)));
+  std::partial_sort(bad.begin(), bad.begin() + keep, bad.end());
+  std::vector<int> todo;
+  for (size_t k = 0; k < keep; ++k)
+    for (int i = 0; i < 3; ++i)
+      if (t.tv[3 * bad[k].second + i] >= firstFree) todo.push_back(t.tv[3 * bad[k].second + i]);
   std::sort(todo.begin(), todo.end());
   todo.erase(std::unique(todo.begin(), todo.end()), todo.end());
   for (int v : todo) {

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 
 #include "mesh/predicates.h"
 
@@ -90,10 +89,37 @@ constexpr double kTooClose = 0.6;
 enum : uint8_t { kWaiting = 0, kActive = 1, kAccepted = 2 };
 
 struct Item {
-  double key;
   int tri;
   uint32_t ver;
-  bool operator<(const Item& o) const { return key < o.key; }
+};
+
+// A bucket queue keyed by the radius ratio on a fine logarithmic scale: pops an item of
+// the highest non-empty bucket, the latest pushed first (approximately worst-first, with
+// the locality of working where the last point went).
+class BucketQueue {
+ public:
+  void push(double key, Item it) {
+    const double l = std::log(std::max(key, kLimit) / kLimit) * kPerUnit;
+    const int b = int(std::min(l, double(kBuckets - 1)));
+    buckets_[b].push_back(it);
+    top_ = std::max(top_, b);
+    ++size_;
+  }
+  bool empty() const { return size_ == 0; }
+  Item pop() {
+    while (buckets_[top_].empty()) --top_;
+    const Item it = buckets_[top_].back();
+    buckets_[top_].pop_back();
+    --size_;
+    return it;
+  }
+
+ private:
+  static constexpr int kBuckets = 1024;
+  static constexpr double kPerUnit = 40.0;
+  std::vector<std::vector<Item>> buckets_ = std::vector<std::vector<Item>>(kBuckets);
+  int top_ = 0;
+  size_t size_ = 0;
 };
 
 class Refiner {
@@ -108,15 +134,16 @@ class Refiner {
   std::vector<uint32_t> ver_;
   std::vector<uint8_t> state_;
   std::vector<double> ratio_;
-  std::priority_queue<Item> heap_;
+  BucketQueue heap_;
   RefineStats stats_;
   bool frontal_ = false;
 
   void meanMetric(int t, double mm[3]) const;
   double computeRatio(int t) const;
   void grow();
+  void reserve();
   bool isFrontEdge(int c) const;
-  void push(int t) { heap_.push({ratio_[t], t, ver_[t]}); }
+  void push(int t) { heap_.push(ratio_[t], {t, ver_[t]}); }
   void classifyNew(int t);
   int tryInsert(const double q[2], int start);
   void frontalPoint(int t, int c, double out[2]) const;
@@ -132,9 +159,23 @@ void Refiner::meanMetric(int t, double mm[3]) const {
 }
 
 double Refiner::computeRatio(int t) const {
+  const int a = T.tv[3 * t], b = T.tv[3 * t + 1], c = T.tv[3 * t + 2];
+  if (!opt.metric) {
+    // Isotropic: the Euclidean circumradius over the mean vertex size.
+    const double* pa = T.p(a);
+    const double* pb = T.p(b);
+    const double* pc = T.p(c);
+    const double ux = pb[0] - pa[0], uy = pb[1] - pa[1], vx = pc[0] - pa[0], vy = pc[1] - pa[1];
+    const double wx = pc[0] - pb[0], wy = pc[1] - pb[1];
+    const double cr = ux * vy - uy * vx;
+    if (!(cr > 0)) return std::numeric_limits<double>::infinity();
+    const double r = std::sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy) * (wx * wx + wy * wy)) /
+                     (2.0 * cr);
+    return std::sqrt(3.0) * 3.0 * r / (S.h[a] + S.h[b] + S.h[c]);
+  }
   double mm[3];
   meanMetric(t, mm);
-  return radiusRatio(T.p(T.tv[3 * t]), T.p(T.tv[3 * t + 1]), T.p(T.tv[3 * t + 2]), mm);
+  return radiusRatio(T.p(a), T.p(b), T.p(c), mm);
 }
 
 void Refiner::grow() {
@@ -177,8 +218,8 @@ void Refiner::classifyNew(int t) {
 
 // Circumcentre of t in its mean metric: the point at equal metric distance from its vertices.
 void Refiner::circumcentre(int t, double out[2]) const {
-  double m[3];
-  meanMetric(t, m);
+  double m[3] = {1.0, 0.0, 1.0};
+  if (opt.metric) meanMetric(t, m);
   const double* a = T.p(T.tv[3 * t]);
   const double* b = T.p(T.tv[3 * t + 1]);
   const double* c = T.p(T.tv[3 * t + 2]);
@@ -261,8 +302,33 @@ int Refiner::tryInsert(const double q[2], int start) {
   return v;
 }
 
+// Reserves the arrays for the expected final size: each inside triangle of the initial
+// mesh holds about area / (sqrt(3)/4 h^2) triangles of its mean size h.
+void Refiner::reserve() {
+  double tris = 0;
+  for (int t = 0; t < T.numTriangleSlots(); ++t) {
+    if (T.reg[t] != kInside) continue;
+    const int a = T.tv[3 * t], b = T.tv[3 * t + 1], c = T.tv[3 * t + 2];
+    const double area = 0.5 * orient2d(T.p(a), T.p(b), T.p(c));
+    double m[3];
+    meanMetric(t, m);
+    tris += area * std::sqrt(std::max(0.0, m[0] * m[2] - m[1] * m[1])) / (std::sqrt(3.0) / 4.0);
+  }
+  if (!(tris < 2e8)) return;
+  const size_t nt = size_t(1.3 * tris) + T.numTriangleSlots() + 16;
+  const size_t nv = nt / 2 + T.numVertices();
+  T.reserveTriangles(int(nt));
+  T.xy.reserve(2 * nv);
+  S.h.reserve(nv);
+  S.m.reserve(3 * nv);
+  ver_.reserve(nt);
+  state_.reserve(nt);
+  ratio_.reserve(nt);
+}
+
 RefineStats Refiner::run() {
   frontal_ = opt.algorithm == Tri2DAlgorithm::Frontal;
+  reserve();
   grow();
   for (int t = 0; t < T.numTriangleSlots(); ++t) {
     if (T.reg[t] == kInside) ratio_[t] = computeRatio(t);
@@ -274,8 +340,7 @@ RefineStats Refiner::run() {
     if (T.reg[t] == kInside && state_[t] != kAccepted) classifyNew(t);
   }
   while (!heap_.empty()) {
-    const Item it = heap_.top();
-    heap_.pop();
+    const Item it = heap_.pop();
     const int t = it.tri;
     if (T.reg[t] != kInside || ver_[t] != it.ver || state_[t] != kActive) continue;
     if (T.numVertices() >= opt.maxPoints) {

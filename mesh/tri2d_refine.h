@@ -37,8 +37,12 @@ RefineStats refine(Triangulation& t, SizeField& size, const Tri2DOptions& opt);
 // Shape quality 4 sqrt(3) A / sum of squared edge lengths in metric m (nullptr: Euclidean).
 double shapeQuality(const double* a, const double* b, const double* c, const double* m);
 // Quality edge swaps of free inside edges that raise the worse of the two triangles'
-// shape qualities (a work list from the poor triangles); returns the flip count.
-int64_t qualitySwaps(Triangulation& t, const SizeField& size, int64_t maxFlips);
+// shape qualities (a work list from the triangles of quality below `below`, edges whose
+// worse triangle is at least that good are left alone); returns the flip count.
+int64_t qualitySwaps(Triangulation& t, const SizeField& size, int64_t maxFlips, double below);
+// Removes free vertices with 3 or 4 incident triangles when the retriangulated hole (one
+// or two triangles) is better than their star. Returns the number removed.
+int64_t removeLowValence(Triangulation& t, const SizeField& size, int firstFree);
 // Moves the free vertices of triangles of shape quality below `below` to the best of a few
 // candidate positions (maximising the worst quality of their star).
 void optimizeWorst(Triangulation& t, const SizeField& size, int firstFree, double below);

@@ -42,8 +42,8 @@ TEST(Refine, FrontalSquareConstantSize) {
   const double expected = equilateralCount(1.0, 0.02);
   EXPECT_NEAR(double(m.tris.size() / 3), expected, 0.05 * expected);
   const QualityStats q = qualityStats(m.xy, m.tris);
-  EXPECT_GT(q.minGamma, 0.7);
-  EXPECT_GT(q.meanGamma, 0.98);
+  EXPECT_GT(q.minGamma, 0.85);  // Gmsh 4.8.4's Frontal-Delaunay: 0.85 and 0.9995
+  EXPECT_GT(q.meanGamma, 0.99);
 }
 
 TEST(Refine, DelaunaySquareConstantSize) {
@@ -55,8 +55,8 @@ TEST(Refine, DelaunaySquareConstantSize) {
   const double expected = equilateralCount(1.0, 0.02);
   EXPECT_NEAR(double(m.tris.size() / 3), 1.1 * expected, 0.12 * expected);
   const QualityStats q = qualityStats(m.xy, m.tris);
-  EXPECT_GT(q.minGamma, 0.45);
-  EXPECT_GT(q.meanGamma, 0.92);
+  EXPECT_GT(q.minGamma, 0.6);  // Gmsh 4.8.4's Delaunay: 0.49 and 0.945
+  EXPECT_GT(q.meanGamma, 0.94);
 }
 
 TEST(Refine, NoSmoothingKeepsConstrainedDelaunay) {
