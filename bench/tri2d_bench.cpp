@@ -6,6 +6,7 @@
 // Build and run: cmake --build build --target bench_tri2d && build/bin/bench_tri2d [N] [segs]
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <random>
 
@@ -19,6 +20,9 @@ double now() {
   using namespace std::chrono;
   return duration<double>(steady_clock::now().time_since_epoch()).count();
 }
+
+// Process CPU time: the machine is shared, so rates are also given per CPU second.
+double cpu() { return double(std::clock()) / CLOCKS_PER_SEC; }
 
 // The unit square's boundary with `n` equal segments per side, counter-clockwise.
 Tri2DInput square(int n) {
@@ -48,24 +52,25 @@ int main(int argc, char** argv) {
     std::uniform_real_distribution<double> u(0, 1);
     std::vector<double> xy(2 * size_t(npts));
     for (double& v : xy) v = u(rng);
-    const double t0 = now();
+    const double t0 = now(), c0 = cpu();
     const Tri2DMesh m = delaunay2D(xy);
-    const double dt = now() - t0;
-    std::printf("delaunay2D   %9d points  %9zu triangles  %.3f s  %10.0f points/s\n", npts,
-                m.tris.size() / 3, dt, npts / dt);
+    const double dt = now() - t0, dc = cpu() - c0;
+    std::printf("delaunay2D %9d points  %9zu triangles  wall %.3f s %9.0f points/s  cpu %.3f s %9.0f points/s\n",
+                npts, m.tris.size() / 3, dt, npts / dt, dc, npts / dc);
   }
   for (Tri2DAlgorithm algo : {Tri2DAlgorithm::Frontal, Tri2DAlgorithm::Delaunay}) {
     const Tri2DInput in = square(segs);
     Tri2DOptions opt;
     opt.algorithm = algo;
-    const double t0 = now();
+    const double t0 = now(), c0 = cpu();
     const Tri2DMesh m = triangulate2D(in, opt);
-    const double dt = now() - t0;
+    const double dt = now() - t0, dc = cpu() - c0;
     const QualityStats q = qualityStats(m.xy, m.tris);
-    std::printf("%-12s %9zu nodes   %9lld triangles  %.3f s  %10.0f triangles/s  gamma min %.4f mean %.4f  (%lld refused)\n",
+    std::printf("%-10s %9zu nodes   %9lld triangles  wall %.3f s %9.0f triangles/s  cpu %.3f s %9.0f triangles/s  gamma min %.4f mean %.4f\n",
                 algo == Tri2DAlgorithm::Frontal ? "frontal" : "delaunay", m.xy.size() / 2,
-                (long long)q.count, dt, q.count / dt, q.minGamma, q.meanGamma,
-                (long long)m.rejectedPoints);
+                (long long)q.count, dt, q.count / dt, dc, q.count / dc, q.minGamma, q.meanGamma);
+    std::printf("           phases (wall s): constrained triangulation %.3f, refinement %.3f, optimisation %.3f; %lld points refused\n",
+                m.seconds[0], m.seconds[1], m.seconds[2], (long long)m.rejectedPoints);
   }
   return 0;
 }

@@ -71,18 +71,21 @@ Tri2DMesh extract(const Triangulation& T, int n) {
   Tri2DMesh out;
   const int nv = T.numVertices();
   std::vector<int> num(nv, -1);
-  for (int v = 0; v < n; ++v) num[v] = v;
   for (int t = 0; t < T.numTriangleSlots(); ++t)
     if (T.reg[t] == tri2d::kInside)
       for (int i = 0; i < 3; ++i) num[T.tv[3 * t + i]] = 0;
-  out.xy.assign(T.xy.begin(), T.xy.begin() + 2 * n);
+  out.xy.resize(2 * size_t(n));
+  for (int v = 0; v < n; ++v) {
+    num[v] = T.label[v];
+    out.xy[2 * num[v]] = T.xy[2 * v];
+    out.xy[2 * num[v] + 1] = T.xy[2 * v + 1];
+  }
   for (int v = n + 3; v < nv; ++v) {
     if (num[v] < 0) continue;
     num[v] = int(out.xy.size() / 2);
     out.xy.push_back(T.xy[2 * v]);
     out.xy.push_back(T.xy[2 * v + 1]);
   }
-  for (int v = 0; v < n; ++v) num[v] = v;
   for (int t = 0; t < T.numTriangleSlots(); ++t) {
     if (T.reg[t] != tri2d::kInside) continue;
     for (int i = 0; i < 3; ++i) out.tris.push_back(num[T.tv[3 * t + i]]);
@@ -130,15 +133,24 @@ std::vector<int> convexHull(const Triangulation& T, int n) {
   return hull;
 }
 
-// The Delaunay triangulation of the points inside a bounding triangle (vertices n..n+2);
-// dupOf[v] is the earlier point that point v coincides with, or -1.
-void initialDelaunay(Triangulation& T, const std::vector<double>& xy, std::vector<int>& dupOf) {
+// The Delaunay triangulation of the points inside a bounding triangle (vertices n..n+2).
+// The triangulation numbers the points in insertion (BRIO) order for memory locality:
+// T.label maps its numbers to the input's, toT the reverse. dupOf[v] (input numbers) is
+// the point that input point v coincides with, or -1.
+void initialDelaunay(Triangulation& T, const std::vector<double>& xy, std::vector<int>& dupOf,
+                     std::vector<int>& toT) {
   const int n = int(xy.size() / 2);
   for (double c : xy)
     if (!std::isfinite(c)) throw Tri2DError("a point coordinate is not finite");
-  T.xy = xy;
+  T.label = tri2d::brioOrder(xy);
+  toT.assign(n, -1);
+  T.xy.resize(xy.size());
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (int v = 0; v < n; ++v) {
+  for (int k = 0; k < n; ++k) {
+    const int v = T.label[k];
+    toT[v] = k;
+    T.xy[2 * k] = xy[2 * v];
+    T.xy[2 * k + 1] = xy[2 * v + 1];
     x0 = std::min(x0, xy[2 * v]);
     x1 = std::max(x1, xy[2 * v]);
     y0 = std::min(y0, xy[2 * v + 1]);
@@ -146,15 +158,15 @@ void initialDelaunay(Triangulation& T, const std::vector<double>& xy, std::vecto
   }
   T.initBoundingTriangle(x0, y0, x1, y1);
   std::vector<std::pair<int, int>> dups;
-  T.insertAll(0, n, &dups);
+  T.insertRange(0, n, &dups);
   dupOf.assign(n, -1);
-  for (auto [v, w] : dups) dupOf[v] = w;
+  for (auto [v, w] : dups) dupOf[T.label[v]] = T.label[w];
 }
 
-// Recovers the boundary and embedded segments and classifies the triangles.
+// Recovers the boundary and embedded segments (input numbers) and classifies the triangles.
 void constrain(Triangulation& T, const std::vector<int>& segs, const std::vector<int>& emb,
-               const std::vector<int>& dupOf) {
-  auto canon = [&](int v) { return dupOf[v] >= 0 ? dupOf[v] : v; };
+               const std::vector<int>& dupOf, const std::vector<int>& toT) {
+  auto canon = [&](int v) { return toT[dupOf[v] >= 0 ? dupOf[v] : v]; };
   T.buildVertexTri();
   for (size_t i = 0; i < segs.size(); i += 2)
     T.recoverSegment(canon(segs[i]), canon(segs[i + 1]), tri2d::kBoundary);
@@ -176,31 +188,35 @@ Tri2DMesh triangulate2D(const Tri2DInput& in, const Tri2DOptions& opt) {
                         std::chrono::steady_clock::now().time_since_epoch()).count(); };
   const double t0 = clock();
   Triangulation T;
-  std::vector<int> dupOf;
-  initialDelaunay(T, in.xy, dupOf);
-  constrain(T, in.segments, in.embeddedSegments, dupOf);
+  std::vector<int> dupOf, toT;
+  initialDelaunay(T, in.xy, dupOf, toT);
+  constrain(T, in.segments, in.embeddedSegments, dupOf, toT);
   const double t1 = clock();
   double t2 = t1;
   tri2d::RefineStats rs;
   if (opt.refine) {
     tri2d::SizeField S;
     S.opt = &opt;
-    std::vector<double> h = inputSizes(in, n);
+    const std::vector<double> hIn = inputSizes(in, n);
+    std::vector<double> h(n);
+    for (int k = 0; k < n; ++k) h[k] = hIn[T.label[k]];
     fillMissingSizes(T, h, n);
-    for (int v = 0; v < n; ++v) S.set(v, in.xy[2 * v], in.xy[2 * v + 1], h[v] * opt.sizeFactor);
+    for (int k = 0; k < n; ++k) S.set(k, T.xy[2 * k], T.xy[2 * k + 1], h[k] * opt.sizeFactor);
     S.h.resize(n + 3, std::numeric_limits<double>::infinity());
     S.m.resize(3 * (n + 3), 0.0);
     rs = tri2d::refine(T, S, opt);
     t2 = clock();
     const int64_t maxFlips = 20 * int64_t(T.numVertices());
     if (opt.optimizeSwaps) {
-      tri2d::qualitySwaps(T, S, maxFlips, 0.95);
+      // Swaps only around triangles of shape quality below 0.7: cheaper, and as good as
+      // wider passes once low-valence vertices are removed and the worst are optimised.
+      tri2d::qualitySwaps(T, S, maxFlips, 0.7);
       tri2d::removeLowValence(T, S, n + 3);
-      tri2d::qualitySwaps(T, S, maxFlips, 0.9);
+      tri2d::qualitySwaps(T, S, maxFlips, 0.7);
     }
     for (int k = 0; k < opt.smoothingSteps; ++k) {
       tri2d::laplaceSmooth(T, S, n + 3);
-      if (opt.optimizeSwaps) tri2d::qualitySwaps(T, S, maxFlips, 0.95);
+      if (opt.optimizeSwaps) tri2d::qualitySwaps(T, S, maxFlips, 0.7);
     }
     if (opt.smoothingSteps > 0) {
       // Then the few worst triangles, with their own swaps.
@@ -226,15 +242,15 @@ Tri2DMesh delaunay2D(const std::vector<double>& xy) {
   const int n = int(xy.size() / 2);
   if (n < 3) throw Tri2DError("fewer than 3 points");
   Triangulation T;
-  std::vector<int> dupOf;
-  initialDelaunay(T, xy, dupOf);
+  std::vector<int> dupOf, toT;
+  initialDelaunay(T, xy, dupOf, toT);
   const std::vector<int> hull = convexHull(T, n);
   std::vector<int> segs;
   for (size_t i = 0; i < hull.size(); ++i) {
-    segs.push_back(hull[i]);
-    segs.push_back(hull[(i + 1) % hull.size()]);
+    segs.push_back(T.label[hull[i]]);
+    segs.push_back(T.label[hull[(i + 1) % hull.size()]]);
   }
-  constrain(T, segs, {}, dupOf);
+  constrain(T, segs, {}, dupOf, toT);
   Tri2DMesh out = extract(T, n);
   out.duplicateOf = std::move(dupOf);
   return out;

@@ -11,7 +11,8 @@ namespace geovm::mesh::tri2d {
 namespace {
 
 std::string pointText(const Triangulation& m, int v) {
-  return fmt::format("node {} ({}, {})", v, m.xy[2 * v], m.xy[2 * v + 1]);
+  const int id = v < int(m.label.size()) ? m.label[v] : v;
+  return fmt::format("node {} ({}, {})", id, m.xy[2 * v], m.xy[2 * v + 1]);
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
+#include <bit>
 
 #include "mesh/predicates.h"
 
@@ -77,37 +77,47 @@ uint32_t hilbertKey(double x, double y, double x0, double y0, double scale) {
   return d;
 }
 
-void Triangulation::insertAll(int first, int end, std::vector<std::pair<int, int>>* duplicates) {
-  const int n = end - first;
-  if (n <= 0) return;
+std::vector<int> brioOrder(const std::vector<double>& xy) {
+  const int n = int(xy.size() / 2);
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (int v = first; v < end; ++v) {
+  for (int v = 0; v < n; ++v) {
     x0 = std::min(x0, xy[2 * v]);
     x1 = std::max(x1, xy[2 * v]);
     y0 = std::min(y0, xy[2 * v + 1]);
     y1 = std::max(y1, xy[2 * v + 1]);
   }
   const double scale = 65535.0 / std::max({x1 - x0, y1 - y0, 1e-300});
-  reserveTriangles(numTriangleSlots() + 2 * n + 16);
-  // BRIO: a random permutation cut into rounds of doubling size, each in Hilbert order.
-  std::vector<uint64_t> keys(n);
-  std::vector<int> order(n);
-  for (int i = 0; i < n; ++i) order[i] = first + i;
-  std::mt19937_64 gen(12345);
-  std::shuffle(order.begin(), order.end(), gen);
-  std::vector<int> cuts{n};
-  while (cuts.back() > 4096) cuts.push_back(cuts.back() / 2);
-  cuts.push_back(0);
-  std::reverse(cuts.begin(), cuts.end());
-  for (size_t r = 0; r + 1 < cuts.size(); ++r) {
-    for (int i = cuts[r]; i < cuts[r + 1]; ++i) {
-      const int v = order[i];
-      keys[i] = (uint64_t(hilbertKey(xy[2 * v], xy[2 * v + 1], x0, y0, scale)) << 32) | uint32_t(v);
-    }
-    std::sort(keys.begin() + cuts[r], keys.begin() + cuts[r + 1]);
+  // Each point goes to round r with probability 2^-(R-r) (a hash of its index: no random
+  // access), the last round holding half the points; keys are computed in index order.
+  int rounds = 1;
+  while ((n >> rounds) > 4096 && rounds < 30) ++rounds;
+  std::vector<uint64_t> keys(n), sorted(n);
+  std::vector<uint8_t> round(n);
+  std::vector<int> count(rounds + 1, 0);
+  for (int v = 0; v < n; ++v) {
+    uint64_t h = uint64_t(v) * 0x9E3779B97F4A7C15ull;
+    h ^= h >> 29;
+    h *= 0xBF58476D1CE4E5B9ull;
+    h ^= h >> 32;
+    const int ones = std::countr_one(uint32_t(h));  // 0 with probability 1/2, 1 with 1/4...
+    round[v] = uint8_t(std::max(0, rounds - 1 - ones));
+    ++count[round[v] + 1];
+    keys[v] = (uint64_t(hilbertKey(xy[2 * v], xy[2 * v + 1], x0, y0, scale)) << 32) | uint32_t(v);
   }
-  for (int i = 0; i < n; ++i) {
-    const int v = int(uint32_t(keys[i]));
+  for (int r = 0; r < rounds; ++r) count[r + 1] += count[r];
+  std::vector<int> fill(count.begin(), count.end() - 1);
+  for (int v = 0; v < n; ++v) sorted[fill[round[v]]++] = keys[v];
+  std::vector<int> order(n);
+  for (int r = 0; r < rounds; ++r) {
+    std::sort(sorted.begin() + count[r], sorted.begin() + count[r + 1]);
+    for (int i = count[r]; i < count[r + 1]; ++i) order[i] = int(uint32_t(sorted[i]));
+  }
+  return order;
+}
+
+void Triangulation::insertRange(int first, int end, std::vector<std::pair<int, int>>* duplicates) {
+  reserveTriangles(numTriangleSlots() + 2 * (end - first) + 16);
+  for (int v = first; v < end; ++v) {
     const int t = locate(p(v), last, false);
     if (insertVertex(v, t) == Refusal::Duplicate && duplicates) {
       for (int k = 0; k < 3; ++k) {
@@ -163,7 +173,7 @@ Triangulation::Refusal Triangulation::findCavity(const double* q, int t0, bool r
     std::fill(excl_.begin(), excl_.end(), 0);
     stamp_ = 0;
   }
-  if (excl_.size() < mark_.size()) excl_.resize(mark_.size(), 0);
+  if (refining && excl_.size() < mark_.size()) excl_.resize(mark_.size(), 0);
   const int exclStamp = ++stamp_;
   for (int round = 0;; ++round) {
     cavity.clear();

@@ -60,9 +60,12 @@ class Triangulation {
 
   // Adds the 3 vertices of a triangle enclosing the box and makes it the only triangle.
   void initBoundingTriangle(double xmin, double ymin, double xmax, double ymax);
-  // Inserts vertices [first, end) in BRIO/Hilbert order (no constraints yet). Vertices
-  // that duplicate an existing one are recorded in duplicates as (vertex, existing).
-  void insertAll(int first, int end, std::vector<std::pair<int, int>>* duplicates);
+  // Inserts vertices [first, end) in index order (no constraints yet; number them in
+  // brioOrder for speed). Vertices that duplicate an existing one are recorded in
+  // duplicates as (vertex, existing).
+  void insertRange(int first, int end, std::vector<std::pair<int, int>>* duplicates);
+  // Input numbers of the vertices, for messages (empty: the vertex numbers themselves).
+  std::vector<int> label;
 
   // The triangle containing point q (inside or on its boundary), walking from triangle
   // `start`. With stopAtConstraint, returns -1 instead of crossing a constrained edge.
@@ -116,6 +119,10 @@ class Triangulation {
     return unsigned(rng_ >> 32);
   }
 };
+
+// An insertion order for points: BRIO rounds (a random half last, a quarter before...),
+// each round along a Hilbert curve.
+std::vector<int> brioOrder(const std::vector<double>& xy);
 
 // Hilbert-curve index of (x, y) quantised on a 2^16 x 2^16 grid of the box.
 uint32_t hilbertKey(double x, double y, double x0, double y0, double scale);
