@@ -3,7 +3,11 @@
 //   - the unit square of /work/shared/bench/square2d.geo (4 lines of 500 segments, size
 //     0.002, about 580,000 triangles) meshed with Frontal-Delaunay and with Delaunay
 //     refinement: triangles per second, min and mean gamma.
-// Build and run: cmake --build build --target bench_tri2d && build/bin/bench_tri2d [N] [segs]
+// Each case runs `repeat` times and the best wall and CPU times are kept (the machine is
+// shared: CPU time is the fairer measure under load).
+// Build and run: cmake --build build --target bench_tri2d &&
+//   build/bin/bench_tri2d [N=1000000] [segs=500] [repeat=3]
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -47,14 +51,20 @@ Tri2DInput square(int n) {
 int main(int argc, char** argv) {
   const int npts = argc > 1 ? std::atoi(argv[1]) : 1000000;
   const int segs = argc > 2 ? std::atoi(argv[2]) : 500;
+  const int repeat = argc > 3 ? std::max(1, std::atoi(argv[3])) : 3;
   {
     std::mt19937_64 rng(1);
     std::uniform_real_distribution<double> u(0, 1);
     std::vector<double> xy(2 * size_t(npts));
     for (double& v : xy) v = u(rng);
-    const double t0 = now(), c0 = cpu();
-    const Tri2DMesh m = delaunay2D(xy);
-    const double dt = now() - t0, dc = cpu() - c0;
+    Tri2DMesh m;
+    double dt = 1e300, dc = 1e300;
+    for (int r = 0; r < repeat; ++r) {
+      const double t0 = now(), c0 = cpu();
+      m = delaunay2D(xy);
+      dt = std::min(dt, now() - t0);
+      dc = std::min(dc, cpu() - c0);
+    }
     std::printf("delaunay2D %9d points  %9zu triangles  wall %.3f s %9.0f points/s  cpu %.3f s %9.0f points/s\n",
                 npts, m.tris.size() / 3, dt, npts / dt, dc, npts / dc);
   }
@@ -62,9 +72,14 @@ int main(int argc, char** argv) {
     const Tri2DInput in = square(segs);
     Tri2DOptions opt;
     opt.algorithm = algo;
-    const double t0 = now(), c0 = cpu();
-    const Tri2DMesh m = triangulate2D(in, opt);
-    const double dt = now() - t0, dc = cpu() - c0;
+    Tri2DMesh m;
+    double dt = 1e300, dc = 1e300;
+    for (int r = 0; r < repeat; ++r) {
+      const double t0 = now(), c0 = cpu();
+      m = triangulate2D(in, opt);
+      dt = std::min(dt, now() - t0);
+      dc = std::min(dc, cpu() - c0);
+    }
     const QualityStats q = qualityStats(m.xy, m.tris);
     std::printf("%-10s %9zu nodes   %9lld triangles  wall %.3f s %9.0f triangles/s  cpu %.3f s %9.0f triangles/s  gamma min %.4f mean %.4f\n",
                 algo == Tri2DAlgorithm::Frontal ? "frontal" : "delaunay", m.xy.size() / 2,

@@ -71,9 +71,13 @@ Tri2DMesh extract(const Triangulation& T, int n) {
   Tri2DMesh out;
   const int nv = T.numVertices();
   std::vector<int> num(nv, -1);
+  size_t inside = 0;
   for (int t = 0; t < T.numTriangleSlots(); ++t)
-    if (T.reg[t] == tri2d::kInside)
+    if (T.reg[t] == tri2d::kInside) {
+      ++inside;
       for (int i = 0; i < 3; ++i) num[T.tv[3 * t + i]] = 0;
+    }
+  out.tris.reserve(3 * inside);
   out.xy.resize(2 * size_t(n));
   for (int v = 0; v < n; ++v) {
     num[v] = T.label[v];

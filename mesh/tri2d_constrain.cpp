@@ -91,7 +91,8 @@ void Triangulation::recoverSegment(int a, int b, uint8_t kind) {
 }
 
 void Triangulation::classify() {
-  std::vector<int> depth(numTriangleSlots(), -1), queue;
+  std::vector<int8_t> depth(numTriangleSlots(), -1);
+  std::vector<int> queue;
   for (int t = 0; t < numTriangleSlots(); ++t) {
     if (reg[t] == kDead) continue;
     if (tv[3 * t] >= superV && tv[3 * t] < superV + 3) {
@@ -105,7 +106,7 @@ void Triangulation::classify() {
     for (int i = 0; i < 3; ++i) {
       const int o = tn[3 * t + i];
       if (o < 0) continue;
-      const int nd = depth[t] ^ (tc[3 * t + i] == kBoundary ? 1 : 0);
+      const int8_t nd = int8_t(depth[t] ^ (tc[3 * t + i] == kBoundary ? 1 : 0));
       if (depth[o / 3] < 0) {
         depth[o / 3] = nd;
         queue.push_back(o / 3);

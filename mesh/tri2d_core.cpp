@@ -91,22 +91,23 @@ std::vector<int> brioOrder(const std::vector<double>& xy) {
   // access), the last round holding half the points; keys are computed in index order.
   int rounds = 1;
   while ((n >> rounds) > 4096 && rounds < 30) ++rounds;
-  std::vector<uint64_t> keys(n), sorted(n);
-  std::vector<uint8_t> round(n);
-  std::vector<int> count(rounds + 1, 0);
-  for (int v = 0; v < n; ++v) {
+  auto roundOf = [rounds](int v) {
     uint64_t h = uint64_t(v) * 0x9E3779B97F4A7C15ull;
     h ^= h >> 29;
     h *= 0xBF58476D1CE4E5B9ull;
     h ^= h >> 32;
     const int ones = std::countr_one(uint32_t(h));  // 0 with probability 1/2, 1 with 1/4...
-    round[v] = uint8_t(std::max(0, rounds - 1 - ones));
-    ++count[round[v] + 1];
-    keys[v] = (uint64_t(hilbertKey(xy[2 * v], xy[2 * v + 1], x0, y0, scale)) << 32) | uint32_t(v);
-  }
+    return std::max(0, rounds - 1 - ones);
+  };
+  std::vector<int> count(rounds + 1, 0);
+  for (int v = 0; v < n; ++v) ++count[roundOf(v) + 1];
   for (int r = 0; r < rounds; ++r) count[r + 1] += count[r];
   std::vector<int> fill(count.begin(), count.end() - 1);
-  for (int v = 0; v < n; ++v) sorted[fill[round[v]]++] = keys[v];
+  std::vector<uint64_t> sorted(n);
+  for (int v = 0; v < n; ++v) {
+    const uint64_t key = hilbertKey(xy[2 * v], xy[2 * v + 1], x0, y0, scale);
+    sorted[fill[roundOf(v)]++] = (key << 32) | uint32_t(v);
+  }
   std::vector<int> order(n);
   for (int r = 0; r < rounds; ++r) {
     std::sort(sorted.begin() + count[r], sorted.begin() + count[r + 1]);
@@ -221,7 +222,8 @@ Triangulation::Refusal Triangulation::findCavity(const double* q, int t0, bool r
 }
 
 void Triangulation::commitCavity(int v) {
-  if (vscratch_.size() < size_t(numVertices())) vscratch_.resize(numVertices() * 2, -1);
+  if (vscratch_.size() < size_t(numVertices()))
+    vscratch_.resize(std::max(xy.capacity() / 2, xy.size() / 2 + xy.size() / 8), -1);
   const int8_t region = reg[cavity[0]];
   for (int t : cavity) {
     reg[t] = kDead;

@@ -142,6 +142,7 @@ class Refiner {
   double computeRatio(int t) const;
   void grow();
   void reserve();
+  void loop();
   bool isFrontEdge(int c) const;
   void push(int t) { heap_.push(ratio_[t], {t, ver_[t]}); }
   void classifyNew(int t);
@@ -339,37 +340,60 @@ RefineStats Refiner::run() {
   for (int t = 0; t < T.numTriangleSlots(); ++t) {
     if (T.reg[t] == kInside && state_[t] != kAccepted) classifyNew(t);
   }
+  for (;;) {
+    loop();
+    if (!frontal_ || stats_.hitLimit) break;
+    // Bad triangles the front never reached (none in practice): Delaunay refinement.
+    frontal_ = false;
+    bool any = false;
+    for (int t = 0; t < T.numTriangleSlots(); ++t) {
+      if (T.reg[t] == kInside && state_[t] == kWaiting && ratio_[t] >= kLimit) {
+        state_[t] = kActive;
+        push(t);
+        any = true;
+      }
+    }
+    if (!any) break;
+  }
+  return stats_;
+}
+
+// The refinement loop: takes the worst active triangle and inserts its point.
+void Refiner::loop() {
   while (!heap_.empty()) {
     const Item it = heap_.pop();
     const int t = it.tri;
     if (T.reg[t] != kInside || ver_[t] != it.ver || state_[t] != kActive) continue;
     if (T.numVertices() >= opt.maxPoints) {
       stats_.hitLimit = true;
-      break;
+      return;
     }
     double q[2];
     if (frontal_) {
       int c = 3 * t;
       while (c < 3 * t + 3 && !isFrontEdge(c)) ++c;
+      if (c == 3 * t + 3) {  // its front neighbours were replaced: it waits again
+        state_[t] = kWaiting;
+        continue;
+      }
       frontalPoint(t, c, q);
     } else {
       circumcentre(t, q);
     }
     const int v = tryInsert(q, t);
-    if (v < 0 || (T.reg[t] == kInside && ver_[t] == it.ver)) {
-      // Refused, or t survived the insertion: give t up so that the loop progresses.
-      if (v < 0) ++stats_.rejected;
-      if (T.reg[t] == kInside && ver_[t] == it.ver) state_[t] = kAccepted;
-      if (v < 0) {
-        if (frontal_) {
-          for (int i = 0; i < 3; ++i) {
-            const int o = T.tn[3 * t + i];
-            if (o >= 0 && T.reg[o / 3] == kInside && state_[o / 3] == kWaiting) classifyNew(o / 3);
-          }
+    if (v < 0) ++stats_.rejected;
+    if (T.reg[t] == kInside && ver_[t] == it.ver) {
+      // Refused, or t survived the insertion: give t up so that the loop progresses; its
+      // waiting neighbours now border an accepted triangle.
+      state_[t] = kAccepted;
+      if (frontal_) {
+        for (int i = 0; i < 3; ++i) {
+          const int o = T.tn[3 * t + i];
+          if (o >= 0 && T.reg[o / 3] == kInside && state_[o / 3] == kWaiting) classifyNew(o / 3);
         }
-        continue;
       }
     }
+    if (v < 0) continue;
     for (int n : T.created) state_[n] = kWaiting;
     for (int n : T.created) classifyNew(n);
     if (frontal_) {
@@ -383,7 +407,6 @@ RefineStats Refiner::run() {
       }
     }
   }
-  return stats_;
 }
 
 }  // namespace
