@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <set>
 
 #include "delaunay/shapes.h"
@@ -148,4 +149,48 @@ TEST(Refine, AnisotropicMetric) {
   EXPECT_EQ(checkTriangulation(m.xy, m.tris, specFor(in, 1.0, false)), "");
   const double expected = 1.0 / (std::sqrt(3.0) / 4 * 0.1 * 0.02);
   EXPECT_NEAR(double(m.tris.size() / 3), expected, 0.35 * expected);
+}
+
+// Random star-shaped polygons (wavy, with noise) with random holes, refined by both
+// algorithms: every result passes the invariant checker (boundary kept, area, orientation).
+TEST(Refine, RandomPolygonsRobustness) {
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int trial = 0; trial < 12; ++trial) {
+    Tri2DInput in;
+    const int n = 50 + int(u(rng) * 300);
+    const int first = 0;
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * M_PI * i / n;
+      const double r = 1.0 + 0.3 * std::sin(3 * a + trial) + 0.2 * u(rng) / n;
+      in.xy.insert(in.xy.end(), {r * std::cos(a), r * std::sin(a)});
+      in.segments.insert(in.segments.end(), {first + i, first + (i + 1) % n});
+    }
+    const size_t outer = in.segments.size() / 2;
+    addCircle(in, 0.1 * u(rng), 0.1 * u(rng), 0.2 + 0.3 * u(rng), 10 + int(u(rng) * 30));
+    const double area = loopArea(in, 0, outer) - loopArea(in, outer, in.segments.size() / 2);
+    for (Tri2DAlgorithm algo : {Tri2DAlgorithm::Frontal, Tri2DAlgorithm::Delaunay}) {
+      Tri2DOptions opt;
+      opt.algorithm = algo;
+      const double h = 0.02 + 0.05 * u(rng);
+      opt.size = [h](double x, double y) { return h * (1.0 + 0.2 * (x + y)); };
+      const Tri2DMesh m = triangulate2D(in, opt);
+      ASSERT_EQ(checkTriangulation(m.xy, m.tris, specFor(in, area, false)), "") << trial;
+      expectInputKept(in, m);
+      // The hole's boundary is much coarser than the size: some poorer triangles there.
+      EXPECT_GT(qualityStats(m.xy, m.tris).minGamma, 0.25) << trial;
+    }
+  }
+}
+
+TEST(Refine, PointLimitStopsRefinement) {
+  Tri2DInput in;
+  addLoop(in, {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, 4);
+  Tri2DOptions opt;
+  opt.size = [](double, double) { return 0.001; };
+  opt.maxPoints = 5000;
+  const Tri2DMesh m = triangulate2D(in, opt);
+  EXPECT_TRUE(m.hitPointLimit);
+  EXPECT_LE(m.xy.size() / 2, 5000u);
+  EXPECT_EQ(checkTriangulation(m.xy, m.tris, specFor(in, 1.0, false)), "");
 }
