@@ -10,8 +10,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <cstdlib>
+#include <ctime>
 #include <random>
 
 #include "mesh/delaunay2d.h"
@@ -65,8 +65,10 @@ int main(int argc, char** argv) {
       dt = std::min(dt, now() - t0);
       dc = std::min(dc, cpu() - c0);
     }
-    std::printf("delaunay2D %9d points  %9zu triangles  wall %.3f s %9.0f points/s  cpu %.3f s %9.0f points/s\n",
-                npts, m.tris.size() / 3, dt, npts / dt, dc, npts / dc);
+    std::printf(
+        "delaunay2D %9d points  %9zu triangles  wall %.3f s %9.0f points/s  cpu %.3f s %9.0f "
+        "points/s\n",
+        npts, m.tris.size() / 3, dt, npts / dt, dc, npts / dc);
   }
   for (Tri2DAlgorithm algo : {Tri2DAlgorithm::Frontal, Tri2DAlgorithm::Delaunay}) {
     const Tri2DInput in = square(segs);
@@ -81,11 +83,15 @@ int main(int argc, char** argv) {
       dc = std::min(dc, cpu() - c0);
     }
     const QualityStats q = qualityStats(m.xy, m.tris);
-    std::printf("%-10s %9zu nodes   %9lld triangles  wall %.3f s %9.0f triangles/s  cpu %.3f s %9.0f triangles/s  gamma min %.4f mean %.4f\n",
-                algo == Tri2DAlgorithm::Frontal ? "frontal" : "delaunay", m.xy.size() / 2,
-                (long long)q.count, dt, q.count / dt, dc, q.count / dc, q.minGamma, q.meanGamma);
-    std::printf("           phases (wall s): constrained triangulation %.3f, refinement %.3f, optimisation %.3f; %lld points refused\n",
-                m.seconds[0], m.seconds[1], m.seconds[2], (long long)m.rejectedPoints);
+    std::printf(
+        "%-10s %9zu nodes   %9lld triangles  wall %.3f s %9.0f triangles/s  cpu %.3f s %9.0f "
+        "triangles/s  gamma min %.4f mean %.4f\n",
+        algo == Tri2DAlgorithm::Frontal ? "frontal" : "delaunay", m.xy.size() / 2,
+        (long long)q.count, dt, q.count / dt, dc, q.count / dc, q.minGamma, q.meanGamma);
+    std::printf(
+        "           phases (wall s): constrained triangulation %.3f, refinement %.3f, optimisation "
+        "%.3f; %lld points refused\n",
+        m.seconds[0], m.seconds[1], m.seconds[2], (long long)m.rejectedPoints);
   }
   return 0;
 }

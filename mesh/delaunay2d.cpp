@@ -188,8 +188,10 @@ Tri2DMesh triangulate2D(const Tri2DInput& in, const Tri2DOptions& opt) {
   if (n < 3) throw Tri2DError("fewer than 3 points");
   checkSegments(in.segments, n, "boundary segments");
   checkSegments(in.embeddedSegments, n, "embedded segments");
-  auto clock = [] { return std::chrono::duration<double>(
-                        std::chrono::steady_clock::now().time_since_epoch()).count(); };
+  auto clock = [] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  };
   const double t0 = clock();
   Triangulation T;
   std::vector<int> dupOf, toT;

@@ -17,9 +17,9 @@ namespace geovm::mesh {
 
 // A 2D domain: points, boundary segments and embedded constraints.
 struct Tri2DInput {
-  std::vector<double> xy;               // 2 per point
-  std::vector<int> segments;            // 2 per boundary segment: closed loops (outer + holes)
-  std::vector<int> embeddedSegments;    // 2 per segment kept inside the domain
+  std::vector<double> xy;             // 2 per point
+  std::vector<int> segments;          // 2 per boundary segment: closed loops (outer + holes)
+  std::vector<int> embeddedSegments;  // 2 per segment kept inside the domain
   // Target size at each input point (<= 0 or missing: the mean length of the point's
   // boundary segments). Input points in no segment are embedded points.
   std::vector<double> pointSize;
@@ -36,21 +36,22 @@ struct Tri2DOptions {
   // sqrt(d^T M d) and the target length in the metric is 1 (so an isotropic size h is
   // M = I / h^2). When given, it replaces `size` and the boundary sizes for refinement.
   std::function<void(double u, double v, double m[3])> metric;
-  bool extendFromBoundary = true;  // interpolate the boundary sizes (Mesh.MeshSizeExtendFromBoundary)
-  double sizeFactor = 1.0;         // Mesh.MeshSizeFactor
+  bool extendFromBoundary =
+      true;                 // interpolate the boundary sizes (Mesh.MeshSizeExtendFromBoundary)
+  double sizeFactor = 1.0;  // Mesh.MeshSizeFactor
   double minSize = 0.0, maxSize = 1e22;
-  int smoothingSteps = 1;          // Mesh.Smoothing: Laplacian passes after refinement
-  bool optimizeSwaps = true;       // quality edge swaps after refinement
-  int64_t maxPoints = 100000000;   // refinement stops (with a flag) beyond this many points
+  int smoothingSteps = 1;         // Mesh.Smoothing: Laplacian passes after refinement
+  bool optimizeSwaps = true;      // quality edge swaps after refinement
+  int64_t maxPoints = 100000000;  // refinement stops (with a flag) beyond this many points
 };
 
 struct Tri2DMesh {
-  std::vector<double> xy;  // 2 per node: the input points first, unchanged, then new nodes
-  std::vector<int> tris;   // 3 per triangle, counter-clockwise
+  std::vector<double> xy;        // 2 per node: the input points first, unchanged, then new nodes
+  std::vector<int> tris;         // 3 per triangle, counter-clockwise
   std::vector<int> duplicateOf;  // per input point: -1, or the earlier point it coincides with
   bool hitPointLimit = false;
-  int64_t rejectedPoints = 0;      // refinement points refused (outside, encroaching, ...)
-  double seconds[3] = {0, 0, 0};   // wall time: constrained triangulation, refinement, optimisation
+  int64_t rejectedPoints = 0;     // refinement points refused (outside, encroaching, ...)
+  double seconds[3] = {0, 0, 0};  // wall time: constrained triangulation, refinement, optimisation
 };
 
 // Constrained Delaunay triangulation of the domain, refined as the options say. Throws

@@ -236,8 +236,7 @@ double insphereExact(const double* a, const double* b, const double* c, const do
   const DynExp bcd = z[1] * cd + -(z[2] * bd) + z[3] * bc;
   const DynExp cda = z[2] * da + z[3] * ac + z[0] * cd;
   const DynExp dab = z[3] * ab + z[0] * bd + z[1] * da;
-  const DynExp det =
-      (lift[3] * abc + -(lift[2] * dab)) + (lift[1] * cda + -(lift[0] * bcd));
+  const DynExp det = (lift[3] * abc + -(lift[2] * dab)) + (lift[1] * cda + -(lift[0] * bcd));
   return det.value();
 }
 
@@ -302,10 +301,18 @@ int incircleSoS(const double* a, const double* b, const double* c, const double*
   for (const Term& term : t) {
     double o = 0;
     switch (term.which) {
-      case 0: o = orient2d(b, c, d); break;
-      case 1: o = -orient2d(a, c, d); break;
-      case 2: o = orient2d(a, b, d); break;
-      default: o = -orient2d(a, b, c); break;
+      case 0:
+        o = orient2d(b, c, d);
+        break;
+      case 1:
+        o = -orient2d(a, c, d);
+        break;
+      case 2:
+        o = orient2d(a, b, d);
+        break;
+      default:
+        o = -orient2d(a, b, c);
+        break;
     }
     if (o > 0) return 1;
     if (o < 0) return -1;

@@ -46,7 +46,8 @@ inline double incircle(const double* a, const double* b, const double* c, const 
   const double cl = cdx * cdx + cdy * cdy;
   const double det = al * (bc1 - bc2) + bl * (ca1 - ca2) + cl * (ab1 - ab2);
   const double perm = (std::fabs(bc1) + std::fabs(bc2)) * al +
-                      (std::fabs(ca1) + std::fabs(ca2)) * bl + (std::fabs(ab1) + std::fabs(ab2)) * cl;
+                      (std::fabs(ca1) + std::fabs(ca2)) * bl +
+                      (std::fabs(ab1) + std::fabs(ab2)) * cl;
   const double bound = pred_detail::kIccBound * perm;
   if (det > bound || -det > bound) return det;
   return pred_detail::incircleExact(a, b, c, d);

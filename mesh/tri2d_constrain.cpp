@@ -1,8 +1,9 @@
 // Constrained edges of the 2D kernel: recovery of a segment by flipping the edges it
 // crosses (Sloan's method) followed by Lawson flips that restore the constrained Delaunay
 // property, and the inside/outside classification by boundary-crossing parity.
-#include <deque>
 #include <fmt/format.h>
+
+#include <deque>
 
 #include "mesh/predicates.h"
 #include "mesh/tri2d_core.h"
@@ -82,7 +83,8 @@ void Triangulation::recoverSegment(int a, int b, uint8_t kind) {
     touched.insert(touched.end(), {3 * t, 3 * t + 1, 3 * t + 2, 3 * u, 3 * u + 2});
     const int pv = tv[3 * t], qv = tv[3 * t + 2];
     const double op = orient2d(pa, pb, p(pv)), oq = orient2d(pa, pb, p(qv));
-    if ((op > 0 && oq < 0) || (op < 0 && oq > 0)) crossed.push_back(op < 0 ? std::pair{pv, qv} : std::pair{qv, pv});
+    if ((op > 0 && oq < 0) || (op < 0 && oq > 0))
+      crossed.push_back(op < 0 ? std::pair{pv, qv} : std::pair{qv, pv});
   }
   const int c = findEdge(a, b);
   if (c < 0) throw Tri2DError("segment recovery failed");

@@ -3,8 +3,8 @@
 #include "mesh/tri2d_core.h"
 
 #include <algorithm>
-#include <cmath>
 #include <bit>
+#include <cmath>
 
 #include "mesh/predicates.h"
 
@@ -123,8 +123,7 @@ void Triangulation::insertRange(int first, int end, std::vector<std::pair<int, i
     if (insertVertex(v, t) == Refusal::Duplicate && duplicates) {
       for (int k = 0; k < 3; ++k) {
         const int w = tv[3 * t + k];
-        if (xy[2 * w] == xy[2 * v] && xy[2 * w + 1] == xy[2 * v + 1])
-          duplicates->push_back({v, w});
+        if (xy[2 * w] == xy[2 * v] && xy[2 * w + 1] == xy[2 * v + 1]) duplicates->push_back({v, w});
       }
     }
   }
@@ -164,8 +163,7 @@ Triangulation::Refusal Triangulation::findCavity(const double* q, int t0, bool r
     const int c = 3 * t0 + k;
     const double* a = p(tv[nextC(c)]);
     const double* b = p(tv[prevC(c)]);
-    if ((a[0] == q[0] && a[1] == q[1]) || (b[0] == q[0] && b[1] == q[1]))
-      return Refusal::Duplicate;
+    if ((a[0] == q[0] && a[1] == q[1]) || (b[0] == q[0] && b[1] == q[1])) return Refusal::Duplicate;
     if (tc[c] != kFree && orient2d(a, b, q) == 0) return Refusal::OnConstraint;
   }
   const int64_t qid = int64_t(numVertices()) + 1;  // larger than every vertex: q is "new"

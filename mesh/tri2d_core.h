@@ -37,15 +37,15 @@ struct CavityEdge {
 
 class Triangulation {
  public:
-  std::vector<double> xy;    // 2 per vertex
-  std::vector<int> tv;       // 3 per triangle: vertices, counter-clockwise
-  std::vector<int> tn;       // 3 per triangle: corner across the edge opposite each vertex
-  std::vector<uint8_t> tc;   // 3 per triangle: constraint mark of the edge opposite each vertex
-  std::vector<int8_t> reg;   // per triangle: kDead, kOutside, kInside
-  std::vector<int> vt;       // per vertex: one incident triangle (only while trackVertexTri)
+  std::vector<double> xy;   // 2 per vertex
+  std::vector<int> tv;      // 3 per triangle: vertices, counter-clockwise
+  std::vector<int> tn;      // 3 per triangle: corner across the edge opposite each vertex
+  std::vector<uint8_t> tc;  // 3 per triangle: constraint mark of the edge opposite each vertex
+  std::vector<int8_t> reg;  // per triangle: kDead, kOutside, kInside
+  std::vector<int> vt;      // per vertex: one incident triangle (only while trackVertexTri)
   bool trackVertexTri = false;
-  int superV = -1;           // first of the 3 vertices of the bounding triangle
-  int last = 0;              // a live triangle near the last operation (walk start)
+  int superV = -1;  // first of the 3 vertices of the bounding triangle
+  int last = 0;     // a live triangle near the last operation (walk start)
 
   // Filled by findCavity / commitCavity: the deleted triangles, the cavity boundary and the
   // triangles made by the last insertion.

@@ -174,8 +174,10 @@ int64_t removeLowValence(Triangulation& t, const SizeField& s, int firstFree) {
       if (t.reg[c / 3] != kInside || touched[c / 3] || t.tv[c] != v) ok = false;
       star.push_back(c);
       const int o = t.tn[nextC(c)];
-      if (o < 0) ok = false;
-      else c = nextC(o);
+      if (o < 0)
+        ok = false;
+      else
+        c = nextC(o);
       if (ok && c == star[0]) break;
     }
     if (!ok || int(star.size()) != deg || c != star[0]) continue;
@@ -205,7 +207,8 @@ int64_t removeLowValence(Triangulation& t, const SizeField& s, int firstFree) {
       // complement (v-x[diag+1] or v-x[diag+3]) to reach degree 3.
       int flipped = -1;
       for (int k : {diag + 1, (diag + 3) % 4}) {
-        const int spoke = nextC(star[(k + 3) % 4]);  // edge v-x[k] in the triangle (v, x[k-1], x[k])
+        const int spoke =
+            nextC(star[(k + 3) % 4]);  // edge v-x[k] in the triangle (v, x[k-1], x[k])
         if (t.isConvexQuad(spoke)) {
           flipped = spoke;
           break;

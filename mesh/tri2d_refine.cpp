@@ -42,8 +42,8 @@ double metricLen2(const double* m, double dx, double dy) {
 }
 
 // Area and edge lengths of abc measured in metric m.
-void metricShape(const double* a, const double* b, const double* c, const double* m,
-                 double& area, double& la, double& lb, double& lc) {
+void metricShape(const double* a, const double* b, const double* c, const double* m, double& area,
+                 double& la, double& lb, double& lc) {
   const double cr = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
   const double det = m ? std::max(0.0, m[0] * m[2] - m[1] * m[1]) : 1.0;
   area = 0.5 * cr * std::sqrt(det);
@@ -65,7 +65,8 @@ double gammaMetric(const double* a, const double* b, const double* c, const doub
 double shapeQuality(const double* a, const double* b, const double* c, const double* m) {
   const double cr = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
   const double den = metricLen2(m, c[0] - b[0], c[1] - b[1]) +
-                     metricLen2(m, c[0] - a[0], c[1] - a[1]) + metricLen2(m, b[0] - a[0], b[1] - a[1]);
+                     metricLen2(m, c[0] - a[0], c[1] - a[1]) +
+                     metricLen2(m, b[0] - a[0], b[1] - a[1]);
   const double det = m ? std::sqrt(std::max(0.0, m[0] * m[2] - m[1] * m[1])) : 1.0;
   return den > 0 ? 2.0 * std::sqrt(3.0) * cr * det / den : 0.0;
 }
@@ -170,8 +171,8 @@ double Refiner::computeRatio(int t) const {
     const double wx = pc[0] - pb[0], wy = pc[1] - pb[1];
     const double cr = ux * vy - uy * vx;
     if (!(cr > 0)) return std::numeric_limits<double>::infinity();
-    const double r = std::sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy) * (wx * wx + wy * wy)) /
-                     (2.0 * cr);
+    const double r =
+        std::sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy) * (wx * wx + wy * wy)) / (2.0 * cr);
     return std::sqrt(3.0) * 3.0 * r / (S.h[a] + S.h[b] + S.h[c]);
   }
   double mm[3];

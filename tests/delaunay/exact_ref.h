@@ -73,7 +73,8 @@ struct BigInt {
     for (size_t i = 0; i < a.mag.size(); ++i) {
       uint64_t carry = 0;
       for (size_t j = 0; j < b.mag.size() || carry; ++j) {
-        uint64_t cur = r.mag[i + j] + carry + (j < b.mag.size() ? uint64_t(a.mag[i]) * b.mag[j] : 0);
+        uint64_t cur =
+            r.mag[i + j] + carry + (j < b.mag.size() ? uint64_t(a.mag[i]) * b.mag[j] : 0);
         r.mag[i + j] = uint32_t(cur);
         carry = cur >> 32;
       }

@@ -87,7 +87,7 @@ TEST(Delaunay2D, GridPointsCocircular) {
 }
 
 TEST(Delaunay2D, DuplicatesAndLargeCoordinates) {
-  std::vector<double> xy = {1e15, 1e15, 1e15 + 4, 1e15, 1e15 + 4, 1e15 + 4,
+  std::vector<double> xy = {1e15, 1e15,     1e15 + 4, 1e15,     1e15 + 4, 1e15 + 4,
                             1e15, 1e15 + 4, 1e15 + 2, 1e15 + 2, 1e15 + 2, 1e15 + 2};
   const Tri2DMesh m = delaunay2D(xy);
   EXPECT_EQ(m.tris.size() / 3, 4u);

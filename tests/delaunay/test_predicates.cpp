@@ -32,7 +32,7 @@ TEST(Predicates, Orient2dUlpGridNearLine) {
       naiveWrong += sgn(naive) != ref;
     }
   }
-  EXPECT_EQ(zeros, 64);       // the diagonal i == j is exactly on the line
+  EXPECT_EQ(zeros, 64);        // the diagonal i == j is exactly on the line
   EXPECT_GT(naiveWrong, 100);  // the test really exercises the exact stage
 }
 
@@ -54,7 +54,7 @@ TEST(Predicates, Orient2dTinyOffsetsAndLargeCoordinates) {
 
 // Cocircular integer points (on x^2 + y^2 = 25 * 2^2k) are exactly 0; ulp moves decide.
 TEST(Predicates, IncircleCocircularAndPerturbed) {
-  const double pts[12][2] = {{5, 0}, {4, 3}, {3, 4}, {0, 5}, {-3, 4}, {-4, 3},
+  const double pts[12][2] = {{5, 0},  {4, 3},   {3, 4},   {0, 5},  {-3, 4}, {-4, 3},
                              {-5, 0}, {-4, -3}, {-3, -4}, {0, -5}, {3, -4}, {4, -3}};
   for (double s : {1.0, 1024.0, std::ldexp(1.0, 40), std::ldexp(1.0, -40)}) {
     for (int i = 0; i < 12; ++i) {
@@ -149,7 +149,8 @@ TEST(Predicates, InsphereCosphericalAndPerturbed) {
             if (i == j || i == k || i == l || j == k || j == l || k == l) continue;
             double a[3], b[3], c[3], d[3];
             for (int x = 0; x < 3; ++x) {
-              a[x] = pts[i][x] * s, b[x] = pts[j][x] * s, c[x] = pts[k][x] * s, d[x] = pts[l][x] * s;
+              a[x] = pts[i][x] * s, b[x] = pts[j][x] * s, c[x] = pts[k][x] * s,
+              d[x] = pts[l][x] * s;
             }
             if (orient3d(a, b, c, d) == 0) continue;
             for (int m = 0; m < 6; ++m) {
