@@ -1,0 +1,60 @@
+// Mesh file input and output: the writers' settings (filled by stdlib from the option
+// database: Mesh.Format, Mesh.MshFileVersion, Mesh.Binary, Mesh.SaveAll, ...), the
+// dispatch by format number or file extension, and the readers (MSH 4.1 and 2.2, ASCII
+// and binary; STL). Errors are thrown as geovm::ScriptError naming the file (and the
+// line, in ASCII files). Every file is written atomically (common/atomic_file.h).
+#pragma once
+#include <string>
+
+#include "mesh/mesh_data.h"
+
+namespace geovm::mesh {
+
+// Mesh.Format numbers.
+enum class Format {
+  Unknown = 0, Msh = 1, Unv = 2, Auto = 10, Vtk = 16, Stl = 27, Medit = 30, Bdf = 31,
+  Inp = 39, Su2 = 42
+};
+
+struct WriteSettings {
+  int format = 10;                 // Mesh.Format (10: from the file extension)
+  double mshVersion = 4.1;         // Mesh.MshFileVersion: 4.1 or 2.2 (2 and 4 accepted)
+  bool binary = false;             // Mesh.Binary
+  bool saveAll = false;            // Mesh.SaveAll / -save_all
+  bool saveParametric = false;     // Mesh.SaveParametric
+  double scalingFactor = 1.0;      // Mesh.ScalingFactor
+  bool stlOneSolidPerSurface = false;  // Mesh.StlOneSolidPerSurface
+  int bdfFieldFormat = 1;          // Mesh.BdfFieldFormat (0 free, 1 small, 2 large field)
+  bool saveGroupsOfNodes = false;  // Mesh.SaveGroupsOfNodes (INP node sets)
+};
+
+// The format for a file name's extension (.msh, .unv, .vtk, .stl, .mesh, .bdf/.nas,
+// .inp, .su2), or Format::Unknown.
+Format formatFromExtension(const std::string& path);
+// The name Gmsh prints for a format ("msh", "stl", ...).
+const char* formatName(Format f);
+
+// Writes `mesh` to `path` in the format given by settings.format (or the extension if
+// it is 10). When the mesh has physical groups only their elements are saved (MSH2:
+// once per group), unless settings.saveAll. Throws ScriptError.
+void writeMesh(const Mesh& mesh, const std::string& path, const WriteSettings& settings);
+
+// Individual writers (same rules as writeMesh).
+void writeMsh4(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeMsh2(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeVtk(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeStl(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeMedit(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeInp(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeBdf(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeSu2(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeUnv(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+
+// Reads a mesh file into `mesh` (added to what it holds: Merge), by extension or
+// content: MSH (any of 4.1, 2.2, ASCII or binary) or STL (ASCII or binary). The mesh
+// becomes discrete entities with their physical groups and names.
+void readMesh(Mesh& mesh, const std::string& path);
+void readMsh(Mesh& mesh, const std::string& path);
+void readStl(Mesh& mesh, const std::string& path);
+
+}  // namespace geovm::mesh
