@@ -6,6 +6,7 @@
 #pragma once
 #include <string>
 
+#include "common/source_loc.h"
 #include "mesh/mesh_data.h"
 
 namespace geovm::mesh {

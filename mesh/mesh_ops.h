@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/source_loc.h"
 #include "mesh/mesh_data.h"
 
 namespace geovm::mesh {

@@ -369,7 +369,9 @@ void classifyNodes2(Reader& r, Mesh& mesh, const Msh2Nodes& nodes, size_t firstE
   for (size_t ei = 0; ei < ents.size(); ei++)
     for (const ElementBlock& b : ents[ei].blocks)
       for (Tag t : b.nodes) {
-        if (t > maxTag || where[t] == kNone) r.fail(fmt::format("element uses node {}, which is not defined", t));
+        if (t > maxTag || where[t] == kNone)
+          throw ScriptError(SourceLoc{r.path_, 0, 0},
+                            fmt::format("'{}': an element uses node {}, which is not defined", r.path_, t));
         if (owner[t] == kNone) owner[t] = ei;
       }
   (void)firstEntity;

@@ -283,31 +283,36 @@ void periodic(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& s
   o.put("$EndPeriodic\n");
 }
 
+// MSH2 nodes, in increasing tag order.
 void nodes2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set) {
   o.put("$Nodes\n");
   o.num(set.numNodes);
   o.put('\n');
   const double f = s.scalingFactor;
+  std::vector<std::pair<Tag, const double*>> nodes;
+  nodes.reserve(set.numNodes);
   for (const MeshEntity& e : mesh.entities())
     for (size_t k = 0; k < e.numNodes(); k++) {
       Tag t = e.nodeTags[k];
-      if (!set.saved(t)) continue;
-      Tag w = set.renumber ? set.dense[t] : t;
-      const double* x = &e.xyz[3 * k];
-      if (s.binary) {
-        o.bin<int>(int(w));
-        double c[3] = {x[0] * f, x[1] * f, x[2] * f};
-        o.raw(c, sizeof c);
-        continue;
-      }
-      o.num(w);
-      for (int c = 0; c < 3; c++) {
-        o.put(' ');
-        o.real(x[c] * f);
-      }
-      o.put('\n');
-      o.check();
+      if (set.saved(t)) nodes.emplace_back(set.renumber ? set.dense[t] : t, &e.xyz[3 * k]);
     }
+  if (!std::is_sorted(nodes.begin(), nodes.end()))
+    std::sort(nodes.begin(), nodes.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto [w, x] : nodes) {
+    if (s.binary) {
+      o.bin<int>(int(w));
+      double c[3] = {x[0] * f, x[1] * f, x[2] * f};
+      o.raw(c, sizeof c);
+      continue;
+    }
+    o.num(w);
+    for (int c = 0; c < 3; c++) {
+      o.put(' ');
+      o.real(x[c] * f);
+    }
+    o.put('\n');
+    o.check();
+  }
   if (s.binary) o.put('\n');
   o.put("$EndNodes\n");
 }
@@ -386,9 +391,10 @@ void writeMsh4(const Mesh& mesh, const std::string& path, const WriteSettings& s
     formatHeader(o, "4.1", s.binary);
     physicalNames(o, mesh);
     entities4(o, mesh, s);
-    if (mesh.numNodes() == 0 && mesh.numElements() == 0) return;  // entities only (gmsh -0)
-    nodes4(o, mesh, s, set);
-    elements4(o, mesh, s, set);
+    if (mesh.numNodes() || mesh.numElements()) {  // none for an entity-only model (gmsh -0)
+      nodes4(o, mesh, s, set);
+      elements4(o, mesh, s, set);
+    }
     periodic(o, mesh, s, set, false);
   });
 }

@@ -1,0 +1,305 @@
+// Mesh file tests: Gmsh's own files come back byte-identical through our reader and
+// writer; every readable format survives write -> read -> write unchanged; meshio and
+// (when installed) Gmsh read our files with the same counts; errors name file and line.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "mesh/box_mesh.h"
+#include "mesh/element_types.h"
+#include "mesh/mesh_io.h"
+#include "support/process.h"
+
+namespace geovm::mesh {
+namespace {
+
+namespace fs = std::filesystem;
+using geovm::test::readFile;
+using geovm::test::run;
+
+std::string data(const std::string& f) { return std::string(GEOVM_SOURCE_DIR) + "/tests/mesh/data/" + f; }
+
+struct TmpDir {
+  std::string path = geovm::test::tempDir();
+  ~TmpDir() { fs::remove_all(path); }
+  std::string operator/(const std::string& f) const { return path + "/" + f; }
+};
+
+WriteSettings settings(double version, bool binary, bool saveAll = false) {
+  WriteSettings s;
+  s.mshVersion = version;
+  s.binary = binary;
+  s.saveAll = saveAll;
+  return s;
+}
+
+// Gmsh 4.8.4's own files (tests/mesh/data, made from the .geo files there) read and
+// written again give exactly the same bytes.
+TEST(MshIo, GmshFilesComeBackByteIdentical) {
+  TmpDir tmp;
+  struct Case {
+    const char* file;
+    double version;
+    bool binary, saveAll;
+  } cases[] = {{"square.msh", 4.1, false, false}, {"box.msh", 4.1, false, false},
+               {"box_bin.msh", 4.1, true, false}, {"box_entities.msh", 4.1, false, false},
+               {"square22.msh", 2.2, false, false}, {"box22_all.msh", 2.2, false, true}};
+  for (const Case& c : cases) {
+    Mesh m;
+    readMsh(m, data(c.file));
+    writeMesh(m, tmp / "out.msh", settings(c.version, c.binary, c.saveAll));
+    EXPECT_EQ(readFile(tmp / "out.msh"), readFile(data(c.file))) << c.file;
+  }
+}
+
+TEST(MshIo, ReaderKeepsEntitiesPhysicalsAndPeriodicLinks) {
+  Mesh m;
+  readMsh(m, data("box.msh"));
+  EXPECT_EQ(m.numEntities(0), 8);
+  EXPECT_EQ(m.numEntities(1), 12);
+  EXPECT_EQ(m.numEntities(2), 6);
+  EXPECT_EQ(m.numEntities(3), 1);
+  EXPECT_TRUE(m.find(3, 1)->discrete);
+  EXPECT_EQ(m.physicalNames().at({3, 10}), "solid");
+  std::vector<PhysicalGroup> g = m.physicalGroups();
+  ASSERT_EQ(g.size(), 4u);
+  EXPECT_EQ(g[2].name, "sides");
+  EXPECT_EQ(g[2].entities, (std::vector<int>{3, 4, 5, 6}));
+  EXPECT_EQ(m.find(1, 1)->boundary, (std::vector<int>{1, -2}));
+  ASSERT_FALSE(m.periodic().empty());
+  EXPECT_EQ(m.periodic()[0].affine.size(), 16u);
+  Mesh b;
+  readMsh(b, data("box_bin.msh"));
+  EXPECT_EQ(b.numNodes(), m.numNodes());
+  EXPECT_EQ(b.numElements(), m.numElements());
+}
+
+TEST(MshIo, EntityOnlyModelHasNoNodeSections) {
+  TmpDir tmp;
+  Mesh m;
+  readMsh(m, data("box_entities.msh"));
+  EXPECT_EQ(m.numNodes(), 0u);
+  writeMesh(m, tmp / "e.msh", settings(4.1, false));
+  std::string s = readFile(tmp / "e.msh");
+  EXPECT_NE(s.find("$Entities\n8 12 6 1\n"), std::string::npos);
+  EXPECT_EQ(s.find("$Nodes"), std::string::npos);
+}
+
+// write -> read -> write gives the same file, for every format we read.
+TEST(MshIo, RoundTripsEveryReadableFormat) {
+  TmpDir tmp;
+  Mesh src = test::boxHexMesh(3, true);
+  struct Case {
+    const char* name;
+    WriteSettings s;
+  } cases[] = {{"a.msh", settings(4.1, false)}, {"b.msh", settings(4.1, true)},
+               {"c.msh", settings(2.2, false)}, {"d.msh", settings(2.2, true)},
+               {"e.msh", settings(4.1, false, true)}, {"f.msh", settings(2.2, false, true)},
+               {"g.stl", settings(4.1, false)}, {"h.stl", settings(4.1, true)}};
+  for (const Case& c : cases) {
+    writeMesh(src, tmp / c.name, c.s);
+    Mesh back;
+    readMesh(back, tmp / c.name);
+    std::string again = tmp / (std::string("again_") + c.name);
+    writeMesh(back, again, c.s);
+    EXPECT_EQ(readFile(again), readFile(tmp / c.name)) << c.name;
+  }
+}
+
+TEST(MshIo, PhysicalRuleSavesOnlyGroupedElementsAndRenumbers) {
+  TmpDir tmp;
+  Mesh src = test::boxHexMesh(2, true);  // curve 1 has no physical group
+  writeMesh(src, tmp / "a.msh", settings(4.1, false));
+  Mesh back;
+  readMsh(back, tmp / "a.msh");
+  EXPECT_EQ(back.find(1, 1)->numElements(), 0u);  // the entity stays, without its elements
+  EXPECT_EQ(back.numElements(), 8u + 24u);
+  EXPECT_EQ(back.maxElementTag(), 32u);
+  writeMesh(src, tmp / "b.msh", settings(4.1, false, true));
+  Mesh all;
+  readMsh(all, tmp / "b.msh");
+  EXPECT_EQ(all.numElements(), 8u + 24u + 2u);
+}
+
+// MSH2 writes an element once per physical group; a negative group reverses it.
+TEST(MshIo, Msh2WritesOneCopyPerGroupAndReversesNegativeGroups) {
+  TmpDir tmp;
+  Mesh m;
+  MeshEntity& s = m.entity(2, 1);
+  s.addNode(1, 0, 0, 0);
+  s.addNode(2, 1, 0, 0);
+  s.addNode(3, 0, 1, 0);
+  s.block(2).tags = {1};
+  s.block(2).nodes = {1, 2, 3};
+  m.addPhysical(2, 7, {-1});
+  m.addPhysical(2, 8, {1});
+  writeMesh(m, tmp / "n.msh", settings(2.2, false));
+  std::string f = readFile(tmp / "n.msh");
+  EXPECT_NE(f.find("$Elements\n2\n1 2 2 7 1 1 3 2\n2 2 2 8 1 1 2 3\n$EndElements"), std::string::npos) << f;
+  writeMesh(m, tmp / "n4.msh", settings(4.1, false));
+  EXPECT_NE(readFile(tmp / "n4.msh").find(" 2 -7 8 0 \n"), std::string::npos);
+}
+
+TEST(MshIo, ParametricCoordinatesAreSavedWhenAsked) {
+  TmpDir tmp;
+  Mesh m;
+  MeshEntity& c = m.entity(1, 1);
+  c.hasParams = true;
+  double u = 0.25;
+  c.addNode(1, 0.25, 0, 0, &u);
+  WriteSettings s = settings(4.1, false);
+  s.saveParametric = true;
+  writeMesh(m, tmp / "p.msh", s);
+  EXPECT_NE(readFile(tmp / "p.msh").find("1 1 1 1\n1\n0.25 0 0 0.25\n"), std::string::npos);
+  Mesh back;
+  readMsh(back, tmp / "p.msh");
+  ASSERT_TRUE(back.find(1, 1)->hasParams);
+  EXPECT_EQ(back.find(1, 1)->params[0], 0.25);
+  s.scalingFactor = 2;
+  writeMesh(m, tmp / "q.msh", s);
+  EXPECT_NE(readFile(tmp / "q.msh").find("0.5 0 0 0.25\n"), std::string::npos);
+}
+
+void expectError(const std::string& path, const std::string& content, int line, const std::string& what) {
+  std::ofstream(path) << content;
+  Mesh m;
+  try {
+    readMesh(m, path);
+    FAIL() << "no error for " << content;
+  } catch (const ScriptError& e) {
+    EXPECT_EQ(e.loc().file, path);
+    EXPECT_EQ(e.loc().line, line) << e.what();
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+  }
+}
+
+TEST(MshIo, ErrorsNameFileLineAndWhatWasExpected) {
+  TmpDir tmp;
+  expectError(tmp / "a.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 1 1 1\n0 1 0 1\n1\n0 zero 0\n$EndNodes\n",
+              8, "expected a node coordinate");
+  expectError(tmp / "b.msh", "$MeshFormat\n3.0 0 8\n$EndMeshFormat\n", 2, "MSH version 3 is not supported");
+  expectError(tmp / "c.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Elements\n1\n1 99 2 0 1 1 2\n$EndElements\n",
+              6, "unknown element type 99");
+  expectError(tmp / "d.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0\nendloop\n", 6,
+              "expected a vertex coordinate");
+  expectError(tmp / "e.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Elements\n1\n1 1 2 0 1 1 2\n$EndElements\n",
+              0, "node 1, which is not defined");
+}
+
+// meshio (Debian's python3-meshio) reads what we write, with the same counts.
+std::string meshioCounts(const std::string& path) {
+  std::string py =
+      "import meshio,sys; m=meshio.read(sys.argv[1]); "
+      "print(len(m.points), sum(len(c.data) for c in m.cells), len(m.field_data))";
+  auto r = run("/usr/bin/python3 -W ignore -c '" + py + "' '" + path + "'");
+  EXPECT_EQ(r.status, 0) << path << ": " << r.err;
+  std::string out = r.out;
+  while (!out.empty() && out.back() == '\n') out.pop_back();
+  return out.substr(out.find_last_of('\n') + 1);  // the last line (meshio may print before)
+}
+
+TEST(MshIo, MeshioReadsOurFiles) {
+  TmpDir tmp;
+  // 64 nodes, 27 hexahedra, 54 quadrangles (SU2: as markers), 2 names (MSH only)
+  Mesh src = test::boxHexMesh(3);
+  struct Case {
+    const char* name;
+    WriteSettings s;
+    const char* expect;
+  } cases[] = {{"a.msh", settings(4.1, false), "64 81 2"}, {"b.msh", settings(4.1, true), "64 81 2"},
+               {"c.msh", settings(2.2, false), "64 81 2"}, {"d.msh", settings(2.2, true), "64 81 2"},
+               {"e.vtk", settings(4.1, false), "64 81 0"}, {"f.vtk", settings(4.1, true), "64 81 0"},
+               {"g.stl", settings(4.1, false), "56 108 0"}, {"h.stl", settings(4.1, true), "56 108 0"},
+               {"i.mesh", settings(4.1, false), "64 81 0"}, {"j.inp", settings(4.1, false), "64 81 0"},
+               {"k.bdf", settings(4.1, false), "64 81 0"}, {"l.su2", settings(4.1, false), "64 81 0"}};
+  for (const Case& c : cases) {
+    writeMesh(src, tmp / c.name, c.s);
+    EXPECT_EQ(meshioCounts(tmp / c.name), c.expect) << c.name;
+  }
+}
+
+bool haveGmsh() { return std::system("command -v gmsh >/dev/null 2>&1") == 0; }
+
+// Gmsh reads our MSH files and writes back the same counts.
+TEST(MshIo, GmshReadsOurFiles) {
+  if (!haveGmsh()) GTEST_SKIP() << "gmsh is not on the PATH";
+  TmpDir tmp;
+  Mesh src = test::boxHexMesh(3, true);
+  const WriteSettings all[] = {settings(4.1, false), settings(4.1, true), settings(2.2, false), settings(2.2, true)};
+  int i = 0;
+  for (const WriteSettings& s : all) {
+    std::string ours = tmp / fmt::format("ours{}.msh", i++);
+    writeMesh(src, ours, s);
+    auto r = run("gmsh '" + ours + "' -0 -save_all -o '" + tmp / "back.msh" + "'");
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    Mesh back;
+    readMsh(back, tmp / "back.msh");
+    EXPECT_EQ(back.numNodes(), 64u) << ours;
+    EXPECT_EQ(back.numElements(), 27u + 54u) << ours;
+    EXPECT_EQ(back.physicalNames().size(), 2u) << ours;
+  }
+}
+
+TEST(MeshFormats, DispatchByNumberAndExtension) {
+  EXPECT_EQ(formatFromExtension("a/b.MSH"), Format::Msh);
+  EXPECT_EQ(formatFromExtension("x.nas"), Format::Bdf);
+  EXPECT_EQ(formatFromExtension("x.su2"), Format::Su2);
+  EXPECT_EQ(formatFromExtension("x.dir/y"), Format::Unknown);
+  TmpDir tmp;
+  Mesh src = test::boxHexMesh(1);
+  WriteSettings s;
+  s.format = int(Format::Unv);
+  writeMesh(src, tmp / "x.dat", s);
+  std::string unv = readFile(tmp / "x.dat");
+  EXPECT_EQ(unv.rfind("    -1\n  2411\n", 0), 0u);
+  EXPECT_NE(unv.find("  2477\n"), std::string::npos);
+  EXPECT_THROW(writeMesh(src, tmp / "x.unknown", WriteSettings{}), ScriptError);
+  s.format = 19;  // VRML
+  EXPECT_THROW(writeMesh(src, tmp / "x.wrl", s), ScriptError);
+}
+
+TEST(ElementTypes, TableMatchesGmshNumbering) {
+  // (type, nodes, dim) as msh_stats.py and the manual list them
+  const int expect[][3] = {{1, 2, 1}, {2, 3, 2}, {3, 4, 2}, {4, 4, 3}, {5, 8, 3}, {6, 6, 3}, {7, 5, 3},
+                           {8, 3, 1}, {9, 6, 2}, {10, 9, 2}, {11, 10, 3}, {12, 27, 3}, {13, 18, 3},
+                           {14, 14, 3}, {15, 1, 0}, {16, 8, 2}, {17, 20, 3}, {18, 15, 3}, {19, 13, 3},
+                           {20, 9, 2}, {21, 10, 2}, {22, 12, 2}, {23, 15, 2}, {24, 15, 2}, {25, 21, 2},
+                           {26, 4, 1}, {27, 5, 1}, {28, 6, 1}, {29, 20, 3}, {30, 35, 3}, {31, 56, 3},
+                           {92, 64, 3}, {93, 125, 3}};
+  for (auto& e : expect) {
+    const ElementType& t = elementType(e[0]);
+    EXPECT_EQ(t.numNodes, e[1]) << e[0];
+    EXPECT_EQ(t.dim, e[2]) << e[0];
+  }
+  EXPECT_EQ(elementTypeId(Family::Tetrahedron, 2), 11);
+  EXPECT_EQ(elementTypeId(Family::Quadrangle, 2, true), 16);
+  EXPECT_THROW(elementType(77), ScriptError);
+}
+
+TEST(ElementTypes, ReversalsArePermutationsAndInvolutions) {
+  for (const ElementType& t : allElementTypes()) {
+    std::span<const int> p = reversePermutation(t.id);
+    if (p.empty()) {
+      EXPECT_TRUE(t.dim == 3 && t.order >= 3) << t.name;
+      continue;
+    }
+    ASSERT_EQ(int(p.size()), t.numNodes) << t.name;
+    std::vector<int> seen(p.size(), 0);
+    for (int i : p) seen[size_t(i)]++;
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), t.numNodes) << t.name;
+    bool identity = true;
+    for (size_t i = 0; i < p.size(); i++) identity &= p[i] == int(i);
+    EXPECT_EQ(identity, t.dim == 0) << t.name;
+    for (size_t i = 0; i < p.size(); i++) EXPECT_EQ(p[size_t(p[i])], int(i)) << t.name;
+  }
+  // the 10-node triangle: vertices 1<->2, edge nodes follow the reversed edges
+  std::span<const int> tri10 = reversePermutation(21);
+  EXPECT_EQ(std::vector<int>(tri10.begin(), tri10.end()), (std::vector<int>{0, 2, 1, 8, 7, 6, 5, 4, 3, 9}));
+}
+
+}  // namespace
+}  // namespace geovm::mesh
