@@ -58,6 +58,7 @@ add_subdirectory(stdlib)
 add_subdirectory(lang)
 add_subdirectory(repl)
 add_subdirectory(app)
+add_subdirectory(bench)  # benchmark programs, built only when asked
 
 enable_testing()
 find_package(GTest REQUIRED)

@@ -8,6 +8,11 @@
 #include <cerrno>
 #include <cstdio>
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "mesh/element_types.h"
 
 namespace geovm::mesh {
@@ -55,20 +60,29 @@ SaveSet selectForSave(const Mesh& mesh, bool saveAll) {
   return s;
 }
 
-std::string loadFile(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw ScriptError(fmt::format("cannot open file '{}': {}", path, std::strerror(errno)));
-  std::string data;
-  std::fseek(f, 0, SEEK_END);
-  long n = std::ftell(f);
-  std::fseek(f, 0, SEEK_SET);
-  if (n > 0) {
-    data.resize(size_t(n));
-    size_t got = std::fread(data.data(), 1, data.size(), f);
-    data.resize(got);
+MappedFile::MappedFile(const std::string& path) {
+  int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) throw ScriptError(fmt::format("cannot open file '{}': {}", path, std::strerror(errno)));
+  struct stat st;
+  if (fstat(fd, &st) != 0 || S_ISDIR(st.st_mode)) {
+    ::close(fd);
+    throw ScriptError(fmt::format("cannot read file '{}'", path));
   }
-  std::fclose(f);
-  return data;
+  size_ = size_t(st.st_size);
+  if (size_ > 0) {
+    void* p = mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    if (p == MAP_FAILED) {
+      ::close(fd);
+      throw ScriptError(fmt::format("cannot read file '{}': {}", path, std::strerror(errno)));
+    }
+    data_ = static_cast<const char*>(p);
+    mapped_ = true;
+  }
+  ::close(fd);
+}
+
+MappedFile::~MappedFile() {
+  if (mapped_) munmap(const_cast<char*>(data_), size_);
 }
 
 int lineOf(std::string_view text, size_t pos) {
@@ -137,9 +151,10 @@ void readMesh(Mesh& mesh, const std::string& path) {
   Format f = formatFromExtension(path);
   if (f == Format::Stl) return readStl(mesh, path);
   if (f == Format::Msh) return readMsh(mesh, path);
-  std::string head = io::loadFile(path).substr(0, 64);
+  std::string head(io::MappedFile(path).text().substr(0, 64));
   if (head.rfind("$MeshFormat", 0) == 0) return readMsh(mesh, path);
-  if (head.rfind("solid", 0) == 0 || f == Format::Unknown) return readStl(mesh, path);
+  if (head.rfind("solid", 0) == 0) return readStl(mesh, path);
+  if (f == Format::Unknown) throw ScriptError(fmt::format("'{}': unknown mesh file format", path));
   throw ScriptError(fmt::format("reading '{}': the {} format can be written, not read", path,
                                 formatName(f)));
 }

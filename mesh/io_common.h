@@ -42,6 +42,11 @@ class Out {
     buf_.append(tmp, r.ptr - tmp);
   }
   void raw(const void* p, size_t n) {
+    if (n >= kChunk) {  // large arrays go straight to the file
+      flush();
+      file_.write(p, n);
+      return;
+    }
     buf_.append(static_cast<const char*>(p), n);
     check();
   }
@@ -86,8 +91,20 @@ struct SaveSet {
 };
 SaveSet selectForSave(const Mesh& mesh, bool saveAll);
 
-// The whole content of a file; throws ScriptError when it cannot be read.
-std::string loadFile(const std::string& path);
+// A file mapped in memory (read only); throws ScriptError when it cannot be read.
+class MappedFile {
+ public:
+  explicit MappedFile(const std::string& path);
+  ~MappedFile();
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  std::string_view text() const { return {data_, size_}; }
+
+ private:
+  const char* data_ = "";
+  size_t size_ = 0;
+  bool mapped_ = false;
+};
 
 // The 1-based line of offset `pos` in `text`.
 int lineOf(std::string_view text, size_t pos);

@@ -100,6 +100,13 @@ class Reader {
     std::memcpy(out, t_.data() + pos_, n * sizeof(T));
     pos_ += n * sizeof(T);
   }
+  // `bytes` of binary data in place; the cursor moves past them.
+  const char* binBlock(size_t bytes, const char* what) {
+    if (pos_ + bytes > t_.size() || pos_ + bytes < pos_) fail(fmt::format("unexpected end of file reading {}", what));
+    const char* p = t_.data() + pos_;
+    pos_ += bytes;
+    return p;
+  }
   void skipSection(std::string_view name) {
     std::string end = "$End" + std::string(name.substr(1));
     size_t e = t_.find(end, pos_);
@@ -186,9 +193,14 @@ void readNodes4(Reader& r, Mesh& mesh) {
     const size_t w = size_t(3 + pd);
     size_t base = e.nodeTags.size();
     e.nodeTags.resize(base + n);
+    if (r.binary_) r.binArray(e.nodeTags.data() + base, n, "node tags");
+    if (r.binary_ && pd == 0 && !e.hasParams) {  // the common case: copy the block as it is
+      e.xyz.resize(3 * (base + n));
+      r.binArray(e.xyz.data() + 3 * base, 3 * n, "node coordinates");
+      continue;
+    }
     std::vector<double> c(n * w);
     if (r.binary_) {
-      r.binArray(e.nodeTags.data() + base, n, "node tags");
       r.binArray(c.data(), c.size(), "node coordinates");
     } else {
       for (size_t k = 0; k < n; k++) e.nodeTags[base + k] = r.integer<size_t>("a node tag");
@@ -213,7 +225,6 @@ void readElements4(Reader& r, Mesh& mesh) {
   count(r, "the number of elements");
   count(r, "the minimum element tag");
   count(r, "the maximum element tag");
-  std::vector<size_t> buf;
   for (size_t b = 0; b < blocks; b++) {
     int h[3];
     for (int& x : h) x = r.binary_ ? r.bin<int>("an element block header") : r.integer<int>("an element block header");
@@ -228,11 +239,10 @@ void readElements4(Reader& r, Mesh& mesh) {
     blk.tags.resize(t0 + n);
     blk.nodes.resize(n0 + n * nn);
     if (r.binary_) {
-      buf.resize(n * (nn + 1));
-      r.binArray(buf.data(), buf.size(), "elements");
-      for (size_t k = 0; k < n; k++) {
-        blk.tags[t0 + k] = buf[k * (nn + 1)];
-        std::copy_n(&buf[k * (nn + 1) + 1], nn, &blk.nodes[n0 + k * nn]);
+      const char* src = r.binBlock(n * (nn + 1) * sizeof(size_t), "elements");
+      for (size_t k = 0; k < n; k++, src += (nn + 1) * sizeof(size_t)) {
+        std::memcpy(&blk.tags[t0 + k], src, sizeof(size_t));
+        std::memcpy(&blk.nodes[n0 + k * nn], src + sizeof(size_t), nn * sizeof(size_t));
       }
     } else {
       for (size_t k = 0; k < n; k++) {
@@ -444,8 +454,8 @@ void readMshText(Mesh& mesh, const std::string& path, std::string_view text) {
 }  // namespace
 
 void readMsh(Mesh& mesh, const std::string& path) {
-  std::string text = io::loadFile(path);
-  readMshText(mesh, path, text);
+  io::MappedFile file(path);
+  readMshText(mesh, path, file.text());
 }
 
 }  // namespace geovm::mesh

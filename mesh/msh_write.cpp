@@ -126,9 +126,17 @@ void nodes4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set
   for (size_t i = 0; i < ents.size(); i++) {
     if (!set.nodes[i] && set.filter) continue;
     const MeshEntity& e = ents[i];
+    int pd = paramDim(e, s);
+    if (bin && !pd && !set.renumber && f == 1.0 && (!set.filter || set.numNodes == mesh.numNodes())) {
+      int h[3] = {e.dim, e.tag, 0};  // every node saved as it is: write the arrays directly
+      o.raw(h, sizeof h);
+      o.bin<size_t>(e.numNodes());
+      o.raw(e.nodeTags.data(), e.nodeTags.size() * sizeof(Tag));
+      o.raw(e.xyz.data(), e.xyz.size() * sizeof(double));
+      continue;
+    }
     tags.clear();
     coords.clear();
-    int pd = paramDim(e, s);
     for (size_t k = 0; k < e.numNodes(); k++) {
       Tag t = e.nodeTags[k];
       if (!set.saved(t)) continue;

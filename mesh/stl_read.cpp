@@ -99,7 +99,8 @@ bool looksAscii(std::string_view t) {
 }  // namespace
 
 void readStl(Mesh& mesh, const std::string& path) {
-  std::string text = io::loadFile(path);
+  io::MappedFile file(path);
+  std::string_view text = file.text();
   std::vector<Solid> solids = looksAscii(text) ? parseAscii(path, text) : parseBinary(path, text);
   std::vector<double> all;
   for (const Solid& s : solids) all.insert(all.end(), s.xyz.begin(), s.xyz.end());
