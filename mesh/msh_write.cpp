@@ -247,15 +247,22 @@ void elements4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
   o.put("$EndElements\n");
 }
 
-// The periodic links, in the 4.1 layout or (msh2) the 2.2 one.
+// The periodic links, in the 4.1 layout or (msh2) the 2.2 one. MSH2 files keep only the
+// links of saved entities (as Gmsh does), MSH 4.1 files all of them.
 void periodic(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set, bool msh2) {
-  if (mesh.periodic().empty()) return;
+  std::vector<const PeriodicLink*> links;
+  for (const PeriodicLink& p : mesh.periodic()) {
+    const MeshEntity* e = mesh.find(p.dim, p.tag);
+    if (!msh2 || !set.filter || (e && !e->physicals.empty())) links.push_back(&p);
+  }
+  if (links.empty()) return;
   const bool bin = s.binary && !msh2;
   auto tagOf = [&](Tag t) { return set.renumber ? set.dense[t] : t; };
   o.put("$Periodic\n");
-  if (bin) o.bin<size_t>(mesh.periodic().size());
-  else o.put(fmt::format("{}\n", mesh.periodic().size()));
-  for (const PeriodicLink& p : mesh.periodic()) {
+  if (bin) o.bin<size_t>(links.size());
+  else o.put(fmt::format("{}\n", links.size()));
+  for (const PeriodicLink* link : links) {
+    const PeriodicLink& p = *link;
     std::vector<std::pair<Tag, Tag>> pairs;
     for (auto [a, b] : p.nodes)
       if (set.saved(a) && set.saved(b)) pairs.emplace_back(tagOf(a), tagOf(b));

@@ -56,6 +56,32 @@ TEST(MshIo, GmshFilesComeBackByteIdentical) {
   }
 }
 
+// Files Gmsh saved with -save_all, read and saved with Gmsh's physical-group rule, give
+// what Gmsh saves without -save_all (dropped elements, renumbered nodes and elements,
+// one MSH2 copy per group).
+TEST(MshIo, PhysicalRuleGivesGmshFiles) {
+  TmpDir tmp;
+  struct Case {
+    const char* all;
+    const char* expect;
+    double version;
+    bool binary;
+  } cases[] = {{"square_all.msh", "square.msh", 4.1, false},
+               {"square_all.msh", "square22.msh", 2.2, false},
+               {"square_curve_all.msh", "square_curve.msh", 4.1, false},
+               {"box_all.msh", "box.msh", 4.1, false},
+               {"box_all.msh", "box22.msh", 2.2, false},
+               {"box_all.msh", "box22_bin.msh", 2.2, true},
+               {"box_all.msh", "box_all.msh", 4.1, false}};
+  for (const Case& c : cases) {
+    Mesh m;
+    readMsh(m, data(c.all));
+    bool same = std::string(c.all) == c.expect;
+    writeMesh(m, tmp / "out.msh", settings(c.version, c.binary, same));
+    EXPECT_EQ(readFile(tmp / "out.msh"), readFile(data(c.expect))) << c.all << " -> " << c.expect;
+  }
+}
+
 TEST(MshIo, ReaderKeepsEntitiesPhysicalsAndPeriodicLinks) {
   Mesh m;
   readMsh(m, data("box.msh"));
