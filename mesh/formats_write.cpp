@@ -42,6 +42,34 @@ void forSavedNodes(const Mesh& mesh, const SaveSet& set, Fn&& fn) {
                                 elementType(type).name, format));
 }
 
+// The reference written with an element (Mesh.SaveElementTagType): its entity's tag, or
+// its first physical group (0 if none).
+int elementRef(const MeshEntity& e, const WriteSettings& s) {
+  if (s.saveElementTagType == 2) return e.physicals.empty() ? 0 : std::abs(e.physicals[0]);
+  return e.tag;
+}
+
+// A node's entity tag (Medit's vertex reference), by node tag.
+std::vector<int> nodeEntityTags(const Mesh& mesh) {
+  std::vector<int> ref(mesh.maxNodeTag() + 1, 0);
+  for (const MeshEntity& e : mesh.entities())
+    for (Tag t : e.nodeTags) ref[t] = e.tag;
+  return ref;
+}
+
+// "%<width>.<prec>g"
+void padded(Out& o, double v, int width, int prec) {
+  char tmp[40];
+  auto r = std::to_chars(tmp, tmp + sizeof tmp, v, std::chars_format::general, prec);
+  for (int i = int(r.ptr - tmp); i < width; i++) o.put(' ');
+  o.raw(tmp, size_t(r.ptr - tmp));
+}
+
+std::string baseName(const std::string& path) {
+  std::string b = path.substr(path.find_last_of('/') + 1);
+  return b.substr(0, b.find_last_of('.'));
+}
+
 // ---------------------------------------------------------------------------- VTK
 
 struct VtkType {
@@ -89,7 +117,7 @@ void writeVtk(const Mesh& mesh, const std::string& path, const WriteSettings& s)
   });
   io::writeFile(path, [&](Out& o) {
     o.put("# vtk DataFile Version 2.0\n");
-    o.put("geovm mesh, Created by geovm\n");
+    o.put((s.modelName.empty() ? baseName(path) : s.modelName) + ", Created by geovm\n");
     o.put(s.binary ? "BINARY\n" : "ASCII\n");
     o.put("DATASET UNSTRUCTURED_GRID\n");
     o.put(fmt::format("POINTS {} double\n", set.numNodes));
@@ -124,19 +152,24 @@ void writeVtk(const Mesh& mesh, const std::string& path, const WriteSettings& s)
         o.check();
       }
     });
-    o.put(fmt::format("\nCELL_TYPES {}\n", cells));
-    forSavedBlocks(mesh, set, [&](const MeshEntity&, const ElementBlock& b) {
-      int32_t vt = vtkType(b.type)->vtk;
-      for (size_t k = 0; k < b.size(); k++) {
-        if (s.binary) o.bin(bigEndian(vt));
-        else {
-          o.num(vt);
-          o.put('\n');
+    // cell types, then the element references as CELL_DATA CellEntityIds
+    for (int pass = 0; pass < 2; pass++) {
+      if (pass == 0) o.put(fmt::format("\nCELL_TYPES {}\n", cells));
+      else o.put(fmt::format("\nCELL_DATA {}\nSCALARS CellEntityIds int 1\nLOOKUP_TABLE default\n", cells));
+      forSavedBlocks(mesh, set, [&](const MeshEntity& e, const ElementBlock& b) {
+        // as Gmsh: the physical group when groups decide what is saved, else the entity
+        int ref = (set.filter && !e.physicals.empty()) ? std::abs(e.physicals[0]) : e.tag;
+        int32_t v = pass == 0 ? vtkType(b.type)->vtk : int32_t(ref);
+        for (size_t k = 0; k < b.size(); k++) {
+          if (s.binary) o.bin(bigEndian(v));
+          else {
+            o.num(v);
+            o.put('\n');
+          }
         }
-      }
-      o.check();
-    });
-    o.put("\n");
+        o.check();
+      });
+    }
   });
 }
 
@@ -248,11 +281,6 @@ void writeStl(const Mesh& mesh, const std::string& path, const WriteSettings& s)
 
 namespace {
 
-// The reference written with an element: its (first) physical group when groups
-// decide what is saved, else its entity.
-int elementRef(const MeshEntity& e, const SaveSet& set) {
-  return (set.filter && !e.physicals.empty()) ? std::abs(e.physicals[0]) : e.tag;
-}
 
 }  // namespace
 
@@ -265,14 +293,17 @@ void writeMedit(const Mesh& mesh, const std::string& path, const WriteSettings& 
   io::writeFile(path, [&](Out& o) {
     o.put(" MeshVersionFormatted 2\n Dimension\n 3\n");
     o.put(fmt::format(" Vertices\n {}\n", set.numNodes));
-    forSavedNodes(mesh, set, [&](size_t, const double* x) {
-      for (int c = 0; c < 3; c++) {
-        o.put(' ');
-        o.real(x[c] * s.scalingFactor);
+    std::vector<int> ref = nodeEntityTags(mesh);
+    for (const MeshEntity& e : mesh.entities())
+      for (size_t k = 0; k < e.numNodes(); k++) {
+        if (!set.saved(e.nodeTags[k])) continue;
+        for (int c = 0; c < 3; c++) {
+          o.put(' ');
+          padded(o, e.xyz[3 * k + c] * s.scalingFactor, c ? 25 : 20, 14);
+        }
+        o.put(fmt::format(" {:6}\n", ref[e.nodeTags[k]]));
+        o.check();
       }
-      o.put(" 0\n");
-      o.check();
-    });
     for (auto [family, name] : sections) {
       size_t n = 0;
       forSavedBlocks(mesh, set, [&](const MeshEntity&, const ElementBlock& b) {
@@ -289,7 +320,7 @@ void writeMedit(const Mesh& mesh, const std::string& path, const WriteSettings& 
             o.num(set.dense[b.nodes[k * size_t(et.numNodes) + size_t(c)]]);
           }
           o.put(' ');
-          o.num(elementRef(e, set));
+          o.num(elementRef(e, s));
           o.put('\n');
           o.check();
         }
@@ -330,11 +361,12 @@ const char* dimName(int dim) {
   return n[dim];
 }
 
-// Writes ids as comma-separated lines of at most 10.
+// Writes ids as lines of at most 10, each id followed by ", ".
 void idLines(Out& o, const std::vector<size_t>& ids) {
   for (size_t i = 0; i < ids.size(); i++) {
     o.num(ids[i]);
-    o.put((i + 1) % 10 == 0 || i + 1 == ids.size() ? "\n" : ", ");
+    o.put(", ");
+    if ((i + 1) % 10 == 0 || i + 1 == ids.size()) o.put('\n');
   }
 }
 
@@ -352,12 +384,12 @@ void writeInp(const Mesh& mesh, const std::string& path, const WriteSettings& s)
     if (b.type != 15 && !inpType(b.type)) unsupported("INP", b.type);
   });
   io::writeFile(path, [&](Out& o) {
-    o.put(fmt::format("*Heading\n {}\n*Node\n", path));
+    o.put(fmt::format("*Heading\n {}\n*NODE\n", path));
     forSavedNodes(mesh, set, [&](size_t r, const double* x) {
       o.num(r);
       for (int c = 0; c < 3; c++) {
         o.put(", ");
-        o.real(x[c] * s.scalingFactor);
+        o.real(x[c] * s.scalingFactor, 14);
       }
       o.put('\n');
       o.check();
@@ -369,7 +401,7 @@ void writeInp(const Mesh& mesh, const std::string& path, const WriteSettings& s)
       if (b.type == 15) return;  // point elements have no Abaqus type
       const VtkType* order = vtkType(b.type);  // Abaqus uses VTK's node order for these
       const int n = b.nodesPerElement();
-      o.put(fmt::format("*Element, type={}, ELSET={}{}\n", inpType(b.type), dimName(e.dim), e.tag));
+      o.put(fmt::format("*ELEMENT, type={}, ELSET={}{}\n", inpType(b.type), dimName(e.dim), e.tag));
       for (size_t k = 0; k < b.size(); k++) {
         size_t id = set.renumber ? ++num : b.tags[k];
         for (int p : e.physicals) groups[{e.dim, std::abs(p)}].push_back(id);
@@ -408,56 +440,55 @@ void writeInp(const Mesh& mesh, const std::string& path, const WriteSettings& s)
 
 namespace {
 
-const char* bdfType(int type) {
-  switch (type) {
-    case 1: return "CBAR";
-    case 2: return "CTRIA3";
-    case 9: return "CTRIA6";
-    case 3: return "CQUAD4";
-    case 16: return "CQUAD8";
-    case 4: case 11: return "CTETRA";
-    case 5: case 17: return "CHEXA";
-    case 6: case 18: return "CPENTA";
-    case 7: case 19: return "CPYRAM";
-    default: return nullptr;
-  }
+struct BdfType {
+  int gmsh;
+  const char* card;
+  std::vector<int> perm;  // Nastran node i = Gmsh node perm[i] (empty: same order)
+};
+
+const BdfType* bdfType(int type) {
+  static const std::vector<BdfType> table = {
+      {1, "CBAR", {}}, {2, "CTRIA3", {}}, {9, "CTRIA6", {}}, {3, "CQUAD4", {}}, {16, "CQUAD8", {}},
+      {4, "CTETRA", {}}, {11, "CTETRA", {0, 1, 2, 3, 4, 5, 6, 7, 9, 8}}, {5, "CHEXA", {}},
+      {17, "CHEXA", {0, 1, 2, 3, 4, 5, 6, 7, 8, 11, 13, 9, 10, 12, 14, 15, 16, 18, 19, 17}},
+      {6, "CPENTA", {}}, {18, "CPENTA", {0, 1, 2, 3, 4, 5, 6, 9, 7, 8, 10, 11, 12, 14, 13}},
+      {7, "CPYRAM", {}}};
+  for (const BdfType& t : table)
+    if (t.gmsh == type) return &t;
+  return nullptr;
 }
 
-// A real in at most `width` characters, always with a decimal point (Nastran reals).
-std::string bdfReal(double v, size_t width) {
-  for (int prec = int(width) - 1; prec >= 1; prec--) {
-    char tmp[40];
-    auto r = std::to_chars(tmp, tmp + sizeof tmp, v, std::chars_format::general, prec);
-    std::string str(tmp, r.ptr);
-    auto e = str.find('e');
-    if (str.find('.') == std::string::npos) str.insert(e == std::string::npos ? str.size() : e, ".");
-    if (str.size() <= width) return str;
-  }
-  return "0.";
+// A real in 8 characters, Gmsh's way: "%f" or "%.2E" / "%.1E" by magnitude, cut to 8.
+std::string bdfReal(double v) {
+  std::string s;
+  if (v >= 1e6 || (v >= 0 && v < 1e-3)) s = fmt::format("{:.2E}", v);
+  else if (v >= 1e-3 || v >= -1e6) s = (v < 0 && v >= -1e-3) ? fmt::format("{:.1E}", v) : fmt::format("{:f}", v);
+  else s = fmt::format("{:.1E}", v);
+  return s.substr(0, 8);
 }
 
-// A card in small-field (8 columns) or free-field (commas) format, with continuation
-// lines after 8 data fields.
-void bdfCard(Out& o, const std::string& name, const std::vector<std::string>& fields, bool free,
-             size_t& cont) {
+// A card: the name and fields, 8 data fields per line; continuation lines are marked
+// "+E<id>" in the small and free field formats and left blank in the large one.
+void bdfCard(Out& o, const char* name, const std::vector<std::string>& fields, int format, size_t id) {
+  const bool free = format == 0;
   auto field = [&](const std::string& f) {
     if (free) {
       o.put(',');
       o.put(f);
-    } else {
-      o.put(f);
-      for (size_t i = f.size(); i < 8; i++) o.put(' ');
+      return;
     }
+    o.put(f);
+    for (size_t i = f.size(); i < 8; i++) o.put(' ');
   };
+  const std::string mark = fmt::format("+E{}", id);
   if (free) o.put(name);
   else field(name);
   for (size_t i = 0; i < fields.size(); i++) {
     if (i > 0 && i % 8 == 0) {
-      std::string mark = fmt::format("+{}", ++cont);
-      field(mark);
+      if (format != 2) field(mark);
       o.put('\n');
       if (free) o.put(mark);
-      else field(mark);
+      else field(format == 2 ? "" : mark);
     }
     field(fields[i]);
   }
@@ -467,32 +498,42 @@ void bdfCard(Out& o, const std::string& name, const std::vector<std::string>& fi
 }  // namespace
 
 void writeBdf(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
-  if (s.bdfFieldFormat == 2)
-    throw ScriptError("the Nastran large field format (Mesh.BdfFieldFormat = 2) is not implemented");
-  const bool free = s.bdfFieldFormat == 0;
+  const int format = s.bdfFieldFormat;
+  if (format < 0 || format > 2) throw ScriptError(fmt::format("wrong Mesh.BdfFieldFormat {}", format));
   SaveSet set = io::selectForSave(mesh, s.saveAll);
   forSavedBlocks(mesh, set, [&](const MeshEntity&, const ElementBlock& b) {
     if (b.type != 15 && !bdfType(b.type)) unsupported("BDF", b.type);
   });
   io::writeFile(path, [&](Out& o) {
-    o.put("$ Created by geovm\nBEGIN BULK\n");
-    size_t cont = 0;
-    std::vector<std::string> f;
+    o.put("$ Created by geovm\n");
+    const double f = s.scalingFactor;
     forSavedNodes(mesh, set, [&](size_t r, const double* x) {
-      f = {fmt::format("{}", r), "", bdfReal(x[0] * s.scalingFactor, 8),
-           bdfReal(x[1] * s.scalingFactor, 8), bdfReal(x[2] * s.scalingFactor, 8)};
-      bdfCard(o, "GRID", f, free, cont);
+      if (format == 0)
+        o.put(fmt::format("GRID,{},0,{},{},{}\n", r, bdfReal(x[0] * f), bdfReal(x[1] * f), bdfReal(x[2] * f)));
+      else if (format == 1)
+        o.put(fmt::format("GRID    {:<8}{:<8}{:<8}{:<8}{:<8}\n", r, 0, bdfReal(x[0] * f), bdfReal(x[1] * f),
+                          bdfReal(x[2] * f)));
+      else
+        o.put(fmt::format("GRID*   {:<16}{:<16}{:<16}{:<16}\n*       {:<16}\n", r, 0,
+                          fmt::format("{:.9G}", x[0] * f), fmt::format("{:.9G}", x[1] * f),
+                          fmt::format("{:.9G}", x[2] * f)));
       o.check();
     });
     size_t num = 0;
+    std::vector<std::string> fl;
     forSavedBlocks(mesh, set, [&](const MeshEntity& e, const ElementBlock& b) {
       if (b.type == 15) return;
+      const BdfType* bt = bdfType(b.type);
       const int n = b.nodesPerElement();
       for (size_t k = 0; k < b.size(); k++) {
-        f = {fmt::format("{}", set.renumber ? ++num : b.tags[k]), fmt::format("{}", elementRef(e, set))};
-        for (int c = 0; c < n; c++) f.push_back(fmt::format("{}", set.dense[b.nodes[k * size_t(n) + size_t(c)]]));
-        if (b.type == 1) f.insert(f.end(), {"0.", "0.", "1."});  // CBAR orientation vector
-        bdfCard(o, bdfType(b.type), f, free, cont);
+        size_t id = set.renumber ? ++num : b.tags[k];
+        fl = {fmt::format("{}", id), fmt::format("{}", elementRef(e, s))};
+        for (int c = 0; c < n; c++) {
+          size_t src = size_t(bt->perm.empty() ? c : bt->perm[size_t(c)]);
+          fl.push_back(fmt::format("{}", set.dense[b.nodes[k * size_t(n) + src]]));
+        }
+        if (b.type == 1) fl.insert(fl.end(), {"0.", "0.", "0."});  // CBAR orientation, as Gmsh
+        bdfCard(o, bt->card, fl, format, id);
         o.check();
       }
     });
@@ -565,7 +606,7 @@ void writeSu2(const Mesh& mesh, const std::string& path, const WriteSettings& s)
               o.put(' ');
               o.num(set.dense[b.nodes[k * size_t(nn) + size_t(c)]] - 1);
             }
-            o.put('\n');
+            o.put(" \n");
           }
         }
       }
@@ -622,12 +663,11 @@ void writeUnv(const Mesh& mesh, const std::string& path, const WriteSettings& s)
       if (b.type == 15) return;
       const UnvType* u = unvType(b.type);
       const int n = b.nodesPerElement();
-      int phys = e.physicals.empty() ? 0 : std::abs(e.physicals[0]);
       for (size_t k = 0; k < b.size(); k++) {
         size_t id = set.renumber ? ++num : b.tags[k];
         for (int p : e.physicals) groups[{e.dim, std::abs(p)}].push_back(id);
-        o.put(fmt::format("{:10}{:10}{:10}{:10}{:10}{:10}\n", id, u->fe, e.tag, phys, 7, n));
-        if (u->fe == 21 || u->fe == 24) o.put(fmt::format("{:10}{:10}{:10}\n", 0, 1, 1));
+        o.put(fmt::format("{:10}{:10}{:10}{:10}{:10}{:10}\n", id, u->fe, e.tag, 0, 7, n));
+        if (u->fe == 21 || u->fe == 24) o.put(fmt::format("{:10}{:10}{:10}\n", 0, 0, 0));
         for (int c = 0; c < n; c++) {
           size_t src = size_t(u->perm.empty() ? c : u->perm[size_t(c)]);
           o.put(fmt::format("{:10}", set.dense[b.nodes[k * size_t(n) + src]]));

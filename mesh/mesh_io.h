@@ -27,6 +27,9 @@ struct WriteSettings {
   bool stlOneSolidPerSurface = false;  // Mesh.StlOneSolidPerSurface
   int bdfFieldFormat = 1;          // Mesh.BdfFieldFormat (0 free, 1 small, 2 large field)
   bool saveGroupsOfNodes = false;  // Mesh.SaveGroupsOfNodes (INP node sets)
+  int saveElementTagType = 1;      // Mesh.SaveElementTagType: element reference in Medit
+                                   // and BDF files (1 elementary, 2 physical tag)
+  std::string modelName;           // title of VTK files (default: the file's base name)
 };
 
 // The format for a file name's extension (.msh, .unv, .vtk, .stl, .mesh, .bdf/.nas,

@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 using geovm::test::readFile;
 using geovm::test::run;
 
-std::string data(const std::string& f) { return std::string(GEOVM_SOURCE_DIR) + "/tests/mesh/data/" + f; }
+std::string dataFile(const std::string& f) { return std::string(GEOVM_SOURCE_DIR) + "/tests/mesh/data/" + f; }
 
 struct TmpDir {
   std::string path = geovm::test::tempDir();
@@ -50,9 +50,9 @@ TEST(MshIo, GmshFilesComeBackByteIdentical) {
                {"square22.msh", 2.2, false, false}, {"box22_all.msh", 2.2, false, true}};
   for (const Case& c : cases) {
     Mesh m;
-    readMsh(m, data(c.file));
+    readMsh(m, dataFile(c.file));
     writeMesh(m, tmp / "out.msh", settings(c.version, c.binary, c.saveAll));
-    EXPECT_EQ(readFile(tmp / "out.msh"), readFile(data(c.file))) << c.file;
+    EXPECT_EQ(readFile(tmp / "out.msh"), readFile(dataFile(c.file))) << c.file;
   }
 }
 
@@ -75,16 +75,16 @@ TEST(MshIo, PhysicalRuleGivesGmshFiles) {
                {"box_all.msh", "box_all.msh", 4.1, false}};
   for (const Case& c : cases) {
     Mesh m;
-    readMsh(m, data(c.all));
+    readMsh(m, dataFile(c.all));
     bool same = std::string(c.all) == c.expect;
     writeMesh(m, tmp / "out.msh", settings(c.version, c.binary, same));
-    EXPECT_EQ(readFile(tmp / "out.msh"), readFile(data(c.expect))) << c.all << " -> " << c.expect;
+    EXPECT_EQ(readFile(tmp / "out.msh"), readFile(dataFile(c.expect))) << c.all << " -> " << c.expect;
   }
 }
 
 TEST(MshIo, ReaderKeepsEntitiesPhysicalsAndPeriodicLinks) {
   Mesh m;
-  readMsh(m, data("box.msh"));
+  readMsh(m, dataFile("box.msh"));
   EXPECT_EQ(m.numEntities(0), 8);
   EXPECT_EQ(m.numEntities(1), 12);
   EXPECT_EQ(m.numEntities(2), 6);
@@ -99,7 +99,7 @@ TEST(MshIo, ReaderKeepsEntitiesPhysicalsAndPeriodicLinks) {
   ASSERT_FALSE(m.periodic().empty());
   EXPECT_EQ(m.periodic()[0].affine.size(), 16u);
   Mesh b;
-  readMsh(b, data("box_bin.msh"));
+  readMsh(b, dataFile("box_bin.msh"));
   EXPECT_EQ(b.numNodes(), m.numNodes());
   EXPECT_EQ(b.numElements(), m.numElements());
 }
@@ -107,7 +107,7 @@ TEST(MshIo, ReaderKeepsEntitiesPhysicalsAndPeriodicLinks) {
 TEST(MshIo, EntityOnlyModelHasNoNodeSections) {
   TmpDir tmp;
   Mesh m;
-  readMsh(m, data("box_entities.msh"));
+  readMsh(m, dataFile("box_entities.msh"));
   EXPECT_EQ(m.numNodes(), 0u);
   writeMesh(m, tmp / "e.msh", settings(4.1, false));
   std::string s = readFile(tmp / "e.msh");
@@ -241,7 +241,9 @@ TEST(MshIo, MeshioReadsOurFiles) {
                {"e.vtk", settings(4.1, false), "64 81 0"}, {"f.vtk", settings(4.1, true), "64 81 0"},
                {"g.stl", settings(4.1, false), "56 108 0"}, {"h.stl", settings(4.1, true), "56 108 0"},
                {"i.mesh", settings(4.1, false), "64 81 0"}, {"j.inp", settings(4.1, false), "64 81 0"},
-               {"k.bdf", settings(4.1, false), "64 81 0"}, {"l.su2", settings(4.1, false), "64 81 0"}};
+               {"l.su2", settings(4.1, false), "64 81 0"}};
+  // (BDF files are written as Gmsh writes them, bulk data without "BEGIN BULK", which
+  // meshio refuses: they are compared with Gmsh's output in MeshFormats.SameAsGmshOutput.)
   for (const Case& c : cases) {
     writeMesh(src, tmp / c.name, c.s);
     EXPECT_EQ(meshioCounts(tmp / c.name), c.expect) << c.name;
@@ -267,6 +269,39 @@ TEST(MshIo, GmshReadsOurFiles) {
     EXPECT_EQ(back.numNodes(), 64u) << ours;
     EXPECT_EQ(back.numElements(), 27u + 54u) << ours;
     EXPECT_EQ(back.physicalNames().size(), 2u) << ours;
+  }
+}
+
+std::string replaceAll(std::string s, const std::string& from, const std::string& to) {
+  for (size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size())) s.replace(p, from.size(), to);
+  return s;
+}
+
+// The solver formats are written as Gmsh writes them (tests/mesh/data/square.* are
+// `gmsh square.msh -0 -o square.<ext>` [-bin]), but for the program's name.
+TEST(MeshFormats, SameAsGmshOutput) {
+  TmpDir tmp;
+  Mesh m;
+  readMsh(m, dataFile("square.msh"));
+  Mesh hexes;  // for the Nastran field formats
+  readMsh(hexes, dataFile("hexes.msh"));
+  const char* files[] = {"square.vtk", "square_bin.vtk", "square.mesh", "square.su2", "square.unv",
+                         "square.inp", "square.stl", "square_bin.stl", "square.bdf", "hexes.bdf",
+                         "hexes_free.bdf", "hexes_large.bdf"};
+  for (std::string f : files) {
+    WriteSettings s;
+    s.binary = f.find("_bin") != std::string::npos;
+    s.modelName = "square";
+    s.bdfFieldFormat = f.find("_free") != std::string::npos ? 0 : f.find("_large") != std::string::npos ? 2 : 1;
+    writeMesh(f.rfind("hexes", 0) == 0 ? hexes : m, tmp / f, s);
+    std::string ours = readFile(tmp / f), theirs = readFile(dataFile(f));
+    if (f == "square_bin.stl") {  // the 80-byte header names the program
+      EXPECT_EQ(ours.substr(0, 16), "Created by geovm");
+      ours = ours.substr(80), theirs = theirs.substr(80);
+    }
+    ours = replaceAll(ours, "Created by geovm", "Created by Gmsh");
+    ours = replaceAll(ours, " " + tmp / f + "\n", " " + f + "\n");  // INP heading: the path
+    EXPECT_EQ(ours, theirs) << f;
   }
 }
 
