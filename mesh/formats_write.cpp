@@ -170,6 +170,8 @@ void writeVtk(const Mesh& mesh, const std::string& path, const WriteSettings& s)
         o.check();
       });
     }
+    // Gmsh ends binary files right after the data, which meshio refuses: end with a newline.
+    if (s.binary) o.put('\n');
   });
 }
 

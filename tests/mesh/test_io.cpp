@@ -299,6 +299,7 @@ TEST(MeshFormats, SameAsGmshOutput) {
       EXPECT_EQ(ours.substr(0, 16), "Created by geovm");
       ours = ours.substr(80), theirs = theirs.substr(80);
     }
+    if (f == "square_bin.vtk") theirs += '\n';  // see writeVtk: our binary files end with a newline
     ours = replaceAll(ours, "Created by geovm", "Created by Gmsh");
     ours = replaceAll(ours, " " + tmp / f + "\n", " " + f + "\n");  // INP heading: the path
     EXPECT_EQ(ours, theirs) << f;
