@@ -4,8 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 
+#include "mesh/mesh_io.h"
 #include "mesh/mesher1d.h"
+#include "support/process.h"
 
 namespace geovm::mesh {
 namespace {
@@ -76,6 +80,64 @@ TEST(Mesher1D, CircleArcs) {
   // a straight line only 1
   Segment s({0, 0, 0}, {1, 0, 0});
   EXPECT_EQ(elements(s, CurveKind::Line, 10, 10, 1), 1u);
+}
+
+TEST(Mesher1D, SizeBoundsAndFactor) {
+  // Mesh.MeshSizeMin = 0.3; Mesh.MeshSizeFactor = 0.5; lc 0.1 on a line of length 3 -> 20
+  Segment s({0, 0, 0}, {3, 0, 0});
+  CurveSizeModel size;
+  size.modelSize = 3;
+  size.beginSize = size.endSize = 0.1;
+  size.minSize = 0.3;
+  size.factor = 0.5;
+  CurveMeshInput in;
+  in.curve = &s;
+  in.kind = CurveKind::Line;
+  in.size = [&](double t, const Point3& p) { return size(s, t, p); };
+  Mesh1DOptions opt;
+  opt.modelSize = 3;
+  EXPECT_EQ(meshCurve(in, opt).numElements(), 20u);
+  // the curvature size of a circle of radius 2 with 20 elements per 2 pi: 2 pi / (0.5 * 20)
+  Arc a(2, 0, M_PI / 2);
+  CurveSizeModel c;
+  c.modelSize = 10;
+  c.fromCurvature = 20;
+  EXPECT_NEAR(c(a, 0.3, a.point(0.3)), 2 * M_PI / 10, 1e-6);
+}
+
+// The counts above come from Gmsh 4.8.4; when gmsh is installed, check they still do.
+TEST(Mesher1D, ReferenceCountsAreGmshs) {
+  if (std::system("command -v gmsh >/dev/null 2>&1") != 0) GTEST_SKIP() << "gmsh is not on the PATH";
+  struct Case {
+    const char* geo;
+    size_t lines;
+  } cases[] = {
+      {"Point(1) = {0,0,0,0.1}; Point(2) = {1,0,0,0.1}; Line(1) = {1,2};", 10},
+      {"Point(1) = {0,0,0,0.3}; Point(2) = {2,1,0,0.3}; Line(1) = {1,2};", 8},
+      {"Point(1) = {0,0,0,0.1}; Point(2) = {1,0,0,0.02}; Line(1) = {1,2};", 21},
+      {"Point(1) = {0,0,0,0.5}; Point(2) = {1,0,0}; Line(1) = {1,2};", 2},
+      {"Point(1) = {0,0,0,0.1}; Point(2) = {1,0,0,0.1}; Point(3) = {0,1,0,0.1}; Circle(1) = {2,1,3};", 16},
+      {"Point(1) = {0,0,0,10}; Point(2) = {1,0,0,10}; Point(3) = {0,1,0,10}; Circle(1) = {2,1,3};", 2},
+      {"Point(1) = {0,0,0,10}; Point(2) = {1,0,0,10}; Point(3) = {-1,0,0,10}; Circle(1) = {2,1,3};", 3},
+      {"Point(1) = {0,0,0,10}; Point(2) = {1,0,0,10}; Line(1) = {1,2};", 1},
+      {"Mesh.MeshSizeMin = 0.3; Mesh.MeshSizeFactor = 0.5;"
+       "Point(1) = {0,0,0,0.1}; Point(2) = {3,0,0,0.1}; Line(1) = {1,2};", 20},
+      {"Point(1) = {0,0,0,0.1}; Point(2) = {1,0,0,0.1}; Line(1) = {1,2};"
+       "Transfinite Curve {1} = 11 Using Progression 1.2;", 10},
+  };
+  std::string dir = geovm::test::tempDir();
+  for (const Case& c : cases) {
+    std::ofstream(dir + "/c.geo") << c.geo << "\n";
+    auto r = geovm::test::run("gmsh c.geo -1 -o c.msh", dir);
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    Mesh m;
+    readMsh(m, dir + "/c.msh");
+    size_t lines = 0;
+    for (const MeshEntity& e : m.entities())
+      if (e.dim == 1) lines += e.numElements();
+    EXPECT_EQ(lines, c.lines) << c.geo;
+  }
+  std::system(("rm -rf '" + dir + "'").c_str());
 }
 
 std::vector<double> transfinite(int n, int type, double coef) {
