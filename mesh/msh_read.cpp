@@ -71,7 +71,6 @@ class Reader {
   }
   void expect(std::string_view tok) {
     if (word() != tok) {
-      pos_ -= std::min(pos_, size_t(0));
       fail(fmt::format("expected '{}', found '{}'", tok, lastWord()));
     }
   }
@@ -288,10 +287,14 @@ void readPeriodic(Reader& r, Mesh& mesh, bool msh2) {
   r.expect("$EndPeriodic");
 }
 
-// MSH2 state: nodes by tag until the elements say which entity holds them.
+// MSH2 state: the nodes, and for each the lowest-dimensional entity whose elements use
+// it (the entity the node is classified on).
 struct Msh2Nodes {
   std::vector<Tag> tags;
   std::vector<double> xyz;
+  std::vector<size_t> where;                 // node tag -> index in tags (kNone: undefined)
+  std::vector<std::pair<int, int>> owner;    // node tag -> (dim, tag); dim -1: unused
+  static constexpr size_t kNone = ~size_t(0);
 };
 
 void readNodes2(Reader& r, Msh2Nodes& nodes) {
@@ -309,14 +312,25 @@ void readNodes2(Reader& r, Msh2Nodes& nodes) {
     }
   }
   r.expect("$EndNodes");
+  Tag maxTag = 0;
+  for (Tag t : nodes.tags) maxTag = std::max(maxTag, t);
+  nodes.where.assign(maxTag + 1, Msh2Nodes::kNone);
+  nodes.owner.assign(maxTag + 1, {-1, 0});
+  for (size_t i = 0; i < nodes.tags.size(); i++) nodes.where[nodes.tags[i]] = i;
 }
 
 // Adds one MSH2 element to its entity: an element repeated for another physical group
 // of the same entity (Gmsh writes one copy per group) only adds the group.
-void addElement2(Mesh& mesh, const ElementType& et, Tag tag, const int* tags, int ntags,
-                 const Tag* nodes) {
+void addElement2(Reader& r, Mesh& mesh, Msh2Nodes& n2, const ElementType& et, Tag tag, const int* tags,
+                 int ntags, const Tag* nodes) {
   int phys = ntags > 0 ? tags[0] : 0;
   int elem = ntags > 1 ? tags[1] : 1;
+  for (int i = 0; i < et.numNodes; i++) {
+    Tag t = nodes[i];
+    if (t >= n2.where.size() || n2.where[t] == Msh2Nodes::kNone)
+      r.fail(fmt::format("element {} uses node {}, which is not defined", tag, t));
+    if (n2.owner[t].first < 0 || n2.owner[t].first > et.dim) n2.owner[t] = {et.dim, elem};
+  }
   MeshEntity& e = mesh.entity(et.dim, elem);
   e.discrete = true;
   if (phys != 0) {
@@ -332,7 +346,7 @@ void addElement2(Mesh& mesh, const ElementType& et, Tag tag, const int* tags, in
   b.nodes.insert(b.nodes.end(), nodes, nodes + et.numNodes);
 }
 
-void readElements2(Reader& r, Mesh& mesh) {
+void readElements2(Reader& r, Mesh& mesh, Msh2Nodes& n2) {
   size_t n = r.integer<size_t>("the number of elements");
   std::vector<int> tags;
   std::vector<Tag> nodes;
@@ -348,7 +362,7 @@ void readElements2(Reader& r, Mesh& mesh) {
       for (int k = 0; k < num; k++) {
         r.binArray(rec.data(), rec.size(), "an element");
         nodes.assign(rec.begin() + 1 + nt, rec.end());
-        addElement2(mesh, et, Tag(rec[0]), rec.data() + 1, nt, nodes.data());
+        addElement2(r, mesh, n2, et, Tag(rec[0]), rec.data() + 1, nt, nodes.data());
       }
       done += size_t(num);
     }
@@ -361,34 +375,20 @@ void readElements2(Reader& r, Mesh& mesh) {
       for (int& t : tags) t = r.integer<int>("an element tag");
       nodes.resize(size_t(et.numNodes));
       for (Tag& t : nodes) t = r.integer<size_t>("an element node tag");
-      addElement2(mesh, et, tag, tags.data(), nt, nodes.data());
+      addElement2(r, mesh, n2, et, tag, tags.data(), nt, nodes.data());
     }
   }
   r.expect("$EndElements");
 }
 
-// Classifies the MSH2 nodes on the lowest-dimensional entity whose elements use them
-// (nodes used by no element are dropped, as Gmsh does), in increasing tag order.
-void classifyNodes2(Reader& r, Mesh& mesh, const Msh2Nodes& nodes, size_t firstEntity) {
-  Tag maxTag = 0;
-  for (Tag t : nodes.tags) maxTag = std::max(maxTag, t);
-  constexpr size_t kNone = ~size_t(0);
-  std::vector<size_t> where(maxTag + 1, kNone), owner(maxTag + 1, kNone);
-  for (size_t i = 0; i < nodes.tags.size(); i++) where[nodes.tags[i]] = i;
-  auto& ents = mesh.entities();
-  for (size_t ei = 0; ei < ents.size(); ei++)
-    for (const ElementBlock& b : ents[ei].blocks)
-      for (Tag t : b.nodes) {
-        if (t > maxTag || where[t] == kNone)
-          throw ScriptError(SourceLoc{r.path_, 0, 0},
-                            fmt::format("'{}': an element uses node {}, which is not defined", r.path_, t));
-        if (owner[t] == kNone) owner[t] = ei;
-      }
-  (void)firstEntity;
-  for (Tag t = 0; t <= maxTag; t++) {
-    if (owner[t] == kNone) continue;
-    const double* x = &nodes.xyz[3 * where[t]];
-    ents[owner[t]].addNode(t, x[0], x[1], x[2]);
+// Classifies the MSH2 nodes on their entities, in increasing tag order (nodes used by
+// no element are dropped, as Gmsh does).
+void classifyNodes2(Mesh& mesh, const Msh2Nodes& n2) {
+  for (Tag t = 0; t < n2.owner.size(); t++) {
+    auto [dim, tag] = n2.owner[t];
+    if (dim < 0) continue;
+    const double* x = &n2.xyz[3 * n2.where[t]];
+    mesh.entity(dim, tag).addNode(t, x[0], x[1], x[2]);
   }
 }
 
@@ -397,8 +397,6 @@ void readMshText(Mesh& mesh, const std::string& path, std::string_view text) {
   double version = 0;
   bool msh2 = false;
   Msh2Nodes nodes2;
-  size_t firstEntity = mesh.entities().size();
-  bool haveMsh2Elements = false;
   while (!r.eof()) {
     std::string_view sec = r.word();
     if (sec == "$MeshFormat") {
@@ -431,8 +429,7 @@ void readMshText(Mesh& mesh, const std::string& path, std::string_view text) {
       else readNodes4(r, mesh);
     } else if (sec == "$Elements" || sec == "$ELM") {
       if (msh2) {
-        readElements2(r, mesh);
-        haveMsh2Elements = true;
+        readElements2(r, mesh, nodes2);
       } else {
         readElements4(r, mesh);
       }
@@ -447,7 +444,7 @@ void readMshText(Mesh& mesh, const std::string& path, std::string_view text) {
     }
   }
   if (version == 0) r.fail("expected '$MeshFormat'");
-  if (msh2 && (haveMsh2Elements || !nodes2.tags.empty())) classifyNodes2(r, mesh, nodes2, firstEntity);
+  if (msh2) classifyNodes2(mesh, nodes2);
   if (msh2) mesh.updateBoundingBoxes();
 }
 

@@ -104,6 +104,20 @@ TEST(MshIo, ReaderKeepsEntitiesPhysicalsAndPeriodicLinks) {
   EXPECT_EQ(b.numElements(), m.numElements());
 }
 
+// Merge: an STL file read after a mesh adds a new surface, with new node and element tags.
+TEST(MshIo, ReadingMergesIntoTheMesh) {
+  Mesh m;
+  readMsh(m, dataFile("square22.msh"));
+  ASSERT_EQ(m.numElements(), 16u);
+  readStl(m, dataFile("square.stl"));
+  ASSERT_NE(m.find(2, 2), nullptr);
+  EXPECT_EQ(m.find(2, 2)->numElements(), 14u);
+  EXPECT_EQ(m.find(2, 2)->numNodes(), 12u);
+  EXPECT_EQ(m.find(2, 2)->nodeTags.front(), 13u);
+  EXPECT_EQ(m.maxElementTag(), 30u);
+  EXPECT_NO_THROW(NodeIndex{m});  // no tag defined twice
+}
+
 TEST(MshIo, EntityOnlyModelHasNoNodeSections) {
   TmpDir tmp;
   Mesh m;
@@ -213,7 +227,7 @@ TEST(MshIo, ErrorsNameFileLineAndWhatWasExpected) {
   expectError(tmp / "d.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0\nendloop\n", 6,
               "expected a vertex coordinate");
   expectError(tmp / "e.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Elements\n1\n1 1 2 0 1 1 2\n$EndElements\n",
-              0, "node 1, which is not defined");
+              6, "element 1 uses node 1, which is not defined");
 }
 
 // meshio (Debian's python3-meshio) reads what we write, with the same counts.
