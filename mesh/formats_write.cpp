@@ -29,12 +29,12 @@ void forSavedBlocks(const Mesh& mesh, const SaveSet& set, Fn&& fn) {
   }
 }
 
-// Calls fn(rank, xyz) for every saved node in rank order (rank 1-based).
+// Calls fn(tag, xyz) for every saved node, in entity order (the order of set.dense).
 template <class Fn>
 void forSavedNodes(const Mesh& mesh, const SaveSet& set, Fn&& fn) {
   for (const MeshEntity& e : mesh.entities())
     for (size_t k = 0; k < e.numNodes(); k++)
-      if (set.saved(e.nodeTags[k])) fn(set.dense[e.nodeTags[k]], &e.xyz[3 * k]);
+      if (set.saved(e.nodeTags[k])) fn(e.nodeTags[k], &e.xyz[3 * k]);
 }
 
 [[noreturn]] void unsupported(const char* format, int type) {
@@ -398,20 +398,19 @@ void writeInp(const Mesh& mesh, const std::string& path, const WriteSettings& s)
     });
     o.put("******* E L E M E N T S *************\n");
     std::map<std::pair<int, int>, std::vector<size_t>> groups;
-    size_t num = 0;
     forSavedBlocks(mesh, set, [&](const MeshEntity& e, const ElementBlock& b) {
       if (b.type == 15) return;  // point elements have no Abaqus type
       const VtkType* order = vtkType(b.type);  // Abaqus uses VTK's node order for these
       const int n = b.nodesPerElement();
       o.put(fmt::format("*ELEMENT, type={}, ELSET={}{}\n", inpType(b.type), dimName(e.dim), e.tag));
       for (size_t k = 0; k < b.size(); k++) {
-        size_t id = set.renumber ? ++num : b.tags[k];
+        size_t id = b.tags[k];
         for (int p : e.physicals) groups[{e.dim, std::abs(p)}].push_back(id);
         o.num(id);
         for (int c = 0; c < n; c++) {
           size_t src = size_t(order && !order->perm.empty() ? order->perm[size_t(c)] : c);
           o.put(", ");
-          o.num(set.dense[b.nodes[k * size_t(n) + src]]);
+          o.num(b.nodes[k * size_t(n) + src]);
         }
         o.put('\n');
         o.check();
@@ -428,7 +427,7 @@ void writeInp(const Mesh& mesh, const std::string& path, const WriteSettings& s)
           if (const MeshEntity* e = mesh.find(g.dim, std::abs(t)))
             for (const ElementBlock& b : e->blocks)
               for (Tag n : b.nodes)
-                if (set.saved(n)) ids.push_back(set.dense[n]);
+                if (set.saved(n)) ids.push_back(n);
         std::sort(ids.begin(), ids.end());
         ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
         o.put(fmt::format("*NSET,NSET={}\n", groupName(mesh, g.dim, g.tag)));
@@ -521,18 +520,17 @@ void writeBdf(const Mesh& mesh, const std::string& path, const WriteSettings& s)
                           fmt::format("{:.9G}", x[2] * f)));
       o.check();
     });
-    size_t num = 0;
     std::vector<std::string> fl;
     forSavedBlocks(mesh, set, [&](const MeshEntity& e, const ElementBlock& b) {
       if (b.type == 15) return;
       const BdfType* bt = bdfType(b.type);
       const int n = b.nodesPerElement();
       for (size_t k = 0; k < b.size(); k++) {
-        size_t id = set.renumber ? ++num : b.tags[k];
+        size_t id = b.tags[k];
         fl = {fmt::format("{}", id), fmt::format("{}", elementRef(e, s))};
         for (int c = 0; c < n; c++) {
           size_t src = size_t(bt->perm.empty() ? c : bt->perm[size_t(c)]);
-          fl.push_back(fmt::format("{}", set.dense[b.nodes[k * size_t(n) + src]]));
+          fl.push_back(fmt::format("{}", b.nodes[k * size_t(n) + src]));
         }
         if (b.type == 1) fl.insert(fl.end(), {"0.", "0.", "0."});  // CBAR orientation, as Gmsh
         bdfCard(o, bt->card, fl, format, id);
@@ -578,12 +576,12 @@ void writeSu2(const Mesh& mesh, const std::string& path, const WriteSettings& s)
       }
     });
     o.put(fmt::format("NPOIN= {}\n", set.numNodes));
-    forSavedNodes(mesh, set, [&](size_t r, const double* x) {
+    forSavedNodes(mesh, set, [&](Tag t, const double* x) {
       for (int c = 0; c < dim; c++) {
         o.real(x[c] * s.scalingFactor);
         o.put(' ');
       }
-      o.num(r - 1);
+      o.num(set.dense[t] - 1);
       o.put('\n');
       o.check();
     });
@@ -659,20 +657,19 @@ void writeUnv(const Mesh& mesh, const std::string& path, const WriteSettings& s)
       o.check();
     });
     o.put("    -1\n    -1\n  2412\n");
-    size_t num = 0;
     std::map<std::pair<int, int>, std::vector<size_t>> groups;
     forSavedBlocks(mesh, set, [&](const MeshEntity& e, const ElementBlock& b) {
       if (b.type == 15) return;
       const UnvType* u = unvType(b.type);
       const int n = b.nodesPerElement();
       for (size_t k = 0; k < b.size(); k++) {
-        size_t id = set.renumber ? ++num : b.tags[k];
+        size_t id = b.tags[k];
         for (int p : e.physicals) groups[{e.dim, std::abs(p)}].push_back(id);
         o.put(fmt::format("{:10}{:10}{:10}{:10}{:10}{:10}\n", id, u->fe, e.tag, 0, 7, n));
         if (u->fe == 21 || u->fe == 24) o.put(fmt::format("{:10}{:10}{:10}\n", 0, 0, 0));
         for (int c = 0; c < n; c++) {
           size_t src = size_t(u->perm.empty() ? c : u->perm[size_t(c)]);
-          o.put(fmt::format("{:10}", set.dense[b.nodes[k * size_t(n) + src]]));
+          o.put(fmt::format("{:10}", b.nodes[k * size_t(n) + src]));
           if (c % 8 == 7 || c == n - 1) o.put('\n');
         }
         o.check();

@@ -27,14 +27,10 @@ SaveSet selectForSave(const Mesh& mesh, bool saveAll) {
   Tag maxTag = mesh.maxNodeTag();
   s.dense.assign(maxTag + 1, 0);
   std::vector<char> used(maxTag + 1, s.filter ? 0 : 1);
-  bool dropped = false;
   for (size_t i = 0; i < ents.size(); i++) {
     const MeshEntity& e = ents[i];
     s.elems[i] = !s.filter || !e.physicals.empty();
-    if (!s.elems[i]) {
-      dropped |= e.numElements() > 0;
-      continue;
-    }
+    if (!s.elems[i]) continue;
     for (const ElementBlock& b : e.blocks) {
       s.numElements += b.size();
       if (!s.filter) continue;
@@ -47,16 +43,12 @@ SaveSet selectForSave(const Mesh& mesh, bool saveAll) {
   for (size_t i = 0; i < ents.size(); i++) {
     const MeshEntity& e = ents[i];
     for (Tag t : e.nodeTags) {
-      if (!used[t]) {
-        dropped = true;
-        continue;
-      }
+      if (!used[t]) continue;
       s.dense[t] = ++s.numNodes;
       s.nodes[i] = 1;
     }
-    if (s.elems[i] && e.numElements()) s.nodes[i] = 1;
+    if (s.elems[i]) s.nodes[i] = 1;  // a saved entity gets a node block, even empty
   }
-  s.renumber = s.filter && dropped;
   return s;
 }
 

@@ -78,10 +78,11 @@ void writeFile(const std::string& path, Body&& body) {
 }
 
 // What a writer saves: Gmsh saves only the elements of entities in physical groups when
-// groups exist (unless saveAll), and only the nodes those elements use.
+// groups exist (unless saveAll), and only the nodes those elements use. MSH 4.1, INP,
+// BDF and UNV files keep the node and element tags; Medit, VTK and SU2 number the saved
+// nodes densely in entity order (`dense`), MSH2 in tag order (see msh_write.cpp).
 struct SaveSet {
   bool filter = false;     // physical groups decide what is saved
-  bool renumber = false;   // something was dropped: nodes and elements renumbered densely
   std::vector<char> elems; // per entity index: its elements are saved
   std::vector<char> nodes; // per entity index: it has saved nodes
   std::vector<Tag> dense;  // node tag -> 1-based rank among saved nodes (0: not saved)

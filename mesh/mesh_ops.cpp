@@ -114,22 +114,53 @@ double defaultCoherenceTolerance(const Mesh& mesh, double relTol) {
   return relTol * (d > 0 ? std::sqrt(d) : 1.0);
 }
 
-void renumberNodes(Mesh& mesh, Tag first) {
+namespace {
+
+// Renumbers the nodes in entity order, those with `first[tag]` set before the others.
+void renumberNodesFirst(Mesh& mesh, const std::vector<char>& firstOnes, Tag start) {
   std::vector<Tag> map(mesh.maxNodeTag() + 1, 0);
-  Tag next = first;
+  Tag next = start;
+  for (int pass = 0; pass < 2; pass++)
+    for (MeshEntity& e : mesh.entities())
+      for (Tag t : e.nodeTags)
+        if ((firstOnes.empty() || firstOnes[t]) == (pass == 0)) map[t] = next++;
   for (MeshEntity& e : mesh.entities())
-    for (Tag& t : e.nodeTags) {
-      map[t] = next;
-      t = next++;
-    }
+    for (Tag& t : e.nodeTags) t = map[t];
   remapNodes(mesh, map);
 }
 
-void renumberElements(Mesh& mesh, Tag first) {
-  Tag next = first;
-  for (MeshEntity& e : mesh.entities())
-    for (ElementBlock& b : e.blocks)
-      for (Tag& t : b.tags) t = next++;
+// Renumbers the elements in entity order, those of entities with `firstOnes` set first.
+void renumberElementsFirst(Mesh& mesh, const std::vector<char>& firstOnes, Tag start) {
+  Tag next = start;
+  auto& ents = mesh.entities();
+  for (int pass = 0; pass < 2; pass++)
+    for (size_t i = 0; i < ents.size(); i++)
+      if ((firstOnes.empty() || firstOnes[i]) == (pass == 0))
+        for (ElementBlock& b : ents[i].blocks)
+          for (Tag& t : b.tags) t = next++;
+}
+
+}  // namespace
+
+void renumberNodes(Mesh& mesh, Tag first) { renumberNodesFirst(mesh, {}, first); }
+
+void renumberElements(Mesh& mesh, Tag first) { renumberElementsFirst(mesh, {}, first); }
+
+void renumberMesh(Mesh& mesh, bool saveAll) {
+  if (saveAll || !mesh.hasPhysicals()) {
+    renumberNodes(mesh);
+    renumberElements(mesh);
+    return;
+  }
+  std::vector<char> savedNode(mesh.maxNodeTag() + 1, 0), savedEntity;
+  for (const MeshEntity& e : mesh.entities()) {
+    savedEntity.push_back(!e.physicals.empty());
+    if (savedEntity.back())
+      for (const ElementBlock& b : e.blocks)
+        for (Tag t : b.nodes) savedNode[t] = 1;
+  }
+  renumberNodesFirst(mesh, savedNode, 1);
+  renumberElementsFirst(mesh, savedEntity, 1);
 }
 
 void transformMesh(Mesh& mesh, const std::array<double, 16>& m, const DimTags& ents) {

@@ -109,7 +109,7 @@ void nodes4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set
     blocks++;
     for (Tag t : ents[i].nodeTags) {
       if (!set.saved(t)) continue;
-      Tag w = set.renumber ? set.dense[t] : t;
+      Tag w = t;
       if (first || w < minTag) minTag = w;
       if (first || w > maxTag) maxTag = w;
       first = false;
@@ -127,7 +127,7 @@ void nodes4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set
     if (!set.nodes[i] && set.filter) continue;
     const MeshEntity& e = ents[i];
     int pd = paramDim(e, s);
-    if (bin && !pd && !set.renumber && f == 1.0 && (!set.filter || set.numNodes == mesh.numNodes())) {
+    if (bin && !pd && f == 1.0 && (!set.filter || set.numNodes == mesh.numNodes())) {
       int h[3] = {e.dim, e.tag, 0};  // every node saved as it is: write the arrays directly
       o.raw(h, sizeof h);
       o.bin<size_t>(e.numNodes());
@@ -140,7 +140,7 @@ void nodes4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set
     for (size_t k = 0; k < e.numNodes(); k++) {
       Tag t = e.nodeTags[k];
       if (!set.saved(t)) continue;
-      tags.push_back(set.renumber ? set.dense[t] : t);
+      tags.push_back(t);
       for (int c = 0; c < 3; c++) coords.push_back(e.xyz[3 * k + c] * f);
       for (int c = 0; c < pd; c++) coords.push_back(e.params[size_t(e.dim) * k + c]);
     }
@@ -187,7 +187,6 @@ void elements4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
     for (const ElementBlock& b : ents[i].blocks) {
       if (!b.size()) continue;
       blocks++;
-      if (set.renumber) continue;
       for (Tag t : b.tags) {
         if (first || t < minTag) minTag = t;
         if (first || t > maxTag) maxTag = t;
@@ -195,13 +194,11 @@ void elements4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
       }
     }
   }
-  if (set.renumber && set.numElements) minTag = 1, maxTag = set.numElements;
   const bool bin = s.binary;
   o.put("$Elements\n");
   size_t head[4] = {blocks, set.numElements, minTag, maxTag};
   if (bin) o.raw(head, sizeof head);
   else o.put(fmt::format("{} {} {} {}\n", head[0], head[1], head[2], head[3]));
-  Tag counter = 0;
   std::vector<size_t> chunk;
   for (size_t i = 0; i < ents.size(); i++) {
     if (!set.elems[i]) continue;
@@ -217,11 +214,11 @@ void elements4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
         o.put(fmt::format("{} {} {} {}\n", e.dim, e.tag, b.type, b.size()));
       }
       for (size_t k = 0; k < b.size(); k++) {
-        Tag tag = set.renumber ? ++counter : b.tags[k];
+        Tag tag = b.tags[k];
         const Tag* nodes = &b.nodes[k * n];
         if (bin) {
           chunk.push_back(tag);
-          for (size_t c = 0; c < n; c++) chunk.push_back(set.renumber ? set.dense[nodes[c]] : nodes[c]);
+          chunk.insert(chunk.end(), nodes, nodes + n);
           if (chunk.size() > 65536) {
             o.raw(chunk.data(), chunk.size() * sizeof(size_t));
             chunk.clear();
@@ -231,7 +228,7 @@ void elements4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
         o.num(tag);
         o.put(' ');
         for (size_t c = 0; c < n; c++) {
-          o.num(set.renumber ? set.dense[nodes[c]] : nodes[c]);
+          o.num(nodes[c]);
           o.put(' ');
         }
         o.put('\n');
@@ -249,7 +246,8 @@ void elements4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
 
 // The periodic links, in the 4.1 layout or (msh2) the 2.2 one. MSH2 files keep only the
 // links of saved entities (as Gmsh does), MSH 4.1 files all of them.
-void periodic(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set, bool msh2) {
+void periodic(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set,
+              const std::vector<Tag>* msh2) {
   std::vector<const PeriodicLink*> links;
   for (const PeriodicLink& p : mesh.periodic()) {
     const MeshEntity* e = mesh.find(p.dim, p.tag);
@@ -257,7 +255,7 @@ void periodic(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& s
   }
   if (links.empty()) return;
   const bool bin = s.binary && !msh2;
-  auto tagOf = [&](Tag t) { return set.renumber ? set.dense[t] : t; };
+  auto tagOf = [&](Tag t) { return msh2 ? (*msh2)[t] : t; };
   o.put("$Periodic\n");
   if (bin) o.bin<size_t>(links.size());
   else o.put(fmt::format("{}\n", links.size()));
@@ -298,29 +296,33 @@ void periodic(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& s
   o.put("$EndPeriodic\n");
 }
 
-// MSH2 nodes, in increasing tag order.
-void nodes2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set) {
+// MSH2 node numbers: the saved nodes numbered 1, 2, ... in increasing tag order (the
+// entity order for meshes numbered as Gmsh numbers them, and the identity for a file read
+// back, so that write -> read -> write is stable).
+std::vector<Tag> msh2Numbers(const SaveSet& set) {
+  std::vector<Tag> num(set.dense.size(), 0);
+  Tag n = 0;
+  for (Tag t = 0; t < num.size(); t++)
+    if (set.saved(t)) num[t] = ++n;
+  return num;
+}
+
+void nodes2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set, const std::vector<Tag>& num) {
   o.put("$Nodes\n");
   o.num(set.numNodes);
   o.put('\n');
   const double f = s.scalingFactor;
-  std::vector<std::pair<Tag, const double*>> nodes;
-  nodes.reserve(set.numNodes);
-  for (const MeshEntity& e : mesh.entities())
-    for (size_t k = 0; k < e.numNodes(); k++) {
-      Tag t = e.nodeTags[k];
-      if (set.saved(t)) nodes.emplace_back(set.renumber ? set.dense[t] : t, &e.xyz[3 * k]);
-    }
-  if (!std::is_sorted(nodes.begin(), nodes.end()))
-    std::sort(nodes.begin(), nodes.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (auto [w, x] : nodes) {
+  NodeIndex index(mesh);
+  for (Tag t = 0; t < num.size(); t++) {
+    if (!num[t]) continue;
+    const double* x = index.xyz(t);
     if (s.binary) {
-      o.bin<int>(int(w));
+      o.bin<int>(int(num[t]));
       double c[3] = {x[0] * f, x[1] * f, x[2] * f};
       o.raw(c, sizeof c);
       continue;
     }
-    o.num(w);
+    o.num(num[t]);
     for (int c = 0; c < 3; c++) {
       o.put(' ');
       o.real(x[c] * f);
@@ -334,14 +336,13 @@ void nodes2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set
 
 // MSH2 elements: once per physical group of the entity (reversed for a negative
 // group), or once with physical 0 when everything is saved.
-void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set) {
+void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set, const std::vector<Tag>& num) {
   const auto& ents = mesh.entities();
   const bool perGroup = set.filter;
   size_t total = 0;
   for (size_t i = 0; i < ents.size(); i++)
     if (set.elems[i])
       total += ents[i].numElements() * (perGroup ? ents[i].physicals.size() : 1);
-  const bool sequential = set.renumber || total != set.numElements;
   o.put("$Elements\n");
   o.num(total);
   o.put('\n');
@@ -366,9 +367,9 @@ void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
           nodes.clear();
           for (size_t c = 0; c < n; c++) {
             Tag t = b.nodes[k * n + (perm.empty() ? c : size_t(perm[c]))];
-            nodes.push_back(set.renumber ? set.dense[t] : t);
+            nodes.push_back(num[t]);
           }
-          Tag tag = sequential ? ++counter : b.tags[k];
+          Tag tag = ++counter;  // MSH2 numbers the saved element copies 1, 2, ...
           if (s.binary) {
             int h[3] = {b.type, 1, 2};
             o.raw(h, sizeof h);
@@ -410,7 +411,7 @@ void writeMsh4(const Mesh& mesh, const std::string& path, const WriteSettings& s
       nodes4(o, mesh, s, set);
       elements4(o, mesh, s, set);
     }
-    periodic(o, mesh, s, set, false);
+    periodic(o, mesh, s, set, nullptr);
   });
 }
 
@@ -419,9 +420,10 @@ void writeMsh2(const Mesh& mesh, const std::string& path, const WriteSettings& s
   io::writeFile(path, [&](Out& o) {
     formatHeader(o, "2.2", s.binary);
     physicalNames(o, mesh);
-    nodes2(o, mesh, s, set);
-    elements2(o, mesh, s, set);
-    periodic(o, mesh, s, set, true);
+    std::vector<Tag> num = msh2Numbers(set);
+    nodes2(o, mesh, s, set, num);
+    elements2(o, mesh, s, set, num);
+    periodic(o, mesh, s, set, &num);
   });
 }
 

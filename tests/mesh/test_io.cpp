@@ -12,6 +12,7 @@
 #include "mesh/box_mesh.h"
 #include "mesh/element_types.h"
 #include "mesh/mesh_io.h"
+#include "mesh/mesh_ops.h"
 #include "support/process.h"
 
 namespace geovm::mesh {
@@ -57,26 +58,33 @@ TEST(MshIo, GmshFilesComeBackByteIdentical) {
 }
 
 // Files Gmsh saved with -save_all, read and saved with Gmsh's physical-group rule, give
-// what Gmsh saves without -save_all (dropped elements, renumbered nodes and elements,
-// one MSH2 copy per group).
+// what Gmsh saves without -save_all: dropped elements and nodes, one MSH2 copy per group
+// (reversed for a negative group). For the files of a fresh Gmsh run ("fresh"), the mesh
+// is first renumbered as Gmsh does after meshing (Mesh.Renumber); the others are what
+// `gmsh X_all.msh -0 -o X.msh` writes, which keeps the tags (MSH 4.1) or numbers them
+// densely (MSH2).
 TEST(MshIo, PhysicalRuleGivesGmshFiles) {
   TmpDir tmp;
   struct Case {
     const char* all;
     const char* expect;
     double version;
-    bool binary;
-  } cases[] = {{"square_all.msh", "square.msh", 4.1, false},
-               {"square_all.msh", "square22.msh", 2.2, false},
-               {"square_curve_all.msh", "square_curve.msh", 4.1, false},
-               {"box_all.msh", "box.msh", 4.1, false},
-               {"box_all.msh", "box22.msh", 2.2, false},
-               {"box_all.msh", "box22_bin.msh", 2.2, true},
-               {"box_all.msh", "box_all.msh", 4.1, false}};
+    bool binary, fresh;
+  } cases[] = {{"square_all.msh", "square.msh", 4.1, false, true},
+               {"square_all.msh", "square22.msh", 2.2, false, true},
+               {"square_curve_all.msh", "square_curve.msh", 4.1, false, true},
+               {"box_all.msh", "box.msh", 4.1, false, true},
+               {"box_all.msh", "box22.msh", 2.2, false, true},
+               {"box_all.msh", "box22_bin.msh", 2.2, true, false},
+               {"box_all.msh", "box_all.msh", 4.1, false, false},
+               {"signed1_all.msh", "signed1.msh", 4.1, false, true},  // empty blocks of saved entities
+               {"signed_all.msh", "signed.msh", 4.1, false, false},
+               {"signed_all.msh", "signed22.msh", 2.2, false, false}};  // reversed copies for group -7
   for (const Case& c : cases) {
     Mesh m;
     readMsh(m, dataFile(c.all));
     bool same = std::string(c.all) == c.expect;
+    if (c.fresh) renumberMesh(m, false);
     writeMesh(m, tmp / "out.msh", settings(c.version, c.binary, same));
     EXPECT_EQ(readFile(tmp / "out.msh"), readFile(dataFile(c.expect))) << c.all << " -> " << c.expect;
   }
@@ -158,7 +166,7 @@ TEST(MshIo, PhysicalRuleSavesOnlyGroupedElementsAndRenumbers) {
   readMsh(back, tmp / "a.msh");
   EXPECT_EQ(back.find(1, 1)->numElements(), 0u);  // the entity stays, without its elements
   EXPECT_EQ(back.numElements(), 8u + 24u);
-  EXPECT_EQ(back.maxElementTag(), 32u);
+  EXPECT_EQ(back.maxElementTag(), 32u);  // the line elements were numbered last
   writeMesh(src, tmp / "b.msh", settings(4.1, false, true));
   Mesh all;
   readMsh(all, tmp / "b.msh");

@@ -62,6 +62,19 @@ TEST(MeshOps, RenumberMakesTagsDense) {
   EXPECT_EQ(m.find(2, 2)->block(2).tags, (std::vector<Tag>{6}));
 }
 
+// Mesh.Renumber with physical groups: what will be saved is numbered first.
+TEST(MeshOps, RenumberMeshNumbersSavedNodesAndElementsFirst) {
+  Mesh m = test::boxHexMesh(2, true);  // curve 1 (lines on the x axis) has no group
+  Tag lineTag = m.find(1, 1)->block(1).tags[0];
+  renumberMesh(m, false);
+  EXPECT_EQ(m.find(1, 1)->block(1).tags[0], 8u + 24u + 1u);  // after the hexahedra and quads
+  EXPECT_EQ(m.find(2, 1)->block(3).tags[0], 1u);
+  EXPECT_EQ(m.maxNodeTag(), 27u);
+  renumberMesh(m, true);  // everything saved: plain entity order
+  EXPECT_EQ(m.find(1, 1)->block(1).tags[0], 1u);
+  EXPECT_NE(lineTag, 1u);
+}
+
 TEST(MeshOps, TransformMovesTheEntityAndItsElementNodes) {
   Mesh m = twoTriangles();
   // translate surface 2 by (0, 0, 3): its own nodes move
