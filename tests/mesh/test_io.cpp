@@ -45,14 +45,17 @@ TEST(MshIo, GmshFilesComeBackByteIdentical) {
   struct Case {
     const char* file;
     double version;
-    bool binary, saveAll;
+    bool binary, saveAll, parametric = false;
   } cases[] = {{"square.msh", 4.1, false, false}, {"box.msh", 4.1, false, false},
                {"box_bin.msh", 4.1, true, false}, {"box_entities.msh", 4.1, false, false},
-               {"square22.msh", 2.2, false, false}, {"box22_all.msh", 2.2, false, true}};
+               {"square22.msh", 2.2, false, false}, {"box22_all.msh", 2.2, false, true},
+               {"square_param.msh", 4.1, false, false, true}};  // gmsh -save_parametric
   for (const Case& c : cases) {
     Mesh m;
     readMsh(m, dataFile(c.file));
-    writeMesh(m, tmp / "out.msh", settings(c.version, c.binary, c.saveAll));
+    WriteSettings s = settings(c.version, c.binary, c.saveAll);
+    s.saveParametric = c.parametric;
+    writeMesh(m, tmp / "out.msh", s);
     EXPECT_EQ(readFile(tmp / "out.msh"), readFile(dataFile(c.file))) << c.file;
   }
 }
