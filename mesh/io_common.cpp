@@ -82,6 +82,13 @@ int lineOf(std::string_view text, size_t pos) {
   return 1 + int(std::count(text.begin(), text.begin() + pos, '\n'));
 }
 
+SourceLoc locOf(const std::string& path, std::string_view text, size_t pos) {
+  pos = std::min(pos, text.size());
+  size_t bol = text.rfind('\n', pos == 0 ? 0 : pos - 1);
+  bol = (bol == std::string_view::npos || pos == 0) ? 0 : bol + 1;
+  return SourceLoc{path, lineOf(text, pos), int(pos - bol) + 1};
+}
+
 }  // namespace io
 
 Format formatFromExtension(const std::string& path) {

@@ -109,5 +109,7 @@ class MappedFile {
 
 // The 1-based line of offset `pos` in `text`.
 int lineOf(std::string_view text, size_t pos);
+// The location (file, line, column) of offset `pos` in `text`.
+SourceLoc locOf(const std::string& path, std::string_view text, size_t pos);
 
 }  // namespace geovm::mesh::io

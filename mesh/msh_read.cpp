@@ -19,9 +19,14 @@ class Reader {
   Reader(const std::string& path, std::string_view text) : path_(path), t_(text) {}
 
   [[noreturn]] void fail(const std::string& what) const {
-    if (binary_) throw ScriptError(SourceLoc{path_, 0, 0},
-                                   fmt::format("'{}', byte {}: {}", path_, pos_, what));
-    throw ScriptError(SourceLoc{path_, io::lineOf(t_, pos_), 0}, what);
+    if (binary_) throw ScriptError(SourceLoc{path_, 0, 0}, fmt::format("byte {}: {}", pos_, what));
+    throw ScriptError(io::locOf(path_, t_, tokenStart()), what);
+  }
+  // The start of the token at or before the cursor (where an error points).
+  size_t tokenStart() const {
+    size_t p = std::min(pos_, t_.size());
+    while (p < t_.size() && std::isspace((unsigned char)t_[p])) p++;
+    return p;
   }
   bool eof() {
     skipWs();
@@ -70,14 +75,12 @@ class Reader {
     return s;
   }
   void expect(std::string_view tok) {
-    if (word() != tok) {
-      fail(fmt::format("expected '{}', found '{}'", tok, lastWord()));
+    size_t save = pos_;
+    std::string_view w = word();
+    if (w != tok) {
+      pos_ = save;
+      fail(fmt::format("expected '{}', found '{}'", tok, w.empty() ? "end of file" : std::string(w.substr(0, 40))));
     }
-  }
-  std::string lastWord() {
-    size_t e = pos_, b = pos_;
-    while (b > 0 && !std::isspace((unsigned char)t_[b - 1])) b--;
-    return b == e ? "end of file" : std::string(t_.substr(b, e - b));
   }
   // Binary data: a single newline ends the ASCII line before it.
   void binaryStart() {
@@ -113,6 +116,7 @@ class Reader {
     pos_ = e + end.size();
   }
   bool binary_ = false;
+  size_t mark_ = 0;  // start of the current record, for errors found after reading it
   std::string path_;
   std::string_view t_;
   size_t pos_ = 0;
@@ -327,8 +331,10 @@ void addElement2(Reader& r, Mesh& mesh, Msh2Nodes& n2, const ElementType& et, Ta
   int elem = ntags > 1 ? tags[1] : 1;
   for (int i = 0; i < et.numNodes; i++) {
     Tag t = nodes[i];
-    if (t >= n2.where.size() || n2.where[t] == Msh2Nodes::kNone)
+    if (t >= n2.where.size() || n2.where[t] == Msh2Nodes::kNone) {
+      r.pos_ = r.mark_;
       r.fail(fmt::format("element {} uses node {}, which is not defined", tag, t));
+    }
     if (n2.owner[t].first < 0 || n2.owner[t].first > et.dim) n2.owner[t] = {et.dim, elem};
   }
   MeshEntity& e = mesh.entity(et.dim, elem);
@@ -360,6 +366,7 @@ void readElements2(Reader& r, Mesh& mesh, Msh2Nodes& n2) {
       if (num < 0 || nt < 0) r.fail("wrong element group header");
       rec.resize(size_t(1 + nt + et.numNodes));
       for (int k = 0; k < num; k++) {
+        r.mark_ = r.pos_;
         r.binArray(rec.data(), rec.size(), "an element");
         nodes.assign(rec.begin() + 1 + nt, rec.end());
         addElement2(r, mesh, n2, et, Tag(rec[0]), rec.data() + 1, nt, nodes.data());
@@ -368,6 +375,7 @@ void readElements2(Reader& r, Mesh& mesh, Msh2Nodes& n2) {
     }
   } else {
     for (size_t k = 0; k < n; k++) {
+      r.mark_ = r.tokenStart();
       Tag tag = r.integer<size_t>("an element tag");
       const ElementType& et = typeOrFail(r, r.integer<int>("an element type"));
       int nt = r.integer<int>("the number of element tags");
@@ -398,14 +406,18 @@ void readMshText(Mesh& mesh, const std::string& path, std::string_view text) {
   bool msh2 = false;
   Msh2Nodes nodes2;
   while (!r.eof()) {
+    size_t secPos = r.pos_;
     std::string_view sec = r.word();
     if (sec == "$MeshFormat") {
+      size_t versionPos = r.tokenStart();
       version = r.real("the MSH version");
       int fileType = r.integer<int>("the file type (0 ASCII, 1 binary)");
       int dataSize = r.integer<int>("the data size");
       if (dataSize != 8) r.fail(fmt::format("data size {} is not supported (expected 8)", dataSize));
-      if (!((version >= 2.0 && version < 3.0) || (version >= 4.1 && version < 5.0)))
+      if (!((version >= 2.0 && version < 3.0) || (version >= 4.1 && version < 5.0))) {
+        r.pos_ = versionPos;
         r.fail(fmt::format("MSH version {} is not supported (expected 4.1 or 2.2)", version));
+      }
       msh2 = version < 3.0;
       r.binary_ = false;
       if (fileType == 1) {
@@ -416,6 +428,7 @@ void readMshText(Mesh& mesh, const std::string& path, std::string_view text) {
       }
       r.expect("$EndMeshFormat");
     } else if (version == 0) {
+      r.pos_ = secPos;
       r.fail(fmt::format("expected '$MeshFormat', found '{}'", sec));
     } else if (sec == "$PhysicalNames") {
       bool b = r.binary_;
@@ -436,10 +449,12 @@ void readMshText(Mesh& mesh, const std::string& path, std::string_view text) {
     } else if (sec == "$Periodic") {
       readPeriodic(r, mesh, msh2);
     } else if (sec == "$PartitionedEntities" || sec == "$GhostElements" || sec == "$Parametrizations") {
+      r.pos_ = secPos;
       r.fail(fmt::format("section '{}' is not supported", sec));
     } else if (!sec.empty() && sec[0] == '$') {
       r.skipSection(sec);  // post-processing data and user sections
     } else {
+      r.pos_ = secPos;
       r.fail(fmt::format("expected a section ('$Nodes', '$Elements', ...), found '{}'", sec));
     }
   }

@@ -20,15 +20,15 @@ struct Solid {
 // ASCII STL; throws with the line of the first unexpected token.
 std::vector<Solid> parseAscii(const std::string& path, std::string_view t) {
   std::vector<Solid> solids;
-  size_t pos = 0;
+  size_t pos = 0, last = 0;  // last: where the last word started
   auto word = [&]() {
     while (pos < t.size() && std::isspace((unsigned char)t[pos])) pos++;
-    size_t b = pos;
+    size_t b = last = pos;
     while (pos < t.size() && !std::isspace((unsigned char)t[pos])) pos++;
     return t.substr(b, pos - b);
   };
   auto fail = [&](const std::string& what) {
-    throw ScriptError(SourceLoc{path, io::lineOf(t, pos), 0}, what);
+    throw ScriptError(io::locOf(path, t, last), what);
   };
   auto skipLine = [&]() {
     size_t e = t.find('\n', pos);

@@ -215,7 +215,8 @@ TEST(MshIo, ParametricCoordinatesAreSavedWhenAsked) {
   EXPECT_NE(readFile(tmp / "q.msh").find("0.5 0 0 0.25\n"), std::string::npos);
 }
 
-void expectError(const std::string& path, const std::string& content, int line, const std::string& what) {
+void expectError(const std::string& path, const std::string& content, int line, const std::string& what,
+                 int column = 0) {
   std::ofstream(path) << content;
   Mesh m;
   try {
@@ -224,6 +225,7 @@ void expectError(const std::string& path, const std::string& content, int line, 
   } catch (const ScriptError& e) {
     EXPECT_EQ(e.loc().file, path);
     EXPECT_EQ(e.loc().line, line) << e.what();
+    if (column) EXPECT_EQ(e.loc().column, column) << e.what();
     EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
   }
 }
@@ -231,12 +233,17 @@ void expectError(const std::string& path, const std::string& content, int line, 
 TEST(MshIo, ErrorsNameFileLineAndWhatWasExpected) {
   TmpDir tmp;
   expectError(tmp / "a.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 1 1 1\n0 1 0 1\n1\n0 zero 0\n$EndNodes\n",
-              8, "expected a node coordinate");
+              8, "expected a node coordinate (a number), found 'zero'", 3);
   expectError(tmp / "b.msh", "$MeshFormat\n3.0 0 8\n$EndMeshFormat\n", 2, "MSH version 3 is not supported");
   expectError(tmp / "c.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Elements\n1\n1 99 2 0 1 1 2\n$EndElements\n",
               6, "unknown element type 99");
   expectError(tmp / "d.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0\nendloop\n", 6,
-              "expected a vertex coordinate");
+              "expected a vertex coordinate, found 'endloop'", 1);
+  expectError(tmp / "f.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n0 0 0 0\n$EndElements\n", 6,
+              "expected '$EndNodes', found '$EndElements'", 1);
+  const char bin[] = "$MeshFormat\n4.1 1 8\n\x01\x00\x00\x00\n$EndMeshFormat\n$Nodes\n\x01\x00";
+  expectError(tmp / "g.msh", std::string(bin, sizeof bin - 1), 0,
+              "byte 47: unexpected end of file reading the number of node blocks");
   expectError(tmp / "e.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Elements\n1\n1 1 2 0 1 1 2\n$EndElements\n",
               6, "element 1 uses node 1, which is not defined");
 }
