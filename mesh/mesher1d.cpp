@@ -174,7 +174,8 @@ double CurveSizeModel::operator()(const CurveEvaluator& c, double t, const Point
   if (fromPoints) {
     auto [t0, t1] = c.range();
     double a = (t1 > t0) ? (t - t0) / (t1 - t0) : 0.0;
-    lc = std::min(lc, (1 - a) * beginSize + a * endSize);
+    if (beginSize >= kMaxSize && endSize >= kMaxSize) lc = std::min(lc, modelSize / 10);  // as Gmsh
+    else lc = std::min(lc, (1 - a) * beginSize + a * endSize);
   }
   if (fromCurvature > 0) {
     double k = c.curvature(t);

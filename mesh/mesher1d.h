@@ -83,7 +83,8 @@ int minimumSegments(const CurveMeshInput& in, const Mesh1DOptions& opt);
 
 // Gmsh's size at a curve point (BGM_MeshSize): the minimum of the model size, the
 // sizes of the end points interpolated linearly in the parameter
-// (Mesh.MeshSizeFromPoints), the curvature size 2*pi/(curvature*n)
+// (Mesh.MeshSizeFromPoints; a tenth of the model size when neither has one), the
+// curvature size 2*pi/(curvature*n)
 // (Mesh.MeshSizeFromCurvature = n), the background field and the entity's own size,
 // clamped to [Mesh.MeshSizeMin, Mesh.MeshSizeMax] and multiplied by the factors.
 struct CurveSizeModel {

@@ -80,6 +80,12 @@ TEST(Mesher1D, CircleArcs) {
   // a straight line only 1
   Segment s({0, 0, 0}, {1, 0, 0});
   EXPECT_EQ(elements(s, CurveKind::Line, 10, 10, 1), 1u);
+  // no size at either end: a tenth of the model size. Point(1) = {0,0,0}; Point(2) =
+  // {1,1,1}; Line(1) = {1,2}; -> 10 lines; with Point(3) = {0,1,0} beside a unit line in
+  // x (model diagonal sqrt 2) -> 8
+  Segment diag({0, 0, 0}, {1, 1, 1});
+  EXPECT_EQ(elements(diag, CurveKind::Line, kMaxSize, kMaxSize, std::sqrt(3.0)), 10u);
+  EXPECT_EQ(elements(s, CurveKind::Line, kMaxSize, kMaxSize, std::sqrt(2.0)), 8u);
 }
 
 TEST(Mesher1D, SizeBoundsAndFactor) {
@@ -120,6 +126,8 @@ TEST(Mesher1D, ReferenceCountsAreGmshs) {
       {"Point(1) = {0,0,0,10}; Point(2) = {1,0,0,10}; Point(3) = {0,1,0,10}; Circle(1) = {2,1,3};", 2},
       {"Point(1) = {0,0,0,10}; Point(2) = {1,0,0,10}; Point(3) = {-1,0,0,10}; Circle(1) = {2,1,3};", 3},
       {"Point(1) = {0,0,0,10}; Point(2) = {1,0,0,10}; Line(1) = {1,2};", 1},
+      {"Point(1) = {0,0,0}; Point(2) = {1,1,1}; Line(1) = {1,2};", 10},
+      {"Point(1) = {0,0,0}; Point(2) = {1,0,0}; Point(3) = {0,1,0}; Line(1) = {1,2};", 8},
       {"Mesh.MeshSizeMin = 0.3; Mesh.MeshSizeFactor = 0.5;"
        "Point(1) = {0,0,0,0.1}; Point(2) = {3,0,0,0.1}; Line(1) = {1,2};", 20},
       {"Point(1) = {0,0,0,0.1}; Point(2) = {1,0,0,0.1}; Line(1) = {1,2};"
