@@ -257,4 +257,23 @@ CurveMesh1D meshCurve(const CurveMeshInput& in, const Mesh1DOptions& opt) {
   return m;
 }
 
+void storeCurveMesh(Mesh& mesh, int tag, Tag beginNode, Tag endNode, const CurveMesh1D& m, Tag& nextNode,
+                    Tag& nextElement) {
+  MeshEntity& e = mesh.entity(1, tag);
+  e.clearMesh();
+  if (!m.meshed) return;
+  e.hasParams = true;
+  Tag prev = beginNode;
+  ElementBlock& lines = e.block(1);
+  for (size_t i = 0; i < m.params.size(); i++) {
+    Tag t = nextNode++;
+    e.addNode(t, m.points[i][0], m.points[i][1], m.points[i][2], &m.params[i]);
+    lines.tags.push_back(nextElement++);
+    lines.nodes.insert(lines.nodes.end(), {prev, t});
+    prev = t;
+  }
+  lines.tags.push_back(nextElement++);
+  lines.nodes.insert(lines.nodes.end(), {prev, endNode});
+}
+
 }  // namespace geovm::mesh

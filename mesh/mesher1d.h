@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "mesh/mesh_data.h"
+
 namespace geovm::mesh {
 
 using Point3 = std::array<double, 3>;
@@ -77,6 +79,13 @@ struct CurveMesh1D {
 
 // Meshes one curve (throws ScriptError when the input is unusable).
 CurveMesh1D meshCurve(const CurveMeshInput& in, const Mesh1DOptions& opt);
+
+// Stores a curve mesh in the data model: the interior nodes on entity (1, tag), with
+// their parameters, numbered from nextNode, and the 2-node lines from beginNode through
+// them to endNode, numbered from nextElement (both counters advance). The entity's
+// previous mesh is replaced.
+void storeCurveMesh(Mesh& mesh, int tag, Tag beginNode, Tag endNode, const CurveMesh1D& m, Tag& nextNode,
+                    Tag& nextElement);
 
 // The minimum number of segments Gmsh imposes on a curve of this kind.
 int minimumSegments(const CurveMeshInput& in, const Mesh1DOptions& opt);

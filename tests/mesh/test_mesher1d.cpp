@@ -182,6 +182,26 @@ TEST(Mesher1D, TransfiniteProgressionAndBumpAsGmsh) {
   for (size_t i = 0; i < 5; i++) EXPECT_NEAR(u[i], (i + 1) / 6.0, 1e-11);
 }
 
+TEST(Mesher1D, StoredInTheDataModel) {
+  Segment s({0, 0, 0}, {1, 0, 0});
+  CurveMeshInput in;
+  in.curve = &s;
+  in.kind = CurveKind::Line;
+  in.transfinite = TransfiniteCurve{5, 1, 1.0};
+  CurveMesh1D cm = meshCurve(in, Mesh1DOptions{});
+  Mesh m;
+  m.entity(0, 1).addNode(1, 0, 0, 0);
+  m.entity(0, 2).addNode(2, 1, 0, 0);
+  Tag node = 3, elem = 1;
+  storeCurveMesh(m, 7, 1, 2, cm, node, elem);
+  const MeshEntity& c = *m.find(1, 7);
+  EXPECT_EQ(c.nodeTags, (std::vector<Tag>{3, 4, 5}));
+  EXPECT_NEAR(c.params[1], 0.5, 1e-12);
+  EXPECT_EQ(c.blocks[0].nodes, (std::vector<Tag>{1, 3, 3, 4, 4, 5, 5, 2}));
+  EXPECT_EQ(node, 6u);
+  EXPECT_EQ(elem, 5u);
+}
+
 TEST(Mesher1D, DegenerateAndClosedCurves) {
   Segment zero({1, 1, 1}, {1, 1, 1});
   CurveMeshInput in;
