@@ -66,18 +66,19 @@ constexpr ElementType kTypes[] = {
     {119, "Pyramid 55", F::Pyramid, 3, 4, 55, 5, false},
 };
 
-// Explicit reversals of the 3D elements of order 1 and 2 (Gmsh's edge and face order:
-// tetrahedra swap nodes 0 and 1, hexahedra 1<->3 and 5<->7, prisms 1<->2 and 4<->5,
-// pyramids 1<->3; the edge and face nodes follow their edges and faces).
+// Explicit reversals of the 3D elements of order 1 and 2, as Gmsh 4.8 reverses them
+// (checked against its MSH2 output for negative physical groups): tetrahedra swap nodes
+// 0 and 1, hexahedra 0<->2 and 4<->6, prisms 1<->2 and 4<->5, pyramids 1<->3; the edge
+// and face nodes follow their edges and faces.
 const std::vector<std::pair<int, std::vector<int>>>& explicitReversals() {
   static const std::vector<std::pair<int, std::vector<int>>> r = {
       {15, {0}},
       {4, {1, 0, 2, 3}},
       {11, {1, 0, 2, 3, 4, 6, 5, 9, 8, 7}},
-      {5, {0, 3, 2, 1, 4, 7, 6, 5}},
-      {17, {0, 3, 2, 1, 4, 7, 6, 5, 9, 8, 10, 13, 15, 11, 14, 12, 17, 16, 19, 18}},
-      {12, {0, 3, 2, 1, 4, 7, 6, 5, 9, 8, 10, 13, 15, 11, 14, 12, 17, 16, 19, 18,
-            20, 22, 21, 24, 23, 25, 26}},
+      {5, {2, 1, 0, 3, 6, 5, 4, 7}},
+      {17, {2, 1, 0, 3, 6, 5, 4, 7, 11, 13, 14, 8, 12, 9, 10, 15, 18, 19, 16, 17}},
+      {12, {2, 1, 0, 3, 6, 5, 4, 7, 11, 13, 14, 8, 12, 9, 10, 15, 18, 19, 16, 17,
+            20, 23, 24, 21, 22, 25, 26}},
       {6, {0, 2, 1, 3, 5, 4}},
       {18, {0, 2, 1, 3, 5, 4, 7, 6, 8, 9, 11, 10, 13, 12, 14}},
       {13, {0, 2, 1, 3, 5, 4, 7, 6, 8, 9, 11, 10, 13, 12, 14, 16, 15, 17}},

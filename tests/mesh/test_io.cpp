@@ -49,7 +49,8 @@ TEST(MshIo, GmshFilesComeBackByteIdentical) {
   } cases[] = {{"square.msh", 4.1, false, false}, {"box.msh", 4.1, false, false},
                {"box_bin.msh", 4.1, true, false}, {"box_entities.msh", 4.1, false, false},
                {"square22.msh", 2.2, false, false}, {"box22_all.msh", 2.2, false, true},
-               {"square_param.msh", 4.1, false, false, true}};  // gmsh -save_parametric
+               {"square_param.msh", 4.1, false, false, true},  // gmsh -save_parametric
+               {"box_order2.msh", 4.1, false, false}, {"square_order3.msh", 4.1, false, false}};
   for (const Case& c : cases) {
     Mesh m;
     readMsh(m, dataFile(c.file));
@@ -82,7 +83,16 @@ TEST(MshIo, PhysicalRuleGivesGmshFiles) {
                {"box_all.msh", "box_all.msh", 4.1, false, false},
                {"signed1_all.msh", "signed1.msh", 4.1, false, true},  // empty blocks of saved entities
                {"signed_all.msh", "signed.msh", 4.1, false, false},
-               {"signed_all.msh", "signed22.msh", 2.2, false, false}};  // reversed copies for group -7
+               {"signed_all.msh", "signed22.msh", 2.2, false, false},  // reversed copies for group -7
+               {"signed_o2_all.msh", "signed22_o2.msh", 2.2, false, false},  // reversed 6-node triangles
+               {"signed_o3_all.msh", "signed22_o3.msh", 2.2, false, false},  // and 10-node ones
+               {"boxrev_o2_all.msh", "boxrev22_o2.msh", 2.2, false, false},  // 10-node tetrahedra
+               {"hexrev_o1_all.msh", "hexrev22_o1.msh", 2.2, false, false},  // hexahedra
+               {"hexrev_o2_all.msh", "hexrev22_o2.msh", 2.2, false, false},  // 27-node
+               {"hexrev_s2_all.msh", "hexrev22_s2.msh", 2.2, false, false},  // 20-node
+               {"mixrev_o1_all.msh", "mixrev22_o1.msh", 2.2, false, false},  // quadrangles, prisms
+               {"mixrev_o2_all.msh", "mixrev22_o2.msh", 2.2, false, false},  // 9-node, 18-node
+               {"mixrev_s2_all.msh", "mixrev22_s2.msh", 2.2, false, false}};  // 8-node, 15-node
   for (const Case& c : cases) {
     Mesh m;
     readMsh(m, dataFile(c.all));

@@ -95,7 +95,7 @@ TEST(MeshOps, ReverseFlipsOrientation) {
   EXPECT_EQ(m.find(2, 1)->block(3).nodes, (std::vector<Tag>{1, 3, 4, 2}));
   EXPECT_EQ(m.find(2, 2)->block(3).nodes, (std::vector<Tag>{5, 6, 8, 7}));
   reverseMesh(m, {{3, 1}});
-  EXPECT_EQ(m.find(3, 1)->block(5).nodes, (std::vector<Tag>{1, 3, 4, 2, 5, 7, 8, 6}));
+  EXPECT_EQ(m.find(3, 1)->block(5).nodes, (std::vector<Tag>{4, 2, 1, 3, 8, 6, 5, 7}));
   MeshEntity& v = m.entity(3, 2);
   v.block(29).tags = {100};
   v.block(29).nodes.assign(20, 1);
