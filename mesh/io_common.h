@@ -42,6 +42,7 @@ class Out {
     buf_.append(tmp, r.ptr - tmp);
   }
   void raw(const void* p, size_t n) {
+    if (n == 0) return;
     if (n >= kChunk) {  // large arrays go straight to the file
       flush();
       file_.write(p, n);

@@ -97,10 +97,23 @@ class Reader {
   }
   template <class T>
   void binArray(T* out, size_t n, const char* what) {
-    if (n && (pos_ + n * sizeof(T) > t_.size() || n * sizeof(T) / sizeof(T) != n))
+    if (n == 0) return;
+    if (n > t_.size() || pos_ + n * sizeof(T) > t_.size())
       fail(fmt::format("unexpected end of file reading {}", what));
     std::memcpy(out, t_.data() + pos_, n * sizeof(T));
     pos_ += n * sizeof(T);
+  }
+  // Checks that `n` records of at least `binBytes` bytes (binary) or `textValues` numbers
+  // (ASCII, two characters each at least) can fit in the rest of the file.
+  size_t fits(size_t n, size_t binBytes, size_t textValues, const char* what) {
+    size_t rest = t_.size() - std::min(pos_, t_.size());
+    size_t each = binary_ ? binBytes : 2 * textValues;
+    if (each && n > rest / each) {
+      while (!binary_ && pos_ > 0 && std::isspace((unsigned char)t_[pos_ - 1])) pos_--;
+      while (!binary_ && pos_ > 0 && !std::isspace((unsigned char)t_[pos_ - 1])) pos_--;  // at the count
+      fail(fmt::format("wrong {}: {} does not fit in the file", what, n));
+    }
+    return n;
   }
   // `bytes` of binary data in place; the cursor moves past them.
   const char* binBlock(size_t bytes, const char* what) {
@@ -148,7 +161,7 @@ size_t count(Reader& r, const char* what) {
 }
 
 std::vector<int> intList(Reader& r, const char* what) {
-  size_t n = count(r, what);
+  size_t n = r.fits(count(r, what), sizeof(int), 1, what);
   std::vector<int> v(n);
   if (r.binary_) r.binArray(v.data(), n, what);
   else
@@ -188,7 +201,7 @@ void readNodes4(Reader& r, Mesh& mesh) {
   for (size_t b = 0; b < blocks; b++) {
     int h[3];
     for (int& x : h) x = r.binary_ ? r.bin<int>("a node block header") : r.integer<int>("a node block header");
-    size_t n = count(r, "the number of nodes in the block");
+    size_t n = r.fits(count(r, "the number of nodes in the block"), 32, 4, "number of nodes in the block");
     if (h[0] < 0 || h[0] > 3) r.fail(fmt::format("wrong entity dimension {}", h[0]));
     if (!mesh.find(h[0], h[1])) mesh.entity(h[0], h[1]).discrete = true;
     MeshEntity& e = mesh.entity(h[0], h[1]);
@@ -232,6 +245,7 @@ void readElements4(Reader& r, Mesh& mesh) {
     int h[3];
     for (int& x : h) x = r.binary_ ? r.bin<int>("an element block header") : r.integer<int>("an element block header");
     size_t n = count(r, "the number of elements in the block");
+    r.fits(n, 16, 2, "number of elements in the block");
     if (h[0] < 0 || h[0] > 3) r.fail(fmt::format("wrong entity dimension {}", h[0]));
     const ElementType& et = typeOrFail(r, h[2]);
     if (!mesh.find(h[0], h[1])) mesh.entity(h[0], h[1]).discrete = true;
@@ -272,13 +286,13 @@ void readPeriodic(Reader& r, Mesh& mesh, bool msh2) {
         for (int k = 0; k < 16; k++) p.affine.push_back(r.real("an affine coefficient"));
       }
     } else {
-      size_t na = count(r, "the number of affine coefficients");
+      size_t na = r.fits(count(r, "the number of affine coefficients"), 8, 1, "number of affine coefficients");
       p.affine.resize(na);
       if (r.binary_) r.binArray(p.affine.data(), na, "affine coefficients");
       else
         for (double& v : p.affine) v = r.real("an affine coefficient");
     }
-    size_t m = count(r, "the number of corresponding nodes");
+    size_t m = r.fits(count(r, "the number of corresponding nodes"), 16, 2, "number of corresponding nodes");
     p.nodes.resize(m);
     if (r.binary_) r.binArray(reinterpret_cast<Tag*>(p.nodes.data()), 2 * m, "corresponding nodes");
     else
@@ -303,6 +317,7 @@ struct Msh2Nodes {
 
 void readNodes2(Reader& r, Msh2Nodes& nodes) {
   size_t n = r.integer<size_t>("the number of nodes");
+  r.fits(n, 28, 4, "number of nodes");
   if (r.binary_) r.binaryStart();
   for (size_t k = 0; k < n; k++) {
     if (r.binary_) {
@@ -437,10 +452,10 @@ void readMshText(Mesh& mesh, const std::string& path, std::string_view text) {
       r.binary_ = b;
     } else if (sec == "$Entities" && !msh2) {
       readEntities4(r, mesh);
-    } else if (sec == "$Nodes" || sec == "$NOD") {
+    } else if (sec == "$Nodes") {
       if (msh2) readNodes2(r, nodes2);
       else readNodes4(r, mesh);
-    } else if (sec == "$Elements" || sec == "$ELM") {
+    } else if (sec == "$Elements") {
       if (msh2) {
         readElements2(r, mesh, nodes2);
       } else {

@@ -251,6 +251,8 @@ TEST(MshIo, ErrorsNameFileLineAndWhatWasExpected) {
               "expected a vertex coordinate, found 'endloop'", 1);
   expectError(tmp / "f.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n0 0 0 0\n$EndElements\n", 6,
               "expected '$EndNodes', found '$EndElements'", 1);
+  expectError(tmp / "h.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 999999999999 1 2\n0 1 0 999999999999\n",
+              6, "wrong number of nodes in the block: 999999999999 does not fit in the file");
   const char bin[] = "$MeshFormat\n4.1 1 8\n\x01\x00\x00\x00\n$EndMeshFormat\n$Nodes\n\x01\x00";
   expectError(tmp / "g.msh", std::string(bin, sizeof bin - 1), 0,
               "byte 47: unexpected end of file reading the number of node blocks");
