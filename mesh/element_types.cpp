@@ -68,8 +68,8 @@ constexpr ElementType kTypes[] = {
 
 // Explicit reversals of the 3D elements of order 1 and 2, as Gmsh 4.8 reverses them
 // (checked against its MSH2 output for negative physical groups): tetrahedra swap nodes
-// 0 and 1, hexahedra 0<->2 and 4<->6, prisms 1<->2 and 4<->5, pyramids 1<->3; the edge
-// and face nodes follow their edges and faces.
+// 0 and 1, hexahedra 0<->2 and 4<->6, prisms 1<->2 and 4<->5, 5-node pyramids 0<->2 but
+// 13- and 14-node ones 1<->3; the edge and face nodes follow their edges and faces.
 const std::vector<std::pair<int, std::vector<int>>>& explicitReversals() {
   static const std::vector<std::pair<int, std::vector<int>>> r = {
       {15, {0}},
@@ -82,7 +82,7 @@ const std::vector<std::pair<int, std::vector<int>>>& explicitReversals() {
       {6, {0, 2, 1, 3, 5, 4}},
       {18, {0, 2, 1, 3, 5, 4, 7, 6, 8, 9, 11, 10, 13, 12, 14}},
       {13, {0, 2, 1, 3, 5, 4, 7, 6, 8, 9, 11, 10, 13, 12, 14, 16, 15, 17}},
-      {7, {0, 3, 2, 1, 4}},
+      {7, {2, 1, 0, 3, 4}},
       {19, {0, 3, 2, 1, 4, 6, 5, 7, 10, 12, 8, 11, 9}},
       {14, {0, 3, 2, 1, 4, 6, 5, 7, 10, 12, 8, 11, 9, 13}},
   };

@@ -349,52 +349,58 @@ void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
   Tag counter = 0;
   std::vector<int> rec;
   std::vector<Tag> nodes;
-  for (size_t i = 0; i < ents.size(); i++) {
-    if (!set.elems[i]) continue;
-    const MeshEntity& e = ents[i];
-    std::vector<int> groups = perGroup ? e.physicals : std::vector<int>{0};
-    for (const ElementBlock& b : e.blocks) {
-      const size_t n = size_t(b.nodesPerElement());
-      for (size_t k = 0; k < b.size(); k++) {
-        for (int g : groups) {
-          std::span<const int> perm;
-          if (g < 0) {
-            perm = reversePermutation(b.type);
-            if (perm.empty())
-              throw ScriptError(fmt::format("cannot reverse elements of type {} ({}) for physical group {}",
-                                            b.type, elementType(b.type).name, g));
-          }
-          nodes.clear();
-          for (size_t c = 0; c < n; c++) {
-            Tag t = b.nodes[k * n + (perm.empty() ? c : size_t(perm[c]))];
-            nodes.push_back(num[t]);
-          }
-          Tag tag = ++counter;  // MSH2 numbers the saved element copies 1, 2, ...
-          if (s.binary) {
-            int h[3] = {b.type, 1, 2};
-            o.raw(h, sizeof h);
-            rec.assign({int(tag), std::abs(g), e.tag});
-            for (Tag t : nodes) rec.push_back(int(t));
-            o.raw(rec.data(), rec.size() * sizeof(int));
-            continue;
-          }
-          o.num(tag);
-          o.put(' ');
-          o.num(b.type);
-          o.put(" 2 ");
-          o.num(std::abs(g));
-          o.put(' ');
-          o.num(e.tag);
-          for (Tag t : nodes) {
+  // Gmsh's MSH2 order: by dimension, then by element family, then by entity
+  static constexpr Family kOrder[] = {Family::Point,       Family::Line,       Family::Triangle,
+                                      Family::Quadrangle,  Family::Tetrahedron, Family::Hexahedron,
+                                      Family::Prism,       Family::Pyramid};
+  for (Family fam : kOrder)
+    for (size_t i = 0; i < ents.size(); i++) {
+      if (!set.elems[i]) continue;
+      const MeshEntity& e = ents[i];
+      std::vector<int> groups = perGroup ? e.physicals : std::vector<int>{0};
+      for (const ElementBlock& b : e.blocks) {
+        if (elementType(b.type).family != fam) continue;
+        const size_t n = size_t(b.nodesPerElement());
+        for (size_t k = 0; k < b.size(); k++) {
+          for (int g : groups) {
+            std::span<const int> perm;
+            if (g < 0) {
+              perm = reversePermutation(b.type);
+              if (perm.empty())
+                throw ScriptError(fmt::format("cannot reverse elements of type {} ({}) for physical group {}",
+                                              b.type, elementType(b.type).name, g));
+            }
+            nodes.clear();
+            for (size_t c = 0; c < n; c++) {
+              Tag t = b.nodes[k * n + (perm.empty() ? c : size_t(perm[c]))];
+              nodes.push_back(num[t]);
+            }
+            Tag tag = ++counter;  // MSH2 numbers the saved element copies 1, 2, ...
+            if (s.binary) {
+              int h[3] = {b.type, 1, 2};
+              o.raw(h, sizeof h);
+              rec.assign({int(tag), std::abs(g), e.tag});
+              for (Tag t : nodes) rec.push_back(int(t));
+              o.raw(rec.data(), rec.size() * sizeof(int));
+              continue;
+            }
+            o.num(tag);
             o.put(' ');
-            o.num(t);
+            o.num(b.type);
+            o.put(" 2 ");
+            o.num(std::abs(g));
+            o.put(' ');
+            o.num(e.tag);
+            for (Tag t : nodes) {
+              o.put(' ');
+              o.num(t);
+            }
+            o.put('\n');
+            o.check();
           }
-          o.put('\n');
-          o.check();
         }
       }
     }
-  }
   if (s.binary) o.put('\n');
   o.put("$EndElements\n");
 }

@@ -92,7 +92,10 @@ TEST(MshIo, PhysicalRuleGivesGmshFiles) {
                {"hexrev_s2_all.msh", "hexrev22_s2.msh", 2.2, false, false},  // 20-node
                {"mixrev_o1_all.msh", "mixrev22_o1.msh", 2.2, false, false},  // quadrangles, prisms
                {"mixrev_o2_all.msh", "mixrev22_o2.msh", 2.2, false, false},  // 9-node, 18-node
-               {"mixrev_s2_all.msh", "mixrev22_s2.msh", 2.2, false, false}};  // 8-node, 15-node
+               {"mixrev_s2_all.msh", "mixrev22_s2.msh", 2.2, false, false},  // 8-node, 15-node
+               {"pyrrev_all.msh", "pyrrev22.msh", 2.2, false, false},  // pyramids, MSH2 type order
+               {"pyrrev_o2_all.msh", "pyrrev22_o2.msh", 2.2, false, false},  // 14-node pyramids
+               {"pyrrev_s2_all.msh", "pyrrev22_s2.msh", 2.2, false, false}};  // 13-node
   for (const Case& c : cases) {
     Mesh m;
     readMsh(m, dataFile(c.all));
