@@ -21,7 +21,8 @@ double seconds(std::chrono::steady_clock::time_point t0) {
 }
 
 // Times a write, a read, and a read+write conversion (what `gmsh in.msh -0 -o out.msh` does).
-void measure(const char* label, const std::string& dir, double version, bool binary, const Mesh& m) {
+void measure(const char* label, const std::string& dir, double version, bool binary,
+             const Mesh& m) {
   WriteSettings s;
   s.mshVersion = version;
   s.binary = binary;
@@ -53,7 +54,8 @@ int main(int argc, char** argv) {
   std::string dir = argv[1];
   int n = argc > 2 ? std::atoi(argv[2]) : 80;
   Mesh m = test::boxHexMesh(n);
-  std::printf("mesh: %d^3 = %d hexahedra, %zu nodes, %zu elements\n", n, n * n * n, m.numNodes(), m.numElements());
+  std::printf("mesh: %d^3 = %d hexahedra, %zu nodes, %zu elements\n", n, n * n * n, m.numNodes(),
+              m.numElements());
   try {
     measure("msh41_ascii", dir, 4.1, false, m);
     measure("msh41_binary", dir, 4.1, true, m);

@@ -77,8 +77,8 @@ const std::vector<std::pair<int, std::vector<int>>>& explicitReversals() {
       {11, {1, 0, 2, 3, 4, 6, 5, 9, 8, 7}},
       {5, {2, 1, 0, 3, 6, 5, 4, 7}},
       {17, {2, 1, 0, 3, 6, 5, 4, 7, 11, 13, 14, 8, 12, 9, 10, 15, 18, 19, 16, 17}},
-      {12, {2, 1, 0, 3, 6, 5, 4, 7, 11, 13, 14, 8, 12, 9, 10, 15, 18, 19, 16, 17,
-            20, 23, 24, 21, 22, 25, 26}},
+      {12, {2,  1,  0,  3,  6,  5,  4,  7,  11, 13, 14, 8,  12, 9,
+            10, 15, 18, 19, 16, 17, 20, 23, 24, 21, 22, 25, 26}},
       {6, {0, 2, 1, 3, 5, 4}},
       {18, {0, 2, 1, 3, 5, 4, 7, 6, 8, 9, 11, 10, 13, 12, 14}},
       {13, {0, 2, 1, 3, 5, 4, 7, 6, 8, 9, 11, 10, 13, 12, 14, 16, 15, 17}},
@@ -94,7 +94,10 @@ using Lattice = std::vector<std::array<int, 2>>;
 // The nodes of a triangle of order p on the integer lattice, in Gmsh's order: corners,
 // the edges 0-1, 1-2, 2-0, then the interior as a triangle of order p-3.
 void triangleLattice(int p, int off, bool interior, Lattice& out) {
-  if (p == 0) { out.push_back({off, off}); return; }
+  if (p == 0) {
+    out.push_back({off, off});
+    return;
+  }
   out.push_back({off, off});
   out.push_back({off + p, off});
   out.push_back({off, off + p});
@@ -106,7 +109,10 @@ void triangleLattice(int p, int off, bool interior, Lattice& out) {
 
 // The nodes of a quadrangle of order p: corners, edges 0-1, 1-2, 2-3, 3-0, interior.
 void quadLattice(int p, int off, bool interior, Lattice& out) {
-  if (p == 0) { out.push_back({off, off}); return; }
+  if (p == 0) {
+    out.push_back({off, off});
+    return;
+  }
   out.push_back({off, off});
   out.push_back({off + p, off});
   out.push_back({off + p, off + p});
@@ -121,8 +127,10 @@ void quadLattice(int p, int off, bool interior, Lattice& out) {
 // The reversal of a 2D element as the reflection (i, j) -> (j, i) of its lattice.
 std::vector<int> latticeReversal(const ElementType& t) {
   Lattice l;
-  if (t.family == F::Triangle) triangleLattice(t.order, 0, !t.serendipity, l);
-  else quadLattice(t.order, 0, !t.serendipity, l);
+  if (t.family == F::Triangle)
+    triangleLattice(t.order, 0, !t.serendipity, l);
+  else
+    quadLattice(t.order, 0, !t.serendipity, l);
   std::vector<int> perm(l.size(), -1);
   for (size_t i = 0; i < l.size(); i++) {
     std::array<int, 2> m = {l[i][1], l[i][0]};

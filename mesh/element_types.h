@@ -9,14 +9,19 @@ namespace geovm::mesh {
 
 enum class Family { Point, Line, Triangle, Quadrangle, Tetrahedron, Pyramid, Prism, Hexahedron };
 
+// The order in which Gmsh writes element families (in an entity, and in MSH2 files).
+inline constexpr Family kGmshFamilyOrder[] = {
+    Family::Point,       Family::Line,       Family::Triangle, Family::Quadrangle,
+    Family::Tetrahedron, Family::Hexahedron, Family::Prism,    Family::Pyramid};
+
 struct ElementType {
-  int id = 0;              // MSH type number (1 = 2-node line, 2 = 3-node triangle, ...)
-  const char* name = "";   // Gmsh's name, e.g. "Triangle 6"
+  int id = 0;             // MSH type number (1 = 2-node line, 2 = 3-node triangle, ...)
+  const char* name = "";  // Gmsh's name, e.g. "Triangle 6"
   Family family = Family::Point;
   int dim = 0;
   int order = 0;
   int numNodes = 0;
-  int numCorners = 0;      // the primary (first-order) nodes
+  int numCorners = 0;  // the primary (first-order) nodes
   bool serendipity = false;
 };
 

@@ -79,12 +79,22 @@ struct VtkType {
 
 const VtkType* vtkType(int gmshType) {
   static const std::vector<VtkType> table = {
-      {15, 1, {}}, {1, 3, {}}, {2, 5, {}}, {3, 9, {}}, {4, 10, {}}, {5, 12, {}}, {6, 13, {}},
-      {7, 14, {}}, {8, 21, {}}, {9, 22, {}}, {16, 23, {}}, {10, 28, {}},
+      {15, 1, {}},
+      {1, 3, {}},
+      {2, 5, {}},
+      {3, 9, {}},
+      {4, 10, {}},
+      {5, 12, {}},
+      {6, 13, {}},
+      {7, 14, {}},
+      {8, 21, {}},
+      {9, 22, {}},
+      {16, 23, {}},
+      {10, 28, {}},
       {11, 24, {0, 1, 2, 3, 4, 5, 6, 7, 9, 8}},
       {17, 25, {0, 1, 2, 3, 4, 5, 6, 7, 8, 11, 13, 9, 16, 18, 19, 17, 10, 12, 14, 15}},
-      {12, 29, {0, 1, 2, 3, 4, 5, 6, 7, 8, 11, 13, 9, 16, 18, 19, 17, 10, 12, 14, 15,
-                22, 23, 21, 24, 20, 25, 26}},
+      {12, 29, {0,  1,  2,  3,  4,  5,  6,  7,  8,  11, 13, 9,  16, 18,
+                19, 17, 10, 12, 14, 15, 22, 23, 21, 24, 20, 25, 26}},
       {18, 26, {0, 1, 2, 3, 4, 5, 6, 9, 7, 12, 14, 13, 8, 10, 11}},
       {13, 32, {0, 1, 2, 3, 4, 5, 6, 9, 7, 12, 14, 13, 8, 10, 11, 15, 17, 16}},
       {19, 27, {0, 1, 2, 3, 4, 5, 8, 10, 6, 7, 9, 11, 12}},
@@ -123,7 +133,8 @@ void writeVtk(const Mesh& mesh, const std::string& path, const WriteSettings& s)
     o.put(fmt::format("POINTS {} double\n", set.numNodes));
     forSavedNodes(mesh, set, [&](size_t, const double* x) {
       for (int c = 0; c < 3; c++) {
-        if (s.binary) o.bin(bigEndian(x[c] * s.scalingFactor));
+        if (s.binary)
+          o.bin(bigEndian(x[c] * s.scalingFactor));
         else {
           if (c) o.put(' ');
           o.real(x[c] * s.scalingFactor);
@@ -137,12 +148,15 @@ void writeVtk(const Mesh& mesh, const std::string& path, const WriteSettings& s)
       const VtkType* vt = vtkType(b.type);
       const int n = b.nodesPerElement();
       for (size_t k = 0; k < b.size(); k++) {
-        if (s.binary) o.bin(bigEndian(int32_t(n)));
-        else o.num(n);
+        if (s.binary)
+          o.bin(bigEndian(int32_t(n)));
+        else
+          o.num(n);
         for (int c = 0; c < n; c++) {
           Tag t = b.nodes[k * size_t(n) + size_t(vt->perm.empty() ? c : vt->perm[size_t(c)])];
           int32_t idx = int32_t(set.dense[t] - 1);
-          if (s.binary) o.bin(bigEndian(idx));
+          if (s.binary)
+            o.bin(bigEndian(idx));
           else {
             o.put(' ');
             o.num(idx);
@@ -154,14 +168,18 @@ void writeVtk(const Mesh& mesh, const std::string& path, const WriteSettings& s)
     });
     // cell types, then the element references as CELL_DATA CellEntityIds
     for (int pass = 0; pass < 2; pass++) {
-      if (pass == 0) o.put(fmt::format("\nCELL_TYPES {}\n", cells));
-      else o.put(fmt::format("\nCELL_DATA {}\nSCALARS CellEntityIds int 1\nLOOKUP_TABLE default\n", cells));
+      if (pass == 0)
+        o.put(fmt::format("\nCELL_TYPES {}\n", cells));
+      else
+        o.put(fmt::format("\nCELL_DATA {}\nSCALARS CellEntityIds int 1\nLOOKUP_TABLE default\n",
+                          cells));
       forSavedBlocks(mesh, set, [&](const MeshEntity& e, const ElementBlock& b) {
         // as Gmsh: the physical group when groups decide what is saved, else the entity
         int ref = (set.filter && !e.physicals.empty()) ? std::abs(e.physicals[0]) : e.tag;
         int32_t v = pass == 0 ? vtkType(b.type)->vtk : int32_t(ref);
         for (size_t k = 0; k < b.size(); k++) {
-          if (s.binary) o.bin(bigEndian(v));
+          if (s.binary)
+            o.bin(bigEndian(v));
           else {
             o.num(v);
             o.put('\n');
@@ -186,7 +204,8 @@ void stlTriangles(const ElementBlock& b, Fn&& fn) {
   const size_t n = size_t(et.numNodes);
   for (size_t k = 0; k < b.size(); k++) {
     const Tag* v = &b.nodes[k * n];
-    if (et.family == Family::Triangle) fn(v[0], v[1], v[2]);
+    if (et.family == Family::Triangle)
+      fn(v[0], v[1], v[2]);
     else if (et.family == Family::Quadrangle) {
       fn(v[0], v[1], v[2]);
       fn(v[0], v[2], v[3]);
@@ -224,7 +243,10 @@ void writeStl(const Mesh& mesh, const std::string& path, const WriteSettings& s)
         name = fmt::format("Surface {}", e.tag);
         for (int p : e.physicals) {
           auto it = mesh.physicalNames().find({2, std::abs(p)});
-          if (it != mesh.physicalNames().end()) { name = it->second; break; }
+          if (it != mesh.physicalNames().end()) {
+            name = it->second;
+            break;
+          }
         }
       }
       names.push_back(name);
@@ -281,17 +303,17 @@ void writeStl(const Mesh& mesh, const std::string& path, const WriteSettings& s)
 
 // -------------------------------------------------------------------------- Medit
 
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 void writeMedit(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
   SaveSet set = io::selectForSave(mesh, s.saveAll);
-  const std::pair<Family, const char*> sections[] = {
-      {Family::Line, "Edges"}, {Family::Triangle, "Triangles"}, {Family::Quadrangle, "Quadrilaterals"},
-      {Family::Tetrahedron, "Tetrahedra"}, {Family::Hexahedron, "Hexahedra"}, {Family::Prism, "Prisms"},
-      {Family::Pyramid, "Pyramids"}};
+  const std::pair<Family, const char*> sections[] = {{Family::Line, "Edges"},
+                                                     {Family::Triangle, "Triangles"},
+                                                     {Family::Quadrangle, "Quadrilaterals"},
+                                                     {Family::Tetrahedron, "Tetrahedra"},
+                                                     {Family::Hexahedron, "Hexahedra"},
+                                                     {Family::Prism, "Prisms"},
+                                                     {Family::Pyramid, "Pyramids"}};
   io::writeFile(path, [&](Out& o) {
     o.put(" MeshVersionFormatted 2\n Dimension\n 3\n");
     o.put(fmt::format(" Vertices\n {}\n", set.numNodes));
@@ -338,23 +360,40 @@ namespace {
 
 const char* inpType(int type) {
   switch (type) {
-    case 1: return "T3D2";
-    case 8: return "T3D3";
-    case 2: return "CPS3";
-    case 9: return "CPS6";
-    case 3: return "CPS4";
-    case 16: return "CPS8";
-    case 10: return "CPS9";
-    case 4: return "C3D4";
-    case 11: return "C3D10";
-    case 5: return "C3D8";
-    case 17: return "C3D20";
-    case 12: return "C3D27";
-    case 6: return "C3D6";
-    case 18: return "C3D15";
-    case 7: return "C3D5";
-    case 19: return "C3D13";
-    default: return nullptr;
+    case 1:
+      return "T3D2";
+    case 8:
+      return "T3D3";
+    case 2:
+      return "CPS3";
+    case 9:
+      return "CPS6";
+    case 3:
+      return "CPS4";
+    case 16:
+      return "CPS8";
+    case 10:
+      return "CPS9";
+    case 4:
+      return "C3D4";
+    case 11:
+      return "C3D10";
+    case 5:
+      return "C3D8";
+    case 17:
+      return "C3D20";
+    case 12:
+      return "C3D27";
+    case 6:
+      return "C3D6";
+    case 18:
+      return "C3D15";
+    case 7:
+      return "C3D5";
+    case 19:
+      return "C3D13";
+    default:
+      return nullptr;
   }
 }
 
@@ -399,7 +438,7 @@ void writeInp(const Mesh& mesh, const std::string& path, const WriteSettings& s)
     o.put("******* E L E M E N T S *************\n");
     std::map<std::pair<int, int>, std::vector<size_t>> groups;
     forSavedBlocks(mesh, set, [&](const MeshEntity& e, const ElementBlock& b) {
-      if (b.type == 15) return;  // point elements have no Abaqus type
+      if (b.type == 15) return;                // point elements have no Abaqus type
       const VtkType* order = vtkType(b.type);  // Abaqus uses VTK's node order for these
       const int n = b.nodesPerElement();
       o.put(fmt::format("*ELEMENT, type={}, ELSET={}{}\n", inpType(b.type), dimName(e.dim), e.tag));
@@ -449,10 +488,17 @@ struct BdfType {
 
 const BdfType* bdfType(int type) {
   static const std::vector<BdfType> table = {
-      {1, "CBAR", {}}, {2, "CTRIA3", {}}, {9, "CTRIA6", {}}, {3, "CQUAD4", {}}, {16, "CQUAD8", {}},
-      {4, "CTETRA", {}}, {11, "CTETRA", {0, 1, 2, 3, 4, 5, 6, 7, 9, 8}}, {5, "CHEXA", {}},
+      {1, "CBAR", {}},
+      {2, "CTRIA3", {}},
+      {9, "CTRIA6", {}},
+      {3, "CQUAD4", {}},
+      {16, "CQUAD8", {}},
+      {4, "CTETRA", {}},
+      {11, "CTETRA", {0, 1, 2, 3, 4, 5, 6, 7, 9, 8}},
+      {5, "CHEXA", {}},
       {17, "CHEXA", {0, 1, 2, 3, 4, 5, 6, 7, 8, 11, 13, 9, 10, 12, 14, 15, 16, 18, 19, 17}},
-      {6, "CPENTA", {}}, {18, "CPENTA", {0, 1, 2, 3, 4, 5, 6, 9, 7, 8, 10, 11, 12, 14, 13}},
+      {6, "CPENTA", {}},
+      {18, "CPENTA", {0, 1, 2, 3, 4, 5, 6, 9, 7, 8, 10, 11, 12, 14, 13}},
       {7, "CPYRAM", {}}};
   for (const BdfType& t : table)
     if (t.gmsh == type) return &t;
@@ -462,15 +508,19 @@ const BdfType* bdfType(int type) {
 // A real in 8 characters, Gmsh's way: "%f" or "%.2E" / "%.1E" by magnitude, cut to 8.
 std::string bdfReal(double v) {
   std::string s;
-  if (v >= 1e6 || (v >= 0 && v < 1e-3)) s = fmt::format("{:.2E}", v);
-  else if (v >= 1e-3 || v >= -1e6) s = (v < 0 && v >= -1e-3) ? fmt::format("{:.1E}", v) : fmt::format("{:f}", v);
-  else s = fmt::format("{:.1E}", v);
+  if (v >= 1e6 || (v >= 0 && v < 1e-3))
+    s = fmt::format("{:.2E}", v);
+  else if (v >= 1e-3 || v >= -1e6)
+    s = (v < 0 && v >= -1e-3) ? fmt::format("{:.1E}", v) : fmt::format("{:f}", v);
+  else
+    s = fmt::format("{:.1E}", v);
   return s.substr(0, 8);
 }
 
 // A card: the name and fields, 8 data fields per line; continuation lines are marked
 // "+E<id>" in the small and free field formats and left blank in the large one.
-void bdfCard(Out& o, const char* name, const std::vector<std::string>& fields, int format, size_t id) {
+void bdfCard(Out& o, const char* name, const std::vector<std::string>& fields, int format,
+             size_t id) {
   const bool free = format == 0;
   auto field = [&](const std::string& f) {
     if (free) {
@@ -482,14 +532,18 @@ void bdfCard(Out& o, const char* name, const std::vector<std::string>& fields, i
     for (size_t i = f.size(); i < 8; i++) o.put(' ');
   };
   const std::string mark = fmt::format("+E{}", id);
-  if (free) o.put(name);
-  else field(name);
+  if (free)
+    o.put(name);
+  else
+    field(name);
   for (size_t i = 0; i < fields.size(); i++) {
     if (i > 0 && i % 8 == 0) {
       if (format != 2) field(mark);
       o.put('\n');
-      if (free) o.put(mark);
-      else field(format == 2 ? "" : mark);
+      if (free)
+        o.put(mark);
+      else
+        field(format == 2 ? "" : mark);
     }
     field(fields[i]);
   }
@@ -500,7 +554,8 @@ void bdfCard(Out& o, const char* name, const std::vector<std::string>& fields, i
 
 void writeBdf(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
   const int format = s.bdfFieldFormat;
-  if (format < 0 || format > 2) throw ScriptError(fmt::format("wrong Mesh.BdfFieldFormat {}", format));
+  if (format < 0 || format > 2)
+    throw ScriptError(fmt::format("wrong Mesh.BdfFieldFormat {}", format));
   SaveSet set = io::selectForSave(mesh, s.saveAll);
   forSavedBlocks(mesh, set, [&](const MeshEntity&, const ElementBlock& b) {
     if (b.type != 15 && !bdfType(b.type)) unsupported("BDF", b.type);
@@ -510,10 +565,11 @@ void writeBdf(const Mesh& mesh, const std::string& path, const WriteSettings& s)
     const double f = s.scalingFactor;
     forSavedNodes(mesh, set, [&](size_t r, const double* x) {
       if (format == 0)
-        o.put(fmt::format("GRID,{},0,{},{},{}\n", r, bdfReal(x[0] * f), bdfReal(x[1] * f), bdfReal(x[2] * f)));
-      else if (format == 1)
-        o.put(fmt::format("GRID    {:<8}{:<8}{:<8}{:<8}{:<8}\n", r, 0, bdfReal(x[0] * f), bdfReal(x[1] * f),
+        o.put(fmt::format("GRID,{},0,{},{},{}\n", r, bdfReal(x[0] * f), bdfReal(x[1] * f),
                           bdfReal(x[2] * f)));
+      else if (format == 1)
+        o.put(fmt::format("GRID    {:<8}{:<8}{:<8}{:<8}{:<8}\n", r, 0, bdfReal(x[0] * f),
+                          bdfReal(x[1] * f), bdfReal(x[2] * f)));
       else
         o.put(fmt::format("GRID*   {:<16}{:<16}{:<16}{:<16}\n*       {:<16}\n", r, 0,
                           fmt::format("{:.9G}", x[0] * f), fmt::format("{:.9G}", x[1] * f),
@@ -546,7 +602,8 @@ void writeBdf(const Mesh& mesh, const std::string& path, const WriteSettings& s)
 void writeSu2(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
   SaveSet set = io::selectForSave(mesh, s.saveAll);
   int dim = 0;
-  forSavedBlocks(mesh, set, [&](const MeshEntity& e, const ElementBlock&) { dim = std::max(dim, e.dim); });
+  forSavedBlocks(mesh, set,
+                 [&](const MeshEntity& e, const ElementBlock&) { dim = std::max(dim, e.dim); });
   if (dim < 2) throw ScriptError("SU2 output needs a 2D or 3D mesh");
   auto su2Type = [](int type) {
     const VtkType* v = vtkType(type);
@@ -625,8 +682,10 @@ struct UnvType {
 
 const UnvType* unvType(int type) {
   static const std::vector<UnvType> table = {
-      {1, 21, {}}, {8, 24, {0, 2, 1}}, {2, 91, {}}, {9, 92, {0, 3, 1, 4, 2, 5}}, {3, 94, {}},
-      {16, 95, {0, 4, 1, 5, 2, 6, 3, 7}}, {4, 111, {}}, {11, 118, {0, 4, 1, 5, 2, 6, 7, 9, 8, 3}},
+      {1, 21, {}},  {8, 24, {0, 2, 1}},
+      {2, 91, {}},  {9, 92, {0, 3, 1, 4, 2, 5}},
+      {3, 94, {}},  {16, 95, {0, 4, 1, 5, 2, 6, 3, 7}},
+      {4, 111, {}}, {11, 118, {0, 4, 1, 5, 2, 6, 7, 9, 8, 3}},
       {5, 115, {}}, {6, 112, {}}};
   for (const UnvType& t : table)
     if (t.gmsh == type) return &t;
@@ -679,7 +738,8 @@ void writeUnv(const Mesh& mesh, const std::string& path, const WriteSettings& s)
     if (groups.empty()) return;
     o.put("    -1\n  2477\n");
     for (auto& [key, ids] : groups) {
-      o.put(fmt::format("{:10}{:10}{:10}{:10}{:10}{:10}{:10}{:10}\n", key.second, 0, 0, 0, 0, 0, 0, ids.size()));
+      o.put(fmt::format("{:10}{:10}{:10}{:10}{:10}{:10}{:10}{:10}\n", key.second, 0, 0, 0, 0, 0, 0,
+                        ids.size()));
       o.put(groupName(mesh, key.first, key.second) + "\n");
       for (size_t i = 0; i < ids.size(); i++) {
         o.put(fmt::format("{:10}{:10}{:10}{:10}", 8, ids[i], 0, 0));

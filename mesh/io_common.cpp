@@ -2,16 +2,15 @@
 // mesh_io.h.
 #include "mesh/io_common.h"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
-
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "mesh/element_types.h"
 
@@ -54,7 +53,8 @@ SaveSet selectForSave(const Mesh& mesh, bool saveAll) {
 
 MappedFile::MappedFile(const std::string& path) {
   int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd < 0) throw ScriptError(fmt::format("cannot open file '{}': {}", path, std::strerror(errno)));
+  if (fd < 0)
+    throw ScriptError(fmt::format("cannot open file '{}': {}", path, std::strerror(errno)));
   struct stat st;
   if (fstat(fd, &st) != 0 || S_ISDIR(st.st_mode)) {
     ::close(fd);
@@ -109,16 +109,26 @@ Format formatFromExtension(const std::string& path) {
 
 const char* formatName(Format f) {
   switch (f) {
-    case Format::Msh: return "msh";
-    case Format::Unv: return "unv";
-    case Format::Vtk: return "vtk";
-    case Format::Stl: return "stl";
-    case Format::Medit: return "mesh";
-    case Format::Bdf: return "bdf";
-    case Format::Inp: return "inp";
-    case Format::Su2: return "su2";
-    case Format::Auto: return "auto";
-    default: return "unknown";
+    case Format::Msh:
+      return "msh";
+    case Format::Unv:
+      return "unv";
+    case Format::Vtk:
+      return "vtk";
+    case Format::Stl:
+      return "stl";
+    case Format::Medit:
+      return "mesh";
+    case Format::Bdf:
+      return "bdf";
+    case Format::Inp:
+      return "inp";
+    case Format::Su2:
+      return "su2";
+    case Format::Auto:
+      return "auto";
+    default:
+      return "unknown";
   }
 }
 
@@ -131,18 +141,28 @@ void writeMesh(const Mesh& mesh, const std::string& path, const WriteSettings& s
   }
   switch (f) {
     case Format::Msh:
-      if (s.mshVersion >= 3) writeMsh4(mesh, path, s);
-      else writeMsh2(mesh, path, s);
+      if (s.mshVersion >= 3)
+        writeMsh4(mesh, path, s);
+      else
+        writeMsh2(mesh, path, s);
       return;
-    case Format::Unv: return writeUnv(mesh, path, s);
-    case Format::Vtk: return writeVtk(mesh, path, s);
-    case Format::Stl: return writeStl(mesh, path, s);
-    case Format::Medit: return writeMedit(mesh, path, s);
-    case Format::Bdf: return writeBdf(mesh, path, s);
-    case Format::Inp: return writeInp(mesh, path, s);
-    case Format::Su2: return writeSu2(mesh, path, s);
+    case Format::Unv:
+      return writeUnv(mesh, path, s);
+    case Format::Vtk:
+      return writeVtk(mesh, path, s);
+    case Format::Stl:
+      return writeStl(mesh, path, s);
+    case Format::Medit:
+      return writeMedit(mesh, path, s);
+    case Format::Bdf:
+      return writeBdf(mesh, path, s);
+    case Format::Inp:
+      return writeInp(mesh, path, s);
+    case Format::Su2:
+      return writeSu2(mesh, path, s);
     default:
-      throw ScriptError(fmt::format("mesh format {} is not implemented (writing '{}')", s.format, path));
+      throw ScriptError(
+          fmt::format("mesh format {} is not implemented (writing '{}')", s.format, path));
   }
 }
 
@@ -154,8 +174,8 @@ void readMesh(Mesh& mesh, const std::string& path) {
   if (head.rfind("$MeshFormat", 0) == 0) return readMsh(mesh, path);
   if (head.rfind("solid", 0) == 0) return readStl(mesh, path);
   if (f == Format::Unknown) throw ScriptError(fmt::format("'{}': unknown mesh file format", path));
-  throw ScriptError(fmt::format("reading '{}': the {} format can be written, not read", path,
-                                formatName(f)));
+  throw ScriptError(
+      fmt::format("reading '{}': the {} format can be written, not read", path, formatName(f)));
 }
 
 }  // namespace geovm::mesh

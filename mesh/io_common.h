@@ -19,7 +19,10 @@ namespace geovm::mesh::io {
 class Out {
  public:
   explicit Out(AtomicFile& f) : file_(f) { buf_.reserve(kChunk + 4096); }
-  void put(std::string_view s) { buf_.append(s); check(); }
+  void put(std::string_view s) {
+    buf_.append(s);
+    check();
+  }
   void put(char c) { buf_.push_back(c); }
   // An unsigned or signed integer in decimal.
   template <class I>
@@ -52,7 +55,9 @@ class Out {
     check();
   }
   template <class T>
-  void bin(T v) { raw(&v, sizeof v); }
+  void bin(T v) {
+    raw(&v, sizeof v);
+  }
   void check() {
     if (buf_.size() >= kChunk) flush();
   }
@@ -83,12 +88,12 @@ void writeFile(const std::string& path, Body&& body) {
 // BDF and UNV files keep the node and element tags; Medit, VTK and SU2 number the saved
 // nodes densely in entity order (`dense`), MSH2 in tag order (see msh_write.cpp).
 struct SaveSet {
-  bool filter = false;     // physical groups decide what is saved
-  std::vector<char> elems; // per entity index: its elements are saved
-  std::vector<char> nodes; // per entity index: it has saved nodes
-  std::vector<Tag> dense;  // node tag -> 1-based rank among saved nodes (0: not saved)
-  size_t numNodes = 0;     // saved nodes
-  size_t numElements = 0;  // saved elements (each once)
+  bool filter = false;      // physical groups decide what is saved
+  std::vector<char> elems;  // per entity index: its elements are saved
+  std::vector<char> nodes;  // per entity index: it has saved nodes
+  std::vector<Tag> dense;   // node tag -> 1-based rank among saved nodes (0: not saved)
+  size_t numNodes = 0;      // saved nodes
+  size_t numElements = 0;   // saved elements (each once)
   bool saved(Tag node) const { return node < dense.size() && dense[node] != 0; }
 };
 SaveSet selectForSave(const Mesh& mesh, bool saveAll);

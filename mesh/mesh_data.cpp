@@ -59,7 +59,8 @@ static bool entityLess(const MeshEntity& e, std::pair<int, int> k) {
 }
 
 MeshEntity* Mesh::find(int dim, int tag) {
-  auto it = std::lower_bound(entities_.begin(), entities_.end(), std::make_pair(dim, tag), entityLess);
+  auto it =
+      std::lower_bound(entities_.begin(), entities_.end(), std::make_pair(dim, tag), entityLess);
   return (it != entities_.end() && it->dim == dim && it->tag == tag) ? &*it : nullptr;
 }
 
@@ -69,7 +70,8 @@ const MeshEntity* Mesh::find(int dim, int tag) const {
 
 MeshEntity& Mesh::entity(int dim, int tag) {
   if (dim < 0 || dim > 3) throw ScriptError(fmt::format("wrong entity dimension {}", dim));
-  auto it = std::lower_bound(entities_.begin(), entities_.end(), std::make_pair(dim, tag), entityLess);
+  auto it =
+      std::lower_bound(entities_.begin(), entities_.end(), std::make_pair(dim, tag), entityLess);
   if (it != entities_.end() && it->dim == dim && it->tag == tag) return *it;
   MeshEntity e;
   e.dim = dim;
@@ -78,7 +80,8 @@ MeshEntity& Mesh::entity(int dim, int tag) {
 }
 
 void Mesh::removeEntity(int dim, int tag) {
-  auto it = std::lower_bound(entities_.begin(), entities_.end(), std::make_pair(dim, tag), entityLess);
+  auto it =
+      std::lower_bound(entities_.begin(), entities_.end(), std::make_pair(dim, tag), entityLess);
   if (it != entities_.end() && it->dim == dim && it->tag == tag) entities_.erase(it);
 }
 

@@ -36,11 +36,11 @@ struct ElementBlock {
 struct MeshEntity {
   int dim = 0;
   int tag = 0;
-  std::string name;               // entity name, if any
-  std::vector<int> boundary;      // signed tags of the bounding entities (dim - 1)
-  std::vector<int> physicals;     // physical group tags (negative: reversed, MSH2 rule)
-  BBox box;                       // set by the model or by updateBoundingBoxes()
-  bool discrete = false;          // read from a mesh file, no CAD behind it
+  std::string name;            // entity name, if any
+  std::vector<int> boundary;   // signed tags of the bounding entities (dim - 1)
+  std::vector<int> physicals;  // physical group tags (negative: reversed, MSH2 rule)
+  BBox box;                    // set by the model or by updateBoundingBoxes()
+  bool discrete = false;       // read from a mesh file, no CAD behind it
   // Nodes classified on this entity: tags, xyz (3 per node) and, when hasParams, the
   // parametric coordinates (dim per node: u on curves, (u, v) on surfaces).
   std::vector<Tag> nodeTags;
@@ -89,7 +89,8 @@ class Mesh {
   std::map<std::pair<int, int>, std::string>& physicalNames() { return physicalNames_; }
   const std::map<std::pair<int, int>, std::string>& physicalNames() const { return physicalNames_; }
   // Adds `entities` (signed tags) to the physical group (dim, tag), naming it if `name` is set.
-  void addPhysical(int dim, int tag, const std::vector<int>& entities, const std::string& name = "");
+  void addPhysical(int dim, int tag, const std::vector<int>& entities,
+                   const std::string& name = "");
   // Every physical group, ordered by (dim, tag), with its signed entity list.
   std::vector<PhysicalGroup> physicalGroups() const;
   bool hasPhysicals() const;

@@ -13,23 +13,31 @@ namespace geovm::mesh {
 
 // Mesh.Format numbers.
 enum class Format {
-  Unknown = 0, Msh = 1, Unv = 2, Auto = 10, Vtk = 16, Stl = 27, Medit = 30, Bdf = 31,
-  Inp = 39, Su2 = 42
+  Unknown = 0,
+  Msh = 1,
+  Unv = 2,
+  Auto = 10,
+  Vtk = 16,
+  Stl = 27,
+  Medit = 30,
+  Bdf = 31,
+  Inp = 39,
+  Su2 = 42
 };
 
 struct WriteSettings {
-  int format = 10;                 // Mesh.Format (10: from the file extension)
-  double mshVersion = 4.1;         // Mesh.MshFileVersion: 4.1 or 2.2 (2 and 4 accepted)
-  bool binary = false;             // Mesh.Binary
-  bool saveAll = false;            // Mesh.SaveAll / -save_all
-  bool saveParametric = false;     // Mesh.SaveParametric
-  double scalingFactor = 1.0;      // Mesh.ScalingFactor
+  int format = 10;                     // Mesh.Format (10: from the file extension)
+  double mshVersion = 4.1;             // Mesh.MshFileVersion: 4.1 or 2.2 (2 and 4 accepted)
+  bool binary = false;                 // Mesh.Binary
+  bool saveAll = false;                // Mesh.SaveAll / -save_all
+  bool saveParametric = false;         // Mesh.SaveParametric
+  double scalingFactor = 1.0;          // Mesh.ScalingFactor
   bool stlOneSolidPerSurface = false;  // Mesh.StlOneSolidPerSurface
-  int bdfFieldFormat = 1;          // Mesh.BdfFieldFormat (0 free, 1 small, 2 large field)
-  bool saveGroupsOfNodes = false;  // Mesh.SaveGroupsOfNodes (INP node sets)
-  int saveElementTagType = 1;      // Mesh.SaveElementTagType: element reference in Medit
-                                   // and BDF files (1 elementary, 2 physical tag)
-  std::string modelName;           // title of VTK files (default: the file's base name)
+  int bdfFieldFormat = 1;              // Mesh.BdfFieldFormat (0 free, 1 small, 2 large field)
+  bool saveGroupsOfNodes = false;      // Mesh.SaveGroupsOfNodes (INP node sets)
+  int saveElementTagType = 1;          // Mesh.SaveElementTagType: element reference in Medit
+                                       // and BDF files (1 elementary, 2 physical tag)
+  std::string modelName;               // title of VTK files (default: the file's base name)
 };
 
 // The format for a file name's extension (.msh, .unv, .vtk, .stl, .mesh, .bdf/.nas,

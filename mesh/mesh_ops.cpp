@@ -61,7 +61,8 @@ std::vector<size_t> mergeClosePoints(const std::vector<double>& xyz, double tol)
           if (it == grid.end()) continue;
           for (size_t j : it->second) {
             const double* q = &xyz[3 * j];
-            if (std::abs(p[0] - q[0]) <= tol && std::abs(p[1] - q[1]) <= tol && std::abs(p[2] - q[2]) <= tol) {
+            if (std::abs(p[0] - q[0]) <= tol && std::abs(p[1] - q[1]) <= tol &&
+                std::abs(p[2] - q[2]) <= tol) {
               rep[i] = j;
               found = true;
               break;
@@ -178,7 +179,8 @@ void transformMesh(Mesh& mesh, const std::array<double, 16>& m, const DimTags& e
       if (!move[e.nodeTags[k]]) continue;
       double* p = &e.xyz[3 * k];
       double q[3];
-      for (int r = 0; r < 3; r++) q[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
+      for (int r = 0; r < 3; r++)
+        q[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
       std::copy_n(q, 3, p);
     }
   mesh.updateBoundingBoxes();
@@ -192,8 +194,9 @@ void reverseMesh(Mesh& mesh, const DimTags& ents) {
     for (ElementBlock& b : e.blocks) {
       std::span<const int> perm = reversePermutation(b.type);
       if (perm.empty())
-        throw ScriptError(fmt::format("ReverseMesh: reversing elements of type {} ({}) is not implemented",
-                                      b.type, elementType(b.type).name));
+        throw ScriptError(
+            fmt::format("ReverseMesh: reversing elements of type {} ({}) is not implemented",
+                        b.type, elementType(b.type).name));
       const size_t n = perm.size();
       tmp.resize(n);
       for (size_t k = 0; k < b.size(); k++) {

@@ -27,7 +27,8 @@ double trapezoid(const Sample& a, const Sample& b) { return 0.5 * (a.lc + b.lc) 
 
 // Splits [from, to] until the trapezoidal rule agrees with its two halves within
 // `prec` (at least 6 levels deep, at most 25), appending samples with the primitive.
-void integrate(const Density& f, Sample from, Sample to, std::vector<Sample>& pts, double prec, int& depth) {
+void integrate(const Density& f, Sample from, Sample to, std::vector<Sample>& pts, double prec,
+               int& depth) {
   depth++;
   Sample mid;
   mid.t = 0.5 * (from.t + to.t);
@@ -94,8 +95,8 @@ double dfbeta(double t, double beta) {
 }
 
 // The transfinite density at parameter t (Gmsh's progression, bump and beta laws).
-double transfiniteDensity(const CurveEvaluator& c, const TransfiniteCurve& tf, int nbpt, double length,
-                          double t0, double t1, double tp) {
+double transfiniteDensity(const CurveEvaluator& c, const TransfiniteCurve& tf, int nbpt,
+                          double length, double t0, double t1, double tp) {
   const double d = norm(c.firstDerivative(tp));
   const double coef = tf.coef;
   const int atype = std::abs(tf.type);
@@ -111,22 +112,27 @@ double transfiniteDensity(const CurveEvaluator& c, const TransfiniteCurve& tf, i
     case 2: {
       double a;
       if (coef > 1.0)
-        a = -4. * std::sqrt(coef - 1.) * std::atan2(1.0, std::sqrt(coef - 1.)) / (double(nbpt) * length);
+        a = -4. * std::sqrt(coef - 1.) * std::atan2(1.0, std::sqrt(coef - 1.)) /
+            (double(nbpt) * length);
       else
         a = 2. * std::sqrt(1. - coef) *
-            std::log(std::abs((1. + 1. / std::sqrt(1. - coef)) / (1. - 1. / std::sqrt(1. - coef)))) /
+            std::log(
+                std::abs((1. + 1. / std::sqrt(1. - coef)) / (1. - 1. / std::sqrt(1. - coef)))) /
             (double(nbpt) * length);
       double b = -a * length * length / (4. * (coef - 1.));
       return d / (-a * std::pow(t * length - length * 0.5, 2) + b);
     }
-    case 3: return tf.type < 0 ? dfbeta(1. - t, coef) : dfbeta(t, coef);
-    default: throw ScriptError(fmt::format("unknown transfinite curve distribution {}", tf.type));
+    case 3:
+      return tf.type < 0 ? dfbeta(1. - t, coef) : dfbeta(t, coef);
+    default:
+      throw ScriptError(fmt::format("unknown transfinite curve distribution {}", tf.type));
   }
 }
 
 // Drops interior nodes closer than 0.3 * size to the previous kept node, the closest
 // first, as long as at least `minPoints` nodes remain.
-void filterPoints(const CurveMeshInput& in, const Point3& begin, double tBegin, int minPoints, CurveMesh1D& m) {
+void filterPoints(const CurveMeshInput& in, const Point3& begin, double tBegin, int minPoints,
+                  CurveMesh1D& m) {
   std::vector<std::pair<double, size_t>> close;
   Point3 v0 = begin;
   double tPrev = tBegin;
@@ -137,8 +143,10 @@ void filterPoints(const CurveMeshInput& in, const Point3& begin, double tBegin, 
     double t = m.params[i];
     if (i != 0) t = 0.5 * (t + tPrev);
     double lc = in.size(t, in.curve->point(t));
-    if (d < lc * .3) close.emplace_back(lc / d, i);
-    else v0 = v, tPrev = m.params[i];
+    if (d < lc * .3)
+      close.emplace_back(lc / d, i);
+    else
+      v0 = v, tPrev = m.params[i];
   }
   if (close.empty()) return;
   std::sort(close.begin(), close.end());
@@ -164,7 +172,8 @@ double CurveEvaluator::curvature(double t) const {
   Point3 a = firstDerivative(std::min(t + h, t1)), b = firstDerivative(std::max(t - h, t0));
   double dt = std::min(t + h, t1) - std::max(t - h, t0);
   Point3 d2 = {(a[0] - b[0]) / dt, (a[1] - b[1]) / dt, (a[2] - b[2]) / dt};
-  Point3 c = {d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2], d1[0] * d2[1] - d1[1] * d2[0]};
+  Point3 c = {d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2],
+              d1[0] * d2[1] - d1[1] * d2[0]};
   double n = norm(d1);
   return n > 0 ? norm(c) / (n * n * n) : 0.0;
 }
@@ -174,8 +183,10 @@ double CurveSizeModel::operator()(const CurveEvaluator& c, double t, const Point
   if (fromPoints) {
     auto [t0, t1] = c.range();
     double a = (t1 > t0) ? (t - t0) / (t1 - t0) : 0.0;
-    if (beginSize >= kMaxSize && endSize >= kMaxSize) lc = std::min(lc, modelSize / 10);  // as Gmsh
-    else lc = std::min(lc, (1 - a) * beginSize + a * endSize);
+    if (beginSize >= kMaxSize && endSize >= kMaxSize)
+      lc = std::min(lc, modelSize / 10);  // as Gmsh
+    else
+      lc = std::min(lc, (1 - a) * beginSize + a * endSize);
   }
   if (fromCurvature > 0) {
     double k = c.curvature(t);
@@ -185,7 +196,9 @@ double CurveSizeModel::operator()(const CurveEvaluator& c, double t, const Point
   lc = std::min(lc, entitySize);
   lc = std::max(lc, minSize);
   lc = std::min(lc, maxSize);
-  if (lc <= 0) throw ScriptError(fmt::format("wrong mesh element size lc = {} (lcmin = {}, lcmax = {})", lc, minSize, maxSize));
+  if (lc <= 0)
+    throw ScriptError(fmt::format("wrong mesh element size lc = {} (lcmin = {}, lcmax = {})", lc,
+                                  minSize, maxSize));
   return lc * entityFactor * factor;
 }
 
@@ -219,13 +232,13 @@ CurveMesh1D meshCurve(const CurveMeshInput& in, const Mesh1DOptions& opt) {
     const TransfiniteCurve& tf = *in.transfinite;
     int nbpt = tf.numNodes;
     if (opt.flexibleTransfinite && opt.meshSizeFactor) nbpt = int(nbpt / opt.meshSizeFactor);
-    a = integrate([&](double t) { return transfiniteDensity(c, tf, nbpt, m.length, t0, t1, t); }, t0, t1, pts,
-                  opt.lcIntegrationPrecision);
+    a = integrate([&](double t) { return transfiniteDensity(c, tf, nbpt, m.length, t0, t1, t); },
+                  t0, t1, pts, opt.lcIntegrationPrecision);
     N = nbpt;
   } else {
     if (!in.size) throw ScriptError("1D mesher: no size callback");
-    integrate([&](double t) { return norm(c.firstDerivative(t)) / in.size(t, c.point(t)); }, t0, t1, pts,
-              opt.lcIntegrationPrecision);
+    integrate([&](double t) { return norm(c.firstDerivative(t)) / in.size(t, c.point(t)); }, t0, t1,
+              pts, opt.lcIntegrationPrecision);
     for (Sample& s : pts) s.xp = norm(c.firstDerivative(s.t));
     a = smoothPrimitive(std::sqrt(opt.smoothRatio), pts);
     filterMin = minimumSegments(in, opt) + 1;
@@ -257,8 +270,8 @@ CurveMesh1D meshCurve(const CurveMeshInput& in, const Mesh1DOptions& opt) {
   return m;
 }
 
-void storeCurveMesh(Mesh& mesh, int tag, Tag beginNode, Tag endNode, const CurveMesh1D& m, Tag& nextNode,
-                    Tag& nextElement) {
+void storeCurveMesh(Mesh& mesh, int tag, Tag beginNode, Tag endNode, const CurveMesh1D& m,
+                    Tag& nextNode, Tag& nextElement) {
   MeshEntity& e = mesh.entity(1, tag);
   e.clearMesh();
   if (!m.meshed) return;

@@ -44,36 +44,36 @@ struct TransfiniteCurve {
 enum class CurveKind { Line, Circle, Other };  // Circle covers circles and ellipses
 
 struct Mesh1DOptions {
-  int minCurveNodes = 3;           // Mesh.MinimumCurveNodes (MinimumCurvePoints)
-  int minCircleNodes = 7;          // Mesh.MinimumCircleNodes (MinimumCirclePoints)
+  int minCurveNodes = 3;                 // Mesh.MinimumCurveNodes (MinimumCurvePoints)
+  int minCircleNodes = 7;                // Mesh.MinimumCircleNodes (MinimumCirclePoints)
   double lcIntegrationPrecision = 1e-9;  // Mesh.LcIntegrationPrecision
-  double smoothRatio = 1.8;        // Mesh.SmoothRatio
-  bool flexibleTransfinite = false;  // Mesh.FlexibleTransfinite
-  double meshSizeFactor = 1.0;     // Mesh.MeshSizeFactor (for FlexibleTransfinite)
-  double modelSize = 1.0;          // the model's bounding box diagonal (Gmsh's CTX lc)
+  double smoothRatio = 1.8;              // Mesh.SmoothRatio
+  bool flexibleTransfinite = false;      // Mesh.FlexibleTransfinite
+  double meshSizeFactor = 1.0;           // Mesh.MeshSizeFactor (for FlexibleTransfinite)
+  double modelSize = 1.0;                // the model's bounding box diagonal (Gmsh's CTX lc)
 };
 
 // One curve to mesh.
 struct CurveMeshInput {
   const CurveEvaluator* curve = nullptr;
   CurveKind kind = CurveKind::Other;
-  double angle = 0;                // swept angle of a circle or ellipse arc (radians)
-  int minimumMeshSegments = 1;     // the curve's own minimum (meshAttributes)
+  double angle = 0;             // swept angle of a circle or ellipse arc (radians)
+  int minimumMeshSegments = 1;  // the curve's own minimum (meshAttributes)
   // The target element size at parameter t and point p (already combining point
   // sizes, fields, curvature, min/max and factors: see CurveSizeModel).
   std::function<double(double t, const Point3& p)> size;
   std::optional<TransfiniteCurve> transfinite;
-  bool degenerate = false;         // a degenerate curve gets no mesh
+  bool degenerate = false;  // a degenerate curve gets no mesh
   // Recombination asks for an odd number of nodes (1), or Gmsh's stronger rule for the
   // blossom algorithms (2); 0 for none.
   int recombineParity = 0;
 };
 
 struct CurveMesh1D {
-  bool meshed = false;             // false for degenerate curves (no elements)
-  double length = 0;               // arc length
-  std::vector<double> params;      // interior nodes: parameters, from begin to end
-  std::vector<Point3> points;      // interior nodes: coordinates
+  bool meshed = false;         // false for degenerate curves (no elements)
+  double length = 0;           // arc length
+  std::vector<double> params;  // interior nodes: parameters, from begin to end
+  std::vector<Point3> points;  // interior nodes: coordinates
   std::size_t numElements() const { return meshed ? params.size() + 1 : 0; }
 };
 
@@ -84,8 +84,8 @@ CurveMesh1D meshCurve(const CurveMeshInput& in, const Mesh1DOptions& opt);
 // their parameters, numbered from nextNode, and the 2-node lines from beginNode through
 // them to endNode, numbered from nextElement (both counters advance). The entity's
 // previous mesh is replaced.
-void storeCurveMesh(Mesh& mesh, int tag, Tag beginNode, Tag endNode, const CurveMesh1D& m, Tag& nextNode,
-                    Tag& nextElement);
+void storeCurveMesh(Mesh& mesh, int tag, Tag beginNode, Tag endNode, const CurveMesh1D& m,
+                    Tag& nextNode, Tag& nextElement);
 
 // The minimum number of segments Gmsh imposes on a curve of this kind.
 int minimumSegments(const CurveMeshInput& in, const Mesh1DOptions& opt);

@@ -33,7 +33,8 @@ class Reader {
     return pos_ >= t_.size();
   }
   void skipWs() {
-    while (pos_ < t_.size() && (t_[pos_] == ' ' || t_[pos_] == '\n' || t_[pos_] == '\r' || t_[pos_] == '\t'))
+    while (pos_ < t_.size() &&
+           (t_[pos_] == ' ' || t_[pos_] == '\n' || t_[pos_] == '\r' || t_[pos_] == '\t'))
       pos_++;
   }
   std::string_view word() {
@@ -47,7 +48,8 @@ class Reader {
     skipWs();
     T v{};
     auto r = std::from_chars(t_.data() + pos_, t_.data() + t_.size(), v);
-    if (r.ec != std::errc() || (r.ptr < t_.data() + t_.size() && !std::isspace((unsigned char)*r.ptr)))
+    if (r.ec != std::errc() ||
+        (r.ptr < t_.data() + t_.size() && !std::isspace((unsigned char)*r.ptr)))
       fail(fmt::format("expected {} (an integer), found '{}'", what, peekWord()));
     pos_ = size_t(r.ptr - t_.data());
     return v;
@@ -56,7 +58,8 @@ class Reader {
     skipWs();
     double v = 0;
     auto r = std::from_chars(t_.data() + pos_, t_.data() + t_.size(), v);
-    if (r.ec != std::errc()) fail(fmt::format("expected {} (a number), found '{}'", what, peekWord()));
+    if (r.ec != std::errc())
+      fail(fmt::format("expected {} (a number), found '{}'", what, peekWord()));
     pos_ = size_t(r.ptr - t_.data());
     return v;
   }
@@ -79,7 +82,8 @@ class Reader {
     std::string_view w = word();
     if (w != tok) {
       pos_ = save;
-      fail(fmt::format("expected '{}', found '{}'", tok, w.empty() ? "end of file" : std::string(w.substr(0, 40))));
+      fail(fmt::format("expected '{}', found '{}'", tok,
+                       w.empty() ? "end of file" : std::string(w.substr(0, 40))));
     }
   }
   // Binary data: a single newline ends the ASCII line before it.
@@ -110,14 +114,16 @@ class Reader {
     size_t each = binary_ ? binBytes : 2 * textValues;
     if (each && n > rest / each) {
       while (!binary_ && pos_ > 0 && std::isspace((unsigned char)t_[pos_ - 1])) pos_--;
-      while (!binary_ && pos_ > 0 && !std::isspace((unsigned char)t_[pos_ - 1])) pos_--;  // at the count
+      while (!binary_ && pos_ > 0 && !std::isspace((unsigned char)t_[pos_ - 1]))
+        pos_--;  // at the count
       fail(fmt::format("wrong {}: {} does not fit in the file", what, n));
     }
     return n;
   }
   // `bytes` of binary data in place; the cursor moves past them.
   const char* binBlock(size_t bytes, const char* what) {
-    if (pos_ + bytes > t_.size() || pos_ + bytes < pos_) fail(fmt::format("unexpected end of file reading {}", what));
+    if (pos_ + bytes > t_.size() || pos_ + bytes < pos_)
+      fail(fmt::format("unexpected end of file reading {}", what));
     const char* p = t_.data() + pos_;
     pos_ += bytes;
     return p;
@@ -163,7 +169,8 @@ size_t count(Reader& r, const char* what) {
 std::vector<int> intList(Reader& r, const char* what) {
   size_t n = r.fits(count(r, what), sizeof(int), 1, what);
   std::vector<int> v(n);
-  if (r.binary_) r.binArray(v.data(), n, what);
+  if (r.binary_)
+    r.binArray(v.data(), n, what);
   else
     for (int& x : v) x = r.integer<int>(what);
   return v;
@@ -200,8 +207,10 @@ void readNodes4(Reader& r, Mesh& mesh) {
   count(r, "the maximum node tag");
   for (size_t b = 0; b < blocks; b++) {
     int h[3];
-    for (int& x : h) x = r.binary_ ? r.bin<int>("a node block header") : r.integer<int>("a node block header");
-    size_t n = r.fits(count(r, "the number of nodes in the block"), 32, 4, "number of nodes in the block");
+    for (int& x : h)
+      x = r.binary_ ? r.bin<int>("a node block header") : r.integer<int>("a node block header");
+    size_t n =
+        r.fits(count(r, "the number of nodes in the block"), 32, 4, "number of nodes in the block");
     if (h[0] < 0 || h[0] > 3) r.fail(fmt::format("wrong entity dimension {}", h[0]));
     if (!mesh.find(h[0], h[1])) mesh.entity(h[0], h[1]).discrete = true;
     MeshEntity& e = mesh.entity(h[0], h[1]);
@@ -223,8 +232,10 @@ void readNodes4(Reader& r, Mesh& mesh) {
       for (double& x : c) x = r.real("a node coordinate");
     }
     if (pd && pd < 3) {
-      if (base == 0) e.hasParams = true;
-      else if (!e.hasParams) e.params.assign(size_t(e.dim) * base, 0.0), e.hasParams = true;
+      if (base == 0)
+        e.hasParams = true;
+      else if (!e.hasParams)
+        e.params.assign(size_t(e.dim) * base, 0.0), e.hasParams = true;
     }
     for (size_t k = 0; k < n; k++) {
       e.xyz.insert(e.xyz.end(), &c[k * w], &c[k * w] + 3);
@@ -243,7 +254,9 @@ void readElements4(Reader& r, Mesh& mesh) {
   count(r, "the maximum element tag");
   for (size_t b = 0; b < blocks; b++) {
     int h[3];
-    for (int& x : h) x = r.binary_ ? r.bin<int>("an element block header") : r.integer<int>("an element block header");
+    for (int& x : h)
+      x = r.binary_ ? r.bin<int>("an element block header")
+                    : r.integer<int>("an element block header");
     size_t n = count(r, "the number of elements in the block");
     r.fits(n, 16, 2, "number of elements in the block");
     if (h[0] < 0 || h[0] > 3) r.fail(fmt::format("wrong entity dimension {}", h[0]));
@@ -264,7 +277,8 @@ void readElements4(Reader& r, Mesh& mesh) {
     } else {
       for (size_t k = 0; k < n; k++) {
         blk.tags[t0 + k] = r.integer<size_t>("an element tag");
-        for (size_t c = 0; c < nn; c++) blk.nodes[n0 + k * nn + c] = r.integer<size_t>("an element node tag");
+        for (size_t c = 0; c < nn; c++)
+          blk.nodes[n0 + k * nn + c] = r.integer<size_t>("an element node tag");
       }
     }
   }
@@ -277,7 +291,8 @@ void readPeriodic(Reader& r, Mesh& mesh, bool msh2) {
   for (size_t i = 0; i < n; i++) {
     PeriodicLink p;
     int h[3];
-    for (int& x : h) x = r.binary_ ? r.bin<int>("a periodic link") : r.integer<int>("a periodic link");
+    for (int& x : h)
+      x = r.binary_ ? r.bin<int>("a periodic link") : r.integer<int>("a periodic link");
     p.dim = h[0], p.tag = h[1], p.masterTag = h[2];
     if (msh2) {
       r.skipWs();
@@ -286,15 +301,19 @@ void readPeriodic(Reader& r, Mesh& mesh, bool msh2) {
         for (int k = 0; k < 16; k++) p.affine.push_back(r.real("an affine coefficient"));
       }
     } else {
-      size_t na = r.fits(count(r, "the number of affine coefficients"), 8, 1, "number of affine coefficients");
+      size_t na = r.fits(count(r, "the number of affine coefficients"), 8, 1,
+                         "number of affine coefficients");
       p.affine.resize(na);
-      if (r.binary_) r.binArray(p.affine.data(), na, "affine coefficients");
+      if (r.binary_)
+        r.binArray(p.affine.data(), na, "affine coefficients");
       else
         for (double& v : p.affine) v = r.real("an affine coefficient");
     }
-    size_t m = r.fits(count(r, "the number of corresponding nodes"), 16, 2, "number of corresponding nodes");
+    size_t m = r.fits(count(r, "the number of corresponding nodes"), 16, 2,
+                      "number of corresponding nodes");
     p.nodes.resize(m);
-    if (r.binary_) r.binArray(reinterpret_cast<Tag*>(p.nodes.data()), 2 * m, "corresponding nodes");
+    if (r.binary_)
+      r.binArray(reinterpret_cast<Tag*>(p.nodes.data()), 2 * m, "corresponding nodes");
     else
       for (auto& [a, b] : p.nodes) {
         a = r.integer<size_t>("a node tag");
@@ -310,8 +329,8 @@ void readPeriodic(Reader& r, Mesh& mesh, bool msh2) {
 struct Msh2Nodes {
   std::vector<Tag> tags;
   std::vector<double> xyz;
-  std::vector<size_t> where;                 // node tag -> index in tags (kNone: undefined)
-  std::vector<std::pair<int, int>> owner;    // node tag -> (dim, tag); dim -1: unused
+  std::vector<size_t> where;               // node tag -> index in tags (kNone: undefined)
+  std::vector<std::pair<int, int>> owner;  // node tag -> (dim, tag); dim -1: unused
   static constexpr size_t kNone = ~size_t(0);
 };
 
@@ -340,8 +359,8 @@ void readNodes2(Reader& r, Msh2Nodes& nodes) {
 
 // Adds one MSH2 element to its entity: an element repeated for another physical group
 // of the same entity (Gmsh writes one copy per group) only adds the group.
-void addElement2(Reader& r, Mesh& mesh, Msh2Nodes& n2, const ElementType& et, Tag tag, const int* tags,
-                 int ntags, const Tag* nodes) {
+void addElement2(Reader& r, Mesh& mesh, Msh2Nodes& n2, const ElementType& et, Tag tag,
+                 const int* tags, int ntags, const Tag* nodes) {
   int phys = ntags > 0 ? tags[0] : 0;
   int elem = ntags > 1 ? tags[1] : 1;
   for (int i = 0; i < et.numNodes; i++) {
@@ -355,7 +374,8 @@ void addElement2(Reader& r, Mesh& mesh, Msh2Nodes& n2, const ElementType& et, Ta
   MeshEntity& e = mesh.entity(et.dim, elem);
   e.discrete = true;
   if (phys != 0) {
-    if (e.physicals.empty()) e.physicals.push_back(phys);
+    if (e.physicals.empty())
+      e.physicals.push_back(phys);
     else if (std::abs(e.physicals[0]) != std::abs(phys)) {
       if (std::find(e.physicals.begin(), e.physicals.end(), phys) == e.physicals.end())
         e.physicals.push_back(phys);
@@ -428,7 +448,8 @@ void readMshText(Mesh& mesh, const std::string& path, std::string_view text) {
       version = r.real("the MSH version");
       int fileType = r.integer<int>("the file type (0 ASCII, 1 binary)");
       int dataSize = r.integer<int>("the data size");
-      if (dataSize != 8) r.fail(fmt::format("data size {} is not supported (expected 8)", dataSize));
+      if (dataSize != 8)
+        r.fail(fmt::format("data size {} is not supported (expected 8)", dataSize));
       if (!((version >= 2.0 && version < 3.0) || (version >= 4.1 && version < 5.0))) {
         r.pos_ = versionPos;
         r.fail(fmt::format("MSH version {} is not supported (expected 4.1 or 2.2)", version));
@@ -453,8 +474,10 @@ void readMshText(Mesh& mesh, const std::string& path, std::string_view text) {
     } else if (sec == "$Entities" && !msh2) {
       readEntities4(r, mesh);
     } else if (sec == "$Nodes") {
-      if (msh2) readNodes2(r, nodes2);
-      else readNodes4(r, mesh);
+      if (msh2)
+        readNodes2(r, nodes2);
+      else
+        readNodes4(r, mesh);
     } else if (sec == "$Elements") {
       if (msh2) {
         readElements2(r, mesh, nodes2);
@@ -463,7 +486,8 @@ void readMshText(Mesh& mesh, const std::string& path, std::string_view text) {
       }
     } else if (sec == "$Periodic") {
       readPeriodic(r, mesh, msh2);
-    } else if (sec == "$PartitionedEntities" || sec == "$GhostElements" || sec == "$Parametrizations") {
+    } else if (sec == "$PartitionedEntities" || sec == "$GhostElements" ||
+               sec == "$Parametrizations") {
       r.pos_ = secPos;
       r.fail(fmt::format("section '{}' is not supported", sec));
     } else if (!sec.empty() && sec[0] == '$') {

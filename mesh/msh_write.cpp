@@ -65,14 +65,16 @@ void entities4(Out& o, const Mesh& mesh, const WriteSettings& s) {
   const double f = s.scalingFactor;
   o.put("$Entities\n");
   for (int d = 0; d < 4; d++) {
-    if (bin) o.bin<size_t>(size_t(mesh.numEntities(d)));
+    if (bin)
+      o.bin<size_t>(size_t(mesh.numEntities(d)));
     else {
       o.num(mesh.numEntities(d));
       o.put(d < 3 ? ' ' : '\n');
     }
   }
   for (const MeshEntity& e : mesh.entities()) {
-    if (bin) o.bin<int>(e.tag);
+    if (bin)
+      o.bin<int>(e.tag);
     else {
       o.num(e.tag);
       o.put(' ');
@@ -80,7 +82,8 @@ void entities4(Out& o, const Mesh& mesh, const WriteSettings& s) {
     int nb = e.dim == 0 ? 3 : 6;
     for (int i = 0; i < nb; i++) {
       double v = (i < 3 ? e.box.min[i] : e.box.max[i - 3]) * f;
-      if (bin) o.bin<double>(v);
+      if (bin)
+        o.bin<double>(v);
       else {
         o.real(v);
         o.put(' ');
@@ -119,8 +122,10 @@ void nodes4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set
   const double f = s.scalingFactor;
   o.put("$Nodes\n");
   size_t head[4] = {blocks, set.numNodes, minTag, maxTag};
-  if (bin) o.raw(head, sizeof head);
-  else o.put(fmt::format("{} {} {} {}\n", head[0], head[1], head[2], head[3]));
+  if (bin)
+    o.raw(head, sizeof head);
+  else
+    o.put(fmt::format("{} {} {} {}\n", head[0], head[1], head[2], head[3]));
   std::vector<Tag> tags;
   std::vector<double> coords;
   for (size_t i = 0; i < ents.size(); i++) {
@@ -197,48 +202,51 @@ void elements4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
   const bool bin = s.binary;
   o.put("$Elements\n");
   size_t head[4] = {blocks, set.numElements, minTag, maxTag};
-  if (bin) o.raw(head, sizeof head);
-  else o.put(fmt::format("{} {} {} {}\n", head[0], head[1], head[2], head[3]));
+  if (bin)
+    o.raw(head, sizeof head);
+  else
+    o.put(fmt::format("{} {} {} {}\n", head[0], head[1], head[2], head[3]));
   std::vector<size_t> chunk;
   for (size_t i = 0; i < ents.size(); i++) {
     if (!set.elems[i]) continue;
     const MeshEntity& e = ents[i];
-    for (const ElementBlock& b : e.blocks) {
-      if (!b.size()) continue;
-      const size_t n = size_t(b.nodesPerElement());
-      if (bin) {
-        int h[3] = {e.dim, e.tag, b.type};
-        o.raw(h, sizeof h);
-        o.bin<size_t>(b.size());
-      } else {
-        o.put(fmt::format("{} {} {} {}\n", e.dim, e.tag, b.type, b.size()));
-      }
-      for (size_t k = 0; k < b.size(); k++) {
-        Tag tag = b.tags[k];
-        const Tag* nodes = &b.nodes[k * n];
+    for (Family fam : kGmshFamilyOrder)  // the blocks of an entity in Gmsh's order
+      for (const ElementBlock& b : e.blocks) {
+        if (!b.size() || elementType(b.type).family != fam) continue;
+        const size_t n = size_t(b.nodesPerElement());
         if (bin) {
-          chunk.push_back(tag);
-          chunk.insert(chunk.end(), nodes, nodes + n);
-          if (chunk.size() > 65536) {
-            o.raw(chunk.data(), chunk.size() * sizeof(size_t));
-            chunk.clear();
+          int h[3] = {e.dim, e.tag, b.type};
+          o.raw(h, sizeof h);
+          o.bin<size_t>(b.size());
+        } else {
+          o.put(fmt::format("{} {} {} {}\n", e.dim, e.tag, b.type, b.size()));
+        }
+        for (size_t k = 0; k < b.size(); k++) {
+          Tag tag = b.tags[k];
+          const Tag* nodes = &b.nodes[k * n];
+          if (bin) {
+            chunk.push_back(tag);
+            chunk.insert(chunk.end(), nodes, nodes + n);
+            if (chunk.size() > 65536) {
+              o.raw(chunk.data(), chunk.size() * sizeof(size_t));
+              chunk.clear();
+            }
+            continue;
           }
-          continue;
-        }
-        o.num(tag);
-        o.put(' ');
-        for (size_t c = 0; c < n; c++) {
-          o.num(nodes[c]);
+          o.num(tag);
           o.put(' ');
+          for (size_t c = 0; c < n; c++) {
+            o.num(nodes[c]);
+            o.put(' ');
+          }
+          o.put('\n');
+          o.check();
         }
-        o.put('\n');
-        o.check();
+        if (bin) {
+          o.raw(chunk.data(), chunk.size() * sizeof(size_t));
+          chunk.clear();
+        }
       }
-      if (bin) {
-        o.raw(chunk.data(), chunk.size() * sizeof(size_t));
-        chunk.clear();
-      }
-    }
   }
   if (bin) o.put('\n');
   o.put("$EndElements\n");
@@ -257,8 +265,10 @@ void periodic(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& s
   const bool bin = s.binary && !msh2;
   auto tagOf = [&](Tag t) { return msh2 ? (*msh2)[t] : t; };
   o.put("$Periodic\n");
-  if (bin) o.bin<size_t>(links.size());
-  else o.put(fmt::format("{}\n", links.size()));
+  if (bin)
+    o.bin<size_t>(links.size());
+  else
+    o.put(fmt::format("{}\n", links.size()));
   for (const PeriodicLink* link : links) {
     const PeriodicLink& p = *link;
     std::vector<std::pair<Tag, Tag>> pairs;
@@ -275,8 +285,10 @@ void periodic(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& s
     }
     o.put(fmt::format("{} {} {}\n", p.dim, p.tag, p.masterTag));
     if (!msh2 || !p.affine.empty()) {
-      if (msh2) o.put("Affine");
-      else o.num(p.affine.size());
+      if (msh2)
+        o.put("Affine");
+      else
+        o.num(p.affine.size());
       for (double v : p.affine) {
         o.put(' ');
         o.real(v);
@@ -307,7 +319,8 @@ std::vector<Tag> msh2Numbers(const SaveSet& set) {
   return num;
 }
 
-void nodes2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set, const std::vector<Tag>& num) {
+void nodes2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set,
+            const std::vector<Tag>& num) {
   o.put("$Nodes\n");
   o.num(set.numNodes);
   o.put('\n');
@@ -336,13 +349,13 @@ void nodes2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set
 
 // MSH2 elements: once per physical group of the entity (reversed for a negative
 // group), or once with physical 0 when everything is saved.
-void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set, const std::vector<Tag>& num) {
+void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set,
+               const std::vector<Tag>& num) {
   const auto& ents = mesh.entities();
   const bool perGroup = set.filter;
   size_t total = 0;
   for (size_t i = 0; i < ents.size(); i++)
-    if (set.elems[i])
-      total += ents[i].numElements() * (perGroup ? ents[i].physicals.size() : 1);
+    if (set.elems[i]) total += ents[i].numElements() * (perGroup ? ents[i].physicals.size() : 1);
   o.put("$Elements\n");
   o.num(total);
   o.put('\n');
@@ -350,10 +363,7 @@ void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
   std::vector<int> rec;
   std::vector<Tag> nodes;
   // Gmsh's MSH2 order: by dimension, then by element family, then by entity
-  static constexpr Family kOrder[] = {Family::Point,       Family::Line,       Family::Triangle,
-                                      Family::Quadrangle,  Family::Tetrahedron, Family::Hexahedron,
-                                      Family::Prism,       Family::Pyramid};
-  for (Family fam : kOrder)
+  for (Family fam : kGmshFamilyOrder)
     for (size_t i = 0; i < ents.size(); i++) {
       if (!set.elems[i]) continue;
       const MeshEntity& e = ents[i];
@@ -367,8 +377,9 @@ void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
             if (g < 0) {
               perm = reversePermutation(b.type);
               if (perm.empty())
-                throw ScriptError(fmt::format("cannot reverse elements of type {} ({}) for physical group {}",
-                                              b.type, elementType(b.type).name, g));
+                throw ScriptError(
+                    fmt::format("cannot reverse elements of type {} ({}) for physical group {}",
+                                b.type, elementType(b.type).name, g));
             }
             nodes.clear();
             for (size_t c = 0; c < n; c++) {

@@ -27,9 +27,7 @@ std::vector<Solid> parseAscii(const std::string& path, std::string_view t) {
     while (pos < t.size() && !std::isspace((unsigned char)t[pos])) pos++;
     return t.substr(b, pos - b);
   };
-  auto fail = [&](const std::string& what) {
-    throw ScriptError(io::locOf(path, t, last), what);
-  };
+  auto fail = [&](const std::string& what) { throw ScriptError(io::locOf(path, t, last), what); };
   auto skipLine = [&]() {
     size_t e = t.find('\n', pos);
     pos = e == std::string_view::npos ? t.size() : e + 1;
@@ -54,7 +52,9 @@ std::vector<Solid> parseAscii(const std::string& path, std::string_view t) {
         skipLine();
         break;
       }
-      if (w != "facet") fail(fmt::format("expected 'facet' or 'endsolid', found '{}'", w.empty() ? "end of file" : w));
+      if (w != "facet")
+        fail(fmt::format("expected 'facet' or 'endsolid', found '{}'",
+                         w.empty() ? "end of file" : w));
       skipLine();  // normal: recomputed from the vertices
       if (word() != "outer" || word() != "loop") fail("expected 'outer loop'");
       for (int v = 0; v < 3; v++) {
@@ -73,7 +73,8 @@ std::vector<Solid> parseBinary(const std::string& path, std::string_view t) {
   uint32_t n;
   std::memcpy(&n, t.data() + 80, 4);
   if (t.size() < 84 + size_t(n) * 50)
-    throw ScriptError(fmt::format("'{}': binary STL announces {} triangles but is truncated", path, n));
+    throw ScriptError(
+        fmt::format("'{}': binary STL announces {} triangles but is truncated", path, n));
   Solid s;
   s.xyz.reserve(size_t(n) * 9);
   for (size_t i = 0; i < n; i++) {
@@ -87,7 +88,9 @@ std::vector<Solid> parseBinary(const std::string& path, std::string_view t) {
 bool looksAscii(std::string_view t) {
   if (t.substr(0, 5) != "solid") return false;
   std::string_view head = t.substr(0, 2048);
-  if (head.find("facet") != std::string_view::npos || head.find("endsolid") != std::string_view::npos) return true;
+  if (head.find("facet") != std::string_view::npos ||
+      head.find("endsolid") != std::string_view::npos)
+    return true;
   if (t.size() >= 84) {
     uint32_t n;
     std::memcpy(&n, t.data() + 80, 4);

@@ -15,15 +15,17 @@ inline Mesh boxHexMesh(int n, bool extraCurve = false) {
   vol.nodeTags.reserve(p * p * p);
   for (size_t k = 0; k < p; k++)
     for (size_t j = 0; j < p; j++)
-      for (size_t i = 0; i < p; i++) vol.addNode(id(i, j, k), double(i) / n, double(j) / n, double(k) / n);
+      for (size_t i = 0; i < p; i++)
+        vol.addNode(id(i, j, k), double(i) / n, double(j) / n, double(k) / n);
   ElementBlock& hex = vol.block(5);
   Tag e = 1;
   for (size_t k = 0; k < size_t(n); k++)
     for (size_t j = 0; j < size_t(n); j++)
       for (size_t i = 0; i < size_t(n); i++) {
         hex.tags.push_back(e++);
-        Tag v[8] = {id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
-                    id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
+        Tag v[8] = {
+            id(i, j, k),     id(i + 1, j, k),     id(i + 1, j + 1, k),     id(i, j + 1, k),
+            id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
         hex.nodes.insert(hex.nodes.end(), v, v + 8);
       }
   // faces: z=0, z=1, y=0, y=1, x=0, x=1

@@ -1,13 +1,12 @@
 // Mesh file tests: Gmsh's own files come back byte-identical through our reader and
 // writer; every readable format survives write -> read -> write unchanged; meshio and
 // (when installed) Gmsh read our files with the same counts; errors name file and line.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-
-#include <fmt/format.h>
 
 #include "mesh/box_mesh.h"
 #include "mesh/element_types.h"
@@ -22,7 +21,9 @@ namespace fs = std::filesystem;
 using geovm::test::readFile;
 using geovm::test::run;
 
-std::string dataFile(const std::string& f) { return std::string(GEOVM_SOURCE_DIR) + "/tests/mesh/data/" + f; }
+std::string dataFile(const std::string& f) {
+  return std::string(GEOVM_SOURCE_DIR) + "/tests/mesh/data/" + f;
+}
 
 struct TmpDir {
   std::string path = geovm::test::tempDir();
@@ -46,11 +47,15 @@ TEST(MshIo, GmshFilesComeBackByteIdentical) {
     const char* file;
     double version;
     bool binary, saveAll, parametric = false;
-  } cases[] = {{"square.msh", 4.1, false, false}, {"box.msh", 4.1, false, false},
-               {"box_bin.msh", 4.1, true, false}, {"box_entities.msh", 4.1, false, false},
-               {"square22.msh", 2.2, false, false}, {"box22_all.msh", 2.2, false, true},
+  } cases[] = {{"square.msh", 4.1, false, false},
+               {"box.msh", 4.1, false, false},
+               {"box_bin.msh", 4.1, true, false},
+               {"box_entities.msh", 4.1, false, false},
+               {"square22.msh", 2.2, false, false},
+               {"box22_all.msh", 2.2, false, true},
                {"square_param.msh", 4.1, false, false, true},  // gmsh -save_parametric
-               {"box_order2.msh", 4.1, false, false}, {"square_order3.msh", 4.1, false, false}};
+               {"box_order2.msh", 4.1, false, false},
+               {"square_order3.msh", 4.1, false, false}};
   for (const Case& c : cases) {
     Mesh m;
     readMsh(m, dataFile(c.file));
@@ -74,35 +79,37 @@ TEST(MshIo, PhysicalRuleGivesGmshFiles) {
     const char* expect;
     double version;
     bool binary, fresh;
-  } cases[] = {{"square_all.msh", "square.msh", 4.1, false, true},
-               {"square_all.msh", "square22.msh", 2.2, false, true},
-               {"square_curve_all.msh", "square_curve.msh", 4.1, false, true},
-               {"box_all.msh", "box.msh", 4.1, false, true},
-               {"box_all.msh", "box22.msh", 2.2, false, true},
-               {"box_all.msh", "box22_bin.msh", 2.2, true, false},
-               {"box_all.msh", "box_all.msh", 4.1, false, false},
-               {"signed1_all.msh", "signed1.msh", 4.1, false, true},  // empty blocks of saved entities
-               {"signed_all.msh", "signed.msh", 4.1, false, false},
-               {"signed_all.msh", "signed22.msh", 2.2, false, false},  // reversed copies for group -7
-               {"signed_o2_all.msh", "signed22_o2.msh", 2.2, false, false},  // reversed 6-node triangles
-               {"signed_o3_all.msh", "signed22_o3.msh", 2.2, false, false},  // and 10-node ones
-               {"boxrev_o2_all.msh", "boxrev22_o2.msh", 2.2, false, false},  // 10-node tetrahedra
-               {"hexrev_o1_all.msh", "hexrev22_o1.msh", 2.2, false, false},  // hexahedra
-               {"hexrev_o2_all.msh", "hexrev22_o2.msh", 2.2, false, false},  // 27-node
-               {"hexrev_s2_all.msh", "hexrev22_s2.msh", 2.2, false, false},  // 20-node
-               {"mixrev_o1_all.msh", "mixrev22_o1.msh", 2.2, false, false},  // quadrangles, prisms
-               {"mixrev_o2_all.msh", "mixrev22_o2.msh", 2.2, false, false},  // 9-node, 18-node
-               {"mixrev_s2_all.msh", "mixrev22_s2.msh", 2.2, false, false},  // 8-node, 15-node
-               {"pyrrev_all.msh", "pyrrev22.msh", 2.2, false, false},  // pyramids, MSH2 type order
-               {"pyrrev_o2_all.msh", "pyrrev22_o2.msh", 2.2, false, false},  // 14-node pyramids
-               {"pyrrev_s2_all.msh", "pyrrev22_s2.msh", 2.2, false, false}};  // 13-node
+  } cases[] = {
+      {"square_all.msh", "square.msh", 4.1, false, true},
+      {"square_all.msh", "square22.msh", 2.2, false, true},
+      {"square_curve_all.msh", "square_curve.msh", 4.1, false, true},
+      {"box_all.msh", "box.msh", 4.1, false, true},
+      {"box_all.msh", "box22.msh", 2.2, false, true},
+      {"box_all.msh", "box22_bin.msh", 2.2, true, false},
+      {"box_all.msh", "box_all.msh", 4.1, false, false},
+      {"signed1_all.msh", "signed1.msh", 4.1, false, true},  // empty blocks of saved entities
+      {"signed_all.msh", "signed.msh", 4.1, false, false},
+      {"signed_all.msh", "signed22.msh", 2.2, false, false},         // reversed copies for group -7
+      {"signed_o2_all.msh", "signed22_o2.msh", 2.2, false, false},   // reversed 6-node triangles
+      {"signed_o3_all.msh", "signed22_o3.msh", 2.2, false, false},   // and 10-node ones
+      {"boxrev_o2_all.msh", "boxrev22_o2.msh", 2.2, false, false},   // 10-node tetrahedra
+      {"hexrev_o1_all.msh", "hexrev22_o1.msh", 2.2, false, false},   // hexahedra
+      {"hexrev_o2_all.msh", "hexrev22_o2.msh", 2.2, false, false},   // 27-node
+      {"hexrev_s2_all.msh", "hexrev22_s2.msh", 2.2, false, false},   // 20-node
+      {"mixrev_o1_all.msh", "mixrev22_o1.msh", 2.2, false, false},   // quadrangles, prisms
+      {"mixrev_o2_all.msh", "mixrev22_o2.msh", 2.2, false, false},   // 9-node, 18-node
+      {"mixrev_s2_all.msh", "mixrev22_s2.msh", 2.2, false, false},   // 8-node, 15-node
+      {"pyrrev_all.msh", "pyrrev22.msh", 2.2, false, false},         // pyramids, MSH2 type order
+      {"pyrrev_o2_all.msh", "pyrrev22_o2.msh", 2.2, false, false},   // 14-node pyramids
+      {"pyrrev_s2_all.msh", "pyrrev22_s2.msh", 2.2, false, false}};  // 13-node
   for (const Case& c : cases) {
     Mesh m;
     readMsh(m, dataFile(c.all));
     bool same = std::string(c.all) == c.expect;
     if (c.fresh) renumberMesh(m, false);
     writeMesh(m, tmp / "out.msh", settings(c.version, c.binary, same));
-    EXPECT_EQ(readFile(tmp / "out.msh"), readFile(dataFile(c.expect))) << c.all << " -> " << c.expect;
+    EXPECT_EQ(readFile(tmp / "out.msh"), readFile(dataFile(c.expect)))
+        << c.all << " -> " << c.expect;
   }
 }
 
@@ -160,10 +167,10 @@ TEST(MshIo, RoundTripsEveryReadableFormat) {
   struct Case {
     const char* name;
     WriteSettings s;
-  } cases[] = {{"a.msh", settings(4.1, false)}, {"b.msh", settings(4.1, true)},
-               {"c.msh", settings(2.2, false)}, {"d.msh", settings(2.2, true)},
+  } cases[] = {{"a.msh", settings(4.1, false)},       {"b.msh", settings(4.1, true)},
+               {"c.msh", settings(2.2, false)},       {"d.msh", settings(2.2, true)},
                {"e.msh", settings(4.1, false, true)}, {"f.msh", settings(2.2, false, true)},
-               {"g.stl", settings(4.1, false)}, {"h.stl", settings(4.1, true)}};
+               {"g.stl", settings(4.1, false)},       {"h.stl", settings(4.1, true)}};
   for (const Case& c : cases) {
     writeMesh(src, tmp / c.name, c.s);
     Mesh back;
@@ -203,7 +210,9 @@ TEST(MshIo, Msh2WritesOneCopyPerGroupAndReversesNegativeGroups) {
   m.addPhysical(2, 8, {1});
   writeMesh(m, tmp / "n.msh", settings(2.2, false));
   std::string f = readFile(tmp / "n.msh");
-  EXPECT_NE(f.find("$Elements\n2\n1 2 2 7 1 1 3 2\n2 2 2 8 1 1 2 3\n$EndElements"), std::string::npos) << f;
+  EXPECT_NE(f.find("$Elements\n2\n1 2 2 7 1 1 3 2\n2 2 2 8 1 1 2 3\n$EndElements"),
+            std::string::npos)
+      << f;
   writeMesh(m, tmp / "n4.msh", settings(4.1, false));
   EXPECT_NE(readFile(tmp / "n4.msh").find(" 2 -7 8 0 \n"), std::string::npos);
 }
@@ -228,8 +237,8 @@ TEST(MshIo, ParametricCoordinatesAreSavedWhenAsked) {
   EXPECT_NE(readFile(tmp / "q.msh").find("0.5 0 0 0.25\n"), std::string::npos);
 }
 
-void expectError(const std::string& path, const std::string& content, int line, const std::string& what,
-                 int column = 0) {
+void expectError(const std::string& path, const std::string& content, int line,
+                 const std::string& what, int column = 0) {
   std::ofstream(path) << content;
   Mesh m;
   try {
@@ -245,21 +254,30 @@ void expectError(const std::string& path, const std::string& content, int line, 
 
 TEST(MshIo, ErrorsNameFileLineAndWhatWasExpected) {
   TmpDir tmp;
-  expectError(tmp / "a.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 1 1 1\n0 1 0 1\n1\n0 zero 0\n$EndNodes\n",
-              8, "expected a node coordinate (a number), found 'zero'", 3);
-  expectError(tmp / "b.msh", "$MeshFormat\n3.0 0 8\n$EndMeshFormat\n", 2, "MSH version 3 is not supported");
-  expectError(tmp / "c.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Elements\n1\n1 99 2 0 1 1 2\n$EndElements\n",
+  expectError(
+      tmp / "a.msh",
+      "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 1 1 1\n0 1 0 1\n1\n0 zero 0\n$EndNodes\n", 8,
+      "expected a node coordinate (a number), found 'zero'", 3);
+  expectError(tmp / "b.msh", "$MeshFormat\n3.0 0 8\n$EndMeshFormat\n", 2,
+              "MSH version 3 is not supported");
+  expectError(tmp / "c.msh",
+              "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Elements\n1\n1 99 2 0 1 1 2\n$EndElements\n",
               6, "unknown element type 99");
-  expectError(tmp / "d.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0\nendloop\n", 6,
+  expectError(tmp / "d.stl",
+              "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0\nendloop\n", 6,
               "expected a vertex coordinate, found 'endloop'", 1);
-  expectError(tmp / "f.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n0 0 0 0\n$EndElements\n", 6,
+  expectError(tmp / "f.msh",
+              "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n0 0 0 0\n$EndElements\n", 6,
               "expected '$EndNodes', found '$EndElements'", 1);
-  expectError(tmp / "h.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 999999999999 1 2\n0 1 0 999999999999\n",
-              6, "wrong number of nodes in the block: 999999999999 does not fit in the file");
+  expectError(
+      tmp / "h.msh",
+      "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 999999999999 1 2\n0 1 0 999999999999\n", 6,
+      "wrong number of nodes in the block: 999999999999 does not fit in the file");
   const char bin[] = "$MeshFormat\n4.1 1 8\n\x01\x00\x00\x00\n$EndMeshFormat\n$Nodes\n\x01\x00";
   expectError(tmp / "g.msh", std::string(bin, sizeof bin - 1), 0,
               "byte 47: unexpected end of file reading the number of node blocks");
-  expectError(tmp / "e.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Elements\n1\n1 1 2 0 1 1 2\n$EndElements\n",
+  expectError(tmp / "e.msh",
+              "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Elements\n1\n1 1 2 0 1 1 2\n$EndElements\n",
               6, "element 1 uses node 1, which is not defined");
 }
 
@@ -283,12 +301,13 @@ TEST(MshIo, MeshioReadsOurFiles) {
     const char* name;
     WriteSettings s;
     const char* expect;
-  } cases[] = {{"a.msh", settings(4.1, false), "64 81 2"}, {"b.msh", settings(4.1, true), "64 81 2"},
-               {"c.msh", settings(2.2, false), "64 81 2"}, {"d.msh", settings(2.2, true), "64 81 2"},
-               {"e.vtk", settings(4.1, false), "64 81 0"}, {"f.vtk", settings(4.1, true), "64 81 0"},
-               {"g.stl", settings(4.1, false), "56 108 0"}, {"h.stl", settings(4.1, true), "56 108 0"},
-               {"i.mesh", settings(4.1, false), "64 81 0"}, {"j.inp", settings(4.1, false), "64 81 0"},
-               {"l.su2", settings(4.1, false), "64 81 0"}};
+  } cases[] = {
+      {"a.msh", settings(4.1, false), "64 81 2"},  {"b.msh", settings(4.1, true), "64 81 2"},
+      {"c.msh", settings(2.2, false), "64 81 2"},  {"d.msh", settings(2.2, true), "64 81 2"},
+      {"e.vtk", settings(4.1, false), "64 81 0"},  {"f.vtk", settings(4.1, true), "64 81 0"},
+      {"g.stl", settings(4.1, false), "56 108 0"}, {"h.stl", settings(4.1, true), "56 108 0"},
+      {"i.mesh", settings(4.1, false), "64 81 0"}, {"j.inp", settings(4.1, false), "64 81 0"},
+      {"l.su2", settings(4.1, false), "64 81 0"}};
   // (BDF files are written as Gmsh writes them, bulk data without "BEGIN BULK", which
   // meshio refuses: they are compared with Gmsh's output in MeshFormats.SameAsGmshOutput.)
   for (const Case& c : cases) {
@@ -304,7 +323,8 @@ TEST(MshIo, GmshReadsOurFiles) {
   if (!haveGmsh()) GTEST_SKIP() << "gmsh is not on the PATH";
   TmpDir tmp;
   Mesh src = test::boxHexMesh(3, true);
-  const WriteSettings all[] = {settings(4.1, false), settings(4.1, true), settings(2.2, false), settings(2.2, true)};
+  const WriteSettings all[] = {settings(4.1, false), settings(4.1, true), settings(2.2, false),
+                               settings(2.2, true)};
   int i = 0;
   for (const WriteSettings& s : all) {
     std::string ours = tmp / fmt::format("ours{}.msh", i++);
@@ -320,7 +340,8 @@ TEST(MshIo, GmshReadsOurFiles) {
 }
 
 std::string replaceAll(std::string s, const std::string& from, const std::string& to) {
-  for (size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size())) s.replace(p, from.size(), to);
+  for (size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size()))
+    s.replace(p, from.size(), to);
   return s;
 }
 
@@ -332,14 +353,16 @@ TEST(MeshFormats, SameAsGmshOutput) {
   readMsh(m, dataFile("square.msh"));
   Mesh hexes;  // for the Nastran field formats
   readMsh(hexes, dataFile("hexes.msh"));
-  const char* files[] = {"square.vtk", "square_bin.vtk", "square.mesh", "square.su2", "square.unv",
-                         "square.inp", "square.stl", "square_bin.stl", "square.bdf", "hexes.bdf",
-                         "hexes_free.bdf", "hexes_large.bdf"};
+  const char* files[] = {"square.vtk", "square_bin.vtk", "square.mesh",    "square.su2",
+                         "square.unv", "square.inp",     "square.stl",     "square_bin.stl",
+                         "square.bdf", "hexes.bdf",      "hexes_free.bdf", "hexes_large.bdf"};
   for (std::string f : files) {
     WriteSettings s;
     s.binary = f.find("_bin") != std::string::npos;
     s.modelName = "square";
-    s.bdfFieldFormat = f.find("_free") != std::string::npos ? 0 : f.find("_large") != std::string::npos ? 2 : 1;
+    s.bdfFieldFormat = f.find("_free") != std::string::npos    ? 0
+                       : f.find("_large") != std::string::npos ? 2
+                                                               : 1;
     writeMesh(f.rfind("hexes", 0) == 0 ? hexes : m, tmp / f, s);
     std::string ours = readFile(tmp / f), theirs = readFile(dataFile(f));
     if (f == "square_bin.stl") {  // the 80-byte header names the program
@@ -373,12 +396,12 @@ TEST(MeshFormats, DispatchByNumberAndExtension) {
 
 TEST(ElementTypes, TableMatchesGmshNumbering) {
   // (type, nodes, dim) as msh_stats.py and the manual list them
-  const int expect[][3] = {{1, 2, 1}, {2, 3, 2}, {3, 4, 2}, {4, 4, 3}, {5, 8, 3}, {6, 6, 3}, {7, 5, 3},
-                           {8, 3, 1}, {9, 6, 2}, {10, 9, 2}, {11, 10, 3}, {12, 27, 3}, {13, 18, 3},
-                           {14, 14, 3}, {15, 1, 0}, {16, 8, 2}, {17, 20, 3}, {18, 15, 3}, {19, 13, 3},
-                           {20, 9, 2}, {21, 10, 2}, {22, 12, 2}, {23, 15, 2}, {24, 15, 2}, {25, 21, 2},
-                           {26, 4, 1}, {27, 5, 1}, {28, 6, 1}, {29, 20, 3}, {30, 35, 3}, {31, 56, 3},
-                           {92, 64, 3}, {93, 125, 3}};
+  const int expect[][3] = {
+      {1, 2, 1},   {2, 3, 2},   {3, 4, 2},   {4, 4, 3},   {5, 8, 3},   {6, 6, 3},   {7, 5, 3},
+      {8, 3, 1},   {9, 6, 2},   {10, 9, 2},  {11, 10, 3}, {12, 27, 3}, {13, 18, 3}, {14, 14, 3},
+      {15, 1, 0},  {16, 8, 2},  {17, 20, 3}, {18, 15, 3}, {19, 13, 3}, {20, 9, 2},  {21, 10, 2},
+      {22, 12, 2}, {23, 15, 2}, {24, 15, 2}, {25, 21, 2}, {26, 4, 1},  {27, 5, 1},  {28, 6, 1},
+      {29, 20, 3}, {30, 35, 3}, {31, 56, 3}, {92, 64, 3}, {93, 125, 3}};
   for (auto& e : expect) {
     const ElementType& t = elementType(e[0]);
     EXPECT_EQ(t.numNodes, e[1]) << e[0];
@@ -407,7 +430,8 @@ TEST(ElementTypes, ReversalsArePermutationsAndInvolutions) {
   }
   // the 10-node triangle: vertices 1<->2, edge nodes follow the reversed edges
   std::span<const int> tri10 = reversePermutation(21);
-  EXPECT_EQ(std::vector<int>(tri10.begin(), tri10.end()), (std::vector<int>{0, 2, 1, 8, 7, 6, 5, 4, 3, 9}));
+  EXPECT_EQ(std::vector<int>(tri10.begin(), tri10.end()),
+            (std::vector<int>{0, 2, 1, 8, 7, 6, 5, 4, 3, 9}));
 }
 
 }  // namespace

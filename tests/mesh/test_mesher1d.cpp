@@ -113,7 +113,8 @@ TEST(Mesher1D, SizeBoundsAndFactor) {
 
 // The counts above come from Gmsh 4.8.4; when gmsh is installed, check they still do.
 TEST(Mesher1D, ReferenceCountsAreGmshs) {
-  if (std::system("command -v gmsh >/dev/null 2>&1") != 0) GTEST_SKIP() << "gmsh is not on the PATH";
+  if (std::system("command -v gmsh >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "gmsh is not on the PATH";
   struct Case {
     const char* geo;
     size_t lines;
@@ -122,16 +123,22 @@ TEST(Mesher1D, ReferenceCountsAreGmshs) {
       {"Point(1) = {0,0,0,0.3}; Point(2) = {2,1,0,0.3}; Line(1) = {1,2};", 8},
       {"Point(1) = {0,0,0,0.1}; Point(2) = {1,0,0,0.02}; Line(1) = {1,2};", 21},
       {"Point(1) = {0,0,0,0.5}; Point(2) = {1,0,0}; Line(1) = {1,2};", 2},
-      {"Point(1) = {0,0,0,0.1}; Point(2) = {1,0,0,0.1}; Point(3) = {0,1,0,0.1}; Circle(1) = {2,1,3};", 16},
-      {"Point(1) = {0,0,0,10}; Point(2) = {1,0,0,10}; Point(3) = {0,1,0,10}; Circle(1) = {2,1,3};", 2},
-      {"Point(1) = {0,0,0,10}; Point(2) = {1,0,0,10}; Point(3) = {-1,0,0,10}; Circle(1) = {2,1,3};", 3},
+      {"Point(1) = {0,0,0,0.1}; Point(2) = {1,0,0,0.1}; Point(3) = {0,1,0,0.1}; Circle(1) = "
+       "{2,1,3};",
+       16},
+      {"Point(1) = {0,0,0,10}; Point(2) = {1,0,0,10}; Point(3) = {0,1,0,10}; Circle(1) = {2,1,3};",
+       2},
+      {"Point(1) = {0,0,0,10}; Point(2) = {1,0,0,10}; Point(3) = {-1,0,0,10}; Circle(1) = {2,1,3};",
+       3},
       {"Point(1) = {0,0,0,10}; Point(2) = {1,0,0,10}; Line(1) = {1,2};", 1},
       {"Point(1) = {0,0,0}; Point(2) = {1,1,1}; Line(1) = {1,2};", 10},
       {"Point(1) = {0,0,0}; Point(2) = {1,0,0}; Point(3) = {0,1,0}; Line(1) = {1,2};", 8},
       {"Mesh.MeshSizeMin = 0.3; Mesh.MeshSizeFactor = 0.5;"
-       "Point(1) = {0,0,0,0.1}; Point(2) = {3,0,0,0.1}; Line(1) = {1,2};", 20},
+       "Point(1) = {0,0,0,0.1}; Point(2) = {3,0,0,0.1}; Line(1) = {1,2};",
+       20},
       {"Point(1) = {0,0,0,0.1}; Point(2) = {1,0,0,0.1}; Line(1) = {1,2};"
-       "Transfinite Curve {1} = 11 Using Progression 1.2;", 10},
+       "Transfinite Curve {1} = 11 Using Progression 1.2;",
+       10},
   };
   std::string dir = geovm::test::tempDir();
   for (const Case& c : cases) {
@@ -159,20 +166,22 @@ std::vector<double> transfinite(int n, int type, double coef) {
 
 TEST(Mesher1D, TransfiniteProgressionAndBumpAsGmsh) {
   // node x coordinates in Gmsh's output for Transfinite Curve {1} = 11 Using Progression 1.2
-  const double prog[] = {0.038522757498, 0.0847500658, 0.140222835416, 0.206790158917, 0.286670947887,
-                         0.382527894327, 0.49755622961, 0.635590232015, 0.801231035302};
+  const double prog[] = {0.038522757498, 0.0847500658,   0.140222835416,
+                         0.206790158917, 0.286670947887, 0.382527894327,
+                         0.49755622961,  0.635590232015, 0.801231035302};
   std::vector<double> p = transfinite(11, 1, 1.2);
   ASSERT_EQ(p.size(), 9u);
   for (size_t i = 0; i < 9; i++) EXPECT_NEAR(p[i], prog[i], 1e-11) << i;
   // Transfinite Curve {-2} = 11 Using Progression 1.2: the reversed progression
-  const double rev[] = {0.19876896438, 0.364409768395, 0.502443771295, 0.617472106898, 0.713329053525,
-                        0.793209842586, 0.859777166109, 0.915249935697, 0.961477243938};
+  const double rev[] = {0.19876896438,  0.364409768395, 0.502443771295,
+                        0.617472106898, 0.713329053525, 0.793209842586,
+                        0.859777166109, 0.915249935697, 0.961477243938};
   std::vector<double> r = transfinite(11, -1, 1.2);
   for (size_t i = 0; i < 9; i++) EXPECT_NEAR(r[i], rev[i], 1e-11) << i;
   // Using Bump 0.2
-  const double bump[] = {0.04195623408889219, 0.1090074482072667, 0.2088568939549753, 0.3429370196269558,
-                         0.4999999999979542, 0.6570629803700989, 0.7911431060433483, 0.890992551791994,
-                         0.9580437659108656};
+  const double bump[] = {0.04195623408889219, 0.1090074482072667, 0.2088568939549753,
+                         0.3429370196269558,  0.4999999999979542, 0.6570629803700989,
+                         0.7911431060433483,  0.890992551791994,  0.9580437659108656};
   std::vector<double> b = transfinite(11, 2, 0.2);
   ASSERT_EQ(b.size(), 9u);
   for (size_t i = 0; i < 9; i++) EXPECT_NEAR(b[i], bump[i], 1e-11) << i;
