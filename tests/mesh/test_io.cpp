@@ -247,7 +247,9 @@ void expectError(const std::string& path, const std::string& content, int line,
   } catch (const ScriptError& e) {
     EXPECT_EQ(e.loc().file, path);
     EXPECT_EQ(e.loc().line, line) << e.what();
-    if (column) EXPECT_EQ(e.loc().column, column) << e.what();
+    if (column) {
+      EXPECT_EQ(e.loc().column, column) << e.what();
+    }
     EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
   }
 }
