@@ -186,13 +186,12 @@ void Mesh::clear() {
 NodeIndex::NodeIndex(const Mesh& mesh) {
   Tag maxTag = mesh.maxNodeTag();
   ptr_.assign(maxTag + 1, nullptr);
-  rank_.assign(maxTag + 1, 0);
   for (const MeshEntity& e : mesh.entities())
     for (std::size_t i = 0; i < e.numNodes(); i++) {
       Tag t = e.nodeTags[i];
       if (ptr_[t]) throw ScriptError(fmt::format("node {} is defined twice", t));
       ptr_[t] = &e.xyz[3 * i];
-      rank_[t] = count_++;
+      count_++;
     }
 }
 

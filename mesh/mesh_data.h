@@ -116,20 +116,17 @@ class Mesh {
   std::vector<PeriodicLink> periodic_;
 };
 
-// Node lookups by tag (dense arrays up to maxNodeTag): coordinates, and the node's
-// rank in entity order for formats that number nodes 1..n. Invalidated by any change
-// to the nodes.
+// Node coordinates by tag (a dense array up to maxNodeTag); throws ScriptError when a
+// tag is defined twice. Invalidated by any change to the nodes.
 class NodeIndex {
  public:
   explicit NodeIndex(const Mesh& mesh);
   bool has(Tag t) const { return t < ptr_.size() && ptr_[t] != nullptr; }
   const double* xyz(Tag t) const { return ptr_[t]; }
-  std::size_t rank(Tag t) const { return rank_[t]; }
   std::size_t size() const { return count_; }
 
  private:
   std::vector<const double*> ptr_;
-  std::vector<std::size_t> rank_;
   std::size_t count_ = 0;
 };
 
