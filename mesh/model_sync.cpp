@@ -1,0 +1,185 @@
+// Implementation of the model-to-mesh synchronisation and of 0D/1D meshing of the
+// model's curves (see model_sync.h).
+#include "mesh/model_sync.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "mesh/element_types.h"
+
+namespace geovm::mesh {
+namespace {
+
+constexpr int kPointElement = 15;  // MSH type: 1-node point
+constexpr int kLineElement = 1;    // MSH type: 2-node line
+
+Point3 toPoint(const geo::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+// The 1D mesher's view of a kernel curve.
+class KernelCurve : public CurveEvaluator {
+ public:
+  explicit KernelCurve(geo::CurveGeom g) : g_(std::move(g)) {}
+  std::pair<double, double> range() const override { return {g_.umin(), g_.umax()}; }
+  Point3 point(double t) const override { return toPoint(g_.point(t)); }
+  Point3 firstDerivative(double t) const override { return toPoint(g_.d1(t)); }
+  double curvature(double t) const override {
+    geo::Vec3 d1 = g_.d1(t), d2 = g_.d2(t);
+    double n = d1.norm();
+    return n > 0 ? d1.cross(d2).norm() / (n * n * n) : 0.0;
+  }
+
+ private:
+  geo::CurveGeom g_;
+};
+
+// Bounding box of a curve from samples of its evaluator (and its end points).
+BBox curveBox(const geo::CurveGeom& g) {
+  BBox b;
+  constexpr int kSamples = 20;
+  for (int i = 0; i <= kSamples; ++i) {
+    geo::Vec3 p = g.point(g.umin() + (g.umax() - g.umin()) * i / kSamples);
+    double x[3] = {p.x(), p.y(), p.z()};
+    b.add(x);
+  }
+  return b;
+}
+
+// Signed boundary of a volume from its surfaces and their orientations.
+std::vector<int> volumeBoundary(const geo::Volume& v) {
+  std::vector<int> out;
+  for (size_t i = 0; i < v.surfaces.size(); ++i)
+    out.push_back(i < v.orientations.size() && v.orientations[i] < 0 ? -v.surfaces[i] : v.surfaces[i]);
+  return out;
+}
+
+}  // namespace
+
+void syncEntities(const geo::Model& model, Mesh& mesh) {
+  mesh.clear();
+  for (const auto& [tag, p] : model.points()) {
+    MeshEntity& e = mesh.entity(0, tag);
+    double x[3] = {p.x.x(), p.x.y(), p.x.z()};
+    e.box.add(x);
+  }
+  for (const auto& [tag, c] : model.curves()) {
+    MeshEntity& e = mesh.entity(1, tag);
+    e.boundary = {c.beg, -c.end};
+    e.box = curveBox(model.curveGeom(tag));
+  }
+  for (const auto& [tag, s] : model.surfaces()) {
+    MeshEntity& e = mesh.entity(2, tag);
+    e.boundary = s.curves;
+    for (int c : s.curves)
+      if (const MeshEntity* ce = mesh.find(1, std::abs(c))) e.box.add(ce->box);
+  }
+  for (const auto& [tag, v] : model.volumes()) {
+    MeshEntity& e = mesh.entity(3, tag);
+    e.boundary = volumeBoundary(v);
+    for (int s : v.surfaces)
+      if (const MeshEntity* se = mesh.find(2, std::abs(s))) e.box.add(se->box);
+  }
+  for (const auto& [key, g] : model.physicals()) mesh.addPhysical(g.dim, g.tag, g.entities, g.name);
+  for (const auto& [key, name] : model.entityNames())
+    if (MeshEntity* e = mesh.find(key.first, key.second)) e->name = name;
+}
+
+namespace {
+
+// The curve's node parameters (interior nodes) for a layered extrusion: each layer
+// i spans heights[i-1]..heights[i] with numElements[i] equal steps.
+std::vector<double> layerParams(const geo::ExtrudeLayers& l) {
+  std::vector<double> t;
+  double h0 = 0;
+  for (size_t i = 0; i < l.numElements.size(); ++i) {
+    double h1 = i < l.heights.size() ? l.heights[i] : 1.0;
+    int n = std::max(1, l.numElements[i]);
+    for (int j = 1; j <= n; ++j) t.push_back(h0 + (h1 - h0) * j / n);
+    h0 = h1;
+  }
+  if (!t.empty()) t.pop_back();  // the last one is the end point
+  return t;
+}
+
+// Meshes one curve; returns its interior nodes (parameters and coordinates).
+CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const MeshSettings& s,
+                         double modelSize) {
+  geo::CurveGeom g = model.curveGeom(c.tag);
+  KernelCurve curve(g);
+  if (c.extrude && c.extrude->layers.enabled && c.extrude->mode == geo::ExtrusionInfo::Extruded) {
+    CurveMesh1D out;
+    out.meshed = true;
+    out.params = layerParams(c.extrude->layers);
+    for (double t : out.params) out.points.push_back(curve.point(t));
+    return out;
+  }
+  CurveMeshInput in;
+  in.curve = &curve;
+  in.kind = c.type == geo::CurveType::Line ? CurveKind::Line
+            : (c.type == geo::CurveType::Circle || c.type == geo::CurveType::Ellipse) ? CurveKind::Circle
+                                                                                       : CurveKind::Other;
+  if (in.kind == CurveKind::Circle) in.angle = std::abs(c.arc.t2 - c.arc.t1);
+  if (c.transfinite) in.transfinite = TransfiniteCurve{c.transfinite->numPoints, c.transfinite->distribution,
+                                                       c.transfinite->coef};
+  const geo::Point& pb = model.point(c.beg);
+  const geo::Point& pe = model.point(c.end);
+  in.degenerate = c.beg == c.end && c.type == geo::CurveType::Line;
+  CurveSizeModel size;
+  size.modelSize = modelSize;
+  size.beginSize = pb.lc > 0 ? pb.lc : kMaxSize;
+  size.endSize = pe.lc > 0 ? pe.lc : kMaxSize;
+  size.fromPoints = s.sizeFromPoints;
+  size.fromCurvature = s.sizeFromCurvature;
+  size.minSize = s.sizeMin;
+  size.maxSize = s.sizeMax;
+  size.factor = s.sizeFactor;
+  in.size = [&size, &curve](double t, const Point3& p) { return size(curve, t, p); };
+  Mesh1DOptions opt = s.curve;
+  opt.modelSize = modelSize;
+  return meshCurve(in, opt);
+}
+
+}  // namespace
+
+void meshCurves(const geo::Model& model, Mesh& mesh, const MeshSettings& s, Log& log) {
+  mesh.clearMesh();
+  geo::BoundingBox box = model.boundingBox();
+  double modelSize = box.empty() ? 1.0 : (box.max - box.min).norm();
+  if (modelSize == 0) modelSize = 1.0;
+  Tag nextNode = 1, nextElement = 1;
+  std::map<int, Tag> pointNode;
+  for (const auto& [tag, p] : model.points()) {
+    MeshEntity& e = mesh.entity(0, tag);
+    e.addNode(nextNode, p.x.x(), p.x.y(), p.x.z());
+    pointNode[tag] = nextNode++;
+    ElementBlock& b = e.block(kPointElement);
+    b.tags.push_back(nextElement++);
+    b.nodes.push_back(pointNode[tag]);
+  }
+  for (const auto& [tag, c] : model.curves()) {
+    CurveMesh1D m = meshOneCurve(model, c, s, modelSize);
+    if (!m.meshed) {
+      log.infof("Curve {} is degenerate: no mesh", tag);
+      continue;
+    }
+    MeshEntity& e = mesh.entity(1, tag);
+    e.hasParams = true;
+    std::vector<Tag> chain{pointNode.at(c.beg)};
+    for (size_t i = 0; i < m.params.size(); ++i) {
+      const Point3& p = m.points[i];
+      e.addNode(nextNode, p[0], p[1], p[2], &m.params[i]);
+      chain.push_back(nextNode++);
+    }
+    chain.push_back(pointNode.at(c.end));
+    if (c.reverseMesh) std::reverse(chain.begin(), chain.end());
+    ElementBlock& b = e.block(kLineElement);
+    for (size_t i = 0; i + 1 < chain.size(); ++i) {
+      b.tags.push_back(nextElement++);
+      b.nodes.push_back(chain[i]);
+      b.nodes.push_back(chain[i + 1]);
+    }
+  }
+}
+
+}  // namespace geovm::mesh

@@ -1,0 +1,103 @@
+// Tests of the geometry-to-mesh synchronisation and of 0D/1D meshing of a model:
+// entity topology with Gmsh's signs, physical groups, and element counts and tags
+// compared with what Gmsh 4.8.4 gives for the same script.
+#include <gtest/gtest.h>
+
+#include "mesh/model_sync.h"
+
+using namespace geovm;
+
+namespace {
+// The model of this script (Gmsh 4.8.4, `gmsh s3.geo -1 -save_all`, gives the counts
+// checked below: 10, 22, 6 and 5 line elements, 44 nodes):
+//   Point(1) = {0,0,0,0.1}; Point(2) = {1,0,0,0.1}; Point(3) = {0,1,0,0.05};
+//   Line(1) = {1,2}; Circle(2) = {2,1,3}; Line(3) = {3,1};
+//   Transfinite Curve{3} = 7 Using Progression 1.3;
+//   Point(4) = {2,0,0};
+//   l[] = Extrude{0,0,1}{ Point{4}; Layers{{2,3},{0.5,1}}; };
+//   Physical Curve("all") = {1,2,3};
+void buildModel(geo::Model& m, Log& log) {
+  m.addPoint(1, {0, 0, 0}, 0.1);
+  m.addPoint(2, {1, 0, 0}, 0.1);
+  m.addPoint(3, {0, 1, 0}, 0.05);
+  m.addCurve(1, geo::CurveType::Line, {1, 2});
+  m.addCircleArc(2, 2, 1, 3);
+  m.addCurve(3, geo::CurveType::Line, {3, 1});
+  m.setTransfiniteCurve({3}, 7, 1, 1.3);
+  m.addPoint(4, {2, 0, 0});
+  geo::ExtrudeTransform t;
+  t.translation = {0, 0, 1};
+  geo::ExtrudeLayers layers;
+  layers.enabled = true;
+  layers.numElements = {2, 3};
+  layers.heights = {0.5, 1};
+  auto out = m.extrude({{0, 4}}, t, &layers, geo::GeoSettings(), log);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[1].dim, 1);
+  EXPECT_EQ(out[1].tag, 4);
+  int tag = m.physicalTagForName(1, "all");
+  m.setPhysical(1, tag, {1, 2, 3}, geo::PhysicalOp::Set, "all");
+}
+
+size_t lineElements(const mesh::Mesh& mesh, int tag) {
+  const mesh::MeshEntity* e = mesh.find(1, tag);
+  return e ? e->numElements() : 0;
+}
+}  // namespace
+
+TEST(ModelSync, EntitiesAndPhysicals) {
+  Log log;
+  geo::Model model;
+  buildModel(model, log);
+  mesh::Mesh mesh;
+  mesh::syncEntities(model, mesh);
+  EXPECT_EQ(mesh.numEntities(0), 5);
+  EXPECT_EQ(mesh.numEntities(1), 4);
+  EXPECT_EQ(mesh.find(1, 2)->boundary, (std::vector<int>{2, -3}));
+  auto groups = mesh.physicalGroups();
+  ASSERT_EQ(groups.size(), 1u);
+  EXPECT_EQ(groups[0].name, "all");
+  EXPECT_EQ(groups[0].entities, (std::vector<int>{1, 2, 3}));
+  const auto& box = mesh.find(1, 2)->box;  // quarter circle from (1,0) to (0,1)
+  EXPECT_NEAR(box.min[0], 0, 1e-12);
+  EXPECT_NEAR(box.max[0], 1, 1e-12);
+  EXPECT_NEAR(box.max[1], 1, 1e-12);
+}
+
+TEST(ModelSync, CurveMeshMatchesGmsh) {
+  Log log;
+  geo::Model model;
+  buildModel(model, log);
+  mesh::Mesh mesh;
+  mesh::syncEntities(model, mesh);
+  mesh::meshCurves(model, mesh, mesh::MeshSettings(), log);
+  EXPECT_EQ(lineElements(mesh, 1), 10u);
+  EXPECT_EQ(lineElements(mesh, 2), 22u);
+  EXPECT_EQ(lineElements(mesh, 3), 6u);
+  EXPECT_EQ(lineElements(mesh, 4), 5u);
+  EXPECT_EQ(mesh.numNodes(), 44u);
+  EXPECT_EQ(mesh.numElements(), 48u);  // 5 point elements + 43 lines
+  // Points come first (nodes 1..5, elements 1..5), then curve 1's nodes.
+  EXPECT_EQ(mesh.find(0, 4)->nodeTags.at(0), 4u);
+  EXPECT_EQ(mesh.find(1, 1)->nodeTags.at(0), 6u);
+  EXPECT_EQ(mesh.find(1, 1)->blocks.at(0).tags.at(0), 6u);
+  // The layered extrusion: nodes at heights 0.25, 0.5, 2/3, 5/6 of the unit segment.
+  const auto& e4 = *mesh.find(1, 4);
+  ASSERT_EQ(e4.numNodes(), 4u);
+  EXPECT_NEAR(e4.xyz[2], 0.25, 1e-12);
+  EXPECT_NEAR(e4.xyz[5], 0.5, 1e-12);
+  EXPECT_NEAR(e4.xyz[8], 2.0 / 3.0, 1e-12);
+}
+
+TEST(ModelSync, SizeFactorScalesCounts) {
+  Log log;
+  geo::Model model;
+  buildModel(model, log);
+  mesh::Mesh mesh;
+  mesh::syncEntities(model, mesh);
+  mesh::MeshSettings s;
+  s.sizeFactor = 0.5;
+  mesh::meshCurves(model, mesh, s, log);
+  EXPECT_EQ(lineElements(mesh, 1), 20u);
+  EXPECT_EQ(lineElements(mesh, 3), 6u) << "transfinite curves ignore the size";
+}
