@@ -7,9 +7,15 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <iostream>
+#include <iterator>
 
 #include "app/version.h"
+#include "common/paths.h"
 #include "lang/parser.h"
+#include "lang/runner.h"
+#include "stdlib/geo_common.h"
+#include "stdlib/session.h"
 
 namespace geovm {
 namespace {
@@ -30,11 +36,73 @@ bool checkReadable(const std::string& path, Log& log) {
   return true;
 }
 
-std::string extensionOf(const std::string& path) {
-  auto slash = path.find_last_of('/');
-  auto dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  return path.substr(dot);
+// The command line's settings that go into the session before any script runs: the
+// option flags (-clscale, -bin, -format...), -setnumber/-setstring, -allow_system_call.
+void applyCommandLine(const CommandLine& cl, stdlib::Session& s) {
+  for (const auto& [name, v] : cl.numberOptions) s.options.setNumber(name, v);
+  for (const auto& [name, v] : cl.setNumbers) s.setNumberFromCommandLine(name, v);
+  for (const auto& [name, v] : cl.setStrings) s.setStringFromCommandLine(name, v);
+  s.allowSystemCall = cl.allowSystemCall;
+}
+
+// -dump_bytecode: the disassembly of every input file; nothing runs.
+int dumpBytecode(const CommandLine& cl, lang::Runner& runner) {
+  for (const auto& f : cl.files) std::fputs(runner.dumpBytecode(f).c_str(), stdout);
+  return 0;
+}
+
+// The scripts, in Gmsh's order: -string code first, then the files (scripts run,
+// data files are merged), or the standard input when it is not a terminal.
+void runInputs(const CommandLine& cl, lang::Runner& runner) {
+  for (size_t i = 0; i < cl.strings.size(); ++i) runner.runString(cl.strings[i], "<string>");
+  for (const auto& f : cl.files) runner.mergeFile(f);
+  if (cl.files.empty() && cl.strings.empty() && !isatty(0)) {
+    std::string code((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
+    runner.runString(code, "<stdin>");
+  }
+}
+
+// What comes after the scripts: -0/-1 (and -2/-3 up to 1D, then an error) and the
+// output file (stdlib/geo_common.h), as gmsh's batch mode does.
+int finishBatch(const CommandLine& cl, stdlib::Session& session, Log& log) {
+  if (cl.exitAfterParse || (cl.meshDim < 0 && !cl.save)) return 0;
+  try {
+    if (cl.meshDim >= 0) stdlib::meshModel(session, cl.meshDim);
+    std::string out = cl.output;
+    if (out.empty()) {
+      const std::string first = cl.files.empty() ? std::string("untitled.geo") : cl.files[0];
+      auto w = stdlib::writeSettings(session);
+      mesh::Format f = w.format == int(mesh::Format::Auto) ? mesh::Format::Msh : mesh::Format(w.format);
+      out = first.substr(0, first.size() - extensionOf(first).size()) + "." + mesh::formatName(f);
+    }
+    stdlib::saveMesh(session, out);
+  } catch (const ScriptError& e) {
+    log.error(e.what());
+    return 1;
+  }
+  return 0;
+}
+
+// Runs the command line's scripts against one session; errors stop everything with
+// exit status 1 (after the message with its location), Exit with its own status.
+int runScripts(const CommandLine& cl, Log& log) {
+  stdlib::Session session(log);
+  lang::Runner runner(session.vm, log);
+  runner.setDataFileHandler([&session](const std::string& path) { session.mergeDataFile(path); });
+  try {
+    applyCommandLine(cl, session);
+    if (cl.dumpBytecode) return dumpBytecode(cl, runner);
+    runInputs(cl, runner);
+  } catch (const ScriptError& e) {
+    log.error(e.loc(), e.what());
+    return 1;
+  } catch (const lang::SyntaxErrorReported&) {
+    return 1;
+  } catch (const vm::ScriptExit& e) {
+    if (!e.abort) return e.status;
+  }
+  if (log.errorCount()) return 1;
+  return finishBatch(cl, session, log);
 }
 
 // -check_syntax and -dump_ast: parse every input file and run nothing. Returns 1 if
@@ -87,13 +155,7 @@ int runDriver(const CommandLine& cl, Log& log) {
     return 1;
   }
 
-  for (const auto& f : cl.files) {
-    std::string ext = extensionOf(f);
-    (void)ext;
-    log.errorf("Cannot run '{}': running scripts is not implemented yet", f);
-    return 1;
-  }
-  return log.errorCount() ? 1 : 0;
+  return runScripts(cl, log);
 }
 
 }  // namespace geovm

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include "stdlib/geo_common.h"
 #include "stdlib/session.h"
 
 namespace geovm::stdlib {
@@ -12,7 +13,10 @@ void registerAllNatives(vm::VM& vm) {
   vm.registerNatives(listNatives());
   vm.registerNatives(stringNatives());
   vm.registerNatives(commandNatives());
-  // Geometry, mesh and post-processing natives are registered here as those modules land.
+  // Geometry and mesh commands (stdlib/geo_common.h).
+  vm.registerNatives(geoNatives());
+  vm.registerNatives(geoMeshNatives());
+  vm.registerNatives(geoQueryNatives());
 }
 
 double argNum(std::span<vm::Value> a, size_t i, const char* fn) { return vm::toNumber(a[i], fn); }

@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "common/log.h"
+#include "geometry/model.h"
+#include "mesh/mesh_data.h"
 #include "stdlib/options.h"
 #include "vm/vm.h"
 
@@ -54,7 +56,11 @@ class Session {
   void mergeDataFile(const std::string& path);
 
   // --- The model, mesh and views live here (added by the geometry, mesh and post
-  // modules). Nothing yet.
+  // modules).
+  geo::Model model;           // the built-in kernel's model (stdlib/geo_natives.cpp)
+  mesh::Mesh mesh;            // entities and mesh (stdlib/mesh_output.cpp)
+  bool occFactory = false;    // SetFactory("OpenCASCADE") is in effect
+  int meshedDim = -1;         // the dimension `mesh` was meshed to (-1: not meshed)
 };
 
 // Registers every native table in the VM (stdlib/natives.cpp).

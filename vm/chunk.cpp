@@ -25,34 +25,40 @@ std::string constantText(const Value& v) {
   switch (v.type()) {
     case Type::Num: return fmt::format("{}", v.num());
     case Type::Str: return fmt::format("\"{}\"", v.str());
-    case Type::NumList: return fmt::format("{{{} numbers}}", v.numList().size());
+    case Type::NumList: {
+      const auto& l = v.numList();
+      if (l.size() > 8) return fmt::format("{{{} numbers}}", l.size());
+      std::string s;
+      for (double d : l) s += fmt::format("{}{}", s.empty() ? "" : ", ", d);
+      return "{" + s + "}";
+    }
     case Type::StrList: return fmt::format("{{{} strings}}", v.strList().size());
     default: return "nil";
   }
 }
 
-std::string slotText(uint32_t g, SlotNamer namer, const void* ctx) {
+std::string slotText(uint32_t g, const Names* names) {
   if (g == kNoVariable) return "-";
   if (g & kDynamicSlot) return "<dynamic>";
-  return namer ? fmt::format("{} ({})", g, namer(ctx, g)) : fmt::format("{}", g);
+  return names ? fmt::format("{} ({})", g, names->slot(g)) : fmt::format("{}", g);
 }
 
 // The operands of one instruction, explained.
 std::string operandText(const Chunk& c, Op op, const uint32_t* w, uint32_t next,
-                        SlotNamer namer, const void* ctx) {
+                        const Names* names) {
   auto off = [&](uint32_t x) { return fmt::format("-> {}", int64_t(next) + int32_t(x)); };
   switch (op) {
     case Op::CONST: return fmt::format("{} ; {}", w[0], constantText(c.constants[w[0]]));
     case Op::GET: case Op::GET_LIST: case Op::GET_INDEX: case Op::GET_SUBLIST:
     case Op::GET_SIZE: case Op::EXISTS: case Op::UNDEFINE:
-      return slotText(w[0], namer, ctx);
+      return slotText(w[0], names);
     case Op::ASSIGN:
-      return fmt::format("{} {}{}", slotText(w[0], namer, ctx), w[2] ? "[] " : "", kAssignOps[w[1]]);
+      return fmt::format("{} {}{}", slotText(w[0], names), w[2] ? "[] " : "", kAssignOps[w[1]]);
     case Op::ASSIGN_INDEX: case Op::ASSIGN_ITEMS:
-      return fmt::format("{} {}", slotText(w[0], namer, ctx), kAssignOps[w[1]]);
+      return fmt::format("{} {}", slotText(w[0], names), kAssignOps[w[1]]);
     case Op::JUMP: case Op::JUMP_FALSE: return off(w[0]);
     case Op::FOR_INIT: case Op::FOR_NEXT:
-      return fmt::format("r{} {} {}", w[0], slotText(w[1], namer, ctx), off(w[2]));
+      return fmt::format("r{} {} {}", w[0], slotText(w[1], names), off(w[2]));
     case Op::DEF_MACRO: return fmt::format("{} ; {}", w[0], constantText(c.constants[w[0]]));
     case Op::CALL_MACRO:
       if (w[0] & kDynamicSlot) return "<dynamic>";
@@ -60,6 +66,9 @@ std::string operandText(const Chunk& c, Op op, const uint32_t* w, uint32_t next,
     case Op::OPT_SET:
       return fmt::format("{} view={} {}", w[0], w[1], kAssignOps[w[2]]);
     case Op::OPT_GET: return fmt::format("{} view={}", w[0], w[1]);
+    case Op::CALL_NATIVE:
+      if (names) return fmt::format("{} ({}) {}", w[0], names->native(w[0]), w[1]);
+      break;
     case Op::FAIL: return fmt::format("{} ; {}", w[0], constantText(c.constants[w[0]]));
     default: break;
   }
@@ -69,26 +78,29 @@ std::string operandText(const Chunk& c, Op op, const uint32_t* w, uint32_t next,
 }
 
 void disassembleInto(std::string& out, const Chunk& c, const std::vector<std::string>& source,
-                     SlotNamer namer, const void* ctx) {
+                     const Names* names) {
   out += fmt::format("== {} ({}, {} registers) ==\n", c.name, c.file, c.numRegisters);
-  int lastLine = -1;
+  int lastLine = -1, lastColumn = -1;
   size_t li = 0;
   for (uint32_t pc = 0; pc < c.code.size();) {
     while (li + 1 < c.lines.size() && c.lines[li + 1].offset <= pc) ++li;
     int line = li < c.lines.size() ? c.lines[li].line : 0;
+    int column = li < c.lines.size() ? c.lines[li].column : 0;
     if (line != lastLine && line > 0 && line <= int(source.size()))
       out += fmt::format("     {:>4} | {}\n", line, source[line - 1]);
     Op op = Op(c.code[pc]);
     uint32_t next = pc + 1 + operandCount(op);
-    std::string pos = line != lastLine ? fmt::format("{}:{}", line, li < c.lines.size() ? c.lines[li].column : 0) : "|";
-    lastLine = line;
-    out += fmt::format("{:04} {:>7} {:<13} {}\n", pc, pos, opName(op),
-                       operandText(c, op, &c.code[pc + 1], next, namer, ctx));
+    std::string pos = line != lastLine || column != lastColumn ? fmt::format("{}:{}", line, column) : "";
+    lastLine = line, lastColumn = column;
+    std::string text = fmt::format("{:04} {:>7} {:<13} {}", pc, pos, opName(op),
+                                   operandText(c, op, &c.code[pc + 1], next, names));
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    out += text + "\n";
     pc = next;
   }
   for (const auto& child : c.children) {
     out += "\n";
-    disassembleInto(out, *child, source, namer, ctx);
+    disassembleInto(out, *child, source, names);
   }
 }
 
@@ -136,9 +148,9 @@ SourceLoc Chunk::locAt(uint32_t offset) const {
 }
 
 std::string disassemble(const Chunk& chunk, const std::vector<std::string>& source,
-                        SlotNamer namer, const void* ctx) {
+                        const Names* names) {
   std::string out;
-  disassembleInto(out, chunk, source, namer, ctx);
+  disassembleInto(out, chunk, source, names);
   return out;
 }
 

@@ -52,12 +52,16 @@ struct Chunk {
   SourceLoc locAt(uint32_t offset) const;
 };
 
-// Names the global slots in a disassembly (the VM knows the names).
-using SlotNamer = std::string (*)(const void* ctx, uint32_t slot);
+// Names the global slots and natives in a disassembly (the VM knows them).
+struct Names {
+  virtual ~Names() = default;
+  virtual std::string slot(uint32_t slot) const = 0;
+  virtual std::string native(uint32_t index) const = 0;
+};
 
 // Readable listing of `chunk` and its macro bodies; `source` (the file's lines, may be
 // empty) interleaves the source lines. Used by -dump_bytecode and the golden tests.
 std::string disassemble(const Chunk& chunk, const std::vector<std::string>& source,
-                        SlotNamer namer = nullptr, const void* ctx = nullptr);
+                        const Names* names = nullptr);
 
 }  // namespace geovm::vm

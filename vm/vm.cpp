@@ -243,9 +243,12 @@ void VM::defineMacro(const std::string& name, std::shared_ptr<const Chunk> body)
   macros_[name] = std::move(body);
 }
 
-std::string VM::slotName(const void* vm, uint32_t slot) {
-  const VM* self = static_cast<const VM*>(vm);
-  return slot < self->globals_.size() ? self->globals_[slot].name : "?";
+std::string VM::VMNames::slot(uint32_t s) const {
+  return s < vm->globals_.size() ? vm->globals_[s].name : "?";
+}
+
+std::string VM::VMNames::native(uint32_t i) const {
+  return i < vm->natives_.size() ? vm->natives_[i].name : "?";
 }
 
 SourceLoc VM::currentLoc() const {

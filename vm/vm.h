@@ -96,8 +96,8 @@ class VM {
   // The file of the running chunk ("" when nothing runs).
   std::string currentFile() const;
 
-  // Name of a slot, for the disassembler.
-  static std::string slotName(const void* vm, uint32_t slot);
+  // Names of slots and natives, for the disassembler.
+  const Names& names() const { return names_; }
 
  private:
   struct Frame {
@@ -118,7 +118,15 @@ class VM {
   void assignItems(uint32_t slot, int op, const Value& indices, const Value& values);
   void checkOverwrite(Global& g);
 
+  struct VMNames : Names {
+    const VM* vm;
+    explicit VMNames(const VM* v) : vm(v) {}
+    std::string slot(uint32_t s) const override;
+    std::string native(uint32_t i) const override;
+  };
+
   Log& log_;
+  VMNames names_{this};
   void* host_ = nullptr;
   std::vector<Global> globals_;
   std::unordered_map<std::string, uint32_t> slots_;

@@ -142,7 +142,7 @@ TEST_F(VMTest, DisassemblyNamesOpcodes) {
   uint32_t x = vm.slot("x");
   Asm a;
   a.num(1).op(Op::ASSIGN, {x, 0, 0}).op(Op::RETURN);
-  std::string d = disassemble(*a.c, {"x = 1;"}, &VM::slotName, &vm);
+  std::string d = disassemble(*a.c, {"x = 1;"}, &vm.names());
   EXPECT_NE(d.find("CONST"), std::string::npos);
   EXPECT_NE(d.find("ASSIGN"), std::string::npos);
   EXPECT_NE(d.find("(x) ="), std::string::npos);

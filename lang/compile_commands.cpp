@@ -1,0 +1,146 @@
+// The bytecode compiler (see compiler.h): module commands (geometry, meshing attributes,
+// mesh output...) and entity queries, lowered to natives by one calling convention.
+//
+// Calling convention (decoded by stdlib/command_args.h, which documents the same rules):
+// a Command becomes one CALL_NATIVE of the native named "<module>.<phrase>" (the first
+// of "geo.", "mesh." that the VM knows; otherwise the command fails with "'X' is not
+// implemented yet" when it runs). Its arguments are the values of the command's parts in
+// source order, and, last, a string constant: the shape descriptor, which says what each
+// value is. The descriptor is a list of tokens separated by '|':
+//
+//   P<phrase>          the canonical phrase
+//   M<mode>            0 statement (result dropped), 1 value (a list of tags or numbers),
+//                      2 nested in another command's block (a list of dim,tag pairs)
+//   T<s>  A<s>  R<s>  N<s>  L<s>
+//                      tags, args, rhs, operands, further lists; <s> is '=' for one value
+//                      (the part's items flattened into one list) or a count n of values
+//                      (one per item, when items are strings or braced lists); A* is {:}
+//   O<k>               the assignment operator: 1 '=', 2 '+=', 3 '-='
+//   W<word>            the identifier argument
+//   [ ... ]            a block; inside it, items:
+//     I<kind><s>       an item with a list (<s> as above) or I<kind>* ({:}) or I<kind>-
+//                      (no list); an item word follows as its own token w<word>
+//     D[ ... ]         Duplicata with its items
+//     X<phrase>        a nested command: one value, its (dim, tag) list (mode 2)
+//   K<name><s>         a trailing clause and its arguments (name never ends in a digit
+//                      or '=')
+// Entity queries (Point{1}, Physical Surface{:}...) call "geo.query" with the phrase, a
+// number (1 for {:}), the name (or 0) and the braced items as one flattened list.
+#include <fmt/format.h>
+
+#include "lang/compiler_impl.h"
+
+namespace geovm::lang {
+
+using vm::Op;
+
+namespace {
+
+constexpr const char* kModulePrefixes[] = {"geo.", "mesh."};
+
+bool needsSeparateItems(const ExprList& items) {
+  for (const Expr* e : items)
+    if (e->kind == Kind::ListLit || e->kind == Kind::String || e->kind == Kind::Call ||
+        e->kind == Kind::OptionRef || e->kind == Kind::CommandExpr)
+      return true;
+  return false;
+}
+
+}  // namespace
+
+// Pushes a part's values and returns its size token ('=' or the count).
+std::string Compiler::commandPart(const ExprList& items, const Loc& loc, bool separate) {
+  if (separate || needsSeparateItems(items)) {
+    for (const Expr* e : items) expr(e);
+    argc_ += items.size;
+    return std::to_string(items.size);
+  }
+  ListLit l;
+  l.items = items;
+  l.loc = loc;
+  listLiteral(l);
+  argc_ += 1;
+  return "=";
+}
+
+void Compiler::commandBlock(const Block& block, std::string& d) {
+  d += "|[";
+  for (const BlockItem& it : block) {
+    if (it.kind == "Duplicata" && it.nested) {
+      d += "|D";
+      commandBlock(*it.nested, d);
+      continue;
+    }
+    if (it.command) {
+      moduleCommand(*it.command, 2);
+      argc_ += 1;
+      d += fmt::format("|X{}", it.command->phrase);
+      continue;
+    }
+    d += fmt::format("|I{}", it.kind);
+    if (it.all)
+      d += "*";
+    else if (!it.hasList && it.list.empty())
+      d += "-";
+    else
+      d += commandPart(it.list, it.loc, false);
+    if (!it.word.empty()) d += fmt::format("|w{}", it.word);
+  }
+  d += "|]";
+}
+
+// A module command (see the calling convention above). mode: 0 statement, 1 value,
+// 2 nested in a block.
+void Compiler::moduleCommand(const Command& c, int mode) {
+  std::string native;
+  for (const char* p : kModulePrefixes) {
+    std::string n = std::string(p) + std::string(c.phrase);
+    if (vm_.findNative(n) >= 0) {
+      native = n;
+      break;
+    }
+  }
+  if (native.empty()) {
+    notImplemented(c.loc, c.spelling.empty() ? c.phrase : c.spelling);
+    if (mode) emitWith(Op::CONST, c.loc, {chunk_.addConstant(0.)});  // never reached
+    return;
+  }
+  uint32_t saved = argc_;
+  argc_ = 0;
+  std::string d = fmt::format("P{}|M{}", c.phrase, mode);
+  if (!c.tags.empty()) d += "|T" + commandPart(c.tags, c.loc, true);
+  if (c.argsAll)
+    d += "|A*";
+  else if (c.hasArgs || !c.args.empty())
+    d += "|A" + commandPart(c.args, c.loc, false);
+  if (c.op != AssignOp::None)
+    d += fmt::format("|O{}", c.op == AssignOp::Add ? 2 : c.op == AssignOp::Sub ? 3 : 1);
+  if (!c.rhs.empty() || c.op != AssignOp::None) d += "|R" + commandPart(c.rhs, c.loc, false);
+  if (!c.operands.empty()) d += "|N" + commandPart(c.operands, c.loc, true);
+  if (!c.word.empty()) d += fmt::format("|W{}", c.word);
+  for (const Block* b : c.blocks) commandBlock(*b, d);
+  for (const Clause& k : c.clauses) d += fmt::format("|K{}", k.name) + commandPart(k.args, k.loc, false);
+  if (!c.lists.empty()) {
+    for (const ListLit* x : c.lists) expr(x);
+    argc_ += c.lists.size;
+    d += fmt::format("|L{}", c.lists.size);
+  }
+  emitWith(Op::CONST, c.loc, {chunk_.addStringConstant(d)});
+  callNative(native.c_str(), argc_ + 1, c.loc);
+  if (mode == 0) emit(Op::POP, c.loc);
+  argc_ = saved;
+}
+
+// Point{1}, Curve{:}, Physical Surface{1}, BoundingBox Volume{1}, Surface "name*"...
+void Compiler::entityQuery(const EntityQuery& q) {
+  emitWith(Op::CONST, q.loc, {chunk_.addStringConstant(std::string(q.phrase))});
+  emitWith(Op::CONST, q.loc, {chunk_.addConstant(q.all ? 1. : 0.)});
+  if (q.name)
+    expr(q.name);
+  else
+    emitWith(Op::CONST, q.loc, {chunk_.addConstant(0.)});
+  listOf(q.args, q.loc);
+  callNative("geo.query", 4, q.loc);
+}
+
+}  // namespace geovm::lang

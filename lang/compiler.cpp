@@ -1,0 +1,337 @@
+// The bytecode compiler (see compiler.h): statements and general commands.
+// Expressions are in compiler_expr.cpp.
+#include "lang/compiler.h"
+
+#include <fmt/format.h>
+
+#include "lang/compiler_impl.h"
+
+namespace geovm::lang {
+
+using vm::Op;
+
+std::shared_ptr<vm::Chunk> compile(const Program& program, vm::VM& vm) {
+  auto chunk = std::make_shared<vm::Chunk>();
+  chunk->name = "<main>";
+  chunk->file = program.file;
+  Compiler c(program, vm, *chunk);
+  c.statements(program.body);
+  c.emit(Op::RETURN, program.body.empty() ? Loc{} : program.body.back()->loc);
+  return chunk;
+}
+
+Compiler::Compiler(const Program& p, vm::VM& vm, vm::Chunk& chunk) : prog_(p), vm_(vm), chunk_(chunk) {}
+
+uint32_t Compiler::emit(Op op, const Loc& loc) { return chunk_.emit(op, int(loc.line), int(loc.col)); }
+
+void Compiler::emitWith(Op op, const Loc& loc, std::initializer_list<uint32_t> operands) {
+  emit(op, loc);
+  for (uint32_t w : operands) chunk_.operand(w);
+}
+
+uint32_t Compiler::emitJump(Op op, const Loc& loc) {
+  uint32_t at = emit(op, loc);
+  chunk_.operand(0);
+  return at;
+}
+
+// Points the jump at `at` (its offset is its last operand) to `target`.
+void Compiler::patchJump(uint32_t at, uint32_t target) {
+  uint32_t end = at + 1 + vm::operandCount(Op(chunk_.code[at]));
+  chunk_.code[end - 1] = uint32_t(int32_t(target) - int32_t(end));
+}
+
+uint32_t Compiler::here() const { return uint32_t(chunk_.code.size()); }
+
+void Compiler::fail(const Loc& loc, const std::string& msg) const {
+  throw ScriptError(prog_.locOf(loc), msg);
+}
+
+void Compiler::failAtRunTime(const Loc& loc, const std::string& msg) {
+  emitWith(Op::FAIL, loc, {chunk_.addStringConstant(msg)});
+}
+
+void Compiler::notImplemented(const Loc& loc, std::string_view what) {
+  failAtRunTime(loc, fmt::format("'{}' is not implemented yet", what));
+}
+
+void Compiler::callNative(const char* name, uint32_t argc, const Loc& loc) {
+  int i = vm_.findNative(name);
+  if (i < 0) fail(loc, fmt::format("Internal error: no native '{}'", name));
+  emitWith(Op::CALL_NATIVE, loc, {uint32_t(i), argc});
+}
+
+void Compiler::command(const char* name, uint32_t argc, const Loc& loc) {
+  callNative(name, argc, loc);
+  emit(Op::POP, loc);
+}
+
+void Compiler::statements(const StmtList& body) {
+  for (const Stmt* s : body) statement(s);
+}
+
+void Compiler::statement(const Stmt* s) {
+  switch (s->kind) {
+    case Kind::Assign: assignment(*s->as<Assign>()); break;
+    case Kind::IncDec: incDec(*s->as<IncDec>()); break;
+    case Kind::OptionAssign: {
+      const auto& a = *s->as<OptionAssign>();
+      optionStore(*a.target, a.op, a.value, a.loc);
+      break;
+    }
+    case Kind::If: ifStatement(*s->as<If>()); break;
+    case Kind::For: forLoop(*s->as<For>()); break;
+    case Kind::MacroDef: macroDef(*s->as<MacroDef>()); break;
+    case Kind::CallMacro: {
+      const auto& c = *s->as<CallMacro>();
+      const VarRef* v = c.name->as<VarRef>();
+      if (v && v->sub == Subscript::None && v->name.tildes.empty() && v->name.ns.empty()) {
+        emitWith(Op::CALL_MACRO, c.loc, {chunk_.addStringConstant(std::string(v->name.base))});
+      } else {
+        if (v)
+          nameString(v->name);
+        else
+          expr(c.name);
+        emitWith(Op::CALL_MACRO, c.loc, {vm::kDynamicSlot});
+      }
+      break;
+    }
+    case Kind::Include:
+      expr(s->as<Include>()->path);
+      emit(Op::INCLUDE, s->loc);
+      break;
+    case Kind::Return: emit(Op::RETURN, s->loc); break;
+    case Kind::Exit: {
+      const auto& e = *s->as<Exit>();
+      if (e.code) expr(e.code);
+      command("cmd.Exit", e.code ? 1 : 0, e.loc);
+      break;
+    }
+    case Kind::Abort: command("cmd.Abort", 0, s->loc); break;
+    case Kind::DefineConstant: defineConstant(*s->as<DefineConstant>()); break;
+    case Kind::Print: print(*s->as<Print>()); break;
+    case Kind::ViewDef: notImplemented(s->loc, "View"); break;
+    case Kind::Command: generalCommand(*s->as<Command>()); break;
+    default: fail(s->loc, fmt::format("Unexpected {} statement", kindName(s->kind)));
+  }
+}
+
+// x = e; l[] op= {..}; l[i] op= e; l[{..}] op= {..}
+void Compiler::assignment(const Assign& a) {
+  const VarRef& t = *a.target;
+  int op = assignOp(a.op);
+  switch (t.sub) {
+    case Subscript::None:
+    case Subscript::All:
+      expr(a.value);
+      variableOp(Op::ASSIGN, t.name, a.loc, {uint32_t(op), t.sub == Subscript::All ? 1u : 0u});
+      break;
+    case Subscript::Index:
+      expr(t.index);
+      expr(a.value);
+      variableOp(Op::ASSIGN_INDEX, t.name, a.loc, {uint32_t(op)});
+      break;
+    case Subscript::Indices:
+      listOf(t.indices, t.loc);
+      expr(a.value);
+      variableOp(Op::ASSIGN_ITEMS, t.name, a.loc, {uint32_t(op)});
+      break;
+  }
+}
+
+void Compiler::incDec(const IncDec& s) {
+  AssignOp op = s.increment ? AssignOp::Add : AssignOp::Sub;
+  if (const OptionRef* o = s.target->as<OptionRef>()) {
+    Number one;
+    one.value = 1;
+    one.loc = s.loc;
+    optionStore(*o, op, &one, s.loc);
+    return;
+  }
+  const VarRef* v = s.target->as<VarRef>();
+  if (!v) fail(s.loc, "'++' and '--' need a variable");
+  uint32_t one = chunk_.addConstant(1.);
+  if (v->sub == Subscript::Index) {
+    expr(v->index);
+    emitWith(Op::CONST, s.loc, {one});
+    variableOp(Op::ASSIGN_INDEX, v->name, s.loc, {uint32_t(assignOp(op))});
+  } else {
+    emitWith(Op::CONST, s.loc, {one});
+    variableOp(Op::ASSIGN, v->name, s.loc, {uint32_t(assignOp(op)), 0u});
+  }
+}
+
+void Compiler::ifStatement(const If& s) {
+  std::vector<uint32_t> ends;
+  for (const IfBranch& b : s.branches) {
+    if (auto c = constant(b.cond)) {
+      if (*c == 0) continue;  // never taken
+      statements(b.body);     // always taken: the rest is dead
+      for (uint32_t at : ends) patchJump(at, here());
+      return;
+    }
+    expr(b.cond);
+    uint32_t skip = emitJump(Op::JUMP_FALSE, b.loc);
+    statements(b.body);
+    ends.push_back(emitJump(Op::JUMP, b.loc));
+    patchJump(skip, here());
+  }
+  if (s.hasElse) statements(s.elseBody);
+  for (uint32_t at : ends) patchJump(at, here());
+}
+
+// For loops: a range loop keeps its counter, end and step in three registers; a loop
+// over a list (For i In l()) keeps the list in a hidden variable and counts its items.
+void Compiler::forLoop(const For& f) {
+  uint32_t r = uint32_t(regTop_);
+  regTop_ += 3;
+  chunk_.numRegisters = std::max(chunk_.numRegisters, regTop_);
+  uint32_t var = vm::kNoVariable;
+  if (f.var) {
+    if (!f.var->tildes.empty()) fail(f.loc, "A loop variable cannot be built with ~{}");
+    var = vm_.slot(f.var->base);
+  }
+  uint32_t hidden = 0;
+  if (f.list) {
+    hidden = vm_.slot(fmt::format(" for-list {}:{}", chunk_.file, f.loc.begin));
+    expr(f.list);
+    emitWith(Op::ASSIGN, f.loc, {hidden, 0u, 1u});
+    emitWith(Op::CONST, f.loc, {chunk_.addConstant(0.)});
+    emitWith(Op::GET_SIZE, f.loc, {hidden});
+    emitWith(Op::CONST, f.loc, {chunk_.addConstant(1.)});
+    emitWith(Op::SUB, f.loc, {});
+    emitWith(Op::CONST, f.loc, {chunk_.addConstant(1.)});
+  } else {
+    expr(f.from);
+    expr(f.to);
+    if (f.step)
+      expr(f.step);
+    else
+      emitWith(Op::CONST, f.loc, {chunk_.addConstant(1.)});
+  }
+  uint32_t init = emit(Op::FOR_INIT, f.loc);
+  chunk_.operand(r);
+  chunk_.operand(f.list ? vm::kNoVariable : var);
+  chunk_.operand(0);
+  uint32_t body = here();
+  if (f.list) {
+    emitWith(Op::FOR_COUNTER, f.loc, {r});
+    emitWith(Op::GET_INDEX, f.loc, {hidden});
+    if (var != vm::kNoVariable) emitWith(Op::ASSIGN, f.loc, {var, 0u, 0u});
+  }
+  statements(f.body);
+  Loc endLoc = f.body.empty() ? f.loc : f.body.back()->loc;
+  uint32_t next = emit(Op::FOR_NEXT, endLoc);
+  chunk_.operand(r);
+  chunk_.operand(f.list ? vm::kNoVariable : var);
+  chunk_.operand(0);
+  patchJump(next, body);
+  patchJump(init, here());
+  regTop_ -= 3;
+}
+
+void Compiler::macroDef(const MacroDef& m) {
+  std::string name;
+  if (const VarRef* v = m.name->as<VarRef>())
+    name = std::string(v->name.base);
+  else if (const String* s = m.name->as<String>())
+    name = std::string(s->text);
+  else
+    fail(m.loc, "A macro needs a name");
+  auto body = std::make_shared<vm::Chunk>();
+  body->name = name;
+  body->file = chunk_.file;
+  Compiler c(prog_, vm_, *body);
+  c.statements(m.body);
+  c.emit(Op::RETURN, m.body.empty() ? m.loc : m.body.back()->loc);
+  chunk_.children.push_back(body);
+  emitWith(Op::DEF_MACRO, m.loc,
+           {chunk_.addStringConstant(name), uint32_t(chunk_.children.size() - 1)});
+}
+
+// The ONELAB attributes of a definition, as (name, value) pairs on the stack.
+uint32_t Compiler::onelabOptions(const OnelabOptions& opts) {
+  for (const OnelabOption& o : opts) {
+    emitWith(Op::CONST, o.loc, {chunk_.addStringConstant(std::string(o.name))});
+    if (o.value)
+      expr(o.value);
+    else if (!o.choiceKeys.empty())
+      listOf(o.choiceKeys, o.loc);
+    else
+      emitWith(Op::CONST, o.loc, {chunk_.addConstant(1.)});
+  }
+  return 2 * opts.size;
+}
+
+void Compiler::defineConstant(const DefineConstant& d) {
+  for (const ConstItem& item : d.items) {
+    nameString(item.name);
+    if (d.undefine || !item.value) {
+      command("cmd.UndefineConstant", 1, item.loc);
+      continue;
+    }
+    emitWith(Op::CONST, item.loc, {chunk_.addConstant(item.isList ? 1. : 0.)});
+    expr(item.value);
+    uint32_t n = onelabOptions(item.options);
+    command("cmd.DefineConstant", 3 + n, item.loc);
+  }
+}
+
+void Compiler::print(const Print& p) {
+  bool toFile = p.redirect != Redirect::None && p.command == "Printf";
+  if (toFile) {
+    expr(p.file);
+    emitWith(Op::CONST, p.loc, {chunk_.addConstant(p.redirect == Redirect::Append ? 1. : 0.)});
+  }
+  expr(p.format);
+  for (const Expr* a : p.args) expr(a);
+  uint32_t argc = 1 + p.args.size + (toFile ? 2 : 0);
+  std::string name = toFile ? "cmd.PrintfFile" : "cmd." + std::string(p.command);
+  command(name.c_str(), argc, p.loc);
+}
+
+// Commands of the scripting language itself (§2.1.8); every other command belongs to a
+// module (geometry, mesh, views...) and, until that module exists, stops the script with
+// "'X' is not implemented yet" when it runs.
+void Compiler::generalCommand(const Command& c) {
+  std::string_view phrase = c.phrase;
+  auto allArgs = [&]() {
+    uint32_t n = 0;
+    for (const ExprList* l : {&c.tags, &c.args, &c.rhs, &c.operands})
+      for (const Expr* e : *l) {
+        expr(e);
+        ++n;
+      }
+    return n;
+  };
+  static const char* const kNatives[] = {"CreateDir", "Sleep", "SystemCall", "NonBlockingSystemCall",
+                                         "OnelabRun", "SetNumber", "SetString"};
+  for (const char* n : kNatives)
+    if (phrase == n) {
+      uint32_t argc = allArgs();
+      command(fmt::format("cmd.{}", n).c_str(), argc, c.loc);
+      return;
+    }
+  if (phrase == "Delete Variables" || phrase == "Delete Options") {
+    command(fmt::format("cmd.{}", phrase).c_str(), 0, c.loc);
+    return;
+  }
+  if (phrase == "Delete" && !c.word.empty() && c.blocks.empty() && !c.hasArgs) {
+    emitWith(Op::UNDEFINE, c.loc, {vm_.slot(c.word)});
+    return;
+  }
+  if (phrase == "Merge") {
+    if (c.operands.size != 1) fail(c.loc, "Merge needs one file name");
+    expr(c.operands[0]);
+    emit(Op::MERGE, c.loc);
+    return;
+  }
+  // Commands of the graphical interface: nothing to do without one.
+  static const char* const kGui[] = {"Draw", "SetChanged", "UnsplitWindow", "SplitCurrentWindowHorizontal",
+                                     "SplitCurrentWindowVertical", "SetCurrentWindow"};
+  for (const char* n : kGui)
+    if (phrase == n) return;
+  moduleCommand(c, 0);  // module commands: lang/compile_commands.cpp
+}
+
+}  // namespace geovm::lang

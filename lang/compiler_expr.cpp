@@ -1,0 +1,397 @@
+// The bytecode compiler (see compiler.h): expressions, variables, options, calls of
+// built-in functions and constant folding.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "lang/compiler_impl.h"
+
+namespace geovm::lang {
+
+using vm::Op;
+
+namespace {
+
+std::string qualified(const Name& n) {
+  return n.ns.empty() ? std::string(n.base) : fmt::format("{}::{}", n.ns, n.base);
+}
+
+// Predefined numbers (hard-coded names in Gmsh's parser).
+std::optional<double> predefinedNumber(std::string_view name) {
+  if (name == "Pi") return M_PI;
+  if (name == "GMSH_MAJOR_VERSION") return 4;
+  if (name == "GMSH_MINOR_VERSION") return 12;
+  if (name == "GMSH_PATCH_VERSION") return 0;
+  if (name == "MPI_Size") return 1;
+  if (name == "MPI_Rank") return 0;
+  return std::nullopt;
+}
+
+// Predefined names computed when used: natives without arguments.
+constexpr const char* kPredefinedNatives[] = {
+    "Cpu", "Memory", "TotalMemory", "Today", "CurrentDirectory", "CurrentDir",
+    "CurrentFileName", "GmshExecutableName", "OnelabAction"};
+
+// The model's next free tags: they belong to the geometry module.
+constexpr const char* kNewTags[] = {"newp", "newl", "newc", "newcl", "newll", "news",
+                                    "newsl", "newv", "newf", "newreg"};
+
+constexpr const char* kOptionCategories[] = {"General", "Geometry", "Mesh", "Solver",
+                                             "PostProcessing", "Print", "View"};
+
+Op binaryOp(BinOp op) {
+  switch (op) {
+    case BinOp::Add: return Op::ADD;
+    case BinOp::Sub: return Op::SUB;
+    case BinOp::Mul: return Op::MUL;
+    case BinOp::Div: return Op::DIV;
+    case BinOp::Mod: return Op::MOD;
+    case BinOp::Pow: return Op::POW;
+    case BinOp::Lt: return Op::LT;
+    case BinOp::Gt: return Op::GT;
+    case BinOp::Le: return Op::LE;
+    case BinOp::Ge: return Op::GE;
+    case BinOp::Eq: return Op::EQ;
+    case BinOp::Ne: return Op::NE;
+    case BinOp::And: return Op::AND;
+    case BinOp::Or: return Op::OR;
+  }
+  return Op::ADD;
+}
+
+}  // namespace
+
+int Compiler::assignOp(AssignOp op) {
+  switch (op) {
+    case AssignOp::Add: return 1;
+    case AssignOp::Sub: return 2;
+    case AssignOp::Mul: return 3;
+    case AssignOp::Div: return 4;
+    default: return 0;
+  }
+}
+
+// The value of a constant expression, when it has one and folding it is safe (no
+// division by zero, which must fail at run time with its location).
+std::optional<double> Compiler::constant(const Expr* e) const {
+  switch (e->kind) {
+    case Kind::Number: return e->as<Number>()->value;
+    case Kind::VarRef: {
+      const VarRef& v = *e->as<VarRef>();
+      if (v.sub != Subscript::None || !v.name.tildes.empty() || !v.name.ns.empty()) return std::nullopt;
+      return predefinedNumber(v.name.base);
+    }
+    case Kind::Unary: {
+      const Unary& u = *e->as<Unary>();
+      auto x = constant(u.operand);
+      if (!x) return std::nullopt;
+      return u.op == UnOp::Neg ? -*x : u.op == UnOp::Not ? double(!*x) : *x;
+    }
+    case Kind::Binary: {
+      const Binary& b = *e->as<Binary>();
+      auto x = constant(b.lhs), y = constant(b.rhs);
+      if (!x || !y) return std::nullopt;
+      switch (b.op) {
+        case BinOp::Add: return *x + *y;
+        case BinOp::Sub: return *x - *y;
+        case BinOp::Mul: return *x * *y;
+        case BinOp::Div: if (*y == 0) return std::nullopt; return *x / *y;
+        case BinOp::Mod:
+          if ((long long)*y == 0) return std::nullopt;
+          return double((long long)*x % (long long)*y);
+        case BinOp::Pow: return std::pow(*x, *y);
+        case BinOp::Lt: return double(*x < *y);
+        case BinOp::Gt: return double(*x > *y);
+        case BinOp::Le: return double(*x <= *y);
+        case BinOp::Ge: return double(*x >= *y);
+        case BinOp::Eq: return double(*x == *y);
+        case BinOp::Ne: return double(*x != *y);
+        case BinOp::And: return double(*x && *y);
+        case BinOp::Or: return double(*x || *y);
+      }
+      return std::nullopt;
+    }
+    case Kind::Ternary: {
+      const Ternary& t = *e->as<Ternary>();
+      auto c = constant(t.cond);
+      if (!c) return std::nullopt;
+      return constant(*c ? t.then : t.otherwise);
+    }
+    default: return std::nullopt;
+  }
+}
+
+void Compiler::expr(const Expr* e) {
+  if (auto c = constant(e)) {
+    emitWith(Op::CONST, e->loc, {chunk_.addConstant(*c)});
+    return;
+  }
+  switch (e->kind) {
+    case Kind::String:
+      emitWith(Op::CONST, e->loc, {chunk_.addStringConstant(std::string(e->as<String>()->text))});
+      return;
+    case Kind::VarRef: varRef(*e->as<VarRef>()); return;
+    case Kind::ListSize: {
+      const ListSize& s = *e->as<ListSize>();
+      if (s.member) {
+        notImplemented(s.loc, "Struct");
+        return;
+      }
+      variableOp(Op::GET_SIZE, s.name, s.loc, {});
+      return;
+    }
+    case Kind::Unary: {
+      const Unary& u = *e->as<Unary>();
+      expr(u.operand);
+      if (u.op != UnOp::Plus) emit(u.op == UnOp::Neg ? Op::NEG : Op::NOT, u.loc);
+      return;
+    }
+    case Kind::Binary: {
+      const Binary& b = *e->as<Binary>();
+      expr(b.lhs);
+      expr(b.rhs);
+      emit(binaryOp(b.op), b.loc);
+      return;
+    }
+    case Kind::Ternary: {
+      const Ternary& t = *e->as<Ternary>();
+      expr(t.cond);
+      uint32_t otherwise = emitJump(Op::JUMP_FALSE, t.loc);
+      expr(t.then);
+      uint32_t end = emitJump(Op::JUMP, t.loc);
+      patchJump(otherwise, here());
+      expr(t.otherwise);
+      patchJump(end, here());
+      return;
+    }
+    case Kind::Call: call(*e->as<Call>()); return;
+    case Kind::ListLit: listLiteral(*e->as<ListLit>()); return;
+    case Kind::Range: range(*e->as<Range>()); return;
+    case Kind::OptionRef: optionLoad(*e->as<OptionRef>()); return;
+    case Kind::EntityQuery: entityQuery(*e->as<EntityQuery>()); return;
+    case Kind::OnelabDefine: {
+      const OnelabDefine& d = *e->as<OnelabDefine>();
+      expr(d.value);
+      uint32_t n = onelabOptions(d.options);
+      callNative(d.isString ? "DefineString" : "DefineNumber", 1 + n, d.loc);
+      return;
+    }
+    case Kind::CommandExpr: moduleCommand(*e->as<CommandExpr>()->command, 1); return;
+    default: fail(e->loc, fmt::format("Unexpected {} in an expression", kindName(e->kind)));
+  }
+}
+
+void Compiler::nameString(const Name& n) {
+  emitWith(Op::CONST, n.loc, {chunk_.addStringConstant(qualified(n))});
+  for (const Expr* t : n.tildes) {
+    expr(t);
+    emit(Op::TILDE, t->loc);
+  }
+}
+
+void Compiler::variableOp(Op op, const Name& n, const Loc& loc, std::initializer_list<uint32_t> more) {
+  uint32_t slot;
+  if (isStatic(n)) {
+    slot = vm_.slot(qualified(n));
+  } else {
+    nameString(n);
+    slot = vm::kDynamicSlot;
+  }
+  emit(op, loc);
+  chunk_.operand(slot);
+  for (uint32_t w : more) chunk_.operand(w);
+}
+
+bool Compiler::predefined(const VarRef& v) {
+  if (v.sub != Subscript::None || !v.name.tildes.empty() || !v.name.ns.empty()) return false;
+  for (const char* n : kPredefinedNatives)
+    if (v.name.base == n) {
+      callNative(n, 0, v.loc);
+      return true;
+    }
+  for (const char* n : kNewTags)
+    if (v.name.base == n) {
+      callNative(fmt::format("geo.{}", n).c_str(), 0, v.loc);  // stdlib/geo_natives.cpp
+      return true;
+    }
+  return false;
+}
+
+void Compiler::varRef(const VarRef& v) {
+  if (predefined(v)) return;
+  switch (v.sub) {
+    case Subscript::None: variableOp(Op::GET, v.name, v.loc, {}); return;
+    case Subscript::All: variableOp(Op::GET_LIST, v.name, v.loc, {}); return;
+    case Subscript::Index:
+      expr(v.index);
+      variableOp(Op::GET_INDEX, v.name, v.loc, {});
+      return;
+    case Subscript::Indices:
+      listOf(v.indices, v.loc);
+      variableOp(Op::GET_SUBLIST, v.name, v.loc, {});
+      return;
+  }
+}
+
+void Compiler::listOf(const ExprList& items, const Loc& loc) {
+  for (const Expr* i : items) expr(i);
+  emitWith(Op::LIST, loc, {items.size});
+}
+
+// {a, b:c, l[]}: folded into one constant when every item is a constant number.
+void Compiler::listLiteral(const ListLit& l) {
+  std::vector<double> folded;
+  bool allConstant = true;
+  for (const Expr* i : l.items) {
+    auto c = constant(i);
+    if (!c) {
+      allConstant = false;
+      break;
+    }
+    folded.push_back(*c);
+  }
+  if (allConstant) {
+    emitWith(Op::CONST, l.loc, {chunk_.addConstant(vm::Value::makeNumList(std::move(folded)))});
+    return;
+  }
+  listOf(l.items, l.loc);
+}
+
+void Compiler::range(const Range& r) {
+  expr(r.from);
+  expr(r.to);
+  if (r.step) {
+    expr(r.step);
+    emit(Op::RANGE_STEP, r.loc);
+  } else {
+    emit(Op::RANGE, r.loc);
+  }
+}
+
+// Calls whose arguments are names, not values, or that need another shape.
+bool Compiler::specialCall(const Call& c) {
+  std::string_view n = c.name;
+  const VarRef* first = c.args.empty() ? nullptr : c.args[0]->as<VarRef>();
+  if (n == "Exists" && c.args.size == 1) {
+    if (!first) {
+      notImplemented(c.loc, "Exists of a Struct member");
+      return true;
+    }
+    variableOp(Op::EXISTS, first->name, c.loc, {});
+    return true;
+  }
+  if ((n == "NameToString" || n == "N2S") && c.args.size == 1 && first) {
+    nameString(first->name);
+    return true;
+  }
+  if ((n == "StringToName" || n == "S2N") && c.args.size == 1) {
+    expr(c.args[0]);
+    emitWith(Op::GET, c.loc, {vm::kDynamicSlot});
+    return true;
+  }
+  if (n == "GetForced" && (c.args.size == 1 || c.args.size == 2)) {
+    if (!first || first->sub == Subscript::Indices || first->sub == Subscript::All) {
+      notImplemented(c.loc, "GetForced of this kind of argument");
+      return true;
+    }
+    // exists (and, for l(i), i < #l()) ? value : default
+    variableOp(Op::EXISTS, first->name, c.loc, {});
+    uint32_t missing = emitJump(Op::JUMP_FALSE, c.loc);
+    uint32_t outOfRange = 0;
+    if (first->sub == Subscript::Index) {
+      expr(first->index);
+      variableOp(Op::GET_SIZE, first->name, c.loc, {});
+      emit(Op::LT, c.loc);
+      outOfRange = emitJump(Op::JUMP_FALSE, c.loc);
+    }
+    varRef(*first);
+    uint32_t end = emitJump(Op::JUMP, c.loc);
+    patchJump(missing, here());
+    if (outOfRange) patchJump(outOfRange, here());
+    if (c.args.size == 2)
+      expr(c.args[1]);
+    else
+      emitWith(Op::CONST, c.loc, {chunk_.addConstant(0.)});
+    patchJump(end, here());
+    return true;
+  }
+  if ((n == "LinSpace" || n == "LogSpace") && c.args.size == 1 && c.args[0]->as<Range>()) {
+    const Range& r = *c.args[0]->as<Range>();
+    if (!r.step) fail(c.loc, fmt::format("{} needs first:last:count", n));
+    expr(r.from);
+    expr(r.to);
+    expr(r.step);
+    callNative(std::string(n).c_str(), 3, c.loc);
+    return true;
+  }
+  if (n == "List" && c.args.size == 1 && first && first->sub == Subscript::None) {
+    variableOp(Op::GET_LIST, first->name, c.loc, {});
+    return true;
+  }
+  return false;
+}
+
+void Compiler::call(const Call& c) {
+  if (specialCall(c)) return;
+  std::string name(c.name);
+  int i = vm_.findNative(name);
+  if (i < 0 || name.starts_with("cmd.")) fail(c.loc, fmt::format("Unknown function '{}'", name));
+  for (const Expr* a : c.args) expr(a);
+  emitWith(Op::CALL_NATIVE, c.loc, {uint32_t(i), c.args.size});
+}
+
+// The option id of `o` (and whether it is a View[i] option), or -1 after emitting the
+// run-time error that explains why there is none.
+int Compiler::optionId(const OptionRef& o, uint32_t& view) {
+  view = 0;
+  if (o.categoryExpr || !o.ns.empty()) {
+    notImplemented(o.loc, "Struct");
+    return -1;
+  }
+  bool known = false;
+  for (const char* c : kOptionCategories)
+    if (o.category == c) known = true;
+  if (!known) {
+    if (o.category == "Field" || o.category == "Plugin")
+      notImplemented(o.loc, fmt::format("{} options", o.category));
+    else
+      notImplemented(o.loc, fmt::format("Struct (member access '{}.{}')", o.category,
+                                        o.path.empty() ? "" : o.path[0]));
+    return -1;
+  }
+  std::string name(o.category);
+  for (std::string_view p : o.path) name += fmt::format(".{}", p);
+  int id = vm_.options() ? vm_.options()->find(name) : -1;
+  if (id < 0) {
+    failAtRunTime(o.loc, fmt::format("Unknown option '{}'", name));
+    return -1;
+  }
+  if (o.index) {
+    if (o.category != "View") fail(o.loc, fmt::format("'{}[...]' takes no index", o.category));
+    expr(o.index);
+    view = 1;
+  }
+  return id;
+}
+
+void Compiler::optionLoad(const OptionRef& o) {
+  uint32_t view;
+  int id = optionId(o, view);
+  if (id < 0) return;
+  emitWith(Op::OPT_GET, o.loc, {uint32_t(id), view});
+}
+
+void Compiler::optionStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc) {
+  uint32_t view;
+  int id = optionId(o, view);
+  if (id < 0) return;
+  const VarRef* v = value->as<VarRef>();
+  if (vm_.options()->isColor(id) && v && v->sub == Subscript::None && isStatic(v->name) &&
+      vm_.findSlot(v->name.base) < 0)
+    emitWith(Op::CONST, value->loc, {chunk_.addStringConstant(std::string(v->name.base))});  // Red
+  else
+    expr(value);
+  emitWith(Op::OPT_SET, loc, {uint32_t(id), view, uint32_t(assignOp(op))});
+}
+
+}  // namespace geovm::lang

@@ -1,0 +1,152 @@
+// Shared helpers of the geometry and mesh natives (see geo_common.h).
+#include "stdlib/geo_common.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace geovm::stdlib {
+
+Session& builtinKernel(vm::VM& vm, const char* command) {
+  Session& s = Session::of(vm);
+  if (s.occFactory)
+    throw ScriptError(fmt::format("'{}' with SetFactory(\"OpenCASCADE\"): the OpenCASCADE kernel is not "
+                                  "implemented yet (only the built-in kernel is)",
+                                  command));
+  return s;
+}
+
+geo::GeoSettings geoSettings(const Session& s) {
+  const Options& o = s.options;
+  geo::GeoSettings g;
+  g.tolerance = o.number("Geometry.Tolerance");
+  g.oldNewReg = int(o.number("Geometry.OldNewReg"));
+  g.autoCoherence = int(o.number("Geometry.AutoCoherence"));
+  g.extrudeReturnLateral = o.number("Geometry.ExtrudeReturnLateralEntities") != 0;
+  g.extrudeSplinePoints = int(o.number("Geometry.ExtrudeSplinePoints"));
+  g.copyMeshingMethod = o.number("Geometry.CopyMeshingMethod") != 0;
+  g.oldRuledSurface = o.number("Geometry.OldRuledSurface") != 0;
+  g.exactExtrusion = o.number("Geometry.ExactExtrusion") != 0;
+  g.expertMode = o.number("General.ExpertMode") != 0;
+  return g;
+}
+
+mesh::MeshSettings meshSettings(const Session& s) {
+  const Options& o = s.options;
+  mesh::MeshSettings m;
+  m.curve.minCurveNodes = int(o.number("Mesh.MinimumCurveNodes"));
+  m.curve.minCircleNodes = int(o.number("Mesh.MinimumCircleNodes"));
+  m.curve.lcIntegrationPrecision = o.number("Mesh.LcIntegrationPrecision");
+  m.curve.smoothRatio = o.number("Mesh.SmoothRatio");
+  m.curve.flexibleTransfinite = o.number("Mesh.FlexibleTransfinite") != 0;
+  m.curve.meshSizeFactor = o.number("Mesh.MeshSizeFactor");
+  m.sizeFactor = o.number("Mesh.MeshSizeFactor");
+  m.sizeMin = o.number("Mesh.MeshSizeMin");
+  m.sizeMax = o.number("Mesh.MeshSizeMax");
+  m.sizeFromPoints = o.number("Mesh.MeshSizeFromPoints") != 0;
+  m.sizeFromCurvature = int(o.number("Mesh.MeshSizeFromCurvature"));
+  return m;
+}
+
+mesh::WriteSettings writeSettings(const Session& s) {
+  const Options& o = s.options;
+  mesh::WriteSettings w;
+  w.format = int(o.number("Mesh.Format"));
+  w.mshVersion = o.number("Mesh.MshFileVersion");
+  w.binary = o.number("Mesh.Binary") != 0;
+  w.saveAll = o.number("Mesh.SaveAll") != 0;
+  w.saveParametric = o.number("Mesh.SaveParametric") != 0;
+  w.scalingFactor = o.number("Mesh.ScalingFactor");
+  w.stlOneSolidPerSurface = o.number("Mesh.StlOneSolidPerSurface") != 0;
+  w.bdfFieldFormat = int(o.number("Mesh.BdfFieldFormat"));
+  w.saveGroupsOfNodes = o.number("Mesh.SaveGroupsOfNodes") != 0;
+  return w;
+}
+
+int entityTag(const CommandArgs& c, const char* what) {
+  if (c.tags.size() != 1) throw ScriptError(fmt::format("{} needs one tag in parentheses", what));
+  const vm::Value& v = c.tags.item(0);
+  if (v.isNumList() && v.numList().size() == 1) return int(std::lround(v.numList()[0]));
+  return int(std::lround(vm::toNumber(v, what)));
+}
+
+namespace {
+
+// The entities of one selection item (kind an entity word or "Physical <word>").
+void selectItem(Session& s, const Item& it, std::vector<geo::DimTag>& out, const char* what) {
+  int dim = dimOfWord(it.kind);
+  if (dim < 0) return;  // Layers, Recombine, ... : read by the command itself
+  bool physical = it.kind.starts_with("Physical ");
+  if (!physical) {
+    if (it.list.all) {
+      for (int t : s.model.tags(dim)) out.push_back({dim, t});
+      return;
+    }
+    for (int t : it.list.ints(what)) out.push_back({dim, t});
+    return;
+  }
+  std::vector<int> groups;
+  if (it.list.all) {
+    for (const auto& [key, g] : s.model.physicals())
+      if (key.first == dim) groups.push_back(key.second);
+  } else {
+    groups = it.list.ints(what);
+  }
+  for (int g : groups) {
+    auto f = s.model.physicals().find({dim, g});
+    if (f == s.model.physicals().end()) continue;
+    for (int t : f->second.entities) out.push_back({dim, std::abs(t)});
+  }
+}
+
+}  // namespace
+
+std::vector<geo::DimTag> selection(Session& s, const ItemBlock& block, const char* what) {
+  std::vector<geo::DimTag> out;
+  for (const Item& it : block) {
+    if (it.duplicata) {
+      std::vector<geo::DimTag> src = selection(s, it.nested, what);
+      std::vector<geo::DimTag> copies = s.model.copy(src, geoSettings(s));
+      out.insert(out.end(), copies.begin(), copies.end());
+    } else if (it.result) {
+      std::vector<double> v = it.result->toNumVector();
+      for (size_t i = 0; i + 1 < v.size(); i += 2) out.push_back({int(v[i]), int(v[i + 1])});
+    } else {
+      selectItem(s, it, out, what);
+    }
+  }
+  return out;
+}
+
+vm::Value result(const CommandArgs& c, const std::vector<geo::DimTag>& ents) {
+  if (c.mode == 0) return {};
+  std::vector<double> v;
+  v.reserve(ents.size() * (c.mode == 2 ? 2 : 1));
+  for (const geo::DimTag& e : ents) {
+    if (c.mode == 2) v.push_back(e.dim);
+    v.push_back(e.tag);
+  }
+  return vm::Value::makeNumList(std::move(v));
+}
+
+void meshModel(Session& s, int dim) {
+  mesh::syncEntities(s.model, s.mesh);
+  s.meshedDim = 0;
+  if (dim >= 1) {
+    s.log.info("Meshing 1D...");
+    mesh::meshCurves(s.model, s.mesh, meshSettings(s), s.log);
+    s.log.info("Done meshing 1D");
+    s.meshedDim = 1;
+  }
+  if (dim >= 2)
+    throw ScriptError(fmt::format("{}D meshing is not implemented yet (only 0D and 1D are)", dim));
+}
+
+void saveMesh(Session& s, const std::string& path) {
+  if (s.meshedDim < 0) mesh::syncEntities(s.model, s.mesh);
+  s.log.infof("Writing '{}'...", path);
+  mesh::writeMesh(s.mesh, path, writeSettings(s));
+  s.log.infof("Done writing '{}'", path);
+}
+
+}  // namespace geovm::stdlib

@@ -1,0 +1,50 @@
+// What the geometry and mesh natives share: the session's model, the Geometry.* and
+// Mesh.* options read into the modules' settings structs, entity selections out of
+// command blocks, and command results (tags, or (dim, tag) pairs when nested).
+#pragma once
+#include <initializer_list>
+#include <span>
+#include <vector>
+
+#include "geometry/model.h"
+#include "mesh/mesh_io.h"
+#include "mesh/model_sync.h"
+#include "stdlib/command_args.h"
+#include "stdlib/session.h"
+#include "vm/native.h"
+
+namespace geovm::stdlib {
+
+std::span<const vm::NativeReg> geoNatives();      // geo_natives.cpp: §2.2 commands
+std::span<const vm::NativeReg> geoMeshNatives();  // geo_mesh_natives.cpp: §2.3 attributes, Mesh, Save
+std::span<const vm::NativeReg> geoQueryNatives(); // geo_queries.cpp: entity queries
+
+// The session, after checking that the built-in kernel is in effect for `command`
+// (SetFactory("OpenCASCADE") makes geometry commands fail with a clear error).
+Session& builtinKernel(vm::VM& vm, const char* command);
+
+// Geometry.* options (and General.ExpertMode), read at each call.
+geo::GeoSettings geoSettings(const Session& s);
+// Mesh.* options for the 0D/1D meshers and for the writers.
+mesh::MeshSettings meshSettings(const Session& s);
+mesh::WriteSettings writeSettings(const Session& s);
+
+// The tag in `Cmd(tag) = ...` (a number).
+int entityTag(const CommandArgs& c, const char* what);
+
+// The entities of a block: Point{..}/Curve{..}/Surface{..}/Volume{..} ({:} for all),
+// Physical X{..} (the groups' entities), Duplicata{..} (copies made now), nested
+// commands (their results). Other items (Layers, Recombine...) are skipped.
+std::vector<geo::DimTag> selection(Session& s, const ItemBlock& block, const char* what);
+
+// The value a command returns: its tags (mode 1), (dim, tag) pairs (mode 2, nested),
+// or nothing (a statement).
+vm::Value result(const CommandArgs& c, const std::vector<geo::DimTag>& ents);
+
+// Meshes the model up to `dim` (0 or 1; 2 and 3 throw "not implemented") into the
+// session's mesh, as `Mesh dim;` and the -N flags do.
+void meshModel(Session& s, int dim);
+// Writes the session's mesh (synchronising the entities first if it was never meshed).
+void saveMesh(Session& s, const std::string& path);
+
+}  // namespace geovm::stdlib

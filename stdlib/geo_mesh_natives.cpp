@@ -1,0 +1,283 @@
+// The meshing-attribute commands of manual §2.3 that record data on the model
+// (Transfinite Curve/Surface/Volume, Recombine, MeshAlgorithm, MeshSizeFromBoundary,
+// Smoother, Periodic, Point/Curve/Surface In Surface/Volume, Compound, ReverseMesh,
+// MeshSize / Characteristic Length, SetMaxTag), and `Mesh N;` / `Save "file";`.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "common/paths.h"
+#include "stdlib/geo_common.h"
+
+namespace geovm::stdlib {
+
+using vm::Value;
+using Args = std::span<Value>;
+
+namespace {
+
+// The tags of `Cmd{tags}` ({:} gives every entity of `dim`).
+std::vector<int> argTags(Session& s, const CommandArgs& c, int dim, const char* what) {
+  if (c.args.all) return s.model.tags(dim);
+  return c.args.ints(what);
+}
+
+// One number on the right-hand side (`= value`), or `def` without one.
+double rhsNumber(const CommandArgs& c, double def, const char* what) {
+  if (!c.rhs.present) return def;
+  std::vector<double> v = c.rhs.nums(what);
+  if (v.size() != 1) throw ScriptError(fmt::format("{}: expected one value after '=', got {}", what, v.size()));
+  return v[0];
+}
+
+void warnMissing(Session& s, const std::vector<int>& missing, const char* word) {
+  for (int t : missing) s.log.warningf("Unknown {} {}", word, t);
+}
+
+Value TransfiniteCurve(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  const char* what = "Transfinite Curve";
+  int n = int(std::lround(rhsNumber(c, 0, what)));
+  if (!c.rhs.present) throw ScriptError("Transfinite Curve needs '= number of nodes'");
+  int dist = 1;
+  double coef = 1.;
+  for (const ClausePart& k : c.clauses) {
+    if (k.name == "Using Progression" || k.name == "Using Power")
+      dist = 1;
+    else if (k.name == "Using Bump")
+      dist = 2;
+    else if (k.name == "Using Beta")
+      dist = 3;
+    else
+      throw ScriptError(fmt::format("Transfinite Curve: unknown clause '{}'", k.name));
+    std::vector<double> v = k.args.nums(what);
+    if (v.size() != 1) throw ScriptError(fmt::format("Transfinite Curve: {} needs one number", k.name));
+    coef = v[0];
+  }
+  warnMissing(s, s.model.setTransfiniteCurve(argTags(s, c, 1, what), n, dist, coef), "curve");
+  return {};
+}
+
+Value TransfiniteSurface(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  const char* what = "Transfinite Surface";
+  std::string arrangement = "Left";
+  for (const ClausePart& k : c.clauses) {
+    if (k.name == "Left" || k.name == "Right" || k.name == "Alternate" || k.name == "AlternateRight" ||
+        k.name == "AlternateLeft")
+      arrangement = std::string(k.name);
+    else
+      throw ScriptError(fmt::format("Transfinite Surface: unknown clause '{}'", k.name));
+  }
+  std::vector<int> corners = c.rhs.present ? c.rhs.ints(what) : std::vector<int>{};
+  if (!corners.empty() && corners.size() != 3 && corners.size() != 4)
+    throw ScriptError(fmt::format("Transfinite Surface needs 3 or 4 corners, not {}", corners.size()));
+  for (int t : argTags(s, c, 2, what)) {
+    if (!s.model.exists(2, t)) {
+      s.log.warningf("Unknown surface {}", t);
+      continue;
+    }
+    s.model.setTransfiniteSurface(t, arrangement, corners);
+  }
+  return {};
+}
+
+Value TransfiniteVolume(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  const char* what = "Transfinite Volume";
+  std::vector<int> corners = c.rhs.present ? c.rhs.ints(what) : std::vector<int>{};
+  if (!corners.empty() && corners.size() != 6 && corners.size() != 8)
+    throw ScriptError(fmt::format("Transfinite Volume needs 6 or 8 corners, not {}", corners.size()));
+  for (int t : argTags(s, c, 3, what)) {
+    if (!s.model.exists(3, t)) {
+      s.log.warningf("Unknown volume {}", t);
+      continue;
+    }
+    s.model.setTransfiniteVolume(t, corners);
+  }
+  return {};
+}
+
+// Commands `Cmd Surface{tags} [= value];` setting one number per entity.
+Value perEntity(vm::VM& vm, Args a, int dim, const char* what) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  std::string_view p = c.phrase;
+  for (int t : argTags(s, c, dim, what)) {
+    if (!s.model.exists(dim, std::abs(t))) {
+      s.log.warningf("Unknown {} {}", dim == 1 ? "curve" : dim == 2 ? "surface" : "volume", t);
+      continue;
+    }
+    if (p.starts_with("Recombine"))
+      s.model.setRecombine(dim, t, true, rhsNumber(c, 45., what));
+    else if (p == "MeshAlgorithm Surface")
+      s.model.setMeshAlgorithm(t, int(rhsNumber(c, 0, what)));
+    else if (p == "MeshSizeFromBoundary Surface")
+      s.model.setMeshSizeFromBoundary(t, int(rhsNumber(c, 0, what)));
+    else if (p == "Smoother Surface")
+      s.model.setSmoothing(t, int(rhsNumber(c, 0, what)));
+    else if (p.starts_with("ReverseMesh"))
+      s.model.setReverseMesh(dim, std::abs(t), true);
+  }
+  return {};
+}
+
+Value RecombineSurface(vm::VM& vm, Args a) { return perEntity(vm, a, 2, "Recombine Surface"); }
+Value RecombineVolume(vm::VM& vm, Args a) { return perEntity(vm, a, 3, "Recombine Volume"); }
+Value MeshAlgorithmSurface(vm::VM& vm, Args a) { return perEntity(vm, a, 2, "MeshAlgorithm Surface"); }
+Value MeshSizeFromBoundary(vm::VM& vm, Args a) { return perEntity(vm, a, 2, "MeshSizeFromBoundary Surface"); }
+Value SmootherSurface(vm::VM& vm, Args a) { return perEntity(vm, a, 2, "Smoother Surface"); }
+Value ReverseMeshCurve(vm::VM& vm, Args a) { return perEntity(vm, a, 1, "ReverseMesh Curve"); }
+Value ReverseMeshSurface(vm::VM& vm, Args a) { return perEntity(vm, a, 2, "ReverseMesh Surface"); }
+
+Value MeshSize(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  double lc = rhsNumber(c, 0, "MeshSize");
+  if (!c.rhs.present) throw ScriptError("MeshSize needs '= size'");
+  warnMissing(s, s.model.setMeshSize(argTags(s, c, 0, "MeshSize"), lc), "point");
+  return {};
+}
+
+// The 4x4 row-major matrix of a Periodic clause (Affine, Translate or Rotate), empty if none.
+std::vector<double> periodicAffine(const CommandArgs& c, const char* what) {
+  if (const ClausePart* k = c.clause("Affine")) {
+    std::vector<double> v = k->args.nums(what);
+    if (v.size() != 16 && v.size() != 12) throw ScriptError("Periodic ... Affine needs 16 numbers");
+    if (v.size() == 12) v.insert(v.end(), {0, 0, 0, 1});
+    return v;
+  }
+  if (const ClausePart* k = c.clause("Translate")) {
+    std::vector<double> t = k->args.nums(what);
+    if (t.size() != 3) throw ScriptError("Periodic ... Translate needs {dx, dy, dz}");
+    return {1, 0, 0, t[0], 0, 1, 0, t[1], 0, 0, 1, t[2], 0, 0, 0, 1};
+  }
+  if (const ClausePart* k = c.clause("Rotate")) {
+    std::vector<std::vector<double>> items;
+    if (k->args.flat) throw ScriptError("Periodic ... Rotate needs {ax, ay, az}, {px, py, pz}, angle");
+    for (const auto& v : k->args.values) items.push_back(vm::flattenNumbers(std::span<const Value>(&v, 1), what));
+    if (items.size() != 3 || items[0].size() != 3 || items[1].size() != 3 || items[2].size() != 1)
+      throw ScriptError("Periodic ... Rotate needs {ax, ay, az}, {px, py, pz}, angle");
+    geo::Vec3 axis(items[0][0], items[0][1], items[0][2]), p(items[1][0], items[1][1], items[1][2]);
+    geo::AffineMap r = geo::Affine::rotation(axis, items[2][0]);
+    // x -> R (x - p) + p
+    std::vector<double> m(16, 0.);
+    for (int i = 0; i < 3; ++i) {
+      double rp = 0;
+      for (int j = 0; j < 3; ++j) {
+        m[4 * i + j] = r[4 * i + j];
+        rp += r[4 * i + j] * p[j];
+      }
+      m[4 * i + 3] = r[4 * i + 3] + p[i] - rp;
+    }
+    m[15] = 1;
+    return m;
+  }
+  return {};
+}
+
+Value periodic(vm::VM& vm, Args a, int dim, const char* what) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  if (!c.rhs.present) throw ScriptError(fmt::format("{} needs '= {{master tags}}'", what));
+  s.model.addPeriodic(dim, c.args.ints(what), c.rhs.ints(what), periodicAffine(c, what));
+  return {};
+}
+
+Value PeriodicCurve(vm::VM& vm, Args a) { return periodic(vm, a, 1, "Periodic Curve"); }
+Value PeriodicSurface(vm::VM& vm, Args a) { return periodic(vm, a, 2, "Periodic Surface"); }
+
+Value embed(vm::VM& vm, Args a, int dim, int hostDim, const char* what) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  std::vector<int> host = c.rhs.ints(what);
+  if (host.size() != 1) throw ScriptError(fmt::format("{} needs one {}", what, hostDim == 2 ? "surface" : "volume"));
+  s.model.embed(dim, c.args.ints(what), hostDim, host[0]);
+  return {};
+}
+
+Value PointInSurface(vm::VM& vm, Args a) { return embed(vm, a, 0, 2, "Point In Surface"); }
+Value CurveInSurface(vm::VM& vm, Args a) { return embed(vm, a, 1, 2, "Curve In Surface"); }
+Value PointInVolume(vm::VM& vm, Args a) { return embed(vm, a, 0, 3, "Point In Volume"); }
+Value CurveInVolume(vm::VM& vm, Args a) { return embed(vm, a, 1, 3, "Curve In Volume"); }
+Value SurfaceInVolume(vm::VM& vm, Args a) { return embed(vm, a, 2, 3, "Surface In Volume"); }
+
+Value compound(vm::VM& vm, Args a, int dim) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  s.model.addCompound(dim, argTags(s, c, dim, "Compound"));
+  return {};
+}
+
+Value CompoundCurve(vm::VM& vm, Args a) { return compound(vm, a, 1); }
+Value CompoundSurface(vm::VM& vm, Args a) { return compound(vm, a, 2); }
+
+Value setMaxTag(vm::VM& vm, Args a, int dim) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  s.model.setMaxTag(dim, entityTag(c, "SetMaxTag"));
+  return {};
+}
+Value SetMaxTagPoint(vm::VM& vm, Args a) { return setMaxTag(vm, a, 0); }
+Value SetMaxTagCurve(vm::VM& vm, Args a) { return setMaxTag(vm, a, 1); }
+Value SetMaxTagSurface(vm::VM& vm, Args a) { return setMaxTag(vm, a, 2); }
+Value SetMaxTagVolume(vm::VM& vm, Args a) { return setMaxTag(vm, a, 3); }
+
+// `Mesh N;`: meshes now (0D and 1D; 2D and 3D stop with an error).
+Value MeshCmd(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  std::vector<double> d = c.operands.nums("Mesh");
+  if (d.size() != 1) throw ScriptError("Mesh needs a dimension");
+  int dim = int(d[0]);
+  if (dim < 0 || dim > 3) throw ScriptError(fmt::format("Mesh {}: the dimension must be 0 to 3", dim));
+  meshModel(s, dim);
+  return {};
+}
+
+// `Save "file";` (relative to the script's folder).
+Value Save(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  if (c.operands.size() != 1 || !c.operands.item(0).isStr()) throw ScriptError("Save needs a file name");
+  saveMesh(s, resolvePath(c.operands.item(0).str(), vm.currentFile()));
+  return {};
+}
+
+const vm::NativeReg kGeoMeshNatives[] = {
+    {"geo.Transfinite Curve", 1, -1, TransfiniteCurve},
+    {"geo.Transfinite Surface", 1, -1, TransfiniteSurface},
+    {"geo.Transfinite Volume", 1, -1, TransfiniteVolume},
+    {"geo.Recombine Surface", 1, -1, RecombineSurface},
+    {"geo.Recombine Volume", 1, -1, RecombineVolume},
+    {"geo.MeshAlgorithm Surface", 1, -1, MeshAlgorithmSurface},
+    {"geo.MeshSizeFromBoundary Surface", 1, -1, MeshSizeFromBoundary},
+    {"geo.Smoother Surface", 1, -1, SmootherSurface},
+    {"geo.ReverseMesh Curve", 1, -1, ReverseMeshCurve},
+    {"geo.ReverseMesh Surface", 1, -1, ReverseMeshSurface},
+    {"geo.MeshSize", 1, -1, MeshSize},
+    {"geo.Periodic Curve", 1, -1, PeriodicCurve},
+    {"geo.Periodic Surface", 1, -1, PeriodicSurface},
+    {"geo.Point In Surface", 1, -1, PointInSurface},
+    {"geo.Curve In Surface", 1, -1, CurveInSurface},
+    {"geo.Point In Volume", 1, -1, PointInVolume},
+    {"geo.Curve In Volume", 1, -1, CurveInVolume},
+    {"geo.Surface In Volume", 1, -1, SurfaceInVolume},
+    {"geo.Compound Curve", 1, -1, CompoundCurve},
+    {"geo.Compound Surface", 1, -1, CompoundSurface},
+    {"geo.SetMaxTag Point", 1, -1, SetMaxTagPoint},
+    {"geo.SetMaxTag Curve", 1, -1, SetMaxTagCurve},
+    {"geo.SetMaxTag Surface", 1, -1, SetMaxTagSurface},
+    {"geo.SetMaxTag Volume", 1, -1, SetMaxTagVolume},
+    {"mesh.Mesh", 1, -1, MeshCmd},
+    {"mesh.Save", 1, -1, Save},
+};
+
+}  // namespace
+
+std::span<const vm::NativeReg> geoMeshNatives() { return kGeoMeshNatives; }
+
+}  // namespace geovm::stdlib

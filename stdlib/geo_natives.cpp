@@ -1,0 +1,458 @@
+// The geometry natives: the built-in kernel's commands of manual §2.2 (points, curves,
+// loops, surfaces, volumes, physical groups, transformations, Duplicata, Extrude,
+// Boundary, Delete, Coherence, Hide/Show, SetFactory), the entity queries (Point{1},
+// Curve{:}, Physical Surface{2}, BoundingBox..., Mass...) and newp/newl/... . Each reads
+// its arguments through stdlib/command_args.h and makes one call of geo::Model (the
+// session's model). The meshing-attribute commands are in geo_mesh_natives.cpp.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "stdlib/geo_common.h"
+
+namespace geovm::stdlib {
+
+using vm::Value;
+using Args = std::span<Value>;
+
+namespace {
+
+// ---- creation ---------------------------------------------------------------------
+
+Value Point(vm::VM& vm, Args a) {
+  Session& s = builtinKernel(vm, "Point");
+  CommandArgs c = decodeCommand(a);
+  int tag = entityTag(c, "Point");
+  std::vector<double> x = c.rhs.nums("Point");
+  if (x.size() != 3 && x.size() != 4)
+    throw ScriptError(fmt::format("Point {} needs 3 coordinates and an optional mesh size, not {} values",
+                                  tag, x.size()));
+  s.model.addPoint(tag, geo::Vec3(x[0], x[1], x[2]), x.size() == 4 ? x[3] : 0.);
+  return result(c, {{0, tag}});
+}
+
+Value curveCommand(vm::VM& vm, Args a, geo::CurveType type, const char* what) {
+  Session& s = builtinKernel(vm, what);
+  CommandArgs c = decodeCommand(a);
+  int tag = entityTag(c, what);
+  std::vector<int> pts = c.rhs.ints(what);
+  geo::GeoSettings gs = geoSettings(s);
+  const ClausePart* plane = c.clause("Plane");
+  geo::Vec3 normal;
+  if (plane) {
+    std::vector<double> n = plane->args.nums(what);
+    if (n.size() != 3) throw ScriptError(fmt::format("{} {}: Plane needs 3 numbers", what, tag));
+    normal = geo::Vec3(n[0], n[1], n[2]);
+  }
+  if (type == geo::CurveType::Circle) {
+    if (pts.size() != 3)
+      throw ScriptError(fmt::format("Circle {} needs 3 points (start, center, end), not {}", tag, pts.size()));
+    s.model.addCircleArc(tag, pts[0], pts[1], pts[2], plane ? &normal : nullptr, gs);
+  } else if (type == geo::CurveType::Ellipse) {
+    if (pts.size() == 3)
+      s.model.addEllipseArc(tag, pts[0], pts[1], pts[0], pts[2], plane ? &normal : nullptr, gs);
+    else if (pts.size() == 4)
+      s.model.addEllipseArc(tag, pts[0], pts[1], pts[2], pts[3], plane ? &normal : nullptr, gs);
+    else
+      throw ScriptError(fmt::format("Ellipse {} needs 3 or 4 points, not {}", tag, pts.size()));
+  } else {
+    s.model.addCurve(tag, type, pts);
+  }
+  return result(c, {{1, tag}});
+}
+
+Value Line(vm::VM& vm, Args a) { return curveCommand(vm, a, geo::CurveType::Line, "Line"); }
+Value Spline(vm::VM& vm, Args a) { return curveCommand(vm, a, geo::CurveType::Spline, "Spline"); }
+Value BSpline(vm::VM& vm, Args a) { return curveCommand(vm, a, geo::CurveType::BSpline, "BSpline"); }
+Value Bezier(vm::VM& vm, Args a) { return curveCommand(vm, a, geo::CurveType::Bezier, "Bezier"); }
+Value Circle(vm::VM& vm, Args a) { return curveCommand(vm, a, geo::CurveType::Circle, "Circle"); }
+Value Ellipse(vm::VM& vm, Args a) { return curveCommand(vm, a, geo::CurveType::Ellipse, "Ellipse"); }
+
+Value CurveLoop(vm::VM& vm, Args a) {
+  Session& s = builtinKernel(vm, "Curve Loop");
+  CommandArgs c = decodeCommand(a);
+  int tag = entityTag(c, "Curve Loop");
+  s.model.addCurveLoop(tag, c.rhs.ints("Curve Loop"));
+  return result(c, {{-1, tag}});
+}
+
+Value PlaneSurface(vm::VM& vm, Args a) {
+  Session& s = builtinKernel(vm, "Plane Surface");
+  CommandArgs c = decodeCommand(a);
+  int tag = entityTag(c, "Plane Surface");
+  s.model.addPlaneSurface(tag, c.rhs.ints("Plane Surface"));
+  return result(c, {{2, tag}});
+}
+
+Value Surface(vm::VM& vm, Args a) {
+  Session& s = builtinKernel(vm, "Surface");
+  CommandArgs c = decodeCommand(a);
+  int tag = entityTag(c, "Surface");
+  int center = 0;
+  if (const ClausePart* k = c.clause("In Sphere")) {
+    std::vector<int> p = k->args.ints("Surface");
+    if (p.size() != 1) throw ScriptError(fmt::format("Surface {}: In Sphere needs one point", tag));
+    center = p[0];
+  }
+  if (c.hasClause("Using Point"))
+    throw ScriptError("Surface ... Using Point needs the OpenCASCADE kernel, which is not implemented yet");
+  s.model.addSurfaceFilling(tag, c.rhs.ints("Surface"), center);
+  return result(c, {{2, tag}});
+}
+
+Value SurfaceLoop(vm::VM& vm, Args a) {
+  Session& s = builtinKernel(vm, "Surface Loop");
+  CommandArgs c = decodeCommand(a);
+  int tag = entityTag(c, "Surface Loop");
+  s.model.addSurfaceLoop(tag, c.rhs.ints("Surface Loop"));
+  return result(c, {{-2, tag}});
+}
+
+Value Volume(vm::VM& vm, Args a) {
+  Session& s = builtinKernel(vm, "Volume");
+  CommandArgs c = decodeCommand(a);
+  int tag = entityTag(c, "Volume");
+  s.model.addVolume(tag, c.rhs.ints("Volume"));
+  return result(c, {{3, tag}});
+}
+
+// ---- transformations -----------------------------------------------------------------
+
+geo::Vec3 vec3(const std::vector<double>& v, const char* what) {
+  if (v.size() != 3) throw ScriptError(fmt::format("{}: expected 3 numbers, got {}", what, v.size()));
+  return geo::Vec3(v[0], v[1], v[2]);
+}
+
+// The args of Rotate/Extrude-rotate: {axis}, {point}, angle (the part's separate items).
+std::vector<std::vector<double>> argItems(const CommandArgs& c, const char* what) {
+  std::vector<std::vector<double>> out;
+  if (c.args.flat) {
+    out.push_back(c.args.nums(what));
+    return out;
+  }
+  for (const auto& v : c.args.values) out.push_back(vm::flattenNumbers(std::span<const Value>(&v, 1), what));
+  return out;
+}
+
+Value transformCommand(vm::VM& vm, Args a, const char* what) {
+  Session& s = builtinKernel(vm, what);
+  CommandArgs c = decodeCommand(a);
+  geo::GeoSettings gs = geoSettings(s);
+  if (c.blocks.empty()) throw ScriptError(fmt::format("{} needs a block of entities", what));
+  std::vector<geo::DimTag> ents = selection(s, c.blocks[0], what);
+  std::string_view p = c.phrase;
+  auto items = argItems(c, what);
+  if (p == "Translate") {
+    if (items.size() != 1) throw ScriptError("Translate needs {dx, dy, dz}");
+    s.model.translate(ents, vec3(items[0], what), gs);
+  } else if (p == "Rotate") {
+    if (items.size() != 3 || items[2].size() != 1)
+      throw ScriptError("Rotate needs {{ax, ay, az}, {px, py, pz}, angle}");
+    s.model.rotate(ents, vec3(items[0], what), vec3(items[1], what), items[2][0], gs);
+  } else if (p == "Dilate") {
+    if (items.size() != 2) throw ScriptError("Dilate needs {{cx, cy, cz}, factor} or {{cx, cy, cz}, {fx, fy, fz}}");
+    geo::Vec3 f = items[1].size() == 1 ? geo::Vec3::Constant(items[1][0]) : vec3(items[1], what);
+    s.model.dilate(ents, vec3(items[0], what), f, gs);
+  } else if (p == "Symmetry") {
+    std::vector<double> v = c.args.nums(what);
+    if (v.size() != 4) throw ScriptError("Symmetry needs {a, b, c, d}");
+    s.model.symmetry(ents, v[0], v[1], v[2], v[3], gs);
+  } else {  // Affine
+    std::vector<double> v = c.args.nums(what);
+    if (v.size() != 12 && v.size() != 16) throw ScriptError("Affine needs 12 or 16 numbers");
+    geo::AffineMap m;
+    for (int i = 0; i < 12; ++i) m[i] = v[i];
+    s.model.transform(ents, m, gs);
+  }
+  return result(c, ents);
+}
+
+Value Translate(vm::VM& vm, Args a) { return transformCommand(vm, a, "Translate"); }
+Value Rotate(vm::VM& vm, Args a) { return transformCommand(vm, a, "Rotate"); }
+Value Dilate(vm::VM& vm, Args a) { return transformCommand(vm, a, "Dilate"); }
+Value Symmetry(vm::VM& vm, Args a) { return transformCommand(vm, a, "Symmetry"); }
+Value Affine(vm::VM& vm, Args a) { return transformCommand(vm, a, "Affine"); }
+
+// Duplicata{...} used on its own: the copies.
+Value Duplicata(vm::VM& vm, Args a) {
+  Session& s = builtinKernel(vm, "Duplicata");
+  CommandArgs c = decodeCommand(a);
+  std::vector<geo::DimTag> ents;
+  for (const ItemBlock& b : c.blocks) {
+    auto e = selection(s, b, "Duplicata");
+    ents.insert(ents.end(), e.begin(), e.end());
+  }
+  return result(c, s.model.copy(ents, geoSettings(s)));
+}
+
+// The mesh items of an extrusion block (Layers, Recombine, QuadTri..., ScaleLastLayer).
+bool extrudeLayers(const ItemBlock& block, geo::ExtrudeLayers& l) {
+  bool any = false;
+  for (const Item& it : block) {
+    if (it.kind == "Layers") {
+      any = l.enabled = true;
+      std::vector<double> n, h;
+      if (it.list.flat || it.list.size() == 1) {
+        n = it.list.nums("Layers");
+        if (n.size() != 1) throw ScriptError("Layers needs {n} or {{n1, n2, ...}, {h1, h2, ...}}");
+        h = {1.};
+      } else if (it.list.size() == 2) {
+        n = vm::flattenNumbers(it.list.values.subspan(0, 1), "Layers");
+        h = vm::flattenNumbers(it.list.values.subspan(1, 1), "Layers");
+      } else {
+        throw ScriptError("Layers needs {n} or {{n1, n2, ...}, {h1, h2, ...}}");
+      }
+      if (n.size() != h.size())
+        throw ScriptError(fmt::format("Layers: {} element counts for {} heights", n.size(), h.size()));
+      l.numElements.clear();
+      for (double x : n) l.numElements.push_back(std::max(1, int(std::lround(x))));
+      l.heights = h;
+    } else if (it.kind == "Recombine") {
+      any = l.recombine = true;
+    } else if (it.kind == "QuadTriNoNewVerts" || it.kind == "QuadTriAddVerts") {
+      // Gmsh's QuadToTri modes: 1 no new vertices, 3 add vertices; +1 with RecombLaterals.
+      any = true;
+      l.quadToTri = (it.kind == "QuadTriNoNewVerts" ? 1 : 3) + (it.word == "RecombLaterals" ? 1 : 0);
+    } else if (it.kind == "ScaleLastLayer") {
+      any = l.scaleLast = true;
+    } else if (it.kind == "Using Index" || it.kind == "Using View") {
+      throw ScriptError(fmt::format("Extrude ... {} (boundary layers) is not implemented yet", it.kind));
+    }
+  }
+  return any;
+}
+
+Value Extrude(vm::VM& vm, Args a) {
+  Session& s = builtinKernel(vm, "Extrude");
+  CommandArgs c = decodeCommand(a);
+  if (!c.args.present)
+    throw ScriptError("Extrude without a translation or rotation (boundary layer extrusion) is not implemented yet");
+  if (c.blocks.empty()) throw ScriptError("Extrude needs a block of entities");
+  geo::ExtrudeTransform t;
+  auto items = argItems(c, "Extrude");
+  if (items.size() == 1) {
+    t.kind = geo::ExtrudeKind::Translate;
+    t.translation = vec3(items[0], "Extrude");
+  } else if (items.size() == 3 && items[2].size() == 1) {
+    t.kind = geo::ExtrudeKind::Rotate;
+    t.axis = vec3(items[0], "Extrude");
+    t.point = vec3(items[1], "Extrude");
+    t.angle = items[2][0];
+  } else if (items.size() == 4 && items[3].size() == 1) {
+    t.kind = geo::ExtrudeKind::TranslateRotate;
+    t.translation = vec3(items[0], "Extrude");
+    t.axis = vec3(items[1], "Extrude");
+    t.point = vec3(items[2], "Extrude");
+    t.angle = items[3][0];
+  } else {
+    throw ScriptError("Extrude needs {dx, dy, dz}, {{axis}, {point}, angle} or {{dx, dy, dz}, {axis}, {point}, angle}");
+  }
+  std::vector<geo::DimTag> ents = selection(s, c.blocks[0], "Extrude");
+  geo::ExtrudeLayers layers;
+  bool mesh = extrudeLayers(c.blocks[0], layers);
+  std::vector<geo::DimTag> out = s.model.extrude(ents, t, mesh ? &layers : nullptr, geoSettings(s), s.log);
+  return result(c, out);
+}
+
+// ---- queries and deletion ----------------------------------------------------------------
+
+Value boundaryCommand(vm::VM& vm, Args a, bool combined, const char* what) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  std::vector<geo::DimTag> ents;
+  for (const ItemBlock& b : c.blocks) {
+    auto e = selection(s, b, what);
+    ents.insert(ents.end(), e.begin(), e.end());
+  }
+  return result(c, s.model.boundary(ents, combined));
+}
+
+Value Boundary(vm::VM& vm, Args a) { return boundaryCommand(vm, a, false, "Boundary"); }
+Value CombinedBoundary(vm::VM& vm, Args a) { return boundaryCommand(vm, a, true, "CombinedBoundary"); }
+
+Value PointsOf(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  std::vector<geo::DimTag> ents;
+  for (const ItemBlock& b : c.blocks) {
+    auto e = selection(s, b, "PointsOf");
+    ents.insert(ents.end(), e.begin(), e.end());
+  }
+  std::vector<geo::DimTag> out;
+  for (int p : s.model.pointsOf(ents)) out.push_back({0, p});
+  return result(c, out);
+}
+
+Value Delete(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  if (c.blocks.empty() && !c.args.present) {
+    s.model.clear();
+    s.mesh.clear();
+    s.meshedDim = -1;
+    return {};
+  }
+  std::vector<geo::DimTag> ents;
+  for (const ItemBlock& b : c.blocks) {
+    auto e = selection(s, b, "Delete");
+    ents.insert(ents.end(), e.begin(), e.end());
+  }
+  s.model.remove(ents, c.phrase == "Recursive Delete");
+  return {};
+}
+
+Value DeletePhysicals(vm::VM& vm, Args a) {
+  decodeCommand(a);
+  Session::of(vm).model.removePhysicals();
+  return {};
+}
+
+Value DeleteModel(vm::VM& vm, Args a) {
+  decodeCommand(a);
+  Session& s = Session::of(vm);
+  s.model.clear();
+  s.mesh.clear();
+  s.meshedDim = -1;
+  return {};
+}
+
+Value Coherence(vm::VM& vm, Args a) {
+  Session& s = builtinKernel(vm, "Coherence");
+  decodeCommand(a);
+  s.model.coherence(geoSettings(s));
+  return {};
+}
+
+Value visibility(vm::VM& vm, Args a, bool visible) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  if (c.args.all || (c.operands.present && c.operands.size() == 1 && c.operands.item(0).isStr() &&
+                     c.operands.item(0).str() == "*")) {
+    s.model.setAllVisible(visible);
+    return {};
+  }
+  std::vector<geo::DimTag> ents;
+  for (const ItemBlock& b : c.blocks) {
+    auto e = selection(s, b, visible ? "Show" : "Hide");
+    ents.insert(ents.end(), e.begin(), e.end());
+  }
+  s.model.setVisibility(ents, visible);
+  return {};
+}
+
+Value Hide(vm::VM& vm, Args a) { return visibility(vm, a, false); }
+Value Show(vm::VM& vm, Args a) { return visibility(vm, a, true); }
+
+Value SetFactory(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  if (c.tags.size() != 1 || !c.tags.item(0).isStr()) throw ScriptError("SetFactory needs a kernel name");
+  const std::string& k = c.tags.item(0).str();
+  if (k == "Built-in" || k == "Geo" || k == "built-in")
+    s.occFactory = false;
+  else if (k == "OpenCASCADE" || k == "OCC")
+    s.occFactory = true;
+  else
+    throw ScriptError(fmt::format("Unknown geometry kernel '{}' (Built-in or OpenCASCADE)", k));
+  return {};
+}
+
+// ---- physical groups ----------------------------------------------------------------------
+
+Value physicalCommand(vm::VM& vm, Args a, int dim) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  static const char* words[] = {"Physical Point", "Physical Curve", "Physical Surface", "Physical Volume"};
+  const char* what = words[dim];
+  if (c.tags.size() < 1 || c.tags.size() > 2) throw ScriptError(fmt::format("{} needs a tag or a name", what));
+  std::string name;
+  int tag;
+  if (c.tags.item(0).isStr()) {
+    name = c.tags.item(0).str();
+    tag = c.tags.size() == 2 ? int(vm::toNumber(c.tags.item(1), what)) : s.model.physicalTagForName(dim, name);
+  } else {
+    if (c.tags.size() == 2) throw ScriptError(fmt::format("{}: the name comes first: ({}\"name\", tag)", what, ""));
+    tag = int(vm::toNumber(c.tags.item(0), what));
+  }
+  std::vector<int> ents;
+  if (c.rhs.all)
+    ents = s.model.tags(dim);
+  else
+    ents = c.rhs.ints(what);
+  geo::PhysicalOp op = c.op == 2 ? geo::PhysicalOp::Add : c.op == 3 ? geo::PhysicalOp::Remove : geo::PhysicalOp::Set;
+  s.model.setPhysical(dim, tag, ents, op, name);
+  return result(c, {});
+}
+
+Value PhysicalPoint(vm::VM& vm, Args a) { return physicalCommand(vm, a, 0); }
+Value PhysicalCurve(vm::VM& vm, Args a) { return physicalCommand(vm, a, 1); }
+Value PhysicalSurface(vm::VM& vm, Args a) { return physicalCommand(vm, a, 2); }
+Value PhysicalVolume(vm::VM& vm, Args a) { return physicalCommand(vm, a, 3); }
+
+// ---- new tags --------------------------------------------------------------------------------
+
+Value newTagOf(vm::VM& vm, geo::TagKind k) {
+  Session& s = Session::of(vm);
+  return double(s.model.newTag(k, geoSettings(s)));
+}
+Value newp(vm::VM& vm, Args) { return newTagOf(vm, geo::TagKind::Point); }
+Value newl(vm::VM& vm, Args) { return newTagOf(vm, geo::TagKind::Curve); }
+Value newll(vm::VM& vm, Args) { return newTagOf(vm, geo::TagKind::CurveLoop); }
+Value news(vm::VM& vm, Args) { return newTagOf(vm, geo::TagKind::Surface); }
+Value newsl(vm::VM& vm, Args) { return newTagOf(vm, geo::TagKind::SurfaceLoop); }
+Value newv(vm::VM& vm, Args) { return newTagOf(vm, geo::TagKind::Volume); }
+Value newreg(vm::VM& vm, Args) { return newTagOf(vm, geo::TagKind::Region); }
+Value newf(vm::VM&, Args) { throw ScriptError("'newf' (mesh size fields) is not implemented yet"); }
+
+const vm::NativeReg kGeoNatives[] = {
+    {"geo.Point", 1, -1, Point},
+    {"geo.Line", 1, -1, Line},
+    {"geo.Spline", 1, -1, Spline},
+    {"geo.BSpline", 1, -1, BSpline},
+    {"geo.Bezier", 1, -1, Bezier},
+    {"geo.Circle", 1, -1, Circle},
+    {"geo.Ellipse", 1, -1, Ellipse},
+    {"geo.Curve Loop", 1, -1, CurveLoop},
+    {"geo.Plane Surface", 1, -1, PlaneSurface},
+    {"geo.Surface", 1, -1, Surface},
+    {"geo.Surface Loop", 1, -1, SurfaceLoop},
+    {"geo.Volume", 1, -1, Volume},
+    {"geo.Translate", 1, -1, Translate},
+    {"geo.Rotate", 1, -1, Rotate},
+    {"geo.Dilate", 1, -1, Dilate},
+    {"geo.Symmetry", 1, -1, Symmetry},
+    {"geo.Affine", 1, -1, Affine},
+    {"geo.Duplicata", 1, -1, Duplicata},
+    {"geo.Extrude", 1, -1, Extrude},
+    {"geo.Boundary", 1, -1, Boundary},
+    {"geo.CombinedBoundary", 1, -1, CombinedBoundary},
+    {"geo.PointsOf", 1, -1, PointsOf},
+    {"geo.Delete", 1, -1, Delete},
+    {"geo.Recursive Delete", 1, -1, Delete},
+    {"geo.Delete Physicals", 1, -1, DeletePhysicals},
+    {"geo.Delete Model", 1, -1, DeleteModel},
+    {"geo.Coherence", 1, -1, Coherence},
+    {"geo.Hide", 1, -1, Hide},
+    {"geo.Show", 1, -1, Show},
+    {"geo.SetFactory", 1, -1, SetFactory},
+    {"geo.Physical Point", 1, -1, PhysicalPoint},
+    {"geo.Physical Curve", 1, -1, PhysicalCurve},
+    {"geo.Physical Surface", 1, -1, PhysicalSurface},
+    {"geo.Physical Volume", 1, -1, PhysicalVolume},
+    {"geo.newp", 0, 0, newp},
+    {"geo.newl", 0, 0, newl},
+    {"geo.newc", 0, 0, newl},
+    {"geo.newll", 0, 0, newll},
+    {"geo.newcl", 0, 0, newll},
+    {"geo.news", 0, 0, news},
+    {"geo.newsl", 0, 0, newsl},
+    {"geo.newv", 0, 0, newv},
+    {"geo.newreg", 0, 0, newreg},
+    {"geo.newf", 0, 0, newf},
+};
+
+}  // namespace
+
+std::span<const vm::NativeReg> geoNatives() { return kGeoNatives; }
+
+}  // namespace geovm::stdlib

@@ -1,0 +1,118 @@
+// Entity queries used as values (manual §2.1.3): Point{t} (coordinates), Point{:} ...
+// Volume{:} (every tag), Physical X{tags} (the groups' entities), Physical X{:} (the
+// group tags), X In BoundingBox{..}, BoundingBox X{..}, Mass X{t}, CenterOfMass X{t}.
+// The compiler calls "geo.query"(phrase, all, name, list) (lang/compile_commands.cpp).
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "stdlib/geo_common.h"
+
+namespace geovm::stdlib {
+
+using vm::Value;
+using Args = std::span<Value>;
+
+namespace {
+
+std::vector<int> tagsOf(const Value& v) {
+  std::vector<int> out;
+  for (double d : v.toNumVector()) out.push_back(int(std::lround(d)));
+  return out;
+}
+
+Value numbers(std::vector<double> v) { return Value::makeNumList(std::move(v)); }
+
+Value physicalQuery(Session& s, int dim, bool all, const Value& name, const Value& list) {
+  std::vector<double> out;
+  const auto& groups = s.model.physicals();
+  if (all) {
+    for (const auto& [key, g] : groups)
+      if (key.first == dim) out.push_back(key.second);
+    return numbers(out);
+  }
+  std::vector<int> wanted;
+  if (name.isStr()) {
+    for (const auto& [key, g] : groups)
+      if (key.first == dim && g.name == name.str()) wanted.push_back(key.second);
+  } else {
+    wanted = tagsOf(list);
+  }
+  for (int t : wanted) {
+    auto f = groups.find({dim, t});
+    if (f == groups.end()) continue;
+    for (int e : f->second.entities) out.push_back(e);
+  }
+  return numbers(out);
+}
+
+std::vector<geo::DimTag> dimTags(int dim, const std::vector<int>& tags) {
+  std::vector<geo::DimTag> out;
+  for (int t : tags) out.push_back({dim, t});
+  return out;
+}
+
+// geo.query(phrase, all, name, list)
+Value query(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  std::string phrase = vm::toString(a[0], "query");
+  bool all = vm::toNumber(a[1], "query") != 0;
+  const Value& name = a[2];
+  const Value& list = a[3];
+  std::string_view p = phrase;
+  if (p.starts_with("Physical ")) return physicalQuery(s, dimOfWord(p), all, name, list);
+  if (name.isStr())
+    throw ScriptError(fmt::format("'{} \"{}\"' (entities by name) is not implemented yet", phrase, name.str()));
+  int dim = dimOfWord(p);
+  if (dim >= 0) {
+    if (all) {
+      std::vector<double> out;
+      for (int t : s.model.tags(dim)) out.push_back(t);
+      return numbers(out);
+    }
+    if (dim != 0)
+      throw ScriptError(fmt::format("'{}{{...}}' as a value needs {{:}} (the tags of every {})", phrase, phrase));
+    std::vector<double> out;
+    for (int t : tagsOf(list)) {
+      const geo::Point& pt = s.model.point(t);
+      out.insert(out.end(), {pt.x.x(), pt.x.y(), pt.x.z()});
+    }
+    return numbers(out);
+  }
+  if (p.ends_with(" In BoundingBox")) {
+    std::vector<double> b = list.toNumVector();
+    if (b.size() != 6) throw ScriptError(fmt::format("{} needs 6 numbers (xmin, ymin, zmin, xmax, ymax, zmax)", phrase));
+    std::vector<double> out;
+    for (int t : s.model.entitiesInBox(geo::Vec3(b[0], b[1], b[2]), geo::Vec3(b[3], b[4], b[5]),
+                                       dimOfWord(p.substr(0, p.find(' ')))))
+      out.push_back(t);
+    return numbers(out);
+  }
+  size_t sp = p.find(' ');
+  std::string_view op = p.substr(0, sp), word = sp == std::string_view::npos ? "" : p.substr(sp + 1);
+  int qdim = dimOfWord(word);
+  if (qdim < 0) throw ScriptError(fmt::format("'{}' is not implemented yet", phrase));
+  std::vector<int> tags = all ? s.model.tags(qdim) : tagsOf(list);
+  if (op == "BoundingBox") {
+    geo::BoundingBox box = s.model.boundingBox(dimTags(qdim, tags));
+    if (box.empty()) return numbers({});
+    return numbers({box.min.x(), box.min.y(), box.min.z(), box.max.x(), box.max.y(), box.max.z()});
+  }
+  if (tags.size() != 1) throw ScriptError(fmt::format("{} needs one entity", phrase));
+  if (op == "Mass") return s.model.mass(qdim, tags[0]);
+  if (op == "CenterOfMass") {
+    geo::Vec3 c = s.model.centerOfMass(qdim, tags[0]);
+    return numbers({c.x(), c.y(), c.z()});
+  }
+  throw ScriptError(fmt::format("'{}' is not implemented yet", phrase));
+}
+
+const vm::NativeReg kGeoQueryNatives[] = {
+    {"geo.query", 4, 4, query},
+};
+
+}  // namespace
+
+std::span<const vm::NativeReg> geoQueryNatives() { return kGeoQueryNatives; }
+
+}  // namespace geovm::stdlib

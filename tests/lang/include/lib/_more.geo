@@ -1,0 +1,2 @@
+// Included by _shapes.geo, relative to it.
+moreLoaded = 1;

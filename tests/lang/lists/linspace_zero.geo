@@ -1,0 +1,2 @@
+// LinSpace needs at least one point.
+l[] = LinSpace(0, 1, 0);          // expect error line 2: LinSpace: the number of points must be at least 1

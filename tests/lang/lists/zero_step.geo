@@ -1,0 +1,2 @@
+// A zero step is an error.
+r[] = {1:3:0};                    // expect error line 2: Wrong increment

@@ -1,0 +1,2 @@
+// Merged by merge/script.geo.
+partValue = 17;

@@ -1,0 +1,12 @@
+// SetNumber/SetString store ONELAB values; DefineNumber/DefineString take them.
+SetNumber("Parameters/p", 3);
+Printf("%g", GetNumber("Parameters/p")); // expect: 3
+x = DefineNumber[1, Name "Parameters/p"];
+Printf("%g", x);                   // expect: 3
+y = DefineNumber[4, Name "Parameters/q", Min 0, Max 10];
+Printf("%g", y);                   // expect: 4
+SetString("Parameters/s", "abc");
+t = DefineString["zzz", Name "Parameters/s"];
+Printf(t);                         // expect: abc
+Printf("%g", GetValue("Value of alpha?", 5.76)); // expect: 5.76
+Printf(GetStringValue("Name?", "none")); // expect: none

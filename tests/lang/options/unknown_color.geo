@@ -1,0 +1,2 @@
+// Unknown color names are errors.
+Geometry.Color.Points = NotAColor;    // expect error line 2: Unknown color 'NotAColor'

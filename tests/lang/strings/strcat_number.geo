@@ -1,0 +1,6 @@
+// String variables, StrCat with numbers, and a string where a number is needed.
+name = "item";
+full = StrCat(name, "_", "x");
+Printf(full);                     // expect: item_x
+Printf("%g", StrLen(full));       // expect: 6
+n = Sqrt("4");                    // expect error line 6: Sqrt: a string where a number is needed
