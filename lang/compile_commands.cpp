@@ -18,7 +18,8 @@
 //   O<k>               the assignment operator: 1 '=', 2 '+=', 3 '-='
 //   W<word>            the identifier argument
 //   [ ... ]            a block; inside it, items:
-//     I<kind><s>       an item with a list (<s> as above) or I<kind>* ({:}) or I<kind>-
+//     I<kind><s>       an item with a list (<s> as above, always a count: the items
+//                      keep their structure) or I<kind>* ({:}) or I<kind>-
 //                      (no list); an item word follows as its own token w<word>
 //     D[ ... ]         Duplicata with its items
 //     X<phrase>        a nested command: one value, its (dim, tag) list (mode 2)
@@ -44,6 +45,17 @@ bool needsSeparateItems(const ExprList& items) {
         e->kind == Kind::OptionRef || e->kind == Kind::CommandExpr)
       return true;
   return false;
+}
+
+// True when every further list holds only commands (a block of nested commands).
+bool nestedCommands(const List<ListLit*>& lists) {
+  if (lists.empty()) return false;
+  for (const ListLit* l : lists) {
+    if (l->items.empty()) return false;
+    for (const Expr* e : l->items)
+      if (e->kind != Kind::CommandExpr) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -83,7 +95,7 @@ void Compiler::commandBlock(const Block& block, std::string& d) {
     else if (!it.hasList && it.list.empty())
       d += "-";
     else
-      d += commandPart(it.list, it.loc, false);
+      d += commandPart(it.list, it.loc, true);  // items keep their structure (Layers{n, h})
     if (!it.word.empty()) d += fmt::format("|w{}", it.word);
   }
   d += "|]";
@@ -120,7 +132,18 @@ void Compiler::moduleCommand(const Command& c, int mode) {
   if (!c.word.empty()) d += fmt::format("|W{}", c.word);
   for (const Block* b : c.blocks) commandBlock(*b, d);
   for (const Clause& k : c.clauses) d += fmt::format("|K{}", k.name) + commandPart(k.args, k.loc, false);
-  if (!c.lists.empty()) {
+  if (nestedCommands(c.lists)) {
+    // Translate{..}{ Rotate{..}{..} }: the inner commands form the block.
+    d += "|[";
+    for (const ListLit* x : c.lists)
+      for (const Expr* e : x->items) {
+        const Command* inner = e->as<CommandExpr>()->command;
+        moduleCommand(*inner, 2);
+        argc_ += 1;
+        d += fmt::format("|X{}", inner->phrase);
+      }
+    d += "|]";
+  } else if (!c.lists.empty()) {
     for (const ListLit* x : c.lists) expr(x);
     argc_ += c.lists.size;
     d += fmt::format("|L{}", c.lists.size);

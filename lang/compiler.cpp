@@ -120,6 +120,13 @@ void Compiler::statement(const Stmt* s) {
 void Compiler::assignment(const Assign& a) {
   const VarRef& t = *a.target;
   int op = assignOp(a.op);
+  const ListLit* items = a.value->as<ListLit>();
+  if (t.sub == Subscript::All && a.op == AssignOp::Add && items && !items->items.empty() &&
+      items->items.size <= 256) {  // l[] += {..}: no temporary list
+    for (const Expr* e : items->items) expr(e);
+    variableOp(Op::APPEND, t.name, a.loc, {items->items.size});
+    return;
+  }
   switch (t.sub) {
     case Subscript::None:
     case Subscript::All:
@@ -163,7 +170,9 @@ void Compiler::incDec(const IncDec& s) {
 
 void Compiler::ifStatement(const If& s) {
   std::vector<uint32_t> ends;
-  for (const IfBranch& b : s.branches) {
+  for (size_t i = 0; i < s.branches.size; ++i) {
+    const IfBranch& b = s.branches[i];
+    bool last = i + 1 == s.branches.size && !s.hasElse;
     if (auto c = constant(b.cond)) {
       if (*c == 0) continue;  // never taken
       statements(b.body);     // always taken: the rest is dead
@@ -173,7 +182,7 @@ void Compiler::ifStatement(const If& s) {
     expr(b.cond);
     uint32_t skip = emitJump(Op::JUMP_FALSE, b.loc);
     statements(b.body);
-    ends.push_back(emitJump(Op::JUMP, b.loc));
+    if (!last) ends.push_back(emitJump(Op::JUMP, b.loc));
     patchJump(skip, here());
   }
   if (s.hasElse) statements(s.elseBody);

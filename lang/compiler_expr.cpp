@@ -2,6 +2,7 @@
 // built-in functions and constant folding.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "lang/compiler_impl.h"
@@ -57,6 +58,23 @@ Op binaryOp(BinOp op) {
     case BinOp::Or: return Op::OR;
   }
   return Op::ADD;
+}
+
+// The instruction of `op` with a constant right operand, COUNT_ if there is none.
+Op constantOperandOp(BinOp op) {
+  switch (op) {
+    case BinOp::Add: return Op::ADD_K;
+    case BinOp::Sub: return Op::SUB_K;
+    case BinOp::Mul: return Op::MUL_K;
+    case BinOp::Div: return Op::DIV_K;
+    case BinOp::Eq: return Op::EQ_K;
+    case BinOp::Ne: return Op::NE_K;
+    case BinOp::Lt: return Op::LT_K;
+    case BinOp::Le: return Op::LE_K;
+    case BinOp::Gt: return Op::GT_K;
+    case BinOp::Ge: return Op::GE_K;
+    default: return Op::COUNT_;
+  }
 }
 
 }  // namespace
@@ -149,6 +167,12 @@ void Compiler::expr(const Expr* e) {
     case Kind::Binary: {
       const Binary& b = *e->as<Binary>();
       expr(b.lhs);
+      auto k = constant(b.rhs);
+      Op withK = constantOperandOp(b.op);
+      if (k && withK != Op::COUNT_ && !(b.op == BinOp::Div && *k == 0)) {
+        emitWith(withK, b.loc, {chunk_.addConstant(*k)});
+        return;
+      }
       expr(b.rhs);
       emit(binaryOp(b.op), b.loc);
       return;
@@ -233,9 +257,22 @@ void Compiler::varRef(const VarRef& v) {
   }
 }
 
+// A list of items: LIST n, in groups of at most kGroup items (then a list of the groups,
+// which LIST flattens) so that long literals never fill the value stack.
 void Compiler::listOf(const ExprList& items, const Loc& loc) {
-  for (const Expr* i : items) expr(i);
-  emitWith(Op::LIST, loc, {items.size});
+  constexpr uint32_t kGroup = 256;
+  if (items.size <= kGroup) {
+    for (const Expr* i : items) expr(i);
+    emitWith(Op::LIST, loc, {items.size});
+    return;
+  }
+  uint32_t groups = 0;
+  for (uint32_t start = 0; start < items.size; start += kGroup, ++groups) {
+    uint32_t n = std::min(kGroup, items.size - start);
+    for (uint32_t i = start; i < start + n; ++i) expr(items[i]);
+    emitWith(Op::LIST, loc, {n});
+  }
+  emitWith(Op::LIST, loc, {groups});
 }
 
 // {a, b:c, l[]}: folded into one constant when every item is a constant number.

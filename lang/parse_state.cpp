@@ -25,10 +25,12 @@ constexpr PhraseFix kPhraseFixes[] = {
 
 // A group is a block (of entity items) when an item is followed by ';' or when it
 // holds a block-only item; otherwise it is an expression list.
-bool isBlock(const Group* g) {
-  if (g->hasSemicolon) return true;
-  for (const auto& it : g->items)
-    if (it.item) return true;
+bool isBlock(const Group* g) { return g->hasSemicolon || g->hasItems; }
+
+// True if an expression group holds entity queries or commands (a transform list).
+bool holdsEntities(const Group* g) {
+  for (const Expr* e : g->exprs)
+    if (e->kind == Kind::EntityQuery || e->kind == Kind::CommandExpr) return true;
   return false;
 }
 
@@ -270,16 +272,24 @@ OnelabOption* ParseState::onelabChoices(const Token& name, ExprList* keys, ExprL
 
 Expr* ParseState::bracedExpr(Group* g) {
   auto* l = mk<ListLit>(g->loc);
-  for (const auto& it : g->items)
-    if (it.expr) l->items.push(a, it.expr);
+  if (!g->hasItems) {
+    l->items = g->exprs;  // shared, never grown again
+  } else {
+    for (const auto& it : g->mixed)
+      if (it.expr) l->items.push(a, it.expr);
+  }
   if (isBlock(g)) blockExprs.emplace_back(l, g);
   return l;
 }
 
 void ParseState::checkBlocks() {
-  if (blockExprs.empty() || failed) return;
-  const Loc& l = blockExprs.front().first->loc;
+  if (!blockExprs.empty()) errorAt(blockExprs.front().first->loc);
+}
+
+void ParseState::errorAt(const Loc& l) {
+  if (failed) return;
   failed = true;
+  errMajor = kBuilderError;
   errTok = Token{};
   errTok.p = prog->source.data() + l.begin;
   errTok.len = 1;
@@ -332,7 +342,14 @@ Phrase* ParseState::phrase(const Phrase* p, const Token& t) {
 
 Group* ParseState::groupItem(Group* g, Expr* e, BlockItem* item) {
   if (!g) g = a.make<Group>();
-  g->items.push(a, GroupItem{e, item});
+  if (item && !g->hasItems) {  // switch to the mixed representation
+    g->hasItems = true;
+    for (Expr* x : g->exprs) g->mixed.push(a, GroupItem{x, nullptr});
+  }
+  if (g->hasItems)
+    g->mixed.push(a, GroupItem{e, item});
+  else
+    g->exprs.push(a, e);
   return g;
 }
 
@@ -365,9 +382,12 @@ BlockItem* ParseState::blockItem(const Token& kw, const Token* kw2, Group* g, Ex
   }
   if (g) {
     b->loc = join(b->loc, g->loc);
-    if (isBlock(g)) {  // Duplicata { Point{1}; }
+    if (isBlock(g) || holdsEntities(g) || kw.textLen == 0) {  // Duplicata { Point{1}; }
       Block* nested = a.make<Block>();
-      for (const auto& it : g->items) {
+      List<GroupItem> items = g->mixed;
+      if (!g->hasItems)
+        for (Expr* x : g->exprs) items.push(a, GroupItem{x, nullptr});
+      for (const auto& it : items) {
         if (it.item) {
           nested->push(a, *it.item);
           continue;
@@ -392,7 +412,7 @@ BlockItem* ParseState::blockItem(const Token& kw, const Token* kw2, Group* g, Ex
       b->nested = nested;
     } else {  // Layers{..}: an expression list
       b->hasList = true;
-      for (const auto& it : g->items) b->list.push(a, it.expr);
+      b->list = g->exprs;
     }
   }
   return b;
@@ -494,7 +514,7 @@ Command* ParseState::cmdDefRhs(Command* c, AssignOp op, DefRhs* rhs) {
   } else {  // `{..}` followed by more groups: rebuild the first group from the list
     Group* g = a.make<Group>();
     g->loc = rhs->expr->loc;
-    for (Expr* e : rhs->expr->as<ListLit>()->items) g->items.push(a, GroupItem{e, nullptr});
+    g->exprs = rhs->expr->as<ListLit>()->items;
     all->push(a, g);
   }
   if (rhs->groups)
@@ -531,23 +551,25 @@ Command* ParseState::cmdRhsStrings(Command* c, AssignOp op, ExprList* strings) {
 // Sorts the braced groups of a command: the first expression-list group (when no
 // block came before it) is `args`, further expression lists go to `lists`, blocks to
 // `blocks`.
+// Sorts the braced groups of a command: the first expression-list group (when no
+// block came before it) is `args`, later groups are blocks when they hold entity items
+// (`;`-separated, block-only items, entity queries or nested commands, or are empty
+// after a block: `BooleanFragments{..}{ }`), other expression lists go to `lists`.
 Command* ParseState::cmdGroups(Command* c, List<Group*>* groups) {
   for (Group* g : *groups) {
     c->loc = join(c->loc, g->loc);
-    if (isBlock(g)) {
+    bool first = !c->hasArgs && c->blocks.empty() && c->lists.empty();
+    bool block = isBlock(g) || (!first && (holdsEntities(g) || (g->exprs.empty() && !c->blocks.empty())));
+    if (block) {
       BlockItem* holder = blockItemFromGroup(g);
-      c->blocks.push(a, holder->nested);
-      continue;
-    }
-    ExprList l;
-    for (const auto& it : g->items) l.push(a, it.expr);
-    if (!c->hasArgs && c->blocks.empty() && c->lists.empty()) {
+      c->blocks.push(a, holder->nested ? holder->nested : a.make<Block>());
+    } else if (first) {
       c->hasArgs = true;
       c->argsAll = g->all;
-      c->args = l;
+      c->args = g->exprs;
     } else {
       auto* ll = mk<ListLit>(g->loc);
-      ll->items = l;
+      ll->items = g->exprs;
       c->lists.push(a, ll);
     }
   }
@@ -561,6 +583,17 @@ BlockItem* ParseState::blockItemFromGroup(Group* g) {
   t.col = g->loc.col;
   t.text = t.canon = "";
   return blockItem(t, nullptr, g, nullptr);
+}
+
+// `Transfinite Surface(1) = {..};`, `Recombine Surface(2);`: the old parenthesised
+// target list is stored as `args` like `{..}`; SetMaxTag Point(n) keeps its tag.
+Command* ParseState::cmdParenTarget(Command* c) {
+  if (c->phrase.substr(0, 9) == "SetMaxTag") return c;
+  c->hasArgs = true;
+  c->args = c->tags;
+  c->tags = ExprList();
+  c->tagBracket = Bracket::None;
+  return c;
 }
 
 Command* ParseState::cmdOperands(Command* c, ExprList* ops) {
@@ -620,6 +653,7 @@ Command* ParseState::cmdFinishTarget(Command* c) {
       (c->phrase == "Point" || c->phrase == "Line" || c->phrase == "Surface")) {
     std::string ent = c->phrase == "Line" ? "Curve" : std::string(c->phrase);
     c->phrase = intern(ent + " " + std::string(c->clauses[0].name));
+    c->spelling = intern(std::string(c->spelling) + " " + std::string(c->clauses[0].name));
     c->rhs = c->clauses[0].args;
     c->rhsBraced = true;
     c->clauses = List<Clause>();
@@ -633,6 +667,8 @@ Command* ParseState::cmdFinishTarget(Command* c) {
 // Statements
 
 Stmt* ParseState::assign(VarRef* v, AssignOp op, Expr* e, const Token& semi) {
+  // One element takes one value: `l(2) = {1, 2};` is a syntax error, as in Gmsh.
+  if (v->sub == Subscript::Index && e->kind == Kind::ListLit) errorAt(e->loc);
   auto* s = mk<Assign>(join(v->loc, semi));
   s->target = v;
   s->op = op;
@@ -772,8 +808,7 @@ ConstItem* ParseState::constItem(Name* n, bool isList, Expr* value, OnelabOption
 ConstItem* ParseState::constValues(Name* n, bool isList, Group* group, OnelabOptions* opts,
                                    const Token& close) {
   ExprList* values = list<Expr*>();
-  for (const auto& it : group->items)
-    if (it.expr) values->push(a, it.expr);
+  for (Expr* x : group->exprs) values->push(a, x);
   if (values->empty()) values->push(a, mk<ListLit>(group->loc));
   Expr* v = (*values)[0];
   if (isList || values->size > 1) {

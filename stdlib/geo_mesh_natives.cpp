@@ -183,6 +183,13 @@ Value periodic(vm::VM& vm, Args a, int dim, const char* what) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
   if (!c.rhs.present) throw ScriptError(fmt::format("{} needs '= {{master tags}}'", what));
+  if (c.tags.present) {
+    // Periodic Surface s {curves} = m {master curves}: the surfaces and their curves.
+    if (const ClausePart* b = c.clause("Boundary"))
+      s.model.addPeriodic(dim - 1, c.args.ints(what), b->args.ints(what), {});
+    s.model.addPeriodic(dim, {entityTag(c, what)}, c.rhs.ints(what), {});
+    return {};
+  }
   s.model.addPeriodic(dim, c.args.ints(what), c.rhs.ints(what), periodicAffine(c, what));
   return {};
 }

@@ -192,7 +192,7 @@ bool extrudeLayers(const ItemBlock& block, geo::ExtrudeLayers& l) {
     if (it.kind == "Layers") {
       any = l.enabled = true;
       std::vector<double> n, h;
-      if (it.list.flat || it.list.size() == 1) {
+      if (it.list.size() == 1) {
         n = it.list.nums("Layers");
         if (n.size() != 1) throw ScriptError("Layers needs {n} or {{n1, n2, ...}, {h1, h2, ...}}");
         h = {1.};

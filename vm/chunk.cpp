@@ -54,6 +54,7 @@ std::string operandText(const Chunk& c, Op op, const uint32_t* w, uint32_t next,
       return slotText(w[0], names);
     case Op::ASSIGN:
       return fmt::format("{} {}{}", slotText(w[0], names), w[2] ? "[] " : "", kAssignOps[w[1]]);
+    case Op::APPEND: return fmt::format("{} n={}", slotText(w[0], names), w[1]);
     case Op::ASSIGN_INDEX: case Op::ASSIGN_ITEMS:
       return fmt::format("{} {}", slotText(w[0], names), kAssignOps[w[1]]);
     case Op::JUMP: case Op::JUMP_FALSE: return off(w[0]);
@@ -67,8 +68,11 @@ std::string operandText(const Chunk& c, Op op, const uint32_t* w, uint32_t next,
       return fmt::format("{} view={} {}", w[0], w[1], kAssignOps[w[2]]);
     case Op::OPT_GET: return fmt::format("{} view={}", w[0], w[1]);
     case Op::CALL_NATIVE:
-      if (names) return fmt::format("{} ({}) {}", w[0], names->native(w[0]), w[1]);
+      if (names) return fmt::format("{} argc={}", names->native(w[0]), w[1]);  // no index: goldens stay stable
       break;
+    case Op::ADD_K: case Op::SUB_K: case Op::MUL_K: case Op::DIV_K: case Op::EQ_K:
+    case Op::NE_K: case Op::LT_K: case Op::LE_K: case Op::GT_K: case Op::GE_K:
+      return fmt::format("{} ; {}", w[0], constantText(c.constants[w[0]]));
     case Op::FAIL: return fmt::format("{} ; {}", w[0], constantText(c.constants[w[0]]));
     default: break;
   }

@@ -114,6 +114,7 @@ class VM {
   Value getSublist(uint32_t slot, const Value& indices) const;
   double getSize(uint32_t slot) const;
   void assign(uint32_t slot, int op, bool listForm, Value v);
+  void append(uint32_t slot, std::span<Value> items);
   void assignIndex(uint32_t slot, int op, const Value& index, const Value& v);
   void assignItems(uint32_t slot, int op, const Value& indices, const Value& values);
   void checkOverwrite(Global& g);

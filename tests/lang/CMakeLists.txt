@@ -1,12 +1,7 @@
-# Script tests of the language: tests/lang/<feature>/<case>.geo state their expected
-# output and errors in comments (see run_tests.py); one CTest test runs them all.
-# Subfolders with their own CMakeLists.txt (the front end's syntax/ and ast/) are added too.
-add_test(NAME lang_scripts
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_tests.py
-          --bin $<TARGET_FILE:geovm> --dir ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(lang_scripts PROPERTIES TIMEOUT 600)
-file(GLOB lang_suites RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
-foreach(s ${lang_suites})
-  get_filename_component(d ${s} DIRECTORY)
-  add_subdirectory(${d})
-endforeach()
+# Front-end tests: lexer and parser unit tests, the whole conformance corpus must parse,
+# broken scripts (tests/lang/syntax) must be rejected at the stated line and column, and
+# -dump_ast golden files (tests/lang/ast).
+geovm_add_gtest(test_lang
+  SOURCES test_lexer.cpp test_parser.cpp test_corpus.cpp test_syntax_errors.cpp test_ast_golden.cpp
+  LIBS lang)
+target_include_directories(test_lang PRIVATE ${CMAKE_SOURCE_DIR}/tests)
