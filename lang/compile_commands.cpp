@@ -60,6 +60,13 @@ bool nestedCommands(const List<ListLit*>& lists) {
 
 }  // namespace
 
+// A plain identifier that names no variable (`Color Red {..}`).
+bool Compiler::isColorName(const Expr* e) const {
+  const VarRef* v = e->as<VarRef>();
+  return v && v->sub == Subscript::None && isStatic(v->name) && v->name.ns.empty() &&
+         vm_.findSlot(v->name.base) < 0;
+}
+
 // Pushes a part's values and returns its size token ('=' or the count).
 std::string Compiler::commandPart(const ExprList& items, const Loc& loc, bool separate) {
   if (separate || needsSeparateItems(items)) {
@@ -128,7 +135,14 @@ void Compiler::moduleCommand(const Command& c, int mode) {
   if (c.op != AssignOp::None)
     d += fmt::format("|O{}", c.op == AssignOp::Add ? 2 : c.op == AssignOp::Sub ? 3 : 1);
   if (!c.rhs.empty() || c.op != AssignOp::None) d += "|R" + commandPart(c.rhs, c.loc, false);
-  if (!c.operands.empty()) d += "|N" + commandPart(c.operands, c.loc, true);
+  if (c.phrase == "Color" && c.operands.size == 1 && isColorName(c.operands[0])) {
+    // Color Gold {..}: a color name, not a variable
+    emitWith(Op::CONST, c.loc, {chunk_.addStringConstant(std::string(c.operands[0]->as<VarRef>()->name.base))});
+    argc_ += 1;
+    d += "|N1";
+  } else if (!c.operands.empty()) {
+    d += "|N" + commandPart(c.operands, c.loc, true);
+  }
   if (!c.word.empty()) d += fmt::format("|W{}", c.word);
   for (const Block* b : c.blocks) commandBlock(*b, d);
   for (const Clause& k : c.clauses) d += fmt::format("|K{}", k.name) + commandPart(k.args, k.loc, false);

@@ -47,6 +47,7 @@ class Compiler {
   void entityQuery(const EntityQuery& q);
   std::string commandPart(const ExprList& items, const Loc& loc, bool separate);
   void commandBlock(const Block& block, std::string& descriptor);
+  bool isColorName(const Expr* e) const;
   uint32_t argc_ = 0;  // values pushed for the module command being compiled
 
   // Expressions (compiler_expr.cpp).

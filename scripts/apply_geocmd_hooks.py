@@ -26,6 +26,7 @@ edit('lang/compiler_impl.h', '  void generalCommand(const Command& c);\n',
   void entityQuery(const EntityQuery& q);
   std::string commandPart(const ExprList& items, const Loc& loc, bool separate);
   void commandBlock(const Block& block, std::string& descriptor);
+  bool isColorName(const Expr* e) const;
   uint32_t argc_ = 0;  // values pushed for the module command being compiled
 ''', 'void moduleCommand(')
 edit('lang/compiler.cpp', '  notImplemented(c.loc, c.spelling.empty() ? phrase : c.spelling);\n}',

@@ -357,6 +357,18 @@ Value SetFactory(vm::VM& vm, Args a) {
   return {};
 }
 
+// `Color c { Surface{1}; }`: entity colors only matter to a graphical interface,
+// which geovm has not; the entities are checked and nothing else happens (like Draw).
+Value Color(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  for (const ItemBlock& b : c.blocks)
+    for (const geo::DimTag& e : selection(s, b, "Color"))
+      if (!s.model.exists(e.dim, std::abs(e.tag)))
+        s.log.warningf("Color: unknown {} {}", e.dim == 0 ? "point" : e.dim == 1 ? "curve" : e.dim == 2 ? "surface" : "volume", e.tag);
+  return {};
+}
+
 // ---- physical groups ----------------------------------------------------------------------
 
 Value physicalCommand(vm::VM& vm, Args a, int dim) {
@@ -435,6 +447,7 @@ const vm::NativeReg kGeoNatives[] = {
     {"geo.Hide", 1, -1, Hide},
     {"geo.Show", 1, -1, Show},
     {"geo.SetFactory", 1, -1, SetFactory},
+    {"geo.Color", 1, -1, Color},
     {"geo.Physical Point", 1, -1, PhysicalPoint},
     {"geo.Physical Curve", 1, -1, PhysicalCurve},
     {"geo.Physical Surface", 1, -1, PhysicalSurface},

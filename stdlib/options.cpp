@@ -68,6 +68,7 @@ void Options::resetToDefaults() {
 
 int Options::find(std::string_view name) const {
   auto it = index_.find(std::string(name));
+  if (it == index_.end() && !currentOptionName(name).empty()) return find(currentOptionName(name));  // aliases
   return it == index_.end() ? -1 : it->second;
 }
 

@@ -29,6 +29,10 @@ struct OptionDef {
 uint32_t packColor(int r, int g, int b, int a = 255);
 bool findColorName(std::string_view name, uint32_t& packed);
 
+// The current name of a deprecated option name ("Mesh.CharacteristicLengthFactor" ->
+// "Mesh.MeshSizeFactor"), empty if `name` is not one (option_aliases.cpp).
+std::string_view currentOptionName(std::string_view name);
+
 class Options : public vm::OptionAccess {
  public:
   Options();

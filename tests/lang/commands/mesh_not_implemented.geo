@@ -1,3 +1,3 @@
 // Mesh commands too.
 x = 1;
-Mesh 2;                            // expect error line 3: 'Mesh' is not implemented yet
+Field[1] = Distance;               // expect error line 3: 'Field' is not implemented yet

@@ -1,3 +1,6 @@
-// Tags of the geometry model belong to the geometry module, not written yet.
+// The model's next free tags: newp reads the geometry model's point counter.
 x = 1;
-p = newp;                         // expect error line 3: 'newp' is not implemented yet
+p = newp;
+Printf("%g", p);                  // expect: 1
+Point(p) = {0, 0, 0};
+Printf("%g %g", newp, newl);      // expect: 2 2

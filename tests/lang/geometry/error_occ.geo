@@ -1,0 +1,4 @@
+// SetFactory("OpenCASCADE") is accepted; geometry commands then stop with a clear error.
+SetFactory("OpenCASCADE");
+x = 1;
+Point(1) = {0, 0, 0};              // expect error line 4: 'Point' with SetFactory("OpenCASCADE"): the OpenCASCADE kernel is not implemented yet
