@@ -135,6 +135,8 @@ CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const Mes
   size.modelSize = modelSize;
   size.beginSize = pb.lc > 0 ? pb.lc : kMaxSize;
   size.endSize = pe.lc > 0 ? pe.lc : kMaxSize;
+  // As Gmsh: a curve whose two ends have no size gets a tenth of the model size.
+  if (pb.lc <= 0 && pe.lc <= 0) size.beginSize = size.endSize = modelSize / 10;
   size.fromPoints = s.sizeFromPoints;
   size.fromCurvature = s.sizeFromCurvature;
   size.minSize = s.sizeMin;

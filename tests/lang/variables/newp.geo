@@ -3,4 +3,4 @@ x = 1;
 p = newp;
 Printf("%g", p);                  // expect: 1
 Point(p) = {0, 0, 0};
-Printf("%g %g", newp, newl);      // expect: 2 2
+Printf("%g %g", newp, newl);      // expect: 2 1

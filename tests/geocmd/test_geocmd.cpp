@@ -1,0 +1,166 @@
+// Tests of the geometry command natives (stdlib/geo_*.cpp) and of the calling
+// convention between lang/compile_commands.cpp and stdlib/command_args.h: scripts are
+// run on a session, then the session's model is inspected.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "lang/runner.h"
+#include "mesh/mesh_io.h"
+#include "stdlib/command_args.h"
+#include "stdlib/geo_common.h"
+#include "stdlib/session.h"
+#include "tests/support/process.h"
+
+namespace geovm::stdlib {
+namespace {
+
+struct Script {
+  Log log;
+  Session s{log};
+  lang::Runner runner{s.vm, log};
+  explicit Script(const std::string& code) {
+    log.setVerbosity(1);
+    runner.runString(code, "test.geo");
+  }
+};
+
+std::string square() {
+  return "Point(1) = {0,0,0,0.1}; Point(2) = {1,0,0,0.1}; Point(3) = {1,1,0,0.1}; Point(4) = {0,1,0,0.1};\n"
+         "Line(1) = {1,2}; Line(2) = {2,3}; Line(3) = {3,4}; Line(4) = {4,1};\n"
+         "Curve Loop(1) = {1,2,3,4}; Plane Surface(1) = {1};\n";
+}
+
+TEST(CommandArgs, DecodesTheDescriptor) {
+  // the tag, the args (folded into one list), the Point item's list, the clause's value
+  std::vector<vm::Value> v = {vm::Value(3.), vm::Value::makeNumList({1, 2}), vm::Value::makeNumList({0, 0, 1}),
+                              vm::Value(1.2),
+                              vm::Value::makeStr("PExtrude|M1|T1|A=|[|IPoint1|IRecombine-|D|[|ICurve*|]|]|KUsing Progression1")};
+  CommandArgs c = decodeCommand(v);
+  EXPECT_EQ(c.phrase, "Extrude");
+  EXPECT_EQ(c.mode, 1);
+  ASSERT_EQ(c.tags.size(), 1u);
+  EXPECT_EQ(c.tags.item(0).num(), 3);
+  EXPECT_TRUE(c.args.flat);
+  EXPECT_EQ(c.args.nums("t"), (std::vector<double>{1, 2}));
+  ASSERT_EQ(c.blocks.size(), 1u);
+  ASSERT_EQ(c.blocks[0].size(), 3u);
+  EXPECT_EQ(c.blocks[0][0].kind, "Point");
+  EXPECT_EQ(c.blocks[0][0].list.ints("t"), (std::vector<int>{0, 0, 1}));
+  EXPECT_EQ(c.blocks[0][1].kind, "Recombine");
+  EXPECT_TRUE(c.blocks[0][2].duplicata);
+  ASSERT_EQ(c.blocks[0][2].nested.size(), 1u);
+  EXPECT_TRUE(c.blocks[0][2].nested[0].list.all);
+  ASSERT_NE(c.clause("Using Progression"), nullptr);
+  EXPECT_EQ(c.clause("Using Progression")->args.nums("t"), (std::vector<double>{1.2}));
+  // a descriptor that does not match the values is a compiler bug, reported as such
+  std::vector<vm::Value> bad = {vm::Value::makeStr("PPoint|M0|T1")};
+  EXPECT_THROW(decodeCommand(bad), ScriptError);
+}
+
+TEST(GeoNatives, MeshingAttributes) {
+  Script t(square() +
+           "Transfinite Curve{1, -3} = 11 Using Progression 1.2;\n"
+           "Transfinite Curve{2} = 5 Using Bump 0.3;\n"
+           "Transfinite Surface{1} = {1, 2, 3, 4} Alternate;\n"
+           "Recombine Surface{1} = 30;\n"
+           "MeshAlgorithm Surface{1} = 8;\n"
+           "Smoother Surface{1} = 4;\n"
+           "MeshSize{1, 2} = 0.05;\n"
+           "Point(5) = {0.5, 0.5, 0};\n"
+           "Point{5} In Surface{1};\n"
+           "ReverseMesh Curve{4};\n");
+  const geo::Model& m = t.s.model;
+  ASSERT_TRUE(m.curve(1).transfinite.has_value());
+  EXPECT_EQ(m.curve(1).transfinite->numPoints, 11);
+  EXPECT_EQ(m.curve(1).transfinite->distribution, 1);
+  EXPECT_DOUBLE_EQ(m.curve(1).transfinite->coef, 1.2);
+  EXPECT_EQ(m.curve(3).transfinite->distribution, -1);  // set on the reversed curve
+  EXPECT_EQ(m.curve(2).transfinite->distribution, 2);
+  ASSERT_TRUE(m.surface(1).transfinite.has_value());
+  EXPECT_EQ(m.surface(1).transfinite->arrangement, "Alternate");
+  EXPECT_EQ(m.surface(1).transfinite->corners, (std::vector<int>{1, 2, 3, 4}));
+  EXPECT_TRUE(m.surface(1).recombine);
+  EXPECT_DOUBLE_EQ(m.surface(1).recombineAngle, 30);
+  EXPECT_EQ(m.surface(1).meshAlgorithm, 8);
+  EXPECT_EQ(m.surface(1).smoothing, 4);
+  EXPECT_DOUBLE_EQ(m.point(1).lc, 0.05);
+  EXPECT_DOUBLE_EQ(m.point(3).lc, 0.1);
+  EXPECT_TRUE(m.curve(4).reverseMesh);
+  auto emb = m.embedded().find({2, 1});
+  ASSERT_NE(emb, m.embedded().end());
+  ASSERT_EQ(emb->second.size(), 1u);
+  EXPECT_EQ(emb->second[0], (geo::DimTag{0, 5}));
+}
+
+TEST(GeoNatives, PeriodicWithTranslation) {
+  Script t(square() + "Periodic Curve{3} = {1} Translate{0, 1, 0};\n");
+  ASSERT_EQ(t.s.model.periodic().size(), 1u);
+  const geo::PeriodicLink& p = t.s.model.periodic()[0];
+  EXPECT_EQ(p.slave, 3);
+  EXPECT_EQ(p.master, 1);
+  ASSERT_EQ(p.affine.size(), 16u);
+  EXPECT_EQ(p.affine[7], 1);  // the y translation
+  EXPECT_EQ(p.affine[3], 0);
+}
+
+TEST(GeoNatives, SettingsComeFromOptions) {
+  Script t("Geometry.ExtrudeReturnLateralEntities = 0;\n"
+           "Point(1) = {0,0,0}; Point(2) = {1,0,0}; Line(1) = {1,2};\n"
+           "out[] = Extrude{0,1,0}{ Curve{1}; };\n"
+           "n = #out[];\n");
+  EXPECT_EQ(t.s.vm.lookup("n")->num(), 2);  // top and surface, no laterals
+  EXPECT_FALSE(geoSettings(t.s).extrudeReturnLateral);
+  EXPECT_EQ(writeSettings(t.s).mshVersion, 4.1);
+}
+
+TEST(GeoNatives, ErrorsCarryTheScriptLocation) {
+  Log log;
+  log.setVerbosity(0);
+  Session s(log);
+  lang::Runner r(s.vm, log);
+  try {
+    r.runString("Point(1) = {0,0,0};\n  Line(1) = {1, 9};\n", "bad.geo");
+    FAIL() << "no error";
+  } catch (const ScriptError& e) {
+    EXPECT_STREQ(e.what(), "Unknown point 9 in line 1");
+    EXPECT_EQ(e.loc().line, 2);
+    EXPECT_EQ(e.loc().column, 3);
+  }
+}
+
+// -0 writes the entities only, -1 the 1D mesh, both as MSH 4.1 (read back here).
+TEST(GeoDriver, BatchOutput) {
+  namespace fs = std::filesystem;
+  fs::path dir = test::tempDir();
+  {
+    std::ofstream f(dir / "sq.geo");
+    f << square() << "Physical Curve(\"bottom\") = {1};\n";
+  }
+  const std::string bin = GEOVM_BIN, geo = (dir / "sq.geo").string();
+  auto r0 = test::run(bin + " " + geo + " -0");
+  ASSERT_EQ(r0.status, 0) << r0.err;
+  mesh::Mesh m0;
+  mesh::readMesh(m0, (dir / "sq.msh").string());  // Gmsh's default name
+  EXPECT_EQ(m0.numEntities(0), 4);
+  EXPECT_EQ(m0.numEntities(1), 4);
+  EXPECT_EQ(m0.numEntities(2), 1);
+  EXPECT_EQ(m0.numElements(), 0u);
+  auto r1 = test::run(bin + " " + geo + " -1 -save_all -o " + (dir / "one.msh").string());
+  ASSERT_EQ(r1.status, 0) << r1.err;
+  mesh::Mesh m1;
+  mesh::readMesh(m1, (dir / "one.msh").string());
+  EXPECT_EQ(m1.numElements(), 4u + 40u);  // 4 points, 10 segments per side (size 0.1)
+  EXPECT_EQ(m1.physicalNames().at({1, 1}), "bottom");
+  auto r2 = test::run(bin + " " + geo + " -2 -o " + (dir / "two.msh").string());
+  EXPECT_EQ(r2.status, 1);
+  EXPECT_NE(r2.err.find("2D meshing is not implemented yet"), std::string::npos) << r2.err;
+  EXPECT_FALSE(fs::exists(dir / "two.msh"));  // never a partial mesh
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace geovm::stdlib
