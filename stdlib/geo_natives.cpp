@@ -36,7 +36,6 @@ Value curveCommand(vm::VM& vm, Args a, geo::CurveType type, const char* what) {
   CommandArgs c = decodeCommand(a);
   int tag = entityTag(c, what);
   std::vector<int> pts = c.rhs.ints(what);
-  geo::GeoSettings gs = geoSettings(s);
   const ClausePart* plane = c.clause("Plane");
   geo::Vec3 normal;
   if (plane) {
@@ -45,10 +44,12 @@ Value curveCommand(vm::VM& vm, Args a, geo::CurveType type, const char* what) {
     normal = geo::Vec3(n[0], n[1], n[2]);
   }
   if (type == geo::CurveType::Circle) {
+    geo::GeoSettings gs = geoSettings(s);
     if (pts.size() != 3)
       throw ScriptError(fmt::format("Circle {} needs 3 points (start, center, end), not {}", tag, pts.size()));
     s.model.addCircleArc(tag, pts[0], pts[1], pts[2], plane ? &normal : nullptr, gs);
   } else if (type == geo::CurveType::Ellipse) {
+    geo::GeoSettings gs = geoSettings(s);
     if (pts.size() == 3)
       s.model.addEllipseArc(tag, pts[0], pts[1], pts[0], pts[2], plane ? &normal : nullptr, gs);
     else if (pts.size() == 4)
@@ -68,20 +69,25 @@ Value Bezier(vm::VM& vm, Args a) { return curveCommand(vm, a, geo::CurveType::Be
 Value Circle(vm::VM& vm, Args a) { return curveCommand(vm, a, geo::CurveType::Circle, "Circle"); }
 Value Ellipse(vm::VM& vm, Args a) { return curveCommand(vm, a, geo::CurveType::Ellipse, "Ellipse"); }
 
-Value CurveLoop(vm::VM& vm, Args a) {
-  Session& s = builtinKernel(vm, "Curve Loop");
+// `Cmd(tag) = {tags};` creating one entity of dimension `dim` (-1 curve loops, -2
+// surface loops) with `add(model, tag, tags)`.
+template <class Add>
+Value tagListCommand(vm::VM& vm, Args a, const char* what, int dim, Add add) {
+  Session& s = builtinKernel(vm, what);
   CommandArgs c = decodeCommand(a);
-  int tag = entityTag(c, "Curve Loop");
-  s.model.addCurveLoop(tag, c.rhs.ints("Curve Loop"));
-  return result(c, {{-1, tag}});
+  int tag = entityTag(c, what);
+  add(s.model, tag, c.rhs.ints(what));
+  return result(c, {{dim, tag}});
+}
+
+Value CurveLoop(vm::VM& vm, Args a) {
+  return tagListCommand(vm, a, "Curve Loop", -1,
+                        [](geo::Model& m, int t, const std::vector<int>& l) { m.addCurveLoop(t, l); });
 }
 
 Value PlaneSurface(vm::VM& vm, Args a) {
-  Session& s = builtinKernel(vm, "Plane Surface");
-  CommandArgs c = decodeCommand(a);
-  int tag = entityTag(c, "Plane Surface");
-  s.model.addPlaneSurface(tag, c.rhs.ints("Plane Surface"));
-  return result(c, {{2, tag}});
+  return tagListCommand(vm, a, "Plane Surface", 2,
+                        [](geo::Model& m, int t, const std::vector<int>& l) { m.addPlaneSurface(t, l); });
 }
 
 Value Surface(vm::VM& vm, Args a) {
@@ -101,19 +107,13 @@ Value Surface(vm::VM& vm, Args a) {
 }
 
 Value SurfaceLoop(vm::VM& vm, Args a) {
-  Session& s = builtinKernel(vm, "Surface Loop");
-  CommandArgs c = decodeCommand(a);
-  int tag = entityTag(c, "Surface Loop");
-  s.model.addSurfaceLoop(tag, c.rhs.ints("Surface Loop"));
-  return result(c, {{-2, tag}});
+  return tagListCommand(vm, a, "Surface Loop", -2,
+                        [](geo::Model& m, int t, const std::vector<int>& l) { m.addSurfaceLoop(t, l); });
 }
 
 Value Volume(vm::VM& vm, Args a) {
-  Session& s = builtinKernel(vm, "Volume");
-  CommandArgs c = decodeCommand(a);
-  int tag = entityTag(c, "Volume");
-  s.model.addVolume(tag, c.rhs.ints("Volume"));
-  return result(c, {{3, tag}});
+  return tagListCommand(vm, a, "Volume", 3,
+                        [](geo::Model& m, int t, const std::vector<int>& l) { m.addVolume(t, l); });
 }
 
 // ---- transformations -----------------------------------------------------------------
