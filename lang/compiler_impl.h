@@ -49,6 +49,7 @@ class Compiler {
   void commandBlock(const Block& block, std::string& descriptor);
   bool isColorName(const Expr* e) const;
   uint32_t argc_ = 0;  // values pushed for the module command being compiled
+  void structDefinition(const Command& c);  // pushes the tag
 
   // Expressions (compiler_expr.cpp).
   void expr(const Expr* e);
@@ -63,6 +64,11 @@ class Compiler {
   void optionLoad(const OptionRef& o);
   void optionStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc);
   int optionId(const OptionRef& o, uint32_t& view);
+  bool isStructRef(const OptionRef& o) const;
+  void structName(const OptionRef& o);  // pushes "NS::S"
+  std::string memberName(const OptionRef& o) const;
+  void structLoad(const OptionRef& o);
+  bool structCall(const Call& c);
   // Pushes the name of a variable (for dynamic names and DefineConstant).
   void nameString(const Name& n);
   bool isStatic(const Name& n) const { return n.tildes.empty(); }

@@ -6,6 +6,7 @@ Idempotent: a hook already in place is left alone. Hooks:
   lang/compiler.cpp      generalCommand's fallback -> moduleCommand(c, 0)
   lang/compiler_expr.cpp EntityQuery -> entityQuery, CommandExpr -> moduleCommand(.., 1),
                          newp/newl/... -> the natives geo.newp ...
+  stdlib/natives.cpp     registration of the geo/mesh native tables
   app/driver.cpp         finishBatch: -0/-1 meshing and output (stdlib/geo_common.h)"""
 import os, sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -34,12 +35,20 @@ edit('lang/compiler.cpp', '  notImplemented(c.loc, c.spelling.empty() ? phrase :
 edit('lang/compiler_expr.cpp',
      '    case Kind::EntityQuery: notImplemented(e->loc, e->as<EntityQuery>()->phrase); return;',
      '    case Kind::EntityQuery: entityQuery(*e->as<EntityQuery>()); return;', 'entityQuery(*e')
-edit('lang/compiler_expr.cpp', '''    case Kind::CommandExpr: {
-      const Command* c = e->as<CommandExpr>()->command;
-      notImplemented(e->loc, c->spelling.empty() ? c->phrase : c->spelling);
+edit('lang/compiler_expr.cpp', '''      notImplemented(e->loc, c->spelling.empty() ? c->phrase : c->spelling);
       return;
-    }''', '    case Kind::CommandExpr: moduleCommand(*e->as<CommandExpr>()->command, 1); return;',
-     'moduleCommand(*e->as<CommandExpr>')
+    }''', '''      moduleCommand(*c, 1);  // lang/compile_commands.cpp
+      return;
+    }''', 'moduleCommand(*c, 1)')
+edit('stdlib/natives.cpp', '  vm.registerNatives(commandNatives());\n',
+     '''  vm.registerNatives(commandNatives());
+  // Geometry and mesh commands (stdlib/geo_common.h).
+  vm.registerNatives(geoNatives());
+  vm.registerNatives(geoMeshNatives());
+  vm.registerNatives(geoQueryNatives());
+''', 'geoNatives()')
+edit('stdlib/natives.cpp', '#include "stdlib/session.h"', '#include "stdlib/geo_common.h"\n#include "stdlib/session.h"',
+     '#include "stdlib/geo_common.h"')
 edit('lang/compiler_expr.cpp', '''      notImplemented(v.loc, n);
       return true;''', '''      callNative(fmt::format("geo.{}", n).c_str(), 0, v.loc);  // stdlib/geo_natives.cpp
       return true;''', 'fmt::format("geo.{}", n)')

@@ -17,6 +17,8 @@ void registerAllNatives(vm::VM& vm) {
   vm.registerNatives(geoNatives());
   vm.registerNatives(geoMeshNatives());
   vm.registerNatives(geoQueryNatives());
+  vm.registerNatives(structNatives());
+  // Geometry, mesh and post-processing natives are registered here as those modules land.
 }
 
 double argNum(std::span<vm::Value> a, size_t i, const char* fn) { return vm::toNumber(a[i], fn); }

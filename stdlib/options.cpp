@@ -21,6 +21,37 @@ const ColorName kColors[] = {
 #include "stdlib/colors_table.inc"
 };
 
+// Older names Gmsh still accepts for renamed options.
+constexpr std::pair<const char*, const char*> kAliases[] = {
+    {"Mesh.CharacteristicLengthFactor", "Mesh.MeshSizeFactor"},
+    {"Mesh.CharacteristicLengthMin", "Mesh.MeshSizeMin"},
+    {"Mesh.CharacteristicLengthMax", "Mesh.MeshSizeMax"},
+    {"Mesh.CharacteristicLengthFromPoints", "Mesh.MeshSizeFromPoints"},
+    {"Mesh.CharacteristicLengthFromCurvature", "Mesh.MeshSizeFromCurvature"},
+    {"Mesh.CharacteristicLengthExtendFromBoundary", "Mesh.MeshSizeExtendFromBoundary"},
+    {"Mesh.CharacteristicLengthFromParametricPoints", "Mesh.MeshSizeFromParametricPoints"},
+    {"Mesh.MinimumCurvePoints", "Mesh.MinimumCurveNodes"},
+    {"Mesh.MinimumCirclePoints", "Mesh.MinimumCircleNodes"},
+    {"Mesh.Points", "Mesh.Nodes"},
+    {"Mesh.PointNumbers", "Mesh.NodeLabels"},
+    {"Mesh.PointSize", "Mesh.NodeSize"},
+    {"Mesh.PointType", "Mesh.NodeType"},
+    {"Mesh.LineNumbers", "Mesh.LineLabels"},
+    {"Mesh.SurfaceNumbers", "Mesh.SurfaceLabels"},
+    {"Mesh.VolumeNumbers", "Mesh.VolumeLabels"},
+    {"Mesh.Color.Points", "Mesh.Color.Nodes"},
+    {"Mesh.Color.PointsSup", "Mesh.Color.NodesSup"},
+    {"Geometry.Lines", "Geometry.Curves"},
+    {"Geometry.LineNumbers", "Geometry.CurveLabels"},
+    {"Geometry.LineWidth", "Geometry.CurveWidth"},
+    {"Geometry.LineType", "Geometry.CurveType"},
+    {"Geometry.CurveNumbers", "Geometry.CurveLabels"},
+    {"Geometry.PointNumbers", "Geometry.PointLabels"},
+    {"Geometry.SurfaceNumbers", "Geometry.SurfaceLabels"},
+    {"Geometry.VolumeNumbers", "Geometry.VolumeLabels"},
+    {"Geometry.Color.Lines", "Geometry.Color.Curves"},
+};
+
 std::string lower(std::string_view s) {
   std::string out(s);
   for (auto& c : out) c = char(std::tolower(static_cast<unsigned char>(c)));
@@ -46,13 +77,7 @@ bool findColorName(std::string_view name, uint32_t& packed) {
   return false;
 }
 
-Options::Options() {
-  for (const auto& d : kOptionTable) {
-    index_.emplace(d.name, int(defs_.size()));
-    defs_.push_back(d);
-  }
-  resetToDefaults();
-}
+Options::Options() : defs_(kOptionTable) { resetToDefaults(); }
 
 void Options::resetToDefaults() {
   values_.numbers.assign(defs_.size(), 0);
@@ -67,9 +92,12 @@ void Options::resetToDefaults() {
 }
 
 int Options::find(std::string_view name) const {
-  auto it = index_.find(std::string(name));
-  if (it == index_.end() && !currentOptionName(name).empty()) return find(currentOptionName(name));  // aliases
-  return it == index_.end() ? -1 : it->second;
+  auto it = std::lower_bound(defs_.begin(), defs_.end(), name,
+                             [](const OptionDef& d, std::string_view n) { return d.name < n; });
+  if (it != defs_.end() && it->name == name) return int(it - defs_.begin());
+  for (const auto& [old, current] : kAliases)
+    if (name == old) return find(current);
+  return -1;
 }
 
 std::string Options::name(int id) const { return defs_[id].name; }

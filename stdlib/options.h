@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
-#include <unordered_map>
+#include <span>
 #include <vector>
 
 #include "vm/vm.h"
@@ -28,10 +28,6 @@ struct OptionDef {
 // Packs and unpacks colors; finds X11 color names (case-insensitive).
 uint32_t packColor(int r, int g, int b, int a = 255);
 bool findColorName(std::string_view name, uint32_t& packed);
-
-// The current name of a deprecated option name ("Mesh.CharacteristicLengthFactor" ->
-// "Mesh.MeshSizeFactor"), empty if `name` is not one (option_aliases.cpp).
-std::string_view currentOptionName(std::string_view name);
 
 class Options : public vm::OptionAccess {
  public:
@@ -74,8 +70,7 @@ class Options : public vm::OptionAccess {
   vm::Value load(const Values& vals, int id) const;
   const Values& valuesFor(int id, int view) const;
 
-  std::vector<OptionDef> defs_;
-  std::unordered_map<std::string, int> index_;
+  std::span<const OptionDef> defs_;  // the generated table, sorted by name
   Values values_;
   std::vector<Values> views_;
 };

@@ -14,6 +14,7 @@
 #include "geometry/model.h"
 #include "mesh/mesh_data.h"
 #include "stdlib/options.h"
+#include "stdlib/structs.h"
 #include "vm/vm.h"
 
 namespace geovm::stdlib {
@@ -37,6 +38,7 @@ class Session {
   Options options;
   vm::VM vm;
   std::map<std::string, OnelabParam> onelab;  // by ONELAB name ("var1", "Parameters/a")
+  Structures structures;                      // Struct NS::S [..]
 
   bool allowSystemCall = false;  // -allow_system_call
   bool interactive = false;      // GetValue asks only in an interactive session
