@@ -17,6 +17,10 @@ using Args = std::span<Value>;
 
 namespace {
 
+const char* entityWord(int dim) {
+  return dim == 0 ? "point" : dim == 1 ? "curve" : dim == 2 ? "surface" : "volume";
+}
+
 // ---- creation ---------------------------------------------------------------------
 
 Value Point(vm::VM& vm, Args a) {
@@ -247,10 +251,28 @@ Value Extrude(vm::VM& vm, Args a) {
   } else {
     throw ScriptError("Extrude needs {dx, dy, dz}, {{axis}, {point}, angle} or {{dx, dy, dz}, {axis}, {point}, angle}");
   }
-  std::vector<geo::DimTag> ents = selection(s, c.blocks[0], "Extrude");
   geo::ExtrudeLayers layers;
   bool mesh = extrudeLayers(c.blocks[0], layers);
-  std::vector<geo::DimTag> out = s.model.extrude(ents, t, mesh ? &layers : nullptr, geoSettings(s), s.log);
+  geo::GeoSettings gs = geoSettings(s);
+  // As Gmsh, an entity that does not exist gives a 0 in the result (here with a
+  // warning); the others are extruded in runs, in order.
+  std::vector<geo::DimTag> out, run;
+  auto flush = [&] {
+    if (run.empty()) return;
+    std::vector<geo::DimTag> r = s.model.extrude(run, t, mesh ? &layers : nullptr, gs, s.log);
+    out.insert(out.end(), r.begin(), r.end());
+    run.clear();
+  };
+  for (const geo::DimTag& e : selection(s, c.blocks[0], "Extrude")) {
+    if (s.model.exists(e.dim, std::abs(e.tag))) {
+      run.push_back(e);
+      continue;
+    }
+    flush();
+    s.log.warning(vm.currentLoc(), fmt::format("Extrude: unknown {} {} skipped", entityWord(e.dim), e.tag));
+    out.push_back({e.dim, 0});
+  }
+  flush();
   return result(c, out);
 }
 
@@ -365,7 +387,7 @@ Value Color(vm::VM& vm, Args a) {
   for (const ItemBlock& b : c.blocks)
     for (const geo::DimTag& e : selection(s, b, "Color"))
       if (!s.model.exists(e.dim, std::abs(e.tag)))
-        s.log.warningf("Color: unknown {} {}", e.dim == 0 ? "point" : e.dim == 1 ? "curve" : e.dim == 2 ? "surface" : "volume", e.tag);
+        s.log.warningf("Color: unknown {} {}", entityWord(e.dim), e.tag);
   return {};
 }
 
