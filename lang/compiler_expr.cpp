@@ -245,7 +245,10 @@ bool Compiler::predefined(const VarRef& v) {
     }
   for (const char* n : kNewTags)
     if (v.name.base == n) {
-      callNative(fmt::format("geo.{}", n).c_str(), 0, v.loc);  // stdlib/geo_natives.cpp
+      if (vm_.findNative(n) >= 0)
+        callNative(n, 0, v.loc);  // registered by the geometry module
+      else
+        notImplemented(v.loc, n);
       return true;
     }
   return false;

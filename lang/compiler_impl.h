@@ -36,6 +36,7 @@ class Compiler {
   void assignment(const Assign& a);
   void incDec(const IncDec& s);
   void ifStatement(const If& s);
+  uint32_t jumpUnless(const Expr* cond, const Loc& loc);  // returns the jump to patch
   void forLoop(const For& f);
   void macroDef(const MacroDef& m);
   void defineConstant(const DefineConstant& d);
@@ -49,6 +50,7 @@ class Compiler {
   void commandBlock(const Block& block, std::string& descriptor);
   bool isColorName(const Expr* e) const;
   uint32_t argc_ = 0;  // values pushed for the module command being compiled
+  bool moduleCommand(const Command& c);
   void structDefinition(const Command& c);  // pushes the tag
 
   // Expressions (compiler_expr.cpp).

@@ -5,7 +5,6 @@ Idempotent: a hook already in place is left alone. Hooks:
   lang/compiler_impl.h   declarations of moduleCommand/entityQuery (compile_commands.cpp)
   lang/compiler.cpp      generalCommand's fallback -> moduleCommand(c, 0)
   lang/compiler_expr.cpp EntityQuery -> entityQuery, CommandExpr -> moduleCommand(.., 1),
-                         newp/newl/... -> the natives geo.newp ...
   stdlib/natives.cpp     registration of the geo/mesh native tables
   app/driver.cpp         finishBatch: -0/-1 meshing and output (stdlib/geo_common.h)"""
 import os, sys
@@ -49,9 +48,6 @@ edit('stdlib/natives.cpp', '  vm.registerNatives(commandNatives());\n',
 ''', 'geoNatives()')
 edit('stdlib/natives.cpp', '#include "stdlib/session.h"', '#include "stdlib/geo_common.h"\n#include "stdlib/session.h"',
      '#include "stdlib/geo_common.h"')
-edit('lang/compiler_expr.cpp', '''      notImplemented(v.loc, n);
-      return true;''', '''      callNative(fmt::format("geo.{}", n).c_str(), 0, v.loc);  // stdlib/geo_natives.cpp
-      return true;''', 'fmt::format("geo.{}", n)')
 edit('app/driver.cpp', '#include "stdlib/session.h"',
      '#include "stdlib/geo_common.h"\n#include "stdlib/session.h"', 'stdlib/geo_common.h')
 d = open(os.path.join(ROOT, 'app/driver.cpp')).read()

@@ -436,7 +436,6 @@ Value news(vm::VM& vm, Args) { return newTagOf(vm, geo::TagKind::Surface); }
 Value newsl(vm::VM& vm, Args) { return newTagOf(vm, geo::TagKind::SurfaceLoop); }
 Value newv(vm::VM& vm, Args) { return newTagOf(vm, geo::TagKind::Volume); }
 Value newreg(vm::VM& vm, Args) { return newTagOf(vm, geo::TagKind::Region); }
-Value newf(vm::VM&, Args) { throw ScriptError("'newf' (mesh size fields) is not implemented yet"); }
 
 const vm::NativeReg kGeoNatives[] = {
     {"geo.Point", 1, -1, Point},
@@ -474,16 +473,15 @@ const vm::NativeReg kGeoNatives[] = {
     {"geo.Physical Curve", 1, -1, PhysicalCurve},
     {"geo.Physical Surface", 1, -1, PhysicalSurface},
     {"geo.Physical Volume", 1, -1, PhysicalVolume},
-    {"geo.newp", 0, 0, newp},
-    {"geo.newl", 0, 0, newl},
-    {"geo.newc", 0, 0, newl},
-    {"geo.newll", 0, 0, newll},
-    {"geo.newcl", 0, 0, newll},
-    {"geo.news", 0, 0, news},
-    {"geo.newsl", 0, 0, newsl},
-    {"geo.newv", 0, 0, newv},
-    {"geo.newreg", 0, 0, newreg},
-    {"geo.newf", 0, 0, newf},
+    {"newp", 0, 0, newp},
+    {"newl", 0, 0, newl},
+    {"newc", 0, 0, newl},
+    {"newll", 0, 0, newll},
+    {"newcl", 0, 0, newll},
+    {"news", 0, 0, news},
+    {"newsl", 0, 0, newsl},
+    {"newv", 0, 0, newv},
+    {"newreg", 0, 0, newreg},
 };
 
 }  // namespace
