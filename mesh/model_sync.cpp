@@ -120,6 +120,20 @@ CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const Mes
     for (double t : out.params) out.points.push_back(curve.point(t));
     return out;
   }
+  if (c.extrude && c.extrude->layers.enabled && c.extrude->mode == geo::ExtrusionInfo::Copied &&
+      model.curves().count(std::abs(c.extrude->source))) {
+    // As Gmsh, the top of a layered extrusion copies its source's mesh (same parameters,
+    // reversed for a reversed source).
+    CurveMesh1D out = meshOneCurve(model, model.curve(std::abs(c.extrude->source)), s, modelSize);
+    if (c.extrude->source < 0) {
+      auto [u0, u1] = curve.range();
+      std::reverse(out.params.begin(), out.params.end());
+      for (double& t : out.params) t = u0 + u1 - t;
+    }
+    out.points.clear();
+    for (double t : out.params) out.points.push_back(curve.point(t));
+    return out;
+  }
   CurveMeshInput in;
   in.curve = &curve;
   in.kind = c.type == geo::CurveType::Line ? CurveKind::Line

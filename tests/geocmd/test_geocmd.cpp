@@ -162,5 +162,25 @@ TEST(GeoDriver, BatchOutput) {
   fs::remove_all(dir);
 }
 
+// The top of a layered extrusion copies its source curve's mesh (as Gmsh), whatever
+// the sizes at its points.
+TEST(GeoMesh, ExtrudedTopCopiesTheSourceMesh) {
+  Script t("Point(1) = {0,0,0,0.01}; Point(2) = {1,0,0,0.01}; Line(1) = {1,2};\n"
+           "Transfinite Curve{1} = 6;\n"
+           "e[] = Extrude{0,1,0}{ Curve{1}; Layers{3}; };\n"
+           "top = e[0];\n");
+  meshModel(t.s, 1);
+  int top = int(t.s.vm.lookup("top")->num());
+  const mesh::MeshEntity* src = t.s.mesh.find(1, 1);
+  const mesh::MeshEntity* copy = t.s.mesh.find(1, top);
+  ASSERT_TRUE(src && copy);
+  EXPECT_EQ(src->numElements(), 5u);
+  EXPECT_EQ(copy->numElements(), 5u);
+  // the lateral curves have the 3 layers
+  const mesh::MeshEntity* lateral = t.s.mesh.find(1, int(t.s.vm.lookup("e")->numList()[2]));
+  ASSERT_TRUE(lateral);
+  EXPECT_EQ(lateral->numElements(), 3u);
+}
+
 }  // namespace
 }  // namespace geovm::stdlib
