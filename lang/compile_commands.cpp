@@ -25,6 +25,7 @@
 //     X<phrase>        a nested command: one value, its (dim, tag) list (mode 2)
 //   K<name><s>         a trailing clause and its arguments (name never ends in a digit
 //                      or '=')
+// Field[i].X = v calls "mesh.FieldOption"(i, "X", op, v).
 // Entity queries (Point{1}, Physical Surface{:}...) call "geo.query" with the phrase, a
 // number (1 for {:}), the name (or 0) and the braced items as one flattened list.
 #include <fmt/format.h>
@@ -166,6 +167,17 @@ void Compiler::moduleCommand(const Command& c, int mode) {
   callNative(native.c_str(), argc_ + 1, c.loc);
   if (mode == 0) emit(Op::POP, c.loc);
   argc_ = saved;
+}
+
+// Field[i].Name op= value: "mesh.FieldOption"(i, "Name", op, value), op as assignOp.
+void Compiler::fieldOptionStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc) {
+  if (!o.index || o.path.size != 1) fail(o.loc, "A field option is written Field[tag].Name");
+  expr(o.index);
+  emitWith(Op::CONST, o.loc, {chunk_.addStringConstant(std::string(o.path[0]))});
+  emitWith(Op::CONST, o.loc, {chunk_.addConstant(double(assignOp(op)))});
+  expr(value);
+  callNative("mesh.FieldOption", 4, loc);
+  emit(Op::POP, loc);
 }
 
 // Point{1}, Curve{:}, Physical Surface{1}, BoundingBox Volume{1}, Surface "name*"...

@@ -424,6 +424,7 @@ void Compiler::optionLoad(const OptionRef& o) {
 }
 
 void Compiler::optionStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc) {
+  if (o.category == "Field") return fieldOptionStore(o, op, value, loc);  // compile_commands.cpp
   uint32_t view;
   int id = optionId(o, view);
   if (id < 0) return;

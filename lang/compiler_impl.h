@@ -49,6 +49,7 @@ class Compiler {
   std::string commandPart(const ExprList& items, const Loc& loc, bool separate);
   void commandBlock(const Block& block, std::string& descriptor);
   bool isColorName(const Expr* e) const;
+  void fieldOptionStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc);
   uint32_t argc_ = 0;  // values pushed for the module command being compiled
   bool moduleCommand(const Command& c);
   void structDefinition(const Command& c);  // pushes the tag

@@ -4,7 +4,7 @@ of branch `vm` (conflicts are resolved in favour of their version, then this run
 Idempotent: a hook already in place is left alone. Hooks:
   lang/compiler_impl.h   declarations of moduleCommand/entityQuery (compile_commands.cpp)
   lang/compiler.cpp      generalCommand's fallback -> moduleCommand(c, 0)
-  lang/compiler_expr.cpp EntityQuery -> entityQuery, CommandExpr -> moduleCommand(.., 1),
+  lang/compiler_expr.cpp Field[i].X = v -> fieldOptionStore, EntityQuery -> entityQuery, CommandExpr -> moduleCommand(.., 1),
   stdlib/natives.cpp     registration of the geo/mesh native tables
   app/driver.cpp         finishBatch: -0/-1 meshing and output (stdlib/geo_common.h)"""
 import os, sys
@@ -27,6 +27,7 @@ edit('lang/compiler_impl.h', '  void generalCommand(const Command& c);\n',
   std::string commandPart(const ExprList& items, const Loc& loc, bool separate);
   void commandBlock(const Block& block, std::string& descriptor);
   bool isColorName(const Expr* e) const;
+  void fieldOptionStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc);
   uint32_t argc_ = 0;  // values pushed for the module command being compiled
 ''', 'void moduleCommand(')
 edit('lang/compiler.cpp', '  notImplemented(c.loc, c.spelling.empty() ? phrase : c.spelling);\n}',
@@ -39,12 +40,17 @@ edit('lang/compiler_expr.cpp', '''      notImplemented(e->loc, c->spelling.empty
     }''', '''      moduleCommand(*c, 1);  // lang/compile_commands.cpp
       return;
     }''', 'moduleCommand(*c, 1)')
+edit('lang/compiler_expr.cpp', '''void Compiler::optionStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc) {
+''', '''void Compiler::optionStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc) {
+  if (o.category == "Field") return fieldOptionStore(o, op, value, loc);  // compile_commands.cpp
+''', 'fieldOptionStore(o')
 edit('stdlib/natives.cpp', '  vm.registerNatives(commandNatives());\n',
      '''  vm.registerNatives(commandNatives());
   // Geometry and mesh commands (stdlib/geo_common.h).
   vm.registerNatives(geoNatives());
   vm.registerNatives(geoMeshNatives());
   vm.registerNatives(geoQueryNatives());
+  vm.registerNatives(fieldNatives());
 ''', 'geoNatives()')
 edit('stdlib/natives.cpp', '#include "stdlib/session.h"', '#include "stdlib/geo_common.h"\n#include "stdlib/session.h"',
      '#include "stdlib/geo_common.h"')

@@ -130,6 +130,9 @@ vm::Value result(const CommandArgs& c, const std::vector<geo::DimTag>& ents) {
 }
 
 void meshModel(Session& s, int dim) {
+  if (dim >= 1 && s.backgroundField > 0)
+    throw ScriptError(fmt::format("Meshing with a mesh size field (Background Field = {}) is not implemented yet",
+                                  s.backgroundField));
   mesh::syncEntities(s.model, s.mesh);
   s.meshedDim = 0;
   if (dim >= 1) {

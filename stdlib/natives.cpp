@@ -17,6 +17,7 @@ void registerAllNatives(vm::VM& vm) {
   vm.registerNatives(geoNatives());
   vm.registerNatives(geoMeshNatives());
   vm.registerNatives(geoQueryNatives());
+  vm.registerNatives(fieldNatives());
   vm.registerNatives(structNatives());
   // Geometry, mesh and post-processing natives are registered here as those modules land.
 }

@@ -63,6 +63,15 @@ class Session {
   mesh::Mesh mesh;            // entities and mesh (stdlib/mesh_output.cpp)
   bool occFactory = false;    // SetFactory("OpenCASCADE") is in effect
   int meshedDim = -1;         // the dimension `mesh` was meshed to (-1: not meshed)
+  // Mesh size fields as defined by scripts (stdlib/field_natives.cpp): recorded only,
+  // the meshers do not evaluate them yet.
+  struct Field {
+    std::string type;                       // "Distance", "Threshold", ...
+    std::map<std::string, vm::Value> options;
+  };
+  std::map<int, Field> fields;
+  int backgroundField = 0;                  // Background Field = n (0: none)
+  std::vector<int> boundaryLayerFields;     // BoundaryLayer Field = n
 };
 
 // Registers every native table in the VM (stdlib/natives.cpp).

@@ -1,3 +1,3 @@
-// Mesh commands too.
+// Mesh commands of modules not written yet stop with a clear error too.
 x = 1;
-Field[1] = Distance;               // expect error line 3: 'Field' is not implemented yet
+RefineMesh;                        // expect error line 3: 'RefineMesh' is not implemented yet

@@ -1,0 +1,10 @@
+// Mesh size fields are recorded (newf counts them); meshing with one is not written yet.
+Field[1] = Distance;
+Field[1].NodesList = {1, 2};
+Printf("next field: %g", newf);
+// expect: next field: 2
+Field[2] = Threshold;
+Field[2].SizeMin = 0.1;
+Field[2].SizeMin *= 2;
+Background Field = 2;
+Field[5] = Nope;                   // expect error line 10: Unknown field type 'Nope'
