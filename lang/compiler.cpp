@@ -365,7 +365,7 @@ void Compiler::generalCommand(const Command& c) {
   for (const char* n : kGui)
     if (phrase == n) return;
   if (moduleCommand(c)) return;
-  notImplemented(c.loc, c.spelling.empty() ? phrase : c.spelling);
+  moduleCommand(c, 0);  // module commands: lang/compile_commands.cpp
 }
 
 // A command of a module (geometry, mesh...) whose native "cmd.<phrase>" is registered:

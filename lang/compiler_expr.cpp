@@ -194,7 +194,7 @@ void Compiler::expr(const Expr* e) {
     case Kind::ListLit: listLiteral(*e->as<ListLit>()); return;
     case Kind::Range: range(*e->as<Range>()); return;
     case Kind::OptionRef: optionLoad(*e->as<OptionRef>()); return;
-    case Kind::EntityQuery: notImplemented(e->loc, e->as<EntityQuery>()->phrase); return;
+    case Kind::EntityQuery: entityQuery(*e->as<EntityQuery>()); return;
     case Kind::OnelabDefine: {
       const OnelabDefine& d = *e->as<OnelabDefine>();
       expr(d.value);
@@ -208,7 +208,7 @@ void Compiler::expr(const Expr* e) {
         structDefinition(*c);
         return;
       }
-      notImplemented(e->loc, c->spelling.empty() ? c->phrase : c->spelling);
+      moduleCommand(*c, 1);  // lang/compile_commands.cpp
       return;
     }
     default: fail(e->loc, fmt::format("Unexpected {} in an expression", kindName(e->kind)));
@@ -424,6 +424,7 @@ void Compiler::optionLoad(const OptionRef& o) {
 }
 
 void Compiler::optionStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc) {
+  if (o.category == "Field") return fieldOptionStore(o, op, value, loc);  // compile_commands.cpp
   uint32_t view;
   int id = optionId(o, view);
   if (id < 0) return;

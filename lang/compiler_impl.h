@@ -43,6 +43,14 @@ class Compiler {
   uint32_t onelabOptions(const OnelabOptions& opts);
   void print(const Print& p);
   void generalCommand(const Command& c);
+  // Module commands and entity queries (compile_commands.cpp).
+  void moduleCommand(const Command& c, int mode);
+  void entityQuery(const EntityQuery& q);
+  std::string commandPart(const ExprList& items, const Loc& loc, bool separate);
+  void commandBlock(const Block& block, std::string& descriptor);
+  bool isColorName(const Expr* e) const;
+  void fieldOptionStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc);
+  uint32_t argc_ = 0;  // values pushed for the module command being compiled
   bool moduleCommand(const Command& c);
   void structDefinition(const Command& c);  // pushes the tag
 

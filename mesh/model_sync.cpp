@@ -80,7 +80,13 @@ void syncEntities(const geo::Model& model, Mesh& mesh) {
     for (int s : v.surfaces)
       if (const MeshEntity* se = mesh.find(2, std::abs(s))) e.box.add(se->box);
   }
-  for (const auto& [key, g] : model.physicals()) mesh.addPhysical(g.dim, g.tag, g.entities, g.name);
+  for (const auto& [key, g] : model.physicals()) {
+    // As Gmsh, a group ignores the tags of entities that do not exist.
+    std::vector<int> ents;
+    for (int t : g.entities)
+      if (mesh.find(g.dim, std::abs(t))) ents.push_back(t);
+    mesh.addPhysical(g.dim, g.tag, ents, g.name);
+  }
   for (const auto& [key, name] : model.entityNames())
     if (MeshEntity* e = mesh.find(key.first, key.second)) e->name = name;
 }
@@ -114,6 +120,20 @@ CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const Mes
     for (double t : out.params) out.points.push_back(curve.point(t));
     return out;
   }
+  if (c.extrude && c.extrude->layers.enabled && c.extrude->mode == geo::ExtrusionInfo::Copied &&
+      model.curves().count(std::abs(c.extrude->source))) {
+    // As Gmsh, the top of a layered extrusion copies its source's mesh (same parameters,
+    // reversed for a reversed source).
+    CurveMesh1D out = meshOneCurve(model, model.curve(std::abs(c.extrude->source)), s, modelSize);
+    if (c.extrude->source < 0) {
+      auto [u0, u1] = curve.range();
+      std::reverse(out.params.begin(), out.params.end());
+      for (double& t : out.params) t = u0 + u1 - t;
+    }
+    out.points.clear();
+    for (double t : out.params) out.points.push_back(curve.point(t));
+    return out;
+  }
   CurveMeshInput in;
   in.curve = &curve;
   in.kind = c.type == geo::CurveType::Line ? CurveKind::Line
@@ -129,6 +149,8 @@ CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const Mes
   size.modelSize = modelSize;
   size.beginSize = pb.lc > 0 ? pb.lc : kMaxSize;
   size.endSize = pe.lc > 0 ? pe.lc : kMaxSize;
+  // As Gmsh: a curve whose two ends have no size gets a tenth of the model size.
+  if (pb.lc <= 0 && pe.lc <= 0) size.beginSize = size.endSize = modelSize / 10;
   size.fromPoints = s.sizeFromPoints;
   size.fromCurvature = s.sizeFromCurvature;
   size.minSize = s.sizeMin;

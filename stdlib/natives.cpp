@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include "stdlib/geo_common.h"
 #include "stdlib/session.h"
 
 namespace geovm::stdlib {
@@ -12,6 +13,11 @@ void registerAllNatives(vm::VM& vm) {
   vm.registerNatives(listNatives());
   vm.registerNatives(stringNatives());
   vm.registerNatives(commandNatives());
+  // Geometry and mesh commands (stdlib/geo_common.h).
+  vm.registerNatives(geoNatives());
+  vm.registerNatives(geoMeshNatives());
+  vm.registerNatives(geoQueryNatives());
+  vm.registerNatives(fieldNatives());
   vm.registerNatives(structNatives());
   // Geometry, mesh and post-processing natives are registered here as those modules land.
 }
