@@ -1,0 +1,152 @@
+// Tests of the interactive session: how input is classified, how values print, and the
+// real program driven through a pseudo-terminal (values, multi-line blocks, error
+// recovery with state kept, history across two sessions, completion of option names).
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <fstream>
+
+#include "repl/repl.h"
+#include "support/process.h"
+#include "support/pty.h"
+
+using namespace geovm;
+using geovm::repl::InputKind;
+using geovm::repl::classifyInput;
+
+TEST(ReplInput, Classification) {
+  EXPECT_EQ(classifyInput("x = 1;"), InputKind::Statements);
+  EXPECT_EQ(classifyInput("x = 1; y = 2;\n"), InputKind::Statements);
+  EXPECT_EQ(classifyInput("1+2"), InputKind::Expression);
+  EXPECT_EQ(classifyInput("l[]"), InputKind::Expression);
+  EXPECT_EQ(classifyInput("Mesh.Algorithm"), InputKind::Expression);
+  EXPECT_EQ(classifyInput("\"text\";"), InputKind::Expression);
+  EXPECT_EQ(classifyInput("For i In {1:3}\n"), InputKind::Incomplete);
+  EXPECT_EQ(classifyInput("For i In {1:3}\n  Printf(\"%g\", i);\n"), InputKind::Incomplete);
+  EXPECT_EQ(classifyInput("For i In {1:3}\n  Printf(\"%g\", i);\nEndFor\n"), InputKind::Statements);
+  EXPECT_EQ(classifyInput("If (1)\n"), InputKind::Incomplete);
+  EXPECT_EQ(classifyInput("Macro m\n"), InputKind::Incomplete);
+  EXPECT_EQ(classifyInput("x = 1"), InputKind::Incomplete);
+  EXPECT_EQ(classifyInput("x = = 1;"), InputKind::Error);
+  EXPECT_EQ(classifyInput("EndFor"), InputKind::Error);
+}
+
+TEST(ReplInput, FormatValue) {
+  EXPECT_EQ(repl::formatValue(vm::Value(3.0)), "3");
+  EXPECT_EQ(repl::formatValue(vm::Value(0.1)), "0.1");
+  EXPECT_EQ(repl::formatValue(vm::Value::makeNumList({1, 2, 3})), "{1, 2, 3}");
+  EXPECT_EQ(repl::formatValue(vm::Value::makeNumList({})), "{}");
+  EXPECT_EQ(repl::formatValue(vm::Value::makeStr("abc")), "\"abc\"");
+  EXPECT_EQ(repl::formatValue(vm::Value::makeStrList({"a", "b"})), "{\"a\", \"b\"}");
+}
+
+namespace {
+struct Session {
+  std::string home = test::tempDir();
+  test::PtySession pty;
+  explicit Session(const std::string& home_)
+      : home(home_), pty({GEOVM_BIN}, home_, {"HOME=" + home_}) {}
+  Session() : Session(test::tempDir()) {}
+  bool prompt() { return pty.waitFor("geovm> "); }
+  // Sends a line and waits for the next prompt; returns what was printed in between.
+  std::string enter(const std::string& line) {
+    pty.sendLine(line);
+    size_t from = pty.mark();
+    EXPECT_TRUE(pty.waitFor("geovm> ")) << "no prompt after: " << line << "\n" << pty.output();
+    return pty.output().substr(from);
+  }
+};
+}  // namespace
+
+TEST(ReplPty, ValuesAndAssignments) {
+  Session s;
+  ASSERT_TRUE(s.prompt()) << s.pty.output();
+  EXPECT_NE(s.enter("1+2").find("\r\n3\r\n"), std::string::npos);
+  std::string quiet = s.enter("l[] = {1, 2, 3};");
+  EXPECT_EQ(quiet.find("{"), quiet.find("{1, 2, 3};")) << "an assignment prints nothing: " << quiet;
+  EXPECT_NE(s.enter("l[]").find("{1, 2, 3}"), std::string::npos);
+  std::string alg = s.enter("Mesh.Algorithm");
+  EXPECT_NE(alg.find("\r\n6\r\n"), std::string::npos) << alg;
+  EXPECT_NE(s.enter("StrCat(\"a\", \"b\")").find("\"ab\""), std::string::npos);
+  s.pty.sendLine(".quit");
+  EXPECT_EQ(s.pty.wait(), 0);
+}
+
+TEST(ReplPty, MultiLineBlock) {
+  Session s;
+  ASSERT_TRUE(s.prompt());
+  s.pty.sendLine("For i In {1:3}");
+  ASSERT_TRUE(s.pty.waitFor("   ... "));
+  s.pty.sendLine("  Printf(\"i=%g\", i);");
+  ASSERT_TRUE(s.pty.waitFor("   ... "));
+  std::string out = s.enter("EndFor");
+  EXPECT_NE(out.find("i=1\r\ni=2\r\ni=3"), std::string::npos) << out;
+}
+
+TEST(ReplPty, ErrorsKeepTheState) {
+  Session s;
+  ASSERT_TRUE(s.prompt());
+  s.enter("x = 5;");
+  std::string err = s.enter("y = x + z;");
+  EXPECT_NE(err.find("Error   : '<input>', line 1, column"), std::string::npos) << err;
+  EXPECT_NE(err.find("Unknown variable 'z'"), std::string::npos) << err;
+  std::string syn = s.enter("x = = 2;");
+  EXPECT_NE(syn.find("syntax error"), std::string::npos) << syn;
+  EXPECT_NE(s.enter("x").find("\r\n5\r\n"), std::string::npos);
+  EXPECT_NE(s.enter(".vars").find("x = 5"), std::string::npos);
+}
+
+TEST(ReplPty, HistoryAcrossSessions) {
+  std::string home = test::tempDir();
+  {
+    Session s(home);
+    ASSERT_TRUE(s.prompt());
+    s.enter("hist_value = 42;");
+    s.pty.sendLine(".quit");
+    EXPECT_EQ(s.pty.wait(), 0);
+  }
+  // libedit's history file escapes spaces as \040.
+  EXPECT_NE(test::readFile(home + "/.geovm_history").find("hist_value\\040=\\04042;"), std::string::npos)
+      << test::readFile(home + "/.geovm_history");
+  Session s(home);
+  ASSERT_TRUE(s.prompt());
+  // The line editor switches the terminal to raw mode just after printing the prompt;
+  // keys sent before that would be echoed by the terminal instead of edited.
+  usleep(300 * 1000);
+  s.pty.send("\x1b[A\x1b[A");  // Up twice: back past ".quit" to the assignment
+  s.pty.send("\r");
+  ASSERT_TRUE(s.pty.waitFor("hist_value = 42;\r\n")) << s.pty.output();
+  ASSERT_TRUE(s.pty.waitFor("geovm> "));
+  EXPECT_NE(s.enter("hist_value").find("\r\n42\r\n"), std::string::npos) << s.pty.output();
+}
+
+TEST(ReplPty, CompletesOptionNames) {
+  Session s;
+  ASSERT_TRUE(s.prompt());
+  usleep(300 * 1000);  // as in HistoryAcrossSessions: let the editor take the terminal
+  s.pty.send("Mesh.Algori\t");
+  ASSERT_TRUE(s.pty.waitFor("Mesh.Algorithm")) << s.pty.output();
+  s.pty.send("3D\r");
+  EXPECT_TRUE(s.pty.waitFor("\r\n1\r\n")) << s.pty.output();  // Mesh.Algorithm3D = 1
+}
+
+TEST(ReplPty, ExitStatusAndEndOfInput) {
+  Session s;
+  ASSERT_TRUE(s.prompt());
+  s.pty.sendLine("Exit 3;");
+  EXPECT_EQ(s.pty.wait(), 3);
+  Session t;
+  ASSERT_TRUE(t.prompt());
+  t.pty.send("\x04");  // Ctrl-D on an empty line
+  EXPECT_EQ(t.pty.wait(), 0);
+}
+
+TEST(ReplPty, ReplAfterScriptKeepsItsState) {
+  std::string dir = test::tempDir();
+  std::ofstream(dir + "/m.geo") << "from_script = 7;\n";
+  test::PtySession pty({GEOVM_BIN, "m.geo", "-repl"}, dir, {"HOME=" + dir});
+  ASSERT_TRUE(pty.waitFor("geovm> "));
+  pty.sendLine("from_script * 2");
+  EXPECT_TRUE(pty.waitFor("\r\n14\r\n")) << pty.output();
+}
