@@ -14,6 +14,7 @@
 #include "common/paths.h"
 #include "lang/parser.h"
 #include "lang/runner.h"
+#include "repl/repl.h"
 #include "stdlib/session.h"
 
 namespace geovm {
@@ -71,6 +72,12 @@ int finishBatch(const CommandLine& cl, Log& log) {
   return 0;
 }
 
+// Whether the interactive session starts after the scripts: -repl, or nothing to run
+// while the standard input is a terminal.
+bool wantsRepl(const CommandLine& cl) {
+  return cl.repl || (cl.files.empty() && cl.strings.empty() && isatty(0));
+}
+
 // Runs the command line's scripts against one session; errors stop everything with
 // exit status 1 (after the message with its location), Exit with its own status.
 int runScripts(const CommandLine& cl, Log& log) {
@@ -83,12 +90,14 @@ int runScripts(const CommandLine& cl, Log& log) {
     runInputs(cl, runner);
   } catch (const ScriptError& e) {
     log.error(e.loc(), e.what());
-    return 1;
+    if (!wantsRepl(cl)) return 1;
   } catch (const lang::SyntaxErrorReported&) {
-    return 1;
+    if (!wantsRepl(cl)) return 1;
   } catch (const vm::ScriptExit& e) {
     if (!e.abort) return e.status;
   }
+  // After the scripts (even failed ones: their state is there to inspect), the session.
+  if (wantsRepl(cl)) return repl::runRepl(session, runner, {repl::defaultHistoryFile(), true});
   if (log.errorCount()) return 1;
   return finishBatch(cl, log);
 }
@@ -136,12 +145,6 @@ int runDriver(const CommandLine& cl, Log& log) {
   for (const auto& f : cl.files)
     if (!checkReadable(f, log)) return 1;
   if (cl.checkSyntax || cl.dumpAst) return checkSyntax(cl, log);
-
-  bool stdinIsTerminal = isatty(0);
-  if (cl.files.empty() && cl.strings.empty() && (cl.repl || stdinIsTerminal)) {
-    log.error("The interactive session (REPL) is not implemented yet");
-    return 1;
-  }
 
   return runScripts(cl, log);
 }

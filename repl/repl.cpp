@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -53,6 +54,31 @@ std::string expressionOf(const std::string& text) {
 }
 
 std::string numberText(double x) { return fmt::format("{:.16g}", x); }
+
+// Ctrl-C: a signal handler can only set a flag of static storage. The VM polls it
+// (vm::VM::setInterruptFlag) and the read loop checks it after an interrupted read.
+volatile std::sig_atomic_t interruptRequested = 0;
+void onInterrupt(int) { interruptRequested = 1; }
+
+// Installs the Ctrl-C handler for the lifetime of the session and points the VM at it.
+class InterruptGuard {
+ public:
+  explicit InterruptGuard(vm::VM& vm) : vm_(vm) {
+    struct sigaction sa = {};
+    sa.sa_handler = onInterrupt;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_);
+    vm_.setInterruptFlag(&interruptRequested);
+  }
+  ~InterruptGuard() {
+    sigaction(SIGINT, &old_, nullptr);
+    vm_.setInterruptFlag(nullptr);
+  }
+
+ private:
+  vm::VM& vm_;
+  struct sigaction old_ = {};
+};
 
 }  // namespace
 
@@ -128,9 +154,16 @@ class Repl {
 
 int Repl::run() {
   if (config_.banner) out("geovm interactive session: .help for help, .quit or Ctrl-D to leave\n");
+  InterruptGuard guard(session_.vm);
   std::string pending;
   for (;;) {
+    interruptRequested = 0;
     auto line = editor_.readLine(pending.empty() ? "geovm> " : "   ... ");
+    if (interruptRequested) {  // Ctrl-C at the prompt: drop the unfinished input
+      out("^C\n");
+      pending.clear();
+      continue;
+    }
     if (!line) {
       out("\n");
       break;

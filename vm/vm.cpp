@@ -810,6 +810,7 @@ void VM::execute(const Chunk& chunk) {
       double x = regs[r] += regs[r + 2];
       double s = regs[r + 2], b = regs[r + 1];
       if ((s > 0 && x <= b) || (s < 0 && x >= b)) {
+        if (interrupt_ && *interrupt_) fail("Interrupted");
         if (g != kNoVariable) globals_[g].value.setNum(x);
         ip += off;
       }
@@ -841,6 +842,7 @@ void VM::execute(const Chunk& chunk) {
     CASE(CALL_MACRO) {
       uint32_t w = *ip++;
       std::string name = (w & kDynamicSlot) ? toString(POP(), "Call") : k[w].str();
+      if (interrupt_ && *interrupt_) fail("Interrupted");
       SYNC();
       callMacro(name);
       RESYNC();

@@ -4,6 +4,7 @@
 // -string code, REPL lines). It knows nothing of the session or the modules: the host
 // (stdlib's Session) plugs in through natives, OptionAccess and the file hooks.
 #pragma once
+#include <csignal>
 #include <functional>
 #include <memory>
 #include <span>
@@ -87,6 +88,10 @@ class VM {
   void setIncludeHook(FileHook h) { includeHook_ = std::move(h); }
   void setMergeHook(FileHook h) { mergeHook_ = std::move(h); }
 
+  // An interrupt request, set from a signal handler (Ctrl-C in the REPL): checked at
+  // every loop iteration and macro call; once set, the script stops with "Interrupted".
+  void setInterruptFlag(const volatile std::sig_atomic_t* flag) { interrupt_ = flag; }
+
   // Runs a chunk to its end. Throws ScriptError (with the location of the failing
   // instruction) or ScriptExit. The chunk is kept alive while macros refer to it.
   void run(std::shared_ptr<const Chunk> chunk);
@@ -137,6 +142,7 @@ class VM {
   std::vector<std::shared_ptr<const Chunk>> alive_;
   OptionAccess* options_ = nullptr;
   FileHook includeHook_, mergeHook_;
+  const volatile std::sig_atomic_t* interrupt_ = nullptr;
   std::vector<Frame> frames_;
   std::vector<Value> stack_;
   Value* sp_ = nullptr;

@@ -150,3 +150,22 @@ TEST(ReplPty, ReplAfterScriptKeepsItsState) {
   pty.sendLine("from_script * 2");
   EXPECT_TRUE(pty.waitFor("\r\n14\r\n")) << pty.output();
 }
+
+TEST(ReplPty, CtrlCInterruptsAStatementAndKeepsTheSession) {
+  Session s;
+  ASSERT_TRUE(s.prompt());
+  s.enter("kept = 11;");
+  s.pty.sendLine("For i In {1:1e12} spin = i; EndFor");
+  usleep(300 * 1000);
+  s.pty.interrupt();
+  ASSERT_TRUE(s.pty.waitFor("Interrupted")) << s.pty.output();
+  ASSERT_TRUE(s.pty.waitFor("geovm> ")) << s.pty.output();
+  EXPECT_NE(s.enter("kept").find("\r\n11\r\n"), std::string::npos) << s.pty.output();
+  // At the prompt, Ctrl-C drops the unfinished block.
+  s.pty.sendLine("For j In {1:3}");
+  ASSERT_TRUE(s.pty.waitFor("   ... "));
+  usleep(200 * 1000);
+  s.pty.interrupt();
+  ASSERT_TRUE(s.pty.waitFor("geovm> ")) << s.pty.output();
+  EXPECT_NE(s.enter("1+1").find("\r\n2\r\n"), std::string::npos) << s.pty.output();
+}
