@@ -34,16 +34,12 @@ std::string trim(std::string_view s) {
 
 bool startsWith(std::string_view s, std::string_view p) { return s.substr(0, p.size()) == p; }
 
-// Parses `text` without printing anything; returns the first error message ("" if it parses).
-std::string silentParse(const std::string& text) {
+// Parses `text` without printing anything: true if it parses; `incomplete` tells
+// whether the only trouble is that the text ends too early.
+bool silentParse(const std::string& text, bool* incomplete = nullptr) {
   Log quiet;
-  std::string first;
-  quiet.setSink([&first](std::string_view line, bool) {
-    if (first.empty()) first = std::string(line);
-  });
-  auto prog = lang::parseString(text, kInputName, quiet);
-  if (prog) return "";
-  return first.empty() ? "syntax error" : first;
+  quiet.setSink([](std::string_view, bool) {});
+  return lang::parseString(text, kInputName, quiet, incomplete) != nullptr;
 }
 
 // The expression of a bare-expression input: the text without its trailing ';'s.
@@ -89,14 +85,11 @@ std::string defaultHistoryFile() {
 
 InputKind classifyInput(const std::string& text) {
   if (trim(text).empty()) return InputKind::Statements;
-  std::string err = silentParse(text);
-  if (err.empty()) return InputKind::Statements;
+  bool incomplete = false;
+  if (silentParse(text, &incomplete)) return InputKind::Statements;
   std::string expr = expressionOf(text);
-  if (!expr.empty() && silentParse(std::string(kValueVar) + " = " + expr + ";").empty())
-    return InputKind::Expression;
-  if (err.find("unexpected end of file") != std::string::npos || err.find(": unclosed ") != std::string::npos)
-    return InputKind::Incomplete;
-  return InputKind::Error;
+  if (!expr.empty() && silentParse(std::string(kValueVar) + " = " + expr + ";")) return InputKind::Expression;
+  return incomplete ? InputKind::Incomplete : InputKind::Error;
 }
 
 std::string formatValue(const vm::Value& v) {

@@ -111,9 +111,7 @@ TEST(ReplPty, HistoryAcrossSessions) {
       << test::readFile(home + "/.geovm_history");
   Session s(home);
   ASSERT_TRUE(s.prompt());
-  // The line editor switches the terminal to raw mode just after printing the prompt;
-  // keys sent before that would be echoed by the terminal instead of edited.
-  usleep(300 * 1000);
+  ASSERT_TRUE(s.pty.waitForRawMode());
   s.pty.send("\x1b[A\x1b[A");  // Up twice: back past ".quit" to the assignment
   s.pty.send("\r");
   ASSERT_TRUE(s.pty.waitFor("hist_value = 42;\r\n")) << s.pty.output();
@@ -124,7 +122,7 @@ TEST(ReplPty, HistoryAcrossSessions) {
 TEST(ReplPty, CompletesOptionNames) {
   Session s;
   ASSERT_TRUE(s.prompt());
-  usleep(300 * 1000);  // as in HistoryAcrossSessions: let the editor take the terminal
+  ASSERT_TRUE(s.pty.waitForRawMode());
   s.pty.send("Mesh.Algori\t");
   ASSERT_TRUE(s.pty.waitFor("Mesh.Algorithm")) << s.pty.output();
   s.pty.send("3D\r");
@@ -138,6 +136,7 @@ TEST(ReplPty, ExitStatusAndEndOfInput) {
   EXPECT_EQ(s.pty.wait(), 3);
   Session t;
   ASSERT_TRUE(t.prompt());
+  ASSERT_TRUE(t.pty.waitForRawMode());
   t.pty.send("\x04");  // Ctrl-D on an empty line
   EXPECT_EQ(t.pty.wait(), 0);
 }
@@ -155,8 +154,9 @@ TEST(ReplPty, CtrlCInterruptsAStatementAndKeepsTheSession) {
   Session s;
   ASSERT_TRUE(s.prompt());
   s.enter("kept = 11;");
+  ASSERT_TRUE(s.pty.waitForRawMode());
   s.pty.sendLine("For i In {1:1e12} spin = i; EndFor");
-  usleep(300 * 1000);
+  ASSERT_TRUE(s.pty.waitForCookedMode());  // the loop is running
   s.pty.interrupt();
   ASSERT_TRUE(s.pty.waitFor("Interrupted")) << s.pty.output();
   ASSERT_TRUE(s.pty.waitFor("geovm> ")) << s.pty.output();
@@ -164,7 +164,7 @@ TEST(ReplPty, CtrlCInterruptsAStatementAndKeepsTheSession) {
   // At the prompt, Ctrl-C drops the unfinished block.
   s.pty.sendLine("For j In {1:3}");
   ASSERT_TRUE(s.pty.waitFor("   ... "));
-  usleep(200 * 1000);
+  ASSERT_TRUE(s.pty.waitForRawMode());
   s.pty.interrupt();
   ASSERT_TRUE(s.pty.waitFor("geovm> ")) << s.pty.output();
   EXPECT_NE(s.enter("1+1").find("\r\n2\r\n"), std::string::npos) << s.pty.output();

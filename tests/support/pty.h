@@ -83,6 +83,14 @@ class PtySession {
     return -1;
   }
 
+  // Waits until the program has put the terminal in raw (non-canonical) mode, as a line
+  // editor does once it shows its prompt: keys sent before would be handled by the
+  // terminal itself. (On Linux the master side reports the slave's settings.)
+  bool waitForRawMode(double seconds = 10) { return waitForMode(true, seconds); }
+  // Waits until the terminal is back in canonical mode: the line editor has handed the
+  // line over and the program is running it.
+  bool waitForCookedMode(double seconds = 10) { return waitForMode(false, seconds); }
+
   void interrupt() { kill(pid_, SIGINT); }
   const std::string& output() const { return out_; }
   // The output read since the last successful waitFor (the text before the match).
@@ -90,6 +98,16 @@ class PtySession {
   size_t mark() const { return from_; }
 
  private:
+  bool waitForMode(bool raw, double seconds) {
+    auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end) {
+      struct termios t;
+      if (tcgetattr(fd_, &t) == 0 && bool(t.c_lflag & ICANON) != raw) return true;
+      readSome(10);
+    }
+    return false;
+  }
+
   bool readSome(int timeoutMs) {
     struct pollfd p = {fd_, POLLIN, 0};
     if (poll(&p, 1, timeoutMs) <= 0) return false;
