@@ -15,6 +15,7 @@
 #include "lang/parser.h"
 #include "lang/runner.h"
 #include "repl/repl.h"
+#include "stdlib/geo_common.h"
 #include "stdlib/session.h"
 
 namespace geovm {
@@ -62,11 +63,22 @@ void runInputs(const CommandLine& cl, lang::Runner& runner) {
   }
 }
 
-// What comes after the scripts: batch meshing and output belong to the mesh module.
-int finishBatch(const CommandLine& cl, Log& log) {
-  if (cl.exitAfterParse) return 0;
-  if (cl.meshDim >= 0 || cl.save) {
-    log.error("Mesh generation and mesh output (-0, -1, -2, -3, -save) are not implemented yet");
+// What comes after the scripts: -0/-1 (and -2/-3 up to 1D, then an error) and the
+// output file (stdlib/geo_common.h), as gmsh's batch mode does.
+int finishBatch(const CommandLine& cl, stdlib::Session& session, Log& log) {
+  if (cl.exitAfterParse || (cl.meshDim < 0 && !cl.save)) return 0;
+  try {
+    if (cl.meshDim >= 0) stdlib::meshModel(session, cl.meshDim);
+    std::string out = cl.output;
+    if (out.empty()) {
+      const std::string first = cl.files.empty() ? std::string("untitled.geo") : cl.files[0];
+      auto w = stdlib::writeSettings(session);
+      mesh::Format f = w.format == int(mesh::Format::Auto) ? mesh::Format::Msh : mesh::Format(w.format);
+      out = first.substr(0, first.size() - extensionOf(first).size()) + "." + mesh::formatName(f);
+    }
+    stdlib::saveMesh(session, out);
+  } catch (const ScriptError& e) {
+    log.error(e.what());
     return 1;
   }
   return 0;
@@ -99,7 +111,7 @@ int runScripts(const CommandLine& cl, Log& log) {
   // After the scripts (even failed ones: their state is there to inspect), the session.
   if (wantsRepl(cl)) return repl::runRepl(session, runner, {repl::defaultHistoryFile(), true});
   if (log.errorCount()) return 1;
-  return finishBatch(cl, log);
+  return finishBatch(cl, session, log);
 }
 
 // -check_syntax and -dump_ast: parse every input file and run nothing. Returns 1 if

@@ -340,7 +340,7 @@ void Compiler::generalCommand(const Command& c) {
                                      "SplitCurrentWindowVertical", "SetCurrentWindow"};
   for (const char* n : kGui)
     if (phrase == n) return;
-  notImplemented(c.loc, c.spelling.empty() ? phrase : c.spelling);
+  moduleCommand(c, 0);  // module commands: lang/compile_commands.cpp
 }
 
 }  // namespace geovm::lang

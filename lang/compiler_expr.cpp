@@ -192,7 +192,7 @@ void Compiler::expr(const Expr* e) {
     case Kind::ListLit: listLiteral(*e->as<ListLit>()); return;
     case Kind::Range: range(*e->as<Range>()); return;
     case Kind::OptionRef: optionLoad(*e->as<OptionRef>()); return;
-    case Kind::EntityQuery: notImplemented(e->loc, e->as<EntityQuery>()->phrase); return;
+    case Kind::EntityQuery: entityQuery(*e->as<EntityQuery>()); return;
     case Kind::OnelabDefine: {
       const OnelabDefine& d = *e->as<OnelabDefine>();
       expr(d.value);
@@ -200,11 +200,7 @@ void Compiler::expr(const Expr* e) {
       callNative(d.isString ? "DefineString" : "DefineNumber", 1 + n, d.loc);
       return;
     }
-    case Kind::CommandExpr: {
-      const Command* c = e->as<CommandExpr>()->command;
-      notImplemented(e->loc, c->spelling.empty() ? c->phrase : c->spelling);
-      return;
-    }
+    case Kind::CommandExpr: moduleCommand(*e->as<CommandExpr>()->command, 1); return;
     default: fail(e->loc, fmt::format("Unexpected {} in an expression", kindName(e->kind)));
   }
 }
@@ -239,7 +235,7 @@ bool Compiler::predefined(const VarRef& v) {
     }
   for (const char* n : kNewTags)
     if (v.name.base == n) {
-      notImplemented(v.loc, n);
+      callNative(fmt::format("geo.{}", n).c_str(), 0, v.loc);  // stdlib/geo_natives.cpp
       return true;
     }
   return false;

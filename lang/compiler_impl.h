@@ -42,6 +42,12 @@ class Compiler {
   uint32_t onelabOptions(const OnelabOptions& opts);
   void print(const Print& p);
   void generalCommand(const Command& c);
+  // Module commands and entity queries (compile_commands.cpp).
+  void moduleCommand(const Command& c, int mode);
+  void entityQuery(const EntityQuery& q);
+  std::string commandPart(const ExprList& items, const Loc& loc, bool separate);
+  void commandBlock(const Block& block, std::string& descriptor);
+  uint32_t argc_ = 0;  // values pushed for the module command being compiled
 
   // Expressions (compiler_expr.cpp).
   void expr(const Expr* e);
