@@ -17,6 +17,7 @@
 #include "lang/lexer.h"
 #include "lang/parser.h"
 #include "repl/line_editor.h"
+#include "stdlib/geo_common.h"
 
 namespace geovm::repl {
 namespace {
@@ -132,6 +133,16 @@ class Repl {
   void printVars();
   void printOptions(const std::string& prefix);
   void printBytecode(const std::string& code);
+  void printEntities();
+  // Runs a model operation (meshing, saving) with the script-error handling of execute.
+  template <class F>
+  void guarded(F f) {
+    try {
+      f();
+    } catch (const ScriptError& e) {
+      session_.log.error(e.loc(), e.what());
+    }
+  }
   void out(const std::string& s) {
     std::fputs(s.c_str(), stdout);
     std::fflush(stdout);
@@ -240,6 +251,29 @@ void Repl::printBytecode(const std::string& code) {
   }
 }
 
+// Entity tags as "1 2 3 (3)", or "(none)".
+std::string tagList(const std::vector<int>& tags) {
+  if (tags.empty()) return "(none)";
+  std::string s;
+  for (int t : tags) s += fmt::format("{} ", t);
+  return s + fmt::format("({})", tags.size());
+}
+
+void Repl::printEntities() {
+  static const char* const kDims[] = {"Points", "Curves", "Surfaces", "Volumes"};
+  for (int d = 0; d < 4; ++d) out(fmt::format("{:<10}{}\n", std::string(kDims[d]) + ":", tagList(session_.model.tags(d))));
+  static const char* const kKinds[] = {"Point", "Curve", "Surface", "Volume"};
+  if (!session_.model.physicals().empty()) out("Physical groups:\n");
+  for (const auto& [key, g] : session_.model.physicals()) {
+    std::string ents;
+    for (int e : g.entities) ents += fmt::format(" {}", e);
+    out(fmt::format("  {} {}{}:{}\n", kKinds[g.dim], g.tag, g.name.empty() ? "" : " \"" + g.name + "\"", ents));
+  }
+  if (session_.meshedDim >= 0)
+    out(fmt::format("Mesh (up to {}D): {} nodes, {} elements\n", session_.meshedDim,
+                    session_.mesh.numNodes(), session_.mesh.numElements()));
+}
+
 constexpr const char* kHelp =
     "Type .geo statements (end them with ';'); For, If and Macro blocks continue on a\n"
     "'...' prompt until closed. A bare expression prints its value: 1+2, l[], Mesh.Algorithm.\n"
@@ -247,6 +281,9 @@ constexpr const char* kHelp =
     "  .help              this text\n"
     "  .vars              the variables and their values\n"
     "  .options PREFIX    the options whose names start with PREFIX (e.g. .options Mesh.)\n"
+    "  .entities          the model's entities and physical groups (and the mesh's size)\n"
+    "  .mesh N            mesh the model up to dimension N\n"
+    "  .save FILE         write the mesh (format from the extension or Mesh.Format)\n"
     "  .load FILE         run a script file here (like Include)\n"
     "  .bytecode CODE     show the bytecode CODE compiles to, without running it\n"
     "  .reset             delete every variable and restore the default options\n"
@@ -263,6 +300,18 @@ bool Repl::dotCommand(const std::string& line) {
   else if (cmd == ".vars") printVars();
   else if (cmd == ".options") printOptions(arg);
   else if (cmd == ".bytecode") printBytecode(arg);
+  else if (cmd == ".entities") printEntities();
+  else if (cmd == ".mesh") {
+    char* end = nullptr;
+    double d = std::strtod(arg.c_str(), &end);
+    if (arg.empty() || *end || d < 0 || d > 3 || d != int(d))
+      session_.log.error(".mesh needs a dimension: 0, 1, 2 or 3");
+    else
+      guarded([&] { stdlib::meshModel(session_, int(d)); });
+  } else if (cmd == ".save") {
+    if (arg.empty()) session_.log.error(".save needs a file name");
+    else guarded([&] { stdlib::saveMesh(session_, arg); });
+  }
   else if (cmd == ".reset") return execute("Delete Variables; Delete Options;");
   else if (cmd == ".load") {
     if (arg.empty()) {
@@ -325,7 +374,9 @@ std::vector<std::string> Repl::complete(std::string_view line, size_t start, std
   if (insideString(line, start)) {
     c = fileCandidates(word);
   } else if (start == 0 && startsWith(word, ".")) {
-    for (auto n : {".help", ".vars", ".options", ".load", ".bytecode", ".reset", ".quit"}) add(n);
+    for (auto n : {".help", ".vars", ".options", ".entities", ".mesh", ".save", ".load", ".bytecode",
+                   ".reset", ".quit"})
+      add(n);
   } else if (word.find('.') != std::string_view::npos) {
     for (size_t i = 0; i < session_.options.size(); ++i) add(session_.options.name(int(i)));
   } else {

@@ -169,3 +169,26 @@ TEST(ReplPty, CtrlCInterruptsAStatementAndKeepsTheSession) {
   ASSERT_TRUE(s.pty.waitFor("geovm> ")) << s.pty.output();
   EXPECT_NE(s.enter("1+1").find("\r\n2\r\n"), std::string::npos) << s.pty.output();
 }
+
+TEST(ReplPty, NewcomerSessionBuildsMeshesAndSavesASquare) {
+  Session s;
+  ASSERT_TRUE(s.prompt());
+  s.enter("Point(1) = {0, 0, 0, 0.1}; Point(2) = {1, 0, 0, 0.1};");
+  s.enter("Point(3) = {1, 1, 0, 0.1}; Point(4) = {0, 1, 0, 0.1};");
+  s.enter("For i In {1:4} Line(i) = {i, i % 4 + 1}; EndFor");
+  s.enter("Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};");
+  s.enter("Physical Curve(\"border\") = {1:4};");
+  std::string ents = s.enter(".entities");
+  EXPECT_NE(ents.find("Points:   1 2 3 4 (4)"), std::string::npos) << ents;
+  EXPECT_NE(ents.find("Surfaces: 1 (1)"), std::string::npos) << ents;
+  EXPECT_NE(ents.find("Curve 1 \"border\": 1 2 3 4"), std::string::npos) << ents;
+  s.enter(".mesh 1");
+  std::string meshed = s.enter(".entities");
+  EXPECT_NE(meshed.find("Mesh (up to 1D): 40 nodes, 44 elements"), std::string::npos) << meshed;
+  s.enter(".save square.msh");
+  std::string msh = test::readFile(s.home + "/square.msh");
+  EXPECT_EQ(msh.rfind("$MeshFormat\n4.1 0 8\n", 0), 0u) << msh.substr(0, 100);
+  EXPECT_NE(msh.find("$Elements"), std::string::npos);
+  std::string bad = s.enter(".mesh 7");
+  EXPECT_NE(bad.find("Error   : .mesh needs a dimension"), std::string::npos) << bad;
+}
