@@ -364,34 +364,7 @@ void Compiler::generalCommand(const Command& c) {
                                      "SplitCurrentWindowVertical", "SetCurrentWindow"};
   for (const char* n : kGui)
     if (phrase == n) return;
-  if (moduleCommand(c)) return;
   moduleCommand(c, 0);  // module commands: lang/compile_commands.cpp
-}
-
-// A command of a module (geometry, mesh...) whose native "cmd.<phrase>" is registered:
-// the native gets (tags, args, op, rhs, operands...), each of tags, args and rhs a list
-// (Nil when absent; args is the string ":" for {:}), op 0-4 as for assignments.
-// Commands with braced blocks or trailing clauses need their own lowering (not yet).
-bool Compiler::moduleCommand(const Command& c) {
-  std::string name = fmt::format("cmd.{}", c.phrase);
-  if (vm_.findNative(name) < 0) return false;
-  if (!c.blocks.empty() || !c.clauses.empty() || !c.options.empty() || !c.word.empty()) return false;
-  auto listOrNil = [&](const ExprList& l, bool present) {
-    if (present)
-      listOf(l, c.loc);
-    else
-      emitWith(Op::CONST, c.loc, {chunk_.addConstant(vm::Value())});
-  };
-  listOrNil(c.tags, c.tagBracket != Bracket::None);
-  if (c.argsAll)
-    emitWith(Op::CONST, c.loc, {chunk_.addStringConstant(":")});
-  else
-    listOrNil(c.args, c.hasArgs);
-  emitWith(Op::CONST, c.loc, {chunk_.addConstant(double(assignOp(c.op)))});
-  listOrNil(c.rhs, c.op != AssignOp::None);
-  for (const Expr* e : c.operands) expr(e);
-  command(name.c_str(), 4 + c.operands.size, c.loc);
-  return true;
 }
 
 // Struct NS::S (Append) [ member value, Enum, NAME, ... ]: cmd.Struct(name, append,

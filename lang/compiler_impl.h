@@ -51,7 +51,6 @@ class Compiler {
   bool isColorName(const Expr* e) const;
   void fieldOptionStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc);
   uint32_t argc_ = 0;  // values pushed for the module command being compiled
-  bool moduleCommand(const Command& c);
   void structDefinition(const Command& c);  // pushes the tag
 
   // Expressions (compiler_expr.cpp).

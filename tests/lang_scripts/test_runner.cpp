@@ -58,22 +58,5 @@ TEST_F(RunnerTest, SyntaxErrorsAreReportedOnce) {
   EXPECT_EQ(log.errorCount(), 1);
 }
 
-// A module's command registered as native "cmd.<phrase>" receives the command's parts.
-std::string lastPoint;
-vm::Value fakePoint(vm::VM&, std::span<vm::Value> a) {
-  const auto& tags = a[0].numList();
-  const auto& rhs = a[3].numList();
-  lastPoint = fmt::format("tag {} args {} op {} rhs {} {} {}", tags[0], a[1].isNil() ? "none" : "?",
-                          a[2].num(), rhs[0], rhs[1], rhs[2]);
-  return {};
-}
-const vm::NativeReg kFake[] = {{"cmd.Point", 4, 4, fakePoint}};
-
-TEST_F(RunnerTest, ModuleCommandsReachTheirNative) {
-  session.vm.registerNatives(kFake);
-  runner.runString("lc = 2; Point(7) = {1, 2, lc * 3};", "<s>");
-  EXPECT_EQ(lastPoint, "tag 7 args none op 0 rhs 1 2 6");
-}
-
 }  // namespace
 }  // namespace geovm
