@@ -286,7 +286,7 @@ constexpr const char* kHelp =
     "  .save FILE         write the mesh (format from the extension or Mesh.Format)\n"
     "  .load FILE         run a script file here (like Include)\n"
     "  .bytecode CODE     show the bytecode CODE compiles to, without running it\n"
-    "  .reset             delete every variable and restore the default options\n"
+    "  .reset             start afresh: no variable, no entity, no mesh, default options\n"
     "  .quit              leave (also Ctrl-D)\n"
     "Tab completes keywords, variables, option names (Mesh.<Tab>) and file names in strings.\n";
 
@@ -312,7 +312,12 @@ bool Repl::dotCommand(const std::string& line) {
     if (arg.empty()) session_.log.error(".save needs a file name");
     else guarded([&] { stdlib::saveMesh(session_, arg); });
   }
-  else if (cmd == ".reset") return execute("Delete Variables; Delete Options;");
+  else if (cmd == ".reset") {
+    session_.model = geo::Model();
+    session_.mesh.clear();
+    session_.meshedDim = -1;
+    return execute("Delete Variables; Delete Options;");
+  }
   else if (cmd == ".load") {
     if (arg.empty()) {
       session_.log.error(".load needs a file name");

@@ -191,4 +191,11 @@ TEST(ReplPty, NewcomerSessionBuildsMeshesAndSavesASquare) {
   EXPECT_NE(msh.find("$Elements"), std::string::npos);
   std::string bad = s.enter(".mesh 7");
   EXPECT_NE(bad.find("Error   : .mesh needs a dimension"), std::string::npos) << bad;
+  s.enter("Mesh.Algorithm = 5;");
+  s.enter(".reset");
+  std::string empty = s.enter(".entities");
+  EXPECT_NE(empty.find("Points:   (none)"), std::string::npos) << empty;
+  EXPECT_EQ(empty.find("Mesh ("), std::string::npos) << empty;
+  EXPECT_NE(s.enter("Mesh.Algorithm").find("\r\n6\r\n"), std::string::npos);
+  EXPECT_NE(s.enter(".vars").find("(no variables)"), std::string::npos);
 }
