@@ -1,6 +1,8 @@
 // Chunks (see chunk.h): emission helpers, the line table and the disassembler.
 #include "vm/chunk.h"
 
+#include <cstring>
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -124,20 +126,22 @@ uint32_t Chunk::emit(Op op, int line, int column) {
 }
 
 uint32_t Chunk::addConstant(Value v) {
-  if (v.isNum())
-    for (size_t i = 0; i < constants.size(); ++i)
-      if (constants[i].isNum() && constants[i].num() == v.num() &&
-          std::signbit(constants[i].num()) == std::signbit(v.num()))
-        return uint32_t(i);
-  constants.push_back(std::move(v));
-  return uint32_t(constants.size() - 1);
+  if (!v.isNum()) {
+    constants.push_back(std::move(v));
+    return uint32_t(constants.size() - 1);
+  }
+  uint64_t bits;  // the bit pattern tells 0 from -0, as the interpreter must
+  double x = v.num();
+  std::memcpy(&bits, &x, sizeof bits);
+  auto [it, fresh] = numberIndex_.try_emplace(bits, uint32_t(constants.size()));
+  if (fresh) constants.push_back(std::move(v));
+  return it->second;
 }
 
 uint32_t Chunk::addStringConstant(const std::string& s) {
-  for (size_t i = 0; i < constants.size(); ++i)
-    if (constants[i].isStr() && constants[i].str() == s) return uint32_t(i);
-  constants.push_back(Value::makeStr(s));
-  return uint32_t(constants.size() - 1);
+  auto [it, fresh] = stringIndex_.try_emplace(s, uint32_t(constants.size()));
+  if (fresh) constants.push_back(Value::makeStr(s));
+  return it->second;
 }
 
 SourceLoc Chunk::locAt(uint32_t offset) const {

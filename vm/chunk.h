@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "common/source_loc.h"
@@ -33,7 +34,7 @@ struct Chunk {
   std::string name;  // "<main>" for a file, the macro's name for a body
   std::string file;  // the source file, as the user named it
   std::vector<uint32_t> code;
-  std::vector<Value> constants;
+  std::vector<Value> constants;  // added through addConstant/addStringConstant only
   std::vector<std::shared_ptr<Chunk>> children;  // macro bodies defined in this chunk
   int numRegisters = 0;                          // loop registers (3 per nested For)
 
@@ -48,6 +49,14 @@ struct Chunk {
   void operand(uint32_t w) { code.push_back(w); }
   uint32_t addConstant(Value v);
   uint32_t addStringConstant(const std::string& s);  // shares equal strings
+
+ private:
+  // Where each distinct constant already is, so that adding one is O(1) (a chunk of a
+  // 200,000-line script has as many constants): numbers by bit pattern, strings by text.
+  std::unordered_map<uint64_t, uint32_t> numberIndex_;
+  std::unordered_map<std::string, uint32_t> stringIndex_;
+
+ public:
   // Source position of the instruction at (or containing) `offset`.
   SourceLoc locAt(uint32_t offset) const;
 };
