@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "mesh/element_types.h"
 
@@ -54,10 +55,23 @@ std::vector<int> volumeBoundary(const geo::Volume& v) {
   return out;
 }
 
+// Removes the entities that come from the CAD model (with their mesh), keeping the
+// discrete ones read from mesh files, and the names of the physical groups they use.
+void dropCadEntities(Mesh& mesh) {
+  auto& ents = mesh.entities();
+  ents.erase(std::remove_if(ents.begin(), ents.end(), [](const MeshEntity& e) { return !e.discrete; }),
+             ents.end());
+  std::set<std::pair<int, int>> used;
+  for (const MeshEntity& e : ents)
+    for (int p : e.physicals) used.insert({e.dim, std::abs(p)});
+  auto& names = mesh.physicalNames();
+  for (auto it = names.begin(); it != names.end();) it = used.count(it->first) ? std::next(it) : names.erase(it);
+}
+
 }  // namespace
 
 void syncEntities(const geo::Model& model, Mesh& mesh) {
-  mesh.clear();
+  dropCadEntities(mesh);
   for (const auto& [tag, p] : model.points()) {
     MeshEntity& e = mesh.entity(0, tag);
     double x[3] = {p.x.x(), p.x.y(), p.x.z()};
@@ -165,11 +179,12 @@ CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const Mes
 }  // namespace
 
 void meshCurves(const geo::Model& model, Mesh& mesh, const MeshSettings& s, Log& log) {
-  mesh.clearMesh();
+  for (MeshEntity& e : mesh.entities())
+    if (!e.discrete) e.clearMesh();  // a merged mesh keeps its nodes and elements
   geo::BoundingBox box = model.boundingBox();
   double modelSize = box.empty() ? 1.0 : (box.max - box.min).norm();
   if (modelSize == 0) modelSize = 1.0;
-  Tag nextNode = 1, nextElement = 1;
+  Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
   std::map<int, Tag> pointNode;
   for (const auto& [tag, p] : model.points()) {
     MeshEntity& e = mesh.entity(0, tag);

@@ -152,4 +152,13 @@ void saveMesh(Session& s, const std::string& path) {
   s.log.infof("Done writing '{}'", path);
 }
 
+void registerMeshReaders(Session& s) {
+  auto read = [](Session& s, const std::string& path) {
+    s.log.infof("Reading '{}'...", path);
+    mesh::readMesh(s.mesh, path);
+    s.log.infof("Done reading '{}'", path);
+  };
+  for (const char* ext : {".msh", ".stl"}) s.readers[ext] = read;
+}
+
 }  // namespace geovm::stdlib

@@ -47,5 +47,8 @@ vm::Value result(const CommandArgs& c, const std::vector<geo::DimTag>& ents);
 void meshModel(Session& s, int dim);
 // Writes the session's mesh (synchronising the entities first if it was never meshed).
 void saveMesh(Session& s, const std::string& path);
+// Merge "file.msh" / "file.stl" and mesh files on the command line: their mesh becomes
+// discrete entities of the session's mesh, kept when the CAD model is synchronised.
+void registerMeshReaders(Session& s);
 
 }  // namespace geovm::stdlib

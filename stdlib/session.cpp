@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "common/paths.h"
+#include "stdlib/geo_common.h"
 #include "stdlib/natives.h"
 
 namespace geovm::stdlib {
@@ -11,6 +12,7 @@ Session::Session(Log& l) : log(l), vm(l) {
   vm.setHost(this);
   vm.setOptions(&options);
   registerAllNatives(vm);
+  registerMeshReaders(*this);
   vm.setNameFallback([](vm::VM& v, const std::string& name, vm::Value& out) { return structTag(v, name, out); });
 }
 
