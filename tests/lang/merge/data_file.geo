@@ -1,2 +1,2 @@
-// Merge of a data file whose reader does not exist yet.
-Merge "mesh.msh";                  // expect error line 2: Cannot merge 'mesh.msh': the .msh format is not supported yet
+// Merge of a data file whose format geovm does not read (yet): a STEP file.
+Merge "shape.step";                // expect error line 2: Cannot merge 'shape.step': the .step format is not supported yet
