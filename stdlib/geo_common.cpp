@@ -1,6 +1,8 @@
 // Shared helpers of the geometry and mesh natives (see geo_common.h).
 #include "stdlib/geo_common.h"
 
+#include "mesh/surface_mesher.h"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -141,8 +143,21 @@ void meshModel(Session& s, int dim) {
     s.log.info("Done meshing 1D");
     s.meshedDim = 1;
   }
-  if (dim >= 2)
-    throw ScriptError(fmt::format("{}D meshing is not implemented yet (only 0D and 1D are)", dim));
+  if (dim >= 2) {
+    mesh::SurfaceMeshSettings ss;
+    ss.algorithm = int(s.options.number("Mesh.Algorithm"));
+    ss.sizeFactor = s.options.number("Mesh.MeshSizeFactor");
+    ss.sizeMin = s.options.number("Mesh.MeshSizeMin");
+    ss.sizeMax = s.options.number("Mesh.MeshSizeMax");
+    ss.extendFromBoundary = s.options.number("Mesh.MeshSizeExtendFromBoundary") != 0;
+    ss.smoothing = int(s.options.number("Mesh.Smoothing"));
+    s.log.info("Meshing 2D...");
+    mesh::meshSurfaces(s.model, s.mesh, ss, s.log);
+    s.log.info("Done meshing 2D");
+    s.meshedDim = 2;
+  }
+  if (dim >= 3)
+    throw ScriptError(fmt::format("{}D meshing is not implemented yet (only 0D, 1D and 2D of plane surfaces are)", dim));
 }
 
 void saveMesh(Session& s, const std::string& path) {

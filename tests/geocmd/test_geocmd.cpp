@@ -155,10 +155,16 @@ TEST(GeoDriver, BatchOutput) {
   mesh::readMesh(m1, (dir / "one.msh").string());
   EXPECT_EQ(m1.numElements(), 4u + 40u);  // 4 points, 10 segments per side (size 0.1)
   EXPECT_EQ(m1.physicalNames().at({1, 1}), "bottom");
-  auto r2 = test::run(bin + " " + geo + " -2 -o " + (dir / "two.msh").string());
-  EXPECT_EQ(r2.status, 1);
-  EXPECT_NE(r2.err.find("2D meshing is not implemented yet"), std::string::npos) << r2.err;
-  EXPECT_FALSE(fs::exists(dir / "two.msh"));  // never a partial mesh
+  auto r2 = test::run(bin + " " + geo + " -2 -save_all -o " + (dir / "two.msh").string());
+  ASSERT_EQ(r2.status, 0) << r2.err;
+  mesh::Mesh m2;
+  mesh::readMesh(m2, (dir / "two.msh").string());
+  ASSERT_NE(m2.find(2, 1), nullptr);
+  EXPECT_GT(m2.find(2, 1)->numElements(), 100u);  // about 1 / (sqrt(3)/4 0.1^2) = 231 triangles
+  auto r3 = test::run(bin + " " + geo + " -3 -o " + (dir / "three.msh").string());
+  EXPECT_EQ(r3.status, 1);
+  EXPECT_NE(r3.err.find("3D meshing is not implemented yet"), std::string::npos) << r3.err;
+  EXPECT_FALSE(fs::exists(dir / "three.msh"));  // never a partial mesh
   fs::remove_all(dir);
 }
 

@@ -155,8 +155,8 @@ TEST(ReplPty, CtrlCInterruptsAStatementAndKeepsTheSession) {
   ASSERT_TRUE(s.prompt());
   s.enter("kept = 11;");
   ASSERT_TRUE(s.pty.waitForRawMode());
-  s.pty.sendLine("For i In {1:1e12} spin = i; EndFor");
-  ASSERT_TRUE(s.pty.waitForCookedMode());  // the loop is running
+  s.pty.sendLine("For i In {1:1e12} If (i == 1) Printf(\"started\"); EndIf spin = i; EndFor");
+  ASSERT_TRUE(s.pty.waitFor("started\r\n"));  // the loop is running
   s.pty.interrupt();
   ASSERT_TRUE(s.pty.waitFor("Interrupted")) << s.pty.output();
   ASSERT_TRUE(s.pty.waitFor("geovm> ")) << s.pty.output();

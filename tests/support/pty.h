@@ -87,9 +87,6 @@ class PtySession {
   // editor does once it shows its prompt: keys sent before would be handled by the
   // terminal itself. (On Linux the master side reports the slave's settings.)
   bool waitForRawMode(double seconds = 10) { return waitForMode(true, seconds); }
-  // Waits until the terminal is back in canonical mode: the line editor has handed the
-  // line over and the program is running it.
-  bool waitForCookedMode(double seconds = 10) { return waitForMode(false, seconds); }
 
   void interrupt() { kill(pid_, SIGINT); }
   const std::string& output() const { return out_; }

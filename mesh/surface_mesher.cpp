@@ -1,0 +1,139 @@
+// Implementation of 2D meshing of plane surfaces (see surface_mesher.h).
+#include "mesh/surface_mesher.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "common/source_loc.h"
+#include "mesh/delaunay2d.h"
+
+namespace geovm::mesh {
+namespace {
+
+constexpr int kTriangle = 2;  // MSH type: 3-node triangle
+
+// The nodes of a signed curve's mesh, from its begin to its end point.
+std::vector<Tag> curveChain(const geo::Model& model, const Mesh& mesh, int signedCurve) {
+  const geo::Curve& c = model.curve(std::abs(signedCurve));
+  const MeshEntity* ce = mesh.find(1, c.tag);
+  const MeshEntity* pb = mesh.find(0, c.beg);
+  const MeshEntity* pe = mesh.find(0, c.end);
+  if (!ce || !pb || !pe || pb->nodeTags.empty() || pe->nodeTags.empty())
+    throw ScriptError(fmt::format("Curve {} has no mesh", c.tag));
+  std::vector<Tag> chain;
+  chain.push_back(pb->nodeTags[0]);
+  if (!ce->blocks.empty() && ce->numElements() > 0) {
+    // The curve's elements run from begin to end (or reversed with ReverseMesh).
+    const ElementBlock& b = ce->blocks[0];
+    std::vector<Tag> nodes{b.nodes[0]};
+    for (size_t i = 0; i < b.size(); ++i) nodes.push_back(b.nodes[2 * i + 1]);
+    if (nodes.front() != chain.front()) std::reverse(nodes.begin(), nodes.end());
+    chain = nodes;
+  } else {
+    chain.push_back(pe->nodeTags[0]);
+  }
+  if (signedCurve < 0) std::reverse(chain.begin(), chain.end());
+  return chain;
+}
+
+// Coordinates of every node of the mesh by tag.
+std::unordered_map<Tag, geo::Vec3> nodeCoordinates(const Mesh& mesh) {
+  std::unordered_map<Tag, geo::Vec3> xyz;
+  for (const MeshEntity& e : mesh.entities())
+    for (size_t i = 0; i < e.nodeTags.size(); ++i)
+      xyz[e.nodeTags[i]] = geo::Vec3(e.xyz[3 * i], e.xyz[3 * i + 1], e.xyz[3 * i + 2]);
+  return xyz;
+}
+
+// Meshes one plane surface; returns the number of triangles.
+size_t meshPlaneSurface(const geo::Model& model, Mesh& mesh, const geo::Surface& s,
+                        const SurfaceMeshSettings& settings, Tag& nextNode, Tag& nextElement) {
+  geo::SurfaceGeom g = model.surfaceGeom(s.tag);
+  auto xyz = nodeCoordinates(mesh);
+  Tri2DInput in;
+  std::vector<Tag> tags;                  // input point -> mesh node
+  std::unordered_map<Tag, int> index;     // mesh node -> input point
+  auto pointOf = [&](Tag t) {
+    auto [it, fresh] = index.try_emplace(t, int(tags.size()));
+    if (fresh) {
+      geo::Vec3 d = xyz.at(t) - g.origin;
+      in.xy.push_back(d.dot(g.axisU));
+      in.xy.push_back(d.dot(g.axisV));
+      tags.push_back(t);
+    }
+    return it->second;
+  };
+  // Twice the signed area of the outer loop in (u, v): Gmsh orients a plane surface's
+  // triangles like its outer curve loop (counter-clockwise seen from the loop's normal).
+  double outerArea2 = 0;
+  auto loops = model.surfaceBoundaryLoops(s.tag);
+  for (size_t l = 0; l < loops.size(); ++l)
+    for (int c : loops[l]) {
+      std::vector<Tag> chain = curveChain(model, mesh, c);
+      for (size_t i = 0; i + 1 < chain.size(); ++i) {
+        if (chain[i] == chain[i + 1]) continue;
+        int a = pointOf(chain[i]), b = pointOf(chain[i + 1]);
+        in.segments.push_back(a);
+        in.segments.push_back(b);
+        if (l == 0) outerArea2 += in.xy[2 * a] * in.xy[2 * b + 1] - in.xy[2 * b] * in.xy[2 * a + 1];
+      }
+    }
+  Tri2DOptions opt;
+  opt.algorithm = settings.algorithm == 5 ? Tri2DAlgorithm::Delaunay : Tri2DAlgorithm::Frontal;
+  opt.extendFromBoundary = settings.extendFromBoundary;
+  opt.sizeFactor = settings.sizeFactor;
+  opt.minSize = settings.sizeMin;
+  opt.maxSize = settings.sizeMax;
+  opt.smoothingSteps = std::max(1, settings.smoothing);
+  Tri2DMesh out;
+  try {
+    out = triangulate2D(in, opt);
+  } catch (const Tri2DError& e) {
+    throw ScriptError(fmt::format("Surface {}: {}", s.tag, e.what()));
+  }
+  MeshEntity& e = mesh.entity(2, s.tag);
+  e.hasParams = true;
+  std::vector<Tag> node(out.xy.size() / 2);
+  for (size_t i = 0; i < node.size(); ++i) {
+    if (i < tags.size()) {
+      node[i] = tags[i];
+      continue;
+    }
+    double uv[2] = {out.xy[2 * i], out.xy[2 * i + 1]};
+    geo::Vec3 p = g.origin + uv[0] * g.axisU + uv[1] * g.axisV;
+    e.addNode(nextNode, p.x(), p.y(), p.z(), uv);
+    node[i] = nextNode++;
+  }
+  ElementBlock& b = e.block(kTriangle);
+  const bool flip = (outerArea2 < 0) != s.reverseMesh;
+  for (size_t t = 0; t + 2 < out.tris.size(); t += 3) {
+    b.tags.push_back(nextElement++);
+    b.nodes.push_back(node[out.tris[t]]);
+    b.nodes.push_back(node[out.tris[t + (flip ? 2 : 1)]]);
+    b.nodes.push_back(node[out.tris[t + (flip ? 1 : 2)]]);
+  }
+  return b.size();
+}
+
+}  // namespace
+
+void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings& settings, Log& log) {
+  Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
+  for (const auto& [tag, s] : model.surfaces()) {
+    std::string why;
+    if (s.type != geo::SurfaceType::Plane) why = "filled (Surface) surfaces";
+    else if (s.extrude && s.extrude->layers.enabled) why = "extruded (layered) surfaces";
+    else if (s.transfinite) why = "transfinite surfaces";
+    else if (s.recombine) why = "recombined (quadrangle) surfaces";
+    else if (model.embedded().count({2, tag})) why = "surfaces with embedded entities";
+    if (!why.empty())
+      throw ScriptError(fmt::format("2D meshing of {} is not implemented yet (surface {})", why, tag));
+    size_t n = meshPlaneSurface(model, mesh, s, settings, nextNode, nextElement);
+    log.infof("Meshing surface {} (Plane): {} triangles", tag, n);
+  }
+}
+
+}  // namespace geovm::mesh
