@@ -134,14 +134,22 @@ class Repl {
   void printOptions(const std::string& prefix);
   void printBytecode(const std::string& code);
   void printEntities();
-  // Runs a model operation (meshing, saving) with the script-error handling of execute.
+  // Runs f (script code, a file, meshing, saving), reporting its errors; returns false
+  // when the session must end (Exit).
   template <class F>
-  void guarded(F f) {
+  bool guarded(F f) {
     try {
       f();
     } catch (const ScriptError& e) {
       session_.log.error(e.loc(), e.what());
+    } catch (const lang::SyntaxErrorReported&) {
+    } catch (const vm::ScriptExit& e) {
+      if (!e.abort) {
+        exitStatus_ = e.status;
+        return false;
+      }
     }
+    return true;
   }
   void out(const std::string& s) {
     std::fputs(s.c_str(), stdout);
@@ -191,18 +199,7 @@ int Repl::run() {
 }
 
 bool Repl::execute(const std::string& code) {
-  try {
-    runner_.runString(code, kInputName);
-  } catch (const ScriptError& e) {
-    session_.log.error(e.loc(), e.what());
-  } catch (const lang::SyntaxErrorReported&) {
-  } catch (const vm::ScriptExit& e) {
-    if (!e.abort) {
-      exitStatus_ = e.status;
-      return false;
-    }
-  }
-  return true;
+  return guarded([&] { runner_.runString(code, kInputName); });
 }
 
 bool Repl::evaluate(const std::string& expr) {
@@ -307,10 +304,10 @@ bool Repl::dotCommand(const std::string& line) {
     if (arg.empty() || *end || d < 0 || d > 3 || d != int(d))
       session_.log.error(".mesh needs a dimension: 0, 1, 2 or 3");
     else
-      guarded([&] { stdlib::meshModel(session_, int(d)); });
+      return guarded([&] { stdlib::meshModel(session_, int(d)); });
   } else if (cmd == ".save") {
     if (arg.empty()) session_.log.error(".save needs a file name");
-    else guarded([&] { stdlib::saveMesh(session_, arg); });
+    else return guarded([&] { stdlib::saveMesh(session_, arg); });
   }
   else if (cmd == ".reset") {
     session_.model = geo::Model();
@@ -323,17 +320,7 @@ bool Repl::dotCommand(const std::string& line) {
       session_.log.error(".load needs a file name");
       return true;
     }
-    try {
-      runner_.runFile(arg);
-    } catch (const ScriptError& e) {
-      session_.log.error(e.loc(), e.what());
-    } catch (const lang::SyntaxErrorReported&) {
-    } catch (const vm::ScriptExit& e) {
-      if (!e.abort) {
-        exitStatus_ = e.status;
-        return false;
-      }
-    }
+    return guarded([&] { runner_.runFile(arg); });
   } else {
     session_.log.error(fmt::format("Unknown command '{}' (.help lists the commands)", cmd));
   }
