@@ -39,27 +39,23 @@ std::vector<Tag> curveChain(const geo::Model& model, const Mesh& mesh, int signe
   return chain;
 }
 
-// Coordinates of every node of the mesh by tag.
-std::unordered_map<Tag, geo::Vec3> nodeCoordinates(const Mesh& mesh) {
-  std::unordered_map<Tag, geo::Vec3> xyz;
-  for (const MeshEntity& e : mesh.entities())
-    for (size_t i = 0; i < e.nodeTags.size(); ++i)
-      xyz[e.nodeTags[i]] = geo::Vec3(e.xyz[3 * i], e.xyz[3 * i + 1], e.xyz[3 * i + 2]);
-  return xyz;
-}
-
 // Meshes one plane surface; returns the number of triangles.
-size_t meshPlaneSurface(const geo::Model& model, Mesh& mesh, const geo::Surface& s,
-                        const SurfaceMeshSettings& settings, Tag& nextNode, Tag& nextElement) {
+// `boundary` locates the nodes of points and curves (whose arrays meshing a surface
+// does not touch).
+size_t meshPlaneSurface(const geo::Model& model, Mesh& mesh, const NodeIndex& boundary,
+                        const geo::Surface& s, const SurfaceMeshSettings& settings, Tag& nextNode,
+                        Tag& nextElement) {
   geo::SurfaceGeom g = model.surfaceGeom(s.tag);
-  auto xyz = nodeCoordinates(mesh);
   Tri2DInput in;
-  std::vector<Tag> tags;                  // input point -> mesh node
-  std::unordered_map<Tag, int> index;     // mesh node -> input point
+  std::vector<Tag> tags;               // input point -> mesh node
+  std::unordered_map<Tag, int> index;  // mesh node -> input point
   auto pointOf = [&](Tag t) {
     auto [it, fresh] = index.try_emplace(t, int(tags.size()));
     if (fresh) {
-      geo::Vec3 d = xyz.at(t) - g.origin;
+      if (!boundary.has(t))
+        throw ScriptError(fmt::format("Surface {}: boundary node {} has no coordinates", s.tag, t));
+      const double* x = boundary.xyz(t);
+      geo::Vec3 d = geo::Vec3(x[0], x[1], x[2]) - g.origin;
       in.xy.push_back(d.dot(g.axisU));
       in.xy.push_back(d.dot(g.axisV));
       tags.push_back(t);
@@ -120,18 +116,27 @@ size_t meshPlaneSurface(const geo::Model& model, Mesh& mesh, const geo::Surface&
 
 }  // namespace
 
-void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings& settings, Log& log) {
+void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings& settings,
+                  Log& log) {
   Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
+  for (const auto& [tag, s] : model.surfaces()) mesh.entity(2, tag);  // no insertion below
+  const NodeIndex boundary(mesh);  // built once: points' and curves' nodes do not move
   for (const auto& [tag, s] : model.surfaces()) {
     std::string why;
-    if (s.type != geo::SurfaceType::Plane) why = "filled (Surface) surfaces";
-    else if (s.extrude && s.extrude->layers.enabled) why = "extruded (layered) surfaces";
-    else if (s.transfinite) why = "transfinite surfaces";
-    else if (s.recombine) why = "recombined (quadrangle) surfaces";
-    else if (model.embedded().count({2, tag})) why = "surfaces with embedded entities";
+    if (s.type != geo::SurfaceType::Plane)
+      why = "filled (Surface) surfaces";
+    else if (s.extrude && s.extrude->layers.enabled)
+      why = "extruded (layered) surfaces";
+    else if (s.transfinite)
+      why = "transfinite surfaces";
+    else if (s.recombine)
+      why = "recombined (quadrangle) surfaces";
+    else if (model.embedded().count({2, tag}))
+      why = "surfaces with embedded entities";
     if (!why.empty())
-      throw ScriptError(fmt::format("2D meshing of {} is not implemented yet (surface {})", why, tag));
-    size_t n = meshPlaneSurface(model, mesh, s, settings, nextNode, nextElement);
+      throw ScriptError(
+          fmt::format("2D meshing of {} is not implemented yet (surface {})", why, tag));
+    size_t n = meshPlaneSurface(model, mesh, boundary, s, settings, nextNode, nextElement);
     log.infof("Meshing surface {} (Plane): {} triangles", tag, n);
   }
 }
