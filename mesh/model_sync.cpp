@@ -200,21 +200,11 @@ void meshCurves(const geo::Model& model, Mesh& mesh, const MeshSettings& s, Log&
       log.infof("Curve {} is degenerate: no mesh", tag);
       continue;
     }
-    MeshEntity& e = mesh.entity(1, tag);
-    e.hasParams = true;
-    std::vector<Tag> chain{pointNode.at(c.beg)};
-    for (size_t i = 0; i < m.params.size(); ++i) {
-      const Point3& p = m.points[i];
-      e.addNode(nextNode, p[0], p[1], p[2], &m.params[i]);
-      chain.push_back(nextNode++);
-    }
-    chain.push_back(pointNode.at(c.end));
-    if (c.reverseMesh) std::reverse(chain.begin(), chain.end());
-    ElementBlock& b = e.block(kLineElement);
-    for (size_t i = 0; i + 1 < chain.size(); ++i) {
-      b.tags.push_back(nextElement++);
-      b.nodes.push_back(chain[i]);
-      b.nodes.push_back(chain[i + 1]);
+    storeCurveMesh(mesh, tag, pointNode.at(c.beg), pointNode.at(c.end), m, nextNode, nextElement);
+    // ReverseMesh: the same lines from the end point back to the begin point.
+    if (c.reverseMesh) {
+      auto& nodes = mesh.entity(1, tag).block(kLineElement).nodes;
+      std::reverse(nodes.begin(), nodes.end());
     }
   }
 }
