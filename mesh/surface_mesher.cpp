@@ -1,4 +1,5 @@
-// Implementation of 2D meshing of plane surfaces (see surface_mesher.h).
+// The 2D meshing driver (see surface_mesher.h) and the unstructured mesher of plane
+// surfaces; the other kinds live in the files named in surface_parts.h.
 #include "mesh/surface_mesher.h"
 
 #include <fmt/format.h>
@@ -9,13 +10,13 @@
 
 #include "common/source_loc.h"
 #include "mesh/delaunay2d.h"
+#include "mesh/surface_parts.h"
 
 namespace geovm::mesh {
 namespace {
-
 constexpr int kTriangle = 2;  // MSH type: 3-node triangle
+}  // namespace
 
-// The nodes of a signed curve's mesh, from its begin to its end point.
 std::vector<Tag> curveChain(const geo::Model& model, const Mesh& mesh, int signedCurve) {
   const geo::Curve& c = model.curve(std::abs(signedCurve));
   const MeshEntity* ce = mesh.find(1, c.tag);
@@ -39,12 +40,18 @@ std::vector<Tag> curveChain(const geo::Model& model, const Mesh& mesh, int signe
   return chain;
 }
 
+namespace {
+
 // Meshes one plane surface; returns the number of triangles.
 // `boundary` locates the nodes of points and curves (whose arrays meshing a surface
 // does not touch).
-size_t meshPlaneSurface(const geo::Model& model, Mesh& mesh, const NodeIndex& boundary,
-                        const geo::Surface& s, const SurfaceMeshSettings& settings, Tag& nextNode,
-                        Tag& nextElement) {
+size_t meshPlaneSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
+  const geo::Model& model = ctx.model;
+  Mesh& mesh = ctx.mesh;
+  const NodeIndex& boundary = ctx.boundary;
+  const SurfaceMeshSettings& settings = ctx.settings;
+  Tag& nextNode = ctx.nextNode;
+  Tag& nextElement = ctx.nextElement;
   geo::SurfaceGeom g = model.surfaceGeom(s.tag);
   Tri2DInput in;
   std::vector<Tag> tags;               // input point -> mesh node
@@ -116,28 +123,35 @@ size_t meshPlaneSurface(const geo::Model& model, Mesh& mesh, const NodeIndex& bo
 
 }  // namespace
 
+size_t meshUnstructuredSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
+  std::string why;
+  if (s.type != geo::SurfaceType::Plane)
+    why = "filled (Surface) surfaces";
+  else if (ctx.model.embedded().count({2, s.tag}))
+    why = "surfaces with embedded entities";
+  if (!why.empty())
+    throw ScriptError(
+        fmt::format("2D meshing of {} is not implemented yet (surface {})", why, s.tag));
+  return meshPlaneSurface(ctx, s);
+}
+
 void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings& settings,
                   Log& log) {
   Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
   for (const auto& [tag, s] : model.surfaces()) mesh.entity(2, tag);  // no insertion below
   const NodeIndex boundary(mesh);  // built once: points' and curves' nodes do not move
+  SurfaceMeshContext ctx{model, mesh, boundary, settings, log, nextNode, nextElement};
   for (const auto& [tag, s] : model.surfaces()) {
-    std::string why;
-    if (s.type != geo::SurfaceType::Plane)
-      why = "filled (Surface) surfaces";
-    else if (s.extrude && s.extrude->layers.enabled)
-      why = "extruded (layered) surfaces";
-    else if (s.transfinite)
-      why = "transfinite surfaces";
-    else if (s.recombine)
-      why = "recombined (quadrangle) surfaces";
-    else if (model.embedded().count({2, tag}))
-      why = "surfaces with embedded entities";
-    if (!why.empty())
-      throw ScriptError(
-          fmt::format("2D meshing of {} is not implemented yet (surface {})", why, tag));
-    size_t n = meshPlaneSurface(model, mesh, boundary, s, settings, nextNode, nextElement);
-    log.infof("Meshing surface {} (Plane): {} triangles", tag, n);
+    size_t n = 0;
+    if (s.extrude && s.extrude->layers.enabled) {
+      n = meshExtrudedSurface(ctx, s);
+    } else if (s.transfinite) {
+      n = meshTransfiniteSurface(ctx, s);
+    } else {
+      n = meshUnstructuredSurface(ctx, s);
+      if (s.recombine) recombineSurface(ctx, s);
+    }
+    log.infof("Meshing surface {}: {} elements", tag, n);
   }
 }
 

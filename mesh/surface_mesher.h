@@ -1,10 +1,12 @@
-// 2D meshing of the model's plane surfaces: the 1D mesh of each surface's boundary
-// loops is mapped into the plane's (u, v) frame, triangulated and refined there by the
-// 2D kernel (mesh/delaunay2d.h) with Frontal-Delaunay or Delaunay, and the new nodes are
-// mapped back; the boundary mesh is kept unchanged. Other surface kinds, transfinite,
-// extruded (layered) and recombined surfaces are not meshed yet: meshing stops with a
-// clear error naming the surface.
+// 2D meshing of the model's surfaces. Plane surfaces: the 1D mesh of each surface's
+// boundary loops is mapped into the plane's (u, v) frame, triangulated and refined there
+// by the 2D kernel (mesh/delaunay2d.h) with Frontal-Delaunay or Delaunay, and the new
+// nodes are mapped back; the boundary mesh is kept unchanged. Transfinite, extruded and
+// recombined surfaces go to their own meshers (surface_parts.h). What is not meshed yet
+// stops with a clear error naming the surface.
 #pragma once
+#include <functional>
+
 #include "common/log.h"
 #include "geometry/model.h"
 #include "mesh/mesh_data.h"
@@ -18,6 +20,15 @@ struct SurfaceMeshSettings {
   double sizeMin = 0.0, sizeMax = 1e22;
   bool extendFromBoundary = true;  // Mesh.MeshSizeExtendFromBoundary
   int smoothing = 1;            // Mesh.Smoothing
+
+  // Size fields: the background field's size at a point (empty: no background field).
+  std::function<double(double x, double y, double z)> field;
+
+  // Structured meshes (transfinite and extruded surfaces).
+
+  // Recombination into quadrangles.
+
+  // Quality and reporting.
 };
 
 // Meshes every surface of `model` into `mesh`, whose points and curves are meshed

@@ -50,6 +50,26 @@ mesh::MeshSettings meshSettings(const Session& s) {
   return m;
 }
 
+mesh::SurfaceMeshSettings surfaceMeshSettings(const Session& s) {
+  const Options& o = s.options;
+  mesh::SurfaceMeshSettings m;
+  m.algorithm = int(o.number("Mesh.Algorithm"));
+  m.sizeFactor = o.number("Mesh.MeshSizeFactor");
+  m.sizeMin = o.number("Mesh.MeshSizeMin");
+  m.sizeMax = o.number("Mesh.MeshSizeMax");
+  m.extendFromBoundary = o.number("Mesh.MeshSizeExtendFromBoundary") != 0;
+  m.smoothing = int(o.number("Mesh.Smoothing"));
+
+  // Size fields.
+
+  // Structured meshes.
+
+  // Recombination.
+
+  // Quality and reporting.
+  return m;
+}
+
 mesh::WriteSettings writeSettings(const Session& s) {
   const Options& o = s.options;
   mesh::WriteSettings w;
@@ -144,13 +164,7 @@ void meshModel(Session& s, int dim) {
     s.meshedDim = 1;
   }
   if (dim >= 2) {
-    mesh::SurfaceMeshSettings ss;
-    ss.algorithm = int(s.options.number("Mesh.Algorithm"));
-    ss.sizeFactor = s.options.number("Mesh.MeshSizeFactor");
-    ss.sizeMin = s.options.number("Mesh.MeshSizeMin");
-    ss.sizeMax = s.options.number("Mesh.MeshSizeMax");
-    ss.extendFromBoundary = s.options.number("Mesh.MeshSizeExtendFromBoundary") != 0;
-    ss.smoothing = int(s.options.number("Mesh.Smoothing"));
+    mesh::SurfaceMeshSettings ss = surfaceMeshSettings(s);
     s.log.info("Meshing 2D...");
     mesh::meshSurfaces(s.model, s.mesh, ss, s.log);
     s.log.info("Done meshing 2D");

@@ -9,6 +9,7 @@
 #include "geometry/model.h"
 #include "mesh/mesh_io.h"
 #include "mesh/model_sync.h"
+#include "mesh/surface_mesher.h"
 #include "stdlib/command_args.h"
 #include "stdlib/session.h"
 #include "vm/native.h"
@@ -28,6 +29,8 @@ Session& builtinKernel(vm::VM& vm, const char* command);
 geo::GeoSettings geoSettings(const Session& s);
 // Mesh.* options for the 0D/1D meshers and for the writers.
 mesh::MeshSettings meshSettings(const Session& s);
+// Mesh.* options for the 2D meshers.
+mesh::SurfaceMeshSettings surfaceMeshSettings(const Session& s);
 mesh::WriteSettings writeSettings(const Session& s);
 
 // The tag in `Cmd(tag) = ...` (a number).

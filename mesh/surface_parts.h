@@ -1,0 +1,42 @@
+// Internal interface between the 2D meshing driver (surface_mesher.cpp) and the
+// per-kind surface meshers: unstructured (plane and curved surfaces, surface_mesher.cpp),
+// transfinite (transfinite_surface.cpp), extruded with layers (extrude_surface.cpp) and
+// the recombination of triangles into quadrangles (recombine.cpp). Each mesher adds the
+// surface's interior nodes and its elements to the surface's mesh entity.
+#pragma once
+#include <vector>
+
+#include "common/log.h"
+#include "geometry/model.h"
+#include "mesh/mesh_data.h"
+#include "mesh/surface_mesher.h"
+
+namespace geovm::mesh {
+
+// What every surface mesher needs: the model, the mesh being built, the node index of
+// the points' and curves' nodes (built once: meshing a surface does not move them), the
+// settings, the log and the node/element tag counters (advanced by each mesher).
+struct SurfaceMeshContext {
+  const geo::Model& model;
+  Mesh& mesh;
+  const NodeIndex& boundary;
+  const SurfaceMeshSettings& settings;
+  Log& log;
+  Tag& nextNode;
+  Tag& nextElement;
+};
+
+// The nodes of a signed curve's mesh, from its begin to its end point (throws
+// ScriptError when the curve has no mesh).
+std::vector<Tag> curveChain(const geo::Model& model, const Mesh& mesh, int signedCurve);
+
+// Each returns the number of elements it made on surface s.
+size_t meshUnstructuredSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
+size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
+size_t meshExtrudedSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
+
+// Recombines the triangles of surface s (already meshed) into quadrangles, as
+// `Recombine Surface` and Mesh.RecombineAll ask.
+void recombineSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
+
+}  // namespace geovm::mesh
