@@ -4,6 +4,8 @@
 // and curves (1D) with the 1D mesher. Settings come as a plain struct (stdlib fills it
 // from the option database).
 #pragma once
+#include <functional>
+
 #include "common/log.h"
 #include "geometry/model.h"
 #include "mesh/mesh_data.h"
@@ -19,6 +21,8 @@ struct MeshSettings {
   double sizeMax = 1e22;          // Mesh.MeshSizeMax (-clmax)
   bool sizeFromPoints = true;     // Mesh.MeshSizeFromPoints
   int sizeFromCurvature = 0;      // Mesh.MeshSizeFromCurvature (elements per 2*pi)
+  // The background size field's size at a point (empty: no background field).
+  std::function<double(double x, double y, double z)> field;
 };
 
 // Replaces the entities of `mesh` (and their mesh) by those of `model`.
