@@ -188,6 +188,7 @@ Tri2DMesh triangulate2D(const Tri2DInput& in, const Tri2DOptions& opt) {
   if (n < 3) throw Tri2DError("fewer than 3 points");
   checkSegments(in.segments, n, "boundary segments");
   checkSegments(in.embeddedSegments, n, "embedded segments");
+  if (opt.algorithm == Tri2DAlgorithm::MeshAdapt) throw Tri2DError("MeshAdapt is not implemented yet");
   auto clock = [] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
         .count();

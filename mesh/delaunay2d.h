@@ -25,7 +25,7 @@ struct Tri2DInput {
   std::vector<double> pointSize;
 };
 
-enum class Tri2DAlgorithm { Delaunay, Frontal };
+enum class Tri2DAlgorithm { Delaunay, Frontal, MeshAdapt };
 
 struct Tri2DOptions {
   Tri2DAlgorithm algorithm = Tri2DAlgorithm::Frontal;

@@ -136,16 +136,30 @@ Exp<A + B> operator-(const Exp<A>& e, const Exp<B>& f) {
 }
 
 // Product of two expansions: the sum of e scaled by each component of f.
+// The partial sums alternate between the result and a scratch buffer (never swapping
+// whole arrays: the largest hold 512 doubles).
 template <int A, int B>
 Exp<2 * A * B> operator*(const Exp<A>& e, const Exp<B>& f) {
-  Exp<2 * A * B> acc, tmp;
+  Exp<2 * A * B> acc;
+  std::array<double, 2 * A * B> tmp;
   std::array<double, 2 * A> sc;
+  double* cur = (f.n % 2) ? acc.v.data() : tmp.data();  // the last sum lands in acc
+  double* other = (f.n % 2) ? tmp.data() : acc.v.data();
+  int n = 0;
   for (int j = 0; j < f.n; ++j) {
     const int ns = scaleExp(e.n, e.v.data(), f.v[j], sc.data());
-    tmp.n = sumExp(acc.n, acc.v.data(), ns, sc.data(), tmp.v.data());
-    std::swap(acc, tmp);
+    n = sumExp(n, other, ns, sc.data(), cur);
+    std::swap(cur, other);
   }
+  acc.n = n;
   return acc;
+}
+
+Exp<1> single(double x) {
+  Exp<1> r;
+  r.v[0] = x;
+  r.n = 1;
+  return r;
 }
 
 // A heap-allocated expansion for the large in-sphere determinant.
@@ -199,6 +213,32 @@ double orient2dExact(const double* a, const double* b, const double* c) {
 }
 
 double incircleExact(const double* a, const double* b, const double* c, const double* d) {
+  // Stage B (Shewchuk): the exact determinant of the rounded differences; it has the true
+  // sign when the differences were exact or when it exceeds the stage's error bound.
+  const double dx[3] = {a[0] - d[0], b[0] - d[0], c[0] - d[0]};
+  const double dy[3] = {a[1] - d[1], b[1] - d[1], c[1] - d[1]};
+  bool exactDiffs = true;
+  const double* pts[3] = {a, b, c};
+  for (int i = 0; i < 3; ++i) {
+    double x, y;
+    twoSum(pts[i][0], -d[0], x, y);
+    exactDiffs = exactDiffs && y == 0;
+    twoSum(pts[i][1], -d[1], x, y);
+    exactDiffs = exactDiffs && y == 0;
+  }
+  {
+    Exp<1> ex[3], ey[3];
+    double perm = 0;
+    for (int i = 0; i < 3; ++i) ex[i] = single(dx[i]), ey[i] = single(dy[i]);
+    auto term = [&](int i, int j, int k) {
+      perm += (std::fabs(dx[j] * dy[k]) + std::fabs(dx[k] * dy[j])) *
+              (dx[i] * dx[i] + dy[i] * dy[i]);
+      return (ex[i] * ex[i] + ey[i] * ey[i]) * cross(ex[j], ey[j], ex[k], ey[k]);
+    };
+    const auto det = term(0, 1, 2) + term(1, 2, 0) + term(2, 0, 1);
+    const double v = det.value();
+    if (exactDiffs || std::fabs(v) >= kIccBoundB * perm) return v;
+  }
   const auto adx = diff(a[0], d[0]), ady = diff(a[1], d[1]);
   const auto bdx = diff(b[0], d[0]), bdy = diff(b[1], d[1]);
   const auto cdx = diff(c[0], d[0]), cdy = diff(c[1], d[1]);
@@ -292,6 +332,11 @@ int incircleSoS(const double* a, const double* b, const double* c, const double*
   const double s = incircle(a, b, c, d);
   if (s > 0) return 1;
   if (s < 0) return -1;
+  return incircleTieBreak(a, b, c, d, ia, ib, ic, id);
+}
+
+int incircleTieBreak(const double* a, const double* b, const double* c, const double* d,
+                     int64_t ia, int64_t ib, int64_t ic, int64_t id) {
   // d/d(lift_i) of the determinant: +o(bcd), -o(acd), +o(abd), -o(abc).
   struct Term {
     int64_t id;

@@ -14,6 +14,7 @@ namespace pred_detail {
 constexpr double kEps = 1.1102230246251565e-16;  // 2^-53: half an ulp of 1
 constexpr double kCcwBound = (3.0 + 16.0 * kEps) * kEps;
 constexpr double kIccBound = (10.0 + 96.0 * kEps) * kEps;
+constexpr double kIccBoundB = (4.0 + 48.0 * kEps) * kEps;  // in-circle, second stage
 constexpr double kO3dBound = (7.0 + 56.0 * kEps) * kEps;
 constexpr double kIspBound = (16.0 + 224.0 * kEps) * kEps;
 double orient2dExact(const double* a, const double* b, const double* c);
@@ -68,5 +69,8 @@ double insphere(const double* a, const double* b, const double* c, const double*
 // collinear. ia..id are the points' global ids (distinct).
 int incircleSoS(const double* a, const double* b, const double* c, const double* d, int64_t ia,
                 int64_t ib, int64_t ic, int64_t id);
+// The perturbed sign for four points already known to be exactly cocircular (incircle 0).
+int incircleTieBreak(const double* a, const double* b, const double* c, const double* d,
+                     int64_t ia, int64_t ib, int64_t ic, int64_t id);
 
 }  // namespace geovm::mesh

@@ -155,7 +155,7 @@ double Triangulation::inCircleSign(int t, const double* q, int64_t qid) const {
   const int a = tv[3 * t], b = tv[3 * t + 1], c = tv[3 * t + 2];
   const double s = incircle(p(a), p(b), p(c), q);
   if (s != 0) return s;
-  return incircleSoS(p(a), p(b), p(c), q, a, b, c, qid);
+  return incircleTieBreak(p(a), p(b), p(c), q, a, b, c, qid);
 }
 
 Triangulation::Refusal Triangulation::findCavity(const double* q, int t0, bool refining) {

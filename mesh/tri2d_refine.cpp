@@ -238,8 +238,12 @@ void Refiner::circumcentre(int t, double out[2]) const {
 // Rebay's point for active triangle t in front of the edge of corner c, computed in the
 // space where t's mean metric is the identity (x' = F x, F^T F = M).
 void Refiner::frontalPoint(int t, int c, double out[2]) const {
+  // The metric of the front edge (its two vertices): the far vertex of a large active
+  // triangle may have a very different size and must not scale the new triangle.
   double m[3];
-  meanMetric(t, m);
+  const double* ma = &S.m[3 * T.tv[nextC(c)]];
+  const double* mb = &S.m[3 * T.tv[prevC(c)]];
+  for (int k = 0; k < 3; ++k) m[k] = 0.5 * (ma[k] + mb[k]);
   const double f00 = std::sqrt(m[0]), f01 = m[1] / f00;
   const double f11 = std::sqrt(std::max(1e-300, m[2] - f01 * f01));
   auto map = [&](const double* x, double* y) {
@@ -261,7 +265,9 @@ void Refiner::frontalPoint(int t, int c, double out[2]) const {
   double rho = std::max(1.0 / std::sqrt(3.0), p);
   double d;
   if (q > 0) {
-    rho = std::min(rho, (p * p + q * q) / (2.0 * q));
+    // At most t's circumradius, slightly less: a point exactly on t's circumcircle would
+    // send every in-circle test with t to the exact (slow) path.
+    rho = std::min(rho, (1.0 - 1e-7) * (p * p + q * q) / (2.0 * q));
     d = rho + std::sqrt(std::max(0.0, rho * rho - p * p));
   } else {
     d = std::min(rho + std::sqrt(std::max(0.0, rho * rho - p * p)),
@@ -286,9 +292,13 @@ int Refiner::tryInsert(const double q[2], int start) {
     w[i] = std::max(0.0, orient2d(T.p(tv[(i + 1) % 3]), T.p(tv[(i + 2) % 3]), q));
     ws += w[i];
   }
-  for (int i = 0; i < 3; ++i) hs += (ws > 0 ? w[i] / ws : 1.0 / 3.0) * S.h[tv[i]];
+  double mq[3] = {0, 0, 0};  // the metric interpolated likewise
+  for (int i = 0; i < 3; ++i) {
+    const double wi = ws > 0 ? w[i] / ws : 1.0 / 3.0;
+    hs += wi * S.h[tv[i]];
+    for (int k = 0; k < 3; ++k) mq[k] += wi * S.m[3 * tv[i] + k];
+  }
   // A point much closer to a cavity vertex than the local size would make a poor triangle.
-  const double* mq = &S.m[3 * tv[0]];
   for (const CavityEdge& e : T.boundary) {
     const double* a = T.p(e.a);
     if (metricLen2(mq, a[0] - q[0], a[1] - q[1]) < kTooClose * kTooClose) return -1;

@@ -171,3 +171,45 @@ TEST(Predicates, InsphereCosphericalAndPerturbed) {
   EXPECT_LT(insphere(a, b, c, d, far), 0);
   EXPECT_EQ(exactInsphere(a, b, c, d, centre), 1);
 }
+
+// The 12 integer points of the circle x^2 + y^2 = 25 shifted by a non-representable offset
+// (so the coordinates are rounded and the differences are inexact), the fourth point moved
+// by a few ulps: the float filter cannot decide, and the second (rounded-differences) stage
+// and the full exact stage must give the reference sign.
+TEST(Predicates, IncircleInexactDifferencesNearCircle) {
+  const int ip[12][2] = {{5, 0}, {4, 3}, {3, 4}, {0, 5}, {-3, 4}, {-4, 3},
+                         {-5, 0}, {-4, -3}, {-3, -4}, {0, -5}, {3, -4}, {4, -3}};
+  double pts[12][2];
+  for (int i = 0; i < 12; ++i) pts[i][0] = ip[i][0] + 0.1, pts[i][1] = ip[i][1] - 0.3;
+  int undecidedByFilter = 0, checked = 0;
+  for (int i = 0; i < 12; ++i)
+    for (int j = i + 1; j < 12; ++j)
+      for (int k = j + 1; k < 12; ++k)
+        for (int l = 0; l < 12; ++l)
+          for (int move = -3; move <= 3; ++move) {
+            double d[2] = {pts[l][0], pts[l][1]};
+            for (int m = 0; m < std::abs(move); ++m) d[0] = std::nextafter(d[0], move * 1e300);
+            const double* a = pts[i];
+            const double* b = pts[j];
+            const double* c = pts[k];
+            const int ref = exactIncircle(a, b, c, d);
+            ASSERT_EQ(sgn(incircle(a, b, c, d)), ref) << i << j << k << l << move;
+            if (ref == 0)
+              EXPECT_EQ(incircleTieBreak(a, b, c, d, 0, 1, 2, 3),
+                        incircleSoS(a, b, c, d, 0, 1, 2, 3));
+            // The float filter's decision (as in predicates.h): undecided cases reach the
+            // exact stages.
+            const double adx = a[0] - d[0], ady = a[1] - d[1], bdx = b[0] - d[0];
+            const double bdy = b[1] - d[1], cdx = c[0] - d[0], cdy = c[1] - d[1];
+            const double al = adx * adx + ady * ady, bl = bdx * bdx + bdy * bdy;
+            const double cl = cdx * cdx + cdy * cdy;
+            const double det = al * (bdx * cdy - cdx * bdy) + bl * (cdx * ady - adx * cdy) +
+                               cl * (adx * bdy - bdx * ady);
+            const double perm = (std::fabs(bdx * cdy) + std::fabs(cdx * bdy)) * al +
+                                (std::fabs(cdx * ady) + std::fabs(adx * cdy)) * bl +
+                                (std::fabs(adx * bdy) + std::fabs(bdx * ady)) * cl;
+            undecidedByFilter += std::fabs(det) <= 1.2e-15 * perm;
+            ++checked;
+          }
+  EXPECT_GT(undecidedByFilter, checked / 4);
+}
