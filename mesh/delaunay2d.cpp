@@ -226,8 +226,10 @@ Tri2DMesh triangulate2D(const Tri2DInput& in, const Tri2DOptions& opt) {
       if (opt.optimizeSwaps) tri2d::qualitySwaps(T, S, maxFlips, 0.7);
     }
     if (opt.smoothingSteps > 0) {
-      // Then the few worst triangles, with their own swaps.
-      for (int k = 0; k < 3; ++k) {
+      // Then the few worst triangles, with their own swaps (one pass after Delaunay
+      // refinement, whose quality target is lower: each pass costs a tenth of the time).
+      const int passes = opt.algorithm == Tri2DAlgorithm::Delaunay ? 1 : 3;
+      for (int k = 0; k < passes; ++k) {
         tri2d::optimizeWorst(T, S, n + 3, 0.9);
         if (opt.optimizeSwaps) tri2d::qualitySwaps(T, S, maxFlips, 0.8);
       }

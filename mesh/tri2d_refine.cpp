@@ -1,6 +1,6 @@
 // Refinement of a classified 2D constrained Delaunay triangulation to a size field:
-// Delaunay refinement (the circumcentre of the worst triangle, largest size-normalised
-// circumradius first) and Frontal-Delaunay after Rebay (points placed in front of the
+// Delaunay refinement (the circumcentre of a triangle whose size-normalised circumradius
+// is too large, depth-first) and Frontal-Delaunay after Rebay (points placed in front of the
 // accepted region so that new triangles are near-equilateral). Boundary segments are never
 // split: points that encroach on them or fall outside the domain are refused.
 #include "mesh/tri2d_refine.h"
@@ -94,13 +94,15 @@ struct Item {
   uint32_t ver;
 };
 
-// A bucket queue keyed by the radius ratio on a fine logarithmic scale: pops an item of
-// the highest non-empty bucket, the latest pushed first (approximately worst-first, with
-// the locality of working where the last point went).
+// A bucket queue keyed by the radius ratio on a logarithmic scale (perUnit buckets per
+// unit of log ratio; 0: a single stack): pops an item of the highest non-empty bucket, the
+// latest pushed first (approximately worst-first, with the locality of working where the
+// last point went).
 class BucketQueue {
  public:
+  double perUnit = 40.0;
   void push(double key, Item it) {
-    const double l = std::log(std::max(key, kLimit) / kLimit) * kPerUnit;
+    const double l = perUnit > 0 ? std::log(std::max(key, kLimit) / kLimit) * perUnit : 0.0;
     const int b = int(std::min(l, double(kBuckets - 1)));
     buckets_[b].push_back(it);
     top_ = std::max(top_, b);
@@ -117,7 +119,6 @@ class BucketQueue {
 
  private:
   static constexpr int kBuckets = 1024;
-  static constexpr double kPerUnit = 40.0;
   std::vector<std::vector<Item>> buckets_ = std::vector<std::vector<Item>>(kBuckets);
   int top_ = 0;
   size_t size_ = 0;
@@ -340,6 +341,10 @@ void Refiner::reserve() {
 
 RefineStats Refiner::run() {
   frontal_ = opt.algorithm == Tri2DAlgorithm::Frontal;
+  // Delaunay refinement takes the latest bad triangle first (one bucket: a stack): it
+  // refines depth-first where the last point went, so the triangles it touches are in
+  // cache; worst-first order over the whole domain was twice as slow for 1% better meshes.
+  if (!frontal_) heap_.perUnit = 0.0;
   reserve();
   grow();
   for (int t = 0; t < T.numTriangleSlots(); ++t) {
