@@ -188,7 +188,6 @@ Tri2DMesh triangulate2D(const Tri2DInput& in, const Tri2DOptions& opt) {
   if (n < 3) throw Tri2DError("fewer than 3 points");
   checkSegments(in.segments, n, "boundary segments");
   checkSegments(in.embeddedSegments, n, "embedded segments");
-  if (opt.algorithm == Tri2DAlgorithm::MeshAdapt) throw Tri2DError("MeshAdapt is not implemented yet");
   auto clock = [] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
         .count();
@@ -211,7 +210,8 @@ Tri2DMesh triangulate2D(const Tri2DInput& in, const Tri2DOptions& opt) {
     for (int k = 0; k < n; ++k) S.set(k, T.xy[2 * k], T.xy[2 * k + 1], h[k] * opt.sizeFactor);
     S.h.resize(n + 3, std::numeric_limits<double>::infinity());
     S.m.resize(3 * (n + 3), 0.0);
-    rs = tri2d::refine(T, S, opt);
+    rs = opt.algorithm == Tri2DAlgorithm::MeshAdapt ? tri2d::adapt(T, S, opt, n + 3)
+                                                   : tri2d::refine(T, S, opt);
     t2 = clock();
     const int64_t maxFlips = 20 * int64_t(T.numVertices());
     if (opt.optimizeSwaps) {

@@ -1,8 +1,9 @@
 // The 2D triangulation kernel's public interface: Delaunay triangulation of a point set,
 // constrained Delaunay triangulation of a domain bounded by fixed segments (with holes,
 // embedded points and embedded segments), and its refinement to a size field by Delaunay
-// refinement (Gmsh's "Delaunay", algorithm 5) or Frontal-Delaunay (algorithm 6, after
-// Rebay), followed by optional edge swaps and Laplacian smoothing.
+// refinement (Gmsh's "Delaunay", algorithm 5), Frontal-Delaunay (algorithm 6, after
+// Rebay) or MeshAdapt (algorithm 1: local splits, collapses and swaps), followed by
+// optional edge swaps and Laplacian smoothing.
 // Everything works on flat arrays of 2D (parameter-space) coordinates; the caller drives it
 // with callbacks for the size field and, on curved surfaces, a 2x2 metric.
 #pragma once
@@ -25,6 +26,8 @@ struct Tri2DInput {
   std::vector<double> pointSize;
 };
 
+// Delaunay: Gmsh's algorithm 5; Frontal: 6 (Frontal-Delaunay); MeshAdapt: 1 (edge splits,
+// collapses and swaps from the constrained triangulation of the boundary, tri2d_adapt.cpp).
 enum class Tri2DAlgorithm { Delaunay, Frontal, MeshAdapt };
 
 struct Tri2DOptions {
@@ -49,6 +52,9 @@ struct Tri2DMesh {
   std::vector<double> xy;        // 2 per node: the input points first, unchanged, then new nodes
   std::vector<int> tris;         // 3 per triangle, counter-clockwise
   std::vector<int> duplicateOf;  // per input point: -1, or the earlier point it coincides with
+  // Refinement stopped at Tri2DOptions::maxPoints before meeting the size field: the only
+  // way an algorithm fails on valid input (invalid input throws Tri2DError, whatever the
+  // algorithm), so the flag Mesh.AlgorithmSwitchOnFailure looks at to retry with MeshAdapt.
   bool hitPointLimit = false;
   int64_t rejectedPoints = 0;     // refinement points refused (outside, encroaching, ...)
   double seconds[3] = {0, 0, 0};  // wall time: constrained triangulation, refinement, optimisation

@@ -331,6 +331,59 @@ void Triangulation::removeDegree3Vertex(int c0) {
   last = t0;
 }
 
+void Triangulation::splitEdge(int c, int m) {
+  const int o = tn[c];
+  const int t1 = c / 3, t2 = o / 3;
+  // The quad p, a, q, b counter-clockwise around the edge a-b (t1 = (p, a, b), t2 = (q, b, a)):
+  // its four outer edges become the cavity boundary of m.
+  cavity.assign({t1, t2});
+  boundary.clear();
+  for (int cc : {prevC(c), nextC(o), prevC(o), nextC(c)})
+    boundary.push_back({tv[nextC(cc)], tv[prevC(cc)], tn[cc], tc[cc], cc / 3});
+  commitCavity(m);
+}
+
+bool Triangulation::starOf(int c, std::vector<int>& star) const {
+  star.clear();
+  int cc = c;
+  do {
+    star.push_back(cc);
+    const int o = tn[nextC(cc)];
+    if (o < 0 || star.size() > 1000) return false;
+    cc = nextC(o);
+  } while (cc != c);
+  return true;
+}
+
+void Triangulation::collapseOnto(const std::vector<int>& star, int j) {
+  const int d = int(star.size());
+  const int cPrev = star[(j + d - 1) % d], cCur = star[j];  // the two triangles of edge v-w
+  const int v = tv[cCur], w = tv[nextC(cCur)];
+  const int n1 = tn[cPrev], n2 = tn[cCur];
+  const uint8_t k1 = tc[cPrev], k2 = tc[cCur];
+  for (int k = 0; k < d; ++k)
+    if (k != j && k != (j + d - 1) % d) tv[star[k]] = w;
+  // The triangles next to the removed pair take the pair's outer neighbours.
+  const int after = prevC(star[(j + 1) % d]);       // edge w - a_{j+1}
+  const int before = nextC(star[(j + d - 2) % d]);  // edge w - a_{j-1}
+  tn[after] = n2;
+  tc[after] = k2;
+  if (n2 >= 0) tn[n2] = after;
+  tn[before] = n1;
+  tc[before] = k1;
+  if (n1 >= 0) tn[n1] = before;
+  for (int cc : {cPrev, cCur}) {
+    reg[cc / 3] = kDead;
+    free_.push_back(cc / 3);
+  }
+  if (trackVertexTri) {
+    vt[v] = -1;
+    vt[w] = vt[tv[prevC(after)]] = after / 3;
+    vt[tv[nextC(before)]] = before / 3;
+  }
+  last = after / 3;
+}
+
 void Triangulation::legalize(std::vector<int>& stack) {
   while (!stack.empty()) {
     const int c = stack.back();

@@ -89,6 +89,18 @@ class Triangulation {
   // Removes the vertex of corner c, which must have exactly 3 incident triangles (all
   // free spokes): they become one triangle (in c's slot). The vertex stays unreferenced.
   void removeDegree3Vertex(int c);
+  // MeshAdapt's local operations (see tri2d_adapt.cpp).
+  // Splits the free edge of corner c, which has a triangle on both sides, at the new vertex
+  // m (already added, strictly inside the edge): two triangles become four (in created).
+  void splitEdge(int c, int m);
+  // The corners of vertex v = tv[c]'s triangles counter-clockwise from c (triangle k is
+  // (v, tv[nextC(star[k])], tv[prevC(star[k])])). False when the star is not closed.
+  bool starOf(int c, std::vector<int>& star) const;
+  // Collapses v = tv[star[0]] onto its neighbour w = tv[nextC(star[j])]: the two triangles
+  // of edge v-w disappear and w replaces v in the others. The caller has checked that the
+  // result is valid (no inverted triangle, no edge of w duplicated, free spokes).
+  void collapseOnto(const std::vector<int>& star, int j);
+
   // True if the edge of corner c is free and violates the (constrained) Delaunay criterion.
   bool shouldFlipDelaunay(int c) const;
   // Lawson flips from a stack of corners until every free edge is locally Delaunay.

@@ -33,6 +33,10 @@ struct RefineStats {
   int64_t rejected = 0;
 };
 RefineStats refine(Triangulation& t, SizeField& size, const Tri2DOptions& opt);
+// MeshAdapt (tri2d_adapt.cpp): edge splits, collapses, swaps and smoothing of a classified
+// constrained triangulation until every edge has about the size field's length. Vertices
+// below firstFree (the input and bounding points) are never moved or removed.
+RefineStats adapt(Triangulation& t, SizeField& size, const Tri2DOptions& opt, int firstFree);
 
 // Shape quality 4 sqrt(3) A / sum of squared edge lengths in metric m (nullptr: Euclidean).
 double shapeQuality(const double* a, const double* b, const double* c, const double* m);

@@ -1,6 +1,6 @@
 # The 2D triangulation kernel: exact predicates, Delaunay, constrained Delaunay, refinement.
 geovm_add_gtest(test_delaunay
-  SOURCES test_predicates.cpp test_delaunay2d.cpp test_cdt.cpp test_refine.cpp
+  SOURCES test_predicates.cpp test_delaunay2d.cpp test_cdt.cpp test_refine.cpp test_adapt.cpp
   LIBS mesh)
 target_include_directories(test_delaunay PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 

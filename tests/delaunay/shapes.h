@@ -1,8 +1,11 @@
 // Test domains for the 2D kernel: polygons (square, L, circle, holes) as Tri2DInput, and
 // their exact-enough areas.
 #pragma once
+#include <gtest/gtest.h>
+
 #include <array>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "mesh/delaunay2d.h"
@@ -61,6 +64,42 @@ inline mesh::CheckSpec specFor(const mesh::Tri2DInput& in, double area, bool del
   s.expectedArea = area;
   s.delaunay = delaunay;
   return s;
+}
+
+// A 3 x 2 rectangle (30 segments a side) with a circular hole of 20 segments, an embedded
+// segment and an embedded point (input points first .. first + 2); *area: the domain's.
+inline mesh::Tri2DInput rectangleWithHoleAndEmbedded(double* area, int* first) {
+  mesh::Tri2DInput in;
+  addLoop(in, {{0, 0}, {3, 0}, {3, 2}, {0, 2}}, 30);
+  const size_t outer = in.segments.size() / 2;
+  addCircle(in, 0.7, 1.0, 0.3, 20);
+  *area = 6.0 - loopArea(in, outer, outer + 20);
+  *first = int(in.xy.size() / 2);
+  in.xy.insert(in.xy.end(), {2.0, 0.5, 2.5, 1.5, 1.5, 1.8});
+  in.embeddedSegments = {*first, *first + 1};
+  return in;
+}
+
+// A random star-shaped wavy polygon of n points (with noise) and a random circular hole.
+inline mesh::Tri2DInput randomWavyPolygon(std::mt19937_64& rng, int trial, int n, double* area) {
+  std::uniform_real_distribution<double> u(0, 1);
+  mesh::Tri2DInput in;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n;
+    const double r = 1.0 + 0.3 * std::sin(3 * a + trial) + 0.2 * u(rng) / n;
+    in.xy.insert(in.xy.end(), {r * std::cos(a), r * std::sin(a)});
+    in.segments.insert(in.segments.end(), {i, (i + 1) % n});
+  }
+  const size_t outer = in.segments.size() / 2;
+  addCircle(in, 0.1 * u(rng), 0.1 * u(rng), 0.2 + 0.3 * u(rng), 10 + int(u(rng) * 30));
+  *area = loopArea(in, 0, outer) - loopArea(in, outer, in.segments.size() / 2);
+  return in;
+}
+
+// The input points are the first output points, unchanged.
+inline void expectInputKept(const mesh::Tri2DInput& in, const mesh::Tri2DMesh& m) {
+  ASSERT_GE(m.xy.size(), in.xy.size());
+  for (size_t i = 0; i < in.xy.size(); ++i) ASSERT_EQ(m.xy[i], in.xy[i]) << i;
 }
 
 }  // namespace geovm::test

@@ -26,11 +26,6 @@ Tri2DMesh mesh(const Tri2DInput& in, Tri2DAlgorithm algo,
   return triangulate2D(in, opt);
 }
 
-// The first input points are unchanged in the output.
-void expectInputKept(const Tri2DInput& in, const Tri2DMesh& m) {
-  ASSERT_GE(m.xy.size(), in.xy.size());
-  for (size_t i = 0; i < in.xy.size(); ++i) ASSERT_EQ(m.xy[i], in.xy[i]) << i;
-}
 
 }  // namespace
 
@@ -120,14 +115,9 @@ TEST(Refine, SizeExtendedFromGradedBoundary) {
 }
 
 TEST(Refine, HolesEmbeddedPointsAndSegmentsStay) {
-  Tri2DInput in;
-  addLoop(in, {{0, 0}, {3, 0}, {3, 2}, {0, 2}}, 30);
-  const size_t outer = in.segments.size() / 2;
-  addCircle(in, 0.7, 1.0, 0.3, 20);
-  const double area = 6.0 - loopArea(in, outer, outer + 20);
-  const int first = int(in.xy.size() / 2);
-  in.xy.insert(in.xy.end(), {2.0, 0.5, 2.5, 1.5, 1.5, 1.8});
-  in.embeddedSegments = {first, first + 1};
+  double area;
+  int first;
+  const Tri2DInput in = rectangleWithHoleAndEmbedded(&area, &first);
   const Tri2DMesh m = mesh(in, Tri2DAlgorithm::Frontal);
   EXPECT_EQ(checkTriangulation(m.xy, m.tris, specFor(in, area, false)), "");
   expectInputKept(in, m);
@@ -157,18 +147,8 @@ TEST(Refine, RandomPolygonsRobustness) {
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> u(0, 1);
   for (int trial = 0; trial < 12; ++trial) {
-    Tri2DInput in;
-    const int n = 50 + int(u(rng) * 300);
-    const int first = 0;
-    for (int i = 0; i < n; ++i) {
-      const double a = 2 * M_PI * i / n;
-      const double r = 1.0 + 0.3 * std::sin(3 * a + trial) + 0.2 * u(rng) / n;
-      in.xy.insert(in.xy.end(), {r * std::cos(a), r * std::sin(a)});
-      in.segments.insert(in.segments.end(), {first + i, first + (i + 1) % n});
-    }
-    const size_t outer = in.segments.size() / 2;
-    addCircle(in, 0.1 * u(rng), 0.1 * u(rng), 0.2 + 0.3 * u(rng), 10 + int(u(rng) * 30));
-    const double area = loopArea(in, 0, outer) - loopArea(in, outer, in.segments.size() / 2);
+    double area;
+    const Tri2DInput in = randomWavyPolygon(rng, trial, 50 + int(u(rng) * 300), &area);
     for (Tri2DAlgorithm algo : {Tri2DAlgorithm::Frontal, Tri2DAlgorithm::Delaunay}) {
       Tri2DOptions opt;
       opt.algorithm = algo;
