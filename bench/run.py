@@ -5,10 +5,12 @@
   bench/run.py [--geovm build/bin/geovm] [--gmsh gmsh] [--repeat 3] [--filter REGEX] [files...]
 
 Each script is run the way its kind needs (interpreter and geometry scripts with
--parse_and_exit, 2D and 3D scripts with -2 or -3 and an output mesh), the best of
---repeat wall-clock times is kept for each program, and the ratio gmsh/geovm is
-printed (above 1: geovm is faster). A run that fails is reported, never timed."""
-import argparse, os, re, shutil, subprocess, sys, tempfile, time
+-parse_and_exit, 2D and 3D scripts with -2 or -3 and an output mesh), the two programs
+alternately --repeat times; the best wall-clock time and the best CPU time (user +
+system) are kept for each program, and the ratios gmsh/geovm are printed (above 1: geovm
+is faster; on a loaded machine the CPU ratio is the steadier one). A run that fails is
+reported, never timed."""
+import argparse, os, re, resource, shutil, subprocess, sys, tempfile, time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -35,22 +37,42 @@ def flags_for(path):
     return m.group(1).split() if m else ['-parse_and_exit']
 
 
-def time_one(cmd, cwd, repeat, timeout):
-    best, out = None, ''
+def run_once(cmd, cwd, timeout):
+    """Runs cmd once: (wall seconds, CPU seconds of the child (user + system), output), or
+    (None, None, reason) when it fails."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    try:
+        p = subprocess.run(cmd, cwd=cwd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return None, None, f'timeout after {timeout}s'
+    dt = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    out = p.stdout.decode('utf-8', 'replace')
+    if p.returncode != 0 or re.search(r'^Error\s*:', out, re.M):
+        first = next((l for l in out.splitlines() if l.startswith('Error')), f'exit {p.returncode}')
+        return None, None, first[:120]
+    return dt, cpu, out
+
+
+def time_pair(cmds, cwd, repeat, timeout):
+    """Runs the programs' commands alternately `repeat` times (so both see the same machine
+    load) and keeps each one's best wall and best CPU time: {prog: (wall, cpu, output)}."""
+    best = {prog: (None, None, '') for prog in cmds}
+    failed = set()
     for _ in range(repeat):
-        t0 = time.perf_counter()
-        try:
-            p = subprocess.run(cmd, cwd=cwd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                               stderr=subprocess.STDOUT, timeout=timeout)
-        except subprocess.TimeoutExpired:
-            return None, f'timeout after {timeout}s'
-        dt = time.perf_counter() - t0
-        out = p.stdout.decode('utf-8', 'replace')
-        if p.returncode != 0 or re.search(r'^Error\s*:', out, re.M):
-            first = next((l for l in out.splitlines() if l.startswith('Error')), f'exit {p.returncode}')
-            return None, first[:120]
-        best = dt if best is None else min(best, dt)
-    return best, out
+        for prog, cmd in cmds.items():
+            if prog in failed: continue
+            dt, cpu, out = run_once(cmd, cwd, timeout)
+            if dt is None:
+                best[prog] = (None, None, out)
+                failed.add(prog)
+                continue
+            w, c, _ = best[prog]
+            best[prog] = (dt if w is None else min(w, dt), cpu if c is None else min(c, cpu), out)
+    return best
 
 
 def main():
@@ -68,23 +90,25 @@ def main():
     if not shutil.which(a.gmsh):
         sys.exit(f'no {a.gmsh} on the PATH (apt-get install gmsh)')
     work = tempfile.mkdtemp(prefix='bench-')
-    print(f'{"script":<18} {"flags":<28} {"gmsh s":>9} {"geovm s":>9} {"ratio":>8}')
+    print(f'{"script":<18} {"flags":<28} {"gmsh s":>9} {"geovm s":>9} {"ratio":>8}'
+          f' {"gmsh cpu":>9} {"geovm cpu":>9} {"cpu ratio":>9}')
     for f in files:
         flags = flags_for(f) + a.extra.split()
         src = os.path.join(work, os.path.basename(f))
         shutil.copy(f, src)
-        res = {}
+        cmds = {}
         for prog, exe in (('gmsh', a.gmsh), ('geovm', a.geovm)):
             cmd = [exe, os.path.basename(f)] + flags + ['-nt', '1']
             if '-2' in flags or '-3' in flags: cmd += ['-o', f'{prog}.msh']
-            res[prog] = time_one(cmd, work, a.repeat, a.timeout)
-        g, v = res['gmsh'][0], res['geovm'][0]
-        gs = f'{g:9.3f}' if g is not None else f'{"failed":>9}'
-        vs = f'{v:9.3f}' if v is not None else f'{"failed":>9}'
-        ratio = f'{g / v:7.1f}x' if g and v else f'{"-":>8}'
-        print(f'{os.path.basename(f):<18} {" ".join(flags):<28} {gs} {vs} {ratio}')
+            cmds[prog] = cmd
+        res = time_pair(cmds, work, a.repeat, a.timeout)
+        (g, gc, _), (v, vc, _) = res['gmsh'], res['geovm']
+        col = lambda x: f'{x:9.3f}' if x is not None else f'{"failed":>9}'
+        ratio = lambda x, y: f'{x / y:7.1f}x' if x and y else f'{"-":>8}'
+        print(f'{os.path.basename(f):<18} {" ".join(flags):<28} {col(g)} {col(v)} {ratio(g, v)}'
+              f' {col(gc)} {col(vc)} {ratio(gc, vc):>9}')
         for prog in ('gmsh', 'geovm'):
-            if res[prog][0] is None: print(f'    {prog}: {res[prog][1]}')
+            if res[prog][0] is None: print(f'    {prog}: {res[prog][2]}')
     shutil.rmtree(work, ignore_errors=True)
 
 

@@ -109,7 +109,7 @@ std::vector<int> convexHull(const Triangulation& T, int n) {
     for (int i = 0; i < 3; ++i)
       if (v[i] < n) order.push_back(v[i]);
   }
-  const std::vector<double>& xy = T.xy;
+  const auto& xy = T.xy;
   std::sort(order.begin(), order.end(), [&](int a, int b) {
     return xy[2 * a] < xy[2 * b] || (xy[2 * a] == xy[2 * b] && xy[2 * a + 1] < xy[2 * b + 1]);
   });
@@ -226,13 +226,10 @@ Tri2DMesh triangulate2D(const Tri2DInput& in, const Tri2DOptions& opt) {
       if (opt.optimizeSwaps) tri2d::qualitySwaps(T, S, maxFlips, 0.7);
     }
     if (opt.smoothingSteps > 0) {
-      // Then the few worst triangles, with their own swaps (one pass after Delaunay
-      // refinement, whose quality target is lower: each pass costs a tenth of the time).
-      const int passes = opt.algorithm == Tri2DAlgorithm::Delaunay ? 1 : 3;
-      for (int k = 0; k < passes; ++k) {
-        tri2d::optimizeWorst(T, S, n + 3, 0.9);
-        if (opt.optimizeSwaps) tri2d::qualitySwaps(T, S, maxFlips, 0.8);
-      }
+      // Then the few worst triangles, with their own swaps: one pass (a second and a third
+      // raised the minimum gamma by 0.01 on plate_holes and cost 10% of the meshing time).
+      tri2d::optimizeWorst(T, S, n + 3, 0.9);
+      if (opt.optimizeSwaps) tri2d::qualitySwaps(T, S, maxFlips, 0.8);
     }
   }
   const double t3 = clock();

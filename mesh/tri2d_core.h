@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "mesh/tri2d_memory.h"
+
 namespace geovm::mesh {
 
 // Bad input to the 2D triangulator (e.g. intersecting constraints, a node on a segment).
@@ -37,12 +39,12 @@ struct CavityEdge {
 
 class Triangulation {
  public:
-  std::vector<double> xy;   // 2 per vertex
-  std::vector<int> tv;      // 3 per triangle: vertices, counter-clockwise
-  std::vector<int> tn;      // 3 per triangle: corner across the edge opposite each vertex
-  std::vector<uint8_t> tc;  // 3 per triangle: constraint mark of the edge opposite each vertex
-  std::vector<int8_t> reg;  // per triangle: kDead, kOutside, kInside
-  std::vector<int> vt;      // per vertex: one incident triangle (only while trackVertexTri)
+  BigVector<double> xy;   // 2 per vertex
+  BigVector<int> tv;      // 3 per triangle: vertices, counter-clockwise
+  BigVector<int> tn;      // 3 per triangle: corner across the edge opposite each vertex
+  BigVector<uint8_t> tc;  // 3 per triangle: constraint mark of the edge opposite each vertex
+  BigVector<int8_t> reg;  // per triangle: kDead, kOutside, kInside
+  BigVector<int> vt;      // per vertex: one incident triangle (only while trackVertexTri)
   bool trackVertexTri = false;
   int superV = -1;  // first of the 3 vertices of the bounding triangle
   int last = 0;     // a live triangle near the last operation (walk start)
@@ -120,7 +122,8 @@ class Triangulation {
   double inCircleSign(int t, const double* q, int64_t qid) const;
 
  private:
-  std::vector<int> free_, mark_, excl_, vscratch_, stack_;
+  std::vector<int> free_, stack_;
+  BigVector<int> mark_, excl_, vscratch_;
   int stamp_ = 0;
   uint64_t rng_ = 0x9E3779B97F4A7C15ull;
   int newTriangle();

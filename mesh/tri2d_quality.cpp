@@ -47,7 +47,7 @@ double quality(const Triangulation& t, const SizeField& s, int a, int b, int c) 
 }  // namespace
 
 int64_t qualitySwaps(Triangulation& t, const SizeField& s, int64_t maxFlips, double below) {
-  std::vector<float> q(t.numTriangleSlots(), 1.0f);
+  BigVector<float> q(t.numTriangleSlots(), 1.0f);
   std::vector<int> stack;
   auto triQ = [&](int tri) {
     return quality(t, s, t.tv[3 * tri], t.tv[3 * tri + 1], t.tv[3 * tri + 2]);
@@ -86,7 +86,7 @@ namespace {
 
 // Vertex -> incident inside triangles as corners (CSR arrays).
 struct VertexStars {
-  std::vector<int> start, inc;
+  BigVector<int> start, inc;
   VertexStars(const Triangulation& t) {
     const int nv = t.numVertices();
     start.assign(nv + 1, 0);
@@ -129,7 +129,7 @@ double starQuality(Triangulation& t, const SizeField& s, const VertexStars& st, 
 
 void laplaceSmooth(Triangulation& t, const SizeField& s, int firstFree) {
   const VertexStars st(t);
-  std::vector<float> q(t.numTriangleSlots(), 1.0f);  // cached triangle qualities
+  BigVector<float> q(t.numTriangleSlots(), 1.0f);  // cached triangle qualities
   auto triQ = [&](int tri) {
     return float(quality(t, s, t.tv[3 * tri], t.tv[3 * tri + 1], t.tv[3 * tri + 2]));
   };

@@ -133,9 +133,9 @@ class Refiner {
   Triangulation& T;
   SizeField& S;
   const Tri2DOptions& opt;
-  std::vector<uint32_t> ver_;
-  std::vector<uint8_t> state_;
-  std::vector<double> ratio_;
+  BigVector<uint32_t> ver_;
+  BigVector<uint8_t> state_;
+  BigVector<double> ratio_;
   BucketQueue heap_;
   RefineStats stats_;
   bool frontal_ = false;

@@ -15,8 +15,8 @@ namespace geovm::mesh::tri2d {
 // points) and the metric used to measure lengths, M = {m11, m12, m22}.
 struct SizeField {
   const Tri2DOptions* opt = nullptr;
-  std::vector<double> h;  // per vertex
-  std::vector<double> m;  // 3 per vertex
+  BigVector<double> h;  // per vertex
+  BigVector<double> m;  // 3 per vertex
   // Sets vertex v's size from the callbacks and, when extending from the boundary, from the
   // interpolated size hInterp (<= 0 or inf: none).
   void set(int v, double x, double y, double hInterp);
