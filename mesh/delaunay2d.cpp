@@ -109,7 +109,7 @@ std::vector<int> convexHull(const Triangulation& T, int n) {
     for (int i = 0; i < 3; ++i)
       if (v[i] < n) order.push_back(v[i]);
   }
-  const std::vector<double>& xy = T.xy;
+  const auto& xy = T.xy;
   std::sort(order.begin(), order.end(), [&](int a, int b) {
     return xy[2 * a] < xy[2 * b] || (xy[2 * a] == xy[2 * b] && xy[2 * a + 1] < xy[2 * b + 1]);
   });
@@ -210,7 +210,8 @@ Tri2DMesh triangulate2D(const Tri2DInput& in, const Tri2DOptions& opt) {
     for (int k = 0; k < n; ++k) S.set(k, T.xy[2 * k], T.xy[2 * k + 1], h[k] * opt.sizeFactor);
     S.h.resize(n + 3, std::numeric_limits<double>::infinity());
     S.m.resize(3 * (n + 3), 0.0);
-    rs = tri2d::refine(T, S, opt);
+    rs = opt.algorithm == Tri2DAlgorithm::MeshAdapt ? tri2d::adapt(T, S, opt, n + 3)
+                                                   : tri2d::refine(T, S, opt);
     t2 = clock();
     const int64_t maxFlips = 20 * int64_t(T.numVertices());
     if (opt.optimizeSwaps) {
@@ -225,11 +226,10 @@ Tri2DMesh triangulate2D(const Tri2DInput& in, const Tri2DOptions& opt) {
       if (opt.optimizeSwaps) tri2d::qualitySwaps(T, S, maxFlips, 0.7);
     }
     if (opt.smoothingSteps > 0) {
-      // Then the few worst triangles, with their own swaps.
-      for (int k = 0; k < 3; ++k) {
-        tri2d::optimizeWorst(T, S, n + 3, 0.9);
-        if (opt.optimizeSwaps) tri2d::qualitySwaps(T, S, maxFlips, 0.8);
-      }
+      // Then the few worst triangles, with their own swaps: one pass (a second and a third
+      // raised the minimum gamma by 0.01 on plate_holes and cost 10% of the meshing time).
+      tri2d::optimizeWorst(T, S, n + 3, 0.9);
+      if (opt.optimizeSwaps) tri2d::qualitySwaps(T, S, maxFlips, 0.8);
     }
   }
   const double t3 = clock();

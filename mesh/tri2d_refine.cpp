@@ -1,6 +1,6 @@
 // Refinement of a classified 2D constrained Delaunay triangulation to a size field:
-// Delaunay refinement (the circumcentre of the worst triangle, largest size-normalised
-// circumradius first) and Frontal-Delaunay after Rebay (points placed in front of the
+// Delaunay refinement (the circumcentre of a triangle whose size-normalised circumradius
+// is too large, depth-first) and Frontal-Delaunay after Rebay (points placed in front of the
 // accepted region so that new triangles are near-equilateral). Boundary segments are never
 // split: points that encroach on them or fall outside the domain are refused.
 #include "mesh/tri2d_refine.h"
@@ -94,13 +94,15 @@ struct Item {
   uint32_t ver;
 };
 
-// A bucket queue keyed by the radius ratio on a fine logarithmic scale: pops an item of
-// the highest non-empty bucket, the latest pushed first (approximately worst-first, with
-// the locality of working where the last point went).
+// A bucket queue keyed by the radius ratio on a logarithmic scale (perUnit buckets per
+// unit of log ratio; 0: a single stack): pops an item of the highest non-empty bucket, the
+// latest pushed first (approximately worst-first, with the locality of working where the
+// last point went).
 class BucketQueue {
  public:
+  double perUnit = 40.0;
   void push(double key, Item it) {
-    const double l = std::log(std::max(key, kLimit) / kLimit) * kPerUnit;
+    const double l = perUnit > 0 ? std::log(std::max(key, kLimit) / kLimit) * perUnit : 0.0;
     const int b = int(std::min(l, double(kBuckets - 1)));
     buckets_[b].push_back(it);
     top_ = std::max(top_, b);
@@ -117,7 +119,6 @@ class BucketQueue {
 
  private:
   static constexpr int kBuckets = 1024;
-  static constexpr double kPerUnit = 40.0;
   std::vector<std::vector<Item>> buckets_ = std::vector<std::vector<Item>>(kBuckets);
   int top_ = 0;
   size_t size_ = 0;
@@ -132,9 +133,9 @@ class Refiner {
   Triangulation& T;
   SizeField& S;
   const Tri2DOptions& opt;
-  std::vector<uint32_t> ver_;
-  std::vector<uint8_t> state_;
-  std::vector<double> ratio_;
+  BigVector<uint32_t> ver_;
+  BigVector<uint8_t> state_;
+  BigVector<double> ratio_;
   BucketQueue heap_;
   RefineStats stats_;
   bool frontal_ = false;
@@ -238,8 +239,12 @@ void Refiner::circumcentre(int t, double out[2]) const {
 // Rebay's point for active triangle t in front of the edge of corner c, computed in the
 // space where t's mean metric is the identity (x' = F x, F^T F = M).
 void Refiner::frontalPoint(int t, int c, double out[2]) const {
+  // The metric of the front edge (its two vertices): the far vertex of a large active
+  // triangle may have a very different size and must not scale the new triangle.
   double m[3];
-  meanMetric(t, m);
+  const double* ma = &S.m[3 * T.tv[nextC(c)]];
+  const double* mb = &S.m[3 * T.tv[prevC(c)]];
+  for (int k = 0; k < 3; ++k) m[k] = 0.5 * (ma[k] + mb[k]);
   const double f00 = std::sqrt(m[0]), f01 = m[1] / f00;
   const double f11 = std::sqrt(std::max(1e-300, m[2] - f01 * f01));
   auto map = [&](const double* x, double* y) {
@@ -261,7 +266,9 @@ void Refiner::frontalPoint(int t, int c, double out[2]) const {
   double rho = std::max(1.0 / std::sqrt(3.0), p);
   double d;
   if (q > 0) {
-    rho = std::min(rho, (p * p + q * q) / (2.0 * q));
+    // At most t's circumradius, slightly less: a point exactly on t's circumcircle would
+    // send every in-circle test with t to the exact (slow) path.
+    rho = std::min(rho, (1.0 - 1e-7) * (p * p + q * q) / (2.0 * q));
     d = rho + std::sqrt(std::max(0.0, rho * rho - p * p));
   } else {
     d = std::min(rho + std::sqrt(std::max(0.0, rho * rho - p * p)),
@@ -286,9 +293,13 @@ int Refiner::tryInsert(const double q[2], int start) {
     w[i] = std::max(0.0, orient2d(T.p(tv[(i + 1) % 3]), T.p(tv[(i + 2) % 3]), q));
     ws += w[i];
   }
-  for (int i = 0; i < 3; ++i) hs += (ws > 0 ? w[i] / ws : 1.0 / 3.0) * S.h[tv[i]];
+  double mq[3] = {0, 0, 0};  // the metric interpolated likewise
+  for (int i = 0; i < 3; ++i) {
+    const double wi = ws > 0 ? w[i] / ws : 1.0 / 3.0;
+    hs += wi * S.h[tv[i]];
+    for (int k = 0; k < 3; ++k) mq[k] += wi * S.m[3 * tv[i] + k];
+  }
   // A point much closer to a cavity vertex than the local size would make a poor triangle.
-  const double* mq = &S.m[3 * tv[0]];
   for (const CavityEdge& e : T.boundary) {
     const double* a = T.p(e.a);
     if (metricLen2(mq, a[0] - q[0], a[1] - q[1]) < kTooClose * kTooClose) return -1;
@@ -330,6 +341,10 @@ void Refiner::reserve() {
 
 RefineStats Refiner::run() {
   frontal_ = opt.algorithm == Tri2DAlgorithm::Frontal;
+  // Delaunay refinement takes the latest bad triangle first (one bucket: a stack): it
+  // refines depth-first where the last point went, so the triangles it touches are in
+  // cache; worst-first order over the whole domain was twice as slow for 1% better meshes.
+  if (!frontal_) heap_.perUnit = 0.0;
   reserve();
   grow();
   for (int t = 0; t < T.numTriangleSlots(); ++t) {

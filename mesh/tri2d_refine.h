@@ -15,8 +15,8 @@ namespace geovm::mesh::tri2d {
 // points) and the metric used to measure lengths, M = {m11, m12, m22}.
 struct SizeField {
   const Tri2DOptions* opt = nullptr;
-  std::vector<double> h;  // per vertex
-  std::vector<double> m;  // 3 per vertex
+  BigVector<double> h;  // per vertex
+  BigVector<double> m;  // 3 per vertex
   // Sets vertex v's size from the callbacks and, when extending from the boundary, from the
   // interpolated size hInterp (<= 0 or inf: none).
   void set(int v, double x, double y, double hInterp);
@@ -33,6 +33,10 @@ struct RefineStats {
   int64_t rejected = 0;
 };
 RefineStats refine(Triangulation& t, SizeField& size, const Tri2DOptions& opt);
+// MeshAdapt (tri2d_adapt.cpp): edge splits, collapses, swaps and smoothing of a classified
+// constrained triangulation until every edge has about the size field's length. Vertices
+// below firstFree (the input and bounding points) are never moved or removed.
+RefineStats adapt(Triangulation& t, SizeField& size, const Tri2DOptions& opt, int firstFree);
 
 // Shape quality 4 sqrt(3) A / sum of squared edge lengths in metric m (nullptr: Euclidean).
 double shapeQuality(const double* a, const double* b, const double* c, const double* m);
