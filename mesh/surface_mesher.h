@@ -25,6 +25,7 @@ struct SurfaceMeshSettings {
   std::function<double(double x, double y, double z)> field;
 
   // Structured meshes (transfinite and extruded surfaces).
+  bool transfiniteRecombineAll = false;  // Mesh.RecombineAll: transfinite grids give quadrangles
 
   // Recombination into quadrangles.
 

@@ -63,6 +63,7 @@ mesh::SurfaceMeshSettings surfaceMeshSettings(const Session& s) {
   // Size fields.
 
   // Structured meshes.
+  m.transfiniteRecombineAll = o.number("Mesh.RecombineAll") != 0;
 
   // Recombination.
 

@@ -1,0 +1,109 @@
+// Node location by position, layer heights and surface element orientation for the
+// structured meshers (see extrude_common.h).
+#include "mesh/extrude_common.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <unordered_set>
+
+#include "common/source_loc.h"
+
+namespace geovm::mesh {
+
+PointLocator::PointLocator(double tolerance)
+    : tol_(tolerance > 0 ? tolerance : 1e-12), cellSize_(1000 * tol_) {}
+
+std::int64_t PointLocator::cell(double v) const { return std::int64_t(std::floor(v / cellSize_)); }
+
+void PointLocator::insert(Tag t, const geo::Vec3& x) {
+  cells_[{cell(x.x()), cell(x.y()), cell(x.z())}].push_back({t, x});
+}
+
+void PointLocator::insertEntity(const MeshEntity& e) {
+  for (size_t i = 0; i < e.nodeTags.size(); ++i)
+    insert(e.nodeTags[i], geo::Vec3(e.xyz[3 * i], e.xyz[3 * i + 1], e.xyz[3 * i + 2]));
+}
+
+Tag PointLocator::find(const geo::Vec3& x) const {
+  Tag best = 0;
+  double bestDist = tol_;
+  std::int64_t lo[3], hi[3];
+  for (int d = 0; d < 3; ++d) lo[d] = cell(x[d] - tol_), hi[d] = cell(x[d] + tol_);
+  for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
+    for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
+      for (std::int64_t k = lo[2]; k <= hi[2]; ++k) {
+        auto it = cells_.find({i, j, k});
+        if (it == cells_.end()) continue;
+        for (const Entry& e : it->second) {
+          double d = (e.x - x).cwiseAbs().maxCoeff();
+          if (d <= bestDist) bestDist = d, best = e.tag;
+        }
+      }
+  return best;
+}
+
+double layerFraction(const geo::ExtrudeLayers& l, int j, int k) {
+  auto h = [&](int i) { return i < int(l.heights.size()) ? l.heights[i] : double(i + 1) / l.numElements.size(); };
+  const double n = std::max(1, l.numElements[j]);
+  const double h0 = j == 0 ? 0. : h(j - 1);
+  return h0 + (h(j) - h0) * k / n;
+}
+
+void checkLayerOptions(const geo::ExtrudeLayers& l, const char* what, int tag) {
+  if (l.numElements.empty())
+    throw ScriptError(fmt::format("Extruded {} {} has no layers", what, tag));
+  if (l.scaleLast)
+    throw ScriptError(fmt::format("ScaleLastLayer is not implemented yet ({} {})", what, tag));
+  if (l.quadToTri)
+    throw ScriptError(fmt::format("QuadTri extrusion is not implemented yet ({} {})", what, tag));
+}
+
+void reverseSurfaceElements(MeshEntity& e) {
+  for (ElementBlock& b : e.blocks) {
+    if (b.type == 2)
+      for (size_t k = 0; k < b.size(); ++k) std::swap(b.nodes[3 * k + 1], b.nodes[3 * k + 2]);
+    else if (b.type == 3)
+      for (size_t k = 0; k < b.size(); ++k) std::swap(b.nodes[4 * k + 1], b.nodes[4 * k + 3]);
+  }
+}
+
+namespace {
+// Normal of a triangle or a quadrangle (cross product of its diagonals).
+geo::Vec3 elementNormal(const CoordsOf& coords, const Tag* v, int n) {
+  geo::Vec3 p0 = coords(v[0]), p1 = coords(v[1]), p2 = coords(v[2]);
+  if (n == 3) return (p1 - p0).cross(p2 - p0);
+  return (p2 - p0).cross(coords(v[3]) - p1);
+}
+}  // namespace
+
+void orientSurfaceElements(MeshEntity& e, const CoordsOf& coords, const NormalAt& normal) {
+  std::unordered_map<Tag, size_t> own;
+  for (size_t i = 0; i < e.nodeTags.size(); ++i) own.emplace(e.nodeTags[i], i);
+  for (const ElementBlock& b : e.blocks) {
+    if (b.type != 2 && b.type != 3) continue;
+    const int n = b.type == 2 ? 3 : 4;
+    for (size_t k = 0; k < b.size(); ++k) {
+      const Tag* v = &b.nodes[n * k];
+      for (int j = 0; j < n; ++j) {
+        auto it = own.find(v[j]);
+        if (it == own.end()) continue;
+        const size_t i = it->second;
+        geo::Vec3 x(e.xyz[3 * i], e.xyz[3 * i + 1], e.xyz[3 * i + 2]);
+        const double* uv = e.hasParams ? &e.params[2 * i] : nullptr;
+        if (elementNormal(coords, v, n).dot(normal(x, uv)) < 0) reverseSurfaceElements(e);
+        return;
+      }
+    }
+  }
+  for (const ElementBlock& b : e.blocks) {
+    if ((b.type != 2 && b.type != 3) || b.size() == 0) continue;
+    const int n = b.type == 2 ? 3 : 4;
+    geo::Vec3 c = geo::Vec3::Zero();
+    for (int j = 0; j < n; ++j) c += coords(b.nodes[j]) / n;
+    if (elementNormal(coords, b.nodes.data(), n).dot(normal(c, nullptr)) < 0) reverseSurfaceElements(e);
+    return;
+  }
+}
+
+}  // namespace geovm::mesh

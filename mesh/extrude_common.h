@@ -1,0 +1,70 @@
+// Helpers shared by the structured meshers (transfinite_surface.cpp, extrude_surface.cpp,
+// volume_extrude.cpp): locating existing nodes by position (Gmsh finds the nodes of an
+// extruded mesh by their coordinates, within Geometry.Tolerance times the model size),
+// the normalised height of a layer boundary, and reorienting a surface's elements
+// against the surface's normal as Gmsh does after meshing each surface.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <unordered_map>
+#include <vector>
+
+#include "geometry/entities.h"
+#include "mesh/mesh_data.h"
+
+namespace geovm::mesh {
+
+// Gmsh's Geometry.Tolerance (relative to the model's size) for finding nodes.
+inline constexpr double kNodeTolerance = 1e-8;
+
+// Nodes by position: a hash grid whose cells are much larger than the tolerance, so a
+// query looks at the (at most 8) cells the tolerance box touches.
+class PointLocator {
+ public:
+  explicit PointLocator(double tolerance);
+  void insert(Tag t, const geo::Vec3& x);
+  // Every node of the entity.
+  void insertEntity(const MeshEntity& e);
+  // The node nearest to x within the tolerance, 0 if none.
+  Tag find(const geo::Vec3& x) const;
+
+ private:
+  using Key = std::array<std::int64_t, 3>;
+  struct KeyHash {
+    size_t operator()(const Key& k) const {
+      return size_t(k[0] * 73856093) ^ size_t(k[1] * 19349663) ^ size_t(k[2] * 83492791);
+    }
+  };
+  struct Entry {
+    Tag tag;
+    geo::Vec3 x;
+  };
+  std::int64_t cell(double v) const;
+  double tol_, cellSize_;
+  std::unordered_map<Key, std::vector<Entry>, KeyHash> cells_;
+};
+
+// Normalised height (0 at the source, 1 at the top) of boundary k (0..numElements[j]) of
+// layer j: Gmsh's heights are cumulated, each layer split into equal steps.
+double layerFraction(const geo::ExtrudeLayers& l, int j, int k);
+
+// Throws ScriptError for layer options not implemented (ScaleLastLayer, QuadTri*).
+void checkLayerOptions(const geo::ExtrudeLayers& l, const char* what, int tag);
+
+// The surface normal a surface's elements must agree with, at a node of the surface
+// (uv set) or at an element's centre (uv null).
+using NormalAt = std::function<geo::Vec3(const geo::Vec3& xyz, const double* uv)>;
+// Node coordinates by tag.
+using CoordsOf = std::function<geo::Vec3(Tag)>;
+
+// Reorients the triangles (type 2) and quadrangles (type 3) of surface entity e as Gmsh
+// does after meshing a surface: the normal of the first element touching a node of the
+// surface is compared with the surface's normal there (or, when no element does, at the
+// first element's centre); when they disagree every element is reversed.
+void orientSurfaceElements(MeshEntity& e, const CoordsOf& coords, const NormalAt& normal);
+
+// Reverses every triangle (a,c,b) and quadrangle (a,d,c,b) of e, as Gmsh reverses them.
+void reverseSurfaceElements(MeshEntity& e);
+
+}  // namespace geovm::mesh
