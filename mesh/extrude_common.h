@@ -12,6 +12,7 @@
 
 #include "geometry/entities.h"
 #include "mesh/mesh_data.h"
+#include "mesh/surface_parts.h"
 
 namespace geovm::mesh {
 
@@ -63,6 +64,15 @@ using CoordsOf = std::function<geo::Vec3(Tag)>;
 // surface is compared with the surface's normal there (or, when no element does, at the
 // first element's centre); when they disagree every element is reversed.
 void orientSurfaceElements(MeshEntity& e, const CoordsOf& coords, const NormalAt& normal);
+
+// Gmsh's normal of surface s: du x dv of its parametrisation; for plane surfaces, the
+// plane's normal turned so that the outer loop runs counter-clockwise around it.
+NormalAt surfaceNormal(const SurfaceMeshContext& ctx, const geo::Surface& s, const geo::SurfaceGeom& geom);
+
+// Orients surface s's elements (orientSurfaceElements with surfaceNormal), then applies
+// the surface's ReverseMesh.
+void orientSurfaceMesh(const SurfaceMeshContext& ctx, const geo::Surface& s, const geo::SurfaceGeom& geom,
+                       MeshEntity& e, const CoordsOf& coords);
 
 // Reverses every triangle (a,c,b) and quadrangle (a,d,c,b) of e, as Gmsh reverses them.
 void reverseSurfaceElements(MeshEntity& e);

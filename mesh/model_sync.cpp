@@ -131,7 +131,10 @@ CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const Mes
     CurveMesh1D out;
     out.meshed = true;
     out.params = layerParams(c.extrude->layers);
-    for (double t : out.params) out.points.push_back(curve.point(t));
+    // As Gmsh, the nodes are the source point moved by the extrusion (not points of the
+    // curve at these parameters: they differ for a translation combined with a rotation).
+    const geo::Vec3 from = model.point(std::abs(c.extrude->source)).x;
+    for (double t : out.params) out.points.push_back(toPoint(c.extrude->transform.apply(from, t)));
     return out;
   }
   if (c.extrude && c.extrude->layers.enabled && c.extrude->mode == geo::ExtrusionInfo::Copied &&
@@ -144,8 +147,9 @@ CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const Mes
       std::reverse(out.params.begin(), out.params.end());
       for (double& t : out.params) t = u0 + u1 - t;
     }
-    out.points.clear();
-    for (double t : out.params) out.points.push_back(curve.point(t));
+    // The source's nodes moved by the whole extrusion.
+    if (c.extrude->source < 0) std::reverse(out.points.begin(), out.points.end());
+    for (Point3& p : out.points) p = toPoint(c.extrude->transform.apply(geo::Vec3(p[0], p[1], p[2]), 1.));
     return out;
   }
   CurveMeshInput in;

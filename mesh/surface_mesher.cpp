@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <unordered_map>
 
 #include "common/source_loc.h"
@@ -146,18 +147,33 @@ void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings
   for (const auto& [tag, s] : model.surfaces()) mesh.entity(2, tag);  // no insertion below
   const NodeIndex boundary(mesh);  // built once: points' and curves' nodes do not move
   SurfaceMeshContext ctx{model, mesh, boundary, settings, log, nextNode, nextElement};
-  for (const auto& [tag, s] : model.surfaces()) {
-    size_t n = 0;
-    if (s.extrude && s.extrude->layers.enabled) {
-      n = meshExtrudedSurface(ctx, s);
-    } else if (s.transfinite) {
-      n = meshTransfiniteSurface(ctx, s);
-    } else {
-      n = meshUnstructuredSurface(ctx, s);
-      if (s.recombine) recombineSurface(ctx, s);
+  // As Gmsh, passes over the surfaces until none is pending: the top of a layered
+  // extrusion waits for its source.
+  std::set<int> meshed;
+  for (bool progress = true; progress && meshed.size() < model.surfaces().size();) {
+    progress = false;
+    for (const auto& [tag, s] : model.surfaces()) {
+      if (meshed.count(tag)) continue;
+      const bool layered = s.extrude && s.extrude->layers.enabled;
+      if (layered && !extrudedSurfaceReady(s, meshed)) continue;
+      size_t n = 0;
+      if (layered) {
+        n = meshExtrudedSurface(ctx, s);
+      } else if (s.transfinite) {
+        n = meshTransfiniteSurface(ctx, s);
+      } else {
+        n = meshUnstructuredSurface(ctx, s);
+        if (s.recombine) recombineSurface(ctx, s);
+      }
+      log.infof("Meshing surface {}: {} elements", tag, n);
+      meshed.insert(tag);
+      progress = true;
     }
-    log.infof("Meshing surface {}: {} elements", tag, n);
   }
+  for (const auto& [tag, s] : model.surfaces())
+    if (!meshed.count(tag))
+      throw ScriptError(fmt::format("Surface {}: its extrusion source {} cannot be meshed", tag,
+                                    s.extrude ? s.extrude->source : 0));
 }
 
 }  // namespace geovm::mesh

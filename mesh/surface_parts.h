@@ -4,6 +4,7 @@
 // the recombination of triangles into quadrangles (recombine.cpp). Each mesher adds the
 // surface's interior nodes and its elements to the surface's mesh entity.
 #pragma once
+#include <set>
 #include <vector>
 
 #include "common/log.h"
@@ -34,6 +35,9 @@ std::vector<Tag> curveChain(const geo::Model& model, const Mesh& mesh, int signe
 size_t meshUnstructuredSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
 size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
 size_t meshExtrudedSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
+// False for a top ("Copied") surface of a layered extrusion whose source is not in
+// `meshed` yet: as Gmsh, the driver meshes it in a later pass.
+bool extrudedSurfaceReady(const geo::Surface& s, const std::set<int>& meshed);
 
 // Recombines the triangles of surface s (already meshed) into quadrangles, as
 // `Recombine Surface` and Mesh.RecombineAll ask.

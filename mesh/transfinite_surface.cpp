@@ -269,7 +269,6 @@ void makeElements(SurfaceMeshContext& ctx, MeshEntity& e, const Grid& g, bool fo
 
 size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   const geo::SurfaceGeom geom = ctx.model.surfaceGeom(s.tag);
-  const bool plane = geom.kind == geo::SurfaceGeom::Kind::Plane;
   std::vector<Tag> corners;
   for (int p : s.transfinite->corners) corners.push_back(pointNode(ctx.mesh, p));
   if (corners.empty()) corners = automaticCorners(ctx, s);
@@ -321,27 +320,9 @@ size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   const bool quads = s.recombine || ctx.settings.transfiniteRecombineAll;
   makeElements(ctx, e, g, fourSided, quads, arrangementCode(s.transfinite->arrangement));
 
-  // Orientation along the surface's normal (plane surfaces: along their outer loop).
-  geo::Vec3 planeNormal = geom.axisU.cross(geom.axisV);
-  if (plane) {
-    double area2 = 0;
-    for (size_t i = 0; i < loop.size(); ++i) {
-      const Eigen::Vector2d a = geom.project(nodeXyz(ctx, loop[i])),
-                            b = geom.project(nodeXyz(ctx, loop[(i + 1) % loop.size()]));
-      area2 += a[0] * b[1] - b[0] * a[1];
-    }
-    if (area2 < 0) planeNormal = -planeNormal;
-  }
   std::unordered_map<Tag, geo::Vec3> where;
   for (size_t k = 0; k < cells; ++k) where.emplace(g.tag[k], g.xyz[k]);
-  orientSurfaceElements(
-      e, [&](Tag t) { return where.at(t); },
-      [&](const geo::Vec3& x, const double* uv) {
-        if (plane) return planeNormal;
-        Eigen::Vector2d p = uv ? Eigen::Vector2d(uv[0], uv[1]) : geom.project(x);
-        return geom.normal(p[0], p[1]);
-      });
-  if (s.reverseMesh) reverseSurfaceElements(e);
+  orientSurfaceMesh(ctx, s, geom, e, [&](Tag t) { return where.at(t); });
   return e.numElements();
 }
 
