@@ -2,6 +2,7 @@
 #include "stdlib/geo_common.h"
 
 #include "mesh/surface_mesher.h"
+#include "mesh/volume_mesher.h"
 
 #include <fmt/format.h>
 
@@ -171,8 +172,12 @@ void meshModel(Session& s, int dim) {
     s.log.info("Done meshing 2D");
     s.meshedDim = 2;
   }
-  if (dim >= 3)
-    throw ScriptError(fmt::format("{}D meshing is not implemented yet (only 0D, 1D and 2D of plane surfaces are)", dim));
+  if (dim >= 3) {
+    s.log.info("Meshing 3D...");
+    mesh::meshVolumes(s.model, s.mesh, s.log);
+    s.log.info("Done meshing 3D");
+    s.meshedDim = 3;
+  }
 }
 
 void saveMesh(Session& s, const std::string& path) {
