@@ -1,0 +1,215 @@
+// Layered extrusions: surfaces swept from curves (layer heights, quadrangles or
+// triangles, no duplicated nodes, orientation, rotations collapsing on the axis), top
+// surfaces copying their source, and volumes (hexahedra, prisms; positive volumes that
+// sum to the volume; the error for volumes not extruded).
+#include "structured/structured_fixture.h"
+
+#include "common/source_loc.h"
+
+using namespace structured_test;
+
+namespace {
+
+geo::ExtrudeLayers layers(std::vector<int> n, std::vector<double> h, bool recombine) {
+  geo::ExtrudeLayers l;
+  l.enabled = true;
+  l.numElements = std::move(n);
+  l.heights = std::move(h);
+  l.recombine = recombine;
+  return l;
+}
+
+geo::ExtrudeTransform translation(geo::Vec3 v) {
+  geo::ExtrudeTransform t;
+  t.kind = geo::ExtrudeKind::Translate;
+  t.translation = v;
+  return t;
+}
+
+// Extrudes `ents` and returns the new entities (top, body, laterals).
+std::vector<geo::DimTag> extrude(geo::Model& m, std::vector<geo::DimTag> ents, const geo::ExtrudeTransform& t,
+                                 const geo::ExtrudeLayers& l) {
+  Log log;
+  log.setVerbosity(0);
+  return m.extrude(ents, t, &l, geo::GeoSettings(), log);
+}
+
+// Line (0,0,0)-(1,0,0) with 4 segments.
+geo::Model segment() {
+  geo::Model m;
+  m.addPoint(1, {0, 0, 0});
+  m.addPoint(2, {1, 0, 0});
+  m.addCurve(1, geo::CurveType::Line, {1, 2});
+  m.setTransfiniteCurve({1}, 5, 1, 1.);
+  return m;
+}
+
+TEST(ExtrudeSurface, LayersOfQuadranglesAtTheGivenHeights) {
+  geo::Model m = segment();
+  auto out = extrude(m, {{1, 1}}, translation({0, 0, 2}), layers({2, 3}, {0.3, 1}, true));
+  const int s = out[1].tag;
+  ASSERT_EQ(out[1].dim, 2);
+  Meshed r = meshModel(m, 2);
+  EXPECT_EQ(r.count(2, s, 3), 4u * 5u);
+  EXPECT_EQ(r.count(2, s, 2), 0u);
+  // Only the source's 3 interior nodes are swept (the lateral and top curves carry the
+  // others), at the 4 inner layer boundaries z = 0.3, 0.6, 1.0667, 1.5333 (x 2).
+  const mesh::MeshEntity* e = r.mesh.find(2, s);
+  ASSERT_EQ(e->numNodes(), 3u * 4u);
+  const double z[4] = {0.3, 0.6, 0.6 + 1.4 / 3, 0.6 + 2.8 / 3};
+  for (size_t k = 0; k < e->numNodes(); ++k) {
+    EXPECT_NEAR(e->xyz[3 * k], 0.25 * (1 + k / 4), 1e-12) << "node " << k;
+    EXPECT_NEAR(e->xyz[3 * k + 2], z[k % 4], 1e-12) << "node " << k;
+  }
+  // Oriented along (source direction) x (extrusion) = -y, covering 1 x 2.
+  EXPECT_NEAR(areaAlong(r, *r.block(2, s, 3), {0, -1, 0}), 2.0, 1e-12);
+}
+
+TEST(ExtrudeSurface, WithoutRecombineEachCellGivesTwoTriangles) {
+  geo::Model m = segment();
+  auto out = extrude(m, {{1, 1}}, translation({0, 0, 1}), layers({3}, {1}, false));
+  Meshed r = meshModel(m, 2);
+  const mesh::ElementBlock* t = r.block(2, out[1].tag, 2);
+  ASSERT_NE(t, nullptr);
+  EXPECT_EQ(t->size(), 2u * 4u * 3u);
+  EXPECT_NEAR(areaAlong(r, *t, {0, -1, 0}), 1.0, 1e-12);
+  // Gmsh's split of the first cell: (a, b, b') and (a, b', a'), the diagonal from the
+  // bottom of the source's begin side to the top of its end side.
+  const V3 expected[6] = {{0, 0, 0}, {0.25, 0, 0}, {0.25, 0, 1. / 3}, {0, 0, 0}, {0.25, 0, 1. / 3}, {0, 0, 1. / 3}};
+  for (int k = 0; k < 6; ++k)
+    for (int d = 0; d < 3; ++d) EXPECT_NEAR(r.at(t->nodes[k])[d], expected[k][d], 1e-12) << "node " << k;
+}
+
+TEST(ExtrudeSurface, RotationAboutAnAxisThroughAnEndCollapsesToTriangles) {
+  // Rotating the segment a quarter turn about z through its begin point: a quarter
+  // disc, whose cells at the centre are single triangles.
+  geo::Model m = segment();
+  geo::ExtrudeTransform t;
+  t.kind = geo::ExtrudeKind::Rotate;
+  t.axis = {0, 0, 1};
+  t.point = {0, 0, 0};
+  t.angle = M_PI / 2;
+  auto out = extrude(m, {{1, 1}}, t, layers({6}, {1}, true));
+  const int s = out[1].tag;
+  Meshed r = meshModel(m, 2);
+  EXPECT_EQ(r.count(2, s, 2), 6u);       // the cells touching the axis
+  EXPECT_EQ(r.count(2, s, 3), 3u * 6u);  // the others
+  double area = areaAlong(r, *r.block(2, s, 2), {0, 0, 1}) + areaAlong(r, *r.block(2, s, 3), {0, 0, 1});
+  // The polygonal quarter disc of 6 sectors, radius 1.
+  EXPECT_NEAR(area, 6 * 0.5 * std::sin(M_PI / 12), 1e-12);
+}
+
+TEST(ExtrudeSurface, TopSurfaceCopiesItsSource) {
+  geo::Model m;
+  rectangle(m, 1, 1);
+  m.setTransfiniteCurve({1, 2, 3, 4}, 4, 1, 1.);
+  m.setTransfiniteSurface(1, "Right", {});
+  auto out = extrude(m, {{2, 1}}, translation({0, 0, 1}), layers({2}, {1}, false));
+  const int top = out[0].tag;
+  ASSERT_EQ(out[0].dim, 2);
+  Meshed r = meshModel(m, 2);
+  const mesh::MeshEntity *src = r.mesh.find(2, 1), *dst = r.mesh.find(2, top);
+  ASSERT_EQ(dst->numNodes(), src->numNodes());
+  for (size_t k = 0; k < src->numNodes(); ++k) {
+    EXPECT_NEAR(dst->xyz[3 * k], src->xyz[3 * k], 1e-12);
+    EXPECT_NEAR(dst->xyz[3 * k + 2], 1., 1e-12);
+  }
+  EXPECT_EQ(r.count(2, top, 2), r.count(2, 1, 2));
+  // Each lateral surface: 3 x 2 cells, 2 triangles each.
+  for (size_t i = 2; i < out.size(); ++i) EXPECT_EQ(r.count(2, out[i].tag, 2), 12u) << "lateral " << out[i].tag;
+}
+
+// Volume of a hexahedron, prism, pyramid or tetrahedron split into tetrahedra from
+// node 0 (signed: negative for an inverted element).
+double signedVolume(const Meshed& r, const mesh::ElementBlock& b, size_t i) {
+  const int n = b.nodesPerElement();
+  const mesh::Tag* v = &b.nodes[n * i];
+  auto tet = [&](int a, int c, int d, int e) {
+    return dot(cross(sub(r.at(v[c]), r.at(v[a])), sub(r.at(v[d]), r.at(v[a]))), sub(r.at(v[e]), r.at(v[a]))) / 6;
+  };
+  if (b.type == 4) return tet(0, 1, 2, 3);
+  if (b.type == 6) return tet(0, 1, 2, 3) + tet(1, 2, 3, 4) + tet(2, 3, 4, 5);
+  if (b.type == 7) return tet(0, 1, 2, 4) + tet(0, 2, 3, 4);
+  return tet(0, 1, 3, 4) + tet(1, 2, 3, 6) + tet(1, 4, 5, 6) + tet(3, 6, 7, 4) + tet(1, 3, 4, 6);
+}
+
+TEST(ExtrudeVolume, RecombinedLayersGiveHexahedra) {
+  geo::Model m;
+  rectangle(m, 1, 1);
+  m.setTransfiniteCurve({1, 2, 3, 4}, 5, 1, 1.);
+  m.setTransfiniteSurface(1, "Left", {});
+  m.setRecombine(2, 1, true);
+  auto out = extrude(m, {{2, 1}}, translation({0, 0, 2}), layers({2, 2}, {0.25, 1}, true));
+  ASSERT_EQ(out[1].dim, 3);
+  Meshed r = meshModel(m, 3);
+  const mesh::ElementBlock* h = r.block(3, out[1].tag, 5);
+  ASSERT_NE(h, nullptr);
+  EXPECT_EQ(h->size(), 16u * 4u);
+  // Interior nodes: the source's 3 x 3 at the 3 inner layer boundaries.
+  EXPECT_EQ(r.mesh.find(3, out[1].tag)->numNodes(), 9u * 3u);
+  double vol = 0;
+  for (size_t i = 0; i < h->size(); ++i) {
+    const double v = signedVolume(r, *h, i);
+    EXPECT_GT(v, 0) << "hexahedron " << h->tags[i];
+    vol += v;
+  }
+  EXPECT_NEAR(vol, 2.0, 1e-12);
+}
+
+TEST(ExtrudeVolume, TrianglesGivePrismsAndTheAxisPyramids) {
+  // A right triangle with a corner on the axis, rotated a quarter turn: prisms, and
+  // pyramids/tetrahedra where the grid touches the axis; all positive.
+  geo::Model m;
+  m.addPoint(1, {0, 0, 0});
+  m.addPoint(2, {1, 0, 0});
+  m.addPoint(3, {1, 1, 0});
+  m.addCurve(1, geo::CurveType::Line, {1, 2});
+  m.addCurve(2, geo::CurveType::Line, {2, 3});
+  m.addCurve(3, geo::CurveType::Line, {3, 1});
+  m.addCurveLoop(1, {1, 2, 3});
+  m.addPlaneSurface(1, {1});
+  m.setTransfiniteCurve({1, 2, 3}, 3, 1, 1.);
+  m.setTransfiniteSurface(1, "Left", {});
+  geo::ExtrudeTransform t;
+  t.kind = geo::ExtrudeKind::Rotate;
+  t.axis = {0, 1, 0};
+  t.point = {0, 0, 0};
+  t.angle = M_PI / 2;
+  auto out = extrude(m, {{2, 1}}, t, layers({3}, {1}, true));
+  Meshed r = meshModel(m, 3);
+  const int v = out[1].tag;
+  size_t total = 0;
+  for (int type : {4, 6, 7}) {
+    const mesh::ElementBlock* b = r.block(3, v, type);
+    if (!b) continue;
+    total += b->size();
+    for (size_t i = 0; i < b->size(); ++i) EXPECT_GT(signedVolume(r, *b, i), 0) << "type " << type << " #" << i;
+  }
+  EXPECT_EQ(total, r.count(2, 1, 2) * 3);
+  EXPECT_GT(r.count(3, v, 7) + r.count(3, v, 4), 0u);  // collapsed on the axis
+  EXPECT_GT(r.count(3, v, 6), 0u);
+}
+
+TEST(ExtrudeVolume, OtherVolumesAreNotImplemented) {
+  geo::Model m;
+  rectangle(m, 1, 1);
+  m.setTransfiniteCurve({1, 2, 3, 4}, 3, 1, 1.);
+  m.setTransfiniteSurface(1, "Left", {});
+  m.setRecombine(2, 1, true);
+  // Extruded without layers: its mesh would need the 3D unstructured mesher.
+  Log log;
+  log.setVerbosity(0);
+  auto out = m.extrude({{2, 1}}, translation({0, 0, 1}), nullptr, geo::GeoSettings(), log);
+  m.setTransfiniteCurve(m.tags(1), 3, 1, 1.);
+  for (const auto& d : out)
+    if (d.dim == 2) m.setTransfiniteSurface(d.tag, "Left", {}), m.setRecombine(2, d.tag, true);
+  try {
+    meshModel(m, 3);
+    FAIL() << "no error";
+  } catch (const ScriptError& e) {
+    EXPECT_NE(std::string(e.what()).find("3D meshing of volume 1 is not implemented yet"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
