@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "mesh/surface_mesher.h"
 #include "mesh/volume_mesher.h"
@@ -75,15 +76,17 @@ inline double areaAlong(const Meshed& m, const mesh::ElementBlock& b, V3 n) {
   return total;
 }
 
-// A w x h rectangle in z = 0 (points 1..4 counter-clockwise, lines 1..4, loop 1, surface 1).
-inline void rectangle(geo::Model& m, double w, double h) {
-  m.addPoint(1, {0, 0, 0}, 0.1);
-  m.addPoint(2, {w, 0, 0}, 0.1);
-  m.addPoint(3, {w, h, 0}, 0.1);
-  m.addPoint(4, {0, h, 0}, 0.1);
-  for (int i = 0; i < 4; ++i) m.addCurve(i + 1, geo::CurveType::Line, {i + 1, (i + 1) % 4 + 1});
-  m.addCurveLoop(1, {1, 2, 3, 4});
+// A polygon (points 1..n, lines i from point i to i+1, loop 1, plane surface 1).
+inline void polygon(geo::Model& m, const std::vector<geo::Vec3>& pts) {
+  const int n = int(pts.size());
+  for (int i = 0; i < n; ++i) m.addPoint(i + 1, pts[i], 0.1);
+  std::vector<int> loop;
+  for (int i = 0; i < n; ++i) m.addCurve(i + 1, geo::CurveType::Line, {i + 1, (i + 1) % n + 1}), loop.push_back(i + 1);
+  m.addCurveLoop(1, loop);
   m.addPlaneSurface(1, {1});
 }
+
+// A w x h rectangle in z = 0.
+inline void rectangle(geo::Model& m, double w, double h) { polygon(m, {{0, 0, 0}, {w, 0, 0}, {w, h, 0}, {0, h, 0}}); }
 
 }  // namespace structured_test

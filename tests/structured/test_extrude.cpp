@@ -19,6 +19,16 @@ geo::ExtrudeLayers layers(std::vector<int> n, std::vector<double> h, bool recomb
   return l;
 }
 
+// A quarter turn about `axis` through the origin.
+geo::ExtrudeTransform quarterTurn(geo::Vec3 axis) {
+  geo::ExtrudeTransform t;
+  t.kind = geo::ExtrudeKind::Rotate;
+  t.axis = axis;
+  t.point = {0, 0, 0};
+  t.angle = M_PI / 2;
+  return t;
+}
+
 geo::ExtrudeTransform translation(geo::Vec3 v) {
   geo::ExtrudeTransform t;
   t.kind = geo::ExtrudeKind::Translate;
@@ -84,12 +94,7 @@ TEST(ExtrudeSurface, RotationAboutAnAxisThroughAnEndCollapsesToTriangles) {
   // Rotating the segment a quarter turn about z through its begin point: a quarter
   // disc, whose cells at the centre are single triangles.
   geo::Model m = segment();
-  geo::ExtrudeTransform t;
-  t.kind = geo::ExtrudeKind::Rotate;
-  t.axis = {0, 0, 1};
-  t.point = {0, 0, 0};
-  t.angle = M_PI / 2;
-  auto out = extrude(m, {{1, 1}}, t, layers({6}, {1}, true));
+  auto out = extrude(m, {{1, 1}}, quarterTurn({0, 0, 1}), layers({6}, {1}, true));
   const int s = out[1].tag;
   Meshed r = meshModel(m, 2);
   EXPECT_EQ(r.count(2, s, 2), 6u);       // the cells touching the axis
@@ -160,22 +165,10 @@ TEST(ExtrudeVolume, TrianglesGivePrismsAndTheAxisPyramids) {
   // A right triangle with a corner on the axis, rotated a quarter turn: prisms, and
   // pyramids/tetrahedra where the grid touches the axis; all positive.
   geo::Model m;
-  m.addPoint(1, {0, 0, 0});
-  m.addPoint(2, {1, 0, 0});
-  m.addPoint(3, {1, 1, 0});
-  m.addCurve(1, geo::CurveType::Line, {1, 2});
-  m.addCurve(2, geo::CurveType::Line, {2, 3});
-  m.addCurve(3, geo::CurveType::Line, {3, 1});
-  m.addCurveLoop(1, {1, 2, 3});
-  m.addPlaneSurface(1, {1});
+  polygon(m, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}});
   m.setTransfiniteCurve({1, 2, 3}, 3, 1, 1.);
   m.setTransfiniteSurface(1, "Left", {});
-  geo::ExtrudeTransform t;
-  t.kind = geo::ExtrudeKind::Rotate;
-  t.axis = {0, 1, 0};
-  t.point = {0, 0, 0};
-  t.angle = M_PI / 2;
-  auto out = extrude(m, {{2, 1}}, t, layers({3}, {1}, true));
+  auto out = extrude(m, {{2, 1}}, quarterTurn({0, 1, 0}), layers({3}, {1}, true));
   Meshed r = meshModel(m, 3);
   const int v = out[1].tag;
   size_t total = 0;

@@ -172,14 +172,7 @@ TEST(Transfinite, FiveCurvesWithCornersGiven) {
 
 TEST(Transfinite, ThreeSidedGridIsDegenerateAtTheFirstCorner) {
   geo::Model m;
-  m.addPoint(1, {0, 0, 0});
-  m.addPoint(2, {2, 0, 0});
-  m.addPoint(3, {1, 1.5, 0});
-  m.addCurve(1, geo::CurveType::Line, {1, 2});
-  m.addCurve(2, geo::CurveType::Line, {2, 3});
-  m.addCurve(3, geo::CurveType::Line, {3, 1});
-  m.addCurveLoop(1, {1, 2, 3});
-  m.addPlaneSurface(1, {1});
+  polygon(m, {{0, 0, 0}, {2, 0, 0}, {1, 1.5, 0}});
   m.setTransfiniteCurve({1, 3}, 5, 1, 1.);  // L = 4
   m.setTransfiniteCurve({2}, 4, 1, 1.);     // H = 3
   m.setTransfiniteSurface(1, "Left", {});
@@ -236,13 +229,7 @@ TEST(Transfinite, FilledSurfaceNodesLieOnTheSurface) {
 TEST(Transfinite, SmootherKeepsTheBoundaryAndMovesInteriorNodes) {
   // A trapezoid, whose TFI grid the elliptic smoother changes.
   geo::Model m;
-  m.addPoint(1, {0, 0, 0});
-  m.addPoint(2, {3, 0, 0});
-  m.addPoint(3, {2, 1, 0});
-  m.addPoint(4, {0.5, 2, 0});
-  for (int i = 0; i < 4; ++i) m.addCurve(i + 1, geo::CurveType::Line, {i + 1, (i + 1) % 4 + 1});
-  m.addCurveLoop(1, {1, 2, 3, 4});
-  m.addPlaneSurface(1, {1});
+  polygon(m, {{0, 0, 0}, {3, 0, 0}, {2, 1, 0}, {0.5, 2, 0}});
   m.setTransfiniteCurve({1, 2, 3, 4}, 6, 1, 1.);
   m.setTransfiniteSurface(1, "Left", {});
   Meshed plain = meshModel(m, 2);
