@@ -11,60 +11,18 @@
 
 #include "common/source_loc.h"
 #include "mesh/extrude_common.h"
-#include "mesh/volume_mesher.h"
+#include "mesh/volume_extrude.h"
 
 namespace geovm::mesh {
 namespace {
 
-constexpr int kTriangle = 2, kQuadrangle = 3, kTetrahedron = 4, kHexahedron = 5, kPrism = 6,
-              kPyramid = 7;
-
-// The nodes of the volume's boundary (surfaces, their curves and points).
-void insertBoundary(const geo::Model& model, const Mesh& mesh, const geo::Volume& v, PointLocator& pos) {
-  for (int s : v.surfaces) {
-    if (const MeshEntity* e = mesh.find(2, std::abs(s))) pos.insertEntity(*e);
-    for (int c : model.surface(std::abs(s)).curves) {
-      const geo::Curve& k = model.curve(c);
-      if (const MeshEntity* e = mesh.find(1, k.tag)) pos.insertEntity(*e);
-      for (int p : {k.beg, k.end})
-        if (const MeshEntity* e = mesh.find(0, p)) pos.insertEntity(*e);
-    }
-  }
-}
-
-// The layer boundaries' fractions, bottom to top (index 0 is the source).
-std::vector<double> fractions(const geo::ExtrudeLayers& l) {
-  std::vector<double> f{0.};
-  for (size_t j = 0; j < l.numElements.size(); ++j)
-    for (int k = 1; k <= l.numElements[j]; ++k) f.push_back(layerFraction(l, int(j), k));
-  return f;
-}
 
 class VolumeExtruder {
  public:
-  VolumeExtruder(const geo::Volume& v, MeshEntity& e, PointLocator& pos, const NodeIndex& nodes, Tag maxTag,
-                 Tag& nextElement)
-      : v_(v), x_(*v.extrude), f_(fractions(x_.layers)), e_(e), pos_(pos), nodes_(nodes),
-        nextElement_(nextElement), columns_(maxTag + 1) {}
+  VolumeExtruder(const geo::Volume& v, MeshEntity& e, LayerColumns& columns, Tag& nextElement)
+      : v_(v), e_(e), columns_(columns), nextElement_(nextElement) {}
 
-  // The nodes above source node t at every layer boundary (found once per node; the
-  // references stay valid: the table is sized once).
-  const std::vector<Tag>& column(Tag t) {
-    if (!nodes_.has(t)) throw ScriptError(fmt::format("Volume {}: source node {} has no coordinates", v_.tag, t));
-    std::vector<Tag>& c = columns_[t];
-    if (!c.empty()) return c;
-    const double* p = nodes_.xyz(t);
-    const geo::Vec3 x(p[0], p[1], p[2]);
-    for (double f : f_) {
-      const geo::Vec3 q = x_.transform.apply(x, f);
-      const Tag n = pos_.find(q);
-      if (!n)
-        throw ScriptError(fmt::format("Could not find extruded node ({:.16g}, {:.16g}, {:.16g}) in volume {}",
-                                      q.x(), q.y(), q.z(), v_.tag));
-      c.push_back(n);
-    }
-    return c;
-  }
+  const std::vector<Tag>& column(Tag t) { return columns_.column(t); }
 
   void add(int type, std::initializer_list<Tag> nodes) {
     ElementBlock& b = e_.block(type);
@@ -75,7 +33,7 @@ class VolumeExtruder {
   // Layers of prisms over triangle t (Gmsh's createPriPyrTet).
   void prisms(const Tag* t) {
     const std::vector<Tag>*c[3] = {&column(t[0]), &column(t[1]), &column(t[2])};
-    for (size_t l = 0; l + 1 < f_.size(); ++l) {
+    for (size_t l = 0; l + 1 < columns_.layers(); ++l) {
       Tag v[6];
       for (int i = 0; i < 3; ++i) v[i] = (*c[i])[l], v[i + 3] = (*c[i])[l + 1];
       int dup[3], n = 0;
@@ -102,7 +60,7 @@ class VolumeExtruder {
   // Layers of hexahedra over quadrangle q (Gmsh's createHexPri).
   void hexahedra(const Tag* q) {
     const std::vector<Tag>* c[4] = {&column(q[0]), &column(q[1]), &column(q[2]), &column(q[3])};
-    for (size_t l = 0; l + 1 < f_.size(); ++l) {
+    for (size_t l = 0; l + 1 < columns_.layers(); ++l) {
       Tag v[8];
       for (int i = 0; i < 4; ++i) v[i] = (*c[i])[l], v[i + 4] = (*c[i])[l + 1];
       int dup[4], n = 0;
@@ -126,19 +84,17 @@ class VolumeExtruder {
 
  private:
   const geo::Volume& v_;
-  const geo::ExtrusionInfo& x_;
-  std::vector<double> f_;
   MeshEntity& e_;
-  PointLocator& pos_;
-  const NodeIndex& nodes_;
+  LayerColumns& columns_;
   Tag& nextElement_;
-  std::vector<std::vector<Tag>> columns_;
 };
 
 // As Gmsh after meshing volumes, reverses the elements of negative volume: the sign of
 // the triple product at the first node (tetrahedra, prisms: edges to nodes 1, 2, 3;
 // hexahedra, pyramids: to nodes 1, 3, 4); reversal swaps nodes 0-1 (tetrahedra),
 // 0-1 and 3-4 (prisms), 0-2 and 4-6 (hexahedra), 0-2 (pyramids).
+}  // namespace
+
 void orientVolumeElements(MeshEntity& e, const NodeIndex& nodes) {
   auto at = [&](Tag t) {
     const double* p = nodes.xyz(t);
@@ -167,8 +123,6 @@ void orientVolumeElements(MeshEntity& e, const NodeIndex& nodes) {
   }
 }
 
-}  // namespace
-
 size_t meshExtrudedVolume(const geo::Model& model, Mesh& mesh, const geo::Volume& v, Tag& nextNode,
                           Tag& nextElement) {
   const geo::ExtrusionInfo& x = *v.extrude;
@@ -183,17 +137,12 @@ size_t meshExtrudedVolume(const geo::Model& model, Mesh& mesh, const geo::Volume
   }
   if (hasQuads && !x.layers.recombine)
     throw ScriptError(fmt::format("Volume {}: cannot extrude quadrangles without Recombine", v.tag));
-  if (hasTriangles && !x.layers.recombine)
-    throw ScriptError(fmt::format("3D meshing of volume {} is not implemented yet: extruding triangles without "
-                                  "Recombine (subdivision into tetrahedra)", v.tag));
-  const geo::BoundingBox box = model.boundingBox();
-  const double size = box.empty() ? 1. : (box.max - box.min).norm();
-  PointLocator pos(kNodeTolerance * (size > 0 ? size : 1.));
-  insertBoundary(model, mesh, v, pos);
+  PointLocator pos(nodeTolerance(model));
+  insertVolumeBoundary(model, mesh, v, pos);
 
   MeshEntity& e = mesh.entity(3, v.tag);
   e.clearMesh();
-  const std::vector<double> f = fractions(x.layers);
+  const std::vector<double> f = layerFractions(x.layers);
   for (size_t i = 0; i < from->nodeTags.size(); ++i) {
     const geo::Vec3 p(from->xyz[3 * i], from->xyz[3 * i + 1], from->xyz[3 * i + 2]);
     for (size_t l = 1; l + 1 < f.size(); ++l) {
@@ -203,8 +152,11 @@ size_t meshExtrudedVolume(const geo::Model& model, Mesh& mesh, const geo::Volume
       pos.insert(nextNode++, q);
     }
   }
+  // Without Recombine, the tetrahedra come later (subdivideExtrudedVolumes).
+  if (!x.layers.recombine) return 0;
   const NodeIndex nodes(mesh);
-  VolumeExtruder ex(v, e, pos, nodes, mesh.maxNodeTag(), nextElement);
+  LayerColumns columns(pos, nodes, x.transform, f, mesh.maxNodeTag(), v.tag);
+  VolumeExtruder ex(v, e, columns, nextElement);
   for (int type : {kTriangle, kQuadrangle})
     for (const ElementBlock& b : from->blocks) {
       if (b.type != type) continue;
@@ -213,6 +165,54 @@ size_t meshExtrudedVolume(const geo::Model& model, Mesh& mesh, const geo::Volume
     }
   orientVolumeElements(e, nodes);
   return e.numElements();
+}
+
+// The nodes of the volume's boundary (surfaces, their curves and points).
+void insertVolumeBoundary(const geo::Model& model, const Mesh& mesh, const geo::Volume& v, PointLocator& pos) {
+  for (int s : v.surfaces) {
+    if (const MeshEntity* e = mesh.find(2, std::abs(s))) pos.insertEntity(*e);
+    for (int c : model.surface(std::abs(s)).curves) {
+      const geo::Curve& k = model.curve(c);
+      if (const MeshEntity* e = mesh.find(1, k.tag)) pos.insertEntity(*e);
+      for (int p : {k.beg, k.end})
+        if (const MeshEntity* e = mesh.find(0, p)) pos.insertEntity(*e);
+    }
+  }
+}
+
+// The layer boundaries' fractions, bottom to top (index 0 is the source).
+std::vector<double> layerFractions(const geo::ExtrudeLayers& l) {
+  std::vector<double> f{0.};
+  for (size_t j = 0; j < l.numElements.size(); ++j)
+    for (int k = 1; k <= l.numElements[j]; ++k) f.push_back(layerFraction(l, int(j), k));
+  return f;
+}
+
+double nodeTolerance(const geo::Model& model) {
+  const geo::BoundingBox box = model.boundingBox();
+  const double size = box.empty() ? 1. : (box.max - box.min).norm();
+  return kNodeTolerance * (size > 0 ? size : 1.);
+}
+
+LayerColumns::LayerColumns(const PointLocator& pos, const NodeIndex& nodes, const geo::ExtrudeTransform& t,
+                           std::vector<double> fractions, Tag maxTag, int volume)
+    : pos_(pos), nodes_(nodes), t_(t), f_(std::move(fractions)), columns_(maxTag + 1), volume_(volume) {}
+
+const std::vector<Tag>& LayerColumns::column(Tag t) {
+  if (!nodes_.has(t)) throw ScriptError(fmt::format("Volume {}: source node {} has no coordinates", volume_, t));
+  std::vector<Tag>& c = columns_[t];
+  if (!c.empty()) return c;
+  const double* p = nodes_.xyz(t);
+  const geo::Vec3 x(p[0], p[1], p[2]);
+  for (double f : f_) {
+    const geo::Vec3 q = t_.apply(x, f);
+    const Tag n = pos_.find(q);
+    if (!n)
+      throw ScriptError(fmt::format("Could not find extruded node ({:.16g}, {:.16g}, {:.16g}) in volume {}", q.x(),
+                                    q.y(), q.z(), volume_));
+    c.push_back(n);
+  }
+  return c;
 }
 
 }  // namespace geovm::mesh

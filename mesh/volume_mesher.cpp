@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "common/source_loc.h"
+#include "mesh/volume_extrude.h"
 
 namespace geovm::mesh {
 
@@ -17,6 +18,8 @@ void meshVolumes(const geo::Model& model, Mesh& mesh, Log& log) {
     const size_t n = meshExtrudedVolume(model, mesh, v, nextNode, nextElement);
     log.infof("Meshing volume {} (extruded): {} elements", tag, n);
   }
+  if (size_t n = subdivideExtrudedVolumes(model, mesh, nextElement, log))
+    log.infof("Subdivided extruded volumes: {} tetrahedra", n);
 }
 
 }  // namespace geovm::mesh

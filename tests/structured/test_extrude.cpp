@@ -4,6 +4,8 @@
 // sum to the volume; the error for volumes not extruded).
 #include "structured/structured_fixture.h"
 
+#include <algorithm>
+
 #include "common/source_loc.h"
 
 using namespace structured_test;
@@ -181,6 +183,49 @@ TEST(ExtrudeVolume, TrianglesGivePrismsAndTheAxisPyramids) {
   EXPECT_EQ(total, r.count(2, 1, 2) * 3);
   EXPECT_GT(r.count(3, v, 7) + r.count(3, v, 4), 0u);  // collapsed on the axis
   EXPECT_GT(r.count(3, v, 6), 0u);
+}
+
+TEST(ExtrudeVolume, WithoutRecombineTetrahedraConformToTheBoundary) {
+  // A unit square of 3 x 3 cells split into triangles, extruded in 2 + 3 layers: each
+  // prism gives 3 positive tetrahedra, every face of a tetrahedron is shared by two of
+  // them or is a triangle of the boundary surfaces (re-triangulated laterals included).
+  geo::Model m;
+  rectangle(m, 1, 1);
+  m.setTransfiniteCurve({1, 2, 3, 4}, 4, 1, 1.);
+  m.setTransfiniteSurface(1, "Alternate", {});
+  auto out = extrude(m, {{2, 1}}, translation({0, 0, 1}), layers({2, 3}, {0.4, 1}, false));
+  Meshed r = meshModel(m, 3);
+  const int v = out[1].tag;
+  const mesh::ElementBlock* t = r.block(3, v, 4);
+  ASSERT_NE(t, nullptr);
+  EXPECT_EQ(t->size(), 18u * 5u * 3u);
+  double vol = 0;
+  std::map<std::array<mesh::Tag, 3>, int> faces;
+  auto key = [](mesh::Tag a, mesh::Tag b, mesh::Tag c) {
+    std::array<mesh::Tag, 3> k{a, b, c};
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  for (size_t i = 0; i < t->size(); ++i) {
+    const double x = signedVolume(r, *t, i);
+    EXPECT_GT(x, 0) << "tetrahedron " << t->tags[i];
+    vol += x;
+    const mesh::Tag* n = &t->nodes[4 * i];
+    for (int f = 0; f < 4; ++f) faces[key(n[(f + 1) % 4], n[(f + 2) % 4], n[(f + 3) % 4])]++;
+  }
+  EXPECT_NEAR(vol, 1.0, 1e-12);
+  std::map<std::array<mesh::Tag, 3>, int> boundary;
+  for (const auto& d : out)
+    if (d.dim == 2)
+      if (const mesh::ElementBlock* b = r.block(2, d.tag, 2))
+        for (size_t i = 0; i < b->size(); ++i) boundary[key(b->nodes[3 * i], b->nodes[3 * i + 1], b->nodes[3 * i + 2])]++;
+  for (size_t i = 0; i < r.block(2, 1, 2)->size(); ++i) {
+    const mesh::Tag* n = &r.block(2, 1, 2)->nodes[3 * i];
+    boundary[key(n[0], n[1], n[2])]++;
+  }
+  EXPECT_EQ(boundary.size(), 2u * 18u + 4u * 2u * 3u * 5u);
+  for (const auto& [f, n] : faces) EXPECT_EQ(n, boundary.count(f) ? 1 : 2) << "face " << f[0] << " " << f[1] << " " << f[2];
+  for (const auto& [f, n] : boundary) EXPECT_EQ(faces.count(f), 1u) << "boundary triangle not a tetrahedron face";
 }
 
 TEST(ExtrudeVolume, OtherVolumesAreNotImplemented) {
