@@ -7,7 +7,6 @@
 #include <array>
 #include <cstdint>
 #include <functional>
-#include <unordered_map>
 #include <vector>
 
 #include "geometry/entities.h"
@@ -20,30 +19,38 @@ namespace geovm::mesh {
 inline constexpr double kNodeTolerance = 1e-8;
 
 // Nodes by position: a hash grid whose cells are much larger than the tolerance, so a
-// query looks at the (at most 8) cells the tolerance box touches.
+// query looks at the (at most 8) cells the tolerance box touches. Flat storage: an
+// open-addressing table of cells, each the head of a chain of entries.
 class PointLocator {
  public:
   explicit PointLocator(double tolerance);
   void insert(Tag t, const geo::Vec3& x);
   // Every node of the entity.
   void insertEntity(const MeshEntity& e);
+  // Room for n more nodes without rehashing.
+  void reserve(size_t n);
   // The node nearest to x within the tolerance, 0 if none.
   Tag find(const geo::Vec3& x) const;
 
  private:
   using Key = std::array<std::int64_t, 3>;
-  struct KeyHash {
-    size_t operator()(const Key& k) const {
-      return size_t(k[0] * 73856093) ^ size_t(k[1] * 19349663) ^ size_t(k[2] * 83492791);
-    }
+  struct Slot {
+    Key key{};
+    std::int32_t head = -1;  // -1: empty slot
   };
   struct Entry {
     Tag tag;
     geo::Vec3 x;
+    std::int32_t next;
   };
   std::int64_t cell(double v) const;
+  static size_t hash(const Key& k);
+  size_t slotOf(const Key& k) const;  // the slot holding k, or the empty one where it goes
+  void grow();
   double tol_, cellSize_;
-  std::unordered_map<Key, std::vector<Entry>, KeyHash> cells_;
+  std::vector<Slot> slots_;
+  size_t used_ = 0;
+  std::vector<Entry> entries_;
 };
 
 // Normalised height (0 at the source, 1 at the top) of boundary k (0..numElements[j]) of

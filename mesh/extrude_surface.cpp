@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <unordered_map>
 
 #include "common/source_loc.h"
 #include "mesh/extrude_common.h"

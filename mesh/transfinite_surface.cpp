@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include "common/source_loc.h"
 #include "mesh/extrude_common.h"

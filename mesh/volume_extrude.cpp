@@ -138,6 +138,7 @@ size_t meshExtrudedVolume(const geo::Model& model, Mesh& mesh, const geo::Volume
   if (hasQuads && !x.layers.recombine)
     throw ScriptError(fmt::format("Volume {}: cannot extrude quadrangles without Recombine", v.tag));
   PointLocator pos(nodeTolerance(model));
+  pos.reserve(from->numNodes() * (layerFractions(x.layers).size() + 4));
   insertVolumeBoundary(model, mesh, v, pos);
 
   MeshEntity& e = mesh.entity(3, v.tag);
