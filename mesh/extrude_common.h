@@ -1,0 +1,87 @@
+// Helpers shared by the structured meshers (transfinite_surface.cpp, extrude_surface.cpp,
+// volume_extrude.cpp): locating existing nodes by position (Gmsh finds the nodes of an
+// extruded mesh by their coordinates, within Geometry.Tolerance times the model size),
+// the normalised height of a layer boundary, and reorienting a surface's elements
+// against the surface's normal as Gmsh does after meshing each surface.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "geometry/entities.h"
+#include "mesh/mesh_data.h"
+#include "mesh/surface_parts.h"
+
+namespace geovm::mesh {
+
+// Gmsh's Geometry.Tolerance (relative to the model's size) for finding nodes.
+inline constexpr double kNodeTolerance = 1e-8;
+
+// Nodes by position: a hash grid whose cells are much larger than the tolerance, so a
+// query looks at the (at most 8) cells the tolerance box touches. Flat storage: an
+// open-addressing table of cells, each the head of a chain of entries.
+class PointLocator {
+ public:
+  explicit PointLocator(double tolerance);
+  void insert(Tag t, const geo::Vec3& x);
+  // Every node of the entity.
+  void insertEntity(const MeshEntity& e);
+  // Room for n more nodes without rehashing.
+  void reserve(size_t n);
+  // The node nearest to x within the tolerance, 0 if none.
+  Tag find(const geo::Vec3& x) const;
+
+ private:
+  using Key = std::array<std::int64_t, 3>;
+  struct Slot {
+    Key key{};
+    std::int32_t head = -1;  // -1: empty slot
+  };
+  struct Entry {
+    Tag tag;
+    geo::Vec3 x;
+    std::int32_t next;
+  };
+  std::int64_t cell(double v) const;
+  static size_t hash(const Key& k);
+  size_t slotOf(const Key& k) const;  // the slot holding k, or the empty one where it goes
+  void grow();
+  double tol_, cellSize_;
+  std::vector<Slot> slots_;
+  size_t used_ = 0;
+  std::vector<Entry> entries_;
+};
+
+// Normalised height (0 at the source, 1 at the top) of boundary k (0..numElements[j]) of
+// layer j: Gmsh's heights are cumulated, each layer split into equal steps.
+double layerFraction(const geo::ExtrudeLayers& l, int j, int k);
+
+// Throws ScriptError for layer options not implemented (ScaleLastLayer, QuadTri*).
+void checkLayerOptions(const geo::ExtrudeLayers& l, const char* what, int tag);
+
+// The surface normal a surface's elements must agree with, at a node of the surface
+// (uv set) or at an element's centre (uv null).
+using NormalAt = std::function<geo::Vec3(const geo::Vec3& xyz, const double* uv)>;
+// Node coordinates by tag.
+using CoordsOf = std::function<geo::Vec3(Tag)>;
+
+// Reorients the triangles (type 2) and quadrangles (type 3) of surface entity e as Gmsh
+// does after meshing a surface: the normal of the first element touching a node of the
+// surface is compared with the surface's normal there (or, when no element does, at the
+// first element's centre); when they disagree every element is reversed.
+void orientSurfaceElements(MeshEntity& e, const CoordsOf& coords, const NormalAt& normal);
+
+// Gmsh's normal of surface s: du x dv of its parametrisation; for plane surfaces, the
+// plane's normal turned so that the outer loop runs counter-clockwise around it.
+NormalAt surfaceNormal(const SurfaceMeshContext& ctx, const geo::Surface& s, const geo::SurfaceGeom& geom);
+
+// Orients surface s's elements (orientSurfaceElements with surfaceNormal), then applies
+// the surface's ReverseMesh.
+void orientSurfaceMesh(const SurfaceMeshContext& ctx, const geo::Surface& s, const geo::SurfaceGeom& geom,
+                       MeshEntity& e, const CoordsOf& coords);
+
+// Reverses every triangle (a,c,b) and quadrangle (a,d,c,b) of e, as Gmsh reverses them.
+void reverseSurfaceElements(MeshEntity& e);
+
+}  // namespace geovm::mesh
