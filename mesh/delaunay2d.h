@@ -36,6 +36,12 @@ struct Tri2DOptions {
   // sqrt(d^T M d) and the target length in the metric is 1 (so an isotropic size h is
   // M = I / h^2). When given, it replaces `size` and the boundary sizes for refinement.
   std::function<void(double u, double v, double m[3])> metric;
+  // Optional first fundamental form g = J^T J = {du.du, du.dv, dv.dv} of a parametrised
+  // surface at a parameter point (J = [dP/du dP/dv]): the metric is then g / h^2 with h the
+  // isotropic size at the point (boundary sizes, `size`, factor and bounds, all 3D lengths),
+  // so that triangles have size h on the surface. Ignored when `metric` is given.
+  std::function<void(double u, double v, double g[3])> firstForm;
+  bool anisotropic() const { return metric || firstForm; }
   bool extendFromBoundary =
       true;                 // interpolate the boundary sizes (Mesh.MeshSizeExtendFromBoundary)
   double sizeFactor = 1.0;  // Mesh.MeshSizeFactor

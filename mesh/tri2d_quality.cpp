@@ -37,7 +37,7 @@ namespace {
 double quality(const Triangulation& t, const SizeField& s, int a, int b, int c) {
   double mm[3];
   const double* m = nullptr;
-  if (s.opt && s.opt->metric) {
+  if (s.opt && s.opt->anisotropic()) {
     for (int k = 0; k < 3; ++k) mm[k] = (s.m[3 * a + k] + s.m[3 * b + k] + s.m[3 * c + k]) / 3.0;
     m = mm;
   }

@@ -28,6 +28,9 @@ void SizeField::set(int v, double x, double y, double hExt) {
   h[v] = s;
   if (opt->metric) {
     opt->metric(x, y, &m[3 * v]);
+  } else if (opt->firstForm) {
+    opt->firstForm(x, y, &m[3 * v]);
+    for (int k = 0; k < 3; ++k) m[3 * v + k] /= s * s;
   } else {
     m[3 * v] = m[3 * v + 2] = 1.0 / (s * s);
     m[3 * v + 1] = 0.0;
@@ -162,7 +165,7 @@ void Refiner::meanMetric(int t, double mm[3]) const {
 
 double Refiner::computeRatio(int t) const {
   const int a = T.tv[3 * t], b = T.tv[3 * t + 1], c = T.tv[3 * t + 2];
-  if (!opt.metric) {
+  if (!opt.anisotropic()) {
     // Isotropic: the Euclidean circumradius over the mean vertex size.
     const double* pa = T.p(a);
     const double* pb = T.p(b);
@@ -221,7 +224,7 @@ void Refiner::classifyNew(int t) {
 // Circumcentre of t in its mean metric: the point at equal metric distance from its vertices.
 void Refiner::circumcentre(int t, double out[2]) const {
   double m[3] = {1.0, 0.0, 1.0};
-  if (opt.metric) meanMetric(t, m);
+  if (opt.anisotropic()) meanMetric(t, m);
   const double* a = T.p(T.tv[3 * t]);
   const double* b = T.p(T.tv[3 * t + 1]);
   const double* c = T.p(T.tv[3 * t + 2]);

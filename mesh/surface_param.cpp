@@ -1,0 +1,347 @@
+// Unstructured meshing of a surface in its parameter space (see surface_param.h): the
+// domain (boundary loops and embedded constraints in (u, v)), the kernel's options for
+// the surface (algorithm, sizes, the surface's metric) and the resulting mesh entity.
+#include "mesh/surface_param.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "common/source_loc.h"
+
+namespace geovm::mesh {
+namespace {
+
+constexpr int kTriangle = 2;  // MSH type: 3-node triangle
+
+using Kind = geo::SurfaceGeom::Kind;
+
+// A node of a curve's mesh and its parameter on the (signed) curve, 0 at its begin.
+struct ChainNode {
+  Tag tag;
+  double t;
+};
+
+// The nodes of a signed curve's mesh with their parameters (from the curve's nodes).
+std::vector<ChainNode> chainWithParams(const geo::Model& model, const Mesh& mesh, int c) {
+  std::vector<Tag> chain = curveChain(model, mesh, std::abs(c));
+  const MeshEntity* ce = mesh.find(1, std::abs(c));
+  std::unordered_map<Tag, double> param;
+  if (ce && ce->hasParams)
+    for (size_t i = 0; i < ce->nodeTags.size() && i < ce->params.size(); ++i)
+      param[ce->nodeTags[i]] = ce->params[i];
+  std::vector<ChainNode> out(chain.size());
+  for (size_t i = 0; i < chain.size(); ++i) {
+    double t = i == 0 ? 0. : i + 1 == chain.size() ? 1. : 0.5;
+    if (i && i + 1 < chain.size()) {
+      auto it = param.find(chain[i]);
+      if (it != param.end()) t = it->second;
+    }
+    out[i] = {chain[i], t};
+  }
+  if (c < 0) {
+    std::reverse(out.begin(), out.end());
+    for (ChainNode& n : out) n.t = 1. - n.t;
+  }
+  return out;
+}
+
+// The constrained domain of one surface in (u, v), built from the 1D mesh: input points
+// (several per node where a side collapses to a point or a curve is a seam), boundary and
+// embedded segments, and per point the sum and count of its segments' 3D lengths.
+class Domain {
+ public:
+  Domain(const SurfaceMeshContext& ctx, const geo::Surface& s, const geo::SurfaceGeom& g)
+      : ctx_(ctx), s_(s), g_(g) {}
+
+  Tri2DInput in;
+  std::vector<Tag> tags;  // input point -> mesh node
+  double outerArea2 = 0;  // twice the signed (u, v) area of the first loop
+
+  void addBoundary();
+  void addEmbedded();
+  // 3D sizes of the input points (mean length of their segments; lc for embedded points).
+  void setPointSizes(double factor);
+
+ private:
+  const SurfaceMeshContext& ctx_;
+  const geo::Surface& s_;
+  const geo::SurfaceGeom& g_;
+  std::unordered_map<Tag, int> first_;  // node -> its first input point
+  std::vector<int> nextSame_;           // input point -> next one of the same node, or -1
+  std::vector<double> len_, cnt_;
+  std::vector<double> lc_;              // embedded points' prescribed sizes
+
+  const double* xyz(Tag t) const {
+    if (!ctx_.boundary.has(t))
+      throw ScriptError(fmt::format("Surface {}: boundary node {} has no coordinates", s_.tag, t));
+    return ctx_.boundary.xyz(t);
+  }
+  Eigen::Vector2d project(Tag t) const {
+    const double* x = xyz(t);
+    return g_.project(geo::Vec3(x[0], x[1], x[2]));
+  }
+  Eigen::Vector2d sideParams(int side, double t) const;
+  Eigen::Vector2d boundaryParams(int side, const ChainNode& n) const;
+  int pointOf(Tag t, const Eigen::Vector2d& uv);
+  void addChain(const std::vector<int>& points, std::vector<int>& segs, bool closed, bool outer);
+};
+
+// (u, v) of parameter t on side `side` of Gmsh's parameter square (triangle for 3-sided
+// fillings: the third side is the diagonal u = v, or v = 1 for extrusions and the old
+// ruled surfaces, whose side u = 0 collapses to a point).
+Eigen::Vector2d Domain::sideParams(int side, double t) const {
+  switch (side) {
+    case 0:
+      return {t, 0.};
+    case 1:
+      return {1., t};
+    case 2:
+      if (g_.kind == Kind::Triangle && !g_.oldTriangle) return {1. - t, 1. - t};
+      return {1. - t, 1.};
+    default:
+      return {0., 1. - t};
+  }
+}
+
+// (u, v) of a boundary node: from its curve parameter when that point of the surface is
+// the node, else by projection.
+Eigen::Vector2d Domain::boundaryParams(int side, const ChainNode& n) const {
+  if (side >= 0) {
+    const Eigen::Vector2d uv = sideParams(side, n.t);
+    const double* x = xyz(n.tag);
+    const geo::Vec3 p = g_.point(uv[0], uv[1]);
+    const double tol = 1e-6 * std::max(1.0, p.norm());
+    if ((p - geo::Vec3(x[0], x[1], x[2])).norm() <= tol) return uv;
+  }
+  return project(n.tag);
+}
+
+// The input point of node t at uv: an existing one of that node at the same place, else new.
+int Domain::pointOf(Tag t, const Eigen::Vector2d& uv) {
+  auto [it, fresh] = first_.try_emplace(t, int(tags.size()));
+  int last = -1;
+  if (!fresh) {
+    for (int p = it->second; p >= 0; p = nextSame_[p]) {
+      const double du = in.xy[2 * p] - uv[0], dv = in.xy[2 * p + 1] - uv[1];
+      if (g_.kind == Kind::Plane || std::abs(du) + std::abs(dv) < 1e-6) return p;
+      last = p;
+    }
+  }
+  const int p = int(tags.size());
+  if (last >= 0) nextSame_[last] = p;
+  in.xy.push_back(uv[0]);
+  in.xy.push_back(uv[1]);
+  tags.push_back(t);
+  nextSame_.push_back(-1);
+  len_.push_back(0.);
+  cnt_.push_back(0.);
+  return p;
+}
+
+// Segments between consecutive distinct points of a loop (closed) or chain (open).
+void Domain::addChain(const std::vector<int>& pts, std::vector<int>& segs, bool closed, bool outer) {
+  const size_t n = pts.size();
+  for (size_t i = 0; i + (closed ? 0 : 1) < n; ++i) {
+    const int a = pts[i], b = pts[(i + 1) % n];
+    if (a == b) continue;
+    segs.push_back(a);
+    segs.push_back(b);
+    if (outer)
+      outerArea2 += in.xy[2 * a] * in.xy[2 * b + 1] - in.xy[2 * b] * in.xy[2 * a + 1];
+    if (tags[a] == tags[b]) continue;  // a collapsed side: no length
+    const double* x = xyz(tags[a]);
+    const double* y = xyz(tags[b]);
+    const double l = std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
+                               (x[2] - y[2]) * (x[2] - y[2]));
+    len_[a] += l, len_[b] += l;
+    cnt_[a] += 1, cnt_[b] += 1;
+  }
+}
+
+void Domain::addBoundary() {
+  const geo::Model& model = ctx_.model;
+  const bool sided = g_.kind == Kind::Ruled || g_.kind == Kind::Triangle || g_.kind == Kind::Extruded;
+  std::vector<std::vector<int>> loops = model.surfaceBoundaryLoops(s_.tag);
+  int side = 0;
+  for (size_t l = 0; l < loops.size(); ++l) {
+    std::vector<int> pts;
+    for (int c : loops[l]) {
+      const int sd = sided && side < 4 ? side : -1;
+      ++side;
+      if (g_.kind == Kind::Plane) {
+        for (Tag t : curveChain(model, ctx_.mesh, c)) {
+          const double* x = xyz(t);
+          const geo::Vec3 d = geo::Vec3(x[0], x[1], x[2]) - g_.origin;
+          pts.push_back(pointOf(t, {d.dot(g_.axisU), d.dot(g_.axisV)}));
+        }
+        continue;
+      }
+      for (const ChainNode& n : chainWithParams(model, ctx_.mesh, c))
+        pts.push_back(pointOf(n.tag, boundaryParams(sd, n)));
+    }
+    // Consecutive curves share their end nodes; the loop closes on its first point.
+    pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+    if (pts.size() > 1 && pts.front() == pts.back()) pts.pop_back();
+    addChain(pts, in.segments, true, l == 0);
+  }
+}
+
+void Domain::addEmbedded() {
+  auto it = ctx_.model.embedded().find({2, s_.tag});
+  if (it == ctx_.model.embedded().end()) return;
+  for (const geo::DimTag& e : it->second) {
+    if (e.dim == 0) {
+      const MeshEntity* pe = ctx_.mesh.find(0, std::abs(e.tag));
+      if (!pe || pe->nodeTags.empty()) continue;
+      const Tag t = pe->nodeTags[0];
+      const int p = pointOf(t, project(t));
+      if (lc_.size() <= size_t(p)) lc_.resize(p + 1, 0.);
+      lc_[p] = ctx_.model.point(std::abs(e.tag)).lc;
+    } else if (e.dim == 1) {
+      std::vector<int> pts;
+      for (Tag t : curveChain(ctx_.model, ctx_.mesh, std::abs(e.tag))) pts.push_back(pointOf(t, project(t)));
+      addChain(pts, in.embeddedSegments, false, false);
+    }
+  }
+}
+
+void Domain::setPointSizes(double factor) {
+  in.pointSize.assign(tags.size(), 0.);
+  for (size_t p = 0; p < tags.size(); ++p) {
+    if (cnt_[p] > 0)
+      in.pointSize[p] = len_[p] / cnt_[p];
+    else if (p < lc_.size() && lc_[p] > 0)
+      in.pointSize[p] = lc_[p] * factor;
+  }
+}
+
+// The triangles of the kernel's output as the surface's elements; new nodes are mapped
+// onto the surface and keep their (u, v). Triangles with two corners on one node (at a
+// side collapsed to a point) are dropped.
+size_t storeTriangles(SurfaceMeshContext& ctx, const geo::Surface& s, const geo::SurfaceGeom& g,
+                      const Domain& dom, const Tri2DMesh& out, bool flip) {
+  MeshEntity& e = ctx.mesh.entity(2, s.tag);
+  e.hasParams = true;
+  std::vector<Tag> node(out.xy.size() / 2);
+  for (size_t i = 0; i < node.size(); ++i) {
+    if (i < dom.tags.size()) {
+      node[i] = dom.tags[i];
+      continue;
+    }
+    const double uv[2] = {out.xy[2 * i], out.xy[2 * i + 1]};
+    const geo::Vec3 p = g.point(uv[0], uv[1]);
+    e.addNode(ctx.nextNode, p.x(), p.y(), p.z(), uv);
+    node[i] = ctx.nextNode++;
+  }
+  ElementBlock& b = e.block(kTriangle);
+  b.tags.reserve(b.tags.size() + out.tris.size() / 3);
+  b.nodes.reserve(b.nodes.size() + out.tris.size());
+  for (size_t t = 0; t + 2 < out.tris.size(); t += 3) {
+    const Tag n0 = node[out.tris[t]], n1 = node[out.tris[t + (flip ? 2 : 1)]],
+              n2 = node[out.tris[t + (flip ? 1 : 2)]];
+    if (n0 == n1 || n1 == n2 || n0 == n2) continue;
+    b.tags.push_back(ctx.nextElement++);
+    b.nodes.push_back(n0);
+    b.nodes.push_back(n1);
+    b.nodes.push_back(n2);
+  }
+  return b.size();
+}
+
+// The first fundamental form of a curved surface, kept positive definite where the
+// parametrisation degenerates (a side collapsed to a point, a pole).
+void firstForm(const geo::SurfaceGeom& g, double u, double v, double m[3]) {
+  const geo::Vec3 a = g.du(u, v), b = g.dv(u, v);
+  m[0] = a.dot(a);
+  m[1] = a.dot(b);
+  m[2] = b.dot(b);
+  const double tr = m[0] + m[2];
+  if (m[0] * m[2] - m[1] * m[1] < 1e-8 * tr * tr) {
+    m[0] += 1e-4 * tr;
+    m[2] += 1e-4 * tr;
+  }
+}
+
+}  // namespace
+
+AlgorithmChoice surfaceAlgorithm(int requested, bool plane) {
+  AlgorithmChoice c;
+  switch (requested) {
+    case 5:
+      c.algorithm = Tri2DAlgorithm::Delaunay;
+      break;
+    case 6:
+      break;
+    case 3:
+      c.refine = false;
+      break;
+    case 2:
+      if (plane)
+        c.algorithm = Tri2DAlgorithm::Delaunay;
+      else
+        c.fallback = "2 (Automatic) means MeshAdapt on curved surfaces, which is not implemented yet";
+      break;
+    case 1:
+      c.fallback = "1 (MeshAdapt) is not implemented yet";
+      break;
+    case 7:
+      c.fallback = "7 (BAMG) is not implemented";
+      break;
+    case 8:
+      c.fallback = "8 (Frontal-Delaunay for quads) is not implemented yet";
+      break;
+    case 9:
+      c.fallback = "9 (Packing of parallelograms) is not implemented";
+      break;
+    case 11:
+      c.fallback = "11 (Quasi-structured quad) is not implemented";
+      break;
+    default:
+      c.fallback = fmt::format("{} is not a 2D mesh algorithm", requested);
+  }
+  return c;
+}
+
+size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
+  const SurfaceMeshSettings& settings = ctx.settings;
+  const geo::SurfaceGeom g = ctx.model.surfaceGeom(s.tag);
+  const bool plane = g.kind == Kind::Plane;
+  Domain dom(ctx, s, g);
+  dom.addBoundary();
+  dom.addEmbedded();
+  // Sizes are 3D lengths: the boundary's already carry Mesh.MeshSizeFactor, the field's
+  // and the prescribed ones get it here (the kernel's own factor stays 1).
+  dom.setPointSizes(settings.sizeFactor);
+
+  const AlgorithmChoice a = surfaceAlgorithm(requestedAlgorithm(s, settings), plane);
+  Tri2DOptions opt;
+  opt.algorithm = a.algorithm;
+  opt.refine = a.refine;
+  opt.extendFromBoundary =
+      s.meshSizeFromBoundary >= 0 ? s.meshSizeFromBoundary != 0 : settings.extendFromBoundary;
+  opt.sizeFactor = 1.0;
+  opt.minSize = settings.sizeMin;
+  opt.maxSize = settings.sizeMax;
+  opt.smoothingSteps = std::max(1, settings.smoothing);
+  if (settings.field)
+    opt.size = [&](double u, double v) {
+      const geo::Vec3 p = g.point(u, v);
+      return settings.field(p.x(), p.y(), p.z()) * settings.sizeFactor;
+    };
+  if (!plane) opt.firstForm = [&g](double u, double v, double m[3]) { firstForm(g, u, v, m); };
+  Tri2DMesh out;
+  try {
+    out = triangulate2D(dom.in, opt);
+  } catch (const Tri2DError& e) {
+    throw ScriptError(fmt::format("Surface {}: {}", s.tag, e.what()));
+  }
+  // Gmsh orients a surface's triangles along its normal: a plane surface's is that of its
+  // outer curve loop, a curved one's du x dv (counter-clockwise in (u, v)).
+  const bool flip = ((plane && dom.outerArea2 < 0)) != s.reverseMesh;
+  return storeTriangles(ctx, s, g, dom, out, flip);
+}
+
+}  // namespace geovm::mesh
