@@ -122,7 +122,7 @@ struct Surface {
   int tag = 0;
   SurfaceType type = SurfaceType::Plane;
   std::vector<int> curves;  // signed boundary curve tags ("generatrices"), outer loop then holes
-  int inSphereCenter = 0;   // point tag of `In Sphere{}`, 0 if none
+  int inSphereCenter = -1;  // point tag of `In Sphere{}` (0 is a valid tag), -1 if none
   std::optional<ExtrusionInfo> extrude;
   std::optional<TransfiniteSurface> transfinite;
   bool recombine = false;

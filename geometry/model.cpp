@@ -421,7 +421,7 @@ void Model::addSurfaceFilling(int tag, const std::vector<int>& loops, int sphere
   if (loops.empty()) fail(fmt::format("Surface {} needs a curve loop", tag));
   const std::size_t n = curveLoop(loops[0]).curves.size();
   if (n != 3 && n != 4) fail(fmt::format("Surface {} has {} curves: filling needs 3 or 4", tag, n));
-  if (sphereCenter && !points_.count(sphereCenter))
+  if (sphereCenter >= 0 && !points_.count(sphereCenter))
     fail(fmt::format("Unknown sphere center point {} in surface {}", sphereCenter, tag));
   Surface s;
   s.tag = tag;
@@ -584,7 +584,7 @@ SurfaceGeom Model::surfaceGeom(int tag) const {
   }
   // Filling bounded by circle arcs of one centre (not all in one plane): on a sphere.
   const std::size_t n = std::min<std::size_t>(s.curves.size(), 4);
-  if (s.inSphereCenter) {
+  if (s.inSphereCenter >= 0) {
     g.sphere = true;
     g.center = point(s.inSphereCenter).x;
   } else {

@@ -108,7 +108,7 @@ class Model {
   // Sorts the curves into a chain (Gmsh's order); throws for an open or broken loop.
   void addCurveLoop(int tag, const std::vector<int>& curves, bool reorient = false);
   void addPlaneSurface(int tag, const std::vector<int>& loops);
-  void addSurfaceFilling(int tag, const std::vector<int>& loops, int sphereCenter = 0);
+  void addSurfaceFilling(int tag, const std::vector<int>& loops, int sphereCenter = -1);
   void addSurfaceLoop(int tag, const std::vector<int>& surfaces);
   void addVolume(int tag, const std::vector<int>& shells);
   // PolarSphere(t) = {centre, p}: later points are (u, v) coordinates on this sphere.

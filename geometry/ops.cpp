@@ -335,7 +335,7 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
       for (auto& [t, sf] : m_.surfaces_) {
         if (sf.transfinite)
           for (int& p : sf.transfinite->corners) mp(p);
-        if (sf.inSphereCenter) mp(sf.inSphereCenter);
+        if (sf.inSphereCenter >= 0) mp(sf.inSphereCenter);
       }
       for (auto& [t, v] : m_.volumes_)
         if (v.transfinite)

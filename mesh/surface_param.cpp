@@ -106,17 +106,10 @@ Eigen::Vector2d Domain::sideParams(int side, double t) const {
   }
 }
 
-// (u, v) of a boundary node: from its curve parameter when that point of the surface is
-// the node, else by projection.
+// (u, v) of a boundary node: from its curve parameter on a known side (as Gmsh, even when
+// the surface was moved since its parametrisation was made), else by projection.
 Eigen::Vector2d Domain::boundaryParams(int side, const ChainNode& n) const {
-  if (side >= 0) {
-    const Eigen::Vector2d uv = sideParams(side, n.t);
-    const double* x = xyz(n.tag);
-    const geo::Vec3 p = g_.point(uv[0], uv[1]);
-    const double tol = 1e-6 * std::max(1.0, p.norm());
-    if ((p - geo::Vec3(x[0], x[1], x[2])).norm() <= tol) return uv;
-  }
-  return project(n.tag);
+  return side >= 0 ? sideParams(side, n.t) : project(n.tag);
 }
 
 // The input point of node t at uv: an existing one of that node at the same place, else new.
@@ -218,11 +211,44 @@ void Domain::setPointSizes(double factor) {
   }
 }
 
+// The kernel works in (x, y) = (su u, sv v), su and sv the mean lengths of dP/du and dP/dv
+// over the domain: roughly isometric to the surface for extrusions, revolutions and
+// fillings, so that its Delaunay cavities (Euclidean in (x, y)) agree with the metric.
+struct ParamScale {
+  double su = 1., sv = 1.;
+  Eigen::Vector2d uv(double x, double y) const { return {x / su, y / sv}; }
+};
+
+ParamScale paramScale(const geo::SurfaceGeom& g, const std::vector<double>& uv) {
+  ParamScale k;
+  if (g.kind == Kind::Plane || uv.empty()) return k;
+  double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
+  for (size_t i = 0; i + 1 < uv.size(); i += 2) {
+    u0 = std::min(u0, uv[i]), u1 = std::max(u1, uv[i]);
+    v0 = std::min(v0, uv[i + 1]), v1 = std::max(v1, uv[i + 1]);
+  }
+  const int n = 6;
+  double lu = 0, lv = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double u = u0 + (u1 - u0) * (i + 0.5) / n, v = v0 + (v1 - v0) * (j + 0.5) / n;
+      lu += g.du(u, v).norm();
+      lv += g.dv(u, v).norm();
+    }
+  lu /= n * n, lv /= n * n;
+  if (lu > 0 && lv > 0 && std::isfinite(lu) && std::isfinite(lv)) {
+    // Only the ratio matters to the kernel; keep coordinates of the order of (u, v)'s.
+    const double mean = std::sqrt(lu * lv);
+    k.su = lu / mean, k.sv = lv / mean;
+  }
+  return k;
+}
+
 // The triangles of the kernel's output as the surface's elements; new nodes are mapped
 // onto the surface and keep their (u, v). Triangles with two corners on one node (at a
 // side collapsed to a point) are dropped.
 size_t storeTriangles(SurfaceMeshContext& ctx, const geo::Surface& s, const geo::SurfaceGeom& g,
-                      const Domain& dom, const Tri2DMesh& out, bool flip) {
+                      const ParamScale& k, const Domain& dom, const Tri2DMesh& out, bool flip) {
   MeshEntity& e = ctx.mesh.entity(2, s.tag);
   e.hasParams = true;
   std::vector<Tag> node(out.xy.size() / 2);
@@ -231,7 +257,8 @@ size_t storeTriangles(SurfaceMeshContext& ctx, const geo::Surface& s, const geo:
       node[i] = dom.tags[i];
       continue;
     }
-    const double uv[2] = {out.xy[2 * i], out.xy[2 * i + 1]};
+    const Eigen::Vector2d q = k.uv(out.xy[2 * i], out.xy[2 * i + 1]);
+    const double uv[2] = {q[0], q[1]};
     const geo::Vec3 p = g.point(uv[0], uv[1]);
     e.addNode(ctx.nextNode, p.x(), p.y(), p.z(), uv);
     node[i] = ctx.nextNode++;
@@ -316,6 +343,9 @@ size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   // and the prescribed ones get it here (the kernel's own factor stays 1).
   dom.setPointSizes(settings.sizeFactor);
 
+  const ParamScale k = paramScale(g, dom.in.xy);
+  for (size_t i = 0; i + 1 < dom.in.xy.size(); i += 2) dom.in.xy[i] *= k.su, dom.in.xy[i + 1] *= k.sv;
+
   const AlgorithmChoice a = surfaceAlgorithm(requestedAlgorithm(s, settings), plane);
   Tri2DOptions opt;
   opt.algorithm = a.algorithm;
@@ -327,11 +357,17 @@ size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   opt.maxSize = settings.sizeMax;
   opt.smoothingSteps = std::max(1, settings.smoothing);
   if (settings.field)
-    opt.size = [&](double u, double v) {
-      const geo::Vec3 p = g.point(u, v);
+    opt.size = [&](double x, double y) {
+      const Eigen::Vector2d uv = k.uv(x, y);
+      const geo::Vec3 p = g.point(uv[0], uv[1]);
       return settings.field(p.x(), p.y(), p.z()) * settings.sizeFactor;
     };
-  if (!plane) opt.firstForm = [&g](double u, double v, double m[3]) { firstForm(g, u, v, m); };
+  if (!plane)
+    opt.firstForm = [&g, &k](double x, double y, double m[3]) {
+      const Eigen::Vector2d uv = k.uv(x, y);
+      firstForm(g, uv[0], uv[1], m);
+      m[0] /= k.su * k.su, m[1] /= k.su * k.sv, m[2] /= k.sv * k.sv;
+    };
   Tri2DMesh out;
   try {
     out = triangulate2D(dom.in, opt);
@@ -341,7 +377,7 @@ size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   // Gmsh orients a surface's triangles along its normal: a plane surface's is that of its
   // outer curve loop, a curved one's du x dv (counter-clockwise in (u, v)).
   const bool flip = ((plane && dom.outerArea2 < 0)) != s.reverseMesh;
-  return storeTriangles(ctx, s, g, dom, out, flip);
+  return storeTriangles(ctx, s, g, k, dom, out, flip);
 }
 
 }  // namespace geovm::mesh

@@ -98,7 +98,7 @@ Value Surface(vm::VM& vm, Args a) {
   Session& s = builtinKernel(vm, "Surface");
   CommandArgs c = decodeCommand(a);
   int tag = entityTag(c, "Surface");
-  int center = 0;
+  int center = -1;  // none (0 is a point tag)
   if (const ClausePart* k = c.clause("In Sphere")) {
     std::vector<int> p = k->args.ints("Surface");
     if (p.size() != 1) throw ScriptError(fmt::format("Surface {}: In Sphere needs one point", tag));
