@@ -185,7 +185,8 @@ class ModelOps {
     c.ctrl = signedTag > 0 ? src.ctrl : reversedCtrl(src);
     c.beg = signedTag > 0 ? src.beg : src.end;
     c.end = signedTag > 0 ? src.end : src.beg;
-    c.planeNormal = src.planeNormal;
+    // Reversed, a half circle keeps its side: the normal of its plane turns over.
+    c.planeNormal = signedTag > 0 ? src.planeNormal : Vec3(-src.planeNormal);
     if (s.copyMeshingMethod) {
       c.transfinite = src.transfinite;
       if (c.transfinite && signedTag < 0) c.transfinite->distribution *= -1;
