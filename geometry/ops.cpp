@@ -185,7 +185,8 @@ class ModelOps {
     c.ctrl = signedTag > 0 ? src.ctrl : reversedCtrl(src);
     c.beg = signedTag > 0 ? src.beg : src.end;
     c.end = signedTag > 0 ? src.end : src.beg;
-    c.planeNormal = src.planeNormal;
+    // Reversed, a half circle keeps its side: the normal of its plane turns over.
+    c.planeNormal = signedTag > 0 ? src.planeNormal : Vec3(-src.planeNormal);
     if (s.copyMeshingMethod) {
       c.transfinite = src.transfinite;
       if (c.transfinite && signedTag < 0) c.transfinite->distribution *= -1;
@@ -335,7 +336,7 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
       for (auto& [t, sf] : m_.surfaces_) {
         if (sf.transfinite)
           for (int& p : sf.transfinite->corners) mp(p);
-        if (sf.inSphereCenter) mp(sf.inSphereCenter);
+        if (sf.inSphereCenter >= 0) mp(sf.inSphereCenter);
       }
       for (auto& [t, v] : m_.volumes_)
         if (v.transfinite)
