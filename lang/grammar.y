@@ -232,6 +232,7 @@ stmt(A) ::= DELETE(H) groups(G). { A = ps->cmdGroups(ps->command(ps->phrase(H)),
 stmt(A) ::= DELETE(H) IDENT(W) SEMI(S). { A = ps->cmdEnd(ps->cmdWord(ps->command(ps->phrase(H)), W), S); }
 stmt(A) ::= DELETE(H) IDENT(W) groups(G). { A = ps->cmdGroups(ps->command(ps->phrase(ps->phrase(H), W)), G); }
 stmt(A) ::= DELETE(H) VIEW(V) LBRACKET expr(I) RBRACKET(R) SEMI(S). { A = ps->cmdEnd(ps->cmdTags(ps->command(ps->phrase(ps->phrase(H), V)), Bracket::Square, ps->list<Expr*>(I), R), S); }
+stmt(A) ::= DELETE(H) FIELD(F) LBRACKET expr(I) RBRACKET(R) SEMI(S). { A = ps->cmdEnd(ps->cmdTags(ps->command(ps->phrase(ps->phrase(H), F)), Bracket::Square, ps->list<Expr*>(I), R), S); }
 stmt(A) ::= RECURSIVE(K) DELETE(H) groups(G). { A = ps->cmdGroups(ps->command(ps->phrase(ps->phrase(K), H)), G); }
 stmt(A) ::= RECURSIVE(K) BLOCKCMD(H) groups(G). { A = ps->cmdGroups(ps->command(ps->phrase(ps->phrase(K), H)), G); }
 stmt(A) ::= RECURSIVE(K) COLOR(H) color(E) groups(G). { A = ps->cmdGroups(ps->cmdOperands(ps->command(ps->phrase(ps->phrase(K), H)), ps->list<Expr*>(E)), G); }

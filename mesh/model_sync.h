@@ -23,6 +23,9 @@ struct MeshSettings {
   int sizeFromCurvature = 0;      // Mesh.MeshSizeFromCurvature (elements per 2*pi)
   // The background size field's size at a point (empty: no background field).
   std::function<double(double x, double y, double z)> field;
+  // The same knowing the curve being meshed (fields restricted to entities need it);
+  // when set, the 1D mesher uses it instead of `field`.
+  std::function<double(int curve, double x, double y, double z)> fieldOnCurve;
 };
 
 // Replaces the entities of `mesh` (and their mesh) by those of `model`.

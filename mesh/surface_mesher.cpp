@@ -91,10 +91,11 @@ size_t meshPlaneSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   opt.minSize = settings.sizeMin;
   opt.maxSize = settings.sizeMax;
   opt.smoothingSteps = std::max(1, settings.smoothing);
-  if (settings.field)
+  if (settings.fieldOnSurface || settings.field)
     opt.size = [&](double u, double v) {
       geo::Vec3 p = g.origin + u * g.axisU + v * g.axisV;
-      return settings.field(p.x(), p.y(), p.z());
+      return settings.fieldOnSurface ? settings.fieldOnSurface(s.tag, p.x(), p.y(), p.z())
+                                     : settings.field(p.x(), p.y(), p.z());
     };
   Tri2DMesh out;
   try {

@@ -23,6 +23,9 @@ struct SurfaceMeshSettings {
 
   // Size fields: the background field's size at a point (empty: no background field).
   std::function<double(double x, double y, double z)> field;
+  // The same knowing the surface being meshed (fields restricted to entities need it);
+  // when set, the surface meshers use it instead of `field`.
+  std::function<double(int surface, double x, double y, double z)> fieldOnSurface;
 
   // Structured meshes (transfinite and extruded surfaces).
 

@@ -18,13 +18,16 @@ void SizeField::set(int v, double x, double y, double hExt) {
     h.resize(size_t(v) + 1, 0.0);
     m.resize(3 * (size_t(v) + 1), 0.0);
   }
+  // The manual's order: the smallest source, clamped to [min, max], times the factor
+  // (the boundary sizes already carry the factor: they are compared without it).
+  const double f = opt->sizeFactor;
   double s = std::numeric_limits<double>::infinity();
-  if (opt->extendFromBoundary && hExt > 0) s = hExt;
+  if (opt->extendFromBoundary && hExt > 0) s = hExt / f;
   if (opt->size) {
     const double u = opt->size(x, y);
-    if (u > 0) s = std::min(s, u * opt->sizeFactor);
+    if (u > 0) s = std::min(s, u);
   }
-  s = std::clamp(s, opt->minSize, opt->maxSize);
+  s = f * std::clamp(s, opt->minSize, opt->maxSize);
   h[v] = s;
   if (opt->metric) {
     opt->metric(x, y, &m[3 * v]);

@@ -1,13 +1,14 @@
 // Mesh size fields as scripts define them (manual §2.3.1): `Field[t] = Type;`,
-// `Field[t].Option = value;`, `Background Field = t;`, `BoundaryLayer Field = t;`,
-// and newf. The definitions are recorded in the session, with
-// Gmsh's field type names checked; evaluating them while meshing is not implemented
-// yet, so meshing with a background field stops with a clear error (geo_common.cpp).
+// `Field[t].Option = value;` (checked against the type's options, mesh/field.h),
+// `Delete Field[t];`, `Background Field = t;`, `BoundaryLayer Field = t;` and newf. The
+// definitions live in the session; meshModel (geo_common.cpp) compiles them for the
+// meshers.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "mesh/field.h"
 #include "stdlib/geo_common.h"
 
 namespace geovm::stdlib {
@@ -16,13 +17,6 @@ using vm::Value;
 using Args = std::span<Value>;
 
 namespace {
-
-// Gmsh's field types (Gmsh 4.8).
-constexpr std::string_view kFieldTypes[] = {
-    "AttractorAnisoCurve", "AutomaticMeshSizeField", "Ball", "BoundaryLayer", "Box", "Curvature",
-    "Cylinder", "Distance", "Attractor", "ExternalProcess", "Frustum", "Gradient", "IntersectAniso",
-    "Laplacian", "LonLat", "MathEval", "MathEvalAniso", "Max", "MaxEigenHessian", "Mean", "Min",
-    "MinAniso", "Octree", "Param", "PostView", "Restrict", "Structured", "Threshold"};
 
 int fieldTag(const CommandArgs& c) {
   if (c.tags.size() != 1) throw ScriptError("A field is written Field[tag]");
@@ -35,13 +29,25 @@ Value FieldCmd(vm::VM& vm, Args a) {
   int tag = fieldTag(c);
   std::string type(c.word);
   if (type.empty() && c.rhs.size() == 1 && c.rhs.item(0).isStr()) type = c.rhs.item(0).str();
-  if (std::find(std::begin(kFieldTypes), std::end(kFieldTypes), type) == std::end(kFieldTypes))
-    throw ScriptError(fmt::format("Unknown field type '{}'", type));
-  s.fields[tag] = Session::Field{type, {}};
+  const mesh::FieldTypeSpec* spec = mesh::findFieldType(type);
+  if (!spec)
+    throw ScriptError(fmt::format("Unknown field type '{}' (the field types: {})", type, mesh::fieldTypeNames()));
+  if (s.fields.count(tag))
+    throw ScriptError(fmt::format("Field {} is already defined (Delete Field[{}]; first)", tag, tag));
+  s.fields[tag] = mesh::FieldDefinition{spec, {}};
   return {};
 }
 
-// mesh.FieldOption(tag, name, op, value)
+// A script value as a field option value.
+mesh::FieldValue optionValue(const Value& v, int tag, const std::string& name) {
+  if (v.isNum()) return v.num();
+  if (v.isStr()) return v.str();
+  if (v.isNumList()) return v.numList();
+  throw ScriptError(fmt::format("Field {}: option '{}' needs a number, a list of numbers or a string", tag, name));
+}
+
+// mesh.FieldOption(tag, name, op, value): op as the compiler's assignOp (0 '=', then
+// '+=', '-=', '*=', '/=').
 Value FieldOption(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   int tag = int(std::lround(vm::toNumber(a[0], "Field")));
@@ -49,24 +55,36 @@ Value FieldOption(vm::VM& vm, Args a) {
   int op = int(vm::toNumber(a[2], "Field"));
   auto f = s.fields.find(tag);
   if (f == s.fields.end()) throw ScriptError(fmt::format("Unknown field {}", tag));
-  Value& slot = f->second.options[name];
-  if (op == 0) {
-    slot = a[3];
-  } else {
-    if (!slot.isNum() || !a[3].isNum())
+  mesh::FieldDefinition& def = f->second;
+  mesh::FieldValue v = optionValue(a[3], tag, name);
+  if (op != 0) {
+    const mesh::FieldValue cur = def.get(name, tag);
+    const double* x = std::get_if<double>(&cur);
+    const double* y = std::get_if<double>(&v);
+    if (!x || !y)
       throw ScriptError(fmt::format("Field {}: '{}' needs a number for this operator", tag, name));
-    double x = slot.num(), y = a[3].num();
-    slot = op == 1 ? x + y : op == 2 ? x - y : op == 3 ? x * y : x / y;
+    v = op == 1 ? *x + *y : op == 2 ? *x - *y : op == 3 ? *x * *y : *x / *y;
   }
+  def.set(name, v, tag);
+  return {};
+}
+
+// Delete Field[t];
+Value DeleteField(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  int tag = fieldTag(c);
+  if (!s.fields.erase(tag)) throw ScriptError(fmt::format("Cannot delete field {}: it does not exist", tag));
+  if (s.backgroundField == tag) s.backgroundField = 0;
+  std::erase(s.boundaryLayerFields, tag);
   return {};
 }
 
 Value fieldAssignment(vm::VM& vm, Args a, bool background) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
+  // As Gmsh, the fields need not exist yet: meshing warns about an unknown one.
   std::vector<int> tags = c.rhs.ints(background ? "Background Field" : "BoundaryLayer Field");
-  for (int t : tags)
-    if (!s.fields.count(t)) throw ScriptError(fmt::format("Unknown field {}", t));
   if (background) {
     if (tags.size() != 1) throw ScriptError("Background Field needs one field tag");
     s.backgroundField = tags[0];
@@ -87,6 +105,7 @@ Value newf(vm::VM& vm, Args) {
 const vm::NativeReg kFieldNatives[] = {
     {"mesh.Field", 1, -1, FieldCmd},
     {"mesh.FieldOption", 4, 4, FieldOption},
+    {"mesh.Delete Field", 1, -1, DeleteField},
     {"mesh.Background Field", 1, -1, BackgroundField},
     {"mesh.BoundaryLayer Field", 1, -1, BoundaryLayerField},
     {"newf", 0, 0, newf},

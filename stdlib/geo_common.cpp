@@ -6,6 +6,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <memory>
+
+#include "mesh/field.h"
 
 namespace geovm::stdlib {
 
@@ -33,6 +36,30 @@ geo::GeoSettings geoSettings(const Session& s) {
   return g;
 }
 
+// --- Size fields.
+
+namespace {
+
+// Gmsh's model size (CTX lc): the diagonal of the model's bounding box (1 when empty).
+double modelSize(const Session& s) {
+  geo::BoundingBox box = s.model.boundingBox();
+  double d = box.empty() ? 1.0 : (box.max - box.min).norm();
+  return d > 0 ? d : 1.0;
+}
+
+// The background field compiled against the model and the mesh as they are now (nullptr
+// when there is none; a warning when its tag names no field, as Gmsh ignores it then).
+std::shared_ptr<const mesh::FieldSet> backgroundFieldSet(const Session& s) {
+  if (s.backgroundField <= 0) return nullptr;
+  mesh::FieldContext ctx{s.model, s.mesh, modelSize(s), s.log, s.options.number("Mesh.MeshSizeFactor")};
+  std::vector<int> roots{s.backgroundField};
+  auto set = std::make_shared<mesh::FieldSet>(mesh::FieldSet::compile(s.fields, ctx, &roots));
+  if (!set->has(s.backgroundField)) return nullptr;
+  return set;
+}
+
+}  // namespace
+
 mesh::MeshSettings meshSettings(const Session& s) {
   const Options& o = s.options;
   mesh::MeshSettings m;
@@ -47,6 +74,15 @@ mesh::MeshSettings meshSettings(const Session& s) {
   m.sizeMax = o.number("Mesh.MeshSizeMax");
   m.sizeFromPoints = o.number("Mesh.MeshSizeFromPoints") != 0;
   m.sizeFromCurvature = int(o.number("Mesh.MeshSizeFromCurvature"));
+  // Size fields: the background field (the model size, points and curvature are
+  // combined with it by the 1D mesher's CurveSizeModel).
+  if (auto set = backgroundFieldSet(s)) {
+    const int bg = s.backgroundField;
+    m.field = [set, bg](double x, double y, double z) { return set->value(bg, x, y, z); };
+    m.fieldOnCurve = [set, bg](int curve, double x, double y, double z) {
+      return set->value(bg, x, y, z, mesh::FieldEntity{1, curve});
+    };
+  }
   return m;
 }
 
@@ -60,7 +96,18 @@ mesh::SurfaceMeshSettings surfaceMeshSettings(const Session& s) {
   m.extendFromBoundary = o.number("Mesh.MeshSizeExtendFromBoundary") != 0;
   m.smoothing = int(o.number("Mesh.Smoothing"));
 
-  // Size fields.
+  // Size fields: in 2D the sources are the model size and the background field (the
+  // point sizes reach surfaces through the boundary, Mesh.MeshSizeExtendFromBoundary);
+  // with neither the field nor the boundary extension, the model size alone.
+  auto set = backgroundFieldSet(s);
+  if (set || !m.extendFromBoundary) {
+    const int bg = s.backgroundField;
+    const double lc = modelSize(s);
+    m.field = [set, bg, lc](double x, double y, double z) { return set ? std::min(lc, set->value(bg, x, y, z)) : lc; };
+    m.fieldOnSurface = [set, bg, lc](int surface, double x, double y, double z) {
+      return set ? std::min(lc, set->value(bg, x, y, z, mesh::FieldEntity{2, surface})) : lc;
+    };
+  }
 
   // Structured meshes.
 
@@ -152,9 +199,9 @@ vm::Value result(const CommandArgs& c, const std::vector<geo::DimTag>& ents) {
 }
 
 void meshModel(Session& s, int dim) {
-  if (dim >= 1 && s.backgroundField > 0)
-    throw ScriptError(fmt::format("Meshing with a mesh size field (Background Field = {}) is not implemented yet",
-                                  s.backgroundField));
+  if (dim >= 2 && !s.boundaryLayerFields.empty())
+    throw ScriptError(fmt::format("2D boundary layers (BoundaryLayer Field = {}) are not implemented yet",
+                                  s.boundaryLayerFields.front()));
   mesh::syncEntities(s.model, s.mesh);
   s.meshedDim = 0;
   if (dim >= 1) {

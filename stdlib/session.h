@@ -12,6 +12,7 @@
 
 #include "common/log.h"
 #include "geometry/model.h"
+#include "mesh/field.h"
 #include "mesh/mesh_data.h"
 #include "stdlib/options.h"
 #include "stdlib/structs.h"
@@ -63,13 +64,9 @@ class Session {
   mesh::Mesh mesh;            // entities and mesh (stdlib/mesh_output.cpp)
   bool occFactory = false;    // SetFactory("OpenCASCADE") is in effect
   int meshedDim = -1;         // the dimension `mesh` was meshed to (-1: not meshed)
-  // Mesh size fields as defined by scripts (stdlib/field_natives.cpp): recorded only,
-  // the meshers do not evaluate them yet.
-  struct Field {
-    std::string type;                       // "Distance", "Threshold", ...
-    std::map<std::string, vm::Value> options;
-  };
-  std::map<int, Field> fields;
+  // Mesh size fields as defined by scripts (stdlib/field_natives.cpp), compiled for
+  // the meshers by meshModel (stdlib/geo_common.cpp).
+  mesh::FieldDefinitions fields;
   int backgroundField = 0;                  // Background Field = n (0: none)
   std::vector<int> boundaryLayerFields;     // BoundaryLayer Field = n
 };

@@ -1,4 +1,4 @@
-// Mesh size fields are recorded (newf counts them); meshing with one is not written yet.
+// Mesh size fields are recorded (newf counts them); tests/lang/fields has the rest.
 Field[1] = Distance;
 Field[1].NodesList = {1, 2};
 Printf("next field: %g", newf);

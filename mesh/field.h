@@ -1,0 +1,116 @@
+// Mesh size fields (manual §1.2.2 and §2.3.1): the field types with Gmsh's option names
+// and defaults (field_options.cpp), the definitions scripts build (`Field[n] = Type;`,
+// `Field[n].Option = value;`), and FieldSet, the definitions compiled for evaluation:
+// references between fields resolved to pointers, MathEval expressions compiled to
+// bytecode, the sample points of Distance fields in k-d trees. Evaluating a FieldSet is
+// const and allocates nothing: any number of threads may evaluate it at once.
+#pragma once
+#include <map>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "common/log.h"
+#include "geometry/model.h"
+#include "mesh/mesh_data.h"
+
+namespace geovm::mesh {
+
+// Gmsh's MAX_LC: the value of a field that imposes nothing.
+inline constexpr double kNoSize = 1e22;
+
+// --- Field types and their options.
+
+enum class FieldOptionType { Integer, Number, Boolean, List, NumberList, String, Path };
+
+struct FieldOptionSpec {
+  const char* name;
+  FieldOptionType type;
+  double number = 0;        // default of numeric options
+  const char* text = "";    // default of string options
+  const char* canonical = nullptr;  // a deprecated spelling: the option it stands for
+  bool modelDelta = false;  // the default is the model size / 1e4 (finite differences)
+};
+
+struct FieldTypeSpec {
+  const char* name;
+  std::span<const FieldOptionSpec> options;
+  // Why the type cannot be evaluated (nullptr: it can).
+  const char* unsupported = nullptr;
+};
+
+// The type named `name` (exact spelling), or nullptr.
+const FieldTypeSpec* findFieldType(std::string_view name);
+// "Ball, Box, ..." for error messages.
+std::string fieldTypeNames();
+
+// --- Definitions.
+
+using FieldValue = std::variant<double, std::vector<double>, std::string>;
+
+struct FieldDefinition {
+  const FieldTypeSpec* type = nullptr;
+  std::map<std::string, FieldValue> options;  // set options only, by canonical name
+
+  // Sets option `name` (canonical or deprecated spelling). Throws ScriptError naming the
+  // valid options for an unknown one, and for a value of the wrong kind (a string for a
+  // number, ...). A one-element list is accepted for a number and a number for a list.
+  void set(std::string_view name, const FieldValue& value, int tag);
+  // The option's current value (its default when unset), for `op=` assignments.
+  FieldValue get(std::string_view name, int tag) const;
+};
+
+using FieldDefinitions = std::map<int, FieldDefinition>;
+
+// --- Evaluation.
+
+// The model entity being meshed (dim -1: unknown), for the fields that depend on it
+// (Restrict, Constant, Extend).
+struct FieldEntity {
+  int dim = -1;
+  int tag = 0;
+};
+
+class FieldNode;
+
+// What compiling fields may use: the geometry (points, curves, surfaces, topology), the
+// mesh as it is (curve nodes for Distance, boundary elements for Extend), the model size
+// (Gmsh's default finite-difference steps) and the log for warnings.
+struct FieldContext {
+  const geo::Model& model;
+  const Mesh& mesh;
+  double modelSize = 1.0;
+  Log& log;
+  double meshSizeFactor = 1.0;  // Mesh.MeshSizeFactor (Extend unscales boundary sizes)
+};
+
+class FieldSet {
+ public:
+  FieldSet();
+  ~FieldSet();
+  FieldSet(FieldSet&&) noexcept;
+  FieldSet& operator=(FieldSet&&) noexcept;
+
+  // Compiles every definition. Throws ScriptError for what cannot be evaluated (an
+  // invalid MathEval expression, a cycle of fields, a type not implemented), and logs
+  // Gmsh's warnings (unknown field, point or curve tags).
+  // With `roots`, only those fields and the fields they read are compiled.
+  static FieldSet compile(const FieldDefinitions& defs, const FieldContext& ctx,
+                          const std::vector<int>* roots = nullptr);
+
+  bool has(int tag) const;
+  // Field `tag`'s (isotropic) value at (x, y, z); kNoSize for an unknown tag.
+  double value(int tag, double x, double y, double z, const FieldEntity& e = {}) const;
+  // Field `tag`'s metric at (x, y, z): m = {m11, m22, m33, m12, m13, m23} (an isotropic
+  // field of value h gives I / h^2).
+  void metric(int tag, double x, double y, double z, double m[6], const FieldEntity& e = {}) const;
+
+ private:
+  std::vector<std::unique_ptr<FieldNode>> nodes_;
+  std::map<int, const FieldNode*> byTag_;
+};
+
+}  // namespace geovm::mesh

@@ -1,0 +1,5 @@
+// op= works on numeric options, from their default when unset (SizeMax is 1 by default).
+Field[1] = Threshold;
+Field[1].SizeMax *= 3;
+Field[1].SizeMax += 1;
+Field[1].CurvesList += 1;           // expect error line 5: Field 1 of type Threshold has no option 'CurvesList'
