@@ -203,9 +203,15 @@ void FieldDefinition::set(std::string_view name, const FieldValue& value, int ta
   const bool numeric = o.type == T::Integer || o.type == T::Number || o.type == T::Boolean;
   const bool list = o.type == T::List || o.type == T::NumberList;
   if (numeric) {
-    if (auto* l = std::get_if<std::vector<double>>(&v); l && l->size() == 1) v = (*l)[0];
+    if (auto* l = std::get_if<std::vector<double>>(&v); l && l->size() == 1) {
+      const double x = (*l)[0];  // copied before v changes alternative
+      v = x;
+    }
   } else if (list) {
-    if (auto* d = std::get_if<double>(&v)) v = std::vector<double>{*d};
+    if (auto* d = std::get_if<double>(&v)) {
+      const double x = *d;
+      v = std::vector<double>{x};
+    }
   }
   const bool ok = numeric ? std::holds_alternative<double>(v)
                   : list  ? std::holds_alternative<std::vector<double>>(v)
