@@ -559,7 +559,7 @@ FieldSet FieldSet::compile(const FieldDefinitions& defs, const FieldContext& ctx
     if (auto it = set.byTag_.find(t); it != set.byTag_.end()) return it->second;
     auto d = defs.find(t);
     if (d == defs.end()) {
-      ctx.log.warningf("Unknown Field {}", t);
+      ctx.warn(fmt::format("Unknown Field {}", t));
       set.byTag_[t] = nullptr;
       return nullptr;
     }

@@ -85,6 +85,11 @@ struct FieldContext {
   double modelSize = 1.0;
   Log& log;
   double meshSizeFactor = 1.0;  // Mesh.MeshSizeFactor (Extend unscales boundary sizes)
+  bool warnings = true;         // false: compile quietly (the same fields compiled again)
+
+  void warn(const std::string& msg) const {
+    if (warnings) log.warning(msg);
+  }
 };
 
 class FieldSet {

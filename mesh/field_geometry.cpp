@@ -169,7 +169,7 @@ std::vector<int> existing(const FieldReader& r, const char* list, const Map& ent
     if (entities.count(t))
       out.push_back(t);
     else
-      r.ctx.log.warningf("Unknown {} {}", what, t);
+      r.ctx.warn(fmt::format("Unknown {} {}", what, t));
   }
   return out;
 }
@@ -305,7 +305,7 @@ class ExtendNode : public FieldNode {
         else if (dim == 3 && m.volumes().count(t))
           for (int s : m.volumes().at(t).surfaces) bnd.push_back(std::abs(s));
         else
-          r.ctx.log.warningf("Unknown {} {}", dim == 2 ? "surface" : "volume", t);
+          r.ctx.warn(fmt::format("Unknown {} {}", dim == 2 ? "surface" : "volume", t));
         if (embedded)
           if (auto it = m.embedded().find({dim, t}); it != m.embedded().end())
             for (const geo::DimTag& d : it->second)

@@ -49,9 +49,10 @@ double modelSize(const Session& s) {
 
 // The background field compiled against the model and the mesh as they are now (nullptr
 // when there is none; a warning when its tag names no field, as Gmsh ignores it then).
-std::shared_ptr<const mesh::FieldSet> backgroundFieldSet(const Session& s) {
+// `warn`: false when compiled a second time in one meshing run (for 2D, after 1D).
+std::shared_ptr<const mesh::FieldSet> backgroundFieldSet(const Session& s, bool warn) {
   if (s.backgroundField <= 0) return nullptr;
-  mesh::FieldContext ctx{s.model, s.mesh, modelSize(s), s.log, s.options.number("Mesh.MeshSizeFactor")};
+  mesh::FieldContext ctx{s.model, s.mesh, modelSize(s), s.log, s.options.number("Mesh.MeshSizeFactor"), warn};
   std::vector<int> roots{s.backgroundField};
   auto set = std::make_shared<mesh::FieldSet>(mesh::FieldSet::compile(s.fields, ctx, &roots));
   if (!set->has(s.backgroundField)) return nullptr;
@@ -76,7 +77,7 @@ mesh::MeshSettings meshSettings(const Session& s) {
   m.sizeFromCurvature = int(o.number("Mesh.MeshSizeFromCurvature"));
   // Size fields: the background field (the model size, points and curvature are
   // combined with it by the 1D mesher's CurveSizeModel).
-  if (auto set = backgroundFieldSet(s)) {
+  if (auto set = backgroundFieldSet(s, true)) {
     const int bg = s.backgroundField;
     m.field = [set, bg](double x, double y, double z) { return set->value(bg, x, y, z); };
     m.fieldOnCurve = [set, bg](int curve, double x, double y, double z) {
@@ -99,7 +100,7 @@ mesh::SurfaceMeshSettings surfaceMeshSettings(const Session& s) {
   // Size fields: in 2D the sources are the model size and the background field (the
   // point sizes reach surfaces through the boundary, Mesh.MeshSizeExtendFromBoundary);
   // with neither the field nor the boundary extension, the model size alone.
-  auto set = backgroundFieldSet(s);
+  auto set = backgroundFieldSet(s, false);  // meshModel compiled it for 1D already
   if (set || !m.extendFromBoundary) {
     const int bg = s.backgroundField;
     const double lc = modelSize(s);
