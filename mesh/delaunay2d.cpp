@@ -207,7 +207,7 @@ Tri2DMesh triangulate2D(const Tri2DInput& in, const Tri2DOptions& opt) {
     std::vector<double> h(n);
     for (int k = 0; k < n; ++k) h[k] = hIn[T.label[k]];
     fillMissingSizes(T, h, n);
-    for (int k = 0; k < n; ++k) S.set(k, T.xy[2 * k], T.xy[2 * k + 1], h[k] * opt.sizeFactor);
+    for (int k = 0; k < n; ++k) S.set(k, T.xy[2 * k], T.xy[2 * k + 1], h[k]);  // boundary lengths already carry the factor
     S.h.resize(n + 3, std::numeric_limits<double>::infinity());
     S.m.resize(3 * (n + 3), 0.0);
     rs = tri2d::refine(T, S, opt);

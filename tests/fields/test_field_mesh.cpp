@@ -75,6 +75,19 @@ TEST(FieldMesh, SurfaceSizeFromTheField) {
   EXPECT_EQ(elementsOf(m, 1, 1), 20u);
 }
 
+TEST(FieldMesh, FactorAppliedOnceInSurfaces) {
+  // Point sizes 0.2 and Mesh.MeshSizeFactor 0.5: boundary segments of 0.1, and inside the
+  // same size (the boundary lengths already carry the factor): about 2 / (sqrt(3)/4 0.01)
+  // = 231 triangles per unit square, as Gmsh.
+  std::string script(kTwoSquares);
+  const std::string sources = "Mesh.MeshSizeExtendFromBoundary = 0; Mesh.MeshSizeFromPoints = 0;";
+  script.replace(script.find(sources), sources.size(), "Mesh.MeshSizeFactor = 0.5;");
+  Mesh m = meshOf(script, "-2");
+  EXPECT_EQ(elementsOf(m, 1, 1), 10u);
+  EXPECT_GT(elementsOf(m, 2, 1), 190u);
+  EXPECT_LT(elementsOf(m, 2, 1), 280u);
+}
+
 TEST(FieldMesh, RestrictToOneSurface) {
   // The fine size only on surface 1 and its boundary; elsewhere the Max field's 0.2.
   Mesh m = meshOf(std::string(kTwoSquares) +
