@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "mesh/field_impl.h"
@@ -92,10 +93,10 @@ bool insideLoops(const std::vector<std::vector<double>>& loops, double u, double
 // over each triangle) when it is meshed, else a grid over its parameter domain (for a
 // plane surface, its frame's rectangle restricted to the inside of its curve loops; for
 // another, a grid of sampling x sampling parameters).
-void sampleSurface(const FieldContext& ctx, int tag, double spacing, int sampling, std::vector<double>& out) {
+void sampleSurface(const FieldContext& ctx, const NodeIndex& index, int tag, double spacing, int sampling,
+                   std::vector<double>& out) {
   const MeshEntity* e = ctx.mesh.find(2, tag);
   if (e && e->numElements() > 0) {
-    const NodeIndex index(ctx.mesh);
     for (const ElementBlock& b : e->blocks) {
       if (b.type != kTriangle) continue;
       for (size_t t = 0; t < b.size(); ++t) {
@@ -296,6 +297,7 @@ class ExtendNode : public FieldNode {
   explicit ExtendNode(const FieldReader& r) : sizeMax_(r.number("SizeMax")), ratio_(std::max(1.0, r.number("Ratio"))) {
     const geo::Model& m = r.ctx.model;
     const bool embedded = r.flag("IncludeEmbedded");
+    const NodeIndex index(r.ctx.mesh);
     for (int dim : {2, 3}) {
       const char* list = dim == 2 ? "SurfacesList" : "VolumesList";
       for (int t : r.tags(list)) {
@@ -311,7 +313,7 @@ class ExtendNode : public FieldNode {
             for (const geo::DimTag& d : it->second)
               if (d.dim == dim - 1) bnd.push_back(d.tag);
         std::vector<const Boundary*>& use = uses_[{dim, t}];
-        for (int b : bnd) use.push_back(&boundary(r, dim - 1, b));
+        for (int b : bnd) use.push_back(&boundary(r, index, dim - 1, b));
       }
     }
   }
@@ -337,12 +339,11 @@ class ExtendNode : public FieldNode {
     std::vector<double> sizes;
   };
   // The element sizes (unscaled by Mesh.MeshSizeFactor) of boundary entity (dim, tag).
-  const Boundary& boundary(const FieldReader& r, int dim, int tag) {
+  const Boundary& boundary(const FieldReader& r, const NodeIndex& index, int dim, int tag) {
     auto& slot = boundaries_[{dim, tag}];
     if (slot) return *slot;
     std::vector<double> xyz, sizes;
     if (const MeshEntity* e = r.ctx.mesh.find(dim, tag)) {
-      const NodeIndex index(r.ctx.mesh);
       for (const ElementBlock& b : e->blocks) {
         const int n = b.nodesPerElement();
         if (b.type != kLine && b.type != kTriangle && b.type != 3) continue;
@@ -375,12 +376,15 @@ std::unique_ptr<FieldNode> makeDistance(const FieldReader& r) {
   std::vector<double> xyz;
   for (int t : existing(r, "PointsList", m.points(), "point")) push(xyz, m.point(t).x);
   for (int t : existing(r, "CurvesList", m.curves(), "curve")) sampleCurve(r.ctx, t, sampling, xyz, nullptr);
-  for (int t : existing(r, "SurfacesList", m.surfaces(), "surface")) {
+  const std::vector<int> surfaces = existing(r, "SurfacesList", m.surfaces(), "surface");
+  std::optional<NodeIndex> index;  // built once, only when needed
+  if (!surfaces.empty()) index.emplace(r.ctx.mesh);
+  for (int t : surfaces) {
     const MeshEntity* e = r.ctx.mesh.find(2, t);
     const BBox box = e ? e->box : BBox{};
     const double diag = box.empty ? r.ctx.modelSize
                                   : std::hypot(box.max[0] - box.min[0], box.max[1] - box.min[1], box.max[2] - box.min[2]);
-    sampleSurface(r.ctx, t, diag / std::max(1, sampling), sampling, xyz);
+    sampleSurface(r.ctx, *index, t, diag / std::max(1, sampling), sampling, xyz);
   }
   return std::make_unique<DistanceNode>(std::move(xyz));
 }
