@@ -339,8 +339,8 @@ size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   Domain dom(ctx, s, g);
   dom.addBoundary();
   dom.addEmbedded();
-  // Sizes are 3D lengths: the boundary's already carry Mesh.MeshSizeFactor, the field's
-  // and the prescribed ones get it here (the kernel's own factor stays 1).
+  // Sizes are 3D lengths: the boundary's already carry Mesh.MeshSizeFactor, the
+  // prescribed ones get it here (the kernel divides it out before clamping).
   dom.setPointSizes(settings.sizeFactor);
 
   const ParamScale k = paramScale(g, dom.in.xy);
@@ -352,15 +352,17 @@ size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   opt.refine = a.refine;
   opt.extendFromBoundary =
       s.meshSizeFromBoundary >= 0 ? s.meshSizeFromBoundary != 0 : settings.extendFromBoundary;
-  opt.sizeFactor = 1.0;
+  // The kernel combines the sources in the manual's order: min, clamp, then the factor.
+  opt.sizeFactor = settings.sizeFactor;
   opt.minSize = settings.sizeMin;
   opt.maxSize = settings.sizeMax;
   opt.smoothingSteps = std::max(1, settings.smoothing);
-  if (settings.field)
+  if (settings.fieldOnSurface || settings.field)
     opt.size = [&](double x, double y) {
       const Eigen::Vector2d uv = k.uv(x, y);
       const geo::Vec3 p = g.point(uv[0], uv[1]);
-      return settings.field(p.x(), p.y(), p.z()) * settings.sizeFactor;
+      return settings.fieldOnSurface ? settings.fieldOnSurface(s.tag, p.x(), p.y(), p.z())
+                                     : settings.field(p.x(), p.y(), p.z());
     };
   if (!plane)
     opt.firstForm = [&g, &k](double x, double y, double m[3]) {
