@@ -48,7 +48,7 @@ def main():
     if not tris:
         sys.exit(f'{sys.argv[1]}: no triangles (is it an ASCII MSH 2.2 file?)')
     g = [gamma(*(nodes[v] for v in t)) for t in tris]
-    print(f'{sys.argv[1]}: {len(tris)} triangles  gamma min {min(g):.4f} mean {sum(g) / len(g):.4f}')
+    print(f'{sys.argv[1]}: {len(tris)} triangles  gamma min {min(g):.5f} mean {sum(g) / len(g):.5f}')
 
 
 if __name__ == '__main__':

@@ -64,35 +64,39 @@ void fillMissingSizes(const Triangulation& T, std::vector<double>& h, int n) {
     if (!std::isfinite(h[v]) && cnt[v] > 0) h[v] = sum[v] / cnt[v];
 }
 
-// Inside triangles, with the bounding triangle's vertices removed from the numbering.
 // Inside triangles; the input points keep their numbers, the bounding triangle's vertices
 // and unreferenced new vertices are dropped from the numbering.
 Tri2DMesh extract(const Triangulation& T, int n) {
   Tri2DMesh out;
   const int nv = T.numVertices();
-  std::vector<int> num(nv, -1);
+  tri2d::BigVector<int> num(nv, -1);
   size_t inside = 0;
   for (int t = 0; t < T.numTriangleSlots(); ++t)
     if (T.reg[t] == tri2d::kInside) {
       ++inside;
       for (int i = 0; i < 3; ++i) num[T.tv[3 * t + i]] = 0;
     }
-  out.tris.reserve(3 * inside);
-  out.xy.resize(2 * size_t(n));
+  int used = n;
+  for (int v = n + 3; v < nv; ++v) used += num[v] >= 0;
+  out.xy.resize(2 * size_t(used));
   for (int v = 0; v < n; ++v) {
     num[v] = T.label[v];
     out.xy[2 * num[v]] = T.xy[2 * v];
     out.xy[2 * num[v] + 1] = T.xy[2 * v + 1];
   }
+  int next = n;
   for (int v = n + 3; v < nv; ++v) {
     if (num[v] < 0) continue;
-    num[v] = int(out.xy.size() / 2);
-    out.xy.push_back(T.xy[2 * v]);
-    out.xy.push_back(T.xy[2 * v + 1]);
+    num[v] = next;
+    out.xy[2 * size_t(next)] = T.xy[2 * v];
+    out.xy[2 * size_t(next) + 1] = T.xy[2 * v + 1];
+    ++next;
   }
+  out.tris.resize(3 * inside);
+  size_t k = 0;
   for (int t = 0; t < T.numTriangleSlots(); ++t) {
     if (T.reg[t] != tri2d::kInside) continue;
-    for (int i = 0; i < 3; ++i) out.tris.push_back(num[T.tv[3 * t + i]]);
+    for (int i = 0; i < 3; ++i) out.tris[k++] = num[T.tv[3 * t + i]];
   }
   return out;
 }
