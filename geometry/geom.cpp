@@ -263,30 +263,38 @@ double CurveGeom::project(const Vec3& p, Vec3* closest) const {
 // ---------------------------------------------------------------------------------
 // Surfaces
 
+const SurfaceGeom::Corners& SurfaceGeom::corners() const {
+  if (!corners_) {
+    Corners k;
+    for (std::size_t i = 0; i < curves.size() && i < 4; i++) k.s[i] = curves[i].point(0);
+    if (sphere && !curves.empty()) k.radius = (k.s[0] - center).norm();
+    corners_ = k;
+  }
+  return *corners_;
+}
+
 Vec3 SurfaceGeom::ruledPoint(double u, double v) const {
   const CurveGeom* C = curves.data();
+  const Vec3* S = corners().s;
   Vec3 T;
   if (kind == Kind::Ruled) {
-    Vec3 s0 = C[0].point(0), s1 = C[1].point(0), s2 = C[2].point(0), s3 = C[3].point(0);
     Vec3 c0 = C[0].point(u), c1 = C[1].point(v), c2 = C[2].point(1 - u), c3 = C[3].point(1 - v);
     T = (1 - u) * c3 + u * c1 + (1 - v) * c0 + v * c2 -
-        ((1 - u) * (1 - v) * s0 + u * (1 - v) * s1 + u * v * s2 + (1 - u) * v * s3);
+        ((1 - u) * (1 - v) * S[0] + u * (1 - v) * S[1] + u * v * S[2] + (1 - u) * v * S[3]);
   } else {
-    Vec3 s0 = C[0].point(0), s1 = C[1].point(0), s2 = C[2].point(0);
     if (oldTriangle) {
       Vec3 c0 = C[0].point(u), c1 = C[1].point(v), c2 = C[2].point(1 - u);
-      T = u * c1 + (1 - v) * c0 + v * c2 - (u * (1 - v) * s1 + u * v * s2);
+      T = u * c1 + (1 - v) * c0 + v * c2 - (u * (1 - v) * S[1] + u * v * S[2]);
     } else {
       Vec3 c0 = C[0].point(u - v), c1 = C[1].point(v), c2 = C[2].point(1 - u);
       Vec3 b0 = C[0].point(u), b1 = C[1].point(1 - u + v), b2 = C[2].point(1 - v);
-      T = (1 - u) * (c0 + b2 - s0) + (u - v) * (c1 + b0 - s1) + v * (c2 + b1 - s2);
+      T = (1 - u) * (c0 + b2 - S[0]) + (u - v) * (c1 + b0 - S[1]) + v * (c2 + b1 - S[2]);
     }
   }
   if (sphere) {
-    const double r = (C[0].point(0) - center).norm();
     Vec3 d = T - center;
     const double s = d.norm();
-    if (s > 0) T = center + r * d / s;
+    if (s > 0) T = center + corners().radius * d / s;
   }
   return T;
 }
@@ -335,6 +343,20 @@ Vec3 SurfaceGeom::du(double u, double v) const {
 Vec3 SurfaceGeom::dv(double u, double v) const {
   if (kind == Kind::Plane) return axisV;
   return difference([&](double x) { return point(u, x); }, v);
+}
+
+void SurfaceGeom::tangents(double u, double v, Vec3& du, Vec3& dv) const {
+  if (kind == Kind::Plane) {
+    du = axisU, dv = axisV;
+    return;
+  }
+  // Steps into the parameter square where it has one (OnSphere's plane has no edge).
+  const double h = 1e-7;
+  const bool square = kind != Kind::OnSphere;
+  const double hu = square && u + h > 1. ? -h : h, hv = square && v + h > 1. ? -h : h;
+  const Vec3 p = point(u, v);
+  du = (point(u + hu, v) - p) / hu;
+  dv = (point(u, v + hv) - p) / hv;
 }
 
 Vec3 SurfaceGeom::normal(double u, double v) const {

@@ -65,11 +65,22 @@ class SurfaceGeom {
   Vec3 du(double u, double v) const;
   Vec3 dv(double u, double v) const;
   Vec3 normal(double u, double v) const;  // unit normal du x dv
+  // dP/du and dP/dv together, by first-order differences (three evaluations instead of
+  // du's and dv's four): cheap enough for a mesher's metric at every new point.
+  void tangents(double u, double v, Vec3& du, Vec3& dv) const;
   // (u, v) of the point of the surface nearest to p.
   Eigen::Vector2d project(const Vec3& p) const;
 
  private:
   Vec3 ruledPoint(double u, double v) const;
+  // The fillings' corners (their curves' first points) and the sphere radius, computed
+  // once on first use: every point of a filling needs them.
+  struct Corners {
+    Vec3 s[4];
+    double radius = 0.;
+  };
+  mutable std::optional<Corners> corners_;
+  const Corners& corners() const;
   Vec3 extrudedPoint(double u, double v) const;
 };
 

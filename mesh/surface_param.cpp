@@ -281,7 +281,8 @@ size_t storeTriangles(SurfaceMeshContext& ctx, const geo::Surface& s, const geo:
 // The first fundamental form of a curved surface, kept positive definite where the
 // parametrisation degenerates (a side collapsed to a point, a pole).
 void firstForm(const geo::SurfaceGeom& g, double u, double v, double m[3]) {
-  const geo::Vec3 a = g.du(u, v), b = g.dv(u, v);
+  geo::Vec3 a, b;
+  g.tangents(u, v, a, b);
   m[0] = a.dot(a);
   m[1] = a.dot(b);
   m[2] = b.dot(b);
