@@ -171,7 +171,7 @@ void meshModel(Session& s, int dim) {
     s.meshedDim = 2;
   }
   if (dim >= 3)
-    throw ScriptError(fmt::format("{}D meshing is not implemented yet (only 0D, 1D and 2D of plane surfaces are)", dim));
+    throw ScriptError(fmt::format("{}D meshing is not implemented yet (only 0D, 1D and 2D are)", dim));
 }
 
 void saveMesh(Session& s, const std::string& path) {
