@@ -49,8 +49,10 @@ void warnAlgorithmFallbacks(const geo::Model& model, const SurfaceMeshSettings& 
   std::set<std::string> warned;
   for (const auto& [tag, s] : model.surfaces()) {
     if ((s.extrude && s.extrude->layers.enabled) || s.transfinite) continue;
+    const int requested = requestedAlgorithm(s, settings);
+    if (requested == 5 || requested == 6 || requested == 3) continue;  // (most surfaces)
     const bool plane = model.surfaceGeom(tag).kind == geo::SurfaceGeom::Kind::Plane;
-    const AlgorithmChoice c = surfaceAlgorithm(requestedAlgorithm(s, settings), plane);
+    const AlgorithmChoice c = surfaceAlgorithm(requested, plane);
     if (!c.fallback.empty() && warned.insert(c.fallback).second)
       log.warningf("Mesh algorithm {}: surfaces that ask for it are meshed with Frontal-Delaunay (6)",
                    c.fallback);
