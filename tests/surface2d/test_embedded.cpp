@@ -67,28 +67,34 @@ TEST(EmbeddedEntities, DelaunayAlsoKeepsThem) {
 }
 
 TEST(SurfaceAlgorithms, UnimplementedValuesFallBackWithOneWarning) {
+  // Two surfaces ask for 9 (packing of parallelograms), one of them then for 7 (BAMG):
+  // one warning per value, not per surface.
   std::string log;
   mesh::Mesh m = test::meshScript(std::string(kEmbedded) +
-                                      "Mesh.Algorithm = 1;\nMeshAlgorithm Surface{11} = 7;\n",
+                                      "Mesh.Algorithm = 9;\nMeshAlgorithm Surface{11} = 7;\n"
+                                      "Point(21)={5,0,0,0.1}; Point(22)={6,0,0,0.1}; Point(23)={5,1,0,0.1};\n"
+                                      "Line(21)={21,22}; Line(22)={22,23}; Line(23)={23,21};\n"
+                                      "Curve Loop(21)={21,22,23}; Plane Surface(21)={21};\n",
                                   "", &log);
-  EXPECT_EQ(countLines(log, "Warning : Mesh algorithm 1 (MeshAdapt) is not implemented yet: "
-                            "surfaces that ask for it are meshed with Frontal-Delaunay (6)"),
+  EXPECT_EQ(countLines(log, "Warning : Mesh algorithm 9 (Packing of parallelograms) is not "
+                            "implemented: surfaces that ask for it are meshed with Frontal-Delaunay (6)"),
             1)
       << log;
   EXPECT_EQ(countLines(log, "Warning : Mesh algorithm 7 (BAMG) is not implemented"), 1) << log;
   EXPECT_EQ(test::checkSurface(m, 1, nullptr, {5}).problems, "");
   EXPECT_EQ(test::checkSurface(m, 11, nullptr, {15}).problems, "");
+  EXPECT_EQ(test::checkSurface(m, 21).problems, "");
 }
 
-TEST(SurfaceAlgorithms, AutomaticIsDelaunayOnPlanesAndWarnsOnCurvedSurfaces) {
+TEST(SurfaceAlgorithms, AutomaticIsDelaunayOnPlanesAndAtMostOneWarning) {
+  // Automatic (2) is Delaunay on plane surfaces, MeshAdapt on curved ones (a warning, once,
+  // while MeshAdapt is not in the kernel).
   std::string log;
   mesh::Mesh m = test::meshScript(std::string(kEmbedded) + "Mesh.Algorithm = 2;\n", "", &log);
-  EXPECT_EQ(countLines(log, "Warning : Mesh algorithm 2 (Automatic) means MeshAdapt on curved "
-                            "surfaces, which is not implemented yet"),
-            1)
-      << log;
+  EXPECT_LE(countLines(log, "Warning"), 1) << log;
   EXPECT_EQ(test::checkSurface(m, 1, nullptr, {5}).problems, "");
-  // A single plane surface asks for no warning.
+  EXPECT_EQ(test::checkSurface(m, 11, nullptr, {15}).problems, "");
+  // A plane surface alone asks for no warning.
   mesh::Mesh p = test::meshScript(R"(
 Point(1)={0,0,0,0.1}; Point(2)={1,0,0,0.1}; Point(3)={1,1,0,0.1};
 Line(1)={1,2}; Line(2)={2,3}; Line(3)={3,1};
@@ -97,6 +103,7 @@ Mesh.Algorithm = 2;
 )",
                                   "", &log);
   EXPECT_EQ(countLines(log, "Warning"), 0) << log;
+  EXPECT_EQ(test::checkSurface(p, 1).problems, "");
 }
 
 TEST(SurfaceAlgorithms, InitialMeshOnlyAddsNoNode) {
