@@ -250,3 +250,18 @@ TEST(CurvedSurfaces, SizeFieldIsHonoured) {
   EXPECT_GT(left, 0.7 * coarse);
   EXPECT_LT(left, 3 * coarse);
 }
+
+TEST(CurvedSurfaces, PolarSphereScriptLikeGmsh) {
+  // The same patch from a script (radius 1, square [-0.4, 0.4]^2 of the map, size 0.1).
+  mesh::Mesh m = test::meshScript(R"(
+Point(1)={0,0,0,0.1}; Point(2)={0,0,1,0.1};
+PolarSphere(1)={1,2};
+Point(3)={-0.4,-0.4,0,0.1}; Point(4)={0.4,-0.4,0,0.1}; Point(5)={0.4,0.4,0,0.1}; Point(6)={-0.4,0.4,0,0.1};
+Line(1)={3,4}; Line(2)={4,5}; Line(3)={5,6}; Line(4)={6,3};
+Curve Loop(1)={1,2,3,4}; Plane Surface(1)={1};
+)");
+  test::SurfaceStats st = test::checkSurface(m, 1, [](const Vec& x) { return x; });
+  EXPECT_EQ(st.problems, "");
+  EXPECT_NEAR(st.area, 2.11083, 0.002 * 2.11083);  // gmsh -2: 2.11083, outward
+  expectCountNear(st.triangles, 576);               // gmsh -2: 576 triangles
+}
