@@ -124,7 +124,7 @@ std::vector<double> layerParams(const geo::ExtrudeLayers& l) {
 
 // Meshes one curve; returns its interior nodes (parameters and coordinates).
 CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const MeshSettings& s,
-                         double modelSize) {
+                         double modelSize, int recombineParity = 0) {
   geo::CurveGeom g = model.curveGeom(c.tag);
   KernelCurve curve(g);
   if (c.extrude && c.extrude->layers.enabled && c.extrude->mode == geo::ExtrusionInfo::Extruded) {
@@ -172,6 +172,7 @@ CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const Mes
   size.factor = s.sizeFactor;
   if (s.field) size.field = [&s](const Point3& p) { return s.field(p[0], p[1], p[2]); };
   in.size = [&size, &curve](double t, const Point3& p) { return size(curve, t, p); };
+  in.recombineParity = recombineParity;
   Mesh1DOptions opt = s.curve;
   opt.modelSize = modelSize;
   return meshCurve(in, opt);
@@ -195,8 +196,15 @@ void meshCurves(const geo::Model& model, Mesh& mesh, const MeshSettings& s, Log&
     b.tags.push_back(nextElement++);
     b.nodes.push_back(pointNode[tag]);
   }
+  // As Gmsh: with a matching-based recombination (algorithm != 0), the curves of
+  // recombined surfaces get an even number of elements (a multiple of 4 for 2).
+  std::set<int> recombined;
+  for (const auto& [tag, sf] : model.surfaces())
+    if (s.recombinationAlgorithm != 0 && (sf.recombine || s.recombineAll))
+      for (int c : sf.curves) recombined.insert(std::abs(c));
   for (const auto& [tag, c] : model.curves()) {
-    CurveMesh1D m = meshOneCurve(model, c, s, modelSize);
+    const int parity = recombined.count(tag) ? (s.recombinationAlgorithm == 2 ? 2 : 1) : 0;
+    CurveMesh1D m = meshOneCurve(model, c, s, modelSize, parity);
     if (!m.meshed) {
       log.infof("Curve {} is degenerate: no mesh", tag);
       continue;

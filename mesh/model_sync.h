@@ -21,6 +21,9 @@ struct MeshSettings {
   double sizeMax = 1e22;          // Mesh.MeshSizeMax (-clmax)
   bool sizeFromPoints = true;     // Mesh.MeshSizeFromPoints
   int sizeFromCurvature = 0;      // Mesh.MeshSizeFromCurvature (elements per 2*pi)
+  // Curves of recombined surfaces get the node parity recombination needs.
+  bool recombineAll = false;       // Mesh.RecombineAll
+  int recombinationAlgorithm = 1;  // Mesh.RecombinationAlgorithm
   // The background size field's size at a point (empty: no background field).
   std::function<double(double x, double y, double z)> field;
 };

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <chrono>
 #include <unordered_map>
 
 #include "common/source_loc.h"
@@ -146,18 +147,23 @@ void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings
   for (const auto& [tag, s] : model.surfaces()) mesh.entity(2, tag);  // no insertion below
   const NodeIndex boundary(mesh);  // built once: points' and curves' nodes do not move
   SurfaceMeshContext ctx{model, mesh, boundary, settings, log, nextNode, nextElement};
+  const auto start = std::chrono::steady_clock::now();
+  size_t index = 0;
   for (const auto& [tag, s] : model.surfaces()) {
-    size_t n = 0;
+    log.info(surfaceProgress(s, settings, index++, model.surfaces().size()));
+    const bool recombine = s.recombine || settings.recombineAll;
     if (s.extrude && s.extrude->layers.enabled) {
-      n = meshExtrudedSurface(ctx, s);
+      meshExtrudedSurface(ctx, s);
     } else if (s.transfinite) {
-      n = meshTransfiniteSurface(ctx, s);
+      meshTransfiniteSurface(ctx, s);
+    } else if (recombine && settings.recombinationAlgorithm >= 2) {
+      meshFullQuadSurface(ctx, s);
     } else {
-      n = meshUnstructuredSurface(ctx, s);
-      if (s.recombine) recombineSurface(ctx, s);
+      meshUnstructuredSurface(ctx, s);
+      if (recombine) recombineSurface(ctx, s);
     }
-    log.infof("Meshing surface {}: {} elements", tag, n);
   }
+  log.info(meshReport(mesh, 2, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()));
 }
 
 }  // namespace geovm::mesh

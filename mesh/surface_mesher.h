@@ -27,6 +27,8 @@ struct SurfaceMeshSettings {
   // Structured meshes (transfinite and extruded surfaces).
 
   // Recombination into quadrangles.
+  bool recombineAll = false;       // Mesh.RecombineAll
+  int recombinationAlgorithm = 1;  // Mesh.RecombinationAlgorithm (0 simple, 1 blossom, 2/3 full-quad)
 
   // Quality and reporting.
 };

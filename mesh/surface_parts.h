@@ -4,6 +4,7 @@
 // the recombination of triangles into quadrangles (recombine.cpp). Each mesher adds the
 // surface's interior nodes and its elements to the surface's mesh entity.
 #pragma once
+#include <string>
 #include <vector>
 
 #include "common/log.h"
@@ -36,7 +37,17 @@ size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
 size_t meshExtrudedSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
 
 // Recombines the triangles of surface s (already meshed) into quadrangles, as
-// `Recombine Surface` and Mesh.RecombineAll ask.
+// `Recombine Surface` and Mesh.RecombineAll ask (recombine.cpp).
 void recombineSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
+// Meshes surface s with all quadrangles (Mesh.RecombinationAlgorithm 2 and 3:
+// recombine_fullquad.cpp).
+size_t meshFullQuadSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
+
+// The Gmsh-like progress line before meshing surface s, the index-th of count
+// ("[ 40%] Meshing surface 12 (Plane, Frontal-Delaunay)"), and the summary line after
+// meshing dimension dim (element counts, gamma min/mean, wall time): quality_report.cpp.
+std::string surfaceProgress(const geo::Surface& s, const SurfaceMeshSettings& settings, size_t index,
+                            size_t count);
+std::string meshReport(const Mesh& mesh, int dim, double seconds);
 
 }  // namespace geovm::mesh

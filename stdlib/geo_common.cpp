@@ -47,6 +47,8 @@ mesh::MeshSettings meshSettings(const Session& s) {
   m.sizeMax = o.number("Mesh.MeshSizeMax");
   m.sizeFromPoints = o.number("Mesh.MeshSizeFromPoints") != 0;
   m.sizeFromCurvature = int(o.number("Mesh.MeshSizeFromCurvature"));
+  m.recombineAll = o.number("Mesh.RecombineAll") != 0;
+  m.recombinationAlgorithm = int(o.number("Mesh.RecombinationAlgorithm"));
   return m;
 }
 
@@ -65,6 +67,8 @@ mesh::SurfaceMeshSettings surfaceMeshSettings(const Session& s) {
   // Structured meshes.
 
   // Recombination.
+  m.recombineAll = o.number("Mesh.RecombineAll") != 0;
+  m.recombinationAlgorithm = int(o.number("Mesh.RecombinationAlgorithm"));
 
   // Quality and reporting.
   return m;
@@ -170,6 +174,7 @@ void meshModel(Session& s, int dim) {
     s.log.info("Done meshing 2D");
     s.meshedDim = 2;
   }
+  finishMesh(s, dim);
   if (dim >= 3)
     throw ScriptError(fmt::format("{}D meshing is not implemented yet (only 0D, 1D and 2D of plane surfaces are)", dim));
 }

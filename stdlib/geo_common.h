@@ -20,6 +20,7 @@ std::span<const vm::NativeReg> geoNatives();      // geo_natives.cpp: §2.2 comm
 std::span<const vm::NativeReg> geoMeshNatives();  // geo_mesh_natives.cpp: §2.3 attributes, Mesh, Save
 std::span<const vm::NativeReg> geoQueryNatives(); // geo_queries.cpp: entity queries
 std::span<const vm::NativeReg> fieldNatives();    // field_natives.cpp: mesh size fields (recorded)
+std::span<const vm::NativeReg> meshCmdNatives();  // mesh_cmd_natives.cpp: RefineMesh, SetOrder, ...
 
 // The session, after checking that the built-in kernel is in effect for `command`
 // (SetFactory("OpenCASCADE") makes geometry commands fail with a clear error).
@@ -48,6 +49,9 @@ vm::Value result(const CommandArgs& c, const std::vector<geo::DimTag>& ents);
 // Meshes the model up to `dim` (0 or 1; 2 and 3 throw "not implemented") into the
 // session's mesh, as `Mesh dim;` and the -N flags do.
 void meshModel(Session& s, int dim);
+// After meshing up to `dim` (meshModel): Mesh.SubdivisionAlgorithm (dim >= 2) and
+// Mesh.ElementOrder, as Gmsh runs them (mesh_cmd_natives.cpp).
+void finishMesh(Session& s, int dim);
 // Writes the session's mesh (synchronising the entities first if it was never meshed).
 void saveMesh(Session& s, const std::string& path);
 // Merge "file.msh" / "file.stl" and mesh files on the command line: their mesh becomes

@@ -18,6 +18,7 @@ void registerAllNatives(vm::VM& vm) {
   vm.registerNatives(geoMeshNatives());
   vm.registerNatives(geoQueryNatives());
   vm.registerNatives(fieldNatives());
+  vm.registerNatives(meshCmdNatives());
   vm.registerNatives(structNatives());
   // Geometry, mesh and post-processing natives are registered here as those modules land.
 }

@@ -116,20 +116,3 @@ TEST(SurfaceMesher, ClockwiseLoopGivesReversedTriangles) {
     EXPECT_LT((p[0] - a[0]) * (c[1] - a[1]) - (p[1] - a[1]) * (c[0] - a[0]), 0);
   }
 }
-
-TEST(SurfaceMesher, UnsupportedSurfacesAreNamed) {
-  Log log;
-  log.setVerbosity(0);
-  geo::Model model;
-  plateWithHole(model);
-  model.setRecombine(2, 1, true);
-  mesh::Mesh mesh;
-  mesh::syncEntities(model, mesh);
-  mesh::meshCurves(model, mesh, mesh::MeshSettings(), log);
-  try {
-    mesh::meshSurfaces(model, mesh, mesh::SurfaceMeshSettings(), log);
-    FAIL() << "a recombined surface must be refused";
-  } catch (const ScriptError& e) {
-    EXPECT_STREQ(e.what(), "2D meshing of recombined (quadrangle) surfaces is not implemented yet (surface 1)");
-  }
-}

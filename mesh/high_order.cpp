@@ -1,0 +1,129 @@
+// Element order of a finished mesh (Mesh.ElementOrder, -order, `SetOrder N;`): second
+// order nodes snapped to the geometry, or removed to go back to first order; see
+// high_order.h.
+#include "mesh/high_order.h"
+
+#include <fmt/format.h>
+
+#include <unordered_set>
+
+#include "common/source_loc.h"
+#include "mesh/element_types.h"
+
+namespace geovm::mesh {
+namespace {
+
+// Back to first order: every element keeps its corners, and the nodes only high-order
+// positions used are removed.
+void toFirstOrder(Mesh& mesh) {
+  std::unordered_set<Tag> highOrder, corners;
+  bool any = false;
+  for (MeshEntity& e : mesh.entities())
+    for (ElementBlock& b : e.blocks) {
+      const ElementType& t = elementType(b.type);
+      const size_t n = size_t(t.numNodes), c = size_t(t.numCorners);
+      for (size_t i = 0; i < b.nodes.size(); ++i) (i % n < c ? corners : highOrder).insert(b.nodes[i]);
+      if (t.order <= 1) continue;
+      any = true;
+      std::vector<Tag> nodes;
+      nodes.reserve(b.size() * c);
+      for (size_t i = 0; i < b.size(); ++i) nodes.insert(nodes.end(), b.nodes.begin() + long(i * n), b.nodes.begin() + long(i * n + c));
+      b.nodes = std::move(nodes);
+      b.type = elementTypeId(t.family, 1);
+    }
+  if (!any) return;
+  for (MeshEntity& e : mesh.entities()) {
+    size_t w = 0;
+    for (size_t i = 0; i < e.nodeTags.size(); ++i) {
+      const Tag t = e.nodeTags[i];
+      if (highOrder.count(t) && !corners.count(t)) continue;
+      e.nodeTags[w] = t;
+      std::copy(&e.xyz[3 * i], &e.xyz[3 * i] + 3, &e.xyz[3 * w]);
+      if (e.hasParams)
+        for (int k = 0; k < e.dim; ++k) e.params[size_t(e.dim) * w + size_t(k)] = e.params[size_t(e.dim) * i + size_t(k)];
+      ++w;
+    }
+    e.nodeTags.resize(w);
+    e.xyz.resize(3 * w);
+    if (e.hasParams) e.params.resize(size_t(e.dim) * w);
+  }
+}
+
+// The edges of a tetrahedron in the MSH order of its 10-node element's edge nodes.
+constexpr int kTetEdges[6][2] = {{0, 1}, {1, 2}, {2, 0}, {3, 0}, {3, 2}, {3, 1}};
+
+// Second-order surface and volume elements of entity e (dim 2 or 3).
+void elevate(const geo::Model* model, MeshEntity& e, const OrderSettings& s, const NodePos& pos, EdgeNodes& mids,
+             Tag& nextNode) {
+  SurfaceNodeMaker make;
+  if (e.dim == 2) {
+    make = surfaceNodeMaker(model, e, s.linear, pos, nextNode);
+  } else {
+    make = [&e, &pos, &nextNode](std::span<const Tag> nodes) {  // inside a volume: straight
+      geo::Vec3 p = geo::Vec3::Zero();
+      for (Tag t : nodes) p += pos(t);
+      p /= double(nodes.size());
+      e.addNode(nextNode, p.x(), p.y(), p.z());
+      return nextNode++;
+    };
+  }
+  auto mid = [&](Tag a, Tag b) {
+    Tag m = mids.find(a, b);
+    if (!m) {
+      const Tag ab[2] = {a, b};
+      mids.add(a, b, m = make(ab));
+    }
+    return m;
+  };
+  for (ElementBlock& b : e.blocks) {
+    const ElementType& t = elementType(b.type);
+    if (b.size() == 0 || t.dim != e.dim) continue;
+    std::vector<Tag> nodes;
+    const size_t c = size_t(t.numCorners);
+    for (size_t i = 0; i < b.size(); ++i) {
+      const Tag* v = &b.nodes[c * i];
+      nodes.insert(nodes.end(), v, v + c);
+      if (t.family == Family::Triangle || t.family == Family::Quadrangle) {
+        for (size_t k = 0; k < c; ++k) nodes.push_back(mid(v[k], v[(k + 1) % c]));
+        if (t.family == Family::Quadrangle && !s.incomplete) nodes.push_back(make(std::span<const Tag>(v, 4)));
+      } else if (t.family == Family::Tetrahedron) {
+        for (const auto& ed : kTetEdges) nodes.push_back(mid(v[ed[0]], v[ed[1]]));
+      } else {
+        throw ScriptError(fmt::format("SetOrder 2: second order {} elements are not implemented (lines, "
+                                      "triangles, quadrangles and tetrahedra are)",
+                                      t.name));
+      }
+    }
+    b.nodes = std::move(nodes);
+    b.type = elementTypeId(t.family, 2, t.family == Family::Quadrangle && s.incomplete);
+  }
+}
+
+}  // namespace
+
+void setOrder(const geo::Model* model, Mesh& mesh, const OrderSettings& s, Log& log) {
+  if (s.order < 1 || s.order > 2)
+    throw ScriptError(fmt::format("Mesh order {} is not implemented (orders 1 and 2 are)", s.order));
+  toFirstOrder(mesh);
+  if (s.order == 1) return;
+  log.infof("Meshing order {} (curvilinear {})...", s.order, s.linear ? "off" : "on");
+  const NodePos pos = nodePositions(mesh);
+  Tag nextNode = mesh.maxNodeTag() + 1;
+  EdgeNodes mids;
+  for (MeshEntity& e : mesh.entities()) {
+    if (e.dim != 1) continue;
+    std::vector<Tag> m = curveEdgeNodes(model, e, s.linear, pos, mids, nextNode);
+    for (ElementBlock& b : e.blocks) {
+      if (b.type != elementTypeId(Family::Line, 1)) continue;
+      std::vector<Tag> nodes;
+      for (size_t i = 0; i < b.size(); ++i) nodes.insert(nodes.end(), {b.nodes[2 * i], b.nodes[2 * i + 1], m[i]});
+      b.nodes = std::move(nodes);
+      b.type = elementTypeId(Family::Line, 2);
+    }
+  }
+  for (MeshEntity& e : mesh.entities())
+    if (e.dim >= 2) elevate(model, e, s, pos, mids, nextNode);
+  log.infof("Done meshing order {}: {} nodes", s.order, mesh.numNodes());
+}
+
+}  // namespace geovm::mesh

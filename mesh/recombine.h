@@ -1,0 +1,49 @@
+// Recombination of surface triangles into quadrangles and the surface smoother, on the
+// mesh data model (used by the 2D driver through surface_parts.h, and by the
+// `RecombineMesh;` and `OptimizeMesh "Laplace2D";` commands).
+//
+// Mesh.RecombinationAlgorithm: 0 simple (greedy by quality, quadrangles whose corners
+// deviate at most `angle` degrees from a right angle), 1 blossom (a maximum-cardinality
+// matching, see recombine_matching.h: all quadrangles when the triangulation allows it),
+// 2 simple full-quad and 3 blossom full-quad (the surface is meshed on every other node
+// of its boundary, recombined, then every element is split into quadrangles:
+// recombine_fullquad.cpp). Quadrangles keep the triangles' orientation.
+#pragma once
+#include <cstddef>
+#include <functional>
+
+#include "geometry/geom.h"
+#include "mesh/mesh_data.h"
+#include "mesh/quality.h"
+
+namespace geovm::mesh {
+
+struct RecombineStats {
+  std::size_t quads = 0, triangles = 0, badQuads = 0;  // badQuads: eta < 0.1
+  QualitySummary eta;                                   // of the quadrangles
+  double seconds = 0;
+};
+
+// Coordinates of any node of the mesh (pointers stay valid while no node is added).
+using NodeCoords = std::function<const double*(Tag)>;
+
+// Recombines the 3-node triangles of surface entity e. `fixed` says whether an edge
+// (two node tags) is a curve edge that must stay (embedded curves); `algorithm` 0 or 1
+// (the full-quad variants recombine as 0 or 1). New elements reuse the triangles' tags,
+// lowest first; nextElement is lowered when those were the last tags given.
+RecombineStats recombineTriangles(MeshEntity& e, const NodeCoords& coords,
+                                  const std::function<bool(Tag, Tag)>& fixed, int algorithm,
+                                  double angle, Tag& nextElement);
+
+// Laplacian smoothing of the nodes of surface entity e (its own nodes; the boundary stays):
+// `passes` sweeps moving each node to the mean of its neighbours along element edges,
+// snapped to the surface `geom` (when given) and refused when it would invert an element.
+void smoothSurface(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceGeom* geom, int passes);
+
+// Sets the counts and the quadrangles' eta statistics of st from surface entity e.
+void quadStatistics(const MeshEntity& e, const NodeCoords& coords, RecombineStats& st);
+
+// The log line Gmsh prints after recombining a surface.
+std::string recombineReport(const RecombineStats& st, bool blossom);
+
+}  // namespace geovm::mesh

@@ -1,0 +1,220 @@
+// Greedy and maximum-cardinality (blossom) matchings for recombination (see
+// recombine_matching.h).
+#include "mesh/recombine_matching.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace geovm::mesh {
+namespace {
+
+// Adjacency in compressed rows, each row sorted by decreasing weight.
+struct Graph {
+  std::vector<int> start, to;
+  std::vector<double> w;
+  Graph(int n, const std::vector<MatchEdge>& edges) : start(size_t(n) + 1, 0) {
+    for (const MatchEdge& e : edges) ++start[size_t(e.a) + 1], ++start[size_t(e.b) + 1];
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    to.resize(2 * edges.size());
+    w.resize(2 * edges.size());
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (const MatchEdge& e : edges) {
+      to[size_t(fill[size_t(e.a)])] = e.b, w[size_t(fill[size_t(e.a)]++)] = e.weight;
+      to[size_t(fill[size_t(e.b)])] = e.a, w[size_t(fill[size_t(e.b)]++)] = e.weight;
+    }
+    for (int v = 0; v < n; ++v) {  // insertion sort: rows are short (3 for triangles)
+      for (int i = start[size_t(v)] + 1; i < start[size_t(v) + 1]; ++i)
+        for (int j = i; j > start[size_t(v)] && w[size_t(j)] > w[size_t(j - 1)]; --j) {
+          std::swap(w[size_t(j)], w[size_t(j - 1)]);
+          std::swap(to[size_t(j)], to[size_t(j - 1)]);
+        }
+    }
+  }
+  // Weight of edge (a, b), or -1 when a and b are not adjacent.
+  double weight(int a, int b) const {
+    for (int i = start[size_t(a)]; i < start[size_t(a) + 1]; ++i)
+      if (to[size_t(i)] == b) return w[size_t(i)];
+    return -1;
+  }
+};
+
+// Edmonds' augmenting-path search with blossom contraction. The per-search state is
+// reset only on the vertices the search touched, so a search costs the size of the
+// alternating tree it grows, not the size of the graph.
+class Edmonds {
+ public:
+  Edmonds(const Graph& g, std::vector<int>& mate)
+      : g_(g), mate_(mate), n_(int(mate.size())), parent_(size_t(n_), -1), base_(size_t(n_)),
+        even_(size_t(n_), 0), inBlossom_(size_t(n_), 0), lcaMark_(size_t(n_), 0) {
+    std::iota(base_.begin(), base_.end(), 0);
+  }
+
+  // Augments the matching along a path from the free vertex root; false when there is none.
+  bool augmentFrom(int root) {
+    int end = search(root);
+    for (int v : touched_)
+      parent_[size_t(v)] = -1, base_[size_t(v)] = v, even_[size_t(v)] = 0, inBlossom_[size_t(v)] = 0;
+    if (end < 0) return false;
+    // `parent_` was cleared: the path was saved by search() in path_.
+    for (size_t i = 0; i + 1 < path_.size(); i += 2) {
+      mate_[size_t(path_[i])] = path_[i + 1];
+      mate_[size_t(path_[i + 1])] = path_[i];
+    }
+    return true;
+  }
+
+ private:
+  void touch(int v) { touched_.push_back(v); }
+
+  int lca(int a, int b) {
+    ++stamp_;
+    for (;;) {
+      a = base_[size_t(a)];
+      lcaMark_[size_t(a)] = stamp_;
+      if (mate_[size_t(a)] < 0) break;
+      a = parent_[size_t(mate_[size_t(a)])];
+    }
+    for (;;) {
+      b = base_[size_t(b)];
+      if (lcaMark_[size_t(b)] == stamp_) return b;
+      b = parent_[size_t(mate_[size_t(b)])];
+    }
+  }
+
+  void markPath(int v, int b, int child) {
+    while (base_[size_t(v)] != b) {
+      inBlossom_[size_t(base_[size_t(v)])] = inBlossom_[size_t(base_[size_t(mate_[size_t(v)])])] = 1;
+      parent_[size_t(v)] = child;
+      child = mate_[size_t(v)];
+      v = parent_[size_t(mate_[size_t(v)])];
+    }
+  }
+
+  int search(int root) {
+    touched_.clear();
+    queue_.clear();
+    touch(root);
+    even_[size_t(root)] = 1;
+    queue_.push_back(root);
+    for (size_t head = 0; head < queue_.size(); ++head) {
+      const int v = queue_[head];
+      for (int i = g_.start[size_t(v)]; i < g_.start[size_t(v) + 1]; ++i) {
+        const int u = g_.to[size_t(i)];
+        if (base_[size_t(v)] == base_[size_t(u)] || mate_[size_t(v)] == u) continue;
+        if (u == root || (mate_[size_t(u)] >= 0 && parent_[size_t(mate_[size_t(u)])] >= 0)) {
+          // An odd cycle: contract it into its base.
+          const int b = lca(v, u);
+          for (int t : touched_) inBlossom_[size_t(t)] = 0;
+          markPath(v, b, u);
+          markPath(u, b, v);
+          for (int t : touched_) {
+            if (!inBlossom_[size_t(base_[size_t(t)])]) continue;
+            base_[size_t(t)] = b;
+            if (!even_[size_t(t)]) even_[size_t(t)] = 1, queue_.push_back(t);
+          }
+        } else if (parent_[size_t(u)] < 0) {
+          parent_[size_t(u)] = v;
+          touch(u);
+          if (mate_[size_t(u)] < 0) {
+            savePath(u);
+            return u;
+          }
+          const int m = mate_[size_t(u)];
+          touch(m);
+          even_[size_t(m)] = 1;
+          queue_.push_back(m);
+        }
+      }
+    }
+    return -1;
+  }
+
+  // The augmenting path ending at the free vertex u, as pairs to match.
+  void savePath(int u) {
+    path_.clear();
+    for (int v = u; v >= 0;) {
+      const int pv = parent_[size_t(v)], next = mate_[size_t(pv)];
+      path_.push_back(v);
+      path_.push_back(pv);
+      v = next;
+    }
+  }
+
+  const Graph& g_;
+  std::vector<int>& mate_;
+  int n_;
+  std::vector<int> parent_, base_;
+  std::vector<char> even_, inBlossom_;
+  std::vector<unsigned> lcaMark_;
+  unsigned stamp_ = 0;
+  std::vector<int> touched_, queue_, path_;
+};
+
+// Raises the weight without changing the cardinality: a matched pair (a, b) and an
+// unmatched neighbour pair are exchanged along alternating 4-cycles a-c, b-d (with (c, d)
+// matched) and along 2-paths f-a (f free, b becomes free).
+void improveWeight(const Graph& g, std::vector<int>& mate) {
+  const int n = int(mate.size());
+  constexpr double kEps = 1e-12;
+  for (int pass = 0; pass < 20; ++pass) {
+    bool changed = false;
+    for (int a = 0; a < n; ++a) {
+      const int b = mate[size_t(a)];
+      if (b < 0) continue;
+      const double wab = g.weight(a, b);
+      for (int i = g.start[size_t(a)]; i < g.start[size_t(a) + 1]; ++i) {
+        const int c = g.to[size_t(i)];
+        if (c == b) continue;
+        const double wac = g.w[size_t(i)];
+        const int d = mate[size_t(c)];
+        if (d < 0) {
+          if (wac > wab + kEps) {
+            mate[size_t(b)] = -1, mate[size_t(a)] = c, mate[size_t(c)] = a;
+            changed = true;
+            break;
+          }
+          continue;
+        }
+        const double wbd = g.weight(b, d);
+        if (d == a || d == b || wbd < 0) continue;
+        if (wac + wbd > wab + g.weight(c, d) + kEps) {
+          mate[size_t(a)] = c, mate[size_t(c)] = a, mate[size_t(b)] = d, mate[size_t(d)] = b;
+          changed = true;
+          break;
+        }
+      }
+    }
+    if (!changed) break;
+  }
+}
+
+}  // namespace
+
+std::vector<int> greedyMatching(int n, const std::vector<MatchEdge>& edges) {
+  std::vector<size_t> order(edges.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t x, size_t y) { return edges[x].weight > edges[y].weight; });
+  std::vector<int> mate(size_t(n), -1);
+  for (size_t k : order) {
+    const MatchEdge& e = edges[k];
+    if (e.a == e.b || mate[size_t(e.a)] >= 0 || mate[size_t(e.b)] >= 0) continue;
+    mate[size_t(e.a)] = e.b;
+    mate[size_t(e.b)] = e.a;
+  }
+  return mate;
+}
+
+std::vector<int> blossomMatching(int n, const std::vector<MatchEdge>& edges) {
+  std::vector<int> mate = greedyMatching(n, edges);
+  const Graph g(n, edges);
+  Edmonds search(g, mate);
+  // A vertex with no augmenting path keeps none after later augmentations (Edmonds), so
+  // one pass over the free vertices gives a maximum matching.
+  for (int v = 0; v < n; ++v)
+    if (mate[size_t(v)] < 0) search.augmentFrom(v);
+  improveWeight(g, mate);
+  return mate;
+}
+
+}  // namespace geovm::mesh

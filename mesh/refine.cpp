@@ -1,0 +1,177 @@
+// Mesh refinement (`RefineMesh;`, Mesh.SubdivisionAlgorithm 1) and the pieces it shares
+// with the element order (high_order.cpp) and the full-quad recombination: nodes made on
+// curve edges and inside surfaces, snapped to the geometry; see high_order.h.
+#include "mesh/high_order.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <memory>
+#include <optional>
+
+#include "common/source_loc.h"
+#include "mesh/element_types.h"
+#include "mesh/mesh_ops.h"
+
+namespace geovm::mesh {
+namespace {
+
+constexpr int kLine = 1, kTriangle = 2, kQuadrangle = 3;
+
+bool hasCurve(const geo::Model* m, const MeshEntity& e) {
+  return m && !e.discrete && m->curves().count(e.tag);
+}
+bool hasSurface(const geo::Model* m, const MeshEntity& e) {
+  return m && !e.discrete && m->surfaces().count(e.tag);
+}
+
+}  // namespace
+
+// Snapshot of every node's position, by tag.
+NodePos nodePositions(const Mesh& mesh) {
+  auto table = std::make_shared<std::vector<double>>(3 * (mesh.maxNodeTag() + 1), 0.0);
+  for (const MeshEntity& e : mesh.entities())
+    for (size_t i = 0; i < e.numNodes(); ++i)
+      std::copy(&e.xyz[3 * i], &e.xyz[3 * i] + 3, table->begin() + long(3 * e.nodeTags[i]));
+  return [table](Tag t) {
+    const double* p = table->data() + 3 * t;
+    return geo::Vec3(p[0], p[1], p[2]);
+  };
+}
+
+SurfaceNodeMaker surfaceNodeMaker(const geo::Model* model, MeshEntity& e, bool linear, NodePos pos,
+                                  Tag& nextNode) {
+  std::shared_ptr<geo::SurfaceGeom> g;
+  if (!linear && hasSurface(model, e)) g = std::make_shared<geo::SurfaceGeom>(model->surfaceGeom(e.tag));
+  return [&e, g, pos = std::move(pos), &nextNode](std::span<const Tag> nodes) {
+    geo::Vec3 p = geo::Vec3::Zero();
+    for (Tag t : nodes) p += pos(t);
+    p /= double(nodes.size());
+    double uv[2] = {0, 0};
+    if (g) {
+      Eigen::Vector2d q = g->project(p);
+      uv[0] = q.x(), uv[1] = q.y();
+      p = g->point(uv[0], uv[1]);
+    }
+    e.addNode(nextNode, p.x(), p.y(), p.z(), uv);
+    return nextNode++;
+  };
+}
+
+std::vector<Tag> curveEdgeNodes(const geo::Model* model, MeshEntity& e, bool linear, const NodePos& pos,
+                                EdgeNodes& mids, Tag& nextNode) {
+  std::vector<Tag> out;
+  const ElementBlock* lines = nullptr;
+  for (const ElementBlock& b : e.blocks)
+    if (b.type == kLine) lines = &b;
+  if (!lines) return out;
+  const ElementBlock L = *lines;  // addNode below does not touch blocks, but stay safe
+  std::unordered_map<Tag, double> param;
+  if (e.hasParams)
+    for (size_t i = 0; i < e.nodeTags.size() && i < e.params.size(); ++i) param[e.nodeTags[i]] = e.params[i];
+  std::optional<geo::CurveGeom> g;
+  bool reversed = false;
+  if (!linear && hasCurve(model, e)) {
+    g = model->curveGeom(e.tag);
+    reversed = model->curve(e.tag).reverseMesh;
+  }
+  const size_t n = L.size();
+  auto paramOf = [&](Tag t, size_t i, int end) {
+    auto it = param.find(t);
+    if (it != param.end()) return it->second;
+    if (i == 0 && end == 0) return reversed ? g->umax() : g->umin();
+    if (i + 1 == n && end == 1) return reversed ? g->umin() : g->umax();
+    return g->project(pos(t));
+  };
+  for (size_t i = 0; i < n; ++i) {
+    const Tag a = L.nodes[2 * i], b = L.nodes[2 * i + 1];
+    geo::Vec3 p = 0.5 * (pos(a) + pos(b));
+    double t = 0;
+    if (!g && param.count(a) && param.count(b)) t = 0.5 * (param[a] + param[b]);
+    if (g) {
+      t = 0.5 * (paramOf(a, i, 0) + paramOf(b, i, 1));
+      p = g->point(t);
+    }
+    e.addNode(nextNode, p.x(), p.y(), p.z(), &t);
+    mids.add(a, b, nextNode);
+    out.push_back(nextNode++);
+  }
+  return out;
+}
+
+void splitSurfaceElements(MeshEntity& e, EdgeNodes& mids, bool toQuads, const SurfaceNodeMaker& make,
+                          Tag& nextElement) {
+  auto mid = [&](Tag a, Tag b) {
+    Tag m = mids.find(a, b);
+    if (!m) {
+      const Tag ab[2] = {a, b};
+      m = make(ab);
+      mids.add(a, b, m);
+    }
+    return m;
+  };
+  ElementBlock tris{kTriangle, {}, {}}, quads{kQuadrangle, {}, {}};
+  auto quad = [&](Tag a, Tag b, Tag c, Tag d) { quads.nodes.insert(quads.nodes.end(), {a, b, c, d}); };
+  for (const ElementBlock& b : e.blocks) {
+    if (b.type != kTriangle && b.type != kQuadrangle) {
+      if (elementType(b.type).dim == 2)
+        throw ScriptError(fmt::format("Surface {}: refining {} elements is not implemented (first order "
+                                      "triangles and quadrangles only)",
+                                      e.tag, elementType(b.type).name));
+      continue;
+    }
+    const size_t m = b.type == kTriangle ? 3 : 4;
+    for (size_t i = 0; i < b.size(); ++i) {
+      const Tag* v = &b.nodes[m * i];
+      Tag em[4];
+      for (size_t k = 0; k < m; ++k) em[k] = mid(v[k], v[(k + 1) % m]);
+      if (m == 3 && !toQuads) {
+        tris.nodes.insert(tris.nodes.end(), {v[0], em[0], em[2], v[1], em[1], em[0], v[2], em[2], em[1], em[0], em[1], em[2]});
+        continue;
+      }
+      const Tag c = make(std::span<const Tag>(v, m));
+      for (size_t k = 0; k < m; ++k) quad(v[k], em[k], c, em[(k + m - 1) % m]);
+    }
+  }
+  std::erase_if(e.blocks, [](const ElementBlock& b) { return b.type == kTriangle || b.type == kQuadrangle; });
+  for (ElementBlock* nb : {&tris, &quads}) {
+    if (nb->nodes.empty()) continue;
+    const size_t count = nb->nodes.size() / size_t(nb->type == kTriangle ? 3 : 4);
+    for (size_t i = 0; i < count; ++i) nb->tags.push_back(nextElement++);
+    e.blocks.push_back(std::move(*nb));
+  }
+}
+
+void refineMesh(const geo::Model* model, Mesh& mesh, bool toQuads, bool linear, Log& log) {
+  for (const MeshEntity& e : mesh.entities())
+    for (const ElementBlock& b : e.blocks) {
+      const ElementType& t = elementType(b.type);
+      if (b.size() && (t.dim == 3 || t.order > 1))
+        throw ScriptError(fmt::format("RefineMesh: refining {} elements is not implemented (first order "
+                                      "lines, triangles and quadrangles only)",
+                                      t.name));
+    }
+  const NodePos pos = nodePositions(mesh);
+  Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
+  EdgeNodes mids;
+  for (MeshEntity& e : mesh.entities()) {
+    if (e.dim != 1) continue;
+    std::vector<Tag> m = curveEdgeNodes(model, e, linear, pos, mids, nextNode);
+    for (ElementBlock& b : e.blocks) {
+      if (b.type != kLine) continue;
+      ElementBlock nb{kLine, {}, {}};
+      for (size_t i = 0; i < b.size(); ++i) {
+        nb.nodes.insert(nb.nodes.end(), {b.nodes[2 * i], m[i], m[i], b.nodes[2 * i + 1]});
+        nb.tags.push_back(nextElement++);
+        nb.tags.push_back(nextElement++);
+      }
+      b = std::move(nb);
+    }
+  }
+  for (MeshEntity& e : mesh.entities())
+    if (e.dim == 2) splitSurfaceElements(e, mids, toQuads, surfaceNodeMaker(model, e, linear, pos, nextNode), nextElement);
+  renumberElements(mesh);
+  log.infof("Done refining mesh: {} nodes, {} elements", mesh.numNodes(), mesh.numElements());
+}
+
+}  // namespace geovm::mesh

@@ -1,0 +1,141 @@
+// Commands that change a finished mesh: `RefineMesh;`, `SetOrder N;`, `RecombineMesh;`,
+// `OptimizeMesh "Laplace2D";`, and the steps Gmsh runs after meshing (finishMesh:
+// Mesh.SubdivisionAlgorithm, Mesh.ElementOrder).
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <unordered_set>
+
+#include "mesh/element_types.h"
+#include "mesh/high_order.h"
+#include "mesh/recombine.h"
+#include "stdlib/geo_common.h"
+
+namespace geovm::stdlib {
+
+using vm::Value;
+using Args = std::span<Value>;
+
+namespace {
+
+mesh::OrderSettings orderSettings(const Session& s, int order) {
+  mesh::OrderSettings o;
+  o.order = order;
+  o.incomplete = s.options.number("Mesh.SecondOrderIncomplete") != 0;
+  o.linear = s.options.number("Mesh.SecondOrderLinear") != 0;
+  return o;
+}
+
+void refine(Session& s) {
+  const int sub = int(s.options.number("Mesh.SubdivisionAlgorithm"));
+  if (sub == 2 || sub == 3)
+    throw ScriptError(fmt::format("Mesh.SubdivisionAlgorithm = {} ({}) is not implemented (0 and 1 are)", sub,
+                                  sub == 2 ? "all hexahedra" : "barycentric"));
+  s.log.info("Refining mesh...");
+  mesh::refineMesh(&s.model, s.mesh, sub == 1, s.options.number("Mesh.SecondOrderLinear") != 0, s.log);
+}
+
+// Every node's coordinates (pointers valid while no node is added).
+struct AllNodes {
+  mesh::NodeIndex index;
+  explicit AllNodes(const mesh::Mesh& m) : index(m) {}
+  mesh::NodeCoords coords() const {
+    return [this](mesh::Tag t) -> const double* {
+      if (!index.has(t)) throw ScriptError(fmt::format("node {} has no coordinates", t));
+      return index.xyz(t);
+    };
+  }
+};
+
+void requireFirstOrder(const mesh::Mesh& m, const char* message) {
+  for (const mesh::MeshEntity& e : m.entities())
+    for (const mesh::ElementBlock& b : e.blocks)
+      if (b.size() && mesh::elementType(b.type).order > 1) throw ScriptError(message);
+}
+
+const geo::SurfaceGeom* geomOf(const Session& s, const mesh::MeshEntity& e, std::optional<geo::SurfaceGeom>& g) {
+  g.reset();
+  if (!e.discrete && s.model.surfaces().count(e.tag)) g = s.model.surfaceGeom(e.tag);
+  return g ? &*g : nullptr;
+}
+
+Value RefineMesh(vm::VM& vm, Args) {
+  refine(Session::of(vm));
+  return {};
+}
+
+Value SetOrder(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  std::vector<double> v = c.operands.nums("SetOrder");
+  if (v.size() != 1) throw ScriptError("SetOrder needs an order");
+  mesh::setOrder(&s.model, s.mesh, orderSettings(s, int(std::lround(v[0]))), s.log);
+  return {};
+}
+
+// Recombines the triangles of every surface (as Gmsh's RecombineMesh, whatever the
+// surfaces' Recombine attribute), keeping curve edges.
+Value RecombineMesh(vm::VM& vm, Args) {
+  Session& s = Session::of(vm);
+  requireFirstOrder(s.mesh, "RecombineMesh: the mesh must be of first order");
+  const auto start = std::chrono::steady_clock::now();
+  const AllNodes nodes(s.mesh);
+  std::unordered_set<uint64_t> curveEdges;
+  for (const mesh::MeshEntity& e : s.mesh.entities())
+    for (const mesh::ElementBlock& b : e.blocks)
+      for (size_t i = 0; e.dim == 1 && b.type == 1 && i < b.size(); ++i)
+        curveEdges.insert(mesh::EdgeNodes::key(b.nodes[2 * i], b.nodes[2 * i + 1]));
+  auto fixed = [&](mesh::Tag x, mesh::Tag y) { return curveEdges.count(mesh::EdgeNodes::key(x, y)) > 0; };
+  const int algo = int(s.options.number("Mesh.RecombinationAlgorithm"));
+  const int smoothing = int(s.options.number("Mesh.Smoothing"));
+  mesh::Tag next = s.mesh.maxElementTag() + 1;
+  std::optional<geo::SurfaceGeom> g;
+  for (mesh::MeshEntity& e : s.mesh.entities()) {
+    if (e.dim != 2) continue;
+    const double angle = s.model.surfaces().count(e.tag) ? s.model.surface(e.tag).recombineAngle : 45.0;
+    mesh::RecombineStats st = mesh::recombineTriangles(e, nodes.coords(), fixed, algo == 1 || algo == 3 ? 1 : 0, angle, next);
+    if (st.quads) mesh::smoothSurface(e, nodes.coords(), geomOf(s, e, g), smoothing);
+  }
+  s.log.infof("Done recombining 2D mesh (Wall {:g}s)",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return {};
+}
+
+Value OptimizeMesh(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  if (c.operands.size() != 1 || !c.operands.item(0).isStr()) throw ScriptError("OptimizeMesh needs a method name");
+  const std::string method = c.operands.item(0).str();
+  if (method != "Laplace2D")
+    throw ScriptError(fmt::format("OptimizeMesh \"{}\" is not implemented (\"Laplace2D\" is)", method));
+  s.log.infof("Optimizing mesh ({})...", method);
+  requireFirstOrder(s.mesh,
+                    "Surface mesh smoothing only valid for first order mesh (use the high-order optimization "
+                    "tools for high-order meshes)");
+  const AllNodes nodes(s.mesh);
+  std::optional<geo::SurfaceGeom> g;
+  for (mesh::MeshEntity& e : s.mesh.entities())
+    if (e.dim == 2) mesh::smoothSurface(e, nodes.coords(), geomOf(s, e, g), std::max(1, int(s.options.number("Mesh.Smoothing"))));
+  s.log.infof("Done optimizing mesh ({})", method);
+  return {};
+}
+
+const vm::NativeReg kMeshCmdNatives[] = {
+    {"mesh.RefineMesh", 1, -1, RefineMesh},
+    {"mesh.SetOrder", 1, -1, SetOrder},
+    {"mesh.RecombineMesh", 1, -1, RecombineMesh},
+    {"mesh.OptimizeMesh", 1, -1, OptimizeMesh},
+};
+
+}  // namespace
+
+std::span<const vm::NativeReg> meshCmdNatives() { return kMeshCmdNatives; }
+
+void finishMesh(Session& s, int dim) {
+  if (dim >= 2 && int(s.options.number("Mesh.SubdivisionAlgorithm")) != 0) refine(s);
+  const int order = int(s.options.number("Mesh.ElementOrder"));
+  if (dim >= 1 && order > 1) mesh::setOrder(&s.model, s.mesh, orderSettings(s, order), s.log);
+}
+
+}  // namespace geovm::stdlib

@@ -1,0 +1,7 @@
+// Only the Laplace2D smoother is implemented; smoothing a second order mesh is refused.
+Include "_square.geo";
+Recombine Surface{1};
+Mesh 2;
+OptimizeMesh "Laplace2D";
+SetOrder 2;
+OptimizeMesh "Laplace2D";   // expect error line 7: Surface mesh smoothing only valid for first order mesh

@@ -1,0 +1,242 @@
+// Recombination, full-quad meshes, refinement and second order on meshes made from the
+// model: counts, conformity (every interior edge shared by two elements, boundary edges
+// the 1D mesh), orientation kept from the triangles, total area, nodes snapped to curves.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "mesh/element_types.h"
+#include "mesh/high_order.h"
+#include "mesh/quality.h"
+#include "mesh/surface_mesher.h"
+
+using namespace geovm;
+
+namespace {
+
+using Xyz = std::map<mesh::Tag, std::array<double, 3>>;
+
+void square(geo::Model& m, double lc) {
+  m.addPoint(1, {0, 0, 0}, lc);
+  m.addPoint(2, {1, 0, 0}, lc);
+  m.addPoint(3, {1, 1, 0}, lc);
+  m.addPoint(4, {0, 1, 0}, lc / 3);
+  for (int i = 0; i < 4; ++i) m.addCurve(i + 1, geo::CurveType::Line, {i + 1, (i + 1) % 4 + 1});
+  m.addCurveLoop(1, {1, 2, 3, 4});
+  m.addPlaneSurface(1, {1});
+}
+
+void disk(geo::Model& m, double r, double lc) {
+  m.addPoint(1, {0, 0, 0}, lc);
+  m.addPoint(2, {r, 0, 0}, lc);
+  m.addPoint(3, {0, r, 0}, lc);
+  m.addPoint(4, {-r, 0, 0}, lc);
+  m.addPoint(5, {0, -r, 0}, lc);
+  for (int i = 0; i < 4; ++i) m.addCircleArc(i + 1, i + 2, 1, (i + 1) % 4 + 2);
+  m.addCurveLoop(1, {1, 2, 3, 4});
+  m.addPlaneSurface(1, {1});
+}
+
+struct Job {
+  geo::Model model;
+  mesh::Mesh mesh;
+  Log log;
+  Job() { log.setVerbosity(0); }
+  void mesh2D(const mesh::SurfaceMeshSettings& s, bool recombine) {
+    if (recombine) model.setRecombine(2, 1, true);
+    mesh::MeshSettings ms;
+    ms.recombinationAlgorithm = s.recombinationAlgorithm;
+    mesh::syncEntities(model, mesh);
+    mesh::meshCurves(model, mesh, ms, log);
+    mesh::meshSurfaces(model, mesh, s, log);
+  }
+  Xyz xyz() const {
+    Xyz r;
+    for (const auto& e : mesh.entities())
+      for (size_t i = 0; i < e.nodeTags.size(); ++i) r[e.nodeTags[i]] = {e.xyz[3 * i], e.xyz[3 * i + 1], e.xyz[3 * i + 2]};
+    return r;
+  }
+  size_t count(int dim, int type) const {
+    size_t n = 0;
+    for (const auto& e : mesh.entities())
+      for (const auto& b : e.blocks)
+        if (e.dim == dim && b.type == type) n += b.size();
+    return n;
+  }
+};
+
+// Checks the surface mesh of entity (2, 1) (first-order triangles and quadrangles):
+// conforming, boundary edges = the curves' lines, every element turning like `sign`
+// (+1 counter-clockwise seen from +z) at every corner; returns the total area.
+double checkSurface(const Job& r, int sign) {
+  const Xyz x = r.xyz();
+  std::map<std::pair<mesh::Tag, mesh::Tag>, int> edges;
+  double area = 0;
+  for (const auto& b : r.mesh.find(2, 1)->blocks) {
+    const size_t m = b.type == 2 ? 3 : 4;
+    EXPECT_TRUE(b.type == 2 || b.type == 3);
+    for (size_t i = 0; i < b.size(); ++i) {
+      const mesh::Tag* v = &b.nodes[m * i];
+      for (size_t k = 0; k < m; ++k) {
+        auto p = x.at(v[k]), q = x.at(v[(k + 1) % m]), o = x.at(v[(k + m - 1) % m]);
+        double turn = (q[0] - p[0]) * (o[1] - p[1]) - (q[1] - p[1]) * (o[0] - p[0]);
+        EXPECT_GT(turn * sign, 0) << "element " << b.tags[i] << " corner " << k;
+        area += 0.5 * (p[0] * q[1] - q[0] * p[1]) * sign;
+        edges[{std::min(v[k], v[(k + 1) % m]), std::max(v[k], v[(k + 1) % m])}]++;
+      }
+    }
+  }
+  std::map<std::pair<mesh::Tag, mesh::Tag>, int> boundary;
+  for (int c = 1; c <= 4; ++c)
+    for (const auto& b : r.mesh.find(1, c)->blocks)
+      for (size_t i = 0; i < b.size(); ++i) {
+        mesh::Tag a = b.nodes[size_t(b.nodesPerElement()) * i], d = b.nodes[size_t(b.nodesPerElement()) * i + 1];
+        boundary[{std::min(a, d), std::max(a, d)}]++;
+      }
+  for (const auto& [e, n] : edges) EXPECT_EQ(n, boundary.count(e) ? 1 : 2);
+  for (const auto& [e, n] : boundary) EXPECT_EQ(edges.count(e), 1u);
+  return area;
+}
+
+int triangleSign(double lc) {
+  Job r;
+  square(r.model, lc);
+  r.mesh2D({}, false);
+  const Xyz x = r.xyz();
+  const auto& b = r.mesh.find(2, 1)->blocks.at(0);
+  auto a = x.at(b.nodes[0]), p = x.at(b.nodes[1]), c = x.at(b.nodes[2]);
+  return (p[0] - a[0]) * (c[1] - a[1]) - (p[1] - a[1]) * (c[0] - a[0]) > 0 ? 1 : -1;
+}
+
+}  // namespace
+
+TEST(Recombine, BlossomMakesQuadrangles) {
+  const int sign = triangleSign(0.1);
+  Job r;
+  square(r.model, 0.1);
+  r.mesh2D({}, true);
+  const size_t quads = r.count(2, 3), tris = r.count(2, 2);
+  EXPECT_GT(quads, 100u);
+  EXPECT_LE(tris, 2u);  // a maximum matching of convex pairs: all quadrangles but for parity
+  EXPECT_EQ(r.count(1, 1) % 2, 0u);  // the curves were given an even number of lines
+  EXPECT_NEAR(checkSurface(r, sign), 1.0, 1e-12);
+}
+
+TEST(Recombine, SimpleKeepsTriangles) {
+  Job r;
+  square(r.model, 0.1);
+  mesh::SurfaceMeshSettings s;
+  s.recombinationAlgorithm = 0;
+  r.mesh2D(s, true);
+  EXPECT_GT(r.count(2, 3), 20u);
+  EXPECT_GT(r.count(2, 2), 0u);
+  EXPECT_NEAR(checkSurface(r, triangleSign(0.1)), 1.0, 1e-12);
+}
+
+TEST(Recombine, RecombineAllWithoutAttribute) {
+  Job r;
+  square(r.model, 0.2);
+  mesh::SurfaceMeshSettings s;
+  s.recombineAll = true;
+  r.mesh2D(s, false);
+  EXPECT_GT(r.count(2, 3), 10u);
+}
+
+TEST(Recombine, FullQuadAlgorithmsGiveOnlyQuadrangles) {
+  for (int algo : {2, 3}) {
+    Job r;
+    square(r.model, 0.1);
+    mesh::SurfaceMeshSettings s;
+    s.recombinationAlgorithm = algo;
+    r.mesh2D(s, true);
+    EXPECT_EQ(r.count(2, 2), 0u) << "algorithm " << algo;
+    EXPECT_GT(r.count(2, 3), 50u);
+    EXPECT_NEAR(checkSurface(r, triangleSign(0.1)), 1.0, 1e-12) << "algorithm " << algo;
+    // Every quadrangle is valid.
+    mesh::QualityReport q = mesh::meshQuality(r.mesh, 2);
+    EXPECT_GT(q.sicn.min, 0.0);
+  }
+}
+
+TEST(RefineMesh, SplitsEveryElement) {
+  Job r;
+  square(r.model, 0.2);
+  r.mesh2D({}, false);
+  const size_t tris = r.count(2, 2), lines = r.count(1, 1), nodes = r.mesh.numNodes();
+  mesh::refineMesh(&r.model, r.mesh, false, false, r.log);
+  EXPECT_EQ(r.count(2, 2), 4 * tris);
+  EXPECT_EQ(r.count(1, 1), 2 * lines);
+  // New nodes: one per edge (E = (3 T + B) / 2).
+  EXPECT_EQ(r.mesh.numNodes(), nodes + (3 * tris + lines) / 2);
+  EXPECT_NEAR(checkSurface(r, triangleSign(0.2)), 1.0, 1e-12);
+  EXPECT_EQ(r.mesh.maxElementTag(), r.mesh.numElements());  // renumbered densely
+}
+
+TEST(RefineMesh, SubdivisionIntoQuadrangles) {
+  Job r;
+  square(r.model, 0.2);
+  r.mesh2D({}, true);
+  const size_t tris = r.count(2, 2), quads = r.count(2, 3), lines = r.count(1, 1);
+  mesh::refineMesh(&r.model, r.mesh, true, false, r.log);
+  EXPECT_EQ(r.count(2, 2), 0u);
+  EXPECT_EQ(r.count(2, 3), 3 * tris + 4 * quads);
+  EXPECT_EQ(r.count(1, 1), 2 * lines);
+  EXPECT_NEAR(checkSurface(r, triangleSign(0.2)), 1.0, 1e-12);
+}
+
+TEST(Order, SecondOrderNodesOnTheCircle) {
+  const double radius = 2.0;
+  Job r;
+  disk(r.model, radius, 0.4);
+  r.mesh2D({}, false);
+  const size_t tris = r.count(2, 2);
+  mesh::setOrder(&r.model, r.mesh, {2, false, false}, r.log);
+  EXPECT_EQ(r.count(2, 9), tris);
+  EXPECT_EQ(r.count(2, 2), 0u);
+  const Xyz x = r.xyz();
+  size_t checked = 0;
+  for (int c = 1; c <= 4; ++c)
+    for (const auto& b : r.mesh.find(1, c)->blocks) {
+      ASSERT_EQ(b.type, 8);
+      for (size_t i = 0; i < b.size(); ++i) {
+        auto p = x.at(b.nodes[3 * i + 2]);
+        EXPECT_NEAR(std::hypot(p[0], p[1]), radius, 1e-12);
+        ++checked;
+      }
+    }
+  EXPECT_GT(checked, 20u);
+  // Triangles on the boundary use the curves' mid nodes (conforming second order mesh).
+  std::set<mesh::Tag> lineMids;
+  for (int c = 1; c <= 4; ++c)
+    for (const auto& b : r.mesh.find(1, c)->blocks)
+      for (size_t i = 0; i < b.size(); ++i) lineMids.insert(b.nodes[3 * i + 2]);
+  size_t used = 0;
+  for (const auto& b : r.mesh.find(2, 1)->blocks)
+    for (size_t i = 0; i < b.size(); ++i)
+      for (int k = 3; k < 6; ++k) used += lineMids.count(b.nodes[6 * i + size_t(k)]);
+  EXPECT_EQ(used, lineMids.size());
+  // Back to first order: the mid nodes go away.
+  const size_t nodes2 = r.mesh.numNodes();
+  mesh::setOrder(&r.model, r.mesh, {1, false, false}, r.log);
+  EXPECT_EQ(r.count(2, 2), tris);
+  EXPECT_LT(r.mesh.numNodes(), nodes2);
+}
+
+TEST(Order, LinearAndIncomplete) {
+  Job r;
+  disk(r.model, 1.0, 0.3);
+  r.mesh2D({}, true);
+  mesh::setOrder(&r.model, r.mesh, {2, true, true}, r.log);
+  EXPECT_GT(r.count(2, 16), 0u);  // 8-node quadrangles
+  EXPECT_EQ(r.count(2, 10), 0u);
+  const Xyz x = r.xyz();
+  for (const auto& b : r.mesh.find(1, 1)->blocks)
+    for (size_t i = 0; i < b.size(); ++i) {
+      auto p = x.at(b.nodes[3 * i + 2]), a = x.at(b.nodes[3 * i]), c = x.at(b.nodes[3 * i + 1]);
+      EXPECT_NEAR(p[0], 0.5 * (a[0] + c[0]), 1e-15);  // straight: the chord's midpoint
+      EXPECT_LT(std::hypot(p[0], p[1]), 1.0 - 1e-6);
+    }
+  EXPECT_THROW(mesh::setOrder(&r.model, r.mesh, {3, false, false}, r.log), ScriptError);
+}
