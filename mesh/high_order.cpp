@@ -5,6 +5,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
+#include <map>
+#include <span>
 #include <unordered_set>
 
 #include "common/source_loc.h"
@@ -49,12 +53,43 @@ void toFirstOrder(Mesh& mesh) {
   }
 }
 
-// The edges of a tetrahedron in the MSH order of its 10-node element's edge nodes.
-constexpr int kTetEdges[6][2] = {{0, 1}, {1, 2}, {2, 0}, {3, 0}, {3, 2}, {3, 1}};
+// The edges and quadrangular faces of the volume elements in the MSH order of their
+// second-order nodes (edge nodes, then face nodes, then the hexahedron's centre).
+constexpr int kTetEdges[][2] = {{0, 1}, {1, 2}, {2, 0}, {3, 0}, {3, 2}, {3, 1}};
+constexpr int kHexEdges[][2] = {{0, 1}, {0, 3}, {0, 4}, {1, 2}, {1, 5}, {2, 3},
+                                {2, 6}, {3, 7}, {4, 5}, {4, 7}, {5, 6}, {6, 7}};
+constexpr int kHexFaces[][4] = {{0, 3, 2, 1}, {0, 1, 5, 4}, {0, 4, 7, 3}, {1, 2, 6, 5}, {2, 3, 7, 6}, {4, 5, 6, 7}};
+constexpr int kPrismEdges[][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 4}, {2, 5}, {3, 4}, {3, 5}, {4, 5}};
+constexpr int kPrismFaces[][4] = {{0, 1, 4, 3}, {0, 3, 5, 2}, {1, 2, 5, 4}};
+constexpr int kPyramidEdges[][2] = {{0, 1}, {0, 3}, {0, 4}, {1, 2}, {1, 4}, {2, 3}, {2, 4}, {3, 4}};
+constexpr int kPyramidFaces[][4] = {{0, 3, 2, 1}};
+
+struct VolumeTopology {
+  std::span<const int[2]> edges;
+  std::span<const int[4]> faces;
+  bool centre;
+};
+
+VolumeTopology topology(Family f) {
+  switch (f) {
+    case Family::Tetrahedron: return {kTetEdges, {}, false};
+    case Family::Hexahedron: return {kHexEdges, kHexFaces, true};
+    case Family::Prism: return {kPrismEdges, kPrismFaces, false};
+    default: return {kPyramidEdges, kPyramidFaces, false};
+  }
+}
+
+// The node made at the centre of each quadrangular face (by its sorted corners).
+using FaceNodes = std::map<std::array<Tag, 4>, Tag>;
+std::array<Tag, 4> faceKey(const Tag* v) {
+  std::array<Tag, 4> k = {v[0], v[1], v[2], v[3]};
+  std::sort(k.begin(), k.end());
+  return k;
+}
 
 // Second-order surface and volume elements of entity e (dim 2 or 3).
 void elevate(const geo::Model* model, MeshEntity& e, const OrderSettings& s, const NodePos& pos, EdgeNodes& mids,
-             Tag& nextNode) {
+             FaceNodes& faces, Tag& nextNode) {
   SurfaceNodeMaker make;
   if (e.dim == 2) {
     make = surfaceNodeMaker(model, e, s.linear, pos, nextNode);
@@ -75,6 +110,11 @@ void elevate(const geo::Model* model, MeshEntity& e, const OrderSettings& s, con
     }
     return m;
   };
+  auto face = [&](const Tag* v) {
+    auto [it, fresh] = faces.try_emplace(faceKey(v), 0);
+    if (fresh) it->second = make(std::span<const Tag>(v, 4));
+    return it->second;
+  };
   for (ElementBlock& b : e.blocks) {
     const ElementType& t = elementType(b.type);
     if (b.size() == 0 || t.dim != e.dim) continue;
@@ -85,17 +125,21 @@ void elevate(const geo::Model* model, MeshEntity& e, const OrderSettings& s, con
       nodes.insert(nodes.end(), v, v + c);
       if (t.family == Family::Triangle || t.family == Family::Quadrangle) {
         for (size_t k = 0; k < c; ++k) nodes.push_back(mid(v[k], v[(k + 1) % c]));
-        if (t.family == Family::Quadrangle && !s.incomplete) nodes.push_back(make(std::span<const Tag>(v, 4)));
-      } else if (t.family == Family::Tetrahedron) {
-        for (const auto& ed : kTetEdges) nodes.push_back(mid(v[ed[0]], v[ed[1]]));
-      } else {
-        throw ScriptError(fmt::format("SetOrder 2: second order {} elements are not implemented (lines, "
-                                      "triangles, quadrangles and tetrahedra are)",
-                                      t.name));
+        if (t.family == Family::Quadrangle && !s.incomplete) nodes.push_back(face(v));
+        continue;
       }
+      const VolumeTopology topo = topology(t.family);
+      for (const auto& ed : topo.edges) nodes.push_back(mid(v[ed[0]], v[ed[1]]));
+      if (s.incomplete) continue;
+      for (const auto& f : topo.faces) {
+        const Tag corners[4] = {v[f[0]], v[f[1]], v[f[2]], v[f[3]]};
+        nodes.push_back(face(corners));
+      }
+      if (topo.centre) nodes.push_back(make(std::span<const Tag>(v, c)));
     }
     b.nodes = std::move(nodes);
-    b.type = elementTypeId(t.family, 2, t.family == Family::Quadrangle && s.incomplete);
+    const bool serendipity = s.incomplete && t.family != Family::Triangle && t.family != Family::Tetrahedron;
+    b.type = elementTypeId(t.family, 2, serendipity);
   }
 }
 
@@ -110,6 +154,7 @@ void setOrder(const geo::Model* model, Mesh& mesh, const OrderSettings& s, Log& 
   const NodePos pos = nodePositions(mesh);
   Tag nextNode = mesh.maxNodeTag() + 1;
   EdgeNodes mids;
+  FaceNodes faces;
   for (MeshEntity& e : mesh.entities()) {
     if (e.dim != 1) continue;
     std::vector<Tag> m = curveEdgeNodes(model, e, s.linear, pos, mids, nextNode);
@@ -122,7 +167,7 @@ void setOrder(const geo::Model* model, Mesh& mesh, const OrderSettings& s, Log& 
     }
   }
   for (MeshEntity& e : mesh.entities())
-    if (e.dim >= 2) elevate(model, e, s, pos, mids, nextNode);
+    if (e.dim >= 2) elevate(model, e, s, pos, mids, faces, nextNode);
   log.infof("Done meshing order {}: {} nodes", s.order, mesh.numNodes());
 }
 

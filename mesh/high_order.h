@@ -6,9 +6,10 @@
 //
 //   setOrder      Mesh.ElementOrder / -order N / `SetOrder N;`: 1 (back to first order:
 //                 the high-order nodes are removed) or 2: 3-node lines, 6-node triangles,
-//                 9-node quadrangles (8 with Mesh.SecondOrderIncomplete) and 10-node
-//                 tetrahedra; other volume elements and orders above 2 are refused with
-//                 an error.
+//                 9-node quadrangles, 10-node tetrahedra, 27-node hexahedra, 18-node
+//                 prisms and 14-node pyramids (8, 20, 15 and 13 nodes with
+//                 Mesh.SecondOrderIncomplete); nodes inside volumes are straight-sided.
+//                 Orders above 2 are refused with an error.
 //   refineMesh    `RefineMesh;` (and Mesh.SubdivisionAlgorithm 1 with toQuads): lines
 //                 into 2, triangles into 4 (3 quadrangles with toQuads), quadrangles into 4.
 #pragma once

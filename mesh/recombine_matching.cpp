@@ -45,7 +45,7 @@ class Edmonds {
  public:
   Edmonds(const Graph& g, std::vector<int>& mate)
       : g_(g), mate_(mate), n_(int(mate.size())), parent_(size_t(n_), -1), base_(size_t(n_)),
-        even_(size_t(n_), 0), inBlossom_(size_t(n_), 0), lcaMark_(size_t(n_), 0) {
+        even_(size_t(n_), 0), inBlossom_(size_t(n_), 0), lcaMark_(size_t(n_), 0), members_(size_t(n_)) {
     std::iota(base_.begin(), base_.end(), 0);
   }
 
@@ -53,7 +53,7 @@ class Edmonds {
   bool augmentFrom(int root) {
     int end = search(root);
     for (int v : touched_)
-      parent_[size_t(v)] = -1, base_[size_t(v)] = v, even_[size_t(v)] = 0, inBlossom_[size_t(v)] = 0;
+      parent_[size_t(v)] = -1, base_[size_t(v)] = v, even_[size_t(v)] = 0, members_[size_t(v)].clear();
     if (end < 0) return false;
     // `parent_` was cleared: the path was saved by search() in path_.
     for (size_t i = 0; i + 1 < path_.size(); i += 2) {
@@ -64,7 +64,10 @@ class Edmonds {
   }
 
  private:
-  void touch(int v) { touched_.push_back(v); }
+  void touch(int v) {
+    touched_.push_back(v);
+    members_[size_t(v)].assign(1, v);
+  }
 
   int lca(int a, int b) {
     ++stamp_;
@@ -81,9 +84,14 @@ class Edmonds {
     }
   }
 
+  void markBase(int x) {
+    if (!inBlossom_[size_t(x)]) inBlossom_[size_t(x)] = 1, marked_.push_back(x);
+  }
+
   void markPath(int v, int b, int child) {
     while (base_[size_t(v)] != b) {
-      inBlossom_[size_t(base_[size_t(v)])] = inBlossom_[size_t(base_[size_t(mate_[size_t(v)])])] = 1;
+      markBase(base_[size_t(v)]);
+      markBase(base_[size_t(mate_[size_t(v)])]);
       parent_[size_t(v)] = child;
       child = mate_[size_t(v)];
       v = parent_[size_t(mate_[size_t(v)])];
@@ -104,13 +112,21 @@ class Edmonds {
         if (u == root || (mate_[size_t(u)] >= 0 && parent_[size_t(mate_[size_t(u)])] >= 0)) {
           // An odd cycle: contract it into its base.
           const int b = lca(v, u);
-          for (int t : touched_) inBlossom_[size_t(t)] = 0;
+          marked_.clear();
           markPath(v, b, u);
           markPath(u, b, v);
-          for (int t : touched_) {
-            if (!inBlossom_[size_t(base_[size_t(t)])]) continue;
-            base_[size_t(t)] = b;
-            if (!even_[size_t(t)]) even_[size_t(t)] = 1, queue_.push_back(t);
+          // Every vertex whose base is on the cycle now has base b (members_ lists the
+          // vertices of each base, so this costs the blossom's size).
+          for (int x : marked_) {
+            for (int t : members_[size_t(x)]) {
+              base_[size_t(t)] = b;
+              if (!even_[size_t(t)]) even_[size_t(t)] = 1, queue_.push_back(t);
+            }
+            if (x != b) {
+              members_[size_t(b)].insert(members_[size_t(b)].end(), members_[size_t(x)].begin(), members_[size_t(x)].end());
+              members_[size_t(x)].clear();
+            }
+            inBlossom_[size_t(x)] = 0;
           }
         } else if (parent_[size_t(u)] < 0) {
           parent_[size_t(u)] = v;
@@ -147,7 +163,8 @@ class Edmonds {
   std::vector<char> even_, inBlossom_;
   std::vector<unsigned> lcaMark_;
   unsigned stamp_ = 0;
-  std::vector<int> touched_, queue_, path_;
+  std::vector<std::vector<int>> members_;  // per base: the vertices it stands for
+  std::vector<int> touched_, queue_, path_, marked_;
 };
 
 // Raises the weight without changing the cardinality: a matched pair (a, b) and an

@@ -240,3 +240,38 @@ TEST(Order, LinearAndIncomplete) {
     }
   EXPECT_THROW(mesh::setOrder(&r.model, r.mesh, {3, false, false}, r.log), ScriptError);
 }
+
+TEST(Order, VolumeElementsShareEdgeAndFaceNodes) {
+  // A unit cube (hexahedron) and a prism on its face x = 1, straight-sided (no model):
+  // 10 corners + 17 edges + 8 quadrangular faces + the hexahedron's centre = 36 nodes,
+  // as Gmsh makes them.
+  mesh::Mesh m;
+  mesh::MeshEntity& v = m.entity(3, 1);
+  const double p[10][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1},
+                           {1, 0, 1}, {1, 1, 1}, {0, 1, 1}, {2, 0, 0}, {2, 0, 1}};
+  for (int i = 0; i < 10; ++i) v.addNode(mesh::Tag(i + 1), p[i][0], p[i][1], p[i][2]);
+  v.block(5) = {5, {1}, {1, 2, 3, 4, 5, 6, 7, 8}};
+  v.block(6) = {6, {2}, {2, 9, 3, 6, 10, 7}};
+  Log log;
+  log.setVerbosity(0);
+  mesh::setOrder(nullptr, m, {2, false, false}, log);
+  EXPECT_EQ(m.numNodes(), 36u);
+  const auto& hex = v.blocks[0];
+  ASSERT_EQ(hex.type, 12);
+  ASSERT_EQ(hex.nodes.size(), 27u);
+  std::map<mesh::Tag, std::array<double, 3>> x;
+  for (size_t i = 0; i < v.nodeTags.size(); ++i) x[v.nodeTags[i]] = {v.xyz[3 * i], v.xyz[3 * i + 1], v.xyz[3 * i + 2]};
+  auto at = [&](size_t k) { return x.at(hex.nodes[k]); };
+  EXPECT_EQ(at(8), (std::array<double, 3>{0.5, 0, 0}));     // edge 0-1
+  EXPECT_EQ(at(9), (std::array<double, 3>{0, 0.5, 0}));     // edge 0-3
+  EXPECT_EQ(at(20), (std::array<double, 3>{0.5, 0.5, 0}));  // face 0-3-2-1
+  EXPECT_EQ(at(26), (std::array<double, 3>{0.5, 0.5, 0.5}));
+  const auto& prism = v.blocks[1];
+  ASSERT_EQ(prism.type, 13);
+  // The prism's face 0-3-5-2 is the hexahedron's face 1-2-6-5: one shared node.
+  EXPECT_EQ(prism.nodes[16], hex.nodes[23]);
+  mesh::setOrder(nullptr, m, {2, true, false}, log);
+  EXPECT_EQ(v.blocks[0].type, 17);
+  EXPECT_EQ(v.blocks[1].type, 18);
+  EXPECT_EQ(m.numNodes(), 27u);
+}
