@@ -254,7 +254,7 @@ void recombineSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   const bool blossom = algo == 1 || algo == 3;
   RecombineStats st = recombineTriangles(e, coords, fixed, blossom ? 1 : 0, s.recombineAngle, ctx.nextElement);
   geo::SurfaceGeom g = ctx.model.surfaceGeom(s.tag);
-  smoothSurface(e, coords, &g, ctx.settings.smoothing);
+  smoothSurface(e, coords, &g, kQuadSmoothingSweeps * ctx.settings.smoothing);
   quadStatistics(e, coords, st);
   ctx.log.info(recombineReport(st, blossom));
 }

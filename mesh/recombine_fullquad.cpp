@@ -104,7 +104,7 @@ size_t meshFullQuadSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   ctx.nextElement = next;
   geo::SurfaceGeom g = ctx.model.surfaceGeom(s.tag);
   NodeCoords after = pointers();
-  smoothSurface(e, after, &g, ctx.settings.smoothing);
+  smoothSurface(e, after, &g, kQuadSmoothingSweeps * ctx.settings.smoothing);
   quadStatistics(e, after, st);
   ctx.log.info(recombineReport(st, algo == 3));
   return e.numElements();

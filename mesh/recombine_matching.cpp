@@ -167,43 +167,86 @@ class Edmonds {
   std::vector<int> touched_, queue_, path_, marked_;
 };
 
-// Raises the weight without changing the cardinality: a matched pair (a, b) and an
-// unmatched neighbour pair are exchanged along alternating 4-cycles a-c, b-d (with (c, d)
-// matched) and along 2-paths f-a (f free, b becomes free).
-void improveWeight(const Graph& g, std::vector<int>& mate) {
-  const int n = int(mate.size());
-  constexpr double kEps = 1e-12;
-  for (int pass = 0; pass < 20; ++pass) {
-    bool changed = false;
-    for (int a = 0; a < n; ++a) {
-      const int b = mate[size_t(a)];
-      if (b < 0) continue;
-      const double wab = g.weight(a, b);
-      for (int i = g.start[size_t(a)]; i < g.start[size_t(a) + 1]; ++i) {
-        const int c = g.to[size_t(i)];
-        if (c == b) continue;
-        const double wac = g.w[size_t(i)];
-        const int d = mate[size_t(c)];
-        if (d < 0) {
-          if (wac > wab + kEps) {
-            mate[size_t(b)] = -1, mate[size_t(a)] = c, mate[size_t(c)] = a;
-            changed = true;
-            break;
-          }
-          continue;
-        }
-        const double wbd = g.weight(b, d);
-        if (d == a || d == b || wbd < 0) continue;
-        if (wac + wbd > wab + g.weight(c, d) + kEps) {
-          mate[size_t(a)] = c, mate[size_t(c)] = a, mate[size_t(b)] = d, mate[size_t(d)] = b;
-          changed = true;
-          break;
-        }
+// Raises the weight without changing the cardinality, by exchanges along short
+// alternating walks that start with a matched edge (a, b): b - c unmatched, c - d
+// matched, d - e unmatched, ... closed back to a by an unmatched edge (an alternating
+// cycle), or ended at a free vertex (a becomes free instead). A walk is flipped when
+// its unmatched edges weigh more than its matched ones. Walks have at most kDepth
+// matched edges; the passes stop when nothing improves.
+class WeightImprover {
+ public:
+  WeightImprover(const Graph& g, std::vector<int>& mate) : g_(g), mate_(mate) {}
+
+  void run() {
+    const int n = int(mate_.size());
+    for (int pass = 0; pass < 30; ++pass) {
+      bool changed = false;
+      for (int a = 0; a < n; ++a) {
+        if (mate_[size_t(a)] < 0) continue;
+        start_ = a;
+        walk_.assign({a, mate_[size_t(a)]});
+        if (extend(-g_.weight(a, mate_[size_t(a)]), 1)) changed = true;
       }
+      if (!changed) break;
     }
-    if (!changed) break;
   }
-}
+
+ private:
+  static constexpr int kDepth = 4;
+  static constexpr double kEps = 1e-12;
+
+  bool onWalk(int v) const { return std::find(walk_.begin(), walk_.end(), v) != walk_.end(); }
+
+  // walk_ = a, b, c, d, ... ends with a matched edge; gain = unmatched - matched so far.
+  bool extend(double gain, int depth) {
+    const int last = walk_.back();
+    for (int i = g_.start[size_t(last)]; i < g_.start[size_t(last) + 1]; ++i) {
+      const int c = g_.to[size_t(i)];
+      if (c == mate_[size_t(last)]) continue;
+      const double g1 = gain + g_.w[size_t(i)];
+      if (c == start_) {
+        if (walk_.size() >= 4 && g1 > kEps) return flip(true);
+        continue;
+      }
+      if (onWalk(c)) continue;
+      const int d = mate_[size_t(c)];
+      if (d < 0) {
+        if (g1 > kEps) {
+          walk_.push_back(c);
+          return flip(false);
+        }
+        continue;
+      }
+      if (depth >= kDepth || onWalk(d)) continue;
+      walk_.push_back(c);
+      walk_.push_back(d);
+      if (extend(g1 - g_.weight(c, d), depth + 1)) return true;
+      walk_.resize(walk_.size() - 2);
+    }
+    return false;
+  }
+
+  // Matches walk_[1]-walk_[2], walk_[3]-walk_[4], ... and, for a cycle, the last vertex
+  // with walk_[0]; on an open walk walk_[0] becomes free.
+  bool flip(bool cycle) {
+    const size_t n = walk_.size();
+    if (cycle) {
+      mate_[size_t(walk_[n - 1])] = walk_[0], mate_[size_t(walk_[0])] = walk_[n - 1];
+    } else {
+      mate_[size_t(walk_[0])] = -1;
+    }
+    for (size_t k = 1; k + 1 < n; k += 2) {
+      mate_[size_t(walk_[k])] = walk_[k + 1];
+      mate_[size_t(walk_[k + 1])] = walk_[k];
+    }
+    return true;
+  }
+
+  const Graph& g_;
+  std::vector<int>& mate_;
+  int start_ = 0;
+  std::vector<int> walk_;
+};
 
 }  // namespace
 
@@ -230,7 +273,7 @@ std::vector<int> blossomMatching(int n, const std::vector<MatchEdge>& edges) {
   // one pass over the free vertices gives a maximum matching.
   for (int v = 0; v < n; ++v)
     if (mate[size_t(v)] < 0) search.augmentFrom(v);
-  improveWeight(g, mate);
+  WeightImprover(g, mate).run();
   return mate;
 }
 

@@ -95,7 +95,7 @@ Value RecombineMesh(vm::VM& vm, Args) {
     if (e.dim != 2) continue;
     const double angle = s.model.surfaces().count(e.tag) ? s.model.surface(e.tag).recombineAngle : 45.0;
     mesh::RecombineStats st = mesh::recombineTriangles(e, nodes.coords(), fixed, algo == 1 || algo == 3 ? 1 : 0, angle, next);
-    if (st.quads) mesh::smoothSurface(e, nodes.coords(), geomOf(s, e, g), smoothing);
+    if (st.quads) mesh::smoothSurface(e, nodes.coords(), geomOf(s, e, g), mesh::kQuadSmoothingSweeps * smoothing);
   }
   s.log.infof("Done recombining 2D mesh (Wall {:g}s)",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
