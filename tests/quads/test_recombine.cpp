@@ -44,8 +44,8 @@ struct Job {
   mesh::Mesh mesh;
   Log log;
   Job() { log.setVerbosity(0); }
-  void mesh2D(const mesh::SurfaceMeshSettings& s, bool recombine) {
-    if (recombine) model.setRecombine(2, 1, true);
+  void mesh2D(const mesh::SurfaceMeshSettings& s, bool recombine, double angle = 45) {
+    if (recombine) model.setRecombine(2, 1, true, angle);
     mesh::MeshSettings ms;
     ms.recombinationAlgorithm = s.recombinationAlgorithm;
     mesh::syncEntities(model, mesh);
@@ -133,6 +133,23 @@ TEST(Recombine, SimpleKeepsTriangles) {
   EXPECT_GT(r.count(2, 3), 20u);
   EXPECT_GT(r.count(2, 2), 0u);
   EXPECT_NEAR(checkSurface(r, triangleSign(0.1)), 1.0, 1e-12);
+}
+
+TEST(Recombine, SimpleHonoursTheAngle) {
+  // Only quadrangles whose corners are within `angle` of 90 degrees: none at 1 degree
+  // on a frontal mesh, more at 80 than at 30.
+  std::map<double, size_t> quads;
+  for (double angle : {1.0, 30.0, 80.0}) {
+    Job r;
+    square(r.model, 0.1);
+    mesh::SurfaceMeshSettings s;
+    s.recombinationAlgorithm = 0;
+    r.mesh2D(s, true, angle);
+    quads[angle] = r.count(2, 3);
+  }
+  EXPECT_EQ(quads[1.0], 0u);
+  EXPECT_GT(quads[30.0], 0u);
+  EXPECT_GT(quads[80.0], quads[30.0]);
 }
 
 TEST(Recombine, RecombineAllWithoutAttribute) {
