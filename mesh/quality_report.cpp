@@ -7,6 +7,10 @@
 
 namespace geovm::mesh {
 
+std::string progressPrefix(size_t index, size_t count) {
+  return count > 1 ? fmt::format("[{:3d}%] ", int(100 * index / count)) : std::string();
+}
+
 std::string surfaceProgress(const geo::Surface& s, const SurfaceMeshSettings& settings, size_t index,
                             size_t count) {
   std::string what;
@@ -20,9 +24,7 @@ std::string surfaceProgress(const geo::Surface& s, const SurfaceMeshSettings& se
                                                                                     : "Frontal-Delaunay";
     what = fmt::format("{}, {}", s.type == geo::SurfaceType::Plane ? "Plane" : "Surface", name);
   }
-  std::string line = fmt::format("Meshing surface {} ({})", s.tag, what);
-  if (count > 1) line = fmt::format("[{:3d}%] ", int(100 * index / count)) + line;
-  return line;
+  return progressPrefix(index, count) + fmt::format("Meshing surface {} ({})", s.tag, what);
 }
 
 std::string meshReport(const Mesh& mesh, int dim, double seconds) {

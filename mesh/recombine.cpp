@@ -256,7 +256,7 @@ void recombineSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   geo::SurfaceGeom g = ctx.model.surfaceGeom(s.tag);
   smoothSurface(e, coords, &g, kQuadSmoothingSweeps * ctx.settings.smoothing);
   quadStatistics(e, coords, st);
-  ctx.log.info(recombineReport(st, blossom));
+  ctx.log.info(ctx.progress + recombineReport(st, blossom));
 }
 
 }  // namespace geovm::mesh

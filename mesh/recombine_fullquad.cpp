@@ -88,7 +88,7 @@ size_t meshFullQuadSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   const int algo = ctx.settings.recombinationAlgorithm;
   RecombineStats st = recombineTriangles(e, pointers(), nullptr, algo == 3 ? 1 : 0, s.recombineAngle, ctx.nextElement);
   quadStatistics(e, pointers(), st);
-  ctx.log.info(recombineReport(st, algo == 3));
+  ctx.log.info(ctx.progress + recombineReport(st, algo == 3));
   // Split, with positions by value (the split adds nodes to e).
   std::unordered_map<Tag, geo::Vec3> own;
   for (size_t i = 0; i < e.nodeTags.size(); ++i)
@@ -106,7 +106,7 @@ size_t meshFullQuadSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   NodeCoords after = pointers();
   smoothSurface(e, after, &g, kQuadSmoothingSweeps * ctx.settings.smoothing);
   quadStatistics(e, after, st);
-  ctx.log.info(recombineReport(st, algo == 3));
+  ctx.log.info(ctx.progress + recombineReport(st, algo == 3));
   return e.numElements();
 }
 

@@ -150,6 +150,7 @@ void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings
   const auto start = std::chrono::steady_clock::now();
   size_t index = 0;
   for (const auto& [tag, s] : model.surfaces()) {
+    ctx.progress = progressPrefix(index, model.surfaces().size());
     log.info(surfaceProgress(s, settings, index++, model.surfaces().size()));
     const bool recombine = s.recombine || settings.recombineAll;
     if (s.extrude && s.extrude->layers.enabled) {

@@ -25,6 +25,7 @@ struct SurfaceMeshContext {
   Log& log;
   Tag& nextNode;
   Tag& nextElement;
+  std::string progress = {};  // "[ 40%] " while meshing the surfaces (Gmsh's log prefix)
 };
 
 // The nodes of a signed curve's mesh, from its begin to its end point (throws
@@ -46,6 +47,7 @@ size_t meshFullQuadSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
 // The Gmsh-like progress line before meshing surface s, the index-th of count
 // ("[ 40%] Meshing surface 12 (Plane, Frontal-Delaunay)"), and the summary line after
 // meshing dimension dim (element counts, gamma min/mean, wall time): quality_report.cpp.
+std::string progressPrefix(size_t index, size_t count);
 std::string surfaceProgress(const geo::Surface& s, const SurfaceMeshSettings& settings, size_t index,
                             size_t count);
 std::string meshReport(const Mesh& mesh, int dim, double seconds);

@@ -3,6 +3,8 @@
 // the 1D mesh), orientation kept from the triangles, total area, nodes snapped to curves.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <map>
 #include <set>
@@ -11,6 +13,7 @@
 #include "mesh/high_order.h"
 #include "mesh/quality.h"
 #include "mesh/surface_mesher.h"
+#include "mesh/surface_parts.h"
 
 using namespace geovm;
 
@@ -291,4 +294,26 @@ TEST(Order, VolumeElementsShareEdgeAndFaceNodes) {
   EXPECT_EQ(v.blocks[0].type, 17);
   EXPECT_EQ(v.blocks[1].type, 18);
   EXPECT_EQ(m.numNodes(), 27u);
+}
+
+TEST(Report, ProgressAndSummaryLines) {
+  geo::Surface s;
+  s.tag = 12;
+  mesh::SurfaceMeshSettings settings;
+  settings.algorithm = 5;
+  EXPECT_EQ(mesh::surfaceProgress(s, settings, 2, 5), "[ 40%] Meshing surface 12 (Plane, Delaunay)");
+  EXPECT_EQ(mesh::surfaceProgress(s, settings, 0, 1), "Meshing surface 12 (Plane, Delaunay)");
+  s.meshAlgorithm = 8;
+  EXPECT_EQ(mesh::surfaceProgress(s, settings, 0, 1), "Meshing surface 12 (Plane, Frontal-Delaunay for Quads)");
+  Job r;
+  square(r.model, 0.2);
+  r.mesh2D({}, true);
+  const std::string line = mesh::meshReport(r.mesh, 2, 0.5);
+  mesh::QualityReport q = mesh::meshQuality(r.mesh, 2);
+  EXPECT_EQ(line.rfind(fmt::format("2D mesh: {} nodes", r.mesh.numNodes()), 0), 0u) << line;
+  EXPECT_NE(line.find(fmt::format("{} quadrangles", r.count(2, 3))), std::string::npos) << line;
+  EXPECT_NE(line.find(fmt::format("gamma min {:.4g} mean {:.4g}", q.gamma.min, q.gamma.mean())), std::string::npos) << line;
+  EXPECT_NE(line.find("(Wall 0.5s)"), std::string::npos) << line;
+  EXPECT_GT(q.gamma.min, 0.0);
+  EXPECT_LE(q.gamma.mean(), 1.0);
 }
