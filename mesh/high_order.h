@@ -45,6 +45,11 @@ using SurfaceNodeMaker = std::function<Tag(std::span<const Tag> nodes)>;
 // Position of any node existing before the operation (by value: adding nodes moves arrays).
 using NodePos = std::function<geo::Vec3(Tag)>;
 
+// The (u, v) of the point of surface g nearest to p, by Gauss-Newton from uv0 (a
+// nearby node's parameters): cheap where g.project would search the whole patch. Plane
+// and sphere surfaces use their closed form.
+Eigen::Vector2d projectNear(const geo::SurfaceGeom& g, const geo::Vec3& p, const Eigen::Vector2d& uv0);
+
 // The positions of the mesh's nodes now (a snapshot).
 NodePos nodePositions(const Mesh& mesh);
 

@@ -13,6 +13,7 @@
 #include <unordered_set>
 
 #include "common/source_loc.h"
+#include "mesh/high_order.h"
 #include "mesh/recombine_matching.h"
 #include "mesh/surface_parts.h"
 
@@ -213,8 +214,9 @@ void smoothSurface(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceGe
       for (auto [bi, i] : inc[v]) refs.push_back(areaVec(e.blocks[bi], i));
       Eigen::Vector2d uv(0, 0);
       V3 p = mean;
+      const bool hasUV = e.hasParams && e.params.size() >= 2 * (v + 1);
       if (geom) {
-        uv = geom->project(mean);
+        uv = hasUV ? projectNear(*geom, mean, {e.params[2 * v], e.params[2 * v + 1]}) : geom->project(mean);
         p = geom->point(uv.x(), uv.y());
       }
       x[0] = p.x(), x[1] = p.y(), x[2] = p.z();
@@ -222,7 +224,7 @@ void smoothSurface(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceGe
       for (size_t k = 0; k < inc[v].size() && ok; ++k) ok = positive(e.blocks[inc[v][k].first], inc[v][k].second, refs[k]);
       if (!ok) {
         x[0] = old.x(), x[1] = old.y(), x[2] = old.z();
-      } else if (geom && e.hasParams && e.params.size() >= 2 * (v + 1)) {
+      } else if (geom && hasUV) {
         e.params[2 * v] = uv.x(), e.params[2 * v + 1] = uv.y();
       }
     }

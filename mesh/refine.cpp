@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -27,6 +28,24 @@ bool hasSurface(const geo::Model* m, const MeshEntity& e) {
 
 }  // namespace
 
+Eigen::Vector2d projectNear(const geo::SurfaceGeom& g, const geo::Vec3& p, const Eigen::Vector2d& uv0) {
+  using K = geo::SurfaceGeom::Kind;
+  if (g.kind == K::Plane || g.kind == K::OnSphere) return g.project(p);
+  double u = uv0.x(), v = uv0.y();
+  for (int it = 0; it < 20; ++it) {
+    const geo::Vec3 r = p - g.point(u, v), a = g.du(u, v), b = g.dv(u, v);
+    Eigen::Matrix2d m;
+    m << a.dot(a), a.dot(b), a.dot(b), b.dot(b);
+    if (std::abs(m.determinant()) < 1e-300) break;
+    const Eigen::Vector2d step = m.inverse() * Eigen::Vector2d(a.dot(r), b.dot(r));
+    const double nu = std::clamp(u + step[0], g.u0, g.u1), nv = std::clamp(v + step[1], g.v0, g.v1);
+    const bool done = std::abs(nu - u) + std::abs(nv - v) < 1e-14;
+    u = nu, v = nv;
+    if (done) break;
+  }
+  return {u, v};
+}
+
 // Snapshot of every node's position, by tag.
 NodePos nodePositions(const Mesh& mesh) {
   auto table = std::make_shared<std::vector<double>>(3 * (mesh.maxNodeTag() + 1), 0.0);
@@ -43,13 +62,21 @@ SurfaceNodeMaker surfaceNodeMaker(const geo::Model* model, MeshEntity& e, bool l
                                   Tag& nextNode) {
   std::shared_ptr<geo::SurfaceGeom> g;
   if (!linear && hasSurface(model, e)) g = std::make_shared<geo::SurfaceGeom>(model->surfaceGeom(e.tag));
-  return [&e, g, pos = std::move(pos), &nextNode](std::span<const Tag> nodes) {
+  // Parameters of the surface's own nodes: the start of the projections.
+  auto uvOf = std::make_shared<std::unordered_map<Tag, Eigen::Vector2d>>();
+  if (g && e.hasParams)
+    for (size_t i = 0; i < e.nodeTags.size() && 2 * i + 1 < e.params.size(); ++i)
+      (*uvOf)[e.nodeTags[i]] = {e.params[2 * i], e.params[2 * i + 1]};
+  return [&e, g, uvOf, pos = std::move(pos), &nextNode](std::span<const Tag> nodes) {
     geo::Vec3 p = geo::Vec3::Zero();
     for (Tag t : nodes) p += pos(t);
     p /= double(nodes.size());
     double uv[2] = {0, 0};
     if (g) {
-      Eigen::Vector2d q = g->project(p);
+      const Tag* known = nullptr;
+      for (const Tag& t : nodes)
+        if (uvOf->count(t)) known = &t;
+      Eigen::Vector2d q = known ? projectNear(*g, p, uvOf->at(*known)) : g->project(p);
       uv[0] = q.x(), uv[1] = q.y();
       p = g->point(uv[0], uv[1]);
     }

@@ -317,3 +317,23 @@ TEST(Report, ProgressAndSummaryLines) {
   EXPECT_GT(q.gamma.min, 0.0);
   EXPECT_LE(q.gamma.mean(), 1.0);
 }
+
+TEST(Order, ProjectNearOnACurvedPatch) {
+  // A 4-sided filling through a skew quadrilateral (a hyperbolic paraboloid patch).
+  geo::Model m;
+  m.addPoint(1, {0, 0, 0}, 1);
+  m.addPoint(2, {1, 0, 0.3}, 1);
+  m.addPoint(3, {1, 1, 0}, 1);
+  m.addPoint(4, {0, 1, 0.4}, 1);
+  for (int i = 0; i < 4; ++i) m.addCurve(i + 1, geo::CurveType::Line, {i + 1, (i + 1) % 4 + 1});
+  m.addCurveLoop(1, {1, 2, 3, 4});
+  m.addSurfaceFilling(1, {1});
+  geo::SurfaceGeom g = m.surfaceGeom(1);
+  const geo::Vec3 p = g.point(0.3, 0.6) + 1e-3 * g.normal(0.3, 0.6);
+  Eigen::Vector2d uv = mesh::projectNear(g, p, {0.5, 0.5});
+  EXPECT_NEAR(uv.x(), 0.3, 1e-9);
+  EXPECT_NEAR(uv.y(), 0.6, 1e-9);
+  Eigen::Vector2d full = g.project(p);
+  EXPECT_NEAR(full.x(), uv.x(), 1e-9);
+  EXPECT_NEAR(full.y(), uv.y(), 1e-9);
+}
