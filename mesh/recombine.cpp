@@ -91,6 +91,8 @@ RecombineStats recombineTriangles(MeshEntity& e, const NodeCoords& coords,
   const std::vector<Tag> tri = tb->nodes;
   const size_t n = tri.size() / 3;
   std::vector<Pair> pairs = interiorPairs(tri);
+  st.internalEdges = pairs.size();
+  st.boundaryEdges = 3 * n - 2 * pairs.size();
   std::vector<MatchEdge> edges;
   std::vector<size_t> edgePair;
   const double minEta = algorithm == 1 ? 1e-6 : std::max(1e-6, 1 - angle / 90.0);
@@ -153,6 +155,10 @@ void quadStatistics(const MeshEntity& e, const NodeCoords& coords, RecombineStat
       st.badQuads += q < 0.1;
     }
   }
+}
+
+std::string blossomReport(const RecombineStats& st) {
+  return fmt::format("Blossom: {} internal {} closed", st.internalEdges, st.boundaryEdges);
 }
 
 std::string recombineReport(const RecombineStats& st, bool blossom) {
@@ -258,6 +264,7 @@ void recombineSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   geo::SurfaceGeom g = ctx.model.surfaceGeom(s.tag);
   smoothSurface(e, coords, &g, kQuadSmoothingSweeps * ctx.settings.smoothing);
   quadStatistics(e, coords, st);
+  if (blossom) ctx.log.info(ctx.progress + blossomReport(st));
   ctx.log.info(ctx.progress + recombineReport(st, blossom));
 }
 

@@ -21,6 +21,7 @@ namespace geovm::mesh {
 struct RecombineStats {
   std::size_t quads = 0, triangles = 0, badQuads = 0;  // badQuads: eta < 0.1
   QualitySummary eta;                                   // of the quadrangles
+  std::size_t internalEdges = 0, boundaryEdges = 0;     // of the triangulation
   double seconds = 0;
 };
 
@@ -48,7 +49,9 @@ void smoothSurface(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceGe
 // Sets the counts and the quadrangles' eta statistics of st from surface entity e.
 void quadStatistics(const MeshEntity& e, const NodeCoords& coords, RecombineStats& st);
 
-// The log line Gmsh prints after recombining a surface.
+// The log line Gmsh prints after recombining a surface, and the one before ("Blossom:
+// N internal M closed", the triangulation's interior and boundary edges).
+std::string blossomReport(const RecombineStats& st);
 std::string recombineReport(const RecombineStats& st, bool blossom);
 
 }  // namespace geovm::mesh

@@ -88,6 +88,7 @@ size_t meshFullQuadSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   const int algo = ctx.settings.recombinationAlgorithm;
   RecombineStats st = recombineTriangles(e, pointers(), nullptr, algo == 3 ? 1 : 0, s.recombineAngle, ctx.nextElement);
   quadStatistics(e, pointers(), st);
+  if (algo == 3) ctx.log.info(ctx.progress + blossomReport(st));
   ctx.log.info(ctx.progress + recombineReport(st, algo == 3));
   // Split, with positions by value (the split adds nodes to e).
   std::unordered_map<Tag, geo::Vec3> own;

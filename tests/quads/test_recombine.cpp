@@ -12,6 +12,7 @@
 #include "mesh/element_types.h"
 #include "mesh/high_order.h"
 #include "mesh/quality.h"
+#include "mesh/recombine.h"
 #include "mesh/surface_mesher.h"
 #include "mesh/surface_parts.h"
 
@@ -336,4 +337,31 @@ TEST(Order, ProjectNearOnACurvedPatch) {
   Eigen::Vector2d full = g.project(p);
   EXPECT_NEAR(full.x(), uv.x(), 1e-9);
   EXPECT_NEAR(full.y(), uv.y(), 1e-9);
+}
+
+TEST(Recombine, TwoTrianglesMakeOneQuadrangle) {
+  // Triangles (1, 2, 3) and (1, 3, 4) of the unit square, counter-clockwise.
+  mesh::MeshEntity e;
+  e.dim = 2;
+  const double p[4][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  for (int i = 0; i < 4; ++i) e.addNode(mesh::Tag(i + 1), p[i][0], p[i][1], p[i][2]);
+  e.block(2) = {2, {7, 8}, {1, 2, 3, 1, 3, 4}};
+  mesh::NodeCoords coords = [&](mesh::Tag t) { return &e.xyz[3 * (t - 1)]; };
+  mesh::Tag next = 9;
+  mesh::RecombineStats st = mesh::recombineTriangles(e, coords, nullptr, 1, 45, next);
+  EXPECT_EQ(st.quads, 1u);
+  EXPECT_EQ(st.triangles, 0u);
+  EXPECT_EQ(st.internalEdges, 1u);
+  EXPECT_EQ(st.boundaryEdges, 4u);
+  EXPECT_EQ(mesh::blossomReport(st), "Blossom: 1 internal 4 closed");
+  ASSERT_EQ(e.blocks.size(), 1u);
+  EXPECT_EQ(e.blocks[0].type, 3);
+  EXPECT_EQ(e.blocks[0].tags, std::vector<mesh::Tag>{7});  // the lowest old tag, reused
+  EXPECT_EQ(next, 8u);
+  EXPECT_EQ(e.blocks[0].nodes, (std::vector<mesh::Tag>{3, 4, 1, 2}));  // counter-clockwise
+  // An embedded curve along the diagonal keeps the triangles.
+  e.blocks = {{2, {7, 8}, {1, 2, 3, 1, 3, 4}}};
+  st = mesh::recombineTriangles(e, coords, [](mesh::Tag a, mesh::Tag b) { return a + b == 4; }, 1, 45, next);
+  EXPECT_EQ(st.quads, 0u);
+  EXPECT_EQ(st.triangles, 2u);
 }
