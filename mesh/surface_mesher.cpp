@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <chrono>
 #include <set>
 
 #include "common/source_loc.h"
@@ -68,6 +69,8 @@ void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings
   const NodeIndex boundary(mesh);  // built once: points' and curves' nodes do not move
   SurfaceMeshContext ctx{model, mesh, boundary, settings, log, nextNode, nextElement};
   warnAlgorithmFallbacks(model, settings, log);
+  const auto start = std::chrono::steady_clock::now();
+  size_t index = 0;
   // As Gmsh, passes over the surfaces until none is pending: the top of a layered
   // extrusion waits for its source.
   std::set<int> meshed;
@@ -77,16 +80,19 @@ void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings
       if (meshed.count(tag)) continue;
       const bool layered = s.extrude && s.extrude->layers.enabled;
       if (layered && !extrudedSurfaceReady(s, meshed)) continue;
-      size_t n = 0;
+      ctx.progress = progressPrefix(index, model.surfaces().size());
+      log.info(surfaceProgress(s, settings, index++, model.surfaces().size()));
+      const bool recombine = s.recombine || settings.recombineAll;
       if (layered) {
-        n = meshExtrudedSurface(ctx, s);
+        meshExtrudedSurface(ctx, s);
       } else if (s.transfinite) {
-        n = meshTransfiniteSurface(ctx, s);
+        meshTransfiniteSurface(ctx, s);
+      } else if (recombine && settings.recombinationAlgorithm >= 2) {
+        meshFullQuadSurface(ctx, s);
       } else {
-        n = meshUnstructuredSurface(ctx, s);
-        if (s.recombine) recombineSurface(ctx, s);
+        meshUnstructuredSurface(ctx, s);
+        if (recombine) recombineSurface(ctx, s);
       }
-      log.infof("Meshing surface {}: {} elements", tag, n);
       meshed.insert(tag);
       progress = true;
     }
@@ -95,6 +101,7 @@ void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings
     if (!meshed.count(tag))
       throw ScriptError(fmt::format("Surface {}: its extrusion source {} cannot be meshed", tag,
                                     s.extrude ? s.extrude->source : 0));
+  log.info(meshReport(mesh, 2, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()));
 }
 
 }  // namespace geovm::mesh

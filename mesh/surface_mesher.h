@@ -31,6 +31,8 @@ struct SurfaceMeshSettings {
   bool transfiniteRecombineAll = false;  // Mesh.RecombineAll: transfinite grids give quadrangles
 
   // Recombination into quadrangles.
+  bool recombineAll = false;       // Mesh.RecombineAll
+  int recombinationAlgorithm = 1;  // Mesh.RecombinationAlgorithm (0 simple, 1 blossom, 2/3 full-quad)
 
   // Quality and reporting.
 };

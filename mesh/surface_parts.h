@@ -5,6 +5,7 @@
 // surface's interior nodes and its elements to the surface's mesh entity.
 #pragma once
 #include <set>
+#include <string>
 #include <vector>
 
 #include "common/log.h"
@@ -25,6 +26,7 @@ struct SurfaceMeshContext {
   Log& log;
   Tag& nextNode;
   Tag& nextElement;
+  std::string progress = {};  // "[ 40%] " while meshing the surfaces (Gmsh's log prefix)
 };
 
 // The nodes of a signed curve's mesh, from its begin to its end point (throws
@@ -40,7 +42,18 @@ size_t meshExtrudedSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
 bool extrudedSurfaceReady(const geo::Surface& s, const std::set<int>& meshed);
 
 // Recombines the triangles of surface s (already meshed) into quadrangles, as
-// `Recombine Surface` and Mesh.RecombineAll ask.
+// `Recombine Surface` and Mesh.RecombineAll ask (recombine.cpp).
 void recombineSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
+// Meshes surface s with all quadrangles (Mesh.RecombinationAlgorithm 2 and 3:
+// recombine_fullquad.cpp).
+size_t meshFullQuadSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
+
+// The Gmsh-like progress line before meshing surface s, the index-th of count
+// ("[ 40%] Meshing surface 12 (Plane, Frontal-Delaunay)"), and the summary line after
+// meshing dimension dim (element counts, gamma min/mean, wall time): quality_report.cpp.
+std::string progressPrefix(size_t index, size_t count);
+std::string surfaceProgress(const geo::Surface& s, const SurfaceMeshSettings& settings, size_t index,
+                            size_t count);
+std::string meshReport(const Mesh& mesh, int dim, double seconds);
 
 }  // namespace geovm::mesh

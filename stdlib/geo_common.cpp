@@ -85,6 +85,8 @@ mesh::MeshSettings meshSettings(const Session& s) {
       return set->value(bg, x, y, z, mesh::FieldEntity{1, curve});
     };
   }
+  m.recombineAll = o.number("Mesh.RecombineAll") != 0;
+  m.recombinationAlgorithm = int(o.number("Mesh.RecombinationAlgorithm"));
   return m;
 }
 
@@ -115,6 +117,8 @@ mesh::SurfaceMeshSettings surfaceMeshSettings(const Session& s) {
   m.transfiniteRecombineAll = o.number("Mesh.RecombineAll") != 0;
 
   // Recombination.
+  m.recombineAll = o.number("Mesh.RecombineAll") != 0;
+  m.recombinationAlgorithm = int(o.number("Mesh.RecombinationAlgorithm"));
 
   // Quality and reporting.
   return m;
@@ -226,6 +230,7 @@ void meshModel(Session& s, int dim) {
     s.log.info("Done meshing 3D");
     s.meshedDim = 3;
   }
+  finishMesh(s, dim);
 }
 
 void saveMesh(Session& s, const std::string& path) {
