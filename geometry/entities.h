@@ -164,4 +164,16 @@ struct Compound {
   std::vector<int> tags;
 };
 
+// `Homology|Cohomology|Betti [(dims)] {{domain}, {subdomain}};`: a request recorded on
+// the model. Gmsh computes it after meshing, so it has no effect on the entities.
+struct HomologyRequest {
+  std::string type;  // "Homology", "Cohomology" or "Betti"
+  std::vector<int> dims;
+  // The physical groups of the domain and of the subdomain. The `{{..}, {..}}` form
+  // reaches the natives as one flattened list: then all its tags are in `domain` and
+  // `split` is false.
+  std::vector<int> domain, subdomain;
+  bool split = true;
+};
+
 }  // namespace geovm::geo

@@ -209,6 +209,8 @@ class Model {
   const std::vector<PeriodicLink>& periodic() const { return periodic_; }
   void addCompound(int dim, const std::vector<int>& tags) { compounds_.push_back({dim, tags}); }
   const std::vector<Compound>& compounds() const { return compounds_; }
+  void addHomologyRequest(HomologyRequest r) { homology_.push_back(std::move(r)); }
+  const std::vector<HomologyRequest>& homologyRequests() const { return homology_; }
   // `Point|Curve|Surface{...} In Surface|Volume{host}`.
   void embed(int dim, const std::vector<int>& tags, int hostDim, int host);
   // `Delete Embedded {...}` (all when `hosts` is empty).
@@ -245,6 +247,7 @@ class Model {
   std::map<std::pair<int, int>, std::string> names_;
   std::vector<PeriodicLink> periodic_;
   std::vector<Compound> compounds_;
+  std::vector<HomologyRequest> homology_;
   std::map<std::pair<int, int>, std::vector<DimTag>> embedded_;
   std::set<std::pair<int, int>> hidden_;
   std::map<int, PolarSphere> spheres_;

@@ -155,6 +155,9 @@ void meshModel(Session& s, int dim) {
   if (dim >= 1 && s.backgroundField > 0)
     throw ScriptError(fmt::format("Meshing with a mesh size field (Background Field = {}) is not implemented yet",
                                   s.backgroundField));
+  if (dim >= 1 && !s.model.homologyRequests().empty())
+    throw ScriptError(fmt::format("{} computation (requested by the script, done after meshing) is not implemented yet",
+                                  s.model.homologyRequests().front().type));
   mesh::syncEntities(s.model, s.mesh);
   s.meshedDim = 0;
   if (dim >= 1) {

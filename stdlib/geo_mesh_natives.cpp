@@ -254,7 +254,31 @@ Value Save(vm::VM& vm, Args a) {
   return {};
 }
 
+// Homology / Cohomology / Betti [(dims)] [{{domain}, {subdomain}}]: recorded on the
+// model; Gmsh computes them after meshing (meshModel stops: not implemented yet).
+Value HomologyCmd(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  std::string what(c.phrase);
+  geo::HomologyRequest r;
+  r.type = what;
+  if (c.tags.present) r.dims = c.tags.ints(what.c_str());
+  if (c.args.present) {
+    if (c.args.size() > 2) throw ScriptError(fmt::format("{}: expected {{domain}}, {{subdomain}}", what));
+    if (c.args.size() >= 1) r.domain = Part{c.args.values.subspan(0, 1)}.ints(what.c_str());
+    if (c.args.size() == 2) r.subdomain = Part{c.args.values.subspan(1, 1)}.ints(what.c_str());
+  } else if (c.operands.present) {
+    r.domain = c.operands.ints(what.c_str());
+    r.split = false;
+  }
+  s.model.addHomologyRequest(std::move(r));
+  return {};
+}
+
 const vm::NativeReg kGeoMeshNatives[] = {
+    {"mesh.Homology", 1, -1, HomologyCmd},
+    {"mesh.Cohomology", 1, -1, HomologyCmd},
+    {"mesh.Betti", 1, -1, HomologyCmd},
     {"geo.Transfinite Curve", 1, -1, TransfiniteCurve},
     {"geo.Transfinite Surface", 1, -1, TransfiniteSurface},
     {"geo.Transfinite Volume", 1, -1, TransfiniteVolume},

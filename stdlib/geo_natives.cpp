@@ -120,6 +120,20 @@ Value Volume(vm::VM& vm, Args a) {
                         [](geo::Model& m, int t, const std::vector<int>& l) { m.addVolume(t, l); });
 }
 
+// `PolarSphere(t) = {centre, p};`: the points defined after it are (u, v) coordinates
+// on that sphere. It creates no model entity (the script gets an empty list).
+Value PolarSphere(vm::VM& vm, Args a) {
+  Session& s = builtinKernel(vm, "PolarSphere");
+  CommandArgs c = decodeCommand(a);
+  int tag = entityTag(c, "PolarSphere");
+  std::vector<int> pts = c.rhs.ints("PolarSphere");
+  if (pts.size() != 2)
+    throw ScriptError(fmt::format("PolarSphere {} needs 2 points (centre, point on the sphere), not {}", tag,
+                                  pts.size()));
+  s.model.addPolarSphere(tag, pts[0], pts[1]);
+  return result(c, {});
+}
+
 // ---- transformations -----------------------------------------------------------------
 
 geo::Vec3 vec3(const std::vector<double>& v, const char* what) {
@@ -450,6 +464,7 @@ const vm::NativeReg kGeoNatives[] = {
     {"geo.Surface", 1, -1, Surface},
     {"geo.Surface Loop", 1, -1, SurfaceLoop},
     {"geo.Volume", 1, -1, Volume},
+    {"geo.PolarSphere", 1, -1, PolarSphere},
     {"geo.Translate", 1, -1, Translate},
     {"geo.Rotate", 1, -1, Rotate},
     {"geo.Dilate", 1, -1, Dilate},

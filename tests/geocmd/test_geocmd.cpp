@@ -188,5 +188,31 @@ TEST(GeoMesh, ExtrudedTopCopiesTheSourceMesh) {
   EXPECT_EQ(lateral->numElements(), 3u);
 }
 
+// Homology requests are recorded with their dimensions and groups (computed, in Gmsh,
+// after meshing; PolarSphere creates no entity).
+TEST(GeoCommands, RecordsHomologyRequests) {
+  Script t("Point(1) = {0,0,0}; Point(2) = {1,0,0}; Line(1) = {1,2};\n"
+           "Physical Curve(7) = {1}; Physical Point(8) = {2};\n"
+           "Homology ({0, 1}) {{7}, {8}};\n"
+           "Cohomology {{7}, {8}};\n"
+           "Betti;\n"
+           "PolarSphere(1) = {1, 2};\n");
+  const auto& r = t.s.model.homologyRequests();
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_EQ(r[0].type, "Homology");
+  EXPECT_EQ(r[0].dims, (std::vector<int>{0, 1}));
+  EXPECT_EQ(r[0].domain, (std::vector<int>{7}));
+  EXPECT_EQ(r[0].subdomain, (std::vector<int>{8}));
+  EXPECT_TRUE(r[0].split);
+  EXPECT_EQ(r[1].type, "Cohomology");
+  EXPECT_EQ(r[1].domain, (std::vector<int>{7, 8}));  // braces flattened by the language
+  EXPECT_FALSE(r[1].split);
+  EXPECT_EQ(r[2].type, "Betti");
+  EXPECT_TRUE(r[2].domain.empty() && r[2].dims.empty());
+  EXPECT_EQ(t.s.model.currentSurface(), 1);
+  EXPECT_EQ(t.s.model.tags(2).size(), 0u);
+  EXPECT_EQ(t.s.model.tags(0).size(), 2u);
+}
+
 }  // namespace
 }  // namespace geovm::stdlib
