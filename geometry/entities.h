@@ -22,7 +22,9 @@ struct DimTag {
 
 enum class CurveType { Line, Circle, Ellipse, Spline, BSpline, Bezier };
 enum class SurfaceType { Plane, Ruled /* 4-sided filling */, Triangle /* 3-sided filling */ };
-enum class ExtrudeKind { Translate, Rotate, TranslateRotate };
+// BoundaryLayer: `Extrude { ...; Layers{..}; [Using Index[i]]; }`: the new entities sit
+// on their sources (Gmsh places them along normals only when meshing).
+enum class ExtrudeKind { Translate, Rotate, TranslateRotate, BoundaryLayer };
 
 // The geometric transform of an extrusion: where a point goes at fraction `frac` of
 // the extrusion (0 = source, 1 = top). Rotation is about `axis` through `point`.
@@ -43,6 +45,8 @@ struct ExtrudeLayers {
   bool recombine = false;
   int quadToTri = 0;       // 0 none, else Gmsh's QuadTri mode number
   bool scaleLast = false;  // ScaleLastLayer
+  int boundaryLayerIndex = 0;  // Using Index[i] (boundary layers)
+  int viewIndex = -1;          // Using View[i] (boundary layers), -1 if none
 };
 
 // What an extrusion made: for an extruded entity (a lateral curve/surface or the
@@ -68,6 +72,10 @@ struct Point {
   double lc = 0.;     // mesh size at the point (the 4th coordinate), 0 if none
   int onSurface = 0;  // tag of the PolarSphere it lies on, 0 if none
   Eigen::Vector2d param = Eigen::Vector2d::Zero();  // its (u, v) there
+  // Boundary layers: Coherence merges points only of the same kind (boundary-layer
+  // point or not) and the same layer index, as Gmsh.
+  bool boundaryLayer = false;
+  int layerIndex = 0;
 };
 
 // `PolarSphere(tag) = {centre, p}`: a sphere parametrised by the stereographic
@@ -101,6 +109,7 @@ struct Curve {
   std::optional<ExtrusionInfo> extrude;
   std::optional<TransfiniteCurve> transfinite;
   bool reverseMesh = false;
+  bool boundaryLayer = false;  // made by a boundary-layer extrusion (placed when meshing)
 };
 
 struct CurveLoop {
@@ -131,6 +140,7 @@ struct Surface {
   int meshSizeFromBoundary = -1;
   int smoothing = -1;  // Smoother Surface{} = n
   bool reverseMesh = false;
+  bool boundaryLayer = false;  // made by a boundary-layer extrusion
 };
 
 struct Volume {

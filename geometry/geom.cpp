@@ -11,6 +11,7 @@ namespace geovm::geo {
 
 Vec3 ExtrudeTransform::apply(const Vec3& p, double frac) const {
   if (kind == ExtrudeKind::Translate) return p + translation * frac;
+  if (kind == ExtrudeKind::BoundaryLayer) return p;
   Eigen::Vector3d a = axis.normalized();
   Eigen::AngleAxisd rot(angle * frac, a);
   Vec3 q = point + rot * (p - point);

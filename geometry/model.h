@@ -150,7 +150,8 @@ class Model {
 
   // ---- queries ------------------------------------------------------------------
   std::vector<DimTag> boundary(const std::vector<DimTag>& ents, bool combined) const;
-  std::vector<int> pointsOf(const std::vector<DimTag>& ents) const;  // sorted point tags
+  // Point tags entity by entity (duplicates across entities kept, as Gmsh).
+  std::vector<int> pointsOf(const std::vector<DimTag>& ents) const;
   BoundingBox boundingBox(const std::vector<DimTag>& ents) const;
   BoundingBox boundingBox() const;  // of all points (cached)
   std::vector<int> entitiesInBox(const Vec3& min, const Vec3& max, int dim) const;

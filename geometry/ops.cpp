@@ -91,6 +91,7 @@ Vec3 Affine::apply(const AffineMap& m, const Vec3& x) {
 
 // The steps of an extrusion transform as Gmsh applies them (fraction 1).
 static std::vector<AffineMap> extrusionSteps(const ExtrudeTransform& t, double frac = 1.) {
+  if (t.kind == ExtrudeKind::BoundaryLayer) return {};
   if (t.kind == ExtrudeKind::Translate) return {Affine::translation(t.translation * frac)};
   std::vector<AffineMap> s{Affine::translation(-t.point), Affine::rotation(t.axis, t.angle * frac),
                            Affine::translation(t.point)};
@@ -256,6 +257,22 @@ class ModelOps {
   int extrudeSurface(int sf, const ExtrudeTransform& t, const ExtrudeLayers* layers,
                      const GeoSettings& s, Log& log, int* body);
 
+  // Boundary layers: a point made or copied by the extrusion gets the layer index (and,
+  // for `kind`, the boundary-layer kind); a copied curve becomes a boundary-layer curve
+  // whose end points are boundary-layer points and whose control points get the index.
+  void markLayerPoint(int p, const ExtrudeLayers* layers, bool kind) {
+    Point& pt = m_.points_.at(p);
+    if (kind) pt.boundaryLayer = true;
+    pt.layerIndex = layers ? layers->boundaryLayerIndex : 0;
+  }
+  void markLayerCurve(int c, const ExtrudeLayers* layers) {
+    Curve& cv = m_.curves_.at(c);
+    cv.boundaryLayer = true;
+    markLayerPoint(cv.beg, layers, true);
+    markLayerPoint(cv.end, layers, true);
+    for (int p : cv.ctrl) markLayerPoint(p, layers, false);
+  }
+
   ExtrusionInfo info(ExtrusionInfo::Mode mode, const ExtrudeTransform& t, int source,
                      const ExtrudeLayers* layers) {
     ExtrusionInfo e;
@@ -291,24 +308,26 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
   // 1. Points: the first point (lowest tag) of each position is kept.
   {
     const double h = eps > 0 ? 2 * eps : 1e-300;
+    // Points of different kinds (boundary layer or not, layer index) never merge.
     struct Key {
       long long x, y, z;
+      int kind;
       bool operator==(const Key&) const = default;
     };
     struct Hash {
       std::size_t operator()(const Key& k) const {
-        return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
+        return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL ^ k.kind * 2654435761LL);
       }
     };
     std::unordered_map<Key, std::vector<int>, Hash> grid;
     auto cell = [&](double v) { return static_cast<long long>(std::floor(v / h)); };
     for (const auto& [t, p] : m_.points_) {
-      Key k{cell(p.x[0]), cell(p.x[1]), cell(p.x[2])};
-      int found = 0;
-      for (int dx = -1; dx <= 1 && !found; dx++)
-        for (int dy = -1; dy <= 1 && !found; dy++)
-          for (int dz = -1; dz <= 1 && !found; dz++) {
-            auto it = grid.find(Key{k.x + dx, k.y + dy, k.z + dz});
+      Key k{cell(p.x[0]), cell(p.x[1]), cell(p.x[2]), p.boundaryLayer ? 2 * p.layerIndex + 1 : 2 * p.layerIndex};
+      int found = -1;  // a point tag (0 is a valid one)
+      for (int dx = -1; dx <= 1 && found < 0; dx++)
+        for (int dy = -1; dy <= 1 && found < 0; dy++)
+          for (int dz = -1; dz <= 1 && found < 0; dz++) {
+            auto it = grid.find(Key{k.x + dx, k.y + dy, k.z + dz, k.kind});
             if (it == grid.end()) continue;
             for (int q : it->second)
               if (samePosition(q, t, eps)) {
@@ -316,7 +335,7 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
                 break;
               }
           }
-      if (found)
+      if (found >= 0)
         r.points[t] = found;
       else
         grid[k].push_back(t);
@@ -355,13 +374,15 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
       refreshArcs(touched);
     }
   }
-  // 2. Curves: same kind and same control points (either orientation).
+  // 2. Curves: same kind and same control points (either orientation); boundary-layer
+  // curves are one kind, told apart by their extrusion source too.
   {
     auto key = [&](const Curve& c, bool rev) {
       const bool arc = c.type == CurveType::Circle || c.type == CurveType::Ellipse;
-      std::vector<int> k{arc ? -1 : int(c.type)};
+      std::vector<int> k{c.boundaryLayer ? -2 : arc ? -1 : int(c.type)};
       std::vector<int> cp = rev ? reversedCtrl(c) : c.ctrl;
       k.insert(k.end(), cp.begin(), cp.end());
+      if (c.boundaryLayer && c.extrude) k.push_back(std::abs(c.extrude->source));
       return k;
     };
     std::map<std::vector<int>, int> seen;
@@ -403,6 +424,7 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
       std::vector<int> k;
       for (int c : sf.curves) k.push_back(std::abs(c));
       std::sort(k.begin(), k.end());
+      if (sf.boundaryLayer) k.insert(k.begin(), -1);  // boundary-layer surfaces are a kind apart
       auto it = seen.find(k);
       if (it != seen.end())
         r.surfaces[t] = it->second;
@@ -442,7 +464,15 @@ int ModelOps::extrudePoint(int p, const ExtrudeTransform& t, const ExtrudeLayers
   m_.point(p);
   int top = dupPoint(p, s);
   Curve c;
-  if (t.kind != ExtrudeKind::TranslateRotate) {
+  if (t.kind == ExtrudeKind::BoundaryLayer) {
+    // A boundary-layer point: a copy in place, always joined by a curve.
+    markLayerPoint(top, layers, true);
+    c.tag = m_.newTag(TagKind::Curve, s);
+    m_.bumpMax(1, c.tag);
+    c.type = CurveType::Line;
+    c.ctrl = {p, top};
+    c.boundaryLayer = true;
+  } else if (t.kind != ExtrudeKind::TranslateRotate) {
     applyPasses({{0, top}}, extrusionSteps(t));
     if (samePosition(p, top, tolerance(s))) return p;  // on the axis: no curve
     c.tag = m_.newTag(TagKind::Curve, s);
@@ -500,6 +530,7 @@ int ModelOps::extrudeCurve(int c, const ExtrudeTransform& t, const ExtrudeLayers
     log.warning("Extrusion of periodic curves is not supported with the built-in kernel");
   int top = dupCurve(c, s);
   m_.curves_.at(top).extrude = info(ExtrusionInfo::Copied, t, c, layers);
+  if (t.kind == ExtrudeKind::BoundaryLayer) markLayerCurve(top, layers);
   applyPasses({{1, top}}, extrusionSteps(t));
   int cb = 0, ce = 0;
   extrudePoint(beg, t, layers, false, s, &cb);
@@ -508,6 +539,7 @@ int ModelOps::extrudeCurve(int c, const ExtrudeTransform& t, const ExtrudeLayers
   Surface sf;
   sf.tag = m_.newTag(TagKind::Surface, s);
   sf.type = (cb && ce) ? SurfaceType::Ruled : SurfaceType::Triangle;
+  sf.boundaryLayer = t.kind == ExtrudeKind::BoundaryLayer;
   sf.extrude = info(ExtrusionInfo::Extruded, t, c, layers);
   if (!cb)
     sf.curves = {c, ce, -top};
@@ -551,6 +583,10 @@ int ModelOps::extrudeSurface(int is, const ExtrudeTransform& t, const ExtrudeLay
     }
   }
   applyPasses({{2, top}}, extrusionSteps(t));
+  if (t.kind == ExtrudeKind::BoundaryLayer) {
+    m_.surfaces_.at(top).boundaryLayer = true;
+    for (int c : m_.surfaces_.at(top).curves) markLayerCurve(std::abs(c), layers);
+  }
   // The top gets a new tag, allocated after the lateral surfaces.
   Surface moved = std::move(m_.surfaces_.at(top));
   m_.surfaces_.erase(top);
@@ -640,9 +676,10 @@ std::vector<DimTag> Model::extrude(const std::vector<DimTag>& ents, const Extrud
       out.push_back({1, top});
       if (body) {
         out.push_back({2, body});
+        // As Gmsh, the source is left out by its signed tag: a reversed source is listed.
         if (s.extrudeReturnLateral)
           for (int c : surface(body).curves)
-            if (std::abs(c) != std::abs(e.tag) && std::abs(c) != std::abs(top))
+            if (std::abs(c) != e.tag && std::abs(c) != std::abs(top))
               out.push_back({1, c});
       }
     } else if (e.dim == 2) {
@@ -652,7 +689,7 @@ std::vector<DimTag> Model::extrude(const std::vector<DimTag>& ents, const Extrud
       out.push_back({3, body});
       if (s.extrudeReturnLateral)
         for (int sf : volume(body).surfaces)
-          if (std::abs(sf) != std::abs(e.tag) && std::abs(sf) != std::abs(top))
+          if (std::abs(sf) != e.tag && std::abs(sf) != std::abs(top))
             out.push_back({2, sf});
     } else {
       fail(fmt::format("Cannot extrude an entity of dimension {}", e.dim));

@@ -117,20 +117,34 @@ std::vector<DimTag> Model::boundary(const std::vector<DimTag>& ents, bool combin
   return res;
 }
 
+// As Gmsh: the points of each entity in turn, not merged across entities (a curve
+// gives its begin then end point, a surface or volume the sorted points of its closure).
 std::vector<int> Model::pointsOf(const std::vector<DimTag>& ents) const {
-  std::set<int> pts;
-  std::vector<DimTag> cur = ents;
-  while (!cur.empty()) {
-    std::vector<DimTag> next;
-    for (const DimTag& e : cur) {
-      if (e.dim == 0)
-        pts.insert(std::abs(e.tag));
-      else
-        for (const DimTag& b : boundary({e}, false)) next.push_back(b);
+  std::vector<int> out;
+  for (const DimTag& e : ents) {
+    if (e.dim == 0) {
+      out.push_back(std::abs(e.tag));
+    } else if (e.dim == 1) {
+      const int b = curveBegin(e.tag), en = curveEnd(e.tag);
+      out.push_back(b);
+      if (en != b) out.push_back(en);
+    } else {
+      std::set<int> pts;
+      std::vector<DimTag> cur = {e};
+      while (!cur.empty()) {
+        std::vector<DimTag> next;
+        for (const DimTag& x : cur) {
+          if (x.dim == 0)
+            pts.insert(std::abs(x.tag));
+          else
+            for (const DimTag& b : boundary({x}, false)) next.push_back(b);
+        }
+        cur.swap(next);
+      }
+      out.insert(out.end(), pts.begin(), pts.end());
     }
-    cur.swap(next);
   }
-  return {pts.begin(), pts.end()};
+  return out;
 }
 
 BoundingBox Model::boundingBox() const {

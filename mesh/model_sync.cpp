@@ -180,6 +180,13 @@ CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const Mes
 }  // namespace
 
 void meshCurves(const geo::Model& model, Mesh& mesh, const MeshSettings& s, Log& log) {
+  // Boundary layers are placed along normals of the source mesh: not written yet.
+  for (const auto& [tag, c] : model.curves())
+    if (c.boundaryLayer)
+      throw ScriptError(fmt::format(
+          "Meshing of boundary layer extrusions (Extrude without a translation or rotation) is not implemented yet "
+          "(curve {})",
+          tag));
   for (MeshEntity& e : mesh.entities())
     if (!e.discrete) e.clearMesh();  // a merged mesh keeps its nodes and elements
   geo::BoundingBox box = model.boundingBox();

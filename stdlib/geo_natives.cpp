@@ -234,7 +234,10 @@ bool extrudeLayers(const ItemBlock& block, geo::ExtrudeLayers& l) {
     } else if (it.kind == "ScaleLastLayer") {
       any = l.scaleLast = true;
     } else if (it.kind == "Using Index" || it.kind == "Using View") {
-      throw ScriptError(fmt::format("Extrude ... {} (boundary layers) is not implemented yet", it.kind));
+      std::vector<int> v = it.list.ints("Extrude");
+      if (v.size() != 1) throw ScriptError(fmt::format("Extrude: {}[i] needs one number", it.kind));
+      any = true;
+      (it.kind == "Using Index" ? l.boundaryLayerIndex : l.viewIndex) = v[0];
     }
   }
   return any;
@@ -243,12 +246,13 @@ bool extrudeLayers(const ItemBlock& block, geo::ExtrudeLayers& l) {
 Value Extrude(vm::VM& vm, Args a) {
   Session& s = builtinKernel(vm, "Extrude");
   CommandArgs c = decodeCommand(a);
-  if (!c.args.present)
-    throw ScriptError("Extrude without a translation or rotation (boundary layer extrusion) is not implemented yet");
   if (c.blocks.empty()) throw ScriptError("Extrude needs a block of entities");
   geo::ExtrudeTransform t;
-  auto items = argItems(c, "Extrude");
-  if (items.size() == 1) {
+  auto items = c.args.present ? argItems(c, "Extrude") : std::vector<std::vector<double>>{};
+  if (!c.args.present) {
+    // Extrude { ...; Layers{..}; }: a boundary layer (entities made in place).
+    t.kind = geo::ExtrudeKind::BoundaryLayer;
+  } else if (items.size() == 1) {
     t.kind = geo::ExtrudeKind::Translate;
     t.translation = vec3(items[0], "Extrude");
   } else if (items.size() == 3 && items[2].size() == 1) {

@@ -568,3 +568,82 @@ TEST_F(Fixture, RevolutionTouchingTheAxis) {
       1e-14);
   EXPECT_NEAR(m.mass(3, 1), M_PI / 4, 1e-6);  // quarter of a unit cylinder
 }
+
+// Boundary layers (checked against gmsh 4.8.4 -0):
+//   Point(1) = {0,0,0}; Point(2) = {1,0,0}; Line(1) = {1,2};
+//   a[] = Extrude { Line{1}; Layers{5, 0.1}; Using Index[0]; };   -> 2 5 4 -3
+//   b[] = Extrude { Line{-1}; Layers{5, 0.1}; Using Index[1]; };  -> 6 9 -1 8 -7
+// leaves points 1 2 5 6 7 8 9 10 (7 and 8, copies of the curve's points with index 1,
+// merge with nothing), curves 1 2(5,6) 3(1,5) 4(2,6) 6(9,10) 7(2,9) 8(1,10) and
+// surfaces 5 = {1,4,-2,-3}, 9 = {-1,8,-6,-7}.
+TEST_F(Fixture, BoundaryLayerExtrusionOfCurves) {
+  m.addPoint(1, {0, 0, 0}, 0.1);
+  m.addPoint(2, {1, 0, 0}, 0.1);
+  m.addCurve(1, CurveType::Line, {1, 2});
+  ExtrudeTransform t;
+  t.kind = ExtrudeKind::BoundaryLayer;
+  ExtrudeLayers l;
+  l.enabled = true;
+  l.numElements = {5};
+  l.heights = {0.1};
+  auto a = m.extrude({{1, 1}}, t, &l, s, log);
+  EXPECT_EQ(tagsOf(a), (std::vector<int>{2, 5, 4, -3}));
+  l.boundaryLayerIndex = 1;
+  auto b = m.extrude({{1, -1}}, t, &l, s, log);
+  EXPECT_EQ(tagsOf(b), (std::vector<int>{6, 9, -1, 8, -7}));
+  EXPECT_EQ(m.tags(0), (std::vector<int>{1, 2, 5, 6, 7, 8, 9, 10}));
+  EXPECT_EQ(m.tags(1), (std::vector<int>{1, 2, 3, 4, 6, 7, 8}));
+  EXPECT_EQ(m.surface(5).curves, (std::vector<int>{1, 4, -2, -3}));
+  EXPECT_EQ(m.surface(9).curves, (std::vector<int>{-1, 8, -6, -7}));
+  EXPECT_EQ(m.curveBegin(2), 5);
+  EXPECT_EQ(m.curveEnd(2), 6);
+  EXPECT_EQ(m.curveBegin(8), 1);
+  EXPECT_EQ(m.curveEnd(8), 10);
+  // the new entities stay on their sources until meshing
+  EXPECT_EQ(m.point(10).x, Vec3(0, 0, 0));
+  EXPECT_TRUE(m.curve(6).boundaryLayer && m.surface(9).boundaryLayer);
+  EXPECT_TRUE(m.point(9).boundaryLayer);
+  EXPECT_EQ(m.point(9).layerIndex, 1);
+  EXPECT_FALSE(m.point(7).boundaryLayer);
+  EXPECT_EQ(m.point(7).layerIndex, 1);
+}
+
+// A boundary-layer point extrusion always makes a curve; a second extrusion of the
+// line then reuses it (gmsh: a[] = {3, 2}; b[] = {3, 6, 5, -2}; curves 1 2 3 5,
+// points 1 2 3 7).
+TEST_F(Fixture, BoundaryLayerCurvesMergeBySource) {
+  m.addPoint(1, {0, 0, 0}, 0.1);
+  m.addPoint(2, {1, 0, 0}, 0.1);
+  m.addCurve(1, CurveType::Line, {1, 2});
+  ExtrudeTransform t;
+  t.kind = ExtrudeKind::BoundaryLayer;
+  ExtrudeLayers l;
+  l.enabled = true;
+  EXPECT_EQ(tagsOf(m.extrude({{0, 1}}, t, &l, s, log)), (std::vector<int>{3, 2}));
+  EXPECT_EQ(tagsOf(m.extrude({{1, 1}}, t, &l, s, log)), (std::vector<int>{3, 6, 5, -2}));
+  EXPECT_EQ(m.tags(0), (std::vector<int>{1, 2, 3, 7}));
+  EXPECT_EQ(m.tags(1), (std::vector<int>{1, 2, 3, 5}));
+  EXPECT_EQ(m.surface(6).curves, (std::vector<int>{1, 5, -3, -2}));
+}
+
+// Coherence merges into point 0 too (a circle centred on Point(0)).
+TEST_F(Fixture, CoherenceKeepsPointZero) {
+  m.addPoint(0, {0, 0, 0});
+  m.addPoint(1, {1, 0, 0});
+  m.addPoint(2, {0, 0, 0});
+  m.coherence(s);
+  EXPECT_EQ(m.tags(0), (std::vector<int>{0, 1}));
+}
+
+// PointsOf lists each entity's points in turn, as gmsh (square 1..4 with Surface 1):
+// PointsOf{Line{3,1};} = 3 4 1 2; PointsOf{Line{4};} = 4 1;
+// PointsOf{Line{3,2};} has 4 entries; PointsOf{Point{2}; Surface{1};} = 2 1 2 3 4.
+TEST_F(Fixture, PointsOfEntityByEntity) {
+  unitSquare(m);
+  m.addCurveLoop(1, {1, 2, 3, 4});
+  m.addPlaneSurface(1, {1});
+  EXPECT_EQ(m.pointsOf({{1, 3}, {1, 1}}), (std::vector<int>{3, 4, 1, 2}));
+  EXPECT_EQ(m.pointsOf({{1, 4}}), (std::vector<int>{4, 1}));
+  EXPECT_EQ(m.pointsOf({{1, 3}, {1, 2}}).size(), 4u);
+  EXPECT_EQ(m.pointsOf({{0, 2}, {2, 1}}), (std::vector<int>{2, 1, 2, 3, 4}));
+}

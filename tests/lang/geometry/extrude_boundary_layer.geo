@@ -1,0 +1,20 @@
+// Extrude without a transform: a boundary layer. Its entities exist at once, with
+// Gmsh's tags and orders (checked against gmsh 4.8.4); meshing them is not written yet.
+Point(1) = {0, 0, 0, 0.1};
+Point(2) = {1, 0, 0, 0.1};
+Line(1) = {1, 2};
+a[] = Extrude { Line{1}; Layers{5, 0.1}; Recombine; Using Index[0]; };
+Printf("a %g %g %g %g", a[0], a[1], a[2], a[3]);
+b[] = Extrude { Line{-1}; Layers{5, 0.1}; Recombine; Using Index[1]; };
+Printf("b %g %g %g %g %g", b[0], b[1], b[2], b[3], b[4]);
+p[] = PointsOf{Curve{b[0]};};
+Printf("top %g -> %g", p[0], p[1]);
+x[] = Point{p[1]};
+Printf("at %g %g %g", x[0], x[1], x[2]);
+Printf("newp %g newl %g news %g", newp, newl, news);
+Mesh 1;                            // expect error line 15: Meshing of boundary layer extrusions (Extrude without a translation or rotation) is not implemented yet (curve 2)
+// expect: a 2 5 4 -3
+// expect: b 6 9 -1 8 -7
+// expect: top 9 -> 10
+// expect: at 0 0 0
+// expect: newp 11 newl 10 news 10
