@@ -160,19 +160,26 @@ int Model::newTag(TagKind kind, const GeoSettings& s) const {
 
 void Model::addPoint(int tag, const Vec3& x, double lc) {
   if (points_.count(tag)) fail(fmt::format("GEO point with tag {} already exists", tag));
+  scriptBox_.add(x);
+  if (currentSurface_) {
+    // On a PolarSphere the coordinates given are its (u, v).
+    Point& p = insertPoint(tag, spheres_.at(currentSurface_).point(x.x(), x.y()), lc);
+    p.onSurface = currentSurface_;
+    p.param = {x.x(), x.y()};
+  } else {
+    insertPoint(tag, x, lc);
+  }
+}
+
+Point& Model::insertPoint(int tag, const Vec3& x, double lc) {
+  if (points_.count(tag)) fail(fmt::format("GEO point with tag {} already exists", tag));
   Point& p = points_.try_emplace(points_.end(), tag)->second;
   p.tag = tag;
   p.lc = lc;
-  if (currentSurface_) {
-    // On a PolarSphere the coordinates given are its (u, v).
-    p.onSurface = currentSurface_;
-    p.param = {x.x(), x.y()};
-    p.x = spheres_.at(currentSurface_).point(x.x(), x.y());
-  } else {
-    p.x = x;
-  }
+  p.x = x;
   if (bboxValid_) bbox_.add(p.x);
   bumpMax(0, tag);
+  return p;
 }
 
 void Model::addPolarSphere(int tag, int center, int pointOnSphere) {
@@ -309,7 +316,7 @@ void Model::addCompoundSpline(int tag, CurveType type, const std::vector<int>& c
     if (i == 0) pts.push_back(curveBegin(curves[i]));
     for (int j = 1; j < intervals; j++) {
       int t = maxTag(0) + 1;
-      addPoint(t, g.point(double(j) / intervals), 0.);
+      insertPoint(t, g.point(double(j) / intervals), 0.);
       pts.push_back(t);
     }
     pts.push_back(curveEnd(curves[i]));

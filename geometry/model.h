@@ -229,6 +229,8 @@ class Model {
  private:
   friend class ModelOps;
   Point& pointRef(int tag);
+  // Creates a point at x (no PolarSphere mapping, outside the script box).
+  Point& insertPoint(int tag, const Vec3& x, double lc);
   Curve& curveRef(int tag);
   Surface& surfaceRef(int tag);
   Volume& volumeRef(int tag);
@@ -252,6 +254,10 @@ class Model {
   std::map<std::pair<int, int>, std::vector<DimTag>> embedded_;
   std::set<std::pair<int, int>> hidden_;
   std::map<int, PolarSphere> spheres_;
+  // Box of the coordinates of the points the script created (`Point(t) = ...`), never
+  // shrinking: Gmsh's Coherence tolerance is relative to its diagonal (points made by
+  // transformations, copies and extrusions do not count, nor moves).
+  BoundingBox scriptBox_;
   // Bounding box of all points, kept while points are only added.
   mutable BoundingBox bbox_;
   mutable bool bboxValid_ = false;

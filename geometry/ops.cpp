@@ -107,8 +107,9 @@ class ModelOps {
  public:
   explicit ModelOps(Model& m) : m_(m) {}
 
-  // Points moved by a transformation of `ents` (each once), in Gmsh's visiting order.
-  std::vector<int> pointsToMove(const std::vector<DimTag>& ents) {
+  // Points moved by a transformation of `ents` (each once), in Gmsh's visiting order;
+  // `curves` (if given) receives the curves visited.
+  std::vector<int> pointsToMove(const std::vector<DimTag>& ents, std::vector<int>* curves = nullptr) {
     std::vector<int> out;
     std::unordered_map<int, bool> seen;
     auto add = [&](int p) {
@@ -116,6 +117,7 @@ class ModelOps {
     };
     auto curve = [&](int c) {
       const Curve& cv = m_.curve(c);
+      if (curves) curves->push_back(std::abs(c));
       add(cv.beg);
       add(cv.end);
       for (int p : cv.ctrl) add(p);
@@ -144,18 +146,30 @@ class ModelOps {
     return out;
   }
 
-  // Applies the passes in order; then refreshes the arcs through moved points.
-  void applyPasses(const std::vector<DimTag>& ents, const std::vector<AffineMap>& passes) {
-    std::vector<int> pts = pointsToMove(ents);
+  // Applies the passes in order; then recomputes the arcs transformed. As Gmsh, the
+  // other arcs through moved points are recomputed only when `allArcs` (the
+  // transformation commands with Geometry.AutoCoherence): that scan visits every curve.
+  void applyPasses(const std::vector<DimTag>& ents, const std::vector<AffineMap>& passes,
+                   bool allArcs = false) {
+    std::vector<int> curves;
+    std::vector<int> pts = pointsToMove(ents, &curves);
     m_.pointsMoved();
     for (const AffineMap& m : passes)
       for (int p : pts) {
         Point& pt = m_.points_.at(p);
         pt.x = Affine::apply(m, pt.x);
       }
-    refreshArcs(pts);
+    if (allArcs) {
+      refreshArcs(pts);
+      return;
+    }
+    for (int c : curves) {
+      Curve& cv = m_.curves_.at(c);
+      if (cv.type == CurveType::Circle || cv.type == CurveType::Ellipse) m_.finishCurve(cv, false);
+    }
   }
 
+  // Recomputes every arc with a control point in `moved` (scans all curves).
   void refreshArcs(const std::vector<int>& moved) {
     if (moved.empty()) return;
     std::unordered_map<int, bool> set;
@@ -174,7 +188,8 @@ class ModelOps {
   int dupPoint(int p, const GeoSettings&) {
     const Point src = m_.point(p);
     const int t = m_.maxTag(0) + 1;
-    m_.addPoint(t, src.x, src.lc);
+    Point& np = m_.insertPoint(t, src.x, src.lc);
+    np.onSurface = src.onSurface, np.param = src.param;
     return t;
   }
 
@@ -283,8 +298,10 @@ class ModelOps {
     return e;
   }
 
+  // Geometry.Tolerance relative to the size of the points the script created (see
+  // Model::scriptBox).
   double tolerance(const GeoSettings& s) {
-    BoundingBox b = m_.boundingBox();
+    const BoundingBox& b = m_.scriptBox_;
     double lc = b.empty() ? 1. : (b.max - b.min).norm();
     if (lc == 0.) lc = 1.;
     return s.tolerance * lc;
@@ -611,7 +628,7 @@ int ModelOps::extrudeSurface(int is, const ExtrudeTransform& t, const ExtrudeLay
 
 void Model::transform(const std::vector<DimTag>& ents, const AffineMap& m, const GeoSettings& s) {
   ModelOps ops(*this);
-  ops.applyPasses(ents, {m});
+  ops.applyPasses(ents, {m}, s.autoCoherence);
   if (s.autoCoherence) ops.coherence(s);
 }
 
@@ -623,7 +640,8 @@ void Model::rotate(const std::vector<DimTag>& ents, const Vec3& axis, const Vec3
                    const GeoSettings& s) {
   ModelOps ops(*this);
   ops.applyPasses(ents,
-                  {Affine::translation(-p), Affine::rotation(axis, angle), Affine::translation(p)});
+                  {Affine::translation(-p), Affine::rotation(axis, angle), Affine::translation(p)},
+                  s.autoCoherence);
   if (s.autoCoherence) ops.coherence(s);
 }
 

@@ -312,7 +312,7 @@ std::vector<int> Model::intersectCurvesWithSurface(const std::vector<int>& curve
     const double lb = point(curveBegin(c)).lc, le = point(curveEnd(c)).lc;
     const int t = maxTag(0) + 1;
     (void)cv;
-    addPoint(t, cg.point(x[2]), (1 - x[2]) * lb + x[2] * le);
+    insertPoint(t, cg.point(x[2]), (1 - x[2]) * lb + x[2] * le);
     out.push_back(t);
   }
   return out;
