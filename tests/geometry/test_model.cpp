@@ -576,16 +576,23 @@ TEST_F(Fixture, RevolutionTouchingTheAxis) {
 // leaves points 1 2 5 6 7 8 9 10 (7 and 8, copies of the curve's points with index 1,
 // merge with nothing), curves 1 2(5,6) 3(1,5) 4(2,6) 6(9,10) 7(2,9) 8(1,10) and
 // surfaces 5 = {1,4,-2,-3}, 9 = {-1,8,-6,-7}.
-TEST_F(Fixture, BoundaryLayerExtrusionOfCurves) {
-  m.addPoint(1, {0, 0, 0}, 0.1);
-  m.addPoint(2, {1, 0, 0}, 0.1);
-  m.addCurve(1, CurveType::Line, {1, 2});
+// Point(1) = {0,0,0}; Point(2) = {1,0,0}; Line(1) = {1,2}; and the transform and
+// layers of `Extrude { ...; Layers{5, 0.1}; }`.
+struct LayerFixture : Fixture {
   ExtrudeTransform t;
-  t.kind = ExtrudeKind::BoundaryLayer;
   ExtrudeLayers l;
-  l.enabled = true;
-  l.numElements = {5};
-  l.heights = {0.1};
+  LayerFixture() {
+    m.addPoint(1, {0, 0, 0}, 0.1);
+    m.addPoint(2, {1, 0, 0}, 0.1);
+    m.addCurve(1, CurveType::Line, {1, 2});
+    t.kind = ExtrudeKind::BoundaryLayer;
+    l.enabled = true;
+    l.numElements = {5};
+    l.heights = {0.1};
+  }
+};
+
+TEST_F(LayerFixture, BoundaryLayerExtrusionOfCurves) {
   auto a = m.extrude({{1, 1}}, t, &l, s, log);
   EXPECT_EQ(tagsOf(a), (std::vector<int>{2, 5, 4, -3}));
   l.boundaryLayerIndex = 1;
@@ -611,14 +618,7 @@ TEST_F(Fixture, BoundaryLayerExtrusionOfCurves) {
 // A boundary-layer point extrusion always makes a curve; a second extrusion of the
 // line then reuses it (gmsh: a[] = {3, 2}; b[] = {3, 6, 5, -2}; curves 1 2 3 5,
 // points 1 2 3 7).
-TEST_F(Fixture, BoundaryLayerCurvesMergeBySource) {
-  m.addPoint(1, {0, 0, 0}, 0.1);
-  m.addPoint(2, {1, 0, 0}, 0.1);
-  m.addCurve(1, CurveType::Line, {1, 2});
-  ExtrudeTransform t;
-  t.kind = ExtrudeKind::BoundaryLayer;
-  ExtrudeLayers l;
-  l.enabled = true;
+TEST_F(LayerFixture, BoundaryLayerCurvesMergeBySource) {
   EXPECT_EQ(tagsOf(m.extrude({{0, 1}}, t, &l, s, log)), (std::vector<int>{3, 2}));
   EXPECT_EQ(tagsOf(m.extrude({{1, 1}}, t, &l, s, log)), (std::vector<int>{3, 6, 5, -2}));
   EXPECT_EQ(m.tags(0), (std::vector<int>{1, 2, 3, 7}));
@@ -646,4 +646,23 @@ TEST_F(Fixture, PointsOfEntityByEntity) {
   EXPECT_EQ(m.pointsOf({{1, 4}}), (std::vector<int>{4, 1}));
   EXPECT_EQ(m.pointsOf({{1, 3}, {1, 2}}).size(), 4u);
   EXPECT_EQ(m.pointsOf({{0, 2}, {2, 1}}), (std::vector<int>{2, 1, 2, 3, 4}));
+}
+
+// Gmsh's Coherence tolerance is relative to the box of the points the script created,
+// whatever moved since (gmsh 4.8.4: Point(1) = {0,0,0}; Point(2) = {2e-6,0,0};
+// Point(3) = {1000,0,0}; Line(1) = {1,3}; Line(2) = {2,3};
+// Translate {-999,0,0} { Point{3}; } Coherence; leaves one curve), and moves do not
+// enlarge it (Point(3) = {1,0,0} then Translate {999,0,0}: two curves stay).
+TEST_F(Fixture, CoherenceToleranceFollowsTheCreatedPoints) {
+  for (double x3 : {1000., 1.}) {
+    Model m;
+    m.addPoint(1, {0, 0, 0});
+    m.addPoint(2, {2e-6, 0, 0});
+    m.addPoint(3, {x3, 0, 0});
+    m.addCurve(1, CurveType::Line, {1, 3});
+    m.addCurve(2, CurveType::Line, {2, 3});
+    m.translate({{0, 3}}, {x3 == 1. ? 999. : -999., 0, 0}, s);
+    m.coherence(s);
+    EXPECT_EQ(m.tags(1).size(), x3 == 1. ? 2u : 1u) << x3;
+  }
 }
