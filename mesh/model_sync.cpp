@@ -202,6 +202,14 @@ void meshCurves(const geo::Model& model, Mesh& mesh, const MeshSettings& s, Log&
     b.tags.push_back(nextElement++);
     b.nodes.push_back(pointNode[tag]);
   }
+  // A closed BSpline does not pass through its first control point: as Gmsh, the
+  // point's node goes to the curve's start (so the curve mesh is closed on the curve).
+  for (const auto& [tag, c] : model.curves())
+    if (c.type == geo::CurveType::BSpline && c.beg == c.end && !c.boundaryLayer) {
+      const geo::Vec3 x = model.curveGeom(tag).point(0.);
+      std::vector<double>& xyz = mesh.entity(0, c.beg).xyz;
+      xyz[0] = x.x(), xyz[1] = x.y(), xyz[2] = x.z();
+    }
   for (const auto& [tag, c] : model.curves()) {
     CurveMesh1D m = meshOneCurve(model, c, s, modelSize);
     if (!m.meshed) {

@@ -101,3 +101,41 @@ TEST(ModelSync, SizeFactorScalesCounts) {
   EXPECT_EQ(lineElements(mesh, 1), 20u);
   EXPECT_EQ(lineElements(mesh, 3), 6u) << "transfinite curves ignore the size";
 }
+
+namespace {
+// Total length of the line elements of curve `tag`.
+double curveMeshLength(const mesh::Mesh& mesh, int tag) {
+  auto node = [&](mesh::Tag n) {
+    for (const auto& e : mesh.entities())
+      for (std::size_t i = 0; i < e.nodeTags.size(); i++)
+        if (e.nodeTags[i] == n) return geo::Vec3(e.xyz[3 * i], e.xyz[3 * i + 1], e.xyz[3 * i + 2]);
+    return geo::Vec3(1e300, 0, 0);
+  };
+  const auto& nodes = mesh.find(1, tag)->blocks.at(0).nodes;
+  double len = 0;
+  for (std::size_t i = 0; i + 1 < nodes.size(); i += 2) len += (node(nodes[i + 1]) - node(nodes[i])).norm();
+  return len;
+}
+}  // namespace
+
+// benchmarks/1d/periodic_bspline.geo: BSpline(1) = {3,2,1,4,5,3} is closed, so Gmsh
+// 4.8.4 puts point 3's node at the curve's start, (1.116667, 0.166667), and its -1 mesh
+// has 24 lines (23 nodes inside) of total length 2.32332 (it was 2.44432 with the node left on point 3).
+TEST(ModelSync, ClosedBSplineStartsOnTheCurve) {
+  Log log;
+  geo::Model m;
+  m.addPoint(1, {0.2, 0.6, 0}, 0.1);
+  m.addPoint(2, {1.2, 0.6, 0}, 0.1);
+  m.addPoint(3, {1.2, 0.1, 0}, 0.1);
+  m.addPoint(4, {0.3, 0.1, 0}, 0.1);
+  m.addPoint(5, {0.7, 0, 0}, 0.1);
+  m.addCurve(1, geo::CurveType::BSpline, {3, 2, 1, 4, 5, 3});
+  mesh::Mesh mesh;
+  mesh::syncEntities(m, mesh);
+  mesh::meshCurves(m, mesh, mesh::MeshSettings(), log);
+  const auto& p3 = *mesh.find(0, 3);
+  EXPECT_NEAR(p3.xyz[0], 6.7 / 6, 1e-12);
+  EXPECT_NEAR(p3.xyz[1], 1. / 6, 1e-12);
+  EXPECT_EQ(lineElements(mesh, 1), 24u);
+  EXPECT_NEAR(curveMeshLength(mesh, 1), 2.32332, 1e-4);
+}
