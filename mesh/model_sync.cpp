@@ -122,6 +122,9 @@ std::vector<double> layerParams(const geo::ExtrudeLayers& l) {
   return t;
 }
 
+CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve, const geo::Point& pb,
+                               const geo::Point& pe, const MeshSettings& s, double modelSize);
+
 // Meshes one curve; returns its interior nodes (parameters and coordinates).
 CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const MeshSettings& s,
                          double modelSize) {
@@ -156,9 +159,13 @@ CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const Mes
   if (in.kind == CurveKind::Circle) in.angle = std::abs(c.arc.t2 - c.arc.t1);
   if (c.transfinite) in.transfinite = TransfiniteCurve{c.transfinite->numPoints, c.transfinite->distribution,
                                                        c.transfinite->coef};
-  const geo::Point& pb = model.point(c.beg);
-  const geo::Point& pe = model.point(c.end);
   in.degenerate = c.beg == c.end && c.type == geo::CurveType::Line;
+  return meshWithPointSizes(in, curve, model.point(c.beg), model.point(c.end), s, modelSize);
+}
+
+// Meshes `curve` (set in `in`) with the sizes of its end points and the options.
+CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve, const geo::Point& pb,
+                               const geo::Point& pe, const MeshSettings& s, double modelSize) {
   CurveSizeModel size;
   size.modelSize = modelSize;
   size.beginSize = pb.lc > 0 ? pb.lc : kMaxSize;
@@ -175,6 +182,58 @@ CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const Mes
   Mesh1DOptions opt = s.curve;
   opt.modelSize = modelSize;
   return meshCurve(in, opt);
+}
+
+// A chain of oriented curves as one curve: parameter i..i+1 runs along the i-th.
+class ChainCurve : public CurveEvaluator {
+ public:
+  explicit ChainCurve(std::vector<geo::CurveGeom> parts) : parts_(std::move(parts)) {}
+  std::pair<double, double> range() const override { return {0., double(parts_.size())}; }
+  Point3 point(double t) const override {
+    auto [g, u] = locate(t);
+    return toPoint(g->point(u));
+  }
+  Point3 firstDerivative(double t) const override {
+    auto [g, u] = locate(t);
+    return toPoint(g->d1(u) * (g->umax() - g->umin()));
+  }
+
+ private:
+  std::pair<const geo::CurveGeom*, double> locate(double t) const {
+    const int i = std::clamp(int(std::floor(t)), 0, int(parts_.size()) - 1);
+    const geo::CurveGeom& g = parts_[i];
+    return {&g, g.umin() + (t - i) * (g.umax() - g.umin())};
+  }
+  std::vector<geo::CurveGeom> parts_;
+};
+
+// The curves of a compound as a chain of signed tags, from its end point of smaller tag
+// (the orientation Gmsh 4.8 gives the compound); a closed chain starts with the first.
+std::vector<int> compoundChain(const geo::Model& model, const std::vector<int>& curves) {
+  std::map<int, int> degree;
+  for (int c : curves) degree[model.curveBegin(c)]++, degree[model.curveEnd(c)]++;
+  int start = model.curveBegin(curves.front());
+  for (const auto& [p, n] : degree)
+    if (n == 1) {
+      start = p;
+      break;
+    }
+  std::vector<int> chain;
+  std::set<int> left(curves.begin(), curves.end());
+  int at = start;
+  while (!left.empty()) {
+    int next = 0;
+    for (int c : left)
+      if (model.curveBegin(c) == at || model.curveEnd(c) == at) {
+        next = c;
+        break;
+      }
+    if (!next) throw ScriptError(fmt::format("Compound Curve: curve {} does not continue the chain", *left.begin()));
+    left.erase(next);
+    chain.push_back(model.curveBegin(next) == at ? next : -next);
+    at = model.curveEnd(chain.back());
+  }
+  return chain;
 }
 
 }  // namespace
@@ -222,6 +281,30 @@ void meshCurves(const geo::Model& model, Mesh& mesh, const MeshSettings& s, Log&
       auto& nodes = mesh.entity(1, tag).block(kLineElement).nodes;
       std::reverse(nodes.begin(), nodes.end());
     }
+  }
+  // Compound Curve{...}: as Gmsh 4.8, the curves keep their own meshes and a discrete
+  // curve of tag 100000 + the smallest one, meshed as one curve, joins them.
+  for (const geo::Compound& cp : model.compounds()) {
+    if (cp.dim != 1 || cp.tags.empty()) continue;
+    std::vector<int> curves;
+    for (int c : cp.tags)
+      if (model.curves().count(std::abs(c))) curves.push_back(std::abs(c));
+    if (curves.empty()) continue;
+    const std::vector<int> chain = compoundChain(model, curves);
+    std::vector<geo::CurveGeom> parts;
+    MeshEntity& e = mesh.entity(1, 100000 + *std::min_element(curves.begin(), curves.end()));
+    for (int c : chain) {
+      parts.push_back(model.curveGeom(c));
+      if (const MeshEntity* ce = mesh.find(1, std::abs(c))) e.box.add(ce->box);
+    }
+    const int b = model.curveBegin(chain.front()), en = model.curveEnd(chain.back());
+    e.boundary = {b, -en};
+    ChainCurve curve(std::move(parts));
+    CurveMeshInput in;
+    in.curve = &curve;
+    in.degenerate = false;
+    CurveMesh1D m = meshWithPointSizes(in, curve, model.point(b), model.point(en), s, modelSize);
+    storeCurveMesh(mesh, e.tag, pointNode.at(b), pointNode.at(en), m, nextNode, nextElement);
   }
 }
 

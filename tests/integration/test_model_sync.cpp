@@ -43,6 +43,14 @@ size_t lineElements(const mesh::Mesh& mesh, int tag) {
   const mesh::MeshEntity* e = mesh.find(1, tag);
   return e ? e->numElements() : 0;
 }
+
+// The model synchronised and meshed in 1D with the default options.
+mesh::Mesh meshed1D(const geo::Model& model, Log& log) {
+  mesh::Mesh mesh;
+  mesh::syncEntities(model, mesh);
+  mesh::meshCurves(model, mesh, mesh::MeshSettings(), log);
+  return mesh;
+}
 }  // namespace
 
 TEST(ModelSync, EntitiesAndPhysicals) {
@@ -68,9 +76,7 @@ TEST(ModelSync, CurveMeshMatchesGmsh) {
   Log log;
   geo::Model model;
   buildModel(model, log);
-  mesh::Mesh mesh;
-  mesh::syncEntities(model, mesh);
-  mesh::meshCurves(model, mesh, mesh::MeshSettings(), log);
+  mesh::Mesh mesh = meshed1D(model, log);
   EXPECT_EQ(lineElements(mesh, 1), 10u);
   EXPECT_EQ(lineElements(mesh, 2), 22u);
   EXPECT_EQ(lineElements(mesh, 3), 6u);
@@ -130,12 +136,46 @@ TEST(ModelSync, ClosedBSplineStartsOnTheCurve) {
   m.addPoint(4, {0.3, 0.1, 0}, 0.1);
   m.addPoint(5, {0.7, 0, 0}, 0.1);
   m.addCurve(1, geo::CurveType::BSpline, {3, 2, 1, 4, 5, 3});
-  mesh::Mesh mesh;
-  mesh::syncEntities(m, mesh);
-  mesh::meshCurves(m, mesh, mesh::MeshSettings(), log);
+  mesh::Mesh mesh = meshed1D(m, log);
   const auto& p3 = *mesh.find(0, 3);
   EXPECT_NEAR(p3.xyz[0], 6.7 / 6, 1e-12);
   EXPECT_NEAR(p3.xyz[1], 1. / 6, 1e-12);
   EXPECT_EQ(lineElements(mesh, 1), 24u);
   EXPECT_NEAR(curveMeshLength(mesh, 1), 2.32332, 1e-4);
+}
+
+// tutorials/t12.geo's curves: Compound Curve{2,3,4} and Compound Curve{6,7,8}. Gmsh
+// 4.8.4 (-1 -save_all) keeps the curves' meshes (1, 3, 9 and 11, 1, 1 lines) and adds
+// discrete curves 100002 (points 2 -> 3, 12 lines) and 100006 (1 -> 4, 11 lines).
+TEST(ModelSync, CompoundCurvesAreMeshedAsOne) {
+  Log log;
+  geo::Model m;
+  const double lc = 0.1;
+  m.addPoint(1, {0, 0, 0}, lc);
+  m.addPoint(2, {1, 0, 0}, lc);
+  m.addPoint(3, {1, 1, 0.5}, lc);
+  m.addPoint(4, {0, 1, 0.4}, lc);
+  m.addPoint(6, {0, 0.01, 0.01}, lc);
+  m.addPoint(7, {0, 0.02, 0.02}, lc);
+  m.addPoint(8, {1, 0.05, 0.02}, lc);
+  m.addPoint(9, {1, 0.32, 0.02}, lc);
+  const int lines[][3] = {{2, 2, 8}, {3, 8, 9}, {4, 9, 3}, {6, 4, 7}, {7, 7, 6}, {8, 6, 1}};
+  for (const auto& l : lines) m.addCurve(l[0], geo::CurveType::Line, {l[1], l[2]});
+  m.addCompound(1, {2, 3, 4});
+  m.addCompound(1, {6, 7, 8});
+  mesh::Mesh mesh = meshed1D(m, log);
+  EXPECT_EQ(lineElements(mesh, 2), 1u);
+  EXPECT_EQ(lineElements(mesh, 3), 3u);
+  EXPECT_EQ(lineElements(mesh, 4), 9u);
+  EXPECT_EQ(lineElements(mesh, 6), 11u);
+  ASSERT_NE(mesh.find(1, 100002), nullptr);
+  ASSERT_NE(mesh.find(1, 100006), nullptr);
+  EXPECT_EQ(lineElements(mesh, 100002), 12u);
+  EXPECT_EQ(lineElements(mesh, 100006), 11u);
+  EXPECT_EQ(mesh.find(1, 100002)->boundary, (std::vector<int>{2, -3}));
+  EXPECT_EQ(mesh.find(1, 100006)->boundary, (std::vector<int>{1, -4}));
+  // the compound's nodes run along its curves, its lines cut the corners at points 8, 9
+  const double sum = curveMeshLength(mesh, 2) + curveMeshLength(mesh, 3) + curveMeshLength(mesh, 4);
+  EXPECT_LT(curveMeshLength(mesh, 100002), sum);
+  EXPECT_GT(curveMeshLength(mesh, 100002), 0.99 * sum);
 }
