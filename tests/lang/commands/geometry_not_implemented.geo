@@ -1,3 +1,3 @@
 // Commands of modules not written yet stop with a clear error, never ignored.
 lc = 0.1;
-Homology {{1}, {}};                // expect error line 3: 'Homology' is not implemented yet
+Levelset Plane (1) = {0, -1, 0, 0.22};   // expect error line 3: 'Levelset Plane' is not implemented yet
