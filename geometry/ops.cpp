@@ -262,6 +262,7 @@ class ModelOps {
     std::unordered_map<int, int> points, curves, surfaces;
   };
   Remap coherence(const GeoSettings& s);
+  void removeDegenerate();
 
   // Extrusion of one entity; see Model::extrude. `final` runs Coherence (when
   // AutoCoherence is set) and maps the returned top through it.
@@ -469,7 +470,43 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
           if (e.dim == 2) ms(e.tag);
     }
   }
+  if (s.autoCoherence == 2) removeDegenerate();
   return r;
+}
+
+// Geometry.AutoCoherence = 2, after the merges (as Gmsh): curves reduced to one point
+// leave their surfaces and are deleted; a curve bounding a surface on both sides (a
+// seam, +c and -c) leaves it; a surface left without curves is deleted (and leaves its
+// volumes), and a volume left without surfaces too.
+void ModelOps::removeDegenerate() {
+  auto degenerate = [&](const Curve& c) {
+    for (int p : c.ctrl)
+      if (p != c.beg) return false;
+    return c.beg == c.end;
+  };
+  std::unordered_map<int, bool> bad;
+  for (const auto& [t, c] : m_.curves_)
+    if (degenerate(c)) bad[t] = true;
+  for (auto& [t, sf] : m_.surfaces_)
+    std::erase_if(sf.curves, [&](int c) { return bad.count(std::abs(c)) > 0; });
+  for (const auto& [t, b] : bad) m_.curves_.erase(t);
+  std::vector<int> emptySurfaces;
+  for (auto& [t, sf] : m_.surfaces_) {
+    std::unordered_map<int, bool> has;
+    for (int c : sf.curves) has[c] = true;
+    std::erase_if(sf.curves, [&](int c) { return has.count(-c) > 0; });  // seams
+    if (sf.curves.empty()) emptySurfaces.push_back(t);
+  }
+  for (int t : emptySurfaces) {
+    m_.surfaces_.erase(t);
+    for (auto& [vt, v] : m_.volumes_)
+      for (std::size_t i = v.surfaces.size(); i-- > 0;)
+        if (std::abs(v.surfaces[i]) == t) {
+          v.surfaces.erase(v.surfaces.begin() + i);
+          if (i < v.orientations.size()) v.orientations.erase(v.orientations.begin() + i);
+        }
+  }
+  std::erase_if(m_.volumes_, [](const auto& kv) { return kv.second.surfaces.empty(); });
 }
 
 // ---------------------------------------------------------------------------------

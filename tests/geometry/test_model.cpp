@@ -666,3 +666,25 @@ TEST_F(Fixture, CoherenceToleranceFollowsTheCreatedPoints) {
     EXPECT_EQ(m.tags(1).size(), x3 == 1. ? 2u : 1u) << x3;
   }
 }
+
+// Geometry.AutoCoherence = 2 also removes degenerate entities (gmsh 4.8.4, unit square
+// with a fifth point 1e-12 from point 1 and Line(5) = {5,1} in the loop: after
+// Coherence, 4 curves and Boundary{Surface{1};} = 1 2 3 4; with AutoCoherence = 1 the
+// collapsed curve 5 stays, 5 curves).
+TEST_F(Fixture, AutoCoherence2RemovesDegenerateCurves) {
+  for (int mode : {1, 2}) {
+    Model m;
+    unitSquare(m);
+    m.addPoint(5, {1e-12, 0, 0});
+    m.remove({{1, 4}}, false);
+    m.addCurve(4, CurveType::Line, {4, 5});
+    m.addCurve(5, CurveType::Line, {5, 1});
+    m.addCurveLoop(1, {1, 2, 3, 4, 5});
+    m.addPlaneSurface(1, {1});
+    GeoSettings gs = s;
+    gs.autoCoherence = mode;
+    m.coherence(gs);
+    EXPECT_EQ(m.tags(1).size(), mode == 2 ? 4u : 5u);
+    EXPECT_EQ(m.surface(1).curves.size(), mode == 2 ? 4u : 5u);
+  }
+}
