@@ -150,7 +150,8 @@ class Model {
 
   // ---- queries ------------------------------------------------------------------
   std::vector<DimTag> boundary(const std::vector<DimTag>& ents, bool combined) const;
-  std::vector<int> pointsOf(const std::vector<DimTag>& ents) const;  // sorted point tags
+  // Point tags entity by entity (duplicates across entities kept, as Gmsh).
+  std::vector<int> pointsOf(const std::vector<DimTag>& ents) const;
   BoundingBox boundingBox(const std::vector<DimTag>& ents) const;
   BoundingBox boundingBox() const;  // of all points (cached)
   std::vector<int> entitiesInBox(const Vec3& min, const Vec3& max, int dim) const;
@@ -209,6 +210,8 @@ class Model {
   const std::vector<PeriodicLink>& periodic() const { return periodic_; }
   void addCompound(int dim, const std::vector<int>& tags) { compounds_.push_back({dim, tags}); }
   const std::vector<Compound>& compounds() const { return compounds_; }
+  void addHomologyRequest(HomologyRequest r) { homology_.push_back(std::move(r)); }
+  const std::vector<HomologyRequest>& homologyRequests() const { return homology_; }
   // `Point|Curve|Surface{...} In Surface|Volume{host}`.
   void embed(int dim, const std::vector<int>& tags, int hostDim, int host);
   // `Delete Embedded {...}` (all when `hosts` is empty).
@@ -226,6 +229,8 @@ class Model {
  private:
   friend class ModelOps;
   Point& pointRef(int tag);
+  // Creates a point at x (no PolarSphere mapping, outside the script box).
+  Point& insertPoint(int tag, const Vec3& x, double lc);
   Curve& curveRef(int tag);
   Surface& surfaceRef(int tag);
   Volume& volumeRef(int tag);
@@ -245,9 +250,14 @@ class Model {
   std::map<std::pair<int, int>, std::string> names_;
   std::vector<PeriodicLink> periodic_;
   std::vector<Compound> compounds_;
+  std::vector<HomologyRequest> homology_;
   std::map<std::pair<int, int>, std::vector<DimTag>> embedded_;
   std::set<std::pair<int, int>> hidden_;
   std::map<int, PolarSphere> spheres_;
+  // Box of the coordinates of the points the script created (`Point(t) = ...`), never
+  // shrinking: Gmsh's Coherence tolerance is relative to its diagonal (points made by
+  // transformations, copies and extrusions do not count, nor moves).
+  BoundingBox scriptBox_;
   // Bounding box of all points, kept while points are only added.
   mutable BoundingBox bbox_;
   mutable bool bboxValid_ = false;

@@ -209,6 +209,9 @@ void meshModel(Session& s, int dim) {
   if (dim >= 2 && !s.boundaryLayerFields.empty())
     throw ScriptError(fmt::format("2D boundary layers (BoundaryLayer Field = {}) are not implemented yet",
                                   s.boundaryLayerFields.front()));
+  if (dim >= 1 && !s.model.homologyRequests().empty())
+    throw ScriptError(fmt::format("{} computation (requested by the script, done after meshing) is not implemented yet",
+                                  s.model.homologyRequests().front().type));
   mesh::syncEntities(s.model, s.mesh);
   s.meshedDim = 0;
   if (dim >= 1) {

@@ -128,6 +128,20 @@ Value Volume(vm::VM& vm, Args a) {
                         [](geo::Model& m, int t, const std::vector<int>& l) { m.addVolume(t, l); });
 }
 
+// `PolarSphere(t) = {centre, p};`: the points defined after it are (u, v) coordinates
+// on that sphere. It creates no model entity (the script gets an empty list).
+Value PolarSphere(vm::VM& vm, Args a) {
+  Session& s = builtinKernel(vm, "PolarSphere");
+  CommandArgs c = decodeCommand(a);
+  int tag = entityTag(c, "PolarSphere");
+  std::vector<int> pts = c.rhs.ints("PolarSphere");
+  if (pts.size() != 2)
+    throw ScriptError(fmt::format("PolarSphere {} needs 2 points (centre, point on the sphere), not {}", tag,
+                                  pts.size()));
+  s.model.addPolarSphere(tag, pts[0], pts[1]);
+  return result(c, {});
+}
+
 // ---- transformations -----------------------------------------------------------------
 
 geo::Vec3 vec3(const std::vector<double>& v, const char* what) {
@@ -228,7 +242,10 @@ bool extrudeLayers(const ItemBlock& block, geo::ExtrudeLayers& l) {
     } else if (it.kind == "ScaleLastLayer") {
       any = l.scaleLast = true;
     } else if (it.kind == "Using Index" || it.kind == "Using View") {
-      throw ScriptError(fmt::format("Extrude ... {} (boundary layers) is not implemented yet", it.kind));
+      std::vector<int> v = it.list.ints("Extrude");
+      if (v.size() != 1) throw ScriptError(fmt::format("Extrude: {}[i] needs one number", it.kind));
+      any = true;
+      (it.kind == "Using Index" ? l.boundaryLayerIndex : l.viewIndex) = v[0];
     }
   }
   return any;
@@ -237,12 +254,13 @@ bool extrudeLayers(const ItemBlock& block, geo::ExtrudeLayers& l) {
 Value Extrude(vm::VM& vm, Args a) {
   Session& s = builtinKernel(vm, "Extrude");
   CommandArgs c = decodeCommand(a);
-  if (!c.args.present)
-    throw ScriptError("Extrude without a translation or rotation (boundary layer extrusion) is not implemented yet");
   if (c.blocks.empty()) throw ScriptError("Extrude needs a block of entities");
   geo::ExtrudeTransform t;
-  auto items = argItems(c, "Extrude");
-  if (items.size() == 1) {
+  auto items = c.args.present ? argItems(c, "Extrude") : std::vector<std::vector<double>>{};
+  if (!c.args.present) {
+    // Extrude { ...; Layers{..}; }: a boundary layer (entities made in place).
+    t.kind = geo::ExtrudeKind::BoundaryLayer;
+  } else if (items.size() == 1) {
     t.kind = geo::ExtrudeKind::Translate;
     t.translation = vec3(items[0], "Extrude");
   } else if (items.size() == 3 && items[2].size() == 1) {
@@ -459,6 +477,7 @@ const vm::NativeReg kGeoNatives[] = {
     {"geo.PolarSphere", 1, -1, PolarSphere},
     {"geo.Surface Loop", 1, -1, SurfaceLoop},
     {"geo.Volume", 1, -1, Volume},
+    {"geo.PolarSphere", 1, -1, PolarSphere},
     {"geo.Translate", 1, -1, Translate},
     {"geo.Rotate", 1, -1, Rotate},
     {"geo.Dilate", 1, -1, Dilate},
