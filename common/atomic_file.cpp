@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 
 namespace geovm {
@@ -15,7 +16,28 @@ AtomicFile::~AtomicFile() { abandon(); }
 bool AtomicFile::open(const std::string& path, bool append) {
   abandon();
   path_ = path;
-  tmp_ = path + ".tmp.XXXXXX";
+  direct_ = false;
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    // A device, pipe or socket (-o /dev/null, /dev/stdout): renaming over it would replace
+    // it, so it is written in place (there is no half-written file to protect).
+    fp_ = std::fopen(path.c_str(), append ? "ab" : "wb");
+    if (!fp_) {
+      error_ = "cannot write '" + path + "': " + std::strerror(errno);
+      return false;
+    }
+    direct_ = true;
+    return true;
+  }
+  // A symbolic link stays a link: the file it points to is replaced.
+  std::string target = path;
+  if (char* real = ::realpath(path.c_str(), nullptr)) {
+    struct stat lst;
+    if (::lstat(path.c_str(), &lst) == 0 && S_ISLNK(lst.st_mode)) target = real;
+    std::free(real);
+  }
+  path_ = target;
+  tmp_ = target + ".tmp.XXXXXX";
   int fd = mkstemp(tmp_.data());
   if (fd < 0) {
     error_ = "cannot create '" + path + "': " + std::strerror(errno);
@@ -50,6 +72,10 @@ bool AtomicFile::commit() {
   bool ok = std::fflush(fp_) == 0 && !std::ferror(fp_);
   ok = (std::fclose(fp_) == 0) && ok;
   fp_ = nullptr;
+  if (direct_) {
+    if (!ok) error_ = "error while writing '" + path_ + "': " + std::strerror(errno);
+    return ok;
+  }
   if (!ok) {
     error_ = "error while writing '" + path_ + "': " + std::strerror(errno);
     ::unlink(tmp_.c_str());

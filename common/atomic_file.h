@@ -1,6 +1,7 @@
 // Atomic output: every file geovm writes is written under a temporary name in the
 // destination folder and renamed over the final name only once it is complete, so
-// an error never leaves a half-written mesh behind.
+// an error never leaves a half-written mesh behind. Targets that are not regular files
+// (/dev/null, pipes) are written in place; symbolic links keep pointing to the new file.
 #pragma once
 #include <cstdio>
 #include <string>
@@ -34,6 +35,7 @@ class AtomicFile {
  private:
   std::FILE* fp_ = nullptr;
   std::string path_, tmp_, error_;
+  bool direct_ = false;  // writing in place (the target is not a regular file)
 };
 
 // Writes `content` to `path` atomically. Returns an empty string or the error.

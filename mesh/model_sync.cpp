@@ -123,7 +123,8 @@ std::vector<double> layerParams(const geo::ExtrudeLayers& l) {
 }
 
 CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve, const geo::Point& pb,
-                               const geo::Point& pe, const MeshSettings& s, double modelSize);
+                               const geo::Point& pe, const MeshSettings& s, double modelSize,
+                               int curveTag);
 
 // Meshes one curve; returns its interior nodes (parameters and coordinates).
 CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const MeshSettings& s,
@@ -164,12 +165,15 @@ CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const Mes
   if (c.transfinite) in.transfinite = TransfiniteCurve{c.transfinite->numPoints, c.transfinite->distribution,
                                                        c.transfinite->coef};
   in.degenerate = c.beg == c.end && c.type == geo::CurveType::Line;
-  return meshWithPointSizes(in, curve, model.point(c.beg), model.point(c.end), s, modelSize);
+  in.recombineParity = recombineParity;
+  return meshWithPointSizes(in, curve, model.point(c.beg), model.point(c.end), s, modelSize, c.tag);
 }
 
-// Meshes `curve` (set in `in`) with the sizes of its end points and the options.
+// Meshes `curve` (set in `in`) with the sizes of its end points and the options;
+// `curveTag` is the mesh entity's tag (for fields restricted to curves).
 CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve, const geo::Point& pb,
-                               const geo::Point& pe, const MeshSettings& s, double modelSize) {
+                               const geo::Point& pe, const MeshSettings& s, double modelSize,
+                               int curveTag) {
   CurveSizeModel size;
   size.modelSize = modelSize;
   size.beginSize = pb.lc > 0 ? pb.lc : kMaxSize;
@@ -182,11 +186,10 @@ CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve, 
   size.maxSize = s.sizeMax;
   size.factor = s.sizeFactor;
   if (s.fieldOnCurve)
-    size.field = [&s, tag = c.tag](const Point3& p) { return s.fieldOnCurve(tag, p[0], p[1], p[2]); };
+    size.field = [&s, tag = curveTag](const Point3& p) { return s.fieldOnCurve(tag, p[0], p[1], p[2]); };
   else if (s.field)
     size.field = [&s](const Point3& p) { return s.field(p[0], p[1], p[2]); };
   in.size = [&size, &curve](double t, const Point3& p) { return size(curve, t, p); };
-  in.recombineParity = recombineParity;
   Mesh1DOptions opt = s.curve;
   opt.modelSize = modelSize;
   return meshCurve(in, opt);
@@ -318,7 +321,7 @@ void meshCurves(const geo::Model& model, Mesh& mesh, const MeshSettings& s, Log&
     CurveMeshInput in;
     in.curve = &curve;
     in.degenerate = false;
-    CurveMesh1D m = meshWithPointSizes(in, curve, model.point(b), model.point(en), s, modelSize);
+    CurveMesh1D m = meshWithPointSizes(in, curve, model.point(b), model.point(en), s, modelSize, e.tag);
     storeCurveMesh(mesh, e.tag, pointNode.at(b), pointNode.at(en), m, nextNode, nextElement);
   }
 }

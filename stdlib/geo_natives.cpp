@@ -110,14 +110,6 @@ Value Surface(vm::VM& vm, Args a) {
   return result(c, {{2, tag}});
 }
 
-// `PolarSphere(t) = {centre, point}`: the points created after it are given in its (u, v).
-Value PolarSphere(vm::VM& vm, Args a) {
-  return tagListCommand(vm, a, "PolarSphere", -3, [](geo::Model& m, int t, const std::vector<int>& l) {
-    if (l.size() != 2) throw ScriptError(fmt::format("PolarSphere {} needs a centre and a point", t));
-    m.addPolarSphere(t, l[0], l[1]);
-  });
-}
-
 Value SurfaceLoop(vm::VM& vm, Args a) {
   return tagListCommand(vm, a, "Surface Loop", -2,
                         [](geo::Model& m, int t, const std::vector<int>& l) { m.addSurfaceLoop(t, l); });
@@ -477,7 +469,6 @@ const vm::NativeReg kGeoNatives[] = {
     {"geo.PolarSphere", 1, -1, PolarSphere},
     {"geo.Surface Loop", 1, -1, SurfaceLoop},
     {"geo.Volume", 1, -1, Volume},
-    {"geo.PolarSphere", 1, -1, PolarSphere},
     {"geo.Translate", 1, -1, Translate},
     {"geo.Rotate", 1, -1, Rotate},
     {"geo.Dilate", 1, -1, Dilate},

@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <dirent.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "common/atomic_file.h"
 
@@ -70,4 +72,39 @@ TEST(AtomicFile, UnwritableFolderIsAnError) {
   AtomicFile f;
   EXPECT_FALSE(f.open("/nonexistent-folder-geovm/out.msh"));
   EXPECT_NE(f.error().find("cannot create '/nonexistent-folder-geovm/out.msh'"), std::string::npos);
+}
+
+// A target that is not a regular file (a pipe here, /dev/null in practice) is written
+// in place: renaming over it would replace the device or pipe by a plain file.
+TEST(AtomicFile, PipeIsWrittenInPlace) {
+  std::string dir = makeTempDir();
+  std::string fifo = dir + "/pipe";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  std::string got;
+  std::thread reader([&] { got = slurp(fifo); });
+  ASSERT_EQ(writeFileAtomically(fifo, "through the pipe"), "");
+  reader.join();
+  EXPECT_EQ(got, "through the pipe");
+  struct stat st;
+  ASSERT_EQ(stat(fifo.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode));
+  EXPECT_EQ(entries(dir), 1);  // no temporary file left beside it
+  unlink(fifo.c_str());
+  rmdir(dir.c_str());
+}
+
+// A symbolic link keeps pointing to the (new) file.
+TEST(AtomicFile, SymlinkStaysALink) {
+  std::string dir = makeTempDir();
+  ASSERT_EQ(writeFileAtomically(dir + "/real.msh", "old"), "");
+  ASSERT_EQ(symlink("real.msh", (dir + "/link.msh").c_str()), 0);
+  ASSERT_EQ(writeFileAtomically(dir + "/link.msh", "new"), "");
+  struct stat lst;
+  ASSERT_EQ(lstat((dir + "/link.msh").c_str(), &lst), 0);
+  EXPECT_TRUE(S_ISLNK(lst.st_mode));
+  EXPECT_EQ(slurp(dir + "/real.msh"), "new");
+  EXPECT_EQ(entries(dir), 2);
+  unlink((dir + "/link.msh").c_str());
+  unlink((dir + "/real.msh").c_str());
+  rmdir(dir.c_str());
 }
