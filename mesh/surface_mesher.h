@@ -26,6 +26,7 @@ struct SurfaceMeshSettings {
 
   // Structured meshes (transfinite and extruded surfaces).
   bool transfiniteRecombineAll = false;  // Mesh.RecombineAll: transfinite grids give quadrangles
+  bool transfiniteTri = false;           // Mesh.TransfiniteTri: specific grid of 3-sided surfaces
 
   // Recombination into quadrangles.
 

@@ -24,6 +24,7 @@
 #include "common/source_loc.h"
 #include "mesh/extrude_common.h"
 #include "mesh/surface_parts.h"
+#include "mesh/transfinite_grid.h"
 
 namespace geovm::mesh {
 namespace {
@@ -108,23 +109,6 @@ std::vector<Tag> automaticCorners(const SurfaceMeshContext& ctx, const geo::Surf
   return out;
 }
 
-// A structured grid of (L+1) x (H+1) nodes; 3-sided grids repeat the first corner
-// along the side i = 0.
-struct Grid {
-  int L = 0, H = 0;
-  std::vector<Tag> tag;
-  std::vector<Eigen::Vector2d> uv;
-  std::vector<geo::Vec3> xyz;
-  size_t at(int i, int j) const { return size_t(i) * (H + 1) + j; }
-};
-
-// The boundary list from corner 0 towards corner 1, the corner positions in it, and the
-// grid sides' sizes, with Gmsh's checks.
-struct Sides {
-  std::vector<Tag> nodes;
-  int N[4] = {0, 0, 0, 0};
-};
-
 Sides orderBoundary(const geo::Surface& s, const std::vector<Tag>& loop, const std::vector<Tag>& corners) {
   auto isCorner = [&](Tag t) { return std::find(corners.begin(), corners.end(), t) != corners.end(); };
   auto start = std::find(loop.begin(), loop.end(), corners[0]);
@@ -163,15 +147,6 @@ Sides orderBoundary(const geo::Surface& s, const std::vector<Tag>& loop, const s
   return out;
 }
 
-// Normalised arc lengths of the nodes a..b of the boundary list.
-std::vector<double> arcFractions(const std::vector<geo::Vec3>& x, int a, int b) {
-  std::vector<double> f{0.};
-  double total = 0;
-  for (int i = a; i < b; ++i) f.push_back(total += (x[i + 1] - x[i]).norm());
-  for (double& v : f) v = total > 0 ? v / total : 0.;
-  return f;
-}
-
 // Interior nodes by transfinite interpolation (grid nodes on the boundary are set).
 void interpolate(Grid& g, const Sides& sd, const std::vector<Eigen::Vector2d>& U,
                  const std::vector<geo::Vec3>& X, const geo::SurfaceGeom& geom, bool fourSided) {
@@ -200,6 +175,7 @@ void interpolate(Grid& g, const Sides& sd, const std::vector<Eigen::Vector2d>& U
       }
       g.uv[g.at(i, j)] = p;
       g.xyz[g.at(i, j)] = geom.point(p[0], p[1]);
+      g.fresh[g.at(i, j)] = 1;
     }
   }
 }
@@ -268,6 +244,14 @@ void makeElements(SurfaceMeshContext& ctx, MeshEntity& e, const Grid& g, bool fo
 
 }  // namespace
 
+std::vector<double> arcFractions(const std::vector<geo::Vec3>& x, int a, int b) {
+  std::vector<double> f{0.};
+  double total = 0;
+  for (int i = a; i < b; ++i) f.push_back(total += (x[i + 1] - x[i]).norm());
+  for (double& v : f) v = total > 0 ? v / total : 0.;
+  return f;
+}
+
 size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   const geo::SurfaceGeom geom = ctx.model.surfaceGeom(s.tag);
   std::vector<Tag> corners;
@@ -295,6 +279,7 @@ size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   g.tag.assign(cells, 0);
   g.uv.assign(cells, Eigen::Vector2d::Zero());
   g.xyz.assign(cells, geo::Vec3::Zero());
+  g.fresh.assign(cells, 0);
   auto setBoundary = [&](int i, int j, int k) {
     g.tag[g.at(i, j)] = sd.nodes[k];
     g.uv[g.at(i, j)] = U[k];
@@ -305,21 +290,31 @@ size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   for (int j = 1; j <= H; ++j) setBoundary(L, j, L + j);
   for (int i = 0; i < L; ++i) setBoundary(i, H, fourSided ? 2 * L + H - i : (i == 0 ? 0 : 2 * L + H - i));
   for (int j = 1; j < H; ++j) setBoundary(0, j, fourSided ? 2 * L + 2 * H - j : 0);
-  interpolate(g, sd, U, X, geom, fourSided);
+  // Mesh.TransfiniteTri: the specific grid of 3-sided surfaces with equal sides.
+  const bool triangleGrid = !fourSided && ctx.settings.transfiniteTri && H == L;
+  if (triangleGrid)
+    interpolateTriangleGrid(g, sd, U, X, geom);
+  else
+    interpolate(g, sd, U, X, geom, fourSided);
 
   int sweeps = s.smoothing > 0 ? s.smoothing : (s.smoothing < 0 && ctx.settings.smoothing > 1 ? ctx.settings.smoothing : 0);
   if (fourSided && sweeps > 0) smooth(g, sweeps, geom);
+  if (triangleGrid && sweeps > 0) smoothTriangleGrid(g, sweeps, geom);
 
   MeshEntity& e = ctx.mesh.entity(2, s.tag);
   e.hasParams = true;
   for (int i = 1; i < L; ++i)
     for (int j = 1; j < H; ++j) {
       const size_t k = g.at(i, j);
+      if (!g.fresh[k]) continue;
       e.addNode(ctx.nextNode, g.xyz[k].x(), g.xyz[k].y(), g.xyz[k].z(), g.uv[k].data());
       g.tag[k] = ctx.nextNode++;
     }
   const bool quads = s.recombine || ctx.settings.transfiniteRecombineAll;
-  makeElements(ctx, e, g, fourSided, quads, arrangementCode(s.transfinite->arrangement));
+  if (triangleGrid)
+    makeTriangleGridElements(ctx, e, g, quads, arrangementCode(s.transfinite->arrangement));
+  else
+    makeElements(ctx, e, g, fourSided, quads, arrangementCode(s.transfinite->arrangement));
 
   std::unordered_map<Tag, geo::Vec3> where;
   for (size_t k = 0; k < cells; ++k) where.emplace(g.tag[k], g.xyz[k]);

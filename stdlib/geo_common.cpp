@@ -65,6 +65,7 @@ mesh::SurfaceMeshSettings surfaceMeshSettings(const Session& s) {
 
   // Structured meshes.
   m.transfiniteRecombineAll = o.number("Mesh.RecombineAll") != 0;
+  m.transfiniteTri = o.number("Mesh.TransfiniteTri") != 0;
 
   // Recombination.
 

@@ -187,6 +187,37 @@ TEST(Transfinite, ThreeSidedGridIsDegenerateAtTheFirstCorner) {
   EXPECT_EQ(q.count(2, 1, 3), 9u);
 }
 
+TEST(Transfinite, TransfiniteTriGivesARegularTriangleGrid) {
+  // Mesh.TransfiniteTri with three sides of 5 intervals: row i has i - 1 interior
+  // nodes, and the 5 x 5 triangles of this plane triangle have equal areas.
+  geo::Model m;
+  polygon(m, {{0, 0, 0}, {2, 0, 0}, {1, 1.5, 0}});
+  m.setTransfiniteCurve({1, 2, 3}, 6, 1, 1.);
+  m.setTransfiniteSurface(1, "Left", {});
+  mesh::SurfaceMeshSettings tri;
+  tri.transfiniteTri = true;
+  Meshed r = meshModel(m, 2, tri);
+  EXPECT_EQ(r.mesh.find(2, 1)->numNodes(), 0u + 1u + 2u + 3u);
+  const mesh::ElementBlock* t = r.block(2, 1, 2);
+  ASSERT_NE(t, nullptr);
+  EXPECT_EQ(t->size(), 25u);
+  EXPECT_NEAR(areaAlong(r, *t, {0, 0, 1}), 1.5, 1e-12);
+  for (size_t k = 0; k < t->size(); ++k) {
+    V3 a = vectorArea(r, &t->nodes[3 * k], 3);
+    EXPECT_NEAR(a[2], 1.5 / 25, 1e-12) << "triangle " << k;  // a uniform grid of an affine triangle
+  }
+  // With Recombine: one triangle per row, the rest quadrangles.
+  for (const char* arrangement : {"Left", "Right", "Alternate"}) {
+    m.setTransfiniteSurface(1, arrangement, {});
+    m.setRecombine(2, 1, true);
+    Meshed q = meshModel(m, 2, tri);
+    EXPECT_EQ(q.count(2, 1, 2), 5u) << arrangement;
+    EXPECT_EQ(q.count(2, 1, 3), 10u) << arrangement;
+    EXPECT_NEAR(areaAlong(q, *q.block(2, 1, 2), {0, 0, 1}) + areaAlong(q, *q.block(2, 1, 3), {0, 0, 1}), 1.5, 1e-12)
+        << arrangement;
+  }
+}
+
 TEST(Transfinite, FilledSurfaceNodesLieOnTheSurface) {
   // A 4-sided filling bounded by a bent spline: nodes from the (u, v) interpolation
   // mapped onto the surface, elements along its normal.
