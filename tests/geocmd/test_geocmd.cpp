@@ -161,10 +161,28 @@ TEST(GeoDriver, BatchOutput) {
   mesh::readMesh(m2, (dir / "two.msh").string());
   ASSERT_NE(m2.find(2, 1), nullptr);
   EXPECT_GT(m2.find(2, 1)->numElements(), 100u);  // about 1 / (sqrt(3)/4 0.1^2) = 231 triangles
+  // -3 on a model without volumes writes its 2D mesh, as Gmsh.
   auto r3 = test::run(bin + " " + geo + " -3 -o " + (dir / "three.msh").string());
-  EXPECT_EQ(r3.status, 1);
-  EXPECT_NE(r3.err.find("3D meshing is not implemented yet"), std::string::npos) << r3.err;
-  EXPECT_FALSE(fs::exists(dir / "three.msh"));  // never a partial mesh
+  ASSERT_EQ(r3.status, 0) << r3.err;
+  mesh::Mesh m3;
+  mesh::readMesh(m3, (dir / "three.msh").string());
+  EXPECT_EQ(m3.numElements(), 10u);  // only the physical curve's 10 lines (no -save_all)
+  // A volume that cannot be meshed yet stops -3 before anything is written.
+  {
+    std::ofstream f(dir / "tet.geo");
+    f << "Point(1) = {0,0,0,0.5}; Point(2) = {1,0,0,0.5}; Point(3) = {0,1,0,0.5};\n"
+         "Point(4) = {0,0,1,0.5}; Line(1) = {1,2}; Line(2) = {2,3}; Line(3) = {3,1};\n"
+         "Line(4) = {1,4}; Line(5) = {2,4}; Line(6) = {3,4};\n"
+         "Curve Loop(1) = {1,2,3}; Plane Surface(1) = {1};\n"
+         "Curve Loop(2) = {1,5,-4}; Plane Surface(2) = {2};\n"
+         "Curve Loop(3) = {2,6,-5}; Plane Surface(3) = {3};\n"
+         "Curve Loop(4) = {3,4,-6}; Plane Surface(4) = {4};\n"
+         "Surface Loop(1) = {1,2,3,4}; Volume(1) = {1};\n";
+  }
+  auto r4 = test::run(bin + " " + (dir / "tet.geo").string() + " -3 -o " + (dir / "four.msh").string());
+  EXPECT_EQ(r4.status, 1);
+  EXPECT_NE(r4.err.find("3D meshing of volume 1 is not implemented yet"), std::string::npos) << r4.err;
+  EXPECT_FALSE(fs::exists(dir / "four.msh"));  // never a partial mesh
   fs::remove_all(dir);
 }
 

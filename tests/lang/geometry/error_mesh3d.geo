@@ -1,5 +1,12 @@
-// Mesh 3 meshes up to 2D, then stops: 3D meshing is not written yet.
-Point(1) = {0, 0, 0, 0.1};
-Point(2) = {1, 0, 0, 0.1};
-Line(1) = {1, 2};
-Mesh 3;                            // expect error line 5: 3D meshing is not implemented yet (only 0D, 1D and 2D of plane surfaces are)
+// Mesh 3 meshes up to 2D, then stops on a volume that is not extruded with layers:
+// unstructured 3D meshing is not written yet.
+Point(1) = {0, 0, 0, 0.5}; Point(2) = {1, 0, 0, 0.5}; Point(3) = {0, 1, 0, 0.5};
+Point(4) = {0, 0, 1, 0.5};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 1};
+Line(4) = {1, 4}; Line(5) = {2, 4}; Line(6) = {3, 4};
+Curve Loop(1) = {1, 2, 3}; Plane Surface(1) = {1};
+Curve Loop(2) = {1, 5, -4}; Plane Surface(2) = {2};
+Curve Loop(3) = {2, 6, -5}; Plane Surface(3) = {3};
+Curve Loop(4) = {3, 4, -6}; Plane Surface(4) = {4};
+Surface Loop(1) = {1, 2, 3, 4}; Volume(1) = {1};
+Mesh 3;                            // expect error line 12: 3D meshing of volume 1 is not implemented yet (only volumes extruded with Layers are meshed)
