@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "common/source_loc.h"
+#include "lang/source.h"
 
 namespace geovm::lang {
 
@@ -98,11 +99,11 @@ struct List {
 };
 
 // ---------------------------------------------------------------------------------------
-// Source spans. `begin`/`end` are byte offsets in the source buffer ([begin, end));
-// `line`/`col` (1-based; columns count bytes) locate `begin`.
+// Source spans. `begin`/`end` are byte offsets in the source buffer ([begin, end)).
+// The line and column of `begin` come from the Program's line table (Program::lineCol,
+// locOf), so a span costs 8 bytes. A default Loc is "nowhere" (line and column 0).
 struct Loc {
-  uint32_t begin = 0, end = 0;
-  uint32_t line = 0, col = 0;
+  uint32_t begin = kNoOffset, end = kNoOffset;
 };
 
 // ---------------------------------------------------------------------------------------
@@ -186,12 +187,12 @@ const char* assignOpName(AssignOp);  // "", "=", "+=", ...
 // ---------------------------------------------------------------------------------------
 // Expressions
 
-// A number literal. `value` is the parsed double; `text` the spelling.
+// A number literal. `value` is the parsed double; its spelling is the text of its span
+// (Program::textOf(loc), a folded minus included).
 struct Number : Expr {
   static constexpr Kind K = Kind::Number;
   Number() : Expr(K) {}
   double value = 0;
-  std::string_view text;
 };
 
 // A string literal; `text` is what lies between the quotes, undecoded.
@@ -590,19 +591,9 @@ struct Clause {
   Loc loc;
 };
 
-struct Command : Stmt {
-  static constexpr Kind K = Kind::Command;
-  Command() : Stmt(K) {}
-  std::string_view phrase;    // canonical keyword phrase ("Curve Loop" for "Line Loop")
-  std::string_view spelling;  // the keywords as written, single-spaced ("Line Loop")
-  Bracket tagBracket = Bracket::None;
-  ExprList tags;              // (..) or [..] right after the phrase
-  bool hasArgs = false;       // a braced list right after phrase/tags: {..} or {:}
-  bool argsAll = false;       // it was {:}
-  ExprList args;
-  AssignOp op = AssignOp::None;  // = += -= after phrase/tags/args
-  bool rhsBraced = false;     // the right-hand side was one braced list (its items in rhs)
-  ExprList rhs;               // right-hand side expressions
+// The parts of a Command that most commands lack, kept out of line (a definition such
+// as `Point(1) = {..};` has none: its Command stays small).
+struct CommandMore {
   ExprList operands;          // unbraced operands of simple commands (Mesh 2; Merge "f";)
   List<Block*> blocks;        // braced groups of items, in order
   List<Clause> clauses;       // trailing clauses, in order
@@ -612,20 +603,55 @@ struct Command : Stmt {
                               // Fillet{v..}{c..}{r..} → args [v..], lists [{c..}, {r..}]
   OnelabOptions options;      // Struct members: Struct S [ Type 1, Name "x", Enum, A ];
 };
+inline constexpr CommandMore kNoCommandMore{};
+
+// Read the out-of-line parts through operands(), blocks(), clauses(), word(), lists()
+// and options() (empty when absent); the parser fills them through more.
+struct Command : Stmt {
+  static constexpr Kind K = Kind::Command;
+  Command() : Stmt(K) {}
+  Bracket tagBracket = Bracket::None;
+  bool hasArgs = false;       // a braced list right after phrase/tags: {..} or {:}
+  bool argsAll = false;       // it was {:}
+  AssignOp op = AssignOp::None;  // = += -= after phrase/tags/args
+  bool rhsBraced = false;     // the right-hand side was one braced list (its items in rhs)
+  std::string_view phrase;    // canonical keyword phrase ("Curve Loop" for "Line Loop")
+  std::string_view spelling;  // the keywords as written, single-spaced ("Line Loop")
+  ExprList tags;              // (..) or [..] right after the phrase
+  ExprList args;
+  ExprList rhs;               // right-hand side expressions
+  CommandMore* more = nullptr;
+
+  const CommandMore& rest() const { return more ? *more : kNoCommandMore; }
+  const ExprList& operands() const { return rest().operands; }
+  const List<Block*>& blocks() const { return rest().blocks; }
+  const List<Clause>& clauses() const { return rest().clauses; }
+  std::string_view word() const { return rest().word; }
+  const List<ListLit*>& lists() const { return rest().lists; }
+  const OnelabOptions& options() const { return rest().options; }
+};
 
 // ---------------------------------------------------------------------------------------
 // A parsed file. Owns the source text and the arena that holds every node.
 struct Program {
   std::string file;         // as named by the caller ("<string>" for parseString)
-  std::vector<char> source; // the text, NUL-terminated; string_views point into it
+  SourceText source;        // the text, NUL-terminated; string_views point into it
+  LineTable lines;          // where each line starts (filled by the lexer)
   Arena arena;
   StmtList body;
 
+  // Line and column (1-based) where a span begins.
+  void lineCol(const Loc& l, uint32_t& line, uint32_t& col) const { lines.locate(l.begin, line, col); }
   // The location of a node as a SourceLoc (file, line, column).
-  SourceLoc locOf(const Node& n) const { return SourceLoc{file, int(n.loc.line), int(n.loc.col)}; }
-  SourceLoc locOf(const Loc& l) const { return SourceLoc{file, int(l.line), int(l.col)}; }
+  SourceLoc locOf(const Node& n) const { return locOf(n.loc); }
+  SourceLoc locOf(const Loc& l) const {
+    uint32_t line, col;
+    lineCol(l, line, col);
+    return SourceLoc{file, int(line), int(col)};
+  }
   // The source text of a span.
   std::string_view textOf(const Loc& l) const {
+    if (l.begin == kNoOffset) return {};
     return std::string_view(source.data() + l.begin, l.end - l.begin);
   }
 };

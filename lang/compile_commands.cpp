@@ -136,21 +136,21 @@ void Compiler::moduleCommand(const Command& c, int mode) {
   if (c.op != AssignOp::None)
     d += fmt::format("|O{}", c.op == AssignOp::Add ? 2 : c.op == AssignOp::Sub ? 3 : 1);
   if (!c.rhs.empty() || c.op != AssignOp::None) d += "|R" + commandPart(c.rhs, c.loc, false);
-  if (c.phrase == "Color" && c.operands.size == 1 && isColorName(c.operands[0])) {
+  if (c.phrase == "Color" && c.operands().size == 1 && isColorName(c.operands()[0])) {
     // Color Gold {..}: a color name, not a variable
-    emitWith(Op::CONST, c.loc, {chunk_.addStringConstant(std::string(c.operands[0]->as<VarRef>()->name.base))});
+    emitWith(Op::CONST, c.loc, {chunk_.addStringConstant(std::string(c.operands()[0]->as<VarRef>()->name.base))});
     argc_ += 1;
     d += "|N1";
-  } else if (!c.operands.empty()) {
-    d += "|N" + commandPart(c.operands, c.loc, true);
+  } else if (!c.operands().empty()) {
+    d += "|N" + commandPart(c.operands(), c.loc, true);
   }
-  if (!c.word.empty()) d += fmt::format("|W{}", c.word);
-  for (const Block* b : c.blocks) commandBlock(*b, d);
-  for (const Clause& k : c.clauses) d += fmt::format("|K{}", k.name) + commandPart(k.args, k.loc, false);
-  if (nestedCommands(c.lists)) {
+  if (!c.word().empty()) d += fmt::format("|W{}", c.word());
+  for (const Block* b : c.blocks()) commandBlock(*b, d);
+  for (const Clause& k : c.clauses()) d += fmt::format("|K{}", k.name) + commandPart(k.args, k.loc, false);
+  if (nestedCommands(c.lists())) {
     // Translate{..}{ Rotate{..}{..} }: the inner commands form the block.
     d += "|[";
-    for (const ListLit* x : c.lists)
+    for (const ListLit* x : c.lists())
       for (const Expr* e : x->items) {
         const Command* inner = e->as<CommandExpr>()->command;
         moduleCommand(*inner, 2);
@@ -158,10 +158,10 @@ void Compiler::moduleCommand(const Command& c, int mode) {
         d += fmt::format("|X{}", inner->phrase);
       }
     d += "|]";
-  } else if (!c.lists.empty()) {
-    for (const ListLit* x : c.lists) expr(x);
-    argc_ += c.lists.size;
-    d += fmt::format("|L{}", c.lists.size);
+  } else if (!c.lists().empty()) {
+    for (const ListLit* x : c.lists()) expr(x);
+    argc_ += c.lists().size;
+    d += fmt::format("|L{}", c.lists().size);
   }
   emitWith(Op::CONST, c.loc, {chunk_.addStringConstant(d)});
   callNative(native.c_str(), argc_ + 1, c.loc);

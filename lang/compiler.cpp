@@ -16,13 +16,20 @@ std::shared_ptr<vm::Chunk> compile(const Program& program, vm::VM& vm) {
   chunk->file = program.file;
   Compiler c(program, vm, *chunk);
   c.statements(program.body);
-  c.emit(Op::RETURN, program.body.empty() ? Loc{} : program.body.back()->loc);
+  if (program.body.empty())
+    chunk->emit(Op::RETURN, 0, 0);  // no statement to locate it at
+  else
+    c.emit(Op::RETURN, program.body.back()->loc);
   return chunk;
 }
 
 Compiler::Compiler(const Program& p, vm::VM& vm, vm::Chunk& chunk) : prog_(p), vm_(vm), chunk_(chunk) {}
 
-uint32_t Compiler::emit(Op op, const Loc& loc) { return chunk_.emit(op, int(loc.line), int(loc.col)); }
+uint32_t Compiler::emit(Op op, const Loc& loc) {
+  uint32_t line, col;
+  prog_.lines.locate(loc.begin, line, col, lineHint_);
+  return chunk_.emit(op, int(line), int(col));
+}
 
 void Compiler::emitWith(Op op, const Loc& loc, std::initializer_list<uint32_t> operands) {
   emit(op, loc);
@@ -325,7 +332,7 @@ void Compiler::generalCommand(const Command& c) {
   std::string_view phrase = c.phrase;
   auto allArgs = [&]() {
     uint32_t n = 0;
-    for (const ExprList* l : {&c.tags, &c.args, &c.rhs, &c.operands})
+    for (const ExprList* l : {&c.tags, &c.args, &c.rhs, &c.operands()})
       for (const Expr* e : *l) {
         expr(e);
         ++n;
@@ -344,8 +351,8 @@ void Compiler::generalCommand(const Command& c) {
     command(fmt::format("cmd.{}", phrase).c_str(), 0, c.loc);
     return;
   }
-  if (phrase == "Delete" && !c.word.empty() && c.blocks.empty() && !c.hasArgs) {
-    emitWith(Op::UNDEFINE, c.loc, {vm_.slot(c.word)});
+  if (phrase == "Delete" && !c.word().empty() && c.blocks().empty() && !c.hasArgs) {
+    emitWith(Op::UNDEFINE, c.loc, {vm_.slot(c.word())});
     return;
   }
   if (phrase == "Struct") {
@@ -354,8 +361,8 @@ void Compiler::generalCommand(const Command& c) {
     return;
   }
   if (phrase == "Merge") {
-    if (c.operands.size != 1) fail(c.loc, "Merge needs one file name");
-    expr(c.operands[0]);
+    if (c.operands().size != 1) fail(c.loc, "Merge needs one file name");
+    expr(c.operands()[0]);
     emit(Op::MERGE, c.loc);
     return;
   }
@@ -370,19 +377,19 @@ void Compiler::generalCommand(const Command& c) {
 // Struct NS::S (Append) [ member value, Enum, NAME, ... ]: cmd.Struct(name, append,
 // member, value...), a member without value passing nothing (Nil).
 void Compiler::structDefinition(const Command& c) {
-  emitWith(Op::CONST, c.loc, {chunk_.addStringConstant(std::string(c.word))});
+  emitWith(Op::CONST, c.loc, {chunk_.addStringConstant(std::string(c.word()))});
   bool append = false;
-  for (const Clause& cl : c.clauses)
+  for (const Clause& cl : c.clauses())
     if (cl.name == "Append") append = true;
   emitWith(Op::CONST, c.loc, {chunk_.addConstant(append ? 1. : 0.)});
-  for (const OnelabOption& o : c.options) {
+  for (const OnelabOption& o : c.options()) {
     emitWith(Op::CONST, o.loc, {chunk_.addStringConstant(std::string(o.name))});
     if (o.value)
       expr(o.value);
     else
       emitWith(Op::CONST, o.loc, {chunk_.addConstant(vm::Value())});
   }
-  callNative("cmd.Struct", 2 + 2 * c.options.size, c.loc);
+  callNative("cmd.Struct", 2 + 2 * c.options().size, c.loc);
 }
 
 }  // namespace geovm::lang

@@ -82,6 +82,7 @@ class Compiler {
   vm::VM& vm_;
   vm::Chunk& chunk_;
   int regTop_ = 0;
+  uint32_t lineHint_ = 0;  // the line of the last instruction emitted (LineTable::locate)
 };
 
 }  // namespace geovm::lang

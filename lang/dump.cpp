@@ -40,6 +40,7 @@ const char* subName(Subscript s, bool paren) {
 
 class Dumper {
  public:
+  explicit Dumper(const Program& p) : prog_(p) {}
   std::string out;
 
   void stmts(const StmtList& l, int d) {
@@ -47,12 +48,18 @@ class Dumper {
   }
 
  private:
+  const Program& prog_;
+  uint32_t lineHint_ = 0;
   void line(int d, const std::string& s) {
     out.append(size_t(d) * 2, ' ');
     out += s;
     out += '\n';
   }
-  static std::string at(const Loc& l) { return " @" + std::to_string(l.line) + ":" + std::to_string(l.col); }
+  std::string at(const Loc& l) {
+    uint32_t line, col;
+    prog_.lines.locate(l.begin, line, col, lineHint_);
+    return " @" + std::to_string(line) + ":" + std::to_string(col);
+  }
   static std::string str(std::string_view s) { return std::string(s); }
   static std::string quote(std::string_view s) { return "\"" + std::string(s) + "\""; }
 
@@ -113,15 +120,15 @@ class Dumper {
     }
     if (c->op != AssignOp::None) line(d + 1, std::string("op: ") + assignOpName(c->op));
     if (!c->rhs.empty()) exprs(d + 1, c->rhsBraced ? "rhs{}" : "rhs", c->rhs);
-    if (!c->operands.empty()) exprs(d + 1, "operands", c->operands);
-    if (!c->word.empty()) line(d + 1, "word: " + str(c->word));
-    for (const ListLit* l : c->lists) exprs(d + 1, "list", l->items);
-    for (const Block* b : c->blocks) block(d + 1, *b);
-    for (const Clause& cl : c->clauses) {
+    if (!c->operands().empty()) exprs(d + 1, "operands", c->operands());
+    if (!c->word().empty()) line(d + 1, "word: " + str(c->word()));
+    for (const ListLit* l : c->lists()) exprs(d + 1, "list", l->items);
+    for (const Block* b : c->blocks()) block(d + 1, *b);
+    for (const Clause& cl : c->clauses()) {
       line(d + 1, "clause " + quote(cl.name) + (cl.braced ? " {}" : ""));
       for (const Expr* e : cl.args) node(e, d + 2);
     }
-    options(d + 1, c->options);
+    options(d + 1, c->options());
   }
 
   void node(const Node* n, int d) {
@@ -133,7 +140,7 @@ class Dumper {
 
   void expr(const Node* n, int d) {
     switch (n->kind) {
-      case Kind::Number: line(d, "Number " + str(n->as<Number>()->text)); break;
+      case Kind::Number: line(d, "Number " + str(prog_.textOf(n->loc))); break;
       case Kind::String: {
         auto* s = n->as<String>();
         line(d, "String " + (s->singleQuoted ? "'" + str(s->text) + "'" : quote(s->text)));
@@ -348,7 +355,7 @@ class Dumper {
 }  // namespace
 
 std::string dumpAst(const Program& program) {
-  Dumper d;
+  Dumper d(program);
   d.out = "Program " + program.file + "\n";
   d.stmts(program.body, 1);
   return d.out;

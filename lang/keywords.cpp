@@ -254,15 +254,47 @@ const Keyword kKeywords[] = {
     {"Wire", TK_DEFWORD, "Wire"},
 };
 
+// The table again as an open-addressing hash (FNV-1a, linear probing) of indices + 1,
+// and the canonical spellings as views: built once, they make the lexer's look-up of
+// every word a hash and one comparison.
+struct KeywordIndex {
+  static constexpr size_t kSlots = 1024;  // a power of two, about 4 times the table
+  uint16_t slot[kSlots] = {};
+  std::string_view canonical[std::size(kKeywords)];
+
+  static uint32_t hash(std::string_view w) {
+    uint32_t h = 2166136261u;
+    for (char c : w) h = (h ^ uint8_t(c)) * 16777619u;
+    return h;
+  }
+  KeywordIndex() {
+    for (size_t i = 0; i < std::size(kKeywords); ++i) {
+      size_t j = hash(kKeywords[i].spelling) & (kSlots - 1);
+      while (slot[j]) j = (j + 1) & (kSlots - 1);
+      slot[j] = uint16_t(i + 1);
+      canonical[i] = kKeywords[i].canonical;
+    }
+  }
+};
+const KeywordIndex& keywordIndex() {
+  static const KeywordIndex index;
+  return index;
+}
+
 }  // namespace
 
 const Keyword* findKeyword(std::string_view word) {
-  const Keyword* b = std::begin(kKeywords);
-  const Keyword* e = std::end(kKeywords);
-  const Keyword* k = std::lower_bound(b, e, word, [](const Keyword& a, std::string_view w) {
-    return std::string_view(a.spelling) < w;
-  });
-  return k != e && std::string_view(k->spelling) == word ? k : nullptr;
+  const KeywordIndex& x = keywordIndex();
+  for (size_t j = KeywordIndex::hash(word) & (KeywordIndex::kSlots - 1); x.slot[j];
+       j = (j + 1) & (KeywordIndex::kSlots - 1)) {
+    const Keyword& k = kKeywords[x.slot[j] - 1];
+    if (word == k.spelling) return &k;
+  }
+  return nullptr;
+}
+
+std::string_view Token::canonical() const {
+  return keyword ? keywordIndex().canonical[keyword - 1] : view();
 }
 
 std::span<const Keyword> keywordTable() { return kKeywords; }

@@ -7,24 +7,25 @@
 #include <span>
 #include <string_view>
 
+#include "lang/source.h"
+
 namespace geovm::lang {
 
-// A token as the grammar sees it (32 bytes: the parser copies it on every shift).
-// view() is its text, a view into the source buffer (for a string literal: its contents
-// without the quotes). For keywords, canonical() is the canonical spelling (e.g. "Curve"
-// for Line), otherwise the text.
+// A token as the grammar sees it (16 bytes: lemon copies it on every shift, and a
+// 16-byte value travels in registers). view() is its text, a view into the source
+// buffer (for a string literal: its contents without the quotes). For keywords,
+// canonical() is the canonical spelling (e.g. "Curve" for Line), otherwise the text.
+// Its line and column come from its offset through the lexer's LineTable.
 struct Token {
   const char* p;      // start of the token in the buffer (the quote for strings)
-  const char* canon;  // canonical keyword spelling (static storage), or null
   uint32_t len;       // length of the whole token in the buffer
-  uint32_t line, col; // 1-based position of p
-  uint16_t canonLen;
+  uint16_t keyword;   // 1 + its index in keywordTable(), 0 if not a keyword
   char quote;         // '"' or '\'' for string literals, 0 otherwise
 
   std::string_view view() const {
     return quote ? std::string_view(p + 1, len - 2) : std::string_view(p, len);
   }
-  std::string_view canonical() const { return canon ? std::string_view(canon, canonLen) : view(); }
+  std::string_view canonical() const;
   std::string_view raw() const { return {p, len}; }
   bool singleQuoted() const { return quote == '\''; }
 };
@@ -42,26 +43,27 @@ std::span<const Keyword> keywordTable();
 
 class Lexer {
  public:
-  // `buf` must be NUL-terminated at buf[n].
-  Lexer(const char* buf, size_t n) : base_(buf), cur_(buf), lim_(buf + n), lineStart_(buf) {}
+  // `buf` must be NUL-terminated at buf[n]. The start of every line is appended to
+  // `lines` as the lexer reaches it.
+  Lexer(const char* buf, size_t n, LineTable& lines) : base_(buf), cur_(buf), lim_(buf + n), lines_(lines) {}
 
   // The next token's code (a TK_ value), 0 at the end of the buffer, or -1 on a lexical
   // error (then error() is the message and `t` locates it).
   int next(Token& t);
   const std::string& error() const { return error_; }
-  // Position just past the last character (for "unexpected end of file").
-  void endPosition(uint32_t& line, uint32_t& col) const;
+  // Line and column of a position already lexed (or of the end of the buffer).
+  void locate(const char* at, uint32_t& line, uint32_t& col) const {
+    lines_.locate(uint32_t(at - base_), line, col);
+  }
 
  private:
-  void newline(const char* at) { ++line_; lineStart_ = at + 1; }
-  void countNewlines(const char* from, const char* to);
+  void newline(const char* at) { lines_.newline(uint32_t(at + 1 - base_)); }
   int fail(Token& t, const char* at, std::string msg);
 
   const char* base_;
   const char* cur_;
   const char* lim_;
-  const char* lineStart_;
-  uint32_t line_ = 1;
+  LineTable& lines_;
   std::string error_;
 };
 

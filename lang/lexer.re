@@ -1,30 +1,21 @@
 // The re2c lexer of the .geo/.pos language (see lexer.h). Comments (C and C++),
 // strings ("..." and '...', a backslash keeps the next character from closing the
 // string), numbers (1, 1., .5, 1e-3, 2.5E+3), words (looked up in the keyword table)
-// and operators. Lines and columns are tracked for every token.
+// and operators. The start of every line is recorded in the LineTable, which gives
+// any token's line and column.
 #include "lang/lexer.h"
 
 #include "lang/grammar.h"
 
 namespace geovm::lang {
 
-void Lexer::countNewlines(const char* from, const char* to) {
-  for (const char* q = from; q < to; ++q)
-    if (*q == '\n') newline(q);
-}
-
 int Lexer::fail(Token& t, const char* at, std::string msg) {
   t.p = at;
   t.len = 1;
-  t.canon = nullptr;
+  t.keyword = 0;
   t.quote = 0;
   error_ = std::move(msg);
   return -1;
-}
-
-void Lexer::endPosition(uint32_t& line, uint32_t& col) const {
-  line = line_;
-  col = uint32_t(lim_ - lineStart_) + 1;
 }
 
 int Lexer::next(Token& t) {
@@ -32,10 +23,8 @@ int Lexer::next(Token& t) {
   for (;;) {
     const char* start = cur_;
     t.p = start;
-    t.line = line_;
-    t.col = uint32_t(start - lineStart_) + 1;
     t.quote = 0;
-    t.canon = nullptr;
+    t.keyword = 0;
 #define TOK(code)                   \
   do {                              \
     t.len = uint32_t(cur_ - start); \
@@ -70,14 +59,8 @@ int Lexer::next(Token& t) {
       }
       ["'] {
         char q = start[0];
-        uint32_t line0 = line_, col0 = t.col;
-        const char* ls0 = lineStart_;
         for (;;) {
-          if (cur_ >= lim_) {
-            line_ = line0; lineStart_ = ls0;
-            t.line = line0; t.col = col0;
-            return fail(t, start, "unterminated string");
-          }
+          if (cur_ >= lim_) return fail(t, start, "unterminated string");
           char c = *cur_;
           if (c == q) break;
           if (c == '\\' && cur_ + 1 < lim_) { if (cur_[1] == '\n') newline(cur_ + 1); cur_ += 2; continue; }
@@ -93,8 +76,7 @@ int Lexer::next(Token& t) {
       word {
         t.len = uint32_t(cur_ - start);
         if (const Keyword* k = findKeyword(std::string_view(start, t.len))) {
-          t.canon = k->canonical;
-          t.canonLen = uint16_t(std::char_traits<char>::length(k->canonical));
+          t.keyword = uint16_t(k - keywordTable().data() + 1);
           return k->token;
         }
         return TK_IDENT;

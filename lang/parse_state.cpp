@@ -48,7 +48,6 @@ std::string_view ParseState::intern(std::string_view s) {
 
 Expr* ParseState::number(const Token& t) {
   auto* n = mk<Number>(loc(t));
-  n->text = t.view();
   const char* b = t.p;
   const char* e = t.p + t.len;
   auto r = std::from_chars(b, e, n->value);
@@ -109,7 +108,6 @@ Expr* ParseState::unary(UnOp op, const Token& t, Expr* e) {
     auto* n = e->as<Number>();
     n->value = -n->value;
     n->loc = join(loc(t), n->loc);
-    n->text = prog->textOf(n->loc);
     return n;
   }
   auto* u = mk<Unary>(join(loc(t), e->loc));
@@ -311,8 +309,6 @@ void ParseState::errorAt(const Loc& l) {
   errTok = Token{};
   errTok.p = prog->source.data() + l.begin;
   errTok.len = 1;
-  errTok.line = l.line;
-  errTok.col = l.col;
 
 }
 
@@ -557,7 +553,7 @@ Command* ParseState::periodicOld(Command* c, Expr* tag, EntArgs* bnd, Expr* mast
   cl.args = masterBnd->list;
   cl.braced = true;
   cl.loc = masterBnd->loc;
-  c->clauses.push(a, cl);
+  more(c).clauses.push(a, cl);
   c->loc = join(c->loc, masterBnd->loc);
   return c;
 }
@@ -576,11 +572,11 @@ Command* ParseState::cmdRhsStrings(Command* c, AssignOp op, ExprList* strings) {
 Command* ParseState::cmdGroups(Command* c, List<Group*>* groups) {
   for (Group* g : *groups) {
     c->loc = join(c->loc, g->loc);
-    bool first = !c->hasArgs && c->blocks.empty() && c->lists.empty();
-    bool block = isBlock(g) || (!first && (holdsEntities(g) || (g->exprs.empty() && !c->blocks.empty())));
+    bool first = !c->hasArgs && c->blocks().empty() && c->lists().empty();
+    bool block = isBlock(g) || (!first && (holdsEntities(g) || (g->exprs.empty() && !c->blocks().empty())));
     if (block) {
       BlockItem* holder = blockItemFromGroup(g);
-      c->blocks.push(a, holder->nested ? holder->nested : a.make<Block>());
+      more(c).blocks.push(a, holder->nested ? holder->nested : a.make<Block>());
     } else if (first) {
       c->hasArgs = true;
       c->argsAll = g->all;
@@ -588,7 +584,7 @@ Command* ParseState::cmdGroups(Command* c, List<Group*>* groups) {
     } else {
       auto* ll = mk<ListLit>(g->loc);
       ll->items = g->exprs;
-      c->lists.push(a, ll);
+      more(c).lists.push(a, ll);
     }
   }
   return c;
@@ -597,8 +593,6 @@ Command* ParseState::cmdGroups(Command* c, List<Group*>* groups) {
 BlockItem* ParseState::blockItemFromGroup(Group* g) {
   Token t{};
   t.p = prog->source.data() + g->loc.begin;
-  t.line = g->loc.line;
-  t.col = g->loc.col;
   return blockItem(t, nullptr, g, nullptr);
 }
 
@@ -614,7 +608,7 @@ Command* ParseState::cmdParenTarget(Command* c) {
 }
 
 Command* ParseState::cmdOperands(Command* c, ExprList* ops) {
-  c->operands = *ops;
+  if (!ops->empty()) more(c).operands = *ops;
   if (!ops->empty()) c->loc = join(c->loc, ops->back()->loc);
   return c;
 }
@@ -622,36 +616,36 @@ Command* ParseState::cmdOperands(Command* c, ExprList* ops) {
 Command* ParseState::cmdClauses(Command* c, List<Clause>* cl) {
   if (!cl) return c;
   for (const Clause& x : *cl) {
-    c->clauses.push(a, x);
+    more(c).clauses.push(a, x);
     c->loc = join(c->loc, x.loc);
   }
   return c;
 }
 
 Command* ParseState::cmdWord(Command* c, const Token& w) {
-  c->word = w.view();
+  more(c).word = w.view();
   c->loc = join(c->loc, w);
   // Delete Model; Delete Meshes; ... are phrases of their own.
   if (c->phrase == "Delete") {
     static constexpr const char* kDeleteWhat[] = {"Model", "Meshes", "Physicals", "Variables",
                                                   "Options", "Empty"};
     for (const char* w2 : kDeleteWhat)
-      if (c->word == w2) {
-        c->phrase = c->spelling = intern("Delete " + std::string(c->word));
-        c->word = {};
+      if (c->word() == w2) {
+        c->phrase = c->spelling = intern("Delete " + std::string(c->word()));
+        c->more->word = {};
       }
   }
   return c;
 }
 
 Command* ParseState::cmdWordText(Command* c, const Loc& span) {
-  c->word = prog->textOf(span);
+  more(c).word = prog->textOf(span);
   c->loc = join(c->loc, span);
   return c;
 }
 
 Command* ParseState::cmdOptions(Command* c, OnelabOptions* opts) {
-  c->options = *opts;
+  more(c).options = *opts;
   return c;
 }
 
@@ -666,14 +660,14 @@ Command* ParseState::cmdFinishTarget(Command* c) {
   // `Point{1} In Surface{2};` → phrase "Point In Surface", rhs [2].
   // `Intersect Curve{1} Surface{2}` / `Split Curve{1} Point{2,3}` keep the second list in
   // a clause named after its entity ("Surface", "Point").
-  if (c->clauses.size == 1 && c->op == AssignOp::None && c->clauses[0].name.substr(0, 3) == "In " &&
+  if (c->clauses().size == 1 && c->op == AssignOp::None && c->clauses()[0].name.substr(0, 3) == "In " &&
       (c->phrase == "Point" || c->phrase == "Line" || c->phrase == "Surface")) {
     std::string ent = c->phrase == "Line" ? "Curve" : std::string(c->phrase);
-    c->phrase = intern(ent + " " + std::string(c->clauses[0].name));
-    c->spelling = intern(std::string(c->spelling) + " " + std::string(c->clauses[0].name));
-    c->rhs = c->clauses[0].args;
+    c->phrase = intern(ent + " " + std::string(c->clauses()[0].name));
+    c->spelling = intern(std::string(c->spelling) + " " + std::string(c->clauses()[0].name));
+    c->rhs = c->clauses()[0].args;
     c->rhsBraced = true;
-    c->clauses = List<Clause>();
+    c->more->clauses = List<Clause>();
   } else if (c->phrase == "Line" && c->hasArgs) {
     c->phrase = "Curve";  // Curve{..} targets (not definitions) keep the entity name
   }

@@ -65,9 +65,9 @@ struct ParseState {
   // --- locations
   Loc loc(const Token& t) const {
     uint32_t off = uint32_t(t.p - prog->source.data());
-    return Loc{off, off + t.len, t.line, t.col};
+    return Loc{off, off + t.len};
   }
-  static Loc join(const Loc& b, const Loc& e) { return Loc{b.begin, e.end, b.line, b.col}; }
+  static Loc join(const Loc& b, const Loc& e) { return Loc{b.begin, e.end}; }
   Loc join(const Loc& b, const Token& e) const { return join(b, loc(e)); }
   Loc join(const Token& b, const Token& e) const { return join(loc(b), loc(e)); }
   template <class T>
@@ -150,6 +150,11 @@ struct ParseState {
 
   // --- commands
   Command* command(const Phrase* p);
+  // The out-of-line parts of `c`, created on first use.
+  CommandMore& more(Command* c) {
+    if (!c->more) c->more = a.make<CommandMore>();
+    return *c->more;
+  }
   Command* cmdTags(Command* c, Bracket b, ExprList* tags, const Token& close);
   Command* cmdArgs(Command* c, EntArgs* args);
   Command* cmdRhs(Command* c, AssignOp op, Expr* e);

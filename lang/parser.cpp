@@ -96,23 +96,23 @@ class OptionNames {
   std::vector<Context> contexts_;
 };
 
-// The text of line `line` (1-based) of the buffer.
-std::string_view sourceLine(const Program& p, uint32_t line) {
-  const char* b = p.source.data();
-  const char* e = b + p.source.size() - 1;  // without the NUL
-  uint32_t l = 1;
-  while (b < e && l < line) {
-    if (*b++ == '\n') ++l;
-  }
+// The text of the line holding offset `off`, from `lineStart` on.
+std::string_view sourceLine(const Program& p, uint32_t lineStart) {
+  const char* b = p.source.data() + lineStart;
+  const char* e = p.source.data() + p.source.size() - 1;  // without the NUL
   const char* s = b;
   while (b < e && *b != '\n' && *b != '\r') ++b;
   return {s, size_t(b - s)};
 }
 
-// Logs "Error   : 'file', line L, column C: msg", the source line and a caret.
-void reportError(const Program& p, uint32_t line, uint32_t col, const std::string& msg, Log& log) {
+// Logs "Error   : 'file', line L, column C: msg", the source line and a caret, for the
+// text at `at` (a position already lexed, or the end of the buffer).
+void reportError(const Program& p, const char* at, const std::string& msg, Log& log) {
+  uint32_t line, col;
+  p.lines.locate(uint32_t(at - p.source.data()), line, col);
+  uint32_t lineStart = uint32_t(at - p.source.data()) - (col - 1);
   std::string text = msg;
-  std::string_view src = sourceLine(p, line);
+  std::string_view src = sourceLine(p, lineStart);
   text += "\n";
   text += src;
   text += "\n";
@@ -125,7 +125,7 @@ void reportError(const Program& p, uint32_t line, uint32_t col, const std::strin
 void reportNear(const Program& p, const Token& t, Log& log) {
   std::string near(t.raw());
   if (near.size() > 40) near = near.substr(0, 40) + "...";
-  reportError(p, t.line, t.col, "syntax error near '" + near + "'", log);
+  reportError(p, t.p, "syntax error near '" + near + "'", log);
 }
 
 const char* blockName(int code) {
@@ -146,12 +146,12 @@ bool closes(int open, int close) {
 bool runParser(Program* prog, Log& log, bool* incomplete) {
   if (incomplete) *incomplete = false;
   ParseState ps(prog);
-  Lexer lex(prog->source.data(), prog->source.size() - 1);
+  Lexer lex(prog->source.data(), prog->source.size() - 1, prog->lines);
   void* parser = geoParseAlloc(std::malloc, &ps);
   OptionNames options;
   struct Open {
     int code;
-    uint32_t line, col;
+    const char* at;
     std::string_view spelling;
   };
   std::vector<Open> open;
@@ -162,26 +162,21 @@ bool runParser(Program* prog, Log& log, bool* incomplete) {
     if (code < 0) {
       if (incomplete)
         *incomplete = lex.error() == "unterminated string" || lex.error() == "unterminated comment";
-      reportError(*prog, t.line, t.col, lex.error(), log);
+      reportError(*prog, t.p, lex.error(), log);
       ok = false;
       break;
     }
     if (code == 0) {
-      uint32_t line, col;
-      lex.endPosition(line, col);
       t = Token{};
       t.p = prog->source.data() + prog->source.size() - 1;
-      t.line = line;
-      t.col = col;
       geoParse(parser, 0, t);
       if (ps.failed) {
         if (ps.errMajor == ParseState::kBuilderError)
           reportNear(*prog, ps.errTok, log);
         else if (!open.empty())
-          reportError(*prog, open.back().line, open.back().col,
-                      std::string("unclosed ") + std::string(open.back().spelling), log);
+          reportError(*prog, open.back().at, std::string("unclosed ") + std::string(open.back().spelling), log);
         else
-          reportError(*prog, line, col, "unexpected end of file", log);
+          reportError(*prog, t.p, "unexpected end of file", log);
         if (incomplete) *incomplete = ps.errMajor != ParseState::kBuilderError;
         ok = false;
       }
@@ -189,7 +184,7 @@ bool runParser(Program* prog, Log& log, bool* incomplete) {
     }
     code = options.filter(code, t);
     if (code == TK_FOR || code == TK_IF || code == TK_MACRO)
-      open.push_back({code, t.line, t.col, code == TK_MACRO ? t.view() : blockName(code)});
+      open.push_back({code, t.p, code == TK_MACRO ? t.view() : blockName(code)});
     else if (!open.empty() && closes(open.back().code, code))
       open.pop_back();
     geoParse(parser, code, t);
@@ -198,8 +193,7 @@ bool runParser(Program* prog, Log& log, bool* incomplete) {
       // block left open, at its opening line.
       bool closing = code == TK_ENDFOR || code == TK_ENDIF || code == TK_RETURN;
       if (ps.errMajor == code && closing && !open.empty() && !closes(open.back().code, code))
-        reportError(*prog, open.back().line, open.back().col,
-                    std::string("unclosed ") + std::string(open.back().spelling), log);
+        reportError(*prog, open.back().at, std::string("unclosed ") + std::string(open.back().spelling), log);
       else
         reportNear(*prog, ps.errTok, log);
       ok = false;
@@ -226,9 +220,7 @@ std::unique_ptr<Program> parseString(std::string_view text, const std::string& n
                                      bool* incomplete) {
   auto prog = std::make_unique<Program>();
   prog->file = name;
-  prog->source.reserve(text.size() + 1);
-  prog->source.assign(text.begin(), text.end());
-  prog->source.push_back('\0');
+  prog->source.assign(text);
   if (!runParser(prog.get(), log, incomplete)) return nullptr;
   return prog;
 }
@@ -241,37 +233,12 @@ std::unique_ptr<Program> parseFile(const std::string& path, Log& log) {
   }
   auto prog = std::make_unique<Program>();
   prog->file = path;
-  // Read straight into the buffer (no stdio copy): the size first, then any rest.
-  struct stat st;
-  size_t size = fstat(fd, &st) == 0 && st.st_size > 0 ? size_t(st.st_size) : 0;
-  prog->source.reserve(size + 1);
-  prog->source.resize(size);
-  size_t used = 0;
-  bool bad = false;
-  while (used < size) {
-    ssize_t n = ::read(fd, prog->source.data() + used, size - used);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) bad = true;
-    if (n <= 0) break;
-    used += size_t(n);
-  }
-  prog->source.resize(used);
-  char buf[1 << 16];  // whatever the size did not announce (pipes, growing files)
-  for (ssize_t n; !bad && (n = ::read(fd, buf, sizeof buf)) != 0;) {
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      bad = true;
-      break;
-    }
-    prog->source.insert(prog->source.end(), buf, buf + n);
-  }
+  bool ok = prog->source.read(fd);
   ::close(fd);
-  if (bad) {
+  if (!ok) {
     log.errorf("Cannot read file '{}'", path);
     return nullptr;
   }
-  prog->source.reserve(prog->source.size() + 1);
-  prog->source.push_back('\0');
   if (!runParser(prog.get(), log, nullptr)) return nullptr;
   return prog;
 }

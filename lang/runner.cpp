@@ -21,7 +21,7 @@ bool isRegularFile(const std::string& path) {
 
 std::vector<std::string> sourceLines(const Program& p) {
   std::vector<std::string> lines;
-  std::string text(p.source.data(), p.source.empty() ? 0 : p.source.size() - 1);
+  std::string text(p.source.data(), p.source.size() - 1);
   std::istringstream in(text);
   std::string l;
   while (std::getline(in, l)) lines.push_back(l);

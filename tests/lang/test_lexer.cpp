@@ -19,17 +19,20 @@ struct Lexed {
 };
 
 std::vector<Lexed> lexAll(const std::string& src, std::string* error = nullptr) {
-  Lexer lx(src.c_str(), src.size());
+  LineTable lines;
+  Lexer lx(src.c_str(), src.size(), lines);
   std::vector<Lexed> out;
   Token t{};
   for (;;) {
     int c = lx.next(t);
+    uint32_t line = 0, col = 0;
+    if (c != 0) lx.locate(t.p, line, col);
     if (c < 0) {
-      if (error) *error = lx.error() + " at " + std::to_string(t.line) + ":" + std::to_string(t.col);
+      if (error) *error = lx.error() + " at " + std::to_string(line) + ":" + std::to_string(col);
       break;
     }
     if (c == 0) break;
-    out.push_back({c, std::string(t.view()), t.line, t.col});
+    out.push_back({c, std::string(t.view()), line, col});
   }
   return out;
 }

@@ -90,7 +90,7 @@ TEST(Parser, NegativeNumbersAreFolded) {
   auto* c = stmt<Command>(*p, 0);
   EXPECT_EQ(c->rhs[0]->as<Number>()->value, -1);
   EXPECT_EQ(c->rhs[1]->as<Number>()->value, -0.0005);
-  EXPECT_EQ(c->rhs[1]->as<Number>()->text, "-.5e-3");
+  EXPECT_EQ(p->textOf(c->rhs[1]->as<Number>()->loc), "-.5e-3");
 }
 
 TEST(Parser, Options) {
@@ -114,7 +114,7 @@ TEST(Parser, Options) {
   EXPECT_EQ(e->target->path[0], "A");
   auto* f = stmt<Command>(*p, 5);
   EXPECT_EQ(f->phrase, "Plugin Run");
-  EXPECT_EQ(f->word, "Cut");
+  EXPECT_EQ(f->word(), "Cut");
 }
 
 TEST(Parser, GeometryCommands) {
@@ -135,8 +135,8 @@ TEST(Parser, GeometryCommands) {
   EXPECT_EQ(d->phrase, "Transfinite Curve");
   EXPECT_EQ(d->args.size, 2u);
   EXPECT_EQ(d->rhs[0]->as<Number>()->value, 10);
-  ASSERT_EQ(d->clauses.size, 1u);
-  EXPECT_EQ(d->clauses[0].name, "Using Progression");
+  ASSERT_EQ(d->clauses().size, 1u);
+  EXPECT_EQ(d->clauses()[0].name, "Using Progression");
   auto* e = stmt<Command>(*p, 4);
   EXPECT_EQ(e->phrase, "Point In Surface");
   EXPECT_EQ(e->rhs[0]->as<Number>()->value, 1);
@@ -152,18 +152,18 @@ TEST(Parser, ExtrudeBooleanTransformAsValues) {
   auto* ex = stmt<Assign>(*p, 0)->value->as<CommandExpr>()->command;
   EXPECT_EQ(ex->phrase, "Extrude");
   EXPECT_EQ(ex->args.size, 3u);
-  ASSERT_EQ(ex->blocks.size, 1u);
-  const Block& b = *ex->blocks[0];
+  ASSERT_EQ(ex->blocks().size, 1u);
+  const Block& b = *ex->blocks()[0];
   ASSERT_EQ(b.size, 3u);
   EXPECT_EQ(b[0].kind, "Surface");
   EXPECT_EQ(b[1].kind, "Layers");
   EXPECT_EQ(b[2].kind, "Recombine");
   auto* bu = stmt<Assign>(*p, 1)->value->as<CommandExpr>()->command;
-  ASSERT_EQ(bu->blocks.size, 2u);
-  EXPECT_EQ((*bu->blocks[0])[1].kind, "Delete");
+  ASSERT_EQ(bu->blocks().size, 2u);
+  EXPECT_EQ((*bu->blocks()[0])[1].kind, "Delete");
   auto* tr = stmt<Command>(*p, 2);
-  ASSERT_EQ(tr->blocks.size, 1u);
-  const BlockItem& dup = (*tr->blocks[0])[0];
+  ASSERT_EQ(tr->blocks().size, 1u);
+  const BlockItem& dup = (*tr->blocks()[0])[0];
   EXPECT_EQ(dup.kind, "Duplicata");
   ASSERT_TRUE(dup.nested);
   EXPECT_EQ((*dup.nested)[0].kind, "Point");
@@ -179,7 +179,7 @@ TEST(Parser, FieldsAndOnelab) {
   auto* f = stmt<Command>(*p, 0);
   EXPECT_EQ(f->phrase, "Field");
   EXPECT_EQ(f->tagBracket, Bracket::Square);
-  EXPECT_EQ(f->word, "Distance");
+  EXPECT_EQ(f->word(), "Distance");
   EXPECT_EQ(stmt<OptionAssign>(*p, 1)->target->category, "Field");
   EXPECT_EQ(stmt<Command>(*p, 2)->phrase, "Background Field");
   auto* dc = stmt<DefineConstant>(*p, 3);
@@ -210,8 +210,8 @@ TEST(Parser, ControlFlowAndMacros) {
   ASSERT_TRUE(i);
   EXPECT_EQ(i->branches.size, 2u);
   EXPECT_TRUE(i->hasElse);
-  EXPECT_EQ(i->loc.line, 2u);
-  EXPECT_EQ(i->loc.col, 3u);
+  EXPECT_EQ(p->locOf(*i).line, 2);
+  EXPECT_EQ(p->locOf(*i).column, 3);
   auto* m = stmt<MacroDef>(*p, 1);
   EXPECT_EQ(m->name->as<VarRef>()->name.base, "Foo");
   EXPECT_EQ(m->body.size, 1u);
@@ -242,8 +242,8 @@ TEST(Parser, SpansCoverTheStatement) {
   ASSERT_TRUE(p);
   EXPECT_EQ(p->textOf(p->body[0]->loc), "x = 1;");
   EXPECT_EQ(p->textOf(p->body[1]->loc), "Point(1) = {0, 0, 0};");
-  EXPECT_EQ(p->body[1]->loc.line, 2u);
-  EXPECT_EQ(p->body[1]->loc.col, 3u);
+  EXPECT_EQ(p->locOf(*p->body[1]).line, 2);
+  EXPECT_EQ(p->locOf(*p->body[1]).column, 3);
 }
 
 TEST(Parser, SyntaxErrorMessageWithCaret) {
