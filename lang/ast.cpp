@@ -4,12 +4,22 @@
 #include <sys/mman.h>
 
 #include <algorithm>
-
+#include <charconv>
 #include <cstdlib>
+#include <string>
 
 #include "lang/ast.h"
 
 namespace geovm::lang {
+
+double Number::value(const Program& p) const {
+  const char* b = p.source.data() + loc.begin + literalAt;
+  const char* e = p.source.data() + loc.end;
+  double v = 0;
+  auto r = std::from_chars(b, e, v);
+  if (r.ec != std::errc() || r.ptr != e) v = std::strtod(std::string(b, e).c_str(), nullptr);
+  return negated ? -v : v;
+}
 
 namespace {
 constexpr size_t kFirstBlock = 64 * 1024;
@@ -21,8 +31,8 @@ Arena::~Arena() {
   for (const BlockInfo& b : blocks_) std::free(b.p);
 }
 
-void* Arena::grow(size_t n, size_t align) {
-  size_t size = blocks_.empty() ? kFirstBlock : std::min(blocks_.back().size * 2, kMaxBlock);
+void* Arena::grow(Region& r, size_t n, size_t align) {
+  size_t size = r.lastBlock ? std::min(r.lastBlock * 2, kMaxBlock) : kFirstBlock;
   while (size < n + align) size *= 2;
   char* p;
   if (size >= kHuge) {
@@ -33,10 +43,11 @@ void* Arena::grow(size_t n, size_t align) {
   }
   if (!p) throw std::bad_alloc();
   blocks_.push_back({p, size});
-  cur_ = p;
-  cap_ = size;
+  r.cur = p;
+  r.cap = size;
+  r.lastBlock = size;
   size_t start = (reinterpret_cast<uintptr_t>(p) + align - 1) & ~(uintptr_t(align) - 1);
-  used_ = (start - reinterpret_cast<uintptr_t>(p)) + n;
+  r.used = (start - reinterpret_cast<uintptr_t>(p)) + n;
   return p + (start - reinterpret_cast<uintptr_t>(p));
 }
 

@@ -44,18 +44,24 @@ namespace geovm::lang {
 // ---------------------------------------------------------------------------------------
 // Memory: a bump arena. Blocks grow geometrically (64 KiB up to 8 MiB; large blocks are
 // backed by transparent huge pages where available) and are freed all at once when the
-// arena dies.
+// arena dies. Nodes and the item arrays of lists are bumped in two separate regions:
+// the list being built is then usually the last array of its region and grows in place
+// (extendArray), so most lists take exactly the room of their items.
 class Arena {
  public:
   Arena() = default;
   Arena(const Arena&) = delete;
   Arena& operator=(const Arena&) = delete;
   ~Arena();
-  void* alloc(size_t n, size_t align = alignof(std::max_align_t)) {
-    size_t p = (used_ + align - 1) & ~(align - 1);
-    if (p + n > cap_) return grow(n, align);
-    used_ = p + n;
-    return cur_ + p;
+  void* alloc(size_t n, size_t align = alignof(std::max_align_t)) { return nodes_.alloc(*this, n, align); }
+  void* allocArray(size_t n, size_t align) { return arrays_.alloc(*this, n, align); }
+  // Grows the array at `p` from `oldBytes` to `newBytes` where it lies, if it is the
+  // last one allocated and its block has room.
+  bool extendArray(const void* p, size_t oldBytes, size_t newBytes) {
+    if (static_cast<const char*>(p) + oldBytes != arrays_.cur + arrays_.used) return false;
+    if (arrays_.used + (newBytes - oldBytes) > arrays_.cap) return false;
+    arrays_.used += newBytes - oldBytes;
+    return true;
   }
   template <class T, class... A>
   T* make(A&&... a) {
@@ -65,14 +71,23 @@ class Arena {
   size_t blockCount() const { return blocks_.size(); }
 
  private:
-  void* grow(size_t n, size_t align);  // starts a new block (lang/ast.cpp)
+  struct Region {
+    char* cur = nullptr;
+    size_t used = 0, cap = 0, lastBlock = 0;
+    void* alloc(Arena& a, size_t n, size_t align) {
+      size_t p = (used + align - 1) & ~(align - 1);
+      if (p + n > cap) return a.grow(*this, n, align);
+      used = p + n;
+      return cur + p;
+    }
+  };
+  void* grow(Region& r, size_t n, size_t align);  // starts a new block (lang/ast.cpp)
   struct BlockInfo {
     char* p;
     size_t size;
   };
   std::vector<BlockInfo> blocks_;
-  char* cur_ = nullptr;
-  size_t used_ = 0, cap_ = 0;
+  Region nodes_, arrays_;
 };
 
 // A growable array in the arena (old storage is simply abandoned on growth).
@@ -83,11 +98,15 @@ struct List {
 
   void push(Arena& a, const T& v) {
     if (size == cap) {
-      uint32_t nc = cap ? cap * 2 : 4;
-      T* nd = static_cast<T*>(a.alloc(sizeof(T) * nc, alignof(T)));
-      if (size) std::memcpy(static_cast<void*>(nd), data, sizeof(T) * size);
-      data = nd;
-      cap = nc;
+      if (cap && a.extendArray(data, sizeof(T) * cap, sizeof(T) * (cap + 1))) {
+        ++cap;  // the last array of its region: one more slot in place
+      } else {
+        uint32_t nc = cap ? cap * 2 : 1;
+        T* nd = static_cast<T*>(a.allocArray(sizeof(T) * nc, alignof(T)));
+        if (size) std::memcpy(static_cast<void*>(nd), data, sizeof(T) * size);
+        data = nd;
+        cap = nc;
+      }
     }
     data[size++] = v;
   }
@@ -150,9 +169,11 @@ enum class Kind : uint8_t {
 // The name of a kind ("Number", "Command", ...), as -dump_ast prints it.
 const char* kindName(Kind k);
 
+// `loc` first: the small fields of a node (flags, operators) go into the tail padding
+// after `kind`, so a Number is 12 bytes.
 struct Node {
-  Kind kind;
   Loc loc;
+  Kind kind;
   explicit Node(Kind k) : kind(k) {}
   template <class T>
   T* as() {
@@ -187,12 +208,18 @@ const char* assignOpName(AssignOp);  // "", "=", "+=", ...
 // ---------------------------------------------------------------------------------------
 // Expressions
 
-// A number literal. `value` is the parsed double; its spelling is the text of its span
-// (Program::textOf(loc), a folded minus included).
+// A number literal: its spelling is the text of its span (Program::textOf(loc), a
+// folded minus included), its value() the double that spelling denotes (converted when
+// asked: a 200,000-line script holds a million of these; see lang/ast.cpp).
+// `negated` for an odd number of folded minus signs, `literalAt` the offset of the
+// literal itself in the span ("-1": 1).
+struct Program;
 struct Number : Expr {
   static constexpr Kind K = Kind::Number;
   Number() : Expr(K) {}
-  double value = 0;
+  bool negated = false;
+  uint16_t literalAt = 0;
+  double value(const Program& p) const;
 };
 
 // A string literal; `text` is what lies between the quotes, undecoded.
@@ -204,13 +231,20 @@ struct String : Expr {
   bool singleQuoted = false;
 };
 
-// An identifier with its `~{expr}` suffixes: `l~{i}~{j}` is base "l", tildes [i, j]
-// (at run time: "l_<i>_<j>"). `ns` is a `NS::` namespace prefix (Struct), empty if none.
-struct Name {
+// An identifier with its `~{expr}` suffixes: `l~{i}~{j}` is base "l", tildes() [i, j]
+// (at run time: "l_<i>_<j>"). ns() is a `NS::` namespace prefix (Struct), empty if
+// none. Both are rare: they live out of line, in `more` (null without them).
+struct NameMore {
   std::string_view ns;
-  std::string_view base;
   ExprList tildes;
+};
+inline constexpr NameMore kNoNameMore{};
+struct Name {
+  std::string_view base;
+  NameMore* more = nullptr;
   Loc loc;
+  std::string_view ns() const { return more ? more->ns : std::string_view(); }
+  const ExprList& tildes() const { return more ? more->tildes : kNoNameMore.tildes; }
 };
 
 // How a variable reference is subscripted.
@@ -226,11 +260,12 @@ enum class Subscript : uint8_t {
 struct VarRef : Expr {
   static constexpr Kind K = Kind::VarRef;
   VarRef() : Expr(K) {}
-  Name name;
   Subscript sub = Subscript::None;
   bool paren = false;
-  Expr* index = nullptr;  // Subscript::Index
-  ExprList indices;       // Subscript::Indices
+  Name name;
+  Expr* index = nullptr;  // Subscript::Index: the index; Subscript::Indices: a ListLit
+  // Subscript::Indices: the listed indices.
+  const ExprList& indices() const;
 };
 
 // `#l[]` / `#l()`: the size of list `name` (or of a Struct list member when `member` is
@@ -285,6 +320,8 @@ struct ListLit : Expr {
   ListLit() : Expr(K) {}
   ExprList items;
 };
+
+inline const ExprList& VarRef::indices() const { return static_cast<const ListLit*>(index)->items; }
 
 // `from : to` or `from : to : step` (step null when absent).
 struct Range : Expr {

@@ -64,7 +64,7 @@ bool nestedCommands(const List<ListLit*>& lists) {
 // A plain identifier that names no variable (`Color Red {..}`).
 bool Compiler::isColorName(const Expr* e) const {
   const VarRef* v = e->as<VarRef>();
-  return v && v->sub == Subscript::None && isStatic(v->name) && v->name.ns.empty() &&
+  return v && v->sub == Subscript::None && isStatic(v->name) && v->name.ns().empty() &&
          vm_.findSlot(v->name.base) < 0;
 }
 
@@ -175,7 +175,7 @@ void Compiler::fieldOptionStore(const OptionRef& o, AssignOp op, const Expr* val
   expr(o.index);
   emitWith(Op::CONST, o.loc, {chunk_.addStringConstant(std::string(o.path[0]))});
   emitWith(Op::CONST, o.loc, {chunk_.addConstant(double(assignOp(op)))});
-  expr(value);
+  valueOrOne(value, loc);
   callNative("mesh.FieldOption", 4, loc);
   emit(Op::POP, loc);
 }

@@ -54,6 +54,13 @@ void Compiler::fail(const Loc& loc, const std::string& msg) const {
   throw ScriptError(prog_.locOf(loc), msg);
 }
 
+void Compiler::valueOrOne(const Expr* value, const Loc& loc) {
+  if (value)
+    expr(value);
+  else
+    emitWith(Op::CONST, loc, {chunk_.addConstant(1.)});
+}
+
 void Compiler::failAtRunTime(const Loc& loc, const std::string& msg) {
   emitWith(Op::FAIL, loc, {chunk_.addStringConstant(msg)});
 }
@@ -92,7 +99,7 @@ void Compiler::statement(const Stmt* s) {
     case Kind::CallMacro: {
       const auto& c = *s->as<CallMacro>();
       const VarRef* v = c.name->as<VarRef>();
-      if (v && v->sub == Subscript::None && v->name.tildes.empty() && v->name.ns.empty()) {
+      if (v && v->sub == Subscript::None && v->name.tildes().empty() && v->name.ns().empty()) {
         emitWith(Op::CALL_MACRO, c.loc, {chunk_.addStringConstant(std::string(v->name.base))});
       } else {
         if (v)
@@ -146,7 +153,7 @@ void Compiler::assignment(const Assign& a) {
       variableOp(Op::ASSIGN_INDEX, t.name, a.loc, {uint32_t(op)});
       break;
     case Subscript::Indices:
-      listOf(t.indices, t.loc);
+      listOf(t.indices(), t.loc);
       expr(a.value);
       variableOp(Op::ASSIGN_ITEMS, t.name, a.loc, {uint32_t(op)});
       break;
@@ -156,10 +163,7 @@ void Compiler::assignment(const Assign& a) {
 void Compiler::incDec(const IncDec& s) {
   AssignOp op = s.increment ? AssignOp::Add : AssignOp::Sub;
   if (const OptionRef* o = s.target->as<OptionRef>()) {
-    Number one;
-    one.value = 1;
-    one.loc = s.loc;
-    optionStore(*o, op, &one, s.loc);
+    optionStore(*o, op, nullptr, s.loc);  // Mesh.X++: Mesh.X += 1
     return;
   }
   const VarRef* v = s.target->as<VarRef>();
@@ -223,7 +227,7 @@ void Compiler::forLoop(const For& f) {
   chunk_.numRegisters = std::max(chunk_.numRegisters, regTop_);
   uint32_t var = vm::kNoVariable;
   if (f.var) {
-    if (!f.var->tildes.empty()) fail(f.loc, "A loop variable cannot be built with ~{}");
+    if (!f.var->tildes().empty()) fail(f.loc, "A loop variable cannot be built with ~{}");
     var = vm_.slot(f.var->base);
   }
   uint32_t hidden = 0;

@@ -14,7 +14,7 @@ using vm::Op;
 namespace {
 
 std::string qualified(const Name& n) {
-  return n.ns.empty() ? std::string(n.base) : fmt::format("{}::{}", n.ns, n.base);
+  return n.ns().empty() ? std::string(n.base) : fmt::format("{}::{}", n.ns(), n.base);
 }
 
 // Predefined numbers (hard-coded names in Gmsh's parser).
@@ -93,10 +93,10 @@ int Compiler::assignOp(AssignOp op) {
 // division by zero, which must fail at run time with its location).
 std::optional<double> Compiler::constant(const Expr* e) const {
   switch (e->kind) {
-    case Kind::Number: return e->as<Number>()->value;
+    case Kind::Number: return e->as<Number>()->value(prog_);
     case Kind::VarRef: {
       const VarRef& v = *e->as<VarRef>();
-      if (v.sub != Subscript::None || !v.name.tildes.empty() || !v.name.ns.empty()) return std::nullopt;
+      if (v.sub != Subscript::None || !v.name.tildes().empty() || !v.name.ns().empty()) return std::nullopt;
       return predefinedNumber(v.name.base);
     }
     case Kind::Unary: {
@@ -217,7 +217,7 @@ void Compiler::expr(const Expr* e) {
 
 void Compiler::nameString(const Name& n) {
   emitWith(Op::CONST, n.loc, {chunk_.addStringConstant(qualified(n))});
-  for (const Expr* t : n.tildes) {
+  for (const Expr* t : n.tildes()) {
     expr(t);
     emit(Op::TILDE, t->loc);
   }
@@ -237,7 +237,7 @@ void Compiler::variableOp(Op op, const Name& n, const Loc& loc, std::initializer
 }
 
 bool Compiler::predefined(const VarRef& v) {
-  if (v.sub != Subscript::None || !v.name.tildes.empty() || !v.name.ns.empty()) return false;
+  if (v.sub != Subscript::None || !v.name.tildes().empty() || !v.name.ns().empty()) return false;
   for (const char* n : kPredefinedNatives)
     if (v.name.base == n) {
       callNative(n, 0, v.loc);
@@ -264,7 +264,7 @@ void Compiler::varRef(const VarRef& v) {
       variableOp(Op::GET_INDEX, v.name, v.loc, {});
       return;
     case Subscript::Indices:
-      listOf(v.indices, v.loc);
+      listOf(v.indices(), v.loc);
       variableOp(Op::GET_SUBLIST, v.name, v.loc, {});
       return;
   }
@@ -428,12 +428,12 @@ void Compiler::optionStore(const OptionRef& o, AssignOp op, const Expr* value, c
   uint32_t view;
   int id = optionId(o, view);
   if (id < 0) return;
-  const VarRef* v = value->as<VarRef>();
+  const VarRef* v = value ? value->as<VarRef>() : nullptr;
   if (vm_.options()->isColor(id) && v && v->sub == Subscript::None && isStatic(v->name) &&
       vm_.findSlot(v->name.base) < 0)
     emitWith(Op::CONST, value->loc, {chunk_.addStringConstant(std::string(v->name.base))});  // Red
   else
-    expr(value);
+    valueOrOne(value, loc);
   emitWith(Op::OPT_SET, loc, {uint32_t(id), view, uint32_t(assignOp(op))});
 }
 

@@ -27,6 +27,8 @@ class Compiler {
   uint32_t here() const;
   [[noreturn]] void fail(const Loc& loc, const std::string& msg) const;
   void failAtRunTime(const Loc& loc, const std::string& msg);
+  // expr(value), or the constant 1 when `value` is null (`Mesh.X++` stores Mesh.X + 1).
+  void valueOrOne(const Expr* value, const Loc& loc);
   void notImplemented(const Loc& loc, std::string_view what);
   void callNative(const char* name, uint32_t argc, const Loc& loc);
   void command(const char* name, uint32_t argc, const Loc& loc);  // a native whose result is dropped
@@ -73,7 +75,7 @@ class Compiler {
   bool structCall(const Call& c);
   // Pushes the name of a variable (for dynamic names and DefineConstant).
   void nameString(const Name& n);
-  bool isStatic(const Name& n) const { return n.tildes.empty(); }
+  bool isStatic(const Name& n) const { return n.tildes().empty(); }
   // Emits `op` on variable `n`: its slot, or kDynamicSlot after pushing its name.
   void variableOp(vm::Op op, const Name& n, const Loc& loc, std::initializer_list<uint32_t> more);
   static int assignOp(AssignOp op);

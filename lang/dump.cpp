@@ -73,12 +73,12 @@ class Dumper {
     for (const Expr* e : l) node(e, d + 1);
   }
   void name(int d, const Name& n) {
-    for (const Expr* t : n.tildes) field(d, "tilde", t);
+    for (const Expr* t : n.tildes()) field(d, "tilde", t);
   }
   static std::string nameText(const Name& n) {
-    std::string s = n.ns.empty() ? "" : str(n.ns) + "::";
+    std::string s = n.ns().empty() ? "" : str(n.ns()) + "::";
     s += str(n.base);
-    for (size_t i = 0; i < n.tildes.size; ++i) s += "~{}";
+    for (size_t i = 0; i < n.tildes().size; ++i) s += "~{}";
     return s;
   }
   void options(int d, const OnelabOptions& opts) {
@@ -150,8 +150,8 @@ class Dumper {
         auto* v = n->as<VarRef>();
         line(d, "VarRef " + nameText(v->name) + subName(v->sub, v->paren));
         name(d + 1, v->name);
-        field(d + 1, "index", v->index);
-        if (v->sub == Subscript::Indices) exprs(d + 1, "indices", v->indices);
+        if (v->sub == Subscript::Index) field(d + 1, "index", v->index);
+        if (v->sub == Subscript::Indices) exprs(d + 1, "indices", v->indices());
         break;
       }
       case Kind::ListSize: {

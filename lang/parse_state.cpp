@@ -46,14 +46,7 @@ std::string_view ParseState::intern(std::string_view s) {
 // ---------------------------------------------------------------------------------------
 // Expressions
 
-Expr* ParseState::number(const Token& t) {
-  auto* n = mk<Number>(loc(t));
-  const char* b = t.p;
-  const char* e = t.p + t.len;
-  auto r = std::from_chars(b, e, n->value);
-  if (r.ec != std::errc() || r.ptr != e) n->value = std::strtod(std::string(b, e).c_str(), nullptr);
-  return n;
-}
+Expr* ParseState::number(const Token& t) { return mk<Number>(loc(t)); }
 
 Expr* ParseState::string(const Token& t) {
   auto* s = mk<String>(loc(t));
@@ -79,12 +72,12 @@ Name* ParseState::name(const Token& id, const Token* ns) {
   Name* n = &a.make<VarRef>()->name;
   n->base = id.view();
   n->loc = ns ? join(*ns, id) : loc(id);
-  if (ns) n->ns = ns->view();
+  if (ns) more(n).ns = ns->view();
   return n;
 }
 
 Name* ParseState::tilde(Name* n, Expr* e, const Token& close) {
-  n->tildes.push(a, e);
+  more(n).tildes.push(a, e);
   n->loc = join(n->loc, close);
   return n;
 }
@@ -94,21 +87,21 @@ VarRef* ParseState::var(Name* n, Subscript s, bool paren, Expr* index, const Tok
   v->loc = close ? join(n->loc, *close) : n->loc;
   v->paren = paren;
   v->sub = s;
-  if (s == Subscript::Index && index->kind == Kind::ListLit) {
-    v->sub = Subscript::Indices;
-    v->indices = index->as<ListLit>()->items;
-  } else {
-    v->index = index;
-  }
+  if (s == Subscript::Index && index->kind == Kind::ListLit) v->sub = Subscript::Indices;
+  v->index = index;
   return v;
 }
 
 Expr* ParseState::unary(UnOp op, const Token& t, Expr* e) {
   if (op == UnOp::Neg && e->kind == Kind::Number) {  // fold "-1" into the literal
     auto* n = e->as<Number>();
-    n->value = -n->value;
-    n->loc = join(loc(t), n->loc);
-    return n;
+    uint32_t at = n->literalAt + (n->loc.begin - loc(t).begin);
+    if (at <= UINT16_MAX) {  // (else, with a comment of 64 KiB between, stays a Unary)
+      n->negated = !n->negated;
+      n->literalAt = uint16_t(at);
+      n->loc = join(loc(t), n->loc);
+      return n;
+    }
   }
   auto* u = mk<Unary>(join(loc(t), e->loc));
   u->op = op;
@@ -197,7 +190,7 @@ OptionRef* ParseState::option(const Token& cat, const Token* arg, Expr* index, c
 
 OptionRef* ParseState::optionOfName(Name* n, Expr* index, const Token& word) {
   auto* o = mk<OptionRef>(join(n->loc, word));
-  o->ns = n->ns;
+  o->ns = n->ns();
   o->category = n->base;
   o->index = index;
   o->path.push(a, word.view());

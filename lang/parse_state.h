@@ -150,7 +150,11 @@ struct ParseState {
 
   // --- commands
   Command* command(const Phrase* p);
-  // The out-of-line parts of `c`, created on first use.
+  // The out-of-line parts of `c` and `n`, created on first use.
+  NameMore& more(Name* n) {
+    if (!n->more) n->more = a.make<NameMore>();
+    return *n->more;
+  }
   CommandMore& more(Command* c) {
     if (!c->more) c->more = a.make<CommandMore>();
     return *c->more;

@@ -45,7 +45,7 @@ TEST(Parser, AssignmentsAndSubscripts) {
   ASSERT_EQ(p->body.size, 6u);
   auto* a = stmt<Assign>(*p, 0);
   EXPECT_EQ(a->target->name.base, "x");
-  EXPECT_EQ(a->value->as<Number>()->value, 1);
+  EXPECT_EQ(a->value->as<Number>()->value(*p), 1);
   auto* b = stmt<Assign>(*p, 1);
   EXPECT_EQ(b->target->sub, Subscript::All);
   auto* lit = b->value->as<ListLit>();
@@ -53,12 +53,12 @@ TEST(Parser, AssignmentsAndSubscripts) {
   ASSERT_EQ(lit->items.size, 3u);
   auto* r = lit->items[1]->as<Range>();
   ASSERT_TRUE(r);
-  EXPECT_EQ(r->step->as<Number>()->value, 2);
+  EXPECT_EQ(r->step->as<Number>()->value(*p), 2);
   EXPECT_EQ(lit->items[2]->as<VarRef>()->paren, true);
-  EXPECT_EQ(stmt<Assign>(*p, 2)->target->name.tildes.size, 2u);
+  EXPECT_EQ(stmt<Assign>(*p, 2)->target->name.tildes().size, 2u);
   auto* d = stmt<Assign>(*p, 3);
   EXPECT_EQ(d->target->sub, Subscript::Indices);
-  EXPECT_EQ(d->target->indices.size, 2u);
+  EXPECT_EQ(d->target->indices().size, 2u);
   auto* e = stmt<Assign>(*p, 4);
   EXPECT_EQ(e->op, AssignOp::Add);
   EXPECT_EQ(e->target->sub, Subscript::Index);
@@ -88,8 +88,8 @@ TEST(Parser, NegativeNumbersAreFolded) {
   auto p = parse("Point(1) = {-1, -.5e-3, 0};");
   ASSERT_TRUE(p);
   auto* c = stmt<Command>(*p, 0);
-  EXPECT_EQ(c->rhs[0]->as<Number>()->value, -1);
-  EXPECT_EQ(c->rhs[1]->as<Number>()->value, -0.0005);
+  EXPECT_EQ(c->rhs[0]->as<Number>()->value(*p), -1);
+  EXPECT_EQ(c->rhs[1]->as<Number>()->value(*p), -0.0005);
   EXPECT_EQ(p->textOf(c->rhs[1]->as<Number>()->loc), "-.5e-3");
 }
 
@@ -102,7 +102,7 @@ TEST(Parser, Options) {
   EXPECT_EQ(a->target->path[0], "Algorithm");
   auto* b = stmt<OptionAssign>(*p, 1);
   EXPECT_EQ(b->target->category, "View");
-  EXPECT_EQ(b->target->index->as<Number>()->value, 0);
+  EXPECT_EQ(b->target->index->as<Number>()->value(*p), 0);
   auto* c = stmt<OptionAssign>(*p, 2);
   ASSERT_EQ(c->target->path.size, 2u);
   EXPECT_EQ(c->target->path[0], "Color");
@@ -134,12 +134,12 @@ TEST(Parser, GeometryCommands) {
   auto* d = stmt<Command>(*p, 3);
   EXPECT_EQ(d->phrase, "Transfinite Curve");
   EXPECT_EQ(d->args.size, 2u);
-  EXPECT_EQ(d->rhs[0]->as<Number>()->value, 10);
+  EXPECT_EQ(d->rhs[0]->as<Number>()->value(*p), 10);
   ASSERT_EQ(d->clauses().size, 1u);
   EXPECT_EQ(d->clauses()[0].name, "Using Progression");
   auto* e = stmt<Command>(*p, 4);
   EXPECT_EQ(e->phrase, "Point In Surface");
-  EXPECT_EQ(e->rhs[0]->as<Number>()->value, 1);
+  EXPECT_EQ(e->rhs[0]->as<Number>()->value(*p), 1);
 }
 
 TEST(Parser, ExtrudeBooleanTransformAsValues) {
@@ -185,7 +185,7 @@ TEST(Parser, FieldsAndOnelab) {
   auto* dc = stmt<DefineConstant>(*p, 3);
   ASSERT_EQ(dc->items.size, 2u);
   const ConstItem& x = dc->items[0];
-  EXPECT_EQ(x.value->as<Number>()->value, 1);
+  EXPECT_EQ(x.value->as<Number>()->value(*p), 1);
   ASSERT_EQ(x.options.size, 4u);
   EXPECT_EQ(x.options[0].name, "Min");
   EXPECT_EQ(x.options[2].value->as<String>()->text, "a/b");
@@ -204,7 +204,7 @@ TEST(Parser, ControlFlowAndMacros) {
   ASSERT_TRUE(p);
   auto* f = stmt<For>(*p, 0);
   EXPECT_EQ(f->var->base, "i");
-  EXPECT_EQ(f->to->as<Number>()->value, 3);
+  EXPECT_EQ(f->to->as<Number>()->value(*p), 3);
   EXPECT_EQ(f->step, nullptr);
   auto* i = f->body[0]->as<If>();
   ASSERT_TRUE(i);
