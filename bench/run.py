@@ -3,11 +3,16 @@
 ../shared/bench (and any given .geo file), and prints the time ratios.
 
   bench/run.py [--geovm build/bin/geovm] [--gmsh gmsh] [--repeat 3] [--filter REGEX] [files...]
+  bench/run.py --median --repeat 7 --geovm-flags=-check_syntax /tmp/p200k.geo  # the front end
 
 Each script is run the way its kind needs (interpreter and geometry scripts with
 -parse_and_exit, 2D and 3D scripts with -2 or -3 and an output mesh), the best of
 --repeat wall-clock times is kept for each program, and the ratio gmsh/geovm is
-printed (above 1: geovm is faster). A run that fails is reported, never timed."""
+printed (above 1: geovm is faster). With --median the two programs alternate, run
+after run, and the medians are printed (the ratio is the median of the runs' ratios).
+--geovm-flags replaces the flags geovm gets (gmsh keeps the script's), e.g. to time
+geovm's parser alone (-check_syntax) against gmsh -parse_and_exit. A run that fails is
+reported, never timed."""
 import argparse, os, re, shutil, subprocess, sys, tempfile, time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -35,20 +40,46 @@ def flags_for(path):
     return m.group(1).split() if m else ['-parse_and_exit']
 
 
+def run_once(cmd, cwd, timeout):
+    """Wall-clock seconds of one run, or (None, the reason it failed)."""
+    t0 = time.perf_counter()
+    try:
+        p = subprocess.run(cmd, cwd=cwd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return None, f'timeout after {timeout}s'
+    dt = time.perf_counter() - t0
+    out = p.stdout.decode('utf-8', 'replace')
+    if p.returncode != 0 or re.search(r'^Error\s*:', out, re.M):
+        first = next((l for l in out.splitlines() if l.startswith('Error')), f'exit {p.returncode}')
+        return None, first[:120]
+    return dt, out
+
+
+def median(xs):
+    xs = sorted(xs)
+    n = len(xs)
+    return xs[n // 2] if n % 2 else (xs[n // 2 - 1] + xs[n // 2]) / 2
+
+
+def time_median(cmds, cwd, repeat, timeout):
+    """Runs the programs of `cmds` one after the other, `repeat` times; returns their
+    median times, the median of the per-run ratios gmsh/geovm, and any failure."""
+    times = {prog: [] for prog in cmds}
+    for _ in range(repeat):
+        for prog, cmd in cmds.items():
+            dt, out = run_once(cmd, cwd, timeout)
+            if dt is None: return None, None, f'{prog}: {out}'
+            times[prog].append(dt)
+    ratios = [g / v for g, v in zip(times['gmsh'], times['geovm'])]
+    return {p: median(t) for p, t in times.items()}, median(ratios), None
+
+
 def time_one(cmd, cwd, repeat, timeout):
     best, out = None, ''
     for _ in range(repeat):
-        t0 = time.perf_counter()
-        try:
-            p = subprocess.run(cmd, cwd=cwd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                               stderr=subprocess.STDOUT, timeout=timeout)
-        except subprocess.TimeoutExpired:
-            return None, f'timeout after {timeout}s'
-        dt = time.perf_counter() - t0
-        out = p.stdout.decode('utf-8', 'replace')
-        if p.returncode != 0 or re.search(r'^Error\s*:', out, re.M):
-            first = next((l for l in out.splitlines() if l.startswith('Error')), f'exit {p.returncode}')
-            return None, first[:120]
+        dt, out = run_once(cmd, cwd, timeout)
+        if dt is None: return None, out
         best = dt if best is None else min(best, dt)
     return best, out
 
@@ -61,6 +92,8 @@ def main():
     ap.add_argument('--timeout', type=float, default=600)
     ap.add_argument('--filter')
     ap.add_argument('--extra', default='', help='extra flags given to both programs')
+    ap.add_argument('--geovm-flags', help="geovm's flags instead of the script's (e.g. -check_syntax)")
+    ap.add_argument('--median', action='store_true', help='alternate the programs, print medians')
     ap.add_argument('files', nargs='*')
     a = ap.parse_args()
     files = a.files or sorted(os.path.join(SHARED, f) for f in os.listdir(SHARED) if f.endswith('.geo'))
@@ -73,10 +106,21 @@ def main():
         flags = flags_for(f) + a.extra.split()
         src = os.path.join(work, os.path.basename(f))
         shutil.copy(f, src)
-        res = {}
+        res, cmds = {}, {}
         for prog, exe in (('gmsh', a.gmsh), ('geovm', a.geovm)):
-            cmd = [exe, os.path.basename(f)] + flags + ['-nt', '1']
-            if '-2' in flags or '-3' in flags: cmd += ['-o', f'{prog}.msh']
+            fl = a.geovm_flags.split() + a.extra.split() if prog == 'geovm' and a.geovm_flags else flags
+            cmd = [exe, os.path.basename(f)] + fl + ['-nt', '1']
+            if '-2' in fl or '-3' in fl: cmd += ['-o', f'{prog}.msh']
+            cmds[prog] = cmd
+        if a.geovm_flags: flags = flags + ['/'] + a.geovm_flags.split()
+        if a.median:
+            med, ratio, err = time_median(cmds, work, a.repeat, a.timeout)
+            if err:
+                print(f'{os.path.basename(f):<18} {" ".join(flags):<28} failed: {err}')
+                continue
+            print(f'{os.path.basename(f):<18} {" ".join(flags):<28} {med["gmsh"]:9.3f} {med["geovm"]:9.3f} {ratio:7.1f}x')
+            continue
+        for prog, cmd in cmds.items():
             res[prog] = time_one(cmd, work, a.repeat, a.timeout)
         g, v = res['gmsh'][0], res['geovm'][0]
         gs = f'{g:9.3f}' if g is not None else f'{"failed":>9}'

@@ -5,15 +5,29 @@
 // any token's line and column.
 #include "lang/lexer.h"
 
+#include <cstddef>
+#include <cstring>
+
 #include "lang/grammar.h"
 
 namespace geovm::lang {
 
+namespace {
+
+// Writes a token with two 8-byte stores: the parser reads it back as two 8-byte words,
+// and a word assembled from smaller stores would stall the load (store forwarding).
+inline void setToken(Token& t, const char* p, uint32_t len, uint16_t keyword, char quote) {
+  static_assert(offsetof(Token, keyword) == offsetof(Token, len) + 4 &&
+                offsetof(Token, quote) == offsetof(Token, len) + 6 && sizeof(Token) == 16);
+  uint64_t w = len | uint64_t(keyword) << 32 | uint64_t(uint8_t(quote)) << 48;
+  t.p = p;
+  std::memcpy(&t.len, &w, sizeof w);
+}
+
+}  // namespace
+
 int Lexer::fail(Token& t, const char* at, std::string msg) {
-  t.p = at;
-  t.len = 1;
-  t.keyword = 0;
-  t.quote = 0;
+  setToken(t, at, 1, 0, 0);
   error_ = std::move(msg);
   return -1;
 }
@@ -22,13 +36,10 @@ int Lexer::next(Token& t) {
   const char* YYMARKER = nullptr;
   for (;;) {
     const char* start = cur_;
-    t.p = start;
-    t.quote = 0;
-    t.keyword = 0;
-#define TOK(code)                   \
-  do {                              \
-    t.len = uint32_t(cur_ - start); \
-    return code;                    \
+#define TOK(code)                                      \
+  do {                                                 \
+    setToken(t, start, uint32_t(cur_ - start), 0, 0); \
+    return code;                                       \
   } while (0)
     /*!re2c
       re2c:define:YYCTYPE = "unsigned char";
@@ -68,17 +79,17 @@ int Lexer::next(Token& t) {
           ++cur_;
         }
         ++cur_;
-        t.len = uint32_t(cur_ - start);
-        t.quote = q;
+        setToken(t, start, uint32_t(cur_ - start), 0, q);
         return TK_STRING;
       }
       number { TOK(TK_NUMBER); }
       word {
-        t.len = uint32_t(cur_ - start);
-        if (const Keyword* k = findKeyword(std::string_view(start, t.len))) {
-          t.keyword = uint16_t(k - keywordTable().data() + 1);
+        uint32_t len = uint32_t(cur_ - start);
+        if (const Keyword* k = findKeyword(std::string_view(start, len))) {
+          setToken(t, start, len, uint16_t(k - keywordTable().data() + 1), 0);
           return k->token;
         }
+        setToken(t, start, len, 0, 0);
         return TK_IDENT;
       }
       ";" { TOK(TK_SEMI); }
