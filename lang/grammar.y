@@ -335,13 +335,16 @@ expr(A) ::= DEFINESTRING(K) LBRACKET items(V) COMMA onelabopts(O) RBRACKET(R). {
 
 // Expression lists (ranges allowed as items).
 %type items {ExprList*}
+// (A plain expression is an item without the unit reduction item ::= expr: one
+// reduction less per list item; `item` holds the ranges.)
+items(A) ::= expr(I). { A = ps->list<Expr*>(I); }
 items(A) ::= item(I). { A = ps->list<Expr*>(I); }
+items(A) ::= items(A) COMMA expr(I). { A->push(ps->a, I); }
 items(A) ::= items(A) COMMA item(I). { A->push(ps->a, I); }
 %type optitems {ExprList*}
 optitems(A) ::= . { A = ps->list<Expr*>(); }
 optitems(A) ::= items(L). { A = L; }
 %type item {Expr*}
-item(A) ::= expr(E). { A = E; }
 item(A) ::= expr(F) COLON expr(T). { A = ps->range(F, T, nullptr); }
 item(A) ::= expr(F) COLON expr(T) COLON expr(S). { A = ps->range(F, T, S); }
 
@@ -402,12 +405,15 @@ groups(A) ::= groups(A) braced(G). { A->push(ps->a, G); }
 braced(A) ::= LBRACE(L) gitems(G) RBRACE(R). { A = ps->group(L, G, R); }
 braced(A) ::= LBRACE(L) RBRACE(R). { A = ps->group(L, nullptr, R); }
 %type gitems {Group*}
+// (Plain expressions skip the unit reduction gitem ::= expr, as in `items`.)
+gitems(A) ::= expr(E). { A = ps->groupItem(nullptr, E, nullptr); }
 gitems(A) ::= gitem(I). { A = ps->groupItem(nullptr, I.expr, I.item); }
+gitems(A) ::= gitems(A) COMMA expr(E). { ps->groupItem(A, E, nullptr); }
 gitems(A) ::= gitems(A) COMMA gitem(I). { ps->groupItem(A, I.expr, I.item); }
+gitems(A) ::= gitems(A) SEMI expr(E). { A->hasSemicolon = true; ps->groupItem(A, E, nullptr); }
 gitems(A) ::= gitems(A) SEMI gitem(I). { A->hasSemicolon = true; ps->groupItem(A, I.expr, I.item); }
 gitems(A) ::= gitems(A) SEMI. { A->hasSemicolon = true; }
 %type gitem {GroupItem}
-gitem(A) ::= expr(E). { A = ps->gitem(E, nullptr); }
 gitem(A) ::= expr(F) COLON expr(T). { A = ps->gitem(ps->range(F, T, nullptr), nullptr); }
 gitem(A) ::= expr(F) COLON expr(T) COLON expr(S). { A = ps->gitem(ps->range(F, T, S), nullptr); }
 gitem(A) ::= DUPLICATA(K) braced(G). { A = ps->gitem(nullptr, ps->blockItem(K, nullptr, G, nullptr)); }
