@@ -631,6 +631,8 @@ struct Clause {
 // The parts of a Command that most commands lack, kept out of line (a definition such
 // as `Point(1) = {..};` has none: its Command stays small).
 struct CommandMore {
+  std::string_view spelling;  // the keywords as written when they differ from the phrase
+  ExprList args;              // a braced list right after phrase/tags (see hasArgs)
   ExprList operands;          // unbraced operands of simple commands (Mesh 2; Merge "f";)
   List<Block*> blocks;        // braced groups of items, in order
   List<Clause> clauses;       // trailing clauses, in order
@@ -642,8 +644,9 @@ struct CommandMore {
 };
 inline constexpr CommandMore kNoCommandMore{};
 
-// Read the out-of-line parts through operands(), blocks(), clauses(), word(), lists()
-// and options() (empty when absent); the parser fills them through more.
+// Read the out-of-line parts through spelling(), args(), operands(), blocks(),
+// clauses(), word(), lists() and options() (empty when absent); the parser fills them
+// through `more` (ParseState::more, setPhrase, setSpelling).
 struct Command : Stmt {
   static constexpr Kind K = Kind::Command;
   Command() : Stmt(K) {}
@@ -653,13 +656,14 @@ struct Command : Stmt {
   AssignOp op = AssignOp::None;  // = += -= after phrase/tags/args
   bool rhsBraced = false;     // the right-hand side was one braced list (its items in rhs)
   std::string_view phrase;    // canonical keyword phrase ("Curve Loop" for "Line Loop")
-  std::string_view spelling;  // the keywords as written, single-spaced ("Line Loop")
   ExprList tags;              // (..) or [..] right after the phrase
-  ExprList args;
   ExprList rhs;               // right-hand side expressions
   CommandMore* more = nullptr;
 
   const CommandMore& rest() const { return more ? *more : kNoCommandMore; }
+  // The keywords as written, single-spaced ("Line Loop").
+  std::string_view spelling() const { return more && more->spelling.data() ? more->spelling : phrase; }
+  const ExprList& args() const { return rest().args; }
   const ExprList& operands() const { return rest().operands; }
   const List<Block*>& blocks() const { return rest().blocks; }
   const List<Clause>& clauses() const { return rest().clauses; }

@@ -121,7 +121,7 @@ void Compiler::moduleCommand(const Command& c, int mode) {
     }
   }
   if (native.empty()) {
-    notImplemented(c.loc, c.spelling.empty() ? c.phrase : c.spelling);
+    notImplemented(c.loc, c.spelling().empty() ? c.phrase : c.spelling());
     if (mode) emitWith(Op::CONST, c.loc, {chunk_.addConstant(0.)});  // never reached
     return;
   }
@@ -131,8 +131,8 @@ void Compiler::moduleCommand(const Command& c, int mode) {
   if (!c.tags.empty()) d += "|T" + commandPart(c.tags, c.loc, true);
   if (c.argsAll)
     d += "|A*";
-  else if (c.hasArgs || !c.args.empty())
-    d += "|A" + commandPart(c.args, c.loc, false);
+  else if (c.hasArgs || !c.args().empty())
+    d += "|A" + commandPart(c.args(), c.loc, false);
   if (c.op != AssignOp::None)
     d += fmt::format("|O{}", c.op == AssignOp::Add ? 2 : c.op == AssignOp::Sub ? 3 : 1);
   if (!c.rhs.empty() || c.op != AssignOp::None) d += "|R" + commandPart(c.rhs, c.loc, false);

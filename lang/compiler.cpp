@@ -336,7 +336,7 @@ void Compiler::generalCommand(const Command& c) {
   std::string_view phrase = c.phrase;
   auto allArgs = [&]() {
     uint32_t n = 0;
-    for (const ExprList* l : {&c.tags, &c.args, &c.rhs, &c.operands()})
+    for (const ExprList* l : {&c.tags, &c.args(), &c.rhs, &c.operands()})
       for (const Expr* e : *l) {
         expr(e);
         ++n;

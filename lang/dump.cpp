@@ -108,7 +108,7 @@ class Dumper {
 
   void command(const Command* c, int d) {
     std::string s = "Command " + quote(c->phrase);
-    if (c->spelling != c->phrase) s += " spelled " + quote(c->spelling);
+    if (c->spelling() != c->phrase) s += " spelled " + quote(c->spelling());
     line(d, s + at(c->loc));
     if (c->tagBracket != Bracket::None)
       exprs(d + 1, c->tagBracket == Bracket::Paren ? "tags()" : "tags[]", c->tags);
@@ -116,7 +116,7 @@ class Dumper {
       if (c->argsAll)
         line(d + 1, "args: all");
       else
-        exprs(d + 1, "args", c->args);
+        exprs(d + 1, "args", c->args());
     }
     if (c->op != AssignOp::None) line(d + 1, std::string("op: ") + assignOpName(c->op));
     if (!c->rhs.empty()) exprs(d + 1, c->rhsBraced ? "rhs{}" : "rhs", c->rhs);

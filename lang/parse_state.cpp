@@ -467,10 +467,10 @@ Clause* ParseState::usingClause(const Token& u, Expr* e) {
 
 Command* ParseState::command(const Phrase* p) {
   auto* c = mk<Command>(p->loc);
-  c->spelling = p->spelling;
   c->phrase = p->canonical;
-  release(p);
   if (c->phrase == "Curve") c->phrase = "Line";  // Line(1) and Curve(1) define segments
+  setSpelling(c, p->spelling);
+  release(p);
   return c;
 }
 
@@ -484,7 +484,7 @@ Command* ParseState::cmdTags(Command* c, Bracket b, ExprList* tags, const Token&
 Command* ParseState::cmdArgs(Command* c, EntArgs* args) {
   c->hasArgs = true;
   c->argsAll = args->all;
-  c->args = args->list;
+  if (!args->list.empty()) more(c).args = args->list;
   c->loc = join(c->loc, args->loc);
   return c;
 }
@@ -573,7 +573,7 @@ Command* ParseState::cmdGroups(Command* c, List<Group*>* groups) {
     } else if (first) {
       c->hasArgs = true;
       c->argsAll = g->all;
-      c->args = g->exprs;
+      if (!g->exprs.empty()) more(c).args = g->exprs;
     } else {
       auto* ll = mk<ListLit>(g->loc);
       ll->items = g->exprs;
@@ -594,7 +594,7 @@ BlockItem* ParseState::blockItemFromGroup(Group* g) {
 Command* ParseState::cmdParenTarget(Command* c) {
   if (c->phrase.substr(0, 9) == "SetMaxTag") return c;
   c->hasArgs = true;
-  c->args = c->tags;
+  if (!c->tags.empty()) more(c).args = c->tags;
   c->tags = ExprList();
   c->tagBracket = Bracket::None;
   return c;
@@ -624,7 +624,9 @@ Command* ParseState::cmdWord(Command* c, const Token& w) {
                                                   "Options", "Empty"};
     for (const char* w2 : kDeleteWhat)
       if (c->word() == w2) {
-        c->phrase = c->spelling = intern("Delete " + std::string(c->word()));
+        std::string_view what = intern("Delete " + std::string(c->word()));
+        setPhrase(c, what);
+        setSpelling(c, what);
         c->more->word = {};
       }
   }
@@ -656,13 +658,14 @@ Command* ParseState::cmdFinishTarget(Command* c) {
   if (c->clauses().size == 1 && c->op == AssignOp::None && c->clauses()[0].name.substr(0, 3) == "In " &&
       (c->phrase == "Point" || c->phrase == "Line" || c->phrase == "Surface")) {
     std::string ent = c->phrase == "Line" ? "Curve" : std::string(c->phrase);
-    c->phrase = intern(ent + " " + std::string(c->clauses()[0].name));
-    c->spelling = intern(std::string(c->spelling) + " " + std::string(c->clauses()[0].name));
+    std::string_view spelling = intern(std::string(c->spelling()) + " " + std::string(c->clauses()[0].name));
+    setPhrase(c, intern(ent + " " + std::string(c->clauses()[0].name)));
+    setSpelling(c, spelling);
     c->rhs = c->clauses()[0].args;
     c->rhsBraced = true;
     c->more->clauses = List<Clause>();
   } else if (c->phrase == "Line" && c->hasArgs) {
-    c->phrase = "Curve";  // Curve{..} targets (not definitions) keep the entity name
+    setPhrase(c, "Curve");  // Curve{..} targets (not definitions) keep the entity name
   }
   return c;
 }

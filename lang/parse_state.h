@@ -150,6 +150,14 @@ struct ParseState {
 
   // --- commands
   Command* command(const Phrase* p);
+  // Changes the phrase of `c`, keeping its spelling; sets its spelling.
+  void setPhrase(Command* c, std::string_view phrase) {
+    if (phrase != c->phrase && !(c->more && c->more->spelling.data())) more(c).spelling = c->phrase;
+    c->phrase = phrase;
+  }
+  void setSpelling(Command* c, std::string_view s) {
+    if ((c->more && c->more->spelling.data()) || s != c->phrase) more(c).spelling = s;
+  }
   // The out-of-line parts of `c` and `n`, created on first use.
   NameMore& more(Name* n) {
     if (!n->more) n->more = a.make<NameMore>();

@@ -124,7 +124,7 @@ TEST(Parser, GeometryCommands) {
   ASSERT_TRUE(p);
   auto* a = stmt<Command>(*p, 0);
   EXPECT_EQ(a->phrase, "Curve Loop");
-  EXPECT_EQ(a->spelling, "Line Loop");
+  EXPECT_EQ(a->spelling(), "Line Loop");
   EXPECT_EQ(a->rhs.size, 3u);
   EXPECT_TRUE(a->rhsBraced);
   auto* c = stmt<Command>(*p, 2);
@@ -133,7 +133,7 @@ TEST(Parser, GeometryCommands) {
   EXPECT_EQ(c->tags[0]->as<String>()->text, "top");
   auto* d = stmt<Command>(*p, 3);
   EXPECT_EQ(d->phrase, "Transfinite Curve");
-  EXPECT_EQ(d->args.size, 2u);
+  EXPECT_EQ(d->args().size, 2u);
   EXPECT_EQ(d->rhs[0]->as<Number>()->value(*p), 10);
   ASSERT_EQ(d->clauses().size, 1u);
   EXPECT_EQ(d->clauses()[0].name, "Using Progression");
@@ -151,7 +151,7 @@ TEST(Parser, ExtrudeBooleanTransformAsValues) {
   ASSERT_TRUE(p);
   auto* ex = stmt<Assign>(*p, 0)->value->as<CommandExpr>()->command;
   EXPECT_EQ(ex->phrase, "Extrude");
-  EXPECT_EQ(ex->args.size, 3u);
+  EXPECT_EQ(ex->args().size, 3u);
   ASSERT_EQ(ex->blocks().size, 1u);
   const Block& b = *ex->blocks()[0];
   ASSERT_EQ(b.size, 3u);
