@@ -236,7 +236,10 @@ Expr* ParseState::entity(const Phrase* p, EntArgs* args) {
 
 EntArgs* ParseState::entArgs(const Token& open, ExprList* l, bool all, const Token& close) {
   EntArgs* e = a.make<EntArgs>();
-  if (l) e->list = *l;
+  if (l) {
+    e->list = *l;
+    release(l);
+  }
   e->all = all;
   e->loc = join(open, close);
   return e;
@@ -477,6 +480,7 @@ Command* ParseState::command(const Phrase* p) {
 Command* ParseState::cmdTags(Command* c, Bracket b, ExprList* tags, const Token& close) {
   c->tagBracket = b;
   c->tags = *tags;
+  release(tags);
   c->loc = join(c->loc, close);
   return c;
 }

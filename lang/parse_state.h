@@ -78,11 +78,12 @@ struct ParseState {
   }
   template <class T>
   List<T>* list() {
+    if constexpr (std::is_same_v<T, Expr*>) return reuse(freeExprLists_);
     return a.make<List<T>>();
   }
   template <class T>
   List<T>* list(const T& first) {
-    auto* l = a.make<List<T>>();
+    auto* l = list<T>();
     l->push(a, first);
     return l;
   }
@@ -218,11 +219,14 @@ struct ParseState {
  private:
   // Node recycling. Phrases are consumed exactly once (by command, entity, clause or a
   // longer phrase); the Group of a braced list is dead once it became a ListLit, and a
-  // ListLit once a command unpacked it into its rhs (their item arrays live on, shared).
+  // ListLit once a command unpacked it into its rhs (their item arrays live on, shared);
+  // so is the header of an expression list once a command's tags or an entity's braces
+  // copied it.
   // Dead ones go to a pool, so a 200,000-line script does not keep 200,000 of each.
   std::vector<Phrase*> freePhrases_;
   std::vector<Group*> freeGroups_;
   std::vector<ListLit*> freeListLits_;
+  std::vector<ExprList*> freeExprLists_;  // list headers whose items were copied out
   template <class T>
   T* reuse(std::vector<T*>& pool) {
     if (pool.empty()) return a.make<T>();
@@ -235,6 +239,7 @@ struct ParseState {
   Group* newGroup() { return reuse(freeGroups_); }
   ListLit* newListLit() { return reuse(freeListLits_); }
   void release(const Phrase* p) { freePhrases_.push_back(const_cast<Phrase*>(p)); }
+  void release(ExprList* l) { freeExprLists_.push_back(l); }
 };
 
 }  // namespace geovm::lang
