@@ -22,17 +22,20 @@ double Number::value(const Program& p) const {
 }
 
 namespace {
-constexpr size_t kFirstBlock = 64 * 1024;
 constexpr size_t kMaxBlock = 8 * 1024 * 1024;
 constexpr size_t kHuge = 2 * 1024 * 1024;
 }  // namespace
+
+void Arena::expect(size_t bytes) {
+  while (firstBlock_ < kMaxBlock && firstBlock_ < bytes) firstBlock_ *= 2;
+}
 
 Arena::~Arena() {
   for (const BlockInfo& b : blocks_) std::free(b.p);
 }
 
 void* Arena::grow(Region& r, size_t n, size_t align) {
-  size_t size = r.lastBlock ? std::min(r.lastBlock * 2, kMaxBlock) : kFirstBlock;
+  size_t size = r.lastBlock ? std::min(r.lastBlock * 2, kMaxBlock) : firstBlock_;
   while (size < n + align) size *= 2;
   char* p;
   if (size >= kHuge) {

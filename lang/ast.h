@@ -69,6 +69,9 @@ class Arena {
     return new (alloc(sizeof(T), alignof(T))) T(std::forward<A>(a)...);
   }
   size_t blockCount() const { return blocks_.size(); }
+  // Sizes the first blocks for a tree of about `bytes` (a large file's tree then starts
+  // in huge pages instead of many small blocks and their page faults).
+  void expect(size_t bytes);
 
  private:
   struct Region {
@@ -88,6 +91,7 @@ class Arena {
   };
   std::vector<BlockInfo> blocks_;
   Region nodes_, arrays_;
+  size_t firstBlock_ = 64 * 1024;
 };
 
 // A growable array in the arena (old storage is simply abandoned on growth).

@@ -145,6 +145,10 @@ bool closes(int open, int close) {
 // first error.
 bool runParser(Program* prog, Log& log, bool* incomplete) {
   if (incomplete) *incomplete = false;
+  // About a quarter of the text's size for the first blocks (a tree takes a few bytes
+  // per byte of text), one line start per 24 bytes.
+  prog->arena.expect(prog->source.size() / 4);
+  prog->lines.starts.reserve(prog->source.size() / 24 + 16);
   ParseState ps(prog);
   Lexer lex(prog->source.data(), prog->source.size() - 1, prog->lines);
   void* parser = geoParseAlloc(std::malloc, &ps);
