@@ -3,12 +3,16 @@
 ../shared/bench (and any given .geo file), and prints the time ratios.
 
   bench/run.py [--geovm build/bin/geovm] [--gmsh gmsh] [--repeat 3] [--filter REGEX] [files...]
+  bench/run.py --median --repeat 7 --geovm-flags=-check_syntax /tmp/p200k.geo  # the front end
 
 Each script is run the way its kind needs (interpreter and geometry scripts with
 -parse_and_exit, 2D and 3D scripts with -2 or -3 and an output mesh), the two programs
 alternately --repeat times; the best wall-clock time and the best CPU time (user +
 system) are kept for each program, and the ratios gmsh/geovm are printed (above 1: geovm
-is faster; on a loaded machine the CPU ratio is the steadier one). A run that fails is
+is faster; on a loaded machine the CPU ratio is the steadier one). With --median the
+medians of the runs are printed instead (the ratio is the median of the runs' ratios).
+--geovm-flags replaces the flags geovm gets (gmsh keeps the script's), e.g. to time
+geovm's parser alone (-check_syntax) against gmsh -parse_and_exit. A run that fails is
 reported, never timed."""
 import argparse, os, re, resource, shutil, subprocess, sys, tempfile, time
 
@@ -75,6 +79,25 @@ def time_pair(cmds, cwd, repeat, timeout):
     return best
 
 
+def median(xs):
+    xs = sorted(xs)
+    n = len(xs)
+    return xs[n // 2] if n % 2 else (xs[n // 2 - 1] + xs[n // 2]) / 2
+
+
+def time_median(cmds, cwd, repeat, timeout):
+    """Runs the programs alternately `repeat` times; returns their median wall times, the
+    median of the per-run ratios gmsh/geovm, and the first failure (or None)."""
+    times = {prog: [] for prog in cmds}
+    for _ in range(repeat):
+        for prog, cmd in cmds.items():
+            dt, _, out = run_once(cmd, cwd, timeout)
+            if dt is None: return None, None, f'{prog}: {out}'
+            times[prog].append(dt)
+    ratios = [g / v for g, v in zip(times['gmsh'], times['geovm'])]
+    return {p: median(t) for p, t in times.items()}, median(ratios), None
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--geovm', default=os.path.join(ROOT, 'build', 'bin', 'geovm'))
@@ -83,6 +106,8 @@ def main():
     ap.add_argument('--timeout', type=float, default=600)
     ap.add_argument('--filter')
     ap.add_argument('--extra', default='', help='extra flags given to both programs')
+    ap.add_argument('--geovm-flags', help="geovm's flags instead of the script's (e.g. -check_syntax)")
+    ap.add_argument('--median', action='store_true', help='print the medians of alternating runs')
     ap.add_argument('files', nargs='*')
     a = ap.parse_args()
     files = a.files or sorted(os.path.join(SHARED, f) for f in os.listdir(SHARED) if f.endswith('.geo'))
@@ -98,9 +123,18 @@ def main():
         shutil.copy(f, src)
         cmds = {}
         for prog, exe in (('gmsh', a.gmsh), ('geovm', a.geovm)):
-            cmd = [exe, os.path.basename(f)] + flags + ['-nt', '1']
-            if '-2' in flags or '-3' in flags: cmd += ['-o', f'{prog}.msh']
+            fl = a.geovm_flags.split() + a.extra.split() if prog == 'geovm' and a.geovm_flags else flags
+            cmd = [exe, os.path.basename(f)] + fl + ['-nt', '1']
+            if '-2' in fl or '-3' in fl: cmd += ['-o', f'{prog}.msh']
             cmds[prog] = cmd
+        if a.geovm_flags: flags = flags + ['/'] + a.geovm_flags.split()
+        if a.median:
+            med, r, err = time_median(cmds, work, a.repeat, a.timeout)
+            if err:
+                print(f'{os.path.basename(f):<18} {" ".join(flags):<28} failed: {err}')
+            else:
+                print(f'{os.path.basename(f):<18} {" ".join(flags):<28} {med["gmsh"]:9.3f} {med["geovm"]:9.3f} {r:7.1f}x')
+            continue
         res = time_pair(cmds, work, a.repeat, a.timeout)
         (g, gc, _), (v, vc, _) = res['gmsh'], res['geovm']
         col = lambda x: f'{x:9.3f}' if x is not None else f'{"failed":>9}'

@@ -37,24 +37,31 @@
 #include <vector>
 
 #include "common/source_loc.h"
+#include "lang/source.h"
 
 namespace geovm::lang {
 
 // ---------------------------------------------------------------------------------------
 // Memory: a bump arena. Blocks grow geometrically (64 KiB up to 8 MiB; large blocks are
 // backed by transparent huge pages where available) and are freed all at once when the
-// arena dies.
+// arena dies. Nodes and the item arrays of lists are bumped in two separate regions:
+// the list being built is then usually the last array of its region and grows in place
+// (extendArray), so most lists take exactly the room of their items.
 class Arena {
  public:
   Arena() = default;
   Arena(const Arena&) = delete;
   Arena& operator=(const Arena&) = delete;
   ~Arena();
-  void* alloc(size_t n, size_t align = alignof(std::max_align_t)) {
-    size_t p = (used_ + align - 1) & ~(align - 1);
-    if (p + n > cap_) return grow(n, align);
-    used_ = p + n;
-    return cur_ + p;
+  void* alloc(size_t n, size_t align = alignof(std::max_align_t)) { return nodes_.alloc(*this, n, align); }
+  void* allocArray(size_t n, size_t align) { return arrays_.alloc(*this, n, align); }
+  // Grows the array at `p` from `oldBytes` to `newBytes` where it lies, if it is the
+  // last one allocated and its block has room.
+  bool extendArray(const void* p, size_t oldBytes, size_t newBytes) {
+    if (static_cast<const char*>(p) + oldBytes != arrays_.cur + arrays_.used) return false;
+    if (arrays_.used + (newBytes - oldBytes) > arrays_.cap) return false;
+    arrays_.used += newBytes - oldBytes;
+    return true;
   }
   template <class T, class... A>
   T* make(A&&... a) {
@@ -62,16 +69,29 @@ class Arena {
     return new (alloc(sizeof(T), alignof(T))) T(std::forward<A>(a)...);
   }
   size_t blockCount() const { return blocks_.size(); }
+  // Sizes the first blocks for a tree of about `bytes` (a large file's tree then starts
+  // in huge pages instead of many small blocks and their page faults).
+  void expect(size_t bytes);
 
  private:
-  void* grow(size_t n, size_t align);  // starts a new block (lang/ast.cpp)
+  struct Region {
+    char* cur = nullptr;
+    size_t used = 0, cap = 0, lastBlock = 0;
+    void* alloc(Arena& a, size_t n, size_t align) {
+      size_t p = (used + align - 1) & ~(align - 1);
+      if (p + n > cap) return a.grow(*this, n, align);
+      used = p + n;
+      return cur + p;
+    }
+  };
+  void* grow(Region& r, size_t n, size_t align);  // starts a new block (lang/ast.cpp)
   struct BlockInfo {
     char* p;
     size_t size;
   };
   std::vector<BlockInfo> blocks_;
-  char* cur_ = nullptr;
-  size_t used_ = 0, cap_ = 0;
+  Region nodes_, arrays_;
+  size_t firstBlock_ = 64 * 1024;
 };
 
 // A growable array in the arena (old storage is simply abandoned on growth).
@@ -82,11 +102,15 @@ struct List {
 
   void push(Arena& a, const T& v) {
     if (size == cap) {
-      uint32_t nc = cap ? cap * 2 : 4;
-      T* nd = static_cast<T*>(a.alloc(sizeof(T) * nc, alignof(T)));
-      if (size) std::memcpy(static_cast<void*>(nd), data, sizeof(T) * size);
-      data = nd;
-      cap = nc;
+      if (cap && a.extendArray(data, sizeof(T) * cap, sizeof(T) * (cap + 1))) {
+        ++cap;  // the last array of its region: one more slot in place
+      } else {
+        uint32_t nc = cap ? cap * 2 : 1;
+        T* nd = static_cast<T*>(a.allocArray(sizeof(T) * nc, alignof(T)));
+        if (size) std::memcpy(static_cast<void*>(nd), data, sizeof(T) * size);
+        data = nd;
+        cap = nc;
+      }
     }
     data[size++] = v;
   }
@@ -98,11 +122,11 @@ struct List {
 };
 
 // ---------------------------------------------------------------------------------------
-// Source spans. `begin`/`end` are byte offsets in the source buffer ([begin, end));
-// `line`/`col` (1-based; columns count bytes) locate `begin`.
+// Source spans. `begin`/`end` are byte offsets in the source buffer ([begin, end)).
+// The line and column of `begin` come from the Program's line table (Program::lineCol,
+// locOf), so a span costs 8 bytes. A default Loc is "nowhere" (line and column 0).
 struct Loc {
-  uint32_t begin = 0, end = 0;
-  uint32_t line = 0, col = 0;
+  uint32_t begin = kNoOffset, end = kNoOffset;
 };
 
 // ---------------------------------------------------------------------------------------
@@ -149,9 +173,11 @@ enum class Kind : uint8_t {
 // The name of a kind ("Number", "Command", ...), as -dump_ast prints it.
 const char* kindName(Kind k);
 
+// `loc` first: the small fields of a node (flags, operators) go into the tail padding
+// after `kind`, so a Number is 12 bytes.
 struct Node {
-  Kind kind;
   Loc loc;
+  Kind kind;
   explicit Node(Kind k) : kind(k) {}
   template <class T>
   T* as() {
@@ -186,12 +212,18 @@ const char* assignOpName(AssignOp);  // "", "=", "+=", ...
 // ---------------------------------------------------------------------------------------
 // Expressions
 
-// A number literal. `value` is the parsed double; `text` the spelling.
+// A number literal: its spelling is the text of its span (Program::textOf(loc), a
+// folded minus included), its value() the double that spelling denotes (converted when
+// asked: a 200,000-line script holds a million of these; see lang/ast.cpp).
+// `negated` for an odd number of folded minus signs, `literalAt` the offset of the
+// literal itself in the span ("-1": 1).
+struct Program;
 struct Number : Expr {
   static constexpr Kind K = Kind::Number;
   Number() : Expr(K) {}
-  double value = 0;
-  std::string_view text;
+  bool negated = false;
+  uint16_t literalAt = 0;
+  double value(const Program& p) const;
 };
 
 // A string literal; `text` is what lies between the quotes, undecoded.
@@ -203,13 +235,20 @@ struct String : Expr {
   bool singleQuoted = false;
 };
 
-// An identifier with its `~{expr}` suffixes: `l~{i}~{j}` is base "l", tildes [i, j]
-// (at run time: "l_<i>_<j>"). `ns` is a `NS::` namespace prefix (Struct), empty if none.
-struct Name {
+// An identifier with its `~{expr}` suffixes: `l~{i}~{j}` is base "l", tildes() [i, j]
+// (at run time: "l_<i>_<j>"). ns() is a `NS::` namespace prefix (Struct), empty if
+// none. Both are rare: they live out of line, in `more` (null without them).
+struct NameMore {
   std::string_view ns;
-  std::string_view base;
   ExprList tildes;
+};
+inline constexpr NameMore kNoNameMore{};
+struct Name {
+  std::string_view base;
+  NameMore* more = nullptr;
   Loc loc;
+  std::string_view ns() const { return more ? more->ns : std::string_view(); }
+  const ExprList& tildes() const { return more ? more->tildes : kNoNameMore.tildes; }
 };
 
 // How a variable reference is subscripted.
@@ -225,11 +264,12 @@ enum class Subscript : uint8_t {
 struct VarRef : Expr {
   static constexpr Kind K = Kind::VarRef;
   VarRef() : Expr(K) {}
-  Name name;
   Subscript sub = Subscript::None;
   bool paren = false;
-  Expr* index = nullptr;  // Subscript::Index
-  ExprList indices;       // Subscript::Indices
+  Name name;
+  Expr* index = nullptr;  // Subscript::Index: the index; Subscript::Indices: a ListLit
+  // Subscript::Indices: the listed indices.
+  const ExprList& indices() const;
 };
 
 // `#l[]` / `#l()`: the size of list `name` (or of a Struct list member when `member` is
@@ -284,6 +324,8 @@ struct ListLit : Expr {
   ListLit() : Expr(K) {}
   ExprList items;
 };
+
+inline const ExprList& VarRef::indices() const { return static_cast<const ListLit*>(index)->items; }
 
 // `from : to` or `from : to : step` (step null when absent).
 struct Range : Expr {
@@ -590,19 +632,11 @@ struct Clause {
   Loc loc;
 };
 
-struct Command : Stmt {
-  static constexpr Kind K = Kind::Command;
-  Command() : Stmt(K) {}
-  std::string_view phrase;    // canonical keyword phrase ("Curve Loop" for "Line Loop")
-  std::string_view spelling;  // the keywords as written, single-spaced ("Line Loop")
-  Bracket tagBracket = Bracket::None;
-  ExprList tags;              // (..) or [..] right after the phrase
-  bool hasArgs = false;       // a braced list right after phrase/tags: {..} or {:}
-  bool argsAll = false;       // it was {:}
-  ExprList args;
-  AssignOp op = AssignOp::None;  // = += -= after phrase/tags/args
-  bool rhsBraced = false;     // the right-hand side was one braced list (its items in rhs)
-  ExprList rhs;               // right-hand side expressions
+// The parts of a Command that most commands lack, kept out of line (a definition such
+// as `Point(1) = {..};` has none: its Command stays small).
+struct CommandMore {
+  std::string_view spelling;  // the keywords as written when they differ from the phrase
+  ExprList args;              // a braced list right after phrase/tags (see hasArgs)
   ExprList operands;          // unbraced operands of simple commands (Mesh 2; Merge "f";)
   List<Block*> blocks;        // braced groups of items, in order
   List<Clause> clauses;       // trailing clauses, in order
@@ -612,20 +646,57 @@ struct Command : Stmt {
                               // Fillet{v..}{c..}{r..} → args [v..], lists [{c..}, {r..}]
   OnelabOptions options;      // Struct members: Struct S [ Type 1, Name "x", Enum, A ];
 };
+inline constexpr CommandMore kNoCommandMore{};
+
+// Read the out-of-line parts through spelling(), args(), operands(), blocks(),
+// clauses(), word(), lists() and options() (empty when absent); the parser fills them
+// through `more` (ParseState::more, setPhrase, setSpelling).
+struct Command : Stmt {
+  static constexpr Kind K = Kind::Command;
+  Command() : Stmt(K) {}
+  Bracket tagBracket = Bracket::None;
+  bool hasArgs = false;       // a braced list right after phrase/tags: {..} or {:}
+  bool argsAll = false;       // it was {:}
+  AssignOp op = AssignOp::None;  // = += -= after phrase/tags/args
+  bool rhsBraced = false;     // the right-hand side was one braced list (its items in rhs)
+  std::string_view phrase;    // canonical keyword phrase ("Curve Loop" for "Line Loop")
+  ExprList tags;              // (..) or [..] right after the phrase
+  ExprList rhs;               // right-hand side expressions
+  CommandMore* more = nullptr;
+
+  const CommandMore& rest() const { return more ? *more : kNoCommandMore; }
+  // The keywords as written, single-spaced ("Line Loop").
+  std::string_view spelling() const { return more && more->spelling.data() ? more->spelling : phrase; }
+  const ExprList& args() const { return rest().args; }
+  const ExprList& operands() const { return rest().operands; }
+  const List<Block*>& blocks() const { return rest().blocks; }
+  const List<Clause>& clauses() const { return rest().clauses; }
+  std::string_view word() const { return rest().word; }
+  const List<ListLit*>& lists() const { return rest().lists; }
+  const OnelabOptions& options() const { return rest().options; }
+};
 
 // ---------------------------------------------------------------------------------------
 // A parsed file. Owns the source text and the arena that holds every node.
 struct Program {
   std::string file;         // as named by the caller ("<string>" for parseString)
-  std::vector<char> source; // the text, NUL-terminated; string_views point into it
+  SourceText source;        // the text, NUL-terminated; string_views point into it
+  LineTable lines;          // where each line starts (filled by the lexer)
   Arena arena;
   StmtList body;
 
+  // Line and column (1-based) where a span begins.
+  void lineCol(const Loc& l, uint32_t& line, uint32_t& col) const { lines.locate(l.begin, line, col); }
   // The location of a node as a SourceLoc (file, line, column).
-  SourceLoc locOf(const Node& n) const { return SourceLoc{file, int(n.loc.line), int(n.loc.col)}; }
-  SourceLoc locOf(const Loc& l) const { return SourceLoc{file, int(l.line), int(l.col)}; }
+  SourceLoc locOf(const Node& n) const { return locOf(n.loc); }
+  SourceLoc locOf(const Loc& l) const {
+    uint32_t line, col;
+    lineCol(l, line, col);
+    return SourceLoc{file, int(line), int(col)};
+  }
   // The source text of a span.
   std::string_view textOf(const Loc& l) const {
+    if (l.begin == kNoOffset) return {};
     return std::string_view(source.data() + l.begin, l.end - l.begin);
   }
 };

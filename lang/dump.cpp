@@ -40,6 +40,7 @@ const char* subName(Subscript s, bool paren) {
 
 class Dumper {
  public:
+  explicit Dumper(const Program& p) : prog_(p) {}
   std::string out;
 
   void stmts(const StmtList& l, int d) {
@@ -47,12 +48,18 @@ class Dumper {
   }
 
  private:
+  const Program& prog_;
+  uint32_t lineHint_ = 0;
   void line(int d, const std::string& s) {
     out.append(size_t(d) * 2, ' ');
     out += s;
     out += '\n';
   }
-  static std::string at(const Loc& l) { return " @" + std::to_string(l.line) + ":" + std::to_string(l.col); }
+  std::string at(const Loc& l) {
+    uint32_t line, col;
+    prog_.lines.locate(l.begin, line, col, lineHint_);
+    return " @" + std::to_string(line) + ":" + std::to_string(col);
+  }
   static std::string str(std::string_view s) { return std::string(s); }
   static std::string quote(std::string_view s) { return "\"" + std::string(s) + "\""; }
 
@@ -66,12 +73,12 @@ class Dumper {
     for (const Expr* e : l) node(e, d + 1);
   }
   void name(int d, const Name& n) {
-    for (const Expr* t : n.tildes) field(d, "tilde", t);
+    for (const Expr* t : n.tildes()) field(d, "tilde", t);
   }
   static std::string nameText(const Name& n) {
-    std::string s = n.ns.empty() ? "" : str(n.ns) + "::";
+    std::string s = n.ns().empty() ? "" : str(n.ns()) + "::";
     s += str(n.base);
-    for (size_t i = 0; i < n.tildes.size; ++i) s += "~{}";
+    for (size_t i = 0; i < n.tildes().size; ++i) s += "~{}";
     return s;
   }
   void options(int d, const OnelabOptions& opts) {
@@ -101,7 +108,7 @@ class Dumper {
 
   void command(const Command* c, int d) {
     std::string s = "Command " + quote(c->phrase);
-    if (c->spelling != c->phrase) s += " spelled " + quote(c->spelling);
+    if (c->spelling() != c->phrase) s += " spelled " + quote(c->spelling());
     line(d, s + at(c->loc));
     if (c->tagBracket != Bracket::None)
       exprs(d + 1, c->tagBracket == Bracket::Paren ? "tags()" : "tags[]", c->tags);
@@ -109,19 +116,19 @@ class Dumper {
       if (c->argsAll)
         line(d + 1, "args: all");
       else
-        exprs(d + 1, "args", c->args);
+        exprs(d + 1, "args", c->args());
     }
     if (c->op != AssignOp::None) line(d + 1, std::string("op: ") + assignOpName(c->op));
     if (!c->rhs.empty()) exprs(d + 1, c->rhsBraced ? "rhs{}" : "rhs", c->rhs);
-    if (!c->operands.empty()) exprs(d + 1, "operands", c->operands);
-    if (!c->word.empty()) line(d + 1, "word: " + str(c->word));
-    for (const ListLit* l : c->lists) exprs(d + 1, "list", l->items);
-    for (const Block* b : c->blocks) block(d + 1, *b);
-    for (const Clause& cl : c->clauses) {
+    if (!c->operands().empty()) exprs(d + 1, "operands", c->operands());
+    if (!c->word().empty()) line(d + 1, "word: " + str(c->word()));
+    for (const ListLit* l : c->lists()) exprs(d + 1, "list", l->items);
+    for (const Block* b : c->blocks()) block(d + 1, *b);
+    for (const Clause& cl : c->clauses()) {
       line(d + 1, "clause " + quote(cl.name) + (cl.braced ? " {}" : ""));
       for (const Expr* e : cl.args) node(e, d + 2);
     }
-    options(d + 1, c->options);
+    options(d + 1, c->options());
   }
 
   void node(const Node* n, int d) {
@@ -133,7 +140,7 @@ class Dumper {
 
   void expr(const Node* n, int d) {
     switch (n->kind) {
-      case Kind::Number: line(d, "Number " + str(n->as<Number>()->text)); break;
+      case Kind::Number: line(d, "Number " + str(prog_.textOf(n->loc))); break;
       case Kind::String: {
         auto* s = n->as<String>();
         line(d, "String " + (s->singleQuoted ? "'" + str(s->text) + "'" : quote(s->text)));
@@ -143,8 +150,8 @@ class Dumper {
         auto* v = n->as<VarRef>();
         line(d, "VarRef " + nameText(v->name) + subName(v->sub, v->paren));
         name(d + 1, v->name);
-        field(d + 1, "index", v->index);
-        if (v->sub == Subscript::Indices) exprs(d + 1, "indices", v->indices);
+        if (v->sub == Subscript::Index) field(d + 1, "index", v->index);
+        if (v->sub == Subscript::Indices) exprs(d + 1, "indices", v->indices());
         break;
       }
       case Kind::ListSize: {
@@ -348,7 +355,7 @@ class Dumper {
 }  // namespace
 
 std::string dumpAst(const Program& program) {
-  Dumper d;
+  Dumper d(program);
   d.out = "Program " + program.file + "\n";
   d.stmts(program.body, 1);
   return d.out;

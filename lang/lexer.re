@@ -1,45 +1,45 @@
 // The re2c lexer of the .geo/.pos language (see lexer.h). Comments (C and C++),
 // strings ("..." and '...', a backslash keeps the next character from closing the
 // string), numbers (1, 1., .5, 1e-3, 2.5E+3), words (looked up in the keyword table)
-// and operators. Lines and columns are tracked for every token.
+// and operators. The start of every line is recorded in the LineTable, which gives
+// any token's line and column.
 #include "lang/lexer.h"
+
+#include <cstddef>
+#include <cstring>
 
 #include "lang/grammar.h"
 
 namespace geovm::lang {
 
-void Lexer::countNewlines(const char* from, const char* to) {
-  for (const char* q = from; q < to; ++q)
-    if (*q == '\n') newline(q);
+namespace {
+
+// Writes a token with two 8-byte stores: the parser reads it back as two 8-byte words,
+// and a word assembled from smaller stores would stall the load (store forwarding).
+inline void setToken(Token& t, const char* p, uint32_t len, uint16_t keyword, char quote) {
+  static_assert(offsetof(Token, keyword) == offsetof(Token, len) + 4 &&
+                offsetof(Token, quote) == offsetof(Token, len) + 6 && sizeof(Token) == 16);
+  uint64_t w = len | uint64_t(keyword) << 32 | uint64_t(uint8_t(quote)) << 48;
+  t.p = p;
+  std::memcpy(&t.len, &w, sizeof w);
 }
+
+}  // namespace
 
 int Lexer::fail(Token& t, const char* at, std::string msg) {
-  t.p = at;
-  t.len = 1;
-  t.canon = nullptr;
-  t.quote = 0;
+  setToken(t, at, 1, 0, 0);
   error_ = std::move(msg);
   return -1;
-}
-
-void Lexer::endPosition(uint32_t& line, uint32_t& col) const {
-  line = line_;
-  col = uint32_t(lim_ - lineStart_) + 1;
 }
 
 int Lexer::next(Token& t) {
   const char* YYMARKER = nullptr;
   for (;;) {
     const char* start = cur_;
-    t.p = start;
-    t.line = line_;
-    t.col = uint32_t(start - lineStart_) + 1;
-    t.quote = 0;
-    t.canon = nullptr;
-#define TOK(code)                   \
-  do {                              \
-    t.len = uint32_t(cur_ - start); \
-    return code;                    \
+#define TOK(code)                                      \
+  do {                                                 \
+    setToken(t, start, uint32_t(cur_ - start), 0, 0); \
+    return code;                                       \
   } while (0)
     /*!re2c
       re2c:define:YYCTYPE = "unsigned char";
@@ -70,14 +70,8 @@ int Lexer::next(Token& t) {
       }
       ["'] {
         char q = start[0];
-        uint32_t line0 = line_, col0 = t.col;
-        const char* ls0 = lineStart_;
         for (;;) {
-          if (cur_ >= lim_) {
-            line_ = line0; lineStart_ = ls0;
-            t.line = line0; t.col = col0;
-            return fail(t, start, "unterminated string");
-          }
+          if (cur_ >= lim_) return fail(t, start, "unterminated string");
           char c = *cur_;
           if (c == q) break;
           if (c == '\\' && cur_ + 1 < lim_) { if (cur_[1] == '\n') newline(cur_ + 1); cur_ += 2; continue; }
@@ -85,18 +79,17 @@ int Lexer::next(Token& t) {
           ++cur_;
         }
         ++cur_;
-        t.len = uint32_t(cur_ - start);
-        t.quote = q;
+        setToken(t, start, uint32_t(cur_ - start), 0, q);
         return TK_STRING;
       }
       number { TOK(TK_NUMBER); }
       word {
-        t.len = uint32_t(cur_ - start);
-        if (const Keyword* k = findKeyword(std::string_view(start, t.len))) {
-          t.canon = k->canonical;
-          t.canonLen = uint16_t(std::char_traits<char>::length(k->canonical));
+        uint32_t len = uint32_t(cur_ - start);
+        if (const Keyword* k = findKeyword(std::string_view(start, len))) {
+          setToken(t, start, len, uint16_t(k - keywordTable().data() + 1), 0);
           return k->token;
         }
+        setToken(t, start, len, 0, 0);
         return TK_IDENT;
       }
       ";" { TOK(TK_SEMI); }

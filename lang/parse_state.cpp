@@ -46,15 +46,7 @@ std::string_view ParseState::intern(std::string_view s) {
 // ---------------------------------------------------------------------------------------
 // Expressions
 
-Expr* ParseState::number(const Token& t) {
-  auto* n = mk<Number>(loc(t));
-  n->text = t.view();
-  const char* b = t.p;
-  const char* e = t.p + t.len;
-  auto r = std::from_chars(b, e, n->value);
-  if (r.ec != std::errc() || r.ptr != e) n->value = std::strtod(std::string(b, e).c_str(), nullptr);
-  return n;
-}
+Expr* ParseState::number(const Token& t) { return mk<Number>(loc(t)); }
 
 Expr* ParseState::string(const Token& t) {
   auto* s = mk<String>(loc(t));
@@ -80,12 +72,12 @@ Name* ParseState::name(const Token& id, const Token* ns) {
   Name* n = &a.make<VarRef>()->name;
   n->base = id.view();
   n->loc = ns ? join(*ns, id) : loc(id);
-  if (ns) n->ns = ns->view();
+  if (ns) more(n).ns = ns->view();
   return n;
 }
 
 Name* ParseState::tilde(Name* n, Expr* e, const Token& close) {
-  n->tildes.push(a, e);
+  more(n).tildes.push(a, e);
   n->loc = join(n->loc, close);
   return n;
 }
@@ -95,22 +87,21 @@ VarRef* ParseState::var(Name* n, Subscript s, bool paren, Expr* index, const Tok
   v->loc = close ? join(n->loc, *close) : n->loc;
   v->paren = paren;
   v->sub = s;
-  if (s == Subscript::Index && index->kind == Kind::ListLit) {
-    v->sub = Subscript::Indices;
-    v->indices = index->as<ListLit>()->items;
-  } else {
-    v->index = index;
-  }
+  if (s == Subscript::Index && index->kind == Kind::ListLit) v->sub = Subscript::Indices;
+  v->index = index;
   return v;
 }
 
 Expr* ParseState::unary(UnOp op, const Token& t, Expr* e) {
   if (op == UnOp::Neg && e->kind == Kind::Number) {  // fold "-1" into the literal
     auto* n = e->as<Number>();
-    n->value = -n->value;
-    n->loc = join(loc(t), n->loc);
-    n->text = prog->textOf(n->loc);
-    return n;
+    uint32_t at = n->literalAt + (n->loc.begin - loc(t).begin);
+    if (at <= UINT16_MAX) {  // (else, with a comment of 64 KiB between, stays a Unary)
+      n->negated = !n->negated;
+      n->literalAt = uint16_t(at);
+      n->loc = join(loc(t), n->loc);
+      return n;
+    }
   }
   auto* u = mk<Unary>(join(loc(t), e->loc));
   u->op = op;
@@ -199,7 +190,7 @@ OptionRef* ParseState::option(const Token& cat, const Token* arg, Expr* index, c
 
 OptionRef* ParseState::optionOfName(Name* n, Expr* index, const Token& word) {
   auto* o = mk<OptionRef>(join(n->loc, word));
-  o->ns = n->ns;
+  o->ns = n->ns();
   o->category = n->base;
   o->index = index;
   o->path.push(a, word.view());
@@ -245,7 +236,10 @@ Expr* ParseState::entity(const Phrase* p, EntArgs* args) {
 
 EntArgs* ParseState::entArgs(const Token& open, ExprList* l, bool all, const Token& close) {
   EntArgs* e = a.make<EntArgs>();
-  if (l) e->list = *l;
+  if (l) {
+    e->list = *l;
+    release(l);
+  }
   e->all = all;
   e->loc = join(open, close);
   return e;
@@ -311,8 +305,6 @@ void ParseState::errorAt(const Loc& l) {
   errTok = Token{};
   errTok.p = prog->source.data() + l.begin;
   errTok.len = 1;
-  errTok.line = l.line;
-  errTok.col = l.col;
 
 }
 
@@ -478,16 +470,17 @@ Clause* ParseState::usingClause(const Token& u, Expr* e) {
 
 Command* ParseState::command(const Phrase* p) {
   auto* c = mk<Command>(p->loc);
-  c->spelling = p->spelling;
   c->phrase = p->canonical;
-  release(p);
   if (c->phrase == "Curve") c->phrase = "Line";  // Line(1) and Curve(1) define segments
+  setSpelling(c, p->spelling);
+  release(p);
   return c;
 }
 
 Command* ParseState::cmdTags(Command* c, Bracket b, ExprList* tags, const Token& close) {
   c->tagBracket = b;
   c->tags = *tags;
+  release(tags);
   c->loc = join(c->loc, close);
   return c;
 }
@@ -495,7 +488,7 @@ Command* ParseState::cmdTags(Command* c, Bracket b, ExprList* tags, const Token&
 Command* ParseState::cmdArgs(Command* c, EntArgs* args) {
   c->hasArgs = true;
   c->argsAll = args->all;
-  c->args = args->list;
+  if (!args->list.empty()) more(c).args = args->list;
   c->loc = join(c->loc, args->loc);
   return c;
 }
@@ -557,7 +550,7 @@ Command* ParseState::periodicOld(Command* c, Expr* tag, EntArgs* bnd, Expr* mast
   cl.args = masterBnd->list;
   cl.braced = true;
   cl.loc = masterBnd->loc;
-  c->clauses.push(a, cl);
+  more(c).clauses.push(a, cl);
   c->loc = join(c->loc, masterBnd->loc);
   return c;
 }
@@ -576,19 +569,19 @@ Command* ParseState::cmdRhsStrings(Command* c, AssignOp op, ExprList* strings) {
 Command* ParseState::cmdGroups(Command* c, List<Group*>* groups) {
   for (Group* g : *groups) {
     c->loc = join(c->loc, g->loc);
-    bool first = !c->hasArgs && c->blocks.empty() && c->lists.empty();
-    bool block = isBlock(g) || (!first && (holdsEntities(g) || (g->exprs.empty() && !c->blocks.empty())));
+    bool first = !c->hasArgs && c->blocks().empty() && c->lists().empty();
+    bool block = isBlock(g) || (!first && (holdsEntities(g) || (g->exprs.empty() && !c->blocks().empty())));
     if (block) {
       BlockItem* holder = blockItemFromGroup(g);
-      c->blocks.push(a, holder->nested ? holder->nested : a.make<Block>());
+      more(c).blocks.push(a, holder->nested ? holder->nested : a.make<Block>());
     } else if (first) {
       c->hasArgs = true;
       c->argsAll = g->all;
-      c->args = g->exprs;
+      if (!g->exprs.empty()) more(c).args = g->exprs;
     } else {
       auto* ll = mk<ListLit>(g->loc);
       ll->items = g->exprs;
-      c->lists.push(a, ll);
+      more(c).lists.push(a, ll);
     }
   }
   return c;
@@ -597,8 +590,6 @@ Command* ParseState::cmdGroups(Command* c, List<Group*>* groups) {
 BlockItem* ParseState::blockItemFromGroup(Group* g) {
   Token t{};
   t.p = prog->source.data() + g->loc.begin;
-  t.line = g->loc.line;
-  t.col = g->loc.col;
   return blockItem(t, nullptr, g, nullptr);
 }
 
@@ -607,14 +598,14 @@ BlockItem* ParseState::blockItemFromGroup(Group* g) {
 Command* ParseState::cmdParenTarget(Command* c) {
   if (c->phrase.substr(0, 9) == "SetMaxTag") return c;
   c->hasArgs = true;
-  c->args = c->tags;
+  if (!c->tags.empty()) more(c).args = c->tags;
   c->tags = ExprList();
   c->tagBracket = Bracket::None;
   return c;
 }
 
 Command* ParseState::cmdOperands(Command* c, ExprList* ops) {
-  c->operands = *ops;
+  if (!ops->empty()) more(c).operands = *ops;
   if (!ops->empty()) c->loc = join(c->loc, ops->back()->loc);
   return c;
 }
@@ -622,36 +613,38 @@ Command* ParseState::cmdOperands(Command* c, ExprList* ops) {
 Command* ParseState::cmdClauses(Command* c, List<Clause>* cl) {
   if (!cl) return c;
   for (const Clause& x : *cl) {
-    c->clauses.push(a, x);
+    more(c).clauses.push(a, x);
     c->loc = join(c->loc, x.loc);
   }
   return c;
 }
 
 Command* ParseState::cmdWord(Command* c, const Token& w) {
-  c->word = w.view();
+  more(c).word = w.view();
   c->loc = join(c->loc, w);
   // Delete Model; Delete Meshes; ... are phrases of their own.
   if (c->phrase == "Delete") {
     static constexpr const char* kDeleteWhat[] = {"Model", "Meshes", "Physicals", "Variables",
                                                   "Options", "Empty"};
     for (const char* w2 : kDeleteWhat)
-      if (c->word == w2) {
-        c->phrase = c->spelling = intern("Delete " + std::string(c->word));
-        c->word = {};
+      if (c->word() == w2) {
+        std::string_view what = intern("Delete " + std::string(c->word()));
+        setPhrase(c, what);
+        setSpelling(c, what);
+        c->more->word = {};
       }
   }
   return c;
 }
 
 Command* ParseState::cmdWordText(Command* c, const Loc& span) {
-  c->word = prog->textOf(span);
+  more(c).word = prog->textOf(span);
   c->loc = join(c->loc, span);
   return c;
 }
 
 Command* ParseState::cmdOptions(Command* c, OnelabOptions* opts) {
-  c->options = *opts;
+  more(c).options = *opts;
   return c;
 }
 
@@ -666,16 +659,17 @@ Command* ParseState::cmdFinishTarget(Command* c) {
   // `Point{1} In Surface{2};` → phrase "Point In Surface", rhs [2].
   // `Intersect Curve{1} Surface{2}` / `Split Curve{1} Point{2,3}` keep the second list in
   // a clause named after its entity ("Surface", "Point").
-  if (c->clauses.size == 1 && c->op == AssignOp::None && c->clauses[0].name.substr(0, 3) == "In " &&
+  if (c->clauses().size == 1 && c->op == AssignOp::None && c->clauses()[0].name.substr(0, 3) == "In " &&
       (c->phrase == "Point" || c->phrase == "Line" || c->phrase == "Surface")) {
     std::string ent = c->phrase == "Line" ? "Curve" : std::string(c->phrase);
-    c->phrase = intern(ent + " " + std::string(c->clauses[0].name));
-    c->spelling = intern(std::string(c->spelling) + " " + std::string(c->clauses[0].name));
-    c->rhs = c->clauses[0].args;
+    std::string_view spelling = intern(std::string(c->spelling()) + " " + std::string(c->clauses()[0].name));
+    setPhrase(c, intern(ent + " " + std::string(c->clauses()[0].name)));
+    setSpelling(c, spelling);
+    c->rhs = c->clauses()[0].args;
     c->rhsBraced = true;
-    c->clauses = List<Clause>();
+    c->more->clauses = List<Clause>();
   } else if (c->phrase == "Line" && c->hasArgs) {
-    c->phrase = "Curve";  // Curve{..} targets (not definitions) keep the entity name
+    setPhrase(c, "Curve");  // Curve{..} targets (not definitions) keep the entity name
   }
   return c;
 }

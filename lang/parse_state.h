@@ -65,9 +65,9 @@ struct ParseState {
   // --- locations
   Loc loc(const Token& t) const {
     uint32_t off = uint32_t(t.p - prog->source.data());
-    return Loc{off, off + t.len, t.line, t.col};
+    return Loc{off, off + t.len};
   }
-  static Loc join(const Loc& b, const Loc& e) { return Loc{b.begin, e.end, b.line, b.col}; }
+  static Loc join(const Loc& b, const Loc& e) { return Loc{b.begin, e.end}; }
   Loc join(const Loc& b, const Token& e) const { return join(b, loc(e)); }
   Loc join(const Token& b, const Token& e) const { return join(loc(b), loc(e)); }
   template <class T>
@@ -78,11 +78,12 @@ struct ParseState {
   }
   template <class T>
   List<T>* list() {
+    if constexpr (std::is_same_v<T, Expr*>) return reuse(freeExprLists_);
     return a.make<List<T>>();
   }
   template <class T>
   List<T>* list(const T& first) {
-    auto* l = a.make<List<T>>();
+    auto* l = list<T>();
     l->push(a, first);
     return l;
   }
@@ -150,6 +151,23 @@ struct ParseState {
 
   // --- commands
   Command* command(const Phrase* p);
+  // Changes the phrase of `c`, keeping its spelling; sets its spelling.
+  void setPhrase(Command* c, std::string_view phrase) {
+    if (phrase != c->phrase && !(c->more && c->more->spelling.data())) more(c).spelling = c->phrase;
+    c->phrase = phrase;
+  }
+  void setSpelling(Command* c, std::string_view s) {
+    if ((c->more && c->more->spelling.data()) || s != c->phrase) more(c).spelling = s;
+  }
+  // The out-of-line parts of `c` and `n`, created on first use.
+  NameMore& more(Name* n) {
+    if (!n->more) n->more = a.make<NameMore>();
+    return *n->more;
+  }
+  CommandMore& more(Command* c) {
+    if (!c->more) c->more = a.make<CommandMore>();
+    return *c->more;
+  }
   Command* cmdTags(Command* c, Bracket b, ExprList* tags, const Token& close);
   Command* cmdArgs(Command* c, EntArgs* args);
   Command* cmdRhs(Command* c, AssignOp op, Expr* e);
@@ -201,11 +219,14 @@ struct ParseState {
  private:
   // Node recycling. Phrases are consumed exactly once (by command, entity, clause or a
   // longer phrase); the Group of a braced list is dead once it became a ListLit, and a
-  // ListLit once a command unpacked it into its rhs (their item arrays live on, shared).
+  // ListLit once a command unpacked it into its rhs (their item arrays live on, shared);
+  // so is the header of an expression list once a command's tags or an entity's braces
+  // copied it.
   // Dead ones go to a pool, so a 200,000-line script does not keep 200,000 of each.
   std::vector<Phrase*> freePhrases_;
   std::vector<Group*> freeGroups_;
   std::vector<ListLit*> freeListLits_;
+  std::vector<ExprList*> freeExprLists_;  // list headers whose items were copied out
   template <class T>
   T* reuse(std::vector<T*>& pool) {
     if (pool.empty()) return a.make<T>();
@@ -218,6 +239,7 @@ struct ParseState {
   Group* newGroup() { return reuse(freeGroups_); }
   ListLit* newListLit() { return reuse(freeListLits_); }
   void release(const Phrase* p) { freePhrases_.push_back(const_cast<Phrase*>(p)); }
+  void release(ExprList* l) { freeExprLists_.push_back(l); }
 };
 
 }  // namespace geovm::lang

@@ -45,7 +45,7 @@ TEST(Parser, AssignmentsAndSubscripts) {
   ASSERT_EQ(p->body.size, 6u);
   auto* a = stmt<Assign>(*p, 0);
   EXPECT_EQ(a->target->name.base, "x");
-  EXPECT_EQ(a->value->as<Number>()->value, 1);
+  EXPECT_EQ(a->value->as<Number>()->value(*p), 1);
   auto* b = stmt<Assign>(*p, 1);
   EXPECT_EQ(b->target->sub, Subscript::All);
   auto* lit = b->value->as<ListLit>();
@@ -53,12 +53,12 @@ TEST(Parser, AssignmentsAndSubscripts) {
   ASSERT_EQ(lit->items.size, 3u);
   auto* r = lit->items[1]->as<Range>();
   ASSERT_TRUE(r);
-  EXPECT_EQ(r->step->as<Number>()->value, 2);
+  EXPECT_EQ(r->step->as<Number>()->value(*p), 2);
   EXPECT_EQ(lit->items[2]->as<VarRef>()->paren, true);
-  EXPECT_EQ(stmt<Assign>(*p, 2)->target->name.tildes.size, 2u);
+  EXPECT_EQ(stmt<Assign>(*p, 2)->target->name.tildes().size, 2u);
   auto* d = stmt<Assign>(*p, 3);
   EXPECT_EQ(d->target->sub, Subscript::Indices);
-  EXPECT_EQ(d->target->indices.size, 2u);
+  EXPECT_EQ(d->target->indices().size, 2u);
   auto* e = stmt<Assign>(*p, 4);
   EXPECT_EQ(e->op, AssignOp::Add);
   EXPECT_EQ(e->target->sub, Subscript::Index);
@@ -88,9 +88,9 @@ TEST(Parser, NegativeNumbersAreFolded) {
   auto p = parse("Point(1) = {-1, -.5e-3, 0};");
   ASSERT_TRUE(p);
   auto* c = stmt<Command>(*p, 0);
-  EXPECT_EQ(c->rhs[0]->as<Number>()->value, -1);
-  EXPECT_EQ(c->rhs[1]->as<Number>()->value, -0.0005);
-  EXPECT_EQ(c->rhs[1]->as<Number>()->text, "-.5e-3");
+  EXPECT_EQ(c->rhs[0]->as<Number>()->value(*p), -1);
+  EXPECT_EQ(c->rhs[1]->as<Number>()->value(*p), -0.0005);
+  EXPECT_EQ(p->textOf(c->rhs[1]->as<Number>()->loc), "-.5e-3");
 }
 
 TEST(Parser, Options) {
@@ -102,7 +102,7 @@ TEST(Parser, Options) {
   EXPECT_EQ(a->target->path[0], "Algorithm");
   auto* b = stmt<OptionAssign>(*p, 1);
   EXPECT_EQ(b->target->category, "View");
-  EXPECT_EQ(b->target->index->as<Number>()->value, 0);
+  EXPECT_EQ(b->target->index->as<Number>()->value(*p), 0);
   auto* c = stmt<OptionAssign>(*p, 2);
   ASSERT_EQ(c->target->path.size, 2u);
   EXPECT_EQ(c->target->path[0], "Color");
@@ -114,7 +114,7 @@ TEST(Parser, Options) {
   EXPECT_EQ(e->target->path[0], "A");
   auto* f = stmt<Command>(*p, 5);
   EXPECT_EQ(f->phrase, "Plugin Run");
-  EXPECT_EQ(f->word, "Cut");
+  EXPECT_EQ(f->word(), "Cut");
 }
 
 TEST(Parser, GeometryCommands) {
@@ -124,7 +124,7 @@ TEST(Parser, GeometryCommands) {
   ASSERT_TRUE(p);
   auto* a = stmt<Command>(*p, 0);
   EXPECT_EQ(a->phrase, "Curve Loop");
-  EXPECT_EQ(a->spelling, "Line Loop");
+  EXPECT_EQ(a->spelling(), "Line Loop");
   EXPECT_EQ(a->rhs.size, 3u);
   EXPECT_TRUE(a->rhsBraced);
   auto* c = stmt<Command>(*p, 2);
@@ -133,13 +133,13 @@ TEST(Parser, GeometryCommands) {
   EXPECT_EQ(c->tags[0]->as<String>()->text, "top");
   auto* d = stmt<Command>(*p, 3);
   EXPECT_EQ(d->phrase, "Transfinite Curve");
-  EXPECT_EQ(d->args.size, 2u);
-  EXPECT_EQ(d->rhs[0]->as<Number>()->value, 10);
-  ASSERT_EQ(d->clauses.size, 1u);
-  EXPECT_EQ(d->clauses[0].name, "Using Progression");
+  EXPECT_EQ(d->args().size, 2u);
+  EXPECT_EQ(d->rhs[0]->as<Number>()->value(*p), 10);
+  ASSERT_EQ(d->clauses().size, 1u);
+  EXPECT_EQ(d->clauses()[0].name, "Using Progression");
   auto* e = stmt<Command>(*p, 4);
   EXPECT_EQ(e->phrase, "Point In Surface");
-  EXPECT_EQ(e->rhs[0]->as<Number>()->value, 1);
+  EXPECT_EQ(e->rhs[0]->as<Number>()->value(*p), 1);
 }
 
 TEST(Parser, ExtrudeBooleanTransformAsValues) {
@@ -151,19 +151,19 @@ TEST(Parser, ExtrudeBooleanTransformAsValues) {
   ASSERT_TRUE(p);
   auto* ex = stmt<Assign>(*p, 0)->value->as<CommandExpr>()->command;
   EXPECT_EQ(ex->phrase, "Extrude");
-  EXPECT_EQ(ex->args.size, 3u);
-  ASSERT_EQ(ex->blocks.size, 1u);
-  const Block& b = *ex->blocks[0];
+  EXPECT_EQ(ex->args().size, 3u);
+  ASSERT_EQ(ex->blocks().size, 1u);
+  const Block& b = *ex->blocks()[0];
   ASSERT_EQ(b.size, 3u);
   EXPECT_EQ(b[0].kind, "Surface");
   EXPECT_EQ(b[1].kind, "Layers");
   EXPECT_EQ(b[2].kind, "Recombine");
   auto* bu = stmt<Assign>(*p, 1)->value->as<CommandExpr>()->command;
-  ASSERT_EQ(bu->blocks.size, 2u);
-  EXPECT_EQ((*bu->blocks[0])[1].kind, "Delete");
+  ASSERT_EQ(bu->blocks().size, 2u);
+  EXPECT_EQ((*bu->blocks()[0])[1].kind, "Delete");
   auto* tr = stmt<Command>(*p, 2);
-  ASSERT_EQ(tr->blocks.size, 1u);
-  const BlockItem& dup = (*tr->blocks[0])[0];
+  ASSERT_EQ(tr->blocks().size, 1u);
+  const BlockItem& dup = (*tr->blocks()[0])[0];
   EXPECT_EQ(dup.kind, "Duplicata");
   ASSERT_TRUE(dup.nested);
   EXPECT_EQ((*dup.nested)[0].kind, "Point");
@@ -179,13 +179,13 @@ TEST(Parser, FieldsAndOnelab) {
   auto* f = stmt<Command>(*p, 0);
   EXPECT_EQ(f->phrase, "Field");
   EXPECT_EQ(f->tagBracket, Bracket::Square);
-  EXPECT_EQ(f->word, "Distance");
+  EXPECT_EQ(f->word(), "Distance");
   EXPECT_EQ(stmt<OptionAssign>(*p, 1)->target->category, "Field");
   EXPECT_EQ(stmt<Command>(*p, 2)->phrase, "Background Field");
   auto* dc = stmt<DefineConstant>(*p, 3);
   ASSERT_EQ(dc->items.size, 2u);
   const ConstItem& x = dc->items[0];
-  EXPECT_EQ(x.value->as<Number>()->value, 1);
+  EXPECT_EQ(x.value->as<Number>()->value(*p), 1);
   ASSERT_EQ(x.options.size, 4u);
   EXPECT_EQ(x.options[0].name, "Min");
   EXPECT_EQ(x.options[2].value->as<String>()->text, "a/b");
@@ -204,14 +204,14 @@ TEST(Parser, ControlFlowAndMacros) {
   ASSERT_TRUE(p);
   auto* f = stmt<For>(*p, 0);
   EXPECT_EQ(f->var->base, "i");
-  EXPECT_EQ(f->to->as<Number>()->value, 3);
+  EXPECT_EQ(f->to->as<Number>()->value(*p), 3);
   EXPECT_EQ(f->step, nullptr);
   auto* i = f->body[0]->as<If>();
   ASSERT_TRUE(i);
   EXPECT_EQ(i->branches.size, 2u);
   EXPECT_TRUE(i->hasElse);
-  EXPECT_EQ(i->loc.line, 2u);
-  EXPECT_EQ(i->loc.col, 3u);
+  EXPECT_EQ(p->locOf(*i).line, 2);
+  EXPECT_EQ(p->locOf(*i).column, 3);
   auto* m = stmt<MacroDef>(*p, 1);
   EXPECT_EQ(m->name->as<VarRef>()->name.base, "Foo");
   EXPECT_EQ(m->body.size, 1u);
@@ -242,8 +242,8 @@ TEST(Parser, SpansCoverTheStatement) {
   ASSERT_TRUE(p);
   EXPECT_EQ(p->textOf(p->body[0]->loc), "x = 1;");
   EXPECT_EQ(p->textOf(p->body[1]->loc), "Point(1) = {0, 0, 0};");
-  EXPECT_EQ(p->body[1]->loc.line, 2u);
-  EXPECT_EQ(p->body[1]->loc.col, 3u);
+  EXPECT_EQ(p->locOf(*p->body[1]).line, 2);
+  EXPECT_EQ(p->locOf(*p->body[1]).column, 3);
 }
 
 TEST(Parser, SyntaxErrorMessageWithCaret) {
