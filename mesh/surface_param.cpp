@@ -306,14 +306,11 @@ AlgorithmChoice surfaceAlgorithm(int requested, bool plane) {
     case 3:
       c.refine = false;
       break;
-    case 2:
-      if (plane)
-        c.algorithm = Tri2DAlgorithm::Delaunay;
-      else
-        c.fallback = "2 (Automatic) means MeshAdapt on curved surfaces, which is not implemented yet";
+    case 2:  // Automatic, as Gmsh 4.8: Delaunay on plane surfaces, MeshAdapt elsewhere
+      c.algorithm = plane ? Tri2DAlgorithm::Delaunay : Tri2DAlgorithm::MeshAdapt;
       break;
     case 1:
-      c.fallback = "1 (MeshAdapt) is not implemented yet";
+      c.algorithm = Tri2DAlgorithm::MeshAdapt;
       break;
     case 7:
       c.fallback = "7 (BAMG) is not implemented";

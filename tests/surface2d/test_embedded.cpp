@@ -86,12 +86,12 @@ TEST(SurfaceAlgorithms, UnimplementedValuesFallBackWithOneWarning) {
   EXPECT_EQ(test::checkSurface(m, 21).problems, "");
 }
 
-TEST(SurfaceAlgorithms, AutomaticIsDelaunayOnPlanesAndAtMostOneWarning) {
-  // Automatic (2) is Delaunay on plane surfaces, MeshAdapt on curved ones (a warning, once,
-  // while MeshAdapt is not in the kernel).
+TEST(SurfaceAlgorithms, AutomaticAndMeshAdaptNeedNoWarning) {
+  // Automatic (2) is Delaunay on plane surfaces, MeshAdapt on curved ones; MeshAdapt (1)
+  // is in the kernel: neither falls back.
   std::string log;
   mesh::Mesh m = test::meshScript(std::string(kEmbedded) + "Mesh.Algorithm = 2;\n", "", &log);
-  EXPECT_LE(countLines(log, "Warning"), 1) << log;
+  EXPECT_EQ(countLines(log, "Warning"), 0) << log;
   EXPECT_EQ(test::checkSurface(m, 1, nullptr, {5}).problems, "");
   EXPECT_EQ(test::checkSurface(m, 11, nullptr, {15}).problems, "");
   // A plane surface alone asks for no warning.
@@ -104,6 +104,10 @@ Mesh.Algorithm = 2;
                                   "", &log);
   EXPECT_EQ(countLines(log, "Warning"), 0) << log;
   EXPECT_EQ(test::checkSurface(p, 1).problems, "");
+  mesh::Mesh a = test::meshScript(std::string(kEmbedded) + "Mesh.Algorithm = 1;\n", "", &log);
+  EXPECT_EQ(countLines(log, "Warning"), 0) << log;
+  EXPECT_EQ(test::checkSurface(a, 1, nullptr, {5}).problems, "");
+  EXPECT_EQ(test::checkSurface(a, 11, nullptr, {15}).problems, "");
 }
 
 TEST(SurfaceAlgorithms, InitialMeshOnlyAddsNoNode) {
