@@ -252,6 +252,10 @@ size_t storeTriangles(SurfaceMeshContext& ctx, const geo::Surface& s, const geo:
   MeshEntity& e = ctx.mesh.entity(2, s.tag);
   e.hasParams = true;
   std::vector<Tag> node(out.xy.size() / 2);
+  const size_t fresh = node.size() > dom.tags.size() ? node.size() - dom.tags.size() : 0;
+  e.nodeTags.reserve(e.nodeTags.size() + fresh);  // one allocation each, no regrowth
+  e.xyz.reserve(e.xyz.size() + 3 * fresh);
+  e.params.reserve(e.params.size() + 2 * fresh);
   for (size_t i = 0; i < node.size(); ++i) {
     if (i < dom.tags.size()) {
       node[i] = dom.tags[i];
