@@ -106,49 +106,56 @@ namespace {
 
 // --- Shapes: a value inside, another outside, with an optional transition layer.
 
-class BoxNode : public FieldNode {
+// VIn inside, VOut outside, linear in between over a layer of `Thickness` (Box, Ball).
+class LayeredShapeNode : public FieldNode {
+ protected:
+  explicit LayeredShapeNode(const FieldReader& r)
+      : vin_(r.number("VIn")), vout_(r.number("VOut")), thick_(r.number("Thickness")) {}
+  // The value at distance d > 0 outside the shape.
+  double outside(double d) const {
+    return thick_ > 0 && d <= thick_ ? vin_ + d / thick_ * (vout_ - vin_) : vout_;
+  }
+  double vin_, vout_, thick_;
+};
+
+class BoxNode : public LayeredShapeNode {
  public:
   explicit BoxNode(const FieldReader& r)
-      : vin_(r.number("VIn")), vout_(r.number("VOut")), lo_{r.number("XMin"), r.number("YMin"), r.number("ZMin")},
-        hi_{r.number("XMax"), r.number("YMax"), r.number("ZMax")}, thick_(r.number("Thickness")) {}
+      : LayeredShapeNode(r), lo_{r.number("XMin"), r.number("YMin"), r.number("ZMin")},
+        hi_{r.number("XMax"), r.number("YMax"), r.number("ZMax")} {}
   double value(double x, double y, double z, const FieldEntity&) const override {
     const double p[3] = {x, y, z};
     bool inside = true;
     for (int i = 0; i < 3; ++i) inside = inside && p[i] >= lo_[i] && p[i] <= hi_[i];
     if (inside) return vin_;
-    if (thick_ > 0) {
-      // Distance to the box: each coordinate clamped into its range (a degenerate
-      // range, as in a 2D box, clamps to its single value).
-      double d2 = 0;
-      for (int i = 0; i < 3; ++i) {
-        const double lo = std::min(lo_[i], hi_[i]), hi = std::max(lo_[i], hi_[i]);
-        const double c = std::clamp(p[i], lo, hi) - p[i];
-        d2 += c * c;
-      }
-      const double d = std::sqrt(d2);
-      if (d <= thick_) return vin_ + d / thick_ * (vout_ - vin_);
+    if (!(thick_ > 0)) return vout_;
+    // Distance to the box: each coordinate clamped into its range (a degenerate range,
+    // as in a 2D box, clamps to its single value).
+    double d2 = 0;
+    for (int i = 0; i < 3; ++i) {
+      const double lo = std::min(lo_[i], hi_[i]), hi = std::max(lo_[i], hi_[i]);
+      const double c = std::clamp(p[i], lo, hi) - p[i];
+      d2 += c * c;
     }
-    return vout_;
+    return outside(std::sqrt(d2));
   }
 
  private:
-  double vin_, vout_, lo_[3], hi_[3], thick_;
+  double lo_[3], hi_[3];
 };
 
-class BallNode : public FieldNode {
+class BallNode : public LayeredShapeNode {
  public:
   explicit BallNode(const FieldReader& r)
-      : vin_(r.number("VIn")), vout_(r.number("VOut")), c_{r.number("XCenter"), r.number("YCenter"), r.number("ZCenter")},
-        r_(r.number("Radius")), thick_(r.number("Thickness")) {}
+      : LayeredShapeNode(r), c_{r.number("XCenter"), r.number("YCenter"), r.number("ZCenter")},
+        r_(r.number("Radius")) {}
   double value(double x, double y, double z, const FieldEntity&) const override {
     const double d = std::sqrt((x - c_[0]) * (x - c_[0]) + (y - c_[1]) * (y - c_[1]) + (z - c_[2]) * (z - c_[2]));
-    if (d < r_) return vin_;
-    if (thick_ > 0 && d - r_ <= thick_) return vin_ + (d - r_) / thick_ * (vout_ - vin_);
-    return vout_;
+    return d < r_ ? vin_ : outside(d - r_);
   }
 
  private:
-  double vin_, vout_, c_[3], r_, thick_;
+  double c_[3], r_;
 };
 
 class CylinderNode : public FieldNode {

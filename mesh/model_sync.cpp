@@ -185,10 +185,8 @@ CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve, 
   size.minSize = s.sizeMin;
   size.maxSize = s.sizeMax;
   size.factor = s.sizeFactor;
-  if (s.fieldOnCurve)
-    size.field = [&s, tag = curveTag](const Point3& p) { return s.fieldOnCurve(tag, p[0], p[1], p[2]); };
-  else if (s.field)
-    size.field = [&s](const Point3& p) { return s.field(p[0], p[1], p[2]); };
+  if (s.field)
+    size.field = [&s, tag = curveTag](const Point3& p) { return s.field(tag, p[0], p[1], p[2]); };
   in.size = [&size, &curve](double t, const Point3& p) { return size(curve, t, p); };
   Mesh1DOptions opt = s.curve;
   opt.modelSize = modelSize;

@@ -24,11 +24,9 @@ struct MeshSettings {
   // Curves of recombined surfaces get the node parity recombination needs.
   bool recombineAll = false;       // Mesh.RecombineAll
   int recombinationAlgorithm = 1;  // Mesh.RecombinationAlgorithm
-  // The background size field's size at a point (empty: no background field).
-  std::function<double(double x, double y, double z)> field;
-  // The same knowing the curve being meshed (fields restricted to entities need it);
-  // when set, the 1D mesher uses it instead of `field`.
-  std::function<double(int curve, double x, double y, double z)> fieldOnCurve;
+  // The background size field's size at a point of a curve (the curve's tag is for
+  // fields restricted to entities; empty: no background field).
+  std::function<double(int curve, double x, double y, double z)> field;
 };
 
 // Replaces the entities of `mesh` (and their mesh) by those of `model`.

@@ -21,14 +21,11 @@ struct SurfaceMeshSettings {
   bool extendFromBoundary = true;  // Mesh.MeshSizeExtendFromBoundary
   int smoothing = 1;            // Mesh.Smoothing
 
-  // Size fields: the background field's size at a point (empty: no background field).
-  std::function<double(double x, double y, double z)> field;
-  // The same knowing the surface being meshed (fields restricted to entities need it);
-  // when set, the surface meshers use it instead of `field`.
-  std::function<double(int surface, double x, double y, double z)> fieldOnSurface;
+  // Size fields: the background field's size at a point of a surface (the surface's tag
+  // is for fields restricted to entities; empty: no background field).
+  std::function<double(int surface, double x, double y, double z)> field;
 
   // Structured meshes (transfinite and extruded surfaces).
-  bool transfiniteRecombineAll = false;  // Mesh.RecombineAll: transfinite grids give quadrangles
   bool transfiniteTri = false;           // Mesh.TransfiniteTri: specific grid of 3-sided surfaces
 
   // Recombination into quadrangles.

@@ -359,12 +359,11 @@ size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   opt.minSize = settings.sizeMin;
   opt.maxSize = settings.sizeMax;
   opt.smoothingSteps = std::max(1, settings.smoothing);
-  if (settings.fieldOnSurface || settings.field)
+  if (settings.field)
     opt.size = [&](double x, double y) {
       const Eigen::Vector2d uv = k.uv(x, y);
       const geo::Vec3 p = g.point(uv[0], uv[1]);
-      return settings.fieldOnSurface ? settings.fieldOnSurface(s.tag, p.x(), p.y(), p.z())
-                                     : settings.field(p.x(), p.y(), p.z());
+      return settings.field(s.tag, p.x(), p.y(), p.z());
     };
   if (!plane)
     opt.firstForm = [&g, &k](double x, double y, double m[3]) {

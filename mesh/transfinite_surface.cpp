@@ -310,7 +310,7 @@ size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
       e.addNode(ctx.nextNode, g.xyz[k].x(), g.xyz[k].y(), g.xyz[k].z(), g.uv[k].data());
       g.tag[k] = ctx.nextNode++;
     }
-  const bool quads = s.recombine || ctx.settings.transfiniteRecombineAll;
+  const bool quads = s.recombine || ctx.settings.recombineAll;
   if (triangleGrid)
     makeTriangleGridElements(ctx, e, g, quads, arrangementCode(s.transfinite->arrangement));
   else

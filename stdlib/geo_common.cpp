@@ -80,8 +80,7 @@ mesh::MeshSettings meshSettings(const Session& s) {
   // combined with it by the 1D mesher's CurveSizeModel).
   if (auto set = backgroundFieldSet(s, true)) {
     const int bg = s.backgroundField;
-    m.field = [set, bg](double x, double y, double z) { return set->value(bg, x, y, z); };
-    m.fieldOnCurve = [set, bg](int curve, double x, double y, double z) {
+    m.field = [set, bg](int curve, double x, double y, double z) {
       return set->value(bg, x, y, z, mesh::FieldEntity{1, curve});
     };
   }
@@ -107,14 +106,12 @@ mesh::SurfaceMeshSettings surfaceMeshSettings(const Session& s) {
   if (set || !m.extendFromBoundary) {
     const int bg = s.backgroundField;
     const double lc = modelSize(s);
-    m.field = [set, bg, lc](double x, double y, double z) { return set ? std::min(lc, set->value(bg, x, y, z)) : lc; };
-    m.fieldOnSurface = [set, bg, lc](int surface, double x, double y, double z) {
+    m.field = [set, bg, lc](int surface, double x, double y, double z) {
       return set ? std::min(lc, set->value(bg, x, y, z, mesh::FieldEntity{2, surface})) : lc;
     };
   }
 
   // Structured meshes.
-  m.transfiniteRecombineAll = o.number("Mesh.RecombineAll") != 0;
   m.transfiniteTri = o.number("Mesh.TransfiniteTri") != 0;
 
   // Recombination.

@@ -88,7 +88,7 @@ TEST(Transfinite, RecombineGivesQuadrangles) {
   EXPECT_NEAR(areaAlong(r, *q, {0, 0, 1}), 2.0, 1e-12);
   // Mesh.RecombineAll does the same without Recombine Surface.
   mesh::SurfaceMeshSettings all;
-  all.transfiniteRecombineAll = true;
+  all.recombineAll = true;
   EXPECT_EQ(meshModel(graded(), 2, all).count(2, 1, 3), 12u);
 }
 

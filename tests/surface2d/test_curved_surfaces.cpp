@@ -230,7 +230,7 @@ TEST(CurvedSurfaces, SizeFieldIsHonoured) {
   InProcess p;
   coonsPatch(p.model);
   mesh::SurfaceMeshSettings s;
-  s.field = [](double x, double, double) { return x > 0.5 ? 0.025 : 1e22; };
+  s.field = [](int, double x, double, double) { return x > 0.5 ? 0.025 : 1e22; };
   p.run(s);
   test::SurfaceStats st = test::checkSurface(p.mesh, 1);
   EXPECT_EQ(st.problems, "");
