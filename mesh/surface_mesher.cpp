@@ -11,6 +11,7 @@
 
 #include "common/source_loc.h"
 
+#include "mesh/compound_surface.h"
 #include "mesh/surface_param.h"
 
 namespace geovm::mesh {
@@ -101,6 +102,7 @@ void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings
     if (!meshed.count(tag))
       throw ScriptError(fmt::format("Surface {}: its extrusion source {} cannot be meshed", tag,
                                     s.extrude ? s.extrude->source : 0));
+  meshCompoundSurfaces(ctx);  // after their members
   log.info(meshReport(mesh, 2, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()));
 }
 

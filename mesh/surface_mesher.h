@@ -32,6 +32,10 @@ struct SurfaceMeshSettings {
   bool recombineAll = false;       // Mesh.RecombineAll
   int recombinationAlgorithm = 1;  // Mesh.RecombinationAlgorithm (0 simple, 1 blossom, 2/3 full-quad)
 
+  // Compound surfaces (compound_surface.h).
+  bool compoundClassify = true;     // Mesh.CompoundClassify
+  double compoundSizeFactor = 0.5;  // Mesh.CompoundMeshSizeFactor
+
   // Quality and reporting.
 };
 

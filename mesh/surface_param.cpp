@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "common/source_loc.h"
+#include "mesh/compound_surface.h"
 
 namespace geovm::mesh {
 namespace {
@@ -183,6 +184,9 @@ void Domain::addBoundary() {
 }
 
 void Domain::addEmbedded() {
+  // As Gmsh, a compound's members are meshed without their embedded entities: the
+  // compound's mesh gets them (compound_surface.h).
+  if (isCompoundMember(ctx_.model, s_.tag)) return;
   auto it = ctx_.model.embedded().find({2, s_.tag});
   if (it == ctx_.model.embedded().end()) return;
   for (const geo::DimTag& e : it->second) {
@@ -334,6 +338,21 @@ AlgorithmChoice surfaceAlgorithm(int requested, bool plane) {
   return c;
 }
 
+Tri2DOptions surfaceKernelOptions(const SurfaceMeshSettings& settings, int requested, bool plane,
+                                  int meshSizeFromBoundary) {
+  const AlgorithmChoice a = surfaceAlgorithm(requested, plane);
+  Tri2DOptions opt;
+  opt.algorithm = a.algorithm;
+  opt.refine = a.refine;
+  opt.extendFromBoundary = meshSizeFromBoundary >= 0 ? meshSizeFromBoundary != 0 : settings.extendFromBoundary;
+  // The kernel combines the sources in the manual's order: min, clamp, then the factor.
+  opt.sizeFactor = settings.sizeFactor;
+  opt.minSize = settings.sizeMin;
+  opt.maxSize = settings.sizeMax;
+  opt.smoothingSteps = std::max(1, settings.smoothing);
+  return opt;
+}
+
 size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   const SurfaceMeshSettings& settings = ctx.settings;
   const geo::SurfaceGeom g = ctx.model.surfaceGeom(s.tag);
@@ -348,17 +367,13 @@ size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   const ParamScale k = paramScale(g, dom.in.xy);
   for (size_t i = 0; i + 1 < dom.in.xy.size(); i += 2) dom.in.xy[i] *= k.su, dom.in.xy[i + 1] *= k.sv;
 
-  const AlgorithmChoice a = surfaceAlgorithm(requestedAlgorithm(s, settings), plane);
-  Tri2DOptions opt;
-  opt.algorithm = a.algorithm;
-  opt.refine = a.refine;
-  opt.extendFromBoundary =
-      s.meshSizeFromBoundary >= 0 ? s.meshSizeFromBoundary != 0 : settings.extendFromBoundary;
-  // The kernel combines the sources in the manual's order: min, clamp, then the factor.
-  opt.sizeFactor = settings.sizeFactor;
-  opt.minSize = settings.sizeMin;
-  opt.maxSize = settings.sizeMax;
-  opt.smoothingSteps = std::max(1, settings.smoothing);
+  Tri2DOptions opt = surfaceKernelOptions(settings, requestedAlgorithm(s, settings), plane, s.meshSizeFromBoundary);
+  // Members of a compound surface are meshed finer (Mesh.CompoundMeshSizeFactor): the
+  // compound's parametrisation is made from their mesh.
+  if (isCompoundMember(ctx.model, s.tag)) {
+    for (double& h : dom.in.pointSize) h *= settings.compoundSizeFactor;
+    opt.sizeFactor *= settings.compoundSizeFactor;
+  }
   if (settings.field)
     opt.size = [&](double x, double y) {
       const Eigen::Vector2d uv = k.uv(x, y);

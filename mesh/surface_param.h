@@ -27,6 +27,12 @@ inline int requestedAlgorithm(const geo::Surface& s, const SurfaceMeshSettings& 
   return s.meshAlgorithm > 0 ? s.meshAlgorithm : settings.algorithm;
 }
 
+// The kernel's options for a surface asking for algorithm `requested` (sizes, bounds,
+// smoothing; `meshSizeFromBoundary` is the surface's MeshSizeFromBoundary, -1 if unset);
+// the size and metric callbacks are the caller's.
+Tri2DOptions surfaceKernelOptions(const SurfaceMeshSettings& settings, int requested, bool plane,
+                                  int meshSizeFromBoundary);
+
 // Meshes surface s (any kind the unstructured path takes) with triangles; returns their count.
 size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
 

@@ -118,6 +118,10 @@ mesh::SurfaceMeshSettings surfaceMeshSettings(const Session& s) {
   m.recombineAll = o.number("Mesh.RecombineAll") != 0;
   m.recombinationAlgorithm = int(o.number("Mesh.RecombinationAlgorithm"));
 
+  // Compound surfaces.
+  m.compoundClassify = o.number("Mesh.CompoundClassify") != 0;
+  m.compoundSizeFactor = o.number("Mesh.CompoundMeshSizeFactor");
+
   // Quality and reporting.
   return m;
 }
