@@ -548,8 +548,8 @@ std::unique_ptr<FieldNode> makeNode(const FieldReader& r) {
   if (n == "Restrict") return makeRestrict(r);
   if (n == "Constant") return makeConstant(r);
   if (n == "Extend") return makeExtend(r);
-  throw ScriptError(fmt::format(
-      "Field {}: {} fields (2D boundary layers with fans) are not implemented yet", r.tag, t.name));
+  if (n == "BoundaryLayer") return makeBoundaryLayer(r);
+  throw ScriptError(fmt::format("Field {}: {} fields are not implemented yet", r.tag, t.name));
 }
 
 }  // namespace

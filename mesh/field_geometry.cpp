@@ -2,7 +2,6 @@
 // Distance (nearest sample point of points, curves and surfaces, through a nanoflann
 // k-d tree), AttractorAnisoCurve, Restrict, Constant and Extend.
 #include <fmt/format.h>
-#include <nanoflann.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -17,41 +16,6 @@ namespace {
 
 constexpr int kTriangle = 2;  // MSH type: 3-node triangle
 constexpr int kLine = 1;      // MSH type: 2-node line
-
-// A static point set with nearest-point queries. Queries are const and allocate nothing.
-class PointTree {
- public:
-  explicit PointTree(std::vector<double> xyz) : cloud_{std::move(xyz)} {
-    if (!cloud_.xyz.empty())
-      tree_ = std::make_unique<Tree>(3, cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-  }
-  PointTree(const PointTree&) = delete;
-  PointTree& operator=(const PointTree&) = delete;
-  size_t size() const { return cloud_.xyz.size() / 3; }
-  // The nearest point's index and squared distance; false when the set is empty.
-  bool nearest(double x, double y, double z, size_t& index, double& d2) const {
-    if (!tree_) return false;
-    const double q[3] = {x, y, z};
-    uint32_t i = 0;
-    tree_->knnSearch(q, 1, &i, &d2);
-    index = i;
-    return true;
-  }
-
- private:
-  struct Cloud {
-    std::vector<double> xyz;
-    size_t kdtree_get_point_count() const { return xyz.size() / 3; }
-    double kdtree_get_pt(size_t i, size_t d) const { return xyz[3 * i + d]; }
-    template <class B>
-    bool kdtree_get_bbox(B&) const {
-      return false;
-    }
-  };
-  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 3>;
-  Cloud cloud_;
-  std::unique_ptr<Tree> tree_;
-};
 
 void push(std::vector<double>& out, const geo::Vec3& p) { out.insert(out.end(), {p.x(), p.y(), p.z()}); }
 

@@ -290,6 +290,33 @@ TEST(FieldValues, AttractorAnisoCurve) {
   EXPECT_NEAR(m[1], 1 / (0.275 * 0.275), 1e-9);
 }
 
+// BoundaryLayer: h_wall + d (ratio - 1) up to SizeFar, nothing beyond Thickness x Ratio;
+// the distance is to the entity's own attractors (a surface: its layer curves and their
+// ends; a curve that is no layer curve: its ends in PointsList).
+TEST(FieldValues, BoundaryLayerSizeAndMetric) {
+  Fields f;
+  f.def(1, "BoundaryLayer");
+  f.set(1, "CurvesList", List{1});  // y = 0
+  f.set(1, "PointsList", List{3});  // (1, 1)
+  f.set(1, "Size", 0.01);
+  f.set(1, "Ratio", 1.5);
+  f.set(1, "Thickness", 0.2);
+  f.set(1, "SizeFar", 0.05);
+  FieldSet s = f.compile();
+  const FieldEntity surface{2, 1}, curve2{1, 2}, curve4{1, 4};
+  EXPECT_NEAR(s.value(1, 0.5, 0.04, 0, surface), 0.01 + 0.04 * 0.5, 1e-6);
+  EXPECT_NEAR(s.value(1, 0.5, 0.25, 0, surface), 0.05, 1e-12);    // SizeFar
+  EXPECT_DOUBLE_EQ(s.value(1, 0.5, 0.35, 0, surface), kNoSize);   // beyond 0.2 x 1.5
+  EXPECT_NEAR(s.value(1, 0.98, 0.99, 0, curve2), 0.01 + 0.5 * std::hypot(0.02, 0.01), 1e-12);  // to point 3
+  EXPECT_DOUBLE_EQ(s.value(1, 0.5, 0.04, 0, curve4), kNoSize);    // curve 4 ends at 4 and 1
+  EXPECT_NEAR(s.value(1, 0.5, 0.04, 0), 0.03, 1e-6);             // no entity: the lists
+  double m[6];
+  s.metric(1, 0.5, 0.04, 0, m, surface);  // along x: SizeFar; across: 0.03
+  EXPECT_NEAR(m[0], 1 / (0.05 * 0.05), 1e-6);
+  EXPECT_NEAR(m[1], 1 / (0.03 * 0.03), 1e-2);
+  EXPECT_NEAR(m[3], 0, 1e-9);
+}
+
 TEST(FieldValues, SelfReferenceAndUnknownInputImposeNothing) {
   Fields f;
   f.def(1, "Threshold");
@@ -321,9 +348,6 @@ TEST(FieldValues, CompileErrors) {
   Fields b;
   b.def(1, "PostView");
   EXPECT_NE(message(b).find("post-processing module is not implemented yet"), std::string::npos);
-  Fields c;
-  c.def(1, "BoundaryLayer");
-  EXPECT_EQ(message(c), "Field 1: BoundaryLayer fields (2D boundary layers with fans) are not implemented yet");
   Fields d;
   d.def(3, "Gradient");
   d.set(3, "Kind", 5.0);
