@@ -10,6 +10,7 @@
 #include "common/log.h"
 #include "geometry/model.h"
 #include "mesh/mesh_data.h"
+#include "mesh/bl_field.h"
 #include "mesh/model_sync.h"
 
 namespace geovm::mesh {
@@ -24,6 +25,9 @@ struct SurfaceMeshSettings {
   // Size fields: the background field's size at a point of a surface (the surface's tag
   // is for fields restricted to entities; empty: no background field).
   std::function<double(int surface, double x, double y, double z)> field;
+
+  // 2D boundary layers (`BoundaryLayer Field = n;`): the fields, in the script's order.
+  std::vector<BoundaryLayerSpec> boundaryLayers;
 
   // Structured meshes (transfinite and extruded surfaces).
   bool transfiniteTri = false;           // Mesh.TransfiniteTri: specific grid of 3-sided surfaces

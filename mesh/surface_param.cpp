@@ -10,11 +10,13 @@
 #include <unordered_map>
 
 #include "common/source_loc.h"
+#include "mesh/bl_mesh.h"
 
 namespace geovm::mesh {
 namespace {
 
-constexpr int kTriangle = 2;  // MSH type: 3-node triangle
+constexpr int kTriangle = 2;    // MSH type: 3-node triangle
+constexpr int kQuadrangle = 3;  // MSH type: 4-node quadrangle
 
 using Kind = geo::SurfaceGeom::Kind;
 
@@ -247,8 +249,10 @@ ParamScale paramScale(const geo::SurfaceGeom& g, const std::vector<double>& uv) 
 // The triangles of the kernel's output as the surface's elements; new nodes are mapped
 // onto the surface and keep their (u, v). Triangles with two corners on one node (at a
 // side collapsed to a point) are dropped.
+// Quadrangles (4 per element, from a boundary layer) are added after the triangles.
 size_t storeTriangles(SurfaceMeshContext& ctx, const geo::Surface& s, const geo::SurfaceGeom& g,
-                      const ParamScale& k, const Domain& dom, const Tri2DMesh& out, bool flip) {
+                      const ParamScale& k, const Domain& dom, const Tri2DMesh& out, bool flip,
+                      const std::vector<int>& quads = {}) {
   MeshEntity& e = ctx.mesh.entity(2, s.tag);
   e.hasParams = true;
   std::vector<Tag> node(out.xy.size() / 2);
@@ -279,7 +283,14 @@ size_t storeTriangles(SurfaceMeshContext& ctx, const geo::Surface& s, const geo:
     b.nodes.push_back(n1);
     b.nodes.push_back(n2);
   }
-  return b.size();
+  if (quads.empty()) return b.size();
+  const size_t tris = b.size();
+  ElementBlock& q = e.block(kQuadrangle);
+  for (size_t t = 0; t + 3 < quads.size(); t += 4) {
+    q.tags.push_back(ctx.nextElement++);
+    for (int i = 0; i < 4; ++i) q.nodes.push_back(node[quads[t + (flip ? (4 - i) % 4 : i)]]);
+  }
+  return tris + q.size();
 }
 
 // The first fundamental form of a curved surface, kept positive definite where the
@@ -371,15 +382,28 @@ size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
       firstForm(g, uv[0], uv[1], m);
       m[0] /= k.su * k.su, m[1] /= k.su * k.sv, m[2] /= k.sv * k.sv;
     };
+  // Gmsh orients a surface's triangles along its normal: a plane surface's is that of its
+  // outer curve loop, a curved one's du x dv (counter-clockwise in (u, v)).
+  const bool flip = ((plane && dom.outerArea2 < 0)) != s.reverseMesh;
+  if (!settings.boundaryLayers.empty() &&
+      !surfaceLayerCurves(ctx.model, settings.boundaryLayers, s.tag, ctx.log).empty()) {
+    if (!plane)
+      throw ScriptError(fmt::format(
+          "Surface {}: 2D boundary layers (BoundaryLayer Field) on a curved surface are not implemented yet", s.tag));
+    try {
+      const BoundaryLayerResult r =
+          meshWithBoundaryLayers({ctx.model, ctx.mesh, s.tag, dom.in, dom.tags}, settings.boundaryLayers, opt, ctx.log);
+      return storeTriangles(ctx, s, g, k, dom, r.mesh, flip, r.quads);
+    } catch (const Tri2DError& e) {
+      throw ScriptError(fmt::format("Surface {} (with a boundary layer): {}", s.tag, e.what()));
+    }
+  }
   Tri2DMesh out;
   try {
     out = triangulate2D(dom.in, opt);
   } catch (const Tri2DError& e) {
     throw ScriptError(fmt::format("Surface {}: {}", s.tag, e.what()));
   }
-  // Gmsh orients a surface's triangles along its normal: a plane surface's is that of its
-  // outer curve loop, a curved one's du x dv (counter-clockwise in (u, v)).
-  const bool flip = ((plane && dom.outerArea2 < 0)) != s.reverseMesh;
   return storeTriangles(ctx, s, g, k, dom, out, flip);
 }
 

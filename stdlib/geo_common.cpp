@@ -111,6 +111,11 @@ mesh::SurfaceMeshSettings surfaceMeshSettings(const Session& s) {
     };
   }
 
+  // 2D boundary layers: a tag naming no field is ignored, as Gmsh.
+  for (int t : s.boundaryLayerFields)
+    if (s.fields.count(t))
+      m.boundaryLayers.push_back(mesh::readBoundaryLayer(s.fields, t, int(o.number("Mesh.BoundaryLayerFanElements"))));
+
   // Structured meshes.
   m.transfiniteTri = o.number("Mesh.TransfiniteTri") != 0;
 
@@ -204,9 +209,9 @@ vm::Value result(const CommandArgs& c, const std::vector<geo::DimTag>& ents) {
 }
 
 void meshModel(Session& s, int dim) {
-  if (dim >= 2 && !s.boundaryLayerFields.empty())
-    throw ScriptError(fmt::format("2D boundary layers (BoundaryLayer Field = {}) are not implemented yet",
-                                  s.boundaryLayerFields.front()));
+  if (dim >= 3 && !s.boundaryLayerFields.empty() && !s.model.volumes().empty())
+    throw ScriptError(fmt::format("3D boundary layers (BoundaryLayer Field = {}, volume {}) are not implemented yet",
+                                  s.boundaryLayerFields.front(), s.model.volumes().begin()->first));
   if (dim >= 1 && !s.model.homologyRequests().empty())
     throw ScriptError(fmt::format("{} computation (requested by the script, done after meshing) is not implemented yet",
                                   s.model.homologyRequests().front().type));
