@@ -360,9 +360,10 @@ void LayerBuilder::build(const BoundaryLayerSpec& bl, const std::vector<int>& bl
   for (int v : fans) fanElements(v, bl.quads);
 }
 
-// Segments [a, b] and [c, d] cross or touch (sharing no end point).
+// Segments [a, b] and [c, d] cross (sharing no end point). As Gmsh, a point on a line
+// counts on its positive side: collinear segments never cross.
 bool crosses(const double* a, const double* b, const double* c, const double* d) {
-  auto sign = [](double x) { return x > 0 ? 1 : x < 0 ? -1 : 0; };
+  auto sign = [](double x) { return x >= 0 ? 1 : -1; };
   return sign(orient2d(a, b, c)) * sign(orient2d(a, b, d)) <= 0 && sign(orient2d(c, d, a)) * sign(orient2d(c, d, b)) <= 0;
 }
 

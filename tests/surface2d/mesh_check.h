@@ -1,4 +1,5 @@
-// Test support for 2D meshes in 3D: an invariant checker of one surface's triangles (the
+// Test support for 2D meshes in 3D: an invariant checker of one surface's triangles and
+// quadrangles (the
 // mesh conforms to the 1D mesh of the surface's boundary, every other edge is shared by
 // exactly two triangles with opposite orientations, embedded curves' edges are interior
 // edges, no triangle is degenerate or turned against the reference normal) and its
@@ -31,6 +32,7 @@ inline double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
 
 struct SurfaceStats {
   size_t triangles = 0;
+  size_t quads = 0;
   double area = 0;
   double minQuality = 1;  // 4 sqrt(3) A / sum of squared edge lengths
   std::string problems;   // empty when every invariant holds
@@ -68,26 +70,31 @@ inline SurfaceStats checkSurface(const mesh::Mesh& m, int s,
   std::ostringstream bad;
   const auto xyz = nodeCoordinates(m);
   const mesh::MeshEntity* e = m.find(2, s);
-  if (!e) return {0, 0, 0, "no surface entity"};
+  if (!e) return {0, 0, 0, 0, "no surface entity"};
   std::map<std::pair<mesh::Tag, mesh::Tag>, int> directed;
+  // Triangles, and quadrangles (type 3) checked as their two halves (0, 1, 2), (0, 2, 3).
   for (const auto& b : e->blocks) {
-    if (b.type != 2) continue;
+    if (b.type != 2 && b.type != 3) continue;
+    const int nn = b.type == 2 ? 3 : 4;
+    if (b.type == 3) r.quads += b.size();
     for (size_t t = 0; t < b.size(); ++t) {
-      const mesh::Tag* n = &b.nodes[3 * t];
-      const Vec &a = xyz.at(n[0]), &p = xyz.at(n[1]), &c = xyz.at(n[2]);
-      const Vec nv = cross(sub(p, a), sub(c, a));
-      const double area2 = norm(nv);
-      const double l2 = dot(sub(p, a), sub(p, a)) + dot(sub(c, a), sub(c, a)) + dot(sub(c, p), sub(c, p));
-      const double q = l2 > 0 ? 2 * std::sqrt(3.0) * area2 / l2 : 0;
-      r.minQuality = std::min(r.minQuality, q);
-      if (!(q > 1e-3)) bad << "triangle " << b.tags[t] << " is degenerate; ";
-      if (normal) {
-        const Vec g = {(a[0] + p[0] + c[0]) / 3, (a[1] + p[1] + c[1]) / 3, (a[2] + p[2] + c[2]) / 3};
-        if (!(dot(nv, normal(g)) > 0)) bad << "triangle " << b.tags[t] << " is inverted; ";
+      for (int k = 0; k < nn; ++k) directed[{b.nodes[nn * t + k], b.nodes[nn * t + (k + 1) % nn]}]++;
+      for (int half = 0; half + 2 < nn; ++half) {
+        const mesh::Tag n[3] = {b.nodes[nn * t], b.nodes[nn * t + 1 + half], b.nodes[nn * t + 2 + half]};
+        const Vec &a = xyz.at(n[0]), &p = xyz.at(n[1]), &c = xyz.at(n[2]);
+        const Vec nv = cross(sub(p, a), sub(c, a));
+        const double area2 = norm(nv);
+        const double l2 = dot(sub(p, a), sub(p, a)) + dot(sub(c, a), sub(c, a)) + dot(sub(c, p), sub(c, p));
+        const double q = l2 > 0 ? 2 * std::sqrt(3.0) * area2 / l2 : 0;
+        r.minQuality = std::min(r.minQuality, q);
+        if (!(q > 1e-3)) bad << "element " << b.tags[t] << " is degenerate; ";
+        if (normal) {
+          const Vec g = {(a[0] + p[0] + c[0]) / 3, (a[1] + p[1] + c[1]) / 3, (a[2] + p[2] + c[2]) / 3};
+          if (!(dot(nv, normal(g)) > 0)) bad << "element " << b.tags[t] << " is inverted; ";
+        }
+        r.area += 0.5 * area2;
       }
-      r.area += 0.5 * area2;
-      ++r.triangles;
-      for (int k = 0; k < 3; ++k) directed[{n[k], n[(k + 1) % 3]}]++;
+      if (nn == 3) ++r.triangles;
     }
   }
   std::set<std::pair<mesh::Tag, mesh::Tag>> boundary, embedded;
