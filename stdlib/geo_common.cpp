@@ -209,9 +209,13 @@ vm::Value result(const CommandArgs& c, const std::vector<geo::DimTag>& ents) {
 }
 
 void meshModel(Session& s, int dim) {
-  if (dim >= 3 && !s.boundaryLayerFields.empty() && !s.model.volumes().empty())
-    throw ScriptError(fmt::format("3D boundary layers (BoundaryLayer Field = {}, volume {}) are not implemented yet",
-                                  s.boundaryLayerFields.front(), s.model.volumes().begin()->first));
+  // A BoundaryLayer field acts in 2D; layered extrusions of its surfaces are meshed as
+  // usual, other volumes would need it in 3D.
+  if (dim >= 3 && !s.boundaryLayerFields.empty())
+    for (const auto& [tag, v] : s.model.volumes())
+      if (!v.extrude || !v.extrude->layers.enabled)
+        throw ScriptError(fmt::format("3D boundary layers (BoundaryLayer Field = {}, volume {}) are not implemented yet",
+                                      s.boundaryLayerFields.front(), tag));
   if (dim >= 1 && !s.model.homologyRequests().empty())
     throw ScriptError(fmt::format("{} computation (requested by the script, done after meshing) is not implemented yet",
                                   s.model.homologyRequests().front().type));
