@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -208,6 +209,27 @@ vm::Value result(const CommandArgs& c, const std::vector<geo::DimTag>& ents) {
   return vm::Value::makeNumList(std::move(v));
 }
 
+namespace {
+
+// Gmsh puts a layer's heights on the 1D mesh of the other curves at its end points
+// (PointsList): not done here, so such a curve stops the meshing.
+void checkBoundaryLayerEnds(const Session& s) {
+  for (int t : s.boundaryLayerFields) {
+    if (!s.fields.count(t)) continue;
+    const mesh::BoundaryLayerSpec bl = mesh::readBoundaryLayer(s.fields, t, 5);
+    for (const auto& [tag, c] : s.model.curves()) {
+      if (bl.isCurve(tag)) continue;
+      for (int p : {c.beg, c.end})
+        if (std::find(bl.points.begin(), bl.points.end(), p) != bl.points.end())
+          throw ScriptError(fmt::format("Curve {}: the boundary layer heights on curves at the layer's end points "
+                                        "(point {} in PointsList of Field {}) are not implemented yet",
+                                        tag, p, t));
+    }
+  }
+}
+
+}  // namespace
+
 void meshModel(Session& s, int dim) {
   // A BoundaryLayer field acts in 2D; layered extrusions of its surfaces are meshed as
   // usual, other volumes would need it in 3D.
@@ -219,6 +241,7 @@ void meshModel(Session& s, int dim) {
   if (dim >= 1 && !s.model.homologyRequests().empty())
     throw ScriptError(fmt::format("{} computation (requested by the script, done after meshing) is not implemented yet",
                                   s.model.homologyRequests().front().type));
+  if (dim >= 1) checkBoundaryLayerEnds(s);
   mesh::syncEntities(s.model, s.mesh);
   s.meshedDim = 0;
   if (dim >= 1) {
