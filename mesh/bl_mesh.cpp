@@ -61,7 +61,7 @@ class LayerBuilder {
 
   void build(const BoundaryLayerSpec& bl, const std::vector<int>& blCurves, const std::vector<int>& initialTris);
   void filterOverlaps();
-  BoundaryLayerResult remesh(const std::vector<BoundaryLayerSpec>& layers, const Tri2DOptions& opt);
+  BoundaryLayerResult remesh(const Tri2DOptions& opt);
 
  private:
   const BoundaryLayerDomain& dom_;
@@ -431,8 +431,7 @@ void LayerBuilder::filterOverlaps() {
 // The rest of the surface: the kernel meshes the region bounded by the edges used once by
 // the curves' segments and the layer elements (the layer's front and the curves it does
 // not cover); the result gathers the layer's elements and the kernel's triangles.
-BoundaryLayerResult LayerBuilder::remesh(const std::vector<BoundaryLayerSpec>& layers, const Tri2DOptions& opt) {
-  (void)layers;
+BoundaryLayerResult LayerBuilder::remesh(const Tri2DOptions& opt) {
   std::map<Edge, int> uses;
   std::set<Edge> embeddedLines;
   const std::vector<int>& segs = dom_.in.segments;
@@ -540,7 +539,11 @@ BoundaryLayerResult meshWithBoundaryLayers(const BoundaryLayerDomain& dom, const
     if (!curves.empty()) b.build(bl, curves, first.tris);
   }
   b.filterOverlaps();
-  return b.remesh(layers, opt);
+  // As Gmsh 4.8, MeshAdapt (which refines before the layer is built) leaves the rest of
+  // the surface as the constrained triangulation of the layer's front.
+  Tri2DOptions rest = opt;
+  if (opt.algorithm == Tri2DAlgorithm::MeshAdapt) rest.refine = false;
+  return b.remesh(rest);
 }
 
 }  // namespace geovm::mesh

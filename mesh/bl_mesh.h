@@ -5,7 +5,8 @@
 // a fan of columns at a fan point, the next curve's nodes at the end of an open layer),
 // quadrangles between neighbouring columns (triangles in fans and where columns differ),
 // whole column tops removed where elements overlap, and the rest of the surface meshed by
-// the 2D kernel inside the layer's front. The 1D mesh is unchanged. Quads = 0 splits each
+// the 2D kernel inside the layer's front (with MeshAdapt, as Gmsh 4.8: only triangulated).
+// The 1D mesh is unchanged. Quads = 0 splits each
 // quadrangle into two triangles.
 #pragma once
 #include <vector>

@@ -141,3 +141,14 @@ BoundaryLayer Field = 1;
   EXPECT_LT(st.triangles, 710u);
   EXPECT_NEAR(st.area, 6.928717267, 2e-3);  // Gmsh's area
 }
+
+TEST(BoundaryLayer, MeshAdaptOnlyTriangulatesTheRest) {
+  // As Gmsh 4.8 (which refines before building the layer): the region outside the layer
+  // is the constrained triangulation of its front and the outer square (Gmsh: 80).
+  mesh::Mesh m = test::meshScript(std::string(kHole) + "Mesh.Algorithm = 1;\n");
+  const test::SurfaceStats st = test::checkSurface(m, 1, up);
+  EXPECT_EQ(st.problems, "");
+  EXPECT_EQ(st.quads, 104u);
+  EXPECT_EQ(st.triangles, 80u);
+  EXPECT_NEAR(st.area, 4.0 - 0.16, 1e-9);
+}
