@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -111,6 +112,11 @@ mesh::SurfaceMeshSettings surfaceMeshSettings(const Session& s) {
     };
   }
 
+  // 2D boundary layers: a tag naming no field is ignored, as Gmsh.
+  for (int t : s.boundaryLayerFields)
+    if (s.fields.count(t))
+      m.boundaryLayers.push_back(mesh::readBoundaryLayer(s.fields, t, int(o.number("Mesh.BoundaryLayerFanElements"))));
+
   // Structured meshes.
   m.transfiniteTri = o.number("Mesh.TransfiniteTri") != 0;
 
@@ -207,13 +213,39 @@ vm::Value result(const CommandArgs& c, const std::vector<geo::DimTag>& ents) {
   return vm::Value::makeNumList(std::move(v));
 }
 
+namespace {
+
+// Gmsh puts a layer's heights on the 1D mesh of the other curves at its end points
+// (PointsList): not done here, so such a curve stops the meshing.
+void checkBoundaryLayerEnds(const Session& s) {
+  for (int t : s.boundaryLayerFields) {
+    if (!s.fields.count(t)) continue;
+    const mesh::BoundaryLayerSpec bl = mesh::readBoundaryLayer(s.fields, t, 5);
+    for (const auto& [tag, c] : s.model.curves()) {
+      if (bl.isCurve(tag)) continue;
+      for (int p : {c.beg, c.end})
+        if (std::find(bl.points.begin(), bl.points.end(), p) != bl.points.end())
+          throw ScriptError(fmt::format("Curve {}: the boundary layer heights on curves at the layer's end points "
+                                        "(point {} in PointsList of Field {}) are not implemented yet",
+                                        tag, p, t));
+    }
+  }
+}
+
+}  // namespace
+
 void meshModel(Session& s, int dim) {
-  if (dim >= 2 && !s.boundaryLayerFields.empty())
-    throw ScriptError(fmt::format("2D boundary layers (BoundaryLayer Field = {}) are not implemented yet",
-                                  s.boundaryLayerFields.front()));
+  // A BoundaryLayer field acts in 2D; layered extrusions of its surfaces are meshed as
+  // usual, other volumes would need it in 3D.
+  if (dim >= 3 && !s.boundaryLayerFields.empty())
+    for (const auto& [tag, v] : s.model.volumes())
+      if (!v.extrude || !v.extrude->layers.enabled)
+        throw ScriptError(fmt::format("3D boundary layers (BoundaryLayer Field = {}, volume {}) are not implemented yet",
+                                      s.boundaryLayerFields.front(), tag));
   if (dim >= 1 && !s.model.homologyRequests().empty())
     throw ScriptError(fmt::format("{} computation (requested by the script, done after meshing) is not implemented yet",
                                   s.model.homologyRequests().front().type));
+  if (dim >= 1) checkBoundaryLayerEnds(s);
   mesh::syncEntities(s.model, s.mesh);
   s.meshedDim = 0;
   if (dim >= 1) {
