@@ -254,6 +254,25 @@ Value Save(vm::VM& vm, Args a) {
   return {};
 }
 
+// `Print "file";`: as Gmsh, writes the file in the format of its extension; mesh
+// formats only (images need the graphics, which geovm does not have).
+Value Print(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  if (c.operands.size() != 1 || !c.operands.item(0).isStr()) throw ScriptError("Print needs a file name");
+  const std::string path = c.operands.item(0).str();
+  if (mesh::formatFromExtension(path) == mesh::Format::Unknown)
+    throw ScriptError(fmt::format("Print \"{}\": printing images is not implemented yet", path));
+  mesh::WriteSettings w = writeSettings(s);
+  w.format = 10;  // from the extension, whatever Mesh.Format says
+  if (s.meshedDim < 0) mesh::syncEntities(s.model, s.mesh);
+  const std::string full = resolvePath(path, vm.currentFile());
+  s.log.infof("Writing '{}'...", full);
+  mesh::writeMesh(s.mesh, full, w);
+  s.log.infof("Done writing '{}'", full);
+  return {};
+}
+
 // Homology / Cohomology / Betti [(dims)] [{{domain}, {subdomain}}]: recorded on the
 // model; Gmsh computes them after meshing (meshModel stops: not implemented yet).
 Value HomologyCmd(vm::VM& vm, Args a) {
@@ -276,6 +295,7 @@ Value HomologyCmd(vm::VM& vm, Args a) {
 }
 
 const vm::NativeReg kGeoMeshNatives[] = {
+    {"mesh.Print", 1, -1, Print},
     {"mesh.Homology", 1, -1, HomologyCmd},
     {"mesh.Cohomology", 1, -1, HomologyCmd},
     {"mesh.Betti", 1, -1, HomologyCmd},

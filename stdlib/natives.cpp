@@ -19,6 +19,7 @@ void registerAllNatives(vm::VM& vm) {
   vm.registerNatives(geoQueryNatives());
   vm.registerNatives(fieldNatives());
   vm.registerNatives(meshCmdNatives());
+  vm.registerNatives(levelsetNatives());
   vm.registerNatives(structNatives());
   // Geometry, mesh and post-processing natives are registered here as those modules land.
 }

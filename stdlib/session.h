@@ -13,6 +13,7 @@
 #include "common/log.h"
 #include "geometry/model.h"
 #include "mesh/field.h"
+#include "mesh/levelset.h"
 #include "mesh/mesh_data.h"
 #include "stdlib/options.h"
 #include "stdlib/structs.h"
@@ -69,6 +70,7 @@ class Session {
   mesh::FieldDefinitions fields;
   int backgroundField = 0;                  // Background Field = n (0: none)
   std::vector<int> boundaryLayerFields;     // BoundaryLayer Field = n
+  mesh::LevelSets levelsets;                // Levelset X (t) = ... (stdlib/levelset_natives.cpp)
 };
 
 // Registers every native table in the VM (stdlib/natives.cpp).

@@ -1,0 +1,83 @@
+// The level-set natives: `Levelset Plane/Sphere/Ellipsoid/Cylinder/MathEval (t) = ...;`
+// define level sets in the session (mesh/levelset.h), `Levelset Intersection/Union/Cut/
+// Reverse (t) = {tags};` combine them, and `Levelset CutMesh {t};` / `Levelset
+// CutMeshTri {t};` cut the session's mesh along the zero level set. As in Gmsh, the cut
+// mesh then stands alone: its entities are discrete, and the script goes on with a new,
+// empty built-in model (a later `Physical Surface(1000) = {7};` names a cut entity).
+#include <fmt/format.h>
+
+#include "stdlib/geo_common.h"
+
+namespace geovm::stdlib {
+
+using vm::Value;
+using Args = std::span<Value>;
+
+namespace {
+
+using Kind = mesh::LevelSet::Kind;
+
+// `Levelset <phrase> (t) = {numbers...};` for a primitive given by numbers.
+template <void (mesh::LevelSets::*add)(int, const std::vector<double>&)>
+Value primitive(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  const std::string what(c.phrase);
+  const int tag = entityTag(c, what.c_str());
+  (s.levelsets.*add)(tag, c.rhs.nums(what.c_str()));
+  return {};
+}
+
+Value MathEval(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  const int tag = entityTag(c, "Levelset MathEval");
+  if (c.rhs.size() != 1 || !c.rhs.item(0).isStr())
+    throw ScriptError("Levelset MathEval expects an expression string");
+  s.levelsets.addMathEval(tag, c.rhs.item(0).str());
+  return {};
+}
+
+template <Kind kind>
+Value combination(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  const std::string what(c.phrase);
+  const int tag = entityTag(c, what.c_str());
+  s.levelsets.addCombination(tag, kind, c.rhs.ints(what.c_str()));
+  return {};
+}
+
+// `Levelset CutMesh {t};` and `Levelset CutMeshTri {t};`.
+Value CutMesh(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  const std::string what(c.phrase);
+  std::vector<int> t = c.args.ints(what.c_str());
+  if (t.size() != 1) throw ScriptError(fmt::format("{} expects one level set tag", what));
+  if (!s.levelsets.has(t[0])) throw ScriptError(fmt::format("Unknown levelset ({})", t[0]));
+  mesh::cutMesh(s.mesh, s.levelsets, t[0], s.log);
+  s.model.clear();
+  s.meshedDim = std::max(s.meshedDim, 0);
+  return {};
+}
+
+const vm::NativeReg kLevelsetNatives[] = {
+    {"mesh.Levelset Plane", 1, -1, primitive<&mesh::LevelSets::addPlane>},
+    {"mesh.Levelset Sphere", 1, -1, primitive<&mesh::LevelSets::addSphere>},
+    {"mesh.Levelset Ellipsoid", 1, -1, primitive<&mesh::LevelSets::addEllipsoid>},
+    {"mesh.Levelset Cylinder", 1, -1, primitive<&mesh::LevelSets::addCylinder>},
+    {"mesh.Levelset MathEval", 1, -1, MathEval},
+    {"mesh.Levelset Intersection", 1, -1, combination<Kind::Intersection>},
+    {"mesh.Levelset Union", 1, -1, combination<Kind::Union>},
+    {"mesh.Levelset Cut", 1, -1, combination<Kind::Cut>},
+    {"mesh.Levelset Reverse", 1, -1, combination<Kind::Reverse>},
+    {"mesh.Levelset CutMesh", 1, -1, CutMesh},
+    {"mesh.Levelset CutMeshTri", 1, -1, CutMesh},
+};
+
+}  // namespace
+
+std::span<const vm::NativeReg> levelsetNatives() { return kLevelsetNatives; }
+
+}  // namespace geovm::stdlib
