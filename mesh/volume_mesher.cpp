@@ -4,22 +4,41 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
+
 #include "common/source_loc.h"
+#include "mesh/surface_parts.h"
+#include "mesh/tet_mesher.h"
 #include "mesh/volume_extrude.h"
 
 namespace geovm::mesh {
 
-void meshVolumes(const geo::Model& model, Mesh& mesh, Log& log) {
+void meshVolumes(const geo::Model& model, Mesh& mesh, const VolumeMeshSettings& settings, Log& log) {
+  const auto start = std::chrono::steady_clock::now();
   Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
+  bool warnedAlgorithm = false;
+  size_t index = 0;
   for (const auto& [tag, v] : model.volumes()) {
-    if (!v.extrude || !v.extrude->layers.enabled || v.extrude->mode != geo::ExtrusionInfo::Extruded)
-      throw ScriptError(fmt::format(
-          "3D meshing of volume {} is not implemented yet (only volumes extruded with Layers are meshed)", tag));
-    const size_t n = meshExtrudedVolume(model, mesh, v, nextNode, nextElement);
-    log.infof("Meshing volume {} (extruded): {} elements", tag, n);
+    const std::string progress = progressPrefix(index++, model.volumes().size());
+    if (v.extrude && v.extrude->layers.enabled && v.extrude->mode == geo::ExtrusionInfo::Extruded) {
+      const size_t n = meshExtrudedVolume(model, mesh, v, nextNode, nextElement);
+      log.infof("{}Meshing volume {} (extruded): {} elements", progress, tag, n);
+      continue;
+    }
+    if (v.transfinite)
+      throw ScriptError(fmt::format("3D meshing of transfinite volume {} is not implemented yet", tag));
+    const int algorithm = v.meshAlgorithm > 0 ? v.meshAlgorithm : settings.algorithm;
+    if (algorithm != 1 && !warnedAlgorithm) {
+      log.warningf("3D mesh algorithm {} is not implemented yet: using Delaunay (1) instead", algorithm);
+      warnedAlgorithm = true;
+    }
+    const size_t n = meshUnstructuredVolume(model, mesh, v, settings, nextNode, nextElement, log);
+    log.infof("{}Meshing volume {} (Delaunay): {} elements", progress, tag, n);
   }
   if (size_t n = subdivideExtrudedVolumes(model, mesh, nextElement, log))
     log.infof("Subdivided extruded volumes: {} tetrahedra", n);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  log.info(meshReport(mesh, 3, seconds));
 }
 
 }  // namespace geovm::mesh

@@ -1,16 +1,33 @@
-// 3D meshing of the model's volumes. Today only volumes made by a layered extrusion
-// (`Extrude … { Surface{…}; Layers{…}; Recombine; }`) are meshed (volume_extrude.cpp):
-// every other volume stops with a clear "not implemented yet" error naming it.
+// 3D meshing of the model's volumes: volumes made by a layered extrusion
+// (`Extrude … { Surface{…}; Layers{…}; Recombine; }`, volume_extrude.cpp) and the others
+// into tetrahedra (tet_mesher.h); transfinite volumes stop with a clear
+// "not implemented yet" error naming them.
 #pragma once
+#include <functional>
+
 #include "common/log.h"
 #include "geometry/model.h"
 #include "mesh/mesh_data.h"
 
 namespace geovm::mesh {
 
+// The Mesh.* options of the 3D meshers.
+struct VolumeMeshSettings {
+  int algorithm = 1;            // Mesh.Algorithm3D (1 Delaunay; the others fall back to it)
+  double sizeFactor = 1.0;      // Mesh.MeshSizeFactor
+  double sizeMin = 0.0, sizeMax = 1e22;
+  bool extendFromBoundary = true;  // Mesh.MeshSizeExtendFromBoundary
+  int optimize = 1;                // Mesh.Optimize
+  double optimizeThreshold = 0.3;  // Mesh.OptimizeThreshold
+
+  // The background field's size at a point of a volume (the model size when there is no
+  // field and the boundary does not give the size; empty: neither).
+  std::function<double(int volume, double x, double y, double z)> field;
+};
+
 // Meshes every volume of `model` into `mesh`, whose points, curves and surfaces are
 // meshed. Throws ScriptError for a volume it cannot mesh.
-void meshVolumes(const geo::Model& model, Mesh& mesh, Log& log);
+void meshVolumes(const geo::Model& model, Mesh& mesh, const VolumeMeshSettings& settings, Log& log);
 
 // Meshes one volume made by a layered extrusion of a meshed surface; returns the number
 // of elements made. The node/element tag counters advance.

@@ -60,6 +60,30 @@ std::shared_ptr<const mesh::FieldSet> backgroundFieldSet(const Session& s, bool 
   return set;
 }
 
+// The size options the 2D and 3D meshers share.
+template <class Settings>
+void readSizeOptions(const Options& o, Settings& m) {
+  m.sizeFactor = o.number("Mesh.MeshSizeFactor");
+  m.sizeMin = o.number("Mesh.MeshSizeMin");
+  m.sizeMax = o.number("Mesh.MeshSizeMax");
+  m.extendFromBoundary = o.number("Mesh.MeshSizeExtendFromBoundary") != 0;
+}
+
+// The size callback of the 2D and 3D meshers on entities of dimension `dim`: the model
+// size and the background field (the point sizes reach them through the boundary,
+// Mesh.MeshSizeExtendFromBoundary); with neither the field nor the boundary extension,
+// the model size alone; empty when the boundary alone gives the sizes.
+std::function<double(int, double, double, double)> entitySizeField(const Session& s, int dim,
+                                                                    bool extendFromBoundary) {
+  auto set = backgroundFieldSet(s, false);  // meshModel compiled it for 1D already
+  if (!set && extendFromBoundary) return {};
+  const int bg = s.backgroundField;
+  const double lc = modelSize(s);
+  return [set, bg, lc, dim](int tag, double x, double y, double z) {
+    return set ? std::min(lc, set->value(bg, x, y, z, mesh::FieldEntity{dim, tag})) : lc;
+  };
+}
+
 }  // namespace
 
 mesh::MeshSettings meshSettings(const Session& s) {
@@ -93,23 +117,11 @@ mesh::SurfaceMeshSettings surfaceMeshSettings(const Session& s) {
   const Options& o = s.options;
   mesh::SurfaceMeshSettings m;
   m.algorithm = int(o.number("Mesh.Algorithm"));
-  m.sizeFactor = o.number("Mesh.MeshSizeFactor");
-  m.sizeMin = o.number("Mesh.MeshSizeMin");
-  m.sizeMax = o.number("Mesh.MeshSizeMax");
-  m.extendFromBoundary = o.number("Mesh.MeshSizeExtendFromBoundary") != 0;
+  readSizeOptions(o, m);
   m.smoothing = int(o.number("Mesh.Smoothing"));
 
-  // Size fields: in 2D the sources are the model size and the background field (the
-  // point sizes reach surfaces through the boundary, Mesh.MeshSizeExtendFromBoundary);
-  // with neither the field nor the boundary extension, the model size alone.
-  auto set = backgroundFieldSet(s, false);  // meshModel compiled it for 1D already
-  if (set || !m.extendFromBoundary) {
-    const int bg = s.backgroundField;
-    const double lc = modelSize(s);
-    m.field = [set, bg, lc](int surface, double x, double y, double z) {
-      return set ? std::min(lc, set->value(bg, x, y, z, mesh::FieldEntity{2, surface})) : lc;
-    };
-  }
+  // Size fields: the model size and the background field (see entitySizeField).
+  m.field = entitySizeField(s, 2, m.extendFromBoundary);
 
   // Structured meshes.
   m.transfiniteTri = o.number("Mesh.TransfiniteTri") != 0;
@@ -121,6 +133,21 @@ mesh::SurfaceMeshSettings surfaceMeshSettings(const Session& s) {
   // Quality and reporting.
   return m;
 }
+
+// --- 3D settings (the tetrahedral mesher's, mesh/volume_mesher.h).
+
+mesh::VolumeMeshSettings volumeMeshSettings(const Session& s) {
+  const Options& o = s.options;
+  mesh::VolumeMeshSettings m;
+  m.algorithm = int(o.number("Mesh.Algorithm3D"));
+  readSizeOptions(o, m);
+  m.optimize = int(o.number("Mesh.Optimize"));
+  m.optimizeThreshold = o.number("Mesh.OptimizeThreshold");
+  m.field = entitySizeField(s, 3, m.extendFromBoundary);  // as in 2D
+  return m;
+}
+
+// --- End of the 3D settings.
 
 mesh::WriteSettings writeSettings(const Session& s) {
   const Options& o = s.options;
@@ -227,7 +254,7 @@ void meshModel(Session& s, int dim) {
   }
   if (dim >= 3) {
     s.log.info("Meshing 3D...");
-    mesh::meshVolumes(s.model, s.mesh, s.log);
+    mesh::meshVolumes(s.model, s.mesh, volumeMeshSettings(s), s.log);
     s.log.info("Done meshing 3D");
     s.meshedDim = 3;
   }

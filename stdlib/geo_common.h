@@ -10,6 +10,7 @@
 #include "mesh/mesh_io.h"
 #include "mesh/model_sync.h"
 #include "mesh/surface_mesher.h"
+#include "mesh/volume_mesher.h"
 #include "stdlib/command_args.h"
 #include "stdlib/session.h"
 #include "vm/native.h"
@@ -32,6 +33,8 @@ geo::GeoSettings geoSettings(const Session& s);
 mesh::MeshSettings meshSettings(const Session& s);
 // Mesh.* options for the 2D meshers.
 mesh::SurfaceMeshSettings surfaceMeshSettings(const Session& s);
+// Mesh.* options for the 3D meshers.
+mesh::VolumeMeshSettings volumeMeshSettings(const Session& s);
 mesh::WriteSettings writeSettings(const Session& s);
 
 // The tag in `Cmd(tag) = ...` (a number).

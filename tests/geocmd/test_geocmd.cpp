@@ -167,7 +167,8 @@ TEST(GeoDriver, BatchOutput) {
   mesh::Mesh m3;
   mesh::readMesh(m3, (dir / "three.msh").string());
   EXPECT_EQ(m3.numElements(), 10u);  // only the physical curve's 10 lines (no -save_all)
-  // A volume that cannot be meshed yet stops -3 before anything is written.
+  // A volume that cannot be meshed (its surface loop is open) stops -3 before anything
+  // is written.
   {
     std::ofstream f(dir / "tet.geo");
     f << "Point(1) = {0,0,0,0.5}; Point(2) = {1,0,0,0.5}; Point(3) = {0,1,0,0.5};\n"
@@ -177,11 +178,11 @@ TEST(GeoDriver, BatchOutput) {
          "Curve Loop(2) = {1,5,-4}; Plane Surface(2) = {2};\n"
          "Curve Loop(3) = {2,6,-5}; Plane Surface(3) = {3};\n"
          "Curve Loop(4) = {3,4,-6}; Plane Surface(4) = {4};\n"
-         "Surface Loop(1) = {1,2,3,4}; Volume(1) = {1};\n";
+         "Surface Loop(1) = {1,2,3}; Volume(1) = {1};\n";
   }
   auto r4 = test::run(bin + " " + (dir / "tet.geo").string() + " -3 -o " + (dir / "four.msh").string());
   EXPECT_EQ(r4.status, 1);
-  EXPECT_NE(r4.err.find("3D meshing of volume 1 is not implemented yet"), std::string::npos) << r4.err;
+  EXPECT_NE(r4.err.find("3D meshing of volume 1 made no tetrahedra"), std::string::npos) << r4.err;
   EXPECT_FALSE(fs::exists(dir / "four.msh"));  // never a partial mesh
   fs::remove_all(dir);
 }

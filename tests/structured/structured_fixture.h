@@ -40,7 +40,7 @@ inline Meshed meshModel(const geo::Model& model, int dim, const mesh::SurfaceMes
   mesh::syncEntities(model, r.mesh);
   mesh::meshCurves(model, r.mesh, mesh::MeshSettings(), log);
   if (dim >= 2) mesh::meshSurfaces(model, r.mesh, ss, log);
-  if (dim >= 3) mesh::meshVolumes(model, r.mesh, log);
+  if (dim >= 3) mesh::meshVolumes(model, r.mesh, mesh::VolumeMeshSettings{}, log);
   for (const auto& e : r.mesh.entities())
     for (size_t i = 0; i < e.nodeTags.size(); ++i) {
       EXPECT_TRUE(r.xyz.emplace(e.nodeTags[i], V3{e.xyz[3 * i], e.xyz[3 * i + 1], e.xyz[3 * i + 2]}).second)

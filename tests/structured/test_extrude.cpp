@@ -228,26 +228,23 @@ TEST(ExtrudeVolume, WithoutRecombineTetrahedraConformToTheBoundary) {
   for (const auto& [f, n] : boundary) EXPECT_EQ(faces.count(f), 1u) << "boundary triangle not a tetrahedron face";
 }
 
-TEST(ExtrudeVolume, OtherVolumesAreNotImplemented) {
+TEST(ExtrudeVolume, WithoutLayersIsMeshedIntoTetrahedraAndPyramids) {
   geo::Model m;
   rectangle(m, 1, 1);
   m.setTransfiniteCurve({1, 2, 3, 4}, 3, 1, 1.);
   m.setTransfiniteSurface(1, "Left", {});
   m.setRecombine(2, 1, true);
-  // Extruded without layers: its mesh would need the 3D unstructured mesher.
+  // Extruded without layers: the unstructured mesher fills it, with a pyramid on each
+  // of the 6 x 4 quadrangles of its boundary.
   Log log;
   log.setVerbosity(0);
   auto out = m.extrude({{2, 1}}, translation({0, 0, 1}), nullptr, geo::GeoSettings(), log);
   m.setTransfiniteCurve(m.tags(1), 3, 1, 1.);
   for (const auto& d : out)
     if (d.dim == 2) m.setTransfiniteSurface(d.tag, "Left", {}), m.setRecombine(2, d.tag, true);
-  try {
-    meshModel(m, 3);
-    FAIL() << "no error";
-  } catch (const ScriptError& e) {
-    EXPECT_NE(std::string(e.what()).find("3D meshing of volume 1 is not implemented yet"), std::string::npos)
-        << e.what();
-  }
+  const Meshed r = meshModel(m, 3);
+  EXPECT_EQ(r.count(3, 1, 7), 24u);
+  EXPECT_GT(r.count(3, 1, 4), 24u);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// Mesh 3 meshes up to 2D, then stops on a volume that is not extruded with layers:
-// unstructured 3D meshing is not written yet.
+// Mesh 3 meshes up to 2D, then stops on a volume whose surface loop is open (the face
+// {3, 4, -6} is missing): its tetrahedralisation leaves nothing inside (Gmsh: "No
+// elements in volume 1").
 Point(1) = {0, 0, 0, 0.5}; Point(2) = {1, 0, 0, 0.5}; Point(3) = {0, 1, 0, 0.5};
 Point(4) = {0, 0, 1, 0.5};
 Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 1};
@@ -8,5 +9,5 @@ Curve Loop(1) = {1, 2, 3}; Plane Surface(1) = {1};
 Curve Loop(2) = {1, 5, -4}; Plane Surface(2) = {2};
 Curve Loop(3) = {2, 6, -5}; Plane Surface(3) = {3};
 Curve Loop(4) = {3, 4, -6}; Plane Surface(4) = {4};
-Surface Loop(1) = {1, 2, 3, 4}; Volume(1) = {1};
-Mesh 3;                            // expect error line 12: 3D meshing of volume 1 is not implemented yet (only volumes extruded with Layers are meshed)
+Surface Loop(1) = {1, 2, 3}; Volume(1) = {1};
+Mesh 3;                            // expect error line 13: 3D meshing of volume 1 made no tetrahedra (is its boundary closed?)

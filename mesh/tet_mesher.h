@@ -1,0 +1,67 @@
+// Unstructured tetrahedral meshing of one volume of the built-in kernel (Mesh.Algorithm3D
+// Delaunay) with TetGen as a library (tet_mesher.cpp), from a piecewise linear complex
+// made of the volume's boundary and embedded meshes (tet_plc.cpp): the surface meshes
+// are kept unchanged (no Steiner point on them), cavities of inner shells are found
+// topologically, quadrangles of the boundary get pyramids as Gmsh does, and interior
+// nodes follow the mesh size (sizes from the boundary mesh, the background field, the
+// min/max/factor options).
+#pragma once
+#include <vector>
+
+#include "common/log.h"
+#include "geometry/model.h"
+#include "mesh/mesh_data.h"
+#include "mesh/volume_mesher.h"
+
+namespace geovm::mesh {
+
+// The complex TetGen meshes for one volume: points (the boundary nodes first, tag > 0,
+// then the apexes of the pyramids added over quadrangles, tag 0), triangles (3 local
+// indices each) with a flag telling shell faces (that bound the volume) from embedded
+// ones, embedded segments (2 each), quadrangles of the shells (4 each) and the size
+// wanted at each point.
+struct VolumePLC {
+  int volume = 0;
+  std::vector<Tag> tags;
+  std::vector<double> xyz;
+  std::vector<double> size;
+  std::vector<int> triangles;
+  std::vector<char> shellTriangle;  // one per triangle: 1 on a shell, 0 embedded
+  std::vector<int> segments;
+  std::vector<int> quads;
+  size_t numPoints() const { return tags.size(); }
+  size_t numTriangles() const { return shellTriangle.size(); }
+};
+
+// The complex of volume v: its shells' meshes and the meshes of the surfaces, curves and
+// points embedded in it, with the sizes at the points (boundary edge lengths when
+// Mesh.MeshSizeExtendFromBoundary, the field, clamped and scaled as the options say).
+// Throws ScriptError when a bounding surface has no mesh.
+VolumePLC volumePLC(const geo::Model& model, const Mesh& mesh, const geo::Volume& v,
+                    const VolumeMeshSettings& settings);
+
+// The size at a point of volume `volume` from the given boundary size (<= 0: none), the
+// background field and the options (the manual's order: smallest source, clamped, times
+// the factor; boundary sizes already carry the factor).
+double volumeSize(const VolumeMeshSettings& settings, int volume, const double* p, double boundarySize);
+
+// What optimizeTets did, and the gamma of the result.
+struct OptimizeStats {
+  size_t flips = 0, relocations = 0;
+  double worst = 0, mean = 0;
+};
+
+// Improves the tetrahedra `tets` (4 point indices each, positively oriented) whose gamma
+// is below `threshold` by flips and by moving the points from `numFixed` on; the faces
+// `constrainedFaces` (3 indices each) and edges `constrainedEdges` (2 each) stay.
+OptimizeStats optimizeTets(std::vector<double>& xyz, std::vector<int>& tets, size_t numFixed,
+                           const std::vector<int>& constrainedFaces, const std::vector<int>& constrainedEdges,
+                           double threshold);
+
+// Meshes volume v into tetrahedra (and pyramids over boundary quadrangles); returns the
+// number of elements made. The node/element tag counters advance. Throws ScriptError
+// when TetGen fails on the volume's boundary.
+size_t meshUnstructuredVolume(const geo::Model& model, Mesh& mesh, const geo::Volume& v,
+                              const VolumeMeshSettings& settings, Tag& nextNode, Tag& nextElement, Log& log);
+
+}  // namespace geovm::mesh
