@@ -659,6 +659,11 @@ void Model::removePhysicals() { physicals_.clear(); }
 // ---------------------------------------------------------------------------------
 // Meshing attributes
 
+void Model::setPointPosition(int tag, const Vec3& x) {
+  pointRef(tag).x = x;
+  pointsMoved();
+}
+
 std::vector<int> Model::setMeshSize(const std::vector<int>& pts, double lc) {
   std::vector<int> missing;
   for (int p : pts) {

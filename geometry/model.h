@@ -192,6 +192,9 @@ class Model {
   const std::map<std::pair<int, int>, std::string>& entityNames() const { return names_; }
 
   // ---- meshing attributes ------------------------------------------------------
+  // Meshing a boundary layer moves its points to their extruded position, as Gmsh
+  // moves its GEO points (the curves through them are not recomputed, as in Gmsh).
+  void setPointPosition(int tag, const Vec3& x);
   // List setters return the tags they did not find (stdlib warns about them).
   std::vector<int> setMeshSize(const std::vector<int>& points, double lc);
   // distribution: 1 Progression, 2 Bump, 3 Beta; stored negated for a negative tag.

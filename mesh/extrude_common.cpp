@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "common/source_loc.h"
+#include "mesh/boundary_layer_extrude.h"
 
 namespace geovm::mesh {
 
@@ -85,11 +86,41 @@ double layerFraction(const geo::ExtrudeLayers& l, int j, int k) {
   return h0 + (h(j) - h0) * k / n;
 }
 
-void checkLayerOptions(const geo::ExtrudeLayers& l, const char* what, int tag) {
+std::vector<double> layerFractions(const geo::ExtrudeLayers& l) {
+  std::vector<double> f{0.};
+  for (size_t j = 0; j < l.numElements.size(); ++j)
+    for (int k = 1; k <= l.numElements[j]; ++k) f.push_back(layerFraction(l, int(j), k));
+  return f;
+}
+
+LayerPlacement::LayerPlacement(const geo::ExtrusionInfo& x, const BoundaryLayerNormals* normals, const char* what,
+                               int tag)
+    : x_(x), normals_(normals), f_(layerFractions(x.layers)) {
+  const bool layer = x.transform.kind == geo::ExtrudeKind::BoundaryLayer;
+  if (layer && !normals)
+    throw ScriptError(fmt::format("Boundary layer {} {} has no normal field to be extruded along", what, tag));
+  if (!layer) normals_ = nullptr;
+  lastLayer_ = f_.size() - (x.layers.numElements.empty() ? 0 : x.layers.numElements.back());
+}
+
+geo::Vec3 LayerPlacement::at(const geo::Vec3& p, size_t i) const {
+  if (!normals_) return x_.transform.apply(p, f_[i]);
+  const int index = x_.layers.boundaryLayerIndex;
+  double t = f_[i];
+  // ScaleLastLayer: the last layer's own height scales (Gmsh's ExtrudeParams::Extrude).
+  if (i >= lastLayer_ && normals_->scaled(index)) {
+    const double base = f_[lastLayer_ - 1];
+    t = (t - base) * normals_->scale(index, p) + base;
+  }
+  return p + t * normals_->normal(index, p);
+}
+
+void checkLayerOptions(const geo::ExtrusionInfo& x, const char* what, int tag) {
+  const geo::ExtrudeLayers& l = x.layers;
   if (l.numElements.empty())
     throw ScriptError(fmt::format("Extruded {} {} has no layers", what, tag));
-  if (l.scaleLast)
-    throw ScriptError(fmt::format("ScaleLastLayer is not implemented yet ({} {})", what, tag));
+  if (l.scaleLast && x.transform.kind != geo::ExtrudeKind::BoundaryLayer)
+    throw ScriptError(fmt::format("ScaleLastLayer is not implemented yet outside boundary layers ({} {})", what, tag));
   if (l.quadToTri)
     throw ScriptError(fmt::format("QuadTri extrusion is not implemented yet ({} {})", what, tag));
 }

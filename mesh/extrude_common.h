@@ -54,11 +54,38 @@ class PointLocator {
 };
 
 // Normalised height (0 at the source, 1 at the top) of boundary k (0..numElements[j]) of
-// layer j: Gmsh's heights are cumulated, each layer split into equal steps.
+// layer j: Gmsh's heights are cumulated, each layer split into equal steps. For a
+// boundary layer the heights are distances along the normal.
 double layerFraction(const geo::ExtrudeLayers& l, int j, int k);
 
-// Throws ScriptError for layer options not implemented (ScaleLastLayer, QuadTri*).
-void checkLayerOptions(const geo::ExtrudeLayers& l, const char* what, int tag);
+// The layer boundaries' fractions, bottom to top (index 0 is the source).
+std::vector<double> layerFractions(const geo::ExtrudeLayers& l);
+
+class BoundaryLayerNormals;
+
+// Where a layered extrusion puts a source point at each layer boundary: the
+// extrusion's transform at that fraction or, for a boundary layer, the point moved by
+// that height along the normal field's normal at the point (the last layer scaled by
+// the field's scale there when its index asks for ScaleLastLayer).
+class LayerPlacement {
+ public:
+  // `normals` is required for boundary-layer extrusions (ScriptError without it).
+  LayerPlacement(const geo::ExtrusionInfo& x, const BoundaryLayerNormals* normals, const char* what, int tag);
+  size_t size() const { return f_.size(); }  // layer boundaries, the source included
+  const std::vector<double>& fractions() const { return f_; }
+  geo::Vec3 at(const geo::Vec3& p, size_t i) const;
+  geo::Vec3 top(const geo::Vec3& p) const { return at(p, f_.size() - 1); }
+
+ private:
+  const geo::ExtrusionInfo& x_;
+  const BoundaryLayerNormals* normals_;
+  std::vector<double> f_;
+  size_t lastLayer_;  // first boundary inside the last layer
+};
+
+// Throws ScriptError for layer options not implemented (QuadTri*; ScaleLastLayer
+// outside boundary layers).
+void checkLayerOptions(const geo::ExtrusionInfo& x, const char* what, int tag);
 
 // The surface normal a surface's elements must agree with, at a node of the surface
 // (uv set) or at an element's centre (uv null).

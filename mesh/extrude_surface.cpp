@@ -7,7 +7,10 @@
 //   collapse (a node on the rotation axis) give one triangle;
 // - a top ("Copied") surface copies its source surface's mesh moved by the whole
 //   extrusion: new nodes for the source's own nodes, the same triangles and quadrangles;
-// - the elements are then oriented along the surface's normal (orientSurfaceElements).
+// - the elements are then oriented along the surface's normal (orientSurfaceElements),
+//   except on boundary layers;
+// - where a node goes at each layer boundary is LayerPlacement's (the extrusion's
+//   transform, or the normals of a boundary layer: boundary_layer_extrude.h).
 #include <fmt/format.h>
 
 #include <cmath>
@@ -97,21 +100,18 @@ void addCell(SurfaceMeshContext& ctx, MeshEntity& e, const Tag v[4], bool recomb
 }
 
 // A lateral surface swept from curve `source`.
-void sweepCurve(SurfaceMeshContext& ctx, const geo::Surface& s, MeshEntity& e, PointLocator& pos) {
+void sweepCurve(SurfaceMeshContext& ctx, const geo::Surface& s, MeshEntity& e, PointLocator& pos,
+                const LayerPlacement& at) {
   const geo::ExtrusionInfo& x = *s.extrude;
-  const geo::ExtrudeLayers& l = x.layers;
   const MeshEntity* from = ctx.mesh.find(1, std::abs(x.source));
   if (!from) throw ScriptError(fmt::format("Unknown source curve {} for extrusion", x.source));
-  const int layers = int(l.numElements.size());
   for (size_t i = 0; i < from->nodeTags.size(); ++i) {
     const geo::Vec3 p = coordsOf(*from, i);
-    for (int j = 0; j < layers; ++j)
-      for (int k = 0; k < l.numElements[j]; ++k) {
-        if (j == layers - 1 && k == l.numElements[j] - 1) continue;
-        const geo::Vec3 q = x.transform.apply(p, layerFraction(l, j, k + 1));
-        e.addNode(ctx.nextNode, q.x(), q.y(), q.z());
-        pos.insert(ctx.nextNode++, q);
-      }
+    for (size_t l = 1; l + 1 < at.size(); ++l) {
+      const geo::Vec3 q = at.at(p, l);
+      e.addNode(ctx.nextNode, q.x(), q.y(), q.z());
+      pos.insert(ctx.nextNode++, q);
+    }
   }
   const Finder find(pos, s.tag);
   const Coords coords(ctx.boundary, *from);
@@ -119,24 +119,22 @@ void sweepCurve(SurfaceMeshContext& ctx, const geo::Surface& s, MeshEntity& e, P
     if (b.type != kLine) continue;
     for (size_t i = 0; i < b.size(); ++i) {
       const geo::Vec3 a = coords(b.nodes[2 * i]), c = coords(b.nodes[2 * i + 1]);
-      for (int j = 0; j < layers; ++j)
-        for (int k = 0; k < l.numElements[j]; ++k) {
-          const double f0 = layerFraction(l, j, k), f1 = layerFraction(l, j, k + 1);
-          const Tag v[4] = {find(x.transform.apply(a, f0)), find(x.transform.apply(c, f0)),
-                            find(x.transform.apply(a, f1)), find(x.transform.apply(c, f1))};
-          addCell(ctx, e, v, l.recombine, s.tag);
-        }
+      for (size_t l = 0; l + 1 < at.size(); ++l) {
+        const Tag v[4] = {find(at.at(a, l)), find(at.at(c, l)), find(at.at(a, l + 1)), find(at.at(c, l + 1))};
+        addCell(ctx, e, v, x.layers.recombine, s.tag);
+      }
     }
   }
 }
 
 // A top surface copying surface `source`'s mesh.
-void copySurface(SurfaceMeshContext& ctx, const geo::Surface& s, MeshEntity& e, PointLocator& pos) {
+void copySurface(SurfaceMeshContext& ctx, const geo::Surface& s, MeshEntity& e, PointLocator& pos,
+                 const LayerPlacement& at) {
   const geo::ExtrusionInfo& x = *s.extrude;
   const MeshEntity* from = ctx.mesh.find(2, std::abs(x.source));
   if (!from) throw ScriptError(fmt::format("Unknown source surface {} for extrusion", x.source));
   for (size_t i = 0; i < from->nodeTags.size(); ++i) {
-    const geo::Vec3 q = x.transform.apply(coordsOf(*from, i), 1.);
+    const geo::Vec3 q = at.top(coordsOf(*from, i));
     e.addNode(ctx.nextNode, q.x(), q.y(), q.z());
     pos.insert(ctx.nextNode++, q);
   }
@@ -149,7 +147,7 @@ void copySurface(SurfaceMeshContext& ctx, const geo::Surface& s, MeshEntity& e, 
       ElementBlock& out = e.block(type);
       for (size_t i = 0; i < b.size(); ++i) {
         out.tags.push_back(ctx.nextElement++);
-        for (int j = 0; j < n; ++j) out.nodes.push_back(find(x.transform.apply(coords(b.nodes[n * i + j]), 1.)));
+        for (int j = 0; j < n; ++j) out.nodes.push_back(find(at.top(coords(b.nodes[n * i + j]))));
       }
     }
 }
@@ -162,15 +160,19 @@ bool extrudedSurfaceReady(const geo::Surface& s, const std::set<int>& meshed) {
 }
 
 size_t meshExtrudedSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
-  checkLayerOptions(s.extrude->layers, "surface", s.tag);
+  checkLayerOptions(*s.extrude, "surface", s.tag);
+  const LayerPlacement at(*s.extrude, ctx.normals, "surface", s.tag);
   const geo::BoundingBox box = ctx.model.boundingBox();
   const double size = box.empty() ? 1. : (box.max - box.min).norm();
   PointLocator pos = boundaryLocator(ctx, s, kNodeTolerance * (size > 0 ? size : 1.));
   MeshEntity& e = ctx.mesh.entity(2, s.tag);
   if (s.extrude->mode == geo::ExtrusionInfo::Extruded)
-    sweepCurve(ctx, s, e, pos);
+    sweepCurve(ctx, s, e, pos, at);
   else
-    copySurface(ctx, s, e, pos);
+    copySurface(ctx, s, e, pos, at);
+  // As Gmsh, a boundary-layer surface keeps the orientation of its extrusion (its
+  // geometry sits on its source until meshed: it has no normal of its own).
+  if (s.boundaryLayer) return e.numElements();
   const geo::SurfaceGeom geom = ctx.model.surfaceGeom(s.tag);
   const Coords coords(ctx.boundary, e);
   orientSurfaceMesh(ctx, s, geom, e, [&](Tag t) { return coords(t); });

@@ -248,13 +248,6 @@ std::vector<int> compoundChain(const geo::Model& model, const std::vector<int>& 
 }  // namespace
 
 void meshCurves(const geo::Model& model, Mesh& mesh, const MeshSettings& s, Log& log) {
-  // Boundary layers are placed along normals of the source mesh: not written yet.
-  for (const auto& [tag, c] : model.curves())
-    if (c.boundaryLayer)
-      throw ScriptError(fmt::format(
-          "Meshing of boundary layer extrusions (Extrude without a translation or rotation) is not implemented yet "
-          "(curve {})",
-          tag));
   for (MeshEntity& e : mesh.entities())
     if (!e.discrete) e.clearMesh();  // a merged mesh keeps its nodes and elements
   geo::BoundingBox box = model.boundingBox();
@@ -285,6 +278,9 @@ void meshCurves(const geo::Model& model, Mesh& mesh, const MeshSettings& s, Log&
     if (s.recombinationAlgorithm != 0 && (sf.recombine || s.recombineAll))
       for (int c : sf.curves) recombined.insert(std::abs(c));
   for (const auto& [tag, c] : model.curves()) {
+    // As Gmsh, boundary-layer curves are meshed with the surfaces, along the normals of
+    // their sources' mesh (boundary_layer_extrude.h): none in 1D.
+    if (c.boundaryLayer) continue;
     const int parity = recombined.count(tag) ? (s.recombinationAlgorithm == 2 ? 2 : 1) : 0;
     CurveMesh1D m = meshOneCurve(model, c, s, modelSize, parity);
     if (!m.meshed) {

@@ -11,6 +11,7 @@
 
 #include "common/source_loc.h"
 
+#include "mesh/boundary_layer_extrude.h"
 #include "mesh/surface_param.h"
 
 namespace geovm::mesh {
@@ -66,37 +67,46 @@ void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings
                   Log& log) {
   Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
   for (const auto& [tag, s] : model.surfaces()) mesh.entity(2, tag);  // no insertion below
-  const NodeIndex boundary(mesh);  // built once: points' and curves' nodes do not move
-  SurfaceMeshContext ctx{model, mesh, boundary, settings, log, nextNode, nextElement};
   warnAlgorithmFallbacks(model, settings, log);
   const auto start = std::chrono::steady_clock::now();
   size_t index = 0;
-  // As Gmsh, passes over the surfaces until none is pending: the top of a layered
-  // extrusion waits for its source.
   std::set<int> meshed;
-  for (bool progress = true; progress && meshed.size() < model.surfaces().size();) {
-    progress = false;
-    for (const auto& [tag, s] : model.surfaces()) {
-      if (meshed.count(tag)) continue;
-      const bool layered = s.extrude && s.extrude->layers.enabled;
-      if (layered && !extrudedSurfaceReady(s, meshed)) continue;
-      ctx.progress = progressPrefix(index, model.surfaces().size());
-      log.info(surfaceProgress(s, settings, index++, model.surfaces().size()));
-      const bool recombine = s.recombine || settings.recombineAll;
-      if (layered) {
-        meshExtrudedSurface(ctx, s);
-      } else if (s.transfinite) {
-        meshTransfiniteSurface(ctx, s);
-      } else if (recombine && settings.recombinationAlgorithm >= 2) {
-        meshFullQuadSurface(ctx, s);
-      } else {
-        meshUnstructuredSurface(ctx, s);
-        if (recombine) recombineSurface(ctx, s);
+  // Meshes the surfaces of `only` (all when null) not meshed yet. As Gmsh, passes over
+  // them until none is pending: the top of a layered extrusion waits for its source.
+  auto meshSet = [&](const std::set<int>* only, const BoundaryLayerNormals* normals) {
+    const NodeIndex boundary(mesh);  // points' and curves' nodes do not move while meshing
+    SurfaceMeshContext ctx{model, mesh, boundary, settings, log, nextNode, nextElement};
+    ctx.normals = normals;
+    for (bool progress = true; progress && meshed.size() < model.surfaces().size();) {
+      progress = false;
+      for (const auto& [tag, s] : model.surfaces()) {
+        if (meshed.count(tag) || (only && !only->count(tag))) continue;
+        const bool layered = s.extrude && s.extrude->layers.enabled;
+        if (layered && !extrudedSurfaceReady(s, meshed)) continue;
+        ctx.progress = progressPrefix(index, model.surfaces().size());
+        log.info(surfaceProgress(s, settings, index++, model.surfaces().size()));
+        const bool recombine = s.recombine || settings.recombineAll;
+        if (layered) {
+          meshExtrudedSurface(ctx, s);
+        } else if (s.transfinite) {
+          meshTransfiniteSurface(ctx, s);
+        } else if (recombine && settings.recombinationAlgorithm >= 2) {
+          meshFullQuadSurface(ctx, s);
+        } else {
+          meshUnstructuredSurface(ctx, s);
+          if (recombine) recombineSurface(ctx, s);
+        }
+        meshed.insert(tag);
+        progress = true;
       }
-      meshed.insert(tag);
-      progress = true;
     }
-  }
+  };
+  if (hasBoundaryLayers(model))
+    meshSurfacesWithBoundaryLayers(
+        model, mesh, [&](const std::set<int>& only, const BoundaryLayerNormals* n) { meshSet(&only, n); }, nextNode,
+        nextElement, log);
+  else
+    meshSet(nullptr, nullptr);
   for (const auto& [tag, s] : model.surfaces())
     if (!meshed.count(tag))
       throw ScriptError(fmt::format("Surface {}: its extrusion source {} cannot be meshed", tag,

@@ -15,6 +15,8 @@
 
 namespace geovm::mesh {
 
+class BoundaryLayerNormals;
+
 // What every surface mesher needs: the model, the mesh being built, the node index of
 // the points' and curves' nodes (built once: meshing a surface does not move them), the
 // settings, the log and the node/element tag counters (advanced by each mesher).
@@ -27,6 +29,8 @@ struct SurfaceMeshContext {
   Tag& nextNode;
   Tag& nextElement;
   std::string progress = {};  // "[ 40%] " while meshing the surfaces (Gmsh's log prefix)
+  // The normals boundary-layer surfaces are extruded along (boundary_layer_extrude.h).
+  const BoundaryLayerNormals* normals = nullptr;
 };
 
 // The nodes of a signed curve's mesh, from its begin to its end point (throws

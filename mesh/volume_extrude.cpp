@@ -124,9 +124,10 @@ void orientVolumeElements(MeshEntity& e, const NodeIndex& nodes) {
 }
 
 size_t meshExtrudedVolume(const geo::Model& model, Mesh& mesh, const geo::Volume& v, Tag& nextNode,
-                          Tag& nextElement) {
+                          Tag& nextElement, const BoundaryLayerNormals* normals) {
   const geo::ExtrusionInfo& x = *v.extrude;
-  checkLayerOptions(x.layers, "volume", v.tag);
+  checkLayerOptions(x, "volume", v.tag);
+  const LayerPlacement at(x, normals, "volume", v.tag);
   const MeshEntity* from = mesh.find(2, std::abs(x.source));
   if (!from || !model.surfaces().count(std::abs(x.source)))
     throw ScriptError(fmt::format("Unknown source surface {} for the extrusion of volume {}", x.source, v.tag));
@@ -138,16 +139,15 @@ size_t meshExtrudedVolume(const geo::Model& model, Mesh& mesh, const geo::Volume
   if (hasQuads && !x.layers.recombine)
     throw ScriptError(fmt::format("Volume {}: cannot extrude quadrangles without Recombine", v.tag));
   PointLocator pos(nodeTolerance(model));
-  pos.reserve(from->numNodes() * (layerFractions(x.layers).size() + 4));
+  pos.reserve(from->numNodes() * (at.size() + 4));
   insertVolumeBoundary(model, mesh, v, pos);
 
   MeshEntity& e = mesh.entity(3, v.tag);
   e.clearMesh();
-  const std::vector<double> f = layerFractions(x.layers);
   for (size_t i = 0; i < from->nodeTags.size(); ++i) {
     const geo::Vec3 p(from->xyz[3 * i], from->xyz[3 * i + 1], from->xyz[3 * i + 2]);
-    for (size_t l = 1; l + 1 < f.size(); ++l) {
-      const geo::Vec3 q = x.transform.apply(p, f[l]);
+    for (size_t l = 1; l + 1 < at.size(); ++l) {
+      const geo::Vec3 q = at.at(p, l);
       if (pos.find(q)) continue;
       e.addNode(nextNode, q.x(), q.y(), q.z());
       pos.insert(nextNode++, q);
@@ -156,7 +156,7 @@ size_t meshExtrudedVolume(const geo::Model& model, Mesh& mesh, const geo::Volume
   // Without Recombine, the tetrahedra come later (subdivideExtrudedVolumes).
   if (!x.layers.recombine) return 0;
   const NodeIndex nodes(mesh);
-  LayerColumns columns(pos, nodes, x.transform, f, mesh.maxNodeTag(), v.tag);
+  LayerColumns columns(pos, nodes, at, mesh.maxNodeTag(), v.tag);
   VolumeExtruder ex(v, e, columns, nextElement);
   for (int type : {kTriangle, kQuadrangle})
     for (const ElementBlock& b : from->blocks) {
@@ -181,23 +181,15 @@ void insertVolumeBoundary(const geo::Model& model, const Mesh& mesh, const geo::
   }
 }
 
-// The layer boundaries' fractions, bottom to top (index 0 is the source).
-std::vector<double> layerFractions(const geo::ExtrudeLayers& l) {
-  std::vector<double> f{0.};
-  for (size_t j = 0; j < l.numElements.size(); ++j)
-    for (int k = 1; k <= l.numElements[j]; ++k) f.push_back(layerFraction(l, int(j), k));
-  return f;
-}
-
 double nodeTolerance(const geo::Model& model) {
   const geo::BoundingBox box = model.boundingBox();
   const double size = box.empty() ? 1. : (box.max - box.min).norm();
   return kNodeTolerance * (size > 0 ? size : 1.);
 }
 
-LayerColumns::LayerColumns(const PointLocator& pos, const NodeIndex& nodes, const geo::ExtrudeTransform& t,
-                           std::vector<double> fractions, Tag maxTag, int volume)
-    : pos_(pos), nodes_(nodes), t_(t), f_(std::move(fractions)), columns_(maxTag + 1), volume_(volume) {}
+LayerColumns::LayerColumns(const PointLocator& pos, const NodeIndex& nodes, const LayerPlacement& at, Tag maxTag,
+                           int volume)
+    : pos_(pos), nodes_(nodes), at_(at), columns_(maxTag + 1), volume_(volume) {}
 
 const std::vector<Tag>& LayerColumns::column(Tag t) {
   if (!nodes_.has(t)) throw ScriptError(fmt::format("Volume {}: source node {} has no coordinates", volume_, t));
@@ -205,8 +197,8 @@ const std::vector<Tag>& LayerColumns::column(Tag t) {
   if (!c.empty()) return c;
   const double* p = nodes_.xyz(t);
   const geo::Vec3 x(p[0], p[1], p[2]);
-  for (double f : f_) {
-    const geo::Vec3 q = t_.apply(x, f);
+  for (size_t l = 0; l < at_.size(); ++l) {
+    const geo::Vec3 q = at_.at(x, l);
     const Tag n = pos_.find(q);
     if (!n)
       throw ScriptError(fmt::format("Could not find extruded node ({:.16g}, {:.16g}, {:.16g}) in volume {}", q.x(),

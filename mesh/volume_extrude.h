@@ -15,9 +15,6 @@ inline constexpr int kTriangle = 2, kQuadrangle = 3, kTetrahedron = 4, kHexahedr
 // Adds the nodes of volume v's boundary (its surfaces, their curves and points).
 void insertVolumeBoundary(const geo::Model& model, const Mesh& mesh, const geo::Volume& v, PointLocator& pos);
 
-// The layer boundaries' fractions, bottom to top (index 0 is the source).
-std::vector<double> layerFractions(const geo::ExtrudeLayers& l);
-
 // Gmsh's tolerance for finding nodes: Geometry.Tolerance times the model's size.
 double nodeTolerance(const geo::Model& model);
 
@@ -25,16 +22,14 @@ double nodeTolerance(const geo::Model& model);
 // node (the references returned stay valid: the table is sized once, up to maxTag).
 class LayerColumns {
  public:
-  LayerColumns(const PointLocator& pos, const NodeIndex& nodes, const geo::ExtrudeTransform& t,
-               std::vector<double> fractions, Tag maxTag, int volume);
+  LayerColumns(const PointLocator& pos, const NodeIndex& nodes, const LayerPlacement& at, Tag maxTag, int volume);
   const std::vector<Tag>& column(Tag t);
-  size_t layers() const { return f_.size(); }  // layer boundaries, source included
+  size_t layers() const { return at_.size(); }  // layer boundaries, source included
 
  private:
   const PointLocator& pos_;
   const NodeIndex& nodes_;
-  const geo::ExtrudeTransform& t_;
-  std::vector<double> f_;
+  const LayerPlacement& at_;
   std::vector<std::vector<Tag>> columns_;
   int volume_;
 };
@@ -46,6 +41,8 @@ void orientVolumeElements(MeshEntity& e, const NodeIndex& nodes);
 // layers is cut into 3 tetrahedra whose diagonals on each prism face agree with the
 // neighbours', and their lateral surfaces are re-triangulated along the same diagonals.
 // Returns the number of tetrahedra made.
-size_t subdivideExtrudedVolumes(const geo::Model& model, Mesh& mesh, Tag& nextElement, Log& log);
+// `normals`: those of the boundary layers (null when the model has none).
+size_t subdivideExtrudedVolumes(const geo::Model& model, Mesh& mesh, const BoundaryLayerNormals* normals,
+                                Tag& nextElement, Log& log);
 
 }  // namespace geovm::mesh

@@ -13,8 +13,10 @@ namespace geovm::mesh {
 void meshVolumes(const geo::Model& model, Mesh& mesh, Log& log);
 
 // Meshes one volume made by a layered extrusion of a meshed surface; returns the number
-// of elements made. The node/element tag counters advance.
+// of elements made. The node/element tag counters advance. `normals`: those of the
+// boundary layers (boundary_layer_extrude.h), required for a boundary-layer volume.
+class BoundaryLayerNormals;
 size_t meshExtrudedVolume(const geo::Model& model, Mesh& mesh, const geo::Volume& v, Tag& nextNode,
-                          Tag& nextElement);
+                          Tag& nextElement, const BoundaryLayerNormals* normals = nullptr);
 
 }  // namespace geovm::mesh

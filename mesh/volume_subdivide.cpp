@@ -38,6 +38,7 @@ class EdgeSet {
 struct Region {
   const geo::Volume* volume = nullptr;
   const ElementBlock* triangles = nullptr;
+  std::unique_ptr<LayerPlacement> placement;
   std::unique_ptr<LayerColumns> columns;
 
   // Calls f(v) with the 6 nodes of every prism, triangle by triangle, layer by layer.
@@ -126,13 +127,14 @@ void makeTetrahedra(const Region& r, const EdgeSet& e, MeshEntity& out, Tag& nex
 
 // Re-triangulates lateral surface s (extruded from a curve) along the chosen diagonals,
 // keeping its triangles' tags: Gmsh's constrained split of each layer cell.
-void retriangulate(Mesh& mesh, const geo::Surface& s, const PointLocator& pos,
-                   const NodeIndex& nodes, const EdgeSet& e, Tag& nextElement) {
+void retriangulate(Mesh& mesh, const geo::Surface& s, const PointLocator& pos, const NodeIndex& nodes,
+                   const EdgeSet& e, const BoundaryLayerNormals* normals, Tag& nextElement) {
   const geo::ExtrusionInfo& x = *s.extrude;
   const MeshEntity* from = mesh.find(1, std::abs(x.source));
   MeshEntity* out = mesh.find(2, s.tag);
   if (!from || !out) return;
-  LayerColumns columns(pos, nodes, x.transform, layerFractions(x.layers), mesh.maxNodeTag(), s.tag);
+  const LayerPlacement at(x, normals, "surface", s.tag);
+  LayerColumns columns(pos, nodes, at, mesh.maxNodeTag(), s.tag);
   std::vector<Tag> tags, tris, before;
   for (ElementBlock& b : out->blocks)
     if (b.type == kTriangle) tags.swap(b.tags), before.swap(b.nodes);
@@ -171,7 +173,8 @@ void retriangulate(Mesh& mesh, const geo::Surface& s, const PointLocator& pos,
 
 }  // namespace
 
-size_t subdivideExtrudedVolumes(const geo::Model& model, Mesh& mesh, Tag& nextElement, Log& log) {
+size_t subdivideExtrudedVolumes(const geo::Model& model, Mesh& mesh, const BoundaryLayerNormals* normals,
+                                Tag& nextElement, Log& log) {
   std::vector<const geo::Volume*> volumes;
   for (const auto& [tag, v] : model.volumes())
     if (v.extrude && v.extrude->layers.enabled && v.extrude->mode == geo::ExtrusionInfo::Extruded &&
@@ -192,8 +195,8 @@ size_t subdivideExtrudedVolumes(const geo::Model& model, Mesh& mesh, Tag& nextEl
     const MeshEntity* from = mesh.find(2, std::abs(v->extrude->source));
     for (const ElementBlock& b : from->blocks)
       if (b.type == kTriangle) r.triangles = &b;
-    r.columns = std::make_unique<LayerColumns>(pos, nodes, v->extrude->transform,
-                                               layerFractions(v->extrude->layers), mesh.maxNodeTag(), v->tag);
+    r.placement = std::make_unique<LayerPlacement>(*v->extrude, normals, "volume", v->tag);
+    r.columns = std::make_unique<LayerColumns>(pos, nodes, *r.placement, mesh.maxNodeTag(), v->tag);
     regions.push_back(std::move(r));
   }
   EdgeSet edges;
@@ -232,7 +235,7 @@ size_t subdivideExtrudedVolumes(const geo::Model& model, Mesh& mesh, Tag& nextEl
           !f.extrude->layers.recombine)
         lateral.insert(f.tag);
     }
-  for (int s : lateral) retriangulate(mesh, model.surface(s), pos, nodes, edges, nextElement);
+  for (int s : lateral) retriangulate(mesh, model.surface(s), pos, nodes, edges, normals, nextElement);
   return made;
 }
 

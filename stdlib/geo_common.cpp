@@ -1,6 +1,7 @@
 // Shared helpers of the geometry and mesh natives (see geo_common.h).
 #include "stdlib/geo_common.h"
 
+#include "mesh/boundary_layer_extrude.h"
 #include "mesh/surface_mesher.h"
 #include "mesh/volume_mesher.h"
 
@@ -222,6 +223,8 @@ void meshModel(Session& s, int dim) {
     mesh::SurfaceMeshSettings ss = surfaceMeshSettings(s);
     s.log.info("Meshing 2D...");
     mesh::meshSurfaces(s.model, s.mesh, ss, s.log);
+    // Boundary layers: as Gmsh, their points stay where meshing placed them.
+    for (const auto& [tag, x] : mesh::movedBoundaryLayerPoints(s.model, s.mesh)) s.model.setPointPosition(tag, x);
     s.log.info("Done meshing 2D");
     s.meshedDim = 2;
   }

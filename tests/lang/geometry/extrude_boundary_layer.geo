@@ -1,5 +1,6 @@
 // Extrude without a transform: a boundary layer. Its entities exist at once, with
-// Gmsh's tags and orders (checked against gmsh 4.8.4); meshing them is not written yet.
+// Gmsh's tags and orders (checked against gmsh 4.8.4); they sit on their source until
+// meshed, then, as Gmsh, the boundary-layer points stay at their extruded position.
 Point(1) = {0, 0, 0, 0.1};
 Point(2) = {1, 0, 0, 0.1};
 Line(1) = {1, 2};
@@ -12,9 +13,15 @@ Printf("top %g -> %g", p[0], p[1]);
 x[] = Point{p[1]};
 Printf("at %g %g %g", x[0], x[1], x[2]);
 Printf("newp %g newl %g news %g", newp, newl, news);
-Mesh 1;                            // expect error line 15: Meshing of boundary layer extrusions (Extrude without a translation or rotation) is not implemented yet (curve 2)
+Mesh 2;
+x[] = Point{p[1]};
+Printf("after %g %g %g", x[0], x[1], x[2]);
+x[] = Point{5};
+Printf("after5 %g %g %g", x[0], x[1], x[2]);
 // expect: a 2 5 4 -3
 // expect: b 6 9 -1 8 -7
 // expect: top 9 -> 10
 // expect: at 0 0 0
 // expect: newp 11 newl 10 news 10
+// expect: after 0 0.1 0
+// expect: after5 0 -0.1 0
