@@ -7,6 +7,7 @@
 #include <chrono>
 
 #include "common/source_loc.h"
+#include "mesh/boundary_layer_extrude.h"
 #include "mesh/surface_parts.h"
 #include "mesh/tet_mesher.h"
 #include "mesh/volume_extrude.h"
@@ -16,12 +17,13 @@ namespace geovm::mesh {
 void meshVolumes(const geo::Model& model, Mesh& mesh, const VolumeMeshSettings& settings, Log& log) {
   const auto start = std::chrono::steady_clock::now();
   Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
+  const auto normals = boundaryLayerNormalsIfAny(model, mesh);
   bool warnedAlgorithm = false;
   size_t index = 0;
   for (const auto& [tag, v] : model.volumes()) {
     const std::string progress = progressPrefix(index++, model.volumes().size());
     if (v.extrude && v.extrude->layers.enabled && v.extrude->mode == geo::ExtrusionInfo::Extruded) {
-      const size_t n = meshExtrudedVolume(model, mesh, v, nextNode, nextElement);
+      const size_t n = meshExtrudedVolume(model, mesh, v, nextNode, nextElement, normals.get());
       log.infof("{}Meshing volume {} (extruded): {} elements", progress, tag, n);
       continue;
     }
@@ -35,7 +37,7 @@ void meshVolumes(const geo::Model& model, Mesh& mesh, const VolumeMeshSettings& 
     const size_t n = meshUnstructuredVolume(model, mesh, v, settings, nextNode, nextElement, log);
     log.infof("{}Meshing volume {} (Delaunay): {} elements", progress, tag, n);
   }
-  if (size_t n = subdivideExtrudedVolumes(model, mesh, nextElement, log))
+  if (size_t n = subdivideExtrudedVolumes(model, mesh, normals.get(), nextElement, log))
     log.infof("Subdivided extruded volumes: {} tetrahedra", n);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   log.info(meshReport(mesh, 3, seconds));
