@@ -15,6 +15,8 @@
 
 namespace {
 
+void* heapHead = nullptr;  // never freed (see tuneAllocator)
+
 // Meshing allocates and frees large flat arrays again and again (triangulation, nodes,
 // elements, output buffers). By default glibc hands big freed blocks back to the kernel,
 // and the next allocation pays for fresh zeroed pages again (about 7% of a 2D meshing
@@ -34,6 +36,10 @@ void tuneAllocator() {
   const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0)) / kHuge * kHuge;
   if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
   std::free(probe);
+  // The next allocations are carved from where the probe was: a block kept for good
+  // covers the part below the first huge page (left untouched, it costs no memory).
+  const std::size_t head = begin - reinterpret_cast<std::uintptr_t>(probe);
+  if (end > begin && head > 64) heapHead = std::malloc(head - 32);
 #endif
 }
 

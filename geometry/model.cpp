@@ -42,11 +42,11 @@ Model::Model() = default;
 // Look-ups
 
 // The entity `tag` of map `m`, or a "Unknown <word> <tag>" error.
-template <class Map>
-const typename Map::mapped_type& findOrFail(const Map& m, int tag, const char* word) {
-  auto it = m.find(tag);
-  if (it == m.end()) fail(fmt::format("Unknown {} {}", word, tag));
-  return it->second;
+template <class T>
+const T& findOrFail(const TagMap<T>& m, int tag, const char* word) {
+  const auto* kv = m.lookup(tag);
+  if (!kv) fail(fmt::format("Unknown {} {}", word, tag));
+  return kv->second;
 }
 
 const Point& Model::point(int tag) const { return findOrFail(points_, tag, "point"); }

@@ -63,6 +63,7 @@
 #include "common/source_loc.h"
 #include "geometry/entities.h"
 #include "geometry/geom.h"
+#include "geometry/model_tagmap.h"
 #include "geometry/settings.h"
 
 namespace geovm::geo {
@@ -164,10 +165,10 @@ class Model {
   const Surface& surface(int tag) const;
   const SurfaceLoop& surfaceLoop(int tag) const;
   const Volume& volume(int tag) const;
-  const std::map<int, Point>& points() const { return points_; }
-  const std::map<int, Curve>& curves() const { return curves_; }
-  const std::map<int, Surface>& surfaces() const { return surfaces_; }
-  const std::map<int, Volume>& volumes() const { return volumes_; }
+  const TagMap<Point>& points() const { return points_; }
+  const TagMap<Curve>& curves() const { return curves_; }
+  const TagMap<Surface>& surfaces() const { return surfaces_; }
+  const TagMap<Volume>& volumes() const { return volumes_; }
   // A surface's boundary curves split into closed loops (outer loop first, then the
   // holes, each oriented as stored).
   std::vector<std::vector<int>> surfaceBoundaryLoops(int tag) const;
@@ -240,12 +241,12 @@ class Model {
   void setSurfaceCurves(Surface& s, const std::vector<int>& loops);
   void computePlane(const Surface& s, SurfaceGeom& g) const;
 
-  std::map<int, Point> points_;
-  std::map<int, Curve> curves_;  // positive tags; -t is the reversed curve
-  std::map<int, CurveLoop> curveLoops_;
-  std::map<int, Surface> surfaces_;
-  std::map<int, SurfaceLoop> surfaceLoops_;
-  std::map<int, Volume> volumes_;
+  TagMap<Point> points_;
+  TagMap<Curve> curves_;  // positive tags; -t is the reversed curve
+  TagMap<CurveLoop> curveLoops_;
+  TagMap<Surface> surfaces_;
+  TagMap<SurfaceLoop> surfaceLoops_;
+  TagMap<Volume> volumes_;
   std::map<std::pair<int, int>, PhysicalGroup> physicals_;
   std::map<std::pair<int, int>, std::string> names_;
   std::vector<PeriodicLink> periodic_;

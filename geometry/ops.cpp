@@ -389,7 +389,7 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
         m_.points_.erase(from);
         touched.push_back(to);
       }
-      if (s.oldNewReg) m_.setMaxTag(0, m_.points_.empty() ? 0 : m_.points_.rbegin()->first);
+      if (s.oldNewReg) m_.setMaxTag(0, m_.points_.empty() ? 0 : m_.points_.maxKey());
       refreshArcs(touched);
     }
   }
@@ -420,7 +420,7 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
         if (it != r.curves.end()) c = sign(c) * it->second;
       };
       for (auto& [from, to] : r.curves) m_.curves_.erase(from);
-      if (s.oldNewReg) m_.setMaxTag(1, m_.curves_.empty() ? 0 : m_.curves_.rbegin()->first);
+      if (s.oldNewReg) m_.setMaxTag(1, m_.curves_.empty() ? 0 : m_.curves_.maxKey());
       for (auto& [t, c] : m_.curves_)
         if (c.extrude && c.extrude->mode == ExtrusionInfo::Copied) mc(c.extrude->source);
       for (auto& [t, sf] : m_.surfaces_) {
@@ -456,7 +456,7 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
         if (it != r.surfaces.end()) x = sign(x) * it->second;
       };
       for (auto& [from, to] : r.surfaces) m_.surfaces_.erase(from);
-      if (s.oldNewReg) m_.setMaxTag(2, m_.surfaces_.empty() ? 0 : m_.surfaces_.rbegin()->first);
+      if (s.oldNewReg) m_.setMaxTag(2, m_.surfaces_.empty() ? 0 : m_.surfaces_.maxKey());
       for (auto& [t, sf] : m_.surfaces_)
         if (sf.extrude && sf.extrude->mode == ExtrusionInfo::Copied) ms(sf.extrude->source);
       for (auto& [t, v] : m_.volumes_) {
@@ -507,7 +507,7 @@ void ModelOps::removeDegenerate() {
           if (i < v.orientations.size()) v.orientations.erase(v.orientations.begin() + i);
         }
   }
-  std::erase_if(m_.volumes_, [](const auto& kv) { return kv.second.surfaces.empty(); });
+  erase_if(m_.volumes_, [](const auto& kv) { return kv.second.surfaces.empty(); });
 }
 
 // ---------------------------------------------------------------------------------
