@@ -204,6 +204,50 @@ TEST(BoundaryLayer3D, ReversedSourceAndScaleLastLayerWithPrisms) {
   EXPECT_NEAR(sumOfVolumes(r, out[1].tag), height, 1e-12);
 }
 
+TEST(BoundaryLayer3D, ScaleLastLayerAveragesWithUnscaledNeighbours) {
+  // Squares [0,1] x [0,1] (ScaleLastLayer) and [1,2] x [0,1] (not), 4 x 4 quadrangles
+  // each, in the same layer index: the last layer (0.1 .. 0.5) scales by 0.25 on the
+  // first, by 1 on the second and by their mean 0.625 on the shared edge.
+  geo::Model m;
+  polygon(m, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
+  m.addPoint(5, {2, 0, 0});
+  m.addPoint(6, {2, 1, 0});
+  m.addCurve(5, geo::CurveType::Line, {2, 5});
+  m.addCurve(6, geo::CurveType::Line, {5, 6});
+  m.addCurve(7, geo::CurveType::Line, {6, 3});
+  m.addCurveLoop(2, {5, 6, 7, -2});
+  m.addPlaneSurface(2, {2});
+  m.setTransfiniteCurve(m.tags(1), 5, 1, 1.);
+  for (int s : {1, 2}) m.setTransfiniteSurface(s, "Left", {}), m.setRecombine(2, s, true);
+  geo::ExtrudeLayers scaled = layers({1, 1}, {0.1, 0.5}, true);
+  scaled.scaleLast = true;
+  const int top1 = extrudeLayer(m, {{2, 1}}, scaled)[0].tag;
+  const int top2 = extrudeLayer(m, {{2, 2}}, layers({1, 1}, {0.1, 0.5}, true))[0].tag;
+  Meshed r = meshModel(m, 3);
+  for (int top : {top1, top2}) {
+    const mesh::MeshEntity* e = r.mesh.find(2, top);
+    ASSERT_TRUE(e);
+    for (size_t i = 0; i < e->numNodes(); ++i) {
+      const double x = e->xyz[3 * i];
+      EXPECT_NEAR(e->xyz[3 * i + 2], x < 1 ? 0.2 : 0.5, 1e-12)
+          << "top " << top << " node at x = " << x;
+    }
+  }
+  // The shared lateral curve from point 3 = (1, 1): 0.1, then 0.1 + 0.4 * 0.625 (as
+  // gmsh 4.8.4 gives).
+  int found = 0;
+  for (const auto& [tag, c] : m.curves())
+    if (c.boundaryLayer && c.extrude && c.extrude->mode == geo::ExtrusionInfo::Extruded &&
+        c.extrude->source == 3) {
+      std::vector<V3> n = curveNodes(r, tag);
+      ASSERT_EQ(n.size(), 3u);
+      expectNear(n[1], {1, 1, 0.1}, "inner layer");
+      expectNear(n[2], {1, 1, 0.35}, "top");
+      ++found;
+    }
+  EXPECT_EQ(found, 1);
+}
+
 // Meshing m up to dim stops with a ScriptError whose message contains `text`.
 void expectMeshError(const geo::Model& m, int dim, const std::string& text) {
   try {
