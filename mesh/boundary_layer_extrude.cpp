@@ -66,6 +66,12 @@ void BoundaryLayerNormals::normalize() {
       if (const double l = n.norm(); l > 0) n /= l;
 }
 
+void BoundaryLayerNormals::snapToAxes() {
+  for (Field& f : fields_)
+    for (geo::Vec3& n : f.n)
+      for (int k = 0; k < 3; ++k) n[k] = n[k] < -0.1 ? -1. : n[k] > 0.1 ? 1. : 0.;
+}
+
 geo::Vec3 BoundaryLayerNormals::normal(int index, const geo::Vec3& x) const {
   if (!valid(index)) return geo::Vec3::Zero();
   const Field& f = fields_[index];
@@ -100,6 +106,7 @@ struct Sources {
   std::map<int, std::set<SourceUse>> uses;  // source tag -> uses
   std::map<int, bool> skipScale;            // source tag -> its elements scale by 1
   std::set<int> scaledIndices;              // indices with ScaleLastLayer
+  bool box = false;                         // some use has View[-3]
 };
 
 // The sources of dimension dim: those of the boundary-layer tops (copied entities).
@@ -110,11 +117,17 @@ Sources collectSources(const Map& entities, const char* what) {
     if (!e.boundaryLayer || !layered(e.extrude) || e.extrude->mode != geo::ExtrusionInfo::Copied)
       continue;
     const geo::ExtrudeLayers& l = e.extrude->layers;
-    if (l.viewIndex != -1)
+    if (l.viewIndex == -5)
+      throw ScriptError(
+          fmt::format("Boundary layer {} {}: Using View[-5] (normals scaled by the background "
+                      "field) is not implemented yet",
+                      what, tag));
+    if (l.viewIndex != -1 && l.viewIndex != -3)
       throw ScriptError(
           fmt::format("Boundary layer {} {}: Using View[{}] needs post-processing views, which are "
                       "not implemented yet",
                       what, tag, l.viewIndex));
+    out.box |= l.viewIndex == -3;
     const int src = std::abs(e.extrude->source);
     out.uses[src].insert({e.extrude->source < 0, l.boundaryLayerIndex, l.viewIndex});
     out.skipScale[src] = !l.scaleLast;
@@ -199,6 +212,7 @@ BoundaryLayerNormals boundaryLayerNormals(const geo::Model& model, const Mesh& m
       addEntityNormals(out, *e, nodes, use, sources.skipScale.at(src));
   }
   out.normalize();
+  if (sources.box) out.snapToAxes();
   return out;
 }
 

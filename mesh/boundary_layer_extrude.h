@@ -7,6 +7,7 @@
 //   quadrangles: the normal of their first three nodes; reversed for a reversed
 //   source) to each of its nodes, and each node's normal is the normalised mean, one
 //   field per `Using Index` (0 or 1), shared by all sources with that index;
+// - `Using View[-3]` snaps the normals' components to -1, 0 or 1 (Gmsh's "box");
 // - ScaleLastLayer: the last layer's height at a node is scaled by the mean, over the
 //   source elements around it, of their mean edge length (1 for elements of sources
 //   without ScaleLastLayer), for every extrusion of that index;
@@ -40,6 +41,9 @@ class BoundaryLayerNormals {
   void add(int index, const geo::Vec3& x, const geo::Vec3& n);
   void addScale(int index, const geo::Vec3& x, double s);
   void normalize();
+  // `Using View[-3]`: every normal component becomes -1, 0 or 1 (beyond +-0.1), as Gmsh
+  // does to build "boxes" (all the normals of both indices).
+  void snapToAxes();
   // The unit normal at x (zero where no source element touches x).
   geo::Vec3 normal(int index, const geo::Vec3& x) const;
   // The last layer's scale at x (1 where none was recorded).
@@ -73,7 +77,8 @@ std::set<int> boundaryLayerSourceSurfaces(const geo::Model& model);
 
 // Computes the normal field from the meshes of the sources: the source surfaces when
 // there are any (3D boundary layers), else the source curves. Throws ScriptError for
-// `Using View` (post-processing views) and for a layer index other than 0 or 1.
+// `Using View[v]` other than View[-3] (post-processing views, the background field of
+// View[-5]) and for a layer index other than 0 or 1.
 BoundaryLayerNormals boundaryLayerNormals(const geo::Model& model, const Mesh& mesh);
 // The same when the model has boundary layers, else null (the 3D step: volumes).
 std::unique_ptr<BoundaryLayerNormals> boundaryLayerNormalsIfAny(const geo::Model& model,

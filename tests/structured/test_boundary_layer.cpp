@@ -149,6 +149,19 @@ TEST(BoundaryLayer2D, NodesAlongTheAveragedNormalsAtTheLayerHeights) {
   EXPECT_EQ(moved.size(), 3u);
 }
 
+TEST(BoundaryLayer2D, UsingViewMinus3SnapsTheNormalsToTheAxes) {
+  geo::Model m = corner();
+  geo::ExtrudeLayers l = layers({2}, {0.1}, true);
+  l.viewIndex = -3;
+  auto out = extrudeLayer(m, {{1, 1}, {1, 2}}, l);
+  Meshed r = meshModel(m, 2);
+  // The corner's bisector (1, -1) / sqrt 2 becomes (1, -1): the corner goes to (1.1, -0.1).
+  std::vector<V3> t1 = curveNodes(r, out[0].tag);
+  ASSERT_EQ(t1.size(), 5u);
+  expectNear(t1[1], {0.25, -0.1, 0}, "top of line 1");
+  expectNear(t1[4], {1.1, -0.1, 0}, "corner");
+}
+
 TEST(BoundaryLayer2D, EachIndexHasItsOwnNormalsAndTrianglesWithoutRecombine) {
   geo::Model m;
   m.addPoint(1, {0, 0, 0});
@@ -269,6 +282,11 @@ TEST(BoundaryLayer, UsingViewBadIndicesAndMovedCurvesStopWithClearErrors) {
   geo::Model index = square(true);
   extrudeLayer(index, {{2, 1}}, layers({2}, {0.1}, true, 2));
   expectMeshError(index, 2, "Boundary layer index should be 0 or 1 (Using Index[2])");
+  geo::Model field = square(true);
+  l.viewIndex = -5;
+  extrudeLayer(field, {{2, 1}}, l);
+  expectMeshError(field, 2,
+                  "Using View[-5] (normals scaled by the background field) is not implemented yet");
   // A line from a boundary-layer point would need remeshing on the moved geometry.
   geo::Model line = corner();
   auto out = extrudeLayer(line, {{1, 1}}, layers({2}, {0.1}, true));
