@@ -243,16 +243,19 @@ CurveMesh1D extrudedCurveMesh(const geo::Model& model, const Mesh& mesh, const g
   out.meshed = true;
   const geo::ExtrusionInfo& x = *c.extrude;
   if (x.mode == geo::ExtrusionInfo::Extruded) {
-    // A lateral curve: its source point at every inner layer boundary, from its begin.
+    // A lateral curve: its source point at every inner layer boundary, from its begin
+    // (parameters: the fraction of the way to the top, as on the straight line).
     const int src = std::abs(x.source);
     const geo::Vec3 p = entityNode(pointEntity(mesh, src), 0);
+    const double length = (at.top(p) - p).norm();
     for (size_t l = 1; l + 1 < at.size(); ++l) {
-      out.params.push_back(at.fractions()[l]);
       const geo::Vec3 q = at.at(p, l);
+      out.params.push_back(length > 0 ? (q - p).norm() / length : at.fractions()[l] / at.fractions().back());
       out.points.push_back({q.x(), q.y(), q.z()});
     }
     if (c.beg != src) {
       std::reverse(out.params.begin(), out.params.end());
+      for (double& t : out.params) t = 1. - t;
       std::reverse(out.points.begin(), out.points.end());
     }
     return out;

@@ -19,11 +19,13 @@ namespace {
 
 constexpr int kLine = 1, kTriangle = 2, kQuadrangle = 3;
 
+// Boundary-layer entities have no geometry of their own (they sit on their source): as
+// Gmsh, their new nodes stay straight.
 bool hasCurve(const geo::Model* m, const MeshEntity& e) {
-  return m && !e.discrete && m->curves().count(e.tag);
+  return m && !e.discrete && m->curves().count(e.tag) && !m->curve(e.tag).boundaryLayer;
 }
 bool hasSurface(const geo::Model* m, const MeshEntity& e) {
-  return m && !e.discrete && m->surfaces().count(e.tag);
+  return m && !e.discrete && m->surfaces().count(e.tag) && !m->surface(e.tag).boundaryLayer;
 }
 
 }  // namespace

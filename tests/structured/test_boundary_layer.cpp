@@ -8,6 +8,7 @@
 
 #include "common/source_loc.h"
 #include "mesh/boundary_layer_extrude.h"
+#include "mesh/high_order.h"
 #include "structured/structured_fixture.h"
 
 using namespace structured_test;
@@ -177,6 +178,37 @@ TEST(BoundaryLayer2D, EachIndexHasItsOwnNormalsAndTrianglesWithoutRecombine) {
   EXPECT_EQ(r.count(2, above[1].tag, 3), 4u * 3u);
   EXPECT_NEAR(sumOfAreas(r, 2, below[1].tag), 0.6, 1e-12);
   EXPECT_NEAR(sumOfAreas(r, 2, above[1].tag), 0.6, 1e-12);
+}
+
+TEST(BoundaryLayer2D, SecondOrderNodesStayStraight) {
+  // A quarter circle of radius 1 (8 segments), its layer 0.1 outwards: as Gmsh, the
+  // second-order nodes of the top curve are the chords' midpoints (the curve's own
+  // geometry still sits on the source).
+  geo::Model m;
+  m.addPoint(1, {0, 0, 0});
+  m.addPoint(2, {1, 0, 0});
+  m.addPoint(3, {0, 1, 0});
+  m.addCircleArc(1, 2, 1, 3);
+  m.setTransfiniteCurve({1}, 9, 1, 1.);
+  const int top = extrudeLayer(m, {{1, 1}}, layers({2}, {0.1}, true))[0].tag;
+  Meshed r = meshModel(m, 2);
+  Log log;
+  log.setVerbosity(0);
+  mesh::setOrder(&m, r.mesh, mesh::OrderSettings{}, log);
+  std::map<mesh::Tag, V3> at;
+  for (const auto& e : r.mesh.entities())
+    for (size_t k = 0; k < e.nodeTags.size(); ++k)
+      at[e.nodeTags[k]] = {e.xyz[3 * k], e.xyz[3 * k + 1], e.xyz[3 * k + 2]};
+  const mesh::ElementBlock* b = r.block(1, top, 8);
+  ASSERT_TRUE(b);
+  ASSERT_EQ(b->size(), 8u);
+  for (size_t i = 0; i < b->size(); ++i) {
+    const V3 a = at.at(b->nodes[3 * i]), c = at.at(b->nodes[3 * i + 1]),
+             mid = at.at(b->nodes[3 * i + 2]);
+    expectNear(mid, {(a[0] + c[0]) / 2, (a[1] + c[1]) / 2, 0}, "second-order node");
+    if (i > 0 && i < 7)
+      EXPECT_NEAR(std::hypot(mid[0], mid[1]), 1.1 * std::cos(M_PI / 32), 1e-12) << "line " << i;
+  }
 }
 
 TEST(BoundaryLayer3D, HexahedraAlongTheSurfaceNormal) {
