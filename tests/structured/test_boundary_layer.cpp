@@ -8,6 +8,7 @@
 
 #include "common/source_loc.h"
 #include "mesh/boundary_layer_extrude.h"
+#include "mesh/high_order.h"
 #include "structured/structured_fixture.h"
 
 using namespace structured_test;
@@ -149,6 +150,19 @@ TEST(BoundaryLayer2D, NodesAlongTheAveragedNormalsAtTheLayerHeights) {
   EXPECT_EQ(moved.size(), 3u);
 }
 
+TEST(BoundaryLayer2D, UsingViewMinus3SnapsTheNormalsToTheAxes) {
+  geo::Model m = corner();
+  geo::ExtrudeLayers l = layers({2}, {0.1}, true);
+  l.viewIndex = -3;
+  auto out = extrudeLayer(m, {{1, 1}, {1, 2}}, l);
+  Meshed r = meshModel(m, 2);
+  // The corner's bisector (1, -1) / sqrt 2 becomes (1, -1): the corner goes to (1.1, -0.1).
+  std::vector<V3> t1 = curveNodes(r, out[0].tag);
+  ASSERT_EQ(t1.size(), 5u);
+  expectNear(t1[1], {0.25, -0.1, 0}, "top of line 1");
+  expectNear(t1[4], {1.1, -0.1, 0}, "corner");
+}
+
 TEST(BoundaryLayer2D, EachIndexHasItsOwnNormalsAndTrianglesWithoutRecombine) {
   geo::Model m;
   m.addPoint(1, {0, 0, 0});
@@ -164,6 +178,37 @@ TEST(BoundaryLayer2D, EachIndexHasItsOwnNormalsAndTrianglesWithoutRecombine) {
   EXPECT_EQ(r.count(2, above[1].tag, 3), 4u * 3u);
   EXPECT_NEAR(sumOfAreas(r, 2, below[1].tag), 0.6, 1e-12);
   EXPECT_NEAR(sumOfAreas(r, 2, above[1].tag), 0.6, 1e-12);
+}
+
+TEST(BoundaryLayer2D, SecondOrderNodesStayStraight) {
+  // A quarter circle of radius 1 (8 segments), its layer 0.1 outwards: as Gmsh, the
+  // second-order nodes of the top curve are the chords' midpoints (the curve's own
+  // geometry still sits on the source).
+  geo::Model m;
+  m.addPoint(1, {0, 0, 0});
+  m.addPoint(2, {1, 0, 0});
+  m.addPoint(3, {0, 1, 0});
+  m.addCircleArc(1, 2, 1, 3);
+  m.setTransfiniteCurve({1}, 9, 1, 1.);
+  const int top = extrudeLayer(m, {{1, 1}}, layers({2}, {0.1}, true))[0].tag;
+  Meshed r = meshModel(m, 2);
+  Log log;
+  log.setVerbosity(0);
+  mesh::setOrder(&m, r.mesh, mesh::OrderSettings{}, log);
+  std::map<mesh::Tag, V3> at;
+  for (const auto& e : r.mesh.entities())
+    for (size_t k = 0; k < e.nodeTags.size(); ++k)
+      at[e.nodeTags[k]] = {e.xyz[3 * k], e.xyz[3 * k + 1], e.xyz[3 * k + 2]};
+  const mesh::ElementBlock* b = r.block(1, top, 8);
+  ASSERT_TRUE(b);
+  ASSERT_EQ(b->size(), 8u);
+  for (size_t i = 0; i < b->size(); ++i) {
+    const V3 a = at.at(b->nodes[3 * i]), c = at.at(b->nodes[3 * i + 1]),
+             mid = at.at(b->nodes[3 * i + 2]);
+    expectNear(mid, {(a[0] + c[0]) / 2, (a[1] + c[1]) / 2, 0}, "second-order node");
+    if (i > 0 && i < 7)
+      EXPECT_NEAR(std::hypot(mid[0], mid[1]), 1.1 * std::cos(M_PI / 32), 1e-12) << "line " << i;
+  }
 }
 
 TEST(BoundaryLayer3D, HexahedraAlongTheSurfaceNormal) {
@@ -204,6 +249,50 @@ TEST(BoundaryLayer3D, ReversedSourceAndScaleLastLayerWithPrisms) {
   EXPECT_NEAR(sumOfVolumes(r, out[1].tag), height, 1e-12);
 }
 
+TEST(BoundaryLayer3D, ScaleLastLayerAveragesWithUnscaledNeighbours) {
+  // Squares [0,1] x [0,1] (ScaleLastLayer) and [1,2] x [0,1] (not), 4 x 4 quadrangles
+  // each, in the same layer index: the last layer (0.1 .. 0.5) scales by 0.25 on the
+  // first, by 1 on the second and by their mean 0.625 on the shared edge.
+  geo::Model m;
+  polygon(m, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
+  m.addPoint(5, {2, 0, 0});
+  m.addPoint(6, {2, 1, 0});
+  m.addCurve(5, geo::CurveType::Line, {2, 5});
+  m.addCurve(6, geo::CurveType::Line, {5, 6});
+  m.addCurve(7, geo::CurveType::Line, {6, 3});
+  m.addCurveLoop(2, {5, 6, 7, -2});
+  m.addPlaneSurface(2, {2});
+  m.setTransfiniteCurve(m.tags(1), 5, 1, 1.);
+  for (int s : {1, 2}) m.setTransfiniteSurface(s, "Left", {}), m.setRecombine(2, s, true);
+  geo::ExtrudeLayers scaled = layers({1, 1}, {0.1, 0.5}, true);
+  scaled.scaleLast = true;
+  const int top1 = extrudeLayer(m, {{2, 1}}, scaled)[0].tag;
+  const int top2 = extrudeLayer(m, {{2, 2}}, layers({1, 1}, {0.1, 0.5}, true))[0].tag;
+  Meshed r = meshModel(m, 3);
+  for (int top : {top1, top2}) {
+    const mesh::MeshEntity* e = r.mesh.find(2, top);
+    ASSERT_TRUE(e);
+    for (size_t i = 0; i < e->numNodes(); ++i) {
+      const double x = e->xyz[3 * i];
+      EXPECT_NEAR(e->xyz[3 * i + 2], x < 1 ? 0.2 : 0.5, 1e-12)
+          << "top " << top << " node at x = " << x;
+    }
+  }
+  // The shared lateral curve from point 3 = (1, 1): 0.1, then 0.1 + 0.4 * 0.625 (as
+  // gmsh 4.8.4 gives).
+  int found = 0;
+  for (const auto& [tag, c] : m.curves())
+    if (c.boundaryLayer && c.extrude && c.extrude->mode == geo::ExtrusionInfo::Extruded &&
+        c.extrude->source == 3) {
+      std::vector<V3> n = curveNodes(r, tag);
+      ASSERT_EQ(n.size(), 3u);
+      expectNear(n[1], {1, 1, 0.1}, "inner layer");
+      expectNear(n[2], {1, 1, 0.35}, "top");
+      ++found;
+    }
+  EXPECT_EQ(found, 1);
+}
+
 // Meshing m up to dim stops with a ScriptError whose message contains `text`.
 void expectMeshError(const geo::Model& m, int dim, const std::string& text) {
   try {
@@ -225,6 +314,11 @@ TEST(BoundaryLayer, UsingViewBadIndicesAndMovedCurvesStopWithClearErrors) {
   geo::Model index = square(true);
   extrudeLayer(index, {{2, 1}}, layers({2}, {0.1}, true, 2));
   expectMeshError(index, 2, "Boundary layer index should be 0 or 1 (Using Index[2])");
+  geo::Model field = square(true);
+  l.viewIndex = -5;
+  extrudeLayer(field, {{2, 1}}, l);
+  expectMeshError(field, 2,
+                  "Using View[-5] (normals scaled by the background field) is not implemented yet");
   // A line from a boundary-layer point would need remeshing on the moved geometry.
   geo::Model line = corner();
   auto out = extrudeLayer(line, {{1, 1}}, layers({2}, {0.1}, true));
