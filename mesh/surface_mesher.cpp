@@ -112,7 +112,11 @@ void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings
     if (!meshed.count(tag))
       throw ScriptError(fmt::format("Surface {}: its extrusion source {} cannot be meshed", tag,
                                     s.extrude ? s.extrude->source : 0));
-  meshCompoundSurfaces(ctx);  // after their members
+  {
+    const NodeIndex boundary(mesh);
+    SurfaceMeshContext ctx{model, mesh, boundary, settings, log, nextNode, nextElement};
+    meshCompoundSurfaces(ctx);  // after their members
+  }
   log.info(meshReport(mesh, 2, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()));
 }
 
