@@ -30,12 +30,6 @@ int BoundaryLayerSpec::fanSize(int p) const {
   return defaultFanElements;
 }
 
-double BoundaryLayerSpec::wallSize(int p) const {
-  for (size_t i = 0; i < points.size(); ++i)
-    if (points[i] == p && i < pointSizes.size()) return pointSizes[i];
-  return size;
-}
-
 namespace {
 
 std::vector<int> ints(const FieldValue& v) {

@@ -15,7 +15,7 @@ struct BoundaryLayerSpec {
   std::vector<int> points;          // PointsList (the ends of the layer)
   std::vector<int> fanPoints;       // FanPointsList
   std::vector<int> fanSizes;        // FanPointsSizesList (per fan point; else the default)
-  std::vector<double> pointSizes;   // SizesList (first height per point of PointsList)
+  std::vector<double> pointSizes;   // SizesList (read; Gmsh 4.8's 2D layers do not use it)
   std::vector<int> excludedSurfaces;
   double size = 0.1;                // Size: first layer height
   double ratio = 1.1;               // Ratio between successive heights
@@ -32,8 +32,6 @@ struct BoundaryLayerSpec {
   bool isFanPoint(int p) const;
   // The number of fan elements over a half turn at fan point p.
   int fanSize(int p) const;
-  // The first height at point p (SizesList entry of p in PointsList, else Size).
-  double wallSize(int p) const;
 };
 
 // The curves of surface `surface` (bounding or embedded) that grow a layer into it: the

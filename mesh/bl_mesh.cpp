@@ -82,7 +82,6 @@ class LayerBuilder {
   std::map<int, std::vector<int>> tangents_;    // point -> next node on a non-layer curve
   std::map<int, int> tangentCurve_;             // point -> that curve (signed: from the point)
   std::map<int, std::vector<int>> columnsAt_;
-  std::vector<std::vector<int>> chains_;        // layer curves' points
 
   V2 p(int i) const { return {xy_[2 * i], xy_[2 * i + 1]}; }
   int point(Tag t) const {
@@ -104,7 +103,6 @@ class LayerBuilder {
   void collectEdges(const BoundaryLayerSpec& bl, const std::vector<int>& blCurves);
   void collectNormals(const std::vector<int>& tris);
   std::vector<V2> directions(const BoundaryLayerSpec& bl, int v, bool& fan);
-  double wallSize(const BoundaryLayerSpec& bl, int v) const;
   void grow(const BoundaryLayerSpec& bl, int v, V2 dir);
   void endColumn(int v);
   int bestColumn(int v, V2 n) const;
@@ -116,11 +114,12 @@ class LayerBuilder {
 // The layer curves' edges (chains of points), the neighbours of each layer point, and
 // the first segment of each other curve of the surface at its ends.
 void LayerBuilder::collectEdges(const BoundaryLayerSpec& bl, const std::vector<int>& blCurves) {
+  // As Gmsh: the embedded curves first, then the boundary's.
   std::vector<int> curves;
-  for (int c : dom_.model.surfaces().at(dom_.surface).curves) curves.push_back(std::abs(c));
   if (auto e = dom_.model.embedded().find({2, dom_.surface}); e != dom_.model.embedded().end())
     for (const geo::DimTag& d : e->second)
       if (d.dim == 1) curves.push_back(std::abs(d.tag));
+  for (int c : dom_.model.surfaces().at(dom_.surface).curves) curves.push_back(std::abs(c));
   for (int c : curves) {
     std::vector<Tag> chain = curveChain(dom_.model, dom_.mesh, c);
     if (chain.size() < 2) continue;
@@ -141,7 +140,6 @@ void LayerBuilder::collectEdges(const BoundaryLayerSpec& bl, const std::vector<i
       neighbours_[a].push_back(b);
       neighbours_[b].push_back(a);
     }
-    chains_.push_back(pts);
   }
 }
 
@@ -247,25 +245,12 @@ void LayerBuilder::endColumn(int v) {
   columns_.push_back(std::move(col));
 }
 
-// The first height at v: the point's, or along a curve the quadratic blend of its ends'.
-double LayerBuilder::wallSize(const BoundaryLayerSpec& bl, int v) const {
-  if (const int mp = modelPointOf(v)) return bl.wallSize(mp);
-  if (bl.pointSizes.empty()) return bl.size;
-  for (const std::vector<int>& ch : chains_) {
-    auto it = std::find(ch.begin(), ch.end(), v);
-    if (it == ch.end()) continue;
-    const double x = double(it - ch.begin()) / double(ch.size() - 1);
-    const double hb = bl.wallSize(modelPointOf(ch.front())), he = bl.wallSize(modelPointOf(ch.back()));
-    return hb * (1 - x) * (1 - x) + std::min(hb, he) * 2 * x * (1 - x) + he * x * x;
-  }
-  return bl.size;
-}
-
 // A column from v along dir: heights h, h (1 + r), h (1 + r + r^2), ... up to Thickness
 // (or the beta law's NbLayers heights).
 void LayerBuilder::grow(const BoundaryLayerSpec& bl, int v, V2 dir) {
   Column col{v, dir.unit(), {}};
-  const double h = wallSize(bl, v);
+  // Gmsh 4.8 starts every column at Size (SizesList does not change them).
+  const double h = bl.size;
   const V2 base = p(v);
   if (bl.betaLaw) {
     const double zlog = std::log((1 + bl.beta) / (bl.beta - 1));
@@ -346,7 +331,7 @@ void LayerBuilder::fanElements(int v, bool quads) {
 void LayerBuilder::build(const BoundaryLayerSpec& bl, const std::vector<int>& blCurves,
                          const std::vector<int>& initialTris) {
   normals_.clear(), oriented_.clear(), neighbours_.clear(), tangents_.clear(), tangentCurve_.clear();
-  columnsAt_.clear(), chains_.clear();
+  columnsAt_.clear();
   collectEdges(bl, blCurves);
   collectNormals(initialTris);
   std::vector<int> fans;

@@ -152,3 +152,28 @@ TEST(BoundaryLayer, MeshAdaptOnlyTriangulatesTheRest) {
   EXPECT_EQ(st.triangles, 80u);
   EXPECT_NEAR(st.area, 4.0 - 0.16, 1e-9);
 }
+
+TEST(BoundaryLayer, ClosedLayerWithCornersAndSizesList) {
+  // All four sides: bisector columns at the corners, 40 segments x 3 layers; as Gmsh 4.8,
+  // SizesList does not change the heights (Gmsh: 120 quadrangles, 220 triangles).
+  std::string geo = kSquare;
+  geo.replace(geo.find("CurvesList = {1}"), 16, "CurvesList = {1, 2, 3, 4}");
+  mesh::Mesh m = test::meshScript(geo + "Field[1].Quads = 1; Field[1].SizesList = {0.002, 0.02};\n");
+  const test::SurfaceStats st = test::checkSurface(m, 1, up);
+  EXPECT_EQ(st.problems, "");
+  EXPECT_NEAR(st.area, 1.0, 1e-9);
+  EXPECT_EQ(st.quads, 120u);
+  // The corner column at (0, 0) runs along the bisector (Gmsh weighs one normal by 1.01),
+  // its nodes at distances 0.01, 0.023, 0.0399 from the sides (their geometric mean).
+  const auto xyz = test::nodeCoordinates(m);
+  std::set<long> diagonal;
+  for (const auto& b : m.find(2, 1)->blocks)
+    if (b.type == 3)
+      for (mesh::Tag t : b.nodes) {
+        const Vec& p = xyz.at(t);
+        if (std::abs(p[0] - p[1]) <= 0.02 * p[0] && p[0] < 0.1) diagonal.insert(std::lround(std::sqrt(p[0] * p[1]) * 1e5));
+      }
+  EXPECT_EQ(diagonal, (std::set<long>{0, 1000, 2300, 3990}));
+  EXPECT_GT(st.triangles, 165u);
+  EXPECT_LT(st.triangles, 275u);
+}
