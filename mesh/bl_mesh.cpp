@@ -9,6 +9,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <string>
 #include <unordered_map>
 
 #include "common/source_loc.h"
@@ -259,6 +260,10 @@ void LayerBuilder::grow(const BoundaryLayerSpec& bl, int v, V2 dir) {
       const double power = std::exp(zlog * (1. - double(i + 1) / bl.nbLayers));
       t[i] = 1 + bl.beta * (1 - power) / (1 + power);
     }
+    // Gmsh 4.8 prints the law's heights for each column, on standard output.
+    std::string line = "T = ";
+    for (double x : t) line += fmt::format("{:12.5E} ", x);
+    log_.direct(line);
     for (int i = 0; i < bl.nbLayers; ++i) col.nodes.push_back(addNode(base + dir * (h * t[i] / t[0])));
   } else if (h > 0) {
     for (double L = h; L <= bl.thickness && col.nodes.size() < 100000;) {

@@ -177,3 +177,26 @@ TEST(BoundaryLayer, ClosedLayerWithCornersAndSizesList) {
   EXPECT_GT(st.triangles, 165u);
   EXPECT_LT(st.triangles, 275u);
 }
+
+TEST(BoundaryLayer, BetaLawHeightsAndGmshsPrintout) {
+  // NbLayers heights Size t_i / t_0 of the beta law; Gmsh 4.8 prints the t_i for each
+  // column it grows (9 here: the layer's ends take the side curves' nodes).
+  std::string log;
+  mesh::Mesh m = test::meshScript(
+      std::string(kSquare) + "Field[1].Quads = 1; Field[1].BetaLaw = 1; Field[1].NbLayers = 4; Field[1].Beta = 1.05;\n",
+      "", &log);
+  const test::SurfaceStats st = test::checkSurface(m, 1, up);
+  EXPECT_EQ(st.problems, "");
+  EXPECT_EQ(st.quads, 40u);  // Gmsh: 40 quadrangles, 206 triangles
+  std::set<long> heights;
+  const auto xyz = test::nodeCoordinates(m);
+  for (const auto& b : m.find(2, 1)->blocks)
+    if (b.type == 3)
+      for (mesh::Tag t : b.nodes)
+        if (std::abs(xyz.at(t)[0] - 0.5) < 1e-9) heights.insert(std::lround(xyz.at(t)[1] * 1e5));
+  EXPECT_EQ(heights, (std::set<long>{0, 1000, 3242, 7559, 13875}));
+  const std::string line = "T =  7.20737E-02  2.33664E-01  5.44827E-01  1.00000E+00 \n";
+  size_t count = 0;
+  for (size_t p = log.find(line); p != std::string::npos; p = log.find(line, p + 1)) ++count;
+  EXPECT_EQ(count, 9u);
+}
