@@ -60,6 +60,17 @@ size_t elementsAt(const mesh::Mesh& m, int s, int type, mesh::Tag t) {
   return n;
 }
 
+// The heights (y, times `scale`, rounded) of the quadrangles' nodes of surface 1 at x.
+std::set<long> columnHeights(const mesh::Mesh& m, double x, double scale) {
+  std::set<long> heights;
+  const auto xyz = test::nodeCoordinates(m);
+  for (const auto& b : m.find(2, 1)->blocks)
+    if (b.type == 3)
+      for (mesh::Tag t : b.nodes)
+        if (std::abs(xyz.at(t)[0] - x) < 1e-9) heights.insert(std::lround(xyz.at(t)[1] * scale));
+  return heights;
+}
+
 }  // namespace
 
 TEST(BoundaryLayer, ColumnHeightsAreAGeometricSeries) {
@@ -73,13 +84,7 @@ TEST(BoundaryLayer, ColumnHeightsAreAGeometricSeries) {
   EXPECT_GT(st.triangles, 165u);
   EXPECT_LT(st.triangles, 275u);
   // The column at x = 0.5: the wall node and the three heights.
-  std::set<long> heights;
-  const auto xyz = test::nodeCoordinates(m);
-  for (const auto& b : m.find(2, 1)->blocks)
-    if (b.type == 3)
-      for (mesh::Tag t : b.nodes)
-        if (std::abs(xyz.at(t)[0] - 0.5) < 1e-9) heights.insert(std::lround(xyz.at(t)[1] * 1e6));
-  EXPECT_EQ(heights, (std::set<long>{0, 10000, 23000, 39900}));
+  EXPECT_EQ(columnHeights(m, 0.5, 1e6), (std::set<long>{0, 10000, 23000, 39900}));
   // The 1D mesh is unchanged: 10 segments on each side.
   for (int c = 1; c <= 4; ++c) EXPECT_EQ(m.find(1, c)->numElements(), 10u) << "curve " << c;
 }
@@ -188,13 +193,7 @@ TEST(BoundaryLayer, BetaLawHeightsAndGmshsPrintout) {
   const test::SurfaceStats st = test::checkSurface(m, 1, up);
   EXPECT_EQ(st.problems, "");
   EXPECT_EQ(st.quads, 40u);  // Gmsh: 40 quadrangles, 206 triangles
-  std::set<long> heights;
-  const auto xyz = test::nodeCoordinates(m);
-  for (const auto& b : m.find(2, 1)->blocks)
-    if (b.type == 3)
-      for (mesh::Tag t : b.nodes)
-        if (std::abs(xyz.at(t)[0] - 0.5) < 1e-9) heights.insert(std::lround(xyz.at(t)[1] * 1e5));
-  EXPECT_EQ(heights, (std::set<long>{0, 1000, 3242, 7559, 13875}));
+  EXPECT_EQ(columnHeights(m, 0.5, 1e5), (std::set<long>{0, 1000, 3242, 7559, 13875}));
   const std::string line = "T =  7.20737E-02  2.33664E-01  5.44827E-01  1.00000E+00 \n";
   size_t count = 0;
   for (size_t p = log.find(line); p != std::string::npos; p = log.find(line, p + 1)) ++count;
