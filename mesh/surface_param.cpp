@@ -390,6 +390,10 @@ size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
     if (!plane)
       throw ScriptError(fmt::format(
           "Surface {}: 2D boundary layers (BoundaryLayer Field) on a curved surface are not implemented yet", s.tag));
+    if ((s.recombine || settings.recombineAll) && settings.recombinationAlgorithm >= 2)
+      throw ScriptError(fmt::format("Surface {}: 2D boundary layers (BoundaryLayer Field) with full-quad "
+                                    "recombination (Mesh.RecombinationAlgorithm {}) are not implemented yet",
+                                    s.tag, settings.recombinationAlgorithm));
     try {
       const BoundaryLayerResult r =
           meshWithBoundaryLayers({ctx.model, ctx.mesh, s.tag, dom.in, dom.tags}, settings.boundaryLayers, opt, ctx.log);

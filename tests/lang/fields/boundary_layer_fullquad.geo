@@ -1,0 +1,11 @@
+// A boundary layer with full-quad recombination (Mesh.RecombinationAlgorithm 2 or 3):
+// not implemented yet.
+Point(1) = {0, 0, 0, 0.1}; Point(2) = {1, 0, 0, 0.1}; Point(3) = {1, 1, 0, 0.1}; Point(4) = {0, 1, 0, 0.1};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};
+Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};
+Field[1] = BoundaryLayer;
+Field[1].CurvesList = {1};
+BoundaryLayer Field = 1;
+Recombine Surface{1};
+Mesh.RecombinationAlgorithm = 2;
+Mesh 2;                             // expect error line 11: Surface 1: 2D boundary layers (BoundaryLayer Field) with full-quad recombination (Mesh.RecombinationAlgorithm 2) are not implemented yet
