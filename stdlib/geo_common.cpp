@@ -212,7 +212,8 @@ vm::Value result(const CommandArgs& c, const std::vector<geo::DimTag>& ents) {
 namespace {
 
 // Gmsh puts a layer's heights on the 1D mesh of the other curves at its end points
-// (PointsList): not done here, so such a curve stops the meshing.
+// (PointsList), and its 2D layer then ends on those nodes. The 1D mesher does not do it
+// yet (1D meshes stay as without the field), so such a curve stops 2D meshing.
 void checkBoundaryLayerEnds(const Session& s) {
   for (int t : s.boundaryLayerFields) {
     if (!s.fields.count(t)) continue;
@@ -241,7 +242,7 @@ void meshModel(Session& s, int dim) {
   if (dim >= 1 && !s.model.homologyRequests().empty())
     throw ScriptError(fmt::format("{} computation (requested by the script, done after meshing) is not implemented yet",
                                   s.model.homologyRequests().front().type));
-  if (dim >= 1) checkBoundaryLayerEnds(s);
+  if (dim >= 2) checkBoundaryLayerEnds(s);
   mesh::syncEntities(s.model, s.mesh);
   s.meshedDim = 0;
   if (dim >= 1) {
