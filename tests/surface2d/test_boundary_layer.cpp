@@ -60,6 +60,17 @@ size_t elementsAt(const mesh::Mesh& m, int s, int type, mesh::Tag t) {
   return n;
 }
 
+// The heights (y, times `scale`, rounded) of the quadrangles' nodes of surface 1 at x.
+std::set<long> columnHeights(const mesh::Mesh& m, double x, double scale) {
+  std::set<long> heights;
+  const auto xyz = test::nodeCoordinates(m);
+  for (const auto& b : m.find(2, 1)->blocks)
+    if (b.type == 3)
+      for (mesh::Tag t : b.nodes)
+        if (std::abs(xyz.at(t)[0] - x) < 1e-9) heights.insert(std::lround(xyz.at(t)[1] * scale));
+  return heights;
+}
+
 }  // namespace
 
 TEST(BoundaryLayer, ColumnHeightsAreAGeometricSeries) {
@@ -73,13 +84,7 @@ TEST(BoundaryLayer, ColumnHeightsAreAGeometricSeries) {
   EXPECT_GT(st.triangles, 165u);
   EXPECT_LT(st.triangles, 275u);
   // The column at x = 0.5: the wall node and the three heights.
-  std::set<long> heights;
-  const auto xyz = test::nodeCoordinates(m);
-  for (const auto& b : m.find(2, 1)->blocks)
-    if (b.type == 3)
-      for (mesh::Tag t : b.nodes)
-        if (std::abs(xyz.at(t)[0] - 0.5) < 1e-9) heights.insert(std::lround(xyz.at(t)[1] * 1e6));
-  EXPECT_EQ(heights, (std::set<long>{0, 10000, 23000, 39900}));
+  EXPECT_EQ(columnHeights(m, 0.5, 1e6), (std::set<long>{0, 10000, 23000, 39900}));
   // The 1D mesh is unchanged: 10 segments on each side.
   for (int c = 1; c <= 4; ++c) EXPECT_EQ(m.find(1, c)->numElements(), 10u) << "curve " << c;
 }
@@ -151,4 +156,46 @@ TEST(BoundaryLayer, MeshAdaptOnlyTriangulatesTheRest) {
   EXPECT_EQ(st.quads, 104u);
   EXPECT_EQ(st.triangles, 80u);
   EXPECT_NEAR(st.area, 4.0 - 0.16, 1e-9);
+}
+
+TEST(BoundaryLayer, ClosedLayerWithCornersAndSizesList) {
+  // All four sides: bisector columns at the corners, 40 segments x 3 layers; as Gmsh 4.8,
+  // SizesList does not change the heights (Gmsh: 120 quadrangles, 220 triangles).
+  std::string geo = kSquare;
+  geo.replace(geo.find("CurvesList = {1}"), 16, "CurvesList = {1, 2, 3, 4}");
+  mesh::Mesh m = test::meshScript(geo + "Field[1].Quads = 1; Field[1].SizesList = {0.002, 0.02};\n");
+  const test::SurfaceStats st = test::checkSurface(m, 1, up);
+  EXPECT_EQ(st.problems, "");
+  EXPECT_NEAR(st.area, 1.0, 1e-9);
+  EXPECT_EQ(st.quads, 120u);
+  // The corner column at (0, 0) runs along the bisector (Gmsh weighs one normal by 1.01),
+  // its nodes at distances 0.01, 0.023, 0.0399 from the sides (their geometric mean).
+  const auto xyz = test::nodeCoordinates(m);
+  std::set<long> diagonal;
+  for (const auto& b : m.find(2, 1)->blocks)
+    if (b.type == 3)
+      for (mesh::Tag t : b.nodes) {
+        const Vec& p = xyz.at(t);
+        if (std::abs(p[0] - p[1]) <= 0.02 * p[0] && p[0] < 0.1) diagonal.insert(std::lround(std::sqrt(p[0] * p[1]) * 1e5));
+      }
+  EXPECT_EQ(diagonal, (std::set<long>{0, 1000, 2300, 3990}));
+  EXPECT_GT(st.triangles, 165u);
+  EXPECT_LT(st.triangles, 275u);
+}
+
+TEST(BoundaryLayer, BetaLawHeightsAndGmshsPrintout) {
+  // NbLayers heights Size t_i / t_0 of the beta law; Gmsh 4.8 prints the t_i for each
+  // column it grows (9 here: the layer's ends take the side curves' nodes).
+  std::string log;
+  mesh::Mesh m = test::meshScript(
+      std::string(kSquare) + "Field[1].Quads = 1; Field[1].BetaLaw = 1; Field[1].NbLayers = 4; Field[1].Beta = 1.05;\n",
+      "", &log);
+  const test::SurfaceStats st = test::checkSurface(m, 1, up);
+  EXPECT_EQ(st.problems, "");
+  EXPECT_EQ(st.quads, 40u);  // Gmsh: 40 quadrangles, 206 triangles
+  EXPECT_EQ(columnHeights(m, 0.5, 1e5), (std::set<long>{0, 1000, 3242, 7559, 13875}));
+  const std::string line = "T =  7.20737E-02  2.33664E-01  5.44827E-01  1.00000E+00 \n";
+  size_t count = 0;
+  for (size_t p = log.find(line); p != std::string::npos; p = log.find(line, p + 1)) ++count;
+  EXPECT_EQ(count, 9u);
 }
