@@ -225,6 +225,10 @@ size_t meshCompound(SurfaceMeshContext& ctx, const std::vector<int>& ms, size_t 
       const std::array<double, 3> x = P.point(P.locate(u, v));
       return settings.field(tag, x[0], x[1], x[2]);
     };
+  // The sizes at the boundary nodes are the mean lengths of their segments: Gmsh's
+  // compound meshes show it (benchmarks/2d/compound_with_physicals.geo: 6 triangles, none
+  // inside), not the shortest edges of the initial triangulation as on other surfaces.
+  opt.sizeFromInitialMesh = false;
   opt.firstForm = [&P](double u, double v, double g[3]) {
     const double* f = P.firstForm(P.locate(u, v).tri);
     std::copy(f, f + 3, g);

@@ -64,6 +64,46 @@ void fillMissingSizes(const Triangulation& T, std::vector<double>& h, int n) {
     if (!std::isfinite(h[v]) && cnt[v] > 0) h[v] = sum[v] / cnt[v];
 }
 
+// Gmsh's input point sizes (Tri2DOptions::sizeFromInitialMesh) into h (triangulation
+// numbers): the shortest edge of the inside triangles at each point, floored at half its
+// longest boundary segment; an isolated point keeps its given size when smaller.
+void initialMeshSizes(const Triangulation& T, const Tri2DInput& in, const Tri2DOptions& opt,
+                      const std::vector<int>& dupOf, const std::vector<int>& toT, std::vector<double>& h,
+                      int n) {
+  auto dist = [&](int a, int b) {  // input numbers
+    if (opt.inputDistance) return opt.inputDistance(a, b);
+    return std::hypot(in.xy[2 * a] - in.xy[2 * b], in.xy[2 * a + 1] - in.xy[2 * b + 1]);
+  };
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> shortest(n, inf), floor(n, 0.0);
+  std::vector<char> onSegment(n, 0);
+  for (int t = 0; t < T.numTriangleSlots(); ++t) {
+    if (T.reg[t] != tri2d::kInside) continue;
+    for (int i = 0; i < 3; ++i) {
+      const int u = T.tv[3 * t + i], v = T.tv[3 * t + (i + 1) % 3];
+      if (u >= n || v >= n) continue;
+      const double d = dist(T.label[u], T.label[v]);
+      if (!(d > 0)) continue;  // two points of one node (a collapsed side)
+      shortest[u] = std::min(shortest[u], d);
+      shortest[v] = std::min(shortest[v], d);
+    }
+  }
+  for (const std::vector<int>* segs : {&in.segments, &in.embeddedSegments})
+    for (size_t i = 0; i + 1 < segs->size(); i += 2) {
+      const int a = (*segs)[i], b = (*segs)[i + 1], ta = toT[dupOf[a] >= 0 ? dupOf[a] : a],
+                tb = toT[dupOf[b] >= 0 ? dupOf[b] : b];
+      onSegment[ta] = onSegment[tb] = 1;
+      if (segs != &in.segments) continue;
+      const double d = 0.5 * dist(a, b);
+      floor[ta] = std::max(floor[ta], d);
+      floor[tb] = std::max(floor[tb], d);
+    }
+  for (int k = 0; k < n; ++k) {
+    if (!std::isfinite(shortest[k])) continue;
+    h[k] = onSegment[k] ? std::max(shortest[k], floor[k]) : std::min(h[k], shortest[k]);
+  }
+}
+
 // Inside triangles; the input points keep their numbers, the bounding triangle's vertices
 // and unreferenced new vertices are dropped from the numbering.
 Tri2DMesh extract(const Triangulation& T, int n) {
@@ -211,6 +251,7 @@ Tri2DMesh triangulate2D(const Tri2DInput& in, const Tri2DOptions& opt) {
     std::vector<double> h(n);
     for (int k = 0; k < n; ++k) h[k] = hIn[T.label[k]];
     fillMissingSizes(T, h, n);
+    if (opt.sizeFromInitialMesh) initialMeshSizes(T, in, opt, dupOf, toT, h, n);
     for (int k = 0; k < n; ++k) S.set(k, T.xy[2 * k], T.xy[2 * k + 1], h[k]);  // boundary lengths already carry the factor
     S.h.resize(n + 3, std::numeric_limits<double>::infinity());
     S.m.resize(3 * (n + 3), 0.0);

@@ -47,6 +47,14 @@ struct Tri2DOptions {
   bool anisotropic() const { return metric || firstForm; }
   bool extendFromBoundary =
       true;                 // interpolate the boundary sizes (Mesh.MeshSizeExtendFromBoundary)
+  // The sizes at the input points as Gmsh sets them (the surface mesher asks for it): the
+  // shortest edge at the point in the constrained triangulation of the input (so that
+  // thin parts of the domain are refined across), at least half of the longest boundary
+  // segment at it; isolated points keep a smaller given size. False: the given size, else
+  // the mean length of the point's segments. `inputDistance` measures the edge between
+  // two input points (3D length on a surface; empty: the length in the plane).
+  bool sizeFromInitialMesh = false;
+  std::function<double(int a, int b)> inputDistance;
   double sizeFactor = 1.0;  // Mesh.MeshSizeFactor
   double minSize = 0.0, maxSize = 1e22;
   int smoothingSteps = 1;         // Mesh.Smoothing: Laplacian passes after refinement

@@ -303,6 +303,12 @@ void firstForm(const geo::SurfaceGeom& g, double u, double v, double m[3]) {
 
 }  // namespace
 
+double nodeDistance(const NodeIndex& nodes, Tag a, Tag b) {
+  const double* x = nodes.xyz(a);
+  const double* y = nodes.xyz(b);
+  return std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]));
+}
+
 AlgorithmChoice surfaceAlgorithm(int requested, bool plane) {
   AlgorithmChoice c;
   switch (requested) {
@@ -350,6 +356,7 @@ Tri2DOptions surfaceKernelOptions(const SurfaceMeshSettings& settings, int reque
   opt.minSize = settings.sizeMin;
   opt.maxSize = settings.sizeMax;
   opt.smoothingSteps = std::max(1, settings.smoothing);
+  opt.sizeFromInitialMesh = true;  // Gmsh's sizes at the boundary nodes
   return opt;
 }
 
@@ -370,15 +377,23 @@ size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   Tri2DOptions opt = surfaceKernelOptions(settings, requestedAlgorithm(s, settings), plane, s.meshSizeFromBoundary);
   // Members of a compound surface are meshed finer (Mesh.CompoundMeshSizeFactor): the
   // compound's parametrisation is made from their mesh.
-  if (isCompoundMember(ctx.model, s.tag)) {
-    for (double& h : dom.in.pointSize) h *= settings.compoundSizeFactor;
-    opt.sizeFactor *= settings.compoundSizeFactor;
+  const bool member = isCompoundMember(ctx.model, s.tag);
+  const double scale = member ? settings.compoundSizeFactor : 1.0;
+  if (member) {
+    for (double& h : dom.in.pointSize) h *= scale;
+    opt.sizeFactor *= scale;
   }
   if (settings.field)
     opt.size = [&](double x, double y) {
       const Eigen::Vector2d uv = k.uv(x, y);
       const geo::Vec3 p = g.point(uv[0], uv[1]);
       return settings.field(s.tag, p.x(), p.y(), p.z());
+    };
+  // Sizes from 3D lengths between the input points' nodes (the parameter plane is not
+  // isometric to a curved surface), scaled for a compound's member.
+  if (!plane || member)
+    opt.inputDistance = [&dom, &ctx, scale](int a, int b) {
+      return scale * nodeDistance(ctx.boundary, dom.tags[a], dom.tags[b]);
     };
   if (!plane)
     opt.firstForm = [&g, &k](double x, double y, double m[3]) {

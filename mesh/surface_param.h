@@ -33,6 +33,9 @@ inline int requestedAlgorithm(const geo::Surface& s, const SurfaceMeshSettings& 
 Tri2DOptions surfaceKernelOptions(const SurfaceMeshSettings& settings, int requested, bool plane,
                                   int meshSizeFromBoundary);
 
+// The 3D distance between two nodes of the points' and curves' meshes.
+double nodeDistance(const NodeIndex& nodes, Tag a, Tag b);
+
 // Meshes surface s (any kind the unstructured path takes) with triangles; returns their count.
 size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
 

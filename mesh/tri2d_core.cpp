@@ -213,8 +213,14 @@ Triangulation::Refusal Triangulation::findCavity(const double* q, int t0, bool r
     if (e.cons == kFree) continue;
     const double* a = p(e.a);
     const double* b = p(e.b);
+    // As Gmsh, only a point that would make a flat triangle with the edge (an angle of
+    // almost 180 degrees at q) is refused: points near boundary segments are needed to
+    // refine thin parts of the domain and coarse curved surfaces, and the smoothing moves
+    // them. (The diametral circle, angle 90 degrees, refused nearly every point there.)
+    constexpr double kFlatCos = -0.9999;
     const double d = (a[0] - q[0]) * (b[0] - q[0]) + (a[1] - q[1]) * (b[1] - q[1]);
-    if (d <= 0) return Refusal::Encroaches;
+    if (d <= kFlatCos * std::hypot(a[0] - q[0], a[1] - q[1]) * std::hypot(b[0] - q[0], b[1] - q[1]))
+      return Refusal::Encroaches;
   }
   return Refusal::None;
 }

@@ -76,8 +76,8 @@ class Triangulation {
   enum class Refusal { None, Duplicate, OnConstraint, Encroaches, NotVisible };
   // Computes the cavity of point q found in triangle t (into cavity/boundary) without
   // changing the mesh. With `refining` (constraints present), the cavity is shrunk until
-  // it is star-shaped from q, and a point inside the diametral circle of a constrained edge
-  // of the cavity boundary is refused.
+  // it is star-shaped from q, and a point that would make a flat triangle (angle near 180
+  // degrees) with a constrained edge of the cavity boundary is refused.
   Refusal findCavity(const double* q, int t, bool refining);
   // Replaces the cavity by the fan of triangles around vertex v (into created).
   void commitCavity(int v);

@@ -160,8 +160,16 @@ int64_t removeLowValence(Triangulation& t, const SizeField& s, int firstFree) {
   const VertexStars st(t);
   std::vector<uint8_t> touched(t.numTriangleSlots(), 0);
   int64_t removed = 0;
+  // A triangle the refinement would split again (its normalised circumradius well above
+  // the refinement's limit) must not come back: in thin parts of the domain (one layer of
+  // nodes across) the low-valence nodes are the refinement.
+  constexpr double kRL = 1.5;
   auto triQ = [&](int a, int b, int c) {
-    return orient2d(t.p(a), t.p(b), t.p(c)) > 0 ? quality(t, s, a, b, c) : -1.0;
+    if (!(orient2d(t.p(a), t.p(b), t.p(c)) > 0)) return -1.0;
+    double mm[3];
+    for (int k = 0; k < 3; ++k) mm[k] = (s.m[3 * a + k] + s.m[3 * b + k] + s.m[3 * c + k]) / 3.0;
+    if (radiusRatio(t.p(a), t.p(b), t.p(c), mm) > kRL) return -1.0;
+    return quality(t, s, a, b, c);
   };
   for (int v = firstFree; v < t.numVertices(); ++v) {
     const int deg = st.start[v + 1] - st.start[v];

@@ -93,6 +93,10 @@ constexpr double kLimit = 1.2247448713915890;  // sqrt(3/2)
 // A refinement point closer than this (in units of the target size) to a vertex is refused.
 constexpr double kTooClose = 0.6;
 
+// Constrained edges longer than this (in target sizes) keep their diametral circle free of
+// refinement points.
+constexpr double kLongEdge = 2.0;
+
 enum : uint8_t { kWaiting = 0, kActive = 1, kAccepted = 2 };
 
 struct Item {
@@ -309,6 +313,17 @@ int Refiner::tryInsert(const double q[2], int start) {
   for (const CavityEdge& e : T.boundary) {
     const double* a = T.p(e.a);
     if (metricLen2(mq, a[0] - q[0], a[1] - q[1]) < kTooClose * kTooClose) return -1;
+  }
+  // A point inside the diametral circle of a constrained edge longer than kLongEdge target
+  // sizes would leave an obtuse triangle on it that no later point improves (such edges are
+  // never split). Near shorter edges (thin parts of the domain, coarse curved surfaces) the
+  // point is kept, as Gmsh keeps it: the smoothing moves it away from the edge.
+  for (const CavityEdge& e : T.boundary) {
+    if (e.cons == kFree) continue;
+    const double* a = T.p(e.a);
+    const double* b = T.p(e.b);
+    if ((a[0] - q[0]) * (b[0] - q[0]) + (a[1] - q[1]) * (b[1] - q[1]) > 0) continue;
+    if (metricLen2(mq, b[0] - a[0], b[1] - a[1]) > kLongEdge * kLongEdge) return -1;
   }
   const int v = T.addVertex(q[0], q[1]);
   S.set(v, q[0], q[1], hs);
