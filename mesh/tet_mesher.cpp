@@ -33,7 +33,7 @@ constexpr int kTetType = 4, kPyramidType = 7;
 // TetGen splits a tetrahedron whose circumradius exceeds the size at any of its corners
 // (-m); Gmsh compares it with the size interpolated inside. The sizes given to TetGen are
 // scaled by this factor, which gives Gmsh's element counts on uniform and graded meshes
-// (1.0 to 1.25 times Gmsh's on a cube and on cubes with holes).
+// (within 2% of them on a cube, on cubes with holes and with embedded entities).
 constexpr double kTetgenSizeScale = 1.4;
 // Far from the boundary, where a background field sets the size, the circumradius
 // criterion alone decides: this factor gives Gmsh's counts there.

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <unordered_map>
 #include <unordered_set>
 
 #include "mesh/quality.h"
@@ -31,7 +30,10 @@ class Optimizer {
   Optimizer(std::vector<double>& xyz, std::vector<int>& tets, size_t numFixed, const std::vector<int>& faces,
             const std::vector<int>& edges)
       : x_(xyz), fixed_(numFixed) {
-    for (size_t i = 0; i + 4 <= tets.size(); i += 4) t_.push_back({tets[i], tets[i + 1], tets[i + 2], tets[i + 3]});
+    for (size_t i = 0; i + 4 <= tets.size(); i += 4) {
+      t_.push_back({tets[i], tets[i + 1], tets[i + 2], tets[i + 3]});
+      q_.push_back(gamma(t_.back()));
+    }
     for (size_t i = 0; i + 2 < faces.size(); i += 3) constrainedFaces_.insert(key3(faces[i], faces[i + 1], faces[i + 2]));
     for (size_t i = 0; i + 1 < edges.size(); i += 2) constrainedEdges_.insert(key2(edges[i], edges[i + 1]));
   }
@@ -51,10 +53,11 @@ class Optimizer {
 
   // One sweep of flips over the tetrahedra below `threshold`; returns the flips made.
   size_t flipSweep(double threshold) {
-    buildAdjacency();
+    buildBalls();
+    touched_.assign(t_.size(), 0);
     std::vector<std::pair<double, int>> bad;
     for (size_t i = 0; i < t_.size(); ++i)
-      if (const double g = gamma(t_[i]); g < threshold) bad.push_back({g, int(i)});
+      if (q_[i] < threshold) bad.push_back({q_[i], int(i)});
     std::sort(bad.begin(), bad.end());
     size_t flips = 0;
     for (const auto& [g, i] : bad) {
@@ -67,16 +70,12 @@ class Optimizer {
 
   // Moves free nodes of the tetrahedra below `threshold`; returns the nodes moved.
   size_t relocationSweep(double threshold) {
-    std::vector<std::vector<int>> ball(x_.size() / 3);
-    for (size_t i = 0; i < t_.size(); ++i)
-      for (int v : t_[i]) ball[size_t(v)].push_back(int(i));
+    buildBalls();
     size_t moved = 0;
     for (size_t i = 0; i < t_.size(); ++i) {
-      if (gamma(t_[i]) >= threshold) continue;
-      for (int v : t_[i]) {
-        if (size_t(v) < fixed_) continue;
-        moved += relocate(v, ball[size_t(v)]);
-      }
+      if (q_[i] >= threshold) continue;
+      for (int v : t_[i])
+        if (size_t(v) >= fixed_) moved += relocate(v);
     }
     return moved;
   }
@@ -87,43 +86,49 @@ class Optimizer {
   }
   QualitySummary summary() const {
     QualitySummary q;
-    for (const Tet& t : t_) q.add(gamma(t));
+    for (double g : q_) q.add(g);
     return q;
   }
 
  private:
   const double* p(int i) const { return &x_[3 * size_t(i)]; }
 
-  void buildAdjacency() {
-    faces_.clear();
-    faces_.reserve(2 * t_.size());
-    ball_.assign(x_.size() / 3, {});
-    for (size_t i = 0; i < t_.size(); ++i) {
-      const Tet& t = t_[i];
-      for (int k = 0; k < 4; ++k) {
-        auto& f = faces_[key3(t[(k + 1) % 4], t[(k + 2) % 4], t[(k + 3) % 4])];
-        (f[0] < 0 ? f[0] : f[1]) = int(i);
-      }
-      for (int v : t) ball_[size_t(v)].push_back(int(i));
-    }
-    touched_.assign(t_.size(), 0);
+  // The tetrahedra around each point (compressed rows).
+  void buildBalls() {
+    ballStart_.assign(x_.size() / 3 + 1, 0);
+    for (const Tet& t : t_)
+      for (int v : t) ++ballStart_[size_t(v) + 1];
+    for (size_t i = 1; i < ballStart_.size(); ++i) ballStart_[i] += ballStart_[i - 1];
+    ballTets_.resize(4 * t_.size());
+    std::vector<int> fill(ballStart_.begin(), ballStart_.end() - 1);
+    for (size_t i = 0; i < t_.size(); ++i)
+      for (int v : t_[i]) ballTets_[size_t(fill[size_t(v)]++)] = int(i);
+  }
+  std::pair<const int*, const int*> ball(int v) const {
+    return {&ballTets_[size_t(ballStart_[size_t(v)])], &ballTets_[0] + ballStart_[size_t(v) + 1]};
+  }
+  bool has(int tet, int v) const {
+    const Tet& t = t_[size_t(tet)];
+    return t[0] == v || t[1] == v || t[2] == v || t[3] == v;
   }
 
   // Replaces the tetrahedra `old` by `fresh` (oriented here) when they fill the same
   // space and raise the worst gamma.
   bool replace(const std::vector<int>& old, std::vector<Tet> fresh) {
     double vOld = 0, vNew = 0, qOld = 1, qNew = 1;
-    for (int i : old) vOld += volume(t_[size_t(i)]), qOld = std::min(qOld, gamma(t_[size_t(i)]));
+    for (int i : old) vOld += volume(t_[size_t(i)]), qOld = std::min(qOld, q_[size_t(i)]);
+    std::vector<double> q;
     for (Tet& t : fresh) {
       double v = volume(t);
       if (v < 0) std::swap(t[0], t[1]), v = -v;
       if (!(v > 1e-14 * vOld)) return false;
       vNew += v;
-      qNew = std::min(qNew, gamma(t));
+      q.push_back(gamma(t));
+      qNew = std::min(qNew, q.back());
     }
     if (std::fabs(vNew - vOld) > 1e-10 * vOld || qNew <= qOld * 1.05) return false;
     for (int i : old) touched_[size_t(i)] = 1, dead_.push_back(i);
-    for (const Tet& t : fresh) t_.push_back(t), touched_.push_back(1);
+    for (size_t k = 0; k < fresh.size(); ++k) t_.push_back(fresh[k]), q_.push_back(q[k]), touched_.push_back(1);
     return true;
   }
 
@@ -135,11 +140,10 @@ class Optimizer {
       const int a = t[size_t(e[0])], b = t[size_t(e[1])];
       if (constrainedEdges_.count(key2(a, b))) continue;
       std::vector<int> around;
-      for (int j : ball_[size_t(a)]) {
-        const Tet& u = t_[size_t(j)];
-        if (!touched_[size_t(j)] && std::find(u.begin(), u.end(), b) != u.end()) around.push_back(j);
-      }
-      if (around.size() != 3) continue;
+      bool stale = false;
+      for (auto [j, end] = ball(a); j != end; ++j)
+        if (has(*j, b)) around.push_back(*j), stale |= touched_[size_t(*j)] != 0;
+      if (stale || around.size() != 3) continue;
       std::vector<int> ring;
       bool ok = true;
       for (int j : around)
@@ -159,8 +163,9 @@ class Optimizer {
       const int a = t[size_t((k + 1) % 4)], b = t[size_t((k + 2) % 4)], c = t[size_t((k + 3) % 4)], d = t[size_t(k)];
       const uint64_t key = key3(a, b, c);
       if (constrainedFaces_.count(key)) continue;
-      const auto& f = faces_.at(key);
-      const int j = f[0] == i ? f[1] : f[0];
+      int j = -1;
+      for (auto [u, end] = ball(a); u != end; ++u)
+        if (*u != i && has(*u, b) && has(*u, c)) j = *u;
       if (j < 0 || touched_[size_t(j)]) continue;
       int e = -1;
       for (int v : t_[size_t(j)])
@@ -172,13 +177,14 @@ class Optimizer {
 
   // Moves free node v towards the centroid of its ball when that raises the ball's
   // worst gamma.
-  bool relocate(int v, const std::vector<int>& ball) {
+  bool relocate(int v) {
     double c[3] = {0, 0, 0}, old[3];
     std::copy(p(v), p(v) + 3, old);
     double n = 0, qOld = 1;
-    for (int j : ball) {
-      qOld = std::min(qOld, gamma(t_[size_t(j)]));
-      for (int u : t_[size_t(j)])
+    const auto [first, last] = ball(v);
+    for (const int* j = first; j != last; ++j) {
+      qOld = std::min(qOld, q_[size_t(*j)]);
+      for (int u : t_[size_t(*j)])
         if (u != v) {
           for (int d = 0; d < 3; ++d) c[d] += p(u)[d];
           n += 1;
@@ -189,12 +195,12 @@ class Optimizer {
       double* x = &x_[3 * size_t(v)];
       for (int d = 0; d < 3; ++d) x[d] = old[d] + alpha * (c[d] / n - old[d]);
       double qNew = 1;
-      for (int j : ball) {
-        if (!(volume(t_[size_t(j)]) > 0)) qNew = -1;
-        if (qNew < 0) break;
-        qNew = std::min(qNew, gamma(t_[size_t(j)]));
+      for (const int* j = first; j != last && qNew > 0; ++j)
+        qNew = volume(t_[size_t(*j)]) > 0 ? std::min(qNew, gamma(t_[size_t(*j)])) : -1;
+      if (qNew > qOld) {
+        for (const int* j = first; j != last; ++j) q_[size_t(*j)] = gamma(t_[size_t(*j)]);
+        return true;
       }
-      if (qNew > qOld) return true;
     }
     std::copy(old, old + 3, &x_[3 * size_t(v)]);
     return false;
@@ -203,22 +209,18 @@ class Optimizer {
   void compact() {
     std::sort(dead_.begin(), dead_.end(), std::greater<int>());
     for (int i : dead_) {
-      t_[size_t(i)] = t_.back();
-      t_.pop_back();
+      t_[size_t(i)] = t_.back(), q_[size_t(i)] = q_.back();
+      t_.pop_back(), q_.pop_back();
     }
     dead_.clear();
   }
 
-  struct FaceTets : std::array<int, 2> {
-    FaceTets() : std::array<int, 2>{-1, -1} {}
-  };
-
   std::vector<double>& x_;
   size_t fixed_;
   std::vector<Tet> t_;
+  std::vector<double> q_;  // gamma of each tetrahedron
   std::unordered_set<uint64_t> constrainedFaces_, constrainedEdges_;
-  std::unordered_map<uint64_t, FaceTets> faces_;
-  std::vector<std::vector<int>> ball_;
+  std::vector<int> ballStart_, ballTets_;
   std::vector<char> touched_;
   std::vector<int> dead_;
 };
@@ -230,7 +232,7 @@ OptimizeStats optimizeTets(std::vector<double>& xyz, std::vector<int>& tets, siz
                            double threshold) {
   Optimizer opt(xyz, tets, numFixed, constrainedFaces, constrainedEdges);
   OptimizeStats s;
-  for (int sweep = 0; sweep < 6; ++sweep) {
+  for (int sweep = 0; sweep < 4; ++sweep) {
     const size_t f = opt.flipSweep(threshold);
     const size_t m = opt.relocationSweep(threshold);
     s.flips += f, s.relocations += m;

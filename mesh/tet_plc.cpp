@@ -18,7 +18,7 @@ constexpr int kLineType = 1, kTriangleType = 2, kQuadType = 3;
 
 class PLCBuilder {
  public:
-  PLCBuilder(const Mesh& mesh, VolumePLC& plc) : nodes_(mesh), plc_(plc) {}
+  PLCBuilder(const Mesh& mesh, VolumePLC& plc, bool shortest) : nodes_(mesh), plc_(plc), shortest_(shortest) {}
 
   // The local index of node tag t (added on first use).
   int point(Tag t, int volume) {
@@ -29,7 +29,7 @@ class PLCBuilder {
       const double* x = nodes_.xyz(t);
       plc_.tags.push_back(t);
       plc_.xyz.insert(plc_.xyz.end(), x, x + 3);
-      edgeLength_.push_back(std::numeric_limits<double>::infinity());
+      edgeLength_.push_back(-1.0);
     }
     return it->second;
   }
@@ -73,31 +73,35 @@ class PLCBuilder {
     }
   }
 
-  // An embedded point: its own size `lc` (if > 0) stands for the edges it has none of.
+  // An embedded point: its own size `lc` (if > 0) when it has no edges.
   void addPoint(const MeshEntity& e, double lc, int volume) {
     for (Tag t : e.nodeTags) {
       const int i = point(t, volume);
-      if (lc > 0) edgeLength_[size_t(i)] = std::min(edgeLength_[size_t(i)], lc);
+      if (lc > 0 && edgeLength_[size_t(i)] < 0) edgeLength_[size_t(i)] = lc;
     }
   }
 
-  double boundarySize(size_t i) const { return std::isfinite(edgeLength_[i]) ? edgeLength_[i] : -1.0; }
+  double boundarySize(size_t i) const { return edgeLength_[i]; }
 
  private:
-  // Gmsh's boundary sizes: the shortest mesh edge at each node.
+  // Gmsh's boundary sizes in 3D: the longest mesh edge at each node (the shortest with
+  // Mesh.MeshSizeExtendFromBoundary = 2).
   void edge(int a, int b) {
     const double* p = &plc_.xyz[3 * size_t(a)];
     const double* q = &plc_.xyz[3 * size_t(b)];
     const double l = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
                                (p[2] - q[2]) * (p[2] - q[2]));
-    edgeLength_[size_t(a)] = std::min(edgeLength_[size_t(a)], l);
-    edgeLength_[size_t(b)] = std::min(edgeLength_[size_t(b)], l);
+    for (int i : {a, b}) {
+      double& h = edgeLength_[size_t(i)];
+      h = h < 0 ? l : shortest_ ? std::min(h, l) : std::max(h, l);
+    }
   }
 
   NodeIndex nodes_;
   VolumePLC& plc_;
   std::unordered_map<Tag, int> local_;
-  std::vector<double> edgeLength_;
+  bool shortest_;
+  std::vector<double> edgeLength_;  // -1 while the node has no edge
 };
 
 }  // namespace
@@ -118,7 +122,7 @@ VolumePLC volumePLC(const geo::Model& model, const Mesh& mesh, const geo::Volume
                     const VolumeMeshSettings& settings) {
   VolumePLC plc;
   plc.volume = v.tag;
-  PLCBuilder b(mesh, plc);
+  PLCBuilder b(mesh, plc, settings.shortestBoundaryEdge);
   // A surface listed twice in the volume's shells has the volume on both sides: it is
   // meshed as an embedded one.
   std::unordered_map<int, int> uses;

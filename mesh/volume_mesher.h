@@ -17,6 +17,7 @@ struct VolumeMeshSettings {
   double sizeFactor = 1.0;      // Mesh.MeshSizeFactor
   double sizeMin = 0.0, sizeMax = 1e22;
   bool extendFromBoundary = true;  // Mesh.MeshSizeExtendFromBoundary
+  bool shortestBoundaryEdge = false;  // ... = 2: a boundary node's size is its shortest edge, else its longest
   int optimize = 1;                // Mesh.Optimize
   double optimizeThreshold = 0.3;  // Mesh.OptimizeThreshold
 

@@ -141,6 +141,7 @@ mesh::VolumeMeshSettings volumeMeshSettings(const Session& s) {
   mesh::VolumeMeshSettings m;
   m.algorithm = int(o.number("Mesh.Algorithm3D"));
   readSizeOptions(o, m);
+  m.shortestBoundaryEdge = o.number("Mesh.MeshSizeExtendFromBoundary") == 2;
   m.optimize = int(o.number("Mesh.Optimize"));
   m.optimizeThreshold = o.number("Mesh.OptimizeThreshold");
   m.field = entitySizeField(s, 3, m.extendFromBoundary);  // as in 2D
