@@ -199,11 +199,13 @@ Topology findTopology(const VolumePLC& plc) {
   }
   // Apexes: above the quadrangle's centre, on the volume's side, at 0.3 times its mean
   // side (the ideal pyramid's 0.71 would make the pyramids on two faces meeting at a
-  // right angle overlap; this keeps them apart down to 62 degrees).
+  // right angle overlap; this keeps them apart down to 62 degrees), and at most half as
+  // high as the corners of the tetrahedra on its two halves (where the volume is thin
+  // or its faces meet at a sharp angle).
   for (size_t q = 0; q < plc.quads.size() / 4; ++q) {
     const int* v = &plc.quads[4 * q];
-    const int inside = shell[faceKey(v[0], v[1], v[2])];
-    if (inside < 0)
+    const int inside = shell[faceKey(v[0], v[1], v[2])], inside2 = shell[faceKey(v[0], v[2], v[3])];
+    if (inside < 0 || inside2 < 0)
       throw ScriptError(fmt::format("3D meshing of volume {}: a quadrangle of its boundary faces no tetrahedron",
                                     plc.volume));
     const double* p[4];
@@ -216,8 +218,11 @@ Topology findTopology(const VolumePLC& plc) {
     for (int k = 0; k < 4; ++k) side += 0.25 * dist(p[k], p[(k + 1) % 4]);
     const double* x = &out.pointlist[3 * inside];
     const double toward = (x[0] - c[0]) * n[0] + (x[1] - c[1]) * n[1] + (x[2] - c[2]) * n[2];
+    const double* x2 = &out.pointlist[3 * inside2];
+    const double toward2 = (x2[0] - c[0]) * n[0] + (x2[1] - c[1]) * n[1] + (x2[2] - c[2]) * n[2];
     const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    const double h = (toward < 0 ? -1 : 1) * 0.3 * side / len;
+    const double room = 0.5 * std::min(std::fabs(toward), std::fabs(toward2)) / len;
+    const double h = (toward < 0 ? -1 : 1) * std::min(0.3 * side, room) / len;
     for (int d = 0; d < 3; ++d) topo.apexes.push_back(c[d] + h * n[d]);
   }
   return topo;
