@@ -6,9 +6,9 @@
 //      boundary quadrangle the volume lies (its pyramid's apex goes there);
 //   2. the quality mesh (-q) following the sizes at the complex's points (-m), the
 //      boundary kept unchanged (-Y);
-//   3. with a background field, the mesh is made again with the previous one, its sizes
-//      the smaller of the interpolated and the field's, as TetGen's background mesh,
-//      until the number of nodes settles.
+//   3. with a background field, the mesh is made again from the complex and the
+//      previous mesh's inner points, their sizes the smaller of the interpolated and the
+//      field's, until the number of nodes settles.
 // Tetrahedra are stored positively oriented (MSH convention), pyramids over quadrangles.
 #define TETLIBRARY
 #include <tetgen.h>
@@ -315,24 +315,21 @@ size_t meshUnstructuredVolume(const geo::Model& model, Mesh& mesh, const geo::Vo
     runTetgen(switches, tin, *out, v.tag);
   }
   if (settings.field) {
-    // Step 3: remesh against the previous mesh as background until the count settles.
+    // Step 3: remesh with the previous mesh's inner points added, their sizes the
+    // smaller of the interpolated and the field's, until the count settles.
     for (int pass = 0; pass < 6; ++pass) {
-      tetgenio bg, tin;
       const std::vector<double> s = fieldSizes(*out, settings, v.tag, in.size);
-      bg.firstnumber = 0;
-      bg.numberofpoints = out->numberofpoints;
-      bg.pointlist = tetgenArray<REAL>(std::vector<double>(out->pointlist, out->pointlist + 3 * out->numberofpoints));
-      bg.numberofpointmtrs = 1;
-      bg.pointmtrlist = tetgenArray<REAL>(s);
-      bg.numberoftetrahedra = out->numberoftetrahedra;
-      bg.numberofcorners = 4;
-      bg.tetrahedronlist = tetgenArray<int>(
-          std::vector<int>(out->tetrahedronlist, out->tetrahedronlist + 4 * out->numberoftetrahedra));
-      fillTetgenio(in, tin);
-      auto next = std::make_unique<tetgenio>();
-      runTetgen(switches, tin, *next, v.tag, &bg);
+      Input next = in;
+      const size_t n0 = in.xyz.size() / 3;
+      next.xyz.insert(next.xyz.end(), out->pointlist + 3 * n0, out->pointlist + 3 * size_t(out->numberofpoints));
+      next.size.insert(next.size.end(), s.begin() + long(n0), s.end());
+      for (size_t i = 0; i < n0; ++i) next.size[i] = s[i];
+      tetgenio tin;
+      fillTetgenio(next, tin);
+      auto result = std::make_unique<tetgenio>();
+      runTetgen(switches, tin, *result, v.tag);
       const int before = out->numberofpoints;
-      out = std::move(next);
+      out = std::move(result);
       if (std::abs(out->numberofpoints - before) <= std::max(8, before / 50)) break;
     }
   }
