@@ -20,7 +20,7 @@ void* heapHead = nullptr;  // never freed (see tuneAllocator)
 // Meshing allocates and frees large flat arrays again and again (triangulation, nodes,
 // elements, output buffers). By default glibc hands big freed blocks back to the kernel,
 // and the next allocation pays for fresh zeroed pages again (about 7% of a 2D meshing
-// run); keeping freed memory in the process's heap avoids that. The heap's first 64 MiB
+// run); keeping freed memory in the process's heap avoids that. The heap's next 64 MiB
 // are then advised transparent huge pages: a model of 20,000 curves or a mesh's node
 // arrays fill them with a few dozen page faults instead of thousands (page faults are
 // slow on the shared virtual machine: a third of points.geo's run before this).
@@ -30,16 +30,19 @@ void tuneAllocator() {
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   mallopt(M_TOP_PAD, 64 << 20);
-  // A first large block grows the heap by 64 MiB more than it needs; freed, it stays.
-  void* probe = std::malloc(16 << 20);
-  const auto begin = (reinterpret_cast<std::uintptr_t>(probe) + kHuge - 1) / kHuge * kHuge;
+  // A block reaching from the heap's free top to just below the next 2 MiB boundary
+  // makes glibc grow the heap by 64 MiB more; it is kept for good (untouched, it costs
+  // no memory), so that every later allocation is above the boundary, and the heap's
+  // bookkeeping writes stay below it: a 2 MiB range with one small page already mapped
+  // would never get a huge page.
+  const auto brk = reinterpret_cast<std::uintptr_t>(sbrk(0));
+  const std::uintptr_t top = brk - mallinfo2().keepcost;
+  std::uintptr_t boundary = (brk + kHuge - 1) / kHuge * kHuge;
+  if (boundary - brk < 4096) boundary += kHuge;
+  heapHead = std::malloc(boundary - top - 64);
   const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0)) / kHuge * kHuge;
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-  std::free(probe);
-  // The next allocations are carved from where the probe was: a block kept for good
-  // covers the part below the first huge page (left untouched, it costs no memory).
-  const std::size_t head = begin - reinterpret_cast<std::uintptr_t>(probe);
-  if (end > begin && head > 64) heapHead = std::malloc(head - 32);
+  if (heapHead && end > boundary)
+    madvise(reinterpret_cast<void*>(boundary), end - boundary, MADV_HUGEPAGE);
 #endif
 }
 
@@ -54,5 +57,7 @@ int main(int argc, char** argv) {
     log.error(error);
     return 1;
   }
-  return geovm::runDriver(cl, log);
+  int rc = geovm::runDriver(cl, log);
+  if (getenv("GEOVM_SMAPS")) { fprintf(stderr, "heapHead %p\n", heapHead); FILE* f = fopen("/proc/self/smaps", "r"); char line[512]; while (fgets(line, sizeof line, f)) fputs(line, stderr); }
+  return rc;
 }

@@ -10,7 +10,7 @@ Each script is run the way its kind needs (interpreter and geometry scripts with
 alternately --repeat times; the best wall-clock time and the best CPU time (user +
 system) are kept for each program, and the ratios gmsh/geovm are printed (above 1: geovm
 is faster; on a loaded machine the CPU ratio is the steadier one). With --median the
-medians of the runs are printed instead (the ratio is the median of the runs' ratios).
+medians of the runs are printed instead (the ratios are the medians of the runs' ratios).
 --geovm-flags replaces the flags geovm gets (gmsh keeps the script's), e.g. to time
 geovm's parser alone (-check_syntax) against gmsh -parse_and_exit. A run that fails is
 reported, never timed."""
@@ -86,16 +86,18 @@ def median(xs):
 
 
 def time_median(cmds, cwd, repeat, timeout):
-    """Runs the programs alternately `repeat` times; returns their median wall times, the
-    median of the per-run ratios gmsh/geovm, and the first failure (or None)."""
+    """Runs the programs alternately `repeat` times; returns their median wall and CPU
+    times ({prog: (wall, cpu)}), the medians of the per-run ratios gmsh/geovm (wall, CPU),
+    and the first failure (or None)."""
     times = {prog: [] for prog in cmds}
     for _ in range(repeat):
         for prog, cmd in cmds.items():
-            dt, _, out = run_once(cmd, cwd, timeout)
+            dt, cpu, out = run_once(cmd, cwd, timeout)
             if dt is None: return None, None, f'{prog}: {out}'
-            times[prog].append(dt)
-    ratios = [g / v for g, v in zip(times['gmsh'], times['geovm'])]
-    return {p: median(t) for p, t in times.items()}, median(ratios), None
+            times[prog].append((dt, cpu))
+    ratio = lambda i: median([g[i] / v[i] for g, v in zip(times['gmsh'], times['geovm']) if v[i] > 0])
+    med = {p: (median([t[0] for t in ts]), median([t[1] for t in ts])) for p, ts in times.items()}
+    return med, (ratio(0), ratio(1)), None
 
 
 def main():
@@ -133,7 +135,9 @@ def main():
             if err:
                 print(f'{os.path.basename(f):<18} {" ".join(flags):<28} failed: {err}')
             else:
-                print(f'{os.path.basename(f):<18} {" ".join(flags):<28} {med["gmsh"]:9.3f} {med["geovm"]:9.3f} {r:7.1f}x')
+                (g, gc), (v, vc) = med['gmsh'], med['geovm']
+                print(f'{os.path.basename(f):<18} {" ".join(flags):<28} {g:9.3f} {v:9.3f} {r[0]:7.1f}x'
+                      f' {gc:9.3f} {vc:9.3f} {r[1]:8.1f}x')
             continue
         res = time_pair(cmds, work, a.repeat, a.timeout)
         (g, gc, _), (v, vc, _) = res['gmsh'], res['geovm']
