@@ -102,6 +102,39 @@ int paramDim(const MeshEntity& e, const WriteSettings& s) {
   return (s.saveParametric && e.hasParams && (e.dim == 1 || e.dim == 2)) ? e.dim : 0;
 }
 
+// One entity's block of the ASCII $Nodes section: its saved nodes' tags, then their
+// coordinates (scaled) and `pd` parametric coordinates.
+void nodeBlock4(Out& o, const MeshEntity& e, const WriteSettings& s, const SaveSet& set, int pd) {
+  const double f = s.scalingFactor;
+  size_t count = 0;
+  for (Tag t : e.nodeTags) count += set.saved(t);
+  o.num(e.dim);
+  o.put(' ');
+  o.num(e.tag);
+  o.put(pd ? " 1 " : " 0 ");
+  o.num(count);
+  o.put('\n');
+  for (Tag t : e.nodeTags) {
+    if (!set.saved(t)) continue;
+    o.num(t);
+    o.put('\n');
+  }
+  o.check();
+  for (size_t k = 0; k < e.numNodes(); k++) {
+    if (!set.saved(e.nodeTags[k])) continue;
+    for (int c = 0; c < 3; c++) {
+      if (c) o.put(' ');
+      o.real(e.xyz[3 * k + c] * f);
+    }
+    for (int c = 0; c < pd; c++) {
+      o.put(' ');
+      o.real(e.params[size_t(e.dim) * k + c]);
+    }
+    o.put('\n');
+    o.check();
+  }
+}
+
 void nodes4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set) {
   const auto& ents = mesh.entities();
   size_t blocks = 0;
@@ -140,6 +173,10 @@ void nodes4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set
       o.raw(e.xyz.data(), e.xyz.size() * sizeof(double));
       continue;
     }
+    if (!bin) {  // ASCII: straight from the entity's arrays
+      nodeBlock4(o, e, s, set, pd);
+      continue;
+    }
     tags.clear();
     coords.clear();
     for (size_t k = 0; k < e.numNodes(); k++) {
@@ -149,34 +186,11 @@ void nodes4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set
       for (int c = 0; c < 3; c++) coords.push_back(e.xyz[3 * k + c] * f);
       for (int c = 0; c < pd; c++) coords.push_back(e.params[size_t(e.dim) * k + c]);
     }
-    if (bin) {
-      int h[3] = {e.dim, e.tag, pd ? 1 : 0};
-      o.raw(h, sizeof h);
-      o.bin<size_t>(tags.size());
-      o.raw(tags.data(), tags.size() * sizeof(Tag));
-      o.raw(coords.data(), coords.size() * sizeof(double));
-      continue;
-    }
-    o.num(e.dim);
-    o.put(' ');
-    o.num(e.tag);
-    o.put(pd ? " 1 " : " 0 ");
-    o.num(tags.size());
-    o.put('\n');
-    for (Tag t : tags) {
-      o.num(t);
-      o.put('\n');
-    }
-    o.check();
-    const size_t w = size_t(3 + pd);
-    for (size_t k = 0; k < tags.size(); k++) {
-      for (size_t c = 0; c < w; c++) {
-        if (c) o.put(' ');
-        o.real(coords[k * w + c]);
-      }
-      o.put('\n');
-      o.check();
-    }
+    int h[3] = {e.dim, e.tag, pd ? 1 : 0};
+    o.raw(h, sizeof h);
+    o.bin<size_t>(tags.size());
+    o.raw(tags.data(), tags.size() * sizeof(Tag));
+    o.raw(coords.data(), coords.size() * sizeof(double));
   }
   if (bin) o.put('\n');
   o.put("$EndNodes\n");
