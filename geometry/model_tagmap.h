@@ -106,6 +106,7 @@ class TagMap {
     blocks_.swap(o.blocks_);
     free_.swap(o.free_);
     std::swap(used_, o.used_);
+    std::swap(blockSize_, o.blockSize_);
   }
 
   size_t size() const { return size_; }

@@ -115,6 +115,17 @@ TEST(TagMap, CopyMoveAndClear) {
   m[4] = {4};
   EXPECT_EQ(m.size(), 1u);
   EXPECT_EQ(moved.at(297), (std::vector<int>{99, 99}));
+  // The moved-to map keeps filling its pool where the source left off.
+  for (int k = 300; k < 5000; k++) moved[k] = {k};
+  EXPECT_EQ(moved.size(), 101u + 4700u);
+  EXPECT_EQ(moved.at(4999), (std::vector<int>{4999}));
+  EXPECT_EQ(moved.at(3), (std::vector<int>{1, 1}));
+  TagMap<std::vector<int>> assigned;
+  assigned[1] = {1};
+  assigned = std::move(moved);
+  for (int k = 5000; k < 6000; k++) assigned[k] = {k};
+  EXPECT_EQ(assigned.size(), 4801u + 1000u);
+  EXPECT_EQ(assigned.count(1), 0u);
 }
 
 }  // namespace
