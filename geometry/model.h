@@ -221,6 +221,17 @@ class Model {
   void setAllVisible(bool visible);
   bool hidden(int dim, int tag) const { return hidden_.count({dim, tag}) > 0; }
 
+  // ---- Gmsh's model entities (geometry/gmsh_sync.cpp) ---------------------------
+  // Gmsh keeps the entities of its kernel in a second model, brought up to date when
+  // a command needs it (Color, {:} queries, meshing, output): synchronize() does what
+  // that update does to the points. A deleted point stays in Gmsh's model while a
+  // curve of that model is listed on it, and a deleted curve stays there while a
+  // surface of that model lists it; so points that Coherence removes after a Color
+  // command can stay to the end (benchmarks/2d/machine3).
+  void synchronize();
+  // The points deleted from this model that Gmsh's model still holds, by tag.
+  const std::map<int, Point>& stalePoints() const { return stale_; }
+
   // Intersect Curve{..} Surface{s}: new points where the curves cross the surface.
   std::vector<int> intersectCurvesWithSurface(const std::vector<int>& curves, int surface);
   // Split Curve{c} Point{..}: replaces c (Line, Spline or BSpline) by pieces.
@@ -267,6 +278,13 @@ class Model {
   int commonSphere(const std::vector<int>& points) const;
   int maxTag_[6] = {0, 0, 0, 0, 0, 0};
   int maxPhysical_ = 0;
+  // Gmsh's model (synchronize()): its points (as last seen), the end points of its
+  // curves, the curves listed on each point, and the points only it still holds.
+  std::map<int, Point> gmshPoints_;
+  std::map<int, std::pair<int, int>> gmshCurveEnds_;
+  std::map<int, std::set<int>> gmshPointCurves_;
+  std::map<int, std::set<int>> gmshSurfaceCurves_;
+  std::map<int, Point> stale_;
 };
 
 }  // namespace geovm::geo

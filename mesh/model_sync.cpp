@@ -68,13 +68,22 @@ void dropCadEntities(Mesh& mesh) {
   for (auto it = names.begin(); it != names.end();) it = used.count(it->first) ? std::next(it) : names.erase(it);
 }
 
+// The points of Gmsh's model: the kernel's and those only Gmsh's model still holds
+// (Model::stalePoints), by tag.
+std::map<int, const geo::Point*> gmshPoints(const geo::Model& model) {
+  std::map<int, const geo::Point*> all;
+  for (const auto& [tag, p] : model.points()) all[tag] = &p;
+  for (const auto& [tag, p] : model.stalePoints()) all.emplace(tag, &p);
+  return all;
+}
+
 }  // namespace
 
 void syncEntities(const geo::Model& model, Mesh& mesh) {
   dropCadEntities(mesh);
-  for (const auto& [tag, p] : model.points()) {
+  for (const auto& [tag, p] : gmshPoints(model)) {
     MeshEntity& e = mesh.entity(0, tag);
-    double x[3] = {p.x.x(), p.x.y(), p.x.z()};
+    double x[3] = {p->x.x(), p->x.y(), p->x.z()};
     e.box.add(x);
   }
   for (const auto& [tag, c] : model.curves()) {
@@ -262,9 +271,9 @@ void meshCurves(const geo::Model& model, Mesh& mesh, const MeshSettings& s, Log&
   if (modelSize == 0) modelSize = 1.0;
   Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
   std::map<int, Tag> pointNode;
-  for (const auto& [tag, p] : model.points()) {
+  for (const auto& [tag, p] : gmshPoints(model)) {
     MeshEntity& e = mesh.entity(0, tag);
-    e.addNode(nextNode, p.x.x(), p.x.y(), p.x.z());
+    e.addNode(nextNode, p->x.x(), p->x.y(), p->x.z());
     pointNode[tag] = nextNode++;
     ElementBlock& b = e.block(kPointElement);
     b.tags.push_back(nextElement++);

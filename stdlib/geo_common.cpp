@@ -210,6 +210,7 @@ void meshModel(Session& s, int dim) {
   if (dim >= 1 && !s.model.homologyRequests().empty())
     throw ScriptError(fmt::format("{} computation (requested by the script, done after meshing) is not implemented yet",
                                   s.model.homologyRequests().front().type));
+  s.model.synchronize();  // as Gmsh before meshing
   mesh::syncEntities(s.model, s.mesh);
   s.meshedDim = 0;
   if (dim >= 1) {
@@ -235,7 +236,10 @@ void meshModel(Session& s, int dim) {
 }
 
 void saveMesh(Session& s, const std::string& path) {
-  if (s.meshedDim < 0) mesh::syncEntities(s.model, s.mesh);
+  if (s.meshedDim < 0) {
+    s.model.synchronize();
+    mesh::syncEntities(s.model, s.mesh);
+  }
   s.log.infof("Writing '{}'...", path);
   mesh::writeMesh(s.mesh, path, writeSettings(s));
   s.log.infof("Done writing '{}'", path);

@@ -398,10 +398,12 @@ Value SetFactory(vm::VM& vm, Args a) {
 }
 
 // `Color c { Surface{1}; }`: entity colors only matter to a graphical interface,
-// which geovm has not; the entities are checked and nothing else happens (like Draw).
+// which geovm has not; the entities are checked and nothing else happens (like Draw)
+// but the synchronisation of Gmsh's model that coloring needs (geo::Model::synchronize).
 Value Color(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
+  s.model.synchronize();
   for (const ItemBlock& b : c.blocks)
     for (const geo::DimTag& e : selection(s, b, "Color"))
       if (!s.model.exists(e.dim, std::abs(e.tag)))

@@ -65,7 +65,8 @@ Value query(vm::VM& vm, Args a) {
     throw ScriptError(fmt::format("'{} \"{}\"' (entities by name) is not implemented yet", phrase, name.str()));
   int dim = dimOfWord(p);
   if (dim >= 0) {
-    if (all) {
+    if (all) {  // as Gmsh, after synchronising its model
+      s.model.synchronize();
       std::vector<double> out;
       for (int t : s.model.tags(dim)) out.push_back(t);
       return numbers(out);
