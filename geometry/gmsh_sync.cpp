@@ -3,7 +3,10 @@
 // (points first: a point only if no curve is listed on it; then curves: a curve only
 // if no surface lists it, taking it off its points' lists), then re-points the
 // entities it keeps (a curve moves from its old points' lists to the new ones; a
-// surface lists its new curves) and adds the new ones.
+// surface lists its new curves) and adds the new ones. Only points that are listed
+// on a curve can stay, so the candidates are the points deleted since the last
+// synchronisation and those already kept.
+#include <algorithm>
 #include <cstdlib>
 
 #include "geometry/model.h"
@@ -12,19 +15,25 @@ namespace geovm::geo {
 
 void Model::synchronize() {
   // 1. Points gone from the kernel: kept while a curve is listed on them.
-  std::map<int, Point> next;
-  for (auto& [t, p] : gmshPoints_) {
-    if (points_.count(t)) continue;
-    auto it = gmshPointCurves_.find(t);
-    if (it != gmshPointCurves_.end() && !it->second.empty())
-      next.emplace(t, p);
-    else
-      gmshPointCurves_.erase(t);
-  }
+  std::map<int, Point> kept;
+  for (auto* from : {&stale_, &deletedPoints_})
+    for (auto& [t, p] : *from) {
+      if (points_.count(t)) continue;  // made again with the same tag
+      auto it = gmshPointCurves_.find(t);
+      if (it != gmshPointCurves_.end() && !it->second.empty())
+        kept.insert_or_assign(t, p);
+      else if (it != gmshPointCurves_.end())
+        gmshPointCurves_.erase(it);
+    }
+  deletedPoints_.clear();
+  stale_ = std::move(kept);
   // 2. Curves gone from the kernel: kept while a surface lists them.
   std::set<int> listed;
-  for (const auto& [t, cs] : gmshSurfaceCurves_) listed.insert(cs.begin(), cs.end());
-  for (auto it = gmshCurveEnds_.begin(); it != gmshCurveEnds_.end();) {
+  bool gone = false;
+  for (const auto& [t, ends] : gmshCurveEnds_) gone = gone || !curves_.count(t);
+  if (gone)
+    for (const auto& [t, cs] : gmshSurfaceCurves_) listed.insert(cs.begin(), cs.end());
+  for (auto it = gmshCurveEnds_.begin(); gone && it != gmshCurveEnds_.end();) {
     if (curves_.count(it->first) || listed.count(it->first)) {
       ++it;
       continue;
@@ -36,7 +45,8 @@ void Model::synchronize() {
   // 3. The kernel's curves and surfaces, re-pointed or new.
   for (const auto& [t, c] : curves_) {
     auto [it, added] = gmshCurveEnds_.try_emplace(t, c.beg, c.end);
-    if (!added && it->second != std::make_pair(c.beg, c.end)) {
+    if (!added) {
+      if (it->second == std::make_pair(c.beg, c.end)) continue;
       gmshPointCurves_[it->second.first].erase(t);
       gmshPointCurves_[it->second.second].erase(t);
       it->second = {c.beg, c.end};
@@ -45,12 +55,10 @@ void Model::synchronize() {
     gmshPointCurves_[c.end].insert(t);
   }
   gmshSurfaceCurves_.clear();
-  for (const auto& [t, s] : surfaces_)
-    for (int c : s.curves) gmshSurfaceCurves_[t].insert(std::abs(c));
-  // 4. The points: the kernel's, and the kept ones it no longer has.
-  stale_ = next;
-  for (const auto& [t, p] : points_) next[t] = p;
-  gmshPoints_ = std::move(next);
+  for (const auto& [t, s] : surfaces_) {
+    std::vector<int>& cs = gmshSurfaceCurves_[t];
+    for (int c : s.curves) cs.push_back(std::abs(c));
+  }
 }
 
 }  // namespace geovm::geo

@@ -278,13 +278,14 @@ class Model {
   int commonSphere(const std::vector<int>& points) const;
   int maxTag_[6] = {0, 0, 0, 0, 0, 0};
   int maxPhysical_ = 0;
-  // Gmsh's model (synchronize()): its points (as last seen), the end points of its
-  // curves, the curves listed on each point, and the points only it still holds.
-  std::map<int, Point> gmshPoints_;
+  // Gmsh's model (synchronize()): the end points of its curves, the curves listed on
+  // each point, the curves of its surfaces, the points only it still holds, and the
+  // points deleted since the last synchronisation (as they were then).
   std::map<int, std::pair<int, int>> gmshCurveEnds_;
   std::map<int, std::set<int>> gmshPointCurves_;
-  std::map<int, std::set<int>> gmshSurfaceCurves_;
-  std::map<int, Point> stale_;
+  std::map<int, std::vector<int>> gmshSurfaceCurves_;
+  std::map<int, Point> stale_, deletedPoints_;
+  void pointDeleted(int tag) { deletedPoints_.insert_or_assign(tag, points_.at(tag)); }
 };
 
 }  // namespace geovm::geo

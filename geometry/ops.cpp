@@ -386,6 +386,7 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
           if (e.dim == 0) mp(e.tag);
       m_.pointsMoved();
       for (auto& [from, to] : r.points) {
+        m_.pointDeleted(from);
         m_.points_.erase(from);
         touched.push_back(to);
       }
@@ -775,6 +776,7 @@ void Model::remove(const std::vector<DimTag>& ents, bool recursive) {
     if (!points_.count(p) || pointUse[p] > 0) return;
     pointsMoved();
     lower(0, p);
+    pointDeleted(p);
     points_.erase(p);
   };
   auto delCurve = [&](int c, bool rec) {
