@@ -276,6 +276,7 @@ void meshModel(Session& s, int dim) {
     throw ScriptError(fmt::format("{} computation (requested by the script, done after meshing) is not implemented yet",
                                   s.model.homologyRequests().front().type));
   if (dim >= 2) checkBoundaryLayerEnds(s);
+  s.model.synchronize();  // as Gmsh before meshing
   mesh::syncEntities(s.model, s.mesh);
   s.meshedDim = 0;
   if (dim >= 1) {
@@ -303,7 +304,10 @@ void meshModel(Session& s, int dim) {
 }
 
 void saveMesh(Session& s, const std::string& path) {
-  if (s.meshedDim < 0) mesh::syncEntities(s.model, s.mesh);
+  if (s.meshedDim < 0) {
+    s.model.synchronize();
+    mesh::syncEntities(s.model, s.mesh);
+  }
   s.log.infof("Writing '{}'...", path);
   mesh::writeMesh(s.mesh, path, writeSettings(s));
   s.log.infof("Done writing '{}'", path);
