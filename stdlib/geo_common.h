@@ -56,6 +56,8 @@ void meshModel(Session& s, int dim);
 // After meshing up to `dim` (meshModel): Mesh.SubdivisionAlgorithm (dim >= 2) and
 // Mesh.ElementOrder, as Gmsh runs them (mesh_cmd_natives.cpp).
 void finishMesh(Session& s, int dim);
+// Sets the Mesh.Nb* statistics options from the current mesh.
+void publishMeshCounts(Session& s);
 // Writes the session's mesh (synchronising the entities first if it was never meshed).
 void saveMesh(Session& s, const std::string& path);
 // Merge "file.msh" / "file.stl" and mesh files on the command line: their mesh becomes

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <unordered_set>
 
 #include "mesh/element_types.h"
@@ -62,6 +63,7 @@ const geo::SurfaceGeom* geomOf(const Session& s, const mesh::MeshEntity& e, std:
 
 Value RefineMesh(vm::VM& vm, Args) {
   refine(Session::of(vm));
+  publishMeshCounts(Session::of(vm));
   return {};
 }
 
@@ -71,6 +73,7 @@ Value SetOrder(vm::VM& vm, Args a) {
   std::vector<double> v = c.operands.nums("SetOrder");
   if (v.size() != 1) throw ScriptError("SetOrder needs an order");
   mesh::setOrder(&s.model, s.mesh, orderSettings(s, int(std::lround(v[0]))), s.log);
+  publishMeshCounts(s);
   return {};
 }
 
@@ -99,6 +102,7 @@ Value RecombineMesh(vm::VM& vm, Args) {
   }
   s.log.infof("Done recombining 2D mesh (Wall {:g}s)",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  publishMeshCounts(s);
   return {};
 }
 
@@ -136,6 +140,23 @@ void finishMesh(Session& s, int dim) {
   if (dim >= 2 && int(s.options.number("Mesh.SubdivisionAlgorithm")) != 0) refine(s);
   const int order = int(s.options.number("Mesh.ElementOrder"));
   if (dim >= 1 && order > 1) mesh::setOrder(&s.model, s.mesh, orderSettings(s, order), s.log);
+  publishMeshCounts(s);
+}
+
+// Mesh.NbNodes, Mesh.NbTriangles, ...: Gmsh's read-only statistics options, which scripts
+// read after `Mesh N;` (e.g. to check the number of tetrahedra).
+void publishMeshCounts(Session& s) {
+  using mesh::Family;
+  std::map<Family, double> counts;
+  for (const mesh::MeshEntity& e : s.mesh.entities())
+    for (const mesh::ElementBlock& b : e.blocks) counts[mesh::elementType(b.type).family] += double(b.size());
+  s.options.setNumber("Mesh.NbNodes", double(s.mesh.numNodes()));
+  s.options.setNumber("Mesh.NbTriangles", counts[Family::Triangle]);
+  s.options.setNumber("Mesh.NbQuadrangles", counts[Family::Quadrangle]);
+  s.options.setNumber("Mesh.NbTetrahedra", counts[Family::Tetrahedron]);
+  s.options.setNumber("Mesh.NbHexahedra", counts[Family::Hexahedron]);
+  s.options.setNumber("Mesh.NbPrisms", counts[Family::Prism]);
+  s.options.setNumber("Mesh.NbPyramids", counts[Family::Pyramid]);
 }
 
 }  // namespace geovm::stdlib
