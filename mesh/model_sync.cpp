@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <set>
 
 #include "mesh/element_types.h"
@@ -135,9 +136,12 @@ CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve, 
                                const geo::Point& pe, const MeshSettings& s, double modelSize,
                                int curveTag);
 
+// The parity rule (mesher1d.h recombineParity) a curve is meshed with, by curve tag.
+using ParityOf = std::function<int(int)>;
+
 // Meshes one curve; returns its interior nodes (parameters and coordinates).
 CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const MeshSettings& s,
-                         double modelSize, int recombineParity = 0) {
+                         double modelSize, const ParityOf& parityOf) {
   geo::CurveGeom g = model.curveGeom(c.tag);
   KernelCurve curve(g);
   if (c.extrude && c.extrude->layers.enabled && c.extrude->mode == geo::ExtrusionInfo::Extruded) {
@@ -153,8 +157,8 @@ CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const Mes
   if (c.extrude && c.extrude->layers.enabled && c.extrude->mode == geo::ExtrusionInfo::Copied &&
       model.curves().count(std::abs(c.extrude->source))) {
     // As Gmsh, the top of a layered extrusion copies its source's mesh (same parameters,
-    // reversed for a reversed source).
-    CurveMesh1D out = meshOneCurve(model, model.curve(std::abs(c.extrude->source)), s, modelSize);
+    // reversed for a reversed source), the source meshed by its own parity rule.
+    CurveMesh1D out = meshOneCurve(model, model.curve(std::abs(c.extrude->source)), s, modelSize, parityOf);
     if (c.extrude->source < 0) {
       auto [u0, u1] = curve.range();
       std::reverse(out.params.begin(), out.params.end());
@@ -174,7 +178,7 @@ CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const Mes
   if (c.transfinite) in.transfinite = TransfiniteCurve{c.transfinite->numPoints, c.transfinite->distribution,
                                                        c.transfinite->coef};
   in.degenerate = c.beg == c.end && c.type == geo::CurveType::Line;
-  in.recombineParity = recombineParity;
+  in.recombineParity = parityOf(c.tag);
   return meshWithPointSizes(in, curve, model.point(c.beg), model.point(c.end), s, modelSize, c.tag);
 }
 
@@ -286,12 +290,14 @@ void meshCurves(const geo::Model& model, Mesh& mesh, const MeshSettings& s, Log&
   for (const auto& [tag, sf] : model.surfaces())
     if (s.recombinationAlgorithm != 0 && (sf.recombine || s.recombineAll))
       for (int c : sf.curves) recombined.insert(std::abs(c));
+  const ParityOf parityOf = [&](int tag) {
+    return recombined.count(tag) ? (s.recombinationAlgorithm == 2 ? 2 : 1) : 0;
+  };
   for (const auto& [tag, c] : model.curves()) {
     // As Gmsh, boundary-layer curves are meshed with the surfaces, along the normals of
     // their sources' mesh (boundary_layer_extrude.h): none in 1D.
     if (c.boundaryLayer) continue;
-    const int parity = recombined.count(tag) ? (s.recombinationAlgorithm == 2 ? 2 : 1) : 0;
-    CurveMesh1D m = meshOneCurve(model, c, s, modelSize, parity);
+    CurveMesh1D m = meshOneCurve(model, c, s, modelSize, parityOf);
     if (!m.meshed) {
       log.infof("Curve {} is degenerate: no mesh", tag);
       continue;

@@ -163,6 +163,31 @@ TEST(ExtrudeVolume, RecombinedLayersGiveHexahedra) {
   EXPECT_NEAR(vol, 2.0, 1e-12);
 }
 
+// As benchmarks/3d/hexaprism.geo: the curves of a recombined surface get an odd number
+// of nodes (one midpoint for a unit side of size 1); the top curves copy their sources'
+// meshes, so they must be copies of those parity-adjusted meshes (the lateral surfaces
+// and the volume then find every extruded node).
+TEST(ExtrudeVolume, TopCurvesCopyTheParityAdjustedMeshOfRecombinedSources) {
+  geo::Model m;
+  polygon(m, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
+  m.setMeshSize({1, 2, 3, 4}, 1.);
+  m.setTransfiniteSurface(1, "Left", {});
+  m.setRecombine(2, 1, true);
+  auto out = extrude(m, {{2, 1}}, translation({0, 0, 1}), layers({1}, {}, true));
+  ASSERT_EQ(out[1].dim, 3);
+  Meshed r = meshModel(m, 3);
+  for (int c = 1; c <= 4; ++c) EXPECT_EQ(r.mesh.find(1, c)->numNodes(), 1u) << "curve " << c;
+  const geo::Surface& top = m.surface(out[0].tag);
+  for (int c : top.curves) EXPECT_EQ(r.mesh.find(1, std::abs(c))->numNodes(), 1u) << "top curve " << c;
+  EXPECT_EQ(r.count(2, out[0].tag, 3), 4u);
+  const mesh::ElementBlock* h = r.block(3, out[1].tag, 5);
+  ASSERT_NE(h, nullptr);
+  EXPECT_EQ(h->size(), 4u);
+  double vol = 0;
+  for (size_t i = 0; i < h->size(); ++i) vol += signedVolume(r, *h, i);
+  EXPECT_NEAR(vol, 1.0, 1e-12);
+}
+
 TEST(ExtrudeVolume, TrianglesGivePrismsAndTheAxisPyramids) {
   // A right triangle with a corner on the axis, rotated a quarter turn: prisms, and
   // pyramids/tetrahedra where the grid touches the axis; all positive.
