@@ -25,6 +25,7 @@
 #include "common/source_loc.h"
 #include "mesh/predicates.h"
 #include "mesh/tet_mesher.h"
+#include "mesh/tet_safe.h"
 
 namespace geovm::mesh {
 namespace {
@@ -90,22 +91,6 @@ void fillTetgenio(const Input& in, tetgenio& io) {
   if (io.numberofholes) io.holelist = tetgenArray<REAL>(in.holes);
 }
 
-// Runs TetGen; its failures become ScriptErrors naming the volume.
-void runTetgen(const char* switches, tetgenio& in, tetgenio& out, int volume, tetgenio* bg = nullptr) {
-  tetgenbehavior b;
-  std::string sw(switches);
-  if (!b.parse_commandline(sw.data())) throw ScriptError("internal error: bad TetGen switches");
-  try {
-    tetrahedralize(&b, &in, &out, nullptr, bg);
-  } catch (int code) {
-    const char* why = code == 1   ? "out of memory"
-                      : code == 3 ? "the boundary mesh intersects itself"
-                      : code == 4 || code == 5 ? "the boundary mesh has very close or overlapping facets"
-                                               : "the boundary mesh could not be recovered";
-    throw ScriptError(fmt::format("3D meshing of volume {} failed: {} (TetGen error {})", volume, why, code));
-  }
-}
-
 double dist(const double* p, const double* q) {
   return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
 }
@@ -135,7 +120,7 @@ Topology findTopology(const VolumePLC& plc) {
   }
   tetgenio tin, out;
   fillTetgenio(in, tin);
-  runTetgen("pYMQzn", tin, out, plc.volume);
+  tetrahedralizeSafely("pYMQzn", tin, out, plc.volume);
   const int nt = out.numberoftetrahedra;
   const int* tets = out.tetrahedronlist;
   const int* nb = out.neighborlist;
@@ -312,7 +297,7 @@ size_t meshUnstructuredVolume(const geo::Model& model, Mesh& mesh, const geo::Vo
   {
     tetgenio tin;
     fillTetgenio(in, tin);
-    runTetgen(switches, tin, *out, v.tag);
+    tetrahedralizeSafely(switches, tin, *out, v.tag);
   }
   if (settings.field) {
     // Step 3: remesh with the previous mesh's inner points added, their sizes the
@@ -327,7 +312,7 @@ size_t meshUnstructuredVolume(const geo::Model& model, Mesh& mesh, const geo::Vo
       tetgenio tin;
       fillTetgenio(next, tin);
       auto result = std::make_unique<tetgenio>();
-      runTetgen(switches, tin, *result, v.tag);
+      tetrahedralizeSafely(switches, tin, *result, v.tag);
       const int before = out->numberofpoints;
       out = std::move(result);
       if (std::abs(out->numberofpoints - before) <= std::max(8, before / 50)) break;

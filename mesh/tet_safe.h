@@ -1,0 +1,37 @@
+// Runs TetGen in a forked child process. TetGen 1.5 can crash the whole process on bad
+// input (segmentation faults, double frees in its error paths) and reports its own
+// errors by throwing an int: a crash in the child cannot take geovm down, and every
+// failure becomes a ScriptError naming the volume. The child is a copy-on-write fork
+// (cheap: nothing is copied until written) and sends its output back through a pipe.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+class tetgenio;
+
+namespace geovm::mesh {
+
+// What became of work run in a child process.
+struct ChildOutcome {
+  enum Kind { Ok, Threw, ThrewInt, Crashed } kind = Ok;
+  int code = 0;            // ThrewInt: the int thrown; Crashed: the signal, or the exit status
+  bool signaled = false;   // Crashed: killed by signal `code` (else it exited with `code`)
+  std::string message;     // Threw: what(); Crashed: a description
+  std::vector<char> data;  // Ok: the bytes work returned
+};
+
+// Runs `work` in a forked child; its result bytes come back in the outcome. The child
+// never writes to the parent's stdout (its stdout goes to /dev/null, stdio buffers are
+// flushed before the fork) and leaves by _exit, so no parent buffer is written twice.
+ChildOutcome runInChild(const std::function<std::vector<char>()>& work);
+
+// Throws ScriptError("3D meshing of volume N failed: ...") unless the outcome is Ok.
+void checkTetgenOutcome(const ChildOutcome& outcome, int volume);
+
+// tetrahedralize(switches, in, out) run through runInChild: on success `out` holds the
+// points, point sizes, tetrahedra and neighbours TetGen made; failures and crashes
+// throw ScriptError naming the volume.
+void tetrahedralizeSafely(const char* switches, tetgenio& in, tetgenio& out, int volume);
+
+}  // namespace geovm::mesh
