@@ -1,5 +1,6 @@
 // The structured grid shared by the transfinite surface meshers (transfinite_surface.cpp
-// and, for Mesh.TransfiniteTri, transfinite_tri.cpp).
+// and, for Mesh.TransfiniteTri, transfinite_tri.cpp) and the volume one
+// (transfinite_volume.cpp).
 #pragma once
 #include <Eigen/Dense>
 #include <vector>
@@ -26,6 +27,12 @@ struct Sides {
   std::vector<Tag> nodes;
   int N[4] = {0, 0, 0, 0};
 };
+
+// The grid of a transfinite surface already meshed by meshTransfiniteSurface (tags
+// only: its boundary nodes from the corners, its interior nodes from the surface's
+// nodes, created i by i, j by j); fourSided is false for 3-sided grids. Throws
+// ScriptError when the surface's nodes are not such a grid (Mesh.TransfiniteTri).
+Grid transfiniteSurfaceGrid(const geo::Model& model, const Mesh& mesh, const geo::Surface& s, bool& fourSided);
 
 // Normalised arc lengths (0 to 1) of the boundary nodes x[a..b].
 std::vector<double> arcFractions(const std::vector<geo::Vec3>& x, int a, int b);

@@ -48,15 +48,15 @@ geo::Vec3 nodeXyz(const SurfaceMeshContext& ctx, Tag t) {
 }
 
 // The boundary nodes of the surface's single loop, in loop order, each once.
-std::vector<Tag> loopNodes(const SurfaceMeshContext& ctx, const geo::Surface& s) {
-  auto loops = ctx.model.surfaceBoundaryLoops(s.tag);
+std::vector<Tag> loopNodes(const geo::Model& model, const Mesh& mesh, const geo::Surface& s) {
+  auto loops = model.surfaceBoundaryLoops(s.tag);
   if (loops.size() != 1)
     throw ScriptError(fmt::format("Surface {} is transfinite but has {} hole{}", s.tag, loops.size() - 1,
                                   loops.size() > 2 ? "s" : ""));
   std::vector<Tag> out;
   for (int c : loops[0]) {
-    if (degenerateCurve(ctx.model.curve(c), ctx.mesh)) continue;
-    std::vector<Tag> chain = curveChain(ctx.model, ctx.mesh, c);
+    if (degenerateCurve(model.curve(c), mesh)) continue;
+    std::vector<Tag> chain = curveChain(model, mesh, c);
     out.insert(out.end(), chain.begin(), chain.end() - 1);
   }
   return out;
@@ -65,11 +65,11 @@ std::vector<Tag> loopNodes(const SurfaceMeshContext& ctx, const geo::Surface& s)
 // Gmsh's automatic corners: the boundary curves chained from the first one (taken in
 // its own direction), each contributing its begin point; a 3-sided surface starts at the
 // second corner when the sides meeting at the first one differ in node count.
-std::vector<Tag> automaticCorners(const SurfaceMeshContext& ctx, const geo::Surface& s) {
+std::vector<Tag> automaticCorners(const geo::Model& model, const Mesh& mesh, const geo::Surface& s) {
   std::vector<const geo::Curve*> wire;
-  const auto loops = ctx.model.surfaceBoundaryLoops(s.tag);
+  const auto loops = model.surfaceBoundaryLoops(s.tag);
   for (int c : loops[0])
-    if (!degenerateCurve(ctx.model.curve(c), ctx.mesh)) wire.push_back(&ctx.model.curve(c));
+    if (!degenerateCurve(model.curve(c), mesh)) wire.push_back(&model.curve(c));
   std::vector<int> corners;
   const geo::Curve* prev = nullptr;
   int prevEnd = 0;
@@ -94,18 +94,18 @@ std::vector<Tag> automaticCorners(const SurfaceMeshContext& ctx, const geo::Surf
     auto joining = [&](int a, int b) -> const geo::Curve* {
       const geo::Curve* found = nullptr;
       for (int c : s.curves) {
-        const geo::Curve& k = ctx.model.curve(c);
+        const geo::Curve& k = model.curve(c);
         if ((k.beg == a && k.end == b) || (k.beg == b && k.end == a)) found = &k;
       }
       return found;
     };
     const geo::Curve *first = joining(corners[0], corners[1]), *last = joining(corners[2], corners[0]);
-    auto interior = [&](const geo::Curve* c) { return ctx.mesh.find(1, c->tag)->numNodes(); };
+    auto interior = [&](const geo::Curve* c) { return mesh.find(1, c->tag)->numNodes(); };
     if (first && last && interior(first) != interior(last))
       corners = {corners[1], corners[2], corners[0]};
   }
   std::vector<Tag> out;
-  for (int p : corners) out.push_back(pointNode(ctx.mesh, p));
+  for (int p : corners) out.push_back(pointNode(mesh, p));
   return out;
 }
 
@@ -242,6 +242,29 @@ void makeElements(SurfaceMeshContext& ctx, MeshEntity& e, const Grid& g, bool fo
     }
 }
 
+// The surface's corners (given, or automatic) and its boundary ordered from them.
+Sides transfiniteSides(const geo::Model& model, const Mesh& mesh, const geo::Surface& s, bool& fourSided) {
+  std::vector<Tag> corners;
+  for (int p : s.transfinite->corners) corners.push_back(pointNode(mesh, p));
+  if (corners.empty()) corners = automaticCorners(model, mesh, s);
+  if (corners.size() != 3 && corners.size() != 4)
+    throw ScriptError(fmt::format("Surface {} is transfinite but has {} corner{}", s.tag, corners.size(),
+                                  corners.size() > 1 ? "s" : ""));
+  fourSided = corners.size() == 4;
+  return orderBoundary(s, loopNodes(model, mesh, s), corners);
+}
+
+// Calls at(i, j, k) for each boundary node (i, j) of the grid, k its index in the
+// ordered boundary list.
+template <class F>
+void forEachBoundaryNode(const Grid& g, bool fourSided, F at) {
+  const int L = g.L, H = g.H;
+  for (int i = 0; i <= L; ++i) at(i, 0, i);
+  for (int j = 1; j <= H; ++j) at(L, j, L + j);
+  for (int i = 0; i < L; ++i) at(i, H, fourSided ? 2 * L + H - i : (i == 0 ? 0 : 2 * L + H - i));
+  for (int j = 1; j < H; ++j) at(0, j, fourSided ? 2 * L + 2 * H - j : 0);
+}
+
 }  // namespace
 
 std::vector<double> arcFractions(const std::vector<geo::Vec3>& x, int a, int b) {
@@ -252,17 +275,29 @@ std::vector<double> arcFractions(const std::vector<geo::Vec3>& x, int a, int b) 
   return f;
 }
 
+Grid transfiniteSurfaceGrid(const geo::Model& model, const Mesh& mesh, const geo::Surface& s, bool& fourSided) {
+  const Sides sd = transfiniteSides(model, mesh, s, fourSided);
+  Grid g;
+  g.L = sd.N[1] - sd.N[0];
+  g.H = sd.N[2] - sd.N[1];
+  g.tag.assign(size_t(g.L + 1) * (g.H + 1), 0);
+  forEachBoundaryNode(g, fourSided, [&](int i, int j, int k) { g.tag[g.at(i, j)] = sd.nodes[k]; });
+  const MeshEntity* e = mesh.find(2, s.tag);
+  const size_t interior = size_t(std::max(g.L - 1, 0)) * std::max(g.H - 1, 0);
+  if (!e || e->nodeTags.size() != interior)
+    throw ScriptError(fmt::format("Surface {}: its mesh is not the grid of the transfinite algorithm "
+                                  "(Mesh.TransfiniteTri grids in transfinite volumes are not implemented yet)",
+                                  s.tag));
+  size_t k = 0;
+  for (int i = 1; i < g.L; ++i)
+    for (int j = 1; j < g.H; ++j) g.tag[g.at(i, j)] = e->nodeTags[k++];
+  return g;
+}
+
 size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   const geo::SurfaceGeom geom = ctx.model.surfaceGeom(s.tag);
-  std::vector<Tag> corners;
-  for (int p : s.transfinite->corners) corners.push_back(pointNode(ctx.mesh, p));
-  if (corners.empty()) corners = automaticCorners(ctx, s);
-  if (corners.size() != 3 && corners.size() != 4)
-    throw ScriptError(fmt::format("Surface {} is transfinite but has {} corner{}", s.tag, corners.size(),
-                                  corners.size() > 1 ? "s" : ""));
-  const std::vector<Tag> loop = loopNodes(ctx, s);
-  const Sides sd = orderBoundary(s, loop, corners);
-  const bool fourSided = corners.size() == 4;
+  bool fourSided = true;
+  const Sides sd = transfiniteSides(ctx.model, ctx.mesh, s, fourSided);
 
   // Boundary coordinates and (u, v).
   const size_t n = sd.nodes.size();
@@ -286,10 +321,7 @@ size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
     g.xyz[g.at(i, j)] = X[k];
   };
   const int L = g.L, H = g.H;
-  for (int i = 0; i <= L; ++i) setBoundary(i, 0, i);
-  for (int j = 1; j <= H; ++j) setBoundary(L, j, L + j);
-  for (int i = 0; i < L; ++i) setBoundary(i, H, fourSided ? 2 * L + H - i : (i == 0 ? 0 : 2 * L + H - i));
-  for (int j = 1; j < H; ++j) setBoundary(0, j, fourSided ? 2 * L + 2 * H - j : 0);
+  forEachBoundaryNode(g, fourSided, setBoundary);
   // Mesh.TransfiniteTri: the specific grid of 3-sided surfaces with equal sides.
   const bool triangleGrid = !fourSided && ctx.settings.transfiniteTri && H == L;
   if (triangleGrid)

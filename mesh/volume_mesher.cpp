@@ -10,6 +10,7 @@
 #include "mesh/boundary_layer_extrude.h"
 #include "mesh/surface_parts.h"
 #include "mesh/tet_mesher.h"
+#include "mesh/transfinite_volume.h"
 #include "mesh/volume_extrude.h"
 
 namespace geovm::mesh {
@@ -27,8 +28,11 @@ void meshVolumes(const geo::Model& model, Mesh& mesh, const VolumeMeshSettings& 
       log.infof("{}Meshing volume {} (extruded): {} elements", progress, tag, n);
       continue;
     }
-    if (v.transfinite)
-      throw ScriptError(fmt::format("3D meshing of transfinite volume {} is not implemented yet", tag));
+    if (v.transfinite) {
+      const size_t n = meshTransfiniteVolume(model, mesh, v, nextNode, nextElement);
+      log.infof("{}Meshing volume {} (Transfinite): {} elements", progress, tag, n);
+      continue;
+    }
     const int algorithm = v.meshAlgorithm > 0 ? v.meshAlgorithm : settings.algorithm;
     if (algorithm != 1 && !warnedAlgorithm) {
       log.warningf("3D mesh algorithm {} is not implemented yet: using Delaunay (1) instead", algorithm);

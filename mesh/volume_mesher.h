@@ -1,7 +1,6 @@
 // 3D meshing of the model's volumes: volumes made by a layered extrusion
 // (`Extrude … { Surface{…}; Layers{…}; Recombine; }`, volume_extrude.cpp) and the others
-// into tetrahedra (tet_mesher.h); transfinite volumes stop with a clear
-// "not implemented yet" error naming them.
+// into tetrahedra (tet_mesher.h); transfinite volumes by transfinite_volume.h.
 #pragma once
 #include <functional>
 
