@@ -118,16 +118,14 @@ std::vector<Tag> blockCorners(const geo::Model& model, const Mesh& mesh, const g
   return corners;
 }
 
-// A surface is recombined when its mesh is quadrangles only.
-bool quadrangleMesh(const Mesh& mesh, int surface) {
+// A surface is recombined when its mesh has quadrangles (the 3-sided grids of
+// recombined surfaces keep a fan of triangles at their degenerate corner).
+bool recombinedMesh(const Mesh& mesh, int surface) {
   const MeshEntity* e = mesh.find(2, surface);
   if (!e) return false;
-  bool quads = false;
-  for (const auto& b : e->blocks) {
-    if (b.type == 2 && b.size()) return false;
-    quads |= b.type == 3 && b.size();
-  }
-  return quads;
+  for (const auto& b : e->blocks)
+    if (b.type == 3 && b.size()) return true;
+  return false;
 }
 
 // The transfinite interpolation of one interior node (u, v, w in [0, 1]) from the faces
@@ -200,7 +198,7 @@ size_t meshTransfiniteVolume(const geo::Model& model, Mesh& mesh, const geo::Vol
     f.surface = s;
     bool fourSided = true;
     f.grid = transfiniteSurfaceGrid(model, mesh, surf, fourSided);
-    f.recombined = quadrangleMesh(mesh, s);
+    f.recombined = recombinedMesh(mesh, s);
     faces.push_back(std::move(f));
   }
   const std::vector<Tag> corners = blockCorners(model, mesh, v, faces);

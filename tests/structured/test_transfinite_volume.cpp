@@ -225,3 +225,48 @@ TEST(TransfiniteVolume, WrongCornersAreAnError) {
 }
 
 }  // namespace
+
+namespace {
+
+// A 5-surface block: the unit right prism over the triangle (0,0) (1,0) (0,1),
+// degenerate along the edge of point 1 (corners 1..6 given), recombined sides and caps:
+// prisms in the first column, hexahedra elsewhere, exact volume 1/2.
+TEST(TransfiniteVolume, PrismaticBlock) {
+  geo::Model m;
+  const std::vector<geo::Vec3> pts = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}};
+  for (int i = 0; i < 6; ++i) m.addPoint(i + 1, pts[i], 1.);
+  const int ends[9][2] = {{1, 2}, {2, 3}, {3, 1}, {4, 5}, {5, 6}, {6, 4}, {1, 4}, {2, 5}, {3, 6}};
+  for (int c = 0; c < 9; ++c) m.addCurve(c + 1, geo::CurveType::Line, {ends[c][0], ends[c][1]});
+  const std::vector<std::vector<int>> loops = {{1, 2, 3}, {4, 5, 6}, {1, 8, -4, -7}, {2, 9, -5, -8}, {3, 7, -6, -9}};
+  for (int s = 0; s < 5; ++s) {
+    m.addCurveLoop(s + 1, loops[s]);
+    m.addPlaneSurface(s + 1, {s + 1});
+    m.setTransfiniteSurface(s + 1, "Left", s == 0 ? std::vector<int>{1, 2, 3} : s == 1 ? std::vector<int>{4, 5, 6} : std::vector<int>{});
+    m.setRecombine(2, s + 1, true);
+  }
+  m.setTransfiniteCurve({1, 2, 3, 4, 5, 6}, 3, 1, 1.);
+  m.setTransfiniteCurve({7, 8, 9}, 4, 1, 1.);
+  m.addSurfaceLoop(1, {1, 2, 3, 4, 5});
+  m.addVolume(1, {1});
+  m.setTransfiniteVolume(1, {1, 2, 3, 4, 5, 6});
+  Meshed r = meshModel(m, 3);
+  const mesh::ElementBlock* p = r.block(3, 1, 6);
+  const mesh::ElementBlock* h = r.block(3, 1, 5);
+  ASSERT_NE(p, nullptr);
+  ASSERT_NE(h, nullptr);
+  EXPECT_EQ(p->size(), 2u * 3u);
+  EXPECT_EQ(h->size(), 2u * 3u);
+  double volume = 0;
+  for (size_t e = 0; e < h->size(); ++e) volume += hexVolume(r, &h->nodes[8 * e]);
+  for (size_t e = 0; e < p->size(); ++e) {
+    const mesh::Tag* v = &p->nodes[6 * e];
+    const mesh::Tag t[3][4] = {{v[0], v[1], v[2], v[3]}, {v[1], v[2], v[3], v[4]}, {v[2], v[3], v[4], v[5]}};
+    for (const auto& q : t) {
+      EXPECT_GT(tetVolume(r, q), 0);
+      volume += tetVolume(r, q);
+    }
+  }
+  EXPECT_NEAR(volume, 0.5, 1e-12);
+}
+
+}  // namespace
