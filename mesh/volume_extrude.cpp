@@ -31,14 +31,25 @@ class VolumeExtruder {
   }
 
   // Layers of prisms over triangle t (Gmsh's createPriPyrTet).
+  // The cell of layer l over the N source nodes `e`: v gets the bottom nodes then the
+  // top ones; dup the corners whose column does not move there (on the axis of a
+  // rotation, at a boundary-layer end). Returns the number of such corners.
+  template <int N>
+  int layerCell(const std::vector<Tag>* const (&c)[N], size_t l, Tag (&v)[2 * N], int (&dup)[N]) const {
+    int n = 0;
+    for (int i = 0; i < N; ++i) {
+      v[i] = (*c[i])[l], v[i + N] = (*c[i])[l + 1];
+      if (v[i] == v[i + N]) dup[n++] = i;
+    }
+    return n;
+  }
+
   void prisms(const Tag* t) {
-    const std::vector<Tag>*c[3] = {&column(t[0]), &column(t[1]), &column(t[2])};
+    const std::vector<Tag>* c[3] = {&column(t[0]), &column(t[1]), &column(t[2])};
     for (size_t l = 0; l + 1 < columns_.layers(); ++l) {
       Tag v[6];
-      for (int i = 0; i < 3; ++i) v[i] = (*c[i])[l], v[i + 3] = (*c[i])[l + 1];
-      int dup[3], n = 0;
-      for (int i = 0; i < 3; ++i)
-        if (v[i] == v[i + 3]) dup[n++] = i;
+      int dup[3];
+      const int n = layerCell(c, l, v, dup);
       if (n == 2) {
         const Tag top = dup[0] == 0 && dup[1] == 1 ? v[5] : dup[0] == 1 && dup[1] == 2 ? v[3] : v[4];
         add(kTetrahedron, {v[0], v[1], v[2], top});
@@ -62,10 +73,8 @@ class VolumeExtruder {
     const std::vector<Tag>* c[4] = {&column(q[0]), &column(q[1]), &column(q[2]), &column(q[3])};
     for (size_t l = 0; l + 1 < columns_.layers(); ++l) {
       Tag v[8];
-      for (int i = 0; i < 4; ++i) v[i] = (*c[i])[l], v[i + 4] = (*c[i])[l + 1];
-      int dup[4], n = 0;
-      for (int i = 0; i < 4; ++i)
-        if (v[i] == v[i + 4]) dup[n++] = i;
+      int dup[4];
+      const int n = layerCell(c, l, v, dup);
       if (n == 0) {
         add(kHexahedron, {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]});
       } else if (n == 2 && dup[0] == 0 && dup[1] == 1) {
