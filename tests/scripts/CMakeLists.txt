@@ -1,0 +1,5 @@
+# Tests of the project's scripts and checks of the tree: scripts/install-deps on a
+# simulated machine, the include-layering rules (the checker's own test, then the tree),
+# and, with GEOVM_CHECK_FORMAT=ON, clang-format on every C++ file.
+add_test(NAME install_deps
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install_deps.sh ${CMAKE_SOURCE_DIR})
