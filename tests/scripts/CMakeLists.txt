@@ -3,3 +3,7 @@
 # and, with GEOVM_CHECK_FORMAT=ON, clang-format on every C++ file.
 add_test(NAME install_deps
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install_deps.sh ${CMAKE_SOURCE_DIR})
+add_test(NAME check_layering_self
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_check_layering.sh ${CMAKE_SOURCE_DIR})
+add_test(NAME check_layering
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check-layering ${CMAKE_SOURCE_DIR})
