@@ -15,9 +15,26 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # The Gmsh version geovm reports to scripts (GMSH_MAJOR_VERSION etc.) and -version.
 set(GEOVM_GMSH_VERSION "4.12.0")
 
+# The project's own targets build warning-free: -Werror (GEOVM_WERROR=OFF for a newer
+# compiler's new warnings until they are fixed).
+option(GEOVM_WERROR "Treat compiler warnings as errors" ON)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+  if(GEOVM_WERROR)
+    add_compile_options(-Werror)
+  endif()
 endif()
+
+# GEOVM_SANITIZE=address,undefined: build everything with those sanitizers (`./test
+# --sanitize` does it in build-asan/).
+set(GEOVM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+if(GEOVM_SANITIZE)
+  add_compile_options(-fsanitize=${GEOVM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${GEOVM_SANITIZE})
+endif()
+
+# GEOVM_CHECK_FORMAT: register the clang-format check (scripts/check-format) with CTest.
+option(GEOVM_CHECK_FORMAT "Check with CTest that every C++ file is clang-formatted" OFF)
 
 # Dependencies: Debian packages only (scripts/install-deps installs them).
 find_package(fmt REQUIRED)
@@ -30,7 +47,19 @@ find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 
 # Material beside the project (spec, conformance corpus, benchmarks).
-set(GEOVM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the project")
+# The environment variable GEOVM_SHARED_DIR overrides the default place (for checkouts
+# that are not beside shared/).
+if(DEFINED ENV{GEOVM_SHARED_DIR})
+  set(shared_default "$ENV{GEOVM_SHARED_DIR}")
+else()
+  set(shared_default "${CMAKE_SOURCE_DIR}/../shared")
+endif()
+set(GEOVM_SHARED_DIR "${shared_default}" CACHE PATH "The shared/ folder beside the project")
+if(NOT EXISTS "${GEOVM_SHARED_DIR}/conformance/run.py")
+  message(FATAL_ERROR "No ${GEOVM_SHARED_DIR}/conformance/run.py: geovm's build and tests need "
+    "the shared/ folder (spec, conformance corpus) beside the project; give its place with "
+    "-DGEOVM_SHARED_DIR=PATH or the environment variable GEOVM_SHARED_DIR.")
+endif()
 
 # geovm_module(NAME DEPS libs...): the library of one folder, made of every .cpp/.c in
 # it (an interface library while the folder has no source yet).

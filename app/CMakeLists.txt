@@ -5,3 +5,5 @@ target_include_directories(app PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY
 target_link_libraries(app PUBLIC common lang vm stdlib repl)
 add_executable(geovm main.cpp)
 target_link_libraries(geovm PRIVATE app)
+# `cmake --install build --prefix DIR` puts the executable in DIR/bin.
+install(TARGETS geovm RUNTIME DESTINATION bin)

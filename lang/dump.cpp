@@ -61,7 +61,14 @@ class Dumper {
     return " @" + std::to_string(line) + ":" + std::to_string(col);
   }
   static std::string str(std::string_view s) { return std::string(s); }
-  static std::string quote(std::string_view s) { return "\"" + std::string(s) + "\""; }
+  static std::string quote(std::string_view s) {
+    std::string q;  // appended piece by piece: `"\"" + std::string(s)` trips GCC 12's -Wrestrict
+    q.reserve(s.size() + 2);
+    q += '"';
+    q += s;
+    q += '"';
+    return q;
+  }
 
   void field(int d, const char* label, const Expr* e) {
     if (!e) return;
@@ -213,7 +220,10 @@ class Dumper {
         s += o->categoryExpr ? std::string("(expr)") : str(o->category);
         if (o->index) s += "[i]";
         if (!o->arg.empty()) s += "(" + str(o->arg) + ")";
-        for (std::string_view p : o->path) s += "." + str(p);
+        for (std::string_view p : o->path) {
+          s += '.';
+          s += p;
+        }
         s += subName(o->sub, o->paren);
         line(d, s);
         field(d + 1, "category", o->categoryExpr);

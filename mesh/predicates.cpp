@@ -141,7 +141,7 @@ Exp<A + B> operator-(const Exp<A>& e, const Exp<B>& f) {
 template <int A, int B>
 Exp<2 * A * B> operator*(const Exp<A>& e, const Exp<B>& f) {
   Exp<2 * A * B> acc;
-  std::array<double, 2 * A * B> tmp;
+  std::array<double, 2 * A * B> tmp{};  // zeroed: GCC cannot see that only written parts are read
   std::array<double, 2 * A> sc;
   double* cur = (f.n % 2) ? acc.v.data() : tmp.data();  // the last sum lands in acc
   double* other = (f.n % 2) ? tmp.data() : acc.v.data();

@@ -68,7 +68,11 @@ bool writeAll(int fd, const void* p, size_t n) {
 // Appends the raw bytes of n values of T.
 template <class T>
 void put(std::vector<char>& b, const T* v, size_t n) {
-  if (n) b.insert(b.end(), reinterpret_cast<const char*>(v), reinterpret_cast<const char*>(v + n));
+  if (!n) return;
+  // resize + memcpy, not insert(): GCC 12 reports a bogus overflow for the inlined insert.
+  const size_t at = b.size();
+  b.resize(at + n * sizeof(T));
+  std::memcpy(b.data() + at, v, n * sizeof(T));
 }
 
 // Reads n values of T at `pos` into a new[] array (TetGen's tetgenio frees with delete[]).

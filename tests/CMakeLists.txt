@@ -11,7 +11,9 @@ function(geovm_add_gtest name)
     GEOVM_SHARED_DIR="${GEOVM_SHARED_DIR}"
     GEOVM_BIN="$<TARGET_FILE:geovm>")
   add_dependencies(${name} geovm)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+  # A GTEST_SKIP() shows as skipped in CTest (not passed); ./test fails on it under CI=true.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30
+    PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 
 file(GLOB suites RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)

@@ -194,9 +194,10 @@ TEST(Predicates, IncircleInexactDifferencesNearCircle) {
             const double* c = pts[k];
             const int ref = exactIncircle(a, b, c, d);
             ASSERT_EQ(sgn(incircle(a, b, c, d)), ref) << i << j << k << l << move;
-            if (ref == 0)
+            if (ref == 0) {
               EXPECT_EQ(incircleTieBreak(a, b, c, d, 0, 1, 2, 3),
                         incircleSoS(a, b, c, d, 0, 1, 2, 3));
+            }
             // The float filter's decision (as in predicates.h): undecided cases reach the
             // exact stages.
             const double adx = a[0] - d[0], ady = a[1] - d[1], bdx = b[0] - d[0];

@@ -206,8 +206,9 @@ TEST(BoundaryLayer2D, SecondOrderNodesStayStraight) {
     const V3 a = at.at(b->nodes[3 * i]), c = at.at(b->nodes[3 * i + 1]),
              mid = at.at(b->nodes[3 * i + 2]);
     expectNear(mid, {(a[0] + c[0]) / 2, (a[1] + c[1]) / 2, 0}, "second-order node");
-    if (i > 0 && i < 7)
+    if (i > 0 && i < 7) {
       EXPECT_NEAR(std::hypot(mid[0], mid[1]), 1.1 * std::cos(M_PI / 32), 1e-12) << "line " << i;
+    }
   }
 }
 
