@@ -17,4 +17,4 @@ Curve Loop(42) = {31, 35, -34}; Plane Surface(42) = {42};
 Curve Loop(43) = {32, 36, -35}; Plane Surface(43) = {43};
 Curve Loop(44) = {33, 34, -36}; Plane Surface(44) = {44};
 Surface Loop(1) = {41, 42, 43, 44}; Volume(20) = {1};
-Mesh 3;                             // expect error line 20: 3D boundary layers (BoundaryLayer Field = 1, volume 20) are not implemented yet
+Mesh 3;                             // expect error line 20, column 1: 3D boundary layers (BoundaryLayer Field = 1, volume 20) are not implemented yet

@@ -8,4 +8,4 @@ Field[1].CurvesList = {1};
 Field[1].Size = 0.01;
 Field[1].Thickness = 0.05;
 BoundaryLayer Field = 1;
-Mesh 2;                             // expect error line 11: Surface 1: 2D boundary layers (BoundaryLayer Field) on a curved surface are not implemented yet
+Mesh 2;                             // expect error line 11, column 1: Surface 1: 2D boundary layers (BoundaryLayer Field) on a curved surface are not implemented yet

@@ -9,4 +9,4 @@ Field[1].CurvesList = {1};
 Field[1].PointsList = {2};
 BoundaryLayer Field = 1;
 Mesh 1;
-Mesh 2;                             // expect error line 12: Curve 2: the boundary layer heights on curves at the layer's end points (point 2 in PointsList of Field 1) are not implemented yet
+Mesh 2;                             // expect error line 12, column 1: Curve 2: the boundary layer heights on curves at the layer's end points (point 2 in PointsList of Field 1) are not implemented yet

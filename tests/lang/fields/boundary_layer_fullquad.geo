@@ -8,4 +8,4 @@ Field[1].CurvesList = {1};
 BoundaryLayer Field = 1;
 Recombine Surface{1};
 Mesh.RecombinationAlgorithm = 2;
-Mesh 2;                             // expect error line 11: Surface 1: 2D boundary layers (BoundaryLayer Field) with full-quad recombination (Mesh.RecombinationAlgorithm 2) are not implemented yet
+Mesh 2;                             // expect error line 11, column 1: Surface 1: 2D boundary layers (BoundaryLayer Field) with full-quad recombination (Mesh.RecombinationAlgorithm 2) are not implemented yet

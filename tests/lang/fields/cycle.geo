@@ -6,4 +6,4 @@ Field[1].FieldsList = {1, 2};
 Field[2] = MathEval;
 Field[2].F = "F1 + 0.1";
 Background Field = 1;
-Mesh 1;                             // expect error line 9: Field 1 depends on itself (through the fields it reads)
+Mesh 1;                             // expect error line 9, column 1: Field 1 depends on itself (through the fields it reads)

@@ -8,4 +8,4 @@ Delete Field[3];
 Printf("%g", newf);
 // expect: 2
 Field[3] = MathEval;
-Field[1] = Ball;                    // expect error line 11: Field 1 is already defined (Delete Field[1]; first)
+Field[1] = Ball;                    // expect error line 11, column 1: Field 1 is already defined (Delete Field[1]; first)

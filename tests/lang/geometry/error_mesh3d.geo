@@ -10,4 +10,4 @@ Curve Loop(2) = {1, 5, -4}; Plane Surface(2) = {2};
 Curve Loop(3) = {2, 6, -5}; Plane Surface(3) = {3};
 Curve Loop(4) = {3, 4, -6}; Plane Surface(4) = {4};
 Surface Loop(1) = {1, 2, 3}; Volume(1) = {1};
-Mesh 3;                            // expect error line 13: 3D meshing of volume 1 made no tetrahedra (is its boundary closed?)
+Mesh 3;                            // expect error line 13, column 1: 3D meshing of volume 1 made no tetrahedra (is its boundary closed?)

@@ -7,4 +7,4 @@ Field[2] = Threshold;
 Field[2].SizeMin = 0.1;
 Field[2].SizeMin *= 2;
 Background Field = 2;
-Field[5] = Nope;                   // expect error line 10: Unknown field type 'Nope'
+Field[5] = Nope;                   // expect error line 10, column 1: Unknown field type 'Nope' (the field types: Attractor, AttractorAnisoCurve, AutomaticMeshSizeField, Ball, BoundaryLayer, Box, Constant, Curvature, Cylinder, Distance, Extend, ExternalProcess, Frustum, Gradient, IntersectAniso, Laplacian, LonLat, MathEval, MathEvalAniso, Max, MaxEigenHessian, Mean, Min, MinAniso, Octree, Param, PostView, Restrict, Structured, Threshold)

@@ -1,3 +1,3 @@
 // Including a file that does not exist.
 x = 1;
-Include "nothere.geo";            // expect error line 3: Cannot open file 'nothere.geo'
+Include "nothere.geo";            // expect error line 3, column 1: Cannot open file 'nothere.geo'

@@ -2,4 +2,4 @@
 Printf("before");                 // expect: before
 Include "lib/_syntax.geo";
 Printf("after");
-// expect error: 'lib/_syntax.geo', line 3
+// expect error: 'lib/_syntax.geo', line 3, column 5: syntax error near '='

@@ -9,6 +9,6 @@ depth = 0;
 Call down;
 Printf("%g", depth);              // expect: 10
 Function forever
-  Call forever;                   // expect error line 12: Too many nested calls
+  Call forever;                   // expect error line 12, column 3: Too many nested calls (calling 'forever')
 Return
 Call forever;

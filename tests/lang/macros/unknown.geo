@@ -2,4 +2,4 @@
 Function f
 Return
 Call f;
-Call g;                           // expect error line 5: Unknown macro 'g'
+Call g;                           // expect error line 5, column 1: Unknown macro 'g'

@@ -1,2 +1,2 @@
 // A built-in function called with the wrong number of arguments.
-x = Atan2(1);                     // expect error line 2: 'Atan2' takes 2 arguments, not 1
+x = Atan2(1);                     // expect error line 2, column 5: 'Atan2' takes 2 arguments, not 1

@@ -1,2 +1,2 @@
 // Merging a file that does not exist.
-Merge "nothing.msh";               // expect error line 2: Cannot open file 'nothing.msh'
+Merge "nothing.msh";               // expect error line 2, column 1: Cannot open file 'nothing.msh'

@@ -4,4 +4,4 @@ View.NbIso = 7;
 Printf("%g", View.NbIso);         // expect: 7
 Printf(View.Format);              // expect: %.3g
 View.Color.Points = Blue;
-Printf("%g", View[0].NbIso);      // expect error line 7: View[0] does not exist (0 views)
+Printf("%g", View[0].NbIso);      // expect error line 7, column 14: View[0] does not exist (0 views)

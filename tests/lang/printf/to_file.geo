@@ -3,4 +3,4 @@ CreateDir "out";
 Printf("first %g", 1) > "out/printf_to_file.txt";
 Printf("second") >> "out/printf_to_file.txt";
 l[] = ListFromFile("out/printf_to_file.txt");
-Printf("%g", #l[]);               // expect error line 5: holds something that is not a number
+Printf("%g", #l[]);               // expect error line 5, column 7: ListFromFile: 'out/printf_to_file.txt' holds something that is not a number

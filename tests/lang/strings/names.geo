@@ -5,4 +5,4 @@ i = 3;
 Printf("%g", S2N(StrCat("v_", Sprintf("%g", i)))); // expect: 9
 Printf("%g", Exists(v~{i}));       // expect: 1
 Printf("%g", Exists(v~{4}));       // expect: 0
-s = StrSub("abc", 0, -1);          // expect error line 8: StrSub: negative length -1
+s = StrSub("abc", 0, -1);          // expect error line 8, column 5: StrSub: negative length -1

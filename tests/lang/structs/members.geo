@@ -25,4 +25,4 @@ Printf("%g %g %g %g", E::T.NONE, E::T.SKIN, E::T.MORE, E::U.D); // expect: 0 2 3
 Printf("%g %g", Exists(S1.A), Exists(S1.Nope)); // expect: 1 0
 Printf("%g %g", GetForced(S1.L(1), -1), GetForced(S1.L(99), -1)); // expect: 2 -1
 Printf("%g", GetForced(S1.Nope, 7));     // expect: 7
-x = S1.Nope;                             // expect error line 28: Unknown member 'Nope' of structure 'S1'
+x = S1.Nope;                             // expect error line 28, column 5: Unknown member 'Nope' of structure 'S1'

@@ -1,2 +1,3 @@
-// expect error line 2, column 44: syntax error near '1.2'
+// args: -check_syntax
+// expect error line 3, column 44: syntax error near '1.2'
 Transfinite Curve{1} = 10 Using Progresion 1.2;

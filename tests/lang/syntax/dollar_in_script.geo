@@ -1,3 +1,4 @@
-// expect error line 3, column 5: unexpected character '$'
+// args: -check_syntax
+// expect error line 4, column 5: unexpected character '$'
 x = 1;
 y = $z;

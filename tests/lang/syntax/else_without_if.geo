@@ -1,3 +1,4 @@
-// expect error line 2, column 1: syntax error near 'Else'
+// args: -check_syntax
+// expect error line 3, column 1: syntax error near 'Else'
 Else
 x = 1;

@@ -1,4 +1,5 @@
-// expect error line 2, column 1: unclosed For
+// args: -check_syntax
+// expect error line 3, column 1: unclosed For
 For i In {1:2}
   x = i;
 EndIf

@@ -1,4 +1,5 @@
-// expect error line 2, column 7: syntax error near '{'
+// args: -check_syntax
+// expect error line 3, column 7: syntax error near '{'
 For i {1:3}
   x = i;
 EndFor

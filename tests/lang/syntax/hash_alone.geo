@@ -1,2 +1,3 @@
-// expect error line 2, column 6: syntax error near ';'
+// args: -check_syntax
+// expect error line 3, column 6: syntax error near ';'
 x = #;

@@ -1,4 +1,5 @@
-// expect error line 2, column 4: syntax error near 'x'
+// args: -check_syntax
+// expect error line 3, column 4: syntax error near 'x'
 If x > 1
   y = 2;
 EndIf

@@ -1,3 +1,4 @@
-// expect error line 3, column 11: syntax error near '{'
+// args: -check_syntax
+// expect error line 4, column 11: syntax error near '{'
 Point(1) = {0, 0, 0};
 Pint(2) = {1, 0, 0};

@@ -1,2 +1,3 @@
-// expect error line 2, column 24: syntax error near 'Min'
+// args: -check_syntax
+// expect error line 3, column 24: syntax error near 'Min'
 DefineConstant[ x = {1 Min 0} ];

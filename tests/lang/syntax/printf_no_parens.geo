@@ -1,2 +1,3 @@
-// expect error line 2, column 8: syntax error near '"hello"'
+// args: -check_syntax
+// expect error line 3, column 8: syntax error near '"hello"'
 Printf "hello";

@@ -1,3 +1,4 @@
-// expect error line 3, column 1: syntax error near 'EndFor'
+// args: -check_syntax
+// expect error line 4, column 1: syntax error near 'EndFor'
 x = 1;
 EndFor

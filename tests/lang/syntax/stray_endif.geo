@@ -1,3 +1,4 @@
-// expect error line 3, column 3: syntax error near 'EndIf'
+// args: -check_syntax
+// expect error line 4, column 3: syntax error near 'EndIf'
 x = 1;
   EndIf

@@ -1,3 +1,4 @@
-// expect error line 3, column 1: syntax error near 'Return'
+// args: -check_syntax
+// expect error line 4, column 1: syntax error near 'Return'
 x = 1;
 Return

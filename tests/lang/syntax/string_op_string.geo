@@ -1,2 +1,3 @@
-// expect error line 2, column 12: syntax error near '"b"'
+// args: -check_syntax
+// expect error line 3, column 12: syntax error near '"b"'
 Printf("a" "b");

@@ -1,2 +1,3 @@
-// expect error line 2, column 20: syntax error near '2'
+// args: -check_syntax
+// expect error line 3, column 20: syntax error near '2'
 Struct S [ Type 1, 2 ];

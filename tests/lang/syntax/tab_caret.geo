@@ -1,3 +1,4 @@
-// expect error line 3, column 6: syntax error near '='
+// args: -check_syntax
+// expect error line 4, column 6: syntax error near '='
 x = 1;
 	y = = 2;

@@ -1,3 +1,4 @@
-// expect error line 2, column 1: unclosed For
+// args: -check_syntax
+// expect error line 3, column 1: unclosed For
 For i In {1:3}
   x = i;

@@ -1,4 +1,5 @@
-// expect error line 3, column 1: unclosed For
+// args: -check_syntax
+// expect error line 4, column 1: unclosed For
 x = 0;
 For (1:10)
   x += 1;

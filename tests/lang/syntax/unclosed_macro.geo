@@ -1,3 +1,4 @@
-// expect error line 2, column 1: unclosed Macro
+// args: -check_syntax
+// expect error line 3, column 1: unclosed Macro
 Macro M
   x = 1;

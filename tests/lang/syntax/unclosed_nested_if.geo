@@ -1,4 +1,5 @@
-// expect error line 3, column 3: unclosed If
+// args: -check_syntax
+// expect error line 4, column 3: unclosed If
 For i In {1:2}
   If (i > 1)
     x = i;

@@ -1,4 +1,5 @@
-// expect error line 3, column 1: unterminated comment
+// args: -check_syntax
+// expect error line 4, column 1: unterminated comment
 x = 1;
 /* never closed
 y = 2;

@@ -1,3 +1,4 @@
-// expect error line 3, column 8: unterminated string
+// args: -check_syntax
+// expect error line 4, column 8: unterminated string
 x = 1;
 Printf("hello);

@@ -1,4 +1,5 @@
-// expect error line 3, column 13: syntax error near '1'
+// args: -check_syntax
+// expect error line 4, column 13: syntax error near '1'
 View "v" {
   SP(0,0,0) 1;
 };

@@ -1,4 +1,5 @@
-// expect error line 5, column 1: syntax error near 'x'
+// args: -check_syntax
+// expect error line 6, column 1: syntax error near 'x'
 View "v" {
   SP(0,0,0){1};
 }

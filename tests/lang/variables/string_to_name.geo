@@ -2,4 +2,4 @@
 alpha = 42;
 n = "alpha";
 Printf("%g", StringToName(n));    // expect: 42
-Printf("%g", S2N("al" + "pha") ); // expect error line 5: needs numbers
+Printf("%g", S2N("al" + "pha") ); // expect error line 5, column 18: Operator '+' needs numbers, got a string and a string

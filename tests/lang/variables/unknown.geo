@@ -2,4 +2,4 @@
 x = 1;
 y = 2;
 Printf("%g", x + y);              // expect: 3
-z = x + w;                        // expect error line 5: Unknown variable 'w'
+z = x + w;                        // expect error line 5, column 9: Unknown variable 'w'
