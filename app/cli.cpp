@@ -16,6 +16,7 @@ struct FormatName {
 };
 
 // -format names, as gmsh spells them, with Mesh.Format's numbers.
+// clang-format off
 constexpr FormatName kFormats[] = {
     {"auto", 10, 0},   {"msh", 1, 0},      {"msh1", 1, 1.0},   {"msh2", 1, 2.2},
     {"msh22", 1, 2.2}, {"msh3", 1, 3.0},   {"msh4", 1, 4.1},   {"msh40", 1, 4.0},
@@ -26,6 +27,7 @@ constexpr FormatName kFormats[] = {
     {"su2", 42, 0},    {"x3d", 43, 0},     {"dat", 44, 0},     {"neu", 49, 0},
     {"m", 50, 0},      {"key", 51, 0},
 };
+// clang-format on
 
 struct AlgoName {
   const char* name;
@@ -34,6 +36,7 @@ struct AlgoName {
 };
 
 // -algo names and the option each one sets.
+// clang-format off
 constexpr AlgoName kAlgos[] = {
     {"auto", "Mesh.Algorithm", 2},      {"meshadapt", "Mesh.Algorithm", 1},
     {"del2d", "Mesh.Algorithm", 5},     {"front2d", "Mesh.Algorithm", 6},
@@ -43,6 +46,7 @@ constexpr AlgoName kAlgos[] = {
     {"front3d", "Mesh.Algorithm3D", 4}, {"mmg3d", "Mesh.Algorithm3D", 7},
     {"hxt", "Mesh.Algorithm3D", 10},    {"initial3d", "Mesh.Algorithm3D", 3},
 };
+// clang-format on
 
 using Args = std::vector<std::string>;
 using Action = std::function<bool(CommandLine&, const Args&, std::string&)>;
@@ -97,6 +101,7 @@ Action setBool(bool CommandLine::*member) {
 }
 
 const std::vector<Flag>& flags() {
+  // clang-format off
   static const std::vector<Flag> table = {
       {"-0", 0, "", "Output model, then exit", meshDim(0)},
       {"-1", 0, "", "Perform 1D mesh generation, then exit", meshDim(1)},
@@ -200,6 +205,7 @@ const std::vector<Flag>& flags() {
       {"--help", 0, "", "Show command line usage", setBool(&CommandLine::showHelp)},
       {"-h", 0, "", "Show command line usage", setBool(&CommandLine::showHelp)},
   };
+  // clang-format on
   return table;
 }
 

@@ -131,6 +131,7 @@ struct Loc {
 
 // ---------------------------------------------------------------------------------------
 // Node kinds. Expressions first, then statements.
+// clang-format off
 #define GEOVM_AST_KINDS(X)                                                                 \
   /* expressions */                                                                        \
   X(Number)      /* 1, 1., .5, 2.5E+3 */                                                   \
@@ -163,6 +164,7 @@ struct Loc {
   X(Print)       /* Printf(..) <> file>; Warning(..); Error(..); */                        \
   X(ViewDef)     /* View "name" { ST(..){..}; T2(..){".."}; TIME{..}; }; */               \
   X(Command)     /* every other command: geometry, mesh, field, plugin, view, general */
+// clang-format on
 
 enum class Kind : uint8_t {
 #define GEOVM_AST_ENUM(k) k,

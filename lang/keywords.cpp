@@ -12,6 +12,7 @@
 namespace geovm::lang {
 namespace {
 
+// clang-format off
 const Keyword kKeywords[] = {
     {"Abort", TK_ABORT, "Abort"},
     {"Abs", TK_FUNC, "Abs"},
@@ -253,6 +254,7 @@ const Keyword kKeywords[] = {
     {"Wedge", TK_DEFWORD, "Wedge"},
     {"Wire", TK_DEFWORD, "Wire"},
 };
+// clang-format on
 
 // The table again as an open-addressing hash (FNV-1a, linear probing) of indices + 1,
 // and the canonical spellings as views: built once, they make the lexer's look-up of

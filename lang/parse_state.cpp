@@ -17,11 +17,13 @@ struct PhraseFix {
   const char* from;
   const char* to;
 };
+// clang-format off
 constexpr PhraseFix kPhraseFixes[] = {
     {"Ruled Surface", "Surface"},
     {"Characteristic Length", "MeshSize"},
     {"Compound Line", "Compound Curve"},
 };
+// clang-format on
 
 // A group is a block (of entity items) when an item is followed by ';' or when it
 // holds a block-only item; otherwise it is an expression list.

@@ -13,6 +13,7 @@ namespace {
 using T = FieldOptionType;
 constexpr double M = kNoSize;
 
+// clang-format off
 constexpr FieldOptionSpec kBox[] = {
     {"VIn", T::Number, M},       {"VOut", T::Number, M},      {"XMin", T::Number, 0},
     {"XMax", T::Number, 0},      {"YMin", T::Number, 0},      {"YMax", T::Number, 0},
@@ -151,6 +152,7 @@ const FieldTypeSpec kTypes[] = {
     {"Structured", kStructured},
     {"Threshold", kThreshold},
 };
+// clang-format on
 
 const char* kindName(FieldOptionType t) {
   switch (t) {

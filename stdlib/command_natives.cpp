@@ -225,6 +225,7 @@ Value TotalMemory(vm::VM&, Args) {
   return double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGESIZE)) / (1024. * 1024.);
 }
 
+// clang-format off
 const vm::NativeReg kCommands[] = {
     {"cmd.Printf", 1, -1, Printf},
     {"cmd.PrintfFile", 3, -1, PrintfFile},
@@ -253,6 +254,7 @@ const vm::NativeReg kCommands[] = {
     {"Memory", 0, 0, Memory},
     {"TotalMemory", 0, 0, TotalMemory},
 };
+// clang-format on
 
 }  // namespace
 

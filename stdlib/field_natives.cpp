@@ -102,6 +102,7 @@ Value newf(vm::VM& vm, Args) {
   return double(s.fields.empty() ? 1 : s.fields.rbegin()->first + 1);
 }
 
+// clang-format off
 const vm::NativeReg kFieldNatives[] = {
     {"mesh.Field", 1, -1, FieldCmd},
     {"mesh.FieldOption", 4, 4, FieldOption},
@@ -110,6 +111,7 @@ const vm::NativeReg kFieldNatives[] = {
     {"mesh.BoundaryLayer Field", 1, -1, BoundaryLayerField},
     {"newf", 0, 0, newf},
 };
+// clang-format on
 
 }  // namespace
 

@@ -297,6 +297,7 @@ Value HomologyCmd(vm::VM& vm, Args a) {
   return {};
 }
 
+// clang-format off
 const vm::NativeReg kGeoMeshNatives[] = {
     {"mesh.Print", 1, -1, Print},
     {"mesh.Homology", 1, -1, HomologyCmd},
@@ -329,6 +330,7 @@ const vm::NativeReg kGeoMeshNatives[] = {
     {"mesh.Mesh", 1, -1, MeshCmd},
     {"mesh.Save", 1, -1, Save},
 };
+// clang-format on
 
 }  // namespace
 

@@ -457,6 +457,7 @@ Value newsl(vm::VM& vm, Args) { return newTagOf(vm, geo::TagKind::SurfaceLoop); 
 Value newv(vm::VM& vm, Args) { return newTagOf(vm, geo::TagKind::Volume); }
 Value newreg(vm::VM& vm, Args) { return newTagOf(vm, geo::TagKind::Region); }
 
+// clang-format off
 const vm::NativeReg kGeoNatives[] = {
     {"geo.Point", 1, -1, Point},
     {"geo.Line", 1, -1, Line},
@@ -504,6 +505,7 @@ const vm::NativeReg kGeoNatives[] = {
     {"newv", 0, 0, newv},
     {"newreg", 0, 0, newreg},
 };
+// clang-format on
 
 }  // namespace
 

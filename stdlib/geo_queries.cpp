@@ -108,9 +108,11 @@ Value query(vm::VM& vm, Args a) {
   throw ScriptError(fmt::format("'{}' is not implemented yet", phrase));
 }
 
+// clang-format off
 const vm::NativeReg kGeoQueryNatives[] = {
     {"geo.query", 4, 4, query},
 };
+// clang-format on
 
 }  // namespace
 

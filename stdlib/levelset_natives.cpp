@@ -62,6 +62,7 @@ Value CutMesh(vm::VM& vm, Args a) {
   return {};
 }
 
+// clang-format off
 const vm::NativeReg kLevelsetNatives[] = {
     {"mesh.Levelset Plane", 1, -1, primitive<&mesh::LevelSets::addPlane>},
     {"mesh.Levelset Sphere", 1, -1, primitive<&mesh::LevelSets::addSphere>},
@@ -75,6 +76,7 @@ const vm::NativeReg kLevelsetNatives[] = {
     {"mesh.Levelset CutMesh", 1, -1, CutMesh},
     {"mesh.Levelset CutMeshTri", 1, -1, CutMesh},
 };
+// clang-format on
 
 }  // namespace
 

@@ -73,11 +73,13 @@ Value ListFromFile(vm::VM& vm, Args a) {
   return Value::makeNumList(std::move(out));
 }
 
+// clang-format off
 const vm::NativeReg kLists[] = {
     {"List", 1, 1, List},         {"Unique", 1, 1, Unique},
     {"LinSpace", 3, 3, LinSpace}, {"LogSpace", 3, 3, LogSpace},
     {"Find", 2, 2, Find},         {"ListFromFile", 1, 1, ListFromFile},
 };
+// clang-format on
 
 }  // namespace
 

@@ -12,6 +12,7 @@ namespace {
 using vm::Value;
 using Args = std::span<Value>;
 
+// clang-format off
 #define GEOVM_UNARY(NAME, EXPR)                               \
   Value NAME(vm::VM&, Args a) {                              \
     double x = argNum(a, 0, #NAME);                          \
@@ -22,6 +23,7 @@ using Args = std::span<Value>;
     double x = argNum(a, 0, #NAME), y = argNum(a, 1, #NAME); \
     return EXPR;                                             \
   }
+// clang-format on
 
 GEOVM_UNARY(Acos, std::acos(x))
 GEOVM_UNARY(Asin, std::asin(x))
@@ -65,6 +67,7 @@ Value Abs(vm::VM&, Args a) {
   return std::fabs(argNum(a, 0, "Abs"));
 }
 
+// clang-format off
 const vm::NativeReg kMath[] = {
     {"Acos", 1, 1, Acos},   {"ArcCos", 1, 1, Acos}, {"Asin", 1, 1, Asin},
     {"ArcSin", 1, 1, Asin}, {"Atan", 1, 1, Atan},   {"ArcTan", 1, 1, Atan},
@@ -77,6 +80,7 @@ const vm::NativeReg kMath[] = {
     {"Sin", 1, 1, Sin},     {"Sinh", 1, 1, Sinh},   {"Tan", 1, 1, Tan},
     {"Tanh", 1, 1, Tanh},   {"Abs", 1, 1, Abs},
 };
+// clang-format on
 
 }  // namespace
 

@@ -125,12 +125,14 @@ Value OptimizeMesh(vm::VM& vm, Args a) {
   return {};
 }
 
+// clang-format off
 const vm::NativeReg kMeshCmdNatives[] = {
     {"mesh.RefineMesh", 1, -1, RefineMesh},
     {"mesh.SetOrder", 1, -1, SetOrder},
     {"mesh.RecombineMesh", 1, -1, RecombineMesh},
     {"mesh.OptimizeMesh", 1, -1, OptimizeMesh},
 };
+// clang-format on
 
 }  // namespace
 

@@ -164,6 +164,7 @@ Value GmshExecutableName(vm::VM&, Args) {
 
 Value OnelabAction(vm::VM&, Args) { return str(""); }
 
+// clang-format off
 const vm::NativeReg kStrings[] = {
     {"StrCat", 0, -1, StrCat},
     {"Str", 0, -1, Str},
@@ -188,6 +189,7 @@ const vm::NativeReg kStrings[] = {
     {"GmshExecutableName", 0, 0, GmshExecutableName},
     {"OnelabAction", 0, 0, OnelabAction},
 };
+// clang-format on
 
 }  // namespace
 

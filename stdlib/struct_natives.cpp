@@ -160,12 +160,14 @@ Value NameStruct(vm::VM& vm, Args a) {
   return Value::makeStr(ns->structs[i - 1].name);
 }
 
+// clang-format off
 const vm::NativeReg kStructs[] = {
     {"cmd.Struct", 2, -1, Struct},        {"struct.Get", 2, 2, Get},
     {"struct.Item", 3, 3, Item},          {"struct.Size", 2, 2, Size},
     {"struct.Exists", 2, 2, Exists},      {"struct.GetForced", 5, 5, GetForced},
     {"struct.DimNameSpace", 0, 1, DimNameSpace}, {"struct.NameStruct", 2, 2, NameStruct},
 };
+// clang-format on
 
 }  // namespace
 

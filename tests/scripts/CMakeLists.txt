@@ -7,3 +7,6 @@ add_test(NAME check_layering_self
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_check_layering.sh ${CMAKE_SOURCE_DIR})
 add_test(NAME check_layering
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check-layering ${CMAKE_SOURCE_DIR})
+if(GEOVM_CHECK_FORMAT)
+  add_test(NAME check_format COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-format)
+endif()
