@@ -8,17 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "geometry/types.h"
+
 namespace geovm::geo {
-
-using Vec3 = Eigen::Vector3d;
-using Mat4 = Eigen::Matrix4d;
-
-// An entity reference: dimension 0..3 and a tag, signed where orientation matters.
-struct DimTag {
-  int dim = 0;
-  int tag = 0;
-  friend bool operator==(const DimTag&, const DimTag&) = default;
-};
 
 enum class CurveType { Line, Circle, Ellipse, Spline, BSpline, Bezier };
 enum class SurfaceType { Plane, Ruled /* 4-sided filling */, Triangle /* 3-sided filling */ };

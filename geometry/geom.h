@@ -1,18 +1,21 @@
-// Evaluators of the kernel's curves and surfaces: self-contained snapshots (control
-// point coordinates copied in) built by Model::curveGeom / Model::surfaceGeom, so the
-// mesher can evaluate them quickly and without touching the model. Parametrisations
-// are Gmsh's: curves on [0,1], surfaces on [0,1]^2 except plane surfaces, which are
-// parametrised by a frame of their plane (origin + two orthonormal axes).
+// Evaluators of the built-in kernel's curves and surfaces: self-contained snapshots
+// (control point coordinates copied in) built by Model::curveGeom / Model::surfaceGeom,
+// so the mesher can evaluate them quickly and without touching the model. They are the
+// built-in kernel's CurveShape and SurfaceShape (geometry/kernel.h); `final`, so calls
+// on the concrete types are not virtual. Parametrisations are Gmsh's: curves on [0,1],
+// surfaces on [0,1]^2 except plane surfaces, which are parametrised by a frame of their
+// plane (origin + two orthonormal axes).
 #pragma once
 #include <memory>
 #include <optional>
 #include <vector>
 
 #include "geometry/entities.h"
+#include "geometry/kernel.h"
 
 namespace geovm::geo {
 
-class CurveGeom {
+class CurveGeom final : public CurveShape {
  public:
   CurveType type = CurveType::Line;
   std::vector<Vec3> cp;   // control points in curve order (of the positive curve)
@@ -25,11 +28,13 @@ class CurveGeom {
 
   double umin() const { return 0.; }
   double umax() const { return 1.; }
-  Vec3 point(double u) const;
-  Vec3 d1(double u) const;  // dP/du
-  Vec3 d2(double u) const;  // d2P/du2
+  ParamRange range() const override { return {0., 1.}; }
+  Vec3 point(double u) const override;
+  Vec3 d1(double u) const override;  // dP/du
+  Vec3 d2(double u) const override;  // d2P/du2
   // Parameter of the point of the curve nearest to p (Newton from the best sample).
-  double project(const Vec3& p, Vec3* closest = nullptr) const;
+  double project(const Vec3& p, Vec3* closest = nullptr) const override;
+  bool closed() const override { return periodic; }
 
  private:
   // Evaluates the positive curve: derivative order 0, 1 or 2.
@@ -40,7 +45,7 @@ class CurveGeom {
   Vec3 evalBezier(double u, int order) const;
 };
 
-class SurfaceGeom {
+class SurfaceGeom final : public SurfaceShape {
  public:
   enum class Kind { Plane, Ruled, Triangle, Extruded, OnSphere };
   Kind kind = Kind::Plane;
@@ -61,15 +66,18 @@ class SurfaceGeom {
   // OnSphere: a plane surface drawn in the (u, v) of a PolarSphere.
   PolarSphere polarSphere;
 
-  Vec3 point(double u, double v) const;
-  Vec3 du(double u, double v) const;
-  Vec3 dv(double u, double v) const;
-  Vec3 normal(double u, double v) const;  // unit normal du x dv
+  ParamRange rangeU() const override { return {u0, u1}; }
+  ParamRange rangeV() const override { return {v0, v1}; }
+  Vec3 point(double u, double v) const override;
+  Vec3 du(double u, double v) const override;
+  Vec3 dv(double u, double v) const override;
+  Vec3 normal(double u, double v) const override;  // unit normal du x dv
   // dP/du and dP/dv together, by first-order differences (three evaluations instead of
   // du's and dv's four): cheap enough for a mesher's metric at every new point.
-  void tangents(double u, double v, Vec3& du, Vec3& dv) const;
+  void tangents(double u, double v, Vec3& du, Vec3& dv) const override;
   // (u, v) of the point of the surface nearest to p.
-  Eigen::Vector2d project(const Vec3& p) const;
+  Eigen::Vector2d project(const Vec3& p) const override;
+  bool planar() const override { return kind == Kind::Plane; }
 
  private:
   Vec3 ruledPoint(double u, double v) const;

@@ -52,6 +52,10 @@
 //
 // The mesh module evaluates geometry through curveGeom(signed tag) and surfaceGeom(tag)
 // (geometry/geom.h) and reads the attributes through the entity accessors.
+//
+// The model is the built-in kernel: it implements the Kernel interface
+// (geometry/kernel.h) that a second kernel implements too; Boundary, PointsOf,
+// BoundingBox and entities in a box are the interface's kernel-independent operations.
 #pragma once
 #include <array>
 #include <map>
@@ -63,6 +67,7 @@
 #include "common/source_loc.h"
 #include "geometry/entities.h"
 #include "geometry/geom.h"
+#include "geometry/kernel.h"
 #include "geometry/model_tagmap.h"
 #include "geometry/settings.h"
 
@@ -85,17 +90,30 @@ struct Affine {
   static Vec3 apply(const AffineMap& m, const Vec3& x);
 };
 
-struct BoundingBox {
-  Vec3 min = Vec3::Constant(1e300), max = Vec3::Constant(-1e300);
-  bool empty() const { return min.x() > max.x(); }
-  void add(const Vec3& p) { min = min.cwiseMin(p), max = max.cwiseMax(p); }
-};
-
 enum class PhysicalOp { Set, Add, Remove };
 
-class Model {
+class Model final : public Kernel {
  public:
   Model();
+
+  // ---- the Kernel interface (geometry/kernel.h) ----------------------------------
+  std::string kernelName() const override { return "Built-in"; }
+  std::vector<int> entityTags(int dim) const override { return tags(dim); }
+  bool hasEntity(int dim, int tag) const override { return exists(dim, tag); }
+  int maxEntityTag(int dim) const override { return maxTag(dim); }
+  Vec3 pointPosition(int tag) const override { return point(tag).x; }
+  double pointSize(int tag) const override { return point(tag).lc; }
+  std::pair<int, int> curveEndPoints(int signedCurve) const override;
+  std::vector<std::vector<int>> surfaceWires(int surface) const override {
+    return surfaceBoundaryLoops(surface);
+  }
+  // The volume's surfaces split into closed shells, in the order they were given.
+  std::vector<std::vector<int>> volumeShells(int volume) const override;
+  std::unique_ptr<CurveShape> curveShape(int signedCurve) const override;
+  std::unique_ptr<SurfaceShape> surfaceShape(int surface) const override;
+  // Points: the point; curves, surfaces, volumes: 20 samples of each curve of the
+  // closure (as Gmsh's built-in kernel).
+  BoundingBox entityBox(int dim, int tag) const override;
 
   // ---- creation ----------------------------------------------------------------
   void addPoint(int tag, const Vec3& x, double lc = 0.);

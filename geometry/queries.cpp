@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
 #include <set>
 
 #include "geometry/model.h"
@@ -76,75 +78,70 @@ std::vector<std::vector<int>> Model::surfaceBoundaryLoops(int tag) const {
   return loops;
 }
 
-std::vector<DimTag> Model::boundary(const std::vector<DimTag>& ents, bool combined) const {
-  std::vector<DimTag> out;
-  for (const DimTag& e : ents) {
-    const int s = e.tag < 0 ? -1 : 1;
-    switch (e.dim) {
-      case 1: {
-        const Curve& c = curve(e.tag);
-        out.push_back({0, s > 0 ? c.beg : c.end});
-        out.push_back({0, s > 0 ? c.end : c.beg});
-        break;
-      }
-      case 2:  // as Gmsh, the sign of a surface or volume tag is ignored
-        for (int c : surface(e.tag).curves) out.push_back({1, c});
-        break;
-      case 3: {
-        const Volume& v = volume(e.tag);
-        for (std::size_t i = 0; i < v.surfaces.size(); i++)
-          out.push_back({2, v.orientations[i] * v.surfaces[i]});
-        break;
-      }
-      case 0:
-        point(e.tag);
-        break;
-      default:
-        fail(fmt::format("Boundary: bad dimension {}", e.dim));
-    }
-  }
-  if (!combined) return out;
-  // Entities that occur once (shared ones cancel), by increasing tag.
-  std::map<std::pair<int, int>, std::pair<int, int>> count;  // (dim,|tag|) -> (n, signed)
-  for (const DimTag& d : out) {
-    auto& c = count[{d.dim, std::abs(d.tag)}];
-    if (!c.first) c.second = d.tag;
-    c.first++;
-  }
-  std::vector<DimTag> res;
-  for (const auto& [k, c] : count)
-    if (c.first == 1) res.push_back({k.first, c.second});
-  return res;
+// ---------------------------------------------------------------------------------
+// The Kernel interface
+
+std::pair<int, int> Model::curveEndPoints(int signedCurve) const {
+  const Curve& c = curve(signedCurve);
+  return signedCurve < 0 ? std::pair{c.end, c.beg} : std::pair{c.beg, c.end};
 }
 
-// As Gmsh: the points of each entity in turn, not merged across entities (a curve
-// gives its begin then end point, a surface or volume the sorted points of its closure).
-std::vector<int> Model::pointsOf(const std::vector<DimTag>& ents) const {
-  std::vector<int> out;
-  for (const DimTag& e : ents) {
-    if (e.dim == 0) {
-      out.push_back(std::abs(e.tag));
-    } else if (e.dim == 1) {
-      const int b = curveBegin(e.tag), en = curveEnd(e.tag);
-      out.push_back(b);
-      if (en != b) out.push_back(en);
-    } else {
-      std::set<int> pts;
-      std::vector<DimTag> cur = {e};
-      while (!cur.empty()) {
-        std::vector<DimTag> next;
-        for (const DimTag& x : cur) {
-          if (x.dim == 0)
-            pts.insert(std::abs(x.tag));
-          else
-            for (const DimTag& b : boundary({x}, false)) next.push_back(b);
-        }
-        cur.swap(next);
-      }
-      out.insert(out.end(), pts.begin(), pts.end());
-    }
+// A shell ends where every curve of the surfaces since the last one is used an even
+// number of times (twice, or a seam within a surface); surfaces left over after the
+// last closed shell form one more (open) shell.
+std::vector<std::vector<int>> Model::volumeShells(int tag) const {
+  const Volume& v = volume(tag);
+  std::vector<std::vector<int>> shells(1);
+  std::map<int, int> uses;
+  int odd = 0;
+  for (std::size_t i = 0; i < v.surfaces.size(); i++) {
+    shells.back().push_back(v.orientations[i] * v.surfaces[i]);
+    for (int c : surface(v.surfaces[i]).curves) odd += (uses[std::abs(c)]++ % 2) ? -1 : 1;
+    if (odd == 0 && i + 1 < v.surfaces.size()) shells.emplace_back(), uses.clear();
   }
-  return out;
+  if (shells.back().empty()) shells.pop_back();
+  return shells;
+}
+
+std::unique_ptr<CurveShape> Model::curveShape(int signedCurve) const {
+  return std::make_unique<CurveGeom>(curveGeom(signedCurve));
+}
+
+std::unique_ptr<SurfaceShape> Model::surfaceShape(int tag) const {
+  return std::make_unique<SurfaceGeom>(surfaceGeom(tag));
+}
+
+BoundingBox Model::entityBox(int dim, int tag) const {
+  BoundingBox b;
+  if (dim == 0) {
+    b.add(point(tag).x);
+    return b;
+  }
+  std::set<int> curves;
+  if (dim == 1) curves.insert(std::abs(tag));
+  for (const DimTag& c : entityBoundary(*this, {dim, tag})) {
+    if (c.dim == 1)
+      curves.insert(std::abs(c.tag));
+    else if (c.dim == 2)
+      for (const DimTag& cc : entityBoundary(*this, c)) curves.insert(std::abs(cc.tag));
+  }
+  for (int c : curves) {
+    CurveGeom g = curveGeom(c);
+    const int n = 20;  // like Gmsh, curves are sampled
+    for (int i = 0; i < n; i++) b.add(g.point(double(i) / (n - 1)));
+  }
+  return b;
+}
+
+// ---------------------------------------------------------------------------------
+// Queries (the kernel-independent operations, geometry/kernel.cpp)
+
+std::vector<DimTag> Model::boundary(const std::vector<DimTag>& ents, bool combined) const {
+  return geo::boundary(*this, ents, combined);
+}
+
+std::vector<int> Model::pointsOf(const std::vector<DimTag>& ents) const {
+  return geo::pointsOf(*this, ents);
 }
 
 BoundingBox Model::boundingBox() const {
@@ -157,39 +154,11 @@ BoundingBox Model::boundingBox() const {
 }
 
 BoundingBox Model::boundingBox(const std::vector<DimTag>& ents) const {
-  BoundingBox b;
-  std::set<int> curves;
-  for (const DimTag& e : ents) {
-    if (e.dim == 0)
-      b.add(point(e.tag).x);
-    else if (e.dim == 1)
-      curves.insert(std::abs(e.tag));
-    else
-      for (const DimTag& c : boundary({e}, false)) {
-        if (c.dim == 1)
-          curves.insert(std::abs(c.tag));
-        else
-          for (const DimTag& cc : boundary({c}, false)) curves.insert(std::abs(cc.tag));
-      }
-  }
-  for (int c : curves) {
-    CurveGeom g = curveGeom(c);
-    const int n = 20;  // like Gmsh, curves are sampled
-    for (int i = 0; i < n; i++) b.add(g.point(double(i) / (n - 1)));
-  }
-  return b;
+  return geo::boundingBox(*this, ents);
 }
 
 std::vector<int> Model::entitiesInBox(const Vec3& mn, const Vec3& mx, int dim) const {
-  std::vector<int> out;
-  const double eps = 1e-10 * std::max(1., (mx - mn).norm());
-  for (int t : tags(dim)) {
-    BoundingBox b = boundingBox({{dim, t}});
-    if (b.empty()) continue;
-    if ((b.min.array() >= mn.array() - eps).all() && (b.max.array() <= mx.array() + eps).all())
-      out.push_back(t);
-  }
-  return out;
+  return geo::entitiesInBox(*this, mn, mx, dim);
 }
 
 // ---------------------------------------------------------------------------------

@@ -1,0 +1,139 @@
+// The geometry kernel interface: what a CAD kernel (the built-in one, OpenCASCADE)
+// gives the rest of geovm. A kernel owns entities of dimension 0 to 3 (points, curves,
+// surfaces, volumes) named by positive tags, their adjacency with orientations, and
+// their parametric geometry; it knows nothing of meshing attributes, physical groups or
+// visibility (the session's model keeps those in tables keyed by (dim, tag)).
+//
+// Conventions (Gmsh's):
+//   - A negative curve tag is the curve run backwards: its begin and end swap, its
+//     parameter runs the other way over the same range (see CurveShape).
+//   - A surface's boundary is a list of closed wires of signed curves, the outer one
+//     first; a curve met with both signs in one surface is a seam of it.
+//   - A volume's boundary is a list of closed shells of signed surfaces, the sign
+//     giving the surface's orientation relative to the volume, the outer shell first.
+//   - Tags of a dimension are listed in ascending order.
+// Errors (an unknown tag, an evaluation outside what the kernel supports) throw
+// geovm::ScriptError with a message naming the entity ("Unknown curve 7").
+//
+// geometry/README.md says how a new kernel implements this.
+#pragma once
+#include <Eigen/Dense>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "geometry/types.h"
+
+namespace geovm::geo {
+
+// A parameter interval [min, max].
+struct ParamRange {
+  double min = 0., max = 1.;
+};
+
+// A curve's parametrisation P(t), t in range(): a snapshot the mesher may keep and
+// evaluate from any thread without touching the kernel. For a reversed (negative-tag)
+// curve, P(t) is the positive curve at min + max - t.
+class CurveShape {
+ public:
+  virtual ~CurveShape() = default;
+  virtual ParamRange range() const = 0;
+  virtual Vec3 point(double t) const = 0;
+  virtual Vec3 d1(double t) const = 0;  // dP/dt
+  virtual Vec3 d2(double t) const = 0;  // d2P/dt2
+  // The parameter of the point of the curve closest to p; *closest gets that point.
+  virtual double project(const Vec3& p, Vec3* closest = nullptr) const = 0;
+  // The curve ends where it begins (a full circle, a closed spline).
+  virtual bool closed() const = 0;
+};
+
+// A surface's parametrisation S(u, v) over rangeU() x rangeV(): a snapshot like
+// CurveShape. The normal is du x dv normalised: it gives the surface's orientation.
+class SurfaceShape {
+ public:
+  virtual ~SurfaceShape() = default;
+  virtual ParamRange rangeU() const = 0;
+  virtual ParamRange rangeV() const = 0;
+  virtual Vec3 point(double u, double v) const = 0;
+  virtual Vec3 du(double u, double v) const = 0;
+  virtual Vec3 dv(double u, double v) const = 0;
+  // du and dv together (a kernel may compute them more cheaply at once).
+  virtual void tangents(double u, double v, Vec3& du, Vec3& dv) const {
+    du = this->du(u, v), dv = this->dv(u, v);
+  }
+  virtual Vec3 normal(double u, double v) const = 0;
+  // (u, v) of the point of the surface closest to p.
+  virtual Eigen::Vector2d project(const Vec3& p) const = 0;
+  // The surface is a piece of a plane (then normal() is constant).
+  virtual bool planar() const = 0;
+  // Periodicity in u (dir 0) or v (dir 1): S(u + period, v) = S(u, v). Seam curves
+  // of a periodic surface lie on u = min and u = max (or v).
+  virtual bool periodic(int dir) const { return (void)dir, false; }
+  virtual double period(int dir) const { return (void)dir, 0.; }
+};
+
+class Kernel {
+ public:
+  virtual ~Kernel() = default;
+  // "Built-in" or "OpenCASCADE", for messages.
+  virtual std::string kernelName() const = 0;
+
+  // ---- entities and tags --------------------------------------------------------
+  // Tags of the entities of dimension dim (0..3), ascending.
+  virtual std::vector<int> entityTags(int dim) const = 0;
+  // Whether entity (dim, |tag|) exists.
+  virtual bool hasEntity(int dim, int tag) const = 0;
+  // The highest tag ever used in dimension dim (new entities get higher ones).
+  virtual int maxEntityTag(int dim) const = 0;
+
+  // ---- points -------------------------------------------------------------------
+  virtual Vec3 pointPosition(int tag) const = 0;
+  // The mesh size the point was defined with (`Point(t) = {x, y, z, lc}`), 0 if none.
+  virtual double pointSize(int tag) const = 0;
+
+  // ---- adjacency ----------------------------------------------------------------
+  // Begin and end point of a signed curve (swapped for a negative tag); the same
+  // point twice for a closed curve.
+  virtual std::pair<int, int> curveEndPoints(int signedCurve) const = 0;
+  // A surface's boundary as closed wires of signed curves, outer wire first.
+  virtual std::vector<std::vector<int>> surfaceWires(int surface) const = 0;
+  // A volume's boundary as closed shells of signed surfaces, outer shell first.
+  virtual std::vector<std::vector<int>> volumeShells(int volume) const = 0;
+
+  // ---- geometry -----------------------------------------------------------------
+  virtual std::unique_ptr<CurveShape> curveShape(int signedCurve) const = 0;
+  virtual std::unique_ptr<SurfaceShape> surfaceShape(int surface) const = 0;
+  // Axis-aligned box enclosing the entity (a kernel may sample: Gmsh's built-in
+  // kernel samples the curves of the entity's closure).
+  virtual BoundingBox entityBox(int dim, int tag) const = 0;
+  // The (u, v) on `surface` of parameter t of `signedCurve`, a curve of its boundary.
+  // For a seam, side 0 and 1 pick its two images. The default projects the point.
+  virtual Eigen::Vector2d curveParamOnSurface(int surface, int signedCurve, double t,
+                                              int side) const {
+    (void)side;
+    return surfaceShape(surface)->project(curveShape(signedCurve)->point(t));
+  }
+};
+
+// ---- operations written once over the interface (geometry/kernel.cpp) -------------
+
+// The entities one dimension down bounding `e`, oriented: a curve's begin then end
+// point, a surface's wires' curves in order, a volume's shells' surfaces. As Gmsh,
+// the sign of a surface or volume tag is ignored; points have no boundary.
+std::vector<DimTag> entityBoundary(const Kernel& k, const DimTag& e);
+// Boundary of a list of entities; combined: only those met once (shared ones cancel),
+// by ascending dimension and |tag|, with the sign they were first met with.
+std::vector<DimTag> boundary(const Kernel& k, const std::vector<DimTag>& ents, bool combined);
+// Point tags entity by entity (duplicates across entities kept, as Gmsh): a point
+// itself, a curve's begin then end point (once when closed), the sorted points of a
+// surface's or volume's closure.
+std::vector<int> pointsOf(const Kernel& k, const std::vector<DimTag>& ents);
+// Union of the entities' boxes.
+BoundingBox boundingBox(const Kernel& k, const std::vector<DimTag>& ents);
+// Tags of dimension dim whose box lies inside [min, max] (up to a relative 1e-10).
+std::vector<int> entitiesInBox(const Kernel& k, const Vec3& min, const Vec3& max, int dim);
+// The highest of maxEntityTag over all dimensions.
+int maxEntityTag(const Kernel& k);
+
+}  // namespace geovm::geo

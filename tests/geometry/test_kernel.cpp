@@ -1,0 +1,144 @@
+// Kernel interface tests: the built-in kernel seen only through geo::Kernel (tags,
+// adjacency with orientations, wires, shells, shapes, boxes) and the operations written
+// once over the interface (Boundary, CombinedBoundary, PointsOf, BoundingBox). The
+// expected lists are what /usr/bin/gmsh 4.8.4 prints for the .geo in each comment.
+#include <gtest/gtest.h>
+
+#include "geometry/kernel.h"
+#include "geometry/model.h"
+
+using namespace geovm;
+using namespace geovm::geo;
+
+namespace {
+
+std::vector<int> tagsOf(const std::vector<DimTag>& v) {
+  std::vector<int> out;
+  for (const DimTag& d : v) out.push_back(d.tag);
+  return out;
+}
+
+// Square [x0, x0 + w]^2 at height z with points p..p+3, lines l..l+3, loop and surface l.
+void square(Model& m, int p, int l, double x0, double w, double z) {
+  m.addPoint(p, {x0, x0, z}, 1);
+  m.addPoint(p + 1, {x0 + w, x0, z}, 1);
+  m.addPoint(p + 2, {x0 + w, x0 + w, z}, 1);
+  m.addPoint(p + 3, {x0, x0 + w, z}, 1);
+  for (int i = 0; i < 4; i++) m.addCurve(l + i, CurveType::Line, {p + i, p + (i + 1) % 4});
+  m.addCurveLoop(l, {l, l + 1, l + 2, l + 3});
+  m.addPlaneSurface(l, {l});
+}
+
+// The hollow cube of the gmsh script below, built through the model's commands:
+//   Point(1..4), Line(1..4), Curve Loop(1), Plane Surface(1): square [0,3]^2 at z=0;
+//   a[] = Extrude {0,0,3} { Surface{1}; };
+//   Point(101..104), Line(101..104), ..., Plane Surface(101): square [1,2]^2 at z=1;
+//   b[] = Extrude {0,0,1} { Surface{101}; };
+//   ba[] = Boundary{Volume{a[1]};}; bb[] = Boundary{Volume{b[1]};};
+//   Delete { Volume{a[1], b[1]}; }
+//   Surface Loop(200) = {ba[]}; Surface Loop(201) = {bb[]}; Volume(300) = {200, 201};
+struct HollowCube : ::testing::Test {
+  Model model;
+  const Kernel& k = model;
+  GeoSettings s;
+  Log log;
+  void SetUp() override {
+    ExtrudeTransform t;
+    square(model, 1, 1, 0., 3., 0.);
+    t.translation = {0, 0, 3};
+    const std::vector<DimTag> a = model.extrude({{2, 1}}, t, nullptr, s, log);
+    square(model, 101, 101, 1., 1., 1.);
+    t.translation = {0, 0, 1};
+    const std::vector<DimTag> b = model.extrude({{2, 101}}, t, nullptr, s, log);
+    ASSERT_EQ(tagsOf(a), (std::vector<int>{26, 1, 13, 17, 21, 25}));
+    ASSERT_EQ(tagsOf(b), (std::vector<int>{126, 2, 113, 117, 121, 125}));
+    const std::vector<int> ba = tagsOf(boundary(k, {{3, 1}}, false));
+    const std::vector<int> bb = tagsOf(boundary(k, {{3, 2}}, false));
+    model.remove({{3, 1}, {3, 2}}, false);
+    model.addSurfaceLoop(200, ba);
+    model.addSurfaceLoop(201, bb);
+    model.addVolume(300, {200, 201});
+  }
+};
+
+}  // namespace
+
+// gmsh: ba = -1 26 13 17 21 25; bb = -101 126 113 117 121 125;
+// Boundary{Volume{300};} = -1 26 13 17 21 25 101 -126 -113 -117 -121 -125.
+TEST_F(HollowCube, ShellsAndBoundary) {
+  EXPECT_EQ(k.kernelName(), "Built-in");
+  EXPECT_EQ(k.entityTags(3), (std::vector<int>{300}));
+  EXPECT_TRUE(k.hasEntity(3, -300));
+  EXPECT_FALSE(k.hasEntity(3, 1));
+  EXPECT_EQ(k.maxEntityTag(3), 300);
+  const auto shells = k.volumeShells(300);
+  ASSERT_EQ(shells.size(), 2u);
+  EXPECT_EQ(shells[0], (std::vector<int>{-1, 26, 13, 17, 21, 25}));
+  EXPECT_EQ(shells[1], (std::vector<int>{101, -126, -113, -117, -121, -125}));
+  EXPECT_EQ(tagsOf(boundary(k, {{3, 300}}, false)),
+            (std::vector<int>{-1, 26, 13, 17, 21, 25, 101, -126, -113, -117, -121, -125}));
+  // The model's own Boundary is the interface's.
+  EXPECT_EQ(tagsOf(model.boundary({{3, 300}}, false)), tagsOf(boundary(k, {{3, 300}}, false)));
+}
+
+// gmsh: CombinedBoundary{Volume{300};} = -1 13 17 21 25 26 101 -113 -117 -121 -125 -126;
+// PointsOf{Volume{300};} = 1 2 3 4 5 6 10 14 101 102 103 104 105 106 110 114;
+// BoundingBox Volume{300} = 0 0 0 3 3 3.
+TEST_F(HollowCube, CombinedBoundaryPointsAndBox) {
+  EXPECT_EQ(tagsOf(boundary(k, {{3, 300}}, true)),
+            (std::vector<int>{-1, 13, 17, 21, 25, 26, 101, -113, -117, -121, -125, -126}));
+  EXPECT_EQ(pointsOf(k, {{3, 300}}),
+            (std::vector<int>{1, 2, 3, 4, 5, 6, 10, 14, 101, 102, 103, 104, 105, 106, 110, 114}));
+  const BoundingBox box = boundingBox(k, {{3, 300}});
+  EXPECT_EQ(box.min, Vec3(0, 0, 0));
+  EXPECT_EQ(box.max, Vec3(3, 3, 3));
+  const BoundingBox inner = boundingBox(k, {{2, 126}});
+  EXPECT_EQ(inner.min, Vec3(1, 1, 2));
+  EXPECT_EQ(inner.max, Vec3(2, 2, 2));
+  // Surfaces inside [0.5, 2.5]^3: the inner cube's six faces only.
+  EXPECT_EQ(entitiesInBox(k, Vec3::Constant(0.5), Vec3::Constant(2.5), 2),
+            (std::vector<int>{101, 113, 117, 121, 125, 126}));
+  EXPECT_EQ(maxEntityTag(k), 300);
+}
+
+// Adjacency of curves and surfaces, and the shapes the meshers evaluate.
+TEST_F(HollowCube, CurvesSurfacesAndShapes) {
+  EXPECT_EQ(k.curveEndPoints(2), (std::pair<int, int>{2, 3}));
+  EXPECT_EQ(k.curveEndPoints(-2), (std::pair<int, int>{3, 2}));
+  EXPECT_EQ(tagsOf(entityBoundary(k, {1, -2})), (std::vector<int>{3, 2}));
+  EXPECT_EQ(k.surfaceWires(1), (std::vector<std::vector<int>>{{1, 2, 3, 4}}));
+  EXPECT_EQ(k.pointPosition(3), Vec3(3, 3, 0));
+  EXPECT_EQ(k.pointSize(3), 1.);
+
+  const auto c = k.curveShape(-2);  // from (3,3,0) back to (3,0,0)
+  EXPECT_EQ(c->range().min, 0.);
+  EXPECT_EQ(c->range().max, 1.);
+  EXPECT_FALSE(c->closed());
+  EXPECT_NEAR((c->point(0.) - Vec3(3, 3, 0)).norm(), 0., 1e-14);
+  EXPECT_NEAR((c->point(0.25) - Vec3(3, 2.25, 0)).norm(), 0., 1e-14);
+  EXPECT_NEAR((c->d1(0.5) - Vec3(0, -3, 0)).norm(), 0., 1e-12);
+  Vec3 closest;
+  EXPECT_NEAR(c->project(Vec3(4, 1, 0), &closest), 2. / 3., 1e-9);
+  EXPECT_NEAR((closest - Vec3(3, 1, 0)).norm(), 0., 1e-9);
+
+  const auto f = k.surfaceShape(1);
+  EXPECT_TRUE(f->planar());
+  EXPECT_FALSE(f->periodic(0));
+  EXPECT_NEAR(std::abs(f->normal(0.3, 0.3).z()), 1., 1e-14);
+  const Eigen::Vector2d uv = f->project(Vec3(1, 2, 5));
+  EXPECT_NEAR((f->point(uv[0], uv[1]) - Vec3(1, 2, 0)).norm(), 0., 1e-12);
+  const Eigen::Vector2d onCurve = k.curveParamOnSurface(1, 2, 0.5, 0);
+  EXPECT_NEAR((f->point(onCurve[0], onCurve[1]) - Vec3(3, 1.5, 0)).norm(), 0., 1e-12);
+  // The lateral surface 13 of the extrusion is not planar in the built-in kernel's
+  // sense (a ruled surface), but its points are on the plane y = 0.
+  const auto lat = k.surfaceShape(13);
+  EXPECT_FALSE(lat->planar());
+  EXPECT_NEAR(lat->point(0.4, 0.7).y(), 0., 1e-12);
+}
+
+TEST_F(HollowCube, UnknownEntitiesAreErrors) {
+  EXPECT_THROW(k.curveEndPoints(999), ScriptError);
+  EXPECT_THROW(k.volumeShells(1), ScriptError);
+  EXPECT_THROW(entityBoundary(k, {0, 555}), ScriptError);
+  EXPECT_THROW(entityBoundary(k, {4, 1}), ScriptError);
+}
