@@ -1,33 +1,14 @@
 // The bytecode compiler (see compiler.h): module commands (geometry, meshing attributes,
 // mesh output...) and entity queries, lowered to natives by one calling convention.
 //
-// Calling convention (decoded by stdlib/command_args.h, which documents the same rules):
-// a Command becomes one CALL_NATIVE of the native named "<module>.<phrase>" (the first
-// of "geo.", "mesh." that the VM knows; otherwise the command fails with "'X' is not
-// implemented yet" when it runs). Its arguments are the values of the command's parts in
-// source order, and, last, a string constant: the shape descriptor, which says what each
-// value is. The descriptor is a list of tokens separated by '|':
-//
-//   P<phrase>          the canonical phrase
-//   M<mode>            0 statement (result dropped), 1 value (a list of tags or numbers),
-//                      2 nested in another command's block (a list of dim,tag pairs)
-//   T<s>  A<s>  R<s>  N<s>  L<s>
-//                      tags, args, rhs, operands, further lists; <s> is '=' for one value
-//                      (the part's items flattened into one list) or a count n of values
-//                      (one per item, when items are strings or braced lists); A* is {:}
-//   O<k>               the assignment operator: 1 '=', 2 '+=', 3 '-='
-//   W<word>            the identifier argument
-//   [ ... ]            a block; inside it, items:
-//     I<kind><s>       an item with a list (<s> as above, always a count: the items
-//                      keep their structure) or I<kind>* ({:}) or I<kind>-
-//                      (no list); an item word follows as its own token w<word>
-//     D[ ... ]         Duplicata with its items
-//     X<phrase>        a nested command: one value, its (dim, tag) list (mode 2)
-//   K<name><s>         a trailing clause and its arguments (name never ends in a digit
-//                      or '=')
-// Field[i].X = v calls "mesh.FieldOption"(i, "X", op, v).
-// Entity queries (Point{1}, Physical Surface{:}...) call "geo.query" with the phrase, a
-// number (1 for {:}), the name (or 0) and the braced items as one flattened list.
+// Calling convention (ArgShape::Descriptor, documented beside NativeReg in vm/native.h
+// and decoded by stdlib/command_args.h): a Command becomes one CALL_NATIVE of the native
+// named "<module>.<phrase>" (the first of "geo.", "mesh." that the VM knows; otherwise the
+// command fails with "'X' is not implemented yet" when it runs), with the values of the
+// command's parts in source order and, last, the shape descriptor string.
+// Field[i].X = v calls mesh.FieldOption(i, "X", op, v) and entity queries (Point{1},
+// Physical Surface{:}...) call geo.query(phrase, all, name or 0, flattened items): see
+// vm/internal_natives.def.
 #include <fmt/format.h>
 
 #include "lang/compiler_impl.h"
@@ -112,15 +93,12 @@ void Compiler::commandBlock(const Block& block, std::string& d) {
 // A module command (see the calling convention above). mode: 0 statement, 1 value,
 // 2 nested in a block.
 void Compiler::moduleCommand(const Command& c, int mode) {
-  std::string native;
+  int native = -1;
   for (const char* p : kModulePrefixes) {
-    std::string n = std::string(p) + std::string(c.phrase);
-    if (vm_.findNative(n) >= 0) {
-      native = n;
-      break;
-    }
+    native = vm_.findNative(std::string(p) + std::string(c.phrase));
+    if (native >= 0) break;
   }
-  if (native.empty()) {
+  if (native < 0) {
     notImplemented(c.loc, c.spelling().empty() ? c.phrase : c.spelling());
     if (mode) emitWith(Op::CONST, c.loc, {chunk_.addConstant(0.)});  // never reached
     return;
@@ -164,19 +142,19 @@ void Compiler::moduleCommand(const Command& c, int mode) {
     d += fmt::format("|L{}", c.lists().size);
   }
   emitWith(Op::CONST, c.loc, {chunk_.addStringConstant(d)});
-  callNative(native.c_str(), argc_ + 1, c.loc);
+  emitWith(Op::CALL_NATIVE, c.loc, {uint32_t(native), argc_ + 1});
   if (mode == 0) emit(Op::POP, c.loc);
   argc_ = saved;
 }
 
-// Field[i].Name op= value: "mesh.FieldOption"(i, "Name", op, value), op as assignOp.
+// Field[i].Name op= value: mesh.FieldOption(i, "Name", op, value), op as assignOp.
 void Compiler::fieldOptionStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc) {
   if (!o.index || o.path.size != 1) fail(o.loc, "A field option is written Field[tag].Name");
   expr(o.index);
   emitWith(Op::CONST, o.loc, {chunk_.addStringConstant(std::string(o.path[0]))});
   emitWith(Op::CONST, o.loc, {chunk_.addConstant(double(assignOp(op)))});
   valueOrOne(value, loc);
-  callNative("mesh.FieldOption", 4, loc);
+  callNative(vm::InternalNative::MeshFieldOption, 4, loc);
   emit(Op::POP, loc);
 }
 
@@ -189,7 +167,7 @@ void Compiler::entityQuery(const EntityQuery& q) {
   else
     emitWith(Op::CONST, q.loc, {chunk_.addConstant(0.)});
   listOf(q.args, q.loc);
-  callNative("geo.query", 4, q.loc);
+  callNative(vm::InternalNative::GeoQuery, 4, q.loc);
 }
 
 }  // namespace geovm::lang

@@ -69,14 +69,14 @@ void Compiler::notImplemented(const Loc& loc, std::string_view what) {
   failAtRunTime(loc, fmt::format("'{}' is not implemented yet", what));
 }
 
-void Compiler::callNative(const char* name, uint32_t argc, const Loc& loc) {
-  int i = vm_.findNative(name);
-  if (i < 0) fail(loc, fmt::format("Internal error: no native '{}'", name));
+void Compiler::callNative(vm::InternalNative id, uint32_t argc, const Loc& loc) {
+  int i = vm_.findNative(id);
+  if (i < 0) fail(loc, fmt::format("Internal error: no native '{}'", vm::internalNative(id).name));
   emitWith(Op::CALL_NATIVE, loc, {uint32_t(i), argc});
 }
 
-void Compiler::command(const char* name, uint32_t argc, const Loc& loc) {
-  callNative(name, argc, loc);
+void Compiler::command(vm::InternalNative id, uint32_t argc, const Loc& loc) {
+  callNative(id, argc, loc);
   emit(Op::POP, loc);
 }
 
@@ -118,10 +118,10 @@ void Compiler::statement(const Stmt* s) {
     case Kind::Exit: {
       const auto& e = *s->as<Exit>();
       if (e.code) expr(e.code);
-      command("cmd.Exit", e.code ? 1 : 0, e.loc);
+      command(vm::InternalNative::CmdExit, e.code ? 1 : 0, e.loc);
       break;
     }
-    case Kind::Abort: command("cmd.Abort", 0, s->loc); break;
+    case Kind::Abort: command(vm::InternalNative::CmdAbort, 0, s->loc); break;
     case Kind::DefineConstant: defineConstant(*s->as<DefineConstant>()); break;
     case Kind::Print: print(*s->as<Print>()); break;
     case Kind::ViewDef: notImplemented(s->loc, "View"); break;
@@ -306,13 +306,13 @@ void Compiler::defineConstant(const DefineConstant& d) {
   for (const ConstItem& item : d.items) {
     nameString(item.name);
     if (d.undefine || !item.value) {
-      command("cmd.UndefineConstant", 1, item.loc);
+      command(vm::InternalNative::CmdUndefineConstant, 1, item.loc);
       continue;
     }
     emitWith(Op::CONST, item.loc, {chunk_.addConstant(item.isList ? 1. : 0.)});
     expr(item.value);
     uint32_t n = onelabOptions(item.options);
-    command("cmd.DefineConstant", 3 + n, item.loc);
+    command(vm::InternalNative::CmdDefineConstant, 3 + n, item.loc);
   }
 }
 
@@ -325,8 +325,11 @@ void Compiler::print(const Print& p) {
   expr(p.format);
   for (const Expr* a : p.args) expr(a);
   uint32_t argc = 1 + p.args.size + (toFile ? 2 : 0);
-  std::string name = toFile ? "cmd.PrintfFile" : "cmd." + std::string(p.command);
-  command(name.c_str(), argc, p.loc);
+  vm::InternalNative native = toFile                 ? vm::InternalNative::CmdPrintfFile
+                              : p.command == "Warning" ? vm::InternalNative::CmdWarning
+                              : p.command == "Error"   ? vm::InternalNative::CmdError
+                                                       : vm::InternalNative::CmdPrintf;
+  command(native, argc, p.loc);
 }
 
 // Commands of the scripting language itself (§2.1.8); every other command belongs to a
@@ -343,16 +346,21 @@ void Compiler::generalCommand(const Command& c) {
       }
     return n;
   };
-  static const char* const kNatives[] = {"CreateDir", "Sleep", "SystemCall", "NonBlockingSystemCall",
-                                         "OnelabRun", "SetNumber", "SetString"};
-  for (const char* n : kNatives)
-    if (phrase == n) {
+  using vm::InternalNative;
+  static constexpr std::pair<std::string_view, InternalNative> kNatives[] = {
+      {"CreateDir", InternalNative::CmdCreateDir},   {"Sleep", InternalNative::CmdSleep},
+      {"SystemCall", InternalNative::CmdSystemCall}, {"NonBlockingSystemCall", InternalNative::CmdNonBlockingSystemCall},
+      {"OnelabRun", InternalNative::CmdOnelabRun},   {"SetNumber", InternalNative::CmdSetNumber},
+      {"SetString", InternalNative::CmdSetString}};
+  for (auto [name, native] : kNatives)
+    if (phrase == name) {
       uint32_t argc = allArgs();
-      command(fmt::format("cmd.{}", n).c_str(), argc, c.loc);
+      command(native, argc, c.loc);
       return;
     }
   if (phrase == "Delete Variables" || phrase == "Delete Options") {
-    command(fmt::format("cmd.{}", phrase).c_str(), 0, c.loc);
+    command(phrase == "Delete Variables" ? InternalNative::CmdDeleteVariables : InternalNative::CmdDeleteOptions, 0,
+            c.loc);
     return;
   }
   if (phrase == "Delete" && !c.word().empty() && c.blocks().empty() && !c.hasArgs) {
@@ -393,7 +401,7 @@ void Compiler::structDefinition(const Command& c) {
     else
       emitWith(Op::CONST, o.loc, {chunk_.addConstant(vm::Value())});
   }
-  callNative("cmd.Struct", 2 + 2 * c.options().size, c.loc);
+  callNative(vm::InternalNative::CmdStruct, 2 + 2 * c.options().size, c.loc);
 }
 
 }  // namespace geovm::lang

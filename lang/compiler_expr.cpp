@@ -29,14 +29,6 @@ std::optional<double> predefinedNumber(std::string_view name) {
 }
 
 // Predefined names computed when used: natives without arguments.
-constexpr const char* kPredefinedNatives[] = {
-    "Cpu", "Memory", "TotalMemory", "Today", "CurrentDirectory", "CurrentDir",
-    "CurrentFileName", "GmshExecutableName", "OnelabAction"};
-
-// The model's next free tags: they belong to the geometry module.
-constexpr const char* kNewTags[] = {"newp", "newl", "newc", "newcl", "newll", "news",
-                                    "newsl", "newv", "newf", "newreg"};
-
 constexpr const char* kOptionCategories[] = {"General", "Geometry", "Mesh", "Solver",
                                              "PostProcessing", "Print", "View"};
 
@@ -154,7 +146,7 @@ void Compiler::expr(const Expr* e) {
       if (s.member) {
         structName(*s.member);
         emitWith(Op::CONST, s.loc, {chunk_.addStringConstant(memberName(*s.member))});
-        callNative("struct.Size", 2, s.loc);
+        callNative(vm::InternalNative::StructSize, 2, s.loc);
         return;
       }
       variableOp(Op::GET_SIZE, s.name, s.loc, {});
@@ -199,7 +191,7 @@ void Compiler::expr(const Expr* e) {
       const OnelabDefine& d = *e->as<OnelabDefine>();
       expr(d.value);
       uint32_t n = onelabOptions(d.options);
-      callNative(d.isString ? "DefineString" : "DefineNumber", 1 + n, d.loc);
+      callNative(d.isString ? vm::InternalNative::DefineString : vm::InternalNative::DefineNumber, 1 + n, d.loc);
       return;
     }
     case Kind::CommandExpr: {
@@ -238,19 +230,15 @@ void Compiler::variableOp(Op op, const Name& n, const Loc& loc, std::initializer
 
 bool Compiler::predefined(const VarRef& v) {
   if (v.sub != Subscript::None || !v.name.tildes().empty() || !v.name.ns().empty()) return false;
-  for (const char* n : kPredefinedNatives)
-    if (v.name.base == n) {
-      callNative(n, 0, v.loc);
+  // Cpu, Today, newp...: the natives of shape Variable in vm/internal_natives.def.
+  for (size_t i = 0; i < size_t(vm::InternalNative::COUNT_); ++i) {
+    auto id = vm::InternalNative(i);
+    const vm::InternalNativeSpec& s = vm::internalNative(id);
+    if (s.shape == vm::ArgShape::Variable && v.name.base == s.name) {
+      callNative(id, 0, v.loc);
       return true;
     }
-  for (const char* n : kNewTags)
-    if (v.name.base == n) {
-      if (vm_.findNative(n) >= 0)
-        callNative(n, 0, v.loc);  // registered by the geometry module
-      else
-        notImplemented(v.loc, n);
-      return true;
-    }
+  }
   return false;
 }
 
@@ -369,7 +357,7 @@ bool Compiler::specialCall(const Call& c) {
     expr(r.from);
     expr(r.to);
     expr(r.step);
-    callNative(std::string(n).c_str(), 3, c.loc);
+    callNative(n == "LinSpace" ? vm::InternalNative::LinSpace : vm::InternalNative::LogSpace, 3, c.loc);
     return true;
   }
   if (n == "List" && c.args.size == 1 && first && first->sub == Subscript::None) {
@@ -456,7 +444,7 @@ void Compiler::structName(const OptionRef& o) {
   bool s2n = c && (c->name == "S2N" || c->name == "StringToName") && c->args.size == 1;
   if (!prefix.empty()) emitWith(Op::CONST, o.loc, {chunk_.addStringConstant(prefix)});
   expr(s2n ? c->args[0] : o.categoryExpr);
-  if (!prefix.empty()) callNative("StrCat", 2, o.loc);
+  if (!prefix.empty()) callNative(vm::InternalNative::StrCat, 2, o.loc);
 }
 
 std::string Compiler::memberName(const OptionRef& o) const {
@@ -470,9 +458,9 @@ void Compiler::structLoad(const OptionRef& o) {
   emitWith(Op::CONST, o.loc, {chunk_.addStringConstant(memberName(o))});
   if (o.sub == Subscript::Index) {
     expr(o.subIndex);
-    callNative("struct.Item", 3, o.loc);
+    callNative(vm::InternalNative::StructItem, 3, o.loc);
   } else {
-    callNative("struct.Get", 2, o.loc);
+    callNative(vm::InternalNative::StructGet, 2, o.loc);
   }
 }
 
@@ -484,7 +472,7 @@ bool Compiler::structCall(const Call& c) {
   if (n == "Exists" && c.args.size == 1 && m && isStructRef(*m)) {
     structName(*m);
     emitWith(Op::CONST, c.loc, {chunk_.addStringConstant(memberName(*m))});
-    callNative("struct.Exists", 2, c.loc);
+    callNative(vm::InternalNative::StructExists, 2, c.loc);
     return true;
   }
   if (n == "GetForced" && (c.args.size == 1 || c.args.size == 2) && m && isStructRef(*m)) {
@@ -500,7 +488,7 @@ bool Compiler::structCall(const Call& c) {
       expr(c.args[1]);
     else
       emitWith(Op::CONST, c.loc, {chunk_.addConstant(0.)});
-    callNative("struct.GetForced", 5, c.loc);
+    callNative(vm::InternalNative::StructGetForced, 5, c.loc);
     return true;
   }
   if (n == "DimNameSpace" && c.args.size <= 1) {
@@ -509,7 +497,7 @@ bool Compiler::structCall(const Call& c) {
       if (!v) fail(c.loc, "DimNameSpace needs a namespace name");
       emitWith(Op::CONST, c.loc, {chunk_.addStringConstant(std::string(v->name.base))});
     }
-    callNative("struct.DimNameSpace", c.args.size, c.loc);
+    callNative(vm::InternalNative::StructDimNameSpace, c.args.size, c.loc);
     return true;
   }
   if (n == "NameStruct" && c.args.size == 1) {
@@ -520,7 +508,7 @@ bool Compiler::structCall(const Call& c) {
     if (h->name == "::#") ns = std::string(h->args[0]->as<VarRef>()->name.base);
     emitWith(Op::CONST, c.loc, {chunk_.addStringConstant(ns)});
     expr(h->args[h->args.size - 1]);
-    callNative("struct.NameStruct", 2, c.loc);
+    callNative(vm::InternalNative::StructNameStruct, 2, c.loc);
     return true;
   }
   return false;

@@ -30,8 +30,9 @@ class Compiler {
   // expr(value), or the constant 1 when `value` is null (`Mesh.X++` stores Mesh.X + 1).
   void valueOrOne(const Expr* value, const Loc& loc);
   void notImplemented(const Loc& loc, std::string_view what);
-  void callNative(const char* name, uint32_t argc, const Loc& loc);
-  void command(const char* name, uint32_t argc, const Loc& loc);  // a native whose result is dropped
+  // A call of a native of vm/internal_natives.def with argc values on the stack.
+  void callNative(vm::InternalNative id, uint32_t argc, const Loc& loc);
+  void command(vm::InternalNative id, uint32_t argc, const Loc& loc);  // its result dropped
 
   // Statements (compiler.cpp).
   void statement(const Stmt* s);

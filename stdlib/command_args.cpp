@@ -1,5 +1,5 @@
-// Decoding of module-command arguments (see command_args.h and the calling convention at
-// the top of lang/compile_commands.cpp).
+// Decoding of module-command arguments (see command_args.h and the descriptor tokens
+// documented beside NativeReg in vm/native.h).
 #include "stdlib/command_args.h"
 
 #include <fmt/format.h>

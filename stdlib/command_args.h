@@ -1,7 +1,7 @@
 // Decoding the arguments of module-command natives. The compiler (lang/compile_commands.cpp)
 // calls "geo.<phrase>" / "mesh.<phrase>" with the values of the command's parts in
 // source order and, last, a shape descriptor string that says which value is what
-// (the token list is documented at the top of lang/compile_commands.cpp). decodeCommand
+// (the token list is documented beside NativeReg in vm/native.h). decodeCommand
 // turns that into a CommandArgs: parts as spans of values, blocks of items, clauses.
 #pragma once
 #include <span>

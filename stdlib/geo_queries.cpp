@@ -1,7 +1,7 @@
 // Entity queries used as values (manual §2.1.3): Point{t} (coordinates), Point{:} ...
 // Volume{:} (every tag), Physical X{tags} (the groups' entities), Physical X{:} (the
 // group tags), X In BoundingBox{..}, BoundingBox X{..}, Mass X{t}, CenterOfMass X{t}.
-// The compiler calls "geo.query"(phrase, all, name, list) (lang/compile_commands.cpp).
+// The compiler calls geo.query(phrase, all, name, list) (vm/internal_natives.def).
 #include <fmt/format.h>
 
 #include <cmath>

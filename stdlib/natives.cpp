@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <stdexcept>
+
 #include "stdlib/geo_common.h"
 #include "stdlib/session.h"
 
@@ -21,7 +23,18 @@ void registerAllNatives(vm::VM& vm) {
   vm.registerNatives(meshCmdNatives());
   vm.registerNatives(levelsetNatives());
   vm.registerNatives(structNatives());
+  checkCompilerNatives(vm);
   // Geometry, mesh and post-processing natives are registered here as those modules land.
+}
+
+// The natives the compiler emits (vm/internal_natives.def) must all be in the tables
+// above with their declared arity: a renamed or missing one stops geovm at start-up.
+void checkCompilerNatives(const vm::VM& vm) {
+  std::vector<std::string> problems = vm.checkInternalNatives();
+  if (problems.empty()) return;
+  std::string msg = "Internal error: the native tables do not match vm/internal_natives.def:";
+  for (const std::string& p : problems) msg += "\n  " + p;
+  throw std::logic_error(msg);
 }
 
 double argNum(std::span<vm::Value> a, size_t i, const char* fn) { return vm::toNumber(a[i], fn); }

@@ -73,6 +73,10 @@ class VM {
   // Natives.
   void registerNatives(std::span<const NativeReg> table);
   int findNative(std::string_view name) const;  // -1 if unknown
+  int findNative(InternalNative id) const { return findNative(internalNative(id).name); }
+  // What is wrong with the natives of vm/internal_natives.def as registered (missing, or
+  // another arity): empty when the compiler can emit every one (vm/native.cpp).
+  std::vector<std::string> checkInternalNatives() const;
   const NativeReg& native(int i) const { return natives_[i]; }
 
   // Macros (Macro/Function ... Return).

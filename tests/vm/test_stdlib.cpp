@@ -1,7 +1,11 @@
-// Unit tests of stdlib: Gmsh-style formatting and the option database.
+// Unit tests of stdlib: Gmsh-style formatting, the option database and the start-up check
+// of the natives the compiler emits (vm/internal_natives.def).
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include "stdlib/format.h"
+#include "stdlib/natives.h"
 #include "stdlib/options.h"
 #include "stdlib/session.h"
 
@@ -55,6 +59,41 @@ TEST(Session, CommandLineNumbers) {
   ASSERT_NE(s.vm.lookup("a"), nullptr);
   EXPECT_EQ(s.vm.lookup("a")->num(), 5);
   EXPECT_TRUE(s.vm.global(s.vm.slot("a")).fromCommandLine);
+}
+
+// Every native of vm/internal_natives.def is in stdlib's tables with its declared arity.
+TEST(CompilerNatives, AllRegistered) {
+  Log log;
+  vm::VM vm(log);
+  registerAllNatives(vm);
+  EXPECT_EQ(vm.checkInternalNatives(), std::vector<std::string>{});
+  const vm::InternalNativeSpec& exit = vm::internalNative(vm::InternalNative::CmdExit);
+  EXPECT_STREQ(exit.name, "cmd.Exit");
+  EXPECT_EQ(exit.maxArgs, 1);
+  EXPECT_EQ(vm::internalNative(vm::InternalNative::Newp).shape, vm::ArgShape::Variable);
+  EXPECT_GE(vm.findNative(vm::InternalNative::GeoQuery), 0);
+}
+
+// A renamed native, or one whose arity changed, stops geovm at start-up.
+vm::Value nothing(vm::VM&, std::span<vm::Value>) { return vm::Value(); }
+const vm::NativeReg kRenamed[] = {{"cmd.Exits", 0, 1, nothing}, {"cmd.Abort", 0, 1, nothing}};
+
+TEST(CompilerNatives, StartUpCheckFires) {
+  Log log;
+  vm::VM vm(log);
+  vm.registerNatives(kRenamed);
+  std::vector<std::string> problems = vm.checkInternalNatives();
+  ASSERT_EQ(problems.size(), size_t(vm::InternalNative::COUNT_));  // cmd.Abort: wrong arity
+  EXPECT_EQ(problems[4], "the native 'cmd.Exit' that the compiler calls is not registered");
+  EXPECT_EQ(problems[5], "the native 'cmd.Abort' takes 0..1 arguments, the compiler passes 0..0");
+  try {
+    checkCompilerNatives(vm);
+    FAIL() << "no error";
+  } catch (const std::logic_error& e) {
+    std::string msg = e.what();
+    EXPECT_EQ(msg.rfind("Internal error: the native tables do not match vm/internal_natives.def:", 0), 0u);
+    EXPECT_NE(msg.find("\n  the native 'cmd.Exit' that the compiler calls is not registered"), std::string::npos);
+  }
 }
 
 }  // namespace
