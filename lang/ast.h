@@ -650,7 +650,7 @@ inline constexpr CommandMore kNoCommandMore{};
 
 // Read the out-of-line parts through spelling(), args(), operands(), blocks(),
 // clauses(), word(), lists() and options() (empty when absent); the parser fills them
-// through `more` (ParseState::more, setPhrase, setSpelling).
+// through `more` (AstBuilder::more, setPhrase, setSpelling).
 struct Command : Stmt {
   static constexpr Kind K = Kind::Command;
   Command() : Stmt(K) {}

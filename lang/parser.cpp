@@ -21,10 +21,10 @@
 
 #include "lang/grammar.h"
 #include "lang/lexer.h"
-#include "lang/parse_state.h"
+#include "lang/ast_builder.h"
 
 // The lemon parser's entry points (generated into grammar.c++ without a header).
-void* geoParseAlloc(void* (*mallocProc)(size_t), geovm::lang::ParseState* ps);
+void* geoParseAlloc(void* (*mallocProc)(size_t), geovm::lang::AstBuilder* ps);
 void geoParseFree(void* p, void (*freeProc)(void*));
 void geoParse(void* p, int major, geovm::lang::Token minor);
 
@@ -149,7 +149,7 @@ bool runParser(Program* prog, Log& log, bool* incomplete) {
   // per byte of text), one line start per 24 bytes.
   prog->arena.expect(prog->source.size() / 4);
   prog->lines.starts.reserve(prog->source.size() / 24 + 16);
-  ParseState ps(prog);
+  AstBuilder ps(prog);
   Lexer lex(prog->source.data(), prog->source.size() - 1, prog->lines);
   void* parser = geoParseAlloc(std::malloc, &ps);
   OptionNames options;
@@ -175,13 +175,13 @@ bool runParser(Program* prog, Log& log, bool* incomplete) {
       t.p = prog->source.data() + prog->source.size() - 1;
       geoParse(parser, 0, t);
       if (ps.failed) {
-        if (ps.errMajor == ParseState::kBuilderError)
+        if (ps.errMajor == AstBuilder::kBuilderError)
           reportNear(*prog, ps.errTok, log);
         else if (!open.empty())
           reportError(*prog, open.back().at, std::string("unclosed ") + std::string(open.back().spelling), log);
         else
           reportError(*prog, t.p, "unexpected end of file", log);
-        if (incomplete) *incomplete = ps.errMajor != ParseState::kBuilderError;
+        if (incomplete) *incomplete = ps.errMajor != AstBuilder::kBuilderError;
         ok = false;
       }
       break;

@@ -1,6 +1,9 @@
-// The parser's state (lemon %extra_context) and the node builders the grammar actions
-// call. Actions stay one line: each calls one builder here. Builders only allocate and
-// fill AST nodes in the Program's arena; nothing is evaluated.
+// The AST builder: the parser's state (lemon %extra_context) and the node builders the
+// grammar actions call. Each action calls exactly one builder: the elementary builders
+// (ast_builder.cpp) make one node or set one part; the composite builders of the grammar
+// rules (ast_builder_rules.cpp) chain them for a rule, like the thin actions of SQLite's
+// parse.y. Builders only allocate and fill AST nodes in the Program's arena; nothing is
+// evaluated.
 #pragma once
 #include <string>
 #include <string_view>
@@ -52,7 +55,7 @@ struct ElsePart {
   Loc loc;
 };
 
-struct ParseState {
+struct AstBuilder {
   Program* prog;
   Arena& a;
   // Syntax error state (set by %syntax_error).
@@ -60,7 +63,7 @@ struct ParseState {
   Token errTok{};
   int errMajor = -1;
 
-  explicit ParseState(Program* p) : prog(p), a(p->arena) {}
+  explicit AstBuilder(Program* p) : prog(p), a(p->arena) {}
 
   // --- locations
   Loc loc(const Token& t) const {
@@ -215,6 +218,92 @@ struct ParseState {
   ViewItem* viewLists(const Token& type, ExprList* lists, const Token& semi);
 
   std::string_view intern(std::string_view s);
+
+  // --- composite builders, one per grammar rule shape (ast_builder_rules.cpp). Heads are
+  // the keyword tokens of the phrase; tags in (..) or [..] end at `close`; `semi` ends the
+  // statement.
+  Phrase* phrase(const Token& t, const Token& u);
+  Phrase* phrase(const Token& t, const Token& u, const Token& v);
+  Expr* entity(const Token& t, EntArgs* args);
+  Expr* entity(const Token& t, const Token& u, EntArgs* args);
+  Expr* entity(const Token& t, const Token& u, const Token& v, EntArgs* args);
+  Expr* entityByName(const Token& t, const Token& name);
+  Expr* entityByName(const Token& t, const Token& u, const Token& name);
+  GroupItem rangeItem(Expr* from, Expr* to, Expr* step);
+  GroupItem blockGroupItem(const Token& kw, const Token* kw2, Group* g, Expr* e);
+  List<Clause>* addClause(List<Clause>* l, Clause* c);
+  Clause* exprClause(const Token& kw, const Token& word, Expr* e);    // Using Progression 2
+  Clause* wordClause(const Token& kw, const Token& word);             // Using Sewing
+  Clause* wordClause(const Token& word);                              // Alternate
+  Clause* entClause(const Token& kw, const Token& word, EntArgs* t);  // In Sphere{1}
+  Clause* entClause(const Token& word, EntArgs* t);                   // Layers{..}
+  Clause* numberClause(const Token& word, const Token& number);
+  Clause* clauseOfEnt(const Token& in, const Token& ent, EntArgs* args);
+  Clause* usingClause(const Token& u, const Token& number);
+  List<Clause>* usingClauses(const Token& u, const Token& word, EntArgs* t);
+  ExprList* strings(const Token& s, const Token& t);
+  ExprList* firstViewList(const Token& open, ExprList* items, const Token& close);
+  ExprList* choices(Expr* key, Expr* value);  // keys and values: two consecutive lists
+  void addChoice(ExprList* choices, Expr* key, Expr* value);
+  DefRhs defRhsGroups(Group* first, List<Group*>* more);
+  Stmt* pluginOptionAssign(const Token& plugin, const Token& name, const Token& word, AssignOp op,
+                           Expr* e, const Token& semi);
+  Stmt* macro(const Token& kw, Name* name, StmtList* body, const Token& end);
+  Stmt* macro(const Token& kw, const Token& name, StmtList* body, const Token& end);
+  // Definitions: Phrase (tags) op rhs clauses ;
+  Command* definition(Phrase* h, ExprList* tags, const Token& close, AssignOp op, const DefRhs& rhs,
+                      List<Clause>* cl, const Token& semi);
+  Command* definition(const Token& h, ExprList* tags, const Token& close, AssignOp op,
+                      const DefRhs& rhs, List<Clause>* cl, const Token& semi);
+  Command* definitionStrings(Phrase* h, ExprList* tags, const Token& close, AssignOp op,
+                             ExprList* strings, const Token& semi);
+  // Targets: Phrase {list} <op expr> clauses ;  and the old Phrase (tags) forms.
+  Command* target(Phrase* h, EntArgs* args, List<Clause>* cl, const Token& semi);
+  Command* target(Phrase* h, EntArgs* args, AssignOp op, Expr* e, List<Clause>* cl,
+                  const Token& semi);
+  Command* parenTarget(Phrase* h, ExprList* tags, const Token& close, List<Clause>* cl,
+                       const Token& semi);
+  Command* parenTarget(Phrase* h, ExprList* tags, const Token& close, AssignOp op, Expr* e,
+                       List<Clause>* cl, const Token& semi);
+  Command* periodicOld(Phrase* h, Expr* tag, EntArgs* bnd, Expr* masterTag, EntArgs* masterBnd,
+                       const Token& semi);
+  Command* unbracedTarget(Phrase* h, Expr* tag, List<Clause>* cl, const Token& semi);
+  // Commands with braced groups (value commands also appear in expressions).
+  Command* valueCommand(const Token& h, List<Group*>* groups, List<Clause>* cl);
+  Command* groupsCommand(const Token& h, List<Group*>* groups);
+  Command* groupsCommand(const Token& h, const Token& h2, List<Group*>* groups);
+  Command* groupsCommand(const Token& h, Group* first, List<Group*>* more, const Token& semi);
+  Command* tagsCommand(const Token& h, ExprList* tags, const Token& close);
+  Command* tagsCommand(const Token& h, ExprList* tags, const Token& close, const Token& semi);
+  Command* targetPair(const Token& h, const Token& u, EntArgs* t, const Token& v, EntArgs* w);
+  Command* structCommand(const Token& h, Name* n, OnelabOptions* opts, const Token& close);
+  Command* structCommand(const Token& h, Name* n, const Token& clause, OnelabOptions* opts,
+                         const Token& close);
+  Command* colorCommand(const Token& h, Expr* color, List<Group*>* groups);
+  Command* colorCommand(const Token& k, const Token& h, Expr* color, List<Group*>* groups);
+  // Simple commands: Phrase <operands> ;
+  Command* simpleCommand(const Token& h, const Token& semi);
+  Command* simpleCommand(const Token& h, const Token& h2, const Token& semi);
+  Command* wordCommand(const Token& h, const Token& word, const Token& semi);
+  Command* stringCommand(const Token& h, const Token& str, const Token& semi);
+  Command* operandsCommand(const Token& h, ExprList* ops, const Token& semi);
+  Command* operandsCommand(const Token& h, const Token& h2, Expr* tag, const Token& semi);
+  Command* argsCommand(const Token& h, EntArgs* args, const Token& semi);
+  Command* allCommand(const Token& h, const Token& open, const Token& close);  // Phrase {:}
+  Command* tagArgsCommand(const Token& h, Expr* tag, const Token& close, EntArgs* args,
+                          const Token& semi);
+  Command* indexCommand(const Token& h, const Token& h2, Expr* i, const Token& close,
+                        const Token& semi);
+  Command* indexCommand(const Token& h, const Token& h2, const Token& h3, Expr* i,
+                        const Token& close, const Token& semi);
+  Command* indexPairCommand(const Token& h, const Token& h2, Expr* i, Expr* j, const Token& close,
+                            const Token& semi);
+  Command* indexOperandsCommand(const Token& h, const Token& h2, Expr* i, const Token& close,
+                                ExprList* ops, const Token& semi);
+  Command* assignCommand(const Token& h, const Token& h2, Expr* e, const Token& semi);
+  Command* fieldCommand(const Token& h, Expr* i, const Token& close, const Token& type,
+                        const Token& semi);  // Field[1] = Box;
+  Command* pluginCommand(const Token& h, const Token& name, const Token& word, const Token& semi);
 
  private:
   // Node recycling. Phrases are consumed exactly once (by command, entity, clause or a

@@ -1,8 +1,8 @@
-// The node builders called by the grammar actions (see parse_state.h): each allocates
+// The node builders called by the grammar actions (see ast_builder.h): each allocates
 // and fills AST nodes in the arena, sets their source spans, and applies the few
 // syntactic normalisations documented in lang/AST.md (canonical phrases, braced
 // right-hand sides unpacked, groups told apart as expression lists or blocks).
-#include "lang/parse_state.h"
+#include "lang/ast_builder.h"
 
 #include <charconv>
 #include <cstdlib>
@@ -36,7 +36,7 @@ bool holdsEntities(const Group* g) {
 
 }  // namespace
 
-std::string_view ParseState::intern(std::string_view s) {
+std::string_view AstBuilder::intern(std::string_view s) {
   char* p = static_cast<char*>(a.alloc(s.size() + 1, 1));
   std::memcpy(p, s.data(), s.size());
   p[s.size()] = 0;
@@ -46,9 +46,9 @@ std::string_view ParseState::intern(std::string_view s) {
 // ---------------------------------------------------------------------------------------
 // Expressions
 
-Expr* ParseState::number(const Token& t) { return mk<Number>(loc(t)); }
+Expr* AstBuilder::number(const Token& t) { return mk<Number>(loc(t)); }
 
-Expr* ParseState::string(const Token& t) {
+Expr* AstBuilder::string(const Token& t) {
   auto* s = mk<String>(loc(t));
   s->text = t.view();
   s->singleQuoted = t.singleQuoted();
@@ -68,7 +68,7 @@ size_t nameOffsetInVarRef() {
 }
 }  // namespace
 
-Name* ParseState::name(const Token& id, const Token* ns) {
+Name* AstBuilder::name(const Token& id, const Token* ns) {
   Name* n = &a.make<VarRef>()->name;
   n->base = id.view();
   n->loc = ns ? join(*ns, id) : loc(id);
@@ -76,13 +76,13 @@ Name* ParseState::name(const Token& id, const Token* ns) {
   return n;
 }
 
-Name* ParseState::tilde(Name* n, Expr* e, const Token& close) {
+Name* AstBuilder::tilde(Name* n, Expr* e, const Token& close) {
   more(n).tildes.push(a, e);
   n->loc = join(n->loc, close);
   return n;
 }
 
-VarRef* ParseState::var(Name* n, Subscript s, bool paren, Expr* index, const Token* close) {
+VarRef* AstBuilder::var(Name* n, Subscript s, bool paren, Expr* index, const Token* close) {
   auto* v = reinterpret_cast<VarRef*>(reinterpret_cast<char*>(n) - nameOffsetInVarRef());
   v->loc = close ? join(n->loc, *close) : n->loc;
   v->paren = paren;
@@ -92,7 +92,7 @@ VarRef* ParseState::var(Name* n, Subscript s, bool paren, Expr* index, const Tok
   return v;
 }
 
-Expr* ParseState::unary(UnOp op, const Token& t, Expr* e) {
+Expr* AstBuilder::unary(UnOp op, const Token& t, Expr* e) {
   if (op == UnOp::Neg && e->kind == Kind::Number) {  // fold "-1" into the literal
     auto* n = e->as<Number>();
     uint32_t at = n->literalAt + (n->loc.begin - loc(t).begin);
@@ -109,7 +109,7 @@ Expr* ParseState::unary(UnOp op, const Token& t, Expr* e) {
   return u;
 }
 
-Expr* ParseState::binary(BinOp op, Expr* l, Expr* r) {
+Expr* AstBuilder::binary(BinOp op, Expr* l, Expr* r) {
   auto* b = mk<Binary>(join(l->loc, r->loc));
   b->op = op;
   b->lhs = l;
@@ -117,7 +117,7 @@ Expr* ParseState::binary(BinOp op, Expr* l, Expr* r) {
   return b;
 }
 
-Expr* ParseState::ternary(Expr* c, Expr* x, Expr* y) {
+Expr* AstBuilder::ternary(Expr* c, Expr* x, Expr* y) {
   auto* t = mk<Ternary>(join(c->loc, y->loc));
   t->cond = c;
   t->then = x;
@@ -125,7 +125,7 @@ Expr* ParseState::ternary(Expr* c, Expr* x, Expr* y) {
   return t;
 }
 
-Expr* ParseState::hash(const Token& h, Expr* e) {
+Expr* AstBuilder::hash(const Token& h, Expr* e) {
   Loc l = join(loc(h), e->loc);
   if (auto* v = e->as<VarRef>(); v && v->sub == Subscript::All) {
     auto* s = mk<ListSize>(l);
@@ -143,7 +143,7 @@ Expr* ParseState::hash(const Token& h, Expr* e) {
   return c;
 }
 
-Expr* ParseState::scopedIndex(const Token& ns, Expr* e) {
+Expr* AstBuilder::scopedIndex(const Token& ns, Expr* e) {
   auto* c = mk<Call>(join(loc(ns), e->loc));  // NS::#2 in NameStruct[NS::#2]
   c->name = "::#";
   auto* v = mk<VarRef>(loc(ns));
@@ -154,7 +154,7 @@ Expr* ParseState::scopedIndex(const Token& ns, Expr* e) {
   return c;
 }
 
-Expr* ParseState::call(const Token& f, ExprList* args, bool square, const Token& close) {
+Expr* AstBuilder::call(const Token& f, ExprList* args, bool square, const Token& close) {
   auto* c = mk<Call>(join(f, close));
   c->name = f.view();
   c->args = *args;
@@ -162,13 +162,13 @@ Expr* ParseState::call(const Token& f, ExprList* args, bool square, const Token&
   return c;
 }
 
-Expr* ParseState::listLit(const Token& open, ExprList* items, const Token& close) {
+Expr* AstBuilder::listLit(const Token& open, ExprList* items, const Token& close) {
   auto* l = mk<ListLit>(join(open, close));
   l->items = *items;
   return l;
 }
 
-Expr* ParseState::range(Expr* from, Expr* to, Expr* step) {
+Expr* AstBuilder::range(Expr* from, Expr* to, Expr* step) {
   auto* r = mk<Range>(join(from->loc, (step ? step : to)->loc));
   r->from = from;
   r->to = to;
@@ -176,7 +176,7 @@ Expr* ParseState::range(Expr* from, Expr* to, Expr* step) {
   return r;
 }
 
-OptionRef* ParseState::option(const Token& cat, const Token* arg, Expr* index, const Token& word) {
+OptionRef* AstBuilder::option(const Token& cat, const Token* arg, Expr* index, const Token& word) {
   auto* o = mk<OptionRef>(join(cat, word));
   o->category = cat.view();
   o->index = index;
@@ -188,7 +188,7 @@ OptionRef* ParseState::option(const Token& cat, const Token* arg, Expr* index, c
   return o;
 }
 
-OptionRef* ParseState::optionOfName(Name* n, Expr* index, const Token& word) {
+OptionRef* AstBuilder::optionOfName(Name* n, Expr* index, const Token& word) {
   auto* o = mk<OptionRef>(join(n->loc, word));
   o->ns = n->ns();
   o->category = n->base;
@@ -197,7 +197,7 @@ OptionRef* ParseState::optionOfName(Name* n, Expr* index, const Token& word) {
   return o;
 }
 
-OptionRef* ParseState::optionOfExpr(const Token* ns, const Token& f, ExprList* args,
+OptionRef* AstBuilder::optionOfExpr(const Token* ns, const Token& f, ExprList* args,
                                     const Token& word) {
   auto* o = mk<OptionRef>(join(ns ? *ns : f, word));
   if (ns) o->ns = ns->view();
@@ -210,13 +210,13 @@ OptionRef* ParseState::optionOfExpr(const Token* ns, const Token& f, ExprList* a
   return o;
 }
 
-OptionRef* ParseState::optionPath(OptionRef* o, const Token& word) {
+OptionRef* AstBuilder::optionPath(OptionRef* o, const Token& word) {
   o->path.push(a, word.view());
   o->loc = join(o->loc, word);
   return o;
 }
 
-OptionRef* ParseState::optionSub(OptionRef* o, Subscript s, bool paren, Expr* index,
+OptionRef* AstBuilder::optionSub(OptionRef* o, Subscript s, bool paren, Expr* index,
                                  const Token& close) {
   o->sub = s;
   o->paren = paren;
@@ -225,7 +225,7 @@ OptionRef* ParseState::optionSub(OptionRef* o, Subscript s, bool paren, Expr* in
   return o;
 }
 
-Expr* ParseState::entity(const Phrase* p, EntArgs* args) {
+Expr* AstBuilder::entity(const Phrase* p, EntArgs* args) {
   auto* q = mk<EntityQuery>(join(p->loc, args->loc));
   q->phrase = p->canonical;
   release(p);
@@ -234,7 +234,7 @@ Expr* ParseState::entity(const Phrase* p, EntArgs* args) {
   return q;
 }
 
-EntArgs* ParseState::entArgs(const Token& open, ExprList* l, bool all, const Token& close) {
+EntArgs* AstBuilder::entArgs(const Token& open, ExprList* l, bool all, const Token& close) {
   EntArgs* e = a.make<EntArgs>();
   if (l) {
     e->list = *l;
@@ -245,7 +245,7 @@ EntArgs* ParseState::entArgs(const Token& open, ExprList* l, bool all, const Tok
   return e;
 }
 
-Expr* ParseState::onelabDefine(const Token& kw, ExprList* values, OnelabOptions* opts,
+Expr* AstBuilder::onelabDefine(const Token& kw, ExprList* values, OnelabOptions* opts,
                                const Token& close) {
   auto* d = mk<OnelabDefine>(join(kw, close));
   d->isString = kw.view() == "DefineString";
@@ -260,7 +260,7 @@ Expr* ParseState::onelabDefine(const Token& kw, ExprList* values, OnelabOptions*
   return d;
 }
 
-OnelabOption* ParseState::onelabOption(const Token& name, Expr* value) {
+OnelabOption* AstBuilder::onelabOption(const Token& name, Expr* value) {
   OnelabOption& o = *a.make<OnelabOption>();
   o.name = name.view();
   o.value = value;
@@ -268,7 +268,7 @@ OnelabOption* ParseState::onelabOption(const Token& name, Expr* value) {
   return &o;
 }
 
-OnelabOption* ParseState::onelabChoices(const Token& name, ExprList* keys, ExprList* values,
+OnelabOption* AstBuilder::onelabChoices(const Token& name, ExprList* keys, ExprList* values,
                                         const Token& close) {
   OnelabOption& o = *a.make<OnelabOption>();
   o.name = name.view();
@@ -278,7 +278,7 @@ OnelabOption* ParseState::onelabChoices(const Token& name, ExprList* keys, ExprL
   return &o;
 }
 
-Expr* ParseState::bracedExpr(Group* g) {
+Expr* AstBuilder::bracedExpr(Group* g) {
   ListLit* l = newListLit();
   l->loc = g->loc;
   if (!g->hasItems) {
@@ -294,11 +294,11 @@ Expr* ParseState::bracedExpr(Group* g) {
   return l;
 }
 
-void ParseState::checkBlocks() {
+void AstBuilder::checkBlocks() {
   if (!blockExprs.empty()) errorAt(blockExprs.front().first->loc);
 }
 
-void ParseState::errorAt(const Loc& l) {
+void AstBuilder::errorAt(const Loc& l) {
   if (failed) return;
   failed = true;
   errMajor = kBuilderError;
@@ -308,14 +308,14 @@ void ParseState::errorAt(const Loc& l) {
 
 }
 
-Expr* ParseState::postfix(UnOp op, VarRef* v, const Token& t) {
+Expr* AstBuilder::postfix(UnOp op, VarRef* v, const Token& t) {
   auto* u = mk<Unary>(join(v->loc, t));
   u->op = op;
   u->operand = v;
   return u;
 }
 
-Expr* ParseState::entityByName(const Phrase* p, const Token& name) {
+Expr* AstBuilder::entityByName(const Phrase* p, const Token& name) {
   auto* q = mk<EntityQuery>(join(p->loc, name));
   q->phrase = p->canonical;
   release(p);
@@ -323,7 +323,7 @@ Expr* ParseState::entityByName(const Phrase* p, const Token& name) {
   return q;
 }
 
-Expr* ParseState::commandExpr(Command* c) {
+Expr* AstBuilder::commandExpr(Command* c) {
   auto* e = mk<CommandExpr>(c->loc);
   e->command = c;
   return e;
@@ -332,13 +332,13 @@ Expr* ParseState::commandExpr(Command* c) {
 // ---------------------------------------------------------------------------------------
 // Phrases
 
-Phrase* ParseState::phrase(const Token& t) {
+Phrase* AstBuilder::phrase(const Token& t) {
   Phrase* p = newPhrase();
   *p = Phrase{t.view(), t.canonical(), loc(t)};
   return p;
 }
 
-Phrase* ParseState::phrase(const Phrase* p, const Token& t) {
+Phrase* AstBuilder::phrase(const Phrase* p, const Token& t) {
   Phrase& r = *newPhrase();
   r.loc = join(p->loc, t);
   r.spelling = intern(std::string(p->spelling) + " " + std::string(t.view()));
@@ -353,7 +353,7 @@ Phrase* ParseState::phrase(const Phrase* p, const Token& t) {
 // ---------------------------------------------------------------------------------------
 // Groups and clauses
 
-Group* ParseState::groupItem(Group* g, Expr* e, BlockItem* item) {
+Group* AstBuilder::groupItem(Group* g, Expr* e, BlockItem* item) {
   if (!g) g = newGroup();
   if (item && !g->hasItems) {  // switch to the mixed representation
     g->hasItems = true;
@@ -366,20 +366,20 @@ Group* ParseState::groupItem(Group* g, Expr* e, BlockItem* item) {
   return g;
 }
 
-Group* ParseState::group(const Token& open, Group* g, const Token& close) {
+Group* AstBuilder::group(const Token& open, Group* g, const Token& close) {
   if (!g) g = newGroup();
   g->loc = join(open, close);
   return g;
 }
 
-Group* ParseState::groupAll(const Token& open, const Token& close) {
+Group* AstBuilder::groupAll(const Token& open, const Token& close) {
   Group* g = a.make<Group>();
   g->all = true;
   g->loc = join(open, close);
   return g;
 }
 
-BlockItem* ParseState::blockItem(const Token& kw, const Token* kw2, Group* g, Expr* e) {
+BlockItem* AstBuilder::blockItem(const Token& kw, const Token* kw2, Group* g, Expr* e) {
   BlockItem* b = a.make<BlockItem>();
   b->loc = loc(kw);
   if (kw.view() == "Using" && kw2) {  // Using Index[e] / Using View[e]
@@ -431,7 +431,7 @@ BlockItem* ParseState::blockItem(const Token& kw, const Token* kw2, Group* g, Ex
   return b;
 }
 
-Clause* ParseState::clause(const Phrase* p, ExprList* args, bool braced, const Loc& end) {
+Clause* AstBuilder::clause(const Phrase* p, ExprList* args, bool braced, const Loc& end) {
   Clause& c = *a.make<Clause>();
   c.name = p->canonical;
   if (args) c.args = *args;
@@ -441,7 +441,7 @@ Clause* ParseState::clause(const Phrase* p, ExprList* args, bool braced, const L
   return &c;
 }
 
-Clause* ParseState::clauseOfEnt(const Token& in, const Phrase* p, EntArgs* args) {
+Clause* AstBuilder::clauseOfEnt(const Token& in, const Phrase* p, EntArgs* args) {
   Clause& c = *a.make<Clause>();
   c.name = intern("In " + std::string(p->canonical));
   c.args = args->list;
@@ -451,7 +451,7 @@ Clause* ParseState::clauseOfEnt(const Token& in, const Phrase* p, EntArgs* args)
   return &c;
 }
 
-Clause* ParseState::usingClause(const Token& u, Expr* e) {
+Clause* AstBuilder::usingClause(const Token& u, Expr* e) {
   Clause& c = *a.make<Clause>();
   c.loc = join(loc(u), e->loc);
   if (auto* q = e->as<EntityQuery>()) {  // Using Point{..} (OpenCASCADE surface filling)
@@ -468,7 +468,7 @@ Clause* ParseState::usingClause(const Token& u, Expr* e) {
 // ---------------------------------------------------------------------------------------
 // Commands
 
-Command* ParseState::command(const Phrase* p) {
+Command* AstBuilder::command(const Phrase* p) {
   auto* c = mk<Command>(p->loc);
   c->phrase = p->canonical;
   if (c->phrase == "Curve") c->phrase = "Line";  // Line(1) and Curve(1) define segments
@@ -477,7 +477,7 @@ Command* ParseState::command(const Phrase* p) {
   return c;
 }
 
-Command* ParseState::cmdTags(Command* c, Bracket b, ExprList* tags, const Token& close) {
+Command* AstBuilder::cmdTags(Command* c, Bracket b, ExprList* tags, const Token& close) {
   c->tagBracket = b;
   c->tags = *tags;
   release(tags);
@@ -485,7 +485,7 @@ Command* ParseState::cmdTags(Command* c, Bracket b, ExprList* tags, const Token&
   return c;
 }
 
-Command* ParseState::cmdArgs(Command* c, EntArgs* args) {
+Command* AstBuilder::cmdArgs(Command* c, EntArgs* args) {
   c->hasArgs = true;
   c->argsAll = args->all;
   if (!args->list.empty()) more(c).args = args->list;
@@ -493,7 +493,7 @@ Command* ParseState::cmdArgs(Command* c, EntArgs* args) {
   return c;
 }
 
-Command* ParseState::cmdRhs(Command* c, AssignOp op, Expr* e) {
+Command* AstBuilder::cmdRhs(Command* c, AssignOp op, Expr* e) {
   c->op = op;
   if (!e) return c;
   if (auto* l = e->as<ListLit>()) {
@@ -511,7 +511,7 @@ Command* ParseState::cmdRhs(Command* c, AssignOp op, Expr* e) {
 
 // `= expr` (a braced list is unpacked into rhs with rhsBraced), or `= {..}{..}` /
 // `= { Volume{1}; Delete; }`: braced groups sorted by cmdGroups.
-Command* ParseState::cmdDefRhs(Command* c, AssignOp op, const DefRhs& r) {
+Command* AstBuilder::cmdDefRhs(Command* c, AssignOp op, const DefRhs& r) {
   const DefRhs* rhs = &r;
   Group* first = nullptr;
   for (size_t i = 0; i < blockExprs.size(); ++i)
@@ -536,7 +536,7 @@ Command* ParseState::cmdDefRhs(Command* c, AssignOp op, const DefRhs& r) {
   return cmdGroups(c, all);
 }
 
-Command* ParseState::periodicOld(Command* c, Expr* tag, EntArgs* bnd, Expr* masterTag,
+Command* AstBuilder::periodicOld(Command* c, Expr* tag, EntArgs* bnd, Expr* masterTag,
                                  EntArgs* masterBnd) {
   // Periodic Surface 28 {11, 10} = 6 {1, 4}: tags [28], args [11, 10], op =, rhs [6],
   // clause "Boundary" [1, 4].
@@ -555,7 +555,7 @@ Command* ParseState::periodicOld(Command* c, Expr* tag, EntArgs* bnd, Expr* mast
   return c;
 }
 
-Command* ParseState::cmdRhsStrings(Command* c, AssignOp op, ExprList* strings) {
+Command* AstBuilder::cmdRhsStrings(Command* c, AssignOp op, ExprList* strings) {
   c->op = op;
   c->rhs = *strings;
   c->loc = join(c->loc, strings->back()->loc);
@@ -566,7 +566,7 @@ Command* ParseState::cmdRhsStrings(Command* c, AssignOp op, ExprList* strings) {
 // block came before it) is `args`, later groups are blocks when they hold entity items
 // (`;`-separated, block-only items, entity queries or nested commands, or are empty
 // after a block: `BooleanFragments{..}{ }`), other expression lists go to `lists`.
-Command* ParseState::cmdGroups(Command* c, List<Group*>* groups) {
+Command* AstBuilder::cmdGroups(Command* c, List<Group*>* groups) {
   for (Group* g : *groups) {
     c->loc = join(c->loc, g->loc);
     bool first = !c->hasArgs && c->blocks().empty() && c->lists().empty();
@@ -587,7 +587,7 @@ Command* ParseState::cmdGroups(Command* c, List<Group*>* groups) {
   return c;
 }
 
-BlockItem* ParseState::blockItemFromGroup(Group* g) {
+BlockItem* AstBuilder::blockItemFromGroup(Group* g) {
   Token t{};
   t.p = prog->source.data() + g->loc.begin;
   return blockItem(t, nullptr, g, nullptr);
@@ -595,7 +595,7 @@ BlockItem* ParseState::blockItemFromGroup(Group* g) {
 
 // `Transfinite Surface(1) = {..};`, `Recombine Surface(2);`: the old parenthesised
 // target list is stored as `args` like `{..}`; SetMaxTag Point(n) keeps its tag.
-Command* ParseState::cmdParenTarget(Command* c) {
+Command* AstBuilder::cmdParenTarget(Command* c) {
   if (c->phrase.substr(0, 9) == "SetMaxTag") return c;
   c->hasArgs = true;
   if (!c->tags.empty()) more(c).args = c->tags;
@@ -604,13 +604,13 @@ Command* ParseState::cmdParenTarget(Command* c) {
   return c;
 }
 
-Command* ParseState::cmdOperands(Command* c, ExprList* ops) {
+Command* AstBuilder::cmdOperands(Command* c, ExprList* ops) {
   if (!ops->empty()) more(c).operands = *ops;
   if (!ops->empty()) c->loc = join(c->loc, ops->back()->loc);
   return c;
 }
 
-Command* ParseState::cmdClauses(Command* c, List<Clause>* cl) {
+Command* AstBuilder::cmdClauses(Command* c, List<Clause>* cl) {
   if (!cl) return c;
   for (const Clause& x : *cl) {
     more(c).clauses.push(a, x);
@@ -619,7 +619,7 @@ Command* ParseState::cmdClauses(Command* c, List<Clause>* cl) {
   return c;
 }
 
-Command* ParseState::cmdWord(Command* c, const Token& w) {
+Command* AstBuilder::cmdWord(Command* c, const Token& w) {
   more(c).word = w.view();
   c->loc = join(c->loc, w);
   // Delete Model; Delete Meshes; ... are phrases of their own.
@@ -637,25 +637,25 @@ Command* ParseState::cmdWord(Command* c, const Token& w) {
   return c;
 }
 
-Command* ParseState::cmdWordText(Command* c, const Loc& span) {
+Command* AstBuilder::cmdWordText(Command* c, const Loc& span) {
   more(c).word = prog->textOf(span);
   c->loc = join(c->loc, span);
   return c;
 }
 
-Command* ParseState::cmdOptions(Command* c, OnelabOptions* opts) {
+Command* AstBuilder::cmdOptions(Command* c, OnelabOptions* opts) {
   more(c).options = *opts;
   return c;
 }
 
-Command* ParseState::cmdEnd(Command* c, const Token& end) { return cmdEnd(c, loc(end)); }
+Command* AstBuilder::cmdEnd(Command* c, const Token& end) { return cmdEnd(c, loc(end)); }
 
-Command* ParseState::cmdEnd(Command* c, const Loc& end) {
+Command* AstBuilder::cmdEnd(Command* c, const Loc& end) {
   c->loc = join(c->loc, end);
   return c;
 }
 
-Command* ParseState::cmdFinishTarget(Command* c) {
+Command* AstBuilder::cmdFinishTarget(Command* c) {
   // `Point{1} In Surface{2};` → phrase "Point In Surface", rhs [2].
   // `Intersect Curve{1} Surface{2}` / `Split Curve{1} Point{2,3}` keep the second list in
   // a clause named after its entity ("Surface", "Point").
@@ -677,7 +677,7 @@ Command* ParseState::cmdFinishTarget(Command* c) {
 // ---------------------------------------------------------------------------------------
 // Statements
 
-Stmt* ParseState::assign(VarRef* v, AssignOp op, Expr* e, const Token& semi) {
+Stmt* AstBuilder::assign(VarRef* v, AssignOp op, Expr* e, const Token& semi) {
   // One element takes one value: `l(2) = {1, 2};` is a syntax error, as in Gmsh.
   if (v->sub == Subscript::Index && e->kind == Kind::ListLit) errorAt(e->loc);
   auto* s = mk<Assign>(join(v->loc, semi));
@@ -687,14 +687,14 @@ Stmt* ParseState::assign(VarRef* v, AssignOp op, Expr* e, const Token& semi) {
   return s;
 }
 
-Stmt* ParseState::incdec(Expr* target, bool inc, const Token& semi) {
+Stmt* AstBuilder::incdec(Expr* target, bool inc, const Token& semi) {
   auto* s = mk<IncDec>(join(target->loc, semi));
   s->target = target;
   s->increment = inc;
   return s;
 }
 
-Stmt* ParseState::optAssign(OptionRef* o, AssignOp op, Expr* e, const Token& semi) {
+Stmt* AstBuilder::optAssign(OptionRef* o, AssignOp op, Expr* e, const Token& semi) {
   auto* s = mk<OptionAssign>(join(o->loc, semi));
   s->target = o;
   s->op = op;
@@ -702,7 +702,7 @@ Stmt* ParseState::optAssign(OptionRef* o, AssignOp op, Expr* e, const Token& sem
   return s;
 }
 
-IfBranch ParseState::ifBranch(const Token& kw, Expr* cond, StmtList* body) {
+IfBranch AstBuilder::ifBranch(const Token& kw, Expr* cond, StmtList* body) {
   IfBranch b;
   b.cond = cond;
   b.body = *body;
@@ -710,7 +710,7 @@ IfBranch ParseState::ifBranch(const Token& kw, Expr* cond, StmtList* body) {
   return b;
 }
 
-ElsePart* ParseState::elsePart(const Token* kw, StmtList* body) {
+ElsePart* AstBuilder::elsePart(const Token* kw, StmtList* body) {
   ElsePart* e = a.make<ElsePart>();
   if (kw) {
     e->present = true;
@@ -720,7 +720,7 @@ ElsePart* ParseState::elsePart(const Token* kw, StmtList* body) {
   return e;
 }
 
-Stmt* ParseState::ifStmt(const Token& kw, Expr* cond, StmtList* body, List<IfBranch>* elifs,
+Stmt* AstBuilder::ifStmt(const Token& kw, Expr* cond, StmtList* body, List<IfBranch>* elifs,
                          ElsePart* els, const Token& end) {
   auto* s = mk<If>(join(kw, end));
   s->branches.push(a, ifBranch(kw, cond, body));
@@ -731,7 +731,7 @@ Stmt* ParseState::ifStmt(const Token& kw, Expr* cond, StmtList* body, List<IfBra
   return s;
 }
 
-Stmt* ParseState::forRange(const Token& kw, Expr* from, Expr* to, Expr* step, StmtList* body,
+Stmt* AstBuilder::forRange(const Token& kw, Expr* from, Expr* to, Expr* step, StmtList* body,
                            const Token& end) {
   auto* s = mk<For>(join(kw, end));
   s->from = from;
@@ -741,7 +741,7 @@ Stmt* ParseState::forRange(const Token& kw, Expr* from, Expr* to, Expr* step, St
   return s;
 }
 
-Stmt* ParseState::forIn(const Token& kw, Name* var, Expr* list, StmtList* body, const Token& end) {
+Stmt* AstBuilder::forIn(const Token& kw, Name* var, Expr* list, StmtList* body, const Token& end) {
   auto* s = mk<For>(join(kw, end));
   s->var = var;
   s->body = *body;
@@ -757,7 +757,7 @@ Stmt* ParseState::forIn(const Token& kw, Name* var, Expr* list, StmtList* body, 
   return s;
 }
 
-Stmt* ParseState::macro(const Token& kw, Expr* name, StmtList* body, const Token& end) {
+Stmt* AstBuilder::macro(const Token& kw, Expr* name, StmtList* body, const Token& end) {
   auto* s = mk<MacroDef>(join(kw, end));
   s->name = name;
   s->isFunction = kw.view() == "Function";
@@ -765,29 +765,29 @@ Stmt* ParseState::macro(const Token& kw, Expr* name, StmtList* body, const Token
   return s;
 }
 
-Stmt* ParseState::callMacro(const Token& kw, Expr* name, const Token& semi) {
+Stmt* AstBuilder::callMacro(const Token& kw, Expr* name, const Token& semi) {
   auto* s = mk<CallMacro>(join(kw, semi));
   s->name = name;
   return s;
 }
 
-Stmt* ParseState::include(const Token& kw, Expr* path, const Token& semi) {
+Stmt* AstBuilder::include(const Token& kw, Expr* path, const Token& semi) {
   auto* s = mk<Include>(join(kw, semi));
   s->path = path;
   return s;
 }
 
-Stmt* ParseState::exitStmt(const Token& kw, Expr* code, const Token& semi) {
+Stmt* AstBuilder::exitStmt(const Token& kw, Expr* code, const Token& semi) {
   auto* s = mk<Exit>(join(kw, semi));
   s->code = code;
   return s;
 }
 
-Stmt* ParseState::abortStmt(const Token& kw, const Token& semi) {
+Stmt* AstBuilder::abortStmt(const Token& kw, const Token& semi) {
   return mk<Abort>(join(kw, semi));
 }
 
-Stmt* ParseState::print(const Token& kw, ExprList* args, Redirect r, Expr* file,
+Stmt* AstBuilder::print(const Token& kw, ExprList* args, Redirect r, Expr* file,
                         const Token& semi) {
   auto* s = mk<Print>(join(kw, semi));
   s->command = kw.view();
@@ -798,14 +798,14 @@ Stmt* ParseState::print(const Token& kw, ExprList* args, Redirect r, Expr* file,
   return s;
 }
 
-Stmt* ParseState::defineConstant(const Token& kw, List<ConstItem>* items, const Token& semi) {
+Stmt* AstBuilder::defineConstant(const Token& kw, List<ConstItem>* items, const Token& semi) {
   auto* s = mk<DefineConstant>(join(kw, semi));
   s->undefine = kw.view() == "UndefineConstant";
   s->items = *items;
   return s;
 }
 
-ConstItem* ParseState::constItem(Name* n, bool isList, Expr* value, OnelabOptions* opts,
+ConstItem* AstBuilder::constItem(Name* n, bool isList, Expr* value, OnelabOptions* opts,
                                  const Loc& end) {
   ConstItem& c = *a.make<ConstItem>();
   c.name = *n;
@@ -816,7 +816,7 @@ ConstItem* ParseState::constItem(Name* n, bool isList, Expr* value, OnelabOption
   return &c;
 }
 
-ConstItem* ParseState::constValues(Name* n, bool isList, Group* group, OnelabOptions* opts,
+ConstItem* AstBuilder::constValues(Name* n, bool isList, Group* group, OnelabOptions* opts,
                                    const Token& close) {
   ExprList* values = list<Expr*>();
   for (Expr* x : group->exprs) values->push(a, x);
@@ -830,28 +830,28 @@ ConstItem* ParseState::constValues(Name* n, bool isList, Group* group, OnelabOpt
   return constItem(n, isList, v, opts, loc(close));
 }
 
-ConstItem* ParseState::constNamed(const Token& s) {
+ConstItem* AstBuilder::constNamed(const Token& s) {
   ConstItem& c = *a.make<ConstItem>();
   c.onelabName = static_cast<String*>(string(s));
   c.loc = loc(s);
   return &c;
 }
 
-EntArgs* ParseState::entArgsOf(Expr* single) {
+EntArgs* AstBuilder::entArgsOf(Expr* single) {
   EntArgs* e = a.make<EntArgs>();
   e->list.push(a, single);
   e->loc = single->loc;
   return e;
 }
 
-Stmt* ParseState::viewDef(const Token& kw, Expr* name, List<ViewItem>* items, const Token& semi) {
+Stmt* AstBuilder::viewDef(const Token& kw, Expr* name, List<ViewItem>* items, const Token& semi) {
   auto* s = mk<ViewDef>(join(kw, semi));
   s->name = name;
   s->items = *items;
   return s;
 }
 
-ViewItem* ParseState::viewItem(const Token& type, ExprList* coords, ExprList* values,
+ViewItem* AstBuilder::viewItem(const Token& type, ExprList* coords, ExprList* values,
                                const Token& semi) {
   ViewItem& v = *a.make<ViewItem>();
   v.type = type.view();
@@ -861,7 +861,7 @@ ViewItem* ParseState::viewItem(const Token& type, ExprList* coords, ExprList* va
   return &v;
 }
 
-ViewItem* ParseState::viewLists(const Token& type, ExprList* lists, const Token& semi) {
+ViewItem* AstBuilder::viewLists(const Token& type, ExprList* lists, const Token& semi) {
   ViewItem& v = *a.make<ViewItem>();
   v.type = type.view();
   if (lists->size == 1 && type.view() == "TIME") {
