@@ -1,6 +1,9 @@
 // The bytecode compiler (see compiler.h): statements and general commands.
-// Expressions are in compiler_expr.cpp.
+// Expressions are in compiler_expr.cpp, module commands and entity queries in
+// compiler_commands.cpp.
 #include "lang/compiler.h"
+
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -75,7 +78,7 @@ void Compiler::callNative(vm::InternalNative id, uint32_t argc, const Loc& loc) 
   emitWith(Op::CALL_NATIVE, loc, {uint32_t(i), argc});
 }
 
-void Compiler::command(vm::InternalNative id, uint32_t argc, const Loc& loc) {
+void Compiler::callNativeDiscard(vm::InternalNative id, uint32_t argc, const Loc& loc) {
   callNative(id, argc, loc);
   emit(Op::POP, loc);
 }
@@ -118,10 +121,10 @@ void Compiler::statement(const Stmt* s) {
     case Kind::Exit: {
       const auto& e = *s->as<Exit>();
       if (e.code) expr(e.code);
-      command(vm::InternalNative::CmdExit, e.code ? 1 : 0, e.loc);
+      callNativeDiscard(vm::InternalNative::CmdExit, e.code ? 1 : 0, e.loc);
       break;
     }
-    case Kind::Abort: command(vm::InternalNative::CmdAbort, 0, s->loc); break;
+    case Kind::Abort: callNativeDiscard(vm::InternalNative::CmdAbort, 0, s->loc); break;
     case Kind::DefineConstant: defineConstant(*s->as<DefineConstant>()); break;
     case Kind::Print: print(*s->as<Print>()); break;
     case Kind::ViewDef: notImplemented(s->loc, "View"); break;
@@ -306,13 +309,13 @@ void Compiler::defineConstant(const DefineConstant& d) {
   for (const ConstItem& item : d.items) {
     nameString(item.name);
     if (d.undefine || !item.value) {
-      command(vm::InternalNative::CmdUndefineConstant, 1, item.loc);
+      callNativeDiscard(vm::InternalNative::CmdUndefineConstant, 1, item.loc);
       continue;
     }
     emitWith(Op::CONST, item.loc, {chunk_.addConstant(item.isList ? 1. : 0.)});
     expr(item.value);
     uint32_t n = onelabOptions(item.options);
-    command(vm::InternalNative::CmdDefineConstant, 3 + n, item.loc);
+    callNativeDiscard(vm::InternalNative::CmdDefineConstant, 3 + n, item.loc);
   }
 }
 
@@ -329,7 +332,7 @@ void Compiler::print(const Print& p) {
                               : p.command == "Warning" ? vm::InternalNative::CmdWarning
                               : p.command == "Error"   ? vm::InternalNative::CmdError
                                                        : vm::InternalNative::CmdPrintf;
-  command(native, argc, p.loc);
+  callNativeDiscard(native, argc, p.loc);
 }
 
 // Commands of the scripting language itself (§2.1.8); every other command belongs to a
@@ -348,19 +351,22 @@ void Compiler::generalCommand(const Command& c) {
   };
   using vm::InternalNative;
   static constexpr std::pair<std::string_view, InternalNative> kNatives[] = {
-      {"CreateDir", InternalNative::CmdCreateDir},   {"Sleep", InternalNative::CmdSleep},
-      {"SystemCall", InternalNative::CmdSystemCall}, {"NonBlockingSystemCall", InternalNative::CmdNonBlockingSystemCall},
-      {"OnelabRun", InternalNative::CmdOnelabRun},   {"SetNumber", InternalNative::CmdSetNumber},
+      {"CreateDir", InternalNative::CmdCreateDir},
+      {"Sleep", InternalNative::CmdSleep},
+      {"SystemCall", InternalNative::CmdSystemCall},
+      {"NonBlockingSystemCall", InternalNative::CmdNonBlockingSystemCall},
+      {"OnelabRun", InternalNative::CmdOnelabRun},
+      {"SetNumber", InternalNative::CmdSetNumber},
       {"SetString", InternalNative::CmdSetString}};
   for (auto [name, native] : kNatives)
     if (phrase == name) {
       uint32_t argc = allArgs();
-      command(native, argc, c.loc);
+      callNativeDiscard(native, argc, c.loc);
       return;
     }
   if (phrase == "Delete Variables" || phrase == "Delete Options") {
-    command(phrase == "Delete Variables" ? InternalNative::CmdDeleteVariables : InternalNative::CmdDeleteOptions, 0,
-            c.loc);
+    bool variables = phrase == "Delete Variables";
+    callNativeDiscard(variables ? InternalNative::CmdDeleteVariables : InternalNative::CmdDeleteOptions, 0, c.loc);
     return;
   }
   if (phrase == "Delete" && !c.word().empty() && c.blocks().empty() && !c.hasArgs) {
@@ -383,7 +389,7 @@ void Compiler::generalCommand(const Command& c) {
                                      "SplitCurrentWindowVertical", "SetCurrentWindow"};
   for (const char* n : kGui)
     if (phrase == n) return;
-  moduleCommand(c, 0);  // module commands: lang/compile_commands.cpp
+  moduleCommand(c, 0);  // module commands: lang/compiler_commands.cpp
 }
 
 // Struct NS::S (Append) [ member value, Enum, NAME, ... ]: cmd.Struct(name, append,

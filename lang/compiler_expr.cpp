@@ -200,7 +200,7 @@ void Compiler::expr(const Expr* e) {
         structDefinition(*c);
         return;
       }
-      moduleCommand(*c, 1);  // lang/compile_commands.cpp
+      moduleCommand(*c, 1);  // lang/compiler_commands.cpp
       return;
     }
     default: fail(e->loc, fmt::format("Unexpected {} in an expression", kindName(e->kind)));
@@ -412,7 +412,7 @@ void Compiler::optionLoad(const OptionRef& o) {
 }
 
 void Compiler::optionStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc) {
-  if (o.category == "Field") return fieldOptionStore(o, op, value, loc);  // compile_commands.cpp
+  if (o.category == "Field") return fieldOptionStore(o, op, value, loc);  // compiler_commands.cpp
   uint32_t view;
   int id = optionId(o, view);
   if (id < 0) return;

@@ -32,7 +32,7 @@ class Compiler {
   void notImplemented(const Loc& loc, std::string_view what);
   // A call of a native of vm/internal_natives.def with argc values on the stack.
   void callNative(vm::InternalNative id, uint32_t argc, const Loc& loc);
-  void command(vm::InternalNative id, uint32_t argc, const Loc& loc);  // its result dropped
+  void callNativeDiscard(vm::InternalNative id, uint32_t argc, const Loc& loc);  // result popped
 
   // Statements (compiler.cpp).
   void statement(const Stmt* s);
@@ -46,7 +46,7 @@ class Compiler {
   uint32_t onelabOptions(const OnelabOptions& opts);
   void print(const Print& p);
   void generalCommand(const Command& c);
-  // Module commands and entity queries (compile_commands.cpp).
+  // Module commands and entity queries (compiler_commands.cpp).
   void moduleCommand(const Command& c, int mode);
   void entityQuery(const EntityQuery& q);
   std::string commandPart(const ExprList& items, const Loc& loc, bool separate);

@@ -1,4 +1,4 @@
-// Decoding the arguments of module-command natives. The compiler (lang/compile_commands.cpp)
+// Decoding the arguments of module-command natives. The compiler (lang/compiler_commands.cpp)
 // calls "geo.<phrase>" / "mesh.<phrase>" with the values of the command's parts in
 // source order and, last, a shape descriptor string that says which value is what
 // (the token list is documented beside NativeReg in vm/native.h). decodeCommand

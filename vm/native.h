@@ -35,7 +35,7 @@ struct NativeReg {
 //             that is registered), found by the command's phrase. Its arguments are the
 //             values of the command's parts in source order and, last, a string constant,
 //             the shape descriptor, which says what each value is (encoded by
-//             lang/compile_commands.cpp, decoded by stdlib/command_args.h). The
+//             lang/compiler_commands.cpp, decoded by stdlib/command_args.h). The
 //             descriptor is a list of tokens separated by '|':
 //
 //   P<phrase>          the canonical phrase

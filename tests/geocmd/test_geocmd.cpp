@@ -1,5 +1,5 @@
 // Tests of the geometry command natives (stdlib/geo_*.cpp) and of the calling
-// convention between lang/compile_commands.cpp and stdlib/command_args.h: scripts are
+// convention between lang/compiler_commands.cpp and stdlib/command_args.h: scripts are
 // run on a session, then the session's model is inspected.
 #include <gtest/gtest.h>
 
