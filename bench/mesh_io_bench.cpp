@@ -10,7 +10,7 @@
 #include <string>
 
 #include "mesh/box_mesh.h"
-#include "mesh/mesh_io.h"
+#include "mesh/io/mesh_io.h"
 
 using namespace geovm::mesh;
 

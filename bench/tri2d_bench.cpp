@@ -1,4 +1,4 @@
-// Benchmark of the 2D triangulation kernel (mesh/delaunay2d.h), one core:
+// Benchmark of the 2D triangulation kernel (mesh/tri2d/delaunay2d.h), one core:
 //   - Delaunay triangulation of N random points in the unit square (points per second);
 //   - the unit square of /work/shared/bench/square2d.geo (4 lines of 500 segments, size
 //     0.002, about 580,000 triangles) meshed with Frontal-Delaunay and with Delaunay
@@ -18,7 +18,7 @@
 #include <random>
 #include <string>
 
-#include "mesh/delaunay2d.h"
+#include "mesh/tri2d/delaunay2d.h"
 
 using namespace geovm::mesh;
 

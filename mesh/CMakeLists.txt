@@ -1,2 +1,9 @@
-# mesh: the mesh data model, exact predicates, the 1D/2D/3D meshers, size fields and mesh file formats.
-geovm_module(mesh DEPS common geometry ${TETGEN_LIBRARY})
+# mesh: the mesh data model and the drivers (this folder), with the meshers, size fields
+# and file formats in the subfolders (each has a README saying what it holds).
+set(mesh_subdirs io tri2d tet structured quad fields boundary_layer levelset)
+set(mesh_sub_srcs)
+foreach(sub ${mesh_subdirs})
+  file(GLOB s CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/*.cpp)
+  list(APPEND mesh_sub_srcs ${s})
+endforeach()
+geovm_module(mesh DEPS common geometry ${TETGEN_LIBRARY} SOURCES ${mesh_sub_srcs})

@@ -58,7 +58,7 @@ constexpr ElementType kTypes[] = {
     {43, "Triangle 36", F::Triangle, 2, 7, 36, 3, false},
     {62, "Line 7", F::Line, 1, 6, 7, 2, false},
     {63, "Line 8", F::Line, 1, 7, 8, 2, false},
-    // The lines of a mesh cut by a level set (mesh/levelset.h): a level-set curve's
+    // The lines of a mesh cut by a level set (mesh/levelset/levelset.h): a level-set curve's
     // element, a piece of a split line.
     {67, "Line Border", F::Line, 1, 1, 2, 2, false},
     {70, "Line Child", F::Line, 1, 1, 2, 2, false},

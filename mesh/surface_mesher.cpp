@@ -11,9 +11,9 @@
 
 #include "common/source_loc.h"
 
-#include "mesh/boundary_layer_extrude.h"
-#include "mesh/compound_surface.h"
-#include "mesh/surface_param.h"
+#include "mesh/boundary_layer/boundary_layer_extrude.h"
+#include "mesh/tri2d/compound_surface.h"
+#include "mesh/tri2d/surface_param.h"
 
 namespace geovm::mesh {
 

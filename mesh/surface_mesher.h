@@ -1,6 +1,6 @@
 // 2D meshing of the model's surfaces. Plane surfaces: the 1D mesh of each surface's
 // boundary loops is mapped into the plane's (u, v) frame, triangulated and refined there
-// by the 2D kernel (mesh/delaunay2d.h) with Frontal-Delaunay or Delaunay, and the new
+// by the 2D kernel (mesh/tri2d/delaunay2d.h) with Frontal-Delaunay or Delaunay, and the new
 // nodes are mapped back; the boundary mesh is kept unchanged. Transfinite, extruded and
 // recombined surfaces go to their own meshers (surface_parts.h). What is not meshed yet
 // stops with a clear error naming the surface.
@@ -10,7 +10,7 @@
 #include "common/log.h"
 #include "geometry/model.h"
 #include "mesh/mesh_data.h"
-#include "mesh/bl_field.h"
+#include "mesh/boundary_layer/boundary_layer_field.h"
 #include "mesh/model_sync.h"
 
 namespace geovm::mesh {

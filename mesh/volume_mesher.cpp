@@ -7,11 +7,11 @@
 #include <chrono>
 
 #include "common/source_loc.h"
-#include "mesh/boundary_layer_extrude.h"
+#include "mesh/boundary_layer/boundary_layer_extrude.h"
 #include "mesh/surface_parts.h"
-#include "mesh/tet_mesher.h"
-#include "mesh/transfinite_volume.h"
-#include "mesh/volume_extrude.h"
+#include "mesh/tet/tet_mesher.h"
+#include "mesh/structured/transfinite_volume.h"
+#include "mesh/structured/volume_extrude.h"
 
 namespace geovm::mesh {
 

@@ -1,5 +1,5 @@
 // Mesh size fields as scripts define them (manual §2.3.1): `Field[t] = Type;`,
-// `Field[t].Option = value;` (checked against the type's options, mesh/field.h),
+// `Field[t].Option = value;` (checked against the type's options, mesh/fields/field.h),
 // `Delete Field[t];`, `Background Field = t;`, `BoundaryLayer Field = t;` and newf. The
 // definitions live in the session; meshModel (geo_common.cpp) compiles them for the
 // meshers.
@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mesh/field.h"
+#include "mesh/fields/field.h"
 #include "stdlib/geo_common.h"
 
 namespace geovm::stdlib {

@@ -1,7 +1,7 @@
 // Shared helpers of the geometry and mesh natives (see geo_common.h).
 #include "stdlib/geo_common.h"
 
-#include "mesh/boundary_layer_extrude.h"
+#include "mesh/boundary_layer/boundary_layer_extrude.h"
 #include "mesh/surface_mesher.h"
 #include "mesh/volume_mesher.h"
 
@@ -11,7 +11,7 @@
 #include <cmath>
 #include <memory>
 
-#include "mesh/field.h"
+#include "mesh/fields/field.h"
 
 namespace geovm::stdlib {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "geometry/model.h"
-#include "mesh/mesh_io.h"
+#include "mesh/io/mesh_io.h"
 #include "mesh/model_sync.h"
 #include "mesh/surface_mesher.h"
 #include "mesh/volume_mesher.h"

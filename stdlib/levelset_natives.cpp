@@ -1,5 +1,5 @@
 // The level-set natives: `Levelset Plane/Sphere/Ellipsoid/Cylinder/MathEval (t) = ...;`
-// define level sets in the session (mesh/levelset.h), `Levelset Intersection/Union/Cut/
+// define level sets in the session (mesh/levelset/levelset.h), `Levelset Intersection/Union/Cut/
 // Reverse (t) = {tags};` combine them, and `Levelset CutMesh {t};` / `Levelset
 // CutMeshTri {t};` cut the session's mesh along the zero level set. As in Gmsh, the cut
 // mesh then stands alone: its entities are discrete, and the script goes on with a new,

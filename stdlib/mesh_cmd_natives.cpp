@@ -10,7 +10,7 @@
 
 #include "mesh/element_types.h"
 #include "mesh/high_order.h"
-#include "mesh/recombine.h"
+#include "mesh/quad/recombine.h"
 #include "stdlib/geo_common.h"
 
 namespace geovm::stdlib {

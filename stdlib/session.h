@@ -12,8 +12,8 @@
 
 #include "common/log.h"
 #include "geometry/model.h"
-#include "mesh/field.h"
-#include "mesh/levelset.h"
+#include "mesh/fields/field.h"
+#include "mesh/levelset/levelset.h"
 #include "mesh/mesh_data.h"
 #include "stdlib/options.h"
 #include "stdlib/structs.h"

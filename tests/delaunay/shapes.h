@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "mesh/delaunay2d.h"
+#include "mesh/tri2d/delaunay2d.h"
 
 namespace geovm::test {
 

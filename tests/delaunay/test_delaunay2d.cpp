@@ -5,7 +5,7 @@
 #include <map>
 #include <random>
 
-#include "mesh/delaunay2d.h"
+#include "mesh/tri2d/delaunay2d.h"
 #include "mesh/predicates.h"
 
 using namespace geovm::mesh;

@@ -8,7 +8,7 @@
 #include <set>
 
 #include "delaunay/shapes.h"
-#include "mesh/delaunay2d.h"
+#include "mesh/tri2d/delaunay2d.h"
 
 using namespace geovm::mesh;
 using namespace geovm::test;

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "mesh/field_expr.h"
+#include "mesh/fields/field_expr.h"
 
 namespace geovm::mesh {
 namespace {

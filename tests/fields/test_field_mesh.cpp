@@ -7,7 +7,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "mesh/mesh_io.h"
+#include "mesh/io/mesh_io.h"
 #include "support/process.h"
 
 namespace geovm::mesh {

@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "common/source_loc.h"
-#include "mesh/field.h"
+#include "mesh/fields/field.h"
 #include "mesh/model_sync.h"
 
 namespace geovm::mesh {

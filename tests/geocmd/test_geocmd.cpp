@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "lang/runner.h"
-#include "mesh/mesh_io.h"
+#include "mesh/io/mesh_io.h"
 #include "stdlib/command_args.h"
 #include "stdlib/geo_common.h"
 #include "stdlib/session.h"

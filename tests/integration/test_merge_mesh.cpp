@@ -5,7 +5,7 @@
 
 #include <fstream>
 
-#include "mesh/mesh_io.h"
+#include "mesh/io/mesh_io.h"
 #include "support/process.h"
 
 using namespace geovm;

@@ -1,4 +1,4 @@
-// Tests of the level sets (mesh/levelset.h) and of `Levelset CutMesh`: the functions'
+// Tests of the level sets (mesh/levelset/levelset.h) and of `Levelset CutMesh`: the functions'
 // values, a cut whose output file is compared byte for byte with Gmsh 4.8's on the same
 // input mesh (data/plate.msh, cut by x = 1.5), and scripts meshed then cut in a session.
 #include <gtest/gtest.h>
@@ -9,8 +9,8 @@
 
 #include "common/source_loc.h"
 #include "lang/runner.h"
-#include "mesh/levelset.h"
-#include "mesh/mesh_io.h"
+#include "mesh/levelset/levelset.h"
+#include "mesh/io/mesh_io.h"
 #include "stdlib/geo_common.h"
 #include "stdlib/session.h"
 #include "tests/support/process.h"

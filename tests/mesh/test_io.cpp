@@ -10,7 +10,7 @@
 
 #include "mesh/box_mesh.h"
 #include "mesh/element_types.h"
-#include "mesh/mesh_io.h"
+#include "mesh/io/mesh_io.h"
 #include "mesh/mesh_ops.h"
 #include "support/process.h"
 

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "mesh/mesh_io.h"
+#include "mesh/io/mesh_io.h"
 #include "mesh/mesher1d.h"
 #include "support/process.h"
 

@@ -7,7 +7,7 @@
 #include <map>
 #include <random>
 
-#include "mesh/recombine_matching.h"
+#include "mesh/quad/recombine_matching.h"
 
 using namespace geovm::mesh;
 

@@ -12,7 +12,7 @@
 #include "mesh/element_types.h"
 #include "mesh/high_order.h"
 #include "mesh/quality.h"
-#include "mesh/recombine.h"
+#include "mesh/quad/recombine.h"
 #include "mesh/surface_mesher.h"
 #include "mesh/surface_parts.h"
 

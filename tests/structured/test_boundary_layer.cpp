@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "common/source_loc.h"
-#include "mesh/boundary_layer_extrude.h"
+#include "mesh/boundary_layer/boundary_layer_extrude.h"
 #include "mesh/high_order.h"
 #include "structured/structured_fixture.h"
 

@@ -17,7 +17,7 @@
 #include <string>
 
 #include "mesh/mesh_data.h"
-#include "mesh/mesh_io.h"
+#include "mesh/io/mesh_io.h"
 #include "support/process.h"
 
 namespace geovm::test {

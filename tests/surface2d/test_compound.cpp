@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "mesh/compound_param.h"
+#include "mesh/tri2d/compound_param.h"
 #include "surface2d/mesh_check.h"
 
 using namespace geovm;

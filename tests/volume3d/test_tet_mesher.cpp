@@ -1,4 +1,4 @@
-// Unstructured tetrahedral meshes of built-in-kernel volumes (`Mesh 3`, mesh/tet_mesher.h):
+// Unstructured tetrahedral meshes of built-in-kernel volumes (`Mesh 3`, mesh/tet/tet_mesher.h):
 // cubes, cubes with cubic and spherical holes, embedded surfaces and points, two volumes
 // sharing a face, pyramids over recombined faces and a background field. Each mesh must
 // pass the invariant checker (volume_check.h), have the exact volume of its polyhedral

@@ -1,4 +1,4 @@
-// TetGen run in a child process (mesh/tet_safe.h): a crash, an int thrown (TetGen's
+// TetGen run in a child process (mesh/tet/tet_safe.h): a crash, an int thrown (TetGen's
 // error exits), an exception or exit() in the child become clear outcomes and
 // ScriptErrors naming the volume; results come back intact. End to end: a script on
 // which TetGen crashes (scripts/overlap.geo, a self-intersecting shell: TetGen detects
@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "common/source_loc.h"
-#include "mesh/tet_safe.h"
+#include "mesh/tet/tet_safe.h"
 #include "support/process.h"
 
 using namespace geovm;

@@ -17,7 +17,7 @@
 
 #include "mesh/element_types.h"
 #include "mesh/mesh_data.h"
-#include "mesh/mesh_io.h"
+#include "mesh/io/mesh_io.h"
 #include "mesh/quality.h"
 #include "support/process.h"
 #include "surface2d/mesh_check.h"

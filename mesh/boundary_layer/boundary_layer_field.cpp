@@ -1,0 +1,272 @@
+// The BoundaryLayer field: its options (readBoundaryLayer), the curves that grow a layer
+// into a surface, and its evaluation as a size field. As in Gmsh, what the field measures
+// the distance to depends on the entity being meshed: for a surface, its layer curves and
+// their end points; for a curve that is not a layer curve, those of its end points that
+// are in PointsList; otherwise (unknown entity) the listed curves and points. The size is
+// h_wall + d (ratio - 1) up to SizeFar (none beyond Thickness x Ratio); the metric is
+// anisotropic: that size across the curve, SizeFar (reduced by the curvature) along it.
+#include "mesh/boundary_layer/boundary_layer_field.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "common/source_loc.h"
+#include "mesh/fields/field_impl.h"
+
+namespace geovm::mesh {
+
+bool BoundaryLayerSpec::isCurve(int c) const { return std::find(curves.begin(), curves.end(), c) != curves.end(); }
+
+bool BoundaryLayerSpec::isFanPoint(int p) const {
+  return std::find(fanPoints.begin(), fanPoints.end(), p) != fanPoints.end();
+}
+
+int BoundaryLayerSpec::fanSize(int p) const {
+  for (size_t i = 0; i < fanPoints.size(); ++i)
+    if (fanPoints[i] == p && i < fanSizes.size()) return fanSizes[i];
+  return defaultFanElements;
+}
+
+namespace {
+
+std::vector<int> ints(const FieldValue& v) {
+  std::vector<int> out;
+  if (const auto* l = std::get_if<std::vector<double>>(&v))
+    for (double x : *l) out.push_back(int(std::lround(x)));
+  else if (const auto* d = std::get_if<double>(&v))
+    out.push_back(int(std::lround(*d)));
+  return out;
+}
+
+std::vector<double> numbers(const FieldValue& v) {
+  if (const auto* l = std::get_if<std::vector<double>>(&v)) return *l;
+  if (const auto* d = std::get_if<double>(&v)) return {*d};
+  return {};
+}
+
+double number(const FieldValue& v) {
+  if (const auto* d = std::get_if<double>(&v)) return *d;
+  if (const auto* l = std::get_if<std::vector<double>>(&v); l && !l->empty()) return l->front();
+  return 0;
+}
+
+bool contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+
+}  // namespace
+
+BoundaryLayerSpec readBoundaryLayer(const FieldDefinitions& defs, int tag, int defaultFanElements) {
+  auto it = defs.find(tag);
+  if (it == defs.end())
+    throw ScriptError(fmt::format("BoundaryLayer Field = {}: there is no field {}", tag, tag));
+  const FieldDefinition& d = it->second;
+  if (std::string_view(d.type->name) != "BoundaryLayer")
+    throw ScriptError(fmt::format("BoundaryLayer Field = {}: field {} is a {} field, not a BoundaryLayer one", tag,
+                                  tag, d.type->name));
+  return readBoundaryLayer(d, tag, defaultFanElements);
+}
+
+BoundaryLayerSpec readBoundaryLayer(const FieldDefinition& d, int tag, int defaultFanElements) {
+  BoundaryLayerSpec b;
+  b.tag = tag;
+  b.curves = ints(d.get("CurvesList", tag));
+  b.points = ints(d.get("PointsList", tag));
+  b.fanPoints = ints(d.get("FanPointsList", tag));
+  b.fanSizes = ints(d.get("FanPointsSizesList", tag));
+  b.pointSizes = numbers(d.get("SizesList", tag));
+  b.excludedSurfaces = ints(d.get("ExcludedSurfacesList", tag));
+  b.size = number(d.get("Size", tag));
+  b.ratio = number(d.get("Ratio", tag));
+  b.sizeFar = number(d.get("SizeFar", tag));
+  b.thickness = number(d.get("Thickness", tag));
+  b.quads = number(d.get("Quads", tag)) != 0;
+  b.intersectMetrics = number(d.get("IntersectMetrics", tag)) != 0;
+  b.betaLaw = number(d.get("BetaLaw", tag)) != 0;
+  b.beta = number(d.get("Beta", tag));
+  b.nbLayers = int(std::lround(number(d.get("NbLayers", tag))));
+  b.defaultFanElements = defaultFanElements;
+  return b;
+}
+
+std::vector<int> boundaryLayerCurves(const geo::Model& model, const BoundaryLayerSpec& bl, int surface,
+                                     std::vector<int>* twoSided) {
+  std::vector<int> out;
+  if (contains(bl.excludedSurfaces, surface) || !model.surfaces().count(surface)) return out;
+  // The curves of each surface, embedded ones included.
+  auto curvesOf = [&](int s) {
+    std::vector<int> cs;
+    for (int c : model.surfaces().at(s).curves) cs.push_back(std::abs(c));
+    if (auto e = model.embedded().find({2, s}); e != model.embedded().end())
+      for (const geo::DimTag& d : e->second)
+        if (d.dim == 1) cs.push_back(std::abs(d.tag));
+    return cs;
+  };
+  for (int c : curvesOf(surface)) {
+    if (!bl.isCurve(c) || contains(out, c)) continue;
+    int faces = 0;
+    for (const auto& [t, s] : model.surfaces()) {
+      if (s.extrude || contains(bl.excludedSurfaces, t)) continue;
+      if (contains(curvesOf(t), c)) ++faces;
+    }
+    if (faces <= 1)
+      out.push_back(c);
+    else if (twoSided)
+      twoSided->push_back(c);
+  }
+  return out;
+}
+
+namespace {
+
+// Metric {m11, m22, m33, m12, m13, m23} of size lt along unit t and ln across it.
+void tangentMetric(const geo::Vec3& t, double lt, double ln, double m[6]) {
+  const double a = 1 / (lt * lt), b = 1 / (ln * ln);
+  const double tt[6] = {t.x() * t.x(), t.y() * t.y(), t.z() * t.z(), t.x() * t.y(), t.x() * t.z(), t.y() * t.z()};
+  for (int i = 0; i < 6; ++i) m[i] = (a - b) * tt[i] + (i < 3 ? b : 0);
+}
+
+class BoundaryLayerNode : public FieldNode {
+ public:
+  explicit BoundaryLayerNode(const FieldReader& r)
+      : bl_(readBoundaryLayer(r.def, r.tag, 5)) {
+    const geo::Model& m = r.ctx.model;
+    for (int p : bl_.points)
+      if (!m.points().count(p)) r.ctx.warn(fmt::format("Unknown point {}", p));
+    for (int c : bl_.curves) {
+      if (!m.curves().count(c)) {
+        r.ctx.warn(fmt::format("Unknown curve {}", c));
+        continue;
+      }
+      addCurve(m, c);
+    }
+    // Unknown entity: the listed curves and points.
+    Set& all = sets_[{-1, 0}];
+    for (const auto& [c, i] : curveIndex_) all.curves.push_back(i);
+    for (int p : bl_.points) addPoint(m, p, all);
+    // Curves: the end points in PointsList of those that are not layer curves.
+    for (const auto& [c, curve] : m.curves()) {
+      Set& s = sets_[{1, c}];
+      if (bl_.isCurve(c)) continue;
+      for (int p : {curve.beg, curve.end})
+        if (contains(bl_.points, p)) addPoint(m, p, s);
+    }
+    // Surfaces: their layer curves and the curves' end points.
+    for (const auto& [t, surf] : m.surfaces()) {
+      Set& s = sets_[{2, t}];
+      for (int c : boundaryLayerCurves(m, bl_, t)) {
+        if (!curveIndex_.count(c)) continue;
+        s.curves.push_back(curveIndex_.at(c));
+        for (int p : {m.curve(c).beg, m.curve(c).end}) addPoint(m, p, s);
+      }
+    }
+  }
+
+  bool isotropic() const override { return false; }
+
+  double value(double x, double y, double z, const FieldEntity& e) const override {
+    const Set& s = set(e);
+    double d = kNoSize;
+    for (const geo::Vec3& p : s.points) d = std::min(d, (p - geo::Vec3(x, y, z)).norm());
+    for (int c : s.curves) {
+      size_t i;
+      double d2;
+      if (curves_[c].tree->nearest(x, y, z, i, d2)) d = std::min(d, std::sqrt(d2));
+    }
+    if (d >= kNoSize || d > bl_.thickness * bl_.ratio) return kNoSize;
+    return std::min(bl_.sizeFar, d * (bl_.ratio - 1) + bl_.size);
+  }
+
+  void metric(double x, double y, double z, const FieldEntity& e, double m[6]) const override {
+    const Set& s = set(e);
+    const geo::Vec3 q(x, y, z);
+    const double none = 1.0 / (kNoSize * kNoSize);
+    double acc[6] = {none, none, none, 0, 0, 0}, best = kNoSize;
+    double one[6];
+    auto use = [&](double d, const double mm[6]) {
+      if (bl_.intersectMetrics) intersectMetrics(acc, mm, acc);
+      if (d < best) {
+        best = d;
+        if (!bl_.intersectMetrics) std::copy(mm, mm + 6, acc);
+      }
+    };
+    for (const geo::Vec3& p : s.points) {
+      const double d = (p - q).norm(), ln = normalSize(d);
+      tangentMetric(geo::Vec3::UnitX(), ln, ln, one);
+      use(d, one);
+    }
+    for (int c : s.curves) {
+      size_t i;
+      double d2;
+      const Curve& cv = curves_[c];
+      if (!cv.tree->nearest(x, y, z, i, d2)) continue;
+      const double d = std::sqrt(d2), ln = normalSize(d), lt = std::min(ln * 1e33, bl_.sizeFar);
+      if (d < bl_.thickness) {
+        // Along the curve: SizeFar, smaller where the curve bends (Mesh.SmoothRatio 1.8).
+        const double k = cv.curvature[i], beta = 1.8;
+        const double inv2 = .5 / (lt * lt) * (1 + std::sqrt(1 + 4 * k * k * std::pow(lt, 4) / (ln * ln * beta * beta)));
+        tangentMetric(cv.tangent[i], std::sqrt(1 / inv2), ln, one);
+      } else {
+        const geo::Vec3 p(cv.xyz[3 * i], cv.xyz[3 * i + 1], cv.xyz[3 * i + 2]);
+        geo::Vec3 t = p - q;
+        if (t.norm() > 0) t.normalize();
+        tangentMetric(t, lt, ln, one);
+      }
+      use(d, one);
+    }
+    std::copy(acc, acc + 6, m);
+  }
+
+ private:
+  struct Curve {
+    std::vector<double> xyz;
+    std::vector<geo::Vec3> tangent;
+    std::vector<double> curvature;
+    std::unique_ptr<PointTree> tree;
+  };
+  struct Set {
+    std::vector<int> curves;  // into curves_
+    std::vector<geo::Vec3> points;
+  };
+
+  static constexpr int kSamples = 4000;  // per curve (Gmsh samples 10^4 to 3 10^5)
+
+  double normalSize(double d) const { return std::min(d * (bl_.ratio - 1) + bl_.size, bl_.sizeFar); }
+
+  void addCurve(const geo::Model& m, int c) {
+    const geo::CurveGeom g = m.curveGeom(c);
+    Curve cv;
+    for (int i = 0; i < kSamples; ++i) {
+      const double u = g.umin() + (g.umax() - g.umin()) * i / (kSamples - 1);
+      const geo::Vec3 p = g.point(u), d1 = g.d1(u), d2 = g.d2(u);
+      cv.xyz.insert(cv.xyz.end(), {p.x(), p.y(), p.z()});
+      const double n = d1.norm();
+      cv.tangent.push_back(n > 0 ? geo::Vec3(d1 / n) : geo::Vec3::UnitX());
+      cv.curvature.push_back(n > 0 ? d1.cross(d2).norm() / (n * n * n) : 0.);
+    }
+    cv.tree = std::make_unique<PointTree>(cv.xyz);
+    curveIndex_[c] = int(curves_.size());
+    curves_.push_back(std::move(cv));
+  }
+
+  static void addPoint(const geo::Model& m, int p, Set& s) {
+    if (m.points().count(p)) s.points.push_back(m.point(p).x);
+  }
+
+  const Set& set(const FieldEntity& e) const {
+    auto it = sets_.find({e.dim, e.tag});
+    return it != sets_.end() ? it->second : sets_.at({-1, 0});
+  }
+
+  BoundaryLayerSpec bl_;
+  std::vector<Curve> curves_;
+  std::map<int, int> curveIndex_;
+  std::map<std::pair<int, int>, Set> sets_;
+};
+
+}  // namespace
+
+std::unique_ptr<FieldNode> makeBoundaryLayer(const FieldReader& r) { return std::make_unique<BoundaryLayerNode>(r); }
+
+}  // namespace geovm::mesh

@@ -1,0 +1,220 @@
+// Meshes of volumes made by `Extrude … { Surface{…}; Layers{…}; Recombine; }` (see
+// volume_mesher.h), Gmsh's rules: each node of the source surface's own gives one node
+// per layer boundary (node by node, bottom to top, unless a node of the volume's
+// boundary is already there); then each triangle of the source, layer by layer, gives a
+// prism (a pyramid or a tetrahedron where nodes on the rotation axis collapse it), and
+// each quadrangle a hexahedron (a prism when it collapses), with their nodes found by
+// position among the nodes of the volume and of its boundary.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "common/source_loc.h"
+#include "mesh/structured/extrude_common.h"
+#include "mesh/structured/volume_extrude.h"
+
+namespace geovm::mesh {
+namespace {
+
+
+class VolumeExtruder {
+ public:
+  VolumeExtruder(const geo::Volume& v, MeshEntity& e, LayerColumns& columns, Tag& nextElement)
+      : v_(v), e_(e), columns_(columns), nextElement_(nextElement) {}
+
+  const std::vector<Tag>& column(Tag t) { return columns_.column(t); }
+
+  void add(int type, std::initializer_list<Tag> nodes) {
+    ElementBlock& b = e_.block(type);
+    b.tags.push_back(nextElement_++);
+    b.nodes.insert(b.nodes.end(), nodes);
+  }
+
+  // Layers of prisms over triangle t (Gmsh's createPriPyrTet).
+  // The cell of layer l over the N source nodes `e`: v gets the bottom nodes then the
+  // top ones; dup the corners whose column does not move there (on the axis of a
+  // rotation, at a boundary-layer end). Returns the number of such corners.
+  template <int N>
+  int layerCell(const std::vector<Tag>* const (&c)[N], size_t l, Tag (&v)[2 * N], int (&dup)[N]) const {
+    int n = 0;
+    for (int i = 0; i < N; ++i) {
+      v[i] = (*c[i])[l], v[i + N] = (*c[i])[l + 1];
+      if (v[i] == v[i + N]) dup[n++] = i;
+    }
+    return n;
+  }
+
+  void prisms(const Tag* t) {
+    const std::vector<Tag>* c[3] = {&column(t[0]), &column(t[1]), &column(t[2])};
+    for (size_t l = 0; l + 1 < columns_.layers(); ++l) {
+      Tag v[6];
+      int dup[3];
+      const int n = layerCell(c, l, v, dup);
+      if (n == 2) {
+        const Tag top = dup[0] == 0 && dup[1] == 1 ? v[5] : dup[0] == 1 && dup[1] == 2 ? v[3] : v[4];
+        add(kTetrahedron, {v[0], v[1], v[2], top});
+      } else if (n == 1) {
+        if (dup[0] == 0)
+          add(kPyramid, {v[1], v[4], v[5], v[2], v[0]});
+        else if (dup[0] == 1)
+          add(kPyramid, {v[0], v[2], v[5], v[3], v[1]});
+        else
+          add(kPyramid, {v[0], v[1], v[4], v[3], v[2]});
+      } else if (n == 0) {
+        add(kPrism, {v[0], v[1], v[2], v[3], v[4], v[5]});
+      } else {
+        throw ScriptError(fmt::format("Degenerate prism in extrusion of volume {}", v_.tag));
+      }
+    }
+  }
+
+  // Layers of hexahedra over quadrangle q (Gmsh's createHexPri).
+  void hexahedra(const Tag* q) {
+    const std::vector<Tag>* c[4] = {&column(q[0]), &column(q[1]), &column(q[2]), &column(q[3])};
+    for (size_t l = 0; l + 1 < columns_.layers(); ++l) {
+      Tag v[8];
+      int dup[4];
+      const int n = layerCell(c, l, v, dup);
+      if (n == 0) {
+        add(kHexahedron, {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]});
+      } else if (n == 2 && dup[0] == 0 && dup[1] == 1) {
+        add(kPrism, {v[0], v[3], v[7], v[1], v[2], v[6]});
+      } else if (n == 2 && dup[0] == 1 && dup[1] == 2) {
+        add(kPrism, {v[0], v[1], v[4], v[3], v[2], v[7]});
+      } else if (n == 2 && dup[0] == 2 && dup[1] == 3) {
+        add(kPrism, {v[0], v[3], v[4], v[1], v[2], v[5]});
+      } else if (n == 2 && dup[0] == 0 && dup[1] == 3) {
+        add(kPrism, {v[0], v[1], v[5], v[3], v[2], v[6]});
+      } else {
+        throw ScriptError(fmt::format("Wrong hexahedron in extrusion of volume {}", v_.tag));
+      }
+    }
+  }
+
+ private:
+  const geo::Volume& v_;
+  MeshEntity& e_;
+  LayerColumns& columns_;
+  Tag& nextElement_;
+};
+
+// As Gmsh after meshing volumes, reverses the elements of negative volume: the sign of
+// the triple product at the first node (tetrahedra, prisms: edges to nodes 1, 2, 3;
+// hexahedra, pyramids: to nodes 1, 3, 4); reversal swaps nodes 0-1 (tetrahedra),
+// 0-1 and 3-4 (prisms), 0-2 and 4-6 (hexahedra), 0-2 (pyramids).
+}  // namespace
+
+void orientVolumeElements(MeshEntity& e, const NodeIndex& nodes) {
+  auto at = [&](Tag t) {
+    const double* p = nodes.xyz(t);
+    return geo::Vec3(p[0], p[1], p[2]);
+  };
+  for (ElementBlock& b : e.blocks) {
+    const int n = b.nodesPerElement();
+    const bool quadBase = b.type == kHexahedron || b.type == kPyramid;
+    for (size_t i = 0; i < b.size(); ++i) {
+      Tag* v = &b.nodes[n * i];
+      const geo::Vec3 o = at(v[0]);
+      const geo::Vec3 a = at(v[1]) - o, c = at(v[quadBase ? 3 : 2]) - o, d = at(v[quadBase ? 4 : 3]) - o;
+      if (a.cross(c).dot(d) >= 0) continue;
+      if (b.type == kTetrahedron) {
+        std::swap(v[0], v[1]);
+      } else if (b.type == kPrism) {
+        std::swap(v[0], v[1]);
+        std::swap(v[3], v[4]);
+      } else if (b.type == kHexahedron) {
+        std::swap(v[0], v[2]);
+        std::swap(v[4], v[6]);
+      } else if (b.type == kPyramid) {
+        std::swap(v[0], v[2]);
+      }
+    }
+  }
+}
+
+size_t meshExtrudedVolume(const geo::Model& model, Mesh& mesh, const geo::Volume& v, Tag& nextNode,
+                          Tag& nextElement, const BoundaryLayerNormals* normals) {
+  const geo::ExtrusionInfo& x = *v.extrude;
+  checkLayerOptions(x, "volume", v.tag);
+  const LayerPlacement at(x, normals, "volume", v.tag);
+  const MeshEntity* from = mesh.find(2, std::abs(x.source));
+  if (!from || !model.surfaces().count(std::abs(x.source)))
+    throw ScriptError(fmt::format("Unknown source surface {} for the extrusion of volume {}", x.source, v.tag));
+  bool hasTriangles = false, hasQuads = false;
+  for (const ElementBlock& b : from->blocks) {
+    hasTriangles |= b.type == kTriangle && b.size() > 0;
+    hasQuads |= b.type == kQuadrangle && b.size() > 0;
+  }
+  if (hasQuads && !x.layers.recombine)
+    throw ScriptError(fmt::format("Volume {}: cannot extrude quadrangles without Recombine", v.tag));
+  PointLocator pos(nodeTolerance(model));
+  pos.reserve(from->numNodes() * (at.size() + 4));
+  insertVolumeBoundary(model, mesh, v, pos);
+
+  MeshEntity& e = mesh.entity(3, v.tag);
+  e.clearMesh();
+  for (size_t i = 0; i < from->nodeTags.size(); ++i) {
+    const geo::Vec3 p(from->xyz[3 * i], from->xyz[3 * i + 1], from->xyz[3 * i + 2]);
+    for (size_t l = 1; l + 1 < at.size(); ++l) {
+      const geo::Vec3 q = at.at(p, l);
+      if (pos.find(q)) continue;
+      e.addNode(nextNode, q.x(), q.y(), q.z());
+      pos.insert(nextNode++, q);
+    }
+  }
+  // Without Recombine, the tetrahedra come later (subdivideExtrudedVolumes).
+  if (!x.layers.recombine) return 0;
+  const NodeIndex nodes(mesh);
+  LayerColumns columns(pos, nodes, at, mesh.maxNodeTag(), v.tag);
+  VolumeExtruder ex(v, e, columns, nextElement);
+  for (int type : {kTriangle, kQuadrangle})
+    for (const ElementBlock& b : from->blocks) {
+      if (b.type != type) continue;
+      for (size_t i = 0; i < b.size(); ++i)
+        type == kTriangle ? ex.prisms(&b.nodes[3 * i]) : ex.hexahedra(&b.nodes[4 * i]);
+    }
+  orientVolumeElements(e, nodes);
+  return e.numElements();
+}
+
+// The nodes of the volume's boundary (surfaces, their curves and points).
+void insertVolumeBoundary(const geo::Model& model, const Mesh& mesh, const geo::Volume& v, PointLocator& pos) {
+  for (int s : v.surfaces) {
+    if (const MeshEntity* e = mesh.find(2, std::abs(s))) pos.insertEntity(*e);
+    for (int c : model.surface(std::abs(s)).curves) {
+      const geo::Curve& k = model.curve(c);
+      if (const MeshEntity* e = mesh.find(1, k.tag)) pos.insertEntity(*e);
+      for (int p : {k.beg, k.end})
+        if (const MeshEntity* e = mesh.find(0, p)) pos.insertEntity(*e);
+    }
+  }
+}
+
+double nodeTolerance(const geo::Model& model) {
+  const geo::BoundingBox box = model.boundingBox();
+  const double size = box.empty() ? 1. : (box.max - box.min).norm();
+  return kNodeTolerance * (size > 0 ? size : 1.);
+}
+
+LayerColumns::LayerColumns(const PointLocator& pos, const NodeIndex& nodes, const LayerPlacement& at, Tag maxTag,
+                           int volume)
+    : pos_(pos), nodes_(nodes), at_(at), columns_(maxTag + 1), volume_(volume) {}
+
+const std::vector<Tag>& LayerColumns::column(Tag t) {
+  if (!nodes_.has(t)) throw ScriptError(fmt::format("Volume {}: source node {} has no coordinates", volume_, t));
+  std::vector<Tag>& c = columns_[t];
+  if (!c.empty()) return c;
+  const double* p = nodes_.xyz(t);
+  const geo::Vec3 x(p[0], p[1], p[2]);
+  for (size_t l = 0; l < at_.size(); ++l) {
+    const geo::Vec3 q = at_.at(x, l);
+    const Tag n = pos_.find(q);
+    if (!n)
+      throw ScriptError(fmt::format("Could not find extruded node ({:.16g}, {:.16g}, {:.16g}) in volume {}", q.x(),
+                                    q.y(), q.z(), volume_));
+    c.push_back(n);
+  }
+  return c;
+}
+
+}  // namespace geovm::mesh

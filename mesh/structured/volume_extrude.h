@@ -1,0 +1,48 @@
+// Internal interface of the extruded volume meshers (volume_extrude.cpp: nodes and
+// recombined layers; volume_subdivide.cpp: tetrahedra for layers without Recombine).
+#pragma once
+#include <vector>
+
+#include "geometry/model.h"
+#include "mesh/structured/extrude_common.h"
+#include "mesh/mesh_data.h"
+#include "mesh/volume_mesher.h"
+
+namespace geovm::mesh {
+
+inline constexpr int kTriangle = 2, kQuadrangle = 3, kTetrahedron = 4, kHexahedron = 5, kPrism = 6, kPyramid = 7;
+
+// Adds the nodes of volume v's boundary (its surfaces, their curves and points).
+void insertVolumeBoundary(const geo::Model& model, const Mesh& mesh, const geo::Volume& v, PointLocator& pos);
+
+// Gmsh's tolerance for finding nodes: Geometry.Tolerance times the model's size.
+double nodeTolerance(const geo::Model& model);
+
+// The nodes above each source node at every layer boundary, found by position once per
+// node (the references returned stay valid: the table is sized once, up to maxTag).
+class LayerColumns {
+ public:
+  LayerColumns(const PointLocator& pos, const NodeIndex& nodes, const LayerPlacement& at, Tag maxTag, int volume);
+  const std::vector<Tag>& column(Tag t);
+  size_t layers() const { return at_.size(); }  // layer boundaries, source included
+
+ private:
+  const PointLocator& pos_;
+  const NodeIndex& nodes_;
+  const LayerPlacement& at_;
+  std::vector<std::vector<Tag>> columns_;
+  int volume_;
+};
+
+// Reverses the volume elements of negative volume, as Gmsh does after meshing volumes.
+void orientVolumeElements(MeshEntity& e, const NodeIndex& nodes);
+
+// Gmsh's subdivision of the volumes extruded without Recombine: every prism of their
+// layers is cut into 3 tetrahedra whose diagonals on each prism face agree with the
+// neighbours', and their lateral surfaces are re-triangulated along the same diagonals.
+// Returns the number of tetrahedra made.
+// `normals`: those of the boundary layers (null when the model has none).
+size_t subdivideExtrudedVolumes(const geo::Model& model, Mesh& mesh, const BoundaryLayerNormals* normals,
+                                Tag& nextElement, Log& log);
+
+}  // namespace geovm::mesh

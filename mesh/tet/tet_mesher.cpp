@@ -1,0 +1,344 @@
+// Tetrahedral meshing of one volume with TetGen (see tet_mesher.h). Three steps:
+//   1. the constrained tetrahedralisation of the complex, without new points (-pYM):
+//      its tetrahedra, grouped into regions separated by shell faces, tell the volume
+//      (regions reached from the outside through an even number of shells) from the
+//      cavities of its inner shells (a hole point in each), and on which side of each
+//      boundary quadrangle the volume lies (its pyramid's apex goes there);
+//   2. the quality mesh (-q) following the sizes at the complex's points (-m), the
+//      boundary kept unchanged (-Y);
+//   3. with a background field, the mesh is made again from the complex and the
+//      previous mesh's inner points, their sizes the smaller of the interpolated and the
+//      field's, until the number of nodes settles.
+// Tetrahedra are stored positively oriented (MSH convention), pyramids over quadrangles.
+#define TETLIBRARY
+#include <tetgen.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <unordered_map>
+#include <vector>
+
+#include "common/source_loc.h"
+#include "mesh/predicates.h"
+#include "mesh/tet/tet_mesher.h"
+#include "mesh/tet/tet_safe.h"
+
+namespace geovm::mesh {
+namespace {
+
+constexpr int kTetType = 4, kPyramidType = 7;
+// TetGen splits a tetrahedron whose circumradius exceeds the size at any of its corners
+// (-m); Gmsh compares it with the size interpolated inside. The sizes given to TetGen are
+// scaled by this factor, which gives Gmsh's element counts on uniform and graded meshes
+// (within 2% of them on a cube, on cubes with holes and with embedded entities).
+constexpr double kTetgenSizeScale = 1.4;
+// Far from the boundary, where a background field sets the size, the circumradius
+// criterion alone decides: this factor gives Gmsh's counts there.
+constexpr double kTetgenFieldScale = 1.05;
+
+// A face's key: its three (sorted) point indices packed into 63 bits.
+uint64_t faceKey(int a, int b, int c) {
+  std::array<uint64_t, 3> k{uint64_t(a), uint64_t(b), uint64_t(c)};
+  std::sort(k.begin(), k.end());
+  return (k[0] << 42) | (k[1] << 21) | k[2];
+}
+
+// Copies a vector into a new[] array TetGen owns (it frees with delete[]).
+template <class T, class U>
+T* tetgenArray(const std::vector<U>& v) {
+  T* a = new T[std::max<size_t>(v.size(), 1)];
+  std::copy(v.begin(), v.end(), a);
+  return a;
+}
+
+// TetGen's input: the points, one facet per triangle and one per segment (a polygon of
+// two corners), the hole points and the sizes at the points.
+struct Input {
+  std::vector<double> xyz, size, holes;
+  std::vector<int> triangles, segments;
+};
+
+void fillTetgenio(const Input& in, tetgenio& io) {
+  io.firstnumber = 0;
+  io.numberofpoints = int(in.xyz.size() / 3);
+  io.pointlist = tetgenArray<REAL>(in.xyz);
+  if (!in.size.empty()) {
+    io.numberofpointmtrs = 1;
+    io.pointmtrlist = tetgenArray<REAL>(in.size);
+  }
+  const size_t nt = in.triangles.size() / 3, ns = in.segments.size() / 2;
+  io.numberoffacets = int(nt + ns);
+  io.facetlist = new tetgenio::facet[std::max<size_t>(nt + ns, 1)];
+  io.facetmarkerlist = new int[std::max<size_t>(nt + ns, 1)];
+  for (size_t f = 0; f < nt + ns; ++f) {
+    tetgenio::facet& fc = io.facetlist[f];
+    tetgenio::init(&fc);
+    fc.numberofpolygons = 1;
+    fc.polygonlist = new tetgenio::polygon[1];
+    tetgenio::polygon& p = fc.polygonlist[0];
+    const bool tri = f < nt;
+    p.numberofvertices = tri ? 3 : 2;
+    p.vertexlist = new int[3];
+    const int* src = tri ? &in.triangles[3 * f] : &in.segments[2 * (f - nt)];
+    std::copy(src, src + p.numberofvertices, p.vertexlist);
+    io.facetmarkerlist[f] = tri ? 1 : 2;
+  }
+  io.numberofholes = int(in.holes.size() / 3);
+  if (io.numberofholes) io.holelist = tetgenArray<REAL>(in.holes);
+}
+
+double dist(const double* p, const double* q) {
+  return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+}
+
+// What the first step finds: a point inside each cavity, and for each quadrangle the
+// apex of its pyramid (inside the volume).
+struct Topology {
+  std::vector<double> holes;
+  std::vector<double> apexes;
+};
+
+// Step 1 (see the file comment). `shellFaces` are the faces bounding the volume (the
+// quadrangles split along their first diagonal).
+Topology findTopology(const VolumePLC& plc) {
+  Input in;
+  in.xyz = plc.xyz;
+  in.triangles = plc.triangles;
+  in.segments = plc.segments;
+  std::unordered_map<uint64_t, int> shell;  // shell face -> first tet seen on it (-1)
+  for (size_t t = 0; t < plc.numTriangles(); ++t)
+    if (plc.shellTriangle[t]) shell[faceKey(plc.triangles[3 * t], plc.triangles[3 * t + 1], plc.triangles[3 * t + 2])] = -1;
+  for (size_t q = 0; q < plc.quads.size() / 4; ++q) {
+    const int* v = &plc.quads[4 * q];
+    in.triangles.insert(in.triangles.end(), {v[0], v[1], v[2], v[0], v[2], v[3]});
+    shell[faceKey(v[0], v[1], v[2])] = -1;
+    shell[faceKey(v[0], v[2], v[3])] = -1;
+  }
+  tetgenio tin, out;
+  fillTetgenio(in, tin);
+  tetrahedralizeSafely("pYMQzn", tin, out, plc.volume);
+  const int nt = out.numberoftetrahedra;
+  const int* tets = out.tetrahedronlist;
+  const int* nb = out.neighborlist;
+  // Regions: tetrahedra connected through faces that are not shell faces.
+  auto face = [&](int t, int i) {
+    const int* v = &tets[4 * t];
+    return faceKey(v[(i + 1) % 4], v[(i + 2) % 4], v[(i + 3) % 4]);
+  };
+  std::vector<int> region(size_t(nt), -1), stack;
+  int regions = 0;
+  for (int s = 0; s < nt; ++s) {
+    if (region[size_t(s)] >= 0) continue;
+    region[size_t(s)] = regions;
+    stack.push_back(s);
+    while (!stack.empty()) {
+      const int t = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 4; ++i) {
+        const int n = nb[4 * t + i];
+        if (n < 0 || region[size_t(n)] >= 0 || shell.count(face(t, i))) continue;
+        region[size_t(n)] = regions;
+        stack.push_back(n);
+      }
+    }
+    ++regions;
+  }
+  // Depth of each region: 0 when it touches the outside, +1 across each shell face.
+  std::vector<std::vector<int>> next(static_cast<size_t>(regions));
+  std::vector<int> depth(size_t(regions), -1), queue;
+  for (int t = 0; t < nt; ++t)
+    for (int i = 0; i < 4; ++i) {
+      const int n = nb[4 * t + i];
+      if (n < 0) {
+        if (depth[size_t(region[size_t(t)])] < 0) queue.push_back(region[size_t(t)]);
+        depth[size_t(region[size_t(t)])] = 0;
+      } else if (region[size_t(n)] != region[size_t(t)]) {
+        next[size_t(region[size_t(t)])].push_back(region[size_t(n)]);
+      }
+    }
+  for (size_t k = 0; k < queue.size(); ++k)
+    for (int r : next[size_t(queue[k])])
+      if (depth[size_t(r)] < 0) depth[size_t(r)] = depth[size_t(queue[k])] + 1, queue.push_back(r);
+  Topology topo;
+  std::vector<char> holeDone(size_t(regions), 0);
+  for (int t = 0; t < nt; ++t) {
+    const int r = region[size_t(t)];
+    const bool material = depth[size_t(r)] >= 0 && depth[size_t(r)] % 2 == 0;
+    if (!material) {
+      if (holeDone[size_t(r)]) continue;
+      holeDone[size_t(r)] = 1;
+      double c[3] = {0, 0, 0};
+      for (int k = 0; k < 4; ++k)
+        for (int d = 0; d < 3; ++d) c[d] += 0.25 * out.pointlist[3 * tets[4 * t + k] + d];
+      topo.holes.insert(topo.holes.end(), c, c + 3);
+      continue;
+    }
+    for (int i = 0; i < 4; ++i) {
+      auto it = shell.find(face(t, i));
+      if (it != shell.end()) it->second = tets[4 * t + i];  // the opposite vertex, inside
+    }
+  }
+  // Apexes: above the quadrangle's centre, on the volume's side, at 0.3 times its mean
+  // side (the ideal pyramid's 0.71 would make the pyramids on two faces meeting at a
+  // right angle overlap; this keeps them apart down to 62 degrees), and at most half as
+  // high as the corners of the tetrahedra on its two halves (where the volume is thin
+  // or its faces meet at a sharp angle).
+  for (size_t q = 0; q < plc.quads.size() / 4; ++q) {
+    const int* v = &plc.quads[4 * q];
+    const int inside = shell[faceKey(v[0], v[1], v[2])], inside2 = shell[faceKey(v[0], v[2], v[3])];
+    if (inside < 0 || inside2 < 0)
+      throw ScriptError(fmt::format("3D meshing of volume {}: a quadrangle of its boundary faces no tetrahedron",
+                                    plc.volume));
+    const double* p[4];
+    for (int k = 0; k < 4; ++k) p[k] = &plc.xyz[3 * size_t(v[k])];
+    double c[3], n[3], side = 0;
+    for (int d = 0; d < 3; ++d) c[d] = 0.25 * (p[0][d] + p[1][d] + p[2][d] + p[3][d]);
+    const double e1[3] = {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
+    const double e2[3] = {p[3][0] - p[1][0], p[3][1] - p[1][1], p[3][2] - p[1][2]};
+    n[0] = e1[1] * e2[2] - e1[2] * e2[1], n[1] = e1[2] * e2[0] - e1[0] * e2[2], n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    for (int k = 0; k < 4; ++k) side += 0.25 * dist(p[k], p[(k + 1) % 4]);
+    const double* x = &out.pointlist[3 * inside];
+    const double toward = (x[0] - c[0]) * n[0] + (x[1] - c[1]) * n[1] + (x[2] - c[2]) * n[2];
+    const double* x2 = &out.pointlist[3 * inside2];
+    const double toward2 = (x2[0] - c[0]) * n[0] + (x2[1] - c[1]) * n[1] + (x2[2] - c[2]) * n[2];
+    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    const double room = 0.5 * std::min(std::fabs(toward), std::fabs(toward2)) / len;
+    const double h = (toward < 0 ? -1 : 1) * std::min(0.3 * side, room) / len;
+    for (int d = 0; d < 3; ++d) topo.apexes.push_back(c[d] + h * n[d]);
+  }
+  return topo;
+}
+
+// The smaller of the size TetGen interpolated at each output point (`given` at the
+// input points) and the field's, both scaled for TetGen.
+std::vector<double> fieldSizes(const tetgenio& out, const VolumeMeshSettings& settings, int volume,
+                               const std::vector<double>& given) {
+  std::vector<double> s(size_t(out.numberofpoints));
+  for (size_t i = 0; i < s.size(); ++i) {
+    const double* p = &out.pointlist[3 * i];
+    double h = i < given.size() ? given[i]
+               : out.pointmtrlist && out.numberofpointmtrs == 1 ? out.pointmtrlist[i]
+                                                               : 0.0;
+    const double f = kTetgenFieldScale * volumeSize(settings, volume, p, -1.0);
+    s[i] = h > 0 ? std::min(h, f) : f;
+  }
+  return s;
+}
+
+// Stores the mesh in the volume's entity: the points from n0 on (the apexes, then
+// TetGen's) as new nodes, the tetrahedra, a pyramid on each quadrangle (its apex is
+// point n0 + q, n0 the number of boundary points). Returns the elements made.
+size_t storeMesh(const VolumePLC& plc, const std::vector<double>& xyz, const std::vector<int>& tets, MeshEntity& e,
+                 Tag& nextNode, Tag& nextElement) {
+  const size_t nq = plc.quads.size() / 4, n0 = plc.numPoints() - nq;
+  std::vector<Tag> tag(xyz.size() / 3, 0);
+  std::copy(plc.tags.begin(), plc.tags.begin() + long(n0), tag.begin());
+  for (size_t i = n0; i < tag.size(); ++i) {
+    tag[i] = nextNode;
+    e.addNode(nextNode++, xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+  }
+  ElementBlock& tb = e.block(kTetType);
+  tb.tags.reserve(tets.size() / 4);
+  tb.nodes.reserve(tets.size());
+  for (size_t t = 0; t < tets.size() / 4; ++t) {
+    tb.tags.push_back(nextElement++);
+    for (int k = 0; k < 4; ++k) tb.nodes.push_back(tag[size_t(tets[4 * t + k])]);
+  }
+  if (nq) {
+    ElementBlock& pb = e.block(kPyramidType);
+    for (size_t q = 0; q < nq; ++q) {
+      int v[5] = {plc.quads[4 * q], plc.quads[4 * q + 1], plc.quads[4 * q + 2], plc.quads[4 * q + 3],
+                  int(n0 + q)};
+      // The base turns counter-clockwise seen from the apex.
+      if (orient3d(&xyz[3 * v[0]], &xyz[3 * v[1]], &xyz[3 * v[2]], &xyz[3 * v[4]]) > 0) std::swap(v[1], v[3]);
+      pb.tags.push_back(nextElement++);
+      for (int k = 0; k < 5; ++k) pb.nodes.push_back(tag[size_t(v[k])]);
+    }
+  }
+  return tets.size() / 4 + nq;
+}
+
+}  // namespace
+
+size_t meshUnstructuredVolume(const geo::Model& model, Mesh& mesh, const geo::Volume& v,
+                              const VolumeMeshSettings& settings, Tag& nextNode, Tag& nextElement, Log& log) {
+  VolumePLC plc = volumePLC(model, mesh, v, settings);
+  const Topology topo = findTopology(plc);
+
+  // The complex of step 2: the pyramids' apexes are points (tag 0 until stored) and
+  // their sides replace the quadrangles.
+  Input in;
+  in.xyz = plc.xyz;
+  in.triangles = plc.triangles;
+  in.segments = plc.segments;
+  in.holes = topo.holes;
+  const size_t nq = plc.quads.size() / 4;
+  for (size_t q = 0; q < nq; ++q) {
+    const int apex = int(plc.numPoints());
+    const int* c = &plc.quads[4 * q];
+    double h = 0;
+    for (int k = 0; k < 4; ++k) {
+      in.triangles.insert(in.triangles.end(), {c[k], c[(k + 1) % 4], apex});
+      h += 0.25 * plc.size[size_t(c[k])];
+    }
+    plc.tags.push_back(0);
+    plc.xyz.insert(plc.xyz.end(), &topo.apexes[3 * q], &topo.apexes[3 * q] + 3);
+    plc.size.push_back(h);
+    in.xyz.insert(in.xyz.end(), &topo.apexes[3 * q], &topo.apexes[3 * q] + 3);
+  }
+  in.size = plc.size;
+  for (double& x : in.size) x *= kTetgenSizeScale;
+  const char* switches = "pYMq1.3/15mQz";
+  auto out = std::make_unique<tetgenio>();
+  {
+    tetgenio tin;
+    fillTetgenio(in, tin);
+    tetrahedralizeSafely(switches, tin, *out, v.tag);
+  }
+  if (settings.field) {
+    // Step 3: remesh with the previous mesh's inner points added, their sizes the
+    // smaller of the interpolated and the field's, until the count settles.
+    for (int pass = 0; pass < 6; ++pass) {
+      const std::vector<double> s = fieldSizes(*out, settings, v.tag, in.size);
+      Input next = in;
+      const size_t n0 = in.xyz.size() / 3;
+      next.xyz.insert(next.xyz.end(), out->pointlist + 3 * n0, out->pointlist + 3 * size_t(out->numberofpoints));
+      next.size.insert(next.size.end(), s.begin() + long(n0), s.end());
+      for (size_t i = 0; i < n0; ++i) next.size[i] = s[i];
+      tetgenio tin;
+      fillTetgenio(next, tin);
+      auto result = std::make_unique<tetgenio>();
+      tetrahedralizeSafely(switches, tin, *result, v.tag);
+      const int before = out->numberofpoints;
+      out = std::move(result);
+      if (std::abs(out->numberofpoints - before) <= std::max(8, before / 50)) break;
+    }
+  }
+  if (out->numberoftetrahedra == 0)
+    throw ScriptError(fmt::format("3D meshing of volume {} made no tetrahedra (is its boundary closed?)", v.tag));
+  if (out->numberofpoints < int(plc.numPoints()))
+    throw ScriptError(fmt::format("3D meshing of volume {}: TetGen merged boundary nodes", v.tag));
+  // TetGen's points and tetrahedra, positively oriented (MSH convention).
+  std::vector<double> xyz(out->pointlist, out->pointlist + 3 * out->numberofpoints);
+  std::vector<int> tets(out->tetrahedronlist, out->tetrahedronlist + 4 * out->numberoftetrahedra);
+  out.reset();
+  for (size_t t = 0; t < tets.size(); t += 4)
+    if (orient3d(&xyz[3 * size_t(tets[t])], &xyz[3 * size_t(tets[t + 1])], &xyz[3 * size_t(tets[t + 2])],
+                 &xyz[3 * size_t(tets[t + 3])]) > 0)
+      std::swap(tets[t], tets[t + 1]);
+  if (settings.optimize) {
+    const OptimizeStats st =
+        optimizeTets(xyz, tets, plc.numPoints(), in.triangles, in.segments, settings.optimizeThreshold);
+    log.infof("Optimizing volume {}: {} flips, {} node relocations: worst gamma {:.4g}, mean {:.4g}", v.tag,
+              st.flips, st.relocations, st.worst, st.mean);
+  }
+  MeshEntity& e = mesh.entity(3, v.tag);
+  e.clearMesh();
+  return storeMesh(plc, xyz, tets, e, nextNode, nextElement);
+}
+
+}  // namespace geovm::mesh

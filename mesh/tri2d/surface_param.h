@@ -1,0 +1,42 @@
+// Unstructured meshing of one surface in its parameter space: plane surfaces in a frame of
+// their plane, and curved ones (filled 3- and 4-sided surfaces, `In Sphere` fillings,
+// surfaces of extrusion and revolution, plane surfaces drawn on a PolarSphere) in Gmsh's
+// parametrisation of them. Boundary nodes get (u, v) from their curve parameters where
+// the side of the parameter square is known (else by projection), embedded points and
+// curves (`Point|Curve{..} In Surface{s}`) by projection; the 2D kernel triangulates and
+// refines there, under the metric J^T J / h^2 the surface induces (so triangles have
+// size h in 3D), and the result becomes the surface's mesh: new nodes keep their (u, v).
+#pragma once
+#include <string>
+
+#include "mesh/tri2d/delaunay2d.h"
+#include "mesh/surface_parts.h"
+
+namespace geovm::mesh {
+
+// What the kernel does for a Mesh.Algorithm / `MeshAlgorithm Surface{..} = n` value.
+struct AlgorithmChoice {
+  Tri2DAlgorithm algorithm = Tri2DAlgorithm::Frontal;
+  bool refine = true;    // false: the initial (boundary) mesh only (algorithm 3)
+  std::string fallback;  // not empty: the value is not implemented, and why (for a warning)
+};
+AlgorithmChoice surfaceAlgorithm(int requested, bool plane);
+
+// The algorithm value surface s asks for (its own, else Mesh.Algorithm).
+inline int requestedAlgorithm(const geo::Surface& s, const SurfaceMeshSettings& settings) {
+  return s.meshAlgorithm > 0 ? s.meshAlgorithm : settings.algorithm;
+}
+
+// The kernel's options for a surface asking for algorithm `requested` (sizes, bounds,
+// smoothing; `meshSizeFromBoundary` is the surface's MeshSizeFromBoundary, -1 if unset);
+// the size and metric callbacks are the caller's.
+Tri2DOptions surfaceKernelOptions(const SurfaceMeshSettings& settings, int requested, bool plane,
+                                  int meshSizeFromBoundary);
+
+// The 3D distance between two nodes of the points' and curves' meshes.
+double nodeDistance(const NodeIndex& nodes, Tag a, Tag b);
+
+// Meshes surface s (any kind the unstructured path takes) with triangles; returns their count.
+size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
+
+}  // namespace geovm::mesh
