@@ -10,3 +10,6 @@ add_test(NAME check_layering
 if(GEOVM_CHECK_FORMAT)
   add_test(NAME check_format COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-format)
 endif()
+add_test(NAME readme_tables
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_readme.py
+          ${CMAKE_SOURCE_DIR}/README.md $<TARGET_FILE:geovm>)
