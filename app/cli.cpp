@@ -118,6 +118,8 @@ const std::vector<Flag>& flags() {
        }},
       {"-bin", 0, "", "Create binary files when possible (Mesh.Binary)", setOption("Mesh.Binary", 1)},
       {"-save_all", 0, "", "Save all elements (Mesh.SaveAll)", setOption("Mesh.SaveAll", 1)},
+      {"-preserve_numbering_msh2", 0, "", "Preserve element numbering in MSH2 format (Mesh.PreserveNumberingMsh2)",
+       setOption("Mesh.PreserveNumberingMsh2", 1)},
       {"-algo", 1, "string",
        "Select mesh algorithm: auto, meshadapt, del2d, front2d, delquad, pack, initial2d, del3d, "
        "front3d, mmg3d, hxt, initial3d (Mesh.Algorithm and Mesh.Algorithm3D)",

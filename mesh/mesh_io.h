@@ -35,6 +35,8 @@ struct WriteSettings {
   bool stlOneSolidPerSurface = false;  // Mesh.StlOneSolidPerSurface
   int bdfFieldFormat = 1;              // Mesh.BdfFieldFormat (0 free, 1 small, 2 large field)
   bool saveGroupsOfNodes = false;      // Mesh.SaveGroupsOfNodes (INP node sets)
+  bool preserveNumberingMsh2 = false;  // Mesh.PreserveNumberingMsh2: MSH2 element numbers
+                                       // are the element tags, not 1, 2, ... in file order
   int saveElementTagType = 1;          // Mesh.SaveElementTagType: element reference in Medit
                                        // and BDF files (1 elementary, 2 physical tag)
   std::string modelName;               // title of VTK files (default: the file's base name)

@@ -130,15 +130,18 @@ void renumberNodesFirst(Mesh& mesh, const std::vector<char>& firstOnes, Tag star
   remapNodes(mesh, map);
 }
 
-// Renumbers the elements in entity order, those of entities with `firstOnes` set first.
+// Renumbers the elements in entity order (in an entity, by family in Gmsh's order, as
+// the writers write them), those of entities with `firstOnes` set first.
 void renumberElementsFirst(Mesh& mesh, const std::vector<char>& firstOnes, Tag start) {
   Tag next = start;
   auto& ents = mesh.entities();
   for (int pass = 0; pass < 2; pass++)
     for (size_t i = 0; i < ents.size(); i++)
       if ((firstOnes.empty() || firstOnes[i]) == (pass == 0))
-        for (ElementBlock& b : ents[i].blocks)
-          for (Tag& t : b.tags) t = next++;
+        for (Family fam : kGmshFamilyOrder)
+          for (ElementBlock& b : ents[i].blocks)
+            if (elementType(b.type).family == fam)
+              for (Tag& t : b.tags) t = next++;
 }
 
 }  // namespace
@@ -147,21 +150,27 @@ void renumberNodes(Mesh& mesh, Tag first) { renumberNodesFirst(mesh, {}, first);
 
 void renumberElements(Mesh& mesh, Tag first) { renumberElementsFirst(mesh, {}, first); }
 
-void renumberMesh(Mesh& mesh, bool saveAll) {
-  if (saveAll || !mesh.hasPhysicals()) {
-    renumberNodes(mesh);
-    renumberElements(mesh);
-    return;
-  }
-  std::vector<char> savedNode(mesh.maxNodeTag() + 1, 0), savedEntity;
-  for (const MeshEntity& e : mesh.entities()) {
-    savedEntity.push_back(!e.physicals.empty());
-    if (savedEntity.back())
+void renumberMeshNodes(Mesh& mesh, bool saveAll, Tag first) {
+  if (saveAll || !mesh.hasPhysicals()) return renumberNodes(mesh, first);
+  std::vector<char> savedNode(mesh.maxNodeTag() + 1, 0);
+  for (const MeshEntity& e : mesh.entities())
+    if (!e.physicals.empty())
       for (const ElementBlock& b : e.blocks)
-        for (Tag t : b.nodes) savedNode[t] = 1;
-  }
-  renumberNodesFirst(mesh, savedNode, 1);
-  renumberElementsFirst(mesh, savedEntity, 1);
+        for (Tag t : b.nodes)
+          if (t < savedNode.size()) savedNode[t] = 1;
+  renumberNodesFirst(mesh, savedNode, first);
+}
+
+void renumberMeshElements(Mesh& mesh, bool saveAll, Tag first) {
+  if (saveAll || !mesh.hasPhysicals()) return renumberElements(mesh, first);
+  std::vector<char> savedEntity;
+  for (const MeshEntity& e : mesh.entities()) savedEntity.push_back(!e.physicals.empty());
+  renumberElementsFirst(mesh, savedEntity, first);
+}
+
+void renumberMesh(Mesh& mesh, bool saveAll, Tag firstNode, Tag firstElement) {
+  renumberMeshNodes(mesh, saveAll, firstNode);
+  renumberMeshElements(mesh, saveAll, firstElement);
 }
 
 void transformMesh(Mesh& mesh, const std::array<double, 16>& m, const DimTags& ents) {

@@ -31,9 +31,13 @@ double defaultCoherenceTolerance(const Mesh& mesh, double relTol = 1e-8);
 void renumberNodes(Mesh& mesh, Tag first = 1);
 void renumberElements(Mesh& mesh, Tag first = 1);
 // Mesh.Renumber after mesh generation, as Gmsh does it: nodes and elements numbered
-// 1, 2, ... in entity order, those that will be saved (the physical-group rule, unless
-// `saveAll`) first, so that the saved file has dense tags.
-void renumberMesh(Mesh& mesh, bool saveAll);
+// first, first + 1, ... (Mesh.FirstNodeTag, Mesh.FirstElementTag) in entity order, those
+// that will be saved (the physical-group rule, unless `saveAll`) first, so that the saved
+// file has continuous tags. renumberMeshNodes / renumberMeshElements do one half each
+// (the RenumberMeshNodes; and RenumberMeshElements; commands).
+void renumberMesh(Mesh& mesh, bool saveAll, Tag firstNode = 1, Tag firstElement = 1);
+void renumberMeshNodes(Mesh& mesh, bool saveAll, Tag first = 1);
+void renumberMeshElements(Mesh& mesh, bool saveAll, Tag first = 1);
 
 // TransformMesh: applies the affine map m (4x4 row-major, or the first 12 entries) to
 // the nodes of `entities` and the nodes their elements use.

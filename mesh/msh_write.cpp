@@ -400,7 +400,8 @@ void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
               Tag t = b.nodes[k * n + (perm.empty() ? c : size_t(perm[c]))];
               nodes.push_back(num[t]);
             }
-            Tag tag = ++counter;  // MSH2 numbers the saved element copies 1, 2, ...
+            // MSH2 numbers the saved element copies 1, 2, ... unless told to keep the tags
+            Tag tag = s.preserveNumberingMsh2 ? b.tags[k] : ++counter;
             if (s.binary) {
               int h[3] = {b.type, 1, 2};
               o.raw(h, sizeof h);

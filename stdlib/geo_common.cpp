@@ -173,6 +173,7 @@ mesh::WriteSettings writeSettings(const Session& s) {
   w.stlOneSolidPerSurface = o.number("Mesh.StlOneSolidPerSurface") != 0;
   w.bdfFieldFormat = int(o.number("Mesh.BdfFieldFormat"));
   w.saveGroupsOfNodes = o.number("Mesh.SaveGroupsOfNodes") != 0;
+  w.preserveNumberingMsh2 = o.number("Mesh.PreserveNumberingMsh2") != 0;
   return w;
 }
 

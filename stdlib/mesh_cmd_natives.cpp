@@ -1,6 +1,7 @@
 // Commands that change a finished mesh: `RefineMesh;`, `SetOrder N;`, `RecombineMesh;`,
-// `OptimizeMesh "Laplace2D";`, and the steps Gmsh runs after meshing (finishMesh:
-// Mesh.SubdivisionAlgorithm, Mesh.ElementOrder).
+// `OptimizeMesh "Laplace2D";`, `RenumberMeshNodes;`, `RenumberMeshElements;`, and the
+// steps Gmsh runs after meshing (finishMesh: Mesh.SubdivisionAlgorithm,
+// Mesh.ElementOrder, Mesh.Renumber).
 #include <fmt/format.h>
 
 #include <chrono>
@@ -10,6 +11,7 @@
 
 #include "mesh/element_types.h"
 #include "mesh/high_order.h"
+#include "mesh/mesh_ops.h"
 #include "mesh/recombine.h"
 #include "stdlib/geo_common.h"
 
@@ -35,6 +37,19 @@ void refine(Session& s) {
                                   sub == 2 ? "all hexahedra" : "barycentric"));
   s.log.info("Refining mesh...");
   mesh::refineMesh(&s.model, s.mesh, sub == 1, s.options.number("Mesh.SecondOrderLinear") != 0, s.log);
+}
+
+bool saveAll(const Session& s) { return s.options.number("Mesh.SaveAll") != 0; }
+mesh::Tag firstNodeTag(const Session& s) { return mesh::Tag(std::max(1.0, s.options.number("Mesh.FirstNodeTag"))); }
+mesh::Tag firstElementTag(const Session& s) {
+  return mesh::Tag(std::max(1.0, s.options.number("Mesh.FirstElementTag")));
+}
+
+// As Gmsh after every step that changes the mesh (Mesh.Renumber): nodes and elements
+// numbered continuously, what will be saved first (mesh_ops.h).
+void renumberAfterChange(Session& s) {
+  if (s.options.number("Mesh.Renumber") != 0)
+    mesh::renumberMesh(s.mesh, saveAll(s), firstNodeTag(s), firstElementTag(s));
 }
 
 // Every node's coordinates (pointers valid while no node is added).
@@ -63,6 +78,7 @@ const geo::SurfaceGeom* geomOf(const Session& s, const mesh::MeshEntity& e, std:
 
 Value RefineMesh(vm::VM& vm, Args) {
   refine(Session::of(vm));
+  renumberAfterChange(Session::of(vm));
   publishMeshCounts(Session::of(vm));
   return {};
 }
@@ -73,6 +89,7 @@ Value SetOrder(vm::VM& vm, Args a) {
   std::vector<double> v = c.operands.nums("SetOrder");
   if (v.size() != 1) throw ScriptError("SetOrder needs an order");
   mesh::setOrder(&s.model, s.mesh, orderSettings(s, int(std::lround(v[0]))), s.log);
+  renumberAfterChange(s);
   publishMeshCounts(s);
   return {};
 }
@@ -102,6 +119,7 @@ Value RecombineMesh(vm::VM& vm, Args) {
   }
   s.log.infof("Done recombining 2D mesh (Wall {:g}s)",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  renumberAfterChange(s);
   publishMeshCounts(s);
   return {};
 }
@@ -122,6 +140,21 @@ Value OptimizeMesh(vm::VM& vm, Args a) {
   for (mesh::MeshEntity& e : s.mesh.entities())
     if (e.dim == 2) mesh::smoothSurface(e, nodes.coords(), geomOf(s, e, g), std::max(1, int(s.options.number("Mesh.Smoothing"))));
   s.log.infof("Done optimizing mesh ({})", method);
+  renumberAfterChange(s);
+  return {};
+}
+
+// `RenumberMeshNodes;` and `RenumberMeshElements;`: Gmsh's renumbering on demand
+// (whatever Mesh.Renumber says).
+Value RenumberMeshNodes(vm::VM& vm, Args) {
+  Session& s = Session::of(vm);
+  mesh::renumberMeshNodes(s.mesh, saveAll(s), firstNodeTag(s));
+  return {};
+}
+
+Value RenumberMeshElements(vm::VM& vm, Args) {
+  Session& s = Session::of(vm);
+  mesh::renumberMeshElements(s.mesh, saveAll(s), firstElementTag(s));
   return {};
 }
 
@@ -130,6 +163,8 @@ const vm::NativeReg kMeshCmdNatives[] = {
     {"mesh.SetOrder", 1, -1, SetOrder},
     {"mesh.RecombineMesh", 1, -1, RecombineMesh},
     {"mesh.OptimizeMesh", 1, -1, OptimizeMesh},
+    {"mesh.RenumberMeshNodes", 1, -1, RenumberMeshNodes},
+    {"mesh.RenumberMeshElements", 1, -1, RenumberMeshElements},
 };
 
 }  // namespace
@@ -140,6 +175,7 @@ void finishMesh(Session& s, int dim) {
   if (dim >= 2 && int(s.options.number("Mesh.SubdivisionAlgorithm")) != 0) refine(s);
   const int order = int(s.options.number("Mesh.ElementOrder"));
   if (dim >= 1 && order > 1) mesh::setOrder(&s.model, s.mesh, orderSettings(s, order), s.log);
+  renumberAfterChange(s);
   publishMeshCounts(s);
 }
 

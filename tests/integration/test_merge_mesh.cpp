@@ -52,7 +52,9 @@ TEST(MergeMesh, MergeInAScriptKeepsTheMeshBesideNewEntities) {
   mesh::Mesh m = read(dir + "/both.msh");
   EXPECT_EQ(m.numNodes(), 41u);  // the square's 40 nodes and the new point's
   ASSERT_NE(m.find(0, 10), nullptr);
-  EXPECT_EQ(m.find(0, 10)->nodeTags.at(0), 41u) << "new nodes are numbered after the merged ones";
+  // Meshing renumbers every node in entity order (Mesh.Renumber): the new point's node
+  // comes after the 4 corners' (gmsh 4.8.4 numbers it 5 too).
+  EXPECT_EQ(m.find(0, 10)->nodeTags.at(0), 5u);
   EXPECT_EQ(m.numEntities(1), 4);
 }
 
