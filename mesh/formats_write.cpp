@@ -18,16 +18,30 @@ namespace {
 using io::Out;
 using io::SaveSet;
 
-// Calls fn(entity, block) for every saved, non-empty block, in entity order.
+// Calls fn(entity, block) for every saved, non-empty block, in entity order and in an
+// entity by family in Gmsh's order (the order of the element tags after renumbering).
 template <class Fn>
 void forSavedBlocks(const Mesh& mesh, const SaveSet& set, Fn&& fn) {
   const auto& ents = mesh.entities();
   for (size_t i = 0; i < ents.size(); i++) {
     if (!set.elems[i]) continue;
-    for (const ElementBlock& b : ents[i].blocks)
-      if (b.size()) fn(ents[i], b);
+    for (Family fam : kGmshFamilyOrder)
+      for (const ElementBlock& b : ents[i].blocks)
+        if (b.size() && elementType(b.type).family == fam) fn(ents[i], b);
   }
 }
+
+// A physical group's name as Gmsh's INP, UNV and SU2 writers give it: its name, else
+// "Physical<Kind><tag>" (`kinds` names dimensions 0 to 3), with spaces made '_'.
+std::string solverGroupName(const Mesh& mesh, int dim, int tag, const char* const kinds[4]) {
+  auto it = mesh.physicalNames().find({dim, tag});
+  std::string name = it != mesh.physicalNames().end() ? it->second : fmt::format("Physical{}{}", kinds[dim], tag);
+  std::replace(name.begin(), name.end(), ' ', '_');
+  return name;
+}
+// INP: PhysicalPoint, PhysicalLine, ...; UNV and SU2 call points' groups PhysicalLine too.
+constexpr const char* kInpKinds[4] = {"Point", "Line", "Surface", "Volume"};
+constexpr const char* kUnvKinds[4] = {"Line", "Line", "Surface", "Volume"};
 
 // Calls fn(tag, xyz) for every saved node, in entity order (the order of set.dense).
 template <class Fn>
@@ -85,7 +99,7 @@ const VtkType* vtkType(int gmshType) {
       {3, 9, {}},
       {4, 10, {}},
       {5, 12, {}},
-      {6, 13, {}},
+      {6, 13, {0, 2, 1, 3, 5, 4}},  // VTK's first triangle faces away from the second
       {7, 14, {}},
       {8, 21, {}},
       {9, 22, {}},
@@ -95,6 +109,8 @@ const VtkType* vtkType(int gmshType) {
       {17, 25, {0, 1, 2, 3, 4, 5, 6, 7, 8, 11, 13, 9, 16, 18, 19, 17, 10, 12, 14, 15}},
       {12, 29, {0,  1,  2,  3,  4,  5,  6,  7,  8,  11, 13, 9,  16, 18,
                 19, 17, 10, 12, 14, 15, 22, 23, 21, 24, 20, 25, 26}},
+      // quadratic prisms keep Gmsh's corner order (as Gmsh and meshio write them): VTK
+      // 9.1's vtkCellValidator wants it (its vtkIntegrateAttributes the linear one's)
       {18, 26, {0, 1, 2, 3, 4, 5, 6, 9, 7, 12, 14, 13, 8, 10, 11}},
       {13, 32, {0, 1, 2, 3, 4, 5, 6, 9, 7, 12, 14, 13, 8, 10, 11, 15, 17, 16}},
       {19, 27, {0, 1, 2, 3, 4, 5, 8, 10, 6, 7, 9, 11, 12}},
@@ -166,16 +182,18 @@ void writeVtk(const Mesh& mesh, const std::string& path, const WriteSettings& s)
         o.check();
       }
     });
-    // cell types, then the element references as CELL_DATA CellEntityIds
-    for (int pass = 0; pass < 2; pass++) {
+    // cell types, then (as Gmsh, when some saved entity is in a physical group) each
+    // cell's first physical group, signed, or -1, as CELL_DATA CellEntityIds
+    bool groups = false;
+    forSavedBlocks(mesh, set, [&](const MeshEntity& e, const ElementBlock&) { groups |= !e.physicals.empty(); });
+    for (int pass = 0; pass < (groups ? 2 : 1); pass++) {
       if (pass == 0)
         o.put(fmt::format("\nCELL_TYPES {}\n", cells));
       else
         o.put(fmt::format("\nCELL_DATA {}\nSCALARS CellEntityIds int 1\nLOOKUP_TABLE default\n",
                           cells));
       forSavedBlocks(mesh, set, [&](const MeshEntity& e, const ElementBlock& b) {
-        // as Gmsh: the physical group when groups decide what is saved, else the entity
-        int ref = (set.filter && !e.physicals.empty()) ? std::abs(e.physicals[0]) : e.tag;
+        int ref = e.physicals.empty() ? -1 : e.physicals[0];
         int32_t v = pass == 0 ? vtkType(b.type)->vtk : int32_t(ref);
         for (size_t k = 0; k < b.size(); k++) {
           if (s.binary)
@@ -303,17 +321,36 @@ void writeStl(const Mesh& mesh, const std::string& path, const WriteSettings& s)
 
 // -------------------------------------------------------------------------- Medit
 
-namespace {}  // namespace
+namespace {
+
+// Medit's sections, in file order, with the element type each holds and its node order
+// (second order elements with all their nodes, as Gmsh writes them: P2 sections; the
+// 10-node tetrahedron's last two edges swapped).
+struct MeditSection {
+  int type;
+  const char* name;
+  std::vector<int> perm;  // Medit node i = Gmsh node perm[i] (empty: same order)
+};
+const std::vector<MeditSection>& meditSections() {
+  static const std::vector<MeditSection> table = {
+      {1, "Edges", {}},         {8, "EdgesP2", {}},
+      {2, "Triangles", {}},     {9, "TrianglesP2", {}},
+      {3, "Quadrilaterals", {}}, {10, "QuadrilateralsQ2", {}},
+      {4, "Tetrahedra", {}},    {11, "TetrahedraP2", {0, 1, 2, 3, 4, 5, 6, 7, 9, 8}},
+      {5, "Hexahedra", {}},     {6, "Prisms", {}},
+      {7, "Pyramids", {}}};
+  return table;
+}
+
+}  // namespace
 
 void writeMedit(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
   SaveSet set = io::selectForSave(mesh, s.saveAll);
-  const std::pair<Family, const char*> sections[] = {{Family::Line, "Edges"},
-                                                     {Family::Triangle, "Triangles"},
-                                                     {Family::Quadrangle, "Quadrilaterals"},
-                                                     {Family::Tetrahedron, "Tetrahedra"},
-                                                     {Family::Hexahedron, "Hexahedra"},
-                                                     {Family::Prism, "Prisms"},
-                                                     {Family::Pyramid, "Pyramids"}};
+  forSavedBlocks(mesh, set, [&](const MeshEntity&, const ElementBlock& b) {
+    const auto& t = meditSections();
+    if (b.type != 15 && std::none_of(t.begin(), t.end(), [&](const MeditSection& m) { return m.type == b.type; }))
+      unsupported("Medit", b.type);
+  });
   io::writeFile(path, [&](Out& o) {
     o.put(" MeshVersionFormatted 2\n Dimension\n 3\n");
     o.put(fmt::format(" Vertices\n {}\n", set.numNodes));
@@ -328,20 +365,20 @@ void writeMedit(const Mesh& mesh, const std::string& path, const WriteSettings& 
         o.put(fmt::format(" {:6}\n", ref[e.nodeTags[k]]));
         o.check();
       }
-    for (auto [family, name] : sections) {
+    for (const MeditSection& sec : meditSections()) {
       size_t n = 0;
       forSavedBlocks(mesh, set, [&](const MeshEntity&, const ElementBlock& b) {
-        n += elementType(b.type).family == family ? b.size() : 0;
+        n += b.type == sec.type ? b.size() : 0;
       });
       if (!n) continue;
-      o.put(fmt::format(" {}\n {}\n", name, n));
+      o.put(fmt::format(" {}\n {}\n", sec.name, n));
       forSavedBlocks(mesh, set, [&](const MeshEntity& e, const ElementBlock& b) {
-        const ElementType& et = elementType(b.type);
-        if (et.family != family) return;
+        if (b.type != sec.type) return;
+        const size_t nn = size_t(b.nodesPerElement());
         for (size_t k = 0; k < b.size(); k++) {
-          for (int c = 0; c < et.numCorners; c++) {
+          for (size_t c = 0; c < nn; c++) {
             o.put(' ');
-            o.num(set.dense[b.nodes[k * size_t(et.numNodes) + size_t(c)]]);
+            o.num(set.dense[b.nodes[k * nn + (sec.perm.empty() ? c : size_t(sec.perm[c]))]]);
           }
           o.put(' ');
           o.num(elementRef(e, s));
@@ -358,43 +395,37 @@ void writeMedit(const Mesh& mesh, const std::string& path, const WriteSettings& 
 
 namespace {
 
-const char* inpType(int type) {
-  switch (type) {
-    case 1:
-      return "T3D2";
-    case 8:
-      return "T3D3";
-    case 2:
-      return "CPS3";
-    case 9:
-      return "CPS6";
-    case 3:
-      return "CPS4";
-    case 16:
-      return "CPS8";
-    case 10:
-      return "CPS9";
-    case 4:
-      return "C3D4";
-    case 11:
-      return "C3D10";
-    case 5:
-      return "C3D8";
-    case 17:
-      return "C3D20";
-    case 12:
-      return "C3D27";
-    case 6:
-      return "C3D6";
-    case 18:
-      return "C3D15";
-    case 7:
-      return "C3D5";
-    case 19:
-      return "C3D13";
-    default:
-      return nullptr;
-  }
+// Abaqus element types and node orders (Gmsh's): a 3-node line has its middle node
+// second, quadratic solids number their edge nodes Abaqus's way (as VTK's, except the
+// face nodes of C3D27); linear prisms keep Gmsh's order.
+struct InpType {
+  int gmsh;
+  const char* name;
+  std::vector<int> perm;  // Abaqus node i = Gmsh node perm[i] (empty: same order)
+};
+
+const InpType* inpType(int type) {
+  static const std::vector<InpType> table = {
+      {1, "T3D2", {}},
+      {8, "T3D3", {0, 2, 1}},
+      {2, "CPS3", {}},
+      {9, "CPS6", {}},
+      {3, "CPS4", {}},
+      {16, "CPS8", {}},
+      {10, "M3D9", {}},
+      {4, "C3D4", {}},
+      {11, "C3D10", {0, 1, 2, 3, 4, 5, 6, 7, 9, 8}},
+      {5, "C3D8", {}},
+      {17, "C3D20", {0, 1, 2, 3, 4, 5, 6, 7, 8, 11, 13, 9, 16, 18, 19, 17, 10, 12, 14, 15}},
+      {12, "C3D27", {0,  1,  2,  3,  4,  5,  6,  7,  8,  11, 13, 9,  16, 18,
+                     19, 17, 10, 12, 14, 15, 26, 20, 25, 21, 23, 24, 22}},
+      {6, "C3D6", {}},
+      {18, "C3D15", {0, 1, 2, 3, 4, 5, 6, 9, 7, 12, 14, 13, 8, 10, 11}},
+      {7, "C3D5", {}},
+  };
+  for (const InpType& t : table)
+    if (t.gmsh == type) return &t;
+  return nullptr;
 }
 
 const char* dimName(int dim) {
@@ -409,12 +440,6 @@ void idLines(Out& o, const std::vector<size_t>& ids) {
     o.put(", ");
     if ((i + 1) % 10 == 0 || i + 1 == ids.size()) o.put('\n');
   }
-}
-
-std::string groupName(const Mesh& mesh, int dim, int tag) {
-  auto it = mesh.physicalNames().find({dim, tag});
-  if (it != mesh.physicalNames().end()) return it->second;
-  return fmt::format("Physical{}{}", dimName(dim), tag);
 }
 
 }  // namespace
@@ -439,24 +464,27 @@ void writeInp(const Mesh& mesh, const std::string& path, const WriteSettings& s)
     std::map<std::pair<int, int>, std::vector<size_t>> groups;
     forSavedBlocks(mesh, set, [&](const MeshEntity& e, const ElementBlock& b) {
       if (b.type == 15) return;                // point elements have no Abaqus type
-      const VtkType* order = vtkType(b.type);  // Abaqus uses VTK's node order for these
+      const InpType* it = inpType(b.type);
       const int n = b.nodesPerElement();
-      o.put(fmt::format("*ELEMENT, type={}, ELSET={}{}\n", inpType(b.type), dimName(e.dim), e.tag));
+      o.put(fmt::format("*ELEMENT, type={}, ELSET={}{}\n", it->name, dimName(e.dim), e.tag));
       for (size_t k = 0; k < b.size(); k++) {
         size_t id = b.tags[k];
         for (int p : e.physicals) groups[{e.dim, std::abs(p)}].push_back(id);
         o.num(id);
+        o.put(", ");
         for (int c = 0; c < n; c++) {
-          size_t src = size_t(order && !order->perm.empty() ? order->perm[size_t(c)] : c);
-          o.put(", ");
+          size_t src = size_t(it->perm.empty() ? c : it->perm[size_t(c)]);
           o.num(b.nodes[k * size_t(n) + src]);
+          if (c == n - 1) break;
+          o.put(", ");
+          if (c && (c + 2) % 16 == 0) o.put('\n');  // Abaqus reads at most 16 entries a line
         }
         o.put('\n');
         o.check();
       }
     });
     for (auto& [key, ids] : groups) {
-      o.put(fmt::format("*ELSET,ELSET={}\n", groupName(mesh, key.first, key.second)));
+      o.put(fmt::format("*ELSET,ELSET={}\n", solverGroupName(mesh, key.first, key.second, kInpKinds)));
       idLines(o, ids);
     }
     if (s.saveGroupsOfNodes) {
@@ -469,7 +497,7 @@ void writeInp(const Mesh& mesh, const std::string& path, const WriteSettings& s)
                 if (set.saved(n)) ids.push_back(n);
         std::sort(ids.begin(), ids.end());
         ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-        o.put(fmt::format("*NSET,NSET={}\n", groupName(mesh, g.dim, g.tag)));
+        o.put(fmt::format("*NSET,NSET={}\n", solverGroupName(mesh, g.dim, g.tag, kInpKinds)));
         idLines(o, ids);
       }
     }
@@ -493,6 +521,7 @@ const BdfType* bdfType(int type) {
       {9, "CTRIA6", {}},
       {3, "CQUAD4", {}},
       {16, "CQUAD8", {}},
+      {10, "CQUAD9", {}},
       {4, "CTETRA", {}},
       {11, "CTETRA", {0, 1, 2, 3, 4, 5, 6, 7, 9, 8}},
       {5, "CHEXA", {}},
@@ -599,16 +628,32 @@ void writeBdf(const Mesh& mesh, const std::string& path, const WriteSettings& s)
 
 // ----------------------------------------------------------------------------- SU2
 
+// SU2: the elements of the model's dimension (VTK's types and node orders, indices from
+// 0), the nodes, and one marker per physical group of the dimension below (as Gmsh:
+// no NMARK line when there is none).
 void writeSu2(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
   SaveSet set = io::selectForSave(mesh, s.saveAll);
   int dim = 0;
-  forSavedBlocks(mesh, set,
-                 [&](const MeshEntity& e, const ElementBlock&) { dim = std::max(dim, e.dim); });
-  if (dim < 2) throw ScriptError("SU2 output needs a 2D or 3D mesh");
+  for (const MeshEntity& e : mesh.entities()) dim = std::max(dim, e.dim);
+  if (dim < 2) throw ScriptError(fmt::format("SU2 mesh output valid only for 2D or 3D models (not {}D)", dim));
   auto su2Type = [](int type) {
     const VtkType* v = vtkType(type);
     if (!v || elementType(type).order != 1 || type == 15) unsupported("SU2", type);
-    return v->vtk;
+    return v;
+  };
+  // one element: VTK type, node indices, and its number when `id` >= 0
+  auto element = [&](Out& o, const ElementBlock& b, size_t k, long id) {
+    const VtkType* vt = su2Type(b.type);
+    const size_t n = size_t(b.nodesPerElement());
+    o.num(vt->vtk);
+    for (size_t c = 0; c < n; c++) {
+      o.put(' ');
+      o.num(set.dense[b.nodes[k * n + (vt->perm.empty() ? c : size_t(vt->perm[c]))]] - 1);
+    }
+    o.put(' ');
+    if (id >= 0) o.num(id);
+    o.put('\n');
+    o.check();
   };
   io::writeFile(path, [&](Out& o) {
     size_t nelem = 0;
@@ -616,21 +661,10 @@ void writeSu2(const Mesh& mesh, const std::string& path, const WriteSettings& s)
       if (e.dim == dim) nelem += b.size(), su2Type(b.type);
     });
     o.put(fmt::format("NDIME= {}\nNELEM= {}\n", dim, nelem));
-    size_t id = 0;
+    long id = 0;
     forSavedBlocks(mesh, set, [&](const MeshEntity& e, const ElementBlock& b) {
-      if (e.dim != dim) return;
-      const int n = b.nodesPerElement();
-      for (size_t k = 0; k < b.size(); k++) {
-        o.num(su2Type(b.type));
-        for (int c = 0; c < n; c++) {
-          o.put(' ');
-          o.num(set.dense[b.nodes[k * size_t(n) + size_t(c)]] - 1);
-        }
-        o.put(' ');
-        o.num(id++);
-        o.put('\n');
-        o.check();
-      }
+      if (e.dim == dim)
+        for (size_t k = 0; k < b.size(); k++) element(o, b, k, id++);
     });
     o.put(fmt::format("NPOIN= {}\n", set.numNodes));
     forSavedNodes(mesh, set, [&](Tag t, const double* x) {
@@ -642,31 +676,25 @@ void writeSu2(const Mesh& mesh, const std::string& path, const WriteSettings& s)
       o.put('\n');
       o.check();
     });
-    std::vector<PhysicalGroup> markers;
-    for (PhysicalGroup& g : mesh.physicalGroups())
-      if (g.dim == dim - 1) markers.push_back(g);
-    o.put(fmt::format("NMARK= {}\n", markers.size()));
-    for (const PhysicalGroup& g : markers) {
+    std::vector<std::pair<const PhysicalGroup*, size_t>> markers;  // non-empty groups
+    const std::vector<PhysicalGroup> groups = mesh.physicalGroups();
+    for (const PhysicalGroup& g : groups) {
+      if (g.dim != dim - 1) continue;
       size_t n = 0;
       for (int t : g.entities)
         if (const MeshEntity* e = mesh.find(g.dim, std::abs(t))) n += e->numElements();
-      o.put(fmt::format("MARKER_TAG= {}\nMARKER_ELEMS= {}\n",
-                        g.name.empty() ? fmt::format("{}", g.tag) : g.name, n));
-      for (int t : g.entities) {
-        const MeshEntity* e = mesh.find(g.dim, std::abs(t));
-        if (!e) continue;
-        for (const ElementBlock& b : e->blocks) {
-          const int nn = b.nodesPerElement();
-          for (size_t k = 0; k < b.size(); k++) {
-            o.num(su2Type(b.type));
-            for (int c = 0; c < nn; c++) {
-              o.put(' ');
-              o.num(set.dense[b.nodes[k * size_t(nn) + size_t(c)]] - 1);
-            }
-            o.put(" \n");
-          }
-        }
-      }
+      if (n) markers.emplace_back(&g, n);
+    }
+    if (markers.empty()) return;
+    o.put(fmt::format("NMARK= {}\n", markers.size()));
+    for (auto [g, n] : markers) {
+      o.put(fmt::format("MARKER_TAG= {}\nMARKER_ELEMS= {}\n", solverGroupName(mesh, g->dim, g->tag, kUnvKinds), n));
+      for (int t : g->entities)
+        if (const MeshEntity* e = mesh.find(g->dim, std::abs(t)))
+          for (Family fam : kGmshFamilyOrder)
+            for (const ElementBlock& b : e->blocks)
+              if (elementType(b.type).family == fam)
+                for (size_t k = 0; k < b.size(); k++) element(o, b, k, -1);
     }
   });
 }
@@ -686,7 +714,8 @@ const UnvType* unvType(int type) {
       {2, 91, {}},  {9, 92, {0, 3, 1, 4, 2, 5}},
       {3, 94, {}},  {16, 95, {0, 4, 1, 5, 2, 6, 3, 7}},
       {4, 111, {}}, {11, 118, {0, 4, 1, 5, 2, 6, 7, 9, 8, 3}},
-      {5, 115, {}}, {6, 112, {}}};
+      {5, 115, {}}, {17, 116, {0, 8, 1, 11, 2, 13, 3, 9, 10, 12, 14, 15, 4, 16, 5, 18, 6, 19, 7, 17}},
+      {6, 112, {}}, {18, 113, {0, 6, 1, 9, 2, 7, 8, 10, 11, 3, 12, 4, 14, 5, 13}}};
   for (const UnvType& t : table)
     if (t.gmsh == type) return &t;
   return nullptr;
@@ -740,7 +769,7 @@ void writeUnv(const Mesh& mesh, const std::string& path, const WriteSettings& s)
     for (auto& [key, ids] : groups) {
       o.put(fmt::format("{:10}{:10}{:10}{:10}{:10}{:10}{:10}{:10}\n", key.second, 0, 0, 0, 0, 0, 0,
                         ids.size()));
-      o.put(groupName(mesh, key.first, key.second) + "\n");
+      o.put(solverGroupName(mesh, key.first, key.second, kUnvKinds) + "\n");
       for (size_t i = 0; i < ids.size(); i++) {
         o.put(fmt::format("{:10}{:10}{:10}{:10}", 8, ids[i], 0, 0));
         if (i % 2 == 1 || i + 1 == ids.size()) o.put('\n');

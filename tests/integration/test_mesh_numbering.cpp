@@ -2,10 +2,12 @@
 // elements are numbered continuously from 1 with what is saved first (Mesh.Renumber, as
 // Gmsh 4.8.4 does it), so that files have no gaps even when points, a circle's centre or
 // a surface outside every physical group are not saved; RenumberMeshNodes /
-// RenumberMeshElements; -preserve_numbering_msh2; Mesh.FirstNodeTag.
+// RenumberMeshElements; -preserve_numbering_msh2; Mesh.FirstNodeTag. And the group
+// names and references the solver formats carry, as Gmsh writes them.
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -166,6 +168,33 @@ TEST(MeshNumbering, PreserveNumberingMsh2KeepsElementTags) {
   EXPECT_EQ(k[1], 2);
   EXPECT_EQ(k[2], k[3]);                            // a triangle, once per group
   EXPECT_EQ(k.back(), long(k.size() - 2) / 2 + 2);  // 2 lines + the triangles, each twice
+}
+
+// Names made valid as Gmsh makes them (gmsh 4.8.4 on kPlate writes these lines), the
+// VTK CellEntityIds signed as the group's entity (-6: "in let" holds curve -3).
+TEST(MeshNumbering, SolverFormatsNameGroupsAsGmsh) {
+  Workdir r;
+  r.script("plate.geo", kPlate);
+  for (const char* ext : {"inp", "su2", "unv", "vtk"}) r.geovm(std::string("plate.geo -2 -o plate.") + ext);
+  const std::string inp = readFile(r.file("plate.inp")), su2 = readFile(r.file("plate.su2"));
+  const std::string unv = readFile(r.file("plate.unv")), vtk = readFile(r.file("plate.vtk"));
+  for (const char* line : {"*ELSET,ELSET=PhysicalLine5\n", "*ELSET,ELSET=in_let\n", "*ELSET,ELSET=My_surface\n"})
+    EXPECT_NE(inp.find(line), std::string::npos) << line;
+  EXPECT_NE(su2.find("NMARK= 2\nMARKER_TAG= PhysicalLine5\nMARKER_ELEMS= 20\n"), std::string::npos) << su2.substr(0, 200);
+  EXPECT_NE(su2.find("MARKER_TAG= in_let\nMARKER_ELEMS= 10\n"), std::string::npos);
+  for (const char* line : {"\nPhysicalLine5\n", "\nin_let\n", "\nMy_surface\n"}) EXPECT_NE(unv.find(line), std::string::npos) << line;
+  const size_t data = vtk.find("CELL_DATA ");
+  ASSERT_NE(data, std::string::npos);
+  std::istringstream ids(vtk.substr(vtk.find("LOOKUP_TABLE default\n", data) + 21));
+  std::map<int, int> count;
+  for (int v; ids >> v;) count[v]++;
+  EXPECT_EQ(count[-6], 10);  // the 10 segments of curve 3 (lc 0.1 on a unit side)
+  EXPECT_EQ(count[5], 20);
+  EXPECT_EQ(count.size(), 3u);  // 5, -6 and the surface's group
+  // no physical group: no CELL_DATA (as Gmsh)
+  r.script("bare.geo", "Point(1) = {0,0,0,0.5}; Point(2) = {1,0,0,0.5}; Line(1) = {1,2};\n");
+  r.geovm("bare.geo -1 -o bare.vtk");
+  EXPECT_EQ(readFile(r.file("bare.vtk")).find("CELL_DATA"), std::string::npos);
 }
 
 }  // namespace
