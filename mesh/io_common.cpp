@@ -1,5 +1,5 @@
 // Shared writer and reader helpers (see io_common.h) and the format dispatch of
-// mesh_io.h.
+// mesh_io.h: one table of the formats (number, name, extensions, writer, reader).
 #include "mesh/io_common.h"
 
 #include <fcntl.h>
@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <vector>
 
 #include "mesh/element_types.h"
 
@@ -91,45 +92,62 @@ SourceLoc locOf(const std::string& path, std::string_view text, size_t pos) {
 
 }  // namespace io
 
+namespace {
+
+// Writes MSH 4.1 or 2.2 by Mesh.MshFileVersion.
+void writeMshAny(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
+  if (s.mshVersion >= 3)
+    writeMsh4(mesh, path, s);
+  else
+    writeMsh2(mesh, path, s);
+}
+
+// The mesh file formats, one row each: Mesh.Format number, the name Gmsh prints, the
+// file extensions, the writer and the reader (null: written only).
+struct FormatRow {
+  Format format;
+  const char* name;
+  std::vector<const char*> extensions;
+  void (*write)(const Mesh&, const std::string&, const WriteSettings&);
+  void (*read)(Mesh&, const std::string&);
+};
+
+const std::vector<FormatRow>& formatTable() {
+  static const std::vector<FormatRow> table = {
+      {Format::Msh, "msh", {"msh"}, writeMshAny, readMsh},
+      {Format::Unv, "unv", {"unv"}, writeUnv, nullptr},
+      {Format::Vtk, "vtk", {"vtk"}, writeVtk, nullptr},
+      {Format::Stl, "stl", {"stl"}, writeStl, readStl},
+      {Format::Medit, "mesh", {"mesh"}, writeMedit, nullptr},
+      {Format::Bdf, "bdf", {"bdf", "nas"}, writeBdf, nullptr},
+      {Format::Inp, "inp", {"inp"}, writeInp, nullptr},
+      {Format::Su2, "su2", {"su2"}, writeSu2, nullptr},
+  };
+  return table;
+}
+
+const FormatRow* formatRow(Format f) {
+  for (const FormatRow& r : formatTable())
+    if (r.format == f) return &r;
+  return nullptr;
+}
+
+}  // namespace
+
 Format formatFromExtension(const std::string& path) {
   auto dot = path.find_last_of('.');
   if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return Format::Unknown;
   std::string ext = path.substr(dot + 1);
   for (char& c : ext) c = char(std::tolower((unsigned char)c));
-  if (ext == "msh") return Format::Msh;
-  if (ext == "unv") return Format::Unv;
-  if (ext == "vtk") return Format::Vtk;
-  if (ext == "stl") return Format::Stl;
-  if (ext == "mesh") return Format::Medit;
-  if (ext == "bdf" || ext == "nas") return Format::Bdf;
-  if (ext == "inp") return Format::Inp;
-  if (ext == "su2") return Format::Su2;
+  for (const FormatRow& r : formatTable())
+    for (const char* e : r.extensions)
+      if (ext == e) return r.format;
   return Format::Unknown;
 }
 
 const char* formatName(Format f) {
-  switch (f) {
-    case Format::Msh:
-      return "msh";
-    case Format::Unv:
-      return "unv";
-    case Format::Vtk:
-      return "vtk";
-    case Format::Stl:
-      return "stl";
-    case Format::Medit:
-      return "mesh";
-    case Format::Bdf:
-      return "bdf";
-    case Format::Inp:
-      return "inp";
-    case Format::Su2:
-      return "su2";
-    case Format::Auto:
-      return "auto";
-    default:
-      return "unknown";
-  }
+  if (const FormatRow* r = formatRow(f)) return r->name;
+  return f == Format::Auto ? "auto" : "unknown";
 }
 
 void writeMesh(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
@@ -139,38 +157,17 @@ void writeMesh(const Mesh& mesh, const std::string& path, const WriteSettings& s
     if (f == Format::Unknown)
       throw ScriptError(fmt::format("unknown mesh file extension in '{}'", path));
   }
-  switch (f) {
-    case Format::Msh:
-      if (s.mshVersion >= 3)
-        writeMsh4(mesh, path, s);
-      else
-        writeMsh2(mesh, path, s);
-      return;
-    case Format::Unv:
-      return writeUnv(mesh, path, s);
-    case Format::Vtk:
-      return writeVtk(mesh, path, s);
-    case Format::Stl:
-      return writeStl(mesh, path, s);
-    case Format::Medit:
-      return writeMedit(mesh, path, s);
-    case Format::Bdf:
-      return writeBdf(mesh, path, s);
-    case Format::Inp:
-      return writeInp(mesh, path, s);
-    case Format::Su2:
-      return writeSu2(mesh, path, s);
-    default:
-      throw ScriptError(
-          fmt::format("mesh format {} is not implemented (writing '{}')", s.format, path));
-  }
+  const FormatRow* r = formatRow(f);
+  if (!r)
+    throw ScriptError(fmt::format("mesh format {} is not implemented (writing '{}')", s.format, path));
+  r->write(mesh, path, s);
 }
 
 void readMesh(Mesh& mesh, const std::string& path) {
   Format f = formatFromExtension(path);
-  if (f == Format::Stl) return readStl(mesh, path);
-  if (f == Format::Msh) return readMsh(mesh, path);
-  std::string head(io::MappedFile(path).text().substr(0, 64));
+  const FormatRow* r = formatRow(f);
+  if (r && r->read) return r->read(mesh, path);
+  std::string head(io::MappedFile(path).text().substr(0, 64));  // by content
   if (head.rfind("$MeshFormat", 0) == 0) return readMsh(mesh, path);
   if (head.rfind("solid", 0) == 0) return readStl(mesh, path);
   if (f == Format::Unknown) throw ScriptError(fmt::format("'{}': unknown mesh file format", path));
