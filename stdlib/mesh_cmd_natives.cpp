@@ -12,7 +12,7 @@
 #include "mesh/element_types.h"
 #include "mesh/high_order.h"
 #include "mesh/mesh_ops.h"
-#include "mesh/recombine.h"
+#include "mesh/quad/recombine.h"
 #include "stdlib/geo_common.h"
 
 namespace geovm::stdlib {

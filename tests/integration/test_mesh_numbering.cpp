@@ -12,7 +12,7 @@
 #include <set>
 #include <sstream>
 
-#include "mesh/mesh_io.h"
+#include "mesh/io/mesh_io.h"
 #include "support/process.h"
 
 namespace geovm {

@@ -1,0 +1,178 @@
+// Shared writer and reader helpers (see io_common.h) and the format dispatch of
+// mesh_io.h: one table of the formats (number, name, extensions, writer, reader).
+#include "mesh/io/io_common.h"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <vector>
+
+#include "mesh/element_types.h"
+
+namespace geovm::mesh {
+namespace io {
+
+SaveSet selectForSave(const Mesh& mesh, bool saveAll) {
+  SaveSet s;
+  const auto& ents = mesh.entities();
+  s.filter = !saveAll && mesh.hasPhysicals();
+  s.elems.assign(ents.size(), 0);
+  s.nodes.assign(ents.size(), 0);
+  Tag maxTag = mesh.maxNodeTag();
+  s.dense.assign(maxTag + 1, 0);
+  std::vector<char> used(maxTag + 1, s.filter ? 0 : 1);
+  for (size_t i = 0; i < ents.size(); i++) {
+    const MeshEntity& e = ents[i];
+    s.elems[i] = !s.filter || !e.physicals.empty();
+    if (!s.elems[i]) continue;
+    for (const ElementBlock& b : e.blocks) {
+      s.numElements += b.size();
+      if (!s.filter) continue;
+      for (Tag t : b.nodes) {
+        if (t > maxTag) throw ScriptError(fmt::format("element node {} does not exist", t));
+        used[t] = 1;
+      }
+    }
+  }
+  for (size_t i = 0; i < ents.size(); i++) {
+    const MeshEntity& e = ents[i];
+    for (Tag t : e.nodeTags) {
+      if (!used[t]) continue;
+      s.dense[t] = ++s.numNodes;
+      s.nodes[i] = 1;
+    }
+    if (s.elems[i]) s.nodes[i] = 1;  // a saved entity gets a node block, even empty
+  }
+  return s;
+}
+
+MappedFile::MappedFile(const std::string& path) {
+  int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0)
+    throw ScriptError(fmt::format("cannot open file '{}': {}", path, std::strerror(errno)));
+  struct stat st;
+  if (fstat(fd, &st) != 0 || S_ISDIR(st.st_mode)) {
+    ::close(fd);
+    throw ScriptError(fmt::format("cannot read file '{}'", path));
+  }
+  size_ = size_t(st.st_size);
+  if (size_ > 0) {
+    void* p = mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    if (p == MAP_FAILED) {
+      ::close(fd);
+      throw ScriptError(fmt::format("cannot read file '{}': {}", path, std::strerror(errno)));
+    }
+    data_ = static_cast<const char*>(p);
+    mapped_ = true;
+  }
+  ::close(fd);
+}
+
+MappedFile::~MappedFile() {
+  if (mapped_) munmap(const_cast<char*>(data_), size_);
+}
+
+int lineOf(std::string_view text, size_t pos) {
+  pos = std::min(pos, text.size());
+  return 1 + int(std::count(text.begin(), text.begin() + pos, '\n'));
+}
+
+SourceLoc locOf(const std::string& path, std::string_view text, size_t pos) {
+  pos = std::min(pos, text.size());
+  size_t bol = text.rfind('\n', pos == 0 ? 0 : pos - 1);
+  bol = (bol == std::string_view::npos || pos == 0) ? 0 : bol + 1;
+  return SourceLoc{path, lineOf(text, pos), int(pos - bol) + 1};
+}
+
+}  // namespace io
+
+namespace {
+
+// Writes MSH 4.1 or 2.2 by Mesh.MshFileVersion.
+void writeMshAny(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
+  if (s.mshVersion >= 3)
+    writeMsh4(mesh, path, s);
+  else
+    writeMsh2(mesh, path, s);
+}
+
+// The mesh file formats, one row each: Mesh.Format number, the name Gmsh prints, the
+// file extensions, the writer and the reader (null: written only).
+struct FormatRow {
+  Format format;
+  const char* name;
+  std::vector<const char*> extensions;
+  void (*write)(const Mesh&, const std::string&, const WriteSettings&);
+  void (*read)(Mesh&, const std::string&);
+};
+
+const std::vector<FormatRow>& formatTable() {
+  static const std::vector<FormatRow> table = {
+      {Format::Msh, "msh", {"msh"}, writeMshAny, readMsh},
+      {Format::Unv, "unv", {"unv"}, writeUnv, nullptr},
+      {Format::Vtk, "vtk", {"vtk"}, writeVtk, nullptr},
+      {Format::Stl, "stl", {"stl"}, writeStl, readStl},
+      {Format::Medit, "mesh", {"mesh"}, writeMedit, nullptr},
+      {Format::Bdf, "bdf", {"bdf", "nas"}, writeBdf, nullptr},
+      {Format::Inp, "inp", {"inp"}, writeInp, nullptr},
+      {Format::Su2, "su2", {"su2"}, writeSu2, nullptr},
+  };
+  return table;
+}
+
+const FormatRow* formatRow(Format f) {
+  for (const FormatRow& r : formatTable())
+    if (r.format == f) return &r;
+  return nullptr;
+}
+
+}  // namespace
+
+Format formatFromExtension(const std::string& path) {
+  auto dot = path.find_last_of('.');
+  if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return Format::Unknown;
+  std::string ext = path.substr(dot + 1);
+  for (char& c : ext) c = char(std::tolower((unsigned char)c));
+  for (const FormatRow& r : formatTable())
+    for (const char* e : r.extensions)
+      if (ext == e) return r.format;
+  return Format::Unknown;
+}
+
+const char* formatName(Format f) {
+  if (const FormatRow* r = formatRow(f)) return r->name;
+  return f == Format::Auto ? "auto" : "unknown";
+}
+
+void writeMesh(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
+  Format f = Format(s.format);
+  if (f == Format::Auto) {
+    f = formatFromExtension(path);
+    if (f == Format::Unknown)
+      throw ScriptError(fmt::format("unknown mesh file extension in '{}'", path));
+  }
+  const FormatRow* r = formatRow(f);
+  if (!r)
+    throw ScriptError(fmt::format("mesh format {} is not implemented (writing '{}')", s.format, path));
+  r->write(mesh, path, s);
+}
+
+void readMesh(Mesh& mesh, const std::string& path) {
+  Format f = formatFromExtension(path);
+  const FormatRow* r = formatRow(f);
+  if (r && r->read) return r->read(mesh, path);
+  std::string head(io::MappedFile(path).text().substr(0, 64));  // by content
+  if (head.rfind("$MeshFormat", 0) == 0) return readMsh(mesh, path);
+  if (head.rfind("solid", 0) == 0) return readStl(mesh, path);
+  if (f == Format::Unknown) throw ScriptError(fmt::format("'{}': unknown mesh file format", path));
+  throw ScriptError(
+      fmt::format("reading '{}': the {} format can be written, not read", path, formatName(f)));
+}
+
+}  // namespace geovm::mesh
