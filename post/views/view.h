@@ -1,0 +1,38 @@
+// Post-processing views: a view is a name, a file of origin and its data (shared by
+// aliases, `Alias View[i]`); the session's views are numbered from 0 in creation order
+// (View[i]) and each has a tag that never changes (Gmsh's PView tag).
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "post/views/list_data.h"
+
+namespace geovm::post {
+
+struct View {
+  int tag = 0;
+  int aliasOf = -1;  // the tag of the view whose data this alias shares, or -1
+  std::string fileName;
+  std::shared_ptr<ListData> data;
+  std::string name() const { return data ? data->name : ""; }
+};
+
+class Views {
+ public:
+  // Adds a view owning `data` (finalized); returns its index.
+  int add(std::shared_ptr<ListData> data, const std::string& fileName);
+  // Adds an alias of view `index` (sharing its data); returns the new index.
+  int alias(int index);
+  void remove(int index);
+  void clear() { list_.clear(); }
+  int size() const { return int(list_.size()); }
+  View& operator[](int i) { return *list_[size_t(i)]; }
+  const View& operator[](int i) const { return *list_[size_t(i)]; }
+
+ private:
+  std::vector<std::unique_ptr<View>> list_;
+  int nextTag_ = 0;
+};
+
+}  // namespace geovm::post
