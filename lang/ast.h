@@ -557,7 +557,8 @@ struct Print : Stmt {
 //  - `INTERPOLATION_SCHEME {{..},{..}} ..;` has type "INTERPOLATION_SCHEME" and values
 //    the braced lists in order (each a ListLit).
 struct ViewItem {
-  std::string_view type;
+  std::string_view type;  // empty for a plain body
+  std::string_view data;  // a plain body's text (lang/view_body.h), decoded by post/
   ExprList coords;
   ExprList values;
   Loc loc;

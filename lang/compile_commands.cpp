@@ -38,7 +38,7 @@ using vm::Op;
 
 namespace {
 
-constexpr const char* kModulePrefixes[] = {"geo.", "mesh."};
+constexpr const char* kModulePrefixes[] = {"geo.", "mesh.", "post."};
 
 bool needsSeparateItems(const ExprList& items) {
   for (const Expr* e : items)
@@ -136,8 +136,8 @@ void Compiler::moduleCommand(const Command& c, int mode) {
   if (c.op != AssignOp::None)
     d += fmt::format("|O{}", c.op == AssignOp::Add ? 2 : c.op == AssignOp::Sub ? 3 : 1);
   if (!c.rhs.empty() || c.op != AssignOp::None) d += "|R" + commandPart(c.rhs, c.loc, false);
-  if (c.phrase == "Color" && c.operands().size == 1 && isColorName(c.operands()[0])) {
-    // Color Gold {..}: a color name, not a variable
+  if ((c.phrase == "Color" || c.phrase == "Combine") && c.operands().size == 1 && isColorName(c.operands()[0])) {
+    // Color Gold {..}, Combine TimeSteps: a name, not a variable
     emitWith(Op::CONST, c.loc, {chunk_.addStringConstant(std::string(c.operands()[0]->as<VarRef>()->name.base))});
     argc_ += 1;
     d += "|N1";

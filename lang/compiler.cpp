@@ -124,7 +124,7 @@ void Compiler::statement(const Stmt* s) {
     case Kind::Abort: command("cmd.Abort", 0, s->loc); break;
     case Kind::DefineConstant: defineConstant(*s->as<DefineConstant>()); break;
     case Kind::Print: print(*s->as<Print>()); break;
-    case Kind::ViewDef: notImplemented(s->loc, "View"); break;
+    case Kind::ViewDef: viewDefinition(*s->as<ViewDef>()); break;
     case Kind::Command: generalCommand(*s->as<Command>()); break;
     default: fail(s->loc, fmt::format("Unexpected {} statement", kindName(s->kind)));
   }

@@ -340,6 +340,10 @@ class Dumper {
         line(d, "ViewDef" + at(s->loc));
         field(d + 1, "name", s->name);
         for (const ViewItem& it : s->items) {
+          if (it.type.empty()) {
+            line(d + 1, "data " + std::to_string(it.data.size()) + " bytes" + at(it.loc));
+            continue;
+          }
           line(d + 1, "element " + str(it.type) + at(it.loc));
           if (!it.coords.empty()) exprs(d + 2, "coords", it.coords);
           exprs(d + 2, "values", it.values);

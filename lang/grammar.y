@@ -289,6 +289,7 @@ viewitems(A) ::= viewitems(A) viewitem(I). { A->push(ps->a, *I); }
 %type viewitem {ViewItem*}
 viewitem(A) ::= IDENT(T) LPAREN optitems(C) RPAREN LBRACE optitems(V) RBRACE SEMI(S). { A = ps->viewItem(T, C, V, S); }
 viewitem(A) ::= IDENT(T) viewlists(L) SEMI(S). { A = ps->viewLists(T, L, S); }
+viewitem(A) ::= VIEWDATA(T). { A = ps->viewData(T); }
 %type viewlists {ExprList*}
 viewlists(A) ::= LBRACE(L) optitems(V) RBRACE(R). { A = ps->list<Expr*>(ps->listLit(L, V, R)); }
 viewlists(A) ::= viewlists(A) LBRACE(L) optitems(V) RBRACE(R). { A->push(ps->a, ps->listLit(L, V, R)); }

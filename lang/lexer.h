@@ -51,6 +51,13 @@ class Lexer {
   // error (then error() is the message and `t` locates it).
   int next(Token& t);
   const std::string& error() const { return error_; }
+  // Continues lexing at `at` (a position after the current one: the driver skips a
+  // plain view body, whose newlines it records itself).
+  void resumeAt(const char* at) {
+    for (const char* q = cur_; q < at; ++q)
+      if (*q == '\n') newline(q);
+    cur_ = at;
+  }
   // Line and column of a position already lexed (or of the end of the buffer).
   void locate(const char* at, uint32_t& line, uint32_t& col) const {
     lines_.locate(uint32_t(at - base_), line, col);

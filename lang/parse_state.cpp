@@ -861,6 +861,13 @@ ViewItem* ParseState::viewItem(const Token& type, ExprList* coords, ExprList* va
   return &v;
 }
 
+ViewItem* ParseState::viewData(const Token& body) {
+  ViewItem& v = *a.make<ViewItem>();
+  v.data = body.view();
+  v.loc = loc(body);
+  return &v;
+}
+
 ViewItem* ParseState::viewLists(const Token& type, ExprList* lists, const Token& semi) {
   ViewItem& v = *a.make<ViewItem>();
   v.type = type.view();

@@ -212,6 +212,7 @@ struct ParseState {
   EntArgs* entArgsOf(Expr* single);
   Stmt* viewDef(const Token& kw, Expr* name, List<ViewItem>* items, const Token& semi);
   ViewItem* viewItem(const Token& type, ExprList* coords, ExprList* values, const Token& semi);
+  ViewItem* viewData(const Token& body);  // a plain body (lang/view_body.h)
   ViewItem* viewLists(const Token& type, ExprList* lists, const Token& semi);
 
   std::string_view intern(std::string_view s);

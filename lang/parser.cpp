@@ -22,6 +22,7 @@
 #include "lang/grammar.h"
 #include "lang/lexer.h"
 #include "lang/parse_state.h"
+#include "lang/view_body.h"
 
 // The lemon parser's entry points (generated into grammar.c++ without a header).
 void* geoParseAlloc(void* (*mallocProc)(size_t), geovm::lang::ParseState* ps);
@@ -141,6 +142,41 @@ bool closes(int open, int close) {
          (open == TK_MACRO && close == TK_RETURN);
 }
 
+// Finds the opening brace of a view definition's body (`View "name" {`, `View
+// Sprintf(..) {`) in the token stream, so the driver can try to hand the body over as
+// plain data (lang/view_body.h). `View[..]`, `View.X` and commands naming a view are
+// not definitions.
+class ViewBodies {
+ public:
+  // True when `code` is the '{' that opens a view body.
+  bool opens(int code) {
+    switch (state_) {
+      case kIdle:
+        if (code == TK_VIEW) state_ = kAfterView;
+        return false;
+      case kAfterView:
+        state_ = code == TK_LBRACKET || code == TK_DOT || code == TK_SEMI ? kIdle : kName;
+        depth_ = 0;
+        return state_ == kName && code == TK_LBRACE;  // never: a name comes first
+      case kName:
+        if (code == TK_LPAREN || code == TK_LBRACKET) ++depth_;
+        if (code == TK_RPAREN || code == TK_RBRACKET) --depth_;
+        if (code == TK_SEMI || code == TK_ASSIGN || code == TK_VIEW) state_ = code == TK_VIEW ? kAfterView : kIdle;
+        if (code == TK_LBRACE && depth_ == 0) {
+          state_ = kIdle;
+          return true;
+        }
+        return false;
+    }
+    return false;
+  }
+
+ private:
+  enum State { kIdle, kAfterView, kName };
+  State state_ = kIdle;
+  int depth_ = 0;
+};
+
 // Runs the lexer and the parser over prog->source. Returns false after logging the
 // first error.
 bool runParser(Program* prog, Log& log, bool* incomplete) {
@@ -153,6 +189,7 @@ bool runParser(Program* prog, Log& log, bool* incomplete) {
   Lexer lex(prog->source.data(), prog->source.size() - 1, prog->lines);
   void* parser = geoParseAlloc(std::malloc, &ps);
   OptionNames options;
+  ViewBodies views;
   struct Open {
     int code;
     const char* at;
@@ -192,6 +229,18 @@ bool runParser(Program* prog, Log& log, bool* incomplete) {
     else if (!open.empty() && closes(open.back().code, code))
       open.pop_back();
     geoParse(parser, code, t);
+    if (!ps.failed && views.opens(code)) {
+      const char* begin = t.p + 1;
+      const char* lim = prog->source.data() + prog->source.size() - 1;
+      const char* end = scanPlainViewBody(begin, lim);
+      if (end && end > begin) {
+        Token body{};
+        body.p = begin;
+        body.len = uint32_t(end - begin);
+        lex.resumeAt(end);
+        geoParse(parser, TK_VIEWDATA, body);
+      }
+    }
     if (ps.failed) {
       // A closing keyword that does not close the innermost open block: report the
       // block left open, at its opening line.

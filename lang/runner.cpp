@@ -45,7 +45,9 @@ Runner::Runner(vm::VM& vm, Log& log) : vm_(vm), log_(log) {
 void Runner::runFile(const std::string& path) {
   auto program = parseFile(path, log_);
   if (!program) throw SyntaxErrorReported{};
-  vm_.run(compile(*program, vm_));
+  auto chunk = compile(*program, vm_);
+  program.reset();  // the chunk is self-contained: a large .pos file's text goes now
+  vm_.run(std::move(chunk));
 }
 
 void Runner::runString(std::string_view code, const std::string& name) {

@@ -1,0 +1,53 @@
+// The bytecode compiler (see compiler.h): parsed views, `View "name" { ... };`.
+//
+// A view becomes a sequence of natives (stdlib/post_natives.cpp): post.ViewBegin(name),
+// then per item either post.ViewData(text, file, line, column) for a plain body (its
+// source text, decoded by post/io/ when the script runs: lang/view_body.h) or, for items
+// with expressions, post.ViewItem(type, number of coordinates, coordinates..., values...),
+// post.ViewTime(values...) and post.ViewInterpolation(rows, row..., rows, row...), and
+// last post.ViewEnd(), which adds the view.
+#include <fmt/format.h>
+
+#include "lang/compiler_impl.h"
+
+namespace geovm::lang {
+
+using vm::Op;
+
+void Compiler::viewDefinition(const ViewDef& v) {
+  expr(v.name);
+  command("post.ViewBegin", 1, v.loc);
+  for (const ViewItem& it : v.items) {
+    if (it.type.empty()) {  // a plain body
+      uint32_t line, col;
+      prog_.lines.locate(it.loc.begin, line, col, lineHint_);
+      emitWith(Op::CONST, it.loc, {chunk_.addStringConstant(std::string(it.data))});
+      emitWith(Op::CONST, it.loc, {chunk_.addStringConstant(chunk_.file)});
+      emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(line))});
+      emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(col))});
+      command("post.ViewData", 4, it.loc);
+    } else if (it.type == "TIME") {
+      for (const Expr* e : it.values) expr(e);
+      command("post.ViewTime", it.values.size, it.loc);
+    } else if (it.type == "INTERPOLATION_SCHEME") {
+      uint32_t argc = 0;
+      for (const Expr* m : it.values) {
+        const ListLit* rows = m->as<ListLit>();
+        if (!rows) fail(m->loc, "INTERPOLATION_SCHEME takes braced matrices: {{row}, {row}, ...}");
+        emitWith(Op::CONST, m->loc, {chunk_.addConstant(double(rows->items.size))});
+        for (const Expr* r : rows->items) expr(r);
+        argc += 1 + rows->items.size;
+      }
+      command("post.ViewInterpolation", argc, it.loc);
+    } else {
+      emitWith(Op::CONST, it.loc, {chunk_.addStringConstant(std::string(it.type))});
+      emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(it.coords.size))});
+      for (const Expr* e : it.coords) expr(e);
+      for (const Expr* e : it.values) expr(e);
+      command("post.ViewItem", 2 + it.coords.size + it.values.size, it.loc);
+    }
+  }
+  command("post.ViewEnd", 0, v.loc);
+}
+
+}  // namespace geovm::lang
