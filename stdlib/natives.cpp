@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "stdlib/geo_common.h"
+#include "stdlib/post_binding.h"
 #include "stdlib/session.h"
 
 namespace geovm::stdlib {
@@ -21,7 +22,7 @@ void registerAllNatives(vm::VM& vm) {
   vm.registerNatives(meshCmdNatives());
   vm.registerNatives(levelsetNatives());
   vm.registerNatives(structNatives());
-  // Geometry, mesh and post-processing natives are registered here as those modules land.
+  vm.registerNatives(postNatives());  // views and their commands (stdlib/post_natives.cpp)
 }
 
 double argNum(std::span<vm::Value> a, size_t i, const char* fn) { return vm::toNumber(a[i], fn); }

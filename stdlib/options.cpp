@@ -77,7 +77,22 @@ bool findColorName(std::string_view name, uint32_t& packed) {
   return false;
 }
 
-Options::Options() : defs_(kOptionTable) { resetToDefaults(); }
+Options::Options() : defs_(kOptionTable) {
+  // The table is sorted by name: the View.* options are one range.
+  auto isView = [](const OptionDef& d) { return std::string_view(d.name).starts_with("View."); };
+  auto b = std::find_if(defs_.begin(), defs_.end(), isView);
+  auto e = std::find_if_not(b, defs_.end(), isView);
+  viewBegin_ = int(b - defs_.begin());
+  viewEnd_ = int(e - defs_.begin());
+  resetToDefaults();
+}
+
+Options::Values Options::viewDefaults() const {
+  Values v;
+  v.numbers.assign(values_.numbers.begin() + viewBegin_, values_.numbers.begin() + viewEnd_);
+  v.strings.assign(values_.strings.begin() + viewBegin_, values_.strings.begin() + viewEnd_);
+  return v;
+}
 
 void Options::resetToDefaults() {
   values_.numbers.assign(defs_.size(), 0);
@@ -88,7 +103,7 @@ void Options::resetToDefaults() {
     if (d.type == OptType::Color) values_.numbers[i] = d.color;
     if (d.type == OptType::String) values_.strings[i] = d.string;
   }
-  for (auto& v : views_) v = values_;
+  for (auto& v : views_) v = viewDefaults();
 }
 
 int Options::find(std::string_view name) const {
@@ -110,8 +125,10 @@ int Options::require(std::string_view name) const {
   return id;
 }
 
-const Options::Values& Options::valuesFor(int id, int view) const {
+const Options::Values& Options::valuesFor(int id, int view, size_t& slot) const {
+  slot = size_t(id);
   if (view < 0) return values_;
+  slot = size_t(id - viewBegin_);
   if (!isViewOption(id)) fail(fmt::format("'{}' is not a view option", defs_[id].name));
   if (view >= int(views_.size()))
     fail(fmt::format("View[{}] does not exist ({} view{})", view, views_.size(),
@@ -119,45 +136,61 @@ const Options::Values& Options::valuesFor(int id, int view) const {
   return views_[view];
 }
 
-vm::Value Options::load(const Values& vals, int id) const {
-  if (defs_[id].type == OptType::String) return vm::Value::makeStr(vals.strings[id]);
-  return vals.numbers[id];
+vm::Value Options::load(const Values& vals, size_t slot, int id) const {
+  if (defs_[id].type == OptType::String) return vm::Value::makeStr(vals.strings[slot]);
+  return vals.numbers[slot];
 }
 
-vm::Value Options::get(int id, int view) const { return load(valuesFor(id, view), id); }
+vm::Value Options::stored(int id, int view) const {
+  size_t slot;
+  const Values& vals = valuesFor(id, view, slot);
+  return load(vals, slot, id);
+}
+
+vm::Value Options::get(int id, int view) const {
+  vm::Value v;
+  if (hooks_ && hooks_->get(id, view, v)) return v;
+  return stored(id, view);
+}
 
 // Stores a script value: numbers for number options, strings for string options, and for
 // colors a packed number, {r, g, b[, a]} or an X11 color name.
-void Options::store(Values& vals, int id, const vm::Value& v) const {
+void Options::store(Values& vals, size_t slot, int id, const vm::Value& v) const {
   const auto& d = defs_[id];
   switch (d.type) {
     case OptType::String:
-      vals.strings[id] = vm::toString(v, d.name);
+      vals.strings[slot] = vm::toString(v, d.name);
       return;
     case OptType::Number:
-      vals.numbers[id] = vm::toNumber(v, d.name);
+      vals.numbers[slot] = vm::toNumber(v, d.name);
       return;
     case OptType::Color: {
       if (v.isStr()) {
         uint32_t c;
         if (!findColorName(v.str(), c)) fail(fmt::format("Unknown color '{}'", v.str()));
-        vals.numbers[id] = c;
+        vals.numbers[slot] = c;
       } else if (v.isNumList()) {
         const auto& l = v.numList();
         if (l.size() != 3 && l.size() != 4)
           fail(fmt::format("A color needs 3 or 4 components, not {}", l.size()));
-        vals.numbers[id] = packColor(int(l[0]), int(l[1]), int(l[2]), l.size() == 4 ? int(l[3]) : 255);
+        vals.numbers[slot] = packColor(int(l[0]), int(l[1]), int(l[2]), l.size() == 4 ? int(l[3]) : 255);
       } else {
-        vals.numbers[id] = uint32_t(vm::toNumber(v, d.name));
+        vals.numbers[slot] = uint32_t(vm::toNumber(v, d.name));
       }
       return;
     }
   }
 }
 
+void Options::store(int id, int view, const vm::Value& v) {
+  size_t slot;
+  Values& vals = const_cast<Values&>(valuesFor(id, view, slot));
+  store(vals, slot, id, v);
+}
+
 void Options::set(int id, int view, const vm::Value& v) {
-  Values& vals = const_cast<Values&>(valuesFor(id, view));
-  store(vals, id, v);
+  if (hooks_ && hooks_->set(id, view, v)) return;
+  store(id, view, v);
 }
 
 double Options::number(std::string_view name) const {
@@ -181,7 +214,13 @@ void Options::setString(std::string_view name, const std::string& v) {
 }
 
 int Options::addView() {
-  views_.push_back(values_);
+  views_.push_back(viewDefaults());
+  return int(views_.size()) - 1;
+}
+
+int Options::addViewCopy(int from) {
+  Values v = views_.at(size_t(from));
+  views_.push_back(std::move(v));
   return int(views_.size()) - 1;
 }
 

@@ -52,10 +52,28 @@ class Options : public vm::OptionAccess {
   void setNumber(std::string_view name, double v);
   void setString(std::string_view name, const std::string& v);
 
-  // Per-view options: views are numbered from 0 in the order they are added.
+  // Per-view options: views are numbered from 0 in the order they are added. A view
+  // keeps only its View.* values.
   int addView();  // a new view with the current View.* defaults; returns its index
+  int addViewCopy(int from);  // a new view with the options of view `from`
+  void copyViewOptions(int from, int to) { views_.at(size_t(to)) = views_.at(size_t(from)); }
   void removeView(int index);
+  void clearViews() { views_.clear(); }
   int viewCount() const { return int(views_.size()); }
+
+  // Options whose value lives with the data (View[i].Name, Min, Max, NbTimeStep,
+  // TimeStep, PostProcessing.NbViews...): the post binding answers them
+  // (stdlib/post_natives.cpp). get/set return false for the options they leave here.
+  class Hooks {
+   public:
+    virtual ~Hooks() = default;
+    virtual bool get(int id, int view, vm::Value& out) const = 0;
+    virtual bool set(int id, int view, const vm::Value& v) = 0;
+  };
+  void setHooks(Hooks* h) { hooks_ = h; }
+  // The stored value, without the hooks (for them).
+  vm::Value stored(int id, int view) const;
+  void store(int id, int view, const vm::Value& v);
 
   // Delete Options: every option back to its default.
   void resetToDefaults();
@@ -66,13 +84,17 @@ class Options : public vm::OptionAccess {
     std::vector<std::string> strings;
   };
   int require(std::string_view name) const;
-  void store(Values& vals, int id, const vm::Value& v) const;
-  vm::Value load(const Values& vals, int id) const;
-  const Values& valuesFor(int id, int view) const;
+  void store(Values& vals, size_t slot, int id, const vm::Value& v) const;
+  vm::Value load(const Values& vals, size_t slot, int id) const;
+  // The values holding option `id` for `view` (-1: the defaults) and its slot there.
+  const Values& valuesFor(int id, int view, size_t& slot) const;
+  Values viewDefaults() const;
 
   std::span<const OptionDef> defs_;  // the generated table, sorted by name
   Values values_;
   std::vector<Values> views_;
+  int viewBegin_ = 0, viewEnd_ = 0;  // the View.* options are ids [viewBegin_, viewEnd_)
+  Hooks* hooks_ = nullptr;
 };
 
 }  // namespace geovm::stdlib

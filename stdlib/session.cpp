@@ -6,6 +6,7 @@
 #include "common/paths.h"
 #include "stdlib/geo_common.h"
 #include "stdlib/natives.h"
+#include "stdlib/post_binding.h"
 
 namespace geovm::stdlib {
 Session::Session(Log& l) : log(l), vm(l) {
@@ -13,6 +14,8 @@ Session::Session(Log& l) : log(l), vm(l) {
   vm.setOptions(&options);
   registerAllNatives(vm);
   registerMeshReaders(*this);
+  viewOptionHooks = makeViewOptionHooks(*this);
+  options.setHooks(viewOptionHooks.get());
   vm.setNameFallback([](vm::VM& v, const std::string& name, vm::Value& out) { return structTag(v, name, out); });
 }
 

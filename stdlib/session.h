@@ -15,6 +15,7 @@
 #include "mesh/field.h"
 #include "mesh/levelset.h"
 #include "mesh/mesh_data.h"
+#include "post/views/view.h"
 #include "stdlib/options.h"
 #include "stdlib/structs.h"
 #include "vm/vm.h"
@@ -71,6 +72,11 @@ class Session {
   int backgroundField = 0;                  // Background Field = n (0: none)
   std::vector<int> boundaryLayerFields;     // BoundaryLayer Field = n
   mesh::LevelSets levelsets;                // Levelset X (t) = ... (stdlib/levelset_natives.cpp)
+  // Post-processing views (stdlib/post_views.cpp): View[i] is views[i], whose options are
+  // options' view i; the view a `View "name" {..}` is building.
+  post::Views views;
+  std::shared_ptr<post::ListData> buildingView;
+  std::unique_ptr<Options::Hooks> viewOptionHooks;
 };
 
 // Registers every native table in the VM (stdlib/natives.cpp).

@@ -1,0 +1,33 @@
+// The session's views and the options that live with them (stdlib/post_views.cpp):
+// adding, removing, combining and saving views, keeping the per-view options in step,
+// and the option hooks behind View[i].Name, Min, Max, NbTimeStep, TimeStep, Time...
+#pragma once
+#include <memory>
+#include <span>
+#include <string>
+
+#include "post/views/list_data.h"
+#include "stdlib/options.h"
+#include "vm/native.h"
+
+namespace geovm::stdlib {
+
+class Session;
+
+// Adds a finalized view; its options are the View.* defaults, or those of view
+// `copyOptionsFrom` (>= 0). Returns its index.
+int addView(Session& s, std::shared_ptr<post::ListData> data, const std::string& fileName, int copyOptionsFrom);
+void removeView(Session& s, int index);
+// Alias View[i] (default options) / AliasWithOptions View[i]: a view sharing i's data.
+int aliasView(Session& s, int index, bool withOptions);
+// Gmsh's PView::combine: time steps or elements; how 0 visible views, 1 all, 2 by name.
+void combineViews(Session& s, bool timeSteps, int how);
+// Writes view `index` in `format` (a PostProcessing.Format value; 10: by extension).
+void saveView(Session& s, int index, const std::string& path, int format);
+
+// The option hooks of a session (installed by the Session's constructor).
+std::unique_ptr<Options::Hooks> makeViewOptionHooks(Session& s);
+
+std::span<const vm::NativeReg> postNatives();  // stdlib/post_natives.cpp
+
+}  // namespace geovm::stdlib

@@ -1,0 +1,229 @@
+// The post-processing binding: the natives that build parsed views (post.ViewBegin ...
+// post.ViewEnd, see lang/compile_views.cpp), the view commands (Delete View, Alias View,
+// AliasWithOptions View, CopyOptions View, Combine, Save View) and the option hooks
+// through which View[i].Name, Min, Max, NbTimeStep, TimeStep, Time... and
+// PostProcessing.NbViews read and change the views. The only place that turns VM
+// values into post/ calls.
+#include <fmt/format.h>
+
+#include <map>
+
+#include "post/io/pos_text.h"
+#include "post/io/pos_write.h"
+#include "post/views/combine.h"
+#include "stdlib/command_args.h"
+#include "stdlib/natives.h"
+#include "stdlib/post_binding.h"
+#include "stdlib/session.h"
+
+namespace geovm::stdlib {
+
+namespace {
+
+using vm::Value;
+using Args = std::span<Value>;
+
+post::ListData& building(Session& s) {
+  if (!s.buildingView) throw ScriptError("Internal error: view data outside a View definition");
+  return *s.buildingView;
+}
+
+// Every number of `vals` (lists flattened); strings are an error naming `what`.
+std::vector<double> numbersOf(std::span<const Value> vals, const char* what) {
+  std::vector<double> out;
+  out.reserve(vals.size());
+  for (const Value& v : vals) {
+    if (v.isNum())
+      out.push_back(v.num());
+    else if (v.isNumList())
+      out.insert(out.end(), v.numList().begin(), v.numList().end());
+    else
+      throw ScriptError(fmt::format("{} takes numbers, not a string", what));
+  }
+  return out;
+}
+
+Value ViewBegin(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  s.buildingView = std::make_shared<post::ListData>();
+  s.buildingView->name = argStr(a, 0, "View");
+  return {};
+}
+
+// post.ViewData(text, file, line, column): a plain body; errors point into it.
+Value ViewData(vm::VM& vm, Args a) {
+  const std::string& text = a[0].str();
+  try {
+    post::readPlainBody(text, building(Session::of(vm)));
+  } catch (const post::TextError& e) {
+    int line = int(a[2].num()), col = int(a[3].num());
+    for (size_t i = 0; i < e.offset && i < text.size(); ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        col = 1;
+      } else {
+        ++col;
+      }
+    }
+    throw ScriptError(SourceLoc{a[1].str(), line, col}, e.what());
+  }
+  return {};
+}
+
+// post.ViewItem(type, number of coordinates, coordinates..., values...)
+Value ViewItem(vm::VM& vm, Args a) {
+  post::ListData& d = building(Session::of(vm));
+  std::string type = a[0].str();
+  size_t nc = size_t(a[1].num());
+  std::span<const Value> coords = a.subspan(2, nc), values = a.subspan(2 + nc);
+  try {
+    if (type == "T2" || type == "T3") {
+      std::vector<std::string> strings;
+      for (const Value& v : values) {
+        if (v.isStr())
+          strings.push_back(v.str());
+        else if (v.isStrList())
+          strings.insert(strings.end(), v.strList().begin(), v.strList().end());
+        else
+          throw ScriptError(fmt::format("{} takes strings", type));
+      }
+      d.addText(type == "T2" ? 2 : 3, numbersOf(coords, type.c_str()), strings);
+      return {};
+    }
+    bool order2;
+    int list = post::findList(type, order2);
+    if (list < 0) throw ScriptError(fmt::format("Unknown element type '{}'", type));
+    d.addElement(list, order2, numbersOf(coords, type.c_str()), numbersOf(values, type.c_str()));
+  } catch (const post::DataError& e) {
+    throw ScriptError(e.what());
+  }
+  return {};
+}
+
+Value ViewTime(vm::VM& vm, Args a) {
+  std::vector<double> t = numbersOf(a, "TIME");
+  post::ListData& d = building(Session::of(vm));
+  d.time.insert(d.time.end(), t.begin(), t.end());
+  return {};
+}
+
+// post.ViewInterpolation(rows, row..., rows, row...): one matrix after the other.
+Value ViewInterpolation(vm::VM& vm, Args a) {
+  std::vector<post::ListData::Matrix> ms;
+  for (size_t i = 0; i < a.size();) {
+    post::ListData::Matrix m;
+    m.rows = int(a[i++].num());
+    for (int r = 0; r < m.rows; ++r) {
+      std::vector<double> row = numbersOf(a.subspan(i++, 1), "INTERPOLATION_SCHEME");
+      if (r == 0) m.cols = int(row.size());
+      if (int(row.size()) != m.cols) throw ScriptError("INTERPOLATION_SCHEME: rows of different lengths");
+      m.v.insert(m.v.end(), row.begin(), row.end());
+    }
+    ms.push_back(std::move(m));
+  }
+  try {
+    building(Session::of(vm)).setInterpolation(std::move(ms));
+  } catch (const post::DataError& e) {
+    throw ScriptError(e.what());
+  }
+  return {};
+}
+
+Value ViewEnd(vm::VM& vm, Args) {
+  Session& s = Session::of(vm);
+  std::shared_ptr<post::ListData> d = std::move(s.buildingView);
+  try {
+    d->finalize();
+  } catch (const post::DataError& e) {
+    throw ScriptError(e.what());
+  }
+  addView(s, std::move(d), vm.currentFile(), -1);
+  return {};
+}
+
+int viewIndex(const Session& s, double v, const char* cmd) {
+  int i = int(v);
+  if (i < 0 || i >= s.views.size()) throw ScriptError(fmt::format("{}: unknown view {}", cmd, i));
+  return i;
+}
+
+Value DeleteView(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  removeView(s, viewIndex(s, c.tags.nums("Delete View").at(0), "Delete View"));
+  return {};
+}
+
+Value AliasView(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  bool withOptions = c.phrase == "AliasWithOptions View";
+  int i = viewIndex(s, c.tags.nums("Alias View").at(0), "Alias View");
+  aliasView(s, i, withOptions);
+  return {};
+}
+
+Value CopyOptionsView(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  std::vector<double> t = c.tags.nums("CopyOptions View");
+  if (t.size() != 2) throw ScriptError("CopyOptions View takes [from, to]");
+  s.options.copyViewOptions(viewIndex(s, t[0], "CopyOptions View"), viewIndex(s, t[1], "CopyOptions View"));
+  return {};
+}
+
+// Combine ElementsFromAllViews | ElementsFromVisibleViews | ElementsByViewName |
+// TimeStepsFromAllViews | TimeStepsFromVisibleViews | TimeStepsByViewName | Views |
+// TimeSteps.
+Value Combine(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  static const std::map<std::string_view, std::pair<bool, int>> kHow = {
+      {"ElementsFromAllViews", {false, 1}},  {"ElementsFromVisibleViews", {false, 0}},
+      {"ElementsByViewName", {false, 2}},    {"TimeStepsFromAllViews", {true, 1}},
+      {"TimeStepsFromVisibleViews", {true, 0}}, {"TimeStepsByViewName", {true, 2}},
+      {"Views", {false, 1}},                 {"TimeSteps", {true, 2}}};
+  std::string_view what = c.word;
+  if (what.empty() && c.operands.size() == 1 && c.operands.item(0).isStr()) what = c.operands.item(0).str();
+  auto it = kHow.find(what);
+  if (it == kHow.end())
+    throw ScriptError(fmt::format("Unknown 'Combine' command '{}' (ElementsFromAllViews, ElementsFromVisibleViews, "
+                                  "ElementsByViewName, TimeStepsFromAllViews, TimeStepsFromVisibleViews, "
+                                  "TimeStepsByViewName, Views, TimeSteps)",
+                                  what));
+  auto [time, how] = it->second;
+  combineViews(s, time, how);
+  return {};
+}
+
+// Save View[i] "file": in PostProcessing.Format (10: by the file's extension).
+Value SaveView(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  int i = viewIndex(s, c.tags.nums("Save View").at(0), "Save View");
+  if (c.operands.size() != 1 || !c.operands.item(0).isStr()) throw ScriptError("Save View needs a file name");
+  std::string path = resolvePath(c.operands.item(0).str(), vm.currentFile());
+  saveView(s, i, path, int(s.options.number("PostProcessing.Format")));
+  return {};
+}
+
+constexpr vm::NativeReg kPostNatives[] = {
+    {"post.ViewBegin", 1, 1, ViewBegin},
+    {"post.ViewData", 4, 4, ViewData},
+    {"post.ViewItem", 2, -1, ViewItem},
+    {"post.ViewTime", 0, -1, ViewTime},
+    {"post.ViewInterpolation", 0, -1, ViewInterpolation},
+    {"post.ViewEnd", 0, 0, ViewEnd},
+    {"post.Delete View", 1, -1, DeleteView},
+    {"post.Alias View", 1, -1, AliasView},
+    {"post.AliasWithOptions View", 1, -1, AliasView},
+    {"post.CopyOptions View", 1, -1, CopyOptionsView},
+    {"post.Combine", 1, -1, Combine},
+    {"post.Save View", 1, -1, SaveView},
+};
+
+}  // namespace
+
+std::span<const vm::NativeReg> postNatives() { return kPostNatives; }
+
+}  // namespace geovm::stdlib
