@@ -21,7 +21,8 @@ void Compiler::viewDefinition(const ViewDef& v) {
     if (it.type.empty()) {  // a plain body
       uint32_t line, col;
       prog_.lines.locate(it.loc.begin, line, col, lineHint_);
-      emitWith(Op::CONST, it.loc, {chunk_.addStringConstant(std::string(it.data))});
+      // One copy of the text (addStringConstant would keep a second one for sharing).
+      emitWith(Op::CONST, it.loc, {chunk_.addConstant(vm::Value::makeStr(std::string(it.data)))});
       emitWith(Op::CONST, it.loc, {chunk_.addStringConstant(chunk_.file)});
       emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(line))});
       emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(col))});

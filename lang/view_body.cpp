@@ -1,4 +1,7 @@
-// Recognises plain view bodies (see view_body.h) with one pass over the characters.
+// Recognises plain view bodies (see view_body.h): a small recursive-descent recogniser
+// over the characters, as strict as post/io/pos_text.cpp's reader, so that a body it
+// accepts is one the reader decodes. Anything else (expressions, strings, comments
+// inside number lists...) is left to the grammar.
 #include "lang/view_body.h"
 
 #include <cstring>
@@ -10,105 +13,136 @@ namespace {
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 bool isWordChar(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' || isDigit(c); }
+bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
 
-// A primitive name (SP, VT2, T2, T3 are not: text takes strings), TIME or
-// INTERPOLATION_SCHEME.
-bool plainWord(std::string_view w) {
-  if (w == "TIME" || w == "INTERPOLATION_SCHEME") return true;
+// A primitive name (SP, VT2...; T2 and T3 take strings, so they are not plain).
+bool primitive(std::string_view w) {
   if (w.size() < 2 || w.size() > 3) return false;
   if (!std::strchr("SVT", w[0]) || !std::strchr("PLTQSHIY", w[1])) return false;
   return w.size() == 2 || (w[2] == '2' && w[1] != 'P');
 }
 
-// Skips a number literal (digits, '.', an exponent); null if there is none.
-const char* number(const char* p, const char* lim) {
-  const char* s = p;
-  while (p < lim && isDigit(*p)) ++p;
-  if (p < lim && *p == '.') {
-    ++p;
-    while (p < lim && isDigit(*p)) ++p;
+class Recogniser {
+ public:
+  Recogniser(const char* p, const char* lim) : p_(p), lim_(lim) {}
+
+  // The position of the body's closing '}', or null.
+  const char* body() {
+    for (;;) {
+      if (!blanksAndComments()) return nullptr;
+      if (p_ >= lim_) return nullptr;
+      if (*p_ == '}') return p_;
+      if (*p_ == ';') {
+        ++p_;
+        continue;
+      }
+      std::string_view w = word();
+      if (w == "TIME") {
+        if (!open('{') || !list('}')) return nullptr;
+      } else if (w == "INTERPOLATION_SCHEME") {
+        if (!matrices()) return nullptr;
+      } else if (primitive(w)) {
+        if (!open('(') || !list(')') || !open('{') || !list('}')) return nullptr;
+      } else {
+        return nullptr;
+      }
+      if (!open(';')) return nullptr;
+    }
   }
-  if (p == s || (p == s + 1 && *s == '.')) return nullptr;
-  if (p < lim && (*p == 'e' || *p == 'E')) {
-    const char* e = p + 1;
-    if (e < lim && (*e == '+' || *e == '-')) ++e;
-    if (e >= lim || !isDigit(*e)) return nullptr;
-    while (e < lim && isDigit(*e)) ++e;
-    p = e;
+
+ private:
+  void blanks() {
+    while (p_ < lim_ && isBlank(*p_)) ++p_;
   }
-  return p;
-}
+  bool blanksAndComments() {
+    for (;;) {
+      blanks();
+      if (p_ + 1 < lim_ && p_[0] == '/' && p_[1] == '/') {
+        while (p_ < lim_ && *p_ != '\n') ++p_;
+      } else if (p_ + 1 < lim_ && p_[0] == '/' && p_[1] == '*') {
+        const char* e = p_ + 2;
+        while (e + 1 < lim_ && !(e[0] == '*' && e[1] == '/')) ++e;
+        if (e + 1 >= lim_) return false;
+        p_ = e + 2;
+      } else {
+        return true;
+      }
+    }
+  }
+  std::string_view word() {
+    const char* s = p_;
+    while (p_ < lim_ && isWordChar(*p_)) ++p_;
+    return {s, size_t(p_ - s)};
+  }
+  // Blanks, then the character c.
+  bool open(char c) {
+    blanks();
+    if (p_ >= lim_ || *p_ != c) return false;
+    ++p_;
+    return true;
+  }
+  // A number literal with optional signs before it.
+  bool number() {
+    blanks();
+    while (p_ < lim_ && (*p_ == '+' || *p_ == '-')) {
+      ++p_;
+      blanks();
+    }
+    const char* s = p_;
+    while (p_ < lim_ && isDigit(*p_)) ++p_;
+    if (p_ < lim_ && *p_ == '.') {
+      ++p_;
+      while (p_ < lim_ && isDigit(*p_)) ++p_;
+    }
+    if (p_ == s || (p_ == s + 1 && *s == '.')) return false;
+    if (p_ < lim_ && (*p_ == 'e' || *p_ == 'E')) {
+      ++p_;
+      if (p_ < lim_ && (*p_ == '+' || *p_ == '-')) ++p_;
+      if (p_ >= lim_ || !isDigit(*p_)) return false;
+      while (p_ < lim_ && isDigit(*p_)) ++p_;
+    }
+    return p_ >= lim_ || !isWordChar(*p_);
+  }
+  // Numbers separated by commas, then `close` (the opening is already read).
+  bool list(char close) {
+    blanks();
+    if (p_ < lim_ && *p_ == close) return ++p_, true;
+    for (;;) {
+      if (!number()) return false;
+      blanks();
+      if (p_ >= lim_) return false;
+      if (*p_ == close) return ++p_, true;
+      if (*p_ != ',') return false;
+      ++p_;
+    }
+  }
+  // {{row}, {row}, ...} repeated.
+  bool matrices() {
+    int n = 0;
+    for (;; ++n) {
+      blanks();
+      if (p_ >= lim_ || *p_ != '{') return n > 0;
+      ++p_;
+      for (;;) {
+        if (!open('{') || !list('}')) return false;
+        blanks();
+        if (p_ >= lim_) return false;
+        if (*p_ == '}') {
+          ++p_;
+          break;
+        }
+        if (*p_ != ',') return false;
+        ++p_;
+      }
+    }
+  }
+
+  const char* p_;
+  const char* lim_;
+};
 
 }  // namespace
 
-const char* scanPlainViewBody(const char* p, const char* lim) {
-  int depth = 0;      // braces and parentheses open inside the body
-  bool afterNumber = false;
-  bool signAllowed = true;  // after '(', '{', ',' or a sign
-  bool afterSign = false;   // a sign must be followed by a number or another sign
-  bool afterWord = false;   // '(' only opens a primitive's coordinates
-  char last = ';';          // the last punctuation or token class seen at depth 0 ('x': other)
-  while (p < lim) {
-    char c = *p;
-    if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v') {
-      ++p;
-      continue;
-    }
-    if (c == '/' && p + 1 < lim && p[1] == '/') {
-      while (p < lim && *p != '\n') ++p;
-      continue;
-    }
-    if (c == '/' && p + 1 < lim && p[1] == '*') {
-      const char* e = p + 2;
-      while (e + 1 < lim && !(e[0] == '*' && e[1] == '/')) ++e;
-      if (e + 1 >= lim) return nullptr;
-      p = e + 2;
-      continue;
-    }
-    if (afterNumber && c != ',' && c != ')' && c != '}') return nullptr;
-    if (afterSign && !isDigit(c) && c != '.' && c != '+' && c != '-') return nullptr;
-    if (c == '(' && !afterWord) return nullptr;
-    afterNumber = afterSign = afterWord = false;
-    if (isDigit(c) || c == '.') {
-      const char* e = number(p, lim);
-      if (!e || (e < lim && isWordChar(*e))) return nullptr;
-      p = e;
-      afterNumber = true;
-      last = 'x';
-      signAllowed = false;
-      continue;
-    }
-    if (c == '+' || c == '-') {
-      if (!signAllowed) return nullptr;
-      afterSign = true;
-      ++p;
-      continue;
-    }
-    signAllowed = c == '(' || c == '{' || c == ',';
-    if (isWordChar(c)) {
-      const char* s = p;
-      while (p < lim && isWordChar(*p)) ++p;
-      if (!plainWord(std::string_view(s, size_t(p - s)))) return nullptr;
-      afterWord = true;
-      last = 'x';
-      continue;
-    }
-    switch (c) {
-      case '(':
-      case '{': ++depth; break;
-      case ')':
-      case '}':
-        if (depth == 0) return c == '}' && last == ';' ? p : nullptr;
-        --depth;
-        break;
-      case ',':
-      case ';': break;
-      default: return nullptr;
-    }
-    last = depth == 0 ? c : 'x';
-    ++p;
-  }
-  return nullptr;
-}
+const char* scanPlainViewBody(const char* p, const char* lim) { return Recogniser(p, lim).body(); }
 
 }  // namespace geovm::lang

@@ -9,11 +9,10 @@
 namespace geovm::lang {
 
 // `p` is just after the body's opening '{', `lim` the end of the buffer. Returns the
-// position of the body's closing '}' when the body is plain, else null. Plain means:
-// words are primitive names (SP ... TY, their second-order forms), TIME or
-// INTERPOLATION_SCHEME; numbers are literals with optional signs, each followed by ',',
-// ')' or '}'; besides, only braces, parentheses, commas, semicolons, blanks and
-// comments.
+// position of the body's closing '}' when the body is plain, else null. Plain means a
+// sequence of `PRIM(numbers){numbers};` (PRIM one of SP ... TY and their second-order
+// forms), `TIME{numbers};` and `INTERPOLATION_SCHEME{{numbers},...}...;`, numbers being
+// literals with optional signs, with blanks anywhere and comments between items.
 const char* scanPlainViewBody(const char* p, const char* lim);
 
 }  // namespace geovm::lang
