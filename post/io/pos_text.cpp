@@ -58,6 +58,50 @@ class Tokens {
     ++p_;
     return kPunct;
   }
+  // Numbers separated by commas up to `close` (the opening is read), appended to `out`
+  // (with `decode` false, zeros: only their count matters). The hot loop of the reader.
+  void numberList(char close, std::vector<double>& out, bool decode) {
+    skipBlanks();
+    if (p_ < s_.size() && s_[p_] == close) {
+      ++p_;
+      return;
+    }
+    for (;;) {
+      skipBlanks();
+      start_ = p_;
+      bool negative = false;
+      while (p_ < s_.size() && (s_[p_] == '+' || s_[p_] == '-' || isBlank(s_[p_]))) {
+        if (s_[p_] == '-') negative = !negative;
+        ++p_;
+      }
+      if (decode) {
+        const char* b = s_.data() + p_;
+        double v = 0;
+        auto r = std::from_chars(b, s_.data() + s_.size(), v);
+        if (r.ec == std::errc::result_out_of_range)
+          v = std::strtod(std::string(b, r.ptr).c_str(), nullptr);
+        else if (r.ec != std::errc())
+          fail("a number");
+        p_ = size_t(r.ptr - s_.data());
+        out.push_back(negative ? -v : v);
+      } else {
+        size_t b = p_;
+        while (p_ < s_.size() && (isDigit(s_[p_]) || s_[p_] == '.' || ((s_[p_] == 'e' || s_[p_] == 'E') && p_ > b) ||
+                                  ((s_[p_] == '+' || s_[p_] == '-') && (s_[p_ - 1] == 'e' || s_[p_ - 1] == 'E'))))
+          ++p_;
+        if (p_ == b) fail("a number");
+        out.push_back(0.);
+      }
+      skipBlanks();
+      start_ = p_;
+      if (p_ < s_.size() && s_[p_] == close) {
+        ++p_;
+        return;
+      }
+      if (p_ >= s_.size() || s_[p_] != ',') fail(std::string("',' or '") + close + "'");
+      ++p_;
+    }
+  }
   // Throws "expected WHAT" at the start of the last token.
   [[noreturn]] void fail(const std::string& what) const { throw TextError(start_, "expected " + what); }
   size_t tokenStart() const { return start_; }
@@ -124,21 +168,7 @@ class BodyReader {
     char c = 0;
     if (t_.next(w, n, c, false) != Tokens::kPunct || c != p) t_.fail(std::string("'") + p + "'");
   }
-  // Numbers separated by commas up to `close`, appended to `out`.
-  void numbers(char close, std::vector<double>& out) {
-    std::string_view w;
-    double n = 0;
-    char c = 0;
-    for (bool firstItem = true;; firstItem = false) {
-      Tokens::Kind k = t_.next(w, n, c, decode_);
-      if (k == Tokens::kPunct && c == close && firstItem) return;
-      if (k != Tokens::kNumber) t_.fail("a number");
-      out.push_back(n);
-      k = t_.next(w, n, c, false);
-      if (k == Tokens::kPunct && c == close) return;
-      if (k != Tokens::kPunct || c != ',') t_.fail(std::string("',' or '") + close + "'");
-    }
-  }
+  void numbers(char close, std::vector<double>& out) { t_.numberList(close, out, decode_); }
   void element(std::string_view type, size_t at) {
     bool order2;
     int list = findList(type, order2);
