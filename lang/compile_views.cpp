@@ -51,4 +51,22 @@ void Compiler::viewDefinition(const ViewDef& v) {
   command("post.ViewEnd", 0, v.loc);
 }
 
+// View.ColorTable = {Red, {0, 0, 255}, ...}; View[i].ColorTable = ...:
+// post.ColorTable(view or -1, color...), a color being a name or {r, g, b[, a]}.
+void Compiler::colorTableStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc) {
+  const ListLit* colors = value ? value->as<ListLit>() : nullptr;
+  if (op != AssignOp::Assign || !colors) fail(loc, "A color table is set with ColorTable = {color, ...}");
+  if (o.index)
+    expr(o.index);
+  else
+    emitWith(Op::CONST, o.loc, {chunk_.addConstant(-1.)});
+  for (const Expr* c : colors->items) {
+    if (isColorName(c))
+      emitWith(Op::CONST, c->loc, {chunk_.addStringConstant(std::string(c->as<VarRef>()->name.base))});
+    else
+      expr(c);
+  }
+  command("post.ColorTable", 1 + colors->items.size, loc);
+}
+
 }  // namespace geovm::lang
