@@ -207,7 +207,33 @@ Value SaveView(vm::VM& vm, Args a) {
   return {};
 }
 
+// post.ColorTable(view or -1, color...): names or {r, g, b[, a]}; at most 255 colors.
+Value ColorTable(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  int view = int(argNum(a, 0, "ColorTable"));
+  std::vector<uint32_t> table;
+  for (const Value& c : a.subspan(1)) {
+    uint32_t packed = 0;
+    if (c.isStr()) {
+      if (!findColorName(c.str(), packed)) throw ScriptError(fmt::format("Unknown color '{}'", c.str()));
+    } else if (c.isNumList() && (c.numList().size() == 3 || c.numList().size() == 4)) {
+      const auto& l = c.numList();
+      packed = packColor(int(l[0]), int(l[1]), int(l[2]), l.size() == 4 ? int(l[3]) : 255);
+    } else {
+      throw ScriptError("A color table entry is a color name or {r, g, b[, a]}");
+    }
+    table.push_back(packed);
+  }
+  if (table.size() > 255) throw ScriptError(fmt::format("Too many ({}>255) colors in a ColorTable", table.size()));
+  if (view < 0)
+    s.defaultColorTable = std::move(table);
+  else
+    s.views[viewIndex(s, view, "ColorTable")].colorTable = std::move(table);
+  return {};
+}
+
 constexpr vm::NativeReg kPostNatives[] = {
+    {"post.ColorTable", 1, -1, ColorTable},
     {"post.ViewBegin", 1, 1, ViewBegin},
     {"post.ViewData", 4, 4, ViewData},
     {"post.ViewItem", 2, -1, ViewItem},

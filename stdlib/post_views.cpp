@@ -23,6 +23,7 @@ void addViewOptions(Session& s, int i, int from) {
     s.options.addView();
   // As Gmsh: a new view's current time is 0 whatever the View.Time default.
   if (from < 0) s.options.store(s.options.find("View.Time"), i, 0.);
+  s.views[i].colorTable = from >= 0 ? s.views[from].colorTable : s.defaultColorTable;
 }
 
 }  // namespace

@@ -76,6 +76,7 @@ class Session {
   // options' view i; the view a `View "name" {..}` is building.
   post::Views views;
   std::shared_ptr<post::ListData> buildingView;
+  std::vector<uint32_t> defaultColorTable;  // View.ColorTable: the table of new views
   std::unique_ptr<Options::Hooks> viewOptionHooks;
 };
 

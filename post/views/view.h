@@ -2,6 +2,7 @@
 // aliases, `Alias View[i]`); the session's views are numbered from 0 in creation order
 // (View[i]) and each has a tag that never changes (Gmsh's PView tag).
 #pragma once
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@ struct View {
   int aliasOf = -1;  // the tag of the view whose data this alias shares, or -1
   std::string fileName;
   std::shared_ptr<ListData> data;
+  std::vector<uint32_t> colorTable;  // packed RGBA (View[i].ColorTable); empty: Gmsh's default
   std::string name() const { return data ? data->name : ""; }
 };
 
