@@ -16,7 +16,7 @@ using vm::Op;
 
 void Compiler::viewDefinition(const ViewDef& v) {
   expr(v.name);
-  command("post.ViewBegin", 1, v.loc);
+  callNativeDiscard(vm::InternalNative::PostViewBegin, 1, v.loc);
   for (const ViewItem& it : v.items) {
     if (it.type.empty()) {  // a plain body
       uint32_t line, col;
@@ -26,10 +26,10 @@ void Compiler::viewDefinition(const ViewDef& v) {
       emitWith(Op::CONST, it.loc, {chunk_.addStringConstant(chunk_.file)});
       emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(line))});
       emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(col))});
-      command("post.ViewData", 4, it.loc);
+      callNativeDiscard(vm::InternalNative::PostViewData, 4, it.loc);
     } else if (it.type == "TIME") {
       for (const Expr* e : it.values) expr(e);
-      command("post.ViewTime", it.values.size, it.loc);
+      callNativeDiscard(vm::InternalNative::PostViewTime, it.values.size, it.loc);
     } else if (it.type == "INTERPOLATION_SCHEME") {
       uint32_t argc = 0;
       for (const Expr* m : it.values) {
@@ -39,16 +39,16 @@ void Compiler::viewDefinition(const ViewDef& v) {
         for (const Expr* r : rows->items) expr(r);
         argc += 1 + rows->items.size;
       }
-      command("post.ViewInterpolation", argc, it.loc);
+      callNativeDiscard(vm::InternalNative::PostViewInterpolation, argc, it.loc);
     } else {
       emitWith(Op::CONST, it.loc, {chunk_.addStringConstant(std::string(it.type))});
       emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(it.coords.size))});
       for (const Expr* e : it.coords) expr(e);
       for (const Expr* e : it.values) expr(e);
-      command("post.ViewItem", 2 + it.coords.size + it.values.size, it.loc);
+      callNativeDiscard(vm::InternalNative::PostViewItem, 2 + it.coords.size + it.values.size, it.loc);
     }
   }
-  command("post.ViewEnd", 0, v.loc);
+  callNativeDiscard(vm::InternalNative::PostViewEnd, 0, v.loc);
 }
 
 // View.ColorTable = {Red, {0, 0, 255}, ...}; View[i].ColorTable = ...:
@@ -66,7 +66,7 @@ void Compiler::colorTableStore(const OptionRef& o, AssignOp op, const Expr* valu
     else
       expr(c);
   }
-  command("post.ColorTable", 1 + colors->items.size, loc);
+  callNativeDiscard(vm::InternalNative::PostColorTable, 1 + colors->items.size, loc);
 }
 
 }  // namespace geovm::lang
