@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "common/source_loc.h"
+#include "mesh/delaunay3d/refine3d.h"
 #include "mesh/predicates.h"
 #include "mesh/tet_mesher.h"
 #include "mesh/tet_safe.h"
@@ -39,6 +40,14 @@ constexpr double kTetgenSizeScale = 1.4;
 // Far from the boundary, where a background field sets the size, the circumradius
 // criterion alone decides: this factor gives Gmsh's counts there.
 constexpr double kTetgenFieldScale = 1.05;
+// Mesh.Algorithm3D value that selects our Delaunay refinement kernel (mesh/delaunay3d)
+// while it is being validated against the TetGen path.
+constexpr int kKernelAlgorithm = 10;
+// A tetrahedron is refined while its circumradius exceeds this times the mean of its
+// corners' sizes (Gmsh 4.8.4: 1); points nearer than kKernelMinDistance times their
+// size to a corner of their cavity are refused (Gmsh: 0.05).
+constexpr double kKernelRadiusFactor = 1.0;
+constexpr double kKernelMinDistance = 0.05;
 
 // A face's key: its three (sorted) point indices packed into 63 bits.
 uint64_t faceKey(int a, int b, int c) {
@@ -262,6 +271,91 @@ size_t storeMesh(const VolumePLC& plc, const std::vector<double>& xyz, const std
   return tets.size() / 4 + nq;
 }
 
+// TetGen's points and tetrahedra, positively oriented (MSH convention); throws when it
+// made no tetrahedra or merged some of the complex's `numInput` points.
+void takeTetgenMesh(const tetgenio& out, int volume, size_t numInput, std::vector<double>& xyz,
+                    std::vector<int>& tets) {
+  if (out.numberoftetrahedra == 0)
+    throw ScriptError(fmt::format("3D meshing of volume {} made no tetrahedra (is its boundary closed?)", volume));
+  if (out.numberofpoints < int(numInput))
+    throw ScriptError(fmt::format("3D meshing of volume {}: TetGen merged boundary nodes", volume));
+  xyz.assign(out.pointlist, out.pointlist + 3 * out.numberofpoints);
+  tets.assign(out.tetrahedronlist, out.tetrahedronlist + 4 * out.numberoftetrahedra);
+  for (size_t t = 0; t < tets.size(); t += 4)
+    if (orient3d(&xyz[3 * size_t(tets[t])], &xyz[3 * size_t(tets[t + 1])], &xyz[3 * size_t(tets[t + 2])],
+                 &xyz[3 * size_t(tets[t + 3])]) > 0)
+      std::swap(tets[t], tets[t + 1]);
+}
+
+// Steps 2 and 3 of the file comment: TetGen's quality mesh of the complex `in` (its
+// sizes are scaled here), remade with a background field until the count settles.
+void meshWithTetgen(Input& in, const VolumeMeshSettings& settings, int volume, std::vector<double>& xyz,
+                    std::vector<int>& tets) {
+  for (double& x : in.size) x *= kTetgenSizeScale;
+  const char* switches = "pYMq1.3/15mQz";
+  auto out = std::make_unique<tetgenio>();
+  {
+    tetgenio tin;
+    fillTetgenio(in, tin);
+    tetrahedralizeSafely(switches, tin, *out, volume);
+  }
+  if (settings.field) {
+    // Step 3: remesh with the previous mesh's inner points added, their sizes the
+    // smaller of the interpolated and the field's, until the count settles.
+    for (int pass = 0; pass < 6; ++pass) {
+      const std::vector<double> s = fieldSizes(*out, settings, volume, in.size);
+      Input next = in;
+      const size_t n0 = in.xyz.size() / 3;
+      next.xyz.insert(next.xyz.end(), out->pointlist + 3 * n0, out->pointlist + 3 * size_t(out->numberofpoints));
+      next.size.insert(next.size.end(), s.begin() + long(n0), s.end());
+      for (size_t i = 0; i < n0; ++i) next.size[i] = s[i];
+      tetgenio tin;
+      fillTetgenio(next, tin);
+      auto result = std::make_unique<tetgenio>();
+      tetrahedralizeSafely(switches, tin, *result, volume);
+      const int before = out->numberofpoints;
+      out = std::move(result);
+      if (std::abs(out->numberofpoints - before) <= std::max(8, before / 50)) break;
+    }
+  }
+  takeTetgenMesh(*out, volume, in.xyz.size() / 3, xyz, tets);
+}
+
+// Our kernel (mesh/delaunay3d): TetGen's constrained tetrahedralisation of the complex
+// `in` without quality points, then Delaunay refinement to the sizes at the complex's
+// points (interpolated inside) and the background field's, as Gmsh 4.8.4 does.
+// Steiner points of the recovery take their shortest edge as size, as in Gmsh.
+void meshWithKernel(const Input& in, const VolumeMeshSettings& settings, int volume, Log& log,
+                    std::vector<double>& xyz, std::vector<int>& tets) {
+  const size_t n0 = in.xyz.size() / 3;
+  {
+    tetgenio tin, out;
+    fillTetgenio(in, tin);
+    tetrahedralizeSafely("pYMQz", tin, out, volume);
+    takeTetgenMesh(out, volume, n0, xyz, tets);
+  }
+  std::vector<double> size(xyz.size() / 3, 0.0);
+  std::copy(in.size.begin(), in.size.end(), size.begin());
+  for (size_t t = 0; t < tets.size(); t += 4)
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) {
+        const size_t i = size_t(tets[t + size_t(a)]);
+        if (a == b || i < n0) continue;
+        const double l = dist(&xyz[3 * i], &xyz[3 * size_t(tets[t + size_t(b)])]);
+        if (size[i] == 0 || l < size[i]) size[i] = l;
+      }
+  for (size_t i = n0; i < size.size(); ++i) size[i] = std::min(size[i], volumeSize(settings, volume, &xyz[3 * i], -1.0));
+  std::vector<double> sizeBgm = size;
+  d3::TetMesh m = d3::buildTetMesh(std::move(xyz), std::move(size), std::move(sizeBgm), tets, in.triangles, in.segments);
+  const d3::SizeAt bgmAt = [&](const double* p) { return volumeSize(settings, volume, p, -1.0); };
+  const d3::RefineStats st =
+      d3::refineMesh(m, bgmAt, settings.extendFromBoundary, kKernelRadiusFactor, kKernelMinDistance, {});
+  log.infof("3D refinement of volume {}: {} nodes inserted in {} rounds, {} refused ({} nodes total)", volume,
+            st.inserted, st.rounds, st.refused, m.numPoints());
+  tets = d3::liveTets(m);
+  xyz = std::move(m.xyz);
+}
+
 }  // namespace
 
 size_t meshUnstructuredVolume(const geo::Model& model, Mesh& mesh, const geo::Volume& v,
@@ -290,46 +384,13 @@ size_t meshUnstructuredVolume(const geo::Model& model, Mesh& mesh, const geo::Vo
     plc.size.push_back(h);
     in.xyz.insert(in.xyz.end(), &topo.apexes[3 * q], &topo.apexes[3 * q] + 3);
   }
+  std::vector<double> xyz;
+  std::vector<int> tets;
   in.size = plc.size;
-  for (double& x : in.size) x *= kTetgenSizeScale;
-  const char* switches = "pYMq1.3/15mQz";
-  auto out = std::make_unique<tetgenio>();
-  {
-    tetgenio tin;
-    fillTetgenio(in, tin);
-    tetrahedralizeSafely(switches, tin, *out, v.tag);
-  }
-  if (settings.field) {
-    // Step 3: remesh with the previous mesh's inner points added, their sizes the
-    // smaller of the interpolated and the field's, until the count settles.
-    for (int pass = 0; pass < 6; ++pass) {
-      const std::vector<double> s = fieldSizes(*out, settings, v.tag, in.size);
-      Input next = in;
-      const size_t n0 = in.xyz.size() / 3;
-      next.xyz.insert(next.xyz.end(), out->pointlist + 3 * n0, out->pointlist + 3 * size_t(out->numberofpoints));
-      next.size.insert(next.size.end(), s.begin() + long(n0), s.end());
-      for (size_t i = 0; i < n0; ++i) next.size[i] = s[i];
-      tetgenio tin;
-      fillTetgenio(next, tin);
-      auto result = std::make_unique<tetgenio>();
-      tetrahedralizeSafely(switches, tin, *result, v.tag);
-      const int before = out->numberofpoints;
-      out = std::move(result);
-      if (std::abs(out->numberofpoints - before) <= std::max(8, before / 50)) break;
-    }
-  }
-  if (out->numberoftetrahedra == 0)
-    throw ScriptError(fmt::format("3D meshing of volume {} made no tetrahedra (is its boundary closed?)", v.tag));
-  if (out->numberofpoints < int(plc.numPoints()))
-    throw ScriptError(fmt::format("3D meshing of volume {}: TetGen merged boundary nodes", v.tag));
-  // TetGen's points and tetrahedra, positively oriented (MSH convention).
-  std::vector<double> xyz(out->pointlist, out->pointlist + 3 * out->numberofpoints);
-  std::vector<int> tets(out->tetrahedronlist, out->tetrahedronlist + 4 * out->numberoftetrahedra);
-  out.reset();
-  for (size_t t = 0; t < tets.size(); t += 4)
-    if (orient3d(&xyz[3 * size_t(tets[t])], &xyz[3 * size_t(tets[t + 1])], &xyz[3 * size_t(tets[t + 2])],
-                 &xyz[3 * size_t(tets[t + 3])]) > 0)
-      std::swap(tets[t], tets[t + 1]);
+  if (settings.algorithm == kKernelAlgorithm)
+    meshWithKernel(in, settings, v.tag, log, xyz, tets);
+  else
+    meshWithTetgen(in, settings, v.tag, xyz, tets);
   if (settings.optimize) {
     const OptimizeStats st =
         optimizeTets(xyz, tets, plc.numPoints(), in.triangles, in.segments, settings.optimizeThreshold);

@@ -34,7 +34,7 @@ void meshVolumes(const geo::Model& model, Mesh& mesh, const VolumeMeshSettings& 
       continue;
     }
     const int algorithm = v.meshAlgorithm > 0 ? v.meshAlgorithm : settings.algorithm;
-    if (algorithm != 1 && !warnedAlgorithm) {
+    if (algorithm != 1 && algorithm != 10 && !warnedAlgorithm) {
       log.warningf("3D mesh algorithm {} is not implemented yet: using Delaunay (1) instead", algorithm);
       warnedAlgorithm = true;
     }
