@@ -1,7 +1,8 @@
 // Optimisation of a volume's tetrahedra after TetGen (Mesh.Optimize, see tet_mesher.h):
 // sweeps over the tetrahedra whose gamma is below Mesh.OptimizeThreshold, worst first,
 // trying on each the topological changes that keep the constrained faces and edges
-// (a 3-2 flip removing one of its edges, a 2-3 flip through one of its faces) and
+// (removal of one of its edges, shared by 3 to 7 tetrahedra, a 2-3 flip through one
+// of its faces) and
 // keeping the one that most raises the worst gamma around it; then moving the free
 // nodes of the remaining bad tetrahedra towards the centroid of their neighbours when
 // that raises the worst gamma of their ball.
@@ -68,14 +69,16 @@ class Optimizer {
     return flips;
   }
 
-  // Moves free nodes of the tetrahedra below `threshold`; returns the nodes moved.
-  size_t relocationSweep(double threshold) {
+  // Moves free nodes of the tetrahedra below `threshold` (each node once), trying to lift
+  // the tetrahedra below `liftBelow`; returns the nodes moved.
+  size_t relocationSweep(double threshold, double liftBelow) {
     buildBalls();
+    std::vector<char> seen(x_.size() / 3, 0);
     size_t moved = 0;
     for (size_t i = 0; i < t_.size(); ++i) {
       if (q_[i] >= threshold) continue;
       for (int v : t_[i])
-        if (size_t(v) >= fixed_) moved += relocate(v);
+        if (size_t(v) >= fixed_ && !seen[size_t(v)]) seen[size_t(v)] = 1, moved += relocate(v, q_[i] < liftBelow ? int(i) : -1);
     }
     return moved;
   }
@@ -132,7 +135,10 @@ class Optimizer {
     return true;
   }
 
-  // 3-2 flip: an unconstrained edge of tetrahedron i shared by exactly 3 tetrahedra.
+  // Edge removal: an unconstrained inner edge a-b of tetrahedron i, shared by the n
+  // (3 to 7) tetrahedra around it, is replaced by the 2(n-2) tetrahedra joining a and b
+  // to the best triangulation of the ring of its n opposite points (n = 3: the 3-2
+  // flip). The triangulations of the ring are enumerated (at most 42, for n = 7).
   bool tryEdgeRemoval(int i) {
     const Tet t = t_[size_t(i)];
     static constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
@@ -143,17 +149,95 @@ class Optimizer {
       bool stale = false;
       for (auto [j, end] = ball(a); j != end; ++j)
         if (has(*j, b)) around.push_back(*j), stale |= touched_[size_t(*j)] != 0;
-      if (stale || around.size() != 3) continue;
-      std::vector<int> ring;
+      if (stale || around.size() < 3 || around.size() > 7) continue;
+      std::vector<int> ring = ringAround(around, a, b);
+      if (ring.empty()) continue;
       bool ok = true;
-      for (int j : around)
-        for (int v : t_[size_t(j)])
-          if (v != a && v != b && std::find(ring.begin(), ring.end(), v) == ring.end()) ring.push_back(v);
-      if (ring.size() != 3) continue;
       for (int v : ring) ok &= !constrainedFaces_.count(key3(a, b, v));
-      if (ok && replace(around, {{ring[0], ring[1], ring[2], a}, {ring[0], ring[1], ring[2], b}})) return true;
+      if (!ok) continue;
+      std::vector<Tet> best = bestRingTriangulation(ring, a, b);
+      if (!best.empty() && replace(around, best)) return true;
     }
     return false;
+  }
+
+  // The points opposite edge a-b in the tetrahedra `around` it, in cyclic order; empty
+  // when they do not close a ring (a boundary edge).
+  std::vector<int> ringAround(const std::vector<int>& around, int a, int b) const {
+    std::vector<std::array<int, 2>> links;
+    for (int j : around) {
+      std::array<int, 2> l{-1, -1};
+      int k = 0;
+      for (int v : t_[size_t(j)])
+        if (v != a && v != b && k < 2) l[size_t(k++)] = v;
+      links.push_back(l);
+    }
+    std::vector<int> ring{links[0][0], links[0][1]};
+    std::vector<char> used(links.size(), 0);
+    used[0] = 1;
+    while (ring.size() < links.size()) {
+      bool found = false;
+      for (size_t k = 0; k < links.size() && !found; ++k) {
+        if (used[k]) continue;
+        if (links[k][0] == ring.back()) ring.push_back(links[k][1]), used[k] = 1, found = true;
+        else if (links[k][1] == ring.back()) ring.push_back(links[k][0]), used[k] = 1, found = true;
+      }
+      if (!found) return {};
+    }
+    // Closed: the last unused link joins the ring's two ends.
+    for (size_t k = 0; k < links.size(); ++k)
+      if (!used[k]) {
+        const bool closes = (links[k][0] == ring.back() && links[k][1] == ring.front()) ||
+                            (links[k][1] == ring.back() && links[k][0] == ring.front());
+        if (!closes) return {};
+      }
+    return ring;
+  }
+
+  // Of the triangulations of the ring polygon, the one whose tetrahedra (each triangle
+  // joined to a and to b) have the largest worst gamma; empty if none is valid.
+  std::vector<Tet> bestRingTriangulation(const std::vector<int>& ring, int a, int b) const {
+    const int n = int(ring.size());
+    // Worst gamma of the two tetrahedra on triangle (i, j, k) of the ring; -1 if flat.
+    std::vector<double> triQ(size_t(n * n * n), -2);
+    auto quality = [&](int i, int j, int k) {
+      double& q = triQ[size_t((i * n + j) * n + k)];
+      if (q > -2) return q;
+      Tet ta{ring[size_t(i)], ring[size_t(j)], ring[size_t(k)], a}, tb{ring[size_t(i)], ring[size_t(j)], ring[size_t(k)], b};
+      const double va = volume(ta), vb = volume(tb);
+      if (va * vb >= 0 || va == 0 || vb == 0) return q = -1;  // a and b must be on opposite sides
+      if (va < 0) std::swap(ta[0], ta[1]);
+      if (vb < 0) std::swap(tb[0], tb[1]);
+      return q = std::min(gamma(ta), gamma(tb));
+    };
+    // best[i][j]: the best worst quality of a triangulation of the sub-polygon i..j.
+    std::vector<double> best(size_t(n * n), 1.0);
+    std::vector<int> split(size_t(n * n), -1);
+    for (int len = 2; len < n; ++len)
+      for (int i = 0; i + len < n; ++i) {
+        const int j = i + len;
+        double bq = -1;
+        for (int k = i + 1; k < j; ++k) {
+          double q = quality(i, k, j);
+          if (k > i + 1) q = std::min(q, best[size_t(i * n + k)]);
+          if (j > k + 1) q = std::min(q, best[size_t(k * n + j)]);
+          if (q > bq) bq = q, split[size_t(i * n + j)] = k;
+        }
+        best[size_t(i * n + j)] = bq;
+      }
+    if (best[size_t(n - 1)] <= 0) return {};
+    std::vector<Tet> out;
+    std::vector<std::array<int, 2>> stack{{0, n - 1}};
+    while (!stack.empty()) {
+      const auto [i, j] = stack.back();
+      stack.pop_back();
+      if (j - i < 2) continue;
+      const int k = split[size_t(i * n + j)];
+      out.push_back({ring[size_t(i)], ring[size_t(k)], ring[size_t(j)], a});
+      out.push_back({ring[size_t(i)], ring[size_t(k)], ring[size_t(j)], b});
+      stack.push_back({i, k}), stack.push_back({k, j});
+    }
+    return out;
   }
 
   // 2-3 flip through an unconstrained face of tetrahedron i.
@@ -175,9 +259,10 @@ class Optimizer {
     return false;
   }
 
-  // Moves free node v towards the centroid of its ball when that raises the ball's
-  // worst gamma.
-  bool relocate(int v) {
+  // Moves free node v when that raises the worst gamma of its ball: towards the
+  // centroid of its ball, or (for a bad tetrahedron `bad` holding it) towards the apex
+  // of the regular tetrahedron on the face of `bad` opposite v, which lifts a sliver.
+  bool relocate(int v, int bad = -1) {
     double c[3] = {0, 0, 0}, old[3];
     std::copy(p(v), p(v) + 3, old);
     double n = 0, qOld = 1;
@@ -191,19 +276,48 @@ class Optimizer {
         }
     }
     if (n == 0) return false;
-    for (double alpha : {1.0, 0.5, 0.25}) {
-      double* x = &x_[3 * size_t(v)];
-      for (int d = 0; d < 3; ++d) x[d] = old[d] + alpha * (c[d] / n - old[d]);
-      double qNew = 1;
-      for (const int* j = first; j != last && qNew > 0; ++j)
-        qNew = volume(t_[size_t(*j)]) > 0 ? std::min(qNew, gamma(t_[size_t(*j)])) : -1;
-      if (qNew > qOld) {
-        for (const int* j = first; j != last; ++j) q_[size_t(*j)] = gamma(t_[size_t(*j)]);
-        return true;
+    for (double& x : c) x /= n;
+    double targets[2][3];
+    std::copy(c, c + 3, targets[0]);
+    int numTargets = 1;
+    if (bad >= 0 && apexTarget(t_[size_t(bad)], v, targets[1])) numTargets = 2;
+    for (int k = 0; k < numTargets; ++k)
+      for (double alpha : {1.0, 0.5, 0.25}) {
+        double* x = &x_[3 * size_t(v)];
+        for (int d = 0; d < 3; ++d) x[d] = old[d] + alpha * (targets[k][d] - old[d]);
+        double qNew = 1;
+        for (const int* j = first; j != last && qNew > 0; ++j)
+          qNew = volume(t_[size_t(*j)]) > 0 ? std::min(qNew, gamma(t_[size_t(*j)])) : -1;
+        if (qNew > qOld) {
+          for (const int* j = first; j != last; ++j) q_[size_t(*j)] = gamma(t_[size_t(*j)]);
+          return true;
+        }
       }
-    }
     std::copy(old, old + 3, &x_[3 * size_t(v)]);
     return false;
+  }
+
+  // The apex over the face of t opposite v, on v's side, at the height of a regular
+  // tetrahedron of the face's mean edge; false for a flat face.
+  bool apexTarget(const Tet& t, int v, double* out) const {
+    int f[3], k = 0;
+    for (int u : t)
+      if (u != v) f[k++] = u;
+    const double *a = p(f[0]), *b = p(f[1]), *c = p(f[2]);
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    double nrm[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    const double len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+    if (!(len > 0)) return false;
+    double centre[3], side = 0, toward = 0;
+    for (int d = 0; d < 3; ++d) centre[d] = (a[d] + b[d] + c[d]) / 3;
+    auto dist = [](const double* x, const double* y) {
+      return std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]));
+    };
+    side = (dist(a, b) + dist(b, c) + dist(c, a)) / 3;
+    for (int d = 0; d < 3; ++d) toward += (p(v)[d] - centre[d]) * nrm[d];
+    const double h = std::sqrt(2.0 / 3.0) * side * (toward < 0 ? -1 : 1) / len;
+    for (int d = 0; d < 3; ++d) out[d] = centre[d] + h * nrm[d];
+    return true;
   }
 
   void compact() {
@@ -232,11 +346,17 @@ OptimizeStats optimizeTets(std::vector<double>& xyz, std::vector<int>& tets, siz
                            double threshold) {
   Optimizer opt(xyz, tets, numFixed, constrainedFaces, constrainedEdges);
   OptimizeStats s;
-  for (int sweep = 0; sweep < 4; ++sweep) {
-    const size_t f = opt.flipSweep(threshold);
-    const size_t m = opt.relocationSweep(threshold);
-    s.flips += f, s.relocations += m;
-    if (f + m == 0) break;
+  // Rounds of: sweeps of flips and relocations on the tetrahedra below the threshold,
+  // then a smoothing of every free node whose move raises the worst gamma of its ball
+  // (which also lifts the mean).
+  for (int round = 0; round < 3; ++round) {
+    for (int sweep = 0; sweep < 6; ++sweep) {
+      const size_t f = opt.flipSweep(threshold);
+      const size_t m = opt.relocationSweep(threshold, threshold);
+      s.flips += f, s.relocations += m;
+      if (f + m == 0) break;
+    }
+    if (round < 2) s.relocations += opt.relocationSweep(2.0, 0.0);
   }
   opt.write(tets);
   const QualitySummary q = opt.summary();
