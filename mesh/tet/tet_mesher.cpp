@@ -1,14 +1,13 @@
-// Tetrahedral meshing of one volume with TetGen (see tet_mesher.h). Three steps:
+// Tetrahedral meshing of one volume (see tet_mesher.h). Three steps:
 //   1. the constrained tetrahedralisation of the complex, without new points (-pYM):
 //      its tetrahedra, grouped into regions separated by shell faces, tell the volume
 //      (regions reached from the outside through an even number of shells) from the
 //      cavities of its inner shells (a hole point in each), and on which side of each
 //      boundary quadrangle the volume lies (its pyramid's apex goes there);
-//   2. the quality mesh (-q) following the sizes at the complex's points (-m), the
-//      boundary kept unchanged (-Y);
-//   3. with a background field, the mesh is made again from the complex and the
-//      previous mesh's inner points, their sizes the smaller of the interpolated and the
-//      field's, until the number of nodes settles.
+//   2. the same with the holes carved and the pyramids' sides: the boundary-conforming
+//      initial mesh (TetGen adds no point but what the boundary recovery needs);
+//   3. our Delaunay refinement kernel (mesh/delaunay3d) places the interior points at
+//      Gmsh 4.8.4's density; then the optimisation (tet_optimize.cpp).
 // Tetrahedra are stored positively oriented (MSH convention), pyramids over quadrangles.
 #define TETLIBRARY
 #include <tetgen.h>
@@ -18,7 +17,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <memory>
 #include <unordered_map>
 #include <vector>
 
@@ -32,17 +30,6 @@ namespace geovm::mesh {
 namespace {
 
 constexpr int kTetType = 4, kPyramidType = 7;
-// TetGen splits a tetrahedron whose circumradius exceeds the size at any of its corners
-// (-m); Gmsh compares it with the size interpolated inside. The sizes given to TetGen are
-// scaled by this factor, which gives Gmsh's element counts on uniform and graded meshes
-// (within 2% of them on a cube, on cubes with holes and with embedded entities).
-constexpr double kTetgenSizeScale = 1.4;
-// Far from the boundary, where a background field sets the size, the circumradius
-// criterion alone decides: this factor gives Gmsh's counts there.
-constexpr double kTetgenFieldScale = 1.05;
-// Mesh.Algorithm3D value that selects our Delaunay refinement kernel (mesh/delaunay3d)
-// while it is being validated against the TetGen path.
-constexpr int kKernelAlgorithm = 10;
 // A tetrahedron is refined while its circumradius exceeds this times the mean of its
 // corners' sizes (Gmsh 4.8.4: 1); points nearer than kKernelMinDistance times their
 // size to a corner of their cavity are refused (Gmsh: 0.05).
@@ -222,22 +209,6 @@ Topology findTopology(const VolumePLC& plc) {
   return topo;
 }
 
-// The smaller of the size TetGen interpolated at each output point (`given` at the
-// input points) and the field's, both scaled for TetGen.
-std::vector<double> fieldSizes(const tetgenio& out, const VolumeMeshSettings& settings, int volume,
-                               const std::vector<double>& given) {
-  std::vector<double> s(size_t(out.numberofpoints));
-  for (size_t i = 0; i < s.size(); ++i) {
-    const double* p = &out.pointlist[3 * i];
-    double h = i < given.size() ? given[i]
-               : out.pointmtrlist && out.numberofpointmtrs == 1 ? out.pointmtrlist[i]
-                                                               : 0.0;
-    const double f = kTetgenFieldScale * volumeSize(settings, volume, p, -1.0);
-    s[i] = h > 0 ? std::min(h, f) : f;
-  }
-  return s;
-}
-
 // Stores the mesh in the volume's entity: the points from n0 on (the apexes, then
 // TetGen's) as new nodes, the tetrahedra, a pyramid on each quadrangle (its apex is
 // point n0 + q, n0 the number of boundary points). Returns the elements made.
@@ -285,40 +256,6 @@ void takeTetgenMesh(const tetgenio& out, int volume, size_t numInput, std::vecto
     if (orient3d(&xyz[3 * size_t(tets[t])], &xyz[3 * size_t(tets[t + 1])], &xyz[3 * size_t(tets[t + 2])],
                  &xyz[3 * size_t(tets[t + 3])]) > 0)
       std::swap(tets[t], tets[t + 1]);
-}
-
-// Steps 2 and 3 of the file comment: TetGen's quality mesh of the complex `in` (its
-// sizes are scaled here), remade with a background field until the count settles.
-void meshWithTetgen(Input& in, const VolumeMeshSettings& settings, int volume, std::vector<double>& xyz,
-                    std::vector<int>& tets) {
-  for (double& x : in.size) x *= kTetgenSizeScale;
-  const char* switches = "pYMq1.3/15mQz";
-  auto out = std::make_unique<tetgenio>();
-  {
-    tetgenio tin;
-    fillTetgenio(in, tin);
-    tetrahedralizeSafely(switches, tin, *out, volume);
-  }
-  if (settings.field) {
-    // Step 3: remesh with the previous mesh's inner points added, their sizes the
-    // smaller of the interpolated and the field's, until the count settles.
-    for (int pass = 0; pass < 6; ++pass) {
-      const std::vector<double> s = fieldSizes(*out, settings, volume, in.size);
-      Input next = in;
-      const size_t n0 = in.xyz.size() / 3;
-      next.xyz.insert(next.xyz.end(), out->pointlist + 3 * n0, out->pointlist + 3 * size_t(out->numberofpoints));
-      next.size.insert(next.size.end(), s.begin() + long(n0), s.end());
-      for (size_t i = 0; i < n0; ++i) next.size[i] = s[i];
-      tetgenio tin;
-      fillTetgenio(next, tin);
-      auto result = std::make_unique<tetgenio>();
-      tetrahedralizeSafely(switches, tin, *result, volume);
-      const int before = out->numberofpoints;
-      out = std::move(result);
-      if (std::abs(out->numberofpoints - before) <= std::max(8, before / 50)) break;
-    }
-  }
-  takeTetgenMesh(*out, volume, in.xyz.size() / 3, xyz, tets);
 }
 
 // Our kernel (mesh/delaunay3d): TetGen's constrained tetrahedralisation of the complex
@@ -387,10 +324,7 @@ size_t meshUnstructuredVolume(const geo::Model& model, Mesh& mesh, const geo::Vo
   std::vector<double> xyz;
   std::vector<int> tets;
   in.size = plc.size;
-  if (settings.algorithm == kKernelAlgorithm)
-    meshWithKernel(in, settings, v.tag, log, xyz, tets);
-  else
-    meshWithTetgen(in, settings, v.tag, xyz, tets);
+  meshWithKernel(in, settings, v.tag, log, xyz, tets);
   if (settings.optimize) {
     const OptimizeStats st =
         optimizeTets(xyz, tets, plc.numPoints(), in.triangles, in.segments, settings.optimizeThreshold);

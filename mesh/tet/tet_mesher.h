@@ -1,5 +1,6 @@
 // Unstructured tetrahedral meshing of one volume of the built-in kernel (Mesh.Algorithm3D
-// Delaunay) with TetGen as a library (tet_mesher.cpp), from a piecewise linear complex
+// Delaunay): TetGen as a library builds the boundary-conforming initial mesh and our
+// Delaunay refinement kernel (mesh/delaunay3d) the interior (tet_mesher.cpp), from a piecewise linear complex
 // made of the volume's boundary and embedded meshes (tet_plc.cpp): the surface meshes
 // are kept unchanged (no Steiner point on them), cavities of inner shells are found
 // topologically, quadrangles of the boundary get pyramids as Gmsh does, and interior

@@ -1,7 +1,7 @@
 // Our 3D Delaunay refinement kernel (mesh/delaunay3d): the kernel alone (random points
 // inserted into a cube: positive tetrahedra, symmetric neighbours, the cube's volume,
-// every inner face locally Delaunay; the Hilbert order) and through `Mesh.Algorithm3D =
-// 10` on the volume3d scripts: each mesh passes the invariant checker (volume_check.h)
+// every inner face locally Delaunay; the Hilbert order) and as the 3D mesher (`Mesh
+// 3`, Mesh.Algorithm3D 1 or 10) on the volume3d scripts: each mesh passes the invariant checker (volume_check.h)
 // and has Gmsh 4.8.4's density, its tetrahedron count within 10% of `gmsh -3`'s on the
 // same script (the numbers in the comments come from gmsh 4.8.4 runs).
 #include <gtest/gtest.h>
@@ -146,7 +146,7 @@ void expectGmshCount(size_t n, size_t gmsh) {
 }
 
 mesh::Mesh kernelMesh(const std::string& name, std::string* log = nullptr) {
-  return test::meshScript3D(script(name) + "Mesh.Algorithm3D = 10;\n", "", log);
+  return test::meshScript3D(script(name), "", log);
 }
 
 // The invariants of volume `tag` and its volume; returns its statistics.
@@ -164,8 +164,15 @@ TEST(Delaunay3dVolumes, UnitCube) {
   std::string log;
   const test::VolumeStats st = soundVolume(kernelMesh("cube.geo", &log), 1, 1.0);
   expectGmshCount(st.tets, 4718);  // gmsh -3: 4718 tetrahedra
-  EXPECT_GT(st.minGamma, 0.15);
+  EXPECT_GT(st.minGamma, 0.25);  // gmsh -3: 0.30
   EXPECT_NE(log.find("Info    : 3D refinement of volume 1: "), std::string::npos) << log;
+  EXPECT_EQ(log.find("Warning"), std::string::npos) << log;
+}
+
+TEST(Delaunay3dVolumes, HxtIsTheSameKernelWithoutWarning) {
+  std::string log;
+  const mesh::Mesh m = test::meshScript3D(script("cube.geo") + "Mesh.Algorithm3D = 10;\n", "", &log);
+  expectGmshCount(soundVolume(m, 1, 1.0).tets, 4718);
   EXPECT_EQ(log.find("Warning"), std::string::npos) << log;
 }
 
