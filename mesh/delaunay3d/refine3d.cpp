@@ -124,6 +124,7 @@ RefineStats refineMesh(TetMesh& m, const SizeAt& bgmAt, bool extendFromBoundary,
     pool.erase(std::remove_if(pool.begin(), pool.end(), [&](const Candidate& c) { return c.ratio >= cut; }),
                pool.end());
     ++st.rounds;
+    st.level = cut;
     for (Candidate& c : take) c.key = hilbertIndex(c.p, lo, hi);
     std::sort(take.begin(), take.end(), [](const Candidate& a, const Candidate& b) { return a.key < b.key; });
     for (const Candidate& c : take) {

@@ -21,6 +21,7 @@ using SizeAt = std::function<double(const double* p)>;
 
 struct RefineStats {
   size_t inserted = 0, refused = 0, rounds = 0;
+  double level = 0;  // the radius ratio of the round's level (the largest still refined)
 };
 
 // Refines m until no tetrahedron's circumradius exceeds `radiusFactor` times its size:

@@ -286,7 +286,12 @@ void meshWithKernel(const Input& in, const VolumeMeshSettings& settings, int vol
   d3::TetMesh m = d3::buildTetMesh(std::move(xyz), std::move(size), std::move(sizeBgm), tets, in.triangles, in.segments);
   const d3::SizeAt bgmAt = [&](const double* p) { return volumeSize(settings, volume, p, -1.0); };
   const d3::RefineStats st =
-      d3::refineMesh(m, bgmAt, settings.extendFromBoundary, kKernelRadiusFactor, kKernelMinDistance, {});
+      d3::refineMesh(m, bgmAt, settings.extendFromBoundary, kKernelRadiusFactor, kKernelMinDistance,
+                     [&](const d3::RefineStats& s, size_t candidates) {
+                       if (s.rounds % 10 == 1)  // Gmsh-style progress, every 10 rounds
+                         log.infof("Volume {}: round {} - {} nodes created - radius/size {:.3g} ({} candidates)",
+                                   volume, s.rounds, s.inserted, s.level, candidates);
+                     });
   log.infof("3D refinement of volume {}: {} nodes inserted in {} rounds, {} refused ({} nodes total)", volume,
             st.inserted, st.rounds, st.refused, m.numPoints());
   tets = d3::liveTets(m);

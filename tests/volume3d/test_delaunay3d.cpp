@@ -166,6 +166,8 @@ TEST(Delaunay3dVolumes, UnitCube) {
   expectGmshCount(st.tets, 4718);  // gmsh -3: 4718 tetrahedra
   EXPECT_GT(st.minGamma, 0.25);  // gmsh -3: 0.30
   EXPECT_NE(log.find("Info    : 3D refinement of volume 1: "), std::string::npos) << log;
+  // The first round refines the largest tetrahedra (radius over size above 1).
+  EXPECT_NE(log.find("Info    : Volume 1: round 1 - "), std::string::npos) << log;
   EXPECT_EQ(log.find("Warning"), std::string::npos) << log;
 }
 
