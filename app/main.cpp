@@ -2,7 +2,6 @@
 #include <cstdio>
 #if defined(__GLIBC__)
 #include <malloc.h>
-#include <sys/mman.h>
 #include <unistd.h>
 
 #include <cstdint>
@@ -11,6 +10,7 @@
 
 #include "app/cli.h"
 #include "app/driver.h"
+#include "common/huge_pages.h"
 #include "common/log.h"
 
 namespace {
@@ -26,7 +26,7 @@ void* heapHead = nullptr;  // never freed (see tuneAllocator)
 // slow on the shared virtual machine: a third of points.geo's run before this).
 void tuneAllocator() {
 #if defined(__GLIBC__)
-  constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
+  constexpr std::uintptr_t kHuge = geovm::kHugePageSize;
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   mallopt(M_TOP_PAD, 64 << 20);
@@ -41,8 +41,7 @@ void tuneAllocator() {
   if (boundary - brk < 4096) boundary += kHuge;
   heapHead = std::malloc(boundary - top - 64);
   const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0)) / kHuge * kHuge;
-  if (heapHead && end > boundary)
-    madvise(reinterpret_cast<void*>(boundary), end - boundary, MADV_HUGEPAGE);
+  if (heapHead && end > boundary) geovm::adviseHugePages(reinterpret_cast<void*>(boundary), end - boundary);
 #endif
 }
 
@@ -57,7 +56,5 @@ int main(int argc, char** argv) {
     log.error(error);
     return 1;
   }
-  int rc = geovm::runDriver(cl, log);
-  if (getenv("GEOVM_SMAPS")) { fprintf(stderr, "heapHead %p\n", heapHead); FILE* f = fopen("/proc/self/smaps", "r"); char line[512]; while (fgets(line, sizeof line, f)) fputs(line, stderr); }
-  return rc;
+  return geovm::runDriver(cl, log);
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "common/numerics/point_grid.h"
 #include "geometry/model.h"
 
 namespace geovm::geo {
@@ -328,36 +329,19 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
   {
     const double h = eps > 0 ? 2 * eps : 1e-300;
     // Points of different kinds (boundary layer or not, layer index) never merge.
-    struct Key {
-      long long x, y, z;
-      int kind;
-      bool operator==(const Key&) const = default;
-    };
-    struct Hash {
-      std::size_t operator()(const Key& k) const {
-        return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL ^ k.kind * 2654435761LL);
-      }
-    };
-    std::unordered_map<Key, std::vector<int>, Hash> grid;
-    auto cell = [&](double v) { return static_cast<long long>(std::floor(v / h)); };
+    auto kind = [](const Point& p) { return p.boundaryLayer ? 2 * p.layerIndex + 1 : 2 * p.layerIndex; };
+    constexpr std::uint64_t kNone = ~std::uint64_t(0);
+    numerics::PointGrid grid(h);
     for (const auto& [t, p] : m_.points_) {
-      Key k{cell(p.x[0]), cell(p.x[1]), cell(p.x[2]), p.boundaryLayer ? 2 * p.layerIndex + 1 : 2 * p.layerIndex};
-      int found = -1;  // a point tag (0 is a valid one)
-      for (int dx = -1; dx <= 1 && found < 0; dx++)
-        for (int dy = -1; dy <= 1 && found < 0; dy++)
-          for (int dz = -1; dz <= 1 && found < 0; dz++) {
-            auto it = grid.find(Key{k.x + dx, k.y + dy, k.z + dz, k.kind});
-            if (it == grid.end()) continue;
-            for (int q : it->second)
-              if (samePosition(q, t, eps)) {
-                found = q;
-                break;
-              }
-          }
-      if (found >= 0)
-        r.points[t] = found;
+      const double x[3] = {p.x[0], p.x[1], p.x[2]};
+      const int k = kind(p);
+      const std::uint64_t found = grid.first(x, h, kNone, [&](std::uint64_t q, const double*) {
+        return kind(m_.point(int(q))) == k && samePosition(int(q), t, eps);
+      });
+      if (found != kNone)
+        r.points[t] = int(found);
       else
-        grid[k].push_back(t);
+        grid.insert(std::uint64_t(t), x);
     }
     if (!r.points.empty()) {
       auto mp = [&](int& p) {

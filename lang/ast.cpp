@@ -1,13 +1,12 @@
 // The arena's slow path (see ast.h): new blocks, geometrically larger, the big ones
 // 2 MiB-aligned and advised as huge pages (a script of 200,000 points builds a few
 // hundred MiB of nodes; huge pages cut the page faults that would dominate).
-#include <sys/mman.h>
-
 #include <algorithm>
 #include <charconv>
 #include <cstdlib>
 #include <string>
 
+#include "common/huge_pages.h"
 #include "lang/ast.h"
 
 namespace geovm::lang {
@@ -23,7 +22,7 @@ double Number::value(const Program& p) const {
 
 namespace {
 constexpr size_t kMaxBlock = 8 * 1024 * 1024;
-constexpr size_t kHuge = 2 * 1024 * 1024;
+constexpr size_t kHuge = kHugePageSize;
 }  // namespace
 
 void Arena::expect(size_t bytes) {
@@ -39,8 +38,7 @@ void* Arena::grow(Region& r, size_t n, size_t align) {
   while (size < n + align) size *= 2;
   char* p;
   if (size >= kHuge) {
-    p = static_cast<char*>(std::aligned_alloc(kHuge, size));
-    if (p) madvise(p, size, MADV_HUGEPAGE);
+    p = static_cast<char*>(allocateHugePages(size));
   } else {
     p = static_cast<char*>(std::malloc(size));
   }

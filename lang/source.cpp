@@ -4,7 +4,6 @@
 // large, and filled by read(2) directly.
 #include "lang/source.h"
 
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -14,10 +13,12 @@
 #include <cstring>
 #include <new>
 
+#include "common/huge_pages.h"
+
 namespace geovm::lang {
 
 namespace {
-constexpr size_t kHuge = 2 * 1024 * 1024;
+constexpr size_t kHuge = kHugePageSize;
 }  // namespace
 
 SourceText::~SourceText() {
@@ -29,8 +30,7 @@ void SourceText::reserve(size_t cap) {
   char* p;
   if (cap >= kHuge) {
     cap = (cap + kHuge - 1) / kHuge * kHuge;
-    p = static_cast<char*>(std::aligned_alloc(kHuge, cap));
-    if (p) madvise(p, cap, MADV_HUGEPAGE);
+    p = static_cast<char*>(allocateHugePages(cap));
   } else {
     p = static_cast<char*>(std::malloc(cap));
   }

@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
+#include "common/numerics/point_grid.h"
 #include "common/source_loc.h"
 #include "mesh/element_types.h"
 
@@ -40,36 +40,16 @@ void deleteMesh(Mesh& mesh) { mesh.clearMesh(); }
 std::vector<size_t> mergeClosePoints(const std::vector<double>& xyz, double tol) {
   const size_t n = xyz.size() / 3;
   std::vector<size_t> rep(n);
+  // Cells of twice the tolerance: a match lies in the cells next to the point's.
   const double h = tol > 0 ? 2 * tol : 1.0;
-  struct KeyHash {
-    size_t operator()(const std::array<long long, 3>& k) const {
-      return size_t(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
-    }
-  };
-  std::unordered_map<std::array<long long, 3>, std::vector<size_t>, KeyHash> grid;
+  numerics::PointGrid grid(h);
   grid.reserve(n);
   for (size_t i = 0; i < n; i++) {
     const double* p = &xyz[3 * i];
-    std::array<long long, 3> k;
-    for (int c = 0; c < 3; c++) k[c] = (long long)std::floor(p[c] / h);
-    rep[i] = i;
-    bool found = false;
-    for (long long dx = -1; dx <= 1 && !found; dx++)
-      for (long long dy = -1; dy <= 1 && !found; dy++)
-        for (long long dz = -1; dz <= 1 && !found; dz++) {
-          auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
-          if (it == grid.end()) continue;
-          for (size_t j : it->second) {
-            const double* q = &xyz[3 * j];
-            if (std::abs(p[0] - q[0]) <= tol && std::abs(p[1] - q[1]) <= tol &&
-                std::abs(p[2] - q[2]) <= tol) {
-              rep[i] = j;
-              found = true;
-              break;
-            }
-          }
-        }
-    if (!found) grid[k].push_back(i);
+    rep[i] = grid.first(p, h, i, [&](std::uint64_t, const double* q) {
+      return std::abs(p[0] - q[0]) <= tol && std::abs(p[1] - q[1]) <= tol && std::abs(p[2] - q[2]) <= tol;
+    });
+    if (rep[i] == i) grid.insert(i, p);
   }
   return rep;
 }

@@ -13,7 +13,7 @@
 #include <unordered_map>
 
 #include "common/source_loc.h"
-#include "mesh/predicates.h"
+#include "common/numerics/predicates.h"
 #include "mesh/surface_parts.h"
 
 namespace geovm::mesh {
@@ -354,7 +354,7 @@ void LayerBuilder::build(const BoundaryLayerSpec& bl, const std::vector<int>& bl
 // counts on its positive side: collinear segments never cross.
 bool crosses(const double* a, const double* b, const double* c, const double* d) {
   auto sign = [](double x) { return x >= 0 ? 1 : -1; };
-  return sign(orient2d(a, b, c)) * sign(orient2d(a, b, d)) <= 0 && sign(orient2d(c, d, a)) * sign(orient2d(c, d, b)) <= 0;
+  return sign(numerics::orient2d(a, b, c)) * sign(numerics::orient2d(a, b, d)) <= 0 && sign(numerics::orient2d(c, d, a)) * sign(numerics::orient2d(c, d, b)) <= 0;
 }
 
 struct Box {

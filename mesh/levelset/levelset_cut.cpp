@@ -59,6 +59,7 @@ class Cutter {
   void cutPoint(const MeshEntity& e, const ElementBlock& b, size_t k);
   void cutLine(const MeshEntity& e, const ElementBlock& b, size_t k);
   void cutSurfaceElement(const MeshEntity& e, const ElementBlock& b, size_t k);
+  void addBorderLines(const MeshEntity& e, const std::vector<SubVertex>& sv, const std::vector<SubTri>& tris);
   Tag edgeNode(Tag a, Tag b, size_t prim, std::array<double, 3>* x, std::vector<double>* vals);
   Tag newNode(const std::array<double, 3>& x);
   void splitDisconnectedBorders(const std::set<int>& before);
@@ -375,6 +376,12 @@ void Cutter::cutSurfaceElement(const MeshEntity& e, const ElementBlock& b, size_
         for (int i : t.v) pn.push_back(sv[i].node);
     assignPhysicals(out, 2, reg, e.physicals);
   }
+  addBorderLines(e, sv, tris);
+}
+
+// The level-set line elements of a cut surface element: the sub-edges between an
+// inside and an outside piece `tris` of the element (vertices `sv`).
+void Cutter::addBorderLines(const MeshEntity& e, const std::vector<SubVertex>& sv, const std::vector<SubTri>& tris) {
   // The level-set lines: the edges between an inside and an outside piece.
   std::map<std::pair<int, int>, int> edgeSide;  // sub-edge -> 1 inside, 2 outside, 3 both
   std::vector<std::pair<int, int>> order;

@@ -13,70 +13,21 @@
 namespace geovm::mesh {
 
 PointLocator::PointLocator(double tolerance)
-    : tol_(tolerance > 0 ? tolerance : 1e-12), cellSize_(1000 * tol_), slots_(1024) {}
-
-std::int64_t PointLocator::cell(double v) const { return std::int64_t(std::floor(v / cellSize_)); }
-
-size_t PointLocator::hash(const Key& k) {
-  // splitmix64's finaliser over the three cell indices.
-  std::uint64_t h = 0;
-  for (std::int64_t c : k) {
-    h += std::uint64_t(c) + 0x9E3779B97F4A7C15ull;
-    h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
-    h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
-    h ^= h >> 31;
-  }
-  return size_t(h);
-}
-
-size_t PointLocator::slotOf(const Key& k) const {
-  const size_t mask = slots_.size() - 1;
-  for (size_t i = hash(k) & mask;; i = (i + 1) & mask)
-    if (slots_[i].head < 0 || slots_[i].key == k) return i;
-}
-
-void PointLocator::grow() {
-  std::vector<Slot> old(slots_.size() * 2);
-  old.swap(slots_);
-  for (const Slot& s : old)
-    if (s.head >= 0) slots_[slotOf(s.key)] = s;
-}
-
-void PointLocator::reserve(size_t n) {
-  entries_.reserve(entries_.size() + n);
-  while (2 * (used_ + n) > slots_.size()) grow();
-}
+    : tol_(tolerance > 0 ? tolerance : 1e-12), grid_(1000 * tol_) {}
 
 void PointLocator::insert(Tag t, const geo::Vec3& x) {
-  if (2 * (used_ + 1) > slots_.size()) grow();
-  const Key k{cell(x.x()), cell(x.y()), cell(x.z())};
-  Slot& s = slots_[slotOf(k)];
-  if (s.head < 0) s.key = k, ++used_;
-  entries_.push_back({t, x, s.head});
-  s.head = std::int32_t(entries_.size() - 1);
+  const double p[3] = {x.x(), x.y(), x.z()};
+  grid_.insert(t, p);
 }
 
 void PointLocator::insertEntity(const MeshEntity& e) {
-  entries_.reserve(entries_.size() + e.nodeTags.size());
-  for (size_t i = 0; i < e.nodeTags.size(); ++i)
-    insert(e.nodeTags[i], geo::Vec3(e.xyz[3 * i], e.xyz[3 * i + 1], e.xyz[3 * i + 2]));
+  grid_.reserve(e.nodeTags.size());
+  for (size_t i = 0; i < e.nodeTags.size(); ++i) grid_.insert(e.nodeTags[i], &e.xyz[3 * i]);
 }
 
 Tag PointLocator::find(const geo::Vec3& x) const {
-  Tag best = 0;
-  double bestDist = tol_;
-  std::int64_t lo[3], hi[3];
-  for (int d = 0; d < 3; ++d) lo[d] = cell(x[d] - tol_), hi[d] = cell(x[d] + tol_);
-  for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
-    for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
-      for (std::int64_t k = lo[2]; k <= hi[2]; ++k) {
-        const Slot& s = slots_[slotOf({i, j, k})];
-        for (std::int32_t e = s.head; e >= 0; e = entries_[e].next) {
-          const double d = (entries_[e].x - x).cwiseAbs().maxCoeff();
-          if (d <= bestDist) bestDist = d, best = entries_[e].tag;
-        }
-      }
-  return best;
+  const double p[3] = {x.x(), x.y(), x.z()};
+  return Tag(grid_.nearest(p, tol_, 0));
 }
 
 double layerFraction(const geo::ExtrudeLayers& l, int j, int k) {

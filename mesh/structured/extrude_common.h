@@ -9,6 +9,7 @@
 #include <functional>
 #include <vector>
 
+#include "common/numerics/point_grid.h"
 #include "geometry/entities.h"
 #include "mesh/mesh_data.h"
 #include "mesh/surface_parts.h"
@@ -18,9 +19,9 @@ namespace geovm::mesh {
 // Gmsh's Geometry.Tolerance (relative to the model's size) for finding nodes.
 inline constexpr double kNodeTolerance = 1e-8;
 
-// Nodes by position: a hash grid whose cells are much larger than the tolerance, so a
-// query looks at the (at most 8) cells the tolerance box touches. Flat storage: an
-// open-addressing table of cells, each the head of a chain of entries.
+// Nodes by position: the node nearest to a position within the tolerance, on the point
+// grid (common/numerics/point_grid.h) with cells much larger than the tolerance, so a
+// query looks at the (at most 8) cells the tolerance box touches.
 class PointLocator {
  public:
   explicit PointLocator(double tolerance);
@@ -28,29 +29,13 @@ class PointLocator {
   // Every node of the entity.
   void insertEntity(const MeshEntity& e);
   // Room for n more nodes without rehashing.
-  void reserve(size_t n);
+  void reserve(size_t n) { grid_.reserve(n); }
   // The node nearest to x within the tolerance, 0 if none.
   Tag find(const geo::Vec3& x) const;
 
  private:
-  using Key = std::array<std::int64_t, 3>;
-  struct Slot {
-    Key key{};
-    std::int32_t head = -1;  // -1: empty slot
-  };
-  struct Entry {
-    Tag tag;
-    geo::Vec3 x;
-    std::int32_t next;
-  };
-  std::int64_t cell(double v) const;
-  static size_t hash(const Key& k);
-  size_t slotOf(const Key& k) const;  // the slot holding k, or the empty one where it goes
-  void grow();
-  double tol_, cellSize_;
-  std::vector<Slot> slots_;
-  size_t used_ = 0;
-  std::vector<Entry> entries_;
+  double tol_;
+  numerics::PointGrid grid_;
 };
 
 // Normalised height (0 at the source, 1 at the top) of boundary k (0..numElements[j]) of

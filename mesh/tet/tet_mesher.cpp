@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "common/source_loc.h"
-#include "mesh/predicates.h"
+#include "common/numerics/predicates.h"
 #include "mesh/tet/tet_mesher.h"
 #include "mesh/tet/tet_safe.h"
 
@@ -254,7 +254,7 @@ size_t storeMesh(const VolumePLC& plc, const std::vector<double>& xyz, const std
       int v[5] = {plc.quads[4 * q], plc.quads[4 * q + 1], plc.quads[4 * q + 2], plc.quads[4 * q + 3],
                   int(n0 + q)};
       // The base turns counter-clockwise seen from the apex.
-      if (orient3d(&xyz[3 * v[0]], &xyz[3 * v[1]], &xyz[3 * v[2]], &xyz[3 * v[4]]) > 0) std::swap(v[1], v[3]);
+      if (numerics::orient3d(&xyz[3 * v[0]], &xyz[3 * v[1]], &xyz[3 * v[2]], &xyz[3 * v[4]]) > 0) std::swap(v[1], v[3]);
       pb.tags.push_back(nextElement++);
       for (int k = 0; k < 5; ++k) pb.nodes.push_back(tag[size_t(v[k])]);
     }
@@ -327,7 +327,7 @@ size_t meshUnstructuredVolume(const geo::Model& model, Mesh& mesh, const geo::Vo
   std::vector<int> tets(out->tetrahedronlist, out->tetrahedronlist + 4 * out->numberoftetrahedra);
   out.reset();
   for (size_t t = 0; t < tets.size(); t += 4)
-    if (orient3d(&xyz[3 * size_t(tets[t])], &xyz[3 * size_t(tets[t + 1])], &xyz[3 * size_t(tets[t + 2])],
+    if (numerics::orient3d(&xyz[3 * size_t(tets[t])], &xyz[3 * size_t(tets[t + 1])], &xyz[3 * size_t(tets[t + 2])],
                  &xyz[3 * size_t(tets[t + 3])]) > 0)
       std::swap(tets[t], tets[t + 1]);
   if (settings.optimize) {

@@ -11,7 +11,7 @@
 #include <limits>
 #include <numeric>
 
-#include "mesh/predicates.h"
+#include "common/numerics/predicates.h"
 #include "mesh/tri2d/tri2d_refine.h"
 
 namespace geovm::mesh {
@@ -164,7 +164,7 @@ std::vector<int> convexHull(const Triangulation& T, int n) {
     const size_t base = hull.size();
     for (auto it = begin; it != end; ++it) {
       while (hull.size() >= base + 2 &&
-             orient2d(&xy[2 * hull[hull.size() - 2]], &xy[2 * hull.back()], &xy[2 * *it]) < 0)
+             numerics::orient2d(&xy[2 * hull[hull.size() - 2]], &xy[2 * hull.back()], &xy[2 * *it]) < 0)
         hull.pop_back();
       hull.push_back(*it);
     }

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mesh/predicates.h"
+#include "common/numerics/predicates.h"
 #include "mesh/tri2d/tri2d_refine.h"
 
 namespace geovm::mesh::tri2d {
@@ -60,7 +60,7 @@ double Adapter::length(int a, int b) const {
 }
 
 double Adapter::quality(int a, int b, int c) const {
-  if (!(orient2d(T.p(a), T.p(b), T.p(c)) > 0)) return -1.0;
+  if (!(numerics::orient2d(T.p(a), T.p(b), T.p(c)) > 0)) return -1.0;
   if (!opt.metric) return shapeQuality(T.p(a), T.p(b), T.p(c), nullptr);
   double m[3];
   for (int k = 0; k < 3; ++k) m[k] = (S.m[3 * a + k] + S.m[3 * b + k] + S.m[3 * c + k]) / 3.0;

@@ -7,7 +7,7 @@
 #include <unordered_map>
 
 #include "mesh/tri2d/delaunay2d.h"
-#include "mesh/predicates.h"
+#include "common/numerics/predicates.h"
 
 namespace geovm::mesh {
 namespace {
@@ -44,7 +44,7 @@ std::string checkTriangulation(const std::vector<double>& xy, const std::vector<
       report(fmt::format("triangle {} has an invalid node index", t));
       continue;
     }
-    const double o = orient2d(P + 2 * v[0], P + 2 * v[1], P + 2 * v[2]);
+    const double o = numerics::orient2d(P + 2 * v[0], P + 2 * v[1], P + 2 * v[2]);
     if (!(o > 0)) report(fmt::format("triangle {} is not counter-clockwise (orient2d {})", t, o));
     const double* a = P + 2 * v[0];
     const double* b = P + 2 * v[1];
@@ -72,7 +72,7 @@ std::string checkTriangulation(const std::vector<double>& xy, const std::vector<
     if (e.n == 2 && isB) report(fmt::format("segment {}-{} is inside the mesh", a, b));
     if (spec.delaunay && e.n == 2 && !isB && !emb.count(key)) {
       const int* t = &tris[3 * e.tri[0]];
-      const double s = incircle(P + 2 * t[0], P + 2 * t[1], P + 2 * t[2], P + 2 * e.opp[1]);
+      const double s = numerics::incircle(P + 2 * t[0], P + 2 * t[1], P + 2 * t[2], P + 2 * e.opp[1]);
       if (s > 0) report(fmt::format("edge {}-{} is not locally Delaunay", a, b));
     }
   }

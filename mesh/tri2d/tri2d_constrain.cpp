@@ -5,7 +5,7 @@
 
 #include <deque>
 
-#include "mesh/predicates.h"
+#include "common/numerics/predicates.h"
 #include "mesh/tri2d/tri2d_core.h"
 
 namespace geovm::mesh::tri2d {
@@ -39,7 +39,7 @@ void Triangulation::recoverSegment(int a, int b, uint8_t kind) {
   const int start = cv;
   for (;;) {
     const int x = tv[nextC(cv)], y = tv[prevC(cv)];
-    const double ox = orient2d(pa, p(x), pb), oy = orient2d(pa, p(y), pb);
+    const double ox = numerics::orient2d(pa, p(x), pb), oy = numerics::orient2d(pa, p(y), pb);
     if (ox == 0 && (p(x)[0] - pa[0]) * (pb[0] - pa[0]) + (p(x)[1] - pa[1]) * (pb[1] - pa[1]) > 0)
       onSegment(x);
     if (ox > 0 && oy < 0) break;
@@ -60,7 +60,7 @@ void Triangulation::recoverSegment(int a, int b, uint8_t kind) {
     const int o = tn[e];
     const int z = tv[o];
     if (z == b) break;
-    const double oz = orient2d(pa, pb, p(z));
+    const double oz = numerics::orient2d(pa, pb, p(z));
     if (oz == 0) onSegment(z);
     // Triangle o is (z, y, x): leave through (x, z) (opposite y) if z is left of a->b,
     // else through (z, y) (opposite x).
@@ -82,7 +82,7 @@ void Triangulation::recoverSegment(int a, int b, uint8_t kind) {
     flip(ec);
     touched.insert(touched.end(), {3 * t, 3 * t + 1, 3 * t + 2, 3 * u, 3 * u + 2});
     const int pv = tv[3 * t], qv = tv[3 * t + 2];
-    const double op = orient2d(pa, pb, p(pv)), oq = orient2d(pa, pb, p(qv));
+    const double op = numerics::orient2d(pa, pb, p(pv)), oq = numerics::orient2d(pa, pb, p(qv));
     if ((op > 0 && oq < 0) || (op < 0 && oq > 0))
       crossed.push_back(op < 0 ? std::pair{pv, qv} : std::pair{qv, pv});
   }

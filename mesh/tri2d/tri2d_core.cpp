@@ -6,7 +6,7 @@
 #include <bit>
 #include <cmath>
 
-#include "mesh/predicates.h"
+#include "common/numerics/predicates.h"
 
 namespace geovm::mesh::tri2d {
 
@@ -138,7 +138,7 @@ int Triangulation::locate(const double* q, int start, bool stopAtConstraint) {
       const int c = 3 * t + (r + k) % 3;
       if (c == from) continue;
       const int a = tv[nextC(c)], b = tv[prevC(c)];
-      if (orient2d(p(a), p(b), q) < 0) {
+      if (numerics::orient2d(p(a), p(b), q) < 0) {
         if (tn[c] < 0) return -1;  // outside the bounding triangle
         if (stopAtConstraint && tc[c] != kFree) return -1;
         from = tn[c];
@@ -153,9 +153,9 @@ int Triangulation::locate(const double* q, int start, bool stopAtConstraint) {
 // Sign of incircle(triangle t, q) with the symbolic tie-break (vertex ids as priorities).
 double Triangulation::inCircleSign(int t, const double* q, int64_t qid) const {
   const int a = tv[3 * t], b = tv[3 * t + 1], c = tv[3 * t + 2];
-  const double s = incircle(p(a), p(b), p(c), q);
+  const double s = numerics::incircle(p(a), p(b), p(c), q);
   if (s != 0) return s;
-  return incircleTieBreak(p(a), p(b), p(c), q, a, b, c, qid);
+  return numerics::incircleTieBreak(p(a), p(b), p(c), q, a, b, c, qid);
 }
 
 Triangulation::Refusal Triangulation::findCavity(const double* q, int t0, bool refining) {
@@ -164,7 +164,7 @@ Triangulation::Refusal Triangulation::findCavity(const double* q, int t0, bool r
     const double* a = p(tv[nextC(c)]);
     const double* b = p(tv[prevC(c)]);
     if ((a[0] == q[0] && a[1] == q[1]) || (b[0] == q[0] && b[1] == q[1])) return Refusal::Duplicate;
-    if (tc[c] != kFree && orient2d(a, b, q) == 0) return Refusal::OnConstraint;
+    if (tc[c] != kFree && numerics::orient2d(a, b, q) == 0) return Refusal::OnConstraint;
   }
   const int64_t qid = int64_t(numVertices()) + 1;  // larger than every vertex: q is "new"
   if (stamp_ > 0x7fff0000) {
@@ -202,7 +202,7 @@ Triangulation::Refusal Triangulation::findCavity(const double* q, int t0, bool r
     // boundary edge q does not see, and grow the cavity again without them.
     bool star = true;
     for (const CavityEdge& e : boundary) {
-      if (orient2d(p(e.a), p(e.b), q) > 0) continue;
+      if (numerics::orient2d(p(e.a), p(e.b), q) > 0) continue;
       if (e.inner == t0 || round > 20) return Refusal::NotVisible;
       excl_[e.inner] = exclStamp;
       star = false;
@@ -273,7 +273,7 @@ bool Triangulation::isConvexQuad(int c) const {
   const double* a = p(tv[nextC(c)]);
   const double* b = p(tv[prevC(c)]);
   const double* q = p(tv[o]);
-  return orient2d(pp, a, q) > 0 && orient2d(q, b, pp) > 0;
+  return numerics::orient2d(pp, a, q) > 0 && numerics::orient2d(q, b, pp) > 0;
 }
 
 bool Triangulation::shouldFlipDelaunay(int c) const {

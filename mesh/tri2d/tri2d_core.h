@@ -3,7 +3,7 @@
 // 3 * triangle + local index of the opposite vertex), a free list for deleted triangles,
 // Bowyer-Watson insertion with a stochastic visibility walk, edge flips, spatial sorting
 // (BRIO rounds in Hilbert order), constrained edge recovery and inside/outside
-// classification. All decisions use the exact predicates of mesh/predicates.h.
+// classification. All decisions use the exact predicates of common/numerics/predicates.h.
 #pragma once
 #include <cstdint>
 #include <stdexcept>

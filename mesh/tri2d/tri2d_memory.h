@@ -6,32 +6,23 @@
 // app/main.cpp advises the heap's first 64 MiB already; this covers larger meshes.
 #pragma once
 #include <cstddef>
-#include <cstdint>
 #include <new>
 #include <vector>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
+#include "common/huge_pages.h"
 
 namespace geovm::mesh::tri2d {
 
 template <class T>
 struct HugePageAllocator {
   using value_type = T;
-  static constexpr size_t kHuge = size_t(2) << 20;  // 2 MiB
-
   HugePageAllocator() = default;
   template <class U>
   HugePageAllocator(const HugePageAllocator<U>&) {}
 
   T* allocate(size_t n) {
     void* p = ::operator new(n * sizeof(T));
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    const auto a = reinterpret_cast<std::uintptr_t>(p);
-    const auto begin = (a + kHuge - 1) / kHuge * kHuge, end = (a + n * sizeof(T)) / kHuge * kHuge;
-    if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#endif
+    adviseHugePages(p, n * sizeof(T));
     return static_cast<T*>(p);
   }
 

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mesh/predicates.h"
+#include "common/numerics/predicates.h"
 #include "mesh/tri2d/tri2d_refine.h"
 
 namespace geovm::mesh {
@@ -114,7 +114,7 @@ double starQuality(Triangulation& t, const SizeField& s, const VertexStars& st, 
   for (int k = st.start[v]; k < st.start[v + 1] && worst > stopBelow; ++k) {
     const int c = st.inc[k];
     const int a = t.tv[nextC(c)], w = t.tv[prevC(c)];
-    if (orient2d(t.p(v), t.p(a), t.p(w)) <= 0) {
+    if (numerics::orient2d(t.p(v), t.p(a), t.p(w)) <= 0) {
       worst = -1.0;
       break;
     }
@@ -165,7 +165,7 @@ int64_t removeLowValence(Triangulation& t, const SizeField& s, int firstFree) {
   // nodes across) the low-valence nodes are the refinement.
   constexpr double kRL = 1.5;
   auto triQ = [&](int a, int b, int c) {
-    if (!(orient2d(t.p(a), t.p(b), t.p(c)) > 0)) return -1.0;
+    if (!(numerics::orient2d(t.p(a), t.p(b), t.p(c)) > 0)) return -1.0;
     double mm[3];
     for (int k = 0; k < 3; ++k) mm[k] = (s.m[3 * a + k] + s.m[3 * b + k] + s.m[3 * c + k]) / 3.0;
     if (radiusRatio(t.p(a), t.p(b), t.p(c), mm) > kRL) return -1.0;

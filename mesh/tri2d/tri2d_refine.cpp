@@ -9,7 +9,7 @@
 #include <cmath>
 #include <limits>
 
-#include "mesh/predicates.h"
+#include "common/numerics/predicates.h"
 
 namespace geovm::mesh::tri2d {
 
@@ -300,7 +300,7 @@ int Refiner::tryInsert(const double q[2], int start) {
   const int* tv = &T.tv[3 * lt];
   double w[3], hs = 0, ws = 0;
   for (int i = 0; i < 3; ++i) {
-    w[i] = std::max(0.0, orient2d(T.p(tv[(i + 1) % 3]), T.p(tv[(i + 2) % 3]), q));
+    w[i] = std::max(0.0, numerics::orient2d(T.p(tv[(i + 1) % 3]), T.p(tv[(i + 2) % 3]), q));
     ws += w[i];
   }
   double mq[3] = {0, 0, 0};  // the metric interpolated likewise
@@ -343,7 +343,7 @@ void Refiner::reserve() {
   for (int t = 0; t < T.numTriangleSlots(); ++t) {
     if (T.reg[t] != kInside) continue;
     const int a = T.tv[3 * t], b = T.tv[3 * t + 1], c = T.tv[3 * t + 2];
-    const double area = 0.5 * orient2d(T.p(a), T.p(b), T.p(c));
+    const double area = 0.5 * numerics::orient2d(T.p(a), T.p(b), T.p(c));
     double m[3];
     meanMetric(t, m);
     tris += area * std::sqrt(std::max(0.0, m[0] * m[2] - m[1] * m[1])) / (std::sqrt(3.0) / 4.0);

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "mesh/tri2d/delaunay2d.h"
-#include "mesh/predicates.h"
+#include "common/numerics/predicates.h"
 
 using namespace geovm::mesh;
 
@@ -59,9 +59,9 @@ TEST(Delaunay2D, SmallSetBruteForceEmptyCircles) {
     const double* a = &m.xy[2 * m.tris[t]];
     const double* b = &m.xy[2 * m.tris[t + 1]];
     const double* c = &m.xy[2 * m.tris[t + 2]];
-    ASSERT_GT(orient2d(a, b, c), 0);
+    ASSERT_GT(geovm::numerics::orient2d(a, b, c), 0);
     for (int v = 0; v < 400; ++v) {
-      ASSERT_LE(incircle(a, b, c, &m.xy[2 * v]), 0) << "triangle " << t / 3 << " point " << v;
+      ASSERT_LE(geovm::numerics::incircle(a, b, c, &m.xy[2 * v]), 0) << "triangle " << t / 3 << " point " << v;
       ++checked;
     }
   }

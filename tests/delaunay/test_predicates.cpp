@@ -5,9 +5,9 @@
 #include <random>
 
 #include "delaunay/exact_ref.h"
-#include "mesh/predicates.h"
+#include "common/numerics/predicates.h"
 
-using namespace geovm::mesh;
+using namespace geovm::numerics;
 using geovm::test::exactIncircle;
 using geovm::test::exactInsphere;
 using geovm::test::exactOrient2d;

@@ -4,14 +4,14 @@
 // evaluates the same determinant from exact coordinate differences (each a 2-component
 // expansion), so its sign is the sign of the true determinant.
 // The file must be compiled without floating-point contraction (ISO C++ mode does that).
-#include "mesh/predicates.h"
+#include "common/numerics/predicates.h"
 
 #include <algorithm>
 #include <array>
 #include <utility>
 #include <vector>
 
-namespace geovm::mesh {
+namespace geovm::numerics {
 namespace {
 
 // x + y == a + b exactly, x = fl(a + b) (Knuth).
@@ -365,4 +365,4 @@ int incircleTieBreak(const double* a, const double* b, const double* c, const do
   return 0;
 }
 
-}  // namespace geovm::mesh
+}  // namespace geovm::numerics

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdint>
 
-namespace geovm::mesh {
+namespace geovm::numerics {
 
 namespace pred_detail {
 constexpr double kEps = 1.1102230246251565e-16;  // 2^-53: half an ulp of 1
@@ -73,4 +73,4 @@ int incircleSoS(const double* a, const double* b, const double* c, const double*
 int incircleTieBreak(const double* a, const double* b, const double* c, const double* d,
                      int64_t ia, int64_t ib, int64_t ic, int64_t id);
 
-}  // namespace geovm::mesh
+}  // namespace geovm::numerics

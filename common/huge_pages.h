@@ -1,0 +1,18 @@
+// Transparent huge pages (Linux) for large, long-lived allocations: the one place where
+// geovm advises memory. Page faults are slow on the shared virtual machines geovm runs
+// on; a 2 MiB huge page replaces 512 of them. Elsewhere the calls do nothing special.
+#pragma once
+#include <cstddef>
+
+namespace geovm {
+
+inline constexpr size_t kHugePageSize = size_t(2) << 20;  // 2 MiB
+
+// Advises the whole huge pages inside [p, p + size) (none if the range holds none).
+void adviseHugePages(const void* p, size_t size);
+
+// `size` bytes (a multiple of kHugePageSize) aligned on a huge page and advised, to be
+// released with std::free; nullptr when the allocation fails.
+void* allocateHugePages(size_t size);
+
+}  // namespace geovm
