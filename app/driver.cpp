@@ -13,7 +13,6 @@
 #include "lang/parser.h"
 #include "lang/runner.h"
 #include "repl/repl.h"
-#include "stdlib/geo_common.h"
 #include "stdlib/session.h"
 
 namespace geovm {
@@ -63,20 +62,15 @@ void runInputs(const CommandLine& cl, lang::Runner& runner) {
   }
 }
 
-// What comes after the scripts: -0/-1 (and -2/-3 up to 1D, then an error) and the
-// output file (stdlib/geo_common.h), as gmsh's batch mode does.
+// What comes after the scripts: -0/-1/-2/-3 and the output file (the session API,
+// stdlib/session.h), as gmsh's batch mode does.
 int finishBatch(const CommandLine& cl, stdlib::Session& session, Log& log) {
   if (cl.exitAfterParse || (cl.meshDim < 0 && !cl.save)) return 0;
   try {
-    if (cl.meshDim >= 0) stdlib::meshModel(session, cl.meshDim);
-    std::string out = cl.output;
-    if (out.empty()) {
-      const std::string first = cl.files.empty() ? std::string("untitled.geo") : cl.files[0];
-      auto w = stdlib::writeSettings(session);
-      mesh::Format f = w.format == int(mesh::Format::Auto) ? mesh::Format::Msh : mesh::Format(w.format);
-      out = first.substr(0, first.size() - extensionOf(first).size()) + "." + mesh::formatName(f);
-    }
-    stdlib::saveMesh(session, out);
+    if (cl.meshDim >= 0) session.meshTo(cl.meshDim);
+    const std::string out =
+        !cl.output.empty() ? cl.output : session.defaultOutputPath(cl.files.empty() ? "untitled.geo" : cl.files[0]);
+    session.save(out);
   } catch (const ScriptError& e) {
     log.error(e.what());
     return 1;

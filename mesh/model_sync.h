@@ -1,41 +1,20 @@
 // From the geometry model to the mesh: fills the mesh's entities (topology with
 // orientation signs, physical groups, names, bounding boxes) from the built-in CAD
-// model, as Gmsh synchronises its GEO kernel into its model, and meshes points (0D)
-// and curves (1D) with the 1D mesher. Settings come as a plain struct (stdlib fills it
-// from the option database).
+// model, as Gmsh synchronises its GEO kernel into its model. The meshers then fill the
+// entities (curve_mesher.h, surface_mesher.h, volume_mesher.h).
 #pragma once
-#include <functional>
+#include <map>
 
-#include "common/log.h"
 #include "geometry/model.h"
 #include "mesh/mesh_data.h"
-#include "mesh/mesher1d.h"
 
 namespace geovm::mesh {
-
-// The options the 0D/1D meshing steps read.
-struct MeshSettings {
-  Mesh1DOptions curve;            // Mesh.MinimumCurveNodes, ... (modelSize is computed)
-  double sizeFactor = 1.0;        // Mesh.MeshSizeFactor (-clscale)
-  double sizeMin = 0.0;           // Mesh.MeshSizeMin (-clmin)
-  double sizeMax = 1e22;          // Mesh.MeshSizeMax (-clmax)
-  bool sizeFromPoints = true;     // Mesh.MeshSizeFromPoints
-  int sizeFromCurvature = 0;      // Mesh.MeshSizeFromCurvature (elements per 2*pi)
-  // Curves of recombined surfaces get the node parity recombination needs.
-  bool recombineAll = false;       // Mesh.RecombineAll
-  int recombinationAlgorithm = 1;  // Mesh.RecombinationAlgorithm
-  // The background size field's size at a point of a curve (the curve's tag is for
-  // fields restricted to entities; empty: no background field).
-  std::function<double(int curve, double x, double y, double z)> field;
-};
 
 // Replaces the entities of `mesh` (and their mesh) by those of `model`.
 void syncEntities(const geo::Model& model, Mesh& mesh);
 
-// Meshes every point and curve of `model` into `mesh` (whose entities come from
-// syncEntities): one node and one point element per point, then the line elements of
-// each curve, with node and element tags numbered as Gmsh numbers them (points first,
-// then curves by increasing tag).
-void meshCurves(const geo::Model& model, Mesh& mesh, const MeshSettings& settings, Log& log);
+// The points of Gmsh's model by tag: the kernel's and those only Gmsh's model still
+// holds (Model::stalePoints).
+std::map<int, const geo::Point*> modelPoints(const geo::Model& model);
 
 }  // namespace geovm::mesh

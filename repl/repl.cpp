@@ -17,7 +17,7 @@
 #include "lang/lexer.h"
 #include "lang/parser.h"
 #include "repl/line_editor.h"
-#include "stdlib/geo_common.h"
+#include "stdlib/session.h"
 
 namespace geovm::repl {
 namespace {
@@ -304,15 +304,13 @@ bool Repl::dotCommand(const std::string& line) {
     if (arg.empty() || *end || d < 0 || d > 3 || d != int(d))
       session_.log.error(".mesh needs a dimension: 0, 1, 2 or 3");
     else
-      return guarded([&] { stdlib::meshModel(session_, int(d)); });
+      return guarded([&] { session_.meshTo(int(d)); });
   } else if (cmd == ".save") {
     if (arg.empty()) session_.log.error(".save needs a file name");
-    else return guarded([&] { stdlib::saveMesh(session_, arg); });
+    else return guarded([&] { session_.save(arg); });
   }
   else if (cmd == ".reset") {
-    session_.model = geo::Model();
-    session_.mesh.clear();
-    session_.meshedDim = -1;
+    session_.clearModel();
     return execute("Delete Variables; Delete Options;");
   }
   else if (cmd == ".load") {

@@ -1,8 +1,8 @@
 // Mesh size fields as scripts define them (manual §2.3.1): `Field[t] = Type;`,
 // `Field[t].Option = value;` (checked against the type's options, mesh/fields/field.h),
 // `Delete Field[t];`, `Background Field = t;`, `BoundaryLayer Field = t;` and newf. The
-// definitions live in the session; meshModel (geo_common.cpp) compiles them for the
-// meshers.
+// definitions live in the session; the meshing pipeline (mesh/mesh_model.cpp)
+// compiles them for the meshers.
 #include <fmt/format.h>
 
 #include <algorithm>

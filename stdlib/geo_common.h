@@ -1,17 +1,15 @@
-// What the geometry and mesh natives share: the session's model, the Geometry.* and
-// Mesh.* options read into the modules' settings structs, entity selections out of
-// command blocks, and command results (tags, or (dim, tag) pairs when nested).
+// What the geometry and mesh natives share: the session's model (with the check that the
+// built-in kernel is in effect), the options read into the modules' settings
+// (option_settings.h), entity selections out of command blocks, and command results
+// (tags, or (dim, tag) pairs when nested).
 #pragma once
 #include <initializer_list>
 #include <span>
 #include <vector>
 
 #include "geometry/model.h"
-#include "mesh/io/mesh_io.h"
-#include "mesh/model_sync.h"
-#include "mesh/surface_mesher.h"
-#include "mesh/volume_mesher.h"
 #include "stdlib/command_args.h"
+#include "stdlib/option_settings.h"
 #include "stdlib/session.h"
 #include "vm/native.h"
 
@@ -28,16 +26,6 @@ std::span<const vm::NativeReg> levelsetNatives(); // levelset_natives.cpp: Level
 // (SetFactory("OpenCASCADE") makes geometry commands fail with a clear error).
 Session& builtinKernel(vm::VM& vm, const char* command);
 
-// Geometry.* options (and General.ExpertMode), read at each call.
-geo::GeoSettings geoSettings(const Session& s);
-// Mesh.* options for the 0D/1D meshers and for the writers.
-mesh::MeshSettings meshSettings(const Session& s);
-// Mesh.* options for the 2D meshers.
-mesh::SurfaceMeshSettings surfaceMeshSettings(const Session& s);
-// Mesh.* options for the 3D meshers.
-mesh::VolumeMeshSettings volumeMeshSettings(const Session& s);
-mesh::WriteSettings writeSettings(const Session& s);
-
 // The tag in `Cmd(tag) = ...` (a number).
 int entityTag(const CommandArgs& c, const char* what);
 
@@ -49,19 +37,5 @@ std::vector<geo::DimTag> selection(Session& s, const ItemBlock& block, const cha
 // The value a command returns: its tags (mode 1), (dim, tag) pairs (mode 2, nested),
 // or nothing (a statement).
 vm::Value result(const CommandArgs& c, const std::vector<geo::DimTag>& ents);
-
-// Meshes the model up to `dim` (0 or 1; 2 and 3 throw "not implemented") into the
-// session's mesh, as `Mesh dim;` and the -N flags do.
-void meshModel(Session& s, int dim);
-// After meshing up to `dim` (meshModel): Mesh.SubdivisionAlgorithm (dim >= 2) and
-// Mesh.ElementOrder, as Gmsh runs them (mesh_cmd_natives.cpp).
-void finishMesh(Session& s, int dim);
-// Sets the Mesh.Nb* statistics options from the current mesh.
-void publishMeshCounts(Session& s);
-// Writes the session's mesh (synchronising the entities first if it was never meshed).
-void saveMesh(Session& s, const std::string& path);
-// Merge "file.msh" / "file.stl" and mesh files on the command line: their mesh becomes
-// discrete entities of the session's mesh, kept when the CAD model is synchronised.
-void registerMeshReaders(Session& s);
 
 }  // namespace geovm::stdlib

@@ -233,7 +233,7 @@ Value SetMaxTagCurve(vm::VM& vm, Args a) { return setMaxTag(vm, a, 1); }
 Value SetMaxTagSurface(vm::VM& vm, Args a) { return setMaxTag(vm, a, 2); }
 Value SetMaxTagVolume(vm::VM& vm, Args a) { return setMaxTag(vm, a, 3); }
 
-// `Mesh N;`: meshes now (0D and 1D; 2D and 3D stop with an error).
+// `Mesh N;`: meshes the model up to dimension N now.
 Value MeshCmd(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
@@ -241,7 +241,7 @@ Value MeshCmd(vm::VM& vm, Args a) {
   if (d.size() != 1) throw ScriptError("Mesh needs a dimension");
   int dim = int(d[0]);
   if (dim < 0 || dim > 3) throw ScriptError(fmt::format("Mesh {}: the dimension must be 0 to 3", dim));
-  meshModel(s, dim);
+  s.meshTo(dim);
   return {};
 }
 
@@ -250,7 +250,7 @@ Value Save(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
   if (c.operands.size() != 1 || !c.operands.item(0).isStr()) throw ScriptError("Save needs a file name");
-  saveMesh(s, resolvePath(c.operands.item(0).str(), vm.currentFile()));
+  s.save(resolvePath(c.operands.item(0).str(), vm.currentFile()));
   return {};
 }
 
@@ -265,19 +265,12 @@ Value Print(vm::VM& vm, Args a) {
     throw ScriptError(fmt::format("Print \"{}\": printing images is not implemented yet", path));
   mesh::WriteSettings w = writeSettings(s);
   w.format = 10;  // from the extension, whatever Mesh.Format says
-  if (s.meshedDim < 0) {
-    s.model.synchronize();
-    mesh::syncEntities(s.model, s.mesh);
-  }
-  const std::string full = resolvePath(path, vm.currentFile());
-  s.log.infof("Writing '{}'...", full);
-  mesh::writeMesh(s.mesh, full, w);
-  s.log.infof("Done writing '{}'", full);
+  s.save(resolvePath(path, vm.currentFile()), w);
   return {};
 }
 
 // Homology / Cohomology / Betti [(dims)] [{{domain}, {subdomain}}]: recorded on the
-// model; Gmsh computes them after meshing (meshModel stops: not implemented yet).
+// model; Gmsh computes them after meshing (meshing stops: not implemented yet).
 Value HomologyCmd(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);

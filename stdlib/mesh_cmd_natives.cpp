@@ -1,6 +1,6 @@
 // Commands that change a finished mesh: `RefineMesh;`, `SetOrder N;`, `RecombineMesh;`,
-// `OptimizeMesh "Laplace2D";`, and the steps Gmsh runs after meshing (finishMesh:
-// Mesh.SubdivisionAlgorithm, Mesh.ElementOrder).
+// `OptimizeMesh "Laplace2D";` (the steps Gmsh runs after meshing are in
+// mesh/mesh_model.cpp).
 #include <fmt/format.h>
 
 #include <chrono>
@@ -10,6 +10,7 @@
 
 #include "mesh/element_types.h"
 #include "mesh/high_order.h"
+#include "mesh/mesh_model.h"
 #include "mesh/quad/recombine.h"
 #include "stdlib/geo_common.h"
 
@@ -20,21 +21,10 @@ using Args = std::span<Value>;
 
 namespace {
 
-mesh::OrderSettings orderSettings(const Session& s, int order) {
-  mesh::OrderSettings o;
-  o.order = order;
-  o.incomplete = s.options.number("Mesh.SecondOrderIncomplete") != 0;
-  o.linear = s.options.number("Mesh.SecondOrderLinear") != 0;
-  return o;
-}
-
+// `RefineMesh;`: Mesh.SubdivisionAlgorithm's subdivision of the finished mesh.
 void refine(Session& s) {
-  const int sub = int(s.options.number("Mesh.SubdivisionAlgorithm"));
-  if (sub == 2 || sub == 3)
-    throw ScriptError(fmt::format("Mesh.SubdivisionAlgorithm = {} ({}) is not implemented (0 and 1 are)", sub,
-                                  sub == 2 ? "all hexahedra" : "barycentric"));
-  s.log.info("Refining mesh...");
-  mesh::refineMesh(&s.model, s.mesh, sub == 1, s.options.number("Mesh.SecondOrderLinear") != 0, s.log);
+  mesh::subdivideMesh(&s.model, s.mesh, int(s.options.number("Mesh.SubdivisionAlgorithm")),
+                      s.options.number("Mesh.SecondOrderLinear") != 0, s.log);
 }
 
 // Every node's coordinates (pointers valid while no node is added).
@@ -135,28 +125,5 @@ const vm::NativeReg kMeshCmdNatives[] = {
 }  // namespace
 
 std::span<const vm::NativeReg> meshCmdNatives() { return kMeshCmdNatives; }
-
-void finishMesh(Session& s, int dim) {
-  if (dim >= 2 && int(s.options.number("Mesh.SubdivisionAlgorithm")) != 0) refine(s);
-  const int order = int(s.options.number("Mesh.ElementOrder"));
-  if (dim >= 1 && order > 1) mesh::setOrder(&s.model, s.mesh, orderSettings(s, order), s.log);
-  publishMeshCounts(s);
-}
-
-// Mesh.NbNodes, Mesh.NbTriangles, ...: Gmsh's read-only statistics options, which scripts
-// read after `Mesh N;` (e.g. to check the number of tetrahedra).
-void publishMeshCounts(Session& s) {
-  using mesh::Family;
-  std::map<Family, double> counts;
-  for (const mesh::MeshEntity& e : s.mesh.entities())
-    for (const mesh::ElementBlock& b : e.blocks) counts[mesh::elementType(b.type).family] += double(b.size());
-  s.options.setNumber("Mesh.NbNodes", double(s.mesh.numNodes()));
-  s.options.setNumber("Mesh.NbTriangles", counts[Family::Triangle]);
-  s.options.setNumber("Mesh.NbQuadrangles", counts[Family::Quadrangle]);
-  s.options.setNumber("Mesh.NbTetrahedra", counts[Family::Tetrahedron]);
-  s.options.setNumber("Mesh.NbHexahedra", counts[Family::Hexahedron]);
-  s.options.setNumber("Mesh.NbPrisms", counts[Family::Prism]);
-  s.options.setNumber("Mesh.NbPyramids", counts[Family::Pyramid]);
-}
 
 }  // namespace geovm::stdlib

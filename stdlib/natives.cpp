@@ -21,7 +21,6 @@ void registerAllNatives(vm::VM& vm) {
   vm.registerNatives(meshCmdNatives());
   vm.registerNatives(levelsetNatives());
   vm.registerNatives(structNatives());
-  // Geometry, mesh and post-processing natives are registered here as those modules land.
 }
 
 double argNum(std::span<vm::Value> a, size_t i, const char* fn) { return vm::toNumber(a[i], fn); }

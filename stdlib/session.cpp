@@ -4,10 +4,26 @@
 #include <fmt/format.h>
 
 #include "common/paths.h"
-#include "stdlib/geo_common.h"
+#include "mesh/model_sync.h"
 #include "stdlib/natives.h"
+#include "stdlib/option_settings.h"
 
 namespace geovm::stdlib {
+namespace {
+
+// Merge "file.msh" / "file.stl" and mesh files on the command line: their mesh becomes
+// discrete entities of the session's mesh, kept when the CAD model is synchronised.
+void registerMeshReaders(Session& s) {
+  auto read = [](Session& s, const std::string& path) {
+    s.log.infof("Reading '{}'...", path);
+    mesh::readMesh(s.mesh, path);
+    s.log.infof("Done reading '{}'", path);
+  };
+  for (const char* ext : {".msh", ".stl"}) s.readers[ext] = read;
+}
+
+}  // namespace
+
 Session::Session(Log& l) : log(l), vm(l) {
   vm.setHost(this);
   vm.setOptions(&options);
@@ -39,6 +55,35 @@ void Session::mergeDataFile(const std::string& path) {
     throw ScriptError(fmt::format("Cannot merge '{}': the {} format is not supported yet", path,
                                   ext.empty() ? "(no extension)" : ext));
   it->second(*this, path);
+}
+
+void Session::meshTo(int dim) {
+  mesh::meshModel(model, mesh, meshModelSettings(*this), dim, meshedDim, log);
+  publishMeshCounts(*this);
+}
+
+void Session::save(const std::string& path) { save(path, writeSettings(*this)); }
+
+void Session::save(const std::string& path, const mesh::WriteSettings& w) {
+  if (meshedDim < 0) {  // never meshed: the entities (and physical groups) of the model
+    model.synchronize();
+    mesh::syncEntities(model, mesh);
+  }
+  log.infof("Writing '{}'...", path);
+  mesh::writeMesh(mesh, path, w);
+  log.infof("Done writing '{}'", path);
+}
+
+void Session::clearModel() {
+  model = geo::Model();
+  mesh.clear();
+  meshedDim = -1;
+}
+
+std::string Session::defaultOutputPath(const std::string& input) const {
+  const int f = writeSettings(*this).format;
+  const mesh::Format format = f == int(mesh::Format::Auto) ? mesh::Format::Msh : mesh::Format(f);
+  return input.substr(0, input.size() - extensionOf(input).size()) + "." + mesh::formatName(format);
 }
 
 }  // namespace geovm::stdlib

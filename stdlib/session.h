@@ -1,8 +1,9 @@
 // The session: everything one geovm run works on, passed explicitly (no globals). It
-// owns the option database, the VM (with its global variables, macros and natives) and
-// the ONELAB parameters, and refers to the Log. The geometry model, the mesh and the
-// post-processing views belong here too; the modules that implement them add their
-// members in the marked place.
+// owns the option database, the VM (with its global variables, macros and natives), the
+// ONELAB parameters, the geometry model, the mesh and the size fields, and refers to
+// the Log. Its API (meshTo, save, mergeDataFile, the options) is what the driver, the
+// REPL and the natives call to mesh, save and read; the work is done by the modules
+// (mesh/mesh_model.h meshes, mesh/io/mesh_io.h writes and reads).
 #pragma once
 #include <functional>
 #include <map>
@@ -13,6 +14,7 @@
 #include "common/log.h"
 #include "geometry/model.h"
 #include "mesh/fields/field.h"
+#include "mesh/io/mesh_io.h"
 #include "mesh/levelset/levelset.h"
 #include "mesh/mesh_data.h"
 #include "stdlib/options.h"
@@ -59,14 +61,27 @@ class Session {
   // Merges a data file with its reader; without one, a "not supported yet" error.
   void mergeDataFile(const std::string& path);
 
-  // --- The model, mesh and views live here (added by the geometry, mesh and post
-  // modules).
+  // Meshes the model up to `dim` (0 to 3), as `Mesh dim;` and the -N flags do, with the
+  // options and size fields in effect (mesh/mesh_model.h), and sets the Mesh.Nb*
+  // statistics. Throws ScriptError for what cannot be meshed.
+  void meshTo(int dim);
+  // Writes the mesh (the model's entities alone when it was never meshed) to `path`, in
+  // the format Mesh.Format selects (its extension for "auto") or with settings `w`.
+  void save(const std::string& path);
+  void save(const std::string& path, const mesh::WriteSettings& w);
+  // The output file of a batch run without -o: `input` with the extension of the format
+  // Mesh.Format selects (.msh for "auto").
+  std::string defaultOutputPath(const std::string& input) const;
+  // Forgets the model and its mesh (the REPL's .reset).
+  void clearModel();
+
+  // --- The model, the mesh and what meshing reads.
   geo::Model model;           // the built-in kernel's model (stdlib/geo_natives.cpp)
-  mesh::Mesh mesh;            // entities and mesh (stdlib/mesh_output.cpp)
+  mesh::Mesh mesh;            // entities and mesh (meshTo, save, mergeDataFile)
   bool occFactory = false;    // SetFactory("OpenCASCADE") is in effect
   int meshedDim = -1;         // the dimension `mesh` was meshed to (-1: not meshed)
   // Mesh size fields as defined by scripts (stdlib/field_natives.cpp), compiled for
-  // the meshers by meshModel (stdlib/geo_common.cpp).
+  // the meshers by the meshing pipeline (mesh/mesh_model.cpp).
   mesh::FieldDefinitions fields;
   int backgroundField = 0;                  // Background Field = n (0: none)
   std::vector<int> boundaryLayerFields;     // BoundaryLayer Field = n

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "common/source_loc.h"
+#include "mesh/curve_mesher.h"
 #include "mesh/fields/field.h"
 #include "mesh/model_sync.h"
 
@@ -132,7 +133,7 @@ TEST(FieldValues, DistanceToPointsCurvesSurfaces) {
 
 TEST(FieldValues, DistanceUsesCurveMeshNodes) {
   Fields f;
-  MeshSettings ms;
+  CurveMeshSettings ms;
   meshCurves(f.model, f.mesh, ms, f.log);  // size 0.1: nodes every 0.1 on each line
   f.def(1, "Distance");
   f.set(1, "CurvesList", List{1});
@@ -248,7 +249,7 @@ TEST(FieldValues, RestrictConstantEntities) {
 
 TEST(FieldValues, ExtendBoundarySizes) {
   Fields f;
-  MeshSettings ms;
+  CurveMeshSettings ms;
   meshCurves(f.model, f.mesh, ms, f.log);  // 10 segments of 0.1 per side
   f.def(1, "Extend");
   f.set(1, "SurfacesList", List{1});

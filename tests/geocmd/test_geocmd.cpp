@@ -194,7 +194,7 @@ TEST(GeoMesh, ExtrudedTopCopiesTheSourceMesh) {
            "Transfinite Curve{1} = 6;\n"
            "e[] = Extrude{0,1,0}{ Curve{1}; Layers{3}; };\n"
            "top = e[0];\n");
-  meshModel(t.s, 1);
+  t.s.meshTo(1);
   int top = int(t.s.vm.lookup("top")->num());
   const mesh::MeshEntity* src = t.s.mesh.find(1, 1);
   const mesh::MeshEntity* copy = t.s.mesh.find(1, top);

@@ -3,6 +3,7 @@
 // compared with what Gmsh 4.8.4 gives for the same script.
 #include <gtest/gtest.h>
 
+#include "mesh/curve_mesher.h"
 #include "mesh/model_sync.h"
 
 using namespace geovm;
@@ -48,7 +49,7 @@ size_t lineElements(const mesh::Mesh& mesh, int tag) {
 mesh::Mesh meshed1D(const geo::Model& model, Log& log) {
   mesh::Mesh mesh;
   mesh::syncEntities(model, mesh);
-  mesh::meshCurves(model, mesh, mesh::MeshSettings(), log);
+  mesh::meshCurves(model, mesh, mesh::CurveMeshSettings(), log);
   return mesh;
 }
 }  // namespace
@@ -101,7 +102,7 @@ TEST(ModelSync, SizeFactorScalesCounts) {
   buildModel(model, log);
   mesh::Mesh mesh;
   mesh::syncEntities(model, mesh);
-  mesh::MeshSettings s;
+  mesh::CurveMeshSettings s;
   s.sizeFactor = 0.5;
   mesh::meshCurves(model, mesh, s, log);
   EXPECT_EQ(lineElements(mesh, 1), 20u);

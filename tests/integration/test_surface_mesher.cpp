@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 
+#include "mesh/curve_mesher.h"
 #include "mesh/surface_mesher.h"
 
 using namespace geovm;
@@ -43,7 +44,7 @@ Mesh2D meshIt(int algorithm) {
   plateWithHole(model);
   Mesh2D r;
   mesh::syncEntities(model, r.mesh);
-  mesh::meshCurves(model, r.mesh, mesh::MeshSettings(), log);
+  mesh::meshCurves(model, r.mesh, mesh::CurveMeshSettings(), log);
   mesh::SurfaceMeshSettings s;
   s.algorithm = algorithm;
   mesh::meshSurfaces(model, r.mesh, s, log);
@@ -104,7 +105,7 @@ TEST(SurfaceMesher, ClockwiseLoopGivesReversedTriangles) {
   model.addPlaneSurface(2, {3});
   mesh::Mesh mesh;
   mesh::syncEntities(model, mesh);
-  mesh::meshCurves(model, mesh, mesh::MeshSettings(), log);
+  mesh::meshCurves(model, mesh, mesh::CurveMeshSettings(), log);
   mesh::meshSurfaces(model, mesh, mesh::SurfaceMeshSettings(), log);
   std::map<mesh::Tag, std::array<double, 3>> xyz;
   for (const auto& e : mesh.entities())

@@ -177,7 +177,7 @@ TEST(CutMesh, SquareCutByAPlane) {
       EXPECT_TRUE(s == 6 ? idx.xyz(n)[1] <= 7 : idx.xyz(n)[1] >= 7);
   }
   // the script goes on with a new model: its groups apply to the cut entities
-  stdlib::meshModel(sc.s, 0);
+  sc.s.meshTo(0);
   EXPECT_EQ(m.find(2, 7)->physicals, (std::vector<int>{6, 100}));
 }
 

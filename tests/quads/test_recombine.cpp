@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 
+#include "mesh/curve_mesher.h"
 #include "mesh/element_types.h"
 #include "mesh/high_order.h"
 #include "mesh/quality.h"
@@ -50,7 +51,7 @@ struct Job {
   Job() { log.setVerbosity(0); }
   void mesh2D(const mesh::SurfaceMeshSettings& s, bool recombine, double angle = 45) {
     if (recombine) model.setRecombine(2, 1, true, angle);
-    mesh::MeshSettings ms;
+    mesh::CurveMeshSettings ms;
     ms.recombinationAlgorithm = s.recombinationAlgorithm;
     mesh::syncEntities(model, mesh);
     mesh::meshCurves(model, mesh, ms, log);

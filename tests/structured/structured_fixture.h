@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "mesh/curve_mesher.h"
 #include "mesh/surface_mesher.h"
 #include "mesh/volume_mesher.h"
 
@@ -38,7 +39,7 @@ inline Meshed meshModel(const geo::Model& model, int dim, const mesh::SurfaceMes
   log.setVerbosity(0);
   Meshed r;
   mesh::syncEntities(model, r.mesh);
-  mesh::meshCurves(model, r.mesh, mesh::MeshSettings(), log);
+  mesh::meshCurves(model, r.mesh, mesh::CurveMeshSettings(), log);
   if (dim >= 2) mesh::meshSurfaces(model, r.mesh, ss, log);
   if (dim >= 3) mesh::meshVolumes(model, r.mesh, mesh::VolumeMeshSettings{}, log);
   for (const auto& e : r.mesh.entities())

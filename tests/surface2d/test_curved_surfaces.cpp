@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "geometry/model.h"
+#include "mesh/curve_mesher.h"
 #include "mesh/model_sync.h"
 #include "mesh/surface_mesher.h"
 #include "surface2d/mesh_check.h"
@@ -154,7 +155,7 @@ struct InProcess {
   InProcess() { log.setVerbosity(0); }
   void run(const mesh::SurfaceMeshSettings& s = {}) {
     mesh::syncEntities(model, mesh);
-    mesh::meshCurves(model, mesh, mesh::MeshSettings(), log);
+    mesh::meshCurves(model, mesh, mesh::CurveMeshSettings(), log);
     mesh::meshSurfaces(model, mesh, s, log);
   }
 };

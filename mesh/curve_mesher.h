@@ -1,0 +1,36 @@
+// The 0D/1D meshing driver: one node and one point element per point of the model, then
+// the line elements of each curve with the 1D mesher (mesher1d.h), numbered as Gmsh
+// numbers them. Settings come as a plain struct (stdlib fills it from the options).
+#pragma once
+#include <functional>
+
+#include "common/log.h"
+#include "geometry/model.h"
+#include "mesh/mesh_data.h"
+#include "mesh/mesher1d.h"
+
+namespace geovm::mesh {
+
+// The options the 0D/1D meshing steps read.
+struct CurveMeshSettings {
+  Mesh1DOptions curve;            // Mesh.MinimumCurveNodes, ... (modelSize is computed)
+  double sizeFactor = 1.0;        // Mesh.MeshSizeFactor (-clscale)
+  double sizeMin = 0.0;           // Mesh.MeshSizeMin (-clmin)
+  double sizeMax = 1e22;          // Mesh.MeshSizeMax (-clmax)
+  bool sizeFromPoints = true;     // Mesh.MeshSizeFromPoints
+  int sizeFromCurvature = 0;      // Mesh.MeshSizeFromCurvature (elements per 2*pi)
+  // Curves of recombined surfaces get the node parity recombination needs.
+  bool recombineAll = false;       // Mesh.RecombineAll
+  int recombinationAlgorithm = 1;  // Mesh.RecombinationAlgorithm
+  // The background size field's size at a point of a curve (the curve's tag is for
+  // fields restricted to entities; empty: no background field).
+  std::function<double(int curve, double x, double y, double z)> field;
+};
+
+// Meshes every point and curve of `model` into `mesh` (whose entities come from
+// syncEntities, model_sync.h): one node and one point element per point, then the line
+// elements of each curve, with node and element tags numbered as Gmsh numbers them
+// (points first, then curves by increasing tag).
+void meshCurves(const geo::Model& model, Mesh& mesh, const CurveMeshSettings& settings, Log& log);
+
+}  // namespace geovm::mesh

@@ -1,0 +1,165 @@
+// The meshing pipeline (see mesh_model.h).
+#include "mesh/mesh_model.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <memory>
+
+#include "mesh/boundary_layer/boundary_layer_extrude.h"
+#include "mesh/boundary_layer/boundary_layer_field.h"
+
+namespace geovm::mesh {
+namespace {
+
+// Gmsh's model size (CTX lc): the diagonal of the model's bounding box (1 when empty).
+double modelSize(const geo::Model& model) {
+  geo::BoundingBox box = model.boundingBox();
+  double d = box.empty() ? 1.0 : (box.max - box.min).norm();
+  return d > 0 ? d : 1.0;
+}
+
+// One meshing run: the model, the mesh and the settings, and the size fields compiled
+// against them at each step.
+struct Pipeline {
+  geo::Model& model;
+  Mesh& mesh;
+  const MeshModelSettings& s;
+  Log& log;
+
+  bool hasField(int tag) const { return s.fields && s.fields->count(tag); }
+
+  // The background field compiled against the model and the mesh as they are now
+  // (nullptr when there is none; a warning when its tag names no field, as Gmsh ignores
+  // it then). `warn`: false when compiled a second time in one run (for 2D, after 1D).
+  std::shared_ptr<const FieldSet> backgroundFieldSet(bool warn) const {
+    if (s.backgroundField <= 0 || !s.fields) return nullptr;
+    FieldContext ctx{model, mesh, modelSize(model), log, s.curves.sizeFactor, warn};
+    std::vector<int> roots{s.backgroundField};
+    auto set = std::make_shared<FieldSet>(FieldSet::compile(*s.fields, ctx, &roots));
+    if (!set->has(s.backgroundField)) return nullptr;
+    return set;
+  }
+
+  // The size callback of the 2D and 3D meshers on entities of dimension `dim`: the model
+  // size and the background field (the point sizes reach them through the boundary,
+  // Mesh.MeshSizeExtendFromBoundary); with neither the field nor the boundary extension,
+  // the model size alone; empty when the boundary alone gives the sizes.
+  std::function<double(int, double, double, double)> entitySizeField(int dim, bool extendFromBoundary) const {
+    auto set = backgroundFieldSet(false);  // compiled for 1D already
+    if (!set && extendFromBoundary) return {};
+    const int bg = s.backgroundField;
+    const double lc = modelSize(model);
+    return [set, bg, lc, dim](int tag, double x, double y, double z) {
+      return set ? std::min(lc, set->value(bg, x, y, z, FieldEntity{dim, tag})) : lc;
+    };
+  }
+
+  void checkImplemented(int dim) const;
+  void checkBoundaryLayerEnds() const;
+  void meshCurvesStep();
+  void meshSurfacesStep();
+  void meshVolumesStep();
+  void finish(int dim);
+};
+
+// What stops meshing before it starts: 3D boundary layers, homology computations.
+void Pipeline::checkImplemented(int dim) const {
+  // A BoundaryLayer field acts in 2D; layered extrusions of its surfaces are meshed as
+  // usual, other volumes would need it in 3D.
+  if (dim >= 3 && !s.boundaryLayerFields.empty())
+    for (const auto& [tag, v] : model.volumes())
+      if (!v.extrude || !v.extrude->layers.enabled)
+        throw ScriptError(fmt::format("3D boundary layers (BoundaryLayer Field = {}, volume {}) are not implemented yet",
+                                      s.boundaryLayerFields.front(), tag));
+  if (dim >= 1 && !model.homologyRequests().empty())
+    throw ScriptError(fmt::format("{} computation (requested by the script, done after meshing) is not implemented yet",
+                                  model.homologyRequests().front().type));
+  if (dim >= 2) checkBoundaryLayerEnds();
+}
+
+// Gmsh puts a layer's heights on the 1D mesh of the other curves at its end points
+// (PointsList), and its 2D layer then ends on those nodes. The 1D mesher does not do it
+// yet (1D meshes stay as without the field), so such a curve stops 2D meshing.
+void Pipeline::checkBoundaryLayerEnds() const {
+  for (int t : s.boundaryLayerFields) {
+    if (!hasField(t)) continue;
+    const BoundaryLayerSpec bl = readBoundaryLayer(*s.fields, t, 5);
+    for (const auto& [tag, c] : model.curves()) {
+      if (bl.isCurve(tag)) continue;
+      for (int p : {c.beg, c.end})
+        if (std::find(bl.points.begin(), bl.points.end(), p) != bl.points.end())
+          throw ScriptError(fmt::format("Curve {}: the boundary layer heights on curves at the layer's end points "
+                                        "(point {} in PointsList of Field {}) are not implemented yet",
+                                        tag, p, t));
+    }
+  }
+}
+
+void Pipeline::meshCurvesStep() {
+  log.info("Meshing 1D...");
+  CurveMeshSettings cs = s.curves;
+  // The background field (the model size, points and curvature are combined with it by
+  // the 1D mesher's CurveSizeModel).
+  if (auto set = backgroundFieldSet(true)) {
+    const int bg = s.backgroundField;
+    cs.field = [set, bg](int curve, double x, double y, double z) {
+      return set->value(bg, x, y, z, FieldEntity{1, curve});
+    };
+  }
+  meshCurves(model, mesh, cs, log);
+  log.info("Done meshing 1D");
+}
+
+void Pipeline::meshSurfacesStep() {
+  SurfaceMeshSettings ss = s.surfaces;
+  ss.field = entitySizeField(2, ss.extendFromBoundary);
+  // 2D boundary layers: a tag naming no field is ignored, as Gmsh.
+  for (int t : s.boundaryLayerFields)
+    if (hasField(t)) ss.boundaryLayers.push_back(readBoundaryLayer(*s.fields, t, s.boundaryLayerFanElements));
+  log.info("Meshing 2D...");
+  meshSurfaces(model, mesh, ss, log);
+  // Boundary layers: as Gmsh, their points stay where meshing placed them.
+  for (const auto& [tag, x] : movedBoundaryLayerPoints(model, mesh)) model.setPointPosition(tag, x);
+  log.info("Done meshing 2D");
+}
+
+void Pipeline::meshVolumesStep() {
+  log.info("Meshing 3D...");
+  VolumeMeshSettings vs = s.volumes;
+  vs.field = entitySizeField(3, vs.extendFromBoundary);  // as in 2D
+  meshVolumes(model, mesh, vs, log);
+  log.info("Done meshing 3D");
+}
+
+// After meshing up to `dim`: Mesh.SubdivisionAlgorithm (dim >= 2) and Mesh.ElementOrder,
+// as Gmsh runs them.
+void Pipeline::finish(int dim) {
+  if (dim >= 2 && s.subdivisionAlgorithm != 0) subdivideMesh(&model, mesh, s.subdivisionAlgorithm, s.order.linear, log);
+  if (dim >= 1 && s.order.order > 1) setOrder(&model, mesh, s.order, log);
+}
+
+}  // namespace
+
+void meshModel(geo::Model& model, Mesh& mesh, const MeshModelSettings& settings, int dim, int& meshedDim,
+               Log& log) {
+  Pipeline p{model, mesh, settings, log};
+  p.checkImplemented(dim);
+  model.synchronize();  // as Gmsh before meshing
+  syncEntities(model, mesh);
+  meshedDim = 0;
+  if (dim >= 1) p.meshCurvesStep(), meshedDim = 1;
+  if (dim >= 2) p.meshSurfacesStep(), meshedDim = 2;
+  if (dim >= 3) p.meshVolumesStep(), meshedDim = 3;
+  p.finish(dim);
+}
+
+void subdivideMesh(const geo::Model* model, Mesh& mesh, int algorithm, bool linear, Log& log) {
+  if (algorithm == 2 || algorithm == 3)
+    throw ScriptError(fmt::format("Mesh.SubdivisionAlgorithm = {} ({}) is not implemented (0 and 1 are)", algorithm,
+                                  algorithm == 2 ? "all hexahedra" : "barycentric"));
+  log.info("Refining mesh...");
+  refineMesh(model, mesh, algorithm == 1, linear, log);
+}
+
+}  // namespace geovm::mesh

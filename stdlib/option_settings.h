@@ -1,0 +1,34 @@
+// The option database read into the geometry and mesh modules' settings structs: the
+// one place where Geometry.* and Mesh.* option names meet those modules (which take
+// plain structs), and the Mesh.Nb* statistics written back after meshing.
+#pragma once
+#include "geometry/model.h"
+#include "mesh/high_order.h"
+#include "mesh/io/mesh_io.h"
+#include "mesh/mesh_model.h"
+
+namespace geovm::stdlib {
+
+class Session;
+
+// Geometry.* options (and General.ExpertMode), read at each call.
+geo::GeoSettings geoSettings(const Session& s);
+// Mesh.* options of the 0D/1D meshers.
+mesh::CurveMeshSettings curveMeshSettings(const Session& s);
+// Mesh.* options of the 2D meshers.
+mesh::SurfaceMeshSettings surfaceMeshSettings(const Session& s);
+// Mesh.* options of the 3D meshers.
+mesh::VolumeMeshSettings volumeMeshSettings(const Session& s);
+// Mesh.* options of the file writers.
+mesh::WriteSettings writeSettings(const Session& s);
+// Mesh.SecondOrder* options, for element order `order`.
+mesh::OrderSettings orderSettings(const Session& s, int order);
+// Everything the meshing pipeline reads: the settings above and the session's size
+// fields.
+mesh::MeshModelSettings meshModelSettings(const Session& s);
+
+// Sets the Mesh.Nb* statistics options from the session's mesh (Gmsh's read-only
+// options, which scripts read after `Mesh N;`, e.g. to check the number of tetrahedra).
+void publishMeshCounts(Session& s);
+
+}  // namespace geovm::stdlib
