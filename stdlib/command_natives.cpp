@@ -225,7 +225,7 @@ Value TotalMemory(vm::VM&, Args) {
   return double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGESIZE)) / (1024. * 1024.);
 }
 
-const vm::NativeReg kCommands[] = {
+const vm::NativeReg kCommandNatives[] = {
     {"cmd.Printf", 1, -1, Printf},
     {"cmd.PrintfFile", 3, -1, PrintfFile},
     {"cmd.Warning", 1, -1, Warning},
@@ -256,6 +256,6 @@ const vm::NativeReg kCommands[] = {
 
 }  // namespace
 
-std::span<const vm::NativeReg> commandNatives() { return kCommands; }
+std::span<const vm::NativeReg> commandNatives() { return kCommandNatives; }
 
 }  // namespace geovm::stdlib

@@ -73,7 +73,7 @@ Value ListFromFile(vm::VM& vm, Args a) {
   return Value::makeNumList(std::move(out));
 }
 
-const vm::NativeReg kLists[] = {
+const vm::NativeReg kListNatives[] = {
     {"List", 1, 1, List},         {"Unique", 1, 1, Unique},
     {"LinSpace", 3, 3, LinSpace}, {"LogSpace", 3, 3, LogSpace},
     {"Find", 2, 2, Find},         {"ListFromFile", 1, 1, ListFromFile},
@@ -81,6 +81,6 @@ const vm::NativeReg kLists[] = {
 
 }  // namespace
 
-std::span<const vm::NativeReg> listNatives() { return kLists; }
+std::span<const vm::NativeReg> listNatives() { return kListNatives; }
 
 }  // namespace geovm::stdlib

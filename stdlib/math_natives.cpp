@@ -65,7 +65,7 @@ Value Abs(vm::VM&, Args a) {
   return std::fabs(argNum(a, 0, "Abs"));
 }
 
-const vm::NativeReg kMath[] = {
+const vm::NativeReg kMathNatives[] = {
     {"Acos", 1, 1, Acos},   {"ArcCos", 1, 1, Acos}, {"Asin", 1, 1, Asin},
     {"ArcSin", 1, 1, Asin}, {"Atan", 1, 1, Atan},   {"ArcTan", 1, 1, Atan},
     {"Atan2", 2, 2, Atan2}, {"ArcTan2", 2, 2, Atan2}, {"Ceil", 1, 1, Ceil},
@@ -80,6 +80,6 @@ const vm::NativeReg kMath[] = {
 
 }  // namespace
 
-std::span<const vm::NativeReg> mathNatives() { return kMath; }
+std::span<const vm::NativeReg> mathNatives() { return kMathNatives; }
 
 }  // namespace geovm::stdlib

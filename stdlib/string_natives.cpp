@@ -164,7 +164,7 @@ Value GmshExecutableName(vm::VM&, Args) {
 
 Value OnelabAction(vm::VM&, Args) { return str(""); }
 
-const vm::NativeReg kStrings[] = {
+const vm::NativeReg kStringNatives[] = {
     {"StrCat", 0, -1, StrCat},
     {"Str", 0, -1, Str},
     {"Sprintf", 1, -1, Sprintf},
@@ -191,6 +191,6 @@ const vm::NativeReg kStrings[] = {
 
 }  // namespace
 
-std::span<const vm::NativeReg> stringNatives() { return kStrings; }
+std::span<const vm::NativeReg> stringNatives() { return kStringNatives; }
 
 }  // namespace geovm::stdlib

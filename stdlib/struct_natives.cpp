@@ -160,7 +160,7 @@ Value NameStruct(vm::VM& vm, Args a) {
   return Value::makeStr(ns->structs[i - 1].name);
 }
 
-const vm::NativeReg kStructs[] = {
+const vm::NativeReg kStructNatives[] = {
     {"cmd.Struct", 2, -1, Struct},        {"struct.Get", 2, 2, Get},
     {"struct.Item", 3, 3, Item},          {"struct.Size", 2, 2, Size},
     {"struct.Exists", 2, 2, Exists},      {"struct.GetForced", 5, 5, GetForced},
@@ -169,7 +169,7 @@ const vm::NativeReg kStructs[] = {
 
 }  // namespace
 
-std::span<const vm::NativeReg> structNatives() { return kStructs; }
+std::span<const vm::NativeReg> structNatives() { return kStructNatives; }
 
 // A structure's name read as a variable (`t = St1;`) is its tag.
 bool structTag(vm::VM& vm, const std::string& name, Value& out) {

@@ -25,7 +25,7 @@
 #include "common/source_loc.h"
 #include "common/numerics/predicates.h"
 #include "mesh/tet/tet_mesher.h"
-#include "mesh/tet/tet_safe.h"
+#include "mesh/tet/tetgen_child.h"
 
 namespace geovm::mesh {
 namespace {
@@ -120,7 +120,7 @@ Topology findTopology(const VolumePLC& plc) {
   }
   tetgenio tin, out;
   fillTetgenio(in, tin);
-  tetrahedralizeSafely("pYMQzn", tin, out, plc.volume);
+  tetrahedralizeInChild("pYMQzn", tin, out, plc.volume);
   const int nt = out.numberoftetrahedra;
   const int* tets = out.tetrahedronlist;
   const int* nb = out.neighborlist;
@@ -297,7 +297,7 @@ size_t meshUnstructuredVolume(const geo::Model& model, Mesh& mesh, const geo::Vo
   {
     tetgenio tin;
     fillTetgenio(in, tin);
-    tetrahedralizeSafely(switches, tin, *out, v.tag);
+    tetrahedralizeInChild(switches, tin, *out, v.tag);
   }
   if (settings.field) {
     // Step 3: remesh with the previous mesh's inner points added, their sizes the
@@ -312,7 +312,7 @@ size_t meshUnstructuredVolume(const geo::Model& model, Mesh& mesh, const geo::Vo
       tetgenio tin;
       fillTetgenio(next, tin);
       auto result = std::make_unique<tetgenio>();
-      tetrahedralizeSafely(switches, tin, *result, v.tag);
+      tetrahedralizeInChild(switches, tin, *result, v.tag);
       const int before = out->numberofpoints;
       out = std::move(result);
       if (std::abs(out->numberofpoints - before) <= std::max(8, before / 50)) break;

@@ -1,7 +1,7 @@
-// TetGen run in a forked child process (see tet_safe.h for why). The child sends one
+// TetGen run in a forked child process (see tetgen_child.h for why). The child sends one
 // frame through a pipe: kind, code, length, then the bytes (the result, or a message).
 #define TETLIBRARY
-#include "mesh/tet/tet_safe.h"
+#include "mesh/tet/tetgen_child.h"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -196,7 +196,7 @@ void checkTetgenOutcome(const ChildOutcome& o, int volume) {
   }
 }
 
-void tetrahedralizeSafely(const char* switches, tetgenio& in, tetgenio& out, int volume) {
+void tetrahedralizeInChild(const char* switches, tetgenio& in, tetgenio& out, int volume) {
   tetgenbehavior b;
   std::string sw(switches);
   if (!b.parse_commandline(sw.data())) throw ScriptError("internal error: bad TetGen switches");

@@ -32,6 +32,6 @@ void checkTetgenOutcome(const ChildOutcome& outcome, int volume);
 // tetrahedralize(switches, in, out) run through runInChild: on success `out` holds the
 // points, point sizes, tetrahedra and neighbours TetGen made; failures and crashes
 // throw ScriptError naming the volume.
-void tetrahedralizeSafely(const char* switches, tetgenio& in, tetgenio& out, int volume);
+void tetrahedralizeInChild(const char* switches, tetgenio& in, tetgenio& out, int volume);
 
 }  // namespace geovm::mesh

@@ -1,4 +1,4 @@
-// TetGen run in a child process (mesh/tet/tet_safe.h): a crash, an int thrown (TetGen's
+// TetGen run in a child process (mesh/tet/tetgen_child.h): a crash, an int thrown (TetGen's
 // error exits), an exception or exit() in the child become clear outcomes and
 // ScriptErrors naming the volume; results come back intact. End to end: a script on
 // which TetGen crashes (scripts/overlap.geo, a self-intersecting shell: TetGen detects
@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "common/source_loc.h"
-#include "mesh/tet/tet_safe.h"
+#include "mesh/tet/tetgen_child.h"
 #include "support/process.h"
 
 using namespace geovm;
@@ -27,7 +27,7 @@ std::string errorOf(const ChildOutcome& o, int volume) {
   return "";
 }
 
-TEST(TetSafe, ResultComesBack) {
+TEST(TetgenChild, ResultComesBack) {
   const ChildOutcome o = mesh::runInChild([] {
     std::vector<char> v(200000);
     for (size_t i = 0; i < v.size(); ++i) v[i] = char(i * 7);
@@ -39,7 +39,7 @@ TEST(TetSafe, ResultComesBack) {
   EXPECT_EQ(errorOf(o, 1), "");
 }
 
-TEST(TetSafe, CrashBecomesScriptError) {
+TEST(TetgenChild, CrashBecomesScriptError) {
   const ChildOutcome o = mesh::runInChild([]() -> std::vector<char> {
     std::raise(SIGSEGV);
     return {};
@@ -51,14 +51,14 @@ TEST(TetSafe, CrashBecomesScriptError) {
   EXPECT_EQ(e.rfind("3D meshing of volume 7 failed: TetGen crashed (signal 11", 0), 0u) << e;
 }
 
-TEST(TetSafe, AbortBecomesScriptError) {
+TEST(TetgenChild, AbortBecomesScriptError) {
   const ChildOutcome o = mesh::runInChild([]() -> std::vector<char> { std::abort(); });
   EXPECT_EQ(o.kind, ChildOutcome::Crashed);
   EXPECT_EQ(o.code, SIGABRT);
   EXPECT_NE(errorOf(o, 2).find("TetGen crashed"), std::string::npos);
 }
 
-TEST(TetSafe, IntThrownIsTetgenError) {
+TEST(TetgenChild, IntThrownIsTetgenError) {
   const ChildOutcome o = mesh::runInChild([]() -> std::vector<char> { throw 3; });
   EXPECT_EQ(o.kind, ChildOutcome::ThrewInt);
   EXPECT_EQ(o.code, 3);
@@ -66,21 +66,21 @@ TEST(TetSafe, IntThrownIsTetgenError) {
             "3D meshing of volume 4 failed: the boundary mesh intersects itself (TetGen error 3)");
 }
 
-TEST(TetSafe, ExitIsTetgenError) {
+TEST(TetgenChild, ExitIsTetgenError) {
   const ChildOutcome o = mesh::runInChild([]() -> std::vector<char> { std::exit(5); });
   EXPECT_EQ(o.kind, ChildOutcome::ThrewInt);
   EXPECT_EQ(o.code, 5);
   EXPECT_NE(errorOf(o, 1).find("(TetGen error 5)"), std::string::npos);
 }
 
-TEST(TetSafe, ExceptionMessageComesBack) {
+TEST(TetgenChild, ExceptionMessageComesBack) {
   const ChildOutcome o =
       mesh::runInChild([]() -> std::vector<char> { throw std::runtime_error("no room"); });
   EXPECT_EQ(o.kind, ChildOutcome::Threw);
   EXPECT_EQ(errorOf(o, 3), "3D meshing of volume 3 failed: no room");
 }
 
-TEST(TetSafe, CrashingScriptGivesErrorAndStatus1) {
+TEST(TetgenChild, CrashingScriptGivesErrorAndStatus1) {
   const std::string geo = std::string(GEOVM_SOURCE_DIR) + "/tests/volume3d/scripts/overlap.geo";
   const std::string dir = test::tempDir();
   const test::RunResult r =
