@@ -226,7 +226,7 @@ Value TotalMemory(vm::VM&, Args) {
 }
 
 // clang-format off
-const vm::NativeReg kCommands[] = {
+const vm::NativeReg kCommandNatives[] = {
     {"cmd.Printf", 1, -1, Printf},
     {"cmd.PrintfFile", 3, -1, PrintfFile},
     {"cmd.Warning", 1, -1, Warning},
@@ -258,6 +258,6 @@ const vm::NativeReg kCommands[] = {
 
 }  // namespace
 
-std::span<const vm::NativeReg> commandNatives() { return kCommands; }
+std::span<const vm::NativeReg> commandNatives() { return kCommandNatives; }
 
 }  // namespace geovm::stdlib

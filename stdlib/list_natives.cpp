@@ -74,7 +74,7 @@ Value ListFromFile(vm::VM& vm, Args a) {
 }
 
 // clang-format off
-const vm::NativeReg kLists[] = {
+const vm::NativeReg kListNatives[] = {
     {"List", 1, 1, List},         {"Unique", 1, 1, Unique},
     {"LinSpace", 3, 3, LinSpace}, {"LogSpace", 3, 3, LogSpace},
     {"Find", 2, 2, Find},         {"ListFromFile", 1, 1, ListFromFile},
@@ -83,6 +83,6 @@ const vm::NativeReg kLists[] = {
 
 }  // namespace
 
-std::span<const vm::NativeReg> listNatives() { return kLists; }
+std::span<const vm::NativeReg> listNatives() { return kListNatives; }
 
 }  // namespace geovm::stdlib

@@ -161,7 +161,7 @@ Value NameStruct(vm::VM& vm, Args a) {
 }
 
 // clang-format off
-const vm::NativeReg kStructs[] = {
+const vm::NativeReg kStructNatives[] = {
     {"cmd.Struct", 2, -1, Struct},        {"struct.Get", 2, 2, Get},
     {"struct.Item", 3, 3, Item},          {"struct.Size", 2, 2, Size},
     {"struct.Exists", 2, 2, Exists},      {"struct.GetForced", 5, 5, GetForced},
@@ -171,7 +171,7 @@ const vm::NativeReg kStructs[] = {
 
 }  // namespace
 
-std::span<const vm::NativeReg> structNatives() { return kStructs; }
+std::span<const vm::NativeReg> structNatives() { return kStructNatives; }
 
 // A structure's name read as a variable (`t = St1;`) is its tag.
 bool structTag(vm::VM& vm, const std::string& name, Value& out) {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <utility>
 
-#include "mesh/predicates.h"
+#include "common/numerics/predicates.h"
 
 namespace geovm::mesh::d3 {
 namespace {
@@ -17,14 +17,14 @@ double orientWith(const TetMesh& m, int t, int i, const double* p) {
   const int* v = &m.tets[4 * size_t(t)];
   const double* q[4] = {m.point(v[0]), m.point(v[1]), m.point(v[2]), m.point(v[3])};
   q[i] = p;
-  return -orient3d(q[0], q[1], q[2], q[3]);
+  return -numerics::orient3d(q[0], q[1], q[2], q[3]);
 }
 
 // > 0 when p lies strictly inside the circumsphere of tetrahedron t.
 double inSphere(const TetMesh& m, int t, const double* p) {
   const int* v = &m.tets[4 * size_t(t)];
   // insphere wants orient3d(a, b, c, d) > 0: the corners of a positive tet, two swapped.
-  return insphere(m.point(v[1]), m.point(v[0]), m.point(v[2]), m.point(v[3]), p);
+  return numerics::insphere(m.point(v[1]), m.point(v[0]), m.point(v[2]), m.point(v[3]), p);
 }
 
 double dist2(const double* a, const double* b) {

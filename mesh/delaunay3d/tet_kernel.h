@@ -1,6 +1,6 @@
 // The 3D Delaunay kernel's tetrahedral mesh: flat arrays of points, tetrahedra and
 // face neighbours, walking point location and Bowyer-Watson insertion of one point by
-// cavity (exact orient3d/insphere from mesh/predicates.h). Faces marked constrained
+// cavity (exact orient3d/insphere from common/numerics/predicates.h). Faces marked constrained
 // (the volume's boundary, embedded surfaces, pyramid sides) are never crossed by a
 // cavity, and edges marked constrained (embedded curves) are never removed, so the
 // mesh stays conforming to the complex it was built from. Freed tetrahedron slots are

@@ -22,9 +22,9 @@
 
 #include "common/source_loc.h"
 #include "mesh/delaunay3d/refine3d.h"
-#include "mesh/predicates.h"
+#include "common/numerics/predicates.h"
 #include "mesh/tet/tet_mesher.h"
-#include "mesh/tet/tet_safe.h"
+#include "mesh/tet/tetgen_child.h"
 
 namespace geovm::mesh {
 namespace {
@@ -116,7 +116,7 @@ Topology findTopology(const VolumePLC& plc) {
   }
   tetgenio tin, out;
   fillTetgenio(in, tin);
-  tetrahedralizeSafely("pYMQzn", tin, out, plc.volume);
+  tetrahedralizeInChild("pYMQzn", tin, out, plc.volume);
   const int nt = out.numberoftetrahedra;
   const int* tets = out.tetrahedronlist;
   const int* nb = out.neighborlist;
@@ -234,7 +234,7 @@ size_t storeMesh(const VolumePLC& plc, const std::vector<double>& xyz, const std
       int v[5] = {plc.quads[4 * q], plc.quads[4 * q + 1], plc.quads[4 * q + 2], plc.quads[4 * q + 3],
                   int(n0 + q)};
       // The base turns counter-clockwise seen from the apex.
-      if (orient3d(&xyz[3 * v[0]], &xyz[3 * v[1]], &xyz[3 * v[2]], &xyz[3 * v[4]]) > 0) std::swap(v[1], v[3]);
+      if (numerics::orient3d(&xyz[3 * v[0]], &xyz[3 * v[1]], &xyz[3 * v[2]], &xyz[3 * v[4]]) > 0) std::swap(v[1], v[3]);
       pb.tags.push_back(nextElement++);
       for (int k = 0; k < 5; ++k) pb.nodes.push_back(tag[size_t(v[k])]);
     }
@@ -253,7 +253,7 @@ void takeTetgenMesh(const tetgenio& out, int volume, size_t numInput, std::vecto
   xyz.assign(out.pointlist, out.pointlist + 3 * out.numberofpoints);
   tets.assign(out.tetrahedronlist, out.tetrahedronlist + 4 * out.numberoftetrahedra);
   for (size_t t = 0; t < tets.size(); t += 4)
-    if (orient3d(&xyz[3 * size_t(tets[t])], &xyz[3 * size_t(tets[t + 1])], &xyz[3 * size_t(tets[t + 2])],
+    if (numerics::orient3d(&xyz[3 * size_t(tets[t])], &xyz[3 * size_t(tets[t + 1])], &xyz[3 * size_t(tets[t + 2])],
                  &xyz[3 * size_t(tets[t + 3])]) > 0)
       std::swap(tets[t], tets[t + 1]);
 }
@@ -268,7 +268,7 @@ void meshWithKernel(const Input& in, const VolumeMeshSettings& settings, int vol
   {
     tetgenio tin, out;
     fillTetgenio(in, tin);
-    tetrahedralizeSafely("pYMQz", tin, out, volume);
+    tetrahedralizeInChild("pYMQz", tin, out, volume);
     takeTetgenMesh(out, volume, n0, xyz, tets);
   }
   std::vector<double> size(xyz.size() / 3, 0.0);

@@ -10,7 +10,7 @@
 #include <random>
 
 #include "mesh/delaunay3d/refine3d.h"
-#include "mesh/predicates.h"
+#include "common/numerics/predicates.h"
 #include "volume3d/volume_check.h"
 
 using namespace geovm;
@@ -30,7 +30,7 @@ TetMesh unitCube(double size) {
   std::vector<int> tets;
   for (int k = 0; k < 6; ++k) {
     int t[4] = {0, 7, ring[k], ring[(k + 1) % 6]};
-    if (mesh::orient3d(&xyz[3 * t[0]], &xyz[3 * t[1]], &xyz[3 * t[2]], &xyz[3 * t[3]]) > 0) std::swap(t[0], t[1]);
+    if (numerics::orient3d(&xyz[3 * t[0]], &xyz[3 * t[1]], &xyz[3 * t[2]], &xyz[3 * t[3]]) > 0) std::swap(t[0], t[1]);
     tets.insert(tets.end(), t, t + 4);
   }
   return buildTetMesh(xyz, std::vector<double>(8, size), std::vector<double>(8, size), tets, {}, {});
@@ -58,7 +58,7 @@ void expectValid(const TetMesh& m, bool delaunay, double volume) {
       if (!delaunay) continue;
       const int* a = &m.tets[4 * t];
       const double* opp = m.point(m.tets[4 * size_t(code >> 2) + size_t(code & 3)]);  // the neighbour's far corner
-      nonDelaunay += mesh::insphere(m.point(a[1]), m.point(a[0]), m.point(a[2]), m.point(a[3]), opp) > 0;
+      nonDelaunay += numerics::insphere(m.point(a[1]), m.point(a[0]), m.point(a[2]), m.point(a[3]), opp) > 0;
     }
   }
   EXPECT_EQ(bad, 0u);
