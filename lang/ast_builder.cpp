@@ -863,6 +863,13 @@ ViewItem* AstBuilder::viewItem(const Token& type, ExprList* coords, ExprList* va
   return &v;
 }
 
+ViewItem* AstBuilder::viewData(const Token& body) {
+  ViewItem& v = *a.make<ViewItem>();
+  v.data = body.view();
+  v.loc = loc(body);
+  return &v;
+}
+
 ViewItem* AstBuilder::viewLists(const Token& type, ExprList* lists, const Token& semi) {
   ViewItem& v = *a.make<ViewItem>();
   v.type = type.view();

@@ -31,8 +31,8 @@ struct NativeReg {
 //             (DefineConstant, DefineNumber[v, Name "x", ...]) or structure members.
 // Variable    no arguments: the compiler calls it where the script reads the
 //             predefined variable of that name (Cpu, newp...).
-// Descriptor  a module command: "geo.<phrase>" or "mesh.<phrase>" (the first of the two
-//             that is registered), found by the command's phrase. Its arguments are the
+// Descriptor  a module command: "geo.<phrase>", "mesh.<phrase>" or "post.<phrase>" (the first
+//             of them that is registered), found by the command's phrase. Its arguments are the
 //             values of the command's parts in source order and, last, a string constant,
 //             the shape descriptor, which says what each value is (encoded by
 //             lang/compiler_commands.cpp, decoded by stdlib/command_args.h). The
