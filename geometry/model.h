@@ -243,7 +243,7 @@ class Model final : public Kernel {
   void setAllVisible(bool visible);
   bool hidden(int dim, int tag) const { return hidden_.count({dim, tag}) > 0; }
 
-  // ---- Gmsh's model entities (geometry/gmsh_sync.cpp) ---------------------------
+  // ---- Gmsh's model entities (geometry/stale_points.cpp) ------------------------
   // Gmsh keeps the entities of its kernel in a second model, brought up to date when
   // a command needs it (Color, {:} queries, meshing, output): synchronize() does what
   // that update does to the points. A deleted point stays in Gmsh's model while a

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <optional>
 #include <unordered_map>
 
 #include "geometry/model.h"
@@ -264,6 +266,11 @@ class ModelOps {
   };
   Remap coherence(const GeoSettings& s);
   void removeDegenerate();
+  template <class F>
+  void forEachReference(int dim, F f);
+  template <class Entities, class Match>
+  std::unordered_map<int, int> mergeDuplicates(int dim, Entities& entities, Match duplicateOf,
+                                               const GeoSettings& s);
 
   // Extrusion of one entity; see Model::extrude. `final` runs Coherence (when
   // AutoCoherence is set) and maps the returned top through it.
@@ -321,6 +328,70 @@ class ModelOps {
 // ---------------------------------------------------------------------------------
 // Coherence
 
+// Every reference the model holds to an entity of dimension `dim`, as an int& for f to
+// rewrite: curves' points, surfaces' curves and volumes' surfaces, extrusion sources
+// (an extruded entity's source is one dimension lower, a copied top's is the same
+// dimension), transfinite corners, `In Sphere` centres, physical groups and embeddings.
+template <class F>
+void ModelOps::forEachReference(int dim, F f) {
+  auto source = [&](std::optional<ExtrusionInfo>& e, int entityDim) {
+    if (e && (e->mode == ExtrusionInfo::Extruded ? entityDim - 1 : entityDim) == dim) f(e->source);
+  };
+  for (auto& [t, c] : m_.curves_) {
+    if (dim == 0) {
+      f(c.beg), f(c.end);
+      for (int& p : c.ctrl) f(p);
+    }
+    source(c.extrude, 1);
+  }
+  for (auto& [t, sf] : m_.surfaces_) {
+    if (dim == 0 && sf.transfinite)
+      for (int& p : sf.transfinite->corners) f(p);
+    if (dim == 0 && sf.inSphereCenter >= 0) f(sf.inSphereCenter);
+    if (dim == 1)
+      for (int& c : sf.curves) f(c);
+    source(sf.extrude, 2);
+  }
+  for (auto& [t, v] : m_.volumes_) {
+    if (dim == 0 && v.transfinite)
+      for (int& p : *v.transfinite) f(p);
+    if (dim == 2)
+      for (int& x : v.surfaces) f(x);
+    source(v.extrude, 3);
+  }
+  for (auto& [k, g] : m_.physicals_)
+    if (k.first == dim)
+      for (int& x : g.entities) f(x);
+  for (auto& [k, list] : m_.embedded_)
+    for (DimTag& e : list)
+      if (e.dim == dim) f(e.tag);
+}
+
+// Coherence's merge of the entities of one dimension. Entities are visited by
+// ascending tag; `duplicateOf(tag, entity)` returns the (signed) tag of an earlier
+// entity this one duplicates, or nothing once it has recorded the entity as one to
+// match later ones. Duplicates are erased and every reference to them rewritten (a
+// point's tag as it is, other tags keeping their sign); the counter follows the
+// highest remaining tag with Geometry.OldNewReg. Returns removed -> kept.
+template <class Entities, class Match>
+std::unordered_map<int, int> ModelOps::mergeDuplicates(int dim, Entities& entities,
+                                                       Match duplicateOf, const GeoSettings& s) {
+  std::unordered_map<int, int> merged;
+  for (const auto& [t, e] : entities)
+    if (std::optional<int> kept = duplicateOf(t, e)) merged[t] = *kept;
+  if (merged.empty()) return merged;
+  forEachReference(dim, [&](int& x) {
+    auto it = merged.find(dim == 0 ? x : std::abs(x));
+    if (it != merged.end()) x = dim == 0 ? it->second : sign(x) * it->second;
+  });
+  for (const auto& [from, to] : merged) {
+    if (dim == 0) m_.pointDeleted(from);
+    entities.erase(from);
+  }
+  if (s.oldNewReg) m_.setMaxTag(dim, entities.empty() ? 0 : entities.maxKey());
+  return merged;
+}
+
 ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
   Remap r;
   const double eps = tolerance(s);
@@ -340,57 +411,23 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
     };
     std::unordered_map<Key, std::vector<int>, Hash> grid;
     auto cell = [&](double v) { return static_cast<long long>(std::floor(v / h)); };
-    for (const auto& [t, p] : m_.points_) {
+    r.points = mergeDuplicates(0, m_.points_, [&](int t, const Point& p) -> std::optional<int> {
       Key k{cell(p.x[0]), cell(p.x[1]), cell(p.x[2]), p.boundaryLayer ? 2 * p.layerIndex + 1 : 2 * p.layerIndex};
-      int found = -1;  // a point tag (0 is a valid one)
-      for (int dx = -1; dx <= 1 && found < 0; dx++)
-        for (int dy = -1; dy <= 1 && found < 0; dy++)
-          for (int dz = -1; dz <= 1 && found < 0; dz++) {
+      for (int dx = -1; dx <= 1; dx++)
+        for (int dy = -1; dy <= 1; dy++)
+          for (int dz = -1; dz <= 1; dz++) {
             auto it = grid.find(Key{k.x + dx, k.y + dy, k.z + dz, k.kind});
             if (it == grid.end()) continue;
             for (int q : it->second)
-              if (samePosition(q, t, eps)) {
-                found = q;
-                break;
-              }
+              if (samePosition(q, t, eps)) return q;
           }
-      if (found >= 0)
-        r.points[t] = found;
-      else
-        grid[k].push_back(t);
-    }
+      grid[k].push_back(t);
+      return std::nullopt;
+    }, s);
     if (!r.points.empty()) {
-      auto mp = [&](int& p) {
-        auto it = r.points.find(p);
-        if (it != r.points.end()) p = it->second;
-      };
-      std::vector<int> touched;
-      for (auto& [t, c] : m_.curves_) {
-        mp(c.beg), mp(c.end);
-        for (int& p : c.ctrl) mp(p);
-        if (c.extrude && c.extrude->mode == ExtrusionInfo::Extruded) mp(c.extrude->source);
-      }
-      for (auto& [t, sf] : m_.surfaces_) {
-        if (sf.transfinite)
-          for (int& p : sf.transfinite->corners) mp(p);
-        if (sf.inSphereCenter >= 0) mp(sf.inSphereCenter);
-      }
-      for (auto& [t, v] : m_.volumes_)
-        if (v.transfinite)
-          for (int& p : *v.transfinite) mp(p);
-      for (auto& [k, g] : m_.physicals_)
-        if (k.first == 0)
-          for (int& p : g.entities) mp(p);
-      for (auto& [k, list] : m_.embedded_)
-        for (DimTag& e : list)
-          if (e.dim == 0) mp(e.tag);
       m_.pointsMoved();
-      for (auto& [from, to] : r.points) {
-        m_.pointDeleted(from);
-        m_.points_.erase(from);
-        touched.push_back(to);
-      }
-      if (s.oldNewReg) m_.setMaxTag(0, m_.points_.empty() ? 0 : m_.points_.maxKey());
+      std::vector<int> touched;
+      for (const auto& [from, to] : r.points) touched.push_back(to);
       refreshArcs(touched);
     }
   }
@@ -406,71 +443,26 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
       return k;
     };
     std::map<std::vector<int>, int> seen;
-    for (const auto& [t, c] : m_.curves_) {
-      auto it = seen.find(key(c, false));
-      if (it != seen.end()) {
-        r.curves[t] = it->second;
-        continue;
-      }
+    r.curves = mergeDuplicates(1, m_.curves_, [&](int t, const Curve& c) -> std::optional<int> {
+      if (auto it = seen.find(key(c, false)); it != seen.end()) return it->second;
       seen.emplace(key(c, false), t);
       seen.emplace(key(c, true), -t);
-    }
-    if (!r.curves.empty()) {
-      auto mc = [&](int& c) {
-        auto it = r.curves.find(std::abs(c));
-        if (it != r.curves.end()) c = sign(c) * it->second;
-      };
-      for (auto& [from, to] : r.curves) m_.curves_.erase(from);
-      if (s.oldNewReg) m_.setMaxTag(1, m_.curves_.empty() ? 0 : m_.curves_.maxKey());
-      for (auto& [t, c] : m_.curves_)
-        if (c.extrude && c.extrude->mode == ExtrusionInfo::Copied) mc(c.extrude->source);
-      for (auto& [t, sf] : m_.surfaces_) {
-        for (int& c : sf.curves) mc(c);
-        if (sf.extrude && sf.extrude->mode == ExtrusionInfo::Extruded) mc(sf.extrude->source);
-      }
-      for (auto& [k, g] : m_.physicals_)
-        if (k.first == 1)
-          for (int& c : g.entities) mc(c);
-      for (auto& [k, list] : m_.embedded_)
-        for (DimTag& e : list)
-          if (e.dim == 1) mc(e.tag);
-    }
+      return std::nullopt;
+    }, s);
   }
   // 3. Surfaces: the same set of boundary curves.
   {
     std::map<std::vector<int>, int> seen;
-    for (const auto& [t, sf] : m_.surfaces_) {
-      if (sf.curves.empty()) continue;
+    r.surfaces = mergeDuplicates(2, m_.surfaces_, [&](int t, const Surface& sf) -> std::optional<int> {
+      if (sf.curves.empty()) return std::nullopt;
       std::vector<int> k;
       for (int c : sf.curves) k.push_back(std::abs(c));
       std::sort(k.begin(), k.end());
       if (sf.boundaryLayer) k.insert(k.begin(), -1);  // boundary-layer surfaces are a kind apart
-      auto it = seen.find(k);
-      if (it != seen.end())
-        r.surfaces[t] = it->second;
-      else
-        seen.emplace(k, t);
-    }
-    if (!r.surfaces.empty()) {
-      auto ms = [&](int& x) {
-        auto it = r.surfaces.find(std::abs(x));
-        if (it != r.surfaces.end()) x = sign(x) * it->second;
-      };
-      for (auto& [from, to] : r.surfaces) m_.surfaces_.erase(from);
-      if (s.oldNewReg) m_.setMaxTag(2, m_.surfaces_.empty() ? 0 : m_.surfaces_.maxKey());
-      for (auto& [t, sf] : m_.surfaces_)
-        if (sf.extrude && sf.extrude->mode == ExtrusionInfo::Copied) ms(sf.extrude->source);
-      for (auto& [t, v] : m_.volumes_) {
-        for (int& x : v.surfaces) ms(x);
-        if (v.extrude && v.extrude->mode == ExtrusionInfo::Extruded) ms(v.extrude->source);
-      }
-      for (auto& [k, g] : m_.physicals_)
-        if (k.first == 2)
-          for (int& x : g.entities) ms(x);
-      for (auto& [k, list] : m_.embedded_)
-        for (DimTag& e : list)
-          if (e.dim == 2) ms(e.tag);
-    }
+      if (auto it = seen.find(k); it != seen.end()) return it->second;
+      seen.emplace(k, t);
+      return std::nullopt;
+    }, s);
   }
   if (s.autoCoherence == 2) removeDegenerate();
   return r;

@@ -6,17 +6,12 @@
 
 #include "geometry/kernel.h"
 #include "geometry/model.h"
+#include "tests/geometry/dimtags.h"
 
 using namespace geovm;
 using namespace geovm::geo;
 
 namespace {
-
-std::vector<int> tagsOf(const std::vector<DimTag>& v) {
-  std::vector<int> out;
-  for (const DimTag& d : v) out.push_back(d.tag);
-  return out;
-}
 
 // Square [x0, x0 + w]^2 at height z with points p..p+3, lines l..l+3, loop and surface l.
 void square(Model& m, int p, int l, double x0, double w, double z) {

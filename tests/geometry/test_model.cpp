@@ -4,17 +4,12 @@
 #include <gtest/gtest.h>
 
 #include "geometry/model.h"
+#include "tests/geometry/dimtags.h"
 
 using namespace geovm;
 using namespace geovm::geo;
 
 namespace {
-
-std::vector<int> tagsOf(const std::vector<DimTag>& v) {
-  std::vector<int> out;
-  for (const DimTag& d : v) out.push_back(d.tag);
-  return out;
-}
 
 // Point(1..4) = unit square; Line(1..4) = its sides; Curve Loop(1); Plane Surface(1).
 void unitSquare(Model& m, double z = 0.) {

@@ -1,4 +1,4 @@
-// Tests of Gmsh's second model as Model::synchronize keeps it (geometry/gmsh_sync.cpp).
+// Tests of Gmsh's second model as Model::synchronize keeps it (geometry/stale_points.cpp).
 // The expected point and curve tags are those Gmsh 4.8.4 writes for the same scripts
 // (a Color command synchronises, then Coherence deletes duplicates, then the output).
 #include <gtest/gtest.h>

@@ -1,6 +1,7 @@
-// Model::synchronize (see model.h): the points of Gmsh's second model. When Gmsh
-// brings it up to date, it first takes away the entities its kernel no longer has
-// (points first: a point only if no curve is listed on it; then curves: a curve only
+// Model::synchronize (see model.h), Gmsh's model synchronisation of deleted points:
+// the points of Gmsh's second model. When Gmsh brings it up to date, it first takes
+// away the entities its kernel no longer has (points first: a point only if no curve
+// is listed on it; then curves: a curve only
 // if no surface lists it, taking it off its points' lists), then re-points the
 // entities it keeps (a curve moves from its old points' lists to the new ones; a
 // surface lists its new curves) and adds the new ones. Only points that are listed
