@@ -34,8 +34,7 @@ std::vector<DimTag> entityBoundary(const Kernel& k, const DimTag& e) {
       for (const std::vector<int>& shell : k.volumeShells(std::abs(e.tag)))
         for (int s : shell) out.push_back({2, s});
       break;
-    default:
-      throw ScriptError(fmt::format("Boundary: bad dimension {}", e.dim));
+    default: throw ScriptError(fmt::format("Boundary: bad dimension {}", e.dim));
   }
   return out;
 }
