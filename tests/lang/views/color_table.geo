@@ -5,4 +5,4 @@ View "a" { SP(0,0,0){1}; };
 View[0].ColorTable = {Green, Blue};
 Printf("%g", PostProcessing.NbViews); // expect: 1
 View[0].ColorTable = {Red, {1, 2}};
-// expect error line 7: A color table entry is a color name or {r, g, b[, a]}
+// expect error line 7, column 1: A color table entry is a color name or {r, g, b[, a]}

@@ -3,4 +3,4 @@ x = 1;
 View "bad" {
   SQ(0,0,0, x,0,0, 0,1,0){1,2,3};
 };
-// expect error line 4: SQ takes 12 coordinates (4 nodes), not 9
+// expect error line 4, column 3: SQ takes 12 coordinates (4 nodes), not 9

@@ -3,4 +3,4 @@ View "bad" {
   SP(0,0,0){1}
   SP(0,0,0){2};
 };
-// expect error line 4: syntax error near 'SP'
+// expect error line 4, column 3: syntax error near 'SP'

@@ -4,4 +4,4 @@ View "bad" {
   SP(0,0,0){x};
   SX(0,0,0){x};
 };
-// expect error line 5: Unknown element type 'SX'
+// expect error line 5, column 3: Unknown element type 'SX'

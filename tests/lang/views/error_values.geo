@@ -4,4 +4,4 @@ View "bad" {
   ST(0,0,0, 1,0,0, 0,1,0){1,2,3};
   ST(0,0,0, 1,0,0, 0,1,0){1,2};
 };
-// expect error line 5: ST has 9 coordinates and 2 values, the first ST of the view has 9 and 3
+// expect error line 5, column 3: ST has 9 coordinates and 2 values, the first ST of the view has 9 and 3
