@@ -16,5 +16,5 @@ add_custom_command(
           ${CMAKE_CURRENT_SOURCE_DIR}/view_options.txt ${CMAKE_CURRENT_SOURCE_DIR}/x11_colors.txt
           ${CMAKE_CURRENT_SOURCE_DIR}/newer_options.txt
   COMMENT "Generating the option and color tables")
-geovm_module(stdlib DEPS common vm geometry mesh post
+geovm_module(stdlib DEPS common vm geometry geometry_occ mesh post
   SOURCES ${gen}/options_table.inc ${gen}/colors_table.inc)

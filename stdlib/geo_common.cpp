@@ -183,6 +183,21 @@ int entityTag(const CommandArgs& c, const char* what) {
   return int(std::lround(vm::toNumber(v, what)));
 }
 
+std::vector<int> allTags(Session& s, int dim) {
+  std::vector<int> t = s.model.tags(dim);
+  if (s.occ.empty()) return t;
+  s.occ.synchronize();
+  std::vector<int> o = s.occ.tags(dim), out;
+  std::set_union(t.begin(), t.end(), o.begin(), o.end(), std::back_inserter(out));
+  return out;
+}
+
+void syncModelEntities(Session& s) {
+  s.model.synchronize();
+  mesh::syncEntities(s.model, s.mesh);
+  syncOccEntities(s);
+}
+
 namespace {
 
 // The entities of one selection item (kind an entity word or "Physical <word>").
@@ -192,7 +207,7 @@ void selectItem(Session& s, const Item& it, std::vector<geo::DimTag>& out, const
   bool physical = it.kind.starts_with("Physical ");
   if (!physical) {
     if (it.list.all) {
-      for (int t : s.model.tags(dim)) out.push_back({dim, t});
+      for (int t : allTags(s, dim)) out.push_back({dim, t});
       return;
     }
     for (int t : it.list.ints(what)) out.push_back({dim, t});
@@ -219,7 +234,7 @@ std::vector<geo::DimTag> selection(Session& s, const ItemBlock& block, const cha
   for (const Item& it : block) {
     if (it.duplicata) {
       std::vector<geo::DimTag> src = selection(s, it.nested, what);
-      std::vector<geo::DimTag> copies = s.model.copy(src, geoSettings(s));
+      std::vector<geo::DimTag> copies = s.occFactory ? s.occ.copy(src) : s.model.copy(src, geoSettings(s));
       out.insert(out.end(), copies.begin(), copies.end());
     } else if (it.result) {
       std::vector<double> v = it.result->toNumVector();
@@ -276,9 +291,9 @@ void meshModel(Session& s, int dim) {
     throw ScriptError(fmt::format("{} computation (requested by the script, done after meshing) is not implemented yet",
                                   s.model.homologyRequests().front().type));
   if (dim >= 2) checkBoundaryLayerEnds(s);
-  s.model.synchronize();  // as Gmsh before meshing
-  mesh::syncEntities(s.model, s.mesh);
+  syncModelEntities(s);  // as Gmsh before meshing
   s.meshedDim = 0;
+  if (dim >= 1) checkOccMeshable(s);
   if (dim >= 1) {
     s.log.info("Meshing 1D...");
     mesh::meshCurves(s.model, s.mesh, meshSettings(s), s.log);
@@ -304,10 +319,7 @@ void meshModel(Session& s, int dim) {
 }
 
 void saveMesh(Session& s, const std::string& path) {
-  if (s.meshedDim < 0) {
-    s.model.synchronize();
-    mesh::syncEntities(s.model, s.mesh);
-  }
+  if (s.meshedDim < 0) syncModelEntities(s);
   s.log.infof("Writing '{}'...", path);
   mesh::writeMesh(s.mesh, path, writeSettings(s));
   s.log.infof("Done writing '{}'", path);

@@ -38,6 +38,24 @@ mesh::SurfaceMeshSettings surfaceMeshSettings(const Session& s);
 mesh::VolumeMeshSettings volumeMeshSettings(const Session& s);
 mesh::WriteSettings writeSettings(const Session& s);
 
+// Every tag of dimension `dim` in Gmsh's model: both kernels' (ascending).
+std::vector<int> allTags(Session& s, int dim);
+// Fills the session's mesh entities from both kernels, as Gmsh synchronises its model.
+void syncModelEntities(Session& s);
+
+// The OpenCASCADE natives (occ_natives.cpp): registered after geoNatives(), they take
+// over the commands both kernels have and call the built-in ones without
+// SetFactory("OpenCASCADE").
+std::span<const vm::NativeReg> occNatives();
+// The glue from the OpenCASCADE kernel to the mesh (occ_mesh_adapter.cpp): adds its
+// entities (and their physical groups) to the session's mesh after mesh::syncEntities.
+void syncOccEntities(Session& s);
+// Throws the clear "not implemented yet" error while OpenCASCADE entities cannot be
+// meshed beyond their points (curves need the model's kernel interface).
+void checkOccMeshable(const Session& s);
+// Merge "x.step|stp|iges|igs|brep" (occ_natives.cpp).
+void registerOccReaders(Session& s);
+
 // The tag in `Cmd(tag) = ...` (a number).
 int entityTag(const CommandArgs& c, const char* what);
 

@@ -265,10 +265,7 @@ Value Print(vm::VM& vm, Args a) {
     throw ScriptError(fmt::format("Print \"{}\": printing images is not implemented yet", path));
   mesh::WriteSettings w = writeSettings(s);
   w.format = 10;  // from the extension, whatever Mesh.Format says
-  if (s.meshedDim < 0) {
-    s.model.synchronize();
-    mesh::syncEntities(s.model, s.mesh);
-  }
+  if (s.meshedDim < 0) syncModelEntities(s);
   const std::string full = resolvePath(path, vm.currentFile());
   s.log.infof("Writing '{}'...", full);
   mesh::writeMesh(s.mesh, full, w);

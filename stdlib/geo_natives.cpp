@@ -430,7 +430,7 @@ Value physicalCommand(vm::VM& vm, Args a, int dim) {
   }
   std::vector<int> ents;
   if (c.rhs.all)
-    ents = s.model.tags(dim);
+    ents = allTags(s, dim);
   else
     ents = c.rhs.ints(what);
   geo::PhysicalOp op = c.op == 2 ? geo::PhysicalOp::Add : c.op == 3 ? geo::PhysicalOp::Remove : geo::PhysicalOp::Set;

@@ -21,6 +21,9 @@ void registerAllNatives(vm::VM& vm) {
   vm.registerNatives(meshCmdNatives());
   vm.registerNatives(levelsetNatives());
   vm.registerNatives(structNatives());
+  // Last: the OpenCASCADE natives take over geometry command names and call the
+  // built-in ones without SetFactory("OpenCASCADE").
+  vm.registerNatives(occNatives());
   // Geometry, mesh and post-processing natives are registered here as those modules land.
 }
 

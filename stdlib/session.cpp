@@ -13,6 +13,7 @@ Session::Session(Log& l) : log(l), vm(l) {
   vm.setOptions(&options);
   registerAllNatives(vm);
   registerMeshReaders(*this);
+  registerOccReaders(*this);
   vm.setNameFallback([](vm::VM& v, const std::string& name, vm::Value& out) { return structTag(v, name, out); });
 }
 

@@ -12,6 +12,7 @@
 
 #include "common/log.h"
 #include "geometry/model.h"
+#include "geometry/occ/kernel.h"
 #include "mesh/field.h"
 #include "mesh/levelset.h"
 #include "mesh/mesh_data.h"
@@ -63,6 +64,7 @@ class Session {
   // modules).
   geo::Model model;           // the built-in kernel's model (stdlib/geo_natives.cpp)
   mesh::Mesh mesh;            // entities and mesh (stdlib/mesh_output.cpp)
+  geo::occ::Kernel occ;       // the OpenCASCADE kernel's entities (stdlib/occ_natives.cpp)
   bool occFactory = false;    // SetFactory("OpenCASCADE") is in effect
   int meshedDim = -1;         // the dimension `mesh` was meshed to (-1: not meshed)
   // Mesh size fields as defined by scripts (stdlib/field_natives.cpp), compiled for

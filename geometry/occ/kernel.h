@@ -1,0 +1,146 @@
+// The OpenCASCADE geometry kernel: entities are native OCCT shapes (one TopoDS_Shape
+// per tag and dimension, never translated), with Gmsh's tag bookkeeping (OCC_Internals
+// rules): creating a shape binds it and, recursively, its unbound sub-shapes to the
+// next free tags; shapes found again (shared boundaries) keep their tags; deleting
+// unbinds a shape and the sub-shapes no other bound shape uses; booleans keep the
+// tags of unchanged or singly-replaced inputs. OCCT types stay behind this header
+// (geometry/occ/internals.h): callers see tags, coordinates and plain structs.
+//
+// One call per script command (SetFactory("OpenCASCADE") in stdlib/occ_natives.cpp);
+// errors throw geovm::ScriptError naming the command (stdlib adds the line), OCCT
+// exceptions are caught here and become such errors. A negative tag asks for the next
+// free one; every add* returns the tag it used.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/log.h"
+#include "geometry/entities.h"
+#include "geometry/model.h"
+
+namespace geovm::geo::occ {
+
+// The Geometry.* options the kernel reads (stdlib fills them at each call).
+struct OccSettings {
+  double tolerance = 1e-8;         // Geometry.Tolerance
+  double toleranceBoolean = 0.;    // Geometry.ToleranceBoolean (fuzzy booleans)
+  bool autoFix = true;             // Geometry.OCCAutoFix
+  bool preserveNumbering = true;   // Geometry.OCCBooleanPreserveNumbering
+  bool unionUnify = true;          // Geometry.OCCUnionUnify
+  bool parallel = false;           // Geometry.OCCParallel
+  bool extrudeReturnLateral = true;  // Geometry.ExtrudeReturnLateralEntities
+  int thruSectionsDegree = -1;     // Geometry.OCCThruSectionsDegree
+  double scaling = 1.;             // Geometry.OCCScaling (imports)
+  std::string targetUnit;          // Geometry.OCCTargetUnit (imports)
+  bool importLabels = true;        // Geometry.OCCImportLabels
+  // Shape healing of imports (Geometry.OCCFix*/OCCSewFaces/OCCMakeSolids).
+  bool fixDegenerated = false, fixSmallEdges = false, fixSmallFaces = false;
+  bool sewFaces = false, makeSolids = false;
+};
+
+enum class BooleanOp { Union, Intersection, Difference, Fragments };
+
+// One entity of the kernel as the mesh module needs it: its bounding entities (signed
+// by orientation for curves' end points: +first, -last), box and, for a point, its
+// coordinates and prescribed mesh size.
+struct OccEntity {
+  int dim = 0, tag = 0;
+  std::vector<int> boundary;
+  BoundingBox box;
+  Vec3 x = Vec3::Zero();
+  double meshSize = 0.;
+};
+
+class Kernel {
+ public:
+  Kernel();
+  ~Kernel();
+  Kernel(const Kernel&) = delete;
+  Kernel& operator=(const Kernel&) = delete;
+
+  // ---- tags ---------------------------------------------------------------------
+  // Highest tag in use for dim (-2 shells, -1 wires, 0..3), never lowered by setMaxTag.
+  int maxTag(int dim) const;
+  void setMaxTag(int dim, int tag);
+  bool has(int dim, int tag) const;
+  std::vector<int> tags(int dim) const;  // ascending
+  bool empty() const;
+  void clear();
+
+  // ---- elementary entities (§2.2 with SetFactory("OpenCASCADE")) ------------------
+  int addPoint(int tag, const Vec3& x, double meshSize);
+  int addLine(int tag, const std::vector<int>& points);
+  int addCircleArc(int tag, int start, int center, int end);
+  int addCircle(int tag, const Vec3& c, double r, double a1, double a2);
+  int addEllipseArc(int tag, int start, int center, int major, int end, Log& log);
+  int addEllipse(int tag, const Vec3& c, double rx, double ry, double a1, double a2);
+  int addSpline(int tag, const std::vector<int>& points, const OccSettings& s);
+  int addBezier(int tag, const std::vector<int>& points);
+  int addBSpline(int tag, const std::vector<int>& points, const OccSettings& s);
+  int addWire(int tag, const std::vector<int>& curves, bool closed);
+  int addPlaneSurface(int tag, const std::vector<int>& wires, const OccSettings& s);
+  int addSurfaceFilling(int tag, int wire, const std::vector<int>& points, const OccSettings& s);
+  int addRectangle(int tag, const Vec3& p, double dx, double dy, double roundedRadius);
+  int addDisk(int tag, const Vec3& c, double rx, double ry);
+  int addSurfaceLoop(int tag, const std::vector<int>& surfaces, bool sewing, const OccSettings& s, Log& log);
+  int addVolume(int tag, const std::vector<int>& shells, const OccSettings& s);
+  int addBox(int tag, const Vec3& p, const Vec3& d);
+  int addSphere(int tag, const Vec3& c, double r, double a1, double a2, double a3);
+  int addCylinder(int tag, const Vec3& p, const Vec3& d, double r, double angle);
+  int addTorus(int tag, const Vec3& c, double r1, double r2, double angle);
+  int addCone(int tag, const Vec3& p, const Vec3& d, double r1, double r2, double angle);
+  int addWedge(int tag, const Vec3& p, const Vec3& d, double ltx);
+  std::vector<DimTag> addThruSections(int tag, const std::vector<int>& wires, bool solid, bool ruled,
+                                      const OccSettings& s);
+
+  // ---- operations -----------------------------------------------------------------
+  std::vector<DimTag> booleanOp(BooleanOp op, int tag, const std::vector<DimTag>& objects,
+                                const std::vector<DimTag>& tools, bool removeObject, bool removeTool,
+                                const OccSettings& s, Log& log);
+  // Transformations in place (tags kept). `m` is a 3x4 row-major affine map.
+  void translate(const std::vector<DimTag>& ents, const Vec3& t);
+  void rotate(const std::vector<DimTag>& ents, const Vec3& p, const Vec3& axis, double angle);
+  void affine(const std::vector<DimTag>& ents, const AffineMap& m);
+  std::vector<DimTag> copy(const std::vector<DimTag>& ents);
+  // Extrude (translation), revolve (rotation about axis through p), pipe (along wire):
+  // per input entity its top, its body, then (with extrudeReturnLateral) its sides.
+  std::vector<DimTag> extrude(const std::vector<DimTag>& ents, const Vec3& t, const OccSettings& s);
+  std::vector<DimTag> revolve(const std::vector<DimTag>& ents, const Vec3& p, const Vec3& axis, double angle,
+                              const OccSettings& s);
+  std::vector<DimTag> pipe(const std::vector<DimTag>& ents, int wire, const OccSettings& s);
+  std::vector<DimTag> fillet(const std::vector<int>& volumes, const std::vector<int>& curves,
+                             const std::vector<double>& radii, bool removeVolume, const OccSettings& s);
+  std::vector<DimTag> chamfer(const std::vector<int>& volumes, const std::vector<int>& curves,
+                              const std::vector<int>& surfaces, const std::vector<double>& distances,
+                              bool removeVolume, const OccSettings& s);
+  void remove(const std::vector<DimTag>& ents, bool recursive);
+  // Coherence: fragments of every entity of the highest dimension (inputs replaced).
+  void removeAllDuplicates(const OccSettings& s, Log& log);
+
+  // ---- files ----------------------------------------------------------------------
+  // STEP, IGES or BREP (by extension); returns the imported entities (highest
+  // dimension only if asked). STEP/IGES part names become entity names (names()).
+  std::vector<DimTag> importShapes(const std::string& path, bool highestDimOnly, const OccSettings& s,
+                                   Log& log);
+  void exportShapes(const std::string& path) const;
+
+  // ---- queries ----------------------------------------------------------------------
+  // Binds sub-shapes that have no tag yet (as Gmsh's model synchronisation does).
+  void synchronize();
+  std::vector<DimTag> boundary(const std::vector<DimTag>& ents, bool combined, bool oriented,
+                               bool recursive) const;
+  BoundingBox boundingBox(int dim, int tag) const;
+  double mass(int dim, int tag) const;
+  Vec3 centerOfMass(int dim, int tag) const;
+  Vec3 point(int tag) const;
+  std::vector<OccEntity> entities() const;  // every bound entity, by dim then tag
+  const std::vector<std::pair<DimTag, std::string>>& names() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace geovm::geo::occ
