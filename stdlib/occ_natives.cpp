@@ -252,10 +252,14 @@ Value Disk(vm::VM& vm, Args a) {
   });
 }
 
+// `ThruSections(t) = {wires};` makes a volume; the value form `ThruSections{wires}`
+// makes surfaces only (as Gmsh).
 Value thruSections(vm::VM& vm, Args a, bool ruled) {
   const char* what = ruled ? "Ruled ThruSections" : "ThruSections";
   Session& s = occKernel(vm, what);
   CommandArgs c = decodeCommand(a);
+  if (!c.tags.present)
+    return result(c, s.occ.addThruSections(-1, c.args.ints(what), false, ruled, occSettings(s)));
   return result(c, s.occ.addThruSections(tagOrNew(c, what), c.rhs.ints(what), true, ruled, occSettings(s)));
 }
 Value ThruSections(vm::VM& vm, Args a) { return thruSections(vm, a, false); }
@@ -336,10 +340,8 @@ Value Extrude(vm::VM& vm, Args a) {
   BUILTIN_UNLESS_OCC("geo.Extrude");
   std::vector<DimTag> ents = blockEntities(s, c, 0, "Extrude");
   geo::occ::OccSettings os = occSettings(s);
-  for (const Item& it : c.blocks[0])
-    if (it.kind == "Layers" || it.kind == "Recombine" || it.kind.starts_with("QuadTri"))
-      throw ScriptError("Extrude: structured layers (Layers, Recombine) on OpenCASCADE entities are not "
-                        "implemented yet");
+  // Layers/Recombine only shape the mesh, and meshing OCC entities stops with a clear
+  // error (checkOccMeshable); the swept entities are the same with or without them.
   if (const ClausePart* w = c.clause("Using Wire")) {
     std::vector<int> t = w->args.ints("Extrude");
     if (t.size() != 1) throw ScriptError("Extrude: Using Wire needs one wire");
