@@ -319,6 +319,17 @@ void meshModel(Session& s, int dim) {
 }
 
 void saveMesh(Session& s, const std::string& path) {
+  std::string ext = path.substr(std::min(path.size(), path.rfind('.') + 1));
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == "brep" || ext == "step" || ext == "stp") {  // the CAD model, not the mesh
+    if (s.occ.empty())
+      throw ScriptError(fmt::format("Save \"{}\": exporting built-in kernel entities to {} is not implemented yet",
+                                    path, ext == "brep" ? "BREP" : "STEP"));
+    s.log.infof("Writing '{}'...", path);
+    s.occ.exportShapes(path);
+    s.log.infof("Done writing '{}'", path);
+    return;
+  }
   if (s.meshedDim < 0) syncModelEntities(s);
   s.log.infof("Writing '{}'...", path);
   mesh::writeMesh(s.mesh, path, writeSettings(s));

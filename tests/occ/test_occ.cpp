@@ -1,0 +1,205 @@
+// Tests of the OpenCASCADE kernel (geometry/occ/) run through scripts on a session:
+// the tags Gmsh's bookkeeping gives after booleans, transformations and deletions,
+// measures of the primitive solids, boundaries, STEP/BREP round trips, and the clear
+// errors of failing commands. Expected numbers come from gmsh 4.8.4 runs of the same
+// scripts (`gmsh -0 file.geo`, Printf output), as noted at each test.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "lang/runner.h"
+#include "stdlib/geo_common.h"
+#include "stdlib/session.h"
+
+namespace geovm::stdlib {
+namespace {
+
+struct Script {
+  Log log;
+  Session s{log};
+  lang::Runner runner{s.vm, log};
+  std::vector<std::string> printed;
+  explicit Script(const std::string& code) {
+    log.setVerbosity(1);
+    runner.setDataFileHandler([this](const std::string& p) { s.mergeDataFile(p); });
+    runner.runString("SetFactory(\"OpenCASCADE\");\n" + code, "test.geo");
+  }
+  const vm::Value& var(const std::string& name) {
+    const vm::Value* v = s.vm.lookup(name);
+    if (!v) throw std::runtime_error("undefined variable " + name);
+    return *v;
+  }
+  double num(const std::string& name) { return var(name).toNumVector().at(0); }
+  std::vector<double> list(const std::string& name) { return var(name).toNumVector(); }
+};
+
+// The script of t1.geo (see the file comment), run by gmsh 4.8.4.
+const char* kFragments =
+    "Box(1) = {0,0,0, 1,1,1};\n"
+    "Box(2) = {0,0,0, 0.5,0.5,0.5};\n"
+    "BooleanDifference(3) = { Volume{1}; Delete; }{ Volume{2}; Delete; };\n"
+    "Cylinder(4) = {0.5,0.5,-0.5, 0,0,2, 0.2};\n"
+    "f() = BooleanFragments{ Volume{3}; Delete; }{ Volume{4}; Delete; };\n";
+
+TEST(OccBooleans, FragmentsKeepGmshsTags) {
+  Script t(kFragments);
+  // gmsh 4.8.4: "frag 4: 1 2 3" (then 4), "counts 22 36 19 4"
+  EXPECT_EQ(t.list("f"), (std::vector<double>{1, 2, 3, 4}));
+  EXPECT_EQ(t.s.occ.tags(0).size(), 22u);
+  EXPECT_EQ(t.s.occ.tags(1).size(), 36u);
+  EXPECT_EQ(t.s.occ.tags(2).size(), 19u);
+  EXPECT_EQ(t.s.occ.tags(3), (std::vector<int>{1, 2, 3, 4}));
+  // gmsh 4.8.4: "vol 1 0.7650442571" ... "vol 4 0.07853981634"
+  const double vol[] = {0.7650442571, 0.1099557429, 0.06283185307, 0.07853981634};
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(t.s.occ.mass(3, i + 1), vol[i], 1e-9) << "volume " << i + 1;
+}
+
+TEST(OccBooleans, DifferenceWithExplicitTagAndUnion) {
+  Script t(std::string(kFragments) +
+           "Sphere(10) = {5,0,0, 1};\n"
+           "Torus(11) = {10,0,0, 2, 0.5};\n"
+           "u() = BooleanUnion{ Volume{10}; Delete; }{ Volume{11}; Delete; };\n"
+           "n = newv;\n");
+  // gmsh 4.8.4: "u 10 11 n 42" (two disjoint solids keep their tags; newv follows
+  // the highest tag of any dimension, Geometry.OldNewReg = 1).
+  EXPECT_EQ(t.list("u"), (std::vector<double>{10, 11}));
+  EXPECT_EQ(t.num("n"), 42);
+}
+
+TEST(OccBooleans, KeptInputsWithoutDelete) {
+  Script t("Box(1) = {0,0,0, 1,1,1}; Box(2) = {0.5,0,0, 1,1,1};\n"
+           "v() = BooleanIntersection{ Volume{1}; }{ Volume{2}; };\n");
+  // gmsh 4.8.4: "v 3 nv 3": without Delete both inputs stay; the intersection is new.
+  EXPECT_EQ(t.list("v"), (std::vector<double>{3}));
+  EXPECT_EQ(t.s.occ.tags(3), (std::vector<int>{1, 2, 3}));
+  EXPECT_NEAR(t.s.occ.mass(3, 3), 0.5, 1e-12);
+}
+
+TEST(OccSolids, MeasuresMatchGmsh) {
+  Script t("Sphere(10) = {5,0,0, 1};\n"
+           "Torus(11) = {10,0,0, 2, 0.5};\n"
+           "Cone(12) = {15,0,0, 0,0,1, 1, 0.5};\n"
+           "Wedge(13) = {20,0,0, 1,1,1, 0.5};\n"
+           "Rectangle(120) = {0,5,0, 2,1, 0.25};\n"
+           "b() = Boundary{Volume{12};};\n"
+           "c() = CenterOfMass Volume{13};\n"
+           "m = Mass Surface{b(0)};\n");
+  // gmsh 4.8.4: "sphere 4.188790205 torus 9.869604401 cone 1.832595715 wedge 0.75"
+  EXPECT_NEAR(t.s.occ.mass(3, 10), 4.188790205, 1e-8);
+  EXPECT_NEAR(t.s.occ.mass(3, 11), 9.869604401, 1e-8);
+  EXPECT_NEAR(t.s.occ.mass(3, 12), 1.832595715, 1e-8);
+  EXPECT_NEAR(t.s.occ.mass(3, 13), 0.75, 1e-12);
+  // gmsh 4.8.4: "rrect 1.946349541", "b 3 4 5 m 5.268611048",
+  // "wedge com 20.38888889 0.4444444444 0.5"
+  EXPECT_NEAR(t.s.occ.mass(2, 120), 1.946349541, 1e-8);
+  EXPECT_EQ(t.list("b"), (std::vector<double>{3, 4, 5}));
+  EXPECT_NEAR(t.num("m"), 5.268611048, 1e-8);
+  std::vector<double> c = t.list("c");
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_NEAR(c[0], 20.38888889, 1e-7);
+  EXPECT_NEAR(c[1], 0.4444444444, 1e-9);
+  EXPECT_NEAR(c[2], 0.5, 1e-9);
+}
+
+TEST(OccSolids, BoxBoundaryAndBoundingBox) {
+  Script t("Box(1) = {0,0,0, 1,2,3};\n"
+           "s() = Boundary{Volume{1};};\n"
+           "c() = Boundary{Surface{1};};\n"
+           "p() = PointsOf{Volume{1};};\n"
+           "bb() = BoundingBox Volume{1};\n"
+           "cb() = CombinedBoundary{Surface{1,2};};\n");
+  // gmsh 4.8.4: "s 1 2 3 4 5 6", "c 1 2 -3 -4 np 8 ncb 8"
+  EXPECT_EQ(t.list("s"), (std::vector<double>{1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(t.list("c"), (std::vector<double>{1, 2, -3, -4}));
+  EXPECT_EQ(t.list("p").size(), 8u);
+  // OCCT's boxes are widened by the shapes' tolerance (gmsh prints -1e-07 too).
+  std::vector<double> bb = t.list("bb");
+  ASSERT_EQ(bb.size(), 6u);
+  EXPECT_NEAR(bb[0], -1e-7, 1e-12);
+  EXPECT_NEAR(bb[5], 3 + 1e-7, 1e-12);
+  // Faces x = 0 and x = 1 share no curve: their combined boundary has all 8 curves.
+  EXPECT_EQ(t.list("cb").size(), 8u);
+}
+
+TEST(OccTags, ElementaryEntitiesAndDeletion) {
+  Script t("Point(1) = {0,0,0}; Point(2) = {1,0,0}; Point(3) = {1,1,0}; Point(4) = {0,1,0};\n"
+           "Line(1) = {1,2}; Line(2) = {2,3}; Line(3) = {3,4}; Line(4) = {4,1};\n"
+           "Curve Loop(1) = {1,2,3,4}; Plane Surface(1) = {1};\n"
+           "e() = Extrude{0,0,1}{ Surface{1}; };\n"
+           "d() = Translate{2,0,0}{ Duplicata{ Volume{1}; } };\n"
+           "Delete{ Volume{1}; }\n"
+           "n2 = newv;\n");
+  // gmsh 4.8.4: "e 6 1 2 3 4 5 d 2 n2 25", "ns 12 nv 1": the extrusion returns the
+  // top surface, the volume, then the 4 sides.
+  EXPECT_EQ(t.list("e"), (std::vector<double>{6, 1, 2, 3, 4, 5}));
+  EXPECT_EQ(t.list("d"), (std::vector<double>{2}));
+  EXPECT_NEAR(t.s.occ.mass(3, 2), 1.0, 1e-12);
+  // A non-recursive Delete keeps the surfaces of volume 1.
+  EXPECT_EQ(t.s.occ.tags(3), (std::vector<int>{2}));
+  EXPECT_TRUE(t.s.occ.has(2, 1));
+  EXPECT_EQ(t.s.occ.tags(2).size(), 12u);
+  EXPECT_EQ(t.num("n2"), 25);
+}
+
+TEST(OccFiles, BrepAndStepRoundTrip) {
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / "geovm_occ_test";
+  std::filesystem::create_directories(dir);
+  for (const char* ext : {"brep", "step"}) {
+    std::string f = (dir / (std::string("cyl.") + ext)).string();
+    {
+      Script w("Cylinder(1) = {0,0,0, 0,0,2, 0.5};\nSave \"" + f + "\";\n");
+      ASSERT_TRUE(std::filesystem::exists(f)) << f;
+    }
+    Script r("Merge \"" + f + "\";\nv() = Volume{:};\n");
+    EXPECT_EQ(r.list("v"), (std::vector<double>{1})) << ext;
+    EXPECT_NEAR(r.s.occ.mass(3, 1), M_PI * 0.25 * 2, 1e-6) << ext;
+    EXPECT_EQ(r.s.occ.tags(2).size(), 3u) << ext;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// Runs a script expected to fail and returns the error's message.
+std::string failure(const std::string& code) {
+  try {
+    Script t(code);
+  } catch (const ScriptError& e) {
+    return e.what();
+  }
+  return "<no error>";
+}
+
+TEST(OccErrors, ClearMessagesNotCrashes) {
+  EXPECT_EQ(failure("BooleanUnion{ Volume{1}; }{ Volume{2}; }"), "BooleanUnion: unknown OpenCASCADE volume 1");
+  EXPECT_EQ(failure("Box(1) = {0,0,0, 1,1,1}; Box(1) = {0,0,0, 2,2,2};"),
+            "OpenCASCADE volume with tag 1 already exists");
+  EXPECT_EQ(failure("Box(1) = {0,0,0, 1,0,1};"), "Box: degenerate box (a side of length 0)");
+  // A fillet larger than the box: OCCT fails, the command says so.
+  std::string f = failure("Box(1) = {0,0,0, 1,1,1}; f() = Fillet{1}{1}{5};");
+  EXPECT_EQ(f.rfind("Fillet: ", 0), 0u) << f;
+  EXPECT_EQ(failure("Point(1) = {0,0,0}; Point(2) = {1,0,0}; Point(3) = {2,0,0}; Line(1) = {1,2,3};"),
+            "Line: an OpenCASCADE line joins 2 points, not 3 (polylines are not supported, as in Gmsh)");
+  // Meshing OCC curves is not there yet: a clear error, not a wrong mesh.
+  std::string m = failure("Box(1) = {0,0,0, 1,1,1}; Mesh 1;");
+  EXPECT_NE(m.find("not implemented yet"), std::string::npos) << m;
+}
+
+// gmsh 4.8.4 prints "p 8 q 9" for this script.
+TEST(OccFactory, SwitchingKernelsCarriesTags) {
+  Script t("SetFactory(\"Built-in\");\n"
+           "Point(7) = {0,0,0};\n"
+           "SetFactory(\"OpenCASCADE\");\n"
+           "p = newp;\n"
+           "Point(p) = {1,0,0};\n"
+           "SetFactory(\"Built-in\");\n"
+           "q = newp;\n");
+  EXPECT_EQ(t.num("p"), 8);
+  EXPECT_TRUE(t.s.occ.has(0, 8));
+  EXPECT_TRUE(t.s.model.exists(0, 7));
+  EXPECT_EQ(t.num("q"), 9);
+}
+
+}  // namespace
+}  // namespace geovm::stdlib
