@@ -132,10 +132,6 @@ std::vector<double> layerParams(const geo::ExtrudeLayers& l) {
   return t;
 }
 
-CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve, const geo::Point& pb,
-                               const geo::Point& pe, const MeshSettings& s, double modelSize,
-                               int curveTag);
-
 // The parity rule (mesher1d.h recombineParity) a curve is meshed with, by curve tag.
 using ParityOf = std::function<int(int)>;
 
@@ -182,6 +178,8 @@ CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const Mes
   return meshWithPointSizes(in, curve, model.point(c.beg), model.point(c.end), s, modelSize, c.tag);
 }
 
+}  // namespace
+
 // Meshes `curve` (set in `in`) with the sizes of its end points and the options;
 // `curveTag` is the mesh entity's tag (for fields restricted to curves).
 CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve, const geo::Point& pb,
@@ -205,6 +203,8 @@ CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve, 
   opt.modelSize = modelSize;
   return meshCurve(in, opt);
 }
+
+namespace {
 
 // A chain of oriented curves as one curve: parameter i..i+1 runs along the i-th.
 class ChainCurve : public CurveEvaluator {

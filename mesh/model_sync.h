@@ -38,4 +38,11 @@ void syncEntities(const geo::Model& model, Mesh& mesh);
 // then curves by increasing tag).
 void meshCurves(const geo::Model& model, Mesh& mesh, const MeshSettings& settings, Log& log);
 
+// Meshes `curve` (set in `in`) with the sizes of its end points (their `lc`) and the
+// options; `curveTag` is the mesh entity's tag (for fields restricted to curves).
+// Also used for the curves of the OpenCASCADE kernel (stdlib/occ_mesh_adapter.cpp).
+CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve, const geo::Point& pb,
+                               const geo::Point& pe, const MeshSettings& s, double modelSize,
+                               int curveTag);
+
 }  // namespace geovm::mesh

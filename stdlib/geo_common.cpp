@@ -293,10 +293,11 @@ void meshModel(Session& s, int dim) {
   if (dim >= 2) checkBoundaryLayerEnds(s);
   syncModelEntities(s);  // as Gmsh before meshing
   s.meshedDim = 0;
-  if (dim >= 1) checkOccMeshable(s);
+  if (dim >= 1) checkOccMeshable(s, dim);
   if (dim >= 1) {
     s.log.info("Meshing 1D...");
     mesh::meshCurves(s.model, s.mesh, meshSettings(s), s.log);
+    meshOccCurves(s, meshSettings(s));
     s.log.info("Done meshing 1D");
     s.meshedDim = 1;
   }

@@ -50,9 +50,11 @@ std::span<const vm::NativeReg> occNatives();
 // The glue from the OpenCASCADE kernel to the mesh (occ_mesh_adapter.cpp): adds its
 // entities (and their physical groups) to the session's mesh after mesh::syncEntities.
 void syncOccEntities(Session& s);
-// Throws the clear "not implemented yet" error while OpenCASCADE entities cannot be
-// meshed beyond their points (curves need the model's kernel interface).
-void checkOccMeshable(const Session& s);
+// Throws the clear "not implemented yet" error for what cannot be meshed yet with
+// OpenCASCADE entities (surfaces and volumes, or both kernels at once), up to `dim`.
+void checkOccMeshable(const Session& s, int dim);
+// Meshes the OpenCASCADE kernel's points and curves (after mesh::meshCurves).
+void meshOccCurves(Session& s, const mesh::MeshSettings& settings);
 // Merge "x.step|stp|iges|igs|brep" (occ_natives.cpp).
 void registerOccReaders(Session& s);
 

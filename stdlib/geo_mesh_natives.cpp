@@ -138,7 +138,8 @@ Value MeshSize(vm::VM& vm, Args a) {
   CommandArgs c = decodeCommand(a);
   double lc = rhsNumber(c, 0, "MeshSize");
   if (!c.rhs.present) throw ScriptError("MeshSize needs '= size'");
-  warnMissing(s, s.model.setMeshSize(argTags(s, c, 0, "MeshSize"), lc), "point");
+  // Points the built-in kernel does not have may be OpenCASCADE points.
+  warnMissing(s, s.occ.setMeshSize(s.model.setMeshSize(argTags(s, c, 0, "MeshSize"), lc), lc), "point");
   return {};
 }
 

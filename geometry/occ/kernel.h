@@ -52,6 +52,26 @@ struct OccEntity {
   double meshSize = 0.;
 };
 
+// A curve of the kernel evaluated for the 1D mesher: OCCT's parametrisation on
+// [u0, u1], its kind, its end points' tags, and whether it is degenerated (a pole).
+class OccCurve {
+ public:
+  enum Kind { Line, Conic /* circle or ellipse */, Other };
+  OccCurve();
+  ~OccCurve();
+  OccCurve(OccCurve&&) noexcept;
+  Kind kind = Other;
+  double u0 = 0., u1 = 1.;
+  bool degenerated = false;
+  int begin = 0, end = 0;  // point tags at u0 and u1
+  Vec3 point(double u) const;
+  Vec3 d1(double u) const;
+  Vec3 d2(double u) const;
+
+  struct Impl;
+  std::unique_ptr<Impl> impl;
+};
+
 class Kernel {
  public:
   Kernel();
@@ -118,6 +138,9 @@ class Kernel {
   // Coherence: fragments of every entity of the highest dimension (inputs replaced).
   void removeAllDuplicates(const OccSettings& s, Log& log);
 
+  // MeshSize{points} = lc: returns the tags that are not points of this kernel.
+  std::vector<int> setMeshSize(const std::vector<int>& points, double lc);
+
   // ---- files ----------------------------------------------------------------------
   // STEP, IGES or BREP (by extension); returns the imported entities (highest
   // dimension only if asked). STEP/IGES part names become entity names (names()).
@@ -135,6 +158,7 @@ class Kernel {
   Vec3 centerOfMass(int dim, int tag) const;
   Vec3 point(int tag) const;
   std::vector<OccEntity> entities() const;  // every bound entity, by dim then tag
+  OccCurve curve(int tag) const;
   const std::vector<std::pair<DimTag, std::string>>& names() const;
 
   struct Impl;

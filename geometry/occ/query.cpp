@@ -1,6 +1,7 @@
 // The OpenCASCADE kernel's queries (boundaries in the order and orientation of Gmsh's
 // model entities, bounding boxes, masses, centres of mass, point coordinates) and its
 // files: STEP/IGES/BREP import (with part names) and export.
+#include <BRepAdaptor_Curve.hxx>
 #include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
 #include <BRepGProp.hxx>
@@ -172,6 +173,56 @@ Vec3 Kernel::centerOfMass(int dim, int tag) const {
 Vec3 Kernel::point(int tag) const {
   gp_Pnt p = BRep_Tool::Pnt(TopoDS::Vertex(impl_->get(0, tag, "Point")));
   return Vec3(p.X(), p.Y(), p.Z());
+}
+
+// ---- curves for the mesher -------------------------------------------------------------
+
+struct OccCurve::Impl {
+  BRepAdaptor_Curve c;
+};
+
+OccCurve::OccCurve() = default;
+OccCurve::~OccCurve() = default;
+OccCurve::OccCurve(OccCurve&&) noexcept = default;
+
+Vec3 OccCurve::point(double u) const {
+  gp_Pnt p = impl->c.Value(u);
+  return Vec3(p.X(), p.Y(), p.Z());
+}
+
+Vec3 OccCurve::d1(double u) const {
+  gp_Pnt p;
+  gp_Vec v;
+  impl->c.D1(u, p, v);
+  return Vec3(v.X(), v.Y(), v.Z());
+}
+
+Vec3 OccCurve::d2(double u) const {
+  gp_Pnt p;
+  gp_Vec v1, v2;
+  impl->c.D2(u, p, v1, v2);
+  return Vec3(v2.X(), v2.Y(), v2.Z());
+}
+
+OccCurve Kernel::curve(int tag) const {
+  const TopoDS_Edge& e = TopoDS::Edge(impl_->get(1, tag, "Mesh"));
+  OccCurve out;
+  out.degenerated = BRep_Tool::Degenerated(e);
+  TopoDS_Vertex b = TopExp::FirstVertex(e), l = TopExp::LastVertex(e);
+  if (!b.IsNull() && impl_->isBound(0, b)) out.begin = impl_->find(0, b);
+  if (!l.IsNull() && impl_->isBound(0, l)) out.end = impl_->find(0, l);
+  if (out.degenerated) return out;
+  out.impl = std::make_unique<OccCurve::Impl>();
+  guarded("Mesh", [&] {
+    out.impl->c.Initialize(e);
+    return 0;
+  });
+  out.u0 = out.impl->c.FirstParameter();
+  out.u1 = out.impl->c.LastParameter();
+  GeomAbs_CurveType t = out.impl->c.GetType();
+  out.kind = t == GeomAbs_Line ? OccCurve::Line : (t == GeomAbs_Circle || t == GeomAbs_Ellipse) ? OccCurve::Conic
+                                                                                             : OccCurve::Other;
+  return out;
 }
 
 // ---- files -----------------------------------------------------------------------------

@@ -186,6 +186,18 @@ void Kernel::remove(const std::vector<DimTag>& ents, bool recursive) {
   }
 }
 
+std::vector<int> Kernel::setMeshSize(const std::vector<int>& points, double lc) {
+  std::vector<int> missing;
+  for (int t : points) {
+    if (!impl_->isBound(0, t)) {
+      missing.push_back(t);
+      continue;
+    }
+    impl_->meshSize.Bind(impl_->find(0, t), lc);
+  }
+  return missing;
+}
+
 void Kernel::synchronize() {
   Impl& m = *impl_;
   // Every sub-shape of the bound shapes, in Gmsh's exploration order.

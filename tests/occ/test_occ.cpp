@@ -161,6 +161,19 @@ TEST(OccFiles, BrepAndStepRoundTrip) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(OccMesh, CurvesMeshedAsGmsh) {
+  Script t("Box(1) = {0,0,0, 1,2,3};\n");
+  meshModel(t.s, 1);
+  // gmsh 4.8.4 -1 on this box: 68 nodes (8 points, 12 curves), 27 entities.
+  EXPECT_EQ(t.s.mesh.numNodes(), 68u);
+  EXPECT_EQ(t.s.mesh.entities().size(), 27u);
+  const mesh::MeshEntity* c = t.s.mesh.find(1, 1);
+  ASSERT_NE(c, nullptr);
+  EXPECT_GT(c->numElements(), 1u);
+  // Surfaces are not meshed yet: a clear error.
+  EXPECT_THROW(meshModel(t.s, 2), ScriptError);
+}
+
 // Runs a script expected to fail and returns the error's message.
 std::string failure(const std::string& code) {
   try {
@@ -181,8 +194,8 @@ TEST(OccErrors, ClearMessagesNotCrashes) {
   EXPECT_EQ(f.rfind("Fillet: ", 0), 0u) << f;
   EXPECT_EQ(failure("Point(1) = {0,0,0}; Point(2) = {1,0,0}; Point(3) = {2,0,0}; Line(1) = {1,2,3};"),
             "Line: an OpenCASCADE line joins 2 points, not 3 (polylines are not supported, as in Gmsh)");
-  // Meshing OCC curves is not there yet: a clear error, not a wrong mesh.
-  std::string m = failure("Box(1) = {0,0,0, 1,1,1}; Mesh 1;");
+  // Meshing OCC surfaces is not there yet: a clear error, not a wrong mesh.
+  std::string m = failure("Box(1) = {0,0,0, 1,1,1}; Mesh 2;");
   EXPECT_NE(m.find("not implemented yet"), std::string::npos) << m;
 }
 
