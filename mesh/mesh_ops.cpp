@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
+#include "common/numerics/point_grid.h"
 #include "common/source_loc.h"
 #include "mesh/element_types.h"
 
@@ -40,36 +40,16 @@ void deleteMesh(Mesh& mesh) { mesh.clearMesh(); }
 std::vector<size_t> mergeClosePoints(const std::vector<double>& xyz, double tol) {
   const size_t n = xyz.size() / 3;
   std::vector<size_t> rep(n);
+  // Cells of twice the tolerance: a match lies in the cells next to the point's.
   const double h = tol > 0 ? 2 * tol : 1.0;
-  struct KeyHash {
-    size_t operator()(const std::array<long long, 3>& k) const {
-      return size_t(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
-    }
-  };
-  std::unordered_map<std::array<long long, 3>, std::vector<size_t>, KeyHash> grid;
+  numerics::PointGrid grid(h);
   grid.reserve(n);
   for (size_t i = 0; i < n; i++) {
     const double* p = &xyz[3 * i];
-    std::array<long long, 3> k;
-    for (int c = 0; c < 3; c++) k[c] = (long long)std::floor(p[c] / h);
-    rep[i] = i;
-    bool found = false;
-    for (long long dx = -1; dx <= 1 && !found; dx++)
-      for (long long dy = -1; dy <= 1 && !found; dy++)
-        for (long long dz = -1; dz <= 1 && !found; dz++) {
-          auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
-          if (it == grid.end()) continue;
-          for (size_t j : it->second) {
-            const double* q = &xyz[3 * j];
-            if (std::abs(p[0] - q[0]) <= tol && std::abs(p[1] - q[1]) <= tol &&
-                std::abs(p[2] - q[2]) <= tol) {
-              rep[i] = j;
-              found = true;
-              break;
-            }
-          }
-        }
-    if (!found) grid[k].push_back(i);
+    rep[i] = grid.first(p, h, i, [&](std::uint64_t, const double* q) {
+      return std::abs(p[0] - q[0]) <= tol && std::abs(p[1] - q[1]) <= tol && std::abs(p[2] - q[2]) <= tol;
+    });
+    if (rep[i] == i) grid.insert(i, p);
   }
   return rep;
 }
@@ -130,15 +110,18 @@ void renumberNodesFirst(Mesh& mesh, const std::vector<char>& firstOnes, Tag star
   remapNodes(mesh, map);
 }
 
-// Renumbers the elements in entity order, those of entities with `firstOnes` set first.
+// Renumbers the elements in entity order (in an entity, by family in Gmsh's order, as
+// the writers write them), those of entities with `firstOnes` set first.
 void renumberElementsFirst(Mesh& mesh, const std::vector<char>& firstOnes, Tag start) {
   Tag next = start;
   auto& ents = mesh.entities();
   for (int pass = 0; pass < 2; pass++)
     for (size_t i = 0; i < ents.size(); i++)
       if ((firstOnes.empty() || firstOnes[i]) == (pass == 0))
-        for (ElementBlock& b : ents[i].blocks)
-          for (Tag& t : b.tags) t = next++;
+        for (Family fam : kGmshFamilyOrder)
+          for (ElementBlock& b : ents[i].blocks)
+            if (elementType(b.type).family == fam)
+              for (Tag& t : b.tags) t = next++;
 }
 
 }  // namespace
@@ -147,21 +130,27 @@ void renumberNodes(Mesh& mesh, Tag first) { renumberNodesFirst(mesh, {}, first);
 
 void renumberElements(Mesh& mesh, Tag first) { renumberElementsFirst(mesh, {}, first); }
 
-void renumberMesh(Mesh& mesh, bool saveAll) {
-  if (saveAll || !mesh.hasPhysicals()) {
-    renumberNodes(mesh);
-    renumberElements(mesh);
-    return;
-  }
-  std::vector<char> savedNode(mesh.maxNodeTag() + 1, 0), savedEntity;
-  for (const MeshEntity& e : mesh.entities()) {
-    savedEntity.push_back(!e.physicals.empty());
-    if (savedEntity.back())
+void renumberMeshNodes(Mesh& mesh, bool saveAll, Tag first) {
+  if (saveAll || !mesh.hasPhysicals()) return renumberNodes(mesh, first);
+  std::vector<char> savedNode(mesh.maxNodeTag() + 1, 0);
+  for (const MeshEntity& e : mesh.entities())
+    if (!e.physicals.empty())
       for (const ElementBlock& b : e.blocks)
-        for (Tag t : b.nodes) savedNode[t] = 1;
-  }
-  renumberNodesFirst(mesh, savedNode, 1);
-  renumberElementsFirst(mesh, savedEntity, 1);
+        for (Tag t : b.nodes)
+          if (t < savedNode.size()) savedNode[t] = 1;
+  renumberNodesFirst(mesh, savedNode, first);
+}
+
+void renumberMeshElements(Mesh& mesh, bool saveAll, Tag first) {
+  if (saveAll || !mesh.hasPhysicals()) return renumberElements(mesh, first);
+  std::vector<char> savedEntity;
+  for (const MeshEntity& e : mesh.entities()) savedEntity.push_back(!e.physicals.empty());
+  renumberElementsFirst(mesh, savedEntity, first);
+}
+
+void renumberMesh(Mesh& mesh, bool saveAll, Tag firstNode, Tag firstElement) {
+  renumberMeshNodes(mesh, saveAll, firstNode);
+  renumberMeshElements(mesh, saveAll, firstElement);
 }
 
 void transformMesh(Mesh& mesh, const std::array<double, 16>& m, const DimTags& ents) {

@@ -225,7 +225,8 @@ Value TotalMemory(vm::VM&, Args) {
   return double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGESIZE)) / (1024. * 1024.);
 }
 
-const vm::NativeReg kCommands[] = {
+// clang-format off
+const vm::NativeReg kCommandNatives[] = {
     {"cmd.Printf", 1, -1, Printf},
     {"cmd.PrintfFile", 3, -1, PrintfFile},
     {"cmd.Warning", 1, -1, Warning},
@@ -253,9 +254,10 @@ const vm::NativeReg kCommands[] = {
     {"Memory", 0, 0, Memory},
     {"TotalMemory", 0, 0, TotalMemory},
 };
+// clang-format on
 
 }  // namespace
 
-std::span<const vm::NativeReg> commandNatives() { return kCommands; }
+std::span<const vm::NativeReg> commandNatives() { return kCommandNatives; }
 
 }  // namespace geovm::stdlib

@@ -1,8 +1,8 @@
 // Mesh size fields as scripts define them (manual §2.3.1): `Field[t] = Type;`,
 // `Field[t].Option = value;` (checked against the type's options, mesh/fields/field.h),
 // `Delete Field[t];`, `Background Field = t;`, `BoundaryLayer Field = t;` and newf. The
-// definitions live in the session; meshModel (geo_common.cpp) compiles them for the
-// meshers.
+// definitions live in the session; the meshing pipeline (mesh/mesh_model.cpp)
+// compiles them for the meshers.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -102,6 +102,7 @@ Value newf(vm::VM& vm, Args) {
   return double(s.fields.empty() ? 1 : s.fields.rbegin()->first + 1);
 }
 
+// clang-format off
 const vm::NativeReg kFieldNatives[] = {
     {"mesh.Field", 1, -1, FieldCmd},
     {"mesh.FieldOption", 4, 4, FieldOption},
@@ -110,6 +111,7 @@ const vm::NativeReg kFieldNatives[] = {
     {"mesh.BoundaryLayer Field", 1, -1, BoundaryLayerField},
     {"newf", 0, 0, newf},
 };
+// clang-format on
 
 }  // namespace
 

@@ -234,7 +234,7 @@ Value SetMaxTagCurve(vm::VM& vm, Args a) { return setMaxTag(vm, a, 1); }
 Value SetMaxTagSurface(vm::VM& vm, Args a) { return setMaxTag(vm, a, 2); }
 Value SetMaxTagVolume(vm::VM& vm, Args a) { return setMaxTag(vm, a, 3); }
 
-// `Mesh N;`: meshes now (0D and 1D; 2D and 3D stop with an error).
+// `Mesh N;`: meshes the model up to dimension N now.
 Value MeshCmd(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
@@ -242,7 +242,7 @@ Value MeshCmd(vm::VM& vm, Args a) {
   if (d.size() != 1) throw ScriptError("Mesh needs a dimension");
   int dim = int(d[0]);
   if (dim < 0 || dim > 3) throw ScriptError(fmt::format("Mesh {}: the dimension must be 0 to 3", dim));
-  meshModel(s, dim);
+  s.meshTo(dim);
   return {};
 }
 
@@ -251,7 +251,7 @@ Value Save(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
   if (c.operands.size() != 1 || !c.operands.item(0).isStr()) throw ScriptError("Save needs a file name");
-  saveMesh(s, resolvePath(c.operands.item(0).str(), vm.currentFile()));
+  s.save(resolvePath(c.operands.item(0).str(), vm.currentFile()));
   return {};
 }
 
@@ -266,16 +266,12 @@ Value Print(vm::VM& vm, Args a) {
     throw ScriptError(fmt::format("Print \"{}\": printing images is not implemented yet", path));
   mesh::WriteSettings w = writeSettings(s);
   w.format = 10;  // from the extension, whatever Mesh.Format says
-  if (s.meshedDim < 0) syncModelEntities(s);
-  const std::string full = resolvePath(path, vm.currentFile());
-  s.log.infof("Writing '{}'...", full);
-  mesh::writeMesh(s.mesh, full, w);
-  s.log.infof("Done writing '{}'", full);
+  s.save(resolvePath(path, vm.currentFile()), w);
   return {};
 }
 
 // Homology / Cohomology / Betti [(dims)] [{{domain}, {subdomain}}]: recorded on the
-// model; Gmsh computes them after meshing (meshModel stops: not implemented yet).
+// model; Gmsh computes them after meshing (meshing stops: not implemented yet).
 Value HomologyCmd(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
@@ -295,6 +291,7 @@ Value HomologyCmd(vm::VM& vm, Args a) {
   return {};
 }
 
+// clang-format off
 const vm::NativeReg kGeoMeshNatives[] = {
     {"mesh.Print", 1, -1, Print},
     {"mesh.Homology", 1, -1, HomologyCmd},
@@ -327,6 +324,7 @@ const vm::NativeReg kGeoMeshNatives[] = {
     {"mesh.Mesh", 1, -1, MeshCmd},
     {"mesh.Save", 1, -1, Save},
 };
+// clang-format on
 
 }  // namespace
 

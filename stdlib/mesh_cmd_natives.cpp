@@ -1,6 +1,6 @@
 // Commands that change a finished mesh: `RefineMesh;`, `SetOrder N;`, `RecombineMesh;`,
-// `OptimizeMesh "Laplace2D";`, and the steps Gmsh runs after meshing (finishMesh:
-// Mesh.SubdivisionAlgorithm, Mesh.ElementOrder).
+// `OptimizeMesh "Laplace2D";`, `RenumberMeshNodes;`, `RenumberMeshElements;` (the steps
+// Gmsh runs after meshing are in mesh/mesh_model.cpp).
 #include <fmt/format.h>
 
 #include <chrono>
@@ -10,6 +10,8 @@
 
 #include "mesh/element_types.h"
 #include "mesh/high_order.h"
+#include "mesh/mesh_ops.h"
+#include "mesh/mesh_model.h"
 #include "mesh/quad/recombine.h"
 #include "stdlib/geo_common.h"
 
@@ -20,21 +22,23 @@ using Args = std::span<Value>;
 
 namespace {
 
-mesh::OrderSettings orderSettings(const Session& s, int order) {
-  mesh::OrderSettings o;
-  o.order = order;
-  o.incomplete = s.options.number("Mesh.SecondOrderIncomplete") != 0;
-  o.linear = s.options.number("Mesh.SecondOrderLinear") != 0;
-  return o;
+// `RefineMesh;`: Mesh.SubdivisionAlgorithm's subdivision of the finished mesh.
+void refine(Session& s) {
+  mesh::subdivideMesh(&s.model, s.mesh, int(s.options.number("Mesh.SubdivisionAlgorithm")),
+                      s.options.number("Mesh.SecondOrderLinear") != 0, s.log);
 }
 
-void refine(Session& s) {
-  const int sub = int(s.options.number("Mesh.SubdivisionAlgorithm"));
-  if (sub == 2 || sub == 3)
-    throw ScriptError(fmt::format("Mesh.SubdivisionAlgorithm = {} ({}) is not implemented (0 and 1 are)", sub,
-                                  sub == 2 ? "all hexahedra" : "barycentric"));
-  s.log.info("Refining mesh...");
-  mesh::refineMesh(&s.model, s.mesh, sub == 1, s.options.number("Mesh.SecondOrderLinear") != 0, s.log);
+bool saveAll(const Session& s) { return s.options.number("Mesh.SaveAll") != 0; }
+mesh::Tag firstNodeTag(const Session& s) { return mesh::Tag(std::max(1.0, s.options.number("Mesh.FirstNodeTag"))); }
+mesh::Tag firstElementTag(const Session& s) {
+  return mesh::Tag(std::max(1.0, s.options.number("Mesh.FirstElementTag")));
+}
+
+// As Gmsh after every step that changes the mesh (Mesh.Renumber): nodes and elements
+// numbered continuously, what will be saved first (mesh_ops.h).
+void renumberAfterChange(Session& s) {
+  if (s.options.number("Mesh.Renumber") != 0)
+    mesh::renumberMesh(s.mesh, saveAll(s), firstNodeTag(s), firstElementTag(s));
 }
 
 // Every node's coordinates (pointers valid while no node is added).
@@ -63,6 +67,7 @@ const geo::SurfaceGeom* geomOf(const Session& s, const mesh::MeshEntity& e, std:
 
 Value RefineMesh(vm::VM& vm, Args) {
   refine(Session::of(vm));
+  renumberAfterChange(Session::of(vm));
   publishMeshCounts(Session::of(vm));
   return {};
 }
@@ -73,6 +78,7 @@ Value SetOrder(vm::VM& vm, Args a) {
   std::vector<double> v = c.operands.nums("SetOrder");
   if (v.size() != 1) throw ScriptError("SetOrder needs an order");
   mesh::setOrder(&s.model, s.mesh, orderSettings(s, int(std::lround(v[0]))), s.log);
+  renumberAfterChange(s);
   publishMeshCounts(s);
   return {};
 }
@@ -102,6 +108,7 @@ Value RecombineMesh(vm::VM& vm, Args) {
   }
   s.log.infof("Done recombining 2D mesh (Wall {:g}s)",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  renumberAfterChange(s);
   publishMeshCounts(s);
   return {};
 }
@@ -122,41 +129,37 @@ Value OptimizeMesh(vm::VM& vm, Args a) {
   for (mesh::MeshEntity& e : s.mesh.entities())
     if (e.dim == 2) mesh::smoothSurface(e, nodes.coords(), geomOf(s, e, g), std::max(1, int(s.options.number("Mesh.Smoothing"))));
   s.log.infof("Done optimizing mesh ({})", method);
+  renumberAfterChange(s);
   return {};
 }
 
+// `RenumberMeshNodes;` and `RenumberMeshElements;`: Gmsh's renumbering on demand
+// (whatever Mesh.Renumber says).
+Value RenumberMeshNodes(vm::VM& vm, Args) {
+  Session& s = Session::of(vm);
+  mesh::renumberMeshNodes(s.mesh, saveAll(s), firstNodeTag(s));
+  return {};
+}
+
+Value RenumberMeshElements(vm::VM& vm, Args) {
+  Session& s = Session::of(vm);
+  mesh::renumberMeshElements(s.mesh, saveAll(s), firstElementTag(s));
+  return {};
+}
+
+// clang-format off
 const vm::NativeReg kMeshCmdNatives[] = {
     {"mesh.RefineMesh", 1, -1, RefineMesh},
     {"mesh.SetOrder", 1, -1, SetOrder},
     {"mesh.RecombineMesh", 1, -1, RecombineMesh},
     {"mesh.OptimizeMesh", 1, -1, OptimizeMesh},
+    {"mesh.RenumberMeshNodes", 1, -1, RenumberMeshNodes},
+    {"mesh.RenumberMeshElements", 1, -1, RenumberMeshElements},
 };
+// clang-format on
 
 }  // namespace
 
 std::span<const vm::NativeReg> meshCmdNatives() { return kMeshCmdNatives; }
-
-void finishMesh(Session& s, int dim) {
-  if (dim >= 2 && int(s.options.number("Mesh.SubdivisionAlgorithm")) != 0) refine(s);
-  const int order = int(s.options.number("Mesh.ElementOrder"));
-  if (dim >= 1 && order > 1) mesh::setOrder(&s.model, s.mesh, orderSettings(s, order), s.log);
-  publishMeshCounts(s);
-}
-
-// Mesh.NbNodes, Mesh.NbTriangles, ...: Gmsh's read-only statistics options, which scripts
-// read after `Mesh N;` (e.g. to check the number of tetrahedra).
-void publishMeshCounts(Session& s) {
-  using mesh::Family;
-  std::map<Family, double> counts;
-  for (const mesh::MeshEntity& e : s.mesh.entities())
-    for (const mesh::ElementBlock& b : e.blocks) counts[mesh::elementType(b.type).family] += double(b.size());
-  s.options.setNumber("Mesh.NbNodes", double(s.mesh.numNodes()));
-  s.options.setNumber("Mesh.NbTriangles", counts[Family::Triangle]);
-  s.options.setNumber("Mesh.NbQuadrangles", counts[Family::Quadrangle]);
-  s.options.setNumber("Mesh.NbTetrahedra", counts[Family::Tetrahedron]);
-  s.options.setNumber("Mesh.NbHexahedra", counts[Family::Hexahedron]);
-  s.options.setNumber("Mesh.NbPrisms", counts[Family::Prism]);
-  s.options.setNumber("Mesh.NbPyramids", counts[Family::Pyramid]);
-}
 
 }  // namespace geovm::stdlib

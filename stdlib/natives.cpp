@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "stdlib/geo_common.h"
+#include "stdlib/post_binding.h"
 #include "stdlib/session.h"
 
 namespace geovm::stdlib {
@@ -23,11 +24,11 @@ void registerAllNatives(vm::VM& vm) {
   vm.registerNatives(meshCmdNatives());
   vm.registerNatives(levelsetNatives());
   vm.registerNatives(structNatives());
+  vm.registerNatives(postNatives());  // views and their commands (stdlib/post_natives.cpp)
   // Last: the OpenCASCADE natives take over geometry command names and call the
   // built-in ones without SetFactory("OpenCASCADE").
   vm.registerNatives(occNatives());
   checkCompilerNatives(vm);
-  // Geometry, mesh and post-processing natives are registered here as those modules land.
 }
 
 // The natives the compiler emits (vm/internal_natives.def) must all be in the tables

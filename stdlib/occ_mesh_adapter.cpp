@@ -80,7 +80,7 @@ constexpr int kPointElement = 15, kLineElement = 1;  // MSH types
 
 }  // namespace
 
-void meshOccCurves(Session& s, const mesh::MeshSettings& settings) {
+void meshOccCurves(Session& s, const mesh::CurveMeshSettings& settings) {
   if (s.occ.empty()) return;
   geo::BoundingBox box;
   std::map<int, geo::Point> points;

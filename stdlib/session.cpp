@@ -4,16 +4,37 @@
 #include <fmt/format.h>
 
 #include "common/paths.h"
+#include "mesh/mesh_ops.h"
+#include "mesh/model_sync.h"
 #include "stdlib/geo_common.h"
 #include "stdlib/natives.h"
+#include "stdlib/post_binding.h"
+#include "stdlib/option_settings.h"
 
 namespace geovm::stdlib {
+namespace {
+
+// Merge "file.msh" / "file.stl" and mesh files on the command line: their mesh becomes
+// discrete entities of the session's mesh, kept when the CAD model is synchronised.
+void registerMeshReaders(Session& s) {
+  auto read = [](Session& s, const std::string& path) {
+    s.log.infof("Reading '{}'...", path);
+    mesh::readMesh(s.mesh, path);
+    s.log.infof("Done reading '{}'", path);
+  };
+  for (const char* ext : {".msh", ".stl"}) s.readers[ext] = read;
+}
+
+}  // namespace
+
 Session::Session(Log& l) : log(l), vm(l) {
   vm.setHost(this);
   vm.setOptions(&options);
   registerAllNatives(vm);
   registerMeshReaders(*this);
   registerOccReaders(*this);
+  viewOptionHooks = makeViewOptionHooks(*this);
+  options.setHooks(viewOptionHooks.get());
   vm.setNameFallback([](vm::VM& v, const std::string& name, vm::Value& out) { return structTag(v, name, out); });
 }
 
@@ -40,6 +61,54 @@ void Session::mergeDataFile(const std::string& path) {
     throw ScriptError(fmt::format("Cannot merge '{}': the {} format is not supported yet", path,
                                   ext.empty() ? "(no extension)" : ext));
   it->second(*this, path);
+}
+
+void Session::meshTo(int dim) {
+  if (dim >= 1 && !occ.empty()) checkOccMeshable(*this, dim);
+  const mesh::MeshModelSettings settings = meshModelSettings(*this);
+  mesh::meshModel(model, mesh, settings, dim, meshedDim, log);
+  if (!occ.empty()) {
+    // The OpenCASCADE kernel's entities join the mesh after the built-in ones (as
+    // syncModelEntities does); its points and curves are meshed by the same 1D mesher,
+    // then everything is numbered again as after any change of the mesh.
+    syncOccEntities(*this);
+    if (dim >= 1) meshOccCurves(*this, settings.curves);
+    if (settings.renumber)
+      mesh::renumberMesh(mesh, settings.saveAll, settings.firstNodeTag, settings.firstElementTag);
+  }
+  publishMeshCounts(*this);
+}
+
+void Session::save(const std::string& path) { save(path, writeSettings(*this)); }
+
+void Session::save(const std::string& path, const mesh::WriteSettings& w) {
+  const std::string ext = extensionOf(path);
+  if (ext == ".brep" || ext == ".step" || ext == ".stp") {  // the CAD model, not the mesh
+    if (occ.empty())
+      throw ScriptError(fmt::format("Save \"{}\": exporting built-in kernel entities to {} is not implemented yet",
+                                    path, ext == ".brep" ? "BREP" : "STEP"));
+    log.infof("Writing '{}'...", path);
+    occ.exportShapes(path);
+    log.infof("Done writing '{}'", path);
+    return;
+  }
+  // Never meshed: the entities (and physical groups) of both kernels' model.
+  if (meshedDim < 0) syncModelEntities(*this);
+  log.infof("Writing '{}'...", path);
+  mesh::writeMesh(mesh, path, w);
+  log.infof("Done writing '{}'", path);
+}
+
+void Session::clearModel() {
+  model = geo::Model();
+  mesh.clear();
+  meshedDim = -1;
+}
+
+std::string Session::defaultOutputPath(const std::string& input) const {
+  const int f = writeSettings(*this).format;
+  const mesh::Format format = f == int(mesh::Format::Auto) ? mesh::Format::Msh : mesh::Format(f);
+  return input.substr(0, input.size() - extensionOf(input).size()) + "." + mesh::formatName(format);
 }
 
 }  // namespace geovm::stdlib

@@ -164,7 +164,8 @@ Value GmshExecutableName(vm::VM&, Args) {
 
 Value OnelabAction(vm::VM&, Args) { return str(""); }
 
-const vm::NativeReg kStrings[] = {
+// clang-format off
+const vm::NativeReg kStringNatives[] = {
     {"StrCat", 0, -1, StrCat},
     {"Str", 0, -1, Str},
     {"Sprintf", 1, -1, Sprintf},
@@ -188,9 +189,10 @@ const vm::NativeReg kStrings[] = {
     {"GmshExecutableName", 0, 0, GmshExecutableName},
     {"OnelabAction", 0, 0, OnelabAction},
 };
+// clang-format on
 
 }  // namespace
 
-std::span<const vm::NativeReg> stringNatives() { return kStrings; }
+std::span<const vm::NativeReg> stringNatives() { return kStringNatives; }
 
 }  // namespace geovm::stdlib

@@ -160,16 +160,18 @@ Value NameStruct(vm::VM& vm, Args a) {
   return Value::makeStr(ns->structs[i - 1].name);
 }
 
-const vm::NativeReg kStructs[] = {
+// clang-format off
+const vm::NativeReg kStructNatives[] = {
     {"cmd.Struct", 2, -1, Struct},        {"struct.Get", 2, 2, Get},
     {"struct.Item", 3, 3, Item},          {"struct.Size", 2, 2, Size},
     {"struct.Exists", 2, 2, Exists},      {"struct.GetForced", 5, 5, GetForced},
     {"struct.DimNameSpace", 0, 1, DimNameSpace}, {"struct.NameStruct", 2, 2, NameStruct},
 };
+// clang-format on
 
 }  // namespace
 
-std::span<const vm::NativeReg> structNatives() { return kStructs; }
+std::span<const vm::NativeReg> structNatives() { return kStructNatives; }
 
 // A structure's name read as a variable (`t = St1;`) is its tag.
 bool structTag(vm::VM& vm, const std::string& name, Value& out) {

@@ -4,14 +4,14 @@
 // evaluates the same determinant from exact coordinate differences (each a 2-component
 // expansion), so its sign is the sign of the true determinant.
 // The file must be compiled without floating-point contraction (ISO C++ mode does that).
-#include "mesh/predicates.h"
+#include "common/numerics/predicates.h"
 
 #include <algorithm>
 #include <array>
 #include <utility>
 #include <vector>
 
-namespace geovm::mesh {
+namespace geovm::numerics {
 namespace {
 
 // x + y == a + b exactly, x = fl(a + b) (Knuth).
@@ -141,7 +141,7 @@ Exp<A + B> operator-(const Exp<A>& e, const Exp<B>& f) {
 template <int A, int B>
 Exp<2 * A * B> operator*(const Exp<A>& e, const Exp<B>& f) {
   Exp<2 * A * B> acc;
-  std::array<double, 2 * A * B> tmp;
+  std::array<double, 2 * A * B> tmp{};  // zeroed: GCC cannot see that only written parts are read
   std::array<double, 2 * A> sc;
   double* cur = (f.n % 2) ? acc.v.data() : tmp.data();  // the last sum lands in acc
   double* other = (f.n % 2) ? tmp.data() : acc.v.data();
@@ -365,4 +365,4 @@ int incircleTieBreak(const double* a, const double* b, const double* c, const do
   return 0;
 }
 
-}  // namespace geovm::mesh
+}  // namespace geovm::numerics

@@ -1,7 +1,7 @@
-// TetGen run in a forked child process (see tet_safe.h for why). The child sends one
+// TetGen run in a forked child process (see tetgen_child.h for why). The child sends one
 // frame through a pipe: kind, code, length, then the bytes (the result, or a message).
 #define TETLIBRARY
-#include "mesh/tet/tet_safe.h"
+#include "mesh/tet/tetgen_child.h"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -68,7 +68,11 @@ bool writeAll(int fd, const void* p, size_t n) {
 // Appends the raw bytes of n values of T.
 template <class T>
 void put(std::vector<char>& b, const T* v, size_t n) {
-  if (n) b.insert(b.end(), reinterpret_cast<const char*>(v), reinterpret_cast<const char*>(v + n));
+  if (!n) return;
+  // resize + memcpy, not insert(): GCC 12 reports a bogus overflow for the inlined insert.
+  const size_t at = b.size();
+  b.resize(at + n * sizeof(T));
+  std::memcpy(b.data() + at, v, n * sizeof(T));
 }
 
 // Reads n values of T at `pos` into a new[] array (TetGen's tetgenio frees with delete[]).
@@ -196,7 +200,7 @@ void checkTetgenOutcome(const ChildOutcome& o, int volume) {
   }
 }
 
-void tetrahedralizeSafely(const char* switches, tetgenio& in, tetgenio& out, int volume) {
+void tetrahedralizeInChild(const char* switches, tetgenio& in, tetgenio& out, int volume) {
   tetgenbehavior b;
   std::string sw(switches);
   if (!b.parse_commandline(sw.data())) throw ScriptError("internal error: bad TetGen switches");
