@@ -26,6 +26,26 @@ std::span<const vm::NativeReg> levelsetNatives(); // levelset_natives.cpp: Level
 // (SetFactory("OpenCASCADE") makes geometry commands fail with a clear error).
 Session& builtinKernel(vm::VM& vm, const char* command);
 
+// Every tag of dimension `dim` in Gmsh's model: both kernels' (ascending).
+std::vector<int> allTags(Session& s, int dim);
+// Fills the session's mesh entities from both kernels, as Gmsh synchronises its model.
+void syncModelEntities(Session& s);
+
+// The OpenCASCADE natives (occ_natives.cpp): registered after geoNatives(), they take
+// over the commands both kernels have and call the built-in ones without
+// SetFactory("OpenCASCADE").
+std::span<const vm::NativeReg> occNatives();
+// The glue from the OpenCASCADE kernel to the mesh (occ_mesh_adapter.cpp): adds its
+// entities (and their physical groups) to the session's mesh after mesh::syncEntities.
+void syncOccEntities(Session& s);
+// Throws the clear "not implemented yet" error for what cannot be meshed yet with
+// OpenCASCADE entities (surfaces and volumes, or both kernels at once), up to `dim`.
+void checkOccMeshable(const Session& s, int dim);
+// Meshes the OpenCASCADE kernel's points and curves (after mesh::meshCurves).
+void meshOccCurves(Session& s, const mesh::CurveMeshSettings& settings);
+// Merge "x.step|stp|iges|igs|brep" (occ_natives.cpp).
+void registerOccReaders(Session& s);
+
 // The tag in `Cmd(tag) = ...` (a number).
 int entityTag(const CommandArgs& c, const char* what);
 

@@ -25,6 +25,9 @@ void registerAllNatives(vm::VM& vm) {
   vm.registerNatives(levelsetNatives());
   vm.registerNatives(structNatives());
   vm.registerNatives(postNatives());  // views and their commands (stdlib/post_natives.cpp)
+  // Last: the OpenCASCADE natives take over geometry command names and call the
+  // built-in ones without SetFactory("OpenCASCADE").
+  vm.registerNatives(occNatives());
   checkCompilerNatives(vm);
 }
 

@@ -4,7 +4,9 @@
 #include <fmt/format.h>
 
 #include "common/paths.h"
+#include "mesh/mesh_ops.h"
 #include "mesh/model_sync.h"
+#include "stdlib/geo_common.h"
 #include "stdlib/natives.h"
 #include "stdlib/post_binding.h"
 #include "stdlib/option_settings.h"
@@ -30,6 +32,7 @@ Session::Session(Log& l) : log(l), vm(l) {
   vm.setOptions(&options);
   registerAllNatives(vm);
   registerMeshReaders(*this);
+  registerOccReaders(*this);
   viewOptionHooks = makeViewOptionHooks(*this);
   options.setHooks(viewOptionHooks.get());
   vm.setNameFallback([](vm::VM& v, const std::string& name, vm::Value& out) { return structTag(v, name, out); });
@@ -61,17 +64,36 @@ void Session::mergeDataFile(const std::string& path) {
 }
 
 void Session::meshTo(int dim) {
-  mesh::meshModel(model, mesh, meshModelSettings(*this), dim, meshedDim, log);
+  if (dim >= 1 && !occ.empty()) checkOccMeshable(*this, dim);
+  const mesh::MeshModelSettings settings = meshModelSettings(*this);
+  mesh::meshModel(model, mesh, settings, dim, meshedDim, log);
+  if (!occ.empty()) {
+    // The OpenCASCADE kernel's entities join the mesh after the built-in ones (as
+    // syncModelEntities does); its points and curves are meshed by the same 1D mesher,
+    // then everything is numbered again as after any change of the mesh.
+    syncOccEntities(*this);
+    if (dim >= 1) meshOccCurves(*this, settings.curves);
+    if (settings.renumber)
+      mesh::renumberMesh(mesh, settings.saveAll, settings.firstNodeTag, settings.firstElementTag);
+  }
   publishMeshCounts(*this);
 }
 
 void Session::save(const std::string& path) { save(path, writeSettings(*this)); }
 
 void Session::save(const std::string& path, const mesh::WriteSettings& w) {
-  if (meshedDim < 0) {  // never meshed: the entities (and physical groups) of the model
-    model.synchronize();
-    mesh::syncEntities(model, mesh);
+  const std::string ext = extensionOf(path);
+  if (ext == ".brep" || ext == ".step" || ext == ".stp") {  // the CAD model, not the mesh
+    if (occ.empty())
+      throw ScriptError(fmt::format("Save \"{}\": exporting built-in kernel entities to {} is not implemented yet",
+                                    path, ext == ".brep" ? "BREP" : "STEP"));
+    log.infof("Writing '{}'...", path);
+    occ.exportShapes(path);
+    log.infof("Done writing '{}'", path);
+    return;
   }
+  // Never meshed: the entities (and physical groups) of both kernels' model.
+  if (meshedDim < 0) syncModelEntities(*this);
   log.infof("Writing '{}'...", path);
   mesh::writeMesh(mesh, path, w);
   log.infof("Done writing '{}'", path);

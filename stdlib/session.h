@@ -13,6 +13,7 @@
 
 #include "common/log.h"
 #include "geometry/model.h"
+#include "geometry/occ/kernel.h"
 #include "mesh/fields/field.h"
 #include "mesh/io/mesh_io.h"
 #include "mesh/levelset/levelset.h"
@@ -79,6 +80,7 @@ class Session {
   // --- The model, the mesh and what meshing reads.
   geo::Model model;           // the built-in kernel's model (stdlib/geo_natives.cpp)
   mesh::Mesh mesh;            // entities and mesh (meshTo, save, mergeDataFile)
+  geo::occ::Kernel occ;       // the OpenCASCADE kernel's entities (stdlib/occ_natives.cpp)
   bool occFactory = false;    // SetFactory("OpenCASCADE") is in effect
   int meshedDim = -1;         // the dimension `mesh` was meshed to (-1: not meshed)
   // Mesh size fields as defined by scripts (stdlib/field_natives.cpp), compiled for
