@@ -17,11 +17,4 @@ void syncEntities(const geo::Model& model, Mesh& mesh);
 // holds (Model::stalePoints).
 std::map<int, const geo::Point*> modelPoints(const geo::Model& model);
 
-// Meshes `curve` (set in `in`) with the sizes of its end points (their `lc`) and the
-// options; `curveTag` is the mesh entity's tag (for fields restricted to curves).
-// Also used for the curves of the OpenCASCADE kernel (stdlib/occ_mesh_adapter.cpp).
-CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve, const geo::Point& pb,
-                               const geo::Point& pe, const MeshSettings& s, double modelSize,
-                               int curveTag);
-
 }  // namespace geovm::mesh

@@ -163,7 +163,7 @@ TEST(OccFiles, BrepAndStepRoundTrip) {
 
 TEST(OccMesh, CurvesMeshedAsGmsh) {
   Script t("Box(1) = {0,0,0, 1,2,3};\n");
-  meshModel(t.s, 1);
+  t.s.meshTo(1);
   // gmsh 4.8.4 -1 on this box: 68 nodes (8 points, 12 curves), 27 entities.
   EXPECT_EQ(t.s.mesh.numNodes(), 68u);
   EXPECT_EQ(t.s.mesh.entities().size(), 27u);
@@ -171,7 +171,7 @@ TEST(OccMesh, CurvesMeshedAsGmsh) {
   ASSERT_NE(c, nullptr);
   EXPECT_GT(c->numElements(), 1u);
   // Surfaces are not meshed yet: a clear error.
-  EXPECT_THROW(meshModel(t.s, 2), ScriptError);
+  EXPECT_THROW(t.s.meshTo(2), ScriptError);
 }
 
 // Runs a script expected to fail and returns the error's message.
