@@ -12,6 +12,9 @@
 #include <IGESControl_Reader.hxx>
 #include <IGESControl_Writer.hxx>
 #include <Interface_Static.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Message_PrinterOStream.hxx>
 #include <STEPControl_Reader.hxx>
 #include <STEPControl_Writer.hxx>
 #include <TopExp.hxx>
@@ -238,6 +241,9 @@ std::string lowerExt(const std::string& path) {
 
 template <class Reader>
 TopoDS_Shape readWith(Reader& r, const std::string& path, const char* format) {
+  // OCCT's readers print their diagnostics on standard output, where a script's Printf
+  // output goes: a failed read is reported by the error below instead.
+  Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
   if (r.ReadFile(path.c_str()) != IFSelect_RetDone)
     throw ScriptError(fmt::format("Merge: could not read {} file '{}'", format, path));
   r.NbRootsForTransfer();

@@ -60,10 +60,17 @@ TEST(MergeMesh, MergeInAScriptKeepsTheMeshBesideNewEntities) {
 
 TEST(MergeMesh, UnsupportedAndBrokenFilesAreErrors) {
   std::string dir = tempDir();
+  // A broken STEP file: the OpenCASCADE reader's failure, and nothing of OCCT's own
+  // diagnostics on standard output.
   std::ofstream(dir + "/x.step") << "ISO-10303-21;\n";
   auto r = run(geovmBin() + " x.step -0 -o out.msh", dir);
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("the .step format is not supported yet"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Merge: could not read STEP file"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("StepFile"), std::string::npos) << r.out;
+  std::ofstream(dir + "/x.obj") << "v 0 0 0\n";
+  auto o = run(geovmBin() + " x.obj -0 -o out.msh", dir);
+  EXPECT_EQ(o.status, 1);
+  EXPECT_NE(o.err.find("the .obj format is not supported yet"), std::string::npos) << o.err;
   std::ofstream(dir + "/bad.msh") << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 2\n";
   auto b = run(geovmBin() + " bad.msh -0 -o out.msh", dir);
   EXPECT_EQ(b.status, 1);

@@ -1,2 +1,2 @@
-// Merge of a data file whose format geovm does not read (yet): a STEP file.
-Merge "shape.step";                // expect error line 2, column 1: Cannot merge 'shape.step': the .step format is not supported yet
+// Merge of a data file whose format geovm does not read: a Wavefront OBJ file.
+Merge "shape.obj";                 // expect error line 2, column 1: Cannot merge 'shape.obj': the .obj format is not supported yet
