@@ -109,6 +109,7 @@ void Pipeline::meshCurvesStep() {
     };
   }
   meshCurves(model, mesh, cs, log);
+  if (s.meshOtherCurves) s.meshOtherCurves(cs);
   log.info("Done meshing 1D");
 }
 
@@ -150,6 +151,7 @@ void meshModel(geo::Model& model, Mesh& mesh, const MeshModelSettings& settings,
   p.checkImplemented(dim);
   model.synchronize();  // as Gmsh before meshing
   syncEntities(model, mesh);
+  if (settings.syncOtherEntities) settings.syncOtherEntities();
   meshedDim = 0;
   if (dim >= 1) p.meshCurvesStep(), meshedDim = 1;
   if (dim >= 2) p.meshSurfacesStep(), meshedDim = 2;

@@ -4,6 +4,7 @@
 // Gmsh's log lines, and the steps Gmsh runs after (subdivision, element order). The
 // background size field is compiled for each step against the mesh as it is then.
 #pragma once
+#include <functional>
 #include <vector>
 
 #include "common/log.h"
@@ -33,6 +34,11 @@ struct MeshModelSettings {
   bool saveAll = false;                      // Mesh.SaveAll (what is saved is numbered first)
   Tag firstNodeTag = 1;                      // Mesh.FirstNodeTag
   Tag firstElementTag = 1;                   // Mesh.FirstElementTag
+  // Entities of another kernel (the OpenCASCADE one) joining the mesh: added after the
+  // built-in model's are synchronised, their curves meshed in the 1D step with the same
+  // settings (size field included). Empty when there are none.
+  std::function<void()> syncOtherEntities;
+  std::function<void(const CurveMeshSettings&)> meshOtherCurves;
 };
 
 // Meshes `model` up to `dim` (0 to 3) into `mesh`. `meshedDim` is set to each dimension

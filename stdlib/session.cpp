@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 
 #include "common/paths.h"
-#include "mesh/mesh_ops.h"
 #include "mesh/model_sync.h"
 #include "stdlib/geo_common.h"
 #include "stdlib/natives.h"
@@ -64,18 +63,13 @@ void Session::mergeDataFile(const std::string& path) {
 }
 
 void Session::meshTo(int dim) {
-  if (dim >= 1 && !occ.empty()) checkOccMeshable(*this, dim);
-  const mesh::MeshModelSettings settings = meshModelSettings(*this);
-  mesh::meshModel(model, mesh, settings, dim, meshedDim, log);
-  if (!occ.empty()) {
-    // The OpenCASCADE kernel's entities join the mesh after the built-in ones (as
-    // syncModelEntities does); its points and curves are meshed by the same 1D mesher,
-    // then everything is numbered again as after any change of the mesh.
-    syncOccEntities(*this);
-    if (dim >= 1) meshOccCurves(*this, settings.curves);
-    if (settings.renumber)
-      mesh::renumberMesh(mesh, settings.saveAll, settings.firstNodeTag, settings.firstElementTag);
+  mesh::MeshModelSettings settings = meshModelSettings(*this);
+  if (!occ.empty()) {  // the OpenCASCADE kernel's entities join the built-in ones
+    if (dim >= 1) checkOccMeshable(*this, dim);
+    settings.syncOtherEntities = [this] { syncOccEntities(*this); };
+    settings.meshOtherCurves = [this](const mesh::CurveMeshSettings& cs) { meshOccCurves(*this, cs); };
   }
+  mesh::meshModel(model, mesh, settings, dim, meshedDim, log);
   publishMeshCounts(*this);
 }
 
