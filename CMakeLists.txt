@@ -38,7 +38,7 @@ if(GEOVM_SANITIZE)
 endif()
 
 # GEOVM_CHECK_FORMAT: register the clang-format check (scripts/check-format) with CTest.
-option(GEOVM_CHECK_FORMAT "Check with CTest that every C++ file is clang-formatted" OFF)
+option(GEOVM_CHECK_FORMAT "Check with CTest that every C++ file is clang-formatted" ON)
 
 # Dependencies: Debian packages only (scripts/install-deps installs them).
 find_package(fmt REQUIRED)

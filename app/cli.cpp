@@ -11,8 +11,8 @@ namespace {
 
 struct FormatName {
   const char* name;
-  int format;          // Mesh.Format
-  double mshVersion;   // Mesh.MshFileVersion, 0 when the name does not set it
+  int format;         // Mesh.Format
+  double mshVersion;  // Mesh.MshFileVersion, 0 when the name does not set it
 };
 
 // -format names, as gmsh spells them, with Mesh.Format's numbers.

@@ -10,24 +10,24 @@ namespace geovm {
 
 // What the command line asks for, before anything runs.
 struct CommandLine {
-  std::vector<std::string> files;             // scripts and data files, in order
-  int meshDim = -1;                           // -0 .. -3; -1: no batch meshing
-  bool exitAfterParse = false;                // -parse_and_exit, -
-  bool save = false;                          // -save
-  std::string output;                         // -o
-  std::string format;                         // -format (validated name)
-  std::string logFile;                        // -log
-  std::vector<std::string> strings;           // -string "CODE", in order
+  std::vector<std::string> files;    // scripts and data files, in order
+  int meshDim = -1;                  // -0 .. -3; -1: no batch meshing
+  bool exitAfterParse = false;       // -parse_and_exit, -
+  bool save = false;                 // -save
+  std::string output;                // -o
+  std::string format;                // -format (validated name)
+  std::string logFile;               // -log
+  std::vector<std::string> strings;  // -string "CODE", in order
   // -setnumber / -setstring, in order: (name, value), number values kept as text.
   std::vector<std::pair<std::string, double>> setNumbers;
   std::vector<std::pair<std::string, std::string>> setStrings;
   // Options set through dedicated flags (-clscale, -bin, -v...), in order: (option, value).
   std::vector<std::pair<std::string, double>> numberOptions;
-  std::optional<int> verbosity;               // -v
+  std::optional<int> verbosity;  // -v
   bool showVersion = false, showInfo = false, showHelp = false;
   bool checkSyntax = false, dumpAst = false, dumpBytecode = false;
-  bool repl = false;                          // -repl
-  bool allowSystemCall = false;               // -allow_system_call
+  bool repl = false;             // -repl
+  bool allowSystemCall = false;  // -allow_system_call
 };
 
 // Parses argv. On error, returns false with a message in `error` (the caller

@@ -69,7 +69,9 @@ int finishBatch(const CommandLine& cl, stdlib::Session& session, Log& log) {
   try {
     if (cl.meshDim >= 0) session.meshTo(cl.meshDim);
     const std::string out =
-        !cl.output.empty() ? cl.output : session.defaultOutputPath(cl.files.empty() ? "untitled.geo" : cl.files[0]);
+        !cl.output.empty()
+            ? cl.output
+            : session.defaultOutputPath(cl.files.empty() ? "untitled.geo" : cl.files[0]);
     session.save(out);
   } catch (const ScriptError& e) {
     log.error(e.what());

@@ -41,7 +41,8 @@ void tuneAllocator() {
   if (boundary - brk < 4096) boundary += kHuge;
   heapHead = std::malloc(boundary - top - 64);
   const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0)) / kHuge * kHuge;
-  if (heapHead && end > boundary) geovm::adviseHugePages(reinterpret_cast<void*>(boundary), end - boundary);
+  if (heapHead && end > boundary)
+    geovm::adviseHugePages(reinterpret_cast<void*>(boundary), end - boundary);
 #endif
 }
 

@@ -94,8 +94,8 @@ void run(const char* name, const Tri2DInput& in, Tri2DAlgorithm algo, int repeat
   std::printf(
       "%-6s %-9s %8zu nodes %8lld triangles  wall %.3f s %8.0f tris/s  cpu %.3f s %8.0f "
       "tris/s  gamma min %.4f mean %.4f\n",
-      name, algoName(algo), m.xy.size() / 2, (long long)q.count, dt, q.count / dt, dc,
-      q.count / dc, q.minGamma, q.meanGamma);
+      name, algoName(algo), m.xy.size() / 2, (long long)q.count, dt, q.count / dt, dc, q.count / dc,
+      q.minGamma, q.meanGamma);
   std::printf(
       "       phases (wall s): constrained triangulation %.3f, refinement %.3f, optimisation "
       "%.3f; %lld points refused\n",
@@ -129,8 +129,8 @@ int main(int argc, char** argv) {
   const Tri2DInput sq = square(segs), plate = plateHoles();
   const std::string only = argc > 4 ? argv[4] : "";  // e.g. "plate-frontal"
   for (const Tri2DInput* in : {&sq, &plate})
-    for (Tri2DAlgorithm algo : {Tri2DAlgorithm::Frontal, Tri2DAlgorithm::Delaunay,
-                                Tri2DAlgorithm::MeshAdapt}) {
+    for (Tri2DAlgorithm algo :
+         {Tri2DAlgorithm::Frontal, Tri2DAlgorithm::Delaunay, Tri2DAlgorithm::MeshAdapt}) {
       const std::string name = std::string(in == &sq ? "square" : "plate") + "-" + algoName(algo);
       if (only.empty() ? algo != Tri2DAlgorithm::MeshAdapt : name.find(only) != std::string::npos)
         run(in == &sq ? "square" : "plate", *in, algo, repeat);

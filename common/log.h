@@ -43,9 +43,13 @@ class Log {
   void direct(std::string_view text);
 
   template <class... A>
-  void errorf(fmt::format_string<A...> f, A&&... a) { error(fmt::format(f, std::forward<A>(a)...)); }
+  void errorf(fmt::format_string<A...> f, A&&... a) {
+    error(fmt::format(f, std::forward<A>(a)...));
+  }
   template <class... A>
-  void warningf(fmt::format_string<A...> f, A&&... a) { warning(fmt::format(f, std::forward<A>(a)...)); }
+  void warningf(fmt::format_string<A...> f, A&&... a) {
+    warning(fmt::format(f, std::forward<A>(a)...));
+  }
   template <class... A>
   void infof(fmt::format_string<A...> f, A&&... a) {
     if (verbosity_ >= int(LogLevel::Info)) info(fmt::format(f, std::forward<A>(a)...));

@@ -35,8 +35,8 @@ struct ExtrudeLayers {
   std::vector<int> numElements;  // elements per layer
   std::vector<double> heights;   // cumulated normalised heights, last is 1
   bool recombine = false;
-  int quadToTri = 0;       // 0 none, else Gmsh's QuadTri mode number
-  bool scaleLast = false;  // ScaleLastLayer
+  int quadToTri = 0;           // 0 none, else Gmsh's QuadTri mode number
+  bool scaleLast = false;      // ScaleLastLayer
   int boundaryLayerIndex = 0;  // Using Index[i] (boundary layers)
   int viewIndex = -1;          // Using View[i] (boundary layers), -1 if none
 };

@@ -169,12 +169,9 @@ Vec3 CurveGeom::evalBezier(double u, int order) const {
 Vec3 CurveGeom::eval(double u, int order) const {
   switch (type) {
     case CurveType::Line:
-    case CurveType::Spline:
-      return evalPiecewise(u, order);
-    case CurveType::BSpline:
-      return evalBSpline(u, order);
-    case CurveType::Bezier:
-      return evalBezier(u, order);
+    case CurveType::Spline: return evalPiecewise(u, order);
+    case CurveType::BSpline: return evalBSpline(u, order);
+    case CurveType::Bezier: return evalBezier(u, order);
     case CurveType::Circle:
     case CurveType::Ellipse: {
       const double w = arc.t2 - arc.t1;
@@ -303,27 +300,19 @@ Vec3 SurfaceGeom::ruledPoint(double u, double v) const {
 Vec3 SurfaceGeom::extrudedPoint(double u, double v) const {
   const CurveGeom& c = curves[sourceIndex];
   switch (sourceIndex) {
-    case 0:
-      return transform.apply(c.point(u), v);
-    case 1:
-      return transform.apply(c.point(v), 1. - u);
-    case 2:
-      return transform.apply(c.point(1. - u), 1. - v);
-    default:
-      return transform.apply(c.point(1. - v), u);
+    case 0: return transform.apply(c.point(u), v);
+    case 1: return transform.apply(c.point(v), 1. - u);
+    case 2: return transform.apply(c.point(1. - u), 1. - v);
+    default: return transform.apply(c.point(1. - v), u);
   }
 }
 
 Vec3 SurfaceGeom::point(double u, double v) const {
   switch (kind) {
-    case Kind::Plane:
-      return origin + u * axisU + v * axisV;
-    case Kind::OnSphere:
-      return polarSphere.point(u, v);
-    case Kind::Extruded:
-      return extrudedPoint(u, v);
-    default:
-      return ruledPoint(u, v);
+    case Kind::Plane: return origin + u * axisU + v * axisV;
+    case Kind::OnSphere: return polarSphere.point(u, v);
+    case Kind::Extruded: return extrudedPoint(u, v);
+    default: return ruledPoint(u, v);
   }
 }
 

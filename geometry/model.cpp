@@ -68,18 +68,12 @@ Volume& Model::volumeRef(int tag) { return const_cast<Volume&>(volume(tag)); }
 
 bool Model::exists(int dim, int tag) const {
   switch (dim) {
-    case 0:
-      return points_.count(tag) > 0;
-    case 1:
-      return curves_.count(std::abs(tag)) > 0;
-    case 2:
-      return surfaces_.count(std::abs(tag)) > 0;
-    case 3:
-      return volumes_.count(std::abs(tag)) > 0;
-    case -1:
-      return curveLoops_.count(std::abs(tag)) > 0;
-    case -2:
-      return surfaceLoops_.count(std::abs(tag)) > 0;
+    case 0: return points_.count(tag) > 0;
+    case 1: return curves_.count(std::abs(tag)) > 0;
+    case 2: return surfaces_.count(std::abs(tag)) > 0;
+    case 3: return volumes_.count(std::abs(tag)) > 0;
+    case -1: return curveLoops_.count(std::abs(tag)) > 0;
+    case -2: return surfaceLoops_.count(std::abs(tag)) > 0;
   }
   return false;
 }
@@ -91,24 +85,12 @@ std::vector<int> Model::tags(int dim) const {
     for (const auto& [t, e] : m) out.push_back(t);
   };
   switch (dim) {
-    case 0:
-      collect(points_);
-      break;
-    case 1:
-      collect(curves_);
-      break;
-    case 2:
-      collect(surfaces_);
-      break;
-    case 3:
-      collect(volumes_);
-      break;
-    case -1:
-      collect(curveLoops_);
-      break;
-    case -2:
-      collect(surfaceLoops_);
-      break;
+    case 0: collect(points_); break;
+    case 1: collect(curves_); break;
+    case 2: collect(surfaces_); break;
+    case 3: collect(volumes_); break;
+    case -1: collect(curveLoops_); break;
+    case -2: collect(surfaceLoops_); break;
   }
   return out;
 }
@@ -135,22 +117,14 @@ int Model::newTag(TagKind kind, const GeoSettings& s) const {
     return std::max(t, maxPhysical_ + 1);
   };
   switch (kind) {
-    case TagKind::Point:
-      return maxTag(0) + 1;
-    case TagKind::Curve:
-      return s.oldNewReg ? region() : maxTag(1) + 1;
-    case TagKind::CurveLoop:
-      return s.oldNewReg ? region() : maxTag(-1) + 1;
-    case TagKind::Surface:
-      return s.oldNewReg ? region() : maxTag(2) + 1;
-    case TagKind::SurfaceLoop:
-      return s.oldNewReg ? region() : maxTag(-2) + 1;
-    case TagKind::Volume:
-      return s.oldNewReg ? region() : maxTag(3) + 1;
-    case TagKind::Region:
-      return region();
-    case TagKind::Physical:
-      return s.oldNewReg ? region() : maxPhysical_ + 1;
+    case TagKind::Point: return maxTag(0) + 1;
+    case TagKind::Curve: return s.oldNewReg ? region() : maxTag(1) + 1;
+    case TagKind::CurveLoop: return s.oldNewReg ? region() : maxTag(-1) + 1;
+    case TagKind::Surface: return s.oldNewReg ? region() : maxTag(2) + 1;
+    case TagKind::SurfaceLoop: return s.oldNewReg ? region() : maxTag(-2) + 1;
+    case TagKind::Volume: return s.oldNewReg ? region() : maxTag(3) + 1;
+    case TagKind::Region: return region();
+    case TagKind::Physical: return s.oldNewReg ? region() : maxPhysical_ + 1;
   }
   return 0;
 }

@@ -205,21 +205,23 @@ class TagMap {
   std::vector<value_type*> dense_;  // by tag: tags 0 .. dense_.size() - 1
   Sparse sparse_;                   // other tags (never in the dense range)
   size_t size_ = 0;
-  std::vector<Block> blocks_;       // raw storage; the last one is filled up to used_
-  std::vector<value_type*> free_;   // slots of erased entities
+  std::vector<Block> blocks_;      // raw storage; the last one is filled up to used_
+  std::vector<value_type*> free_;  // slots of erased entities
   size_t used_ = 0, blockSize_ = 0;
 
   template <class Self>
   static auto firstFrom(Self* m) {
     using It = std::conditional_t<std::is_const_v<Self>, const_iterator, iterator>;
-    if (!m->sparse_.empty() && m->sparse_.begin()->first < 0) return It(m, false, 0, m->sparse_.begin());
+    if (!m->sparse_.empty() && m->sparse_.begin()->first < 0)
+      return It(m, false, 0, m->sparse_.begin());
     return It(m->fromDense(0));
   }
   template <class Self>
   static auto findIn(Self* m, int k) {
     using It = std::conditional_t<std::is_const_v<Self>, const_iterator, iterator>;
     if (k >= 0 && size_t(k) < m->dense_.size())
-      return m->dense_[k] ? It(m, true, size_t(k), m->sparse_.end()) : It(m, false, 0, m->sparse_.end());
+      return m->dense_[k] ? It(m, true, size_t(k), m->sparse_.end())
+                          : It(m, false, 0, m->sparse_.end());
     return It(m, false, 0, m->sparse_.find(k));
   }
   // The first entity at dense index >= i, else the first sparse tag above the dense range.
@@ -227,7 +229,8 @@ class TagMap {
     auto* self = const_cast<TagMap*>(this);
     for (; i < dense_.size(); ++i)
       if (dense_[i]) return iterator(self, true, i, sparse_.end());
-    return iterator(self, false, 0, sparse_.lower_bound(int(std::min<size_t>(dense_.size(), INT_MAX))));
+    return iterator(self, false, 0,
+                    sparse_.lower_bound(int(std::min<size_t>(dense_.size(), INT_MAX))));
   }
 
   value_type* slot() {
@@ -238,7 +241,8 @@ class TagMap {
     }
     if (blocks_.empty() || used_ == blockSize_) {
       blockSize_ = std::min<size_t>(blockSize_ ? 2 * blockSize_ : 8, 4096);
-      void* raw = ::operator new(blockSize_ * sizeof(value_type), std::align_val_t(alignof(value_type)));
+      void* raw =
+          ::operator new(blockSize_ * sizeof(value_type), std::align_val_t(alignof(value_type)));
       blocks_.emplace_back(static_cast<value_type*>(raw));
       used_ = 0;
     }

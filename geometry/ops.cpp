@@ -112,7 +112,8 @@ class ModelOps {
 
   // Points moved by a transformation of `ents` (each once), in Gmsh's visiting order;
   // `curves` (if given) receives the curves visited.
-  std::vector<int> pointsToMove(const std::vector<DimTag>& ents, std::vector<int>* curves = nullptr) {
+  std::vector<int> pointsToMove(const std::vector<DimTag>& ents,
+                                std::vector<int>* curves = nullptr) {
     std::vector<int> out;
     std::unordered_map<int, bool> seen;
     auto add = [&](int p) {
@@ -130,20 +131,13 @@ class ModelOps {
     };
     for (const DimTag& e : ents) {
       switch (e.dim) {
-        case 0:
-          m_.point(e.tag), add(e.tag);
-          break;
-        case 1:
-          curve(e.tag);
-          break;
-        case 2:
-          surface(e.tag);
-          break;
+        case 0: m_.point(e.tag), add(e.tag); break;
+        case 1: curve(e.tag); break;
+        case 2: surface(e.tag); break;
         case 3:
           for (int s : m_.volume(e.tag).surfaces) surface(s);
           break;
-        default:
-          fail(fmt::format("Cannot transform an entity of dimension {}", e.dim));
+        default: fail(fmt::format("Cannot transform an entity of dimension {}", e.dim));
       }
     }
     return out;
@@ -400,19 +394,24 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
   {
     const double h = eps > 0 ? 2 * eps : 1e-300;
     // Points of different kinds (boundary layer or not, layer index) never merge.
-    auto kind = [](const Point& p) { return p.boundaryLayer ? 2 * p.layerIndex + 1 : 2 * p.layerIndex; };
+    auto kind = [](const Point& p) {
+      return p.boundaryLayer ? 2 * p.layerIndex + 1 : 2 * p.layerIndex;
+    };
     constexpr std::uint64_t kNone = ~std::uint64_t(0);
     numerics::PointGrid grid(h);
-    r.points = mergeDuplicates(0, m_.points_, [&](int t, const Point& p) -> std::optional<int> {
-      const double x[3] = {p.x[0], p.x[1], p.x[2]};
-      const int k = kind(p);
-      const std::uint64_t found = grid.first(x, h, kNone, [&](std::uint64_t q, const double*) {
-        return kind(m_.point(int(q))) == k && samePosition(int(q), t, eps);
-      });
-      if (found != kNone) return int(found);
-      grid.insert(std::uint64_t(t), x);
-      return std::nullopt;
-    }, s);
+    r.points = mergeDuplicates(
+        0, m_.points_,
+        [&](int t, const Point& p) -> std::optional<int> {
+          const double x[3] = {p.x[0], p.x[1], p.x[2]};
+          const int k = kind(p);
+          const std::uint64_t found = grid.first(x, h, kNone, [&](std::uint64_t q, const double*) {
+            return kind(m_.point(int(q))) == k && samePosition(int(q), t, eps);
+          });
+          if (found != kNone) return int(found);
+          grid.insert(std::uint64_t(t), x);
+          return std::nullopt;
+        },
+        s);
     if (!r.points.empty()) {
       m_.pointsMoved();
       std::vector<int> touched;
@@ -432,26 +431,33 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
       return k;
     };
     std::map<std::vector<int>, int> seen;
-    r.curves = mergeDuplicates(1, m_.curves_, [&](int t, const Curve& c) -> std::optional<int> {
-      if (auto it = seen.find(key(c, false)); it != seen.end()) return it->second;
-      seen.emplace(key(c, false), t);
-      seen.emplace(key(c, true), -t);
-      return std::nullopt;
-    }, s);
+    r.curves = mergeDuplicates(
+        1, m_.curves_,
+        [&](int t, const Curve& c) -> std::optional<int> {
+          if (auto it = seen.find(key(c, false)); it != seen.end()) return it->second;
+          seen.emplace(key(c, false), t);
+          seen.emplace(key(c, true), -t);
+          return std::nullopt;
+        },
+        s);
   }
   // 3. Surfaces: the same set of boundary curves.
   {
     std::map<std::vector<int>, int> seen;
-    r.surfaces = mergeDuplicates(2, m_.surfaces_, [&](int t, const Surface& sf) -> std::optional<int> {
-      if (sf.curves.empty()) return std::nullopt;
-      std::vector<int> k;
-      for (int c : sf.curves) k.push_back(std::abs(c));
-      std::sort(k.begin(), k.end());
-      if (sf.boundaryLayer) k.insert(k.begin(), -1);  // boundary-layer surfaces are a kind apart
-      if (auto it = seen.find(k); it != seen.end()) return it->second;
-      seen.emplace(k, t);
-      return std::nullopt;
-    }, s);
+    r.surfaces = mergeDuplicates(
+        2, m_.surfaces_,
+        [&](int t, const Surface& sf) -> std::optional<int> {
+          if (sf.curves.empty()) return std::nullopt;
+          std::vector<int> k;
+          for (int c : sf.curves) k.push_back(std::abs(c));
+          std::sort(k.begin(), k.end());
+          if (sf.boundaryLayer)
+            k.insert(k.begin(), -1);  // boundary-layer surfaces are a kind apart
+          if (auto it = seen.find(k); it != seen.end()) return it->second;
+          seen.emplace(k, t);
+          return std::nullopt;
+        },
+        s);
   }
   if (s.autoCoherence == 2) removeDegenerate();
   return r;
@@ -681,18 +687,10 @@ std::vector<DimTag> Model::copy(const std::vector<DimTag>& ents, const GeoSettin
   std::vector<DimTag> out;
   for (const DimTag& e : ents) {
     switch (e.dim) {
-      case 0:
-        out.push_back({0, ops.dupPoint(e.tag, s)});
-        break;
-      case 1:
-        out.push_back({1, ops.dupCurve(e.tag, s)});
-        break;
-      case 2:
-        out.push_back({2, ops.dupSurface(std::abs(e.tag), s)});
-        break;
-      case 3:
-        out.push_back({3, ops.dupVolume(std::abs(e.tag), s)});
-        break;
+      case 0: out.push_back({0, ops.dupPoint(e.tag, s)}); break;
+      case 1: out.push_back({1, ops.dupCurve(e.tag, s)}); break;
+      case 2: out.push_back({2, ops.dupSurface(std::abs(e.tag), s)}); break;
+      case 3: out.push_back({3, ops.dupVolume(std::abs(e.tag), s)}); break;
     }
   }
   return out;
@@ -717,8 +715,7 @@ std::vector<DimTag> Model::extrude(const std::vector<DimTag>& ents, const Extrud
         // As Gmsh, the source is left out by its signed tag: a reversed source is listed.
         if (s.extrudeReturnLateral)
           for (int c : surface(body).curves)
-            if (std::abs(c) != e.tag && std::abs(c) != std::abs(top))
-              out.push_back({1, c});
+            if (std::abs(c) != e.tag && std::abs(c) != std::abs(top)) out.push_back({1, c});
       }
     } else if (e.dim == 2) {
       surface(e.tag);
@@ -727,8 +724,7 @@ std::vector<DimTag> Model::extrude(const std::vector<DimTag>& ents, const Extrud
       out.push_back({3, body});
       if (s.extrudeReturnLateral)
         for (int sf : volume(body).surfaces)
-          if (std::abs(sf) != e.tag && std::abs(sf) != std::abs(top))
-            out.push_back({2, sf});
+          if (std::abs(sf) != e.tag && std::abs(sf) != std::abs(top)) out.push_back({2, sf});
     } else {
       fail(fmt::format("Cannot extrude an entity of dimension {}", e.dim));
     }
@@ -812,18 +808,10 @@ void Model::remove(const std::vector<DimTag>& ents, bool recursive) {
   };
   for (const DimTag& e : ents) {
     switch (e.dim) {
-      case 0:
-        delPoint(e.tag);
-        break;
-      case 1:
-        delCurve(e.tag, recursive);
-        break;
-      case 2:
-        delSurface(e.tag, recursive);
-        break;
-      case 3:
-        delVolume(e.tag, recursive);
-        break;
+      case 0: delPoint(e.tag); break;
+      case 1: delCurve(e.tag, recursive); break;
+      case 2: delSurface(e.tag, recursive); break;
+      case 3: delVolume(e.tag, recursive); break;
     }
   }
 }

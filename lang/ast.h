@@ -31,9 +31,9 @@
 #include <cstring>
 #include <memory>
 #include <new>
-#include <type_traits>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "common/source_loc.h"
@@ -53,7 +53,9 @@ class Arena {
   Arena(const Arena&) = delete;
   Arena& operator=(const Arena&) = delete;
   ~Arena();
-  void* alloc(size_t n, size_t align = alignof(std::max_align_t)) { return nodes_.alloc(*this, n, align); }
+  void* alloc(size_t n, size_t align = alignof(std::max_align_t)) {
+    return nodes_.alloc(*this, n, align);
+  }
   void* allocArray(size_t n, size_t align) { return arrays_.alloc(*this, n, align); }
   // Grows the array at `p` from `oldBytes` to `newBytes` where it lies, if it is the
   // last one allocated and its block has room.
@@ -207,8 +209,8 @@ enum class UnOp : uint8_t { Neg, Not, Plus, PostInc, PostDec };
 enum class BinOp : uint8_t { Add, Sub, Mul, Div, Mod, Pow, Lt, Gt, Le, Ge, Eq, Ne, And, Or };
 // `=`, `+=`, `-=`, `*=`, `/=`. (Commands use Assign, Add, Sub only: `Physical Curve(1) += {..}`.)
 enum class AssignOp : uint8_t { None, Assign, Add, Sub, Mul, Div };
-const char* unOpName(UnOp);      // "-", "!", "+", "++", "--"
-const char* binOpName(BinOp);    // "+", "&&", "^", ...
+const char* unOpName(UnOp);          // "-", "!", "+", "++", "--"
+const char* binOpName(BinOp);        // "+", "&&", "^", ...
 const char* assignOpName(AssignOp);  // "", "=", "+=", ...
 
 // ---------------------------------------------------------------------------------------
@@ -583,8 +585,8 @@ struct ViewDef : Stmt {
 // Examples (see lang/AST.md for every phrase):
 //   Point(1) = {0, 0, 0, lc};       phrase "Point", tags [1], op =, rhs [0,0,0,lc] (rhsBraced)
 //   Physical Surface("top", 2) += {1};  phrase "Physical Surface", tags ["top", 2], op +=, rhs [1]
-//   Field[1] = Distance;            phrase "Field", tagBracket Square, tags [1], op =, word "Distance"
-//   Transfinite Curve{1,2} = 10 Using Progression 1.2;
+//   Field[1] = Distance;            phrase "Field", tagBracket Square, tags [1], op =, word
+//   "Distance" Transfinite Curve{1,2} = 10 Using Progression 1.2;
 //                                   args [1,2], op =, rhs [10], clause "Using Progression" [1.2]
 //   Transfinite Surface{1} = {1,2,3,4} Left;  args [1], rhs [1,2,3,4], clause "Left"
 //   Point{1} In Surface{2};         phrase "Point In Surface", args [1], rhs [2]
@@ -658,18 +660,20 @@ struct Command : Stmt {
   static constexpr Kind K = Kind::Command;
   Command() : Stmt(K) {}
   Bracket tagBracket = Bracket::None;
-  bool hasArgs = false;       // a braced list right after phrase/tags: {..} or {:}
-  bool argsAll = false;       // it was {:}
+  bool hasArgs = false;          // a braced list right after phrase/tags: {..} or {:}
+  bool argsAll = false;          // it was {:}
   AssignOp op = AssignOp::None;  // = += -= after phrase/tags/args
-  bool rhsBraced = false;     // the right-hand side was one braced list (its items in rhs)
-  std::string_view phrase;    // canonical keyword phrase ("Curve Loop" for "Line Loop")
-  ExprList tags;              // (..) or [..] right after the phrase
-  ExprList rhs;               // right-hand side expressions
+  bool rhsBraced = false;        // the right-hand side was one braced list (its items in rhs)
+  std::string_view phrase;       // canonical keyword phrase ("Curve Loop" for "Line Loop")
+  ExprList tags;                 // (..) or [..] right after the phrase
+  ExprList rhs;                  // right-hand side expressions
   CommandMore* more = nullptr;
 
   const CommandMore& rest() const { return more ? *more : kNoCommandMore; }
   // The keywords as written, single-spaced ("Line Loop").
-  std::string_view spelling() const { return more && more->spelling.data() ? more->spelling : phrase; }
+  std::string_view spelling() const {
+    return more && more->spelling.data() ? more->spelling : phrase;
+  }
   const ExprList& args() const { return rest().args; }
   const ExprList& operands() const { return rest().operands; }
   const List<Block*>& blocks() const { return rest().blocks; }
@@ -682,14 +686,16 @@ struct Command : Stmt {
 // ---------------------------------------------------------------------------------------
 // A parsed file. Owns the source text and the arena that holds every node.
 struct Program {
-  std::string file;         // as named by the caller ("<string>" for parseString)
-  SourceText source;        // the text, NUL-terminated; string_views point into it
-  LineTable lines;          // where each line starts (filled by the lexer)
+  std::string file;   // as named by the caller ("<string>" for parseString)
+  SourceText source;  // the text, NUL-terminated; string_views point into it
+  LineTable lines;    // where each line starts (filled by the lexer)
   Arena arena;
   StmtList body;
 
   // Line and column (1-based) where a span begins.
-  void lineCol(const Loc& l, uint32_t& line, uint32_t& col) const { lines.locate(l.begin, line, col); }
+  void lineCol(const Loc& l, uint32_t& line, uint32_t& col) const {
+    lines.locate(l.begin, line, col);
+  }
   // The location of a node as a SourceLoc (file, line, column).
   SourceLoc locOf(const Node& n) const { return locOf(n.loc); }
   SourceLoc locOf(const Loc& l) const {

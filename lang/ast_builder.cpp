@@ -307,7 +307,6 @@ void AstBuilder::errorAt(const Loc& l) {
   errTok = Token{};
   errTok.p = prog->source.data() + l.begin;
   errTok.len = 1;
-
 }
 
 Expr* AstBuilder::postfix(UnOp op, VarRef* v, const Token& t) {
@@ -572,7 +571,8 @@ Command* AstBuilder::cmdGroups(Command* c, List<Group*>* groups) {
   for (Group* g : *groups) {
     c->loc = join(c->loc, g->loc);
     bool first = !c->hasArgs && c->blocks().empty() && c->lists().empty();
-    bool block = isBlock(g) || (!first && (holdsEntities(g) || (g->exprs.empty() && !c->blocks().empty())));
+    bool block =
+        isBlock(g) || (!first && (holdsEntities(g) || (g->exprs.empty() && !c->blocks().empty())));
     if (block) {
       BlockItem* holder = blockItemFromGroup(g);
       more(c).blocks.push(a, holder->nested ? holder->nested : a.make<Block>());
@@ -626,8 +626,8 @@ Command* AstBuilder::cmdWord(Command* c, const Token& w) {
   c->loc = join(c->loc, w);
   // Delete Model; Delete Meshes; ... are phrases of their own.
   if (c->phrase == "Delete") {
-    static constexpr const char* kDeleteWhat[] = {"Model", "Meshes", "Physicals", "Variables",
-                                                  "Options", "Empty"};
+    static constexpr const char* kDeleteWhat[] = {"Model",     "Meshes",  "Physicals",
+                                                  "Variables", "Options", "Empty"};
     for (const char* w2 : kDeleteWhat)
       if (c->word() == w2) {
         std::string_view what = intern("Delete " + std::string(c->word()));
@@ -661,10 +661,12 @@ Command* AstBuilder::cmdFinishTarget(Command* c) {
   // `Point{1} In Surface{2};` → phrase "Point In Surface", rhs [2].
   // `Intersect Curve{1} Surface{2}` / `Split Curve{1} Point{2,3}` keep the second list in
   // a clause named after its entity ("Surface", "Point").
-  if (c->clauses().size == 1 && c->op == AssignOp::None && c->clauses()[0].name.substr(0, 3) == "In " &&
+  if (c->clauses().size == 1 && c->op == AssignOp::None &&
+      c->clauses()[0].name.substr(0, 3) == "In " &&
       (c->phrase == "Point" || c->phrase == "Line" || c->phrase == "Surface")) {
     std::string ent = c->phrase == "Line" ? "Curve" : std::string(c->phrase);
-    std::string_view spelling = intern(std::string(c->spelling()) + " " + std::string(c->clauses()[0].name));
+    std::string_view spelling =
+        intern(std::string(c->spelling()) + " " + std::string(c->clauses()[0].name));
     setPhrase(c, intern(ent + " " + std::string(c->clauses()[0].name)));
     setSpelling(c, spelling);
     c->rhs = c->clauses()[0].args;

@@ -25,15 +25,15 @@ struct Phrase {
 // One item of a braced group before it is known whether the group is an expression
 // list (`{1, 2}`) or a block of entity items (`{ Point{1}; Layers{2}; }`).
 struct GroupItem {  // trivial: it is a lemon value type
-  Expr* expr;        // an expression item (entity queries included), or null
-  BlockItem* item;   // a block-only item (Layers, Recombine, Duplicata, Delete...)
+  Expr* expr;       // an expression item (entity queries included), or null
+  BlockItem* item;  // a block-only item (Layers, Recombine, Duplicata, Delete...)
 };
 struct Group {
-  ExprList exprs;            // the items while all are expressions (the common case)
-  List<GroupItem> mixed;     // all items in order, once a block-only item was seen
-  bool hasItems = false;     // some item is block-only (then `mixed` is used)
-  bool hasSemicolon = false; // some item was followed by ';'
-  bool all = false;          // `{:}`
+  ExprList exprs;             // the items while all are expressions (the common case)
+  List<GroupItem> mixed;      // all items in order, once a block-only item was seen
+  bool hasItems = false;      // some item is block-only (then `mixed` is used)
+  bool hasSemicolon = false;  // some item was followed by ';'
+  bool all = false;           // `{:}`
   Loc loc;
 };
 // The braces after an entity word: `{1, 2}` or `{:}`.
@@ -125,7 +125,7 @@ struct AstBuilder {
   Expr* onelabDefine(const Token& kw, ExprList* values, OnelabOptions* opts, const Token& close);
   OnelabOption* onelabOption(const Token& name, Expr* value);
   OnelabOption* onelabChoices(const Token& name, ExprList* keys, ExprList* values,
-                             const Token& close);
+                              const Token& close);
   Expr* commandExpr(Command* c);
   Expr* bracedExpr(Group* g);
   Expr* postfix(UnOp op, VarRef* v, const Token& t);
@@ -199,7 +199,8 @@ struct AstBuilder {
                const Token& end);
   IfBranch ifBranch(const Token& kw, Expr* cond, StmtList* body);
   ElsePart* elsePart(const Token* kw, StmtList* body);
-  Stmt* forRange(const Token& kw, Expr* from, Expr* to, Expr* step, StmtList* body, const Token& end);
+  Stmt* forRange(const Token& kw, Expr* from, Expr* to, Expr* step, StmtList* body,
+                 const Token& end);
   Stmt* forIn(const Token& kw, Name* var, Expr* list, StmtList* body, const Token& end);
   Stmt* macro(const Token& kw, Expr* name, StmtList* body, const Token& end);
   Stmt* callMacro(const Token& kw, Expr* name, const Token& semi);
@@ -210,7 +211,7 @@ struct AstBuilder {
   Stmt* defineConstant(const Token& kw, List<ConstItem>* items, const Token& semi);
   ConstItem* constItem(Name* n, bool isList, Expr* value, OnelabOptions* opts, const Loc& end);
   ConstItem* constValues(Name* n, bool isList, Group* values, OnelabOptions* opts,
-                        const Token& close);
+                         const Token& close);
   ConstItem* constNamed(const Token& s);
   EntArgs* entArgsOf(Expr* single);
   Stmt* viewDef(const Token& kw, Expr* name, List<ViewItem>* items, const Token& semi);

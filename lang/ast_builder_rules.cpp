@@ -54,7 +54,9 @@ Clause* AstBuilder::wordClause(const Token& kw, const Token& word) {
   return clause(phrase(kw, word), nullptr, false, loc(word));
 }
 
-Clause* AstBuilder::wordClause(const Token& word) { return clause(phrase(word), nullptr, false, loc(word)); }
+Clause* AstBuilder::wordClause(const Token& word) {
+  return clause(phrase(word), nullptr, false, loc(word));
+}
 
 Clause* AstBuilder::entClause(const Token& kw, const Token& word, EntArgs* t) {
   return clause(phrase(kw, word), &t->list, true, t->loc);
@@ -72,7 +74,9 @@ Clause* AstBuilder::clauseOfEnt(const Token& in, const Token& ent, EntArgs* args
   return clauseOfEnt(in, phrase(ent), args);
 }
 
-Clause* AstBuilder::usingClause(const Token& u, const Token& n) { return usingClause(u, number(n)); }
+Clause* AstBuilder::usingClause(const Token& u, const Token& n) {
+  return usingClause(u, number(n));
+}
 
 List<Clause>* AstBuilder::usingClauses(const Token& u, const Token& word, EntArgs* t) {
   return list<Clause>(*entClause(u, word, t));
@@ -104,10 +108,12 @@ void AstBuilder::addChoice(ExprList* c, Expr* key, Expr* value) {
   c[1].push(a, value);
 }
 
-DefRhs AstBuilder::defRhsGroups(Group* first, List<Group*>* more) { return defRhs(bracedExpr(first), more); }
+DefRhs AstBuilder::defRhsGroups(Group* first, List<Group*>* more) {
+  return defRhs(bracedExpr(first), more);
+}
 
-Stmt* AstBuilder::pluginOptionAssign(const Token& plugin, const Token& name, const Token& word, AssignOp op,
-                                     Expr* e, const Token& semi) {
+Stmt* AstBuilder::pluginOptionAssign(const Token& plugin, const Token& name, const Token& word,
+                                     AssignOp op, Expr* e, const Token& semi) {
   return optAssign(optionPath(option(plugin, &name, nullptr, word), word), op, e, semi);
 }
 
@@ -122,9 +128,10 @@ Stmt* AstBuilder::macro(const Token& kw, const Token& name, StmtList* body, cons
 // ---------------------------------------------------------------------------------------
 // Definitions and targets
 
-Command* AstBuilder::definition(Phrase* h, ExprList* tags, const Token& close, AssignOp op, const DefRhs& rhs,
-                                List<Clause>* cl, const Token& semi) {
-  return cmdEnd(cmdClauses(cmdDefRhs(cmdTags(command(h), Bracket::Paren, tags, close), op, rhs), cl), semi);
+Command* AstBuilder::definition(Phrase* h, ExprList* tags, const Token& close, AssignOp op,
+                                const DefRhs& rhs, List<Clause>* cl, const Token& semi) {
+  return cmdEnd(
+      cmdClauses(cmdDefRhs(cmdTags(command(h), Bracket::Paren, tags, close), op, rhs), cl), semi);
 }
 
 Command* AstBuilder::definition(const Token& h, ExprList* tags, const Token& close, AssignOp op,
@@ -148,17 +155,18 @@ Command* AstBuilder::target(Phrase* h, EntArgs* args, AssignOp op, Expr* e, List
 
 Command* AstBuilder::parenTarget(Phrase* h, ExprList* tags, const Token& close, List<Clause>* cl,
                                  const Token& semi) {
-  return cmdEnd(cmdClauses(cmdParenTarget(cmdTags(command(h), Bracket::Paren, tags, close)), cl), semi);
+  return cmdEnd(cmdClauses(cmdParenTarget(cmdTags(command(h), Bracket::Paren, tags, close)), cl),
+                semi);
 }
 
-Command* AstBuilder::parenTarget(Phrase* h, ExprList* tags, const Token& close, AssignOp op, Expr* e,
-                                 List<Clause>* cl, const Token& semi) {
+Command* AstBuilder::parenTarget(Phrase* h, ExprList* tags, const Token& close, AssignOp op,
+                                 Expr* e, List<Clause>* cl, const Token& semi) {
   Command* c = cmdParenTarget(cmdTags(command(h), Bracket::Paren, tags, close));
   return cmdEnd(cmdClauses(cmdRhs(c, op, e), cl), semi);
 }
 
-Command* AstBuilder::periodicOld(Phrase* h, Expr* tag, EntArgs* bnd, Expr* masterTag, EntArgs* masterBnd,
-                                 const Token& semi) {
+Command* AstBuilder::periodicOld(Phrase* h, Expr* tag, EntArgs* bnd, Expr* masterTag,
+                                 EntArgs* masterBnd, const Token& semi) {
   return cmdEnd(periodicOld(command(h), tag, bnd, masterTag, masterBnd), semi);
 }
 
@@ -181,7 +189,8 @@ Command* AstBuilder::groupsCommand(const Token& h, const Token& h2, List<Group*>
   return cmdGroups(command(phrase(h, h2)), groups);
 }
 
-Command* AstBuilder::groupsCommand(const Token& h, Group* first, List<Group*>* more, const Token& semi) {
+Command* AstBuilder::groupsCommand(const Token& h, Group* first, List<Group*>* more,
+                                   const Token& semi) {
   return cmdEnd(cmdGroups(command(phrase(h)), concat(list<Group*>(first), more)), semi);
 }
 
@@ -189,26 +198,29 @@ Command* AstBuilder::tagsCommand(const Token& h, ExprList* tags, const Token& cl
   return cmdTags(command(phrase(h)), Bracket::Paren, tags, close);
 }
 
-Command* AstBuilder::tagsCommand(const Token& h, ExprList* tags, const Token& close, const Token& semi) {
+Command* AstBuilder::tagsCommand(const Token& h, ExprList* tags, const Token& close,
+                                 const Token& semi) {
   return cmdEnd(tagsCommand(h, tags, close), semi);
 }
 
 // Intersect Curve{..} Surface{..}: the second entity list is a clause.
-Command* AstBuilder::targetPair(const Token& h, const Token& u, EntArgs* t, const Token& v, EntArgs* w) {
+Command* AstBuilder::targetPair(const Token& h, const Token& u, EntArgs* t, const Token& v,
+                                EntArgs* w) {
   Command* c = cmdArgs(command(phrase(h, u)), t);
   return cmdFinishTarget(cmdClauses(c, list<Clause>(*entClause(v, w))));
 }
 
 // Struct NS::S [ member value, ... ] (opts null for `Struct S [ ]`).
-Command* AstBuilder::structCommand(const Token& h, Name* n, OnelabOptions* opts, const Token& close) {
+Command* AstBuilder::structCommand(const Token& h, Name* n, OnelabOptions* opts,
+                                   const Token& close) {
   Command* c = cmdWordText(command(phrase(h)), n->loc);
   if (opts) c = cmdOptions(c, opts);
   return cmdEnd(c, close);
 }
 
 // Struct NS::S (Append) [ ... ]
-Command* AstBuilder::structCommand(const Token& h, Name* n, const Token& clause, OnelabOptions* opts,
-                                   const Token& close) {
+Command* AstBuilder::structCommand(const Token& h, Name* n, const Token& clause,
+                                   OnelabOptions* opts, const Token& close) {
   Command* c = cmdWordText(command(phrase(h)), n->loc);
   return cmdEnd(cmdOptions(cmdClauses(c, list<Clause>(*wordClause(clause))), opts), close);
 }
@@ -217,14 +229,17 @@ Command* AstBuilder::colorCommand(const Token& h, Expr* color, List<Group*>* gro
   return cmdGroups(cmdOperands(command(phrase(h)), list<Expr*>(color)), groups);
 }
 
-Command* AstBuilder::colorCommand(const Token& k, const Token& h, Expr* color, List<Group*>* groups) {
+Command* AstBuilder::colorCommand(const Token& k, const Token& h, Expr* color,
+                                  List<Group*>* groups) {
   return cmdGroups(cmdOperands(command(phrase(k, h)), list<Expr*>(color)), groups);
 }
 
 // ---------------------------------------------------------------------------------------
 // Simple commands
 
-Command* AstBuilder::simpleCommand(const Token& h, const Token& semi) { return cmdEnd(command(phrase(h)), semi); }
+Command* AstBuilder::simpleCommand(const Token& h, const Token& semi) {
+  return cmdEnd(command(phrase(h)), semi);
+}
 
 Command* AstBuilder::simpleCommand(const Token& h, const Token& h2, const Token& semi) {
   return cmdEnd(command(phrase(h, h2)), semi);
@@ -242,7 +257,8 @@ Command* AstBuilder::operandsCommand(const Token& h, ExprList* ops, const Token&
   return cmdEnd(cmdOperands(command(phrase(h)), ops), semi);
 }
 
-Command* AstBuilder::operandsCommand(const Token& h, const Token& h2, Expr* tag, const Token& semi) {
+Command* AstBuilder::operandsCommand(const Token& h, const Token& h2, Expr* tag,
+                                     const Token& semi) {
   return cmdEnd(cmdOperands(command(phrase(h, h2)), list<Expr*>(tag)), semi);
 }
 
@@ -271,13 +287,14 @@ Command* AstBuilder::indexCommand(const Token& h, const Token& h2, const Token& 
   return cmdEnd(cmdTags(command(phrase(h, h2, h3)), Bracket::Square, list<Expr*>(i), close), semi);
 }
 
-Command* AstBuilder::indexPairCommand(const Token& h, const Token& h2, Expr* i, Expr* j, const Token& close,
-                                      const Token& semi) {
-  return cmdEnd(cmdTags(command(phrase(h, h2)), Bracket::Square, append(list<Expr*>(i), j), close), semi);
+Command* AstBuilder::indexPairCommand(const Token& h, const Token& h2, Expr* i, Expr* j,
+                                      const Token& close, const Token& semi) {
+  return cmdEnd(cmdTags(command(phrase(h, h2)), Bracket::Square, append(list<Expr*>(i), j), close),
+                semi);
 }
 
-Command* AstBuilder::indexOperandsCommand(const Token& h, const Token& h2, Expr* i, const Token& close,
-                                          ExprList* ops, const Token& semi) {
+Command* AstBuilder::indexOperandsCommand(const Token& h, const Token& h2, Expr* i,
+                                          const Token& close, ExprList* ops, const Token& semi) {
   Command* c = cmdTags(command(phrase(h, h2)), Bracket::Square, list<Expr*>(i), close);
   return cmdEnd(cmdOperands(c, ops), semi);
 }
@@ -293,7 +310,8 @@ Command* AstBuilder::fieldCommand(const Token& h, Expr* i, const Token& close, c
 }
 
 // Plugin(Name).Run;
-Command* AstBuilder::pluginCommand(const Token& h, const Token& name, const Token& word, const Token& semi) {
+Command* AstBuilder::pluginCommand(const Token& h, const Token& name, const Token& word,
+                                   const Token& semi) {
   return cmdEnd(cmdWord(command(phrase(h, word)), name), semi);
 }
 

@@ -45,7 +45,8 @@ void Compiler::viewDefinition(const ViewDef& v) {
       emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(it.coords.size))});
       for (const Expr* e : it.coords) expr(e);
       for (const Expr* e : it.values) expr(e);
-      callNativeDiscard(vm::InternalNative::PostViewItem, 2 + it.coords.size + it.values.size, it.loc);
+      callNativeDiscard(vm::InternalNative::PostViewItem, 2 + it.coords.size + it.values.size,
+                        it.loc);
     }
   }
   callNativeDiscard(vm::InternalNative::PostViewEnd, 0, v.loc);
@@ -55,14 +56,16 @@ void Compiler::viewDefinition(const ViewDef& v) {
 // post.ColorTable(view or -1, color...), a color being a name or {r, g, b[, a]}.
 void Compiler::colorTableStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc) {
   const ListLit* colors = value ? value->as<ListLit>() : nullptr;
-  if (op != AssignOp::Assign || !colors) fail(loc, "A color table is set with ColorTable = {color, ...}");
+  if (op != AssignOp::Assign || !colors)
+    fail(loc, "A color table is set with ColorTable = {color, ...}");
   if (o.index)
     expr(o.index);
   else
     emitWith(Op::CONST, o.loc, {chunk_.addConstant(-1.)});
   for (const Expr* c : colors->items) {
     if (isColorName(c))
-      emitWith(Op::CONST, c->loc, {chunk_.addStringConstant(std::string(c->as<VarRef>()->name.base))});
+      emitWith(Op::CONST, c->loc,
+               {chunk_.addStringConstant(std::string(c->as<VarRef>()->name.base))});
     else
       expr(c);
   }

@@ -26,7 +26,8 @@ std::shared_ptr<vm::Chunk> compile(const Program& program, vm::VM& vm) {
   return chunk;
 }
 
-Compiler::Compiler(const Program& p, vm::VM& vm, vm::Chunk& chunk) : prog_(p), vm_(vm), chunk_(chunk) {}
+Compiler::Compiler(const Program& p, vm::VM& vm, vm::Chunk& chunk)
+    : prog_(p), vm_(vm), chunk_(chunk) {}
 
 uint32_t Compiler::emit(Op op, const Loc& loc) {
   uint32_t line, col;
@@ -207,8 +208,9 @@ void Compiler::ifStatement(const If& s) {
 uint32_t Compiler::jumpUnless(const Expr* cond, const Loc& loc) {
   const Binary* b = cond->as<Binary>();
   auto k = b ? constant(b->rhs) : std::nullopt;
-  if (b && k && (b->op == BinOp::Lt || b->op == BinOp::Le || b->op == BinOp::Gt ||
-                 b->op == BinOp::Ge || b->op == BinOp::Eq || b->op == BinOp::Ne)) {
+  if (b && k &&
+      (b->op == BinOp::Lt || b->op == BinOp::Le || b->op == BinOp::Gt || b->op == BinOp::Ge ||
+       b->op == BinOp::Eq || b->op == BinOp::Ne)) {
     expr(b->lhs);
     static const Op kCmp[] = {Op::LT, Op::GT, Op::LE, Op::GE, Op::EQ, Op::NE};
     Op cmp = kCmp[int(b->op) - int(BinOp::Lt)];
@@ -328,7 +330,7 @@ void Compiler::print(const Print& p) {
   expr(p.format);
   for (const Expr* a : p.args) expr(a);
   uint32_t argc = 1 + p.args.size + (toFile ? 2 : 0);
-  vm::InternalNative native = toFile                 ? vm::InternalNative::CmdPrintfFile
+  vm::InternalNative native = toFile                   ? vm::InternalNative::CmdPrintfFile
                               : p.command == "Warning" ? vm::InternalNative::CmdWarning
                               : p.command == "Error"   ? vm::InternalNative::CmdError
                                                        : vm::InternalNative::CmdPrintf;
@@ -366,7 +368,9 @@ void Compiler::generalCommand(const Command& c) {
     }
   if (phrase == "Delete Variables" || phrase == "Delete Options") {
     bool variables = phrase == "Delete Variables";
-    callNativeDiscard(variables ? InternalNative::CmdDeleteVariables : InternalNative::CmdDeleteOptions, 0, c.loc);
+    callNativeDiscard(
+        variables ? InternalNative::CmdDeleteVariables : InternalNative::CmdDeleteOptions, 0,
+        c.loc);
     return;
   }
   if (phrase == "Delete" && !c.word().empty() && c.blocks().empty() && !c.hasArgs) {
@@ -385,8 +389,12 @@ void Compiler::generalCommand(const Command& c) {
     return;
   }
   // Commands of the graphical interface: nothing to do without one.
-  static const char* const kGui[] = {"Draw", "SetChanged", "UnsplitWindow", "SplitCurrentWindowHorizontal",
-                                     "SplitCurrentWindowVertical", "SetCurrentWindow"};
+  static const char* const kGui[] = {"Draw",
+                                     "SetChanged",
+                                     "UnsplitWindow",
+                                     "SplitCurrentWindowHorizontal",
+                                     "SplitCurrentWindowVertical",
+                                     "SetCurrentWindow"};
   for (const char* n : kGui)
     if (phrase == n) return;
   moduleCommand(c, 0);  // module commands: lang/compiler_commands.cpp

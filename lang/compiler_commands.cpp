@@ -114,9 +114,11 @@ void Compiler::moduleCommand(const Command& c, int mode) {
   if (c.op != AssignOp::None)
     d += fmt::format("|O{}", c.op == AssignOp::Add ? 2 : c.op == AssignOp::Sub ? 3 : 1);
   if (!c.rhs.empty() || c.op != AssignOp::None) d += "|R" + commandPart(c.rhs, c.loc, false);
-  if ((c.phrase == "Color" || c.phrase == "Combine") && c.operands().size == 1 && isColorName(c.operands()[0])) {
+  if ((c.phrase == "Color" || c.phrase == "Combine") && c.operands().size == 1 &&
+      isColorName(c.operands()[0])) {
     // Color Gold {..}, Combine TimeSteps: a name, not a variable
-    emitWith(Op::CONST, c.loc, {chunk_.addStringConstant(std::string(c.operands()[0]->as<VarRef>()->name.base))});
+    emitWith(Op::CONST, c.loc,
+             {chunk_.addStringConstant(std::string(c.operands()[0]->as<VarRef>()->name.base))});
     argc_ += 1;
     d += "|N1";
   } else if (!c.operands().empty()) {
@@ -124,7 +126,8 @@ void Compiler::moduleCommand(const Command& c, int mode) {
   }
   if (!c.word().empty()) d += fmt::format("|W{}", c.word());
   for (const Block* b : c.blocks()) commandBlock(*b, d);
-  for (const Clause& k : c.clauses()) d += fmt::format("|K{}", k.name) + commandPart(k.args, k.loc, false);
+  for (const Clause& k : c.clauses())
+    d += fmt::format("|K{}", k.name) + commandPart(k.args, k.loc, false);
   if (nestedCommands(c.lists())) {
     // Translate{..}{ Rotate{..}{..} }: the inner commands form the block.
     d += "|[";
@@ -148,7 +151,8 @@ void Compiler::moduleCommand(const Command& c, int mode) {
 }
 
 // Field[i].Name op= value: mesh.FieldOption(i, "Name", op, value), op as assignOp.
-void Compiler::fieldOptionStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc) {
+void Compiler::fieldOptionStore(const OptionRef& o, AssignOp op, const Expr* value,
+                                const Loc& loc) {
   if (!o.index || o.path.size != 1) fail(o.loc, "A field option is written Field[tag].Name");
   expr(o.index);
   emitWith(Op::CONST, o.loc, {chunk_.addStringConstant(std::string(o.path[0]))});

@@ -29,8 +29,8 @@ std::optional<double> predefinedNumber(std::string_view name) {
 }
 
 // Predefined names computed when used: natives without arguments.
-constexpr const char* kOptionCategories[] = {"General", "Geometry", "Mesh", "Solver",
-                                             "PostProcessing", "Print", "View"};
+constexpr const char* kOptionCategories[] = {"General",        "Geometry", "Mesh", "Solver",
+                                             "PostProcessing", "Print",    "View"};
 
 Op binaryOp(BinOp op) {
   switch (op) {
@@ -88,7 +88,8 @@ std::optional<double> Compiler::constant(const Expr* e) const {
     case Kind::Number: return e->as<Number>()->value(prog_);
     case Kind::VarRef: {
       const VarRef& v = *e->as<VarRef>();
-      if (v.sub != Subscript::None || !v.name.tildes().empty() || !v.name.ns().empty()) return std::nullopt;
+      if (v.sub != Subscript::None || !v.name.tildes().empty() || !v.name.ns().empty())
+        return std::nullopt;
       return predefinedNumber(v.name.base);
     }
     case Kind::Unary: {
@@ -105,7 +106,9 @@ std::optional<double> Compiler::constant(const Expr* e) const {
         case BinOp::Add: return *x + *y;
         case BinOp::Sub: return *x - *y;
         case BinOp::Mul: return *x * *y;
-        case BinOp::Div: if (*y == 0) return std::nullopt; return *x / *y;
+        case BinOp::Div:
+          if (*y == 0) return std::nullopt;
+          return *x / *y;
         case BinOp::Mod:
           if ((long long)*y == 0) return std::nullopt;
           return double((long long)*x % (long long)*y);
@@ -191,7 +194,8 @@ void Compiler::expr(const Expr* e) {
       const OnelabDefine& d = *e->as<OnelabDefine>();
       expr(d.value);
       uint32_t n = onelabOptions(d.options);
-      callNative(d.isString ? vm::InternalNative::DefineString : vm::InternalNative::DefineNumber, 1 + n, d.loc);
+      callNative(d.isString ? vm::InternalNative::DefineString : vm::InternalNative::DefineNumber,
+                 1 + n, d.loc);
       return;
     }
     case Kind::CommandExpr: {
@@ -215,7 +219,8 @@ void Compiler::nameString(const Name& n) {
   }
 }
 
-void Compiler::variableOp(Op op, const Name& n, const Loc& loc, std::initializer_list<uint32_t> more) {
+void Compiler::variableOp(Op op, const Name& n, const Loc& loc,
+                          std::initializer_list<uint32_t> more) {
   uint32_t slot;
   if (isStatic(n)) {
     slot = vm_.slot(qualified(n));
@@ -357,7 +362,8 @@ bool Compiler::specialCall(const Call& c) {
     expr(r.from);
     expr(r.to);
     expr(r.step);
-    callNative(n == "LinSpace" ? vm::InternalNative::LinSpace : vm::InternalNative::LogSpace, 3, c.loc);
+    callNative(n == "LinSpace" ? vm::InternalNative::LinSpace : vm::InternalNative::LogSpace, 3,
+               c.loc);
     return true;
   }
   if (n == "List" && c.args.size == 1 && first && first->sub == Subscript::None) {

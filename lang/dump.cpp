@@ -18,7 +18,8 @@ const char* unOpName(UnOp op) {
   return n[int(op)];
 }
 const char* binOpName(BinOp op) {
-  static const char* const n[] = {"+", "-", "*", "/", "%", "^", "<", ">", "<=", ">=", "==", "!=", "&&", "||"};
+  static const char* const n[] = {"+", "-",  "*",  "/",  "%",  "^",  "<",
+                                  ">", "<=", ">=", "==", "!=", "&&", "||"};
   return n[int(op)];
 }
 const char* assignOpName(AssignOp op) {
@@ -338,7 +339,9 @@ class Dumper {
       }
       case Kind::Print: {
         auto* s = n->as<Print>();
-        const char* r = s->redirect == Redirect::Write ? " >" : s->redirect == Redirect::Append ? " >>" : "";
+        const char* r = s->redirect == Redirect::Write    ? " >"
+                        : s->redirect == Redirect::Append ? " >>"
+                                                          : "";
         line(d, "Print " + str(s->command) + r + at(s->loc));
         field(d + 1, "format", s->format);
         if (!s->args.empty()) exprs(d + 1, "args", s->args);

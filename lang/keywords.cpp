@@ -3,8 +3,8 @@
 // search; tests/lang checks the order. Words not listed are identifiers. Predefined
 // names (Pi, newp, Today, ...) are identifiers too: the compiler resolves them.
 #include <algorithm>
-#include <span>
 #include <cstring>
+#include <span>
 
 #include "lang/grammar.h"
 #include "lang/lexer.h"

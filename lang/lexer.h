@@ -3,8 +3,8 @@
 // are looked up in the keyword table (lang/keywords.cpp) after being lexed.
 #pragma once
 #include <cstdint>
-#include <string>
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "lang/source.h"
@@ -17,10 +17,10 @@ namespace geovm::lang {
 // canonical() is the canonical spelling (e.g. "Curve" for Line), otherwise the text.
 // Its line and column come from its offset through the lexer's LineTable.
 struct Token {
-  const char* p;      // start of the token in the buffer (the quote for strings)
-  uint32_t len;       // length of the whole token in the buffer
-  uint16_t keyword;   // 1 + its index in keywordTable(), 0 if not a keyword
-  char quote;         // '"' or '\'' for string literals, 0 otherwise
+  const char* p;     // start of the token in the buffer (the quote for strings)
+  uint32_t len;      // length of the whole token in the buffer
+  uint16_t keyword;  // 1 + its index in keywordTable(), 0 if not a keyword
+  char quote;        // '"' or '\'' for string literals, 0 otherwise
 
   std::string_view view() const {
     return quote ? std::string_view(p + 1, len - 2) : std::string_view(p, len);
@@ -33,8 +33,8 @@ struct Token {
 // One entry of the keyword table.
 struct Keyword {
   const char* spelling;
-  int token;             // the grammar's token code (TK_...)
-  const char* canonical; // canonical spelling
+  int token;              // the grammar's token code (TK_...)
+  const char* canonical;  // canonical spelling
 };
 // Looks a word up in the keyword table; null if it is an ordinary identifier.
 const Keyword* findKeyword(std::string_view word);
@@ -45,7 +45,8 @@ class Lexer {
  public:
   // `buf` must be NUL-terminated at buf[n]. The start of every line is appended to
   // `lines` as the lexer reaches it.
-  Lexer(const char* buf, size_t n, LineTable& lines) : base_(buf), cur_(buf), lim_(buf + n), lines_(lines) {}
+  Lexer(const char* buf, size_t n, LineTable& lines)
+      : base_(buf), cur_(buf), lim_(buf + n), lines_(lines) {}
 
   // The next token's code (a TK_ value), 0 at the end of the buffer, or -1 on a lexical
   // error (then error() is the message and `t` locates it).

@@ -19,9 +19,9 @@
 #include <sstream>
 #include <vector>
 
+#include "lang/ast_builder.h"
 #include "lang/grammar.h"
 #include "lang/lexer.h"
-#include "lang/ast_builder.h"
 #include "lang/view_body.h"
 
 // The lemon parser's entry points (generated into grammar.c++ without a header).
@@ -161,7 +161,8 @@ class ViewBodies {
       case kName:
         if (code == TK_LPAREN || code == TK_LBRACKET) ++depth_;
         if (code == TK_RPAREN || code == TK_RBRACKET) --depth_;
-        if (code == TK_SEMI || code == TK_ASSIGN || code == TK_VIEW) state_ = code == TK_VIEW ? kAfterView : kIdle;
+        if (code == TK_SEMI || code == TK_ASSIGN || code == TK_VIEW)
+          state_ = code == TK_VIEW ? kAfterView : kIdle;
         if (code == TK_LBRACE && depth_ == 0) {
           state_ = kIdle;
           return true;
@@ -215,7 +216,8 @@ bool runParser(Program* prog, Log& log, bool* incomplete) {
         if (ps.errMajor == AstBuilder::kBuilderError)
           reportNear(*prog, ps.errTok, log);
         else if (!open.empty())
-          reportError(*prog, open.back().at, std::string("unclosed ") + std::string(open.back().spelling), log);
+          reportError(*prog, open.back().at,
+                      std::string("unclosed ") + std::string(open.back().spelling), log);
         else
           reportError(*prog, t.p, "unexpected end of file", log);
         if (incomplete) *incomplete = ps.errMajor != AstBuilder::kBuilderError;
@@ -246,7 +248,8 @@ bool runParser(Program* prog, Log& log, bool* incomplete) {
       // block left open, at its opening line.
       bool closing = code == TK_ENDFOR || code == TK_ENDIF || code == TK_RETURN;
       if (ps.errMajor == code && closing && !open.empty() && !closes(open.back().code, code))
-        reportError(*prog, open.back().at, std::string("unclosed ") + std::string(open.back().spelling), log);
+        reportError(*prog, open.back().at,
+                    std::string("unclosed ") + std::string(open.back().spelling), log);
       else
         reportNear(*prog, ps.errTok, log);
       ok = false;

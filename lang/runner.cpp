@@ -38,8 +38,10 @@ bool runsAsScript(const std::string& path) {
 }  // namespace
 
 Runner::Runner(vm::VM& vm, Log& log) : vm_(vm), log_(log) {
-  vm_.setIncludeHook([this](vm::VM&, const std::string& p, const SourceLoc& from) { include(p, from); });
-  vm_.setMergeHook([this](vm::VM&, const std::string& p, const SourceLoc& from) { merge(p, from); });
+  vm_.setIncludeHook(
+      [this](vm::VM&, const std::string& p, const SourceLoc& from) { include(p, from); });
+  vm_.setMergeHook(
+      [this](vm::VM&, const std::string& p, const SourceLoc& from) { merge(p, from); });
 }
 
 void Runner::runFile(const std::string& path) {

@@ -74,7 +74,8 @@ CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const Cur
       model.curves().count(std::abs(c.extrude->source))) {
     // As Gmsh, the top of a layered extrusion copies its source's mesh (same parameters,
     // reversed for a reversed source), the source meshed by its own parity rule.
-    CurveMesh1D out = meshOneCurve(model, model.curve(std::abs(c.extrude->source)), s, modelSize, parityOf);
+    CurveMesh1D out =
+        meshOneCurve(model, model.curve(std::abs(c.extrude->source)), s, modelSize, parityOf);
     if (c.extrude->source < 0) {
       auto [u0, u1] = curve.range();
       std::reverse(out.params.begin(), out.params.end());
@@ -82,17 +83,20 @@ CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const Cur
     }
     // The source's nodes moved by the whole extrusion.
     if (c.extrude->source < 0) std::reverse(out.points.begin(), out.points.end());
-    for (Point3& p : out.points) p = toPoint(c.extrude->transform.apply(geo::Vec3(p[0], p[1], p[2]), 1.));
+    for (Point3& p : out.points)
+      p = toPoint(c.extrude->transform.apply(geo::Vec3(p[0], p[1], p[2]), 1.));
     return out;
   }
   CurveMeshInput in;
   in.curve = &curve;
   in.kind = c.type == geo::CurveType::Line ? CurveKind::Line
-            : (c.type == geo::CurveType::Circle || c.type == geo::CurveType::Ellipse) ? CurveKind::Circle
-                                                                                       : CurveKind::Other;
+            : (c.type == geo::CurveType::Circle || c.type == geo::CurveType::Ellipse)
+                ? CurveKind::Circle
+                : CurveKind::Other;
   if (in.kind == CurveKind::Circle) in.angle = std::abs(c.arc.t2 - c.arc.t1);
-  if (c.transfinite) in.transfinite = TransfiniteCurve{c.transfinite->numPoints, c.transfinite->distribution,
-                                                       c.transfinite->coef};
+  if (c.transfinite)
+    in.transfinite = TransfiniteCurve{c.transfinite->numPoints, c.transfinite->distribution,
+                                      c.transfinite->coef};
   in.degenerate = c.beg == c.end && c.type == geo::CurveType::Line;
   in.recombineParity = parityOf(c.tag);
   return meshWithPointSizes(in, curve, model.point(c.beg), model.point(c.end), s, modelSize, c.tag);
@@ -102,9 +106,9 @@ CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const Cur
 
 // Meshes `curve` (set in `in`) with the sizes of its end points and the options;
 // `curveTag` is the mesh entity's tag (for fields restricted to curves).
-CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve, const geo::Point& pb,
-                               const geo::Point& pe, const CurveMeshSettings& s, double modelSize,
-                               int curveTag) {
+CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve,
+                               const geo::Point& pb, const geo::Point& pe,
+                               const CurveMeshSettings& s, double modelSize, int curveTag) {
   CurveSizeModel size;
   size.modelSize = modelSize;
   size.beginSize = pb.lc > 0 ? pb.lc : kMaxSize;
@@ -170,7 +174,9 @@ std::vector<int> compoundChain(const geo::Model& model, const std::vector<int>& 
         next = c;
         break;
       }
-    if (!next) throw ScriptError(fmt::format("Compound Curve: curve {} does not continue the chain", *left.begin()));
+    if (!next)
+      throw ScriptError(
+          fmt::format("Compound Curve: curve {} does not continue the chain", *left.begin()));
     left.erase(next);
     chain.push_back(model.curveBegin(next) == at ? next : -next);
     at = model.curveEnd(chain.back());
@@ -250,7 +256,8 @@ void meshCurves(const geo::Model& model, Mesh& mesh, const CurveMeshSettings& s,
     CurveMeshInput in;
     in.curve = &curve;
     in.degenerate = false;
-    CurveMesh1D m = meshWithPointSizes(in, curve, model.point(b), model.point(en), s, modelSize, e.tag);
+    CurveMesh1D m =
+        meshWithPointSizes(in, curve, model.point(b), model.point(en), s, modelSize, e.tag);
     storeCurveMesh(mesh, e.tag, pointNode.at(b), pointNode.at(en), m, nextNode, nextElement);
   }
 }

@@ -13,12 +13,12 @@ namespace geovm::mesh {
 
 // The options the 0D/1D meshing steps read.
 struct CurveMeshSettings {
-  Mesh1DOptions curve;            // Mesh.MinimumCurveNodes, ... (modelSize is computed)
-  double sizeFactor = 1.0;        // Mesh.MeshSizeFactor (-clscale)
-  double sizeMin = 0.0;           // Mesh.MeshSizeMin (-clmin)
-  double sizeMax = 1e22;          // Mesh.MeshSizeMax (-clmax)
-  bool sizeFromPoints = true;     // Mesh.MeshSizeFromPoints
-  int sizeFromCurvature = 0;      // Mesh.MeshSizeFromCurvature (elements per 2*pi)
+  Mesh1DOptions curve;         // Mesh.MinimumCurveNodes, ... (modelSize is computed)
+  double sizeFactor = 1.0;     // Mesh.MeshSizeFactor (-clscale)
+  double sizeMin = 0.0;        // Mesh.MeshSizeMin (-clmin)
+  double sizeMax = 1e22;       // Mesh.MeshSizeMax (-clmax)
+  bool sizeFromPoints = true;  // Mesh.MeshSizeFromPoints
+  int sizeFromCurvature = 0;   // Mesh.MeshSizeFromCurvature (elements per 2*pi)
   // Curves of recombined surfaces get the node parity recombination needs.
   bool recombineAll = false;       // Mesh.RecombineAll
   int recombinationAlgorithm = 1;  // Mesh.RecombinationAlgorithm
@@ -36,8 +36,8 @@ void meshCurves(const geo::Model& model, Mesh& mesh, const CurveMeshSettings& se
 // Meshes `curve` (set in `in`) with the sizes of its end points (their `lc`) and the
 // options; `curveTag` is the mesh entity's tag (for fields restricted to curves).
 // Also used for the curves of the OpenCASCADE kernel (stdlib/occ_mesh_adapter.cpp).
-CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve, const geo::Point& pb,
-                               const geo::Point& pe, const CurveMeshSettings& s, double modelSize,
-                               int curveTag);
+CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve,
+                               const geo::Point& pb, const geo::Point& pe,
+                               const CurveMeshSettings& s, double modelSize, int curveTag);
 
 }  // namespace geovm::mesh

@@ -26,12 +26,14 @@ void toFirstOrder(Mesh& mesh) {
     for (ElementBlock& b : e.blocks) {
       const ElementType& t = elementType(b.type);
       const size_t n = size_t(t.numNodes), c = size_t(t.numCorners);
-      for (size_t i = 0; i < b.nodes.size(); ++i) (i % n < c ? corners : highOrder).insert(b.nodes[i]);
+      for (size_t i = 0; i < b.nodes.size(); ++i)
+        (i % n < c ? corners : highOrder).insert(b.nodes[i]);
       if (t.order <= 1) continue;
       any = true;
       std::vector<Tag> nodes;
       nodes.reserve(b.size() * c);
-      for (size_t i = 0; i < b.size(); ++i) nodes.insert(nodes.end(), b.nodes.begin() + long(i * n), b.nodes.begin() + long(i * n + c));
+      for (size_t i = 0; i < b.size(); ++i)
+        nodes.insert(nodes.end(), b.nodes.begin() + long(i * n), b.nodes.begin() + long(i * n + c));
       b.nodes = std::move(nodes);
       b.type = elementTypeId(t.family, 1);
     }
@@ -44,7 +46,8 @@ void toFirstOrder(Mesh& mesh) {
       e.nodeTags[w] = t;
       std::copy(&e.xyz[3 * i], &e.xyz[3 * i] + 3, &e.xyz[3 * w]);
       if (e.hasParams)
-        for (int k = 0; k < e.dim; ++k) e.params[size_t(e.dim) * w + size_t(k)] = e.params[size_t(e.dim) * i + size_t(k)];
+        for (int k = 0; k < e.dim; ++k)
+          e.params[size_t(e.dim) * w + size_t(k)] = e.params[size_t(e.dim) * i + size_t(k)];
       ++w;
     }
     e.nodeTags.resize(w);
@@ -58,8 +61,10 @@ void toFirstOrder(Mesh& mesh) {
 constexpr int kTetEdges[][2] = {{0, 1}, {1, 2}, {2, 0}, {3, 0}, {3, 2}, {3, 1}};
 constexpr int kHexEdges[][2] = {{0, 1}, {0, 3}, {0, 4}, {1, 2}, {1, 5}, {2, 3},
                                 {2, 6}, {3, 7}, {4, 5}, {4, 7}, {5, 6}, {6, 7}};
-constexpr int kHexFaces[][4] = {{0, 3, 2, 1}, {0, 1, 5, 4}, {0, 4, 7, 3}, {1, 2, 6, 5}, {2, 3, 7, 6}, {4, 5, 6, 7}};
-constexpr int kPrismEdges[][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 4}, {2, 5}, {3, 4}, {3, 5}, {4, 5}};
+constexpr int kHexFaces[][4] = {{0, 3, 2, 1}, {0, 1, 5, 4}, {0, 4, 7, 3},
+                                {1, 2, 6, 5}, {2, 3, 7, 6}, {4, 5, 6, 7}};
+constexpr int kPrismEdges[][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 4},
+                                  {2, 5}, {3, 4}, {3, 5}, {4, 5}};
 constexpr int kPrismFaces[][4] = {{0, 1, 4, 3}, {0, 3, 5, 2}, {1, 2, 5, 4}};
 constexpr int kPyramidEdges[][2] = {{0, 1}, {0, 3}, {0, 4}, {1, 2}, {1, 4}, {2, 3}, {2, 4}, {3, 4}};
 constexpr int kPyramidFaces[][4] = {{0, 3, 2, 1}};
@@ -88,8 +93,8 @@ std::array<Tag, 4> faceKey(const Tag* v) {
 }
 
 // Second-order surface and volume elements of entity e (dim 2 or 3).
-void elevate(const geo::Model* model, MeshEntity& e, const OrderSettings& s, const NodePos& pos, EdgeNodes& mids,
-             FaceNodes& faces, Tag& nextNode) {
+void elevate(const geo::Model* model, MeshEntity& e, const OrderSettings& s, const NodePos& pos,
+             EdgeNodes& mids, FaceNodes& faces, Tag& nextNode) {
   SurfaceNodeMaker make;
   if (e.dim == 2) {
     make = surfaceNodeMaker(model, e, s.linear, pos, nextNode);
@@ -138,7 +143,8 @@ void elevate(const geo::Model* model, MeshEntity& e, const OrderSettings& s, con
       if (topo.centre) nodes.push_back(make(std::span<const Tag>(v, c)));
     }
     b.nodes = std::move(nodes);
-    const bool serendipity = s.incomplete && t.family != Family::Triangle && t.family != Family::Tetrahedron;
+    const bool serendipity =
+        s.incomplete && t.family != Family::Triangle && t.family != Family::Tetrahedron;
     b.type = elementTypeId(t.family, 2, serendipity);
   }
 }
@@ -147,7 +153,8 @@ void elevate(const geo::Model* model, MeshEntity& e, const OrderSettings& s, con
 
 void setOrder(const geo::Model* model, Mesh& mesh, const OrderSettings& s, Log& log) {
   if (s.order < 1 || s.order > 2)
-    throw ScriptError(fmt::format("Mesh order {} is not implemented (orders 1 and 2 are)", s.order));
+    throw ScriptError(
+        fmt::format("Mesh order {} is not implemented (orders 1 and 2 are)", s.order));
   toFirstOrder(mesh);
   if (s.order == 1) return;
   log.infof("Meshing order {} (curvilinear {})...", s.order, s.linear ? "off" : "on");
@@ -161,7 +168,8 @@ void setOrder(const geo::Model* model, Mesh& mesh, const OrderSettings& s, Log& 
     for (ElementBlock& b : e.blocks) {
       if (b.type != elementTypeId(Family::Line, 1)) continue;
       std::vector<Tag> nodes;
-      for (size_t i = 0; i < b.size(); ++i) nodes.insert(nodes.end(), {b.nodes[2 * i], b.nodes[2 * i + 1], m[i]});
+      for (size_t i = 0; i < b.size(); ++i)
+        nodes.insert(nodes.end(), {b.nodes[2 * i], b.nodes[2 * i + 1], m[i]});
       b.nodes = std::move(nodes);
       b.type = elementTypeId(Family::Line, 2);
     }

@@ -14,10 +14,10 @@
 //                 into 2, triangles into 4 (3 quadrangles with toQuads), quadrangles into 4.
 #pragma once
 #include <cstdint>
-#include <vector>
 #include <functional>
 #include <span>
 #include <unordered_map>
+#include <vector>
 
 #include "common/log.h"
 #include "geometry/model.h"
@@ -28,7 +28,9 @@ namespace geovm::mesh {
 // The node made on each edge (unordered pair of node tags).
 class EdgeNodes {
  public:
-  static uint64_t key(Tag a, Tag b) { return uint64_t(std::min(a, b)) << 32 | uint64_t(std::max(a, b)); }
+  static uint64_t key(Tag a, Tag b) {
+    return uint64_t(std::min(a, b)) << 32 | uint64_t(std::max(a, b));
+  }
   Tag find(Tag a, Tag b) const {
     auto it = map_.find(key(a, b));
     return it == map_.end() ? 0 : it->second;
@@ -48,7 +50,8 @@ using NodePos = std::function<geo::Vec3(Tag)>;
 // The (u, v) of the point of surface g nearest to p, by Gauss-Newton from uv0 (a
 // nearby node's parameters): cheap where g.project would search the whole patch. Plane
 // and sphere surfaces use their closed form.
-Eigen::Vector2d projectNear(const geo::SurfaceGeom& g, const geo::Vec3& p, const Eigen::Vector2d& uv0);
+Eigen::Vector2d projectNear(const geo::SurfaceGeom& g, const geo::Vec3& p,
+                            const Eigen::Vector2d& uv0);
 
 // The positions of the mesh's nodes now (a snapshot).
 NodePos nodePositions(const Mesh& mesh);
@@ -59,14 +62,14 @@ SurfaceNodeMaker surfaceNodeMaker(const geo::Model* model, MeshEntity& e, bool l
 
 // Adds a node in the middle of each line of curve entity e (recorded in mids) and returns
 // them, one per line.
-std::vector<Tag> curveEdgeNodes(const geo::Model* model, MeshEntity& e, bool linear, const NodePos& pos,
-                                EdgeNodes& mids, Tag& nextNode);
+std::vector<Tag> curveEdgeNodes(const geo::Model* model, MeshEntity& e, bool linear,
+                                const NodePos& pos, EdgeNodes& mids, Tag& nextNode);
 
 // Splits the first-order triangles and quadrangles of surface entity e (see refineMesh);
 // edge nodes come from `mids` (made by `make` and recorded when missing), centre nodes
 // from `make`. The new elements are numbered from nextElement.
-void splitSurfaceElements(MeshEntity& e, EdgeNodes& mids, bool toQuads, const SurfaceNodeMaker& make,
-                          Tag& nextElement);
+void splitSurfaceElements(MeshEntity& e, EdgeNodes& mids, bool toQuads,
+                          const SurfaceNodeMaker& make, Tag& nextElement);
 
 void refineMesh(const geo::Model* model, Mesh& mesh, bool toQuads, bool linear, Log& log);
 

@@ -7,8 +7,8 @@
 #include <memory>
 
 #include "mesh/boundary_layer/boundary_layer_extrude.h"
-#include "mesh/mesh_ops.h"
 #include "mesh/boundary_layer/boundary_layer_field.h"
+#include "mesh/mesh_ops.h"
 
 namespace geovm::mesh {
 namespace {
@@ -46,7 +46,8 @@ struct Pipeline {
   // size and the background field (the point sizes reach them through the boundary,
   // Mesh.MeshSizeExtendFromBoundary); with neither the field nor the boundary extension,
   // the model size alone; empty when the boundary alone gives the sizes.
-  std::function<double(int, double, double, double)> entitySizeField(int dim, bool extendFromBoundary) const {
+  std::function<double(int, double, double, double)> entitySizeField(
+      int dim, bool extendFromBoundary) const {
     auto set = backgroundFieldSet(false);  // compiled for 1D already
     if (!set && extendFromBoundary) return {};
     const int bg = s.backgroundField;
@@ -71,11 +72,13 @@ void Pipeline::checkImplemented(int dim) const {
   if (dim >= 3 && !s.boundaryLayerFields.empty())
     for (const auto& [tag, v] : model.volumes())
       if (!v.extrude || !v.extrude->layers.enabled)
-        throw ScriptError(fmt::format("3D boundary layers (BoundaryLayer Field = {}, volume {}) are not implemented yet",
-                                      s.boundaryLayerFields.front(), tag));
+        throw ScriptError(fmt::format(
+            "3D boundary layers (BoundaryLayer Field = {}, volume {}) are not implemented yet",
+            s.boundaryLayerFields.front(), tag));
   if (dim >= 1 && !model.homologyRequests().empty())
-    throw ScriptError(fmt::format("{} computation (requested by the script, done after meshing) is not implemented yet",
-                                  model.homologyRequests().front().type));
+    throw ScriptError(fmt::format(
+        "{} computation (requested by the script, done after meshing) is not implemented yet",
+        model.homologyRequests().front().type));
   if (dim >= 2) checkBoundaryLayerEnds();
 }
 
@@ -90,9 +93,10 @@ void Pipeline::checkBoundaryLayerEnds() const {
       if (bl.isCurve(tag)) continue;
       for (int p : {c.beg, c.end})
         if (std::find(bl.points.begin(), bl.points.end(), p) != bl.points.end())
-          throw ScriptError(fmt::format("Curve {}: the boundary layer heights on curves at the layer's end points "
-                                        "(point {} in PointsList of Field {}) are not implemented yet",
-                                        tag, p, t));
+          throw ScriptError(fmt::format(
+              "Curve {}: the boundary layer heights on curves at the layer's end points "
+              "(point {} in PointsList of Field {}) are not implemented yet",
+              tag, p, t));
     }
   }
 }
@@ -118,7 +122,8 @@ void Pipeline::meshSurfacesStep() {
   ss.field = entitySizeField(2, ss.extendFromBoundary);
   // 2D boundary layers: a tag naming no field is ignored, as Gmsh.
   for (int t : s.boundaryLayerFields)
-    if (hasField(t)) ss.boundaryLayers.push_back(readBoundaryLayer(*s.fields, t, s.boundaryLayerFanElements));
+    if (hasField(t))
+      ss.boundaryLayers.push_back(readBoundaryLayer(*s.fields, t, s.boundaryLayerFanElements));
   log.info("Meshing 2D...");
   meshSurfaces(model, mesh, ss, log);
   // Boundary layers: as Gmsh, their points stay where meshing placed them.
@@ -138,15 +143,16 @@ void Pipeline::meshVolumesStep() {
 // Mesh.Renumber (nodes and elements numbered continuously, what is saved first), as Gmsh
 // runs them.
 void Pipeline::finish(int dim) {
-  if (dim >= 2 && s.subdivisionAlgorithm != 0) subdivideMesh(&model, mesh, s.subdivisionAlgorithm, s.order.linear, log);
+  if (dim >= 2 && s.subdivisionAlgorithm != 0)
+    subdivideMesh(&model, mesh, s.subdivisionAlgorithm, s.order.linear, log);
   if (dim >= 1 && s.order.order > 1) setOrder(&model, mesh, s.order, log);
   if (s.renumber) renumberMesh(mesh, s.saveAll, s.firstNodeTag, s.firstElementTag);
 }
 
 }  // namespace
 
-void meshModel(geo::Model& model, Mesh& mesh, const MeshModelSettings& settings, int dim, int& meshedDim,
-               Log& log) {
+void meshModel(geo::Model& model, Mesh& mesh, const MeshModelSettings& settings, int dim,
+               int& meshedDim, Log& log) {
   Pipeline p{model, mesh, settings, log};
   p.checkImplemented(dim);
   model.synchronize();  // as Gmsh before meshing
@@ -161,8 +167,9 @@ void meshModel(geo::Model& model, Mesh& mesh, const MeshModelSettings& settings,
 
 void subdivideMesh(const geo::Model* model, Mesh& mesh, int algorithm, bool linear, Log& log) {
   if (algorithm == 2 || algorithm == 3)
-    throw ScriptError(fmt::format("Mesh.SubdivisionAlgorithm = {} ({}) is not implemented (0 and 1 are)", algorithm,
-                                  algorithm == 2 ? "all hexahedra" : "barycentric"));
+    throw ScriptError(
+        fmt::format("Mesh.SubdivisionAlgorithm = {} ({}) is not implemented (0 and 1 are)",
+                    algorithm, algorithm == 2 ? "all hexahedra" : "barycentric"));
   log.info("Refining mesh...");
   refineMesh(model, mesh, algorithm == 1, linear, log);
 }

@@ -44,8 +44,8 @@ struct MeshModelSettings {
 // Meshes `model` up to `dim` (0 to 3) into `mesh`. `meshedDim` is set to each dimension
 // as it is reached, so after a failure it names the last one finished. Throws
 // ScriptError for what cannot be meshed.
-void meshModel(geo::Model& model, Mesh& mesh, const MeshModelSettings& settings, int dim, int& meshedDim,
-               Log& log);
+void meshModel(geo::Model& model, Mesh& mesh, const MeshModelSettings& settings, int dim,
+               int& meshedDim, Log& log);
 
 // Mesh.SubdivisionAlgorithm on a finished mesh (`RefineMesh;`, and after meshing when it
 // is not 0): 1 splits into quadrangles (and hexahedra), 0 keeps the element kinds; 2

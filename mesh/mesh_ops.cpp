@@ -47,7 +47,8 @@ std::vector<size_t> mergeClosePoints(const std::vector<double>& xyz, double tol)
   for (size_t i = 0; i < n; i++) {
     const double* p = &xyz[3 * i];
     rep[i] = grid.first(p, h, i, [&](std::uint64_t, const double* q) {
-      return std::abs(p[0] - q[0]) <= tol && std::abs(p[1] - q[1]) <= tol && std::abs(p[2] - q[2]) <= tol;
+      return std::abs(p[0] - q[0]) <= tol && std::abs(p[1] - q[1]) <= tol &&
+             std::abs(p[2] - q[2]) <= tol;
     });
     if (rep[i] == i) grid.insert(i, p);
   }

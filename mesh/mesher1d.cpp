@@ -122,10 +122,8 @@ double transfiniteDensity(const CurveEvaluator& c, const TransfiniteCurve& tf, i
       double b = -a * length * length / (4. * (coef - 1.));
       return d / (-a * std::pow(t * length - length * 0.5, 2) + b);
     }
-    case 3:
-      return tf.type < 0 ? dfbeta(1. - t, coef) : dfbeta(t, coef);
-    default:
-      throw ScriptError(fmt::format("unknown transfinite curve distribution {}", tf.type));
+    case 3: return tf.type < 0 ? dfbeta(1. - t, coef) : dfbeta(t, coef);
+    default: throw ScriptError(fmt::format("unknown transfinite curve distribution {}", tf.type));
   }
 }
 

@@ -25,7 +25,8 @@ BBox curveBox(const geo::CurveGeom& g) {
 std::vector<int> volumeBoundary(const geo::Volume& v) {
   std::vector<int> out;
   for (size_t i = 0; i < v.surfaces.size(); ++i)
-    out.push_back(i < v.orientations.size() && v.orientations[i] < 0 ? -v.surfaces[i] : v.surfaces[i]);
+    out.push_back(i < v.orientations.size() && v.orientations[i] < 0 ? -v.surfaces[i]
+                                                                     : v.surfaces[i]);
   return out;
 }
 
@@ -33,13 +34,15 @@ std::vector<int> volumeBoundary(const geo::Volume& v) {
 // discrete ones read from mesh files, and the names of the physical groups they use.
 void dropCadEntities(Mesh& mesh) {
   auto& ents = mesh.entities();
-  ents.erase(std::remove_if(ents.begin(), ents.end(), [](const MeshEntity& e) { return !e.discrete; }),
-             ents.end());
+  ents.erase(
+      std::remove_if(ents.begin(), ents.end(), [](const MeshEntity& e) { return !e.discrete; }),
+      ents.end());
   std::set<std::pair<int, int>> used;
   for (const MeshEntity& e : ents)
     for (int p : e.physicals) used.insert({e.dim, std::abs(p)});
   auto& names = mesh.physicalNames();
-  for (auto it = names.begin(); it != names.end();) it = used.count(it->first) ? std::next(it) : names.erase(it);
+  for (auto it = names.begin(); it != names.end();)
+    it = used.count(it->first) ? std::next(it) : names.erase(it);
 }
 
 }  // namespace

@@ -29,7 +29,8 @@ double gammaTet(const V3& p0, const V3& p1, const V3& p2, const V3& p3) {
   const double faces = 0.5 * (a.cross(b).norm() + b.cross(c).norm() + c.cross(a).norm() +
                               (p2 - p1).cross(p3 - p1).norm());
   const double r = std::abs(det) / 2 / faces;  // 3 V / S with V = |det| / 6
-  const V3 o = a.squaredNorm() * b.cross(c) + b.squaredNorm() * c.cross(a) + c.squaredNorm() * a.cross(b);
+  const V3 o =
+      a.squaredNorm() * b.cross(c) + b.squaredNorm() * c.cross(a) + c.squaredNorm() * a.cross(b);
   const double R = o.norm() / (2 * std::abs(det));
   return R > 0 ? 3 * r / R : 0.0;
 }
@@ -62,8 +63,7 @@ struct CornerSet {
 CornerSet cornerSet(Family f) {
   M3 W;
   switch (f) {
-    case Family::Hexahedron:
-      return {kHexCorners, 8, M3::Identity()};
+    case Family::Hexahedron: return {kHexCorners, 8, M3::Identity()};
     case Family::Prism:
       W << 1, 0.5, 0, 0, std::sqrt(3.0) / 2, 0, 0, 0, 1;
       return {kPrismCorners, 6, W};
@@ -98,7 +98,8 @@ double solidSICN(Family f, const double* xyz) {
   const CornerSet cs = cornerSet(f);
   const M3 Winv = cs.W.inverse();
   double q = 1.0;
-  for (int i = 0; i < cs.count; ++i) q = std::min(q, cornerSICN(cornerEdges(xyz, cs.corners[i]), Winv));
+  for (int i = 0; i < cs.count; ++i)
+    q = std::min(q, cornerSICN(cornerEdges(xyz, cs.corners[i]), Winv));
   return q;
 }
 
@@ -112,10 +113,8 @@ V3 quadNormal(const double* xyz, const double* normal) {
 double elementGamma(Family family, const double* xyz) {
   switch (family) {
     case Family::Point:
-    case Family::Line:
-      return 1.0;
-    case Family::Triangle:
-      return gammaTri(at(xyz, 0), at(xyz, 1), at(xyz, 2));
+    case Family::Line: return 1.0;
+    case Family::Triangle: return gammaTri(at(xyz, 0), at(xyz, 1), at(xyz, 2));
     case Family::Quadrangle: {
       const double ideal = 2 * (std::sqrt(2.0) - 1);  // the right isosceles triangle
       double q = 1.0;
@@ -123,22 +122,20 @@ double elementGamma(Family family, const double* xyz) {
         q = std::min(q, gammaTri(at(xyz, (i + 3) % 4), at(xyz, i), at(xyz, (i + 1) % 4)) / ideal);
       return std::min(q, 1.0);
     }
-    case Family::Tetrahedron:
-      return gammaTet(at(xyz, 0), at(xyz, 1), at(xyz, 2), at(xyz, 3));
-    default:
-      return solidGamma(family, xyz);
+    case Family::Tetrahedron: return gammaTet(at(xyz, 0), at(xyz, 1), at(xyz, 2), at(xyz, 3));
+    default: return solidGamma(family, xyz);
   }
 }
 
 double elementSICN(Family family, const double* xyz, const double* normal) {
   switch (family) {
     case Family::Point:
-    case Family::Line:
-      return 1.0;
+    case Family::Line: return 1.0;
     case Family::Triangle: {
       const V3 a = at(xyz, 0), b = at(xyz, 1), c = at(xyz, 2);
       const V3 cr = (b - a).cross(c - a);
-      const double area2 = normal ? cr.dot(V3(normal[0], normal[1], normal[2]).normalized()) : cr.norm();
+      const double area2 =
+          normal ? cr.dot(V3(normal[0], normal[1], normal[2]).normalized()) : cr.norm();
       const double l2 = (b - a).squaredNorm() + (c - b).squaredNorm() + (a - c).squaredNorm();
       return l2 > 0 ? 2 * std::sqrt(3.0) * area2 / l2 : 0.0;
     }
@@ -159,8 +156,7 @@ double elementSICN(Family family, const double* xyz, const double* normal) {
       const int c[4] = {0, 1, 2, 3};
       return cornerSICN(cornerEdges(xyz, c), W.inverse());
     }
-    default:
-      return solidSICN(family, xyz);
+    default: return solidSICN(family, xyz);
   }
 }
 

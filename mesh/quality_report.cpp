@@ -11,8 +11,8 @@ std::string progressPrefix(size_t index, size_t count) {
   return count > 1 ? fmt::format("[{:3d}%] ", int(100 * index / count)) : std::string();
 }
 
-std::string surfaceProgress(const geo::Surface& s, const SurfaceMeshSettings& settings, size_t index,
-                            size_t count) {
+std::string surfaceProgress(const geo::Surface& s, const SurfaceMeshSettings& settings,
+                            size_t index, size_t count) {
   std::string what;
   if (s.extrude && s.extrude->layers.enabled) {
     what = "Extruded";
@@ -20,8 +20,10 @@ std::string surfaceProgress(const geo::Surface& s, const SurfaceMeshSettings& se
     what = "Transfinite";
   } else {
     const int algo = s.meshAlgorithm > 0 ? s.meshAlgorithm : settings.algorithm;
-    const char* name = algo == 5 ? "Delaunay" : algo == 1 ? "MeshAdapt" : algo == 8 ? "Frontal-Delaunay for Quads"
-                                                                                    : "Frontal-Delaunay";
+    const char* name = algo == 5   ? "Delaunay"
+                       : algo == 1 ? "MeshAdapt"
+                       : algo == 8 ? "Frontal-Delaunay for Quads"
+                                   : "Frontal-Delaunay";
     what = fmt::format("{}, {}", s.type == geo::SurfaceType::Plane ? "Plane" : "Surface", name);
   }
   return progressPrefix(index, count) + fmt::format("Meshing surface {} ({})", s.tag, what);
@@ -30,21 +32,22 @@ std::string surfaceProgress(const geo::Surface& s, const SurfaceMeshSettings& se
 std::string meshReport(const Mesh& mesh, int dim, double seconds) {
   const QualityReport q = meshQuality(mesh, dim);
   std::string counts;
-  const std::pair<Family, const char*> names[] = {{Family::Triangle, "triangles"},
-                                                  {Family::Quadrangle, "quadrangles"},
-                                                  {Family::Tetrahedron, "tetrahedra"},
-                                                  {Family::Hexahedron, "hexahedra"},
-                                                  {Family::Prism, "prisms"},
-                                                  {Family::Pyramid, "pyramids"}};
+  const std::pair<Family, const char*> names[] = {
+      {Family::Triangle, "triangles"},     {Family::Quadrangle, "quadrangles"},
+      {Family::Tetrahedron, "tetrahedra"}, {Family::Hexahedron, "hexahedra"},
+      {Family::Prism, "prisms"},           {Family::Pyramid, "pyramids"}};
   for (const auto& [f, name] : names) {
     auto it = q.counts.find(f);
     if (it != q.counts.end() && it->second) counts += fmt::format(", {} {}", it->second, name);
   }
   if (q.gamma.count == 0)
-    return fmt::format("{}D mesh: {} nodes, no elements (Wall {:g}s)", dim, mesh.numNodes(), seconds);
-  return fmt::format("{}D mesh: {} nodes{}; quality gamma min {:.4g} mean {:.4g}, SICN min {:.4g} mean {:.4g} "
-                     "(Wall {:g}s)",
-                     dim, mesh.numNodes(), counts, q.gamma.min, q.gamma.mean(), q.sicn.min, q.sicn.mean(), seconds);
+    return fmt::format("{}D mesh: {} nodes, no elements (Wall {:g}s)", dim, mesh.numNodes(),
+                       seconds);
+  return fmt::format(
+      "{}D mesh: {} nodes{}; quality gamma min {:.4g} mean {:.4g}, SICN min {:.4g} mean {:.4g} "
+      "(Wall {:g}s)",
+      dim, mesh.numNodes(), counts, q.gamma.min, q.gamma.mean(), q.sicn.min, q.sicn.mean(),
+      seconds);
 }
 
 }  // namespace geovm::mesh

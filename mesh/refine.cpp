@@ -30,7 +30,8 @@ bool hasSurface(const geo::Model* m, const MeshEntity& e) {
 
 }  // namespace
 
-Eigen::Vector2d projectNear(const geo::SurfaceGeom& g, const geo::Vec3& p, const Eigen::Vector2d& uv0) {
+Eigen::Vector2d projectNear(const geo::SurfaceGeom& g, const geo::Vec3& p,
+                            const Eigen::Vector2d& uv0) {
   using K = geo::SurfaceGeom::Kind;
   if (g.kind == K::Plane || g.kind == K::OnSphere) return g.project(p);
   double u = uv0.x(), v = uv0.y();
@@ -63,7 +64,8 @@ NodePos nodePositions(const Mesh& mesh) {
 SurfaceNodeMaker surfaceNodeMaker(const geo::Model* model, MeshEntity& e, bool linear, NodePos pos,
                                   Tag& nextNode) {
   std::shared_ptr<geo::SurfaceGeom> g;
-  if (!linear && hasSurface(model, e)) g = std::make_shared<geo::SurfaceGeom>(model->surfaceGeom(e.tag));
+  if (!linear && hasSurface(model, e))
+    g = std::make_shared<geo::SurfaceGeom>(model->surfaceGeom(e.tag));
   // Parameters of the surface's own nodes: the start of the projections.
   auto uvOf = std::make_shared<std::unordered_map<Tag, Eigen::Vector2d>>();
   if (g && e.hasParams)
@@ -87,8 +89,8 @@ SurfaceNodeMaker surfaceNodeMaker(const geo::Model* model, MeshEntity& e, bool l
   };
 }
 
-std::vector<Tag> curveEdgeNodes(const geo::Model* model, MeshEntity& e, bool linear, const NodePos& pos,
-                                EdgeNodes& mids, Tag& nextNode) {
+std::vector<Tag> curveEdgeNodes(const geo::Model* model, MeshEntity& e, bool linear,
+                                const NodePos& pos, EdgeNodes& mids, Tag& nextNode) {
   std::vector<Tag> out;
   const ElementBlock* lines = nullptr;
   for (const ElementBlock& b : e.blocks)
@@ -97,7 +99,8 @@ std::vector<Tag> curveEdgeNodes(const geo::Model* model, MeshEntity& e, bool lin
   const ElementBlock L = *lines;  // addNode below does not touch blocks, but stay safe
   std::unordered_map<Tag, double> param;
   if (e.hasParams)
-    for (size_t i = 0; i < e.nodeTags.size() && i < e.params.size(); ++i) param[e.nodeTags[i]] = e.params[i];
+    for (size_t i = 0; i < e.nodeTags.size() && i < e.params.size(); ++i)
+      param[e.nodeTags[i]] = e.params[i];
   std::optional<geo::CurveGeom> g;
   bool reversed = false;
   if (!linear && hasCurve(model, e)) {
@@ -128,8 +131,8 @@ std::vector<Tag> curveEdgeNodes(const geo::Model* model, MeshEntity& e, bool lin
   return out;
 }
 
-void splitSurfaceElements(MeshEntity& e, EdgeNodes& mids, bool toQuads, const SurfaceNodeMaker& make,
-                          Tag& nextElement) {
+void splitSurfaceElements(MeshEntity& e, EdgeNodes& mids, bool toQuads,
+                          const SurfaceNodeMaker& make, Tag& nextElement) {
   auto mid = [&](Tag a, Tag b) {
     Tag m = mids.find(a, b);
     if (!m) {
@@ -140,13 +143,16 @@ void splitSurfaceElements(MeshEntity& e, EdgeNodes& mids, bool toQuads, const Su
     return m;
   };
   ElementBlock tris{kTriangle, {}, {}}, quads{kQuadrangle, {}, {}};
-  auto quad = [&](Tag a, Tag b, Tag c, Tag d) { quads.nodes.insert(quads.nodes.end(), {a, b, c, d}); };
+  auto quad = [&](Tag a, Tag b, Tag c, Tag d) {
+    quads.nodes.insert(quads.nodes.end(), {a, b, c, d});
+  };
   for (const ElementBlock& b : e.blocks) {
     if (b.type != kTriangle && b.type != kQuadrangle) {
       if (elementType(b.type).dim == 2)
-        throw ScriptError(fmt::format("Surface {}: refining {} elements is not implemented (first order "
-                                      "triangles and quadrangles only)",
-                                      e.tag, elementType(b.type).name));
+        throw ScriptError(
+            fmt::format("Surface {}: refining {} elements is not implemented (first order "
+                        "triangles and quadrangles only)",
+                        e.tag, elementType(b.type).name));
       continue;
     }
     const size_t m = b.type == kTriangle ? 3 : 4;
@@ -155,14 +161,16 @@ void splitSurfaceElements(MeshEntity& e, EdgeNodes& mids, bool toQuads, const Su
       Tag em[4];
       for (size_t k = 0; k < m; ++k) em[k] = mid(v[k], v[(k + 1) % m]);
       if (m == 3 && !toQuads) {
-        tris.nodes.insert(tris.nodes.end(), {v[0], em[0], em[2], v[1], em[1], em[0], v[2], em[2], em[1], em[0], em[1], em[2]});
+        tris.nodes.insert(tris.nodes.end(), {v[0], em[0], em[2], v[1], em[1], em[0], v[2], em[2],
+                                             em[1], em[0], em[1], em[2]});
         continue;
       }
       const Tag c = make(std::span<const Tag>(v, m));
       for (size_t k = 0; k < m; ++k) quad(v[k], em[k], c, em[(k + m - 1) % m]);
     }
   }
-  std::erase_if(e.blocks, [](const ElementBlock& b) { return b.type == kTriangle || b.type == kQuadrangle; });
+  std::erase_if(e.blocks,
+                [](const ElementBlock& b) { return b.type == kTriangle || b.type == kQuadrangle; });
   for (ElementBlock* nb : {&tris, &quads}) {
     if (nb->nodes.empty()) continue;
     const size_t count = nb->nodes.size() / size_t(nb->type == kTriangle ? 3 : 4);
@@ -176,9 +184,10 @@ void refineMesh(const geo::Model* model, Mesh& mesh, bool toQuads, bool linear, 
     for (const ElementBlock& b : e.blocks) {
       const ElementType& t = elementType(b.type);
       if (b.size() && (t.dim == 3 || t.order > 1))
-        throw ScriptError(fmt::format("RefineMesh: refining {} elements is not implemented (first order "
-                                      "lines, triangles and quadrangles only)",
-                                      t.name));
+        throw ScriptError(
+            fmt::format("RefineMesh: refining {} elements is not implemented (first order "
+                        "lines, triangles and quadrangles only)",
+                        t.name));
     }
   const NodePos pos = nodePositions(mesh);
   Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
@@ -198,7 +207,9 @@ void refineMesh(const geo::Model* model, Mesh& mesh, bool toQuads, bool linear, 
     }
   }
   for (MeshEntity& e : mesh.entities())
-    if (e.dim == 2) splitSurfaceElements(e, mids, toQuads, surfaceNodeMaker(model, e, linear, pos, nextNode), nextElement);
+    if (e.dim == 2)
+      splitSurfaceElements(e, mids, toQuads, surfaceNodeMaker(model, e, linear, pos, nextNode),
+                           nextElement);
   renumberElements(mesh);
   log.infof("Done refining mesh: {} nodes, {} elements", mesh.numNodes(), mesh.numElements());
 }

@@ -5,8 +5,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <set>
 
 #include "common/source_loc.h"
@@ -48,7 +48,8 @@ namespace {
 
 // Warns once per run about each algorithm value some surface asks for that is not
 // implemented (those surfaces are meshed with Frontal-Delaunay).
-void warnAlgorithmFallbacks(const geo::Model& model, const SurfaceMeshSettings& settings, Log& log) {
+void warnAlgorithmFallbacks(const geo::Model& model, const SurfaceMeshSettings& settings,
+                            Log& log) {
   std::set<std::string> warned;
   for (const auto& [tag, s] : model.surfaces()) {
     if ((s.extrude && s.extrude->layers.enabled) || s.transfinite) continue;
@@ -57,8 +58,9 @@ void warnAlgorithmFallbacks(const geo::Model& model, const SurfaceMeshSettings& 
     const bool plane = model.surfaceGeom(tag).kind == geo::SurfaceGeom::Kind::Plane;
     const AlgorithmChoice c = surfaceAlgorithm(requested, plane);
     if (!c.fallback.empty() && warned.insert(c.fallback).second)
-      log.warningf("Mesh algorithm {}: surfaces that ask for it are meshed with Frontal-Delaunay (6)",
-                   c.fallback);
+      log.warningf(
+          "Mesh algorithm {}: surfaces that ask for it are meshed with Frontal-Delaunay (6)",
+          c.fallback);
   }
 }
 
@@ -104,8 +106,9 @@ void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings
   };
   if (hasBoundaryLayers(model))
     meshSurfacesWithBoundaryLayers(
-        model, mesh, [&](const std::set<int>& only, const BoundaryLayerNormals* n) { meshSet(&only, n); }, nextNode,
-        nextElement, log);
+        model, mesh,
+        [&](const std::set<int>& only, const BoundaryLayerNormals* n) { meshSet(&only, n); },
+        nextNode, nextElement, log);
   else
     meshSet(nullptr, nullptr);
   for (const auto& [tag, s] : model.surfaces())
@@ -117,7 +120,8 @@ void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings
     SurfaceMeshContext ctx{model, mesh, boundary, settings, log, nextNode, nextElement};
     meshCompoundSurfaces(ctx);  // after their members
   }
-  log.info(meshReport(mesh, 2, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()));
+  log.info(meshReport(
+      mesh, 2, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()));
 }
 
 }  // namespace geovm::mesh

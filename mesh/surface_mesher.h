@@ -9,18 +9,18 @@
 
 #include "common/log.h"
 #include "geometry/model.h"
-#include "mesh/mesh_data.h"
 #include "mesh/boundary_layer/boundary_layer_field.h"
+#include "mesh/mesh_data.h"
 #include "mesh/model_sync.h"
 
 namespace geovm::mesh {
 
 struct SurfaceMeshSettings {
-  int algorithm = 6;            // Mesh.Algorithm (5 Delaunay; 6 and the others Frontal)
-  double sizeFactor = 1.0;      // Mesh.MeshSizeFactor
+  int algorithm = 6;        // Mesh.Algorithm (5 Delaunay; 6 and the others Frontal)
+  double sizeFactor = 1.0;  // Mesh.MeshSizeFactor
   double sizeMin = 0.0, sizeMax = 1e22;
   bool extendFromBoundary = true;  // Mesh.MeshSizeExtendFromBoundary
-  int smoothing = 1;            // Mesh.Smoothing
+  int smoothing = 1;               // Mesh.Smoothing
 
   // Size fields: the background field's size at a point of a surface (the surface's tag
   // is for fields restricted to entities; empty: no background field).
@@ -30,11 +30,12 @@ struct SurfaceMeshSettings {
   std::vector<BoundaryLayerSpec> boundaryLayers;
 
   // Structured meshes (transfinite and extruded surfaces).
-  bool transfiniteTri = false;           // Mesh.TransfiniteTri: specific grid of 3-sided surfaces
+  bool transfiniteTri = false;  // Mesh.TransfiniteTri: specific grid of 3-sided surfaces
 
   // Recombination into quadrangles.
-  bool recombineAll = false;       // Mesh.RecombineAll
-  int recombinationAlgorithm = 1;  // Mesh.RecombinationAlgorithm (0 simple, 1 blossom, 2/3 full-quad)
+  bool recombineAll = false;  // Mesh.RecombineAll
+  int recombinationAlgorithm =
+      1;  // Mesh.RecombinationAlgorithm (0 simple, 1 blossom, 2/3 full-quad)
 
   // Compound surfaces (compound_surface.h).
   bool compoundClassify = true;     // Mesh.CompoundClassify
@@ -45,6 +46,7 @@ struct SurfaceMeshSettings {
 
 // Meshes every surface of `model` into `mesh`, whose points and curves are meshed
 // (meshCurves). Throws ScriptError for a surface it cannot mesh.
-void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings& settings, Log& log);
+void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings& settings,
+                  Log& log);
 
 }  // namespace geovm::mesh

@@ -8,14 +8,15 @@
 
 #include "common/source_loc.h"
 #include "mesh/boundary_layer/boundary_layer_extrude.h"
-#include "mesh/surface_parts.h"
-#include "mesh/tet/tet_mesher.h"
 #include "mesh/structured/transfinite_volume.h"
 #include "mesh/structured/volume_extrude.h"
+#include "mesh/surface_parts.h"
+#include "mesh/tet/tet_mesher.h"
 
 namespace geovm::mesh {
 
-void meshVolumes(const geo::Model& model, Mesh& mesh, const VolumeMeshSettings& settings, Log& log) {
+void meshVolumes(const geo::Model& model, Mesh& mesh, const VolumeMeshSettings& settings,
+                 Log& log) {
   const auto start = std::chrono::steady_clock::now();
   Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
   const auto normals = boundaryLayerNormalsIfAny(model, mesh);
@@ -35,7 +36,8 @@ void meshVolumes(const geo::Model& model, Mesh& mesh, const VolumeMeshSettings& 
     }
     const int algorithm = v.meshAlgorithm > 0 ? v.meshAlgorithm : settings.algorithm;
     if (algorithm != 1 && algorithm != 10 && !warnedAlgorithm) {
-      log.warningf("3D mesh algorithm {} is not implemented yet: using Delaunay (1) instead", algorithm);
+      log.warningf("3D mesh algorithm {} is not implemented yet: using Delaunay (1) instead",
+                   algorithm);
       warnedAlgorithm = true;
     }
     const size_t n = meshUnstructuredVolume(model, mesh, v, settings, nextNode, nextElement, log);
@@ -43,7 +45,8 @@ void meshVolumes(const geo::Model& model, Mesh& mesh, const VolumeMeshSettings& 
   }
   if (size_t n = subdivideExtrudedVolumes(model, mesh, normals.get(), nextElement, log))
     log.infof("Subdivided extruded volumes: {} tetrahedra", n);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   log.info(meshReport(mesh, 3, seconds));
 }
 

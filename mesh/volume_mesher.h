@@ -12,12 +12,13 @@ namespace geovm::mesh {
 
 // The Mesh.* options of the 3D meshers.
 struct VolumeMeshSettings {
-  int algorithm = 1;            // Mesh.Algorithm3D (1 Delaunay; the others fall back to it)
-  double sizeFactor = 1.0;      // Mesh.MeshSizeFactor
+  int algorithm = 1;        // Mesh.Algorithm3D (1 Delaunay; the others fall back to it)
+  double sizeFactor = 1.0;  // Mesh.MeshSizeFactor
   double sizeMin = 0.0, sizeMax = 1e22;
   bool extendFromBoundary = true;  // Mesh.MeshSizeExtendFromBoundary
-  bool shortestBoundaryEdge = false;  // ... = 2: a boundary node's size is its shortest edge, else its longest
-  int optimize = 1;                // Mesh.Optimize
+  bool shortestBoundaryEdge =
+      false;         // ... = 2: a boundary node's size is its shortest edge, else its longest
+  int optimize = 1;  // Mesh.Optimize
   double optimizeThreshold = 0.3;  // Mesh.OptimizeThreshold
 
   // The background field's size at a point of a volume (the model size when there is no

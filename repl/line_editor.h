@@ -15,8 +15,8 @@ class LineEditor {
  public:
   // Candidates for the word being completed. `line` is the whole input line, `start`
   // the offset where the word begins (`word` = line.substr(start, cursor - start)).
-  using Completer =
-      std::function<std::vector<std::string>(std::string_view line, size_t start, std::string_view word)>;
+  using Completer = std::function<std::vector<std::string>(std::string_view line, size_t start,
+                                                           std::string_view word)>;
 
   // `historyFile` is read now and written by save() (empty: no history file).
   explicit LineEditor(std::string historyFile);

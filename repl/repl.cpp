@@ -89,7 +89,8 @@ InputKind classifyInput(const std::string& text) {
   bool incomplete = false;
   if (silentParse(text, &incomplete)) return InputKind::Statements;
   std::string expr = expressionOf(text);
-  if (!expr.empty() && silentParse(std::string(kValueVar) + " = " + expr + ";")) return InputKind::Expression;
+  if (!expr.empty() && silentParse(std::string(kValueVar) + " = " + expr + ";"))
+    return InputKind::Expression;
   return incomplete ? InputKind::Incomplete : InputKind::Error;
 }
 
@@ -100,12 +101,14 @@ std::string formatValue(const vm::Value& v) {
     case vm::Type::Str: return "\"" + v.str() + "\"";
     case vm::Type::NumList: {
       std::string s = "{";
-      for (size_t i = 0; i < v.numList().size(); ++i) s += (i ? ", " : "") + numberText(v.numList()[i]);
+      for (size_t i = 0; i < v.numList().size(); ++i)
+        s += (i ? ", " : "") + numberText(v.numList()[i]);
       return s + "}";
     }
     case vm::Type::StrList: {
       std::string s = "{";
-      for (size_t i = 0; i < v.strList().size(); ++i) s += std::string(i ? ", " : "") + "\"" + v.strList()[i] + "\"";
+      for (size_t i = 0; i < v.strList().size(); ++i)
+        s += std::string(i ? ", " : "") + "\"" + v.strList()[i] + "\"";
       return s + "}";
     }
   }
@@ -258,13 +261,15 @@ std::string tagList(const std::vector<int>& tags) {
 
 void Repl::printEntities() {
   static const char* const kDims[] = {"Points", "Curves", "Surfaces", "Volumes"};
-  for (int d = 0; d < 4; ++d) out(fmt::format("{:<10}{}\n", std::string(kDims[d]) + ":", tagList(session_.model.tags(d))));
+  for (int d = 0; d < 4; ++d)
+    out(fmt::format("{:<10}{}\n", std::string(kDims[d]) + ":", tagList(session_.model.tags(d))));
   static const char* const kKinds[] = {"Point", "Curve", "Surface", "Volume"};
   if (!session_.model.physicals().empty()) out("Physical groups:\n");
   for (const auto& [key, g] : session_.model.physicals()) {
     std::string ents;
     for (int e : g.entities) ents += fmt::format(" {}", e);
-    out(fmt::format("  {} {}{}:{}\n", kKinds[g.dim], g.tag, g.name.empty() ? "" : " \"" + g.name + "\"", ents));
+    out(fmt::format("  {} {}{}:{}\n", kKinds[g.dim], g.tag,
+                    g.name.empty() ? "" : " \"" + g.name + "\"", ents));
   }
   if (session_.meshedDim >= 0)
     out(fmt::format("Mesh (up to {}D): {} nodes, {} elements\n", session_.meshedDim,
@@ -293,11 +298,16 @@ bool Repl::dotCommand(const std::string& line) {
   std::string cmd = line.substr(0, sp);
   std::string arg = sp == std::string::npos ? "" : trim(line.substr(sp));
   if (cmd == ".quit" || cmd == ".exit") return false;
-  if (cmd == ".help") out(kHelp);
-  else if (cmd == ".vars") printVars();
-  else if (cmd == ".options") printOptions(arg);
-  else if (cmd == ".bytecode") printBytecode(arg);
-  else if (cmd == ".entities") printEntities();
+  if (cmd == ".help")
+    out(kHelp);
+  else if (cmd == ".vars")
+    printVars();
+  else if (cmd == ".options")
+    printOptions(arg);
+  else if (cmd == ".bytecode")
+    printBytecode(arg);
+  else if (cmd == ".entities")
+    printEntities();
   else if (cmd == ".mesh") {
     char* end = nullptr;
     double d = std::strtod(arg.c_str(), &end);
@@ -306,14 +316,14 @@ bool Repl::dotCommand(const std::string& line) {
     else
       return guarded([&] { session_.meshTo(int(d)); });
   } else if (cmd == ".save") {
-    if (arg.empty()) session_.log.error(".save needs a file name");
-    else return guarded([&] { session_.save(arg); });
-  }
-  else if (cmd == ".reset") {
+    if (arg.empty())
+      session_.log.error(".save needs a file name");
+    else
+      return guarded([&] { session_.save(arg); });
+  } else if (cmd == ".reset") {
     session_.clearModel();
     return execute("Delete Variables; Delete Options;");
-  }
-  else if (cmd == ".load") {
+  } else if (cmd == ".load") {
     if (arg.empty()) {
       session_.log.error(".load needs a file name");
       return true;
@@ -329,8 +339,10 @@ bool Repl::dotCommand(const std::string& line) {
 bool insideString(std::string_view line, size_t at) {
   bool in = false;
   for (size_t i = 0; i < at && i < line.size(); ++i) {
-    if (line[i] == '\\' && in) ++i;
-    else if (line[i] == '"') in = !in;
+    if (line[i] == '\\' && in)
+      ++i;
+    else if (line[i] == '"')
+      in = !in;
   }
   return in;
 }
@@ -356,7 +368,8 @@ std::vector<std::string> fileCandidates(std::string_view word) {
   return out;
 }
 
-std::vector<std::string> Repl::complete(std::string_view line, size_t start, std::string_view word) {
+std::vector<std::string> Repl::complete(std::string_view line, size_t start,
+                                        std::string_view word) {
   std::vector<std::string> c;
   auto add = [&](std::string s) {
     if (startsWith(s, word)) c.push_back(std::move(s));
@@ -364,8 +377,8 @@ std::vector<std::string> Repl::complete(std::string_view line, size_t start, std
   if (insideString(line, start)) {
     c = fileCandidates(word);
   } else if (start == 0 && startsWith(word, ".")) {
-    for (auto n : {".help", ".vars", ".options", ".entities", ".mesh", ".save", ".load", ".bytecode",
-                   ".reset", ".quit"})
+    for (auto n : {".help", ".vars", ".options", ".entities", ".mesh", ".save", ".load",
+                   ".bytecode", ".reset", ".quit"})
       add(n);
   } else if (word.find('.') != std::string_view::npos) {
     for (size_t i = 0; i < session_.options.size(); ++i) add(session_.options.name(int(i)));
@@ -375,7 +388,8 @@ std::vector<std::string> Repl::complete(std::string_view line, size_t start, std
       const vm::Global& g = session_.vm.global(uint32_t(i));
       if (!g.value.isNil() && g.name != kValueVar) add(g.name);
     }
-    for (auto cat : {"General.", "Geometry.", "Mesh.", "PostProcessing.", "Print.", "Solver.", "View."})
+    for (auto cat :
+         {"General.", "Geometry.", "Mesh.", "PostProcessing.", "Print.", "Solver.", "View."})
       add(cat);
   }
   std::sort(c.begin(), c.end());

@@ -14,13 +14,12 @@ namespace geovm::stdlib {
 bool Part::empty() const {
   if (all) return false;
   for (const auto& v : values)
-    if (!(v.isNumList() && v.numList().empty()) && !(v.isStrList() && v.strList().empty())) return false;
+    if (!(v.isNumList() && v.numList().empty()) && !(v.isStrList() && v.strList().empty()))
+      return false;
   return true;
 }
 
-std::vector<double> Part::nums(const char* what) const {
-  return vm::flattenNumbers(values, what);
-}
+std::vector<double> Part::nums(const char* what) const { return vm::flattenNumbers(values, what); }
 
 std::vector<int> Part::ints(const char* what) const {
   std::vector<double> d = nums(what);
@@ -115,7 +114,8 @@ struct Decoder {
 }  // namespace
 
 CommandArgs decodeCommand(std::span<const vm::Value> args) {
-  if (args.empty() || !args.back().isStr()) throw ScriptError("Internal error: command without descriptor");
+  if (args.empty() || !args.back().isStr())
+    throw ScriptError("Internal error: command without descriptor");
   Decoder dec{args.first(args.size() - 1), 0, args.back().str(), 0};
   CommandArgs c;
   while (dec.more()) {

@@ -35,8 +35,8 @@ struct Item {
   std::string_view kind;  // "Point", "Physical Surface", "Layers", "Duplicata", ...
   Part list;
   std::string_view word;
-  std::vector<Item> nested;          // Duplicata: its items
-  const vm::Value* result = nullptr; // a nested command: its (dim, tag) pairs
+  std::vector<Item> nested;           // Duplicata: its items
+  const vm::Value* result = nullptr;  // a nested command: its (dim, tag) pairs
   bool duplicata = false;
 };
 using ItemBlock = std::vector<Item>;
@@ -50,7 +50,7 @@ struct CommandArgs {
   std::string_view phrase;
   int mode = 0;  // 0 statement, 1 value, 2 nested (return (dim, tag) pairs)
   Part tags, args, rhs, operands, lists;
-  int op = 0;    // 0 none, 1 '=', 2 '+=', 3 '-='
+  int op = 0;  // 0 none, 1 '=', 2 '+=', 3 '-='
   std::string_view word;
   std::vector<ItemBlock> blocks;
   std::vector<ClausePart> clauses;

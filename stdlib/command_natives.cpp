@@ -48,7 +48,9 @@ Value Error(vm::VM&, Args a) {
   throw ScriptError(formatValues(argStr(a, 0, "Error"), a.subspan(1), "Error"));
 }
 
-Value Exit(vm::VM&, Args a) { throw vm::ScriptExit{a.empty() ? 0 : int(argNum(a, 0, "Exit")), false}; }
+Value Exit(vm::VM&, Args a) {
+  throw vm::ScriptExit{a.empty() ? 0 : int(argNum(a, 0, "Exit")), false};
+}
 Value Abort(vm::VM&, Args) { throw vm::ScriptExit{0, true}; }
 
 Value CreateDir(vm::VM& vm, Args a) {
@@ -67,8 +69,10 @@ Value Sleep(vm::VM&, Args a) {
 
 void requireSystemCalls(vm::VM& vm, const char* command) {
   if (!Session::of(vm).allowSystemCall)
-    throw ScriptError(fmt::format("{} runs external commands: it is disabled unless geovm is run with "
-                                  "-allow_system_call", command));
+    throw ScriptError(
+        fmt::format("{} runs external commands: it is disabled unless geovm is run with "
+                    "-allow_system_call",
+                    command));
 }
 
 int runCommand(vm::VM& vm, const std::string& cmd, const char* what) {
@@ -181,14 +185,16 @@ Value SetNumber(vm::VM& vm, Args a) {
 }
 
 Value SetString(vm::VM& vm, Args a) {
-  Session::of(vm).onelab[argStr(a, 0, "SetString")].value = Value::makeStr(argStr(a, 1, "SetString"));
+  Session::of(vm).onelab[argStr(a, 0, "SetString")].value =
+      Value::makeStr(argStr(a, 1, "SetString"));
   return {};
 }
 
 Value GetNumber(vm::VM& vm, Args a) {
   auto& db = Session::of(vm).onelab;
   auto it = db.find(argStr(a, 0, "GetNumber"));
-  if (it != db.end() && it->second.value.isNumeric()) return vm::toNumber(it->second.value, "GetNumber");
+  if (it != db.end() && it->second.value.isNumeric())
+    return vm::toNumber(it->second.value, "GetNumber");
   return a.size() > 1 ? argNum(a, 1, "GetNumber") : 0.;
 }
 

@@ -31,9 +31,11 @@ Value FieldCmd(vm::VM& vm, Args a) {
   if (type.empty() && c.rhs.size() == 1 && c.rhs.item(0).isStr()) type = c.rhs.item(0).str();
   const mesh::FieldTypeSpec* spec = mesh::findFieldType(type);
   if (!spec)
-    throw ScriptError(fmt::format("Unknown field type '{}' (the field types: {})", type, mesh::fieldTypeNames()));
+    throw ScriptError(
+        fmt::format("Unknown field type '{}' (the field types: {})", type, mesh::fieldTypeNames()));
   if (s.fields.count(tag))
-    throw ScriptError(fmt::format("Field {} is already defined (Delete Field[{}]; first)", tag, tag));
+    throw ScriptError(
+        fmt::format("Field {} is already defined (Delete Field[{}]; first)", tag, tag));
   s.fields[tag] = mesh::FieldDefinition{spec, {}};
   return {};
 }
@@ -43,7 +45,8 @@ mesh::FieldValue optionValue(const Value& v, int tag, const std::string& name) {
   if (v.isNum()) return v.num();
   if (v.isStr()) return v.str();
   if (v.isNumList()) return v.numList();
-  throw ScriptError(fmt::format("Field {}: option '{}' needs a number, a list of numbers or a string", tag, name));
+  throw ScriptError(fmt::format(
+      "Field {}: option '{}' needs a number, a list of numbers or a string", tag, name));
 }
 
 // mesh.FieldOption(tag, name, op, value): op as the compiler's assignOp (0 '=', then
@@ -74,7 +77,8 @@ Value DeleteField(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
   int tag = fieldTag(c);
-  if (!s.fields.erase(tag)) throw ScriptError(fmt::format("Cannot delete field {}: it does not exist", tag));
+  if (!s.fields.erase(tag))
+    throw ScriptError(fmt::format("Cannot delete field {}: it does not exist", tag));
   if (s.backgroundField == tag) s.backgroundField = 0;
   std::erase(s.boundaryLayerFields, tag);
   return {};

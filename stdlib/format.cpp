@@ -54,7 +54,8 @@ std::string convert(std::string spec, char conv, const Arg& a) {
     spec.back() = 'g';
     return cformat(spec, a.num);
   }
-  if (a.isStr) throw ScriptError(fmt::format("'%{}' needs a number, got the string \"{}\"", conv, *a.str));
+  if (a.isStr)
+    throw ScriptError(fmt::format("'%{}' needs a number, got the string \"{}\"", conv, *a.str));
   if (std::strchr("diouxXc", conv)) {
     // drop any length modifier, then use long long (or int for %c)
     std::string head = spec.substr(0, spec.size() - 1);
@@ -122,7 +123,8 @@ std::string formatValues(const std::string& format, std::span<const vm::Value> v
   }
   if (next < args.size()) {
     size_t extra = args.size() - next;
-    throw ScriptError(fmt::format("{} extra argument{} in {}", extra, extra == 1 ? "" : "s", command));
+    throw ScriptError(
+        fmt::format("{} extra argument{} in {}", extra, extra == 1 ? "" : "s", command));
   }
   return out;
 }

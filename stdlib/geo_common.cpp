@@ -10,9 +10,10 @@ namespace geovm::stdlib {
 Session& builtinKernel(vm::VM& vm, const char* command) {
   Session& s = Session::of(vm);
   if (s.occFactory)
-    throw ScriptError(fmt::format("'{}' with SetFactory(\"OpenCASCADE\"): the OpenCASCADE kernel is not "
-                                  "implemented yet (only the built-in kernel is)",
-                                  command));
+    throw ScriptError(
+        fmt::format("'{}' with SetFactory(\"OpenCASCADE\"): the OpenCASCADE kernel is not "
+                    "implemented yet (only the built-in kernel is)",
+                    command));
   return s;
 }
 
@@ -74,7 +75,8 @@ std::vector<geo::DimTag> selection(Session& s, const ItemBlock& block, const cha
   for (const Item& it : block) {
     if (it.duplicata) {
       std::vector<geo::DimTag> src = selection(s, it.nested, what);
-      std::vector<geo::DimTag> copies = s.occFactory ? s.occ.copy(src) : s.model.copy(src, geoSettings(s));
+      std::vector<geo::DimTag> copies =
+          s.occFactory ? s.occ.copy(src) : s.model.copy(src, geoSettings(s));
       out.insert(out.end(), copies.begin(), copies.end());
     } else if (it.result) {
       std::vector<double> v = it.result->toNumVector();

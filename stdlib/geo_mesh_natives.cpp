@@ -26,7 +26,8 @@ std::vector<int> argTags(Session& s, const CommandArgs& c, int dim, const char* 
 double rhsNumber(const CommandArgs& c, double def, const char* what) {
   if (!c.rhs.present) return def;
   std::vector<double> v = c.rhs.nums(what);
-  if (v.size() != 1) throw ScriptError(fmt::format("{}: expected one value after '=', got {}", what, v.size()));
+  if (v.size() != 1)
+    throw ScriptError(fmt::format("{}: expected one value after '=', got {}", what, v.size()));
   return v[0];
 }
 
@@ -52,7 +53,8 @@ Value TransfiniteCurve(vm::VM& vm, Args a) {
     else
       throw ScriptError(fmt::format("Transfinite Curve: unknown clause '{}'", k.name));
     std::vector<double> v = k.args.nums(what);
-    if (v.size() != 1) throw ScriptError(fmt::format("Transfinite Curve: {} needs one number", k.name));
+    if (v.size() != 1)
+      throw ScriptError(fmt::format("Transfinite Curve: {} needs one number", k.name));
     coef = v[0];
   }
   warnMissing(s, s.model.setTransfiniteCurve(argTags(s, c, 1, what), n, dist, coef), "curve");
@@ -65,15 +67,16 @@ Value TransfiniteSurface(vm::VM& vm, Args a) {
   const char* what = "Transfinite Surface";
   std::string arrangement = "Left";
   for (const ClausePart& k : c.clauses) {
-    if (k.name == "Left" || k.name == "Right" || k.name == "Alternate" || k.name == "AlternateRight" ||
-        k.name == "AlternateLeft")
+    if (k.name == "Left" || k.name == "Right" || k.name == "Alternate" ||
+        k.name == "AlternateRight" || k.name == "AlternateLeft")
       arrangement = std::string(k.name);
     else
       throw ScriptError(fmt::format("Transfinite Surface: unknown clause '{}'", k.name));
   }
   std::vector<int> corners = c.rhs.present ? c.rhs.ints(what) : std::vector<int>{};
   if (!corners.empty() && corners.size() != 3 && corners.size() != 4)
-    throw ScriptError(fmt::format("Transfinite Surface needs 3 or 4 corners, not {}", corners.size()));
+    throw ScriptError(
+        fmt::format("Transfinite Surface needs 3 or 4 corners, not {}", corners.size()));
   for (int t : argTags(s, c, 2, what)) {
     if (!s.model.exists(2, t)) {
       s.log.warningf("Unknown surface {}", t);
@@ -90,7 +93,8 @@ Value TransfiniteVolume(vm::VM& vm, Args a) {
   const char* what = "Transfinite Volume";
   std::vector<int> corners = c.rhs.present ? c.rhs.ints(what) : std::vector<int>{};
   if (!corners.empty() && corners.size() != 6 && corners.size() != 8)
-    throw ScriptError(fmt::format("Transfinite Volume needs 6 or 8 corners, not {}", corners.size()));
+    throw ScriptError(
+        fmt::format("Transfinite Volume needs 6 or 8 corners, not {}", corners.size()));
   for (int t : argTags(s, c, 3, what)) {
     if (!s.model.exists(3, t)) {
       s.log.warningf("Unknown volume {}", t);
@@ -127,8 +131,12 @@ Value perEntity(vm::VM& vm, Args a, int dim, const char* what) {
 
 Value RecombineSurface(vm::VM& vm, Args a) { return perEntity(vm, a, 2, "Recombine Surface"); }
 Value RecombineVolume(vm::VM& vm, Args a) { return perEntity(vm, a, 3, "Recombine Volume"); }
-Value MeshAlgorithmSurface(vm::VM& vm, Args a) { return perEntity(vm, a, 2, "MeshAlgorithm Surface"); }
-Value MeshSizeFromBoundary(vm::VM& vm, Args a) { return perEntity(vm, a, 2, "MeshSizeFromBoundary Surface"); }
+Value MeshAlgorithmSurface(vm::VM& vm, Args a) {
+  return perEntity(vm, a, 2, "MeshAlgorithm Surface");
+}
+Value MeshSizeFromBoundary(vm::VM& vm, Args a) {
+  return perEntity(vm, a, 2, "MeshSizeFromBoundary Surface");
+}
 Value SmootherSurface(vm::VM& vm, Args a) { return perEntity(vm, a, 2, "Smoother Surface"); }
 Value ReverseMeshCurve(vm::VM& vm, Args a) { return perEntity(vm, a, 1, "ReverseMesh Curve"); }
 Value ReverseMeshSurface(vm::VM& vm, Args a) { return perEntity(vm, a, 2, "ReverseMesh Surface"); }
@@ -139,7 +147,8 @@ Value MeshSize(vm::VM& vm, Args a) {
   double lc = rhsNumber(c, 0, "MeshSize");
   if (!c.rhs.present) throw ScriptError("MeshSize needs '= size'");
   // Points the built-in kernel does not have may be OpenCASCADE points.
-  warnMissing(s, s.occ.setMeshSize(s.model.setMeshSize(argTags(s, c, 0, "MeshSize"), lc), lc), "point");
+  warnMissing(s, s.occ.setMeshSize(s.model.setMeshSize(argTags(s, c, 0, "MeshSize"), lc), lc),
+              "point");
   return {};
 }
 
@@ -158,8 +167,10 @@ std::vector<double> periodicAffine(const CommandArgs& c, const char* what) {
   }
   if (const ClausePart* k = c.clause("Rotate")) {
     std::vector<std::vector<double>> items;
-    if (k->args.flat) throw ScriptError("Periodic ... Rotate needs {ax, ay, az}, {px, py, pz}, angle");
-    for (const auto& v : k->args.values) items.push_back(vm::flattenNumbers(std::span<const Value>(&v, 1), what));
+    if (k->args.flat)
+      throw ScriptError("Periodic ... Rotate needs {ax, ay, az}, {px, py, pz}, angle");
+    for (const auto& v : k->args.values)
+      items.push_back(vm::flattenNumbers(std::span<const Value>(&v, 1), what));
     if (items.size() != 3 || items[0].size() != 3 || items[1].size() != 3 || items[2].size() != 1)
       throw ScriptError("Periodic ... Rotate needs {ax, ay, az}, {px, py, pz}, angle");
     geo::Vec3 axis(items[0][0], items[0][1], items[0][2]), p(items[1][0], items[1][1], items[1][2]);
@@ -202,7 +213,8 @@ Value embed(vm::VM& vm, Args a, int dim, int hostDim, const char* what) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
   std::vector<int> host = c.rhs.ints(what);
-  if (host.size() != 1) throw ScriptError(fmt::format("{} needs one {}", what, hostDim == 2 ? "surface" : "volume"));
+  if (host.size() != 1)
+    throw ScriptError(fmt::format("{} needs one {}", what, hostDim == 2 ? "surface" : "volume"));
   s.model.embed(dim, c.args.ints(what), hostDim, host[0]);
   return {};
 }
@@ -241,7 +253,8 @@ Value MeshCmd(vm::VM& vm, Args a) {
   std::vector<double> d = c.operands.nums("Mesh");
   if (d.size() != 1) throw ScriptError("Mesh needs a dimension");
   int dim = int(d[0]);
-  if (dim < 0 || dim > 3) throw ScriptError(fmt::format("Mesh {}: the dimension must be 0 to 3", dim));
+  if (dim < 0 || dim > 3)
+    throw ScriptError(fmt::format("Mesh {}: the dimension must be 0 to 3", dim));
   s.meshTo(dim);
   return {};
 }
@@ -250,7 +263,8 @@ Value MeshCmd(vm::VM& vm, Args a) {
 Value Save(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
-  if (c.operands.size() != 1 || !c.operands.item(0).isStr()) throw ScriptError("Save needs a file name");
+  if (c.operands.size() != 1 || !c.operands.item(0).isStr())
+    throw ScriptError("Save needs a file name");
   s.save(resolvePath(c.operands.item(0).str(), vm.currentFile()));
   return {};
 }
@@ -260,7 +274,8 @@ Value Save(vm::VM& vm, Args a) {
 Value Print(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
-  if (c.operands.size() != 1 || !c.operands.item(0).isStr()) throw ScriptError("Print needs a file name");
+  if (c.operands.size() != 1 || !c.operands.item(0).isStr())
+    throw ScriptError("Print needs a file name");
   const std::string path = c.operands.item(0).str();
   if (mesh::formatFromExtension(path) == mesh::Format::Unknown)
     throw ScriptError(fmt::format("Print \"{}\": printing images is not implemented yet", path));
@@ -280,7 +295,8 @@ Value HomologyCmd(vm::VM& vm, Args a) {
   r.type = what;
   if (c.tags.present) r.dims = c.tags.ints(what.c_str());
   if (c.args.present) {
-    if (c.args.size() > 2) throw ScriptError(fmt::format("{}: expected {{domain}}, {{subdomain}}", what));
+    if (c.args.size() > 2)
+      throw ScriptError(fmt::format("{}: expected {{domain}}, {{subdomain}}", what));
     if (c.args.size() >= 1) r.domain = Part{c.args.values.subspan(0, 1)}.ints(what.c_str());
     if (c.args.size() == 2) r.subdomain = Part{c.args.values.subspan(1, 1)}.ints(what.c_str());
   } else if (c.operands.present) {

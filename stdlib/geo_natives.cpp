@@ -29,8 +29,8 @@ Value Point(vm::VM& vm, Args a) {
   int tag = entityTag(c, "Point");
   std::vector<double> x = c.rhs.nums("Point");
   if (x.size() != 3 && x.size() != 4)
-    throw ScriptError(fmt::format("Point {} needs 3 coordinates and an optional mesh size, not {} values",
-                                  tag, x.size()));
+    throw ScriptError(fmt::format(
+        "Point {} needs 3 coordinates and an optional mesh size, not {} values", tag, x.size()));
   s.model.addPoint(tag, geo::Vec3(x[0], x[1], x[2]), x.size() == 4 ? x[3] : 0.);
   return result(c, {{0, tag}});
 }
@@ -50,7 +50,8 @@ Value curveCommand(vm::VM& vm, Args a, geo::CurveType type, const char* what) {
   if (type == geo::CurveType::Circle) {
     geo::GeoSettings gs = geoSettings(s);
     if (pts.size() != 3)
-      throw ScriptError(fmt::format("Circle {} needs 3 points (start, center, end), not {}", tag, pts.size()));
+      throw ScriptError(
+          fmt::format("Circle {} needs 3 points (start, center, end), not {}", tag, pts.size()));
     s.model.addCircleArc(tag, pts[0], pts[1], pts[2], plane ? &normal : nullptr, gs);
   } else if (type == geo::CurveType::Ellipse) {
     geo::GeoSettings gs = geoSettings(s);
@@ -68,10 +69,14 @@ Value curveCommand(vm::VM& vm, Args a, geo::CurveType type, const char* what) {
 
 Value Line(vm::VM& vm, Args a) { return curveCommand(vm, a, geo::CurveType::Line, "Line"); }
 Value Spline(vm::VM& vm, Args a) { return curveCommand(vm, a, geo::CurveType::Spline, "Spline"); }
-Value BSpline(vm::VM& vm, Args a) { return curveCommand(vm, a, geo::CurveType::BSpline, "BSpline"); }
+Value BSpline(vm::VM& vm, Args a) {
+  return curveCommand(vm, a, geo::CurveType::BSpline, "BSpline");
+}
 Value Bezier(vm::VM& vm, Args a) { return curveCommand(vm, a, geo::CurveType::Bezier, "Bezier"); }
 Value Circle(vm::VM& vm, Args a) { return curveCommand(vm, a, geo::CurveType::Circle, "Circle"); }
-Value Ellipse(vm::VM& vm, Args a) { return curveCommand(vm, a, geo::CurveType::Ellipse, "Ellipse"); }
+Value Ellipse(vm::VM& vm, Args a) {
+  return curveCommand(vm, a, geo::CurveType::Ellipse, "Ellipse");
+}
 
 // `Cmd(tag) = {tags};` creating one entity of dimension `dim` (-1 curve loops, -2
 // surface loops) with `add(model, tag, tags)`.
@@ -85,13 +90,15 @@ Value tagListCommand(vm::VM& vm, Args a, const char* what, int dim, Add add) {
 }
 
 Value CurveLoop(vm::VM& vm, Args a) {
-  return tagListCommand(vm, a, "Curve Loop", -1,
-                        [](geo::Model& m, int t, const std::vector<int>& l) { m.addCurveLoop(t, l); });
+  return tagListCommand(
+      vm, a, "Curve Loop", -1,
+      [](geo::Model& m, int t, const std::vector<int>& l) { m.addCurveLoop(t, l); });
 }
 
 Value PlaneSurface(vm::VM& vm, Args a) {
-  return tagListCommand(vm, a, "Plane Surface", 2,
-                        [](geo::Model& m, int t, const std::vector<int>& l) { m.addPlaneSurface(t, l); });
+  return tagListCommand(
+      vm, a, "Plane Surface", 2,
+      [](geo::Model& m, int t, const std::vector<int>& l) { m.addPlaneSurface(t, l); });
 }
 
 Value Surface(vm::VM& vm, Args a) {
@@ -105,14 +112,16 @@ Value Surface(vm::VM& vm, Args a) {
     center = p[0];
   }
   if (c.hasClause("Using Point"))
-    throw ScriptError("Surface ... Using Point needs the OpenCASCADE kernel, which is not implemented yet");
+    throw ScriptError(
+        "Surface ... Using Point needs the OpenCASCADE kernel, which is not implemented yet");
   s.model.addSurfaceFilling(tag, c.rhs.ints("Surface"), center);
   return result(c, {{2, tag}});
 }
 
 Value SurfaceLoop(vm::VM& vm, Args a) {
-  return tagListCommand(vm, a, "Surface Loop", -2,
-                        [](geo::Model& m, int t, const std::vector<int>& l) { m.addSurfaceLoop(t, l); });
+  return tagListCommand(
+      vm, a, "Surface Loop", -2,
+      [](geo::Model& m, int t, const std::vector<int>& l) { m.addSurfaceLoop(t, l); });
 }
 
 Value Volume(vm::VM& vm, Args a) {
@@ -128,8 +137,8 @@ Value PolarSphere(vm::VM& vm, Args a) {
   int tag = entityTag(c, "PolarSphere");
   std::vector<int> pts = c.rhs.ints("PolarSphere");
   if (pts.size() != 2)
-    throw ScriptError(fmt::format("PolarSphere {} needs 2 points (centre, point on the sphere), not {}", tag,
-                                  pts.size()));
+    throw ScriptError(fmt::format(
+        "PolarSphere {} needs 2 points (centre, point on the sphere), not {}", tag, pts.size()));
   s.model.addPolarSphere(tag, pts[0], pts[1]);
   return result(c, {});
 }
@@ -137,7 +146,8 @@ Value PolarSphere(vm::VM& vm, Args a) {
 // ---- transformations -----------------------------------------------------------------
 
 geo::Vec3 vec3(const std::vector<double>& v, const char* what) {
-  if (v.size() != 3) throw ScriptError(fmt::format("{}: expected 3 numbers, got {}", what, v.size()));
+  if (v.size() != 3)
+    throw ScriptError(fmt::format("{}: expected 3 numbers, got {}", what, v.size()));
   return geo::Vec3(v[0], v[1], v[2]);
 }
 
@@ -148,7 +158,8 @@ std::vector<std::vector<double>> argItems(const CommandArgs& c, const char* what
     out.push_back(c.args.nums(what));
     return out;
   }
-  for (const auto& v : c.args.values) out.push_back(vm::flattenNumbers(std::span<const Value>(&v, 1), what));
+  for (const auto& v : c.args.values)
+    out.push_back(vm::flattenNumbers(std::span<const Value>(&v, 1), what));
   return out;
 }
 
@@ -168,7 +179,8 @@ Value transformCommand(vm::VM& vm, Args a, const char* what) {
       throw ScriptError("Rotate needs {{ax, ay, az}, {px, py, pz}, angle}");
     s.model.rotate(ents, vec3(items[0], what), vec3(items[1], what), items[2][0], gs);
   } else if (p == "Dilate") {
-    if (items.size() != 2) throw ScriptError("Dilate needs {{cx, cy, cz}, factor} or {{cx, cy, cz}, {fx, fy, fz}}");
+    if (items.size() != 2)
+      throw ScriptError("Dilate needs {{cx, cy, cz}, factor} or {{cx, cy, cz}, {fx, fy, fz}}");
     geo::Vec3 f = items[1].size() == 1 ? geo::Vec3::Constant(items[1][0]) : vec3(items[1], what);
     s.model.dilate(ents, vec3(items[0], what), f, gs);
   } else if (p == "Symmetry") {
@@ -221,7 +233,8 @@ bool extrudeLayers(const ItemBlock& block, geo::ExtrudeLayers& l) {
         throw ScriptError("Layers needs {n} or {{n1, n2, ...}, {h1, h2, ...}}");
       }
       if (n.size() != h.size())
-        throw ScriptError(fmt::format("Layers: {} element counts for {} heights", n.size(), h.size()));
+        throw ScriptError(
+            fmt::format("Layers: {} element counts for {} heights", n.size(), h.size()));
       l.numElements.clear();
       for (double x : n) l.numElements.push_back(std::max(1, int(std::lround(x))));
       l.heights = h;
@@ -230,7 +243,8 @@ bool extrudeLayers(const ItemBlock& block, geo::ExtrudeLayers& l) {
     } else if (it.kind == "QuadTriNoNewVerts" || it.kind == "QuadTriAddVerts") {
       // Gmsh's QuadToTri modes: 1 no new vertices, 3 add vertices; +1 with RecombLaterals.
       any = true;
-      l.quadToTri = (it.kind == "QuadTriNoNewVerts" ? 1 : 3) + (it.word == "RecombLaterals" ? 1 : 0);
+      l.quadToTri =
+          (it.kind == "QuadTriNoNewVerts" ? 1 : 3) + (it.word == "RecombLaterals" ? 1 : 0);
     } else if (it.kind == "ScaleLastLayer") {
       any = l.scaleLast = true;
     } else if (it.kind == "Using Index" || it.kind == "Using View") {
@@ -267,7 +281,9 @@ Value Extrude(vm::VM& vm, Args a) {
     t.point = vec3(items[2], "Extrude");
     t.angle = items[3][0];
   } else {
-    throw ScriptError("Extrude needs {dx, dy, dz}, {{axis}, {point}, angle} or {{dx, dy, dz}, {axis}, {point}, angle}");
+    throw ScriptError(
+        "Extrude needs {dx, dy, dz}, {{axis}, {point}, angle} or {{dx, dy, dz}, {axis}, {point}, "
+        "angle}");
   }
   geo::ExtrudeLayers layers;
   bool mesh = extrudeLayers(c.blocks[0], layers);
@@ -287,7 +303,8 @@ Value Extrude(vm::VM& vm, Args a) {
       continue;
     }
     flush();
-    s.log.warning(vm.currentLoc(), fmt::format("Extrude: unknown {} {} skipped", entityWord(e.dim), e.tag));
+    s.log.warning(vm.currentLoc(),
+                  fmt::format("Extrude: unknown {} {} skipped", entityWord(e.dim), e.tag));
     out.push_back({e.dim, 0});
   }
   flush();
@@ -308,7 +325,9 @@ Value boundaryCommand(vm::VM& vm, Args a, bool combined, const char* what) {
 }
 
 Value Boundary(vm::VM& vm, Args a) { return boundaryCommand(vm, a, false, "Boundary"); }
-Value CombinedBoundary(vm::VM& vm, Args a) { return boundaryCommand(vm, a, true, "CombinedBoundary"); }
+Value CombinedBoundary(vm::VM& vm, Args a) {
+  return boundaryCommand(vm, a, true, "CombinedBoundary");
+}
 
 Value PointsOf(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
@@ -386,7 +405,8 @@ Value Show(vm::VM& vm, Args a) { return visibility(vm, a, true); }
 Value SetFactory(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
-  if (c.tags.size() != 1 || !c.tags.item(0).isStr()) throw ScriptError("SetFactory needs a kernel name");
+  if (c.tags.size() != 1 || !c.tags.item(0).isStr())
+    throw ScriptError("SetFactory needs a kernel name");
   const std::string& k = c.tags.item(0).str();
   if (k == "Built-in" || k == "Geo" || k == "built-in")
     s.occFactory = false;
@@ -416,16 +436,20 @@ Value Color(vm::VM& vm, Args a) {
 Value physicalCommand(vm::VM& vm, Args a, int dim) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
-  static const char* words[] = {"Physical Point", "Physical Curve", "Physical Surface", "Physical Volume"};
+  static const char* words[] = {"Physical Point", "Physical Curve", "Physical Surface",
+                                "Physical Volume"};
   const char* what = words[dim];
-  if (c.tags.size() < 1 || c.tags.size() > 2) throw ScriptError(fmt::format("{} needs a tag or a name", what));
+  if (c.tags.size() < 1 || c.tags.size() > 2)
+    throw ScriptError(fmt::format("{} needs a tag or a name", what));
   std::string name;
   int tag;
   if (c.tags.item(0).isStr()) {
     name = c.tags.item(0).str();
-    tag = c.tags.size() == 2 ? int(vm::toNumber(c.tags.item(1), what)) : s.model.physicalTagForName(dim, name);
+    tag = c.tags.size() == 2 ? int(vm::toNumber(c.tags.item(1), what))
+                             : s.model.physicalTagForName(dim, name);
   } else {
-    if (c.tags.size() == 2) throw ScriptError(fmt::format("{}: the name comes first: ({}\"name\", tag)", what, ""));
+    if (c.tags.size() == 2)
+      throw ScriptError(fmt::format("{}: the name comes first: ({}\"name\", tag)", what, ""));
     tag = int(vm::toNumber(c.tags.item(0), what));
   }
   std::vector<int> ents;
@@ -433,7 +457,9 @@ Value physicalCommand(vm::VM& vm, Args a, int dim) {
     ents = allTags(s, dim);
   else
     ents = c.rhs.ints(what);
-  geo::PhysicalOp op = c.op == 2 ? geo::PhysicalOp::Add : c.op == 3 ? geo::PhysicalOp::Remove : geo::PhysicalOp::Set;
+  geo::PhysicalOp op = c.op == 2   ? geo::PhysicalOp::Add
+                       : c.op == 3 ? geo::PhysicalOp::Remove
+                                   : geo::PhysicalOp::Set;
   s.model.setPhysical(dim, tag, ents, op, name);
   return result(c, {});
 }

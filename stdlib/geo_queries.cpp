@@ -62,7 +62,8 @@ Value query(vm::VM& vm, Args a) {
   std::string_view p = phrase;
   if (p.starts_with("Physical ")) return physicalQuery(s, dimOfWord(p), all, name, list);
   if (name.isStr())
-    throw ScriptError(fmt::format("'{} \"{}\"' (entities by name) is not implemented yet", phrase, name.str()));
+    throw ScriptError(
+        fmt::format("'{} \"{}\"' (entities by name) is not implemented yet", phrase, name.str()));
   int dim = dimOfWord(p);
   if (dim >= 0) {
     if (all) {  // as Gmsh, after synchronising its model
@@ -72,7 +73,8 @@ Value query(vm::VM& vm, Args a) {
       return numbers(out);
     }
     if (dim != 0)
-      throw ScriptError(fmt::format("'{}{{...}}' as a value needs {{:}} (the tags of every {})", phrase, phrase));
+      throw ScriptError(
+          fmt::format("'{}{{...}}' as a value needs {{:}} (the tags of every {})", phrase, phrase));
     std::vector<double> out;
     for (int t : tagsOf(list)) {
       const geo::Point& pt = s.model.point(t);
@@ -82,7 +84,9 @@ Value query(vm::VM& vm, Args a) {
   }
   if (p.ends_with(" In BoundingBox")) {
     std::vector<double> b = list.toNumVector();
-    if (b.size() != 6) throw ScriptError(fmt::format("{} needs 6 numbers (xmin, ymin, zmin, xmax, ymax, zmax)", phrase));
+    if (b.size() != 6)
+      throw ScriptError(
+          fmt::format("{} needs 6 numbers (xmin, ymin, zmin, xmax, ymax, zmax)", phrase));
     std::vector<double> out;
     for (int t : s.model.entitiesInBox(geo::Vec3(b[0], b[1], b[2]), geo::Vec3(b[3], b[4], b[5]),
                                        dimOfWord(p.substr(0, p.find(' ')))))
@@ -90,7 +94,8 @@ Value query(vm::VM& vm, Args a) {
     return numbers(out);
   }
   size_t sp = p.find(' ');
-  std::string_view op = p.substr(0, sp), word = sp == std::string_view::npos ? "" : p.substr(sp + 1);
+  std::string_view op = p.substr(0, sp),
+                   word = sp == std::string_view::npos ? "" : p.substr(sp + 1);
   int qdim = dimOfWord(word);
   if (qdim < 0) throw ScriptError(fmt::format("'{}' is not implemented yet", phrase));
   std::vector<int> tags = all ? s.model.tags(qdim) : tagsOf(list);

@@ -34,10 +34,12 @@ Value Unique(vm::VM&, Args a) {
 std::vector<double> linSpace(Args a, const char* fn) {
   double from = argNum(a, 0, fn), to = argNum(a, 1, fn);
   double n = argNum(a, 2, fn);
-  if (n < 1) throw ScriptError(fmt::format("{}: the number of points must be at least 1, not {}", fn, n));
+  if (n < 1)
+    throw ScriptError(fmt::format("{}: the number of points must be at least 1, not {}", fn, n));
   std::vector<double> out;
   int count = int(n);
-  for (int i = 0; i < count; ++i) out.push_back(count == 1 ? from : from + (to - from) * i / (count - 1));
+  for (int i = 0; i < count; ++i)
+    out.push_back(count == 1 ? from : from + (to - from) * i / (count - 1));
   return out;
 }
 
@@ -69,7 +71,8 @@ Value ListFromFile(vm::VM& vm, Args a) {
   std::vector<double> out;
   double d;
   while (in >> d) out.push_back(d);
-  if (!in.eof()) throw ScriptError(fmt::format("ListFromFile: '{}' holds something that is not a number", path));
+  if (!in.eof())
+    throw ScriptError(fmt::format("ListFromFile: '{}' holds something that is not a number", path));
   return Value::makeNumList(std::move(out));
 }
 

@@ -10,8 +10,8 @@
 
 #include "mesh/element_types.h"
 #include "mesh/high_order.h"
-#include "mesh/mesh_ops.h"
 #include "mesh/mesh_model.h"
+#include "mesh/mesh_ops.h"
 #include "mesh/quad/recombine.h"
 #include "stdlib/geo_common.h"
 
@@ -29,7 +29,9 @@ void refine(Session& s) {
 }
 
 bool saveAll(const Session& s) { return s.options.number("Mesh.SaveAll") != 0; }
-mesh::Tag firstNodeTag(const Session& s) { return mesh::Tag(std::max(1.0, s.options.number("Mesh.FirstNodeTag"))); }
+mesh::Tag firstNodeTag(const Session& s) {
+  return mesh::Tag(std::max(1.0, s.options.number("Mesh.FirstNodeTag")));
+}
 mesh::Tag firstElementTag(const Session& s) {
   return mesh::Tag(std::max(1.0, s.options.number("Mesh.FirstElementTag")));
 }
@@ -59,7 +61,8 @@ void requireFirstOrder(const mesh::Mesh& m, const char* message) {
       if (b.size() && mesh::elementType(b.type).order > 1) throw ScriptError(message);
 }
 
-const geo::SurfaceGeom* geomOf(const Session& s, const mesh::MeshEntity& e, std::optional<geo::SurfaceGeom>& g) {
+const geo::SurfaceGeom* geomOf(const Session& s, const mesh::MeshEntity& e,
+                               std::optional<geo::SurfaceGeom>& g) {
   g.reset();
   if (!e.discrete && s.model.surfaces().count(e.tag)) g = s.model.surfaceGeom(e.tag);
   return g ? &*g : nullptr;
@@ -95,16 +98,22 @@ Value RecombineMesh(vm::VM& vm, Args) {
     for (const mesh::ElementBlock& b : e.blocks)
       for (size_t i = 0; e.dim == 1 && b.type == 1 && i < b.size(); ++i)
         curveEdges.insert(mesh::EdgeNodes::key(b.nodes[2 * i], b.nodes[2 * i + 1]));
-  auto fixed = [&](mesh::Tag x, mesh::Tag y) { return curveEdges.count(mesh::EdgeNodes::key(x, y)) > 0; };
+  auto fixed = [&](mesh::Tag x, mesh::Tag y) {
+    return curveEdges.count(mesh::EdgeNodes::key(x, y)) > 0;
+  };
   const int algo = int(s.options.number("Mesh.RecombinationAlgorithm"));
   const int smoothing = int(s.options.number("Mesh.Smoothing"));
   mesh::Tag next = s.mesh.maxElementTag() + 1;
   std::optional<geo::SurfaceGeom> g;
   for (mesh::MeshEntity& e : s.mesh.entities()) {
     if (e.dim != 2) continue;
-    const double angle = s.model.surfaces().count(e.tag) ? s.model.surface(e.tag).recombineAngle : 45.0;
-    mesh::RecombineStats st = mesh::recombineTriangles(e, nodes.coords(), fixed, algo == 1 || algo == 3 ? 1 : 0, angle, next);
-    if (st.quads) mesh::smoothSurface(e, nodes.coords(), geomOf(s, e, g), mesh::kQuadSmoothingSweeps * smoothing);
+    const double angle =
+        s.model.surfaces().count(e.tag) ? s.model.surface(e.tag).recombineAngle : 45.0;
+    mesh::RecombineStats st = mesh::recombineTriangles(e, nodes.coords(), fixed,
+                                                       algo == 1 || algo == 3 ? 1 : 0, angle, next);
+    if (st.quads)
+      mesh::smoothSurface(e, nodes.coords(), geomOf(s, e, g),
+                          mesh::kQuadSmoothingSweeps * smoothing);
   }
   s.log.infof("Done recombining 2D mesh (Wall {:g}s)",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
@@ -116,18 +125,23 @@ Value RecombineMesh(vm::VM& vm, Args) {
 Value OptimizeMesh(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
-  if (c.operands.size() != 1 || !c.operands.item(0).isStr()) throw ScriptError("OptimizeMesh needs a method name");
+  if (c.operands.size() != 1 || !c.operands.item(0).isStr())
+    throw ScriptError("OptimizeMesh needs a method name");
   const std::string method = c.operands.item(0).str();
   if (method != "Laplace2D")
-    throw ScriptError(fmt::format("OptimizeMesh \"{}\" is not implemented (\"Laplace2D\" is)", method));
+    throw ScriptError(
+        fmt::format("OptimizeMesh \"{}\" is not implemented (\"Laplace2D\" is)", method));
   s.log.infof("Optimizing mesh ({})...", method);
-  requireFirstOrder(s.mesh,
-                    "Surface mesh smoothing only valid for first order mesh (use the high-order optimization "
-                    "tools for high-order meshes)");
+  requireFirstOrder(
+      s.mesh,
+      "Surface mesh smoothing only valid for first order mesh (use the high-order optimization "
+      "tools for high-order meshes)");
   const AllNodes nodes(s.mesh);
   std::optional<geo::SurfaceGeom> g;
   for (mesh::MeshEntity& e : s.mesh.entities())
-    if (e.dim == 2) mesh::smoothSurface(e, nodes.coords(), geomOf(s, e, g), std::max(1, int(s.options.number("Mesh.Smoothing"))));
+    if (e.dim == 2)
+      mesh::smoothSurface(e, nodes.coords(), geomOf(s, e, g),
+                          std::max(1, int(s.options.number("Mesh.Smoothing"))));
   s.log.infof("Done optimizing mesh ({})", method);
   renumberAfterChange(s);
   return {};

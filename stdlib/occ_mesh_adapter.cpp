@@ -50,7 +50,8 @@ void checkOccMeshable(const Session& s, int dim) {
   if (s.occ.empty()) return;
   if (dim >= 2)
     throw ScriptError(
-        "meshing OpenCASCADE surfaces and volumes (-2, -3, Mesh 2/3) is not implemented yet: the 2D and 3D "
+        "meshing OpenCASCADE surfaces and volumes (-2, -3, Mesh 2/3) is not implemented yet: the "
+        "2D and 3D "
         "meshers read the built-in kernel only (points and curves are meshed)");
   if (!s.model.curves().empty() || !s.model.points().empty())
     throw ScriptError("meshing a model with entities of both kernels is not implemented yet");
@@ -92,8 +93,10 @@ void meshOccCurves(Session& s, const mesh::CurveMeshSettings& settings) {
     points[t] = p;
   }
   for (const geo::occ::OccEntity& e : s.occ.entities())
-    if (e.dim == 0) points[e.tag].lc = e.meshSize;
-    else if (!e.box.empty()) box.add(e.box.min), box.add(e.box.max);
+    if (e.dim == 0)
+      points[e.tag].lc = e.meshSize;
+    else if (!e.box.empty())
+      box.add(e.box.min), box.add(e.box.max);
   double modelSize = box.empty() ? 1.0 : (box.max - box.min).norm();
   if (modelSize == 0) modelSize = 1.0;
   mesh::Tag nextNode = s.mesh.maxNodeTag() + 1, nextElement = s.mesh.maxElementTag() + 1;
@@ -121,10 +124,11 @@ void meshOccCurves(Session& s, const mesh::CurveMeshSettings& settings) {
               : c.kind == geo::occ::OccCurve::Conic ? mesh::CurveKind::Circle
                                                     : mesh::CurveKind::Other;
     if (in.kind == mesh::CurveKind::Circle) in.angle = std::abs(c.u1 - c.u0);
-    mesh::CurveMesh1D m =
-        mesh::meshWithPointSizes(in, eval, points.at(c.begin), points.at(c.end), settings, modelSize, tag);
+    mesh::CurveMesh1D m = mesh::meshWithPointSizes(in, eval, points.at(c.begin), points.at(c.end),
+                                                   settings, modelSize, tag);
     if (!m.meshed) continue;
-    mesh::storeCurveMesh(s.mesh, tag, pointNode.at(c.begin), pointNode.at(c.end), m, nextNode, nextElement);
+    mesh::storeCurveMesh(s.mesh, tag, pointNode.at(c.begin), pointNode.at(c.end), m, nextNode,
+                         nextElement);
   }
   (void)kLineElement;
 }

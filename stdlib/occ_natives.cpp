@@ -58,9 +58,9 @@ geo::occ::OccSettings occSettings(const Session& s) {
 }
 
 // Calls the built-in native `name` unless SetFactory("OpenCASCADE") is in effect.
-#define BUILTIN_UNLESS_OCC(name)                              \
+#define BUILTIN_UNLESS_OCC(name)                                \
   if (!Session::of(vm).occFactory) return builtin(name)(vm, a); \
-  Session& s = Session::of(vm);                               \
+  Session& s = Session::of(vm);                                 \
   CommandArgs c = decodeCommand(a)
 
 int tagOrNew(const CommandArgs& c, const char* what) { return entityTag(c, what); }
@@ -69,8 +69,9 @@ Vec3 v3(const std::vector<double>& p, size_t i) { return Vec3(p[i], p[i + 1], p[
 
 void arity(const std::vector<double>& p, size_t lo, size_t hi, const char* what) {
   if (p.size() < lo || p.size() > hi)
-    throw ScriptError(lo == hi ? fmt::format("{} needs {} parameters, not {}", what, lo, p.size())
-                               : fmt::format("{} needs {} to {} parameters, not {}", what, lo, hi, p.size()));
+    throw ScriptError(
+        lo == hi ? fmt::format("{} needs {} parameters, not {}", what, lo, p.size())
+                 : fmt::format("{} needs {} to {} parameters, not {}", what, lo, hi, p.size()));
 }
 
 std::vector<DimTag> blockEntities(Session& s, const CommandArgs& c, size_t i, const char* what) {
@@ -110,7 +111,9 @@ Value Circle(vm::VM& vm, Args a) {
     tag = s.occ.addCircleArc(tag, t[0], t[1], t[2]);
   } else {
     arity(p, 4, 6, "Circle (3 points, or x, y, z, r[, angle1, angle2])");
-    double a1 = p.size() == 6 ? p[4] : 0., a2 = p.size() == 6 ? p[5] : p.size() == 5 ? p[4] : 2 * M_PI;
+    double a1 = p.size() == 6 ? p[4] : 0., a2 = p.size() == 6   ? p[5]
+                                                : p.size() == 5 ? p[4]
+                                                                : 2 * M_PI;
     tag = s.occ.addCircle(tag, v3(p, 0), p[3], a1, a2);
   }
   return result(c, {{1, tag}});
@@ -127,7 +130,9 @@ Value Ellipse(vm::VM& vm, Args a) {
     tag = s.occ.addEllipseArc(tag, t[0], t[1], t[2], t[3], s.log);
   } else {
     arity(p, 5, 7, "Ellipse (4 points, or x, y, z, rx, ry[, angle1, angle2])");
-    double a1 = p.size() == 7 ? p[5] : 0., a2 = p.size() == 7 ? p[6] : p.size() == 6 ? p[5] : 2 * M_PI;
+    double a1 = p.size() == 7 ? p[5] : 0., a2 = p.size() == 7   ? p[6]
+                                                : p.size() == 6 ? p[5]
+                                                                : 2 * M_PI;
     tag = s.occ.addEllipse(tag, v3(p, 0), p[3], p[4], a1, a2);
   }
   return result(c, {{1, tag}});
@@ -135,12 +140,14 @@ Value Ellipse(vm::VM& vm, Args a) {
 
 Value Spline(vm::VM& vm, Args a) {
   BUILTIN_UNLESS_OCC("geo.Spline");
-  return result(c, {{1, s.occ.addSpline(tagOrNew(c, "Spline"), c.rhs.ints("Spline"), occSettings(s))}});
+  return result(
+      c, {{1, s.occ.addSpline(tagOrNew(c, "Spline"), c.rhs.ints("Spline"), occSettings(s))}});
 }
 
 Value BSpline(vm::VM& vm, Args a) {
   BUILTIN_UNLESS_OCC("geo.BSpline");
-  return result(c, {{1, s.occ.addBSpline(tagOrNew(c, "BSpline"), c.rhs.ints("BSpline"), occSettings(s))}});
+  return result(
+      c, {{1, s.occ.addBSpline(tagOrNew(c, "BSpline"), c.rhs.ints("BSpline"), occSettings(s))}});
 }
 
 Value Bezier(vm::VM& vm, Args a) {
@@ -157,13 +164,14 @@ Value Wire(vm::VM& vm, Args a) {
 
 Value CurveLoop(vm::VM& vm, Args a) {
   BUILTIN_UNLESS_OCC("geo.Curve Loop");
-  return result(c, {{-1, s.occ.addWire(tagOrNew(c, "Curve Loop"), c.rhs.ints("Curve Loop"), true)}});
+  return result(c,
+                {{-1, s.occ.addWire(tagOrNew(c, "Curve Loop"), c.rhs.ints("Curve Loop"), true)}});
 }
 
 Value PlaneSurface(vm::VM& vm, Args a) {
   BUILTIN_UNLESS_OCC("geo.Plane Surface");
-  return result(c, {{2, s.occ.addPlaneSurface(tagOrNew(c, "Plane Surface"), c.rhs.ints("Plane Surface"),
-                                               occSettings(s))}});
+  return result(c, {{2, s.occ.addPlaneSurface(tagOrNew(c, "Plane Surface"),
+                                              c.rhs.ints("Plane Surface"), occSettings(s))}});
 }
 
 // `Surface(t) = {loop} [Using Point{..}]`: a filling through the loop (and points);
@@ -172,7 +180,8 @@ Value Surface(vm::VM& vm, Args a) {
   BUILTIN_UNLESS_OCC("geo.Surface");
   int tag = tagOrNew(c, "Surface");
   std::vector<int> wires = c.rhs.ints("Surface");
-  if (wires.size() != 1) throw ScriptError("Surface: an OpenCASCADE surface filling needs a single curve loop");
+  if (wires.size() != 1)
+    throw ScriptError("Surface: an OpenCASCADE surface filling needs a single curve loop");
   std::vector<int> points;
   for (const char* k : {"Using Point", "In Sphere"})
     if (const ClausePart* p = c.clause(k)) points = p->args.ints("Surface");
@@ -188,14 +197,16 @@ Value SurfaceLoop(vm::VM& vm, Args a) {
 
 Value Volume(vm::VM& vm, Args a) {
   BUILTIN_UNLESS_OCC("geo.Volume");
-  return result(c, {{3, s.occ.addVolume(tagOrNew(c, "Volume"), c.rhs.ints("Volume"), occSettings(s))}});
+  return result(
+      c, {{3, s.occ.addVolume(tagOrNew(c, "Volume"), c.rhs.ints("Volume"), occSettings(s))}});
 }
 
 // ---- primitives (this kernel only) -----------------------------------------------------
 
 Session& occKernel(vm::VM& vm, const char* what) {
   Session& s = Session::of(vm);
-  if (!s.occFactory) throw ScriptError(fmt::format("{} needs SetFactory(\"OpenCASCADE\") (as in Gmsh)", what));
+  if (!s.occFactory)
+    throw ScriptError(fmt::format("{} needs SetFactory(\"OpenCASCADE\") (as in Gmsh)", what));
   return s;
 }
 
@@ -211,45 +222,53 @@ Value primitive(vm::VM& vm, Args a, const char* what, int dim, size_t lo, size_t
 }
 
 Value Sphere(vm::VM& vm, Args a) {
-  return primitive(vm, a, "Sphere", 3, 4, 7, [](geo::occ::Kernel& k, int t, const std::vector<double>& p) {
-    return k.addSphere(t, v3(p, 0), p[3], p.size() > 4 ? p[4] : -M_PI / 2, p.size() > 5 ? p[5] : M_PI / 2,
-                       p.size() > 6 ? p[6] : 2 * M_PI);
-  });
+  return primitive(
+      vm, a, "Sphere", 3, 4, 7, [](geo::occ::Kernel& k, int t, const std::vector<double>& p) {
+        return k.addSphere(t, v3(p, 0), p[3], p.size() > 4 ? p[4] : -M_PI / 2,
+                           p.size() > 5 ? p[5] : M_PI / 2, p.size() > 6 ? p[6] : 2 * M_PI);
+      });
 }
 Value Box(vm::VM& vm, Args a) {
-  return primitive(vm, a, "Box", 3, 6, 6, [](geo::occ::Kernel& k, int t, const std::vector<double>& p) {
-    return k.addBox(t, v3(p, 0), v3(p, 3));
-  });
+  return primitive(vm, a, "Box", 3, 6, 6,
+                   [](geo::occ::Kernel& k, int t, const std::vector<double>& p) {
+                     return k.addBox(t, v3(p, 0), v3(p, 3));
+                   });
 }
 Value Cylinder(vm::VM& vm, Args a) {
-  return primitive(vm, a, "Cylinder", 3, 7, 8, [](geo::occ::Kernel& k, int t, const std::vector<double>& p) {
-    return k.addCylinder(t, v3(p, 0), v3(p, 3), p[6], p.size() > 7 ? p[7] : 2 * M_PI);
-  });
+  return primitive(
+      vm, a, "Cylinder", 3, 7, 8, [](geo::occ::Kernel& k, int t, const std::vector<double>& p) {
+        return k.addCylinder(t, v3(p, 0), v3(p, 3), p[6], p.size() > 7 ? p[7] : 2 * M_PI);
+      });
 }
 Value Torus(vm::VM& vm, Args a) {
-  return primitive(vm, a, "Torus", 3, 5, 6, [](geo::occ::Kernel& k, int t, const std::vector<double>& p) {
-    return k.addTorus(t, v3(p, 0), p[3], p[4], p.size() > 5 ? p[5] : 2 * M_PI);
-  });
+  return primitive(vm, a, "Torus", 3, 5, 6,
+                   [](geo::occ::Kernel& k, int t, const std::vector<double>& p) {
+                     return k.addTorus(t, v3(p, 0), p[3], p[4], p.size() > 5 ? p[5] : 2 * M_PI);
+                   });
 }
 Value Cone(vm::VM& vm, Args a) {
-  return primitive(vm, a, "Cone", 3, 8, 9, [](geo::occ::Kernel& k, int t, const std::vector<double>& p) {
-    return k.addCone(t, v3(p, 0), v3(p, 3), p[6], p[7], p.size() > 8 ? p[8] : 2 * M_PI);
-  });
+  return primitive(
+      vm, a, "Cone", 3, 8, 9, [](geo::occ::Kernel& k, int t, const std::vector<double>& p) {
+        return k.addCone(t, v3(p, 0), v3(p, 3), p[6], p[7], p.size() > 8 ? p[8] : 2 * M_PI);
+      });
 }
 Value Wedge(vm::VM& vm, Args a) {
-  return primitive(vm, a, "Wedge", 3, 6, 7, [](geo::occ::Kernel& k, int t, const std::vector<double>& p) {
-    return k.addWedge(t, v3(p, 0), v3(p, 3), p.size() > 6 ? p[6] : 0.);
-  });
+  return primitive(vm, a, "Wedge", 3, 6, 7,
+                   [](geo::occ::Kernel& k, int t, const std::vector<double>& p) {
+                     return k.addWedge(t, v3(p, 0), v3(p, 3), p.size() > 6 ? p[6] : 0.);
+                   });
 }
 Value Rectangle(vm::VM& vm, Args a) {
-  return primitive(vm, a, "Rectangle", 2, 5, 6, [](geo::occ::Kernel& k, int t, const std::vector<double>& p) {
-    return k.addRectangle(t, v3(p, 0), p[3], p[4], p.size() > 5 ? p[5] : 0.);
-  });
+  return primitive(vm, a, "Rectangle", 2, 5, 6,
+                   [](geo::occ::Kernel& k, int t, const std::vector<double>& p) {
+                     return k.addRectangle(t, v3(p, 0), p[3], p[4], p.size() > 5 ? p[5] : 0.);
+                   });
 }
 Value Disk(vm::VM& vm, Args a) {
-  return primitive(vm, a, "Disk", 2, 4, 5, [](geo::occ::Kernel& k, int t, const std::vector<double>& p) {
-    return k.addDisk(t, v3(p, 0), p[3], p.size() > 4 ? p[4] : p[3]);
-  });
+  return primitive(vm, a, "Disk", 2, 4, 5,
+                   [](geo::occ::Kernel& k, int t, const std::vector<double>& p) {
+                     return k.addDisk(t, v3(p, 0), p[3], p.size() > 4 ? p[4] : p[3]);
+                   });
 }
 
 // `ThruSections(t) = {wires};` makes a volume; the value form `ThruSections{wires}`
@@ -260,7 +279,8 @@ Value thruSections(vm::VM& vm, Args a, bool ruled) {
   CommandArgs c = decodeCommand(a);
   if (!c.tags.present)
     return result(c, s.occ.addThruSections(-1, c.args.ints(what), false, ruled, occSettings(s)));
-  return result(c, s.occ.addThruSections(tagOrNew(c, what), c.rhs.ints(what), true, ruled, occSettings(s)));
+  return result(
+      c, s.occ.addThruSections(tagOrNew(c, what), c.rhs.ints(what), true, ruled, occSettings(s)));
 }
 Value ThruSections(vm::VM& vm, Args a) { return thruSections(vm, a, false); }
 Value RuledThruSections(vm::VM& vm, Args a) { return thruSections(vm, a, true); }
@@ -273,21 +293,23 @@ std::vector<std::vector<double>> items(const CommandArgs& c, const char* what) {
     out.push_back(c.args.nums(what));
     return out;
   }
-  for (const auto& v : c.args.values) out.push_back(vm::flattenNumbers(std::span<const Value>(&v, 1), what));
+  for (const auto& v : c.args.values)
+    out.push_back(vm::flattenNumbers(std::span<const Value>(&v, 1), what));
   return out;
 }
 
 Vec3 vec(const std::vector<double>& v, const char* what) {
-  if (v.size() != 3) throw ScriptError(fmt::format("{}: expected 3 numbers, got {}", what, v.size()));
+  if (v.size() != 3)
+    throw ScriptError(fmt::format("{}: expected 3 numbers, got {}", what, v.size()));
   return Vec3(v[0], v[1], v[2]);
 }
 
 Value transform(vm::VM& vm, Args a, const char* what) {
-  BUILTIN_UNLESS_OCC(what == std::string("Translate") ? "geo.Translate"
-                     : what == std::string("Rotate")  ? "geo.Rotate"
-                     : what == std::string("Dilate")  ? "geo.Dilate"
+  BUILTIN_UNLESS_OCC(what == std::string("Translate")  ? "geo.Translate"
+                     : what == std::string("Rotate")   ? "geo.Rotate"
+                     : what == std::string("Dilate")   ? "geo.Dilate"
                      : what == std::string("Symmetry") ? "geo.Symmetry"
-                                                        : "geo.Affine");
+                                                       : "geo.Affine");
   std::vector<DimTag> ents = blockEntities(s, c, 0, what);
   auto it = items(c, what);
   std::string_view p = what;
@@ -295,21 +317,23 @@ Value transform(vm::VM& vm, Args a, const char* what) {
     if (it.size() != 1) throw ScriptError("Translate needs {dx, dy, dz}");
     s.occ.translate(ents, vec(it[0], what));
   } else if (p == "Rotate") {
-    if (it.size() != 3 || it[2].size() != 1) throw ScriptError("Rotate needs {{ax, ay, az}, {px, py, pz}, angle}");
+    if (it.size() != 3 || it[2].size() != 1)
+      throw ScriptError("Rotate needs {{ax, ay, az}, {px, py, pz}, angle}");
     s.occ.rotate(ents, vec(it[1], what), vec(it[0], what), it[2][0]);
   } else if (p == "Dilate") {
-    if (it.size() != 2) throw ScriptError("Dilate needs {{cx, cy, cz}, factor} or {{cx, cy, cz}, {fx, fy, fz}}");
+    if (it.size() != 2)
+      throw ScriptError("Dilate needs {{cx, cy, cz}, factor} or {{cx, cy, cz}, {fx, fy, fz}}");
     Vec3 o = vec(it[0], what), f = it[1].size() == 1 ? Vec3::Constant(it[1][0]) : vec(it[1], what);
-    s.occ.affine(ents, {f.x(), 0, 0, o.x() * (1 - f.x()), 0, f.y(), 0, o.y() * (1 - f.y()), 0, 0, f.z(),
-                        o.z() * (1 - f.z())});
+    s.occ.affine(ents, {f.x(), 0, 0, o.x() * (1 - f.x()), 0, f.y(), 0, o.y() * (1 - f.y()), 0, 0,
+                        f.z(), o.z() * (1 - f.z())});
   } else if (p == "Symmetry") {
     std::vector<double> v = c.args.nums(what);
     if (v.size() != 4) throw ScriptError("Symmetry needs {a, b, c, d}");
     double n = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
     double f = -2.0 / (n ? n : 1e-12);
     const double A = v[0], B = v[1], C = v[2], D = v[3];
-    s.occ.affine(ents, {1 + A * A * f, A * B * f, A * C * f, A * D * f, A * B * f, 1 + B * B * f, B * C * f,
-                        B * D * f, A * C * f, B * C * f, 1 + C * C * f, C * D * f});
+    s.occ.affine(ents, {1 + A * A * f, A * B * f, A * C * f, A * D * f, A * B * f, 1 + B * B * f,
+                        B * C * f, B * D * f, A * C * f, B * C * f, 1 + C * C * f, C * D * f});
   } else {
     std::vector<double> v = c.args.nums(what);
     if (v.size() != 12 && v.size() != 16) throw ScriptError("Affine needs 12 or 16 numbers");
@@ -348,12 +372,16 @@ Value Extrude(vm::VM& vm, Args a) {
     return result(c, s.occ.pipe(ents, t[0], os));
   }
   if (!c.args.present)
-    throw ScriptError("Extrude: boundary-layer extrusions of OpenCASCADE entities are not implemented yet");
+    throw ScriptError(
+        "Extrude: boundary-layer extrusions of OpenCASCADE entities are not implemented yet");
   auto it = items(c, "Extrude");
   if (it.size() == 1) return result(c, s.occ.extrude(ents, vec(it[0], "Extrude"), os));
   if (it.size() == 3 && it[2].size() == 1)
-    return result(c, s.occ.revolve(ents, vec(it[1], "Extrude"), vec(it[0], "Extrude"), it[2][0], os));
-  if (it.size() == 4) throw ScriptError("Extrude: twisting extrusions are not available with OpenCASCADE (as in Gmsh)");
+    return result(c,
+                  s.occ.revolve(ents, vec(it[1], "Extrude"), vec(it[0], "Extrude"), it[2][0], os));
+  if (it.size() == 4)
+    throw ScriptError(
+        "Extrude: twisting extrusions are not available with OpenCASCADE (as in Gmsh)");
   throw ScriptError("Extrude needs {dx, dy, dz} or {{axis}, {point}, angle}");
 }
 
@@ -377,11 +405,14 @@ Value booleanCommand(vm::VM& vm, Args a, geo::occ::BooleanOp op, const char* wha
   if (c.blocks.size() > 1) tools = selection(s, c.blocks[1], what);
   int tag = c.tags.present && c.tags.size() ? entityTag(c, what) : -1;
   bool delObj = deleteFlag(c.blocks[0]), delTool = c.blocks.size() > 1 && deleteFlag(c.blocks[1]);
-  std::vector<DimTag> out = s.occ.booleanOp(op, tag, objects, tools, delObj, delTool, occSettings(s), s.log);
+  std::vector<DimTag> out =
+      s.occ.booleanOp(op, tag, objects, tools, delObj, delTool, occSettings(s), s.log);
   return result(c, out);
 }
 
-Value BooleanUnion(vm::VM& vm, Args a) { return booleanCommand(vm, a, geo::occ::BooleanOp::Union, "BooleanUnion"); }
+Value BooleanUnion(vm::VM& vm, Args a) {
+  return booleanCommand(vm, a, geo::occ::BooleanOp::Union, "BooleanUnion");
+}
 Value BooleanIntersection(vm::VM& vm, Args a) {
   return booleanCommand(vm, a, geo::occ::BooleanOp::Intersection, "BooleanIntersection");
 }
@@ -409,13 +440,15 @@ Value Chamfer(vm::VM& vm, Args a) {
   CommandArgs c = decodeCommand(a);
   std::vector<int> vols = c.args.ints("Chamfer"), curves = asTags(listPart(c, 0, "Chamfer")),
                    surfs = asTags(listPart(c, 1, "Chamfer"));
-  return result(c, s.occ.chamfer(vols, curves, surfs, listPart(c, 2, "Chamfer"), true, occSettings(s)));
+  return result(
+      c, s.occ.chamfer(vols, curves, surfs, listPart(c, 2, "Chamfer"), true, occSettings(s)));
 }
 
 Value ShapeFromFile(vm::VM& vm, Args a) {
   Session& s = occKernel(vm, "ShapeFromFile");
   CommandArgs c = decodeCommand(a);
-  if (c.tags.size() != 1 || !c.tags.item(0).isStr()) throw ScriptError("ShapeFromFile needs a file name");
+  if (c.tags.size() != 1 || !c.tags.item(0).isStr())
+    throw ScriptError("ShapeFromFile needs a file name");
   std::string path = resolvePath(c.tags.item(0).str(), vm.currentFile());
   return result(c, s.occ.importShapes(path, true, occSettings(s), s.log));
 }
@@ -441,13 +474,16 @@ Value boundaryCommand(vm::VM& vm, Args a, const char* name, bool combined, bool 
   for (const DimTag& e : ents) inOcc += s.occ.has(e.dim, std::abs(e.tag));
   if (inOcc == 0) return builtin(name)(vm, a);
   if (inOcc != ents.size())
-    throw ScriptError(fmt::format("{} of entities of both kernels at once is not implemented yet", name + 4));
+    throw ScriptError(
+        fmt::format("{} of entities of both kernels at once is not implemented yet", name + 4));
   s.occ.synchronize();
   return result(c, s.occ.boundary(ents, combined, true, points));
 }
 
 Value Boundary(vm::VM& vm, Args a) { return boundaryCommand(vm, a, "geo.Boundary", false, false); }
-Value CombinedBoundary(vm::VM& vm, Args a) { return boundaryCommand(vm, a, "geo.CombinedBoundary", true, false); }
+Value CombinedBoundary(vm::VM& vm, Args a) {
+  return boundaryCommand(vm, a, "geo.CombinedBoundary", true, false);
+}
 Value PointsOf(vm::VM& vm, Args a) { return boundaryCommand(vm, a, "geo.PointsOf", false, true); }
 
 Value Delete(vm::VM& vm, Args a) {
@@ -529,7 +565,8 @@ Value query(vm::VM& vm, Args a) {
     return numbers(out);
   }
   size_t sp = p.find(' ');
-  std::string_view op = p.substr(0, sp), word = sp == std::string_view::npos ? "" : p.substr(sp + 1);
+  std::string_view op = p.substr(0, sp),
+                   word = sp == std::string_view::npos ? "" : p.substr(sp + 1);
   int qdim = dimOfWord(word);
   if (p.ends_with(" In BoundingBox")) {
     std::vector<double> b = a[3].toNumVector();
@@ -540,8 +577,8 @@ Value query(vm::VM& vm, Args a) {
     for (int t : allTags(s, d)) {
       if (!s.occ.has(d, t)) continue;
       geo::BoundingBox e = s.occ.boundingBox(d, t);
-      if (e.min.x() >= b[0] && e.min.y() >= b[1] && e.min.z() >= b[2] && e.max.x() <= b[3] && e.max.y() <= b[4] &&
-          e.max.z() <= b[5])
+      if (e.min.x() >= b[0] && e.min.y() >= b[1] && e.min.z() >= b[2] && e.max.x() <= b[3] &&
+          e.max.y() <= b[4] && e.max.z() <= b[5])
         out.push_back(t);
     }
     return numbers(out);
@@ -637,7 +674,8 @@ void registerOccReaders(Session& s) {
     s.occ.importShapes(path, false, occSettings(s), s.log);
     s.log.infof("Done reading '{}'", path);
   };
-  for (const char* ext : {".step", ".stp", ".iges", ".igs", ".brep", ".STEP", ".STP", ".IGES", ".IGS", ".BREP"})
+  for (const char* ext :
+       {".step", ".stp", ".iges", ".igs", ".brep", ".STEP", ".STP", ".IGES", ".IGS", ".BREP"})
     s.readers[ext] = read;
 }
 

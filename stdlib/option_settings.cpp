@@ -131,7 +131,8 @@ void publishMeshCounts(Session& s) {
   using mesh::Family;
   std::map<Family, double> counts;
   for (const mesh::MeshEntity& e : s.mesh.entities())
-    for (const mesh::ElementBlock& b : e.blocks) counts[mesh::elementType(b.type).family] += double(b.size());
+    for (const mesh::ElementBlock& b : e.blocks)
+      counts[mesh::elementType(b.type).family] += double(b.size());
   s.options.setNumber("Mesh.NbNodes", double(s.mesh.numNodes()));
   s.options.setNumber("Mesh.NbTriangles", counts[Family::Triangle]);
   s.options.setNumber("Mesh.NbQuadrangles", counts[Family::Quadrangle]);

@@ -117,7 +117,9 @@ int Options::find(std::string_view name) const {
 
 std::string Options::name(int id) const { return defs_[id].name; }
 
-bool Options::isViewOption(int id) const { return std::string_view(defs_[id].name).starts_with("View."); }
+bool Options::isViewOption(int id) const {
+  return std::string_view(defs_[id].name).starts_with("View.");
+}
 
 int Options::require(std::string_view name) const {
   int id = find(name);
@@ -158,12 +160,8 @@ vm::Value Options::get(int id, int view) const {
 void Options::store(Values& vals, size_t slot, int id, const vm::Value& v) const {
   const auto& d = defs_[id];
   switch (d.type) {
-    case OptType::String:
-      vals.strings[slot] = vm::toString(v, d.name);
-      return;
-    case OptType::Number:
-      vals.numbers[slot] = vm::toNumber(v, d.name);
-      return;
+    case OptType::String: vals.strings[slot] = vm::toString(v, d.name); return;
+    case OptType::Number: vals.numbers[slot] = vm::toNumber(v, d.name); return;
     case OptType::Color: {
       if (v.isStr()) {
         uint32_t c;
@@ -173,7 +171,8 @@ void Options::store(Values& vals, size_t slot, int id, const vm::Value& v) const
         const auto& l = v.numList();
         if (l.size() != 3 && l.size() != 4)
           fail(fmt::format("A color needs 3 or 4 components, not {}", l.size()));
-        vals.numbers[slot] = packColor(int(l[0]), int(l[1]), int(l[2]), l.size() == 4 ? int(l[3]) : 255);
+        vals.numbers[slot] =
+            packColor(int(l[0]), int(l[1]), int(l[2]), l.size() == 4 ? int(l[3]) : 255);
       } else {
         vals.numbers[slot] = uint32_t(vm::toNumber(v, d.name));
       }

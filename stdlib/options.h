@@ -6,9 +6,9 @@
 // view (View[i].X); the post module adds views with addView().
 #pragma once
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
-#include <span>
 #include <vector>
 
 #include "vm/vm.h"
@@ -54,7 +54,7 @@ class Options : public vm::OptionAccess {
 
   // Per-view options: views are numbered from 0 in the order they are added. A view
   // keeps only its View.* values.
-  int addView();  // a new view with the current View.* defaults; returns its index
+  int addView();              // a new view with the current View.* defaults; returns its index
   int addViewCopy(int from);  // a new view with the options of view `from`
   void copyViewOptions(int from, int to) { views_.at(size_t(to)) = views_.at(size_t(from)); }
   void removeView(int index);

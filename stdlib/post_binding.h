@@ -16,7 +16,8 @@ class Session;
 
 // Adds a finalized view; its options are the View.* defaults, or those of view
 // `copyOptionsFrom` (>= 0). Returns its index.
-int addView(Session& s, std::shared_ptr<post::ListData> data, const std::string& fileName, int copyOptionsFrom);
+int addView(Session& s, std::shared_ptr<post::ListData> data, const std::string& fileName,
+            int copyOptionsFrom);
 void removeView(Session& s, int index);
 // Alias View[i] (default options) / AliasWithOptions View[i]: a view sharing i's data.
 int aliasView(Session& s, int index, bool withOptions);

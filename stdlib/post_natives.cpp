@@ -116,7 +116,8 @@ Value ViewInterpolation(vm::VM& vm, Args a) {
     for (int r = 0; r < m.rows; ++r) {
       std::vector<double> row = numbersOf(a.subspan(i++, 1), "INTERPOLATION_SCHEME");
       if (r == 0) m.cols = int(row.size());
-      if (int(row.size()) != m.cols) throw ScriptError("INTERPOLATION_SCHEME: rows of different lengths");
+      if (int(row.size()) != m.cols)
+        throw ScriptError("INTERPOLATION_SCHEME: rows of different lengths");
       m.v.insert(m.v.end(), row.begin(), row.end());
     }
     ms.push_back(std::move(m));
@@ -168,7 +169,8 @@ Value CopyOptionsView(vm::VM& vm, Args a) {
   CommandArgs c = decodeCommand(a);
   std::vector<double> t = c.tags.nums("CopyOptions View");
   if (t.size() != 2) throw ScriptError("CopyOptions View takes [from, to]");
-  s.options.copyViewOptions(viewIndex(s, t[0], "CopyOptions View"), viewIndex(s, t[1], "CopyOptions View"));
+  s.options.copyViewOptions(viewIndex(s, t[0], "CopyOptions View"),
+                            viewIndex(s, t[1], "CopyOptions View"));
   return {};
 }
 
@@ -179,18 +181,24 @@ Value Combine(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
   static const std::map<std::string_view, std::pair<bool, int>> kHow = {
-      {"ElementsFromAllViews", {false, 1}},  {"ElementsFromVisibleViews", {false, 0}},
-      {"ElementsByViewName", {false, 2}},    {"TimeStepsFromAllViews", {true, 1}},
-      {"TimeStepsFromVisibleViews", {true, 0}}, {"TimeStepsByViewName", {true, 2}},
-      {"Views", {false, 1}},                 {"TimeSteps", {true, 2}}};
+      {"ElementsFromAllViews", {false, 1}},
+      {"ElementsFromVisibleViews", {false, 0}},
+      {"ElementsByViewName", {false, 2}},
+      {"TimeStepsFromAllViews", {true, 1}},
+      {"TimeStepsFromVisibleViews", {true, 0}},
+      {"TimeStepsByViewName", {true, 2}},
+      {"Views", {false, 1}},
+      {"TimeSteps", {true, 2}}};
   std::string_view what = c.word;
-  if (what.empty() && c.operands.size() == 1 && c.operands.item(0).isStr()) what = c.operands.item(0).str();
+  if (what.empty() && c.operands.size() == 1 && c.operands.item(0).isStr())
+    what = c.operands.item(0).str();
   auto it = kHow.find(what);
   if (it == kHow.end())
-    throw ScriptError(fmt::format("Unknown 'Combine' command '{}' (ElementsFromAllViews, ElementsFromVisibleViews, "
-                                  "ElementsByViewName, TimeStepsFromAllViews, TimeStepsFromVisibleViews, "
-                                  "TimeStepsByViewName, Views, TimeSteps)",
-                                  what));
+    throw ScriptError(fmt::format(
+        "Unknown 'Combine' command '{}' (ElementsFromAllViews, ElementsFromVisibleViews, "
+        "ElementsByViewName, TimeStepsFromAllViews, TimeStepsFromVisibleViews, "
+        "TimeStepsByViewName, Views, TimeSteps)",
+        what));
   auto [time, how] = it->second;
   combineViews(s, time, how);
   return {};
@@ -201,7 +209,8 @@ Value SaveView(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
   int i = viewIndex(s, c.tags.nums("Save View").at(0), "Save View");
-  if (c.operands.size() != 1 || !c.operands.item(0).isStr()) throw ScriptError("Save View needs a file name");
+  if (c.operands.size() != 1 || !c.operands.item(0).isStr())
+    throw ScriptError("Save View needs a file name");
   std::string path = resolvePath(c.operands.item(0).str(), vm.currentFile());
   saveView(s, i, path, int(s.options.number("PostProcessing.Format")));
   return {};
@@ -215,7 +224,8 @@ Value ColorTable(vm::VM& vm, Args a) {
   for (const Value& c : a.subspan(1)) {
     uint32_t packed = 0;
     if (c.isStr()) {
-      if (!findColorName(c.str(), packed)) throw ScriptError(fmt::format("Unknown color '{}'", c.str()));
+      if (!findColorName(c.str(), packed))
+        throw ScriptError(fmt::format("Unknown color '{}'", c.str()));
     } else if (c.isNumList() && (c.numList().size() == 3 || c.numList().size() == 4)) {
       const auto& l = c.numList();
       packed = packColor(int(l[0]), int(l[1]), int(l[2]), l.size() == 4 ? int(l[3]) : 255);
@@ -224,7 +234,8 @@ Value ColorTable(vm::VM& vm, Args a) {
     }
     table.push_back(packed);
   }
-  if (table.size() > 255) throw ScriptError(fmt::format("Too many ({}>255) colors in a ColorTable", table.size()));
+  if (table.size() > 255)
+    throw ScriptError(fmt::format("Too many ({}>255) colors in a ColorTable", table.size()));
   if (view < 0)
     s.defaultColorTable = std::move(table);
   else

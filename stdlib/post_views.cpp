@@ -28,7 +28,8 @@ void addViewOptions(Session& s, int i, int from) {
 
 }  // namespace
 
-int addView(Session& s, std::shared_ptr<post::ListData> data, const std::string& fileName, int copyOptionsFrom) {
+int addView(Session& s, std::shared_ptr<post::ListData> data, const std::string& fileName,
+            int copyOptionsFrom) {
   int i = s.views.add(std::move(data), fileName);
   addViewOptions(s, i, copyOptionsFrom);
   return i;
@@ -55,7 +56,8 @@ void combineViews(Session& s, bool timeSteps, int how) {
   for (int i = 0; i < s.views.size(); ++i) {
     if (how == 0 && s.options.stored(visible, i).num() == 0) continue;
     std::string label = how == 2 ? s.views[i].name() : how == 1 ? "all" : "visible";
-    auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& x) { return x.label == label; });
+    auto g = std::find_if(groups.begin(), groups.end(),
+                          [&](const Group& x) { return x.label == label; });
     if (g == groups.end())
       groups.push_back({label, {i}});
     else
@@ -69,7 +71,8 @@ void combineViews(Session& s, bool timeSteps, int how) {
     for (int i : g.indices) data.push_back(s.views[i].data.get());
     std::shared_ptr<post::ListData> out;
     try {
-      out = timeSteps ? post::combineTimeSteps(data, g.label) : post::combineElements(data, g.label);
+      out =
+          timeSteps ? post::combineTimeSteps(data, g.label) : post::combineElements(data, g.label);
     } catch (const post::DataError& e) {
       s.log.error(e.what());
       continue;
@@ -87,15 +90,19 @@ void saveView(Session& s, int index, const std::string& path, int format) {
   if (format == 10) {
     std::string ext = extensionOf(path);
     if (ext != ".pos")
-      throw ScriptError(fmt::format("Save View '{}': writing views as {} files is not implemented yet (use .pos)", path,
-                                    ext.empty() ? "extension-less" : ext));
+      throw ScriptError(
+          fmt::format("Save View '{}': writing views as {} files is not implemented yet (use .pos)",
+                      path, ext.empty() ? "extension-less" : ext));
     f = post::PosFormat::Parsed;
   } else if (format == 0 || format == 1 || format == 2) {
-    f = format == 0 ? post::PosFormat::Ascii13 : format == 1 ? post::PosFormat::Binary13 : post::PosFormat::Parsed;
+    f = format == 0   ? post::PosFormat::Ascii13
+        : format == 1 ? post::PosFormat::Binary13
+                      : post::PosFormat::Parsed;
   } else {
     static const char* const kNames[] = {"", "", "", "STL", "text", "MSH", "MED", "X3D"};
     if (format < 3 || format > 7) throw ScriptError(fmt::format("Unknown view format {}", format));
-    throw ScriptError(fmt::format("Save View: the {} view format is not implemented yet", kNames[format]));
+    throw ScriptError(
+        fmt::format("Save View: the {} view format is not implemented yet", kNames[format]));
   }
   std::string err = post::writePos(d, path, f, false);
   if (!err.empty()) throw ScriptError(err);
@@ -119,10 +126,13 @@ class ViewHooks : public Options::Hooks {
     nbTimeStep_ = o.find("View.NbTimeStep");
     timeStep_ = o.find("View.TimeStep");
     time_ = o.find("View.Time");
-    const char* const kBox[6] = {"View.MinX", "View.MinY", "View.MinZ", "View.MaxX", "View.MaxY", "View.MaxZ"};
+    const char* const kBox[6] = {"View.MinX", "View.MinY", "View.MinZ",
+                                 "View.MaxX", "View.MaxY", "View.MaxZ"};
     for (int k = 0; k < 6; ++k) box_[k] = o.find(kBox[k]);
-    lo_ = std::min({name_, fileName_, min_, max_, minVisible_, maxVisible_, nbTimeStep_, timeStep_, time_});
-    hi_ = std::max({name_, fileName_, min_, max_, minVisible_, maxVisible_, nbTimeStep_, timeStep_, time_});
+    lo_ = std::min(
+        {name_, fileName_, min_, max_, minVisible_, maxVisible_, nbTimeStep_, timeStep_, time_});
+    hi_ = std::max(
+        {name_, fileName_, min_, max_, minVisible_, maxVisible_, nbTimeStep_, timeStep_, time_});
     for (int b : box_) lo_ = std::min(lo_, b), hi_ = std::max(hi_, b);
   }
 
@@ -178,7 +188,8 @@ class ViewHooks : public Options::Hooks {
         if (dt < dmin) best = i, dmin = dt;
       }
       setTimeStep(view, best);
-    } else if (id != min_ && id != max_ && id != minVisible_ && id != maxVisible_ && id != nbTimeStep_) {
+    } else if (id != min_ && id != max_ && id != minVisible_ && id != maxVisible_ &&
+               id != nbTimeStep_) {
       return std::find(std::begin(box_), std::end(box_), id) != std::end(box_);  // read-only
     }
     return true;
@@ -197,13 +208,16 @@ class ViewHooks : public Options::Hooks {
   }
 
   Session& s_;
-  int nbViews_, name_, fileName_, min_, max_, minVisible_, maxVisible_, nbTimeStep_, timeStep_, time_;
+  int nbViews_, name_, fileName_, min_, max_, minVisible_, maxVisible_, nbTimeStep_, timeStep_,
+      time_;
   int box_[6];
   int lo_, hi_;
 };
 
 }  // namespace
 
-std::unique_ptr<Options::Hooks> makeViewOptionHooks(Session& s) { return std::make_unique<ViewHooks>(s); }
+std::unique_ptr<Options::Hooks> makeViewOptionHooks(Session& s) {
+  return std::make_unique<ViewHooks>(s);
+}
 
 }  // namespace geovm::stdlib

@@ -7,8 +7,8 @@
 #include "mesh/model_sync.h"
 #include "stdlib/geo_common.h"
 #include "stdlib/natives.h"
-#include "stdlib/post_binding.h"
 #include "stdlib/option_settings.h"
+#include "stdlib/post_binding.h"
 
 namespace geovm::stdlib {
 namespace {
@@ -34,7 +34,8 @@ Session::Session(Log& l) : log(l), vm(l) {
   registerOccReaders(*this);
   viewOptionHooks = makeViewOptionHooks(*this);
   options.setHooks(viewOptionHooks.get());
-  vm.setNameFallback([](vm::VM& v, const std::string& name, vm::Value& out) { return structTag(v, name, out); });
+  vm.setNameFallback(
+      [](vm::VM& v, const std::string& name, vm::Value& out) { return structTag(v, name, out); });
 }
 
 void Session::setNumberFromCommandLine(const std::string& name, double v) {
@@ -67,7 +68,9 @@ void Session::meshTo(int dim) {
   if (!occ.empty()) {  // the OpenCASCADE kernel's entities join the built-in ones
     if (dim >= 1) checkOccMeshable(*this, dim);
     settings.syncOtherEntities = [this] { syncOccEntities(*this); };
-    settings.meshOtherCurves = [this](const mesh::CurveMeshSettings& cs) { meshOccCurves(*this, cs); };
+    settings.meshOtherCurves = [this](const mesh::CurveMeshSettings& cs) {
+      meshOccCurves(*this, cs);
+    };
   }
   mesh::meshModel(model, mesh, settings, dim, meshedDim, log);
   publishMeshCounts(*this);
@@ -79,8 +82,9 @@ void Session::save(const std::string& path, const mesh::WriteSettings& w) {
   const std::string ext = extensionOf(path);
   if (ext == ".brep" || ext == ".step" || ext == ".stp") {  // the CAD model, not the mesh
     if (occ.empty())
-      throw ScriptError(fmt::format("Save \"{}\": exporting built-in kernel entities to {} is not implemented yet",
-                                    path, ext == ".brep" ? "BREP" : "STEP"));
+      throw ScriptError(fmt::format(
+          "Save \"{}\": exporting built-in kernel entities to {} is not implemented yet", path,
+          ext == ".brep" ? "BREP" : "STEP"));
     log.infof("Writing '{}'...", path);
     occ.exportShapes(path);
     log.infof("Done writing '{}'", path);

@@ -78,17 +78,17 @@ class Session {
   void clearModel();
 
   // --- The model, the mesh and what meshing reads.
-  geo::Model model;           // the built-in kernel's model (stdlib/geo_natives.cpp)
-  mesh::Mesh mesh;            // entities and mesh (meshTo, save, mergeDataFile)
-  geo::occ::Kernel occ;       // the OpenCASCADE kernel's entities (stdlib/occ_natives.cpp)
-  bool occFactory = false;    // SetFactory("OpenCASCADE") is in effect
-  int meshedDim = -1;         // the dimension `mesh` was meshed to (-1: not meshed)
+  geo::Model model;         // the built-in kernel's model (stdlib/geo_natives.cpp)
+  mesh::Mesh mesh;          // entities and mesh (meshTo, save, mergeDataFile)
+  geo::occ::Kernel occ;     // the OpenCASCADE kernel's entities (stdlib/occ_natives.cpp)
+  bool occFactory = false;  // SetFactory("OpenCASCADE") is in effect
+  int meshedDim = -1;       // the dimension `mesh` was meshed to (-1: not meshed)
   // Mesh size fields as defined by scripts (stdlib/field_natives.cpp), compiled for
   // the meshers by the meshing pipeline (mesh/mesh_model.cpp).
   mesh::FieldDefinitions fields;
-  int backgroundField = 0;                  // Background Field = n (0: none)
-  std::vector<int> boundaryLayerFields;     // BoundaryLayer Field = n
-  mesh::LevelSets levelsets;                // Levelset X (t) = ... (stdlib/levelset_natives.cpp)
+  int backgroundField = 0;               // Background Field = n (0: none)
+  std::vector<int> boundaryLayerFields;  // BoundaryLayer Field = n
+  mesh::LevelSets levelsets;             // Levelset X (t) = ... (stdlib/levelset_natives.cpp)
   // Post-processing views (stdlib/post_views.cpp): View[i] is views[i], whose options are
   // options' view i; the view a `View "name" {..}` is building.
   post::Views views;

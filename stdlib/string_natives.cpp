@@ -26,7 +26,8 @@ Value str(std::string s) { return Value::makeStr(std::move(s)); }
 // StrCat(a, b, ...): the strings concatenated (numbers are written with %g).
 Value StrCat(vm::VM&, Args a) {
   std::string s;
-  for (size_t i = 0; i < a.size(); ++i) s += a[i].isNum() ? fmt::format("{:g}", a[i].num()) : argStr(a, i, "StrCat");
+  for (size_t i = 0; i < a.size(); ++i)
+    s += a[i].isNum() ? fmt::format("{:g}", a[i].num()) : argStr(a, i, "StrCat");
   return str(s);
 }
 
@@ -34,7 +35,8 @@ Value StrCat(vm::VM&, Args a) {
 Value Str(vm::VM&, Args a) {
   std::vector<std::string> out;
   for (const auto& v : a) {
-    if (!v.isString()) throw ScriptError(fmt::format("Str: {} where a string is needed", vm::typeName(v.type())));
+    if (!v.isString())
+      throw ScriptError(fmt::format("Str: {} where a string is needed", vm::typeName(v.type())));
     auto s = v.toStrVector();
     out.insert(out.end(), s.begin(), s.end());
   }
@@ -50,7 +52,8 @@ Value StrSub(vm::VM&, Args a) {
   std::string s = argStr(a, 0, "StrSub");
   double i = argNum(a, 1, "StrSub");
   if (i < 0 || i > double(s.size()))
-    throw ScriptError(fmt::format("StrSub: position {} is outside \"{}\" ({} characters)", i, s, s.size()));
+    throw ScriptError(
+        fmt::format("StrSub: position {} is outside \"{}\" ({} characters)", i, s, s.size()));
   size_t n = std::string::npos;
   if (a.size() > 2) {
     double d = argNum(a, 2, "StrSub");
@@ -131,7 +134,8 @@ Value GetEnv(vm::VM&, Args a) {
 
 Value FileExists(vm::VM& vm, Args a) {
   struct stat st;
-  return stat(resolvePath(argStr(a, 0, "FileExists"), vm.currentFile()).c_str(), &st) == 0 ? 1. : 0.;
+  return stat(resolvePath(argStr(a, 0, "FileExists"), vm.currentFile()).c_str(), &st) == 0 ? 1.
+                                                                                           : 0.;
 }
 
 // Today: the date as C's asctime writes it, without the newline.

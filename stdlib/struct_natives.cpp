@@ -114,7 +114,8 @@ Value Item(vm::VM& vm, Args a) {
   Value v = member(vm, argStr(a, 0, "Struct"), argStr(a, 1, "Struct"));
   int i = int(argNum(a, 2, "Struct"));
   if (v.isNumList() && i >= 0 && size_t(i) < v.numList().size()) return v.numList()[i];
-  if (v.isStrList() && i >= 0 && size_t(i) < v.strList().size()) return Value::makeStr(v.strList()[i]);
+  if (v.isStrList() && i >= 0 && size_t(i) < v.strList().size())
+    return Value::makeStr(v.strList()[i]);
   if ((v.isNum() || v.isStr()) && i == 0) return v;
   throw ScriptError(fmt::format("Index {} out of range in member '{}'", i, argStr(a, 1, "Struct")));
 }
@@ -146,7 +147,8 @@ Value GetForced(vm::VM& vm, Args a) {
 
 // DimNameSpace(ns): the number of structures in a namespace ("" for the global one).
 Value DimNameSpace(vm::VM& vm, Args a) {
-  const StructNamespace* ns = structs(vm).findNamespace(a.empty() ? "" : argStr(a, 0, "DimNameSpace"));
+  const StructNamespace* ns =
+      structs(vm).findNamespace(a.empty() ? "" : argStr(a, 0, "DimNameSpace"));
   return ns ? double(ns->structs.size()) : 0.;
 }
 

@@ -51,32 +51,46 @@ std::string operandText(const Chunk& c, Op op, const uint32_t* w, uint32_t next,
   auto off = [&](uint32_t x) { return fmt::format("-> {}", int64_t(next) + int32_t(x)); };
   switch (op) {
     case Op::CONST: return fmt::format("{} ; {}", w[0], constantText(c.constants[w[0]]));
-    case Op::GET: case Op::GET_LIST: case Op::GET_INDEX: case Op::GET_SUBLIST:
-    case Op::GET_SIZE: case Op::EXISTS: case Op::UNDEFINE:
-      return slotText(w[0], names);
+    case Op::GET:
+    case Op::GET_LIST:
+    case Op::GET_INDEX:
+    case Op::GET_SUBLIST:
+    case Op::GET_SIZE:
+    case Op::EXISTS:
+    case Op::UNDEFINE: return slotText(w[0], names);
     case Op::ASSIGN:
       return fmt::format("{} {}{}", slotText(w[0], names), w[2] ? "[] " : "", kAssignOps[w[1]]);
     case Op::APPEND: return fmt::format("{} n={}", slotText(w[0], names), w[1]);
-    case Op::ASSIGN_INDEX: case Op::ASSIGN_ITEMS:
-      return fmt::format("{} {}", slotText(w[0], names), kAssignOps[w[1]]);
-    case Op::JUMP: case Op::JUMP_FALSE: return off(w[0]);
+    case Op::ASSIGN_INDEX:
+    case Op::ASSIGN_ITEMS: return fmt::format("{} {}", slotText(w[0], names), kAssignOps[w[1]]);
+    case Op::JUMP:
+    case Op::JUMP_FALSE: return off(w[0]);
     case Op::JUMP_CMP_K:
-      return fmt::format("unless {} {} {}", opName(Op(w[0])), constantText(c.constants[w[1]]), off(w[2]));
-    case Op::FOR_INIT: case Op::FOR_NEXT:
-      return fmt::format("r{} {} {}", w[0], slotText(w[1], names), off(w[2]));
+      return fmt::format("unless {} {} {}", opName(Op(w[0])), constantText(c.constants[w[1]]),
+                         off(w[2]));
+    case Op::FOR_INIT:
+    case Op::FOR_NEXT: return fmt::format("r{} {} {}", w[0], slotText(w[1], names), off(w[2]));
     case Op::DEF_MACRO: return fmt::format("{} ; {}", w[0], constantText(c.constants[w[0]]));
     case Op::CALL_MACRO:
       if (w[0] & kDynamicSlot) return "<dynamic>";
       return fmt::format("{} ; {}", w[0], constantText(c.constants[w[0]]));
-    case Op::OPT_SET:
-      return fmt::format("{} view={} {}", w[0], w[1], kAssignOps[w[2]]);
+    case Op::OPT_SET: return fmt::format("{} view={} {}", w[0], w[1], kAssignOps[w[2]]);
     case Op::OPT_GET: return fmt::format("{} view={}", w[0], w[1]);
     case Op::CALL_NATIVE:
-      if (names) return fmt::format("{} argc={}", names->native(w[0]), w[1]);  // no index: goldens stay stable
+      if (names)
+        return fmt::format("{} argc={}", names->native(w[0]),
+                           w[1]);  // no index: goldens stay stable
       break;
-    case Op::ADD_K: case Op::SUB_K: case Op::MUL_K: case Op::DIV_K: case Op::EQ_K:
-    case Op::NE_K: case Op::LT_K: case Op::LE_K: case Op::GT_K: case Op::GE_K:
-      return fmt::format("{} ; {}", w[0], constantText(c.constants[w[0]]));
+    case Op::ADD_K:
+    case Op::SUB_K:
+    case Op::MUL_K:
+    case Op::DIV_K:
+    case Op::EQ_K:
+    case Op::NE_K:
+    case Op::LT_K:
+    case Op::LE_K:
+    case Op::GT_K:
+    case Op::GE_K: return fmt::format("{} ; {}", w[0], constantText(c.constants[w[0]]));
     case Op::FAIL: return fmt::format("{} ; {}", w[0], constantText(c.constants[w[0]]));
     default: break;
   }
@@ -98,7 +112,8 @@ void disassembleInto(std::string& out, const Chunk& c, const std::vector<std::st
       out += fmt::format("     {:>4} | {}\n", line, source[line - 1]);
     Op op = Op(c.code[pc]);
     uint32_t next = pc + 1 + operandCount(op);
-    std::string pos = line != lastLine || column != lastColumn ? fmt::format("{}:{}", line, column) : "";
+    std::string pos =
+        line != lastLine || column != lastColumn ? fmt::format("{}:{}", line, column) : "";
     lastLine = line, lastColumn = column;
     std::string text = fmt::format("{:04} {:>7} {:<13} {}", pc, pos, opName(op),
                                    operandText(c, op, &c.code[pc + 1], next, names));

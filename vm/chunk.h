@@ -34,7 +34,7 @@ struct Chunk {
   std::string name;  // "<main>" for a file, the macro's name for a body
   std::string file;  // the source file, as the user named it
   std::vector<uint32_t> code;
-  std::vector<Value> constants;  // added through addConstant/addStringConstant only
+  std::vector<Value> constants;                  // added through addConstant/addStringConstant only
   std::vector<std::shared_ptr<Chunk>> children;  // macro bodies defined in this chunk
   int numRegisters = 0;                          // loop registers (3 per nested For)
 

@@ -11,7 +11,8 @@ namespace geovm::vm {
 namespace {
 
 constexpr InternalNativeSpec kInternal[] = {
-#define GEOVM_INTERNAL_NATIVE(id, name, minArgs, maxArgs, shape) {name, minArgs, maxArgs, ArgShape::shape},
+#define GEOVM_INTERNAL_NATIVE(id, name, minArgs, maxArgs, shape) \
+  {name, minArgs, maxArgs, ArgShape::shape},
 #include "vm/internal_natives.def"
 #undef GEOVM_INTERNAL_NATIVE
 };
@@ -27,13 +28,15 @@ std::vector<std::string> VM::checkInternalNatives() const {
   for (const InternalNativeSpec& s : kInternal) {
     int i = findNative(s.name);
     if (i < 0) {
-      problems.push_back(fmt::format("the native '{}' that the compiler calls is not registered", s.name));
+      problems.push_back(
+          fmt::format("the native '{}' that the compiler calls is not registered", s.name));
       continue;
     }
     const NativeReg& r = natives_[i];
     if (r.minArgs != s.minArgs || r.maxArgs != s.maxArgs)
-      problems.push_back(fmt::format("the native '{}' takes {}..{} arguments, the compiler passes {}..{}",
-                                     s.name, r.minArgs, r.maxArgs, s.minArgs, s.maxArgs));
+      problems.push_back(
+          fmt::format("the native '{}' takes {}..{} arguments, the compiler passes {}..{}", s.name,
+                      r.minArgs, r.maxArgs, s.minArgs, s.maxArgs));
   }
   return problems;
 }

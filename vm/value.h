@@ -41,7 +41,9 @@ class Value {
   Value(double n) : type_(Type::Num), num_(n) {}  // NOLINT: numbers convert implicitly
   static Value makeStr(std::string s) { return Value(new StrObj(std::move(s))); }
   static Value makeNumList(std::vector<double> v) { return Value(new NumListObj(std::move(v))); }
-  static Value makeStrList(std::vector<std::string> v) { return Value(new StrListObj(std::move(v))); }
+  static Value makeStrList(std::vector<std::string> v) {
+    return Value(new StrListObj(std::move(v)));
+  }
 
   Value(const Value& o) : type_(o.type_), num_(o.num_), obj_(o.obj_) {
     if (obj_) ++obj_->rc;

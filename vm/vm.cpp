@@ -165,7 +165,8 @@ double toNumber(const Value& v, const char* what) {
   if (v.isNum()) return v.num();
   if (v.isNumList() && v.numList().size() == 1) return v.numList()[0];
   if (v.isNumList())
-    fail(fmt::format("{}: a list of {} numbers where a number is needed", what, v.numList().size()));
+    fail(
+        fmt::format("{}: a list of {} numbers where a number is needed", what, v.numList().size()));
   fail(fmt::format("{}: {} where a number is needed", what, typeName(v.type())));
 }
 
@@ -274,10 +275,12 @@ Value VM::getScalar(uint32_t s) {
       unknownVariable(s);
     }
     case Type::NumList:
-      if (v.numList().empty()) fail(fmt::format("Empty list '{}' used as a number", globals_[s].name));
+      if (v.numList().empty())
+        fail(fmt::format("Empty list '{}' used as a number", globals_[s].name));
       return v.numList()[0];
     case Type::StrList:
-      if (v.strList().empty()) fail(fmt::format("Empty list '{}' used as a string", globals_[s].name));
+      if (v.strList().empty())
+        fail(fmt::format("Empty list '{}' used as a string", globals_[s].name));
       return Value::makeStr(v.strList()[0]);
     default: return v;
   }
@@ -297,8 +300,14 @@ Value VM::getIndex(uint32_t s, const Value& index) const {
   size_t n = 0;
   switch (v.type()) {
     case Type::Nil: unknownVariable(s);
-    case Type::Num: n = 1; if (i == 0) return v; break;
-    case Type::Str: n = 1; if (i == 0) return v; break;
+    case Type::Num:
+      n = 1;
+      if (i == 0) return v;
+      break;
+    case Type::Str:
+      n = 1;
+      if (i == 0) return v;
+      break;
     case Type::NumList:
       n = v.numList().size();
       if (i >= 0 && size_t(i) < n) return v.numList()[i];
@@ -338,8 +347,8 @@ double VM::getSize(uint32_t s) const {
 void VM::checkOverwrite(Global& g) {
   if (!g.fromCommandLine) return;
   g.fromCommandLine = false;
-  log_.warning(currentLoc(), fmt::format("'{}' given on the command line is overwritten by the script",
-                                         g.name));
+  log_.warning(currentLoc(),
+               fmt::format("'{}' given on the command line is overwritten by the script", g.name));
 }
 
 // Assignment with Gmsh's semantics: `x = v` creates a number, a string or (for more than
@@ -425,7 +434,8 @@ void VM::assignIndex(uint32_t s, int op, const Value& index, const Value& v) {
   int i = toIndex(index);
   if (i < 0) fail(fmt::format("Negative index {} in '{}'", i, g.name));
   if (v.isString()) {
-    if (op != 0) fail(fmt::format("Operator '{}' on a string item of '{}'", kOpSymbols[op], g.name));
+    if (op != 0)
+      fail(fmt::format("Operator '{}' on a string item of '{}'", kOpSymbols[op], g.name));
     if (cur.isNil()) cur = Value::makeStrList({});
     if (cur.isStr()) cur = Value::makeStrList({cur.str()});
     if (!cur.isStrList()) fail(fmt::format("Variable '{}' is not a list of strings", g.name));
@@ -512,14 +522,14 @@ void VM::execute(const Chunk& chunk) {
   Frame& frame = frames_.back();
   size_t depth = frames_.size();
 
-#define PUSH(v)                                                     \
-  do {                                                              \
+#define PUSH(v)                                                           \
+  do {                                                                    \
     if (sp >= spMax) fail("Value stack overflow (expression too large)"); \
-    *sp++ = (v);                                                    \
+    *sp++ = (v);                                                          \
   } while (0)
 #define POP() std::move(*--sp)
 #define READ_SLOT(g, word) \
-  uint32_t g = (word);      \
+  uint32_t g = (word);     \
   if (g & kDynamicSlot) g = dynamicSlot(POP())
 #define SYNC() (frame.insn = ip - 1, sp_ = sp)
 #define RESYNC() (sp = sp_)
@@ -656,18 +666,18 @@ void VM::execute(const Chunk& chunk) {
       globals_[g].value = Value();
       NEXT;
     }
-#define BINARY(name)                                                  \
-  CASE(name) {                                                        \
-    Value& a = sp[-2];                                                \
-    Value& b = sp[-1];                                                \
-    if (a.isNum() && b.isNum()) {                                     \
-      a.initNum(arith(Op::name, a.num(), b.num()));                   \
-      (--sp)->clearNum();                                             \
-      NEXT;                                                           \
-    }                                                                 \
-    a = arithValues(Op::name, a, b);                                  \
-    *--sp = Value();                                                  \
-    NEXT;                                                             \
+#define BINARY(name)                                \
+  CASE(name) {                                      \
+    Value& a = sp[-2];                              \
+    Value& b = sp[-1];                              \
+    if (a.isNum() && b.isNum()) {                   \
+      a.initNum(arith(Op::name, a.num(), b.num())); \
+      (--sp)->clearNum();                           \
+      NEXT;                                         \
+    }                                               \
+    a = arithValues(Op::name, a, b);                \
+    *--sp = Value();                                \
+    NEXT;                                           \
   }
     BINARY(ADD)
     BINARY(SUB)
@@ -700,16 +710,16 @@ void VM::execute(const Chunk& chunk) {
     BINARY(AND)
     BINARY(OR)
 #undef BINARY
-#define BINARY_K(name, base)                                          \
-  CASE(name) {                                                        \
-    Value& a = sp[-1];                                                \
-    const Value& b = k[*ip++];                                        \
-    if (a.isNum()) {                                                  \
-      a.initNum(arith(Op::base, a.num(), b.num()));                   \
-      NEXT;                                                           \
-    }                                                                 \
-    a = arithValues(Op::base, a, b);                                  \
-    NEXT;                                                             \
+#define BINARY_K(name, base)                        \
+  CASE(name) {                                      \
+    Value& a = sp[-1];                              \
+    const Value& b = k[*ip++];                      \
+    if (a.isNum()) {                                \
+      a.initNum(arith(Op::base, a.num(), b.num())); \
+      NEXT;                                         \
+    }                                               \
+    a = arithValues(Op::base, a, b);                \
+    NEXT;                                           \
   }
     BINARY_K(ADD_K, ADD)
     BINARY_K(SUB_K, SUB)
@@ -850,8 +860,8 @@ void VM::execute(const Chunk& chunk) {
       const NativeReg& nat = natives_[i];
       if (int(n) < nat.minArgs || (nat.maxArgs >= 0 && int(n) > nat.maxArgs)) {
         std::string want = nat.minArgs == nat.maxArgs ? fmt::format("{}", nat.minArgs)
-                           : nat.maxArgs < 0      ? fmt::format("at least {}", nat.minArgs)
-                                                  : fmt::format("{} to {}", nat.minArgs, nat.maxArgs);
+                           : nat.maxArgs < 0          ? fmt::format("at least {}", nat.minArgs)
+                                             : fmt::format("{} to {}", nat.minArgs, nat.maxArgs);
         fail(fmt::format("'{}' takes {} argument{}, not {}", nat.name, want,
                          nat.maxArgs == 1 && nat.minArgs == 1 ? "" : "s", n));
       }
@@ -920,20 +930,22 @@ void VM::execute(const Chunk& chunk) {
       return;
     }
 #if !GEOVM_COMPUTED_GOTO
-      default: fail("Bad opcode");
-      }
-    }
-#endif
-  } catch (ScriptError& e) {
-    e.setLocIfUnknown(chunk.locAt(uint32_t(ip - 1 - code)));
-    sp_ = sp;
-    frames_.resize(depth - 1);
-    throw;
-  } catch (...) {
-    sp_ = sp;
-    frames_.resize(depth - 1);
-    throw;
+    default: fail("Bad opcode");
   }
+}
+#endif
+}
+catch (ScriptError& e) {
+  e.setLocIfUnknown(chunk.locAt(uint32_t(ip - 1 - code)));
+  sp_ = sp;
+  frames_.resize(depth - 1);
+  throw;
+}
+catch (...) {
+  sp_ = sp;
+  frames_.resize(depth - 1);
+  throw;
+}
 #undef PUSH
 #undef POP
 #undef READ_SLOT

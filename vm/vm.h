@@ -61,8 +61,8 @@ class VM {
   void* host() const { return host_; }
 
   // Globals.
-  uint32_t slot(std::string_view name);          // finds or creates the slot
-  int findSlot(std::string_view name) const;     // -1 if no slot
+  uint32_t slot(std::string_view name);       // finds or creates the slot
+  int findSlot(std::string_view name) const;  // -1 if no slot
   Global& global(uint32_t slot) { return globals_[slot]; }
   const Global& global(uint32_t slot) const { return globals_[slot]; }
   size_t globalCount() const { return globals_.size(); }

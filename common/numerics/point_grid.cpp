@@ -77,9 +77,11 @@ std::uint64_t PointGrid::nearest(const double x[3], double r, std::uint64_t none
         const Slot& s = slots_[slotOf({i, j, k})];
         for (std::int32_t e = s.head; e >= 0; e = entries_[e].next) {
           const double* p = entries_[e].x;
-          const double d = std::max({std::abs(p[0] - x[0]), std::abs(p[1] - x[1]), std::abs(p[2] - x[2])});
+          const double d =
+              std::max({std::abs(p[0] - x[0]), std::abs(p[1] - x[1]), std::abs(p[2] - x[2])});
           // A tie goes to a later cell, never to a later point of the same cell.
-          if (d < bestDist || (d == bestDist && bestCell != &s)) bestDist = d, best = entries_[e].id, bestCell = &s;
+          if (d < bestDist || (d == bestDist && bestCell != &s))
+            bestDist = d, best = entries_[e].id, bestCell = &s;
         }
       }
   return best;

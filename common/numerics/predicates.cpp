@@ -231,8 +231,8 @@ double incircleExact(const double* a, const double* b, const double* c, const do
     double perm = 0;
     for (int i = 0; i < 3; ++i) ex[i] = single(dx[i]), ey[i] = single(dy[i]);
     auto term = [&](int i, int j, int k) {
-      perm += (std::fabs(dx[j] * dy[k]) + std::fabs(dx[k] * dy[j])) *
-              (dx[i] * dx[i] + dy[i] * dy[i]);
+      perm +=
+          (std::fabs(dx[j] * dy[k]) + std::fabs(dx[k] * dy[j])) * (dx[i] * dx[i] + dy[i] * dy[i]);
       return (ex[i] * ex[i] + ey[i] * ey[i]) * cross(ex[j], ey[j], ex[k], ey[k]);
     };
     const auto det = term(0, 1, 2) + term(1, 2, 0) + term(2, 0, 1);
@@ -335,8 +335,8 @@ int incircleSoS(const double* a, const double* b, const double* c, const double*
   return incircleTieBreak(a, b, c, d, ia, ib, ic, id);
 }
 
-int incircleTieBreak(const double* a, const double* b, const double* c, const double* d,
-                     int64_t ia, int64_t ib, int64_t ic, int64_t id) {
+int incircleTieBreak(const double* a, const double* b, const double* c, const double* d, int64_t ia,
+                     int64_t ib, int64_t ic, int64_t id) {
   // d/d(lift_i) of the determinant: +o(bcd), -o(acd), +o(abd), -o(abc).
   struct Term {
     int64_t id;
@@ -346,18 +346,10 @@ int incircleTieBreak(const double* a, const double* b, const double* c, const do
   for (const Term& term : t) {
     double o = 0;
     switch (term.which) {
-      case 0:
-        o = orient2d(b, c, d);
-        break;
-      case 1:
-        o = -orient2d(a, c, d);
-        break;
-      case 2:
-        o = orient2d(a, b, d);
-        break;
-      default:
-        o = -orient2d(a, b, c);
-        break;
+      case 0: o = orient2d(b, c, d); break;
+      case 1: o = -orient2d(a, c, d); break;
+      case 2: o = orient2d(a, b, d); break;
+      default: o = -orient2d(a, b, c); break;
     }
     if (o > 0) return 1;
     if (o < 0) return -1;

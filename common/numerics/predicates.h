@@ -70,7 +70,7 @@ double insphere(const double* a, const double* b, const double* c, const double*
 int incircleSoS(const double* a, const double* b, const double* c, const double* d, int64_t ia,
                 int64_t ib, int64_t ic, int64_t id);
 // The perturbed sign for four points already known to be exactly cocircular (incircle 0).
-int incircleTieBreak(const double* a, const double* b, const double* c, const double* d,
-                     int64_t ia, int64_t ib, int64_t ic, int64_t id);
+int incircleTieBreak(const double* a, const double* b, const double* c, const double* d, int64_t ia,
+                     int64_t ib, int64_t ic, int64_t id);
 
 }  // namespace geovm::numerics

@@ -52,7 +52,9 @@ TopoDS_Vertex vertex(const Kernel::Impl& m, int tag, const char* what) {
   return TopoDS::Vertex(m.get(0, tag, what));
 }
 
-void fail(const char* what, const std::string& why) { throw ScriptError(fmt::format("{}: {}", what, why)); }
+void fail(const char* what, const std::string& why) {
+  throw ScriptError(fmt::format("{}: {}", what, why));
+}
 
 }  // namespace
 
@@ -66,8 +68,10 @@ int Kernel::addPoint(int tag, const Vec3& x, double meshSize) {
 int Kernel::addLine(int tag, const std::vector<int>& points) {
   impl_->checkFree(1, tag);
   if (points.size() != 2)
-    fail("Line", fmt::format("an OpenCASCADE line joins 2 points, not {} (polylines are not supported, as in Gmsh)",
-                             points.size()));
+    fail("Line",
+         fmt::format(
+             "an OpenCASCADE line joins 2 points, not {} (polylines are not supported, as in Gmsh)",
+             points.size()));
   if (points[0] == points[1]) fail("Line", "the start and end points must differ");
   TopoDS_Vertex a = vertex(*impl_, points[0], "Line"), b = vertex(*impl_, points[1], "Line");
   TopoDS_Edge e = guarded("Line", [&] {
@@ -87,8 +91,8 @@ int Kernel::addCircleArc(int tag, int start, int center, int end) {
     gce_MakeCirc mc(p2, gce_MakePln(p1, p2, p3).Value(), p1.Distance(p2));
     if (!mc.IsDone()) fail("Circle", "the points do not define a circle arc");
     const gp_Circ& circ = mc.Value();
-    Handle(Geom_TrimmedCurve) arc = new Geom_TrimmedCurve(new Geom_Circle(circ), ElCLib::Parameter(circ, p1),
-                                                          ElCLib::Parameter(circ, p3), false);
+    Handle(Geom_TrimmedCurve) arc = new Geom_TrimmedCurve(
+        new Geom_Circle(circ), ElCLib::Parameter(circ, p1), ElCLib::Parameter(circ, p3), false);
     BRepBuilderAPI_MakeEdge mk(arc, s, e);
     if (!mk.IsDone()) fail("Circle", "could not create the circle arc");
     return mk.Edge();
@@ -114,7 +118,8 @@ int Kernel::addEllipseArc(int tag, int start, int center, int major, int end, Lo
   TopoDS_Vertex s = vertex(*impl_, start, "Ellipse"), c = vertex(*impl_, center, "Ellipse"),
                 mj = vertex(*impl_, major, "Ellipse"), e = vertex(*impl_, end, "Ellipse");
   TopoDS_Edge edge = guarded("Ellipse", [&] {
-    gp_Pnt ps = BRep_Tool::Pnt(s), pc = BRep_Tool::Pnt(c), pm = BRep_Tool::Pnt(mj), pe = BRep_Tool::Pnt(e);
+    gp_Pnt ps = BRep_Tool::Pnt(s), pc = BRep_Tool::Pnt(c), pm = BRep_Tool::Pnt(mj),
+           pe = BRep_Tool::Pnt(e);
     gp_XYZ x1 = ps.XYZ() - pc.XYZ(), x2 = pe.XYZ() - pc.XYZ();
     gp_Dir u = pm.XYZ() - pc.XYZ(), v;
     if (!u.IsParallel(x1, 1e-6))
@@ -126,7 +131,8 @@ int Kernel::addEllipseArc(int tag, int start, int center, int major, int end, Lo
     // Semi-axes from the two points' coordinates in the (u, v) frame.
     double x1u = std::pow(x1.Dot(u.XYZ()), 2), x1v = std::pow(x1.Dot(v.XYZ()), 2);
     double x2u = std::pow(x2.Dot(u.XYZ()), 2), x2v = std::pow(x2.Dot(v.XYZ()), 2);
-    if (IsEqual(x1u, x2u) || IsEqual(x1v, x2v)) fail("Ellipse", "the points do not define an ellipse");
+    if (IsEqual(x1u, x2u) || IsEqual(x1v, x2v))
+      fail("Ellipse", "the points do not define an ellipse");
     double a2 = (x1v * x2u - x1u * x2v) / (x1v - x2v), b2 = (x1u * x2v - x1v * x2u) / (x1u - x2u);
     if (a2 <= 0 || b2 <= 0) fail("Ellipse", "the points do not define an ellipse");
     double a, b;
@@ -242,7 +248,8 @@ int Kernel::addBSpline(int tag, const std::vector<int>& points, const OccSetting
     for (int i = 1; i <= n; ++i) p.SetValue(i, c.pts[i - 1]), w.SetValue(i, 1.);
     TColStd_Array1OfReal k(1, int(knots.size()));
     TColStd_Array1OfInteger m(1, int(mults.size()));
-    for (size_t i = 0; i < knots.size(); ++i) k.SetValue(int(i) + 1, knots[i]), m.SetValue(int(i) + 1, mults[i]);
+    for (size_t i = 0; i < knots.size(); ++i)
+      k.SetValue(int(i) + 1, knots[i]), m.SetValue(int(i) + 1, mults[i]);
     Handle(Geom_BSplineCurve) curve = new Geom_BSplineCurve(p, w, k, m, d, c.periodic);
     if (curve->StartPoint().IsEqual(BRep_Tool::Pnt(c.start), s.tolerance) &&
         curve->EndPoint().IsEqual(BRep_Tool::Pnt(c.end), s.tolerance)) {
@@ -284,7 +291,8 @@ int Kernel::addPlaneSurface(int tag, const std::vector<int>& wires, const OccSet
       w.Orientation(TopAbs_REVERSED);
       mk.Add(w);
     }
-    if (!mk.IsDone()) fail("Plane Surface", "could not create the face (are the curve loops planar?)");
+    if (!mk.IsDone())
+      fail("Plane Surface", "could not create the face (are the curve loops planar?)");
     TopoDS_Face f = mk.Face();
     if (s.autoFix) {
       ShapeFix_Face fix(f);
@@ -296,14 +304,16 @@ int Kernel::addPlaneSurface(int tag, const std::vector<int>& wires, const OccSet
   return impl_->bindNew(face, 2, tag);
 }
 
-int Kernel::addSurfaceFilling(int tag, int wire, const std::vector<int>& points, const OccSettings& s) {
+int Kernel::addSurfaceFilling(int tag, int wire, const std::vector<int>& points,
+                              const OccSettings& s) {
   impl_->checkFree(2, tag);
   TopoDS_Wire w = TopoDS::Wire(impl_->get(-1, wire, "Surface"));
   std::vector<gp_Pnt> pts;
   for (int p : points) pts.push_back(BRep_Tool::Pnt(vertex(*impl_, p, "Surface")));
   TopoDS_Face face = guarded("Surface", [&] {
     BRepOffsetAPI_MakeFilling f;
-    for (TopExp_Explorer e(w, TopAbs_EDGE); e.More(); e.Next()) f.Add(TopoDS::Edge(e.Current()), GeomAbs_C0);
+    for (TopExp_Explorer e(w, TopAbs_EDGE); e.More(); e.Next())
+      f.Add(TopoDS::Edge(e.Current()), GeomAbs_C0);
     for (const gp_Pnt& p : pts) f.Add(p);
     f.Build();
     if (!f.IsDone()) fail("Surface", "could not build the surface filling");
@@ -325,8 +335,10 @@ int Kernel::addRectangle(int tag, const Vec3& p, double dx, double dy, double r)
     BRepBuilderAPI_MakeWire w;
     if (r <= 0) {
       double x1 = p.x(), y1 = p.y(), z = p.z(), x2 = x1 + dx, y2 = y1 + dy;
-      TopoDS_Vertex v[4] = {BRepBuilderAPI_MakeVertex(gp_Pnt(x1, y1, z)), BRepBuilderAPI_MakeVertex(gp_Pnt(x2, y1, z)),
-                            BRepBuilderAPI_MakeVertex(gp_Pnt(x2, y2, z)), BRepBuilderAPI_MakeVertex(gp_Pnt(x1, y2, z))};
+      TopoDS_Vertex v[4] = {BRepBuilderAPI_MakeVertex(gp_Pnt(x1, y1, z)),
+                            BRepBuilderAPI_MakeVertex(gp_Pnt(x2, y1, z)),
+                            BRepBuilderAPI_MakeVertex(gp_Pnt(x2, y2, z)),
+                            BRepBuilderAPI_MakeVertex(gp_Pnt(x1, y2, z))};
       for (int i = 0; i < 4; ++i) w.Add(BRepBuilderAPI_MakeEdge(v[i], v[(i + 1) % 4]).Edge());
     } else {
       double x1 = std::min(p.x(), p.x() + dx), x2 = std::max(p.x(), p.x() + dx);
@@ -336,9 +348,11 @@ int Kernel::addRectangle(int tag, const Vec3& p, double dx, double dy, double r)
                      {x2 - r, y2, z}, {x1 + r, y2, z}, {x1, y2 - r, z}, {x1, y1 + r, z}};
       TopoDS_Vertex v[8];
       for (int i = 0; i < 8; ++i) v[i] = BRepBuilderAPI_MakeVertex(q[i]);
-      gp_Pnt c[4] = {{x1 + r, y1 + r, z}, {x2 - r, y1 + r, z}, {x2 - r, y2 - r, z}, {x1 + r, y2 - r, z}};
+      gp_Pnt c[4] = {
+          {x1 + r, y1 + r, z}, {x2 - r, y1 + r, z}, {x2 - r, y2 - r, z}, {x1 + r, y2 - r, z}};
       gp_Pln plane = gce_MakePln(c[0], c[1], c[2]).Value();
-      auto arc = [&](int k, double a0, double a1, const TopoDS_Vertex& from, const TopoDS_Vertex& to) {
+      auto arc = [&](int k, double a0, double a1, const TopoDS_Vertex& from,
+                     const TopoDS_Vertex& to) {
         Handle(Geom_Circle) circ = new Geom_Circle(gce_MakeCirc(c[k], plane, r).Value());
         return BRepBuilderAPI_MakeEdge(new Geom_TrimmedCurve(circ, a0, a1, true), from, to).Edge();
       };
@@ -368,7 +382,8 @@ int Kernel::addDisk(int tag, const Vec3& c, double rx, double ry) {
   return impl_->bindNew(face, 2, tag);
 }
 
-int Kernel::addSurfaceLoop(int tag, const std::vector<int>& surfaces, bool sewing, const OccSettings& s, Log& log) {
+int Kernel::addSurfaceLoop(int tag, const std::vector<int>& surfaces, bool sewing,
+                           const OccSettings& s, Log& log) {
   impl_->checkFree(-2, tag);
   std::vector<TopoDS_Face> faces;
   for (int f : surfaces) faces.push_back(TopoDS::Face(impl_->get(2, std::abs(f), "Surface Loop")));
@@ -446,7 +461,8 @@ int Kernel::addBox(int tag, const Vec3& p, const Vec3& d) {
 int Kernel::addSphere(int tag, const Vec3& c, double r, double a1, double a2, double a3) {
   if (r <= 0) fail("Sphere", "the radius must be positive");
   if (a3 <= 0 || a3 > 2 * M_PI) fail("Sphere", "the angle must be in ]0, 2*Pi]");
-  return primitive(*impl_, tag, "Sphere", [&] { return BRepPrimAPI_MakeSphere(pnt(c), r, a1, a2, a3); });
+  return primitive(*impl_, tag, "Sphere",
+                   [&] { return BRepPrimAPI_MakeSphere(pnt(c), r, a1, a2, a3); });
 }
 
 int Kernel::addCylinder(int tag, const Vec3& p, const Vec3& d, double r, double angle) {
@@ -454,14 +470,16 @@ int Kernel::addCylinder(int tag, const Vec3& p, const Vec3& d, double r, double 
   if (!h) fail("Cylinder", "the height must not be zero");
   if (angle <= 0 || angle > 2 * M_PI) fail("Cylinder", "the angle must be in ]0, 2*Pi]");
   return primitive(*impl_, tag, "Cylinder", [&] {
-    return BRepPrimAPI_MakeCylinder(gp_Ax2(pnt(p), gp_Dir(d.x() / h, d.y() / h, d.z() / h)), r, h, angle);
+    return BRepPrimAPI_MakeCylinder(gp_Ax2(pnt(p), gp_Dir(d.x() / h, d.y() / h, d.z() / h)), r, h,
+                                    angle);
   });
 }
 
 int Kernel::addTorus(int tag, const Vec3& c, double r1, double r2, double angle) {
   if (r1 <= 0 || r2 <= 0) fail("Torus", "the radii must be positive");
-  return primitive(*impl_, tag, "Torus",
-                   [&] { return BRepPrimAPI_MakeTorus(gp_Ax2(pnt(c), gp_Dir(0, 0, 1)), r1, r2, angle); });
+  return primitive(*impl_, tag, "Torus", [&] {
+    return BRepPrimAPI_MakeTorus(gp_Ax2(pnt(c), gp_Dir(0, 0, 1)), r1, r2, angle);
+  });
 }
 
 int Kernel::addCone(int tag, const Vec3& p, const Vec3& d, double r1, double r2, double angle) {
@@ -469,7 +487,8 @@ int Kernel::addCone(int tag, const Vec3& p, const Vec3& d, double r1, double r2,
   if (!h) fail("Cone", "the height must not be zero");
   if (angle <= 0 || angle > 2 * M_PI) fail("Cone", "the angle must be in ]0, 2*Pi]");
   return primitive(*impl_, tag, "Cone", [&] {
-    return BRepPrimAPI_MakeCone(gp_Ax2(pnt(p), gp_Dir(d.x() / h, d.y() / h, d.z() / h)), r1, r2, h, angle);
+    return BRepPrimAPI_MakeCone(gp_Ax2(pnt(p), gp_Dir(d.x() / h, d.y() / h, d.z() / h)), r1, r2, h,
+                                angle);
   });
 }
 
@@ -479,15 +498,16 @@ int Kernel::addWedge(int tag, const Vec3& p, const Vec3& d, double ltx) {
   });
 }
 
-std::vector<DimTag> Kernel::addThruSections(int tag, const std::vector<int>& wires, bool solid, bool ruled,
-                                            const OccSettings& s) {
+std::vector<DimTag> Kernel::addThruSections(int tag, const std::vector<int>& wires, bool solid,
+                                            bool ruled, const OccSettings& s) {
   const char* what = ruled ? "Ruled ThruSections" : "ThruSections";
   impl_->checkFree(solid ? 3 : 2, tag);
   if (wires.size() < 2) fail(what, "needs at least 2 curve loops or wires");
   std::vector<TopoDS_Wire> ws;
   for (int w : wires) {
     ws.push_back(TopoDS::Wire(impl_->get(-1, std::abs(w), what)));
-    if (solid && !ws.back().Closed()) fail(what, fmt::format("making a solid needs closed wires (wire {} is open)", w));
+    if (solid && !ws.back().Closed())
+      fail(what, fmt::format("making a solid needs closed wires (wire {} is open)", w));
   }
   TopoDS_Shape r = guarded(what, [&] {
     BRepOffsetAPI_ThruSections ts(solid, ruled);

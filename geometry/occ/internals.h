@@ -2,6 +2,7 @@
 // maps of each dimension and the binding rules shared by the kernel's source files.
 // Only geometry/occ/*.cpp include this header.
 #pragma once
+#include <fmt/format.h>
 #include <BRep_Tool.hxx>
 #include <NCollection_DataMap.hxx>
 #include <Standard_Failure.hxx>
@@ -11,7 +12,6 @@
 #include <TopTools_ShapeMapHasher.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Shape.hxx>
-#include <fmt/format.h>
 
 #include <set>
 #include <string>
@@ -75,7 +75,8 @@ auto guarded(const char* what, F&& f) -> decltype(f()) {
     return f();
   } catch (const Standard_Failure& e) {
     const char* m = e.GetMessageString();
-    throw ScriptError(fmt::format("{}: OpenCASCADE failed ({})", what, m && *m ? m : e.DynamicType()->Name()));
+    throw ScriptError(
+        fmt::format("{}: OpenCASCADE failed ({})", what, m && *m ? m : e.DynamicType()->Name()));
   }
 }
 

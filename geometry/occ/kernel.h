@@ -23,17 +23,17 @@ namespace geovm::geo::occ {
 
 // The Geometry.* options the kernel reads (stdlib fills them at each call).
 struct OccSettings {
-  double tolerance = 1e-8;         // Geometry.Tolerance
-  double toleranceBoolean = 0.;    // Geometry.ToleranceBoolean (fuzzy booleans)
-  bool autoFix = true;             // Geometry.OCCAutoFix
-  bool preserveNumbering = true;   // Geometry.OCCBooleanPreserveNumbering
-  bool unionUnify = true;          // Geometry.OCCUnionUnify
-  bool parallel = false;           // Geometry.OCCParallel
+  double tolerance = 1e-8;           // Geometry.Tolerance
+  double toleranceBoolean = 0.;      // Geometry.ToleranceBoolean (fuzzy booleans)
+  bool autoFix = true;               // Geometry.OCCAutoFix
+  bool preserveNumbering = true;     // Geometry.OCCBooleanPreserveNumbering
+  bool unionUnify = true;            // Geometry.OCCUnionUnify
+  bool parallel = false;             // Geometry.OCCParallel
   bool extrudeReturnLateral = true;  // Geometry.ExtrudeReturnLateralEntities
-  int thruSectionsDegree = -1;     // Geometry.OCCThruSectionsDegree
-  double scaling = 1.;             // Geometry.OCCScaling (imports)
-  std::string targetUnit;          // Geometry.OCCTargetUnit (imports)
-  bool importLabels = true;        // Geometry.OCCImportLabels
+  int thruSectionsDegree = -1;       // Geometry.OCCThruSectionsDegree
+  double scaling = 1.;               // Geometry.OCCScaling (imports)
+  std::string targetUnit;            // Geometry.OCCTargetUnit (imports)
+  bool importLabels = true;          // Geometry.OCCImportLabels
   // Shape healing of imports (Geometry.OCCFix*/OCCSewFaces/OCCMakeSolids).
   bool fixDegenerated = false, fixSmallEdges = false, fixSmallFaces = false;
   bool sewFaces = false, makeSolids = false;
@@ -103,7 +103,8 @@ class Kernel {
   int addSurfaceFilling(int tag, int wire, const std::vector<int>& points, const OccSettings& s);
   int addRectangle(int tag, const Vec3& p, double dx, double dy, double roundedRadius);
   int addDisk(int tag, const Vec3& c, double rx, double ry);
-  int addSurfaceLoop(int tag, const std::vector<int>& surfaces, bool sewing, const OccSettings& s, Log& log);
+  int addSurfaceLoop(int tag, const std::vector<int>& surfaces, bool sewing, const OccSettings& s,
+                     Log& log);
   int addVolume(int tag, const std::vector<int>& shells, const OccSettings& s);
   int addBox(int tag, const Vec3& p, const Vec3& d);
   int addSphere(int tag, const Vec3& c, double r, double a1, double a2, double a3);
@@ -111,13 +112,13 @@ class Kernel {
   int addTorus(int tag, const Vec3& c, double r1, double r2, double angle);
   int addCone(int tag, const Vec3& p, const Vec3& d, double r1, double r2, double angle);
   int addWedge(int tag, const Vec3& p, const Vec3& d, double ltx);
-  std::vector<DimTag> addThruSections(int tag, const std::vector<int>& wires, bool solid, bool ruled,
-                                      const OccSettings& s);
+  std::vector<DimTag> addThruSections(int tag, const std::vector<int>& wires, bool solid,
+                                      bool ruled, const OccSettings& s);
 
   // ---- operations -----------------------------------------------------------------
   std::vector<DimTag> booleanOp(BooleanOp op, int tag, const std::vector<DimTag>& objects,
-                                const std::vector<DimTag>& tools, bool removeObject, bool removeTool,
-                                const OccSettings& s, Log& log);
+                                const std::vector<DimTag>& tools, bool removeObject,
+                                bool removeTool, const OccSettings& s, Log& log);
   // Transformations in place (tags kept). `m` is a 3x4 row-major affine map.
   void translate(const std::vector<DimTag>& ents, const Vec3& t);
   void rotate(const std::vector<DimTag>& ents, const Vec3& p, const Vec3& axis, double angle);
@@ -126,14 +127,16 @@ class Kernel {
   // Extrude (translation), revolve (rotation about axis through p), pipe (along wire):
   // per input entity its top, its body, then (with extrudeReturnLateral) its sides.
   std::vector<DimTag> extrude(const std::vector<DimTag>& ents, const Vec3& t, const OccSettings& s);
-  std::vector<DimTag> revolve(const std::vector<DimTag>& ents, const Vec3& p, const Vec3& axis, double angle,
-                              const OccSettings& s);
+  std::vector<DimTag> revolve(const std::vector<DimTag>& ents, const Vec3& p, const Vec3& axis,
+                              double angle, const OccSettings& s);
   std::vector<DimTag> pipe(const std::vector<DimTag>& ents, int wire, const OccSettings& s);
   std::vector<DimTag> fillet(const std::vector<int>& volumes, const std::vector<int>& curves,
-                             const std::vector<double>& radii, bool removeVolume, const OccSettings& s);
+                             const std::vector<double>& radii, bool removeVolume,
+                             const OccSettings& s);
   std::vector<DimTag> chamfer(const std::vector<int>& volumes, const std::vector<int>& curves,
-                              const std::vector<int>& surfaces, const std::vector<double>& distances,
-                              bool removeVolume, const OccSettings& s);
+                              const std::vector<int>& surfaces,
+                              const std::vector<double>& distances, bool removeVolume,
+                              const OccSettings& s);
   void remove(const std::vector<DimTag>& ents, bool recursive);
   // Coherence: fragments of every entity of the highest dimension (inputs replaced).
   void removeAllDuplicates(const OccSettings& s, Log& log);
@@ -144,8 +147,8 @@ class Kernel {
   // ---- files ----------------------------------------------------------------------
   // STEP, IGES or BREP (by extension); returns the imported entities (highest
   // dimension only if asked). STEP/IGES part names become entity names (names()).
-  std::vector<DimTag> importShapes(const std::string& path, bool highestDimOnly, const OccSettings& s,
-                                   Log& log);
+  std::vector<DimTag> importShapes(const std::string& path, bool highestDimOnly,
+                                   const OccSettings& s, Log& log);
   void exportShapes(const std::string& path) const;
 
   // ---- queries ----------------------------------------------------------------------

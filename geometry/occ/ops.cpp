@@ -29,7 +29,8 @@ namespace geovm::geo::occ {
 
 namespace {
 
-TopoDS_Compound compoundOf(const Kernel::Impl& m, const std::vector<DimTag>& ents, const char* what) {
+TopoDS_Compound compoundOf(const Kernel::Impl& m, const std::vector<DimTag>& ents,
+                           const char* what) {
   BRep_Builder b;
   TopoDS_Compound c;
   b.MakeCompound(c);
@@ -47,7 +48,8 @@ struct History {
 template <class Algo>
 void record(Algo& algo, const TopTools_ListOfShape& inputs, std::vector<History>& h) {
   for (TopTools_ListIteratorOfListOfShape it(inputs); it.More(); it.Next())
-    h.push_back({it.Value(), algo.Modified(it.Value()), algo.Generated(it.Value()), algo.IsDeleted(it.Value())});
+    h.push_back({it.Value(), algo.Modified(it.Value()), algo.Generated(it.Value()),
+                 algo.IsDeleted(it.Value())});
 }
 
 const char* opName(BooleanOp op) {
@@ -62,14 +64,16 @@ const char* opName(BooleanOp op) {
 // Runs the OCCT boolean `algo` on the arguments and tools; returns its result and
 // records the inputs' histories.
 template <class Algo>
-TopoDS_Shape runBoolean(Algo& algo, const TopTools_ListOfShape& objects, const TopTools_ListOfShape* tools,
-                        const OccSettings& s, std::vector<History>& h, const char* what) {
+TopoDS_Shape runBoolean(Algo& algo, const TopTools_ListOfShape& objects,
+                        const TopTools_ListOfShape* tools, const OccSettings& s,
+                        std::vector<History>& h, const char* what) {
   algo.SetRunParallel(s.parallel);
   algo.SetArguments(objects);
   if constexpr (!std::is_same_v<Algo, BRepAlgoAPI_BuilderAlgo>) algo.SetTools(*tools);
   if (s.toleranceBoolean > 0) algo.SetFuzzyValue(s.toleranceBoolean);
   algo.Build();
-  if (!algo.IsDone()) throw ScriptError(fmt::format("{}: the OpenCASCADE boolean operation failed", what));
+  if (!algo.IsDone())
+    throw ScriptError(fmt::format("{}: the OpenCASCADE boolean operation failed", what));
   record(algo, objects, h);
   if (tools) record(algo, *tools, h);
   return algo.Shape();
@@ -78,8 +82,8 @@ TopoDS_Shape runBoolean(Algo& algo, const TopTools_ListOfShape& objects, const T
 }  // namespace
 
 std::vector<DimTag> Kernel::booleanOp(BooleanOp op, int tag, const std::vector<DimTag>& objects,
-                                      const std::vector<DimTag>& tools, bool removeObject, bool removeTool,
-                                      const OccSettings& s, Log& log) {
+                                      const std::vector<DimTag>& tools, bool removeObject,
+                                      bool removeTool, const OccSettings& s, Log& log) {
   const char* what = opName(op);
   Impl& m = *impl_;
   if (objects.empty()) return {};
@@ -87,8 +91,10 @@ std::vector<DimTag> Kernel::booleanOp(BooleanOp op, int tag, const std::vector<D
     throw ScriptError(fmt::format("{}: OpenCASCADE entity with tag {} already exists", what, tag));
   int minDim = 3;
   TopTools_ListOfShape objShapes, toolShapes;
-  for (const DimTag& e : objects) objShapes.Append(m.get(e.dim, e.tag, what)), minDim = std::min(minDim, e.dim);
-  for (const DimTag& e : tools) toolShapes.Append(m.get(e.dim, e.tag, what)), minDim = std::min(minDim, e.dim);
+  for (const DimTag& e : objects)
+    objShapes.Append(m.get(e.dim, e.tag, what)), minDim = std::min(minDim, e.dim);
+  for (const DimTag& e : tools)
+    toolShapes.Append(m.get(e.dim, e.tag, what)), minDim = std::min(minDim, e.dim);
 
   std::vector<History> h;
   TopoDS_Shape result = guarded(what, [&] {
@@ -187,13 +193,15 @@ void simpleShapes(const TopoDS_Shape& s, std::vector<TopoDS_Shape>& out) {
 // Applies `tfo` (BRepBuilderAPI_Transform or _GTransform) to the entities as one
 // compound (shared boundaries moved once) and rebinds each result to its tag.
 template <class Tfo>
-void transformShapes(Kernel& k, Kernel::Impl& m, const std::vector<DimTag>& ents, Tfo& tfo, const char* what) {
+void transformShapes(Kernel& k, Kernel::Impl& m, const std::vector<DimTag>& ents, Tfo& tfo,
+                     const char* what) {
   TopoDS_Compound c = compoundOf(m, ents, what);
   std::vector<TopoDS_Shape> inShapes, outShapes;
   simpleShapes(c, inShapes);
   TopoDS_Shape result = guarded(what, [&] {
     tfo.Perform(c, Standard_False);
-    if (!tfo.IsDone()) throw ScriptError(fmt::format("{}: could not apply the transformation", what));
+    if (!tfo.IsDone())
+      throw ScriptError(fmt::format("{}: could not apply the transformation", what));
     return tfo.Shape();
   });
   // Mesh sizes follow the points.
@@ -204,7 +212,8 @@ void transformShapes(Kernel& k, Kernel::Impl& m, const std::vector<DimTag>& ents
     }
   simpleShapes(result, outShapes);
   if (inShapes.size() != ents.size() || outShapes.size() != inShapes.size())
-    throw ScriptError(fmt::format("{}: the OpenCASCADE transformation changed the number of shapes", what));
+    throw ScriptError(
+        fmt::format("{}: the OpenCASCADE transformation changed the number of shapes", what));
   for (size_t i = 0; i < ents.size(); ++i) {
     m.unbindAll(inShapes[i]);
     for (int d = -2; d <= 3; ++d) m.recomputeMax(d);
@@ -219,10 +228,12 @@ void Kernel::translate(const std::vector<DimTag>& ents, const Vec3& t) {
   transformShapes(*this, *impl_, ents, tfo, "Translate");
 }
 
-void Kernel::rotate(const std::vector<DimTag>& ents, const Vec3& p, const Vec3& axis, double angle) {
+void Kernel::rotate(const std::vector<DimTag>& ents, const Vec3& p, const Vec3& axis,
+                    double angle) {
   gp_Trsf tr;
   guarded("Rotate", [&] {
-    tr.SetRotation(gp_Ax1(gp_Pnt(p.x(), p.y(), p.z()), gp_Dir(axis.x(), axis.y(), axis.z())), angle);
+    tr.SetRotation(gp_Ax1(gp_Pnt(p.x(), p.y(), p.z()), gp_Dir(axis.x(), axis.y(), axis.z())),
+                   angle);
     return 0;
   });
   BRepBuilderAPI_Transform tfo(tr);
@@ -267,7 +278,8 @@ int sweptShapes(const TopoDS_Compound& c, Sweep& sweep, std::vector<TopoDS_Shape
       body.push_back(sweep.Shape(e.Current()));
       lateral.emplace_back();
       if (l.sub != TopAbs_SHAPE)
-        for (TopExp_Explorer s(e.Current(), l.sub); s.More(); s.Next()) lateral.back().push_back(sweep.Shape(s.Current()));
+        for (TopExp_Explorer s(e.Current(), l.sub); s.More(); s.Next())
+          lateral.back().push_back(sweep.Shape(s.Current()));
     }
     if (!top.empty()) return l.bodyDim;
   }
@@ -279,8 +291,8 @@ int sweptShapes(const TopoDS_Compound& c, Sweep& sweep, std::vector<TopoDS_Shape
 // One sweep per input dimension (Gmsh's order: points first): `make(compound)` returns
 // the result and fills top/body/lateral.
 template <class Make>
-std::vector<DimTag> sweepPerDim(Kernel::Impl& m, const std::vector<DimTag>& ents, const OccSettings& s,
-                                const char* what, Make make) {
+std::vector<DimTag> sweepPerDim(Kernel::Impl& m, const std::vector<DimTag>& ents,
+                                const OccSettings& s, const char* what, Make make) {
   std::vector<DimTag> all;
   for (int dim = 0; dim <= 3; ++dim) {
     std::vector<DimTag> in;
@@ -297,7 +309,8 @@ std::vector<DimTag> sweepPerDim(Kernel::Impl& m, const std::vector<DimTag>& ents
     if (bodyDim >= 1 && top.size() == in.size() && body.size() == in.size()) {
       out.clear();
       for (size_t i = 0; i < top.size(); ++i) {
-        if (m.isBound(bodyDim - 1, top[i])) out.push_back({bodyDim - 1, m.find(bodyDim - 1, top[i])});
+        if (m.isBound(bodyDim - 1, top[i]))
+          out.push_back({bodyDim - 1, m.find(bodyDim - 1, top[i])});
         if (m.isBound(bodyDim, body[i])) out.push_back({bodyDim, m.find(bodyDim, body[i])});
         if (s.extrudeReturnLateral)
           for (const TopoDS_Shape& l : lateral[i])
@@ -309,47 +322,54 @@ std::vector<DimTag> sweepPerDim(Kernel::Impl& m, const std::vector<DimTag>& ents
   return all;
 }
 
-std::vector<DimTag> Kernel::extrude(const std::vector<DimTag>& ents, const Vec3& t, const OccSettings& s) {
-  return sweepPerDim(*impl_, ents, s, "Extrude", [&](const TopoDS_Compound& c, auto& top, auto& body, auto& lat, int& d) {
-    BRepPrimAPI_MakePrism p(c, gp_Vec(t.x(), t.y(), t.z()), Standard_False);
-    p.Build();
-    if (!p.IsDone()) throw ScriptError("Extrude: OpenCASCADE could not extrude");
-    BRepSweep_Prism prism = p.Prism();
-    d = sweptShapes(c, prism, top, body, lat);
-    return p.Shape();
-  });
+std::vector<DimTag> Kernel::extrude(const std::vector<DimTag>& ents, const Vec3& t,
+                                    const OccSettings& s) {
+  return sweepPerDim(*impl_, ents, s, "Extrude",
+                     [&](const TopoDS_Compound& c, auto& top, auto& body, auto& lat, int& d) {
+                       BRepPrimAPI_MakePrism p(c, gp_Vec(t.x(), t.y(), t.z()), Standard_False);
+                       p.Build();
+                       if (!p.IsDone()) throw ScriptError("Extrude: OpenCASCADE could not extrude");
+                       BRepSweep_Prism prism = p.Prism();
+                       d = sweptShapes(c, prism, top, body, lat);
+                       return p.Shape();
+                     });
 }
 
-std::vector<DimTag> Kernel::revolve(const std::vector<DimTag>& ents, const Vec3& pt, const Vec3& axis, double angle,
-                                    const OccSettings& s) {
-  return sweepPerDim(*impl_, ents, s, "Extrude", [&](const TopoDS_Compound& c, auto& top, auto& body, auto& lat, int& d) {
-    gp_Ax1 ax(gp_Pnt(pt.x(), pt.y(), pt.z()), gp_Dir(axis.x(), axis.y(), axis.z()));
-    BRepPrimAPI_MakeRevol r(c, ax, angle, Standard_False);
-    r.Build();
-    if (!r.IsDone()) throw ScriptError("Extrude: OpenCASCADE could not revolve");
-    BRepSweep_Revol revol = r.Revol();
-    d = sweptShapes(c, revol, top, body, lat);
-    return r.Shape();
-  });
+std::vector<DimTag> Kernel::revolve(const std::vector<DimTag>& ents, const Vec3& pt,
+                                    const Vec3& axis, double angle, const OccSettings& s) {
+  return sweepPerDim(*impl_, ents, s, "Extrude",
+                     [&](const TopoDS_Compound& c, auto& top, auto& body, auto& lat, int& d) {
+                       gp_Ax1 ax(gp_Pnt(pt.x(), pt.y(), pt.z()),
+                                 gp_Dir(axis.x(), axis.y(), axis.z()));
+                       BRepPrimAPI_MakeRevol r(c, ax, angle, Standard_False);
+                       r.Build();
+                       if (!r.IsDone()) throw ScriptError("Extrude: OpenCASCADE could not revolve");
+                       BRepSweep_Revol revol = r.Revol();
+                       d = sweptShapes(c, revol, top, body, lat);
+                       return r.Shape();
+                     });
 }
 
 std::vector<DimTag> Kernel::pipe(const std::vector<DimTag>& ents, int wire, const OccSettings& s) {
   TopoDS_Wire w = TopoDS::Wire(impl_->get(-1, wire, "Extrude"));
-  return sweepPerDim(*impl_, ents, s, "Extrude", [&](const TopoDS_Compound& c, auto&, auto&, auto&, int& d) {
-    BRepOffsetAPI_MakePipe p(w, c, GeomFill_IsDiscreteTrihedron);
-    p.Build();
-    if (!p.IsDone()) throw ScriptError("Extrude: OpenCASCADE could not create the pipe");
-    d = 0;
-    return p.Shape();
-  });
+  return sweepPerDim(*impl_, ents, s, "Extrude",
+                     [&](const TopoDS_Compound& c, auto&, auto&, auto&, int& d) {
+                       BRepOffsetAPI_MakePipe p(w, c, GeomFill_IsDiscreteTrihedron);
+                       p.Build();
+                       if (!p.IsDone())
+                         throw ScriptError("Extrude: OpenCASCADE could not create the pipe");
+                       d = 0;
+                       return p.Shape();
+                     });
 }
 
 namespace {
 
 // Fillet (mode 0) or chamfer (mode 1) of the volumes' edges.
 std::vector<DimTag> filletOrChamfer(Kernel::Impl& m, int mode, const std::vector<int>& volumes,
-                                    const std::vector<int>& curves, const std::vector<int>& surfaces,
-                                    const std::vector<double>& p, bool removeVolume, const OccSettings& s) {
+                                    const std::vector<int>& curves,
+                                    const std::vector<int>& surfaces, const std::vector<double>& p,
+                                    bool removeVolume, const OccSettings& s) {
   const char* what = mode ? "Chamfer" : "Fillet";
   std::vector<TopoDS_Edge> edges;
   std::vector<TopoDS_Face> faces;
@@ -358,7 +378,8 @@ std::vector<DimTag> filletOrChamfer(Kernel::Impl& m, int mode, const std::vector
   if (mode && edges.size() != faces.size())
     throw ScriptError("Chamfer: needs as many surfaces as curves");
   if (p.size() != 1 && p.size() != edges.size() && p.size() != 2 * edges.size())
-    throw ScriptError(fmt::format("{}: needs 1, {} or {} values, not {}", what, edges.size(), 2 * edges.size(), p.size()));
+    throw ScriptError(fmt::format("{}: needs 1, {} or {} values, not {}", what, edges.size(),
+                                  2 * edges.size(), p.size()));
   BRep_Builder b;
   TopoDS_Compound c;
   b.MakeCompound(c);
@@ -403,13 +424,15 @@ std::vector<DimTag> filletOrChamfer(Kernel::Impl& m, int mode, const std::vector
 }  // namespace
 
 std::vector<DimTag> Kernel::fillet(const std::vector<int>& volumes, const std::vector<int>& curves,
-                                   const std::vector<double>& radii, bool removeVolume, const OccSettings& s) {
+                                   const std::vector<double>& radii, bool removeVolume,
+                                   const OccSettings& s) {
   return filletOrChamfer(*impl_, 0, volumes, curves, {}, radii, removeVolume, s);
 }
 
 std::vector<DimTag> Kernel::chamfer(const std::vector<int>& volumes, const std::vector<int>& curves,
-                                    const std::vector<int>& surfaces, const std::vector<double>& distances,
-                                    bool removeVolume, const OccSettings& s) {
+                                    const std::vector<int>& surfaces,
+                                    const std::vector<double>& distances, bool removeVolume,
+                                    const OccSettings& s) {
   return filletOrChamfer(*impl_, 1, volumes, curves, surfaces, distances, removeVolume, s);
 }
 

@@ -23,9 +23,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 #include <list>
 #include <set>
+#include <sstream>
 
 #include "common/atomic_file.h"
 #include "geometry/occ/internals.h"
@@ -62,8 +62,14 @@ std::vector<int> faceCurves(const Kernel::Impl& m, const TopoDS_Shape& face, boo
         sign = 1;
       } else {
         for (; it != wire.end(); ++it) {
-          if (it->b.IsSame(end)) { sign = 1; break; }
-          if (it->e.IsSame(end)) { sign = -1; break; }
+          if (it->b.IsSame(end)) {
+            sign = 1;
+            break;
+          }
+          if (it->e.IsSame(end)) {
+            sign = -1;
+            break;
+          }
         }
         if (!sign) break;  // not a chain: Gmsh stops the loop here too
       }
@@ -223,8 +229,9 @@ OccCurve Kernel::curve(int tag) const {
   out.u0 = out.impl->c.FirstParameter();
   out.u1 = out.impl->c.LastParameter();
   GeomAbs_CurveType t = out.impl->c.GetType();
-  out.kind = t == GeomAbs_Line ? OccCurve::Line : (t == GeomAbs_Circle || t == GeomAbs_Ellipse) ? OccCurve::Conic
-                                                                                             : OccCurve::Other;
+  out.kind = t == GeomAbs_Line                               ? OccCurve::Line
+             : (t == GeomAbs_Circle || t == GeomAbs_Ellipse) ? OccCurve::Conic
+                                                             : OccCurve::Other;
   return out;
 }
 
@@ -253,8 +260,8 @@ TopoDS_Shape readWith(Reader& r, const std::string& path, const char* format) {
 
 }  // namespace
 
-std::vector<DimTag> Kernel::importShapes(const std::string& path, bool highestDimOnly, const OccSettings& s,
-                                         Log& log) {
+std::vector<DimTag> Kernel::importShapes(const std::string& path, bool highestDimOnly,
+                                         const OccSettings& s, Log& log) {
   std::string ext = lowerExt(path);
   TopoDS_Shape shape = guarded("Merge", [&] {
     TopoDS_Shape r;
@@ -263,11 +270,13 @@ std::vector<DimTag> Kernel::importShapes(const std::string& path, bool highestDi
       if (!BRepTools::Read(r, path.c_str(), b))
         throw ScriptError(fmt::format("Merge: could not read BREP file '{}'", path));
     } else if (ext == "step" || ext == "stp") {
-      if (!s.targetUnit.empty()) Interface_Static::SetCVal("xstep.cascade.unit", s.targetUnit.c_str());
+      if (!s.targetUnit.empty())
+        Interface_Static::SetCVal("xstep.cascade.unit", s.targetUnit.c_str());
       STEPControl_Reader reader;
       r = readWith(reader, path, "STEP");
     } else if (ext == "iges" || ext == "igs") {
-      if (!s.targetUnit.empty()) Interface_Static::SetCVal("xstep.cascade.unit", s.targetUnit.c_str());
+      if (!s.targetUnit.empty())
+        Interface_Static::SetCVal("xstep.cascade.unit", s.targetUnit.c_str());
       IGESControl_Reader reader;
       r = readWith(reader, path, "IGES");
     } else {
@@ -282,8 +291,9 @@ std::vector<DimTag> Kernel::importShapes(const std::string& path, bool highestDi
     shape = guarded("Merge", [&] { return BRepBuilderAPI_Transform(shape, t).Shape(); });
   }
   if (s.fixDegenerated || s.fixSmallEdges || s.fixSmallFaces || s.sewFaces || s.makeSolids)
-    throw ScriptError("Merge: shape healing (Geometry.OCCFixDegenerated, OCCFixSmallEdges, OCCFixSmallFaces, "
-                      "OCCSewFaces, OCCMakeSolids) is not implemented yet");
+    throw ScriptError(
+        "Merge: shape healing (Geometry.OCCFixDegenerated, OCCFixSmallEdges, OCCFixSmallFaces, "
+        "OCCSewFaces, OCCMakeSolids) is not implemented yet");
   std::vector<DimTag> out;
   impl_->multiBind(shape, -1, out, highestDimOnly, true);
   return out;
@@ -313,7 +323,8 @@ void Kernel::exportShapes(const std::string& path) const {
       // OCCT writes STEP to a named file only: a scratch file, then copied.
       std::string scratch = path + ".geovm-step";
       STEPControl_Writer w;
-      if (w.Transfer(c, STEPControl_AsIs) != IFSelect_RetDone || w.Write(scratch.c_str()) != IFSelect_RetDone) {
+      if (w.Transfer(c, STEPControl_AsIs) != IFSelect_RetDone ||
+          w.Write(scratch.c_str()) != IFSelect_RetDone) {
         std::remove(scratch.c_str());
         throw ScriptError(fmt::format("Save: OpenCASCADE could not write '{}'", path));
       }

@@ -72,7 +72,8 @@ void Kernel::Impl::checkFree(int dim, int tag) const {
 
 void Kernel::Impl::recomputeMax(int dim) {
   int m = 0;
-  for (TopTools_DataMapIteratorOfDataMapOfIntegerShape it(tagShape[slot(dim)]); it.More(); it.Next())
+  for (TopTools_DataMapIteratorOfDataMapOfIntegerShape it(tagShape[slot(dim)]); it.More();
+       it.Next())
     m = std::max(m, it.Key());
   maxTag[slot(dim)] = m;
 }
@@ -95,7 +96,8 @@ void Kernel::Impl::bind(const TopoDS_Shape& s, int dim, int tag, bool recursive)
 void Kernel::Impl::unbind(const TopoDS_Shape& s, int dim, int tag, bool recursive) {
   int up = userDim(dim);
   if (up <= 3)
-    for (TopTools_DataMapIteratorOfDataMapOfIntegerShape it(tagShape[slot(up)]); it.More(); it.Next())
+    for (TopTools_DataMapIteratorOfDataMapOfIntegerShape it(tagShape[slot(up)]); it.More();
+         it.Next())
       if (contains(it.Value(), s, shapeType(dim))) return;
   if (toPreserve.count({dim, tag})) return;
   shapeTag[slot(dim)].UnBind(s);
@@ -117,8 +119,8 @@ void Kernel::Impl::unbindAll(const TopoDS_Shape& s) {
       }
 }
 
-void Kernel::Impl::multiBind(const TopoDS_Shape& s, int tag, std::vector<DimTag>& out, bool highestDimOnly,
-                             bool recursive, bool returnNewOnly) {
+void Kernel::Impl::multiBind(const TopoDS_Shape& s, int tag, std::vector<DimTag>& out,
+                             bool highestDimOnly, bool recursive, bool returnNewOnly) {
   int count = 0;
   for (int dim : {3, 2, 1, 0}) {
     for (TopExp_Explorer e(s, shapeType(dim)); e.More(); e.Next()) {
@@ -132,7 +134,8 @@ void Kernel::Impl::multiBind(const TopoDS_Shape& s, int tag, std::vector<DimTag>
           t = nextTag(dim);
         }
       } else if (count) {
-        throw ScriptError(fmt::format("cannot bind several {}s to the single tag {}", dimWord(dim), t));
+        throw ScriptError(
+            fmt::format("cannot bind several {}s to the single tag {}", dimWord(dim), t));
       }
       if (!exists) bind(e.Current(), dim, t, recursive);
       if (!exists || !returnNewOnly) out.push_back({dim, t});
@@ -159,11 +162,14 @@ void Kernel::setMaxTag(int dim, int tag) {
   if (dim >= -2 && dim <= 3) impl_->bumpMax(dim, tag);
 }
 
-bool Kernel::has(int dim, int tag) const { return dim >= -2 && dim <= 3 && impl_->isBound(dim, tag); }
+bool Kernel::has(int dim, int tag) const {
+  return dim >= -2 && dim <= 3 && impl_->isBound(dim, tag);
+}
 
 std::vector<int> Kernel::tags(int dim) const {
   std::vector<int> out;
-  for (TopTools_DataMapIteratorOfDataMapOfIntegerShape it(impl_->tagShape[slot(dim)]); it.More(); it.Next())
+  for (TopTools_DataMapIteratorOfDataMapOfIntegerShape it(impl_->tagShape[slot(dim)]); it.More();
+       it.Next())
     out.push_back(it.Key());
   std::sort(out.begin(), out.end());
   return out;

@@ -250,7 +250,8 @@ CurveMesh1D extrudedCurveMesh(const geo::Model& model, const Mesh& mesh, const g
     const double length = (at.top(p) - p).norm();
     for (size_t l = 1; l + 1 < at.size(); ++l) {
       const geo::Vec3 q = at.at(p, l);
-      out.params.push_back(length > 0 ? (q - p).norm() / length : at.fractions()[l] / at.fractions().back());
+      out.params.push_back(length > 0 ? (q - p).norm() / length
+                                      : at.fractions()[l] / at.fractions().back());
       out.points.push_back({q.x(), q.y(), q.z()});
     }
     if (c.beg != src) {

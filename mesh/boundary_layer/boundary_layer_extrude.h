@@ -27,8 +27,8 @@
 
 #include "common/log.h"
 #include "geometry/model.h"
-#include "mesh/structured/extrude_common.h"
 #include "mesh/mesh_data.h"
+#include "mesh/structured/extrude_common.h"
 
 namespace geovm::mesh {
 

@@ -18,7 +18,9 @@
 
 namespace geovm::mesh {
 
-bool BoundaryLayerSpec::isCurve(int c) const { return std::find(curves.begin(), curves.end(), c) != curves.end(); }
+bool BoundaryLayerSpec::isCurve(int c) const {
+  return std::find(curves.begin(), curves.end(), c) != curves.end();
+}
 
 bool BoundaryLayerSpec::isFanPoint(int p) const {
   return std::find(fanPoints.begin(), fanPoints.end(), p) != fanPoints.end();
@@ -53,7 +55,9 @@ double number(const FieldValue& v) {
   return 0;
 }
 
-bool contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+bool contains(const std::vector<int>& v, int x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
 
 }  // namespace
 
@@ -63,8 +67,9 @@ BoundaryLayerSpec readBoundaryLayer(const FieldDefinitions& defs, int tag, int d
     throw ScriptError(fmt::format("BoundaryLayer Field = {}: there is no field {}", tag, tag));
   const FieldDefinition& d = it->second;
   if (std::string_view(d.type->name) != "BoundaryLayer")
-    throw ScriptError(fmt::format("BoundaryLayer Field = {}: field {} is a {} field, not a BoundaryLayer one", tag,
-                                  tag, d.type->name));
+    throw ScriptError(
+        fmt::format("BoundaryLayer Field = {}: field {} is a {} field, not a BoundaryLayer one",
+                    tag, tag, d.type->name));
   return readBoundaryLayer(d, tag, defaultFanElements);
 }
 
@@ -90,8 +95,8 @@ BoundaryLayerSpec readBoundaryLayer(const FieldDefinition& d, int tag, int defau
   return b;
 }
 
-std::vector<int> boundaryLayerCurves(const geo::Model& model, const BoundaryLayerSpec& bl, int surface,
-                                     std::vector<int>* twoSided) {
+std::vector<int> boundaryLayerCurves(const geo::Model& model, const BoundaryLayerSpec& bl,
+                                     int surface, std::vector<int>* twoSided) {
   std::vector<int> out;
   if (contains(bl.excludedSurfaces, surface) || !model.surfaces().count(surface)) return out;
   // The curves of each surface, embedded ones included.
@@ -123,14 +128,14 @@ namespace {
 // Metric {m11, m22, m33, m12, m13, m23} of size lt along unit t and ln across it.
 void tangentMetric(const geo::Vec3& t, double lt, double ln, double m[6]) {
   const double a = 1 / (lt * lt), b = 1 / (ln * ln);
-  const double tt[6] = {t.x() * t.x(), t.y() * t.y(), t.z() * t.z(), t.x() * t.y(), t.x() * t.z(), t.y() * t.z()};
+  const double tt[6] = {t.x() * t.x(), t.y() * t.y(), t.z() * t.z(),
+                        t.x() * t.y(), t.x() * t.z(), t.y() * t.z()};
   for (int i = 0; i < 6; ++i) m[i] = (a - b) * tt[i] + (i < 3 ? b : 0);
 }
 
 class BoundaryLayerNode : public FieldNode {
  public:
-  explicit BoundaryLayerNode(const FieldReader& r)
-      : bl_(readBoundaryLayer(r.def, r.tag, 5)) {
+  explicit BoundaryLayerNode(const FieldReader& r) : bl_(readBoundaryLayer(r.def, r.tag, 5)) {
     const geo::Model& m = r.ctx.model;
     for (int p : bl_.points)
       if (!m.points().count(p)) r.ctx.warn(fmt::format("Unknown point {}", p));
@@ -205,7 +210,9 @@ class BoundaryLayerNode : public FieldNode {
       if (d < bl_.thickness) {
         // Along the curve: SizeFar, smaller where the curve bends (Mesh.SmoothRatio 1.8).
         const double k = cv.curvature[i], beta = 1.8;
-        const double inv2 = .5 / (lt * lt) * (1 + std::sqrt(1 + 4 * k * k * std::pow(lt, 4) / (ln * ln * beta * beta)));
+        const double inv2 =
+            .5 / (lt * lt) *
+            (1 + std::sqrt(1 + 4 * k * k * std::pow(lt, 4) / (ln * ln * beta * beta)));
         tangentMetric(cv.tangent[i], std::sqrt(1 / inv2), ln, one);
       } else {
         const geo::Vec3 p(cv.xyz[3 * i], cv.xyz[3 * i + 1], cv.xyz[3 * i + 2]);
@@ -232,7 +239,9 @@ class BoundaryLayerNode : public FieldNode {
 
   static constexpr int kSamples = 4000;  // per curve (Gmsh samples 10^4 to 3 10^5)
 
-  double normalSize(double d) const { return std::min(d * (bl_.ratio - 1) + bl_.size, bl_.sizeFar); }
+  double normalSize(double d) const {
+    return std::min(d * (bl_.ratio - 1) + bl_.size, bl_.sizeFar);
+  }
 
   void addCurve(const geo::Model& m, int c) {
     const geo::CurveGeom g = m.curveGeom(c);
@@ -267,6 +276,8 @@ class BoundaryLayerNode : public FieldNode {
 
 }  // namespace
 
-std::unique_ptr<FieldNode> makeBoundaryLayer(const FieldReader& r) { return std::make_unique<BoundaryLayerNode>(r); }
+std::unique_ptr<FieldNode> makeBoundaryLayer(const FieldReader& r) {
+  return std::make_unique<BoundaryLayerNode>(r);
+}
 
 }  // namespace geovm::mesh

@@ -10,23 +10,23 @@
 namespace geovm::mesh {
 
 struct BoundaryLayerSpec {
-  int tag = 0;                      // the field's tag
-  std::vector<int> curves;          // CurvesList
-  std::vector<int> points;          // PointsList (the ends of the layer)
-  std::vector<int> fanPoints;       // FanPointsList
-  std::vector<int> fanSizes;        // FanPointsSizesList (per fan point; else the default)
-  std::vector<double> pointSizes;   // SizesList (read; Gmsh 4.8's 2D layers do not use it)
+  int tag = 0;                     // the field's tag
+  std::vector<int> curves;         // CurvesList
+  std::vector<int> points;         // PointsList (the ends of the layer)
+  std::vector<int> fanPoints;      // FanPointsList
+  std::vector<int> fanSizes;       // FanPointsSizesList (per fan point; else the default)
+  std::vector<double> pointSizes;  // SizesList (read; Gmsh 4.8's 2D layers do not use it)
   std::vector<int> excludedSurfaces;
-  double size = 0.1;                // Size: first layer height
-  double ratio = 1.1;               // Ratio between successive heights
-  double sizeFar = 1;               // SizeFar
-  double thickness = 0.01;          // Thickness: the columns stop there
-  bool quads = false;               // Quads: keep quadrangles (else each is split in two)
-  bool intersectMetrics = false;    // IntersectMetrics
-  bool betaLaw = false;             // BetaLaw, with Beta and NbLayers
+  double size = 0.1;              // Size: first layer height
+  double ratio = 1.1;             // Ratio between successive heights
+  double sizeFar = 1;             // SizeFar
+  double thickness = 0.01;        // Thickness: the columns stop there
+  bool quads = false;             // Quads: keep quadrangles (else each is split in two)
+  bool intersectMetrics = false;  // IntersectMetrics
+  bool betaLaw = false;           // BetaLaw, with Beta and NbLayers
   double beta = 1.01;
   int nbLayers = 10;
-  int defaultFanElements = 5;       // Mesh.BoundaryLayerFanElements
+  int defaultFanElements = 5;  // Mesh.BoundaryLayerFanElements
 
   bool isCurve(int c) const;
   bool isFanPoint(int p) const;
@@ -38,8 +38,8 @@ struct BoundaryLayerSpec {
 // listed ones that no other surface uses (but extruded or excluded ones), as Gmsh's 2D
 // boundary layers; none when the surface is excluded. `twoSided`, when given, gets the
 // listed curves also used by another surface (Gmsh reports them as an error).
-std::vector<int> boundaryLayerCurves(const geo::Model& model, const BoundaryLayerSpec& bl, int surface,
-                                     std::vector<int>* twoSided = nullptr);
+std::vector<int> boundaryLayerCurves(const geo::Model& model, const BoundaryLayerSpec& bl,
+                                     int surface, std::vector<int>* twoSided = nullptr);
 
 // Reads field `tag` (a BoundaryLayer field) of `defs`; throws ScriptError when the tag
 // names no field or a field of another type.

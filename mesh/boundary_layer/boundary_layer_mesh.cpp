@@ -12,8 +12,8 @@
 #include <string>
 #include <unordered_map>
 
-#include "common/source_loc.h"
 #include "common/numerics/predicates.h"
+#include "common/source_loc.h"
 #include "mesh/surface_parts.h"
 
 namespace geovm::mesh {
@@ -57,10 +57,12 @@ class LayerBuilder {
   LayerBuilder(const BoundaryLayerDomain& dom, Log& log) : dom_(dom), log_(log), xy_(dom.in.xy) {
     for (size_t p = 0; p < dom.tags.size(); ++p) pointOf_[dom.tags[p]] = int(p);
     for (const auto& [t, pt] : dom.model.points())
-      if (const MeshEntity* e = dom.mesh.find(0, t); e && !e->nodeTags.empty()) modelPoint_[e->nodeTags[0]] = t;
+      if (const MeshEntity* e = dom.mesh.find(0, t); e && !e->nodeTags.empty())
+        modelPoint_[e->nodeTags[0]] = t;
   }
 
-  void build(const BoundaryLayerSpec& bl, const std::vector<int>& blCurves, const std::vector<int>& initialTris);
+  void build(const BoundaryLayerSpec& bl, const std::vector<int>& blCurves,
+             const std::vector<int>& initialTris);
   void filterOverlaps();
   BoundaryLayerResult remesh(const Tri2DOptions& opt);
 
@@ -73,12 +75,12 @@ class LayerBuilder {
   std::vector<Column> columns_;
   std::vector<Element> elems_;
   std::vector<std::vector<int>> elemColumns_;  // elements of each column, layer by layer
-  std::vector<bool> quadsKept_;                 // per element column: Quads = 1
+  std::vector<bool> quadsKept_;                // per element column: Quads = 1
   std::vector<bool> kept_;
 
   // Per field being built.
   std::map<Edge, std::vector<V2>> normals_;
-  std::map<Edge, Edge> oriented_;              // edge -> its chain direction
+  std::map<Edge, Edge> oriented_;               // edge -> its chain direction
   std::map<int, std::vector<int>> neighbours_;  // along layer edges
   std::map<int, std::vector<int>> tangents_;    // point -> next node on a non-layer curve
   std::map<int, int> tangentCurve_;             // point -> that curve (signed: from the point)
@@ -88,7 +90,8 @@ class LayerBuilder {
   int point(Tag t) const {
     auto it = pointOf_.find(t);
     if (it == pointOf_.end())
-      throw ScriptError(fmt::format("Surface {}: node {} of a boundary layer curve is not on the surface", dom_.surface, t));
+      throw ScriptError(fmt::format(
+          "Surface {}: node {} of a boundary layer curve is not on the surface", dom_.surface, t));
     return it->second;
   }
   int addNode(V2 q) {
@@ -219,7 +222,8 @@ std::vector<V2> LayerBuilder::directions(const BoundaryLayerSpec& bl, int v, boo
       endColumn(v);
     } else if (n1.size() == 2) {
       const V2 out = p(v) - p(nb[0]);
-      const double a1 = std::atan2(n1[0].y, n1[0].x), a2 = std::atan2(n1[1].y, n1[1].x), a3 = std::atan2(out.y, out.x);
+      const double a1 = std::atan2(n1[0].y, n1[0].x), a2 = std::atan2(n1[1].y, n1[1].x),
+                   a3 = std::atan2(out.y, out.x);
       double amax = std::max(a1, a2), amin = std::min(a1, a2);
       if (a3 > amax) std::tie(amin, amax) = std::pair{amax, amin + 2 * kPi};
       if (a3 < amin) std::tie(amin, amax) = std::pair{amax - 2 * kPi, amin};
@@ -264,7 +268,8 @@ void LayerBuilder::grow(const BoundaryLayerSpec& bl, int v, V2 dir) {
     std::string line = "T = ";
     for (double x : t) line += fmt::format("{:12.5E} ", x);
     log_.direct(line);
-    for (int i = 0; i < bl.nbLayers; ++i) col.nodes.push_back(addNode(base + dir * (h * t[i] / t[0])));
+    for (int i = 0; i < bl.nbLayers; ++i)
+      col.nodes.push_back(addNode(base + dir * (h * t[i] / t[0])));
   } else if (h > 0) {
     for (double L = h; L <= bl.thickness && col.nodes.size() < 100000;) {
       col.nodes.push_back(addNode(base + dir * L));
@@ -312,7 +317,8 @@ void LayerBuilder::edgeElements(int a, int b, V2 n, bool quads) {
   std::vector<int> col;
   for (size_t l = 0; l < N; ++l)
     addElement(col, {l ? c1[l - 1] : a, c1[l], c2[l], l ? c2[l - 1] : b}, int(l));
-  if (c1.size() != c2.size()) addElement(col, {c1[N - 1], c2[N - 1], c1.size() > N ? c1[N] : c2[N]}, int(N));
+  if (c1.size() != c2.size())
+    addElement(col, {c1[N - 1], c2[N - 1], c1.size() > N ? c1[N] : c2[N]}, int(N));
   elemColumns_.push_back(std::move(col));
   quadsKept_.push_back(quads);
 }
@@ -335,7 +341,8 @@ void LayerBuilder::fanElements(int v, bool quads) {
 
 void LayerBuilder::build(const BoundaryLayerSpec& bl, const std::vector<int>& blCurves,
                          const std::vector<int>& initialTris) {
-  normals_.clear(), oriented_.clear(), neighbours_.clear(), tangents_.clear(), tangentCurve_.clear();
+  normals_.clear(), oriented_.clear(), neighbours_.clear(), tangents_.clear(),
+      tangentCurve_.clear();
   columnsAt_.clear();
   collectEdges(bl, blCurves);
   collectNormals(initialTris);
@@ -354,7 +361,8 @@ void LayerBuilder::build(const BoundaryLayerSpec& bl, const std::vector<int>& bl
 // counts on its positive side: collinear segments never cross.
 bool crosses(const double* a, const double* b, const double* c, const double* d) {
   auto sign = [](double x) { return x >= 0 ? 1 : -1; };
-  return sign(numerics::orient2d(a, b, c)) * sign(numerics::orient2d(a, b, d)) <= 0 && sign(numerics::orient2d(c, d, a)) * sign(numerics::orient2d(c, d, b)) <= 0;
+  return sign(numerics::orient2d(a, b, c)) * sign(numerics::orient2d(a, b, d)) <= 0 &&
+         sign(numerics::orient2d(c, d, a)) * sign(numerics::orient2d(c, d, b)) <= 0;
 }
 
 struct Box {
@@ -367,7 +375,8 @@ struct Box {
 // first element stays, as Gmsh).
 void LayerBuilder::filterOverlaps() {
   std::vector<std::array<int, 2>> lines;
-  for (size_t i = 0; i + 1 < dom_.in.segments.size(); i += 2) lines.push_back({dom_.in.segments[i], dom_.in.segments[i + 1]});
+  for (size_t i = 0; i + 1 < dom_.in.segments.size(); i += 2)
+    lines.push_back({dom_.in.segments[i], dom_.in.segments[i + 1]});
   for (size_t i = 0; i + 1 < dom_.in.embeddedSegments.size(); i += 2)
     lines.push_back({dom_.in.embeddedSegments[i], dom_.in.embeddedSegments[i + 1]});
   auto boxOf = [&](const int* v, int n) {
@@ -389,7 +398,8 @@ void LayerBuilder::filterOverlaps() {
   for (const auto& l : lines) items.push_back({boxOf(l.data(), 2), 2, l.data(), -1});
   std::vector<int> order(elems_.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = int(i);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return elems_[a].layer < elems_[b].layer; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return elems_[a].layer < elems_[b].layer; });
   std::vector<bool> free(elems_.size(), false);
   for (int i : order) {
     const Element& e = elems_[i];
@@ -433,7 +443,8 @@ BoundaryLayerResult LayerBuilder::remesh(const Tri2DOptions& opt) {
   }
   for (size_t i = 0; i < elems_.size(); ++i)
     if (kept_[i])
-      for (int k = 0; k < elems_[i].n; ++k) ++uses[key(elems_[i].v[k], elems_[i].v[(k + 1) % elems_[i].n])];
+      for (int k = 0; k < elems_[i].n; ++k)
+        ++uses[key(elems_[i].v[k], elems_[i].v[(k + 1) % elems_[i].n])];
   const int n0 = int(dom_.tags.size());
   std::vector<bool> onSegment(n0, false);
   for (int v : segs) onSegment[v] = true;
@@ -447,7 +458,8 @@ BoundaryLayerResult LayerBuilder::remesh(const Tri2DOptions& opt) {
       global.push_back(v);
       in.xy.push_back(xy_[2 * v]);
       in.xy.push_back(xy_[2 * v + 1]);
-      in.pointSize.push_back(v < n0 && v < int(dom_.in.pointSize.size()) ? dom_.in.pointSize[v] : 0.);
+      in.pointSize.push_back(v < n0 && v < int(dom_.in.pointSize.size()) ? dom_.in.pointSize[v]
+                                                                         : 0.);
     }
     return local[v];
   };
@@ -505,19 +517,22 @@ BoundaryLayerResult LayerBuilder::remesh(const Tri2DOptions& opt) {
 
 }  // namespace
 
-std::vector<int> surfaceLayerCurves(const geo::Model& model, const std::vector<BoundaryLayerSpec>& layers, int surface,
+std::vector<int> surfaceLayerCurves(const geo::Model& model,
+                                    const std::vector<BoundaryLayerSpec>& layers, int surface,
                                     Log& log) {
   std::vector<int> out;
   for (const BoundaryLayerSpec& bl : layers) {
     std::vector<int> twoSided;
     for (int c : boundaryLayerCurves(model, bl, surface, &twoSided)) out.push_back(c);
     for (int c : twoSided)
-      log.errorf("Only 2D Boundary Layers are supported (curve {} is adjacent to several surfaces)", c);
+      log.errorf("Only 2D Boundary Layers are supported (curve {} is adjacent to several surfaces)",
+                 c);
   }
   return out;
 }
 
-BoundaryLayerResult meshWithBoundaryLayers(const BoundaryLayerDomain& dom, const std::vector<BoundaryLayerSpec>& layers,
+BoundaryLayerResult meshWithBoundaryLayers(const BoundaryLayerDomain& dom,
+                                           const std::vector<BoundaryLayerSpec>& layers,
                                            const Tri2DOptions& opt, Log& log) {
   Tri2DOptions initial = opt;
   initial.refine = false;

@@ -14,8 +14,8 @@
 #include "common/log.h"
 #include "geometry/model.h"
 #include "mesh/boundary_layer/boundary_layer_field.h"
-#include "mesh/tri2d/delaunay2d.h"
 #include "mesh/mesh_data.h"
+#include "mesh/tri2d/delaunay2d.h"
 
 namespace geovm::mesh {
 
@@ -39,12 +39,14 @@ struct BoundaryLayerResult {
 
 // The curves of `layers` that grow a layer into the surface (boundaryLayerCurves), over
 // all the fields; logs Gmsh's error for a listed curve two surfaces share.
-std::vector<int> surfaceLayerCurves(const geo::Model& model, const std::vector<BoundaryLayerSpec>& layers,
-                                    int surface, Log& log);
+std::vector<int> surfaceLayerCurves(const geo::Model& model,
+                                    const std::vector<BoundaryLayerSpec>& layers, int surface,
+                                    Log& log);
 
 // Meshes the domain with the boundary layers of `layers` and the kernel (options `opt`)
 // for the rest. Throws Tri2DError when the kernel fails on the remaining domain.
-BoundaryLayerResult meshWithBoundaryLayers(const BoundaryLayerDomain& dom, const std::vector<BoundaryLayerSpec>& layers,
+BoundaryLayerResult meshWithBoundaryLayers(const BoundaryLayerDomain& dom,
+                                           const std::vector<BoundaryLayerSpec>& layers,
                                            const Tri2DOptions& opt, Log& log);
 
 }  // namespace geovm::mesh

@@ -22,9 +22,11 @@ double interpolateSize(const TetMesh& m, int t, const double* p) {
   const int* v = &m.tets[4 * size_t(t)];
   const double* q[4] = {m.point(v[0]), m.point(v[1]), m.point(v[2]), m.point(v[3])};
   auto vol = [](const double* a, const double* b, const double* c, const double* d) {
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]},
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
+                 w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]},
                  x[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-    return u[0] * (w[1] * x[2] - w[2] * x[1]) - u[1] * (w[0] * x[2] - w[2] * x[0]) + u[2] * (w[0] * x[1] - w[1] * x[0]);
+    return u[0] * (w[1] * x[2] - w[2] * x[1]) - u[1] * (w[0] * x[2] - w[2] * x[0]) +
+           u[2] * (w[0] * x[1] - w[1] * x[0]);
   };
   double wsum = 0, h = 0;
   for (int i = 0; i < 4; ++i) {
@@ -34,7 +36,9 @@ double interpolateSize(const TetMesh& m, int t, const double* p) {
     wsum += wi;
     h += wi * m.size[size_t(v[i])];
   }
-  if (!(wsum > 0)) return 0.25 * (m.size[size_t(v[0])] + m.size[size_t(v[1])] + m.size[size_t(v[2])] + m.size[size_t(v[3])]);
+  if (!(wsum > 0))
+    return 0.25 * (m.size[size_t(v[0])] + m.size[size_t(v[1])] + m.size[size_t(v[2])] +
+                   m.size[size_t(v[3])]);
   return h / wsum;
 }
 
@@ -75,8 +79,8 @@ uint64_t hilbertIndex(const double* p, const double* lo, const double* hi, int b
   return key;
 }
 
-RefineStats refineMesh(TetMesh& m, const SizeAt& bgmAt, bool extendFromBoundary, double radiusFactor,
-                       double minDistanceFactor,
+RefineStats refineMesh(TetMesh& m, const SizeAt& bgmAt, bool extendFromBoundary,
+                       double radiusFactor, double minDistanceFactor,
                        const std::function<void(const RefineStats&, size_t candidates)>& progress) {
   RefineStats st;
   std::vector<uint32_t> generation(m.numSlots(), 0);
@@ -88,7 +92,8 @@ RefineStats refineMesh(TetMesh& m, const SizeAt& bgmAt, bool extendFromBoundary,
   double lo[3], hi[3];
   for (int d = 0; d < 3; ++d) lo[d] = hi[d] = m.xyz.empty() ? 0 : m.xyz[size_t(d)];
   for (size_t i = 0; i < m.numPoints(); ++i)
-    for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], m.xyz[3 * i + d]), hi[d] = std::max(hi[d], m.xyz[3 * i + d]);
+    for (int d = 0; d < 3; ++d)
+      lo[d] = std::min(lo[d], m.xyz[3 * i + d]), hi[d] = std::max(hi[d], m.xyz[3 * i + d]);
   double cut = -1;  // the level: candidates of at least this ratio go in this round
   for (;;) {
     for (int t : pending) {
@@ -96,9 +101,10 @@ RefineStats refineMesh(TetMesh& m, const SizeAt& bgmAt, bool extendFromBoundary,
       Candidate c{};
       const double r = circumcentre(m, t, c.p);
       const int* v = &m.tets[4 * size_t(t)];
-      const double lc1 = 0.25 * (m.size[size_t(v[0])] + m.size[size_t(v[1])] + m.size[size_t(v[2])] + m.size[size_t(v[3])]);
-      const double lc2 =
-          0.25 * (m.sizeBgm[size_t(v[0])] + m.sizeBgm[size_t(v[1])] + m.sizeBgm[size_t(v[2])] + m.sizeBgm[size_t(v[3])]);
+      const double lc1 = 0.25 * (m.size[size_t(v[0])] + m.size[size_t(v[1])] +
+                                 m.size[size_t(v[2])] + m.size[size_t(v[3])]);
+      const double lc2 = 0.25 * (m.sizeBgm[size_t(v[0])] + m.sizeBgm[size_t(v[1])] +
+                                 m.sizeBgm[size_t(v[2])] + m.sizeBgm[size_t(v[3])]);
       const double lc = extendFromBoundary ? std::min(lc1, lc2) : lc2;
       if (!(r > radiusFactor * lc)) continue;
       c.tet = t, c.generation = generation[size_t(t)], c.ratio = r / lc;
@@ -121,12 +127,14 @@ RefineStats refineMesh(TetMesh& m, const SizeAt& bgmAt, bool extendFromBoundary,
       if (!take.empty() || cut <= radiusFactor) break;
       cut = std::max(radiusFactor, cut * kLevel);
     }
-    pool.erase(std::remove_if(pool.begin(), pool.end(), [&](const Candidate& c) { return c.ratio >= cut; }),
+    pool.erase(std::remove_if(pool.begin(), pool.end(),
+                              [&](const Candidate& c) { return c.ratio >= cut; }),
                pool.end());
     ++st.rounds;
     st.level = cut;
     for (Candidate& c : take) c.key = hilbertIndex(c.p, lo, hi);
-    std::sort(take.begin(), take.end(), [](const Candidate& a, const Candidate& b) { return a.key < b.key; });
+    std::sort(take.begin(), take.end(),
+              [](const Candidate& a, const Candidate& b) { return a.key < b.key; });
     for (const Candidate& c : take) {
       if (!m.alive(c.tet) || generation[size_t(c.tet)] != c.generation) continue;
       const int at = locate(m, c.tet, c.p, w);
@@ -142,7 +150,8 @@ RefineStats refineMesh(TetMesh& m, const SizeAt& bgmAt, bool extendFromBoundary,
         continue;
       }
       ++st.inserted;
-      if (generation.size() < m.numSlots()) generation.resize(m.numSlots(), 0), refused.resize(m.numSlots(), 0);
+      if (generation.size() < m.numSlots())
+        generation.resize(m.numSlots(), 0), refused.resize(m.numSlots(), 0);
       for (int s : w.created) ++generation[size_t(s)], refused[size_t(s)] = 0, pending.push_back(s);
     }
     if (progress) progress(st, take.size());

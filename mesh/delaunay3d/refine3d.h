@@ -30,8 +30,8 @@ struct RefineStats {
 // point's sizes are the boundary sizes interpolated there and `bgmAt`; points closer
 // than minDistanceFactor times their size to an existing point are refused.
 // `progress` (may be empty) hears after each round.
-RefineStats refineMesh(TetMesh& m, const SizeAt& bgmAt, bool extendFromBoundary, double radiusFactor,
-                       double minDistanceFactor,
+RefineStats refineMesh(TetMesh& m, const SizeAt& bgmAt, bool extendFromBoundary,
+                       double radiusFactor, double minDistanceFactor,
                        const std::function<void(const RefineStats&, size_t candidates)>& progress);
 
 // The index of point p (inside the box lo..hi) along a Hilbert curve of 2^bits cells a side.

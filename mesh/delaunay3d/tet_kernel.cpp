@@ -59,7 +59,8 @@ void newStamp(InsertWork& w, const TetMesh& m) {
     w.stamp = 1;
   }
   if (w.tetMark.size() < m.numSlots()) w.tetMark.resize(m.numSlots() + m.numSlots() / 2 + 64, 0);
-  if (w.pointMark.size() < m.numPoints() + 1) w.pointMark.resize(m.numPoints() + m.numPoints() / 2 + 64, 0);
+  if (w.pointMark.size() < m.numPoints() + 1)
+    w.pointMark.resize(m.numPoints() + m.numPoints() / 2 + 64, 0);
 }
 
 // The cavity's boundary faces into w.shell (faces whose other side is not in the cavity).
@@ -126,7 +127,8 @@ Insert checkShell(const TetMesh& m, const double* p, double minDistance, InsertW
       for (int b = a + 1; b < 4; ++b) {
         const uint64_t e = edgeKey(v[a], v[b]);
         if (!m.constrainedEdges.count(e)) continue;
-        if (!std::binary_search(w.open.begin(), w.open.end(), std::make_pair(e, 0))) return Insert::Lost;
+        if (!std::binary_search(w.open.begin(), w.open.end(), std::make_pair(e, 0)))
+          return Insert::Lost;
       }
   }
   return Insert::Ok;
@@ -153,8 +155,8 @@ uint64_t edgeKey(int a, int b) {
 }
 
 TetMesh buildTetMesh(std::vector<double> xyz, std::vector<double> size, std::vector<double> sizeBgm,
-                     const std::vector<int>& tets,
-                     const std::vector<int>& constrainedFaces, const std::vector<int>& constrainedEdges) {
+                     const std::vector<int>& tets, const std::vector<int>& constrainedFaces,
+                     const std::vector<int>& constrainedEdges) {
   TetMesh m;
   m.xyz = std::move(xyz);
   m.size = std::move(size);
@@ -170,7 +172,8 @@ TetMesh buildTetMesh(std::vector<double> xyz, std::vector<double> size, std::vec
       faces.push_back(faceEntry(v[(i + 1) & 3], v[(i + 2) & 3], v[(i + 3) & 3], int(4 * t) + i));
   }
   for (size_t f = 0; f + 2 < constrainedFaces.size(); f += 3)
-    faces.push_back(faceEntry(constrainedFaces[f], constrainedFaces[f + 1], constrainedFaces[f + 2], -1));
+    faces.push_back(
+        faceEntry(constrainedFaces[f], constrainedFaces[f + 1], constrainedFaces[f + 2], -1));
   std::sort(faces.begin(), faces.end());
   for (size_t a = 0; a < faces.size();) {
     size_t b = a;
@@ -200,7 +203,8 @@ double circumcentre(const TetMesh& m, int t, double* c) {
   for (int k = 0; k < 3; ++k)
     for (int j = 0; j < 3; ++j) d[k][j] = m.point(v[k + 1])[j] - a[j];
   auto cross = [](const double* x, const double* y, double* r) {
-    r[0] = x[1] * y[2] - x[2] * y[1], r[1] = x[2] * y[0] - x[0] * y[2], r[2] = x[0] * y[1] - x[1] * y[0];
+    r[0] = x[1] * y[2] - x[2] * y[1], r[1] = x[2] * y[0] - x[0] * y[2],
+    r[2] = x[0] * y[1] - x[1] * y[0];
   };
   double c12[3], c20[3], c01[3];
   cross(d[1], d[2], c12), cross(d[2], d[0], c20), cross(d[0], d[1], c01);
@@ -240,7 +244,8 @@ int locate(const TetMesh& m, int start, const double* p, InsertWork& w) {
   return -1;
 }
 
-Insert insertPoint(TetMesh& m, int t, const double* p, double h, double hBgm, double minDistance, InsertWork& w) {
+Insert insertPoint(TetMesh& m, int t, const double* p, double h, double hBgm, double minDistance,
+                   InsertWork& w) {
   newStamp(w, m);
   w.cavity.assign(1, t);
   w.tetMark[size_t(t)] = w.stamp;

@@ -18,7 +18,7 @@ namespace geovm::mesh::d3 {
 // 4*u+j when face i of t is face j of u, -1 on the boundary. A free slot has
 // tets[4t] == -1.
 struct TetMesh {
-  std::vector<double> xyz;   // 3 per point
+  std::vector<double> xyz;  // 3 per point
   // Two sizes at each point, as Gmsh keeps them: `size` interpolated from the boundary
   // (never capped by the field), `sizeBgm` the background field's at the point.
   std::vector<double> size, sizeBgm;
@@ -40,8 +40,8 @@ uint64_t edgeKey(int a, int b);
 // their neighbours; faces in `constrainedFaces` (3 indices each) and faces with no
 // neighbour are constrained.
 TetMesh buildTetMesh(std::vector<double> xyz, std::vector<double> size, std::vector<double> sizeBgm,
-                     const std::vector<int>& tets,
-                     const std::vector<int>& constrainedFaces, const std::vector<int>& constrainedEdges);
+                     const std::vector<int>& tets, const std::vector<int>& constrainedFaces,
+                     const std::vector<int>& constrainedEdges);
 
 // The circumcentre of tetrahedron t and its circumradius.
 double circumcentre(const TetMesh& m, int t, double* c);
@@ -70,7 +70,8 @@ int locate(const TetMesh& m, int start, const double* p, InsertWork& w);
 // closer than `minDistance` to a corner of the cavity, when the cavity would remove a
 // point or a constrained edge, or cannot be made star-shaped. On success the new
 // point's index is numPoints()-1 and w.created lists the new tetrahedra.
-Insert insertPoint(TetMesh& m, int t, const double* p, double h, double hBgm, double minDistance, InsertWork& w);
+Insert insertPoint(TetMesh& m, int t, const double* p, double h, double hBgm, double minDistance,
+                   InsertWork& w);
 
 // The tetrahedra (4 indices each) of the mesh's live slots.
 std::vector<int> liveTets(const TetMesh& m);

@@ -95,7 +95,9 @@ std::vector<int> FieldReader::tags(const char* name) const {
   return out;
 }
 
-std::string FieldReader::text(const char* name) const { return std::get<std::string>(def.get(name, tag)); }
+std::string FieldReader::text(const char* name) const {
+  return std::get<std::string>(def.get(name, tag));
+}
 
 const FieldNode* FieldReader::field(const char* name) const {
   int t = integer(name);
@@ -121,7 +123,8 @@ class LayeredShapeNode : public FieldNode {
 class BoxNode : public LayeredShapeNode {
  public:
   explicit BoxNode(const FieldReader& r)
-      : LayeredShapeNode(r), lo_{r.number("XMin"), r.number("YMin"), r.number("ZMin")},
+      : LayeredShapeNode(r),
+        lo_{r.number("XMin"), r.number("YMin"), r.number("ZMin")},
         hi_{r.number("XMax"), r.number("YMax"), r.number("ZMax")} {}
   double value(double x, double y, double z, const FieldEntity&) const override {
     const double p[3] = {x, y, z};
@@ -147,10 +150,12 @@ class BoxNode : public LayeredShapeNode {
 class BallNode : public LayeredShapeNode {
  public:
   explicit BallNode(const FieldReader& r)
-      : LayeredShapeNode(r), c_{r.number("XCenter"), r.number("YCenter"), r.number("ZCenter")},
+      : LayeredShapeNode(r),
+        c_{r.number("XCenter"), r.number("YCenter"), r.number("ZCenter")},
         r_(r.number("Radius")) {}
   double value(double x, double y, double z, const FieldEntity&) const override {
-    const double d = std::sqrt((x - c_[0]) * (x - c_[0]) + (y - c_[1]) * (y - c_[1]) + (z - c_[2]) * (z - c_[2]));
+    const double d = std::sqrt((x - c_[0]) * (x - c_[0]) + (y - c_[1]) * (y - c_[1]) +
+                               (z - c_[2]) * (z - c_[2]));
     return d < r_ ? vin_ : outside(d - r_);
   }
 
@@ -161,11 +166,15 @@ class BallNode : public LayeredShapeNode {
 class CylinderNode : public FieldNode {
  public:
   explicit CylinderNode(const FieldReader& r)
-      : vin_(r.number("VIn")), vout_(r.number("VOut")), c_{r.number("XCenter"), r.number("YCenter"), r.number("ZCenter")},
-        a_{r.number("XAxis"), r.number("YAxis"), r.number("ZAxis")}, r_(r.number("Radius")) {}
+      : vin_(r.number("VIn")),
+        vout_(r.number("VOut")),
+        c_{r.number("XCenter"), r.number("YCenter"), r.number("ZCenter")},
+        a_{r.number("XAxis"), r.number("YAxis"), r.number("ZAxis")},
+        r_(r.number("Radius")) {}
   double value(double x, double y, double z, const FieldEntity&) const override {
     double d[3] = {x - c_[0], y - c_[1], z - c_[2]};
-    const double t = (a_[0] * d[0] + a_[1] * d[1] + a_[2] * d[2]) / (a_[0] * a_[0] + a_[1] * a_[1] + a_[2] * a_[2]);
+    const double t = (a_[0] * d[0] + a_[1] * d[1] + a_[2] * d[2]) /
+                     (a_[0] * a_[0] + a_[1] * a_[1] + a_[2] * a_[2]);
     for (int i = 0; i < 3; ++i) d[i] -= t * a_[i];
     const bool inside = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < r_ * r_ && std::fabs(t) < 1;
     return inside ? vin_ : vout_;
@@ -178,9 +187,16 @@ class CylinderNode : public FieldNode {
 class FrustumNode : public FieldNode {
  public:
   explicit FrustumNode(const FieldReader& r)
-      : p1_{r.number("X1"), r.number("Y1"), r.number("Z1")}, p2_{r.number("X2"), r.number("Y2"), r.number("Z2")},
-        r1i_(r.number("InnerR1")), r1o_(r.number("OuterR1")), r2i_(r.number("InnerR2")), r2o_(r.number("OuterR2")),
-        v1i_(r.number("InnerV1")), v1o_(r.number("OuterV1")), v2i_(r.number("InnerV2")), v2o_(r.number("OuterV2")) {}
+      : p1_{r.number("X1"), r.number("Y1"), r.number("Z1")},
+        p2_{r.number("X2"), r.number("Y2"), r.number("Z2")},
+        r1i_(r.number("InnerR1")),
+        r1o_(r.number("OuterR1")),
+        r2i_(r.number("InnerR2")),
+        r2o_(r.number("OuterR2")),
+        v1i_(r.number("InnerV1")),
+        v1o_(r.number("OuterV1")),
+        v2i_(r.number("InnerV2")),
+        v2o_(r.number("OuterV2")) {}
   double value(double x, double y, double z, const FieldEntity&) const override {
     const double d[3] = {x - p1_[0], y - p1_[1], z - p1_[2]};
     const double a[3] = {p2_[0] - p1_[0], p2_[1] - p1_[1], p2_[2] - p1_[2]};
@@ -204,8 +220,12 @@ class FrustumNode : public FieldNode {
 class ThresholdNode : public FieldNode {
  public:
   explicit ThresholdNode(const FieldReader& r)
-      : in_(r.field("InField")), dmin_(r.number("DistMin")), dmax_(r.number("DistMax")),
-        lmin_(r.number("SizeMin")), lmax_(r.number("SizeMax")), sigmoid_(r.flag("Sigmoid")),
+      : in_(r.field("InField")),
+        dmin_(r.number("DistMin")),
+        dmax_(r.number("DistMax")),
+        lmin_(r.number("SizeMin")),
+        lmax_(r.number("SizeMax")),
+        sigmoid_(r.flag("Sigmoid")),
         stop_(r.flag("StopAtDistMax")) {}
   double value(double x, double y, double z, const FieldEntity& e) const override {
     if (!in_) return kNoSize;
@@ -231,10 +251,14 @@ class DifferenceNode : public FieldNode {
  public:
   enum Kind { Gradient, Curvature, Hessian, Laplacian, Mean };
   DifferenceNode(const FieldReader& r, Kind k)
-      : kind_(k), in_(r.field("InField")), d_(r.number("Delta")), component_(k == Gradient ? r.integer("Kind") : 0) {
+      : kind_(k),
+        in_(r.field("InField")),
+        d_(r.number("Delta")),
+        component_(k == Gradient ? r.integer("Kind") : 0) {
     if (k == Gradient && (component_ < 0 || component_ > 3))
-      throw ScriptError(fmt::format("Field {} (Gradient): Kind is {}; it must be 0 (x), 1 (y), 2 (z) or 3 (norm)",
-                                    r.tag, component_));
+      throw ScriptError(
+          fmt::format("Field {} (Gradient): Kind is {}; it must be 0 (x), 1 (y), 2 (z) or 3 (norm)",
+                      r.tag, component_));
   }
   double value(double x, double y, double z, const FieldEntity& e) const override {
     if (!in_) return kNoSize;
@@ -242,7 +266,8 @@ class DifferenceNode : public FieldNode {
     const double d = d_, h = d_ / 2;
     switch (kind_) {
       case Gradient: {
-        const double g[3] = {(f(x + h, y, z) - f(x - h, y, z)) / d, (f(x, y + h, z) - f(x, y - h, z)) / d,
+        const double g[3] = {(f(x + h, y, z) - f(x - h, y, z)) / d,
+                             (f(x, y + h, z) - f(x, y - h, z)) / d,
                              (f(x, y, z + h) - f(x, y, z - h)) / d};
         return component_ < 3 ? g[component_] : std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
       }
@@ -262,18 +287,23 @@ class DifferenceNode : public FieldNode {
         H(0, 0) = f(x + d, y, z) + f(x - d, y, z) - 2 * c;
         H(1, 1) = f(x, y + d, z) + f(x, y - d, z) - 2 * c;
         H(2, 2) = f(x, y, z + d) + f(x, y, z - d) - 2 * c;
-        H(0, 1) = H(1, 0) = f(x + h, y + h, z) + f(x - h, y - h, z) - f(x - h, y + h, z) - f(x + h, y - h, z);
-        H(0, 2) = H(2, 0) = f(x + h, y, z + h) + f(x - h, y, z - h) - f(x - h, y, z + h) - f(x + h, y, z - h);
-        H(1, 2) = H(2, 1) = f(x, y + h, z + h) + f(x, y - h, z - h) - f(x, y - h, z + h) - f(x, y + h, z - h);
+        H(0, 1) = H(1, 0) =
+            f(x + h, y + h, z) + f(x - h, y - h, z) - f(x - h, y + h, z) - f(x + h, y - h, z);
+        H(0, 2) = H(2, 0) =
+            f(x + h, y, z + h) + f(x - h, y, z - h) - f(x - h, y, z + h) - f(x + h, y, z - h);
+        H(1, 2) = H(2, 1) =
+            f(x, y + h, z + h) + f(x, y - h, z - h) - f(x, y - h, z + h) - f(x, y + h, z - h);
         Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(H, Eigen::EigenvaluesOnly);
         return es.eigenvalues()(2) / (d * d);
       }
       case Laplacian:
         return (f(x + d, y, z) + f(x - d, y, z) + f(x, y + d, z) + f(x, y - d, z) + f(x, y, z + d) +
-                f(x, y, z - d) - 6 * f(x, y, z)) / (d * d);
+                f(x, y, z - d) - 6 * f(x, y, z)) /
+               (d * d);
       case Mean:
         return (f(x + d, y, z) + f(x - d, y, z) + f(x, y + d, z) + f(x, y - d, z) + f(x, y, z + d) +
-                f(x, y, z - d) + f(x, y, z)) / 7;
+                f(x, y, z - d) + f(x, y, z)) /
+               7;
     }
     return kNoSize;
   }
@@ -306,12 +336,12 @@ struct CompiledExpr {
     const std::string src = r.text(option);
     std::string error;
     if (!expr.compile(src, error))
-      throw ScriptError(fmt::format("Field {} ({}): invalid expression {} = \"{}\": {}", r.tag, r.def.type->name,
-                                    option, src, error));
+      throw ScriptError(fmt::format("Field {} ({}): invalid expression {} = \"{}\": {}", r.tag,
+                                    r.def.type->name, option, src, error));
     for (int t : expr.fields()) {
       if (t == r.tag)
-        throw ScriptError(fmt::format("Field {} ({}): {} reads the field itself (F{})", r.tag, r.def.type->name,
-                                      option, t));
+        throw ScriptError(fmt::format("Field {} ({}): {} reads the field itself (F{})", r.tag,
+                                      r.def.type->name, option, t));
       inputs.push_back(r.resolve(t));
     }
   }
@@ -325,7 +355,9 @@ struct CompiledExpr {
 class MathEvalNode : public FieldNode {
  public:
   explicit MathEvalNode(const FieldReader& r) { f_.compile(r, "F"); }
-  double value(double x, double y, double z, const FieldEntity& e) const override { return f_.eval(x, y, z, e); }
+  double value(double x, double y, double z, const FieldEntity& e) const override {
+    return f_.eval(x, y, z, e);
+  }
 
  private:
   CompiledExpr f_;
@@ -339,7 +371,9 @@ class MathEvalAnisoNode : public FieldNode {
   }
   bool isotropic() const override { return false; }
   // As Gmsh: the isotropic value of this field is M11.
-  double value(double x, double y, double z, const FieldEntity& e) const override { return m_[0].eval(x, y, z, e); }
+  double value(double x, double y, double z, const FieldEntity& e) const override {
+    return m_[0].eval(x, y, z, e);
+  }
   void metric(double x, double y, double z, const FieldEntity& e, double m[6]) const override {
     for (int i = 0; i < 6; ++i) m[i] = m_[i].eval(x, y, z, e);
   }
@@ -432,11 +466,14 @@ class IntersectNode : public FieldNode {
 class LonLatNode : public FieldNode {
  public:
   explicit LonLatNode(const FieldReader& r)
-      : in_(r.field("InField")), stereo_(r.integer("FromStereo") == 1), radius_(r.number("RadiusStereo")) {}
+      : in_(r.field("InField")),
+        stereo_(r.integer("FromStereo") == 1),
+        radius_(r.number("RadiusStereo")) {}
   double value(double x, double y, double z, const FieldEntity& e) const override {
     if (stereo_) {
       const double r2 = radius_ * radius_, q = 4 * r2 + x * x + y * y;
-      const double xs = 4 * r2 * x / q, ys = 4 * r2 * y / q, zs = radius_ * (4 * r2 - x * x - y * y) / q;
+      const double xs = 4 * r2 * x / q, ys = 4 * r2 * y / q,
+                   zs = radius_ * (4 * r2 - x * x - y * y) / q;
       x = xs, y = ys, z = zs;
     }
     return mesh::eval(in_, std::atan2(y, x), std::asin(z / radius_), 0, e);
@@ -453,7 +490,9 @@ class LonLatNode : public FieldNode {
 class PassNode : public FieldNode {
  public:
   explicit PassNode(const FieldReader& r) : in_(r.field("InField")) {}
-  double value(double x, double y, double z, const FieldEntity& e) const override { return mesh::eval(in_, x, y, z, e); }
+  double value(double x, double y, double z, const FieldEntity& e) const override {
+    return mesh::eval(in_, x, y, z, e);
+  }
 
  private:
   const FieldNode* in_;
@@ -477,16 +516,21 @@ class StructuredNode : public FieldNode {
     }
     const long long count = (long long)n_[0] * n_[1] * n_[2];
     if (!in || n_[0] <= 0 || n_[1] <= 0 || n_[2] <= 0)
-      throw ScriptError(fmt::format("Field {} (Structured): '{}' has no valid grid header", r.tag, path));
+      throw ScriptError(
+          fmt::format("Field {} (Structured): '{}' has no valid grid header", r.tag, path));
     v_.resize(size_t(count));
     if (text)
       for (double& x : v_) in >> x;
     else
       in.read(reinterpret_cast<char*>(v_.data()), std::streamsize(count * sizeof(double)));
-    if (!in) throw ScriptError(fmt::format("Field {} (Structured): '{}' holds fewer than {} values", r.tag, path, count));
+    if (!in)
+      throw ScriptError(fmt::format("Field {} (Structured): '{}' holds fewer than {} values", r.tag,
+                                    path, count));
     for (int i = 0; i < 3; ++i) {
       if (n_[i] == 1 && d_[i] == 0) d_[i] = 1;
-      if (d_[i] == 0) throw ScriptError(fmt::format("Field {} (Structured): the grid steps must not be zero", r.tag));
+      if (d_[i] == 0)
+        throw ScriptError(
+            fmt::format("Field {} (Structured): the grid steps must not be zero", r.tag));
     }
   }
   double value(double x, double y, double z, const FieldEntity&) const override {
@@ -559,7 +603,8 @@ FieldSet::~FieldSet() = default;
 FieldSet::FieldSet(FieldSet&&) noexcept = default;
 FieldSet& FieldSet::operator=(FieldSet&&) noexcept = default;
 
-FieldSet FieldSet::compile(const FieldDefinitions& defs, const FieldContext& ctx, const std::vector<int>* roots) {
+FieldSet FieldSet::compile(const FieldDefinitions& defs, const FieldContext& ctx,
+                           const std::vector<int>* roots) {
   FieldSet set;
   std::set<int> inProgress;
   std::function<const FieldNode*(int)> resolve = [&](int t) -> const FieldNode* {
@@ -595,7 +640,8 @@ double FieldSet::value(int tag, double x, double y, double z, const FieldEntity&
   return it == byTag_.end() ? kNoSize : eval(it->second, x, y, z, e);
 }
 
-void FieldSet::metric(int tag, double x, double y, double z, double m[6], const FieldEntity& e) const {
+void FieldSet::metric(int tag, double x, double y, double z, double m[6],
+                      const FieldEntity& e) const {
   auto it = byTag_.find(tag);
   if (it == byTag_.end() || !it->second) {
     const double none = 1.0 / (kNoSize * kNoSize);

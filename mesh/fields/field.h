@@ -29,10 +29,10 @@ enum class FieldOptionType { Integer, Number, Boolean, List, NumberList, String,
 struct FieldOptionSpec {
   const char* name;
   FieldOptionType type;
-  double number = 0;        // default of numeric options
-  const char* text = "";    // default of string options
+  double number = 0;                // default of numeric options
+  const char* text = "";            // default of string options
   const char* canonical = nullptr;  // a deprecated spelling: the option it stands for
-  bool modelDelta = false;  // the default is the model size / 1e4 (finite differences)
+  bool modelDelta = false;          // the default is the model size / 1e4 (finite differences)
 };
 
 struct FieldTypeSpec {

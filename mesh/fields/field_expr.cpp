@@ -32,18 +32,30 @@ struct Func2 {
 
 // Functions of one and two arguments (names compared without case).
 const Func1 kFunc1[] = {
-    {"sin", [](double a) { return std::sin(a); }},     {"cos", [](double a) { return std::cos(a); }},
-    {"tan", [](double a) { return std::tan(a); }},     {"asin", [](double a) { return std::asin(a); }},
-    {"acos", [](double a) { return std::acos(a); }},   {"atan", [](double a) { return std::atan(a); }},
-    {"sinh", [](double a) { return std::sinh(a); }},   {"cosh", [](double a) { return std::cosh(a); }},
-    {"tanh", [](double a) { return std::tanh(a); }},   {"exp", [](double a) { return std::exp(a); }},
-    {"log", [](double a) { return std::log(a); }},     {"ln", [](double a) { return std::log(a); }},
-    {"log10", [](double a) { return std::log10(a); }}, {"sqrt", [](double a) { return std::sqrt(a); }},
-    {"abs", [](double a) { return std::fabs(a); }},    {"fabs", [](double a) { return std::fabs(a); }},
-    {"floor", [](double a) { return std::floor(a); }}, {"ceil", [](double a) { return std::ceil(a); }},
-    {"round", [](double a) { return std::round(a); }}, {"trunc", [](double a) { return std::trunc(a); }},
-    {"int", [](double a) { return std::trunc(a); }},   {"sqr", sqr},
-    {"sign", sign},                                    {"step", step},
+    {"sin", [](double a) { return std::sin(a); }},
+    {"cos", [](double a) { return std::cos(a); }},
+    {"tan", [](double a) { return std::tan(a); }},
+    {"asin", [](double a) { return std::asin(a); }},
+    {"acos", [](double a) { return std::acos(a); }},
+    {"atan", [](double a) { return std::atan(a); }},
+    {"sinh", [](double a) { return std::sinh(a); }},
+    {"cosh", [](double a) { return std::cosh(a); }},
+    {"tanh", [](double a) { return std::tanh(a); }},
+    {"exp", [](double a) { return std::exp(a); }},
+    {"log", [](double a) { return std::log(a); }},
+    {"ln", [](double a) { return std::log(a); }},
+    {"log10", [](double a) { return std::log10(a); }},
+    {"sqrt", [](double a) { return std::sqrt(a); }},
+    {"abs", [](double a) { return std::fabs(a); }},
+    {"fabs", [](double a) { return std::fabs(a); }},
+    {"floor", [](double a) { return std::floor(a); }},
+    {"ceil", [](double a) { return std::ceil(a); }},
+    {"round", [](double a) { return std::round(a); }},
+    {"trunc", [](double a) { return std::trunc(a); }},
+    {"int", [](double a) { return std::trunc(a); }},
+    {"sqr", sqr},
+    {"sign", sign},
+    {"step", step},
 };
 const Func2 kFunc2[] = {
     {"atan2", [](double a, double b) { return std::atan2(a, b); }},
@@ -94,7 +106,8 @@ class ExprCompiler {
     skipSpace();
     if (s_.substr(pos_, tok.size()) != tok) return false;
     // '<' must not take the first character of '<=' (and so on).
-    if (tok.size() == 1 && pos_ + 1 < s_.size() && s_[pos_ + 1] == '=' && std::string_view("<>!=").find(tok[0]) != std::string_view::npos)
+    if (tok.size() == 1 && pos_ + 1 < s_.size() && s_[pos_ + 1] == '=' &&
+        std::string_view("<>!=").find(tok[0]) != std::string_view::npos)
       return false;
     pos_ += tok.size();
     return true;
@@ -123,13 +136,20 @@ class ExprCompiler {
     additive();
     for (;;) {
       Op op;
-      if (accept("<=")) op = Op::Le;
-      else if (accept(">=")) op = Op::Ge;
-      else if (accept("==")) op = Op::Eq;
-      else if (accept("!=")) op = Op::Ne;
-      else if (accept("<")) op = Op::Lt;
-      else if (accept(">")) op = Op::Gt;
-      else return;
+      if (accept("<="))
+        op = Op::Le;
+      else if (accept(">="))
+        op = Op::Ge;
+      else if (accept("=="))
+        op = Op::Eq;
+      else if (accept("!="))
+        op = Op::Ne;
+      else if (accept("<"))
+        op = Op::Lt;
+      else if (accept(">"))
+        op = Op::Gt;
+      else
+        return;
       additive();
       emit(op);
     }
@@ -138,19 +158,26 @@ class ExprCompiler {
     using Op = FieldExpression::Op;
     multiplicative();
     for (;;) {
-      if (accept("+")) multiplicative(), emit(Op::Add);
-      else if (accept("-")) multiplicative(), emit(Op::Sub);
-      else return;
+      if (accept("+"))
+        multiplicative(), emit(Op::Add);
+      else if (accept("-"))
+        multiplicative(), emit(Op::Sub);
+      else
+        return;
     }
   }
   void multiplicative() {
     using Op = FieldExpression::Op;
     unary();
     for (;;) {
-      if (accept("*")) unary(), emit(Op::Mul);
-      else if (accept("/")) unary(), emit(Op::Div);
-      else if (accept("%")) unary(), emit(Op::Mod);
-      else return;
+      if (accept("*"))
+        unary(), emit(Op::Mul);
+      else if (accept("/"))
+        unary(), emit(Op::Div);
+      else if (accept("%"))
+        unary(), emit(Op::Mod);
+      else
+        return;
     }
   }
   void unary() {
@@ -189,7 +216,9 @@ class ExprCompiler {
   void name() {
     using Op = FieldExpression::Op;
     size_t start = pos_;
-    while (pos_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_')) ++pos_;
+    while (pos_ < s_.size() &&
+           (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_'))
+      ++pos_;
     std::string_view id = s_.substr(start, pos_ - start);
     skipSpace();
     if (pos_ < s_.size() && s_[pos_] == '(') return call(id, start);
@@ -201,7 +230,9 @@ class ExprCompiler {
     if (sameNoCase(id, "pi")) return emit(Op::Const, 0, M_PI);
     if (id == "e") return emit(Op::Const, 0, M_E);
     pos_ = start;
-    fail(fmt::format("unknown variable '{}' (the variables are x, y, z and F<tag>, the constants Pi and e)", id));
+    fail(fmt::format(
+        "unknown variable '{}' (the variables are x, y, z and F<tag>, the constants Pi and e)",
+        id));
   }
   int fieldSlot(int tag) {
     auto& f = out_.fields_;

@@ -31,10 +31,29 @@ class FieldExpression {
 
   // Opcodes (public for the compiler in field_expr.cpp).
   enum class Op : uint8_t {
-    Const, X, Y, Z, Field,  // push
-    Neg, Not,               // unary
-    Add, Sub, Mul, Div, Pow, Mod, Lt, Gt, Le, Ge, Eq, Ne, And, Or,  // binary
-    Call1, Call2,           // functions: `arg` is the function index
+    Const,
+    X,
+    Y,
+    Z,
+    Field,  // push
+    Neg,
+    Not,  // unary
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Pow,
+    Mod,
+    Lt,
+    Gt,
+    Le,
+    Ge,
+    Eq,
+    Ne,
+    And,
+    Or,  // binary
+    Call1,
+    Call2,  // functions: `arg` is the function index
   };
   struct Instr {
     Op op;

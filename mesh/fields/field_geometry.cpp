@@ -17,7 +17,9 @@ namespace {
 constexpr int kTriangle = 2;  // MSH type: 3-node triangle
 constexpr int kLine = 1;      // MSH type: 2-node line
 
-void push(std::vector<double>& out, const geo::Vec3& p) { out.insert(out.end(), {p.x(), p.y(), p.z()}); }
+void push(std::vector<double>& out, const geo::Vec3& p) {
+  out.insert(out.end(), {p.x(), p.y(), p.z()});
+}
 
 // The samples of a curve: its mesh nodes when it is meshed, then (Sampling minus their
 // number) points at equal parameter steps, the end points excluded (as Gmsh).
@@ -30,7 +32,8 @@ void sampleCurve(const FieldContext& ctx, int tag, int sampling, std::vector<dou
     meshed = int(e->numNodes());
   }
   const int n = sampling - meshed;
-  const int first = tangents ? 0 : 1, last = tangents ? n : n - 1;  // AttractorAnisoCurve keeps the ends
+  const int first = tangents ? 0 : 1,
+            last = tangents ? n : n - 1;  // AttractorAnisoCurve keeps the ends
   for (int i = first; i < last; ++i) {
     const double u = g.umin() + (g.umax() - g.umin()) * double(i) / (n - 1);
     push(out, g.point(u));
@@ -57,14 +60,15 @@ bool insideLoops(const std::vector<std::vector<double>>& loops, double u, double
 // over each triangle) when it is meshed, else a grid over its parameter domain (for a
 // plane surface, its frame's rectangle restricted to the inside of its curve loops; for
 // another, a grid of sampling x sampling parameters).
-void sampleSurface(const FieldContext& ctx, const NodeIndex& index, int tag, double spacing, int sampling,
-                   std::vector<double>& out) {
+void sampleSurface(const FieldContext& ctx, const NodeIndex& index, int tag, double spacing,
+                   int sampling, std::vector<double>& out) {
   const MeshEntity* e = ctx.mesh.find(2, tag);
   if (e && e->numElements() > 0) {
     for (const ElementBlock& b : e->blocks) {
       if (b.type != kTriangle) continue;
       for (size_t t = 0; t < b.size(); ++t) {
-        const double* p[3] = {index.xyz(b.nodes[3 * t]), index.xyz(b.nodes[3 * t + 1]), index.xyz(b.nodes[3 * t + 2])};
+        const double* p[3] = {index.xyz(b.nodes[3 * t]), index.xyz(b.nodes[3 * t + 1]),
+                              index.xyz(b.nodes[3 * t + 2])};
         double edge = 0;
         for (int k = 0; k < 3; ++k)
           edge = std::max(edge, std::hypot(p[k][0] - p[(k + 1) % 3][0], p[k][1] - p[(k + 1) % 3][1],
@@ -83,7 +87,8 @@ void sampleSurface(const FieldContext& ctx, const NodeIndex& index, int tag, dou
   if (g.kind != geo::SurfaceGeom::Kind::Plane) {
     const int n = std::max(2, sampling);
     for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) push(out, g.point(g.u0 + (g.u1 - g.u0) * i / (n - 1), g.v0 + (g.v1 - g.v0) * j / (n - 1)));
+      for (int j = 0; j < n; ++j)
+        push(out, g.point(g.u0 + (g.u1 - g.u0) * i / (n - 1), g.v0 + (g.v1 - g.v0) * j / (n - 1)));
     return;
   }
   std::vector<std::vector<double>> loops;
@@ -104,7 +109,8 @@ void sampleSurface(const FieldContext& ctx, const NodeIndex& index, int tag, dou
   }
   if (loops.empty()) return;
   const double h = spacing / std::sqrt(2.0);
-  const int nu = std::max(1, int(std::ceil((hi[0] - lo[0]) / h))), nv = std::max(1, int(std::ceil((hi[1] - lo[1]) / h)));
+  const int nu = std::max(1, int(std::ceil((hi[0] - lo[0]) / h))),
+            nv = std::max(1, int(std::ceil((hi[1] - lo[1]) / h)));
   for (int i = 0; i <= nu; ++i)
     for (int j = 0; j <= nv; ++j) {
       const double u = lo[0] + (hi[0] - lo[0]) * i / nu, v = lo[1] + (hi[1] - lo[1]) * j / nv;
@@ -128,7 +134,8 @@ class DistanceNode : public FieldNode {
 
 // The tags of `list` that exist in the model (a warning for each other one).
 template <class Map>
-std::vector<int> existing(const FieldReader& r, const char* list, const Map& entities, const char* what) {
+std::vector<int> existing(const FieldReader& r, const char* list, const Map& entities,
+                          const char* what) {
   std::vector<int> out;
   for (int t : r.tags(list)) {
     if (entities.count(t))
@@ -144,8 +151,13 @@ std::vector<int> existing(const FieldReader& r, const char* list, const Map& ent
 class AttractorAnisoNode : public FieldNode {
  public:
   AttractorAnisoNode(const FieldReader& r, std::vector<double> xyz, std::vector<double> tangents)
-      : tree_(std::move(xyz)), tangents_(std::move(tangents)), dmin_(r.number("DistMin")), dmax_(r.number("DistMax")),
-        tmin_(r.number("SizeMinTangent")), tmax_(r.number("SizeMaxTangent")), nmin_(r.number("SizeMinNormal")),
+      : tree_(std::move(xyz)),
+        tangents_(std::move(tangents)),
+        dmin_(r.number("DistMin")),
+        dmax_(r.number("DistMax")),
+        tmin_(r.number("SizeMinTangent")),
+        tmax_(r.number("SizeMaxTangent")),
+        nmin_(r.number("SizeMinNormal")),
         nmax_(r.number("SizeMaxNormal")) {}
   bool isotropic() const override { return false; }
   // As Gmsh: the isotropic value is the distance (at least 0.05).
@@ -168,10 +180,12 @@ class AttractorAnisoNode : public FieldNode {
     };
     const double lt = lerp(tmin_, tmax_), ln = lerp(nmin_, nmax_);
     const geo::Vec3 t(tangents_[3 * i], tangents_[3 * i + 1], tangents_[3 * i + 2]);
-    geo::Vec3 n0 = t.cross(std::fabs(t.x()) > std::fabs(t.y()) ? geo::Vec3::UnitY() : geo::Vec3::UnitX());
+    geo::Vec3 n0 =
+        t.cross(std::fabs(t.x()) > std::fabs(t.y()) ? geo::Vec3::UnitY() : geo::Vec3::UnitX());
     if (n0.norm() > 0) n0.normalize();
     const geo::Vec3 n1 = t.cross(n0);
-    const Eigen::Matrix3d M = t * t.transpose() / (lt * lt) + (n0 * n0.transpose() + n1 * n1.transpose()) / (ln * ln);
+    const Eigen::Matrix3d M =
+        t * t.transpose() / (lt * lt) + (n0 * n0.transpose() + n1 * n1.transpose()) / (ln * ln);
     m[0] = M(0, 0), m[1] = M(1, 1), m[2] = M(2, 2), m[3] = M(0, 1), m[4] = M(0, 2), m[5] = M(1, 2);
   }
 
@@ -186,9 +200,11 @@ class AttractorAnisoNode : public FieldNode {
 // Adds the boundary of entity (dim, tag) down to points.
 void addBoundary(const geo::Model& m, int dim, int tag, std::set<int> out[4]) {
   if (dim == 3 && m.volumes().count(tag))
-    for (int s : m.volumes().at(tag).surfaces) out[2].insert(std::abs(s)), addBoundary(m, 2, std::abs(s), out);
+    for (int s : m.volumes().at(tag).surfaces)
+      out[2].insert(std::abs(s)), addBoundary(m, 2, std::abs(s), out);
   if (dim == 2 && m.surfaces().count(tag))
-    for (int c : m.surfaces().at(tag).curves) out[1].insert(std::abs(c)), addBoundary(m, 1, std::abs(c), out);
+    for (int c : m.surfaces().at(tag).curves)
+      out[1].insert(std::abs(c)), addBoundary(m, 1, std::abs(c), out);
   if (dim == 1 && m.curves().count(tag)) {
     const geo::Curve& c = m.curves().at(tag);
     out[0].insert(c.beg);
@@ -198,7 +214,9 @@ void addBoundary(const geo::Model& m, int dim, int tag, std::set<int> out[4]) {
 
 struct EntitySet {
   std::set<int> tags[4];
-  bool contains(const FieldEntity& e) const { return e.dim >= 0 && e.dim <= 3 && tags[e.dim].count(e.tag); }
+  bool contains(const FieldEntity& e) const {
+    return e.dim >= 0 && e.dim <= 3 && tags[e.dim].count(e.tag);
+  }
 };
 
 // The listed entities, with their boundaries (IncludeBoundary) and the entities
@@ -242,7 +260,8 @@ class RestrictNode : public FieldNode {
 // unknown (as Gmsh).
 class ConstantNode : public FieldNode {
  public:
-  explicit ConstantNode(const FieldReader& r) : vin_(r.number("VIn")), vout_(r.number("VOut")), set_(entitySet(r)) {}
+  explicit ConstantNode(const FieldReader& r)
+      : vin_(r.number("VIn")), vout_(r.number("VOut")), set_(entitySet(r)) {}
   double value(double, double, double, const FieldEntity& e) const override {
     if (e.dim < 0) return kNoSize;
     return set_.contains(e) ? vin_ : vout_;
@@ -258,7 +277,8 @@ class ConstantNode : public FieldNode {
 // nearest boundary element of boundary entity i, at distance d_i.
 class ExtendNode : public FieldNode {
  public:
-  explicit ExtendNode(const FieldReader& r) : sizeMax_(r.number("SizeMax")), ratio_(std::max(1.0, r.number("Ratio"))) {
+  explicit ExtendNode(const FieldReader& r)
+      : sizeMax_(r.number("SizeMax")), ratio_(std::max(1.0, r.number("Ratio"))) {
     const geo::Model& m = r.ctx.model;
     const bool embedded = r.flag("IncludeEmbedded");
     const NodeIndex index(r.ctx.mesh);
@@ -298,7 +318,8 @@ class ExtendNode : public FieldNode {
 
  private:
   struct Boundary {
-    Boundary(std::vector<double> xyz, std::vector<double> s) : tree(std::move(xyz)), sizes(std::move(s)) {}
+    Boundary(std::vector<double> xyz, std::vector<double> s)
+        : tree(std::move(xyz)), sizes(std::move(s)) {}
     PointTree tree;  // element barycentres
     std::vector<double> sizes;
   };
@@ -339,7 +360,8 @@ std::unique_ptr<FieldNode> makeDistance(const FieldReader& r) {
   const int sampling = r.integer("Sampling");
   std::vector<double> xyz;
   for (int t : existing(r, "PointsList", m.points(), "point")) push(xyz, m.point(t).x);
-  for (int t : existing(r, "CurvesList", m.curves(), "curve")) sampleCurve(r.ctx, t, sampling, xyz, nullptr);
+  for (int t : existing(r, "CurvesList", m.curves(), "curve"))
+    sampleCurve(r.ctx, t, sampling, xyz, nullptr);
   const std::vector<int> surfaces = existing(r, "SurfacesList", m.surfaces(), "surface");
   std::optional<NodeIndex> index;  // built once, only when needed
   if (!surfaces.empty()) index.emplace(r.ctx.mesh);
@@ -347,7 +369,8 @@ std::unique_ptr<FieldNode> makeDistance(const FieldReader& r) {
     const MeshEntity* e = r.ctx.mesh.find(2, t);
     const BBox box = e ? e->box : BBox{};
     const double diag = box.empty ? r.ctx.modelSize
-                                  : std::hypot(box.max[0] - box.min[0], box.max[1] - box.min[1], box.max[2] - box.min[2]);
+                                  : std::hypot(box.max[0] - box.min[0], box.max[1] - box.min[1],
+                                               box.max[2] - box.min[2]);
     sampleSurface(r.ctx, *index, t, diag / std::max(1, sampling), sampling, xyz);
   }
   return std::make_unique<DistanceNode>(std::move(xyz));
@@ -360,8 +383,14 @@ std::unique_ptr<FieldNode> makeAttractorAnisoCurve(const FieldReader& r) {
   return std::make_unique<AttractorAnisoNode>(r, std::move(xyz), std::move(tangents));
 }
 
-std::unique_ptr<FieldNode> makeRestrict(const FieldReader& r) { return std::make_unique<RestrictNode>(r); }
-std::unique_ptr<FieldNode> makeConstant(const FieldReader& r) { return std::make_unique<ConstantNode>(r); }
-std::unique_ptr<FieldNode> makeExtend(const FieldReader& r) { return std::make_unique<ExtendNode>(r); }
+std::unique_ptr<FieldNode> makeRestrict(const FieldReader& r) {
+  return std::make_unique<RestrictNode>(r);
+}
+std::unique_ptr<FieldNode> makeConstant(const FieldReader& r) {
+  return std::make_unique<ConstantNode>(r);
+}
+std::unique_ptr<FieldNode> makeExtend(const FieldReader& r) {
+  return std::make_unique<ExtendNode>(r);
+}
 
 }  // namespace geovm::mesh

@@ -166,7 +166,7 @@ const char* kindName(FieldOptionType t) {
 }
 
 const char* valueName(const FieldValue& v) {
-  return std::holds_alternative<double>(v) ? "a number"
+  return std::holds_alternative<double>(v)        ? "a number"
          : std::holds_alternative<std::string>(v) ? "a string"
                                                   : "a list";
 }
@@ -182,7 +182,8 @@ const FieldOptionSpec& optionSpec(const FieldTypeSpec& type, std::string_view na
   std::string names;
   for (const FieldOptionSpec& o : type.options)
     if (!o.canonical) names += std::string(names.empty() ? "" : ", ") + o.name;
-  throw ScriptError(fmt::format("Field {} of type {} has no option '{}' (its options: {})", tag, type.name, name, names));
+  throw ScriptError(fmt::format("Field {} of type {} has no option '{}' (its options: {})", tag,
+                                type.name, name, names));
 }
 
 }  // namespace
@@ -219,8 +220,8 @@ void FieldDefinition::set(std::string_view name, const FieldValue& value, int ta
                   : list  ? std::holds_alternative<std::vector<double>>(v)
                           : std::holds_alternative<std::string>(v);
   if (!ok)
-    throw ScriptError(fmt::format("Field {} ({}): option '{}' needs {}, not {}", tag, type->name, name,
-                                  kindName(o.type), valueName(value)));
+    throw ScriptError(fmt::format("Field {} ({}): option '{}' needs {}, not {}", tag, type->name,
+                                  name, kindName(o.type), valueName(value)));
   options[o.name] = std::move(v);
 }
 

@@ -35,7 +35,8 @@ void forSavedBlocks(const Mesh& mesh, const SaveSet& set, Fn&& fn) {
 // "Physical<Kind><tag>" (`kinds` names dimensions 0 to 3), with spaces made '_'.
 std::string solverGroupName(const Mesh& mesh, int dim, int tag, const char* const kinds[4]) {
   auto it = mesh.physicalNames().find({dim, tag});
-  std::string name = it != mesh.physicalNames().end() ? it->second : fmt::format("Physical{}{}", kinds[dim], tag);
+  std::string name =
+      it != mesh.physicalNames().end() ? it->second : fmt::format("Physical{}{}", kinds[dim], tag);
   std::replace(name.begin(), name.end(), ' ', '_');
   return name;
 }
@@ -185,7 +186,9 @@ void writeVtk(const Mesh& mesh, const std::string& path, const WriteSettings& s)
     // cell types, then (as Gmsh, when some saved entity is in a physical group) each
     // cell's first physical group, signed, or -1, as CELL_DATA CellEntityIds
     bool groups = false;
-    forSavedBlocks(mesh, set, [&](const MeshEntity& e, const ElementBlock&) { groups |= !e.physicals.empty(); });
+    forSavedBlocks(mesh, set, [&](const MeshEntity& e, const ElementBlock&) {
+      groups |= !e.physicals.empty();
+    });
     for (int pass = 0; pass < (groups ? 2 : 1); pass++) {
       if (pass == 0)
         o.put(fmt::format("\nCELL_TYPES {}\n", cells));
@@ -333,11 +336,11 @@ struct MeditSection {
 };
 const std::vector<MeditSection>& meditSections() {
   static const std::vector<MeditSection> table = {
-      {1, "Edges", {}},         {8, "EdgesP2", {}},
-      {2, "Triangles", {}},     {9, "TrianglesP2", {}},
+      {1, "Edges", {}},          {8, "EdgesP2", {}},
+      {2, "Triangles", {}},      {9, "TrianglesP2", {}},
       {3, "Quadrilaterals", {}}, {10, "QuadrilateralsQ2", {}},
-      {4, "Tetrahedra", {}},    {11, "TetrahedraP2", {0, 1, 2, 3, 4, 5, 6, 7, 9, 8}},
-      {5, "Hexahedra", {}},     {6, "Prisms", {}},
+      {4, "Tetrahedra", {}},     {11, "TetrahedraP2", {0, 1, 2, 3, 4, 5, 6, 7, 9, 8}},
+      {5, "Hexahedra", {}},      {6, "Prisms", {}},
       {7, "Pyramids", {}}};
   return table;
 }
@@ -348,7 +351,8 @@ void writeMedit(const Mesh& mesh, const std::string& path, const WriteSettings& 
   SaveSet set = io::selectForSave(mesh, s.saveAll);
   forSavedBlocks(mesh, set, [&](const MeshEntity&, const ElementBlock& b) {
     const auto& t = meditSections();
-    if (b.type != 15 && std::none_of(t.begin(), t.end(), [&](const MeditSection& m) { return m.type == b.type; }))
+    if (b.type != 15 &&
+        std::none_of(t.begin(), t.end(), [&](const MeditSection& m) { return m.type == b.type; }))
       unsupported("Medit", b.type);
   });
   io::writeFile(path, [&](Out& o) {
@@ -463,7 +467,7 @@ void writeInp(const Mesh& mesh, const std::string& path, const WriteSettings& s)
     o.put("******* E L E M E N T S *************\n");
     std::map<std::pair<int, int>, std::vector<size_t>> groups;
     forSavedBlocks(mesh, set, [&](const MeshEntity& e, const ElementBlock& b) {
-      if (b.type == 15) return;                // point elements have no Abaqus type
+      if (b.type == 15) return;  // point elements have no Abaqus type
       const InpType* it = inpType(b.type);
       const int n = b.nodesPerElement();
       o.put(fmt::format("*ELEMENT, type={}, ELSET={}{}\n", it->name, dimName(e.dim), e.tag));
@@ -484,7 +488,8 @@ void writeInp(const Mesh& mesh, const std::string& path, const WriteSettings& s)
       }
     });
     for (auto& [key, ids] : groups) {
-      o.put(fmt::format("*ELSET,ELSET={}\n", solverGroupName(mesh, key.first, key.second, kInpKinds)));
+      o.put(fmt::format("*ELSET,ELSET={}\n",
+                        solverGroupName(mesh, key.first, key.second, kInpKinds)));
       idLines(o, ids);
     }
     if (s.saveGroupsOfNodes) {
@@ -635,7 +640,8 @@ void writeSu2(const Mesh& mesh, const std::string& path, const WriteSettings& s)
   SaveSet set = io::selectForSave(mesh, s.saveAll);
   int dim = 0;
   for (const MeshEntity& e : mesh.entities()) dim = std::max(dim, e.dim);
-  if (dim < 2) throw ScriptError(fmt::format("SU2 mesh output valid only for 2D or 3D models (not {}D)", dim));
+  if (dim < 2)
+    throw ScriptError(fmt::format("SU2 mesh output valid only for 2D or 3D models (not {}D)", dim));
   auto su2Type = [](int type) {
     const VtkType* v = vtkType(type);
     if (!v || elementType(type).order != 1 || type == 15) unsupported("SU2", type);
@@ -688,7 +694,8 @@ void writeSu2(const Mesh& mesh, const std::string& path, const WriteSettings& s)
     if (markers.empty()) return;
     o.put(fmt::format("NMARK= {}\n", markers.size()));
     for (auto [g, n] : markers) {
-      o.put(fmt::format("MARKER_TAG= {}\nMARKER_ELEMS= {}\n", solverGroupName(mesh, g->dim, g->tag, kUnvKinds), n));
+      o.put(fmt::format("MARKER_TAG= {}\nMARKER_ELEMS= {}\n",
+                        solverGroupName(mesh, g->dim, g->tag, kUnvKinds), n));
       for (int t : g->entities)
         if (const MeshEntity* e = mesh.find(g->dim, std::abs(t)))
           for (Family fam : kGmshFamilyOrder)
@@ -710,12 +717,18 @@ struct UnvType {
 
 const UnvType* unvType(int type) {
   static const std::vector<UnvType> table = {
-      {1, 21, {}},  {8, 24, {0, 2, 1}},
-      {2, 91, {}},  {9, 92, {0, 3, 1, 4, 2, 5}},
-      {3, 94, {}},  {16, 95, {0, 4, 1, 5, 2, 6, 3, 7}},
-      {4, 111, {}}, {11, 118, {0, 4, 1, 5, 2, 6, 7, 9, 8, 3}},
-      {5, 115, {}}, {17, 116, {0, 8, 1, 11, 2, 13, 3, 9, 10, 12, 14, 15, 4, 16, 5, 18, 6, 19, 7, 17}},
-      {6, 112, {}}, {18, 113, {0, 6, 1, 9, 2, 7, 8, 10, 11, 3, 12, 4, 14, 5, 13}}};
+      {1, 21, {}},
+      {8, 24, {0, 2, 1}},
+      {2, 91, {}},
+      {9, 92, {0, 3, 1, 4, 2, 5}},
+      {3, 94, {}},
+      {16, 95, {0, 4, 1, 5, 2, 6, 3, 7}},
+      {4, 111, {}},
+      {11, 118, {0, 4, 1, 5, 2, 6, 7, 9, 8, 3}},
+      {5, 115, {}},
+      {17, 116, {0, 8, 1, 11, 2, 13, 3, 9, 10, 12, 14, 15, 4, 16, 5, 18, 6, 19, 7, 17}},
+      {6, 112, {}},
+      {18, 113, {0, 6, 1, 9, 2, 7, 8, 10, 11, 3, 12, 4, 14, 5, 13}}};
   for (const UnvType& t : table)
     if (t.gmsh == type) return &t;
   return nullptr;

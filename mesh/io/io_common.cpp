@@ -159,7 +159,8 @@ void writeMesh(const Mesh& mesh, const std::string& path, const WriteSettings& s
   }
   const FormatRow* r = formatRow(f);
   if (!r)
-    throw ScriptError(fmt::format("mesh format {} is not implemented (writing '{}')", s.format, path));
+    throw ScriptError(
+        fmt::format("mesh format {} is not implemented (writing '{}')", s.format, path));
   r->write(mesh, path, s);
 }
 

@@ -10,8 +10,8 @@
 
 #include "common/atomic_file.h"
 #include "common/source_loc.h"
-#include "mesh/mesh_data.h"
 #include "mesh/io/mesh_io.h"
+#include "mesh/mesh_data.h"
 
 namespace geovm::mesh::io {
 

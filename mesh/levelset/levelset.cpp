@@ -79,7 +79,8 @@ void LevelSets::addPlane(int tag, const std::vector<double>& v) {
     if (v.size() == 6) {
       std::copy(v.begin() + 3, v.begin() + 6, n);
     } else {
-      double u[3] = {v[3] - v[0], v[4] - v[1], v[5] - v[2]}, w[3] = {v[6] - v[0], v[7] - v[1], v[8] - v[2]};
+      double u[3] = {v[3] - v[0], v[4] - v[1], v[5] - v[2]},
+             w[3] = {v[6] - v[0], v[7] - v[1], v[8] - v[2]};
       n[0] = u[1] * w[2] - u[2] * w[1];
       n[1] = u[2] * w[0] - u[0] * w[2];
       n[2] = u[0] * w[1] - u[1] * w[0];
@@ -135,8 +136,8 @@ void LevelSets::addMathEval(int tag, const std::string& expression) {
   if (!ls.expr->compile(expression, error))
     throw ScriptError(fmt::format("Levelset MathEval ({}): {}", tag, error));
   if (!ls.expr->fields().empty())
-    throw ScriptError(fmt::format("Levelset MathEval ({}): a level set cannot read fields (F{})", tag,
-                                  ls.expr->fields().front()));
+    throw ScriptError(fmt::format("Levelset MathEval ({}): a level set cannot read fields (F{})",
+                                  tag, ls.expr->fields().front()));
   add(std::move(ls));
 }
 
@@ -196,10 +197,10 @@ double LevelSets::value(int tag, double x, double y, double z) const {
   const LevelSet& ls = get(tag);
   const std::vector<double>& p = ls.params;
   switch (ls.kind) {
-    case Kind::Plane:
-      return p[0] * x + p[1] * y + p[2] * z + p[3];
+    case Kind::Plane: return p[0] * x + p[1] * y + p[2] * z + p[3];
     case Kind::Sphere: {
-      double d = std::sqrt((x - p[0]) * (x - p[0]) + (y - p[1]) * (y - p[1]) + (z - p[2]) * (z - p[2]));
+      double d =
+          std::sqrt((x - p[0]) * (x - p[0]) + (y - p[1]) * (y - p[1]) + (z - p[2]) * (z - p[2]));
       return p[3] >= 0 ? d - p[3] : -p[3] - d;
     }
     case Kind::Quadric: {
@@ -211,8 +212,7 @@ double LevelSets::value(int tag, double x, double y, double z) const {
       }
       return v;
     }
-    case Kind::MathEval:
-      return ls.expr->eval(x, y, z, nullptr);
+    case Kind::MathEval: return ls.expr->eval(x, y, z, nullptr);
     default: {
       std::vector<int> prims = primitives(tag);
       std::vector<double> vals(prims.size());

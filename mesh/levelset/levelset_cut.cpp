@@ -29,9 +29,9 @@ constexpr int kLineChild = 70;   // MSH_LIN_C: a piece of a split curve element
 struct SubVertex {
   std::array<double, 3> x;
   std::vector<double> vals;
-  Tag node = 0;      // the mesh node (0: not numbered yet)
+  Tag node = 0;        // the mesh node (0: not numbered yet)
   Tag ea = 0, eb = 0;  // on the element edge (ea, eb) (ea = node, eb = 0: a node itself)
-  int key = -1;      // interior points: index in the element's table
+  int key = -1;        // interior points: index in the element's table
 };
 
 struct SubTri {
@@ -59,7 +59,8 @@ class Cutter {
   void cutPoint(const MeshEntity& e, const ElementBlock& b, size_t k);
   void cutLine(const MeshEntity& e, const ElementBlock& b, size_t k);
   void cutSurfaceElement(const MeshEntity& e, const ElementBlock& b, size_t k);
-  void addBorderLines(const MeshEntity& e, const std::vector<SubVertex>& sv, const std::vector<SubTri>& tris);
+  void addBorderLines(const MeshEntity& e, const std::vector<SubVertex>& sv,
+                      const std::vector<SubTri>& tris);
   Tag edgeNode(Tag a, Tag b, size_t prim, std::array<double, 3>* x, std::vector<double>* vals);
   Tag newNode(const std::array<double, 3>& x);
   void splitDisconnectedBorders(const std::set<int>& before);
@@ -156,7 +157,8 @@ void Cutter::assignLsPhysical(int reg, int physTag, int lsTag) {
 const std::vector<double>& Cutter::nodeValues(Tag n) {
   auto it = values_.find(n);
   if (it != values_.end()) return it->second;
-  if (!nodes_.has(n)) throw ScriptError(fmt::format("Levelset cut: element node {} does not exist", n));
+  if (!nodes_.has(n))
+    throw ScriptError(fmt::format("Levelset cut: element node {} does not exist", n));
   const double* x = nodes_.xyz(n);
   std::vector<double> v(prims_.size());
   for (size_t k = 0; k < prims_.size(); ++k) v[k] = sets_.value(prims_[k], x[0], x[1], x[2]);
@@ -175,7 +177,8 @@ Tag Cutter::newNode(const std::array<double, 3>& x) {
 
 // The node where primitive `prim` crosses the edge (a, b), shared by every element of
 // the edge (computed from the edge's lower node tag, so that all compute the same).
-Tag Cutter::edgeNode(Tag a, Tag b, size_t prim, std::array<double, 3>* x, std::vector<double>* vals) {
+Tag Cutter::edgeNode(Tag a, Tag b, size_t prim, std::array<double, 3>* x,
+                     std::vector<double>* vals) {
   if (a > b) std::swap(a, b);
   const std::vector<double>& va = nodeValues(a);
   const std::vector<double>& vb = nodeValues(b);
@@ -219,7 +222,8 @@ void Cutter::cutLine(const MeshEntity& e, const ElementBlock& b, size_t k) {
   const std::vector<double> v0 = nodeValues(nd[0]), v1 = nodeValues(nd[1]);
   std::vector<std::pair<double, size_t>> cuts;  // (parameter, primitive)
   for (size_t p = 0; p < prims_.size(); ++p)
-    if ((v0[p] < 0 && v1[p] > 0) || (v0[p] > 0 && v1[p] < 0)) cuts.push_back({v0[p] / (v0[p] - v1[p]), p});
+    if ((v0[p] < 0 && v1[p] > 0) || (v0[p] > 0 && v1[p] < 0))
+      cuts.push_back({v0[p] / (v0[p] - v1[p]), p});
   std::sort(cuts.begin(), cuts.end());
   auto sideAt = [&](double t) {
     std::vector<double> v(prims_.size());
@@ -244,7 +248,8 @@ void Cutter::cutLine(const MeshEntity& e, const ElementBlock& b, size_t k) {
   }
   Tag from = nd[0];
   for (const auto& [end, side] : ends) {
-    const Tag to = end < cuts.size() ? edgeNode(nd[0], nd[1], cuts[end].second, nullptr, nullptr) : nd[1];
+    const Tag to =
+        end < cuts.size() ? edgeNode(nd[0], nd[1], cuts[end].second, nullptr, nullptr) : nd[1];
     const Tag pair[2] = {from, to};
     copyElement(side, e, kLineChild, pair, ++numEle_);
     from = to;
@@ -277,7 +282,8 @@ void Cutter::cutSurfaceElement(const MeshEntity& e, const ElementBlock& b, size_
       std::vector<std::pair<Tag, Tag>> r;
       for (int i = 0; i < nn; ++i) {
         Tag p = nd[i], q = nd[(i + 1) % nn];
-        bool on = s.eb ? ((s.ea == p && s.eb == q) || (s.ea == q && s.eb == p)) : (s.ea == p || s.ea == q);
+        bool on = s.eb ? ((s.ea == p && s.eb == q) || (s.ea == q && s.eb == p))
+                       : (s.ea == p || s.ea == q);
         if (s.key < 0 && on) r.push_back({p, q});
       }
       return r;
@@ -303,7 +309,8 @@ void Cutter::cutSurfaceElement(const MeshEntity& e, const ElementBlock& b, size_
     } else {
       const double t = sv[a].vals[p] / (sv[a].vals[p] - sv[c].vals[p]);
       v.vals.resize(prims_.size());
-      for (size_t q = 0; q < prims_.size(); ++q) v.vals[q] = sv[a].vals[q] + t * (sv[c].vals[q] - sv[a].vals[q]);
+      for (size_t q = 0; q < prims_.size(); ++q)
+        v.vals[q] = sv[a].vals[q] + t * (sv[c].vals[q] - sv[a].vals[q]);
       v.vals[p] = 0;
       for (int i = 0; i < 3; ++i) v.x[i] = sv[a].x[i] + t * (sv[c].x[i] - sv[a].x[i]);
       v.key = int(sv.size());
@@ -381,7 +388,8 @@ void Cutter::cutSurfaceElement(const MeshEntity& e, const ElementBlock& b, size_
 
 // The level-set line elements of a cut surface element: the sub-edges between an
 // inside and an outside piece `tris` of the element (vertices `sv`).
-void Cutter::addBorderLines(const MeshEntity& e, const std::vector<SubVertex>& sv, const std::vector<SubTri>& tris) {
+void Cutter::addBorderLines(const MeshEntity& e, const std::vector<SubVertex>& sv,
+                            const std::vector<SubTri>& tris) {
   // The level-set lines: the edges between an inside and an outside piece.
   std::map<std::pair<int, int>, int> edgeSide;  // sub-edge -> 1 inside, 2 outside, 3 both
   std::vector<std::pair<int, int>> order;
@@ -415,7 +423,8 @@ void Cutter::addBorderLines(const MeshEntity& e, const std::vector<SubVertex>& s
     for (const auto& [r, groups] : physicals_[1])
       if (groups.count(lsTag)) physTaken = true;
     const int reg = borderTag(lsTag, taken, maxElem_[1], borderElem_);
-    const int physTag = e.physicals.empty() ? 0 : borderTag(lsTag, physTaken, maxPhys_[1], borderPhys_);
+    const int physTag =
+        e.physicals.empty() ? 0 : borderTag(lsTag, physTaken, maxPhys_[1], borderPhys_);
     ElementBlock& lb = out_.entity(1, reg).block(kLineBorder);
     lb.tags.push_back(tag);
     lb.nodes.insert(lb.nodes.end(), {sv[c].node, sv[a].node});  // Gmsh's orientation
@@ -436,7 +445,8 @@ void Cutter::splitDisconnectedBorders(const std::set<int>& before) {
     for (;;) {
       ElementBlock& b = out_.find(1, reg)->block(kLineBorder);
       std::vector<std::pair<Tag, std::array<Tag, 2>>> rest;
-      for (size_t i = 0; i < b.size(); ++i) rest.push_back({b.tags[i], {b.nodes[2 * i], b.nodes[2 * i + 1]}});
+      for (size_t i = 0; i < b.size(); ++i)
+        rest.push_back({b.tags[i], {b.nodes[2 * i], b.nodes[2 * i + 1]}});
       if (rest.empty()) break;
       std::vector<std::pair<Tag, std::array<Tag, 2>>> chain{rest.front()};
       rest.erase(rest.begin());
@@ -446,10 +456,14 @@ void Cutter::splitDisconnectedBorders(const std::set<int>& before) {
         if (a == v1 || c == v1 || a == v2 || c == v2) {
           chain.push_back(rest[i]);
           rest.erase(rest.begin() + long(i));
-          if (v1 == a) v1 = c;
-          else if (v1 == c) v1 = a;
-          else if (v2 == a) v2 = c;
-          else v2 = a;
+          if (v1 == a)
+            v1 = c;
+          else if (v1 == c)
+            v1 = a;
+          else if (v2 == a)
+            v2 = c;
+          else
+            v2 = a;
           i = 0;
         } else {
           ++i;
@@ -497,9 +511,7 @@ void Cutter::classifyNodes() {
   }
   // Bounding boxes from the elements' nodes (polygons included).
   for (MeshEntity& e : out_.entities()) {
-    auto addNode = [&](Tag n) {
-      e.box.add(nodes_.has(n) ? nodes_.xyz(n) : newXyz_.at(n).data());
-    };
+    auto addNode = [&](Tag n) { e.box.add(nodes_.has(n) ? nodes_.xyz(n) : newXyz_.at(n).data()); };
     for (const ElementBlock& b : e.blocks)
       for (Tag n : b.nodes) addNode(n);
     if (e.dim == 2)
@@ -520,7 +532,8 @@ Mesh Cutter::run() {
   const MeshEntity* lastSurface = nullptr;
   for (const MeshEntity& e : in_.entities()) {
     if (e.dim == 3 && e.numElements())
-      throw ScriptError(fmt::format("Levelset cut of volume meshes (volume {}) is not implemented yet", e.tag));
+      throw ScriptError(
+          fmt::format("Levelset cut of volume meshes (volume {}) is not implemented yet", e.tag));
     if (e.dim == 2) lastSurface = &e;
   }
   for (const MeshEntity& e : in_.entities()) {
@@ -533,7 +546,8 @@ Mesh Cutter::run() {
         const ElementType& t = elementType(b.type);
         if (t.family != fam || !b.size()) continue;
         if (t.order > 1)
-          throw ScriptError(fmt::format("Levelset cut of {} elements is not implemented yet", t.name));
+          throw ScriptError(
+              fmt::format("Levelset cut of {} elements is not implemented yet", t.name));
         for (size_t k = 0; k < b.size(); ++k) {
           if (t.family == Family::Point)
             cutPoint(e, b, k);
@@ -543,8 +557,7 @@ Mesh Cutter::run() {
             cutSurfaceElement(e, b, k);
         }
       }
-    if (&e == lastSurface && borderLines_ > bordersBefore)
-      splitDisconnectedBorders(linesBefore);
+    if (&e == lastSurface && borderLines_ > bordersBefore) splitDisconnectedBorders(linesBefore);
   }
   classifyNodes();
   for (MeshEntity& e : out_.entities()) {

@@ -54,7 +54,8 @@ std::vector<Pair> interiorPairs(const std::vector<Tag>& tri) {
   std::vector<Pair> out;
   for (size_t i = 0; i + 1 < h.size(); ++i) {
     if (h[i].lo != h[i + 1].lo || h[i].hi != h[i + 1].hi) continue;
-    if (i + 2 < h.size() && h[i + 2].lo == h[i].lo && h[i + 2].hi == h[i].hi) continue;  // non-manifold
+    if (i + 2 < h.size() && h[i + 2].lo == h[i].lo && h[i + 2].hi == h[i].hi)
+      continue;  // non-manifold
     const Half &x = h[i], &y = h[i + 1];
     const Tag a = tri[3 * x.t + size_t(x.k)], b = tri[3 * x.t + size_t((x.k + 1) % 3)];
     const Tag c = tri[3 * x.t + size_t((x.k + 2) % 3)], d = tri[3 * y.t + size_t((y.k + 2) % 3)];
@@ -69,7 +70,8 @@ std::vector<Pair> interiorPairs(const std::vector<Tag>& tri) {
 // Coordinates of the 4 nodes of a quadrangle and its two triangles' mean normal.
 double pairEta(const Pair& p, const NodeCoords& coords) {
   double xyz[12];
-  for (int k = 0; k < 4; ++k) std::copy(coords(p.quad[size_t(k)]), coords(p.quad[size_t(k)]) + 3, xyz + 3 * k);
+  for (int k = 0; k < 4; ++k)
+    std::copy(coords(p.quad[size_t(k)]), coords(p.quad[size_t(k)]) + 3, xyz + 3 * k);
   const V3 a = vec(xyz), d = vec(xyz + 3), b = vec(xyz + 6), c = vec(xyz + 9);
   const V3 n = (b - a).cross(c - a).normalized() + (a - b).cross(d - b).normalized();
   if (n.norm() < 1e-12) return 0.0;
@@ -104,7 +106,8 @@ RecombineStats recombineTriangles(MeshEntity& e, const NodeCoords& coords,
     edges.push_back({int(p.t1), int(p.t2), eta});
     edgePair.push_back(i);
   }
-  std::vector<int> mate = algorithm == 1 ? blossomMatching(int(n), edges) : greedyMatching(int(n), edges);
+  std::vector<int> mate =
+      algorithm == 1 ? blossomMatching(int(n), edges) : greedyMatching(int(n), edges);
   // New blocks: the unmatched triangles, then the quadrangles (in the order of their
   // first triangle), on the old tags, lowest first.
   std::vector<Tag> tags = tb->tags;
@@ -114,7 +117,8 @@ RecombineStats recombineTriangles(MeshEntity& e, const NodeCoords& coords,
     pairOf[uint64_t(edges[k].a) << 32 | uint64_t(edges[k].b)] = edgePair[k];
   ElementBlock tris{kTriangle, {}, {}}, quads{kQuadrangle, {}, {}};
   for (size_t t = 0; t < n; ++t)
-    if (mate[t] < 0) tris.nodes.insert(tris.nodes.end(), tri.begin() + long(3 * t), tri.begin() + long(3 * t + 3));
+    if (mate[t] < 0)
+      tris.nodes.insert(tris.nodes.end(), tri.begin() + long(3 * t), tri.begin() + long(3 * t + 3));
   for (size_t t = 0; t < n; ++t) {
     const int m = mate[t];
     if (m < 0 || size_t(m) < t) continue;
@@ -126,9 +130,11 @@ RecombineStats recombineTriangles(MeshEntity& e, const NodeCoords& coords,
   const size_t nt = tris.nodes.size() / 3, nq = quads.nodes.size() / 4;
   tris.tags.assign(tags.begin(), tags.begin() + long(nt));
   quads.tags.assign(tags.begin() + long(nt), tags.begin() + long(nt + nq));
-  if (!tags.empty() && tags.back() + 1 == nextElement && tags.back() - tags.front() + 1 == tags.size())
+  if (!tags.empty() && tags.back() + 1 == nextElement &&
+      tags.back() - tags.front() + 1 == tags.size())
     nextElement = tags.front() + nt + nq;
-  std::erase_if(e.blocks, [](const ElementBlock& b) { return b.type == kTriangle || b.type == kQuadrangle; });
+  std::erase_if(e.blocks,
+                [](const ElementBlock& b) { return b.type == kTriangle || b.type == kQuadrangle; });
   if (nt) e.blocks.push_back(std::move(tris));
   if (nq) e.blocks.push_back(std::move(quads));
   st.triangles = nt;
@@ -163,13 +169,15 @@ std::string blossomReport(const RecombineStats& st) {
 
 std::string recombineReport(const RecombineStats& st, bool blossom) {
   return fmt::format(
-      "{} recombination completed (Wall {:g}s): {} quads, {} triangles, 0 invalid quads, {} quads with Q < "
+      "{} recombination completed (Wall {:g}s): {} quads, {} triangles, 0 invalid quads, {} quads "
+      "with Q < "
       "0.1, avg Q = {:g}, min Q = {:g}",
-      blossom ? "Blossom" : "Simple", st.seconds, st.quads, st.triangles, st.badQuads, st.eta.mean(),
-      st.eta.count ? st.eta.min : 0.0);
+      blossom ? "Blossom" : "Simple", st.seconds, st.quads, st.triangles, st.badQuads,
+      st.eta.mean(), st.eta.count ? st.eta.min : 0.0);
 }
 
-void smoothSurface(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceGeom* geom, int passes) {
+void smoothSurface(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceGeom* geom,
+                   int passes) {
   if (passes <= 0 || e.nodeTags.empty()) return;
   std::unordered_map<Tag, size_t> own;
   for (size_t i = 0; i < e.nodeTags.size(); ++i) own[e.nodeTags[i]] = i;
@@ -192,7 +200,8 @@ void smoothSurface(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceGe
   // Twice the area vector of an element (its orientation).
   auto areaVec = [&](const ElementBlock& b, size_t i) {
     const size_t m = b.type == kTriangle ? 3 : 4;
-    const V3 p0 = vec(coords(b.nodes[m * i])), p1 = vec(coords(b.nodes[m * i + 1])), p2 = vec(coords(b.nodes[m * i + 2]));
+    const V3 p0 = vec(coords(b.nodes[m * i])), p1 = vec(coords(b.nodes[m * i + 1])),
+             p2 = vec(coords(b.nodes[m * i + 2]));
     if (m == 3) return V3((p1 - p0).cross(p2 - p0));
     const V3 p3 = vec(coords(b.nodes[m * i + 3]));
     return V3((p2 - p0).cross(p3 - p1));
@@ -202,7 +211,8 @@ void smoothSurface(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceGe
     const size_t m = b.type == kTriangle ? 3 : 4;
     for (size_t k = 0; k < m; ++k) {
       const V3 o = vec(coords(b.nodes[m * i + k]));
-      const V3 e1 = vec(coords(b.nodes[m * i + (k + 1) % m])) - o, e2 = vec(coords(b.nodes[m * i + (k + m - 1) % m])) - o;
+      const V3 e1 = vec(coords(b.nodes[m * i + (k + 1) % m])) - o,
+               e2 = vec(coords(b.nodes[m * i + (k + m - 1) % m])) - o;
       if (e1.cross(e2).dot(ref) <= 0) return false;
     }
     return true;
@@ -222,12 +232,14 @@ void smoothSurface(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceGe
       V3 p = mean;
       const bool hasUV = e.hasParams && e.params.size() >= 2 * (v + 1);
       if (geom) {
-        uv = hasUV ? projectNear(*geom, mean, {e.params[2 * v], e.params[2 * v + 1]}) : geom->project(mean);
+        uv = hasUV ? projectNear(*geom, mean, {e.params[2 * v], e.params[2 * v + 1]})
+                   : geom->project(mean);
         p = geom->point(uv.x(), uv.y());
       }
       x[0] = p.x(), x[1] = p.y(), x[2] = p.z();
       bool ok = true;
-      for (size_t k = 0; k < inc[v].size() && ok; ++k) ok = positive(e.blocks[inc[v][k].first], inc[v][k].second, refs[k]);
+      for (size_t k = 0; k < inc[v].size() && ok; ++k)
+        ok = positive(e.blocks[inc[v][k].first], inc[v][k].second, refs[k]);
       if (!ok) {
         x[0] = old.x(), x[1] = old.y(), x[2] = old.z();
       } else if (geom && hasUV) {
@@ -244,7 +256,8 @@ void recombineSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   NodeCoords coords = [&](Tag t) -> const double* {
     auto it = own.find(t);
     if (it != own.end()) return it->second;
-    if (!ctx.boundary.has(t)) throw ScriptError(fmt::format("Surface {}: node {} has no coordinates", s.tag, t));
+    if (!ctx.boundary.has(t))
+      throw ScriptError(fmt::format("Surface {}: node {} has no coordinates", s.tag, t));
     return ctx.boundary.xyz(t);
   };
   // Edges of embedded curves stay edges.
@@ -256,11 +269,13 @@ void recombineSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
       if (d.dim == 1)
         if (const MeshEntity* ce = ctx.mesh.find(1, std::abs(d.tag)))
           for (const ElementBlock& b : ce->blocks)
-            for (size_t i = 0; b.type == 1 && i < b.size(); ++i) fixedEdges.insert(key(b.nodes[2 * i], b.nodes[2 * i + 1]));
+            for (size_t i = 0; b.type == 1 && i < b.size(); ++i)
+              fixedEdges.insert(key(b.nodes[2 * i], b.nodes[2 * i + 1]));
   auto fixed = [&](Tag a, Tag b) { return !fixedEdges.empty() && fixedEdges.count(key(a, b)) > 0; };
   const int algo = ctx.settings.recombinationAlgorithm;
   const bool blossom = algo == 1 || algo == 3;
-  RecombineStats st = recombineTriangles(e, coords, fixed, blossom ? 1 : 0, s.recombineAngle, ctx.nextElement);
+  RecombineStats st =
+      recombineTriangles(e, coords, fixed, blossom ? 1 : 0, s.recombineAngle, ctx.nextElement);
   geo::SurfaceGeom g = ctx.model.surfaceGeom(s.tag);
   smoothSurface(e, coords, &g, kQuadSmoothingSweeps * ctx.settings.smoothing);
   quadStatistics(e, coords, st);

@@ -20,8 +20,8 @@ namespace geovm::mesh {
 
 struct RecombineStats {
   std::size_t quads = 0, triangles = 0, badQuads = 0;  // badQuads: eta < 0.1
-  QualitySummary eta;                                   // of the quadrangles
-  std::size_t internalEdges = 0, boundaryEdges = 0;     // of the triangulation
+  QualitySummary eta;                                  // of the quadrangles
+  std::size_t internalEdges = 0, boundaryEdges = 0;    // of the triangulation
   double seconds = 0;
 };
 
@@ -44,7 +44,8 @@ inline constexpr int kQuadSmoothingSweeps = 5;
 // Laplacian smoothing of the nodes of surface entity e (its own nodes; the boundary stays):
 // `passes` sweeps moving each node to the mean of its neighbours along element edges,
 // snapped to the surface `geom` (when given) and refused when it would invert an element.
-void smoothSurface(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceGeom* geom, int passes);
+void smoothSurface(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceGeom* geom,
+                   int passes);
 
 // Sets the counts and the quadrangles' eta statistics of st from surface entity e.
 void quadStatistics(const MeshEntity& e, const NodeCoords& coords, RecombineStats& st);

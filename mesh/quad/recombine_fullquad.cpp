@@ -26,7 +26,8 @@ constexpr int kLine = 1;
 // puts them back (also on errors).
 class HalvedBoundary {
  public:
-  HalvedBoundary(Mesh& mesh, const std::set<int>& curves, int surface, EdgeNodes& mids) : mesh_(mesh) {
+  HalvedBoundary(Mesh& mesh, const std::set<int>& curves, int surface, EdgeNodes& mids)
+      : mesh_(mesh) {
     for (int c : curves) {
       MeshEntity* ce = mesh.find(1, c);
       if (!ce) continue;
@@ -34,9 +35,10 @@ class HalvedBoundary {
         if (b.type != kLine || b.size() == 0) continue;
         if (b.size() % 2 != 0) {
           restore();
-          throw ScriptError(fmt::format("Surface {}: full-quad recombination needs an even number of elements on "
-                                        "curve {} (it has {})",
-                                        surface, c, b.size()));
+          throw ScriptError(
+              fmt::format("Surface {}: full-quad recombination needs an even number of elements on "
+                          "curve {} (it has {})",
+                          surface, c, b.size()));
         }
         saved_.push_back({c, b});
         ElementBlock half{kLine, {}, {}};
@@ -81,12 +83,14 @@ size_t meshFullQuadSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
     return NodeCoords([own, &ctx, &s](Tag t) -> const double* {
       auto it = own->find(t);
       if (it != own->end()) return it->second;
-      if (!ctx.boundary.has(t)) throw ScriptError(fmt::format("Surface {}: node {} has no coordinates", s.tag, t));
+      if (!ctx.boundary.has(t))
+        throw ScriptError(fmt::format("Surface {}: node {} has no coordinates", s.tag, t));
       return ctx.boundary.xyz(t);
     });
   };
   const int algo = ctx.settings.recombinationAlgorithm;
-  RecombineStats st = recombineTriangles(e, pointers(), nullptr, algo == 3 ? 1 : 0, s.recombineAngle, ctx.nextElement);
+  RecombineStats st = recombineTriangles(e, pointers(), nullptr, algo == 3 ? 1 : 0,
+                                         s.recombineAngle, ctx.nextElement);
   quadStatistics(e, pointers(), st);
   if (algo == 3) ctx.log.info(ctx.progress + blossomReport(st));
   ctx.log.info(ctx.progress + recombineReport(st, algo == 3));
@@ -101,7 +105,8 @@ size_t meshFullQuadSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
     return geo::Vec3(p[0], p[1], p[2]);
   };
   Tag next = firstElement;
-  splitSurfaceElements(e, mids, true, surfaceNodeMaker(&ctx.model, e, false, pos, ctx.nextNode), next);
+  splitSurfaceElements(e, mids, true, surfaceNodeMaker(&ctx.model, e, false, pos, ctx.nextNode),
+                       next);
   ctx.nextElement = next;
   geo::SurfaceGeom g = ctx.model.surfaceGeom(s.tag);
   NodeCoords after = pointers();

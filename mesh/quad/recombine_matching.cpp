@@ -44,8 +44,15 @@ struct Graph {
 class Edmonds {
  public:
   Edmonds(const Graph& g, std::vector<int>& mate)
-      : g_(g), mate_(mate), n_(int(mate.size())), parent_(size_t(n_), -1), base_(size_t(n_)),
-        even_(size_t(n_), 0), inBlossom_(size_t(n_), 0), lcaMark_(size_t(n_), 0), members_(size_t(n_)) {
+      : g_(g),
+        mate_(mate),
+        n_(int(mate.size())),
+        parent_(size_t(n_), -1),
+        base_(size_t(n_)),
+        even_(size_t(n_), 0),
+        inBlossom_(size_t(n_), 0),
+        lcaMark_(size_t(n_), 0),
+        members_(size_t(n_)) {
     std::iota(base_.begin(), base_.end(), 0);
   }
 
@@ -53,7 +60,8 @@ class Edmonds {
   bool augmentFrom(int root) {
     int end = search(root);
     for (int v : touched_)
-      parent_[size_t(v)] = -1, base_[size_t(v)] = v, even_[size_t(v)] = 0, members_[size_t(v)].clear();
+      parent_[size_t(v)] = -1, base_[size_t(v)] = v, even_[size_t(v)] = 0,
+      members_[size_t(v)].clear();
     if (end < 0) return false;
     // `parent_` was cleared: the path was saved by search() in path_.
     for (size_t i = 0; i + 1 < path_.size(); i += 2) {
@@ -123,7 +131,8 @@ class Edmonds {
               if (!even_[size_t(t)]) even_[size_t(t)] = 1, queue_.push_back(t);
             }
             if (x != b) {
-              members_[size_t(b)].insert(members_[size_t(b)].end(), members_[size_t(x)].begin(), members_[size_t(x)].end());
+              members_[size_t(b)].insert(members_[size_t(b)].end(), members_[size_t(x)].begin(),
+                                         members_[size_t(x)].end());
               members_[size_t(x)].clear();
             }
             inBlossom_[size_t(x)] = 0;

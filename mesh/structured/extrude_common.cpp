@@ -31,7 +31,9 @@ Tag PointLocator::find(const geo::Vec3& x) const {
 }
 
 double layerFraction(const geo::ExtrudeLayers& l, int j, int k) {
-  auto h = [&](int i) { return i < int(l.heights.size()) ? l.heights[i] : double(i + 1) / l.numElements.size(); };
+  auto h = [&](int i) {
+    return i < int(l.heights.size()) ? l.heights[i] : double(i + 1) / l.numElements.size();
+  };
   const double n = std::max(1, l.numElements[j]);
   const double h0 = j == 0 ? 0. : h(j - 1);
   return h0 + (h(j) - h0) * k / n;
@@ -44,12 +46,13 @@ std::vector<double> layerFractions(const geo::ExtrudeLayers& l) {
   return f;
 }
 
-LayerPlacement::LayerPlacement(const geo::ExtrusionInfo& x, const BoundaryLayerNormals* normals, const char* what,
-                               int tag)
+LayerPlacement::LayerPlacement(const geo::ExtrusionInfo& x, const BoundaryLayerNormals* normals,
+                               const char* what, int tag)
     : x_(x), normals_(normals), f_(layerFractions(x.layers)) {
   const bool layer = x.transform.kind == geo::ExtrudeKind::BoundaryLayer;
   if (layer && !normals)
-    throw ScriptError(fmt::format("Boundary layer {} {} has no normal field to be extruded along", what, tag));
+    throw ScriptError(
+        fmt::format("Boundary layer {} {} has no normal field to be extruded along", what, tag));
   if (!layer) normals_ = nullptr;
   lastLayer_ = f_.size() - (x.layers.numElements.empty() ? 0 : x.layers.numElements.back());
 }
@@ -71,7 +74,8 @@ void checkLayerOptions(const geo::ExtrusionInfo& x, const char* what, int tag) {
   if (l.numElements.empty())
     throw ScriptError(fmt::format("Extruded {} {} has no layers", what, tag));
   if (l.scaleLast && x.transform.kind != geo::ExtrudeKind::BoundaryLayer)
-    throw ScriptError(fmt::format("ScaleLastLayer is not implemented yet outside boundary layers ({} {})", what, tag));
+    throw ScriptError(fmt::format(
+        "ScaleLastLayer is not implemented yet outside boundary layers ({} {})", what, tag));
   if (l.quadToTri)
     throw ScriptError(fmt::format("QuadTri extrusion is not implemented yet ({} {})", what, tag));
 }
@@ -118,12 +122,14 @@ void orientSurfaceElements(MeshEntity& e, const CoordsOf& coords, const NormalAt
     const int n = b.type == 2 ? 3 : 4;
     geo::Vec3 c = geo::Vec3::Zero();
     for (int j = 0; j < n; ++j) c += coords(b.nodes[j]) / n;
-    if (elementNormal(coords, b.nodes.data(), n).dot(normal(c, nullptr)) < 0) reverseSurfaceElements(e);
+    if (elementNormal(coords, b.nodes.data(), n).dot(normal(c, nullptr)) < 0)
+      reverseSurfaceElements(e);
     return;
   }
 }
 
-NormalAt surfaceNormal(const SurfaceMeshContext& ctx, const geo::Surface& s, const geo::SurfaceGeom& geom) {
+NormalAt surfaceNormal(const SurfaceMeshContext& ctx, const geo::Surface& s,
+                       const geo::SurfaceGeom& geom) {
   if (geom.kind != geo::SurfaceGeom::Kind::Plane)
     return [geom](const geo::Vec3& x, const double* uv) {
       Eigen::Vector2d p = uv ? Eigen::Vector2d(uv[0], uv[1]) : geom.project(x);
@@ -136,7 +142,8 @@ NormalAt surfaceNormal(const SurfaceMeshContext& ctx, const geo::Surface& s, con
       std::vector<Tag> chain = curveChain(ctx.model, ctx.mesh, c);
       for (size_t i = 0; i + 1 < chain.size(); ++i) {
         const double *a = ctx.boundary.xyz(chain[i]), *b = ctx.boundary.xyz(chain[i + 1]);
-        const Eigen::Vector2d pa = geom.project({a[0], a[1], a[2]}), pb = geom.project({b[0], b[1], b[2]});
+        const Eigen::Vector2d pa = geom.project({a[0], a[1], a[2]}),
+                              pb = geom.project({b[0], b[1], b[2]});
         area2 += pa[0] * pb[1] - pb[0] * pa[1];
       }
     }
@@ -144,8 +151,8 @@ NormalAt surfaceNormal(const SurfaceMeshContext& ctx, const geo::Surface& s, con
   return [n](const geo::Vec3&, const double*) { return n; };
 }
 
-void orientSurfaceMesh(const SurfaceMeshContext& ctx, const geo::Surface& s, const geo::SurfaceGeom& geom,
-                       MeshEntity& e, const CoordsOf& coords) {
+void orientSurfaceMesh(const SurfaceMeshContext& ctx, const geo::Surface& s,
+                       const geo::SurfaceGeom& geom, MeshEntity& e, const CoordsOf& coords) {
   orientSurfaceElements(e, coords, surfaceNormal(ctx, s, geom));
   if (s.reverseMesh) reverseSurfaceElements(e);
 }

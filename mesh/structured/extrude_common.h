@@ -55,7 +55,8 @@ class BoundaryLayerNormals;
 class LayerPlacement {
  public:
   // `normals` is required for boundary-layer extrusions (ScriptError without it).
-  LayerPlacement(const geo::ExtrusionInfo& x, const BoundaryLayerNormals* normals, const char* what, int tag);
+  LayerPlacement(const geo::ExtrusionInfo& x, const BoundaryLayerNormals* normals, const char* what,
+                 int tag);
   size_t size() const { return f_.size(); }  // layer boundaries, the source included
   const std::vector<double>& fractions() const { return f_; }
   geo::Vec3 at(const geo::Vec3& p, size_t i) const;
@@ -86,12 +87,13 @@ void orientSurfaceElements(MeshEntity& e, const CoordsOf& coords, const NormalAt
 
 // Gmsh's normal of surface s: du x dv of its parametrisation; for plane surfaces, the
 // plane's normal turned so that the outer loop runs counter-clockwise around it.
-NormalAt surfaceNormal(const SurfaceMeshContext& ctx, const geo::Surface& s, const geo::SurfaceGeom& geom);
+NormalAt surfaceNormal(const SurfaceMeshContext& ctx, const geo::Surface& s,
+                       const geo::SurfaceGeom& geom);
 
 // Orients surface s's elements (orientSurfaceElements with surfaceNormal), then applies
 // the surface's ReverseMesh.
-void orientSurfaceMesh(const SurfaceMeshContext& ctx, const geo::Surface& s, const geo::SurfaceGeom& geom,
-                       MeshEntity& e, const CoordsOf& coords);
+void orientSurfaceMesh(const SurfaceMeshContext& ctx, const geo::Surface& s,
+                       const geo::SurfaceGeom& geom, MeshEntity& e, const CoordsOf& coords);
 
 // Reverses every triangle (a,c,b) and quadrangle (a,d,c,b) of e, as Gmsh reverses them.
 void reverseSurfaceElements(MeshEntity& e);

@@ -66,8 +66,9 @@ class Finder {
   Tag operator()(const geo::Vec3& x) const {
     Tag t = pos_.find(x);
     if (!t)
-      throw ScriptError(fmt::format("Could not find extruded node ({:.16g}, {:.16g}, {:.16g}) in surface {}",
-                                    x.x(), x.y(), x.z(), surface_));
+      throw ScriptError(
+          fmt::format("Could not find extruded node ({:.16g}, {:.16g}, {:.16g}) in surface {}",
+                      x.x(), x.y(), x.z(), surface_));
     return t;
   }
 
@@ -120,7 +121,8 @@ void sweepCurve(SurfaceMeshContext& ctx, const geo::Surface& s, MeshEntity& e, P
     for (size_t i = 0; i < b.size(); ++i) {
       const geo::Vec3 a = coords(b.nodes[2 * i]), c = coords(b.nodes[2 * i + 1]);
       for (size_t l = 0; l + 1 < at.size(); ++l) {
-        const Tag v[4] = {find(at.at(a, l)), find(at.at(c, l)), find(at.at(a, l + 1)), find(at.at(c, l + 1))};
+        const Tag v[4] = {find(at.at(a, l)), find(at.at(c, l)), find(at.at(a, l + 1)),
+                          find(at.at(c, l + 1))};
         addCell(ctx, e, v, x.layers.recombine, s.tag);
       }
     }

@@ -32,7 +32,8 @@ struct Sides {
 // only: its boundary nodes from the corners, its interior nodes from the surface's
 // nodes, created i by i, j by j); fourSided is false for 3-sided grids. Throws
 // ScriptError when the surface's nodes are not such a grid (Mesh.TransfiniteTri).
-Grid transfiniteSurfaceGrid(const geo::Model& model, const Mesh& mesh, const geo::Surface& s, bool& fourSided);
+Grid transfiniteSurfaceGrid(const geo::Model& model, const Mesh& mesh, const geo::Surface& s,
+                            bool& fourSided);
 
 // Normalised arc lengths (0 to 1) of the boundary nodes x[a..b].
 std::vector<double> arcFractions(const std::vector<geo::Vec3>& x, int a, int b);
@@ -46,6 +47,7 @@ void interpolateTriangleGrid(Grid& g, const Sides& sd, const std::vector<Eigen::
 void smoothTriangleGrid(Grid& g, int sweeps, const geo::SurfaceGeom& geom);
 // Their elements: triangles, or quadrangles and triangles by arrangement (-1 Left,
 // 1 Right, +-2 Alternate) with Recombine.
-void makeTriangleGridElements(SurfaceMeshContext& ctx, MeshEntity& e, const Grid& g, bool quads, int arrangement);
+void makeTriangleGridElements(SurfaceMeshContext& ctx, MeshEntity& e, const Grid& g, bool quads,
+                              int arrangement);
 
 }  // namespace geovm::mesh

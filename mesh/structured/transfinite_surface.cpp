@@ -23,8 +23,8 @@
 
 #include "common/source_loc.h"
 #include "mesh/structured/extrude_common.h"
-#include "mesh/surface_parts.h"
 #include "mesh/structured/transfinite_grid.h"
+#include "mesh/surface_parts.h"
 
 namespace geovm::mesh {
 namespace {
@@ -51,8 +51,8 @@ geo::Vec3 nodeXyz(const SurfaceMeshContext& ctx, Tag t) {
 std::vector<Tag> loopNodes(const geo::Model& model, const Mesh& mesh, const geo::Surface& s) {
   auto loops = model.surfaceBoundaryLoops(s.tag);
   if (loops.size() != 1)
-    throw ScriptError(fmt::format("Surface {} is transfinite but has {} hole{}", s.tag, loops.size() - 1,
-                                  loops.size() > 2 ? "s" : ""));
+    throw ScriptError(fmt::format("Surface {} is transfinite but has {} hole{}", s.tag,
+                                  loops.size() - 1, loops.size() > 2 ? "s" : ""));
   std::vector<Tag> out;
   for (int c : loops[0]) {
     if (degenerateCurve(model.curve(c), mesh)) continue;
@@ -65,7 +65,8 @@ std::vector<Tag> loopNodes(const geo::Model& model, const Mesh& mesh, const geo:
 // Gmsh's automatic corners: the boundary curves chained from the first one (taken in
 // its own direction), each contributing its begin point; a 3-sided surface starts at the
 // second corner when the sides meeting at the first one differ in node count.
-std::vector<Tag> automaticCorners(const geo::Model& model, const Mesh& mesh, const geo::Surface& s) {
+std::vector<Tag> automaticCorners(const geo::Model& model, const Mesh& mesh,
+                                  const geo::Surface& s) {
   std::vector<const geo::Curve*> wire;
   const auto loops = model.surfaceBoundaryLoops(s.tag);
   for (int c : loops[0])
@@ -99,7 +100,8 @@ std::vector<Tag> automaticCorners(const geo::Model& model, const Mesh& mesh, con
       }
       return found;
     };
-    const geo::Curve *first = joining(corners[0], corners[1]), *last = joining(corners[2], corners[0]);
+    const geo::Curve *first = joining(corners[0], corners[1]),
+                     *last = joining(corners[2], corners[0]);
     auto interior = [&](const geo::Curve* c) { return mesh.find(1, c->tag)->numNodes(); };
     if (first && last && interior(first) != interior(last))
       corners = {corners[1], corners[2], corners[0]};
@@ -109,8 +111,11 @@ std::vector<Tag> automaticCorners(const geo::Model& model, const Mesh& mesh, con
   return out;
 }
 
-Sides orderBoundary(const geo::Surface& s, const std::vector<Tag>& loop, const std::vector<Tag>& corners) {
-  auto isCorner = [&](Tag t) { return std::find(corners.begin(), corners.end(), t) != corners.end(); };
+Sides orderBoundary(const geo::Surface& s, const std::vector<Tag>& loop,
+                    const std::vector<Tag>& corners) {
+  auto isCorner = [&](Tag t) {
+    return std::find(corners.begin(), corners.end(), t) != corners.end();
+  };
   auto start = std::find(loop.begin(), loop.end(), corners[0]);
   if (start == loop.end())
     throw ScriptError(fmt::format("Surface {}: transfinite corner is not on its boundary", s.tag));
@@ -125,24 +130,29 @@ Sides orderBoundary(const geo::Surface& s, const std::vector<Tag>& loop, const s
   int found = 0;
   for (size_t i = 0; i < out.nodes.size(); ++i)
     if (isCorner(out.nodes[i])) {
-      if (found > 3) throw ScriptError(fmt::format("Surface {} transfinite parameters are incoherent", s.tag));
+      if (found > 3)
+        throw ScriptError(fmt::format("Surface {} transfinite parameters are incoherent", s.tag));
       out.N[found++] = int(i);
     }
   if (found != int(corners.size()))
-    throw ScriptError(fmt::format("Surface {} transfinite parameters are incoherent ({} of its {} corners "
-                                  "are on its boundary)", s.tag, found, corners.size()));
+    throw ScriptError(
+        fmt::format("Surface {} transfinite parameters are incoherent ({} of its {} corners "
+                    "are on its boundary)",
+                    s.tag, found, corners.size()));
   const int n = int(out.nodes.size());
   const int L = out.N[1] - out.N[0], H = out.N[2] - out.N[1];
   if (corners.size() == 4) {
     const int Lb = out.N[3] - out.N[2], Hb = n - out.N[3];
     if (Lb != L || Hb != H)
-      throw ScriptError(fmt::format("Surface {} cannot be meshed using the transfinite algorithm "
-                                    "(non-matching number of nodes on opposite sides {} != {} or {} != {})",
-                                    s.tag, Lb, L, Hb, H));
+      throw ScriptError(
+          fmt::format("Surface {} cannot be meshed using the transfinite algorithm "
+                      "(non-matching number of nodes on opposite sides {} != {} or {} != {})",
+                      s.tag, Lb, L, Hb, H));
   } else if (n - out.N[2] != L) {
-    throw ScriptError(fmt::format("Surface {} cannot be meshed using the transfinite algorithm "
-                                  "(non-matching number of nodes on opposite sides {} != {})",
-                                  s.tag, L, n - out.N[2]));
+    throw ScriptError(
+        fmt::format("Surface {} cannot be meshed using the transfinite algorithm "
+                    "(non-matching number of nodes on opposite sides {} != {})",
+                    s.tag, L, n - out.N[2]));
   }
   return out;
 }
@@ -165,7 +175,8 @@ void interpolate(Grid& g, const Sides& sd, const std::vector<Eigen::Vector2d>& U
             ((1 - u) * (1 - v) * U[N1] + u * (1 - v) * U[N2] + u * v * U[N3] + (1 - u) * v * U[N4]);
       } else {
         const int i1 = N1 + i, i2 = N2 + j, i3 = ((N3 + N2) - i) % n;
-        auto tri = [&](const auto& c1, const auto& c2, const auto& c3, const auto& s2, const auto& s3) {
+        auto tri = [&](const auto& c1, const auto& c2, const auto& c3, const auto& s2,
+                       const auto& s3) {
           return u * c2 + (1 - v) * c1 + v * c3 - (u * (1 - v) * s2 + u * v * s3);
         };
         if (xyzTri)
@@ -195,12 +206,13 @@ void smooth(Grid& g, int sweeps, const geo::SurfaceGeom& geom) {
                         (alpha * (P[g.at(i + 1, j)] + P[g.at(i - 1, j)]) +
                          gamma * (P[g.at(i, j + 1)] + P[g.at(i, j - 1)]) -
                          2. * beta *
-                             (P[g.at(i + 1, j + 1)] - P[g.at(i - 1, j + 1)] - P[g.at(i + 1, j - 1)] +
-                              P[g.at(i - 1, j - 1)])) /
+                             (P[g.at(i + 1, j + 1)] - P[g.at(i - 1, j + 1)] -
+                              P[g.at(i + 1, j - 1)] + P[g.at(i - 1, j - 1)])) /
                         (alpha + gamma);
       }
   for (int i = 1; i < g.L; ++i)
-    for (int j = 1; j < g.H; ++j) g.xyz[g.at(i, j)] = geom.point(P[g.at(i, j)][0], P[g.at(i, j)][1]);
+    for (int j = 1; j < g.H; ++j)
+      g.xyz[g.at(i, j)] = geom.point(P[g.at(i, j)][0], P[g.at(i, j)][1]);
 }
 
 // Gmsh's arrangement codes: Left -1, Right 1, Alternate(Right) 2, AlternateLeft -2.
@@ -243,13 +255,14 @@ void makeElements(SurfaceMeshContext& ctx, MeshEntity& e, const Grid& g, bool fo
 }
 
 // The surface's corners (given, or automatic) and its boundary ordered from them.
-Sides transfiniteSides(const geo::Model& model, const Mesh& mesh, const geo::Surface& s, bool& fourSided) {
+Sides transfiniteSides(const geo::Model& model, const Mesh& mesh, const geo::Surface& s,
+                       bool& fourSided) {
   std::vector<Tag> corners;
   for (int p : s.transfinite->corners) corners.push_back(pointNode(mesh, p));
   if (corners.empty()) corners = automaticCorners(model, mesh, s);
   if (corners.size() != 3 && corners.size() != 4)
-    throw ScriptError(fmt::format("Surface {} is transfinite but has {} corner{}", s.tag, corners.size(),
-                                  corners.size() > 1 ? "s" : ""));
+    throw ScriptError(fmt::format("Surface {} is transfinite but has {} corner{}", s.tag,
+                                  corners.size(), corners.size() > 1 ? "s" : ""));
   fourSided = corners.size() == 4;
   return orderBoundary(s, loopNodes(model, mesh, s), corners);
 }
@@ -275,7 +288,8 @@ std::vector<double> arcFractions(const std::vector<geo::Vec3>& x, int a, int b) 
   return f;
 }
 
-Grid transfiniteSurfaceGrid(const geo::Model& model, const Mesh& mesh, const geo::Surface& s, bool& fourSided) {
+Grid transfiniteSurfaceGrid(const geo::Model& model, const Mesh& mesh, const geo::Surface& s,
+                            bool& fourSided) {
   const Sides sd = transfiniteSides(model, mesh, s, fourSided);
   Grid g;
   g.L = sd.N[1] - sd.N[0];
@@ -285,9 +299,10 @@ Grid transfiniteSurfaceGrid(const geo::Model& model, const Mesh& mesh, const geo
   const MeshEntity* e = mesh.find(2, s.tag);
   const size_t interior = size_t(std::max(g.L - 1, 0)) * std::max(g.H - 1, 0);
   if (!e || e->nodeTags.size() != interior)
-    throw ScriptError(fmt::format("Surface {}: its mesh is not the grid of the transfinite algorithm "
-                                  "(Mesh.TransfiniteTri grids in transfinite volumes are not implemented yet)",
-                                  s.tag));
+    throw ScriptError(
+        fmt::format("Surface {}: its mesh is not the grid of the transfinite algorithm "
+                    "(Mesh.TransfiniteTri grids in transfinite volumes are not implemented yet)",
+                    s.tag));
   size_t k = 0;
   for (int i = 1; i < g.L; ++i)
     for (int j = 1; j < g.H; ++j) g.tag[g.at(i, j)] = e->nodeTags[k++];
@@ -329,7 +344,9 @@ size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   else
     interpolate(g, sd, U, X, geom, fourSided);
 
-  int sweeps = s.smoothing > 0 ? s.smoothing : (s.smoothing < 0 && ctx.settings.smoothing > 1 ? ctx.settings.smoothing : 0);
+  int sweeps = s.smoothing > 0
+                   ? s.smoothing
+                   : (s.smoothing < 0 && ctx.settings.smoothing > 1 ? ctx.settings.smoothing : 0);
   if (fourSided && sweeps > 0) smooth(g, sweeps, geom);
   if (triangleGrid && sweeps > 0) smoothTriangleGrid(g, sweeps, geom);
 

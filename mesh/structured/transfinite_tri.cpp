@@ -29,7 +29,8 @@ void interpolateTriangleGrid(Grid& g, const Sides& sd, const std::vector<Eigen::
       while (k < H && !(v <= fv[k] && v > fv[k - 1])) ++k;
       const double a = (v - fv[k - 1]) / (fv[k] - fv[k - 1]);
       const int i1 = N1 + i, i3 = ((N3 + N2) - i) % n;
-      auto tri = [&](const auto& c1, const auto& c2, const auto& c3, const auto& s2, const auto& s3) {
+      auto tri = [&](const auto& c1, const auto& c2, const auto& c3, const auto& s2,
+                     const auto& s3) {
         return u * c2 + (1 - v) * c1 + v * c3 - (u * (1 - v) * s2 + u * v * s3);
       };
       Eigen::Vector2d p;
@@ -67,8 +68,10 @@ void smoothTriangleGrid(Grid& g, int sweeps, const geo::SurfaceGeom& geom) {
         const geo::Vec3 f = force(g.xyz[c]);
         const geo::Vec3 up = geom.point(uv[0] + eps, uv[1]), um = geom.point(uv[0] - eps, uv[1]);
         const geo::Vec3 vp = geom.point(uv[0], uv[1] + eps), vm = geom.point(uv[0], uv[1] - eps);
-        const geo::Vec3 dfdu = (force(up) - force(um)) / (2 * eps), dfdv = (force(vp) - force(vm)) / (2 * eps);
-        const geo::Vec3 tu = ((up - um) / (2 * eps)).normalized(), tv = ((vp - vm) / (2 * eps)).normalized();
+        const geo::Vec3 dfdu = (force(up) - force(um)) / (2 * eps),
+                        dfdv = (force(vp) - force(vm)) / (2 * eps);
+        const geo::Vec3 tu = ((up - um) / (2 * eps)).normalized(),
+                        tv = ((vp - vm) / (2 * eps)).normalized();
         Eigen::Matrix2d m;
         m << dfdu.dot(tu), dfdv.dot(tu), dfdu.dot(tv), dfdv.dot(tv);
         const Eigen::Vector2d step = m.inverse() * Eigen::Vector2d(-f.dot(tu), -f.dot(tv));
@@ -78,7 +81,8 @@ void smoothTriangleGrid(Grid& g, int sweeps, const geo::SurfaceGeom& geom) {
       }
 }
 
-void makeTriangleGridElements(SurfaceMeshContext& ctx, MeshEntity& e, const Grid& g, bool quads, int arrangement) {
+void makeTriangleGridElements(SurfaceMeshContext& ctx, MeshEntity& e, const Grid& g, bool quads,
+                              int arrangement) {
   auto add = [&](int type, std::initializer_list<Tag> nodes) {
     ElementBlock& b = e.block(type);
     b.tags.push_back(ctx.nextElement++);

@@ -66,7 +66,8 @@ int placeFace(OrientedFace& f, const std::array<Tag, 8>& s) {
     for (int r = 0; r < 4; ++r)
       for (int dir : {1, 3}) {
         bool match = true;
-        for (int m = 0; m < 4 && match; ++m) match = c[(r + dir * m) % 4] == s[kFaceCorners[face][m]];
+        for (int m = 0; m < 4 && match; ++m)
+          match = c[(r + dir * m) % 4] == s[kFaceCorners[face][m]];
         if (!match) continue;
         const auto p0 = P[r], pa = P[(r + dir) % 4], pb = P[(r + 3 * dir) % 4];
         auto sign = [](int x) { return (x > 0) - (x < 0); };
@@ -88,7 +89,8 @@ std::vector<Tag> blockCorners(const geo::Model& model, const Mesh& mesh, const g
   if (!corners.empty()) return corners;
   const OrientedFace* first = nullptr;
   for (const auto& f : faces)
-    if (!first && (faces.size() == 6 || f.grid.tag[f.grid.at(0, 0)] == f.grid.tag[f.grid.at(0, f.grid.H)]))
+    if (!first &&
+        (faces.size() == 6 || f.grid.tag[f.grid.at(0, 0)] == f.grid.tag[f.grid.at(0, f.grid.H)]))
       first = &f;
   if (!first) return corners;
   const auto P = gridCornerPositions(first->grid);
@@ -136,7 +138,8 @@ geo::Vec3 coons(const std::array<geo::Vec3, 6>& F, const std::array<geo::Vec3, 1
   geo::Vec3 p = U[0] * F[3] + U[1] * F[1] + V[0] * F[0] + V[1] * F[2] + W[0] * F[4] + W[1] * F[5];
   for (int a = 0; a < 2; ++a)
     for (int b = 0; b < 2; ++b)
-      p -= V[a] * W[b] * E[2 * b + a] + U[a] * W[b] * E[4 + 2 * b + a] + U[a] * V[b] * E[8 + 2 * b + a];
+      p -= V[a] * W[b] * E[2 * b + a] + U[a] * W[b] * E[4 + 2 * b + a] +
+           U[a] * V[b] * E[8 + 2 * b + a];
   const int corner[2][2] = {{0, 3}, {1, 2}};  // (di, dj) -> bottom corner
   for (int a = 0; a < 2; ++a)
     for (int b = 0; b < 2; ++b)
@@ -150,7 +153,8 @@ struct Shape {
   std::vector<int> corners;
 };
 const Shape kHex{kHexahedron, 1, {0, 1, 3, 2, 4, 5, 7, 6}};
-const Shape kSixTets{kTetrahedron, 6, {0, 1, 2, 4, 1, 2, 4, 5, 4, 5, 2, 6, 1, 2, 5, 3, 2, 6, 5, 3, 5, 6, 7, 3}};
+const Shape kSixTets{
+    kTetrahedron, 6, {0, 1, 2, 4, 1, 2, 4, 5, 4, 5, 2, 6, 1, 2, 5, 3, 2, 6, 5, 3, 5, 6, 7, 3}};
 // Two prisms whose triangles are in the faces k = 0, N (faces 4, 5 triangles), j = 0, N
 // (faces 0, 2) or i = 0, N (faces 1, 3).
 const Shape kPrismsK{kPrism, 2, {0, 1, 2, 4, 5, 6, 3, 2, 1, 7, 6, 5}};
@@ -184,16 +188,19 @@ const Shape* cellShape(const std::vector<const OrientedFace*>& ref, bool degener
 
 }  // namespace
 
-size_t meshTransfiniteVolume(const geo::Model& model, Mesh& mesh, const geo::Volume& v, Tag& nextNode,
-                             Tag& nextElement) {
+size_t meshTransfiniteVolume(const geo::Model& model, Mesh& mesh, const geo::Volume& v,
+                             Tag& nextNode, Tag& nextElement) {
   if (v.surfaces.size() != 5 && v.surfaces.size() != 6)
-    throw ScriptError(fmt::format("Volume {}: the transfinite algorithm is only available for volumes "
-                                  "bounded by 5 or 6 surfaces (it has {})", v.tag, v.surfaces.size()));
+    throw ScriptError(
+        fmt::format("Volume {}: the transfinite algorithm is only available for volumes "
+                    "bounded by 5 or 6 surfaces (it has {})",
+                    v.tag, v.surfaces.size()));
   std::vector<OrientedFace> faces;
   for (int s : v.surfaces) {
     const geo::Surface& surf = model.surface(s);
     if (!surf.transfinite)
-      throw ScriptError(fmt::format("Surface {} of transfinite volume {} is not transfinite", s, v.tag));
+      throw ScriptError(
+          fmt::format("Surface {} of transfinite volume {} is not transfinite", s, v.tag));
     OrientedFace f;
     f.surface = s;
     bool fourSided = true;
@@ -203,11 +210,13 @@ size_t meshTransfiniteVolume(const geo::Model& model, Mesh& mesh, const geo::Vol
   }
   const std::vector<Tag> corners = blockCorners(model, mesh, v, faces);
   if (corners.size() != 6 && corners.size() != 8)
-    throw ScriptError(fmt::format("Volume {} is transfinite but has {} corners", v.tag, corners.size()));
+    throw ScriptError(
+        fmt::format("Volume {} is transfinite but has {} corners", v.tag, corners.size()));
   const bool prismatic = corners.size() == 6;
   std::array<Tag, 8> s;
   if (prismatic)
-    s = {corners[0], corners[1], corners[2], corners[0], corners[3], corners[4], corners[5], corners[3]};
+    s = {corners[0], corners[1], corners[2], corners[0],
+         corners[3], corners[4], corners[5], corners[3]};
   else
     std::copy(corners.begin(), corners.end(), s.begin());
 
@@ -215,19 +224,25 @@ size_t meshTransfiniteVolume(const geo::Model& model, Mesh& mesh, const geo::Vol
   for (auto& f : faces) {
     const int index = placeFace(f, s);
     if (index < 0)
-      throw ScriptError(fmt::format("Incompatible surface {} in transfinite volume {}", f.surface, v.tag));
+      throw ScriptError(
+          fmt::format("Incompatible surface {} in transfinite volume {}", f.surface, v.tag));
     if (ref[index])
-      throw ScriptError(fmt::format("Surfaces {} and {} mapped to the same index in transfinite volume {}",
-                                    ref[index]->surface, f.surface, v.tag));
+      throw ScriptError(
+          fmt::format("Surfaces {} and {} mapped to the same index in transfinite volume {}",
+                      ref[index]->surface, f.surface, v.tag));
     ref[index] = &f;
   }
   if (!ref[4] || !ref[5] || !ref[0] || !ref[1] || !ref[2] || (!prismatic && !ref[3]))
-    throw ScriptError(fmt::format("Volume {}: its surfaces do not form a transfinite block", v.tag));
+    throw ScriptError(
+        fmt::format("Volume {}: its surfaces do not form a transfinite block", v.tag));
   const int Ni = ref[4]->A, Nj = ref[4]->B, Nk = ref[1]->B;
   auto fits = [&](int f, int a, int b) { return !ref[f] || (ref[f]->A == a && ref[f]->B == b); };
-  if (!fits(0, Ni, Nk) || !fits(1, Nj, Nk) || !fits(2, Ni, Nk) || !fits(3, Nj, Nk) || !fits(5, Ni, Nj))
-    throw ScriptError(fmt::format("Volume {} cannot be meshed using the transfinite algorithm "
-                                  "(non-matching number of nodes on opposite surfaces)", v.tag));
+  if (!fits(0, Ni, Nk) || !fits(1, Nj, Nk) || !fits(2, Ni, Nk) || !fits(3, Nj, Nk) ||
+      !fits(5, Ni, Nj))
+    throw ScriptError(
+        fmt::format("Volume {} cannot be meshed using the transfinite algorithm "
+                    "(non-matching number of nodes on opposite surfaces)",
+                    v.tag));
 
   const NodeIndex index(mesh);
   auto X = [&](Tag t) {
@@ -249,24 +264,32 @@ size_t meshTransfiniteVolume(const geo::Model& model, Mesh& mesh, const geo::Vol
 
   MeshEntity& e = mesh.entity(3, v.tag);
   std::vector<Tag> tab(size_t(Ni + 1) * (Nj + 1) * (Nk + 1));
-  auto at = [&](int i, int j, int k) -> Tag& { return tab[(size_t(i) * (Nj + 1) + j) * (Nk + 1) + k]; };
+  auto at = [&](int i, int j, int k) -> Tag& {
+    return tab[(size_t(i) * (Nj + 1) + j) * (Nk + 1) + k];
+  };
   for (int i = 0; i <= Ni; ++i)
     for (int j = 0; j <= Nj; ++j)
       for (int k = 0; k <= Nk; ++k) {
         Tag& t = at(i, j, k);
-        if (i == 0) t = face(3, j, k);
-        else if (j == 0) t = face(0, i, k);
-        else if (k == 0) t = face(4, i, j);
-        else if (i == Ni) t = face(1, j, k);
-        else if (j == Nj) t = face(2, i, k);
-        else if (k == Nk) t = face(5, i, j);
+        if (i == 0)
+          t = face(3, j, k);
+        else if (j == 0)
+          t = face(0, i, k);
+        else if (k == 0)
+          t = face(4, i, j);
+        else if (i == Ni)
+          t = face(1, j, k);
+        else if (j == Nj)
+          t = face(2, i, k);
+        else if (k == Nk)
+          t = face(5, i, j);
         if (t) continue;
         const std::array<geo::Vec3, 6> F = {X(face(0, i, k)), X(face(1, j, k)), X(face(2, i, k)),
                                             X(face(3, j, k)), X(face(4, i, j)), X(face(5, i, j))};
         const std::array<geo::Vec3, 12> E = {
-            X(face(4, i, 0)),  X(face(4, i, Nj)),  X(face(5, i, 0)),  X(face(5, i, Nj)),
-            X(face(4, 0, j)),  X(face(4, Ni, j)),  X(face(5, 0, j)),  X(face(5, Ni, j)),
-            X(face(0, 0, k)),  X(face(0, Ni, k)),  X(face(2, 0, k)),  X(face(2, Ni, k))};
+            X(face(4, i, 0)), X(face(4, i, Nj)), X(face(5, i, 0)), X(face(5, i, Nj)),
+            X(face(4, 0, j)), X(face(4, Ni, j)), X(face(5, 0, j)), X(face(5, Ni, j)),
+            X(face(0, 0, k)), X(face(0, Ni, k)), X(face(2, 0, k)), X(face(2, Ni, k))};
         const geo::Vec3 p = coons(F, E, S, fu[i], fv[j], fw[k]);
         e.addNode(nextNode, p.x(), p.y(), p.z());
         t = nextNode++;

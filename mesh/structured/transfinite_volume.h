@@ -9,7 +9,7 @@ namespace geovm::mesh {
 // Meshes the transfinite volume v, whose bounding surfaces have their transfinite grids,
 // and returns the number of elements made; the node/element tag counters advance.
 // Throws ScriptError (naming the volume) when it cannot.
-size_t meshTransfiniteVolume(const geo::Model& model, Mesh& mesh, const geo::Volume& v, Tag& nextNode,
-                             Tag& nextElement);
+size_t meshTransfiniteVolume(const geo::Model& model, Mesh& mesh, const geo::Volume& v,
+                             Tag& nextNode, Tag& nextElement);
 
 }  // namespace geovm::mesh

@@ -16,7 +16,6 @@
 namespace geovm::mesh {
 namespace {
 
-
 class VolumeExtruder {
  public:
   VolumeExtruder(const geo::Volume& v, MeshEntity& e, LayerColumns& columns, Tag& nextElement)
@@ -35,7 +34,8 @@ class VolumeExtruder {
   // top ones; dup the corners whose column does not move there (on the axis of a
   // rotation, at a boundary-layer end). Returns the number of such corners.
   template <int N>
-  int layerCell(const std::vector<Tag>* const (&c)[N], size_t l, Tag (&v)[2 * N], int (&dup)[N]) const {
+  int layerCell(const std::vector<Tag>* const (&c)[N], size_t l, Tag (&v)[2 * N],
+                int (&dup)[N]) const {
     int n = 0;
     for (int i = 0; i < N; ++i) {
       v[i] = (*c[i])[l], v[i + N] = (*c[i])[l + 1];
@@ -51,7 +51,9 @@ class VolumeExtruder {
       int dup[3];
       const int n = layerCell(c, l, v, dup);
       if (n == 2) {
-        const Tag top = dup[0] == 0 && dup[1] == 1 ? v[5] : dup[0] == 1 && dup[1] == 2 ? v[3] : v[4];
+        const Tag top = dup[0] == 0 && dup[1] == 1   ? v[5]
+                        : dup[0] == 1 && dup[1] == 2 ? v[3]
+                                                     : v[4];
         add(kTetrahedron, {v[0], v[1], v[2], top});
       } else if (n == 1) {
         if (dup[0] == 0)
@@ -115,7 +117,8 @@ void orientVolumeElements(MeshEntity& e, const NodeIndex& nodes) {
     for (size_t i = 0; i < b.size(); ++i) {
       Tag* v = &b.nodes[n * i];
       const geo::Vec3 o = at(v[0]);
-      const geo::Vec3 a = at(v[1]) - o, c = at(v[quadBase ? 3 : 2]) - o, d = at(v[quadBase ? 4 : 3]) - o;
+      const geo::Vec3 a = at(v[1]) - o, c = at(v[quadBase ? 3 : 2]) - o,
+                      d = at(v[quadBase ? 4 : 3]) - o;
       if (a.cross(c).dot(d) >= 0) continue;
       if (b.type == kTetrahedron) {
         std::swap(v[0], v[1]);
@@ -139,14 +142,16 @@ size_t meshExtrudedVolume(const geo::Model& model, Mesh& mesh, const geo::Volume
   const LayerPlacement at(x, normals, "volume", v.tag);
   const MeshEntity* from = mesh.find(2, std::abs(x.source));
   if (!from || !model.surfaces().count(std::abs(x.source)))
-    throw ScriptError(fmt::format("Unknown source surface {} for the extrusion of volume {}", x.source, v.tag));
+    throw ScriptError(
+        fmt::format("Unknown source surface {} for the extrusion of volume {}", x.source, v.tag));
   bool hasTriangles = false, hasQuads = false;
   for (const ElementBlock& b : from->blocks) {
     hasTriangles |= b.type == kTriangle && b.size() > 0;
     hasQuads |= b.type == kQuadrangle && b.size() > 0;
   }
   if (hasQuads && !x.layers.recombine)
-    throw ScriptError(fmt::format("Volume {}: cannot extrude quadrangles without Recombine", v.tag));
+    throw ScriptError(
+        fmt::format("Volume {}: cannot extrude quadrangles without Recombine", v.tag));
   PointLocator pos(nodeTolerance(model));
   pos.reserve(from->numNodes() * (at.size() + 4));
   insertVolumeBoundary(model, mesh, v, pos);
@@ -178,7 +183,8 @@ size_t meshExtrudedVolume(const geo::Model& model, Mesh& mesh, const geo::Volume
 }
 
 // The nodes of the volume's boundary (surfaces, their curves and points).
-void insertVolumeBoundary(const geo::Model& model, const Mesh& mesh, const geo::Volume& v, PointLocator& pos) {
+void insertVolumeBoundary(const geo::Model& model, const Mesh& mesh, const geo::Volume& v,
+                          PointLocator& pos) {
   for (int s : v.surfaces) {
     if (const MeshEntity* e = mesh.find(2, std::abs(s))) pos.insertEntity(*e);
     for (int c : model.surface(std::abs(s)).curves) {
@@ -196,12 +202,13 @@ double nodeTolerance(const geo::Model& model) {
   return kNodeTolerance * (size > 0 ? size : 1.);
 }
 
-LayerColumns::LayerColumns(const PointLocator& pos, const NodeIndex& nodes, const LayerPlacement& at, Tag maxTag,
-                           int volume)
+LayerColumns::LayerColumns(const PointLocator& pos, const NodeIndex& nodes,
+                           const LayerPlacement& at, Tag maxTag, int volume)
     : pos_(pos), nodes_(nodes), at_(at), columns_(maxTag + 1), volume_(volume) {}
 
 const std::vector<Tag>& LayerColumns::column(Tag t) {
-  if (!nodes_.has(t)) throw ScriptError(fmt::format("Volume {}: source node {} has no coordinates", volume_, t));
+  if (!nodes_.has(t))
+    throw ScriptError(fmt::format("Volume {}: source node {} has no coordinates", volume_, t));
   std::vector<Tag>& c = columns_[t];
   if (!c.empty()) return c;
   const double* p = nodes_.xyz(t);
@@ -210,8 +217,9 @@ const std::vector<Tag>& LayerColumns::column(Tag t) {
     const geo::Vec3 q = at_.at(x, l);
     const Tag n = pos_.find(q);
     if (!n)
-      throw ScriptError(fmt::format("Could not find extruded node ({:.16g}, {:.16g}, {:.16g}) in volume {}", q.x(),
-                                    q.y(), q.z(), volume_));
+      throw ScriptError(
+          fmt::format("Could not find extruded node ({:.16g}, {:.16g}, {:.16g}) in volume {}",
+                      q.x(), q.y(), q.z(), volume_));
     c.push_back(n);
   }
   return c;

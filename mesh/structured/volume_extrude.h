@@ -4,16 +4,18 @@
 #include <vector>
 
 #include "geometry/model.h"
-#include "mesh/structured/extrude_common.h"
 #include "mesh/mesh_data.h"
+#include "mesh/structured/extrude_common.h"
 #include "mesh/volume_mesher.h"
 
 namespace geovm::mesh {
 
-inline constexpr int kTriangle = 2, kQuadrangle = 3, kTetrahedron = 4, kHexahedron = 5, kPrism = 6, kPyramid = 7;
+inline constexpr int kTriangle = 2, kQuadrangle = 3, kTetrahedron = 4, kHexahedron = 5, kPrism = 6,
+                     kPyramid = 7;
 
 // Adds the nodes of volume v's boundary (its surfaces, their curves and points).
-void insertVolumeBoundary(const geo::Model& model, const Mesh& mesh, const geo::Volume& v, PointLocator& pos);
+void insertVolumeBoundary(const geo::Model& model, const Mesh& mesh, const geo::Volume& v,
+                          PointLocator& pos);
 
 // Gmsh's tolerance for finding nodes: Geometry.Tolerance times the model's size.
 double nodeTolerance(const geo::Model& model);
@@ -22,7 +24,8 @@ double nodeTolerance(const geo::Model& model);
 // node (the references returned stay valid: the table is sized once, up to maxTag).
 class LayerColumns {
  public:
-  LayerColumns(const PointLocator& pos, const NodeIndex& nodes, const LayerPlacement& at, Tag maxTag, int volume);
+  LayerColumns(const PointLocator& pos, const NodeIndex& nodes, const LayerPlacement& at,
+               Tag maxTag, int volume);
   const std::vector<Tag>& column(Tag t);
   size_t layers() const { return at_.size(); }  // layer boundaries, source included
 
@@ -42,7 +45,7 @@ void orientVolumeElements(MeshEntity& e, const NodeIndex& nodes);
 // neighbours', and their lateral surfaces are re-triangulated along the same diagonals.
 // Returns the number of tetrahedra made.
 // `normals`: those of the boundary layers (null when the model has none).
-size_t subdivideExtrudedVolumes(const geo::Model& model, Mesh& mesh, const BoundaryLayerNormals* normals,
-                                Tag& nextElement, Log& log);
+size_t subdivideExtrudedVolumes(const geo::Model& model, Mesh& mesh,
+                                const BoundaryLayerNormals* normals, Tag& nextElement, Log& log);
 
 }  // namespace geovm::mesh

@@ -47,7 +47,8 @@ struct Region {
     if (!triangles) return;
     for (size_t i = 0; i < triangles->size(); ++i) {
       const Tag* t = &triangles->nodes[3 * i];
-      const std::vector<Tag>* c[3] = {&columns->column(t[0]), &columns->column(t[1]), &columns->column(t[2])};
+      const std::vector<Tag>* c[3] = {&columns->column(t[0]), &columns->column(t[1]),
+                                      &columns->column(t[2])};
       for (size_t l = 0; l + 1 < columns->layers(); ++l) {
         Tag v[6];
         for (int k = 0; k < 3; ++k) v[k] = (*c[k])[l], v[k + 3] = (*c[k])[l + 1];
@@ -77,7 +78,7 @@ void chooseDiagonals(const Region& r, EdgeSet& e, int attempt) {
 int swapDiagonals(const Region& r, EdgeSet& e, EdgeSet& swapped) {
   int swaps = 0;
   // The three faces' diagonals (a-b turning one way, c-d the other way).
-  auto fix = [&](const Tag* v, const int (*faces)[4]) {
+  auto fix = [&](const Tag* v, const int(*faces)[4]) {
     ++swaps;
     for (int f = 0; f < 3; ++f) {
       const int* p = faces[f];
@@ -127,8 +128,9 @@ void makeTetrahedra(const Region& r, const EdgeSet& e, MeshEntity& out, Tag& nex
 
 // Re-triangulates lateral surface s (extruded from a curve) along the chosen diagonals,
 // keeping its triangles' tags: Gmsh's constrained split of each layer cell.
-void retriangulate(Mesh& mesh, const geo::Surface& s, const PointLocator& pos, const NodeIndex& nodes,
-                   const EdgeSet& e, const BoundaryLayerNormals* normals, Tag& nextElement) {
+void retriangulate(Mesh& mesh, const geo::Surface& s, const PointLocator& pos,
+                   const NodeIndex& nodes, const EdgeSet& e, const BoundaryLayerNormals* normals,
+                   Tag& nextElement) {
   const geo::ExtrusionInfo& x = *s.extrude;
   const MeshEntity* from = mesh.find(1, std::abs(x.source));
   MeshEntity* out = mesh.find(2, s.tag);
@@ -142,7 +144,8 @@ void retriangulate(Mesh& mesh, const geo::Surface& s, const PointLocator& pos, c
   for (const ElementBlock& b : from->blocks) {
     if (b.type != 1) continue;
     for (size_t i = 0; i < b.size(); ++i) {
-      const std::vector<Tag>&ca = columns.column(b.nodes[2 * i]), &cb = columns.column(b.nodes[2 * i + 1]);
+      const std::vector<Tag>&ca = columns.column(b.nodes[2 * i]),
+            &cb = columns.column(b.nodes[2 * i + 1]);
       for (size_t l = 0; l + 1 < columns.layers(); ++l) {
         const Tag v[4] = {ca[l], cb[l], ca[l + 1], cb[l + 1]};
         if (v[0] == v[1] || v[1] == v[3])
@@ -173,8 +176,8 @@ void retriangulate(Mesh& mesh, const geo::Surface& s, const PointLocator& pos, c
 
 }  // namespace
 
-size_t subdivideExtrudedVolumes(const geo::Model& model, Mesh& mesh, const BoundaryLayerNormals* normals,
-                                Tag& nextElement, Log& log) {
+size_t subdivideExtrudedVolumes(const geo::Model& model, Mesh& mesh,
+                                const BoundaryLayerNormals* normals, Tag& nextElement, Log& log) {
   std::vector<const geo::Volume*> volumes;
   for (const auto& [tag, v] : model.volumes())
     if (v.extrude && v.extrude->layers.enabled && v.extrude->mode == geo::ExtrusionInfo::Extruded &&
@@ -210,7 +213,9 @@ size_t subdivideExtrudedVolumes(const geo::Model& model, Mesh& mesh, const Bound
       log.infof("Swapping {}", swaps);
       if (last && last == swaps) {
         if (attempt == 2)
-          throw ScriptError("Unable to subdivide extruded mesh: change surface mesh or recombine extrusion instead");
+          throw ScriptError(
+              "Unable to subdivide extruded mesh: change surface mesh or recombine extrusion "
+              "instead");
         log.info("Subdivision failed, trying alternative split");
         edges.clear();
         break;
@@ -231,11 +236,12 @@ size_t subdivideExtrudedVolumes(const geo::Model& model, Mesh& mesh, const Bound
   for (const geo::Volume* v : volumes)
     for (int s : v->surfaces) {
       const geo::Surface& f = model.surface(std::abs(s));
-      if (f.extrude && f.extrude->layers.enabled && f.extrude->mode == geo::ExtrusionInfo::Extruded &&
-          !f.extrude->layers.recombine)
+      if (f.extrude && f.extrude->layers.enabled &&
+          f.extrude->mode == geo::ExtrusionInfo::Extruded && !f.extrude->layers.recombine)
         lateral.insert(f.tag);
     }
-  for (int s : lateral) retriangulate(mesh, model.surface(s), pos, nodes, edges, normals, nextElement);
+  for (int s : lateral)
+    retriangulate(mesh, model.surface(s), pos, nodes, edges, normals, nextElement);
   return made;
 }
 

@@ -20,9 +20,9 @@
 #include <unordered_map>
 #include <vector>
 
+#include "common/numerics/predicates.h"
 #include "common/source_loc.h"
 #include "mesh/delaunay3d/refine3d.h"
-#include "common/numerics/predicates.h"
 #include "mesh/tet/tet_mesher.h"
 #include "mesh/tet/tetgen_child.h"
 
@@ -88,7 +88,8 @@ void fillTetgenio(const Input& in, tetgenio& io) {
 }
 
 double dist(const double* p, const double* q) {
-  return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+  return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                   (p[2] - q[2]) * (p[2] - q[2]));
 }
 
 // What the first step finds: a point inside each cavity, and for each quadrangle the
@@ -107,7 +108,8 @@ Topology findTopology(const VolumePLC& plc) {
   in.segments = plc.segments;
   std::unordered_map<uint64_t, int> shell;  // shell face -> first tet seen on it (-1)
   for (size_t t = 0; t < plc.numTriangles(); ++t)
-    if (plc.shellTriangle[t]) shell[faceKey(plc.triangles[3 * t], plc.triangles[3 * t + 1], plc.triangles[3 * t + 2])] = -1;
+    if (plc.shellTriangle[t])
+      shell[faceKey(plc.triangles[3 * t], plc.triangles[3 * t + 1], plc.triangles[3 * t + 2])] = -1;
   for (size_t q = 0; q < plc.quads.size() / 4; ++q) {
     const int* v = &plc.quads[4 * q];
     in.triangles.insert(in.triangles.end(), {v[0], v[1], v[2], v[0], v[2], v[3]});
@@ -187,15 +189,17 @@ Topology findTopology(const VolumePLC& plc) {
     const int* v = &plc.quads[4 * q];
     const int inside = shell[faceKey(v[0], v[1], v[2])], inside2 = shell[faceKey(v[0], v[2], v[3])];
     if (inside < 0 || inside2 < 0)
-      throw ScriptError(fmt::format("3D meshing of volume {}: a quadrangle of its boundary faces no tetrahedron",
-                                    plc.volume));
+      throw ScriptError(
+          fmt::format("3D meshing of volume {}: a quadrangle of its boundary faces no tetrahedron",
+                      plc.volume));
     const double* p[4];
     for (int k = 0; k < 4; ++k) p[k] = &plc.xyz[3 * size_t(v[k])];
     double c[3], n[3], side = 0;
     for (int d = 0; d < 3; ++d) c[d] = 0.25 * (p[0][d] + p[1][d] + p[2][d] + p[3][d]);
     const double e1[3] = {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
     const double e2[3] = {p[3][0] - p[1][0], p[3][1] - p[1][1], p[3][2] - p[1][2]};
-    n[0] = e1[1] * e2[2] - e1[2] * e2[1], n[1] = e1[2] * e2[0] - e1[0] * e2[2], n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    n[0] = e1[1] * e2[2] - e1[2] * e2[1], n[1] = e1[2] * e2[0] - e1[0] * e2[2],
+    n[2] = e1[0] * e2[1] - e1[1] * e2[0];
     for (int k = 0; k < 4; ++k) side += 0.25 * dist(p[k], p[(k + 1) % 4]);
     const double* x = &out.pointlist[3 * inside];
     const double toward = (x[0] - c[0]) * n[0] + (x[1] - c[1]) * n[1] + (x[2] - c[2]) * n[2];
@@ -212,8 +216,8 @@ Topology findTopology(const VolumePLC& plc) {
 // Stores the mesh in the volume's entity: the points from n0 on (the apexes, then
 // TetGen's) as new nodes, the tetrahedra, a pyramid on each quadrangle (its apex is
 // point n0 + q, n0 the number of boundary points). Returns the elements made.
-size_t storeMesh(const VolumePLC& plc, const std::vector<double>& xyz, const std::vector<int>& tets, MeshEntity& e,
-                 Tag& nextNode, Tag& nextElement) {
+size_t storeMesh(const VolumePLC& plc, const std::vector<double>& xyz, const std::vector<int>& tets,
+                 MeshEntity& e, Tag& nextNode, Tag& nextElement) {
   const size_t nq = plc.quads.size() / 4, n0 = plc.numPoints() - nq;
   std::vector<Tag> tag(xyz.size() / 3, 0);
   std::copy(plc.tags.begin(), plc.tags.begin() + long(n0), tag.begin());
@@ -231,10 +235,11 @@ size_t storeMesh(const VolumePLC& plc, const std::vector<double>& xyz, const std
   if (nq) {
     ElementBlock& pb = e.block(kPyramidType);
     for (size_t q = 0; q < nq; ++q) {
-      int v[5] = {plc.quads[4 * q], plc.quads[4 * q + 1], plc.quads[4 * q + 2], plc.quads[4 * q + 3],
-                  int(n0 + q)};
+      int v[5] = {plc.quads[4 * q], plc.quads[4 * q + 1], plc.quads[4 * q + 2],
+                  plc.quads[4 * q + 3], int(n0 + q)};
       // The base turns counter-clockwise seen from the apex.
-      if (numerics::orient3d(&xyz[3 * v[0]], &xyz[3 * v[1]], &xyz[3 * v[2]], &xyz[3 * v[4]]) > 0) std::swap(v[1], v[3]);
+      if (numerics::orient3d(&xyz[3 * v[0]], &xyz[3 * v[1]], &xyz[3 * v[2]], &xyz[3 * v[4]]) > 0)
+        std::swap(v[1], v[3]);
       pb.tags.push_back(nextElement++);
       for (int k = 0; k < 5; ++k) pb.nodes.push_back(tag[size_t(v[k])]);
     }
@@ -247,14 +252,15 @@ size_t storeMesh(const VolumePLC& plc, const std::vector<double>& xyz, const std
 void takeTetgenMesh(const tetgenio& out, int volume, size_t numInput, std::vector<double>& xyz,
                     std::vector<int>& tets) {
   if (out.numberoftetrahedra == 0)
-    throw ScriptError(fmt::format("3D meshing of volume {} made no tetrahedra (is its boundary closed?)", volume));
+    throw ScriptError(fmt::format(
+        "3D meshing of volume {} made no tetrahedra (is its boundary closed?)", volume));
   if (out.numberofpoints < int(numInput))
     throw ScriptError(fmt::format("3D meshing of volume {}: TetGen merged boundary nodes", volume));
   xyz.assign(out.pointlist, out.pointlist + 3 * out.numberofpoints);
   tets.assign(out.tetrahedronlist, out.tetrahedronlist + 4 * out.numberoftetrahedra);
   for (size_t t = 0; t < tets.size(); t += 4)
-    if (numerics::orient3d(&xyz[3 * size_t(tets[t])], &xyz[3 * size_t(tets[t + 1])], &xyz[3 * size_t(tets[t + 2])],
-                 &xyz[3 * size_t(tets[t + 3])]) > 0)
+    if (numerics::orient3d(&xyz[3 * size_t(tets[t])], &xyz[3 * size_t(tets[t + 1])],
+                           &xyz[3 * size_t(tets[t + 2])], &xyz[3 * size_t(tets[t + 3])]) > 0)
       std::swap(tets[t], tets[t + 1]);
 }
 
@@ -281,19 +287,22 @@ void meshWithKernel(const Input& in, const VolumeMeshSettings& settings, int vol
         const double l = dist(&xyz[3 * i], &xyz[3 * size_t(tets[t + size_t(b)])]);
         if (size[i] == 0 || l < size[i]) size[i] = l;
       }
-  for (size_t i = n0; i < size.size(); ++i) size[i] = std::min(size[i], volumeSize(settings, volume, &xyz[3 * i], -1.0));
+  for (size_t i = n0; i < size.size(); ++i)
+    size[i] = std::min(size[i], volumeSize(settings, volume, &xyz[3 * i], -1.0));
   std::vector<double> sizeBgm = size;
-  d3::TetMesh m = d3::buildTetMesh(std::move(xyz), std::move(size), std::move(sizeBgm), tets, in.triangles, in.segments);
+  d3::TetMesh m = d3::buildTetMesh(std::move(xyz), std::move(size), std::move(sizeBgm), tets,
+                                   in.triangles, in.segments);
   const d3::SizeAt bgmAt = [&](const double* p) { return volumeSize(settings, volume, p, -1.0); };
-  const d3::RefineStats st =
-      d3::refineMesh(m, bgmAt, settings.extendFromBoundary, kKernelRadiusFactor, kKernelMinDistance,
-                     [&](const d3::RefineStats& s, size_t candidates) {
-                       if (s.rounds % 10 == 1)  // Gmsh-style progress, every 10 rounds
-                         log.infof("Volume {}: round {} - {} nodes created - radius/size {:.3g} ({} candidates)",
-                                   volume, s.rounds, s.inserted, s.level, candidates);
-                     });
-  log.infof("3D refinement of volume {}: {} nodes inserted in {} rounds, {} refused ({} nodes total)", volume,
-            st.inserted, st.rounds, st.refused, m.numPoints());
+  const d3::RefineStats st = d3::refineMesh(
+      m, bgmAt, settings.extendFromBoundary, kKernelRadiusFactor, kKernelMinDistance,
+      [&](const d3::RefineStats& s, size_t candidates) {
+        if (s.rounds % 10 == 1)  // Gmsh-style progress, every 10 rounds
+          log.infof("Volume {}: round {} - {} nodes created - radius/size {:.3g} ({} candidates)",
+                    volume, s.rounds, s.inserted, s.level, candidates);
+      });
+  log.infof(
+      "3D refinement of volume {}: {} nodes inserted in {} rounds, {} refused ({} nodes total)",
+      volume, st.inserted, st.rounds, st.refused, m.numPoints());
   tets = d3::liveTets(m);
   xyz = std::move(m.xyz);
 }
@@ -301,7 +310,8 @@ void meshWithKernel(const Input& in, const VolumeMeshSettings& settings, int vol
 }  // namespace
 
 size_t meshUnstructuredVolume(const geo::Model& model, Mesh& mesh, const geo::Volume& v,
-                              const VolumeMeshSettings& settings, Tag& nextNode, Tag& nextElement, Log& log) {
+                              const VolumeMeshSettings& settings, Tag& nextNode, Tag& nextElement,
+                              Log& log) {
   VolumePLC plc = volumePLC(model, mesh, v, settings);
   const Topology topo = findTopology(plc);
 
@@ -331,10 +341,11 @@ size_t meshUnstructuredVolume(const geo::Model& model, Mesh& mesh, const geo::Vo
   in.size = plc.size;
   meshWithKernel(in, settings, v.tag, log, xyz, tets);
   if (settings.optimize) {
-    const OptimizeStats st =
-        optimizeTets(xyz, tets, plc.numPoints(), in.triangles, in.segments, settings.optimizeThreshold);
-    log.infof("Optimizing volume {}: {} flips, {} node relocations: worst gamma {:.4g}, mean {:.4g}", v.tag,
-              st.flips, st.relocations, st.worst, st.mean);
+    const OptimizeStats st = optimizeTets(xyz, tets, plc.numPoints(), in.triangles, in.segments,
+                                          settings.optimizeThreshold);
+    log.infof(
+        "Optimizing volume {}: {} flips, {} node relocations: worst gamma {:.4g}, mean {:.4g}",
+        v.tag, st.flips, st.relocations, st.worst, st.mean);
   }
   MeshEntity& e = mesh.entity(3, v.tag);
   e.clearMesh();

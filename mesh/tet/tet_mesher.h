@@ -1,8 +1,8 @@
 // Unstructured tetrahedral meshing of one volume of the built-in kernel (Mesh.Algorithm3D
 // Delaunay): TetGen as a library builds the boundary-conforming initial mesh and our
-// Delaunay refinement kernel (mesh/delaunay3d) the interior (tet_mesher.cpp), from a piecewise linear complex
-// made of the volume's boundary and embedded meshes (tet_plc.cpp): the surface meshes
-// are kept unchanged (no Steiner point on them), cavities of inner shells are found
+// Delaunay refinement kernel (mesh/delaunay3d) the interior (tet_mesher.cpp), from a piecewise
+// linear complex made of the volume's boundary and embedded meshes (tet_plc.cpp): the surface
+// meshes are kept unchanged (no Steiner point on them), cavities of inner shells are found
 // topologically, quadrangles of the boundary get pyramids as Gmsh does, and interior
 // nodes follow the mesh size (sizes from the boundary mesh, the background field, the
 // min/max/factor options).
@@ -44,7 +44,8 @@ VolumePLC volumePLC(const geo::Model& model, const Mesh& mesh, const geo::Volume
 // The size at a point of volume `volume` from the given boundary size (<= 0: none), the
 // background field and the options (the manual's order: smallest source, clamped, times
 // the factor; boundary sizes already carry the factor).
-double volumeSize(const VolumeMeshSettings& settings, int volume, const double* p, double boundarySize);
+double volumeSize(const VolumeMeshSettings& settings, int volume, const double* p,
+                  double boundarySize);
 
 // What optimizeTets did, and the gamma of the result.
 struct OptimizeStats {
@@ -56,13 +57,14 @@ struct OptimizeStats {
 // is below `threshold` by flips and by moving the points from `numFixed` on; the faces
 // `constrainedFaces` (3 indices each) and edges `constrainedEdges` (2 each) stay.
 OptimizeStats optimizeTets(std::vector<double>& xyz, std::vector<int>& tets, size_t numFixed,
-                           const std::vector<int>& constrainedFaces, const std::vector<int>& constrainedEdges,
-                           double threshold);
+                           const std::vector<int>& constrainedFaces,
+                           const std::vector<int>& constrainedEdges, double threshold);
 
 // Meshes volume v into tetrahedra (and pyramids over boundary quadrangles); returns the
 // number of elements made. The node/element tag counters advance. Throws ScriptError
 // when TetGen fails on the volume's boundary.
 size_t meshUnstructuredVolume(const geo::Model& model, Mesh& mesh, const geo::Volume& v,
-                              const VolumeMeshSettings& settings, Tag& nextNode, Tag& nextElement, Log& log);
+                              const VolumeMeshSettings& settings, Tag& nextNode, Tag& nextElement,
+                              Log& log);
 
 }  // namespace geovm::mesh

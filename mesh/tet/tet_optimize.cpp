@@ -24,27 +24,33 @@ uint64_t key3(int a, int b, int c) {
   std::sort(k.begin(), k.end());
   return (k[0] << 42) | (k[1] << 21) | k[2];
 }
-uint64_t key2(int a, int b) { return a < b ? (uint64_t(a) << 32) | uint64_t(b) : (uint64_t(b) << 32) | uint64_t(a); }
+uint64_t key2(int a, int b) {
+  return a < b ? (uint64_t(a) << 32) | uint64_t(b) : (uint64_t(b) << 32) | uint64_t(a);
+}
 
 class Optimizer {
  public:
-  Optimizer(std::vector<double>& xyz, std::vector<int>& tets, size_t numFixed, const std::vector<int>& faces,
-            const std::vector<int>& edges)
+  Optimizer(std::vector<double>& xyz, std::vector<int>& tets, size_t numFixed,
+            const std::vector<int>& faces, const std::vector<int>& edges)
       : x_(xyz), fixed_(numFixed) {
     for (size_t i = 0; i + 4 <= tets.size(); i += 4) {
       t_.push_back({tets[i], tets[i + 1], tets[i + 2], tets[i + 3]});
       q_.push_back(gamma(t_.back()));
     }
-    for (size_t i = 0; i + 2 < faces.size(); i += 3) constrainedFaces_.insert(key3(faces[i], faces[i + 1], faces[i + 2]));
-    for (size_t i = 0; i + 1 < edges.size(); i += 2) constrainedEdges_.insert(key2(edges[i], edges[i + 1]));
+    for (size_t i = 0; i + 2 < faces.size(); i += 3)
+      constrainedFaces_.insert(key3(faces[i], faces[i + 1], faces[i + 2]));
+    for (size_t i = 0; i + 1 < edges.size(); i += 2)
+      constrainedEdges_.insert(key2(edges[i], edges[i + 1]));
   }
 
   double volume(const Tet& t) const {
     const double *a = p(t[0]), *b = p(t[1]), *c = p(t[2]), *d = p(t[3]);
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]},
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
+                 v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]},
                  w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
     return (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-            u[2] * (v[0] * w[1] - v[1] * w[0])) / 6.0;
+            u[2] * (v[0] * w[1] - v[1] * w[0])) /
+           6.0;
   }
   double gamma(const Tet& t) const {
     double xyz[12];
@@ -78,7 +84,8 @@ class Optimizer {
     for (size_t i = 0; i < t_.size(); ++i) {
       if (q_[i] >= threshold) continue;
       for (int v : t_[i])
-        if (size_t(v) >= fixed_ && !seen[size_t(v)]) seen[size_t(v)] = 1, moved += relocate(v, q_[i] < liftBelow ? int(i) : -1);
+        if (size_t(v) >= fixed_ && !seen[size_t(v)])
+          seen[size_t(v)] = 1, moved += relocate(v, q_[i] < liftBelow ? int(i) : -1);
     }
     return moved;
   }
@@ -131,7 +138,8 @@ class Optimizer {
     }
     if (std::fabs(vNew - vOld) > 1e-10 * vOld || qNew <= qOld * 1.05) return false;
     for (int i : old) touched_[size_t(i)] = 1, dead_.push_back(i);
-    for (size_t k = 0; k < fresh.size(); ++k) t_.push_back(fresh[k]), q_.push_back(q[k]), touched_.push_back(1);
+    for (size_t k = 0; k < fresh.size(); ++k)
+      t_.push_back(fresh[k]), q_.push_back(q[k]), touched_.push_back(1);
     return true;
   }
 
@@ -179,8 +187,10 @@ class Optimizer {
       bool found = false;
       for (size_t k = 0; k < links.size() && !found; ++k) {
         if (used[k]) continue;
-        if (links[k][0] == ring.back()) ring.push_back(links[k][1]), used[k] = 1, found = true;
-        else if (links[k][1] == ring.back()) ring.push_back(links[k][0]), used[k] = 1, found = true;
+        if (links[k][0] == ring.back())
+          ring.push_back(links[k][1]), used[k] = 1, found = true;
+        else if (links[k][1] == ring.back())
+          ring.push_back(links[k][0]), used[k] = 1, found = true;
       }
       if (!found) return {};
     }
@@ -203,7 +213,8 @@ class Optimizer {
     auto quality = [&](int i, int j, int k) {
       double& q = triQ[size_t((i * n + j) * n + k)];
       if (q > -2) return q;
-      Tet ta{ring[size_t(i)], ring[size_t(j)], ring[size_t(k)], a}, tb{ring[size_t(i)], ring[size_t(j)], ring[size_t(k)], b};
+      Tet ta{ring[size_t(i)], ring[size_t(j)], ring[size_t(k)], a},
+          tb{ring[size_t(i)], ring[size_t(j)], ring[size_t(k)], b};
       const double va = volume(ta), vb = volume(tb);
       if (va * vb >= 0 || va == 0 || vb == 0) return q = -1;  // a and b must be on opposite sides
       if (va < 0) std::swap(ta[0], ta[1]);
@@ -244,7 +255,8 @@ class Optimizer {
   bool tryFaceFlip(int i) {
     const Tet t = t_[size_t(i)];
     for (int k = 0; k < 4; ++k) {
-      const int a = t[size_t((k + 1) % 4)], b = t[size_t((k + 2) % 4)], c = t[size_t((k + 3) % 4)], d = t[size_t(k)];
+      const int a = t[size_t((k + 1) % 4)], b = t[size_t((k + 2) % 4)], c = t[size_t((k + 3) % 4)],
+                d = t[size_t(k)];
       const uint64_t key = key3(a, b, c);
       if (constrainedFaces_.count(key)) continue;
       int j = -1;
@@ -304,14 +316,17 @@ class Optimizer {
     for (int u : t)
       if (u != v) f[k++] = u;
     const double *a = p(f[0]), *b = p(f[1]), *c = p(f[2]);
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    double nrm[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
+                 w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    double nrm[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+                     u[0] * w[1] - u[1] * w[0]};
     const double len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
     if (!(len > 0)) return false;
     double centre[3], side = 0, toward = 0;
     for (int d = 0; d < 3; ++d) centre[d] = (a[d] + b[d] + c[d]) / 3;
     auto dist = [](const double* x, const double* y) {
-      return std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]));
+      return std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
+                       (x[2] - y[2]) * (x[2] - y[2]));
     };
     side = (dist(a, b) + dist(b, c) + dist(c, a)) / 3;
     for (int d = 0; d < 3; ++d) toward += (p(v)[d] - centre[d]) * nrm[d];
@@ -342,8 +357,8 @@ class Optimizer {
 }  // namespace
 
 OptimizeStats optimizeTets(std::vector<double>& xyz, std::vector<int>& tets, size_t numFixed,
-                           const std::vector<int>& constrainedFaces, const std::vector<int>& constrainedEdges,
-                           double threshold) {
+                           const std::vector<int>& constrainedFaces,
+                           const std::vector<int>& constrainedEdges, double threshold) {
   Optimizer opt(xyz, tets, numFixed, constrainedFaces, constrainedEdges);
   OptimizeStats s;
   // Rounds of: sweeps of flips and relocations on the tetrahedra below the threshold,

@@ -18,14 +18,16 @@ constexpr int kLineType = 1, kTriangleType = 2, kQuadType = 3;
 
 class PLCBuilder {
  public:
-  PLCBuilder(const Mesh& mesh, VolumePLC& plc, bool shortest) : nodes_(mesh), plc_(plc), shortest_(shortest) {}
+  PLCBuilder(const Mesh& mesh, VolumePLC& plc, bool shortest)
+      : nodes_(mesh), plc_(plc), shortest_(shortest) {}
 
   // The local index of node tag t (added on first use).
   int point(Tag t, int volume) {
     auto [it, fresh] = local_.try_emplace(t, int(plc_.tags.size()));
     if (fresh) {
       if (!nodes_.has(t))
-        throw ScriptError(fmt::format("Volume {}: node {} of its boundary mesh has no coordinates", volume, t));
+        throw ScriptError(
+            fmt::format("Volume {}: node {} of its boundary mesh has no coordinates", volume, t));
       const double* x = nodes_.xyz(t);
       plc_.tags.push_back(t);
       plc_.xyz.insert(plc_.xyz.end(), x, x + 3);
@@ -47,8 +49,10 @@ class PLCBuilder {
         }
       } else if (b.type == kQuadType) {
         if (!shell)
-          throw ScriptError(fmt::format(
-              "Quadrangles of surface {} embedded in volume {}: not implemented yet (only triangles)", e.tag, volume));
+          throw ScriptError(
+              fmt::format("Quadrangles of surface {} embedded in volume {}: not implemented yet "
+                          "(only triangles)",
+                          e.tag, volume));
         for (size_t i = 0; i < b.size(); ++i) {
           int q[4];
           for (int k = 0; k < 4; ++k) q[k] = point(b.nodes[4 * i + k], volume);
@@ -56,8 +60,9 @@ class PLCBuilder {
           for (int k = 0; k < 4; ++k) edge(q[k], q[(k + 1) % 4]);
         }
       } else if (b.size() > 0) {
-        throw ScriptError(fmt::format("Volume {}: elements of type {} on surface {} are not supported", volume, b.type,
-                                      e.tag));
+        throw ScriptError(
+            fmt::format("Volume {}: elements of type {} on surface {} are not supported", volume,
+                        b.type, e.tag));
       }
     }
   }
@@ -106,7 +111,8 @@ class PLCBuilder {
 
 }  // namespace
 
-double volumeSize(const VolumeMeshSettings& settings, int volume, const double* p, double boundarySize) {
+double volumeSize(const VolumeMeshSettings& settings, int volume, const double* p,
+                  double boundarySize) {
   const double f = settings.sizeFactor;
   double s = std::numeric_limits<double>::infinity();
   if (settings.extendFromBoundary && boundarySize > 0) s = boundarySize / f;
@@ -141,9 +147,12 @@ VolumePLC volumePLC(const geo::Model& model, const Mesh& mesh, const geo::Volume
     for (const geo::DimTag& d : emb->second) {
       const MeshEntity* e = mesh.find(d.dim, d.tag);
       if (!e) continue;
-      if (d.dim == 2) b.addSurface(*e, false, v.tag);
-      else if (d.dim == 1) b.addCurve(*e, v.tag);
-      else if (d.dim == 0) b.addPoint(*e, model.point(d.tag).lc * settings.sizeFactor, v.tag);
+      if (d.dim == 2)
+        b.addSurface(*e, false, v.tag);
+      else if (d.dim == 1)
+        b.addCurve(*e, v.tag);
+      else if (d.dim == 0)
+        b.addPoint(*e, model.point(d.tag).lc * settings.sizeFactor, v.tag);
     }
   }
   plc.size.resize(plc.numPoints());

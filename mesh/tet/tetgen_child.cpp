@@ -178,8 +178,7 @@ ChildOutcome runInChild(const std::function<std::vector<char>()>& work) {
 
 void checkTetgenOutcome(const ChildOutcome& o, int volume) {
   switch (o.kind) {
-    case ChildOutcome::Ok:
-      return;
+    case ChildOutcome::Ok: return;
     case ChildOutcome::Crashed:
       throw ScriptError(
           fmt::format("3D meshing of volume {} failed: TetGen crashed ({}; does its boundary mesh "

@@ -32,10 +32,13 @@ double dist2(const double* a, const double* b) {
 }
 
 // The closest point to p on triangle abc (3D), as barycentric coordinates.
-void closestOnTriangle(const double* p, const double* a, const double* b, const double* c, double w[3]) {
+void closestOnTriangle(const double* p, const double* a, const double* b, const double* c,
+                       double w[3]) {
   double ab[3], ac[3], ap[3];
   for (int k = 0; k < 3; ++k) ab[k] = b[k] - a[k], ac[k] = c[k] - a[k], ap[k] = p[k] - a[k];
-  auto dot = [](const double* x, const double* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
+  auto dot = [](const double* x, const double* y) {
+    return x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+  };
   const double d00 = dot(ab, ab), d01 = dot(ab, ac), d11 = dot(ac, ac);
   const double d20 = dot(ap, ab), d21 = dot(ap, ac);
   const double den = d00 * d11 - d01 * d01;
@@ -83,7 +86,8 @@ CompoundParam::CompoundParam(std::vector<double> xyz, std::vector<int> tris)
   for (size_t l = 0; l < loops.size(); ++l) {
     double len = 0;
     for (size_t i = 0; i < loops[l].size(); ++i)
-      len += std::sqrt(dist2(&xyz_[3 * loops[l][i]], &xyz_[3 * loops[l][(i + 1) % loops[l].size()]]));
+      len +=
+          std::sqrt(dist2(&xyz_[3 * loops[l][i]], &xyz_[3 * loops[l][(i + 1) % loops[l].size()]]));
     if (len > longest) longest = len, outer = l;
   }
   planar_ = projectOnPlane();
@@ -95,7 +99,8 @@ CompoundParam::CompoundParam(std::vector<double> xyz, std::vector<int> tris)
     const double* c = &uv_[2 * v[2]];
     const double det = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
     if (!(det > 0))
-      throw ParamError(fmt::format("the map onto the disk folds ({} holes in the patch)", loops.size() - 1));
+      throw ParamError(
+          fmt::format("the map onto the disk folds ({} holes in the patch)", loops.size() - 1));
   }
   computeForms();
   buildGrid();
@@ -107,7 +112,8 @@ void CompoundParam::orient() {
   const size_t m = numTriangles();
   std::unordered_map<uint64_t, std::vector<int>> edgeTris;
   for (size_t t = 0; t < m; ++t)
-    for (int i = 0; i < 3; ++i) edgeTris[edgeKey(tris_[3 * t + i], tris_[3 * t + (i + 1) % 3])].push_back(int(t));
+    for (int i = 0; i < 3; ++i)
+      edgeTris[edgeKey(tris_[3 * t + i], tris_[3 * t + (i + 1) % 3])].push_back(int(t));
   for (const auto& [k, ts] : edgeTris)
     if (ts.size() > 2)
       throw ParamError(fmt::format("an edge is shared by {} triangles (non-manifold)", ts.size()));
@@ -149,7 +155,8 @@ std::vector<std::vector<int>> CompoundParam::boundaryLoops() {
     for (int i = 0; i < 3; ++i) {
       const int a = tris_[3 * t + i], b = tris_[3 * t + (i + 1) % 3];
       if (count[edgeKey(a, b)] != 1) continue;
-      if (!next.emplace(a, b).second) throw ParamError(fmt::format("the boundary touches itself at a node"));
+      if (!next.emplace(a, b).second)
+        throw ParamError(fmt::format("the boundary touches itself at a node"));
       boundaryEdges_.push_back(a);
       boundaryEdges_.push_back(b);
     }
@@ -176,7 +183,8 @@ std::vector<std::vector<int>> CompoundParam::boundaryLoops() {
 // that the triangles are counter-clockwise).
 bool CompoundParam::projectOnPlane() {
   const size_t n = numNodes();
-  double c[3] = {0, 0, 0}, nrm[3] = {0, 0, 0}, lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  double c[3] = {0, 0, 0}, nrm[3] = {0, 0, 0}, lo[3] = {1e300, 1e300, 1e300},
+         hi[3] = {-1e300, -1e300, -1e300};
   for (size_t i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k) {
       c[k] += xyz_[3 * i + k] / double(n);
@@ -186,8 +194,10 @@ bool CompoundParam::projectOnPlane() {
     const double* a = &xyz_[3 * tris_[3 * t]];
     const double* b = &xyz_[3 * tris_[3 * t + 1]];
     const double* d = &xyz_[3 * tris_[3 * t + 2]];
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-    nrm[0] += u[1] * v[2] - u[2] * v[1], nrm[1] += u[2] * v[0] - u[0] * v[2], nrm[2] += u[0] * v[1] - u[1] * v[0];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
+                 v[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+    nrm[0] += u[1] * v[2] - u[2] * v[1], nrm[1] += u[2] * v[0] - u[0] * v[2],
+        nrm[2] += u[0] * v[1] - u[1] * v[0];
   }
   const double len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
   const double diag = std::sqrt(dist2(lo, hi));
@@ -195,7 +205,8 @@ bool CompoundParam::projectOnPlane() {
   for (double& x : nrm) x /= len;
   for (size_t i = 0; i < n; ++i) {
     const double* x = &xyz_[3 * i];
-    if (std::abs((x[0] - c[0]) * nrm[0] + (x[1] - c[1]) * nrm[1] + (x[2] - c[2]) * nrm[2]) > 1e-6 * diag)
+    if (std::abs((x[0] - c[0]) * nrm[0] + (x[1] - c[1]) * nrm[1] + (x[2] - c[2]) * nrm[2]) >
+        1e-6 * diag)
       return false;
   }
   // e1: the axis least aligned with the normal, made orthogonal; e2 = n x e1.
@@ -231,7 +242,8 @@ void CompoundParam::solveHarmonic(const std::vector<int>& outer) {
     total += std::sqrt(dist2(&xyz_[3 * outer[i]], &xyz_[3 * outer[(i + 1) % outer.size()]]));
   }
   for (size_t i = 0; i < outer.size(); ++i) {
-    const double a = total > 0 ? 2 * M_PI * at[i] / total : 2 * M_PI * double(i) / double(outer.size());
+    const double a =
+        total > 0 ? 2 * M_PI * at[i] / total : 2 * M_PI * double(i) / double(outer.size());
     fixed[outer[i]] = 1, bu[outer[i]] = std::cos(a), bv[outer[i]] = std::sin(a);
   }
   // Per edge, the (one or two) opposite corners.
@@ -273,7 +285,8 @@ void CompoundParam::solveHarmonic(const std::vector<int>& outer) {
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
   lu.compute(A);
   if (lu.info() != Eigen::Success) throw ParamError("the harmonic map's system is singular");
-  Eigen::VectorXd ru = Eigen::Map<Eigen::VectorXd>(bu.data(), n), rv = Eigen::Map<Eigen::VectorXd>(bv.data(), n);
+  Eigen::VectorXd ru = Eigen::Map<Eigen::VectorXd>(bu.data(), n),
+                  rv = Eigen::Map<Eigen::VectorXd>(bv.data(), n);
   const Eigen::VectorXd u = lu.solve(ru), v = lu.solve(rv);
   uv_.resize(2 * n);
   for (int i = 0; i < n; ++i) uv_[2 * i] = u[i], uv_[2 * i + 1] = v[i];
@@ -288,7 +301,8 @@ void CompoundParam::computeForms() {
     const double det = du1 * dv2 - du2 * dv1;
     double ju[3], jv[3];
     for (int c = 0; c < 3; ++c) {
-      const double p1 = xyz_[3 * v[1] + c] - xyz_[3 * v[0] + c], p2 = xyz_[3 * v[2] + c] - xyz_[3 * v[0] + c];
+      const double p1 = xyz_[3 * v[1] + c] - xyz_[3 * v[0] + c],
+                   p2 = xyz_[3 * v[2] + c] - xyz_[3 * v[0] + c];
       ju[c] = (p1 * dv2 - p2 * dv1) / det;
       jv[c] = (p2 * du1 - p1 * du2) / det;
     }
@@ -316,8 +330,10 @@ void CompoundParam::buildGrid() {
       a0 = std::min(a0, uv_[2 * v]), a1 = std::max(a1, uv_[2 * v]);
       b0 = std::min(b0, uv_[2 * v + 1]), b1 = std::max(b1, uv_[2 * v + 1]);
     }
-    i0 = std::clamp(int((a0 - u0_) / cell_), 0, nu_ - 1), i1 = std::clamp(int((a1 - u0_) / cell_), 0, nu_ - 1);
-    j0 = std::clamp(int((b0 - v0_) / cell_), 0, nv_ - 1), j1 = std::clamp(int((b1 - v0_) / cell_), 0, nv_ - 1);
+    i0 = std::clamp(int((a0 - u0_) / cell_), 0, nu_ - 1),
+    i1 = std::clamp(int((a1 - u0_) / cell_), 0, nu_ - 1);
+    j0 = std::clamp(int((b0 - v0_) / cell_), 0, nv_ - 1),
+    j1 = std::clamp(int((b1 - v0_) / cell_), 0, nv_ - 1);
   };
   cellStart_.assign(size_t(nu_) * nv_ + 1, 0);
   int i0, i1, j0, j1;
@@ -359,7 +375,8 @@ CompoundParam::Location CompoundParam::locate(double u, double v) const {
       std::copy(b, b + 3, best.b);
     }
   };
-  const int i = std::clamp(int((u - u0_) / cell_), 0, nu_ - 1), j = std::clamp(int((v - v0_) / cell_), 0, nv_ - 1);
+  const int i = std::clamp(int((u - u0_) / cell_), 0, nu_ - 1),
+            j = std::clamp(int((v - v0_) / cell_), 0, nv_ - 1);
   const size_t c = size_t(j) * nu_ + i;
   for (int k = cellStart_[c]; k < cellStart_[c + 1]; ++k) consider(cellTris_[k]);
   if (bestMin < -1e-9)  // outside the cell's triangles: the best of all
@@ -389,7 +406,8 @@ std::array<double, 2> CompoundParam::boundaryParam(const double* x) const {
     double d[3], ap[3];
     for (int c = 0; c < 3; ++c) d[c] = pb[c] - pa[c], ap[c] = x[c] - pa[c];
     const double l2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    const double s = l2 > 0 ? std::clamp((ap[0] * d[0] + ap[1] * d[1] + ap[2] * d[2]) / l2, 0., 1.) : 0.;
+    const double s =
+        l2 > 0 ? std::clamp((ap[0] * d[0] + ap[1] * d[1] + ap[2] * d[2]) / l2, 0., 1.) : 0.;
     double q[3];
     for (int c = 0; c < 3; ++c) q[c] = pa[c] + s * d[c];
     const double dd = dist2(q, x);

@@ -14,8 +14,8 @@
 #include <unordered_map>
 
 #include "common/source_loc.h"
-#include "mesh/tri2d/compound_param.h"
 #include "mesh/mesh_ops.h"
+#include "mesh/tri2d/compound_param.h"
 #include "mesh/tri2d/surface_param.h"
 
 namespace geovm::mesh {
@@ -29,7 +29,8 @@ constexpr int kCompoundOffset = 100000;
 std::vector<int> members(const geo::Model& model, const geo::Compound& c) {
   std::vector<int> out;
   for (int t : c.tags)
-    if (model.surfaces().count(std::abs(t)) && std::find(out.begin(), out.end(), std::abs(t)) == out.end())
+    if (model.surfaces().count(std::abs(t)) &&
+        std::find(out.begin(), out.end(), std::abs(t)) == out.end())
       out.push_back(std::abs(t));
   return out;
 }
@@ -74,15 +75,20 @@ Patch gatherPatch(const SurfaceMeshContext& ctx, const std::vector<int>& ms) {
     for (const ElementBlock& b : e->blocks) {
       if (b.size() == 0) continue;
       if (b.type != kTriangle)
-        throw ScriptError(fmt::format(
-            "Compound Surface: meshing a compound whose member {} has elements of MSH type {} (not triangles) "
-            "is not implemented yet",
-            m, b.type));
+        throw ScriptError(
+            fmt::format("Compound Surface: meshing a compound whose member {} has elements of MSH "
+                        "type {} (not triangles) "
+                        "is not implemented yet",
+                        m, b.type));
       for (size_t k = 0; k < b.nodes.size(); ++k) {
         const Tag t = b.nodes[k];
         auto it = own.find(t);
-        const double* x = it != own.end() ? it->second : ctx.boundary.has(t) ? ctx.boundary.xyz(t) : nullptr;
-        if (!x) throw ScriptError(fmt::format("Compound Surface: node {} of surface {} has no coordinates", t, m));
+        const double* x = it != own.end()       ? it->second
+                          : ctx.boundary.has(t) ? ctx.boundary.xyz(t)
+                                                : nullptr;
+        if (!x)
+          throw ScriptError(
+              fmt::format("Compound Surface: node {} of surface {} has no coordinates", t, m));
         p.tris.push_back(p.node(t, x));
       }
       p.owner.insert(p.owner.end(), b.size(), m);
@@ -142,10 +148,12 @@ class DiscreteDomain {
   std::map<int, double> lc_;
 
   static double dist2(const double* a, const double* b) {
-    return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+    return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+           (a[2] - b[2]) * (a[2] - b[2]);
   }
   const double* xyz(Tag t) const {
-    if (!ctx_.boundary.has(t)) throw ScriptError(fmt::format("Compound Surface: node {} has no coordinates", t));
+    if (!ctx_.boundary.has(t))
+      throw ScriptError(fmt::format("Compound Surface: node {} has no coordinates", t));
     return ctx_.boundary.xyz(t);
   }
   // The input point of node t: (u, v) from the patch when the node is one of its nodes,
@@ -184,26 +192,34 @@ std::vector<int> compoundBoundary(const geo::Model& model, const std::vector<int
 }
 
 // Meshes one compound; returns the number of triangles made.
-size_t meshCompound(SurfaceMeshContext& ctx, const std::vector<int>& ms, size_t index, size_t count) {
+size_t meshCompound(SurfaceMeshContext& ctx, const std::vector<int>& ms, size_t index,
+                    size_t count) {
   const SurfaceMeshSettings& settings = ctx.settings;
   const int tag = kCompoundOffset + ms.front();
   const int requested = settings.algorithm;
   const AlgorithmChoice choice = surfaceAlgorithm(requested, false);
-  const char* algoName = requested == 5 ? "Delaunay" : requested == 1 || requested == 2 ? "MeshAdapt" : "Frontal-Delaunay";
+  const char* algoName = requested == 5                     ? "Delaunay"
+                         : requested == 1 || requested == 2 ? "MeshAdapt"
+                                                            : "Frontal-Delaunay";
 
   Patch patch = gatherPatch(ctx, ms);
-  if (patch.tris.empty()) throw ScriptError(fmt::format("Compound Surface {}: its members have no mesh", ms.front()));
+  if (patch.tris.empty())
+    throw ScriptError(fmt::format("Compound Surface {}: its members have no mesh", ms.front()));
   std::unique_ptr<CompoundParam> param;
   try {
     param = std::make_unique<CompoundParam>(patch.xyz, patch.tris);
   } catch (const CompoundParam::ParamError& e) {
-    throw ScriptError(fmt::format("Compound Surface {}: cannot parametrise the union of its members' meshes: {} "
-                                  "(splitting it into parametrisable parts is not implemented yet)",
-                                  ms.front(), e.what()));
+    throw ScriptError(
+        fmt::format("Compound Surface {}: cannot parametrise the union of its members' meshes: {} "
+                    "(splitting it into parametrisable parts is not implemented yet)",
+                    ms.front(), e.what()));
   }
 
-  if (param->planar()) ctx.log.infof("{}Discrete surface {} is planar, simplifying parametrization", progressPrefix(index, count), tag);
-  ctx.log.info(progressPrefix(index, count) + fmt::format("Meshing surface {} (Discrete surface, {})", tag, algoName));
+  if (param->planar())
+    ctx.log.infof("{}Discrete surface {} is planar, simplifying parametrization",
+                  progressPrefix(index, count), tag);
+  ctx.log.info(progressPrefix(index, count) +
+               fmt::format("Meshing surface {} (Discrete surface, {})", tag, algoName));
   const std::vector<int> boundary = compoundBoundary(ctx.model, ms);
   DiscreteDomain dom(ctx, patch, *param);
   for (int c : boundary) dom.addCurve(c, true);
@@ -300,7 +316,8 @@ size_t meshCompound(SurfaceMeshContext& ctx, const std::vector<int>& ms, size_t 
 bool isCompoundMember(const geo::Model& model, int tag) {
   for (const geo::Compound& c : model.compounds())
     if (c.dim == 2 && members(model, c).size() > 0 &&
-        std::find_if(c.tags.begin(), c.tags.end(), [tag](int t) { return std::abs(t) == tag; }) != c.tags.end())
+        std::find_if(c.tags.begin(), c.tags.end(), [tag](int t) { return std::abs(t) == tag; }) !=
+            c.tags.end())
       return true;
   return false;
 }
@@ -312,7 +329,8 @@ size_t meshCompoundSurfaces(SurfaceMeshContext& ctx) {
       std::vector<int> ms = members(ctx.model, c);
       if (!ms.empty()) todo.push_back(std::move(ms));
     }
-  for (size_t i = 0; i < todo.size(); ++i) meshCompound(ctx, todo[i], ctx.model.surfaces().size(), ctx.model.surfaces().size());
+  for (size_t i = 0; i < todo.size(); ++i)
+    meshCompound(ctx, todo[i], ctx.model.surfaces().size(), ctx.model.surfaces().size());
   if (!todo.empty() && ctx.settings.compoundClassify) {
     // The members' first meshes are gone: as Gmsh, tags are dense again.
     renumberNodes(ctx.mesh);

@@ -68,8 +68,8 @@ void fillMissingSizes(const Triangulation& T, std::vector<double>& h, int n) {
 // numbers): the shortest edge of the inside triangles at each point, floored at half its
 // longest boundary segment; an isolated point keeps its given size when smaller.
 void initialMeshSizes(const Triangulation& T, const Tri2DInput& in, const Tri2DOptions& opt,
-                      const std::vector<int>& dupOf, const std::vector<int>& toT, std::vector<double>& h,
-                      int n) {
+                      const std::vector<int>& dupOf, const std::vector<int>& toT,
+                      std::vector<double>& h, int n) {
   auto dist = [&](int a, int b) {  // input numbers
     if (opt.inputDistance) return opt.inputDistance(a, b);
     return std::hypot(in.xy[2 * a] - in.xy[2 * b], in.xy[2 * a + 1] - in.xy[2 * b + 1]);
@@ -163,8 +163,8 @@ std::vector<int> convexHull(const Triangulation& T, int n) {
   auto chain = [&](auto begin, auto end) {
     const size_t base = hull.size();
     for (auto it = begin; it != end; ++it) {
-      while (hull.size() >= base + 2 &&
-             numerics::orient2d(&xy[2 * hull[hull.size() - 2]], &xy[2 * hull.back()], &xy[2 * *it]) < 0)
+      while (hull.size() >= base + 2 && numerics::orient2d(&xy[2 * hull[hull.size() - 2]],
+                                                           &xy[2 * hull.back()], &xy[2 * *it]) < 0)
         hull.pop_back();
       hull.push_back(*it);
     }
@@ -252,11 +252,12 @@ Tri2DMesh triangulate2D(const Tri2DInput& in, const Tri2DOptions& opt) {
     for (int k = 0; k < n; ++k) h[k] = hIn[T.label[k]];
     fillMissingSizes(T, h, n);
     if (opt.sizeFromInitialMesh) initialMeshSizes(T, in, opt, dupOf, toT, h, n);
-    for (int k = 0; k < n; ++k) S.set(k, T.xy[2 * k], T.xy[2 * k + 1], h[k]);  // boundary lengths already carry the factor
+    for (int k = 0; k < n; ++k)
+      S.set(k, T.xy[2 * k], T.xy[2 * k + 1], h[k]);  // boundary lengths already carry the factor
     S.h.resize(n + 3, std::numeric_limits<double>::infinity());
     S.m.resize(3 * (n + 3), 0.0);
     rs = opt.algorithm == Tri2DAlgorithm::MeshAdapt ? tri2d::adapt(T, S, opt, n + 3)
-                                                   : tri2d::refine(T, S, opt);
+                                                    : tri2d::refine(T, S, opt);
     t2 = clock();
     const int64_t maxFlips = 20 * int64_t(T.numVertices());
     if (opt.optimizeSwaps) {

@@ -46,7 +46,7 @@ struct Tri2DOptions {
   std::function<void(double u, double v, double g[3])> firstForm;
   bool anisotropic() const { return metric || firstForm; }
   bool extendFromBoundary =
-      true;                 // interpolate the boundary sizes (Mesh.MeshSizeExtendFromBoundary)
+      true;  // interpolate the boundary sizes (Mesh.MeshSizeExtendFromBoundary)
   // The sizes at the input points as Gmsh sets them (the surface mesher asks for it): the
   // shortest edge at the point in the constrained triangulation of the input (so that
   // thin parts of the domain are refined across), at least half of the longest boundary

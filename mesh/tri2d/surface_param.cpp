@@ -75,7 +75,7 @@ class Domain {
   std::unordered_map<Tag, int> first_;  // node -> its first input point
   std::vector<int> nextSame_;           // input point -> next one of the same node, or -1
   std::vector<double> len_, cnt_;
-  std::vector<double> lc_;              // embedded points' prescribed sizes
+  std::vector<double> lc_;  // embedded points' prescribed sizes
 
   const double* xyz(Tag t) const {
     if (!ctx_.boundary.has(t))
@@ -97,15 +97,12 @@ class Domain {
 // ruled surfaces, whose side u = 0 collapses to a point).
 Eigen::Vector2d Domain::sideParams(int side, double t) const {
   switch (side) {
-    case 0:
-      return {t, 0.};
-    case 1:
-      return {1., t};
+    case 0: return {t, 0.};
+    case 1: return {1., t};
     case 2:
       if (g_.kind == Kind::Triangle && !g_.oldTriangle) return {1. - t, 1. - t};
       return {1. - t, 1.};
-    default:
-      return {0., 1. - t};
+    default: return {0., 1. - t};
   }
 }
 
@@ -138,15 +135,15 @@ int Domain::pointOf(Tag t, const Eigen::Vector2d& uv) {
 }
 
 // Segments between consecutive distinct points of a loop (closed) or chain (open).
-void Domain::addChain(const std::vector<int>& pts, std::vector<int>& segs, bool closed, bool outer) {
+void Domain::addChain(const std::vector<int>& pts, std::vector<int>& segs, bool closed,
+                      bool outer) {
   const size_t n = pts.size();
   for (size_t i = 0; i + (closed ? 0 : 1) < n; ++i) {
     const int a = pts[i], b = pts[(i + 1) % n];
     if (a == b) continue;
     segs.push_back(a);
     segs.push_back(b);
-    if (outer)
-      outerArea2 += in.xy[2 * a] * in.xy[2 * b + 1] - in.xy[2 * b] * in.xy[2 * a + 1];
+    if (outer) outerArea2 += in.xy[2 * a] * in.xy[2 * b + 1] - in.xy[2 * b] * in.xy[2 * a + 1];
     if (tags[a] == tags[b]) continue;  // a collapsed side: no length
     const double* x = xyz(tags[a]);
     const double* y = xyz(tags[b]);
@@ -159,7 +156,8 @@ void Domain::addChain(const std::vector<int>& pts, std::vector<int>& segs, bool 
 
 void Domain::addBoundary() {
   const geo::Model& model = ctx_.model;
-  const bool sided = g_.kind == Kind::Ruled || g_.kind == Kind::Triangle || g_.kind == Kind::Extruded;
+  const bool sided =
+      g_.kind == Kind::Ruled || g_.kind == Kind::Triangle || g_.kind == Kind::Extruded;
   std::vector<std::vector<int>> loops = model.surfaceBoundaryLoops(s_.tag);
   int side = 0;
   for (size_t l = 0; l < loops.size(); ++l) {
@@ -201,7 +199,8 @@ void Domain::addEmbedded() {
       lc_[p] = ctx_.model.point(std::abs(e.tag)).lc;
     } else if (e.dim == 1) {
       std::vector<int> pts;
-      for (Tag t : curveChain(ctx_.model, ctx_.mesh, std::abs(e.tag))) pts.push_back(pointOf(t, project(t)));
+      for (Tag t : curveChain(ctx_.model, ctx_.mesh, std::abs(e.tag)))
+        pts.push_back(pointOf(t, project(t)));
       addChain(pts, in.embeddedSegments, false, false);
     }
   }
@@ -317,40 +316,25 @@ void firstForm(const geo::SurfaceGeom& g, double u, double v, double m[3]) {
 double nodeDistance(const NodeIndex& nodes, Tag a, Tag b) {
   const double* x = nodes.xyz(a);
   const double* y = nodes.xyz(b);
-  return std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]));
+  return std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
+                   (x[2] - y[2]) * (x[2] - y[2]));
 }
 
 AlgorithmChoice surfaceAlgorithm(int requested, bool plane) {
   AlgorithmChoice c;
   switch (requested) {
-    case 5:
-      c.algorithm = Tri2DAlgorithm::Delaunay;
-      break;
-    case 6:
-      break;
-    case 3:
-      c.refine = false;
-      break;
+    case 5: c.algorithm = Tri2DAlgorithm::Delaunay; break;
+    case 6: break;
+    case 3: c.refine = false; break;
     case 2:  // Automatic, as Gmsh 4.8: Delaunay on plane surfaces, MeshAdapt elsewhere
       c.algorithm = plane ? Tri2DAlgorithm::Delaunay : Tri2DAlgorithm::MeshAdapt;
       break;
-    case 1:
-      c.algorithm = Tri2DAlgorithm::MeshAdapt;
-      break;
-    case 7:
-      c.fallback = "7 (BAMG) is not implemented";
-      break;
-    case 8:
-      c.fallback = "8 (Frontal-Delaunay for quads) is not implemented yet";
-      break;
-    case 9:
-      c.fallback = "9 (Packing of parallelograms) is not implemented";
-      break;
-    case 11:
-      c.fallback = "11 (Quasi-structured quad) is not implemented";
-      break;
-    default:
-      c.fallback = fmt::format("{} is not a 2D mesh algorithm", requested);
+    case 1: c.algorithm = Tri2DAlgorithm::MeshAdapt; break;
+    case 7: c.fallback = "7 (BAMG) is not implemented"; break;
+    case 8: c.fallback = "8 (Frontal-Delaunay for quads) is not implemented yet"; break;
+    case 9: c.fallback = "9 (Packing of parallelograms) is not implemented"; break;
+    case 11: c.fallback = "11 (Quasi-structured quad) is not implemented"; break;
+    default: c.fallback = fmt::format("{} is not a 2D mesh algorithm", requested);
   }
   return c;
 }
@@ -361,7 +345,8 @@ Tri2DOptions surfaceKernelOptions(const SurfaceMeshSettings& settings, int reque
   Tri2DOptions opt;
   opt.algorithm = a.algorithm;
   opt.refine = a.refine;
-  opt.extendFromBoundary = meshSizeFromBoundary >= 0 ? meshSizeFromBoundary != 0 : settings.extendFromBoundary;
+  opt.extendFromBoundary =
+      meshSizeFromBoundary >= 0 ? meshSizeFromBoundary != 0 : settings.extendFromBoundary;
   // The kernel combines the sources in the manual's order: min, clamp, then the factor.
   opt.sizeFactor = settings.sizeFactor;
   opt.minSize = settings.sizeMin;
@@ -383,9 +368,11 @@ size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   dom.setPointSizes(settings.sizeFactor);
 
   const ParamScale k = paramScale(g, dom.in.xy);
-  for (size_t i = 0; i + 1 < dom.in.xy.size(); i += 2) dom.in.xy[i] *= k.su, dom.in.xy[i + 1] *= k.sv;
+  for (size_t i = 0; i + 1 < dom.in.xy.size(); i += 2)
+    dom.in.xy[i] *= k.su, dom.in.xy[i + 1] *= k.sv;
 
-  Tri2DOptions opt = surfaceKernelOptions(settings, requestedAlgorithm(s, settings), plane, s.meshSizeFromBoundary);
+  Tri2DOptions opt = surfaceKernelOptions(settings, requestedAlgorithm(s, settings), plane,
+                                          s.meshSizeFromBoundary);
   // Members of a compound surface are meshed finer (Mesh.CompoundMeshSizeFactor): the
   // compound's parametrisation is made from their mesh.
   const bool member = isCompoundMember(ctx.model, s.tag);
@@ -418,15 +405,18 @@ size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   if (!settings.boundaryLayers.empty() &&
       !surfaceLayerCurves(ctx.model, settings.boundaryLayers, s.tag, ctx.log).empty()) {
     if (!plane)
-      throw ScriptError(fmt::format(
-          "Surface {}: 2D boundary layers (BoundaryLayer Field) on a curved surface are not implemented yet", s.tag));
+      throw ScriptError(
+          fmt::format("Surface {}: 2D boundary layers (BoundaryLayer Field) on a curved surface "
+                      "are not implemented yet",
+                      s.tag));
     if ((s.recombine || settings.recombineAll) && settings.recombinationAlgorithm >= 2)
-      throw ScriptError(fmt::format("Surface {}: 2D boundary layers (BoundaryLayer Field) with full-quad "
-                                    "recombination (Mesh.RecombinationAlgorithm {}) are not implemented yet",
-                                    s.tag, settings.recombinationAlgorithm));
+      throw ScriptError(
+          fmt::format("Surface {}: 2D boundary layers (BoundaryLayer Field) with full-quad "
+                      "recombination (Mesh.RecombinationAlgorithm {}) are not implemented yet",
+                      s.tag, settings.recombinationAlgorithm));
     try {
-      const BoundaryLayerResult r =
-          meshWithBoundaryLayers({ctx.model, ctx.mesh, s.tag, dom.in, dom.tags}, settings.boundaryLayers, opt, ctx.log);
+      const BoundaryLayerResult r = meshWithBoundaryLayers(
+          {ctx.model, ctx.mesh, s.tag, dom.in, dom.tags}, settings.boundaryLayers, opt, ctx.log);
       return storeTriangles(ctx, s, g, k, dom, r.mesh, flip, r.quads);
     } catch (const Tri2DError& e) {
       throw ScriptError(fmt::format("Surface {} (with a boundary layer): {}", s.tag, e.what()));

@@ -9,8 +9,8 @@
 #pragma once
 #include <string>
 
-#include "mesh/tri2d/delaunay2d.h"
 #include "mesh/surface_parts.h"
+#include "mesh/tri2d/delaunay2d.h"
 
 namespace geovm::mesh {
 

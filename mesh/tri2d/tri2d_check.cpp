@@ -6,8 +6,8 @@
 #include <cmath>
 #include <unordered_map>
 
-#include "mesh/tri2d/delaunay2d.h"
 #include "common/numerics/predicates.h"
+#include "mesh/tri2d/delaunay2d.h"
 
 namespace geovm::mesh {
 namespace {
@@ -72,7 +72,8 @@ std::string checkTriangulation(const std::vector<double>& xy, const std::vector<
     if (e.n == 2 && isB) report(fmt::format("segment {}-{} is inside the mesh", a, b));
     if (spec.delaunay && e.n == 2 && !isB && !emb.count(key)) {
       const int* t = &tris[3 * e.tri[0]];
-      const double s = numerics::incircle(P + 2 * t[0], P + 2 * t[1], P + 2 * t[2], P + 2 * e.opp[1]);
+      const double s =
+          numerics::incircle(P + 2 * t[0], P + 2 * t[1], P + 2 * t[2], P + 2 * e.opp[1]);
       if (s > 0) report(fmt::format("edge {}-{} is not locally Delaunay", a, b));
     }
   }

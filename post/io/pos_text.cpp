@@ -37,9 +37,9 @@ class Tokens {
       }
       if (!decode) {  // counting: skip the literal
         size_t b = p_;
-        while (p_ < s_.size() && (isDigit(s_[p_]) || s_[p_] == '.' ||
-                                  ((s_[p_] == 'e' || s_[p_] == 'E') && p_ > b) ||
-                                  ((s_[p_] == '+' || s_[p_] == '-') && (s_[p_ - 1] == 'e' || s_[p_ - 1] == 'E'))))
+        while (p_ < s_.size() &&
+               (isDigit(s_[p_]) || s_[p_] == '.' || ((s_[p_] == 'e' || s_[p_] == 'E') && p_ > b) ||
+                ((s_[p_] == '+' || s_[p_] == '-') && (s_[p_ - 1] == 'e' || s_[p_ - 1] == 'E'))))
           ++p_;
         if (p_ == b) fail("a number");
         return kNumber;
@@ -49,7 +49,8 @@ class Tokens {
       double v = 0;
       auto r = std::from_chars(b, e, v);
       if (r.ec != std::errc() && r.ec != std::errc::result_out_of_range) fail("a number");
-      if (r.ec == std::errc::result_out_of_range) v = std::strtod(std::string(b, r.ptr).c_str(), nullptr);
+      if (r.ec == std::errc::result_out_of_range)
+        v = std::strtod(std::string(b, r.ptr).c_str(), nullptr);
       p_ = size_t(r.ptr - s_.data());
       if (decode) num = negative ? -v : v;
       return kNumber;
@@ -86,8 +87,9 @@ class Tokens {
         out.push_back(negative ? -v : v);
       } else {
         size_t b = p_;
-        while (p_ < s_.size() && (isDigit(s_[p_]) || s_[p_] == '.' || ((s_[p_] == 'e' || s_[p_] == 'E') && p_ > b) ||
-                                  ((s_[p_] == '+' || s_[p_] == '-') && (s_[p_ - 1] == 'e' || s_[p_ - 1] == 'E'))))
+        while (p_ < s_.size() &&
+               (isDigit(s_[p_]) || s_[p_] == '.' || ((s_[p_] == 'e' || s_[p_] == 'E') && p_ > b) ||
+                ((s_[p_] == '+' || s_[p_] == '-') && (s_[p_ - 1] == 'e' || s_[p_ - 1] == 'E'))))
           ++p_;
         if (p_ == b) fail("a number");
         out.push_back(0.);
@@ -103,13 +105,19 @@ class Tokens {
     }
   }
   // Throws "expected WHAT" at the start of the last token.
-  [[noreturn]] void fail(const std::string& what) const { throw TextError(start_, "expected " + what); }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw TextError(start_, "expected " + what);
+  }
   size_t tokenStart() const { return start_; }
 
  private:
   static bool isDigit(char c) { return c >= '0' && c <= '9'; }
-  static bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
-  static bool isWordStart(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; }
+  static bool isBlank(char c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+  }
+  static bool isWordStart(char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
+  }
   void skipBlanks() {
     while (p_ < s_.size()) {
       char c = s_[p_];
@@ -132,7 +140,8 @@ class Tokens {
 // Reads the items of a body; with `decode` false it only counts, for reserve().
 class BodyReader {
  public:
-  BodyReader(std::string_view body, ListData& data, bool decode) : t_(body), data_(data), decode_(decode) {}
+  BodyReader(std::string_view body, ListData& data, bool decode)
+      : t_(body), data_(data), decode_(decode) {}
 
   void run() {
     for (;;) {
@@ -142,7 +151,8 @@ class BodyReader {
       Tokens::Kind k = t_.next(w, n, c, false);
       if (k == Tokens::kEnd) break;
       if (k == Tokens::kPunct && c == ';') continue;
-      if (k != Tokens::kWord) t_.fail("a primitive (SP, VP, ..., TY), TIME or INTERPOLATION_SCHEME");
+      if (k != Tokens::kWord)
+        t_.fail("a primitive (SP, VP, ..., TY), TIME or INTERPOLATION_SCHEME");
       size_t at = t_.tokenStart();
       if (w == "TIME") {
         expect('{');
@@ -208,10 +218,12 @@ class BodyReader {
         size_t before = m.v.size();
         numbers('}', m.v);
         int cols = int(m.v.size() - before);
-        if (m.rows && cols != m.cols) throw TextError(at, "INTERPOLATION_SCHEME: rows of different lengths");
+        if (m.rows && cols != m.cols)
+          throw TextError(at, "INTERPOLATION_SCHEME: rows of different lengths");
         m.cols = cols;
         ++m.rows;
-        if (t_.next(w, n, c, false) != Tokens::kPunct || (c != ',' && c != '}')) t_.fail("',' or '}'");
+        if (t_.next(w, n, c, false) != Tokens::kPunct || (c != ',' && c != '}'))
+          t_.fail("',' or '}'");
         if (c == '}') break;
       }
       ms.push_back(std::move(m));

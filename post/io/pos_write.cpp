@@ -22,7 +22,8 @@ void elementsText(std::string& out, const ListData& d) {
       out += '(';
       for (int j = 0; j < nn; ++j) {
         if (j) out += ',';
-        fmt::format_to(std::back_inserter(out), "{:.16g},{:.16g},{:.16g}", x[j], x[nn + j], x[2 * nn + j]);
+        fmt::format_to(std::back_inserter(out), "{:.16g},{:.16g},{:.16g}", x[j], x[nn + j],
+                       x[2 * nn + j]);
       }
       out += "){";
       for (int j = 3 * nn; j < l.stride; ++j) {
@@ -63,8 +64,8 @@ std::string format13(const ListData& d, bool binary) {
     if (c == ' ') c = '^';
   fmt::format_to(std::back_inserter(out), "$View /* {} */\n{} {}", d.name, name, d.time.size());
   for (const ElementList& l : d.lists) fmt::format_to(std::back_inserter(out), " {}", l.count);
-  fmt::format_to(std::back_inserter(out), " {} {} {} {}\n", d.text2d.count, d.text2d.chars.size(), d.text3d.count,
-                 d.text3d.chars.size());
+  fmt::format_to(std::back_inserter(out), " {} {} {} {}\n", d.text2d.count, d.text2d.chars.size(),
+                 d.text3d.count, d.text3d.chars.size());
   auto doubles = [&](const std::vector<double>& v) {
     if (binary)
       out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
@@ -91,7 +92,8 @@ std::string parsedText(const ListData& d) {
   std::string out = fmt::format("View \"{}\" {{\n", d.name);
   if (!d.time.empty()) {
     out += "TIME{";
-    for (size_t i = 0; i < d.time.size(); ++i) fmt::format_to(std::back_inserter(out), "{}{:.16g}", i ? "," : "", d.time[i]);
+    for (size_t i = 0; i < d.time.size(); ++i)
+      fmt::format_to(std::back_inserter(out), "{}{:.16g}", i ? "," : "", d.time[i]);
     out += "};\n";
   }
   elementsText(out, d);
@@ -110,8 +112,8 @@ std::string writePos(const ListData& d, const std::string& path, PosFormat forma
   } else {
     bool binary = format == PosFormat::Binary13;
     if (!append)
-      text = fmt::format("$PostFormat /* Gmsh 1.3, {} */\n1.3 {} {}\n$EndPostFormat\n", binary ? "binary" : "ascii",
-                         binary ? 1 : 0, sizeof(double));
+      text = fmt::format("$PostFormat /* Gmsh 1.3, {} */\n1.3 {} {}\n$EndPostFormat\n",
+                         binary ? "binary" : "ascii", binary ? 1 : 0, sizeof(double));
     text += format13(d, binary);
   }
   return writeFileAtomically(path, text, append);

@@ -16,7 +16,8 @@ void copyText(TextList& to, const TextList& from, size_t i, int nb, bool coords)
     ++to.count;
   }
   size_t beg = size_t(d[nb - 1]);
-  size_t end = i + 1 < from.count ? size_t(from.data[(i + 1) * size_t(nb) + size_t(nb) - 1]) : from.chars.size();
+  size_t end = i + 1 < from.count ? size_t(from.data[(i + 1) * size_t(nb) + size_t(nb) - 1])
+                                  : from.chars.size();
   to.chars.insert(to.chars.end(), from.chars.begin() + beg, from.chars.begin() + end);
 }
 
@@ -27,7 +28,8 @@ void finish(ListData& out, const std::string& label) {
 
 }  // namespace
 
-std::shared_ptr<ListData> combineElements(const std::vector<const ListData*>& views, const std::string& label) {
+std::shared_ptr<ListData> combineElements(const std::vector<const ListData*>& views,
+                                          const std::string& label) {
   auto out = std::make_shared<ListData>();
   int steps = views[0]->numTimeSteps;
   for (const ListData* v : views)
@@ -60,7 +62,8 @@ std::shared_ptr<ListData> combineElements(const std::vector<const ListData*>& vi
   return out;
 }
 
-std::shared_ptr<ListData> combineTimeSteps(const std::vector<const ListData*>& views, const std::string& label) {
+std::shared_ptr<ListData> combineTimeSteps(const std::vector<const ListData*>& views,
+                                           const std::string& label) {
   auto out = std::make_shared<ListData>();
   const ListData& ref = *views[0];
   if (!ref.interpolation.empty()) {

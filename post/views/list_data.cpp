@@ -48,8 +48,9 @@ void ListData::addElement(int list, bool order2, std::span<const double> coords,
   int expected = 3 * shapeNodes(listShape(list), order2);
   bool geometryScheme = interpolation.size() == 4 && interpolationShape == listShape(list);
   if (geometryScheme ? coords.empty() || coords.size() % 3 : int(coords.size()) != expected)
-    throw DataError(name + " takes " + std::to_string(expected) + " coordinates (" + std::to_string(expected / 3) +
-                    " node" + (expected > 3 ? "s" : "") + "), not " + std::to_string(coords.size()));
+    throw DataError(name + " takes " + std::to_string(expected) + " coordinates (" +
+                    std::to_string(expected / 3) + " node" + (expected > 3 ? "s" : "") + "), not " +
+                    std::to_string(coords.size()));
   int nodes = int(coords.size() / 3);
   int stride = int(coords.size() + values.size());
   if (l.count == 0) {
@@ -57,13 +58,16 @@ void ListData::addElement(int list, bool order2, std::span<const double> coords,
     l.stride = stride;
     l.order2 = order2;
   } else if (l.order2 != order2) {
-    throw DataError(name + ": first- and second-order " + listName(list) + " cannot be mixed in one view");
+    throw DataError(name + ": first- and second-order " + listName(list) +
+                    " cannot be mixed in one view");
   } else if (l.nodes != nodes || l.stride != stride) {
     throw DataError(name + " has " + std::to_string(coords.size()) + " coordinates and " +
-                    std::to_string(values.size()) + " values, the first " + name + " of the view has " +
-                    std::to_string(3 * l.nodes) + " and " + std::to_string(l.stride - 3 * l.nodes));
+                    std::to_string(values.size()) + " values, the first " + name +
+                    " of the view has " + std::to_string(3 * l.nodes) + " and " +
+                    std::to_string(l.stride - 3 * l.nodes));
   }
-  if (l.data.capacity() < l.data.size() + size_t(stride)) l.data.reserve(std::max(l.data.size() * 2, size_t(64 * stride)));
+  if (l.data.capacity() < l.data.size() + size_t(stride))
+    l.data.reserve(std::max(l.data.size() * 2, size_t(64 * stride)));
   for (int k = 0; k < 3; ++k)
     for (int n = 0; n < nodes; ++n) l.data.push_back(coords[3 * n + k]);
   l.data.insert(l.data.end(), values.begin(), values.end());
@@ -76,12 +80,14 @@ void ListData::reserve(int list, size_t elements, size_t stride) {
 
 void ListData::setInterpolation(std::vector<Matrix> matrices) {
   if (matrices.size() != 2 && matrices.size() != 4)
-    throw DataError("INTERPOLATION_SCHEME takes 2 or 4 matrices, not " + std::to_string(matrices.size()));
+    throw DataError("INTERPOLATION_SCHEME takes 2 or 4 matrices, not " +
+                    std::to_string(matrices.size()));
   for (const Matrix& m : matrices)
     if (m.rows * m.cols != int(m.v.size()) || m.rows == 0)
       throw DataError("INTERPOLATION_SCHEME: every row of a matrix must have the same length");
   // As Gmsh: the scheme belongs to the first shape with elements (lines first).
-  static constexpr Shape kOrder[] = {kLine, kTriangle, kQuadrangle, kTetrahedron, kPyramid, kPrism, kHexahedron};
+  static constexpr Shape kOrder[] = {kLine,    kTriangle, kQuadrangle, kTetrahedron,
+                                     kPyramid, kPrism,    kHexahedron};
   interpolationShape = -1;
   for (Shape s : kOrder)
     if (lists[3 * s].count || lists[3 * s + 1].count) {
@@ -102,21 +108,25 @@ void ListData::checkList(int list) const {
   int coefs = scheme ? interpolation[0].rows : nodes;
   std::string name = listName(list) + (l.order2 ? "2" : "");
   if (l.nodes != nodes)
-    throw DataError(name + " takes " + std::to_string(3 * nodes) + " coordinates (" + std::to_string(nodes) +
-                    " node" + (nodes > 1 ? "s" : "") + "), not " + std::to_string(3 * l.nodes));
+    throw DataError(name + " takes " + std::to_string(3 * nodes) + " coordinates (" +
+                    std::to_string(nodes) + " node" + (nodes > 1 ? "s" : "") + "), not " +
+                    std::to_string(3 * l.nodes));
   int nv = l.stride - 3 * l.nodes, perStep = coefs * listComponents(list);
   if (nv == 0 || nv % perStep)
-    throw DataError(name + " takes a multiple of " + std::to_string(perStep) + " values (" + std::to_string(coefs) +
-                    (scheme ? " coefficient" : " node") + (coefs > 1 ? "s" : "") + " x " +
-                    std::to_string(listComponents(list)) + " component" + (listComponents(list) > 1 ? "s" : "") +
-                    " per time step), not " + std::to_string(nv));
+    throw DataError(name + " takes a multiple of " + std::to_string(perStep) + " values (" +
+                    std::to_string(coefs) + (scheme ? " coefficient" : " node") +
+                    (coefs > 1 ? "s" : "") + " x " + std::to_string(listComponents(list)) +
+                    " component" + (listComponents(list) > 1 ? "s" : "") + " per time step), not " +
+                    std::to_string(nv));
 }
 
-void ListData::addText(int dim, std::span<const double> coordsAndStyle, std::span<const std::string> strings) {
+void ListData::addText(int dim, std::span<const double> coordsAndStyle,
+                       std::span<const std::string> strings) {
   TextList& t = dim == 2 ? text2d : text3d;
   if (coordsAndStyle.size() != size_t(dim + 1))
     throw DataError("T" + std::to_string(dim) + " takes " + std::to_string(dim + 1) + " numbers (" +
-                    (dim == 2 ? "x, y" : "x, y, z") + ", style), not " + std::to_string(coordsAndStyle.size()));
+                    (dim == 2 ? "x, y" : "x, y, z") + ", style), not " +
+                    std::to_string(coordsAndStyle.size()));
   t.data.insert(t.data.end(), coordsAndStyle.begin(), coordsAndStyle.end());
   t.data.push_back(double(t.chars.size()));
   for (const std::string& s : strings) {

@@ -14,7 +14,17 @@
 namespace geovm::post {
 
 // Element shapes, in Gmsh's list order.
-enum Shape : int { kPoint, kLine, kTriangle, kQuadrangle, kTetrahedron, kHexahedron, kPrism, kPyramid, kNumShapes };
+enum Shape : int {
+  kPoint,
+  kLine,
+  kTriangle,
+  kQuadrangle,
+  kTetrahedron,
+  kHexahedron,
+  kPrism,
+  kPyramid,
+  kNumShapes
+};
 // 24 element lists: list = 3 * shape + field (0 scalar, 1 vector, 2 tensor).
 constexpr int kNumLists = 3 * kNumShapes;
 
@@ -81,12 +91,14 @@ class ListData {
   // Throws DataError when the coordinates do not fit the shape or the numbers differ
   // from those of the first element of the same list; finalize() checks the values
   // against the shape and the interpolation scheme (which may come after the elements).
-  void addElement(int list, bool order2, std::span<const double> coords, std::span<const double> values);
+  void addElement(int list, bool order2, std::span<const double> coords,
+                  std::span<const double> values);
   // Room for `elements` more elements of `stride` doubles in a list (exact sizes avoid
   // the slack of growing arrays on large views).
   void reserve(int list, size_t elements, size_t stride);
   // A text item: coordinates (2 or 3) plus the style, then one string per time step.
-  void addText(int dim, std::span<const double> coordsAndStyle, std::span<const std::string> strings);
+  void addText(int dim, std::span<const double> coordsAndStyle,
+               std::span<const std::string> strings);
 
   // Checks every list against its shape (DataError: wrong number of coordinates or
   // values) and computes the statistics below (call after the last change).

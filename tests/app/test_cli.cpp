@@ -23,7 +23,8 @@ double numberOption(const CommandLine& cl, const std::string& name) {
 TEST(Cli, FilesAndBatchMeshing) {
   CommandLine cl;
   std::string err;
-  ASSERT_TRUE(parse({"a.geo", "-2", "-o", "out.msh", "b.msh", "-save_all", "-bin"}, cl, err)) << err;
+  ASSERT_TRUE(parse({"a.geo", "-2", "-o", "out.msh", "b.msh", "-save_all", "-bin"}, cl, err))
+      << err;
   EXPECT_EQ(cl.files, (std::vector<std::string>{"a.geo", "b.msh"}));
   EXPECT_EQ(cl.meshDim, 2);
   EXPECT_EQ(cl.output, "out.msh");
@@ -100,8 +101,10 @@ TEST(Cli, Errors) {
 
 TEST(Cli, UsageListsEveryFlag) {
   std::string u = usageText();
-  for (auto f : {"-0", "-3", "-o", "-format", "-bin", "-save_all", "-setnumber", "-setstring",
-                 "-string", "-parse_and_exit", "-v", "-nt", "-clscale", "-clmin", "-clmax",
-                 "-order", "-algo", "-optimize", "-log", "-info", "-version", "-help"})
+  for (auto f : {"-0",        "-3",         "-o",         "-format", "-bin",
+                 "-save_all", "-setnumber", "-setstring", "-string", "-parse_and_exit",
+                 "-v",        "-nt",        "-clscale",   "-clmin",  "-clmax",
+                 "-order",    "-algo",      "-optimize",  "-log",    "-info",
+                 "-version",  "-help"})
     EXPECT_NE(u.find(std::string("  ") + f + " "), std::string::npos) << f;
 }

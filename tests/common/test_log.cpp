@@ -13,9 +13,8 @@ struct Captured {
   std::vector<std::string> out, err;
 };
 void capture(Log& log, Captured& c) {
-  log.setSink([&c](std::string_view line, bool isErr) {
-    (isErr ? c.err : c.out).emplace_back(line);
-  });
+  log.setSink(
+      [&c](std::string_view line, bool isErr) { (isErr ? c.err : c.out).emplace_back(line); });
 }
 }  // namespace
 

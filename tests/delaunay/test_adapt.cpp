@@ -45,7 +45,6 @@ double meanEdgeLength(const Tri2DMesh& m, double x0, double x1, double mx = 1, d
   return n ? sum / n : 0;
 }
 
-
 }  // namespace
 
 TEST(Adapt, SquareConstantSizeFromTheCallback) {
@@ -78,7 +77,8 @@ TEST(Adapt, GradedSizeFollowed) {
   auto h = [](double x, double) { return 0.02 + 0.06 * x; };
   Tri2DInput in;
   std::vector<double> xs{0.0};
-  while (xs.back() + h(xs.back(), 0) < 1.0 - 0.5 * h(1.0, 0)) xs.push_back(xs.back() + h(xs.back(), 0));
+  while (xs.back() + h(xs.back(), 0) < 1.0 - 0.5 * h(1.0, 0))
+    xs.push_back(xs.back() + h(xs.back(), 0));
   xs.push_back(1.0);
   const int nx = int(xs.size()), ny = int(std::lround(1.0 / h(1.0, 0)));
   for (int i = 0; i + 1 < nx; ++i) in.xy.insert(in.xy.end(), {xs[i], 0.0});  // bottom
@@ -133,8 +133,8 @@ TEST(Adapt, RandomPolygonsRobustness) {
     double area;
     const Tri2DInput in = randomWavyPolygon(rng, trial, 50 + int(u(rng) * 200), &area);
     const double h = 0.03 + 0.05 * u(rng);
-    const Tri2DMesh m =
-        triangulate2D(in, adaptOptions([h](double x, double y) { return h * (1 + 0.2 * (x + y)); }));
+    const Tri2DMesh m = triangulate2D(
+        in, adaptOptions([h](double x, double y) { return h * (1 + 0.2 * (x + y)); }));
     ASSERT_EQ(checkTriangulation(m.xy, m.tris, specFor(in, area, false)), "") << trial;
     expectInputKept(in, m);
     EXPECT_GT(qualityStats(m.xy, m.tris).minGamma, 0.2) << trial;

@@ -5,8 +5,8 @@
 #include <map>
 #include <random>
 
-#include "mesh/tri2d/delaunay2d.h"
 #include "common/numerics/predicates.h"
+#include "mesh/tri2d/delaunay2d.h"
 
 using namespace geovm::mesh;
 
@@ -61,7 +61,8 @@ TEST(Delaunay2D, SmallSetBruteForceEmptyCircles) {
     const double* c = &m.xy[2 * m.tris[t + 2]];
     ASSERT_GT(geovm::numerics::orient2d(a, b, c), 0);
     for (int v = 0; v < 400; ++v) {
-      ASSERT_LE(geovm::numerics::incircle(a, b, c, &m.xy[2 * v]), 0) << "triangle " << t / 3 << " point " << v;
+      ASSERT_LE(geovm::numerics::incircle(a, b, c, &m.xy[2 * v]), 0)
+          << "triangle " << t / 3 << " point " << v;
       ++checked;
     }
   }

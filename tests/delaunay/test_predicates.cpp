@@ -4,8 +4,8 @@
 #include <cmath>
 #include <random>
 
-#include "delaunay/exact_ref.h"
 #include "common/numerics/predicates.h"
+#include "delaunay/exact_ref.h"
 
 using namespace geovm::numerics;
 using geovm::test::exactIncircle;
@@ -177,7 +177,7 @@ TEST(Predicates, InsphereCosphericalAndPerturbed) {
 // by a few ulps: the float filter cannot decide, and the second (rounded-differences) stage
 // and the full exact stage must give the reference sign.
 TEST(Predicates, IncircleInexactDifferencesNearCircle) {
-  const int ip[12][2] = {{5, 0}, {4, 3}, {3, 4}, {0, 5}, {-3, 4}, {-4, 3},
+  const int ip[12][2] = {{5, 0},  {4, 3},   {3, 4},   {0, 5},  {-3, 4}, {-4, 3},
                          {-5, 0}, {-4, -3}, {-3, -4}, {0, -5}, {3, -4}, {4, -3}};
   double pts[12][2];
   for (int i = 0; i < 12; ++i) pts[i][0] = ip[i][0] + 0.1, pts[i][1] = ip[i][1] - 0.3;

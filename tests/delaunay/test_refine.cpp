@@ -26,7 +26,6 @@ Tri2DMesh mesh(const Tri2DInput& in, Tri2DAlgorithm algo,
   return triangulate2D(in, opt);
 }
 
-
 }  // namespace
 
 TEST(Refine, FrontalSquareConstantSize) {

@@ -38,8 +38,9 @@ TEST(FieldExpr, FunctionsAreCaseInsensitive) {
   EXPECT_DOUBLE_EQ(run("Cos(2*3.14*x)/5 + 0.21", 0.3), std::cos(2 * 3.14 * 0.3) / 5 + 0.21);
   EXPECT_DOUBLE_EQ(run("cos(4*3.14*x) * sin(4*3.14*y) / 10 + 0.101", 0.2, 0.7),
                    std::cos(4 * 3.14 * 0.2) * std::sin(4 * 3.14 * 0.7) / 10 + 0.101);
-  EXPECT_DOUBLE_EQ(run("Sqrt(x) + EXP(0) + Log(e) + Fabs(-2) + Atan2(1, 1) + Min(3, x) + Max(3, x)", 4),
-                   2 + 1 + 1 + 2 + M_PI / 4 + 3 + 4);
+  EXPECT_DOUBLE_EQ(
+      run("Sqrt(x) + EXP(0) + Log(e) + Fabs(-2) + Atan2(1, 1) + Min(3, x) + Max(3, x)", 4),
+      2 + 1 + 1 + 2 + M_PI / 4 + 3 + 4);
   EXPECT_DOUBLE_EQ(run("Pi"), M_PI);
 }
 
@@ -53,11 +54,13 @@ TEST(FieldExpr, FieldSlotsInOrderOfFirstUse) {
 }
 
 TEST(FieldExpr, Errors) {
-  EXPECT_NE(error("0.1 + Sinus(x)").find("unknown function 'Sinus' with 1 argument(s)"), std::string::npos);
+  EXPECT_NE(error("0.1 + Sinus(x)").find("unknown function 'Sinus' with 1 argument(s)"),
+            std::string::npos);
   EXPECT_NE(error("1 + * 2").find("unexpected '*' at character 5"), std::string::npos);
   EXPECT_NE(error("(1 + 2").find("missing ')'"), std::string::npos);
   EXPECT_NE(error("X + 1").find("unknown variable 'X'"), std::string::npos);
-  EXPECT_NE(error("Atan2(1)").find("unknown function 'Atan2' with 1 argument(s)"), std::string::npos);
+  EXPECT_NE(error("Atan2(1)").find("unknown function 'Atan2' with 1 argument(s)"),
+            std::string::npos);
   EXPECT_NE(error("").find("unexpected end of expression"), std::string::npos);
   EXPECT_NE(error("1 2").find("unexpected '2'"), std::string::npos);
   std::string deep;

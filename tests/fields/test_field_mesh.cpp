@@ -32,7 +32,8 @@ size_t elementsOf(const Mesh& m, int dim, int tag) {
 // A unit line with point sizes 0.01 and a constant background field.
 std::string line(const std::string& options, const char* field = "0.1") {
   return "Point(1) = {0, 0, 0, 0.01}; Point(2) = {1, 0, 0, 0.01}; Line(1) = {1, 2};\n"
-         "Field[1] = MathEval; Field[1].F = \"" + std::string(field) + "\"; Background Field = 1;\n" + options;
+         "Field[1] = MathEval; Field[1].F = \"" +
+         std::string(field) + "\"; Background Field = 1;\n" + options;
 }
 
 TEST(FieldMesh, SizeSourcesInTheManualsOrder) {
@@ -41,10 +42,23 @@ TEST(FieldMesh, SizeSourcesInTheManualsOrder) {
   // Without point sizes the field decides.
   EXPECT_EQ(elementsOf(meshOf(line("Mesh.MeshSizeFromPoints = 0;"), "-1"), 1, 1), 10u);
   // Then the clamp, then the factor: min(0.1, max) * factor.
-  EXPECT_EQ(elementsOf(meshOf(line("Mesh.MeshSizeFromPoints = 0; Mesh.MeshSizeMax = 0.05;"), "-1"), 1, 1), 20u);
-  EXPECT_EQ(elementsOf(meshOf(line("Mesh.MeshSizeFromPoints = 0; Mesh.MeshSizeMin = 0.25;"), "-1"), 1, 1), 4u);
-  EXPECT_EQ(elementsOf(meshOf(line("Mesh.MeshSizeFromPoints = 0; Mesh.MeshSizeFactor = 2;"), "-1"), 1, 1), 5u);
-  EXPECT_EQ(elementsOf(meshOf(line("Mesh.MeshSizeFromPoints = 0; Mesh.MeshSizeMax = 0.05; Mesh.MeshSizeFactor = 2;"), "-1"), 1, 1), 10u);
+  EXPECT_EQ(
+      elementsOf(meshOf(line("Mesh.MeshSizeFromPoints = 0; Mesh.MeshSizeMax = 0.05;"), "-1"), 1, 1),
+      20u);
+  EXPECT_EQ(
+      elementsOf(meshOf(line("Mesh.MeshSizeFromPoints = 0; Mesh.MeshSizeMin = 0.25;"), "-1"), 1, 1),
+      4u);
+  EXPECT_EQ(
+      elementsOf(meshOf(line("Mesh.MeshSizeFromPoints = 0; Mesh.MeshSizeFactor = 2;"), "-1"), 1, 1),
+      5u);
+  EXPECT_EQ(
+      elementsOf(
+          meshOf(
+              line(
+                  "Mesh.MeshSizeFromPoints = 0; Mesh.MeshSizeMax = 0.05; Mesh.MeshSizeFactor = 2;"),
+              "-1"),
+          1, 1),
+      10u);
   // The model size (1) bounds a field that asks for more.
   EXPECT_EQ(elementsOf(meshOf(line("Mesh.MeshSizeFromPoints = 0;", "7"), "-1"), 1, 1), 1u);
 }
@@ -66,7 +80,9 @@ const char* kTwoSquares =
     "Mesh.MeshSizeExtendFromBoundary = 0; Mesh.MeshSizeFromPoints = 0;\n";
 
 TEST(FieldMesh, SurfaceSizeFromTheField) {
-  Mesh m = meshOf(std::string(kTwoSquares) + "Field[1] = MathEval; Field[1].F = \"0.05\"; Background Field = 1;\n", "-2");
+  Mesh m = meshOf(std::string(kTwoSquares) +
+                      "Field[1] = MathEval; Field[1].F = \"0.05\"; Background Field = 1;\n",
+                  "-2");
   // An equilateral triangle of side h has area sqrt(3)/4 h^2: about 924 per unit square.
   for (int s : {1, 2}) {
     EXPECT_GT(elementsOf(m, 2, s), 800u);
@@ -108,7 +124,8 @@ TEST(FieldMesh, Tutorial10) {
   const std::string path = std::string(GEOVM_SHARED_DIR) + "/conformance/corpus/tutorials/t10.geo";
   Mesh m = meshOf(test::readFile(path), "-2");
   size_t lines = 0, tris = 0;
-  for (const MeshEntity& e : m.entities()) (e.dim == 1 ? lines : e.dim == 2 ? tris : lines) += e.dim ? e.numElements() : 0;
+  for (const MeshEntity& e : m.entities())
+    (e.dim == 1 ? lines : e.dim == 2 ? tris : lines) += e.dim ? e.numElements() : 0;
   EXPECT_NEAR(double(lines), 571, 571 * 0.05);
   EXPECT_NEAR(double(tris), 45785, 45785 * 0.1);
 }

@@ -58,7 +58,7 @@ TEST(FieldValues, Box) {
   f.set(1, "XMin", 0.2), f.set(1, "XMax", 0.4), f.set(1, "YMin", 0.2), f.set(1, "YMax", 0.4);
   f.set(1, "Thickness", 0.5);
   FieldSet s = f.compile();
-  EXPECT_DOUBLE_EQ(s.value(1, 0.3, 0.3, 0), 0.1);  // inside (z = 0 is in [0, 0])
+  EXPECT_DOUBLE_EQ(s.value(1, 0.3, 0.3, 0), 0.1);                    // inside (z = 0 is in [0, 0])
   EXPECT_DOUBLE_EQ(s.value(1, 0.6, 0.3, 0), 0.1 + 0.2 / 0.5 * 0.9);  // in the layer
   EXPECT_DOUBLE_EQ(s.value(1, 0.7, 0.8, 0), 0.1 + 0.5 / 0.5 * 0.9);  // distance sqrt(.09+.16)
   EXPECT_DOUBLE_EQ(s.value(1, 2, 2, 0), 1.0);
@@ -78,9 +78,9 @@ TEST(FieldValues, BallCylinderFrustum) {
   EXPECT_DOUBLE_EQ(s.value(1, 1.2, 0, 0), 0.1);
   EXPECT_DOUBLE_EQ(s.value(1, 1.6, 0, 0), 0.1 + 0.1 / 0.2 * 0.4);
   EXPECT_DOUBLE_EQ(s.value(1, 2.0, 0, 0), 0.5);
-  EXPECT_DOUBLE_EQ(s.value(2, 0.2, 0, 1.9), 0.1);   // |axial| = 1.9/4 < 1, r = 0.2
-  EXPECT_DOUBLE_EQ(s.value(2, 0.2, 0, 4.5), 0.5);   // beyond the axis length
-  EXPECT_DOUBLE_EQ(s.value(2, 0.4, 0, 0), 0.5);     // outside the radius
+  EXPECT_DOUBLE_EQ(s.value(2, 0.2, 0, 1.9), 0.1);  // |axial| = 1.9/4 < 1, r = 0.2
+  EXPECT_DOUBLE_EQ(s.value(2, 0.2, 0, 4.5), 0.5);  // beyond the axis length
+  EXPECT_DOUBLE_EQ(s.value(2, 0.4, 0, 0), 0.5);    // outside the radius
   // Frustum: u = 1 - z along P1 -> P2, v = r (radii 0 -> 1).
   const double v = 0.5;  // at u = 0.75 the sizes are equal along the axis
   EXPECT_NEAR(s.value(3, 0.5, 0, 0.25), (1 - v) * 0.1 + v * 1.0, 1e-12);
@@ -96,7 +96,8 @@ TEST(FieldValues, Threshold) {
   f.set(2, "DistMin", 1.0), f.set(2, "DistMax", 3.0);
   f.def(3, "Threshold");  // legacy spellings, sigmoid, stop at DistMax
   f.set(3, "IField", 1.0), f.set(3, "LcMin", 0.1), f.set(3, "LcMax", 1.0);
-  f.set(3, "DistMin", 1.0), f.set(3, "DistMax", 3.0), f.set(3, "Sigmoid", 1.0), f.set(3, "StopAtDistMax", 1.0);
+  f.set(3, "DistMin", 1.0), f.set(3, "DistMax", 3.0), f.set(3, "Sigmoid", 1.0),
+      f.set(3, "StopAtDistMax", 1.0);
   FieldSet s = f.compile();
   EXPECT_DOUBLE_EQ(s.value(2, 0.5, 0, 0), 0.1);
   EXPECT_DOUBLE_EQ(s.value(2, 1.5, 0, 0), 0.1 + 0.25 * 0.9);
@@ -121,14 +122,14 @@ TEST(FieldValues, DistanceToPointsCurvesSurfaces) {
   f.set(3, "Sampling", 40.0);
   FieldSet s = f.compile();
   for (int t : {1, 2}) {
-    EXPECT_DOUBLE_EQ(s.value(t, -0.3, -0.4, 0), 0.5);  // to point 1
-    EXPECT_DOUBLE_EQ(s.value(t, 2.0, 0.5, 0), 1.0);    // to the sample (1, 0.5)
+    EXPECT_DOUBLE_EQ(s.value(t, -0.3, -0.4, 0), 0.5);    // to point 1
+    EXPECT_DOUBLE_EQ(s.value(t, 2.0, 0.5, 0), 1.0);      // to the sample (1, 0.5)
     EXPECT_NEAR(s.value(t, 1.0, 1.05, 0), 0.15, 1e-12);  // the end (1, 1) is no sample
     EXPECT_NEAR(s.value(t, 1.3, 0.3, 0.4), 0.5, 1e-12);
   }
-  EXPECT_NEAR(s.value(3, 0.5, 0.5, 2.0), 2.0, 0.03);   // above the square
+  EXPECT_NEAR(s.value(3, 0.5, 0.5, 2.0), 2.0, 0.03);  // above the square
   EXPECT_NEAR(s.value(3, 0.31, 0.77, 0.0), 0.0, 0.03);
-  EXPECT_NEAR(s.value(3, 2.0, 0.5, 0.0), 1.0, 0.03);   // beside it: to the edge x = 1
+  EXPECT_NEAR(s.value(3, 2.0, 0.5, 0.0), 1.0, 0.03);  // beside it: to the edge x = 1
 }
 
 TEST(FieldValues, DistanceUsesCurveMeshNodes) {
@@ -157,7 +158,8 @@ TEST(FieldValues, MathEvalMinMaxOfFields) {
   f.set(8, "FieldsList", List{5, 6});
   FieldSet s = f.compile();
   const double x = 0.3, y = 0.4, d = 0.5;
-  const double f5 = d * d * d + 0.0015, f6 = std::cos(4 * 3.14 * x) * std::sin(4 * 3.14 * y) / 10 + 0.101;
+  const double f5 = d * d * d + 0.0015,
+               f6 = std::cos(4 * 3.14 * x) * std::sin(4 * 3.14 * y) / 10 + 0.101;
   EXPECT_DOUBLE_EQ(s.value(5, x, y, 0), f5);
   EXPECT_DOUBLE_EQ(s.value(6, x, y, 0), f6);
   EXPECT_DOUBLE_EQ(s.value(7, x, y, 0), std::min(f5, f6));
@@ -184,12 +186,12 @@ TEST(FieldValues, FiniteDifferences) {
   f.def(15, "Curvature");
   f.set(15, "InField", 2.0), f.set(15, "Delta", 1e-3);
   FieldSet s = f.compile();
-  EXPECT_NEAR(s.value(10, 1, 0.5, 0), 2.0, 1e-9);            // d/dx
-  EXPECT_NEAR(s.value(11, 1, 0.5, 0), 6.0, 1e-6);            // Laplacian 2 + 4
+  EXPECT_NEAR(s.value(10, 1, 0.5, 0), 2.0, 1e-9);                  // d/dx
+  EXPECT_NEAR(s.value(11, 1, 0.5, 0), 6.0, 1e-6);                  // Laplacian 2 + 4
   EXPECT_NEAR(s.value(12, 1, 0.5, 0), 1.5 + 6 * 1e-4 / 7, 1e-12);  // f + (2+4) d^2 / 7
-  EXPECT_NEAR(s.value(13, 1, 0.5, 0), 4.0, 1e-6);            // largest of 2, 4, 0
+  EXPECT_NEAR(s.value(13, 1, 0.5, 0), 4.0, 1e-6);                  // largest of 2, 4, 0
   EXPECT_NEAR(s.value(14, 1, 0.5, 0), std::hypot(2.0, 2.0), 1e-6);
-  EXPECT_NEAR(s.value(15, 2, 0, 0), 0.5, 1e-3);              // div of the unit radial: 1/r
+  EXPECT_NEAR(s.value(15, 2, 0, 0), 0.5, 1e-3);  // div of the unit radial: 1/r
 }
 
 TEST(FieldValues, ParamLonLatOctreeMathEvalAniso) {
@@ -237,12 +239,12 @@ TEST(FieldValues, RestrictConstantEntities) {
   f.set(4, "VIn", 0.1), f.set(4, "VOut", 0.7), f.set(4, "CurvesList", List{2});
   FieldSet s = f.compile();
   EXPECT_DOUBLE_EQ(s.value(2, 0, 0, 0, {2, 1}), 0.3);
-  EXPECT_DOUBLE_EQ(s.value(2, 0, 0, 0, {1, 3}), 0.3);       // its boundary
+  EXPECT_DOUBLE_EQ(s.value(2, 0, 0, 0, {1, 3}), 0.3);  // its boundary
   EXPECT_DOUBLE_EQ(s.value(2, 0, 0, 0, {2, 7}), kNoSize);
-  EXPECT_DOUBLE_EQ(s.value(2, 0, 0, 0), 0.3);               // entity unknown: as Gmsh
+  EXPECT_DOUBLE_EQ(s.value(2, 0, 0, 0), 0.3);  // entity unknown: as Gmsh
   EXPECT_DOUBLE_EQ(s.value(3, 0, 0, 0, {1, 3}), kNoSize);
   EXPECT_DOUBLE_EQ(s.value(4, 0, 0, 0, {1, 2}), 0.1);
-  EXPECT_DOUBLE_EQ(s.value(4, 0, 0, 0, {0, 2}), 0.1);       // its end point
+  EXPECT_DOUBLE_EQ(s.value(4, 0, 0, 0, {0, 2}), 0.1);  // its end point
   EXPECT_DOUBLE_EQ(s.value(4, 0, 0, 0, {1, 1}), 0.7);
   EXPECT_DOUBLE_EQ(s.value(4, 0, 0, 0), kNoSize);
 }
@@ -306,11 +308,12 @@ TEST(FieldValues, BoundaryLayerSizeAndMetric) {
   FieldSet s = f.compile();
   const FieldEntity surface{2, 1}, curve2{1, 2}, curve4{1, 4};
   EXPECT_NEAR(s.value(1, 0.5, 0.04, 0, surface), 0.01 + 0.04 * 0.5, 1e-6);
-  EXPECT_NEAR(s.value(1, 0.5, 0.25, 0, surface), 0.05, 1e-12);    // SizeFar
-  EXPECT_DOUBLE_EQ(s.value(1, 0.5, 0.35, 0, surface), kNoSize);   // beyond 0.2 x 1.5
-  EXPECT_NEAR(s.value(1, 0.98, 0.99, 0, curve2), 0.01 + 0.5 * std::hypot(0.02, 0.01), 1e-12);  // to point 3
-  EXPECT_DOUBLE_EQ(s.value(1, 0.5, 0.04, 0, curve4), kNoSize);    // curve 4 ends at 4 and 1
-  EXPECT_NEAR(s.value(1, 0.5, 0.04, 0), 0.03, 1e-6);             // no entity: the lists
+  EXPECT_NEAR(s.value(1, 0.5, 0.25, 0, surface), 0.05, 1e-12);   // SizeFar
+  EXPECT_DOUBLE_EQ(s.value(1, 0.5, 0.35, 0, surface), kNoSize);  // beyond 0.2 x 1.5
+  EXPECT_NEAR(s.value(1, 0.98, 0.99, 0, curve2), 0.01 + 0.5 * std::hypot(0.02, 0.01),
+              1e-12);                                           // to point 3
+  EXPECT_DOUBLE_EQ(s.value(1, 0.5, 0.04, 0, curve4), kNoSize);  // curve 4 ends at 4 and 1
+  EXPECT_NEAR(s.value(1, 0.5, 0.04, 0), 0.03, 1e-6);            // no entity: the lists
   double m[6];
   s.metric(1, 0.5, 0.04, 0, m, surface);  // along x: SizeFar; across: 0.03
   EXPECT_NEAR(m[0], 1 / (0.05 * 0.05), 1e-6);
@@ -369,8 +372,10 @@ TEST(FieldOptions, CheckedNamesAndKinds) {
     d.set("Foo", 1.0, 1);
     FAIL();
   } catch (const ScriptError& e) {
-    EXPECT_STREQ(e.what(), "Field 1 of type Threshold has no option 'Foo' (its options: InField, DistMin, DistMax, "
-                           "SizeMin, SizeMax, Sigmoid, StopAtDistMax)");
+    EXPECT_STREQ(
+        e.what(),
+        "Field 1 of type Threshold has no option 'Foo' (its options: InField, DistMin, DistMax, "
+        "SizeMin, SizeMax, Sigmoid, StopAtDistMax)");
   }
   EXPECT_THROW(d.set("SizeMin", std::string("a"), 1), ScriptError);
   EXPECT_THROW(d.set("SizeMin", List{1, 2}, 1), ScriptError);
@@ -387,7 +392,8 @@ TEST(FieldValues, ConcurrentEvaluation) {
   f.set(1, "CurvesList", List{1, 2, 3, 4});
   f.set(1, "Sampling", 200.0);
   f.def(2, "Threshold");
-  f.set(2, "InField", 1.0), f.set(2, "DistMin", 0.1), f.set(2, "DistMax", 0.4), f.set(2, "SizeMin", 0.01);
+  f.set(2, "InField", 1.0), f.set(2, "DistMin", 0.1), f.set(2, "DistMax", 0.4),
+      f.set(2, "SizeMin", 0.01);
   f.def(3, "MathEval");
   f.set(3, "F", std::string("F2 * (1 + x*y)"));
   FieldSet s = f.compile();

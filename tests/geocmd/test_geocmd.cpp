@@ -29,16 +29,19 @@ struct Script {
 };
 
 std::string square() {
-  return "Point(1) = {0,0,0,0.1}; Point(2) = {1,0,0,0.1}; Point(3) = {1,1,0,0.1}; Point(4) = {0,1,0,0.1};\n"
+  return "Point(1) = {0,0,0,0.1}; Point(2) = {1,0,0,0.1}; Point(3) = {1,1,0,0.1}; Point(4) = "
+         "{0,1,0,0.1};\n"
          "Line(1) = {1,2}; Line(2) = {2,3}; Line(3) = {3,4}; Line(4) = {4,1};\n"
          "Curve Loop(1) = {1,2,3,4}; Plane Surface(1) = {1};\n";
 }
 
 TEST(CommandArgs, DecodesTheDescriptor) {
   // the tag, the args (folded into one list), the Point item's list, the clause's value
-  std::vector<vm::Value> v = {vm::Value(3.), vm::Value::makeNumList({1, 2}), vm::Value::makeNumList({0, 0, 1}),
-                              vm::Value(1.2),
-                              vm::Value::makeStr("PExtrude|M1|T1|A=|[|IPoint1|IRecombine-|D|[|ICurve*|]|]|KUsing Progression1")};
+  std::vector<vm::Value> v = {
+      vm::Value(3.), vm::Value::makeNumList({1, 2}), vm::Value::makeNumList({0, 0, 1}),
+      vm::Value(1.2),
+      vm::Value::makeStr(
+          "PExtrude|M1|T1|A=|[|IPoint1|IRecombine-|D|[|ICurve*|]|]|KUsing Progression1")};
   CommandArgs c = decodeCommand(v);
   EXPECT_EQ(c.phrase, "Extrude");
   EXPECT_EQ(c.mode, 1);
@@ -108,10 +111,11 @@ TEST(GeoNatives, PeriodicWithTranslation) {
 }
 
 TEST(GeoNatives, SettingsComeFromOptions) {
-  Script t("Geometry.ExtrudeReturnLateralEntities = 0;\n"
-           "Point(1) = {0,0,0}; Point(2) = {1,0,0}; Line(1) = {1,2};\n"
-           "out[] = Extrude{0,1,0}{ Curve{1}; };\n"
-           "n = #out[];\n");
+  Script t(
+      "Geometry.ExtrudeReturnLateralEntities = 0;\n"
+      "Point(1) = {0,0,0}; Point(2) = {1,0,0}; Line(1) = {1,2};\n"
+      "out[] = Extrude{0,1,0}{ Curve{1}; };\n"
+      "n = #out[];\n");
   EXPECT_EQ(t.s.vm.lookup("n")->num(), 2);  // top and surface, no laterals
   EXPECT_FALSE(geoSettings(t.s).extrudeReturnLateral);
   EXPECT_EQ(writeSettings(t.s).mshVersion, 4.1);
@@ -180,7 +184,8 @@ TEST(GeoDriver, BatchOutput) {
          "Curve Loop(4) = {3,4,-6}; Plane Surface(4) = {4};\n"
          "Surface Loop(1) = {1,2,3}; Volume(1) = {1};\n";
   }
-  auto r4 = test::run(bin + " " + (dir / "tet.geo").string() + " -3 -o " + (dir / "four.msh").string());
+  auto r4 =
+      test::run(bin + " " + (dir / "tet.geo").string() + " -3 -o " + (dir / "four.msh").string());
   EXPECT_EQ(r4.status, 1);
   EXPECT_NE(r4.err.find("3D meshing of volume 1 made no tetrahedra"), std::string::npos) << r4.err;
   EXPECT_FALSE(fs::exists(dir / "four.msh"));  // never a partial mesh
@@ -190,10 +195,11 @@ TEST(GeoDriver, BatchOutput) {
 // The top of a layered extrusion copies its source curve's mesh (as Gmsh), whatever
 // the sizes at its points.
 TEST(GeoMesh, ExtrudedTopCopiesTheSourceMesh) {
-  Script t("Point(1) = {0,0,0,0.01}; Point(2) = {1,0,0,0.01}; Line(1) = {1,2};\n"
-           "Transfinite Curve{1} = 6;\n"
-           "e[] = Extrude{0,1,0}{ Curve{1}; Layers{3}; };\n"
-           "top = e[0];\n");
+  Script t(
+      "Point(1) = {0,0,0,0.01}; Point(2) = {1,0,0,0.01}; Line(1) = {1,2};\n"
+      "Transfinite Curve{1} = 6;\n"
+      "e[] = Extrude{0,1,0}{ Curve{1}; Layers{3}; };\n"
+      "top = e[0];\n");
   t.s.meshTo(1);
   int top = int(t.s.vm.lookup("top")->num());
   const mesh::MeshEntity* src = t.s.mesh.find(1, 1);
@@ -210,12 +216,13 @@ TEST(GeoMesh, ExtrudedTopCopiesTheSourceMesh) {
 // Homology requests are recorded with their dimensions and groups (computed, in Gmsh,
 // after meshing; PolarSphere creates no entity).
 TEST(GeoCommands, RecordsHomologyRequests) {
-  Script t("Point(1) = {0,0,0}; Point(2) = {1,0,0}; Line(1) = {1,2};\n"
-           "Physical Curve(7) = {1}; Physical Point(8) = {2};\n"
-           "Homology ({0, 1}) {{7}, {8}};\n"
-           "Cohomology {{7}, {8}};\n"
-           "Betti;\n"
-           "PolarSphere(1) = {1, 2};\n");
+  Script t(
+      "Point(1) = {0,0,0}; Point(2) = {1,0,0}; Line(1) = {1,2};\n"
+      "Physical Curve(7) = {1}; Physical Point(8) = {2};\n"
+      "Homology ({0, 1}) {{7}, {8}};\n"
+      "Cohomology {{7}, {8}};\n"
+      "Betti;\n"
+      "PolarSphere(1) = {1, 2};\n");
   const auto& r = t.s.model.homologyRequests();
   ASSERT_EQ(r.size(), 3u);
   EXPECT_EQ(r[0].type, "Homology");

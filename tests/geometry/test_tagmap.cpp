@@ -32,8 +32,9 @@ TEST(TagMap, OrderAcrossNegativeDenseAndFarTags) {
   m.emplace(-7, "minus seven");
   m.emplace(2, "two");
   EXPECT_EQ(m.size(), 6u);
-  const std::vector<std::pair<int, std::string>> want = {
-      {-7, "minus seven"}, {-3, "minus three"}, {0, "zero"}, {2, "two"}, {5, "five"}, {1000000, "far"}};
+  const std::vector<std::pair<int, std::string>> want = {{-7, "minus seven"}, {-3, "minus three"},
+                                                         {0, "zero"},         {2, "two"},
+                                                         {5, "five"},         {1000000, "far"}};
   EXPECT_EQ(items(m), want);
   EXPECT_EQ(m.maxKey(), 1000000);
   EXPECT_EQ(m.at(-3), "minus three");

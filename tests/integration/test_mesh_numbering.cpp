@@ -50,7 +50,8 @@ std::pair<std::vector<size_t>, std::vector<size_t>> tags(const mesh::Mesh& m) {
   std::vector<size_t> nodes, elems;
   for (const mesh::MeshEntity& e : m.entities()) {
     nodes.insert(nodes.end(), e.nodeTags.begin(), e.nodeTags.end());
-    for (const mesh::ElementBlock& b : e.blocks) elems.insert(elems.end(), b.tags.begin(), b.tags.end());
+    for (const mesh::ElementBlock& b : e.blocks)
+      elems.insert(elems.end(), b.tags.begin(), b.tags.end());
   }
   std::sort(nodes.begin(), nodes.end());
   std::sort(elems.begin(), elems.end());
@@ -75,7 +76,9 @@ std::string headerOf(const std::string& text, const std::string& section) {
 struct Workdir {
   std::string dir = tempDir();
   std::string file(const std::string& f) const { return dir + "/" + f; }
-  void script(const std::string& name, const std::string& text) const { std::ofstream(file(name)) << text; }
+  void script(const std::string& name, const std::string& text) const {
+    std::ofstream(file(name)) << text;
+  }
   void geovm(const std::string& args) const {
     auto r = run(geovmBin() + " " + args, dir);
     ASSERT_EQ(r.status, 0) << args << "\n" << r.out << r.err;
@@ -91,10 +94,12 @@ TEST(MeshNumbering, SavedFilesHaveContinuousTagsFromOne) {
     for (const char* all : {"", " -save_all"})
       for (const char* format : {"msh41", "msh22"}) {
         const std::string what = std::string("-order ") + order + all + " -format " + format;
-        r.geovm("plate.geo -2 -order " + std::string(order) + all + " -format " + format + " -o out.msh");
+        r.geovm("plate.geo -2 -order " + std::string(order) + all + " -format " + format +
+                " -o out.msh");
         mesh::Mesh m = readBack(r.file("out.msh"));
         auto [nodes, elems] = tags(m);
-        EXPECT_TRUE(continuous(nodes)) << what << ": " << nodes.size() << " nodes up to " << nodes.back();
+        EXPECT_TRUE(continuous(nodes))
+            << what << ": " << nodes.size() << " nodes up to " << nodes.back();
         if (std::string(format) == "msh41") {
           EXPECT_TRUE(continuous(elems)) << what;
           std::string text = readFile(r.file("out.msh"));
@@ -121,9 +126,10 @@ TEST(MeshNumbering, RenumberCommandsAndOption) {
   auto [n0, e0] = tags(readBack(r.file("gaps.msh")));
   EXPECT_FALSE(continuous(n0));
   EXPECT_FALSE(continuous(e0));
-  r.script("fixed.geo", std::string(kPlate) +
-                            "Mesh.Renumber = 0;\nMesh 2;\nRenumberMeshNodes;\nRenumberMeshElements;\n"
-                            "Save \"fixed.msh\";\n");
+  r.script("fixed.geo",
+           std::string(kPlate) +
+               "Mesh.Renumber = 0;\nMesh 2;\nRenumberMeshNodes;\nRenumberMeshElements;\n"
+               "Save \"fixed.msh\";\n");
   r.geovm("fixed.geo -0 -o unused.msh");
   auto [n1, e1] = tags(readBack(r.file("fixed.msh")));
   EXPECT_TRUE(continuous(n1));
@@ -131,7 +137,8 @@ TEST(MeshNumbering, RenumberCommandsAndOption) {
   EXPECT_EQ(n1.size(), n0.size());
   EXPECT_EQ(e1.size(), e0.size());
   // Mesh.FirstNodeTag / Mesh.FirstElementTag move the start
-  r.script("from.geo", std::string(kPlate) + "Mesh.FirstNodeTag = 100;\nMesh.FirstElementTag = 7;\n");
+  r.script("from.geo",
+           std::string(kPlate) + "Mesh.FirstNodeTag = 100;\nMesh.FirstElementTag = 7;\n");
   r.geovm("from.geo -2 -o from.msh");
   auto [n2, e2] = tags(readBack(r.file("from.msh")));
   EXPECT_TRUE(continuous(n2, 100));
@@ -143,7 +150,8 @@ TEST(MeshNumbering, RenumberCommandsAndOption) {
 TEST(MeshNumbering, PreserveNumberingMsh2KeepsElementTags) {
   Workdir r;
   r.script("two.geo",
-           "Point(1) = {0,0,0,0.5}; Point(2) = {1,0,0,0.5}; Point(3) = {1,1,0,0.5}; Point(4) = {0,1,0,0.5};\n"
+           "Point(1) = {0,0,0,0.5}; Point(2) = {1,0,0,0.5}; Point(3) = {1,1,0,0.5}; Point(4) = "
+           "{0,1,0,0.5};\n"
            "Line(1) = {1,2}; Line(2) = {2,3}; Line(3) = {3,4}; Line(4) = {4,1};\n"
            "Curve Loop(1) = {1,2,3,4}; Plane Surface(1) = {1};\n"
            "Physical Surface(1) = {1}; Physical Surface(2) = {1}; Physical Curve(3) = {1};\n");
@@ -152,7 +160,8 @@ TEST(MeshNumbering, PreserveNumberingMsh2KeepsElementTags) {
   std::istringstream kept(readFile(r.file("kept.msh"))), plain(readFile(r.file("plain.msh")));
   auto elementNumbers = [](std::istringstream& in) {
     std::string line;
-    while (std::getline(in, line) && line != "$Elements") {}
+    while (std::getline(in, line) && line != "$Elements") {
+    }
     std::getline(in, line);
     std::vector<long> nums;
     while (std::getline(in, line) && line != "$EndElements") nums.push_back(std::stol(line));
@@ -163,8 +172,8 @@ TEST(MeshNumbering, PreserveNumberingMsh2KeepsElementTags) {
   ASSERT_GE(k.size(), 4u);
   std::vector<long> one(p.size());
   std::iota(one.begin(), one.end(), 1);
-  EXPECT_EQ(p, one);                                // 1, 2, 3, ... in file order
-  EXPECT_EQ(k[0], 1);                               // the two line elements of curve 1
+  EXPECT_EQ(p, one);   // 1, 2, 3, ... in file order
+  EXPECT_EQ(k[0], 1);  // the two line elements of curve 1
   EXPECT_EQ(k[1], 2);
   EXPECT_EQ(k[2], k[3]);                            // a triangle, once per group
   EXPECT_EQ(k.back(), long(k.size() - 2) / 2 + 2);  // 2 lines + the triangles, each twice
@@ -175,14 +184,18 @@ TEST(MeshNumbering, PreserveNumberingMsh2KeepsElementTags) {
 TEST(MeshNumbering, SolverFormatsNameGroupsAsGmsh) {
   Workdir r;
   r.script("plate.geo", kPlate);
-  for (const char* ext : {"inp", "su2", "unv", "vtk"}) r.geovm(std::string("plate.geo -2 -o plate.") + ext);
+  for (const char* ext : {"inp", "su2", "unv", "vtk"})
+    r.geovm(std::string("plate.geo -2 -o plate.") + ext);
   const std::string inp = readFile(r.file("plate.inp")), su2 = readFile(r.file("plate.su2"));
   const std::string unv = readFile(r.file("plate.unv")), vtk = readFile(r.file("plate.vtk"));
-  for (const char* line : {"*ELSET,ELSET=PhysicalLine5\n", "*ELSET,ELSET=in_let\n", "*ELSET,ELSET=My_surface\n"})
+  for (const char* line :
+       {"*ELSET,ELSET=PhysicalLine5\n", "*ELSET,ELSET=in_let\n", "*ELSET,ELSET=My_surface\n"})
     EXPECT_NE(inp.find(line), std::string::npos) << line;
-  EXPECT_NE(su2.find("NMARK= 2\nMARKER_TAG= PhysicalLine5\nMARKER_ELEMS= 20\n"), std::string::npos) << su2.substr(0, 200);
+  EXPECT_NE(su2.find("NMARK= 2\nMARKER_TAG= PhysicalLine5\nMARKER_ELEMS= 20\n"), std::string::npos)
+      << su2.substr(0, 200);
   EXPECT_NE(su2.find("MARKER_TAG= in_let\nMARKER_ELEMS= 10\n"), std::string::npos);
-  for (const char* line : {"\nPhysicalLine5\n", "\nin_let\n", "\nMy_surface\n"}) EXPECT_NE(unv.find(line), std::string::npos) << line;
+  for (const char* line : {"\nPhysicalLine5\n", "\nin_let\n", "\nMy_surface\n"})
+    EXPECT_NE(unv.find(line), std::string::npos) << line;
   const size_t data = vtk.find("CELL_DATA ");
   ASSERT_NE(data, std::string::npos);
   std::istringstream ids(vtk.substr(vtk.find("LOOKUP_TABLE default\n", data) + 21));

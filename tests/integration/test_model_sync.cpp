@@ -120,14 +120,16 @@ double curveMeshLength(const mesh::Mesh& mesh, int tag) {
   };
   const auto& nodes = mesh.find(1, tag)->blocks.at(0).nodes;
   double len = 0;
-  for (std::size_t i = 0; i + 1 < nodes.size(); i += 2) len += (node(nodes[i + 1]) - node(nodes[i])).norm();
+  for (std::size_t i = 0; i + 1 < nodes.size(); i += 2)
+    len += (node(nodes[i + 1]) - node(nodes[i])).norm();
   return len;
 }
 }  // namespace
 
 // benchmarks/1d/periodic_bspline.geo: BSpline(1) = {3,2,1,4,5,3} is closed, so Gmsh
 // 4.8.4 puts point 3's node at the curve's start, (1.116667, 0.166667), and its -1 mesh
-// has 24 lines (23 nodes inside) of total length 2.32332 (it was 2.44432 with the node left on point 3).
+// has 24 lines (23 nodes inside) of total length 2.32332 (it was 2.44432 with the node left on
+// point 3).
 TEST(ModelSync, ClosedBSplineStartsOnTheCurve) {
   Log log;
   geo::Model m;

@@ -75,10 +75,12 @@ void checkConformingAndArea(const Mesh2D& m) {
   for (int c = 1; c <= 8; ++c) {
     const auto& b = m.mesh.find(1, c)->blocks.at(0);
     for (size_t i = 0; i < b.size(); ++i)
-      boundary[{std::min(b.nodes[2 * i], b.nodes[2 * i + 1]), std::max(b.nodes[2 * i], b.nodes[2 * i + 1])}] = 1;
+      boundary[{std::min(b.nodes[2 * i], b.nodes[2 * i + 1]),
+                std::max(b.nodes[2 * i], b.nodes[2 * i + 1])}] = 1;
   }
   for (const auto& [e, n] : edges) EXPECT_EQ(n, boundary.count(e) ? 1 : 2);
-  for (const auto& [e, n] : boundary) EXPECT_EQ(edges.count(e), 1u) << "boundary edge not in the mesh";
+  for (const auto& [e, n] : boundary)
+    EXPECT_EQ(edges.count(e), 1u) << "boundary edge not in the mesh";
 }
 }  // namespace
 
@@ -86,7 +88,8 @@ TEST(SurfaceMesher, FrontalPlateWithHole) {
   Mesh2D m = meshIt(6);
   checkConformingAndArea(m);
   // Sizes go from 0.1 outside to 0.05 at the hole: between the two uniform counts.
-  double lo = 1.75 / (std::sqrt(3.0) / 4 * 0.1 * 0.1), hi = 1.75 / (std::sqrt(3.0) / 4 * 0.05 * 0.05);
+  double lo = 1.75 / (std::sqrt(3.0) / 4 * 0.1 * 0.1),
+         hi = 1.75 / (std::sqrt(3.0) / 4 * 0.05 * 0.05);
   EXPECT_GT(double(m.tris->size()), lo);
   EXPECT_LT(double(m.tris->size()), hi);
 }
@@ -109,7 +112,8 @@ TEST(SurfaceMesher, ClockwiseLoopGivesReversedTriangles) {
   mesh::meshSurfaces(model, mesh, mesh::SurfaceMeshSettings(), log);
   std::map<mesh::Tag, std::array<double, 3>> xyz;
   for (const auto& e : mesh.entities())
-    for (size_t i = 0; i < e.nodeTags.size(); ++i) xyz[e.nodeTags[i]] = {e.xyz[3 * i], e.xyz[3 * i + 1], 0};
+    for (size_t i = 0; i < e.nodeTags.size(); ++i)
+      xyz[e.nodeTags[i]] = {e.xyz[3 * i], e.xyz[3 * i + 1], 0};
   const auto& b = mesh.find(2, 2)->blocks.at(0);
   ASSERT_GT(b.size(), 100u);
   for (size_t t = 0; t < b.size(); ++t) {

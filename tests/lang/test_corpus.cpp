@@ -45,8 +45,9 @@ TEST(Corpus, EveryScriptParses) {
     std::string errors;
     log.setSink([&](std::string_view line, bool) { errors += std::string(line) + "\n"; });
     auto p = lang::parseFile(f, log);
-    bool deliberate = f.size() > kDeliberate.size() &&
-                      f.compare(f.size() - kDeliberate.size(), kDeliberate.size(), kDeliberate) == 0;
+    bool deliberate =
+        f.size() > kDeliberate.size() &&
+        f.compare(f.size() - kDeliberate.size(), kDeliberate.size(), kDeliberate) == 0;
     if (deliberate) {
       sawDeliberate = true;
       EXPECT_EQ(p, nullptr) << f;

@@ -81,9 +81,10 @@ TEST(Lexer, UnterminatedStringAndComment) {
 TEST(Lexer, Operators) {
   auto t = lexAll("+= -= *= /= ++ -- ^ % && || ! ? : == != <= >= < > >> ~{ :: ... #");
   std::vector<int> want = {TK_PLUSASSIGN, TK_MINUSASSIGN, TK_TIMESASSIGN, TK_DIVASSIGN, TK_PLUSPLUS,
-                           TK_MINUSMINUS, TK_POW, TK_MOD, TK_AND, TK_OR, TK_NOT, TK_QUESTION,
-                           TK_COLON, TK_EQ, TK_NE, TK_LE, TK_GE, TK_LT, TK_GT, TK_GTGT,
-                           TK_TILDEBRACE, TK_SCOPE, TK_COLON, TK_HASH};
+                           TK_MINUSMINUS, TK_POW,         TK_MOD,         TK_AND,       TK_OR,
+                           TK_NOT,        TK_QUESTION,    TK_COLON,       TK_EQ,        TK_NE,
+                           TK_LE,         TK_GE,          TK_LT,          TK_GT,        TK_GTGT,
+                           TK_TILDEBRACE, TK_SCOPE,       TK_COLON,       TK_HASH};
   ASSERT_EQ(t.size(), want.size());
   for (size_t i = 0; i < want.size(); ++i) EXPECT_EQ(t[i].code, want[i]) << t[i].text;
 }

@@ -40,7 +40,8 @@ T* stmt(Program& p, size_t i) {
 }  // namespace
 
 TEST(Parser, AssignmentsAndSubscripts) {
-  auto p = parse("x = 1;\nl[] = {1, 2:5:2, m()};\nl~{i}~{j} = 2;\nl[{1,2}] = {3,4};\nl(2) += 1;\nx++;\n");
+  auto p = parse(
+      "x = 1;\nl[] = {1, 2:5:2, m()};\nl~{i}~{j} = 2;\nl[{1,2}] = {3,4};\nl(2) += 1;\nx++;\n");
   ASSERT_TRUE(p);
   ASSERT_EQ(p->body.size, 6u);
   auto* a = stmt<Assign>(*p, 0);
@@ -94,8 +95,9 @@ TEST(Parser, NegativeNumbersAreFolded) {
 }
 
 TEST(Parser, Options) {
-  auto p = parse("Mesh.Algorithm = 6;\nView[0].Name = \"x\";\nGeneral.Color.Background = {255,255,255};\n"
-                 "Mesh.Color.Points = Red;\nPlugin(Cut).A = 1;\nPlugin(Cut).Run;\n");
+  auto p = parse(
+      "Mesh.Algorithm = 6;\nView[0].Name = \"x\";\nGeneral.Color.Background = {255,255,255};\n"
+      "Mesh.Color.Points = Red;\nPlugin(Cut).A = 1;\nPlugin(Cut).Run;\n");
   ASSERT_TRUE(p);
   auto* a = stmt<OptionAssign>(*p, 0);
   EXPECT_EQ(a->target->category, "Mesh");
@@ -173,7 +175,8 @@ TEST(Parser, ExtrudeBooleanTransformAsValues) {
 TEST(Parser, FieldsAndOnelab) {
   auto p = parse(
       "Field[1] = Distance;\nField[1].CurvesList = {1, 2};\nBackground Field = 1;\n"
-      "DefineConstant[ x = {1, Min 0, Max 2, Name \"a/b\", Choices {0=\"u\", 1=\"v\"}}, s = \"t\" ];\n"
+      "DefineConstant[ x = {1, Min 0, Max 2, Name \"a/b\", Choices {0=\"u\", 1=\"v\"}}, s = \"t\" "
+      "];\n"
       "n = DefineNumber[3, Name \"p/n\"];\n");
   ASSERT_TRUE(p);
   auto* f = stmt<Command>(*p, 0);
@@ -225,7 +228,9 @@ TEST(Parser, ControlFlowAndMacros) {
 }
 
 TEST(Parser, Views) {
-  auto p = parse("View \"v\" {\n  ST(0,0,0, 1,0,0, 0,1,0){1, 2, 3};\n  T2(10, 20, 0){\"txt\"};\n  TIME{0, 1};\n};\n");
+  auto p = parse(
+      "View \"v\" {\n  ST(0,0,0, 1,0,0, 0,1,0){1, 2, 3};\n  T2(10, 20, 0){\"txt\"};\n  TIME{0, "
+      "1};\n};\n");
   ASSERT_TRUE(p);
   auto* v = stmt<ViewDef>(*p, 0);
   ASSERT_EQ(v->items.size, 3u);
@@ -250,11 +255,13 @@ TEST(Parser, SyntaxErrorMessageWithCaret) {
   std::vector<std::string> errors;
   EXPECT_EQ(parse("x = 1;\ny = 2 +* 3;\n", &errors), nullptr);
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_EQ(errors[0], "Error   : 't.geo', line 2, column 8: syntax error near '*'\ny = 2 +* 3;\n       ^");
+  EXPECT_EQ(errors[0],
+            "Error   : 't.geo', line 2, column 8: syntax error near '*'\ny = 2 +* 3;\n       ^");
 }
 
 TEST(Parser, EndOfFileAndUnclosedBlocks) {
-  EXPECT_EQ(firstError("x = (1 +"), "Error   : 't.geo', line 1, column 9: unexpected end of file\nx = (1 +\n        ^");
+  EXPECT_EQ(firstError("x = (1 +"),
+            "Error   : 't.geo', line 1, column 9: unexpected end of file\nx = (1 +\n        ^");
   auto startsWith = [](const std::string& s, const std::string& prefix) {
     return s.compare(0, prefix.size(), prefix) == 0;
   };

@@ -9,8 +9,8 @@
 
 #include "common/source_loc.h"
 #include "lang/runner.h"
-#include "mesh/levelset/levelset.h"
 #include "mesh/io/mesh_io.h"
+#include "mesh/levelset/levelset.h"
 #include "stdlib/geo_common.h"
 #include "stdlib/session.h"
 #include "tests/support/process.h"
@@ -45,11 +45,11 @@ std::string dataDir() { return std::string(GEOVM_SOURCE_DIR) + "/tests/levelset/
 
 TEST(LevelSets, PrimitiveValues) {
   LevelSets ls;
-  ls.addPlane(1, {0, 1, 0, -7});                   // y - 7
-  ls.addPlane(2, {0, 0, 1, 0, 0, 2});              // point (0,0,1), normal (0,0,2)
-  ls.addPlane(3, {0, 0, 0, 1, 0, 0, 0, 1, 0});     // normal (1,0,0)x(0,1,0) = z
+  ls.addPlane(1, {0, 1, 0, -7});                // y - 7
+  ls.addPlane(2, {0, 0, 1, 0, 0, 2});           // point (0,0,1), normal (0,0,2)
+  ls.addPlane(3, {0, 0, 0, 1, 0, 0, 0, 1, 0});  // normal (1,0,0)x(0,1,0) = z
   ls.addSphere(4, {1, 1, 0, 0.5});
-  ls.addSphere(5, {1, 1, 0, -0.5});                // the outside of the sphere
+  ls.addSphere(5, {1, 1, 0, -0.5});                 // the outside of the sphere
   ls.addEllipsoid(6, {0, 0, 0, 1, 0, 0, 2, 1, 1});  // half-axis 2 along x
   ls.addCylinder(7, {0, 0, 0, 0, 0, 1, 2});         // radius 2 about z
   EXPECT_DOUBLE_EQ(ls.value(1, 3, 5, 9), -2);
@@ -86,8 +86,8 @@ TEST(LevelSets, CombinationsFollowGmsh) {
 TEST(LevelSets, BadDefinitionsAreErrors) {
   LevelSets ls;
   ls.addPlane(1, {1, 0, 0, 0});
-  EXPECT_THROW(ls.addPlane(1, {1, 0, 0, 0}), ScriptError);     // exists
-  EXPECT_THROW(ls.addPlane(2, {1, 0, 0}), ScriptError);        // 3 numbers
+  EXPECT_THROW(ls.addPlane(1, {1, 0, 0, 0}), ScriptError);  // exists
+  EXPECT_THROW(ls.addPlane(2, {1, 0, 0}), ScriptError);     // 3 numbers
   EXPECT_THROW(ls.addSphere(3, {0, 0, 0}), ScriptError);
   EXPECT_THROW(ls.addCombination(4, LevelSet::Kind::Union, {1, 9}), ScriptError);  // 9 unknown
   EXPECT_THROW(ls.addMathEval(5, "x +* 2"), ScriptError);
@@ -102,9 +102,11 @@ TEST(LevelSets, BadDefinitionsAreErrors) {
 TEST(CutMesh, PlateIsCutAsGmshCutsIt) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(test::tempDir());
-  Script sc("Merge \"" + dataDir() + "/plate.msh\";\nLevelset Plane (1) = {1,0,0,-1.5};\nLevelset CutMesh {1};\n" +
+  Script sc("Merge \"" + dataDir() +
+            "/plate.msh\";\nLevelset Plane (1) = {1,0,0,-1.5};\nLevelset CutMesh {1};\n" +
             "Mesh.SaveAll = 1;\nSave \"" + (dir / "cut.msh").string() + "\";\n");
-  EXPECT_EQ(test::readFile((dir / "cut.msh").string()), test::readFile(dataDir() + "/plate_cut_gmsh.msh"));
+  EXPECT_EQ(test::readFile((dir / "cut.msh").string()),
+            test::readFile(dataDir() + "/plate_cut_gmsh.msh"));
   const mesh::Mesh& m = sc.s.mesh;
   const mesh::MeshEntity* ls = m.find(1, 8);
   ASSERT_NE(ls, nullptr);
@@ -120,11 +122,13 @@ TEST(CutMesh, PlateIsCutAsGmshCutsIt) {
 }
 
 std::string squareScript() {
-  return "Point(1) = {0.1, 0.1, 0.1, 1}; Point(2) = {0.1, 10, 0.1, 1}; Point(3) = {10, 10, 0.1, 1};\n"
+  return "Point(1) = {0.1, 0.1, 0.1, 1}; Point(2) = {0.1, 10, 0.1, 1}; Point(3) = {10, 10, 0.1, "
+         "1};\n"
          "Point(4) = {10, 0.1, 0.1, 1};\n"
          "Line(1) = {2, 3}; Line(2) = {3, 4}; Line(3) = {4, 1}; Line(4) = {1, 2};\n"
          "Line Loop(5) = {1, 2, 3, 4}; Plane Surface(6) = {5};\n"
-         "Physical Line(\"top\") = {1}; Physical Line(\"bottom\") = {3}; Physical Line(\"left\") = {4};\n"
+         "Physical Line(\"top\") = {1}; Physical Line(\"bottom\") = {3}; Physical Line(\"left\") = "
+         "{4};\n"
          "Physical Line(\"right\") = {2}; Physical Surface(\"inside\") = {6};\n"
          "Mesh 2;\n";
 }
@@ -145,8 +149,9 @@ double length(const mesh::Mesh& m, const mesh::MeshEntity& e, int type) {
 // benchmarks/levelset/squareP.geo: Gmsh makes 4 points, 7 curves, 2 surfaces and these
 // 9 physical names; the level-set curve spans the square along y = 7.
 TEST(CutMesh, SquareCutByAPlane) {
-  Script sc(squareScript() + "Levelset Plane (1) = {0,1,0,-7};\nLevelset CutMesh {1};\n"
-                             "Physical Surface(100) = {7};\n");
+  Script sc(squareScript() +
+            "Levelset Plane (1) = {0,1,0,-7};\nLevelset CutMesh {1};\n"
+            "Physical Surface(100) = {7};\n");
   const mesh::Mesh& m = sc.s.mesh;
   EXPECT_EQ(m.numEntities(0), 4);
   EXPECT_EQ(m.numEntities(1), 7);
@@ -156,9 +161,9 @@ TEST(CutMesh, SquareCutByAPlane) {
     if (e.dim == 0) points.insert(e.tag);
   EXPECT_EQ(points, (std::set<int>{1, 4, 5, 6}));  // points 2 and 3 are outside: 5, 6
   std::map<std::pair<int, int>, std::string> names = {
-      {{1, 1}, "levelset_L1"}, {{1, 2}, "bottom"},    {{1, 3}, "left_in"},    {{1, 4}, "right_in"},
-      {{1, 5}, "top"},         {{1, 6}, "right_out"}, {{1, 7}, "left_out"},   {{2, 5}, "inside_in"},
-      {{2, 6}, "inside_out"}};
+      {{1, 1}, "levelset_L1"}, {{1, 2}, "bottom"},    {{1, 3}, "left_in"},
+      {{1, 4}, "right_in"},    {{1, 5}, "top"},       {{1, 6}, "right_out"},
+      {{1, 7}, "left_out"},    {{2, 5}, "inside_in"}, {{2, 6}, "inside_out"}};
   EXPECT_EQ(m.physicalNames(), names);
   const mesh::MeshEntity* cut = m.find(1, 1);
   ASSERT_NE(cut, nullptr);
@@ -185,18 +190,30 @@ TEST(CutMesh, SquareCutByAPlane) {
 // 1 and 3), the original curves all outside (5 to 8, groups 401 to 404).
 TEST(CutMesh, IntersectionMakesOneCurvePerPrimitive) {
   Script sc(
-      "Point(1) = {-1,-1,0,0.2}; Point(2) = {-1,1,0,0.2}; Point(3) = {1,1,0,0.2}; Point(4) = {1,-1,0,0.2};\n"
+      "Point(1) = {-1,-1,0,0.2}; Point(2) = {-1,1,0,0.2}; Point(3) = {1,1,0,0.2}; Point(4) = "
+      "{1,-1,0,0.2};\n"
       "Line(1) = {1,2}; Line(2) = {2,3}; Line(3) = {3,4}; Line(4) = {4,1};\n"
       "Line Loop(5) = {1,2,3,4}; Plane Surface(6) = {5};\n"
-      "Physical Line(100) = {1}; Physical Line(200) = {2}; Physical Line(300) = {3}; Physical Line(400) = {4};\n"
+      "Physical Line(100) = {1}; Physical Line(200) = {2}; Physical Line(300) = {3}; Physical "
+      "Line(400) = {4};\n"
       "Mesh 2;\n"
       "Levelset Plane (1) = {0,-1,0,0.22};\nLevelset Sphere (3) = {{0,0,0},0.75};\n"
       "Levelset Intersection (10) = {1,3};\nLevelset CutMeshTri {10};\n");
   const mesh::Mesh& m = sc.s.mesh;
   std::vector<std::pair<int, int>> tags;
   for (const mesh::MeshEntity& e : m.entities()) tags.push_back({e.dim, e.tag});
-  EXPECT_EQ(tags, (std::vector<std::pair<int, int>>{
-                      {0, 5}, {0, 6}, {0, 7}, {0, 8}, {1, 1}, {1, 3}, {1, 5}, {1, 6}, {1, 7}, {1, 8}, {2, 6}, {2, 7}}));
+  EXPECT_EQ(tags, (std::vector<std::pair<int, int>>{{0, 5},
+                                                    {0, 6},
+                                                    {0, 7},
+                                                    {0, 8},
+                                                    {1, 1},
+                                                    {1, 3},
+                                                    {1, 5},
+                                                    {1, 6},
+                                                    {1, 7},
+                                                    {1, 8},
+                                                    {2, 6},
+                                                    {2, 7}}));
   EXPECT_EQ(m.find(1, 5)->physicals, (std::vector<int>{401}));
   EXPECT_TRUE(m.find(1, 1)->physicals.empty());  // the surface had no group
   mesh::NodeIndex idx(m);
@@ -210,14 +227,16 @@ TEST(CutMesh, IntersectionMakesOneCurvePerPrimitive) {
 }
 
 TEST(CutMesh, Errors) {
-  EXPECT_NE(errorOf(squareScript() + "Levelset CutMesh {3};").find("Unknown levelset (3)"), std::string::npos);
+  EXPECT_NE(errorOf(squareScript() + "Levelset CutMesh {3};").find("Unknown levelset (3)"),
+            std::string::npos);
   EXPECT_NE(errorOf("Point(1)={0,0,0,0.5}; Point(2)={1,0,0,0.5}; Line(1)={1,2};\n"
                     "Extrude {0,1,0} { Curve{1}; Layers{2}; Recombine; }\n"
                     "Extrude {0,0,1} { Surface{5}; Layers{2}; Recombine; }\nMesh 3;\n"
                     "Levelset Plane (1) = {1,0,0,-0.5};\nLevelset CutMesh {1};")
                 .find("Levelset cut of volume meshes (volume 1) is not implemented yet"),
             std::string::npos);
-  EXPECT_NE(errorOf("Levelset Cone (1) = {{0,0,0},{0,0,1},0.5};").find("'Levelset Cone' is not implemented yet"),
+  EXPECT_NE(errorOf("Levelset Cone (1) = {{0,0,0},{0,0,1},0.5};")
+                .find("'Levelset Cone' is not implemented yet"),
             std::string::npos);
 }
 

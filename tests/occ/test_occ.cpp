@@ -54,7 +54,8 @@ TEST(OccBooleans, FragmentsKeepGmshsTags) {
   EXPECT_EQ(t.s.occ.tags(3), (std::vector<int>{1, 2, 3, 4}));
   // gmsh 4.8.4: "vol 1 0.7650442571" ... "vol 4 0.07853981634"
   const double vol[] = {0.7650442571, 0.1099557429, 0.06283185307, 0.07853981634};
-  for (int i = 0; i < 4; ++i) EXPECT_NEAR(t.s.occ.mass(3, i + 1), vol[i], 1e-9) << "volume " << i + 1;
+  for (int i = 0; i < 4; ++i)
+    EXPECT_NEAR(t.s.occ.mass(3, i + 1), vol[i], 1e-9) << "volume " << i + 1;
 }
 
 TEST(OccBooleans, DifferenceWithExplicitTagAndUnion) {
@@ -70,8 +71,9 @@ TEST(OccBooleans, DifferenceWithExplicitTagAndUnion) {
 }
 
 TEST(OccBooleans, KeptInputsWithoutDelete) {
-  Script t("Box(1) = {0,0,0, 1,1,1}; Box(2) = {0.5,0,0, 1,1,1};\n"
-           "v() = BooleanIntersection{ Volume{1}; }{ Volume{2}; };\n");
+  Script t(
+      "Box(1) = {0,0,0, 1,1,1}; Box(2) = {0.5,0,0, 1,1,1};\n"
+      "v() = BooleanIntersection{ Volume{1}; }{ Volume{2}; };\n");
   // gmsh 4.8.4: "v 3 nv 3": without Delete both inputs stay; the intersection is new.
   EXPECT_EQ(t.list("v"), (std::vector<double>{3}));
   EXPECT_EQ(t.s.occ.tags(3), (std::vector<int>{1, 2, 3}));
@@ -79,14 +81,15 @@ TEST(OccBooleans, KeptInputsWithoutDelete) {
 }
 
 TEST(OccSolids, MeasuresMatchGmsh) {
-  Script t("Sphere(10) = {5,0,0, 1};\n"
-           "Torus(11) = {10,0,0, 2, 0.5};\n"
-           "Cone(12) = {15,0,0, 0,0,1, 1, 0.5};\n"
-           "Wedge(13) = {20,0,0, 1,1,1, 0.5};\n"
-           "Rectangle(120) = {0,5,0, 2,1, 0.25};\n"
-           "b() = Boundary{Volume{12};};\n"
-           "c() = CenterOfMass Volume{13};\n"
-           "m = Mass Surface{b(0)};\n");
+  Script t(
+      "Sphere(10) = {5,0,0, 1};\n"
+      "Torus(11) = {10,0,0, 2, 0.5};\n"
+      "Cone(12) = {15,0,0, 0,0,1, 1, 0.5};\n"
+      "Wedge(13) = {20,0,0, 1,1,1, 0.5};\n"
+      "Rectangle(120) = {0,5,0, 2,1, 0.25};\n"
+      "b() = Boundary{Volume{12};};\n"
+      "c() = CenterOfMass Volume{13};\n"
+      "m = Mass Surface{b(0)};\n");
   // gmsh 4.8.4: "sphere 4.188790205 torus 9.869604401 cone 1.832595715 wedge 0.75"
   EXPECT_NEAR(t.s.occ.mass(3, 10), 4.188790205, 1e-8);
   EXPECT_NEAR(t.s.occ.mass(3, 11), 9.869604401, 1e-8);
@@ -105,12 +108,13 @@ TEST(OccSolids, MeasuresMatchGmsh) {
 }
 
 TEST(OccSolids, BoxBoundaryAndBoundingBox) {
-  Script t("Box(1) = {0,0,0, 1,2,3};\n"
-           "s() = Boundary{Volume{1};};\n"
-           "c() = Boundary{Surface{1};};\n"
-           "p() = PointsOf{Volume{1};};\n"
-           "bb() = BoundingBox Volume{1};\n"
-           "cb() = CombinedBoundary{Surface{1,2};};\n");
+  Script t(
+      "Box(1) = {0,0,0, 1,2,3};\n"
+      "s() = Boundary{Volume{1};};\n"
+      "c() = Boundary{Surface{1};};\n"
+      "p() = PointsOf{Volume{1};};\n"
+      "bb() = BoundingBox Volume{1};\n"
+      "cb() = CombinedBoundary{Surface{1,2};};\n");
   // gmsh 4.8.4: "s 1 2 3 4 5 6", "c 1 2 -3 -4 np 8 ncb 8"
   EXPECT_EQ(t.list("s"), (std::vector<double>{1, 2, 3, 4, 5, 6}));
   EXPECT_EQ(t.list("c"), (std::vector<double>{1, 2, -3, -4}));
@@ -125,13 +129,14 @@ TEST(OccSolids, BoxBoundaryAndBoundingBox) {
 }
 
 TEST(OccTags, ElementaryEntitiesAndDeletion) {
-  Script t("Point(1) = {0,0,0}; Point(2) = {1,0,0}; Point(3) = {1,1,0}; Point(4) = {0,1,0};\n"
-           "Line(1) = {1,2}; Line(2) = {2,3}; Line(3) = {3,4}; Line(4) = {4,1};\n"
-           "Curve Loop(1) = {1,2,3,4}; Plane Surface(1) = {1};\n"
-           "e() = Extrude{0,0,1}{ Surface{1}; };\n"
-           "d() = Translate{2,0,0}{ Duplicata{ Volume{1}; } };\n"
-           "Delete{ Volume{1}; }\n"
-           "n2 = newv;\n");
+  Script t(
+      "Point(1) = {0,0,0}; Point(2) = {1,0,0}; Point(3) = {1,1,0}; Point(4) = {0,1,0};\n"
+      "Line(1) = {1,2}; Line(2) = {2,3}; Line(3) = {3,4}; Line(4) = {4,1};\n"
+      "Curve Loop(1) = {1,2,3,4}; Plane Surface(1) = {1};\n"
+      "e() = Extrude{0,0,1}{ Surface{1}; };\n"
+      "d() = Translate{2,0,0}{ Duplicata{ Volume{1}; } };\n"
+      "Delete{ Volume{1}; }\n"
+      "n2 = newv;\n");
   // gmsh 4.8.4: "e 6 1 2 3 4 5 d 2 n2 25", "ns 12 nv 1": the extrusion returns the
   // top surface, the volume, then the 4 sides.
   EXPECT_EQ(t.list("e"), (std::vector<double>{6, 1, 2, 3, 4, 5}));
@@ -185,15 +190,17 @@ std::string failure(const std::string& code) {
 }
 
 TEST(OccErrors, ClearMessagesNotCrashes) {
-  EXPECT_EQ(failure("BooleanUnion{ Volume{1}; }{ Volume{2}; }"), "BooleanUnion: unknown OpenCASCADE volume 1");
+  EXPECT_EQ(failure("BooleanUnion{ Volume{1}; }{ Volume{2}; }"),
+            "BooleanUnion: unknown OpenCASCADE volume 1");
   EXPECT_EQ(failure("Box(1) = {0,0,0, 1,1,1}; Box(1) = {0,0,0, 2,2,2};"),
             "OpenCASCADE volume with tag 1 already exists");
   EXPECT_EQ(failure("Box(1) = {0,0,0, 1,0,1};"), "Box: degenerate box (a side of length 0)");
   // A fillet larger than the box: OCCT fails, the command says so.
   std::string f = failure("Box(1) = {0,0,0, 1,1,1}; f() = Fillet{1}{1}{5};");
   EXPECT_EQ(f.rfind("Fillet: ", 0), 0u) << f;
-  EXPECT_EQ(failure("Point(1) = {0,0,0}; Point(2) = {1,0,0}; Point(3) = {2,0,0}; Line(1) = {1,2,3};"),
-            "Line: an OpenCASCADE line joins 2 points, not 3 (polylines are not supported, as in Gmsh)");
+  EXPECT_EQ(
+      failure("Point(1) = {0,0,0}; Point(2) = {1,0,0}; Point(3) = {2,0,0}; Line(1) = {1,2,3};"),
+      "Line: an OpenCASCADE line joins 2 points, not 3 (polylines are not supported, as in Gmsh)");
   // Meshing OCC surfaces is not there yet: a clear error, not a wrong mesh.
   std::string m = failure("Box(1) = {0,0,0, 1,1,1}; Mesh 2;");
   EXPECT_NE(m.find("not implemented yet"), std::string::npos) << m;
@@ -201,13 +208,14 @@ TEST(OccErrors, ClearMessagesNotCrashes) {
 
 // gmsh 4.8.4 prints "p 8 q 9" for this script.
 TEST(OccFactory, SwitchingKernelsCarriesTags) {
-  Script t("SetFactory(\"Built-in\");\n"
-           "Point(7) = {0,0,0};\n"
-           "SetFactory(\"OpenCASCADE\");\n"
-           "p = newp;\n"
-           "Point(p) = {1,0,0};\n"
-           "SetFactory(\"Built-in\");\n"
-           "q = newp;\n");
+  Script t(
+      "SetFactory(\"Built-in\");\n"
+      "Point(7) = {0,0,0};\n"
+      "SetFactory(\"OpenCASCADE\");\n"
+      "p = newp;\n"
+      "Point(p) = {1,0,0};\n"
+      "SetFactory(\"Built-in\");\n"
+      "q = newp;\n");
   EXPECT_EQ(t.num("p"), 8);
   EXPECT_TRUE(t.s.occ.has(0, 8));
   EXPECT_TRUE(t.s.model.exists(0, 7));

@@ -63,8 +63,9 @@ TEST(Reader, ErrorsCarryTheirOffset) {
 }
 
 TEST(Writer, ParsedTextReadsBack) {
-  ListData d = read("TIME{0.5,2}; SQ2(0,0,0,1,0,0,1,1,0,0,1,0,.5,0,0,1,.5,0,.5,1,0,0,.5,0,.5,.5,0)"
-                    "{1,2,3,4,5,6,7,8,9,-9,-8,-7,-6,-5,-4,-3,-2,-1};");
+  ListData d = read(
+      "TIME{0.5,2}; SQ2(0,0,0,1,0,0,1,1,0,0,1,0,.5,0,0,1,.5,0,.5,1,0,0,.5,0,.5,.5,0)"
+      "{1,2,3,4,5,6,7,8,9,-9,-8,-7,-6,-5,-4,-3,-2,-1};");
   d.name = "q";
   std::string text = parsedText(d);
   size_t b = text.find('{') + 1, e = text.rfind("};");

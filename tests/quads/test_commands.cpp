@@ -21,11 +21,13 @@ const char* kSquare =
 // Runs `script` (after the square) with `flags` (-N and -o out.msh; without flags the
 // script ends with Save "out.msh"), and returns the element counts per MSH type of the
 // saved mesh, and the log in `log`.
-std::map<int, size_t> runScript(const std::string& script, const std::string& flags, std::string* log = nullptr) {
+std::map<int, size_t> runScript(const std::string& script, const std::string& flags,
+                                std::string* log = nullptr) {
   const std::string dir = test::tempDir();
-  std::ofstream(dir + "/a.geo") << kSquare << script << (flags.empty() ? "Save \"out.msh\";\n" : "");
-  test::RunResult r =
-      test::run(std::string(GEOVM_BIN) + " a.geo " + (flags.empty() ? "" : flags + " -o out.msh"), dir);
+  std::ofstream(dir + "/a.geo") << kSquare << script
+                                << (flags.empty() ? "Save \"out.msh\";\n" : "");
+  test::RunResult r = test::run(
+      std::string(GEOVM_BIN) + " a.geo " + (flags.empty() ? "" : flags + " -o out.msh"), dir);
   EXPECT_EQ(r.status, 0) << r.err;
   if (log) *log = r.out;
   mesh::Mesh m;

@@ -38,7 +38,8 @@ int size(const std::vector<int>& mate, const std::vector<MatchEdge>& edges) {
     if (mate[v] < 0) continue;
     EXPECT_EQ(mate[size_t(mate[v])], int(v));
     bool edge = false;
-    for (const MatchEdge& e : edges) edge |= (e.a == int(v) && e.b == mate[v]) || (e.b == int(v) && e.a == mate[v]);
+    for (const MatchEdge& e : edges)
+      edge |= (e.a == int(v) && e.b == mate[v]) || (e.b == int(v) && e.a == mate[v]);
     EXPECT_TRUE(edge) << "matched along a non-edge";
     n += mate[v] > int(v);
   }
@@ -61,7 +62,8 @@ TEST(Matching, GreedyTakesHeaviestFirst) {
 TEST(Matching, AugmentsThroughAnOddCycle) {
   // A 5-cycle 1..5 with stems 0-1 and 3-6... the heavy edges make greedy match (1,2)
   // and (3,4), (5,x) blocked; the augmenting path from 0 to 6 must go around the cycle.
-  std::vector<MatchEdge> e = {{0, 1, 0.1}, {1, 2, 1}, {2, 3, 0.2}, {3, 4, 1}, {4, 5, 0.2}, {5, 1, 0.2}, {4, 6, 0.1}};
+  std::vector<MatchEdge> e = {{0, 1, 0.1}, {1, 2, 1},   {2, 3, 0.2}, {3, 4, 1},
+                              {4, 5, 0.2}, {5, 1, 0.2}, {4, 6, 0.1}};
   std::vector<int> b = blossomMatching(7, e);
   EXPECT_EQ(size(b, e), 3);
   EXPECT_EQ(maxMatchingSize(7, e), 3);

@@ -12,8 +12,8 @@
 #include "mesh/curve_mesher.h"
 #include "mesh/element_types.h"
 #include "mesh/high_order.h"
-#include "mesh/quality.h"
 #include "mesh/quad/recombine.h"
+#include "mesh/quality.h"
 #include "mesh/surface_mesher.h"
 #include "mesh/surface_parts.h"
 
@@ -60,7 +60,8 @@ struct Job {
   Xyz xyz() const {
     Xyz r;
     for (const auto& e : mesh.entities())
-      for (size_t i = 0; i < e.nodeTags.size(); ++i) r[e.nodeTags[i]] = {e.xyz[3 * i], e.xyz[3 * i + 1], e.xyz[3 * i + 2]};
+      for (size_t i = 0; i < e.nodeTags.size(); ++i)
+        r[e.nodeTags[i]] = {e.xyz[3 * i], e.xyz[3 * i + 1], e.xyz[3 * i + 2]};
     return r;
   }
   size_t count(int dim, int type) const {
@@ -97,7 +98,8 @@ double checkSurface(const Job& r, int sign) {
   for (int c = 1; c <= 4; ++c)
     for (const auto& b : r.mesh.find(1, c)->blocks)
       for (size_t i = 0; i < b.size(); ++i) {
-        mesh::Tag a = b.nodes[size_t(b.nodesPerElement()) * i], d = b.nodes[size_t(b.nodesPerElement()) * i + 1];
+        mesh::Tag a = b.nodes[size_t(b.nodesPerElement()) * i],
+                  d = b.nodes[size_t(b.nodesPerElement()) * i + 1];
         boundary[{std::min(a, d), std::max(a, d)}]++;
       }
   for (const auto& [e, n] : edges) EXPECT_EQ(n, boundary.count(e) ? 1 : 2);
@@ -282,7 +284,8 @@ TEST(Order, VolumeElementsShareEdgeAndFaceNodes) {
   ASSERT_EQ(hex.type, 12);
   ASSERT_EQ(hex.nodes.size(), 27u);
   std::map<mesh::Tag, std::array<double, 3>> x;
-  for (size_t i = 0; i < v.nodeTags.size(); ++i) x[v.nodeTags[i]] = {v.xyz[3 * i], v.xyz[3 * i + 1], v.xyz[3 * i + 2]};
+  for (size_t i = 0; i < v.nodeTags.size(); ++i)
+    x[v.nodeTags[i]] = {v.xyz[3 * i], v.xyz[3 * i + 1], v.xyz[3 * i + 2]};
   auto at = [&](size_t k) { return x.at(hex.nodes[k]); };
   EXPECT_EQ(at(8), (std::array<double, 3>{0.5, 0, 0}));     // edge 0-1
   EXPECT_EQ(at(9), (std::array<double, 3>{0, 0.5, 0}));     // edge 0-3
@@ -303,10 +306,12 @@ TEST(Report, ProgressAndSummaryLines) {
   s.tag = 12;
   mesh::SurfaceMeshSettings settings;
   settings.algorithm = 5;
-  EXPECT_EQ(mesh::surfaceProgress(s, settings, 2, 5), "[ 40%] Meshing surface 12 (Plane, Delaunay)");
+  EXPECT_EQ(mesh::surfaceProgress(s, settings, 2, 5),
+            "[ 40%] Meshing surface 12 (Plane, Delaunay)");
   EXPECT_EQ(mesh::surfaceProgress(s, settings, 0, 1), "Meshing surface 12 (Plane, Delaunay)");
   s.meshAlgorithm = 8;
-  EXPECT_EQ(mesh::surfaceProgress(s, settings, 0, 1), "Meshing surface 12 (Plane, Frontal-Delaunay for Quads)");
+  EXPECT_EQ(mesh::surfaceProgress(s, settings, 0, 1),
+            "Meshing surface 12 (Plane, Frontal-Delaunay for Quads)");
   Job r;
   square(r.model, 0.2);
   r.mesh2D({}, true);
@@ -314,7 +319,9 @@ TEST(Report, ProgressAndSummaryLines) {
   mesh::QualityReport q = mesh::meshQuality(r.mesh, 2);
   EXPECT_EQ(line.rfind(fmt::format("2D mesh: {} nodes", r.mesh.numNodes()), 0), 0u) << line;
   EXPECT_NE(line.find(fmt::format("{} quadrangles", r.count(2, 3))), std::string::npos) << line;
-  EXPECT_NE(line.find(fmt::format("gamma min {:.4g} mean {:.4g}", q.gamma.min, q.gamma.mean())), std::string::npos) << line;
+  EXPECT_NE(line.find(fmt::format("gamma min {:.4g} mean {:.4g}", q.gamma.min, q.gamma.mean())),
+            std::string::npos)
+      << line;
   EXPECT_NE(line.find("(Wall 0.5s)"), std::string::npos) << line;
   EXPECT_GT(q.gamma.min, 0.0);
   EXPECT_LE(q.gamma.mean(), 1.0);
@@ -362,7 +369,8 @@ TEST(Recombine, TwoTrianglesMakeOneQuadrangle) {
   EXPECT_EQ(e.blocks[0].nodes, (std::vector<mesh::Tag>{3, 4, 1, 2}));  // counter-clockwise
   // An embedded curve along the diagonal keeps the triangles.
   e.blocks = {{2, {7, 8}, {1, 2, 3, 1, 3, 4}}};
-  st = mesh::recombineTriangles(e, coords, [](mesh::Tag a, mesh::Tag b) { return a + b == 4; }, 1, 45, next);
+  st = mesh::recombineTriangles(
+      e, coords, [](mesh::Tag a, mesh::Tag b) { return a + b == 4; }, 1, 45, next);
   EXPECT_EQ(st.quads, 0u);
   EXPECT_EQ(st.triangles, 2u);
 }

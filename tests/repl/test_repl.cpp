@@ -12,8 +12,8 @@
 #include "support/pty.h"
 
 using namespace geovm;
-using geovm::repl::InputKind;
 using geovm::repl::classifyInput;
+using geovm::repl::InputKind;
 
 TEST(ReplInput, Classification) {
   EXPECT_EQ(classifyInput("x = 1;"), InputKind::Statements);
@@ -107,7 +107,8 @@ TEST(ReplPty, HistoryAcrossSessions) {
     EXPECT_EQ(s.pty.wait(), 0);
   }
   // libedit's history file escapes spaces as \040.
-  EXPECT_NE(test::readFile(home + "/.geovm_history").find("hist_value\\040=\\04042;"), std::string::npos)
+  EXPECT_NE(test::readFile(home + "/.geovm_history").find("hist_value\\040=\\04042;"),
+            std::string::npos)
       << test::readFile(home + "/.geovm_history");
   Session s(home);
   ASSERT_TRUE(s.prompt());

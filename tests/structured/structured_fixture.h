@@ -34,7 +34,8 @@ struct Meshed {
   V3 at(mesh::Tag t) const { return xyz.at(t); }
 };
 
-inline Meshed meshModel(const geo::Model& model, int dim, const mesh::SurfaceMeshSettings& ss = {}) {
+inline Meshed meshModel(const geo::Model& model, int dim,
+                        const mesh::SurfaceMeshSettings& ss = {}) {
   Log log;
   log.setVerbosity(0);
   Meshed r;
@@ -44,14 +45,17 @@ inline Meshed meshModel(const geo::Model& model, int dim, const mesh::SurfaceMes
   if (dim >= 3) mesh::meshVolumes(model, r.mesh, mesh::VolumeMeshSettings{}, log);
   for (const auto& e : r.mesh.entities())
     for (size_t i = 0; i < e.nodeTags.size(); ++i) {
-      EXPECT_TRUE(r.xyz.emplace(e.nodeTags[i], V3{e.xyz[3 * i], e.xyz[3 * i + 1], e.xyz[3 * i + 2]}).second)
+      EXPECT_TRUE(
+          r.xyz.emplace(e.nodeTags[i], V3{e.xyz[3 * i], e.xyz[3 * i + 1], e.xyz[3 * i + 2]}).second)
           << "node " << e.nodeTags[i] << " defined twice";
     }
   return r;
 }
 
 inline V3 sub(V3 a, V3 b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline V3 cross(V3 a, V3 b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+inline V3 cross(V3 a, V3 b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
 inline double dot(V3 a, V3 b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 // Vector area (normal times area) of a triangle or a planar quadrangle.
@@ -71,7 +75,8 @@ inline double areaAlong(const Meshed& m, const mesh::ElementBlock& b, V3 n) {
   for (size_t i = 0; i < b.size(); ++i) {
     V3 a = vectorArea(m, &b.nodes[k * i], k);
     double len = std::sqrt(dot(a, a));
-    EXPECT_GT(dot(a, n), 0.999 * len) << "element " << b.tags[i] << " is not oriented along the normal";
+    EXPECT_GT(dot(a, n), 0.999 * len)
+        << "element " << b.tags[i] << " is not oriented along the normal";
     total += len;
   }
   return total;
@@ -82,12 +87,15 @@ inline void polygon(geo::Model& m, const std::vector<geo::Vec3>& pts) {
   const int n = int(pts.size());
   for (int i = 0; i < n; ++i) m.addPoint(i + 1, pts[i], 0.1);
   std::vector<int> loop;
-  for (int i = 0; i < n; ++i) m.addCurve(i + 1, geo::CurveType::Line, {i + 1, (i + 1) % n + 1}), loop.push_back(i + 1);
+  for (int i = 0; i < n; ++i)
+    m.addCurve(i + 1, geo::CurveType::Line, {i + 1, (i + 1) % n + 1}), loop.push_back(i + 1);
   m.addCurveLoop(1, loop);
   m.addPlaneSurface(1, {1});
 }
 
 // A w x h rectangle in z = 0.
-inline void rectangle(geo::Model& m, double w, double h) { polygon(m, {{0, 0, 0}, {w, 0, 0}, {w, h, 0}, {0, h, 0}}); }
+inline void rectangle(geo::Model& m, double w, double h) {
+  polygon(m, {{0, 0, 0}, {w, 0, 0}, {w, h, 0}, {0, h, 0}});
+}
 
 }  // namespace structured_test

@@ -39,8 +39,8 @@ geo::ExtrudeTransform translation(geo::Vec3 v) {
 }
 
 // Extrudes `ents` and returns the new entities (top, body, laterals).
-std::vector<geo::DimTag> extrude(geo::Model& m, std::vector<geo::DimTag> ents, const geo::ExtrudeTransform& t,
-                                 const geo::ExtrudeLayers& l) {
+std::vector<geo::DimTag> extrude(geo::Model& m, std::vector<geo::DimTag> ents,
+                                 const geo::ExtrudeTransform& t, const geo::ExtrudeLayers& l) {
   Log log;
   log.setVerbosity(0);
   return m.extrude(ents, t, &l, geo::GeoSettings(), log);
@@ -87,9 +87,11 @@ TEST(ExtrudeSurface, WithoutRecombineEachCellGivesTwoTriangles) {
   EXPECT_NEAR(areaAlong(r, *t, {0, -1, 0}), 1.0, 1e-12);
   // Gmsh's split of the first cell: (a, b, b') and (a, b', a'), the diagonal from the
   // bottom of the source's begin side to the top of its end side.
-  const V3 expected[6] = {{0, 0, 0}, {0.25, 0, 0}, {0.25, 0, 1. / 3}, {0, 0, 0}, {0.25, 0, 1. / 3}, {0, 0, 1. / 3}};
+  const V3 expected[6] = {{0, 0, 0}, {0.25, 0, 0},      {0.25, 0, 1. / 3},
+                          {0, 0, 0}, {0.25, 0, 1. / 3}, {0, 0, 1. / 3}};
   for (int k = 0; k < 6; ++k)
-    for (int d = 0; d < 3; ++d) EXPECT_NEAR(r.at(t->nodes[k])[d], expected[k][d], 1e-12) << "node " << k;
+    for (int d = 0; d < 3; ++d)
+      EXPECT_NEAR(r.at(t->nodes[k])[d], expected[k][d], 1e-12) << "node " << k;
 }
 
 TEST(ExtrudeSurface, RotationAboutAnAxisThroughAnEndCollapsesToTriangles) {
@@ -101,7 +103,8 @@ TEST(ExtrudeSurface, RotationAboutAnAxisThroughAnEndCollapsesToTriangles) {
   Meshed r = meshModel(m, 2);
   EXPECT_EQ(r.count(2, s, 2), 6u);       // the cells touching the axis
   EXPECT_EQ(r.count(2, s, 3), 3u * 6u);  // the others
-  double area = areaAlong(r, *r.block(2, s, 2), {0, 0, 1}) + areaAlong(r, *r.block(2, s, 3), {0, 0, 1});
+  double area =
+      areaAlong(r, *r.block(2, s, 2), {0, 0, 1}) + areaAlong(r, *r.block(2, s, 3), {0, 0, 1});
   // The polygonal quarter disc of 6 sectors, radius 1.
   EXPECT_NEAR(area, 6 * 0.5 * std::sin(M_PI / 12), 1e-12);
 }
@@ -123,7 +126,8 @@ TEST(ExtrudeSurface, TopSurfaceCopiesItsSource) {
   }
   EXPECT_EQ(r.count(2, top, 2), r.count(2, 1, 2));
   // Each lateral surface: 3 x 2 cells, 2 triangles each.
-  for (size_t i = 2; i < out.size(); ++i) EXPECT_EQ(r.count(2, out[i].tag, 2), 12u) << "lateral " << out[i].tag;
+  for (size_t i = 2; i < out.size(); ++i)
+    EXPECT_EQ(r.count(2, out[i].tag, 2), 12u) << "lateral " << out[i].tag;
 }
 
 // Volume of a hexahedron, prism, pyramid or tetrahedron split into tetrahedra from
@@ -132,7 +136,9 @@ double signedVolume(const Meshed& r, const mesh::ElementBlock& b, size_t i) {
   const int n = b.nodesPerElement();
   const mesh::Tag* v = &b.nodes[n * i];
   auto tet = [&](int a, int c, int d, int e) {
-    return dot(cross(sub(r.at(v[c]), r.at(v[a])), sub(r.at(v[d]), r.at(v[a]))), sub(r.at(v[e]), r.at(v[a]))) / 6;
+    return dot(cross(sub(r.at(v[c]), r.at(v[a])), sub(r.at(v[d]), r.at(v[a]))),
+               sub(r.at(v[e]), r.at(v[a]))) /
+           6;
   };
   if (b.type == 4) return tet(0, 1, 2, 3);
   if (b.type == 6) return tet(0, 1, 2, 3) + tet(1, 2, 3, 4) + tet(2, 3, 4, 5);
@@ -178,7 +184,8 @@ TEST(ExtrudeVolume, TopCurvesCopyTheParityAdjustedMeshOfRecombinedSources) {
   Meshed r = meshModel(m, 3);
   for (int c = 1; c <= 4; ++c) EXPECT_EQ(r.mesh.find(1, c)->numNodes(), 1u) << "curve " << c;
   const geo::Surface& top = m.surface(out[0].tag);
-  for (int c : top.curves) EXPECT_EQ(r.mesh.find(1, std::abs(c))->numNodes(), 1u) << "top curve " << c;
+  for (int c : top.curves)
+    EXPECT_EQ(r.mesh.find(1, std::abs(c))->numNodes(), 1u) << "top curve " << c;
   EXPECT_EQ(r.count(2, out[0].tag, 3), 4u);
   const mesh::ElementBlock* h = r.block(3, out[1].tag, 5);
   ASSERT_NE(h, nullptr);
@@ -203,7 +210,8 @@ TEST(ExtrudeVolume, TrianglesGivePrismsAndTheAxisPyramids) {
     const mesh::ElementBlock* b = r.block(3, v, type);
     if (!b) continue;
     total += b->size();
-    for (size_t i = 0; i < b->size(); ++i) EXPECT_GT(signedVolume(r, *b, i), 0) << "type " << type << " #" << i;
+    for (size_t i = 0; i < b->size(); ++i)
+      EXPECT_GT(signedVolume(r, *b, i), 0) << "type " << type << " #" << i;
   }
   EXPECT_EQ(total, r.count(2, 1, 2) * 3);
   EXPECT_GT(r.count(3, v, 7) + r.count(3, v, 4), 0u);  // collapsed on the axis
@@ -243,14 +251,17 @@ TEST(ExtrudeVolume, WithoutRecombineTetrahedraConformToTheBoundary) {
   for (const auto& d : out)
     if (d.dim == 2)
       if (const mesh::ElementBlock* b = r.block(2, d.tag, 2))
-        for (size_t i = 0; i < b->size(); ++i) boundary[key(b->nodes[3 * i], b->nodes[3 * i + 1], b->nodes[3 * i + 2])]++;
+        for (size_t i = 0; i < b->size(); ++i)
+          boundary[key(b->nodes[3 * i], b->nodes[3 * i + 1], b->nodes[3 * i + 2])]++;
   for (size_t i = 0; i < r.block(2, 1, 2)->size(); ++i) {
     const mesh::Tag* n = &r.block(2, 1, 2)->nodes[3 * i];
     boundary[key(n[0], n[1], n[2])]++;
   }
   EXPECT_EQ(boundary.size(), 2u * 18u + 4u * 2u * 3u * 5u);
-  for (const auto& [f, n] : faces) EXPECT_EQ(n, boundary.count(f) ? 1 : 2) << "face " << f[0] << " " << f[1] << " " << f[2];
-  for (const auto& [f, n] : boundary) EXPECT_EQ(faces.count(f), 1u) << "boundary triangle not a tetrahedron face";
+  for (const auto& [f, n] : faces)
+    EXPECT_EQ(n, boundary.count(f) ? 1 : 2) << "face " << f[0] << " " << f[1] << " " << f[2];
+  for (const auto& [f, n] : boundary)
+    EXPECT_EQ(faces.count(f), 1u) << "boundary triangle not a tetrahedron face";
 }
 
 TEST(ExtrudeVolume, WithoutLayersIsMeshedIntoTetrahedraAndPyramids) {

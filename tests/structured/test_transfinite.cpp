@@ -100,7 +100,8 @@ std::vector<int> diagonals(const Meshed& r) {
     std::vector<V3> shared;
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b)
-        if (t->nodes[3 * k + a] == t->nodes[3 * k + 3 + b]) shared.push_back(r.at(t->nodes[3 * k + a]));
+        if (t->nodes[3 * k + a] == t->nodes[3 * k + 3 + b])
+          shared.push_back(r.at(t->nodes[3 * k + a]));
     EXPECT_EQ(shared.size(), 2u);
     const double slope = (shared[1][1] - shared[0][1]) * (shared[1][0] - shared[0][0]);
     out.push_back(slope > 0 ? 1 : -1);
@@ -121,7 +122,8 @@ TEST(Transfinite, ArrangementsChooseGmshsDiagonals) {
   auto alt = expect([](int i, int j) { return (i + j) % 2 ? 1 : -1; });
   EXPECT_EQ(diagonals(meshModel(graded("Alternate"), 2)), alt);
   EXPECT_EQ(diagonals(meshModel(graded("AlternateRight"), 2)), alt);
-  EXPECT_EQ(diagonals(meshModel(graded("AlternateLeft"), 2)), expect([](int i, int j) { return (i + j) % 2 ? -1 : 1; }));
+  EXPECT_EQ(diagonals(meshModel(graded("AlternateLeft"), 2)),
+            expect([](int i, int j) { return (i + j) % 2 ? -1 : 1; }));
 }
 
 TEST(Transfinite, OppositeSidesMustMatch) {
@@ -136,7 +138,8 @@ TEST(Transfinite, OppositeSidesMustMatch) {
     FAIL() << "no error";
   } catch (const ScriptError& e) {
     EXPECT_STREQ(e.what(),
-                 "Surface 1 cannot be meshed using the transfinite algorithm (non-matching number of nodes on "
+                 "Surface 1 cannot be meshed using the transfinite algorithm (non-matching number "
+                 "of nodes on "
                  "opposite sides 5 != 4 or 3 != 3)");
   }
 }
@@ -213,7 +216,9 @@ TEST(Transfinite, TransfiniteTriGivesARegularTriangleGrid) {
     Meshed q = meshModel(m, 2, tri);
     EXPECT_EQ(q.count(2, 1, 2), 5u) << arrangement;
     EXPECT_EQ(q.count(2, 1, 3), 10u) << arrangement;
-    EXPECT_NEAR(areaAlong(q, *q.block(2, 1, 2), {0, 0, 1}) + areaAlong(q, *q.block(2, 1, 3), {0, 0, 1}), 1.5, 1e-12)
+    EXPECT_NEAR(
+        areaAlong(q, *q.block(2, 1, 2), {0, 0, 1}) + areaAlong(q, *q.block(2, 1, 3), {0, 0, 1}),
+        1.5, 1e-12)
         << arrangement;
   }
 }
@@ -269,10 +274,12 @@ TEST(Transfinite, SmootherKeepsTheBoundaryAndMovesInteriorNodes) {
   const mesh::MeshEntity *a = plain.mesh.find(2, 1), *b = smooth.mesh.find(2, 1);
   ASSERT_EQ(a->numNodes(), b->numNodes());
   double moved = 0;
-  for (size_t i = 0; i < a->xyz.size(); ++i) moved = std::max(moved, std::abs(a->xyz[i] - b->xyz[i]));
+  for (size_t i = 0; i < a->xyz.size(); ++i)
+    moved = std::max(moved, std::abs(a->xyz[i] - b->xyz[i]));
   EXPECT_GT(moved, 1e-3);
   EXPECT_LT(moved, 0.5);
-  const double area = 0.5 * std::abs(3 * 1 - 2 * 0 + 2 * 2 - 0.5 * 1 + 0.5 * 0 - 0 * 2);  // shoelace
+  const double area =
+      0.5 * std::abs(3 * 1 - 2 * 0 + 2 * 2 - 0.5 * 1 + 0.5 * 0 - 0 * 2);  // shoelace
   EXPECT_NEAR(areaAlong(smooth, *smooth.block(2, 1, 2), {0, 0, 1}), area, 1e-9);
 }
 

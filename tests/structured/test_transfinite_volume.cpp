@@ -18,12 +18,13 @@ namespace {
 // A block with corners pts[0..7] (points 1..8: bottom 1-4, top 5-8), lines 1-4 bottom,
 // 5-8 top, 9-12 vertical; with `arcs`, curves 2, 4, 6, 8 are circle arcs around the
 // z axis (centres: points 9 at z = 0, 10 at z = 1) and surfaces 4, 6 filled.
-geo::Model block(const std::vector<geo::Vec3>& pts, std::array<int, 3> n, bool recombine, bool arcs = false) {
+geo::Model block(const std::vector<geo::Vec3>& pts, std::array<int, 3> n, bool recombine,
+                 bool arcs = false) {
   geo::Model m;
   for (int i = 0; i < 8; ++i) m.addPoint(i + 1, pts[i], 1.);
   if (arcs) m.addPoint(9, {0, 0, 0}, 1.), m.addPoint(10, {0, 0, 1}, 1.);
-  const int ends[12][2] = {{1, 2}, {2, 3}, {3, 4}, {4, 1}, {5, 6}, {6, 7}, {7, 8}, {8, 5},
-                           {1, 5}, {2, 6}, {3, 7}, {4, 8}};
+  const int ends[12][2] = {{1, 2}, {2, 3}, {3, 4}, {4, 1}, {5, 6}, {6, 7},
+                           {7, 8}, {8, 5}, {1, 5}, {2, 6}, {3, 7}, {4, 8}};
   for (int c = 0; c < 12; ++c) {
     const bool arc = arcs && (c == 1 || c == 3 || c == 5 || c == 7);
     if (arc)
@@ -31,7 +32,7 @@ geo::Model block(const std::vector<geo::Vec3>& pts, std::array<int, 3> n, bool r
     else
       m.addCurve(c + 1, geo::CurveType::Line, {ends[c][0], ends[c][1]});
   }
-  const std::vector<std::vector<int>> loops = {{1, 2, 3, 4},    {5, 6, 7, 8},     {1, 10, -5, -9},
+  const std::vector<std::vector<int>> loops = {{1, 2, 3, 4},     {5, 6, 7, 8},     {1, 10, -5, -9},
                                                {2, 11, -6, -10}, {3, 12, -7, -11}, {4, 9, -8, -12}};
   for (int s = 0; s < 6; ++s) {
     m.addCurveLoop(s + 1, loops[s]);
@@ -58,7 +59,9 @@ double det(V3 a, V3 b, V3 c) { return dot(a, cross(b, c)); }
 
 // Signed volume of a tetrahedron.
 double tetVolume(const Meshed& r, const mesh::Tag* v) {
-  return det(sub(r.at(v[1]), r.at(v[0])), sub(r.at(v[2]), r.at(v[0])), sub(r.at(v[3]), r.at(v[0]))) / 6.;
+  return det(sub(r.at(v[1]), r.at(v[0])), sub(r.at(v[2]), r.at(v[0])),
+             sub(r.at(v[3]), r.at(v[0]))) /
+         6.;
 }
 
 // A hexahedron's volume (six tetrahedra around its 0-6 diagonal); every corner's
@@ -68,10 +71,13 @@ double hexVolume(const Meshed& r, const mesh::Tag* v) {
                             {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
   for (int c = 0; c < 8; ++c) {
     const V3 o = r.at(v[c]);
-    EXPECT_GT(det(sub(r.at(v[around[c][0]]), o), sub(r.at(v[around[c][1]]), o), sub(r.at(v[around[c][2]]), o)), 0)
+    EXPECT_GT(det(sub(r.at(v[around[c][0]]), o), sub(r.at(v[around[c][1]]), o),
+                  sub(r.at(v[around[c][2]]), o)),
+              0)
         << "corner " << c;
   }
-  const int tets[6][4] = {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}};
+  const int tets[6][4] = {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6},
+                          {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}};
   double total = 0;
   for (const auto& t : tets) {
     const mesh::Tag q[4] = {v[t[0]], v[t[1]], v[t[2]], v[t[3]]};
@@ -161,7 +167,8 @@ TEST(TransfiniteVolume, TriangleFacesGiveSixTetrahedraPerCellAsGmsh) {
   EXPECT_EQ(outer.size(), 104u);
   EXPECT_EQ(faces.size(), 104u);
   std::vector<Face> common;
-  std::set_intersection(outer.begin(), outer.end(), faces.begin(), faces.end(), std::back_inserter(common));
+  std::set_intersection(outer.begin(), outer.end(), faces.begin(), faces.end(),
+                        std::back_inserter(common));
   EXPECT_EQ(common.size(), 64u);
 }
 
@@ -177,7 +184,8 @@ TEST(TransfiniteVolume, GivenCornersOrientTheBlock) {
   for (size_t e = 0; e < h->size(); ++e) volume += hexVolume(r, &h->nodes[8 * e]);
   EXPECT_NEAR(volume, 1.0, 1e-12);
   // First hexahedron: from point 2 along y, then -x, then z.
-  const V3 a = r.at(h->nodes[0]), b = r.at(h->nodes[1]), d = r.at(h->nodes[3]), e = r.at(h->nodes[4]);
+  const V3 a = r.at(h->nodes[0]), b = r.at(h->nodes[1]), d = r.at(h->nodes[3]),
+           e = r.at(h->nodes[4]);
   EXPECT_EQ(a, (V3{1, 0, 0}));
   EXPECT_NEAR(b[1], 1. / 3., 1e-12);
   EXPECT_NEAR(d[0], 0.5, 1e-12);
@@ -233,15 +241,20 @@ namespace {
 // prisms in the first column, hexahedra elsewhere, exact volume 1/2.
 TEST(TransfiniteVolume, PrismaticBlock) {
   geo::Model m;
-  const std::vector<geo::Vec3> pts = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}};
+  const std::vector<geo::Vec3> pts = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0},
+                                      {0, 0, 1}, {1, 0, 1}, {0, 1, 1}};
   for (int i = 0; i < 6; ++i) m.addPoint(i + 1, pts[i], 1.);
   const int ends[9][2] = {{1, 2}, {2, 3}, {3, 1}, {4, 5}, {5, 6}, {6, 4}, {1, 4}, {2, 5}, {3, 6}};
   for (int c = 0; c < 9; ++c) m.addCurve(c + 1, geo::CurveType::Line, {ends[c][0], ends[c][1]});
-  const std::vector<std::vector<int>> loops = {{1, 2, 3}, {4, 5, 6}, {1, 8, -4, -7}, {2, 9, -5, -8}, {3, 7, -6, -9}};
+  const std::vector<std::vector<int>> loops = {
+      {1, 2, 3}, {4, 5, 6}, {1, 8, -4, -7}, {2, 9, -5, -8}, {3, 7, -6, -9}};
   for (int s = 0; s < 5; ++s) {
     m.addCurveLoop(s + 1, loops[s]);
     m.addPlaneSurface(s + 1, {s + 1});
-    m.setTransfiniteSurface(s + 1, "Left", s == 0 ? std::vector<int>{1, 2, 3} : s == 1 ? std::vector<int>{4, 5, 6} : std::vector<int>{});
+    m.setTransfiniteSurface(s + 1, "Left",
+                            s == 0   ? std::vector<int>{1, 2, 3}
+                            : s == 1 ? std::vector<int>{4, 5, 6}
+                                     : std::vector<int>{});
     m.setRecombine(2, s + 1, true);
   }
   m.setTransfiniteCurve({1, 2, 3, 4, 5, 6}, 3, 1, 1.);
@@ -260,7 +273,8 @@ TEST(TransfiniteVolume, PrismaticBlock) {
   for (size_t e = 0; e < h->size(); ++e) volume += hexVolume(r, &h->nodes[8 * e]);
   for (size_t e = 0; e < p->size(); ++e) {
     const mesh::Tag* v = &p->nodes[6 * e];
-    const mesh::Tag t[3][4] = {{v[0], v[1], v[2], v[3]}, {v[1], v[2], v[3], v[4]}, {v[2], v[3], v[4], v[5]}};
+    const mesh::Tag t[3][4] = {
+        {v[0], v[1], v[2], v[3]}, {v[1], v[2], v[3], v[4]}, {v[2], v[3], v[4], v[5]}};
     for (const auto& q : t) {
       EXPECT_GT(tetVolume(r, q), 0);
       volume += tetVolume(r, q);

@@ -62,7 +62,8 @@ class PtySession {
         return true;
       }
       auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-                      end - std::chrono::steady_clock::now()).count();
+                      end - std::chrono::steady_clock::now())
+                      .count();
       if (left <= 0 || !readSome(int(left))) return out_.find(text, from_) != std::string::npos;
     }
   }

@@ -16,8 +16,8 @@
 #include <sstream>
 #include <string>
 
-#include "mesh/mesh_data.h"
 #include "mesh/io/mesh_io.h"
+#include "mesh/mesh_data.h"
 #include "support/process.h"
 
 namespace geovm::test {
@@ -78,18 +78,22 @@ inline SurfaceStats checkSurface(const mesh::Mesh& m, int s,
     const int nn = b.type == 2 ? 3 : 4;
     if (b.type == 3) r.quads += b.size();
     for (size_t t = 0; t < b.size(); ++t) {
-      for (int k = 0; k < nn; ++k) directed[{b.nodes[nn * t + k], b.nodes[nn * t + (k + 1) % nn]}]++;
+      for (int k = 0; k < nn; ++k)
+        directed[{b.nodes[nn * t + k], b.nodes[nn * t + (k + 1) % nn]}]++;
       for (int half = 0; half + 2 < nn; ++half) {
-        const mesh::Tag n[3] = {b.nodes[nn * t], b.nodes[nn * t + 1 + half], b.nodes[nn * t + 2 + half]};
+        const mesh::Tag n[3] = {b.nodes[nn * t], b.nodes[nn * t + 1 + half],
+                                b.nodes[nn * t + 2 + half]};
         const Vec &a = xyz.at(n[0]), &p = xyz.at(n[1]), &c = xyz.at(n[2]);
         const Vec nv = cross(sub(p, a), sub(c, a));
         const double area2 = norm(nv);
-        const double l2 = dot(sub(p, a), sub(p, a)) + dot(sub(c, a), sub(c, a)) + dot(sub(c, p), sub(c, p));
+        const double l2 =
+            dot(sub(p, a), sub(p, a)) + dot(sub(c, a), sub(c, a)) + dot(sub(c, p), sub(c, p));
         const double q = l2 > 0 ? 2 * std::sqrt(3.0) * area2 / l2 : 0;
         r.minQuality = std::min(r.minQuality, q);
         if (!(q > 1e-3)) bad << "element " << b.tags[t] << " is degenerate; ";
         if (normal) {
-          const Vec g = {(a[0] + p[0] + c[0]) / 3, (a[1] + p[1] + c[1]) / 3, (a[2] + p[2] + c[2]) / 3};
+          const Vec g = {(a[0] + p[0] + c[0]) / 3, (a[1] + p[1] + c[1]) / 3,
+                         (a[2] + p[2] + c[2]) / 3};
           if (!(dot(nv, normal(g)) > 0)) bad << "element " << b.tags[t] << " is inverted; ";
         }
         r.area += 0.5 * area2;
@@ -111,12 +115,15 @@ inline SurfaceStats checkSurface(const mesh::Mesh& m, int s,
   for (const auto& [ed, fb] : undirected) {
     const int uses = fb.first + fb.second;
     const bool onBoundary = boundary.count(ed) > 0;
-    if (onBoundary && uses != 1) bad << "boundary edge " << ed.first << "-" << ed.second << " used " << uses << " times; ";
+    if (onBoundary && uses != 1)
+      bad << "boundary edge " << ed.first << "-" << ed.second << " used " << uses << " times; ";
     if (!onBoundary && (fb.first != 1 || fb.second != 1))
-      bad << "interior edge " << ed.first << "-" << ed.second << " not shared by two consistently oriented triangles; ";
+      bad << "interior edge " << ed.first << "-" << ed.second
+          << " not shared by two consistently oriented triangles; ";
   }
   for (const auto& ed : boundary)
-    if (!undirected.count(ed)) bad << "boundary edge " << ed.first << "-" << ed.second << " missing; ";
+    if (!undirected.count(ed))
+      bad << "boundary edge " << ed.first << "-" << ed.second << " missing; ";
   for (const auto& ed : embedded) {
     auto it = undirected.find(ed);
     if (it == undirected.end() || it->second.first + it->second.second != 2)

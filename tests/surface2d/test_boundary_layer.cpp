@@ -139,7 +139,11 @@ BoundaryLayer Field = 1;
 )";
   mesh::Mesh m = test::meshScript(bl2);
   // The outer loop turns clockwise: Gmsh orients the surface's elements along -z.
-  const test::SurfaceStats st = test::checkSurface(m, 8, [](const Vec&) { return Vec{0, 0, -1}; }, {9});
+  const test::SurfaceStats st = test::checkSurface(m, 8,
+                                                   [](const Vec&) {
+                                                     return Vec{0, 0, -1};
+                                                   },
+                                                   {9});
   EXPECT_EQ(st.problems, "");
   EXPECT_EQ(st.quads, 166u);  // Gmsh: 166 quadrangles, 564 triangles
   EXPECT_GT(st.triangles, 420u);
@@ -163,7 +167,8 @@ TEST(BoundaryLayer, ClosedLayerWithCornersAndSizesList) {
   // SizesList does not change the heights (Gmsh: 120 quadrangles, 220 triangles).
   std::string geo = kSquare;
   geo.replace(geo.find("CurvesList = {1}"), 16, "CurvesList = {1, 2, 3, 4}");
-  mesh::Mesh m = test::meshScript(geo + "Field[1].Quads = 1; Field[1].SizesList = {0.002, 0.02};\n");
+  mesh::Mesh m =
+      test::meshScript(geo + "Field[1].Quads = 1; Field[1].SizesList = {0.002, 0.02};\n");
   const test::SurfaceStats st = test::checkSurface(m, 1, up);
   EXPECT_EQ(st.problems, "");
   EXPECT_NEAR(st.area, 1.0, 1e-9);
@@ -176,7 +181,8 @@ TEST(BoundaryLayer, ClosedLayerWithCornersAndSizesList) {
     if (b.type == 3)
       for (mesh::Tag t : b.nodes) {
         const Vec& p = xyz.at(t);
-        if (std::abs(p[0] - p[1]) <= 0.02 * p[0] && p[0] < 0.1) diagonal.insert(std::lround(std::sqrt(p[0] * p[1]) * 1e5));
+        if (std::abs(p[0] - p[1]) <= 0.02 * p[0] && p[0] < 0.1)
+          diagonal.insert(std::lround(std::sqrt(p[0] * p[1]) * 1e5));
       }
   EXPECT_EQ(diagonal, (std::set<long>{0, 1000, 2300, 3990}));
   EXPECT_GT(st.triangles, 165u);
@@ -187,9 +193,10 @@ TEST(BoundaryLayer, BetaLawHeightsAndGmshsPrintout) {
   // NbLayers heights Size t_i / t_0 of the beta law; Gmsh 4.8 prints the t_i for each
   // column it grows (9 here: the layer's ends take the side curves' nodes).
   std::string log;
-  mesh::Mesh m = test::meshScript(
-      std::string(kSquare) + "Field[1].Quads = 1; Field[1].BetaLaw = 1; Field[1].NbLayers = 4; Field[1].Beta = 1.05;\n",
-      "", &log);
+  mesh::Mesh m = test::meshScript(std::string(kSquare) +
+                                      "Field[1].Quads = 1; Field[1].BetaLaw = 1; Field[1].NbLayers "
+                                      "= 4; Field[1].Beta = 1.05;\n",
+                                  "", &log);
   const test::SurfaceStats st = test::checkSurface(m, 1, up);
   EXPECT_EQ(st.problems, "");
   EXPECT_EQ(st.quads, 40u);  // Gmsh: 40 quadrangles, 206 triangles

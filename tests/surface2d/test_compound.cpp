@@ -38,7 +38,8 @@ void sheet(int n, bool bent, std::vector<double>& xyz, std::vector<int>& tris) {
 }
 
 double dist(const std::array<double, 3>& p, const double* q) {
-  return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+  return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                   (p[2] - q[2]) * (p[2] - q[2]));
 }
 
 const char* kT12 = R"(
@@ -78,7 +79,8 @@ TEST(CompoundParam, BentSheetMapsOntoTheDiskOneToOne) {
   EXPECT_FALSE(p.planar());
   EXPECT_EQ(p.numBoundaryLoops(), 1);
   // The reversed triangles were turned to agree with the first one.
-  for (size_t t = 0; t < p.numTriangles(); ++t) EXPECT_EQ(p.flipped(t), t % 2 == 1 && (t / 2 + t / 16) % 2 == 1);
+  for (size_t t = 0; t < p.numTriangles(); ++t)
+    EXPECT_EQ(p.flipped(t), t % 2 == 1 && (t / 2 + t / 16) % 2 == 1);
   for (int j = 0; j <= 8; ++j)
     for (int i = 0; i <= 8; ++i) {
       const int v = j * 9 + i;
@@ -98,11 +100,13 @@ TEST(CompoundParam, BentSheetMapsOntoTheDiskOneToOne) {
   ASSERT_EQ(l0.tri, l1.tri);
   const double* g = p.firstForm(l0.tri);
   const std::array<double, 3> x0 = p.point(l0), x1 = p.point(l1);
-  EXPECT_NEAR(dist(x0, x1.data()), std::sqrt(g[0] * du * du + 2 * g[1] * du * dv + g[2] * dv * dv), 1e-12);
+  EXPECT_NEAR(dist(x0, x1.data()), std::sqrt(g[0] * du * du + 2 * g[1] * du * dv + g[2] * dv * dv),
+              1e-12);
   // The closest boundary point of a 3D point beside the sheet's edge y = 0 is on that edge.
   const double beside[3] = {0.5, -0.1, 0.3 * std::sin(1.5)};
   const auto q = p.boundaryParam(beside);
-  EXPECT_LT(dist(p.point(p.locate(q[0], q[1])), (const double[3]){0.5, 0, 0.3 * std::sin(1.5)}), 1e-2);
+  EXPECT_LT(dist(p.point(p.locate(q[0], q[1])), (const double[3]){0.5, 0, 0.3 * std::sin(1.5)}),
+            1e-2);
 }
 
 TEST(CompoundParam, PlanarPatchUsesPlaneCoordinates) {
@@ -114,7 +118,8 @@ TEST(CompoundParam, PlanarPatchUsesPlaneCoordinates) {
   // Plane coordinates: distances are kept.
   for (int v : {7, 20, 35}) {
     const auto a = p.nodeParam(0), b = p.nodeParam(v);
-    EXPECT_NEAR(std::hypot(a[0] - b[0], a[1] - b[1]), dist({xyz[0], xyz[1], xyz[2]}, &xyz[3 * v]), 1e-12);
+    EXPECT_NEAR(std::hypot(a[0] - b[0], a[1] - b[1]), dist({xyz[0], xyz[1], xyz[2]}, &xyz[3 * v]),
+                1e-12);
   }
   const double* g = p.firstForm(3);
   EXPECT_NEAR(g[0], 1, 1e-12);
@@ -169,12 +174,14 @@ TEST(CompoundSurface, T12MeshedAsOneSurfaceLikeGmsh) {
 TEST(CompoundSurface, PlanarCompoundUsesTheCompoundCurvesNodes) {
   // benchmarks/2d/compound_with_physicals.geo: Gmsh makes 6 triangles on 12 nodes of
   // area 229.782355298 (the polygon of the compound curves' 8 boundary nodes).
-  const std::string geo = test::readFile(std::string(GEOVM_SHARED_DIR) +
-                                         "/conformance/corpus/benchmarks/2d/compound_with_physicals.geo");
+  const std::string geo =
+      test::readFile(std::string(GEOVM_SHARED_DIR) +
+                     "/conformance/corpus/benchmarks/2d/compound_with_physicals.geo");
   ASSERT_FALSE(geo.empty());
   std::string log;
   mesh::Mesh m = test::meshScript(geo, "", &log);
-  EXPECT_NE(log.find("Discrete surface 100001 is planar, simplifying parametrization"), std::string::npos);
+  EXPECT_NE(log.find("Discrete surface 100001 is planar, simplifying parametrization"),
+            std::string::npos);
   // (We add 2 inside nodes near the short left side: points near boundary segments are
   // kept, as on Gmsh's other surfaces; Gmsh's compound mesh has none.)
   const size_t tris = triangles(m, 1) + triangles(m, 2) + triangles(m, 3);
@@ -200,8 +207,8 @@ TEST(CompoundSurface, PlanarCompoundUsesTheCompoundCurvesNodes) {
 TEST(CompoundSurface, EmbeddedCurveAcrossMembers) {
   // benchmarks/2d/embedded_compound.geo: curve 11 crosses the members' common boundary;
   // it is embedded in the compound's mesh (Gmsh: area 1.006811341, 958 triangles).
-  const std::string geo =
-      test::readFile(std::string(GEOVM_SHARED_DIR) + "/conformance/corpus/benchmarks/2d/embedded_compound.geo");
+  const std::string geo = test::readFile(std::string(GEOVM_SHARED_DIR) +
+                                         "/conformance/corpus/benchmarks/2d/embedded_compound.geo");
   ASSERT_FALSE(geo.empty());
   mesh::Mesh raw = test::meshScript(geo + "Mesh.CompoundClassify = 0;\n");
   const test::SurfaceStats st = test::checkSurface(raw, 100001, nullptr, {11});
@@ -220,9 +227,10 @@ TEST(CompoundSurface, ClosedCompoundStopsWithAClearError) {
   }
   const test::RunResult r = test::run(test::geovmBin() + " s.geo -2 -o s.msh", dir);
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.err.find("Compound Surface 5: cannot parametrise the union of its members' meshes: the "
-                       "triangulation is closed (no boundary)"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find("Compound Surface 5: cannot parametrise the union of its members' meshes: the "
+                 "triangulation is closed (no boundary)"),
+      std::string::npos)
       << r.out << r.err;
   std::system(("rm -rf '" + dir + "'").c_str());
 }

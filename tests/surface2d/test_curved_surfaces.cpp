@@ -47,7 +47,8 @@ Curve Loop(1)={1,2,3}; Surface(1)={1} In Sphere{1};
 
 TEST(CurvedSurfaces, SphereOfEightOctants) {
   // The example in the repository: 8 patches, 4 pi r^2 within 1%.
-  mesh::Mesh m = test::meshScript(test::readFile(std::string(GEOVM_SOURCE_DIR) + "/examples/sphere.geo"));
+  mesh::Mesh m =
+      test::meshScript(test::readFile(std::string(GEOVM_SOURCE_DIR) + "/examples/sphere.geo"));
   double area = 0;
   size_t tris = 0;
   for (int s = 14; s <= 28; s += 2) {
@@ -72,8 +73,9 @@ EndFor
   double area = 0;
   for (int s : {5, 9, 13, 17}) {
     // Inward, as Gmsh (du x dv of the extrusion: along the line, then around).
-    test::SurfaceStats st =
-        test::checkSurface(m, s, [](const Vec& p) { return Vec{-p[0], -p[1], 0}; });
+    test::SurfaceStats st = test::checkSurface(m, s, [](const Vec& p) {
+      return Vec{-p[0], -p[1], 0};
+    });
     EXPECT_EQ(st.problems, "") << "surface " << s;
     expectCountNear(st.triangles, 742);  // gmsh -2: 742 per quarter
     EXPECT_GT(st.minQuality, 0.6);
@@ -92,11 +94,13 @@ TEST(CurvedSurfaces, ConeWithCollapsedSide) {
 Point(1)={0,0,1,0.1}; Point(2)={1,0,0,0.1}; Line(1)={1,2};
 Extrude {{0,0,1},{0,0,0},Pi/2} { Curve{1}; }
 )");
-  test::SurfaceStats st =
-      test::checkSurface(m, 4, [](const Vec& p) { return Vec{p[0], p[1], std::hypot(p[0], p[1])}; });
+  test::SurfaceStats st = test::checkSurface(m, 4, [](const Vec& p) {
+    return Vec{p[0], p[1], std::hypot(p[0], p[1])};
+  });
   EXPECT_EQ(st.problems, "");
-  EXPECT_NEAR(st.area, M_PI * std::sqrt(2.0) / 4, 0.01 * M_PI * std::sqrt(2.0) / 4);  // gmsh: 1.10898
-  expectCountNear(st.triangles, 296);  // gmsh -2: 296 triangles
+  EXPECT_NEAR(st.area, M_PI * std::sqrt(2.0) / 4,
+              0.01 * M_PI * std::sqrt(2.0) / 4);  // gmsh: 1.10898
+  expectCountNear(st.triangles, 296);             // gmsh -2: 296 triangles
 }
 
 TEST(CurvedSurfaces, CoonsPatchLikeGmsh) {
@@ -109,7 +113,7 @@ Curve Loop(1)={1,2,3,4}; Surface(1)={1};
   test::SurfaceStats st = test::checkSurface(m, 1, [](const Vec&) { return Vec{0, 0, 1}; });
   EXPECT_EQ(st.problems, "");
   EXPECT_NEAR(st.area, 1.28901, 0.002 * 1.28901);  // gmsh -2: 1.28901
-  expectCountNear(st.triangles, 529);               // gmsh -2: 529 triangles
+  expectCountNear(st.triangles, 529);              // gmsh -2: 529 triangles
   EXPECT_GT(st.minQuality, 0.6);
 }
 
@@ -120,7 +124,9 @@ Circle(1)={2,1,3}; Circle(2)={3,1,4}; Circle(3)={4,1,2};
 Curve Loop(1)={1,2,3}; Surface(1)={1} In Sphere{1};
 Reverse Surface{1};
 )");
-  test::SurfaceStats st = test::checkSurface(m, 1, [](const Vec& p) { return Vec{-p[0], -p[1], -p[2]}; });
+  test::SurfaceStats st = test::checkSurface(m, 1, [](const Vec& p) {
+    return Vec{-p[0], -p[1], -p[2]};
+  });
   EXPECT_EQ(st.problems, "");
 }
 
@@ -239,7 +245,9 @@ TEST(CurvedSurfaces, SizeFieldIsHonoured) {
   double left = 0, right = 0;
   for (const auto& b : p.mesh.find(2, 1)->blocks)
     for (size_t t = 0; t < b.size(); ++t) {
-      const double cx = (xyz.at(b.nodes[3 * t])[0] + xyz.at(b.nodes[3 * t + 1])[0] + xyz.at(b.nodes[3 * t + 2])[0]) / 3;
+      const double cx = (xyz.at(b.nodes[3 * t])[0] + xyz.at(b.nodes[3 * t + 1])[0] +
+                         xyz.at(b.nodes[3 * t + 2])[0]) /
+                        3;
       if (cx > 0.55)
         ++right;
       else if (cx < 0.45)
@@ -264,5 +272,5 @@ Curve Loop(1)={1,2,3,4}; Plane Surface(1)={1};
   test::SurfaceStats st = test::checkSurface(m, 1, [](const Vec& x) { return x; });
   EXPECT_EQ(st.problems, "");
   EXPECT_NEAR(st.area, 2.11083, 0.002 * 2.11083);  // gmsh -2: 2.11083, outward
-  expectCountNear(st.triangles, 576);               // gmsh -2: 576 triangles
+  expectCountNear(st.triangles, 576);              // gmsh -2: 576 triangles
 }

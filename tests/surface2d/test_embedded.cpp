@@ -70,15 +70,18 @@ TEST(SurfaceAlgorithms, UnimplementedValuesFallBackWithOneWarning) {
   // Two surfaces ask for 9 (packing of parallelograms), one of them then for 7 (BAMG):
   // one warning per value, not per surface.
   std::string log;
-  mesh::Mesh m = test::meshScript(std::string(kEmbedded) +
-                                      "Mesh.Algorithm = 9;\nMeshAlgorithm Surface{11} = 7;\n"
-                                      "Point(21)={5,0,0,0.1}; Point(22)={6,0,0,0.1}; Point(23)={5,1,0,0.1};\n"
-                                      "Line(21)={21,22}; Line(22)={22,23}; Line(23)={23,21};\n"
-                                      "Curve Loop(21)={21,22,23}; Plane Surface(21)={21};\n",
-                                  "", &log);
-  EXPECT_EQ(countLines(log, "Warning : Mesh algorithm 9 (Packing of parallelograms) is not "
-                            "implemented: surfaces that ask for it are meshed with Frontal-Delaunay (6)"),
-            1)
+  mesh::Mesh m =
+      test::meshScript(std::string(kEmbedded) +
+                           "Mesh.Algorithm = 9;\nMeshAlgorithm Surface{11} = 7;\n"
+                           "Point(21)={5,0,0,0.1}; Point(22)={6,0,0,0.1}; Point(23)={5,1,0,0.1};\n"
+                           "Line(21)={21,22}; Line(22)={22,23}; Line(23)={23,21};\n"
+                           "Curve Loop(21)={21,22,23}; Plane Surface(21)={21};\n",
+                       "", &log);
+  EXPECT_EQ(
+      countLines(log,
+                 "Warning : Mesh algorithm 9 (Packing of parallelograms) is not "
+                 "implemented: surfaces that ask for it are meshed with Frontal-Delaunay (6)"),
+      1)
       << log;
   EXPECT_EQ(countLines(log, "Warning : Mesh algorithm 7 (BAMG) is not implemented"), 1) << log;
   EXPECT_EQ(test::checkSurface(m, 1, nullptr, {5}).problems, "");

@@ -29,7 +29,9 @@ Point(1)={0,0,0,lc}; Point(2)={10,0,0,lc}; Point(3)={10,0.6,0,lc}; Point(4)={0,0
 Line(1)={1,2}; Line(2)={2,3}; Line(3)={3,4}; Line(4)={4,1};
 Curve Loop(1)={1,2,3,4}; Plane Surface(1)={1};
 )");
-  const test::SurfaceStats st = test::checkSurface(m, 1, [](const test::Vec&) { return test::Vec{0, 0, 1}; });
+  const test::SurfaceStats st = test::checkSurface(m, 1, [](const test::Vec&) {
+    return test::Vec{0, 0, 1};
+  });
   EXPECT_EQ(st.problems, "");
   EXPECT_NEAR(st.area, 6.0, 1e-9);
   EXPECT_GE(interiorNodes(m, 1), 8u);
@@ -60,8 +62,8 @@ Curve Loop(x+05) = {x+08,-(x+09),-(x+04),x+12}; Surface(x+25) = {x+05};
 TEST(ThinParts, CoarseSphereOctantsAsGmsh) {
   // examples/simple_geo/sphere.geo: 8 octants with 3 segments per side; Gmsh: 114
   // triangles of total area 11.8645 (3 or 4 nodes inside each octant).
-  const std::string geo =
-      test::readFile(std::string(GEOVM_SHARED_DIR) + "/conformance/corpus/examples/simple_geo/sphere.geo");
+  const std::string geo = test::readFile(std::string(GEOVM_SHARED_DIR) +
+                                         "/conformance/corpus/examples/simple_geo/sphere.geo");
   ASSERT_FALSE(geo.empty());
   mesh::Mesh m = test::meshScript(geo);
   double area = 0;

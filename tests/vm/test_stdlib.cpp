@@ -14,7 +14,9 @@ namespace {
 
 using vm::Value;
 
-std::string fmt1(const std::string& f, std::vector<Value> v) { return formatValues(f, v, "Printf"); }
+std::string fmt1(const std::string& f, std::vector<Value> v) {
+  return formatValues(f, v, "Printf");
+}
 
 TEST(Format, LikeGmsh) {
   EXPECT_EQ(fmt1("%g", {1. / 3}), "0.333333");
@@ -91,8 +93,11 @@ TEST(CompilerNatives, StartUpCheckFires) {
     FAIL() << "no error";
   } catch (const std::logic_error& e) {
     std::string msg = e.what();
-    EXPECT_EQ(msg.rfind("Internal error: the native tables do not match vm/internal_natives.def:", 0), 0u);
-    EXPECT_NE(msg.find("\n  the native 'cmd.Exit' that the compiler calls is not registered"), std::string::npos);
+    EXPECT_EQ(
+        msg.rfind("Internal error: the native tables do not match vm/internal_natives.def:", 0),
+        0u);
+    EXPECT_NE(msg.find("\n  the native 'cmd.Exit' that the compiler calls is not registered"),
+              std::string::npos);
   }
 }
 

@@ -59,8 +59,8 @@ TEST_F(VMTest, ListAppendRemoveAndItems) {
   uint32_t l = vm.slot("l");
   Asm a;
   a.op(Op::CONST, {a.c->addConstant(Value::makeNumList({3, 1, 2, 3}))}).op(Op::ASSIGN, {l, 0, 1});
-  a.num(3).op(Op::ASSIGN, {l, 2, 1});           // l[] -= {3}: the first 3 only
-  a.num(9).op(Op::ASSIGN, {l, 1, 1});           // l[] += 9
+  a.num(3).op(Op::ASSIGN, {l, 2, 1});            // l[] -= {3}: the first 3 only
+  a.num(9).op(Op::ASSIGN, {l, 1, 1});            // l[] += 9
   a.num(5).num(7).op(Op::ASSIGN_INDEX, {l, 0});  // l[5] = 7 grows the list
   a.op(Op::RETURN);
   vm.run(a.c);

@@ -1,16 +1,16 @@
 // Our 3D Delaunay refinement kernel (mesh/delaunay3d): the kernel alone (random points
 // inserted into a cube: positive tetrahedra, symmetric neighbours, the cube's volume,
 // every inner face locally Delaunay; the Hilbert order) and as the 3D mesher (`Mesh
-// 3`, Mesh.Algorithm3D 1 or 10) on the volume3d scripts: each mesh passes the invariant checker (volume_check.h)
-// and has Gmsh 4.8.4's density, its tetrahedron count within 10% of `gmsh -3`'s on the
-// same script (the numbers in the comments come from gmsh 4.8.4 runs).
+// 3`, Mesh.Algorithm3D 1 or 10) on the volume3d scripts: each mesh passes the invariant checker
+// (volume_check.h) and has Gmsh 4.8.4's density, its tetrahedron count within 10% of `gmsh -3`'s on
+// the same script (the numbers in the comments come from gmsh 4.8.4 runs).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "mesh/delaunay3d/refine3d.h"
 #include "common/numerics/predicates.h"
+#include "mesh/delaunay3d/refine3d.h"
 #include "volume3d/volume_check.h"
 
 using namespace geovm;
@@ -25,15 +25,18 @@ std::string script(const std::string& name) {
 // The unit cube as 6 positive tetrahedra around its diagonal 0-6, with unit sizes.
 TetMesh unitCube(double size) {
   std::vector<double> xyz;
-  for (int k = 0; k < 8; ++k) xyz.insert(xyz.end(), {double(k & 1), double((k >> 1) & 1), double((k >> 2) & 1)});
+  for (int k = 0; k < 8; ++k)
+    xyz.insert(xyz.end(), {double(k & 1), double((k >> 1) & 1), double((k >> 2) & 1)});
   const int ring[6] = {1, 3, 2, 6, 4, 5};  // around the diagonal 0-7
   std::vector<int> tets;
   for (int k = 0; k < 6; ++k) {
     int t[4] = {0, 7, ring[k], ring[(k + 1) % 6]};
-    if (numerics::orient3d(&xyz[3 * t[0]], &xyz[3 * t[1]], &xyz[3 * t[2]], &xyz[3 * t[3]]) > 0) std::swap(t[0], t[1]);
+    if (numerics::orient3d(&xyz[3 * t[0]], &xyz[3 * t[1]], &xyz[3 * t[2]], &xyz[3 * t[3]]) > 0)
+      std::swap(t[0], t[1]);
     tets.insert(tets.end(), t, t + 4);
   }
-  return buildTetMesh(xyz, std::vector<double>(8, size), std::vector<double>(8, size), tets, {}, {});
+  return buildTetMesh(xyz, std::vector<double>(8, size), std::vector<double>(8, size), tets, {},
+                      {});
 }
 
 double tetVol(const TetMesh& m, int t) {
@@ -57,8 +60,10 @@ void expectValid(const TetMesh& m, bool delaunay, double volume) {
       asym += m.nb[size_t(code)] != int(4 * t) + i || !m.alive(code >> 2);
       if (!delaunay) continue;
       const int* a = &m.tets[4 * t];
-      const double* opp = m.point(m.tets[4 * size_t(code >> 2) + size_t(code & 3)]);  // the neighbour's far corner
-      nonDelaunay += numerics::insphere(m.point(a[1]), m.point(a[0]), m.point(a[2]), m.point(a[3]), opp) > 0;
+      const double* opp =
+          m.point(m.tets[4 * size_t(code >> 2) + size_t(code & 3)]);  // the neighbour's far corner
+      nonDelaunay +=
+          numerics::insphere(m.point(a[1]), m.point(a[0]), m.point(a[2]), m.point(a[3]), opp) > 0;
     }
   }
   EXPECT_EQ(bad, 0u);
@@ -126,14 +131,16 @@ TEST(Delaunay3dKernel, HilbertOrderKeepsNeighboursClose) {
   // The 8 octants' centres at 1 bit: 8 distinct consecutive indices, consecutive cells adjacent.
   std::vector<std::pair<uint64_t, int>> cells;
   for (int k = 0; k < 8; ++k) {
-    const double p[3] = {0.25 + 0.5 * (k & 1), 0.25 + 0.5 * ((k >> 1) & 1), 0.25 + 0.5 * ((k >> 2) & 1)};
+    const double p[3] = {0.25 + 0.5 * (k & 1), 0.25 + 0.5 * ((k >> 1) & 1),
+                         0.25 + 0.5 * ((k >> 2) & 1)};
     cells.push_back({hilbertIndex(p, lo, hi, 1), k});
   }
   std::sort(cells.begin(), cells.end());
   for (int k = 0; k < 8; ++k) EXPECT_EQ(cells[size_t(k)].first, uint64_t(k));
   for (int k = 0; k + 1 < 8; ++k) {
     const int d = cells[size_t(k)].second ^ cells[size_t(k) + 1].second;
-    EXPECT_TRUE(d == 1 || d == 2 || d == 4) << "octants " << cells[size_t(k)].second << " " << cells[size_t(k) + 1].second;
+    EXPECT_TRUE(d == 1 || d == 2 || d == 4)
+        << "octants " << cells[size_t(k)].second << " " << cells[size_t(k) + 1].second;
   }
 }
 
@@ -164,7 +171,7 @@ TEST(Delaunay3dVolumes, UnitCube) {
   std::string log;
   const test::VolumeStats st = soundVolume(kernelMesh("cube.geo", &log), 1, 1.0);
   expectGmshCount(st.tets, 4718);  // gmsh -3: 4718 tetrahedra
-  EXPECT_GT(st.minGamma, 0.25);  // gmsh -3: 0.30
+  EXPECT_GT(st.minGamma, 0.25);    // gmsh -3: 0.30
   EXPECT_NE(log.find("Info    : 3D refinement of volume 1: "), std::string::npos) << log;
   // The first round refines the largest tetrahedra (radius over size above 1).
   EXPECT_NE(log.find("Info    : Volume 1: round 1 - "), std::string::npos) << log;
@@ -173,26 +180,30 @@ TEST(Delaunay3dVolumes, UnitCube) {
 
 TEST(Delaunay3dVolumes, HxtIsTheSameKernelWithoutWarning) {
   std::string log;
-  const mesh::Mesh m = test::meshScript3D(script("cube.geo") + "Mesh.Algorithm3D = 10;\n", "", &log);
+  const mesh::Mesh m =
+      test::meshScript3D(script("cube.geo") + "Mesh.Algorithm3D = 10;\n", "", &log);
   expectGmshCount(soundVolume(m, 1, 1.0).tets, 4718);
   EXPECT_EQ(log.find("Warning"), std::string::npos) << log;
 }
 
 TEST(Delaunay3dVolumes, Holes) {
-  expectGmshCount(soundVolume(kernelMesh("hole.geo"), 1, 1.0 - 0.4 * 0.4 * 0.4).tets, 5731);  // gmsh -3: 5731
+  expectGmshCount(soundVolume(kernelMesh("hole.geo"), 1, 1.0 - 0.4 * 0.4 * 0.4).tets,
+                  5731);  // gmsh -3: 5731
   const double sphere = 4.0 / 3.0 * M_PI / 64;
-  expectGmshCount(soundVolume(kernelMesh("sphole.geo"), 1, 1.0 - sphere, 0.002).tets, 8808);  // gmsh -3: 8808 tetrahedra
+  expectGmshCount(soundVolume(kernelMesh("sphole.geo"), 1, 1.0 - sphere, 0.002).tets,
+                  8808);  // gmsh -3: 8808 tetrahedra
 }
 
 TEST(Delaunay3dVolumes, EmbeddedSurfaceAndPoint) {
-  expectGmshCount(soundVolume(kernelMesh("emb.geo"), 1, 1.0, 1e-9, {101}).tets, 5250);  // gmsh -3: 5250 tetrahedra
+  expectGmshCount(soundVolume(kernelMesh("emb.geo"), 1, 1.0, 1e-9, {101}).tets,
+                  5250);  // gmsh -3: 5250 tetrahedra
 }
 
 TEST(Delaunay3dVolumes, TwoVolumesSharingAFace) {
   mesh::Mesh m = kernelMesh("two.geo");
   size_t tets = 0;
   for (int v : {1, 2}) tets += soundVolume(m, v, 1.0).tets;
-  expectGmshCount(tets, 9253);  // gmsh -3: 9253 tetrahedra
+  expectGmshCount(tets, 9253);          // gmsh -3: 9253 tetrahedra
   EXPECT_NO_THROW(mesh::NodeIndex{m});  // no duplicate node tags
 }
 
@@ -200,7 +211,8 @@ TEST(Delaunay3dVolumes, BackgroundFieldAsGmsh) {
   // The boundary's sizes are interpolated inside unchanged by the field, and a
   // tetrahedron's size is the smaller of the two means: Gmsh's density (a capped
   // interpolation would make 20% more tetrahedra).
-  expectGmshCount(soundVolume(kernelMesh("fld.geo"), 1, 1.0).tets, 5446);  // gmsh -3: 5446 tetrahedra
+  expectGmshCount(soundVolume(kernelMesh("fld.geo"), 1, 1.0).tets,
+                  5446);  // gmsh -3: 5446 tetrahedra
 }
 
 TEST(Delaunay3dVolumes, PyramidsOverQuadrangles) {

@@ -33,8 +33,9 @@ double enclosedVolume(const mesh::Mesh& m, const std::vector<int>& surfaces, con
     for (const auto& b : m.find(2, s)->blocks)
       if (b.type == 2)
         for (size_t t = 0; t < b.size(); ++t)
-          v += std::fabs(
-              test::tetVolume(o, nodes.xyz(b.nodes[3 * t]), nodes.xyz(b.nodes[3 * t + 1]), nodes.xyz(b.nodes[3 * t + 2])));
+          v +=
+              std::fabs(test::tetVolume(o, nodes.xyz(b.nodes[3 * t]), nodes.xyz(b.nodes[3 * t + 1]),
+                                        nodes.xyz(b.nodes[3 * t + 2])));
   return v;
 }
 
@@ -74,7 +75,8 @@ TEST(TetMesher, CubeWithSphericalHole) {
   // No node of the volume inside the hole.
   const mesh::MeshEntity* e = m.find(3, 1);
   for (size_t i = 0; i < e->numNodes(); ++i) {
-    const double dx = e->xyz[3 * i] - 0.5, dy = e->xyz[3 * i + 1] - 0.5, dz = e->xyz[3 * i + 2] - 0.5;
+    const double dx = e->xyz[3 * i] - 0.5, dy = e->xyz[3 * i + 1] - 0.5,
+                 dz = e->xyz[3 * i + 2] - 0.5;
     EXPECT_GT(std::sqrt(dx * dx + dy * dy + dz * dz), 0.24);
   }
 }
@@ -117,7 +119,7 @@ TEST(TetMesher, PyramidsOverQuadrangles) {
   for (const auto& b : m.find(2, 1)->blocks)
     if (b.type == 3) quads += b.size();
   EXPECT_GT(quads, 50u);
-  EXPECT_EQ(st.pyramids, quads);  // one pyramid on each quadrangle
+  EXPECT_EQ(st.pyramids, quads);   // one pyramid on each quadrangle
   expectCountNear(st.tets, 6871);  // gmsh -3: 6871 tetrahedra, 119 pyramids
 }
 
@@ -151,8 +153,10 @@ TEST(TetMesher, OpenShellIsAnError) {
   std::string log;
   const std::string dir = test::tempDir();
   {
-    std::ofstream(dir + "/s.geo") << script("cube.geo") + "Delete{Volume{1};}\nSurface Loop(50) = {1, 13, 17, 21, 25};\n"
-                                                          "Volume(2) = {50};\n";
+    std::ofstream(dir + "/s.geo")
+        << script("cube.geo") +
+               "Delete{Volume{1};}\nSurface Loop(50) = {1, 13, 17, 21, 25};\n"
+               "Volume(2) = {50};\n";
   }
   test::RunResult r = test::run(test::geovmBin() + " s.geo -3 -o s.msh", dir);
   EXPECT_NE(r.status, 0);

@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "mesh/element_types.h"
-#include "mesh/mesh_data.h"
 #include "mesh/io/mesh_io.h"
+#include "mesh/mesh_data.h"
 #include "mesh/quality.h"
 #include "support/process.h"
 #include "surface2d/mesh_check.h"
@@ -39,15 +39,18 @@ inline Face sortedFace(mesh::Tag a, mesh::Tag b, mesh::Tag c) {
 }
 
 inline double tetVolume(const double* a, const double* b, const double* c, const double* d) {
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]},
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
+               v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]},
                w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-  return (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0])) /
+  return (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+          u[2] * (v[0] * w[1] - v[1] * w[0])) /
          6.0;
 }
 
 // Checks volume `tag` of mesh m; `embedded` are surfaces whose triangles must be
 // interior faces (shared by two elements).
-inline VolumeStats checkVolume(const mesh::Mesh& m, int tag, const std::vector<int>& embedded = {}) {
+inline VolumeStats checkVolume(const mesh::Mesh& m, int tag,
+                               const std::vector<int>& embedded = {}) {
   VolumeStats r;
   std::ostringstream bad;
   const mesh::NodeIndex nodes(m);
@@ -66,12 +69,13 @@ inline VolumeStats checkVolume(const mesh::Mesh& m, int tag, const std::vector<i
         r.volume += vol;
         r.minGamma = std::min(r.minGamma, mesh::elementGamma(mesh::Family::Tetrahedron, xyz));
         ++r.tets;
-        for (int k = 0; k < 4; ++k) faces[sortedFace(n[(k + 1) % 4], n[(k + 2) % 4], n[(k + 3) % 4])]++;
+        for (int k = 0; k < 4; ++k)
+          faces[sortedFace(n[(k + 1) % 4], n[(k + 2) % 4], n[(k + 3) % 4])]++;
       }
     } else if (b.type == 7) {
       for (size_t t = 0; t < b.size(); ++t) {
         const mesh::Tag* n = &b.nodes[5 * t];
-        const double *p[5];
+        const double* p[5];
         for (int k = 0; k < 5; ++k) p[k] = nodes.xyz(n[k]);
         const double v1 = tetVolume(p[0], p[1], p[2], p[4]), v2 = tetVolume(p[0], p[2], p[3], p[4]);
         if (!(v1 > 0 && v2 > 0)) bad << "pyramid " << b.tags[t] << " is inverted or flat; ";
@@ -97,7 +101,8 @@ inline VolumeStats checkVolume(const mesh::Mesh& m, int tag, const std::vector<i
           boundary[sortedFace(b.nodes[3 * t], b.nodes[3 * t + 1], b.nodes[3 * t + 2])]++;
       if (b.type == 3)
         for (size_t t = 0; t < b.size(); ++t) {
-          std::array<mesh::Tag, 4> q{b.nodes[4 * t], b.nodes[4 * t + 1], b.nodes[4 * t + 2], b.nodes[4 * t + 3]};
+          std::array<mesh::Tag, 4> q{b.nodes[4 * t], b.nodes[4 * t + 1], b.nodes[4 * t + 2],
+                                     b.nodes[4 * t + 3]};
           std::sort(q.begin(), q.end());
           boundaryQuads[q]++;
         }
@@ -108,7 +113,8 @@ inline VolumeStats checkVolume(const mesh::Mesh& m, int tag, const std::vector<i
     if (const mesh::MeshEntity* se = m.find(2, s))
       for (const auto& b : se->blocks)
         if (b.type == 2)
-          for (size_t t = 0; t < b.size(); ++t) inner[sortedFace(b.nodes[3 * t], b.nodes[3 * t + 1], b.nodes[3 * t + 2])]++;
+          for (size_t t = 0; t < b.size(); ++t)
+            inner[sortedFace(b.nodes[3 * t], b.nodes[3 * t + 1], b.nodes[3 * t + 2])]++;
   int reported = 0;
   for (const auto& [f, n] : boundary) {
     auto it = faces.find(f);
@@ -120,7 +126,8 @@ inline VolumeStats checkVolume(const mesh::Mesh& m, int tag, const std::vector<i
     if (quadFaces[q] != 1 && reported++ < 5) bad << "boundary quadrangle without its pyramid; ";
   for (const auto& [f, n] : inner) {
     auto it = faces.find(f);
-    if ((it == faces.end() || it->second != 2) && reported++ < 5) bad << "embedded triangle not interior; ";
+    if ((it == faces.end() || it->second != 2) && reported++ < 5)
+      bad << "embedded triangle not interior; ";
   }
   for (const auto& [f, n] : faces) {
     const bool onBoundary = boundary.count(f) > 0;
@@ -132,7 +139,8 @@ inline VolumeStats checkVolume(const mesh::Mesh& m, int tag, const std::vector<i
 }
 
 // Meshes `script` with the geovm binary at -3 (plus `flags`) and reads the mesh back.
-inline mesh::Mesh meshScript3D(const std::string& script, const std::string& flags = "", std::string* log = nullptr) {
+inline mesh::Mesh meshScript3D(const std::string& script, const std::string& flags = "",
+                               std::string* log = nullptr) {
   return meshScript(script, "-3 " + flags, log);  // the last -N given wins
 }
 
