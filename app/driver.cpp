@@ -154,7 +154,11 @@ int runDriver(const CommandLine& cl, Log& log) {
     if (!checkReadable(f, log)) return 1;
   if (cl.checkSyntax || cl.dumpAst) return checkSyntax(cl, log);
 
-  return runScripts(cl, log);
+  try {
+    return runScripts(cl, log);
+  } catch (const stdlib::NativeTableError& e) {  // from the session's start-up check
+    return stdlib::reportNativeTableError(e, log);
+  }
 }
 
 }  // namespace geovm

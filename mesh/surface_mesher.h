@@ -1,6 +1,7 @@
-// 2D meshing of the model's surfaces. Plane surfaces: the 1D mesh of each surface's
-// boundary loops is mapped into the plane's (u, v) frame, triangulated and refined there
-// by the 2D kernel (mesh/tri2d/delaunay2d.h) with Frontal-Delaunay or Delaunay, and the new
+// 2D meshing of the model's surfaces, plane and curved: the 1D mesh of each surface's
+// boundary loops is mapped into the surface's (u, v) parameter space, triangulated and
+// refined there under the metric the surface induces by the 2D kernel
+// (mesh/tri2d/delaunay2d.h) with Frontal-Delaunay, Delaunay or MeshAdapt, and the new
 // nodes are mapped back; the boundary mesh is kept unchanged. Transfinite, extruded and
 // recombined surfaces go to their own meshers (surface_parts.h). What is not meshed yet
 // stops with a clear error naming the surface.

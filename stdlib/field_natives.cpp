@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "mesh/fields/field.h"
-#include "stdlib/geo_common.h"
+#include "stdlib/model_binding.h"
 
 namespace geovm::stdlib {
 

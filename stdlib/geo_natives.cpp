@@ -3,12 +3,12 @@
 // Boundary, Delete, Coherence, Hide/Show, SetFactory), the entity queries (Point{1},
 // Curve{:}, Physical Surface{2}, BoundingBox..., Mass...) and newp/newl/... . Each reads
 // its arguments through stdlib/command_args.h and makes one call of geo::Model (the
-// session's model). The meshing-attribute commands are in geo_mesh_natives.cpp.
+// session's model). The meshing-attribute commands are in mesh_attribute_natives.cpp.
 #include <fmt/format.h>
 
 #include <cmath>
 
-#include "stdlib/geo_common.h"
+#include "stdlib/model_binding.h"
 
 namespace geovm::stdlib {
 

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "stdlib/geo_common.h"
+#include "stdlib/model_binding.h"
 
 namespace geovm::stdlib {
 

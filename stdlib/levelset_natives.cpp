@@ -6,7 +6,7 @@
 // empty built-in model (a later `Physical Surface(1000) = {7};` names a cut entity).
 #include <fmt/format.h>
 
-#include "stdlib/geo_common.h"
+#include "stdlib/model_binding.h"
 
 namespace geovm::stdlib {
 

@@ -5,7 +5,7 @@
 
 #include <stdexcept>
 
-#include "stdlib/geo_common.h"
+#include "stdlib/model_binding.h"
 #include "stdlib/post_binding.h"
 #include "stdlib/session.h"
 
@@ -16,12 +16,12 @@ void registerAllNatives(vm::VM& vm) {
   vm.registerNatives(listNatives());
   vm.registerNatives(stringNatives());
   vm.registerNatives(commandNatives());
-  // Geometry and mesh commands (stdlib/geo_common.h).
+  // Geometry and mesh commands (stdlib/model_binding.h).
   vm.registerNatives(geoNatives());
-  vm.registerNatives(geoMeshNatives());
+  vm.registerNatives(meshAttributeNatives());
   vm.registerNatives(geoQueryNatives());
   vm.registerNatives(fieldNatives());
-  vm.registerNatives(meshCmdNatives());
+  vm.registerNatives(meshEditNatives());
   vm.registerNatives(levelsetNatives());
   vm.registerNatives(structNatives());
   vm.registerNatives(postNatives());  // views and their commands (stdlib/post_natives.cpp)
@@ -35,10 +35,17 @@ void registerAllNatives(vm::VM& vm) {
 // above with their declared arity: a renamed or missing one stops geovm at start-up.
 void checkCompilerNatives(const vm::VM& vm) {
   std::vector<std::string> problems = vm.checkInternalNatives();
-  if (problems.empty()) return;
-  std::string msg = "Internal error: the native tables do not match vm/internal_natives.def:";
-  for (const std::string& p : problems) msg += "\n  " + p;
-  throw std::logic_error(msg);
+  if (!problems.empty()) throw NativeTableError(std::move(problems));
+}
+
+NativeTableError::NativeTableError(std::vector<std::string> p)
+    : std::runtime_error("Internal error: the native tables do not match vm/internal_natives.def"),
+      problems(std::move(p)) {}
+
+int reportNativeTableError(const NativeTableError& e, Log& log) {
+  log.error(std::string(e.what()) + ":");
+  for (const std::string& p : e.problems) log.error(p);
+  return 1;
 }
 
 double argNum(std::span<vm::Value> a, size_t i, const char* fn) { return vm::toNumber(a[i], fn); }

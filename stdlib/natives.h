@@ -16,8 +16,8 @@ std::span<const vm::NativeReg> listNatives();     // Unique, LinSpace, Find, Lis
 std::span<const vm::NativeReg> stringNatives();   // StrCat, Sprintf, StrSub, DirName...
 std::span<const vm::NativeReg> commandNatives();  // Printf, Error, Exit, DefineConstant...
 std::span<const vm::NativeReg> structNatives();   // Struct, members, DimNameSpace, NameStruct
-// Throws std::logic_error listing what vm.checkInternalNatives() finds wrong (called by
-// registerAllNatives once every table is registered).
+// Throws NativeTableError (stdlib/session.h) with what vm.checkInternalNatives() finds wrong
+// (called by registerAllNatives once every table is registered, so by Session's constructor).
 void checkCompilerNatives(const vm::VM& vm);
 // The tag of structure `name`, for a structure's name read as a variable.
 bool structTag(vm::VM& vm, const std::string& name, vm::Value& out);

@@ -9,7 +9,7 @@
 #include <map>
 #include <set>
 
-#include "stdlib/geo_common.h"
+#include "stdlib/model_binding.h"
 
 namespace geovm::stdlib {
 

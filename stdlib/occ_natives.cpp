@@ -12,7 +12,7 @@
 #include <string>
 
 #include "common/paths.h"
-#include "stdlib/geo_common.h"
+#include "stdlib/model_binding.h"
 
 namespace geovm::stdlib {
 

@@ -5,7 +5,7 @@
 
 #include "common/paths.h"
 #include "mesh/model_sync.h"
-#include "stdlib/geo_common.h"
+#include "stdlib/model_binding.h"
 #include "stdlib/natives.h"
 #include "stdlib/option_settings.h"
 #include "stdlib/post_binding.h"

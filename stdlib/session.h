@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,17 @@ struct OnelabParam {
   vm::Value value;
   std::map<std::string, vm::Value> attributes;  // Name, Min, Max, Choices, ReadOnly...
 };
+
+// The native tables do not match vm/internal_natives.def: geovm was built with a
+// renamed or missing native, or one of another arity (an internal error, found at
+// start-up before any script runs). `problems` says what, one item each.
+struct NativeTableError : std::runtime_error {
+  explicit NativeTableError(std::vector<std::string> p);
+  std::vector<std::string> problems;
+};
+// Logs the error as `Error   : ` lines (what it is, then one line per problem) and
+// returns the exit status for it, 1.
+int reportNativeTableError(const NativeTableError& e, Log& log);
 
 class Session {
  public:

@@ -11,7 +11,7 @@
 #include "lang/runner.h"
 #include "mesh/io/mesh_io.h"
 #include "mesh/levelset/levelset.h"
-#include "stdlib/geo_common.h"
+#include "stdlib/model_binding.h"
 #include "stdlib/session.h"
 #include "tests/support/process.h"
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "lang/runner.h"
-#include "stdlib/geo_common.h"
+#include "stdlib/model_binding.h"
 #include "stdlib/session.h"
 
 namespace geovm::stdlib {

@@ -91,13 +91,23 @@ TEST(CompilerNatives, StartUpCheckFires) {
   try {
     checkCompilerNatives(vm);
     FAIL() << "no error";
-  } catch (const std::logic_error& e) {
-    std::string msg = e.what();
-    EXPECT_EQ(
-        msg.rfind("Internal error: the native tables do not match vm/internal_natives.def:", 0),
-        0u);
-    EXPECT_NE(msg.find("\n  the native 'cmd.Exit' that the compiler calls is not registered"),
-              std::string::npos);
+  } catch (const NativeTableError& e) {
+    EXPECT_EQ(e.problems, problems);
+    // What geovm prints before it exits with status 1 (app/driver.cpp).
+    Log out;
+    std::vector<std::string> lines;
+    out.setSink([&](std::string_view line, bool isErr) {
+      EXPECT_TRUE(isErr);
+      lines.emplace_back(line);
+    });
+    EXPECT_EQ(reportNativeTableError(e, out), 1);
+    ASSERT_EQ(lines.size(), problems.size() + 1);
+    EXPECT_EQ(lines[0],
+              "Error   : Internal error: the native tables do not match "
+              "vm/internal_natives.def:");
+    EXPECT_EQ(lines[5],
+              "Error   : the native 'cmd.Exit' that the compiler calls is not registered");
+    EXPECT_EQ(out.errorCount(), int(problems.size()) + 1);
   }
 }
 

@@ -17,10 +17,11 @@ namespace geovm::stdlib {
 
 std::span<const vm::NativeReg> geoNatives();  // geo_natives.cpp: §2.2 commands
 std::span<const vm::NativeReg>
-geoMeshNatives();  // geo_mesh_natives.cpp: §2.3 attributes, Mesh, Save
+meshAttributeNatives();  // mesh_attribute_natives.cpp: §2.3 attributes, Mesh, Save
 std::span<const vm::NativeReg> geoQueryNatives();  // geo_queries.cpp: entity queries
 std::span<const vm::NativeReg> fieldNatives();     // field_natives.cpp: mesh size fields
-std::span<const vm::NativeReg> meshCmdNatives();  // mesh_cmd_natives.cpp: RefineMesh, SetOrder, ...
+std::span<const vm::NativeReg>
+meshEditNatives();  // mesh_edit_natives.cpp: RefineMesh, SetOrder, ...
 std::span<const vm::NativeReg> levelsetNatives();  // levelset_natives.cpp: Levelset X, CutMesh
 
 // The session, after checking that the built-in kernel is in effect for `command`

@@ -1,5 +1,5 @@
-// Shared helpers of the geometry and mesh natives (see geo_common.h).
-#include "stdlib/geo_common.h"
+// Shared helpers of the geometry and mesh natives (see model_binding.h).
+#include "stdlib/model_binding.h"
 
 #include <fmt/format.h>
 

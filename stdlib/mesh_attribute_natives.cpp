@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "common/paths.h"
-#include "stdlib/geo_common.h"
+#include "stdlib/model_binding.h"
 
 namespace geovm::stdlib {
 
@@ -344,6 +344,6 @@ const vm::NativeReg kGeoMeshNatives[] = {
 
 }  // namespace
 
-std::span<const vm::NativeReg> geoMeshNatives() { return kGeoMeshNatives; }
+std::span<const vm::NativeReg> meshAttributeNatives() { return kGeoMeshNatives; }
 
 }  // namespace geovm::stdlib

@@ -13,7 +13,7 @@
 #include "mesh/mesh_model.h"
 #include "mesh/mesh_ops.h"
 #include "mesh/quad/recombine.h"
-#include "stdlib/geo_common.h"
+#include "stdlib/model_binding.h"
 
 namespace geovm::stdlib {
 
@@ -174,6 +174,6 @@ const vm::NativeReg kMeshCmdNatives[] = {
 
 }  // namespace
 
-std::span<const vm::NativeReg> meshCmdNatives() { return kMeshCmdNatives; }
+std::span<const vm::NativeReg> meshEditNatives() { return kMeshCmdNatives; }
 
 }  // namespace geovm::stdlib
