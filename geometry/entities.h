@@ -1,7 +1,8 @@
 // The entities of the built-in CAD kernel (Gmsh's "GEO" boundary representation):
-// points, curves, curve loops, surfaces, surface loops, volumes and physical groups,
-// with the meshing attributes scripts attach to them and the extrusion record the
-// mesh module reads to extrude meshes. Entities refer to each other by signed tags.
+// points, curves, curve loops, surfaces, surface loops and volumes, with the extrusion
+// record the mesh module reads to extrude meshes. Entities refer to each other by
+// signed tags; what scripts attach to them (mesh attributes, physical groups,
+// visibility) is in geometry/entity_tables.h, for every kernel's entities.
 #pragma once
 #include <Eigen/Dense>
 #include <optional>
@@ -52,12 +53,6 @@ struct ExtrusionInfo {
   ExtrudeLayers layers;
 };
 
-struct TransfiniteCurve {
-  int numPoints = 0;
-  int distribution = 1;  // 1 Progression, 2 Bump, 3 Beta; negative when set on the reversed curve
-  double coef = 1.;
-};
-
 struct Point {
   int tag = 0;
   Vec3 x = Vec3::Zero();
@@ -99,8 +94,6 @@ struct Curve {
   Vec3 planeNormal = Vec3::UnitZ();  // for arcs whose points are colinear
   ArcData arc;                       // valid for Circle/Ellipse
   std::optional<ExtrusionInfo> extrude;
-  std::optional<TransfiniteCurve> transfinite;
-  bool reverseMesh = false;
   bool boundaryLayer = false;  // made by a boundary-layer extrusion (placed when meshing)
 };
 
@@ -114,24 +107,12 @@ struct SurfaceLoop {
   std::vector<int> surfaces;  // signed surface tags
 };
 
-struct TransfiniteSurface {
-  std::string arrangement = "Left";  // Left, Right, Alternate(d), AlternateLeft, ...
-  std::vector<int> corners;          // point tags, empty for automatic
-};
-
 struct Surface {
   int tag = 0;
   SurfaceType type = SurfaceType::Plane;
   std::vector<int> curves;  // signed boundary curve tags ("generatrices"), outer loop then holes
   int inSphereCenter = -1;  // point tag of `In Sphere{}` (0 is a valid tag), -1 if none
   std::optional<ExtrusionInfo> extrude;
-  std::optional<TransfiniteSurface> transfinite;
-  bool recombine = false;
-  double recombineAngle = 45.;
-  int meshAlgorithm = 0;
-  int meshSizeFromBoundary = -1;
-  int smoothing = -1;  // Smoother Surface{} = n
-  bool reverseMesh = false;
   bool boundaryLayer = false;  // made by a boundary-layer extrusion
 };
 
@@ -140,42 +121,6 @@ struct Volume {
   std::vector<int> surfaces;      // surface tags (positive)
   std::vector<int> orientations;  // +1/-1, one per surface
   std::optional<ExtrusionInfo> extrude;
-  std::optional<std::vector<int>> transfinite;  // corner point tags (empty = automatic)
-  bool recombine = false;
-  int meshAlgorithm = 0;
-};
-
-struct PhysicalGroup {
-  int dim = 0;
-  int tag = 0;
-  std::string name;
-  std::vector<int> entities;  // tags as given (signed)
-};
-
-// `Periodic Curve/Surface {slaves} = {masters} Affine|Translate|Rotate ...`.
-struct PeriodicLink {
-  int dim = 1;
-  int slave = 0;
-  int master = 0;              // signed: the sign gives the relative orientation
-  std::vector<double> affine;  // 16 numbers, row-major 4x4, empty if none given
-};
-
-// `Compound Curve/Surface{...}`: entities meshed as one.
-struct Compound {
-  int dim = 1;
-  std::vector<int> tags;
-};
-
-// `Homology|Cohomology|Betti [(dims)] {{domain}, {subdomain}};`: a request recorded on
-// the model. Gmsh computes it after meshing, so it has no effect on the entities.
-struct HomologyRequest {
-  std::string type;  // "Homology", "Cohomology" or "Betti"
-  std::vector<int> dims;
-  // The physical groups of the domain and of the subdomain. The `{{..}, {..}}` form
-  // reaches the natives as one flattened list: then all its tags are in `domain` and
-  // `split` is false.
-  std::vector<int> domain, subdomain;
-  bool split = true;
 };
 
 }  // namespace geovm::geo

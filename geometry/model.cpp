@@ -36,7 +36,8 @@ double clampedAsin(double x) { return x >= 1. ? M_PI / 2 : x <= -1. ? -M_PI / 2 
 
 }  // namespace
 
-Model::Model() = default;
+Model::Model() : ownTables_(std::make_unique<EntityTables>()), tables_(ownTables_.get()) {}
+Model::Model(EntityTables& tables) : tables_(&tables) {}
 
 // ---------------------------------------------------------------------------------
 // Look-ups
@@ -114,7 +115,7 @@ int Model::newTag(TagKind kind, const GeoSettings& s) const {
     int t = 0;
     for (int d = -2; d <= 3; d++)
       if (d) t = std::max(t, maxTag(d) + 1);
-    return std::max(t, maxPhysical_ + 1);
+    return std::max(t, tables_->physicals.maxTag() + 1);
   };
   switch (kind) {
     case TagKind::Point: return maxTag(0) + 1;
@@ -124,7 +125,7 @@ int Model::newTag(TagKind kind, const GeoSettings& s) const {
     case TagKind::SurfaceLoop: return s.oldNewReg ? region() : maxTag(-2) + 1;
     case TagKind::Volume: return s.oldNewReg ? region() : maxTag(3) + 1;
     case TagKind::Region: return region();
-    case TagKind::Physical: return s.oldNewReg ? region() : maxPhysical_ + 1;
+    case TagKind::Physical: return s.oldNewReg ? region() : tables_->physicals.maxTag() + 1;
   }
   return 0;
 }
@@ -253,6 +254,7 @@ void Model::addCurve(int tag, CurveType type, const std::vector<int>& pts) {
   c.ctrl = pts;
   c.beg = pts.front();
   c.end = pts.back();
+  freshEntity(1, tag);
   bumpMax(1, tag);
 }
 
@@ -277,6 +279,7 @@ void Model::addEllipseArc(int tag, int start, int center, int major, int end, co
   if (normal) c.planeNormal = *normal;
   finishCurve(c, true, s.expertMode);
   curves_.emplace(tag, std::move(c));
+  freshEntity(1, tag);
   bumpMax(1, tag);
 }
 
@@ -394,6 +397,7 @@ void Model::addPlaneSurface(int tag, const std::vector<int>& loops) {
   s.type = SurfaceType::Plane;
   setSurfaceCurves(s, loops);
   surfaces_.emplace(tag, std::move(s));
+  freshEntity(2, tag);
   bumpMax(2, tag);
 }
 
@@ -410,6 +414,7 @@ void Model::addSurfaceFilling(int tag, const std::vector<int>& loops, int sphere
   setSurfaceCurves(s, loops);
   s.inSphereCenter = sphereCenter;
   surfaces_.emplace(tag, std::move(s));
+  freshEntity(2, tag);
   bumpMax(2, tag);
 }
 
@@ -437,6 +442,7 @@ void Model::addVolume(int tag, const std::vector<int>& shells) {
     }
   }
   volumes_.emplace(tag, std::move(v));
+  freshEntity(3, tag);
   bumpMax(3, tag);
 }
 
@@ -591,47 +597,7 @@ SurfaceGeom Model::surfaceGeom(int tag) const {
 }
 
 // ---------------------------------------------------------------------------------
-// Physical groups
-
-int Model::physicalTagForName(int dim, const std::string& name) {
-  const int t = ++maxPhysical_;
-  for (const auto& [key, g] : physicals_)
-    if (key.first == dim && g.name == name) return g.tag;
-  return t;
-}
-
-void Model::setPhysical(int dim, int tag, const std::vector<int>& ents, PhysicalOp op,
-                        const std::string& name) {
-  static const char* words[] = {"point", "curve", "surface", "volume"};
-  auto key = std::make_pair(dim, tag);
-  auto it = physicals_.find(key);
-  if (op == PhysicalOp::Set) {
-    if (it != physicals_.end()) fail(fmt::format("Physical {} {} already exists", words[dim], tag));
-    PhysicalGroup& g = physicals_[key];
-    g.dim = dim, g.tag = tag;
-    if (name.size()) g.name = name;
-    g.entities.insert(g.entities.end(), ents.begin(), ents.end());
-  } else if (op == PhysicalOp::Add) {
-    PhysicalGroup& g = physicals_[key];
-    g.dim = dim, g.tag = tag;
-    if (name.size()) g.name = name;
-    for (int e : ents)
-      if (std::find(g.entities.begin(), g.entities.end(), e) == g.entities.end())
-        g.entities.push_back(e);
-  } else {
-    if (it == physicals_.end()) fail(fmt::format("Unknown physical {} {}", words[dim], tag));
-    auto& v = it->second.entities;
-    for (int e : ents) v.erase(std::remove(v.begin(), v.end(), e), v.end());
-    if (v.empty()) physicals_.erase(it);  // as Gmsh: an emptied group disappears
-  }
-  maxPhysical_ = std::max(maxPhysical_, tag);
-}
-
-void Model::removePhysical(int dim, int tag) { physicals_.erase({dim, tag}); }
-void Model::removePhysicals() { physicals_.clear(); }
-
-// ---------------------------------------------------------------------------------
-// Meshing attributes
+// Point sizes and positions
 
 void Model::setPointPosition(int tag, const Vec3& x) {
   pointRef(tag).x = x;
@@ -648,105 +614,6 @@ std::vector<int> Model::setMeshSize(const std::vector<int>& pts, double lc) {
       it->second.lc = lc;
   }
   return missing;
-}
-
-std::vector<int> Model::setTransfiniteCurve(const std::vector<int>& cs, int numPoints,
-                                            int distribution, double coef) {
-  std::vector<int> missing;
-  for (int c : cs) {
-    auto it = curves_.find(std::abs(c));
-    if (it == curves_.end()) {
-      missing.push_back(c);
-      continue;
-    }
-    it->second.transfinite = TransfiniteCurve{numPoints, sign(c) * distribution, coef};
-  }
-  return missing;
-}
-
-void Model::setTransfiniteSurface(int tag, const std::string& arrangement,
-                                  const std::vector<int>& corners) {
-  for (int p : corners) point(p);
-  surfaceRef(tag).transfinite = TransfiniteSurface{arrangement, corners};
-}
-
-void Model::setTransfiniteVolume(int tag, const std::vector<int>& corners) {
-  for (int p : corners) point(p);
-  volumeRef(tag).transfinite = corners;
-}
-
-void Model::setRecombine(int dim, int tag, bool on, double angle) {
-  if (dim == 2) {
-    Surface& s = surfaceRef(tag);
-    s.recombine = on;
-    s.recombineAngle = angle;
-  } else if (dim == 3) {
-    volumeRef(tag).recombine = on;
-  } else {
-    fail("Recombine applies to surfaces and volumes");
-  }
-}
-
-void Model::setMeshAlgorithm(int tag, int algo) { surfaceRef(tag).meshAlgorithm = algo; }
-void Model::setMeshSizeFromBoundary(int tag, int v) { surfaceRef(tag).meshSizeFromBoundary = v; }
-void Model::setSmoothing(int tag, int n) { surfaceRef(tag).smoothing = n; }
-
-void Model::setReverseMesh(int dim, int tag, bool on) {
-  if (dim == 1)
-    curveRef(tag).reverseMesh = on;
-  else if (dim == 2)
-    surfaceRef(tag).reverseMesh = on;
-  else
-    fail("ReverseMesh applies to curves and surfaces");
-}
-
-void Model::addPeriodic(int dim, const std::vector<int>& slaves, const std::vector<int>& masters,
-                        const std::vector<double>& affine) {
-  if (slaves.size() != masters.size())
-    fail(fmt::format("Periodic: {} slave and {} master entities", slaves.size(), masters.size()));
-  if (!affine.empty() && affine.size() != 16) fail("Periodic: the affine map needs 16 numbers");
-  for (std::size_t i = 0; i < slaves.size(); i++) {
-    if (!exists(dim, slaves[i])) fail(fmt::format("Unknown entity {} in Periodic", slaves[i]));
-    if (!exists(dim, masters[i])) fail(fmt::format("Unknown entity {} in Periodic", masters[i]));
-    periodic_.push_back(PeriodicLink{dim, std::abs(slaves[i]), masters[i], affine});
-  }
-}
-
-void Model::embed(int dim, const std::vector<int>& tags, int hostDim, int host) {
-  if (!exists(hostDim, host))
-    fail(fmt::format("Unknown {} {}", hostDim == 2 ? "surface" : "volume", host));
-  if (dim >= hostDim) fail("An embedded entity must have a lower dimension than its host");
-  auto& list = embedded_[{hostDim, host}];
-  for (int t : tags) {
-    if (!exists(dim, t))
-      fail(fmt::format("Unknown {} {} embedded in {} {}",
-                       dim == 0   ? "point"
-                       : dim == 1 ? "curve"
-                                  : "surface",
-                       t, hostDim == 2 ? "surface" : "volume", host));
-    if (std::find(list.begin(), list.end(), DimTag{dim, t}) == list.end()) list.push_back({dim, t});
-  }
-}
-
-void Model::removeEmbedded(const std::vector<DimTag>& hosts) {
-  if (hosts.empty()) embedded_.clear();
-  for (const DimTag& h : hosts) embedded_.erase({h.dim, std::abs(h.tag)});
-}
-
-void Model::setVisibility(const std::vector<DimTag>& ents, bool visible) {
-  for (const DimTag& e : ents) {
-    if (visible)
-      hidden_.erase({e.dim, std::abs(e.tag)});
-    else
-      hidden_.insert({e.dim, std::abs(e.tag)});
-  }
-}
-
-void Model::setAllVisible(bool visible) {
-  hidden_.clear();
-  if (!visible)
-    for (int d = 0; d <= 3; d++)
-      for (int t : tags(d)) hidden_.insert({d, t});
 }
 
 }  // namespace geovm::geo

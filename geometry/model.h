@@ -42,16 +42,14 @@
 //   Mass / CenterOfMass                  mass(dim, tag), centerOfMass(dim, tag)
 //   Characteristic Length / MeshSize     setMeshSize(points, lc)
 //   Point{:}, Curve{:}, ...              tags(dim)
-//   Physical X(t|"name"[,t]) =/+=/-= {}  physicalTagForName(), setPhysical(dim, tag, ents, op)
-//   Delete Physicals;                    removePhysicals()
-//   Transfinite / Recombine / Periodic / MeshAlgorithm / MeshSizeFromBoundary /
-//   Smoother / Compound / ReverseMesh / In Surface|Volume / Delete Embedded / Hide /
-//   Show / entity names                  the attribute setters below (mesh module reads them)
+//   Physical groups, mesh attributes,    the EntityTables the model was given
+//     Hide / Show, entity names            (geometry/entity_tables.h), for every kernel
 //   Intersect Curve{..} Surface{s}       intersectCurvesWithSurface(curves, s)
 //   Split Curve{c} Point{..}             splitCurve(c, points, settings)
 //
 // The mesh module evaluates geometry through curveGeom(signed tag) and surfaceGeom(tag)
-// (geometry/geom.h) and reads the attributes through the entity accessors.
+// (geometry/geom.h) and reads the attributes in tables() (geometry/entity_tables.h),
+// which the model keeps in step when it copies, deletes or merges entities.
 //
 // The model is the built-in kernel: it implements the Kernel interface
 // (geometry/kernel.h) that a second kernel implements too; Boundary, PointsOf,
@@ -66,6 +64,7 @@
 #include "common/log.h"
 #include "common/source_loc.h"
 #include "geometry/entities.h"
+#include "geometry/entity_tables.h"
 #include "geometry/geom.h"
 #include "geometry/kernel.h"
 #include "geometry/model_tagmap.h"
@@ -90,11 +89,15 @@ struct Affine {
   static Vec3 apply(const AffineMap& m, const Vec3& x);
 };
 
-enum class PhysicalOp { Set, Add, Remove };
-
 class Model final : public Kernel {
  public:
+  // A model with tables of its own (tools and tests).
   Model();
+  // A model whose entities' attributes live in `tables` (the session's, shared with the
+  // other kernel); the tables must outlive the model.
+  explicit Model(EntityTables& tables);
+  Model(Model&&) = default;
+  Model& operator=(Model&&) = default;
 
   // ---- the Kernel interface (geometry/kernel.h) ----------------------------------
   std::string kernelName() const override { return "Built-in"; }
@@ -140,7 +143,6 @@ class Model final : public Kernel {
   // Counters per dimension: -2 surface loops, -1 curve loops, 0..3 entities.
   int maxTag(int dim) const { return maxTag_[dim + 2]; }
   void setMaxTag(int dim, int tag) { maxTag_[dim + 2] = tag; }
-  int maxPhysicalTag() const { return maxPhysical_; }
   std::vector<int> tags(int dim) const;  // all tags of a dimension, ascending
   bool exists(int dim, int tag) const;
 
@@ -198,50 +200,17 @@ class Model final : public Kernel {
   CurveGeom curveGeom(int signedTag) const;
   SurfaceGeom surfaceGeom(int tag) const;
 
-  // ---- physical groups and names ----------------------------------------------
-  // Tag of the group named `name` in `dim`, allocating one (Gmsh bumps the physical
-  // counter on every named reference, existing or not).
-  int physicalTagForName(int dim, const std::string& name);
-  void setPhysical(int dim, int tag, const std::vector<int>& ents, PhysicalOp op,
-                   const std::string& name = "");
-  void removePhysical(int dim, int tag);
-  void removePhysicals();
-  const std::map<std::pair<int, int>, PhysicalGroup>& physicals() const { return physicals_; }
-  void setEntityName(int dim, int tag, const std::string& name) { names_[{dim, tag}] = name; }
-  const std::map<std::pair<int, int>, std::string>& entityNames() const { return names_; }
+  // ---- what scripts attach to entities (geometry/entity_tables.h) ---------------
+  EntityTables& tables() { return *tables_; }
+  const EntityTables& tables() const { return *tables_; }
+  const MeshAttributes& attributes() const { return tables_->mesh; }
 
-  // ---- meshing attributes ------------------------------------------------------
+  // ---- point sizes and positions -------------------------------------------------
   // Meshing a boundary layer moves its points to their extruded position, as Gmsh
   // moves its GEO points (the curves through them are not recomputed, as in Gmsh).
   void setPointPosition(int tag, const Vec3& x);
   // List setters return the tags they did not find (stdlib warns about them).
   std::vector<int> setMeshSize(const std::vector<int>& points, double lc);
-  // distribution: 1 Progression, 2 Bump, 3 Beta; stored negated for a negative tag.
-  std::vector<int> setTransfiniteCurve(const std::vector<int>& curves, int numPoints,
-                                       int distribution, double coef);
-  void setTransfiniteSurface(int tag, const std::string& arrangement,
-                             const std::vector<int>& corners);
-  void setTransfiniteVolume(int tag, const std::vector<int>& corners);
-  void setRecombine(int dim, int tag, bool on, double angle = 45.);
-  void setMeshAlgorithm(int tag, int algo);
-  void setMeshSizeFromBoundary(int tag, int value);
-  void setSmoothing(int tag, int n);
-  void setReverseMesh(int dim, int tag, bool on);
-  void addPeriodic(int dim, const std::vector<int>& slaves, const std::vector<int>& masters,
-                   const std::vector<double>& affine);
-  const std::vector<PeriodicLink>& periodic() const { return periodic_; }
-  void addCompound(int dim, const std::vector<int>& tags) { compounds_.push_back({dim, tags}); }
-  const std::vector<Compound>& compounds() const { return compounds_; }
-  void addHomologyRequest(HomologyRequest r) { homology_.push_back(std::move(r)); }
-  const std::vector<HomologyRequest>& homologyRequests() const { return homology_; }
-  // `Point|Curve|Surface{...} In Surface|Volume{host}`.
-  void embed(int dim, const std::vector<int>& tags, int hostDim, int host);
-  // `Delete Embedded {...}` (all when `hosts` is empty).
-  void removeEmbedded(const std::vector<DimTag>& hosts);
-  const std::map<std::pair<int, int>, std::vector<DimTag>>& embedded() const { return embedded_; }
-  void setVisibility(const std::vector<DimTag>& ents, bool visible);
-  void setAllVisible(bool visible);
-  bool hidden(int dim, int tag) const { return hidden_.count({dim, tag}) > 0; }
 
   // ---- Gmsh's model entities (geometry/stale_points.cpp) ------------------------
   // Gmsh keeps the entities of its kernel in a second model, brought up to date when
@@ -279,13 +248,10 @@ class Model final : public Kernel {
   TagMap<Surface> surfaces_;
   TagMap<SurfaceLoop> surfaceLoops_;
   TagMap<Volume> volumes_;
-  std::map<std::pair<int, int>, PhysicalGroup> physicals_;
-  std::map<std::pair<int, int>, std::string> names_;
-  std::vector<PeriodicLink> periodic_;
-  std::vector<Compound> compounds_;
-  std::vector<HomologyRequest> homology_;
-  std::map<std::pair<int, int>, std::vector<DimTag>> embedded_;
-  std::set<std::pair<int, int>> hidden_;
+  std::unique_ptr<EntityTables> ownTables_;  // when not given tables
+  EntityTables* tables_ = nullptr;
+  // A new entity (dim, tag) takes the place of any earlier one: no attributes yet.
+  void freshEntity(int dim, int tag) { tables_->mesh.erase(dim, tag); }
   std::map<int, PolarSphere> spheres_;
   // Box of the coordinates of the points the script created (`Point(t) = ...`), never
   // shrinking: Gmsh's Coherence tolerance is relative to its diagonal (points made by
@@ -299,7 +265,6 @@ class Model final : public Kernel {
   // The sphere all the points lie on (0 if none or mixed).
   int commonSphere(const std::vector<int>& points) const;
   int maxTag_[6] = {0, 0, 0, 0, 0, 0};
-  int maxPhysical_ = 0;
   // Gmsh's model (synchronize()): the end points of its curves, the curves listed on
   // each point, the curves of its surfaces, the points only it still holds, and the
   // points deleted since the last synchronisation (as they were then).

@@ -109,6 +109,7 @@ static std::vector<AffineMap> extrusionSteps(const ExtrudeTransform& t, double f
 class ModelOps {
  public:
   explicit ModelOps(Model& m) : m_(m) {}
+  MeshAttributes& attrs() { return m_.tables_->mesh; }
 
   // Points moved by a transformation of `ents` (each once), in Gmsh's visiting order;
   // `curves` (if given) receives the curves visited.
@@ -200,10 +201,13 @@ class ModelOps {
     c.end = signedTag > 0 ? src.end : src.beg;
     // Reversed, a half circle keeps its side: the normal of its plane turns over.
     c.planeNormal = signedTag > 0 ? src.planeNormal : Vec3(-src.planeNormal);
+    m_.freshEntity(1, c.tag);
     if (s.copyMeshingMethod) {
-      c.transfinite = src.transfinite;
-      if (c.transfinite && signedTag < 0) c.transfinite->distribution *= -1;
-      c.reverseMesh = src.reverseMesh;
+      const CurveAttributes from = attrs().curve(signedTag);
+      CurveAttributes& to = attrs().editCurve(c.tag);
+      to.transfinite = from.transfinite;
+      if (to.transfinite && signedTag < 0) to.transfinite->distribution *= -1;
+      to.reverseMesh = from.reverseMesh;
     }
     m_.bumpMax(1, c.tag);
     // Every control point is copied, then the end points once more (Coherence merges them).
@@ -221,11 +225,14 @@ class ModelOps {
     Surface c;
     c.tag = m_.newTag(TagKind::Surface, s);
     c.type = src.type;
+    m_.freshEntity(2, c.tag);
     if (s.copyMeshingMethod) {
-      c.recombine = src.recombine, c.recombineAngle = src.recombineAngle;
-      c.reverseMesh = src.reverseMesh, c.meshAlgorithm = src.meshAlgorithm;
-      c.meshSizeFromBoundary = src.meshSizeFromBoundary;
-      if (src.transfinite && src.transfinite->corners.empty()) c.transfinite = src.transfinite;
+      const SurfaceAttributes from = attrs().surface(tag);
+      SurfaceAttributes& to = attrs().editSurface(c.tag);
+      to.recombine = from.recombine, to.recombineAngle = from.recombineAngle;
+      to.reverseMesh = from.reverseMesh, to.meshAlgorithm = from.meshAlgorithm;
+      to.meshSizeFromBoundary = from.meshSizeFromBoundary;
+      if (from.transfinite && from.transfinite->corners.empty()) to.transfinite = from.transfinite;
     }
     m_.bumpMax(2, c.tag);
     const int t = c.tag;
@@ -241,9 +248,12 @@ class ModelOps {
     Volume v;
     v.tag = m_.newTag(TagKind::Volume, s);
     v.orientations = src.orientations;
+    m_.freshEntity(3, v.tag);
     if (s.copyMeshingMethod) {
-      v.recombine = src.recombine;
-      if (src.transfinite && src.transfinite->empty()) v.transfinite = src.transfinite;
+      const VolumeAttributes from = attrs().volume(tag);
+      VolumeAttributes& to = attrs().editVolume(v.tag);
+      to.recombine = from.recombine;
+      if (from.transfinite && from.transfinite->empty()) to.transfinite = from.transfinite;
     }
     m_.bumpMax(3, v.tag);
     const int t = v.tag;
@@ -340,26 +350,18 @@ void ModelOps::forEachReference(int dim, F f) {
     source(c.extrude, 1);
   }
   for (auto& [t, sf] : m_.surfaces_) {
-    if (dim == 0 && sf.transfinite)
-      for (int& p : sf.transfinite->corners) f(p);
     if (dim == 0 && sf.inSphereCenter >= 0) f(sf.inSphereCenter);
     if (dim == 1)
       for (int& c : sf.curves) f(c);
     source(sf.extrude, 2);
   }
   for (auto& [t, v] : m_.volumes_) {
-    if (dim == 0 && v.transfinite)
-      for (int& p : *v.transfinite) f(p);
     if (dim == 2)
       for (int& x : v.surfaces) f(x);
     source(v.extrude, 3);
   }
-  for (auto& [k, g] : m_.physicals_)
-    if (k.first == dim)
-      for (int& x : g.entities) f(x);
-  for (auto& [k, list] : m_.embedded_)
-    for (DimTag& e : list)
-      if (e.dim == dim) f(e.tag);
+  m_.tables_->physicals.forEachReference(dim, f);
+  attrs().forEachReference(dim, f);
 }
 
 // Coherence's merge of the entities of one dimension. Entities are visited by
@@ -382,6 +384,7 @@ std::unordered_map<int, int> ModelOps::mergeDuplicates(int dim, Entities& entiti
   for (const auto& [from, to] : merged) {
     if (dim == 0) m_.pointDeleted(from);
     entities.erase(from);
+    attrs().erase(dim, from);
   }
   if (s.oldNewReg) m_.setMaxTag(dim, entities.empty() ? 0 : entities.maxKey());
   return merged;
@@ -478,7 +481,7 @@ void ModelOps::removeDegenerate() {
     if (degenerate(c)) bad[t] = true;
   for (auto& [t, sf] : m_.surfaces_)
     std::erase_if(sf.curves, [&](int c) { return bad.count(std::abs(c)) > 0; });
-  for (const auto& [t, b] : bad) m_.curves_.erase(t);
+  for (const auto& [t, b] : bad) m_.curves_.erase(t), attrs().erase(1, t);
   std::vector<int> emptySurfaces;
   for (auto& [t, sf] : m_.surfaces_) {
     std::unordered_map<int, bool> has;
@@ -488,6 +491,7 @@ void ModelOps::removeDegenerate() {
   }
   for (int t : emptySurfaces) {
     m_.surfaces_.erase(t);
+    attrs().erase(2, t);
     for (auto& [vt, v] : m_.volumes_)
       for (std::size_t i = v.surfaces.size(); i-- > 0;)
         if (std::abs(v.surfaces[i]) == t) {
@@ -495,7 +499,11 @@ void ModelOps::removeDegenerate() {
           if (i < v.orientations.size()) v.orientations.erase(v.orientations.begin() + i);
         }
   }
-  erase_if(m_.volumes_, [](const auto& kv) { return kv.second.surfaces.empty(); });
+  erase_if(m_.volumes_, [&](const auto& kv) {
+    if (!kv.second.surfaces.empty()) return false;
+    attrs().erase(3, kv.first);
+    return true;
+  });
 }
 
 // ---------------------------------------------------------------------------------
@@ -556,6 +564,7 @@ int ModelOps::extrudePoint(int p, const ExtrudeTransform& t, const ExtrudeLayers
   m_.finishCurve(c, true, s.expertMode);
   const int bodyTag = c.tag;
   m_.curves_[bodyTag] = std::move(c);
+  m_.freshEntity(1, bodyTag);
   *body = bodyTag;
   if (s.autoCoherence && final) {
     Remap r = coherence(s);
@@ -593,6 +602,7 @@ int ModelOps::extrudeCurve(int c, const ExtrudeTransform& t, const ExtrudeLayers
   m_.bumpMax(2, sf.tag);
   const int bodyTag = sf.tag;
   m_.surfaces_[bodyTag] = std::move(sf);
+  m_.freshEntity(2, bodyTag);
   *body = bodyTag;
   if (s.autoCoherence && final) {
     Remap r = coherence(s);
@@ -637,10 +647,12 @@ int ModelOps::extrudeSurface(int is, const ExtrudeTransform& t, const ExtrudeLay
   moved.tag = newTop;
   m_.setMaxTag(2, newTop);
   m_.surfaces_[newTop] = std::move(moved);
+  attrs().move(2, top, newTop);
   v.surfaces[1] = newTop;
   top = newTop;
   const int volTag = v.tag;
   m_.volumes_[volTag] = std::move(v);
+  m_.freshEntity(3, volTag);
   *body = volTag;
   if (s.autoCoherence) {
     Remap r = coherence(s);
@@ -764,6 +776,7 @@ void Model::remove(const std::vector<DimTag>& ents, bool recursive) {
     pts.insert(it->second.beg);
     pts.insert(it->second.end);
     for (int p : it->second.ctrl) pointUse[p]--;
+    freshEntity(1, it->first);
     curves_.erase(it);
     if (rec)
       for (int p : pts) delPoint(p);
@@ -780,6 +793,7 @@ void Model::remove(const std::vector<DimTag>& ents, bool recursive) {
       pts.insert(cv.ctrl.begin(), cv.ctrl.end());
       pts.insert(cv.beg), pts.insert(cv.end);
     }
+    freshEntity(2, it->first);
     surfaces_.erase(it);
     if (rec) {
       for (int c : cs) delCurve(c, false);
@@ -799,6 +813,7 @@ void Model::remove(const std::vector<DimTag>& ents, bool recursive) {
         pts.insert(cv.ctrl.begin(), cv.ctrl.end());
         pts.insert(cv.beg), pts.insert(cv.end);
       }
+    freshEntity(3, it->first);
     volumes_.erase(it);
     if (rec) {
       for (int sf : ss) delSurface(sf, false);
@@ -816,6 +831,14 @@ void Model::remove(const std::vector<DimTag>& ents, bool recursive) {
   }
 }
 
-void Model::clear() { *this = Model(); }
+// Every entity and every table entry go; the model keeps the tables it was given.
+void Model::clear() {
+  std::unique_ptr<EntityTables> own = std::move(ownTables_);
+  EntityTables* tables = tables_;
+  *this = Model();
+  ownTables_ = std::move(own);
+  tables_ = tables;
+  tables_->clear();
+}
 
 }  // namespace geovm::geo

@@ -329,19 +329,10 @@ std::vector<int> Model::splitCurve(int cTag, const std::vector<int>& breaks, con
     }
     sf.curves = out;
   }
-  for (auto& [k, g] : physicals_) {
-    if (k.first != 1) continue;
-    std::vector<int> out;
-    for (int e : g.entities) {
-      if (e == std::abs(cTag))
-        out.insert(out.end(), made.begin(), made.end());
-      else
-        out.push_back(e);
-    }
-    g.entities = out;
-  }
+  tables_->physicals.replaceEntity(1, std::abs(cTag), made);
   if (maxTag(1) == std::abs(cTag)) setMaxTag(1, std::abs(cTag) - 1);
   curves_.erase(std::abs(cTag));
+  freshEntity(1, cTag);
   return made;
 }
 

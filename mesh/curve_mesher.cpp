@@ -94,9 +94,8 @@ CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const Cur
                 ? CurveKind::Circle
                 : CurveKind::Other;
   if (in.kind == CurveKind::Circle) in.angle = std::abs(c.arc.t2 - c.arc.t1);
-  if (c.transfinite)
-    in.transfinite = TransfiniteCurve{c.transfinite->numPoints, c.transfinite->distribution,
-                                      c.transfinite->coef};
+  if (const auto& tf = model.attributes().curve(c.tag).transfinite)
+    in.transfinite = TransfiniteCurve{tf->numPoints, tf->distribution, tf->coef};
   in.degenerate = c.beg == c.end && c.type == geo::CurveType::Line;
   in.recombineParity = parityOf(c.tag);
   return meshWithPointSizes(in, curve, model.point(c.beg), model.point(c.end), s, modelSize, c.tag);
@@ -214,7 +213,8 @@ void meshCurves(const geo::Model& model, Mesh& mesh, const CurveMeshSettings& s,
   // recombined surfaces get an even number of elements (a multiple of 4 for 2).
   std::set<int> recombined;
   for (const auto& [tag, sf] : model.surfaces())
-    if (s.recombinationAlgorithm != 0 && (sf.recombine || s.recombineAll))
+    if (s.recombinationAlgorithm != 0 &&
+        (model.attributes().surface(tag).recombine || s.recombineAll))
       for (int c : sf.curves) recombined.insert(std::abs(c));
   const ParityOf parityOf = [&](int tag) {
     return recombined.count(tag) ? (s.recombinationAlgorithm == 2 ? 2 : 1) : 0;
@@ -230,14 +230,14 @@ void meshCurves(const geo::Model& model, Mesh& mesh, const CurveMeshSettings& s,
     }
     storeCurveMesh(mesh, tag, pointNode.at(c.beg), pointNode.at(c.end), m, nextNode, nextElement);
     // ReverseMesh: the same lines from the end point back to the begin point.
-    if (c.reverseMesh) {
+    if (model.attributes().curve(tag).reverseMesh) {
       auto& nodes = mesh.entity(1, tag).block(kLineElement).nodes;
       std::reverse(nodes.begin(), nodes.end());
     }
   }
   // Compound Curve{...}: as Gmsh 4.8, the curves keep their own meshes and a discrete
   // curve of tag 100000 + the smallest one, meshed as one curve, joins them.
-  for (const geo::Compound& cp : model.compounds()) {
+  for (const geo::Compound& cp : model.attributes().compounds()) {
     if (cp.dim != 1 || cp.tags.empty()) continue;
     std::vector<int> curves;
     for (int c : cp.tags)

@@ -75,10 +75,10 @@ void Pipeline::checkImplemented(int dim) const {
         throw ScriptError(fmt::format(
             "3D boundary layers (BoundaryLayer Field = {}, volume {}) are not implemented yet",
             s.boundaryLayerFields.front(), tag));
-  if (dim >= 1 && !model.homologyRequests().empty())
+  if (dim >= 1 && !model.attributes().homologyRequests().empty())
     throw ScriptError(fmt::format(
         "{} computation (requested by the script, done after meshing) is not implemented yet",
-        model.homologyRequests().front().type));
+        model.attributes().homologyRequests().front().type));
   if (dim >= 2) checkBoundaryLayerEnds();
 }
 

@@ -80,14 +80,14 @@ void syncEntities(const geo::Model& model, Mesh& mesh) {
     for (int s : v.surfaces)
       if (const MeshEntity* se = mesh.find(2, std::abs(s))) e.box.add(se->box);
   }
-  for (const auto& [key, g] : model.physicals()) {
+  for (const auto& [key, g] : model.tables().physicals.all()) {
     // As Gmsh, a group ignores the tags of entities that do not exist.
     std::vector<int> ents;
     for (int t : g.entities)
       if (mesh.find(g.dim, std::abs(t))) ents.push_back(t);
     mesh.addPhysical(g.dim, g.tag, ents, g.name);
   }
-  for (const auto& [key, name] : model.entityNames())
+  for (const auto& [key, name] : model.tables().physicals.entityNames())
     if (MeshEntity* e = mesh.find(key.first, key.second)) e->name = name;
 }
 

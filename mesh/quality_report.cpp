@@ -11,15 +11,15 @@ std::string progressPrefix(size_t index, size_t count) {
   return count > 1 ? fmt::format("[{:3d}%] ", int(100 * index / count)) : std::string();
 }
 
-std::string surfaceProgress(const geo::Surface& s, const SurfaceMeshSettings& settings,
-                            size_t index, size_t count) {
+std::string surfaceProgress(const geo::Surface& s, const geo::SurfaceAttributes& a,
+                            const SurfaceMeshSettings& settings, size_t index, size_t count) {
   std::string what;
   if (s.extrude && s.extrude->layers.enabled) {
     what = "Extruded";
-  } else if (s.transfinite) {
+  } else if (a.transfinite) {
     what = "Transfinite";
   } else {
-    const int algo = s.meshAlgorithm > 0 ? s.meshAlgorithm : settings.algorithm;
+    const int algo = a.meshAlgorithm > 0 ? a.meshAlgorithm : settings.algorithm;
     const char* name = algo == 5   ? "Delaunay"
                        : algo == 1 ? "MeshAdapt"
                        : algo == 8 ? "Frontal-Delaunay for Quads"

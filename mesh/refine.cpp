@@ -105,7 +105,7 @@ std::vector<Tag> curveEdgeNodes(const geo::Model* model, MeshEntity& e, bool lin
   bool reversed = false;
   if (!linear && hasCurve(model, e)) {
     g = model->curveGeom(e.tag);
-    reversed = model->curve(e.tag).reverseMesh;
+    reversed = model->attributes().curve(e.tag).reverseMesh;
   }
   const size_t n = L.size();
   auto paramOf = [&](Tag t, size_t i, int end) {

@@ -52,8 +52,9 @@ void warnAlgorithmFallbacks(const geo::Model& model, const SurfaceMeshSettings& 
                             Log& log) {
   std::set<std::string> warned;
   for (const auto& [tag, s] : model.surfaces()) {
-    if ((s.extrude && s.extrude->layers.enabled) || s.transfinite) continue;
-    const int requested = requestedAlgorithm(s, settings);
+    const geo::SurfaceAttributes& a = model.attributes().surface(tag);
+    if ((s.extrude && s.extrude->layers.enabled) || a.transfinite) continue;
+    const int requested = requestedAlgorithm(a, settings);
     if (requested == 5 || requested == 6 || requested == 3) continue;  // (most surfaces)
     const bool plane = model.surfaceGeom(tag).kind == geo::SurfaceGeom::Kind::Plane;
     const AlgorithmChoice c = surfaceAlgorithm(requested, plane);
@@ -87,11 +88,12 @@ void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings
         const bool layered = s.extrude && s.extrude->layers.enabled;
         if (layered && !extrudedSurfaceReady(s, meshed)) continue;
         ctx.progress = progressPrefix(index, model.surfaces().size());
-        log.info(surfaceProgress(s, settings, index++, model.surfaces().size()));
-        const bool recombine = s.recombine || settings.recombineAll;
+        const geo::SurfaceAttributes& a = model.attributes().surface(tag);
+        log.info(surfaceProgress(s, a, settings, index++, model.surfaces().size()));
+        const bool recombine = a.recombine || settings.recombineAll;
         if (layered) {
           meshExtrudedSurface(ctx, s);
-        } else if (s.transfinite) {
+        } else if (a.transfinite) {
           meshTransfiniteSurface(ctx, s);
         } else if (recombine && settings.recombinationAlgorithm >= 2) {
           meshFullQuadSurface(ctx, s);

@@ -56,8 +56,8 @@ size_t meshFullQuadSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
 // ("[ 40%] Meshing surface 12 (Plane, Frontal-Delaunay)"), and the summary line after
 // meshing dimension dim (element counts, gamma min/mean, wall time): quality_report.cpp.
 std::string progressPrefix(size_t index, size_t count);
-std::string surfaceProgress(const geo::Surface& s, const SurfaceMeshSettings& settings,
-                            size_t index, size_t count);
+std::string surfaceProgress(const geo::Surface& s, const geo::SurfaceAttributes& a,
+                            const SurfaceMeshSettings& settings, size_t index, size_t count);
 std::string meshReport(const Mesh& mesh, int dim, double seconds);
 
 }  // namespace geovm::mesh

@@ -29,12 +29,13 @@ void meshVolumes(const geo::Model& model, Mesh& mesh, const VolumeMeshSettings& 
       log.infof("{}Meshing volume {} (extruded): {} elements", progress, tag, n);
       continue;
     }
-    if (v.transfinite) {
+    const geo::VolumeAttributes& a = model.attributes().volume(tag);
+    if (a.transfinite) {
       const size_t n = meshTransfiniteVolume(model, mesh, v, nextNode, nextElement);
       log.infof("{}Meshing volume {} (Transfinite): {} elements", progress, tag, n);
       continue;
     }
-    const int algorithm = v.meshAlgorithm > 0 ? v.meshAlgorithm : settings.algorithm;
+    const int algorithm = a.meshAlgorithm > 0 ? a.meshAlgorithm : settings.algorithm;
     if (algorithm != 1 && algorithm != 10 && !warnedAlgorithm) {
       log.warningf("3D mesh algorithm {} is not implemented yet: using Delaunay (1) instead",
                    algorithm);

@@ -264,8 +264,8 @@ void Repl::printEntities() {
   for (int d = 0; d < 4; ++d)
     out(fmt::format("{:<10}{}\n", std::string(kDims[d]) + ":", tagList(session_.model.tags(d))));
   static const char* const kKinds[] = {"Point", "Curve", "Surface", "Volume"};
-  if (!session_.model.physicals().empty()) out("Physical groups:\n");
-  for (const auto& [key, g] : session_.model.physicals()) {
+  if (!session_.tables.physicals.all().empty()) out("Physical groups:\n");
+  for (const auto& [key, g] : session_.tables.physicals.all()) {
     std::string ents;
     for (int e : g.entities) ents += fmt::format(" {}", e);
     out(fmt::format("  {} {}{}:{}\n", kKinds[g.dim], g.tag,

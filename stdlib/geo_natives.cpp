@@ -362,7 +362,7 @@ Value Delete(vm::VM& vm, Args a) {
 
 Value DeletePhysicals(vm::VM& vm, Args a) {
   decodeCommand(a);
-  Session::of(vm).model.removePhysicals();
+  Session::of(vm).tables.physicals.removeAll();
   return {};
 }
 
@@ -387,7 +387,7 @@ Value visibility(vm::VM& vm, Args a, bool visible) {
   CommandArgs c = decodeCommand(a);
   if (c.args.all || (c.operands.present && c.operands.size() == 1 && c.operands.item(0).isStr() &&
                      c.operands.item(0).str() == "*")) {
-    s.model.setAllVisible(visible);
+    s.tables.visibility.setAll(s.model, visible);
     return {};
   }
   std::vector<geo::DimTag> ents;
@@ -395,7 +395,7 @@ Value visibility(vm::VM& vm, Args a, bool visible) {
     auto e = selection(s, b, visible ? "Show" : "Hide");
     ents.insert(ents.end(), e.begin(), e.end());
   }
-  s.model.setVisibility(ents, visible);
+  s.tables.visibility.set(ents, visible);
   return {};
 }
 
@@ -446,7 +446,7 @@ Value physicalCommand(vm::VM& vm, Args a, int dim) {
   if (c.tags.item(0).isStr()) {
     name = c.tags.item(0).str();
     tag = c.tags.size() == 2 ? int(vm::toNumber(c.tags.item(1), what))
-                             : s.model.physicalTagForName(dim, name);
+                             : s.tables.physicals.tagForName(dim, name);
   } else {
     if (c.tags.size() == 2)
       throw ScriptError(fmt::format("{}: the name comes first: ({}\"name\", tag)", what, ""));
@@ -460,7 +460,7 @@ Value physicalCommand(vm::VM& vm, Args a, int dim) {
   geo::PhysicalOp op = c.op == 2   ? geo::PhysicalOp::Add
                        : c.op == 3 ? geo::PhysicalOp::Remove
                                    : geo::PhysicalOp::Set;
-  s.model.setPhysical(dim, tag, ents, op, name);
+  s.tables.physicals.set(dim, tag, ents, op, name);
   return result(c, {});
 }
 

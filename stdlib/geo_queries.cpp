@@ -25,7 +25,7 @@ Value numbers(std::vector<double> v) { return Value::makeNumList(std::move(v)); 
 
 Value physicalQuery(Session& s, int dim, bool all, const Value& name, const Value& list) {
   std::vector<double> out;
-  const auto& groups = s.model.physicals();
+  const auto& groups = s.tables.physicals.all();
   if (all) {
     for (const auto& [key, g] : groups)
       if (key.first == dim) out.push_back(key.second);

@@ -57,7 +57,8 @@ Value TransfiniteCurve(vm::VM& vm, Args a) {
       throw ScriptError(fmt::format("Transfinite Curve: {} needs one number", k.name));
     coef = v[0];
   }
-  warnMissing(s, s.model.setTransfiniteCurve(argTags(s, c, 1, what), n, dist, coef), "curve");
+  warnMissing(s, s.tables.mesh.setTransfiniteCurve(s.model, argTags(s, c, 1, what), n, dist, coef),
+              "curve");
   return {};
 }
 
@@ -82,7 +83,7 @@ Value TransfiniteSurface(vm::VM& vm, Args a) {
       s.log.warningf("Unknown surface {}", t);
       continue;
     }
-    s.model.setTransfiniteSurface(t, arrangement, corners);
+    s.tables.mesh.setTransfiniteSurface(s.model, t, arrangement, corners);
   }
   return {};
 }
@@ -100,7 +101,7 @@ Value TransfiniteVolume(vm::VM& vm, Args a) {
       s.log.warningf("Unknown volume {}", t);
       continue;
     }
-    s.model.setTransfiniteVolume(t, corners);
+    s.tables.mesh.setTransfiniteVolume(s.model, t, corners);
   }
   return {};
 }
@@ -116,15 +117,15 @@ Value perEntity(vm::VM& vm, Args a, int dim, const char* what) {
       continue;
     }
     if (p.starts_with("Recombine"))
-      s.model.setRecombine(dim, t, true, rhsNumber(c, 45., what));
+      s.tables.mesh.setRecombine(s.model, dim, t, true, rhsNumber(c, 45., what));
     else if (p == "MeshAlgorithm Surface")
-      s.model.setMeshAlgorithm(t, int(rhsNumber(c, 0, what)));
+      s.tables.mesh.setMeshAlgorithm(s.model, t, int(rhsNumber(c, 0, what)));
     else if (p == "MeshSizeFromBoundary Surface")
-      s.model.setMeshSizeFromBoundary(t, int(rhsNumber(c, 0, what)));
+      s.tables.mesh.setMeshSizeFromBoundary(s.model, t, int(rhsNumber(c, 0, what)));
     else if (p == "Smoother Surface")
-      s.model.setSmoothing(t, int(rhsNumber(c, 0, what)));
+      s.tables.mesh.setSmoothing(s.model, t, int(rhsNumber(c, 0, what)));
     else if (p.starts_with("ReverseMesh"))
-      s.model.setReverseMesh(dim, std::abs(t), true);
+      s.tables.mesh.setReverseMesh(s.model, dim, std::abs(t), true);
   }
   return {};
 }
@@ -198,11 +199,12 @@ Value periodic(vm::VM& vm, Args a, int dim, const char* what) {
   if (c.tags.present) {
     // Periodic Surface s {curves} = m {master curves}: the surfaces and their curves.
     if (const ClausePart* b = c.clause("Boundary"))
-      s.model.addPeriodic(dim - 1, c.args.ints(what), b->args.ints(what), {});
-    s.model.addPeriodic(dim, {entityTag(c, what)}, c.rhs.ints(what), {});
+      s.tables.mesh.addPeriodic(s.model, dim - 1, c.args.ints(what), b->args.ints(what), {});
+    s.tables.mesh.addPeriodic(s.model, dim, {entityTag(c, what)}, c.rhs.ints(what), {});
     return {};
   }
-  s.model.addPeriodic(dim, c.args.ints(what), c.rhs.ints(what), periodicAffine(c, what));
+  s.tables.mesh.addPeriodic(s.model, dim, c.args.ints(what), c.rhs.ints(what),
+                            periodicAffine(c, what));
   return {};
 }
 
@@ -215,7 +217,7 @@ Value embed(vm::VM& vm, Args a, int dim, int hostDim, const char* what) {
   std::vector<int> host = c.rhs.ints(what);
   if (host.size() != 1)
     throw ScriptError(fmt::format("{} needs one {}", what, hostDim == 2 ? "surface" : "volume"));
-  s.model.embed(dim, c.args.ints(what), hostDim, host[0]);
+  s.tables.mesh.embed(s.model, dim, c.args.ints(what), hostDim, host[0]);
   return {};
 }
 
@@ -228,7 +230,7 @@ Value SurfaceInVolume(vm::VM& vm, Args a) { return embed(vm, a, 2, 3, "Surface I
 Value compound(vm::VM& vm, Args a, int dim) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
-  s.model.addCompound(dim, argTags(s, c, dim, "Compound"));
+  s.tables.mesh.addCompound(dim, argTags(s, c, dim, "Compound"));
   return {};
 }
 
@@ -303,7 +305,7 @@ Value HomologyCmd(vm::VM& vm, Args a) {
     r.domain = c.operands.ints(what.c_str());
     r.split = false;
   }
-  s.model.addHomologyRequest(std::move(r));
+  s.tables.mesh.addHomologyRequest(std::move(r));
   return {};
 }
 

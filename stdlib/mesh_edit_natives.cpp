@@ -107,8 +107,7 @@ Value RecombineMesh(vm::VM& vm, Args) {
   std::optional<geo::SurfaceGeom> g;
   for (mesh::MeshEntity& e : s.mesh.entities()) {
     if (e.dim != 2) continue;
-    const double angle =
-        s.model.surfaces().count(e.tag) ? s.model.surface(e.tag).recombineAngle : 45.0;
+    const double angle = s.tables.mesh.surface(e.tag).recombineAngle;  // 45 if unset
     mesh::RecombineStats st = mesh::recombineTriangles(e, nodes.coords(), fixed,
                                                        algo == 1 || algo == 3 ? 1 : 0, angle, next);
     if (st.quads)

@@ -56,14 +56,14 @@ void selectItem(Session& s, const Item& it, std::vector<geo::DimTag>& out, const
   }
   std::vector<int> groups;
   if (it.list.all) {
-    for (const auto& [key, g] : s.model.physicals())
+    for (const auto& [key, g] : s.tables.physicals.all())
       if (key.first == dim) groups.push_back(key.second);
   } else {
     groups = it.list.ints(what);
   }
   for (int g : groups) {
-    auto f = s.model.physicals().find({dim, g});
-    if (f == s.model.physicals().end()) continue;
+    auto f = s.tables.physicals.all().find({dim, g});
+    if (f == s.tables.physicals.all().end()) continue;
     for (int t : f->second.entities) out.push_back({dim, std::abs(t)});
   }
 }

@@ -34,7 +34,7 @@ void syncOccEntities(Session& s) {
     added.insert({e.dim, e.tag});
   }
   // As Gmsh, a group ignores the tags of entities that do not exist.
-  for (const auto& [key, g] : s.model.physicals()) {
+  for (const auto& [key, g] : s.tables.physicals.all()) {
     std::vector<int> ents;
     for (int t : g.entities)
       if (added.count({g.dim, std::abs(t)})) ents.push_back(t);
@@ -42,7 +42,7 @@ void syncOccEntities(Session& s) {
   }
   for (const auto& [dt, name] : s.occ.names())
     if (added.count({dt.dim, dt.tag})) s.mesh.find(dt.dim, dt.tag)->name = name;
-  for (const auto& [key, name] : s.model.entityNames())
+  for (const auto& [key, name] : s.tables.physicals.entityNames())
     if (added.count(key)) s.mesh.find(key.first, key.second)->name = name;
 }
 

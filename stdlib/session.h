@@ -90,11 +90,14 @@ class Session {
   void clearModel();
 
   // --- The model, the mesh and what meshing reads.
-  geo::Model model;         // the built-in kernel's model (stdlib/geo_natives.cpp)
-  mesh::Mesh mesh;          // entities and mesh (meshTo, save, mergeDataFile)
-  geo::occ::Kernel occ;     // the OpenCASCADE kernel's entities (stdlib/occ_natives.cpp)
-  bool occFactory = false;  // SetFactory("OpenCASCADE") is in effect
-  int meshedDim = -1;       // the dimension `mesh` was meshed to (-1: not meshed)
+  // What scripts attach to both kernels' entities by (dim, tag): mesh attributes,
+  // physical groups and names, visibility (geometry/entity_tables.h).
+  geo::EntityTables tables;
+  geo::Model model{tables};  // the built-in kernel's model (stdlib/geo_natives.cpp)
+  mesh::Mesh mesh;           // entities and mesh (meshTo, save, mergeDataFile)
+  geo::occ::Kernel occ;      // the OpenCASCADE kernel's entities (stdlib/occ_natives.cpp)
+  bool occFactory = false;   // SetFactory("OpenCASCADE") is in effect
+  int meshedDim = -1;        // the dimension `mesh` was meshed to (-1: not meshed)
   // Mesh size fields as defined by scripts (stdlib/field_natives.cpp), compiled for
   // the meshers by the meshing pipeline (mesh/mesh_model.cpp).
   mesh::FieldDefinitions fields;

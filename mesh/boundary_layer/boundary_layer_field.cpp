@@ -103,7 +103,8 @@ std::vector<int> boundaryLayerCurves(const geo::Model& model, const BoundaryLaye
   auto curvesOf = [&](int s) {
     std::vector<int> cs;
     for (int c : model.surfaces().at(s).curves) cs.push_back(std::abs(c));
-    if (auto e = model.embedded().find({2, s}); e != model.embedded().end())
+    if (auto e = model.attributes().embedded().find({2, s});
+        e != model.attributes().embedded().end())
       for (const geo::DimTag& d : e->second)
         if (d.dim == 1) cs.push_back(std::abs(d.tag));
     return cs;

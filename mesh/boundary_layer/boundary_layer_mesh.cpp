@@ -120,7 +120,8 @@ class LayerBuilder {
 void LayerBuilder::collectEdges(const BoundaryLayerSpec& bl, const std::vector<int>& blCurves) {
   // As Gmsh: the embedded curves first, then the boundary's.
   std::vector<int> curves;
-  if (auto e = dom_.model.embedded().find({2, dom_.surface}); e != dom_.model.embedded().end())
+  if (auto e = dom_.model.attributes().embedded().find({2, dom_.surface});
+      e != dom_.model.attributes().embedded().end())
     for (const geo::DimTag& d : e->second)
       if (d.dim == 1) curves.push_back(std::abs(d.tag));
   for (int c : dom_.model.surfaces().at(dom_.surface).curves) curves.push_back(std::abs(c));

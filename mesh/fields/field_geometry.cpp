@@ -231,8 +231,8 @@ EntitySet entitySet(const FieldReader& r) {
       s.tags[dim].insert(t);
       if (boundary) addBoundary(m, dim, t, s.tags);
       if (!embedded || dim < 2) continue;
-      auto it = m.embedded().find({dim, t});
-      if (it == m.embedded().end()) continue;
+      auto it = m.attributes().embedded().find({dim, t});
+      if (it == m.attributes().embedded().end()) continue;
       for (const geo::DimTag& d : it->second) {
         s.tags[d.dim].insert(d.tag);
         addBoundary(m, d.dim, d.tag, s.tags);
@@ -293,7 +293,8 @@ class ExtendNode : public FieldNode {
         else
           r.ctx.warn(fmt::format("Unknown {} {}", dim == 2 ? "surface" : "volume", t));
         if (embedded)
-          if (auto it = m.embedded().find({dim, t}); it != m.embedded().end())
+          if (auto it = m.attributes().embedded().find({dim, t});
+              it != m.attributes().embedded().end())
             for (const geo::DimTag& d : it->second)
               if (d.dim == dim - 1) bnd.push_back(d.tag);
         std::vector<const Boundary*>& use = uses_[{dim, t}];

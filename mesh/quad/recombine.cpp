@@ -263,8 +263,8 @@ void recombineSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   // Edges of embedded curves stay edges.
   std::unordered_set<uint64_t> fixedEdges;
   auto key = [](Tag a, Tag b) { return uint64_t(std::min(a, b)) << 32 ^ uint64_t(std::max(a, b)); };
-  auto emb = ctx.model.embedded().find({2, s.tag});
-  if (emb != ctx.model.embedded().end())
+  auto emb = ctx.model.attributes().embedded().find({2, s.tag});
+  if (emb != ctx.model.attributes().embedded().end())
     for (const geo::DimTag& d : emb->second)
       if (d.dim == 1)
         if (const MeshEntity* ce = ctx.mesh.find(1, std::abs(d.tag)))
@@ -275,7 +275,8 @@ void recombineSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   const int algo = ctx.settings.recombinationAlgorithm;
   const bool blossom = algo == 1 || algo == 3;
   RecombineStats st =
-      recombineTriangles(e, coords, fixed, blossom ? 1 : 0, s.recombineAngle, ctx.nextElement);
+      recombineTriangles(e, coords, fixed, blossom ? 1 : 0,
+                         ctx.model.attributes().surface(s.tag).recombineAngle, ctx.nextElement);
   geo::SurfaceGeom g = ctx.model.surfaceGeom(s.tag);
   smoothSurface(e, coords, &g, kQuadSmoothingSweeps * ctx.settings.smoothing);
   quadStatistics(e, coords, st);

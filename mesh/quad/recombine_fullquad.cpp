@@ -89,8 +89,9 @@ size_t meshFullQuadSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
     });
   };
   const int algo = ctx.settings.recombinationAlgorithm;
-  RecombineStats st = recombineTriangles(e, pointers(), nullptr, algo == 3 ? 1 : 0,
-                                         s.recombineAngle, ctx.nextElement);
+  RecombineStats st =
+      recombineTriangles(e, pointers(), nullptr, algo == 3 ? 1 : 0,
+                         ctx.model.attributes().surface(s.tag).recombineAngle, ctx.nextElement);
   quadStatistics(e, pointers(), st);
   if (algo == 3) ctx.log.info(ctx.progress + blossomReport(st));
   ctx.log.info(ctx.progress + recombineReport(st, algo == 3));

@@ -154,7 +154,7 @@ NormalAt surfaceNormal(const SurfaceMeshContext& ctx, const geo::Surface& s,
 void orientSurfaceMesh(const SurfaceMeshContext& ctx, const geo::Surface& s,
                        const geo::SurfaceGeom& geom, MeshEntity& e, const CoordsOf& coords) {
   orientSurfaceElements(e, coords, surfaceNormal(ctx, s, geom));
-  if (s.reverseMesh) reverseSurfaceElements(e);
+  if (ctx.model.attributes().surface(s.tag).reverseMesh) reverseSurfaceElements(e);
 }
 
 }  // namespace geovm::mesh

@@ -258,7 +258,8 @@ void makeElements(SurfaceMeshContext& ctx, MeshEntity& e, const Grid& g, bool fo
 Sides transfiniteSides(const geo::Model& model, const Mesh& mesh, const geo::Surface& s,
                        bool& fourSided) {
   std::vector<Tag> corners;
-  for (int p : s.transfinite->corners) corners.push_back(pointNode(mesh, p));
+  for (int p : model.attributes().surface(s.tag).transfinite->corners)
+    corners.push_back(pointNode(mesh, p));
   if (corners.empty()) corners = automaticCorners(model, mesh, s);
   if (corners.size() != 3 && corners.size() != 4)
     throw ScriptError(fmt::format("Surface {} is transfinite but has {} corner{}", s.tag,
@@ -344,9 +345,11 @@ size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   else
     interpolate(g, sd, U, X, geom, fourSided);
 
-  int sweeps = s.smoothing > 0
-                   ? s.smoothing
-                   : (s.smoothing < 0 && ctx.settings.smoothing > 1 ? ctx.settings.smoothing : 0);
+  const geo::SurfaceAttributes& attrs = ctx.model.attributes().surface(s.tag);
+  int sweeps =
+      attrs.smoothing > 0
+          ? attrs.smoothing
+          : (attrs.smoothing < 0 && ctx.settings.smoothing > 1 ? ctx.settings.smoothing : 0);
   if (fourSided && sweeps > 0) smooth(g, sweeps, geom);
   if (triangleGrid && sweeps > 0) smoothTriangleGrid(g, sweeps, geom);
 
@@ -359,11 +362,11 @@ size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
       e.addNode(ctx.nextNode, g.xyz[k].x(), g.xyz[k].y(), g.xyz[k].z(), g.uv[k].data());
       g.tag[k] = ctx.nextNode++;
     }
-  const bool quads = s.recombine || ctx.settings.recombineAll;
+  const bool quads = attrs.recombine || ctx.settings.recombineAll;
   if (triangleGrid)
-    makeTriangleGridElements(ctx, e, g, quads, arrangementCode(s.transfinite->arrangement));
+    makeTriangleGridElements(ctx, e, g, quads, arrangementCode(attrs.transfinite->arrangement));
   else
-    makeElements(ctx, e, g, fourSided, quads, arrangementCode(s.transfinite->arrangement));
+    makeElements(ctx, e, g, fourSided, quads, arrangementCode(attrs.transfinite->arrangement));
 
   std::unordered_map<Tag, geo::Vec3> where;
   for (size_t k = 0; k < cells; ++k) where.emplace(g.tag[k], g.xyz[k]);

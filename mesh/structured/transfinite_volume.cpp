@@ -85,7 +85,7 @@ int placeFace(OrientedFace& f, const std::array<Tag, 8>& s) {
 std::vector<Tag> blockCorners(const geo::Model& model, const Mesh& mesh, const geo::Volume& v,
                               const std::vector<OrientedFace>& faces) {
   std::vector<Tag> corners;
-  for (int p : *v.transfinite) corners.push_back(pointNode(mesh, p));
+  for (int p : *model.attributes().volume(v.tag).transfinite) corners.push_back(pointNode(mesh, p));
   if (!corners.empty()) return corners;
   const OrientedFace* first = nullptr;
   for (const auto& f : faces)
@@ -198,7 +198,7 @@ size_t meshTransfiniteVolume(const geo::Model& model, Mesh& mesh, const geo::Vol
   std::vector<OrientedFace> faces;
   for (int s : v.surfaces) {
     const geo::Surface& surf = model.surface(s);
-    if (!surf.transfinite)
+    if (!model.attributes().surface(surf.tag).transfinite)
       throw ScriptError(
           fmt::format("Surface {} of transfinite volume {} is not transfinite", s, v.tag));
     OrientedFace f;

@@ -142,8 +142,8 @@ VolumePLC volumePLC(const geo::Model& model, const Mesh& mesh, const geo::Volume
     b.addSurface(*e, uses[tag] == 1, v.tag);
     uses[tag] = 0;
   }
-  auto emb = model.embedded().find({3, v.tag});
-  if (emb != model.embedded().end()) {
+  auto emb = model.attributes().embedded().find({3, v.tag});
+  if (emb != model.attributes().embedded().end()) {
     for (const geo::DimTag& d : emb->second) {
       const MeshEntity* e = mesh.find(d.dim, d.tag);
       if (!e) continue;

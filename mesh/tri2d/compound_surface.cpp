@@ -38,7 +38,7 @@ std::vector<int> members(const geo::Model& model, const geo::Compound& c) {
 // Curve -> the discrete curve of its `Compound Curve` (100000 + the smallest member).
 std::map<int, int> compoundCurveOf(const geo::Model& model) {
   std::map<int, int> out;
-  for (const geo::Compound& c : model.compounds()) {
+  for (const geo::Compound& c : model.attributes().compounds()) {
     if (c.dim != 1) continue;
     std::vector<int> curves;
     for (int t : c.tags)
@@ -224,8 +224,8 @@ size_t meshCompound(SurfaceMeshContext& ctx, const std::vector<int>& ms, size_t 
   DiscreteDomain dom(ctx, patch, *param);
   for (int c : boundary) dom.addCurve(c, true);
   for (int m : ms) {
-    auto it = ctx.model.embedded().find({2, m});
-    if (it == ctx.model.embedded().end()) continue;
+    auto it = ctx.model.attributes().embedded().find({2, m});
+    if (it == ctx.model.attributes().embedded().end()) continue;
     for (const geo::DimTag& e : it->second) {
       if (e.dim == 0) dom.addPoint(std::abs(e.tag), ctx.model.point(std::abs(e.tag)).lc);
       if (e.dim == 1) dom.addCurve(std::abs(e.tag), false);
@@ -314,7 +314,7 @@ size_t meshCompound(SurfaceMeshContext& ctx, const std::vector<int>& ms, size_t 
 }  // namespace
 
 bool isCompoundMember(const geo::Model& model, int tag) {
-  for (const geo::Compound& c : model.compounds())
+  for (const geo::Compound& c : model.attributes().compounds())
     if (c.dim == 2 && members(model, c).size() > 0 &&
         std::find_if(c.tags.begin(), c.tags.end(), [tag](int t) { return std::abs(t) == tag; }) !=
             c.tags.end())
@@ -324,7 +324,7 @@ bool isCompoundMember(const geo::Model& model, int tag) {
 
 size_t meshCompoundSurfaces(SurfaceMeshContext& ctx) {
   std::vector<std::vector<int>> todo;
-  for (const geo::Compound& c : ctx.model.compounds())
+  for (const geo::Compound& c : ctx.model.attributes().compounds())
     if (c.dim == 2) {
       std::vector<int> ms = members(ctx.model, c);
       if (!ms.empty()) todo.push_back(std::move(ms));

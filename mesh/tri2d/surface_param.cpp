@@ -187,8 +187,8 @@ void Domain::addEmbedded() {
   // As Gmsh, a compound's members are meshed without their embedded entities: the
   // compound's mesh gets them (compound_surface.h).
   if (isCompoundMember(ctx_.model, s_.tag)) return;
-  auto it = ctx_.model.embedded().find({2, s_.tag});
-  if (it == ctx_.model.embedded().end()) return;
+  auto it = ctx_.model.attributes().embedded().find({2, s_.tag});
+  if (it == ctx_.model.attributes().embedded().end()) return;
   for (const geo::DimTag& e : it->second) {
     if (e.dim == 0) {
       const MeshEntity* pe = ctx_.mesh.find(0, std::abs(e.tag));
@@ -371,8 +371,9 @@ size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   for (size_t i = 0; i + 1 < dom.in.xy.size(); i += 2)
     dom.in.xy[i] *= k.su, dom.in.xy[i + 1] *= k.sv;
 
-  Tri2DOptions opt = surfaceKernelOptions(settings, requestedAlgorithm(s, settings), plane,
-                                          s.meshSizeFromBoundary);
+  const geo::SurfaceAttributes& attrs = ctx.model.attributes().surface(s.tag);
+  Tri2DOptions opt = surfaceKernelOptions(settings, requestedAlgorithm(attrs, settings), plane,
+                                          attrs.meshSizeFromBoundary);
   // Members of a compound surface are meshed finer (Mesh.CompoundMeshSizeFactor): the
   // compound's parametrisation is made from their mesh.
   const bool member = isCompoundMember(ctx.model, s.tag);
@@ -401,7 +402,7 @@ size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
     };
   // Gmsh orients a surface's triangles along its normal: a plane surface's is that of its
   // outer curve loop, a curved one's du x dv (counter-clockwise in (u, v)).
-  const bool flip = ((plane && dom.outerArea2 < 0)) != s.reverseMesh;
+  const bool flip = ((plane && dom.outerArea2 < 0)) != attrs.reverseMesh;
   if (!settings.boundaryLayers.empty() &&
       !surfaceLayerCurves(ctx.model, settings.boundaryLayers, s.tag, ctx.log).empty()) {
     if (!plane)
@@ -409,7 +410,7 @@ size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
           fmt::format("Surface {}: 2D boundary layers (BoundaryLayer Field) on a curved surface "
                       "are not implemented yet",
                       s.tag));
-    if ((s.recombine || settings.recombineAll) && settings.recombinationAlgorithm >= 2)
+    if ((attrs.recombine || settings.recombineAll) && settings.recombinationAlgorithm >= 2)
       throw ScriptError(
           fmt::format("Surface {}: 2D boundary layers (BoundaryLayer Field) with full-quad "
                       "recombination (Mesh.RecombinationAlgorithm {}) are not implemented yet",

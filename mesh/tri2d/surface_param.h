@@ -23,8 +23,9 @@ struct AlgorithmChoice {
 AlgorithmChoice surfaceAlgorithm(int requested, bool plane);
 
 // The algorithm value surface s asks for (its own, else Mesh.Algorithm).
-inline int requestedAlgorithm(const geo::Surface& s, const SurfaceMeshSettings& settings) {
-  return s.meshAlgorithm > 0 ? s.meshAlgorithm : settings.algorithm;
+inline int requestedAlgorithm(const geo::SurfaceAttributes& a,
+                              const SurfaceMeshSettings& settings) {
+  return a.meshAlgorithm > 0 ? a.meshAlgorithm : settings.algorithm;
 }
 
 // The kernel's options for a surface asking for algorithm `requested` (sizes, bounds,

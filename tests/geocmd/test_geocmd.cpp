@@ -77,32 +77,32 @@ TEST(GeoNatives, MeshingAttributes) {
            "Point{5} In Surface{1};\n"
            "ReverseMesh Curve{4};\n");
   const geo::Model& m = t.s.model;
-  ASSERT_TRUE(m.curve(1).transfinite.has_value());
-  EXPECT_EQ(m.curve(1).transfinite->numPoints, 11);
-  EXPECT_EQ(m.curve(1).transfinite->distribution, 1);
-  EXPECT_DOUBLE_EQ(m.curve(1).transfinite->coef, 1.2);
-  EXPECT_EQ(m.curve(3).transfinite->distribution, -1);  // set on the reversed curve
-  EXPECT_EQ(m.curve(2).transfinite->distribution, 2);
-  ASSERT_TRUE(m.surface(1).transfinite.has_value());
-  EXPECT_EQ(m.surface(1).transfinite->arrangement, "Alternate");
-  EXPECT_EQ(m.surface(1).transfinite->corners, (std::vector<int>{1, 2, 3, 4}));
-  EXPECT_TRUE(m.surface(1).recombine);
-  EXPECT_DOUBLE_EQ(m.surface(1).recombineAngle, 30);
-  EXPECT_EQ(m.surface(1).meshAlgorithm, 8);
-  EXPECT_EQ(m.surface(1).smoothing, 4);
+  ASSERT_TRUE(m.attributes().curve(1).transfinite.has_value());
+  EXPECT_EQ(m.attributes().curve(1).transfinite->numPoints, 11);
+  EXPECT_EQ(m.attributes().curve(1).transfinite->distribution, 1);
+  EXPECT_DOUBLE_EQ(m.attributes().curve(1).transfinite->coef, 1.2);
+  EXPECT_EQ(m.attributes().curve(3).transfinite->distribution, -1);  // set on the reversed curve
+  EXPECT_EQ(m.attributes().curve(2).transfinite->distribution, 2);
+  ASSERT_TRUE(m.attributes().surface(1).transfinite.has_value());
+  EXPECT_EQ(m.attributes().surface(1).transfinite->arrangement, "Alternate");
+  EXPECT_EQ(m.attributes().surface(1).transfinite->corners, (std::vector<int>{1, 2, 3, 4}));
+  EXPECT_TRUE(m.attributes().surface(1).recombine);
+  EXPECT_DOUBLE_EQ(m.attributes().surface(1).recombineAngle, 30);
+  EXPECT_EQ(m.attributes().surface(1).meshAlgorithm, 8);
+  EXPECT_EQ(m.attributes().surface(1).smoothing, 4);
   EXPECT_DOUBLE_EQ(m.point(1).lc, 0.05);
   EXPECT_DOUBLE_EQ(m.point(3).lc, 0.1);
-  EXPECT_TRUE(m.curve(4).reverseMesh);
-  auto emb = m.embedded().find({2, 1});
-  ASSERT_NE(emb, m.embedded().end());
+  EXPECT_TRUE(m.attributes().curve(4).reverseMesh);
+  auto emb = m.attributes().embedded().find({2, 1});
+  ASSERT_NE(emb, m.attributes().embedded().end());
   ASSERT_EQ(emb->second.size(), 1u);
   EXPECT_EQ(emb->second[0], (geo::DimTag{0, 5}));
 }
 
 TEST(GeoNatives, PeriodicWithTranslation) {
   Script t(square() + "Periodic Curve{3} = {1} Translate{0, 1, 0};\n");
-  ASSERT_EQ(t.s.model.periodic().size(), 1u);
-  const geo::PeriodicLink& p = t.s.model.periodic()[0];
+  ASSERT_EQ(t.s.model.attributes().periodic().size(), 1u);
+  const geo::PeriodicLink& p = t.s.model.attributes().periodic()[0];
   EXPECT_EQ(p.slave, 3);
   EXPECT_EQ(p.master, 1);
   ASSERT_EQ(p.affine.size(), 16u);
@@ -223,7 +223,7 @@ TEST(GeoCommands, RecordsHomologyRequests) {
       "Cohomology {{7}, {8}};\n"
       "Betti;\n"
       "PolarSphere(1) = {1, 2};\n");
-  const auto& r = t.s.model.homologyRequests();
+  const auto& r = t.s.model.attributes().homologyRequests();
   ASSERT_EQ(r.size(), 3u);
   EXPECT_EQ(r[0].type, "Homology");
   EXPECT_EQ(r[0].dims, (std::vector<int>{0, 1}));

@@ -26,7 +26,7 @@ void spGeo(Model& m) {
   m.addCurve(4, CurveType::Line, {7, 1});
   m.addCurveLoop(1, {1, 2, 3, 4});
   m.addPlaneSurface(1, {1});
-  m.setPhysical(1, 10, {1, 2}, PhysicalOp::Set);
+  m.tables().physicals.set(1, 10, {1, 2}, PhysicalOp::Set);
 }
 
 }  // namespace
@@ -42,7 +42,7 @@ TEST(Commands, SplitCurve) {
   EXPECT_EQ(m.newTag(TagKind::Curve, s), 13);
   EXPECT_EQ(m.surface(1).curves, (std::vector<int>{11, 12, 2, 3, 4}));
   EXPECT_EQ(m.tags(1), (std::vector<int>{2, 3, 4, 11, 12}));
-  EXPECT_EQ(m.physicals().at({1, 10}).entities, (std::vector<int>{11, 12, 2}));
+  EXPECT_EQ(m.tables().physicals.all().at({1, 10}).entities, (std::vector<int>{11, 12, 2}));
   EXPECT_EQ(m.curve(11).ctrl, (std::vector<int>{1, 2, 3}));
   EXPECT_EQ(m.curve(12).ctrl, (std::vector<int>{3, 4, 5}));
 }
@@ -150,29 +150,29 @@ TEST(Commands, ExtrusionLayersAreRecorded) {
 TEST(Commands, MeshAttributes) {
   Model m;
   spGeo(m);
-  EXPECT_TRUE(m.setTransfiniteCurve({-1, 2}, 10, 1, 1.2).empty());
-  EXPECT_EQ(m.curve(1).transfinite->distribution, -1);
-  EXPECT_EQ(m.curve(2).transfinite->distribution, 1);
-  EXPECT_EQ(m.curve(2).transfinite->numPoints, 10);
-  EXPECT_EQ(m.setTransfiniteCurve({99}, 10, 1, 1.), (std::vector<int>{99}));
-  m.setTransfiniteSurface(1, "Alternate", {1, 5, 6, 7});
-  EXPECT_EQ(m.surface(1).transfinite->corners, (std::vector<int>{1, 5, 6, 7}));
-  m.setRecombine(2, 1, true);
-  EXPECT_TRUE(m.surface(1).recombine);
+  EXPECT_TRUE(m.tables().mesh.setTransfiniteCurve(m, {-1, 2}, 10, 1, 1.2).empty());
+  EXPECT_EQ(m.attributes().curve(1).transfinite->distribution, -1);
+  EXPECT_EQ(m.attributes().curve(2).transfinite->distribution, 1);
+  EXPECT_EQ(m.attributes().curve(2).transfinite->numPoints, 10);
+  EXPECT_EQ(m.tables().mesh.setTransfiniteCurve(m, {99}, 10, 1, 1.), (std::vector<int>{99}));
+  m.tables().mesh.setTransfiniteSurface(m, 1, "Alternate", {1, 5, 6, 7});
+  EXPECT_EQ(m.attributes().surface(1).transfinite->corners, (std::vector<int>{1, 5, 6, 7}));
+  m.tables().mesh.setRecombine(m, 2, 1, true);
+  EXPECT_TRUE(m.attributes().surface(1).recombine);
   EXPECT_EQ(m.setMeshSize({1, 2}, 0.25), std::vector<int>{});
   EXPECT_EQ(m.point(2).lc, 0.25);
   std::vector<double> aff{1, 0, 0, 0, 0, 1, 0, 3, 0, 0, 1, 0, 0, 0, 0, 1};
-  m.addPeriodic(1, {3}, {-2}, aff);
-  ASSERT_EQ(m.periodic().size(), 1u);
-  EXPECT_EQ(m.periodic()[0].master, -2);
-  EXPECT_EQ(m.periodic()[0].affine[7], 3);
-  m.embed(0, {3}, 2, 1);
-  EXPECT_EQ(m.embedded().at({2, 1}), (std::vector<DimTag>{{0, 3}}));
-  EXPECT_THROW(m.embed(0, {42}, 2, 1), ScriptError);
-  m.removeEmbedded({});
-  EXPECT_TRUE(m.embedded().empty());
-  m.setVisibility({{1, 2}}, false);
-  EXPECT_TRUE(m.hidden(1, 2));
-  m.setAllVisible(true);
-  EXPECT_FALSE(m.hidden(1, 2));
+  m.tables().mesh.addPeriodic(m, 1, {3}, {-2}, aff);
+  ASSERT_EQ(m.attributes().periodic().size(), 1u);
+  EXPECT_EQ(m.attributes().periodic()[0].master, -2);
+  EXPECT_EQ(m.attributes().periodic()[0].affine[7], 3);
+  m.tables().mesh.embed(m, 0, {3}, 2, 1);
+  EXPECT_EQ(m.attributes().embedded().at({2, 1}), (std::vector<DimTag>{{0, 3}}));
+  EXPECT_THROW(m.tables().mesh.embed(m, 0, {42}, 2, 1), ScriptError);
+  m.tables().mesh.removeEmbedded({});
+  EXPECT_TRUE(m.attributes().embedded().empty());
+  m.tables().visibility.set({{1, 2}}, false);
+  EXPECT_TRUE(m.tables().visibility.hidden(1, 2));
+  m.tables().visibility.setAll(m, true);
+  EXPECT_FALSE(m.tables().visibility.hidden(1, 2));
 }

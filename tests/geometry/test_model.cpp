@@ -214,33 +214,33 @@ TEST_F(Fixture, CurveLoopsAndHoles) {
 // Physical Point(8) = {1,2}; Physical Point(8) -= {1,2}; -> group 8 is gone.
 TEST_F(Fixture, PhysicalGroups) {
   unitSquare(m);
-  int a = m.physicalTagForName(1, "a");
-  m.setPhysical(1, a, {1}, PhysicalOp::Set, "a");
-  int b = m.physicalTagForName(1, "b");
-  m.setPhysical(1, b, {2}, PhysicalOp::Set, "b");
-  m.setPhysical(0, 20, {1}, PhysicalOp::Set);
-  int c = m.physicalTagForName(2, "c");
-  m.setPhysical(2, c, {}, PhysicalOp::Set, "c");
-  int a2 = m.physicalTagForName(1, "a");
-  m.setPhysical(1, a2, {3}, PhysicalOp::Add, "a");
+  int a = m.tables().physicals.tagForName(1, "a");
+  m.tables().physicals.set(1, a, {1}, PhysicalOp::Set, "a");
+  int b = m.tables().physicals.tagForName(1, "b");
+  m.tables().physicals.set(1, b, {2}, PhysicalOp::Set, "b");
+  m.tables().physicals.set(0, 20, {1}, PhysicalOp::Set);
+  int c = m.tables().physicals.tagForName(2, "c");
+  m.tables().physicals.set(2, c, {}, PhysicalOp::Set, "c");
+  int a2 = m.tables().physicals.tagForName(1, "a");
+  m.tables().physicals.set(1, a2, {3}, PhysicalOp::Add, "a");
   EXPECT_EQ(a, 1);
   EXPECT_EQ(b, 2);
   EXPECT_EQ(c, 21);
   EXPECT_EQ(a2, 1);
   EXPECT_EQ(m.newTag(TagKind::Region, s), 23);
-  EXPECT_EQ(m.physicals().at({1, 1}).entities, (std::vector<int>{1, 3}));
-  m.setPhysical(0, 7, {1}, PhysicalOp::Set);
+  EXPECT_EQ(m.tables().physicals.all().at({1, 1}).entities, (std::vector<int>{1, 3}));
+  m.tables().physicals.set(0, 7, {1}, PhysicalOp::Set);
   try {
-    m.setPhysical(0, 7, {3}, PhysicalOp::Set);
+    m.tables().physicals.set(0, 7, {3}, PhysicalOp::Set);
     FAIL();
   } catch (const ScriptError& e) {
     EXPECT_STREQ(e.what(), "Physical point 7 already exists");
   }
-  m.setPhysical(0, 8, {1, 2}, PhysicalOp::Set);
-  m.setPhysical(0, 8, {1, 2}, PhysicalOp::Remove);
-  EXPECT_EQ(m.physicals().count({0, 8}), 0u);
-  m.removePhysicals();
-  EXPECT_TRUE(m.physicals().empty());
+  m.tables().physicals.set(0, 8, {1, 2}, PhysicalOp::Set);
+  m.tables().physicals.set(0, 8, {1, 2}, PhysicalOp::Remove);
+  EXPECT_EQ(m.tables().physicals.all().count({0, 8}), 0u);
+  m.tables().physicals.removeAll();
+  EXPECT_TRUE(m.tables().physicals.all().empty());
 }
 
 // Coherence merges duplicate points (lowest tag kept), then the duplicate lines they
@@ -257,14 +257,14 @@ TEST_F(Fixture, CoherenceMergesPointsCurvesSurfaces) {
   m.addCurve(7, CurveType::Line, {6, 4});  // becomes 3
   m.addCurveLoop(2, {6, -5, 7, 4});
   m.addPlaneSurface(2, {2});
-  m.setPhysical(1, 9, {5}, PhysicalOp::Set);
-  m.setPhysical(2, 10, {2}, PhysicalOp::Set);
+  m.tables().physicals.set(1, 9, {5}, PhysicalOp::Set);
+  m.tables().physicals.set(2, 10, {2}, PhysicalOp::Set);
   m.coherence(s);
   EXPECT_EQ(m.tags(0), (std::vector<int>{1, 2, 3, 4}));
   EXPECT_EQ(m.tags(1), (std::vector<int>{1, 2, 3, 4}));
   EXPECT_EQ(m.tags(2), (std::vector<int>{1}));
-  EXPECT_EQ(m.physicals().at({1, 9}).entities, (std::vector<int>{-2}));
-  EXPECT_EQ(m.physicals().at({2, 10}).entities, (std::vector<int>{1}));
+  EXPECT_EQ(m.tables().physicals.all().at({1, 9}).entities, (std::vector<int>{-2}));
+  EXPECT_EQ(m.tables().physicals.all().at({2, 10}).entities, (std::vector<int>{1}));
   EXPECT_EQ(m.newTag(TagKind::Point, s), 5);
 }
 
@@ -362,9 +362,9 @@ TEST_F(Fixture, TutorialT3Extrusions) {
   m.addCurve(4, CurveType::Line, {4, 1});
   m.addCurveLoop(1, {4, 1, -2, 3});
   m.addPlaneSurface(1, {1});
-  m.setPhysical(1, 5, {1, 2, 4}, PhysicalOp::Set);
-  int named = m.physicalTagForName(2, "My surface");
-  m.setPhysical(2, named, {1}, PhysicalOp::Set, "My surface");
+  m.tables().physicals.set(1, 5, {1, 2, 4}, PhysicalOp::Set);
+  int named = m.tables().physicals.tagForName(2, "My surface");
+  m.tables().physicals.set(2, named, {1}, PhysicalOp::Set, "My surface");
   ExtrudeTransform up;
   up.translation = {0, 0, h};
   ExtrudeLayers l1;
@@ -474,8 +474,9 @@ TEST_F(Fixture, TutorialT2) {
   m.addCurve(4, CurveType::Line, {4, 1});
   m.addCurveLoop(1, {4, 1, -2, 3});
   m.addPlaneSurface(1, {1});
-  m.setPhysical(1, 5, {1, 2, 4}, PhysicalOp::Set);
-  m.setPhysical(2, m.physicalTagForName(2, "My surface"), {1}, PhysicalOp::Set, "My surface");
+  m.tables().physicals.set(1, 5, {1, 2, 4}, PhysicalOp::Set);
+  m.tables().physicals.set(2, m.tables().physicals.tagForName(2, "My surface"), {1},
+                           PhysicalOp::Set, "My surface");
   m.addPoint(5, {0, .4, 0}, lc);
   m.addCurve(5, CurveType::Line, {4, 5});
   m.translate({{0, 5}}, {-0.02, 0, 0}, s);

@@ -24,7 +24,7 @@ void buildModel(geo::Model& m, Log& log) {
   m.addCurve(1, geo::CurveType::Line, {1, 2});
   m.addCircleArc(2, 2, 1, 3);
   m.addCurve(3, geo::CurveType::Line, {3, 1});
-  m.setTransfiniteCurve({3}, 7, 1, 1.3);
+  m.tables().mesh.setTransfiniteCurve(m, {3}, 7, 1, 1.3);
   m.addPoint(4, {2, 0, 0});
   geo::ExtrudeTransform t;
   t.translation = {0, 0, 1};
@@ -36,8 +36,8 @@ void buildModel(geo::Model& m, Log& log) {
   ASSERT_EQ(out.size(), 2u);
   EXPECT_EQ(out[1].dim, 1);
   EXPECT_EQ(out[1].tag, 4);
-  int tag = m.physicalTagForName(1, "all");
-  m.setPhysical(1, tag, {1, 2, 3}, geo::PhysicalOp::Set, "all");
+  int tag = m.tables().physicals.tagForName(1, "all");
+  m.tables().physicals.set(1, tag, {1, 2, 3}, geo::PhysicalOp::Set, "all");
 }
 
 size_t lineElements(const mesh::Mesh& mesh, int tag) {
@@ -164,8 +164,8 @@ TEST(ModelSync, CompoundCurvesAreMeshedAsOne) {
   m.addPoint(9, {1, 0.32, 0.02}, lc);
   const int lines[][3] = {{2, 2, 8}, {3, 8, 9}, {4, 9, 3}, {6, 4, 7}, {7, 7, 6}, {8, 6, 1}};
   for (const auto& l : lines) m.addCurve(l[0], geo::CurveType::Line, {l[1], l[2]});
-  m.addCompound(1, {2, 3, 4});
-  m.addCompound(1, {6, 7, 8});
+  m.tables().mesh.addCompound(1, {2, 3, 4});
+  m.tables().mesh.addCompound(1, {6, 7, 8});
   mesh::Mesh mesh = meshed1D(m, log);
   EXPECT_EQ(lineElements(mesh, 2), 1u);
   EXPECT_EQ(lineElements(mesh, 3), 3u);

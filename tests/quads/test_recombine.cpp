@@ -50,7 +50,7 @@ struct Job {
   Log log;
   Job() { log.setVerbosity(0); }
   void mesh2D(const mesh::SurfaceMeshSettings& s, bool recombine, double angle = 45) {
-    if (recombine) model.setRecombine(2, 1, true, angle);
+    if (recombine) model.tables().mesh.setRecombine(model, 2, 1, true, angle);
     mesh::CurveMeshSettings ms;
     ms.recombinationAlgorithm = s.recombinationAlgorithm;
     mesh::syncEntities(model, mesh);
@@ -304,13 +304,14 @@ TEST(Order, VolumeElementsShareEdgeAndFaceNodes) {
 TEST(Report, ProgressAndSummaryLines) {
   geo::Surface s;
   s.tag = 12;
+  geo::SurfaceAttributes a;
   mesh::SurfaceMeshSettings settings;
   settings.algorithm = 5;
-  EXPECT_EQ(mesh::surfaceProgress(s, settings, 2, 5),
+  EXPECT_EQ(mesh::surfaceProgress(s, a, settings, 2, 5),
             "[ 40%] Meshing surface 12 (Plane, Delaunay)");
-  EXPECT_EQ(mesh::surfaceProgress(s, settings, 0, 1), "Meshing surface 12 (Plane, Delaunay)");
-  s.meshAlgorithm = 8;
-  EXPECT_EQ(mesh::surfaceProgress(s, settings, 0, 1),
+  EXPECT_EQ(mesh::surfaceProgress(s, a, settings, 0, 1), "Meshing surface 12 (Plane, Delaunay)");
+  a.meshAlgorithm = 8;
+  EXPECT_EQ(mesh::surfaceProgress(s, a, settings, 0, 1),
             "Meshing surface 12 (Plane, Frontal-Delaunay for Quads)");
   Job r;
   square(r.model, 0.2);

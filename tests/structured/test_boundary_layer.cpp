@@ -91,7 +91,7 @@ geo::Model corner() {
   m.addPoint(3, {1, 1, 0});
   m.addCurve(1, geo::CurveType::Line, {1, 2});
   m.addCurve(2, geo::CurveType::Line, {2, 3});
-  m.setTransfiniteCurve({1, 2}, 5, 1, 1.);
+  m.tables().mesh.setTransfiniteCurve(m, {1, 2}, 5, 1, 1.);
   return m;
 }
 
@@ -99,9 +99,9 @@ geo::Model corner() {
 geo::Model square(bool recombine) {
   geo::Model m;
   rectangle(m, 1, 1);
-  m.setTransfiniteCurve({1, 2, 3, 4}, 5, 1, 1.);
-  m.setTransfiniteSurface(1, "Left", {});
-  if (recombine) m.setRecombine(2, 1, true);
+  m.tables().mesh.setTransfiniteCurve(m, {1, 2, 3, 4}, 5, 1, 1.);
+  m.tables().mesh.setTransfiniteSurface(m, 1, "Left", {});
+  if (recombine) m.tables().mesh.setRecombine(m, 2, 1, true);
   return m;
 }
 
@@ -168,7 +168,7 @@ TEST(BoundaryLayer2D, EachIndexHasItsOwnNormalsAndTrianglesWithoutRecombine) {
   m.addPoint(1, {0, 0, 0});
   m.addPoint(2, {2, 0, 0});
   m.addCurve(1, geo::CurveType::Line, {1, 2});
-  m.setTransfiniteCurve({1}, 5, 1, 1.);
+  m.tables().mesh.setTransfiniteCurve(m, {1}, 5, 1, 1.);
   auto below = extrudeLayer(m, {{1, 1}}, layers({3}, {0.3}, false, 0));
   auto above = extrudeLayer(m, {{1, -1}}, layers({3}, {0.3}, true, 1));
   Meshed r = meshModel(m, 2);
@@ -189,7 +189,7 @@ TEST(BoundaryLayer2D, SecondOrderNodesStayStraight) {
   m.addPoint(2, {1, 0, 0});
   m.addPoint(3, {0, 1, 0});
   m.addCircleArc(1, 2, 1, 3);
-  m.setTransfiniteCurve({1}, 9, 1, 1.);
+  m.tables().mesh.setTransfiniteCurve(m, {1}, 9, 1, 1.);
   const int top = extrudeLayer(m, {{1, 1}}, layers({2}, {0.1}, true))[0].tag;
   Meshed r = meshModel(m, 2);
   Log log;
@@ -263,8 +263,10 @@ TEST(BoundaryLayer3D, ScaleLastLayerAveragesWithUnscaledNeighbours) {
   m.addCurve(7, geo::CurveType::Line, {6, 3});
   m.addCurveLoop(2, {5, 6, 7, -2});
   m.addPlaneSurface(2, {2});
-  m.setTransfiniteCurve(m.tags(1), 5, 1, 1.);
-  for (int s : {1, 2}) m.setTransfiniteSurface(s, "Left", {}), m.setRecombine(2, s, true);
+  m.tables().mesh.setTransfiniteCurve(m, m.tags(1), 5, 1, 1.);
+  for (int s : {1, 2})
+    m.tables().mesh.setTransfiniteSurface(m, s, "Left", {}),
+        m.tables().mesh.setRecombine(m, 2, s, true);
   geo::ExtrudeLayers scaled = layers({1, 1}, {0.1, 0.5}, true);
   scaled.scaleLast = true;
   const int top1 = extrudeLayer(m, {{2, 1}}, scaled)[0].tag;

@@ -52,7 +52,7 @@ geo::Model segment() {
   m.addPoint(1, {0, 0, 0});
   m.addPoint(2, {1, 0, 0});
   m.addCurve(1, geo::CurveType::Line, {1, 2});
-  m.setTransfiniteCurve({1}, 5, 1, 1.);
+  m.tables().mesh.setTransfiniteCurve(m, {1}, 5, 1, 1.);
   return m;
 }
 
@@ -112,8 +112,8 @@ TEST(ExtrudeSurface, RotationAboutAnAxisThroughAnEndCollapsesToTriangles) {
 TEST(ExtrudeSurface, TopSurfaceCopiesItsSource) {
   geo::Model m;
   rectangle(m, 1, 1);
-  m.setTransfiniteCurve({1, 2, 3, 4}, 4, 1, 1.);
-  m.setTransfiniteSurface(1, "Right", {});
+  m.tables().mesh.setTransfiniteCurve(m, {1, 2, 3, 4}, 4, 1, 1.);
+  m.tables().mesh.setTransfiniteSurface(m, 1, "Right", {});
   auto out = extrude(m, {{2, 1}}, translation({0, 0, 1}), layers({2}, {1}, false));
   const int top = out[0].tag;
   ASSERT_EQ(out[0].dim, 2);
@@ -149,9 +149,9 @@ double signedVolume(const Meshed& r, const mesh::ElementBlock& b, size_t i) {
 TEST(ExtrudeVolume, RecombinedLayersGiveHexahedra) {
   geo::Model m;
   rectangle(m, 1, 1);
-  m.setTransfiniteCurve({1, 2, 3, 4}, 5, 1, 1.);
-  m.setTransfiniteSurface(1, "Left", {});
-  m.setRecombine(2, 1, true);
+  m.tables().mesh.setTransfiniteCurve(m, {1, 2, 3, 4}, 5, 1, 1.);
+  m.tables().mesh.setTransfiniteSurface(m, 1, "Left", {});
+  m.tables().mesh.setRecombine(m, 2, 1, true);
   auto out = extrude(m, {{2, 1}}, translation({0, 0, 2}), layers({2, 2}, {0.25, 1}, true));
   ASSERT_EQ(out[1].dim, 3);
   Meshed r = meshModel(m, 3);
@@ -177,8 +177,8 @@ TEST(ExtrudeVolume, TopCurvesCopyTheParityAdjustedMeshOfRecombinedSources) {
   geo::Model m;
   polygon(m, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
   m.setMeshSize({1, 2, 3, 4}, 1.);
-  m.setTransfiniteSurface(1, "Left", {});
-  m.setRecombine(2, 1, true);
+  m.tables().mesh.setTransfiniteSurface(m, 1, "Left", {});
+  m.tables().mesh.setRecombine(m, 2, 1, true);
   auto out = extrude(m, {{2, 1}}, translation({0, 0, 1}), layers({1}, {}, true));
   ASSERT_EQ(out[1].dim, 3);
   Meshed r = meshModel(m, 3);
@@ -200,8 +200,8 @@ TEST(ExtrudeVolume, TrianglesGivePrismsAndTheAxisPyramids) {
   // pyramids/tetrahedra where the grid touches the axis; all positive.
   geo::Model m;
   polygon(m, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}});
-  m.setTransfiniteCurve({1, 2, 3}, 3, 1, 1.);
-  m.setTransfiniteSurface(1, "Left", {});
+  m.tables().mesh.setTransfiniteCurve(m, {1, 2, 3}, 3, 1, 1.);
+  m.tables().mesh.setTransfiniteSurface(m, 1, "Left", {});
   auto out = extrude(m, {{2, 1}}, quarterTurn({0, 1, 0}), layers({3}, {1}, true));
   Meshed r = meshModel(m, 3);
   const int v = out[1].tag;
@@ -224,8 +224,8 @@ TEST(ExtrudeVolume, WithoutRecombineTetrahedraConformToTheBoundary) {
   // them or is a triangle of the boundary surfaces (re-triangulated laterals included).
   geo::Model m;
   rectangle(m, 1, 1);
-  m.setTransfiniteCurve({1, 2, 3, 4}, 4, 1, 1.);
-  m.setTransfiniteSurface(1, "Alternate", {});
+  m.tables().mesh.setTransfiniteCurve(m, {1, 2, 3, 4}, 4, 1, 1.);
+  m.tables().mesh.setTransfiniteSurface(m, 1, "Alternate", {});
   auto out = extrude(m, {{2, 1}}, translation({0, 0, 1}), layers({2, 3}, {0.4, 1}, false));
   Meshed r = meshModel(m, 3);
   const int v = out[1].tag;
@@ -267,17 +267,19 @@ TEST(ExtrudeVolume, WithoutRecombineTetrahedraConformToTheBoundary) {
 TEST(ExtrudeVolume, WithoutLayersIsMeshedIntoTetrahedraAndPyramids) {
   geo::Model m;
   rectangle(m, 1, 1);
-  m.setTransfiniteCurve({1, 2, 3, 4}, 3, 1, 1.);
-  m.setTransfiniteSurface(1, "Left", {});
-  m.setRecombine(2, 1, true);
+  m.tables().mesh.setTransfiniteCurve(m, {1, 2, 3, 4}, 3, 1, 1.);
+  m.tables().mesh.setTransfiniteSurface(m, 1, "Left", {});
+  m.tables().mesh.setRecombine(m, 2, 1, true);
   // Extruded without layers: the unstructured mesher fills it, with a pyramid on each
   // of the 6 x 4 quadrangles of its boundary.
   Log log;
   log.setVerbosity(0);
   auto out = m.extrude({{2, 1}}, translation({0, 0, 1}), nullptr, geo::GeoSettings(), log);
-  m.setTransfiniteCurve(m.tags(1), 3, 1, 1.);
+  m.tables().mesh.setTransfiniteCurve(m, m.tags(1), 3, 1, 1.);
   for (const auto& d : out)
-    if (d.dim == 2) m.setTransfiniteSurface(d.tag, "Left", {}), m.setRecombine(2, d.tag, true);
+    if (d.dim == 2)
+      m.tables().mesh.setTransfiniteSurface(m, d.tag, "Left", {}),
+          m.tables().mesh.setRecombine(m, 2, d.tag, true);
   const Meshed r = meshModel(m, 3);
   EXPECT_EQ(r.count(3, 1, 7), 24u);
   EXPECT_GT(r.count(3, 1, 4), 24u);

@@ -17,10 +17,10 @@ namespace {
 geo::Model graded(const std::string& arrangement = "Left", bool recombine = false) {
   geo::Model m;
   rectangle(m, 2, 1);
-  m.setTransfiniteCurve({1, -3}, 5, 1, 1.5);
-  m.setTransfiniteCurve({2, 4}, 4, 1, 1.);
-  m.setTransfiniteSurface(1, arrangement, {});
-  if (recombine) m.setRecombine(2, 1, true);
+  m.tables().mesh.setTransfiniteCurve(m, {1, -3}, 5, 1, 1.5);
+  m.tables().mesh.setTransfiniteCurve(m, {2, 4}, 4, 1, 1.);
+  m.tables().mesh.setTransfiniteSurface(m, 1, arrangement, {});
+  if (recombine) m.tables().mesh.setRecombine(m, 2, 1, true);
   return m;
 }
 
@@ -71,9 +71,9 @@ TEST(Transfinite, ReversedLoopGivesElementsAlongItsNormal) {
   rectangle(m, 2, 1);
   m.addCurveLoop(2, {-4, -3, -2, -1});
   m.addPlaneSurface(2, {2});
-  m.setTransfiniteCurve({1, 2, 3, 4}, 4, 1, 1.);
-  m.setTransfiniteSurface(1, "Left", {});
-  m.setTransfiniteSurface(2, "Left", {});
+  m.tables().mesh.setTransfiniteCurve(m, {1, 2, 3, 4}, 4, 1, 1.);
+  m.tables().mesh.setTransfiniteSurface(m, 1, "Left", {});
+  m.tables().mesh.setTransfiniteSurface(m, 2, "Left", {});
   Meshed r = meshModel(m, 2);
   EXPECT_NEAR(areaAlong(r, *r.block(2, 1, 2), {0, 0, 1}), 2.0, 1e-12);
   EXPECT_NEAR(areaAlong(r, *r.block(2, 2, 2), {0, 0, -1}), 2.0, 1e-12);
@@ -129,10 +129,10 @@ TEST(Transfinite, ArrangementsChooseGmshsDiagonals) {
 TEST(Transfinite, OppositeSidesMustMatch) {
   geo::Model m;
   rectangle(m, 2, 1);
-  m.setTransfiniteCurve({1}, 5, 1, 1.);
-  m.setTransfiniteCurve({3}, 6, 1, 1.);
-  m.setTransfiniteCurve({2, 4}, 4, 1, 1.);
-  m.setTransfiniteSurface(1, "Left", {});
+  m.tables().mesh.setTransfiniteCurve(m, {1}, 5, 1, 1.);
+  m.tables().mesh.setTransfiniteCurve(m, {3}, 6, 1, 1.);
+  m.tables().mesh.setTransfiniteCurve(m, {2, 4}, 4, 1, 1.);
+  m.tables().mesh.setTransfiniteSurface(m, 1, "Left", {});
   try {
     meshModel(m, 2);
     FAIL() << "no error";
@@ -159,32 +159,32 @@ TEST(Transfinite, FiveCurvesWithCornersGiven) {
   m.addCurve(4, geo::CurveType::Line, {4, 1});
   m.addCurveLoop(1, {1, 5, 2, 3, 4});
   m.addPlaneSurface(1, {1});
-  m.setTransfiniteCurve({1, 5}, 4, 1, 1.);
-  m.setTransfiniteCurve({3}, 7, 1, 1.);
-  m.setTransfiniteCurve({2, 4}, 3, 1, 1.);
-  m.setTransfiniteSurface(1, "Left", {1, 2, 3, 4});
-  m.setRecombine(2, 1, true);
+  m.tables().mesh.setTransfiniteCurve(m, {1, 5}, 4, 1, 1.);
+  m.tables().mesh.setTransfiniteCurve(m, {3}, 7, 1, 1.);
+  m.tables().mesh.setTransfiniteCurve(m, {2, 4}, 3, 1, 1.);
+  m.tables().mesh.setTransfiniteSurface(m, 1, "Left", {1, 2, 3, 4});
+  m.tables().mesh.setRecombine(m, 2, 1, true);
   Meshed r = meshModel(m, 2);
   EXPECT_EQ(r.count(2, 1, 3), 6u * 2u);
   EXPECT_EQ(r.mesh.find(2, 1)->numNodes(), 5u * 1u);
   EXPECT_NEAR(areaAlong(r, *r.block(2, 1, 3), {0, 0, 1}), 2.0, 1e-12);
   // Without the corners the 5 curves give 5 corners: Gmsh's error.
-  m.setTransfiniteSurface(1, "Left", {});
+  m.tables().mesh.setTransfiniteSurface(m, 1, "Left", {});
   EXPECT_THROW(meshModel(m, 2), ScriptError);
 }
 
 TEST(Transfinite, ThreeSidedGridIsDegenerateAtTheFirstCorner) {
   geo::Model m;
   polygon(m, {{0, 0, 0}, {2, 0, 0}, {1, 1.5, 0}});
-  m.setTransfiniteCurve({1, 3}, 5, 1, 1.);  // L = 4
-  m.setTransfiniteCurve({2}, 4, 1, 1.);     // H = 3
-  m.setTransfiniteSurface(1, "Left", {});
+  m.tables().mesh.setTransfiniteCurve(m, {1, 3}, 5, 1, 1.);  // L = 4
+  m.tables().mesh.setTransfiniteCurve(m, {2}, 4, 1, 1.);     // H = 3
+  m.tables().mesh.setTransfiniteSurface(m, 1, "Left", {});
   Meshed r = meshModel(m, 2);
   // A fan of H triangles at corner 1, then 2 triangles per cell of the L - 1 other columns.
   EXPECT_EQ(r.count(2, 1, 2), 3u + 2u * 3u * 3u);
   EXPECT_EQ(r.mesh.find(2, 1)->numNodes(), 3u * 2u);
   EXPECT_NEAR(areaAlong(r, *r.block(2, 1, 2), {0, 0, 1}), 1.5, 1e-12);
-  m.setRecombine(2, 1, true);
+  m.tables().mesh.setRecombine(m, 2, 1, true);
   Meshed q = meshModel(m, 2);
   EXPECT_EQ(q.count(2, 1, 2), 3u);
   EXPECT_EQ(q.count(2, 1, 3), 9u);
@@ -195,8 +195,8 @@ TEST(Transfinite, TransfiniteTriGivesARegularTriangleGrid) {
   // nodes, and the 5 x 5 triangles of this plane triangle have equal areas.
   geo::Model m;
   polygon(m, {{0, 0, 0}, {2, 0, 0}, {1, 1.5, 0}});
-  m.setTransfiniteCurve({1, 2, 3}, 6, 1, 1.);
-  m.setTransfiniteSurface(1, "Left", {});
+  m.tables().mesh.setTransfiniteCurve(m, {1, 2, 3}, 6, 1, 1.);
+  m.tables().mesh.setTransfiniteSurface(m, 1, "Left", {});
   mesh::SurfaceMeshSettings tri;
   tri.transfiniteTri = true;
   Meshed r = meshModel(m, 2, tri);
@@ -211,8 +211,8 @@ TEST(Transfinite, TransfiniteTriGivesARegularTriangleGrid) {
   }
   // With Recombine: one triangle per row, the rest quadrangles.
   for (const char* arrangement : {"Left", "Right", "Alternate"}) {
-    m.setTransfiniteSurface(1, arrangement, {});
-    m.setRecombine(2, 1, true);
+    m.tables().mesh.setTransfiniteSurface(m, 1, arrangement, {});
+    m.tables().mesh.setRecombine(m, 2, 1, true);
     Meshed q = meshModel(m, 2, tri);
     EXPECT_EQ(q.count(2, 1, 2), 5u) << arrangement;
     EXPECT_EQ(q.count(2, 1, 3), 10u) << arrangement;
@@ -238,9 +238,9 @@ TEST(Transfinite, FilledSurfaceNodesLieOnTheSurface) {
   m.addCurve(4, geo::CurveType::Line, {4, 1});
   m.addCurveLoop(1, {1, 2, 3, 4});
   m.addSurfaceFilling(1, {1});
-  m.setTransfiniteCurve({1, 3}, 6, 1, 1.);
-  m.setTransfiniteCurve({2, 4}, 4, 1, 1.);
-  m.setTransfiniteSurface(1, "Left", {});
+  m.tables().mesh.setTransfiniteCurve(m, {1, 3}, 6, 1, 1.);
+  m.tables().mesh.setTransfiniteCurve(m, {2, 4}, 4, 1, 1.);
+  m.tables().mesh.setTransfiniteSurface(m, 1, "Left", {});
   Meshed r = meshModel(m, 2);
   const mesh::MeshEntity* s = r.mesh.find(2, 1);
   ASSERT_EQ(s->numNodes(), 4u * 2u);
@@ -266,10 +266,10 @@ TEST(Transfinite, SmootherKeepsTheBoundaryAndMovesInteriorNodes) {
   // A trapezoid, whose TFI grid the elliptic smoother changes.
   geo::Model m;
   polygon(m, {{0, 0, 0}, {3, 0, 0}, {2, 1, 0}, {0.5, 2, 0}});
-  m.setTransfiniteCurve({1, 2, 3, 4}, 6, 1, 1.);
-  m.setTransfiniteSurface(1, "Left", {});
+  m.tables().mesh.setTransfiniteCurve(m, {1, 2, 3, 4}, 6, 1, 1.);
+  m.tables().mesh.setTransfiniteSurface(m, 1, "Left", {});
   Meshed plain = meshModel(m, 2);
-  m.setSmoothing(1, 10);
+  m.tables().mesh.setSmoothing(m, 1, 10);
   Meshed smooth = meshModel(m, 2);
   const mesh::MeshEntity *a = plain.mesh.find(2, 1), *b = smooth.mesh.find(2, 1);
   ASSERT_EQ(a->numNodes(), b->numNodes());

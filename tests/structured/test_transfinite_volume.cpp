@@ -40,15 +40,15 @@ geo::Model block(const std::vector<geo::Vec3>& pts, std::array<int, 3> n, bool r
       m.addSurfaceFilling(s + 1, {s + 1});
     else
       m.addPlaneSurface(s + 1, {s + 1});
-    m.setTransfiniteSurface(s + 1, "Left", {});
-    if (recombine) m.setRecombine(2, s + 1, true);
+    m.tables().mesh.setTransfiniteSurface(m, s + 1, "Left", {});
+    if (recombine) m.tables().mesh.setRecombine(m, 2, s + 1, true);
   }
-  m.setTransfiniteCurve({1, 3, 5, 7}, n[0], 1, 1.);
-  m.setTransfiniteCurve({2, 4, 6, 8}, n[1], 1, 1.);
-  m.setTransfiniteCurve({9, 10, 11, 12}, n[2], 1, 1.);
+  m.tables().mesh.setTransfiniteCurve(m, {1, 3, 5, 7}, n[0], 1, 1.);
+  m.tables().mesh.setTransfiniteCurve(m, {2, 4, 6, 8}, n[1], 1, 1.);
+  m.tables().mesh.setTransfiniteCurve(m, {9, 10, 11, 12}, n[2], 1, 1.);
   m.addSurfaceLoop(1, {1, 2, 3, 4, 5, 6});
   m.addVolume(1, {1});
-  m.setTransfiniteVolume(1, {});
+  m.tables().mesh.setTransfiniteVolume(m, 1, {});
   return m;
 }
 
@@ -175,7 +175,7 @@ TEST(TransfiniteVolume, TriangleFacesGiveSixTetrahedraPerCellAsGmsh) {
 TEST(TransfiniteVolume, GivenCornersOrientTheBlock) {
   geo::Model m = block(kUnitCube, {3, 4, 5}, true);
   // Corners from point 2: the block's i runs along y (curve 2, 4 nodes), j along -x.
-  m.setTransfiniteVolume(1, {2, 3, 4, 1, 6, 7, 8, 5});
+  m.tables().mesh.setTransfiniteVolume(m, 1, {2, 3, 4, 1, 6, 7, 8, 5});
   Meshed r = meshModel(m, 3);
   const mesh::ElementBlock* h = r.block(3, 1, 5);
   ASSERT_NE(h, nullptr);
@@ -217,13 +217,13 @@ TEST(TransfiniteVolume, CurvedBlockVolume) {
 
 TEST(TransfiniteVolume, MixedRecombinationIsAnError) {
   geo::Model m = block(kUnitCube, {3, 3, 3}, true);
-  m.setRecombine(2, 3, false);
+  m.tables().mesh.setRecombine(m, 2, 3, false);
   EXPECT_THROW(meshModel(m, 3), ScriptError);
 }
 
 TEST(TransfiniteVolume, WrongCornersAreAnError) {
   geo::Model m = block(kUnitCube, {3, 3, 3}, true);
-  m.setTransfiniteVolume(1, {1, 2, 3, 4, 5, 6, 8, 7});
+  m.tables().mesh.setTransfiniteVolume(m, 1, {1, 2, 3, 4, 5, 6, 8, 7});
   try {
     meshModel(m, 3);
     FAIL() << "no error";
@@ -251,17 +251,17 @@ TEST(TransfiniteVolume, PrismaticBlock) {
   for (int s = 0; s < 5; ++s) {
     m.addCurveLoop(s + 1, loops[s]);
     m.addPlaneSurface(s + 1, {s + 1});
-    m.setTransfiniteSurface(s + 1, "Left",
-                            s == 0   ? std::vector<int>{1, 2, 3}
-                            : s == 1 ? std::vector<int>{4, 5, 6}
-                                     : std::vector<int>{});
-    m.setRecombine(2, s + 1, true);
+    m.tables().mesh.setTransfiniteSurface(m, s + 1, "Left",
+                                          s == 0   ? std::vector<int>{1, 2, 3}
+                                          : s == 1 ? std::vector<int>{4, 5, 6}
+                                                   : std::vector<int>{});
+    m.tables().mesh.setRecombine(m, 2, s + 1, true);
   }
-  m.setTransfiniteCurve({1, 2, 3, 4, 5, 6}, 3, 1, 1.);
-  m.setTransfiniteCurve({7, 8, 9}, 4, 1, 1.);
+  m.tables().mesh.setTransfiniteCurve(m, {1, 2, 3, 4, 5, 6}, 3, 1, 1.);
+  m.tables().mesh.setTransfiniteCurve(m, {7, 8, 9}, 4, 1, 1.);
   m.addSurfaceLoop(1, {1, 2, 3, 4, 5});
   m.addVolume(1, {1});
-  m.setTransfiniteVolume(1, {1, 2, 3, 4, 5, 6});
+  m.tables().mesh.setTransfiniteVolume(m, 1, {1, 2, 3, 4, 5, 6});
   Meshed r = meshModel(m, 3);
   const mesh::ElementBlock* p = r.block(3, 1, 6);
   const mesh::ElementBlock* h = r.block(3, 1, 5);
