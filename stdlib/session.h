@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,17 @@ struct OnelabParam {
   vm::Value value;
   std::map<std::string, vm::Value> attributes;  // Name, Min, Max, Choices, ReadOnly...
 };
+
+// The native tables do not match vm/internal_natives.def: geovm was built with a
+// renamed or missing native, or one of another arity (an internal error, found at
+// start-up before any script runs). `problems` says what, one item each.
+struct NativeTableError : std::runtime_error {
+  explicit NativeTableError(std::vector<std::string> p);
+  std::vector<std::string> problems;
+};
+// Logs the error as `Error   : ` lines (what it is, then one line per problem) and
+// returns the exit status for it, 1.
+int reportNativeTableError(const NativeTableError& e, Log& log);
 
 class Session {
  public:
@@ -78,11 +90,14 @@ class Session {
   void clearModel();
 
   // --- The model, the mesh and what meshing reads.
-  geo::Model model;         // the built-in kernel's model (stdlib/geo_natives.cpp)
-  mesh::Mesh mesh;          // entities and mesh (meshTo, save, mergeDataFile)
-  geo::occ::Kernel occ;     // the OpenCASCADE kernel's entities (stdlib/occ_natives.cpp)
-  bool occFactory = false;  // SetFactory("OpenCASCADE") is in effect
-  int meshedDim = -1;       // the dimension `mesh` was meshed to (-1: not meshed)
+  // What scripts attach to both kernels' entities by (dim, tag): mesh attributes,
+  // physical groups and names, visibility (geometry/entity_tables.h).
+  geo::EntityTables tables;
+  geo::Model model{tables};  // the built-in kernel's model (stdlib/geo_natives.cpp)
+  mesh::Mesh mesh;           // entities and mesh (meshTo, save, mergeDataFile)
+  geo::occ::Kernel occ;      // the OpenCASCADE kernel's entities (stdlib/occ_natives.cpp)
+  bool occFactory = false;   // SetFactory("OpenCASCADE") is in effect
+  int meshedDim = -1;        // the dimension `mesh` was meshed to (-1: not meshed)
   // Mesh size fields as defined by scripts (stdlib/field_natives.cpp), compiled for
   // the meshers by the meshing pipeline (mesh/mesh_model.cpp).
   mesh::FieldDefinitions fields;
