@@ -247,6 +247,19 @@ EntArgs* AstBuilder::entArgs(const Token& open, ExprList* l, bool all, const Tok
   return e;
 }
 
+// Gmsh's old spelling of {:} as a command's targets: "*" or "all". Any other string is a
+// syntax error at the string, as in Gmsh ("Unknown special string for list replacement").
+EntArgs* AstBuilder::entArgsAll(const Token& s) {
+  EntArgs* e = a.make<EntArgs>();
+  e->all = true;
+  e->loc = loc(s);
+  if (s.view() != "*" && s.view() != "all" && !failed) {
+    errorAt(e->loc);
+    errTok = s;  // the error names the whole string
+  }
+  return e;
+}
+
 Expr* AstBuilder::onelabDefine(const Token& kw, ExprList* values, OnelabOptions* opts,
                                const Token& close) {
   auto* d = mk<OnelabDefine>(join(kw, close));
@@ -415,7 +428,10 @@ BlockItem* AstBuilder::blockItem(const Token& kw, const Token* kw2, Group* g, Ex
           x.list = q->args;
         } else if (auto* c = it.expr->as<CommandExpr>()) {
           x.kind = c->command->phrase;
-          x.command = c->command;
+          if (x.kind == "Duplicata")  // Duplicata{..} inside a block: its copies
+            x.nested = c->command->blocks()[0];
+          else
+            x.command = c->command;
         } else {
           x.kind = "";
           x.hasList = true;

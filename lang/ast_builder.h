@@ -122,6 +122,7 @@ struct AstBuilder {
   OptionRef* optionSub(OptionRef* o, Subscript s, bool paren, Expr* index, const Token& close);
   Expr* entity(const Phrase* p, EntArgs* args);
   EntArgs* entArgs(const Token& open, ExprList* l, bool all, const Token& close);
+  EntArgs* entArgsAll(const Token& s);  // "*" or "all": every entity, as {:}
   Expr* onelabDefine(const Token& kw, ExprList* values, OnelabOptions* opts, const Token& close);
   OnelabOption* onelabOption(const Token& name, Expr* value);
   OnelabOption* onelabChoices(const Token& name, ExprList* keys, ExprList* values,
@@ -272,6 +273,7 @@ struct AstBuilder {
   Command* unbracedTarget(Phrase* h, Expr* tag, List<Clause>* cl, const Token& semi);
   // Commands with braced groups (value commands also appear in expressions).
   Command* valueCommand(const Token& h, List<Group*>* groups, List<Clause>* cl);
+  Command* duplicataCommand(const Token& h, Group* g);
   Command* groupsCommand(const Token& h, List<Group*>* groups);
   Command* groupsCommand(const Token& h, const Token& h2, List<Group*>* groups);
   Command* groupsCommand(const Token& h, Group* first, List<Group*>* more, const Token& semi);

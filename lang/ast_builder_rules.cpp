@@ -181,6 +181,15 @@ Command* AstBuilder::valueCommand(const Token& h, List<Group*>* groups, List<Cla
   return cmdClauses(groupsCommand(h, groups), cl);
 }
 
+// Duplicata{ items }: phrase Duplicata, one block (empty when the braces hold none).
+Command* AstBuilder::duplicataCommand(const Token& h, Group* g) {
+  BlockItem* b = blockItem(h, nullptr, g, nullptr);
+  Command* c = command(phrase(h));
+  more(c).blocks.push(a, b->nested ? b->nested : a.make<Block>());
+  c->loc = join(c->loc, g->loc);
+  return c;
+}
+
 Command* AstBuilder::groupsCommand(const Token& h, List<Group*>* groups) {
   return cmdGroups(command(phrase(h)), groups);
 }

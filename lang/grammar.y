@@ -195,8 +195,12 @@ thead(A) ::= COMPOUND(T) ENT(U). { A = ps->phrase(T, U); }
 thead(A) ::= CHARACTERISTIC(T) IDENT(U). { A = ps->phrase(T, U); }
 thead(A) ::= IDENT(T) IDENT(U). { A = ps->phrase(T, U); }
 
-stmt(A) ::= thead(H) entargs(T) clauses(C) SEMI(S). { A = ps->target(H, T, C, S); }
-stmt(A) ::= thead(H) entargs(T) aop(O) expr(E) clauses(C) SEMI(S). { A = ps->target(H, T, O, E, C, S); }
+stmt(A) ::= thead(H) entsel(T) clauses(C) SEMI(S). { A = ps->target(H, T, C, S); }
+stmt(A) ::= thead(H) entsel(T) aop(O) expr(E) clauses(C) SEMI(S). { A = ps->target(H, T, O, E, C, S); }
+// The targets of a command: {list}, {:}, or Gmsh's old "*" / "all" (every entity).
+%type entsel {EntArgs*}
+entsel(A) ::= entargs(T). { A = T; }
+entsel(A) ::= STRING(S). { A = ps->entArgsAll(S); }
 // Old parenthesised targets and SetMaxTag: Transfinite Surface(1) = {..}; Recombine Surface(2);
 %type ptarget {Phrase*}
 ptarget(A) ::= MESHCMD(T) ENT(U). { A = ps->phrase(T, U); }
@@ -217,6 +221,8 @@ stmt(A) ::= ptarget(H) ptag(P) clauses(C) SEMI(S). { A = ps->unbracedTarget(H, P
 %type valuecmd {Command*}
 valuecmd(A) ::= VALUECMD(H) groups(G) valueclauses(C). { A = ps->valueCommand(H, G, C); }
 valuecmd(A) ::= DEFWORD(H) groups(G). { A = ps->groupsCommand(H, G); }
+// Duplicata{ Surface{1}; }: alone, as a value, or inside a transform's block.
+valuecmd(A) ::= DUPLICATA(H) braced(G). { A = ps->duplicataCommand(H, G); }
 valuecmd(A) ::= RULED(K) DEFWORD(H) groups(G). { A = ps->groupsCommand(K, H, G); }
 valuecmd(A) ::= VALUECMD(H) LPAREN optitems(T) RPAREN(R). { A = ps->tagsCommand(H, T, R); }
 valuecmd(A) ::= VALUECMD(H) ENT(U) entargs(T) ENT(V) entargs(W). { A = ps->targetPair(H, U, T, V, W); }
@@ -419,7 +425,6 @@ gitems(A) ::= gitems(A) SEMI. { A->hasSemicolon = true; }
 %type gitem {GroupItem}
 gitem(A) ::= expr(F) COLON expr(T). { A = ps->rangeItem(F, T, nullptr); }
 gitem(A) ::= expr(F) COLON expr(T) COLON expr(S). { A = ps->rangeItem(F, T, S); }
-gitem(A) ::= DUPLICATA(K) braced(G). { A = ps->blockGroupItem(K, nullptr, G, nullptr); }
 gitem(A) ::= LAYERS(K) braced(G). { A = ps->blockGroupItem(K, nullptr, G, nullptr); }
 gitem(A) ::= RECOMBINE(K). { A = ps->blockGroupItem(K, nullptr, nullptr, nullptr); }
 gitem(A) ::= RECOMBINE(K) expr(E). { A = ps->blockGroupItem(K, nullptr, nullptr, E); }

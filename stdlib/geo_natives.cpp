@@ -185,7 +185,8 @@ Value transformCommand(vm::VM& vm, Args a, const char* what) {
     s.model.dilate(ents, vec3(items[0], what), f, gs);
   } else if (p == "Symmetry") {
     std::vector<double> v = c.args.nums(what);
-    if (v.size() != 4) throw ScriptError("Symmetry needs {a, b, c, d}");
+    if (v.size() == 3) v.push_back(0.);  // {a, b, c}: the plane through the origin, as Gmsh
+    if (v.size() != 4) throw ScriptError("Symmetry needs {a, b, c, d} or {a, b, c}");
     s.model.symmetry(ents, v[0], v[1], v[2], v[3], gs);
   } else {  // Affine
     std::vector<double> v = c.args.nums(what);

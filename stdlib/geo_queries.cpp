@@ -32,6 +32,8 @@ Value physicalQuery(Session& s, int dim, bool all, const Value& name, const Valu
     return numbers(out);
   }
   std::vector<int> wanted;
+  if (name.isStr() && (name.str() == "*" || name.str() == "all"))
+    return physicalQuery(s, dim, true, name, list);  // Gmsh's old spelling of {:}
   if (name.isStr()) {
     for (const auto& [key, g] : groups)
       if (key.first == dim && g.name == name.str()) wanted.push_back(key.second);
@@ -61,12 +63,10 @@ Value query(vm::VM& vm, Args a) {
   const Value& list = a[3];
   std::string_view p = phrase;
   if (p.starts_with("Physical ")) return physicalQuery(s, dimOfWord(p), all, name, list);
-  if (name.isStr())
-    throw ScriptError(
-        fmt::format("'{} \"{}\"' (entities by name) is not implemented yet", phrase, name.str()));
   int dim = dimOfWord(p);
   if (dim >= 0) {
-    if (all) {  // as Gmsh, after synchronising its model
+    if (all || name.isStr()) {  // `Curve "..."`: Gmsh 4.8.4 gives every tag, whatever the string //
+                                // as Gmsh, after synchronising its model
       s.model.synchronize();
       std::vector<double> out;
       for (int t : s.model.tags(dim)) out.push_back(t);
