@@ -17,6 +17,10 @@ std::string formatLoc(const SourceLoc& loc) {
 Log::Log() = default;
 
 Log::~Log() {
+  if (!prompt_.empty()) {
+    std::fwrite(prompt_.data(), 1, prompt_.size(), stdout);
+    std::fflush(stdout);
+  }
   if (logFile_) std::fclose(logFile_);
 }
 
@@ -37,6 +41,10 @@ void Log::emit(LogLevel level, std::string_view prefix, std::string_view msg) {
     std::fflush(logFile_);
   }
   if (verbosity_ < int(level)) return;
+  if (!isErr && !prompt_.empty()) {
+    line.insert(0, prompt_);
+    prompt_.clear();
+  }
   if (sink_) {
     sink_(line, isErr);
     return;

@@ -41,6 +41,9 @@ class Log {
   void debug(std::string_view msg);
   // Printf output: printed bare on stdout (a newline is added).
   void direct(std::string_view text);
+  // A prompt without a newline (GetValue, GetStringValue): as with Gmsh's printf, it
+  // begins the next line written to stdout (or is written alone when the log ends).
+  void prompt(std::string_view text) { prompt_ += text; }
 
   template <class... A>
   void errorf(fmt::format_string<A...> f, A&&... a) {
@@ -67,6 +70,7 @@ class Log {
   int warnings_ = 0;
   Sink sink_;
   std::FILE* logFile_ = nullptr;
+  std::string prompt_;
 };
 
 }  // namespace geovm

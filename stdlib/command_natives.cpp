@@ -207,14 +207,21 @@ Value GetString(vm::VM& vm, Args a) {
 
 // GetValue(question, default) and GetStringValue: geovm never asks; the default is used
 // (as Gmsh does with General.NoPopup or without a terminal).
-Value GetValue(vm::VM&, Args a) {
-  argStr(a, 0, "GetValue");
-  return argNum(a, 1, "GetValue");
+// GetValue(prompt, default): in batch mode, as Gmsh without a graphical interface and
+// with nothing typed, the prompt "TEXT (default=V): " is printed (the next line of
+// output continues it) and the default returned.
+Value GetValue(vm::VM& vm, Args a) {
+  std::string text = argStr(a, 0, "GetValue");
+  double def = argNum(a, 1, "GetValue");
+  Session::of(vm).log.prompt(fmt::format("{} (default={:.16g}): ", text, def));
+  return def;
 }
 
-Value GetStringValue(vm::VM&, Args a) {
-  argStr(a, 0, "GetStringValue");
-  return Value::makeStr(argStr(a, 1, "GetStringValue"));
+Value GetStringValue(vm::VM& vm, Args a) {
+  std::string text = argStr(a, 0, "GetStringValue");
+  std::string def = argStr(a, 1, "GetStringValue");
+  Session::of(vm).log.prompt(fmt::format("{} (default={}): ", text, def));
+  return Value::makeStr(def);
 }
 
 Value Cpu(vm::VM&, Args) { return double(std::clock()) / CLOCKS_PER_SEC; }

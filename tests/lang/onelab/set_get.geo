@@ -8,5 +8,6 @@ Printf("%g", y);                   // expect: 4
 SetString("Parameters/s", "abc");
 t = DefineString["zzz", Name "Parameters/s"];
 Printf(t);                         // expect: abc
-Printf("%g", GetValue("Value of alpha?", 5.76)); // expect: 5.76
-Printf(GetStringValue("Name?", "none")); // expect: none
+// The prompts as gmsh 4.8.4 prints them in batch mode (the value continues the line).
+Printf("%g", GetValue("Value of alpha?", 5.76)); // expect: Value of alpha? (default=5.76): 5.76
+Printf(GetStringValue("Name?", "none")); // expect: Name? (default=none): none
