@@ -396,8 +396,9 @@ Group* AstBuilder::groupAll(const Token& open, const Token& close) {
 BlockItem* AstBuilder::blockItem(const Token& kw, const Token* kw2, Group* g, Expr* e) {
   BlockItem* b = a.make<BlockItem>();
   b->loc = loc(kw);
-  if (kw.view() == "Using" && kw2) {  // Using Index[e] / Using View[e]
-    b->kind = intern("Using " + std::string(kw2->view()));
+  if ((kw.view() == "Using" || kw.view() == "Recursive") && kw2) {
+    // Using Index[e], Using View[e], Recursive Delete (a boolean's option)
+    b->kind = intern(std::string(kw.view()) + " " + std::string(kw2->view()));
   } else {
     b->kind = kw.canonical();
     if (kw2) b->word = kw2->canonical();

@@ -434,6 +434,9 @@ gitem(A) ::= USING(K) IDENT(W) LBRACKET expr(E) RBRACKET. { A = ps->blockGroupIt
 gitem(A) ::= USING(K) VIEW(W) LBRACKET expr(E) RBRACKET. { A = ps->blockGroupItem(K, &W, nullptr, E); }
 gitem(A) ::= SCALELASTLAYER(K). { A = ps->blockGroupItem(K, nullptr, nullptr, nullptr); }
 gitem(A) ::= DELETE(K). { A = ps->blockGroupItem(K, nullptr, nullptr, nullptr); }
+gitem(A) ::= DELETE(K) expr(E). { A = ps->blockGroupItem(K, nullptr, nullptr, E); }
+gitem(A) ::= RECURSIVE(K) DELETE(D). { A = ps->blockGroupItem(K, &D, nullptr, nullptr); }
+gitem(A) ::= RECURSIVE(K) DELETE(D) expr(E). { A = ps->blockGroupItem(K, &D, nullptr, E); }
 
 // Trailing clauses of definitions and targets.
 %type clauses {List<Clause>*}
