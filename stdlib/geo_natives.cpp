@@ -383,6 +383,16 @@ Value Coherence(vm::VM& vm, Args a) {
   return {};
 }
 
+// SyncModel; forces Gmsh's synchronisation of the kernels' internal models into the model
+// (what Gmsh otherwise does lazily: before {:} queries, Color, meshing and saving).
+Value SyncModel(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  decodeCommand(a);
+  s.model.synchronize();
+  if (!s.occ.empty()) s.occ.synchronize();
+  return {};
+}
+
 Value visibility(vm::VM& vm, Args a, bool visible) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
@@ -514,6 +524,7 @@ const vm::NativeReg kGeoNatives[] = {
     {"geo.Delete Physicals", 1, -1, DeletePhysicals},
     {"geo.Delete Model", 1, -1, DeleteModel},
     {"geo.Coherence", 1, -1, Coherence},
+    {"geo.SyncModel", 1, -1, SyncModel},
     {"geo.Hide", 1, -1, Hide},
     {"geo.Show", 1, -1, Show},
     {"geo.SetFactory", 1, -1, SetFactory},

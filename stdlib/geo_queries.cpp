@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <set>
 
 #include "stdlib/geo_common.h"
 
@@ -68,9 +69,11 @@ Value query(vm::VM& vm, Args a) {
     if (all || name.isStr()) {  // `Curve "..."`: Gmsh 4.8.4 gives every tag, whatever the string //
                                 // as Gmsh, after synchronising its model
       s.model.synchronize();
-      std::vector<double> out;
-      for (int t : s.model.tags(dim)) out.push_back(t);
-      return numbers(out);
+      std::set<int> tags;
+      for (int t : s.model.tags(dim)) tags.insert(t);
+      if (dim == 0)  // Gmsh's model still holds the deleted points its curves list
+        for (const auto& [t, p] : s.model.stalePoints()) tags.insert(t);
+      return numbers(std::vector<double>(tags.begin(), tags.end()));
     }
     if (dim != 0)
       throw ScriptError(
