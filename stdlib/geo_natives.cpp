@@ -185,7 +185,8 @@ Value transformCommand(vm::VM& vm, Args a, const char* what) {
     s.model.dilate(ents, vec3(items[0], what), f, gs);
   } else if (p == "Symmetry") {
     std::vector<double> v = c.args.nums(what);
-    if (v.size() != 4) throw ScriptError("Symmetry needs {a, b, c, d}");
+    if (v.size() == 3) v.push_back(0.);  // {a, b, c}: the plane through the origin, as Gmsh
+    if (v.size() != 4) throw ScriptError("Symmetry needs {a, b, c, d} or {a, b, c}");
     s.model.symmetry(ents, v[0], v[1], v[2], v[3], gs);
   } else {  // Affine
     std::vector<double> v = c.args.nums(what);
@@ -382,6 +383,16 @@ Value Coherence(vm::VM& vm, Args a) {
   return {};
 }
 
+// SyncModel; forces Gmsh's synchronisation of the kernels' internal models into the model
+// (what Gmsh otherwise does lazily: before {:} queries, Color, meshing and saving).
+Value SyncModel(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  decodeCommand(a);
+  s.model.synchronize();
+  if (!s.occ.empty()) s.occ.synchronize();
+  return {};
+}
+
 Value visibility(vm::VM& vm, Args a, bool visible) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
@@ -513,6 +524,7 @@ const vm::NativeReg kGeoNatives[] = {
     {"geo.Delete Physicals", 1, -1, DeletePhysicals},
     {"geo.Delete Model", 1, -1, DeleteModel},
     {"geo.Coherence", 1, -1, Coherence},
+    {"geo.SyncModel", 1, -1, SyncModel},
     {"geo.Hide", 1, -1, Hide},
     {"geo.Show", 1, -1, Show},
     {"geo.SetFactory", 1, -1, SetFactory},

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <set>
 
 #include "stdlib/model_binding.h"
 
@@ -32,6 +33,8 @@ Value physicalQuery(Session& s, int dim, bool all, const Value& name, const Valu
     return numbers(out);
   }
   std::vector<int> wanted;
+  if (name.isStr() && (name.str() == "*" || name.str() == "all"))
+    return physicalQuery(s, dim, true, name, list);  // Gmsh's old spelling of {:}
   if (name.isStr()) {
     for (const auto& [key, g] : groups)
       if (key.first == dim && g.name == name.str()) wanted.push_back(key.second);
@@ -61,16 +64,16 @@ Value query(vm::VM& vm, Args a) {
   const Value& list = a[3];
   std::string_view p = phrase;
   if (p.starts_with("Physical ")) return physicalQuery(s, dimOfWord(p), all, name, list);
-  if (name.isStr())
-    throw ScriptError(
-        fmt::format("'{} \"{}\"' (entities by name) is not implemented yet", phrase, name.str()));
   int dim = dimOfWord(p);
   if (dim >= 0) {
-    if (all) {  // as Gmsh, after synchronising its model
+    if (all || name.isStr()) {  // `Curve "..."`: Gmsh 4.8.4 gives every tag, whatever the string //
+                                // as Gmsh, after synchronising its model
       s.model.synchronize();
-      std::vector<double> out;
-      for (int t : s.model.tags(dim)) out.push_back(t);
-      return numbers(out);
+      std::set<int> tags;
+      for (int t : s.model.tags(dim)) tags.insert(t);
+      if (dim == 0)  // Gmsh's model still holds the deleted points its curves list
+        for (const auto& [t, p] : s.model.stalePoints()) tags.insert(t);
+      return numbers(std::vector<double>(tags.begin(), tags.end()));
     }
     if (dim != 0)
       throw ScriptError(
