@@ -62,6 +62,7 @@ struct AstBuilder {
   bool failed = false;
   Token errTok{};
   int errMajor = -1;
+  bool tooDeep = false;  // the parser's stack overflowed (%stack_overflow): no token to blame
 
   explicit AstBuilder(Program* p) : prog(p), a(p->arena) {}
 

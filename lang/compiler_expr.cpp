@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "lang/compiler_impl.h"
+#include "vm/integer.h"
 
 namespace geovm::lang {
 
@@ -69,6 +70,43 @@ Op constantOperandOp(BinOp op) {
   }
 }
 
+// x op y folded, when that is safe: no division by zero and no '%' on values without a
+// 64-bit integer part, which must fail at run time with their location.
+std::optional<double> fold(BinOp op, double x, double y) {
+  switch (op) {
+    case BinOp::Add: return x + y;
+    case BinOp::Sub: return x - y;
+    case BinOp::Mul: return x * y;
+    case BinOp::Div:
+      if (y == 0) return std::nullopt;
+      return x / y;
+    case BinOp::Mod: {
+      auto a = vm::integerPart(x), b = vm::integerPart(y);
+      if (!a || !b || *b == 0) return std::nullopt;
+      return vm::remainderOf(x, y);
+    }
+    case BinOp::Pow: return std::pow(x, y);
+    case BinOp::Lt: return double(x < y);
+    case BinOp::Gt: return double(x > y);
+    case BinOp::Le: return double(x <= y);
+    case BinOp::Ge: return double(x >= y);
+    case BinOp::Eq: return double(x == y);
+    case BinOp::Ne: return double(x != y);
+    case BinOp::And: return double(x && y);
+    case BinOp::Or: return double(x || y);
+  }
+  return std::nullopt;
+}
+
+// The chain of binary operators down the left operands of `e` (outermost first):
+// `1+1+...+1` is a tree as deep as it is long, so it is walked in a loop, never by
+// recursion (the right operands nest only as deep as the parser's stack allows).
+std::vector<const Binary*> leftSpine(const Expr* e) {
+  std::vector<const Binary*> spine;
+  for (; e->kind == Kind::Binary; e = e->as<Binary>()->lhs) spine.push_back(e->as<Binary>());
+  return spine;
+}
+
 }  // namespace
 
 int Compiler::assignOp(AssignOp op) {
@@ -99,30 +137,13 @@ std::optional<double> Compiler::constant(const Expr* e) const {
       return u.op == UnOp::Neg ? -*x : u.op == UnOp::Not ? double(!*x) : *x;
     }
     case Kind::Binary: {
-      const Binary& b = *e->as<Binary>();
-      auto x = constant(b.lhs), y = constant(b.rhs);
-      if (!x || !y) return std::nullopt;
-      switch (b.op) {
-        case BinOp::Add: return *x + *y;
-        case BinOp::Sub: return *x - *y;
-        case BinOp::Mul: return *x * *y;
-        case BinOp::Div:
-          if (*y == 0) return std::nullopt;
-          return *x / *y;
-        case BinOp::Mod:
-          if ((long long)*y == 0) return std::nullopt;
-          return double((long long)*x % (long long)*y);
-        case BinOp::Pow: return std::pow(*x, *y);
-        case BinOp::Lt: return double(*x < *y);
-        case BinOp::Gt: return double(*x > *y);
-        case BinOp::Le: return double(*x <= *y);
-        case BinOp::Ge: return double(*x >= *y);
-        case BinOp::Eq: return double(*x == *y);
-        case BinOp::Ne: return double(*x != *y);
-        case BinOp::And: return double(*x && *y);
-        case BinOp::Or: return double(*x || *y);
+      auto spine = leftSpine(e);
+      auto x = constant(spine.back()->lhs);
+      for (auto it = spine.rbegin(); x && it != spine.rend(); ++it) {
+        auto y = constant((*it)->rhs);
+        x = y ? fold((*it)->op, *x, *y) : std::nullopt;
       }
-      return std::nullopt;
+      return x;
     }
     case Kind::Ternary: {
       const Ternary& t = *e->as<Ternary>();
@@ -161,19 +182,7 @@ void Compiler::expr(const Expr* e) {
       if (u.op != UnOp::Plus) emit(u.op == UnOp::Neg ? Op::NEG : Op::NOT, u.loc);
       return;
     }
-    case Kind::Binary: {
-      const Binary& b = *e->as<Binary>();
-      expr(b.lhs);
-      auto k = constant(b.rhs);
-      Op withK = constantOperandOp(b.op);
-      if (k && withK != Op::COUNT_ && !(b.op == BinOp::Div && *k == 0)) {
-        emitWith(withK, b.loc, {chunk_.addConstant(*k)});
-        return;
-      }
-      expr(b.rhs);
-      emit(binaryOp(b.op), b.loc);
-      return;
-    }
+    case Kind::Binary: binaryChain(e); return;
     case Kind::Ternary: {
       const Ternary& t = *e->as<Ternary>();
       expr(t.cond);
@@ -208,6 +217,38 @@ void Compiler::expr(const Expr* e) {
       return;
     }
     default: fail(e->loc, fmt::format("Unexpected {} in an expression", kindName(e->kind)));
+  }
+}
+
+// A chain of binary operators (leftSpine): its longest constant innermost part is one
+// constant (as constant() would fold it), then each operator in turn, with a constant
+// right operand in the instruction when it has one.
+void Compiler::binaryChain(const Expr* e) {
+  auto spine = leftSpine(e);
+  const size_t n = spine.size();
+  std::vector<std::optional<double>> rhs(n);
+  for (size_t i = 0; i < n; ++i) rhs[i] = constant(spine[i]->rhs);
+  size_t start = n;  // spine[start..] is folded into `x`
+  auto x = constant(spine.back()->lhs);
+  for (size_t i = n; x && i-- > 0;) {
+    auto f = rhs[i] ? fold(spine[i]->op, *x, *rhs[i]) : std::nullopt;
+    if (!f) break;
+    x = f, start = i;
+  }
+  if (start < n)
+    emitWith(Op::CONST, spine[start]->loc, {chunk_.addConstant(*x)});
+  else
+    expr(spine.back()->lhs);
+  for (size_t i = start; i-- > 0;) {
+    const Binary& b = *spine[i];
+    const auto& k = rhs[i];
+    Op withK = constantOperandOp(b.op);
+    if (k && withK != Op::COUNT_ && !(b.op == BinOp::Div && *k == 0)) {
+      emitWith(withK, b.loc, {chunk_.addConstant(*k)});
+      continue;
+    }
+    expr(b.rhs);
+    emit(binaryOp(b.op), b.loc);
   }
 }
 

@@ -61,6 +61,7 @@ class Compiler {
   // Expressions (compiler_expr.cpp).
   void expr(const Expr* e);
   std::optional<double> constant(const Expr* e) const;
+  void binaryChain(const Expr* e);  // a Binary node
   void varRef(const VarRef& v);
   bool predefined(const VarRef& v);
   void call(const Call& c);

@@ -42,7 +42,7 @@ using namespace geovm::lang;
   if (!ps->failed) { ps->failed = true; ps->errTok = TOKEN; ps->errMajor = yymajor; }
 }
 %parse_failure { ps->failed = true; }
-%stack_overflow { ps->failed = true; }
+%stack_overflow { ps->failed = true; ps->tooDeep = true; }
 
 // Tokens made by the lexer or the driver but not named in any rule keep their codes.
 %token NUMBER STRING IDENT OPTNAME.

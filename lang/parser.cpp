@@ -129,6 +129,15 @@ void reportNear(const Program& p, const Token& t, Log& log) {
   reportError(p, t.p, "syntax error near '" + near + "'", log);
 }
 
+// The parser's stack is full (%stack_overflow in lang/grammar.y, %stack_size entries):
+// reported at the token that did not fit, the same on every run.
+void reportTooDeep(const Program& p, const Token& t, Log& log) {
+  reportError(p, t.p,
+              "nesting too deep: too many open parentheses, braces, blocks or operators "
+              "waiting for their right operand",
+              log);
+}
+
 const char* blockName(int code) {
   switch (code) {
     case TK_FOR: return "For";
@@ -212,7 +221,10 @@ bool runParser(Program* prog, Log& log, bool* incomplete) {
       t = Token{};
       t.p = prog->source.data() + prog->source.size() - 1;
       geoParse(parser, 0, t);
-      if (ps.failed) {
+      if (ps.failed && ps.tooDeep) {
+        reportTooDeep(*prog, t, log);
+        ok = false;
+      } else if (ps.failed) {
         if (ps.errMajor == AstBuilder::kBuilderError)
           reportNear(*prog, ps.errTok, log);
         else if (!open.empty())
@@ -242,6 +254,11 @@ bool runParser(Program* prog, Log& log, bool* incomplete) {
         lex.resumeAt(end);
         geoParse(parser, TK_VIEWDATA, body);
       }
+    }
+    if (ps.failed && ps.tooDeep) {  // reported at the token that did not fit
+      reportTooDeep(*prog, t, log);
+      ok = false;
+      break;
     }
     if (ps.failed) {
       // A closing keyword that does not close the innermost open block: report the

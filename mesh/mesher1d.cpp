@@ -218,7 +218,7 @@ CurveMesh1D meshCurve(const CurveMeshInput& in, const Mesh1DOptions& opt) {
   if (in.degenerate) return m;
   m.meshed = true;
   const CurveEvaluator& c = *in.curve;
-  auto [t0, t1] = c.range();
+  const double t0 = c.range().first, t1 = c.range().second;  // captured below (clang 14)
   std::vector<Sample> pts;
   m.length = integrate([&](double t) { return norm(c.firstDerivative(t)); }, t0, t1, pts,
                        opt.lcIntegrationPrecision * opt.modelSize);

@@ -1,7 +1,11 @@
 // The interpreter (see vm.h): variable access with Gmsh's list semantics and the
 // dispatch loop, a switch or, with GCC and Clang, computed goto, both expanded from
-// vm/opcodes.def.
+// vm/opcodes.def. No opcode handler declares a local with a destructor: a computed goto
+// out of such a scope skips the destructor (GCC) or does not compile (Clang), so that work
+// is done in full expressions (temporaries die before the jump) or in member functions.
 #include "vm/vm.h"
+
+#include "vm/integer.h"
 
 #include <fmt/format.h>
 
@@ -14,8 +18,17 @@ namespace {
 constexpr size_t kStackSize = 1 << 12;  // values; the compiler splits longer lists
 constexpr size_t kMaxDepth = 200;
 const char* kOpSymbols[] = {"=", "+=", "-=", "*=", "/="};
+// The most items a list may hold (1 GB of numbers): beyond, ranges, index assignments
+// and appends fail with a clear error instead of exhausting the memory.
+constexpr size_t kMaxListItems = size_t(1) << 27;
 
 [[noreturn]] void fail(const std::string& msg) { throw ScriptError(msg); }
+
+// Fails when a list would grow to `n` items (NaN passes: such ranges are empty).
+void checkListSize(double n) {
+  if (n > double(kMaxListItems))
+    fail(fmt::format("A list of {:g} items is too large (at most {})", n, kMaxListItems));
+}
 
 const char* binarySymbol(Op op) {
   switch (op) {
@@ -43,7 +56,7 @@ inline double arith(Op op, double a, double b) {
     case Op::SUB: return a - b;
     case Op::MUL: return a * b;
     case Op::DIV: return a / b;
-    case Op::MOD: return double((long long)a % (long long)b);
+    case Op::MOD: return remainderOf(a, b);
     case Op::POW: return std::pow(a, b);
     case Op::EQ: return a == b;
     case Op::NE: return a != b;
@@ -79,10 +92,11 @@ Value arithValues(Op op, const Value& a, const Value& b) {
   return Value::makeNumList(std::move(out));
 }
 
-// Division and remainder (of the integer parts, as Gmsh's '%'): zero divisors are errors.
+// Division and remainder (of the integer parts, as Gmsh's '%'): zero divisors are errors
+// (remainderOf checks its own).
 Value divide(Op op, const Value& a, const Value& b) {
   auto check = [op](double x, double y) {
-    if ((op == Op::DIV && y == 0) || (op == Op::MOD && (long long)y == 0))
+    if (op == Op::DIV && y == 0)
       fail(fmt::format("Division by zero in '{:g} {} {:g}'", x, binarySymbol(op), y));
   };
   if (a.isNum() && b.isNum()) {
@@ -108,6 +122,7 @@ Value unaryValue(bool neg, const Value& a) {
 
 // a:b with a unit step towards b, as Gmsh builds it.
 Value range(double a, double b) {
+  checkListSize(std::floor(std::fabs(b - a)) + 1);
   std::vector<double> out;
   if (a <= b)
     for (double d = a; d <= b; d += 1.) out.push_back(d);
@@ -119,6 +134,7 @@ Value range(double a, double b) {
 Value rangeStep(double a, double b, double s) {
   if (s == 0 || (a < b && s < 0) || (a > b && s > 0))
     fail(fmt::format("Wrong increment in '{}:{}:{}'", a, b, s));
+  checkListSize(std::floor((b - a) / s) + 1);
   std::vector<double> out;
   if (s > 0)
     for (double d = a; d <= b + s * 1e-10; d += s) out.push_back(d);
@@ -144,9 +160,26 @@ Value buildList(std::span<const Value> items) {
   return Value::makeNumList(flattenNumbers(items, "List"));
 }
 
+// An index (its integer part); values no int can hold are out of range.
 int toIndex(const Value& v) {
   double d = toNumber(v, "Index");
+  if (!(d > -2147483648.0 && d < 2147483648.0)) fail(fmt::format("Index {:g} out of range", d));
   return int(d);
+}
+
+// The name `base~{i}` stands for: base_i.
+std::string tildeName(const Value& base, double i) {
+  auto n = integerPart(i);
+  if (!n) fail(fmt::format("~{{{:g}}}: the index is not a 64-bit integer", i));
+  return toString(base, "~{}") + "_" + std::to_string(*n);
+}
+
+[[noreturn]] void arityError(const NativeReg& nat, uint32_t n) {
+  std::string want = nat.minArgs == nat.maxArgs ? fmt::format("{}", nat.minArgs)
+                     : nat.maxArgs < 0          ? fmt::format("at least {}", nat.minArgs)
+                                                : fmt::format("{} to {}", nat.minArgs, nat.maxArgs);
+  fail(fmt::format("'{}' takes {} argument{}, not {}", nat.name, want,
+                   nat.maxArgs == 1 && nat.minArgs == 1 ? "" : "s", n));
 }
 
 double applyOp(int op, double cur, double v) {
@@ -157,6 +190,30 @@ double applyOp(int op, double cur, double v) {
     case 4: return cur / v;
     default: return v;
   }
+}
+
+// CALL_NATIVE: checks the argument count, calls, and leaves the result in place of the
+// arguments. Returns the new stack top.
+Value* callNative(VM& vm, const NativeReg& nat, Value* sp, uint32_t argc, Value* spMax) {
+  if (int(argc) < nat.minArgs || (nat.maxArgs >= 0 && int(argc) > nat.maxArgs))
+    arityError(nat, argc);
+  if (argc == 0 && sp >= spMax) fail("Value stack overflow (expression too large)");
+  Value* args = sp - argc;
+  Value result = nat.fn(vm, std::span<Value>(args, argc));
+  while (sp > args) *--sp = Value();
+  *sp++ = std::move(result);
+  return sp;
+}
+
+// OPT_SET: `Option op= x` (op as in VM::assign).
+void setOption(OptionAccess& options, uint32_t id, int view, uint32_t op, const Value& x) {
+  if (op == 0) {
+    options.set(int(id), view, x);
+    return;
+  }
+  std::string name = options.name(int(id));
+  double cur = toNumber(options.get(int(id), view), name.c_str());
+  options.set(int(id), view, Value(applyOp(int(op), cur, toNumber(x, name.c_str()))));
 }
 
 }  // namespace
@@ -174,6 +231,21 @@ const std::string& toString(const Value& v, const char* what) {
   if (v.isStr()) return v.str();
   if (v.isStrList() && v.strList().size() == 1) return v.strList()[0];
   fail(fmt::format("{}: {} where a string is needed", what, typeName(v.type())));
+}
+
+std::optional<long long> integerPart(double x) {
+  // +-2^63 are exact doubles, and no double lies strictly between -2^63 - 1 and -2^63.
+  if (!(x >= -9223372036854775808.0 && x < 9223372036854775808.0)) return std::nullopt;
+  return (long long)x;
+}
+
+double remainderOf(double a, double b) {
+  auto x = integerPart(a), y = integerPart(b);
+  if (!x || !y)
+    fail(fmt::format("Operator '%' needs integers within 64 bits, got '{:g} % {:g}'", a, b));
+  if (*y == 0) fail(fmt::format("Division by zero in '{:g} % {:g}'", a, b));
+  if (*y == -1) return 0;  // LLONG_MIN % -1 overflows
+  return double(*x % *y);
 }
 
 std::vector<double> flattenNumbers(std::span<const Value> items, const char* what) {
@@ -383,6 +455,7 @@ void VM::assign(uint32_t s, int op, bool listForm, Value v) {
     if (cur.isStr()) cur = Value::makeStrList({cur.str()});
     auto add = v.toStrVector();
     auto& l = cur.mutableStrList();
+    checkListSize(double(l.size() + add.size()));
     l.insert(l.end(), add.begin(), add.end());
     return;
   }
@@ -390,6 +463,7 @@ void VM::assign(uint32_t s, int op, bool listForm, Value v) {
     if (cur.isNum()) cur = Value::makeNumList({cur.num()});
     if (op == 1) {
       auto& l = cur.mutableNumList();
+      checkListSize(double(l.size() + (v.isNum() ? 1 : v.numList().size())));
       if (v.isNum())
         l.push_back(v.num());
       else
@@ -420,6 +494,9 @@ void VM::append(uint32_t s, std::span<Value> items) {
   }
   if (cur.isNil()) cur = Value::makeNumList({});
   auto& l = cur.mutableNumList();
+  size_t total = l.size();
+  for (const auto& v : items) total += v.isNum() ? 1 : v.numList().size();
+  checkListSize(double(total));
   for (const auto& v : items) {
     if (v.isNum())
       l.push_back(v.num());
@@ -440,6 +517,7 @@ void VM::assignIndex(uint32_t s, int op, const Value& index, const Value& v) {
     if (cur.isStr()) cur = Value::makeStrList({cur.str()});
     if (!cur.isStrList()) fail(fmt::format("Variable '{}' is not a list of strings", g.name));
     auto& l = cur.mutableStrList();
+    checkListSize(double(i) + 1);
     if (l.size() < size_t(i) + 1) l.resize(i + 1);
     l[i] = v.str();
     return;
@@ -458,6 +536,7 @@ void VM::assignIndex(uint32_t s, int op, const Value& index, const Value& v) {
   }
   if (!cur.isNumList()) fail(fmt::format("Variable '{}' is not a list of numbers", g.name));
   auto& l = cur.mutableNumList();
+  checkListSize(double(i) + 1);
   if (l.size() < size_t(i) + 1) l.resize(i + 1, 0.);
   l[i] = applyOp(op, l[i], x);
 }
@@ -620,33 +699,30 @@ void VM::execute(const Chunk& chunk) {
         (--sp)->clearNum();
         NEXT;
       }
-      Value x = POP();
-      assign(g, op, listForm, std::move(x));
+      assign(g, op, listForm, POP());
       NEXT;
     }
     CASE(ASSIGN_INDEX) {
       READ_SLOT(g, ip[0]);
       int op = int(ip[1]);
       ip += 2;
-      Value v = POP();
-      Value i = POP();
-      assignIndex(g, op, i, v);
+      assignIndex(g, op, sp[-2], sp[-1]);
+      *--sp = Value();
+      *--sp = Value();
       NEXT;
     }
     CASE(ASSIGN_ITEMS) {
       READ_SLOT(g, ip[0]);
       int op = int(ip[1]);
       ip += 2;
-      Value v = POP();
-      Value i = POP();
-      assignItems(g, op, i, v);
+      assignItems(g, op, sp[-2], sp[-1]);
+      *--sp = Value();
+      *--sp = Value();
       NEXT;
     }
     CASE(TILDE) {
-      double i = toNumber(sp[-1], "~{}");
-      std::string name = toString(sp[-2], "~{}") + "_" + std::to_string((long long)i);
+      sp[-2] = Value::makeStr(tildeName(sp[-2], toNumber(sp[-1], "~{}")));
       *--sp = Value();
-      sp[-1] = Value::makeStr(std::move(name));
       NEXT;
     }
     CASE(FOR_COUNTER) {
@@ -750,9 +826,12 @@ void VM::execute(const Chunk& chunk) {
     }
     CASE(LIST) {
       uint32_t n = *ip++;
-      Value l = buildList(std::span<const Value>(sp - n, n));
-      for (uint32_t i = 0; i < n; ++i) *--sp = Value();
-      PUSH(std::move(l));
+      if (n == 0) {
+        PUSH(Value::makeNumList({}));
+        NEXT;
+      }
+      sp[-int(n)] = buildList(std::span<const Value>(sp - n, n));
+      for (uint32_t i = 1; i < n; ++i) *--sp = Value();
       NEXT;
     }
     CASE(RANGE) {
@@ -772,9 +851,9 @@ void VM::execute(const Chunk& chunk) {
       NEXT;
     }
     CASE(INDEX) {
-      Value i = POP();
+      int n = toIndex(sp[-1]);
+      *--sp = Value();
       Value& l = sp[-1];
-      int n = toIndex(i);
       size_t size = l.isNumList() ? l.numList().size() : l.isStrList() ? l.strList().size() : 1;
       if (n < 0 || size_t(n) >= size)
         fail(fmt::format("Index {} out of range ({} item{})", n, size, size == 1 ? "" : "s"));
@@ -796,8 +875,9 @@ void VM::execute(const Chunk& chunk) {
         if (sp->num() == 0) ip += off;
         NEXT;
       }
-      Value c = POP();
-      if (toNumber(c, "Condition") == 0) ip += off;
+      double c = toNumber(sp[-1], "Condition");
+      *--sp = Value();
+      if (c == 0) ip += off;
       NEXT;
     }
     CASE(JUMP_CMP_K) {
@@ -811,9 +891,8 @@ void VM::execute(const Chunk& chunk) {
         r = arith(cmp, a.num(), kv.num());
         (--sp)->clearNum();
       } else {
-        Value c = arithValues(cmp, a, kv);
+        r = toNumber(arithValues(cmp, a, kv), "Condition");
         *--sp = Value();
-        r = toNumber(c, "Condition");
       }
       if (r == 0) ip += off;
       NEXT;
@@ -857,18 +936,8 @@ void VM::execute(const Chunk& chunk) {
     CASE(CALL_NATIVE) {
       uint32_t i = ip[0], n = ip[1];
       ip += 2;
-      const NativeReg& nat = natives_[i];
-      if (int(n) < nat.minArgs || (nat.maxArgs >= 0 && int(n) > nat.maxArgs)) {
-        std::string want = nat.minArgs == nat.maxArgs ? fmt::format("{}", nat.minArgs)
-                           : nat.maxArgs < 0          ? fmt::format("at least {}", nat.minArgs)
-                                             : fmt::format("{} to {}", nat.minArgs, nat.maxArgs);
-        fail(fmt::format("'{}' takes {} argument{}, not {}", nat.name, want,
-                         nat.maxArgs == 1 && nat.minArgs == 1 ? "" : "s", n));
-      }
       SYNC();
-      Value result = nat.fn(*this, std::span<Value>(sp - n, n));
-      for (uint32_t j = 0; j < n; ++j) *--sp = Value();
-      PUSH(std::move(result));
+      sp = callNative(*this, natives_[i], sp, n, spMax);
       NEXT;
     }
     CASE(DEF_MACRO) {
@@ -879,33 +948,34 @@ void VM::execute(const Chunk& chunk) {
     }
     CASE(CALL_MACRO) {
       uint32_t w = *ip++;
-      std::string name = (w & kDynamicSlot) ? toString(POP(), "Call") : k[w].str();
       if (interrupt_ && *interrupt_) fail("Interrupted");
-      SYNC();
-      callMacro(name);
+      SYNC();  // a computed name stays on the stack, below the macro's values, until it returns
+      callMacro((w & kDynamicSlot) ? toString(sp[-1], "Call") : k[w].str());
       RESYNC();
+      if (w & kDynamicSlot) *--sp = Value();
       NEXT;
     }
     CASE(INCLUDE) {
-      std::string path = toString(POP(), "Include");
-      SYNC();
+      SYNC();  // the path stays on the stack while the file runs
       if (!includeHook_) fail("Include is not available here");
-      includeHook_(*this, path, chunk.locAt(uint32_t(ip - 1 - code)));
+      includeHook_(*this, toString(sp[-1], "Include"), chunk.locAt(uint32_t(ip - 1 - code)));
       RESYNC();
+      *--sp = Value();
       NEXT;
     }
     CASE(MERGE) {
-      std::string path = toString(POP(), "Merge");
       SYNC();
       if (!mergeHook_) fail("Merge is not available here");
-      mergeHook_(*this, path, chunk.locAt(uint32_t(ip - 1 - code)));
+      mergeHook_(*this, toString(sp[-1], "Merge"), chunk.locAt(uint32_t(ip - 1 - code)));
       RESYNC();
+      *--sp = Value();
       NEXT;
     }
     CASE(OPT_GET) {
       uint32_t id = ip[0], view = ip[1];
       ip += 2;
-      int v = view ? toIndex(POP()) : -1;
+      int v = view ? toIndex(sp[-1]) : -1;
+      if (view) *--sp = Value();
       SYNC();
       PUSH(options_->get(int(id), v));
       NEXT;
@@ -913,14 +983,11 @@ void VM::execute(const Chunk& chunk) {
     CASE(OPT_SET) {
       uint32_t id = ip[0], view = ip[1], op = ip[2];
       ip += 3;
-      Value x = POP();
-      int v = view ? toIndex(POP()) : -1;
+      int v = view ? toIndex(sp[-2]) : -1;
       SYNC();
-      if (op != 0) {
-        double cur = toNumber(options_->get(int(id), v), options_->name(int(id)).c_str());
-        x = applyOp(int(op), cur, toNumber(x, options_->name(int(id)).c_str()));
-      }
-      options_->set(int(id), v, x);
+      setOption(*options_, id, v, op, sp[-1]);
+      *--sp = Value();
+      if (view) *--sp = Value();
       NEXT;
     }
     CASE(FAIL) { fail(k[*ip].str()); }

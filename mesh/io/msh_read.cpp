@@ -19,7 +19,9 @@ class Reader {
   Reader(const std::string& path, std::string_view text) : path_(path), t_(text) {}
 
   [[noreturn]] void fail(const std::string& what) const {
-    if (binary_) throw ScriptError(SourceLoc{path_, 0, 0}, fmt::format("byte {}: {}", pos_, what));
+    if (binary_)  // no line: the file's name goes into the message, beside the offset
+      throw ScriptError(SourceLoc{path_, 0, 0},
+                        fmt::format("'{}', byte {}: {}", path_, pos_, what));
     throw ScriptError(io::locOf(path_, t_, tokenStart()), what);
   }
   // The start of the token at or before the cursor (where an error points).
@@ -135,11 +137,47 @@ class Reader {
     pos_ = e + end.size();
   }
   bool binary_ = false;
-  size_t mark_ = 0;  // start of the current record, for errors found after reading it
+  size_t mark_ = 0;       // start of the current record, for errors found after reading it
+  size_t nodeCount_ = 0;  // nodes the $Nodes header announced (checked against the size)
   std::string path_;
   std::string_view t_;
   size_t pos_ = 0;
 };
+
+// Node and element tags: strictly positive, and no larger than the file can justify.
+// The mesh keeps tables indexed by node tag (mesh/mesh_data.h), so a tag above
+// kDenseTags needs at least 1/kTagSpread as many nodes (elements) in the file: a
+// 5 KB file cannot make geovm allocate gigabytes.
+constexpr Tag kDenseTags = Tag(1) << 20;
+constexpr Tag kTagSpread = 16;
+
+// Fails (at `at`: the tag's token or bytes) when `tag` is not a tag a file of `count`
+// nodes or elements (`items`) may hold; `what` names the tag.
+void checkTag(Reader& r, Tag tag, size_t count, const char* items, const char* what, size_t at) {
+  Tag limit = std::max(kDenseTags, Tag(count) * kTagSpread);  // count fits in the file
+  if (tag != 0 && tag <= limit) return;
+  r.pos_ = at;
+  if (tag == 0) r.fail(fmt::format("{} 0: tags start at 1", what));
+  r.fail(fmt::format("{} {} is too large for a file of {} {} (at most {})", what, tag, count, items,
+                     limit));
+}
+void checkNodeTag(Reader& r, Tag tag, size_t at) {
+  checkTag(r, tag, r.nodeCount_, "nodes", "node tag", at);
+}
+void checkElementTag(Reader& r, Tag tag, size_t count, size_t at) {
+  checkTag(r, tag, count, "elements", "element tag", at);
+}
+
+// A node or element tag read as a signed int (binary MSH 2.2), at `at`.
+Tag binaryTag(Reader& r, int t, size_t count, bool node, size_t at) {
+  const char* what = node ? "node tag" : "element tag";
+  if (t <= 0) {
+    r.pos_ = at;
+    r.fail(fmt::format("{} {}: tags start at 1", what, t));
+  }
+  checkTag(r, Tag(t), count, node ? "nodes" : "elements", what, at);
+  return Tag(t);
+}
 
 const ElementType& typeOrFail(Reader& r, int type) {
   const ElementType* et = findElementType(type);
@@ -202,7 +240,7 @@ void readEntities4(Reader& r, Mesh& mesh) {
 void readNodes4(Reader& r, Mesh& mesh) {
   if (r.binary_) r.binaryStart();
   size_t blocks = count(r, "the number of node blocks");
-  count(r, "the number of nodes");
+  r.nodeCount_ = r.fits(count(r, "the number of nodes"), 32, 4, "number of nodes");
   count(r, "the minimum node tag");
   count(r, "the maximum node tag");
   for (size_t b = 0; b < blocks; b++) {
@@ -218,7 +256,11 @@ void readNodes4(Reader& r, Mesh& mesh) {
     const size_t w = size_t(3 + pd);
     size_t base = e.nodeTags.size();
     e.nodeTags.resize(base + n);
-    if (r.binary_) r.binArray(e.nodeTags.data() + base, n, "node tags");
+    if (r.binary_) {
+      size_t at = r.pos_;
+      r.binArray(e.nodeTags.data() + base, n, "node tags");
+      for (size_t k = 0; k < n; k++) checkNodeTag(r, e.nodeTags[base + k], at + k * sizeof(Tag));
+    }
     if (r.binary_ && pd == 0 && !e.hasParams) {  // the common case: copy the block as it is
       e.xyz.resize(3 * (base + n));
       r.binArray(e.xyz.data() + 3 * base, 3 * n, "node coordinates");
@@ -228,7 +270,11 @@ void readNodes4(Reader& r, Mesh& mesh) {
     if (r.binary_) {
       r.binArray(c.data(), c.size(), "node coordinates");
     } else {
-      for (size_t k = 0; k < n; k++) e.nodeTags[base + k] = r.integer<size_t>("a node tag");
+      for (size_t k = 0; k < n; k++) {
+        size_t at = r.tokenStart();
+        e.nodeTags[base + k] = r.integer<size_t>("a node tag");
+        checkNodeTag(r, e.nodeTags[base + k], at);
+      }
       for (double& x : c) x = r.real("a node coordinate");
     }
     if (pd && pd < 3) {
@@ -249,7 +295,7 @@ void readNodes4(Reader& r, Mesh& mesh) {
 void readElements4(Reader& r, Mesh& mesh) {
   if (r.binary_) r.binaryStart();
   size_t blocks = count(r, "the number of element blocks");
-  count(r, "the number of elements");
+  size_t total = r.fits(count(r, "the number of elements"), 16, 2, "number of elements");
   count(r, "the minimum element tag");
   count(r, "the maximum element tag");
   for (size_t b = 0; b < blocks; b++) {
@@ -257,28 +303,38 @@ void readElements4(Reader& r, Mesh& mesh) {
     for (int& x : h)
       x = r.binary_ ? r.bin<int>("an element block header")
                     : r.integer<int>("an element block header");
-    size_t n = count(r, "the number of elements in the block");
-    r.fits(n, 16, 2, "number of elements in the block");
     if (h[0] < 0 || h[0] > 3) r.fail(fmt::format("wrong entity dimension {}", h[0]));
     const ElementType& et = typeOrFail(r, h[2]);
+    const size_t nn = size_t(et.numNodes);
+    size_t n = count(r, "the number of elements in the block");
+    r.fits(n, (nn + 1) * sizeof(Tag), nn + 1, "number of elements in the block");
     if (!mesh.find(h[0], h[1])) mesh.entity(h[0], h[1]).discrete = true;
     MeshEntity& e = mesh.entity(h[0], h[1]);
     ElementBlock& blk = e.block(h[2]);
-    const size_t nn = size_t(et.numNodes);
     size_t t0 = blk.tags.size(), n0 = blk.nodes.size();
     blk.tags.resize(t0 + n);
     blk.nodes.resize(n0 + n * nn);
     if (r.binary_) {
+      size_t at = r.pos_;
       const char* src = r.binBlock(n * (nn + 1) * sizeof(size_t), "elements");
       for (size_t k = 0; k < n; k++, src += (nn + 1) * sizeof(size_t)) {
         std::memcpy(&blk.tags[t0 + k], src, sizeof(size_t));
         std::memcpy(&blk.nodes[n0 + k * nn], src + sizeof(size_t), nn * sizeof(size_t));
+        size_t rec = at + k * (nn + 1) * sizeof(Tag);
+        checkElementTag(r, blk.tags[t0 + k], total, rec);
+        for (size_t c = 0; c < nn; c++)
+          checkNodeTag(r, blk.nodes[n0 + k * nn + c], rec + (c + 1) * sizeof(Tag));
       }
     } else {
       for (size_t k = 0; k < n; k++) {
+        size_t at = r.tokenStart();
         blk.tags[t0 + k] = r.integer<size_t>("an element tag");
-        for (size_t c = 0; c < nn; c++)
+        checkElementTag(r, blk.tags[t0 + k], total, at);
+        for (size_t c = 0; c < nn; c++) {
+          at = r.tokenStart();
           blk.nodes[n0 + k * nn + c] = r.integer<size_t>("an element node tag");
+          checkNodeTag(r, blk.nodes[n0 + k * nn + c], at);
+        }
       }
     }
   }
@@ -336,16 +392,19 @@ struct Msh2Nodes {
 
 void readNodes2(Reader& r, Msh2Nodes& nodes) {
   size_t n = r.integer<size_t>("the number of nodes");
-  r.fits(n, 28, 4, "number of nodes");
+  r.nodeCount_ = r.fits(n, 28, 4, "number of nodes");
   if (r.binary_) r.binaryStart();
   for (size_t k = 0; k < n; k++) {
     if (r.binary_) {
-      nodes.tags.push_back(Tag(r.bin<int>("a node tag")));
+      size_t at = r.pos_;
+      nodes.tags.push_back(binaryTag(r, r.bin<int>("a node tag"), n, true, at));
       double c[3];
       r.binArray(c, 3, "node coordinates");
       nodes.xyz.insert(nodes.xyz.end(), c, c + 3);
     } else {
+      size_t at = r.tokenStart();
       nodes.tags.push_back(r.integer<size_t>("a node tag"));
+      checkNodeTag(r, nodes.tags.back(), at);
       for (int c = 0; c < 3; c++) nodes.xyz.push_back(r.real("a node coordinate"));
     }
   }
@@ -388,7 +447,7 @@ void addElement2(Reader& r, Mesh& mesh, Msh2Nodes& n2, const ElementType& et, Ta
 }
 
 void readElements2(Reader& r, Mesh& mesh, Msh2Nodes& n2) {
-  size_t n = r.integer<size_t>("the number of elements");
+  size_t n = r.fits(r.integer<size_t>("the number of elements"), 8, 4, "number of elements");
   std::vector<int> tags;
   std::vector<Tag> nodes;
   if (r.binary_) {
@@ -399,12 +458,21 @@ void readElements2(Reader& r, Mesh& mesh, Msh2Nodes& n2) {
           nt = r.bin<int>("a tag count");
       const ElementType& et = typeOrFail(r, type);
       if (num < 0 || nt < 0) r.fail("wrong element group header");
+      size_t each = (size_t(nt) + 1 + size_t(et.numNodes)) * sizeof(int);
+      if (size_t(num) > (r.t_.size() - std::min(r.pos_, r.t_.size())) / each)
+        r.fail(
+            fmt::format("an element group of {} with {} tags and {} nodes each does not fit in "
+                        "the file",
+                        num, nt, et.numNodes));
       rec.resize(size_t(1 + nt + et.numNodes));
       for (int k = 0; k < num; k++) {
         r.mark_ = r.pos_;
         r.binArray(rec.data(), rec.size(), "an element");
-        nodes.assign(rec.begin() + 1 + nt, rec.end());
-        addElement2(r, mesh, n2, et, Tag(rec[0]), rec.data() + 1, nt, nodes.data());
+        nodes.resize(size_t(et.numNodes));
+        for (int i = 0; i < et.numNodes; i++)  // a negative node is no node
+          nodes[size_t(i)] = Tag(std::max(0, rec[size_t(1 + nt + i)]));
+        Tag tag = binaryTag(r, rec[0], n, false, r.mark_);
+        addElement2(r, mesh, n2, et, tag, rec.data() + 1, nt, nodes.data());
       }
       done += size_t(num);
     }
@@ -412,9 +480,15 @@ void readElements2(Reader& r, Mesh& mesh, Msh2Nodes& n2) {
     for (size_t k = 0; k < n; k++) {
       r.mark_ = r.tokenStart();
       Tag tag = r.integer<size_t>("an element tag");
+      checkElementTag(r, tag, n, r.mark_);
       const ElementType& et = typeOrFail(r, r.integer<int>("an element type"));
+      size_t ntAt = r.tokenStart();
       int nt = r.integer<int>("the number of element tags");
-      tags.resize(size_t(std::max(nt, 0)));
+      if (nt < 0 || size_t(nt) > r.t_.size() - std::min(r.pos_, r.t_.size())) {
+        r.pos_ = ntAt;
+        r.fail(fmt::format("wrong number of element tags: {} does not fit in the file", nt));
+      }
+      tags.resize(size_t(nt));
       for (int& t : tags) t = r.integer<int>("an element tag");
       nodes.resize(size_t(et.numNodes));
       for (Tag& t : nodes) t = r.integer<size_t>("an element node tag");

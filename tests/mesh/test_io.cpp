@@ -271,10 +271,16 @@ TEST(MshIo, ErrorsNameFileLineAndWhatWasExpected) {
   expectError(tmp / "f.msh",
               "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n0 0 0 0\n$EndElements\n", 6,
               "expected '$EndNodes', found '$EndElements'", 1);
-  expectError(
-      tmp / "h.msh",
-      "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 999999999999 1 2\n0 1 0 999999999999\n", 6,
-      "wrong number of nodes in the block: 999999999999 does not fit in the file");
+  expectError(tmp / "h.msh",
+              "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 1 1 2\n0 1 0 999999999999\n", 6,
+              "wrong number of nodes in the block: 999999999999 does not fit in the file");
+  expectError(tmp / "i.msh",
+              "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 999999999999 1 2\n0 1 0 1\n", 5,
+              "wrong number of nodes: 999999999999 does not fit in the file", 3);
+  expectError(tmp / "j.msh",
+              "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 1 1 1\n0 1 0 1\n99999999\n0 0 "
+              "0\n$EndNodes\n",
+              7, "node tag 99999999 is too large for a file of 1 nodes (at most 1048576)", 1);
   const char bin[] = "$MeshFormat\n4.1 1 8\n\x01\x00\x00\x00\n$EndMeshFormat\n$Nodes\n\x01\x00";
   expectError(tmp / "g.msh", std::string(bin, sizeof bin - 1), 0,
               "byte 47: unexpected end of file reading the number of node blocks");

@@ -2,7 +2,11 @@
 // semantics for lists, errors with locations, natives and the disassembler.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "vm/chunk.h"
+#include "vm/integer.h"
 #include "vm/vm.h"
 
 namespace geovm::vm {
@@ -147,6 +151,46 @@ TEST_F(VMTest, DisassemblyNamesOpcodes) {
   EXPECT_NE(d.find("ASSIGN"), std::string::npos);
   EXPECT_NE(d.find("(x) ="), std::string::npos);
   EXPECT_NE(d.find("x = 1;"), std::string::npos);
+}
+
+// '%' and integer parts are defined for every double (issue 22: SIGFPE and undefined
+// conversions before). Gmsh 4.8.4 gives -1 for -7 % 3 and dies of SIGFPE on 1e19 % -1.
+TEST(Integers, RemainderIsDefinedForEveryDouble) {
+  EXPECT_EQ(remainderOf(7, 3), 1);
+  EXPECT_EQ(remainderOf(-7, 3), -1);
+  EXPECT_EQ(remainderOf(7.9, 2.5), 1);
+  EXPECT_EQ(remainderOf(-9223372036854775808.0, -1), 0);
+  EXPECT_EQ(remainderOf(9e18, -1), 0);
+  EXPECT_THROW(remainderOf(1e19, -1), ScriptError);
+  EXPECT_THROW(remainderOf(5, 0.5), ScriptError);  // the integer part of 0.5 is 0
+  EXPECT_THROW(remainderOf(std::nan(""), 2), ScriptError);
+  EXPECT_THROW(remainderOf(2, HUGE_VAL), ScriptError);
+  EXPECT_EQ(integerPart(-9223372036854775808.0).value(), std::numeric_limits<long long>::min());
+  EXPECT_FALSE(integerPart(9223372036854775808.0));
+  EXPECT_FALSE(integerPart(-HUGE_VAL));
+  EXPECT_EQ(integerPart(-2.5).value(), -2);
+}
+
+// No dispatch jump skips a destructor: a long computed macro name and long strings on
+// the stack, 10,000 times over, leave nothing behind (LeakSanitizer checks it in the
+// sanitizer build; here the value stack is back to its base and the VM reusable).
+TEST_F(VMTest, CallsWithLongNamesLeaveNothingBehind) {
+  auto body = std::make_shared<Chunk>();
+  body->name = "m", body->file = "t.geo";
+  body->emit(Op::RETURN, 1, 1);
+  vm.defineMacro("a_macro_name_longer_than_sso", body);
+  uint32_t n = vm.slot("n");
+  Asm a;
+  a.num(1).num(10000).num(1).op(Op::FOR_INIT, {0, n, 0});
+  uint32_t loop = uint32_t(a.c->code.size());
+  a.op(Op::CONST, {a.c->addStringConstant("a_macro_name_longer_than_sso")});
+  a.op(Op::CALL_MACRO, {kDynamicSlot});
+  a.op(Op::FOR_NEXT, {0, n, uint32_t(int32_t(loop) - int32_t(a.c->code.size() + 4))});
+  a.c->code[loop - 1] = uint32_t(int32_t(a.c->code.size()) - int32_t(loop));
+  a.op(Op::RETURN);
+  a.c->numRegisters = 3;
+  vm.run(a.c);
+  EXPECT_EQ(num("n"), 10000);
 }
 
 }  // namespace

@@ -1,0 +1,7 @@
+# Broken and hostile inputs (issue 22): each case states the error geovm must report
+# (file, line, column, message) and exits with status 1, without crashing; the mesh
+# files beside the msh/ cases are read by their Merge. Run by tests/lang/test.py.
+add_test(NAME bad_inputs
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/lang/test.py
+          --bin $<TARGET_FILE:geovm> --dir ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(bad_inputs PROPERTIES TIMEOUT 600)

@@ -1,0 +1,3 @@
+// NaN in a list operand of '%'.
+l = {1, 2, Sqrt(-1)};
+x = l % 2;

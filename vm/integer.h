@@ -1,0 +1,18 @@
+// Integer conversions of script numbers (doubles) that are defined for every double:
+// Gmsh's '%' and the other places where a number becomes an integer. C++ leaves the
+// conversion of NaN, infinities and out-of-range values undefined, and LLONG_MIN % -1
+// traps, so these are checked here once, for the VM and the compiler's folding.
+#pragma once
+#include <optional>
+
+namespace geovm::vm {
+
+// The integer part of x as a 64-bit integer; nothing for NaN, infinities and values
+// outside [-2^63, 2^63).
+std::optional<long long> integerPart(double x);
+
+// Gmsh's a % b: the remainder of the integer parts (with the sign of a). ScriptError
+// when either is not a 64-bit integer or b's integer part is 0; x % -1 is 0 for every x.
+double remainderOf(double a, double b);
+
+}  // namespace geovm::vm
