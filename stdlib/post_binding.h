@@ -16,11 +16,18 @@ class Session;
 
 // Adds a finalized view; its options are the View.* defaults, or those of view
 // `copyOptionsFrom` (>= 0). Returns its index.
-int addView(Session& s, std::shared_ptr<post::ListData> data, const std::string& fileName,
+int addView(Session& s, std::shared_ptr<post::ViewData> data, const std::string& fileName,
             int copyOptionsFrom);
 void removeView(Session& s, int index);
 // Alias View[i] (default options) / AliasWithOptions View[i]: a view sharing i's data.
 int aliasView(Session& s, int index, bool withOptions);
+// Merge of an MSH file: its $NodeData, $ElementData and $ElementNodeData sections
+// become mesh-based views on the session's mesh (read already), or new time steps of
+// the last view of the same name that lacks them, as Gmsh does.
+void mergeMshData(Session& s, const std::string& path);
+// Merge of a .pos file that is not a script: POS 1.x views, or an MSH file's mesh and
+// views.
+void mergePosData(Session& s, const std::string& path);
 // Gmsh's PView::combine: time steps or elements; how 0 visible views, 1 all, 2 by name.
 void combineViews(Session& s, bool timeSteps, int how);
 // Writes view `index` in `format` (a PostProcessing.Format value; 10: by extension).

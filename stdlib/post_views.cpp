@@ -5,9 +5,15 @@
 #include <limits>
 #include <set>
 
+#include "common/atomic_file.h"
 #include "common/paths.h"
+#include "mesh/io/io_common.h"
+#include "mesh/io/mesh_io.h"
+#include "post/io/msh_data.h"
+#include "post/io/pos_read.h"
 #include "post/io/pos_write.h"
 #include "post/views/combine.h"
+#include "stdlib/option_settings.h"
 #include "stdlib/post_binding.h"
 #include "stdlib/session.h"
 
@@ -28,7 +34,9 @@ void addViewOptions(Session& s, int i, int from) {
 
 }  // namespace
 
-int addView(Session& s, std::shared_ptr<post::ListData> data, const std::string& fileName,
+void saveModelView(Session& s, const post::ModelData& d, const std::string& path);
+
+int addView(Session& s, std::shared_ptr<post::ViewData> data, const std::string& fileName,
             int copyOptionsFrom) {
   int i = s.views.add(std::move(data), fileName);
   addViewOptions(s, i, copyOptionsFrom);
@@ -68,7 +76,13 @@ void combineViews(Session& s, bool timeSteps, int how) {
   for (const Group& g : groups) {
     if (g.indices.size() < 2) continue;
     std::vector<const post::ListData*> data;
-    for (int i : g.indices) data.push_back(s.views[i].data.get());
+    for (int i : g.indices) {
+      if (!s.views[i].list())
+        throw ScriptError(fmt::format(
+            "Combine: combining mesh-based views (View[{}] '{}') is not implemented yet", i,
+            s.views[i].name()));
+      data.push_back(s.views[i].list());
+    }
     std::shared_ptr<post::ListData> out;
     try {
       out =
@@ -85,10 +99,27 @@ void combineViews(Session& s, bool timeSteps, int how) {
 }
 
 void saveView(Session& s, int index, const std::string& path, int format) {
-  const post::ListData& d = *s.views[index].data;
+  const post::View& v = s.views[index];
+  std::string ext = extensionOf(path);
+  if (v.model() && (format == 5 || (format == 10 && ext == ".msh"))) {
+    saveModelView(s, *v.model(), path);
+    return;
+  }
+  std::shared_ptr<const post::ListData> list;
+  if (v.model()) {
+    try {
+      auto l = v.model()->toList(s.mesh);
+      l->time.clear();  // Gmsh writes no TIME for mesh-based views
+      list = l;
+    } catch (const post::DataError& e) {
+      throw ScriptError(fmt::format("Save View '{}': {}", path, e.what()));
+    }
+  } else {
+    list = std::shared_ptr<const post::ListData>(v.data, v.list());
+  }
+  const post::ListData& d = *list;
   post::PosFormat f;
   if (format == 10) {
-    std::string ext = extensionOf(path);
     if (ext != ".pos")
       throw ScriptError(
           fmt::format("Save View '{}': writing views as {} files is not implemented yet (use .pos)",
@@ -104,9 +135,18 @@ void saveView(Session& s, int index, const std::string& path, int format) {
     throw ScriptError(
         fmt::format("Save View: the {} view format is not implemented yet", kNames[format]));
   }
+  s.log.info(fmt::format("Writing '{}'...", path));
+  // As Gmsh: a mesh-based view always has (isoparametric) interpolation matrices, and
+  // is written in the parsed format whatever the format asked.
+  if (v.model()) {
+    s.log.warning("Discarding interpolation matrices when saving in .pos format");
+    if (f != post::PosFormat::Parsed)
+      s.log.warning("Only parsed .pos files can be exported for this view type");
+    f = post::PosFormat::Parsed;
+  }
   std::string err = post::writePos(d, path, f, false);
   if (!err.empty()) throw ScriptError(err);
-  s.log.info(fmt::format("Writing '{}'...", path));
+  if (v.model()) s.log.info(fmt::format("Done writing '{}'", path));
 }
 
 namespace {
@@ -143,7 +183,7 @@ class ViewHooks : public Options::Hooks {
     }
     if (view < 0 || view >= s_.views.size() || id < lo_ || id > hi_) return false;
     const post::View& v = s_.views[view];
-    const post::ListData& d = *v.data;
+    const post::ViewData& d = *v.data;
     if (id == name_) {
       out = vm::Value::makeStr(d.name);
     } else if (id == fileName_) {
@@ -170,7 +210,7 @@ class ViewHooks : public Options::Hooks {
   bool set(int id, int view, const vm::Value& val) override {
     if (id == nbViews_) return true;  // read-only
     if (view < 0 || view >= s_.views.size() || id < lo_ || id > hi_) return false;
-    post::ListData& d = *s_.views[view].data;
+    post::ViewData& d = *s_.views[view].data;
     if (id == name_) {
       d.name = vm::toString(val, "View.Name");
     } else if (id == fileName_) {
@@ -198,7 +238,7 @@ class ViewHooks : public Options::Hooks {
  private:
   // As Gmsh: past the last step wraps to 0, below 0 to the last; Time follows.
   void setTimeStep(int view, int ts) {
-    const post::ListData& d = *s_.views[view].data;
+    const post::ViewData& d = *s_.views[view].data;
     if (ts > d.numTimeSteps - 1)
       ts = 0;
     else if (ts < 0)
@@ -218,6 +258,99 @@ class ViewHooks : public Options::Hooks {
 
 std::unique_ptr<Options::Hooks> makeViewOptionHooks(Session& s) {
   return std::make_unique<ViewHooks>(s);
+}
+
+}  // namespace geovm::stdlib
+
+namespace geovm::stdlib {
+
+namespace {
+
+// Gmsh's PView::getViewByName: the last view of that name lacking the step (or the
+// partition of the step); a list-based view of the name ends the search with none.
+post::ModelData* viewForBlock(Session& s, const post::MshDataBlock& b) {
+  for (int i = s.views.size() - 1; i >= 0; --i) {
+    const post::View& v = s.views[i];
+    if (v.name() != b.name) continue;
+    post::ModelData* m = v.model();
+    if (!m) return nullptr;
+    if (!m->hasStep(b.stepIndex) || !m->hasPartition(b.stepIndex, b.partition)) return m;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+void mergeMshData(Session& s, const std::string& path) {
+  mesh::io::MappedFile file(path);
+  if (!post::hasMshData(file.text())) return;
+  if (s.mesh.numNodes() == 0 && s.mesh.numElements() == 0)
+    throw ScriptError(fmt::format(
+        "Cannot merge the views of '{}': the model is empty (load a mesh before the data)", path));
+  post::MshData data = post::readMshData(path, file.text());
+  std::vector<post::ModelData*> touched;
+  for (post::MshDataBlock& b : data.blocks) {
+    post::ModelData* m = viewForBlock(s, b);
+    if (!m) {
+      auto d = std::make_shared<post::ModelData>(b.kind);
+      d->name = b.name;
+      m = d.get();
+      addView(s, d, path, -1);
+    }
+    if (!b.schemeName.empty()) {
+      auto it = data.schemes.find(b.schemeName);
+      if (it == data.schemes.end())
+        s.log.error(fmt::format("Could not find interpolation scheme '{}'", b.schemeName));
+      else
+        m->schemeName = b.schemeName, m->scheme = it->second;
+    }
+    m->addToStep(b.stepIndex, std::move(b.step), b.partition);
+    if (std::find(touched.begin(), touched.end(), m) == touched.end()) touched.push_back(m);
+  }
+  for (post::ModelData* m : touched) m->finalize(s.mesh);
+}
+
+void mergePosData(Session& s, const std::string& path) {
+  std::vector<std::shared_ptr<post::ListData>> views;
+  {
+    mesh::io::MappedFile file(path);
+    std::string_view t = file.text();
+    size_t b = t.find_first_not_of(" \t\r\n");
+    if (b != std::string_view::npos && t.substr(b, 11) == "$MeshFormat") {
+      mesh::readMsh(s.mesh, path);
+      mergeMshData(s, path);
+      return;
+    }
+    if (!post::isPos1File(t))
+      throw ScriptError(SourceLoc{path, 1, 1},
+                        "expected a view ('View \"name\" {...}'), '$PostFormat' or '$MeshFormat'");
+    views = post::readPos1(path, t);
+  }
+  for (auto& v : views) addView(s, std::move(v), path, -1);
+}
+
+void saveModelView(Session& s, const post::ModelData& d, const std::string& path) {
+  mesh::WriteSettings w = writeSettings(s);
+  bool saveMesh = s.options.number("PostProcessing.SaveMesh") != 0;
+  s.log.infof("Writing '{}'...", path);
+  if (saveMesh) {
+    w.format = int(mesh::Format::Msh);
+    mesh::writeMesh(s.mesh, path, w);
+  }
+  AtomicFile out;
+  if (!out.open(path, saveMesh)) throw ScriptError(out.error());
+  if (!saveMesh) {
+    out.write(fmt::format("$MeshFormat\n{} {} 8\n", w.mshVersion, w.binary ? 1 : 0));
+    if (w.binary) {
+      int one = 1;
+      out.write(&one, sizeof one);
+      out.write("\n");
+    }
+    out.write("$EndMeshFormat\n");
+  }
+  out.write(post::mshDataText(d, w.binary));
+  if (!out.commit()) throw ScriptError(out.error());
+  s.log.infof("Done writing '{}'", path);
 }
 
 }  // namespace geovm::stdlib

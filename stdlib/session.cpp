@@ -19,9 +19,16 @@ void registerMeshReaders(Session& s) {
   auto read = [](Session& s, const std::string& path) {
     s.log.infof("Reading '{}'...", path);
     mesh::readMesh(s.mesh, path);
+    if (extensionOf(path) == ".msh") mergeMshData(s, path);  // its views
     s.log.infof("Done reading '{}'", path);
   };
   for (const char* ext : {".msh", ".stl"}) s.readers[ext] = read;
+  // .pos files that are not scripts: POS 1.x lists, or MSH data (a mesh and its views).
+  s.readers[".pos"] = [](Session& s, const std::string& path) {
+    s.log.infof("Reading '{}'...", path);
+    mergePosData(s, path);
+    s.log.infof("Done reading '{}'", path);
+  };
 }
 
 }  // namespace

@@ -145,6 +145,7 @@ size_t ListData::numElements() const {
 double scalarOf(int n, const double* v) {
   if (n == 1) return v[0];
   if (n == 3) return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (n != 9) return 0.;
   double tr = (v[0] + v[4] + v[8]) / 3.;
   double d[9] = {v[0] - tr, v[1], v[2], v[3], v[4] - tr, v[5], v[6], v[7], v[8] - tr};
   double s = 0;

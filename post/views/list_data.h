@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "post/views/view_data.h"
+
 namespace geovm::post {
 
 // Element shapes, in Gmsh's list order.
@@ -30,10 +32,6 @@ constexpr int kNumLists = 3 * kNumShapes;
 
 // Thrown on inconsistent data (wrong number of coordinates or values); the caller adds
 // the location.
-class DataError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 inline Shape listShape(int list) { return Shape(list / 3); }
 inline int listComponents(int list) { return list % 3 == 0 ? 1 : list % 3 == 1 ? 3 : 9; }
@@ -64,18 +62,11 @@ struct TextList {
   size_t count = 0;
 };
 
-struct BBox {
-  double min[3] = {1e300, 1e300, 1e300}, max[3] = {-1e300, -1e300, -1e300};
-  bool empty() const { return min[0] > max[0]; }
-  void add(double x, double y, double z);
-};
-
-class ListData {
+class ListData : public ViewData {
  public:
-  std::string name;  // the view's name (shared by its aliases, as in Gmsh)
   std::array<ElementList, kNumLists> lists;
   TextList text2d, text3d;
-  std::vector<double> time;  // TIME{...}, completed with 0, 1, 2... by finalize()
+  // time (ViewData): TIME{...}, completed with 0, 1, 2... by finalize()
   // INTERPOLATION_SCHEME matrices (2: values; 4: values and geometry), for the shape
   // of the first list with elements when the scheme was given.
   struct Matrix {
@@ -104,17 +95,10 @@ class ListData {
   // values) and computes the statistics below (call after the last change).
   void finalize();
   size_t numElements() const;
-  int numTimeSteps = 0;
-  double min = 1e200, max = -1e200;  // over every value (vector norm, von Mises)
-  std::vector<double> stepMin, stepMax;
-  BBox bbox;
 
  private:
   void statList(int list, bool& first);
   void checkList(int list) const;
 };
-
-// The scalar that represents `n` components (1: the value, 3: the norm, 9: von Mises).
-double scalarOf(int n, const double* v);
 
 }  // namespace geovm::post

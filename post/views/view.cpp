@@ -3,7 +3,7 @@
 
 namespace geovm::post {
 
-int Views::add(std::shared_ptr<ListData> data, const std::string& fileName) {
+int Views::add(std::shared_ptr<ViewData> data, const std::string& fileName) {
   auto v = std::make_unique<View>();
   v->tag = nextTag_++;
   v->fileName = fileName;

@@ -1,6 +1,6 @@
-// Post-processing views: a view is a name, a file of origin and its data (shared by
-// aliases, `Alias View[i]`); the session's views are numbered from 0 in creation order
-// (View[i]) and each has a tag that never changes (Gmsh's PView tag).
+// Post-processing views: a view is a name, a file of origin and its data, list-based or
+// mesh-based (shared by aliases, `Alias View[i]`); the session's views are numbered from
+// 0 in creation order (View[i]) and each has a tag that never changes (Gmsh's PView tag).
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "post/views/list_data.h"
+#include "post/views/model_data.h"
 
 namespace geovm::post {
 
@@ -15,15 +16,18 @@ struct View {
   int tag = 0;
   int aliasOf = -1;  // the tag of the view whose data this alias shares, or -1
   std::string fileName;
-  std::shared_ptr<ListData> data;
+  std::shared_ptr<ViewData> data;    // ListData or ModelData
   std::vector<uint32_t> colorTable;  // packed RGBA (View[i].ColorTable); empty: Gmsh's default
   std::string name() const { return data ? data->name : ""; }
+  // The data as list-based or mesh-based data (nullptr when it is the other kind).
+  ListData* list() const { return dynamic_cast<ListData*>(data.get()); }
+  ModelData* model() const { return dynamic_cast<ModelData*>(data.get()); }
 };
 
 class Views {
  public:
   // Adds a view owning `data` (finalized); returns its index.
-  int add(std::shared_ptr<ListData> data, const std::string& fileName);
+  int add(std::shared_ptr<ViewData> data, const std::string& fileName);
   // Adds an alias of view `index` (sharing its data); returns the new index.
   int alias(int index);
   void remove(int index);

@@ -20,4 +20,7 @@ Delete View[0];
 Printf("%g views, max %g", PostProcessing.NbViews, View[0].Max); // expect: 2 views, max 6
 PostProcessing.Format = 1;
 Save View[0] "/tmp/geovm_test_saved_view_bin.pos";
-// The binary 1.3 format is written; reading it back is not implemented yet.
+// The binary 1.3 format, read back: its header says 1 step (the view's count) while the
+// ST data holds 2, so the data runs past the file's end (gmsh 4.8.4 reads it anyway and
+// gets garbage: max 3.28557e+180).
+Merge "/tmp/geovm_test_saved_view_bin.pos"; // expect error line 26, column 1: byte 304: unexpected end of file
