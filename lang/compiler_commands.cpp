@@ -162,6 +162,18 @@ void Compiler::fieldOptionStore(const OptionRef& o, AssignOp op, const Expr* val
   emit(Op::POP, loc);
 }
 
+void Compiler::pluginOptionStore(const OptionRef& o, AssignOp op, const Expr* value,
+                                 const Loc& loc) {
+  if (o.arg.empty() || o.path.size != 1)
+    fail(o.loc, "A plugin option is written Plugin(Name).Option");
+  emitWith(Op::CONST, o.loc, {chunk_.addStringConstant(std::string(o.arg))});
+  emitWith(Op::CONST, o.loc, {chunk_.addStringConstant(std::string(o.path[0]))});
+  emitWith(Op::CONST, o.loc, {chunk_.addConstant(double(assignOp(op)))});
+  valueOrOne(value, loc);
+  callNative(vm::InternalNative::PostPluginOption, 4, loc);
+  emit(Op::POP, loc);
+}
+
 // Point{1}, Curve{:}, Physical Surface{1}, BoundingBox Volume{1}, Surface "name*"...
 void Compiler::entityQuery(const EntityQuery& q) {
   emitWith(Op::CONST, q.loc, {chunk_.addStringConstant(std::string(q.phrase))});

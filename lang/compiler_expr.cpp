@@ -419,6 +419,7 @@ void Compiler::optionLoad(const OptionRef& o) {
 
 void Compiler::optionStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc) {
   if (o.category == "Field") return fieldOptionStore(o, op, value, loc);  // compiler_commands.cpp
+  if (o.category == "Plugin") return pluginOptionStore(o, op, value, loc);
   if (o.category == "View" && o.path.size == 1 && o.path[0] == "ColorTable")
     return colorTableStore(o, op, value, loc);  // compile_views.cpp
   uint32_t view;

@@ -53,6 +53,7 @@ class Compiler {
   void commandBlock(const Block& block, std::string& descriptor);
   bool isColorName(const Expr* e) const;
   void fieldOptionStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc);
+  void pluginOptionStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc);
   uint32_t argc_ = 0;                       // values pushed for the module command being compiled
   void structDefinition(const Command& c);  // pushes the tag
   void viewDefinition(const ViewDef& v);    // lang/compile_views.cpp

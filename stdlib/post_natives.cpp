@@ -243,7 +243,66 @@ Value ColorTable(vm::VM& vm, Args a) {
   return {};
 }
 
+// The session as seen by the plugins.
+class SessionPluginHost : public post::PluginHost {
+ public:
+  explicit SessionPluginHost(Session& s) : s_(s) {}
+  int numViews() const override { return s_.views.size(); }
+  post::View& view(int i) override { return s_.views[i]; }
+  std::shared_ptr<const post::ListData> listData(int i) override {
+    const post::View& v = s_.views[i];
+    if (v.list()) return std::shared_ptr<const post::ListData>(v.data, v.list());
+    try {
+      return v.model()->toList(s_.mesh);
+    } catch (const post::DataError& e) {
+      throw ScriptError(e.what());
+    }
+  }
+  int addView(std::shared_ptr<post::ViewData> d, const std::string& fileName) override {
+    return stdlib::addView(s_, std::move(d), fileName, -1);
+  }
+  void info(const std::string& m) override { s_.log.info(m); }
+  void warning(const std::string& m) override { s_.log.warning(m); }
+  void error(const std::string& m) override { s_.log.error(m); }
+
+ private:
+  Session& s_;
+};
+
+// post.PluginOption(plugin, option, op, value): op as the compiler's assignOp (0 '=',
+// then '+=', '-=', '*=', '/=').
+Value PluginOption(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  const std::string& plugin = vm::toString(a[0], "Plugin");
+  const std::string& option = vm::toString(a[1], "Plugin");
+  int op = int(vm::toNumber(a[2], "Plugin"));
+  if (a[3].isStr()) {
+    if (op != 0)
+      throw ScriptError(fmt::format("Plugin({}).{}: a string takes only '='", plugin, option));
+    s.plugins.set(plugin, option, a[3].str());
+    return {};
+  }
+  double v = vm::toNumber(a[3], "Plugin");
+  if (op != 0) {
+    double cur = s.plugins.number(plugin, option);
+    v = op == 1 ? cur + v : op == 2 ? cur - v : op == 3 ? cur * v : cur / v;
+  }
+  s.plugins.set(plugin, option, v);
+  return {};
+}
+
+// Plugin(Name).Run;
+Value PluginRun(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  SessionPluginHost host(s);
+  s.plugins.run(std::string(c.word), host);
+  return {};
+}
+
 constexpr vm::NativeReg kPostNatives[] = {
+    {"post.PluginOption", 4, 4, PluginOption},
+    {"post.Plugin Run", 1, -1, PluginRun},
     {"post.ColorTable", 1, -1, ColorTable},
     {"post.ViewBegin", 1, 1, ViewBegin},
     {"post.ViewData", 4, 4, ViewData},

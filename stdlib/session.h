@@ -18,6 +18,7 @@
 #include "mesh/io/mesh_io.h"
 #include "mesh/levelset/levelset.h"
 #include "mesh/mesh_data.h"
+#include "post/plugins/plugin.h"
 #include "post/views/view.h"
 #include "stdlib/options.h"
 #include "stdlib/structs.h"
@@ -95,6 +96,7 @@ class Session {
   std::shared_ptr<post::ListData> buildingView;
   std::vector<uint32_t> defaultColorTable;  // View.ColorTable: the table of new views
   std::unique_ptr<Options::Hooks> viewOptionHooks;
+  post::PluginState plugins;  // Plugin(Name).Option values (stdlib/post_natives.cpp)
 };
 
 // Registers every native table in the VM (stdlib/natives.cpp).

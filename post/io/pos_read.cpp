@@ -42,12 +42,22 @@ std::shared_ptr<ListData> readView(DataCursor& r, double version) {
   long steps = r.text<long>("the number of time steps");
   bool v14 = version > 1.35;
   long counts[2 * kNumLists] = {};
-  for (int i = 0; i < kNumLists; ++i) counts[i] = r.text<long>("an element count");
+  if (version < 1.15) {  // 1.0 and 1.1: points, lines, triangles and tetrahedra only
+    for (int shape : {kPoint, kLine, kTriangle, kTetrahedron})
+      for (int f = 0; f < 3; ++f) counts[3 * shape + f] = r.text<long>("an element count");
+  } else {
+    for (int i = 0; i < kNumLists; ++i) counts[i] = r.text<long>("an element count");
+  }
   if (v14)
     for (int i = kNumLists + 3; i < 2 * kNumLists; ++i)  // no second-order points
       counts[i] = r.text<long>("an element count");
-  long nt2 = r.text<long>("the number of 2D texts"), c2 = r.text<long>("the 2D text size");
-  long nt3 = r.text<long>("the number of 3D texts"), c3 = r.text<long>("the 3D text size");
+  long nt2 = 0, c2 = 0, nt3 = 0, c3 = 0;
+  if (version > 1.05) {  // 1.0 has no text
+    nt2 = r.text<long>("the number of 2D texts");
+    c2 = r.text<long>("the 2D text size");
+    nt3 = r.text<long>("the number of 3D texts");
+    c3 = r.text<long>("the 3D text size");
+  }
   r.endLine();
   for (long c : counts)
     if (c < 0) r.fail("negative element count");
@@ -106,9 +116,9 @@ std::vector<std::shared_ptr<ListData>> readPos1(const std::string& path, std::st
       int format = r.text<int>("the file type (0 ASCII, 1 binary)");
       int size = r.text<int>("the data size");
       r.endLine();
-      if (version < 1.2 || version > 1.4) {
+      if (version < 1.0 || version > 1.4) {
         r.pos_ = at;
-        r.fail(fmt::format("POS version {} is not supported (1.2, 1.3 or 1.4)", version));
+        r.fail(fmt::format("POS version {} is not supported (1.0 to 1.4)", version));
       }
       if (size != int(sizeof(double)))
         r.fail(fmt::format("Unknown data size ({}) in post-processing file", size));

@@ -1,4 +1,4 @@
-// Reading Gmsh's POS 1.x list format ($PostFormat 1.2, 1.3 or 1.4, ASCII or binary,
+// Reading Gmsh's POS 1.x list format ($PostFormat 1.0 to 1.4, ASCII or binary,
 // one or more $View sections), as Save View writes it with PostProcessing.Format 0/1.
 #pragma once
 #include <memory>

@@ -90,7 +90,7 @@ std::string format13(const ListData& d, bool binary) {
 
 std::string parsedText(const ListData& d) {
   std::string out = fmt::format("View \"{}\" {{\n", d.name);
-  if (!d.time.empty()) {
+  if (d.time.size() > 1) {  // as Gmsh: a single time is not written
     out += "TIME{";
     for (size_t i = 0; i < d.time.size(); ++i)
       fmt::format_to(std::back_inserter(out), "{}{:.16g}", i ? "," : "", d.time[i]);

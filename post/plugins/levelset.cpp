@@ -1,0 +1,267 @@
+// The level-set cutter of CutPlane, CutSphere and Isosurface (Gmsh's Levelset plugin):
+// every element of a list-based view is split into simplices (quadrangles into 2
+// triangles, hexahedra into 6 tetrahedra, prisms into 3, pyramids into 2), each simplex
+// edge whose ends have level values of opposite signs (or a zero) gives a point at the
+// interpolated zero, and the points of a simplex form the new element: a point, a line,
+// a triangle or a quadrangle (3D elements give only triangles and quadrangles, 2D ones
+// only lines), oriented as Gmsh does, with the values of the field view interpolated at
+// the points. ExtractVolume (keeping one side) is not implemented yet.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <functional>
+
+#include "common/source_loc.h"
+#include "post/plugins/plugin.h"
+
+namespace geovm::post {
+
+namespace {
+
+// Simplex decomposition of each shape (node indices into the element).
+struct Decomposition {
+  int count, nodes;  // simplices, nodes per simplex
+  int n[6][4];
+};
+// In Shape order: P L T Q S H I Y.
+constexpr Decomposition kDecompositions[kNumShapes] = {
+    {1, 1, {{0}}},
+    {1, 2, {{0, 1}}},
+    {1, 3, {{0, 1, 2}}},
+    {2, 3, {{0, 1, 2}, {0, 2, 3}}},
+    {1, 4, {{0, 1, 2, 3}}},
+    {6, 4, {{0, 1, 3, 7}, {0, 4, 1, 7}, {1, 4, 5, 7}, {1, 2, 3, 7}, {1, 6, 2, 7}, {1, 5, 6, 7}}},
+    {3, 4, {{0, 1, 2, 4}, {0, 2, 4, 5}, {0, 3, 4, 5}}},
+    {2, 4, {{0, 1, 3, 4}, {1, 2, 3, 4}}}};
+// Edges of a simplex of 1 to 4 nodes (a point has none).
+constexpr int kSimplexEdges[5][6][2] = {
+    {}, {}, {{0, 1}}, {{0, 1}, {0, 2}, {1, 2}}, {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
+constexpr int kNumSimplexEdges[5] = {0, 0, 1, 3, 6};
+// Edges of each shape (what tells a 3D element from a 2D one).
+constexpr int kShapeEdges[kNumShapes] = {0, 1, 3, 4, 6, 12, 9, 8};
+
+enum class Orientation { None, Plane, Sphere, Map };
+
+struct Cutter {
+  std::function<double(double, double, double, double)> level;  // (x, y, z, value)
+  Orientation orientation = Orientation::None;
+  double ref[3] = {0, 0, 0};
+  bool valueIndependent = true;  // the level does not depend on the values (one view)
+};
+
+// A cut point: its position and where its values come from (v[a] + c (v[b] - v[a])).
+struct CutPoint {
+  double x[3];
+  int a, b;
+  double c;
+};
+
+// The gradient of the linear function taking values v at the element's first 4 nodes
+// (0 when they are coplanar, as on a hexahedron's first face), which orients
+// isosurfaces as Gmsh does; elements of fewer nodes are not oriented.
+void gradient(const double* X, const double* Y, const double* Z, const double* v, double g[3]) {
+  double m[3][3] = {{X[1] - X[0], Y[1] - Y[0], Z[1] - Z[0]},
+                    {X[2] - X[0], Y[2] - Y[0], Z[2] - Z[0]},
+                    {X[3] - X[0], Y[3] - Y[0], Z[3] - Z[0]}};
+  double b[3] = {v[1] - v[0], v[2] - v[0], v[3] - v[0]};
+  auto det3 = [](const double a[3][3]) {
+    return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+           a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+           a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+  };
+  double d = det3(m);
+  for (int k = 0; k < 3; ++k) {
+    if (d == 0) {
+      g[k] = 0;
+      continue;
+    }
+    double mk[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) mk[i][j] = j == k ? b[i] : m[i][j];
+    g[k] = det3(mk) / d;
+  }
+}
+
+// The cut points of one simplex, deduplicated, ordered and oriented; empty when the
+// simplex gives nothing (see the file comment).
+std::vector<CutPoint> cutSimplex(const Cutter& cut, const int* n, int nsn, int elementEdges,
+                                 int nodes, const double* X, const double* Y, const double* Z,
+                                 const double* levels, const double* scalars) {
+  std::vector<CutPoint> p;
+  for (int e = 0; e < kNumSimplexEdges[nsn]; ++e) {
+    int a = n[kSimplexEdges[nsn][e][0]], b = n[kSimplexEdges[nsn][e][1]];
+    if (levels[a] * levels[b] > 0.) continue;
+    CutPoint q{{X[a], Y[a], Z[a]}, a, b, 0.};
+    if (levels[a] != levels[b]) {
+      q.c = -levels[a] / (levels[b] - levels[a]);
+      q.x[0] = X[a] + q.c * (X[b] - X[a]);
+      q.x[1] = Y[a] + q.c * (Y[b] - Y[a]);
+      q.x[2] = Z[a] + q.c * (Z[b] - Z[a]);
+    }
+    bool same = false;  // a cut through a node gives the same point on several edges
+    for (const CutPoint& o : p)
+      same = same || (std::abs(o.x[0] - q.x[0]) < 1e-12 && std::abs(o.x[1] - q.x[1]) < 1e-12 &&
+                      std::abs(o.x[2] - q.x[2]) < 1e-12);
+    if (!same) p.push_back(q);
+  }
+  size_t np = p.size();
+  if ((elementEdges > 4 && np < 3) || (elementEdges > 1 && np < 2) || np < 1 || np > 4) return {};
+  if (np == 4) std::swap(p[2], p[3]);  // no "butterfly" quadrangle
+  if (np == 3 || np == 4) {
+    double u[3], v[3], normal[3], dir[3] = {0, 0, 0};
+    for (int k = 0; k < 3; ++k) u[k] = p[2].x[k] - p[0].x[k], v[k] = p[1].x[k] - p[0].x[k];
+    normal[0] = u[1] * v[2] - u[2] * v[1];
+    normal[1] = u[2] * v[0] - u[0] * v[2];
+    normal[2] = u[0] * v[1] - u[1] * v[0];
+    if (cut.orientation == Orientation::Plane)
+      for (int k = 0; k < 3; ++k) dir[k] = cut.ref[k];
+    else if (cut.orientation == Orientation::Sphere)
+      for (int k = 0; k < 3; ++k) dir[k] = p[0].x[k] - cut.ref[k];
+    else if (cut.orientation == Orientation::Map && nodes >= 4)
+      gradient(X, Y, Z, scalars, dir);
+    if (normal[0] * dir[0] + normal[1] * dir[1] + normal[2] * dir[2] > 0.)
+      std::reverse(p.begin(), p.end());
+  }
+  return p;
+}
+
+// The value of component `comp` of node `node` at step `step` of element `e` of `l`.
+double valueAt(const ElementList& l, int nc, size_t e, int step, int node, int comp) {
+  const double* d = l.data.data() + e * size_t(l.stride) + 3 * l.nodes;
+  return d[(size_t(step) * size_t(l.nodes) + size_t(node)) * size_t(nc) + size_t(comp)];
+}
+
+// Cuts every element of `in` (levels from the geometry, or from the scalar values of
+// step `levelStep` when the cutter depends on them) and adds the pieces with the values
+// of `field` at `steps` to `out`.
+void cutView(const Cutter& cut, const ListData& in, const ListData& field, int levelStep,
+             const std::vector<int>& steps, ListData& out) {
+  for (int list = 0; list < kNumLists; ++list) {
+    const ElementList& l = in.lists[size_t(list)];
+    const ElementList& w = field.lists[size_t(list)];
+    if (!l.count) continue;
+    if (l.order2)
+      throw ScriptError(fmt::format(
+          "Plugin: cutting second-order {} elements is not implemented yet", listName(list)));
+    int nn = l.nodes, nc = listComponents(list);
+    Shape shape = listShape(list);
+    const Decomposition& dec = kDecompositions[shape];
+    double levels[8], scalars[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    std::vector<double> coords, values;
+    for (size_t e = 0; e < l.count; ++e) {
+      const double* X = l.data.data() + e * size_t(l.stride);
+      const double* Y = X + nn;
+      const double* Z = Y + nn;
+      for (int i = 0; i < nn; ++i) {
+        if (!cut.valueIndependent) {
+          double v[9];
+          for (int c = 0; c < nc; ++c) v[c] = valueAt(l, nc, e, levelStep, i, c);
+          scalars[i] = scalarOf(nc, v);
+        }
+        levels[i] = cut.level(X[i], Y[i], Z[i], scalars[i]);
+      }
+      for (int s = 0; s < dec.count; ++s) {
+        std::vector<CutPoint> p =
+            cutSimplex(cut, dec.n[s], dec.nodes, kShapeEdges[shape], nn, X, Y, Z, levels, scalars);
+        if (p.empty()) continue;
+        coords.clear();
+        values.clear();
+        for (const CutPoint& q : p) coords.insert(coords.end(), q.x, q.x + 3);
+        for (int step : steps)
+          for (const CutPoint& q : p)
+            for (int c = 0; c < nc; ++c) {
+              double va = valueAt(w, nc, e, step, q.a, c), vb = valueAt(w, nc, e, step, q.b, c);
+              values.push_back(va + q.c * (vb - va));
+            }
+        static constexpr Shape kOut[5] = {kPoint, kPoint, kLine, kTriangle, kQuadrangle};
+        out.addElement(3 * kOut[p.size()] + list % 3, false, coords, values);
+      }
+    }
+  }
+}
+
+// Gmsh's Levelset plugin run on view `index` with field view `fieldIndex` (-1: the same)
+// and field step `fieldStep` (-1: the same as the level's).
+void runLevelset(const Cutter& cut, PluginHost& host, int index, int fieldIndex, int fieldStep) {
+  index = pluginView(host, index);
+  if (index < 0) return;
+  std::shared_ptr<const ListData> in = host.listData(index), field = in;
+  if (fieldIndex >= host.numViews()) {
+    host.error(fmt::format("View[{}] does not exist: reverting to View[{}]", fieldIndex, index));
+  } else if (fieldIndex >= 0) {
+    field = host.listData(fieldIndex);
+  }
+  for (int list = 0; list < kNumLists; ++list)
+    if (in->lists[size_t(list)].count != field->lists[size_t(list)].count) {
+      host.error("Incompatible views");
+      return;
+    }
+  if (fieldStep >= field->numTimeSteps) {
+    host.error(fmt::format("Wrong time step {} in view", fieldStep));
+    return;
+  }
+  const View& v = host.view(index);
+  if (cut.valueIndependent) {  // one view with every step
+    auto out = std::make_shared<ListData>();
+    std::vector<int> steps;
+    for (int s = 0; s < in->numTimeSteps; ++s)
+      if (s < field->numTimeSteps) steps.push_back(s);
+    cutView(cut, *in, *field, -1, steps, *out);
+    for (int s : steps) out->time.push_back(in->time[size_t(s)]);
+    out->name = v.name() + "_Levelset";
+    out->finalize();
+    host.addView(out, v.fileName + "_Levelset.pos");
+    return;
+  }
+  for (int s = 0; s < in->numTimeSteps; ++s) {  // one view per step
+    auto out = std::make_shared<ListData>();
+    cutView(cut, *in, *field, s, {fieldStep < 0 ? s : fieldStep}, *out);
+    std::string suffix = fmt::format("_Levelset_{}", s);
+    out->name = v.name() + suffix;
+    out->finalize();
+    host.addView(out, v.fileName + suffix + ".pos");
+  }
+}
+
+void noExtractVolume(const PluginValues& v, const char* plugin) {
+  if (v.number("ExtractVolume") != 0)
+    throw ScriptError(
+        fmt::format("Plugin({}): ExtractVolume (keeping one side) is not implemented yet", plugin));
+}
+
+}  // namespace
+
+void runCutPlane(const PluginValues& v, PluginHost& host) {
+  noExtractVolume(v, "CutPlane");
+  Cutter cut;
+  double a = v.number("A"), b = v.number("B"), c = v.number("C"), d = v.number("D");
+  cut.level = [=](double x, double y, double z, double) { return a * x + b * y + c * z + d; };
+  cut.orientation = Orientation::Plane;
+  cut.ref[0] = a, cut.ref[1] = b, cut.ref[2] = c;
+  runLevelset(cut, host, int(v.number("View")), -1, -1);
+}
+
+void runCutSphere(const PluginValues& v, PluginHost& host) {
+  noExtractVolume(v, "CutSphere");
+  Cutter cut;
+  double xc = v.number("Xc"), yc = v.number("Yc"), zc = v.number("Zc"), r = v.number("R");
+  cut.level = [=](double x, double y, double z, double) {
+    return (x - xc) * (x - xc) + (y - yc) * (y - yc) + (z - zc) * (z - zc) - r * r;
+  };
+  cut.orientation = Orientation::Sphere;
+  cut.ref[0] = xc, cut.ref[1] = yc, cut.ref[2] = zc;
+  runLevelset(cut, host, int(v.number("View")), -1, -1);
+}
+
+void runIsosurface(const PluginValues& v, PluginHost& host) {
+  noExtractVolume(v, "Isosurface");
+  Cutter cut;
+  double value = v.number("Value");
+  cut.level = [=](double, double, double, double val) { return val - value; };
+  cut.orientation = Orientation::Map;
+  cut.valueIndependent = false;
+  runLevelset(cut, host, int(v.number("View")), int(v.number("OtherView")),
+              int(v.number("OtherTimeStep")));
+}
+
+}  // namespace geovm::post

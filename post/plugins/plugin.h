@@ -1,0 +1,83 @@
+// Post-processing plugins (Gmsh's `Plugin(Name).Option = value; Plugin(Name).Run;`):
+// each plugin has number and string options with Gmsh 4.8.4's names and defaults and a
+// function that runs it on the views. The options' values live in a PluginState (the
+// session's); the views are reached through a PluginHost, so post/ needs no session.
+#pragma once
+#include <map>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "post/views/list_data.h"
+#include "post/views/view.h"
+
+namespace geovm::post {
+
+// What a plugin may do with the session's views.
+class PluginHost {
+ public:
+  virtual ~PluginHost() = default;
+  virtual int numViews() const = 0;
+  virtual View& view(int index) = 0;
+  // View `index`'s data as list data (mesh-based data converted on its mesh).
+  virtual std::shared_ptr<const ListData> listData(int index) = 0;
+  // Adds a finalized view; returns its index.
+  virtual int addView(std::shared_ptr<ViewData> data, const std::string& fileName) = 0;
+  virtual void info(const std::string& msg) = 0;
+  virtual void warning(const std::string& msg) = 0;
+  virtual void error(const std::string& msg) = 0;
+};
+
+struct NumberOption {
+  const char* name;
+  double def;
+};
+struct StringOption {
+  const char* name;
+  const char* def;
+};
+
+// Current option values of one plugin, in the order of its table.
+struct PluginValues {
+  std::vector<double> num;
+  std::vector<std::string> str;
+  double number(std::string_view name) const;
+  const std::string& string(std::string_view name) const;
+  const struct PluginSpec* spec = nullptr;
+};
+
+struct PluginSpec {
+  const char* name;
+  std::span<const NumberOption> numbers;
+  std::span<const StringOption> strings;
+  void (*run)(const PluginValues&, PluginHost&);
+};
+
+// The plugins geovm has, and the session's option values.
+class PluginState {
+ public:
+  // Sets option `option` of plugin `plugin` (a number or a string, as the option is);
+  // throws ScriptError naming the valid plugins or options.
+  void set(const std::string& plugin, const std::string& option, double num);
+  void set(const std::string& plugin, const std::string& option, const std::string& str);
+  double number(const std::string& plugin, const std::string& option);
+  // Runs the plugin (Gmsh's "Running Plugin(X)..." lines around it).
+  void run(const std::string& plugin, PluginHost& host);
+
+ private:
+  PluginValues& values(const std::string& plugin);
+  std::map<std::string, PluginValues> values_;
+};
+
+// The view a plugin works on: `index`, or the last view when it is negative (Gmsh's
+// GMSH_PostPlugin::getView); -1 after an error "View[i] does not exist".
+int pluginView(PluginHost& host, int index);
+
+// Plugin entry points (annotate.cpp, levelset.cpp).
+void runAnnotate(const PluginValues& v, PluginHost& host);
+void runCutPlane(const PluginValues& v, PluginHost& host);
+void runCutSphere(const PluginValues& v, PluginHost& host);
+void runIsosurface(const PluginValues& v, PluginHost& host);
+
+}  // namespace geovm::post
