@@ -48,6 +48,9 @@ find_program(LEMON_EXECUTABLE lemon REQUIRED)
 find_file(LEMON_TEMPLATE lempar.c PATHS /usr/share/lemon /usr/local/share/lemon /usr/share/sqlite3 REQUIRED)
 find_path(TETGEN_INCLUDE_DIR tetgen.h PATHS /usr/include /usr/include/tetgen REQUIRED)
 find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
+# LEMON, the graph library (liblemon-dev, header-only here: its weighted perfect matching
+# recombines triangles, mesh/quad). Its headers are in /usr/include: checked, not added.
+find_path(LEMON_GRAPH_INCLUDE_DIR lemon/matching.h REQUIRED)
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 
 # Material beside the project (spec, conformance corpus, benchmarks).

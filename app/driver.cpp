@@ -50,10 +50,14 @@ int dumpBytecode(const CommandLine& cl, lang::Runner& runner) {
 }
 
 // The scripts, in Gmsh's order: -string code first, then the files (scripts run,
-// data files are merged), or the standard input when it is not a terminal.
-void runInputs(const CommandLine& cl, lang::Runner& runner) {
+// data files are merged), or the standard input when it is not a terminal. The model
+// is named after the first file.
+void runInputs(const CommandLine& cl, lang::Runner& runner, stdlib::Session& session) {
   for (size_t i = 0; i < cl.strings.size(); ++i) runner.runString(cl.strings[i], "<string>");
-  for (const auto& f : cl.files) runner.mergeFile(f);
+  for (const auto& f : cl.files) {
+    session.nameModelAfter(f);
+    runner.mergeFile(f);
+  }
   if (cl.files.empty() && cl.strings.empty() && !isatty(0)) {
     std::string code;
     char buf[65536];
@@ -95,7 +99,7 @@ int runScripts(const CommandLine& cl, Log& log) {
   try {
     applyCommandLine(cl, session);
     if (cl.dumpBytecode) return dumpBytecode(cl, runner);
-    runInputs(cl, runner);
+    runInputs(cl, runner, session);
   } catch (const ScriptError& e) {
     log.error(e.loc(), e.what());
     if (!wantsRepl(cl)) return 1;

@@ -30,4 +30,13 @@ inline std::string extensionOf(const std::string& path) {
   return e;
 }
 
+// The file name of a path without its directory and its last extension ("c" for
+// "a/b/c.geo"), as Gmsh names a model after its file.
+inline std::string stemOf(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const auto dot = name.find_last_of('.');
+  return dot == std::string::npos ? name : name.substr(0, dot);
+}
+
 }  // namespace geovm

@@ -6,4 +6,8 @@ foreach(sub ${mesh_subdirs})
   file(GLOB s CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/*.cpp)
   list(APPEND mesh_sub_srcs ${s})
 endforeach()
+# LEMON 1.3.1 (liblemon-dev) does not compile as C++20 (std::allocator::construct): the
+# one file that includes it is C++17.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/quad/perfect_matching.cpp
+  PROPERTIES COMPILE_OPTIONS "-std=c++17")
 geovm_module(mesh DEPS common geometry ${TETGEN_LIBRARY} SOURCES ${mesh_sub_srcs})

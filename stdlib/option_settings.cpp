@@ -97,6 +97,7 @@ mesh::WriteSettings writeSettings(const Session& s) {
   w.bdfFieldFormat = int(o.number("Mesh.BdfFieldFormat"));
   w.saveGroupsOfNodes = o.number("Mesh.SaveGroupsOfNodes") != 0;
   w.preserveNumberingMsh2 = o.number("Mesh.PreserveNumberingMsh2") != 0;
+  w.modelName = s.modelName;
   return w;
 }
 

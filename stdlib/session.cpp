@@ -54,7 +54,12 @@ void Session::setStringFromCommandLine(const std::string& name, const std::strin
   vm.define(name, vm::Value::makeStr(v), true);
 }
 
+void Session::nameModelAfter(const std::string& path) {
+  if (modelName.empty()) modelName = stemOf(path);
+}
+
 void Session::mergeDataFile(const std::string& path) {
+  nameModelAfter(path);
   std::string ext = extensionOf(path);
   auto it = readers.find(ext);
   if (it == readers.end())

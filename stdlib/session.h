@@ -46,6 +46,12 @@ class Session {
   std::map<std::string, OnelabParam> onelab;  // by ONELAB name ("var1", "Parameters/a")
   Structures structures;                      // Struct NS::S [..]
 
+  // The model's name, as Gmsh's: the base name, without extension, of the first file
+  // opened (command line or Merge); it titles VTK files.
+  std::string modelName;
+  // Names the model after `path` when it has no name yet.
+  void nameModelAfter(const std::string& path);
+
   bool allowSystemCall = false;  // -allow_system_call
   bool interactive = false;      // GetValue asks only in an interactive session
   std::mt19937 rng{0};           // Rand()

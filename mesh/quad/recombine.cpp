@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -31,15 +32,14 @@ struct Pair {
   std::array<Tag, 4> quad;
 };
 
-// The interior edges of a triangle list (3 node tags per triangle), in a deterministic
-// order: each with its two triangles and the quadrangle a, d, b, c where t1 = (a, b, c)
-// and t2 lies across a-b (so the quadrangle turns the same way as both triangles).
-std::vector<Pair> interiorPairs(const std::vector<Tag>& tri) {
-  struct Half {
-    Tag lo, hi;
-    size_t t;
-    int k;
-  };
+// The half-edges of a triangle list (3 node tags per triangle), sorted by their edge's
+// nodes (lowest first), then by triangle: the two halves of an interior edge are adjacent.
+struct Half {
+  Tag lo, hi;
+  size_t t;
+  int k;
+};
+std::vector<Half> sortedHalves(const std::vector<Tag>& tri) {
   const size_t n = tri.size() / 3;
   std::vector<Half> h;
   h.reserve(3 * n);
@@ -51,23 +51,62 @@ std::vector<Pair> interiorPairs(const std::vector<Tag>& tri) {
   std::sort(h.begin(), h.end(), [](const Half& x, const Half& y) {
     return std::tie(x.lo, x.hi, x.t) < std::tie(y.lo, y.hi, y.t);
   });
+  return h;
+}
+
+// Number of halves from h[i] on that share h[i]'s edge.
+size_t sameEdge(const std::vector<Half>& h, size_t i) {
+  size_t j = i + 1;
+  while (j < h.size() && h[j].lo == h[i].lo && h[j].hi == h[i].hi) ++j;
+  return j - i;
+}
+
+// The interior edges of a triangle list, in a deterministic order: each with its two
+// triangles and the quadrangle a, d, b, c where t1 = (a, b, c) and t2 lies across a-b
+// (so the quadrangle turns the same way as both triangles).
+std::vector<Pair> interiorPairs(const std::vector<Tag>& tri, const std::vector<Half>& h) {
   std::vector<Pair> out;
-  for (size_t i = 0; i + 1 < h.size(); ++i) {
-    if (h[i].lo != h[i + 1].lo || h[i].hi != h[i + 1].hi) continue;
-    if (i + 2 < h.size() && h[i + 2].lo == h[i].lo && h[i + 2].hi == h[i].hi)
-      continue;  // non-manifold
+  for (size_t i = 0; i < h.size(); i += sameEdge(h, i)) {
+    if (sameEdge(h, i) != 2) continue;  // a boundary or non-manifold edge
     const Half &x = h[i], &y = h[i + 1];
     const Tag a = tri[3 * x.t + size_t(x.k)], b = tri[3 * x.t + size_t((x.k + 1) % 3)];
     const Tag c = tri[3 * x.t + size_t((x.k + 2) % 3)], d = tri[3 * y.t + size_t((y.k + 2) % 3)];
     // Both triangles must turn the same way (t2 holds b -> a).
     if (tri[3 * y.t + size_t(y.k)] != b) continue;
     out.push_back({x.t, y.t, {a, d, b, c}});
-    ++i;
   }
   return out;
 }
 
-// Coordinates of the 4 nodes of a quadrangle and its two triangles' mean normal.
+// Gmsh's closing links of the blossom graph: at each node of the triangulation's
+// boundary, the two triangles whose boundary edges meet there (none when one triangle
+// holds both). `count` is the number of boundary nodes Gmsh reports ("N closed").
+std::vector<std::pair<size_t, size_t>> closingLinks(const std::vector<Half>& h, size_t& count) {
+  constexpr size_t kNone = SIZE_MAX;
+  std::unordered_map<Tag, std::pair<size_t, size_t>> at;
+  for (size_t i = 0; i < h.size(); i += sameEdge(h, i)) {
+    if (sameEdge(h, i) != 1) continue;
+    for (Tag v : {h[i].lo, h[i].hi}) {
+      auto [it, fresh] = at.try_emplace(v, h[i].t, kNone);
+      if (fresh) continue;
+      if (it->second.first != h[i].t)
+        it->second.second = h[i].t;
+      else
+        at.erase(it);
+    }
+  }
+  count = at.size();
+  std::vector<std::pair<size_t, size_t>> links;
+  for (const auto& [v, ts] : at)
+    if (ts.second != kNone) links.push_back(ts);
+  std::sort(links.begin(), links.end());
+  return links;
+}
+
+// The eta of the quadrangle a pair would make (quality.h), under its two triangles' mean
+// normal; for a non-convex one Gmsh's negative value, -(1 - max |angle - 90°| / 90°)
+// with the corners' angles unsigned (in [0°, 180°]), so that the deeper the dent, the
+// costlier the pair.
 double pairEta(const Pair& p, const NodeCoords& coords) {
   double xyz[12];
   for (int k = 0; k < 4; ++k)
@@ -76,7 +115,47 @@ double pairEta(const Pair& p, const NodeCoords& coords) {
   const V3 n = (b - a).cross(c - a).normalized() + (a - b).cross(d - b).normalized();
   if (n.norm() < 1e-12) return 0.0;
   const double nn[3] = {n.x(), n.y(), n.z()};
-  return quadEta(xyz, nn);
+  const double eta = quadEta(xyz, nn);
+  if (eta > 0) return eta;
+  const V3 q[4] = {a, d, b, c};
+  double worst = 0;
+  for (int i = 0; i < 4; ++i) {
+    const V3 e1 = q[(i + 1) % 4] - q[i], e2 = q[(i + 3) % 4] - q[i];
+    worst = std::max(worst, std::abs(std::atan2(e1.cross(e2).norm(), e1.dot(e2)) - M_PI / 2));
+  }
+  return -(1 - worst / (M_PI / 2));
+}
+
+// Gmsh's blossom recombination: a minimum-cost perfect matching of the graph whose
+// vertices are the triangles and whose edges are the candidate pairs (cost
+// 1000 exp(-eta), truncated; with more than two nodes on the boundary, 10000 for eta in
+// [-0.1, 0] and 5000 below, as Gmsh) and the closing links (cost 100000; triangles matched along
+// one stay triangles). mate as in recombine_matching.h; empty when there is no perfect matching.
+std::vector<int> perfectBlossom(size_t n, const std::vector<MatchEdge>& pairs,
+                                const std::vector<std::array<Tag, 4>>& quads,
+                                const std::function<bool(Tag)>& onBoundary,
+                                const std::vector<std::pair<size_t, size_t>>& links) {
+  constexpr long kClosing = 100000, kBadOnBoundary = 10000, kDentOnBoundary = 5000;
+  std::vector<CostEdge> edges;
+  edges.reserve(pairs.size() + links.size());
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    long cost = long(1000 * std::exp(-pairs[k].weight));
+    const auto nb = std::count_if(quads[k].begin(), quads[k].end(), onBoundary);
+    if (cost > long(1000 * std::exp(0.1)) && nb > 2)
+      cost = kDentOnBoundary;
+    else if (cost >= 1000 && nb > 2)
+      cost = kBadOnBoundary;
+    edges.push_back({pairs[k].a, pairs[k].b, cost});
+  }
+  for (auto [t1, t2] : links) edges.push_back({int(t1), int(t2), kClosing});
+  const std::vector<int> matched = minCostPerfectMatching(int(n), edges);
+  if (matched.empty()) return {};
+  std::vector<int> mate(n, -1);
+  for (size_t t = 0; t < n; ++t) {
+    const size_t k = size_t(matched[t]);
+    if (k < pairs.size()) mate[t] = edges[k].a == int(t) ? edges[k].b : edges[k].a;
+  }
+  return mate;
 }
 
 }  // namespace
@@ -92,12 +171,17 @@ RecombineStats recombineTriangles(MeshEntity& e, const NodeCoords& coords,
   if (!tb || tb->size() == 0) return st;
   const std::vector<Tag> tri = tb->nodes;
   const size_t n = tri.size() / 3;
-  std::vector<Pair> pairs = interiorPairs(tri);
-  st.internalEdges = pairs.size();
-  st.boundaryEdges = 3 * n - 2 * pairs.size();
+  const std::vector<Half> halves = sortedHalves(tri);
+  std::vector<Pair> pairs = interiorPairs(tri, halves);
+  const bool blossom = algorithm == 1 && n % 2 == 0;
+  st.oddTriangles = algorithm == 1 && n % 2 == 1;
   std::vector<MatchEdge> edges;
   std::vector<size_t> edgePair;
-  const double minEta = algorithm == 1 ? 1e-6 : std::max(1e-6, 1 - angle / 90.0);
+  std::vector<std::array<Tag, 4>> quadOf;
+  // Blossom takes every pair (the bad quadrangles are split again afterwards); simple
+  // takes those within the angle (Gmsh's blossom, with an odd number of triangles, falls
+  // back on simple).
+  const double minEta = blossom ? -1 : std::max(1e-6, 1 - angle / 90.0);
   for (size_t i = 0; i < pairs.size(); ++i) {
     const Pair& p = pairs[i];
     if (fixed && fixed(p.quad[0], p.quad[2])) continue;
@@ -105,9 +189,24 @@ RecombineStats recombineTriangles(MeshEntity& e, const NodeCoords& coords,
     if (eta < minEta) continue;
     edges.push_back({int(p.t1), int(p.t2), eta});
     edgePair.push_back(i);
+    quadOf.push_back(p.quad);
   }
-  std::vector<int> mate =
-      algorithm == 1 ? blossomMatching(int(n), edges) : greedyMatching(int(n), edges);
+  st.internalEdges = blossom ? edges.size() : pairs.size();
+  std::vector<int> mate;
+  if (blossom) {
+    const std::unordered_set<Tag> own(e.nodeTags.begin(), e.nodeTags.end());
+    auto onBoundary = [&](Tag t) { return own.count(t) == 0; };
+    mate = perfectBlossom(n, edges, quadOf, onBoundary, closingLinks(halves, st.boundaryEdges));
+    if (mate.empty()) {  // no perfect matching: the largest matching of convex pairs
+      st.noPerfectMatching = true;
+      std::vector<MatchEdge> convex = edges;
+      std::erase_if(convex, [](const MatchEdge& m) { return m.weight < 1e-6; });
+      mate = blossomMatching(int(n), convex);
+    }
+  } else {
+    st.boundaryEdges = 3 * n - 2 * pairs.size();
+    mate = greedyMatching(int(n), edges);
+  }
   // New blocks: the unmatched triangles, then the quadrangles (in the order of their
   // first triangle), on the old tags, lowest first.
   std::vector<Tag> tags = tb->tags;
@@ -141,6 +240,58 @@ RecombineStats recombineTriangles(MeshEntity& e, const NodeCoords& coords,
   st.quads = nq;
   st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return st;
+}
+
+std::size_t splitBadQuads(MeshEntity& e, const NodeCoords& coords, double minEta,
+                          Tag& nextElement) {
+  ElementBlock* qb = nullptr;
+  for (ElementBlock& b : e.blocks)
+    if (b.type == kQuadrangle) qb = &b;
+  if (!qb) return 0;
+  ElementBlock keep{kQuadrangle, {}, {}}, split{kTriangle, {}, {}};
+  double xyz[12];
+  auto gamma = [&](Tag a, Tag b, Tag c) {
+    double t[9];
+    const Tag n[3] = {a, b, c};
+    for (int k = 0; k < 3; ++k) std::copy(coords(n[k]), coords(n[k]) + 3, t + 3 * k);
+    return elementGamma(Family::Triangle, t);
+  };
+  auto normal = [&](Tag a, Tag b, Tag c) {
+    return V3((vec(coords(b)) - vec(coords(a))).cross(vec(coords(c)) - vec(coords(a))));
+  };
+  for (size_t i = 0; i < qb->size(); ++i) {
+    const Tag* q = &qb->nodes[4 * i];
+    for (int k = 0; k < 4; ++k) std::copy(coords(q[k]), coords(q[k]) + 3, xyz + 3 * k);
+    if (quadEta(xyz) >= minEta + 1e-12) {
+      keep.tags.push_back(qb->tags[i]);
+      keep.nodes.insert(keep.nodes.end(), q, q + 4);
+      continue;
+    }
+    const double q1 = std::min(gamma(q[0], q[1], q[2]), gamma(q[2], q[3], q[0]));
+    const double q2 = std::min(gamma(q[1], q[2], q[3]), gamma(q[3], q[0], q[1]));
+    const bool folds1 = normal(q[0], q[1], q[2]).dot(normal(q[2], q[3], q[0])) < 0;
+    const bool folds2 = normal(q[1], q[2], q[3]).dot(normal(q[3], q[0], q[1])) < 0;
+    const std::array<Tag, 6> t = folds2 || (!folds1 && q1 > q2)
+                                     ? std::array<Tag, 6>{q[0], q[1], q[2], q[2], q[3], q[0]}
+                                     : std::array<Tag, 6>{q[1], q[2], q[3], q[3], q[0], q[1]};
+    split.nodes.insert(split.nodes.end(), t.begin(), t.end());
+    split.tags.push_back(qb->tags[i]);
+    split.tags.push_back(nextElement++);
+  }
+  const size_t count = split.size() / 2;
+  if (!count) return 0;
+  *qb = std::move(keep);
+  ElementBlock* tb = nullptr;
+  for (ElementBlock& b : e.blocks)
+    if (b.type == kTriangle) tb = &b;
+  if (tb) {
+    tb->tags.insert(tb->tags.end(), split.tags.begin(), split.tags.end());
+    tb->nodes.insert(tb->nodes.end(), split.nodes.begin(), split.nodes.end());
+  } else {
+    e.blocks.insert(e.blocks.begin(), std::move(split));
+  }
+  std::erase_if(e.blocks, [](const ElementBlock& b) { return b.size() == 0; });
+  return count;
 }
 
 void quadStatistics(const MeshEntity& e, const NodeCoords& coords, RecombineStats& st) {
@@ -276,10 +427,20 @@ void recombineSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   const bool blossom = algo == 1 || algo == 3;
   RecombineStats st =
       recombineTriangles(e, coords, fixed, blossom ? 1 : 0, s.recombineAngle, ctx.nextElement);
+  if (st.oddTriangles)
+    ctx.log.warning(fmt::format("Cannot apply Blossom: odd number of triangles ({}) in surface {}",
+                                st.triangles + 2 * st.quads, s.tag));
+  if (st.noPerfectMatching)
+    ctx.log.warning(fmt::format(
+        "Surface {}: the blossom graph has no perfect matching; the largest matching of "
+        "convex pairs was taken",
+        s.tag));
   geo::SurfaceGeom g = ctx.model.surfaceGeom(s.tag);
-  smoothSurface(e, coords, &g, kQuadSmoothingSweeps * ctx.settings.smoothing);
+  const int sweeps = kQuadSmoothingSweeps * ctx.settings.smoothing;
+  smoothSurface(e, coords, &g, sweeps);
+  if (splitBadQuads(e, coords, kMinQuadEta, ctx.nextElement)) smoothSurface(e, coords, &g, sweeps);
   quadStatistics(e, coords, st);
-  if (blossom) ctx.log.info(ctx.progress + blossomReport(st));
+  if (blossom && !st.oddTriangles) ctx.log.info(ctx.progress + blossomReport(st));
   ctx.log.info(ctx.progress + recombineReport(st, blossom));
 }
 

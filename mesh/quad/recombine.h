@@ -3,11 +3,12 @@
 // `RecombineMesh;` and `OptimizeMesh "Laplace2D";` commands).
 //
 // Mesh.RecombinationAlgorithm: 0 simple (greedy by quality, quadrangles whose corners
-// deviate at most `angle` degrees from a right angle), 1 blossom (a maximum-cardinality
-// matching, see recombine_matching.h: all quadrangles when the triangulation allows it),
-// 2 simple full-quad and 3 blossom full-quad (the surface is meshed on every other node
-// of its boundary, recombined, then every element is split into quadrangles:
-// recombine_fullquad.cpp). Quadrangles keep the triangles' orientation.
+// deviate at most `angle` degrees from a right angle), 1 blossom (Gmsh's graph: a
+// minimum-cost perfect matching of the triangles, pairs and boundary links, see
+// recombine.cpp; quadrangles of eta < 0.1 are split again by splitBadQuads), 2 simple full-quad and
+// 3 blossom full-quad (the surface is meshed on every other node of its boundary, recombined, then
+// every element is split into quadrangles: recombine_fullquad.cpp). Quadrangles keep the triangles'
+// orientation.
 #pragma once
 #include <cstddef>
 #include <functional>
@@ -22,6 +23,8 @@ struct RecombineStats {
   std::size_t quads = 0, triangles = 0, badQuads = 0;  // badQuads: eta < 0.1
   QualitySummary eta;                                  // of the quadrangles
   std::size_t internalEdges = 0, boundaryEdges = 0;    // of the triangulation
+  bool oddTriangles = false;       // blossom asked, odd number of triangles: simple done
+  bool noPerfectMatching = false;  // blossom graph without a perfect matching
   double seconds = 0;
 };
 
@@ -35,6 +38,13 @@ using NodeCoords = std::function<const double*(Tag)>;
 RecombineStats recombineTriangles(MeshEntity& e, const NodeCoords& coords,
                                   const std::function<bool(Tag, Tag)>& fixed, int algorithm,
                                   double angle, Tag& nextElement);
+
+// Gmsh's last step of recombination: each quadrangle of eta below minEta becomes two
+// triangles again, along the diagonal that gives the better worst gamma, unless one
+// diagonal folds (Gmsh checks only the second: we check both). The first triangle keeps the
+// quadrangle's tag, the second takes nextElement++. Returns the number of quadrangles split.
+inline constexpr double kMinQuadEta = 0.1;  // Gmsh's threshold after recombination
+std::size_t splitBadQuads(MeshEntity& e, const NodeCoords& coords, double minEta, Tag& nextElement);
 
 // Sweeps of smoothSurface per Mesh.Smoothing step after recombination: the quadrangles
 // of a recombined triangulation need more relaxation than triangles (on a graded square,

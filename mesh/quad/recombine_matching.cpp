@@ -1,5 +1,5 @@
 // Greedy and maximum-cardinality (blossom) matchings for recombination (see
-// recombine_matching.h).
+// recombine_matching.h; the minimum-cost perfect matching is in perfect_matching.cpp).
 #include "mesh/quad/recombine_matching.h"
 
 #include <algorithm>

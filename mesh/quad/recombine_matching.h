@@ -10,6 +10,10 @@
 //                    alternating 4-cycles and 2-paths that keep the cardinality. The
 //                    cardinality is maximum; the weight is a local optimum, not
 //                    guaranteed to be the maximum weight among maximum matchings.
+//   minCostPerfectMatching  a perfect matching of minimum total cost (Gmsh's blossom
+//                    recombination asks Blossom IV for one): LEMON's weighted perfect
+//                    matching (Edmonds' primal-dual blossom algorithm), exact on
+//                    integer costs.
 #pragma once
 #include <vector>
 
@@ -20,8 +24,17 @@ struct MatchEdge {
   double weight = 0;
 };
 
+struct CostEdge {
+  int a = 0, b = 0;
+  long cost = 0;
+};
+
 // mate[v]: the vertex matched with v, or -1.
 std::vector<int> greedyMatching(int numVertices, const std::vector<MatchEdge>& edges);
 std::vector<int> blossomMatching(int numVertices, const std::vector<MatchEdge>& edges);
+
+// For each vertex the index in `edges` of the edge that matches it; empty when the graph
+// has no perfect matching. Parallel edges are allowed.
+std::vector<int> minCostPerfectMatching(int numVertices, const std::vector<CostEdge>& edges);
 
 }  // namespace geovm::mesh

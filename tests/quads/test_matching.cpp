@@ -1,6 +1,6 @@
 // The matchings used by recombination: the blossom matching is of maximum cardinality
-// (checked against an exhaustive search on random small graphs, odd cycles included),
-// and greedy takes the heaviest edges first.
+// and the perfect matching of minimum cost (both checked against exhaustive searches on
+// random small graphs, odd cycles included), and greedy takes the heaviest edges first.
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -90,4 +90,71 @@ TEST(Matching, WeightExchangeImprovesGreedy) {
   std::vector<int> b = blossomMatching(4, e);
   EXPECT_EQ(b[1], 2);
   EXPECT_EQ(b[3], 0);
+}
+
+namespace {
+
+// Minimum cost of a perfect matching by dynamic programming over subsets (n <= 14),
+// or -1 when there is none.
+long minPerfectCost(int n, const std::vector<CostEdge>& edges) {
+  std::map<unsigned, long> memo;
+  std::function<long(unsigned)> best = [&](unsigned used) -> long {
+    int v = 0;
+    while (v < n && (used >> v & 1)) ++v;
+    if (v == n) return 0;
+    auto it = memo.find(used);
+    if (it != memo.end()) return it->second;
+    long r = -1;
+    for (const CostEdge& e : edges) {
+      const int u = e.a == v ? e.b : e.b == v ? e.a : -1;
+      if (u < 0 || u == v || (used >> u & 1)) continue;
+      const long rest = best(used | 1u << v | 1u << u);
+      if (rest >= 0 && (r < 0 || rest + e.cost < r)) r = rest + e.cost;
+    }
+    return memo[used] = r;
+  };
+  return best(0);
+}
+
+}  // namespace
+
+TEST(Matching, MinCostPerfectOnRandomGraphs) {
+  std::mt19937 rng(11);
+  int perfect = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 2 * (2 + int(rng() % 6));
+    std::vector<CostEdge> e;
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n; ++b)
+        if (rng() % 100 < 35) e.push_back({a, b, long(rng() % 100000)});
+    const long want = minPerfectCost(n, e);
+    const std::vector<int> m = minCostPerfectMatching(n, e);
+    if (want < 0) {
+      EXPECT_TRUE(m.empty()) << "trial " << trial;
+      continue;
+    }
+    ++perfect;
+    ASSERT_EQ(m.size(), size_t(n)) << "trial " << trial;
+    long cost = 0;
+    for (int v = 0; v < n; ++v) {
+      const CostEdge& x = e[size_t(m[size_t(v)])];
+      ASSERT_TRUE(x.a == v || x.b == v) << "trial " << trial;
+      const int u = x.a == v ? x.b : x.a;
+      EXPECT_EQ(m[size_t(u)], m[size_t(v)]);
+      if (u > v) cost += x.cost;
+    }
+    EXPECT_EQ(cost, want) << "trial " << trial;
+  }
+  EXPECT_GT(perfect, 100);  // most random graphs of this density have one
+}
+
+TEST(Matching, MinCostPerfectTakesTheCostlyEdgeWhenForced) {
+  // A path 0-1-2-3: the only perfect matching is (0,1), (2,3), whatever the middle costs;
+  // an odd vertex count has none.
+  std::vector<CostEdge> e = {{0, 1, 900}, {1, 2, 1}, {2, 3, 900}};
+  std::vector<int> m = minCostPerfectMatching(4, e);
+  ASSERT_EQ(m.size(), 4u);
+  EXPECT_EQ(m[0], 0);
+  EXPECT_EQ(m[3], 2);
+  EXPECT_TRUE(minCostPerfectMatching(3, {{0, 1, 1}, {1, 2, 1}}).empty());
 }

@@ -126,7 +126,7 @@ TEST(Recombine, BlossomMakesQuadrangles) {
   r.mesh2D({}, true);
   const size_t quads = r.count(2, 3), tris = r.count(2, 2);
   EXPECT_GT(quads, 100u);
-  EXPECT_LE(tris, 2u);  // a maximum matching of convex pairs: all quadrangles but for parity
+  EXPECT_EQ(tris, 0u);               // a perfect matching: all quadrangles, as Gmsh on this square
   EXPECT_EQ(r.count(1, 1) % 2, 0u);  // the curves were given an even number of lines
   EXPECT_NEAR(checkSurface(r, sign), 1.0, 1e-12);
 }
@@ -360,8 +360,10 @@ TEST(Recombine, TwoTrianglesMakeOneQuadrangle) {
   EXPECT_EQ(st.quads, 1u);
   EXPECT_EQ(st.triangles, 0u);
   EXPECT_EQ(st.internalEdges, 1u);
-  EXPECT_EQ(st.boundaryEdges, 4u);
-  EXPECT_EQ(mesh::blossomReport(st), "Blossom: 1 internal 4 closed");
+  // Gmsh's "closed" count: boundary nodes whose two boundary edges are on different
+  // triangles (1 and 3 here; 2 and 4 have both on one triangle).
+  EXPECT_EQ(st.boundaryEdges, 2u);
+  EXPECT_EQ(mesh::blossomReport(st), "Blossom: 1 internal 2 closed");
   ASSERT_EQ(e.blocks.size(), 1u);
   EXPECT_EQ(e.blocks[0].type, 3);
   EXPECT_EQ(e.blocks[0].tags, std::vector<mesh::Tag>{7});  // the lowest old tag, reused
@@ -373,4 +375,33 @@ TEST(Recombine, TwoTrianglesMakeOneQuadrangle) {
       e, coords, [](mesh::Tag a, mesh::Tag b) { return a + b == 4; }, 1, 45, next);
   EXPECT_EQ(st.quads, 0u);
   EXPECT_EQ(st.triangles, 2u);
+}
+
+TEST(Recombine, BadQuadranglesAreSplitAgain) {
+  // A square (kept) and a dart (non-convex, eta 0: split along the diagonal that does not
+  // fold, 6-8, into two counter-clockwise triangles; the second takes the next tag).
+  mesh::MeshEntity e;
+  e.dim = 2;
+  const double p[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0},     {0, 1, 0},
+                          {2, 0, 0}, {3, 0, 0}, {2.5, 0.3, 0}, {2.5, 1, 0}};
+  for (int i = 0; i < 8; ++i) e.addNode(mesh::Tag(i + 1), p[i][0], p[i][1], p[i][2]);
+  e.block(3) = {3, {10, 11}, {1, 2, 3, 4, 5, 6, 8, 7}};
+  mesh::NodeCoords coords = [&](mesh::Tag t) { return &e.xyz[3 * (t - 1)]; };
+  mesh::Tag next = 12;
+  // Dart 5-6-8-7: the corner at 7 is reflex.
+  EXPECT_EQ(mesh::splitBadQuads(e, coords, mesh::kMinQuadEta, next), 1u);
+  EXPECT_EQ(next, 13u);
+  const mesh::ElementBlock *quads = nullptr, *tris = nullptr;
+  for (const auto& b : e.blocks) (b.type == 3 ? quads : tris) = &b;
+  ASSERT_TRUE(quads && tris);
+  EXPECT_EQ(quads->tags, std::vector<mesh::Tag>{10});
+  EXPECT_EQ(tris->tags, (std::vector<mesh::Tag>{11, 12}));
+  for (size_t i = 0; i < 2; ++i) {
+    const double *a = coords(tris->nodes[3 * i]), *b = coords(tris->nodes[3 * i + 1]),
+                 *c = coords(tris->nodes[3 * i + 2]);
+    EXPECT_GT((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]), 0) << i;
+  }
+  // The diagonal is 6-7 (through the reflex corner), not 5-8 (which would fold).
+  EXPECT_EQ(tris->nodes, (std::vector<mesh::Tag>{6, 8, 7, 7, 5, 6}));
+  EXPECT_EQ(mesh::splitBadQuads(e, coords, mesh::kMinQuadEta, next), 0u);
 }
