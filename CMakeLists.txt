@@ -37,6 +37,18 @@ if(GEOVM_SANITIZE)
   add_link_options(-fsanitize=${GEOVM_SANITIZE})
 endif()
 
+# GEOVM_FUZZ: the libFuzzer targets in fuzz/ (clang only; fuzz/README.md). Every library
+# is instrumented for libFuzzer with ASan and UBSan; off by default, not part of ./test.
+option(GEOVM_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(GEOVM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GEOVM_FUZZ needs clang: configure with CC=clang CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # GEOVM_CHECK_FORMAT: register the clang-format check (scripts/check-format) with CTest.
 option(GEOVM_CHECK_FORMAT "Check with CTest that every C++ file is clang-formatted" ON)
 
@@ -92,6 +104,9 @@ add_subdirectory(lang)
 add_subdirectory(repl)
 add_subdirectory(app)
 add_subdirectory(bench)  # benchmark programs, built only when asked
+if(GEOVM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 enable_testing()
 find_package(GTest REQUIRED)

@@ -1,6 +1,13 @@
 # Tests: every subfolder with a CMakeLists.txt is a test suite (GoogleTest binaries and
 # script-driven tests), registered with CTest.
 
+# Time limit of the tests that run geovm on many scripts; the sanitizer build runs several
+# times slower.
+set(GEOVM_SCRIPT_TIMEOUT 600)
+if(GEOVM_SANITIZE)
+  set(GEOVM_SCRIPT_TIMEOUT 2400)
+endif()
+
 # geovm_add_gtest(NAME SOURCES... LIBS libs...): a GoogleTest binary registered with CTest.
 function(geovm_add_gtest name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})

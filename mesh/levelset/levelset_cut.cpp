@@ -20,7 +20,7 @@
 namespace geovm::mesh {
 namespace {
 
-constexpr int kPoint = 15, kLine = 1, kTriangle = 2, kQuad = 3;
+constexpr int kQuad = 3;         // MSH_QUA_4
 constexpr int kLineBorder = 67;  // MSH_LIN_B: a level-set curve element
 constexpr int kLineChild = 70;   // MSH_LIN_C: a piece of a split curve element
 

@@ -144,11 +144,8 @@ size_t meshExtrudedVolume(const geo::Model& model, Mesh& mesh, const geo::Volume
   if (!from || !model.surfaces().count(std::abs(x.source)))
     throw ScriptError(
         fmt::format("Unknown source surface {} for the extrusion of volume {}", x.source, v.tag));
-  bool hasTriangles = false, hasQuads = false;
-  for (const ElementBlock& b : from->blocks) {
-    hasTriangles |= b.type == kTriangle && b.size() > 0;
-    hasQuads |= b.type == kQuadrangle && b.size() > 0;
-  }
+  bool hasQuads = false;
+  for (const ElementBlock& b : from->blocks) hasQuads |= b.type == kQuadrangle && b.size() > 0;
   if (hasQuads && !x.layers.recombine)
     throw ScriptError(
         fmt::format("Volume {}: cannot extrude quadrangles without Recombine", v.tag));

@@ -4,4 +4,4 @@
 add_test(NAME bad_inputs
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/lang/test.py
           --bin $<TARGET_FILE:geovm> --dir ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(bad_inputs PROPERTIES TIMEOUT 600)
+set_tests_properties(bad_inputs PROPERTIES TIMEOUT ${GEOVM_SCRIPT_TIMEOUT})

@@ -4,7 +4,7 @@ find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(DEBIAN_PYTHON3)
   add_test(NAME downstream_solver_files
     COMMAND ${DEBIAN_PYTHON3} -W ignore ${CMAKE_CURRENT_SOURCE_DIR}/check_solver_files.py $<TARGET_FILE:geovm>)
-  set_tests_properties(downstream_solver_files PROPERTIES TIMEOUT 600)
+  set_tests_properties(downstream_solver_files PROPERTIES TIMEOUT ${GEOVM_SCRIPT_TIMEOUT})
 else()
   message(WARNING "No /usr/bin/python3: the downstream file tests are not registered")
 endif()

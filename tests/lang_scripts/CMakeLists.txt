@@ -4,7 +4,7 @@
 add_test(NAME lang_scripts
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/lang/test.py
           --bin $<TARGET_FILE:geovm> --dir ${CMAKE_SOURCE_DIR}/tests/lang)
-set_tests_properties(lang_scripts PROPERTIES TIMEOUT 600)
+set_tests_properties(lang_scripts PROPERTIES TIMEOUT ${GEOVM_SCRIPT_TIMEOUT})
 add_test(NAME lang_scripts_runner
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_script_runner.sh
           ${CMAKE_SOURCE_DIR}/tests/lang/test.py $<TARGET_FILE:geovm>)
