@@ -393,6 +393,16 @@ Value SyncModel(vm::VM& vm, Args a) {
   return {};
 }
 
+// BoundingBox; recomputes the bounding box from the model, after synchronising it as
+// Gmsh does. A forced box, BoundingBox {xmin, xmax, ...}, is not implemented (it would
+// change the model's characteristic length, hence the geometric tolerance).
+Value BoundingBoxCommand(vm::VM& vm, Args a) {
+  CommandArgs c = decodeCommand(a);
+  if (c.args.present)
+    throw ScriptError("'BoundingBox {...}' (a forced bounding box) is not implemented yet");
+  return SyncModel(vm, a);
+}
+
 Value visibility(vm::VM& vm, Args a, bool visible) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
@@ -525,6 +535,7 @@ const vm::NativeReg kGeoNatives[] = {
     {"geo.Delete Model", 1, -1, DeleteModel},
     {"geo.Coherence", 1, -1, Coherence},
     {"geo.SyncModel", 1, -1, SyncModel},
+    {"geo.BoundingBox", 1, -1, BoundingBoxCommand},
     {"geo.Hide", 1, -1, Hide},
     {"geo.Show", 1, -1, Show},
     {"geo.SetFactory", 1, -1, SetFactory},

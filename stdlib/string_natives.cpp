@@ -169,7 +169,47 @@ Value GmshExecutableName(vm::VM&, Args) {
 Value OnelabAction(vm::VM&, Args) { return str(""); }
 
 // clang-format off
+// TextAttributes("Font", "Helvetica", "FontSize", "12", "Align", "Center"): the code
+// of a text style for views, as Gmsh makes it: align << 16 | font << 8 | size, the font
+// an index in Gmsh's font menu, the size General.GraphicsFontSize unless given.
+Value TextAttributes(vm::VM& vm, Args a) {
+  static constexpr const char* kFonts[] = {
+      "Times-Roman", "Times-Bold", "Times-Italic", "Times-BoldItalic", "Helvetica",
+      "Helvetica-Bold", "Helvetica-Oblique", "Helvetica-BoldOblique", "Courier",
+      "Courier-Bold", "Courier-Oblique", "Courier-BoldOblique", "Symbol", "ZapfDingbats",
+      "Screen"};
+  static constexpr const char* kAligns[][3] = {
+      {"BottomLeft", "Left", "left"},     {"BottomCenter", "Center", "center"},
+      {"BottomRight", "Right", "right"},  {"TopLeft", "", ""},
+      {"TopCenter", "", ""},              {"TopRight", "", ""},
+      {"CenterLeft", "", ""},             {"CenterCenter", "", ""},
+      {"CenterRight", "", ""}};
+  Session& s = Session::of(vm);
+  if (a.size() % 2) throw ScriptError("Number of text attributes should be even");
+  int align = 0, font = 0, size = int(s.options.number("General.GraphicsFontSize"));
+  for (size_t i = 0; i + 1 < a.size(); i += 2) {
+    std::string key = argStr(a, i, "TextAttributes"), val = argStr(a, i + 1, "TextAttributes");
+    if (key == "Font") {
+      auto f = std::find(std::begin(kFonts), std::end(kFonts), val);
+      if (f == std::end(kFonts))
+        s.log.errorf("Unknown font \"{}\" (using \"Helvetica\" instead)", val);
+      font = f == std::end(kFonts) ? 4 : int(f - std::begin(kFonts));
+    } else if (key == "FontSize") {
+      size = std::atoi(val.c_str());
+    } else if (key == "Align") {
+      int found = -1;
+      for (int k = 0; k < 9 && found < 0; ++k)
+        for (const char* name : kAligns[k])
+          if (*name && val == name) found = k;
+      if (found < 0) s.log.errorf("Unknown font alignment \"{}\" (using \"Left\" instead)", val);
+      align = std::max(found, 0);
+    }
+  }
+  return double((align << 16) | (font << 8) | size);
+}
+
 const vm::NativeReg kStringNatives[] = {
+    {"TextAttributes", 0, -1, TextAttributes},
     {"StrCat", 0, -1, StrCat},
     {"Str", 0, -1, Str},
     {"Sprintf", 1, -1, Sprintf},
