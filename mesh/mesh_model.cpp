@@ -35,7 +35,7 @@ struct Pipeline {
   // it then). `warn`: false when compiled a second time in one run (for 2D, after 1D).
   std::shared_ptr<const FieldSet> backgroundFieldSet(bool warn) const {
     if (s.backgroundField <= 0 || !s.fields) return nullptr;
-    FieldContext ctx{model, mesh, modelSize(model), log, s.curves.sizeFactor, warn};
+    FieldContext ctx{model, mesh, modelSize(model), log, s.curves.sizeFactor, warn, s.views};
     std::vector<int> roots{s.backgroundField};
     auto set = std::make_shared<FieldSet>(FieldSet::compile(*s.fields, ctx, &roots));
     if (!set->has(s.backgroundField)) return nullptr;

@@ -25,6 +25,7 @@ struct MeshModelSettings {
   SurfaceMeshSettings surfaces;
   VolumeMeshSettings volumes;
   const FieldDefinitions* fields = nullptr;  // the script's size fields (nullptr: none)
+  ViewSamplers views;                        // the views PostView fields read
   int backgroundField = 0;                   // Background Field = n (0: none)
   std::vector<int> boundaryLayerFields;      // BoundaryLayer Field = n, in order
   int boundaryLayerFanElements = 5;          // Mesh.BoundaryLayerFanElements

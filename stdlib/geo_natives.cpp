@@ -375,6 +375,13 @@ Value DeleteModel(vm::VM& vm, Args a) {
   return {};
 }
 
+// NewModel: later commands build a new, empty model (both kernels) and mesh; the views
+// stay (Gmsh keeps the old model aside for them; here mesh-based views lose their mesh).
+Value NewModel(vm::VM& vm, Args a) {
+  Session::of(vm).occ.clear();
+  return DeleteModel(vm, a);
+}
+
 Value Coherence(vm::VM& vm, Args a) {
   Session& s = builtinKernel(vm, "Coherence");
   decodeCommand(a);
@@ -512,6 +519,7 @@ const vm::NativeReg kGeoNatives[] = {
     {"geo.Recursive Delete", 1, -1, Delete},
     {"geo.Delete Physicals", 1, -1, DeletePhysicals},
     {"geo.Delete Model", 1, -1, DeleteModel},
+    {"geo.NewModel", 1, -1, NewModel},
     {"geo.Coherence", 1, -1, Coherence},
     {"geo.Hide", 1, -1, Hide},
     {"geo.Show", 1, -1, Show},

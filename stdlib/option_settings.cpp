@@ -1,5 +1,6 @@
 // The option database read into the modules' settings (see option_settings.h).
 #include "stdlib/option_settings.h"
+#include "stdlib/post_binding.h"
 
 #include <algorithm>
 #include <map>
@@ -115,6 +116,7 @@ mesh::MeshModelSettings meshModelSettings(const Session& s) {
   m.surfaces = surfaceMeshSettings(s);
   m.volumes = volumeMeshSettings(s);
   m.fields = &s.fields;
+  m.views = viewSamplers(s);
   m.backgroundField = s.backgroundField;
   m.boundaryLayerFields = s.boundaryLayerFields;
   m.boundaryLayerFanElements = int(o.number("Mesh.BoundaryLayerFanElements"));

@@ -6,6 +6,7 @@
 #include <span>
 #include <string>
 
+#include "mesh/fields/field.h"
 #include "post/views/list_data.h"
 #include "stdlib/options.h"
 #include "vm/native.h"
@@ -32,6 +33,10 @@ void mergePosData(Session& s, const std::string& path);
 void combineViews(Session& s, bool timeSteps, int how);
 // Writes view `index` in `format` (a PostProcessing.Format value; 10: by extension).
 void saveView(Session& s, int index, const std::string& path, int format);
+
+// The session's views as size fields read them (the PostView field, Background Mesh
+// View): list-based views only, as in Gmsh.
+mesh::ViewSamplers viewSamplers(const Session& s);
 
 // The option hooks of a session (installed by the Session's constructor).
 std::unique_ptr<Options::Hooks> makeViewOptionHooks(Session& s);

@@ -300,7 +300,23 @@ Value PluginRun(vm::VM& vm, Args a) {
   return {};
 }
 
+// Background Mesh View[i]: as Gmsh, a new PostView field on view i (its tag one more
+// than the largest field tag) becomes the background field.
+Value BackgroundMeshView(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  int view = viewIndex(s, c.tags.nums("Background Mesh View").at(0), "Background Mesh View");
+  int tag = s.fields.empty() ? 1 : s.fields.rbegin()->first + 1;
+  mesh::FieldDefinition def;
+  def.type = mesh::findFieldType("PostView");
+  def.set("ViewIndex", double(view), tag);
+  s.fields[tag] = std::move(def);
+  s.backgroundField = tag;
+  return {};
+}
+
 constexpr vm::NativeReg kPostNatives[] = {
+    {"post.Background Mesh View", 1, -1, BackgroundMeshView},
     {"post.PluginOption", 4, 4, PluginOption},
     {"post.Plugin Run", 1, -1, PluginRun},
     {"post.ColorTable", 1, -1, ColorTable},

@@ -13,6 +13,7 @@
 #include "post/io/pos_read.h"
 #include "post/io/pos_write.h"
 #include "post/views/combine.h"
+#include "post/views/view_sampler.h"
 #include "stdlib/option_settings.h"
 #include "stdlib/post_binding.h"
 #include "stdlib/session.h"
@@ -351,6 +352,38 @@ void saveModelView(Session& s, const post::ModelData& d, const std::string& path
   out.write(post::mshDataText(d, w.binary));
   if (!out.commit()) throw ScriptError(out.error());
   s.log.infof("Done writing '{}'", path);
+}
+
+}  // namespace geovm::stdlib
+
+namespace geovm::stdlib {
+
+mesh::ViewSamplers viewSamplers(const Session& s) {
+  return [&s](int index, int tag, std::string& error) -> std::shared_ptr<const mesh::ViewSampler> {
+    int found = -1;
+    for (int i = 0; i < s.views.size() && tag >= 0; ++i)
+      if (s.views[i].tag == tag) found = i;
+    if (found < 0) {
+      if (index < 0 || index >= s.views.size()) {
+        error = fmt::format("View[{}] does not exist", index);
+        return nullptr;
+      }
+      found = index;
+    }
+    const post::View& v = s.views[found];
+    if (!v.list()) {
+      error =
+          "Cannot use view based on current mesh for background mesh: you might want to use a "
+          "list-based view (.pos file) instead";
+      return nullptr;
+    }
+    try {
+      return post::makeViewSampler(std::shared_ptr<const post::ListData>(v.data, v.list()));
+    } catch (const post::DataError& e) {
+      error = e.what();
+      return nullptr;
+    }
+  };
 }
 
 }  // namespace geovm::stdlib

@@ -562,6 +562,32 @@ class StructuredNode : public FieldNode {
   std::vector<double> v_;
 };
 
+// PostView: the value of a view, interpolated in its element containing the point;
+// where none contains it, or the value is not positive (CropNegativeValues), it
+// imposes nothing.
+class PostViewNode : public FieldNode {
+ public:
+  explicit PostViewNode(const FieldReader& r) : crop_(r.flag("CropNegativeValues")) {
+    std::string error = "no post-processing views";
+    if (r.ctx.views) sampler_ = r.ctx.views(r.integer("ViewIndex"), r.integer("ViewTag"), error);
+    if (!sampler_) throw ScriptError(fmt::format("Field {}: {}", r.tag, error));
+    if (sampler_->tensorOnly())
+      r.ctx.warn(
+          fmt::format("Field {}: the view holds tensors: anisotropic PostView fields are "
+                      "not implemented yet, it imposes no size",
+                      r.tag));
+  }
+  double value(double x, double y, double z, const FieldEntity&) const override {
+    double v = 0;
+    if (!sampler_->value(x, y, z, v)) v = 0;
+    return v <= 0 && crop_ ? kNoSize : v;
+  }
+
+ private:
+  bool crop_;
+  std::shared_ptr<const ViewSampler> sampler_;
+};
+
 std::unique_ptr<FieldNode> makeNode(const FieldReader& r) {
   const FieldTypeSpec& t = *r.def.type;
   if (t.unsupported) throw ScriptError(fmt::format("Field {}: {}", r.tag, t.unsupported));
@@ -593,6 +619,7 @@ std::unique_ptr<FieldNode> makeNode(const FieldReader& r) {
   if (n == "Constant") return makeConstant(r);
   if (n == "Extend") return makeExtend(r);
   if (n == "BoundaryLayer") return makeBoundaryLayer(r);
+  if (n == "PostView") return std::make_unique<PostViewNode>(r);
   throw ScriptError(fmt::format("Field {}: {} fields are not implemented yet", r.tag, t.name));
 }
 

@@ -5,6 +5,7 @@
 // bytecode, the sample points of Distance fields in k-d trees. Evaluating a FieldSet is
 // const and allocates nothing: any number of threads may evaluate it at once.
 #pragma once
+#include <functional>
 #include <map>
 #include <memory>
 #include <span>
@@ -76,6 +77,21 @@ struct FieldEntity {
 
 class FieldNode;
 
+// A post-processing view as the PostView field reads it (implemented in post/): the
+// scalar value at a point, interpolated in the element containing it; false when no
+// element contains it. Const and thread-safe.
+class ViewSampler {
+ public:
+  virtual ~ViewSampler() = default;
+  virtual bool value(double x, double y, double z, double& v) const = 0;
+  // True for a view of tensors only (a metric), which gives no scalar value.
+  virtual bool tensorOnly() const { return false; }
+};
+// The sampler of view `index` (or of the view of tag `tag` when tag >= 0); nullptr with
+// `error` set when there is none.
+using ViewSamplers =
+    std::function<std::shared_ptr<const ViewSampler>(int index, int tag, std::string& error)>;
+
 // What compiling fields may use: the geometry (points, curves, surfaces, topology), the
 // mesh as it is (curve nodes for Distance, boundary elements for Extend), the model size
 // (Gmsh's default finite-difference steps) and the log for warnings.
@@ -86,6 +102,7 @@ struct FieldContext {
   Log& log;
   double meshSizeFactor = 1.0;  // Mesh.MeshSizeFactor (Extend unscales boundary sizes)
   bool warnings = true;         // false: compile quietly (the same fields compiled again)
+  ViewSamplers views{};         // the session's views (PostView fields); empty: none
 
   void warn(const std::string& msg) const {
     if (warnings) log.warning(msg);

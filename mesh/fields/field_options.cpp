@@ -118,8 +118,6 @@ constexpr FieldOptionSpec kBoundaryLayer[] = {
     {"hfar", T::Number, 0, "", "SizeFar"}, {"thickness", T::Number, 0, "", "Thickness"},
     {"ExcludedFaceList", T::List, 0, "", "ExcludedSurfacesList"}};
 
-constexpr const char* kNoPost = "a PostView field needs post-processing views, and the post-processing module is not implemented yet";
-
 const FieldTypeSpec kTypes[] = {
     {"Attractor", kDistance},
     {"AttractorAnisoCurve", kAttractorAniso},
@@ -147,7 +145,7 @@ const FieldTypeSpec kTypes[] = {
     {"MinAniso", kFieldsList},
     {"Octree", kOctree},
     {"Param", kParam},
-    {"PostView", kPostView, kNoPost},
+    {"PostView", kPostView},
     {"Restrict", kRestrict},
     {"Structured", kStructured},
     {"Threshold", kThreshold},

@@ -351,7 +351,7 @@ TEST(FieldValues, CompileErrors) {
   EXPECT_EQ(message(a), "Field 1 depends on itself (through the fields it reads)");
   Fields b;
   b.def(1, "PostView");
-  EXPECT_NE(message(b).find("post-processing module is not implemented yet"), std::string::npos);
+  EXPECT_EQ(message(b), "Field 1: no post-processing views");  // none in the context
   Fields d;
   d.def(3, "Gradient");
   d.set(3, "Kind", 5.0);

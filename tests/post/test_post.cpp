@@ -7,6 +7,8 @@
 #include "post/io/pos_text.h"
 #include "post/io/pos_write.h"
 #include "post/views/combine.h"
+#include "post/views/model_data.h"
+#include "post/views/view_sampler.h"
 
 using namespace geovm::post;
 
@@ -90,4 +92,68 @@ TEST(Combine, TimeStepsAndElements) {
   EXPECT_DOUBLE_EQ(s->max, 20);
   ListData c = read("SP(0,0,0){1,2};");
   EXPECT_THROW(combineElements({&a, &c}, "z"), DataError);  // 1 step against 2
+}
+
+// The sampler behind the PostView field: linear interpolation in the element holding
+// the point (exact for a linear field), 3D elements before 2D ones, Gmsh's 5% tolerance
+// in reference coordinates, nothing far outside.
+TEST(ViewSampler, InterpolatesLinearlyInItsElements) {
+  using namespace geovm::post;
+  auto d = std::make_shared<ListData>();
+  auto f = [](double x, double y, double z) { return 1 + 2 * x + 3 * y + 4 * z; };
+  const double tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const double tv[3] = {f(0, 0, 0), f(1, 0, 0), f(0, 1, 0)};
+  d->addElement(3 * kTriangle, false, tri, tv);
+  const double tet[12] = {2, 0, 0, 3, 0, 0, 2, 1, 0, 2, 0, 1};
+  const double sv[4] = {f(2, 0, 0), f(3, 0, 0), f(2, 1, 0), f(2, 0, 1)};
+  d->addElement(3 * kTetrahedron, false, tet, sv);
+  d->finalize();
+  auto s = makeViewSampler(d);
+  double v = 0;
+  ASSERT_TRUE(s->value(0.25, 0.25, 0, v));
+  EXPECT_NEAR(v, f(0.25, 0.25, 0), 1e-12);
+  ASSERT_TRUE(s->value(2.2, 0.2, 0.3, v));
+  EXPECT_NEAR(v, f(2.2, 0.2, 0.3), 1e-12);
+  ASSERT_TRUE(s->value(1.02, 0, 0, v));  // within 5% of the triangle
+  EXPECT_FALSE(s->value(1.5, 0.9, 0, v));
+  EXPECT_FALSE(s->tensorOnly());
+  auto empty = std::make_shared<ListData>();
+  const double p[3] = {0, 0, 0}, pv[1] = {1};
+  empty->addElement(3 * kPoint, false, p, pv);
+  empty->finalize();
+  EXPECT_THROW(makeViewSampler(empty), DataError);
+}
+
+// Mesh-based data: records by tag, min/max per step as Gmsh computes them while
+// reading (vector norms), and the list data Save View writes (values at each node of
+// the element for ElementData).
+TEST(ModelData, StepsAndListConversion) {
+  using namespace geovm;
+  mesh::Mesh m;
+  mesh::MeshEntity& e = m.entity(2, 1);
+  e.addNode(1, 0, 0, 0);
+  e.addNode(2, 1, 0, 0);
+  e.addNode(3, 0, 1, 0);
+  e.block(2).tags = {7};
+  e.block(2).nodes = {1, 2, 3};
+  post::ModelData d(post::ModelKind::ElementData);
+  d.name = "e";
+  post::ModelStep st;
+  st.numComp = 3;
+  double* v = st.addRecord(7, 1);
+  v[0] = 3, v[1] = 4, v[2] = 0;
+  st.noteLastRecord();
+  st.time = 2.5;
+  d.addToStep(1, std::move(st), 0);
+  d.finalize(m);
+  EXPECT_EQ(d.numTimeSteps, 2);
+  EXPECT_DOUBLE_EQ(d.min, 5);
+  EXPECT_DOUBLE_EQ(d.stepMin[0], 1e200);  // step 0 was never given
+  EXPECT_DOUBLE_EQ(d.time[1], 2.5);
+  auto l = d.toList(m);
+  const post::ElementList& vt = l->lists[3 * post::kTriangle + 1];
+  ASSERT_EQ(vt.count, 1u);
+  EXPECT_EQ(vt.stride, 9 + 9);
+  EXPECT_DOUBLE_EQ(vt.data[9 + 3], 3);  // node 2's x component
+  EXPECT_DOUBLE_EQ(l->max, 5);
 }

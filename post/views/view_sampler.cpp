@@ -1,0 +1,218 @@
+// The view sampler (see view_sampler.h).
+#include "post/views/view_sampler.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace geovm::post {
+
+namespace {
+
+// Simplices of each shape (node indices), as the level-set plugin splits them.
+struct Split {
+  int count, nodes;
+  int n[6][4];
+};
+constexpr Split kSplits[kNumShapes] = {
+    {1, 1, {{0}}},
+    {1, 2, {{0, 1}}},
+    {1, 3, {{0, 1, 2}}},
+    {2, 3, {{0, 1, 2}, {0, 2, 3}}},
+    {1, 4, {{0, 1, 2, 3}}},
+    {6, 4, {{0, 1, 3, 7}, {0, 4, 1, 7}, {1, 4, 5, 7}, {1, 2, 3, 7}, {1, 6, 2, 7}, {1, 5, 6, 7}}},
+    {3, 4, {{0, 1, 2, 4}, {0, 2, 4, 5}, {0, 3, 4, 5}}},
+    {2, 4, {{0, 1, 3, 4}, {1, 2, 3, 4}}}};
+
+// Simplices of one dimension (nodes per simplex: dim + 1), each node x, y, z, value,
+// and their grid.
+struct Simplices {
+  int nodes = 0;
+  std::vector<double> p;    // 4 doubles per node
+  std::vector<double> box;  // 6 per simplex (min xyz, max xyz), expanded by 5%
+  double lo[3] = {0, 0, 0}, cell[3] = {1, 1, 1};
+  int n[3] = {1, 1, 1};
+  std::vector<uint32_t> start, items;  // cell c holds items[start[c] .. start[c + 1])
+
+  size_t count() const { return nodes ? p.size() / (4 * size_t(nodes)) : 0; }
+  int cellOf(int k, double x) const {
+    return std::clamp(int(std::floor((x - lo[k]) / cell[k])), 0, n[k] - 1);
+  }
+  void build();
+  bool find(const double q[3], double tol, double& v) const;
+};
+
+void Simplices::build() {
+  size_t m = count();
+  if (!m) return;
+  double hi[3] = {-1e300, -1e300, -1e300};
+  for (int k = 0; k < 3; ++k) lo[k] = 1e300;
+  box.resize(6 * m);
+  for (size_t s = 0; s < m; ++s) {
+    double* b = &box[6 * s];
+    for (int k = 0; k < 3; ++k) b[k] = 1e300, b[3 + k] = -1e300;
+    for (int i = 0; i < nodes; ++i)
+      for (int k = 0; k < 3; ++k) {
+        double x = p[(s * size_t(nodes) + size_t(i)) * 4 + size_t(k)];
+        b[k] = std::min(b[k], x);
+        b[3 + k] = std::max(b[3 + k], x);
+      }
+    for (int k = 0; k < 3; ++k) {
+      double e = 0.05 * (b[3 + k] - b[k]) + 1e-12 * (1 + std::abs(b[k]));
+      b[k] -= e;
+      b[3 + k] += e;
+      lo[k] = std::min(lo[k], b[k]);
+      hi[k] = std::max(hi[k], b[3 + k]);
+    }
+  }
+  // About one simplex per cell, over the axes the simplices span.
+  int spanned = 0;
+  for (int k = 0; k < 3; ++k) spanned += hi[k] - lo[k] > 1e-9 * (1 + std::abs(lo[k]));
+  double per = std::pow(double(m), 1.0 / std::max(1, spanned));
+  for (int k = 0; k < 3; ++k) {
+    bool span = hi[k] - lo[k] > 1e-9 * (1 + std::abs(lo[k]));
+    n[k] = span ? std::clamp(int(per), 1, 512) : 1;
+    cell[k] = span ? (hi[k] - lo[k]) / n[k] : 1;
+  }
+  size_t cells = size_t(n[0]) * size_t(n[1]) * size_t(n[2]);
+  std::vector<uint32_t> counts(cells + 1, 0);
+  auto each = [&](size_t s, auto&& f) {
+    const double* b = &box[6 * s];
+    int a[3], z[3];
+    for (int k = 0; k < 3; ++k) a[k] = cellOf(k, b[k]), z[k] = cellOf(k, b[3 + k]);
+    for (int i = a[0]; i <= z[0]; ++i)
+      for (int j = a[1]; j <= z[1]; ++j)
+        for (int l = a[2]; l <= z[2]; ++l)
+          f((size_t(l) * size_t(n[1]) + size_t(j)) * size_t(n[0]) + size_t(i));
+  };
+  for (size_t s = 0; s < m; ++s) each(s, [&](size_t c) { ++counts[c + 1]; });
+  for (size_t c = 0; c < cells; ++c) counts[c + 1] += counts[c];
+  start = counts;
+  items.resize(counts[cells]);
+  for (size_t s = 0; s < m; ++s) each(s, [&](size_t c) { items[counts[c]++] = uint32_t(s); });
+}
+
+// Barycentric coordinates of q in simplex s (its first coordinate omitted: b[0] is
+// 1 - the others); points off a triangle's plane or a line are projected onto it.
+bool barycentric(const double* p, int nodes, const double q[3], double tol, double b[4]) {
+  auto P = [&](int i, int k) { return p[4 * i + k]; };
+  double e[3][3], d[3];
+  for (int k = 0; k < 3; ++k) {
+    d[k] = q[k] - P(0, k);
+    for (int i = 1; i < nodes; ++i) e[i - 1][k] = P(i, k) - P(0, k);
+  }
+  int n = nodes - 1;
+  double g[3][3] = {}, r[3] = {};  // normal equations e e^T u = e d
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) g[i][j] = e[i][0] * e[j][0] + e[i][1] * e[j][1] + e[i][2] * e[j][2];
+    r[i] = e[i][0] * d[0] + e[i][1] * d[1] + e[i][2] * d[2];
+  }
+  double u[3] = {0, 0, 0};
+  if (n == 1) {
+    if (g[0][0] == 0) return false;
+    u[0] = r[0] / g[0][0];
+  } else if (n == 2) {
+    double det = g[0][0] * g[1][1] - g[0][1] * g[1][0];
+    if (det == 0) return false;
+    u[0] = (r[0] * g[1][1] - g[0][1] * r[1]) / det;
+    u[1] = (g[0][0] * r[1] - r[0] * g[1][0]) / det;
+  } else if (n == 3) {
+    auto det3 = [](const double a[3][3]) {
+      return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+             a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+             a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    };
+    double det = det3(g);
+    if (det == 0) return false;
+    for (int k = 0; k < 3; ++k) {
+      double a[3][3];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) a[i][j] = j == k ? r[i] : g[i][j];
+      u[k] = det3(a) / det;
+    }
+  }
+  b[0] = 1;
+  for (int i = 0; i < n; ++i) {
+    b[i + 1] = u[i];
+    b[0] -= u[i];
+  }
+  for (int i = 0; i < nodes; ++i)
+    if (b[i] < -tol) return false;
+  return true;
+}
+
+bool Simplices::find(const double q[3], double tol, double& v) const {
+  if (!count()) return false;
+  size_t c = (size_t(cellOf(2, q[2])) * size_t(n[1]) + size_t(cellOf(1, q[1]))) * size_t(n[0]) +
+             size_t(cellOf(0, q[0]));
+  for (uint32_t k = start[c]; k < start[c + 1]; ++k) {
+    size_t s = items[k];
+    const double* b = &box[6 * s];
+    if (q[0] < b[0] || q[0] > b[3] || q[1] < b[1] || q[1] > b[4] || q[2] < b[2] || q[2] > b[5])
+      continue;
+    const double* p = &this->p[s * size_t(nodes) * 4];
+    double w[4];
+    if (!barycentric(p, nodes, q, tol, w)) continue;
+    v = 0;
+    for (int i = 0; i < nodes; ++i) v += w[i] * p[4 * i + 3];
+    return true;
+  }
+  return false;
+}
+
+class ListSampler : public mesh::ViewSampler {
+ public:
+  explicit ListSampler(std::shared_ptr<const ListData> d) {
+    for (int dim = 1; dim <= 3; ++dim) simplices_[size_t(dim - 1)].nodes = dim + 1;
+    for (int list = 3; list < kNumLists; list += 3) {  // scalar lists; points carry no size
+      const ElementList& l = d->lists[size_t(list)];
+      if (!l.count || l.order2) continue;
+      Shape shape = listShape(list);
+      const Split& sp = kSplits[shape];
+      Simplices& out = simplices_[size_t(sp.nodes - 2)];
+      int nn = l.nodes;
+      for (size_t e = 0; e < l.count; ++e) {
+        const double* x = l.data.data() + e * size_t(l.stride);
+        for (int s = 0; s < sp.count; ++s)
+          for (int i = 0; i < sp.nodes; ++i) {
+            int node = sp.n[s][i];
+            out.p.insert(out.p.end(), {x[node], x[nn + node], x[2 * nn + node], x[3 * nn + node]});
+          }
+      }
+    }
+    bool any = false;
+    for (Simplices& s : simplices_) {
+      s.build();
+      any = any || s.count();
+    }
+    // As Gmsh's scalar query, a view of tensors (a metric) gives no value; any other
+    // view without first-order scalar elements cannot size a mesh.
+    bool tensors = false;
+    for (int list = 2; list < kNumLists; list += 3)
+      tensors = tensors || d->lists[size_t(list)].count;
+    if (!any && !tensors)
+      throw DataError("View '" + d->name + "' has no first-order scalar elements");
+    tensorOnly_ = !any;
+  }
+
+  bool value(double x, double y, double z, double& v) const override {
+    const double q[3] = {x, y, z};
+    for (double tol : {1e-6, 0.05})
+      for (int dim = 3; dim >= 1; --dim)
+        if (simplices_[size_t(dim - 1)].find(q, tol, v)) return true;
+    return false;
+  }
+  bool tensorOnly() const override { return tensorOnly_; }
+
+ private:
+  std::array<Simplices, 3> simplices_;
+  bool tensorOnly_ = false;
+};
+
+}  // namespace
+
+std::shared_ptr<const mesh::ViewSampler> makeViewSampler(std::shared_ptr<const ListData> data) {
+  return std::make_shared<ListSampler>(std::move(data));
+}
+
+}  // namespace geovm::post
