@@ -185,6 +185,8 @@ const std::vector<Flag>& flags() {
        }},
       {"-string", 1, "\"string\"", "Parse command string at startup",
        [](CommandLine& cl, const Args& a, std::string&) { cl.strings.push_back(a[0]); return true; }},
+      {"-bgm", 1, "file", "Load background mesh from file",
+       [](CommandLine& cl, const Args& a, std::string&) { cl.bgm = a[0]; return true; }},
       {"-parse_and_exit", 0, "", "Parse input files, then exit", setBool(&CommandLine::exitAfterParse)},
       {"-", 0, "", "Parse input files, then exit", setBool(&CommandLine::exitAfterParse)},
       {"-check_syntax", 0, "", "Check the syntax of the input files, run nothing",

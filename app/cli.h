@@ -18,6 +18,7 @@ struct CommandLine {
   std::string format;                // -format (validated name)
   std::string logFile;               // -log
   std::vector<std::string> strings;  // -string "CODE", in order
+  std::string bgm;  // -bgm FILE: a view merged after the files, the background mesh
   // -setnumber / -setstring, in order: (name, value), number values kept as text.
   std::vector<std::pair<std::string, double>> setNumbers;
   std::vector<std::pair<std::string, std::string>> setStrings;

@@ -4,8 +4,10 @@
 
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <cerrno>
 #include <cstring>
+
 #include <fstream>
 
 #include "app/version.h"
@@ -54,6 +56,10 @@ int dumpBytecode(const CommandLine& cl, lang::Runner& runner) {
 void runInputs(const CommandLine& cl, lang::Runner& runner) {
   for (size_t i = 0; i < cl.strings.size(); ++i) runner.runString(cl.strings[i], "<string>");
   for (const auto& f : cl.files) runner.mergeFile(f);
+  if (!cl.bgm.empty())  // as Gmsh: after the files, its last view sizes the mesh
+    runner.runString(
+        fmt::format("Merge \"{}\";\nBackground Mesh View[PostProcessing.NbViews - 1];", cl.bgm),
+        "<-bgm>");
   if (cl.files.empty() && cl.strings.empty() && !isatty(0)) {
     std::string code;
     char buf[65536];
