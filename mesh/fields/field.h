@@ -102,7 +102,7 @@ struct FieldContext {
   Log& log;
   double meshSizeFactor = 1.0;  // Mesh.MeshSizeFactor (Extend unscales boundary sizes)
   bool warnings = true;         // false: compile quietly (the same fields compiled again)
-  ViewSamplers views;           // the session's views (PostView fields); empty: none
+  ViewSamplers views{};         // the session's views (PostView fields); empty: none
 
   void warn(const std::string& msg) const {
     if (warnings) log.warning(msg);
