@@ -73,6 +73,10 @@ class SurfaceShape {
   virtual double period(int dir) const { return (void)dir, 0.; }
 };
 
+// What a curve is, for the 1D mesher's choices (as Gmsh's GEdge::geomType): a line, a
+// circle or ellipse arc, anything else, or a degenerated curve (a pole: no shape, no mesh).
+enum class CurveForm { Line, Conic, Other, Degenerate };
+
 class Kernel {
  public:
   virtual ~Kernel() = default;
@@ -102,6 +106,7 @@ class Kernel {
   virtual std::vector<std::vector<int>> volumeShells(int volume) const = 0;
 
   // ---- geometry -----------------------------------------------------------------
+  virtual CurveForm curveForm(int curve) const = 0;
   virtual std::unique_ptr<CurveShape> curveShape(int signedCurve) const = 0;
   virtual std::unique_ptr<SurfaceShape> surfaceShape(int surface) const = 0;
   // Axis-aligned box enclosing the entity (a kernel may sample: Gmsh's built-in

@@ -112,6 +112,7 @@ class Model final : public Kernel {
   }
   // The volume's surfaces split into closed shells, in the order they were given.
   std::vector<std::vector<int>> volumeShells(int volume) const override;
+  CurveForm curveForm(int curve) const override;
   std::unique_ptr<CurveShape> curveShape(int signedCurve) const override;
   std::unique_ptr<SurfaceShape> surfaceShape(int surface) const override;
   // Points: the point; curves, surfaces, volumes: 20 samples of each curve of the

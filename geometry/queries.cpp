@@ -103,6 +103,15 @@ std::vector<std::vector<int>> Model::volumeShells(int tag) const {
   return shells;
 }
 
+CurveForm Model::curveForm(int c) const {
+  switch (curve(c).type) {
+    case CurveType::Line: return CurveForm::Line;
+    case CurveType::Circle:
+    case CurveType::Ellipse: return CurveForm::Conic;
+    default: return CurveForm::Other;
+  }
+}
+
 std::unique_ptr<CurveShape> Model::curveShape(int signedCurve) const {
   return std::make_unique<CurveGeom>(curveGeom(signedCurve));
 }

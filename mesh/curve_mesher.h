@@ -33,9 +33,15 @@ struct CurveMeshSettings {
 // (points first, then curves by increasing tag).
 void meshCurves(const geo::Model& model, Mesh& mesh, const CurveMeshSettings& settings, Log& log);
 
+// Meshes every point and curve of kernel k (the OpenCASCADE one, after the built-in
+// model's: node and element tags continue the mesh's) read through geo::Kernel, with
+// the attributes `attrs` holds for them (mesh/kernel_curve_mesher.cpp).
+void meshKernelCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
+                      const CurveMeshSettings& settings, Log& log);
+
 // Meshes `curve` (set in `in`) with the sizes of its end points (their `lc`) and the
 // options; `curveTag` is the mesh entity's tag (for fields restricted to curves).
-// Also used for the curves of the OpenCASCADE kernel (stdlib/occ_mesh_adapter.cpp).
+// Also used for the curves of any kernel (meshKernelCurves).
 CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve,
                                const geo::Point& pb, const geo::Point& pe,
                                const CurveMeshSettings& s, double modelSize, int curveTag);

@@ -113,7 +113,7 @@ void Pipeline::meshCurvesStep() {
     };
   }
   meshCurves(model, mesh, cs, log);
-  if (s.meshOtherCurves) s.meshOtherCurves(cs);
+  if (s.otherKernel) meshKernelCurves(*s.otherKernel, model.attributes(), mesh, cs, log);
   log.info("Done meshing 1D");
 }
 

@@ -35,10 +35,11 @@ struct MeshModelSettings {
   Tag firstNodeTag = 1;                      // Mesh.FirstNodeTag
   Tag firstElementTag = 1;                   // Mesh.FirstElementTag
   // Entities of another kernel (the OpenCASCADE one) joining the mesh: added after the
-  // built-in model's are synchronised, their curves meshed in the 1D step with the same
-  // settings (size field included). Empty when there are none.
+  // built-in model's are synchronised (syncOtherEntities), their points and curves
+  // meshed in the 1D step through geo::Kernel with the same settings (size field
+  // included) and the model's attribute tables. Empty / nullptr when there are none.
   std::function<void()> syncOtherEntities;
-  std::function<void(const CurveMeshSettings&)> meshOtherCurves;
+  const geo::Kernel* otherKernel = nullptr;
 };
 
 // Meshes `model` up to `dim` (0 to 3) into `mesh`. `meshedDim` is set to each dimension

@@ -18,7 +18,7 @@ namespace {
 
 // The tags of `Cmd{tags}` ({:} gives every entity of `dim`).
 std::vector<int> argTags(Session& s, const CommandArgs& c, int dim, const char* what) {
-  if (c.args.all) return s.model.tags(dim);
+  if (c.args.all) return attributeKernel(s).entityTags(dim);
   return c.args.ints(what);
 }
 
@@ -57,8 +57,10 @@ Value TransfiniteCurve(vm::VM& vm, Args a) {
       throw ScriptError(fmt::format("Transfinite Curve: {} needs one number", k.name));
     coef = v[0];
   }
-  warnMissing(s, s.tables.mesh.setTransfiniteCurve(s.model, argTags(s, c, 1, what), n, dist, coef),
-              "curve");
+  warnMissing(
+      s,
+      s.tables.mesh.setTransfiniteCurve(attributeKernel(s), argTags(s, c, 1, what), n, dist, coef),
+      "curve");
   return {};
 }
 
@@ -79,11 +81,11 @@ Value TransfiniteSurface(vm::VM& vm, Args a) {
     throw ScriptError(
         fmt::format("Transfinite Surface needs 3 or 4 corners, not {}", corners.size()));
   for (int t : argTags(s, c, 2, what)) {
-    if (!s.model.exists(2, t)) {
+    if (!attributeKernel(s).hasEntity(2, t)) {
       s.log.warningf("Unknown surface {}", t);
       continue;
     }
-    s.tables.mesh.setTransfiniteSurface(s.model, t, arrangement, corners);
+    s.tables.mesh.setTransfiniteSurface(attributeKernel(s), t, arrangement, corners);
   }
   return {};
 }
@@ -97,11 +99,11 @@ Value TransfiniteVolume(vm::VM& vm, Args a) {
     throw ScriptError(
         fmt::format("Transfinite Volume needs 6 or 8 corners, not {}", corners.size()));
   for (int t : argTags(s, c, 3, what)) {
-    if (!s.model.exists(3, t)) {
+    if (!attributeKernel(s).hasEntity(3, t)) {
       s.log.warningf("Unknown volume {}", t);
       continue;
     }
-    s.tables.mesh.setTransfiniteVolume(s.model, t, corners);
+    s.tables.mesh.setTransfiniteVolume(attributeKernel(s), t, corners);
   }
   return {};
 }
@@ -112,20 +114,20 @@ Value perEntity(vm::VM& vm, Args a, int dim, const char* what) {
   CommandArgs c = decodeCommand(a);
   std::string_view p = c.phrase;
   for (int t : argTags(s, c, dim, what)) {
-    if (!s.model.exists(dim, std::abs(t))) {
+    if (!attributeKernel(s).hasEntity(dim, std::abs(t))) {
       s.log.warningf("Unknown {} {}", dim == 1 ? "curve" : dim == 2 ? "surface" : "volume", t);
       continue;
     }
     if (p.starts_with("Recombine"))
-      s.tables.mesh.setRecombine(s.model, dim, t, true, rhsNumber(c, 45., what));
+      s.tables.mesh.setRecombine(attributeKernel(s), dim, t, true, rhsNumber(c, 45., what));
     else if (p == "MeshAlgorithm Surface")
-      s.tables.mesh.setMeshAlgorithm(s.model, t, int(rhsNumber(c, 0, what)));
+      s.tables.mesh.setMeshAlgorithm(attributeKernel(s), t, int(rhsNumber(c, 0, what)));
     else if (p == "MeshSizeFromBoundary Surface")
-      s.tables.mesh.setMeshSizeFromBoundary(s.model, t, int(rhsNumber(c, 0, what)));
+      s.tables.mesh.setMeshSizeFromBoundary(attributeKernel(s), t, int(rhsNumber(c, 0, what)));
     else if (p == "Smoother Surface")
-      s.tables.mesh.setSmoothing(s.model, t, int(rhsNumber(c, 0, what)));
+      s.tables.mesh.setSmoothing(attributeKernel(s), t, int(rhsNumber(c, 0, what)));
     else if (p.starts_with("ReverseMesh"))
-      s.tables.mesh.setReverseMesh(s.model, dim, std::abs(t), true);
+      s.tables.mesh.setReverseMesh(attributeKernel(s), dim, std::abs(t), true);
   }
   return {};
 }
@@ -199,11 +201,12 @@ Value periodic(vm::VM& vm, Args a, int dim, const char* what) {
   if (c.tags.present) {
     // Periodic Surface s {curves} = m {master curves}: the surfaces and their curves.
     if (const ClausePart* b = c.clause("Boundary"))
-      s.tables.mesh.addPeriodic(s.model, dim - 1, c.args.ints(what), b->args.ints(what), {});
-    s.tables.mesh.addPeriodic(s.model, dim, {entityTag(c, what)}, c.rhs.ints(what), {});
+      s.tables.mesh.addPeriodic(attributeKernel(s), dim - 1, c.args.ints(what), b->args.ints(what),
+                                {});
+    s.tables.mesh.addPeriodic(attributeKernel(s), dim, {entityTag(c, what)}, c.rhs.ints(what), {});
     return {};
   }
-  s.tables.mesh.addPeriodic(s.model, dim, c.args.ints(what), c.rhs.ints(what),
+  s.tables.mesh.addPeriodic(attributeKernel(s), dim, c.args.ints(what), c.rhs.ints(what),
                             periodicAffine(c, what));
   return {};
 }
@@ -217,7 +220,7 @@ Value embed(vm::VM& vm, Args a, int dim, int hostDim, const char* what) {
   std::vector<int> host = c.rhs.ints(what);
   if (host.size() != 1)
     throw ScriptError(fmt::format("{} needs one {}", what, hostDim == 2 ? "surface" : "volume"));
-  s.tables.mesh.embed(s.model, dim, c.args.ints(what), hostDim, host[0]);
+  s.tables.mesh.embed(attributeKernel(s), dim, c.args.ints(what), hostDim, host[0]);
   return {};
 }
 

@@ -17,6 +17,12 @@ Session& builtinKernel(vm::VM& vm, const char* command) {
   return s;
 }
 
+const geo::Kernel& attributeKernel(Session& s) {
+  if (s.occ.empty()) return s.model;
+  s.occ.synchronize();
+  return s.occ;
+}
+
 int entityTag(const CommandArgs& c, const char* what) {
   if (c.tags.size() != 1) throw ScriptError(fmt::format("{} needs one tag in parentheses", what));
   const vm::Value& v = c.tags.item(0);

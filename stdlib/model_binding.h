@@ -43,10 +43,13 @@ void syncOccEntities(Session& s);
 // Throws the clear "not implemented yet" error for what cannot be meshed yet with
 // OpenCASCADE entities (surfaces and volumes, or both kernels at once), up to `dim`.
 void checkOccMeshable(const Session& s, int dim);
-// Meshes the OpenCASCADE kernel's points and curves (after mesh::meshCurves).
-void meshOccCurves(Session& s, const mesh::CurveMeshSettings& settings);
 // Merge "x.step|stp|iges|igs|brep" (occ_natives.cpp).
 void registerOccReaders(Session& s);
+
+// The kernel whose entities the mesh-attribute commands name (their tags are checked
+// in it): the OpenCASCADE one once it has entities (a model of both kernels is not
+// meshed), synchronised first as Gmsh does before such a command; else the built-in one.
+const geo::Kernel& attributeKernel(Session& s);
 
 // The tag in `Cmd(tag) = ...` (a number).
 int entityTag(const CommandArgs& c, const char* what);

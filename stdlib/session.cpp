@@ -68,9 +68,7 @@ void Session::meshTo(int dim) {
   if (!occ.empty()) {  // the OpenCASCADE kernel's entities join the built-in ones
     if (dim >= 1) checkOccMeshable(*this, dim);
     settings.syncOtherEntities = [this] { syncOccEntities(*this); };
-    settings.meshOtherCurves = [this](const mesh::CurveMeshSettings& cs) {
-      meshOccCurves(*this, cs);
-    };
+    settings.otherKernel = &occ;
   }
   mesh::meshModel(model, mesh, settings, dim, meshedDim, log);
   publishMeshCounts(*this);

@@ -11,6 +11,7 @@
 // exceptions are caught here and become such errors. A negative tag asks for the next
 // free one; every add* returns the tag it used.
 #pragma once
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -72,7 +73,9 @@ class OccCurve {
   std::unique_ptr<Impl> impl;
 };
 
-class Kernel {
+// The kernel implements geo::Kernel (geometry/kernel.h; geometry/occ/kernel_interface.cpp),
+// so the kernel-independent operations and the meshers read it as the built-in one.
+class Kernel final : public geo::Kernel {
  public:
   Kernel();
   ~Kernel();
@@ -163,6 +166,22 @@ class Kernel {
   std::vector<OccEntity> entities() const;  // every bound entity, by dim then tag
   OccCurve curve(int tag) const;
   const std::vector<std::pair<DimTag, std::string>>& names() const;
+
+  // ---- geo::Kernel ------------------------------------------------------------------
+  std::string kernelName() const override { return "OpenCASCADE"; }
+  std::vector<int> entityTags(int dim) const override { return tags(dim); }
+  bool hasEntity(int dim, int tag) const override { return has(dim, dim ? std::abs(tag) : tag); }
+  int maxEntityTag(int dim) const override { return maxTag(dim); }
+  Vec3 pointPosition(int tag) const override { return point(tag); }
+  double pointSize(int tag) const override;
+  // The edge's own first and last vertex (swapped for a negative tag).
+  std::pair<int, int> curveEndPoints(int signedCurve) const override;
+  std::vector<std::vector<int>> surfaceWires(int surface) const override;
+  std::vector<std::vector<int>> volumeShells(int volume) const override;
+  CurveForm curveForm(int curve) const override;
+  std::unique_ptr<CurveShape> curveShape(int signedCurve) const override;
+  std::unique_ptr<SurfaceShape> surfaceShape(int surface) const override;
+  BoundingBox entityBox(int dim, int tag) const override { return boundingBox(dim, tag); }
 
   struct Impl;
 

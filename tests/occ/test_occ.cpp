@@ -179,6 +179,59 @@ TEST(OccMesh, CurvesMeshedAsGmsh) {
   EXPECT_THROW(t.s.meshTo(2), ScriptError);
 }
 
+// The kernel read through geo::Kernel (the interface the meshers and the
+// kernel-independent operations use). gmsh 4.8.4 on this script: Boundary{Surface{1};}
+// = {1, 2, 3, 4}; Boundary{Surface{2};} = {5} (one closed curve); Boundary{Curve{-2};}
+// = {3, 2}; BoundingBox Curve{5} = {2.5, -0.5, 0, 3.5, 0.5, 0} (up to 1e-7).
+TEST(OccKernelInterface, TopologyAndShapesAsGmsh) {
+  Script t("Rectangle(1) = {0, 0, 0, 1, 2};\nDisk(2) = {3, 0, 0, 0.5};\n");
+  t.s.occ.synchronize();
+  const geo::Kernel& k = t.s.occ;
+  EXPECT_EQ(k.kernelName(), "OpenCASCADE");
+  EXPECT_EQ(k.entityTags(1), (std::vector<int>{1, 2, 3, 4, 5}));
+  std::vector<int> b;
+  for (const geo::DimTag& d : geo::boundary(k, {{2, 1}}, false)) b.push_back(d.tag);
+  EXPECT_EQ(b, (std::vector<int>{1, 2, 3, 4}));
+  ASSERT_EQ(k.surfaceWires(2).size(), 1u);
+  EXPECT_EQ(std::abs(k.surfaceWires(2)[0].at(0)), 5);
+  EXPECT_EQ(k.curveEndPoints(-2), std::make_pair(3, 2));
+  const geo::BoundingBox box = k.entityBox(1, 5);
+  EXPECT_NEAR(box.min.x(), 2.5, 1e-6);
+  EXPECT_NEAR(box.max.y(), 0.5, 1e-6);
+  EXPECT_EQ(k.curveForm(1), geo::CurveForm::Line);
+  EXPECT_EQ(k.curveForm(5), geo::CurveForm::Conic);
+  // Curve 2 runs from point 2 to point 3; reversed, from 3 to 2 over the same range.
+  const auto c = k.curveShape(2), r = k.curveShape(-2);
+  const geo::ParamRange range = c->range();
+  EXPECT_NEAR((c->point(range.min) - k.pointPosition(2)).norm(), 0., 1e-12);
+  EXPECT_NEAR((r->point(range.min) - k.pointPosition(3)).norm(), 0., 1e-12);
+  EXPECT_NEAR((r->d1(range.min) + c->d1(range.max)).norm(), 0., 1e-12);
+  geo::Vec3 at;
+  const double u = c->project(geo::Vec3(2, 1, 0), &at);
+  EXPECT_NEAR((at - geo::Vec3(1, 1, 0)).norm(), 0., 1e-9);
+  EXPECT_NEAR((c->point(u) - at).norm(), 0., 1e-12);
+  const auto s = k.surfaceShape(1);
+  EXPECT_TRUE(s->planar());
+  const Eigen::Vector2d uv = s->project(geo::Vec3(0.25, 0.5, 1));
+  EXPECT_NEAR((s->point(uv[0], uv[1]) - geo::Vec3(0.25, 0.5, 0)).norm(), 0., 1e-9);
+  EXPECT_NEAR(std::abs(s->normal(uv[0], uv[1]).z()), 1., 1e-12);
+}
+
+// Mesh attributes reach the kernel's curves (the session's tables, keyed by (dim, tag)).
+// gmsh 4.8.4 -1: 27 nodes; curve 1 has 5 inner nodes, curve 3 2, curves 2 and 4 8.
+TEST(OccMesh, TransfiniteCurvesAsGmsh) {
+  Script t(
+      "Rectangle(1) = {0, 0, 0, 1, 2};\n"
+      "Transfinite Curve{1} = 7;\n"
+      "Transfinite Curve{3} = 4 Using Progression 1.5;\n");
+  EXPECT_EQ(t.log.warningCount(), 0);
+  t.s.meshTo(1);
+  EXPECT_EQ(t.s.mesh.numNodes(), 27u);
+  EXPECT_EQ(t.s.mesh.find(1, 1)->nodeTags.size(), 5u);
+  EXPECT_EQ(t.s.mesh.find(1, 3)->nodeTags.size(), 2u);
+  EXPECT_EQ(t.s.mesh.find(1, 2)->nodeTags.size(), 8u);
+}
+
 // Runs a script expected to fail and returns the error's message.
 std::string failure(const std::string& code) {
   try {

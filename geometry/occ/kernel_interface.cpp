@@ -1,0 +1,220 @@
+// The OpenCASCADE kernel seen through geo::Kernel (geometry/kernel.h), the interface the
+// kernel-independent operations and the meshers read: tags, end points, wires and
+// shells with the orientations OCCT gives them, boxes, and curve and surface shapes.
+// A shape is a snapshot over OCCT's adaptors: it keeps its own copy of the edge or face.
+#include <BRepAdaptor_Curve.hxx>
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepClass3d.hxx>
+#include <BRepTools.hxx>
+#include <BRepTools_WireExplorer.hxx>
+#include <Extrema_ExtPC.hxx>
+#include <Extrema_ExtPS.hxx>
+#include <TopExp.hxx>
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Face.hxx>
+#include <TopoDS_Shell.hxx>
+#include <TopoDS_Solid.hxx>
+#include <TopoDS_Vertex.hxx>
+#include <TopoDS_Wire.hxx>
+
+#include <limits>
+
+#include "geometry/occ/internals.h"
+
+namespace geovm::geo::occ {
+namespace {
+
+Vec3 vec(const gp_XYZ& p) { return Vec3(p.X(), p.Y(), p.Z()); }
+gp_Pnt pnt(const Vec3& p) { return gp_Pnt(p.x(), p.y(), p.z()); }
+int orientedTag(int tag, const TopoDS_Shape& s) {
+  return s.Orientation() == TopAbs_REVERSED ? -tag : tag;
+}
+
+// An edge's curve; a negative tag runs it backwards over the same range.
+class EdgeShape final : public CurveShape {
+ public:
+  EdgeShape(const TopoDS_Edge& e, bool reversed) : c_(e), reversed_(reversed) {
+    range_ = {c_.FirstParameter(), c_.LastParameter()};
+    closed_ = BRep_Tool::IsClosed(e) || TopExp::FirstVertex(e).IsSame(TopExp::LastVertex(e));
+  }
+  ParamRange range() const override { return range_; }
+  Vec3 point(double t) const override { return vec(c_.Value(at(t)).XYZ()); }
+  Vec3 d1(double t) const override {
+    gp_Pnt p;
+    gp_Vec v;
+    c_.D1(at(t), p, v);
+    return (reversed_ ? -1. : 1.) * vec(v.XYZ());
+  }
+  Vec3 d2(double t) const override {
+    gp_Pnt p;
+    gp_Vec v1, v2;
+    c_.D2(at(t), p, v1, v2);
+    return vec(v2.XYZ());
+  }
+  // The closest of OCCT's extrema, else the nearer end.
+  double project(const Vec3& p, Vec3* closest) const override {
+    Extrema_ExtPC ext(pnt(p), c_);
+    double best = std::numeric_limits<double>::max(), u = range_.min;
+    if (ext.IsDone())
+      for (int i = 1; i <= ext.NbExt(); ++i)
+        if (ext.SquareDistance(i) < best)
+          best = ext.SquareDistance(i), u = ext.Point(i).Parameter();
+    if (best == std::numeric_limits<double>::max())
+      u = (vec(c_.Value(range_.min).XYZ()) - p).norm() <=
+                  (vec(c_.Value(range_.max).XYZ()) - p).norm()
+              ? range_.min
+              : range_.max;
+    const double t = at(u);  // at() is its own inverse
+    if (closest) *closest = point(t);
+    return t;
+  }
+  bool closed() const override { return closed_; }
+
+ private:
+  double at(double t) const { return reversed_ ? range_.min + range_.max - t : t; }
+  BRepAdaptor_Curve c_;
+  bool reversed_;
+  ParamRange range_;
+  bool closed_ = false;
+};
+
+// A face's surface over the bounds of its parameter space.
+class FaceShape final : public SurfaceShape {
+ public:
+  explicit FaceShape(const TopoDS_Face& f) : s_(f) {
+    u_ = {s_.FirstUParameter(), s_.LastUParameter()};
+    v_ = {s_.FirstVParameter(), s_.LastVParameter()};
+  }
+  ParamRange rangeU() const override { return u_; }
+  ParamRange rangeV() const override { return v_; }
+  Vec3 point(double u, double v) const override { return vec(s_.Value(u, v).XYZ()); }
+  void tangents(double u, double v, Vec3& du, Vec3& dv) const override {
+    gp_Pnt p;
+    gp_Vec a, b;
+    s_.D1(u, v, p, a, b);
+    du = vec(a.XYZ()), dv = vec(b.XYZ());
+  }
+  Vec3 du(double u, double v) const override {
+    Vec3 a, b;
+    tangents(u, v, a, b);
+    return a;
+  }
+  Vec3 dv(double u, double v) const override {
+    Vec3 a, b;
+    tangents(u, v, a, b);
+    return b;
+  }
+  Vec3 normal(double u, double v) const override {
+    Vec3 a, b;
+    tangents(u, v, a, b);
+    const Vec3 n = a.cross(b);
+    return n.norm() > 0 ? Vec3(n.normalized()) : n;
+  }
+  Eigen::Vector2d project(const Vec3& p) const override {
+    Extrema_ExtPS ext(pnt(p), s_, 1e-9, 1e-9);
+    double best = std::numeric_limits<double>::max();
+    Eigen::Vector2d uv(u_.min, v_.min);
+    if (ext.IsDone())
+      for (int i = 1; i <= ext.NbExt(); ++i)
+        if (ext.SquareDistance(i) < best) {
+          best = ext.SquareDistance(i);
+          ext.Point(i).Parameter(uv[0], uv[1]);
+        }
+    return uv;
+  }
+  bool planar() const override { return s_.GetType() == GeomAbs_Plane; }
+  bool periodic(int dir) const override { return dir ? s_.IsVPeriodic() : s_.IsUPeriodic(); }
+  double period(int dir) const override {
+    return !periodic(dir) ? 0. : dir ? s_.VPeriod() : s_.UPeriod();
+  }
+
+ private:
+  BRepAdaptor_Surface s_;
+  ParamRange u_, v_;
+};
+
+}  // namespace
+
+double Kernel::pointSize(int tag) const {
+  const TopoDS_Shape& v = impl_->get(0, tag, "Point");
+  return impl_->meshSize.IsBound(v) ? impl_->meshSize.Find(v) : 0.;
+}
+
+std::pair<int, int> Kernel::curveEndPoints(int signedCurve) const {
+  const TopoDS_Edge& e = TopoDS::Edge(impl_->get(1, std::abs(signedCurve), "Curve"));
+  auto tagOf = [&](const TopoDS_Vertex& v) {
+    return !v.IsNull() && impl_->isBound(0, v) ? impl_->find(0, v) : 0;
+  };
+  // Oriented as the edge is bound (its own orientation, not a wire's).
+  const int b = tagOf(TopExp::FirstVertex(e)), l = tagOf(TopExp::LastVertex(e));
+  return signedCurve < 0 ? std::make_pair(l, b) : std::make_pair(b, l);
+}
+
+// The face's wires, the outer one first, each as OCCT's wire explorer walks it (edges
+// in connection order, signed by their orientation in the face).
+std::vector<std::vector<int>> Kernel::surfaceWires(int surface) const {
+  const TopoDS_Face& f = TopoDS::Face(impl_->get(2, std::abs(surface), "Surface"));
+  return guarded("Surface", [&] {
+    const TopoDS_Wire outer = BRepTools::OuterWire(f);
+    std::vector<TopoDS_Wire> wires;
+    if (!outer.IsNull()) wires.push_back(outer);
+    for (TopExp_Explorer w(f, TopAbs_WIRE); w.More(); w.Next())
+      if (!w.Current().IsSame(outer)) wires.push_back(TopoDS::Wire(w.Current()));
+    std::vector<std::vector<int>> out;
+    for (const TopoDS_Wire& w : wires) {
+      std::vector<int> curves;
+      for (BRepTools_WireExplorer e(w, f); e.More(); e.Next())
+        if (impl_->isBound(1, e.Current()))
+          curves.push_back(orientedTag(impl_->find(1, e.Current()), e.Current()));
+      out.push_back(std::move(curves));
+    }
+    return out;
+  });
+}
+
+// The solid's shells, the outer one first, each with its faces signed by orientation.
+std::vector<std::vector<int>> Kernel::volumeShells(int volume) const {
+  const TopoDS_Solid& s = TopoDS::Solid(impl_->get(3, std::abs(volume), "Volume"));
+  return guarded("Volume", [&] {
+    const TopoDS_Shell outer = BRepClass3d::OuterShell(s);
+    std::vector<TopoDS_Shape> shells;
+    if (!outer.IsNull()) shells.push_back(outer);
+    for (TopExp_Explorer sh(s, TopAbs_SHELL); sh.More(); sh.Next())
+      if (!sh.Current().IsSame(outer)) shells.push_back(sh.Current());
+    std::vector<std::vector<int>> out;
+    for (const TopoDS_Shape& sh : shells) {
+      std::vector<int> faces;
+      for (TopExp_Explorer f(sh, TopAbs_FACE); f.More(); f.Next())
+        if (impl_->isBound(2, f.Current()))
+          faces.push_back(orientedTag(impl_->find(2, f.Current()), f.Current()));
+      out.push_back(std::move(faces));
+    }
+    return out;
+  });
+}
+
+CurveForm Kernel::curveForm(int curve) const {
+  const TopoDS_Edge& e = TopoDS::Edge(impl_->get(1, std::abs(curve), "Curve"));
+  if (BRep_Tool::Degenerated(e)) return CurveForm::Degenerate;
+  return guarded("Curve", [&] {
+    const GeomAbs_CurveType t = BRepAdaptor_Curve(e).GetType();
+    return t == GeomAbs_Line                               ? CurveForm::Line
+           : (t == GeomAbs_Circle || t == GeomAbs_Ellipse) ? CurveForm::Conic
+                                                           : CurveForm::Other;
+  });
+}
+
+std::unique_ptr<CurveShape> Kernel::curveShape(int signedCurve) const {
+  const TopoDS_Edge& e = TopoDS::Edge(impl_->get(1, std::abs(signedCurve), "Curve"));
+  if (BRep_Tool::Degenerated(e))
+    throw ScriptError(
+        fmt::format("Curve {} is degenerated (a pole): it has no shape", signedCurve));
+  return guarded("Curve", [&] { return std::make_unique<EdgeShape>(e, signedCurve < 0); });
+}
+
+std::unique_ptr<SurfaceShape> Kernel::surfaceShape(int surface) const {
+  const TopoDS_Face& f = TopoDS::Face(impl_->get(2, std::abs(surface), "Surface"));
+  return guarded("Surface", [&] { return std::make_unique<FaceShape>(f); });
+}
+
+}  // namespace geovm::geo::occ
