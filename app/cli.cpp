@@ -86,6 +86,34 @@ Action setOption(const char* option, double value) {
   };
 }
 
+// A flag that sets a string option from its argument.
+Action setStringOption(const char* option) {
+  return [option](CommandLine& cl, const Args& a, std::string&) {
+    cl.stringOptions.emplace_back(option, a[0]);
+    return true;
+  };
+}
+
+// A flag geovm accepts and for which there is nothing to do (a display setting: geovm
+// has no graphical interface, as gmsh in batch mode).
+bool nothing(CommandLine&, const Args&, std::string&) { return true; }
+
+// A flag that needs a module geovm does not have: refused before anything runs.
+Action missing(const char* what) {
+  return [what](CommandLine&, const Args&, std::string& err) {
+    err = fmt::format("{} is not implemented yet", what);
+    return false;
+  };
+}
+
+// -merge, -open, -new: how the next files are read.
+Action readMode(CommandLine::Read r) {
+  return [r](CommandLine& cl, const Args&, std::string&) {
+    cl.nextRead = r;
+    return true;
+  };
+}
+
 Action meshDim(int d) {
   return [d](CommandLine& cl, const Args&, std::string&) {
     cl.meshDim = d;
@@ -200,6 +228,127 @@ const std::vector<Flag>& flags() {
        [](CommandLine& cl, const Args& a, std::string&) { cl.logFile = a[0]; return true; }},
       {"-nopopup", 0, "", "Don't popup dialog windows in scripts (General.NoPopup)",
        setOption("General.NoPopup", 1)},
+      {"-match", 0, "", "Match geometries and meshes", missing("Matching geometries and meshes (-match)")},
+      {"-refine", 0, "", "Perform uniform mesh refinement, then exit",
+       [](CommandLine& cl, const Args&, std::string&) {
+         cl.refine = cl.save = true;
+         cl.meshDim = -1;
+         return true;
+       }},
+      {"-barycentric_refine", 0, "", "Perform barycentric mesh refinement, then exit",
+       missing("Barycentric mesh refinement (-barycentric_refine)")},
+      {"-reclassify", 1, "angle", "Reclassify surface mesh, then exit",
+       missing("Reclassifying a surface mesh (-reclassify)")},
+      {"-reparam", 1, "angle", "Reparametrize surface mesh, then exit",
+       missing("Reparametrizing a surface mesh (-reparam)")},
+      {"-part", 1, "int", "Partition after batch mesh generation (Mesh.NbPartitions)",
+       missing("Mesh partitioning (-part, Mesh.NbPartitions)")},
+      {"-part_weight", 2, "[tri,quad,tet,hex,pri,pyr,trih] int",
+       "Weight of a triangle/quad/etc. during partitioning (Mesh.Partition[Tri,Quad,...]Weight)",
+       [](CommandLine& cl, const Args& a, std::string& err) {
+         static const std::pair<const char*, const char*> kinds[] = {
+             {"tri", "Mesh.PartitionTriWeight"},   {"quad", "Mesh.PartitionQuadWeight"},
+             {"tet", "Mesh.PartitionTetWeight"},   {"hex", "Mesh.PartitionHexWeight"},
+             {"pri", "Mesh.PartitionPrismWeight"}, {"pyr", "Mesh.PartitionPyramidWeight"},
+             {"trih", "Mesh.PartitionTrihedronWeight"}};
+         double v;
+         for (auto [k, o] : kinds)
+           if (a[0] == k && toNumber(a[1], v)) {
+             cl.numberOptions.emplace_back(o, v);
+             return true;
+           }
+         err = fmt::format("'{} {}' is not an element kind (tri, quad, tet, hex, pri, pyr, trih) and a number", a[0], a[1]);
+         return false;
+       }},
+      {"-part_split", 0, "", "Save mesh partitions in separate files (Mesh.PartitionSplitMeshFiles)",
+       setOption("Mesh.PartitionSplitMeshFiles", 1)},
+      {"-part_topo", 0, "", "Create the partition topology (Mesh.PartitionCreateTopology)",
+       setOption("Mesh.PartitionCreateTopology", 1)},
+      {"-part_no_topo", 0, "", "Do not create the partition topology (Mesh.PartitionCreateTopology)",
+       setOption("Mesh.PartitionCreateTopology", 0)},
+      {"-part_ghosts", 0, "", "Create ghost cells (Mesh.PartitionCreateGhostCells)",
+       setOption("Mesh.PartitionCreateGhostCells", 1)},
+      {"-part_no_ghosts", 0, "", "Do not create ghost cells (Mesh.PartitionCreateGhostCells)",
+       setOption("Mesh.PartitionCreateGhostCells", 0)},
+      {"-part_physicals", 0, "", "Create physical groups for partitions (Mesh.PartitionCreatePhysicals)",
+       setOption("Mesh.PartitionCreatePhysicals", 1)},
+      {"-part_no_physicals", 0, "", "Do not create physical groups for partitions (Mesh.PartitionCreatePhysicals)",
+       setOption("Mesh.PartitionCreatePhysicals", 0)},
+      {"-part_topo_pro", 0, "", "Save the partition topology .pro file (Mesh.PartitionTopologyFile)",
+       setOption("Mesh.PartitionTopologyFile", 1)},
+      {"-save_parametric", 0, "", "Save nodes with their parametric coordinates (Mesh.SaveParametric)",
+       setOption("Mesh.SaveParametric", 1)},
+      {"-save_topology", 0, "", "Save model topology (Mesh.SaveTopology)", setOption("Mesh.SaveTopology", 1)},
+      {"-optimize_netgen", 0, "", "Optimize quality of tetrahedral elements (Mesh.OptimizeNetgen: geovm's optimizer, Mesh.Optimize)",
+       [](CommandLine& cl, const Args&, std::string&) {
+         cl.numberOptions.emplace_back("Mesh.Optimize", 1);
+         cl.warnings.push_back("-optimize_netgen: geovm has no Netgen optimizer; its own tetrahedral optimizer (Mesh.Optimize) is used");
+         return true;
+       }},
+      {"-optimize_threshold", 1, "value", "Optimize tetrahedral elements that have a quality less than a threshold (Mesh.OptimizeThreshold)",
+       numberOption("Mesh.OptimizeThreshold")},
+      {"-optimize_ho", 0, "", "Optimize high order meshes (Mesh.HighOrderOptimize)",
+       missing("High-order mesh optimization (-optimize_ho, Mesh.HighOrderOptimize)")},
+      {"-ho_min", 1, "value", "High-order optimization threshold (Mesh.HighOrderThresholdMin)",
+       numberOption("Mesh.HighOrderThresholdMin")},
+      {"-ho_max", 1, "value", "High-order optimization threshold (Mesh.HighOrderThresholdMax)",
+       numberOption("Mesh.HighOrderThresholdMax")},
+      {"-ho_nlayers", 1, "int", "High-order optimization layers (Mesh.HighOrderNumLayers)",
+       numberOption("Mesh.HighOrderNumLayers")},
+      {"-clextend", 1, "value", "Extend mesh element sizes from boundaries (Mesh.MeshSizeExtendFromBoundary)",
+       numberOption("Mesh.MeshSizeExtendFromBoundary")},
+      {"-aniso_max", 1, "value", "Set maximum anisotropy for bamg (Mesh.AnisoMax)", numberOption("Mesh.AnisoMax")},
+      {"-smooth_ratio", 1, "value", "Set smoothing ratio between mesh sizes at nodes of a same edge for bamg (Mesh.SmoothRatio)",
+       numberOption("Mesh.SmoothRatio")},
+      {"-epslc1d", 1, "value", "Set accuracy of evaluation of mesh size field for 1D mesh (Mesh.LcIntegrationPrecision)",
+       numberOption("Mesh.LcIntegrationPrecision")},
+      {"-swapangle", 1, "value", "Set the threshold angle (in degrees) between two adjacent faces below which a swap is allowed (Mesh.AllowSwapAngle)",
+       numberOption("Mesh.AllowSwapAngle")},
+      {"-rand", 1, "value", "Set random perturbation factor (Mesh.RandomFactor)", numberOption("Mesh.RandomFactor")},
+      {"-check", 0, "", "Perform various consistency checks on mesh", missing("Mesh consistency checks (-check)")},
+      {"-ignore_periocity", 0, "", "Ignore periodic boundaries (Mesh.IgnorePeriodicity)",
+       setOption("Mesh.IgnorePeriodicity", 1)},
+      {"-link", 1, "int", "Select link mode between views (PostProcessing.Link)", numberOption("PostProcessing.Link")},
+      {"-combine", 0, "", "Combine views having identical names into multi-time-step views",
+       setBool(&CommandLine::combineViews)},
+      {"-listen", 1, "string", "Always listen to incoming connection requests (Solver.AlwaysListen) on the given socket",
+       missing("Listening to ONELAB clients (-listen)")},
+      {"-minterpreter", 1, "string", "Name of Octave interpreter (Solver.OctaveInterpreter)",
+       setStringOption("Solver.OctaveInterpreter")},
+      {"-pyinterpreter", 1, "string", "Name of Python interpreter (Solver.PythonInterpreter)",
+       setStringOption("Solver.PythonInterpreter")},
+      {"-run", 0, "", "Run ONELAB solver(s)", missing("Running ONELAB solvers (-run)")},
+      {"-n", 0, "", "Hide all meshes and post-processing views on startup (no display in geovm)", nothing},
+      {"-nodb", 0, "", "Disable double buffering (General.DoubleBuffer)", setOption("General.DoubleBuffer", 0)},
+      {"-numsubedges", 1, "int", "Set num of subdivisions for high order element display (Mesh.NumSubEdges)",
+       numberOption("Mesh.NumSubEdges")},
+      {"-fontsize", 1, "int", "Specify the font size for the GUI (General.FontSize)", numberOption("General.FontSize")},
+      {"-theme", 1, "string", "Specify FLTK GUI theme (General.FltkTheme)", setStringOption("General.FltkTheme")},
+      {"-display", 1, "string", "Specify display (General.Display)", setStringOption("General.Display")},
+      {"-camera", 0, "", "Use camera mode view (General.Camera)", setOption("General.Camera", 1)},
+      {"-stereo", 0, "", "OpenGL quad-buffered stereo rendering (General.Stereo)", setOption("General.Stereo", 1)},
+      {"-gamepad", 0, "", "Use gamepad controller if available (no display in geovm)", nothing},
+      {"-new", 0, "", "Create new model before merge next file", readMode(CommandLine::Read::NewModel)},
+      {"-merge", 0, "", "Merge next files", readMode(CommandLine::Read::Merge)},
+      {"-open", 0, "", "Open next files", readMode(CommandLine::Read::Open)},
+      {"-a", 0, "", "Start in automatic mode (General.InitialModule)", setOption("General.InitialModule", 0)},
+      {"-g", 0, "", "Start in geometry mode (General.InitialModule)", setOption("General.InitialModule", 1)},
+      {"-m", 0, "", "Start in mesh mode (General.InitialModule)", setOption("General.InitialModule", 2)},
+      {"-s", 0, "", "Start in solver mode (General.InitialModule)", setOption("General.InitialModule", 3)},
+      {"-p", 0, "", "Start in post-processing mode (General.InitialModule)", setOption("General.InitialModule", 4)},
+      {"-pid", 0, "", "Print process id on stdout", setBool(&CommandLine::printPid)},
+      {"-watch", 1, "pattern", "Pattern of files to merge as they become available (General.WatchFilePattern)",
+       missing("Watching files (-watch, needs the graphical interface's event loop)")},
+      {"-bg", 1, "file", "Load background (image or PDF) file (General.BackgroundImageFileName)",
+       setStringOption("General.BackgroundImageFileName")},
+      {"-noenv", 0, "", "Don't modify the environment at startup (geovm never does)", nothing},
+      {"-nolocale", 0, "", "Don't modify the locale at startup (geovm never does)", nothing},
+      {"-option", 1, "file", "Parse option file at startup",
+       [](CommandLine& cl, const Args& a, std::string&) { cl.optionFiles.push_back(a[0]); return true; }},
+      {"-convert", 0, "files", "Convert files into latest binary formats, then exit",
+       missing("Converting files (-convert)")},
+      {"-cpu", 0, "", "Report CPU times for all operations", setBool(&CommandLine::cpuNotes)},
+      {"-help_options", 0, "", "Show all options", setBool(&CommandLine::showOptions)},
       {"-info", 0, "", "Show detailed version information", setBool(&CommandLine::showInfo)},
       {"-version", 0, "", "Show version number", setBool(&CommandLine::showVersion)},
       {"--version", 0, "", "Show version number", setBool(&CommandLine::showVersion)},
@@ -230,6 +379,7 @@ std::string formatNames() {
 }
 
 bool parseCommandLine(int argc, char** argv, CommandLine& cl, std::string& error) {
+  cl.args.assign(argv, argv + argc);
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
     if (arg.size() < 2 || arg[0] != '-') {
@@ -238,6 +388,8 @@ bool parseCommandLine(int argc, char** argv, CommandLine& cl, std::string& error
         continue;
       }
       cl.files.push_back(arg);
+      cl.fileReads.push_back(cl.nextRead);
+      if (cl.nextRead == CommandLine::Read::NewModel) cl.nextRead = CommandLine::Read::Merge;
       continue;
     }
     const Flag* flag = nullptr;

@@ -10,7 +10,22 @@ namespace geovm {
 
 // What the command line asks for, before anything runs.
 struct CommandLine {
-  std::vector<std::string> files;    // scripts and data files, in order
+  std::vector<std::string> args;   // the whole command line (for the "Running" line)
+  std::vector<std::string> files;  // scripts and data files, in order
+  // Per file, how it is read: merged into the model (-merge, the default), opened (the
+  // model cleared first: -open), or merged into a new model (-new before it).
+  enum class Read { Merge, Open, NewModel };
+  std::vector<Read> fileReads;
+  Read nextRead = Read::Merge;           // while parsing: how the next file is read
+  bool refine = false;                   // -refine: RefineMesh, then the output
+  bool combineViews = false;             // -combine: views of one name as time steps
+  bool printPid = false;                 // -pid
+  bool cpuNotes = false;                 // -cpu: Info lines end with times and memory
+  bool showOptions = false;              // -help_options
+  std::vector<std::string> optionFiles;  // -option FILE, parsed before the other inputs
+  std::vector<std::string> warnings;     // flags mapped to what geovm has, said so
+  // String options set through dedicated flags (-theme, -display...): (option, value).
+  std::vector<std::pair<std::string, std::string>> stringOptions;
   int meshDim = -1;                  // -0 .. -3; -1: no batch meshing
   bool exitAfterParse = false;       // -parse_and_exit, -
   bool save = false;                 // -save

@@ -10,6 +10,7 @@
 
 #include "app/version.h"
 #include "common/paths.h"
+#include "common/stopwatch.h"
 #include "lang/parser.h"
 #include "lang/runner.h"
 #include "repl/repl.h"
@@ -38,6 +39,7 @@ bool checkReadable(const std::string& path, Log& log) {
 // option flags (-clscale, -bin, -format...), -setnumber/-setstring, -allow_system_call.
 void applyCommandLine(const CommandLine& cl, stdlib::Session& s) {
   for (const auto& [name, v] : cl.numberOptions) s.options.setNumber(name, v);
+  for (const auto& [name, v] : cl.stringOptions) s.options.setString(name, v);
   for (const auto& [name, v] : cl.setNumbers) s.setNumberFromCommandLine(name, v);
   for (const auto& [name, v] : cl.setStrings) s.setStringFromCommandLine(name, v);
   s.allowSystemCall = cl.allowSystemCall;
@@ -49,15 +51,28 @@ int dumpBytecode(const CommandLine& cl, lang::Runner& runner) {
   return 0;
 }
 
-// The scripts, in Gmsh's order: -string code first, then the files (scripts run,
-// data files are merged), or the standard input when it is not a terminal. The model
-// is named after the first file.
-void runInputs(const CommandLine& cl, lang::Runner& runner, stdlib::Session& session) {
-  for (size_t i = 0; i < cl.strings.size(); ++i) runner.runString(cl.strings[i], "<string>");
-  for (const auto& f : cl.files) {
-    session.nameModelAfter(f);
-    runner.mergeFile(f);
+// One input file (its reader prints Gmsh's "Reading" lines); -open and -new clear the
+// model first.
+void readInput(const std::string& f, CommandLine::Read how, lang::Runner& runner,
+               stdlib::Session& session) {
+  if (how != CommandLine::Read::Merge) {
+    session.clearModel();
+    session.modelName.clear();
   }
+  session.nameModelAfter(f);
+  runner.mergeFile(f);
+}
+
+// The scripts, in Gmsh's order: -option files, -string code, then the files (scripts
+// run, data files are merged), or the standard input when it is not a terminal; the
+// model is named after the first file. Then -combine.
+void runInputs(const CommandLine& cl, lang::Runner& runner, stdlib::Session& session) {
+  for (const auto& f : cl.optionFiles) readInput(f, CommandLine::Read::Merge, runner, session);
+  for (size_t i = 0; i < cl.strings.size(); ++i) runner.runString(cl.strings[i], "<string>");
+  for (size_t i = 0; i < cl.files.size(); ++i)
+    readInput(cl.files[i], i < cl.fileReads.size() ? cl.fileReads[i] : CommandLine::Read::Merge,
+              runner, session);
+  if (cl.combineViews) runner.runString("Combine TimeStepsByViewName;", "<-combine>");
   if (cl.files.empty() && cl.strings.empty() && !isatty(0)) {
     std::string code;
     char buf[65536];
@@ -68,15 +83,22 @@ void runInputs(const CommandLine& cl, lang::Runner& runner, stdlib::Session& ses
 
 // What comes after the scripts: -0/-1/-2/-3 and the output file (the session API,
 // stdlib/session.h), as gmsh's batch mode does.
-int finishBatch(const CommandLine& cl, stdlib::Session& session, Log& log) {
+// The output file of the batch run: -o, or the first file's name with the format's
+// extension.
+std::string outputPath(const CommandLine& cl, const stdlib::Session& session) {
+  if (!cl.output.empty()) return cl.output;
+  const std::string first = cl.files.empty() ? "untitled.geo" : cl.files[0];
+  const std::string out = session.defaultOutputPath(first);
+  if (extensionOf(out) != ".unknown") return out;
+  return first.substr(0, first.size() - extensionOf(first).size()) + "." + cl.format;
+}
+
+int finishBatch(const CommandLine& cl, stdlib::Session& session, lang::Runner& runner, Log& log) {
   if (cl.exitAfterParse || (cl.meshDim < 0 && !cl.save)) return 0;
   try {
     if (cl.meshDim >= 0) session.meshTo(cl.meshDim);
-    const std::string out =
-        !cl.output.empty()
-            ? cl.output
-            : session.defaultOutputPath(cl.files.empty() ? "untitled.geo" : cl.files[0]);
-    session.save(out);
+    if (cl.refine) runner.runString("RefineMesh;", "<-refine>");
+    session.save(outputPath(cl, session));
   } catch (const ScriptError& e) {
     log.error(e.what());
     return 1;
@@ -90,6 +112,24 @@ bool wantsRepl(const CommandLine& cl) {
   return cl.repl || (cl.files.empty() && cl.strings.empty() && isatty(0));
 }
 
+// -help_options: every option with its value, as a script would set it.
+int showOptions(const stdlib::Session& s) {
+  for (size_t i = 0; i < s.options.size(); ++i) {
+    const stdlib::OptionDef& d = s.options.def(int(i));
+    if (s.options.isViewOption(int(i))) continue;
+    switch (d.type) {
+      case stdlib::OptType::Number:
+        std::printf("%s = %.16g;\n", d.name, s.options.number(d.name));
+        break;
+      case stdlib::OptType::String:
+        std::printf("%s = \"%s\";\n", d.name, s.options.string(d.name).c_str());
+        break;
+      default: break;
+    }
+  }
+  return 0;
+}
+
 // Runs the command line's scripts against one session; errors stop everything with
 // exit status 1 (after the message with its location), Exit with its own status.
 int runScripts(const CommandLine& cl, Log& log) {
@@ -99,6 +139,10 @@ int runScripts(const CommandLine& cl, Log& log) {
   try {
     applyCommandLine(cl, session);
     if (cl.dumpBytecode) return dumpBytecode(cl, runner);
+    if (cl.showOptions) return showOptions(session);
+    // A format geovm does not write is refused before anything runs.
+    if (!cl.exitAfterParse && (cl.meshDim >= 0 || cl.save) && !wantsRepl(cl))
+      session.checkWritable(outputPath(cl, session));
     runInputs(cl, runner, session);
   } catch (const ScriptError& e) {
     log.error(e.loc(), e.what());
@@ -111,7 +155,7 @@ int runScripts(const CommandLine& cl, Log& log) {
   // After the scripts (even failed ones: their state is there to inspect), the session.
   if (wantsRepl(cl)) return repl::runRepl(session, runner, {repl::defaultHistoryFile(), true});
   if (log.errorCount()) return 1;
-  return finishBatch(cl, session, log);
+  return finishBatch(cl, session, runner, log);
 }
 
 // -check_syntax and -dump_ast: parse every input file and run nothing. Returns 1 if
@@ -142,8 +186,8 @@ int runDriver(const CommandLine& cl, Log& log) {
     std::fputs(usageText().c_str(), stdout);
     return 0;
   }
-  if (cl.showVersion) {
-    std::printf("%s\n", GEOVM_GMSH_VERSION);
+  if (cl.showVersion) {  // on stderr, as gmsh
+    std::fprintf(stderr, "%s\n", GEOVM_GMSH_VERSION);
     return 0;
   }
   if (cl.showInfo) {
@@ -157,8 +201,26 @@ int runDriver(const CommandLine& cl, Log& log) {
   for (const auto& f : cl.files)
     if (!checkReadable(f, log)) return 1;
   if (cl.checkSyntax || cl.dumpAst) return checkSyntax(cl, log);
-
-  return runScripts(cl, log);
+  if (cl.printPid) {
+    std::printf("%d\n", int(getpid()));
+    std::fflush(stdout);
+  }
+  // Gmsh's first and last lines around a run (not around an interactive session).
+  const Stopwatch clock;
+  if (cl.cpuNotes) log.setResourceNotes(&clock);
+  const bool batch = !wantsRepl(cl) && !cl.dumpBytecode && !cl.showOptions;
+  if (batch) {
+    std::string line;
+    for (const auto& a : cl.args) line += (line.empty() ? "" : " ") + a;
+    log.infof("Running '{}' [geovm {}, Gmsh {} compatible, 1 node, max. 1 thread]", line,
+              GEOVM_VERSION, GEOVM_GMSH_VERSION);
+    log.infof("Started on {}", gmshDate());
+  }
+  for (const auto& w : cl.warnings) log.warning(w);
+  const int status = runScripts(cl, log);
+  log.setResourceNotes(nullptr);
+  if (batch) log.infof("Stopped on {} (From start: {})", gmshDate(), clock.note());
+  return status;
 }
 
 }  // namespace geovm

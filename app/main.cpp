@@ -50,6 +50,9 @@ void tuneAllocator() {
 
 int main(int argc, char** argv) {
   tuneAllocator();
+  // Every line reaches a pipe or a file as it is printed (a CI log, `| tee`, a run killed
+  // by a timeout), as on a terminal.
+  std::setvbuf(stdout, nullptr, _IOLBF, 1 << 16);
   geovm::Log log;
   geovm::CommandLine cl;
   std::string error;

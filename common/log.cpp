@@ -1,6 +1,8 @@
 // Implementation of the logger (see log.h).
 #include "common/log.h"
 
+#include <sys/resource.h>
+
 #include <cstdio>
 
 namespace geovm {
@@ -70,7 +72,13 @@ void Log::warning(const SourceLoc& loc, std::string_view msg) {
   warning(formatLoc(loc) + std::string(msg));
 }
 
-void Log::info(std::string_view msg) { emit(LogLevel::Info, "Info    : ", msg); }
+void Log::info(std::string_view msg) {
+  if (!notes_) return emit(LogLevel::Info, "Info    : ", msg);
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);  // ru_maxrss in kilobytes
+  emit(LogLevel::Info, "Info    : ",
+       fmt::format("{} ({}, Mem {:g}Mb)", msg, notes_->note(), double(u.ru_maxrss) / 1024));
+}
 
 void Log::debug(std::string_view msg) { emit(LogLevel::Debug, "Debug   : ", msg); }
 

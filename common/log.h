@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "common/source_loc.h"
+#include "common/stopwatch.h"
 
 namespace geovm {
 
@@ -30,6 +31,9 @@ class Log {
   void setVerbosity(int v) { verbosity_ = v; }
   int verbosity() const { return verbosity_; }
   void setSink(Sink s) { sink_ = std::move(s); }
+  // -cpu: every Info line ends with the time since `clock` started and the memory used,
+  // as Gmsh's ("(Wall 0.1s, CPU 0.1s, Mem 12.5Mb)"); null: no notes.
+  void setResourceNotes(const Stopwatch* clock) { notes_ = clock; }
   // Copy every message to this file as well (-log FILE). Returns false if it cannot be opened.
   bool openLogFile(const std::string& path);
 
@@ -67,6 +71,7 @@ class Log {
   int warnings_ = 0;
   Sink sink_;
   std::FILE* logFile_ = nullptr;
+  const Stopwatch* notes_ = nullptr;
 };
 
 }  // namespace geovm

@@ -45,11 +45,13 @@ Runner::Runner(vm::VM& vm, Log& log) : vm_(vm), log_(log) {
 }
 
 void Runner::runFile(const std::string& path) {
+  log_.infof("Reading '{}'...", path);  // Gmsh's lines around every file it reads
   auto program = parseFile(path, log_);
   if (!program) throw SyntaxErrorReported{};
   auto chunk = compile(*program, vm_);
   program.reset();  // the chunk is self-contained: a large .pos file's text goes now
   vm_.run(std::move(chunk));
+  log_.infof("Done reading '{}'", path);
 }
 
 void Runner::runString(std::string_view code, const std::string& name) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <memory>
 
+#include "common/stopwatch.h"
 #include "mesh/boundary_layer/boundary_layer_extrude.h"
 #include "mesh/boundary_layer/boundary_layer_field.h"
 #include "mesh/mesh_ops.h"
@@ -103,6 +104,7 @@ void Pipeline::checkBoundaryLayerEnds() const {
 
 void Pipeline::meshCurvesStep() {
   log.info("Meshing 1D...");
+  const Stopwatch clock;
   CurveMeshSettings cs = s.curves;
   // The background field (the model size, points and curvature are combined with it by
   // the 1D mesher's CurveSizeModel).
@@ -114,7 +116,7 @@ void Pipeline::meshCurvesStep() {
   }
   meshCurves(model, mesh, cs, log);
   if (s.meshOtherCurves) s.meshOtherCurves(cs);
-  log.info("Done meshing 1D");
+  log.infof("Done meshing 1D ({})", clock.note());
 }
 
 void Pipeline::meshSurfacesStep() {
@@ -125,18 +127,20 @@ void Pipeline::meshSurfacesStep() {
     if (hasField(t))
       ss.boundaryLayers.push_back(readBoundaryLayer(*s.fields, t, s.boundaryLayerFanElements));
   log.info("Meshing 2D...");
+  const Stopwatch clock;
   meshSurfaces(model, mesh, ss, log);
   // Boundary layers: as Gmsh, their points stay where meshing placed them.
   for (const auto& [tag, x] : movedBoundaryLayerPoints(model, mesh)) model.setPointPosition(tag, x);
-  log.info("Done meshing 2D");
+  log.infof("Done meshing 2D ({})", clock.note());
 }
 
 void Pipeline::meshVolumesStep() {
   log.info("Meshing 3D...");
+  const Stopwatch clock;
   VolumeMeshSettings vs = s.volumes;
   vs.field = entitySizeField(3, vs.extendFromBoundary);  // as in 2D
   meshVolumes(model, mesh, vs, log);
-  log.info("Done meshing 3D");
+  log.infof("Done meshing 3D ({})", clock.note());
 }
 
 // After meshing up to `dim`: Mesh.SubdivisionAlgorithm (dim >= 2), Mesh.ElementOrder and

@@ -78,6 +78,7 @@ void Session::meshTo(int dim) {
     };
   }
   mesh::meshModel(model, mesh, settings, dim, meshedDim, log);
+  log.infof("{} nodes {} elements", mesh.numNodes(), mesh.numElements());
   publishMeshCounts(*this);
 }
 
@@ -106,6 +107,12 @@ void Session::clearModel() {
   model = geo::Model();
   mesh.clear();
   meshedDim = -1;
+}
+
+void Session::checkWritable(const std::string& path) const {
+  const std::string ext = extensionOf(path);
+  if (ext == ".brep" || ext == ".step" || ext == ".stp") return;  // the CAD model
+  mesh::checkWritable(path, writeSettings(*this));
 }
 
 std::string Session::defaultOutputPath(const std::string& input) const {

@@ -77,6 +77,9 @@ class Session {
   // the format Mesh.Format selects (its extension for "auto") or with settings `w`.
   void save(const std::string& path);
   void save(const std::string& path, const mesh::WriteSettings& w);
+  // Throws the error save() would give for `path` with the options in effect, when
+  // geovm does not write that format (the command line checks -format and -o so).
+  void checkWritable(const std::string& path) const;
   // The output file of a batch run without -o: `input` with the extension of the format
   // Mesh.Format selects (.msh for "auto").
   std::string defaultOutputPath(const std::string& input) const;

@@ -94,7 +94,7 @@ SourceLoc locOf(const std::string& path, std::string_view text, size_t pos) {
 
 namespace {
 
-// Writes MSH 4.1 or 2.2 by Mesh.MshFileVersion.
+// Writes MSH 4.1 or 2.2 by Mesh.MshFileVersion (checkWritable refuses the others).
 void writeMshAny(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
   if (s.mshVersion >= 3)
     writeMsh4(mesh, path, s);
@@ -150,18 +150,45 @@ const char* formatName(Format f) {
   return f == Format::Auto ? "auto" : "unknown";
 }
 
-void writeMesh(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
+std::string writtenFormats() {
+  std::string s = "msh (MSH 4.1 and 2.2)";
+  for (const FormatRow& r : formatTable())
+    if (r.format != Format::Msh) s += fmt::format(", {}", r.name);
+  return s;
+}
+
+namespace {
+
+// The format writeMesh writes `path` in, or the ScriptError saying it writes none.
+Format writtenFormat(const std::string& path, const WriteSettings& s) {
   Format f = Format(s.format);
   if (f == Format::Auto) {
     f = formatFromExtension(path);
     if (f == Format::Unknown)
-      throw ScriptError(fmt::format("unknown mesh file extension in '{}'", path));
+      throw ScriptError(fmt::format("unknown mesh file extension in '{}' (geovm writes {})", path,
+                                    writtenFormats()));
   }
-  const FormatRow* r = formatRow(f);
-  if (!r)
+  if (!formatRow(f))
     throw ScriptError(
-        fmt::format("mesh format {} is not implemented (writing '{}')", s.format, path));
-  r->write(mesh, path, s);
+        fmt::format("mesh format {} is not implemented (writing '{}'; geovm writes {})", s.format,
+                    path, writtenFormats()));
+  return f;
+}
+
+}  // namespace
+
+void checkWritable(const std::string& path, const WriteSettings& s) {
+  const Format f = writtenFormat(path, s);
+  // Gmsh writes MSH 4.0 for 4 (and 4.0), MSH 2.2 for 2.
+  const double v = s.mshVersion;
+  if (f == Format::Msh && v != 2 && v != 2.2 && v != 4.1)
+    throw ScriptError(fmt::format(
+        "MSH file version {:g} is not implemented (writing '{}'; geovm writes MSH 4.1 and 2.2)", v,
+        path));
+}
+
+void writeMesh(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
+  formatRow(writtenFormat(path, s))->write(mesh, path, s);
 }
 
 void readMesh(Mesh& mesh, const std::string& path) {

@@ -48,6 +48,14 @@ Format formatFromExtension(const std::string& path);
 // The name Gmsh prints for a format ("msh", "stl", ...).
 const char* formatName(Format f);
 
+// Throws the ScriptError writeMesh would for a format it does not write (Mesh.Format,
+// the extension of `path` with Mesh.Format 10), naming the formats it writes, and one
+// for an MSH version other than 2.2 and 4.1 (writeMesh writes 4.1 for 3 and above and
+// 2.2 below: scripts that set Mesh.MshFileVersion; the command line refuses them).
+void checkWritable(const std::string& path, const WriteSettings& settings);
+// The formats writeMesh writes, for messages ("msh (MSH 4.1 and 2.2), unv, vtk, ...").
+std::string writtenFormats();
+
 // Writes `mesh` to `path` in the format given by settings.format (or the extension if
 // it is 10). When the mesh has physical groups only their elements are saved (MSH2:
 // once per group), unless settings.saveAll. Throws ScriptError.

@@ -11,9 +11,34 @@
 using namespace geovm::test;
 
 TEST(Driver, Version) {
+  // On stderr, as gmsh 4.8.4 prints its "4.8.4".
   auto r = run(geovmBin() + " -version");
   EXPECT_EQ(r.status, 0);
-  EXPECT_EQ(r.out, "4.12.0\n");
+  EXPECT_EQ(r.err, "4.12.0\n");
+  EXPECT_EQ(r.out, "");
+}
+
+TEST(Driver, UnwrittenFormatRefusedBeforeMeshing) {
+  // -format msh40 (gmsh writes MSH 4.0) and an extension geovm does not write stop the
+  // run before the script is read: no "Reading" line, no file.
+  std::string dir = tempDir();
+  std::ofstream(dir + "/p.geo") << "Point(1) = {0, 0, 0};\n";
+  auto r = run(geovmBin() + " p.geo -1 -format msh40", dir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(
+      r.err,
+      "Error   : MSH file version 4 is not implemented (writing 'p.msh'; geovm writes MSH 4.1 "
+      "and 2.2)\n");
+  EXPECT_EQ(r.out.find("Reading"), std::string::npos) << r.out;
+  r = run(geovmBin() + " p.geo -1 -o p.wrl", dir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("unknown mesh file extension in 'p.wrl' (geovm writes msh (MSH 4.1 and "
+                       "2.2), unv, vtk"),
+            std::string::npos)
+      << r.err;
+  struct stat st;
+  EXPECT_NE(stat((dir + "/p.wrl").c_str(), &st), 0);
+  EXPECT_NE(stat((dir + "/p.msh").c_str(), &st), 0);
 }
 
 TEST(Driver, Help) {
