@@ -458,6 +458,7 @@ void readElements2(Reader& r, Mesh& mesh, Msh2Nodes& n2) {
           nt = r.bin<int>("a tag count");
       const ElementType& et = typeOrFail(r, type);
       if (num < 0 || nt < 0) r.fail("wrong element group header");
+      if (num == 0) continue;  // nothing to read, whatever its tag count says
       size_t each = (size_t(nt) + 1 + size_t(et.numNodes)) * sizeof(int);
       if (size_t(num) > (r.t_.size() - std::min(r.pos_, r.t_.size())) / each)
         r.fail(
