@@ -5,6 +5,7 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <tetgen.h>
@@ -43,6 +44,9 @@ bool writeAll(int fd, const void* p, size_t n) {
 [[noreturn]] void childMain(int fd, const std::function<std::vector<char>()>& work) {
   struct rlimit noCore = {0, 0};
   setrlimit(RLIMIT_CORE, &noCore);  // a crash must not spend time writing a core file
+  // A crash kills the child by its signal whatever handlers the parent installed (the
+  // sanitizers' among them), so the parent reports it the same way in every build.
+  for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, SIG_DFL);
   const int devnull = ::open("/dev/null", O_WRONLY);
   if (devnull >= 0) ::dup2(devnull, STDOUT_FILENO);
   FrameHeader h{ChildOutcome::Ok, 0, 0};

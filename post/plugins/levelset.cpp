@@ -18,21 +18,6 @@ namespace geovm::post {
 
 namespace {
 
-// Simplex decomposition of each shape (node indices into the element).
-struct Decomposition {
-  int count, nodes;  // simplices, nodes per simplex
-  int n[6][4];
-};
-// In Shape order: P L T Q S H I Y.
-constexpr Decomposition kDecompositions[kNumShapes] = {
-    {1, 1, {{0}}},
-    {1, 2, {{0, 1}}},
-    {1, 3, {{0, 1, 2}}},
-    {2, 3, {{0, 1, 2}, {0, 2, 3}}},
-    {1, 4, {{0, 1, 2, 3}}},
-    {6, 4, {{0, 1, 3, 7}, {0, 4, 1, 7}, {1, 4, 5, 7}, {1, 2, 3, 7}, {1, 6, 2, 7}, {1, 5, 6, 7}}},
-    {3, 4, {{0, 1, 2, 4}, {0, 2, 4, 5}, {0, 3, 4, 5}}},
-    {2, 4, {{0, 1, 3, 4}, {1, 2, 3, 4}}}};
 // Edges of a simplex of 1 to 4 nodes (a point has none).
 constexpr int kSimplexEdges[5][6][2] = {
     {}, {}, {{0, 1}}, {{0, 1}, {0, 2}, {1, 2}}, {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
@@ -145,7 +130,7 @@ void cutView(const Cutter& cut, const ListData& in, const ListData& field, int l
           "Plugin: cutting second-order {} elements is not implemented yet", listName(list)));
     int nn = l.nodes, nc = listComponents(list);
     Shape shape = listShape(list);
-    const Decomposition& dec = kDecompositions[shape];
+    const SimplexSplit& dec = kSimplexSplits[shape];
     double levels[8], scalars[8] = {0, 0, 0, 0, 0, 0, 0, 0};
     std::vector<double> coords, values;
     for (size_t e = 0; e < l.count; ++e) {

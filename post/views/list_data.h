@@ -27,6 +27,22 @@ enum Shape : int {
   kPyramid,
   kNumShapes
 };
+// The simplices each shape is split into (node indices into the element), as Gmsh's
+// level-set plugin splits them: quadrangles into 2 triangles, hexahedra into 6
+// tetrahedra, prisms into 3, pyramids into 2. Used by the cutting plugins and the sampler.
+struct SimplexSplit {
+  int count, nodes;  // simplices, nodes per simplex
+  int n[6][4];
+};
+constexpr SimplexSplit kSimplexSplits[kNumShapes] = {
+    {1, 1, {{0}}},
+    {1, 2, {{0, 1}}},
+    {1, 3, {{0, 1, 2}}},
+    {2, 3, {{0, 1, 2}, {0, 2, 3}}},
+    {1, 4, {{0, 1, 2, 3}}},
+    {6, 4, {{0, 1, 3, 7}, {0, 4, 1, 7}, {1, 4, 5, 7}, {1, 2, 3, 7}, {1, 6, 2, 7}, {1, 5, 6, 7}}},
+    {3, 4, {{0, 1, 2, 4}, {0, 2, 4, 5}, {0, 3, 4, 5}}},
+    {2, 4, {{0, 1, 3, 4}, {1, 2, 3, 4}}}};
 // 24 element lists: list = 3 * shape + field (0 scalar, 1 vector, 2 tensor).
 constexpr int kNumLists = 3 * kNumShapes;
 

@@ -9,21 +9,6 @@ namespace geovm::post {
 
 namespace {
 
-// Simplices of each shape (node indices), as the level-set plugin splits them.
-struct Split {
-  int count, nodes;
-  int n[6][4];
-};
-constexpr Split kSplits[kNumShapes] = {
-    {1, 1, {{0}}},
-    {1, 2, {{0, 1}}},
-    {1, 3, {{0, 1, 2}}},
-    {2, 3, {{0, 1, 2}, {0, 2, 3}}},
-    {1, 4, {{0, 1, 2, 3}}},
-    {6, 4, {{0, 1, 3, 7}, {0, 4, 1, 7}, {1, 4, 5, 7}, {1, 2, 3, 7}, {1, 6, 2, 7}, {1, 5, 6, 7}}},
-    {3, 4, {{0, 1, 2, 4}, {0, 2, 4, 5}, {0, 3, 4, 5}}},
-    {2, 4, {{0, 1, 3, 4}, {1, 2, 3, 4}}}};
-
 // Simplices of one dimension (nodes per simplex: dim + 1), each node x, y, z, value,
 // and their grid.
 struct Simplices {
@@ -168,7 +153,7 @@ class ListSampler : public mesh::ViewSampler {
       const ElementList& l = d->lists[size_t(list)];
       if (!l.count || l.order2) continue;
       Shape shape = listShape(list);
-      const Split& sp = kSplits[shape];
+      const SimplexSplit& sp = kSimplexSplits[shape];
       Simplices& out = simplices_[size_t(sp.nodes - 2)];
       int nn = l.nodes;
       for (size_t e = 0; e < l.count; ++e) {
