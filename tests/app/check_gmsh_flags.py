@@ -20,8 +20,6 @@ Physical Surface("plate") = {1};
 # Flags refused at start-up because geovm lacks what they need (README, "Command line").
 NOT_IMPLEMENTED = {"-match", "-barycentric_refine", "-reclassify", "-reparam", "-part",
                    "-optimize_ho", "-check", "-listen", "-run", "-watch", "-convert"}
-# -bgm (a background mesh from a view) is the post-processing branch's flag.
-OTHER_BRANCH = {"-bgm"}
 
 # Arguments for each flag that takes some (by flag, else by the help's argument word).
 ARGS = {"-format": ["msh22"], "-algo": ["del2d"], "-order": ["2"], "-setnumber": ["lc", "0.5"],
@@ -80,6 +78,8 @@ def main():
             f.write(SQUARE)
         with open(os.path.join(tmp, "meshed.geo"), "w") as f:
             f.write(SQUARE + "Mesh 2;\n")
+        with open(os.path.join(tmp, "bg.pos"), "w") as f:  # -bgm: a view over the model
+            f.write('View "bg" { ST(-10,-10,0, 10,-10,0, 0,10,0){0.2,0.2,0.2}; };\n')
         with open(os.path.join(tmp, "opt.geo"), "w") as f:
             f.write("Mesh.Algorithm = 5;\n")
         for flag, words in flags:
@@ -100,8 +100,6 @@ def main():
                 ok = (r.returncode == 1 and len(errors) == 1 and not os.path.exists(out) and
                       re.fullmatch(rf"Error   : Option '{re.escape(flag)}': .* is not implemented yet",
                                    errors[0]) is not None)
-            elif flag in OTHER_BRANCH:
-                ok = r.returncode == 0 or (r.returncode == 1 and len(errors) == 1)
             else:
                 ok = r.returncode == 0 and not errors
             print(f"{'ok  ' if ok else 'FAIL'} {' '.join([flag] + args)}: status {r.returncode}"
