@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstring>
 
+#include "common/printable.h"
 #include "lang/grammar.h"
 
 namespace geovm::lang {
@@ -62,6 +63,7 @@ int Lexer::next(Token& t) {
       "/*" {
         for (;;) {
           if (cur_ >= lim_) return fail(t, start, "unterminated comment");
+          if (*cur_ == 0) return fail(t, cur_, "unexpected character (NUL byte)");
           if (*cur_ == '\n') newline(cur_);
           if (cur_[0] == '*' && cur_ + 1 < lim_ && cur_[1] == '/') { cur_ += 2; break; }
           ++cur_;
@@ -74,6 +76,7 @@ int Lexer::next(Token& t) {
           if (cur_ >= lim_) return fail(t, start, "unterminated string");
           char c = *cur_;
           if (c == q) break;
+          if (c == 0) return fail(t, cur_, "unexpected character (NUL byte)");
           if (c == '\\' && cur_ + 1 < lim_) { if (cur_[1] == '\n') newline(cur_ + 1); cur_ += 2; continue; }
           if (c == '\n') newline(cur_);
           ++cur_;
@@ -130,7 +133,7 @@ int Lexer::next(Token& t) {
       ">=" { TOK(TK_GE); }
       ">>" { TOK(TK_GTGT); }
       * {
-        return fail(t, start, std::string("unexpected character '") + std::string(start, 1) + "'");
+        return fail(t, start, "unexpected character '" + printable(std::string_view(start, 1)) + "'");
       }
     */
 #undef TOK

@@ -19,6 +19,7 @@
 #include <sstream>
 #include <vector>
 
+#include "common/printable.h"
 #include "lang/ast_builder.h"
 #include "lang/grammar.h"
 #include "lang/lexer.h"
@@ -107,17 +108,24 @@ std::string_view sourceLine(const Program& p, uint32_t lineStart) {
 }
 
 // Logs "Error   : 'file', line L, column C: msg", the source line and a caret, for the
-// text at `at` (a position already lexed, or the end of the buffer).
+// text at `at` (a position already lexed, or the end of the buffer). A long line is cut
+// to kExcerpt bytes around the column, and bytes that are not printable are escaped
+// (a binary file read as a script shows as \x00..., never raw).
 void reportError(const Program& p, const char* at, const std::string& msg, Log& log) {
+  constexpr uint32_t kExcerpt = 120;
   uint32_t line, col;
   p.lines.locate(uint32_t(at - p.source.data()), line, col);
   uint32_t lineStart = uint32_t(at - p.source.data()) - (col - 1);
-  std::string text = msg;
   std::string_view src = sourceLine(p, lineStart);
+  size_t from = col > kExcerpt / 2 ? col - 1 - kExcerpt / 2 : 0;
+  if (from > src.size()) from = src.size();
+  std::string before = printable(src.substr(from, col - 1 - from));
+  std::string text = msg + "\n" + (from > 0 ? "..." : "") + before;
+  text += printable(src.substr(col - 1 < src.size() ? col - 1 : src.size(), kExcerpt / 2));
+  if (col - 1 + kExcerpt / 2 < src.size()) text += "...";
   text += "\n";
-  text += src;
-  text += "\n";
-  for (uint32_t i = 0; i + 1 < col && i < src.size(); ++i) text += src[i] == '\t' ? '\t' : ' ';
+  if (from > 0) text += "   ";
+  for (char c : before) text += c == '\t' ? '\t' : ' ';
   text += "^";
   log.error(SourceLoc{p.file, int(line), int(col)}, text);
 }
@@ -306,10 +314,11 @@ std::unique_ptr<Program> parseFile(const std::string& path, Log& log) {
   }
   auto prog = std::make_unique<Program>();
   prog->file = path;
-  bool ok = prog->source.read(fd);
+  std::string why;
+  bool ok = prog->source.read(fd, &why);
   ::close(fd);
   if (!ok) {
-    log.errorf("Cannot read file '{}'", path);
+    log.errorf("Cannot read file '{}': {}", path, why);
     return nullptr;
   }
   if (!runParser(prog.get(), log, nullptr)) return nullptr;

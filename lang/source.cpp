@@ -13,6 +13,8 @@
 #include <cstring>
 #include <new>
 
+#include <fmt/format.h>
+
 #include "common/huge_pages.h"
 
 namespace geovm::lang {
@@ -50,18 +52,40 @@ void SourceText::assign(std::string_view text) {
   data_[size_] = 0;
 }
 
-bool SourceText::read(int fd) {
+bool SourceText::read(int fd, std::string* why) {
   size_ = 0;
   struct stat st;
   size_t expect = fstat(fd, &st) == 0 && st.st_size > 0 ? size_t(st.st_size) : 0;
+  // Offsets are 32-bit (tokens, spans, the line table): a bigger text cannot be parsed,
+  // and is refused before anything is read.
+  if (expect > kMaxSourceSize) {
+    if (why)
+      *why = fmt::format("{} bytes, more than the {} a script may have", expect, kMaxSourceSize);
+    return false;
+  }
   reserve(std::max<size_t>(expect + 1, 4096));
   for (;;) {  // until end of file (a file may hold more than its size announced)
     if (size_ + 1 == cap_) reserve(cap_ * 2);
-    ssize_t n = ::read(fd, data_ + size_, cap_ - 1 - size_);
+    // In pieces of at most 1 MiB: a NUL byte (a binary file given as a script) ends the
+    // reading there, and the lexer reports it at its line and column without the rest of
+    // a possibly huge file being read.
+    size_t room = std::min<size_t>(cap_ - 1 - size_, size_t(1) << 20);
+    ssize_t n = ::read(fd, data_ + size_, room);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) return false;
+    if (n < 0) {
+      if (why) *why = std::strerror(errno);
+      return false;
+    }
     if (n == 0) break;
+    if (const void* nul = std::memchr(data_ + size_, 0, size_t(n))) {
+      size_ = size_t(static_cast<const char*>(nul) - data_) + 1;  // keeps the NUL in the text
+      break;
+    }
     size_ += size_t(n);
+    if (size_ > kMaxSourceSize) {
+      if (why) *why = fmt::format("more than the {} bytes a script may have", kMaxSourceSize);
+      return false;
+    }
   }
   data_[size_] = 0;
   return true;

@@ -4,6 +4,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -22,8 +23,10 @@ class SourceText {
   size_t size() const { return size_ + 1; }
   // Copies `text`.
   void assign(std::string_view text);
-  // Reads the whole file open as `fd`; false on a read error.
-  bool read(int fd);
+  // Reads the file open as `fd`, up to and including its first NUL byte if it has one
+  // (the lexer stops there with an error); false on a read error or a file larger than
+  // kMaxSourceSize, with the reason in *why.
+  bool read(int fd, std::string* why = nullptr);
 
  private:
   void reserve(size_t cap);  // keeps the first size_ bytes
@@ -31,6 +34,9 @@ class SourceText {
   size_t size_ = 0, cap_ = 0;
   bool owned_ = false;
 };
+
+// The largest script, in bytes: offsets into it are 32-bit and kNoOffset is reserved.
+inline constexpr size_t kMaxSourceSize = 0xfffffff0u;
 
 // The offset of no position: LineTable::locate gives line 0, column 0 for it.
 inline constexpr uint32_t kNoOffset = 0xffffffffu;
