@@ -1,6 +1,7 @@
 // Parsing of the gmsh-compatible command line (see cli.h).
 #include "app/cli.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 
@@ -226,6 +227,17 @@ const std::vector<Flag>& flags() {
        setBool(&CommandLine::repl)},
       {"-allow_system_call", 0, "", "Let scripts run SystemCall, NonBlockingSystemCall, OnelabRun",
        setBool(&CommandLine::allowSystemCall)},
+      {"-max_steps", 1, "int",
+       "Stop a script after this many loop iterations and macro calls (beyond Gmsh; 0: no limit)",
+       [](CommandLine& cl, const Args& a, std::string& err) {
+         double v;
+         if (!toNumber(a[0], v) || v < 0 || v != std::floor(v) || v > 1e18) {
+           err = fmt::format("-max_steps needs a whole number of steps, not '{}'", a[0]);
+           return false;
+         }
+         cl.maxSteps = uint64_t(v);
+         return true;
+       }},
       {"-log", 1, "filename", "Log all messages to filename",
        [](CommandLine& cl, const Args& a, std::string&) { cl.logFile = a[0]; return true; }},
       {"-nopopup", 0, "", "Don't popup dialog windows in scripts (General.NoPopup)",

@@ -1,6 +1,7 @@
 // The geovm command line, compatible with gmsh's: one table of flags (name, number
 // of arguments, help text) drives parsing, -help and the "valid flags" message.
 #pragma once
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -44,6 +45,7 @@ struct CommandLine {
   bool checkSyntax = false, dumpAst = false, dumpBytecode = false;
   bool repl = false;             // -repl
   bool allowSystemCall = false;  // -allow_system_call
+  uint64_t maxSteps = 0;         // -max_steps N: loop iterations and macro calls (0: no limit)
 };
 
 // Parses argv. On error, returns false with a message in `error` (the caller

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 
 #include <fstream>
@@ -45,7 +46,49 @@ void applyCommandLine(const CommandLine& cl, stdlib::Session& s) {
   for (const auto& [name, v] : cl.setNumbers) s.setNumberFromCommandLine(name, v);
   for (const auto& [name, v] : cl.setStrings) s.setStringFromCommandLine(name, v);
   s.allowSystemCall = cl.allowSystemCall;
+  s.vm.setStepLimit(cl.maxSteps);
 }
+
+// Ctrl-C (SIGINT) or SIGTERM while the scripts run: the first stops the script at its
+// next loop iteration or macro call ("Interrupted", with the location, exit status 1);
+// a second one, or one while a long command runs, ends the process as usual (output
+// files are unnamed until complete and the TetGen child dies with its parent, so
+// nothing is left behind). Signals are the process's, hence this one flag outside the
+// session.
+volatile std::sig_atomic_t interruptRequested = 0;
+
+void onInterrupt(int sig) {
+  if (interruptRequested) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+  interruptRequested = 1;
+}
+
+// Installs onInterrupt for SIGINT and SIGTERM while it lives.
+class InterruptScope {
+ public:
+  explicit InterruptScope(vm::VM& vm) : vm_(vm) {
+    struct sigaction sa {};
+    sa.sa_handler = onInterrupt;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &oldInt_);
+    sigaction(SIGTERM, &sa, &oldTerm_);
+    vm_.setInterruptFlag(&interruptRequested);
+  }
+  ~InterruptScope() {
+    sigaction(SIGINT, &oldInt_, nullptr);
+    sigaction(SIGTERM, &oldTerm_, nullptr);
+    vm_.setInterruptFlag(nullptr);
+  }
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+
+ private:
+  vm::VM& vm_;
+  struct sigaction oldInt_ {
+  }, oldTerm_{};
+};
 
 // -dump_bytecode: the disassembly of every input file; nothing runs.
 int dumpBytecode(const CommandLine& cl, lang::Runner& runner) {
@@ -149,6 +192,7 @@ int runScripts(const CommandLine& cl, Log& log) {
     // A format geovm does not write is refused before anything runs.
     if (!cl.exitAfterParse && (cl.meshDim >= 0 || cl.save) && !wantsRepl(cl))
       session.checkWritable(outputPath(cl, session));
+    InterruptScope interrupts(session.vm);
     runInputs(cl, runner, session);
   } catch (const ScriptError& e) {
     log.error(e.loc(), e.what());

@@ -1,4 +1,5 @@
 // geovm's entry point: parses the command line and hands it to the driver.
+#include <csignal>
 #include <cstdio>
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -53,6 +54,9 @@ int main(int argc, char** argv) {
   // Every line reaches a pipe or a file as it is printed (a CI log, `| tee`, a run killed
   // by a timeout), as on a terminal.
   std::setvbuf(stdout, nullptr, _IOLBF, 1 << 16);
+  // A full disk or a file size limit (RLIMIT_FSIZE) makes a write fail with an error
+  // geovm reports (the previous output file kept) instead of killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   geovm::Log log;
   geovm::CommandLine cl;
   std::string error;

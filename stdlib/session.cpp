@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include "common/atomic_file.h"
 #include "common/paths.h"
 #include "mesh/model_sync.h"
 #include "stdlib/model_binding.h"
@@ -115,6 +116,7 @@ void Session::clearModel() {
 }
 
 void Session::checkWritable(const std::string& path) const {
+  if (std::string why = writeProblem(path); !why.empty()) throw ScriptError(why);
   const std::string ext = extensionOf(path);
   if (ext == ".brep" || ext == ".step" || ext == ".stp") return;  // the CAD model
   mesh::checkWritable(path, writeSettings(*this));

@@ -91,7 +91,8 @@ class Session {
   void save(const std::string& path);
   void save(const std::string& path, const mesh::WriteSettings& w);
   // Throws the error save() would give for `path` with the options in effect, when
-  // geovm does not write that format (the command line checks -format and -o so).
+  // geovm does not write that format or cannot write there (a missing folder, a
+  // read-only file): the command line checks -format and -o so before any work.
   void checkWritable(const std::string& path) const;
   // The output file of a batch run without -o: `input` with the extension of the format
   // Mesh.Format selects (.msh for "auto").

@@ -174,6 +174,16 @@ std::string tildeName(const Value& base, double i) {
   return toString(base, "~{}") + "_" + std::to_string(*n);
 }
 
+}  // namespace
+
+void VM::stopAtCheckpoint() const {
+  if (interrupt_ && *interrupt_) fail("Interrupted");
+  fail(fmt::format("the script ran {} loop iterations and macro calls, the most -max_steps allows",
+                   stepLimit_));
+}
+
+namespace {
+
 [[noreturn]] void arityError(const NativeReg& nat, uint32_t n) {
   std::string want = nat.minArgs == nat.maxArgs ? fmt::format("{}", nat.minArgs)
                      : nat.maxArgs < 0          ? fmt::format("at least {}", nat.minArgs)
@@ -921,7 +931,7 @@ void VM::execute(const Chunk& chunk) {
       double x = regs[r] += regs[r + 2];
       double s = regs[r + 2], b = regs[r + 1];
       if ((s > 0 && x <= b) || (s < 0 && x >= b)) {
-        if (interrupt_ && *interrupt_) fail("Interrupted");
+        if (atCheckpoint()) stopAtCheckpoint();
         if (g != kNoVariable) {
           Value& v = globals_[g].value;
           if (v.isNum())
@@ -948,7 +958,7 @@ void VM::execute(const Chunk& chunk) {
     }
     CASE(CALL_MACRO) {
       uint32_t w = *ip++;
-      if (interrupt_ && *interrupt_) fail("Interrupted");
+      if (atCheckpoint()) stopAtCheckpoint();
       SYNC();  // a computed name stays on the stack, below the macro's values, until it returns
       callMacro((w & kDynamicSlot) ? toString(sp[-1], "Call") : k[w].str());
       RESYNC();

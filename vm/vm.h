@@ -5,6 +5,7 @@
 // (stdlib's Session) plugs in through natives, OptionAccess and the file hooks.
 #pragma once
 #include <csignal>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <span>
@@ -99,6 +100,9 @@ class VM {
   // An interrupt request, set from a signal handler (Ctrl-C in the REPL): checked at
   // every loop iteration and macro call; once set, the script stops with "Interrupted".
   void setInterruptFlag(const volatile std::sig_atomic_t* flag) { interrupt_ = flag; }
+  // A budget of loop iterations (For, While) and macro calls: past it the script stops
+  // with an error at that point (-max_steps: a runaway script in a batch job). 0: none.
+  void setStepLimit(uint64_t steps) { stepLimit_ = steps ? steps : UINT64_MAX; }
 
   // Runs a chunk to its end. Throws ScriptError (with the location of the failing
   // instruction) or ScriptExit. The chunk is kept alive while macros refer to it.
@@ -121,6 +125,9 @@ class VM {
   uint32_t dynamicSlot(Value name);
   void callMacro(const std::string& name);
   [[noreturn]] void unknownVariable(uint32_t slot) const;
+  // Loop back edges and macro calls: an interrupt request or the step budget spent.
+  bool atCheckpoint() { return (interrupt_ && *interrupt_) || ++steps_ > stepLimit_; }
+  [[noreturn]] void stopAtCheckpoint() const;
   Value getScalar(uint32_t slot);
   Value getList(uint32_t slot) const;
   Value getIndex(uint32_t slot, const Value& index) const;
@@ -152,6 +159,7 @@ class VM {
   FileHook includeHook_, mergeHook_;
   NameFallback nameFallback_;
   const volatile std::sig_atomic_t* interrupt_ = nullptr;
+  uint64_t steps_ = 0, stepLimit_ = UINT64_MAX;
   std::vector<Frame> frames_;
   std::vector<Value> stack_;
   Value* sp_ = nullptr;

@@ -6,6 +6,7 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <tetgen.h>
@@ -41,7 +42,13 @@ bool writeAll(int fd, const void* p, size_t n) {
 
 // The child's side: runs work, sends the frame, leaves without running any exit handler
 // or flushing the (copied) stdio buffers of the parent.
-[[noreturn]] void childMain(int fd, const std::function<std::vector<char>()>& work) {
+[[noreturn]] void childMain(int fd, pid_t parent, const std::function<std::vector<char>()>& work) {
+  // The child dies with its parent (a killed or interrupted geovm leaves no TetGen
+  // running); if the parent is already gone, it stops at once.
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(1);
+  // Ctrl-C in a terminal reaches the whole process group: the parent decides.
+  ::signal(SIGINT, SIG_IGN);
   struct rlimit noCore = {0, 0};
   setrlimit(RLIMIT_CORE, &noCore);  // a crash must not spend time writing a core file
   // A crash kills the child by its signal whatever handlers the parent installed (the
@@ -132,6 +139,7 @@ ChildOutcome runInChild(const std::function<std::vector<char>()>& work) {
   if (::pipe(fds) != 0)
     throw ScriptError(fmt::format("cannot create a pipe: {}", std::strerror(errno)));
   std::fflush(nullptr);  // nothing buffered may be written again by the child
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]), ::close(fds[1]);
@@ -139,7 +147,7 @@ ChildOutcome runInChild(const std::function<std::vector<char>()>& work) {
   }
   if (pid == 0) {
     ::close(fds[0]);
-    childMain(fds[1], work);
+    childMain(fds[1], parent, work);
   }
   ::close(fds[1]);
   std::vector<char> frame;

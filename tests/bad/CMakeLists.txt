@@ -5,3 +5,12 @@ add_test(NAME bad_inputs
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/lang/test.py
           --bin $<TARGET_FILE:geovm> --dir ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(bad_inputs PROPERTIES TIMEOUT ${GEOVM_SCRIPT_TIMEOUT})
+# Faults: huge garbage files given as scripts (refused at once, without being read into
+# memory), outputs that cannot be written (refused before any work), a full disk.
+add_test(NAME faults
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/faults.py --bin $<TARGET_FILE:geovm>)
+set_tests_properties(faults PROPERTIES TIMEOUT 240)
+# SIGINT/SIGTERM stop a runaway script; a killed geovm leaves no TetGen child running.
+add_test(NAME signals
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/signals.py --bin $<TARGET_FILE:geovm>)
+set_tests_properties(signals PROPERTIES TIMEOUT 300)
