@@ -1,11 +1,15 @@
 // Parsing of the gmsh-compatible command line (see cli.h).
 #include "app/cli.h"
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <functional>
 
 #include <fmt/format.h>
+
+#include "common/paths.h"
 
 namespace geovm {
 namespace {
@@ -227,6 +231,18 @@ const std::vector<Flag>& flags() {
        setBool(&CommandLine::repl)},
       {"-allow_system_call", 0, "", "Let scripts run SystemCall, NonBlockingSystemCall, OnelabRun",
        setBool(&CommandLine::allowSystemCall)},
+      {"-sandbox", 1, "dir",
+       "Confine every file a script reads or writes to dir, refuse system calls (beyond Gmsh)",
+       [](CommandLine& cl, const Args& a, std::string& err) {
+         struct stat st;
+         std::string dir = canonicalPath(a[0]);
+         if (dir.empty() || ::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
+           err = fmt::format("-sandbox: '{}' is not a folder", a[0]);
+           return false;
+         }
+         cl.sandbox = dir, cl.sandboxShown = a[0];
+         return true;
+       }},
       {"-max_steps", 1, "int",
        "Stop a script after this many loop iterations and macro calls (beyond Gmsh; 0: no limit)",
        [](CommandLine& cl, const Args& a, std::string& err) {

@@ -45,7 +45,9 @@ struct CommandLine {
   bool checkSyntax = false, dumpAst = false, dumpBytecode = false;
   bool repl = false;             // -repl
   bool allowSystemCall = false;  // -allow_system_call
-  uint64_t maxSteps = 0;         // -max_steps N: loop iterations and macro calls (0: no limit)
+  // -sandbox DIR: scripts' files confined to DIR (canonical; as given, for messages).
+  std::string sandbox, sandboxShown;
+  uint64_t maxSteps = 0;  // -max_steps N: loop iterations and macro calls (0: no limit)
 };
 
 // Parses argv. On error, returns false with a message in `error` (the caller

@@ -47,6 +47,7 @@ void applyCommandLine(const CommandLine& cl, stdlib::Session& s) {
   for (const auto& [name, v] : cl.setStrings) s.setStringFromCommandLine(name, v);
   s.allowSystemCall = cl.allowSystemCall;
   s.vm.setStepLimit(cl.maxSteps);
+  s.vm.setSandbox(cl.sandbox, cl.sandboxShown);
 }
 
 // Ctrl-C (SIGINT) or SIGTERM while the scripts run: the first stops the script at its

@@ -2,6 +2,8 @@
 // a script's relative paths against the directory of the running file (as Gmsh does for
 // Include, Merge, Printf > file, ListFromFile...).
 #pragma once
+#include <climits>
+#include <cstdlib>
 #include <string>
 
 namespace geovm {
@@ -18,6 +20,37 @@ inline std::string resolvePath(const std::string& path, const std::string& curre
   if (path.empty() || path[0] == '/') return path;
   if (currentFile.empty() || currentFile[0] == '<') return path;
   return dirName(currentFile) + path;
+}
+
+// `path` made absolute with symbolic links and ".." resolved; for a file that does not
+// exist yet, its nearest existing folder is resolved and the rest appended. "" if even
+// the working directory cannot be resolved.
+inline std::string canonicalPath(const std::string& path) {
+  std::string p = path.empty() ? "." : path, rest;
+  for (;;) {
+    if (char* r = ::realpath(p.c_str(), nullptr)) {
+      std::string out = r;
+      std::free(r);
+      return rest.empty() ? out : (out == "/" ? "" : out) + "/" + rest;
+    }
+    auto slash = p.find_last_of('/');
+    std::string last = slash == std::string::npos ? p : p.substr(slash + 1);
+    if (last == ".." || last == ".") return "";  // under a missing folder: cannot be placed
+    rest = rest.empty() ? last : last + "/" + rest;
+    if (slash == std::string::npos)
+      p = ".";
+    else
+      p = slash == 0 ? "/" : p.substr(0, slash);
+  }
+}
+
+// Whether `path` (resolved as canonicalPath does) lies inside folder `root` (canonical).
+inline bool insideFolder(const std::string& path, const std::string& root) {
+  std::string c = canonicalPath(path);
+  if (c.empty()) return false;
+  if (root == "/") return true;
+  return c == root ||
+         (c.size() > root.size() && c.compare(0, root.size(), root) == 0 && c[root.size()] == '/');
 }
 
 // The extension of a file name, with its dot, lower-cased (".geo"), "" if none.

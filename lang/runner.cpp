@@ -72,13 +72,13 @@ void Runner::mergeFile(const std::string& path) {
 }
 
 void Runner::include(const std::string& path, const SourceLoc& from) {
-  std::string full = resolvePath(path, from.file);
+  std::string full = vm_.scriptPath(path, from.file, "Include");
   if (!isRegularFile(full)) throw ScriptError(from, fmt::format("Cannot open file '{}'", full));
   runFile(full);
 }
 
 void Runner::merge(const std::string& path, const SourceLoc& from) {
-  std::string full = resolvePath(path, from.file);
+  std::string full = vm_.scriptPath(path, from.file, "Merge");
   if (!isRegularFile(full)) throw ScriptError(from, fmt::format("Cannot open file '{}'", full));
   try {
     mergeFile(full);

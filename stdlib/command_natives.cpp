@@ -31,7 +31,7 @@ Value Printf(vm::VM& vm, Args a) {
 
 // cmd.PrintfFile(file, append, format, args...): Printf > file (append 0) or >> file.
 Value PrintfFile(vm::VM& vm, Args a) {
-  std::string path = resolvePath(argStr(a, 0, "Printf"), vm.currentFile());
+  std::string path = vm.scriptPath(argStr(a, 0, "Printf"), "Printf");
   bool append = argNum(a, 1, "Printf") != 0;
   std::string text = formatValues(argStr(a, 2, "Printf"), a.subspan(3), "Printf") + "\n";
   std::string err = writeFileAtomically(path, text, append);
@@ -54,7 +54,7 @@ Value Exit(vm::VM&, Args a) {
 Value Abort(vm::VM&, Args) { throw vm::ScriptExit{0, true}; }
 
 Value CreateDir(vm::VM& vm, Args a) {
-  std::string path = resolvePath(argStr(a, 0, "CreateDir"), vm.currentFile());
+  std::string path = vm.scriptPath(argStr(a, 0, "CreateDir"), "CreateDir");
   std::error_code ec;
   std::filesystem::create_directories(path, ec);
   if (ec) throw ScriptError(fmt::format("CreateDir: cannot create '{}': {}", path, ec.message()));
@@ -68,6 +68,10 @@ Value Sleep(vm::VM&, Args a) {
 }
 
 void requireSystemCalls(vm::VM& vm, const char* command) {
+  if (!vm.sandbox().empty())
+    throw ScriptError(fmt::format(
+        "{} runs external commands: it is disabled under -sandbox (a command could reach any file)",
+        command));
   if (!Session::of(vm).allowSystemCall)
     throw ScriptError(
         fmt::format("{} runs external commands: it is disabled unless geovm is run with "

@@ -65,7 +65,7 @@ Value Find(vm::VM&, Args a) {
 
 // ListFromFile("f"): the numbers of a text file, relative to the running script.
 Value ListFromFile(vm::VM& vm, Args a) {
-  std::string path = resolvePath(argStr(a, 0, "ListFromFile"), vm.currentFile());
+  std::string path = vm.scriptPath(argStr(a, 0, "ListFromFile"), "ListFromFile");
   std::ifstream in(path);
   if (!in) throw ScriptError(fmt::format("ListFromFile: cannot open file '{}'", path));
   std::vector<double> out;

@@ -270,7 +270,7 @@ Value Save(vm::VM& vm, Args a) {
   CommandArgs c = decodeCommand(a);
   if (c.operands.size() != 1 || !c.operands.item(0).isStr())
     throw ScriptError("Save needs a file name");
-  s.save(resolvePath(c.operands.item(0).str(), vm.currentFile()));
+  s.save(vm.scriptPath(c.operands.item(0).str(), "Save"));
   return {};
 }
 
@@ -286,7 +286,7 @@ Value Print(vm::VM& vm, Args a) {
     throw ScriptError(fmt::format("Print \"{}\": printing images is not implemented yet", path));
   mesh::WriteSettings w = writeSettings(s);
   w.format = 10;  // from the extension, whatever Mesh.Format says
-  s.save(resolvePath(path, vm.currentFile()), w);
+  s.save(vm.scriptPath(path, "Print"), w);
   return {};
 }
 

@@ -449,7 +449,7 @@ Value ShapeFromFile(vm::VM& vm, Args a) {
   CommandArgs c = decodeCommand(a);
   if (c.tags.size() != 1 || !c.tags.item(0).isStr())
     throw ScriptError("ShapeFromFile needs a file name");
-  std::string path = resolvePath(c.tags.item(0).str(), vm.currentFile());
+  std::string path = vm.scriptPath(c.tags.item(0).str(), "ShapeFromFile");
   return result(c, s.occ.importShapes(path, true, occSettings(s), s.log));
 }
 

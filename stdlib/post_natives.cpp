@@ -211,7 +211,7 @@ Value SaveView(vm::VM& vm, Args a) {
   int i = viewIndex(s, c.tags.nums("Save View").at(0), "Save View");
   if (c.operands.size() != 1 || !c.operands.item(0).isStr())
     throw ScriptError("Save View needs a file name");
-  std::string path = resolvePath(c.operands.item(0).str(), vm.currentFile());
+  std::string path = vm.scriptPath(c.operands.item(0).str(), "Save View");
   saveView(s, i, path, int(s.options.number("PostProcessing.Format")));
   return {};
 }

@@ -134,8 +134,7 @@ Value GetEnv(vm::VM&, Args a) {
 
 Value FileExists(vm::VM& vm, Args a) {
   struct stat st;
-  return stat(resolvePath(argStr(a, 0, "FileExists"), vm.currentFile()).c_str(), &st) == 0 ? 1.
-                                                                                           : 0.;
+  return stat(vm.scriptPath(argStr(a, 0, "FileExists"), "FileExists").c_str(), &st) == 0 ? 1. : 0.;
 }
 
 // Today: the date as C's asctime writes it, without the newline.

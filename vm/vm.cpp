@@ -5,6 +5,7 @@
 // is done in full expressions (temporaries die before the jump) or in member functions.
 #include "vm/vm.h"
 
+#include "common/paths.h"
 #include "vm/integer.h"
 
 #include <fmt/format.h>
@@ -338,6 +339,15 @@ SourceLoc VM::currentLoc() const {
   if (frames_.empty()) return {};
   const Frame& f = frames_.back();
   return f.chunk->locAt(uint32_t(f.insn - f.chunk->code.data()));
+}
+
+std::string VM::scriptPath(const std::string& path, const std::string& fromFile,
+                           const char* what) const {
+  std::string full = resolvePath(path, fromFile);
+  if (!sandbox_.empty() && !insideFolder(full, sandbox_))
+    fail(fmt::format("{}: '{}' is outside the sandbox folder '{}' (-sandbox)", what, full,
+                     sandboxShown_));
+  return full;
 }
 
 std::string VM::currentFile() const { return frames_.empty() ? "" : frames_.back().chunk->file; }

@@ -104,6 +104,22 @@ class VM {
   // with an error at that point (-max_steps: a runaway script in a batch job). 0: none.
   void setStepLimit(uint64_t steps) { stepLimit_ = steps ? steps : UINT64_MAX; }
 
+  // -sandbox DIR: every file a script reads or writes (Include, Merge, Save, Printf >,
+  // ListFromFile, ...) must lie inside `dir` (canonical, absolute); "" for none. Errors
+  // name the folder as `shown` (as the user gave it).
+  void setSandbox(std::string dir, std::string shown) {
+    sandbox_ = std::move(dir), sandboxShown_ = std::move(shown);
+  }
+  const std::string& sandbox() const { return sandbox_; }
+  // A file a script names (`what` says which command, for the error): resolved against
+  // the folder of `fromFile` (the running file by default); under a sandbox, a
+  // ScriptError unless it lies inside it.
+  std::string scriptPath(const std::string& path, const char* what) const {
+    return scriptPath(path, currentFile(), what);
+  }
+  std::string scriptPath(const std::string& path, const std::string& fromFile,
+                         const char* what) const;
+
   // Runs a chunk to its end. Throws ScriptError (with the location of the failing
   // instruction) or ScriptExit. The chunk is kept alive while macros refer to it.
   void run(std::shared_ptr<const Chunk> chunk);
@@ -160,6 +176,7 @@ class VM {
   NameFallback nameFallback_;
   const volatile std::sig_atomic_t* interrupt_ = nullptr;
   uint64_t steps_ = 0, stepLimit_ = UINT64_MAX;
+  std::string sandbox_, sandboxShown_;
   std::vector<Frame> frames_;
   std::vector<Value> stack_;
   Value* sp_ = nullptr;
