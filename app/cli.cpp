@@ -1,10 +1,15 @@
 // Parsing of the gmsh-compatible command line (see cli.h).
 #include "app/cli.h"
 
+#include <sys/stat.h>
+
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 
 #include <fmt/format.h>
+
+#include "common/paths.h"
 
 namespace geovm {
 namespace {
@@ -226,6 +231,29 @@ const std::vector<Flag>& flags() {
        setBool(&CommandLine::repl)},
       {"-allow_system_call", 0, "", "Let scripts run SystemCall, NonBlockingSystemCall, OnelabRun",
        setBool(&CommandLine::allowSystemCall)},
+      {"-sandbox", 1, "dir",
+       "Confine every file a script reads or writes to dir, refuse system calls (beyond Gmsh)",
+       [](CommandLine& cl, const Args& a, std::string& err) {
+         struct stat st;
+         std::string dir = canonicalPath(a[0]);
+         if (dir.empty() || ::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
+           err = fmt::format("-sandbox: '{}' is not a folder", a[0]);
+           return false;
+         }
+         cl.sandbox = dir, cl.sandboxShown = a[0];
+         return true;
+       }},
+      {"-max_steps", 1, "int",
+       "Stop a script after this many loop iterations and macro calls (beyond Gmsh; 0: no limit)",
+       [](CommandLine& cl, const Args& a, std::string& err) {
+         double v;
+         if (!toNumber(a[0], v) || v < 0 || v != std::floor(v) || v > 1e18) {
+           err = fmt::format("-max_steps needs a whole number of steps, not '{}'", a[0]);
+           return false;
+         }
+         cl.maxSteps = uint64_t(v);
+         return true;
+       }},
       {"-log", 1, "filename", "Log all messages to filename",
        [](CommandLine& cl, const Args& a, std::string&) { cl.logFile = a[0]; return true; }},
       {"-nopopup", 0, "", "Don't popup dialog windows in scripts (General.NoPopup)",

@@ -5,6 +5,7 @@
 // is done in full expressions (temporaries die before the jump) or in member functions.
 #include "vm/vm.h"
 
+#include "common/paths.h"
 #include "vm/integer.h"
 
 #include <fmt/format.h>
@@ -174,6 +175,16 @@ std::string tildeName(const Value& base, double i) {
   return toString(base, "~{}") + "_" + std::to_string(*n);
 }
 
+}  // namespace
+
+void VM::stopAtCheckpoint() const {
+  if (interrupt_ && *interrupt_) fail("Interrupted");
+  fail(fmt::format("the script ran {} loop iterations and macro calls, the most -max_steps allows",
+                   stepLimit_));
+}
+
+namespace {
+
 [[noreturn]] void arityError(const NativeReg& nat, uint32_t n) {
   std::string want = nat.minArgs == nat.maxArgs ? fmt::format("{}", nat.minArgs)
                      : nat.maxArgs < 0          ? fmt::format("at least {}", nat.minArgs)
@@ -328,6 +339,15 @@ SourceLoc VM::currentLoc() const {
   if (frames_.empty()) return {};
   const Frame& f = frames_.back();
   return f.chunk->locAt(uint32_t(f.insn - f.chunk->code.data()));
+}
+
+std::string VM::scriptPath(const std::string& path, const std::string& fromFile,
+                           const char* what) const {
+  std::string full = resolvePath(path, fromFile);
+  if (!sandbox_.empty() && !insideFolder(full, sandbox_))
+    fail(fmt::format("{}: '{}' is outside the sandbox folder '{}' (-sandbox)", what, full,
+                     sandboxShown_));
+  return full;
 }
 
 std::string VM::currentFile() const { return frames_.empty() ? "" : frames_.back().chunk->file; }
@@ -921,7 +941,7 @@ void VM::execute(const Chunk& chunk) {
       double x = regs[r] += regs[r + 2];
       double s = regs[r + 2], b = regs[r + 1];
       if ((s > 0 && x <= b) || (s < 0 && x >= b)) {
-        if (interrupt_ && *interrupt_) fail("Interrupted");
+        if (atCheckpoint()) stopAtCheckpoint();
         if (g != kNoVariable) {
           Value& v = globals_[g].value;
           if (v.isNum())
@@ -948,7 +968,7 @@ void VM::execute(const Chunk& chunk) {
     }
     CASE(CALL_MACRO) {
       uint32_t w = *ip++;
-      if (interrupt_ && *interrupt_) fail("Interrupted");
+      if (atCheckpoint()) stopAtCheckpoint();
       SYNC();  // a computed name stays on the stack, below the macro's values, until it returns
       callMacro((w & kDynamicSlot) ? toString(sp[-1], "Call") : k[w].str());
       RESYNC();

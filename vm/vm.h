@@ -5,6 +5,7 @@
 // (stdlib's Session) plugs in through natives, OptionAccess and the file hooks.
 #pragma once
 #include <csignal>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <span>
@@ -99,6 +100,25 @@ class VM {
   // An interrupt request, set from a signal handler (Ctrl-C in the REPL): checked at
   // every loop iteration and macro call; once set, the script stops with "Interrupted".
   void setInterruptFlag(const volatile std::sig_atomic_t* flag) { interrupt_ = flag; }
+  // A budget of loop iterations (For, While) and macro calls: past it the script stops
+  // with an error at that point (-max_steps: a runaway script in a batch job). 0: none.
+  void setStepLimit(uint64_t steps) { stepLimit_ = steps ? steps : UINT64_MAX; }
+
+  // -sandbox DIR: every file a script reads or writes (Include, Merge, Save, Printf >,
+  // ListFromFile, ...) must lie inside `dir` (canonical, absolute); "" for none. Errors
+  // name the folder as `shown` (as the user gave it).
+  void setSandbox(std::string dir, std::string shown) {
+    sandbox_ = std::move(dir), sandboxShown_ = std::move(shown);
+  }
+  const std::string& sandbox() const { return sandbox_; }
+  // A file a script names (`what` says which command, for the error): resolved against
+  // the folder of `fromFile` (the running file by default); under a sandbox, a
+  // ScriptError unless it lies inside it.
+  std::string scriptPath(const std::string& path, const char* what) const {
+    return scriptPath(path, currentFile(), what);
+  }
+  std::string scriptPath(const std::string& path, const std::string& fromFile,
+                         const char* what) const;
 
   // Runs a chunk to its end. Throws ScriptError (with the location of the failing
   // instruction) or ScriptExit. The chunk is kept alive while macros refer to it.
@@ -121,6 +141,9 @@ class VM {
   uint32_t dynamicSlot(Value name);
   void callMacro(const std::string& name);
   [[noreturn]] void unknownVariable(uint32_t slot) const;
+  // Loop back edges and macro calls: an interrupt request or the step budget spent.
+  bool atCheckpoint() { return (interrupt_ && *interrupt_) || ++steps_ > stepLimit_; }
+  [[noreturn]] void stopAtCheckpoint() const;
   Value getScalar(uint32_t slot);
   Value getList(uint32_t slot) const;
   Value getIndex(uint32_t slot, const Value& index) const;
@@ -152,6 +175,8 @@ class VM {
   FileHook includeHook_, mergeHook_;
   NameFallback nameFallback_;
   const volatile std::sig_atomic_t* interrupt_ = nullptr;
+  uint64_t steps_ = 0, stepLimit_ = UINT64_MAX;
+  std::string sandbox_, sandboxShown_;
   std::vector<Frame> frames_;
   std::vector<Value> stack_;
   Value* sp_ = nullptr;
