@@ -64,6 +64,9 @@ find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
 # recombines triangles, mesh/quad). Its headers are in /usr/include: checked, not added.
 find_path(LEMON_GRAPH_INCLUDE_DIR lemon/matching.h REQUIRED)
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
+# Cairo (libcairo2-dev): the picture renderer's PNG, SVG, PDF and EPS surfaces (post/render).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # Material beside the project (spec, conformance corpus, benchmarks).
 # The environment variable GEOVM_SHARED_DIR overrides the default place (for checkouts

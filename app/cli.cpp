@@ -140,9 +140,15 @@ const std::vector<Flag>& flags() {
        [](CommandLine& cl, const Args& a, std::string&) { cl.output = a[0]; return true; }},
       {"-format", 1, "string", "Select output mesh format (Mesh.Format)",
        [](CommandLine& cl, const Args& a, std::string& err) {
+         if (isPictureFormat(a[0])) {  // a picture of the result (stdlib/print.h)
+           cl.format = a[0];
+           return true;
+         }
          auto opts = formatOptions(a[0]);
          if (!opts) {
-           err = fmt::format("unknown mesh format '{}' (valid formats: {})", a[0], formatNames());
+           err = fmt::format("unknown mesh format '{}' (valid formats: {}, and the pictures png, "
+                             "svg, pdf, eps)",
+                             a[0], formatNames());
            return false;
          }
          cl.format = a[0];
@@ -372,6 +378,10 @@ std::optional<std::vector<std::pair<std::string, double>>> formatOptions(const s
       return v;
     }
   return std::nullopt;
+}
+
+bool isPictureFormat(const std::string& name) {
+  return name == "png" || name == "svg" || name == "pdf" || name == "eps";
 }
 
 std::string formatNames() {

@@ -59,5 +59,7 @@ std::string validFlagList();
 // Mesh.MshFileVersion for the msh variants); nullopt for an unknown name.
 std::optional<std::vector<std::pair<std::string, double>>> formatOptions(const std::string& name);
 std::string formatNames();
+// -format png, svg, pdf, eps: a picture instead of a mesh file.
+bool isPictureFormat(const std::string& name);
 
 }  // namespace geovm

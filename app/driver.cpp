@@ -16,6 +16,7 @@
 #include "lang/parser.h"
 #include "lang/runner.h"
 #include "repl/repl.h"
+#include "stdlib/print.h"
 #include "stdlib/session.h"
 
 namespace geovm {
@@ -94,6 +95,8 @@ void runInputs(const CommandLine& cl, lang::Runner& runner, stdlib::Session& ses
 std::string outputPath(const CommandLine& cl, const stdlib::Session& session) {
   if (!cl.output.empty()) return cl.output;
   const std::string first = cl.files.empty() ? "untitled.geo" : cl.files[0];
+  if (isPictureFormat(cl.format))
+    return first.substr(0, first.size() - extensionOf(first).size()) + "." + cl.format;
   const std::string out = session.defaultOutputPath(first);
   if (extensionOf(out) != ".unknown") return out;
   return first.substr(0, first.size() - extensionOf(first).size()) + "." + cl.format;
@@ -104,7 +107,11 @@ int finishBatch(const CommandLine& cl, stdlib::Session& session, lang::Runner& r
   try {
     if (cl.meshDim >= 0) session.meshTo(cl.meshDim);
     if (cl.refine) runner.runString("RefineMesh;", "<-refine>");
-    session.save(outputPath(cl, session));
+    const std::string out = outputPath(cl, session);
+    if (stdlib::isPicturePath(out))
+      stdlib::printPicture(session, out);
+    else
+      session.save(out);
   } catch (const ScriptError& e) {
     log.error(e.what());
     return 1;
@@ -147,8 +154,15 @@ int runScripts(const CommandLine& cl, Log& log) {
     if (cl.dumpBytecode) return dumpBytecode(cl, runner);
     if (cl.showOptions) return showOptions(session);
     // A format geovm does not write is refused before anything runs.
-    if (!cl.exitAfterParse && (cl.meshDim >= 0 || cl.save) && !wantsRepl(cl))
-      session.checkWritable(outputPath(cl, session));
+    if (!cl.exitAfterParse && (cl.meshDim >= 0 || cl.save) && !wantsRepl(cl)) {
+      const std::string out = outputPath(cl, session);
+      if (stdlib::isUnsupportedPicturePath(out))
+        throw ScriptError(
+            fmt::format("'{}': this picture format is not supported (geovm "
+                        "prints PNG, SVG, PDF and EPS)",
+                        out));
+      if (!stdlib::isPicturePath(out)) session.checkWritable(out);
+    }
     runInputs(cl, runner, session);
   } catch (const ScriptError& e) {
     log.error(e.loc(), e.what());

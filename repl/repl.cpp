@@ -17,6 +17,7 @@
 #include "lang/lexer.h"
 #include "lang/parser.h"
 #include "repl/line_editor.h"
+#include "stdlib/print.h"
 #include "stdlib/session.h"
 
 namespace geovm::repl {
@@ -286,6 +287,7 @@ constexpr const char* kHelp =
     "  .entities          the model's entities and physical groups (and the mesh's size)\n"
     "  .mesh N            mesh the model up to dimension N\n"
     "  .save FILE         write the mesh (format from the extension or Mesh.Format)\n"
+    "  .print FILE        draw the model, mesh and views into a picture (.png .svg .pdf .eps)\n"
     "  .load FILE         run a script file here (like Include)\n"
     "  .bytecode CODE     show the bytecode CODE compiles to, without running it\n"
     "  .reset             start afresh: no variable, no entity, no mesh, default options\n"
@@ -320,6 +322,11 @@ bool Repl::dotCommand(const std::string& line) {
       session_.log.error(".save needs a file name");
     else
       return guarded([&] { session_.save(arg); });
+  } else if (cmd == ".print") {
+    if (arg.empty())
+      session_.log.error(".print needs a file name (.png, .svg, .pdf or .eps)");
+    else
+      return guarded([&] { stdlib::printPicture(session_, arg); });
   } else if (cmd == ".reset") {
     session_.clearModel();
     return execute("Delete Variables; Delete Options;");
@@ -377,7 +384,7 @@ std::vector<std::string> Repl::complete(std::string_view line, size_t start,
   if (insideString(line, start)) {
     c = fileCandidates(word);
   } else if (start == 0 && startsWith(word, ".")) {
-    for (auto n : {".help", ".vars", ".options", ".entities", ".mesh", ".save", ".load",
+    for (auto n : {".help", ".vars", ".options", ".entities", ".mesh", ".save", ".print", ".load",
                    ".bytecode", ".reset", ".quit"})
       add(n);
   } else if (word.find('.') != std::string_view::npos) {

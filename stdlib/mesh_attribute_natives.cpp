@@ -8,6 +8,7 @@
 
 #include "common/paths.h"
 #include "stdlib/model_binding.h"
+#include "stdlib/print.h"
 
 namespace geovm::stdlib {
 
@@ -274,16 +275,19 @@ Value Save(vm::VM& vm, Args a) {
   return {};
 }
 
-// `Print "file";`: as Gmsh, writes the file in the format of its extension; mesh
-// formats only (images need the graphics, which geovm does not have).
+// `Print "file";`: as Gmsh, writes the file in the format of its extension: a picture
+// (stdlib/print.h) or a mesh file.
 Value Print(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
   if (c.operands.size() != 1 || !c.operands.item(0).isStr())
     throw ScriptError("Print needs a file name");
   const std::string path = c.operands.item(0).str();
-  if (mesh::formatFromExtension(path) == mesh::Format::Unknown)
-    throw ScriptError(fmt::format("Print \"{}\": printing images is not implemented yet", path));
+  if (isPicturePath(path) || isUnsupportedPicturePath(path) ||
+      mesh::formatFromExtension(path) == mesh::Format::Unknown) {
+    printPicture(s, resolvePath(path, vm.currentFile()));
+    return {};
+  }
   mesh::WriteSettings w = writeSettings(s);
   w.format = 10;  // from the extension, whatever Mesh.Format says
   s.save(resolvePath(path, vm.currentFile()), w);

@@ -1,0 +1,185 @@
+// The z-buffer rasteriser for raster output: triangles filled with flat (lit) or
+// interpolated colours, then their edges, the segments and the points drawn on top with
+// a small depth bias (Gmsh offsets its polygons behind their edges the same way).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "post/render/render.h"
+#include "post/render/render_internal.h"
+
+namespace geovm::post::render {
+namespace {
+
+// Cairo's pixel (opaque, so premultiplication changes nothing) from a packed colour.
+inline uint32_t argb(uint32_t c) {
+  return 0xff000000u | uint32_t(red(c)) << 16 | uint32_t(green(c)) << 8 | uint32_t(blue(c));
+}
+
+inline uint32_t mix(uint32_t a, uint32_t b, uint32_t c, float wa, float wb, float wc) {
+  auto ch = [&](int sh) {
+    float v = wa * float(a >> sh & 255) + wb * float(b >> sh & 255) + wc * float(c >> sh & 255);
+    return uint32_t(std::clamp(int(v + 0.5f), 0, 255)) << sh;
+  };
+  return 0xff000000u | ch(16) | ch(8) | ch(0);
+}
+
+class ZBuffer {
+ public:
+  ZBuffer(Image& img) : img_(img), w_(img.width), h_(img.height) {
+    depth_.assign(size_t(w_) * size_t(h_), -std::numeric_limits<float>::infinity());
+  }
+
+  // Fills triangle abc (pixels x, y and depth z), colours already in Cairo's layout.
+  void triangle(const float* a, const float* b, const float* c, uint32_t ca, uint32_t cb,
+                uint32_t cc) {
+    float area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    if (area == 0 || !std::isfinite(area)) return;
+    int x0 = std::max(0, int(std::floor(std::min({a[0], b[0], c[0]}))));
+    int x1 = std::min(w_ - 1, int(std::ceil(std::max({a[0], b[0], c[0]}))));
+    int y0 = std::max(0, int(std::floor(std::min({a[1], b[1], c[1]}))));
+    int y1 = std::min(h_ - 1, int(std::ceil(std::max({a[1], b[1], c[1]}))));
+    if (x0 > x1 || y0 > y1) return;
+    const float inv = 1.f / area;
+    const bool flat = ca == cb && cb == cc;
+    // Barycentric weights of the pixel centre (x + 0.5, y + 0.5), stepped along x.
+    auto edge = [](const float* p, const float* q, float x, float y) {
+      return (q[0] - p[0]) * (y - p[1]) - (q[1] - p[1]) * (x - p[0]);
+    };
+    const float dwa = -(c[1] - b[1]) * inv, dwb = -(a[1] - c[1]) * inv;
+    for (int y = y0; y <= y1; ++y) {
+      float px = x0 + 0.5f, py = y + 0.5f;
+      float wa = edge(b, c, px, py) * inv, wb = edge(c, a, px, py) * inv;
+      float* zrow = &depth_[size_t(y) * size_t(w_)];
+      uint32_t* crow = &img_.pixels[size_t(y) * size_t(w_)];
+      for (int x = x0; x <= x1; ++x, wa += dwa, wb += dwb) {
+        float wc = 1.f - wa - wb;
+        if (wa < -1e-5f || wb < -1e-5f || wc < -1e-5f) continue;
+        float z = wa * a[2] + wb * b[2] + wc * c[2];
+        if (z < zrow[x]) continue;
+        zrow[x] = z;
+        crow[x] = flat ? ca : mix(ca, cb, cc, wa, wb, wc);
+      }
+    }
+  }
+
+  // A square brush of `width` pixels at (x, y), depth-tested.
+  void plot(int x, int y, float z, uint32_t c, int width) {
+    int lo = -(width - 1) / 2, hi = width / 2;
+    for (int j = y + lo; j <= y + hi; ++j) {
+      if (j < 0 || j >= h_) continue;
+      for (int i = x + lo; i <= x + hi; ++i) {
+        if (i < 0 || i >= w_) continue;
+        size_t k = size_t(j) * size_t(w_) + size_t(i);
+        if (z < depth_[k]) continue;
+        depth_[k] = z, img_.pixels[k] = c;
+      }
+    }
+  }
+
+  // The segment ab (pixels and depth) by steps of one pixel along its longer side.
+  void line(const float* a, const float* b, uint32_t ca, uint32_t cb, int width, float bias) {
+    float dx = b[0] - a[0], dy = b[1] - a[1];
+    if (!std::isfinite(dx) || !std::isfinite(dy)) return;
+    // Cull lines entirely outside the picture.
+    if (std::max(a[0], b[0]) < -width || std::min(a[0], b[0]) > w_ + width ||
+        std::max(a[1], b[1]) < -width || std::min(a[1], b[1]) > h_ + width)
+      return;
+    int n = int(std::ceil(std::max(std::fabs(dx), std::fabs(dy))));
+    n = std::max(n, 1);
+    const bool flat = ca == cb;
+    for (int k = 0; k <= n; ++k) {
+      float t = float(k) / float(n);
+      int x = int(std::floor(a[0] + t * dx)), y = int(std::floor(a[1] + t * dy));
+      float z = a[2] + t * (b[2] - a[2]) + bias;
+      plot(x, y, z, flat ? ca : mix(ca, cb, cb, 1 - t, t, 0), width);
+    }
+  }
+
+ private:
+  Image& img_;
+  int w_, h_;
+  std::vector<float> depth_;
+};
+
+}  // namespace
+
+uint32_t shade(uint32_t c, const double* n, const Lighting& l) {
+  double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (len == 0 || l.count == 0) return c;
+  double u[3] = {n[0] / len, n[1] / len, n[2] / len};
+  if (l.twoSide && u[2] < 0) u[0] = -u[0], u[1] = -u[1], u[2] = -u[2];
+  // OpenGL's default scene ambient (0.2) plus each light's ambient, diffuse, specular.
+  double diff = 0.2, spec = 0;
+  for (int i = 0; i < l.count; ++i) {
+    const double* d = l.dir[i];
+    double dl = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (dl == 0) continue;
+    double L[3] = {d[0] / dl, d[1] / dl, d[2] / dl};
+    double nl = u[0] * L[0] + u[1] * L[1] + u[2] * L[2];
+    diff += l.ambient;
+    if (nl <= 0) continue;
+    diff += l.diffuse * nl;
+    double h[3] = {L[0], L[1], L[2] + 1};  // the viewer is at infinity along +z
+    double hl = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+    double nh = (u[0] * h[0] + u[1] * h[1] + u[2] * h[2]) / hl;
+    if (nh > 0) spec += l.specular * l.shininess * std::pow(nh, l.exponent);
+  }
+  auto ch = [&](int v) { return std::clamp(int(v * diff + 255 * spec + 0.5), 0, 255); };
+  return pack(ch(red(c)), ch(green(c)), ch(blue(c)), alpha(c));
+}
+
+Image rasterize(const Scene& scene, const Camera& cam, const RenderSettings& s) {
+  Image img;
+  img.width = cam.width(), img.height = cam.height();
+  img.pixels.resize(size_t(img.width) * size_t(img.height));
+  fillBackground(img, s);
+  ZBuffer zb(img);
+
+  // Depth bias for what lies on the faces: a small fraction of the scene's depth.
+  float zmin = std::numeric_limits<float>::infinity(), zmax = -zmin;
+  std::vector<float> proj(scene.tris.size() * 9);
+  for (size_t i = 0; i < scene.tris.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      float* q = &proj[9 * i + 3 * size_t(k)];
+      cam.project(scene.tris[i].p[k], q);
+      zmin = std::min(zmin, q[2]), zmax = std::max(zmax, q[2]);
+    }
+  const float bias = zmax > zmin ? 2e-3f * (zmax - zmin) : 1e-6f;
+
+  for (size_t i = 0; i < scene.tris.size(); ++i) {
+    const Tri& t = scene.tris[i];
+    if (!t.filled) continue;
+    const float* q = &proj[9 * i];
+    uint32_t c[3] = {t.c[0], t.c[1], t.c[2]};
+    if (t.lit) {
+      double n[3];
+      faceNormal(t, cam, n);
+      for (int k = 0; k < 3; ++k) c[k] = shade(c[k], n, s.light);
+    }
+    zb.triangle(q, q + 3, q + 6, argb(c[0]), argb(c[1]), argb(c[2]));
+  }
+  const int ew = std::max(1, int(std::lround(s.edgeWidth)));
+  for (size_t i = 0; i < scene.tris.size(); ++i) {
+    const Tri& t = scene.tris[i];
+    if (!t.edges) continue;
+    const float* q = &proj[9 * i];
+    uint32_t ec = argb(t.edgeColor);
+    for (int k = 0; k < 3; ++k)
+      if (t.edges >> k & 1) zb.line(q + 3 * k, q + 3 * ((k + 1) % 3), ec, ec, ew, bias);
+  }
+  for (const Seg& g : scene.segs) {
+    float a[3], b[3];
+    cam.project(g.p[0], a), cam.project(g.p[1], b);
+    zb.line(a, b, argb(g.c[0]), argb(g.c[1]), std::max(1, int(std::lround(g.width))), 2 * bias);
+  }
+  for (const Dot& d : scene.dots) {
+    float a[3];
+    cam.project(d.p, a);
+    zb.plot(int(std::floor(a[0])), int(std::floor(a[1])), a[2] + 3 * bias, argb(d.c),
+            std::max(1, int(std::lround(d.size))));
+  }
+  return img;
+}
+
+}  // namespace geovm::post::render

@@ -1,0 +1,445 @@
+// Views as scene primitives (view_scene.h). Each list element is read as Gmsh stores
+// it (x of the nodes, then y, then z, then the values step by step, node by node,
+// component by component); only the corner nodes of second-order elements are drawn.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "post/render/view_scene.h"
+
+namespace geovm::post::render {
+namespace {
+
+// Faces of the volume shapes as corner lists (-1 ends a triangle).
+const int kVolFaces[4][6][4] = {
+    {{0, 2, 1, -1}, {0, 1, 3, -1}, {0, 3, 2, -1}, {1, 2, 3, -1}},
+    {{0, 3, 2, 1}, {0, 1, 5, 4}, {0, 4, 7, 3}, {1, 2, 6, 5}, {2, 3, 7, 6}, {4, 5, 6, 7}},
+    {{0, 2, 1, -1}, {3, 4, 5, -1}, {0, 1, 4, 3}, {0, 3, 5, 2}, {1, 2, 5, 4}},
+    {{0, 3, 2, 1}, {0, 1, 4, -1}, {1, 2, 4, -1}, {2, 3, 4, -1}, {3, 0, 4, -1}}};
+const int kVolFaceCount[4] = {4, 6, 5, 5};
+
+std::string formatValue(const std::string& f, double v) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, f.c_str(), v);
+  return buf;
+}
+
+struct Vertex {
+  float p[3];
+  double v;
+};
+
+class ViewBuilder {
+ public:
+  ViewBuilder(Scene& sc, const ViewDrawSettings& s, double lo, double hi, double pixel, double vmax)
+      : sc_(sc), s_(s), lo_(lo), hi_(hi), pixel_(pixel), vmax_(vmax) {
+    if (s_.colorTable.empty()) table_ = colorMap(2);
+  }
+
+  const std::vector<uint32_t>& table() const {
+    return s_.colorTable.empty() ? table_ : s_.colorTable;
+  }
+
+  // Gmsh's colour of value v over the whole table, or (nb > 0) of interval i of nb.
+  uint32_t colorOf(double v) const {
+    const auto& t = table();
+    if (t.size() == 1) return t[0];
+    int i = hi_ == lo_ ? int(t.size()) / 2 : int((v - lo_) * double(t.size() - 1) / (hi_ - lo_));
+    return t[size_t(std::clamp(i, 0, int(t.size()) - 1))];
+  }
+  uint32_t intervalColor(int i, int nb) const {
+    const auto& t = table();
+    int k = nb == 1 ? int(t.size()) / 2 : int(i / double(nb - 1) * double(t.size() - 1) + 0.5);
+    return t[size_t(std::clamp(k, 0, int(t.size()) - 1))];
+  }
+  double isoValue(int i, int n) const {
+    if (n == 1) return 0.5 * (lo_ + hi_);
+    if (i == 0) return lo_;
+    if (i == n - 1) return hi_;
+    return lo_ + i * (hi_ - lo_) / (n - 1.);
+  }
+  bool outside(double v) const {
+    return !s_.saturate &&
+           (v < lo_ - 1e-12 * std::fabs(hi_ - lo_) || v > hi_ + 1e-12 * std::fabs(hi_ - lo_));
+  }
+  double clampV(double v) const { return s_.saturate ? std::clamp(v, lo_, hi_) : v; }
+
+  void tri(const Vertex& a, const Vertex& b, const Vertex& c, uint32_t ca, uint32_t cb,
+           uint32_t cc) {
+    Tri t;
+    std::copy(a.p, a.p + 3, t.p[0]), std::copy(b.p, b.p + 3, t.p[1]),
+        std::copy(c.p, c.p + 3, t.p[2]);
+    t.c[0] = ca, t.c[1] = cb, t.c[2] = cc;
+    t.lit = s_.light;
+    sc_.tris.push_back(t);
+  }
+
+  // A scalar polygon (3 or 4 corners, fanned from the first).
+  void polygon(const Vertex* v, int n) {
+    for (int k = 0; k + 2 < n; ++k) triangle(v[0], v[k + 1], v[k + 2]);
+  }
+
+  void triangle(const Vertex& a, const Vertex& b, const Vertex& c) {
+    switch (s_.intervalsType) {
+      case 1: isoLines(a, b, c); break;
+      case 3: bands(a, b, c); break;
+      case 4: break;  // numbers: one per element (see numeric)
+      default:
+        if (outside(a.v) && outside(b.v) && outside(c.v)) return;
+        tri(a, b, c, colorOf(clampV(a.v)), colorOf(clampV(b.v)), colorOf(clampV(c.v)));
+    }
+  }
+
+  // The part of abc where lo <= value <= hi, fanned (Sutherland-Hodgman on the value).
+  void bands(const Vertex& a, const Vertex& b, const Vertex& c) {
+    const int n = std::max(1, s_.nbIso);
+    for (int k = 0; k < n; ++k) {
+      double v0 = lo_ + k * (hi_ - lo_) / n, v1 = lo_ + (k + 1) * (hi_ - lo_) / n;
+      if (s_.saturate && k == 0) v0 = -1e300;
+      if (s_.saturate && k == n - 1) v1 = 1e300;
+      std::vector<Vertex> poly = {a, b, c};
+      poly = clip(poly, v0, true);
+      poly = clip(poly, v1, false);
+      if (poly.size() < 3) continue;
+      uint32_t col = intervalColor(k, n);
+      for (size_t i = 1; i + 1 < poly.size(); ++i)
+        tri(poly[0], poly[i], poly[i + 1], col, col, col);
+    }
+  }
+
+  static Vertex lerp(const Vertex& a, const Vertex& b, double iso) {
+    double t = (iso - a.v) / (b.v - a.v);
+    Vertex r;
+    for (int i = 0; i < 3; ++i) r.p[i] = float(a.p[i] + t * (b.p[i] - a.p[i]));
+    r.v = iso;
+    return r;
+  }
+
+  // Keeps value >= iso (above) or <= iso.
+  static std::vector<Vertex> clip(const std::vector<Vertex>& in, double iso, bool above) {
+    std::vector<Vertex> out;
+    auto inside = [&](const Vertex& v) { return above ? v.v >= iso : v.v <= iso; };
+    for (size_t i = 0; i < in.size(); ++i) {
+      const Vertex &p = in[i], &q = in[(i + 1) % in.size()];
+      if (inside(p)) out.push_back(p);
+      if (inside(p) != inside(q)) out.push_back(lerp(p, q, iso));
+    }
+    return out;
+  }
+
+  void isoLines(const Vertex& a, const Vertex& b, const Vertex& c) {
+    const int n = std::max(1, s_.nbIso);
+    const Vertex* v[3] = {&a, &b, &c};
+    for (int k = 0; k < n; ++k) {
+      double iso = isoValue(k, n);
+      Vertex pts[3];
+      int m = 0;
+      for (int e = 0; e < 3 && m < 2; ++e) {
+        const Vertex &p = *v[e], &q = *v[(e + 1) % 3];
+        if ((p.v < iso) != (q.v < iso)) pts[m++] = lerp(p, q, iso);
+      }
+      if (m == 2) seg(pts[0].p, pts[1].p, intervalColor(k, n), s_.lineWidth);
+    }
+  }
+
+  void seg(const float* a, const float* b, uint32_t c, float w) {
+    Seg g;
+    std::copy(a, a + 3, g.p[0]), std::copy(b, b + 3, g.p[1]);
+    g.c[0] = g.c[1] = c;
+    g.width = w;
+    sc_.segs.push_back(g);
+  }
+
+  void line(const Vertex& a, const Vertex& b) {
+    if (s_.intervalsType == 1 || s_.intervalsType == 3) {
+      // Iso-values on a line: the pieces of each band (filled) or points at the values.
+      const int n = std::max(1, s_.nbIso);
+      for (int k = 0; k < n; ++k) {
+        double v0 = lo_ + k * (hi_ - lo_) / n, v1 = lo_ + (k + 1) * (hi_ - lo_) / n;
+        double t0 = (v0 - a.v) / (b.v - a.v), t1 = (v1 - a.v) / (b.v - a.v);
+        if (b.v == a.v) t0 = a.v >= v0 && a.v <= v1 ? 0 : 2, t1 = 1;
+        if (t0 > t1) std::swap(t0, t1);
+        t0 = std::max(t0, 0.), t1 = std::min(t1, 1.);
+        if (t0 >= t1) continue;
+        float p[3], q[3];
+        for (int i = 0; i < 3; ++i)
+          p[i] = float(a.p[i] + t0 * (b.p[i] - a.p[i])),
+          q[i] = float(a.p[i] + t1 * (b.p[i] - a.p[i]));
+        seg(p, q, intervalColor(k, n), s_.lineWidth);
+      }
+      return;
+    }
+    if (s_.intervalsType == 4) return;
+    if (outside(a.v) && outside(b.v)) return;
+    Seg g;
+    std::copy(a.p, a.p + 3, g.p[0]), std::copy(b.p, b.p + 3, g.p[1]);
+    g.c[0] = colorOf(clampV(a.v)), g.c[1] = colorOf(clampV(b.v));
+    g.width = s_.lineWidth;
+    sc_.segs.push_back(g);
+  }
+
+  void point(const Vertex& a) {
+    if (s_.intervalsType == 4 || outside(a.v)) return;
+    Dot d;
+    std::copy(a.p, a.p + 3, d.p);
+    d.c = colorOf(clampV(a.v));
+    d.size = s_.pointSize;
+    sc_.dots.push_back(d);
+  }
+
+  void number(const Vertex* v, int n) {
+    Label l;
+    double m = 0;
+    for (int i = 0; i < n; ++i) {
+      m += v[i].v;
+      for (int k = 0; k < 3; ++k) l.p[k] += v[i].p[k] / float(n);
+    }
+    l.world = true;
+    l.text = formatValue(s_.format, m / n);
+    l.color = colorOf(clampV(m / n));
+    l.align = 7;
+    l.size = 12;
+    sc_.labels.push_back(l);
+  }
+
+  // An arrow of vector u (model units) from p, sized in pixels by its norm.
+  void arrow(const float* p, const double* u) {
+    double norm = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    if (norm == 0 || outside(norm)) return;
+    double px = vmax_ > 0 ? s_.arrowSizeMin + (s_.arrowSizeMax - s_.arrowSizeMin) * norm / vmax_
+                          : s_.arrowSizeMax;
+    double len = px * pixel_;
+    float q[3], h1[3], h2[3];
+    double d[3] = {u[0] / norm, u[1] / norm, u[2] / norm};
+    // A side direction for the head: perpendicular to d, in the plane of d and z (or x).
+    double side[3] = {-d[1], d[0], 0};
+    double sl = std::hypot(side[0], side[1]);
+    if (sl < 1e-6) side[0] = 1, side[1] = 0, sl = 1;
+    for (int i = 0; i < 3; ++i) {
+      q[i] = float(p[i] + len * d[i]);
+      double back = p[i] + 0.7 * len * d[i];
+      h1[i] = float(back + 0.12 * len * side[i] / sl);
+      h2[i] = float(back - 0.12 * len * side[i] / sl);
+    }
+    uint32_t c = colorOf(clampV(norm));
+    seg(p, q, c, s_.lineWidth);
+    Tri t;
+    std::copy(q, q + 3, t.p[0]), std::copy(h1, h1 + 3, t.p[1]), std::copy(h2, h2 + 3, t.p[2]);
+    t.c[0] = t.c[1] = t.c[2] = c;
+    t.lit = false;
+    sc_.tris.push_back(t);
+  }
+
+ private:
+  Scene& sc_;
+  const ViewDrawSettings& s_;
+  std::vector<uint32_t> table_;
+  double lo_, hi_, pixel_, vmax_;
+};
+
+// The scalar or vector of node `k` of element `e` at step `step` of list `l`.
+struct ElementReader {
+  const ElementList& list;
+  int corners, nodes, comp, steps;
+  const double* elem(size_t i) const { return &list.data[i * size_t(list.stride)]; }
+  void position(const double* e, int k, float* p) const {
+    for (int d = 0; d < 3; ++d) p[d] = float(e[d * nodes + k]);
+  }
+  const double* value(const double* e, int step, int k) const {
+    return e + 3 * nodes + (size_t(step) * size_t(nodes) + size_t(k)) * size_t(comp);
+  }
+};
+
+void addList(ViewBuilder& b, const ListData& data, int l, const ViewDrawSettings& s) {
+  const ElementList& list = data.lists[size_t(l)];
+  if (list.count == 0 || list.stride == 0) return;
+  const Shape shape = listShape(l);
+  const int comp = listComponents(l);
+  const int nodes = list.nodes, corners = shapeNodes(shape, false);
+  const int steps = (list.stride - 3 * nodes) / (nodes * comp);
+  if (steps <= 0) return;
+  const int step = std::clamp(s.timeStep, 0, steps - 1);
+  ElementReader r{list, corners, nodes, comp, steps};
+  for (size_t i = 0; i < list.count; ++i) {
+    const double* e = r.elem(i);
+    Vertex v[8];
+    for (int k = 0; k < corners; ++k) {
+      r.position(e, k, v[k].p);
+      v[k].v = scalarOf(comp, r.value(e, step, k));
+    }
+    if (comp == 3) {  // vectors: an arrow at the barycentre (View.GlyphLocation 1)
+      float c[3] = {0, 0, 0};
+      double u[3] = {0, 0, 0};
+      for (int k = 0; k < corners; ++k)
+        for (int d = 0; d < 3; ++d)
+          c[d] += v[k].p[d] / float(corners), u[d] += r.value(e, step, k)[d] / corners;
+      b.arrow(c, u);
+      continue;
+    }
+    if (s.intervalsType == 4 && shape != kPoint) {
+      b.number(v, corners);
+      continue;
+    }
+    switch (shape) {
+      case kPoint: s.intervalsType == 4 ? b.number(v, 1) : b.point(v[0]); break;
+      case kLine: b.line(v[0], v[1]); break;
+      case kTriangle: b.polygon(v, 3); break;
+      case kQuadrangle: b.polygon(v, 4); break;
+      default: {
+        int vol = int(shape) - int(kTetrahedron);
+        for (int f = 0; f < kVolFaceCount[vol]; ++f) {
+          const int* idx = kVolFaces[vol][f];
+          Vertex fv[4];
+          int n = idx[3] < 0 ? 3 : 4;
+          for (int k = 0; k < n; ++k) fv[k] = v[idx[k]];
+          b.polygon(fv, n);
+        }
+      }
+    }
+  }
+}
+
+// The string of text item `i` for time step `step` (the last one when it has fewer).
+std::string textOf(const TextList& t, int stride, size_t i, int step) {
+  size_t begin = size_t(t.data[i * size_t(stride) + size_t(stride) - 1]);
+  size_t end = i + 1 < t.count ? size_t(t.data[(i + 1) * size_t(stride) + size_t(stride) - 1])
+                               : t.chars.size();
+  std::vector<std::string> strs;
+  std::string cur;
+  for (size_t k = begin; k < end && k < t.chars.size(); ++k) {
+    if (t.chars[k] == '\0') {
+      strs.push_back(cur), cur.clear();
+    } else {
+      cur += t.chars[k];
+    }
+  }
+  if (strs.empty()) return "";
+  return strs[size_t(std::clamp(step, 0, int(strs.size()) - 1))];
+}
+
+void addTexts(Scene& sc, const ListData& data, const ViewDrawSettings& s, int width, int height) {
+  for (size_t i = 0; i < data.text2d.count; ++i) {
+    const double* d = &data.text2d.data[i * 4];
+    Label l;
+    l.text = textOf(data.text2d, 4, i, s.timeStep);
+    if (l.text.rfind("file://", 0) == 0) continue;  // images are not drawn
+    // Gmsh's 2D coordinates: negative x from the right, negative y from the bottom,
+    // above 99999 centred; y from the top otherwise.
+    double x = d[0], y = d[1];
+    x = x < 0 ? width + x : x > 99999 ? width / 2. : x;
+    y = y < 0 ? height + y : y > 99999 ? height / 2. : y;
+    unsigned bits = unsigned(d[2]);
+    l.x = x, l.y = y;
+    l.size = (bits & 0xff) ? double(bits & 0xff) : 15.;
+    l.align = int(bits >> 16 & 0xff);
+    l.color = s.text2dColor;
+    sc.labels.push_back(l);
+  }
+  for (size_t i = 0; i < data.text3d.count; ++i) {
+    const double* d = &data.text3d.data[i * 5];
+    Label l;
+    l.text = textOf(data.text3d, 5, i, s.timeStep);
+    l.world = true;
+    for (int k = 0; k < 3; ++k) l.p[k] = float(d[k]);
+    unsigned bits = unsigned(d[3]);
+    l.size = (bits & 0xff) ? double(bits & 0xff) : 15.;
+    l.align = int(bits >> 16 & 0xff);
+    l.color = s.text3dColor;
+    sc.labels.push_back(l);
+  }
+}
+
+void addScaleBar(Scene& sc, const ViewBuilder& b, const ListData& data, const std::string& name,
+                 const ViewDrawSettings& s, double lo, double hi, int index, int count, int width,
+                 int height) {
+  // Gmsh's automatic horizontal scales: one centred at the bottom, half the width; two
+  // per row otherwise, rows going up.
+  ColorBar bar;
+  const double barH = 16, ysep = 20, tic = 10, fontH = 18;
+  if (count == 1) {
+    bar.w = width / 2., bar.x = width / 2. - bar.w / 2., bar.y = height - ysep - barH;
+  } else {
+    double xsep = width / 10. + 10;
+    bar.w = std::max(20., (width - 4 * xsep) / 2.);
+    bar.x = width / 2. - (index % 2 ? -xsep / 1.5 : bar.w + xsep / 1.5);
+    bar.y = height - ysep - barH - (index / 2) * (barH + tic + 2 * fontH + ysep);
+  }
+  bar.h = barH;
+  bar.textColor = s.textColor;
+  const int n = std::max(1, s.nbIso);
+  if (s.intervalsType == 2) {
+    bar.colors = b.table();
+  } else {
+    for (int i = 0; i < n; ++i) bar.colors.push_back(b.intervalColor(i, n));
+    bar.discrete = true;
+  }
+  // The values: nbIso + 1 at the band limits (continuous, filled, numeric), nbIso at
+  // the band middles (iso-lines), fewer when the bar is too narrow.
+  int nbv = n;
+  const double maxw = 9 * 7.5;  // the width of "-0.000314" at 15 pixels
+  if (bar.w < nbv * maxw) nbv = bar.w < 2 * maxw ? 1 : 2;
+  if (s.intervalsType != 1) {
+    for (int i = 0; i <= nbv; ++i) {
+      double v = i == 0 ? lo : i == nbv ? hi : lo + i * (hi - lo) / nbv;
+      bar.ticks.push_back({double(i) / nbv, formatValue(s.format, v)});
+    }
+  } else {
+    for (int i = 0; i < nbv; ++i) {
+      double v = nbv == 1 ? 0.5 * (lo + hi) : lo + i * (hi - lo) / (nbv - 1);
+      bar.ticks.push_back({(i + 0.5) / nbv, formatValue(s.format, v)});
+    }
+  }
+  bar.title = name;
+  const bool several = data.numTimeSteps > 1;
+  if (s.showTime == 1 || ((s.showTime == 2 || s.showTime == 3) && several)) {
+    double t = size_t(s.timeStep) < data.time.size() ? data.time[size_t(s.timeStep)] : 0;
+    bar.title += s.showTime == 3 && several ? " (" + std::to_string(s.timeStep) + ")"
+                                            : " (" + formatValue(s.format, t) + ")";
+  }
+  sc.bars.push_back(bar);
+}
+
+}  // namespace
+
+std::vector<uint32_t> colorMap(int number, int size) {
+  std::vector<uint32_t> t(size_t(std::max(1, size)));
+  for (size_t i = 0; i < t.size(); ++i) {
+    double s = t.size() > 1 ? double(i) / double(t.size() - 1) : 0.;
+    if (number == 0) {
+      t[i] = pack(0, 0, 0);
+    } else if (number == 9) {
+      int g = int(s * 255);
+      t[i] = pack(g, g, g);
+    } else {
+      // The matlab-like "jet": blue, cyan, yellow, red, in 128 steps.
+      double x = s * 128;
+      double r = x <= 46 ? 0 : x >= 111 ? 1 - (x - 111) / 32 : x >= 78 ? 1 : (x - 46) / 32;
+      double g = x <= 14 || x >= 111 ? 0 : x >= 79 ? (111 - x) / 32 : x <= 46 ? (x - 14) / 32 : 1;
+      double b = x >= 79 ? 0 : x >= 47 ? (79 - x) / 32 : x <= 14 ? (x - 14) / 32 + 1 : 1;
+      t[i] = pack(int(r * 255), int(g * 255), int(b * 255));
+    }
+  }
+  return t;
+}
+
+void extendByView(Scene& scene, const ListData& data) {
+  if (data.bbox.empty()) return;
+  scene.extend(data.bbox.min), scene.extend(data.bbox.max);
+}
+
+void addView(Scene& scene, const ListData& data, const std::string& name, const ViewDrawSettings& s,
+             double pixel, int barIndex, int bars, int width, int height) {
+  double lo = data.min, hi = data.max;
+  if (s.rangeType == 2) {
+    lo = s.customMin, hi = s.customMax;
+  } else if (s.rangeType == 3 && size_t(s.timeStep) < data.stepMin.size()) {
+    lo = data.stepMin[size_t(s.timeStep)], hi = data.stepMax[size_t(s.timeStep)];
+  }
+  ViewBuilder b(scene, s, lo, hi, pixel, std::max(std::fabs(data.min), std::fabs(data.max)));
+  for (int l = 0; l < kNumLists; ++l) addList(b, data, l, s);
+  if (s.drawStrings) addTexts(scene, data, s, width, height);
+  if (s.showScale && data.numElements() > 0)
+    addScaleBar(scene, b, data, name, s, lo, hi, barIndex, bars, width, height);
+}
+
+}  // namespace geovm::post::render

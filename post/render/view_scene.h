@@ -1,0 +1,46 @@
+// Post-processing views as scene primitives, with Gmsh's View.* display options:
+// scalar elements as continuous colours, filled iso-value bands, iso-lines or numbers
+// (View.IntervalsType 2, 3, 1, 4) through the colour table (View.ColorTable, or the
+// colour map View.ColormapNumber), vectors as arrows coloured by their norm, tensors by
+// their von Mises value, 2D and 3D texts (T2, T3), and the scale bar (View.ShowScale).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "post/render/scene.h"
+#include "post/views/list_data.h"
+
+namespace geovm::post::render {
+
+struct ViewDrawSettings {
+  int intervalsType = 2;  // 1 iso-lines, 2 continuous, 3 filled iso, 4 numeric
+  int nbIso = 10;
+  int rangeType = 1;  // 1 the view's range, 2 custom, 3 the step's range
+  double customMin = 0, customMax = 0;
+  bool saturate = false;
+  int timeStep = 0;
+  std::vector<uint32_t> colorTable;  // packed colours, min to max (see colorMap)
+  bool showScale = true;
+  std::string format = "%.3g";
+  bool light = true;
+  float lineWidth = 1, pointSize = 3;
+  double arrowSizeMax = 60, arrowSizeMin = 0;  // pixels
+  bool drawStrings = true;
+  uint32_t text2dColor = pack(0, 0, 0), text3dColor = pack(0, 0, 0), textColor = pack(0, 0, 0);
+  int showTime = 3;  // 0 never, 1 always, 2 if several steps (non-zero time), 3 if several steps
+};
+
+// Gmsh's colour maps (View.ColormapNumber) with `size` colours: 0 black, 2 "jet"
+// (the default), 9 grey; other numbers take jet.
+std::vector<uint32_t> colorMap(int number, int size = 255);
+
+// Adds view `data` (named `name`) drawn with `s`; `pixel` is the size of a pixel in
+// model units (arrows are sized in pixels). `barIndex`/`bars` place its scale bar
+// among the others, as Gmsh's automatic horizontal scales; the picture is width x height.
+void addView(Scene& scene, const ListData& data, const std::string& name, const ViewDrawSettings& s,
+             double pixel, int barIndex, int bars, int width, int height);
+// Extends the scene's box by the view's elements (before the camera is made).
+void extendByView(Scene& scene, const ListData& data);
+
+}  // namespace geovm::post::render

@@ -1,0 +1,231 @@
+// Pictures of the session (print.h): the one place where the General.*, Geometry.*,
+// Mesh.*, View.* and Print.* display options meet the renderer's settings structs.
+#include "stdlib/print.h"
+
+#include <fmt/format.h>
+
+#include "common/source_loc.h"
+#include "post/render/mesh_scene.h"
+#include "post/render/quality_scene.h"
+#include "post/render/render.h"
+#include "post/render/view_scene.h"
+#include "stdlib/session.h"
+
+namespace geovm::stdlib {
+namespace {
+
+namespace r = post::render;
+
+double num(const Session& s, const std::string& name) { return s.options.number(name); }
+uint32_t col(const Session& s, const std::string& name) { return s.options.color(name); }
+double viewNum(const Session& s, int view, const char* name) {
+  return s.options.get(s.options.find(name), view).num();
+}
+
+const char* const kCarousel[20] = {"Zero",    "One",     "Two",       "Three",    "Four",
+                                   "Five",    "Six",     "Seven",     "Eight",    "Nine",
+                                   "Ten",     "Eleven",  "Twelve",    "Thirteen", "Fourteen",
+                                   "Fifteen", "Sixteen", "Seventeen", "Eighteen", "Nineteen"};
+
+r::CameraSettings cameraSettings(const Session& s, const r::Scene& sc, int w, int h) {
+  r::CameraSettings c;
+  for (int i = 0; i < 3; ++i) {
+    c.min[i] = sc.empty() ? -1 : sc.min[i];
+    c.max[i] = sc.empty() ? 1 : sc.max[i];
+  }
+  static const char* const axes = "XYZ";
+  c.trackball = num(s, "General.Trackball") != 0;
+  for (int i = 0; i < 4; ++i)
+    c.quaternion[i] = num(s, fmt::format("General.TrackballQuaternion{}", i));
+  for (int i = 0; i < 3; ++i) {
+    c.rotation[i] = num(s, fmt::format("General.Rotation{}", axes[i]));
+    c.scale[i] = num(s, fmt::format("General.Scale{}", axes[i]));
+    c.translation[i] = num(s, fmt::format("General.Translation{}", axes[i]));
+    c.rotationCenter[i] = num(s, fmt::format("General.RotationCenter{}", axes[i]));
+  }
+  c.rotationCenterCg = num(s, "General.RotationCenterGravity") != 0;
+  c.borderFactor = num(s, "General.DisplayBorderFactor");
+  c.tolerance = num(s, "Geometry.Tolerance");
+  c.width = w, c.height = h;
+  return c;
+}
+
+r::RenderSettings renderSettings(const Session& s, r::ImageFormat f) {
+  r::RenderSettings o;
+  o.format = f;
+  o.light.count = 0;
+  for (int i = 0; i < 6; ++i) {
+    if (num(s, fmt::format("General.Light{}", i)) == 0) continue;
+    double* d = o.light.dir[o.light.count++];
+    d[0] = num(s, fmt::format("General.Light{}X", i));
+    d[1] = num(s, fmt::format("General.Light{}Y", i));
+    d[2] = num(s, fmt::format("General.Light{}Z", i));
+  }
+  o.light.ambient = r::red(col(s, "General.Color.AmbientLight")) / 255.;
+  o.light.diffuse = r::red(col(s, "General.Color.DiffuseLight")) / 255.;
+  o.light.specular = r::red(col(s, "General.Color.SpecularLight")) / 255.;
+  o.light.shininess = num(s, "General.Shininess");
+  o.light.exponent = num(s, "General.ShininessExponent");
+  o.light.twoSide = num(s, "Mesh.LightTwoSide") != 0;
+  o.background = col(s, "General.Color.Background");
+  o.gradient = col(s, "General.Color.BackgroundGradient");
+  o.gradientType = int(num(s, "General.BackgroundGradient"));
+  o.drawBackground = num(s, "Print.Background") != 0;
+  o.drawText = num(s, "Print.Text") != 0;
+  o.edgeWidth = float(num(s, "Mesh.LineWidth"));
+  return o;
+}
+
+r::HiddenFn hiddenFn(const Session& s) {
+  return [&s](int dim, int tag) { return s.tables.visibility.hidden(dim, tag); };
+}
+
+r::MeshDrawSettings meshSettings(const Session& s) {
+  r::MeshDrawSettings m;
+  m.nodes = num(s, "Mesh.Nodes") != 0;
+  m.lines = num(s, "Mesh.Lines") != 0;
+  m.surfaceFaces = num(s, "Mesh.SurfaceFaces") != 0;
+  m.surfaceEdges = num(s, "Mesh.SurfaceEdges") != 0;
+  m.volumeFaces = num(s, "Mesh.VolumeFaces") != 0;
+  m.volumeEdges = num(s, "Mesh.VolumeEdges") != 0;
+  m.colorCarousel = int(num(s, "Mesh.ColorCarousel"));
+  for (int i = 0; i < 20; ++i) m.carousel[i] = col(s, std::string("Mesh.Color.") + kCarousel[i]);
+  m.nodeColor = col(s, "Mesh.Color.Nodes");
+  m.lineColor = col(s, "Mesh.Color.Lines");
+  static const char* const types[8] = {"Nodes",      "Lines",    "Triangles", "Quadrangles",
+                                       "Tetrahedra", "Pyramids", "Prisms",    "Hexahedra"};
+  // mesh::Family order: Point, Line, Triangle, Quadrangle, Tetrahedron, Pyramid, Prism, Hexahedron.
+  for (int i = 0; i < 8; ++i) m.typeColor[i] = col(s, std::string("Mesh.Color.") + types[i]);
+  m.foreground = col(s, "General.Color.Foreground");
+  m.light = num(s, "Mesh.Light") != 0;
+  m.nodeSize = float(num(s, "Mesh.NodeSize"));
+  m.lineWidth = float(num(s, "Mesh.LineWidth"));
+  const int clip = int(num(s, "Mesh.Clip"));
+  for (int i = 0; i < 6; ++i)
+    if (clip >> i & 1) {
+      std::array<double, 4> p;
+      for (int k = 0; k < 4; ++k)
+        p[size_t(k)] = num(s, fmt::format("General.Clip{}{}", i, "ABCD"[k]));
+      m.clip.push_back(p);
+    }
+  m.hidden = hiddenFn(s);
+  return m;
+}
+
+r::GeometryDrawSettings geometrySettings(const Session& s) {
+  r::GeometryDrawSettings g;
+  g.points = num(s, "Geometry.Points") != 0;
+  g.curves = num(s, "Geometry.Curves") != 0;
+  g.surfaces = num(s, "Geometry.Surfaces") != 0;
+  g.pointColor = col(s, "Geometry.Color.Points");
+  g.curveColor = col(s, "Geometry.Color.Curves");
+  g.surfaceColor = col(s, "Geometry.Color.Surfaces");
+  g.pointSize = float(num(s, "Geometry.PointSize"));
+  g.curveWidth = float(num(s, "Geometry.CurveWidth"));
+  g.light = num(s, "Geometry.Light") != 0;
+  g.curveSamples = std::max(2, int(num(s, "Geometry.NumSubEdges")));
+  g.hidden = hiddenFn(s);
+  return g;
+}
+
+r::ViewDrawSettings viewSettings(const Session& s, int i) {
+  r::ViewDrawSettings v;
+  v.intervalsType = int(viewNum(s, i, "View.IntervalsType"));
+  v.nbIso = int(viewNum(s, i, "View.NbIso"));
+  v.rangeType = int(viewNum(s, i, "View.RangeType"));
+  v.customMin = viewNum(s, i, "View.CustomMin");
+  v.customMax = viewNum(s, i, "View.CustomMax");
+  v.saturate = viewNum(s, i, "View.SaturateValues") != 0;
+  v.timeStep = int(viewNum(s, i, "View.TimeStep"));
+  v.colorTable = s.views[i].colorTable;
+  if (v.colorTable.empty()) v.colorTable = r::colorMap(int(viewNum(s, i, "View.ColormapNumber")));
+  v.showScale = viewNum(s, i, "View.ShowScale") != 0;
+  v.format = s.options.get(s.options.find("View.Format"), i).str();
+  v.light = viewNum(s, i, "View.Light") != 0;
+  v.lineWidth = float(viewNum(s, i, "View.LineWidth"));
+  v.pointSize = float(viewNum(s, i, "View.PointSize"));
+  v.arrowSizeMax = viewNum(s, i, "View.ArrowSizeMax");
+  v.arrowSizeMin = viewNum(s, i, "View.ArrowSizeMin");
+  v.drawStrings = viewNum(s, i, "View.DrawStrings") != 0;
+  v.text2dColor = s.options.get(s.options.find("View.Color.Text2D"), i).num();
+  v.text3dColor = s.options.get(s.options.find("View.Color.Text3D"), i).num();
+  v.textColor = col(s, "General.Color.Text");
+  v.showTime = int(viewNum(s, i, "View.ShowTime"));
+  return v;
+}
+
+// The visible views' data as list data (mesh-based views converted on the mesh).
+std::vector<std::pair<int, std::shared_ptr<post::ListData>>> visibleViews(const Session& s) {
+  std::vector<std::pair<int, std::shared_ptr<post::ListData>>> out;
+  for (int i = 0; i < s.views.size(); ++i) {
+    if (viewNum(s, i, "View.Visible") == 0) continue;
+    const post::View& v = s.views[i];
+    if (post::ListData* l = v.list())
+      out.push_back({i, std::shared_ptr<post::ListData>(v.data, l)});
+    else if (v.model())
+      out.push_back({i, v.model()->toList(s.mesh)});
+  }
+  return out;
+}
+
+}  // namespace
+
+bool isPicturePath(const std::string& path) {
+  r::ImageFormat f;
+  return r::imageFormatFromPath(path, f);
+}
+
+bool isUnsupportedPicturePath(const std::string& path) { return r::isUnsupportedImagePath(path); }
+
+void printPicture(Session& s, const std::string& path) {
+  r::ImageFormat format;
+  if (!r::imageFormatFromPath(path, format)) {
+    if (r::isUnsupportedImagePath(path))
+      throw ScriptError(fmt::format(
+          "Print \"{}\": this picture format is not supported (geovm prints PNG, SVG, PDF and EPS)",
+          path));
+    throw ScriptError(fmt::format("Print \"{}\": unknown picture format", path));
+  }
+  int w = int(num(s, "Print.Width")), h = int(num(s, "Print.Height"));
+  if (w <= 0) w = int(num(s, "General.GraphicsWidth"));
+  if (h <= 0) h = int(num(s, "General.GraphicsHeight"));
+  if (w <= 0 || h <= 0 || w > 20000 || h > 20000)
+    throw ScriptError(fmt::format("Print \"{}\": bad picture size {}x{}", path, w, h));
+
+  // The box first (everything there is, shown or not, as Gmsh frames its scene).
+  r::Scene box;
+  r::GeometryDrawSettings none;
+  none.points = none.curves = none.surfaces = false;
+  r::addGeometry(box, s.model, none);
+  r::addGeometry(box, s.occ, none);
+  for (const mesh::MeshEntity& e : s.mesh.entities())
+    for (size_t i = 0; i < e.numNodes(); ++i) box.extend(&e.xyz[3 * i]);
+  auto views = visibleViews(s);
+  for (const auto& [i, data] : views) r::extendByView(box, *data);
+  const r::Camera cam(cameraSettings(s, box, w, h));
+
+  r::Scene scene;
+  const bool quality = num(s, "Print.Quality") != 0;
+  if (quality) {
+    r::addQualityMesh(scene, s.mesh, meshSettings(s), w, h);
+  } else {
+    r::GeometryDrawSettings g = geometrySettings(s);
+    r::addGeometry(scene, s.model, g);
+    r::addGeometry(scene, s.occ, g);
+    r::addMesh(scene, s.mesh, meshSettings(s));
+    int bars = 0;
+    for (const auto& [i, data] : views)
+      if (viewNum(s, i, "View.ShowScale") != 0 && data->numElements() > 0) ++bars;
+    int bar = 0;
+    for (const auto& [i, data] : views) {
+      r::ViewDrawSettings v = viewSettings(s, i);
+      r::addView(scene, *data, s.views[i].name(), v, cam.pixelSize(), bar, bars, w, h);
+      if (v.showScale && data->numElements() > 0) ++bar;
+    }
+  }
+  s.log.info(fmt::format("Writing '{}'...", path));
+  r::renderToFile(scene, cam, renderSettings(s, format), path);
+  s.log.info(fmt::format("Done writing '{}'", path));
+}
+
+}  // namespace geovm::stdlib
