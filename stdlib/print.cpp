@@ -45,6 +45,8 @@ r::CameraSettings cameraSettings(const Session& s, const r::Scene& sc, int w, in
   }
   c.rotationCenterCg = num(s, "General.RotationCenterGravity") != 0;
   c.borderFactor = num(s, "General.DisplayBorderFactor");
+  c.orthographic = num(s, "General.Orthographic") != 0;
+  c.clipFactor = num(s, "General.ClipFactor");
   c.tolerance = num(s, "Geometry.Tolerance");
   c.width = w, c.height = h;
   return c;
@@ -151,14 +153,23 @@ r::ViewDrawSettings viewSettings(const Session& s, int i) {
   v.text3dColor = s.options.get(s.options.find("View.Color.Text3D"), i).num();
   v.textColor = col(s, "General.Color.Text");
   v.showTime = int(viewNum(s, i, "View.ShowTime"));
+  for (int k = 0; k < 3; ++k) {
+    v.offset[k] = viewNum(s, i, fmt::format("View.Offset{}", "XYZ"[k]).c_str());
+    v.raise[k] = viewNum(s, i, fmt::format("View.Raise{}", "XYZ"[k]).c_str());
+  }
   return v;
 }
 
 // The visible views' data as list data (mesh-based views converted on the mesh).
-std::vector<std::pair<int, std::shared_ptr<post::ListData>>> visibleViews(const Session& s) {
+std::vector<std::pair<int, std::shared_ptr<post::ListData>>> visibleViews(Session& s) {
   std::vector<std::pair<int, std::shared_ptr<post::ListData>>> out;
   for (int i = 0; i < s.views.size(); ++i) {
     if (viewNum(s, i, "View.Visible") == 0) continue;
+    if (viewNum(s, i, "View.Type") != 1) {
+      s.log.warning(fmt::format("View[{}] is a 2D plot (View.Type {}): not drawn yet", i,
+                                viewNum(s, i, "View.Type")));
+      continue;
+    }
     const post::View& v = s.views[i];
     if (post::ListData* l = v.list())
       out.push_back({i, std::shared_ptr<post::ListData>(v.data, l)});

@@ -74,6 +74,15 @@ Camera::Camera(const CameraSettings& s) : w_(std::max(1, s.width)), h_(std::max(
   sx_ = w_ / (x1 - x0), sy_ = h_ / (y1 - y0);
   px_ = (x1 - x0) / w_;
 
+  if (!s.orthographic) {
+    // Gmsh's frustum: the near plane at 0.75 ClipFactor zmax (zmax at least the box's
+    // diagonal), the model recentred on its centre of gravity.
+    double zmax = std::max(std::fabs(mn[2]), std::fabs(mx[2]));
+    zmax = std::max(
+        zmax, std::sqrt((mx[0] - mn[0]) * (mx[0] - mn[0]) + (mx[1] - mn[1]) * (mx[1] - mn[1]) +
+                        (mx[2] - mn[2]) * (mx[2] - mn[2])));
+    persp_ = true, near_ = 0.75 * s.clipFactor * zmax, cg_[0] = cg[0], cg_[1] = cg[1];
+  }
   if (s.trackball)
     quaternionMatrix(s.quaternion, rot_);
   else
@@ -93,6 +102,10 @@ Camera::Camera(const CameraSettings& s) : w_(std::max(1, s.width)), h_(std::max(
 void Camera::project(const double* p, double& x, double& y, double& z) const {
   double e[3];
   for (int i = 0; i < 3; ++i) e[i] = m_[i][0] * p[0] + m_[i][1] * p[1] + m_[i][2] * p[2] + m_[i][3];
+  if (persp_ && near_ - e[2] > 0) {
+    const double f = near_ / (near_ - e[2]);
+    e[0] = (e[0] - cg_[0]) * f + cg_[0], e[1] = (e[1] - cg_[1]) * f + cg_[1];
+  }
   x = (e[0] - vx0_) * sx_;
   y = (vy0_ - e[1]) * sy_;
   z = e[2];

@@ -2,8 +2,8 @@
 // fitted in the picture with General.DisplayBorderFactor around it, centred on its
 // centre of gravity, turned by the trackball quaternion (General.Trackball) or the
 // Euler angles General.RotationX/Y/Z, scaled by General.ScaleX/Y/Z and shifted by
-// General.TranslationX/Y/Z. Pixels count from the top-left corner; depth grows toward
-// the viewer.
+// General.TranslationX/Y/Z; General.Orthographic = 0 gives Gmsh's perspective. Pixels count from
+// the top-left corner; depth grows toward the viewer.
 #pragma once
 
 namespace geovm::post::render {
@@ -18,7 +18,9 @@ struct CameraSettings {
   bool rotationCenterCg = true;
   double rotationCenter[3] = {0, 0, 0};
   double borderFactor = 0.2;
-  double tolerance = 1e-8;  // Geometry.Tolerance: flat boxes are widened as Gmsh does
+  bool orthographic = true;  // General.Orthographic; else Gmsh's perspective frustum
+  double clipFactor = 5;     // General.ClipFactor (the frustum's near plane)
+  double tolerance = 1e-8;   // Geometry.Tolerance: flat boxes are widened as Gmsh does
   int width = 800, height = 600;
 };
 
@@ -39,6 +41,9 @@ class Camera {
   double m_[3][4];  // model -> eye (rotation, scale, translation)
   double rot_[3][3];
   double vx0_, vy0_, sx_, sy_, px_;
+  // Perspective: eye x, y shrink by near / (near - z) about the centre of gravity.
+  bool persp_ = false;
+  double near_ = 1, cg_[2] = {0, 0};
   int w_, h_;
 };
 

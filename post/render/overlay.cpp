@@ -54,9 +54,9 @@ void colorBar(cairo_t* cr, const ColorBar& b) {
       text(cr, label, b.x + b.w + tic, b.y + (1 - pos) * b.h, 6, size);
   }
   if (b.horizontal)
-    text(cr, b.title, b.x + b.w / 2, b.y - tic - 1.3 * size, 1, size);
+    text(cr, b.title, b.x + b.w / 2, b.y - tic - 1.4 * size * 1.2, 1, 18);
   else
-    text(cr, b.title, b.x, b.y - tic, 0, size);
+    text(cr, b.title, b.x, b.y - 2 * size * 1.2, 0, 18);
 }
 
 void histogram(cairo_t* cr, const Histogram& g) {

@@ -266,6 +266,7 @@ void addList(ViewBuilder& b, const ListData& data, int l, const ViewDrawSettings
     for (int k = 0; k < corners; ++k) {
       r.position(e, k, v[k].p);
       v[k].v = scalarOf(comp, r.value(e, step, k));
+      for (int d = 0; d < 3; ++d) v[k].p[d] += float(s.offset[d] + s.raise[d] * v[k].v);
     }
     if (comp == 3) {  // vectors: an arrow at the barycentre (View.GlyphLocation 1)
       float c[3] = {0, 0, 0};
@@ -339,6 +340,7 @@ void addTexts(Scene& sc, const ListData& data, const ViewDrawSettings& s, int wi
     const double* d = &data.text3d.data[i * 5];
     Label l;
     l.text = textOf(data.text3d, 5, i, s.timeStep);
+    if (l.text.rfind("file://", 0) == 0) continue;
     l.world = true;
     for (int k = 0; k < 3; ++k) l.p[k] = float(d[k]);
     unsigned bits = unsigned(d[3]);
@@ -346,6 +348,29 @@ void addTexts(Scene& sc, const ListData& data, const ViewDrawSettings& s, int wi
     l.align = int(bits >> 16 & 0xff);
     l.color = s.text3dColor;
     sc.labels.push_back(l);
+  }
+}
+
+// The title of the scale: the name and the time step as View.ShowTime asks.
+std::string scaleTitle(const ListData& data, const std::string& name, const ViewDrawSettings& s) {
+  const int n = std::max(1, data.numTimeSteps);
+  const double t = size_t(s.timeStep) < data.time.size() ? data.time[size_t(s.timeStep)] : 0;
+  const std::string time = formatValue(s.format, t);
+  const char* part = s.timeStep % 2 ? "imaginary" : "real";
+  int choice = s.showTime;
+  if (choice == 3) choice = n == 1 ? 0 : n == 2 ? 2 : 5;
+  switch (choice) {
+    case 1: return name + " - time " + time;
+    case 2:
+      return n <= 2 ? name + " - " + part + " part"
+                    : name + " - harmonic " + time + " (" + part + " part)";
+    case 4: return name + " - step " + std::to_string(s.timeStep);
+    case 5:
+      return name + " - step " + std::to_string(s.timeStep) + " in [0," + std::to_string(n - 1) +
+             "]";
+    case 6: return name + " - eigenvalue " + time;
+    case 7: return name + " - eigenvalue " + time + " (" + part + " part)";
+    default: return name;
   }
 }
 
@@ -389,13 +414,7 @@ void addScaleBar(Scene& sc, const ViewBuilder& b, const ListData& data, const st
       bar.ticks.push_back({(i + 0.5) / nbv, formatValue(s.format, v)});
     }
   }
-  bar.title = name;
-  const bool several = data.numTimeSteps > 1;
-  if (s.showTime == 1 || ((s.showTime == 2 || s.showTime == 3) && several)) {
-    double t = size_t(s.timeStep) < data.time.size() ? data.time[size_t(s.timeStep)] : 0;
-    bar.title += s.showTime == 3 && several ? " (" + std::to_string(s.timeStep) + ")"
-                                            : " (" + formatValue(s.format, t) + ")";
-  }
+  bar.title = scaleTitle(data, name, s);
   sc.bars.push_back(bar);
 }
 

@@ -28,6 +28,7 @@ struct ViewDrawSettings {
   double arrowSizeMax = 60, arrowSizeMin = 0;  // pixels
   bool drawStrings = true;
   uint32_t text2dColor = pack(0, 0, 0), text3dColor = pack(0, 0, 0), textColor = pack(0, 0, 0);
+  double offset[3] = {0, 0, 0}, raise[3] = {0, 0, 0};  // View.OffsetX.., View.RaiseX..
   int showTime = 3;  // 0 never, 1 always, 2 if several steps (non-zero time), 3 if several steps
 };
 
