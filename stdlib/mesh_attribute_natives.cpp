@@ -285,6 +285,7 @@ Value Print(vm::VM& vm, Args a) {
   const std::string path = c.operands.item(0).str();
   if (isPicturePath(path) || isUnsupportedPicturePath(path) ||
       mesh::formatFromExtension(path) == mesh::Format::Unknown) {
+    checkPicturePath(path);
     printPicture(s, resolvePath(path, vm.currentFile()));
     return {};
   }

@@ -188,15 +188,21 @@ bool isPicturePath(const std::string& path) {
 
 bool isUnsupportedPicturePath(const std::string& path) { return r::isUnsupportedImagePath(path); }
 
-void printPicture(Session& s, const std::string& path) {
+void checkPicturePath(const std::string& path) {
   r::ImageFormat format;
-  if (!r::imageFormatFromPath(path, format)) {
-    if (r::isUnsupportedImagePath(path))
-      throw ScriptError(fmt::format(
-          "Print \"{}\": this picture format is not supported (geovm prints PNG, SVG, PDF and EPS)",
-          path));
-    throw ScriptError(fmt::format("Print \"{}\": unknown picture format", path));
-  }
+  if (r::imageFormatFromPath(path, format)) return;
+  if (r::isUnsupportedImagePath(path))
+    throw ScriptError(fmt::format(
+        "Print \"{}\": this picture format is not supported (geovm prints PNG, SVG, PDF and EPS)",
+        path));
+  throw ScriptError(fmt::format(
+      "Print \"{}\": unknown format (pictures: .png, .svg, .pdf, .eps; or a mesh format)", path));
+}
+
+void printPicture(Session& s, const std::string& path) {
+  checkPicturePath(path);
+  r::ImageFormat format;
+  r::imageFormatFromPath(path, format);
   int w = int(num(s, "Print.Width")), h = int(num(s, "Print.Height"));
   if (w <= 0) w = int(num(s, "General.GraphicsWidth"));
   if (h <= 0) h = int(num(s, "General.GraphicsHeight"));

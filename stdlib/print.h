@@ -12,6 +12,9 @@ class Session;
 bool isPicturePath(const std::string& path);
 // Whether `path` names a picture format Gmsh prints and geovm does not (GIF, JPEG...).
 bool isUnsupportedPicturePath(const std::string& path);
+// Throws the ScriptError Print gives for `path` (named as given) when it is no picture
+// format geovm writes: GIF, JPEG, MPEG... ("not supported"), or an unknown extension.
+void checkPicturePath(const std::string& path);
 // Draws the session into `path` (its format from the extension) with Gmsh's options:
 // General.* camera, lights and background, Geometry.*, Mesh.*, View[i].*, Print.*
 // (Print.Quality = 1: the quality picture instead). Throws ScriptError.

@@ -35,7 +35,10 @@ void text(cairo_t* cr, const std::string& s, double x, double y, int align, doub
 void colorBar(cairo_t* cr, const ColorBar& b) {
   const size_t n = b.colors.size();
   if (n == 0) return;
-  // Bands side by side (one per colour); a continuous bar has many thin bands.
+  // Bands side by side (one per colour); a continuous bar has many thin bands, drawn
+  // without antialiasing so that they leave no seams.
+  cairo_save(cr);
+  cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
   for (size_t i = 0; i < n; ++i) {
     double t0 = double(i) / double(n), t1 = double(i + 1) / double(n);
     setColor(cr, b.colors[i] | 0xff000000u);
@@ -45,6 +48,7 @@ void colorBar(cairo_t* cr, const ColorBar& b) {
       cairo_rectangle(cr, b.x, b.y + (1 - t1) * b.h, b.w, (t1 - t0) * b.h + 0.5);
     cairo_fill(cr);
   }
+  cairo_restore(cr);
   setColor(cr, b.textColor);
   const double size = 15, tic = 10;
   for (const auto& [pos, label] : b.ticks) {

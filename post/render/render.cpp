@@ -139,6 +139,7 @@ void renderToFile(const Scene& scene, const Camera& cam, const RenderSettings& s
                                 ? cairo_pdf_surface_create_for_stream(writeToFile, &out, w, h)
                                 : cairo_ps_surface_create_for_stream(writeToFile, &out, w, h);
     if (s.format == ImageFormat::Eps) cairo_ps_surface_set_eps(surf, 1);
+    if (s.format == ImageFormat::Svg) cairo_svg_surface_set_document_unit(surf, CAIRO_SVG_UNIT_PX);
     cairo_t* cr = cairo_create(surf);
     drawBackground(cr, w, h, s);
     drawSorted(cr, scene, cam, s);

@@ -1,0 +1,298 @@
+// Tests of post/render: the camera against Gmsh 4.8.4's default view (drawContext's
+// fit of the bounding box with DisplayBorderFactor 0.2), pixels of small scenes in PNGs
+// read back with Cairo (background, a face's colour at its centroid, an edge pixel, the
+// colour-bar ends), the lighting formula, and the structure of SVGs (one path per face,
+// back to front). Gmsh cannot print in batch mode, so the expected values are worked out
+// from its drawing rules (the colours are its defaults: Mesh.Color.*, the jet map).
+#include <cairo.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "mesh/mesh_data.h"
+#include "post/render/camera.h"
+#include "post/render/mesh_scene.h"
+#include "post/render/render.h"
+#include "post/render/view_scene.h"
+
+using namespace geovm::post::render;
+
+namespace {
+
+CameraSettings unitSquare(int w, int h) {
+  CameraSettings c;
+  c.min[0] = c.min[1] = c.min[2] = 0;
+  c.max[0] = c.max[1] = 1, c.max[2] = 0;
+  c.width = w, c.height = h;
+  return c;
+}
+
+Tri flatTri(float z, uint32_t c, float x0, float y0, float x1, float y1, float x2, float y2) {
+  Tri t;
+  float p[3][3] = {{x0, y0, z}, {x1, y1, z}, {x2, y2, z}};
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) t.p[i][k] = p[i][k];
+  t.c[0] = t.c[1] = t.c[2] = c;
+  t.lit = false;
+  return t;
+}
+
+// The pixel (x, y) of a Cairo ARGB32 surface as a packed colour.
+uint32_t pixelAt(cairo_surface_t* s, int x, int y) {
+  cairo_surface_flush(s);
+  const unsigned char* d = cairo_image_surface_get_data(s);
+  uint32_t v;
+  std::memcpy(&v, d + y * cairo_image_surface_get_stride(s) + 4 * x, 4);
+  return pack(int(v >> 16 & 255), int(v >> 8 & 255), int(v & 255));
+}
+
+uint32_t pixelAt(const Image& img, int x, int y) {
+  uint32_t v = img.pixels[size_t(y) * size_t(img.width) + size_t(x)];
+  return pack(int(v >> 16 & 255), int(v >> 8 & 255), int(v & 255));
+}
+
+std::string tempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("geovm_render_" + name)).string();
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+// The unit square in an 800x600 picture: Gmsh's window is the box widened to the
+// picture's aspect (va = 0.75 < wa = 1: x from 0.5 - 1/0.75/2), then 20% more on each
+// side; the centre of gravity is the picture's centre.
+TEST(Camera, GmshDefaultFit) {
+  Camera cam(unitSquare(800, 600));
+  double x, y, z, c[3] = {0.5, 0.5, 0}, o[3] = {0, 0, 0};
+  cam.project(c, x, y, z);
+  EXPECT_NEAR(x, 400, 1e-9);
+  EXPECT_NEAR(y, 300, 1e-9);
+  // Height 1 + 2 * 0.2 = 1.4 model units over 600 pixels.
+  cam.project(o, x, y, z);
+  EXPECT_NEAR(y, 300 + 0.5 * 600 / 1.4, 1e-9);
+  EXPECT_NEAR(x, 400 - 0.5 * 600 / 1.4, 1e-9);
+  EXPECT_NEAR(cam.pixelSize(), 1.4 / 600, 1e-12);
+}
+
+// Euler angles as Gmsh composes them: RotationZ = 90 turns +x into +y on the screen
+// (up, so a smaller pixel y).
+TEST(Camera, EulerRotation) {
+  CameraSettings s = unitSquare(600, 600);
+  s.trackball = false;
+  s.rotation[2] = 90;
+  Camera cam(s);
+  double x, y, z, p[3] = {1, 0.5, 0};
+  cam.project(p, x, y, z);
+  EXPECT_NEAR(x, 300, 1e-6);
+  EXPECT_LT(y, 300);
+  // The trackball quaternion (0, 0, -sin 45°, cos 45°) is the same turn (Gmsh's
+  // build_rotmatrix gives the transpose of the usual quaternion matrix).
+  CameraSettings q = unitSquare(600, 600);
+  q.quaternion[2] = -std::sin(M_PI / 4), q.quaternion[3] = std::cos(M_PI / 4);
+  double x2, y2, z2;
+  Camera(q).project(p, x2, y2, z2);
+  EXPECT_NEAR(x2, x, 1e-6);
+  EXPECT_NEAR(y2, y, 1e-6);
+}
+
+// OpenGL's lighting with Gmsh's Light0 (0.65, 0.65, 1): a face toward the viewer gets
+// 0.2 + 25/255 + n.L of its colour plus 0.4 (n.h)^40 of white.
+TEST(Lighting, FaceTowardTheViewer) {
+  Lighting l;
+  double n[3] = {0, 0, 1};
+  const double L = 1 / std::sqrt(0.65 * 0.65 * 2 + 1);
+  const double h = (1 + L) / std::sqrt(2 * 0.65 * 0.65 * L * L + (1 + L) * (1 + L));
+  const double f = 0.2 + 25 / 255. + L, spec = 255 * 0.4 * std::pow(h, 40);
+  uint32_t c = shade(pack(100, 50, 20), n, l);
+  EXPECT_EQ(red(c), int(std::lround(100 * f + spec)));
+  EXPECT_EQ(green(c), int(std::lround(50 * f + spec)));
+  EXPECT_EQ(blue(c), int(std::lround(20 * f + spec)));
+  // Two-sided: the back of the face is lit the same.
+  double back[3] = {0, 0, -1};
+  EXPECT_EQ(shade(pack(100, 50, 20), back, l), c);
+}
+
+// A red triangle over the white background, black edges on top; the nearer of two
+// overlapping triangles wins in the z-buffer whatever the drawing order.
+TEST(Raster, PixelsOfASmallScene) {
+  Scene sc;
+  Tri t = flatTri(0, pack(255, 0, 0), 0, 0, 1, 0, 0, 1);
+  t.edges = 7, t.edgeColor = pack(0, 0, 0);
+  sc.tris.push_back(t);
+  sc.tris.push_back(flatTri(0.5f, pack(0, 0, 255), 0.6f, 0.6f, 1, 0.6f, 1, 1));
+  sc.tris.push_back(flatTri(-0.5f, pack(0, 255, 0), 0.6f, 0.6f, 1, 0.6f, 1, 1));
+  Camera cam(unitSquare(280, 280));
+  RenderSettings rs;
+  Image img = rasterize(sc, cam, rs);
+  auto at = [&](double mx, double my) {
+    double p[3] = {mx, my, 0}, x, y, z;
+    cam.project(p, x, y, z);
+    return pixelAt(img, int(x), int(y));
+  };
+  EXPECT_EQ(pixelAt(img, 2, 2), pack(255, 255, 255));  // background
+  EXPECT_EQ(at(1 / 3., 1 / 3.), pack(255, 0, 0));      // the centroid
+  EXPECT_EQ(at(0.5, 0), pack(0, 0, 0));                // an edge (bottom side)
+  EXPECT_EQ(at(0.5, 0.5), pack(0, 0, 0));              // the hypotenuse
+  EXPECT_EQ(at(0.85, 0.75), pack(0, 0, 255));          // the nearer one (z = 0.5)
+}
+
+// Through the file: the PNG written and read back by Cairo, with Print.Background's
+// gradient (Gmsh's: Background at the bottom, BackgroundGradient at the top).
+TEST(Raster, PngFileWithGradient) {
+  Scene sc;
+  sc.tris.push_back(flatTri(0, pack(0, 255, 132), 0, 0, 1, 0, 0, 1));
+  Camera cam(unitSquare(200, 100));
+  RenderSettings rs;
+  rs.drawBackground = true;
+  const std::string path = tempPath("gradient.png");
+  renderToFile(sc, cam, rs, path);
+  cairo_surface_t* s = cairo_image_surface_create_from_png(path.c_str());
+  ASSERT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+  EXPECT_EQ(cairo_image_surface_get_width(s), 200);
+  EXPECT_EQ(cairo_image_surface_get_height(s), 100);
+  uint32_t top = pixelAt(s, 1, 0), bottom = pixelAt(s, 1, 99);
+  EXPECT_NEAR(red(top), 208, 2);
+  EXPECT_NEAR(green(top), 215, 2);
+  EXPECT_EQ(blue(top), 255);
+  EXPECT_NEAR(red(bottom), 255, 2);
+  double c[3] = {1 / 3., 1 / 3., 0}, x, y, z;
+  cam.project(c, x, y, z);
+  EXPECT_EQ(pixelAt(s, int(x), int(y)), pack(0, 255, 132));
+  cairo_surface_destroy(s);
+  std::remove(path.c_str());
+}
+
+// A continuous view of one triangle (values 0, 1, 1): the scale bar at the bottom
+// centre (Gmsh's single horizontal scale: half the width, 16 pixels high, 20 above the
+// bottom) shows the first colour of the jet map at its left end and the last at its right.
+TEST(Raster, ColorBarEnds) {
+  geovm::post::ListData d;
+  double coords[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0}, values[3] = {0, 1, 1};
+  d.addElement(3 * geovm::post::kTriangle, false, coords, values);
+  d.finalize();
+  Scene sc;
+  extendByView(sc, d);
+  CameraSettings cs = unitSquare(400, 300);
+  Camera cam(cs);
+  ViewDrawSettings vs;
+  vs.light = false;
+  addView(sc, d, "v", vs, cam.pixelSize(), 0, 1, 400, 300);
+  ASSERT_EQ(sc.bars.size(), 1u);
+  EXPECT_EQ(sc.bars[0].x, 100);
+  EXPECT_EQ(sc.bars[0].w, 200);
+  EXPECT_EQ(sc.bars[0].y, 300 - 20 - 16);
+  const std::string path = tempPath("bar.png");
+  renderToFile(sc, cam, RenderSettings(), path);
+  cairo_surface_t* s = cairo_image_surface_create_from_png(path.c_str());
+  ASSERT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+  const std::vector<uint32_t> jet = colorMap(2);
+  // Gmsh's jet (ColorTable.cpp, map 2, 255 colours) starts at (0, 0, 0.5625 * 255) and
+  // ends at (0.46875 * 255, 0, 0).
+  EXPECT_EQ(jet.front(), pack(0, 0, 143));
+  EXPECT_EQ(jet.back(), pack(119, 0, 0));
+  // The bar's ends (its bands are 200/255 pixel wide: the end pixels mix two or three).
+  uint32_t left = pixelAt(s, 100, 300 - 28), right = pixelAt(s, 299, 300 - 28);
+  EXPECT_EQ(red(left), 0);
+  EXPECT_EQ(green(left), 0);
+  EXPECT_NEAR(blue(left), 143, 6);
+  EXPECT_NEAR(red(right), 119, 6);
+  EXPECT_EQ(green(right), 0);
+  EXPECT_EQ(blue(right), 0);
+  // Outside the bar, the background.
+  EXPECT_EQ(pixelAt(s, 99, 300 - 28), pack(255, 255, 255));
+  // Near the corner of value 0: the corner colours interpolated in RGB, as OpenGL's
+  // Gouraud shading does (mostly the first colour).
+  double o[3] = {0.01, 0.01, 0}, x, y, z;
+  cam.project(o, x, y, z);
+  uint32_t corner = pixelAt(s, int(x), int(y));
+  EXPECT_LT(red(corner), 10);
+  EXPECT_EQ(green(corner), 0);
+  EXPECT_NEAR(blue(corner), 143, 8);
+  cairo_surface_destroy(s);
+  std::remove(path.c_str());
+}
+
+// The mesh with Gmsh's defaults: edges only (Mesh.SurfaceFaces 0), in the carousel
+// colour of their surface (Mesh.ColorCarousel 1: surface 1 is Mesh.Color.One).
+TEST(MeshScene, DefaultsDrawCarouselEdges) {
+  geovm::mesh::Mesh m;
+  auto& e = m.entity(2, 1);
+  e.addNode(1, 0, 0, 0), e.addNode(2, 1, 0, 0), e.addNode(3, 1, 1, 0), e.addNode(4, 0, 1, 0);
+  auto& b = e.block(2);
+  b.tags = {1, 2};
+  b.nodes = {1, 2, 3, 1, 3, 4};
+  MeshDrawSettings s;
+  for (int i = 0; i < 20; ++i) s.carousel[i] = pack(i, 0, 0);
+  s.carousel[1] = pack(0, 255, 132);
+  Scene sc;
+  addMesh(sc, m, s);
+  ASSERT_EQ(sc.tris.size(), 2u);
+  EXPECT_FALSE(sc.tris[0].filled);
+  EXPECT_EQ(sc.tris[0].edges, 7);
+  EXPECT_EQ(sc.tris[0].edgeColor, pack(0, 255, 132));
+  // With faces: filled in the entity colour, edges in Mesh.Color.Lines (black).
+  s.surfaceFaces = true;
+  Scene sf;
+  addMesh(sf, m, s);
+  EXPECT_TRUE(sf.tris[0].filled);
+  EXPECT_EQ(sf.tris[0].c[0], pack(0, 255, 132));
+  EXPECT_EQ(sf.tris[0].edgeColor, pack(0, 0, 0));
+}
+
+// SVG: one path per face, quadrangles as one path, drawn back to front (the farthest
+// face's colour comes first in the file).
+TEST(Vector, SvgPathsBackToFront) {
+  Scene sc;
+  sc.tris.push_back(flatTri(0.5f, pack(0, 0, 255), 0, 0, 1, 0, 0, 1));           // near
+  sc.tris.push_back(flatTri(-0.5f, pack(255, 0, 0), 0, 0, 1, 0, 1, 1));          // far
+  sc.tris.push_back(flatTri(0.0f, pack(0, 255, 0), 0.2f, 0.2f, 1, 0.2f, 1, 1));  // middle
+  Tri q0 = flatTri(0.1f, pack(255, 255, 0), 0, 0, 0.5f, 0, 0.5f, 0.5f);
+  Tri q1 = flatTri(0.1f, pack(255, 255, 0), 0, 0, 0.5f, 0.5f, 0, 0.5f);
+  q0.group = q1.group = 3;
+  sc.tris.push_back(q0);
+  sc.tris.push_back(q1);
+  Camera cam(unitSquare(100, 100));
+  RenderSettings rs;
+  rs.format = ImageFormat::Svg;
+  const std::string path = tempPath("order.svg");
+  renderToFile(sc, cam, rs, path);
+  const std::string svg = readFile(path);
+  std::remove(path.c_str());
+  // The background (a rectangle), then the four faces, in pixels.
+  EXPECT_NE(svg.find("width=\"100px\""), std::string::npos);
+  size_t paths = 0;
+  for (size_t p = svg.find("<path"); p != std::string::npos; p = svg.find("<path", p + 1)) ++paths;
+  EXPECT_EQ(paths, 4u);
+  size_t red = svg.find("fill:rgb(100%,0%,0%)"), green = svg.find("fill:rgb(0%,100%,0%)");
+  size_t yellow = svg.find("fill:rgb(100%,100%,0%)"), blue = svg.find("fill:rgb(0%,0%,100%)");
+  ASSERT_NE(red, std::string::npos);
+  ASSERT_NE(blue, std::string::npos);
+  EXPECT_LT(red, green);
+  EXPECT_LT(green, yellow);
+  EXPECT_LT(yellow, blue);
+}
+
+// Formats from the extension; Gmsh's other picture formats are known, to be refused.
+TEST(Render, Formats) {
+  ImageFormat f;
+  EXPECT_TRUE(imageFormatFromPath("a/b.PNG", f));
+  EXPECT_EQ(f, ImageFormat::Png);
+  EXPECT_TRUE(imageFormatFromPath("x.eps", f));
+  EXPECT_EQ(f, ImageFormat::Eps);
+  EXPECT_FALSE(imageFormatFromPath("x.msh", f));
+  EXPECT_FALSE(imageFormatFromPath("dir.png/x", f));
+  EXPECT_TRUE(isUnsupportedImagePath("t8-1.gif"));
+  EXPECT_TRUE(isUnsupportedImagePath("t8-1.jpg"));
+  EXPECT_FALSE(isUnsupportedImagePath("t8-1.msh"));
+}
