@@ -153,6 +153,7 @@ r::ViewDrawSettings viewSettings(const Session& s, int i) {
   v.text3dColor = s.options.get(s.options.find("View.Color.Text3D"), i).num();
   v.textColor = col(s, "General.Color.Text");
   v.showTime = int(viewNum(s, i, "View.ShowTime"));
+  v.axesFormatX = s.options.get(s.options.find("View.AxesFormatX"), i).str();
   for (int k = 0; k < 3; ++k) {
     v.offset[k] = viewNum(s, i, fmt::format("View.Offset{}", "XYZ"[k]).c_str());
     v.raise[k] = viewNum(s, i, fmt::format("View.Raise{}", "XYZ"[k]).c_str());
@@ -161,15 +162,10 @@ r::ViewDrawSettings viewSettings(const Session& s, int i) {
 }
 
 // The visible views' data as list data (mesh-based views converted on the mesh).
-std::vector<std::pair<int, std::shared_ptr<post::ListData>>> visibleViews(Session& s) {
+std::vector<std::pair<int, std::shared_ptr<post::ListData>>> visibleViews(const Session& s) {
   std::vector<std::pair<int, std::shared_ptr<post::ListData>>> out;
   for (int i = 0; i < s.views.size(); ++i) {
     if (viewNum(s, i, "View.Visible") == 0) continue;
-    if (viewNum(s, i, "View.Type") != 1) {
-      s.log.warning(fmt::format("View[{}] is a 2D plot (View.Type {}): not drawn yet", i,
-                                viewNum(s, i, "View.Type")));
-      continue;
-    }
     const post::View& v = s.views[i];
     if (post::ListData* l = v.list())
       out.push_back({i, std::shared_ptr<post::ListData>(v.data, l)});
@@ -177,6 +173,29 @@ std::vector<std::pair<int, std::shared_ptr<post::ListData>>> visibleViews(Sessio
       out.push_back({i, v.model()->toList(s.mesh)});
   }
   return out;
+}
+
+// View i as a 2D plot: at View.PositionX/Y with View.Width/Height, or placed as Gmsh's
+// automatic graphs (the whole window for one, two stacked, a 2 x 2 grid beyond).
+void addPlotView(const Session& s, r::Scene& scene, int i, const post::ListData& data,
+                 const r::ViewDrawSettings& v, int type, int index, int count, int w, int h) {
+  double x, y, pw, ph;
+  if (viewNum(s, i, "View.AutoPosition") == 0) {
+    x = viewNum(s, i, "View.PositionX"), y = viewNum(s, i, "View.PositionY");
+    pw = viewNum(s, i, "View.Width"), ph = viewNum(s, i, "View.Height");
+    if (x < 0) x += w;
+    if (y < 0) y += h;
+  } else {
+    const double mx = 25, my = 5, ysep = 23, xsep = 80;
+    x = mx + xsep, y = my + 3 * ysep;
+    pw = w - 2 * mx - 2 * xsep, ph = h - 2 * my - 7 * ysep;
+    if (count >= 2) {
+      ph = (h - 3 * my - 12 * ysep) / 2;
+      if (count > 2) pw = (w - 3 * mx - 4 * xsep) / 2, x += (index % 2) * (pw + mx + 2 * xsep);
+      y += ((count > 2 ? index / 2 : index) % 2) * (ph + my + 5 * ysep);
+    }
+  }
+  r::addPlot(scene, data, s.views[i].name(), v, type, x, y, pw, ph);
 }
 
 }  // namespace
@@ -230,12 +249,20 @@ void printPicture(Session& s, const std::string& path) {
     r::addGeometry(scene, s.model, g);
     r::addGeometry(scene, s.occ, g);
     r::addMesh(scene, s.mesh, meshSettings(s));
-    int bars = 0;
-    for (const auto& [i, data] : views)
-      if (viewNum(s, i, "View.ShowScale") != 0 && data->numElements() > 0) ++bars;
-    int bar = 0;
+    int bars = 0, plots = 0;
+    for (const auto& [i, data] : views) {
+      if (viewNum(s, i, "View.Type") != 1)
+        ++plots;
+      else if (viewNum(s, i, "View.ShowScale") != 0 && data->numElements() > 0)
+        ++bars;
+    }
+    int bar = 0, plot = 0;
     for (const auto& [i, data] : views) {
       r::ViewDrawSettings v = viewSettings(s, i);
+      if (int type = int(viewNum(s, i, "View.Type")); type != 1) {
+        addPlotView(s, scene, i, *data, v, type, plot++, plots, w, h);
+        continue;
+      }
       r::addView(scene, *data, s.views[i].name(), v, cam.pixelSize(), bar, bars, w, h);
       if (v.showScale && data->numElements() > 0) ++bar;
     }

@@ -89,11 +89,57 @@ void histogram(cairo_t* cr, const Histogram& g) {
   text(cr, g.title, g.x + g.w / 2, g.y - 6, 1, 15);
 }
 
+std::string formatted(const std::string& f, double v) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, f.c_str(), v);
+  return buf;
+}
+
+// Gmsh's 2D graph: the frame, `tics` values on each axis, the curve and its points.
+void plot(cairo_t* cr, const Plot2d& p) {
+  setColor(cr, p.textColor);
+  cairo_set_line_width(cr, 1);
+  cairo_rectangle(cr, p.x + 0.5, p.y + 0.5, p.w, p.h);
+  cairo_stroke(cr);
+  const int n = std::max(2, p.tics);
+  for (int i = 0; i < n; ++i) {
+    double t = double(i) / (n - 1);
+    double xv = p.xmin + t * (p.xmax - p.xmin), yv = p.ymin + t * (p.ymax - p.ymin);
+    double px = p.x + t * p.w, py = p.y + p.h - t * p.h;
+    cairo_move_to(cr, px, p.y + p.h), cairo_line_to(cr, px, p.y + p.h - 5);
+    cairo_move_to(cr, p.x, py), cairo_line_to(cr, p.x + 5, py);
+    cairo_stroke(cr);
+    text(cr, formatted(p.xformat, xv), px, p.y + p.h + 5, 4, 15);
+    text(cr, formatted(p.format, yv), p.x - 5, py, 8, 15);
+  }
+  text(cr, p.title, p.x + p.w / 2, p.y - 5, 1, 15);
+  auto at = [&](size_t i, double& x, double& y) {
+    x = p.x + (p.xmax > p.xmin ? (p.xs[i] - p.xmin) / (p.xmax - p.xmin) : 0.5) * p.w;
+    y = p.y + p.h - (p.ymax > p.ymin ? (p.ys[i] - p.ymin) / (p.ymax - p.ymin) : 0.5) * p.h;
+  };
+  cairo_set_line_width(cr, 1.5);
+  for (size_t i = 0; i + 1 < p.xs.size(); ++i) {
+    double x0, y0, x1, y1;
+    at(i, x0, y0), at(i + 1, x1, y1);
+    setColor(cr, p.colors[i]);
+    cairo_move_to(cr, x0, y0), cairo_line_to(cr, x1, y1);
+    cairo_stroke(cr);
+  }
+  for (size_t i = 0; i < p.xs.size(); ++i) {
+    double x, y;
+    at(i, x, y);
+    setColor(cr, p.colors[i]);
+    cairo_rectangle(cr, x - 1.5, y - 1.5, 3, 3);
+    cairo_fill(cr);
+  }
+}
+
 }  // namespace
 
 void drawOverlay(cairo_t* cr, const Scene& scene, const Camera& cam, const RenderSettings& s) {
   for (const ColorBar& b : scene.bars) colorBar(cr, b);
   for (const Histogram& g : scene.histograms) histogram(cr, g);
+  for (const Plot2d& p : scene.plots) plot(cr, p);
   for (const Label& l : scene.labels) {
     double x = l.x, y = l.y;
     if (l.world) {

@@ -76,6 +76,18 @@ struct Histogram {
   uint32_t textColor = 0xff000000u;
 };
 
+// A 2D plot of a view (View.Type 2: values along the points, 3: over time): a framed
+// graph with ticks, the curve coloured by value and its points.
+struct Plot2d {
+  double x = 0, y = 0, w = 0, h = 0;  // the frame, pixels from the top-left corner
+  std::vector<double> xs, ys;
+  std::vector<uint32_t> colors;  // per point
+  double xmin = 0, xmax = 1, ymin = 0, ymax = 1;
+  std::string title, format = "%.3g", xformat = "%.3g";
+  uint32_t textColor = 0xff000000u;
+  int tics = 5;
+};
+
 struct Scene {
   std::vector<Tri> tris;
   std::vector<Seg> segs;
@@ -83,6 +95,7 @@ struct Scene {
   std::vector<Label> labels;
   std::vector<ColorBar> bars;
   std::vector<Histogram> histograms;
+  std::vector<Plot2d> plots;
   // Extent of what was added (for the camera's fit), model coordinates.
   double min[3] = {1e300, 1e300, 1e300}, max[3] = {-1e300, -1e300, -1e300};
   bool empty() const { return min[0] > max[0]; }

@@ -441,6 +441,44 @@ std::vector<uint32_t> colorMap(int number, int size) {
   return t;
 }
 
+void addPlot(Scene& scene, const ListData& data, const std::string& name, const ViewDrawSettings& s,
+             int type, double x, double y, double w, double h) {
+  const ElementList& sp = data.lists[3 * kPoint];
+  if (sp.count == 0 || sp.stride < 4) return;
+  const int steps = sp.stride - 3;
+  Plot2d p;
+  p.x = x, p.y = y, p.w = w, p.h = h;
+  p.format = s.format, p.xformat = s.axesFormatX;
+  p.textColor = s.textColor;
+  p.title = name;
+  if (type == 3) {
+    for (int k = 0; k < steps; ++k) {
+      p.xs.push_back(size_t(k) < data.time.size() ? data.time[size_t(k)] : k);
+      p.ys.push_back(sp.data[size_t(3 + k)]);
+    }
+  } else {
+    const int step = std::clamp(s.timeStep, 0, steps - 1);
+    double dist = 0;
+    for (size_t i = 0; i < sp.count; ++i) {
+      const double* e = &sp.data[i * size_t(sp.stride)];
+      if (i > 0) {
+        const double* f = e - sp.stride;
+        dist += std::sqrt((e[0] - f[0]) * (e[0] - f[0]) + (e[1] - f[1]) * (e[1] - f[1]) +
+                          (e[2] - f[2]) * (e[2] - f[2]));
+      }
+      p.xs.push_back(dist);
+      p.ys.push_back(e[3 + step]);
+    }
+  }
+  p.xmin = *std::min_element(p.xs.begin(), p.xs.end());
+  p.xmax = *std::max_element(p.xs.begin(), p.xs.end());
+  p.ymin = s.rangeType == 2 ? s.customMin : data.min;
+  p.ymax = s.rangeType == 2 ? s.customMax : data.max;
+  ViewBuilder b(scene, s, p.ymin, p.ymax, 1, 1);
+  for (double v : p.ys) p.colors.push_back(b.colorOf(std::clamp(v, p.ymin, p.ymax)));
+  scene.plots.push_back(std::move(p));
+}
+
 void extendByView(Scene& scene, const ListData& data) {
   if (data.bbox.empty()) return;
   scene.extend(data.bbox.min), scene.extend(data.bbox.max);

@@ -29,7 +29,9 @@ struct ViewDrawSettings {
   bool drawStrings = true;
   uint32_t text2dColor = pack(0, 0, 0), text3dColor = pack(0, 0, 0), textColor = pack(0, 0, 0);
   double offset[3] = {0, 0, 0}, raise[3] = {0, 0, 0};  // View.OffsetX.., View.RaiseX..
-  int showTime = 3;  // 0 never, 1 always, 2 if several steps (non-zero time), 3 if several steps
+  int showTime = 3;
+  std::string axesFormatX =
+      "%.3g";  // 0 never, 1 always, 2 if several steps (non-zero time), 3 if several steps
 };
 
 // Gmsh's colour maps (View.ColormapNumber) with `size` colours: 0 black, 2 "jet"
@@ -41,6 +43,11 @@ std::vector<uint32_t> colorMap(int number, int size = 255);
 // among the others, as Gmsh's automatic horizontal scales; the picture is width x height.
 void addView(Scene& scene, const ListData& data, const std::string& name, const ViewDrawSettings& s,
              double pixel, int barIndex, int bars, int width, int height);
+// Adds view `data` as a 2D plot (type 2: the scalar points' values along their path at
+// the time step; 3: the first point's values over the time steps) in the frame x, y, w, h
+// (pixels from the top-left corner).
+void addPlot(Scene& scene, const ListData& data, const std::string& name, const ViewDrawSettings& s,
+             int type, double x, double y, double w, double h);
 // Extends the scene's box by the view's elements (before the camera is made).
 void extendByView(Scene& scene, const ListData& data);
 
