@@ -75,6 +75,12 @@ r::RenderSettings renderSettings(const Session& s, r::ImageFormat f) {
   o.drawBackground = num(s, "Print.Background") != 0;
   o.drawText = num(s, "Print.Text") != 0;
   o.edgeWidth = float(num(s, "Mesh.LineWidth"));
+  o.smallAxes = num(s, "General.SmallAxes") != 0;
+  o.smallAxesX = num(s, "General.SmallAxesPositionX");
+  o.smallAxesY = num(s, "General.SmallAxesPositionY");
+  o.smallAxesSize = num(s, "General.SmallAxesSize");
+  o.smallAxesColor = col(s, "General.Color.SmallAxes");
+  o.lineWidth = float(num(s, "General.LineWidth"));
   return o;
 }
 

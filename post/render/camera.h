@@ -32,6 +32,8 @@ class Camera {
   void project(const float* p, float out[3]) const;
   // A model direction in eye coordinates (for the lights), not normalised.
   void rotate(const double* v, double* out) const;
+  // The screen direction (x right, y up) of model axis i (0, 1, 2): the rotation's column.
+  void axis(int i, double& x, double& y) const { x = rot_[0][i], y = rot_[1][i]; }
   int width() const { return w_; }
   int height() const { return h_; }
   // Model units per pixel (for arrows and glyphs sized in pixels).

@@ -134,9 +134,29 @@ void plot(cairo_t* cr, const Plot2d& p) {
   }
 }
 
+// Gmsh's small axes: three lines from the anchor along the screen images of x, y, z.
+void smallAxes(cairo_t* cr, const Camera& cam, const RenderSettings& s) {
+  double cx = s.smallAxesX, cy = s.smallAxesY;
+  cx = cx < 0 ? cam.width() + cx : cx > 99999 ? cam.width() / 2. : cx;
+  cy = cy < 0 ? cam.height() + cy : cy > 99999 ? cam.height() / 2. : cy;
+  const double l = s.smallAxesSize, o = 15 / 5.;
+  static const char* const names[3] = {"X", "Y", "Z"};
+  setColor(cr, s.smallAxesColor);
+  cairo_set_line_width(cr, s.lineWidth);
+  for (int i = 0; i < 3; ++i) {
+    double ax, ay;
+    cam.axis(i, ax, ay);
+    cairo_move_to(cr, cx, cy);
+    cairo_line_to(cr, cx + l * ax, cy - l * ay);
+    cairo_stroke(cr);
+    text(cr, names[i], cx + l * ax + o, cy - l * ay - o, 0, 15);
+  }
+}
+
 }  // namespace
 
 void drawOverlay(cairo_t* cr, const Scene& scene, const Camera& cam, const RenderSettings& s) {
+  if (s.smallAxes) smallAxes(cr, cam, s);
   for (const ColorBar& b : scene.bars) colorBar(cr, b);
   for (const Histogram& g : scene.histograms) histogram(cr, g);
   for (const Plot2d& p : scene.plots) plot(cr, p);

@@ -59,8 +59,19 @@ class ZBuffer {
         if (z < zrow[x]) continue;
         zrow[x] = z;
         crow[x] = flat ? ca : mix(ca, cb, cc, wa, wb, wc);
+        if (ids_) (*ids_)[size_t(y) * size_t(w_) + size_t(x)] = id_;
       }
     }
+  }
+
+  // Records, for each pixel, the `id` of the triangle that wins it (visibility tests).
+  void recordIds(std::vector<int>* ids) { ids_ = ids; }
+  void setId(int id) { id_ = id; }
+  // Whether a point (pixels, depth) is in front of what was drawn there.
+  bool inFront(float x, float y, float z) const {
+    int i = int(std::floor(x)), j = int(std::floor(y));
+    if (i < 0 || j < 0 || i >= w_ || j >= h_) return false;
+    return z >= depth_[size_t(j) * size_t(w_) + size_t(i)];
   }
 
   // A square brush of `width` pixels at (x, y), depth-tested.
@@ -100,6 +111,8 @@ class ZBuffer {
   Image& img_;
   int w_, h_;
   std::vector<float> depth_;
+  std::vector<int>* ids_ = nullptr;
+  int id_ = 0;
 };
 
 }  // namespace
@@ -127,6 +140,60 @@ uint32_t shade(uint32_t c, const double* n, const Lighting& l) {
   }
   auto ch = [&](int v) { return std::clamp(int(v * diff + 255 * spec + 0.5), 0, 255); };
   return pack(ch(red(c)), ch(green(c)), ch(blue(c)), alpha(c));
+}
+
+Visibility::Visibility(const Scene& scene, const Camera& cam) {
+  tris_.assign(scene.tris.size(), 0);
+  segs_.assign(scene.segs.size(), 1);
+  dots_.assign(scene.dots.size(), 1);
+  bool anyFilled = false;
+  for (const Tri& t : scene.tris) anyFilled = anyFilled || t.filled;
+  if (!anyFilled) {  // nothing hides anything
+    std::fill(tris_.begin(), tris_.end(), 1);
+    return;
+  }
+  Image img;
+  img.width = cam.width(), img.height = cam.height();
+  img.pixels.resize(size_t(img.width) * size_t(img.height));
+  ZBuffer zb(img);
+  std::vector<int> ids(img.pixels.size(), -1);
+  zb.recordIds(&ids);
+  float zmin = std::numeric_limits<float>::infinity(), zmax = -zmin;
+  for (size_t i = 0; i < scene.tris.size(); ++i) {
+    const Tri& t = scene.tris[i];
+    float q[3][3];
+    for (int k = 0; k < 3; ++k) {
+      cam.project(t.p[k], q[k]);
+      zmin = std::min(zmin, q[k][2]), zmax = std::max(zmax, q[k][2]);
+    }
+    if (!t.filled) {
+      tris_[i] = 1;  // outlines only: kept (Gmsh draws every edge)
+      continue;
+    }
+    zb.setId(int(i));
+    zb.triangle(q[0], q[1], q[2], 0, 0, 0);
+    // A face thinner than a pixel may win none: its corners decide then.
+  }
+  for (int id : ids)
+    if (id >= 0) tris_[size_t(id)] = 1;
+  const float bias = zmax > zmin ? 4e-3f * (zmax - zmin) : 1e-6f;
+  // Segments and points: kept when a sample is in front of the faces.
+  for (size_t i = 0; i < scene.segs.size(); ++i) {
+    float a[3], b[3];
+    cam.project(scene.segs[i].p[0], a), cam.project(scene.segs[i].p[1], b);
+    bool seen = false;
+    for (int k = 0; k <= 8 && !seen; ++k) {
+      float t = k / 8.f;
+      seen = zb.inFront(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]),
+                        a[2] + t * (b[2] - a[2]) + bias);
+    }
+    segs_[i] = seen;
+  }
+  for (size_t i = 0; i < scene.dots.size(); ++i) {
+    float a[3];
+    cam.project(scene.dots[i].p, a);
+    dots_[i] = zb.inFront(a[0], a[1], a[2] + bias);
+  }
 }
 
 Image rasterize(const Scene& scene, const Camera& cam, const RenderSettings& s) {

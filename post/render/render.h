@@ -40,6 +40,12 @@ struct RenderSettings {
   bool drawBackground = false;  // Print.Background: the gradient in printed pictures
   bool drawText = true;         // Print.Text: the 2D overlay
   float edgeWidth = 1;          // Mesh.LineWidth, for Tri edges
+  // General.SmallAxes: the model axes' directions at SmallAxesPositionX/Y (negative:
+  // from the right / bottom), SmallAxesSize pixels long, in General.Color.SmallAxes.
+  bool smallAxes = false;
+  double smallAxesX = -60, smallAxesY = -40, smallAxesSize = 30;
+  uint32_t smallAxesColor = pack(0, 0, 0);
+  float lineWidth = 1;  // General.LineWidth
 };
 
 // Renders the scene into `path` (written under a temporary name, then renamed).

@@ -16,6 +16,20 @@ void faceNormal(const Tri& t, const Camera& cam, double* n);
 void drawOverlay(cairo_t* cr, const Scene& scene, const Camera& cam, const RenderSettings& s);
 // The 3D part by Cairo, primitives sorted back to front (vector.cpp).
 void drawSorted(cairo_t* cr, const Scene& scene, const Camera& cam, const RenderSettings& s);
+// Which primitives of a scene show in the picture (vector output leaves the hidden ones
+// out): the triangles that win at least one pixel of a z-buffer of the filled faces
+// (outline-only triangles are always kept), the segments and points in front of them.
+class Visibility {
+ public:
+  Visibility(const Scene& scene, const Camera& cam);
+  bool tri(size_t i) const { return tris_[i] != 0; }
+  bool seg(size_t i) const { return segs_[i] != 0; }
+  bool dot(size_t i) const { return dots_[i] != 0; }
+
+ private:
+  std::vector<char> tris_, segs_, dots_;
+};
+
 // Sets Cairo's source to a packed colour.
 inline void setColor(cairo_t* cr, uint32_t c) {
   cairo_set_source_rgba(cr, red(c) / 255., green(c) / 255., blue(c) / 255., alpha(c) / 255.);

@@ -1,8 +1,9 @@
 // Vector output (SVG, PDF, EPS): every face, segment and point becomes one Cairo path,
 // drawn back to front (painter's order by mean depth). A face is one path, filled when
 // faces are shown and stroked where its edges are; a quadrangle's two triangles (one
-// group) are one path. Faces that cross are not split yet: their order is that of their
-// mean depths.
+// group) are one path. What a z-buffer of the faces shows hidden is left out
+// (Visibility, raster.cpp); faces that cross are not split yet: their order is that of
+// their mean depths.
 #include <algorithm>
 #include <cmath>
 
@@ -82,6 +83,7 @@ void drawFace(cairo_t* cr, const Scene& scene, const Camera& cam, const RenderSe
 }  // namespace
 
 void drawSorted(cairo_t* cr, const Scene& scene, const Camera& cam, const RenderSettings& s) {
+  const Visibility seen(scene, cam);
   std::vector<Item> items;
   items.reserve(scene.tris.size() + scene.segs.size() + scene.dots.size());
   float zmin = 1e30f, zmax = -1e30f;
@@ -89,6 +91,10 @@ void drawSorted(cairo_t* cr, const Scene& scene, const Camera& cam, const Render
     const Tri& t = scene.tris[i];
     int count = 1;
     if (t.group >= 0 && i + 1 < scene.tris.size() && scene.tris[i + 1].group == t.group) count = 2;
+    if (!seen.tri(i) && (count == 1 || !seen.tri(i + 1))) {
+      i += size_t(count - 1);
+      continue;
+    }
     float key = 0;
     int corners = 0;
     for (int j = 0; j < count; ++j)
@@ -103,11 +109,13 @@ void drawSorted(cairo_t* cr, const Scene& scene, const Camera& cam, const Render
   }
   const float bias = zmax > zmin ? 2e-3f * (zmax - zmin) : 1e-6f;
   for (size_t i = 0; i < scene.segs.size(); ++i) {
+    if (!seen.seg(i)) continue;
     float a[3], b[3];
     cam.project(scene.segs[i].p[0], a), cam.project(scene.segs[i].p[1], b);
     items.push_back({0.5f * (a[2] + b[2]) + 2 * bias, 1, i, 0});
   }
   for (size_t i = 0; i < scene.dots.size(); ++i) {
+    if (!seen.dot(i)) continue;
     float a[3];
     cam.project(scene.dots[i].p, a);
     items.push_back({a[2] + 3 * bias, 2, i, 0});

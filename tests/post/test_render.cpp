@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -250,18 +251,21 @@ TEST(MeshScene, DefaultsDrawCarouselEdges) {
   EXPECT_EQ(sf.tris[0].edgeColor, pack(0, 0, 0));
 }
 
-// SVG: one path per face, quadrangles as one path, drawn back to front (the farthest
-// face's colour comes first in the file).
+// SVG: one path per visible face, quadrangles as one path, drawn back to front (the
+// farthest face's colour comes first in the file); hidden faces are left out.
 TEST(Vector, SvgPathsBackToFront) {
   Scene sc;
   sc.tris.push_back(flatTri(0.5f, pack(0, 0, 255), 0, 0, 1, 0, 0, 1));           // near
   sc.tris.push_back(flatTri(-0.5f, pack(255, 0, 0), 0, 0, 1, 0, 1, 1));          // far
   sc.tris.push_back(flatTri(0.0f, pack(0, 255, 0), 0.2f, 0.2f, 1, 0.2f, 1, 1));  // middle
-  Tri q0 = flatTri(0.1f, pack(255, 255, 0), 0, 0, 0.5f, 0, 0.5f, 0.5f);
-  Tri q1 = flatTri(0.1f, pack(255, 255, 0), 0, 0, 0.5f, 0.5f, 0, 0.5f);
+  // A quadrangle, partly under the near triangle.
+  Tri q0 = flatTri(0.1f, pack(255, 255, 0), 0.5f, 0.25f, 1, 0.25f, 1, 0.75f);
+  Tri q1 = flatTri(0.1f, pack(255, 255, 0), 0.5f, 0.25f, 1, 0.75f, 0.5f, 0.75f);
   q0.group = q1.group = 3;
   sc.tris.push_back(q0);
   sc.tris.push_back(q1);
+  // A face hidden whole under the far one: left out.
+  sc.tris.push_back(flatTri(-0.9f, pack(128, 128, 128), 0.6f, 0.1f, 0.9f, 0.1f, 0.9f, 0.4f));
   Camera cam(unitSquare(100, 100));
   RenderSettings rs;
   rs.format = ImageFormat::Svg;
@@ -281,6 +285,8 @@ TEST(Vector, SvgPathsBackToFront) {
   EXPECT_LT(red, green);
   EXPECT_LT(green, yellow);
   EXPECT_LT(yellow, blue);
+  EXPECT_EQ(svg.find("fill:rgb(50.196078%,50.196078%,50.196078%)"), std::string::npos);
+  EXPECT_EQ(svg.find("50.196078%"), std::string::npos);
 }
 
 // Formats from the extension; Gmsh's other picture formats are known, to be refused.
@@ -295,4 +301,34 @@ TEST(Render, Formats) {
   EXPECT_TRUE(isUnsupportedImagePath("t8-1.gif"));
   EXPECT_TRUE(isUnsupportedImagePath("t8-1.jpg"));
   EXPECT_FALSE(isUnsupportedImagePath("t8-1.msh"));
+}
+
+// End to end through geovm: Print with Print.Width/Height, the background colour, a
+// meshed square's faces in the colour of surface 1 (Mesh.Color.One) at the picture's
+// centre (the box's centre of gravity), and Print.Background's gradient off by default.
+TEST(Render, PrintFromAScript) {
+  const std::string dir = tempPath("script");
+  std::filesystem::create_directories(dir);
+  const std::string geo = dir + "/square.geo";
+  std::ofstream(geo) << "Point(1) = {0, 0, 0}; Point(2) = {1, 0, 0}; Point(3) = {1, 1, 0};\n"
+                        "Point(4) = {0, 1, 0};\n"
+                        "Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};\n"
+                        "Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};\n"
+                        "Mesh 2;\n"
+                        "Mesh.SurfaceFaces = 1; Mesh.SurfaceEdges = 0; Mesh.Light = 0;\n"
+                        "Geometry.Points = 0; Geometry.Curves = 0; General.SmallAxes = 0;\n"
+                        "General.Color.Background = {255, 0, 0};\n"
+                        "Print.Width = 320; Print.Height = 240;\n"
+                        "Print \"out.png\";\n";
+  const std::string cmd = std::string(GEOVM_BIN) + " " + geo + " -0 > " + dir + "/log.txt 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << readFile(dir + "/log.txt");
+  cairo_surface_t* s = cairo_image_surface_create_from_png((dir + "/out.png").c_str());
+  ASSERT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+  EXPECT_EQ(cairo_image_surface_get_width(s), 320);
+  EXPECT_EQ(cairo_image_surface_get_height(s), 240);
+  EXPECT_EQ(pixelAt(s, 0, 0), pack(255, 0, 0));
+  EXPECT_EQ(pixelAt(s, 0, 239), pack(255, 0, 0));
+  EXPECT_EQ(pixelAt(s, 160, 120), pack(0, 255, 132));
+  cairo_surface_destroy(s);
+  std::filesystem::remove_all(dir);
 }
