@@ -190,6 +190,17 @@ TEST(ReplPty, NewcomerSessionBuildsMeshesAndSavesASquare) {
   std::string msh = test::readFile(s.home + "/square.msh");
   EXPECT_EQ(msh.rfind("$MeshFormat\n4.1 0 8\n", 0), 0u) << msh.substr(0, 100);
   EXPECT_NE(msh.find("$Elements"), std::string::npos);
+  // .print draws a picture (PNG: the 8-byte signature, then the IHDR with 800x600).
+  std::string printed = s.enter(".print square.png");
+  EXPECT_NE(printed.find("Done writing 'square.png'"), std::string::npos) << printed;
+  std::string png = test::readFile(s.home + "/square.png");
+  ASSERT_GE(png.size(), 24u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_EQ(png.substr(16, 8), std::string("\0\0\x03\x20\0\0\x02\x58", 8));
+  std::string gif = s.enter(".print square.gif");
+  EXPECT_NE(gif.find("Error   : Print \"square.gif\": this picture format is not supported"),
+            std::string::npos)
+      << gif;
   std::string bad = s.enter(".mesh 7");
   EXPECT_NE(bad.find("Error   : .mesh needs a dimension"), std::string::npos) << bad;
   s.enter("Mesh.Algorithm = 5;");
