@@ -67,6 +67,7 @@ class ZBuffer {
   // Records, for each pixel, the `id` of the triangle that wins it (visibility tests).
   void recordIds(std::vector<int>* ids) { ids_ = ids; }
   void setId(int id) { id_ = id; }
+  std::vector<float> takeDepth() { return std::move(depth_); }
   // Whether a point (pixels, depth) is in front of what was drawn there.
   bool inFront(float x, float y, float z) const {
     int i = int(std::floor(x)), j = int(std::floor(y));
@@ -194,6 +195,29 @@ Visibility::Visibility(const Scene& scene, const Camera& cam) {
     cam.project(scene.dots[i].p, a);
     dots_[i] = zb.inFront(a[0], a[1], a[2] + bias);
   }
+  depth_ = zb.takeDepth();
+  w_ = img.width, h_ = img.height, bias_ = bias;
+}
+
+bool Visibility::inFront(float x, float y, float z) const {
+  int i = int(std::floor(x)), j = int(std::floor(y));
+  if (i < 0 || j < 0 || i >= w_ || j >= h_) return true;  // off the picture: Cairo clips it
+  return z + bias_ >= depth_[size_t(j) * size_t(w_) + size_t(i)];
+}
+
+std::vector<std::pair<float, float>> Visibility::visibleRuns(const float* a, const float* b) const {
+  if (depth_.empty()) return {{0.f, 1.f}};
+  const int n = std::clamp(int(std::max(std::fabs(b[0] - a[0]), std::fabs(b[1] - a[1]))), 1, 4096);
+  std::vector<std::pair<float, float>> runs;
+  float start = -1;
+  for (int k = 0; k <= n; ++k) {
+    float t = float(k) / float(n);
+    bool in = inFront(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]));
+    if (in && start < 0) start = t;
+    if (!in && start >= 0) runs.push_back({start, float(k - 1) / float(n)}), start = -1;
+  }
+  if (start >= 0) runs.push_back({start, 1.f});
+  return runs;
 }
 
 Image rasterize(const Scene& scene, const Camera& cam, const RenderSettings& s) {

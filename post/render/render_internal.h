@@ -25,9 +25,15 @@ class Visibility {
   bool tri(size_t i) const { return tris_[i] != 0; }
   bool seg(size_t i) const { return segs_[i] != 0; }
   bool dot(size_t i) const { return dots_[i] != 0; }
+  // The pieces [t0, t1] of segment ab (pixels, depth) in front of the faces.
+  std::vector<std::pair<float, float>> visibleRuns(const float* a, const float* b) const;
 
  private:
+  bool inFront(float x, float y, float z) const;
   std::vector<char> tris_, segs_, dots_;
+  std::vector<float> depth_;  // of the filled faces; empty when there are none
+  int w_ = 0, h_ = 0;
+  float bias_ = 0;
 };
 
 // Sets Cairo's source to a packed colour.

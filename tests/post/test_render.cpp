@@ -332,3 +332,31 @@ TEST(Render, PrintFromAScript) {
   cairo_surface_destroy(s);
   std::filesystem::remove_all(dir);
 }
+
+// Two faces that cross (depths z = x - 0.5 and z = 0.5 - x over the same square): the
+// second is split along the crossing, its far piece drawn before the first face and its
+// near piece after it; the split side is not stroked.
+TEST(Vector, CrossingFacesAreSplit) {
+  Scene sc;
+  Tri a, b;
+  float pa[3][3] = {{0, 0, -0.5f}, {1, 0, 0.5f}, {0, 1, -0.5f}};
+  float pb[3][3] = {{0, 0, 0.5f}, {1, 0, -0.5f}, {0, 1, 0.5f}};
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) a.p[i][k] = pa[i][k], b.p[i][k] = pb[i][k];
+  for (int i = 0; i < 3; ++i) a.c[i] = pack(255, 0, 0), b.c[i] = pack(0, 0, 255);
+  a.lit = b.lit = false;
+  sc.tris = {a, b};
+  CameraSettings cs = unitSquare(100, 100);
+  cs.max[2] = 0.5, cs.min[2] = -0.5;
+  Camera cam(cs);
+  RenderSettings rs;
+  rs.format = ImageFormat::Svg;
+  const std::string path = tempPath("crossing.svg");
+  renderToFile(sc, cam, rs, path);
+  const std::string svg = readFile(path);
+  std::remove(path.c_str());
+  std::vector<char> order;
+  for (size_t p = svg.find("<path"); p != std::string::npos; p = svg.find("<path", p + 1))
+    order.push_back(svg.compare(svg.find("fill:", p), 20, "fill:rgb(100%,0%,0%)") == 0 ? 'a' : 'b');
+  EXPECT_EQ(std::string(order.begin(), order.end()), "bab");
+}
