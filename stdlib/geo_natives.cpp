@@ -445,17 +445,33 @@ Value SetFactory(vm::VM& vm, Args a) {
   return {};
 }
 
-// `Color c { Surface{1}; }`: entity colors only matter to a graphical interface,
-// which geovm has not; the entities are checked and nothing else happens (like Draw)
-// but the synchronisation of Gmsh's model that coloring needs (geo::Model::synchronize).
+// `Color c { Surface{1}; }`: the entities' colour in pictures (stdlib/print.h), a name
+// (Red) or {r, g, b<, a>}; it synchronises Gmsh's model as coloring does there
+// (geo::Model::synchronize).
 Value Color(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
   s.model.synchronize();
+  uint32_t packed = 0;
+  bool known = true;
+  if (c.operands.size() == 1 && c.operands.item(0).isStr()) {
+    known = findColorName(c.operands.item(0).str(), packed);
+    if (!known) s.log.warningf("Color: unknown color '{}'", c.operands.item(0).str());
+  } else {
+    std::vector<double> v = c.operands.nums("Color");
+    if (v.size() == 1)
+      packed = uint32_t(v[0]);  // a packed colour (an option's value)
+    else if (v.size() == 3 || v.size() == 4)
+      packed = packColor(int(v[0]), int(v[1]), int(v[2]), v.size() == 4 ? int(v[3]) : 255);
+    else
+      known = false, s.log.warning("Color: expected a name or {r, g, b<, a>}");
+  }
   for (const ItemBlock& b : c.blocks)
-    for (const geo::DimTag& e : selection(s, b, "Color"))
-      if (!s.model.exists(e.dim, std::abs(e.tag)))
+    for (const geo::DimTag& e : selection(s, b, "Color")) {
+      if (!s.model.exists(e.dim, std::abs(e.tag)) && !s.occ.hasEntity(e.dim, std::abs(e.tag)))
         s.log.warningf("Color: unknown {} {}", entityWord(e.dim), e.tag);
+      if (known) s.entityColors[{e.dim, std::abs(e.tag)}] = packed;
+    }
   return {};
 }
 

@@ -88,6 +88,16 @@ r::HiddenFn hiddenFn(const Session& s) {
   return [&s](int dim, int tag) { return s.tables.visibility.hidden(dim, tag); };
 }
 
+r::ColorFn colorFn(const Session& s) {
+  if (s.entityColors.empty()) return nullptr;
+  return [&s](int dim, int tag, uint32_t& c) {
+    auto it = s.entityColors.find({dim, std::abs(tag)});
+    if (it == s.entityColors.end()) return false;
+    c = it->second;
+    return true;
+  };
+}
+
 r::MeshDrawSettings meshSettings(const Session& s) {
   r::MeshDrawSettings m;
   m.nodes = num(s, "Mesh.Nodes") != 0;
@@ -117,6 +127,7 @@ r::MeshDrawSettings meshSettings(const Session& s) {
       m.clip.push_back(p);
     }
   m.hidden = hiddenFn(s);
+  m.entityColor = colorFn(s);
   return m;
 }
 
@@ -133,6 +144,7 @@ r::GeometryDrawSettings geometrySettings(const Session& s) {
   g.light = num(s, "Geometry.Light") != 0;
   g.curveSamples = std::max(2, int(num(s, "Geometry.NumSubEdges")));
   g.hidden = hiddenFn(s);
+  g.entityColor = colorFn(s);
   return g;
 }
 

@@ -110,6 +110,7 @@ void Session::save(const std::string& path, const mesh::WriteSettings& w) {
 
 void Session::clearModel() {
   model = geo::Model();
+  entityColors.clear();
   mesh.clear();
   meshedDim = -1;
 }

@@ -103,6 +103,8 @@ class Session {
   // What scripts attach to both kernels' entities by (dim, tag): mesh attributes,
   // physical groups and names, visibility (geometry/entity_tables.h).
   geo::EntityTables tables;
+  // Colours given by `Color c {..}` by (dim, tag), for pictures (stdlib/print.h).
+  std::map<std::pair<int, int>, uint32_t> entityColors;
   geo::Model model{tables};  // the built-in kernel's model (stdlib/geo_natives.cpp)
   mesh::Mesh mesh;           // entities and mesh (meshTo, save, mergeDataFile)
   geo::occ::Kernel occ;      // the OpenCASCADE kernel's entities (stdlib/occ_natives.cpp)

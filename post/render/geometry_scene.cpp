@@ -32,12 +32,16 @@ void addGeometry(Scene& scene, const geo::Kernel& k, const GeometryDrawSettings&
       if (!b.empty()) scene.extend(b.min.data()), scene.extend(b.max.data());
     }
   auto hidden = [&](int dim, int tag) { return s.hidden && s.hidden(dim, tag); };
+  auto color = [&](int dim, int tag, uint32_t c) {
+    uint32_t forced;
+    return s.entityColor && s.entityColor(dim, tag, forced) ? forced : c;
+  };
   if (s.points)
     for (int tag : k.entityTags(0)) {
       if (hidden(0, tag)) continue;
       Dot d;
       copy3(d.p, k.pointPosition(tag));
-      d.c = s.pointColor;
+      d.c = color(0, tag, s.pointColor);
       d.size = s.pointSize;
       scene.dots.push_back(d);
     }
@@ -51,7 +55,7 @@ void addGeometry(Scene& scene, const geo::Kernel& k, const GeometryDrawSettings&
         const int m = k.curveForm(tag) == geo::CurveForm::Line ? 1 : n;
         std::vector<geo::Vec3> pts;
         for (int i = 0; i <= m; ++i) pts.push_back(shape->point(r.min + (r.max - r.min) * i / m));
-        addPolyline(scene, pts, s.curveColor, s.curveWidth);
+        addPolyline(scene, pts, color(1, tag, s.curveColor), s.curveWidth);
       } catch (const ScriptError&) {
         // A curve the kernel cannot evaluate is left out of the picture.
       }
@@ -68,8 +72,8 @@ void addGeometry(Scene& scene, const geo::Kernel& k, const GeometryDrawSettings&
           a.push_back(shape->point(u.min + t * (u.max - u.min), 0.5 * (v.min + v.max)));
           b.push_back(shape->point(0.5 * (u.min + u.max), v.min + t * (v.max - v.min)));
         }
-        addPolyline(scene, a, s.surfaceColor, 1);
-        addPolyline(scene, b, s.surfaceColor, 1);
+        addPolyline(scene, a, color(2, tag, s.surfaceColor), 1);
+        addPolyline(scene, b, color(2, tag, s.surfaceColor), 1);
       } catch (const ScriptError&) {
         // As for curves.
       }

@@ -70,6 +70,8 @@ void copy3(float* d, const double* p) {
 
 // Gmsh's colour of an entity's elements (getColorByEntity / getColorByElement).
 uint32_t entityColor(const mesh::MeshEntity& e, mesh::Family fam, const MeshDrawSettings& s) {
+  uint32_t forced;
+  if (s.entityColor && s.entityColor(e.dim, e.tag, forced)) return forced;
   switch (s.colorCarousel) {
     case 0: return s.typeColor[int(fam)];
     case 1: return s.carousel[std::abs(e.tag % 20)];

@@ -19,6 +19,8 @@ namespace geovm::post::render {
 
 // Whether entity (dim, tag) is hidden (Hide, Show); empty: every entity shown.
 using HiddenFn = std::function<bool(int dim, int tag)>;
+// The colour given to entity (dim, tag) by a script (`Color c {..}`), if any.
+using ColorFn = std::function<bool(int dim, int tag, uint32_t& color)>;
 
 struct MeshDrawSettings {
   bool nodes = false, lines = false;  // Mesh.Nodes, Mesh.Lines
@@ -35,6 +37,7 @@ struct MeshDrawSettings {
   // keeps an element (all of its nodes, General.ClipWholeElements-like).
   std::vector<std::array<double, 4>> clip;
   HiddenFn hidden;
+  ColorFn entityColor;
 };
 
 // Adds the mesh's elements; extends the scene's box by every node.
@@ -56,6 +59,7 @@ struct GeometryDrawSettings {
   bool light = true;
   int curveSamples = 20;  // segments per curve (Geometry.NumSubEdges)
   HiddenFn hidden;
+  ColorFn entityColor;
 };
 
 // Adds the kernel's points, curves (sampled) and surfaces (sampled in their parameter

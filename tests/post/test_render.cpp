@@ -330,6 +330,13 @@ TEST(Render, PrintFromAScript) {
   EXPECT_EQ(pixelAt(s, 0, 239), pack(255, 0, 0));
   EXPECT_EQ(pixelAt(s, 160, 120), pack(0, 255, 132));
   cairo_surface_destroy(s);
+  // `Color {r, g, b} { Surface{1}; }` overrides the carousel.
+  std::ofstream(geo, std::ios::app) << "Color {10, 20, 30} { Surface{1}; }\nPrint \"out2.png\";\n";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << readFile(dir + "/log.txt");
+  s = cairo_image_surface_create_from_png((dir + "/out2.png").c_str());
+  ASSERT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+  EXPECT_EQ(pixelAt(s, 160, 120), pack(10, 20, 30));
+  cairo_surface_destroy(s);
   std::filesystem::remove_all(dir);
 }
 
