@@ -166,6 +166,9 @@ r::ViewDrawSettings viewSettings(const Session& s, int i) {
   v.pointSize = float(viewNum(s, i, "View.PointSize"));
   v.arrowSizeMax = viewNum(s, i, "View.ArrowSizeMax");
   v.arrowSizeMin = viewNum(s, i, "View.ArrowSizeMin");
+  v.vectorType = int(viewNum(s, i, "View.VectorType"));
+  v.glyphLocation = int(viewNum(s, i, "View.GlyphLocation"));
+  v.displacementFactor = viewNum(s, i, "View.DisplacementFactor");
   v.drawStrings = viewNum(s, i, "View.DrawStrings") != 0;
   v.text2dColor = s.options.get(s.options.find("View.Color.Text2D"), i).num();
   v.text3dColor = s.options.get(s.options.find("View.Color.Text3D"), i).num();

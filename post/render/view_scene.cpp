@@ -203,7 +203,7 @@ class ViewBuilder {
   }
 
   // An arrow of vector u (model units) from p, sized in pixels by its norm.
-  void arrow(const float* p, const double* u) {
+  void arrow(const float* p, const double* u, bool head) {
     double norm = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
     if (norm == 0 || outside(norm)) return;
     double px = vmax_ > 0 ? s_.arrowSizeMin + (s_.arrowSizeMax - s_.arrowSizeMin) * norm / vmax_
@@ -223,6 +223,7 @@ class ViewBuilder {
     }
     uint32_t c = colorOf(clampV(norm));
     seg(p, q, c, s_.lineWidth);
+    if (!head) return;
     Tri t;
     std::copy(q, q + 3, t.p[0]), std::copy(h1, h1 + 3, t.p[1]), std::copy(h2, h2 + 3, t.p[2]);
     t.c[0] = t.c[1] = t.c[2] = c;
@@ -268,13 +269,25 @@ void addList(ViewBuilder& b, const ListData& data, int l, const ViewDrawSettings
       v[k].v = scalarOf(comp, r.value(e, step, k));
       for (int d = 0; d < 3; ++d) v[k].p[d] += float(s.offset[d] + s.raise[d] * v[k].v);
     }
-    if (comp == 3) {  // vectors: an arrow at the barycentre (View.GlyphLocation 1)
+    if (comp == 3 && s.vectorType == 5) {
+      // Displacement: the element moved by DisplacementFactor times its vectors,
+      // coloured by their norm.
+      for (int k = 0; k < corners; ++k)
+        for (int d = 0; d < 3; ++d)
+          v[k].p[d] += float(s.displacementFactor * r.value(e, step, k)[d]);
+    } else if (comp == 3) {
+      // Arrows (a plain line for VectorType 1) at the barycentre (View.GlyphLocation 1)
+      // or at each node (2).
+      if (s.glyphLocation == 2) {
+        for (int k = 0; k < corners; ++k) b.arrow(v[k].p, r.value(e, step, k), s.vectorType != 1);
+        continue;
+      }
       float c[3] = {0, 0, 0};
       double u[3] = {0, 0, 0};
       for (int k = 0; k < corners; ++k)
         for (int d = 0; d < 3; ++d)
           c[d] += v[k].p[d] / float(corners), u[d] += r.value(e, step, k)[d] / corners;
-      b.arrow(c, u);
+      b.arrow(c, u, s.vectorType != 1);
       continue;
     }
     if (s.intervalsType == 4 && shape != kPoint) {

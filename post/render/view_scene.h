@@ -2,7 +2,8 @@
 // scalar elements as continuous colours, filled iso-value bands, iso-lines or numbers
 // (View.IntervalsType 2, 3, 1, 4) through the colour table (View.ColorTable, or the
 // colour map View.ColormapNumber), vectors as arrows coloured by their norm, tensors by
-// their von Mises value, 2D and 3D texts (T2, T3), and the scale bar (View.ShowScale).
+// their von Mises value, displacements (View.VectorType 5), 2D and 3D texts (T2, T3), and the scale
+// bar (View.ShowScale).
 #pragma once
 #include <cstdint>
 #include <string>
@@ -26,6 +27,9 @@ struct ViewDrawSettings {
   bool light = true;
   float lineWidth = 1, pointSize = 3;
   double arrowSizeMax = 60, arrowSizeMin = 0;  // pixels
+  int vectorType = 4;                          // 1 line, 2-4 arrows, 5 displacement
+  int glyphLocation = 1;                       // 1 barycentre, 2 nodes
+  double displacementFactor = 1;
   bool drawStrings = true;
   uint32_t text2dColor = pack(0, 0, 0), text3dColor = pack(0, 0, 0), textColor = pack(0, 0, 0);
   double offset[3] = {0, 0, 0}, raise[3] = {0, 0, 0};  // View.OffsetX.., View.RaiseX..

@@ -367,3 +367,36 @@ TEST(Vector, CrossingFacesAreSplit) {
     order.push_back(svg.compare(svg.find("fill:", p), 20, "fill:rgb(100%,0%,0%)") == 0 ? 'a' : 'b');
   EXPECT_EQ(std::string(order.begin(), order.end()), "bab");
 }
+
+// Vectors: an arrow of View.ArrowSizeMax pixels for the largest norm, in the last colour
+// of the table, a shorter one in proportion; VectorType 5 displaces the element instead.
+TEST(ViewScene, ArrowsAndDisplacement) {
+  geovm::post::ListData d;
+  double p0[3] = {0, 0, 0}, v0[3] = {2, 0, 0}, p1[3] = {1, 1, 0}, v1[3] = {0, 1, 0};
+  d.addElement(3 * geovm::post::kPoint + 1, false, p0, v0);
+  d.addElement(3 * geovm::post::kPoint + 1, false, p1, v1);
+  d.finalize();
+  Scene sc;
+  ViewDrawSettings vs;
+  const double pixel = 0.01;
+  addView(sc, d, "vectors", vs, pixel, 0, 1, 400, 300);
+  ASSERT_EQ(sc.segs.size(), 2u);
+  EXPECT_NEAR(sc.segs[0].p[1][0] - sc.segs[0].p[0][0], 60 * pixel, 1e-6);
+  EXPECT_NEAR(sc.segs[1].p[1][1] - sc.segs[1].p[0][1], 30 * pixel, 1e-6);
+  const std::vector<uint32_t> jet = colorMap(2);
+  EXPECT_EQ(sc.segs[0].c[0], jet.back());
+  EXPECT_EQ(sc.tris.size(), 2u);  // the heads
+  // Displacement of a triangle by its node vectors (factor 2).
+  geovm::post::ListData t;
+  double xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0}, vals[9] = {0, 0, 0, 0.5, 0, 0, 0, 1, 0};
+  t.addElement(3 * geovm::post::kTriangle + 1, false, xyz, vals);
+  t.finalize();
+  Scene st;
+  vs.vectorType = 5, vs.displacementFactor = 2;
+  addView(st, t, "displacement", vs, pixel, 0, 1, 400, 300);
+  ASSERT_EQ(st.tris.size(), 1u);
+  EXPECT_FLOAT_EQ(st.tris[0].p[1][0], 2);  // 1 + 2 * 0.5
+  EXPECT_FLOAT_EQ(st.tris[0].p[2][1], 3);  // 1 + 2 * 1
+  EXPECT_EQ(st.tris[0].c[0], jet.front());
+  EXPECT_EQ(st.tris[0].c[2], jet.back());
+}
