@@ -146,8 +146,7 @@ const std::vector<Flag>& flags() {
          }
          auto opts = formatOptions(a[0]);
          if (!opts) {
-           err = fmt::format("unknown mesh format '{}' (valid formats: {}, and the pictures png, "
-                             "svg, pdf, eps)",
+           err = fmt::format("unknown mesh format '{}' (valid formats: {}, png, svg, pdf, eps)",
                              a[0], formatNames());
            return false;
          }

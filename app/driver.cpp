@@ -108,7 +108,9 @@ int finishBatch(const CommandLine& cl, stdlib::Session& session, lang::Runner& r
     if (cl.meshDim >= 0) session.meshTo(cl.meshDim);
     if (cl.refine) runner.runString("RefineMesh;", "<-refine>");
     const std::string out = outputPath(cl, session);
-    if (stdlib::isPicturePath(out))
+    if (isPictureFormat(cl.format))  // -format png: a picture, whatever the -o extension
+      stdlib::printPicture(session, out, cl.format);
+    else if (stdlib::isPicturePath(out))
       stdlib::printPicture(session, out);
     else
       session.save(out);
@@ -161,7 +163,7 @@ int runScripts(const CommandLine& cl, Log& log) {
             fmt::format("'{}': this picture format is not supported (geovm "
                         "prints PNG, SVG, PDF and EPS)",
                         out));
-      if (!stdlib::isPicturePath(out)) session.checkWritable(out);
+      if (!stdlib::isPicturePath(out) && !isPictureFormat(cl.format)) session.checkWritable(out);
     }
     runInputs(cl, runner, session);
   } catch (const ScriptError& e) {

@@ -239,10 +239,14 @@ void checkPicturePath(const std::string& path) {
       "Print \"{}\": unknown format (pictures: .png, .svg, .pdf, .eps; or a mesh format)", path));
 }
 
-void printPicture(Session& s, const std::string& path) {
-  checkPicturePath(path);
+void printPicture(Session& s, const std::string& path, const std::string& formatName) {
   r::ImageFormat format;
-  r::imageFormatFromPath(path, format);
+  if (formatName.empty()) {
+    checkPicturePath(path);
+    r::imageFormatFromPath(path, format);
+  } else if (!r::imageFormatFromPath("." + formatName, format)) {
+    throw ScriptError(fmt::format("unknown picture format '{}'", formatName));
+  }
   int w = int(num(s, "Print.Width")), h = int(num(s, "Print.Height"));
   if (w <= 0) w = int(num(s, "General.GraphicsWidth"));
   if (h <= 0) h = int(num(s, "General.GraphicsHeight"));

@@ -18,6 +18,7 @@ void checkPicturePath(const std::string& path);
 // Draws the session into `path` (its format from the extension) with Gmsh's options:
 // General.* camera, lights and background, Geometry.*, Mesh.*, View[i].*, Print.*
 // (Print.Quality = 1: the quality picture instead). Throws ScriptError.
-void printPicture(Session& s, const std::string& path);
+// `format` ("png", "svg", "pdf", "eps"), when given, overrides the extension (-format).
+void printPicture(Session& s, const std::string& path, const std::string& format = "");
 
 }  // namespace geovm::stdlib

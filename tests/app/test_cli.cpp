@@ -47,6 +47,17 @@ TEST(Cli, FormatNamesSetMeshFormatAndVersion) {
   EXPECT_NE(err.find("msh41"), std::string::npos) << err;
 }
 
+// -format png|svg|pdf|eps: a picture of the result (no Mesh.Format).
+TEST(Cli, PictureFormats) {
+  CommandLine cl;
+  std::string err;
+  ASSERT_TRUE(parse({"-format", "svg"}, cl, err)) << err;
+  EXPECT_EQ(cl.format, "svg");
+  EXPECT_EQ(numberOption(cl, "Mesh.Format"), -12345);
+  EXPECT_TRUE(isPictureFormat("png"));
+  EXPECT_FALSE(isPictureFormat("gif"));
+}
+
 TEST(Cli, SizeAndAlgorithmFlags) {
   CommandLine cl;
   std::string err;

@@ -400,3 +400,26 @@ TEST(ViewScene, ArrowsAndDisplacement) {
   EXPECT_EQ(st.tris[0].c[0], jet.front());
   EXPECT_EQ(st.tris[0].c[2], jet.back());
 }
+
+// The command line: -format svg writes an SVG whatever the -o name; a JPEG output is
+// refused before any script runs (no meshing), with the formats geovm prints.
+TEST(Render, CommandLinePictures) {
+  const std::string dir = tempPath("cli");
+  std::filesystem::create_directories(dir);
+  const std::string square =
+      "\"Point(1) = {0,0,0}; Point(2) = {1,0,0}; Point(3) = {0,1,0}; Line(1) = {1,2}; "
+      "Line(2) = {2,3}; Line(3) = {3,1}; Curve Loop(1) = {1,2,3}; Plane Surface(1) = {1};\"";
+  const std::string bin = std::string(GEOVM_BIN) + " -string " + square + " -2 ";
+  ASSERT_EQ(
+      std::system((bin + "-format svg -o " + dir + "/out.txt > " + dir + "/log 2>&1").c_str()), 0)
+      << readFile(dir + "/log");
+  EXPECT_EQ(readFile(dir + "/out.txt").rfind("<?xml", 0), 0u);
+  EXPECT_NE(std::system((bin + "-o " + dir + "/out.jpg > " + dir + "/log 2>&1").c_str()), 0);
+  const std::string log = readFile(dir + "/log");
+  EXPECT_NE(log.find("this picture format is not supported (geovm prints PNG, SVG, PDF and EPS)"),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(log.find("Done meshing"), std::string::npos) << log;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out.jpg"));
+  std::filesystem::remove_all(dir);
+}
