@@ -98,6 +98,19 @@ r::ColorFn colorFn(const Session& s) {
   };
 }
 
+// The planes General.Clip0..5 (A x + B y + C z + D >= 0 kept) whose bits are set.
+std::vector<std::array<double, 4>> clipPlanes(const Session& s, int bits) {
+  std::vector<std::array<double, 4>> planes;
+  for (int i = 0; i < 6; ++i)
+    if (bits >> i & 1) {
+      std::array<double, 4> p;
+      for (int k = 0; k < 4; ++k)
+        p[size_t(k)] = num(s, fmt::format("General.Clip{}{}", i, "ABCD"[k]));
+      planes.push_back(p);
+    }
+  return planes;
+}
+
 r::MeshDrawSettings meshSettings(const Session& s) {
   r::MeshDrawSettings m;
   m.nodes = num(s, "Mesh.Nodes") != 0;
@@ -175,6 +188,7 @@ r::ViewDrawSettings viewSettings(const Session& s, int i) {
   v.textColor = col(s, "General.Color.Text");
   v.showTime = int(viewNum(s, i, "View.ShowTime"));
   v.axesFormatX = s.options.get(s.options.find("View.AxesFormatX"), i).str();
+  v.clip = clipPlanes(s, int(viewNum(s, i, "View.Clip")));
   for (int k = 0; k < 3; ++k) {
     v.offset[k] = viewNum(s, i, fmt::format("View.Offset{}", "XYZ"[k]).c_str());
     v.raise[k] = viewNum(s, i, fmt::format("View.Raise{}", "XYZ"[k]).c_str());

@@ -264,11 +264,15 @@ void addList(ViewBuilder& b, const ListData& data, int l, const ViewDrawSettings
   for (size_t i = 0; i < list.count; ++i) {
     const double* e = r.elem(i);
     Vertex v[8];
+    bool clipped = false;
     for (int k = 0; k < corners; ++k) {
       r.position(e, k, v[k].p);
+      for (const auto& c : s.clip)
+        clipped = clipped || c[0] * v[k].p[0] + c[1] * v[k].p[1] + c[2] * v[k].p[2] + c[3] < 0;
       v[k].v = scalarOf(comp, r.value(e, step, k));
       for (int d = 0; d < 3; ++d) v[k].p[d] += float(s.offset[d] + s.raise[d] * v[k].v);
     }
+    if (clipped) continue;
     if (comp == 3 && s.vectorType == 5) {
       // Displacement: the element moved by DisplacementFactor times its vectors,
       // coloured by their norm.

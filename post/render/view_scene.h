@@ -5,6 +5,7 @@
 // their von Mises value, displacements (View.VectorType 5), 2D and 3D texts (T2, T3), and the scale
 // bar (View.ShowScale).
 #pragma once
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -33,9 +34,13 @@ struct ViewDrawSettings {
   bool drawStrings = true;
   uint32_t text2dColor = pack(0, 0, 0), text3dColor = pack(0, 0, 0), textColor = pack(0, 0, 0);
   double offset[3] = {0, 0, 0}, raise[3] = {0, 0, 0};  // View.OffsetX.., View.RaiseX..
+  // View.ShowTime: 0 nothing, 1 time series, 2 harmonic, 3 automatic, 4 step,
+  // 5 multi-step, 6 and 7 eigenvalues (the scale's title).
   int showTime = 3;
-  std::string axesFormatX =
-      "%.3g";  // 0 never, 1 always, 2 if several steps (non-zero time), 3 if several steps
+  std::string axesFormatX = "%.3g";  // the 2D plots' abscissae
+  // Clipping planes (General.Clip0..5 selected by View.Clip's bits): an element is drawn
+  // when a*x + b*y + c*z + d >= 0 at all of its corners, for every plane.
+  std::vector<std::array<double, 4>> clip;
 };
 
 // Gmsh's colour maps (View.ColormapNumber) with `size` colours: 0 black, 2 "jet"

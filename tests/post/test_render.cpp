@@ -249,6 +249,17 @@ TEST(MeshScene, DefaultsDrawCarouselEdges) {
   EXPECT_TRUE(sf.tris[0].filled);
   EXPECT_EQ(sf.tris[0].c[0], pack(0, 255, 132));
   EXPECT_EQ(sf.tris[0].edgeColor, pack(0, 0, 0));
+  // By physical group (ColorCarousel 2): the entity's last group, here 3.
+  e.physicals = {7, 3};
+  s.colorCarousel = 2;
+  Scene sp;
+  addMesh(sp, m, s);
+  EXPECT_EQ(sp.tris[0].c[0], pack(3, 0, 0));
+  // A clipping plane x >= 0.5 keeps no triangle (both have a corner at x = 0).
+  s.clip.push_back({1, 0, 0, -0.5});
+  Scene sc2;
+  addMesh(sc2, m, s);
+  EXPECT_TRUE(sc2.tris.empty());
 }
 
 // SVG: one path per visible face, quadrangles as one path, drawn back to front (the
@@ -422,4 +433,19 @@ TEST(Render, CommandLinePictures) {
   EXPECT_EQ(log.find("Done meshing"), std::string::npos) << log;
   EXPECT_FALSE(std::filesystem::exists(dir + "/out.jpg"));
   std::filesystem::remove_all(dir);
+}
+
+// View.Clip: elements with a corner behind a selected plane are not drawn.
+TEST(ViewScene, ClippingPlanes) {
+  geovm::post::ListData d;
+  double a[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0}, b[9] = {2, 0, 0, 3, 0, 0, 2, 1, 0}, v[3] = {0, 1, 2};
+  d.addElement(3 * geovm::post::kTriangle, false, a, v);
+  d.addElement(3 * geovm::post::kTriangle, false, b, v);
+  d.finalize();
+  ViewDrawSettings vs;
+  vs.clip.push_back({1, 0, 0, -1.5});  // x >= 1.5
+  Scene sc;
+  addView(sc, d, "clipped", vs, 0.01, 0, 1, 400, 300);
+  ASSERT_EQ(sc.tris.size(), 1u);
+  EXPECT_FLOAT_EQ(sc.tris[0].p[0][0], 2);
 }
