@@ -67,6 +67,8 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 # Cairo (libcairo2-dev): the picture renderer's PNG, SVG, PDF and EPS surfaces (post/render).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# libjpeg (libjpeg-dev, libjpeg-turbo): JPEG pictures (`Print "x.jpg";`, post/render).
+find_package(JPEG REQUIRED)
 
 # Material beside the project (spec, conformance corpus, benchmarks).
 # The environment variable GEOVM_SHARED_DIR overrides the default place (for checkouts

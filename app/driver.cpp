@@ -158,11 +158,7 @@ int runScripts(const CommandLine& cl, Log& log) {
     // A format geovm does not write is refused before anything runs.
     if (!cl.exitAfterParse && (cl.meshDim >= 0 || cl.save) && !wantsRepl(cl)) {
       const std::string out = outputPath(cl, session);
-      if (stdlib::isUnsupportedPicturePath(out))
-        throw ScriptError(
-            fmt::format("'{}': this picture format is not supported (geovm "
-                        "prints PNG, SVG, PDF and EPS)",
-                        out));
+      if (stdlib::isUnsupportedPicturePath(out)) stdlib::checkPicturePath(out);
       if (!stdlib::isPicturePath(out) && !isPictureFormat(cl.format)) session.checkWritable(out);
     }
     runInputs(cl, runner, session);

@@ -81,6 +81,7 @@ r::RenderSettings renderSettings(const Session& s, r::ImageFormat f) {
   o.smallAxesSize = num(s, "General.SmallAxesSize");
   o.smallAxesColor = col(s, "General.Color.SmallAxes");
   o.lineWidth = float(num(s, "General.LineWidth"));
+  o.jpegQuality = int(num(s, "Print.JpegQuality"));
   return o;
 }
 
@@ -246,11 +247,13 @@ void checkPicturePath(const std::string& path) {
   r::ImageFormat format;
   if (r::imageFormatFromPath(path, format)) return;
   if (r::isUnsupportedImagePath(path))
-    throw ScriptError(fmt::format(
-        "Print \"{}\": this picture format is not supported (geovm prints PNG, SVG, PDF and EPS)",
-        path));
+    throw ScriptError(
+        fmt::format("Print \"{}\": this picture format is not supported (geovm prints PNG, JPEG, "
+                    "SVG, PDF and EPS)",
+                    path));
   throw ScriptError(fmt::format(
-      "Print \"{}\": unknown format (pictures: .png, .svg, .pdf, .eps; or a mesh format)", path));
+      "Print \"{}\": unknown format (pictures: .png, .jpg, .svg, .pdf, .eps; or a mesh format)",
+      path));
 }
 
 void printPicture(Session& s, const std::string& path, const std::string& formatName) {

@@ -8,6 +8,8 @@
 #include <cairo-svg.h>
 
 #include <fmt/format.h>
+#include <jpeglib.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -37,6 +39,37 @@ uint32_t lerp(uint32_t a, uint32_t b, double t) {
   return pack(ch(red(a), red(b)), ch(green(a), green(b)), ch(blue(a), blue(b)));
 }
 
+// Writes the picture as a JPEG (baseline, RGB) of `quality` 0-100 into `out`.
+void writeJpeg(const Image& img, int quality, AtomicFile& out) {
+  jpeg_compress_struct c;
+  jpeg_error_mgr err;
+  c.err = jpeg_std_error(&err);
+  jpeg_create_compress(&c);
+  unsigned char* buf = nullptr;
+  unsigned long size = 0;
+  jpeg_mem_dest(&c, &buf, &size);
+  c.image_width = JDIMENSION(img.width), c.image_height = JDIMENSION(img.height);
+  c.input_components = 3, c.in_color_space = JCS_RGB;
+  jpeg_set_defaults(&c);
+  jpeg_set_quality(&c, std::clamp(quality, 0, 100), TRUE);
+  jpeg_start_compress(&c, TRUE);
+  std::vector<unsigned char> row(size_t(img.width) * 3);
+  while (c.next_scanline < c.image_height) {
+    const uint32_t* px = &img.pixels[size_t(c.next_scanline) * size_t(img.width)];
+    for (int x = 0; x < img.width; ++x) {
+      row[3 * size_t(x)] = (unsigned char)(px[x] >> 16),
+              row[3 * size_t(x) + 1] = (unsigned char)(px[x] >> 8);
+      row[3 * size_t(x) + 2] = (unsigned char)px[x];
+    }
+    JSAMPROW r = row.data();
+    jpeg_write_scanlines(&c, &r, 1);
+  }
+  jpeg_finish_compress(&c);
+  jpeg_destroy_compress(&c);
+  out.write(buf, size);
+  std::free(buf);
+}
+
 void check(cairo_status_t st, const std::string& path) {
   if (st != CAIRO_STATUS_SUCCESS)
     throw ScriptError(fmt::format("Print \"{}\": {}", path, cairo_status_to_string(st)));
@@ -50,6 +83,7 @@ bool imageFormatFromPath(const std::string& path, ImageFormat& f) {
   if (e == "svg") return f = ImageFormat::Svg, true;
   if (e == "pdf") return f = ImageFormat::Pdf, true;
   if (e == "eps" || e == "ps") return f = ImageFormat::Eps, true;
+  if (e == "jpg" || e == "jpeg") return f = ImageFormat::Jpeg, true;
   return false;
 }
 
@@ -122,14 +156,19 @@ void renderToFile(const Scene& scene, const Camera& cam, const RenderSettings& s
   if (!out.open(path))
     throw ScriptError(fmt::format("Print \"{}\": cannot write: {}", path, out.error()));
   const int w = cam.width(), h = cam.height();
-  if (s.format == ImageFormat::Png) {
+  if (s.format == ImageFormat::Png || s.format == ImageFormat::Jpeg) {
     Image img = rasterize(scene, cam, s);
     cairo_surface_t* surf = cairo_image_surface_create_for_data(
         reinterpret_cast<unsigned char*>(img.pixels.data()), CAIRO_FORMAT_ARGB32, w, h, 4 * w);
     cairo_t* cr = cairo_create(surf);
     if (s.drawText) drawOverlay(cr, scene, cam, s);
     cairo_destroy(cr);
-    cairo_status_t st = cairo_surface_write_to_png_stream(surf, writeToFile, &out);
+    cairo_surface_flush(surf);
+    cairo_status_t st = CAIRO_STATUS_SUCCESS;
+    if (s.format == ImageFormat::Png)
+      st = cairo_surface_write_to_png_stream(surf, writeToFile, &out);
+    else
+      writeJpeg(img, s.jpegQuality, out);
     cairo_surface_destroy(surf);
     check(st, path);
   } else {

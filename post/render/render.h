@@ -12,13 +12,14 @@
 
 namespace geovm::post::render {
 
-enum class ImageFormat { Png, Svg, Pdf, Eps };
+enum class ImageFormat { Png, Svg, Pdf, Eps, Jpeg };
 
-// The image format of a file name's extension (".png", ".svg", ".pdf", ".eps", ".ps");
+// The image format of a file name's extension (".png", ".svg", ".pdf", ".eps", ".ps",
+// ".jpg", ".jpeg");
 // false when it is none of them.
 bool imageFormatFromPath(const std::string& path, ImageFormat& f);
 // Whether the extension names a picture format Gmsh prints and geovm does not (GIF,
-// JPEG, MPEG, PPM, YUV, TeX, PGF...), so that the caller can give a clear error.
+// MPEG, PPM, YUV, TeX, PGF...), so that the caller can give a clear error.
 bool isUnsupportedImagePath(const std::string& path);
 
 // Gmsh's fixed-function lighting (General.Light0..5, the light colours, shininess):
@@ -45,7 +46,8 @@ struct RenderSettings {
   bool smallAxes = false;
   double smallAxesX = -60, smallAxesY = -40, smallAxesSize = 30;
   uint32_t smallAxesColor = pack(0, 0, 0);
-  float lineWidth = 1;  // General.LineWidth
+  float lineWidth = 1;    // General.LineWidth
+  int jpegQuality = 100;  // Print.JpegQuality
 };
 
 // Renders the scene into `path` (written under a temporary name, then renamed).

@@ -310,7 +310,9 @@ TEST(Render, Formats) {
   EXPECT_FALSE(imageFormatFromPath("x.msh", f));
   EXPECT_FALSE(imageFormatFromPath("dir.png/x", f));
   EXPECT_TRUE(isUnsupportedImagePath("t8-1.gif"));
-  EXPECT_TRUE(isUnsupportedImagePath("t8-1.jpg"));
+  EXPECT_TRUE(imageFormatFromPath("t8-1.jpg", f));
+  EXPECT_EQ(f, ImageFormat::Jpeg);
+  EXPECT_TRUE(isUnsupportedImagePath("t8-1.mpg"));
   EXPECT_FALSE(isUnsupportedImagePath("t8-1.msh"));
 }
 
@@ -412,8 +414,9 @@ TEST(ViewScene, ArrowsAndDisplacement) {
   EXPECT_EQ(st.tris[0].c[2], jet.back());
 }
 
-// The command line: -format svg writes an SVG whatever the -o name; a JPEG output is
-// refused before any script runs (no meshing), with the formats geovm prints.
+// The command line: -format svg writes an SVG whatever the -o name; JPEG is written by
+// libjpeg; a GIF output is refused before any script runs (no meshing), with the formats
+// geovm prints.
 TEST(Render, CommandLinePictures) {
   const std::string dir = tempPath("cli");
   std::filesystem::create_directories(dir);
@@ -425,13 +428,18 @@ TEST(Render, CommandLinePictures) {
       std::system((bin + "-format svg -o " + dir + "/out.txt > " + dir + "/log 2>&1").c_str()), 0)
       << readFile(dir + "/log");
   EXPECT_EQ(readFile(dir + "/out.txt").rfind("<?xml", 0), 0u);
-  EXPECT_NE(std::system((bin + "-o " + dir + "/out.jpg > " + dir + "/log 2>&1").c_str()), 0);
+  // JPEG through libjpeg: the SOI marker.
+  ASSERT_EQ(std::system((bin + "-o " + dir + "/out.jpg > " + dir + "/log 2>&1").c_str()), 0)
+      << readFile(dir + "/log");
+  EXPECT_EQ(readFile(dir + "/out.jpg").substr(0, 3), "\xff\xd8\xff");
+  EXPECT_NE(std::system((bin + "-o " + dir + "/out.gif > " + dir + "/log 2>&1").c_str()), 0);
   const std::string log = readFile(dir + "/log");
-  EXPECT_NE(log.find("this picture format is not supported (geovm prints PNG, SVG, PDF and EPS)"),
-            std::string::npos)
+  EXPECT_NE(
+      log.find("this picture format is not supported (geovm prints PNG, JPEG, SVG, PDF and EPS)"),
+      std::string::npos)
       << log;
   EXPECT_EQ(log.find("Done meshing"), std::string::npos) << log;
-  EXPECT_FALSE(std::filesystem::exists(dir + "/out.jpg"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out.gif"));
   std::filesystem::remove_all(dir);
 }
 

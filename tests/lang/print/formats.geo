@@ -19,4 +19,4 @@ Print "mesh.pdf";
 Print "mesh.eps";
 Printf("%g %g %g %g %g", FileExists("frame01.png"), FileExists("frame02.png"),
        FileExists("mesh.svg"), FileExists("mesh.pdf"), FileExists("mesh.eps")); // expect: 1 1 1 1 1
-Print "mesh.gif"; // expect error line 22, column 1: Print "mesh.gif": this picture format is not supported (geovm prints PNG, SVG, PDF and EPS)
+Print "mesh.gif"; // expect error line 22, column 1: Print "mesh.gif": this picture format is not supported (geovm prints PNG, JPEG, SVG, PDF and EPS)
