@@ -286,7 +286,7 @@ Value Print(vm::VM& vm, Args a) {
   if (isPicturePath(path) || isUnsupportedPicturePath(path) ||
       mesh::formatFromExtension(path) == mesh::Format::Unknown) {
     checkPicturePath(path);
-    printPicture(s, resolvePath(path, vm.currentFile()));
+    printPicture(s, vm.scriptPath(path, "Print"));
     return {};
   }
   mesh::WriteSettings w = writeSettings(s);
