@@ -37,6 +37,7 @@ struct SurfaceMeshSettings {
   bool recombineAll = false;  // Mesh.RecombineAll
   int recombinationAlgorithm =
       1;  // Mesh.RecombinationAlgorithm (0 simple, 1 blossom, 2/3 full-quad)
+  int recombineOptimizeTopology = 5;  // Mesh.RecombineOptimizeTopology (clean-up passes)
 
   // Compound surfaces (compound_surface.h).
   bool compoundClassify = true;     // Mesh.CompoundClassify

@@ -68,6 +68,7 @@ mesh::SurfaceMeshSettings surfaceMeshSettings(const Session& s) {
   // Recombination.
   m.recombineAll = o.number("Mesh.RecombineAll") != 0;
   m.recombinationAlgorithm = int(o.number("Mesh.RecombinationAlgorithm"));
+  m.recombineOptimizeTopology = int(o.number("Mesh.RecombineOptimizeTopology"));
   // Compound surfaces.
   m.compoundClassify = o.number("Mesh.CompoundClassify") != 0;
   m.compoundSizeFactor = o.number("Mesh.CompoundMeshSizeFactor");

@@ -403,7 +403,11 @@ void smoothSurface(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceGe
 void recombineSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   MeshEntity& e = ctx.mesh.entity(2, s.tag);
   std::unordered_map<Tag, const double*> own;
-  for (size_t i = 0; i < e.nodeTags.size(); ++i) own[e.nodeTags[i]] = &e.xyz[3 * i];
+  auto indexOwn = [&] {  // again after the clean-up removes nodes
+    own.clear();
+    for (size_t i = 0; i < e.nodeTags.size(); ++i) own[e.nodeTags[i]] = &e.xyz[3 * i];
+  };
+  indexOwn();
   NodeCoords coords = [&](Tag t) -> const double* {
     auto it = own.find(t);
     if (it != own.end()) return it->second;
@@ -439,7 +443,19 @@ void recombineSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   geo::SurfaceGeom g = ctx.model.surfaceGeom(s.tag);
   const int sweeps = kQuadSmoothingSweeps * ctx.settings.smoothing;
   smoothSurface(e, coords, &g, sweeps);
-  if (splitBadQuads(e, coords, kMinQuadEta, ctx.nextElement)) smoothSurface(e, coords, &g, sweeps);
+  // Gmsh's topological clean-up: at least one pass (with its smoothing), more while
+  // something was removed, at most Mesh.RecombineOptimizeTopology + 1.
+  const int passes = ctx.settings.recombineOptimizeTopology;
+  for (int iter = 0; passes > 0;) {
+    const size_t twoQuad = removeTwoQuadNodes(e);
+    indexOwn();
+    const size_t diamonds = removeDiamonds(e, coords, &g);
+    indexOwn();
+    smoothSurface(e, coords, &g, sweeps);
+    if ((!twoQuad && !diamonds) || ++iter > passes) break;
+  }
+  splitBadQuads(e, coords, kMinQuadEta, ctx.nextElement);
+  smoothSurface(e, coords, &g, sweeps);
   quadStatistics(e, coords, st);
   if (blossom && !st.oddTriangles) ctx.log.info(ctx.progress + blossomReport(st));
   ctx.log.info(ctx.progress + recombineReport(st, blossom));

@@ -46,6 +46,18 @@ RecombineStats recombineTriangles(MeshEntity& e, const NodeCoords& coords,
 inline constexpr double kMinQuadEta = 0.1;  // Gmsh's threshold after recombination
 std::size_t splitBadQuads(MeshEntity& e, const NodeCoords& coords, double minEta, Tag& nextElement);
 
+// Gmsh's topological clean-up after recombination (Mesh.RecombineOptimizeTopology): each
+// node of the surface (not of its boundary) shared by exactly two quadrangles and nothing
+// else is removed, the two merged into one (repeated until none is left); returns the
+// number of nodes removed.
+std::size_t removeTwoQuadNodes(MeshEntity& e);
+
+// Each quadrangle of interior nodes, not touching a triangle, whose opposite corners a and
+// c both belong to exactly three quadrangles (a diamond) is removed by merging c into a at
+// their middle (on `geom` when given), when that raises the worst eta of the quadrangles
+// around them (repeated until none is left); returns the number of diamonds removed.
+std::size_t removeDiamonds(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceGeom* geom);
+
 // Sweeps of smoothSurface per Mesh.Smoothing step after recombination: the quadrangles
 // of a recombined triangulation need more relaxation than triangles (on a graded square,
 // mean eta 0.73 after 1 sweep, 0.77 after 5).

@@ -406,3 +406,83 @@ TEST(Recombine, BadQuadranglesAreSplitAgain) {
   EXPECT_EQ(tris->nodes, (std::vector<mesh::Tag>{6, 8, 7, 7, 5, 6}));
   EXPECT_EQ(mesh::splitBadQuads(e, coords, mesh::kMinQuadEta, next), 0u);
 }
+
+namespace {
+
+// A surface entity holding `own` nodes (tags from 1) and the coordinates of every node.
+struct Patch {
+  mesh::MeshEntity e;
+  std::map<mesh::Tag, std::array<double, 3>> all;
+  Patch(const std::vector<std::array<double, 3>>& p, size_t own) {
+    e.dim = 2;
+    for (size_t i = 0; i < p.size(); ++i) {
+      all[i + 1] = p[i];
+      if (i < own) e.addNode(mesh::Tag(i + 1), p[i][0], p[i][1], p[i][2]);
+    }
+  }
+  // Own nodes from the entity (they move), the others from `all`.
+  mesh::NodeCoords coords() {
+    return [this](mesh::Tag t) -> const double* {
+      for (size_t i = 0; i < e.nodeTags.size(); ++i)
+        if (e.nodeTags[i] == t) return &e.xyz[3 * i];
+      return all.at(t).data();
+    };
+  }
+};
+
+}  // namespace
+
+TEST(RecombineTopology, TwoQuadrangleNodeIsRemoved) {
+  // Node 1 (interior) is shared by quadrangles (1, 4, 5, 2) and (1, 2, 3, 4) only: they
+  // become the quadrangle (4, 5, 2, 3) of the boundary nodes, turning the same way.
+  Patch p({{1, 1, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}, {0, 0, 0}}, 1);
+  p.e.block(3) = {3, {7, 8}, {1, 4, 5, 2, 1, 2, 3, 4}};
+  EXPECT_EQ(mesh::removeTwoQuadNodes(p.e), 1u);
+  EXPECT_TRUE(p.e.nodeTags.empty());
+  ASSERT_EQ(p.e.blocks.size(), 1u);
+  EXPECT_EQ(p.e.blocks[0].nodes, (std::vector<mesh::Tag>{4, 5, 2, 3}));
+  EXPECT_EQ(p.e.blocks[0].tags, std::vector<mesh::Tag>{7});
+  // A triangle at the node keeps it.
+  Patch t({{1, 1, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}, {0, 0, 0}}, 1);
+  t.e.block(3) = {3, {7, 8}, {1, 4, 5, 2, 1, 2, 3, 4}};
+  t.e.block(2) = {2, {9}, {1, 5, 4}};
+  EXPECT_EQ(mesh::removeTwoQuadNodes(t.e), 0u);
+  EXPECT_EQ(t.e.nodeTags.size(), 1u);
+}
+
+TEST(RecombineTopology, DiamondIsCollapsed) {
+  // Diamond (a, x, b, y) = (1, 3, 2, 4) between four quadrangles: a and b belong to three
+  // quadrangles each; collapsing them at (0, 0) raises the worst neighbour's eta.
+  Patch p({{-1, 0, 0},
+           {1, 0, 0},
+           {0, -1, 0},
+           {0, 1, 0},
+           {-2, 0, 0},
+           {-1.5, 1.5, 0},
+           {-1.5, -1.5, 0},
+           {2, 0, 0},
+           {1.5, 1.5, 0},
+           {1.5, -1.5, 0}},
+          4);
+  const std::vector<mesh::Tag> quads = {1, 3, 2, 4, 1, 4, 6, 5, 1,  5,
+                                        7, 3, 2, 8, 9, 4, 2, 3, 10, 8};
+  p.e.block(3) = {3, {1, 2, 3, 4, 5}, quads};
+  mesh::NodeCoords c = p.coords();
+  auto worstEta = [&](const mesh::ElementBlock& b, size_t from) {
+    double w = 1, xyz[12];
+    for (size_t i = from; i < b.size(); ++i) {
+      for (int k = 0; k < 4; ++k) std::copy_n(c(b.nodes[4 * i + size_t(k)]), 3, xyz + 3 * k);
+      w = std::min(w, mesh::quadEta(xyz));
+    }
+    return w;
+  };
+  const double before = worstEta(p.e.blocks[0], 1);
+  EXPECT_EQ(mesh::removeDiamonds(p.e, c, nullptr), 1u);
+  ASSERT_EQ(p.e.blocks[0].size(), 4u);
+  EXPECT_EQ(p.e.blocks[0].tags, (std::vector<mesh::Tag>{2, 3, 4, 5}));
+  EXPECT_EQ(p.e.blocks[0].nodes,
+            (std::vector<mesh::Tag>{1, 4, 6, 5, 1, 5, 7, 3, 1, 8, 9, 4, 1, 3, 10, 8}));
+  EXPECT_EQ(p.e.nodeTags, (std::vector<mesh::Tag>{1, 3, 4}));  // node 2 merged into 1
+  EXPECT_NEAR(c(1)[0], 0, 1e-15);
+  EXPECT_GT(worstEta(p.e.blocks[0], 0), before);
+}
