@@ -15,21 +15,10 @@
 namespace geovm::mesh {
 namespace {
 
+using io::forSavedBlocks;
+using io::forSavedNodes;
 using io::Out;
 using io::SaveSet;
-
-// Calls fn(entity, block) for every saved, non-empty block, in entity order and in an
-// entity by family in Gmsh's order (the order of the element tags after renumbering).
-template <class Fn>
-void forSavedBlocks(const Mesh& mesh, const SaveSet& set, Fn&& fn) {
-  const auto& ents = mesh.entities();
-  for (size_t i = 0; i < ents.size(); i++) {
-    if (!set.elems[i]) continue;
-    for (Family fam : kGmshFamilyOrder)
-      for (const ElementBlock& b : ents[i].blocks)
-        if (b.size() && elementType(b.type).family == fam) fn(ents[i], b);
-  }
-}
 
 // A physical group's name as Gmsh's INP, UNV and SU2 writers give it: its name, else
 // "Physical<Kind><tag>" (`kinds` names dimensions 0 to 3), with spaces made '_'.
@@ -43,14 +32,6 @@ std::string solverGroupName(const Mesh& mesh, int dim, int tag, const char* cons
 // INP: PhysicalPoint, PhysicalLine, ...; UNV and SU2 call points' groups PhysicalLine too.
 constexpr const char* kInpKinds[4] = {"Point", "Line", "Surface", "Volume"};
 constexpr const char* kUnvKinds[4] = {"Line", "Line", "Surface", "Volume"};
-
-// Calls fn(tag, xyz) for every saved node, in entity order (the order of set.dense).
-template <class Fn>
-void forSavedNodes(const Mesh& mesh, const SaveSet& set, Fn&& fn) {
-  for (const MeshEntity& e : mesh.entities())
-    for (size_t k = 0; k < e.numNodes(); k++)
-      if (set.saved(e.nodeTags[k])) fn(e.nodeTags[k], &e.xyz[3 * k]);
-}
 
 [[noreturn]] void unsupported(const char* format, int type) {
   throw ScriptError(fmt::format("elements of type {} ({}) cannot be saved in {} format", type,

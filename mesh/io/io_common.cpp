@@ -18,22 +18,23 @@
 namespace geovm::mesh {
 namespace io {
 
-SaveSet selectForSave(const Mesh& mesh, bool saveAll) {
+SaveSet selectForSave(const Mesh& mesh, bool saveAll, bool usedOnly) {
   SaveSet s;
   const auto& ents = mesh.entities();
   s.filter = !saveAll && mesh.hasPhysicals();
+  const bool mark = s.filter || usedOnly;
   s.elems.assign(ents.size(), 0);
   s.nodes.assign(ents.size(), 0);
   Tag maxTag = mesh.maxNodeTag();
   s.dense.assign(maxTag + 1, 0);
-  std::vector<char> used(maxTag + 1, s.filter ? 0 : 1);
+  std::vector<char> used(maxTag + 1, mark ? 0 : 1);
   for (size_t i = 0; i < ents.size(); i++) {
     const MeshEntity& e = ents[i];
     s.elems[i] = !s.filter || !e.physicals.empty();
     if (!s.elems[i]) continue;
     for (const ElementBlock& b : e.blocks) {
       s.numElements += b.size();
-      if (!s.filter) continue;
+      if (!mark) continue;
       for (Tag t : b.nodes) {
         if (t > maxTag) throw ScriptError(fmt::format("element node {} does not exist", t));
         used[t] = 1;
@@ -122,6 +123,10 @@ const std::vector<FormatRow>& formatTable() {
       {Format::Bdf, "bdf", {"bdf", "nas"}, writeBdf, nullptr},
       {Format::Inp, "inp", {"inp"}, writeInp, nullptr},
       {Format::Su2, "su2", {"su2"}, writeSu2, nullptr},
+      {Format::Vrml, "wrl", {"wrl", "vrml"}, writeVrml, nullptr},
+      {Format::Mail, "mail", {"mail"}, writeMail, nullptr},
+      {Format::Ir3, "ir3", {"ir3"}, writeIr3, nullptr},
+      {Format::Ply2, "ply2", {"ply2"}, writePly2, nullptr},
   };
   return table;
 }

@@ -10,6 +10,7 @@
 
 #include "common/atomic_file.h"
 #include "common/source_loc.h"
+#include "mesh/element_types.h"
 #include "mesh/io/mesh_io.h"
 #include "mesh/mesh_data.h"
 
@@ -96,7 +97,30 @@ struct SaveSet {
   size_t numElements = 0;   // saved elements (each once)
   bool saved(Tag node) const { return node < dense.size() && dense[node] != 0; }
 };
-SaveSet selectForSave(const Mesh& mesh, bool saveAll);
+// usedOnly: only the nodes of saved elements, also without physical groups (Gmsh's
+// indexMeshVertices, used by the simple formats' writers).
+SaveSet selectForSave(const Mesh& mesh, bool saveAll, bool usedOnly = false);
+
+// Calls fn(entity, block) for every saved, non-empty block, in entity order and in an
+// entity by family in Gmsh's order (the order of the element tags after renumbering).
+template <class Fn>
+void forSavedBlocks(const Mesh& mesh, const SaveSet& set, Fn&& fn) {
+  const auto& ents = mesh.entities();
+  for (size_t i = 0; i < ents.size(); i++) {
+    if (!set.elems[i]) continue;
+    for (Family fam : kGmshFamilyOrder)
+      for (const ElementBlock& b : ents[i].blocks)
+        if (b.size() && elementType(b.type).family == fam) fn(ents[i], b);
+  }
+}
+
+// Calls fn(tag, xyz) for every saved node, in entity order (the order of set.dense).
+template <class Fn>
+void forSavedNodes(const Mesh& mesh, const SaveSet& set, Fn&& fn) {
+  for (const MeshEntity& e : mesh.entities())
+    for (size_t k = 0; k < e.numNodes(); k++)
+      if (set.saved(e.nodeTags[k])) fn(e.nodeTags[k], &e.xyz[3 * k]);
+}
 
 // A file mapped in memory (read only); throws ScriptError when it cannot be read.
 class MappedFile {

@@ -18,10 +18,14 @@ enum class Format {
   Unv = 2,
   Auto = 10,
   Vtk = 16,
+  Vrml = 19,
+  Mail = 21,
   Stl = 27,
   Medit = 30,
   Bdf = 31,
+  Ir3 = 38,
   Inp = 39,
+  Ply2 = 40,
   Su2 = 42
 };
 
@@ -43,7 +47,7 @@ struct WriteSettings {
 };
 
 // The format for a file name's extension (.msh, .unv, .vtk, .stl, .mesh, .bdf/.nas,
-// .inp, .su2), or Format::Unknown.
+// .inp, .su2, .wrl/.vrml, .mail, .ir3, .ply2), or Format::Unknown.
 Format formatFromExtension(const std::string& path);
 // The name Gmsh prints for a format ("msh", "stl", ...).
 const char* formatName(Format f);
@@ -71,6 +75,10 @@ void writeInp(const Mesh& mesh, const std::string& path, const WriteSettings& s)
 void writeBdf(const Mesh& mesh, const std::string& path, const WriteSettings& s);
 void writeSu2(const Mesh& mesh, const std::string& path, const WriteSettings& s);
 void writeUnv(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writePly2(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeVrml(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeMail(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeIr3(const Mesh& mesh, const std::string& path, const WriteSettings& s);
 
 // Reads a mesh file into `mesh` (added to what it holds: Merge), by extension or
 // content: MSH (any of 4.1, 2.2, ASCII or binary) or STL (ASCII or binary). The mesh

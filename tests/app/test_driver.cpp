@@ -30,14 +30,14 @@ TEST(Driver, UnwrittenFormatRefusedBeforeMeshing) {
       "Error   : MSH file version 4 is not implemented (writing 'p.msh'; geovm writes MSH 4.1 "
       "and 2.2)\n");
   EXPECT_EQ(r.out.find("Reading"), std::string::npos) << r.out;
-  r = run(geovmBin() + " p.geo -1 -o p.wrl", dir);
+  r = run(geovmBin() + " p.geo -1 -o p.cgns", dir);
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("unknown mesh file extension in 'p.wrl' (geovm writes msh (MSH 4.1 and "
+  EXPECT_NE(r.err.find("unknown mesh file extension in 'p.cgns' (geovm writes msh (MSH 4.1 and "
                        "2.2), unv, vtk"),
             std::string::npos)
       << r.err;
   struct stat st;
-  EXPECT_NE(stat((dir + "/p.wrl").c_str(), &st), 0);
+  EXPECT_NE(stat((dir + "/p.cgns").c_str(), &st), 0);
   EXPECT_NE(stat((dir + "/p.msh").c_str(), &st), 0);
 }
 

@@ -353,17 +353,23 @@ std::string replaceAll(std::string s, const std::string& from, const std::string
   return s;
 }
 
-// The solver formats are written as Gmsh writes them (tests/mesh/data/square.* are
-// `gmsh square.msh -0 -o square.<ext>` [-bin]), but for the program's name.
+// The solver formats are written as Gmsh writes them (tests/mesh/data/square.*, box.*
+// and signed.* are gmsh 4.8.4's `gmsh X.msh -0 -o X.<ext>` [-bin]), but for the
+// program's name.
 TEST(MeshFormats, SameAsGmshOutput) {
   TmpDir tmp;
   Mesh m;
   readMsh(m, dataFile("square.msh"));
   Mesh hexes;  // for the Nastran field formats
   readMsh(hexes, dataFile("hexes.msh"));
-  const char* files[] = {"square.vtk", "square_bin.vtk", "square.mesh",    "square.su2",
-                         "square.unv", "square.inp",     "square.stl",     "square_bin.stl",
-                         "square.bdf", "hexes.bdf",      "hexes_free.bdf", "hexes_large.bdf"};
+  Mesh box, reversed;  // tetrahedra with physical groups; a reversed physical surface
+  readMsh(box, dataFile("box.msh"));
+  readMsh(reversed, dataFile("signed.msh"));
+  const char* files[] = {"square.vtk",  "square_bin.vtk", "square.mesh",    "square.su2",
+                         "square.unv",  "square.inp",     "square.stl",     "square_bin.stl",
+                         "square.bdf",  "hexes.bdf",      "hexes_free.bdf", "hexes_large.bdf",
+                         "square.ply2", "square.wrl",     "square.mail",    "square.ir3",
+                         "box.wrl",     "box.ir3",        "signed.ir3"};
   for (std::string f : files) {
     WriteSettings s;
     s.binary = f.find("_bin") != std::string::npos;
@@ -371,7 +377,11 @@ TEST(MeshFormats, SameAsGmshOutput) {
     s.bdfFieldFormat = f.find("_free") != std::string::npos    ? 0
                        : f.find("_large") != std::string::npos ? 2
                                                                : 1;
-    writeMesh(f.rfind("hexes", 0) == 0 ? hexes : m, tmp / f, s);
+    const Mesh& src = f.rfind("hexes", 0) == 0    ? hexes
+                      : f.rfind("box", 0) == 0    ? box
+                      : f.rfind("signed", 0) == 0 ? reversed
+                                                  : m;
+    writeMesh(src, tmp / f, s);
     std::string ours = readFile(tmp / f), theirs = readFile(dataFile(f));
     if (f == "square_bin.stl") {  // the 80-byte header names the program
       EXPECT_EQ(ours.substr(0, 16), "Created by geovm");
@@ -398,8 +408,8 @@ TEST(MeshFormats, DispatchByNumberAndExtension) {
   EXPECT_EQ(unv.rfind("    -1\n  2411\n", 0), 0u);
   EXPECT_NE(unv.find("  2477\n"), std::string::npos);
   EXPECT_THROW(writeMesh(src, tmp / "x.unknown", WriteSettings{}), ScriptError);
-  s.format = 19;  // VRML
-  EXPECT_THROW(writeMesh(src, tmp / "x.wrl", s), ScriptError);
+  s.format = 32;  // CGNS
+  EXPECT_THROW(writeMesh(src, tmp / "x.cgns", s), ScriptError);
 }
 
 TEST(ElementTypes, TableMatchesGmshNumbering) {
