@@ -31,7 +31,7 @@ enum class Format {
 
 struct WriteSettings {
   int format = 10;                     // Mesh.Format (10: from the file extension)
-  double mshVersion = 4.1;             // Mesh.MshFileVersion: 4.1 or 2.2 (2 and 4 accepted)
+  double mshVersion = 4.1;             // Mesh.MshFileVersion: 4.1, 4 (MSH 4.0) or 2.2 (2 accepted)
   bool binary = false;                 // Mesh.Binary
   bool saveAll = false;                // Mesh.SaveAll / -save_all
   bool saveParametric = false;         // Mesh.SaveParametric
@@ -54,10 +54,10 @@ const char* formatName(Format f);
 
 // Throws the ScriptError writeMesh would for a format it does not write (Mesh.Format,
 // the extension of `path` with Mesh.Format 10), naming the formats it writes, and one
-// for an MSH version other than 2.2 and 4.1 (writeMesh writes 4.1 for 3 and above and
-// 2.2 below: scripts that set Mesh.MshFileVersion; the command line refuses them).
+// for an MSH version other than 2.2, 4.0 and 4.1 (2 is 2.2, 4 is 4.0, as in Gmsh);
+// writeMesh checks the same first.
 void checkWritable(const std::string& path, const WriteSettings& settings);
-// The formats writeMesh writes, for messages ("msh (MSH 4.1 and 2.2), unv, vtk, ...").
+// The formats writeMesh writes, for messages ("msh (MSH 4.1, 4.0 and 2.2), unv, ...").
 std::string writtenFormats();
 
 // Writes `mesh` to `path` in the format given by settings.format (or the extension if

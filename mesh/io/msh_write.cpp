@@ -59,6 +59,11 @@ void intList(Out& o, const std::vector<int>& v, bool binary) {
   }
 }
 
+// MSH 4.0 (Mesh.MshFileVersion 4): 4.1's sections with points' full bounding boxes, no
+// tag ranges in the section headers, (tag, dim) block headers, each node's tag on its
+// coordinates' line and 2.2's periodic layout. ASCII only, as in Gmsh.
+bool msh40(const WriteSettings& s) { return s.mshVersion < 4.1; }
+
 void entities4(Out& o, const Mesh& mesh, const WriteSettings& s) {
   if (mesh.entities().empty()) return;
   const bool bin = s.binary;
@@ -79,7 +84,7 @@ void entities4(Out& o, const Mesh& mesh, const WriteSettings& s) {
       o.num(e.tag);
       o.put(' ');
     }
-    int nb = e.dim == 0 ? 3 : 6;
+    int nb = e.dim == 0 && !msh40(s) ? 3 : 6;
     for (int i = 0; i < nb; i++) {
       double v = (i < 3 ? e.box.min[i] : e.box.max[i - 3]) * f;
       if (bin)
@@ -108,20 +113,22 @@ void nodeBlock4(Out& o, const MeshEntity& e, const WriteSettings& s, const SaveS
   const double f = s.scalingFactor;
   size_t count = 0;
   for (Tag t : e.nodeTags) count += set.saved(t);
-  o.num(e.dim);
+  const bool v40 = msh40(s);
+  o.num(v40 ? e.tag : e.dim);
   o.put(' ');
-  o.num(e.tag);
+  o.num(v40 ? e.dim : e.tag);
   o.put(pd ? " 1 " : " 0 ");
   o.num(count);
   o.put('\n');
   for (Tag t : e.nodeTags) {
-    if (!set.saved(t)) continue;
+    if (!set.saved(t) || v40) continue;
     o.num(t);
     o.put('\n');
   }
   o.check();
   for (size_t k = 0; k < e.numNodes(); k++) {
     if (!set.saved(e.nodeTags[k])) continue;
+    if (v40) o.num(e.nodeTags[k]), o.put(' ');
     for (int c = 0; c < 3; c++) {
       if (c) o.put(' ');
       o.real(e.xyz[3 * k + c] * f);
@@ -157,6 +164,8 @@ void nodes4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set
   size_t head[4] = {blocks, set.numNodes, minTag, maxTag};
   if (bin)
     o.raw(head, sizeof head);
+  else if (msh40(s))
+    o.put(fmt::format("{} {}\n", head[0], head[1]));
   else
     o.put(fmt::format("{} {} {} {}\n", head[0], head[1], head[2], head[3]));
   std::vector<Tag> tags;
@@ -216,8 +225,11 @@ void elements4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
   const bool bin = s.binary;
   o.put("$Elements\n");
   size_t head[4] = {blocks, set.numElements, minTag, maxTag};
+  const bool v40 = msh40(s);
   if (bin)
     o.raw(head, sizeof head);
+  else if (v40)
+    o.put(fmt::format("{} {}\n", head[0], head[1]));
   else
     o.put(fmt::format("{} {} {} {}\n", head[0], head[1], head[2], head[3]));
   std::vector<size_t> chunk;
@@ -233,7 +245,8 @@ void elements4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
           o.raw(h, sizeof h);
           o.bin<size_t>(b.size());
         } else {
-          o.put(fmt::format("{} {} {} {}\n", e.dim, e.tag, b.type, b.size()));
+          o.put(fmt::format("{} {} {} {}\n", v40 ? e.tag : e.dim, v40 ? e.dim : e.tag, b.type,
+                            b.size()));
         }
         for (size_t k = 0; k < b.size(); k++) {
           Tag tag = b.tags[k];
@@ -266,8 +279,8 @@ void elements4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
   o.put("$EndElements\n");
 }
 
-// The periodic links, in the 4.1 layout or (msh2) the 2.2 one. MSH2 files keep only the
-// links of saved entities (as Gmsh does), MSH 4.1 files all of them.
+// The periodic links, in the 4.1 layout or (msh2, MSH 4.0) the 2.2 one. MSH2 files keep
+// only the links of saved entities (as Gmsh does), MSH 4 files all of them.
 void periodic(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set,
               const std::vector<Tag>* msh2) {
   std::vector<const PeriodicLink*> links;
@@ -278,6 +291,7 @@ void periodic(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& s
   if (links.empty()) return;
   const bool bin = s.binary && !msh2;
   auto tagOf = [&](Tag t) { return msh2 ? (*msh2)[t] : t; };
+  const bool legacy = msh2 || msh40(s);
   o.put("$Periodic\n");
   if (bin)
     o.bin<size_t>(links.size());
@@ -298,8 +312,8 @@ void periodic(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& s
       continue;
     }
     o.put(fmt::format("{} {} {}\n", p.dim, p.tag, p.masterTag));
-    if (!msh2 || !p.affine.empty()) {
-      if (msh2)
+    if (!legacy || !p.affine.empty()) {
+      if (legacy)
         o.put("Affine");
       else
         o.num(p.affine.size());
@@ -434,9 +448,12 @@ void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
 }  // namespace
 
 void writeMsh4(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
+  if (msh40(s) && s.binary)
+    throw ScriptError(
+        fmt::format("writing '{}': MSH 4.0 is written in ASCII only (as Gmsh)", path));
   SaveSet set = io::selectForSave(mesh, s.saveAll);
   io::writeFile(path, [&](Out& o) {
-    formatHeader(o, "4.1", s.binary);
+    formatHeader(o, msh40(s) ? "4" : "4.1", s.binary);
     physicalNames(o, mesh);
     entities4(o, mesh, s);
     if (mesh.numNodes() || mesh.numElements()) {  // none for an entity-only model (gmsh -0)

@@ -19,21 +19,21 @@ TEST(Driver, Version) {
 }
 
 TEST(Driver, UnwrittenFormatRefusedBeforeMeshing) {
-  // -format msh40 (gmsh writes MSH 4.0) and an extension geovm does not write stop the
+  // -format msh3 (gmsh writes MSH 3) and an extension geovm does not write stop the
   // run before the script is read: no "Reading" line, no file.
   std::string dir = tempDir();
   std::ofstream(dir + "/p.geo") << "Point(1) = {0, 0, 0};\n";
-  auto r = run(geovmBin() + " p.geo -1 -format msh40", dir);
+  auto r = run(geovmBin() + " p.geo -1 -format msh3", dir);
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(
       r.err,
-      "Error   : MSH file version 4 is not implemented (writing 'p.msh'; geovm writes MSH 4.1 "
-      "and 2.2)\n");
+      "Error   : MSH file version 3 is not implemented (writing 'p.msh'; geovm writes MSH 4.1, "
+      "4.0 and 2.2)\n");
   EXPECT_EQ(r.out.find("Reading"), std::string::npos) << r.out;
   r = run(geovmBin() + " p.geo -1 -o p.cgns", dir);
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("unknown mesh file extension in 'p.cgns' (geovm writes msh (MSH 4.1 and "
-                       "2.2), unv, vtk"),
+  EXPECT_NE(r.err.find("unknown mesh file extension in 'p.cgns' (geovm writes msh (MSH 4.1, "
+                       "4.0 and 2.2), unv, vtk"),
             std::string::npos)
       << r.err;
   struct stat st;
