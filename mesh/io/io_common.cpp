@@ -156,7 +156,7 @@ const char* formatName(Format f) {
 }
 
 std::string writtenFormats() {
-  std::string s = "msh (MSH 4.1, 4.0 and 2.2)";
+  std::string s = "msh (MSH 4.1, 4.0, 2.2 and 1)";
   for (const FormatRow& r : formatTable())
     if (r.format != Format::Msh) s += fmt::format(", {}", r.name);
   return s;
@@ -186,10 +186,10 @@ void checkWritable(const std::string& path, const WriteSettings& s) {
   const Format f = writtenFormat(path, s);
   // Gmsh writes MSH 4.0 for 4 (and 4.0), MSH 2.2 for 2.
   const double v = s.mshVersion;
-  if (f == Format::Msh && v != 2 && v != 2.2 && v != 4 && v != 4.1)
+  if (f == Format::Msh && v != 1 && v != 2 && v != 2.2 && v != 4 && v != 4.1)
     throw ScriptError(fmt::format(
-        "MSH file version {:g} is not implemented (writing '{}'; geovm writes MSH 4.1, 4.0 and "
-        "2.2)",
+        "MSH file version {:g} is not implemented (writing '{}'; geovm writes MSH 4.1, 4.0, 2.2 "
+        "and 1)",
         v, path));
 }
 

@@ -64,6 +64,11 @@ void intList(Out& o, const std::vector<int>& v, bool binary) {
 // coordinates' line and 2.2's periodic layout. ASCII only, as in Gmsh.
 bool msh40(const WriteSettings& s) { return s.mshVersion < 4.1; }
 
+// MSH 1 (Mesh.MshFileVersion 1, ASCII; binary files are 2.2, as Gmsh writes them): 2.2's
+// sections without the header and the names, $NOD and $ELM, each element with its node
+// count after its physical and elementary tags.
+bool msh1(const WriteSettings& s) { return s.mshVersion < 2 && !s.binary; }
+
 void entities4(Out& o, const Mesh& mesh, const WriteSettings& s) {
   if (mesh.entities().empty()) return;
   const bool bin = s.binary;
@@ -349,7 +354,7 @@ std::vector<Tag> msh2Numbers(const SaveSet& set) {
 
 void nodes2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set,
             const std::vector<Tag>& num) {
-  o.put("$Nodes\n");
+  o.put(msh1(s) ? "$NOD\n" : "$Nodes\n");
   o.num(set.numNodes);
   o.put('\n');
   const double f = s.scalingFactor;
@@ -372,7 +377,7 @@ void nodes2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set
     o.check();
   }
   if (s.binary) o.put('\n');
-  o.put("$EndNodes\n");
+  o.put(msh1(s) ? "$ENDNOD\n" : "$EndNodes\n");
 }
 
 // MSH2 elements: once per physical group of the entity (reversed for a negative
@@ -384,7 +389,7 @@ void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
   size_t total = 0;
   for (size_t i = 0; i < ents.size(); i++)
     if (set.elems[i]) total += ents[i].numElements() * (perGroup ? ents[i].physicals.size() : 1);
-  o.put("$Elements\n");
+  o.put(msh1(s) ? "$ELM\n" : "$Elements\n");
   o.num(total);
   o.put('\n');
   Tag counter = 0;
@@ -427,10 +432,11 @@ void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
             o.num(tag);
             o.put(' ');
             o.num(b.type);
-            o.put(" 2 ");
+            o.put(msh1(s) ? " " : " 2 ");
             o.num(std::abs(g));
             o.put(' ');
             o.num(e.tag);
+            if (msh1(s)) o.put(' '), o.num(n);  // MSH 1: the node count instead of the tag count
             for (Tag t : nodes) {
               o.put(' ');
               o.num(t);
@@ -442,7 +448,7 @@ void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
       }
     }
   if (s.binary) o.put('\n');
-  o.put("$EndElements\n");
+  o.put(msh1(s) ? "$ENDELM\n" : "$EndElements\n");
 }
 
 }  // namespace
@@ -467,8 +473,10 @@ void writeMsh4(const Mesh& mesh, const std::string& path, const WriteSettings& s
 void writeMsh2(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
   SaveSet set = io::selectForSave(mesh, s.saveAll);
   io::writeFile(path, [&](Out& o) {
-    formatHeader(o, "2.2", s.binary);
-    physicalNames(o, mesh);
+    if (!msh1(s)) {
+      formatHeader(o, "2.2", s.binary);
+      physicalNames(o, mesh);
+    }
     std::vector<Tag> num = msh2Numbers(set);
     nodes2(o, mesh, s, set, num);
     elements2(o, mesh, s, set, num);

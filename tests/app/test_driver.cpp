@@ -28,12 +28,12 @@ TEST(Driver, UnwrittenFormatRefusedBeforeMeshing) {
   EXPECT_EQ(
       r.err,
       "Error   : MSH file version 3 is not implemented (writing 'p.msh'; geovm writes MSH 4.1, "
-      "4.0 and 2.2)\n");
+      "4.0, 2.2 and 1)\n");
   EXPECT_EQ(r.out.find("Reading"), std::string::npos) << r.out;
   r = run(geovmBin() + " p.geo -1 -o p.cgns", dir);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("unknown mesh file extension in 'p.cgns' (geovm writes msh (MSH 4.1, "
-                       "4.0 and 2.2), unv, vtk"),
+                       "4.0, 2.2 and 1), unv, vtk"),
             std::string::npos)
       << r.err;
   struct stat st;

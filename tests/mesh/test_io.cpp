@@ -354,8 +354,9 @@ std::string replaceAll(std::string s, const std::string& from, const std::string
 }
 
 // The solver formats are written as Gmsh writes them (tests/mesh/data/square.*, box.*
-// and signed.* are gmsh 4.8.4's `gmsh X.msh -0 -o X.<ext>` [-bin]; box_v40.msh is
-// `gmsh box.geo -3 -format msh40`, whose mesh is box.msh's), but for the program's name.
+// and signed.* are gmsh 4.8.4's `gmsh X.msh -0 -o X.<ext>` [-bin]; box_v40.msh and
+// box_v1.msh are `gmsh box.geo -3 -format msh40` / `msh1`, whose mesh is box.msh's), but for the
+// program's name.
 TEST(MeshFormats, SameAsGmshOutput) {
   TmpDir tmp;
   Mesh m;
@@ -369,11 +370,13 @@ TEST(MeshFormats, SameAsGmshOutput) {
                          "square.unv",  "square.inp",     "square.stl",     "square_bin.stl",
                          "square.bdf",  "hexes.bdf",      "hexes_free.bdf", "hexes_large.bdf",
                          "square.ply2", "square.wrl",     "square.mail",    "square.ir3",
-                         "box.wrl",     "box.ir3",        "signed.ir3",     "box_v40.msh"};
+                         "box.wrl",     "box.ir3",        "signed.ir3",     "box_v40.msh",
+                         "box_v1.msh"};
   for (std::string f : files) {
     WriteSettings s;
     s.binary = f.find("_bin") != std::string::npos;
     if (f.find("_v40") != std::string::npos) s.mshVersion = 4;  // MSH 4.0
+    if (f.find("_v1") != std::string::npos) s.mshVersion = 1;   // MSH 1
     s.modelName = "square";
     s.bdfFieldFormat = f.find("_free") != std::string::npos    ? 0
                        : f.find("_large") != std::string::npos ? 2

@@ -1,4 +1,4 @@
-// Mesh.MshFileVersion set in a script: 4 (MSH 4.0), 4.1, 2 and 2.2 are written; 3 (MSH 3,
+// Mesh.MshFileVersion set in a script: 1, 2, 2.2, 4 (MSH 4.0) and 4.1 are written; 3 (MSH 3,
 // which gmsh 4.8.4 writes) is refused, not substituted by 4.1.
 Point(1) = {0, 0, 0, 0.5}; Point(2) = {1, 0, 0, 0.5}; Line(1) = {1, 2};
 Mesh 1;
@@ -6,8 +6,10 @@ Mesh.MshFileVersion = 4;
 Save "v40.msh";
 Mesh.MshFileVersion = 2;
 Save "v2.msh";
+Mesh.MshFileVersion = 1;
+Save "v1.msh";
 Printf("saved");
 // expect: saved
 Mesh.MshFileVersion = 3;
 Save "v3.msh";
-// expect error line 12, column 1: MSH file version 3 is not implemented (writing 'v3.msh'; geovm writes MSH 4.1, 4.0 and 2.2)
+// expect error line 14, column 1: MSH file version 3 is not implemented (writing 'v3.msh'; geovm writes MSH 4.1, 4.0, 2.2 and 1)
