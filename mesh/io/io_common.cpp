@@ -18,22 +18,23 @@
 namespace geovm::mesh {
 namespace io {
 
-SaveSet selectForSave(const Mesh& mesh, bool saveAll) {
+SaveSet selectForSave(const Mesh& mesh, bool saveAll, bool usedOnly) {
   SaveSet s;
   const auto& ents = mesh.entities();
   s.filter = !saveAll && mesh.hasPhysicals();
+  const bool mark = s.filter || usedOnly;
   s.elems.assign(ents.size(), 0);
   s.nodes.assign(ents.size(), 0);
   Tag maxTag = mesh.maxNodeTag();
   s.dense.assign(maxTag + 1, 0);
-  std::vector<char> used(maxTag + 1, s.filter ? 0 : 1);
+  std::vector<char> used(maxTag + 1, mark ? 0 : 1);
   for (size_t i = 0; i < ents.size(); i++) {
     const MeshEntity& e = ents[i];
     s.elems[i] = !s.filter || !e.physicals.empty();
     if (!s.elems[i]) continue;
     for (const ElementBlock& b : e.blocks) {
       s.numElements += b.size();
-      if (!s.filter) continue;
+      if (!mark) continue;
       for (Tag t : b.nodes) {
         if (t > maxTag) throw ScriptError(fmt::format("element node {} does not exist", t));
         used[t] = 1;
@@ -122,6 +123,10 @@ const std::vector<FormatRow>& formatTable() {
       {Format::Bdf, "bdf", {"bdf", "nas"}, writeBdf, nullptr},
       {Format::Inp, "inp", {"inp"}, writeInp, nullptr},
       {Format::Su2, "su2", {"su2"}, writeSu2, nullptr},
+      {Format::Vrml, "wrl", {"wrl", "vrml"}, writeVrml, nullptr},
+      {Format::Mail, "mail", {"mail"}, writeMail, nullptr},
+      {Format::Ir3, "ir3", {"ir3"}, writeIr3, nullptr},
+      {Format::Ply2, "ply2", {"ply2"}, writePly2, nullptr},
   };
   return table;
 }
@@ -151,7 +156,7 @@ const char* formatName(Format f) {
 }
 
 std::string writtenFormats() {
-  std::string s = "msh (MSH 4.1 and 2.2)";
+  std::string s = "msh (MSH 4.1, 4.0, 2.2 and 1)";
   for (const FormatRow& r : formatTable())
     if (r.format != Format::Msh) s += fmt::format(", {}", r.name);
   return s;
@@ -181,13 +186,15 @@ void checkWritable(const std::string& path, const WriteSettings& s) {
   const Format f = writtenFormat(path, s);
   // Gmsh writes MSH 4.0 for 4 (and 4.0), MSH 2.2 for 2.
   const double v = s.mshVersion;
-  if (f == Format::Msh && v != 2 && v != 2.2 && v != 4.1)
+  if (f == Format::Msh && v != 1 && v != 2 && v != 2.2 && v != 4 && v != 4.1)
     throw ScriptError(fmt::format(
-        "MSH file version {:g} is not implemented (writing '{}'; geovm writes MSH 4.1 and 2.2)", v,
-        path));
+        "MSH file version {:g} is not implemented (writing '{}'; geovm writes MSH 4.1, 4.0, 2.2 "
+        "and 1)",
+        v, path));
 }
 
 void writeMesh(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
+  checkWritable(path, s);  // an MSH version set by a script (1, 3) is refused, not substituted
   formatRow(writtenFormat(path, s))->write(mesh, path, s);
 }
 

@@ -18,16 +18,20 @@ enum class Format {
   Unv = 2,
   Auto = 10,
   Vtk = 16,
+  Vrml = 19,
+  Mail = 21,
   Stl = 27,
   Medit = 30,
   Bdf = 31,
+  Ir3 = 38,
   Inp = 39,
+  Ply2 = 40,
   Su2 = 42
 };
 
 struct WriteSettings {
   int format = 10;                     // Mesh.Format (10: from the file extension)
-  double mshVersion = 4.1;             // Mesh.MshFileVersion: 4.1 or 2.2 (2 and 4 accepted)
+  double mshVersion = 4.1;             // Mesh.MshFileVersion: 4.1, 4 (MSH 4.0) or 2.2 (2 accepted)
   bool binary = false;                 // Mesh.Binary
   bool saveAll = false;                // Mesh.SaveAll / -save_all
   bool saveParametric = false;         // Mesh.SaveParametric
@@ -43,17 +47,17 @@ struct WriteSettings {
 };
 
 // The format for a file name's extension (.msh, .unv, .vtk, .stl, .mesh, .bdf/.nas,
-// .inp, .su2), or Format::Unknown.
+// .inp, .su2, .wrl/.vrml, .mail, .ir3, .ply2), or Format::Unknown.
 Format formatFromExtension(const std::string& path);
 // The name Gmsh prints for a format ("msh", "stl", ...).
 const char* formatName(Format f);
 
 // Throws the ScriptError writeMesh would for a format it does not write (Mesh.Format,
 // the extension of `path` with Mesh.Format 10), naming the formats it writes, and one
-// for an MSH version other than 2.2 and 4.1 (writeMesh writes 4.1 for 3 and above and
-// 2.2 below: scripts that set Mesh.MshFileVersion; the command line refuses them).
+// for an MSH version other than 2.2, 4.0 and 4.1 (2 is 2.2, 4 is 4.0, as in Gmsh);
+// writeMesh checks the same first.
 void checkWritable(const std::string& path, const WriteSettings& settings);
-// The formats writeMesh writes, for messages ("msh (MSH 4.1 and 2.2), unv, vtk, ...").
+// The formats writeMesh writes, for messages ("msh (MSH 4.1, 4.0 and 2.2), unv, ...").
 std::string writtenFormats();
 
 // Writes `mesh` to `path` in the format given by settings.format (or the extension if
@@ -71,6 +75,10 @@ void writeInp(const Mesh& mesh, const std::string& path, const WriteSettings& s)
 void writeBdf(const Mesh& mesh, const std::string& path, const WriteSettings& s);
 void writeSu2(const Mesh& mesh, const std::string& path, const WriteSettings& s);
 void writeUnv(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writePly2(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeVrml(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeMail(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeIr3(const Mesh& mesh, const std::string& path, const WriteSettings& s);
 
 // Reads a mesh file into `mesh` (added to what it holds: Merge), by extension or
 // content: MSH (any of 4.1, 2.2, ASCII or binary) or STL (ASCII or binary). The mesh

@@ -59,6 +59,16 @@ void intList(Out& o, const std::vector<int>& v, bool binary) {
   }
 }
 
+// MSH 4.0 (Mesh.MshFileVersion 4): 4.1's sections with points' full bounding boxes, no
+// tag ranges in the section headers, (tag, dim) block headers, each node's tag on its
+// coordinates' line and 2.2's periodic layout. ASCII only, as in Gmsh.
+bool msh40(const WriteSettings& s) { return s.mshVersion < 4.1; }
+
+// MSH 1 (Mesh.MshFileVersion 1, ASCII; binary files are 2.2, as Gmsh writes them): 2.2's
+// sections without the header and the names, $NOD and $ELM, each element with its node
+// count after its physical and elementary tags.
+bool msh1(const WriteSettings& s) { return s.mshVersion < 2 && !s.binary; }
+
 void entities4(Out& o, const Mesh& mesh, const WriteSettings& s) {
   if (mesh.entities().empty()) return;
   const bool bin = s.binary;
@@ -79,7 +89,7 @@ void entities4(Out& o, const Mesh& mesh, const WriteSettings& s) {
       o.num(e.tag);
       o.put(' ');
     }
-    int nb = e.dim == 0 ? 3 : 6;
+    int nb = e.dim == 0 && !msh40(s) ? 3 : 6;
     for (int i = 0; i < nb; i++) {
       double v = (i < 3 ? e.box.min[i] : e.box.max[i - 3]) * f;
       if (bin)
@@ -108,20 +118,22 @@ void nodeBlock4(Out& o, const MeshEntity& e, const WriteSettings& s, const SaveS
   const double f = s.scalingFactor;
   size_t count = 0;
   for (Tag t : e.nodeTags) count += set.saved(t);
-  o.num(e.dim);
+  const bool v40 = msh40(s);
+  o.num(v40 ? e.tag : e.dim);
   o.put(' ');
-  o.num(e.tag);
+  o.num(v40 ? e.dim : e.tag);
   o.put(pd ? " 1 " : " 0 ");
   o.num(count);
   o.put('\n');
   for (Tag t : e.nodeTags) {
-    if (!set.saved(t)) continue;
+    if (!set.saved(t) || v40) continue;
     o.num(t);
     o.put('\n');
   }
   o.check();
   for (size_t k = 0; k < e.numNodes(); k++) {
     if (!set.saved(e.nodeTags[k])) continue;
+    if (v40) o.num(e.nodeTags[k]), o.put(' ');
     for (int c = 0; c < 3; c++) {
       if (c) o.put(' ');
       o.real(e.xyz[3 * k + c] * f);
@@ -157,6 +169,8 @@ void nodes4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set
   size_t head[4] = {blocks, set.numNodes, minTag, maxTag};
   if (bin)
     o.raw(head, sizeof head);
+  else if (msh40(s))
+    o.put(fmt::format("{} {}\n", head[0], head[1]));
   else
     o.put(fmt::format("{} {} {} {}\n", head[0], head[1], head[2], head[3]));
   std::vector<Tag> tags;
@@ -216,8 +230,11 @@ void elements4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
   const bool bin = s.binary;
   o.put("$Elements\n");
   size_t head[4] = {blocks, set.numElements, minTag, maxTag};
+  const bool v40 = msh40(s);
   if (bin)
     o.raw(head, sizeof head);
+  else if (v40)
+    o.put(fmt::format("{} {}\n", head[0], head[1]));
   else
     o.put(fmt::format("{} {} {} {}\n", head[0], head[1], head[2], head[3]));
   std::vector<size_t> chunk;
@@ -233,7 +250,8 @@ void elements4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
           o.raw(h, sizeof h);
           o.bin<size_t>(b.size());
         } else {
-          o.put(fmt::format("{} {} {} {}\n", e.dim, e.tag, b.type, b.size()));
+          o.put(fmt::format("{} {} {} {}\n", v40 ? e.tag : e.dim, v40 ? e.dim : e.tag, b.type,
+                            b.size()));
         }
         for (size_t k = 0; k < b.size(); k++) {
           Tag tag = b.tags[k];
@@ -266,8 +284,8 @@ void elements4(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
   o.put("$EndElements\n");
 }
 
-// The periodic links, in the 4.1 layout or (msh2) the 2.2 one. MSH2 files keep only the
-// links of saved entities (as Gmsh does), MSH 4.1 files all of them.
+// The periodic links, in the 4.1 layout or (msh2, MSH 4.0) the 2.2 one. MSH2 files keep
+// only the links of saved entities (as Gmsh does), MSH 4 files all of them.
 void periodic(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set,
               const std::vector<Tag>* msh2) {
   std::vector<const PeriodicLink*> links;
@@ -278,6 +296,7 @@ void periodic(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& s
   if (links.empty()) return;
   const bool bin = s.binary && !msh2;
   auto tagOf = [&](Tag t) { return msh2 ? (*msh2)[t] : t; };
+  const bool legacy = msh2 || msh40(s);
   o.put("$Periodic\n");
   if (bin)
     o.bin<size_t>(links.size());
@@ -298,8 +317,8 @@ void periodic(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& s
       continue;
     }
     o.put(fmt::format("{} {} {}\n", p.dim, p.tag, p.masterTag));
-    if (!msh2 || !p.affine.empty()) {
-      if (msh2)
+    if (!legacy || !p.affine.empty()) {
+      if (legacy)
         o.put("Affine");
       else
         o.num(p.affine.size());
@@ -335,7 +354,7 @@ std::vector<Tag> msh2Numbers(const SaveSet& set) {
 
 void nodes2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set,
             const std::vector<Tag>& num) {
-  o.put("$Nodes\n");
+  o.put(msh1(s) ? "$NOD\n" : "$Nodes\n");
   o.num(set.numNodes);
   o.put('\n');
   const double f = s.scalingFactor;
@@ -358,7 +377,7 @@ void nodes2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set
     o.check();
   }
   if (s.binary) o.put('\n');
-  o.put("$EndNodes\n");
+  o.put(msh1(s) ? "$ENDNOD\n" : "$EndNodes\n");
 }
 
 // MSH2 elements: once per physical group of the entity (reversed for a negative
@@ -370,7 +389,7 @@ void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
   size_t total = 0;
   for (size_t i = 0; i < ents.size(); i++)
     if (set.elems[i]) total += ents[i].numElements() * (perGroup ? ents[i].physicals.size() : 1);
-  o.put("$Elements\n");
+  o.put(msh1(s) ? "$ELM\n" : "$Elements\n");
   o.num(total);
   o.put('\n');
   Tag counter = 0;
@@ -413,10 +432,11 @@ void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
             o.num(tag);
             o.put(' ');
             o.num(b.type);
-            o.put(" 2 ");
+            o.put(msh1(s) ? " " : " 2 ");
             o.num(std::abs(g));
             o.put(' ');
             o.num(e.tag);
+            if (msh1(s)) o.put(' '), o.num(n);  // MSH 1: the node count instead of the tag count
             for (Tag t : nodes) {
               o.put(' ');
               o.num(t);
@@ -428,15 +448,18 @@ void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
       }
     }
   if (s.binary) o.put('\n');
-  o.put("$EndElements\n");
+  o.put(msh1(s) ? "$ENDELM\n" : "$EndElements\n");
 }
 
 }  // namespace
 
 void writeMsh4(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
+  if (msh40(s) && s.binary)
+    throw ScriptError(
+        fmt::format("writing '{}': MSH 4.0 is written in ASCII only (as Gmsh)", path));
   SaveSet set = io::selectForSave(mesh, s.saveAll);
   io::writeFile(path, [&](Out& o) {
-    formatHeader(o, "4.1", s.binary);
+    formatHeader(o, msh40(s) ? "4" : "4.1", s.binary);
     physicalNames(o, mesh);
     entities4(o, mesh, s);
     if (mesh.numNodes() || mesh.numElements()) {  // none for an entity-only model (gmsh -0)
@@ -450,8 +473,10 @@ void writeMsh4(const Mesh& mesh, const std::string& path, const WriteSettings& s
 void writeMsh2(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
   SaveSet set = io::selectForSave(mesh, s.saveAll);
   io::writeFile(path, [&](Out& o) {
-    formatHeader(o, "2.2", s.binary);
-    physicalNames(o, mesh);
+    if (!msh1(s)) {
+      formatHeader(o, "2.2", s.binary);
+      physicalNames(o, mesh);
+    }
     std::vector<Tag> num = msh2Numbers(set);
     nodes2(o, mesh, s, set, num);
     elements2(o, mesh, s, set, num);

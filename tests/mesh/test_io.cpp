@@ -353,25 +353,39 @@ std::string replaceAll(std::string s, const std::string& from, const std::string
   return s;
 }
 
-// The solver formats are written as Gmsh writes them (tests/mesh/data/square.* are
-// `gmsh square.msh -0 -o square.<ext>` [-bin]), but for the program's name.
+// The solver formats are written as Gmsh writes them (tests/mesh/data/square.*, box.*
+// and signed.* are gmsh 4.8.4's `gmsh X.msh -0 -o X.<ext>` [-bin]; box_v40.msh and
+// box_v1.msh are `gmsh box.geo -3 -format msh40` / `msh1`, whose mesh is box.msh's), but for the
+// program's name.
 TEST(MeshFormats, SameAsGmshOutput) {
   TmpDir tmp;
   Mesh m;
   readMsh(m, dataFile("square.msh"));
   Mesh hexes;  // for the Nastran field formats
   readMsh(hexes, dataFile("hexes.msh"));
-  const char* files[] = {"square.vtk", "square_bin.vtk", "square.mesh",    "square.su2",
-                         "square.unv", "square.inp",     "square.stl",     "square_bin.stl",
-                         "square.bdf", "hexes.bdf",      "hexes_free.bdf", "hexes_large.bdf"};
+  Mesh box, reversed;  // tetrahedra with physical groups; a reversed physical surface
+  readMsh(box, dataFile("box.msh"));
+  readMsh(reversed, dataFile("signed.msh"));
+  const char* files[] = {"square.vtk",  "square_bin.vtk", "square.mesh",    "square.su2",
+                         "square.unv",  "square.inp",     "square.stl",     "square_bin.stl",
+                         "square.bdf",  "hexes.bdf",      "hexes_free.bdf", "hexes_large.bdf",
+                         "square.ply2", "square.wrl",     "square.mail",    "square.ir3",
+                         "box.wrl",     "box.ir3",        "signed.ir3",     "box_v40.msh",
+                         "box_v1.msh"};
   for (std::string f : files) {
     WriteSettings s;
     s.binary = f.find("_bin") != std::string::npos;
+    if (f.find("_v40") != std::string::npos) s.mshVersion = 4;  // MSH 4.0
+    if (f.find("_v1") != std::string::npos) s.mshVersion = 1;   // MSH 1
     s.modelName = "square";
     s.bdfFieldFormat = f.find("_free") != std::string::npos    ? 0
                        : f.find("_large") != std::string::npos ? 2
                                                                : 1;
-    writeMesh(f.rfind("hexes", 0) == 0 ? hexes : m, tmp / f, s);
+    const Mesh& src = f.rfind("hexes", 0) == 0    ? hexes
+                      : f.rfind("box", 0) == 0    ? box
+                      : f.rfind("signed", 0) == 0 ? reversed
+                                                  : m;
+    writeMesh(src, tmp / f, s);
     std::string ours = readFile(tmp / f), theirs = readFile(dataFile(f));
     if (f == "square_bin.stl") {  // the 80-byte header names the program
       EXPECT_EQ(ours.substr(0, 16), "Created by geovm");
@@ -398,8 +412,8 @@ TEST(MeshFormats, DispatchByNumberAndExtension) {
   EXPECT_EQ(unv.rfind("    -1\n  2411\n", 0), 0u);
   EXPECT_NE(unv.find("  2477\n"), std::string::npos);
   EXPECT_THROW(writeMesh(src, tmp / "x.unknown", WriteSettings{}), ScriptError);
-  s.format = 19;  // VRML
-  EXPECT_THROW(writeMesh(src, tmp / "x.wrl", s), ScriptError);
+  s.format = 32;  // CGNS
+  EXPECT_THROW(writeMesh(src, tmp / "x.cgns", s), ScriptError);
 }
 
 TEST(ElementTypes, TableMatchesGmshNumbering) {
