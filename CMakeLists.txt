@@ -63,6 +63,14 @@ find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
 # LEMON, the graph library (liblemon-dev, header-only here: its weighted perfect matching
 # recombines triangles, mesh/quad). Its headers are in /usr/include: checked, not added.
 find_path(LEMON_GRAPH_INCLUDE_DIR lemon/matching.h REQUIRED)
+# METIS 5.1 (libmetis-dev): the graph partitioner behind -part and PartitionMesh
+# (mesh/partition). A missing header or library stops the configuration with the package.
+find_path(METIS_INCLUDE_DIR metis.h PATHS /usr/include /usr/include/metis)
+find_library(METIS_LIBRARY NAMES metis)
+if(NOT METIS_INCLUDE_DIR OR NOT METIS_LIBRARY)
+  message(FATAL_ERROR "METIS not found (metis.h and libmetis): install Debian's libmetis-dev "
+                      "(scripts/install-deps does)")
+endif()
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 
 # Material beside the project (spec, conformance corpus, benchmarks).

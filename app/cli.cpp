@@ -1,6 +1,7 @@
 // Parsing of the gmsh-compatible command line (see cli.h).
 #include "app/cli.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 
@@ -244,7 +245,16 @@ const std::vector<Flag>& flags() {
       {"-reparam", 1, "angle", "Reparametrize surface mesh, then exit",
        missing("Reparametrizing a surface mesh (-reparam)")},
       {"-part", 1, "int", "Partition after batch mesh generation (Mesh.NbPartitions)",
-       missing("Mesh partitioning (-part, Mesh.NbPartitions)")},
+       [](CommandLine& cl, const Args& a, std::string& err) {
+         double v;
+         if (!toNumber(a[0], v) || v < 1 || v != std::floor(v)) {
+           err = fmt::format("-part needs a number of partitions of at least 1, not '{}'", a[0]);
+           return false;
+         }
+         cl.numberOptions.emplace_back("Mesh.NbPartitions", v);
+         cl.partitions = int(v);
+         return true;
+       }},
       {"-part_weight", 2, "[tri,quad,tet,hex,pri,pyr,trih] int",
        "Weight of a triangle/quad/etc. during partitioning (Mesh.Partition[Tri,Quad,...]Weight)",
        [](CommandLine& cl, const Args& a, std::string& err) {

@@ -29,6 +29,7 @@ struct CommandLine {
   int meshDim = -1;                  // -0 .. -3; -1: no batch meshing
   bool exitAfterParse = false;       // -parse_and_exit, -
   bool save = false;                 // -save
+  int partitions = 0;                // -part N: partition after batch meshing (N > 1, as gmsh)
   std::string output;                // -o
   std::string format;                // -format (validated name)
   std::string logFile;               // -log

@@ -104,6 +104,7 @@ int finishBatch(const CommandLine& cl, stdlib::Session& session, lang::Runner& r
   try {
     if (cl.meshDim >= 0) session.meshTo(cl.meshDim);
     if (cl.refine) runner.runString("RefineMesh;", "<-refine>");
+    if (cl.partitions > 1) session.partitionMesh(cl.partitions);
     session.save(outputPath(cl, session));
   } catch (const ScriptError& e) {
     log.error(e.what());

@@ -1,6 +1,6 @@
 # mesh: the mesh data model and the drivers (this folder), with the meshers, size fields
 # and file formats in the subfolders (each has a README saying what it holds).
-set(mesh_subdirs io tri2d tet delaunay3d structured quad fields boundary_layer levelset)
+set(mesh_subdirs io tri2d tet delaunay3d structured quad fields boundary_layer levelset partition)
 set(mesh_sub_srcs)
 foreach(sub ${mesh_subdirs})
   file(GLOB s CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/*.cpp)
@@ -10,4 +10,4 @@ endforeach()
 # one file that includes it is C++17.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/quad/perfect_matching.cpp
   PROPERTIES COMPILE_OPTIONS "-std=c++17")
-geovm_module(mesh DEPS common geometry ${TETGEN_LIBRARY} SOURCES ${mesh_sub_srcs})
+geovm_module(mesh DEPS common geometry ${TETGEN_LIBRARY} ${METIS_LIBRARY} SOURCES ${mesh_sub_srcs})

@@ -173,6 +173,9 @@ void Mesh::updateBoundingBoxes() {
 }
 
 void Mesh::clearMesh() {
+  // the partitioned and ghost entities are made of the mesh: they go with it
+  std::erase_if(entities_, [](const MeshEntity& e) { return e.isPartitioned() || e.isGhost(); });
+  numPartitions_ = 0;
   for (MeshEntity& e : entities_) e.clearMesh();
   periodic_.clear();
 }
@@ -181,6 +184,8 @@ void Mesh::clear() {
   entities_.clear();
   physicalNames_.clear();
   periodic_.clear();
+  numPartitions_ = 0;
+  partitionTags_.clear();
 }
 
 NodeIndex::NodeIndex(const Mesh& mesh) {

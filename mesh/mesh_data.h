@@ -48,6 +48,16 @@ struct MeshEntity {
   std::vector<double> params;
   bool hasParams = false;
   std::vector<ElementBlock> blocks;
+  // A partitioned entity (mesh/partition, MSH 4.1 $PartitionedEntities) has its sorted
+  // partitions and the model entity it is a part of (parentDim -1: none). A ghost entity
+  // (ghostPartition > 0) holds no mesh: ghostCells are the (element tag, owner partition)
+  // pairs partition ghostPartition sees across its boundary.
+  std::vector<int> partitions;
+  int parentDim = -1, parentTag = 0;
+  int ghostPartition = 0;
+  std::vector<std::pair<Tag, int>> ghostCells;
+  bool isPartitioned() const { return !partitions.empty(); }
+  bool isGhost() const { return ghostPartition > 0; }
 
   std::size_t numNodes() const { return nodeTags.size(); }
   std::size_t numElements() const;
@@ -95,6 +105,14 @@ class Mesh {
   std::vector<PhysicalGroup> physicalGroups() const;
   bool hasPhysicals() const;
 
+  // The number of partitions (0: not partitioned; see mesh/partition).
+  int numPartitions() const { return numPartitions_; }
+  void setNumPartitions(int n) { numPartitions_ = n; }
+
+  // Partitions read from MSH2 element tags, (element tag, partition), until stdlib turns
+  // them into partitioned entities (Mesh.PartitionConvertMsh2, mesh/partition).
+  std::vector<std::pair<Tag, int>>& partitionTags() { return partitionTags_; }
+
   std::vector<PeriodicLink>& periodic() { return periodic_; }
   const std::vector<PeriodicLink>& periodic() const { return periodic_; }
 
@@ -114,6 +132,8 @@ class Mesh {
   std::vector<MeshEntity> entities_;
   std::map<std::pair<int, int>, std::string> physicalNames_;
   std::vector<PeriodicLink> periodic_;
+  int numPartitions_ = 0;
+  std::vector<std::pair<Tag, int>> partitionTags_;
 };
 
 // Node coordinates by tag (a dense array up to maxNodeTag); throws ScriptError when a

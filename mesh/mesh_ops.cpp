@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include "common/numerics/point_grid.h"
 #include "common/source_loc.h"
@@ -116,13 +117,21 @@ void renumberNodesFirst(Mesh& mesh, const std::vector<char>& firstOnes, Tag star
 void renumberElementsFirst(Mesh& mesh, const std::vector<char>& firstOnes, Tag start) {
   Tag next = start;
   auto& ents = mesh.entities();
+  std::unordered_map<Tag, Tag> moved;  // for the ghost cells of a partitioned mesh
+  const bool ghosts = std::any_of(ents.begin(), ents.end(), [](auto& e) { return e.isGhost(); });
   for (int pass = 0; pass < 2; pass++)
     for (size_t i = 0; i < ents.size(); i++)
       if ((firstOnes.empty() || firstOnes[i]) == (pass == 0))
         for (Family fam : kGmshFamilyOrder)
           for (ElementBlock& b : ents[i].blocks)
             if (elementType(b.type).family == fam)
-              for (Tag& t : b.tags) t = next++;
+              for (Tag& t : b.tags) {
+                if (ghosts) moved[t] = next;
+                t = next++;
+              }
+  for (MeshEntity& e : ents)
+    for (auto& cell : e.ghostCells)
+      if (auto it = moved.find(cell.first); it != moved.end()) cell.first = it->second;
 }
 
 }  // namespace

@@ -22,7 +22,8 @@ std::span<const vm::NativeReg> geoQueryNatives();  // geo_queries.cpp: entity qu
 std::span<const vm::NativeReg> fieldNatives();     // field_natives.cpp: mesh size fields
 std::span<const vm::NativeReg>
 meshEditNatives();  // mesh_edit_natives.cpp: RefineMesh, SetOrder, ...
-std::span<const vm::NativeReg> levelsetNatives();  // levelset_natives.cpp: Levelset X, CutMesh
+std::span<const vm::NativeReg> levelsetNatives();   // levelset_natives.cpp: Levelset X, CutMesh
+std::span<const vm::NativeReg> partitionNatives();  // partition_natives.cpp: PartitionMesh
 
 // The session, after checking that the built-in kernel is in effect for `command`
 // (SetFactory("OpenCASCADE") makes geometry commands fail with a clear error).

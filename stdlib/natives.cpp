@@ -23,6 +23,7 @@ void registerAllNatives(vm::VM& vm) {
   vm.registerNatives(fieldNatives());
   vm.registerNatives(meshEditNatives());
   vm.registerNatives(levelsetNatives());
+  vm.registerNatives(partitionNatives());
   vm.registerNatives(structNatives());
   vm.registerNatives(postNatives());  // views and their commands (stdlib/post_natives.cpp)
   // Last: the OpenCASCADE natives take over geometry command names and call the

@@ -3,6 +3,7 @@
 #include "stdlib/post_binding.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "mesh/element_types.h"
@@ -99,7 +100,34 @@ mesh::WriteSettings writeSettings(const Session& s) {
   w.saveGroupsOfNodes = o.number("Mesh.SaveGroupsOfNodes") != 0;
   w.preserveNumberingMsh2 = o.number("Mesh.PreserveNumberingMsh2") != 0;
   w.modelName = s.modelName;
+  w.partOldStyleMsh2 = o.number("Mesh.PartitionOldStyleMsh2") != 0;
+  w.partSplitFiles = o.number("Mesh.PartitionSplitMeshFiles") != 0;
   return w;
+}
+
+mesh::partition::Settings partitionSettings(const Session& s) {
+  const Options& o = s.options;
+  auto i = [&](const char* name) { return int(std::lround(o.number(name))); };
+  mesh::partition::Settings p;
+  p.numPartitions = i("Mesh.NbPartitions");
+  p.metisAlgorithm = i("Mesh.MetisAlgorithm");
+  p.metisEdgeMatching = i("Mesh.MetisEdgeMatching");
+  p.metisRefinement = i("Mesh.MetisRefinementAlgorithm");
+  p.metisObjective = i("Mesh.MetisObjective");
+  p.metisMinConn = i("Mesh.MetisMinConn");
+  p.metisMaxLoadImbalance = i("Mesh.MetisMaxLoadImbalance");
+  p.lineWeight = i("Mesh.PartitionLineWeight");
+  p.triWeight = i("Mesh.PartitionTriWeight");
+  p.quadWeight = i("Mesh.PartitionQuadWeight");
+  p.tetWeight = i("Mesh.PartitionTetWeight");
+  p.pyramidWeight = i("Mesh.PartitionPyramidWeight");
+  p.prismWeight = i("Mesh.PartitionPrismWeight");
+  p.hexWeight = i("Mesh.PartitionHexWeight");
+  p.createTopology = i("Mesh.PartitionCreateTopology") != 0;
+  p.createPhysicals = i("Mesh.PartitionCreatePhysicals") != 0;
+  p.createGhostCells = i("Mesh.PartitionCreateGhostCells") != 0;
+  p.oldStyleMsh2 = i("Mesh.PartitionOldStyleMsh2") != 0;
+  return p;
 }
 
 mesh::OrderSettings orderSettings(const Session& s, int order) {

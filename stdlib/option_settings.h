@@ -6,6 +6,7 @@
 #include "mesh/high_order.h"
 #include "mesh/io/mesh_io.h"
 #include "mesh/mesh_model.h"
+#include "mesh/partition/partition.h"
 
 namespace geovm::stdlib {
 
@@ -23,6 +24,9 @@ mesh::VolumeMeshSettings volumeMeshSettings(const Session& s);
 mesh::WriteSettings writeSettings(const Session& s);
 // Mesh.SecondOrder* options, for element order `order`.
 mesh::OrderSettings orderSettings(const Session& s, int order);
+// Mesh.Partition* and Mesh.Metis* options of mesh partitioning (the number of parts is
+// the caller's).
+mesh::partition::Settings partitionSettings(const Session& s);
 // Everything the meshing pipeline reads: the settings above and the session's size
 // fields.
 mesh::MeshModelSettings meshModelSettings(const Session& s);

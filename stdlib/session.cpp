@@ -19,6 +19,9 @@ void registerMeshReaders(Session& s) {
   auto read = [](Session& s, const std::string& path) {
     s.log.infof("Reading '{}'...", path);
     mesh::readMesh(s.mesh, path);
+    if (s.options.number("Mesh.PartitionConvertMsh2") != 0)  // MSH2 partition tags
+      mesh::partition::partitionFromTags(s.mesh, partitionSettings(s), s.log);
+    s.mesh.partitionTags().clear();
     if (extensionOf(path) == ".msh") mergeMshData(s, path);  // its views
     s.log.infof("Done reading '{}'", path);
   };

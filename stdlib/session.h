@@ -86,6 +86,10 @@ class Session {
   // options and size fields in effect (mesh/mesh_model.h), and sets the Mesh.Nb*
   // statistics. Throws ScriptError for what cannot be meshed.
   void meshTo(int dim);
+  // Partitions the mesh into `numPartitions` parts with the Mesh.Partition* and
+  // Mesh.Metis* options (mesh/partition; stdlib/partition_natives.cpp), as gmsh's
+  // PartitionMesh and -part do. Throws ScriptError, leaving the mesh as it was.
+  void partitionMesh(int numPartitions);
   // Writes the mesh (the model's entities alone when it was never meshed) to `path`, in
   // the format Mesh.Format selects (its extension for "auto") or with settings `w`.
   void save(const std::string& path);

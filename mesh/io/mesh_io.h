@@ -40,6 +40,9 @@ struct WriteSettings {
   int saveElementTagType = 1;          // Mesh.SaveElementTagType: element reference in Medit
                                        // and BDF files (1 elementary, 2 physical tag)
   std::string modelName;               // title of VTK files (default: the file's base name)
+  bool partOldStyleMsh2 = true;        // Mesh.PartitionOldStyleMsh2: partitioned MSH2 files
+                                       // keep the parents' tags, without part boundaries
+  bool partSplitFiles = false;         // Mesh.PartitionSplitMeshFiles: name_1.msh ... (4.1)
 };
 
 // The format for a file name's extension (.msh, .unv, .vtk, .stl, .mesh, .bdf/.nas,

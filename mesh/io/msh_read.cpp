@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstring>
+#include <map>
 #include <unordered_map>
 
 #include "mesh/element_types.h"
@@ -214,6 +215,22 @@ std::vector<int> intList(Reader& r, const char* what) {
   return v;
 }
 
+// What follows an entity's tag (and, partitioned, its parent and partitions) in
+// $Entities: its bounding box, physical tags and bounding entities.
+void readEntityRest(Reader& r, MeshEntity& e) {
+  const int d = e.dim;
+  double box[6];
+  int nb = d == 0 ? 3 : 6;
+  for (int k = 0; k < nb; k++)
+    box[k] = r.binary_ ? r.bin<double>("a bounding box") : r.real("a bounding box coordinate");
+  if (d == 0) std::copy(box, box + 3, box + 3);
+  std::copy(box, box + 3, e.box.min.begin());
+  std::copy(box + 3, box + 6, e.box.max.begin());
+  e.box.empty = false;
+  e.physicals = intList(r, "physical tags");
+  if (d > 0) e.boundary = intList(r, "bounding entity tags");
+}
+
 void readEntities4(Reader& r, Mesh& mesh) {
   if (r.binary_) r.binaryStart();
   size_t num[4];
@@ -223,18 +240,79 @@ void readEntities4(Reader& r, Mesh& mesh) {
       int tag = r.binary_ ? r.bin<int>("an entity tag") : r.integer<int>("an entity tag");
       MeshEntity& e = mesh.entity(d, tag);
       e.discrete = true;
-      double box[6];
-      int nb = d == 0 ? 3 : 6;
-      for (int k = 0; k < nb; k++)
-        box[k] = r.binary_ ? r.bin<double>("a bounding box") : r.real("a bounding box coordinate");
-      if (d == 0) std::copy(box, box + 3, box + 3);
-      std::copy(box, box + 3, e.box.min.begin());
-      std::copy(box + 3, box + 6, e.box.max.begin());
-      e.box.empty = false;
-      e.physicals = intList(r, "physical tags");
-      if (d > 0) e.boundary = intList(r, "bounding entity tags");
+      readEntityRest(r, e);
     }
   r.expect("$EndEntities");
+}
+
+// $PartitionedEntities: the number of partitions, the ghost entities (tag, partition),
+// then the partitioned entities, each with its parent and partitions before the box.
+void readPartitionedEntities4(Reader& r, Mesh& mesh) {
+  if (r.binary_) r.binaryStart();
+  auto readInt = [&](const char* what) {
+    return r.binary_ ? r.bin<int>(what) : r.integer<int>(what);
+  };
+  const size_t parts = count(r, "the number of partitions");
+  if (parts > size_t(1) << 24) r.fail(fmt::format("wrong number of partitions: {}", parts));
+  mesh.setNumPartitions(std::max(mesh.numPartitions(), int(parts)));
+  const size_t ghosts = r.fits(count(r, "the number of ghost entities"), 2 * sizeof(int), 2,
+                               "number of ghost entities");
+  std::vector<std::pair<int, int>> ghost(ghosts);
+  for (auto& [tag, part] : ghost) {
+    tag = readInt("a ghost entity tag");
+    part = readInt("a ghost entity partition");
+  }
+  size_t num[4];
+  for (size_t& n : num) n = count(r, "the number of partitioned entities");
+  for (int d = 0; d < 4; d++)
+    for (size_t i = 0; i < num[d]; i++) {
+      int tag = readInt("an entity tag");
+      MeshEntity& e = mesh.entity(d, tag);
+      e.discrete = true;
+      e.parentDim = readInt("a parent dimension");
+      e.parentTag = readInt("a parent tag");
+      if (e.parentDim == 0 && e.parentTag == 0) e.parentDim = -1;
+      e.partitions = intList(r, "partition numbers");
+      if (e.partitions.empty())
+        r.fail(fmt::format("partitioned entity ({}, {}) has no partition", d, tag));
+      readEntityRest(r, e);
+    }
+  // a ghost entity has the dimension of the mesh: the highest partitioned one
+  int top = 0;
+  for (int d = 0; d < 4; d++)
+    if (num[d]) top = d;
+  for (auto [tag, part] : ghost) {
+    MeshEntity& e = mesh.entity(top, tag);
+    e.discrete = true;
+    e.ghostPartition = part;
+  }
+  r.expect("$EndPartitionedEntities");
+}
+
+// $GhostElements: element tag, owner partition, the partitions it is a ghost cell of.
+void readGhostElements4(Reader& r, Mesh& mesh) {
+  if (r.binary_) r.binaryStart();
+  auto readInt = [&](const char* what) {
+    return r.binary_ ? r.bin<int>(what) : r.integer<int>(what);
+  };
+  const size_t n = r.fits(count(r, "the number of ghost elements"), 3 * sizeof(int), 3,
+                          "number of ghost elements");
+  std::map<int, MeshEntity*> byPart;
+  for (MeshEntity& e : mesh.entities())
+    if (e.isGhost()) byPart[e.ghostPartition] = &e;
+  for (size_t i = 0; i < n; i++) {
+    Tag tag = count(r, "a ghost element tag");
+    int owner = readInt("a partition");
+    size_t k = r.fits(count(r, "the number of ghost partitions"), sizeof(int), 1,
+                      "number of ghost partitions");
+    for (size_t j = 0; j < k; j++) {
+      int p = readInt("a ghost partition");
+      auto it = byPart.find(p);
+      if (it == byPart.end()) r.fail(fmt::format("no ghost entity for partition {}", p));
+      it->second->ghostCells.emplace_back(tag, owner);
+    }
+  }
+  r.expect("$EndGhostElements");
 }
 
 void readNodes4(Reader& r, Mesh& mesh) {
@@ -422,6 +500,9 @@ void addElement2(Reader& r, Mesh& mesh, Msh2Nodes& n2, const ElementType& et, Ta
                  const int* tags, int ntags, const Tag* nodes) {
   int phys = ntags > 0 ? tags[0] : 0;
   int elem = ntags > 1 ? tags[1] : 1;
+  // partitioned MSH2: the number of partitions, the element's, then its ghosts (negative)
+  if (ntags > 3 && tags[2] > 0 && tags[3] != 0)
+    mesh.partitionTags().emplace_back(tag, std::abs(tags[3]));
   for (int i = 0; i < et.numNodes; i++) {
     Tag t = nodes[i];
     if (t >= n2.where.size() || n2.where[t] == Msh2Nodes::kNone) {
@@ -561,6 +642,10 @@ void readMshText(Mesh& mesh, const std::string& path, std::string_view text) {
       }
     } else if (sec == "$Periodic") {
       readPeriodic(r, mesh, msh2);
+    } else if (sec == "$PartitionedEntities" && !msh2) {
+      readPartitionedEntities4(r, mesh);
+    } else if (sec == "$GhostElements" && !msh2) {
+      readGhostElements4(r, mesh);
     } else if (sec == "$PartitionedEntities" || sec == "$GhostElements" ||
                sec == "$Parametrizations") {
       r.pos_ = secPos;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "mesh/element_types.h"
 #include "mesh/io/io_common.h"
@@ -59,21 +60,57 @@ void intList(Out& o, const std::vector<int>& v, bool binary) {
   }
 }
 
-void entities4(Out& o, const Mesh& mesh, const WriteSettings& s) {
+// Whether an entity is listed in $Entities (the model's) or in $PartitionedEntities.
+bool inSection(const MeshEntity& e, bool partitioned) {
+  return partitioned ? e.isPartitioned() : !e.isPartitioned() && !e.isGhost();
+}
+
+// The $Entities section or (partitioned) the $PartitionedEntities one: the number of
+// partitions and the ghost entities first, then each entity with its parent and
+// partitions before the box.
+void entities4(Out& o, const Mesh& mesh, const WriteSettings& s, bool partitioned = false) {
   if (mesh.entities().empty()) return;
   const bool bin = s.binary;
   const double f = s.scalingFactor;
-  o.put("$Entities\n");
+  o.put(partitioned ? "$PartitionedEntities\n" : "$Entities\n");
+  if (partitioned) {
+    std::vector<int> ghosts;
+    for (const MeshEntity& e : mesh.entities())
+      if (e.isGhost()) ghosts.insert(ghosts.end(), {e.tag, e.ghostPartition});
+    if (bin) {
+      o.bin<size_t>(size_t(mesh.numPartitions()));
+      o.bin<size_t>(ghosts.size() / 2);
+      o.raw(ghosts.data(), ghosts.size() * sizeof(int));
+    } else {
+      o.put(fmt::format("{}\n{}\n", mesh.numPartitions(), ghosts.size() / 2));
+      for (size_t i = 0; i < ghosts.size(); i += 2)
+        o.put(fmt::format("{} {}\n", ghosts[i], ghosts[i + 1]));
+    }
+  }
   for (int d = 0; d < 4; d++) {
+    size_t n = 0;
+    for (const MeshEntity& e : mesh.entities()) n += e.dim == d && inSection(e, partitioned);
     if (bin)
-      o.bin<size_t>(size_t(mesh.numEntities(d)));
+      o.bin<size_t>(n);
     else {
-      o.num(mesh.numEntities(d));
+      o.num(n);
       o.put(d < 3 ? ' ' : '\n');
     }
   }
   for (const MeshEntity& e : mesh.entities()) {
-    if (bin)
+    if (!inSection(e, partitioned)) continue;
+    if (partitioned) {
+      int parent[2] = {e.parentDim < 0 ? 0 : e.parentDim, e.parentDim < 0 ? 0 : e.parentTag};
+      if (bin) {
+        o.bin<int>(e.tag);
+        o.raw(parent, sizeof parent);
+        o.bin<size_t>(e.partitions.size());
+        o.raw(e.partitions.data(), e.partitions.size() * sizeof(int));
+      } else {
+        o.put(fmt::format("{} {} {} {} ", e.tag, parent[0], parent[1], e.partitions.size()));
+        for (int p : e.partitions) o.put(fmt::format("{} ", p));
+      }
+    } else if (bin)
       o.bin<int>(e.tag);
     else {
       o.num(e.tag);
@@ -95,7 +132,74 @@ void entities4(Out& o, const Mesh& mesh, const WriteSettings& s) {
     o.check();
   }
   if (bin) o.put('\n');
-  o.put("$EndEntities\n");
+  o.put(partitioned ? "$EndPartitionedEntities\n" : "$EndEntities\n");
+}
+
+// What a partitioned mesh saves (Gmsh's rules for partitioned files): every node, in
+// the partitioned entities; the elements of the partitioned entities in physical groups
+// (all of them when there are no groups or with saveAll). `allNodes`: MSH 4.1 writes
+// every node of those entities, MSH2 only the nodes of the saved elements.
+SaveSet partitionedSaveSet(const Mesh& mesh, bool saveAll, bool allNodes) {
+  SaveSet s;
+  const auto& ents = mesh.entities();
+  const bool filter = !saveAll && mesh.hasPhysicals();
+  s.filter = true;
+  s.elems.assign(ents.size(), 0);
+  s.nodes.assign(ents.size(), 0);
+  Tag maxTag = mesh.maxNodeTag();
+  s.dense.assign(maxTag + 1, 0);
+  std::vector<char> used(maxTag + 1, allNodes ? 1 : 0);
+  for (size_t i = 0; i < ents.size(); i++) {
+    const MeshEntity& e = ents[i];
+    // a ghost entity holds elements only in the files of Mesh.PartitionSplitMeshFiles
+    const bool ghostMesh = e.isGhost() && !e.blocks.empty();
+    s.elems[i] = ghostMesh || (e.isPartitioned() && (!filter || !e.physicals.empty()));
+    if (!s.elems[i]) continue;
+    for (const ElementBlock& b : e.blocks) {
+      s.numElements += b.size();
+      for (Tag t : b.nodes)
+        if (t <= maxTag) used[t] = 1;
+    }
+  }
+  for (size_t i = 0; i < ents.size(); i++) {
+    if (!ents[i].isPartitioned() && !(ents[i].isGhost() && !ents[i].blocks.empty())) continue;
+    s.nodes[i] = 1;
+    for (Tag t : ents[i].nodeTags)
+      if (used[t]) s.dense[t] = ++s.numNodes;
+  }
+  return s;
+}
+
+// $GhostElements: each ghost cell with its owner partition and the partitions that see it.
+void ghostElements(Out& o, const Mesh& mesh, bool bin) {
+  std::map<Tag, std::vector<int>> cells;
+  for (const MeshEntity& e : mesh.entities())
+    for (auto [tag, owner] : e.ghostCells) {
+      auto& v = cells[tag];
+      if (v.empty()) v.push_back(owner);
+      v.push_back(e.ghostPartition);
+    }
+  if (cells.empty()) return;
+  o.put("$GhostElements\n");
+  if (bin)
+    o.bin<size_t>(cells.size());
+  else
+    o.put(fmt::format("{}\n", cells.size()));
+  for (auto& [tag, v] : cells) {
+    if (bin) {
+      o.bin<size_t>(tag);
+      o.bin<int>(v[0]);
+      o.bin<size_t>(v.size() - 1);
+      o.raw(v.data() + 1, (v.size() - 1) * sizeof(int));
+      continue;
+    }
+    o.put(fmt::format("{} {} {}", tag, v[0], v.size() - 1));
+    for (size_t i = 1; i < v.size(); i++) o.put(fmt::format(" {}", v[i]));
+    o.put('\n');
+    o.check();
+  }
+  if (bin) o.put('\n');
+  o.put("$EndGhostElements\n");
 }
 
 int paramDim(const MeshEntity& e, const WriteSettings& s) {
@@ -340,8 +444,15 @@ void nodes2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set
   o.put('\n');
   const double f = s.scalingFactor;
   NodeIndex index(mesh);
-  for (Tag t = 0; t < num.size(); t++) {
-    if (!num[t]) continue;
+  // a partitioned mesh's nodes go in entity order (their numbers), others by tag
+  std::vector<Tag> order;
+  for (const MeshEntity& e : mesh.entities())
+    for (Tag t : e.nodeTags)
+      if (mesh.numPartitions() > 0 && t < num.size() && num[t]) order.push_back(t);
+  if (mesh.numPartitions() == 0)
+    for (Tag t = 0; t < num.size(); t++)
+      if (num[t]) order.push_back(t);
+  for (Tag t : order) {
     const double* x = index.xyz(t);
     if (s.binary) {
       o.bin<int>(int(num[t]));
@@ -366,10 +477,21 @@ void nodes2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set
 void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set,
                const std::vector<Tag>& num) {
   const auto& ents = mesh.entities();
-  const bool perGroup = set.filter;
+  const bool parted = mesh.numPartitions() > 0;
+  const bool perGroup = parted ? !s.saveAll && mesh.hasPhysicals() : set.filter;
+  // Gmsh's partitioned MSH2 (Mesh.PartitionOldStyleMsh2): no boundaries between parts, no
+  // ghost entities, the parent's tag as elementary tag, the partition (and the ghosts'
+  // partitions, negative) in the element tags
+  auto skip = [&](const MeshEntity& e) {
+    return !set.elems[size_t(&e - ents.data())] ||
+           (parted && s.partOldStyleMsh2 && e.parentDim > e.dim);
+  };
+  std::map<Tag, std::vector<int>> ghosts;
+  for (const MeshEntity& e : ents)
+    for (auto [tag, owner] : e.ghostCells) ghosts[tag].push_back(-e.ghostPartition);
   size_t total = 0;
-  for (size_t i = 0; i < ents.size(); i++)
-    if (set.elems[i]) total += ents[i].numElements() * (perGroup ? ents[i].physicals.size() : 1);
+  for (const MeshEntity& e : ents)
+    if (!skip(e)) total += e.numElements() * (perGroup ? e.physicals.size() : 1);
   o.put("$Elements\n");
   o.num(total);
   o.put('\n');
@@ -378,9 +500,10 @@ void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
   std::vector<Tag> nodes;
   // Gmsh's MSH2 order: by dimension, then by element family, then by entity
   for (Family fam : kGmshFamilyOrder)
-    for (size_t i = 0; i < ents.size(); i++) {
-      if (!set.elems[i]) continue;
-      const MeshEntity& e = ents[i];
+    for (const MeshEntity& e : ents) {
+      if (skip(e)) continue;
+      const int elementary =
+          parted && s.partOldStyleMsh2 && e.parentDim == e.dim ? e.parentTag : e.tag;
       std::vector<int> groups = perGroup ? e.physicals : std::vector<int>{0};
       for (const ElementBlock& b : e.blocks) {
         if (elementType(b.type).family != fam) continue;
@@ -402,10 +525,18 @@ void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
             }
             // MSH2 numbers the saved element copies 1, 2, ... unless told to keep the tags
             Tag tag = s.preserveNumberingMsh2 ? b.tags[k] : ++counter;
+            std::vector<int> tags{std::abs(g), elementary};
+            if (parted && !e.partitions.empty()) {
+              auto gh = ghosts.find(b.tags[k]);
+              size_t ng = gh == ghosts.end() ? 0 : gh->second.size();
+              tags.insert(tags.end(), {int(1 + ng), e.partitions[0]});
+              if (ng) tags.insert(tags.end(), gh->second.begin(), gh->second.end());
+            }
             if (s.binary) {
-              int h[3] = {b.type, 1, 2};
+              int h[3] = {b.type, 1, int(tags.size())};
               o.raw(h, sizeof h);
-              rec.assign({int(tag), std::abs(g), e.tag});
+              rec.assign({int(tag)});
+              rec.insert(rec.end(), tags.begin(), tags.end());
               for (Tag t : nodes) rec.push_back(int(t));
               o.raw(rec.data(), rec.size() * sizeof(int));
               continue;
@@ -413,10 +544,12 @@ void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
             o.num(tag);
             o.put(' ');
             o.num(b.type);
-            o.put(" 2 ");
-            o.num(std::abs(g));
             o.put(' ');
-            o.num(e.tag);
+            o.num(tags.size());
+            for (int t : tags) {
+              o.put(' ');
+              o.num(t);
+            }
             for (Tag t : nodes) {
               o.put(' ');
               o.num(t);
@@ -431,28 +564,86 @@ void elements2(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& 
   o.put("$EndElements\n");
 }
 
+// The mesh of partition `p` alone (Mesh.PartitionSplitMeshFiles): the model entities,
+// the partitioned entities of p, and p's ghost entity with its cells' elements; every
+// node goes to the first entity (by dimension, then tag) whose elements use it.
+Mesh partitionOf(const Mesh& mesh, int p) {
+  Mesh sub;
+  sub.physicalNames() = mesh.physicalNames();
+  sub.setNumPartitions(mesh.numPartitions());
+  NodeIndex nodes(mesh);
+  std::map<Tag, std::pair<const ElementBlock*, size_t>> byTag;
+  for (const MeshEntity& e : mesh.entities())
+    for (const ElementBlock& b : e.blocks)
+      for (size_t k = 0; k < b.size(); k++) byTag[b.tags[k]] = {&b, k};
+  for (const MeshEntity& e : mesh.entities()) {
+    if (e.isGhost() ? e.ghostPartition != p
+                    : e.isPartitioned() && std::find(e.partitions.begin(), e.partitions.end(), p) ==
+                                               e.partitions.end())
+      continue;
+    MeshEntity& c = sub.entity(e.dim, e.tag);
+    c = e;
+    c.nodeTags.clear(), c.xyz.clear(), c.params.clear(), c.hasParams = false;
+    for (auto [tag, owner] : e.ghostCells) {
+      auto it = byTag.find(tag);
+      if (it == byTag.end()) continue;
+      const auto [b, k] = it->second;
+      const size_t n = size_t(b->nodesPerElement());
+      ElementBlock& to = c.block(b->type);
+      to.tags.push_back(tag);
+      to.nodes.insert(to.nodes.end(), &b->nodes[k * n], &b->nodes[k * n] + n);
+    }
+  }
+  std::vector<char> done(mesh.maxNodeTag() + 1, 0);
+  for (MeshEntity& e : sub.entities())
+    for (const ElementBlock& b : e.blocks)
+      for (Tag t : b.nodes)
+        if (t < done.size() && !done[t] && nodes.has(t)) {
+          done[t] = 1;
+          const double* x = nodes.xyz(t);
+          e.addNode(t, x[0], x[1], x[2]);
+        }
+  return sub;
+}
+
 }  // namespace
 
 void writeMsh4(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
-  SaveSet set = io::selectForSave(mesh, s.saveAll);
+  const bool partitioned = mesh.numPartitions() > 0;
+  if (partitioned && s.partSplitFiles) {  // name_1.msh, name_2.msh, ...
+    WriteSettings one = s;
+    one.partSplitFiles = false;
+    std::string base = path.size() > 4 && path.substr(path.size() - 4) == ".msh"
+                           ? path.substr(0, path.size() - 4)
+                           : path;
+    for (int p = 1; p <= mesh.numPartitions(); p++)
+      writeMsh4(partitionOf(mesh, p), fmt::format("{}_{}.msh", base, p), one);
+    return;
+  }
+  SaveSet set =
+      partitioned ? partitionedSaveSet(mesh, s.saveAll, true) : io::selectForSave(mesh, s.saveAll);
   io::writeFile(path, [&](Out& o) {
     formatHeader(o, "4.1", s.binary);
     physicalNames(o, mesh);
     entities4(o, mesh, s);
+    if (partitioned) entities4(o, mesh, s, true);
     if (mesh.numNodes() || mesh.numElements()) {  // none for an entity-only model (gmsh -0)
       nodes4(o, mesh, s, set);
       elements4(o, mesh, s, set);
     }
     periodic(o, mesh, s, set, nullptr);
+    ghostElements(o, mesh, s.binary);
   });
 }
 
 void writeMsh2(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
-  SaveSet set = io::selectForSave(mesh, s.saveAll);
+  const bool partitioned = mesh.numPartitions() > 0;
+  SaveSet set =
+      partitioned ? partitionedSaveSet(mesh, s.saveAll, false) : io::selectForSave(mesh, s.saveAll);
   io::writeFile(path, [&](Out& o) {
     formatHeader(o, "2.2", s.binary);
     physicalNames(o, mesh);
-    std::vector<Tag> num = msh2Numbers(set);
+    std::vector<Tag> num = partitioned ? set.dense : msh2Numbers(set);
     nodes2(o, mesh, s, set, num);
     elements2(o, mesh, s, set, num);
     periodic(o, mesh, s, set, &num);

@@ -18,7 +18,7 @@ Physical Surface("plate") = {1};
 """
 
 # Flags refused at start-up because geovm lacks what they need (README, "Command line").
-NOT_IMPLEMENTED = {"-match", "-barycentric_refine", "-reclassify", "-reparam", "-part",
+NOT_IMPLEMENTED = {"-match", "-barycentric_refine", "-reclassify", "-reparam",
                    "-optimize_ho", "-check", "-listen", "-run", "-watch", "-convert"}
 
 # Arguments for each flag that takes some (by flag, else by the help's argument word).
