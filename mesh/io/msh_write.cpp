@@ -119,6 +119,10 @@ void entities4(Out& o, const Mesh& mesh, const WriteSettings& s, bool partitione
     int nb = e.dim == 0 ? 3 : 6;
     for (int i = 0; i < nb; i++) {
       double v = (i < 3 ? e.box.min[i] : e.box.max[i - 3]) * f;
+      if (partitioned) {  // Gmsh scales a partitioned entity's box about its centre
+        const double c = (e.box.min[i % 3] + e.box.max[i % 3]) * 0.5;
+        v = ((i < 3 ? e.box.min[i] : e.box.max[i - 3]) - c) * f + c;
+      }
       if (bin)
         o.bin<double>(v);
       else {
