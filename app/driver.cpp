@@ -151,6 +151,7 @@ int finishBatch(const CommandLine& cl, stdlib::Session& session, lang::Runner& r
   try {
     if (cl.meshDim >= 0) session.meshTo(cl.meshDim);
     if (cl.refine) runner.runString("RefineMesh;", "<-refine>");
+    if (cl.partitions > 1) session.partitionMesh(cl.partitions);
     const std::string out = outputPath(cl, session);
     if (isPictureFormat(cl.format))  // -format png: a picture, whatever the -o extension
       stdlib::printPicture(session, out, cl.format);
