@@ -16,9 +16,9 @@ namespace geovm::stdlib {
 class Session;
 
 // Adds a finalized view; its options are the View.* defaults, or those of view
-// `copyOptionsFrom` (>= 0). Returns its index.
+// `copyOptionsFrom` (>= 0); its tag is `tag` (-1: the next one). Returns its index.
 int addView(Session& s, std::shared_ptr<post::ViewData> data, const std::string& fileName,
-            int copyOptionsFrom);
+            int copyOptionsFrom, int tag = -1);
 void removeView(Session& s, int index);
 // Alias View[i] (default options) / AliasWithOptions View[i]: a view sharing i's data.
 int aliasView(Session& s, int index, bool withOptions);

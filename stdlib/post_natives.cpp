@@ -258,8 +258,13 @@ class SessionPluginHost : public post::PluginHost {
       throw ScriptError(e.what());
     }
   }
-  int addView(std::shared_ptr<post::ViewData> d, const std::string& fileName) override {
-    return stdlib::addView(s_, std::move(d), fileName, -1);
+  int addView(std::shared_ptr<post::ViewData> d, const std::string& fileName, int tag) override {
+    return stdlib::addView(s_, std::move(d), fileName, -1, tag);
+  }
+  const mesh::Mesh& mesh() override { return s_.mesh; }
+  bool entityVisible(int dim, int tag) override { return !s_.tables.visibility.hidden(dim, tag); }
+  void setViewOption(int index, const std::string& name, double value) override {
+    s_.options.store(s_.options.find("View." + name), index, value);
   }
   void info(const std::string& m) override { s_.log.info(m); }
   void warning(const std::string& m) override { s_.log.warning(m); }

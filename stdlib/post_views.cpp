@@ -38,8 +38,8 @@ void addViewOptions(Session& s, int i, int from) {
 void saveModelView(Session& s, const post::ModelData& d, const std::string& path);
 
 int addView(Session& s, std::shared_ptr<post::ViewData> data, const std::string& fileName,
-            int copyOptionsFrom) {
-  int i = s.views.add(std::move(data), fileName);
+            int copyOptionsFrom, int tag) {
+  int i = s.views.add(std::move(data), fileName, tag);
   addViewOptions(s, i, copyOptionsFrom);
   return i;
 }

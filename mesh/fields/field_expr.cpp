@@ -115,7 +115,8 @@ class ExprCompiler {
   void emit(FieldExpression::Op op, int arg = 0, double v = 0) {
     using Op = FieldExpression::Op;
     out_.code_.push_back({op, arg, v});
-    if (op == Op::Const || op == Op::X || op == Op::Y || op == Op::Z || op == Op::Field) {
+    if (op == Op::Const || op == Op::X || op == Op::Y || op == Op::Z || op == Op::Field ||
+        op == Op::Var) {
       if (++depth_ > FieldExpression::kMaxStack) fail("expression too deeply nested");
     } else if (op != Op::Neg && op != Op::Not && op != Op::Call1) {
       --depth_;  // binary operators and two-argument functions pop one more than they push
@@ -225,14 +226,19 @@ class ExprCompiler {
     if (id == "x") return emit(Op::X);
     if (id == "y") return emit(Op::Y);
     if (id == "z") return emit(Op::Z);
-    if (id.size() > 1 && id[0] == 'F' && std::all_of(id.begin() + 1, id.end(), ::isdigit))
+    for (size_t i = 0; i < out_.variables_.size(); ++i)
+      if (id == out_.variables_[i]) return emit(Op::Var, int(i));
+    if (out_.variables_.empty() && id.size() > 1 && id[0] == 'F' &&
+        std::all_of(id.begin() + 1, id.end(), ::isdigit))
       return emit(Op::Field, fieldSlot(std::atoi(std::string(id.substr(1)).c_str())));
     if (sameNoCase(id, "pi")) return emit(Op::Const, 0, M_PI);
     if (id == "e") return emit(Op::Const, 0, M_E);
     pos_ = start;
-    fail(fmt::format(
-        "unknown variable '{}' (the variables are x, y, z and F<tag>, the constants Pi and e)",
-        id));
+    std::string known = "x, y, z";
+    for (const char* v : out_.variables_) known += std::string(", ") + v;
+    if (out_.variables_.empty()) known += " and F<tag>";
+    fail(fmt::format("unknown variable '{}' (the variables are {}, the constants Pi and e)", id,
+                     known));
   }
   int fieldSlot(int tag) {
     auto& f = out_.fields_;
@@ -271,21 +277,24 @@ class ExprCompiler {
   }
 };
 
-bool FieldExpression::compile(std::string_view source, std::string& error) {
+bool FieldExpression::compile(std::string_view source, std::string& error,
+                              std::span<const char* const> variables) {
   code_.clear();
   fields_.clear();
+  variables_ = variables;
   try {
     ExprCompiler(source, *this).run();
   } catch (const ParseError& e) {
     code_.clear();
     fields_.clear();
     error = e.what;
-    return false;
   }
-  return true;
+  variables_ = {};
+  return !code_.empty();
 }
 
-double FieldExpression::eval(double x, double y, double z, const double* fieldValues) const {
+double FieldExpression::eval(double x, double y, double z, const double* fieldValues,
+                             const double* vars) const {
   double st[kMaxStack];
   int sp = 0;  // number of values on the stack
   for (const Instr& in : code_) {
@@ -295,6 +304,7 @@ double FieldExpression::eval(double x, double y, double z, const double* fieldVa
       case Op::Y: st[sp++] = y; break;
       case Op::Z: st[sp++] = z; break;
       case Op::Field: st[sp++] = fieldValues[in.arg]; break;
+      case Op::Var: st[sp++] = vars[in.arg]; break;
       case Op::Neg: st[sp - 1] = -st[sp - 1]; break;
       case Op::Not: st[sp - 1] = st[sp - 1] == 0 ? 1.0 : 0.0; break;
       case Op::Call1: st[sp - 1] = kFunc1[in.arg].fn(st[sp - 1]); break;

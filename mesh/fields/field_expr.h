@@ -6,6 +6,7 @@
 // and it is const (several threads may evaluate one expression at once).
 #pragma once
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,14 +21,18 @@ class FieldExpression {
   static constexpr int kMaxFields = 16;
 
   // Compiles `source`; on error returns false and sets `error` (what and where).
-  bool compile(std::string_view source, std::string& error);
+  // `variables` names extra symbols (the post-processing plugins' v0, w0, Time, ...):
+  // symbol i reads vars[i] in eval(); with variables, F<n> is not a field.
+  bool compile(std::string_view source, std::string& error,
+               std::span<const char* const> variables = {});
   bool valid() const { return !code_.empty(); }
 
   // The tags of the fields the expression reads (F<n>), distinct, in order of first use.
   const std::vector<int>& fields() const { return fields_; }
 
   // Evaluates at (x, y, z); fieldValues[i] is the value of field fields()[i].
-  double eval(double x, double y, double z, const double* fieldValues) const;
+  double eval(double x, double y, double z, const double* fieldValues,
+              const double* vars = nullptr) const;
 
   // Opcodes (public for the compiler in field_expr.cpp).
   enum class Op : uint8_t {
@@ -35,7 +40,8 @@ class FieldExpression {
     X,
     Y,
     Z,
-    Field,  // push
+    Field,
+    Var,  // push
     Neg,
     Not,  // unary
     Add,
@@ -64,6 +70,7 @@ class FieldExpression {
  private:
   std::vector<Instr> code_;
   std::vector<int> fields_;
+  std::span<const char* const> variables_;  // during compile() only
   friend class ExprCompiler;
 };
 

@@ -24,11 +24,45 @@ constexpr NumberOption kIsosurfaceNum[] = {
     {"Value", 0.}, {"ExtractVolume", 0.},  {"RecurLevel", 4.}, {"TargetError", 0.},
     {"View", -1.}, {"OtherTimeStep", -1.}, {"OtherView", -1.}};
 
+constexpr StringOption kExpressionStr[] = {
+    {"Expression0", ""}, {"Expression1", ""}, {"Expression2", ""},
+    {"Expression3", ""}, {"Expression4", ""}, {"Expression5", ""},
+    {"Expression6", ""}, {"Expression7", ""}, {"Expression8", ""}};
+constexpr NumberOption kMathEvalNum[] = {{"TimeStep", -1.},          {"View", -1.},
+                                         {"OtherTimeStep", -1.},     {"OtherView", -1.},
+                                         {"ForceInterpolation", 0.}, {"PhysicalRegion", -1.}};
+constexpr NumberOption kModifyComponentsNum[] = {{"TimeStep", -1.},
+                                                 {"View", -1.},
+                                                 {"OtherTimeStep", -1.},
+                                                 {"OtherView", -1.},
+                                                 {"ForceInterpolation", 0.}};
+constexpr NumberOption kNewViewNum[] = {
+    {"NumComp", 1.}, {"Value", 0.}, {"ViewTag", -1.}, {"PhysicalGroup", -1.}};
+constexpr StringOption kNewViewStr[] = {{"Type", "NodeData"}};
+constexpr NumberOption kIntegrateNum[] = {
+    {"View", -1.}, {"OverTime", -1.}, {"Dimension", -1.}, {"Visible", 1.}};
+constexpr NumberOption kWarpNum[] = {
+    {"Factor", 1.}, {"TimeStep", 0.}, {"SmoothingAngle", 180.}, {"View", -1.}, {"OtherView", -1.}};
+
+// Default first expressions (the other eight are empty).
+struct ExpressionDefault {
+  const char* plugin;
+  const char* expression0;
+};
+constexpr ExpressionDefault kExpression0[] = {{"MathEval", "Sqrt(v0^2+v1^2+v2^2)"},
+                                              {"ModifyComponents", "v0 * Sin(x)"}};
+
+// In alphabetical order (the order of the error naming them).
 const PluginSpec kPlugins[] = {
     {"Annotate", kAnnotateNum, kAnnotateStr, runAnnotate},
     {"CutPlane", kCutPlaneNum, {}, runCutPlane},
     {"CutSphere", kCutSphereNum, {}, runCutSphere},
+    {"Integrate", kIntegrateNum, {}, runIntegrate},
     {"Isosurface", kIsosurfaceNum, {}, runIsosurface},
+    {"MathEval", kMathEvalNum, kExpressionStr, runMathEval},
+    {"ModifyComponents", kModifyComponentsNum, kExpressionStr, runModifyComponents},
+    {"NewView", kNewViewNum, kNewViewStr, runNewView},
+    {"Warp", kWarpNum, {}, runWarp},
 };
 
 const PluginSpec& findSpec(const std::string& name) {
@@ -68,6 +102,8 @@ PluginValues& PluginState::values(const std::string& plugin) {
     it->second.spec = &spec;
     for (const NumberOption& o : spec.numbers) it->second.num.push_back(o.def);
     for (const StringOption& o : spec.strings) it->second.str.push_back(o.def);
+    for (const ExpressionDefault& e : kExpression0)
+      if (plugin == e.plugin) it->second.str[0] = e.expression0;
   }
   return it->second;
 }
@@ -102,7 +138,11 @@ double PluginState::number(const std::string& plugin, const std::string& option)
 void PluginState::run(const std::string& plugin, PluginHost& host) {
   PluginValues& v = values(plugin);
   host.info(fmt::format("Running Plugin({})...", plugin));
-  v.spec->run(v, host);
+  try {
+    v.spec->run(v, host);
+  } catch (const DataError& e) {
+    throw ScriptError(fmt::format("Plugin({}): {}", plugin, e.what()));
+  }
   host.info(fmt::format("Done running Plugin({})", plugin));
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "mesh/mesh_data.h"
 #include "post/views/list_data.h"
 #include "post/views/view.h"
 
@@ -22,8 +23,15 @@ class PluginHost {
   virtual View& view(int index) = 0;
   // View `index`'s data as list data (mesh-based data converted on its mesh).
   virtual std::shared_ptr<const ListData> listData(int index) = 0;
-  // Adds a finalized view; returns its index.
-  virtual int addView(std::shared_ptr<ViewData> data, const std::string& fileName) = 0;
+  // Adds a finalized view (tag: the view's tag, or -1 for the next one); returns its index.
+  virtual int addView(std::shared_ptr<ViewData> data, const std::string& fileName,
+                      int tag = -1) = 0;
+  // The session's mesh (what mesh-based views and NewView are on), and whether the
+  // entity (dim, tag) is shown (Integrate's Visible).
+  virtual const mesh::Mesh& mesh() = 0;
+  virtual bool entityVisible(int dim, int tag) = 0;
+  // Sets the number option `View.<name>` of view `index` (IntervalsType, ...).
+  virtual void setViewOption(int index, const std::string& name, double value) = 0;
   virtual void info(const std::string& msg) = 0;
   virtual void warning(const std::string& msg) = 0;
   virtual void error(const std::string& msg) = 0;
@@ -74,10 +82,16 @@ class PluginState {
 // GMSH_PostPlugin::getView); -1 after an error "View[i] does not exist".
 int pluginView(PluginHost& host, int index);
 
-// Plugin entry points (annotate.cpp, levelset.cpp).
+// Plugin entry points (annotate.cpp, levelset.cpp, eval.cpp, integrate.cpp,
+// new_view.cpp, warp.cpp, ...).
 void runAnnotate(const PluginValues& v, PluginHost& host);
 void runCutPlane(const PluginValues& v, PluginHost& host);
 void runCutSphere(const PluginValues& v, PluginHost& host);
 void runIsosurface(const PluginValues& v, PluginHost& host);
+void runMathEval(const PluginValues& v, PluginHost& host);
+void runModifyComponents(const PluginValues& v, PluginHost& host);
+void runNewView(const PluginValues& v, PluginHost& host);
+void runIntegrate(const PluginValues& v, PluginHost& host);
+void runWarp(const PluginValues& v, PluginHost& host);
 
 }  // namespace geovm::post

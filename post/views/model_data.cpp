@@ -32,6 +32,25 @@ void ModelStep::noteLastRecord() {
   }
 }
 
+void ModelStep::recomputeMinMax() {
+  min = 1e200;
+  max = -1e200;
+  for (size_t i = 0; i < size(); ++i)
+    for (int j = 0; j < recordMult(i); ++j) {
+      double v = scalarOf(numComp, record(i) + size_t(j) * size_t(numComp));
+      min = std::min(min, v);
+      max = std::max(max, v);
+    }
+}
+
+std::vector<int64_t> ModelStep::recordIndex() const {
+  mesh::Tag top = 0;
+  for (mesh::Tag t : tags) top = std::max(top, t);
+  std::vector<int64_t> idx(tags.empty() ? 0 : top + 1, -1);
+  for (size_t i = 0; i < tags.size(); ++i) idx[tags[i]] = int64_t(i);
+  return idx;
+}
+
 ModelStep& ModelData::step(int s) {
   if (size_t(s) >= steps.size()) steps.resize(size_t(s) + 1);
   return steps[size_t(s)];
@@ -112,23 +131,10 @@ Shape shapeOf(mesh::Family f) {
   return kPoint;
 }
 
-// Record index by tag for one step (dense up to the largest tag), -1 where none; a
-// later record of the same tag wins, as in Gmsh.
-std::vector<int64_t> recordIndex(const ModelStep& st) {
-  mesh::Tag top = 0;
-  for (mesh::Tag t : st.tags) top = std::max(top, t);
-  std::vector<int64_t> idx(st.tags.empty() ? 0 : top + 1, -1);
-  for (size_t i = 0; i < st.tags.size(); ++i) idx[st.tags[i]] = int64_t(i);
-  return idx;
-}
-
-const double* recordValues(const ModelStep& st, size_t i) {
-  return st.values.data() + (st.start.empty() ? i * size_t(st.numComp) : st.start[i]);
-}
-
 }  // namespace
 
-std::shared_ptr<ListData> ModelData::toList(const mesh::Mesh& mesh) const {
+std::shared_ptr<ListData> ModelData::toList(
+    const mesh::Mesh& mesh, const std::function<bool(const mesh::MeshEntity&)>& keep) const {
   auto out = std::make_shared<ListData>();
   out->name = name;
   std::vector<const ModelStep*> used;
@@ -136,7 +142,7 @@ std::shared_ptr<ListData> ModelData::toList(const mesh::Mesh& mesh) const {
   for (const ModelStep& st : steps)
     if (st.size()) {
       used.push_back(&st);
-      index.push_back(recordIndex(st));
+      index.push_back(st.recordIndex());
       out->time.push_back(st.time);
     }
   if (used.empty()) return out;
@@ -152,6 +158,7 @@ std::shared_ptr<ListData> ModelData::toList(const mesh::Mesh& mesh) const {
   std::vector<double> coords, vals;
   for (const mesh::MeshEntity& e : mesh.entities())
     for (const mesh::ElementBlock& b : e.blocks) {
+      if (keep && !keep(e)) continue;
       const mesh::ElementType& et = mesh::elementType(b.type);
       bool order2 = et.order == 2;
       Shape shape = shapeOf(et.family);
@@ -175,7 +182,7 @@ std::shared_ptr<ListData> ModelData::toList(const mesh::Mesh& mesh) const {
             ok = t < index[s].size() && index[s][t] >= 0;
             if (!ok) break;
             size_t r = size_t(index[s][t]);
-            const double* v = recordValues(st, r);
+            const double* v = st.record(r);
             if (kind == ModelKind::ElementNodeData) {
               ok = (st.mult.empty() ? 1 : st.mult[r]) == nn;
               v += size_t(n) * size_t(nc);

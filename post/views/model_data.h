@@ -4,6 +4,7 @@
 // The mesh itself stays in the session; the statistics and the conversion to list data
 // (for Save View in the parsed and POS 1.3 formats) read it when they are asked.
 #pragma once
+#include <functional>
 #include <map>
 #include <memory>
 #include <vector>
@@ -33,6 +34,19 @@ struct ModelStep {
   double* addRecord(mesh::Tag tag, int mult);
   // Folds the values of the last record into min/max (as Gmsh: per node of the record).
   void noteLastRecord();
+  // Min/max over every record again (after the values changed).
+  void recomputeMinMax();
+  // Record i's values (mult(i) * numComp of them) and number of nodes.
+  const double* record(size_t i) const {
+    return values.data() + (start.empty() ? i * size_t(numComp) : start[i]);
+  }
+  double* record(size_t i) {
+    return values.data() + (start.empty() ? i * size_t(numComp) : start[i]);
+  }
+  int recordMult(size_t i) const { return mult.empty() ? 1 : mult[i]; }
+  // Record index by tag (dense up to the largest tag), -1 where none; a later record of
+  // the same tag wins, as in Gmsh.
+  std::vector<int64_t> recordIndex() const;
 };
 
 class ModelData : public ViewData {
@@ -59,8 +73,10 @@ class ModelData : public ViewData {
   // The view as list data on `mesh` (first- and second-order elements only; elements
   // without a value in every non-empty step are left out, as Gmsh does); DataError
   // for element types the list format cannot hold or component counts other than 1,
-  // 3 and 9.
-  std::shared_ptr<ListData> toList(const mesh::Mesh& mesh) const;
+  // 3 and 9. `keep`, when set, tells the entities whose elements are wanted.
+  std::shared_ptr<ListData> toList(
+      const mesh::Mesh& mesh,
+      const std::function<bool(const mesh::MeshEntity&)>& keep = nullptr) const;
 };
 
 }  // namespace geovm::post

@@ -1,11 +1,14 @@
 // The session's list of views (see view.h).
 #include "post/views/view.h"
 
+#include <algorithm>
+
 namespace geovm::post {
 
-int Views::add(std::shared_ptr<ViewData> data, const std::string& fileName) {
+int Views::add(std::shared_ptr<ViewData> data, const std::string& fileName, int tag) {
   auto v = std::make_unique<View>();
-  v->tag = nextTag_++;
+  v->tag = tag >= 0 ? tag : nextTag_;
+  nextTag_ = std::max(nextTag_, v->tag + 1);
   v->fileName = fileName;
   v->data = std::move(data);
   list_.push_back(std::move(v));

@@ -26,8 +26,9 @@ struct View {
 
 class Views {
  public:
-  // Adds a view owning `data` (finalized); returns its index.
-  int add(std::shared_ptr<ViewData> data, const std::string& fileName);
+  // Adds a view owning `data` (finalized) with tag `tag` (-1: the next free one, as
+  // Gmsh's PView counter); returns its index.
+  int add(std::shared_ptr<ViewData> data, const std::string& fileName, int tag = -1);
   // Adds an alias of view `index` (sharing its data); returns the new index.
   int alias(int index);
   void remove(int index);

@@ -1,0 +1,192 @@
+// Shape functions and Gauss rules of the first-order elements (see shape_functions.h).
+// Reference elements as Gmsh's: lines, quadrangles and hexahedra on [-1, 1], simplices
+// on the unit simplex, prisms a triangle times [-1, 1], pyramids a [-1, 1]^2 base under
+// the apex (0, 0, 1) with Gmsh's rational shape functions.
+#include "post/plugins/shape_functions.h"
+
+#include <cmath>
+#include <vector>
+
+#include "post/plugins/list_elements.h"
+
+namespace geovm::post {
+
+namespace {
+
+struct GaussPoint {
+  double u, v, w, weight;
+};
+
+constexpr double kG = 0.57735026918962576;  // 1 / sqrt(3)
+
+// Gauss rules exact for the products of values and Jacobians of each shape's elements
+// (degree 2 on simplices, 2 points per direction on the others).
+std::vector<GaussPoint> gaussPoints(Shape s) {
+  const double g[2] = {-kG, kG};
+  std::vector<GaussPoint> p;
+  switch (s) {
+    case kPoint: return {{0, 0, 0, 1}};
+    case kLine:
+      for (double a : g) p.push_back({a, 0, 0, 1});
+      return p;
+    case kTriangle:
+      return {
+          {1. / 6, 1. / 6, 0, 1. / 6}, {2. / 3, 1. / 6, 0, 1. / 6}, {1. / 6, 2. / 3, 0, 1. / 6}};
+    case kQuadrangle:
+      for (double a : g)
+        for (double b : g) p.push_back({a, b, 0, 1});
+      return p;
+    case kTetrahedron: {
+      const double a = 0.58541019662496845, b = 0.13819660112501052;
+      return {{a, b, b, 1. / 24}, {b, a, b, 1. / 24}, {b, b, a, 1. / 24}, {b, b, b, 1. / 24}};
+    }
+    case kHexahedron:
+      for (double a : g)
+        for (double b : g)
+          for (double c : g) p.push_back({a, b, c, 1});
+      return p;
+    case kPrism:
+      for (const GaussPoint& t : gaussPoints(kTriangle))
+        for (double c : g) p.push_back({t.u, t.v, c, t.weight});
+      return p;
+    case kPyramid:  // the cube (a, b, c) collapsed: w = (1 + c) / 2, u = a (1 - w), ...
+      for (double a : g)
+        for (double b : g)
+          for (double c : g) {
+            double w = (1 + c) / 2;
+            p.push_back({a * (1 - w), b * (1 - w), w, (1 - w) * (1 - w) / 2});
+          }
+      return p;
+    default: return {};
+  }
+}
+
+// Shape functions N and their derivatives dN (3 per node) at (u, v, w).
+void shape(Shape s, double u, double v, double w, double* N, double (*dN)[3]) {
+  auto set = [&](int i, double n, double du, double dv, double dw) {
+    N[i] = n;
+    dN[i][0] = du, dN[i][1] = dv, dN[i][2] = dw;
+  };
+  switch (s) {
+    case kPoint: set(0, 1, 0, 0, 0); return;
+    case kLine:
+      set(0, (1 - u) / 2, -0.5, 0, 0);
+      set(1, (1 + u) / 2, 0.5, 0, 0);
+      return;
+    case kTriangle:
+      set(0, 1 - u - v, -1, -1, 0);
+      set(1, u, 1, 0, 0);
+      set(2, v, 0, 1, 0);
+      return;
+    case kQuadrangle: {
+      const double su[4] = {-1, 1, 1, -1}, sv[4] = {-1, -1, 1, 1};
+      for (int i = 0; i < 4; ++i)
+        set(i, (1 + su[i] * u) * (1 + sv[i] * v) / 4, su[i] * (1 + sv[i] * v) / 4,
+            sv[i] * (1 + su[i] * u) / 4, 0);
+      return;
+    }
+    case kTetrahedron:
+      set(0, 1 - u - v - w, -1, -1, -1);
+      set(1, u, 1, 0, 0);
+      set(2, v, 0, 1, 0);
+      set(3, w, 0, 0, 1);
+      return;
+    case kHexahedron: {
+      const double su[8] = {-1, 1, 1, -1, -1, 1, 1, -1}, sv[8] = {-1, -1, 1, 1, -1, -1, 1, 1},
+                   sw[8] = {-1, -1, -1, -1, 1, 1, 1, 1};
+      for (int i = 0; i < 8; ++i) {
+        double a = 1 + su[i] * u, b = 1 + sv[i] * v, c = 1 + sw[i] * w;
+        set(i, a * b * c / 8, su[i] * b * c / 8, sv[i] * a * c / 8, sw[i] * a * b / 8);
+      }
+      return;
+    }
+    case kPrism: {
+      const double t[3] = {1 - u - v, u, v}, tu[3] = {-1, 1, 0}, tv[3] = {-1, 0, 1};
+      for (int i = 0; i < 6; ++i) {
+        int k = i % 3;
+        double sw = i < 3 ? -1 : 1, c = (1 + sw * w) / 2;
+        set(i, t[k] * c, tu[k] * c, tv[k] * c, t[k] * sw / 2);
+      }
+      return;
+    }
+    case kPyramid: {
+      double q = w == 1 ? 0 : 1 / (1 - w);
+      double r = u * v * w * q, ru = v * w * q, rv = u * w * q, rw = u * v * q * q;
+      const double su[4] = {-1, 1, 1, -1}, sv[4] = {-1, -1, 1, 1}, sr[4] = {1, -1, 1, -1};
+      for (int i = 0; i < 4; ++i)
+        set(i, ((1 + su[i] * u) * (1 + sv[i] * v) - w + sr[i] * r) / 4,
+            (su[i] * (1 + sv[i] * v) + sr[i] * ru) / 4, (sv[i] * (1 + su[i] * u) + sr[i] * rv) / 4,
+            (-1 + sr[i] * rw) / 4);
+      set(4, w, 0, 0, 1);
+      return;
+    }
+    default: return;
+  }
+}
+
+// The columns of the Jacobian (dx/du, dx/dv, dx/dw) at a point.
+void jacobian(const ElementGeometry& g, int nn, double (*dN)[3], double J[3][3]) {
+  for (int k = 0; k < 3; ++k) {
+    J[k][0] = J[k][1] = J[k][2] = 0;
+    for (int i = 0; i < nn; ++i) {
+      J[k][0] += dN[i][k] * g.x[i];
+      J[k][1] += dN[i][k] * g.y[i];
+      J[k][2] += dN[i][k] * g.z[i];
+    }
+  }
+}
+
+void cross(const double* a, const double* b, double* c) {
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+// Integrates f(N, J) * weight over the Gauss points of the element.
+template <class F>
+double integrate(const ElementGeometry& g, F f) {
+  int nn = shapeNodes(g.shape, false);
+  double N[8], dN[8][3], J[3][3], sum = 0;
+  for (const GaussPoint& p : gaussPoints(g.shape)) {
+    shape(g.shape, p.u, p.v, p.w, N, dN);
+    jacobian(g, nn, dN, J);
+    sum += p.weight * f(N, J, nn);
+  }
+  return sum;
+}
+
+}  // namespace
+
+double integrateScalar(const ElementGeometry& g, const double* val) {
+  int dim = shapeDim(g.shape);
+  return integrate(g, [&](const double* N, double J[3][3], int nn) {
+    double v = 0, det = 1, n[3];
+    for (int i = 0; i < nn; ++i) v += N[i] * val[i];
+    if (dim == 1) det = std::sqrt(J[0][0] * J[0][0] + J[0][1] * J[0][1] + J[0][2] * J[0][2]);
+    if (dim == 2) {
+      cross(J[0], J[1], n);
+      det = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    }
+    if (dim == 3) {
+      cross(J[1], J[2], n);
+      det = std::fabs(J[0][0] * n[0] + J[0][1] * n[1] + J[0][2] * n[2]);
+    }
+    return v * det;
+  });
+}
+
+double integrateVector(const ElementGeometry& g, const double* val) {
+  if (g.shape != kLine && g.shape != kTriangle && g.shape != kQuadrangle) return 0;
+  return integrate(g, [&](const double* N, double J[3][3], int nn) {
+    double v[3] = {0, 0, 0}, t[3];
+    for (int i = 0; i < nn; ++i)
+      for (int k = 0; k < 3; ++k) v[k] += N[i] * val[3 * i + k];
+    if (g.shape == kLine)
+      for (int k = 0; k < 3; ++k) t[k] = J[0][k];
+    else
+      cross(J[0], J[1], t);  // |J0 x J1| dA = the area element, so v . n dA
+    return v[0] * t[0] + v[1] * t[1] + v[2] * t[2];
+  });
+}
+
+}  // namespace geovm::post

@@ -1,0 +1,24 @@
+// First-order shape functions of Gmsh's elements (node orders of the MSH format) and
+// Gauss rules on them, for the plugins that integrate or differentiate a view's values
+// on its elements (Integrate): the value interpolated at a Gauss point, the Jacobian of
+// the map from the reference element, and integrals of a scalar, of a vector along a
+// line (circulation) or through a surface element (flux).
+#pragma once
+#include "post/views/list_data.h"
+
+namespace geovm::post {
+
+// An element of shape `shape` with shapeNodes(shape, false) nodes at x, y, z.
+struct ElementGeometry {
+  Shape shape;
+  const double *x, *y, *z;
+};
+
+// The integral over the element of the values interpolated from `val` (one per node).
+double integrateScalar(const ElementGeometry& g, const double* val);
+// The integral of v . t along a line (v: 3 components per node; t = dx/du, so the
+// circulation), or of v . n over a triangle or quadrangle (n the unit normal of the
+// node order: the flux). 0 for other shapes.
+double integrateVector(const ElementGeometry& g, const double* val);
+
+}  // namespace geovm::post
