@@ -119,20 +119,33 @@ void saveView(Session& s, int index, const std::string& path, int format) {
     list = std::shared_ptr<const post::ListData>(v.data, v.list());
   }
   const post::ListData& d = *list;
-  post::PosFormat f;
+  // Format 10 (automatic) goes by the extension, as Gmsh: .pos parsed, .stl STL, any
+  // other text; .msh, .med and .x3d of list-based views are not written yet.
   if (format == 10) {
-    if (ext != ".pos")
+    if (ext == ".msh" || ext == ".med" || ext == ".x3d")
       throw ScriptError(
-          fmt::format("Save View '{}': writing views as {} files is not implemented yet (use .pos)",
-                      path, ext.empty() ? "extension-less" : ext));
-    f = post::PosFormat::Parsed;
-  } else if (format == 0 || format == 1 || format == 2) {
+          fmt::format("Save View '{}': writing list-based views as {} files is not implemented yet",
+                      path, ext));
+    format = ext == ".pos" ? 2 : ext == ".stl" ? 3 : 4;
+  }
+  if (format == 3 || format == 4) {
+    if (format == 4 && v.model())
+      throw ScriptError(fmt::format(
+          "Save View '{}': the text format of mesh-based views is not implemented yet", path));
+    s.log.info(fmt::format("Writing '{}'...", path));
+    std::string err = format == 3 ? post::writeStl(d, path) : post::writeTxt(d, path);
+    if (!err.empty()) throw ScriptError(err);
+    s.log.info(fmt::format("Done writing '{}'", path));
+    return;
+  }
+  post::PosFormat f;
+  if (format == 0 || format == 1 || format == 2) {
     f = format == 0   ? post::PosFormat::Ascii13
         : format == 1 ? post::PosFormat::Binary13
                       : post::PosFormat::Parsed;
   } else {
-    static const char* const kNames[] = {"", "", "", "STL", "text", "MSH", "MED", "X3D"};
-    if (format < 3 || format > 7) throw ScriptError(fmt::format("Unknown view format {}", format));
+    static const char* const kNames[] = {"", "", "", "", "", "MSH", "MED", "X3D"};
+    if (format < 5 || format > 7) throw ScriptError(fmt::format("Unknown view format {}", format));
     throw ScriptError(
         fmt::format("Save View: the {} view format is not implemented yet", kNames[format]));
   }

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "common/atomic_file.h"
@@ -117,6 +118,63 @@ std::string writePos(const ListData& d, const std::string& path, PosFormat forma
     text += format13(d, binary);
   }
   return writeFileAtomically(path, text, append);
+}
+
+std::string writeStl(const ListData& data, const std::string& path) {
+  if (!data.lists[3 * kTriangle].count && !data.lists[3 * kTriangle + 1].count &&
+      !data.lists[3 * kTriangle + 2].count && !data.lists[3 * kQuadrangle].count &&
+      !data.lists[3 * kQuadrangle + 1].count && !data.lists[3 * kQuadrangle + 2].count)
+    return "No surface elements to save";
+  std::string out = "solid Created by Gmsh\n";
+  auto facet = [&](const double* p, int nn, const int(&k)[3], const double n[3]) {
+    out += fmt::format("facet normal {:g} {:g} {:g}\n  outer loop\n", n[0], n[1], n[2]);
+    for (int i : k)
+      out += fmt::format("    vertex {:g} {:g} {:g}\n", p[i], p[nn + i], p[2 * nn + i]);
+    out += "  endloop\nendfacet\n";
+  };
+  for (int list = 3 * kTriangle; list < 3 * kTetrahedron; ++list) {
+    const ElementList& l = data.lists[list];
+    for (size_t e = 0; e < l.count; ++e) {
+      const double* p = l.data.data() + e * size_t(l.stride);
+      int nn = l.nodes;
+      if (nn != 3 && nn != 4) continue;
+      double t1[3], t2[3], n[3];
+      for (int k = 0; k < 3; ++k)
+        t1[k] = p[k * nn + 1] - p[k * nn], t2[k] = p[k * nn + 2] - p[k * nn];
+      n[0] = t1[1] * t2[2] - t1[2] * t2[1];
+      n[1] = t1[2] * t2[0] - t1[0] * t2[2];
+      n[2] = t1[0] * t2[1] - t1[1] * t2[0];
+      double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      if (len > 0)
+        for (double& c : n) c /= len;
+      facet(p, nn, {0, 1, 2}, n);
+      if (nn == 4) facet(p, nn, {0, 2, 3}, n);
+    }
+  }
+  out += "endsolid Created by Gmsh\n";
+  return writeFileAtomically(path, out, false);
+}
+
+std::string writeTxt(const ListData& data, const std::string& path) {
+  std::string out;
+  for (int step = 0; step < data.numTimeSteps; ++step) {
+    size_t ele = 0;
+    for (int list = 0; list < kNumLists; ++list) {
+      const ElementList& l = data.lists[list];
+      int nc = listComponents(list), nn = l.nodes;
+      for (size_t e = 0; e < l.count; ++e, ++ele) {
+        const double* p = l.data.data() + e * size_t(l.stride);
+        for (int n = 0; n < nn; ++n) {
+          out += fmt::format("{} {:.16g} 0 {} {:.16g} {:.16g} {:.16g} ", step,
+                             data.time[size_t(step)], ele, p[n], p[nn + n], p[2 * nn + n]);
+          const double* v = p + 3 * nn + (size_t(step) * size_t(nn) + size_t(n)) * size_t(nc);
+          for (int c = 0; c < nc; ++c) out += fmt::format("{:.16g} ", v[c]);
+        }
+        out += "\n";
+      }
+    }
+  }
+  return writeFileAtomically(path, out, false);
 }
 
 }  // namespace geovm::post

@@ -157,3 +157,46 @@ TEST(ModelData, StepsAndListConversion) {
   EXPECT_DOUBLE_EQ(vt.data[9 + 3], 3);  // node 2's x component
   EXPECT_DOUBLE_EQ(l->max, 5);
 }
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  FILE* f = std::fopen(path.c_str(), "rb");
+  std::string s;
+  if (!f) return s;
+  char buf[4096];
+  for (size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) s.append(buf, n);
+  std::fclose(f);
+  return s;
+}
+
+}  // namespace
+
+// Expected texts: gmsh 4.8.4's Save View of the same view in .stl and .txt.
+TEST(Writer, StlAndTextAsGmsh) {
+  ListData d = read(
+      "ST(0,0,0,1,0,0,0,1,0.5){1,2,3,4,5,6}; SQ(0,0,1,1,0,1,1,1,1,0,1,1){1,2,3,4,5,6,7,8};"
+      "VL(0,0,0,1,1,1){1,2,3,4,5,6,7,8,9,10,11,12};");
+  d.time = {0, 2};
+  std::string dir = testing::TempDir();
+  ASSERT_EQ(writeStl(d, dir + "/v.stl"), "");
+  EXPECT_EQ(slurp(dir + "/v.stl"),
+            "solid Created by Gmsh\n"
+            "facet normal 0 -0.447214 0.894427\n  outer loop\n    vertex 0 0 0\n"
+            "    vertex 1 0 0\n    vertex 0 1 0.5\n  endloop\nendfacet\n"
+            "facet normal 0 0 1\n  outer loop\n    vertex 0 0 1\n    vertex 1 0 1\n"
+            "    vertex 1 1 1\n  endloop\nendfacet\n"
+            "facet normal 0 0 1\n  outer loop\n    vertex 0 0 1\n    vertex 1 1 1\n"
+            "    vertex 0 1 1\n  endloop\nendfacet\n"
+            "endsolid Created by Gmsh\n");
+  ASSERT_EQ(writeTxt(d, dir + "/v.txt"), "");
+  EXPECT_EQ(slurp(dir + "/v.txt"),
+            "0 0 0 0 0 0 0 1 2 3 0 0 0 0 1 1 1 4 5 6 \n"
+            "0 0 0 1 0 0 0 1 0 0 0 1 1 0 0 2 0 0 0 1 0 1 0.5 3 \n"
+            "0 0 0 2 0 0 1 1 0 0 0 2 1 0 1 2 0 0 0 2 1 1 1 3 0 0 0 2 0 1 1 4 \n"
+            "1 2 0 0 0 0 0 7 8 9 1 2 0 0 1 1 1 10 11 12 \n"
+            "1 2 0 1 0 0 0 4 1 2 0 1 1 0 0 5 1 2 0 1 0 1 0.5 6 \n"
+            "1 2 0 2 0 0 1 5 1 2 0 2 1 0 1 6 1 2 0 2 1 1 1 7 1 2 0 2 0 1 1 8 \n");
+  ListData empty = read("SL(0,0,0,1,0,0){1,2};");
+  EXPECT_EQ(writeStl(empty, dir + "/e.stl"), "No surface elements to save");
+}
