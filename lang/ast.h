@@ -688,7 +688,11 @@ struct Command : Stmt {
 struct Program {
   std::string file;   // as named by the caller ("<string>" for parseString)
   SourceText source;  // the text, NUL-terminated; string_views point into it
-  LineTable lines;    // where each line starts (filled by the lexer)
+  // Read from the file `file` (parseFile), of this size: the compiler refers plain view
+  // bodies to their byte range there, for post/ to decode from the file mapped again.
+  bool onDisk = false;
+  uint64_t fileSize = 0;
+  LineTable lines;  // where each line starts (filled by the lexer)
   Arena arena;
   StmtList body;
 

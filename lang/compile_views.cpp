@@ -1,8 +1,10 @@
 // The bytecode compiler (see compiler.h): parsed views, `View "name" { ... };`.
 //
 // A view becomes a sequence of natives (stdlib/post_natives.cpp): post.ViewBegin(name),
-// then per item either post.ViewData(text, file, line, column) for a plain body (its
-// source text, decoded by post/io/ when the script runs: lang/view_body.h) or, for items
+// then per item either post.ViewDataFile(file, offset, length, file size, line, column)
+// for a plain body of a file (its byte range, decoded by post/io/ from the file when the
+// script runs: lang/view_body.h), post.ViewData(text, file, line, column) for one of a
+// string (the REPL, -dump of strings), or, for items
 // with expressions, post.ViewItem(type, number of coordinates, coordinates..., values...),
 // post.ViewTime(values...) and post.ViewInterpolation(rows, row..., rows, row...), and
 // last post.ViewEnd(), which adds the view.
@@ -21,12 +23,22 @@ void Compiler::viewDefinition(const ViewDef& v) {
     if (it.type.empty()) {  // a plain body
       uint32_t line, col;
       prog_.lines.locate(it.loc.begin, line, col, lineHint_);
-      // One copy of the text (addStringConstant would keep a second one for sharing).
-      emitWith(Op::CONST, it.loc, {chunk_.addConstant(vm::Value::makeStr(std::string(it.data)))});
-      emitWith(Op::CONST, it.loc, {chunk_.addStringConstant(chunk_.file)});
+      if (prog_.onDisk) {  // no copy: the byte range of the file, mapped when it runs
+        emitWith(Op::CONST, it.loc, {chunk_.addStringConstant(prog_.file)});
+        emitWith(Op::CONST, it.loc,
+                 {chunk_.addConstant(double(it.data.data() - prog_.source.data()))});
+        emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(it.data.size()))});
+        emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(prog_.fileSize))});
+      } else {
+        // One copy of the text (addStringConstant would keep a second one for sharing).
+        emitWith(Op::CONST, it.loc, {chunk_.addConstant(vm::Value::makeStr(std::string(it.data)))});
+        emitWith(Op::CONST, it.loc, {chunk_.addStringConstant(chunk_.file)});
+      }
       emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(line))});
       emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(col))});
-      callNativeDiscard(vm::InternalNative::PostViewData, 4, it.loc);
+      callNativeDiscard(
+          prog_.onDisk ? vm::InternalNative::PostViewDataFile : vm::InternalNative::PostViewData,
+          prog_.onDisk ? 6 : 4, it.loc);
     } else if (it.type == "TIME") {
       for (const Expr* e : it.values) expr(e);
       callNativeDiscard(vm::InternalNative::PostViewTime, it.values.size, it.loc);

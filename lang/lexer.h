@@ -3,6 +3,7 @@
 // are looked up in the keyword table (lang/keywords.cpp) after being lexed.
 #pragma once
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <string>
 #include <string_view>
@@ -55,8 +56,11 @@ class Lexer {
   // Continues lexing at `at` (a position after the current one: the driver skips a
   // plain view body, whose newlines it records itself).
   void resumeAt(const char* at) {
-    for (const char* q = cur_; q < at; ++q)
-      if (*q == '\n') newline(q);
+    for (const char* q = cur_; q < at; ++q) {
+      q = static_cast<const char*>(std::memchr(q, '\n', size_t(at - q)));
+      if (!q) break;
+      newline(q);
+    }
     cur_ = at;
   }
   // Line and column of a position already lexed (or of the end of the buffer).

@@ -312,6 +312,8 @@ std::unique_ptr<Program> parseFile(const std::string& path, Log& log) {
     log.errorf("Cannot read file '{}'", path);
     return nullptr;
   }
+  prog->onDisk = true;
+  prog->fileSize = prog->source.size() - 1;
   if (!runParser(prog.get(), log, nullptr)) return nullptr;
   return prog;
 }

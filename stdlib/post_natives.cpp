@@ -50,22 +50,38 @@ Value ViewBegin(vm::VM& vm, Args a) {
   return {};
 }
 
+// Throws the error of a plain body starting at (line, col) of `file`, located in it.
+[[noreturn]] void bodyError(const post::TextError& e, const std::string& file, int line, int col) {
+  if (e.newlines)
+    line += int(e.newlines), col = 1 + int(e.column);
+  else
+    col += int(e.column);
+  throw ScriptError(SourceLoc{file, line, col}, e.what());
+}
+
 // post.ViewData(text, file, line, column): a plain body; errors point into it.
 Value ViewData(vm::VM& vm, Args a) {
   const std::string& text = a[0].str();
   try {
     post::readPlainBody(text, building(Session::of(vm)));
+  } catch (post::TextError& e) {
+    e.locate(text);
+    bodyError(e, a[1].str(), int(a[2].num()), int(a[3].num()));
+  }
+  return {};
+}
+
+// post.ViewDataFile(file, offset, length, file size, line, column): a plain body of a
+// file, decoded from the file mapped in memory.
+Value ViewDataFile(vm::VM& vm, Args a) {
+  const std::string& file = a[0].str();
+  try {
+    post::readPlainBodyFile(file, size_t(a[1].num()), size_t(a[2].num()), uint64_t(a[3].num()),
+                            building(Session::of(vm)));
   } catch (const post::TextError& e) {
-    int line = int(a[2].num()), col = int(a[3].num());
-    for (size_t i = 0; i < e.offset && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        col = 1;
-      } else {
-        ++col;
-      }
-    }
-    throw ScriptError(SourceLoc{a[1].str(), line, col}, e.what());
+    bodyError(e, file, int(a[4].num()), int(a[5].num()));
+  } catch (const std::runtime_error& e) {
+    throw ScriptError(e.what());
   }
   return {};
 }
@@ -327,6 +343,7 @@ constexpr vm::NativeReg kPostNatives[] = {
     {"post.ColorTable", 1, -1, ColorTable},
     {"post.ViewBegin", 1, 1, ViewBegin},
     {"post.ViewData", 4, 4, ViewData},
+    {"post.ViewDataFile", 6, 6, ViewDataFile},
     {"post.ViewItem", 2, -1, ViewItem},
     {"post.ViewTime", 0, -1, ViewTime},
     {"post.ViewInterpolation", 0, -1, ViewInterpolation},

@@ -1,14 +1,48 @@
 // The reader of plain parsed-view bodies (see pos_text.h).
 #include "post/io/pos_text.h"
 
+#include "common/mapped_file.h"
+
+#include <algorithm>
 #include <charconv>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <vector>
 
 namespace geovm::post {
 
 namespace {
+
+// Decodes the literal at [b, e) into v: plain decimals of at most 19 digits with a
+// decimal exponent within 22 of them are exact products or quotients of two doubles
+// (Clinger's fast path: the mantissa below 2^53, 10^k exact), the rest goes to
+// std::from_chars. Returns the end of the literal, or null when there is none.
+const char* decodeNumber(const char* b, const char* e, double& v) {
+  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                      1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                      1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  const char* p = b;
+  uint64_t m = 0;
+  int digits = 0, exp10 = 0;
+  for (; p < e && *p >= '0' && *p <= '9'; ++p, ++digits) m = m * 10 + uint64_t(*p - '0');
+  if (p < e && *p == '.') {
+    for (++p; p < e && *p >= '0' && *p <= '9'; ++p, ++digits, --exp10)
+      m = m * 10 + uint64_t(*p - '0');
+  }
+  bool plain = digits > 0 && digits <= 19 && (p >= e || (*p != 'e' && *p != 'E'));
+  if (plain && m < (uint64_t(1) << 53) && exp10 >= -22) {
+    v = exp10 < 0 ? double(m) / kPow10[-exp10] : double(m);
+    return p;
+  }
+  auto r = std::from_chars(b, e, v);
+  if (r.ec == std::errc::result_out_of_range)
+    v = std::strtod(std::string(b, r.ptr).c_str(), nullptr);
+  else if (r.ec != std::errc())
+    return nullptr;
+  return r.ptr;
+}
 
 // A tokenizer of plain bodies: words, numbers (with their signs) and punctuation.
 class Tokens {
@@ -44,14 +78,10 @@ class Tokens {
         if (p_ == b) fail("a number");
         return kNumber;
       }
-      const char* b = s_.data() + p_;
-      const char* e = s_.data() + s_.size();
       double v = 0;
-      auto r = std::from_chars(b, e, v);
-      if (r.ec != std::errc() && r.ec != std::errc::result_out_of_range) fail("a number");
-      if (r.ec == std::errc::result_out_of_range)
-        v = std::strtod(std::string(b, r.ptr).c_str(), nullptr);
-      p_ = size_t(r.ptr - s_.data());
+      const char* end = decodeNumber(s_.data() + p_, s_.data() + s_.size(), v);
+      if (!end) fail("a number");
+      p_ = size_t(end - s_.data());
       if (decode) num = negative ? -v : v;
       return kNumber;
     }
@@ -76,14 +106,10 @@ class Tokens {
         ++p_;
       }
       if (decode) {
-        const char* b = s_.data() + p_;
         double v = 0;
-        auto r = std::from_chars(b, s_.data() + s_.size(), v);
-        if (r.ec == std::errc::result_out_of_range)
-          v = std::strtod(std::string(b, r.ptr).c_str(), nullptr);
-        else if (r.ec != std::errc())
-          fail("a number");
-        p_ = size_t(r.ptr - s_.data());
+        const char* end = decodeNumber(s_.data() + p_, s_.data() + s_.size(), v);
+        if (!end) fail("a number");
+        p_ = size_t(end - s_.data());
         out.push_back(negative ? -v : v);
       } else {
         size_t b = p_;
@@ -103,6 +129,14 @@ class Tokens {
       if (p_ >= s_.size() || s_[p_] != ',') fail(std::string("',' or '") + close + "'");
       ++p_;
     }
+  }
+  // Moves just past the next `c` (no tokenizing: the counting pass skips elements
+  // this way once their list's size is known); false when there is none.
+  bool skipPast(char c) {
+    const void* f = std::memchr(s_.data() + p_, c, s_.size() - p_);
+    if (!f) return false;
+    p_ = size_t(static_cast<const char*>(f) - s_.data()) + 1;
+    return true;
   }
   // Throws "expected WHAT" at the start of the last token.
   [[noreturn]] void fail(const std::string& what) const {
@@ -140,11 +174,13 @@ class Tokens {
 // Reads the items of a body; with `decode` false it only counts, for reserve().
 class BodyReader {
  public:
-  BodyReader(std::string_view body, ListData& data, bool decode)
-      : t_(body), data_(data), decode_(decode) {}
+  BodyReader(std::string_view body, ListData& data, bool decode, const BodyProgress& progress)
+      : t_(body), data_(data), decode_(decode), progress_(progress) {}
 
   void run() {
+    size_t reported = 0;
     for (;;) {
+      if (progress_ && t_.pos() - reported >= kProgressStep) progress_(reported = t_.pos());
       std::string_view w;
       double n;
       char c;
@@ -183,6 +219,12 @@ class BodyReader {
     bool order2;
     int list = findList(type, order2);
     if (list < 0) throw TextError(at, "unknown primitive '" + std::string(type) + "'");
+    // Counting once the list's size is known: the number of elements is all that
+    // matters (the decoding pass checks them).
+    if (!decode_ && counts_[list] && t_.skipPast('}')) {
+      ++counts_[list];
+      return;
+    }
     expect('(');
     coords_.clear();
     numbers(')', coords_);
@@ -236,18 +278,46 @@ class BodyReader {
     }
   }
 
+  static constexpr size_t kProgressStep = size_t(8) << 20;
   Tokens t_;
   ListData& data_;
   bool decode_;
+  BodyProgress progress_;
   std::vector<double> coords_, values_;
   size_t counts_[kNumLists] = {}, strides_[kNumLists] = {};
 };
 
 }  // namespace
 
-void readPlainBody(std::string_view body, ListData& data) {
-  BodyReader(body, data, false).run();  // counts, reserves
-  BodyReader(body, data, true).run();
+void readPlainBody(std::string_view body, ListData& data, const BodyProgress& progress) {
+  BodyReader(body, data, false, {}).run();  // counts, reserves
+  BodyReader(body, data, true, progress).run();
+}
+
+void readPlainBodyFile(const std::string& path, size_t offset, size_t length, uint64_t fileSize,
+                       ListData& data) {
+  MappedFile f;
+  if (!f.open(path)) throw std::runtime_error("Cannot read '" + path + "': " + f.error());
+  if (f.text().size() != fileSize || offset + length > fileSize)
+    throw std::runtime_error("'" + path + "' changed since it was read: its views cannot be read");
+  std::string_view body = f.text().substr(offset, length);
+  // The text read goes as the reading advances: the pages decoded are dropped.
+  BodyProgress release = [&](size_t upTo) { f.release(offset, offset + upTo); };
+  try {
+    readPlainBody(body, data, release);
+  } catch (TextError& e) {
+    e.locate(body);
+    throw;
+  }
+}
+
+void TextError::locate(std::string_view body) {
+  size_t end = std::min(offset, body.size());
+  for (size_t i = 0; i < end; ++i)
+    if (body[i] == '\n')
+      ++newlines, column = 0;
+    else
+      ++column;
 }
 
 }  // namespace geovm::post

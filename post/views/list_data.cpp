@@ -6,6 +6,8 @@
 #include <cmath>
 #include <string>
 
+#include "common/huge_pages.h"
+
 namespace geovm::post {
 
 namespace {
@@ -44,11 +46,11 @@ void BBox::add(double x, double y, double z) {
 void ListData::addElement(int list, bool order2, std::span<const double> coords,
                           std::span<const double> values) {
   ElementList& l = lists[list];
-  std::string name = listName(list) + (order2 ? "2" : "");
+  auto name = [&] { return listName(list) + (order2 ? "2" : ""); };  // for errors only
   int expected = 3 * shapeNodes(listShape(list), order2);
   bool geometryScheme = interpolation.size() == 4 && interpolationShape == listShape(list);
   if (geometryScheme ? coords.empty() || coords.size() % 3 : int(coords.size()) != expected)
-    throw DataError(name + " takes " + std::to_string(expected) + " coordinates (" +
+    throw DataError(name() + " takes " + std::to_string(expected) + " coordinates (" +
                     std::to_string(expected / 3) + " node" + (expected > 3 ? "s" : "") + "), not " +
                     std::to_string(coords.size()));
   int nodes = int(coords.size() / 3);
@@ -58,24 +60,29 @@ void ListData::addElement(int list, bool order2, std::span<const double> coords,
     l.stride = stride;
     l.order2 = order2;
   } else if (l.order2 != order2) {
-    throw DataError(name + ": first- and second-order " + listName(list) +
+    throw DataError(name() + ": first- and second-order " + listName(list) +
                     " cannot be mixed in one view");
   } else if (l.nodes != nodes || l.stride != stride) {
-    throw DataError(name + " has " + std::to_string(coords.size()) + " coordinates and " +
-                    std::to_string(values.size()) + " values, the first " + name +
+    throw DataError(name() + " has " + std::to_string(coords.size()) + " coordinates and " +
+                    std::to_string(values.size()) + " values, the first " + name() +
                     " of the view has " + std::to_string(3 * l.nodes) + " and " +
                     std::to_string(l.stride - 3 * l.nodes));
   }
   if (l.data.capacity() < l.data.size() + size_t(stride))
     l.data.reserve(std::max(l.data.size() * 2, size_t(64 * stride)));
+  size_t at = l.data.size();
+  l.data.resize(at + size_t(stride));
+  double* out = l.data.data() + at;
   for (int k = 0; k < 3; ++k)
-    for (int n = 0; n < nodes; ++n) l.data.push_back(coords[3 * n + k]);
-  l.data.insert(l.data.end(), values.begin(), values.end());
+    for (int n = 0; n < nodes; ++n) *out++ = coords[size_t(3 * n + k)];
+  std::copy(values.begin(), values.end(), out);
   ++l.count;
 }
 
 void ListData::reserve(int list, size_t elements, size_t stride) {
-  lists[list].data.reserve(lists[list].data.size() + elements * stride);
+  std::vector<double>& d = lists[list].data;
+  d.reserve(d.size() + elements * stride);
+  adviseHugePages(d.data(), d.capacity() * sizeof(double));
 }
 
 void ListData::setInterpolation(std::vector<Matrix> matrices) {
