@@ -73,12 +73,7 @@ void runIntegrate(const PluginValues& v, PluginHost& host) {
   int overTime = int(v.number("OverTime")), dimension = int(v.number("Dimension"));
   bool visible = v.number("Visible") != 0;
   const View& view = host.view(index);
-  std::shared_ptr<const ListData> d;
-  if (ModelData* m = view.model(); m && visible)
-    d = m->toList(host.mesh(),
-                  [&](const mesh::MeshEntity& e) { return host.entityVisible(e.dim, e.tag); });
-  else
-    d = host.listData(index);
+  std::shared_ptr<const ListData> d = shownListData(host, index, visible);
   std::shared_ptr<ListData> out;
   if (overTime < 0) {
     out = std::make_shared<ListData>();

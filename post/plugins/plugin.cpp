@@ -41,6 +41,13 @@ constexpr NumberOption kNewViewNum[] = {
 constexpr StringOption kNewViewStr[] = {{"Type", "NodeData"}};
 constexpr NumberOption kIntegrateNum[] = {
     {"View", -1.}, {"OverTime", -1.}, {"Dimension", -1.}, {"Visible", 1.}};
+constexpr NumberOption kCutGridNum[] = {
+    {"X0", 0.},   {"Y0", 0.},          {"Z0", 0.},          {"X1", 1.},
+    {"Y1", 0.},   {"Z1", 0.},          {"X2", 0.},          {"Y2", 1.},
+    {"Z2", 0.},   {"NumPointsU", 20.}, {"NumPointsV", 20.}, {"ConnectPoints", 1.},
+    {"View", -1.}};
+constexpr NumberOption kProbeNum[] = {{"X", 0.}, {"Y", 0.}, {"Z", 0.}, {"View", -1.}};
+constexpr NumberOption kSkinNum[] = {{"Visible", 1.}, {"FromMesh", 0.}, {"View", -1.}};
 constexpr NumberOption kWarpNum[] = {
     {"Factor", 1.}, {"TimeStep", 0.}, {"SmoothingAngle", 180.}, {"View", -1.}, {"OtherView", -1.}};
 
@@ -55,6 +62,7 @@ constexpr ExpressionDefault kExpression0[] = {{"MathEval", "Sqrt(v0^2+v1^2+v2^2)
 // In alphabetical order (the order of the error naming them).
 const PluginSpec kPlugins[] = {
     {"Annotate", kAnnotateNum, kAnnotateStr, runAnnotate},
+    {"CutGrid", kCutGridNum, {}, runCutGrid},
     {"CutPlane", kCutPlaneNum, {}, runCutPlane},
     {"CutSphere", kCutSphereNum, {}, runCutSphere},
     {"Integrate", kIntegrateNum, {}, runIntegrate},
@@ -62,6 +70,8 @@ const PluginSpec kPlugins[] = {
     {"MathEval", kMathEvalNum, kExpressionStr, runMathEval},
     {"ModifyComponents", kModifyComponentsNum, kExpressionStr, runModifyComponents},
     {"NewView", kNewViewNum, kNewViewStr, runNewView},
+    {"Probe", kProbeNum, {}, runProbe},
+    {"Skin", kSkinNum, {}, runSkin},
     {"Warp", kWarpNum, {}, runWarp},
 };
 
@@ -153,6 +163,13 @@ int pluginView(PluginHost& host, int index) {
     return -1;
   }
   return index;
+}
+
+std::shared_ptr<const ListData> shownListData(PluginHost& host, int index, bool visible) {
+  ModelData* m = host.view(index).model();
+  if (!m || !visible) return host.listData(index);
+  return m->toList(host.mesh(),
+                   [&](const mesh::MeshEntity& e) { return host.entityVisible(e.dim, e.tag); });
 }
 
 }  // namespace geovm::post

@@ -82,6 +82,10 @@ class PluginState {
 // GMSH_PostPlugin::getView); -1 after an error "View[i] does not exist".
 int pluginView(PluginHost& host, int index);
 
+// View `index` as list data; with `visible`, a mesh-based view without the elements of
+// hidden entities (Gmsh's skipEntity).
+std::shared_ptr<const ListData> shownListData(PluginHost& host, int index, bool visible);
+
 // Plugin entry points (annotate.cpp, levelset.cpp, eval.cpp, integrate.cpp,
 // new_view.cpp, warp.cpp, ...).
 void runAnnotate(const PluginValues& v, PluginHost& host);
@@ -93,5 +97,8 @@ void runModifyComponents(const PluginValues& v, PluginHost& host);
 void runNewView(const PluginValues& v, PluginHost& host);
 void runIntegrate(const PluginValues& v, PluginHost& host);
 void runWarp(const PluginValues& v, PluginHost& host);
+void runSkin(const PluginValues& v, PluginHost& host);
+void runCutGrid(const PluginValues& v, PluginHost& host);
+void runProbe(const PluginValues& v, PluginHost& host);
 
 }  // namespace geovm::post

@@ -155,7 +155,95 @@ double integrate(const ElementGeometry& g, F f) {
   return sum;
 }
 
+// Solves M x = b (3x3, rows of M); false when M is singular.
+bool solve3(const double M[3][3], const double b[3], double x[3]) {
+  double d = M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+             M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+             M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+  if (d == 0) return false;
+  for (int k = 0; k < 3; ++k) {
+    double A[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) A[i][j] = j == k ? b[i] : M[i][j];
+    x[k] = (A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
+            A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
+            A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0])) /
+           d;
+  }
+  return true;
+}
+
+void unit(double* a) {
+  double l = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+  if (l > 0)
+    for (int k = 0; k < 3; ++k) a[k] /= l;
+}
+
+// Completes the Jacobian columns of a surface or line element with unit normals.
+void completeJacobian(int dim, double J[3][3]) {
+  if (dim == 2) {
+    cross(J[0], J[1], J[2]);
+    unit(J[2]);
+  } else if (dim == 1) {
+    double t[3] = {J[0][0], J[0][1], J[0][2]}, a[3] = {0, 0, 0};
+    unit(t);
+    a[std::fabs(t[0]) < 0.5 ? 0 : std::fabs(t[1]) < 0.5 ? 1 : 2] = 1;
+    cross(t, a, J[1]);
+    unit(J[1]);
+    cross(t, J[1], J[2]);
+    unit(J[2]);
+  }
+}
+
+bool inside(Shape s, const double* u) {
+  constexpr double t = 1e-6, o = 1 + 1e-6;
+  switch (s) {
+    case kPoint: return std::fabs(u[0]) <= t && std::fabs(u[1]) <= t && std::fabs(u[2]) <= t;
+    case kLine: return u[0] >= -o && u[0] <= o && std::fabs(u[1]) <= t && std::fabs(u[2]) <= t;
+    case kTriangle: return u[0] >= -t && u[1] >= -t && u[0] <= o - u[1] && std::fabs(u[2]) <= t;
+    case kQuadrangle:
+      return u[0] >= -o && u[1] >= -o && u[0] <= o && u[1] <= o && std::fabs(u[2]) <= t;
+    case kTetrahedron: return u[0] >= -t && u[1] >= -t && u[2] >= -t && u[0] <= o - u[1] - u[2];
+    case kHexahedron:
+      return u[0] >= -o && u[1] >= -o && u[2] >= -o && u[0] <= o && u[1] <= o && u[2] <= o;
+    case kPrism: return u[2] <= o && u[2] >= -o && u[0] >= -t && u[1] >= -t && u[0] <= o - u[1];
+    case kPyramid:
+      return u[0] >= u[2] - o && u[0] <= o - u[2] && u[1] >= u[2] - o && u[1] <= o - u[2] &&
+             u[2] >= -t && u[2] <= o;
+    default: return false;
+  }
+}
+
 }  // namespace
+
+bool locate(const ElementGeometry& g, const double p[3], double uvw[3], double* N) {
+  int nn = shapeNodes(g.shape, false), dim = shapeDim(g.shape);
+  double dN[8][3], J[3][3];
+  uvw[0] = uvw[1] = uvw[2] = 0;
+  for (int iter = 1; iter < 20; ++iter) {
+    shape(g.shape, uvw[0], uvw[1], uvw[2], N, dN);
+    jacobian(g, nn, dN, J);
+    completeJacobian(dim, J);
+    double x[3] = {0, 0, 0};
+    for (int i = 0; i < nn; ++i)
+      x[0] += N[i] * g.x[i], x[1] += N[i] * g.y[i], x[2] += N[i] * g.z[i];
+    // M's columns are the Jacobian's: p - x = M du.
+    double M[3][3], r[3] = {p[0] - x[0], p[1] - x[1], p[2] - x[2]}, du[3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) M[i][j] = J[j][i];
+    if (dim == 0 || !solve3(M, r, du)) {
+      for (int k = 0; k < 3; ++k) du[k] = dim == 0 ? r[k] : 0;
+      if (dim == 0) {
+        uvw[0] = du[0], uvw[1] = du[1], uvw[2] = du[2];
+        break;
+      }
+    }
+    for (int k = 0; k < 3; ++k) uvw[k] += du[k];
+    if (std::sqrt(du[0] * du[0] + du[1] * du[1] + du[2] * du[2]) <= 1e-6) break;
+  }
+  shape(g.shape, uvw[0], uvw[1], uvw[2], N, dN);
+  return inside(g.shape, uvw);
+}
 
 double integrateScalar(const ElementGeometry& g, const double* val) {
   int dim = shapeDim(g.shape);

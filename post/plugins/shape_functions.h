@@ -21,4 +21,10 @@ double integrateScalar(const ElementGeometry& g, const double* val);
 // node order: the flux). 0 for other shapes.
 double integrateVector(const ElementGeometry& g, const double* val);
 
+// The reference coordinates (u, v, w) of point p in the element (Newton's method from
+// the reference origin, as Gmsh's; for surface and line elements the missing directions
+// are unit normals, so w, or v and w, are distances from the element) and whether they
+// lie inside it within 1e-6 (Gmsh's tolerance). N receives the shape functions there.
+bool locate(const ElementGeometry& g, const double p[3], double uvw[3], double* N);
+
 }  // namespace geovm::post

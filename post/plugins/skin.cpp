@@ -1,0 +1,108 @@
+// Plugin(Skin), as Gmsh 4.8.4's: the boundary of a view's elements in a new list-based
+// view (the faces of 3D elements, the edges of 2D elements that belong to one element
+// only, with the values of their nodes at every step). Faces are told apart by their
+// barycenter within 1e-12 of the view's size, and the new elements come in decreasing
+// order of those barycenters (x, then y, then z), as in Gmsh. `Visible` leaves out the hidden
+// entities of a mesh-based view; FromMesh (the boundary of the mesh itself) is not
+// implemented yet.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <set>
+
+#include "post/plugins/list_elements.h"
+#include "post/plugins/plugin.h"
+
+namespace geovm::post {
+
+namespace {
+
+// The boundary faces (or edges) of each shape, by node index (-1: none).
+struct Boundary {
+  int count;
+  int n[6][4];
+};
+constexpr Boundary kBoundaries[kNumShapes] = {
+    {0, {}},
+    {0, {}},
+    {3, {{0, 1, -1, -1}, {1, 2, -1, -1}, {2, 0, -1, -1}}},
+    {4, {{0, 1, -1, -1}, {1, 2, -1, -1}, {2, 3, -1, -1}, {3, 0, -1, -1}}},
+    {4, {{0, 1, 3, -1}, {0, 2, 1, -1}, {0, 3, 2, -1}, {1, 2, 3, -1}}},
+    {6, {{0, 1, 5, 4}, {0, 3, 2, 1}, {0, 4, 7, 3}, {1, 2, 6, 5}, {2, 3, 7, 6}, {4, 5, 6, 7}}},
+    {5, {{0, 1, 4, 3}, {0, 3, 5, 2}, {1, 2, 5, 4}, {0, 2, 1, -1}, {3, 4, 5, -1}}},
+    {5, {{0, 3, 2, 1}, {0, 1, 4, -1}, {0, 4, 3, -1}, {1, 2, 4, -1}, {2, 3, 4, -1}}}};
+
+struct Face {
+  int numComp = 1;
+  std::vector<double> x, y, z, v;
+  double c[3] = {0, 0, 0};  // barycenter
+};
+
+struct FaceLess {
+  double tol;
+  bool operator()(const Face& a, const Face& b) const {
+    for (int k = 0; k < 3; ++k) {
+      if (a.c[k] - b.c[k] > tol) return true;
+      if (a.c[k] - b.c[k] < -tol) return false;
+    }
+    return false;
+  }
+};
+
+}  // namespace
+
+void runSkin(const PluginValues& v, PluginHost& host) {
+  if (v.number("FromMesh") != 0)
+    return host.error("Plugin(Skin).FromMesh (the boundary of the mesh) is not implemented yet");
+  int index = pluginView(host, int(v.number("View")));
+  if (index < 0) return;
+  bool visible = v.number("Visible") != 0;
+  std::shared_ptr<const ListData> d = shownListData(host, index, visible);
+  host.info(fmt::format("Extracting boundary from View[{}]", index));
+  const BBox& b = d->bbox;
+  double size =
+      b.empty() ? 1.
+                : std::sqrt(std::pow(b.max[0] - b.min[0], 2) + std::pow(b.max[1] - b.min[1], 2) +
+                            std::pow(b.max[2] - b.min[2], 2));
+  std::set<Face, FaceLess> skin(FaceLess{1e-12 * (size > 0 ? size : 1.)});
+  forEachListElement(*d, [&](const ConstListElement& e) {
+    const Boundary& bd = kBoundaries[e.shape];
+    for (int i = 0; i < bd.count; ++i) {
+      Face f;
+      f.numComp = e.numComp;
+      for (int nod : bd.n[i]) {
+        if (nod < 0) continue;
+        f.x.push_back(e.x(nod));
+        f.y.push_back(e.y(nod));
+        f.z.push_back(e.z(nod));
+      }
+      double nn = double(f.x.size());
+      for (size_t j = 0; j < f.x.size(); ++j)
+        f.c[0] += f.x[j] / nn, f.c[1] += f.y[j] / nn, f.c[2] += f.z[j] / nn;
+      auto it = skin.find(f);
+      if (it != skin.end()) {
+        skin.erase(it);
+        continue;
+      }
+      for (int s = 0; s < e.steps; ++s)
+        for (int nod : bd.n[i])
+          if (nod >= 0) f.v.insert(f.v.end(), e.value(s, nod), e.value(s, nod) + e.numComp);
+      skin.insert(std::move(f));
+    }
+  });
+  auto out = std::make_shared<ListData>();
+  std::vector<double> coords;
+  for (const Face& f : skin) {
+    coords.clear();
+    for (size_t j = 0; j < f.x.size(); ++j) coords.insert(coords.end(), {f.x[j], f.y[j], f.z[j]});
+    Shape s = f.x.size() == 2 ? kLine : f.x.size() == 3 ? kTriangle : kQuadrangle;
+    int field = f.numComp == 1 ? 0 : f.numComp == 3 ? 1 : 2;
+    out->addElement(3 * s + field, false, coords, f.v);
+  }
+  out->time = d->time;
+  out->name = d->name + "_Skin";
+  out->finalize();
+  host.addView(out, d->name + "_Skin.pos");
+}
+
+}  // namespace geovm::post
