@@ -47,7 +47,23 @@ constexpr NumberOption kCutGridNum[] = {
     {"Z2", 0.},   {"NumPointsU", 20.}, {"NumPointsV", 20.}, {"ConnectPoints", 1.},
     {"View", -1.}};
 constexpr NumberOption kProbeNum[] = {{"X", 0.}, {"Y", 0.}, {"Z", 0.}, {"View", -1.}};
+constexpr NumberOption kMinMaxNum[] = {
+    {"View", -1.}, {"OverTime", 0.}, {"Argument", 0.}, {"Visible", 1.}};
 constexpr NumberOption kSkinNum[] = {{"Visible", 1.}, {"FromMesh", 0.}, {"View", -1.}};
+constexpr NumberOption kTransformNum[] = {{"A11", 1.},
+                                          {"A12", 0.},
+                                          {"A13", 0.},
+                                          {"A21", 0.},
+                                          {"A22", 1.},
+                                          {"A23", 0.},
+                                          {"A31", 0.},
+                                          {"A32", 0.},
+                                          {"A33", 1.},
+                                          {"Tx", 0.},
+                                          {"Ty", 0.},
+                                          {"Tz", 0.},
+                                          {"SwapOrientation", 0.},
+                                          {"View", -1.}};
 constexpr NumberOption kWarpNum[] = {
     {"Factor", 1.}, {"TimeStep", 0.}, {"SmoothingAngle", 180.}, {"View", -1.}, {"OtherView", -1.}};
 
@@ -68,10 +84,12 @@ const PluginSpec kPlugins[] = {
     {"Integrate", kIntegrateNum, {}, runIntegrate},
     {"Isosurface", kIsosurfaceNum, {}, runIsosurface},
     {"MathEval", kMathEvalNum, kExpressionStr, runMathEval},
+    {"MinMax", kMinMaxNum, {}, runMinMax},
     {"ModifyComponents", kModifyComponentsNum, kExpressionStr, runModifyComponents},
     {"NewView", kNewViewNum, kNewViewStr, runNewView},
     {"Probe", kProbeNum, {}, runProbe},
     {"Skin", kSkinNum, {}, runSkin},
+    {"Transform", kTransformNum, {}, runTransform},
     {"Warp", kWarpNum, {}, runWarp},
 };
 

@@ -100,5 +100,7 @@ void runWarp(const PluginValues& v, PluginHost& host);
 void runSkin(const PluginValues& v, PluginHost& host);
 void runCutGrid(const PluginValues& v, PluginHost& host);
 void runProbe(const PluginValues& v, PluginHost& host);
+void runMinMax(const PluginValues& v, PluginHost& host);
+void runTransform(const PluginValues& v, PluginHost& host);
 
 }  // namespace geovm::post

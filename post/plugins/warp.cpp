@@ -1,6 +1,6 @@
-// Plugin(Warp), as Gmsh 4.8.4's: the nodes of a list-based view move by `Factor` times
-// the vectors of step `TimeStep` of `OtherView` (the same elements, node by node), or,
-// when both View and OtherView are < 0, by the surface normals of the view's triangles
+// Plugins Warp and Transform (at the end), as Gmsh 4.8.4's. Warp: the nodes of a list-based view
+// move by `Factor` times the vectors of step `TimeStep` of `OtherView` (the same elements, node by
+// node), or, when both View and OtherView are < 0, by the surface normals of the view's triangles
 // and quadrangles (averaged at shared points within `SmoothingAngle` degrees) times the
 // view's scalar value at step 0. Points never move; list-based views have one set of
 // coordinates for every step. Normals are kept as Gmsh keeps them, quantized to signed
@@ -170,6 +170,29 @@ void runWarp(const PluginValues& v, PluginHost& host) {
     }
   });
   d1->finalize();
+}
+
+// Plugin(Transform): x' = A x + T on every node of a list-based view (SwapOrientation
+// only reorients mesh-based views in Gmsh, so a list-based view keeps its node order).
+void runTransform(const PluginValues& v, PluginHost& host) {
+  int index = pluginView(host, int(v.number("View")));
+  if (index < 0) return;
+  ListData* d = host.view(index).list();
+  if (!d)
+    return host.error(
+        "Plugin(Transform) on a mesh-based view (moving the mesh's nodes) is not implemented yet");
+  double A[3][3], T[3] = {v.number("Tx"), v.number("Ty"), v.number("Tz")};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) A[i][j] = v.number(fmt::format("A{}{}", i + 1, j + 1));
+  forEachListElement(*d, [&](const ListElement& e) {
+    for (int n = 0; n < e.nodes; ++n) {
+      double x[3] = {e.x(n), e.y(n), e.z(n)};
+      e.x(n) = A[0][0] * x[0] + A[0][1] * x[1] + A[0][2] * x[2] + T[0];
+      e.y(n) = A[1][0] * x[0] + A[1][1] * x[1] + A[1][2] * x[2] + T[1];
+      e.z(n) = A[2][0] * x[0] + A[2][1] * x[1] + A[2][2] * x[2] + T[2];
+    }
+  });
+  d->finalize();
 }
 
 }  // namespace geovm::post
