@@ -24,11 +24,73 @@ constexpr NumberOption kIsosurfaceNum[] = {
     {"Value", 0.}, {"ExtractVolume", 0.},  {"RecurLevel", 4.}, {"TargetError", 0.},
     {"View", -1.}, {"OtherTimeStep", -1.}, {"OtherView", -1.}};
 
+constexpr StringOption kExpressionStr[] = {
+    {"Expression0", ""}, {"Expression1", ""}, {"Expression2", ""},
+    {"Expression3", ""}, {"Expression4", ""}, {"Expression5", ""},
+    {"Expression6", ""}, {"Expression7", ""}, {"Expression8", ""}};
+constexpr NumberOption kMathEvalNum[] = {{"TimeStep", -1.},          {"View", -1.},
+                                         {"OtherTimeStep", -1.},     {"OtherView", -1.},
+                                         {"ForceInterpolation", 0.}, {"PhysicalRegion", -1.}};
+constexpr NumberOption kModifyComponentsNum[] = {{"TimeStep", -1.},
+                                                 {"View", -1.},
+                                                 {"OtherTimeStep", -1.},
+                                                 {"OtherView", -1.},
+                                                 {"ForceInterpolation", 0.}};
+constexpr NumberOption kNewViewNum[] = {
+    {"NumComp", 1.}, {"Value", 0.}, {"ViewTag", -1.}, {"PhysicalGroup", -1.}};
+constexpr StringOption kNewViewStr[] = {{"Type", "NodeData"}};
+constexpr NumberOption kIntegrateNum[] = {
+    {"View", -1.}, {"OverTime", -1.}, {"Dimension", -1.}, {"Visible", 1.}};
+constexpr NumberOption kCutGridNum[] = {
+    {"X0", 0.},   {"Y0", 0.},          {"Z0", 0.},          {"X1", 1.},
+    {"Y1", 0.},   {"Z1", 0.},          {"X2", 0.},          {"Y2", 1.},
+    {"Z2", 0.},   {"NumPointsU", 20.}, {"NumPointsV", 20.}, {"ConnectPoints", 1.},
+    {"View", -1.}};
+constexpr NumberOption kProbeNum[] = {{"X", 0.}, {"Y", 0.}, {"Z", 0.}, {"View", -1.}};
+constexpr NumberOption kMinMaxNum[] = {
+    {"View", -1.}, {"OverTime", 0.}, {"Argument", 0.}, {"Visible", 1.}};
+constexpr NumberOption kSkinNum[] = {{"Visible", 1.}, {"FromMesh", 0.}, {"View", -1.}};
+constexpr NumberOption kTransformNum[] = {{"A11", 1.},
+                                          {"A12", 0.},
+                                          {"A13", 0.},
+                                          {"A21", 0.},
+                                          {"A22", 1.},
+                                          {"A23", 0.},
+                                          {"A31", 0.},
+                                          {"A32", 0.},
+                                          {"A33", 1.},
+                                          {"Tx", 0.},
+                                          {"Ty", 0.},
+                                          {"Tz", 0.},
+                                          {"SwapOrientation", 0.},
+                                          {"View", -1.}};
+constexpr NumberOption kWarpNum[] = {
+    {"Factor", 1.}, {"TimeStep", 0.}, {"SmoothingAngle", 180.}, {"View", -1.}, {"OtherView", -1.}};
+
+// Default first expressions (the other eight are empty).
+struct ExpressionDefault {
+  const char* plugin;
+  const char* expression0;
+};
+constexpr ExpressionDefault kExpression0[] = {{"MathEval", "Sqrt(v0^2+v1^2+v2^2)"},
+                                              {"ModifyComponents", "v0 * Sin(x)"}};
+
+// In alphabetical order (the order of the error naming them).
 const PluginSpec kPlugins[] = {
     {"Annotate", kAnnotateNum, kAnnotateStr, runAnnotate},
+    {"CutGrid", kCutGridNum, {}, runCutGrid},
     {"CutPlane", kCutPlaneNum, {}, runCutPlane},
     {"CutSphere", kCutSphereNum, {}, runCutSphere},
+    {"Integrate", kIntegrateNum, {}, runIntegrate},
     {"Isosurface", kIsosurfaceNum, {}, runIsosurface},
+    {"MathEval", kMathEvalNum, kExpressionStr, runMathEval},
+    {"MinMax", kMinMaxNum, {}, runMinMax},
+    {"ModifyComponents", kModifyComponentsNum, kExpressionStr, runModifyComponents},
+    {"NewView", kNewViewNum, kNewViewStr, runNewView},
+    {"Probe", kProbeNum, {}, runProbe},
+    {"Skin", kSkinNum, {}, runSkin},
+    {"Transform", kTransformNum, {}, runTransform},
+    {"Warp", kWarpNum, {}, runWarp},
 };
 
 const PluginSpec& findSpec(const std::string& name) {
@@ -68,6 +130,8 @@ PluginValues& PluginState::values(const std::string& plugin) {
     it->second.spec = &spec;
     for (const NumberOption& o : spec.numbers) it->second.num.push_back(o.def);
     for (const StringOption& o : spec.strings) it->second.str.push_back(o.def);
+    for (const ExpressionDefault& e : kExpression0)
+      if (plugin == e.plugin) it->second.str[0] = e.expression0;
   }
   return it->second;
 }
@@ -102,7 +166,11 @@ double PluginState::number(const std::string& plugin, const std::string& option)
 void PluginState::run(const std::string& plugin, PluginHost& host) {
   PluginValues& v = values(plugin);
   host.info(fmt::format("Running Plugin({})...", plugin));
-  v.spec->run(v, host);
+  try {
+    v.spec->run(v, host);
+  } catch (const DataError& e) {
+    throw ScriptError(fmt::format("Plugin({}): {}", plugin, e.what()));
+  }
   host.info(fmt::format("Done running Plugin({})", plugin));
 }
 
@@ -113,6 +181,13 @@ int pluginView(PluginHost& host, int index) {
     return -1;
   }
   return index;
+}
+
+std::shared_ptr<const ListData> shownListData(PluginHost& host, int index, bool visible) {
+  ModelData* m = host.view(index).model();
+  if (!m || !visible) return host.listData(index);
+  return m->toList(host.mesh(),
+                   [&](const mesh::MeshEntity& e) { return host.entityVisible(e.dim, e.tag); });
 }
 
 }  // namespace geovm::post
