@@ -13,7 +13,8 @@
 
 namespace geovm::geo {
 
-enum class CurveType { Line, Circle, Ellipse, Spline, BSpline, Bezier };
+// Nurbs: Gmsh's built-in non-uniform B-spline (its knots given, not rational).
+enum class CurveType { Line, Circle, Ellipse, Spline, BSpline, Bezier, Nurbs };
 enum class SurfaceType { Plane, Ruled /* 4-sided filling */, Triangle /* 3-sided filling */ };
 // BoundaryLayer: `Extrude { ...; Layers{..}; [Using Index[i]]; }`: the new entities sit
 // on their sources (Gmsh places them along normals only when meshing).
@@ -95,6 +96,7 @@ struct Curve {
   ArcData arc;                       // valid for Circle/Ellipse
   std::optional<ExtrusionInfo> extrude;
   bool boundaryLayer = false;  // made by a boundary-layer extrusion (placed when meshing)
+  std::vector<double> knots;   // Nurbs: the knot sequence (degree: knots - points - 1)
 };
 
 struct CurveLoop {

@@ -166,12 +166,56 @@ Vec3 CurveGeom::evalBezier(double u, int order) const {
   return c[0] * factor;
 }
 
+// Gmsh's non-uniform B-spline (GeoInterpolation.cpp): the de Boor basis of its knots
+// (held as floats, as Gmsh holds them) on the span of u, u running over the knots'
+// range as our u runs over [0, 1]; derivatives by central differences.
+Vec3 CurveGeom::evalNurbs(double s, int order) const {
+  if (order > 0) {
+    const double h = order == 1 ? 1e-6 : 1e-4;
+    const double a = std::max(0., s - h), b = std::min(1., s + h);
+    return (evalNurbs(b, order - 1) - evalNurbs(a, order - 1)) / (b - a);
+  }
+  const int n = static_cast<int>(cp.size());
+  const int deg = static_cast<int>(knots.size()) - n - 1;
+  std::vector<double> U(knots.begin(), knots.end());
+  for (double& k : U) k = static_cast<float>(k);
+  const double u = U.front() + s * (U.back() - U.front());
+  int span = deg;
+  if (u >= U[n])
+    span = n - 1;
+  else if (u > U[0]) {
+    int low = deg, high = n + 1, mid = (low + high) / 2;
+    while (u < U[mid] || u >= U[mid + 1]) {
+      (u < U[mid] ? high : low) = mid;
+      mid = (low + high) / 2;
+    }
+    span = mid;
+  }
+  std::vector<double> N(deg + 1), left(deg + 1), right(deg + 1);
+  N[0] = 1.;
+  for (int j = 1; j <= deg; j++) {
+    left[j] = u - U[span + 1 - j];
+    right[j] = U[span + j] - u;
+    double saved = 0.;
+    for (int r = 0; r < j; r++) {
+      const double t = N[r] / (right[r + 1] + left[j - r]);
+      N[r] = saved + right[r + 1] * t;
+      saved = left[j - r] * t;
+    }
+    N[j] = saved;
+  }
+  Vec3 p = Vec3::Zero();
+  for (int i = 0; i <= deg; i++) p += N[i] * cp[span - deg + i];
+  return p;
+}
+
 Vec3 CurveGeom::eval(double u, int order) const {
   switch (type) {
     case CurveType::Line:
     case CurveType::Spline: return evalPiecewise(u, order);
     case CurveType::BSpline: return evalBSpline(u, order);
     case CurveType::Bezier: return evalBezier(u, order);
+    case CurveType::Nurbs: return evalNurbs(u, order);
     case CurveType::Circle:
     case CurveType::Ellipse: {
       const double w = arc.t2 - arc.t1;

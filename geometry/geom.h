@@ -22,6 +22,7 @@ class CurveGeom final : public CurveShape {
   bool periodic = false;  // first and last control point are the same point
   bool reversed = false;  // evaluates the curve backwards (negative tag)
   ArcData arc;
+  std::vector<double> knots;  // Nurbs: the knot sequence
   // A curve whose points all lie on a PolarSphere is interpolated in the sphere's
   // (u, v) (cp then holds (u, v, 0)) and mapped onto it.
   std::optional<PolarSphere> sphere;
@@ -43,6 +44,7 @@ class CurveGeom final : public CurveShape {
   Vec3 evalBSpline(double u, int order) const;
   Vec3 evalBSplineOnSurface(double u) const;
   Vec3 evalBezier(double u, int order) const;
+  Vec3 evalNurbs(double u, int order) const;
 };
 
 class SurfaceGeom final : public SurfaceShape {

@@ -19,7 +19,8 @@ namespace {
 
 // The word naming a curve of this type in messages ("Unknown point 7 in line 3").
 const char* curveWord(CurveType t) {
-  static const char* words[] = {"line", "circle", "ellipse", "spline", "bspline", "bezier curve"};
+  static const char* words[] = {"line",    "circle",       "ellipse",    "spline",
+                                "bspline", "bezier curve", "nurbs curve"};
   return words[static_cast<int>(t)];
 }
 
@@ -258,6 +259,18 @@ void Model::addCurve(int tag, CurveType type, const std::vector<int>& pts) {
   bumpMax(1, tag);
 }
 
+void Model::addNurbs(int tag, const std::vector<int>& pts, const std::vector<double>& knots) {
+  checkNewCurve(*this, tag, CurveType::Nurbs, pts);
+  if (knots.size() < pts.size() + 2)
+    fail(fmt::format("Nurbs {}: {} knots for {} points (degree {}): needs at least {}", tag,
+                     knots.size(), pts.size(), int(knots.size()) - int(pts.size()) - 1,
+                     pts.size() + 2));
+  for (std::size_t i = 1; i < knots.size(); i++)
+    if (knots[i] < knots[i - 1]) fail(fmt::format("Nurbs {}: knots must not decrease", tag));
+  addCurve(tag, CurveType::Nurbs, pts);
+  curves_.at(tag).knots = knots;
+}
+
 void Model::addCircleArc(int tag, int start, int center, int end, const Vec3* normal,
                          const GeoSettings& s) {
   addEllipseArc(tag, start, center, -1, end, normal, s);
@@ -286,14 +299,20 @@ void Model::addEllipseArc(int tag, int start, int center, int major, int end, co
 void Model::addCompoundSpline(int tag, CurveType type, const std::vector<int>& curves,
                               int intervals) {
   if (intervals < 1) fail(fmt::format("Compound spline {}: need at least 1 interval", tag));
-  // Sample each curve (oriented as given), sharing the end points between curves.
+  if (curves.empty()) fail(fmt::format("Compound spline {} requires at least 1 input curve", tag));
+  for (int c : curves)
+    if (!curves_.count(std::abs(c))) fail(fmt::format("Unknown GEO curve with tag {}", c));
+  // Sample each curve (oriented as given), sharing the end points between curves; the
+  // samples' sizes are interpolated between the curve's end points, as Gmsh.
   std::vector<int> pts;
   for (std::size_t i = 0; i < curves.size(); i++) {
     CurveGeom g = curveGeom(curves[i]);
     if (i == 0) pts.push_back(curveBegin(curves[i]));
+    const double lb = point(curveBegin(curves[i])).lc, le = point(curveEnd(curves[i])).lc;
     for (int j = 1; j < intervals; j++) {
       int t = maxTag(0) + 1;
-      insertPoint(t, g.point(double(j) / intervals), 0.);
+      const double u = double(j) / intervals;
+      insertPoint(t, g.point(u), (1 - u) * lb + u * le);
       pts.push_back(t);
     }
     pts.push_back(curveEnd(curves[i]));
@@ -351,7 +370,7 @@ void Model::addCurveLoop(int tag, const std::vector<int>& curves, bool reorient)
     const int end = curveEnd(cur);
     const int ib = firstIn(byBegin, end), ie = reorient ? firstIn(byEnd, end) : INT_MAX;
     if (ib == INT_MAX && ie == INT_MAX)
-      fail(fmt::format("Curve loop {} is not closed (curve {} does not connect)", tag,
+      fail(fmt::format("Curve Loop {} is wrong (curve {} does not connect)", tag,
                        curves[firstFree()]));
     const int i = std::min(ib, ie);
     const int c2 = ie < ib ? -curves[i] : curves[i];
@@ -365,7 +384,7 @@ void Model::addCurveLoop(int tag, const std::vector<int>& curves, bool reorient)
       out.push_back(cur);
     }
   }
-  if (curveEnd(cur) != curveBegin(first)) fail(fmt::format("Curve loop {} is not closed", tag));
+  // An open chain is accepted as Gmsh does (its surface fails when meshed).
   curveLoops_[std::abs(tag)] = CurveLoop{std::abs(tag), out};
   bumpMax(-1, std::abs(tag));
 }
@@ -421,9 +440,7 @@ void Model::addSurfaceFilling(int tag, const std::vector<int>& loops, int sphere
 void Model::addSurfaceLoop(int tag, const std::vector<int>& surfaces) {
   if (surfaceLoops_.count(std::abs(tag)))
     fail(fmt::format("GEO surface loop with tag {} already exists", tag));
-  for (int s : surfaces)
-    if (!surfaces_.count(std::abs(s)))
-      fail(fmt::format("Unknown surface {} in surface loop {}", s, tag));
+  // Unknown surfaces are accepted, as Gmsh does: a volume on the loop checks them.
   surfaceLoops_[std::abs(tag)] = SurfaceLoop{std::abs(tag), surfaces};
   bumpMax(-2, std::abs(tag));
 }
@@ -437,6 +454,8 @@ void Model::addVolume(int tag, const std::vector<int>& shells) {
     if (it == surfaceLoops_.end())
       fail(fmt::format("Unknown surface loop {} in volume {}", shells[i], tag));
     for (int s : it->second.surfaces) {
+      if (!surfaces_.count(std::abs(s)))
+        fail(fmt::format("Unknown surface {} in GEO volume {}", s, tag));
       v.surfaces.push_back(std::abs(s));
       v.orientations.push_back(sign(s) * sign(shells[i]) * (i ? -1 : 1));
     }
@@ -453,6 +472,7 @@ CurveGeom Model::curveGeom(int signedTag) const {
   const Curve& c = curve(signedTag);
   CurveGeom g;
   g.type = c.type;
+  g.knots = c.knots;
   g.reversed = signedTag < 0;
   g.periodic = c.beg == c.end;
   g.arc = c.arc;

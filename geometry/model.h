@@ -122,6 +122,9 @@ class Model final : public Kernel {
   // ---- creation ----------------------------------------------------------------
   void addPoint(int tag, const Vec3& x, double lc = 0.);
   void addCurve(int tag, CurveType type, const std::vector<int>& points);
+  // Nurbs(t) = {points} Knots {k..} Order n; (as Gmsh, the degree is knots - points - 1
+  // and the order given is not used).
+  void addNurbs(int tag, const std::vector<int>& points, const std::vector<double>& knots);
   void addCircleArc(int tag, int start, int center, int end, const Vec3* normal = nullptr,
                     const GeoSettings& s = GeoSettings());
   void addEllipseArc(int tag, int start, int center, int major, int end,
@@ -164,6 +167,9 @@ class Model final : public Kernel {
   // Coherence: merges points closer than Geometry.Tolerance (relative to the model
   // size), then identical curves, then identical surfaces (lowest tag kept).
   void coherence(const GeoSettings& s);
+  // Coherence Point {t0, t1, ..}: the points after the first take its position and kind
+  // (boundary layer, layer index), then Coherence runs (Gmsh's mergeVertices).
+  void mergePoints(const std::vector<int>& tags, const GeoSettings& s);
 
   // ---- deletion -----------------------------------------------------------------
   // Entities still used by a higher-dimensional one are kept, as in Gmsh.
@@ -224,7 +230,10 @@ class Model final : public Kernel {
   // The points deleted from this model that Gmsh's model still holds, by tag.
   const std::map<int, Point>& stalePoints() const { return stale_; }
 
-  // Intersect Curve{..} Surface{s}: new points where the curves cross the surface.
+  // Intersect Curve{..} Surface{s}: for each curve, Gmsh's Newton iteration on
+  // surface(u, v) = curve(t) from (0.5, 0.5, 0.5); where it converges (also outside the
+  // parameter ranges, as Gmsh), a new point at curve(t) with the curve's interpolated
+  // size. Returns the new points' tags.
   std::vector<int> intersectCurvesWithSurface(const std::vector<int>& curves, int surface);
   // Split Curve{c} Point{..}: replaces c (Line, Spline or BSpline) by pieces.
   std::vector<int> splitCurve(int curve, const std::vector<int>& points, const GeoSettings& s);

@@ -746,6 +746,21 @@ std::vector<DimTag> Model::extrude(const std::vector<DimTag>& ents, const Extrud
 
 void Model::coherence(const GeoSettings& s) { ModelOps(*this).coherence(s); }
 
+void Model::mergePoints(const std::vector<int>& tags, const GeoSettings& s) {
+  if (tags.size() < 2) return;
+  for (int t : tags)
+    if (!points_.count(t)) fail(fmt::format("Unknown GEO point {}", t));
+  const Point target = point(tags[0]);
+  for (std::size_t i = 1; i < tags.size(); i++) {
+    Point& p = pointRef(tags[i]);
+    p.x = target.x;
+    p.boundaryLayer = target.boundaryLayer;
+    p.layerIndex = target.layerIndex;
+  }
+  pointsMoved();
+  coherence(s);
+}
+
 // ---------------------------------------------------------------------------------
 // Deletion: an entity still on the boundary of another one stays (as Gmsh).
 

@@ -262,36 +262,72 @@ Vec3 Model::centerOfMass(int dim, int tag) const {
 // ---------------------------------------------------------------------------------
 // Intersect Curve / Split Curve
 
-std::vector<int> Model::intersectCurvesWithSurface(const std::vector<int>& curves, int sTag) {
-  SurfaceGeom sg = surfaceGeom(sTag);
-  std::vector<int> out;
-  for (int c : curves) {
-    CurveGeom cg = curveGeom(c);
-    // Newton on S(u,v) - C(t) = 0 from the middle of both parametrisations.
-    Eigen::Vector3d x(0.5, 0.5, 0.5);
-    if (sg.kind == SurfaceGeom::Kind::Plane)
-      x.head<2>() = Eigen::Vector2d((sg.u0 + sg.u1) / 2, (sg.v0 + sg.v1) / 2);
-    bool ok = false;
-    for (int it = 0; it < 100; it++) {
-      Vec3 r = sg.point(x[0], x[1]) - cg.point(x[2]);
-      if (r.norm() < 1e-12 * std::max(1., cg.point(x[2]).norm())) {
-        ok = true;
-        break;
-      }
-      Eigen::Matrix3d J;
-      J.col(0) = sg.du(x[0], x[1]);
-      J.col(1) = sg.dv(x[0], x[1]);
-      J.col(2) = -cg.d1(x[2]);
-      if (std::abs(J.determinant()) < 1e-300) break;
-      x -= J.partialPivLu().solve(r);
+namespace {
+
+// Gmsh's newton_fd (Numeric.cpp): Newton's method with a forward-difference Jacobian
+// (step 1e-4 |x_j|, or 1e-4), at most 100 steps, converged when the step is below 1e-6,
+// abandoned when |x| exceeds 1e6 or the Jacobian is singular.
+template <class F>
+bool newtonFd(F&& f, Eigen::Vector3d& x) {
+  for (int iter = 0; iter < 100; iter++) {
+    if (x.norm() > 1e6) return false;
+    const Eigen::Vector3d fx = f(x);
+    if (fx[0] == 0. && fx[1] == 0. && fx[2] == 0.) return true;
+    Eigen::Matrix3d J;
+    for (int j = 0; j < 3; j++) {
+      double h = 1e-4 * std::abs(x[j]);
+      if (h == 0.) h = 1e-4;
+      Eigen::Vector3d xh = x;
+      xh[j] += h;
+      J.col(j) = (f(xh) - fx) / h;
     }
-    if (!ok || x[2] < -1e-9 || x[2] > 1 + 1e-9) continue;
-    const Curve& cv = curve(c);
-    const double lb = point(curveBegin(c)).lc, le = point(curveEnd(c)).lc;
-    const int t = maxTag(0) + 1;
-    (void)cv;
-    insertPoint(t, cg.point(x[2]), (1 - x[2]) * lb + x[2] * le);
-    out.push_back(t);
+    Eigen::FullPivLU<Eigen::Matrix3d> lu(J);
+    if (!lu.isInvertible()) return false;
+    const Eigen::Vector3d dx = lu.solve(fx);
+    x -= dx;
+    if (dx.norm() < 1e-6) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+// The mesh size Gmsh's InterpolateCurve gives at parameter u of a curve: linear between
+// consecutive control points for lines and splines, between the end points for circles
+// and ellipses, the curve's own basis for B-splines and Bezier curves.
+static double curveSizeAt(const Model& m, const Curve& c, double u) {
+  auto lcOf = [&](int p) { return m.point(p).lc; };
+  if (c.type == CurveType::Circle || c.type == CurveType::Ellipse)
+    return (1 - u) * lcOf(c.beg) + u * lcOf(c.end);
+  const int n = int(c.ctrl.size());
+  if (n < 2) return n ? lcOf(c.ctrl[0]) : 0.;
+  if (c.type == CurveType::BSpline || c.type == CurveType::Bezier || c.type == CurveType::Nurbs) {
+    CurveGeom g = m.curveGeom(c.tag);
+    for (std::size_t i = 0; i < g.cp.size(); i++) g.cp[i] = Vec3(lcOf(c.ctrl[i]), 0., 0.);
+    g.sphere.reset();
+    return g.point(u).x();
+  }
+  int i = std::clamp(int((n - 1) * u), 0, n - 2);
+  const double t = (u - double(i) / (n - 1)) * (n - 1);
+  return (1 - t) * lcOf(c.ctrl[i]) + t * lcOf(c.ctrl[i + 1]);
+}
+
+std::vector<int> Model::intersectCurvesWithSurface(const std::vector<int>& curves, int surface) {
+  if (!surfaces_.count(surface)) fail(fmt::format("Unknown surface {}", surface));
+  const SurfaceGeom sg = surfaceGeom(surface);
+  std::vector<int> out;
+  for (int t : curves) {
+    if (!curves_.count(std::abs(t))) fail(fmt::format("Unknown curve {}", t));
+    const CurveGeom cg = curveGeom(t);
+    Eigen::Vector3d uvt(0.5, 0.5, 0.5);
+    auto gap = [&](const Eigen::Vector3d& x) -> Eigen::Vector3d {
+      return sg.point(x[0], x[1]) - cg.point(x[2]);
+    };
+    if (!newtonFd(gap, uvt)) continue;
+    const double u = t < 0 ? 1. - uvt[2] : uvt[2];
+    const int tag = maxTag(0) + 1;
+    insertPoint(tag, cg.point(uvt[2]), curveSizeAt(*this, curve(t), u));
+    out.push_back(tag);
   }
   return out;
 }

@@ -262,7 +262,17 @@ Command* AstBuilder::stringCommand(const Token& h, const Token& str, const Token
   return cmdEnd(cmdOperands(command(phrase(h)), list<Expr*>(string(str))), semi);
 }
 
+// `Merge "f";`, `Print "x.png";`; `Coherence Point {1, 2};`: an entity query alone is the
+// command's block of entities, as if written `Coherence {Point {1, 2};}`.
 Command* AstBuilder::operandsCommand(const Token& h, ExprList* ops, const Token& semi) {
+  if (ops->size == 1 && (*ops)[0]->as<EntityQuery>()) {
+    Group* g = groupItem(nullptr, (*ops)[0], nullptr);
+    g->loc = (*ops)[0]->loc;
+    Command* c = command(phrase(h));
+    more(c).blocks.push(a, blockItemFromGroup(g)->nested);
+    c->loc = join(c->loc, g->loc);
+    return cmdEnd(c, semi);
+  }
   return cmdEnd(cmdOperands(command(phrase(h)), ops), semi);
 }
 

@@ -61,6 +61,10 @@ Value curveCommand(vm::VM& vm, Args a, geo::CurveType type, const char* what) {
       s.model.addEllipseArc(tag, pts[0], pts[1], pts[2], pts[3], plane ? &normal : nullptr, gs);
     else
       throw ScriptError(fmt::format("Ellipse {} needs 3 or 4 points, not {}", tag, pts.size()));
+  } else if (type == geo::CurveType::Nurbs) {
+    const ClausePart* knots = c.clause("Knots");
+    if (!knots) throw ScriptError(fmt::format("Nurbs {} needs its Knots {{..}}", tag));
+    s.model.addNurbs(tag, pts, knots->args.nums(what));
   } else {
     s.model.addCurve(tag, type, pts);
   }
@@ -73,6 +77,26 @@ Value BSpline(vm::VM& vm, Args a) {
   return curveCommand(vm, a, geo::CurveType::BSpline, "BSpline");
 }
 Value Bezier(vm::VM& vm, Args a) { return curveCommand(vm, a, geo::CurveType::Bezier, "Bezier"); }
+Value Nurbs(vm::VM& vm, Args a) { return curveCommand(vm, a, geo::CurveType::Nurbs, "Nurbs"); }
+
+// Compound Spline(t) = {curves} Using n; / Compound BSpline: a spline (or B-spline)
+// through the curves' end points and n - 1 samples of each curve.
+Value compoundSpline(vm::VM& vm, Args a, geo::CurveType type, const char* what) {
+  Session& s = builtinKernel(vm, what);
+  CommandArgs c = decodeCommand(a);
+  const int tag = entityTag(c, what);
+  const ClausePart* n = c.clause("Using");
+  std::vector<int> intervals = n ? n->args.ints(what) : std::vector<int>{};
+  if (intervals.size() != 1) throw ScriptError(fmt::format("{} {} needs Using n", what, tag));
+  s.model.addCompoundSpline(tag, type, c.rhs.ints(what), intervals[0]);
+  return result(c, {{1, tag}});
+}
+Value CompoundSpline(vm::VM& vm, Args a) {
+  return compoundSpline(vm, a, geo::CurveType::Spline, "Compound Spline");
+}
+Value CompoundBSpline(vm::VM& vm, Args a) {
+  return compoundSpline(vm, a, geo::CurveType::BSpline, "Compound BSpline");
+}
 Value Circle(vm::VM& vm, Args a) { return curveCommand(vm, a, geo::CurveType::Circle, "Circle"); }
 Value Ellipse(vm::VM& vm, Args a) {
   return curveCommand(vm, a, geo::CurveType::Ellipse, "Ellipse");
@@ -325,6 +349,20 @@ Value boundaryCommand(vm::VM& vm, Args a, bool combined, const char* what) {
   return result(c, s.model.boundary(ents, combined));
 }
 
+// pp[] = Intersect Curve {c..} Surface {s}; the new points where the curves cross the
+// surface (curves that miss it give none).
+Value IntersectCurve(vm::VM& vm, Args a) {
+  Session& s = builtinKernel(vm, "Intersect Curve");
+  CommandArgs c = decodeCommand(a);
+  const ClausePart* surface = c.clause("Surface");
+  std::vector<int> st = surface ? surface->args.ints("Intersect Curve") : std::vector<int>{};
+  if (st.size() != 1) throw ScriptError("Intersect Curve {..} needs one surface: Surface {s}");
+  std::vector<geo::DimTag> out;
+  for (int t : s.model.intersectCurvesWithSurface(c.args.ints("Intersect Curve"), st[0]))
+    out.push_back({0, t});
+  return result(c, out);
+}
+
 Value Boundary(vm::VM& vm, Args a) { return boundaryCommand(vm, a, false, "Boundary"); }
 Value CombinedBoundary(vm::VM& vm, Args a) {
   return boundaryCommand(vm, a, true, "CombinedBoundary");
@@ -383,10 +421,21 @@ Value NewModel(vm::VM& vm, Args a) {
   return DeleteModel(vm, a);
 }
 
+// Coherence; merges every duplicate; Coherence Point {t0, t1, ..}; merges the listed
+// points into the first one (then merges duplicates, as Gmsh's mergeVertices).
 Value Coherence(vm::VM& vm, Args a) {
   Session& s = builtinKernel(vm, "Coherence");
-  decodeCommand(a);
-  s.model.coherence(geoSettings(s));
+  CommandArgs c = decodeCommand(a);
+  if (c.blocks.empty()) {
+    s.model.coherence(geoSettings(s));
+    return {};
+  }
+  std::vector<int> tags;
+  for (const geo::DimTag& e : selection(s, c.blocks[0], "Coherence")) {
+    if (e.dim != 0) throw ScriptError("Coherence takes points only (Coherence Point {..};)");
+    tags.push_back(e.tag);
+  }
+  s.model.mergePoints(tags, geoSettings(s));
   return {};
 }
 
@@ -518,6 +567,9 @@ const vm::NativeReg kGeoNatives[] = {
     {"geo.Spline", 1, -1, Spline},
     {"geo.BSpline", 1, -1, BSpline},
     {"geo.Bezier", 1, -1, Bezier},
+    {"geo.Nurbs", 1, -1, Nurbs},
+    {"geo.Compound Spline", 1, -1, CompoundSpline},
+    {"geo.Compound BSpline", 1, -1, CompoundBSpline},
     {"geo.Circle", 1, -1, Circle},
     {"geo.Ellipse", 1, -1, Ellipse},
     {"geo.Curve Loop", 1, -1, CurveLoop},
@@ -534,6 +586,7 @@ const vm::NativeReg kGeoNatives[] = {
     {"geo.Duplicata", 1, -1, Duplicata},
     {"geo.Extrude", 1, -1, Extrude},
     {"geo.Boundary", 1, -1, Boundary},
+    {"geo.Intersect Curve", 1, -1, IntersectCurve},
     {"geo.CombinedBoundary", 1, -1, CombinedBoundary},
     {"geo.PointsOf", 1, -1, PointsOf},
     {"geo.Delete", 1, -1, Delete},

@@ -197,11 +197,14 @@ TEST_F(Fixture, CurveLoopsAndHoles) {
   EXPECT_EQ(tagsOf(m.boundary({{2, -3}}, false)), (std::vector<int>{1, 2, 3, 4, -7, -6, -5}));
   EXPECT_EQ(tagsOf(m.boundary({{1, -2}}, false)), (std::vector<int>{3, 2}));
   EXPECT_THROW(m.addCurveLoop(13, {1, 2, 4}), ScriptError);
+  // An open chain is accepted (gmsh 4.8.4 only fails when meshing its surface); a
+  // curve that never connects is gmsh's "Curve Loop 15 is wrong".
+  m.addCurveLoop(14, {1, 2, 3});
   try {
-    m.addCurveLoop(14, {1, 2, 3});
+    m.addCurveLoop(15, {1, 3});
     FAIL();
   } catch (const ScriptError& e) {
-    EXPECT_STREQ(e.what(), "Curve loop 14 is not closed");
+    EXPECT_STREQ(e.what(), "Curve Loop 15 is wrong (curve 3 does not connect)");
   }
   EXPECT_NEAR(m.mass(2, 3), 1. - 0.02, 1e-6);
   EXPECT_NEAR(m.mass(2, 1), 1., 1e-9);
