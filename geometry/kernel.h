@@ -107,6 +107,9 @@ class Kernel {
 
   // ---- geometry -----------------------------------------------------------------
   virtual CurveForm curveForm(int curve) const = 0;
+  // The parameter range of a curve, a degenerated one included (its image on a surface
+  // is a segment of the parameter plane: curveParamOnSurface).
+  virtual ParamRange curveRange(int curve) const { return curveShape(curve)->range(); }
   virtual std::unique_ptr<CurveShape> curveShape(int signedCurve) const = 0;
   virtual std::unique_ptr<SurfaceShape> surfaceShape(int surface) const = 0;
   // Axis-aligned box enclosing the entity (a kernel may sample: Gmsh's built-in

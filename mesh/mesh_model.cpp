@@ -128,7 +128,10 @@ void Pipeline::meshSurfacesStep() {
       ss.boundaryLayers.push_back(readBoundaryLayer(*s.fields, t, s.boundaryLayerFanElements));
   log.info("Meshing 2D...");
   const Stopwatch clock;
-  meshSurfaces(model, mesh, ss, log);
+  if (s.otherKernel)
+    meshKernelSurfaces(*s.otherKernel, model.attributes(), mesh, ss, log);
+  else
+    meshSurfaces(model, mesh, ss, log);
   // Boundary layers: as Gmsh, their points stay where meshing placed them.
   for (const auto& [tag, x] : movedBoundaryLayerPoints(model, mesh)) model.setPointPosition(tag, x);
   log.infof("Done meshing 2D ({})", clock.note());
@@ -139,7 +142,10 @@ void Pipeline::meshVolumesStep() {
   const Stopwatch clock;
   VolumeMeshSettings vs = s.volumes;
   vs.field = entitySizeField(3, vs.extendFromBoundary);  // as in 2D
-  meshVolumes(model, mesh, vs, log);
+  if (s.otherKernel)
+    meshKernelVolumes(*s.otherKernel, model.attributes(), mesh, vs, log);
+  else
+    meshVolumes(model, mesh, vs, log);
   log.infof("Done meshing 3D ({})", clock.note());
 }
 

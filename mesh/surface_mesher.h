@@ -50,4 +50,15 @@ struct SurfaceMeshSettings {
 void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings& settings,
                   Log& log);
 
+// Meshes every surface of kernel k (the OpenCASCADE one) read through geo::Kernel, with
+// the attributes `attrs` holds for them, in their parameter space; node and element tags
+// continue the mesh's (mesh/kernel_surface_mesher.cpp).
+void meshKernelSurfaces(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
+                        const SurfaceMeshSettings& settings, Log& log);
+// One surface of kernel k; `nodes` indexes the points' and curves' nodes. Returns the
+// number of triangles made.
+size_t meshKernelSurface(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
+                         const NodeIndex& nodes, int tag, const SurfaceMeshSettings& settings,
+                         Tag& nextNode, Tag& nextElement);
+
 }  // namespace geovm::mesh

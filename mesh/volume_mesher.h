@@ -30,6 +30,11 @@ struct VolumeMeshSettings {
 // meshed. Throws ScriptError for a volume it cannot mesh.
 void meshVolumes(const geo::Model& model, Mesh& mesh, const VolumeMeshSettings& settings, Log& log);
 
+// Meshes every volume of kernel k (the OpenCASCADE one) read through geo::Kernel into
+// tetrahedra, from its shells' surface meshes and what `attrs` embeds in it.
+void meshKernelVolumes(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
+                       const VolumeMeshSettings& settings, Log& log);
+
 // Meshes one volume made by a layered extrusion of a meshed surface; returns the number
 // of elements made. The node/element tag counters advance. `normals`: those of the
 // boundary layers (boundary_layer_extrude.h), required for a boundary-layer volume.

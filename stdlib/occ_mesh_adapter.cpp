@@ -48,11 +48,7 @@ void syncOccEntities(Session& s) {
 
 void checkOccMeshable(const Session& s, int dim) {
   if (s.occ.empty()) return;
-  if (dim >= 2)
-    throw ScriptError(
-        "meshing OpenCASCADE surfaces and volumes (-2, -3, Mesh 2/3) is not implemented yet: the "
-        "2D and 3D "
-        "meshers read the built-in kernel only (points and curves are meshed)");
+  (void)dim;
   if (!s.model.curves().empty() || !s.model.points().empty())
     throw ScriptError("meshing a model with entities of both kernels is not implemented yet");
 }

@@ -179,6 +179,11 @@ class Kernel final : public geo::Kernel {
   std::vector<std::vector<int>> surfaceWires(int surface) const override;
   std::vector<std::vector<int>> volumeShells(int volume) const override;
   CurveForm curveForm(int curve) const override;
+  ParamRange curveRange(int curve) const override;
+  // From the edge's curve on the face (its p-curve): a seam's two images are the edge's
+  // forward and reversed p-curves, picked by the sign (side 1 takes the other one).
+  Eigen::Vector2d curveParamOnSurface(int surface, int signedCurve, double t,
+                                      int side) const override;
   std::unique_ptr<CurveShape> curveShape(int signedCurve) const override;
   std::unique_ptr<SurfaceShape> surfaceShape(int surface) const override;
   BoundingBox entityBox(int dim, int tag) const override { return boundingBox(dim, tag); }

@@ -9,6 +9,7 @@
 #include <BRepTools_WireExplorer.hxx>
 #include <Extrema_ExtPC.hxx>
 #include <Extrema_ExtPS.hxx>
+#include <Geom2d_Curve.hxx>
 #include <TopExp.hxx>
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
@@ -78,10 +79,11 @@ class EdgeShape final : public CurveShape {
   bool closed_ = false;
 };
 
-// A face's surface over the bounds of its parameter space.
+// A face's surface over the bounds of its parameter space; its normal is the face's
+// (du x dv, reversed for a face of reversed orientation, as Gmsh's).
 class FaceShape final : public SurfaceShape {
  public:
-  explicit FaceShape(const TopoDS_Face& f) : s_(f) {
+  explicit FaceShape(const TopoDS_Face& f) : s_(f), reversed_(f.Orientation() == TopAbs_REVERSED) {
     u_ = {s_.FirstUParameter(), s_.LastUParameter()};
     v_ = {s_.FirstVParameter(), s_.LastVParameter()};
   }
@@ -107,7 +109,7 @@ class FaceShape final : public SurfaceShape {
   Vec3 normal(double u, double v) const override {
     Vec3 a, b;
     tangents(u, v, a, b);
-    const Vec3 n = a.cross(b);
+    const Vec3 n = reversed_ ? b.cross(a) : a.cross(b);
     return n.norm() > 0 ? Vec3(n.normalized()) : n;
   }
   Eigen::Vector2d project(const Vec3& p) const override {
@@ -130,6 +132,7 @@ class FaceShape final : public SurfaceShape {
 
  private:
   BRepAdaptor_Surface s_;
+  bool reversed_;
   ParamRange u_, v_;
 };
 
@@ -201,6 +204,32 @@ CurveForm Kernel::curveForm(int curve) const {
     return t == GeomAbs_Line                               ? CurveForm::Line
            : (t == GeomAbs_Circle || t == GeomAbs_Ellipse) ? CurveForm::Conic
                                                            : CurveForm::Other;
+  });
+}
+
+ParamRange Kernel::curveRange(int curve) const {
+  const TopoDS_Edge& e = TopoDS::Edge(impl_->get(1, std::abs(curve), "Curve"));
+  double a = 0., b = 1.;
+  BRep_Tool::Range(e, a, b);
+  return {a, b};
+}
+
+Eigen::Vector2d Kernel::curveParamOnSurface(int surface, int signedCurve, double t,
+                                            int side) const {
+  const TopoDS_Face& f = TopoDS::Face(impl_->get(2, std::abs(surface), "Surface"));
+  const TopoDS_Edge& e = TopoDS::Edge(impl_->get(1, std::abs(signedCurve), "Curve"));
+  return guarded("Surface", [&] {
+    const bool forward = (signedCurve > 0) != (side == 1);
+    const TopoDS_Edge oe = TopoDS::Edge(e.Oriented(forward ? TopAbs_FORWARD : TopAbs_REVERSED));
+    double a = 0., b = 1.;
+    const Handle(Geom2d_Curve) pc = BRep_Tool::CurveOnSurface(oe, f, a, b);
+    if (pc.IsNull()) {  // no p-curve: project the point
+      return surfaceShape(surface)->project(curveShape(signedCurve)->point(t));
+    }
+    double ea = 0., eb = 1.;
+    BRep_Tool::Range(e, ea, eb);
+    const gp_Pnt2d p = pc->Value(signedCurve < 0 ? ea + eb - t : t);
+    return Eigen::Vector2d(p.X(), p.Y());
   });
 }
 

@@ -309,10 +309,10 @@ void meshWithKernel(const Input& in, const VolumeMeshSettings& settings, int vol
 
 }  // namespace
 
-size_t meshUnstructuredVolume(const geo::Model& model, Mesh& mesh, const geo::Volume& v,
+size_t meshUnstructuredVolume(const VolumeBoundary& vb, Mesh& mesh,
                               const VolumeMeshSettings& settings, Tag& nextNode, Tag& nextElement,
                               Log& log) {
-  VolumePLC plc = volumePLC(model, mesh, v, settings);
+  VolumePLC plc = volumePLC(mesh, vb, settings);
   const Topology topo = findTopology(plc);
 
   // The complex of step 2: the pyramids' apexes are points (tag 0 until stored) and
@@ -339,15 +339,15 @@ size_t meshUnstructuredVolume(const geo::Model& model, Mesh& mesh, const geo::Vo
   std::vector<double> xyz;
   std::vector<int> tets;
   in.size = plc.size;
-  meshWithKernel(in, settings, v.tag, log, xyz, tets);
+  meshWithKernel(in, settings, vb.volume, log, xyz, tets);
   if (settings.optimize) {
     const OptimizeStats st = optimizeTets(xyz, tets, plc.numPoints(), in.triangles, in.segments,
                                           settings.optimizeThreshold);
     log.infof(
         "Optimizing volume {}: {} flips, {} node relocations: worst gamma {:.4g}, mean {:.4g}",
-        v.tag, st.flips, st.relocations, st.worst, st.mean);
+        vb.volume, st.flips, st.relocations, st.worst, st.mean);
   }
-  MeshEntity& e = mesh.entity(3, v.tag);
+  MeshEntity& e = mesh.entity(3, vb.volume);
   e.clearMesh();
   return storeMesh(plc, xyz, tets, e, nextNode, nextElement);
 }

@@ -7,6 +7,7 @@
 // nodes follow the mesh size (sizes from the boundary mesh, the background field, the
 // min/max/factor options).
 #pragma once
+#include <functional>
 #include <vector>
 
 #include "common/log.h"
@@ -34,12 +35,22 @@ struct VolumePLC {
   size_t numTriangles() const { return shellTriangle.size(); }
 };
 
-// The complex of volume v: its shells' meshes and the meshes of the surfaces, curves and
+// What bounds one volume of any kernel and what is embedded in it: the signed surfaces
+// of its shells, the embedded entities and the prescribed size of a point (0: none).
+struct VolumeBoundary {
+  int volume = 0;
+  std::vector<int> surfaces;
+  std::vector<geo::DimTag> embedded;
+  std::function<double(int point)> pointSize;
+};
+
+// The complex of a volume: its shells' meshes and the meshes of the surfaces, curves and
 // points embedded in it, with the sizes at the points (boundary edge lengths when
 // Mesh.MeshSizeExtendFromBoundary, the field, clamped and scaled as the options say).
 // Throws ScriptError when a bounding surface has no mesh.
-VolumePLC volumePLC(const geo::Model& model, const Mesh& mesh, const geo::Volume& v,
-                    const VolumeMeshSettings& settings);
+VolumePLC volumePLC(const Mesh& mesh, const VolumeBoundary& vb, const VolumeMeshSettings& settings);
+// The boundary of the built-in kernel's volume v.
+VolumeBoundary volumeBoundary(const geo::Model& model, const geo::Volume& v);
 
 // The size at a point of volume `volume` from the given boundary size (<= 0: none), the
 // background field and the options (the manual's order: smallest source, clamped, times
@@ -60,10 +71,10 @@ OptimizeStats optimizeTets(std::vector<double>& xyz, std::vector<int>& tets, siz
                            const std::vector<int>& constrainedFaces,
                            const std::vector<int>& constrainedEdges, double threshold);
 
-// Meshes volume v into tetrahedra (and pyramids over boundary quadrangles); returns the
+// Meshes a volume into tetrahedra (and pyramids over boundary quadrangles); returns the
 // number of elements made. The node/element tag counters advance. Throws ScriptError
 // when TetGen fails on the volume's boundary.
-size_t meshUnstructuredVolume(const geo::Model& model, Mesh& mesh, const geo::Volume& v,
+size_t meshUnstructuredVolume(const VolumeBoundary& vb, Mesh& mesh,
                               const VolumeMeshSettings& settings, Tag& nextNode, Tag& nextElement,
                               Log& log);
 

@@ -124,40 +124,46 @@ double volumeSize(const VolumeMeshSettings& settings, int volume, const double* 
   return f * std::clamp(s, settings.sizeMin, settings.sizeMax);
 }
 
-VolumePLC volumePLC(const geo::Model& model, const Mesh& mesh, const geo::Volume& v,
+VolumeBoundary volumeBoundary(const geo::Model& model, const geo::Volume& v) {
+  VolumeBoundary vb;
+  vb.volume = v.tag;
+  vb.surfaces = v.surfaces;
+  vb.embedded = model.attributes().embeddedIn(3, v.tag);
+  vb.pointSize = [&model](int p) { return model.point(p).lc; };
+  return vb;
+}
+
+VolumePLC volumePLC(const Mesh& mesh, const VolumeBoundary& vb,
                     const VolumeMeshSettings& settings) {
   VolumePLC plc;
-  plc.volume = v.tag;
+  plc.volume = vb.volume;
   PLCBuilder b(mesh, plc, settings.shortestBoundaryEdge);
   // A surface listed twice in the volume's shells has the volume on both sides: it is
   // meshed as an embedded one.
   std::unordered_map<int, int> uses;
-  for (int s : v.surfaces) ++uses[std::abs(s)];
-  for (int s : v.surfaces) {
+  for (int s : vb.surfaces) ++uses[std::abs(s)];
+  for (int s : vb.surfaces) {
     const int tag = std::abs(s);
     if (uses[tag] == 0) continue;
     const MeshEntity* e = mesh.find(2, tag);
     if (!e || e->numElements() == 0)
-      throw ScriptError(fmt::format("Volume {}: its surface {} has no mesh", v.tag, tag));
-    b.addSurface(*e, uses[tag] == 1, v.tag);
+      throw ScriptError(fmt::format("Volume {}: its surface {} has no mesh", vb.volume, tag));
+    b.addSurface(*e, uses[tag] == 1, vb.volume);
     uses[tag] = 0;
   }
-  auto emb = model.attributes().embedded().find({3, v.tag});
-  if (emb != model.attributes().embedded().end()) {
-    for (const geo::DimTag& d : emb->second) {
-      const MeshEntity* e = mesh.find(d.dim, d.tag);
-      if (!e) continue;
-      if (d.dim == 2)
-        b.addSurface(*e, false, v.tag);
-      else if (d.dim == 1)
-        b.addCurve(*e, v.tag);
-      else if (d.dim == 0)
-        b.addPoint(*e, model.point(d.tag).lc * settings.sizeFactor, v.tag);
-    }
+  for (const geo::DimTag& d : vb.embedded) {
+    const MeshEntity* e = mesh.find(d.dim, d.tag);
+    if (!e) continue;
+    if (d.dim == 2)
+      b.addSurface(*e, false, vb.volume);
+    else if (d.dim == 1)
+      b.addCurve(*e, vb.volume);
+    else if (d.dim == 0)
+      b.addPoint(*e, (vb.pointSize ? vb.pointSize(d.tag) : 0.) * settings.sizeFactor, vb.volume);
   }
   plc.size.resize(plc.numPoints());
   for (size_t i = 0; i < plc.numPoints(); ++i)
-    plc.size[i] = volumeSize(settings, v.tag, &plc.xyz[3 * i], b.boundarySize(i));
+    plc.size[i] = volumeSize(settings, vb.volume, &plc.xyz[3 * i], b.boundarySize(i));
   return plc;
 }
 

@@ -175,8 +175,6 @@ TEST(OccMesh, CurvesMeshedAsGmsh) {
   const mesh::MeshEntity* c = t.s.mesh.find(1, 1);
   ASSERT_NE(c, nullptr);
   EXPECT_GT(c->numElements(), 1u);
-  // Surfaces are not meshed yet: a clear error.
-  EXPECT_THROW(t.s.meshTo(2), ScriptError);
 }
 
 // The kernel read through geo::Kernel (the interface the meshers and the

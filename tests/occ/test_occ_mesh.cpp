@@ -1,0 +1,184 @@
+// Tests of the meshing of OpenCASCADE surfaces and volumes (mesh/kernel_surface_mesher.cpp,
+// meshKernelVolumes): boxes, spheres (poles: degenerated curves), cylinders (a periodic
+// side with a seam), booleans and a face with a hole, meshed through geo::Kernel. The
+// expected areas, volumes and element counts come from gmsh 4.8.4 runs of the same
+// scripts (`gmsh x.geo -3 -o x.msh`, measured on the saved mesh), as noted at each test;
+// areas and volumes must agree to 0.5%, element counts to 25%.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+
+#include "lang/runner.h"
+#include "stdlib/session.h"
+
+namespace geovm::stdlib {
+namespace {
+
+struct Meshed {
+  Log log;
+  Session s{log};
+  lang::Runner runner{s.vm, log};
+  Meshed(const std::string& code, int dim) {
+    log.setVerbosity(1);
+    runner.runString("SetFactory(\"OpenCASCADE\");\n" + code, "test.geo");
+    s.meshTo(dim);
+  }
+  // Coordinates of a node of any entity.
+  const double* xyz(mesh::Tag t) const {
+    for (const mesh::MeshEntity& e : s.mesh.entities())
+      for (size_t i = 0; i < e.nodeTags.size(); ++i)
+        if (e.nodeTags[i] == t) return &e.xyz[3 * i];
+    ADD_FAILURE() << "node " << t << " not found";
+    static const double zero[3] = {0, 0, 0};
+    return zero;
+  }
+  // Total area of the triangles and volume of the tetrahedra; element counts.
+  double area = 0, volume = 0;
+  size_t triangles = 0, tetrahedra = 0;
+  void measure() {
+    area = volume = 0, triangles = tetrahedra = 0;
+    for (const mesh::MeshEntity& e : s.mesh.entities())
+      for (const mesh::ElementBlock& b : e.blocks) {
+        if (b.type == 2)
+          for (size_t i = 0; i < b.size(); ++i) {
+            const double *a = xyz(b.nodes[3 * i]), *c = xyz(b.nodes[3 * i + 1]),
+                         *d = xyz(b.nodes[3 * i + 2]);
+            const double u[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+            const double v[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+            const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                                 u[0] * v[1] - u[1] * v[0]};
+            area += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+            ++triangles;
+          }
+        if (b.type == 4)
+          for (size_t i = 0; i < b.size(); ++i) {
+            const double* p[4];
+            for (int k = 0; k < 4; ++k) p[k] = xyz(b.nodes[4 * i + k]);
+            double m[3][3];
+            for (int r = 0; r < 3; ++r)
+              for (int k = 0; k < 3; ++k) m[r][k] = p[r + 1][k] - p[0][k];
+            const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                               m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                               m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+            EXPECT_GT(det, 0.) << "tetrahedron " << b.tags[i] << " is inverted";
+            volume += det / 6.;
+            ++tetrahedra;
+          }
+      }
+  }
+  // Every surface triangle's normal points away from c (out of a convex solid), as
+  // Gmsh orients them along the faces' normals.
+  void expectOutward(const double c[3]) const {
+    for (const mesh::MeshEntity& e : s.mesh.entities())
+      for (const mesh::ElementBlock& b : e.blocks)
+        for (size_t i = 0; b.type == 2 && i < b.size(); ++i) {
+          const double *a = xyz(b.nodes[3 * i]), *p = xyz(b.nodes[3 * i + 1]),
+                       *q = xyz(b.nodes[3 * i + 2]);
+          const double u[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]};
+          const double v[3] = {q[0] - a[0], q[1] - a[1], q[2] - a[2]};
+          const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                               u[0] * v[1] - u[1] * v[0]};
+          double d = 0;
+          for (int k = 0; k < 3; ++k) d += n[k] * (a[k] - c[k]);
+          EXPECT_GT(d, 0.) << "triangle " << b.tags[i] << " of surface " << e.tag;
+        }
+  }
+  // Every edge of the surface triangles is shared by exactly two of them (a closed surface).
+  void expectClosedSurface() const {
+    std::map<std::pair<mesh::Tag, mesh::Tag>, int> edges;
+    for (const mesh::MeshEntity& e : s.mesh.entities())
+      for (const mesh::ElementBlock& b : e.blocks)
+        for (size_t i = 0; b.type == 2 && i < b.size(); ++i)
+          for (int k = 0; k < 3; ++k) {
+            mesh::Tag a = b.nodes[3 * i + k], c = b.nodes[3 * i + (k + 1) % 3];
+            ++edges[{std::min(a, c), std::max(a, c)}];
+          }
+    for (const auto& [edge, n] : edges)
+      EXPECT_EQ(n, 2) << "edge " << edge.first << "-" << edge.second;
+  }
+};
+
+void expectClose(double got, double want, double rel, const char* what) {
+  EXPECT_NEAR(got, want, rel * std::abs(want)) << what;
+}
+void expectCount(size_t got, size_t want, const char* what) {
+  EXPECT_GE(double(got), 0.75 * want) << what;
+  EXPECT_LE(double(got), 1.25 * want) << what;
+}
+
+TEST(OccSurfaceMesh, BoxAreaAndVolume) {
+  Meshed m("Box(1) = {0,0,0, 1,2,3};\nMesh.MeshSizeMax = 0.3;\n", 3);
+  m.measure();
+  // gmsh 4.8.4: area 22, volume 6, 656 triangles, 1344 tetrahedra.
+  expectClose(m.area, 22., 1e-9, "area");
+  expectClose(m.volume, 6., 1e-9, "volume");
+  expectCount(m.triangles, 656, "triangles");
+  expectCount(m.tetrahedra, 1344, "tetrahedra");
+  m.expectClosedSurface();
+  const double centre[3] = {0.5, 1., 1.5};
+  m.expectOutward(centre);
+}
+
+TEST(OccSurfaceMesh, SphereWithPoles) {
+  Meshed m("Sphere(1) = {0,0,0, 1};\nMesh.MeshSizeMax = 0.2;\n", 3);
+  m.measure();
+  // gmsh 4.8.4: area 12.471273247, volume 4.131285951, 820 triangles, 2704 tetrahedra.
+  expectClose(m.area, 12.471273247, 5e-3, "area");
+  expectClose(m.volume, 4.131285951, 5e-3, "volume");
+  expectCount(m.triangles, 820, "triangles");
+  expectCount(m.tetrahedra, 2704, "tetrahedra");
+  m.expectClosedSurface();
+  const double centre[3] = {0., 0., 0.};
+  m.expectOutward(centre);
+  // Both poles are nodes of the surface mesh (fans of triangles around them).
+  const mesh::MeshEntity* s = m.s.mesh.find(2, 1);
+  ASSERT_NE(s, nullptr);
+  std::set<mesh::Tag> used(s->blocks[0].nodes.begin(), s->blocks[0].nodes.end());
+  for (int p : {1, 2}) EXPECT_TRUE(used.count(m.s.mesh.find(0, p)->nodeTags[0])) << "pole " << p;
+}
+
+TEST(OccSurfaceMesh, CylinderSideWithSeam) {
+  Meshed m("Cylinder(1) = {0,0,0, 0,0,2, 0.5};\nMesh.MeshSizeMax = 0.15;\n", 3);
+  m.measure();
+  // gmsh 4.8.4: area 7.814188465, volume 1.554297837, 896 triangles, 2547 tetrahedra.
+  expectClose(m.area, 7.814188465, 5e-3, "area");
+  expectClose(m.volume, 1.554297837, 5e-3, "volume");
+  expectCount(m.triangles, 896, "triangles");
+  expectCount(m.tetrahedra, 2547, "tetrahedra");
+  m.expectClosedSurface();
+  const double centre[3] = {0., 0., 1.};
+  m.expectOutward(centre);
+}
+
+TEST(OccSurfaceMesh, BooleanDifference) {
+  Meshed m(
+      "Box(1) = {0,0,0, 1,1,1};\nSphere(2) = {1,1,1, 0.5};\n"
+      "BooleanDifference(3) = {Volume{1}; Delete;}{Volume{2}; Delete;};\n"
+      "Mesh.MeshSizeMax = 0.1;\n",
+      3);
+  m.measure();
+  // gmsh 4.8.4: area 5.804485134, volume 0.935448723, 1440 triangles, 4625 tetrahedra.
+  expectClose(m.area, 5.804485134, 5e-3, "area");
+  expectClose(m.volume, 0.935448723, 5e-3, "volume");
+  expectCount(m.triangles, 1440, "triangles");
+  expectCount(m.tetrahedra, 4625, "tetrahedra");
+  m.expectClosedSurface();
+}
+
+TEST(OccSurfaceMesh, FaceWithHole) {
+  Meshed m(
+      "Rectangle(1) = {0,0,0, 2,1};\nDisk(2) = {1,0.5,0, 0.25};\n"
+      "BooleanDifference(3) = {Surface{1}; Delete;}{Surface{2}; Delete;};\n"
+      "Mesh.MeshSizeMax = 0.1;\n",
+      2);
+  m.measure();
+  // gmsh 4.8.4 -2: area 1.808658284, 460 triangles.
+  expectClose(m.area, 1.808658284, 1e-6, "area");
+  expectCount(m.triangles, 460, "triangles");
+}
+
+}  // namespace
+}  // namespace geovm::stdlib
