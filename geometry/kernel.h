@@ -104,6 +104,14 @@ class Kernel {
   virtual std::vector<std::vector<int>> surfaceWires(int surface) const = 0;
   // A volume's boundary as closed shells of signed surfaces, outer shell first.
   virtual std::vector<std::vector<int>> volumeShells(int volume) const = 0;
+  // Entities inside a surface or volume that are part of it without bounding it (an
+  // OpenCASCADE face's internal edges and vertices, a solid's internal faces, ...), to
+  // be meshed as embedded ones; ascending dimension. None by default.
+  virtual std::vector<DimTag> internalEntities(int dim, int tag) const {
+    return (void)dim, (void)tag, std::vector<DimTag>{};
+  }
+  // Names the kernel gives entities (STEP labels), in the order it made them.
+  virtual std::vector<std::pair<DimTag, std::string>> entityNames() const { return {}; }
 
   // ---- geometry -----------------------------------------------------------------
   virtual CurveForm curveForm(int curve) const = 0;

@@ -15,6 +15,7 @@
 #include <unordered_map>
 
 #include "common/source_loc.h"
+#include "mesh/quad/recombine.h"
 #include "mesh/surface_parts.h"
 #include "mesh/tri2d/surface_param.h"
 
@@ -103,9 +104,9 @@ class KernelDomain {
   void addWires();
   void addEmbedded(const std::vector<geo::DimTag>& embedded, const geo::SurfaceShape& shape);
   double distance(int a, int b) const { return nodeDistance(nodes_, tags[a], tags[b]); }
+  std::vector<WireNode> wireNodes(const std::vector<int>& wire) const;
 
  private:
-  std::vector<WireNode> wireNodes(const std::vector<int>& wire) const;
   int pointOf(const WireNode& n);
   void addLoop(std::vector<WireNode> w, double spacing);
 
@@ -304,6 +305,29 @@ void firstForm(const geo::SurfaceShape& s, double u, double v, double m[3]) {
   if (m[0] * m[2] - m[1] * m[1] < 1e-8 * tr * tr) m[0] += 1e-4 * tr, m[2] += 1e-4 * tr;
 }
 
+// The largest principal curvature of the surface at (u, v), from its tangents and the
+// normal's derivatives by central differences (0 where the parametrisation degenerates).
+double maxCurvature(const geo::SurfaceShape& s, double u, double v, double hu, double hv) {
+  auto unitNormal = [&](double a, double b, geo::Vec3* ta = nullptr, geo::Vec3* tb = nullptr) {
+    geo::Vec3 x, y;
+    s.tangents(a, b, x, y);
+    if (ta) *ta = x, *tb = y;
+    const geo::Vec3 n = x.cross(y);
+    const double l = n.norm();
+    return l > 0 ? geo::Vec3(n / l) : n;
+  };
+  geo::Vec3 xu, xv;
+  unitNormal(u, v, &xu, &xv);
+  const geo::Vec3 nu = (unitNormal(u + hu, v) - unitNormal(u - hu, v)) / (2 * hu);
+  const geo::Vec3 nv = (unitNormal(u, v + hv) - unitNormal(u, v - hv)) / (2 * hv);
+  const double E = xu.dot(xu), F = xu.dot(xv), G = xv.dot(xv), det = E * G - F * F;
+  if (!(det > 1e-12 * (E + G) * (E + G))) return 0.;
+  const double L = -xu.dot(nu), M = -0.5 * (xu.dot(nv) + xv.dot(nu)), N = -xv.dot(nv);
+  const double H = (E * N - 2 * F * M + G * L) / (2 * det), K = (L * N - M * M) / det;
+  const double k = std::abs(H) + std::sqrt(std::max(H * H - K, 0.));
+  return std::isfinite(k) ? k : 0.;
+}
+
 }  // namespace
 
 size_t meshKernelSurface(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
@@ -313,7 +337,10 @@ size_t meshKernelSurface(const geo::Kernel& k, const geo::MeshAttributes& attrs,
   const Scale scale = parameterScale(*shape);
   KernelDomain dom(k, mesh, nodes, tag, scale);
   dom.addWires();
-  dom.addEmbedded(attrs.embeddedIn(2, tag), *shape);
+  std::vector<geo::DimTag> embedded = k.internalEntities(2, tag);
+  for (const geo::DimTag& e : attrs.embeddedIn(2, tag))
+    if (std::find(embedded.begin(), embedded.end(), e) == embedded.end()) embedded.push_back(e);
+  dom.addEmbedded(embedded, *shape);
   dom.in.pointSize.resize(dom.tags.size(), 0.);  // embedded points: their segments' mean
   const geo::SurfaceAttributes& a = attrs.surface(tag);
   const bool plane = shape->planar();
@@ -324,10 +351,24 @@ size_t meshKernelSurface(const geo::Kernel& k, const geo::MeshAttributes& attrs,
   // points of one node, or the pole to far nodes): the nodes' own sizes are used.
   if (dom.hasPole) opt.sizeFromInitialMesh = false;
   const geo::SurfaceShape& s = *shape;
-  if (settings.field)
-    opt.size = [&](double x, double y) {
-      const geo::Vec3 p = s.point(x / scale.su, y / scale.sv);
-      return settings.field(tag, p.x(), p.y(), p.z());
+  // Mesh.MeshSizeFromCurvature: 2 pi / (n kappa), kappa the largest curvature.
+  const int perTurn = plane ? 0 : settings.sizeFromCurvature;
+  const double hu = 1e-5 * std::max(s.rangeU().max - s.rangeU().min, 1e-12),
+               hv = 1e-5 * std::max(s.rangeV().max - s.rangeV().min, 1e-12);
+  if (settings.field || perTurn > 0)
+    opt.size = [&, perTurn, hu, hv](double x, double y) {
+      const double u = x / scale.su, v = y / scale.sv;
+      double h = -1;
+      if (settings.field) {
+        const geo::Vec3 p = s.point(u, v);
+        h = settings.field(tag, p.x(), p.y(), p.z());
+      }
+      if (perTurn > 0)
+        if (const double k = maxCurvature(s, u, v, hu, hv); k > 0) {
+          const double c = 2 * M_PI / (perTurn * k);
+          h = h > 0 ? std::min(h, c) : c;
+        }
+      return h;
     };
   opt.inputDistance = [&dom](int i, int j) { return dom.distance(i, j); };
   if (!plane)
@@ -345,6 +386,205 @@ size_t meshKernelSurface(const geo::Kernel& k, const geo::MeshAttributes& attrs,
   return storeTriangles(mesh, tag, s, scale, dom, out, flip, nextNode, nextElement);
 }
 
+namespace {
+
+// The grid of a transfinite surface: (L + 1) x (H + 1) nodes, side 0 (corner 0 to 1) along
+// i, side 1 (corner 1 to 2) along j.
+struct TransfiniteGrid {
+  int L = 0, H = 0;
+  std::vector<Tag> node;  // (i, j) at i * (H + 1) + j
+  Tag at(int i, int j) const { return node[size_t(i) * (H + 1) + j]; }
+};
+
+// The boundary loop of a transfinite surface from its first corner, in the wire's
+// direction or against it so that the corners come in the order given; the indices of
+// the corners in it.
+std::vector<WireNode> transfiniteLoop(const geo::Kernel& k, const Mesh& mesh,
+                                      const KernelDomain& dom, int tag,
+                                      const std::vector<int>& givenCorners, int corner[4]) {
+  const std::vector<std::vector<int>> wires = k.surfaceWires(tag);
+  if (wires.size() != 1)
+    throw ScriptError(fmt::format(
+        "Surface {}: a transfinite surface needs one curve loop ({} found)", tag, wires.size()));
+  std::vector<WireNode> w = dom.wireNodes(wires[0]);
+  if (w.size() > 1 && w.front().tag == w.back().tag) w.pop_back();
+  for (const WireNode& n : w)
+    if (n.degenerateToNext)
+      throw ScriptError(fmt::format(
+          "Surface {}: transfinite surfaces with a degenerated curve (3 corners) of the {} "
+          "kernel are not implemented yet",
+          tag, k.kernelName()));
+  std::vector<int> points = givenCorners;
+  if (points.empty()) {
+    if (wires[0].size() != 4)
+      throw ScriptError(fmt::format(
+          "Surface {}: a transfinite surface of {} curves needs its 4 corners given (3-sided "
+          "ones are not implemented yet for the {} kernel)",
+          tag, wires[0].size(), k.kernelName()));
+    for (int c : wires[0]) points.push_back(k.curveEndPoints(c).first);
+  }
+  if (points.size() != 4)
+    throw ScriptError(fmt::format(
+        "Surface {}: transfinite surfaces with {} corners of the {} kernel are not implemented "
+        "yet (4 are)",
+        tag, points.size(), k.kernelName()));
+  std::vector<Tag> cornerNode;
+  for (int p : points) {
+    const MeshEntity* e = mesh.find(0, p);
+    if (!e || e->nodeTags.empty())
+      throw ScriptError(fmt::format("Surface {}: transfinite corner {} has no mesh", tag, p));
+    cornerNode.push_back(e->nodeTags[0]);
+  }
+  auto isCorner = [&](Tag t) {
+    return std::find(cornerNode.begin(), cornerNode.end(), t) != cornerNode.end();
+  };
+  // As Gmsh: the loop from the first corner, reversed when the next corner met is not
+  // the second one; the corners are then numbered in the order they are met.
+  const auto first =
+      std::find_if(w.begin(), w.end(), [&](const WireNode& m) { return m.tag == cornerNode[0]; });
+  if (first == w.end())
+    throw ScriptError(
+        fmt::format("Surface {}: transfinite corner {} is not on its boundary", tag, points[0]));
+  std::rotate(w.begin(), first, w.end());
+  for (size_t i = 1; i < w.size(); ++i)
+    if (isCorner(w[i].tag)) {
+      if (w[i].tag != cornerNode[1]) std::reverse(w.begin() + 1, w.end());
+      break;
+    }
+  int found = 0;
+  for (size_t i = 0; i < w.size(); ++i)
+    if (isCorner(w[i].tag)) {
+      if (found == 4)
+        throw ScriptError(
+            fmt::format("Surface {}: its transfinite corners are met more than once", tag));
+      corner[found++] = int(i);
+    }
+  if (found != 4)
+    throw ScriptError(
+        fmt::format("Surface {}: {} of its transfinite corners are on its boundary", tag, found));
+  return w;
+}
+
+// Transfinite Surface on a surface of kernel k with 4 corners, as Gmsh: the interior
+// nodes by transfinite interpolation of the boundary nodes' (u, v), the parameters along
+// sides 0 and 1 by 3D length; quadrangles when recombined, else two triangles per cell
+// along the arrangement's diagonal. Opposite sides must have as many nodes.
+size_t meshKernelTransfinite(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
+                             const NodeIndex& nodes, int tag, const SurfaceMeshSettings& settings,
+                             Tag& nextNode, Tag& nextElement) {
+  const geo::SurfaceAttributes& a = attrs.surface(tag);
+  const std::unique_ptr<geo::SurfaceShape> shape = k.surfaceShape(tag);
+  const KernelDomain dom(k, mesh, nodes, tag, Scale{});
+  int c[4];
+  const std::vector<WireNode> w = transfiniteLoop(k, mesh, dom, tag, a.transfinite->corners, c);
+  const int n = int(w.size()), L = c[1], H = c[2] - c[1];
+  if (c[3] - c[2] != L || n - c[3] != H)
+    throw ScriptError(fmt::format(
+        "Surface {} is transfinite but its opposite sides have {} and {}, {} and {} nodes", tag,
+        L + 1, c[3] - c[2] + 1, H + 1, n - c[3] + 1));
+  auto dist = [&](int i, int j) { return nodeDistance(nodes, w[i % n].tag, w[j % n].tag); };
+  std::vector<double> li{0.}, lj{0.};
+  for (int i = 0; i < L; ++i) li.push_back(li.back() + dist(i, i + 1));
+  for (int j = 0; j < H; ++j) lj.push_back(lj.back() + dist(L + j, L + j + 1));
+  MeshEntity& e = mesh.entity(2, tag);
+  e.hasParams = true;
+  TransfiniteGrid g{L, H, std::vector<Tag>(size_t(L + 1) * (H + 1))};
+  auto side = [&](int s, int t) -> const WireNode& {  // node t of side s from its start
+    const int idx[4] = {t, L + t, 2 * L + H - t, (2 * L + 2 * H - t) % n};
+    return w[idx[s]];
+  };
+  for (int i = 0; i <= L; ++i)
+    for (int j = 0; j <= H; ++j) {
+      Tag& t = g.node[size_t(i) * (H + 1) + j];
+      if (j == 0 || i == L || j == H || i == 0) {
+        t = j == 0   ? side(0, i).tag
+            : i == L ? side(1, j).tag
+            : j == H ? side(2, i).tag
+                     : side(3, j).tag;
+        continue;
+      }
+      const double u = li[i] / li[L], v = lj[j] / lj[H];
+      double uv[2];
+      for (int d = 0; d < 2; ++d) {
+        auto q = [d](const WireNode& m) { return d ? m.y : m.x; };
+        uv[d] = (1 - u) * q(side(3, j)) + u * q(side(1, j)) + (1 - v) * q(side(0, i)) +
+                v * q(side(2, i)) -
+                ((1 - u) * (1 - v) * q(w[c[0]]) + u * (1 - v) * q(w[c[1]]) + u * v * q(w[c[2]]) +
+                 (1 - u) * v * q(w[c[3]]));
+      }
+      const geo::Vec3 p = shape->point(uv[0], uv[1]);
+      e.addNode(nextNode, p.x(), p.y(), p.z(), uv);
+      t = nextNode++;
+    }
+  // The cells' orientation in (u, v) (side 0 then side 1), against the surface's normal.
+  double area2 = 0;
+  for (int i = 0; i < 4; ++i) {
+    const WireNode &p = w[c[i]], &q = w[c[(i + 1) % 4]];
+    area2 += p.x * q.y - q.x * p.y;
+  }
+  const bool flip = ((area2 < 0) != normalAgainstParameters(*shape)) != a.reverseMesh;
+  const bool quads = a.recombine || settings.recombineAll;
+  const std::string& arr = a.transfinite->arrangement;
+  const int arrangement = arr == "Right"                                  ? 1
+                          : arr == "Alternate" || arr == "AlternateRight" ? 2
+                          : arr == "AlternateLeft"                        ? -2
+                                                                          : -1;
+  size_t made = 0;
+  auto add = [&](int type, std::vector<Tag> v) {
+    if (flip) std::reverse(v.begin() + 1, v.end());
+    ElementBlock& b = e.block(type);
+    b.tags.push_back(nextElement++);
+    b.nodes.insert(b.nodes.end(), v.begin(), v.end());
+    ++made;
+  };
+  for (int i = 0; i < L; ++i)
+    for (int j = 0; j < H; ++j) {
+      const Tag v1 = g.at(i, j), v2 = g.at(i + 1, j), v3 = g.at(i + 1, j + 1), v4 = g.at(i, j + 1);
+      const bool odd = (i + j) % 2 == 1;
+      if (quads) {
+        add(3, {v1, v2, v3, v4});
+      } else if (arrangement == 1 || (arrangement == 2 && odd) || (arrangement == -2 && !odd)) {
+        add(kTriangle, {v1, v2, v3});
+        add(kTriangle, {v3, v4, v1});
+      } else {
+        add(kTriangle, {v1, v2, v4});
+        add(kTriangle, {v4, v2, v3});
+      }
+    }
+  return made;
+}
+
+// `Recombine Surface` and Mesh.RecombineAll on surface `tag` of kernel k (already
+// triangulated): the triangles paired into quadrangles as on built-in surfaces; the
+// smoothing after it (which moves nodes in 3D) only on planes.
+void recombineKernelSurface(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
+                            const NodeIndex& nodes, int tag, const SurfaceMeshSettings& settings,
+                            Tag& nextElement, Log& log) {
+  MeshEntity& e = mesh.entity(2, tag);
+  std::unordered_map<Tag, const double*> own;
+  for (size_t i = 0; i < e.nodeTags.size(); ++i) own[e.nodeTags[i]] = &e.xyz[3 * i];
+  const NodeCoords coords = [&](Tag t) -> const double* {
+    auto it = own.find(t);
+    return it != own.end() ? it->second : nodes.xyz(t);
+  };
+  const auto never = [](Tag, Tag) { return false; };
+  const bool blossom = settings.recombinationAlgorithm == 1 || settings.recombinationAlgorithm == 3;
+  RecombineStats st = recombineTriangles(e, coords, never, blossom ? 1 : 0,
+                                         attrs.surface(tag).recombineAngle, nextElement);
+  if (st.oddTriangles)
+    log.warningf("Cannot apply Blossom: odd number of triangles ({}) in surface {}",
+                 st.triangles + 2 * st.quads, tag);
+  const int sweeps = kQuadSmoothingSweeps * settings.smoothing;
+  const bool plane = k.surfaceShape(tag)->planar();
+  if (plane) smoothSurface(e, coords, nullptr, sweeps);
+  if (splitBadQuads(e, coords, kMinQuadEta, nextElement) && plane)
+    smoothSurface(e, coords, nullptr, sweeps);
+  quadStatistics(e, coords, st);
+  log.info(recombineReport(st, blossom));
+}
+
+}  // namespace
+
 void meshKernelSurfaces(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
                         const SurfaceMeshSettings& settings, Log& log) {
   Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
@@ -358,10 +598,17 @@ void meshKernelSurfaces(const geo::Kernel& k, const geo::MeshAttributes& attrs, 
     const AlgorithmChoice c =
         surfaceAlgorithm(requestedAlgorithm(a, settings), k.surfaceShape(tag)->planar());
     log.infof("{}Meshing surface {} ({})", progressPrefix(i, surfaces.size()), tag,
-              c.algorithm == Tri2DAlgorithm::Delaunay    ? "Delaunay"
+              a.transfinite                              ? "Transfinite"
+              : c.algorithm == Tri2DAlgorithm::Delaunay  ? "Delaunay"
               : c.algorithm == Tri2DAlgorithm::MeshAdapt ? "MeshAdapt"
                                                          : "Frontal-Delaunay");
+    if (a.transfinite) {
+      meshKernelTransfinite(k, attrs, mesh, nodes, tag, settings, nextNode, nextElement);
+      continue;
+    }
     meshKernelSurface(k, attrs, mesh, nodes, tag, settings, nextNode, nextElement);
+    if (a.recombine || settings.recombineAll)
+      recombineKernelSurface(k, attrs, mesh, nodes, tag, settings, nextElement, log);
   }
   log.info(meshReport(
       mesh, 2, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()));

@@ -122,6 +122,7 @@ void Pipeline::meshCurvesStep() {
 void Pipeline::meshSurfacesStep() {
   SurfaceMeshSettings ss = s.surfaces;
   ss.field = entitySizeField(2, ss.extendFromBoundary);
+  ss.sizeFromCurvature = s.curves.sizeFromCurvature;
   // 2D boundary layers: a tag naming no field is ignored, as Gmsh.
   for (int t : s.boundaryLayerFields)
     if (hasField(t))
@@ -167,7 +168,7 @@ void meshModel(geo::Model& model, Mesh& mesh, const MeshModelSettings& settings,
   p.checkImplemented(dim);
   model.synchronize();  // as Gmsh before meshing
   syncEntities(model, mesh);
-  if (settings.syncOtherEntities) settings.syncOtherEntities();
+  if (settings.otherKernel) syncKernelEntities(*settings.otherKernel, model.tables(), mesh);
   meshedDim = 0;
   if (dim >= 1) p.meshCurvesStep(), meshedDim = 1;
   if (dim >= 2) p.meshSurfacesStep(), meshedDim = 2;

@@ -35,11 +35,10 @@ struct MeshModelSettings {
   bool saveAll = false;                      // Mesh.SaveAll (what is saved is numbered first)
   Tag firstNodeTag = 1;                      // Mesh.FirstNodeTag
   Tag firstElementTag = 1;                   // Mesh.FirstElementTag
-  // Entities of another kernel (the OpenCASCADE one) joining the mesh: added after the
-  // built-in model's are synchronised (syncOtherEntities), their points and curves
-  // meshed in the 1D step through geo::Kernel with the same settings (size field
-  // included) and the model's attribute tables. Empty / nullptr when there are none.
-  std::function<void()> syncOtherEntities;
+  // Another kernel (the OpenCASCADE one; nullptr: none) whose entities join the mesh
+  // after the built-in model's (syncKernelEntities, with the model's tables) and are
+  // meshed through geo::Kernel in each step with the same settings (size field
+  // included) and the model's attribute tables.
   const geo::Kernel* otherKernel = nullptr;
 };
 

@@ -91,4 +91,44 @@ void syncEntities(const geo::Model& model, Mesh& mesh) {
     if (MeshEntity* e = mesh.find(key.first, key.second)) e->name = name;
 }
 
+void syncKernelEntities(const geo::Kernel& k, const geo::EntityTables& tables, Mesh& mesh) {
+  std::set<std::pair<int, int>> added;
+  auto addBox = [](MeshEntity& e, const geo::BoundingBox& b) {
+    if (b.empty()) return;
+    const double lo[3] = {b.min.x(), b.min.y(), b.min.z()};
+    const double hi[3] = {b.max.x(), b.max.y(), b.max.z()};
+    e.box.add(lo), e.box.add(hi);
+  };
+  for (int d = 0; d <= 3; ++d)
+    for (int tag : k.entityTags(d)) {
+      if (mesh.find(d, tag)) continue;  // the built-in kernel holds this tag
+      MeshEntity& e = mesh.entity(d, tag);
+      if (d == 0) {
+        const geo::Vec3 p = k.pointPosition(tag);
+        const double x[3] = {p.x(), p.y(), p.z()};
+        e.box.add(x);
+      } else if (d == 1) {
+        const auto [b, l] = k.curveEndPoints(tag);
+        if (b && l) e.boundary = {b, -l};
+        addBox(e, k.entityBox(d, tag));
+      } else {
+        for (const std::vector<int>& w : d == 2 ? k.surfaceWires(tag) : k.volumeShells(tag))
+          e.boundary.insert(e.boundary.end(), w.begin(), w.end());
+        addBox(e, k.entityBox(d, tag));
+      }
+      added.insert({d, tag});
+    }
+  // As Gmsh, a group ignores the tags of entities that do not exist.
+  for (const auto& [key, g] : tables.physicals.all()) {
+    std::vector<int> ents;
+    for (int t : g.entities)
+      if (added.count({g.dim, std::abs(t)})) ents.push_back(t);
+    if (!ents.empty()) mesh.addPhysical(g.dim, g.tag, ents, g.name);
+  }
+  for (const auto& [dt, name] : k.entityNames())
+    if (added.count({dt.dim, dt.tag})) mesh.find(dt.dim, dt.tag)->name = name;
+  for (const auto& [key, name] : tables.physicals.entityNames())
+    if (added.count(key)) mesh.find(key.first, key.second)->name = name;
+}
+
 }  // namespace geovm::mesh

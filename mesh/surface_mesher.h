@@ -22,6 +22,9 @@ struct SurfaceMeshSettings {
   double sizeMin = 0.0, sizeMax = 1e22;
   bool extendFromBoundary = true;  // Mesh.MeshSizeExtendFromBoundary
   int smoothing = 1;               // Mesh.Smoothing
+  // Mesh.MeshSizeFromCurvature (elements per 2 pi radians of the surface's largest
+  // curvature; 0: off). Read by the kernel surface mesher (the OpenCASCADE faces).
+  int sizeFromCurvature = 0;
 
   // Size fields: the background field's size at a point of a surface (the surface's tag
   // is for fields restricted to entities; empty: no background field).

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "common/source_loc.h"
@@ -74,7 +75,10 @@ void meshKernelVolumes(const geo::Kernel& k, const geo::MeshAttributes& attrs, M
     vb.volume = tag;
     for (const std::vector<int>& shell : k.volumeShells(tag))
       vb.surfaces.insert(vb.surfaces.end(), shell.begin(), shell.end());
-    vb.embedded = attrs.embeddedIn(3, tag);
+    vb.embedded = k.internalEntities(3, tag);
+    for (const geo::DimTag& e : attrs.embeddedIn(3, tag))
+      if (std::find(vb.embedded.begin(), vb.embedded.end(), e) == vb.embedded.end())
+        vb.embedded.push_back(e);
     vb.pointSize = [&k](int p) { return k.hasEntity(0, p) ? k.pointSize(p) : 0.; };
     const size_t n = meshUnstructuredVolume(vb, mesh, settings, nextNode, nextElement, log);
     log.infof("{}Meshing volume {} (Delaunay): {} elements", progressPrefix(i, volumes.size()), tag,

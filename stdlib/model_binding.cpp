@@ -42,7 +42,10 @@ std::vector<int> allTags(Session& s, int dim) {
 void syncModelEntities(Session& s) {
   s.model.synchronize();
   mesh::syncEntities(s.model, s.mesh);
-  syncOccEntities(s);
+  if (!s.occ.empty()) {
+    s.occ.synchronize();
+    mesh::syncKernelEntities(s.occ, s.model.tables(), s.mesh);
+  }
 }
 
 namespace {

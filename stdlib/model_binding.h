@@ -37,12 +37,9 @@ void syncModelEntities(Session& s);
 // over the commands both kernels have and call the built-in ones without
 // SetFactory("OpenCASCADE").
 std::span<const vm::NativeReg> occNatives();
-// The glue from the OpenCASCADE kernel to the mesh (occ_mesh_adapter.cpp): adds its
-// entities (and their physical groups) to the session's mesh after mesh::syncEntities.
-void syncOccEntities(Session& s);
-// Throws the clear "not implemented yet" error for what cannot be meshed yet with
-// OpenCASCADE entities (surfaces and volumes, or both kernels at once), up to `dim`.
-void checkOccMeshable(const Session& s, int dim);
+// Throws the clear "not implemented yet" error for a model with entities of both
+// kernels (occ_mesh_adapter.cpp).
+void checkOccMeshable(const Session& s);
 // Merge "x.step|stp|iges|igs|brep" (occ_natives.cpp).
 void registerOccReaders(Session& s);
 

@@ -364,8 +364,8 @@ Value Extrude(vm::VM& vm, Args a) {
   BUILTIN_UNLESS_OCC("geo.Extrude");
   std::vector<DimTag> ents = blockEntities(s, c, 0, "Extrude");
   geo::occ::OccSettings os = occSettings(s);
-  // Layers/Recombine only shape the mesh, and meshing OCC entities stops with a clear
-  // error (checkOccMeshable); the swept entities are the same with or without them.
+  // Layers/Recombine only shape the mesh (the swept entities are the same with or
+  // without them); OCC extrusions are meshed unstructured (layers not applied yet).
   if (const ClausePart* w = c.clause("Using Wire")) {
     std::vector<int> t = w->args.ints("Extrude");
     if (t.size() != 1) throw ScriptError("Extrude: Using Wire needs one wire");

@@ -78,8 +78,8 @@ void Session::mergeDataFile(const std::string& path) {
 void Session::meshTo(int dim) {
   mesh::MeshModelSettings settings = meshModelSettings(*this);
   if (!occ.empty()) {  // the OpenCASCADE kernel's entities join the built-in ones
-    if (dim >= 1) checkOccMeshable(*this, dim);
-    settings.syncOtherEntities = [this] { syncOccEntities(*this); };
+    if (dim >= 1) checkOccMeshable(*this);
+    occ.synchronize();  // its unbound sub-shapes get tags, as Gmsh's synchronisation
     settings.otherKernel = &occ;
   }
   mesh::meshModel(model, mesh, settings, dim, meshedDim, log);

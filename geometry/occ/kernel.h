@@ -178,6 +178,9 @@ class Kernel final : public geo::Kernel {
   std::pair<int, int> curveEndPoints(int signedCurve) const override;
   std::vector<std::vector<int>> surfaceWires(int surface) const override;
   std::vector<std::vector<int>> volumeShells(int volume) const override;
+  // INTERNAL-oriented sub-shapes (Gmsh's embedded entities of OCC faces and solids).
+  std::vector<DimTag> internalEntities(int dim, int tag) const override;
+  std::vector<std::pair<DimTag, std::string>> entityNames() const override { return names(); }
   CurveForm curveForm(int curve) const override;
   ParamRange curveRange(int curve) const override;
   // From the edge's curve on the face (its p-curve): a seam's two images are the edge's

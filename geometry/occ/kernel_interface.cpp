@@ -18,6 +18,7 @@
 #include <TopoDS_Vertex.hxx>
 #include <TopoDS_Wire.hxx>
 
+#include <algorithm>
 #include <limits>
 
 #include "geometry/occ/internals.h"
@@ -29,6 +30,10 @@ Vec3 vec(const gp_XYZ& p) { return Vec3(p.X(), p.Y(), p.Z()); }
 gp_Pnt pnt(const Vec3& p) { return gp_Pnt(p.x(), p.y(), p.z()); }
 int orientedTag(int tag, const TopoDS_Shape& s) {
   return s.Orientation() == TopAbs_REVERSED ? -tag : tag;
+}
+// Inside a face or solid without bounding it (Gmsh meshes it as embedded).
+bool internal(const TopoDS_Shape& s) {
+  return s.Orientation() == TopAbs_INTERNAL || s.Orientation() == TopAbs_EXTERNAL;
 }
 
 // An edge's curve; a negative tag runs it backwards over the same range.
@@ -167,9 +172,9 @@ std::vector<std::vector<int>> Kernel::surfaceWires(int surface) const {
     for (const TopoDS_Wire& w : wires) {
       std::vector<int> curves;
       for (BRepTools_WireExplorer e(w, f); e.More(); e.Next())
-        if (impl_->isBound(1, e.Current()))
+        if (impl_->isBound(1, e.Current()) && !internal(e.Current()))
           curves.push_back(orientedTag(impl_->find(1, e.Current()), e.Current()));
-      out.push_back(std::move(curves));
+      if (!curves.empty()) out.push_back(std::move(curves));
     }
     return out;
   });
@@ -188,10 +193,34 @@ std::vector<std::vector<int>> Kernel::volumeShells(int volume) const {
     for (const TopoDS_Shape& sh : shells) {
       std::vector<int> faces;
       for (TopExp_Explorer f(sh, TopAbs_FACE); f.More(); f.Next())
-        if (impl_->isBound(2, f.Current()))
+        if (impl_->isBound(2, f.Current()) && !internal(f.Current()))
           faces.push_back(orientedTag(impl_->find(2, f.Current()), f.Current()));
-      out.push_back(std::move(faces));
+      if (!faces.empty()) out.push_back(std::move(faces));
     }
+    return out;
+  });
+}
+
+// The INTERNAL faces (of a solid), edges and vertices (of a face or solid) not under an
+// internal entity of the dimension above, each once, by dimension then first meeting.
+std::vector<DimTag> Kernel::internalEntities(int dim, int tag) const {
+  if (dim != 2 && dim != 3) return {};
+  const TopoDS_Shape& host = impl_->get(dim, std::abs(tag), dim == 2 ? "Surface" : "Volume");
+  return guarded(dim == 2 ? "Surface" : "Volume", [&] {
+    std::vector<DimTag> out;
+    auto add = [&](int d, TopAbs_ShapeEnum type, TopAbs_ShapeEnum avoid) {
+      for (TopExp_Explorer e(host, type, avoid); e.More(); e.Next())
+        if (internal(e.Current()) && impl_->isBound(d, e.Current())) {
+          const DimTag dt{d, impl_->find(d, e.Current())};
+          if (std::find(out.begin(), out.end(), dt) == out.end()) out.push_back(dt);
+        }
+    };
+    // Sub-shapes of internal faces and edges are those entities' own boundaries.
+    if (dim == 3) add(2, TopAbs_FACE, TopAbs_SHAPE);
+    add(1, TopAbs_EDGE, dim == 3 ? TopAbs_FACE : TopAbs_SHAPE);
+    add(0, TopAbs_VERTEX, TopAbs_EDGE);
+    std::stable_sort(out.begin(), out.end(),
+                     [](const DimTag& a, const DimTag& b) { return a.dim < b.dim; });
     return out;
   });
 }

@@ -252,7 +252,15 @@ std::vector<DimTag> Kernel::copy(const std::vector<DimTag>& ents) {
   std::vector<DimTag> out;
   for (const DimTag& e : ents) {
     const TopoDS_Shape& s = impl_->get(e.dim, std::abs(e.tag), "Duplicata");
-    TopoDS_Shape c = guarded("Duplicata", [&] { return BRepBuilderAPI_Copy(s).Shape(); });
+    BRepBuilderAPI_Copy copier;
+    TopoDS_Shape c = guarded("Duplicata", [&] {
+      copier.Perform(s);
+      return copier.Shape();
+    });
+    // As Gmsh, the copies of points keep their prescribed mesh sizes.
+    for (TopExp_Explorer v(s, TopAbs_VERTEX); v.More(); v.Next())
+      if (impl_->meshSize.IsBound(v.Current()))
+        impl_->meshSize.Bind(copier.ModifiedShape(v.Current()), impl_->meshSize.Find(v.Current()));
     int t = impl_->nextTag(e.dim);
     impl_->bind(c, e.dim, t, true);
     out.push_back({e.dim, t});

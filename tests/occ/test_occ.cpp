@@ -252,9 +252,9 @@ TEST(OccErrors, ClearMessagesNotCrashes) {
   EXPECT_EQ(
       failure("Point(1) = {0,0,0}; Point(2) = {1,0,0}; Point(3) = {2,0,0}; Line(1) = {1,2,3};"),
       "Line: an OpenCASCADE line joins 2 points, not 3 (polylines are not supported, as in Gmsh)");
-  // Meshing OCC surfaces is not there yet: a clear error, not a wrong mesh.
-  std::string m = failure("Box(1) = {0,0,0, 1,1,1}; Mesh 2;");
-  EXPECT_NE(m.find("not implemented yet"), std::string::npos) << m;
+  // Transfinite volumes of OCC solids are not there yet: a clear error, not a wrong mesh.
+  EXPECT_EQ(failure("Box(1) = {0,0,0, 1,1,1}; Transfinite Volume{1}; Mesh 3;"),
+            "Transfinite Volume 1 of the OpenCASCADE kernel is not implemented yet");
 }
 
 // gmsh 4.8.4 prints "p 8 q 9" for this script.

@@ -180,5 +180,63 @@ TEST(OccSurfaceMesh, FaceWithHole) {
   expectCount(m.triangles, 460, "triangles");
 }
 
+// Elements of one type on one entity.
+size_t count(const Meshed& m, int dim, int tag, int type) {
+  const mesh::MeshEntity* e = m.s.mesh.find(dim, tag);
+  if (!e) return 0;
+  size_t n = 0;
+  for (const mesh::ElementBlock& b : e->blocks)
+    if (b.type == type) n += b.size();
+  return n;
+}
+
+TEST(OccSurfaceMesh, TransfiniteRectangle) {
+  Meshed m(
+      "Rectangle(1) = {0,0,0, 2,1};\nTransfinite Curve{1,3} = 11;\n"
+      "Transfinite Curve{2,4} = 6;\nTransfinite Surface{1};\n",
+      2);
+  m.measure();
+  // gmsh 4.8.4 -2: 66 nodes, 100 triangles, area 2.
+  EXPECT_EQ(m.s.mesh.numNodes(), 66u);
+  EXPECT_EQ(m.triangles, 100u);
+  expectClose(m.area, 2., 1e-12, "area");
+}
+
+TEST(OccSurfaceMesh, TransfiniteRecombinedCylinderSide) {
+  Meshed m(
+      "Cylinder(1) = {0,0,0, 0,0,1, 1, Pi/2};\nTransfinite Curve{:} = 7;\n"
+      "Transfinite Surface{1};\nRecombine Surface{1};\n",
+      2);
+  // gmsh 4.8.4 -2: 36 quadrangles (surface 1, the curved side), 280 triangles elsewhere.
+  EXPECT_EQ(count(m, 2, 1, 3), 36u);
+  EXPECT_EQ(count(m, 2, 1, 2), 0u);
+  m.measure();
+  expectCount(m.triangles, 280, "triangles");
+}
+
+TEST(OccSurfaceMesh, SizeFromCurvature) {
+  Meshed m("Sphere(1) = {0,0,0, 1};\nMesh.MeshSizeFromCurvature = 12;\nMesh.MeshSizeMax = 1;\n", 2);
+  m.measure();
+  // gmsh 4.8.4 -2: 320 triangles, area 12.323940939.
+  expectCount(m.triangles, 320, "triangles");
+  expectClose(m.area, 12.323940939, 1e-2, "area");
+}
+
+TEST(OccVolumeMesh, InternalFaceIsEmbedded) {
+  Meshed m(
+      "Box(1) = {0,0,0, 1,1,1};\nRectangle(7) = {0.25,0.25,0.5, 0.5,0.5};\n"
+      "BooleanFragments{ Volume{1}; Delete; }{ Surface{7}; Delete; }\n"
+      "MeshSize{ PointsOf{ Surface{7}; } } = 0.05;\nMesh.MeshSizeMax = 0.2;\n",
+      3);
+  m.measure();
+  // gmsh 4.8.4 -3: 7 surfaces, 788 triangles (248 on the internal face 7), 3518
+  // tetrahedra, volume 1.
+  EXPECT_EQ(m.s.occ.tags(2).size(), 7u);
+  expectCount(count(m, 2, 7, 2), 248, "triangles of surface 7");
+  expectCount(m.triangles, 788, "triangles");
+  expectCount(m.tetrahedra, 3518, "tetrahedra");
+  expectClose(m.volume, 1., 1e-9, "volume");
+}
+
 }  // namespace
 }  // namespace geovm::stdlib
