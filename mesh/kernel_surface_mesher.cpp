@@ -105,6 +105,7 @@ class KernelDomain {
   void addEmbedded(const std::vector<geo::DimTag>& embedded, const geo::SurfaceShape& shape);
   double distance(int a, int b) const { return nodeDistance(nodes_, tags[a], tags[b]); }
   std::vector<WireNode> wireNodes(const std::vector<int>& wire) const;
+  void setPointSizes();
 
  private:
   int pointOf(const WireNode& n);
@@ -222,7 +223,11 @@ void KernelDomain::addWires() {
   tolerance_ = 1e-5 * std::max(std::hypot(hi[0] - lo[0], hi[1] - lo[1]), 1e-300);
   const double spacing = count ? sum / count : 0.;
   for (std::vector<WireNode>& w : wires) addLoop(std::move(w), spacing);
-  // Each input point gets its node's size: the points along a pole too.
+}
+
+// Each input point gets its node's size, the mean length of its boundary and embedded
+// segments: the points along a pole too.
+void KernelDomain::setPointSizes() {
   in.pointSize.assign(tags.size(), 0.);
   for (size_t p = 0; p < tags.size(); ++p)
     if (auto it = lengths_.find(tags[p]); it != lengths_.end() && it->second.second > 0)
@@ -248,6 +253,8 @@ void KernelDomain::addEmbedded(const std::vector<geo::DimTag>& embedded,
         const int a = project(b.nodes[2 * i]), c = project(b.nodes[2 * i + 1]);
         in.embeddedSegments.push_back(a);
         in.embeddedSegments.push_back(c);
+        const double l = distance(a, c);
+        for (Tag t : {tags[a], tags[c]}) lengths_[t].first += l, ++lengths_[t].second;
       }
     }
   }
@@ -341,7 +348,7 @@ size_t meshKernelSurface(const geo::Kernel& k, const geo::MeshAttributes& attrs,
   for (const geo::DimTag& e : attrs.embeddedIn(2, tag))
     if (std::find(embedded.begin(), embedded.end(), e) == embedded.end()) embedded.push_back(e);
   dom.addEmbedded(embedded, *shape);
-  dom.in.pointSize.resize(dom.tags.size(), 0.);  // embedded points: their segments' mean
+  dom.setPointSizes();
   const geo::SurfaceAttributes& a = attrs.surface(tag);
   const bool plane = shape->planar();
   Tri2DOptions opt = surfaceKernelOptions(settings, requestedAlgorithm(a, settings), plane,

@@ -63,10 +63,23 @@ const char* opName(BooleanOp op) {
 
 // Runs the OCCT boolean `algo` on the arguments and tools; returns its result and
 // records the inputs' histories.
+// As Gmsh, the images of the inputs' points keep their prescribed mesh sizes.
+template <class Algo>
+void keepMeshSizes(Algo& algo, const TopTools_ListOfShape& shapes, Kernel::Impl& m) {
+  for (TopTools_ListIteratorOfListOfShape it(shapes); it.More(); it.Next())
+    for (TopExp_Explorer v(it.Value(), TopAbs_VERTEX); v.More(); v.Next())
+      if (m.meshSize.IsBound(v.Current())) {
+        const double lc = m.meshSize.Find(v.Current());
+        for (TopTools_ListIteratorOfListOfShape im(algo.Modified(v.Current())); im.More();
+             im.Next())
+          m.meshSize.Bind(im.Value(), lc);
+      }
+}
+
 template <class Algo>
 TopoDS_Shape runBoolean(Algo& algo, const TopTools_ListOfShape& objects,
                         const TopTools_ListOfShape* tools, const OccSettings& s,
-                        std::vector<History>& h, const char* what) {
+                        std::vector<History>& h, const char* what, Kernel::Impl& m) {
   algo.SetRunParallel(s.parallel);
   algo.SetArguments(objects);
   if constexpr (!std::is_same_v<Algo, BRepAlgoAPI_BuilderAlgo>) algo.SetTools(*tools);
@@ -76,6 +89,8 @@ TopoDS_Shape runBoolean(Algo& algo, const TopTools_ListOfShape& objects,
     throw ScriptError(fmt::format("{}: the OpenCASCADE boolean operation failed", what));
   record(algo, objects, h);
   if (tools) record(algo, *tools, h);
+  keepMeshSizes(algo, objects, m);
+  if (tools) keepMeshSizes(algo, *tools, m);
   return algo.Shape();
 }
 
@@ -101,7 +116,7 @@ std::vector<DimTag> Kernel::booleanOp(BooleanOp op, int tag, const std::vector<D
     switch (op) {
       case BooleanOp::Union: {
         BRepAlgoAPI_Fuse a;
-        TopoDS_Shape r = runBoolean(a, objShapes, &toolShapes, s, h, what);
+        TopoDS_Shape r = runBoolean(a, objShapes, &toolShapes, s, h, what, m);
         if (s.unionUnify) {
           // Merge faces and edges lying on the same geometry (no internal seams).
           ShapeUpgrade_UnifySameDomain unify(r);
@@ -112,18 +127,18 @@ std::vector<DimTag> Kernel::booleanOp(BooleanOp op, int tag, const std::vector<D
       }
       case BooleanOp::Intersection: {
         BRepAlgoAPI_Common a;
-        return runBoolean(a, objShapes, &toolShapes, s, h, what);
+        return runBoolean(a, objShapes, &toolShapes, s, h, what, m);
       }
       case BooleanOp::Difference: {
         BRepAlgoAPI_Cut a;
-        return runBoolean(a, objShapes, &toolShapes, s, h, what);
+        return runBoolean(a, objShapes, &toolShapes, s, h, what, m);
       }
       default: {
         BRepAlgoAPI_BuilderAlgo a;
         TopTools_ListOfShape all = objShapes;
         TopTools_ListOfShape t2 = toolShapes;
         all.Append(t2);
-        return runBoolean(a, all, nullptr, s, h, what);
+        return runBoolean(a, all, nullptr, s, h, what, m);
       }
     }
   });
