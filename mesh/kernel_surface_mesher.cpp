@@ -362,6 +362,9 @@ size_t meshKernelSurface(const geo::Kernel& k, const geo::MeshAttributes& attrs,
   const int perTurn = plane ? 0 : settings.sizeFromCurvature;
   const double hu = 1e-5 * std::max(s.rangeU().max - s.rangeU().min, 1e-12),
                hv = 1e-5 * std::max(s.rangeV().max - s.rangeV().min, 1e-12);
+  // As Gmsh, Mesh.MeshSizeMin bounds the size field (here the field and the curvature),
+  // not the sizes the boundary mesh gives (a transfinite curve's spacing stays).
+  opt.minSize = 0.;
   if (settings.field || perTurn > 0)
     opt.size = [&, perTurn, hu, hv](double x, double y) {
       const double u = x / scale.su, v = y / scale.sv;
@@ -375,7 +378,7 @@ size_t meshKernelSurface(const geo::Kernel& k, const geo::MeshAttributes& attrs,
           const double c = 2 * M_PI / (perTurn * k);
           h = h > 0 ? std::min(h, c) : c;
         }
-      return h;
+      return h > 0 ? std::max(h, settings.sizeMin) : h;
     };
   opt.inputDistance = [&dom](int i, int j) { return dom.distance(i, j); };
   if (!plane)

@@ -45,6 +45,7 @@ void syncModelEntities(Session& s) {
   if (!s.occ.empty()) {
     s.occ.synchronize();
     mesh::syncKernelEntities(s.occ, s.model.tables(), s.mesh);
+    setOccBoundaryLists(s);
   }
 }
 

@@ -40,6 +40,9 @@ std::span<const vm::NativeReg> occNatives();
 // Throws the clear "not implemented yet" error for a model with entities of both
 // kernels (occ_mesh_adapter.cpp).
 void checkOccMeshable(const Session& s);
+// The OpenCASCADE entities' bounding entity lists in the mesh as Gmsh's model has them
+// (after mesh::syncKernelEntities).
+void setOccBoundaryLists(Session& s);
 // Merge "x.step|stp|iges|igs|brep" (occ_natives.cpp).
 void registerOccReaders(Session& s);
 

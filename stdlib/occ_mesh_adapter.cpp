@@ -1,7 +1,11 @@
 // What stops meshing a model with OpenCASCADE entities before it starts: both kernels'
 // entities at once. Otherwise the OpenCASCADE kernel's entities join the mesh through
 // geo::Kernel in the pipeline itself (mesh::syncKernelEntities, then the kernel curve,
-// surface and volume meshers of mesh/), as the built-in model's do.
+// surface and volume meshers of mesh/), as the built-in model's do; only the bounding
+// entity lists the mesh files carry ($Entities) are set here afterwards, in the order
+// and with the signs of Gmsh's model (the kernel's boundary(), Gmsh's rules: a closed
+// curve's loop is positive, signs from connectivity), which the wires' orientations
+// that the meshers read do not give.
 #include <fmt/format.h>
 
 #include "stdlib/model_binding.h"
@@ -12,6 +16,17 @@ void checkOccMeshable(const Session& s) {
   if (s.occ.empty()) return;
   if (!s.model.curves().empty() || !s.model.points().empty())
     throw ScriptError("meshing a model with entities of both kernels is not implemented yet");
+}
+
+void setOccBoundaryLists(Session& s) {
+  if (s.occ.empty()) return;
+  for (const geo::occ::OccEntity& e : s.occ.entities()) {
+    if (e.dim == 0 || s.model.hasEntity(e.dim, e.tag)) continue;  // a built-in kernel tag
+    mesh::MeshEntity* m = s.mesh.find(e.dim, e.tag);
+    if (!m || m->discrete) continue;
+    m->boundary = e.boundary;
+    if (e.dim == 1 && m->boundary.size() == 2) m->boundary[1] = -m->boundary[1];  // begin, -end
+  }
 }
 
 }  // namespace geovm::stdlib

@@ -83,6 +83,7 @@ void Session::meshTo(int dim) {
     settings.otherKernel = &occ;
   }
   mesh::meshModel(model, mesh, settings, dim, meshedDim, log);
+  setOccBoundaryLists(*this);
   log.infof("{} nodes {} elements", mesh.numNodes(), mesh.numElements());
   publishMeshCounts(*this);
 }

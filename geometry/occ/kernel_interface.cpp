@@ -174,6 +174,12 @@ std::vector<std::vector<int>> Kernel::surfaceWires(int surface) const {
       for (BRepTools_WireExplorer e(w, f); e.More(); e.Next())
         if (impl_->isBound(1, e.Current()) && !internal(e.Current()))
           curves.push_back(orientedTag(impl_->find(1, e.Current()), e.Current()));
+      // A wire the explorer cannot walk (edges not connected as it expects, as in some
+      // imported faces): its edges in their stored order.
+      if (curves.empty())
+        for (TopExp_Explorer e(w, TopAbs_EDGE); e.More(); e.Next())
+          if (impl_->isBound(1, e.Current()) && !internal(e.Current()))
+            curves.push_back(orientedTag(impl_->find(1, e.Current()), e.Current()));
       if (!curves.empty()) out.push_back(std::move(curves));
     }
     return out;

@@ -238,5 +238,31 @@ TEST(OccVolumeMesh, InternalFaceIsEmbedded) {
   expectClose(m.volume, 1., 1e-9, "volume");
 }
 
+// Line elements of the whole 1D mesh.
+size_t lines(const Meshed& m) {
+  size_t n = 0;
+  for (const mesh::MeshEntity& e : m.s.mesh.entities())
+    if (e.dim == 1) n += e.numElements();
+  return n;
+}
+
+TEST(OccMeshSizes, KeptThroughBooleansAndCopies) {
+  // gmsh 4.8.4 -1: 200 lines (two boxes glued by fragments: the points of the shared
+  // face are new shapes that keep their sizes).
+  Meshed glued(
+      "Box(1) = {0,0,0, 1,1,1};\nBox(2) = {1,0,0, 1,1,1};\n"
+      "MeshSize{ PointsOf{ Volume{1,2}; } } = 0.1;\n"
+      "BooleanFragments{ Volume{1,2}; Delete; }{}\n",
+      1);
+  EXPECT_EQ(lines(glued), 200u);
+  // gmsh 4.8.4 -1: 10 lines on each of curves 1, 2, 3 (the copies keep the sizes).
+  Meshed copied(
+      "Point(1) = {0,0,0,0.1}; Point(2) = {1,0,0,0.1}; Line(1) = {1,2};\n"
+      "Translate{0,1,0}{ Duplicata{ Curve{1}; } }\n"
+      "Rotate{{0,0,1},{0,0,0},0.3}{ Duplicata{ Curve{1}; } }\n",
+      1);
+  for (int c = 1; c <= 3; ++c) EXPECT_EQ(count(copied, 1, c, 1), 10u) << "curve " << c;
+}
+
 }  // namespace
 }  // namespace geovm::stdlib
