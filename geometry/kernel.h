@@ -104,9 +104,20 @@ class Kernel {
   virtual std::vector<std::vector<int>> surfaceWires(int surface) const = 0;
   // A volume's boundary as closed shells of signed surfaces, outer shell first.
   virtual std::vector<std::vector<int>> volumeShells(int volume) const = 0;
+  // Entities inside a surface or volume that are part of it without bounding it (an
+  // OpenCASCADE face's internal edges and vertices, a solid's internal faces, ...), to
+  // be meshed as embedded ones; ascending dimension. None by default.
+  virtual std::vector<DimTag> internalEntities(int dim, int tag) const {
+    return (void)dim, (void)tag, std::vector<DimTag>{};
+  }
+  // Names the kernel gives entities (STEP labels), in the order it made them.
+  virtual std::vector<std::pair<DimTag, std::string>> entityNames() const { return {}; }
 
   // ---- geometry -----------------------------------------------------------------
   virtual CurveForm curveForm(int curve) const = 0;
+  // The parameter range of a curve, a degenerated one included (its image on a surface
+  // is a segment of the parameter plane: curveParamOnSurface).
+  virtual ParamRange curveRange(int curve) const { return curveShape(curve)->range(); }
   virtual std::unique_ptr<CurveShape> curveShape(int signedCurve) const = 0;
   virtual std::unique_ptr<SurfaceShape> surfaceShape(int surface) const = 0;
   // Axis-aligned box enclosing the entity (a kernel may sample: Gmsh's built-in

@@ -122,13 +122,17 @@ void Pipeline::meshCurvesStep() {
 void Pipeline::meshSurfacesStep() {
   SurfaceMeshSettings ss = s.surfaces;
   ss.field = entitySizeField(2, ss.extendFromBoundary);
+  ss.sizeFromCurvature = s.curves.sizeFromCurvature;
   // 2D boundary layers: a tag naming no field is ignored, as Gmsh.
   for (int t : s.boundaryLayerFields)
     if (hasField(t))
       ss.boundaryLayers.push_back(readBoundaryLayer(*s.fields, t, s.boundaryLayerFanElements));
   log.info("Meshing 2D...");
   const Stopwatch clock;
-  meshSurfaces(model, mesh, ss, log);
+  if (s.otherKernel)
+    meshKernelSurfaces(*s.otherKernel, model.attributes(), mesh, ss, log);
+  else
+    meshSurfaces(model, mesh, ss, log);
   // Boundary layers: as Gmsh, their points stay where meshing placed them.
   for (const auto& [tag, x] : movedBoundaryLayerPoints(model, mesh)) model.setPointPosition(tag, x);
   log.infof("Done meshing 2D ({})", clock.note());
@@ -139,7 +143,10 @@ void Pipeline::meshVolumesStep() {
   const Stopwatch clock;
   VolumeMeshSettings vs = s.volumes;
   vs.field = entitySizeField(3, vs.extendFromBoundary);  // as in 2D
-  meshVolumes(model, mesh, vs, log);
+  if (s.otherKernel)
+    meshKernelVolumes(*s.otherKernel, model.attributes(), mesh, vs, log);
+  else
+    meshVolumes(model, mesh, vs, log);
   log.infof("Done meshing 3D ({})", clock.note());
 }
 
@@ -161,7 +168,7 @@ void meshModel(geo::Model& model, Mesh& mesh, const MeshModelSettings& settings,
   p.checkImplemented(dim);
   model.synchronize();  // as Gmsh before meshing
   syncEntities(model, mesh);
-  if (settings.syncOtherEntities) settings.syncOtherEntities();
+  if (settings.otherKernel) syncKernelEntities(*settings.otherKernel, model.tables(), mesh);
   meshedDim = 0;
   if (dim >= 1) p.meshCurvesStep(), meshedDim = 1;
   if (dim >= 2) p.meshSurfacesStep(), meshedDim = 2;

@@ -22,6 +22,9 @@ struct SurfaceMeshSettings {
   double sizeMin = 0.0, sizeMax = 1e22;
   bool extendFromBoundary = true;  // Mesh.MeshSizeExtendFromBoundary
   int smoothing = 1;               // Mesh.Smoothing
+  // Mesh.MeshSizeFromCurvature (elements per 2 pi radians of the surface's largest
+  // curvature; 0: off). Read by the kernel surface mesher (the OpenCASCADE faces).
+  int sizeFromCurvature = 0;
 
   // Size fields: the background field's size at a point of a surface (the surface's tag
   // is for fields restricted to entities; empty: no background field).
@@ -50,5 +53,16 @@ struct SurfaceMeshSettings {
 // (meshCurves). Throws ScriptError for a surface it cannot mesh.
 void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings& settings,
                   Log& log);
+
+// Meshes every surface of kernel k (the OpenCASCADE one) read through geo::Kernel, with
+// the attributes `attrs` holds for them, in their parameter space; node and element tags
+// continue the mesh's (mesh/kernel_surface_mesher.cpp).
+void meshKernelSurfaces(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
+                        const SurfaceMeshSettings& settings, Log& log);
+// One surface of kernel k; `nodes` indexes the points' and curves' nodes. Returns the
+// number of triangles made.
+size_t meshKernelSurface(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
+                         const NodeIndex& nodes, int tag, const SurfaceMeshSettings& settings,
+                         Tag& nextNode, Tag& nextElement);
 
 }  // namespace geovm::mesh

@@ -9,6 +9,7 @@
 #include <BRepTools_WireExplorer.hxx>
 #include <Extrema_ExtPC.hxx>
 #include <Extrema_ExtPS.hxx>
+#include <Geom2d_Curve.hxx>
 #include <TopExp.hxx>
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
@@ -17,6 +18,7 @@
 #include <TopoDS_Vertex.hxx>
 #include <TopoDS_Wire.hxx>
 
+#include <algorithm>
 #include <limits>
 
 #include "geometry/occ/internals.h"
@@ -28,6 +30,10 @@ Vec3 vec(const gp_XYZ& p) { return Vec3(p.X(), p.Y(), p.Z()); }
 gp_Pnt pnt(const Vec3& p) { return gp_Pnt(p.x(), p.y(), p.z()); }
 int orientedTag(int tag, const TopoDS_Shape& s) {
   return s.Orientation() == TopAbs_REVERSED ? -tag : tag;
+}
+// Inside a face or solid without bounding it (Gmsh meshes it as embedded).
+bool internal(const TopoDS_Shape& s) {
+  return s.Orientation() == TopAbs_INTERNAL || s.Orientation() == TopAbs_EXTERNAL;
 }
 
 // An edge's curve; a negative tag runs it backwards over the same range.
@@ -78,10 +84,11 @@ class EdgeShape final : public CurveShape {
   bool closed_ = false;
 };
 
-// A face's surface over the bounds of its parameter space.
+// A face's surface over the bounds of its parameter space; its normal is the face's
+// (du x dv, reversed for a face of reversed orientation, as Gmsh's).
 class FaceShape final : public SurfaceShape {
  public:
-  explicit FaceShape(const TopoDS_Face& f) : s_(f) {
+  explicit FaceShape(const TopoDS_Face& f) : s_(f), reversed_(f.Orientation() == TopAbs_REVERSED) {
     u_ = {s_.FirstUParameter(), s_.LastUParameter()};
     v_ = {s_.FirstVParameter(), s_.LastVParameter()};
   }
@@ -107,7 +114,7 @@ class FaceShape final : public SurfaceShape {
   Vec3 normal(double u, double v) const override {
     Vec3 a, b;
     tangents(u, v, a, b);
-    const Vec3 n = a.cross(b);
+    const Vec3 n = reversed_ ? b.cross(a) : a.cross(b);
     return n.norm() > 0 ? Vec3(n.normalized()) : n;
   }
   Eigen::Vector2d project(const Vec3& p) const override {
@@ -130,6 +137,7 @@ class FaceShape final : public SurfaceShape {
 
  private:
   BRepAdaptor_Surface s_;
+  bool reversed_;
   ParamRange u_, v_;
 };
 
@@ -164,9 +172,15 @@ std::vector<std::vector<int>> Kernel::surfaceWires(int surface) const {
     for (const TopoDS_Wire& w : wires) {
       std::vector<int> curves;
       for (BRepTools_WireExplorer e(w, f); e.More(); e.Next())
-        if (impl_->isBound(1, e.Current()))
+        if (impl_->isBound(1, e.Current()) && !internal(e.Current()))
           curves.push_back(orientedTag(impl_->find(1, e.Current()), e.Current()));
-      out.push_back(std::move(curves));
+      // A wire the explorer cannot walk (edges not connected as it expects, as in some
+      // imported faces): its edges in their stored order.
+      if (curves.empty())
+        for (TopExp_Explorer e(w, TopAbs_EDGE); e.More(); e.Next())
+          if (impl_->isBound(1, e.Current()) && !internal(e.Current()))
+            curves.push_back(orientedTag(impl_->find(1, e.Current()), e.Current()));
+      if (!curves.empty()) out.push_back(std::move(curves));
     }
     return out;
   });
@@ -185,10 +199,34 @@ std::vector<std::vector<int>> Kernel::volumeShells(int volume) const {
     for (const TopoDS_Shape& sh : shells) {
       std::vector<int> faces;
       for (TopExp_Explorer f(sh, TopAbs_FACE); f.More(); f.Next())
-        if (impl_->isBound(2, f.Current()))
+        if (impl_->isBound(2, f.Current()) && !internal(f.Current()))
           faces.push_back(orientedTag(impl_->find(2, f.Current()), f.Current()));
-      out.push_back(std::move(faces));
+      if (!faces.empty()) out.push_back(std::move(faces));
     }
+    return out;
+  });
+}
+
+// The INTERNAL faces (of a solid), edges and vertices (of a face or solid) not under an
+// internal entity of the dimension above, each once, by dimension then first meeting.
+std::vector<DimTag> Kernel::internalEntities(int dim, int tag) const {
+  if (dim != 2 && dim != 3) return {};
+  const TopoDS_Shape& host = impl_->get(dim, std::abs(tag), dim == 2 ? "Surface" : "Volume");
+  return guarded(dim == 2 ? "Surface" : "Volume", [&] {
+    std::vector<DimTag> out;
+    auto add = [&](int d, TopAbs_ShapeEnum type, TopAbs_ShapeEnum avoid) {
+      for (TopExp_Explorer e(host, type, avoid); e.More(); e.Next())
+        if (internal(e.Current()) && impl_->isBound(d, e.Current())) {
+          const DimTag dt{d, impl_->find(d, e.Current())};
+          if (std::find(out.begin(), out.end(), dt) == out.end()) out.push_back(dt);
+        }
+    };
+    // Sub-shapes of internal faces and edges are those entities' own boundaries.
+    if (dim == 3) add(2, TopAbs_FACE, TopAbs_SHAPE);
+    add(1, TopAbs_EDGE, dim == 3 ? TopAbs_FACE : TopAbs_SHAPE);
+    add(0, TopAbs_VERTEX, TopAbs_EDGE);
+    std::stable_sort(out.begin(), out.end(),
+                     [](const DimTag& a, const DimTag& b) { return a.dim < b.dim; });
     return out;
   });
 }
@@ -201,6 +239,32 @@ CurveForm Kernel::curveForm(int curve) const {
     return t == GeomAbs_Line                               ? CurveForm::Line
            : (t == GeomAbs_Circle || t == GeomAbs_Ellipse) ? CurveForm::Conic
                                                            : CurveForm::Other;
+  });
+}
+
+ParamRange Kernel::curveRange(int curve) const {
+  const TopoDS_Edge& e = TopoDS::Edge(impl_->get(1, std::abs(curve), "Curve"));
+  double a = 0., b = 1.;
+  BRep_Tool::Range(e, a, b);
+  return {a, b};
+}
+
+Eigen::Vector2d Kernel::curveParamOnSurface(int surface, int signedCurve, double t,
+                                            int side) const {
+  const TopoDS_Face& f = TopoDS::Face(impl_->get(2, std::abs(surface), "Surface"));
+  const TopoDS_Edge& e = TopoDS::Edge(impl_->get(1, std::abs(signedCurve), "Curve"));
+  return guarded("Surface", [&] {
+    const bool forward = (signedCurve > 0) != (side == 1);
+    const TopoDS_Edge oe = TopoDS::Edge(e.Oriented(forward ? TopAbs_FORWARD : TopAbs_REVERSED));
+    double a = 0., b = 1.;
+    const Handle(Geom2d_Curve) pc = BRep_Tool::CurveOnSurface(oe, f, a, b);
+    if (pc.IsNull()) {  // no p-curve: project the point
+      return surfaceShape(surface)->project(curveShape(signedCurve)->point(t));
+    }
+    double ea = 0., eb = 1.;
+    BRep_Tool::Range(e, ea, eb);
+    const gp_Pnt2d p = pc->Value(signedCurve < 0 ? ea + eb - t : t);
+    return Eigen::Vector2d(p.X(), p.Y());
   });
 }
 

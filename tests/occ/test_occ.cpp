@@ -175,8 +175,6 @@ TEST(OccMesh, CurvesMeshedAsGmsh) {
   const mesh::MeshEntity* c = t.s.mesh.find(1, 1);
   ASSERT_NE(c, nullptr);
   EXPECT_GT(c->numElements(), 1u);
-  // Surfaces are not meshed yet: a clear error.
-  EXPECT_THROW(t.s.meshTo(2), ScriptError);
 }
 
 // The kernel read through geo::Kernel (the interface the meshers and the
@@ -254,9 +252,9 @@ TEST(OccErrors, ClearMessagesNotCrashes) {
   EXPECT_EQ(
       failure("Point(1) = {0,0,0}; Point(2) = {1,0,0}; Point(3) = {2,0,0}; Line(1) = {1,2,3};"),
       "Line: an OpenCASCADE line joins 2 points, not 3 (polylines are not supported, as in Gmsh)");
-  // Meshing OCC surfaces is not there yet: a clear error, not a wrong mesh.
-  std::string m = failure("Box(1) = {0,0,0, 1,1,1}; Mesh 2;");
-  EXPECT_NE(m.find("not implemented yet"), std::string::npos) << m;
+  // Transfinite volumes of OCC solids are not there yet: a clear error, not a wrong mesh.
+  EXPECT_EQ(failure("Box(1) = {0,0,0, 1,1,1}; Transfinite Volume{1}; Mesh 3;"),
+            "Transfinite Volume 1 of the OpenCASCADE kernel is not implemented yet");
 }
 
 // gmsh 4.8.4 prints "p 8 q 9" for this script.
