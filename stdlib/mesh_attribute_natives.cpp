@@ -199,6 +199,10 @@ Value periodic(vm::VM& vm, Args a, int dim, const char* what) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
   if (!c.rhs.present) throw ScriptError(fmt::format("{} needs '= {{master tags}}'", what));
+  if (dim == 2 && attributeKernel(s).kernelName() == "OpenCASCADE")
+    s.log.warning(vm.currentLoc(),
+                  "Periodic Surface on OpenCASCADE faces is not applied yet: the faces are "
+                  "meshed independently");
   if (c.tags.present) {
     // Periodic Surface s {curves} = m {master curves}: the surfaces and their curves.
     if (const ClausePart* b = c.clause("Boundary"))

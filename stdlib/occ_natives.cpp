@@ -365,7 +365,19 @@ Value Extrude(vm::VM& vm, Args a) {
   std::vector<DimTag> ents = blockEntities(s, c, 0, "Extrude");
   geo::occ::OccSettings os = occSettings(s);
   // Layers/Recombine only shape the mesh (the swept entities are the same with or
-  // without them); OCC extrusions are meshed unstructured (layers not applied yet).
+  // without them); OCC extrusions are meshed unstructured, which the user is told.
+  auto meshItem = [&]() -> const char* {
+    for (const ItemBlock& b : c.blocks)
+      for (const Item& it : b)
+        if (it.kind == "Layers" || it.kind == "Recombine")
+          return it.kind == "Layers" ? "Layers" : "Recombine";
+    return nullptr;
+  };
+  if (const char* k = meshItem())
+    s.log.warning(vm.currentLoc(), fmt::format("Extrude: {} of OpenCASCADE extrusions are not "
+                                               "applied yet: the extruded entities are meshed "
+                                               "unstructured",
+                                               k));
   if (const ClausePart* w = c.clause("Using Wire")) {
     std::vector<int> t = w->args.ints("Extrude");
     if (t.size() != 1) throw ScriptError("Extrude: Using Wire needs one wire");
