@@ -245,6 +245,7 @@ const Keyword kKeywords[] = {
     {"Translate", TK_VALUECMD, "Translate"},
     {"UndefineConstant", TK_UNDEFINECONSTANT, "UndefineConstant"},
     {"Unique", TK_FUNC, "Unique"},
+    {"UnpartitionMesh", TK_SIMPLECMD, "UnpartitionMesh"},
     {"UnsplitWindow", TK_SIMPLECMD, "UnsplitWindow"},
     {"UpperCase", TK_FUNC, "UpperCase"},
     {"Using", TK_USING, "Using"},

@@ -1,5 +1,5 @@
-// Mesh partitioning from scripts and the command line: `PartitionMesh N;` (Gmsh's
-// GModel::partitionMesh: a partitioned mesh is unpartitioned first) and the session's
+// Mesh partitioning from scripts and the command line: `PartitionMesh N;`, `UnpartitionMesh;`
+// (Gmsh's GModel::partitionMesh: a partitioned mesh is unpartitioned first) and the session's
 // partitionMesh, which -part N runs after batch meshing. The work is in mesh/partition.
 #include <fmt/format.h>
 
@@ -39,9 +39,20 @@ Value PartitionMesh(vm::VM& vm, Args a) {
   return {};
 }
 
+// `UnpartitionMesh;` (beyond Gmsh 4.8.4's grammar, as its API's mesh.unpartition): every
+// element back in its parent entity, the partitioned and ghost entities gone.
+Value UnpartitionMesh(vm::VM& vm, Args) {
+  Session& s = Session::of(vm);
+  mesh::partition::unpartitionMesh(s.mesh);
+  s.options.setNumber("Mesh.NbPartitions", 0);
+  publishMeshCounts(s);
+  return {};
+}
+
 // clang-format off
 const vm::NativeReg kPartitionNatives[] = {
     {"mesh.PartitionMesh", 1, -1, PartitionMesh},
+    {"mesh.UnpartitionMesh", 1, -1, UnpartitionMesh},
 };
 // clang-format on
 

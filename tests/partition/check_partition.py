@@ -279,7 +279,20 @@ def errors(tmp):
     check(not os.path.exists(os.path.join(tmp, "bad.msh")), "empty mesh: nothing written")
 
 
+def unpartition(tmp):
+    """UnpartitionMesh (beyond gmsh 4.8.4's grammar): the file saved after it is the
+    unpartitioned one, byte for byte."""
+    with open(os.path.join(tmp, "u.geo"), "w") as f:
+        f.write(SQUARE + 'Mesh 2; Save "whole.msh"; PartitionMesh 3; UnpartitionMesh; Save "back.msh";\n')
+    run([GEOVM, "u.geo", "-0"], tmp)
+    whole = open(os.path.join(tmp, "whole.msh")).read()
+    back = open(os.path.join(tmp, "back.msh")).read()
+    check("$PartitionedEntities" not in back, "UnpartitionMesh: the file still has $PartitionedEntities")
+    check(back == whole, "UnpartitionMesh: the file differs from the mesh before partitioning")
+
+
 with tempfile.TemporaryDirectory() as tmp:
+    unpartition(tmp)
     case(tmp, "square", 2, 3)
     case(tmp, "box", 3, 4)
     errors(tmp)

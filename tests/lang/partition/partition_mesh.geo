@@ -14,3 +14,11 @@ Printf("after: %g partitions, %g nodes, %g triangles", Mesh.NbPartitions, Mesh.N
 PartitionMesh 2;
 Printf("again: %g partitions, %g triangles", Mesh.NbPartitions, Mesh.NbTriangles);
 // expect: again: 2 partitions, 32 triangles
+// UnpartitionMesh (beyond gmsh 4.8.4's grammar: its API's unpartition) gives the whole
+// mesh back, and it can be partitioned again
+UnpartitionMesh;
+Printf("whole: %g partitions, %g nodes, %g triangles", Mesh.NbPartitions, Mesh.NbNodes, Mesh.NbTriangles);
+// expect: whole: 0 partitions, 25 nodes, 32 triangles
+PartitionMesh 3;
+Printf("parted: %g partitions, %g triangles", Mesh.NbPartitions, Mesh.NbTriangles);
+// expect: parted: 3 partitions, 32 triangles
