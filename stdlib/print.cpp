@@ -172,7 +172,14 @@ r::ViewDrawSettings viewSettings(const Session& s, int i) {
   v.saturate = viewNum(s, i, "View.SaturateValues") != 0;
   v.timeStep = int(viewNum(s, i, "View.TimeStep"));
   v.colorTable = s.views[i].colorTable;
-  if (v.colorTable.empty()) v.colorTable = r::colorMap(int(viewNum(s, i, "View.ColormapNumber")));
+  if (v.colorTable.empty()) {
+    const int map = int(viewNum(s, i, "View.ColormapNumber"));
+    if (map != 0 && map != 2 && map != 9)
+      s.log.warning(fmt::format(
+          "View.ColormapNumber {} is not drawn yet (geovm draws 0, 2 and 9): view {} uses 2", map,
+          i));
+    v.colorTable = r::colorMap(map);
+  }
   v.showScale = viewNum(s, i, "View.ShowScale") != 0;
   v.format = s.options.get(s.options.find("View.Format"), i).str();
   v.light = viewNum(s, i, "View.Light") != 0;
