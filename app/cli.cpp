@@ -259,6 +259,18 @@ const std::vector<Flag>& flags() {
          cl.maxSteps = uint64_t(v);
          return true;
        }},
+      {"-max_memory", 1, "MB",
+       "Memory the run may allocate, in MB; past it, an Out of memory error (beyond Gmsh; "
+       "default: the machine's memory, 0: no limit)",
+       [](CommandLine& cl, const Args& a, std::string& err) {
+         double v;
+         if (!toNumber(a[0], v) || v < 0 || v != std::floor(v) || v > 1e12) {
+           err = fmt::format("-max_memory needs a whole number of megabytes, not '{}'", a[0]);
+           return false;
+         }
+         cl.maxMemoryMB = uint64_t(v);
+         return true;
+       }},
       {"-log", 1, "filename", "Log all messages to filename",
        [](CommandLine& cl, const Args& a, std::string&) { cl.logFile = a[0]; return true; }},
       {"-nopopup", 0, "", "Don't popup dialog windows in scripts (General.NoPopup)",

@@ -49,6 +49,9 @@ struct CommandLine {
   // -sandbox DIR: scripts' files confined to DIR (canonical; as given, for messages).
   std::string sandbox, sandboxShown;
   uint64_t maxSteps = 0;  // -max_steps N: loop iterations and macro calls (0: no limit)
+  // -max_memory MB: the private memory the process may allocate (0: no limit; unset:
+  // the machine's physical memory).
+  std::optional<uint64_t> maxMemoryMB;
 };
 
 // Parses argv. On error, returns false with a message in `error` (the caller

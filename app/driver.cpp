@@ -10,8 +10,10 @@
 #include <cstring>
 
 #include <fstream>
+#include <new>
 
 #include "app/version.h"
+#include "common/memory_limit.h"
 #include "common/paths.h"
 #include "common/stopwatch.h"
 #include "lang/parser.h"
@@ -52,22 +54,39 @@ void applyCommandLine(const CommandLine& cl, stdlib::Session& s) {
 }
 
 // Ctrl-C (SIGINT) or SIGTERM while the scripts run: the first stops the script at its
-// next loop iteration or macro call ("Interrupted", with the location, exit status 1);
-// a second one, or one while a long command runs, ends the process as usual (output
-// files are unnamed until complete and the TetGen child dies with its parent, so
-// nothing is left behind). Signals are the process's, hence this one flag outside the
-// session.
+// next loop iteration or macro call ("Interrupted", with the location, exit status 1).
+// A command that runs long without returning to the VM (meshing, a huge file) does not
+// see the flag: if the script has not stopped one second after the signal, the process
+// says so and ends as the signal ends it (a second signal ends it at once). Nothing is
+// left behind either way: output files are unnamed until complete and the TetGen child
+// dies with its parent. Signals are the process's, hence these flags outside the session.
 volatile std::sig_atomic_t interruptRequested = 0;
+volatile std::sig_atomic_t interruptSignal = 0;
 
-void onInterrupt(int sig) {
-  if (interruptRequested) {
-    std::signal(sig, SIG_DFL);
-    std::raise(sig);
-  }
-  interruptRequested = 1;
+// Ends the process as signal `sig` does by default (status 128 + sig for the shell).
+[[noreturn]] void dieBySignal(int sig) {
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+  _exit(128 + sig);
 }
 
-// Installs onInterrupt for SIGINT and SIGTERM while it lives.
+void onInterrupt(int sig) {
+  if (interruptRequested) dieBySignal(sig);
+  interruptRequested = 1;
+  interruptSignal = sig;
+  alarm(1);
+}
+
+// The grace second is over and the script is still in a command: the message (the
+// only async-signal-safe way: write), then the signal's own ending.
+void onInterruptTimeout(int) {
+  static const char msg[] = "Error   : Interrupted (the running command did not stop within 1 s)\n";
+  ssize_t ignored = write(STDERR_FILENO, msg, sizeof msg - 1);
+  (void)ignored;
+  dieBySignal(interruptSignal ? int(interruptSignal) : SIGTERM);
+}
+
+// Installs onInterrupt for SIGINT and SIGTERM (and the grace timer) while it lives.
 class InterruptScope {
  public:
   explicit InterruptScope(vm::VM& vm) : vm_(vm) {
@@ -76,11 +95,15 @@ class InterruptScope {
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, &oldInt_);
     sigaction(SIGTERM, &sa, &oldTerm_);
+    sa.sa_handler = onInterruptTimeout;
+    sigaction(SIGALRM, &sa, &oldAlarm_);
     vm_.setInterruptFlag(&interruptRequested);
   }
   ~InterruptScope() {
+    alarm(0);  // the script stopped by itself: no forced end
     sigaction(SIGINT, &oldInt_, nullptr);
     sigaction(SIGTERM, &oldTerm_, nullptr);
+    sigaction(SIGALRM, &oldAlarm_, nullptr);
     vm_.setInterruptFlag(nullptr);
   }
   InterruptScope(const InterruptScope&) = delete;
@@ -89,7 +112,7 @@ class InterruptScope {
  private:
   vm::VM& vm_;
   struct sigaction oldInt_ {
-  }, oldTerm_{};
+  }, oldTerm_{}, oldAlarm_{};
 };
 
 // -dump_bytecode: the disassembly of every input file; nothing runs.
@@ -287,6 +310,9 @@ int runDriver(const CommandLine& cl, Log& log) {
     status = runScripts(cl, log);
   } catch (const stdlib::NativeTableError& e) {  // from the session's start-up check
     status = stdlib::reportNativeTableError(e, log);
+  } catch (const std::bad_alloc&) {  // meshing or saving after the scripts
+    log.error(kOutOfMemoryMessage);
+    status = 1;
   }
   log.setResourceNotes(nullptr);
   if (batch) log.infof("Stopped on {} (From start: {})", gmshDate(), clock.note());

@@ -13,6 +13,7 @@
 #include "app/driver.h"
 #include "common/huge_pages.h"
 #include "common/log.h"
+#include "common/memory_limit.h"
 
 namespace {
 
@@ -62,6 +63,12 @@ int main(int argc, char** argv) {
   std::string error;
   if (!geovm::parseCommandLine(argc, argv, cl, error)) {
     log.error(error);
+    return 1;
+  }
+  // A runaway allocation is an "Out of memory" error, not the kernel's OOM killer.
+  const uint64_t budget = cl.maxMemoryMB ? *cl.maxMemoryMB << 20 : geovm::physicalMemoryBytes();
+  if (!geovm::setMemoryLimit(budget, error)) {
+    log.errorf("Cannot set the memory limit (-max_memory): {}", error);
     return 1;
   }
   return geovm::runDriver(cl, log);

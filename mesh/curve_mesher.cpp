@@ -124,6 +124,7 @@ CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve,
   in.size = [&size, &curve](double t, const Point3& p) { return size(curve, t, p); };
   Mesh1DOptions opt = s.curve;
   opt.modelSize = modelSize;
+  in.tag = curveTag;
   return meshCurve(in, opt);
 }
 

@@ -34,7 +34,9 @@ void integrate(const Density& f, Sample from, Sample to, std::vector<Sample>& pt
   mid.t = 0.5 * (from.t + to.t);
   mid.lc = f(mid.t);
   const double v1 = trapezoid(from, to), v2 = trapezoid(from, mid), v3 = trapezoid(mid, to);
-  if ((std::abs(v1 - v2 - v3) < prec && depth > 6) || depth > 25) {
+  // A density that is not a finite number (a curve through huge coordinates) converges
+  // at once: the caller then reports the length, rather than splitting 2^25 times.
+  if ((!(std::abs(v1 - v2 - v3) >= prec) && depth > 6) || depth > 25) {
     mid.p = pts.back().p + v2;
     pts.push_back(mid);
     to.p = pts.back().p + v3;
@@ -200,6 +202,19 @@ double CurveSizeModel::operator()(const CurveEvaluator& c, double t, const Point
   return lc * entityFactor * factor;
 }
 
+// The most nodes one curve's mesh may have: far beyond any real mesh (a curve of 10^8
+// nodes needs gigabytes on its own), so that a size a million times too small, or a
+// size field giving 0, is an error at once instead of the memory running out.
+constexpr double kMaxCurveNodes = 1e8;
+
+void checkNodeCount(const CurveMeshInput& in, double n) {
+  if (!(n <= kMaxCurveNodes))
+    throw ScriptError(
+        fmt::format("Curve {}: the mesh size asks for {:.3g} nodes on it (at most "
+                    "{:g}): check the sizes (Mesh.MeshSizeMin/Max, fields)",
+                    in.tag, n, kMaxCurveNodes));
+}
+
 int minimumSegments(const CurveMeshInput& in, const Mesh1DOptions& opt) {
   int np = 1;
   if (in.kind == CurveKind::Circle) {
@@ -222,6 +237,11 @@ CurveMesh1D meshCurve(const CurveMeshInput& in, const Mesh1DOptions& opt) {
   std::vector<Sample> pts;
   m.length = integrate([&](double t) { return norm(c.firstDerivative(t)); }, t0, t1, pts,
                        opt.lcIntegrationPrecision * opt.modelSize);
+  if (!std::isfinite(m.length))
+    throw ScriptError(
+        fmt::format("Curve {}: its length is not a finite number ({}): check the "
+                    "coordinates of its points",
+                    in.tag, m.length));
   int N = 1, filterMin = 1;
   double a = 0;
   if (m.length == 0.0) {
@@ -229,7 +249,11 @@ CurveMesh1D meshCurve(const CurveMeshInput& in, const Mesh1DOptions& opt) {
   } else if (in.transfinite) {
     const TransfiniteCurve& tf = *in.transfinite;
     int nbpt = tf.numNodes;
-    if (opt.flexibleTransfinite && opt.meshSizeFactor) nbpt = int(nbpt / opt.meshSizeFactor);
+    if (opt.flexibleTransfinite && opt.meshSizeFactor) {
+      checkNodeCount(in, nbpt / opt.meshSizeFactor);
+      nbpt = int(nbpt / opt.meshSizeFactor);
+    }
+    checkNodeCount(in, nbpt);
     a = integrate([&](double t) { return transfiniteDensity(c, tf, nbpt, m.length, t0, t1, t); },
                   t0, t1, pts, opt.lcIntegrationPrecision);
     N = nbpt;
@@ -240,6 +264,7 @@ CurveMesh1D meshCurve(const CurveMeshInput& in, const Mesh1DOptions& opt) {
     for (Sample& s : pts) s.xp = norm(c.firstDerivative(s.t));
     a = smoothPrimitive(std::sqrt(opt.smoothRatio), pts);
     filterMin = minimumSegments(in, opt) + 1;
+    checkNodeCount(in, a + 1.99);
     N = std::max(filterMin, int(a + 1.99));
   }
   if ((!in.transfinite || opt.flexibleTransfinite) && in.recombineParity) {

@@ -56,6 +56,7 @@ struct Mesh1DOptions {
 // One curve to mesh.
 struct CurveMeshInput {
   const CurveEvaluator* curve = nullptr;
+  int tag = 0;  // the curve's tag, for messages
   CurveKind kind = CurveKind::Other;
   double angle = 0;             // swept angle of a circle or ellipse arc (radians)
   int minimumMeshSegments = 1;  // the curve's own minimum (meshAttributes)

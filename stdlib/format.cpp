@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cstdio>
 #include <cstring>
 #include <vector>
@@ -47,8 +48,26 @@ std::string cformat(const std::string& spec, auto... value) {
   return out;
 }
 
+// The largest field width or precision of a conversion: Gmsh formats each into a
+// buffer of a few thousand characters; a larger one is a mistake (or an attack: "%1e9d"
+// would make a gigabyte).
+constexpr long kMaxFieldWidth = 10000;
+
+void checkFieldWidths(const std::string& spec) {
+  for (size_t i = 0; i < spec.size(); ++i) {
+    if (!std::isdigit(static_cast<unsigned char>(spec[i]))) continue;
+    size_t j = i;
+    while (j < spec.size() && std::isdigit(static_cast<unsigned char>(spec[j]))) ++j;
+    if (j - i > 5 || std::stol(spec.substr(i, j - i)) > kMaxFieldWidth)
+      throw ScriptError(fmt::format("Field width or precision {} in '{}' is too large (at most {})",
+                                    spec.substr(i, j - i), spec, kMaxFieldWidth));
+    i = j;
+  }
+}
+
 // Formats one conversion `spec` ("%5.2f", "%d"...) of conversion character `conv`.
 std::string convert(std::string spec, char conv, const Arg& a) {
+  checkFieldWidths(spec);
   if (conv == 's') {
     if (a.isStr) return cformat(spec, a.str->c_str());
     spec.back() = 'g';

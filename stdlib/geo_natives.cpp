@@ -240,6 +240,10 @@ Value Duplicata(vm::VM& vm, Args a) {
   return result(c, s.model.copy(ents, geoSettings(s)));
 }
 
+// The most elements one layer of an extrusion may have (far beyond a real mesh; a
+// larger count, or NaN, is a mistake that would only exhaust the memory).
+constexpr double kMaxLayerElements = 1e7;
+
 // The mesh items of an extrusion block (Layers, Recombine, QuadTri..., ScaleLastLayer).
 bool extrudeLayers(const ItemBlock& block, geo::ExtrudeLayers& l) {
   bool any = false;
@@ -261,7 +265,13 @@ bool extrudeLayers(const ItemBlock& block, geo::ExtrudeLayers& l) {
         throw ScriptError(
             fmt::format("Layers: {} element counts for {} heights", n.size(), h.size()));
       l.numElements.clear();
-      for (double x : n) l.numElements.push_back(std::max(1, int(std::lround(x))));
+      for (double x : n) {
+        if (!(x <= kMaxLayerElements))
+          throw ScriptError(fmt::format("Layers: {} elements in one layer (at most {:g})",
+                                        std::isnan(x) ? "NaN" : fmt::format("{:g}", x),
+                                        kMaxLayerElements));
+        l.numElements.push_back(std::max(1, int(std::lround(x))));
+      }
       l.heights = h;
     } else if (it.kind == "Recombine") {
       any = l.recombine = true;

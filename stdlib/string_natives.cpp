@@ -21,10 +21,27 @@ namespace {
 using vm::Value;
 using Args = std::span<Value>;
 
-Value str(std::string s) { return Value::makeStr(std::move(s)); }
+// The longest string a function may make (256 MiB): a script doubling a string in a
+// loop gets an error here instead of exhausting the memory.
+constexpr size_t kMaxStringSize = size_t(1) << 28;
+
+void checkStringSize(size_t n, const char* fn) {
+  if (n > kMaxStringSize)
+    throw ScriptError(fmt::format("{}: a string of {} characters is too long (at most {})", fn, n,
+                                  kMaxStringSize));
+}
+
+Value str(std::string s) {
+  checkStringSize(s.size(), "String function");
+  return Value::makeStr(std::move(s));
+}
 
 // StrCat(a, b, ...): the strings concatenated (numbers are written with %g).
 Value StrCat(vm::VM&, Args a) {
+  size_t total = 0;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (!a[i].isNum()) total += argStr(a, i, "StrCat").size();
+  checkStringSize(total, "StrCat");
   std::string s;
   for (size_t i = 0; i < a.size(); ++i)
     s += a[i].isNum() ? fmt::format("{:g}", a[i].num()) : argStr(a, i, "StrCat");

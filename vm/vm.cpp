@@ -5,10 +5,12 @@
 // is done in full expressions (temporaries die before the jump) or in member functions.
 #include "vm/vm.h"
 
+#include "common/memory_limit.h"
 #include "common/paths.h"
 #include "vm/integer.h"
 
 #include <fmt/format.h>
+#include <new>
 
 #include <algorithm>
 #include <cmath>
@@ -1027,6 +1029,20 @@ catch (ScriptError& e) {
   sp_ = sp;
   frames_.resize(depth - 1);
   throw;
+}
+// A command that asked for more memory than there is (or than -max_memory allows), or
+// a string past its maximum size: a script error at the statement, not an abort. What
+// the failed allocation would have held was never made, so reporting it can allocate.
+catch (const std::bad_alloc&) {
+  sp_ = sp;
+  frames_.resize(depth - 1);
+  throw ScriptError(chunk.locAt(uint32_t(ip - 1 - code)), kOutOfMemoryMessage);
+}
+catch (const std::length_error&) {
+  sp_ = sp;
+  frames_.resize(depth - 1);
+  throw ScriptError(chunk.locAt(uint32_t(ip - 1 - code)),
+                    "A string or list longer than its maximum size");
 }
 catch (...) {
   sp_ = sp;

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Signals in batch mode (issue 22): SIGINT or SIGTERM stops a runaway script at its next
-loop iteration with "Interrupted" at the loop's line and exit status 1; a geovm killed
-while TetGen runs in its child leaves no child and no output file behind.
+loop iteration with "Interrupted" at the loop's line and exit status 1; one that arrives
+while a long command runs (meshing) ends geovm one second later with a message, as the
+signal would; a geovm killed while TetGen runs in its child leaves no child and no output
+file behind.
 
   signals.py --bin build/bin/geovm"""
 import argparse
@@ -57,6 +59,44 @@ def stop_loop(bin_, d, sig, problems):
         problems.append(f'{signal.Signals(sig).name}: status {p.returncode}, errors {errors}, expected [{want}]')
 
 
+# A square meshed fine enough for `Mesh 2;` to run for many seconds.
+FINE_SQUARE = '''Mesh.MeshSizeMax = 0.0007;
+Point(1) = {0, 0, 0}; Point(2) = {1, 0, 0}; Point(3) = {1, 1, 0}; Point(4) = {0, 1, 0};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};
+Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};
+Mesh 2;
+Save "fine.msh";
+'''
+
+
+def stop_long_command(bin_, d, problems):
+    path = os.path.join(d, 'fine.geo')
+    with open(path, 'w') as f:
+        f.write(FINE_SQUARE)
+    p = subprocess.Popen([bin_, path, '-0'], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(1.5)
+    if p.poll() is not None:
+        problems.append(f'long command: the run ended before the signal (status {p.returncode})')
+        return
+    sent = time.time()
+    p.send_signal(signal.SIGTERM)
+    try:
+        _, err = p.communicate(timeout=30)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        p.communicate()
+        problems.append('long command: SIGTERM did not end the run within 30 s')
+        return
+    took = time.time() - sent
+    want = 'Error   : Interrupted (the running command did not stop within 1 s)'
+    if p.returncode != -signal.SIGTERM or want not in err.splitlines():
+        problems.append(f'long command: status {p.returncode}, stderr tail {err.splitlines()[-2:]}')
+    if took > 10:
+        problems.append(f'long command: ended {took:.1f} s after SIGTERM')
+    if [n for n in os.listdir(d) if n.startswith('fine.msh')]:
+        problems.append('long command: an output file was left')
+
+
 def kill_while_meshing(bin_, d, problems):
     path = os.path.join(d, 'cube.geo')
     with open(path, 'w') as f:
@@ -95,6 +135,7 @@ def main():
     with tempfile.TemporaryDirectory() as d:
         stop_loop(a.bin, d, signal.SIGINT, problems)
         stop_loop(a.bin, d, signal.SIGTERM, problems)
+        stop_long_command(a.bin, d, problems)
         kill_while_meshing(a.bin, d, problems)
     for p in problems:
         print('FAIL ' + p)
