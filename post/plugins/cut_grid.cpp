@@ -6,7 +6,9 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <cmath>
 
+#include "common/source_loc.h"
 #include "post/plugins/plugin.h"
 #include "post/plugins/probe.h"
 
@@ -55,8 +57,18 @@ void addGrid(ListData& out, const Grid& g, bool connect, int steps) {
 
 }  // namespace
 
+// The most points a grid may have: far beyond a picture's resolution; more is a mistake
+// that would only exhaust the memory.
+constexpr double kMaxGridPoints = 1e8;
+
 void runCutGrid(const PluginValues& v, PluginHost& host) {
-  int nu = int(v.number("NumPointsU")), nv = int(v.number("NumPointsV"));
+  const double nuv = v.number("NumPointsU"), nvv = v.number("NumPointsV");
+  if (!(nuv * nvv <= kMaxGridPoints) || !(std::abs(nuv) <= kMaxGridPoints) ||
+      !(std::abs(nvv) <= kMaxGridPoints))
+    throw ScriptError(
+        fmt::format("Plugin(CutGrid): a grid of {:g} x {:g} points (at most {:g} in all)", nuv, nvv,
+                    kMaxGridPoints));
+  int nu = int(nuv), nv = int(nvv);
   int index = pluginView(host, int(v.number("View")));
   if (index < 0 || nu <= 0 || nv <= 0) return;
   std::shared_ptr<const ListData> d = host.listData(index);
