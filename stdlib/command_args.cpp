@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 
 #include "common/source_loc.h"
 #include "vm/vm.h"
@@ -19,12 +20,20 @@ bool Part::empty() const {
   return true;
 }
 
+int toInt(double d, const char* what) {
+  if (!(std::abs(d) <= double(std::numeric_limits<int>::max())))
+    throw ScriptError(fmt::format("{}: {} is not a valid tag or count (at most {})", what,
+                                  std::isnan(d) ? "NaN" : fmt::format("{:g}", d),
+                                  std::numeric_limits<int>::max()));
+  return int(std::lround(d));
+}
+
 std::vector<double> Part::nums(const char* what) const { return vm::flattenNumbers(values, what); }
 
 std::vector<int> Part::ints(const char* what) const {
   std::vector<double> d = nums(what);
   std::vector<int> out(d.size());
-  for (size_t i = 0; i < d.size(); ++i) out[i] = int(std::lround(d[i]));
+  for (size_t i = 0; i < d.size(); ++i) out[i] = toInt(d[i], what);
   return out;
 }
 

@@ -20,7 +20,7 @@ namespace {
 
 int fieldTag(const CommandArgs& c) {
   if (c.tags.size() != 1) throw ScriptError("A field is written Field[tag]");
-  return int(std::lround(vm::toNumber(c.tags.item(0), "Field")));
+  return toInt(vm::toNumber(c.tags.item(0), "Field"), "Field");
 }
 
 Value FieldCmd(vm::VM& vm, Args a) {
@@ -53,7 +53,7 @@ mesh::FieldValue optionValue(const Value& v, int tag, const std::string& name) {
 // '+=', '-=', '*=', '/=').
 Value FieldOption(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
-  int tag = int(std::lround(vm::toNumber(a[0], "Field")));
+  int tag = toInt(vm::toNumber(a[0], "Field"), "Field");
   const std::string& name = vm::toString(a[1], "Field");
   int op = int(vm::toNumber(a[2], "Field"));
   auto f = s.fields.find(tag);

@@ -18,7 +18,7 @@ namespace {
 
 std::vector<int> tagsOf(const Value& v) {
   std::vector<int> out;
-  for (double d : v.toNumVector()) out.push_back(int(std::lround(d)));
+  for (double d : v.toNumVector()) out.push_back(toInt(d, "Tag"));
   return out;
 }
 

@@ -40,7 +40,7 @@ Value TransfiniteCurve(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
   const char* what = "Transfinite Curve";
-  int n = int(std::lround(rhsNumber(c, 0, what)));
+  int n = toInt(rhsNumber(c, 0, what), what);
   if (!c.rhs.present) throw ScriptError("Transfinite Curve needs '= number of nodes'");
   int dist = 1;
   double coef = 1.;

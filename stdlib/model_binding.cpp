@@ -26,8 +26,8 @@ const geo::Kernel& attributeKernel(Session& s) {
 int entityTag(const CommandArgs& c, const char* what) {
   if (c.tags.size() != 1) throw ScriptError(fmt::format("{} needs one tag in parentheses", what));
   const vm::Value& v = c.tags.item(0);
-  if (v.isNumList() && v.numList().size() == 1) return int(std::lround(v.numList()[0]));
-  return int(std::lround(vm::toNumber(v, what)));
+  if (v.isNumList() && v.numList().size() == 1) return toInt(v.numList()[0], what);
+  return toInt(vm::toNumber(v, what), what);
 }
 
 std::vector<int> allTags(Session& s, int dim) {

@@ -92,7 +92,7 @@ Value Point(vm::VM& vm, Args a) {
 
 std::vector<int> asTags(const std::vector<double>& v) {
   std::vector<int> t;
-  for (double d : v) t.push_back(int(std::lround(d)));
+  for (double d : v) t.push_back(toInt(d, "Tag"));
   return t;
 }
 

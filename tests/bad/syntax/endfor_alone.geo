@@ -1,0 +1,4 @@
+// EndFor with no For.
+x = 1;
+EndFor
+// expect error line 3, column 1: syntax error near 'EndFor'
