@@ -112,4 +112,29 @@ int maxEntityTag(const Kernel& k) {
   return t;
 }
 
+std::vector<MeshPoint> Kernel::meshPoints() const {
+  std::vector<MeshPoint> out;
+  for (int t : entityTags(0)) out.push_back({t, pointPosition(t), pointSize(t)});
+  return out;
+}
+
+double Kernel::conicAngle(int curve) const {
+  const ParamRange r = curveRange(curve);
+  return std::abs(r.max - r.min);
+}
+
+BoundingBox Kernel::modelBox() const {
+  BoundingBox box;
+  for (int t : entityTags(0)) box.add(pointPosition(t));
+  for (int d = 1; d <= 3; ++d)
+    for (int t : entityTags(d)) box.add(entityBox(d, t));
+  return box;
+}
+
+double modelSize(const Kernel& k) {
+  const BoundingBox box = k.modelBox();
+  const double size = box.empty() ? 1.0 : (box.max - box.min).norm();
+  return size > 0 ? size : 1.0;
+}
+
 }  // namespace geovm::geo

@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "geometry/extrusion.h"
 #include "geometry/types.h"
 
 namespace geovm::geo {
@@ -77,6 +78,14 @@ class SurfaceShape {
 // circle or ellipse arc, anything else, or a degenerated curve (a pole: no shape, no mesh).
 enum class CurveForm { Line, Conic, Other, Degenerate };
 
+// A point as meshing sees it: its tag, position and the mesh size it was defined with
+// (0 if none).
+struct MeshPoint {
+  int tag = 0;
+  Vec3 x = Vec3::Zero();
+  double size = 0.;
+};
+
 class Kernel {
  public:
   virtual ~Kernel() = default;
@@ -95,6 +104,10 @@ class Kernel {
   virtual Vec3 pointPosition(int tag) const = 0;
   // The mesh size the point was defined with (`Point(t) = {x, y, z, lc}`), 0 if none.
   virtual double pointSize(int tag) const = 0;
+  // The points meshing gives a node each, by ascending tag: the kernel's own points by
+  // default; the built-in kernel adds the deleted points Gmsh's model still holds
+  // (Model::stalePoints).
+  virtual std::vector<MeshPoint> meshPoints() const;
 
   // ---- adjacency ----------------------------------------------------------------
   // Begin and end point of a signed curve (swapped for a negative tag); the same
@@ -113,8 +126,24 @@ class Kernel {
   // Names the kernel gives entities (STEP labels), in the order it made them.
   virtual std::vector<std::pair<DimTag, std::string>> entityNames() const { return {}; }
 
+  // ---- what the meshers read beyond shapes (defaults for kernels without them) -----
+  // The record of the extrusion that made entity (dim, tag) (geometry/extrusion.h), or
+  // nullptr: an entity of a layered extrusion is meshed by copying layers of its source.
+  virtual const ExtrusionInfo* extrusion(int dim, int tag) const {
+    return (void)dim, (void)tag, nullptr;
+  }
+  // Entity (dim, tag) was made by a boundary-layer extrusion: it is placed and meshed
+  // with the surfaces, along the normals of its source's mesh (none by default).
+  virtual bool boundaryLayerEntity(int dim, int tag) const { return (void)dim, (void)tag, false; }
+
   // ---- geometry -----------------------------------------------------------------
   virtual CurveForm curveForm(int curve) const = 0;
+  // The angle (radians) a Conic curve sweeps, for the 1D mesher's sizes; by default the
+  // length of its parameter range (an angle for OpenCASCADE's circles and ellipses).
+  virtual double conicAngle(int curve) const;
+  // Whether the curve's shape passes through its end points (false for the built-in
+  // kernel's closed BSpline: the point's node is then moved to the curve's start).
+  virtual bool curvePassesThroughEnds(int curve) const { return (void)curve, true; }
   // The parameter range of a curve, a degenerated one included (its image on a surface
   // is a segment of the parameter plane: curveParamOnSurface).
   virtual ParamRange curveRange(int curve) const { return curveShape(curve)->range(); }
@@ -123,6 +152,10 @@ class Kernel {
   // Axis-aligned box enclosing the entity (a kernel may sample: Gmsh's built-in
   // kernel samples the curves of the entity's closure).
   virtual BoundingBox entityBox(int dim, int tag) const = 0;
+  // The box Gmsh's model size (the diagonal meshing scales sizes by) is taken from: by
+  // default the points' positions and the other entities' boxes; the built-in kernel's
+  // is the box of its points.
+  virtual BoundingBox modelBox() const;
   // The (u, v) on `surface` of parameter t of `signedCurve`, a curve of its boundary.
   // For a seam, side 0 and 1 pick its two images. The default projects the point.
   virtual Eigen::Vector2d curveParamOnSurface(int surface, int signedCurve, double t,
@@ -151,5 +184,8 @@ BoundingBox boundingBox(const Kernel& k, const std::vector<DimTag>& ents);
 std::vector<int> entitiesInBox(const Kernel& k, const Vec3& min, const Vec3& max, int dim);
 // The highest of maxEntityTag over all dimensions.
 int maxEntityTag(const Kernel& k);
+// Gmsh's model size (its CTX lc): the diagonal of k.modelBox(), 1 when the box is empty
+// or a single point.
+double modelSize(const Kernel& k);
 
 }  // namespace geovm::geo

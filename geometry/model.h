@@ -118,6 +118,14 @@ class Model final : public Kernel {
   // Points: the point; curves, surfaces, volumes: 20 samples of each curve of the
   // closure (as Gmsh's built-in kernel).
   BoundingBox entityBox(int dim, int tag) const override;
+  // The points and the deleted points Gmsh's model still holds (stalePoints()).
+  std::vector<MeshPoint> meshPoints() const override;
+  const ExtrusionInfo* extrusion(int dim, int tag) const override;
+  bool boundaryLayerEntity(int dim, int tag) const override;
+  double conicAngle(int curve) const override;
+  // A closed BSpline does not pass through its first control point.
+  bool curvePassesThroughEnds(int curve) const override;
+  BoundingBox modelBox() const override { return boundingBox(); }
 
   // ---- creation ----------------------------------------------------------------
   void addPoint(int tag, const Vec3& x, double lc = 0.);

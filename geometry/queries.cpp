@@ -142,6 +142,39 @@ BoundingBox Model::entityBox(int dim, int tag) const {
   return b;
 }
 
+std::vector<MeshPoint> Model::meshPoints() const {
+  std::map<int, MeshPoint> all;
+  for (const auto& [t, p] : points_) all[t] = {t, p.x, p.lc};
+  for (const auto& [t, p] : stale_) all.emplace(t, MeshPoint{t, p.x, p.lc});
+  std::vector<MeshPoint> out;
+  for (const auto& [t, p] : all) out.push_back(p);
+  return out;
+}
+
+const ExtrusionInfo* Model::extrusion(int dim, int tag) const {
+  const std::optional<ExtrusionInfo>* e = nullptr;
+  if (dim == 1 && curves_.count(std::abs(tag))) e = &curve(tag).extrude;
+  if (dim == 2 && surfaces_.count(std::abs(tag))) e = &surface(tag).extrude;
+  if (dim == 3 && volumes_.count(std::abs(tag))) e = &volume(tag).extrude;
+  return e && *e ? &**e : nullptr;
+}
+
+bool Model::boundaryLayerEntity(int dim, int tag) const {
+  if (dim == 1) return curve(tag).boundaryLayer;
+  if (dim == 2) return surface(tag).boundaryLayer;
+  return false;
+}
+
+double Model::conicAngle(int c) const {
+  const Curve& cv = curve(c);
+  return std::abs(cv.arc.t2 - cv.arc.t1);
+}
+
+bool Model::curvePassesThroughEnds(int c) const {
+  const Curve& cv = curve(c);
+  return !(cv.type == CurveType::BSpline && cv.beg == cv.end);
+}
+
 // ---------------------------------------------------------------------------------
 // Queries (the kernel-independent operations, geometry/kernel.cpp)
 

@@ -4,6 +4,8 @@
 // expected lists are what /usr/bin/gmsh 4.8.4 prints for the .geo in each comment.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "geometry/kernel.h"
 #include "geometry/model.h"
 #include "tests/geometry/dimtags.h"
@@ -136,4 +138,55 @@ TEST_F(HollowCube, UnknownEntitiesAreErrors) {
   EXPECT_THROW(k.volumeShells(1), ScriptError);
   EXPECT_THROW(entityBoundary(k, {0, 555}), ScriptError);
   EXPECT_THROW(entityBoundary(k, {4, 1}), ScriptError);
+}
+
+// What the meshers read beyond shapes (geo::Kernel's optional queries), from the
+// construction above: the lateral surface 13 is swept from line 1 by {0,0,3}, the top
+// 26 copies surface 1; the points span [0,3]^3.
+TEST_F(HollowCube, MeshingQueries) {
+  const ExtrusionInfo* lateral = k.extrusion(2, 13);
+  ASSERT_NE(lateral, nullptr);
+  EXPECT_EQ(lateral->mode, ExtrusionInfo::Extruded);
+  EXPECT_EQ(std::abs(lateral->source), 1);
+  EXPECT_EQ(lateral->transform.translation, Vec3(0, 0, 3));
+  EXPECT_FALSE(lateral->layers.enabled);
+  const ExtrusionInfo* top = k.extrusion(2, 26);
+  ASSERT_NE(top, nullptr);
+  EXPECT_EQ(top->mode, ExtrusionInfo::Copied);
+  EXPECT_EQ(std::abs(top->source), 1);
+  EXPECT_EQ(k.extrusion(2, 1), nullptr);
+  EXPECT_EQ(k.extrusion(1, 2), nullptr);
+  EXPECT_EQ(k.extrusion(3, 300), nullptr);
+  EXPECT_FALSE(k.boundaryLayerEntity(1, 2));
+  EXPECT_FALSE(k.boundaryLayerEntity(2, 13));
+
+  const BoundingBox box = k.modelBox();
+  EXPECT_EQ(box.min, Vec3(0, 0, 0));
+  EXPECT_EQ(box.max, Vec3(3, 3, 3));
+  EXPECT_DOUBLE_EQ(modelSize(k), std::sqrt(27.));
+  const std::vector<MeshPoint> points = k.meshPoints();
+  ASSERT_EQ(points.size(), k.entityTags(0).size());
+  EXPECT_EQ(points[2].tag, 3);
+  EXPECT_EQ(points[2].x, Vec3(3, 3, 0));
+  EXPECT_EQ(points[2].size, 1.);
+}
+
+// A quarter circle sweeps pi/2; a closed BSpline does not pass through its end point
+// (gmsh 4.8.4 meshes `BSpline(1) = {1, 2, 3, 1};` from the curve's start, not from
+// point 1).
+TEST(KernelQueries, ConicAngleAndClosedBSpline) {
+  Model m;
+  const Kernel& k = m;
+  m.addPoint(1, {1, 0, 0});
+  m.addPoint(2, {0, 0, 0});
+  m.addPoint(3, {0, 1, 0});
+  m.addCircleArc(1, 1, 2, 3);
+  m.addCurve(2, CurveType::BSpline, {1, 3, 2, 1});
+  m.addCurve(3, CurveType::Line, {1, 3});
+  EXPECT_EQ(k.curveForm(1), CurveForm::Conic);
+  EXPECT_NEAR(k.conicAngle(1), M_PI / 2, 1e-14);
+  EXPECT_TRUE(k.curvePassesThroughEnds(1));
+  EXPECT_FALSE(k.curvePassesThroughEnds(2));
+  EXPECT_TRUE(k.curvePassesThroughEnds(3));
+  EXPECT_EQ(k.modelBox().max, Vec3(1, 1, 0));
 }
