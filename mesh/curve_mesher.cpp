@@ -8,9 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
+#include <memory>
 #include <set>
-
-#include "mesh/model_sync.h"
 
 namespace geovm::mesh {
 namespace {
@@ -20,22 +20,32 @@ constexpr int kLineElement = 1;    // MSH type: 2-node line
 
 Point3 toPoint(const geo::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
-// The 1D mesher's view of a kernel curve.
+// The 1D mesher's view of a kernel's curve shape (owned).
 class KernelCurve : public CurveEvaluator {
  public:
-  explicit KernelCurve(geo::CurveGeom g) : g_(std::move(g)) {}
-  std::pair<double, double> range() const override { return {g_.umin(), g_.umax()}; }
-  Point3 point(double t) const override { return toPoint(g_.point(t)); }
-  Point3 firstDerivative(double t) const override { return toPoint(g_.d1(t)); }
+  explicit KernelCurve(std::unique_ptr<geo::CurveShape> g) : g_(std::move(g)) {}
+  std::pair<double, double> range() const override {
+    const geo::ParamRange r = g_->range();
+    return {r.min, r.max};
+  }
+  Point3 point(double t) const override { return toPoint(g_->point(t)); }
+  Point3 firstDerivative(double t) const override { return toPoint(g_->d1(t)); }
   double curvature(double t) const override {
-    geo::Vec3 d1 = g_.d1(t), d2 = g_.d2(t);
+    geo::Vec3 d1 = g_->d1(t), d2 = g_->d2(t);
     double n = d1.norm();
     return n > 0 ? d1.cross(d2).norm() / (n * n * n) : 0.0;
   }
 
  private:
-  geo::CurveGeom g_;
+  std::unique_ptr<geo::CurveShape> g_;
 };
+
+// A point of the kernel as the 1D mesher's size rule reads it.
+geo::Point sizedPoint(const geo::Kernel& k, int tag) {
+  geo::Point p;
+  p.tag = tag, p.x = k.pointPosition(tag), p.lc = k.pointSize(tag);
+  return p;
+}
 
 // The curve's node parameters (interior nodes) for a layered extrusion: each layer
 // i spans heights[i-1]..heights[i] with numElements[i] equal steps.
@@ -56,49 +66,48 @@ std::vector<double> layerParams(const geo::ExtrudeLayers& l) {
 using ParityOf = std::function<int(int)>;
 
 // Meshes one curve; returns its interior nodes (parameters and coordinates).
-CurveMesh1D meshOneCurve(const geo::Model& model, const geo::Curve& c, const CurveMeshSettings& s,
-                         double modelSize, const ParityOf& parityOf) {
-  geo::CurveGeom g = model.curveGeom(c.tag);
-  KernelCurve curve(g);
-  if (c.extrude && c.extrude->layers.enabled && c.extrude->mode == geo::ExtrusionInfo::Extruded) {
+CurveMesh1D meshOneCurve(const geo::Kernel& k, const geo::MeshAttributes& attrs, int tag,
+                         const CurveMeshSettings& s, double modelSize, const ParityOf& parityOf) {
+  KernelCurve curve(k.curveShape(tag));
+  const geo::ExtrusionInfo* ex = k.extrusion(1, tag);
+  if (ex && ex->layers.enabled && ex->mode == geo::ExtrusionInfo::Extruded) {
     CurveMesh1D out;
     out.meshed = true;
-    out.params = layerParams(c.extrude->layers);
+    out.params = layerParams(ex->layers);
     // As Gmsh, the nodes are the source point moved by the extrusion (not points of the
     // curve at these parameters: they differ for a translation combined with a rotation).
-    const geo::Vec3 from = model.point(std::abs(c.extrude->source)).x;
-    for (double t : out.params) out.points.push_back(toPoint(c.extrude->transform.apply(from, t)));
+    const geo::Vec3 from = k.pointPosition(std::abs(ex->source));
+    for (double t : out.params) out.points.push_back(toPoint(ex->transform.apply(from, t)));
     return out;
   }
-  if (c.extrude && c.extrude->layers.enabled && c.extrude->mode == geo::ExtrusionInfo::Copied &&
-      model.curves().count(std::abs(c.extrude->source))) {
+  if (ex && ex->layers.enabled && ex->mode == geo::ExtrusionInfo::Copied &&
+      k.hasEntity(1, std::abs(ex->source))) {
     // As Gmsh, the top of a layered extrusion copies its source's mesh (same parameters,
     // reversed for a reversed source), the source meshed by its own parity rule.
-    CurveMesh1D out =
-        meshOneCurve(model, model.curve(std::abs(c.extrude->source)), s, modelSize, parityOf);
-    if (c.extrude->source < 0) {
+    CurveMesh1D out = meshOneCurve(k, attrs, std::abs(ex->source), s, modelSize, parityOf);
+    if (ex->source < 0) {
       auto [u0, u1] = curve.range();
       std::reverse(out.params.begin(), out.params.end());
       for (double& t : out.params) t = u0 + u1 - t;
     }
     // The source's nodes moved by the whole extrusion.
-    if (c.extrude->source < 0) std::reverse(out.points.begin(), out.points.end());
-    for (Point3& p : out.points)
-      p = toPoint(c.extrude->transform.apply(geo::Vec3(p[0], p[1], p[2]), 1.));
+    if (ex->source < 0) std::reverse(out.points.begin(), out.points.end());
+    for (Point3& p : out.points) p = toPoint(ex->transform.apply(geo::Vec3(p[0], p[1], p[2]), 1.));
     return out;
   }
+  const geo::CurveForm form = k.curveForm(tag);
+  const auto [beg, end] = k.curveEndPoints(tag);
   CurveMeshInput in;
   in.curve = &curve;
-  in.kind = c.type == geo::CurveType::Line ? CurveKind::Line
-            : (c.type == geo::CurveType::Circle || c.type == geo::CurveType::Ellipse)
-                ? CurveKind::Circle
-                : CurveKind::Other;
-  if (in.kind == CurveKind::Circle) in.angle = std::abs(c.arc.t2 - c.arc.t1);
-  if (const auto& tf = model.attributes().curve(c.tag).transfinite)
+  in.kind = form == geo::CurveForm::Line    ? CurveKind::Line
+            : form == geo::CurveForm::Conic ? CurveKind::Circle
+                                            : CurveKind::Other;
+  if (in.kind == CurveKind::Circle) in.angle = k.conicAngle(tag);
+  if (const auto& tf = attrs.curve(tag).transfinite)
     in.transfinite = TransfiniteCurve{tf->numPoints, tf->distribution, tf->coef};
-  in.degenerate = c.beg == c.end && c.type == geo::CurveType::Line;
-  in.recombineParity = parityOf(c.tag);
-  return meshWithPointSizes(in, curve, model.point(c.beg), model.point(c.end), s, modelSize, c.tag);
+  in.degenerate = beg == end && form == geo::CurveForm::Line;
+  in.recombineParity = parityOf(tag);
+  return meshWithPointSizes(in, curve, sizedPoint(k, beg), sizedPoint(k, end), s, modelSize, tag);
 }
 
 }  // namespace
@@ -132,7 +141,8 @@ namespace {
 // A chain of oriented curves as one curve: parameter i..i+1 runs along the i-th.
 class ChainCurve : public CurveEvaluator {
  public:
-  explicit ChainCurve(std::vector<geo::CurveGeom> parts) : parts_(std::move(parts)) {}
+  explicit ChainCurve(std::vector<std::unique_ptr<geo::CurveShape>> parts)
+      : parts_(std::move(parts)) {}
   std::pair<double, double> range() const override { return {0., double(parts_.size())}; }
   Point3 point(double t) const override {
     auto [g, u] = locate(t);
@@ -140,24 +150,28 @@ class ChainCurve : public CurveEvaluator {
   }
   Point3 firstDerivative(double t) const override {
     auto [g, u] = locate(t);
-    return toPoint(g->d1(u) * (g->umax() - g->umin()));
+    const geo::ParamRange r = g->range();
+    return toPoint(g->d1(u) * (r.max - r.min));
   }
 
  private:
-  std::pair<const geo::CurveGeom*, double> locate(double t) const {
+  std::pair<const geo::CurveShape*, double> locate(double t) const {
     const int i = std::clamp(int(std::floor(t)), 0, int(parts_.size()) - 1);
-    const geo::CurveGeom& g = parts_[i];
-    return {&g, g.umin() + (t - i) * (g.umax() - g.umin())};
+    const geo::CurveShape& g = *parts_[i];
+    const geo::ParamRange r = g.range();
+    return {&g, r.min + (t - i) * (r.max - r.min)};
   }
-  std::vector<geo::CurveGeom> parts_;
+  std::vector<std::unique_ptr<geo::CurveShape>> parts_;
 };
 
 // The curves of a compound as a chain of signed tags, from its end point of smaller tag
 // (the orientation Gmsh 4.8 gives the compound); a closed chain starts with the first.
-std::vector<int> compoundChain(const geo::Model& model, const std::vector<int>& curves) {
+std::vector<int> compoundChain(const geo::Kernel& k, const std::vector<int>& curves) {
+  auto begin = [&k](int c) { return k.curveEndPoints(c).first; };
+  auto end = [&k](int c) { return k.curveEndPoints(c).second; };
   std::map<int, int> degree;
-  for (int c : curves) degree[model.curveBegin(c)]++, degree[model.curveEnd(c)]++;
-  int start = model.curveBegin(curves.front());
+  for (int c : curves) degree[begin(c)]++, degree[end(c)]++;
+  int start = begin(curves.front());
   for (const auto& [p, n] : degree)
     if (n == 1) {
       start = p;
@@ -169,7 +183,7 @@ std::vector<int> compoundChain(const geo::Model& model, const std::vector<int>& 
   while (!left.empty()) {
     int next = 0;
     for (int c : left)
-      if (model.curveBegin(c) == at || model.curveEnd(c) == at) {
+      if (begin(c) == at || end(c) == at) {
         next = c;
         break;
       }
@@ -177,89 +191,99 @@ std::vector<int> compoundChain(const geo::Model& model, const std::vector<int>& 
       throw ScriptError(
           fmt::format("Compound Curve: curve {} does not continue the chain", *left.begin()));
     left.erase(next);
-    chain.push_back(model.curveBegin(next) == at ? next : -next);
-    at = model.curveEnd(chain.back());
+    chain.push_back(begin(next) == at ? next : -next);
+    at = end(chain.back());
   }
   return chain;
 }
 
-}  // namespace
-
-void meshCurves(const geo::Model& model, Mesh& mesh, const CurveMeshSettings& s, Log& log) {
-  for (MeshEntity& e : mesh.entities())
-    if (!e.discrete) e.clearMesh();  // a merged mesh keeps its nodes and elements
-  geo::BoundingBox box = model.boundingBox();
-  double modelSize = box.empty() ? 1.0 : (box.max - box.min).norm();
-  if (modelSize == 0) modelSize = 1.0;
-  Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
-  std::map<int, Tag> pointNode;
-  for (const auto& [tag, p] : modelPoints(model)) {
-    MeshEntity& e = mesh.entity(0, tag);
-    e.addNode(nextNode, p->x.x(), p->x.y(), p->x.z());
-    pointNode[tag] = nextNode++;
-    ElementBlock& b = e.block(kPointElement);
-    b.tags.push_back(nextElement++);
-    b.nodes.push_back(pointNode[tag]);
-  }
-  // A closed BSpline does not pass through its first control point: as Gmsh, the
-  // point's node goes to the curve's start (so the curve mesh is closed on the curve).
-  for (const auto& [tag, c] : model.curves())
-    if (c.type == geo::CurveType::BSpline && c.beg == c.end && !c.boundaryLayer) {
-      const geo::Vec3 x = model.curveGeom(tag).point(0.);
-      std::vector<double>& xyz = mesh.entity(0, c.beg).xyz;
-      xyz[0] = x.x(), xyz[1] = x.y(), xyz[2] = x.z();
-    }
-  // As Gmsh: with a matching-based recombination (algorithm != 0), the curves of
-  // recombined surfaces get an even number of elements (a multiple of 4 for 2).
-  std::set<int> recombined;
-  for (const auto& [tag, sf] : model.surfaces())
-    if (s.recombinationAlgorithm != 0 &&
-        (model.attributes().surface(tag).recombine || s.recombineAll))
-      for (int c : sf.curves) recombined.insert(std::abs(c));
-  const ParityOf parityOf = [&](int tag) {
-    return recombined.count(tag) ? (s.recombinationAlgorithm == 2 ? 2 : 1) : 0;
-  };
-  for (const auto& [tag, c] : model.curves()) {
-    // As Gmsh, boundary-layer curves are meshed with the surfaces, along the normals of
-    // their sources' mesh (boundary_layer_extrude.h): none in 1D.
-    if (c.boundaryLayer) continue;
-    CurveMesh1D m = meshOneCurve(model, c, s, modelSize, parityOf);
-    if (!m.meshed) {
-      log.infof("Curve {} is degenerate: no mesh", tag);
-      continue;
-    }
-    storeCurveMesh(mesh, tag, pointNode.at(c.beg), pointNode.at(c.end), m, nextNode, nextElement);
-    // ReverseMesh: the same lines from the end point back to the begin point.
-    if (model.attributes().curve(tag).reverseMesh) {
-      auto& nodes = mesh.entity(1, tag).block(kLineElement).nodes;
-      std::reverse(nodes.begin(), nodes.end());
-    }
-  }
-  // Compound Curve{...}: as Gmsh 4.8, the curves keep their own meshes and a discrete
-  // curve of tag 100000 + the smallest one, meshed as one curve, joins them.
-  for (const geo::Compound& cp : model.attributes().compounds()) {
+// Compound Curve{...}: as Gmsh 4.8, the curves keep their own meshes and a discrete
+// curve of tag 100000 + the smallest one, meshed as one curve, joins them.
+void meshCompoundCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
+                        const CurveMeshSettings& s, double modelSize,
+                        const std::map<int, Tag>& pointNode, Tag& nextNode, Tag& nextElement) {
+  for (const geo::Compound& cp : attrs.compounds()) {
     if (cp.dim != 1 || cp.tags.empty()) continue;
     std::vector<int> curves;
     for (int c : cp.tags)
-      if (model.curves().count(std::abs(c))) curves.push_back(std::abs(c));
+      if (k.hasEntity(1, std::abs(c))) curves.push_back(std::abs(c));
     if (curves.empty()) continue;
-    const std::vector<int> chain = compoundChain(model, curves);
-    std::vector<geo::CurveGeom> parts;
+    const std::vector<int> chain = compoundChain(k, curves);
+    std::vector<std::unique_ptr<geo::CurveShape>> parts;
     MeshEntity& e = mesh.entity(1, 100000 + *std::min_element(curves.begin(), curves.end()));
     for (int c : chain) {
-      parts.push_back(model.curveGeom(c));
+      parts.push_back(k.curveShape(c));
       if (const MeshEntity* ce = mesh.find(1, std::abs(c))) e.box.add(ce->box);
     }
-    const int b = model.curveBegin(chain.front()), en = model.curveEnd(chain.back());
+    const int b = k.curveEndPoints(chain.front()).first;
+    const int en = k.curveEndPoints(chain.back()).second;
     e.boundary = {b, -en};
     ChainCurve curve(std::move(parts));
     CurveMeshInput in;
     in.curve = &curve;
     in.degenerate = false;
     CurveMesh1D m =
-        meshWithPointSizes(in, curve, model.point(b), model.point(en), s, modelSize, e.tag);
+        meshWithPointSizes(in, curve, sizedPoint(k, b), sizedPoint(k, en), s, modelSize, e.tag);
     storeCurveMesh(mesh, e.tag, pointNode.at(b), pointNode.at(en), m, nextNode, nextElement);
   }
+}
+
+}  // namespace
+
+void meshCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
+                const CurveMeshSettings& s, Log& log) {
+  for (MeshEntity& e : mesh.entities())
+    if (!e.discrete) e.clearMesh();  // a merged mesh keeps its nodes and elements
+  const double modelSize = geo::modelSize(k);
+  Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
+  std::map<int, Tag> pointNode;
+  for (const geo::MeshPoint& p : k.meshPoints()) {
+    MeshEntity& e = mesh.entity(0, p.tag);
+    e.addNode(nextNode, p.x.x(), p.x.y(), p.x.z());
+    pointNode[p.tag] = nextNode++;
+    ElementBlock& b = e.block(kPointElement);
+    b.tags.push_back(nextElement++);
+    b.nodes.push_back(pointNode[p.tag]);
+  }
+  const std::vector<int> curves = k.entityTags(1);
+  // A closed curve that does not pass through its point (a closed BSpline): as Gmsh, the
+  // point's node goes to the curve's start (so the curve mesh is closed on the curve).
+  for (int tag : curves)
+    if (!k.curvePassesThroughEnds(tag) && !k.boundaryLayerEntity(1, tag)) {
+      const std::unique_ptr<geo::CurveShape> g = k.curveShape(tag);
+      const geo::Vec3 x = g->point(g->range().min);
+      std::vector<double>& xyz = mesh.entity(0, k.curveEndPoints(tag).first).xyz;
+      xyz[0] = x.x(), xyz[1] = x.y(), xyz[2] = x.z();
+    }
+  // As Gmsh: with a matching-based recombination (algorithm != 0), the curves of
+  // recombined surfaces get an even number of elements (a multiple of 4 for 2).
+  std::set<int> recombined;
+  if (s.recombinationAlgorithm != 0)
+    for (int tag : k.entityTags(2))
+      if (attrs.surface(tag).recombine || s.recombineAll)
+        for (const std::vector<int>& wire : k.surfaceWires(tag))
+          for (int c : wire) recombined.insert(std::abs(c));
+  const ParityOf parityOf = [&](int tag) {
+    return recombined.count(tag) ? (s.recombinationAlgorithm == 2 ? 2 : 1) : 0;
+  };
+  for (int tag : curves) {
+    // As Gmsh, boundary-layer curves are meshed with the surfaces, along the normals of
+    // their sources' mesh (boundary_layer_extrude.h): none in 1D.
+    if (k.boundaryLayerEntity(1, tag)) continue;
+    CurveMesh1D m = meshOneCurve(k, attrs, tag, s, modelSize, parityOf);
+    if (!m.meshed) {
+      log.infof("Curve {} is degenerate: no mesh", tag);
+      continue;
+    }
+    const auto [beg, end] = k.curveEndPoints(tag);
+    storeCurveMesh(mesh, tag, pointNode.at(beg), pointNode.at(end), m, nextNode, nextElement);
+    // ReverseMesh: the same lines from the end point back to the begin point.
+    if (attrs.curve(tag).reverseMesh) {
+      auto& nodes = mesh.entity(1, tag).block(kLineElement).nodes;
+      std::reverse(nodes.begin(), nodes.end());
+    }
+  }
+  meshCompoundCurves(k, attrs, mesh, s, modelSize, pointNode, nextNode, nextElement);
 }
 
 }  // namespace geovm::mesh

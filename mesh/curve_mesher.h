@@ -5,7 +5,9 @@
 #include <functional>
 
 #include "common/log.h"
-#include "geometry/model.h"
+#include "geometry/entities.h"
+#include "geometry/entity_tables.h"
+#include "geometry/kernel.h"
 #include "mesh/mesh_data.h"
 #include "mesh/mesher1d.h"
 
@@ -27,11 +29,14 @@ struct CurveMeshSettings {
   std::function<double(int curve, double x, double y, double z)> field;
 };
 
-// Meshes every point and curve of `model` into `mesh` (whose entities come from
-// syncEntities, model_sync.h): one node and one point element per point, then the line
-// elements of each curve, with node and element tags numbered as Gmsh numbers them
-// (points first, then curves by increasing tag).
-void meshCurves(const geo::Model& model, Mesh& mesh, const CurveMeshSettings& settings, Log& log);
+// Meshes every point and curve of kernel k into `mesh` (whose entities come from
+// syncEntities, model_sync.h), read through geo::Kernel with the attributes `attrs`
+// holds for them: one node and one point element per point (Kernel::meshPoints), then
+// the line elements of each curve (copied from its source's layers for a layered
+// extrusion, Kernel::extrusion), then compound curves, with node and element tags
+// numbered as Gmsh numbers them (points first, then curves by increasing tag).
+void meshCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
+                const CurveMeshSettings& settings, Log& log);
 
 // Meshes every point and curve of kernel k (the OpenCASCADE one, after the built-in
 // model's: node and element tags continue the mesh's) read through geo::Kernel, with

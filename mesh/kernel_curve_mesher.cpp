@@ -33,23 +33,11 @@ class ShapeEval : public CurveEvaluator {
 
 constexpr int kPointElement = 15, kLineElement = 1;  // MSH types
 
-// Gmsh's model size: the diagonal of the box of the points and of the other entities'
-// boxes (1 when empty or flat to a point).
-double kernelModelSize(const geo::Kernel& k) {
-  geo::BoundingBox box;
-  for (int t : k.entityTags(0)) box.add(k.pointPosition(t));
-  for (int d = 1; d <= 3; ++d)
-    for (int t : k.entityTags(d))
-      if (const geo::BoundingBox b = k.entityBox(d, t); !b.empty()) box.add(b.min), box.add(b.max);
-  const double size = box.empty() ? 1.0 : (box.max - box.min).norm();
-  return size == 0 ? 1.0 : size;
-}
-
 }  // namespace
 
 void meshKernelCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
                       const CurveMeshSettings& settings, Log& log) {
-  const double modelSize = kernelModelSize(k);
+  const double modelSize = geo::modelSize(k);
   Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
   std::map<int, geo::Point> points;
   std::map<int, Tag> pointNode;

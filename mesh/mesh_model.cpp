@@ -14,13 +14,6 @@
 namespace geovm::mesh {
 namespace {
 
-// Gmsh's model size (CTX lc): the diagonal of the model's bounding box (1 when empty).
-double modelSize(const geo::Model& model) {
-  geo::BoundingBox box = model.boundingBox();
-  double d = box.empty() ? 1.0 : (box.max - box.min).norm();
-  return d > 0 ? d : 1.0;
-}
-
 // One meshing run: the model, the mesh and the settings, and the size fields compiled
 // against them at each step.
 struct Pipeline {
@@ -36,7 +29,7 @@ struct Pipeline {
   // it then). `warn`: false when compiled a second time in one run (for 2D, after 1D).
   std::shared_ptr<const FieldSet> backgroundFieldSet(bool warn) const {
     if (s.backgroundField <= 0 || !s.fields) return nullptr;
-    FieldContext ctx{model, mesh, modelSize(model), log, s.curves.sizeFactor, warn, s.views};
+    FieldContext ctx{model, mesh, geo::modelSize(model), log, s.curves.sizeFactor, warn, s.views};
     std::vector<int> roots{s.backgroundField};
     auto set = std::make_shared<FieldSet>(FieldSet::compile(*s.fields, ctx, &roots));
     if (!set->has(s.backgroundField)) return nullptr;
@@ -52,7 +45,7 @@ struct Pipeline {
     auto set = backgroundFieldSet(false);  // compiled for 1D already
     if (!set && extendFromBoundary) return {};
     const int bg = s.backgroundField;
-    const double lc = modelSize(model);
+    const double lc = geo::modelSize(model);
     return [set, bg, lc, dim](int tag, double x, double y, double z) {
       return set ? std::min(lc, set->value(bg, x, y, z, FieldEntity{dim, tag})) : lc;
     };
@@ -114,7 +107,7 @@ void Pipeline::meshCurvesStep() {
       return set->value(bg, x, y, z, FieldEntity{1, curve});
     };
   }
-  meshCurves(model, mesh, cs, log);
+  meshCurves(model, model.attributes(), mesh, cs, log);
   if (s.otherKernel) meshKernelCurves(*s.otherKernel, model.attributes(), mesh, cs, log);
   log.infof("Done meshing 1D ({})", clock.note());
 }
@@ -146,7 +139,7 @@ void Pipeline::meshVolumesStep() {
   if (s.otherKernel)
     meshKernelVolumes(*s.otherKernel, model.attributes(), mesh, vs, log);
   else
-    meshVolumes(model, mesh, vs, log);
+    meshVolumes(model, model.attributes(), mesh, vs, log);
   log.infof("Done meshing 3D ({})", clock.note());
 }
 
@@ -167,7 +160,7 @@ void meshModel(geo::Model& model, Mesh& mesh, const MeshModelSettings& settings,
   Pipeline p{model, mesh, settings, log};
   p.checkImplemented(dim);
   model.synchronize();  // as Gmsh before meshing
-  syncEntities(model, mesh);
+  syncEntities(model, model.tables(), mesh);
   if (settings.otherKernel) syncKernelEntities(*settings.otherKernel, model.tables(), mesh);
   meshedDim = 0;
   if (dim >= 1) p.meshCurvesStep(), meshedDim = 1;

@@ -1,5 +1,5 @@
-// The model-to-mesh synchronisation (see model_sync.h): the mesh entities of the
-// built-in CAD model with their topology, boxes, physical groups and names.
+// The model-to-mesh synchronisation (see model_sync.h): the mesh entities of each
+// kernel with their topology, boxes, physical groups and names.
 #include "mesh/model_sync.h"
 
 #include <algorithm>
@@ -9,24 +9,23 @@
 namespace geovm::mesh {
 namespace {
 
-// Bounding box of a curve from samples of its evaluator (and its end points).
-BBox curveBox(const geo::CurveGeom& g) {
+// Bounding box of a curve from samples of its shape (and its end points).
+BBox curveBox(const geo::CurveShape& g) {
   BBox b;
   constexpr int kSamples = 20;
+  const geo::ParamRange r = g.range();
   for (int i = 0; i <= kSamples; ++i) {
-    geo::Vec3 p = g.point(g.umin() + (g.umax() - g.umin()) * i / kSamples);
+    geo::Vec3 p = g.point(r.min + (r.max - r.min) * i / kSamples);
     double x[3] = {p.x(), p.y(), p.z()};
     b.add(x);
   }
   return b;
 }
 
-// Signed boundary of a volume from its surfaces and their orientations.
-std::vector<int> volumeBoundary(const geo::Volume& v) {
+// The wires' (shells') entities of a surface (volume), in order, as one list.
+std::vector<int> flatten(const std::vector<std::vector<int>>& lists) {
   std::vector<int> out;
-  for (size_t i = 0; i < v.surfaces.size(); ++i)
-    out.push_back(i < v.orientations.size() && v.orientations[i] < 0 ? -v.surfaces[i]
-                                                                     : v.surfaces[i]);
+  for (const std::vector<int>& l : lists) out.insert(out.end(), l.begin(), l.end());
   return out;
 }
 
@@ -47,47 +46,34 @@ void dropCadEntities(Mesh& mesh) {
 
 }  // namespace
 
-// The points of Gmsh's model: the kernel's and those only Gmsh's model still holds
-// (Model::stalePoints), by tag.
-std::map<int, const geo::Point*> modelPoints(const geo::Model& model) {
-  std::map<int, const geo::Point*> all;
-  for (const auto& [tag, p] : model.points()) all[tag] = &p;
-  for (const auto& [tag, p] : model.stalePoints()) all.emplace(tag, &p);
-  return all;
-}
-
-void syncEntities(const geo::Model& model, Mesh& mesh) {
+void syncEntities(const geo::Kernel& k, const geo::EntityTables& tables, Mesh& mesh) {
   dropCadEntities(mesh);
-  for (const auto& [tag, p] : modelPoints(model)) {
-    MeshEntity& e = mesh.entity(0, tag);
-    double x[3] = {p->x.x(), p->x.y(), p->x.z()};
+  for (const geo::MeshPoint& p : k.meshPoints()) {
+    MeshEntity& e = mesh.entity(0, p.tag);
+    double x[3] = {p.x.x(), p.x.y(), p.x.z()};
     e.box.add(x);
   }
-  for (const auto& [tag, c] : model.curves()) {
+  for (int tag : k.entityTags(1)) {
     MeshEntity& e = mesh.entity(1, tag);
-    e.boundary = {c.beg, -c.end};
-    e.box = curveBox(model.curveGeom(tag));
+    const auto [b, en] = k.curveEndPoints(tag);
+    e.boundary = {b, -en};
+    e.box = curveBox(*k.curveShape(tag));
   }
-  for (const auto& [tag, s] : model.surfaces()) {
-    MeshEntity& e = mesh.entity(2, tag);
-    e.boundary = s.curves;
-    for (int c : s.curves)
-      if (const MeshEntity* ce = mesh.find(1, std::abs(c))) e.box.add(ce->box);
-  }
-  for (const auto& [tag, v] : model.volumes()) {
-    MeshEntity& e = mesh.entity(3, tag);
-    e.boundary = volumeBoundary(v);
-    for (int s : v.surfaces)
-      if (const MeshEntity* se = mesh.find(2, std::abs(s))) e.box.add(se->box);
-  }
-  for (const auto& [key, g] : model.tables().physicals.all()) {
+  for (int d = 2; d <= 3; ++d)
+    for (int tag : k.entityTags(d)) {
+      MeshEntity& e = mesh.entity(d, tag);
+      e.boundary = flatten(d == 2 ? k.surfaceWires(tag) : k.volumeShells(tag));
+      for (int b : e.boundary)
+        if (const MeshEntity* be = mesh.find(d - 1, std::abs(b))) e.box.add(be->box);
+    }
+  for (const auto& [key, g] : tables.physicals.all()) {
     // As Gmsh, a group ignores the tags of entities that do not exist.
     std::vector<int> ents;
     for (int t : g.entities)
       if (mesh.find(g.dim, std::abs(t))) ents.push_back(t);
     mesh.addPhysical(g.dim, g.tag, ents, g.name);
   }
-  for (const auto& [key, name] : model.tables().physicals.entityNames())
+  for (const auto& [key, name] : tables.physicals.entityNames())
     if (MeshEntity* e = mesh.find(key.first, key.second)) e->name = name;
 }
 
@@ -112,8 +98,7 @@ void syncKernelEntities(const geo::Kernel& k, const geo::EntityTables& tables, M
         if (b && l) e.boundary = {b, -l};
         addBox(e, k.entityBox(d, tag));
       } else {
-        for (const std::vector<int>& w : d == 2 ? k.surfaceWires(tag) : k.volumeShells(tag))
-          e.boundary.insert(e.boundary.end(), w.begin(), w.end());
+        e.boundary = flatten(d == 2 ? k.surfaceWires(tag) : k.volumeShells(tag));
         addBox(e, k.entityBox(d, tag));
       }
       added.insert({d, tag});

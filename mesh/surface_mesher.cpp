@@ -17,13 +17,14 @@
 
 namespace geovm::mesh {
 
-std::vector<Tag> curveChain(const geo::Model& model, const Mesh& mesh, int signedCurve) {
-  const geo::Curve& c = model.curve(std::abs(signedCurve));
-  const MeshEntity* ce = mesh.find(1, c.tag);
-  const MeshEntity* pb = mesh.find(0, c.beg);
-  const MeshEntity* pe = mesh.find(0, c.end);
+std::vector<Tag> curveChain(const geo::Kernel& k, const Mesh& mesh, int signedCurve) {
+  const int tag = std::abs(signedCurve);
+  const auto [beg, end] = k.curveEndPoints(tag);
+  const MeshEntity* ce = mesh.find(1, tag);
+  const MeshEntity* pb = mesh.find(0, beg);
+  const MeshEntity* pe = mesh.find(0, end);
   if (!ce || !pb || !pe || pb->nodeTags.empty() || pe->nodeTags.empty())
-    throw ScriptError(fmt::format("Curve {} has no mesh", c.tag));
+    throw ScriptError(fmt::format("Curve {} has no mesh", tag));
   std::vector<Tag> chain;
   chain.push_back(pb->nodeTags[0]);
   if (!ce->blocks.empty() && ce->numElements() > 0) {

@@ -35,7 +35,7 @@ struct SurfaceMeshContext {
 
 // The nodes of a signed curve's mesh, from its begin to its end point (throws
 // ScriptError when the curve has no mesh).
-std::vector<Tag> curveChain(const geo::Model& model, const Mesh& mesh, int signedCurve);
+std::vector<Tag> curveChain(const geo::Kernel& k, const Mesh& mesh, int signedCurve);
 
 // Each returns the number of elements it made on surface s.
 size_t meshUnstructuredSurface(SurfaceMeshContext& ctx, const geo::Surface& s);

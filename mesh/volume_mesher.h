@@ -5,7 +5,8 @@
 #include <functional>
 
 #include "common/log.h"
-#include "geometry/model.h"
+#include "geometry/entity_tables.h"
+#include "geometry/kernel.h"
 #include "mesh/mesh_data.h"
 
 namespace geovm::mesh {
@@ -26,9 +27,13 @@ struct VolumeMeshSettings {
   std::function<double(int volume, double x, double y, double z)> field;
 };
 
-// Meshes every volume of `model` into `mesh`, whose points, curves and surfaces are
-// meshed. Throws ScriptError for a volume it cannot mesh.
-void meshVolumes(const geo::Model& model, Mesh& mesh, const VolumeMeshSettings& settings, Log& log);
+// Meshes every volume of kernel k into `mesh`, whose points, curves and surfaces are
+// meshed, read through geo::Kernel with the attributes `attrs` holds: a layered
+// extrusion (Kernel::extrusion) by its layers, a transfinite volume by its grid, the
+// others by Delaunay refinement; then the layered ones without Recombine subdivided into
+// tetrahedra. Throws ScriptError for a volume it cannot mesh.
+void meshVolumes(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
+                 const VolumeMeshSettings& settings, Log& log);
 
 // Meshes every volume of kernel k (the OpenCASCADE one) read through geo::Kernel into
 // tetrahedra, from its shells' surface meshes and what `attrs` embeds in it.
@@ -39,7 +44,7 @@ void meshKernelVolumes(const geo::Kernel& k, const geo::MeshAttributes& attrs, M
 // of elements made. The node/element tag counters advance. `normals`: those of the
 // boundary layers (boundary_layer_extrude.h), required for a boundary-layer volume.
 class BoundaryLayerNormals;
-size_t meshExtrudedVolume(const geo::Model& model, Mesh& mesh, const geo::Volume& v, Tag& nextNode,
+size_t meshExtrudedVolume(const geo::Kernel& k, Mesh& mesh, int volume, Tag& nextNode,
                           Tag& nextElement, const BoundaryLayerNormals* normals = nullptr);
 
 }  // namespace geovm::mesh

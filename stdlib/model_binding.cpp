@@ -41,7 +41,7 @@ std::vector<int> allTags(Session& s, int dim) {
 
 void syncModelEntities(Session& s) {
   s.model.synchronize();
-  mesh::syncEntities(s.model, s.mesh);
+  mesh::syncEntities(s.model, s.model.tables(), s.mesh);
   if (!s.occ.empty()) {
     s.occ.synchronize();
     mesh::syncKernelEntities(s.occ, s.model.tables(), s.mesh);

@@ -91,6 +91,7 @@ double BoundaryLayerNormals::scale(int index, const geo::Vec3& x) const {
 namespace {
 
 bool layered(const std::optional<geo::ExtrusionInfo>& x) { return x && x->layers.enabled; }
+bool layered(const geo::ExtrusionInfo* x) { return x && x->layers.enabled; }
 
 // One use of a source entity by a boundary layer (Gmsh's (invert, index, view) set).
 struct SourceUse {
@@ -110,13 +111,14 @@ struct Sources {
 };
 
 // The sources of dimension dim: those of the boundary-layer tops (copied entities).
-template <class Map>
-Sources collectSources(const Map& entities, const char* what) {
+Sources collectSources(const geo::Kernel& k, int dim) {
+  const char* what = dim == 2 ? "surface" : "curve";
   Sources out;
-  for (const auto& [tag, e] : entities) {
-    if (!e.boundaryLayer || !layered(e.extrude) || e.extrude->mode != geo::ExtrusionInfo::Copied)
+  for (int tag : k.entityTags(dim)) {
+    const geo::ExtrusionInfo* x = k.extrusion(dim, tag);
+    if (!k.boundaryLayerEntity(dim, tag) || !layered(x) || x->mode != geo::ExtrusionInfo::Copied)
       continue;
-    const geo::ExtrudeLayers& l = e.extrude->layers;
+    const geo::ExtrudeLayers& l = x->layers;
     if (l.viewIndex == -5)
       throw ScriptError(
           fmt::format("Boundary layer {} {}: Using View[-5] (normals scaled by the background "
@@ -128,8 +130,8 @@ Sources collectSources(const Map& entities, const char* what) {
                       "not implemented yet",
                       what, tag, l.viewIndex));
     out.box |= l.viewIndex == -3;
-    const int src = std::abs(e.extrude->source);
-    out.uses[src].insert({e.extrude->source < 0, l.boundaryLayerIndex, l.viewIndex});
+    const int src = std::abs(x->source);
+    out.uses[src].insert({x->source < 0, l.boundaryLayerIndex, l.viewIndex});
     out.skipScale[src] = !l.scaleLast;
     if (l.scaleLast) out.scaledIndices.insert(l.boundaryLayerIndex);
   }
@@ -175,32 +177,29 @@ void addEntityNormals(BoundaryLayerNormals& out, const MeshEntity& e, const Node
 
 }  // namespace
 
-bool hasBoundaryLayers(const geo::Model& model) {
-  for (const auto& [tag, c] : model.curves())
-    if (c.boundaryLayer) return true;
-  for (const auto& [tag, s] : model.surfaces())
-    if (s.boundaryLayer) return true;
+bool hasBoundaryLayers(const geo::Kernel& k) {
+  for (int d = 1; d <= 2; ++d)
+    for (int tag : k.entityTags(d))
+      if (k.boundaryLayerEntity(d, tag)) return true;
   return false;
 }
 
-std::set<int> boundaryLayerSourceSurfaces(const geo::Model& model) {
+std::set<int> boundaryLayerSourceSurfaces(const geo::Kernel& k) {
   std::set<int> out;
-  for (const auto& [src, uses] : collectSources(model.surfaces(), "surface").uses)
+  for (const auto& [src, uses] : collectSources(k, 2).uses)
     // The source and, as Gmsh, the surfaces its mesh copies (it may be a layered top).
-    for (int s = src; s && model.surfaces().count(s) && out.insert(s).second;) {
-      const geo::Surface& f = model.surface(s);
-      s = layered(f.extrude) && f.extrude->mode == geo::ExtrusionInfo::Copied
-              ? std::abs(f.extrude->source)
-              : 0;
+    for (int s = src; s && k.hasEntity(2, s) && out.insert(s).second;) {
+      const geo::ExtrusionInfo* x = k.extrusion(2, s);
+      s = layered(x) && x->mode == geo::ExtrusionInfo::Copied ? std::abs(x->source) : 0;
     }
   return out;
 }
 
-BoundaryLayerNormals boundaryLayerNormals(const geo::Model& model, const Mesh& mesh) {
-  Sources faces = collectSources(model.surfaces(), "surface");
+BoundaryLayerNormals boundaryLayerNormals(const geo::Kernel& k, const Mesh& mesh) {
+  Sources faces = collectSources(k, 2);
   const bool inSurfaces = !faces.uses.empty();
-  const Sources sources = inSurfaces ? std::move(faces) : collectSources(model.curves(), "curve");
-  BoundaryLayerNormals out(nodeTolerance(model));
+  const Sources sources = inSurfaces ? std::move(faces) : collectSources(k, 1);
+  BoundaryLayerNormals out(nodeTolerance(k));
   for (int index : sources.scaledIndices) out.setScaled(index);
   const NodeIndex nodes(mesh);
   for (const auto& [src, uses] : sources.uses) {
@@ -216,10 +215,10 @@ BoundaryLayerNormals boundaryLayerNormals(const geo::Model& model, const Mesh& m
   return out;
 }
 
-std::unique_ptr<BoundaryLayerNormals> boundaryLayerNormalsIfAny(const geo::Model& model,
+std::unique_ptr<BoundaryLayerNormals> boundaryLayerNormalsIfAny(const geo::Kernel& k,
                                                                 const Mesh& mesh) {
-  if (!hasBoundaryLayers(model)) return nullptr;
-  return std::make_unique<BoundaryLayerNormals>(boundaryLayerNormals(model, mesh));
+  if (!hasBoundaryLayers(k)) return nullptr;
+  return std::make_unique<BoundaryLayerNormals>(boundaryLayerNormals(k, mesh));
 }
 
 // ---- points and curves ------------------------------------------------------------

@@ -69,19 +69,19 @@ class BoundaryLayerNormals {
 };
 
 // Whether the model has boundary-layer extrusions (entities flagged boundaryLayer).
-bool hasBoundaryLayers(const geo::Model& model);
+bool hasBoundaryLayers(const geo::Kernel& k);
 
 // The surfaces to mesh before the boundary-layer curves: the source surfaces of the
 // boundary layers and the surfaces their meshes copy (empty for 2D boundary layers).
-std::set<int> boundaryLayerSourceSurfaces(const geo::Model& model);
+std::set<int> boundaryLayerSourceSurfaces(const geo::Kernel& k);
 
 // Computes the normal field from the meshes of the sources: the source surfaces when
 // there are any (3D boundary layers), else the source curves. Throws ScriptError for
 // `Using View[v]` other than View[-3] (post-processing views, the background field of
 // View[-5]) and for a layer index other than 0 or 1.
-BoundaryLayerNormals boundaryLayerNormals(const geo::Model& model, const Mesh& mesh);
+BoundaryLayerNormals boundaryLayerNormals(const geo::Kernel& k, const Mesh& mesh);
 // The same when the model has boundary layers, else null (the 3D step: volumes).
-std::unique_ptr<BoundaryLayerNormals> boundaryLayerNormalsIfAny(const geo::Model& model,
+std::unique_ptr<BoundaryLayerNormals> boundaryLayerNormalsIfAny(const geo::Kernel& k,
                                                                 const Mesh& mesh);
 
 // Moves the boundary-layer points' nodes to their extruded position and meshes every

@@ -32,8 +32,8 @@ struct Sides {
 // only: its boundary nodes from the corners, its interior nodes from the surface's
 // nodes, created i by i, j by j); fourSided is false for 3-sided grids. Throws
 // ScriptError when the surface's nodes are not such a grid (Mesh.TransfiniteTri).
-Grid transfiniteSurfaceGrid(const geo::Model& model, const Mesh& mesh, const geo::Surface& s,
-                            bool& fourSided);
+Grid transfiniteSurfaceGrid(const geo::Kernel& k, const geo::MeshAttributes& attrs,
+                            const Mesh& mesh, int surface, bool& fourSided);
 
 // Normalised arc lengths (0 to 1) of the boundary nodes x[a..b].
 std::vector<double> arcFractions(const std::vector<geo::Vec3>& x, int a, int b);

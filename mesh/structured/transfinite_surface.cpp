@@ -31,7 +31,17 @@ namespace {
 
 constexpr int kTriangle = 2, kQuadrangle = 3;
 
-bool degenerateCurve(const geo::Curve& c, const Mesh& mesh) {
+// A boundary curve of a surface: its (positive) tag and end points.
+struct SideCurve {
+  int tag = 0, beg = 0, end = 0;
+};
+
+SideCurve sideCurve(const geo::Kernel& k, int c) {
+  const auto [beg, end] = k.curveEndPoints(std::abs(c));
+  return {std::abs(c), beg, end};
+}
+
+bool degenerateCurve(const SideCurve& c, const Mesh& mesh) {
   const MeshEntity* e = mesh.find(1, c.tag);
   return c.beg == c.end && (!e || e->numElements() == 0);
 }
@@ -48,15 +58,15 @@ geo::Vec3 nodeXyz(const SurfaceMeshContext& ctx, Tag t) {
 }
 
 // The boundary nodes of the surface's single loop, in loop order, each once.
-std::vector<Tag> loopNodes(const geo::Model& model, const Mesh& mesh, const geo::Surface& s) {
-  auto loops = model.surfaceBoundaryLoops(s.tag);
+std::vector<Tag> loopNodes(const geo::Kernel& k, const Mesh& mesh, int surface) {
+  auto loops = k.surfaceWires(surface);
   if (loops.size() != 1)
-    throw ScriptError(fmt::format("Surface {} is transfinite but has {} hole{}", s.tag,
+    throw ScriptError(fmt::format("Surface {} is transfinite but has {} hole{}", surface,
                                   loops.size() - 1, loops.size() > 2 ? "s" : ""));
   std::vector<Tag> out;
   for (int c : loops[0]) {
-    if (degenerateCurve(model.curve(c), mesh)) continue;
-    std::vector<Tag> chain = curveChain(model, mesh, c);
+    if (degenerateCurve(sideCurve(k, c), mesh)) continue;
+    std::vector<Tag> chain = curveChain(k, mesh, c);
     out.insert(out.end(), chain.begin(), chain.end() - 1);
   }
   return out;
@@ -65,14 +75,13 @@ std::vector<Tag> loopNodes(const geo::Model& model, const Mesh& mesh, const geo:
 // Gmsh's automatic corners: the boundary curves chained from the first one (taken in
 // its own direction), each contributing its begin point; a 3-sided surface starts at the
 // second corner when the sides meeting at the first one differ in node count.
-std::vector<Tag> automaticCorners(const geo::Model& model, const Mesh& mesh,
-                                  const geo::Surface& s) {
-  std::vector<const geo::Curve*> wire;
-  const auto loops = model.surfaceBoundaryLoops(s.tag);
+std::vector<Tag> automaticCorners(const geo::Kernel& k, const Mesh& mesh, int surface) {
+  std::vector<SideCurve> wire;
+  const auto loops = k.surfaceWires(surface);
   for (int c : loops[0])
-    if (!degenerateCurve(model.curve(c), mesh)) wire.push_back(&model.curve(c));
+    if (!degenerateCurve(sideCurve(k, c), mesh)) wire.push_back(sideCurve(k, c));
   std::vector<int> corners;
-  const geo::Curve* prev = nullptr;
+  int prev = 0;  // the tag of the curve taken last
   int prevEnd = 0;
   while (!wire.empty()) {
     size_t pick = 0;
@@ -80,29 +89,30 @@ std::vector<Tag> automaticCorners(const geo::Model& model, const Mesh& mesh,
     if (prev) {
       pick = wire.size();
       for (size_t i = 0; i < wire.size() && pick == wire.size(); ++i)
-        if (wire[i]->beg == prevEnd && wire[i]->end == prevEnd) pick = i;  // closed curve
+        if (wire[i].beg == prevEnd && wire[i].end == prevEnd) pick = i;  // closed curve
       for (size_t i = 0; i < wire.size() && pick == wire.size(); ++i)
-        if (wire[i] != prev && (wire[i]->beg == prevEnd || wire[i]->end == prevEnd)) pick = i;
+        if (wire[i].tag != prev && (wire[i].beg == prevEnd || wire[i].end == prevEnd)) pick = i;
       if (pick == wire.size()) break;
-      forward = wire[pick]->beg == prevEnd;
+      forward = wire[pick].beg == prevEnd;
     }
-    prev = wire[pick];
-    corners.push_back(forward ? prev->beg : prev->end);
-    prevEnd = forward ? prev->end : prev->beg;
+    const SideCurve c = wire[pick];
+    prev = c.tag;
+    corners.push_back(forward ? c.beg : c.end);
+    prevEnd = forward ? c.end : c.beg;
     wire.erase(wire.begin() + pick);
   }
   if (corners.size() == 3) {
-    auto joining = [&](int a, int b) -> const geo::Curve* {
-      const geo::Curve* found = nullptr;
-      for (int c : s.curves) {
-        const geo::Curve& k = model.curve(c);
-        if ((k.beg == a && k.end == b) || (k.beg == b && k.end == a)) found = &k;
-      }
+    auto joining = [&](int a, int b) {
+      int found = 0;
+      for (const std::vector<int>& w : loops)
+        for (int c : w) {
+          const SideCurve sc = sideCurve(k, c);
+          if ((sc.beg == a && sc.end == b) || (sc.beg == b && sc.end == a)) found = sc.tag;
+        }
       return found;
     };
-    const geo::Curve *first = joining(corners[0], corners[1]),
-                     *last = joining(corners[2], corners[0]);
-    auto interior = [&](const geo::Curve* c) { return mesh.find(1, c->tag)->numNodes(); };
+    const int first = joining(corners[0], corners[1]), last = joining(corners[2], corners[0]);
+    auto interior = [&](int c) { return mesh.find(1, c)->numNodes(); };
     if (first && last && interior(first) != interior(last))
       corners = {corners[1], corners[2], corners[0]};
   }
@@ -111,14 +121,14 @@ std::vector<Tag> automaticCorners(const geo::Model& model, const Mesh& mesh,
   return out;
 }
 
-Sides orderBoundary(const geo::Surface& s, const std::vector<Tag>& loop,
-                    const std::vector<Tag>& corners) {
+Sides orderBoundary(int surface, const std::vector<Tag>& loop, const std::vector<Tag>& corners) {
   auto isCorner = [&](Tag t) {
     return std::find(corners.begin(), corners.end(), t) != corners.end();
   };
   auto start = std::find(loop.begin(), loop.end(), corners[0]);
   if (start == loop.end())
-    throw ScriptError(fmt::format("Surface {}: transfinite corner is not on its boundary", s.tag));
+    throw ScriptError(
+        fmt::format("Surface {}: transfinite corner is not on its boundary", surface));
   Sides out;
   out.nodes.assign(start, loop.end());
   out.nodes.insert(out.nodes.end(), loop.begin(), start);
@@ -131,14 +141,14 @@ Sides orderBoundary(const geo::Surface& s, const std::vector<Tag>& loop,
   for (size_t i = 0; i < out.nodes.size(); ++i)
     if (isCorner(out.nodes[i])) {
       if (found > 3)
-        throw ScriptError(fmt::format("Surface {} transfinite parameters are incoherent", s.tag));
+        throw ScriptError(fmt::format("Surface {} transfinite parameters are incoherent", surface));
       out.N[found++] = int(i);
     }
   if (found != int(corners.size()))
     throw ScriptError(
         fmt::format("Surface {} transfinite parameters are incoherent ({} of its {} corners "
                     "are on its boundary)",
-                    s.tag, found, corners.size()));
+                    surface, found, corners.size()));
   const int n = int(out.nodes.size());
   const int L = out.N[1] - out.N[0], H = out.N[2] - out.N[1];
   if (corners.size() == 4) {
@@ -147,12 +157,12 @@ Sides orderBoundary(const geo::Surface& s, const std::vector<Tag>& loop,
       throw ScriptError(
           fmt::format("Surface {} cannot be meshed using the transfinite algorithm "
                       "(non-matching number of nodes on opposite sides {} != {} or {} != {})",
-                      s.tag, Lb, L, Hb, H));
+                      surface, Lb, L, Hb, H));
   } else if (n - out.N[2] != L) {
     throw ScriptError(
         fmt::format("Surface {} cannot be meshed using the transfinite algorithm "
                     "(non-matching number of nodes on opposite sides {} != {})",
-                    s.tag, L, n - out.N[2]));
+                    surface, L, n - out.N[2]));
   }
   return out;
 }
@@ -255,17 +265,16 @@ void makeElements(SurfaceMeshContext& ctx, MeshEntity& e, const Grid& g, bool fo
 }
 
 // The surface's corners (given, or automatic) and its boundary ordered from them.
-Sides transfiniteSides(const geo::Model& model, const Mesh& mesh, const geo::Surface& s,
-                       bool& fourSided) {
+Sides transfiniteSides(const geo::Kernel& k, const geo::MeshAttributes& attrs, const Mesh& mesh,
+                       int surface, bool& fourSided) {
   std::vector<Tag> corners;
-  for (int p : model.attributes().surface(s.tag).transfinite->corners)
-    corners.push_back(pointNode(mesh, p));
-  if (corners.empty()) corners = automaticCorners(model, mesh, s);
+  for (int p : attrs.surface(surface).transfinite->corners) corners.push_back(pointNode(mesh, p));
+  if (corners.empty()) corners = automaticCorners(k, mesh, surface);
   if (corners.size() != 3 && corners.size() != 4)
-    throw ScriptError(fmt::format("Surface {} is transfinite but has {} corner{}", s.tag,
+    throw ScriptError(fmt::format("Surface {} is transfinite but has {} corner{}", surface,
                                   corners.size(), corners.size() > 1 ? "s" : ""));
   fourSided = corners.size() == 4;
-  return orderBoundary(s, loopNodes(model, mesh, s), corners);
+  return orderBoundary(surface, loopNodes(k, mesh, surface), corners);
 }
 
 // Calls at(i, j, k) for each boundary node (i, j) of the grid, k its index in the
@@ -289,31 +298,31 @@ std::vector<double> arcFractions(const std::vector<geo::Vec3>& x, int a, int b) 
   return f;
 }
 
-Grid transfiniteSurfaceGrid(const geo::Model& model, const Mesh& mesh, const geo::Surface& s,
-                            bool& fourSided) {
-  const Sides sd = transfiniteSides(model, mesh, s, fourSided);
+Grid transfiniteSurfaceGrid(const geo::Kernel& k, const geo::MeshAttributes& attrs,
+                            const Mesh& mesh, int surface, bool& fourSided) {
+  const Sides sd = transfiniteSides(k, attrs, mesh, surface, fourSided);
   Grid g;
   g.L = sd.N[1] - sd.N[0];
   g.H = sd.N[2] - sd.N[1];
   g.tag.assign(size_t(g.L + 1) * (g.H + 1), 0);
   forEachBoundaryNode(g, fourSided, [&](int i, int j, int k) { g.tag[g.at(i, j)] = sd.nodes[k]; });
-  const MeshEntity* e = mesh.find(2, s.tag);
+  const MeshEntity* e = mesh.find(2, surface);
   const size_t interior = size_t(std::max(g.L - 1, 0)) * std::max(g.H - 1, 0);
   if (!e || e->nodeTags.size() != interior)
     throw ScriptError(
         fmt::format("Surface {}: its mesh is not the grid of the transfinite algorithm "
                     "(Mesh.TransfiniteTri grids in transfinite volumes are not implemented yet)",
-                    s.tag));
-  size_t k = 0;
+                    surface));
+  size_t next = 0;
   for (int i = 1; i < g.L; ++i)
-    for (int j = 1; j < g.H; ++j) g.tag[g.at(i, j)] = e->nodeTags[k++];
+    for (int j = 1; j < g.H; ++j) g.tag[g.at(i, j)] = e->nodeTags[next++];
   return g;
 }
 
 size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   const geo::SurfaceGeom geom = ctx.model.surfaceGeom(s.tag);
   bool fourSided = true;
-  const Sides sd = transfiniteSides(ctx.model, ctx.mesh, s, fourSided);
+  const Sides sd = transfiniteSides(ctx.model, ctx.model.attributes(), ctx.mesh, s.tag, fourSided);
 
   // Boundary coordinates and (u, v).
   const size_t n = sd.nodes.size();

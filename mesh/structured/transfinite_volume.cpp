@@ -81,11 +81,20 @@ int placeFace(OrientedFace& f, const std::array<Tag, 8>& s) {
   return -1;
 }
 
+// The signed curves of a surface's wires, in order.
+std::vector<int> surfaceCurves(const geo::Kernel& k, int surface) {
+  std::vector<int> out;
+  for (const std::vector<int>& w : k.surfaceWires(surface))
+    out.insert(out.end(), w.begin(), w.end());
+  return out;
+}
+
 // The corner points' nodes of the block: given, or Gmsh's automatic ones.
-std::vector<Tag> blockCorners(const geo::Model& model, const Mesh& mesh, const geo::Volume& v,
+std::vector<Tag> blockCorners(const geo::Kernel& k, const geo::MeshAttributes& attrs,
+                              const Mesh& mesh, int volume, const std::vector<int>& surfaces,
                               const std::vector<OrientedFace>& faces) {
   std::vector<Tag> corners;
-  for (int p : *model.attributes().volume(v.tag).transfinite) corners.push_back(pointNode(mesh, p));
+  for (int p : *attrs.volume(volume).transfinite) corners.push_back(pointNode(mesh, p));
   if (!corners.empty()) return corners;
   const OrientedFace* first = nullptr;
   for (const auto& f : faces)
@@ -98,20 +107,20 @@ std::vector<Tag> blockCorners(const geo::Model& model, const Mesh& mesh, const g
     corners.push_back(first->grid.tag[first->grid.at(P[m][0], P[m][1])]);
   // The volume's curves that are not on the first face.
   std::vector<int> curves;
-  const geo::Surface& s0 = model.surface(first->surface);
-  for (int s : v.surfaces)
-    for (int c : model.surface(s).curves) {
+  const std::vector<int> s0 = surfaceCurves(k, first->surface);
+  for (int s : surfaces)
+    for (int c : surfaceCurves(k, s)) {
       const int a = std::abs(c);
-      auto onFirst = [&](int k) { return std::abs(k) == a; };
-      if (std::none_of(s0.curves.begin(), s0.curves.end(), onFirst) &&
+      auto onFirst = [&](int t) { return std::abs(t) == a; };
+      if (std::none_of(s0.begin(), s0.end(), onFirst) &&
           std::find(curves.begin(), curves.end(), a) == curves.end())
         curves.push_back(a);
     }
   const size_t n = corners.size();
   for (size_t i = 0; i < n; ++i)
     for (int c : curves) {
-      const geo::Curve& k = model.curve(c);
-      const Tag b = pointNode(mesh, k.beg), e = pointNode(mesh, k.end);
+      const auto [beg, end] = k.curveEndPoints(c);
+      const Tag b = pointNode(mesh, beg), e = pointNode(mesh, end);
       if (b == corners[i] || e == corners[i]) {
         corners.push_back(b == corners[i] ? e : b);
         break;
@@ -188,30 +197,32 @@ const Shape* cellShape(const std::vector<const OrientedFace*>& ref, bool degener
 
 }  // namespace
 
-size_t meshTransfiniteVolume(const geo::Model& model, Mesh& mesh, const geo::Volume& v,
-                             Tag& nextNode, Tag& nextElement) {
-  if (v.surfaces.size() != 5 && v.surfaces.size() != 6)
+size_t meshTransfiniteVolume(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
+                             int volume, Tag& nextNode, Tag& nextElement) {
+  std::vector<int> surfaces;
+  for (const std::vector<int>& shell : k.volumeShells(volume))
+    for (int s : shell) surfaces.push_back(std::abs(s));
+  if (surfaces.size() != 5 && surfaces.size() != 6)
     throw ScriptError(
         fmt::format("Volume {}: the transfinite algorithm is only available for volumes "
                     "bounded by 5 or 6 surfaces (it has {})",
-                    v.tag, v.surfaces.size()));
+                    volume, surfaces.size()));
   std::vector<OrientedFace> faces;
-  for (int s : v.surfaces) {
-    const geo::Surface& surf = model.surface(s);
-    if (!model.attributes().surface(surf.tag).transfinite)
+  for (int s : surfaces) {
+    if (!attrs.surface(s).transfinite)
       throw ScriptError(
-          fmt::format("Surface {} of transfinite volume {} is not transfinite", s, v.tag));
+          fmt::format("Surface {} of transfinite volume {} is not transfinite", s, volume));
     OrientedFace f;
     f.surface = s;
     bool fourSided = true;
-    f.grid = transfiniteSurfaceGrid(model, mesh, surf, fourSided);
+    f.grid = transfiniteSurfaceGrid(k, attrs, mesh, s, fourSided);
     f.recombined = recombinedMesh(mesh, s);
     faces.push_back(std::move(f));
   }
-  const std::vector<Tag> corners = blockCorners(model, mesh, v, faces);
+  const std::vector<Tag> corners = blockCorners(k, attrs, mesh, volume, surfaces, faces);
   if (corners.size() != 6 && corners.size() != 8)
     throw ScriptError(
-        fmt::format("Volume {} is transfinite but has {} corners", v.tag, corners.size()));
+        fmt::format("Volume {} is transfinite but has {} corners", volume, corners.size()));
   const bool prismatic = corners.size() == 6;
   std::array<Tag, 8> s;
   if (prismatic)
@@ -225,16 +236,16 @@ size_t meshTransfiniteVolume(const geo::Model& model, Mesh& mesh, const geo::Vol
     const int index = placeFace(f, s);
     if (index < 0)
       throw ScriptError(
-          fmt::format("Incompatible surface {} in transfinite volume {}", f.surface, v.tag));
+          fmt::format("Incompatible surface {} in transfinite volume {}", f.surface, volume));
     if (ref[index])
       throw ScriptError(
           fmt::format("Surfaces {} and {} mapped to the same index in transfinite volume {}",
-                      ref[index]->surface, f.surface, v.tag));
+                      ref[index]->surface, f.surface, volume));
     ref[index] = &f;
   }
   if (!ref[4] || !ref[5] || !ref[0] || !ref[1] || !ref[2] || (!prismatic && !ref[3]))
     throw ScriptError(
-        fmt::format("Volume {}: its surfaces do not form a transfinite block", v.tag));
+        fmt::format("Volume {}: its surfaces do not form a transfinite block", volume));
   const int Ni = ref[4]->A, Nj = ref[4]->B, Nk = ref[1]->B;
   auto fits = [&](int f, int a, int b) { return !ref[f] || (ref[f]->A == a && ref[f]->B == b); };
   if (!fits(0, Ni, Nk) || !fits(1, Nj, Nk) || !fits(2, Ni, Nk) || !fits(3, Nj, Nk) ||
@@ -242,7 +253,7 @@ size_t meshTransfiniteVolume(const geo::Model& model, Mesh& mesh, const geo::Vol
     throw ScriptError(
         fmt::format("Volume {} cannot be meshed using the transfinite algorithm "
                     "(non-matching number of nodes on opposite surfaces)",
-                    v.tag));
+                    volume));
 
   const NodeIndex index(mesh);
   auto X = [&](Tag t) {
@@ -262,7 +273,7 @@ size_t meshTransfiniteVolume(const geo::Model& model, Mesh& mesh, const geo::Vol
   std::array<geo::Vec3, 8> S;
   for (int m = 0; m < 8; ++m) S[m] = X(s[m]);
 
-  MeshEntity& e = mesh.entity(3, v.tag);
+  MeshEntity& e = mesh.entity(3, volume);
   std::vector<Tag> tab(size_t(Ni + 1) * (Nj + 1) * (Nk + 1));
   auto at = [&](int i, int j, int k) -> Tag& {
     return tab[(size_t(i) * (Nj + 1) + j) * (Nk + 1) + k];
@@ -298,7 +309,7 @@ size_t meshTransfiniteVolume(const geo::Model& model, Mesh& mesh, const geo::Vol
   const Shape* bulk = cellShape(ref, false);
   const Shape* first = prismatic ? cellShape(ref, true) : bulk;
   if (!bulk || !first)
-    throw ScriptError(fmt::format("Wrong surface recombination in transfinite volume {}", v.tag));
+    throw ScriptError(fmt::format("Wrong surface recombination in transfinite volume {}", volume));
   size_t made = 0;
   for (int i = 0; i < Ni; ++i) {
     const Shape& shape = i == 0 ? *first : *bulk;

@@ -18,8 +18,8 @@ namespace {
 
 class VolumeExtruder {
  public:
-  VolumeExtruder(const geo::Volume& v, MeshEntity& e, LayerColumns& columns, Tag& nextElement)
-      : v_(v), e_(e), columns_(columns), nextElement_(nextElement) {}
+  VolumeExtruder(int volume, MeshEntity& e, LayerColumns& columns, Tag& nextElement)
+      : volume_(volume), e_(e), columns_(columns), nextElement_(nextElement) {}
 
   const std::vector<Tag>& column(Tag t) { return columns_.column(t); }
 
@@ -65,7 +65,7 @@ class VolumeExtruder {
       } else if (n == 0) {
         add(kPrism, {v[0], v[1], v[2], v[3], v[4], v[5]});
       } else {
-        throw ScriptError(fmt::format("Degenerate prism in extrusion of volume {}", v_.tag));
+        throw ScriptError(fmt::format("Degenerate prism in extrusion of volume {}", volume_));
       }
     }
   }
@@ -88,13 +88,13 @@ class VolumeExtruder {
       } else if (n == 2 && dup[0] == 0 && dup[1] == 3) {
         add(kPrism, {v[0], v[1], v[5], v[3], v[2], v[6]});
       } else {
-        throw ScriptError(fmt::format("Wrong hexahedron in extrusion of volume {}", v_.tag));
+        throw ScriptError(fmt::format("Wrong hexahedron in extrusion of volume {}", volume_));
       }
     }
   }
 
  private:
-  const geo::Volume& v_;
+  int volume_;
   MeshEntity& e_;
   LayerColumns& columns_;
   Tag& nextElement_;
@@ -135,25 +135,25 @@ void orientVolumeElements(MeshEntity& e, const NodeIndex& nodes) {
   }
 }
 
-size_t meshExtrudedVolume(const geo::Model& model, Mesh& mesh, const geo::Volume& v, Tag& nextNode,
+size_t meshExtrudedVolume(const geo::Kernel& k, Mesh& mesh, int volume, Tag& nextNode,
                           Tag& nextElement, const BoundaryLayerNormals* normals) {
-  const geo::ExtrusionInfo& x = *v.extrude;
-  checkLayerOptions(x, "volume", v.tag);
-  const LayerPlacement at(x, normals, "volume", v.tag);
+  const geo::ExtrusionInfo& x = *k.extrusion(3, volume);
+  checkLayerOptions(x, "volume", volume);
+  const LayerPlacement at(x, normals, "volume", volume);
   const MeshEntity* from = mesh.find(2, std::abs(x.source));
-  if (!from || !model.surfaces().count(std::abs(x.source)))
+  if (!from || !k.hasEntity(2, std::abs(x.source)))
     throw ScriptError(
-        fmt::format("Unknown source surface {} for the extrusion of volume {}", x.source, v.tag));
+        fmt::format("Unknown source surface {} for the extrusion of volume {}", x.source, volume));
   bool hasQuads = false;
   for (const ElementBlock& b : from->blocks) hasQuads |= b.type == kQuadrangle && b.size() > 0;
   if (hasQuads && !x.layers.recombine)
     throw ScriptError(
-        fmt::format("Volume {}: cannot extrude quadrangles without Recombine", v.tag));
-  PointLocator pos(nodeTolerance(model));
+        fmt::format("Volume {}: cannot extrude quadrangles without Recombine", volume));
+  PointLocator pos(nodeTolerance(k));
   pos.reserve(from->numNodes() * (at.size() + 4));
-  insertVolumeBoundary(model, mesh, v, pos);
+  insertVolumeBoundary(k, mesh, volume, pos);
 
-  MeshEntity& e = mesh.entity(3, v.tag);
+  MeshEntity& e = mesh.entity(3, volume);
   e.clearMesh();
   for (size_t i = 0; i < from->nodeTags.size(); ++i) {
     const geo::Vec3 p(from->xyz[3 * i], from->xyz[3 * i + 1], from->xyz[3 * i + 2]);
@@ -167,8 +167,8 @@ size_t meshExtrudedVolume(const geo::Model& model, Mesh& mesh, const geo::Volume
   // Without Recombine, the tetrahedra come later (subdivideExtrudedVolumes).
   if (!x.layers.recombine) return 0;
   const NodeIndex nodes(mesh);
-  LayerColumns columns(pos, nodes, at, mesh.maxNodeTag(), v.tag);
-  VolumeExtruder ex(v, e, columns, nextElement);
+  LayerColumns columns(pos, nodes, at, mesh.maxNodeTag(), volume);
+  VolumeExtruder ex(volume, e, columns, nextElement);
   for (int type : {kTriangle, kQuadrangle})
     for (const ElementBlock& b : from->blocks) {
       if (b.type != type) continue;
@@ -180,21 +180,22 @@ size_t meshExtrudedVolume(const geo::Model& model, Mesh& mesh, const geo::Volume
 }
 
 // The nodes of the volume's boundary (surfaces, their curves and points).
-void insertVolumeBoundary(const geo::Model& model, const Mesh& mesh, const geo::Volume& v,
-                          PointLocator& pos) {
-  for (int s : v.surfaces) {
-    if (const MeshEntity* e = mesh.find(2, std::abs(s))) pos.insertEntity(*e);
-    for (int c : model.surface(std::abs(s)).curves) {
-      const geo::Curve& k = model.curve(c);
-      if (const MeshEntity* e = mesh.find(1, k.tag)) pos.insertEntity(*e);
-      for (int p : {k.beg, k.end})
-        if (const MeshEntity* e = mesh.find(0, p)) pos.insertEntity(*e);
+void insertVolumeBoundary(const geo::Kernel& k, const Mesh& mesh, int volume, PointLocator& pos) {
+  for (const std::vector<int>& shell : k.volumeShells(volume))
+    for (int s : shell) {
+      if (const MeshEntity* e = mesh.find(2, std::abs(s))) pos.insertEntity(*e);
+      for (const std::vector<int>& wire : k.surfaceWires(std::abs(s)))
+        for (int c : wire) {
+          if (const MeshEntity* e = mesh.find(1, std::abs(c))) pos.insertEntity(*e);
+          const auto [beg, end] = k.curveEndPoints(std::abs(c));
+          for (int p : {beg, end})
+            if (const MeshEntity* e = mesh.find(0, p)) pos.insertEntity(*e);
+        }
     }
-  }
 }
 
-double nodeTolerance(const geo::Model& model) {
-  const geo::BoundingBox box = model.boundingBox();
+double nodeTolerance(const geo::Kernel& k) {
+  const geo::BoundingBox box = k.modelBox();
   const double size = box.empty() ? 1. : (box.max - box.min).norm();
   return kNodeTolerance * (size > 0 ? size : 1.);
 }

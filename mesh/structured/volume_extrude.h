@@ -13,12 +13,12 @@ namespace geovm::mesh {
 inline constexpr int kTriangle = 2, kQuadrangle = 3, kTetrahedron = 4, kHexahedron = 5, kPrism = 6,
                      kPyramid = 7;
 
-// Adds the nodes of volume v's boundary (its surfaces, their curves and points).
-void insertVolumeBoundary(const geo::Model& model, const Mesh& mesh, const geo::Volume& v,
-                          PointLocator& pos);
+// Adds the nodes of the volume's boundary (its surfaces, their curves and points).
+void insertVolumeBoundary(const geo::Kernel& k, const Mesh& mesh, int volume, PointLocator& pos);
 
-// Gmsh's tolerance for finding nodes: Geometry.Tolerance times the model's size.
-double nodeTolerance(const geo::Model& model);
+// Gmsh's tolerance for finding nodes: Geometry.Tolerance times the model's size (the
+// diagonal of Kernel::modelBox).
+double nodeTolerance(const geo::Kernel& k);
 
 // The nodes above each source node at every layer boundary, found by position once per
 // node (the references returned stay valid: the table is sized once, up to maxTag).
@@ -45,7 +45,7 @@ void orientVolumeElements(MeshEntity& e, const NodeIndex& nodes);
 // neighbours', and their lateral surfaces are re-triangulated along the same diagonals.
 // Returns the number of tetrahedra made.
 // `normals`: those of the boundary layers (null when the model has none).
-size_t subdivideExtrudedVolumes(const geo::Model& model, Mesh& mesh,
+size_t subdivideExtrudedVolumes(const geo::Kernel& k, Mesh& mesh,
                                 const BoundaryLayerNormals* normals, Tag& nextElement, Log& log);
 
 }  // namespace geovm::mesh

@@ -36,7 +36,7 @@ class EdgeSet {
 
 // One volume to subdivide: its source triangles and their layer columns.
 struct Region {
-  const geo::Volume* volume = nullptr;
+  int volume = 0;
   const ElementBlock* triangles = nullptr;
   std::unique_ptr<LayerPlacement> placement;
   std::unique_ptr<LayerColumns> columns;
@@ -126,17 +126,21 @@ void makeTetrahedra(const Region& r, const EdgeSet& e, MeshEntity& out, Tag& nex
   });
 }
 
+// An entity of a layered extrusion without Recombine: its prisms are subdivided.
+bool subdividedExtrusion(const geo::ExtrusionInfo* x) {
+  return x && x->layers.enabled && x->mode == geo::ExtrusionInfo::Extruded && !x->layers.recombine;
+}
+
 // Re-triangulates lateral surface s (extruded from a curve) along the chosen diagonals,
 // keeping its triangles' tags: Gmsh's constrained split of each layer cell.
-void retriangulate(Mesh& mesh, const geo::Surface& s, const PointLocator& pos,
+void retriangulate(Mesh& mesh, int surface, const geo::ExtrusionInfo& x, const PointLocator& pos,
                    const NodeIndex& nodes, const EdgeSet& e, const BoundaryLayerNormals* normals,
                    Tag& nextElement) {
-  const geo::ExtrusionInfo& x = *s.extrude;
   const MeshEntity* from = mesh.find(1, std::abs(x.source));
-  MeshEntity* out = mesh.find(2, s.tag);
+  MeshEntity* out = mesh.find(2, surface);
   if (!from || !out) return;
-  const LayerPlacement at(x, normals, "surface", s.tag);
-  LayerColumns columns(pos, nodes, at, mesh.maxNodeTag(), s.tag);
+  const LayerPlacement at(x, normals, "surface", surface);
+  LayerColumns columns(pos, nodes, at, mesh.maxNodeTag(), surface);
   std::vector<Tag> tags, tris, before;
   for (ElementBlock& b : out->blocks)
     if (b.type == kTriangle) tags.swap(b.tags), before.swap(b.nodes);
@@ -176,30 +180,29 @@ void retriangulate(Mesh& mesh, const geo::Surface& s, const PointLocator& pos,
 
 }  // namespace
 
-size_t subdivideExtrudedVolumes(const geo::Model& model, Mesh& mesh,
+size_t subdivideExtrudedVolumes(const geo::Kernel& k, Mesh& mesh,
                                 const BoundaryLayerNormals* normals, Tag& nextElement, Log& log) {
-  std::vector<const geo::Volume*> volumes;
-  for (const auto& [tag, v] : model.volumes())
-    if (v.extrude && v.extrude->layers.enabled && v.extrude->mode == geo::ExtrusionInfo::Extruded &&
-        !v.extrude->layers.recombine)
-      volumes.push_back(&v);
+  std::vector<int> volumes;
+  for (int tag : k.entityTags(3))
+    if (subdividedExtrusion(k.extrusion(3, tag))) volumes.push_back(tag);
   if (volumes.empty()) return 0;
   log.info("Subdividing extruded mesh");
-  PointLocator pos(nodeTolerance(model));
-  for (const geo::Volume* v : volumes) {
-    insertVolumeBoundary(model, mesh, *v, pos);
-    pos.insertEntity(*mesh.find(3, v->tag));
+  PointLocator pos(nodeTolerance(k));
+  for (int v : volumes) {
+    insertVolumeBoundary(k, mesh, v, pos);
+    pos.insertEntity(*mesh.find(3, v));
   }
   const NodeIndex nodes(mesh);
   std::vector<Region> regions;
-  for (const geo::Volume* v : volumes) {
+  for (int v : volumes) {
+    const geo::ExtrusionInfo& x = *k.extrusion(3, v);
     Region r;
     r.volume = v;
-    const MeshEntity* from = mesh.find(2, std::abs(v->extrude->source));
+    const MeshEntity* from = mesh.find(2, std::abs(x.source));
     for (const ElementBlock& b : from->blocks)
       if (b.type == kTriangle) r.triangles = &b;
-    r.placement = std::make_unique<LayerPlacement>(*v->extrude, normals, "volume", v->tag);
-    r.columns = std::make_unique<LayerColumns>(pos, nodes, *r.placement, mesh.maxNodeTag(), v->tag);
+    r.placement = std::make_unique<LayerPlacement>(x, normals, "volume", v);
+    r.columns = std::make_unique<LayerColumns>(pos, nodes, *r.placement, mesh.maxNodeTag(), v);
     regions.push_back(std::move(r));
   }
   EdgeSet edges;
@@ -226,22 +229,19 @@ size_t subdivideExtrudedVolumes(const geo::Model& model, Mesh& mesh,
   }
   size_t made = 0;
   for (const Region& r : regions) {
-    MeshEntity& e = *mesh.find(3, r.volume->tag);
+    MeshEntity& e = *mesh.find(3, r.volume);
     e.blocks.clear();
     makeTetrahedra(r, edges, e, nextElement);
     orientVolumeElements(e, nodes);
     made += e.numElements();
   }
   std::set<int> lateral;
-  for (const geo::Volume* v : volumes)
-    for (int s : v->surfaces) {
-      const geo::Surface& f = model.surface(std::abs(s));
-      if (f.extrude && f.extrude->layers.enabled &&
-          f.extrude->mode == geo::ExtrusionInfo::Extruded && !f.extrude->layers.recombine)
-        lateral.insert(f.tag);
-    }
+  for (int v : volumes)
+    for (const std::vector<int>& shell : k.volumeShells(v))
+      for (int s : shell)
+        if (subdividedExtrusion(k.extrusion(2, std::abs(s)))) lateral.insert(std::abs(s));
   for (int s : lateral)
-    retriangulate(mesh, model.surface(s), pos, nodes, edges, normals, nextElement);
+    retriangulate(mesh, s, *k.extrusion(2, s), pos, nodes, edges, normals, nextElement);
   return made;
 }
 

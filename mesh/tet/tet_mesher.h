@@ -49,8 +49,10 @@ struct VolumeBoundary {
 // Mesh.MeshSizeExtendFromBoundary, the field, clamped and scaled as the options say).
 // Throws ScriptError when a bounding surface has no mesh.
 VolumePLC volumePLC(const Mesh& mesh, const VolumeBoundary& vb, const VolumeMeshSettings& settings);
-// The boundary of the built-in kernel's volume v.
-VolumeBoundary volumeBoundary(const geo::Model& model, const geo::Volume& v);
+// The boundary of volume `volume` of any kernel, read through geo::Kernel: its shells'
+// surfaces, the kernel's internal entities and those `attrs` embeds in it, and the
+// kernel's point sizes (0 for a point it does not have).
+VolumeBoundary volumeBoundary(const geo::Kernel& k, const geo::MeshAttributes& attrs, int volume);
 
 // The size at a point of volume `volume` from the given boundary size (<= 0: none), the
 // background field and the options (the manual's order: smallest source, clamped, times

@@ -124,12 +124,16 @@ double volumeSize(const VolumeMeshSettings& settings, int volume, const double* 
   return f * std::clamp(s, settings.sizeMin, settings.sizeMax);
 }
 
-VolumeBoundary volumeBoundary(const geo::Model& model, const geo::Volume& v) {
+VolumeBoundary volumeBoundary(const geo::Kernel& k, const geo::MeshAttributes& attrs, int volume) {
   VolumeBoundary vb;
-  vb.volume = v.tag;
-  vb.surfaces = v.surfaces;
-  vb.embedded = model.attributes().embeddedIn(3, v.tag);
-  vb.pointSize = [&model](int p) { return model.point(p).lc; };
+  vb.volume = volume;
+  for (const std::vector<int>& shell : k.volumeShells(volume))
+    vb.surfaces.insert(vb.surfaces.end(), shell.begin(), shell.end());
+  vb.embedded = k.internalEntities(3, volume);
+  for (const geo::DimTag& e : attrs.embeddedIn(3, volume))
+    if (std::find(vb.embedded.begin(), vb.embedded.end(), e) == vb.embedded.end())
+      vb.embedded.push_back(e);
+  vb.pointSize = [&k](int p) { return k.hasEntity(0, p) ? k.pointSize(p) : 0.; };
   return vb;
 }
 

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "common/source_loc.h"
+#include "geometry/model.h"
 #include "mesh/curve_mesher.h"
 #include "mesh/fields/field.h"
 #include "mesh/model_sync.h"
@@ -35,7 +36,7 @@ struct Fields {
     for (int i = 1; i <= 4; ++i) model.addCurve(i, geo::CurveType::Line, {i, i % 4 + 1});
     model.addCurveLoop(1, {1, 2, 3, 4});
     model.addPlaneSurface(1, {1});
-    syncEntities(model, mesh);
+    syncEntities(model, model.tables(), mesh);
   }
   FieldDefinition& def(int tag, const char* type) {
     defs[tag] = FieldDefinition{findFieldType(type), {}};
@@ -135,7 +136,8 @@ TEST(FieldValues, DistanceToPointsCurvesSurfaces) {
 TEST(FieldValues, DistanceUsesCurveMeshNodes) {
   Fields f;
   CurveMeshSettings ms;
-  meshCurves(f.model, f.mesh, ms, f.log);  // size 0.1: nodes every 0.1 on each line
+  meshCurves(f.model, f.model.attributes(), f.mesh, ms,
+             f.log);  // size 0.1: nodes every 0.1 on each line
   f.def(1, "Distance");
   f.set(1, "CurvesList", List{1});
   f.set(1, "Sampling", 2.0);  // fewer samples than nodes: the mesh nodes only
@@ -252,7 +254,7 @@ TEST(FieldValues, RestrictConstantEntities) {
 TEST(FieldValues, ExtendBoundarySizes) {
   Fields f;
   CurveMeshSettings ms;
-  meshCurves(f.model, f.mesh, ms, f.log);  // 10 segments of 0.1 per side
+  meshCurves(f.model, f.model.attributes(), f.mesh, ms, f.log);  // 10 segments of 0.1 per side
   f.def(1, "Extend");
   f.set(1, "SurfacesList", List{1});
   f.set(1, "Ratio", 1.2);

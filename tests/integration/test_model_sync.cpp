@@ -3,6 +3,7 @@
 // compared with what Gmsh 4.8.4 gives for the same script.
 #include <gtest/gtest.h>
 
+#include "geometry/model.h"
 #include "mesh/curve_mesher.h"
 #include "mesh/model_sync.h"
 
@@ -48,8 +49,8 @@ size_t lineElements(const mesh::Mesh& mesh, int tag) {
 // The model synchronised and meshed in 1D with the default options.
 mesh::Mesh meshed1D(const geo::Model& model, Log& log) {
   mesh::Mesh mesh;
-  mesh::syncEntities(model, mesh);
-  mesh::meshCurves(model, mesh, mesh::CurveMeshSettings(), log);
+  mesh::syncEntities(model, model.tables(), mesh);
+  mesh::meshCurves(model, model.attributes(), mesh, mesh::CurveMeshSettings(), log);
   return mesh;
 }
 }  // namespace
@@ -59,7 +60,7 @@ TEST(ModelSync, EntitiesAndPhysicals) {
   geo::Model model;
   buildModel(model, log);
   mesh::Mesh mesh;
-  mesh::syncEntities(model, mesh);
+  mesh::syncEntities(model, model.tables(), mesh);
   EXPECT_EQ(mesh.numEntities(0), 5);
   EXPECT_EQ(mesh.numEntities(1), 4);
   EXPECT_EQ(mesh.find(1, 2)->boundary, (std::vector<int>{2, -3}));
@@ -101,10 +102,10 @@ TEST(ModelSync, SizeFactorScalesCounts) {
   geo::Model model;
   buildModel(model, log);
   mesh::Mesh mesh;
-  mesh::syncEntities(model, mesh);
+  mesh::syncEntities(model, model.tables(), mesh);
   mesh::CurveMeshSettings s;
   s.sizeFactor = 0.5;
-  mesh::meshCurves(model, mesh, s, log);
+  mesh::meshCurves(model, model.attributes(), mesh, s, log);
   EXPECT_EQ(lineElements(mesh, 1), 20u);
   EXPECT_EQ(lineElements(mesh, 3), 6u) << "transfinite curves ignore the size";
 }

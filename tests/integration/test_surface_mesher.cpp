@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 
+#include "geometry/model.h"
 #include "mesh/curve_mesher.h"
 #include "mesh/surface_mesher.h"
 
@@ -43,8 +44,8 @@ Mesh2D meshIt(int algorithm) {
   geo::Model model;
   plateWithHole(model);
   Mesh2D r;
-  mesh::syncEntities(model, r.mesh);
-  mesh::meshCurves(model, r.mesh, mesh::CurveMeshSettings(), log);
+  mesh::syncEntities(model, model.tables(), r.mesh);
+  mesh::meshCurves(model, model.attributes(), r.mesh, mesh::CurveMeshSettings(), log);
   mesh::SurfaceMeshSettings s;
   s.algorithm = algorithm;
   mesh::meshSurfaces(model, r.mesh, s, log);
@@ -107,8 +108,8 @@ TEST(SurfaceMesher, ClockwiseLoopGivesReversedTriangles) {
   model.addCurveLoop(3, {-4, -3, -2, -1});
   model.addPlaneSurface(2, {3});
   mesh::Mesh mesh;
-  mesh::syncEntities(model, mesh);
-  mesh::meshCurves(model, mesh, mesh::CurveMeshSettings(), log);
+  mesh::syncEntities(model, model.tables(), mesh);
+  mesh::meshCurves(model, model.attributes(), mesh, mesh::CurveMeshSettings(), log);
   mesh::meshSurfaces(model, mesh, mesh::SurfaceMeshSettings(), log);
   std::map<mesh::Tag, std::array<double, 3>> xyz;
   for (const auto& e : mesh.entities())

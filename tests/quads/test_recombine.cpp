@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 
+#include "geometry/model.h"
 #include "mesh/curve_mesher.h"
 #include "mesh/element_types.h"
 #include "mesh/high_order.h"
@@ -53,8 +54,8 @@ struct Job {
     if (recombine) model.tables().mesh.setRecombine(model, 2, 1, true, angle);
     mesh::CurveMeshSettings ms;
     ms.recombinationAlgorithm = s.recombinationAlgorithm;
-    mesh::syncEntities(model, mesh);
-    mesh::meshCurves(model, mesh, ms, log);
+    mesh::syncEntities(model, model.tables(), mesh);
+    mesh::meshCurves(model, model.attributes(), mesh, ms, log);
     mesh::meshSurfaces(model, mesh, s, log);
   }
   Xyz xyz() const {

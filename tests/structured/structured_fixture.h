@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/model.h"
 #include "mesh/curve_mesher.h"
 #include "mesh/surface_mesher.h"
 #include "mesh/volume_mesher.h"
@@ -39,10 +40,11 @@ inline Meshed meshModel(const geo::Model& model, int dim,
   Log log;
   log.setVerbosity(0);
   Meshed r;
-  mesh::syncEntities(model, r.mesh);
-  mesh::meshCurves(model, r.mesh, mesh::CurveMeshSettings(), log);
+  mesh::syncEntities(model, model.tables(), r.mesh);
+  mesh::meshCurves(model, model.attributes(), r.mesh, mesh::CurveMeshSettings(), log);
   if (dim >= 2) mesh::meshSurfaces(model, r.mesh, ss, log);
-  if (dim >= 3) mesh::meshVolumes(model, r.mesh, mesh::VolumeMeshSettings{}, log);
+  if (dim >= 3)
+    mesh::meshVolumes(model, model.attributes(), r.mesh, mesh::VolumeMeshSettings{}, log);
   for (const auto& e : r.mesh.entities())
     for (size_t i = 0; i < e.nodeTags.size(); ++i) {
       EXPECT_TRUE(

@@ -160,8 +160,8 @@ struct InProcess {
   Log log;
   InProcess() { log.setVerbosity(0); }
   void run(const mesh::SurfaceMeshSettings& s = {}) {
-    mesh::syncEntities(model, mesh);
-    mesh::meshCurves(model, mesh, mesh::CurveMeshSettings(), log);
+    mesh::syncEntities(model, model.tables(), mesh);
+    mesh::meshCurves(model, model.attributes(), mesh, mesh::CurveMeshSettings(), log);
     mesh::meshSurfaces(model, mesh, s, log);
   }
 };
