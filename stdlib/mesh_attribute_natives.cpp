@@ -322,7 +322,7 @@ Value HomologyCmd(vm::VM& vm, Args a) {
 }
 
 // clang-format off
-const vm::NativeReg kGeoMeshNatives[] = {
+const vm::NativeReg kMeshAttributeNatives[] = {
     {"mesh.Print", 1, -1, Print},
     {"mesh.Homology", 1, -1, HomologyCmd},
     {"mesh.Cohomology", 1, -1, HomologyCmd},
@@ -358,6 +358,6 @@ const vm::NativeReg kGeoMeshNatives[] = {
 
 }  // namespace
 
-std::span<const vm::NativeReg> meshAttributeNatives() { return kGeoMeshNatives; }
+std::span<const vm::NativeReg> meshAttributeNatives() { return kMeshAttributeNatives; }
 
 }  // namespace geovm::stdlib

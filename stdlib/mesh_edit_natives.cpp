@@ -161,7 +161,7 @@ Value RenumberMeshElements(vm::VM& vm, Args) {
 }
 
 // clang-format off
-const vm::NativeReg kMeshCmdNatives[] = {
+const vm::NativeReg kMeshEditNatives[] = {
     {"mesh.RefineMesh", 1, -1, RefineMesh},
     {"mesh.SetOrder", 1, -1, SetOrder},
     {"mesh.RecombineMesh", 1, -1, RecombineMesh},
@@ -173,6 +173,6 @@ const vm::NativeReg kMeshCmdNatives[] = {
 
 }  // namespace
 
-std::span<const vm::NativeReg> meshEditNatives() { return kMeshCmdNatives; }
+std::span<const vm::NativeReg> meshEditNatives() { return kMeshEditNatives; }
 
 }  // namespace geovm::stdlib
