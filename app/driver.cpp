@@ -151,7 +151,9 @@ int finishBatch(const CommandLine& cl, stdlib::Session& session, lang::Runner& r
   try {
     if (cl.meshDim >= 0) session.meshTo(cl.meshDim);
     if (cl.refine) runner.runString("RefineMesh;", "<-refine>");
-    if (cl.partitions > 1) session.partitionMesh(cl.partitions);
+    // -part N: the number of parts a script may have changed (Mesh.NbPartitions), as gmsh
+    const int parts = int(session.options.number("Mesh.NbPartitions"));
+    if (cl.partitions > 0 && parts > 1) session.partitionMesh(parts);
     const std::string out = outputPath(cl, session);
     if (isPictureFormat(cl.format))  // -format png: a picture, whatever the -o extension
       stdlib::printPicture(session, out, cl.format);

@@ -2,11 +2,14 @@
 // one place where Geometry.* and Mesh.* option names meet those modules (which take
 // plain structs), and the Mesh.Nb* statistics written back after meshing.
 #pragma once
+#include <memory>
+
 #include "geometry/model.h"
 #include "mesh/high_order.h"
 #include "mesh/io/mesh_io.h"
 #include "mesh/mesh_model.h"
 #include "mesh/partition/partition.h"
+#include "stdlib/options.h"
 
 namespace geovm::stdlib {
 
@@ -27,6 +30,11 @@ mesh::OrderSettings orderSettings(const Session& s, int order);
 // Mesh.Partition* and Mesh.Metis* options of mesh partitioning (the number of parts is
 // the caller's).
 mesh::partition::Settings partitionSettings(const Session& s);
+// Hooks for the options whose setting changes others (stdlib/partition_natives.cpp):
+// Mesh.NbPartitions = N also sets Mesh.MetisAlgorithm (1 up to 8 parts, else 2) and
+// clamps N at 0, as Gmsh's opt_mesh_partition_num; every other option goes to `next`.
+std::unique_ptr<Options::Hooks> makeMeshOptionHooks(Session& s,
+                                                    std::unique_ptr<Options::Hooks> next);
 // Everything the meshing pipeline reads: the settings above and the session's size
 // fields.
 mesh::MeshModelSettings meshModelSettings(const Session& s);

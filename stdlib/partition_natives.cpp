@@ -15,10 +15,9 @@
 namespace geovm::stdlib {
 
 void Session::partitionMesh(int numPartitions) {
-  // as setting Mesh.NbPartitions in gmsh 4.8.4: METIS's recursive bisection up to 8
-  // parts, k-way above
-  options.setNumber("Mesh.NbPartitions", std::max(0, numPartitions));
-  options.setNumber("Mesh.MetisAlgorithm", numPartitions <= 8 ? 1 : 2);
+  // as gmsh 4.8.4's GModel::partitionMesh: Mesh.NbPartitions set (switching METIS's
+  // method, makeMeshOptionHooks), then the mesh partitioned
+  options.setNumber("Mesh.NbPartitions", numPartitions);
   mesh::partition::Settings p = partitionSettings(*this);
   p.numPartitions = numPartitions;
   mesh::partition::partitionMesh(mesh, p, log);
@@ -26,6 +25,31 @@ void Session::partitionMesh(int numPartitions) {
 }
 
 namespace {
+
+// Mesh.NbPartitions's side effect (see makeMeshOptionHooks); the rest to the next hooks.
+class MeshOptionHooks : public Options::Hooks {
+ public:
+  MeshOptionHooks(Session& s, std::unique_ptr<Options::Hooks> next)
+      : s_(s), next_(std::move(next)) {
+    nbPartitions_ = s.options.find("Mesh.NbPartitions");
+    metisAlgorithm_ = s.options.find("Mesh.MetisAlgorithm");
+  }
+  bool get(int id, int view, vm::Value& out) const override {
+    return next_ && next_->get(id, view, out);
+  }
+  bool set(int id, int view, const vm::Value& v) override {
+    if (id != nbPartitions_) return next_ && next_->set(id, view, v);
+    const int n = std::max(0, int(vm::toNumber(v, "Mesh.NbPartitions")));
+    s_.options.store(nbPartitions_, -1, double(n));
+    s_.options.store(metisAlgorithm_, -1, n <= 8 ? 1. : 2.);
+    return true;
+  }
+
+ private:
+  Session& s_;
+  std::unique_ptr<Options::Hooks> next_;
+  int nbPartitions_ = -1, metisAlgorithm_ = -1;
+};
 
 using vm::Value;
 using Args = std::span<Value>;
@@ -59,5 +83,10 @@ const vm::NativeReg kPartitionNatives[] = {
 }  // namespace
 
 std::span<const vm::NativeReg> partitionNatives() { return kPartitionNatives; }
+
+std::unique_ptr<Options::Hooks> makeMeshOptionHooks(Session& s,
+                                                    std::unique_ptr<Options::Hooks> next) {
+  return std::make_unique<MeshOptionHooks>(s, std::move(next));
+}
 
 }  // namespace geovm::stdlib

@@ -8,11 +8,13 @@
 
 #include <map>
 
+#include "mesh/partition/partition.h"
 #include "post/io/pos_text.h"
 #include "post/io/pos_write.h"
 #include "post/views/combine.h"
 #include "stdlib/command_args.h"
 #include "stdlib/natives.h"
+#include "stdlib/option_settings.h"
 #include "stdlib/post_binding.h"
 #include "stdlib/session.h"
 
@@ -279,6 +281,19 @@ class SessionPluginHost : public post::PluginHost {
   }
   const mesh::Mesh& mesh() override { return s_.mesh; }
   bool entityVisible(int dim, int tag) override { return !s_.tables.visibility.hidden(dim, tag); }
+  void unpartitionMesh() override {
+    mesh::partition::unpartitionMesh(s_.mesh);
+    publishMeshCounts(s_);
+  }
+  void partitionMesh(int numParts, const std::vector<std::pair<mesh::Tag, int>>& parts,
+                     bool topology) override {
+    s_.options.setNumber("Mesh.PartitionCreateTopology", topology ? 1 : 0);
+    mesh::partition::Settings p = partitionSettings(s_);
+    p.numPartitions = numParts;
+    mesh::partition::partitionWithParts(s_.mesh, p, parts, s_.log);
+    s_.options.setNumber("Mesh.ColorCarousel", 3);
+    publishMeshCounts(s_);
+  }
   void setViewOption(int index, const std::string& name, double value) override {
     s_.options.store(s_.options.find("View." + name), index, value);
   }

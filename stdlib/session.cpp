@@ -43,7 +43,7 @@ Session::Session(Log& l) : log(l), vm(l) {
   registerAllNatives(vm);
   registerMeshReaders(*this);
   registerOccReaders(*this);
-  viewOptionHooks = makeViewOptionHooks(*this);
+  viewOptionHooks = makeMeshOptionHooks(*this, makeViewOptionHooks(*this));
   options.setHooks(viewOptionHooks.get());
   vm.setNameFallback(
       [](vm::VM& v, const std::string& name, vm::Value& out) { return structTag(v, name, out); });

@@ -37,6 +37,7 @@ class Builder {
   // The parts given by element tags (MSH2 partition tags) instead of METIS's.
   void runWithParts(const std::vector<std::pair<Tag, int>>& parts);
   bool ghostAnyNode_ = true;  // ghost cells: elements sharing a node (else a face)
+  bool givenParts_ = false;   // parts given (empty parts allowed; every element needs one)
 
  private:
   void collect();
@@ -80,7 +81,11 @@ class Builder {
   Log& log_;
   ElementStore store_;
   Graph graph_;
-  std::vector<int> part_;     // graph vertex -> part (0-based)
+  std::vector<int> part_;  // graph vertex -> part (0-based)
+  // Given parts: the parts before the lower-dimension elements are moved to the part of
+  // an element they bound (Gmsh's PartitionUsingThisSplit makes the partitioned entities
+  // from these, the topology from part_).
+  std::vector<int> givenPart_;
   std::vector<int> origEnt_;  // graph vertex -> index of its entity in mesh_.entities()
   std::vector<int> elemEnt_;  // store index -> PEnt
   std::vector<PEnt> ents_;

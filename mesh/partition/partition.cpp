@@ -126,7 +126,7 @@ void Builder::collect() {
     }
   if (s_.numPartitions < 1)
     throw ScriptError(fmt::format("cannot partition the mesh into {} parts", s_.numPartitions));
-  if (size_t(s_.numPartitions) > top)
+  if (size_t(s_.numPartitions) > top && !givenParts_)
     throw ScriptError(
         fmt::format("cannot partition the mesh into {} parts: it has {} elements of dimension {}",
                     s_.numPartitions, top, meshDim_));
@@ -145,7 +145,7 @@ void Builder::createEntities() {
       std::vector<int> created(size_t(s_.numPartitions), -1);
       for (size_t v = 0; v < graph_.size(); v++) {
         if (origEnt_[v] != int(i)) continue;
-        const size_t p = size_t(part_[v]);
+        const size_t p = size_t(givenPart_.empty() ? part_[v] : givenPart_[v]);
         if (created[p] < 0) created[p] = newEnt(d, {int(p) + 1}, d, ents[i].tag, ++counter);
         ents_[size_t(created[p])].elems.push_back(graph_.elems[v]);
         elemEnt_[graph_.elems[v]] = created[p];
@@ -337,15 +337,16 @@ void Builder::run() {
 
 void Builder::runWithParts(const std::vector<std::pair<Tag, int>>& parts) {
   Stopwatch clock;
-  log_.info("Converting old partitioning...");
   collect();
   buildDualGraph(store_, graph_, false);
   std::unordered_map<Tag, int> byTag(parts.begin(), parts.end());
   part_.assign(graph_.size(), 0);
   for (size_t v = 0; v < graph_.size(); v++) {
     auto it = byTag.find(store_.tag[graph_.elems[v]]);
+    if (it == byTag.end() && givenParts_) throw ScriptError("All elements are not partitioned");
     part_[v] = it == byTag.end() ? 0 : it->second - 1;
   }
+  givenPart_ = part_;
   correctParts(store_, graph_, meshDim_, part_);
   finish(clock, false);
 }
@@ -406,9 +407,21 @@ void partitionFromTags(Mesh& mesh, const Settings& settings, Log& log) {
   Settings s = settings;
   s.numPartitions = 1;
   for (auto& [tag, p] : parts) s.numPartitions = std::max(s.numPartitions, p);
+  log.info("Converting old partitioning...");
   Mesh work = mesh;
   Builder b(work, s, log);
   b.ghostAnyNode_ = false;  // Gmsh's conversion finds ghost cells across faces only
+  b.runWithParts(parts);
+  mesh = std::move(work);
+}
+
+void partitionWithParts(Mesh& mesh, const Settings& settings,
+                        const std::vector<std::pair<Tag, int>>& parts, Log& log) {
+  unpartitionMesh(mesh);
+  Mesh work = mesh;
+  Builder b(work, settings, log);
+  b.givenParts_ = true;
+  b.ghostAnyNode_ = false;  // PartitionUsingThisSplit's ghost cells: across faces only
   b.runWithParts(parts);
   mesh = std::move(work);
 }

@@ -37,6 +37,14 @@ void partitionMesh(Mesh& mesh, const Settings& settings, Log& log);
 // partition go to partition 1. Nothing when there are no partition tags.
 void partitionFromTags(Mesh& mesh, const Settings& settings, Log& log);
 
+// Partitions `mesh` into settings.numPartitions parts given element by element, (element
+// tag, 1-based part), as Gmsh's PartitionUsingThisSplit (behind Plugin(SimplePartition)):
+// lower-dimension elements are moved to the part of an element they bound, as Gmsh; parts
+// may be empty. A partitioned mesh is first unpartitioned. Throws ScriptError, leaving the
+// mesh as it was, when an element has no part.
+void partitionWithParts(Mesh& mesh, const Settings& settings,
+                        const std::vector<std::pair<Tag, int>>& parts, Log& log);
+
 // Gives every element back to its parent entity and removes the partitioned and ghost
 // entities (nothing when the mesh is not partitioned).
 void unpartitionMesh(Mesh& mesh);

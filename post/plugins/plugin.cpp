@@ -49,6 +49,10 @@ constexpr NumberOption kCutGridNum[] = {
 constexpr NumberOption kProbeNum[] = {{"X", 0.}, {"Y", 0.}, {"Z", 0.}, {"View", -1.}};
 constexpr NumberOption kMinMaxNum[] = {
     {"View", -1.}, {"OverTime", 0.}, {"Argument", 0.}, {"Visible", 1.}};
+constexpr NumberOption kSimplePartitionNum[] = {
+    {"NumSlicesX", 4.}, {"NumSlicesY", 1.}, {"NumSlicesZ", 1.}, {"CreateTopology", 1.}};
+constexpr StringOption kSimplePartitionStr[] = {
+    {"MappingX", "t"}, {"MappingY", "t"}, {"MappingZ", "t"}};
 constexpr NumberOption kSkinNum[] = {{"Visible", 1.}, {"FromMesh", 0.}, {"View", -1.}};
 constexpr NumberOption kTransformNum[] = {{"A11", 1.},
                                           {"A12", 0.},
@@ -88,6 +92,7 @@ const PluginSpec kPlugins[] = {
     {"ModifyComponents", kModifyComponentsNum, kExpressionStr, runModifyComponents},
     {"NewView", kNewViewNum, kNewViewStr, runNewView},
     {"Probe", kProbeNum, {}, runProbe},
+    {"SimplePartition", kSimplePartitionNum, kSimplePartitionStr, runSimplePartition},
     {"Skin", kSkinNum, {}, runSkin},
     {"Transform", kTransformNum, {}, runTransform},
     {"Warp", kWarpNum, {}, runWarp},

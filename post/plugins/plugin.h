@@ -30,6 +30,12 @@ class PluginHost {
   // entity (dim, tag) is shown (Integrate's Visible).
   virtual const mesh::Mesh& mesh() = 0;
   virtual bool entityVisible(int dim, int tag) = 0;
+  // Unpartitions the session's mesh; partitions it by the given (element tag, 1-based
+  // part) pairs into numParts parts (Mesh.PartitionCreateTopology set to `topology` and
+  // Mesh.ColorCarousel to 3, as Gmsh's SimplePartition).
+  virtual void unpartitionMesh() = 0;
+  virtual void partitionMesh(int numParts, const std::vector<std::pair<mesh::Tag, int>>& parts,
+                             bool topology) = 0;
   // Sets the number option `View.<name>` of view `index` (IntervalsType, ...).
   virtual void setViewOption(int index, const std::string& name, double value) = 0;
   virtual void info(const std::string& msg) = 0;
@@ -102,5 +108,6 @@ void runCutGrid(const PluginValues& v, PluginHost& host);
 void runProbe(const PluginValues& v, PluginHost& host);
 void runMinMax(const PluginValues& v, PluginHost& host);
 void runTransform(const PluginValues& v, PluginHost& host);
+void runSimplePartition(const PluginValues& v, PluginHost& host);
 
 }  // namespace geovm::post

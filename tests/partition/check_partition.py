@@ -266,6 +266,47 @@ def case(tmp, name, dim, nparts):
                   f"{part}: entities of other parts")
 
 
+def simple_partition(tmp):
+    """Plugin(SimplePartition): the mesh cut into slabs of its box (NumSlicesX/Y/Z, their
+    ends mapped by MappingX/Y/Z), the partitioned entities and their topology made as
+    PartitionMesh makes them: the file gmsh 4.8.4 writes for the same mesh and options,
+    byte for byte; Mesh.ColorCarousel becomes 3 (partitions); slabs that leave elements
+    out are gmsh's error, the mesh left whole."""
+    cases = (("square", 'NumSlicesX = 3; NumSlicesY = 2; MappingX = "t*t"'),
+             ("square", "NumSlicesX = 5"),
+             ("box", "NumSlicesX = 2; NumSlicesY = 2; NumSlicesZ = 2"),
+             ("box", 'NumSlicesX = 3; NumSlicesZ = 2; MappingZ = "Sqrt(t)"'),
+             ("box", 'NumSlicesX = 2; MappingX = "t/2"'))
+    for i, (name, opts) in enumerate(cases):
+        shutil.copy(os.path.join(DATA, name + ".msh"), tmp)
+        script = f'Merge "{name}.msh";\n'
+        script += "".join(f"Plugin(SimplePartition).{o.strip()};\n" for o in opts.split(";"))
+        script += 'Plugin(SimplePartition).Run;\nPrintf("carousel %g", Mesh.ColorCarousel);\n'
+        script += 'Save "sp.msh";\n'
+        with open(os.path.join(tmp, "sp.geo"), "w") as f:
+            f.write(script)
+        ours = run([GEOVM, "sp.geo", "-parse_and_exit"], tmp, ok="t/2" not in opts)
+        os.replace(os.path.join(tmp, "sp.msh"), os.path.join(tmp, "sp_geovm.msh"))
+        ref = run(["gmsh", "sp.geo", "-parse_and_exit"], tmp, ok=False)
+        if "t/2" not in opts:  # (an error leaves the mesh as read)
+            with open(os.path.join(tmp, "sp_geovm.msh"), "rb") as a, open(os.path.join(tmp, "sp.msh"), "rb") as b:
+                check(a.read() == b.read(), f"SimplePartition {name} {opts}: not gmsh's file")
+        printed = [[x for x in p.stdout.splitlines() if not x.startswith("Info")] for p in (ours, ref)]
+        check(printed[0] == printed[1],
+              f"SimplePartition {name} {opts}: printed {printed[0]}, gmsh {printed[1]}")
+        if "t/2" in opts:
+            check("Error   : All elements are not partitioned" in ours.stderr + ours.stdout,
+                  f"SimplePartition {opts}: {ours.stderr}")
+    # -part N partitions into the Mesh.NbPartitions a script leaves (k-way above 8)
+    for n in (5, 12):
+        with open(os.path.join(tmp, "np.geo"), "w") as f:
+            f.write(f'Merge "square.msh";\nMesh.NbPartitions = {n};\n')
+        run([GEOVM, "np.geo", "-0", "-part", "3", "-o", "np.msh"], tmp)
+        run(["gmsh", "np.geo", "-0", "-part", "3", "-o", "np_gmsh.msh"], tmp)
+        with open(os.path.join(tmp, "np.msh"), "rb") as a, open(os.path.join(tmp, "np_gmsh.msh"), "rb") as b:
+            check(a.read() == b.read(), f"-part 3 with Mesh.NbPartitions = {n} in the script: not gmsh's file")
+
+
 def errors(tmp):
     with open(os.path.join(tmp, "e.geo"), "w") as f:
         f.write(SQUARE)
@@ -295,6 +336,7 @@ def unpartition(tmp):
 
 with tempfile.TemporaryDirectory() as tmp:
     unpartition(tmp)
+    simple_partition(tmp)
     case(tmp, "square", 2, 3)
     case(tmp, "box", 3, 4)
     errors(tmp)
