@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "common/source_loc.h"
+#include "post/render/axes.h"
 #include "post/render/mesh_scene.h"
 #include "post/render/quality_scene.h"
 #include "post/render/render.h"
@@ -172,13 +173,18 @@ r::ViewDrawSettings viewSettings(const Session& s, int i) {
   v.saturate = viewNum(s, i, "View.SaturateValues") != 0;
   v.timeStep = int(viewNum(s, i, "View.TimeStep"));
   v.colorTable = s.views[i].colorTable;
-  if (v.colorTable.empty()) {
-    const int map = int(viewNum(s, i, "View.ColormapNumber"));
-    if (map != 0 && map != 2 && map != 9)
-      s.log.warning(fmt::format(
-          "View.ColormapNumber {} is not drawn yet (geovm draws 0, 2 and 9): view {} uses 2", map,
-          i));
-    v.colorTable = r::colorMap(map);
+  if (v.colorTable.empty()) {  // the colour map and its View.Colormap* options
+    r::ColormapParams m;
+    m.number = int(viewNum(s, i, "View.ColormapNumber"));
+    m.alpha = viewNum(s, i, "View.ColormapAlpha");
+    m.alphaPower = viewNum(s, i, "View.ColormapAlphaPower");
+    m.beta = viewNum(s, i, "View.ColormapBeta");
+    m.bias = viewNum(s, i, "View.ColormapBias");
+    m.curvature = viewNum(s, i, "View.ColormapCurvature");
+    m.rotation = int(viewNum(s, i, "View.ColormapRotation"));
+    m.swap = viewNum(s, i, "View.ColormapSwap") != 0;
+    m.invert = viewNum(s, i, "View.ColormapInvert") != 0;
+    v.colorTable = r::colorMap(m);
   }
   v.showScale = viewNum(s, i, "View.ShowScale") != 0;
   v.format = s.options.get(s.options.find("View.Format"), i).str();
@@ -205,6 +211,43 @@ r::ViewDrawSettings viewSettings(const Session& s, int i) {
 }
 
 // The visible views' data as list data (mesh-based views converted on the mesh).
+// The axes of General.Axes (prefix "General.", view -1) or of view i's View.Axes: mode,
+// tics, formats, labels, Mikado and the box (AxesAutoPosition: `auto` [x0 x1 y0 y1 z0 z1],
+// the model's box or the view's, else AxesMin/Max) with its values.
+r::AxesSettings axesSettings(const Session& s, int view, const double* autoBox) {
+  const std::string p = view < 0 ? "General." : "View.";
+  auto n = [&](const std::string& name) {
+    return view < 0 ? num(s, p + name) : viewNum(s, view, (p + name).c_str());
+  };
+  auto str = [&](const std::string& name) {
+    return s.options.get(s.options.find(p + name), view).str();
+  };
+  r::AxesSettings a;
+  a.mode = int(n("Axes"));
+  a.mikado = int(n("AxesMikado"));
+  const char* const xyz[3] = {"X", "Y", "Z"};
+  for (int k = 0; k < 3; ++k) {
+    a.tics[k] = n(std::string("AxesTics") + xyz[k]);
+    a.format[k] = str(std::string("AxesFormat") + xyz[k]);
+    a.label[k] = str(std::string("AxesLabel") + xyz[k]);
+    a.box[2 * k] = n(std::string("AxesMin") + xyz[k]);
+    a.box[2 * k + 1] = n(std::string("AxesMax") + xyz[k]);
+  }
+  if (n("AxesAutoPosition") != 0) std::copy(autoBox, autoBox + 6, a.box);
+  std::copy(a.box, a.box + 6, a.values);
+  if (view < 0 && n("AxesForceValue") != 0)
+    for (int k = 0; k < 3; ++k) {
+      a.values[2 * k] = n(std::string("AxesValueMin") + xyz[k]);
+      a.values[2 * k + 1] = n(std::string("AxesValueMax") + xyz[k]);
+    }
+  a.color = view < 0 ? col(s, "General.Color.Axes")
+                     : uint32_t(s.options.get(s.options.find("View.Color.Axes"), view).num());
+  a.lineWidth = float(num(s, "General.LineWidth"));
+  const double font = num(s, "General.FontSize");
+  a.fontSize = font > 0 ? font : num(s, "General.GraphicsFontSize");
+  return a;
+}
+
 std::vector<std::pair<int, std::shared_ptr<post::ListData>>> visibleViews(const Session& s) {
   std::vector<std::pair<int, std::shared_ptr<post::ListData>>> out;
   for (int i = 0; i < s.views.size(); ++i) {
@@ -314,7 +357,16 @@ void printPicture(Session& s, const std::string& path, const std::string& format
       }
       r::addView(scene, *data, s.views[i].name(), v, cam.pixelSize(), bar, bars, w, h);
       if (v.showScale && data->numElements() > 0) ++bar;
+      if (!data->bbox.empty()) {  // View.Axes around the view's box
+        const auto& b = data->bbox;
+        const double vb[6] = {b.min[0], b.max[0], b.min[1], b.max[1], b.min[2], b.max[2]};
+        r::addAxes(scene, cam, axesSettings(s, i, vb));
+      }
     }
+  }
+  if (!box.empty()) {  // General.Axes around the model's box
+    const double mb[6] = {box.min[0], box.max[0], box.min[1], box.max[1], box.min[2], box.max[2]};
+    r::addAxes(scene, cam, axesSettings(s, -1, mb));
   }
   s.log.info(fmt::format("Writing '{}'...", path));
   r::renderToFile(scene, cam, renderSettings(s, format), path);

@@ -76,7 +76,9 @@ uint32_t entityColor(const mesh::MeshEntity& e, mesh::Family fam, const MeshDraw
     case 0: return s.typeColor[int(fam)];
     case 1: return s.carousel[std::abs(e.tag % 20)];
     case 2: return s.carousel[e.physicals.empty() ? 0 : std::abs(e.physicals.back() % 20)];
-    case 3: return s.carousel[0];  // one partition: geovm does not partition meshes
+    case 3:  // the element's partition: its entity's (an entity between parts holds the
+             // new boundary elements, of partition 0, as Gmsh's)
+      return s.carousel[e.partitions.size() == 1 ? std::abs(e.partitions[0] % 20) : 0];
     default: return s.foreground;
   }
 }
@@ -171,9 +173,12 @@ class Builder {
   }
 
   void nodes(const mesh::MeshEntity& e) {
-    const uint32_t c = s_.colorCarousel == 0 || s_.surfaceFaces
-                           ? s_.nodeColor
-                           : entityColor(e, mesh::Family::Point, s_);
+    // Gmsh's getColorByEntity: the foreground colour when colouring by partition
+    uint32_t c = s_.colorCarousel == 0 || s_.surfaceFaces || s_.volumeFaces
+                     ? s_.nodeColor
+                     : entityColor(e, mesh::Family::Point, s_);
+    if (s_.colorCarousel == 3 && !(s_.entityColor && s_.entityColor(e.dim, e.tag, c)))
+      c = s_.foreground;
     for (size_t i = 0; i < e.numNodes(); ++i) {
       Dot d;
       copy3(d.p, &e.xyz[3 * i]);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "post/render/axes.h"
 #include "post/render/render_internal.h"
 
 namespace geovm::post::render {
@@ -154,6 +155,29 @@ void smallAxes(cairo_t* cr, const Camera& cam, const RenderSettings& s) {
 }
 
 }  // namespace
+
+// Text measures on a scratch surface, in the overlay's font.
+double textWidth(const std::string& text, double size) {
+  cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+  cairo_t* cr = cairo_create(surf);
+  setFont(cr, size);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, text.c_str(), &e);
+  cairo_destroy(cr);
+  cairo_surface_destroy(surf);
+  return e.x_advance;
+}
+
+double textHeight(double size) {
+  cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+  cairo_t* cr = cairo_create(surf);
+  setFont(cr, size);
+  cairo_font_extents_t f;
+  cairo_font_extents(cr, &f);
+  cairo_destroy(cr);
+  cairo_surface_destroy(surf);
+  return f.ascent + f.descent;
+}
 
 void drawOverlay(cairo_t* cr, const Scene& scene, const Camera& cam, const RenderSettings& s) {
   if (s.smallAxes) smallAxes(cr, cam, s);

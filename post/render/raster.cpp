@@ -90,7 +90,9 @@ class ZBuffer {
   }
 
   // The segment ab (pixels and depth) by steps of one pixel along its longer side.
-  void line(const float* a, const float* b, uint32_t ca, uint32_t cb, int width, float bias) {
+  // `dotted`: one pixel of four, as OpenGL's stipple 0x1111.
+  void line(const float* a, const float* b, uint32_t ca, uint32_t cb, int width, float bias,
+            bool dotted = false) {
     float dx = b[0] - a[0], dy = b[1] - a[1];
     if (!std::isfinite(dx) || !std::isfinite(dy)) return;
     // Cull lines entirely outside the picture.
@@ -101,6 +103,7 @@ class ZBuffer {
     n = std::max(n, 1);
     const bool flat = ca == cb;
     for (int k = 0; k <= n; ++k) {
+      if (dotted && k % 4) continue;
       float t = float(k) / float(n);
       int x = int(std::floor(a[0] + t * dx)), y = int(std::floor(a[1] + t * dy));
       float z = a[2] + t * (b[2] - a[2]) + bias;
@@ -262,7 +265,8 @@ Image rasterize(const Scene& scene, const Camera& cam, const RenderSettings& s) 
   for (const Seg& g : scene.segs) {
     float a[3], b[3];
     cam.project(g.p[0], a), cam.project(g.p[1], b);
-    zb.line(a, b, argb(g.c[0]), argb(g.c[1]), std::max(1, int(std::lround(g.width))), 2 * bias);
+    zb.line(a, b, argb(g.c[0]), argb(g.c[1]), std::max(1, int(std::lround(g.width))), 2 * bias,
+            g.dotted);
   }
   for (const Dot& d : scene.dots) {
     float a[3];

@@ -36,6 +36,7 @@ struct Seg {
   float p[2][3];
   uint32_t c[2];
   float width = 1;
+  bool dotted = false;  // Gmsh's grid stipple (0x1111: one pixel of four)
 };
 
 struct Dot {

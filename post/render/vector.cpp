@@ -279,12 +279,15 @@ void drawSorted(cairo_t* cr, const Scene& scene, const Camera& cam, const Render
       cam.project(g.p[0], a), cam.project(g.p[1], b);
       cairo_set_line_width(cr, g.width);
       setColor(cr, g.c[0]);
+      static const double kDots[2] = {1, 3};  // the stipple 0x1111
+      cairo_set_dash(cr, kDots, g.dotted ? 2 : 0, 0);
       // Only its pieces in front of the faces (one path for the segment).
       for (auto [t0, t1] : seen.visibleRuns(a, b)) {
         cairo_move_to(cr, a[0] + t0 * (b[0] - a[0]), a[1] + t0 * (b[1] - a[1]));
         cairo_line_to(cr, a[0] + t1 * (b[0] - a[0]), a[1] + t1 * (b[1] - a[1]));
       }
       cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0);
     } else {
       const Dot& d = scene.dots[it.index];
       float a[3];

@@ -437,27 +437,6 @@ void addScaleBar(Scene& sc, const ViewBuilder& b, const ListData& data, const st
 
 }  // namespace
 
-std::vector<uint32_t> colorMap(int number, int size) {
-  std::vector<uint32_t> t(size_t(std::max(1, size)));
-  for (size_t i = 0; i < t.size(); ++i) {
-    double s = t.size() > 1 ? double(i) / double(t.size() - 1) : 0.;
-    if (number == 0) {
-      t[i] = pack(0, 0, 0);
-    } else if (number == 9) {
-      int g = int(s * 255);
-      t[i] = pack(g, g, g);
-    } else {
-      // The matlab-like "jet": blue, cyan, yellow, red, in 128 steps.
-      double x = s * 128;
-      double r = x <= 46 ? 0 : x >= 111 ? 1 - (x - 111) / 32 : x >= 78 ? 1 : (x - 46) / 32;
-      double g = x <= 14 || x >= 111 ? 0 : x >= 79 ? (111 - x) / 32 : x <= 46 ? (x - 14) / 32 : 1;
-      double b = x >= 79 ? 0 : x >= 47 ? (79 - x) / 32 : x <= 14 ? (x - 14) / 32 + 1 : 1;
-      t[i] = pack(int(r * 255), int(g * 255), int(b * 255));
-    }
-  }
-  return t;
-}
-
 void addPlot(Scene& scene, const ListData& data, const std::string& name, const ViewDrawSettings& s,
              int type, double x, double y, double w, double h) {
   const ElementList& sp = data.lists[3 * kPoint];

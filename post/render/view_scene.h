@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "post/render/colormap.h"
 #include "post/render/scene.h"
 #include "post/views/list_data.h"
 
@@ -42,10 +43,6 @@ struct ViewDrawSettings {
   // when a*x + b*y + c*z + d >= 0 at all of its corners, for every plane.
   std::vector<std::array<double, 4>> clip;
 };
-
-// Gmsh's colour maps (View.ColormapNumber) with `size` colours: 0 black, 2 "jet"
-// (the default), 9 grey; other numbers take jet.
-std::vector<uint32_t> colorMap(int number, int size = 255);
 
 // Adds view `data` (named `name`) drawn with `s`; `pixel` is the size of a pixel in
 // model units (arrows are sized in pixels). `barIndex`/`bars` place its scale bar

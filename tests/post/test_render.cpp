@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "mesh/mesh_data.h"
+#include "post/render/axes.h"
 #include "post/render/camera.h"
 #include "post/render/mesh_scene.h"
 #include "post/render/render.h"
@@ -456,4 +457,221 @@ TEST(ViewScene, ClippingPlanes) {
   addView(sc, d, "clipped", vs, 0.01, 0, 1, 400, 300);
   ASSERT_EQ(sc.tris.size(), 1u);
   EXPECT_FLOAT_EQ(sc.tris[0].p[0][0], 2);
+}
+
+// Every colour map of Gmsh 4.8.4 (View.ColormapNumber 0-24) and the View.Colormap*
+// options: the first, middle and last colours. Gmsh cannot print in batch mode nor save
+// a default colour table, so the expected values were computed by a separate
+// transcription of Gmsh 4.8.4's ColorTable_Recompute (Post/ColorTable.cpp) with C's
+// integer truncation, not by this code.
+TEST(Colormap, EveryGmshMap) {
+  struct Rgb {
+    int r, g, b;
+  };
+  const Rgb expected[25][3] = {{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}},
+                               {{17, 9, 238}, {128, 255, 128}, {238, 9, 17}},
+                               {{0, 0, 143}, {143, 255, 119}, {119, 0, 0}},
+                               {{0, 0, 255}, {127, 255, 0}, {255, 0, 0}},
+                               {{0, 0, 255}, {0, 255, 0}, {255, 0, 0}},
+                               {{0, 0, 0}, {0, 255, 0}, {255, 254, 254}},
+                               {{0, 12, 92}, {228, 122, 23}, {241, 247, 255}},
+                               {{0, 0, 0}, {255, 85, 0}, {255, 255, 255}},
+                               {{0, 0, 0}, {208, 170, 147}, {255, 255, 255}},
+                               {{0, 0, 0}, {127, 127, 127}, {255, 255, 255}},
+                               {{0, 0, 127}, {255, 254, 255}, {127, 0, 0}},
+                               {{255, 0, 0}, {0, 254, 255}, {255, 255, 255}},
+                               {{255, 0, 0}, {0, 255, 127}, {255, 0, 254}},
+                               {{0, 0, 0}, {111, 122, 143}, {255, 255, 255}},
+                               {{255, 0, 255}, {255, 127, 127}, {255, 255, 0}},
+                               {{0, 127, 102}, {127, 191, 102}, {255, 255, 102}},
+                               {{255, 0, 0}, {255, 127, 0}, {255, 255, 0}},
+                               {{0, 0, 255}, {0, 127, 191}, {0, 255, 127}},
+                               {{0, 255, 255}, {127, 127, 255}, {255, 0, 255}},
+                               {{0, 0, 0}, {159, 99, 63}, {255, 199, 126}},
+                               {{0, 0, 3}, {182, 54, 121}, {251, 252, 191}},
+                               {{0, 0, 3}, {187, 55, 84}, {252, 254, 164}},
+                               {{12, 7, 134}, {203, 71, 119}, {239, 248, 33}},
+                               {{68, 1, 84}, {32, 144, 140}, {253, 231, 36}},
+                               {{48, 18, 59}, {164, 252, 59}, {122, 4, 2}}};
+  for (int n = 0; n < 25; ++n) {
+    ColormapParams p;
+    p.number = n;
+    const std::vector<uint32_t> t = colorMap(p);
+    ASSERT_EQ(t.size(), n >= 20 ? 256u : 255u) << "map " << n;
+    const size_t at[3] = {0, t.size() / 2, t.size() - 1};
+    for (int k = 0; k < 3; ++k) {
+      const Rgb& e = expected[n][k];
+      EXPECT_EQ(t[at[k]], pack(e.r, e.g, e.b)) << "map " << n << " colour " << at[k];
+    }
+  }
+  // The options (same transcription): curvature (rainbow, grey, vis5d), bias, rotation,
+  // swap, gamma (Beta), inversion and opacity (Alpha, AlphaPower).
+  auto colour = [](ColormapParams p, size_t i) { return colorMap(p)[i]; };
+  ColormapParams rainbow;
+  rainbow.number = 4, rainbow.curvature = 0.25;
+  EXPECT_EQ(colour(rainbow, 100), pack(0, 200, 255));
+  EXPECT_EQ(colour(rainbow, 200), pack(255, 108, 0));
+  ColormapParams jet;
+  jet.bias = 0.2, jet.rotation = 20, jet.swap = true;
+  EXPECT_EQ(colour(jet, 0), pack(255, 148, 0));
+  EXPECT_EQ(colour(jet, 254), pack(255, 144, 0));
+  ColormapParams hot;
+  hot.number = 7, hot.beta = 0.5, hot.invert = true, hot.alpha = 0.5, hot.alphaPower = 2;
+  EXPECT_EQ(colour(hot, 0), pack(255, 255, 255, 0));
+  EXPECT_EQ(colour(hot, 200), pack(0, 0, 157, 79));
+  ColormapParams grey;
+  grey.number = 9, grey.beta = -0.5, grey.curvature = 0.2;
+  EXPECT_EQ(colour(grey, 254), pack(163, 163, 163));
+  EXPECT_EQ(colour(grey, 100), pack(25, 25, 25));
+  ColormapParams vis5d;
+  vis5d.number = 1, vis5d.curvature = 1, vis5d.bias = -0.3;
+  EXPECT_EQ(colour(vis5d, 0), pack(14, 2, 241));
+  EXPECT_EQ(colour(vis5d, 254), pack(247, 1, 8));
+}
+
+// The colour bar of a view in each map: in a 1200-pixel picture the bar (half the width)
+// has bands 600/255 pixels wide, so its end pixels are the map's first and last colours.
+TEST(Raster, ColorBarEndsEveryMap) {
+  geovm::post::ListData d;
+  double coords[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0}, values[3] = {0, 1, 1};
+  d.addElement(3 * geovm::post::kTriangle, false, coords, values);
+  d.finalize();
+  for (int n = 0; n < 25; ++n) {
+    Scene sc;
+    extendByView(sc, d);
+    Camera cam(unitSquare(1200, 300));
+    ViewDrawSettings vs;
+    vs.light = false;
+    ColormapParams p;
+    p.number = n;
+    vs.colorTable = colorMap(p);
+    addView(sc, d, "v", vs, cam.pixelSize(), 0, 1, 1200, 300);
+    ASSERT_EQ(sc.bars.size(), 1u);
+    EXPECT_EQ(sc.bars[0].x, 300);
+    EXPECT_EQ(sc.bars[0].w, 600);
+    const std::string path = tempPath("bar_map.png");
+    renderToFile(sc, cam, RenderSettings(), path);
+    cairo_surface_t* s = cairo_image_surface_create_from_png(path.c_str());
+    ASSERT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+    const uint32_t first = vs.colorTable.front() | 0xff000000u;
+    const uint32_t last = vs.colorTable.back() | 0xff000000u;
+    EXPECT_EQ(pixelAt(s, 300, 300 - 28), first) << "map " << n;
+    EXPECT_EQ(pixelAt(s, 899, 300 - 28), last) << "map " << n;
+    cairo_surface_destroy(s);
+    std::remove(path.c_str());
+  }
+}
+
+// Gmsh's drawAxes in a 400x300 picture of the unit square (z flat): mode 1 draws the
+// three axes (the z one of zero length) with tics 10 pixels long along -y and -x, their
+// values, fewer tics when the widest label ("-3.14e+04" in the format) would overlap;
+// mode 2 the twelve edges of the box; 3 the box and the dotted grid; 5 a ruler.
+TEST(Axes, ModesTicsAndLabels) {
+  Camera cam(unitSquare(400, 300));
+  AxesSettings a;
+  a.box[5] = 0;  // z from 0 to 0
+  a.values[5] = 0;
+  a.label[0] = "x";
+  // the tics drawn along x: as many as fit, from Gmsh's rule
+  double p0[3] = {0, 0, 0}, p1[3] = {1, 0, 0}, x0, y0, x1, y1, z;
+  cam.project(p0, x0, y0, z);
+  cam.project(p1, x1, y1, z);
+  const double widest = textWidth("-3.14e+04", 15), screen = std::hypot(x1 - x0, y1 - y0);
+  const int n = 4 * widest > screen ? int(screen / widest) + 1 : 5;
+  ASSERT_GE(n, 2);
+  a.mode = 1;
+  Scene s1;
+  addAxes(s1, cam, a);
+  EXPECT_EQ(s1.segs.size(), size_t(2 * n + 3));  // tics on x and y, three axes
+  EXPECT_EQ(s1.labels.size(), size_t(2 * n + 1));
+  EXPECT_EQ(s1.labels[0].text, "x");
+  EXPECT_TRUE(s1.labels[0].world);
+  EXPECT_EQ(s1.labels[1].text, "0");
+  EXPECT_EQ(s1.labels[size_t(n)].text, "1");
+  // the first tic goes down from the origin, 10 pixels
+  float a0[3], b0[3];
+  cam.project(s1.segs[0].p[0], a0), cam.project(s1.segs[0].p[1], b0);
+  EXPECT_NEAR(b0[1] - a0[1], 10, 0.01);
+  EXPECT_NEAR(b0[0] - a0[0], 0, 0.01);
+  // the x tic values are centred under their tics, below them
+  EXPECT_NEAR(s1.labels[1].x, x0 - textWidth("0", 15) / 2, 0.01);
+  EXPECT_GT(s1.labels[1].y, y0 + 12.5);
+  a.mode = 2;
+  Scene s2;
+  addAxes(s2, cam, a);
+  EXPECT_EQ(s2.segs.size(), size_t(2 * n + 12));
+  a.mode = 3;
+  Scene s3;
+  addAxes(s3, cam, a);
+  size_t dotted = 0;
+  for (const Seg& g : s3.segs) dotted += g.dotted;
+  // the grid between the tics on the faces xy (2 (n - 2)), yz and xz (n - 2 each, of
+  // zero width in z), and the far xy face again
+  EXPECT_EQ(dotted, size_t(6 * (n - 2)));
+  a.mode = 5;  // the ruler: tics of lengths from 0 along the box's diagonal
+  Scene s5;
+  addAxes(s5, cam, a);
+  EXPECT_EQ(s5.labels[1].text, "0");
+  // Mikado: bands alternating the colour and white, 3.5 pixels wide
+  a.mode = 1, a.mikado = 1;
+  Scene sm;
+  addAxes(sm, cam, a);
+  bool white = false;
+  for (const Seg& g : sm.segs) white |= g.width == 3.5f && g.c[0] == pack(255, 255, 255);
+  EXPECT_TRUE(white);
+  // In a PNG: the x axis's pixels have the axes' colour; the grid is dotted in SVG.
+  a.mikado = 0, a.mode = 3, a.color = pack(255, 0, 0);
+  Scene sp;
+  addAxes(sp, cam, a);
+  Image img = rasterize(sp, cam, RenderSettings());
+  const int mx = int(std::floor((x0 + x1) / 2)), my = int(std::floor(y0));
+  EXPECT_EQ(pixelAt(img, mx, my), pack(255, 0, 0));
+  RenderSettings rs;
+  rs.format = ImageFormat::Svg;
+  const std::string path = tempPath("axes.svg");
+  renderToFile(sp, cam, rs, path);
+  const std::string svg = readFile(path);
+  std::remove(path.c_str());
+  EXPECT_NE(svg.find("stroke-dasharray"), std::string::npos);
+}
+
+// Mesh.ColorCarousel 3: each element in the carousel colour of its partition (its
+// partitioned entity's), the new boundary elements between parts (of partition 0) in
+// colour 0, the nodes in the foreground colour (Gmsh's getColorByEntity).
+TEST(MeshScene, CarouselByPartition) {
+  geovm::mesh::Mesh m;
+  for (int part = 1; part <= 2; ++part) {
+    auto& e = m.entity(2, 10 + part);
+    e.partitions = {part};
+    e.parentDim = 2, e.parentTag = 1;
+    const double x = part - 1.;
+    const geovm::mesh::Tag n0 = geovm::mesh::Tag(3 * part);
+    e.addNode(n0, x, 0, 0), e.addNode(n0 + 1, x + 1, 0, 0), e.addNode(n0 + 2, x, 1, 0);
+    auto& b = e.block(2);
+    b.tags = {geovm::mesh::Tag(part)};
+    b.nodes = {n0, n0 + 1, n0 + 2};
+  }
+  auto& between = m.entity(1, 20);
+  between.partitions = {1, 2};
+  auto& l = between.block(1);
+  l.tags = {7};
+  l.nodes = {4, 5};
+  MeshDrawSettings s;
+  for (int i = 0; i < 20; ++i) s.carousel[i] = pack(i, 10, 0);
+  s.colorCarousel = 3;
+  s.surfaceFaces = true;
+  s.lines = true;
+  Scene sc;
+  addMesh(sc, m, s);
+  ASSERT_EQ(sc.tris.size(), 2u);
+  EXPECT_EQ(sc.tris[0].c[0], pack(1, 10, 0));
+  EXPECT_EQ(sc.tris[1].c[0], pack(2, 10, 0));
+  ASSERT_EQ(sc.segs.size(), 1u);
+  EXPECT_EQ(sc.segs[0].c[0], pack(0, 10, 0));
+  s.surfaceFaces = false;
+  s.nodes = true;
+  Scene sn;
+  addMesh(sn, m, s);
+  ASSERT_FALSE(sn.dots.empty());
+  EXPECT_EQ(sn.dots[0].c, s.foreground);
 }
