@@ -9,8 +9,10 @@
 namespace geovm::post::render {
 namespace {
 
+// Gmsh's General.GraphicsFont, Helvetica: fontconfig gives a font of its metrics (Nimbus
+// Sans, Debian's fonts-urw-base35) or, where none is installed, the sans-serif font.
 void setFont(cairo_t* cr, double size) {
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_select_font_face(cr, "Helvetica", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size);
 }
 

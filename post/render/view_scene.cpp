@@ -10,13 +10,17 @@
 namespace geovm::post::render {
 namespace {
 
-// Faces of the volume shapes as corner lists (-1 ends a triangle).
-const int kVolFaces[4][6][4] = {
-    {{0, 2, 1, -1}, {0, 1, 3, -1}, {0, 3, 2, -1}, {1, 2, 3, -1}},
-    {{0, 3, 2, 1}, {0, 1, 5, 4}, {0, 4, 7, 3}, {1, 2, 6, 5}, {2, 3, 7, 6}, {4, 5, 6, 7}},
-    {{0, 2, 1, -1}, {3, 4, 5, -1}, {0, 1, 4, 3}, {0, 3, 5, 2}, {1, 2, 5, 4}},
-    {{0, 3, 2, 1}, {0, 1, 4, -1}, {1, 2, 4, -1}, {2, 3, 4, -1}, {3, 0, 4, -1}}};
-const int kVolFaceCount[4] = {4, 6, 5, 5};
+// The volume shapes cut into tetrahedra as Gmsh cuts them to draw them (its
+// PViewVertexArrays): the hexahedron in 6 round the diagonal 1-7, the prism in 3, the
+// pyramid in 2.
+const int kVolTets[4][6][4] = {
+    {{0, 1, 2, 3}},
+    {{0, 1, 3, 7}, {0, 4, 1, 7}, {1, 4, 5, 7}, {1, 2, 3, 7}, {1, 6, 2, 7}, {1, 5, 6, 7}},
+    {{0, 1, 2, 4}, {0, 4, 2, 5}, {0, 3, 4, 5}},
+    {{0, 1, 3, 4}, {1, 2, 3, 4}}};
+const int kVolTetCount[4] = {1, 6, 3, 2};
+// A tetrahedron's faces (corner indices), as Gmsh draws them.
+const int kTetFaces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {3, 1, 2}};
 
 std::string formatValue(const std::string& f, double v) {
   char buf[256];
@@ -140,6 +144,46 @@ class ViewBuilder {
       }
       if (m == 2) seg(pts[0].p, pts[1].p, intervalColor(k, n), s_.lineWidth);
     }
+  }
+
+  // A tetrahedron of a view: its iso-surfaces (IntervalsType 1: for each iso-value the
+  // triangle or quadrangle where the linear field takes it, in the value's colour, lit),
+  // else its four faces drawn as surface elements (continuous colours or filled bands).
+  void tetrahedron(const Vertex& a, const Vertex& b, const Vertex& c, const Vertex& d) {
+    const Vertex* v[4] = {&a, &b, &c, &d};
+    if (s_.intervalsType == 4) return;
+    if (s_.intervalsType != 1) {
+      for (const auto& f : kTetFaces) triangle(*v[f[0]], *v[f[1]], *v[f[2]]);
+      return;
+    }
+    const int n = std::max(1, s_.nbIso);
+    for (int k = 0; k < n; ++k) {
+      const int ki = lo_ == hi_ ? n / 2 : k;
+      const double iso = isoValue(ki, n);
+      isoPolygon(v, iso, intervalColor(ki, n));
+      if (lo_ == hi_) break;
+    }
+  }
+
+  // The polygon of a tetrahedron where the value is `iso`: the crossings of the edges
+  // between corners below and at-or-above it, in order round the polygon.
+  void isoPolygon(const Vertex* const* v, double iso, uint32_t col) {
+    int below[4], above[4], nb = 0, na = 0;
+    for (int i = 0; i < 4; ++i) (v[i]->v < iso ? below[nb++] : above[na++]) = i;
+    if (nb == 0 || na == 0) return;
+    Vertex p[4];
+    int m = 0;
+    if (nb == 1 || na == 1) {  // one corner apart: a triangle
+      const int lone = nb == 1 ? below[0] : above[0];
+      const int* others = nb == 1 ? above : below;
+      for (int j = 0; j < 3; ++j) p[m++] = lerp(*v[lone], *v[others[j]], iso);
+    } else {  // two and two: the quadrangle b0-a0, b0-a1, b1-a1, b1-a0
+      p[m++] = lerp(*v[below[0]], *v[above[0]], iso);
+      p[m++] = lerp(*v[below[0]], *v[above[1]], iso);
+      p[m++] = lerp(*v[below[1]], *v[above[1]], iso);
+      p[m++] = lerp(*v[below[1]], *v[above[0]], iso);
+    }
+    for (int j = 2; j < m; ++j) tri(p[0], p[j - 1], p[j], col, col, col);
   }
 
   void seg(const float* a, const float* b, uint32_t c, float w) {
@@ -303,14 +347,11 @@ void addList(ViewBuilder& b, const ListData& data, int l, const ViewDrawSettings
       case kLine: b.line(v[0], v[1]); break;
       case kTriangle: b.polygon(v, 3); break;
       case kQuadrangle: b.polygon(v, 4); break;
-      default: {
-        int vol = int(shape) - int(kTetrahedron);
-        for (int f = 0; f < kVolFaceCount[vol]; ++f) {
-          const int* idx = kVolFaces[vol][f];
-          Vertex fv[4];
-          int n = idx[3] < 0 ? 3 : 4;
-          for (int k = 0; k < n; ++k) fv[k] = v[idx[k]];
-          b.polygon(fv, n);
+      default: {  // volumes: cut into tetrahedra, as Gmsh draws them
+        const int vol = int(shape) - int(kTetrahedron);
+        for (int t = 0; t < kVolTetCount[vol]; ++t) {
+          const int* q = kVolTets[vol][t];
+          b.tetrahedron(v[q[0]], v[q[1]], v[q[2]], v[q[3]]);
         }
       }
     }

@@ -382,6 +382,45 @@ TEST(Vector, CrossingFacesAreSplit) {
   EXPECT_EQ(std::string(order.begin(), order.end()), "bab");
 }
 
+// Above 4,000 visible faces crossing faces are split too (the BSP's splits are bounded
+// by a budget instead): the pair above beside 4,400 small faces of another colour.
+TEST(Vector, CrossingFacesAreSplitInLargeScenes) {
+  Scene sc;
+  Tri a, b;
+  float pa[3][3] = {{0, 0, -0.5f}, {1, 0, 0.5f}, {0, 1, -0.5f}};
+  float pb[3][3] = {{0, 0, 0.5f}, {1, 0, -0.5f}, {0, 1, 0.5f}};
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) a.p[i][k] = pa[i][k], b.p[i][k] = pb[i][k];
+  for (int i = 0; i < 3; ++i) a.c[i] = pack(255, 0, 0), b.c[i] = pack(0, 0, 255);
+  a.lit = b.lit = false;
+  sc.tris = {a, b};
+  const float h = 0.01f;
+  for (int i = 0; i < 100; ++i)
+    for (int j = 0; j < 100; ++j) {
+      const float x = float(i) * h, y = float(j) * h;
+      if (x + y > 1.02f) sc.tris.push_back(flatTri(0, pack(0, 255, 0), x, y, x + h, y, x, y + h));
+    }
+  ASSERT_GT(sc.tris.size(), 4400u);
+  CameraSettings cs = unitSquare(400, 400);
+  cs.max[2] = 0.5, cs.min[2] = -0.5;
+  Camera cam(cs);
+  RenderSettings rs;
+  rs.format = ImageFormat::Svg;
+  const std::string path = tempPath("crossing_large.svg");
+  renderToFile(sc, cam, rs, path);
+  const std::string svg = readFile(path);
+  std::remove(path.c_str());
+  std::string order;
+  size_t paths = 0;
+  for (size_t p = svg.find("<path"); p != std::string::npos; p = svg.find("<path", p + 1)) {
+    ++paths;
+    if (svg.compare(svg.find("fill:", p), 20, "fill:rgb(100%,0%,0%)") == 0) order += 'a';
+    if (svg.compare(svg.find("fill:", p), 20, "fill:rgb(0%,0%,100%)") == 0) order += 'b';
+  }
+  EXPECT_GT(paths, 4000u);
+  EXPECT_EQ(order, "bab");
+}
+
 // Vectors: an arrow of View.ArrowSizeMax pixels for the largest norm, in the last colour
 // of the table, a shorter one in proportion; VectorType 5 displaces the element instead.
 TEST(ViewScene, ArrowsAndDisplacement) {
@@ -674,4 +713,56 @@ TEST(MeshScene, CarouselByPartition) {
   addMesh(sn, m, s);
   ASSERT_FALSE(sn.dots.empty());
   EXPECT_EQ(sn.dots[0].c, s.foreground);
+}
+
+// 3D view elements as Gmsh draws them: cut into tetrahedra (a hexahedron into 6); in
+// IntervalsType 1 each tetrahedron gives the iso-surface pieces (a triangle where one
+// corner is apart, a quadrangle where two and two), in the iso-value's colour, lit;
+// continuous views draw the tetrahedra's faces.
+TEST(ViewScene, VolumeIsoSurfaces) {
+  using geovm::post::ListData;
+  // one tetrahedron, values 0 0 0 1: iso-values 0, 0.5 and 1 (3 iso)
+  ListData d;
+  double tet[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1}, tv[4] = {0, 0, 0, 1};
+  d.addElement(3 * geovm::post::kTetrahedron, false, tet, tv);
+  d.finalize();
+  ViewDrawSettings vs;
+  vs.intervalsType = 1, vs.nbIso = 3, vs.showScale = false;
+  vs.colorTable = colorMap(2);
+  Scene sc;
+  addView(sc, d, "v", vs, 0.01, 0, 1, 400, 300);
+  // 0: no corner below; 0.5: the triangle through the middles of the edges to corner 3;
+  // 1: a point (three corners below, the fourth at the value)
+  ASSERT_EQ(sc.tris.size(), 2u);
+  for (int k = 0; k < 3; ++k) EXPECT_FLOAT_EQ(sc.tris[0].p[k][2], 0.5f);
+  EXPECT_EQ(sc.tris[0].c[0], vs.colorTable[127]);
+  EXPECT_TRUE(sc.tris[0].lit);
+  EXPECT_TRUE(sc.segs.empty());  // no iso-lines on the faces
+  // values 0 0 1 1 at 0.5: a quadrangle (two triangles)
+  ListData q;
+  double qv[4] = {0, 0, 1, 1};
+  q.addElement(3 * geovm::post::kTetrahedron, false, tet, qv);
+  q.finalize();
+  vs.nbIso = 1;
+  Scene sq;
+  addView(sq, q, "v", vs, 0.01, 0, 1, 400, 300);
+  ASSERT_EQ(sq.tris.size(), 2u);
+  for (const Tri& t : sq.tris)
+    for (int k = 0; k < 3; ++k) EXPECT_FLOAT_EQ(t.p[k][1] + t.p[k][2], 0.5f);
+  // a hexahedron, continuous: the faces of its six tetrahedra
+  ListData h;
+  double hex[24] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1};
+  double hv[8] = {0, 1, 2, 3, 4, 5, 6, 7};
+  h.addElement(3 * geovm::post::kHexahedron, false, hex, hv);
+  h.finalize();
+  vs.intervalsType = 2;
+  Scene sh;
+  addView(sh, h, "v", vs, 0.01, 0, 1, 400, 300);
+  EXPECT_EQ(sh.tris.size(), 24u);
+  // and iso-surfaces of the hexahedron: value 3.5 cuts every tetrahedron round 1-7
+  vs.intervalsType = 1, vs.nbIso = 1;
+  Scene si;
+  addView(si, h, "v", vs, 0.01, 0, 1, 400, 300);
+  EXPECT_GE(si.tris.size(), 6u);
+  for (const Tri& t : si.tris) EXPECT_EQ(t.c[0], vs.colorTable[127]);
 }

@@ -14,7 +14,7 @@ failures=0
 # The package list, read from the script itself (one package per line in its array).
 mapfile -t all < <(sed -n '/^packages=(/,/^)/p' "$script" | sed -e '1d;$d' -e 's/#.*//' | tr -s ' \t' '\n' | grep -v '^$')
 [ ${#all[@]} -ge 10 ] || { echo "FAIL: read only ${#all[@]} packages from $script"; exit 1; }
-for p in re2c lemon libtet1.5-dev libeigen3-dev libfmt-dev libgtest-dev libedit-dev libnanoflann-dev liblemon-dev libcairo2-dev libjpeg-dev libmetis-dev gmsh; do
+for p in re2c lemon libtet1.5-dev libeigen3-dev libfmt-dev libgtest-dev libedit-dev libnanoflann-dev liblemon-dev libcairo2-dev libjpeg-dev fonts-urw-base35 libmetis-dev gmsh; do
   [[ " ${all[*]} " == *" $p "* ]] || { echo "FAIL: $p is not in the package list"; failures=$((failures + 1)); }
 done
 
