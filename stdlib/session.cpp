@@ -111,6 +111,14 @@ void Session::save(const std::string& path, const mesh::WriteSettings& w) {
   log.infof("Writing '{}'...", path);
   mesh::writeMesh(mesh, path, w);
   log.infof("Done writing '{}'", path);
+  // the partition topology for GetDP beside a partitioned MSH file, as gmsh
+  if (ext == ".msh" && mesh.numPartitions() > 0 &&
+      options.number("Mesh.PartitionTopologyFile") != 0) {
+    const std::string pro = mesh::partition::topologyFilePath(path);
+    log.infof("Writing '{}'", pro);
+    mesh::partition::writeTopologyFile(mesh, pro);
+    log.infof("Done writing '{}'", pro);
+  }
 }
 
 void Session::clearModel() {

@@ -2,6 +2,8 @@
 // Mesh.Partition* and Mesh.Metis* options, and the two operations on a mesh::Mesh. The
 // element graph and METIS are in graph.h, the partition topology in topology.cpp.
 #pragma once
+#include <string>
+
 #include "common/log.h"
 #include "mesh/mesh_data.h"
 
@@ -44,6 +46,13 @@ void partitionFromTags(Mesh& mesh, const Settings& settings, Log& log);
 // mesh as it was, when an element has no part.
 void partitionWithParts(Mesh& mesh, const Settings& settings,
                         const std::vector<std::pair<Tag, int>>& parts, Log& log);
+
+// Mesh.PartitionTopologyFile: the partition topology of a partitioned mesh as GetDP
+// groups (Omega~{i}, Sigma~{i}~{j}, D~{i}() ...), as gmsh 4.8.4 writes it beside a
+// partitioned MSH file (topology_file.cpp). The file name for `x.msh` is x_topology.pro.
+// Throws ScriptError when the file cannot be written.
+std::string topologyFilePath(const std::string& mshPath);
+void writeTopologyFile(const Mesh& mesh, const std::string& path);
 
 // Gives every element back to its parent entity and removes the partitioned and ghost
 // entities (nothing when the mesh is not partitioned).

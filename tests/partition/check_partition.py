@@ -307,6 +307,23 @@ def simple_partition(tmp):
             check(a.read() == b.read(), f"-part 3 with Mesh.NbPartitions = {n} in the script: not gmsh's file")
 
 
+def topology_pro(tmp):
+    """Mesh.PartitionTopologyFile (-part_topo_pro): NAME_topology.pro, the GetDP groups of
+    the partition topology, as gmsh 4.8.4 writes it, byte for byte (with and without the
+    partitions' own physical groups)."""
+    for name, n in (("square", 3), ("box", 4)):
+        shutil.copy(os.path.join(DATA, name + ".msh"), tmp)
+        for flags in ([], ["-setnumber", "Mesh.PartitionOldStyleMsh2", "0"]):
+            args = [name + ".msh", "-0", "-part", str(n), "-part_topo_pro"] + flags
+            run([GEOVM] + args + ["-o", "topo.msh"], tmp)
+            run(["gmsh"] + args + ["-o", "topo_gmsh.msh"], tmp)
+            with open(os.path.join(tmp, "topo_topology.pro")) as a, \
+                    open(os.path.join(tmp, "topo_gmsh_topology.pro")) as b:
+                ours, ref = a.read(), b.read()
+            check(ours == ref, f"{name} {' '.join(flags)}: topology .pro differs from gmsh's")
+            check("Omega~{1}" in ours or not flags, f"{name}: no Omega~{{1}} in the .pro file")
+
+
 def errors(tmp):
     with open(os.path.join(tmp, "e.geo"), "w") as f:
         f.write(SQUARE)
@@ -337,6 +354,7 @@ def unpartition(tmp):
 with tempfile.TemporaryDirectory() as tmp:
     unpartition(tmp)
     simple_partition(tmp)
+    topology_pro(tmp)
     case(tmp, "square", 2, 3)
     case(tmp, "box", 3, 4)
     errors(tmp)
