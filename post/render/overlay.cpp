@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "post/render/axes.h"
 #include "post/render/render_internal.h"
 
 namespace geovm::post::render {
 namespace {
 
+// Gmsh's General.GraphicsFont, Helvetica: fontconfig gives a font of its metrics (Nimbus
+// Sans, Debian's fonts-urw-base35) or, where none is installed, the sans-serif font.
 void setFont(cairo_t* cr, double size) {
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_select_font_face(cr, "Helvetica", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size);
 }
 
@@ -154,6 +157,29 @@ void smallAxes(cairo_t* cr, const Camera& cam, const RenderSettings& s) {
 }
 
 }  // namespace
+
+// Text measures on a scratch surface, in the overlay's font.
+double textWidth(const std::string& text, double size) {
+  cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+  cairo_t* cr = cairo_create(surf);
+  setFont(cr, size);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, text.c_str(), &e);
+  cairo_destroy(cr);
+  cairo_surface_destroy(surf);
+  return e.x_advance;
+}
+
+double textHeight(double size) {
+  cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+  cairo_t* cr = cairo_create(surf);
+  setFont(cr, size);
+  cairo_font_extents_t f;
+  cairo_font_extents(cr, &f);
+  cairo_destroy(cr);
+  cairo_surface_destroy(surf);
+  return f.ascent + f.descent;
+}
 
 void drawOverlay(cairo_t* cr, const Scene& scene, const Camera& cam, const RenderSettings& s) {
   if (s.smallAxes) smallAxes(cr, cam, s);
