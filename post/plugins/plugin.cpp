@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "common/source_loc.h"
+#include "post/plugins/numerical.h"
 
 namespace geovm::post {
 
@@ -78,17 +79,30 @@ constexpr ExpressionDefault kExpression0[] = {{"MathEval", "Sqrt(v0^2+v1^2+v2^2)
 // In alphabetical order (the order of the error naming them).
 const PluginSpec kPlugins[] = {
     {"Annotate", kAnnotateNum, kAnnotateStr, runAnnotate},
+    {"Curl", kViewOnlyNum, {}, runCurl},
     {"CutGrid", kCutGridNum, {}, runCutGrid},
     {"CutPlane", kCutPlaneNum, {}, runCutPlane},
     {"CutSphere", kCutSphereNum, {}, runCutSphere},
+    {"Divergence", kViewOnlyNum, {}, runDivergence},
+    {"Eigenvalues", kViewOnlyNum, {}, runEigenvalues},
+    {"Gradient", kViewOnlyNum, {}, runGradient},
+    {"HarmonicToTime", kHarmonicToTimeNum, {}, runHarmonicToTime},
     {"Integrate", kIntegrateNum, {}, runIntegrate},
     {"Isosurface", kIsosurfaceNum, {}, runIsosurface},
+    {"Lambda2", kLambda2Num, {}, runLambda2},
+    {"LongitudeLatitude", kViewOnlyNum, {}, runLongitudeLatitude},
     {"MathEval", kMathEvalNum, kExpressionStr, runMathEval},
     {"MinMax", kMinMaxNum, {}, runMinMax},
     {"ModifyComponents", kModifyComponentsNum, kExpressionStr, runModifyComponents},
+    {"ModulusPhase", kModulusPhaseNum, {}, runModulusPhase},
     {"NewView", kNewViewNum, kNewViewStr, runNewView},
     {"Probe", kProbeNum, {}, runProbe},
+    {"Scal2Tens", kScal2TensNum, kNameNewViewStr, runScal2Tens},
+    {"Scal2Vec", kScal2VecNum, kNameNewViewStr, runScal2Vec},
     {"Skin", kSkinNum, {}, runSkin},
+    {"Smooth", kViewOnlyNum, {}, runSmooth},
+    {"SphericalRaise", kSphericalRaiseNum, {}, runSphericalRaise},
+    {"StreamLines", kStreamLinesNum, {}, runStreamLines},
     {"Transform", kTransformNum, {}, runTransform},
     {"Warp", kWarpNum, {}, runWarp},
 };

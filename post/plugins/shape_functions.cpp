@@ -245,6 +245,73 @@ bool locate(const ElementGeometry& g, const double p[3], double uvw[3], double* 
   return inside(g.shape, uvw);
 }
 
+namespace {
+
+// Gmsh's reference coordinates of node `node` of a first-order element (getNode).
+void referenceNode(Shape s, int node, double uvw[3]) {
+  static constexpr double kRefLine[2][3] = {{-1, 0, 0}, {1, 0, 0}};
+  static constexpr double kRefTri[3][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  static constexpr double kRefQuad[4][3] = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  static constexpr double kRefTet[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  static constexpr double kRefHex[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+                                           {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+  static constexpr double kRefPri[6][3] = {{0, 0, -1}, {1, 0, -1}, {0, 1, -1},
+                                           {0, 0, 1},  {1, 0, 1},  {0, 1, 1}};
+  static constexpr double kRefPyr[5][3] = {
+      {-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}, {0, 0, 1}};
+  const double(*table)[3] = s == kLine          ? kRefLine
+                            : s == kTriangle    ? kRefTri
+                            : s == kQuadrangle  ? kRefQuad
+                            : s == kTetrahedron ? kRefTet
+                            : s == kHexahedron  ? kRefHex
+                            : s == kPrism       ? kRefPri
+                            : s == kPyramid     ? kRefPyr
+                                                : nullptr;
+  uvw[0] = uvw[1] = uvw[2] = 0;
+  if (table && node < shapeNodes(s, false))
+    for (int k = 0; k < 3; ++k) uvw[k] = table[node][k];
+}
+
+}  // namespace
+
+bool nodeJacobian(const ElementGeometry& g, int node, double dN[8][3], double inv[3][3]) {
+  int nn = shapeNodes(g.shape, false), dim = shapeDim(g.shape);
+  double uvw[3], N[8], J[3][3];
+  referenceNode(g.shape, node, uvw);
+  shape(g.shape, uvw[0], uvw[1], uvw[2], N, dN);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) inv[i][j] = i == j ? 1 : 0;
+  if (dim == 0) return true;
+  jacobian(g, nn, dN, J);
+  // The missing rows as Gmsh's: the normal (edge 01 x edge 02, not unit) of a surface
+  // element; for a line, a normal in the plane of its two largest axes, then their cross.
+  double a[3] = {g.x[1] - g.x[0], g.y[1] - g.y[0], g.z[1] - g.z[0]};
+  if (dim == 2) {
+    double b[3] = {g.x[2] - g.x[0], g.y[2] - g.y[0], g.z[2] - g.z[0]};
+    cross(a, b, J[2]);
+  } else if (dim == 1) {
+    double ax = std::fabs(a[0]), ay = std::fabs(a[1]), az = std::fabs(a[2]);
+    bool inXY = (ax >= ay && ax >= az) || (ay >= ax && ay >= az);
+    J[1][0] = inXY ? a[1] : 0, J[1][1] = inXY ? -a[0] : a[2], J[1][2] = inXY ? 0 : -a[1];
+    cross(a, J[1], J[2]);
+  }
+  double det = J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) -
+               J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) +
+               J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0]);
+  if (det == 0) {
+    for (int i = 0; i < 3; ++i) inv[i][0] = inv[i][1] = inv[i][2] = 0;
+    return false;
+  }
+  // The adjugate over the determinant.
+  double r = 1 / det;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      int r0 = (j + 1) % 3, r1 = (j + 2) % 3, c0 = (i + 1) % 3, c1 = (i + 2) % 3;
+      inv[i][j] = (J[r0][c0] * J[r1][c1] - J[r0][c1] * J[r1][c0]) * r;
+    }
+  return true;
+}
+
 double integrateScalar(const ElementGeometry& g, const double* val) {
   int dim = shapeDim(g.shape);
   return integrate(g, [&](const double* N, double J[3][3], int nn) {

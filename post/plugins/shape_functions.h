@@ -27,4 +27,13 @@ double integrateVector(const ElementGeometry& g, const double* val);
 // lie inside it within 1e-6 (Gmsh's tolerance). N receives the shape functions there.
 bool locate(const ElementGeometry& g, const double p[3], double uvw[3], double* N);
 
+// At the element's node `node` (Gmsh's reference node; a node past the first-order
+// ones is taken at the reference origin, as Gmsh's getNode): the derivatives dN of the
+// first-order shape functions in reference coordinates (3 per node) and the inverse of
+// the Jacobian (rows d(x, y, z)/du_k), completed as Gmsh's for line and surface
+// elements (rows normal to the element, not unit), so that the gradient of values v_i
+// is inv * sum_i v_i dN[i], computed in Gmsh's order. False, and a zero inverse, when
+// the Jacobian is singular; points have the identity and zero derivatives.
+bool nodeJacobian(const ElementGeometry& g, int node, double dN[8][3], double inv[3][3]);
+
 }  // namespace geovm::post

@@ -1,2 +1,2 @@
 // An unknown plugin names the plugins geovm has.
-Plugin(Nope).Run; // expect error line 2, column 1: Unknown plugin 'Nope' (geovm has Annotate, CutGrid, CutPlane, CutSphere, Integrate, Isosurface, MathEval, MinMax, ModifyComponents, NewView, Probe, Skin, Transform, Warp)
+Plugin(Nope).Run; // expect error line 2, column 1: Unknown plugin 'Nope' (geovm has Annotate, Curl, CutGrid, CutPlane, CutSphere, Divergence, Eigenvalues, Gradient, HarmonicToTime, Integrate, Isosurface, Lambda2, LongitudeLatitude, MathEval, MinMax, ModifyComponents, ModulusPhase, NewView, Probe, Scal2Tens, Scal2Vec, Skin, Smooth, SphericalRaise, StreamLines, Transform, Warp)
