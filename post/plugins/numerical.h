@@ -40,6 +40,10 @@ inline constexpr NumberOption kStreamLinesNum[] = {
     {"Y1", 0.},        {"Z1", 0.},          {"X2", 0.},         {"Y2", 1.},
     {"Z2", 0.},        {"NumPointsU", 10.}, {"NumPointsV", 1.}, {"DT", 0.1},
     {"MaxIter", 100.}, {"TimeStep", 0.},    {"View", -1.},      {"OtherView", -1.}};
+inline constexpr NumberOption kParticlesNum[] = {
+    {"X0", 0.}, {"Y0", 0.}, {"Z0", 0.},  {"X1", 1.},          {"Y1", 0.},         {"Z1", 0.},
+    {"X2", 0.}, {"Y2", 1.}, {"Z2", 0.},  {"NumPointsU", 10.}, {"NumPointsV", 1.}, {"A2", 1.},
+    {"A1", 0.}, {"A0", 0.}, {"DT", 0.1}, {"MaxIter", 100.},   {"TimeStep", 0.},   {"View", -1.}};
 
 void runCurl(const PluginValues& v, PluginHost& host);
 void runDivergence(const PluginValues& v, PluginHost& host);
@@ -49,6 +53,7 @@ void runHarmonicToTime(const PluginValues& v, PluginHost& host);
 void runLambda2(const PluginValues& v, PluginHost& host);
 void runLongitudeLatitude(const PluginValues& v, PluginHost& host);
 void runModulusPhase(const PluginValues& v, PluginHost& host);
+void runParticles(const PluginValues& v, PluginHost& host);
 void runScal2Tens(const PluginValues& v, PluginHost& host);
 void runScal2Vec(const PluginValues& v, PluginHost& host);
 void runSmooth(const PluginValues& v, PluginHost& host);

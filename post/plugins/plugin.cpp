@@ -96,6 +96,7 @@ const PluginSpec kPlugins[] = {
     {"ModifyComponents", kModifyComponentsNum, kExpressionStr, runModifyComponents},
     {"ModulusPhase", kModulusPhaseNum, {}, runModulusPhase},
     {"NewView", kNewViewNum, kNewViewStr, runNewView},
+    {"Particles", kParticlesNum, {}, runParticles},
     {"Probe", kProbeNum, {}, runProbe},
     {"Scal2Tens", kScal2TensNum, kNameNewViewStr, runScal2Tens},
     {"Scal2Vec", kScal2VecNum, kNameNewViewStr, runScal2Vec},

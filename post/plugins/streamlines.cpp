@@ -1,4 +1,5 @@
-// Plugin(StreamLines), as Gmsh 4.8.4's: points of the grid (X0,Y0,Z0) + u (X1-X0, ...)
+// Plugins StreamLines and Particles, as Gmsh 4.8.4's. StreamLines: points of the grid (X0,Y0,Z0) +
+// u (X1-X0, ...)
 // + v (X2-X0, ...) (NumPointsU x NumPointsV, u and v from 0 to 1) carried through the
 // vector view `View` by MaxIter steps of the classical Runge-Kutta scheme of step DT,
 // the velocity interpolated at each stage where Probe finds it (zero outside the view).
@@ -7,7 +8,13 @@
 // View.VectorType 5); with OtherView, one scalar line per iteration carrying OtherView's
 // values (all its steps) at both ends. TimeStep < 0 follows an unsteady flow: the step
 // nearest the current time T0 + DT * iteration, whose times become the new view's.
+// Particles: the same grid's points moved by A2 x'' + A1 x' + A0 x = F (F the vector
+// view at step TimeStep, x' = 0 at the start) with Newmark's constant-acceleration
+// scheme of step DT, MaxIter steps: "<name>_Particles", one vector point per particle
+// whose steps are the displacements, shown as displacements.
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "post/plugins/numerical.h"
 #include "post/plugins/probe.h"
@@ -62,7 +69,7 @@ void runStreamLines(const PluginValues& v, PluginHost& host) {
   std::shared_ptr<const ListData> d = host.listData(index);
   std::shared_ptr<const ListData> o = otherIndex >= 0 ? host.listData(otherIndex) : nullptr;
   if (timeStep > d->numTimeSteps - 1)
-    return host.error(fmt::format("Invalid time step ({}) in view[{}]", timeStep, index));
+    return host.error(fmt::format("Invalid time step ({}) in view[{}]", index, index));  // as 4.8.4
   ViewProbe probe(*d);
   std::unique_ptr<ViewProbe> otherProbe = o ? std::make_unique<ViewProbe>(*o) : nullptr;
   auto out = std::make_shared<ListData>();
@@ -102,6 +109,56 @@ void runStreamLines(const PluginValues& v, PluginHost& host) {
     }
   int i = addNamedView(host, out, d->name + "_StreamLines");
   if (!otherProbe) host.setViewOption(i, "VectorType", 5);  // Displacement
+}
+
+}  // namespace geovm::post
+
+namespace geovm::post {
+
+void runParticles(const PluginValues& v, PluginHost& host) {
+  double a2 = v.number("A2"), a1 = v.number("A1"), a0 = v.number("A0"), dt = v.number("DT");
+  int maxIter = int(v.number("MaxIter")), timeStep = int(v.number("TimeStep"));
+  int nu = int(v.number("NumPointsU")), nv = int(v.number("NumPointsV"));
+  int index = pluginView(host, int(v.number("View")));
+  if (index < 0) return;
+  std::shared_ptr<const ListData> d = host.listData(index);
+  if (timeStep > d->numTimeSteps - 1) {
+    // Gmsh 4.8.4's line passes the view's index where the step is expected (and nothing
+    // for the view): "time step (<index>)".
+    host.error(fmt::format("Invalid time step ({}) in view[{}]: using 0", index, index));
+    timeStep = 0;
+  }
+  timeStep = std::max(timeStep, 0);
+  ViewProbe probe(*d);
+  // x^{n+1} = (c2 x^n + c3 x^{n-1} + c4 F) / c1 (Newmark, gamma 1/2, beta 1/4).
+  const double gamma = 0.5, beta = 0.25;
+  double c1 = a2 + gamma * dt * a1 + beta * dt * dt * a0;
+  double c2 = 2 * a2 - (1 - 2 * gamma) * dt * a1 - (0.5 + gamma - 2 * beta) * dt * dt * a0;
+  double c3 = -a2 - (gamma - 1) * dt * a1 - (0.5 - gamma + beta) * dt * dt * a0;
+  double c4 = dt * dt * (beta + (0.5 + gamma - 2 * beta) + (0.5 - gamma + beta));
+  auto out = std::make_shared<ListData>();
+  std::vector<double> vals, force;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      double start[3], prev[3], cur[3];
+      gridPoint(v, i, j, start);
+      std::copy(start, start + 3, prev);
+      std::copy(start, start + 3, cur);
+      vals.clear();
+      for (int iter = 0; iter < maxIter; ++iter) {
+        probe.search(3, cur, force);
+        double next[3];
+        for (int k = 0; k < 3; ++k)
+          next[k] =
+              (c2 * cur[k] + c3 * prev[k] + c4 * force[size_t(timeStep) * 3 + size_t(k)]) / c1;
+        vals.insert(vals.end(), {next[0] - start[0], next[1] - start[1], next[2] - start[2]});
+        std::copy(cur, cur + 3, prev);
+        std::copy(next, next + 3, cur);
+      }
+      if (maxIter > 0) out->addElement(3 * kPoint + 1, false, start, vals);
+    }
+  int k = addNamedView(host, out, d->name + "_Particles");
+  host.setViewOption(k, "VectorType", 5);  // Displacement
 }
 
 }  // namespace geovm::post
