@@ -3,8 +3,14 @@
 // of the element nodes at the same place, nodes within 1e-8 of the view's size being
 // the same place (Gmsh's xyzv tolerance, with the scene's size there). A place met
 // first with another number of values keeps those (Gmsh's smooth_data ignores the rest).
+// On a mesh-based view, as Gmsh's: element data and element-node data become node data,
+// each node holding the mean of the values its elements give it (the element's value,
+// or its value at that node), counted over every element with a value; node data is
+// left as it is.
 #include <cmath>
 #include <map>
+
+#include "mesh/element_types.h"
 
 #include "post/plugins/numerical.h"
 
@@ -33,13 +39,53 @@ struct Average {
   int count = 0;
 };
 
+// Smooth on a mesh-based view: element values averaged at the nodes.
+void smoothModel(ModelData& d, const mesh::Mesh& m) {
+  if (d.kind == ModelKind::NodeData) return;
+  bool perNode = d.kind == ModelKind::ElementNodeData;
+  for (ModelStep& st : d.steps) {
+    std::vector<int64_t> idx = st.recordIndex();
+    std::map<mesh::Tag, Average> sums;  // by node tag: the sum, then the number of elements
+    for (const mesh::MeshEntity& e : m.entities())
+      for (const mesh::ElementBlock& b : e.blocks) {
+        int nn = mesh::elementType(b.type).numNodes;
+        for (size_t k = 0; k < b.size(); ++k) {
+          int64_t r = b.tags[k] < idx.size() ? idx[b.tags[k]] : -1;
+          if (r < 0) continue;
+          const double* v = st.record(size_t(r));
+          int mult = st.recordMult(size_t(r));
+          for (int n = 0; n < nn; ++n) {
+            Average& a = sums[b.nodes[k * size_t(nn) + size_t(n)]];
+            a.vals.resize(size_t(st.numComp), 0.);
+            ++a.count;
+            if (perNode && n >= mult) continue;
+            for (int c = 0; c < st.numComp; ++c)
+              a.vals[size_t(c)] += v[(perNode ? n : 0) * st.numComp + c];
+          }
+        }
+      }
+    ModelStep out;
+    out.time = st.time;
+    out.numComp = st.numComp;
+    out.partitions = st.partitions;
+    for (const auto& [tag, a] : sums) {
+      double* v = out.addRecord(tag, 1);
+      for (int c = 0; c < st.numComp; ++c) v[c] = a.vals[size_t(c)] / a.count;
+      out.noteLastRecord();
+    }
+    st = std::move(out);
+  }
+  d.kind = ModelKind::NodeData;
+  d.finalize(m);
+}
+
 }  // namespace
 
 void runSmooth(const PluginValues& v, PluginHost& host) {
   int index = pluginView(host, int(v.number("View")));
   if (index < 0) return;
-  ListData* d = inPlaceList(host, index, "Smooth");
-  if (!d) return;
+  if (ModelData* md = host.view(index).model()) return smoothModel(*md, host.mesh());
+  ListData* d = host.view(index).list();
   const BBox& b = d->bbox;
   double size = b.empty() ? 0
                           : std::sqrt((b.max[0] - b.min[0]) * (b.max[0] - b.min[0]) +
