@@ -62,6 +62,10 @@ void runStreamLines(const PluginValues& v, PluginHost& host);
 
 // The list of a shape holding `numComp` components per node (1, 3 or 9), or -1 for
 // another count (Gmsh's incrementList gives no list then and the element is skipped).
+// Second-order elements stay second order in the new views (the caller passes the
+// input list's order): Gmsh 4.8.4 appends them to the first-order list of their shape,
+// which garbles that list (its elements no longer have one size), so there is no Gmsh
+// result to follow.
 inline int listOf(Shape s, int numComp) {
   return numComp == 1 ? 3 * s : numComp == 3 ? 3 * s + 1 : numComp == 9 ? 3 * s + 2 : -1;
 }
