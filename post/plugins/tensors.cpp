@@ -17,7 +17,6 @@
 #include <functional>
 
 #include "post/plugins/numerical.h"
-#include "post/plugins/shape_functions.h"
 
 namespace geovm::post {
 
@@ -54,8 +53,10 @@ void cubicRoots(double b, double c, double d, double r[3]) {
 // The eigenvalues of the 3x3 tensor t (row by row), largest first.
 void eigenvalues(const double* t, double w[3]) {
   double trace = t[0] + t[4] + t[8];
-  double trace2 = t[0] * t[0] + t[4] * t[4] + t[8] * t[8] + 2 * (t[1] * t[3]) + 2 * (t[2] * t[6]) +
-                  2 * (t[5] * t[7]);
+  // trace(A^2) summed row by row, as Gmsh sums it.
+  double trace2 = (t[0] * t[0] + t[3] * t[1] + t[6] * t[2]) +
+                  (t[3] * t[1] + t[4] * t[4] + t[5] * t[7]) +
+                  (t[6] * t[2] + t[7] * t[5] + t[8] * t[8]);
   double det = t[0] * (t[4] * t[8] - t[5] * t[7]) - t[1] * (t[3] * t[8] - t[5] * t[6]) +
                t[2] * (t[3] * t[7] - t[4] * t[6]);
   cubicRoots(-trace, 0.5 * (trace * trace - trace2), -det, w);
@@ -79,17 +80,45 @@ double lambda(const double* g, int which) {
   return w[which];
 }
 
-// The velocity gradient of a vector triangle or tetrahedron at step `step`.
+// The velocity gradient of a vector triangle or tetrahedron at step `step`, formed as
+// Gmsh's Lambda2 forms it (the same roundings): M's columns the edges from node 0 (and
+// for a triangle their cross product), the shape functions' gradients through the
+// cofactors of M over its determinant, then the velocities times those gradients.
 void velocityGradient(const ConstListElement& e, int step, double g[9]) {
-  double dN[8][3], inv[3][3];
-  nodeJacobian(ElementGeometry{e.shape, &e.x(0), &e.y(0), &e.z(0)}, 0, dN, inv);
-  for (int i = 0; i < 3; ++i) {
-    double dfdu[3] = {0, 0, 0};
-    for (int n = 0; n < e.nodes; ++n)
-      for (int k = 0; k < 3; ++k) dfdu[k] += e.value(step, n)[i] * dN[n][k];
-    for (int j = 0; j < 3; ++j)
-      g[3 * i + j] = inv[j][0] * dfdu[0] + inv[j][1] * dfdu[1] + inv[j][2] * dfdu[2];
+  double M[3][3];
+  for (int m = 0; m < 3; ++m) {
+    int node = m + 1 < e.nodes ? m + 1 : 0;
+    M[0][m] = e.x(node) - e.x(0), M[1][m] = e.y(node) - e.y(0), M[2][m] = e.z(node) - e.z(0);
   }
+  if (e.nodes == 3) {
+    double a[3] = {M[0][0], M[1][0], M[2][0]}, b[3] = {M[0][1], M[1][1], M[2][1]};
+    M[2][2] = a[0] * b[1] - a[1] * b[0];
+    M[1][2] = -a[0] * b[2] + a[2] * b[0];
+    M[0][2] = a[1] * b[2] - a[2] * b[1];
+  }
+  double det = M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+               M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+               M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+  double cof[3][3] = {};  // cofactors over the determinant (Gmsh leaves zeros when det = 0)
+  if (det != 0)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        int r0 = (i + 1) % 3, r1 = (i + 2) % 3, c0 = (j + 1) % 3, c1 = (j + 2) % 3;
+        cof[i][j] = (1. / det) * (M[r0][c0] * M[r1][c1] - M[r0][c1] * M[r1][c0]);
+      }
+  // Reference gradients of the simplex's shape functions: node 0 (-1, ...), then unit.
+  double ref[4][3] = {{-1, -1, e.nodes == 4 ? -1. : 0.}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  double phi[4][3];
+  for (int k = 0; k < e.nodes; ++k)
+    for (int l = 0; l < 3; ++l) {
+      phi[k][l] = 0;
+      for (int m = 0; m < 3; ++m) phi[k][l] += ref[k][m] * cof[l][m];
+    }
+  for (int k = 0; k < 3; ++k)
+    for (int l = 0; l < 3; ++l) {
+      g[3 * k + l] = 0;
+      for (int m = 0; m < e.nodes; ++m) g[3 * k + l] += e.value(step, m)[k] * phi[m][l];
+    }
 }
 
 }  // namespace
