@@ -1,7 +1,7 @@
 // Entry points of the numerical plugins (differentiate.cpp, components.cpp,
-// harmonic.cpp, tensors.cpp, smooth.cpp, spherical.cpp, streamlines.cpp), kept apart from plugin.h
-// so the plugin families grow without touching the shared header; and the helpers they share to
-// build a list-based view element by element.
+// harmonic.cpp, tensors.cpp, smooth.cpp, spherical.cpp, streamlines.cpp, gauss_points.cpp), kept
+// apart from plugin.h so the plugin families grow without touching the shared header; and the
+// helpers they share to build a list-based view element by element.
 #pragma once
 #include <memory>
 #include <string>
@@ -14,6 +14,8 @@ namespace geovm::post {
 
 // Their options, with Gmsh 4.8.4's names and defaults (the rows of plugin.cpp's table).
 inline constexpr NumberOption kViewOnlyNum[] = {{"View", -1.}};
+inline constexpr NumberOption kGaussPointsNum[] = {
+    {"Order", 0.}, {"Dimension", 2.}, {"PhysicalGroup", 0.}};
 inline constexpr NumberOption kHarmonicToTimeNum[] = {
     {"RealPart", 0.},  {"ImaginaryPart", 1.}, {"NumSteps", 20.}, {"TimeSign", -1.},
     {"Frequency", 1.}, {"NumPeriods", 1.},    {"View", -1.}};
@@ -48,6 +50,7 @@ inline constexpr NumberOption kParticlesNum[] = {
 void runCurl(const PluginValues& v, PluginHost& host);
 void runDivergence(const PluginValues& v, PluginHost& host);
 void runEigenvalues(const PluginValues& v, PluginHost& host);
+void runGaussPoints(const PluginValues& v, PluginHost& host);
 void runGradient(const PluginValues& v, PluginHost& host);
 void runHarmonicToTime(const PluginValues& v, PluginHost& host);
 void runLambda2(const PluginValues& v, PluginHost& host);

@@ -85,6 +85,7 @@ const PluginSpec kPlugins[] = {
     {"CutSphere", kCutSphereNum, {}, runCutSphere},
     {"Divergence", kViewOnlyNum, {}, runDivergence},
     {"Eigenvalues", kViewOnlyNum, {}, runEigenvalues},
+    {"GaussPoints", kGaussPointsNum, {}, runGaussPoints},
     {"Gradient", kViewOnlyNum, {}, runGradient},
     {"HarmonicToTime", kHarmonicToTimeNum, {}, runHarmonicToTime},
     {"Integrate", kIntegrateNum, {}, runIntegrate},

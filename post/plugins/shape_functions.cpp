@@ -274,6 +274,10 @@ void referenceNode(Shape s, int node, double uvw[3]) {
 
 }  // namespace
 
+void shapeFunctions(Shape s, const double uvw[3], double* N, double (*dN)[3]) {
+  shape(s, uvw[0], uvw[1], uvw[2], N, dN);
+}
+
 bool nodeJacobian(const ElementGeometry& g, int node, double dN[8][3], double inv[3][3]) {
   int nn = shapeNodes(g.shape, false), dim = shapeDim(g.shape);
   double uvw[3], N[8], J[3][3];

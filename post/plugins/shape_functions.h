@@ -34,6 +34,9 @@ bool locate(const ElementGeometry& g, const double p[3], double uvw[3], double* 
 // elements (rows normal to the element, not unit), so that the gradient of values v_i
 // is inv * sum_i v_i dN[i], computed in Gmsh's order. False, and a zero inverse, when
 // the Jacobian is singular; points have the identity and zero derivatives.
+// The first-order shape functions N and their reference derivatives dN at uvw.
+void shapeFunctions(Shape s, const double uvw[3], double* N, double (*dN)[3]);
+
 bool nodeJacobian(const ElementGeometry& g, int node, double dN[8][3], double inv[3][3]);
 
 }  // namespace geovm::post
