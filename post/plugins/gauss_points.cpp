@@ -18,21 +18,7 @@ namespace geovm::post {
 
 namespace {
 
-// The shape of a family (list_data's order) and its order-0 integration point.
-Shape shapeOf(mesh::Family f) {
-  switch (f) {
-    case mesh::Family::Point: return kPoint;
-    case mesh::Family::Line: return kLine;
-    case mesh::Family::Triangle: return kTriangle;
-    case mesh::Family::Quadrangle: return kQuadrangle;
-    case mesh::Family::Tetrahedron: return kTetrahedron;
-    case mesh::Family::Hexahedron: return kHexahedron;
-    case mesh::Family::Prism: return kPrism;
-    case mesh::Family::Pyramid: return kPyramid;
-  }
-  return kPoint;
-}
-
+// The order-0 integration point of a shape, in reference coordinates.
 void centroid(Shape s, double uvw[3]) {
   constexpr double kThird = 0.333333333333333;  // Gmsh's tables' digits
   uvw[0] = uvw[1] = uvw[2] = 0;

@@ -13,6 +13,10 @@
 #include "post/views/list_data.h"
 #include "post/views/view_data.h"
 
+namespace geovm::mesh {
+enum class Family;  // mesh/element_types.h
+}  // namespace geovm::mesh
+
 namespace geovm::post {
 
 enum class ModelKind { NodeData, ElementData, ElementNodeData };
@@ -78,5 +82,8 @@ class ModelData : public ViewData {
       const mesh::Mesh& mesh,
       const std::function<bool(const mesh::MeshEntity&)>& keep = nullptr) const;
 };
+
+// The list shape of a mesh element family (mesh/element_types.h).
+Shape shapeOf(mesh::Family f);
 
 }  // namespace geovm::post
