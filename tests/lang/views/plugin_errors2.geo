@@ -1,2 +1,3 @@
 // An unknown plugin names the plugins geovm has.
+Plugin(Nope).Run; // expect error line 2, column 1: Unknown plugin 'Nope' (geovm has Annotate, Curl, CutGrid, CutPlane, CutSphere, Divergence, Eigenvalues, GaussPoints, Gradient, HarmonicToTime, Integrate, Isosurface, Lambda2, LongitudeLatitude, MathEval, MinMax, ModifyComponents, ModulusPhase, NewView, Particles, Probe, Scal2Tens, Scal2Vec, Skin, Smooth, SphericalRaise, StreamLines, Transform, Warp)
 Plugin(Nope).Run; // expect error line 2, column 1: Unknown plugin 'Nope' (geovm has Annotate, CutGrid, CutPlane, CutSphere, Integrate, Isosurface, MathEval, MinMax, ModifyComponents, NewView, Probe, SimplePartition, Skin, Transform, Warp)
