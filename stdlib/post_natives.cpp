@@ -13,6 +13,7 @@
 #include "post/views/combine.h"
 #include "stdlib/command_args.h"
 #include "stdlib/natives.h"
+#include "stdlib/option_settings.h"
 #include "stdlib/post_binding.h"
 #include "stdlib/session.h"
 
@@ -279,6 +280,8 @@ class SessionPluginHost : public post::PluginHost {
   }
   const mesh::Mesh& mesh() override { return s_.mesh; }
   bool entityVisible(int dim, int tag) override { return !s_.tables.visibility.hidden(dim, tag); }
+  mesh::Mesh& editMesh() override { return s_.mesh; }
+  void showEntity(int dim, int tag) override { s_.tables.visibility.set({{dim, tag}}, true); }
   void setViewOption(int index, const std::string& name, double value) override {
     s_.options.store(s_.options.find("View." + name), index, value);
   }
@@ -318,6 +321,7 @@ Value PluginRun(vm::VM& vm, Args a) {
   CommandArgs c = decodeCommand(a);
   SessionPluginHost host(s);
   s.plugins.run(std::string(c.word), host);
+  publishMeshCounts(s);  // Invisible, MeshSubEntities change the mesh
   return {};
 }
 

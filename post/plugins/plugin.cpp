@@ -46,6 +46,23 @@ constexpr NumberOption kCutGridNum[] = {
     {"Y1", 0.},   {"Z1", 0.},          {"X2", 0.},          {"Y2", 1.},
     {"Z2", 0.},   {"NumPointsU", 20.}, {"NumPointsV", 20.}, {"ConnectPoints", 1.},
     {"View", -1.}};
+constexpr NumberOption kCutBoxNum[] = {
+    {"X0", 0.},          {"Y0", 0.},          {"Z0", 0.},          {"X1", 1.},
+    {"Y1", 0.},          {"Z1", 0.},          {"X2", 0.},          {"Y2", 1.},
+    {"Z2", 0.},          {"X3", 0.},          {"Y3", 0.},          {"Z3", 1.},
+    {"NumPointsU", 20.}, {"NumPointsV", 20.}, {"NumPointsW", 20.}, {"ConnectPoints", 1.},
+    {"Boundary", 1.},    {"View", -1.}};
+constexpr NumberOption kCutParametricNum[] = {
+    {"MinU", 0.},         {"MaxU", 2 * 3.1416}, {"NumPointsU", 180.},  {"MinV", 0.},
+    {"MaxV", 2 * 3.1416}, {"NumPointsV", 180.}, {"ConnectPoints", 0.}, {"View", -1.}};
+constexpr StringOption kCutParametricStr[] = {
+    {"X", "2 * Cos(u) * Sin(v)"}, {"Y", "4 * Sin(u) * Sin(v)"}, {"Z", "0.1 + 0.5 * Cos(v)"}};
+constexpr NumberOption kExtractElementsNum[] = {{"MinVal", 0.},     {"MaxVal", 0.},
+                                                {"TimeStep", 0.},   {"Visible", 1.},
+                                                {"Dimension", -1.}, {"View", -1.}};
+constexpr NumberOption kMeshVolumeNum[] = {{"PhysicalGroup", -1.}, {"Dimension", 3.}};
+constexpr NumberOption kTriangulateNum[] = {{"Algorithm", 1.}, {"View", -1.}};
+constexpr NumberOption kInvisibleNum[] = {{"DeleteElements", 1.}, {"ReverseElements", 0.}};
 constexpr NumberOption kProbeNum[] = {{"X", 0.}, {"Y", 0.}, {"Z", 0.}, {"View", -1.}};
 constexpr NumberOption kMinMaxNum[] = {
     {"View", -1.}, {"OverTime", 0.}, {"Argument", 0.}, {"Visible", 1.}};
@@ -78,18 +95,24 @@ constexpr ExpressionDefault kExpression0[] = {{"MathEval", "Sqrt(v0^2+v1^2+v2^2)
 // In alphabetical order (the order of the error naming them).
 const PluginSpec kPlugins[] = {
     {"Annotate", kAnnotateNum, kAnnotateStr, runAnnotate},
+    {"CutBox", kCutBoxNum, {}, runCutBox},
     {"CutGrid", kCutGridNum, {}, runCutGrid},
+    {"CutParametric", kCutParametricNum, kCutParametricStr, runCutParametric},
     {"CutPlane", kCutPlaneNum, {}, runCutPlane},
     {"CutSphere", kCutSphereNum, {}, runCutSphere},
+    {"ExtractElements", kExtractElementsNum, {}, runExtractElements},
     {"Integrate", kIntegrateNum, {}, runIntegrate},
+    {"Invisible", kInvisibleNum, {}, runInvisible},
     {"Isosurface", kIsosurfaceNum, {}, runIsosurface},
     {"MathEval", kMathEvalNum, kExpressionStr, runMathEval},
+    {"MeshVolume", kMeshVolumeNum, {}, runMeshVolume},
     {"MinMax", kMinMaxNum, {}, runMinMax},
     {"ModifyComponents", kModifyComponentsNum, kExpressionStr, runModifyComponents},
     {"NewView", kNewViewNum, kNewViewStr, runNewView},
     {"Probe", kProbeNum, {}, runProbe},
     {"Skin", kSkinNum, {}, runSkin},
     {"Transform", kTransformNum, {}, runTransform},
+    {"Triangulate", kTriangulateNum, {}, runTriangulate},
     {"Warp", kWarpNum, {}, runWarp},
 };
 

@@ -30,6 +30,10 @@ class PluginHost {
   // entity (dim, tag) is shown (Integrate's Visible).
   virtual const mesh::Mesh& mesh() = 0;
   virtual bool entityVisible(int dim, int tag) = 0;
+  // The session's mesh for the plugins that change it (Invisible, MeshSubEntities), and
+  // the entity (dim, tag) shown again.
+  virtual mesh::Mesh& editMesh() = 0;
+  virtual void showEntity(int dim, int tag) = 0;
   // Sets the number option `View.<name>` of view `index` (IntervalsType, ...).
   virtual void setViewOption(int index, const std::string& name, double value) = 0;
   virtual void info(const std::string& msg) = 0;
@@ -102,5 +106,11 @@ void runCutGrid(const PluginValues& v, PluginHost& host);
 void runProbe(const PluginValues& v, PluginHost& host);
 void runMinMax(const PluginValues& v, PluginHost& host);
 void runTransform(const PluginValues& v, PluginHost& host);
+void runCutBox(const PluginValues& v, PluginHost& host);
+void runCutParametric(const PluginValues& v, PluginHost& host);
+void runExtractElements(const PluginValues& v, PluginHost& host);
+void runMeshVolume(const PluginValues& v, PluginHost& host);
+void runTriangulate(const PluginValues& v, PluginHost& host);
+void runInvisible(const PluginValues& v, PluginHost& host);
 
 }  // namespace geovm::post

@@ -114,9 +114,6 @@ void ModelData::finalize(const mesh::Mesh& mesh) {
   }
 }
 
-namespace {
-
-// The list shape of a mesh family.
 Shape shapeOf(mesh::Family f) {
   switch (f) {
     case mesh::Family::Point: return kPoint;
@@ -130,8 +127,6 @@ Shape shapeOf(mesh::Family f) {
   }
   return kPoint;
 }
-
-}  // namespace
 
 std::shared_ptr<ListData> ModelData::toList(
     const mesh::Mesh& mesh, const std::function<bool(const mesh::MeshEntity&)>& keep) const {

@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "mesh/element_types.h"
 #include "mesh/mesh_data.h"
 #include "post/views/list_data.h"
 #include "post/views/view_data.h"
@@ -19,6 +20,9 @@ enum class ModelKind { NodeData, ElementData, ElementNodeData };
 
 // One time step: `tags.size()` records in the order read; record i holds
 // `mult[i] * numComp` values from `start[i]` (mult is 1 except for ElementNodeData).
+// The list shape of a mesh element family.
+Shape shapeOf(mesh::Family f);
+
 struct ModelStep {
   double time = 0;
   int numComp = 0;
