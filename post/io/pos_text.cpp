@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -52,7 +53,9 @@ class Tokens {
   size_t pos() const { return p_; }
   void seek(size_t p) { p_ = p; }
 
-  Kind next(std::string_view& word, double& num, char& punct, bool decode) {
+  // The next token; a number is only skipped (numbers are read by numberList, and
+  // one anywhere else is an error the caller reports).
+  Kind next(std::string_view& word, char& punct) {
     skipBlanks();
     start_ = p_;
     if (p_ >= s_.size()) return kEnd;
@@ -64,34 +67,17 @@ class Tokens {
       return kWord;
     }
     if (isDigit(c) || c == '.' || c == '+' || c == '-') {
-      bool negative = false;
-      while (p_ < s_.size() && (s_[p_] == '+' || s_[p_] == '-' || isBlank(s_[p_]))) {
-        if (s_[p_] == '-') negative = !negative;
-        ++p_;
-      }
-      if (!decode) {  // counting: skip the literal
-        size_t b = p_;
-        while (p_ < s_.size() &&
-               (isDigit(s_[p_]) || s_[p_] == '.' || ((s_[p_] == 'e' || s_[p_] == 'E') && p_ > b) ||
-                ((s_[p_] == '+' || s_[p_] == '-') && (s_[p_ - 1] == 'e' || s_[p_ - 1] == 'E'))))
-          ++p_;
-        if (p_ == b) fail("a number");
-        return kNumber;
-      }
-      double v = 0;
-      const char* end = decodeNumber(s_.data() + p_, s_.data() + s_.size(), v);
-      if (!end) fail("a number");
-      p_ = size_t(end - s_.data());
-      if (decode) num = negative ? -v : v;
+      double v;
+      signedNumber(v);
       return kNumber;
     }
     punct = c;
     ++p_;
     return kPunct;
   }
-  // Numbers separated by commas up to `close` (the opening is read), appended to `out`
-  // (with `decode` false, zeros: only their count matters). The hot loop of the reader.
-  void numberList(char close, std::vector<double>& out, bool decode) {
+  // Numbers separated by commas up to `close` (the opening is read), appended to `out`.
+  // The hot loop of the reader.
+  void numberList(char close, std::vector<double>& out) {
     skipBlanks();
     if (p_ < s_.size() && s_[p_] == close) {
       ++p_;
@@ -100,26 +86,9 @@ class Tokens {
     for (;;) {
       skipBlanks();
       start_ = p_;
-      bool negative = false;
-      while (p_ < s_.size() && (s_[p_] == '+' || s_[p_] == '-' || isBlank(s_[p_]))) {
-        if (s_[p_] == '-') negative = !negative;
-        ++p_;
-      }
-      if (decode) {
-        double v = 0;
-        const char* end = decodeNumber(s_.data() + p_, s_.data() + s_.size(), v);
-        if (!end) fail("a number");
-        p_ = size_t(end - s_.data());
-        out.push_back(negative ? -v : v);
-      } else {
-        size_t b = p_;
-        while (p_ < s_.size() &&
-               (isDigit(s_[p_]) || s_[p_] == '.' || ((s_[p_] == 'e' || s_[p_] == 'E') && p_ > b) ||
-                ((s_[p_] == '+' || s_[p_] == '-') && (s_[p_ - 1] == 'e' || s_[p_ - 1] == 'E'))))
-          ++p_;
-        if (p_ == b) fail("a number");
-        out.push_back(0.);
-      }
+      double v;
+      signedNumber(v);
+      out.push_back(v);
       skipBlanks();
       start_ = p_;
       if (p_ < s_.size() && s_[p_] == close) {
@@ -130,14 +99,7 @@ class Tokens {
       ++p_;
     }
   }
-  // Moves just past the next `c` (no tokenizing: the counting pass skips elements
-  // this way once their list's size is known); false when there is none.
-  bool skipPast(char c) {
-    const void* f = std::memchr(s_.data() + p_, c, s_.size() - p_);
-    if (!f) return false;
-    p_ = size_t(static_cast<const char*>(f) - s_.data()) + 1;
-    return true;
-  }
+  size_t size() const { return s_.size(); }
   // Throws "expected WHAT" at the start of the last token.
   [[noreturn]] void fail(const std::string& what) const {
     throw TextError(start_, "expected " + what);
@@ -151,6 +113,18 @@ class Tokens {
   }
   static bool isWordStart(char c) {
     return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
+  }
+  // A literal with the signs (and blanks) before it.
+  void signedNumber(double& v) {
+    bool negative = false;
+    while (p_ < s_.size() && (s_[p_] == '+' || s_[p_] == '-' || isBlank(s_[p_]))) {
+      if (s_[p_] == '-') negative = !negative;
+      ++p_;
+    }
+    const char* end = decodeNumber(s_.data() + p_, s_.data() + s_.size(), v);
+    if (!end) fail("a number");
+    p_ = size_t(end - s_.data());
+    if (negative) v = -v;
   }
   void skipBlanks() {
     while (p_ < s_.size()) {
@@ -171,20 +145,19 @@ class Tokens {
   size_t p_ = 0, start_ = 0;
 };
 
-// Reads the items of a body; with `decode` false it only counts, for reserve().
+// Reads the items of a body into the view's lists.
 class BodyReader {
  public:
-  BodyReader(std::string_view body, ListData& data, bool decode, const BodyProgress& progress)
-      : t_(body), data_(data), decode_(decode), progress_(progress) {}
+  BodyReader(std::string_view body, ListData& data, const BodyProgress& progress)
+      : t_(body), data_(data), progress_(progress) {}
 
   void run() {
     size_t reported = 0;
     for (;;) {
       if (progress_ && t_.pos() - reported >= kProgressStep) progress_(reported = t_.pos());
       std::string_view w;
-      double n;
       char c;
-      Tokens::Kind k = t_.next(w, n, c, false);
+      Tokens::Kind k = t_.next(w, c);
       if (k == Tokens::kEnd) break;
       if (k == Tokens::kPunct && c == ';') continue;
       if (k != Tokens::kWord)
@@ -194,7 +167,7 @@ class BodyReader {
         expect('{');
         values_.clear();
         numbers('}', values_);
-        if (decode_) data_.time.insert(data_.time.end(), values_.begin(), values_.end());
+        data_.time.insert(data_.time.end(), values_.begin(), values_.end());
       } else if (w == "INTERPOLATION_SCHEME") {
         interpolation(at);
       } else {
@@ -202,44 +175,42 @@ class BodyReader {
       }
       expect(';');
     }
-    if (!decode_)
-      for (int l = 0; l < kNumLists; ++l)
-        if (counts_[l]) data_.reserve(l, counts_[l], strides_[l]);
   }
 
  private:
   void expect(char p) {
     std::string_view w;
-    double n;
     char c = 0;
-    if (t_.next(w, n, c, false) != Tokens::kPunct || c != p) t_.fail(std::string("'") + p + "'");
+    if (t_.next(w, c) != Tokens::kPunct || c != p) t_.fail(std::string("'") + p + "'");
   }
-  void numbers(char close, std::vector<double>& out) { t_.numberList(close, out, decode_); }
+  void numbers(char close, std::vector<double>& out) { t_.numberList(close, out); }
   void element(std::string_view type, size_t at) {
     bool order2;
     int list = findList(type, order2);
     if (list < 0) throw TextError(at, "unknown primitive '" + std::string(type) + "'");
-    // Counting once the list's size is known: the number of elements is all that
-    // matters (the decoding pass checks them).
-    if (!decode_ && counts_[list] && t_.skipPast('}')) {
-      ++counts_[list];
-      return;
-    }
     expect('(');
     coords_.clear();
     numbers(')', coords_);
     expect('{');
     values_.clear();
     numbers('}', values_);
-    if (!decode_) {
-      ++counts_[list];
-      strides_[list] = coords_.size() + values_.size();
-      return;
-    }
+    if (!data_.lists[size_t(list)].count) reserveList(list, at);
     try {
       data_.addElement(list, order2, coords_, values_);
     } catch (const DataError& e) {
       throw TextError(at, e.what());
+    }
+  }
+  // Room, at the list's first element, for as many elements of its size as the rest of
+  // the body could hold (each number takes at least a digit and a separator): the list
+  // never grows by copying, and the pages of the room not used are never touched, so
+  // they cost address space only (no counting pass over the text).
+  void reserveList(int list, size_t at) {
+    size_t stride = coords_.size() + values_.size();
+    size_t most = (t_.size() - at) / (2 * stride + 5) + 1;
+    try {
+      data_.reserve(list, most, stride);
+    } catch (const std::bad_alloc&) {  // no address space that large: grow as needed
     }
   }
   // INTERPOLATION_SCHEME {{row}, {row}, ...} {{...}} ...;
@@ -248,9 +219,8 @@ class BodyReader {
     for (;;) {
       size_t p = t_.pos();
       std::string_view w;
-      double n;
       char c = 0;
-      if (t_.next(w, n, c, false) != Tokens::kPunct || c != '{') {
+      if (t_.next(w, c) != Tokens::kPunct || c != '{') {
         t_.seek(p);
         break;
       }
@@ -264,13 +234,11 @@ class BodyReader {
           throw TextError(at, "INTERPOLATION_SCHEME: rows of different lengths");
         m.cols = cols;
         ++m.rows;
-        if (t_.next(w, n, c, false) != Tokens::kPunct || (c != ',' && c != '}'))
-          t_.fail("',' or '}'");
+        if (t_.next(w, c) != Tokens::kPunct || (c != ',' && c != '}')) t_.fail("',' or '}'");
         if (c == '}') break;
       }
       ms.push_back(std::move(m));
     }
-    if (!decode_) return;
     try {
       data_.setInterpolation(std::move(ms));
     } catch (const DataError& e) {
@@ -281,17 +249,14 @@ class BodyReader {
   static constexpr size_t kProgressStep = size_t(8) << 20;
   Tokens t_;
   ListData& data_;
-  bool decode_;
   BodyProgress progress_;
   std::vector<double> coords_, values_;
-  size_t counts_[kNumLists] = {}, strides_[kNumLists] = {};
 };
 
 }  // namespace
 
 void readPlainBody(std::string_view body, ListData& data, const BodyProgress& progress) {
-  BodyReader(body, data, false, {}).run();  // counts, reserves
-  BodyReader(body, data, true, progress).run();
+  BodyReader(body, data, progress).run();
 }
 
 void readPlainBodyFile(const std::string& path, size_t offset, size_t length, uint64_t fileSize,
