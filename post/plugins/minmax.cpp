@@ -2,8 +2,9 @@
 // the smallest and largest scalar value of the view's nodes (vector norm, von Mises):
 // per step on one point at the center of the view's box (OverTime 0), per step on a
 // point at the first node reaching it (Argument 1), or over all steps with the time of
-// the step (OverTime 1). Visible leaves out hidden entities of mesh-based views. Both
-// views' IntervalsType is Numeric, as in Gmsh.
+// the step (OverTime 1; with Argument too, Gmsh 4.8.4 gives the value no point: both
+// views are empty). Visible leaves out hidden entities of mesh-based views. Both views'
+// IntervalsType is Numeric, as in Gmsh.
 #include <fmt/format.h>
 
 #include "post/plugins/list_elements.h"
@@ -15,8 +16,6 @@ void runMinMax(const PluginValues& v, PluginHost& host) {
   int index = pluginView(host, int(v.number("View")));
   if (index < 0) return;
   bool overTime = v.number("OverTime") != 0, argument = v.number("Argument") != 0;
-  if (overTime && argument)
-    return host.error("Plugin(MinMax): Argument with OverTime is not implemented yet");
   const View& view = host.view(index);
   std::shared_ptr<const ListData> d = shownListData(host, index, v.number("Visible") != 0);
   auto lo = std::make_shared<ListData>(), hi = std::make_shared<ListData>();
@@ -48,7 +47,10 @@ void runMinMax(const PluginValues& v, PluginHost& host) {
       hi->time.push_back(d->time[size_t(s)]);
     }
   }
-  if (overTime) {
+  if (overTime && argument) {  // as Gmsh: the value has no point, the views stay empty
+    loVals.clear();
+    hiVals.clear();
+  } else if (overTime) {
     loVals = {min};
     hiVals = {max};
     lo->time = {timeMin};

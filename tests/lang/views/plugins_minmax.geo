@@ -22,3 +22,7 @@ CreateDir "out";
 For i In {0:6}
   Save View[i] Sprintf("out/minmax_%g.pos", i);
 EndFor
+// Argument with OverTime: gmsh 4.8.4 gives the value no point, both views are empty.
+Plugin(MinMax).Argument = 1;
+Plugin(MinMax).Run;
+Printf("%g %g %g %g", PostProcessing.NbViews, View[7].NbTimeStep, View[7].Min, View[8].Max); // expect: 9 0 1e+200 -1e+200
