@@ -3,12 +3,20 @@
 // only, with the values of their nodes at every step). Faces are told apart by their
 // barycenter within 1e-12 of the view's size, and the new elements come in decreasing
 // order of those barycenters (x, then y, then z), as in Gmsh. `Visible` leaves out the hidden
-// entities of a mesh-based view; FromMesh (the boundary of the mesh itself) is not
-// implemented yet.
+// entities of a mesh-based view. With FromMesh, the boundary of the session's mesh
+// itself: the faces (edges) of the elements of the model's highest dimension that
+// belong to one element only (corners only: first-order triangles, quadrangles or
+// lines) become the elements of a new discrete surface (curve), tagged one above the
+// largest of its dimension, as Gmsh does; `Visible` leaves out hidden entities.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
+
+#include "mesh/element_types.h"
+#include "post/views/model_data.h"
 
 #include "post/plugins/list_elements.h"
 #include "post/plugins/plugin.h"
@@ -49,11 +57,49 @@ struct FaceLess {
   }
 };
 
+// Skin FromMesh: the boundary of the mesh's elements of the model's dimension.
+void skinOfMesh(PluginHost& host, bool visible) {
+  mesh::Mesh& m = host.editMesh();
+  int dim = 0, maxTag = 0;
+  for (const mesh::MeshEntity& e : m.entities()) dim = std::max(dim, e.dim);
+  if (dim < 2) return;
+  // sorted corner tags -> the face (edge) as its element orders it; found twice: inside
+  std::map<std::vector<mesh::Tag>, std::vector<mesh::Tag>> faces;
+  for (const mesh::MeshEntity& e : m.entities()) {
+    if (e.dim == dim - 1) maxTag = std::max(maxTag, e.tag);
+    if (e.dim != dim || (visible && !host.entityVisible(e.dim, e.tag))) continue;
+    for (const mesh::ElementBlock& b : e.blocks) {
+      const mesh::ElementType& t = mesh::elementType(b.type);
+      const Boundary& bd = kBoundaries[shapeOf(t.family)];
+      for (size_t el = 0; el < b.size(); ++el) {
+        const mesh::Tag* n = &b.nodes[el * size_t(t.numNodes)];
+        for (int i = 0; i < bd.count; ++i) {
+          std::vector<mesh::Tag> f;
+          for (int nod : bd.n[i])
+            if (nod >= 0) f.push_back(n[nod]);
+          std::vector<mesh::Tag> key = f;
+          std::sort(key.begin(), key.end());
+          auto [it, added] = faces.try_emplace(std::move(key), std::move(f));
+          if (!added) faces.erase(it);
+        }
+      }
+    }
+  }
+  mesh::Tag next = m.maxElementTag() + 1;
+  mesh::MeshEntity& skin = m.entity(dim - 1, maxTag + 1);
+  skin.discrete = true;
+  for (const auto& [key, f] : faces) {
+    int type = f.size() == 2 ? 1 : f.size() == 3 ? 2 : 3;  // line, triangle, quadrangle
+    mesh::ElementBlock& b = skin.block(type);
+    b.tags.push_back(next++);
+    b.nodes.insert(b.nodes.end(), f.begin(), f.end());
+  }
+}
+
 }  // namespace
 
 void runSkin(const PluginValues& v, PluginHost& host) {
-  if (v.number("FromMesh") != 0)
-    return host.error("Plugin(Skin).FromMesh (the boundary of the mesh) is not implemented yet");
+  if (v.number("FromMesh") != 0) return skinOfMesh(host, v.number("Visible") != 0);
   int index = pluginView(host, int(v.number("View")));
   if (index < 0) return;
   bool visible = v.number("Visible") != 0;
