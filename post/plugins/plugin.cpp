@@ -60,6 +60,10 @@ constexpr StringOption kCutParametricStr[] = {
 constexpr NumberOption kExtractElementsNum[] = {{"MinVal", 0.},     {"MaxVal", 0.},
                                                 {"TimeStep", 0.},   {"Visible", 1.},
                                                 {"Dimension", -1.}, {"View", -1.}};
+constexpr NumberOption kMeshSubEntitiesNum[] = {{"InputDimension", 1.},
+                                                {"InputPhysicalGroup", 1.},
+                                                {"OuputDimension", 0.},
+                                                {"OuputPhysicalGroup", 2000.}};
 constexpr NumberOption kMeshVolumeNum[] = {{"PhysicalGroup", -1.}, {"Dimension", 3.}};
 constexpr NumberOption kTriangulateNum[] = {{"Algorithm", 1.}, {"View", -1.}};
 constexpr NumberOption kInvisibleNum[] = {{"DeleteElements", 1.}, {"ReverseElements", 0.}};
@@ -105,6 +109,7 @@ const PluginSpec kPlugins[] = {
     {"Invisible", kInvisibleNum, {}, runInvisible},
     {"Isosurface", kIsosurfaceNum, {}, runIsosurface},
     {"MathEval", kMathEvalNum, kExpressionStr, runMathEval},
+    {"MeshSubEntities", kMeshSubEntitiesNum, {}, runMeshSubEntities},
     {"MeshVolume", kMeshVolumeNum, {}, runMeshVolume},
     {"MinMax", kMinMaxNum, {}, runMinMax},
     {"ModifyComponents", kModifyComponentsNum, kExpressionStr, runModifyComponents},

@@ -112,5 +112,6 @@ void runExtractElements(const PluginValues& v, PluginHost& host);
 void runMeshVolume(const PluginValues& v, PluginHost& host);
 void runTriangulate(const PluginValues& v, PluginHost& host);
 void runInvisible(const PluginValues& v, PluginHost& host);
+void runMeshSubEntities(const PluginValues& v, PluginHost& host);
 
 }  // namespace geovm::post
