@@ -6,6 +6,7 @@
 // session's model). The meshing-attribute commands are in mesh_attribute_natives.cpp.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "stdlib/model_binding.h"
@@ -479,6 +480,29 @@ Value visibility(vm::VM& vm, Args a, bool visible) {
 Value Hide(vm::VM& vm, Args a) { return visibility(vm, a, false); }
 Value Show(vm::VM& vm, Args a) { return visibility(vm, a, true); }
 
+// Recursive Hide/Show {..}: the entities and, as Gmsh, their boundaries down to the
+// points (of the kernel holding the model).
+Value recursiveVisibility(vm::VM& vm, Args a, bool visible) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  const char* what = visible ? "Recursive Show" : "Recursive Hide";
+  std::vector<geo::DimTag> ents;
+  for (const ItemBlock& b : c.blocks) {
+    auto e = selection(s, b, what);
+    ents.insert(ents.end(), e.begin(), e.end());
+  }
+  const geo::Kernel& k = attributeKernel(s);
+  for (size_t i = 0; i < ents.size(); ++i)  // grows with the boundaries met
+    for (const geo::DimTag& d : geo::entityBoundary(k, ents[i])) {
+      geo::DimTag u{d.dim, std::abs(d.tag)};
+      if (std::find(ents.begin(), ents.end(), u) == ents.end()) ents.push_back(u);
+    }
+  s.tables.visibility.set(ents, visible);
+  return {};
+}
+Value RecursiveHide(vm::VM& vm, Args a) { return recursiveVisibility(vm, a, false); }
+Value RecursiveShow(vm::VM& vm, Args a) { return recursiveVisibility(vm, a, true); }
+
 Value SetFactory(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
@@ -615,6 +639,8 @@ const vm::NativeReg kGeoNatives[] = {
     {"geo.BoundingBox", 1, -1, BoundingBoxCommand},
     {"geo.Hide", 1, -1, Hide},
     {"geo.Show", 1, -1, Show},
+    {"geo.Recursive Hide", 1, -1, RecursiveHide},
+    {"geo.Recursive Show", 1, -1, RecursiveShow},
     {"geo.SetFactory", 1, -1, SetFactory},
     {"geo.Color", 1, -1, Color},
     {"geo.Physical Point", 1, -1, PhysicalPoint},
