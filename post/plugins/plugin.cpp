@@ -10,6 +10,10 @@ namespace geovm::post {
 
 namespace {
 
+constexpr NumberOption kAnalyseMeshQualityNum[] = {
+    {"JacobianDeterminant", 0.}, {"IGEMeasure", 0.},          {"ICNMeasure", 0.},
+    {"HidingThreshold", 99.},    {"ThresholdGreater", 1.},    {"CreateView", 0.},
+    {"Recompute", 0.},           {"DimensionOfElements", -1.}};
 constexpr NumberOption kAnnotateNum[] = {{"X", 50.},     {"Y", 30.},        {"Z", 0.},
                                          {"ThreeD", 0.}, {"FontSize", 14.}, {"View", -1.}};
 constexpr StringOption kAnnotateStr[] = {
@@ -98,6 +102,7 @@ constexpr ExpressionDefault kExpression0[] = {{"MathEval", "Sqrt(v0^2+v1^2+v2^2)
 
 // In alphabetical order (the order of the error naming them).
 const PluginSpec kPlugins[] = {
+    {"AnalyseMeshQuality", kAnalyseMeshQualityNum, {}, runAnalyseMeshQuality},
     {"Annotate", kAnnotateNum, kAnnotateStr, runAnnotate},
     {"CutBox", kCutBoxNum, {}, runCutBox},
     {"CutGrid", kCutGridNum, {}, runCutGrid},

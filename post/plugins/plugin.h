@@ -113,5 +113,6 @@ void runMeshVolume(const PluginValues& v, PluginHost& host);
 void runTriangulate(const PluginValues& v, PluginHost& host);
 void runInvisible(const PluginValues& v, PluginHost& host);
 void runMeshSubEntities(const PluginValues& v, PluginHost& host);
+void runAnalyseMeshQuality(const PluginValues& v, PluginHost& host);
 
 }  // namespace geovm::post
