@@ -130,8 +130,9 @@ int Options::require(std::string_view name) const {
 const Options::Values& Options::valuesFor(int id, int view, size_t& slot) const {
   slot = size_t(id);
   if (view < 0) return values_;
-  slot = size_t(id - viewBegin_);
   if (!isViewOption(id)) fail(fmt::format("'{}' is not a view option", defs_[id].name));
+  if (views_.empty()) return values_;  // as Gmsh: no view yet, View[i].X is View.X
+  slot = size_t(id - viewBegin_);
   if (view >= int(views_.size()))
     fail(fmt::format("View[{}] does not exist ({} view{})", view, views_.size(),
                      views_.size() == 1 ? "" : "s"));
