@@ -294,6 +294,8 @@ class SessionPluginHost : public post::PluginHost {
     s_.options.setNumber("Mesh.ColorCarousel", 3);
     publishMeshCounts(s_);
   }
+  mesh::Mesh& editMesh() override { return s_.mesh; }
+  void showEntity(int dim, int tag) override { s_.tables.visibility.set({{dim, tag}}, true); }
   void setViewOption(int index, const std::string& name, double value) override {
     s_.options.store(s_.options.find("View." + name), index, value);
   }
@@ -333,6 +335,7 @@ Value PluginRun(vm::VM& vm, Args a) {
   CommandArgs c = decodeCommand(a);
   SessionPluginHost host(s);
   s.plugins.run(std::string(c.word), host);
+  publishMeshCounts(s);  // Invisible, MeshSubEntities change the mesh
   return {};
 }
 
