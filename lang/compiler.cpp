@@ -172,14 +172,20 @@ void Compiler::incDec(const IncDec& s) {
   }
   const VarRef* v = s.target->as<VarRef>();
   if (!v) fail(s.loc, "'++' and '--' need a variable");
+  stepVariable(*v, op, s.loc);
+}
+
+// Adds or subtracts 1 to a variable or one of its items (x++, l[2]--), leaving the stack
+// as it was: the statement form and the tail of `x++` used as a value.
+void Compiler::stepVariable(const VarRef& v, AssignOp op, const Loc& loc) {
   uint32_t one = chunk_.addConstant(1.);
-  if (v->sub == Subscript::Index) {
-    expr(v->index);
-    emitWith(Op::CONST, s.loc, {one});
-    variableOp(Op::ASSIGN_INDEX, v->name, s.loc, {uint32_t(assignOp(op))});
+  if (v.sub == Subscript::Index) {
+    expr(v.index);
+    emitWith(Op::CONST, loc, {one});
+    variableOp(Op::ASSIGN_INDEX, v.name, loc, {uint32_t(assignOp(op))});
   } else {
-    emitWith(Op::CONST, s.loc, {one});
-    variableOp(Op::ASSIGN, v->name, s.loc, {uint32_t(assignOp(op)), 0u});
+    emitWith(Op::CONST, loc, {one});
+    variableOp(Op::ASSIGN, v.name, loc, {uint32_t(assignOp(op)), 0u});
   }
 }
 

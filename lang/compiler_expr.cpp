@@ -132,6 +132,7 @@ std::optional<double> Compiler::constant(const Expr* e) const {
     }
     case Kind::Unary: {
       const Unary& u = *e->as<Unary>();
+      if (u.op == UnOp::PostInc || u.op == UnOp::PostDec) return std::nullopt;
       auto x = constant(u.operand);
       if (!x) return std::nullopt;
       return u.op == UnOp::Neg ? -*x : u.op == UnOp::Not ? double(!*x) : *x;
@@ -179,6 +180,11 @@ void Compiler::expr(const Expr* e) {
     case Kind::Unary: {
       const Unary& u = *e->as<Unary>();
       expr(u.operand);
+      if (u.op == UnOp::PostInc || u.op == UnOp::PostDec) {  // the old value, then x changes
+        stepVariable(*u.operand->as<VarRef>(),
+                     u.op == UnOp::PostInc ? AssignOp::Add : AssignOp::Sub, u.loc);
+        return;
+      }
       if (u.op != UnOp::Plus) emit(u.op == UnOp::Neg ? Op::NEG : Op::NOT, u.loc);
       return;
     }

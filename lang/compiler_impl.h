@@ -38,6 +38,7 @@ class Compiler {
   void statement(const Stmt* s);
   void assignment(const Assign& a);
   void incDec(const IncDec& s);
+  void stepVariable(const VarRef& v, AssignOp op, const Loc& loc);
   void ifStatement(const If& s);
   uint32_t jumpUnless(const Expr* cond, const Loc& loc);  // returns the jump to patch
   void forLoop(const For& f);
