@@ -150,6 +150,27 @@ Value BSpline(vm::VM& vm, Args a) {
       c, {{1, s.occ.addBSpline(tagOrNew(c, "BSpline"), c.rhs.ints("BSpline"), occSettings(s))}});
 }
 
+// `Nurbs(t) = {points} Knots {..} Order d;`: the knot sequence's repeated values become
+// multiplicities (within 1e-12, as Gmsh); the order is the degree with this kernel.
+Value Nurbs(vm::VM& vm, Args a) {
+  BUILTIN_UNLESS_OCC("geo.Nurbs");
+  const ClausePart* k = c.clause("Knots");
+  const ClausePart* o = c.clause("Order");
+  if (!k || !o) throw ScriptError("Nurbs needs its Knots {..} and Order");
+  std::vector<double> knots;
+  std::vector<int> mults;
+  for (double x : k->args.nums("Nurbs")) {
+    if (!knots.empty() && std::fabs(x - knots.back()) <= 1e-12)
+      ++mults.back();
+    else
+      knots.push_back(x), mults.push_back(1);
+  }
+  const std::vector<double> order = o->args.nums("Nurbs");
+  if (order.size() != 1) throw ScriptError("Nurbs: the Order is one number");
+  return result(c, {{1, s.occ.addBSpline(tagOrNew(c, "Nurbs"), c.rhs.ints("Nurbs"), int(order[0]),
+                                         {}, knots, mults, occSettings(s))}});
+}
+
 Value Bezier(vm::VM& vm, Args a) {
   BUILTIN_UNLESS_OCC("geo.Bezier");
   return result(c, {{1, s.occ.addBezier(tagOrNew(c, "Bezier"), c.rhs.ints("Bezier"))}});
@@ -627,6 +648,7 @@ const vm::NativeReg kOccNatives[] = {
     {"geo.Spline", 1, -1, Spline},
     {"geo.BSpline", 1, -1, BSpline},
     {"geo.Bezier", 1, -1, Bezier},
+    {"geo.Nurbs", 1, -1, Nurbs},
     {"geo.Wire", 1, -1, Wire},
     {"geo.Curve Loop", 1, -1, CurveLoop},
     {"geo.Plane Surface", 1, -1, PlaneSurface},

@@ -226,13 +226,11 @@ int Kernel::addBezier(int tag, const std::vector<int>& points) {
 // BSpline with Gmsh's defaults: degree 3 (or fewer points - 1), unit weights, uniform
 // knots clamped at the ends (or periodic when the first and last point are the same).
 int Kernel::addBSpline(int tag, const std::vector<int>& points, const OccSettings& s) {
-  impl_->checkFree(1, tag);
-  Controls c = controls(*impl_, points, "BSpline");
-  int np = int(points.size());
-  int d = std::min(3, np - 1);
+  const int np = int(points.size());
+  const int d = std::min(3, np - 1);
   std::vector<double> knots;
   std::vector<int> mults;
-  if (!c.periodic) {
+  if (points.size() >= 2 && points.front() != points.back()) {
     int numKnots = np + d + 1 - 2 * d;
     if (numKnots < 2) fail("BSpline", fmt::format("not enough control points for degree {}", d));
     for (int i = 0; i < numKnots; ++i) knots.push_back(i), mults.push_back(1);
@@ -241,16 +239,68 @@ int Kernel::addBSpline(int tag, const std::vector<int>& points, const OccSetting
     for (int i = 0; i < np - d + 2; ++i) knots.push_back(i), mults.push_back(1);
     mults.front() = mults.back() = d - 1;
   }
+  return addBSpline(tag, points, d, {}, knots, mults, s);
+}
+
+namespace {
+
+// Gmsh's checks of a general BSpline's degree, knots and multiplicities.
+void checkBSpline(size_t np, int degree, const std::vector<double>& knots,
+                  const std::vector<int>& mults, bool periodic) {
+  const char* w = "BSpline";
+  if (degree < 0) fail(w, fmt::format("the degree ({}) must be >= 0", degree));
+  if (knots.size() != mults.size() || knots.size() < 2)
+    fail(w, fmt::format("{} knots with {} multiplicities (at least 2 distinct knots needed)",
+                        knots.size(), mults.size()));
+  for (size_t i = 0; i + 1 < knots.size(); ++i)
+    if (knots[i] >= knots[i + 1])
+      fail(w, fmt::format("the knots must increase: knot {} ({}) >= knot {} ({})", i, knots[i],
+                          i + 1, knots[i + 1]));
+  size_t sum = 0;
+  for (size_t i = 0; i < mults.size(); ++i) {
+    const bool end = i == 0 || i + 1 == mults.size();
+    if (mults[i] < 1 || mults[i] > degree + (end ? 1 : 0))
+      fail(w, fmt::format("multiplicity {} of knot {} is not in 1..{}", mults[i], i,
+                          degree + (end ? 1 : 0)));
+    sum += size_t(mults[i]);
+  }
+  if (periodic && (mults.front() != mults.back() || np - 1 != sum - size_t(mults.back())))
+    fail(w,
+         "a periodic BSpline needs equal end multiplicities and as many control points - 1 as "
+         "the multiplicities of all knots but the last");
+  if (!periodic && np + size_t(degree) + 1 != sum)
+    fail(w, fmt::format("{} control points where the multiplicities ask for {}", np,
+                        int(sum) - degree - 1));
+}
+
+}  // namespace
+
+// A general (rational) BSpline: given degree, weights (unit when empty), knots and
+// multiplicities, as Gmsh's Nurbs with this kernel. When the curve does not start and end
+// at its first and last control points, it gets new end points carrying the first
+// point's mesh size.
+int Kernel::addBSpline(int tag, const std::vector<int>& points, int degree,
+                       const std::vector<double>& weights, const std::vector<double>& knots,
+                       const std::vector<int>& mults, const OccSettings& s) {
+  impl_->checkFree(1, tag);
+  Controls c = controls(*impl_, points, "BSpline");
+  const int np = int(points.size());
+  if (degree <= 0) degree = 3;  // Gmsh's default, or as high as the points allow
+  degree = std::min(degree, np - 1);
+  if (!weights.empty() && weights.size() != points.size())
+    fail("BSpline", fmt::format("{} weights for {} control points", weights.size(), np));
+  checkBSpline(points.size(), degree, knots, mults, c.periodic);
   TopoDS_Edge edge = guarded("BSpline", [&] {
     int n = np - (c.periodic ? 1 : 0);
     TColgp_Array1OfPnt p(1, n);
     TColStd_Array1OfReal w(1, n);
-    for (int i = 1; i <= n; ++i) p.SetValue(i, c.pts[i - 1]), w.SetValue(i, 1.);
+    for (int i = 1; i <= n; ++i)
+      p.SetValue(i, c.pts[i - 1]), w.SetValue(i, weights.empty() ? 1. : weights[i - 1]);
     TColStd_Array1OfReal k(1, int(knots.size()));
     TColStd_Array1OfInteger m(1, int(mults.size()));
     for (size_t i = 0; i < knots.size(); ++i)
       k.SetValue(int(i) + 1, knots[i]), m.SetValue(int(i) + 1, mults[i]);
-    Handle(Geom_BSplineCurve) curve = new Geom_BSplineCurve(p, w, k, m, d, c.periodic);
+    Handle(Geom_BSplineCurve) curve = new Geom_BSplineCurve(p, w, k, m, degree, c.periodic);
     if (curve->StartPoint().IsEqual(BRep_Tool::Pnt(c.start), s.tolerance) &&
         curve->EndPoint().IsEqual(BRep_Tool::Pnt(c.end), s.tolerance)) {
       BRepBuilderAPI_MakeEdge mk(curve, c.start, c.end);
@@ -259,7 +309,11 @@ int Kernel::addBSpline(int tag, const std::vector<int>& points, const OccSetting
     }
     BRepBuilderAPI_MakeEdge mk(curve);
     if (!mk.IsDone()) fail("BSpline", "could not create the BSpline curve");
-    return mk.Edge();
+    TopoDS_Edge e = mk.Edge();
+    if (impl_->meshSize.IsBound(c.start))
+      for (TopExp_Explorer v(e, TopAbs_VERTEX); v.More(); v.Next())
+        impl_->meshSize.Bind(v.Current(), impl_->meshSize.Find(c.start));
+    return e;
   });
   return impl_->bindNew(edge, 1, tag);
 }

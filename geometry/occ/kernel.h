@@ -101,6 +101,10 @@ class Kernel final : public geo::Kernel {
   int addSpline(int tag, const std::vector<int>& points, const OccSettings& s);
   int addBezier(int tag, const std::vector<int>& points);
   int addBSpline(int tag, const std::vector<int>& points, const OccSettings& s);
+  // Nurbs: explicit degree, weights (none: unit), distinct knots and their multiplicities.
+  int addBSpline(int tag, const std::vector<int>& points, int degree,
+                 const std::vector<double>& weights, const std::vector<double>& knots,
+                 const std::vector<int>& mults, const OccSettings& s);
   int addWire(int tag, const std::vector<int>& curves, bool closed);
   int addPlaneSurface(int tag, const std::vector<int>& wires, const OccSettings& s);
   int addSurfaceFilling(int tag, int wire, const std::vector<int>& points, const OccSettings& s);

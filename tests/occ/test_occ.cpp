@@ -257,6 +257,27 @@ TEST(OccErrors, ClearMessagesNotCrashes) {
             "Transfinite Volume 1 of the OpenCASCADE kernel is not implemented yet");
 }
 
+// Nurbs with this kernel: the knot sequence's repeats are multiplicities, the Order the
+// degree; an unclamped curve gets new end points. gmsh 4.8.4 prints "2.488653526 2" for
+// the two lengths, "[0]5 [1]6" for the third curve's points, 1.623225033 for its length,
+// and refuses 3 points with knots {0,0,1,1} of order 2.
+TEST(OccCurves, NurbsAsGmsh) {
+  Script t(
+      "Point(1) = {0,0,0,0.1}; Point(2) = {1,0,0,0.1}; Point(3) = {1,1,0,0.1};\n"
+      "Point(4) = {0,1,0,0.1};\n"
+      "Nurbs(1) = {1,2,3,4} Knots {0,0,0, 0.5, 1,1,1} Order 2;\n"
+      "Nurbs(2) = {1,2,3,4} Knots {0,0,0,0, 1,1,1,1} Order 3;\n"
+      "Nurbs(3) = {1,2,3,4} Knots {0,1,2,3,4,5,6} Order 2;\n"
+      "p() = PointsOf{Curve{3};};\n");
+  EXPECT_NEAR(t.s.occ.mass(1, 1), 2.488653526, 1e-8);
+  EXPECT_NEAR(t.s.occ.mass(1, 2), 2., 1e-9);
+  EXPECT_NEAR(t.s.occ.mass(1, 3), 1.623225033, 1e-8);
+  EXPECT_EQ(t.list("p"), (std::vector<double>{5, 6}));
+  EXPECT_EQ(failure("Point(1) = {0,0,0}; Point(2) = {1,0,0}; Point(3) = {1,1,0};"
+                    "Nurbs(1) = {1,2,3} Knots {0,0,1,1} Order 2;"),
+            "BSpline: 3 control points where the multiplicities ask for 1");
+}
+
 // gmsh 4.8.4 prints "p 8 q 9" for this script.
 TEST(OccFactory, SwitchingKernelsCarriesTags) {
   Script t(
