@@ -231,6 +231,21 @@ Session& occKernel(vm::VM& vm, const char* what) {
   return s;
 }
 
+// `BSpline Surface(t) = {loop};` and `Bezier Surface(t) = {loop};` (this kernel only,
+// as in Gmsh).
+Value curvesFilling(vm::VM& vm, Args a, bool bezier) {
+  const char* what = bezier ? "Bezier Surface" : "BSpline Surface";
+  Session& s = occKernel(vm, what);
+  CommandArgs c = decodeCommand(a);
+  std::vector<int> wires = c.rhs.ints(what);
+  if (wires.size() != 1) throw ScriptError(fmt::format("{} needs a single curve loop", what));
+  return result(
+      c,
+      {{2, s.occ.addCurvesFilling(tagOrNew(c, what), std::abs(wires[0]), bezier, occSettings(s))}});
+}
+Value BSplineSurface(vm::VM& vm, Args a) { return curvesFilling(vm, a, false); }
+Value BezierSurface(vm::VM& vm, Args a) { return curvesFilling(vm, a, true); }
+
 // A primitive `Cmd(t) = {params};` of dimension dim made by `make(tag, params)`.
 template <class Make>
 Value primitive(vm::VM& vm, Args a, const char* what, int dim, size_t lo, size_t hi, Make make) {
@@ -477,6 +492,18 @@ Value Chamfer(vm::VM& vm, Args a) {
       c, s.occ.chamfer(vols, curves, surfs, listPart(c, 2, "Chamfer"), true, occSettings(s)));
 }
 
+// `ThickSolid(t) = {solid, offset, faces to open..};`
+Value ThickSolid(vm::VM& vm, Args a) {
+  Session& s = occKernel(vm, "ThickSolid");
+  CommandArgs c = decodeCommand(a);
+  std::vector<double> p = c.rhs.nums("ThickSolid");
+  if (p.size() < 2) throw ScriptError("ThickSolid needs a volume and an offset");
+  std::vector<int> faces;
+  for (size_t i = 2; i < p.size(); ++i) faces.push_back(int(p[i]));
+  return result(
+      c, s.occ.thickSolid(tagOrNew(c, "ThickSolid"), int(p[0]), faces, p[1], occSettings(s)));
+}
+
 Value ShapeFromFile(vm::VM& vm, Args a) {
   Session& s = occKernel(vm, "ShapeFromFile");
   CommandArgs c = decodeCommand(a);
@@ -653,6 +680,8 @@ const vm::NativeReg kOccNatives[] = {
     {"geo.Curve Loop", 1, -1, CurveLoop},
     {"geo.Plane Surface", 1, -1, PlaneSurface},
     {"geo.Surface", 1, -1, Surface},
+    {"geo.BSpline Surface", 1, -1, BSplineSurface},
+    {"geo.Bezier Surface", 1, -1, BezierSurface},
     {"geo.Surface Loop", 1, -1, SurfaceLoop},
     {"geo.Volume", 1, -1, Volume},
     {"geo.Sphere", 1, -1, Sphere},
@@ -678,6 +707,7 @@ const vm::NativeReg kOccNatives[] = {
     {"geo.BooleanFragments", 1, -1, BooleanFragments},
     {"geo.Fillet", 1, -1, Fillet},
     {"geo.Chamfer", 1, -1, Chamfer},
+    {"geo.ThickSolid", 1, -1, ThickSolid},
     {"geo.ShapeFromFile", 1, -1, ShapeFromFile},
     {"geo.Boundary", 1, -1, Boundary},
     {"geo.CombinedBoundary", 1, -1, CombinedBoundary},

@@ -20,8 +20,12 @@
 #include <BRep_Builder.hxx>
 #include <ElCLib.hxx>
 #include <GeomAPI_Interpolate.hxx>
+#include <GeomFill_BSplineCurves.hxx>
+#include <GeomFill_BezierCurves.hxx>
 #include <Geom_BSplineCurve.hxx>
+#include <Geom_BSplineSurface.hxx>
 #include <Geom_BezierCurve.hxx>
+#include <Geom_BezierSurface.hxx>
 #include <Geom_Circle.hxx>
 #include <Geom_Ellipse.hxx>
 #include <Geom_TrimmedCurve.hxx>
@@ -378,6 +382,55 @@ int Kernel::addSurfaceFilling(int tag, int wire, const std::vector<int>& points,
     fix.Perform();
     fix.FixOrientation();
     return fix.Face();
+  });
+  return impl_->bindNew(face, 2, tag);
+}
+
+namespace {
+
+// A patch through the 2 to 4 BSpline (or Bezier) curves of a wire, in OCCT's "curved"
+// style (Gmsh's default): Curve is Geom_BSplineCurve or Geom_BezierCurve, Fill the
+// matching GeomFill class.
+template <class Curve, class Fill>
+TopoDS_Face curvesFilling(const TopoDS_Wire& w, const OccSettings& s, const char* what,
+                          const char* kind) {
+  std::vector<Handle(Curve)> curves;
+  for (TopExp_Explorer e(w, TopAbs_EDGE); e.More(); e.Next()) {
+    double t0, t1;
+    Handle(Geom_Curve) c = BRep_Tool::Curve(TopoDS::Edge(e.Current()), t0, t1);
+    Handle(Curve) k = Handle(Curve)::DownCast(c);
+    if (k.IsNull()) fail(what, fmt::format("the bounding curves must be {} curves", kind));
+    curves.push_back(k);
+  }
+  Fill f;
+  const GeomFill_FillingStyle style = GeomFill_CurvedStyle;
+  if (curves.size() == 4)
+    f.Init(curves[0], curves[1], curves[2], curves[3], style);
+  else if (curves.size() == 3)
+    f.Init(curves[0], curves[1], curves[2], style);
+  else if (curves.size() == 2)
+    f.Init(curves[0], curves[1], style);
+  else
+    fail(what, fmt::format("needs 2 to 4 bounding curves, not {}", curves.size()));
+  TopoDS_Face r = BRepBuilderAPI_MakeFace(f.Surface(), w);
+  ShapeFix_Face fix(r);
+  fix.SetPrecision(s.tolerance);
+  fix.Perform();
+  fix.FixOrientation();
+  return fix.Face();
+}
+
+}  // namespace
+
+// `BSpline Surface(t) = {wire};` / `Bezier Surface(t) = {wire};`: the surface through the
+// wire's 2 to 4 curves, all BSplines (or all Beziers), as Gmsh's fillings.
+int Kernel::addCurvesFilling(int tag, int wire, bool bezier, const OccSettings& s) {
+  const char* what = bezier ? "Bezier Surface" : "BSpline Surface";
+  impl_->checkFree(2, tag);
+  TopoDS_Wire w = TopoDS::Wire(impl_->get(-1, wire, what));
+  TopoDS_Face face = guarded(what, [&] {
+    return bezier ? curvesFilling<Geom_BezierCurve, GeomFill_BezierCurves>(w, s, what, "Bezier")
+                  : curvesFilling<Geom_BSplineCurve, GeomFill_BSplineCurves>(w, s, what, "BSpline");
   });
   return impl_->bindNew(face, 2, tag);
 }

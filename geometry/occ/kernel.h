@@ -108,6 +108,8 @@ class Kernel final : public geo::Kernel {
   int addWire(int tag, const std::vector<int>& curves, bool closed);
   int addPlaneSurface(int tag, const std::vector<int>& wires, const OccSettings& s);
   int addSurfaceFilling(int tag, int wire, const std::vector<int>& points, const OccSettings& s);
+  // BSpline Surface / Bezier Surface: a patch through the wire's 2 to 4 curves.
+  int addCurvesFilling(int tag, int wire, bool bezier, const OccSettings& s);
   int addRectangle(int tag, const Vec3& p, double dx, double dy, double roundedRadius);
   int addDisk(int tag, const Vec3& c, double rx, double ry);
   int addSurfaceLoop(int tag, const std::vector<int>& surfaces, bool sewing, const OccSettings& s,
@@ -137,6 +139,9 @@ class Kernel final : public geo::Kernel {
   std::vector<DimTag> revolve(const std::vector<DimTag>& ents, const Vec3& p, const Vec3& axis,
                               double angle, const OccSettings& s);
   std::vector<DimTag> pipe(const std::vector<DimTag>& ents, int wire, const OccSettings& s);
+  // ThickSolid: the solid hollowed to a wall of thickness `offset`, open at `excluded`.
+  std::vector<DimTag> thickSolid(int tag, int solid, const std::vector<int>& excluded,
+                                 double offset, const OccSettings& s);
   std::vector<DimTag> fillet(const std::vector<int>& volumes, const std::vector<int>& curves,
                              const std::vector<double>& radii, bool removeVolume,
                              const OccSettings& s);

@@ -12,6 +12,7 @@
 #include <BRepFilletAPI_MakeChamfer.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepOffsetAPI_MakePipe.hxx>
+#include <BRepOffsetAPI_MakeThickSolid.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRepPrimAPI_MakeRevol.hxx>
 #include <BRep_Builder.hxx>
@@ -457,6 +458,26 @@ std::vector<DimTag> Kernel::chamfer(const std::vector<int>& volumes, const std::
                                     const std::vector<double>& distances, bool removeVolume,
                                     const OccSettings& s) {
   return filletOrChamfer(*impl_, 1, volumes, curves, surfaces, distances, removeVolume, s);
+}
+
+// `ThickSolid(t) = {solid, offset, faces..}`: the solid hollowed to a wall of the given
+// thickness, open at the listed faces (OCCT's offset by join, as Gmsh); the input stays.
+std::vector<DimTag> Kernel::thickSolid(int tag, int solid, const std::vector<int>& excluded,
+                                       double offset, const OccSettings& s) {
+  const char* what = "ThickSolid";
+  impl_->checkFree(3, tag);
+  TopoDS_Shape sh = impl_->get(3, solid, what);
+  TopTools_ListOfShape faces;
+  for (int f : excluded) faces.Append(impl_->get(2, f, what));
+  TopoDS_Shape r = guarded(what, [&] {
+    BRepOffsetAPI_MakeThickSolid ts;
+    ts.MakeThickSolidByJoin(sh, faces, offset, s.tolerance);
+    if (!ts.IsDone()) throw ScriptError("ThickSolid: OpenCASCADE could not build the thick solid");
+    return ts.Shape();
+  });
+  std::vector<DimTag> out;
+  impl_->multiBind(r, tag, out, true, true);
+  return out;
 }
 
 }  // namespace geovm::geo::occ

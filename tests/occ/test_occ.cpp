@@ -278,6 +278,36 @@ TEST(OccCurves, NurbsAsGmsh) {
             "BSpline: 3 control points where the multiplicities ask for 1");
 }
 
+// ThickSolid and the curve fillings. gmsh 4.8.4 prints 0.2659697631 for the hollowed box's
+// volume, its 24 faces "[0]2 [1]3 [2]1 [3]4 [4]5 [5]7 [6]8 .. [22]24" (face 6 opened), and
+// "1.282627727 0.8831875334" for the BSpline and Bezier surfaces' areas.
+TEST(OccSolids, ThickSolidAndCurveFillingsAsGmsh) {
+  Script t(
+      "Box(1) = {0,0,0,1,1,1};\n"
+      "ThickSolid(100) = {1, 0.05, 6};\n"
+      "b() = Boundary{Volume{100};};\n"
+      "Point(201) = {0,0,3}; Point(202) = {1,0,3.2}; Point(203) = {1,1,3};\n"
+      "Point(204) = {0,1,3.1}; Point(205) = {0.5,-0.2,3.1}; Point(206) = {1.2,0.5,3};\n"
+      "Point(207) = {0.5,1.2,3}; Point(208) = {-0.2,0.5,3};\n"
+      "BSpline(131) = {201,205,202}; BSpline(132) = {202,206,203};\n"
+      "BSpline(133) = {203,207,204}; BSpline(134) = {204,208,201};\n"
+      "Curve Loop(101) = {131,132,133,134};\n"
+      "BSpline Surface(50) = {101};\n"
+      "Bezier(141) = {201,205,202}; Bezier(142) = {202,206,203}; Bezier(143) = {203,207,201};\n"
+      "Curve Loop(300) = {141,142,143};\n"
+      "Bezier Surface(51) = {300};\n");
+  EXPECT_NEAR(t.s.occ.mass(3, 100), 0.2659697631, 1e-9);
+  std::vector<double> faces{2, 3, 1, 4, 5};
+  for (int f = 7; f <= 24; ++f) faces.push_back(f);
+  EXPECT_EQ(t.list("b"), faces);
+  EXPECT_NEAR(t.s.occ.mass(2, 50), 1.282627727, 1e-8);
+  EXPECT_NEAR(t.s.occ.mass(2, 51), 0.8831875334, 1e-8);
+  EXPECT_EQ(failure("Point(1) = {0,0,0}; Point(2) = {1,0,0}; Point(3) = {0,1,0};"
+                    "Line(1) = {1,2}; Line(2) = {2,3}; Line(3) = {3,1}; Curve Loop(1) = {1,2,3};"
+                    "BSpline Surface(1) = {1};"),
+            "BSpline Surface: the bounding curves must be BSpline curves");
+}
+
 // gmsh 4.8.4 prints "p 8 q 9" for this script.
 TEST(OccFactory, SwitchingKernelsCarriesTags) {
   Script t(
