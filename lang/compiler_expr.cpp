@@ -425,7 +425,23 @@ void Compiler::call(const Call& c) {
   std::string name(c.name);
   int i = vm_.findNative(name);
   if (i < 0 || name.starts_with("cmd.")) fail(c.loc, fmt::format("Unknown function '{}'", name));
-  for (const Expr* a : c.args) expr(a);
+  const bool strings = name == "Str" || name == "StrCat";
+  for (const Expr* a : c.args) {
+    // Str(Physical Surface{t}), StrCat(.., Surface{t}): the entity's name, as in Gmsh.
+    const EntityQuery* q = a->as<EntityQuery>();
+    if (strings && q && !q->all && !q->name && q->args.size == 1) {
+      std::string_view w = q->phrase;
+      if (w.starts_with("Physical ")) w.remove_prefix(9);
+      if (w == "Point" || w == "Curve" || w == "Surface" || w == "Volume") {
+        EntityQuery named = *q;
+        const std::string phrase = "Name of " + std::string(q->phrase);
+        named.phrase = phrase;
+        entityQuery(named);
+        continue;
+      }
+    }
+    expr(a);
+  }
   emitWith(Op::CALL_NATIVE, c.loc, {uint32_t(i), c.args.size});
 }
 

@@ -55,6 +55,22 @@ std::vector<geo::DimTag> dimTags(int dim, const std::vector<int>& tags) {
   return out;
 }
 
+// The name of physical group or entity {t} ("" when it has none), as Gmsh's
+// `Str(Physical Surface{t})` and `Str(Surface{t})`.
+Value entityName(Session& s, std::string_view phrase, const Value& list) {
+  const std::vector<int> t = tagsOf(list);
+  if (t.size() != 1) throw ScriptError(fmt::format("the name of {} needs one tag", phrase));
+  const int dim = dimOfWord(phrase);
+  if (phrase.starts_with("Physical ")) {
+    const auto& groups = s.tables.physicals.all();
+    auto g = groups.find({dim, t[0]});
+    return Value::makeStr(g == groups.end() ? std::string() : g->second.name);
+  }
+  const auto& names = s.tables.physicals.entityNames();
+  auto n = names.find({dim, t[0]});
+  return Value::makeStr(n == names.end() ? std::string() : n->second);
+}
+
 // geo.query(phrase, all, name, list)
 Value query(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
@@ -63,6 +79,7 @@ Value query(vm::VM& vm, Args a) {
   const Value& name = a[2];
   const Value& list = a[3];
   std::string_view p = phrase;
+  if (p.starts_with("Name of ")) return entityName(s, p.substr(8), list);
   if (p.starts_with("Physical ")) return physicalQuery(s, dimOfWord(p), all, name, list);
   int dim = dimOfWord(p);
   if (dim >= 0) {

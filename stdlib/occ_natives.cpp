@@ -607,7 +607,7 @@ Value query(vm::VM& vm, Args a) {
   std::string phrase = vm::toString(a[0], "query");
   std::string_view p = phrase;
   bool all = vm::toNumber(a[1], "query") != 0;
-  if (p.starts_with("Physical ")) return builtin("geo.query")(vm, a);
+  if (p.starts_with("Physical ") || p.starts_with("Name of ")) return builtin("geo.query")(vm, a);
   if (a[2].isStr()) all = true;  // `Surface "..."`: every tag, as {:} (Gmsh 4.8.4)
   std::vector<int> tags = asTags(a[3].toNumVector());
   int dim = p.find(' ') == std::string_view::npos ? dimOfWord(p) : -1;

@@ -36,6 +36,13 @@ bool internal(const TopoDS_Shape& s) {
   return s.Orientation() == TopAbs_INTERNAL || s.Orientation() == TopAbs_EXTERNAL;
 }
 
+// Face `surface` as meshed: an INTERNAL or EXTERNAL face (a face imported alone can be
+// one) read as FORWARD, as Gmsh explores its faces, so its wires are not all inside.
+TopoDS_Face meshedFace(const Kernel::Impl& m, int surface) {
+  const TopoDS_Face& f = TopoDS::Face(m.get(2, std::abs(surface), "Surface"));
+  return internal(f) ? TopoDS::Face(f.Oriented(TopAbs_FORWARD)) : f;
+}
+
 // An edge's curve; a negative tag runs it backwards over the same range.
 class EdgeShape final : public CurveShape {
  public:
@@ -161,7 +168,7 @@ std::pair<int, int> Kernel::curveEndPoints(int signedCurve) const {
 // The face's wires, the outer one first, each as OCCT's wire explorer walks it (edges
 // in connection order, signed by their orientation in the face).
 std::vector<std::vector<int>> Kernel::surfaceWires(int surface) const {
-  const TopoDS_Face& f = TopoDS::Face(impl_->get(2, std::abs(surface), "Surface"));
+  const TopoDS_Face f = meshedFace(*impl_, surface);
   return guarded("Surface", [&] {
     const TopoDS_Wire outer = BRepTools::OuterWire(f);
     std::vector<TopoDS_Wire> wires;
@@ -251,7 +258,7 @@ ParamRange Kernel::curveRange(int curve) const {
 
 Eigen::Vector2d Kernel::curveParamOnSurface(int surface, int signedCurve, double t,
                                             int side) const {
-  const TopoDS_Face& f = TopoDS::Face(impl_->get(2, std::abs(surface), "Surface"));
+  const TopoDS_Face f = meshedFace(*impl_, surface);
   const TopoDS_Edge& e = TopoDS::Edge(impl_->get(1, std::abs(signedCurve), "Curve"));
   return guarded("Surface", [&] {
     const bool forward = (signedCurve > 0) != (side == 1);
@@ -277,7 +284,7 @@ std::unique_ptr<CurveShape> Kernel::curveShape(int signedCurve) const {
 }
 
 std::unique_ptr<SurfaceShape> Kernel::surfaceShape(int surface) const {
-  const TopoDS_Face& f = TopoDS::Face(impl_->get(2, std::abs(surface), "Surface"));
+  const TopoDS_Face f = meshedFace(*impl_, surface);
   return guarded("Surface", [&] { return std::make_unique<FaceShape>(f); });
 }
 
