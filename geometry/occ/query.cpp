@@ -270,9 +270,9 @@ std::vector<DimTag> Kernel::importShapes(const std::string& path, bool highestDi
       if (!BRepTools::Read(r, path.c_str(), b))
         throw ScriptError(fmt::format("Merge: could not read BREP file '{}'", path));
     } else if (ext == "step" || ext == "stp") {
+      STEPControl_Reader reader;  // first: it registers the unit parameter (set after it)
       if (!s.targetUnit.empty())
         Interface_Static::SetCVal("xstep.cascade.unit", s.targetUnit.c_str());
-      STEPControl_Reader reader;
       r = readWith(reader, path, "STEP");
     } else if (ext == "iges" || ext == "igs") {
       if (!s.targetUnit.empty())

@@ -163,6 +163,11 @@ TEST(OccFiles, BrepAndStepRoundTrip) {
     EXPECT_NEAR(r.s.occ.mass(3, 1), M_PI * 0.25 * 2, 1e-6) << ext;
     EXPECT_EQ(r.s.occ.tags(2).size(), 3u) << ext;
   }
+  // Geometry.OCCTargetUnit converts a STEP file's millimetres to metres: gmsh 4.8.4 prints
+  // 1.570796327e-09 for the volume of this cylinder (saved by gmsh) read back so.
+  const std::string f = (dir / "cyl.step").string();
+  Script m("Geometry.OCCTargetUnit = \"M\";\nv() = ShapeFromFile(\"" + f + "\");\n");
+  EXPECT_NEAR(m.s.occ.mass(3, 1), 1.570796327e-09, 1e-17);
   std::filesystem::remove_all(dir);
 }
 
