@@ -37,6 +37,7 @@ struct Pipeline {
   std::shared_ptr<const FieldSet> backgroundFieldSet(bool warn) const {
     if (s.backgroundField <= 0 || !s.fields) return nullptr;
     FieldContext ctx{model, mesh, modelSize(model), log, s.curves.sizeFactor, warn, s.views};
+    ctx.kernel = s.otherKernel;
     std::vector<int> roots{s.backgroundField};
     auto set = std::make_shared<FieldSet>(FieldSet::compile(*s.fields, ctx, &roots));
     if (!set->has(s.backgroundField)) return nullptr;

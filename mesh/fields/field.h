@@ -103,6 +103,8 @@ struct FieldContext {
   double meshSizeFactor = 1.0;  // Mesh.MeshSizeFactor (Extend unscales boundary sizes)
   bool warnings = true;         // false: compile quietly (the same fields compiled again)
   ViewSamplers views{};         // the session's views (PostView fields); empty: none
+  // The other kernel (OpenCASCADE), whose points, curves and surfaces fields may name.
+  const geo::Kernel* kernel = nullptr;
 
   void warn(const std::string& msg) const {
     if (warnings) log.warning(msg);

@@ -23,8 +23,31 @@ void push(std::vector<double>& out, const geo::Vec3& p) {
 
 // The samples of a curve: its mesh nodes when it is meshed, then (Sampling minus their
 // number) points at equal parameter steps, the end points excluded (as Gmsh).
+// sampleCurve for a curve of the other kernel (ctx.kernel): its mesh nodes when it has
+// them, and `sampling` points evenly spaced in its parameter, the ends included.
+void sampleKernelCurve(const FieldContext& ctx, int tag, int sampling, std::vector<double>& out,
+                       std::vector<double>* tangents) {
+  if (const MeshEntity* e = ctx.mesh.find(1, tag); e && !tangents)
+    out.insert(out.end(), e->xyz.begin(), e->xyz.end());
+  if (ctx.kernel->curveForm(tag) == geo::CurveForm::Degenerate) return;
+  const std::unique_ptr<geo::CurveShape> c = ctx.kernel->curveShape(tag);
+  const geo::ParamRange r = c->range();
+  const int n = std::max(2, sampling);
+  for (int i = 0; i < n; ++i) {
+    const double u = r.min + (r.max - r.min) * double(i) / (n - 1);
+    push(out, c->point(u));
+    if (tangents) {
+      geo::Vec3 t = c->d1(u);
+      if (t.norm() > 0) t.normalize();
+      push(*tangents, t);
+    }
+  }
+}
+
 void sampleCurve(const FieldContext& ctx, int tag, int sampling, std::vector<double>& out,
                  std::vector<double>* tangents) {
+  if (!ctx.model.curves().count(tag) && ctx.kernel)
+    return sampleKernelCurve(ctx, tag, sampling, out, tangents);
   const geo::CurveGeom g = ctx.model.curveGeom(tag);
   int meshed = 0;
   if (const MeshEntity* e = ctx.mesh.find(1, tag); e && !tangents) {
@@ -83,6 +106,16 @@ void sampleSurface(const FieldContext& ctx, const NodeIndex& index, int tag, dou
     }
     return;
   }
+  if (!ctx.model.surfaces().count(tag) && ctx.kernel) {  // the other kernel's, unmeshed
+    const std::unique_ptr<geo::SurfaceShape> f = ctx.kernel->surfaceShape(tag);
+    const geo::ParamRange ru = f->rangeU(), rv = f->rangeV();
+    const int n = std::max(2, sampling);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        push(out, f->point(ru.min + (ru.max - ru.min) * i / (n - 1),
+                           rv.min + (rv.max - rv.min) * j / (n - 1)));
+    return;
+  }
   const geo::SurfaceGeom g = ctx.model.surfaceGeom(tag);
   if (g.kind != geo::SurfaceGeom::Kind::Plane) {
     const int n = std::max(2, sampling);
@@ -132,13 +165,14 @@ class DistanceNode : public FieldNode {
   PointTree tree_;
 };
 
-// The tags of `list` that exist in the model (a warning for each other one).
+// The tags of `list` that exist in the model or the other kernel (a warning for each
+// other one).
 template <class Map>
 std::vector<int> existing(const FieldReader& r, const char* list, const Map& entities,
-                          const char* what) {
+                          const char* what, int dim) {
   std::vector<int> out;
   for (int t : r.tags(list)) {
-    if (entities.count(t))
+    if (entities.count(t) || (r.ctx.kernel && r.ctx.kernel->hasEntity(dim, t)))
       out.push_back(t);
     else
       r.ctx.warn(fmt::format("Unknown {} {}", what, t));
@@ -360,10 +394,11 @@ std::unique_ptr<FieldNode> makeDistance(const FieldReader& r) {
   const geo::Model& m = r.ctx.model;
   const int sampling = r.integer("Sampling");
   std::vector<double> xyz;
-  for (int t : existing(r, "PointsList", m.points(), "point")) push(xyz, m.point(t).x);
-  for (int t : existing(r, "CurvesList", m.curves(), "curve"))
+  for (int t : existing(r, "PointsList", m.points(), "point", 0))
+    push(xyz, m.points().count(t) ? m.point(t).x : r.ctx.kernel->pointPosition(t));
+  for (int t : existing(r, "CurvesList", m.curves(), "curve", 1))
     sampleCurve(r.ctx, t, sampling, xyz, nullptr);
-  const std::vector<int> surfaces = existing(r, "SurfacesList", m.surfaces(), "surface");
+  const std::vector<int> surfaces = existing(r, "SurfacesList", m.surfaces(), "surface", 2);
   std::optional<NodeIndex> index;  // built once, only when needed
   if (!surfaces.empty()) index.emplace(r.ctx.mesh);
   for (int t : surfaces) {
@@ -379,7 +414,7 @@ std::unique_ptr<FieldNode> makeDistance(const FieldReader& r) {
 
 std::unique_ptr<FieldNode> makeAttractorAnisoCurve(const FieldReader& r) {
   std::vector<double> xyz, tangents;
-  for (int t : existing(r, "CurvesList", r.ctx.model.curves(), "curve"))
+  for (int t : existing(r, "CurvesList", r.ctx.model.curves(), "curve", 1))
     sampleCurve(r.ctx, t, r.integer("Sampling"), xyz, &tangents);
   return std::make_unique<AttractorAnisoNode>(r, std::move(xyz), std::move(tangents));
 }
