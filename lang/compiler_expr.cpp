@@ -132,6 +132,7 @@ std::optional<double> Compiler::constant(const Expr* e) const {
     }
     case Kind::Unary: {
       const Unary& u = *e->as<Unary>();
+      if (u.op == UnOp::PostInc || u.op == UnOp::PostDec) return std::nullopt;
       auto x = constant(u.operand);
       if (!x) return std::nullopt;
       return u.op == UnOp::Neg ? -*x : u.op == UnOp::Not ? double(!*x) : *x;
@@ -179,6 +180,11 @@ void Compiler::expr(const Expr* e) {
     case Kind::Unary: {
       const Unary& u = *e->as<Unary>();
       expr(u.operand);
+      if (u.op == UnOp::PostInc || u.op == UnOp::PostDec) {  // the old value, then x changes
+        stepVariable(*u.operand->as<VarRef>(),
+                     u.op == UnOp::PostInc ? AssignOp::Add : AssignOp::Sub, u.loc);
+        return;
+      }
       if (u.op != UnOp::Plus) emit(u.op == UnOp::Neg ? Op::NEG : Op::NOT, u.loc);
       return;
     }
@@ -419,7 +425,23 @@ void Compiler::call(const Call& c) {
   std::string name(c.name);
   int i = vm_.findNative(name);
   if (i < 0 || name.starts_with("cmd.")) fail(c.loc, fmt::format("Unknown function '{}'", name));
-  for (const Expr* a : c.args) expr(a);
+  const bool strings = name == "Str" || name == "StrCat";
+  for (const Expr* a : c.args) {
+    // Str(Physical Surface{t}), StrCat(.., Surface{t}): the entity's name, as in Gmsh.
+    const EntityQuery* q = a->as<EntityQuery>();
+    if (strings && q && !q->all && !q->name && q->args.size == 1) {
+      std::string_view w = q->phrase;
+      if (w.starts_with("Physical ")) w.remove_prefix(9);
+      if (w == "Point" || w == "Curve" || w == "Surface" || w == "Volume") {
+        EntityQuery named = *q;
+        const std::string phrase = "Name of " + std::string(q->phrase);
+        named.phrase = phrase;
+        entityQuery(named);
+        continue;
+      }
+    }
+    expr(a);
+  }
   emitWith(Op::CALL_NATIVE, c.loc, {uint32_t(i), c.args.size});
 }
 

@@ -150,6 +150,27 @@ Value BSpline(vm::VM& vm, Args a) {
       c, {{1, s.occ.addBSpline(tagOrNew(c, "BSpline"), c.rhs.ints("BSpline"), occSettings(s))}});
 }
 
+// `Nurbs(t) = {points} Knots {..} Order d;`: the knot sequence's repeated values become
+// multiplicities (within 1e-12, as Gmsh); the order is the degree with this kernel.
+Value Nurbs(vm::VM& vm, Args a) {
+  BUILTIN_UNLESS_OCC("geo.Nurbs");
+  const ClausePart* k = c.clause("Knots");
+  const ClausePart* o = c.clause("Order");
+  if (!k || !o) throw ScriptError("Nurbs needs its Knots {..} and Order");
+  std::vector<double> knots;
+  std::vector<int> mults;
+  for (double x : k->args.nums("Nurbs")) {
+    if (!knots.empty() && std::fabs(x - knots.back()) <= 1e-12)
+      ++mults.back();
+    else
+      knots.push_back(x), mults.push_back(1);
+  }
+  const std::vector<double> order = o->args.nums("Nurbs");
+  if (order.size() != 1) throw ScriptError("Nurbs: the Order is one number");
+  return result(c, {{1, s.occ.addBSpline(tagOrNew(c, "Nurbs"), c.rhs.ints("Nurbs"), int(order[0]),
+                                         {}, knots, mults, occSettings(s))}});
+}
+
 Value Bezier(vm::VM& vm, Args a) {
   BUILTIN_UNLESS_OCC("geo.Bezier");
   return result(c, {{1, s.occ.addBezier(tagOrNew(c, "Bezier"), c.rhs.ints("Bezier"))}});
@@ -209,6 +230,21 @@ Session& occKernel(vm::VM& vm, const char* what) {
     throw ScriptError(fmt::format("{} needs SetFactory(\"OpenCASCADE\") (as in Gmsh)", what));
   return s;
 }
+
+// `BSpline Surface(t) = {loop};` and `Bezier Surface(t) = {loop};` (this kernel only,
+// as in Gmsh).
+Value curvesFilling(vm::VM& vm, Args a, bool bezier) {
+  const char* what = bezier ? "Bezier Surface" : "BSpline Surface";
+  Session& s = occKernel(vm, what);
+  CommandArgs c = decodeCommand(a);
+  std::vector<int> wires = c.rhs.ints(what);
+  if (wires.size() != 1) throw ScriptError(fmt::format("{} needs a single curve loop", what));
+  return result(
+      c,
+      {{2, s.occ.addCurvesFilling(tagOrNew(c, what), std::abs(wires[0]), bezier, occSettings(s))}});
+}
+Value BSplineSurface(vm::VM& vm, Args a) { return curvesFilling(vm, a, false); }
+Value BezierSurface(vm::VM& vm, Args a) { return curvesFilling(vm, a, true); }
 
 // A primitive `Cmd(t) = {params};` of dimension dim made by `make(tag, params)`.
 template <class Make>
@@ -456,6 +492,18 @@ Value Chamfer(vm::VM& vm, Args a) {
       c, s.occ.chamfer(vols, curves, surfs, listPart(c, 2, "Chamfer"), true, occSettings(s)));
 }
 
+// `ThickSolid(t) = {solid, offset, faces to open..};`
+Value ThickSolid(vm::VM& vm, Args a) {
+  Session& s = occKernel(vm, "ThickSolid");
+  CommandArgs c = decodeCommand(a);
+  std::vector<double> p = c.rhs.nums("ThickSolid");
+  if (p.size() < 2) throw ScriptError("ThickSolid needs a volume and an offset");
+  std::vector<int> faces;
+  for (size_t i = 2; i < p.size(); ++i) faces.push_back(int(p[i]));
+  return result(
+      c, s.occ.thickSolid(tagOrNew(c, "ThickSolid"), int(p[0]), faces, p[1], occSettings(s)));
+}
+
 Value ShapeFromFile(vm::VM& vm, Args a) {
   Session& s = occKernel(vm, "ShapeFromFile");
   CommandArgs c = decodeCommand(a);
@@ -559,7 +607,7 @@ Value query(vm::VM& vm, Args a) {
   std::string phrase = vm::toString(a[0], "query");
   std::string_view p = phrase;
   bool all = vm::toNumber(a[1], "query") != 0;
-  if (p.starts_with("Physical ")) return builtin("geo.query")(vm, a);
+  if (p.starts_with("Physical ") || p.starts_with("Name of ")) return builtin("geo.query")(vm, a);
   if (a[2].isStr()) all = true;  // `Surface "..."`: every tag, as {:} (Gmsh 4.8.4)
   std::vector<int> tags = asTags(a[3].toNumVector());
   int dim = p.find(' ') == std::string_view::npos ? dimOfWord(p) : -1;
@@ -627,10 +675,13 @@ const vm::NativeReg kOccNatives[] = {
     {"geo.Spline", 1, -1, Spline},
     {"geo.BSpline", 1, -1, BSpline},
     {"geo.Bezier", 1, -1, Bezier},
+    {"geo.Nurbs", 1, -1, Nurbs},
     {"geo.Wire", 1, -1, Wire},
     {"geo.Curve Loop", 1, -1, CurveLoop},
     {"geo.Plane Surface", 1, -1, PlaneSurface},
     {"geo.Surface", 1, -1, Surface},
+    {"geo.BSpline Surface", 1, -1, BSplineSurface},
+    {"geo.Bezier Surface", 1, -1, BezierSurface},
     {"geo.Surface Loop", 1, -1, SurfaceLoop},
     {"geo.Volume", 1, -1, Volume},
     {"geo.Sphere", 1, -1, Sphere},
@@ -656,6 +707,7 @@ const vm::NativeReg kOccNatives[] = {
     {"geo.BooleanFragments", 1, -1, BooleanFragments},
     {"geo.Fillet", 1, -1, Fillet},
     {"geo.Chamfer", 1, -1, Chamfer},
+    {"geo.ThickSolid", 1, -1, ThickSolid},
     {"geo.ShapeFromFile", 1, -1, ShapeFromFile},
     {"geo.Boundary", 1, -1, Boundary},
     {"geo.CombinedBoundary", 1, -1, CombinedBoundary},

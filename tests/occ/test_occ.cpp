@@ -163,6 +163,11 @@ TEST(OccFiles, BrepAndStepRoundTrip) {
     EXPECT_NEAR(r.s.occ.mass(3, 1), M_PI * 0.25 * 2, 1e-6) << ext;
     EXPECT_EQ(r.s.occ.tags(2).size(), 3u) << ext;
   }
+  // Geometry.OCCTargetUnit converts a STEP file's millimetres to metres: gmsh 4.8.4 prints
+  // 1.570796327e-09 for the volume of this cylinder (saved by gmsh) read back so.
+  const std::string f = (dir / "cyl.step").string();
+  Script m("Geometry.OCCTargetUnit = \"M\";\nv() = ShapeFromFile(\"" + f + "\");\n");
+  EXPECT_NEAR(m.s.occ.mass(3, 1), 1.570796327e-09, 1e-17);
   std::filesystem::remove_all(dir);
 }
 
@@ -255,6 +260,57 @@ TEST(OccErrors, ClearMessagesNotCrashes) {
   // Transfinite volumes of OCC solids are not there yet: a clear error, not a wrong mesh.
   EXPECT_EQ(failure("Box(1) = {0,0,0, 1,1,1}; Transfinite Volume{1}; Mesh 3;"),
             "Transfinite Volume 1 of the OpenCASCADE kernel is not implemented yet");
+}
+
+// Nurbs with this kernel: the knot sequence's repeats are multiplicities, the Order the
+// degree; an unclamped curve gets new end points. gmsh 4.8.4 prints "2.488653526 2" for
+// the two lengths, "[0]5 [1]6" for the third curve's points, 1.623225033 for its length,
+// and refuses 3 points with knots {0,0,1,1} of order 2.
+TEST(OccCurves, NurbsAsGmsh) {
+  Script t(
+      "Point(1) = {0,0,0,0.1}; Point(2) = {1,0,0,0.1}; Point(3) = {1,1,0,0.1};\n"
+      "Point(4) = {0,1,0,0.1};\n"
+      "Nurbs(1) = {1,2,3,4} Knots {0,0,0, 0.5, 1,1,1} Order 2;\n"
+      "Nurbs(2) = {1,2,3,4} Knots {0,0,0,0, 1,1,1,1} Order 3;\n"
+      "Nurbs(3) = {1,2,3,4} Knots {0,1,2,3,4,5,6} Order 2;\n"
+      "p() = PointsOf{Curve{3};};\n");
+  EXPECT_NEAR(t.s.occ.mass(1, 1), 2.488653526, 1e-8);
+  EXPECT_NEAR(t.s.occ.mass(1, 2), 2., 1e-9);
+  EXPECT_NEAR(t.s.occ.mass(1, 3), 1.623225033, 1e-8);
+  EXPECT_EQ(t.list("p"), (std::vector<double>{5, 6}));
+  EXPECT_EQ(failure("Point(1) = {0,0,0}; Point(2) = {1,0,0}; Point(3) = {1,1,0};"
+                    "Nurbs(1) = {1,2,3} Knots {0,0,1,1} Order 2;"),
+            "BSpline: 3 control points where the multiplicities ask for 1");
+}
+
+// ThickSolid and the curve fillings. gmsh 4.8.4 prints 0.2659697631 for the hollowed box's
+// volume, its 24 faces "[0]2 [1]3 [2]1 [3]4 [4]5 [5]7 [6]8 .. [22]24" (face 6 opened), and
+// "1.282627727 0.8831875334" for the BSpline and Bezier surfaces' areas.
+TEST(OccSolids, ThickSolidAndCurveFillingsAsGmsh) {
+  Script t(
+      "Box(1) = {0,0,0,1,1,1};\n"
+      "ThickSolid(100) = {1, 0.05, 6};\n"
+      "b() = Boundary{Volume{100};};\n"
+      "Point(201) = {0,0,3}; Point(202) = {1,0,3.2}; Point(203) = {1,1,3};\n"
+      "Point(204) = {0,1,3.1}; Point(205) = {0.5,-0.2,3.1}; Point(206) = {1.2,0.5,3};\n"
+      "Point(207) = {0.5,1.2,3}; Point(208) = {-0.2,0.5,3};\n"
+      "BSpline(131) = {201,205,202}; BSpline(132) = {202,206,203};\n"
+      "BSpline(133) = {203,207,204}; BSpline(134) = {204,208,201};\n"
+      "Curve Loop(101) = {131,132,133,134};\n"
+      "BSpline Surface(50) = {101};\n"
+      "Bezier(141) = {201,205,202}; Bezier(142) = {202,206,203}; Bezier(143) = {203,207,201};\n"
+      "Curve Loop(300) = {141,142,143};\n"
+      "Bezier Surface(51) = {300};\n");
+  EXPECT_NEAR(t.s.occ.mass(3, 100), 0.2659697631, 1e-9);
+  std::vector<double> faces{2, 3, 1, 4, 5};
+  for (int f = 7; f <= 24; ++f) faces.push_back(f);
+  EXPECT_EQ(t.list("b"), faces);
+  EXPECT_NEAR(t.s.occ.mass(2, 50), 1.282627727, 1e-8);
+  EXPECT_NEAR(t.s.occ.mass(2, 51), 0.8831875334, 1e-8);
+  EXPECT_EQ(failure("Point(1) = {0,0,0}; Point(2) = {1,0,0}; Point(3) = {0,1,0};"
+                    "Line(1) = {1,2}; Line(2) = {2,3}; Line(3) = {3,1}; Curve Loop(1) = {1,2,3};"
+                    "BSpline Surface(1) = {1};"),
+            "BSpline Surface: the bounding curves must be BSpline curves");
 }
 
 // gmsh 4.8.4 prints "p 8 q 9" for this script.
