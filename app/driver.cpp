@@ -139,6 +139,8 @@ void runInputs(const CommandLine& cl, lang::Runner& runner, stdlib::Session& ses
 std::string outputPath(const CommandLine& cl, const stdlib::Session& session) {
   if (!cl.output.empty()) return cl.output;
   const std::string first = cl.files.empty() ? "untitled.geo" : cl.files[0];
+  if (cl.meshDim == 0)  // -0: the unrolled model, whatever -format says (as Gmsh)
+    return first.substr(0, first.size() - extensionOf(first).size()) + ".geo_unrolled";
   if (isPictureFormat(cl.format))
     return first.substr(0, first.size() - extensionOf(first).size()) + "." + cl.format;
   const std::string out = session.defaultOutputPath(first);
@@ -149,10 +151,12 @@ std::string outputPath(const CommandLine& cl, const stdlib::Session& session) {
 int finishBatch(const CommandLine& cl, stdlib::Session& session, lang::Runner& runner, Log& log) {
   if (cl.exitAfterParse || (cl.meshDim < 0 && !cl.save)) return 0;
   try {
-    if (cl.meshDim >= 0) session.meshTo(cl.meshDim);
+    const std::string out = outputPath(cl, session);
+    // -0 writing the model as a script meshes nothing (as Gmsh's -0)
+    if (cl.meshDim > 0 || (cl.meshDim == 0 && extensionOf(out) != ".geo_unrolled"))
+      session.meshTo(cl.meshDim);
     if (cl.refine) runner.runString("RefineMesh;", "<-refine>");
     if (cl.partitions > 1) session.partitionMesh(cl.partitions);
-    const std::string out = outputPath(cl, session);
     if (isPictureFormat(cl.format))  // -format png: a picture, whatever the -o extension
       stdlib::printPicture(session, out, cl.format);
     else if (stdlib::isPicturePath(out))

@@ -6,6 +6,7 @@
 #include "common/atomic_file.h"
 #include "common/paths.h"
 #include "mesh/model_sync.h"
+#include "stdlib/geo_unrolled.h"
 #include "stdlib/model_binding.h"
 #include "stdlib/natives.h"
 #include "stdlib/option_settings.h"
@@ -106,6 +107,12 @@ void Session::save(const std::string& path, const mesh::WriteSettings& w) {
     log.infof("Done writing '{}'", path);
     return;
   }
+  if (ext == ".geo_unrolled") {  // the model as a script (stdlib/geo_unrolled.h)
+    log.infof("Writing '{}'...", path);
+    writeGeoUnrolled(*this, path, log);
+    log.infof("Done writing '{}'", path);
+    return;
+  }
   // Never meshed: the entities (and physical groups) of both kernels' model.
   if (meshedDim < 0) syncModelEntities(*this);
   log.infof("Writing '{}'...", path);
@@ -123,7 +130,8 @@ void Session::clearModel() {
 void Session::checkWritable(const std::string& path) const {
   if (std::string why = writeProblem(path); !why.empty()) throw ScriptError(why);
   const std::string ext = extensionOf(path);
-  if (ext == ".brep" || ext == ".step" || ext == ".stp") return;  // the CAD model
+  if (ext == ".brep" || ext == ".step" || ext == ".stp" || ext == ".geo_unrolled")
+    return;  // the CAD model
   mesh::checkWritable(path, writeSettings(*this));
 }
 

@@ -187,6 +187,9 @@ const FieldOptionSpec& optionSpec(const FieldTypeSpec& type, std::string_view na
 }  // namespace
 
 const FieldTypeSpec* findFieldType(std::string_view name) {
+  // Gmsh 4.8.4's .geo_unrolled files name Distance fields so (its getName()); geovm reads
+  // them back (gmsh 4.8.4 itself does not).
+  if (name == "DistanceField") name = "Distance";
   for (const FieldTypeSpec& t : kTypes)
     if (name == t.name) return &t;
   return nullptr;

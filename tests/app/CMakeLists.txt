@@ -10,3 +10,10 @@ add_test(NAME log_lines
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_log_lines.py $<TARGET_FILE:geovm>
           ${GEOVM_SHARED_DIR}/conformance/corpus/tutorials)
 set_tests_properties(log_lines PROPERTIES TIMEOUT 600)
+# -0 / .geo_unrolled: byte-identical to gmsh 4.8.4's files on small models, and every
+# tutorial written at -0 read back by geovm and by gmsh (run by the test) with the same
+# entities and physical groups.
+add_test(NAME geo_unrolled
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_geo_unrolled.py $<TARGET_FILE:geovm>
+          ${GEOVM_SHARED_DIR}/conformance/corpus/tutorials)
+set_tests_properties(geo_unrolled PROPERTIES TIMEOUT 600)

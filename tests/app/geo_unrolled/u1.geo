@@ -1,0 +1,24 @@
+lc = 0.1; a = 3; b = 1;
+Point(1) = {0,0,0,lc}; Point(2) = {1,0,0,lc}; Point(3) = {1,1,0,lc}; Point(4) = {0,1,0};
+Point(5) = {0.3,0.3,0,lc/2}; Point(6) = {0.6,0.3,0,lc/2}; Point(7) = {0.6,0.6,0,lc/2};
+Point(8) = {0.5,0.5,0,lc}; Point(9) = {0.2,0.8,0};
+Line(1) = {1,2}; Line(2) = {2,3}; Line(3) = {3,4}; Line(4) = {4,1};
+Line(5) = {5,6}; Line(6) = {6,7}; Line(7) = {7,5};
+Curve Loop(1) = {1,2,3,4}; Curve Loop(2) = {5,6,7};
+Plane Surface(1) = {1,2};
+Point(10) = {0.1,0.9,0}; Point(11) = {0.2,0.9,0}; Point(12)={0.15,0.95,0};
+BSpline(8) = {10, 11, 12, 1, 2, 3, 4, 5, 6, 7, 9};
+Bezier(9) = {10, 12, 11};
+Point(20) = {2,0,0,lc}; Point(21) = {3,0,0,lc}; Point(22) = {2.5, 1, 0, lc};
+Line(10) = {20,21}; Circle(11) = {21, 20, 22}; Line(12) = {22, 20};
+Curve Loop(3) = {10, 11, 12}; Surface(2) = {3};
+Transfinite Curve{10} = 5 Using Bump 0.3; Transfinite Curve{-12} = 5 Using Progression 2;
+Transfinite Curve{11} = 7;
+Transfinite Surface{2}; Reverse Surface{2}; Recombine Surface{1};
+Point{8} In Surface{1}; Line{9} In Surface{1};
+Physical Point(3) = {9, 1}; Physical Curve("bord", 7) = {1, 2}; Physical Surface(1) = {1, 2};
+Physical Curve(2) = {3};
+Field[1] = Distance; Field[1].EdgesList = {1}; Field[1].NNodesByEdge = 20;
+Field[2] = Threshold; Field[2].InField = 1; Field[2].LcMin = 0.01; Field[2].LcMax=0.1; Field[2].DistMax = 0.5;
+Background Field = 2;
+Extrude {0,0,1} { Surface{2}; }

@@ -1,0 +1,25 @@
+Point(1) = {0,0,0,0}; Point(2) = {1,0,0,0.5}; Point(3) = {1,1,0,0.5}; Point(4) = {0,1,0,0.5};
+Point(5) = {0,0,1,0.5}; Point(6) = {1,0,1,0.5}; Point(7) = {1,1,1,0.5}; Point(8) = {0,1,1,0.5};
+Line(1) = {1,2}; Line(2) = {2,3}; Line(3) = {3,4}; Line(4) = {4,1};
+Line(5) = {5,6}; Line(6) = {6,7}; Line(7) = {7,8}; Line(8) = {8,5};
+Line(9) = {1,5}; Line(10) = {2,6}; Line(11) = {3,7}; Line(12) = {4,8};
+Curve Loop(1) = {1,2,3,4}; Plane Surface(1) = {1};
+Curve Loop(2) = {5,6,7,8}; Plane Surface(2) = {2};
+Curve Loop(3) = {1,10,-5,-9}; Plane Surface(3) = {3};
+Curve Loop(4) = {2,11,-6,-10}; Plane Surface(4) = {4};
+Curve Loop(5) = {3,12,-7,-11}; Plane Surface(5) = {5};
+Curve Loop(6) = {4,9,-8,-12}; Plane Surface(6) = {6};
+Surface Loop(1) = {1,2,3,4,5,6}; Volume(1) = {1};
+Transfinite Curve{1:12} = 4 Using Beta 0.9;
+Transfinite Curve{-3} = 4 Using Progression 1.5;
+Transfinite Surface{1} = {1,2,3,4}; Transfinite Surface{2:6};
+Transfinite Volume{1} = {1,2,3,4,5,6,7,8};
+Reverse Curve{2};
+Point(20) = {0.5,0.5,0.5}; Point{20} In Volume{1};
+Point(21) = {0.2,0.2,0.2}; Point(22) = {0.2,0.8,0.2}; Point(23) = {0.5,0.9,0.6};
+Point(24) = {0.6,0.2,0.2};
+Nurbs(30) = {21, 22, 23, 24} Knots {0,0,0,0,1,1,1,1} Order 3;
+Line(31) = {21, 24}; Curve{31} In Volume{1};
+Point(40) = {5,5,5}; Point(41) = {6,5,5}; Line(40) = {40,41}; Delete{ Point{40}; }
+Physical Volume(2) = {1}; Physical Point(7) = {20, 2};
+x = 1.9; y[] = {7, 2.5}; z = 2;
