@@ -142,8 +142,9 @@ void writeSurface(std::string& out, const Session& s, const geo::Surface& f, Log
     for (size_t i = 0; i < f.curves.size(); ++i)
       out += fmt::format("{}{}", i ? ", " : "{", f.curves[i]);
     out += "};\n";
-    // A plane surface on a PolarSphere is a parametric one for Gmsh, not a Plane.
-    if (f.type == geo::SurfaceType::Plane &&
+    // A plane surface on a PolarSphere is a parametric one for Gmsh, not a Plane, and one
+    // made by a boundary-layer extrusion is of its own kind.
+    if (f.type == geo::SurfaceType::Plane && !f.boundaryLayer &&
         s.model.surfaceGeom(f.tag).kind != geo::SurfaceGeom::Kind::OnSphere)
       out += fmt::format("Plane Surface({0}) = {{{0}}};\n", f.tag);
     else if (f.curves.size() == 3 || f.curves.size() == 4)

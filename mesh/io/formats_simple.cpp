@@ -1,11 +1,14 @@
 // Writers for the simple surface and volume formats Gmsh writes, byte for byte as
 // Gmsh 4.8.4 writes them: PLY2 (triangles), VRML 1.0 (`wrl`: lines, triangles and
-// quadrangles), Castem's MAIL (triangles) and IR3 (surface and volume elements). Nodes
+// quadrangles), Castem's MAIL (triangles), IR3 (surface and volume elements) and Matlab
+// (`m`, every element type). Nodes
 // are numbered densely in entity order among the saved ones (io_common.h), and elements
 // are saved by Gmsh's physical-group rule (PLY2: every element).
 #include <fmt/format.h>
 
 #include <cstdlib>
+#include <map>
+#include <utility>
 
 #include "mesh/element_types.h"
 #include "mesh/io/io_common.h"
@@ -148,6 +151,59 @@ void writeIr3(const Mesh& mesh, const std::string& path, const WriteSettings& s)
           o.put('\n');
         }
       });
+    }
+  });
+}
+
+}  // namespace geovm::mesh
+
+namespace geovm::mesh {
+namespace {
+
+// Gmsh's Matlab name of an element type: the family's plural, the number of nodes past
+// first order, "I" for the incomplete types that share their count with a complete one.
+std::string matlabName(const ElementType& t) {
+  static const char* const kFamilies[] = {"PNT",  "LINES",    "TRIANGLES", "QUADS",
+                                          "TETS", "PYRAMIDS", "PRISMS",    "HEXAS"};
+  if (t.family == Family::Point) return "PNT";
+  std::string name = kFamilies[int(t.family)];
+  if (t.numNodes != t.numCorners) name += std::to_string(t.numNodes);
+  if (t.id == 24 || t.id == 40 || t.id == 53 || t.id == 60) name += "I";
+  return name;
+}
+
+}  // namespace
+
+// Matlab (`m`), as Gmsh's writeMATLAB in its load_gmsh2.m layout: the saved nodes, then
+// one array per element type (in MSH type order) whose rows are the nodes' ranks and the
+// physical group (once per group; 0 when every element is saved: Gmsh passes the group
+// where the elementary tag is printed, and never reverses).
+void writeMatlab(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
+  const bool all = s.saveAll || !mesh.hasPhysicals();
+  const SaveSet set = io::selectForSave(mesh, all, true);
+  std::map<int, std::vector<std::pair<const ElementBlock*, int>>> byType;  // (block, group)
+  for (const MeshEntity& e : mesh.entities()) {
+    std::vector<int> groups = all ? std::vector<int>{0} : e.physicals;
+    for (int g : groups)
+      for (const ElementBlock& b : e.blocks)
+        if (b.size()) byType[b.type].emplace_back(&b, g);
+  }
+  io::writeFile(path, [&](Out& o) {
+    print(o, "%  Matlab mesh\n% {}, Created by Gmsh\n% ASCII\n", s.modelName);
+    print(o, "clear msh;\nmsh.nbNod = {};\nmsh.POS = [\n", set.numNodes);
+    io::forSavedNodes(mesh, set,
+                      [&](Tag, const double* x) { xyz(o, x, s.scalingFactor), o.put(";\n"); });
+    o.put("];\nmsh.MAX = max(msh.POS);\nmsh.MIN = min(msh.POS);\n");
+    for (const auto& [type, blocks] : byType) {
+      print(o, "msh.{} =[\n", matlabName(elementType(type)));
+      for (const auto& [b, group] : blocks) {
+        const size_t m = size_t(b->nodesPerElement());
+        for (size_t i = 0; i < b->size(); ++i) {
+          for (size_t k = 0; k < m; ++k) o.put(' '), o.num(set.dense[b->nodes[m * i + k]]);
+          o.put(' '), o.num(group), o.put('\n');
+        }
+      }
+      o.put("];\n");
     }
   });
 }

@@ -127,6 +127,7 @@ const std::vector<FormatRow>& formatTable() {
       {Format::Mail, "mail", {"mail"}, writeMail, nullptr},
       {Format::Ir3, "ir3", {"ir3"}, writeIr3, nullptr},
       {Format::Ply2, "ply2", {"ply2"}, writePly2, nullptr},
+      {Format::Matlab, "m", {"m"}, writeMatlab, nullptr},
   };
   return table;
 }

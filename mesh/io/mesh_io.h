@@ -26,7 +26,8 @@ enum class Format {
   Ir3 = 38,
   Inp = 39,
   Ply2 = 40,
-  Su2 = 42
+  Su2 = 42,
+  Matlab = 50
 };
 
 struct WriteSettings {
@@ -50,7 +51,7 @@ struct WriteSettings {
 };
 
 // The format for a file name's extension (.msh, .unv, .vtk, .stl, .mesh, .bdf/.nas,
-// .inp, .su2, .wrl/.vrml, .mail, .ir3, .ply2), or Format::Unknown.
+// .inp, .su2, .wrl/.vrml, .mail, .ir3, .ply2, .m), or Format::Unknown.
 Format formatFromExtension(const std::string& path);
 // The name Gmsh prints for a format ("msh", "stl", ...).
 const char* formatName(Format f);
@@ -82,6 +83,7 @@ void writePly2(const Mesh& mesh, const std::string& path, const WriteSettings& s
 void writeVrml(const Mesh& mesh, const std::string& path, const WriteSettings& s);
 void writeMail(const Mesh& mesh, const std::string& path, const WriteSettings& s);
 void writeIr3(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeMatlab(const Mesh& mesh, const std::string& path, const WriteSettings& s);
 
 // Reads a mesh file into `mesh` (added to what it holds: Merge), by extension or
 // content: MSH (any of 4.1, 2.2, ASCII or binary) or STL (ASCII or binary). The mesh

@@ -354,7 +354,8 @@ std::string replaceAll(std::string s, const std::string& from, const std::string
 }
 
 // The solver formats are written as Gmsh writes them (tests/mesh/data/square.*, box.*
-// and signed.* are gmsh 4.8.4's `gmsh X.msh -0 -o X.<ext>` [-bin]; box_v40.msh and
+// and signed.* are gmsh 4.8.4's `gmsh X.msh -0 -o X.<ext>` [-bin] [-save_all for _all];
+// the .m files name the model as gmsh does, after the file read; box_v40.msh and
 // box_v1.msh are `gmsh box.geo -3 -format msh40` / `msh1`, whose mesh is box.msh's), but for the
 // program's name.
 TEST(MeshFormats, SameAsGmshOutput) {
@@ -366,18 +367,19 @@ TEST(MeshFormats, SameAsGmshOutput) {
   Mesh box, reversed;  // tetrahedra with physical groups; a reversed physical surface
   readMsh(box, dataFile("box.msh"));
   readMsh(reversed, dataFile("signed.msh"));
-  const char* files[] = {"square.vtk",  "square_bin.vtk", "square.mesh",    "square.su2",
-                         "square.unv",  "square.inp",     "square.stl",     "square_bin.stl",
-                         "square.bdf",  "hexes.bdf",      "hexes_free.bdf", "hexes_large.bdf",
-                         "square.ply2", "square.wrl",     "square.mail",    "square.ir3",
-                         "box.wrl",     "box.ir3",        "signed.ir3",     "box_v40.msh",
-                         "box_v1.msh"};
+  const char* files[] = {
+      "square.vtk",     "square_bin.vtk",  "square.mesh",    "square.su2", "square.unv",
+      "square.inp",     "square.stl",      "square_bin.stl", "square.bdf", "hexes.bdf",
+      "hexes_free.bdf", "hexes_large.bdf", "square.ply2",    "square.wrl", "square.mail",
+      "square.ir3",     "box.wrl",         "box.ir3",        "signed.ir3", "box_v40.msh",
+      "box_v1.msh",     "square.m",        "box.m",          "box_all.m",  "signed.m"};
   for (std::string f : files) {
     WriteSettings s;
     s.binary = f.find("_bin") != std::string::npos;
     if (f.find("_v40") != std::string::npos) s.mshVersion = 4;  // MSH 4.0
     if (f.find("_v1") != std::string::npos) s.mshVersion = 1;   // MSH 1
-    s.modelName = "square";
+    s.modelName = f.substr(0, f.find_first_of("._"));
+    s.saveAll = f.find("_all") != std::string::npos;
     s.bdfFieldFormat = f.find("_free") != std::string::npos    ? 0
                        : f.find("_large") != std::string::npos ? 2
                                                                : 1;
