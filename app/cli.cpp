@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "common/paths.h"
+#include "common/suggest.h"
 
 namespace geovm {
 namespace {
@@ -151,8 +152,10 @@ const std::vector<Flag>& flags() {
          }
          auto opts = formatOptions(a[0]);
          if (!opts) {
-           err = fmt::format("unknown mesh format '{}' (valid formats: {}, png, svg, pdf, eps)",
-                             a[0], formatNames());
+           std::vector<std::string_view> names = {"png", "svg", "pdf", "eps"};
+           for (const auto& f : kFormats) names.push_back(f.name);
+           err = fmt::format("unknown mesh format '{}'{} (valid formats: {}, png, svg, pdf, eps)",
+                             a[0], didYouMean(a[0], names), formatNames());
            return false;
          }
          cl.format = a[0];
@@ -174,7 +177,10 @@ const std::vector<Flag>& flags() {
            }
          std::string names;
          for (const auto& al : kAlgos) names += std::string(names.empty() ? "" : ", ") + al.name;
-         err = fmt::format("unknown mesh algorithm '{}' (valid: {})", a[0], names);
+         std::vector<std::string_view> list;
+         for (const auto& al : kAlgos) list.push_back(al.name);
+         err = fmt::format("unknown mesh algorithm '{}'{} (valid: {})", a[0], didYouMean(a[0], list),
+                           names);
          return false;
        }},
       {"-order", 1, "int", "Set mesh order (Mesh.ElementOrder)", numberOption("Mesh.ElementOrder")},
@@ -443,8 +449,13 @@ bool parseCommandLine(int argc, char** argv, CommandLine& cl, std::string& error
     const Flag* flag = nullptr;
     for (const auto& f : flags())
       if (arg == f.name) flag = &f;
-    if (!flag) {
-      error = fmt::format("Unknown option '{}' (valid options: {})", arg, validFlagList());
+    if (!flag) {  // the closest flag when it is likely a typo, else the whole list
+      std::vector<std::string_view> names;
+      for (const auto& f : flags()) names.push_back(f.name);
+      const std::string hint = didYouMean(arg, names);
+      error = hint.empty()
+                  ? fmt::format("Unknown option '{}' (valid options: {})", arg, validFlagList())
+                  : fmt::format("Unknown option '{}'{}", arg, hint);
       return false;
     }
     if (i + flag->nargs >= argc) {

@@ -6,6 +6,7 @@
 #include "vm/vm.h"
 
 #include "common/paths.h"
+#include "common/suggest.h"
 #include "vm/integer.h"
 
 #include <fmt/format.h>
@@ -355,7 +356,11 @@ std::string VM::currentFile() const { return frames_.empty() ? "" : frames_.back
 uint32_t VM::dynamicSlot(Value name) { return slot(toString(name, "Variable name")); }
 
 void VM::unknownVariable(uint32_t s) const {
-  fail(fmt::format("Unknown variable '{}'", globals_[s].name));
+  std::vector<std::string_view> defined;  // for "did you mean" (common/suggest.h)
+  for (const Global& g : globals_)
+    if (!g.value.isNil()) defined.push_back(g.name);
+  fail(fmt::format("Unknown variable '{}'{}", globals_[s].name,
+                   didYouMean(globals_[s].name, defined)));
 }
 
 Value VM::getScalar(uint32_t s) {

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "app/cli.h"
+#include "common/suggest.h"
 
 using namespace geovm;
 
@@ -92,6 +93,27 @@ TEST(Cli, SetNumberSetStringString) {
   EXPECT_EQ(cl.strings.at(0), "Mesh.Algorithm=5;");
   EXPECT_EQ(cl.verbosity.value_or(-1), 2);
   EXPECT_TRUE(cl.exitAfterParse);
+}
+
+// A likely typo gets the closest flag (or format, algorithm) instead of the whole list.
+TEST(Cli, DidYouMean) {
+  std::string err;
+  CommandLine a;
+  EXPECT_FALSE(parse({"-clscal", "2"}, a, err));
+  EXPECT_EQ(err, "Unknown option '-clscal' (did you mean '-clscale'?)");
+  CommandLine b;
+  EXPECT_FALSE(parse({"-setnumbr", "x", "1"}, b, err));
+  EXPECT_EQ(err, "Unknown option '-setnumbr' (did you mean '-setnumber'?)");
+  CommandLine c;
+  EXPECT_FALSE(parse({"-format", "unvv"}, c, err));
+  EXPECT_NE(err.find("unknown mesh format 'unvv' (did you mean 'unv'?)"), std::string::npos) << err;
+  CommandLine d;
+  EXPECT_FALSE(parse({"-algo", "frontal2d"}, d, err));
+  EXPECT_NE(err.find("(did you mean 'front2d'?)"), std::string::npos) << err;
+  EXPECT_EQ(editDistance("Mesh", "mesh"), 0u);  // letter case ignored
+  EXPECT_EQ(editDistance("kitten", "sitting"), 3u);
+  EXPECT_EQ(editDistance("widht", "width"), 1u);  // swapped neighbours: one edit
+  EXPECT_EQ(closestName("ab", std::vector<std::string>{"abc"}), "") << "short names: no guess";
 }
 
 TEST(Cli, Errors) {
