@@ -28,11 +28,12 @@ std::vector<std::string> sourceLines(const Program& p) {
   return lines;
 }
 
-// Scripts: .geo files (and files without extension) and the parsed views of .pos files
-// (a .pos file in MSH format starts with '$': it is data).
+// Scripts: .geo and .geo_unrolled files (the model Gmsh and geovm write with -0), files
+// without extension and the parsed views of .pos files (a .pos file in MSH format starts
+// with '$': it is data).
 bool runsAsScript(const std::string& path) {
   std::string e = extensionOf(path);
-  return e == ".geo" || e.empty() || (e == ".pos" && isScriptFile(path));
+  return e == ".geo" || e == ".geo_unrolled" || e.empty() || (e == ".pos" && isScriptFile(path));
 }
 
 }  // namespace

@@ -118,10 +118,10 @@ def round_trip(geovm, tutorials, tmp, failures):
             failures.append(t)
             continue
         written += 1
-        shutil.copy(unrolled, os.path.join(tmp, "back.geo"))
+        shutil.copy(unrolled, os.path.join(tmp, "back.geo_unrolled"))  # read by its name
         run([geovm, t + ".geo", "-0", "-o", "orig.msh"], tmp)
-        rb = run([geovm, "back.geo", "-0", "-o", "back.msh"], tmp)
-        rg = run(["gmsh", "back.geo", "-0", "-o", "gback.msh"], tmp)
+        rb = run([geovm, "back.geo_unrolled", "-0", "-o", "back.msh"], tmp)
+        rg = run(["gmsh", "back.geo_unrolled", "-0", "-o", "gback.msh"], tmp)
         want = entities(os.path.join(tmp, "orig.msh"))
         names = physical_names(os.path.join(tmp, "orig.msh"))
         for who, r2, out in (("geovm", rb, "back.msh"), ("gmsh", rg, "gback.msh")):

@@ -136,7 +136,8 @@ TEST(GeoNatives, ErrorsCarryTheScriptLocation) {
   }
 }
 
-// -0 writes the entities only, -1 the 1D mesh, both as MSH 4.1 (read back here).
+// -0 writes the model as a script (NAME.geo_unrolled, as gmsh 4.8.4), -0 -o x.msh the
+// entities only, -1 the 1D mesh, as MSH 4.1 (read back here).
 TEST(GeoDriver, BatchOutput) {
   namespace fs = std::filesystem;
   fs::path dir = test::tempDir();
@@ -147,8 +148,13 @@ TEST(GeoDriver, BatchOutput) {
   const std::string bin = GEOVM_BIN, geo = (dir / "sq.geo").string();
   auto r0 = test::run(bin + " " + geo + " -0");
   ASSERT_EQ(r0.status, 0) << r0.err;
+  ASSERT_TRUE(fs::exists(dir / "sq.geo_unrolled"));  // Gmsh's default name and format
+  EXPECT_FALSE(fs::exists(dir / "sq.msh"));
+  auto rb = test::run(bin + " " + (dir / "sq.geo_unrolled").string() + " -0 -o " +
+                      (dir / "zero.msh").string());
+  ASSERT_EQ(rb.status, 0) << rb.err;
   mesh::Mesh m0;
-  mesh::readMesh(m0, (dir / "sq.msh").string());  // Gmsh's default name
+  mesh::readMesh(m0, (dir / "zero.msh").string());
   EXPECT_EQ(m0.numEntities(0), 4);
   EXPECT_EQ(m0.numEntities(1), 4);
   EXPECT_EQ(m0.numEntities(2), 1);
