@@ -7,12 +7,15 @@
 // libFuzzer timeout, a huge allocation a malloc-limit finding (scripts/fuzz sets both).
 #include <unistd.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <string>
 #include <string_view>
 
 #include "common/source_loc.h"
+#include "fuzz/watchdog.h"
 #include "lang/runner.h"
 #include "stdlib/session.h"
 
@@ -38,6 +41,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   log.setSink([](std::string_view, bool) {});
   geovm::stdlib::Session session(log);
   geovm::lang::Runner runner(session.vm, log);
+  volatile std::sig_atomic_t stop = 0;  // a script in the .pos file gets the same budget
+  session.vm.setInterruptFlag(&stop);
+  geovm::fuzz::Watchdog watchdog(stop, std::chrono::milliseconds(500));
   try {
     runner.mergeFile(in);
     runner.runString("If (PostProcessing.NbViews > 0) Save View[0] \"" + out + "\"; EndIf",

@@ -125,8 +125,10 @@ Value unaryValue(bool neg, const Value& a) {
 
 // a:b with a unit step towards b, as Gmsh builds it.
 Value range(double a, double b) {
-  checkListSize(std::floor(std::fabs(b - a)) + 1);
+  const double n = std::floor(std::fabs(b - a)) + 1;
+  checkListSize(n);
   std::vector<double> out;
+  if (n >= 1) out.reserve(size_t(n));  // (NaN bounds: an empty list)
   if (a <= b)
     for (double d = a; d <= b; d += 1.) out.push_back(d);
   else
