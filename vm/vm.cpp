@@ -687,9 +687,11 @@ void VM::execute(const Chunk& chunk) {
       const Value& v = globals_[g].value;
       Value& i = sp[-1];
       if (v.isNumList() && i.isNum()) {
-        int n = int(i.num());
-        if (n >= 0 && size_t(n) < v.numList().size()) {
-          i.setNum(v.numList()[n]);
+        // Truncated towards zero, as the slow path; compared as a double first, since
+        // converting a number no int holds (1e30, NaN) is undefined.
+        const double x = i.num();
+        if (x > -1. && x < double(v.numList().size())) {
+          i.setNum(v.numList()[size_t(x < 0. ? 0. : x)]);
           NEXT;
         }
       }
