@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "stdlib/model_binding.h"
@@ -24,13 +25,25 @@ std::vector<int> tagsOf(const Value& v) {
 
 Value numbers(std::vector<double> v) { return Value::makeNumList(std::move(v)); }
 
+// The physical groups of dimension dim that merged mesh files brought (group tag -> its
+// discrete entities, ascending), which Gmsh lists beside the script's own groups.
+std::map<int, std::vector<int>> meshFilePhysicals(const Session& s, int dim) {
+  std::map<int, std::vector<int>> out;
+  for (const mesh::MeshEntity& e : s.mesh.entities())
+    if (e.dim == dim && e.discrete)
+      for (int p : e.physicals) out[std::abs(p)].push_back(e.tag);
+  return out;
+}
+
 Value physicalQuery(Session& s, int dim, bool all, const Value& name, const Value& list) {
   std::vector<double> out;
   const auto& groups = s.tables.physicals.all();
   if (all) {
+    std::set<int> tags;
     for (const auto& [key, g] : groups)
-      if (key.first == dim) out.push_back(key.second);
-    return numbers(out);
+      if (key.first == dim) tags.insert(key.second);
+    for (const auto& [tag, entities] : meshFilePhysicals(s, dim)) tags.insert(tag);
+    return numbers(std::vector<double>(tags.begin(), tags.end()));
   }
   std::vector<int> wanted;
   if (name.isStr() && (name.str() == "*" || name.str() == "all"))
@@ -41,10 +54,14 @@ Value physicalQuery(Session& s, int dim, bool all, const Value& name, const Valu
   } else {
     wanted = tagsOf(list);
   }
+  const auto fromFiles = meshFilePhysicals(s, dim);
   for (int t : wanted) {
     auto f = groups.find({dim, t});
-    if (f == groups.end()) continue;
-    for (int e : f->second.entities) out.push_back(e);
+    if (f != groups.end())
+      for (int e : f->second.entities) out.push_back(e);
+    auto m = fromFiles.find(t);
+    if (m != fromFiles.end())
+      for (int e : m->second) out.push_back(e);
   }
   return numbers(out);
 }
@@ -90,6 +107,8 @@ Value query(vm::VM& vm, Args a) {
       for (int t : s.model.tags(dim)) tags.insert(t);
       if (dim == 0)  // Gmsh's model still holds the deleted points its curves list
         for (const auto& [t, p] : s.model.stalePoints()) tags.insert(t);
+      for (const mesh::MeshEntity& e : s.mesh.entities())  // merged meshes' entities
+        if (e.dim == dim && e.discrete) tags.insert(e.tag);
       return numbers(std::vector<double>(tags.begin(), tags.end()));
     }
     if (dim != 0)

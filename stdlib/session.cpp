@@ -25,6 +25,7 @@ void registerMeshReaders(Session& s) {
       mesh::partition::partitionFromTags(s.mesh, partitionSettings(s), s.log);
     s.mesh.partitionTags().clear();
     if (extensionOf(path) == ".msh") mergeMshData(s, path);  // its views
+    publishMeshCounts(s);  // Mesh.NbNodes ... of the merged mesh, for the script
     s.log.infof("Done reading '{}'", path);
   };
   for (const char* ext : {".msh", ".stl"}) s.readers[ext] = read;

@@ -468,7 +468,8 @@ struct Msh2Nodes {
   static constexpr size_t kNone = ~size_t(0);
 };
 
-void readNodes2(Reader& r, Msh2Nodes& nodes) {
+// MSH 2 $Nodes, or MSH 1 $NOD (ASCII only, ended by $ENDNOD: `end`).
+void readNodes2(Reader& r, Msh2Nodes& nodes, const char* end = "$EndNodes") {
   size_t n = r.integer<size_t>("the number of nodes");
   r.nodeCount_ = r.fits(n, 28, 4, "number of nodes");
   if (r.binary_) r.binaryStart();
@@ -486,7 +487,7 @@ void readNodes2(Reader& r, Msh2Nodes& nodes) {
       for (int c = 0; c < 3; c++) nodes.xyz.push_back(r.real("a node coordinate"));
     }
   }
-  r.expect("$EndNodes");
+  r.expect(end);
   Tag maxTag = 0;
   for (Tag t : nodes.tags) maxTag = std::max(maxTag, t);
   nodes.where.assign(maxTag + 1, Msh2Nodes::kNone);
@@ -580,6 +581,33 @@ void readElements2(Reader& r, Mesh& mesh, Msh2Nodes& n2) {
   r.expect("$EndElements");
 }
 
+// MSH 1 $ELM (Gmsh's first format, still read by Gmsh 4.8.4): per element its tag, type,
+// physical region, elementary region, number of nodes and the nodes; the number of nodes
+// must be the type's.
+void readElements1(Reader& r, Mesh& mesh, Msh2Nodes& n2) {
+  size_t n = r.fits(r.integer<size_t>("the number of elements"), 10, 4, "number of elements");
+  std::vector<Tag> nodes;
+  for (size_t k = 0; k < n; k++) {
+    r.mark_ = r.tokenStart();
+    Tag tag = r.integer<size_t>("an element tag");
+    checkElementTag(r, tag, n, r.mark_);
+    const ElementType& et = typeOrFail(r, r.integer<int>("an element type"));
+    int regions[2];
+    regions[0] = r.integer<int>("a physical region");
+    regions[1] = r.integer<int>("an elementary region");
+    size_t countAt = r.tokenStart();
+    int count = r.integer<int>("the number of nodes");
+    if (count != et.numNodes) {
+      r.pos_ = countAt;
+      r.fail(fmt::format("element {}: {} nodes where its type has {}", tag, count, et.numNodes));
+    }
+    nodes.resize(size_t(et.numNodes));
+    for (Tag& t : nodes) t = r.integer<size_t>("an element node tag");
+    addElement2(r, mesh, n2, et, tag, regions, 2, nodes.data());
+  }
+  r.expect("$ENDELM");
+}
+
 // Classifies the MSH2 nodes on their entities, in increasing tag order (nodes used by
 // no element are dropped, as Gmsh does).
 void classifyNodes2(Mesh& mesh, const Msh2Nodes& n2) {
@@ -619,9 +647,15 @@ void readMshText(Mesh& mesh, const std::string& path, std::string_view text) {
         r.binary_ = true;
       }
       r.expect("$EndMeshFormat");
+    } else if (sec == "$NOD" || sec == "$NOE") {  // MSH 1: no $MeshFormat
+      version = 1;
+      msh2 = true;  // nodes and elements classified as MSH 2's
+      readNodes2(r, nodes2, sec == "$NOD" ? "$ENDNOD" : "$ENDNOE");
+    } else if (sec == "$ELM" && version == 1) {
+      readElements1(r, mesh, nodes2);
     } else if (version == 0) {
       r.pos_ = secPos;
-      r.fail(fmt::format("expected '$MeshFormat', found '{}'", sec));
+      r.fail(fmt::format("expected '$MeshFormat' (or MSH 1's '$NOD'), found '{}'", sec));
     } else if (sec == "$PhysicalNames") {
       bool b = r.binary_;
       r.binary_ = false;
@@ -657,7 +691,7 @@ void readMshText(Mesh& mesh, const std::string& path, std::string_view text) {
       r.fail(fmt::format("expected a section ('$Nodes', '$Elements', ...), found '{}'", sec));
     }
   }
-  if (version == 0) r.fail("expected '$MeshFormat'");
+  if (version == 0) r.fail("expected '$MeshFormat' (or MSH 1's '$NOD')");
   if (msh2) classifyNodes2(mesh, nodes2);
   if (msh2) mesh.updateBoundingBoxes();
 }

@@ -1,3 +1,3 @@
 // An empty mesh file.
 Merge "empty.msh";
-// expect error: 'empty.msh', line 1, column 1: expected '$MeshFormat'
+// expect error: 'empty.msh', line 1, column 1: expected '$MeshFormat' (or MSH 1's '$NOD')
