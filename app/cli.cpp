@@ -71,6 +71,19 @@ bool toNumber(const std::string& s, double& v) {
   return !s.empty() && end && *end == '\0';
 }
 
+// A flag's argument as a whole number from 0 to `max` (a budget: -max_steps,
+// -max_memory); otherwise false with "FLAG needs a whole number of UNIT, not 'ARG'".
+bool wholeNumber(const std::string& arg, double max, const char* flag, const char* unit,
+                 std::string& err, uint64_t& out) {
+  double v;
+  if (!toNumber(arg, v) || v < 0 || v != std::floor(v) || v > max) {
+    err = fmt::format("{} needs a whole number of {}, not '{}'", flag, unit, arg);
+    return false;
+  }
+  out = uint64_t(v);
+  return true;
+}
+
 // A flag that sets a number option from its argument.
 Action numberOption(const char* option) {
   return [option](CommandLine& cl, const Args& a, std::string& err) {
@@ -257,24 +270,15 @@ const std::vector<Flag>& flags() {
       {"-max_steps", 1, "int",
        "Stop a script after this many loop iterations and macro calls (beyond Gmsh; 0: no limit)",
        [](CommandLine& cl, const Args& a, std::string& err) {
-         double v;
-         if (!toNumber(a[0], v) || v < 0 || v != std::floor(v) || v > 1e18) {
-           err = fmt::format("-max_steps needs a whole number of steps, not '{}'", a[0]);
-           return false;
-         }
-         cl.maxSteps = uint64_t(v);
-         return true;
+         return wholeNumber(a[0], 1e18, "-max_steps", "steps", err, cl.maxSteps);
        }},
       {"-max_memory", 1, "MB",
        "Memory the run may allocate, in MB; past it, an Out of memory error (beyond Gmsh; "
        "default: the machine's memory, 0: no limit)",
        [](CommandLine& cl, const Args& a, std::string& err) {
-         double v;
-         if (!toNumber(a[0], v) || v < 0 || v != std::floor(v) || v > 1e12) {
-           err = fmt::format("-max_memory needs a whole number of megabytes, not '{}'", a[0]);
-           return false;
-         }
-         cl.maxMemoryMB = uint64_t(v);
+         uint64_t mb = 0;
+         if (!wholeNumber(a[0], 1e12, "-max_memory", "megabytes", err, mb)) return false;
+         cl.maxMemoryMB = mb;
          return true;
        }},
       {"-log", 1, "filename", "Log all messages to filename",

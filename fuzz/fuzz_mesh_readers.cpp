@@ -3,33 +3,22 @@
 // starts with '$', as STL otherwise; a mesh read without error is then written back as
 // MSH 4.1, through the tables indexed by node tag that every merged mesh goes through.
 // Anything but a ScriptError escaping is a finding.
-#include <unistd.h>
 
 #include <cstdint>
-#include <cstdio>
 #include <string>
 
 #include "common/source_loc.h"
+#include "fuzz/temp_input.h"
 #include "mesh/io/mesh_io.h"
 #include "mesh/mesh_data.h"
 
-namespace {
-
-std::string tempPath(const char* ext) {
-  return "/tmp/geovm_fuzz_" + std::to_string(::getpid()) + ext;
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   bool msh = size > 0 && data[0] == '$';
-  std::string in = tempPath(msh ? ".msh" : ".stl"), out = tempPath("_out.msh");
-  if (std::FILE* f = std::fopen(in.c_str(), "wb")) {
-    if (size) std::fwrite(data, 1, size, f);
-    std::fclose(f);
-  } else {
-    return 0;
-  }
+  geovm::fuzz::TempInput input("geovm_fuzz_", msh ? ".msh" : ".stl", data, size);
+  geovm::fuzz::TempInput output("geovm_fuzz_", "_out.msh", nullptr, 0);
+  if (!input.ok()) return 0;
+  const std::string& in = input.path();
+  const std::string& out = output.path();
   geovm::mesh::Mesh mesh;
   try {
     if (msh)
@@ -40,7 +29,5 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     geovm::mesh::writeMsh4(mesh, out, settings);
   } catch (const geovm::ScriptError&) {
   }
-  std::remove(in.c_str());
-  std::remove(out.c_str());
   return 0;
 }

@@ -5,38 +5,27 @@
 // is then saved back in the parsed format, so the arrays it built are walked once more.
 // Anything but the scripts' own errors escaping is a finding; a runaway decode is a
 // libFuzzer timeout, a huge allocation a malloc-limit finding (scripts/fuzz sets both).
-#include <unistd.h>
 
 #include <chrono>
 #include <csignal>
 #include <cstdint>
-#include <cstdio>
 #include <string>
 #include <string_view>
 
 #include "common/source_loc.h"
+#include "fuzz/temp_input.h"
 #include "fuzz/watchdog.h"
 #include "lang/runner.h"
 #include "stdlib/session.h"
 
-namespace {
-
-std::string tempPath(const char* ext) {
-  return "/tmp/geovm_fuzz_views_" + std::to_string(::getpid()) + ext;
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size > (1 << 18)) return 0;  // long inputs only slow the search down
   bool msh = size > 0 && data[0] == '$';
-  std::string in = tempPath(msh ? ".msh" : ".pos"), out = tempPath("_out.pos");
-  if (std::FILE* f = std::fopen(in.c_str(), "wb")) {
-    if (size) std::fwrite(data, 1, size, f);
-    std::fclose(f);
-  } else {
-    return 0;
-  }
+  geovm::fuzz::TempInput input("geovm_fuzz_views_", msh ? ".msh" : ".pos", data, size);
+  geovm::fuzz::TempInput output("geovm_fuzz_views_", "_out.pos", nullptr, 0);
+  if (!input.ok()) return 0;
+  const std::string& in = input.path();
+  const std::string& out = output.path();
   geovm::Log log;
   log.setSink([](std::string_view, bool) {});
   geovm::stdlib::Session session(log);
@@ -52,7 +41,5 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const geovm::lang::SyntaxErrorReported&) {
   } catch (const geovm::vm::ScriptExit&) {
   }
-  std::remove(in.c_str());
-  std::remove(out.c_str());
   return 0;
 }
