@@ -4,9 +4,7 @@
 
 #include <fmt/format.h>
 
-#include <cmath>
-#include <limits>
-
+#include "common/checked_int.h"
 #include "common/source_loc.h"
 #include "vm/vm.h"
 
@@ -20,13 +18,7 @@ bool Part::empty() const {
   return true;
 }
 
-int toInt(double d, const char* what) {
-  if (!(std::abs(d) <= double(std::numeric_limits<int>::max())))
-    throw ScriptError(fmt::format("{}: {} is not a valid tag or count (at most {})", what,
-                                  std::isnan(d) ? "NaN" : fmt::format("{:g}", d),
-                                  std::numeric_limits<int>::max()));
-  return int(std::lround(d));
-}
+int toInt(double d, const char* what) { return checkedInt(d, what); }
 
 std::vector<double> Part::nums(const char* what) const { return vm::flattenNumbers(values, what); }
 

@@ -80,7 +80,7 @@ Value SetOrder(vm::VM& vm, Args a) {
   CommandArgs c = decodeCommand(a);
   std::vector<double> v = c.operands.nums("SetOrder");
   if (v.size() != 1) throw ScriptError("SetOrder needs an order");
-  mesh::setOrder(&s.model, s.mesh, orderSettings(s, int(std::lround(v[0]))), s.log);
+  mesh::setOrder(&s.model, s.mesh, orderSettings(s, toInt(v[0], "SetOrder")), s.log);
   renumberAfterChange(s);
   publishMeshCounts(s);
   return {};

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "mesh/element_types.h"
+#include "stdlib/command_args.h"
 #include "stdlib/session.h"
 
 namespace geovm::stdlib {
@@ -108,7 +109,7 @@ mesh::WriteSettings writeSettings(const Session& s) {
 
 mesh::partition::Settings partitionSettings(const Session& s) {
   const Options& o = s.options;
-  auto i = [&](const char* name) { return int(std::lround(o.number(name))); };
+  auto i = [&](const char* name) { return toInt(o.number(name), name); };
   mesh::partition::Settings p;
   p.numPartitions = i("Mesh.NbPartitions");
   p.metisAlgorithm = i("Mesh.MetisAlgorithm");

@@ -59,7 +59,7 @@ Value PartitionMesh(vm::VM& vm, Args a) {
   CommandArgs c = decodeCommand(a);
   std::vector<double> v = c.operands.nums("PartitionMesh");
   if (v.size() != 1) throw ScriptError("PartitionMesh needs the number of partitions");
-  Session::of(vm).partitionMesh(int(std::lround(v[0])));
+  Session::of(vm).partitionMesh(toInt(v[0], "PartitionMesh"));
   return {};
 }
 

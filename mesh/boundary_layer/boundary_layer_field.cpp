@@ -13,6 +13,7 @@
 #include <cmath>
 #include <map>
 
+#include "common/checked_int.h"
 #include "common/source_loc.h"
 #include "mesh/fields/field_impl.h"
 
@@ -37,9 +38,9 @@ namespace {
 std::vector<int> ints(const FieldValue& v) {
   std::vector<int> out;
   if (const auto* l = std::get_if<std::vector<double>>(&v))
-    for (double x : *l) out.push_back(int(std::lround(x)));
+    for (double x : *l) out.push_back(checkedInt(x, "BoundaryLayer field"));
   else if (const auto* d = std::get_if<double>(&v))
-    out.push_back(int(std::lround(*d)));
+    out.push_back(checkedInt(*d, "BoundaryLayer field"));
   return out;
 }
 
@@ -90,7 +91,7 @@ BoundaryLayerSpec readBoundaryLayer(const FieldDefinition& d, int tag, int defau
   b.intersectMetrics = number(d.get("IntersectMetrics", tag)) != 0;
   b.betaLaw = number(d.get("BetaLaw", tag)) != 0;
   b.beta = number(d.get("Beta", tag));
-  b.nbLayers = int(std::lround(number(d.get("NbLayers", tag))));
+  b.nbLayers = checkedInt(number(d.get("NbLayers", tag)), "NbLayers");
   b.defaultFanElements = defaultFanElements;
   return b;
 }

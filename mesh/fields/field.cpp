@@ -12,6 +12,7 @@
 #include <fstream>
 #include <set>
 
+#include "common/checked_int.h"
 #include "common/source_loc.h"
 #include "mesh/fields/field_expr.h"
 #include "mesh/fields/field_impl.h"
@@ -83,7 +84,7 @@ double FieldReader::number(const char* name) const {
   return std::get<double>(def.get(name, tag));
 }
 
-int FieldReader::integer(const char* name) const { return int(std::lround(number(name))); }
+int FieldReader::integer(const char* name) const { return checkedInt(number(name), name); }
 
 std::vector<double> FieldReader::numbers(const char* name) const {
   return std::get<std::vector<double>>(def.get(name, tag));
@@ -91,7 +92,7 @@ std::vector<double> FieldReader::numbers(const char* name) const {
 
 std::vector<int> FieldReader::tags(const char* name) const {
   std::vector<int> out;
-  for (double v : numbers(name)) out.push_back(int(std::lround(v)));
+  for (double v : numbers(name)) out.push_back(checkedInt(v, name));
   return out;
 }
 
