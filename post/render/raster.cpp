@@ -119,6 +119,14 @@ class ZBuffer {
   int id_ = 0;
 };
 
+// A line width or point size in pixels, as OpenGL clamps glLineWidth/glPointSize to its
+// range (1 to 255 with Mesa): `Mesh.LineWidth = 1e9;` drew squares of 1e9 pixels per
+// plotted pixel before, and never finished.
+int pixelWidth(double w) {
+  if (!(w >= 1)) return 1;
+  return int(std::lround(std::min(w, 255.0)));
+}
+
 }  // namespace
 
 uint32_t shade(uint32_t c, const double* n, const Lighting& l) {
@@ -253,7 +261,7 @@ Image rasterize(const Scene& scene, const Camera& cam, const RenderSettings& s) 
     }
     zb.triangle(q, q + 3, q + 6, argb(c[0]), argb(c[1]), argb(c[2]));
   }
-  const int ew = std::max(1, int(std::lround(s.edgeWidth)));
+  const int ew = pixelWidth(s.edgeWidth);
   for (size_t i = 0; i < scene.tris.size(); ++i) {
     const Tri& t = scene.tris[i];
     if (!t.edges) continue;
@@ -265,14 +273,14 @@ Image rasterize(const Scene& scene, const Camera& cam, const RenderSettings& s) 
   for (const Seg& g : scene.segs) {
     float a[3], b[3];
     cam.project(g.p[0], a), cam.project(g.p[1], b);
-    zb.line(a, b, argb(g.c[0]), argb(g.c[1]), std::max(1, int(std::lround(g.width))), 2 * bias,
+    zb.line(a, b, argb(g.c[0]), argb(g.c[1]), pixelWidth(g.width), 2 * bias,
             g.dotted);
   }
   for (const Dot& d : scene.dots) {
     float a[3];
     cam.project(d.p, a);
     zb.plot(int(std::floor(a[0])), int(std::floor(a[1])), a[2] + 3 * bias, argb(d.c),
-            std::max(1, int(std::lround(d.size))));
+            pixelWidth(d.size));
   }
   return img;
 }
