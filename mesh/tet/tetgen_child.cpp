@@ -6,6 +6,7 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <signal.h>
+#include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -42,7 +43,8 @@ bool writeAll(int fd, const void* p, size_t n) {
 
 // The child's side: runs work, sends the frame, leaves without running any exit handler
 // or flushing the (copied) stdio buffers of the parent.
-[[noreturn]] void childMain(int fd, pid_t parent, const std::function<std::vector<char>()>& work) {
+[[noreturn]] void childMain(int fd, int errFd, pid_t parent,
+                            const std::function<std::vector<char>()>& work) {
   // The child dies with its parent (a killed or interrupted geovm leaves no TetGen
   // running); if the parent is already gone, it stops at once.
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -56,6 +58,7 @@ bool writeAll(int fd, const void* p, size_t n) {
   for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, SIG_DFL);
   const int devnull = ::open("/dev/null", O_WRONLY);
   if (devnull >= 0) ::dup2(devnull, STDOUT_FILENO);
+  if (errFd >= 0) ::dup2(errFd, STDERR_FILENO);
   FrameHeader h{ChildOutcome::Ok, 0, 0};
   std::vector<char> bytes;
   try {
@@ -132,6 +135,25 @@ void unpackOutput(const std::vector<char>& b, tetgenio& out) {
   if (counts[4]) out.neighborlist = take<int>(b, pos, 4 * size_t(counts[2]));
 }
 
+// The last non-empty line of what the child wrote to the memory file errFd (at most 300
+// bytes of it), without its line end.
+std::string lastLine(int errFd) {
+  if (errFd < 0) return {};
+  const off_t end = ::lseek(errFd, 0, SEEK_END);
+  if (end <= 0) return {};
+  char buf[4096];
+  const off_t from = end > off_t(sizeof buf) ? end - off_t(sizeof buf) : 0;
+  const ssize_t n = ::pread(errFd, buf, size_t(end - from), from);
+  if (n <= 0) return {};
+  std::string text(buf, size_t(n));
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' '))
+    text.pop_back();
+  const size_t nl = text.find_last_of('\n');
+  if (nl != std::string::npos) text.erase(0, nl + 1);
+  if (text.size() > 300) text.resize(300);
+  return text;
+}
+
 }  // namespace
 
 ChildOutcome runInChild(const std::function<std::vector<char>()>& work) {
@@ -139,15 +161,19 @@ ChildOutcome runInChild(const std::function<std::vector<char>()>& work) {
   if (::pipe(fds) != 0)
     throw ScriptError(fmt::format("cannot create a pipe: {}", std::strerror(errno)));
   std::fflush(nullptr);  // nothing buffered may be written again by the child
+  // The child's stderr goes to a memory file the parent reads after it ends (no pipe to
+  // drain while it runs); without one (memfd_create refused) it stays the parent's.
+  const int errFd = ::memfd_create("geovm-tetgen-stderr", MFD_CLOEXEC);
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]), ::close(fds[1]);
+    if (errFd >= 0) ::close(errFd);
     throw ScriptError(fmt::format("cannot start a child process: {}", std::strerror(errno)));
   }
   if (pid == 0) {
     ::close(fds[0]);
-    childMain(fds[1], parent, work);
+    childMain(fds[1], errFd, parent, work);
   }
   ::close(fds[1]);
   std::vector<char> frame;
@@ -163,6 +189,8 @@ ChildOutcome runInChild(const std::function<std::vector<char>()>& work) {
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
   ChildOutcome o;
+  o.stderrTail = lastLine(errFd);
+  if (errFd >= 0) ::close(errFd);
   FrameHeader h{};
   const bool whole = frame.size() >= sizeof h && (std::memcpy(&h, frame.data(), sizeof h), true) &&
                      frame.size() == sizeof h + h.size;
@@ -192,10 +220,10 @@ void checkTetgenOutcome(const ChildOutcome& o, int volume) {
   switch (o.kind) {
     case ChildOutcome::Ok: return;
     case ChildOutcome::Crashed:
-      throw ScriptError(
-          fmt::format("3D meshing of volume {} failed: TetGen crashed ({}; does its boundary mesh "
-                      "intersect itself?)",
-                      volume, o.message));
+      throw ScriptError(fmt::format(
+          "3D meshing of volume {} failed: TetGen crashed ({}{}; does its boundary mesh "
+          "intersect itself?)",
+          volume, o.message, o.stderrTail.empty() ? "" : ": " + o.stderrTail));
     case ChildOutcome::Threw:
       throw ScriptError(fmt::format("3D meshing of volume {} failed: {}", volume, o.message));
     case ChildOutcome::ThrewInt: {

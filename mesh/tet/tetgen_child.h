@@ -18,12 +18,14 @@ struct ChildOutcome {
   int code = 0;            // ThrewInt: the int thrown; Crashed: the signal, or the exit status
   bool signaled = false;   // Crashed: killed by signal `code` (else it exited with `code`)
   std::string message;     // Threw: what(); Crashed: a description
+  std::string stderrTail;  // the last line the child wrote to stderr (an assertion's text)
   std::vector<char> data;  // Ok: the bytes work returned
 };
 
 // Runs `work` in a forked child; its result bytes come back in the outcome. The child
 // never writes to the parent's stdout (its stdout goes to /dev/null, stdio buffers are
-// flushed before the fork) and leaves by _exit, so no parent buffer is written twice.
+// flushed before the fork) and leaves by _exit, so no parent buffer is written twice;
+// what it writes to stderr (TetGen's assertion text) is kept, not printed bare.
 ChildOutcome runInChild(const std::function<std::vector<char>()>& work);
 
 // Throws ScriptError("3D meshing of volume N failed: ...") unless the outcome is Ok.

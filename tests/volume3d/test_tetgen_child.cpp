@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -56,6 +57,20 @@ TEST(TetgenChild, AbortBecomesScriptError) {
   EXPECT_EQ(o.kind, ChildOutcome::Crashed);
   EXPECT_EQ(o.code, SIGABRT);
   EXPECT_NE(errorOf(o, 2).find("TetGen crashed"), std::string::npos);
+}
+
+// An assertion's text written to stderr before the abort is kept in the error message,
+// not printed bare on geovm's stderr (lines without a log prefix break wrappers).
+TEST(TetgenChild, AssertionTextJoinsTheError) {
+  const ChildOutcome o = mesh::runInChild([]() -> std::vector<char> {
+    std::fputs("some warning\ntetgen.cxx:42: void f(): Assertion `n > 0' failed.\n", stderr);
+    std::abort();
+  });
+  EXPECT_EQ(o.kind, ChildOutcome::Crashed);
+  EXPECT_EQ(o.stderrTail, "tetgen.cxx:42: void f(): Assertion `n > 0' failed.");
+  EXPECT_EQ(errorOf(o, 2),
+            "3D meshing of volume 2 failed: TetGen crashed (signal 6, Aborted: tetgen.cxx:42: void "
+            "f(): Assertion `n > 0' failed.; does its boundary mesh intersect itself?)");
 }
 
 TEST(TetgenChild, IntThrownIsTetgenError) {
