@@ -258,6 +258,12 @@ void LayerBuilder::grow(const BoundaryLayerSpec& bl, int v, V2 dir) {
   // Gmsh 4.8 starts every column at Size (SizesList does not change them).
   const double h = bl.size;
   const V2 base = p(v);
+  // More layers than this is a mistake in the field's numbers, not a boundary layer (the
+  // overlap filter below is quadratic in the elements): Gmsh 4.8.4 runs on for ever.
+  constexpr int kMaxLayers = 10000;
+  if (bl.betaLaw && bl.nbLayers > kMaxLayers)
+    throw ScriptError(fmt::format("BoundaryLayer field {}: NbLayers = {} (at most {})", bl.tag,
+                                  bl.nbLayers, kMaxLayers));
   if (bl.betaLaw) {
     const double zlog = std::log((1 + bl.beta) / (bl.beta - 1));
     std::vector<double> t(std::max(0, bl.nbLayers));
@@ -272,7 +278,12 @@ void LayerBuilder::grow(const BoundaryLayerSpec& bl, int v, V2 dir) {
     for (int i = 0; i < bl.nbLayers; ++i)
       col.nodes.push_back(addNode(base + dir * (h * t[i] / t[0])));
   } else if (h > 0) {
-    for (double L = h; L <= bl.thickness && col.nodes.size() < 100000;) {
+    for (double L = h; L <= bl.thickness;) {
+      if (col.nodes.size() == size_t(kMaxLayers))
+        throw ScriptError(fmt::format(
+            "BoundaryLayer field {}: Thickness {:g} from Size {:g} with Ratio {:g} needs more "
+            "than {} layers",
+            bl.tag, bl.thickness, h, bl.ratio, kMaxLayers));
       col.nodes.push_back(addNode(base + dir * L));
       L += h * std::pow(bl.ratio, double(col.nodes.size()));
     }
