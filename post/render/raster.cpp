@@ -89,8 +89,10 @@ class ZBuffer {
     }
   }
 
-  // The segment ab (pixels and depth) by steps of one pixel along its longer side.
-  // `dotted`: one pixel of four, as OpenGL's stipple 0x1111.
+  // The segment ab (pixels and depth) by steps of one pixel along its longer side, a
+  // width x width square at each step; a wide line steps by half its width (the squares
+  // still overlap), so its cost grows as the width, not its square. `dotted`: one pixel
+  // of four, as OpenGL's stipple 0x1111.
   void line(const float* a, const float* b, uint32_t ca, uint32_t cb, int width, float bias,
             bool dotted = false) {
     float dx = b[0] - a[0], dy = b[1] - a[1];
@@ -99,10 +101,36 @@ class ZBuffer {
     if (std::max(a[0], b[0]) < -width || std::min(a[0], b[0]) > w_ + width ||
         std::max(a[1], b[1]) < -width || std::min(a[1], b[1]) > h_ + width)
       return;
+    // Clip to the picture (with a margin of the width), so that a segment running far
+    // outside it costs its visible length only (Liang-Barsky on the parameter t).
+    float t0 = 0, t1 = 1;
+    const float lo[2] = {float(-width), float(-width)},
+                hi[2] = {float(w_ + width), float(h_ + width)};
+    const float d[2] = {dx, dy};
+    for (int c = 0; c < 2; ++c) {
+      if (d[c] == 0) continue;
+      float ta = (lo[c] - a[c]) / d[c], tb = (hi[c] - a[c]) / d[c];
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta), t1 = std::min(t1, tb);
+    }
+    if (t0 > t1) return;
+    float pa[3] = {a[0], a[1], a[2]}, pb[3] = {b[0], b[1], b[2]};
+    if (t0 > 0 || t1 < 1) {
+      for (int c = 0; c < 3; ++c) {
+        const float e = b[c] - a[c];
+        pa[c] = a[c] + t0 * e, pb[c] = a[c] + t1 * e;
+      }
+      if (ca != cb) {
+        const uint32_t qa = mix(ca, cb, cb, 1 - t0, t0, 0), qb = mix(ca, cb, cb, 1 - t1, t1, 0);
+        ca = qa, cb = qb;
+      }
+      a = pa, b = pb, dx = b[0] - a[0], dy = b[1] - a[1];
+    }
     int n = int(std::ceil(std::max(std::fabs(dx), std::fabs(dy))));
     n = std::max(n, 1);
     const bool flat = ca == cb;
-    for (int k = 0; k <= n; ++k) {
+    const int stride = dotted ? 1 : std::max(1, width / 2);
+    for (int k = 0; k <= n; k = k < n && k + stride > n ? n : k + stride) {
       if (dotted && k % 4) continue;
       float t = float(k) / float(n);
       int x = int(std::floor(a[0] + t * dx)), y = int(std::floor(a[1] + t * dy));
@@ -273,8 +301,7 @@ Image rasterize(const Scene& scene, const Camera& cam, const RenderSettings& s) 
   for (const Seg& g : scene.segs) {
     float a[3], b[3];
     cam.project(g.p[0], a), cam.project(g.p[1], b);
-    zb.line(a, b, argb(g.c[0]), argb(g.c[1]), pixelWidth(g.width), 2 * bias,
-            g.dotted);
+    zb.line(a, b, argb(g.c[0]), argb(g.c[1]), pixelWidth(g.width), 2 * bias, g.dotted);
   }
   for (const Dot& d : scene.dots) {
     float a[3];
