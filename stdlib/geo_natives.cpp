@@ -250,11 +250,14 @@ bool extrudeLayers(const ItemBlock& block, geo::ExtrudeLayers& l) {
   bool any = false;
   for (const Item& it : block) {
     if (it.kind == "Layers") {
-      any = l.enabled = true;
       std::vector<double> n, h;
       if (it.list.size() == 1) {
         n = it.list.nums("Layers");
         if (n.size() != 1) throw ScriptError("Layers needs {n} or {{n1, n2, ...}, {h1, h2, ...}}");
+        // Gmsh takes |n| and, as C does, its integer part; Layers{0} (or {0.5}) leaves
+        // the extrusion unstructured ("to easily disable layers", says its grammar).
+        n[0] = std::fabs(n[0]);
+        if (n[0] < 1) continue;
         h = {1.};
       } else if (it.list.size() == 2) {
         n = vm::flattenNumbers(it.list.values.subspan(0, 1), "Layers");
@@ -271,8 +274,11 @@ bool extrudeLayers(const ItemBlock& block, geo::ExtrudeLayers& l) {
           throw ScriptError(fmt::format("Layers: {} elements in one layer (at most {:g})",
                                         std::isnan(x) ? "NaN" : fmt::format("{:g}", x),
                                         kMaxLayerElements));
-        l.numElements.push_back(std::max(1, int(std::lround(x))));
+        // The integer part, as Gmsh's (int) cast; a count of zero or below is one element
+        // (Gmsh: one for n <= 0, none for 0 < n < 1, which no extrusion can mesh).
+        l.numElements.push_back(x > 0 ? std::max(1, int(x)) : 1);
       }
+      any = l.enabled = true;
       l.heights = h;
     } else if (it.kind == "Recombine") {
       any = l.recombine = true;

@@ -123,7 +123,8 @@ Value Ellipse(vm::VM& vm, Args a) {
   BUILTIN_UNLESS_OCC("geo.Ellipse");
   int tag = tagOrNew(c, "Ellipse");
   std::vector<double> p = c.rhs.nums("Ellipse");
-  std::vector<int> t = asTags(p);
+  // Three or four numbers are point tags; more are coordinates and radii.
+  std::vector<int> t = p.size() <= 4 ? asTags(p) : std::vector<int>{};
   if (p.size() == 3) {
     tag = s.occ.addEllipseArc(tag, t[0], t[1], t[0], t[2], s.log);
   } else if (p.size() == 4) {
@@ -609,7 +610,10 @@ Value query(vm::VM& vm, Args a) {
   bool all = vm::toNumber(a[1], "query") != 0;
   if (p.starts_with("Physical ") || p.starts_with("Name of ")) return builtin("geo.query")(vm, a);
   if (a[2].isStr()) all = true;  // `Surface "..."`: every tag, as {:} (Gmsh 4.8.4)
-  std::vector<int> tags = asTags(a[3].toNumVector());
+  // The list is read as tags only by the queries that take tags (a bounding box's
+  // coordinates, such as -1e10, are not tags).
+  const bool inBox = p.ends_with(" In BoundingBox");
+  std::vector<int> tags = inBox || all ? std::vector<int>{} : asTags(a[3].toNumVector());
   int dim = p.find(' ') == std::string_view::npos ? dimOfWord(p) : -1;
   if (dim >= 0) {
     if (all) {
@@ -629,7 +633,7 @@ Value query(vm::VM& vm, Args a) {
   std::string_view op = p.substr(0, sp),
                    word = sp == std::string_view::npos ? "" : p.substr(sp + 1);
   int qdim = dimOfWord(word);
-  if (p.ends_with(" In BoundingBox")) {
+  if (inBox) {
     std::vector<double> b = a[3].toNumVector();
     int d = dimOfWord(p.substr(0, p.find(' ')));
     if (b.size() != 6 || d < 0) return builtin("geo.query")(vm, a);
