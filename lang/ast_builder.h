@@ -293,6 +293,7 @@ struct AstBuilder {
   Command* stringCommand(const Token& h, const Token& str, const Token& semi);
   Command* operandsCommand(const Token& h, ExprList* ops, const Token& semi);
   Command* operandsCommand(const Token& h, const Token& h2, Expr* tag, const Token& semi);
+  EntArgs* homologyGroups(const Token& h, ExprList* ops);
   Command* argsCommand(const Token& h, EntArgs* args, const Token& semi);
   Command* allCommand(const Token& h, const Token& open, const Token& close);  // Phrase {:}
   Command* tagArgsCommand(const Token& h, Expr* tag, const Token& close, EntArgs* args,

@@ -273,7 +273,23 @@ Command* AstBuilder::operandsCommand(const Token& h, ExprList* ops, const Token&
     c->loc = join(c->loc, g->loc);
     return cmdEnd(c, semi);
   }
+  if (EntArgs* groups = homologyGroups(h, ops)) return argsCommand(h, groups, semi);
   return cmdEnd(cmdOperands(command(phrase(h)), ops), semi);
+}
+
+// `Homology {{domain}, {subdomain}};`: in Gmsh's grammar the outer braces are syntax
+// (two lists, not one list of lists), as after `Homology (dims)`; nullptr otherwise.
+EntArgs* AstBuilder::homologyGroups(const Token& h, ExprList* ops) {
+  const std::string_view w = h.view();
+  if (ops->size != 1 || (w != "Homology" && w != "Cohomology" && w != "Betti")) return nullptr;
+  const auto* l = (*ops)[0]->as<ListLit>();
+  if (!l || l->items.size != 2) return nullptr;
+  for (Expr* e : l->items)
+    if (!e->as<ListLit>()) return nullptr;
+  EntArgs* e = a.make<EntArgs>();
+  e->list = l->items;
+  e->loc = l->loc;
+  return e;
 }
 
 Command* AstBuilder::operandsCommand(const Token& h, const Token& h2, Expr* tag,

@@ -1,6 +1,7 @@
 # mesh: the mesh data model and the drivers (this folder), with the meshers, size fields
 # and file formats in the subfolders (each has a README saying what it holds).
-set(mesh_subdirs io tri2d tet delaunay3d structured quad fields boundary_layer levelset partition)
+set(mesh_subdirs io tri2d tet delaunay3d structured quad fields boundary_layer levelset partition
+  homology)
 set(mesh_sub_srcs)
 foreach(sub ${mesh_subdirs})
   file(GLOB s CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/*.cpp)

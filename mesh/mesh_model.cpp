@@ -9,6 +9,7 @@
 #include "common/stopwatch.h"
 #include "mesh/boundary_layer/boundary_layer_extrude.h"
 #include "mesh/boundary_layer/boundary_layer_field.h"
+#include "mesh/homology/homology.h"
 #include "mesh/mesh_ops.h"
 
 namespace geovm::mesh {
@@ -60,7 +61,7 @@ struct Pipeline {
   void finish(int dim);
 };
 
-// What stops meshing before it starts: 3D boundary layers, homology computations.
+// What stops meshing before it starts: 3D boundary layers.
 void Pipeline::checkImplemented(int dim) const {
   // A BoundaryLayer field acts in 2D; layered extrusions of its surfaces are meshed as
   // usual, other volumes would need it in 3D.
@@ -70,10 +71,6 @@ void Pipeline::checkImplemented(int dim) const {
         throw ScriptError(fmt::format(
             "3D boundary layers (BoundaryLayer Field = {}, volume {}) are not implemented yet",
             s.boundaryLayerFields.front(), tag));
-  if (dim >= 1 && !model.attributes().homologyRequests().empty())
-    throw ScriptError(fmt::format(
-        "{} computation (requested by the script, done after meshing) is not implemented yet",
-        model.attributes().homologyRequests().front().type));
   if (dim >= 2) checkBoundaryLayerEnds();
 }
 
@@ -144,14 +141,15 @@ void Pipeline::meshVolumesStep() {
   log.infof("Done meshing 3D ({})", clock.note());
 }
 
-// After meshing up to `dim`: Mesh.SubdivisionAlgorithm (dim >= 2), Mesh.ElementOrder and
-// Mesh.Renumber (nodes and elements numbered continuously, what is saved first), as Gmsh
-// runs them.
+// After meshing up to `dim`: Mesh.SubdivisionAlgorithm (dim >= 2), Mesh.ElementOrder,
+// Mesh.Renumber (nodes and elements numbered continuously, what is saved first) and the
+// homology requests (their chains become physical groups), as Gmsh runs them.
 void Pipeline::finish(int dim) {
   if (dim >= 2 && s.subdivisionAlgorithm != 0)
     subdivideMesh(&model, mesh, s.subdivisionAlgorithm, s.order.linear, log);
   if (dim >= 1 && s.order.order > 1) setOrder(&model, mesh, s.order, log);
   if (s.renumber) renumberMesh(mesh, s.saveAll, s.firstNodeTag, s.firstElementTag);
+  if (dim >= 1) homology::computeHomology(mesh, model.attributes().homologyRequests(), log);
 }
 
 }  // namespace

@@ -300,7 +300,8 @@ Value Print(vm::VM& vm, Args a) {
 }
 
 // Homology / Cohomology / Betti [(dims)] [{{domain}, {subdomain}}]: recorded on the
-// model; Gmsh computes them after meshing (meshing stops: not implemented yet).
+// model; computed after meshing (mesh/homology). `Homology {1, 2};` names the domain
+// alone (split false).
 Value HomologyCmd(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);

@@ -237,8 +237,10 @@ TEST(GeoCommands, RecordsHomologyRequests) {
   EXPECT_EQ(r[0].subdomain, (std::vector<int>{8}));
   EXPECT_TRUE(r[0].split);
   EXPECT_EQ(r[1].type, "Cohomology");
-  EXPECT_EQ(r[1].domain, (std::vector<int>{7, 8}));  // braces flattened by the language
-  EXPECT_FALSE(r[1].split);
+  // the outer braces are syntax, as in Gmsh's grammar: two lists
+  EXPECT_EQ(r[1].domain, (std::vector<int>{7}));
+  EXPECT_EQ(r[1].subdomain, (std::vector<int>{8}));
+  EXPECT_TRUE(r[1].split);
   EXPECT_EQ(r[2].type, "Betti");
   EXPECT_TRUE(r[2].domain.empty() && r[2].dims.empty());
   EXPECT_EQ(t.s.model.currentSurface(), 1);
