@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <unordered_map>
 
 #include "common/source_loc.h"
@@ -89,6 +90,7 @@ class Builder {
     cx_.vertOffset.push_back(std::uint32_t(cx_.verts.size()));
     cx_.subdomain.push_back(sub);
     cx_.orient3.push_back(1);
+    cx_.measure.push_back(measureOf(dim, v, n));
     bd_.emplace_back();
     std::vector<std::pair<int, int>> b;
     if (dim == 1) {
@@ -103,6 +105,27 @@ class Builder {
     }
     bd_[c] = std::move(b);
     return {c, 1};
+  }
+
+  // A vertex counts 1, an edge its length, a face its area (a quadrangle's as two
+  // triangles).
+  double measureOf(int dim, const Tag* v, int n) const {
+    if (dim == 0) return 1;
+    for (int i = 0; i < n; ++i)
+      if (!nodes_.has(v[i])) return 1;
+    const double* a = nodes_.xyz(v[0]);
+    const double* b = nodes_.xyz(v[1]);
+    if (dim == 1) return std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+    double m = 0;
+    for (int i = 1; i + 1 < n; ++i) {
+      const double* p = nodes_.xyz(v[i]);
+      const double* q = nodes_.xyz(v[i + 1]);
+      const double u[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]};
+      const double w[3] = {q[0] - a[0], q[1] - a[1], q[2] - a[2]};
+      m += 0.5 * std::hypot(u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+                            u[0] * w[1] - u[1] * w[0]);
+    }
+    return m;
   }
 
   // +1 when `v` lists cell c's vertices in an order of the same orientation.
@@ -152,6 +175,8 @@ class Builder {
     cx_.subdomain.push_back(sub);
     cx_.orient3.push_back(
         tripleProduct(x[frame[0]], x[frame[1]], x[frame[2]], x[frame[3]]) < 0 ? -1 : 1);
+    cx_.measure.push_back(
+        std::abs(tripleProduct(x[frame[0]], x[frame[1]], x[frame[2]], x[frame[3]])));
     bd_.emplace_back();
     std::vector<std::pair<int, int>> b;
     for (int i = 0; i < nf; ++i) {

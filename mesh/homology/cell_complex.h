@@ -22,6 +22,8 @@ struct CellComplex {
   std::vector<Tag> verts;
   std::vector<std::int8_t> subdomain;
   std::vector<std::int8_t> orient3;
+  // The cell's length, area or volume (1 for a vertex): what shorter chains minimise.
+  std::vector<double> measure;
   // Boundary of cell c: the faces bdCell[bdOffset[c] .. bdOffset[c + 1]] with
   // coefficients bdCoef (+1 or -1).
   std::vector<std::uint32_t> bdOffset{0};

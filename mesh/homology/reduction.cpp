@@ -1,6 +1,8 @@
 // Exact reduction of a chain complex to its (co)homology bases (see reduction.h).
 #include "mesh/homology/reduction.h"
 
+#include "mesh/homology/shorten.h"
+
 #include <algorithm>
 #include <cstdlib>
 #include <deque>
@@ -27,50 +29,6 @@ long long* find(Row& r, int cell) {
 void erase(Row& r, int cell) {
   auto it = std::find_if(r.begin(), r.end(), [cell](const Entry& e) { return e.first == cell; });
   if (it != r.end()) *it = r.back(), r.pop_back();
-}
-
-// The number of elements a chain becomes (the sum of its coefficients' magnitudes).
-long long weight(const std::vector<Entry>& c) {
-  long long w = 0;
-  for (const Entry& e : c) w += std::llabs(e.second);
-  return w;
-}
-
-// a + s b, both sorted by cell.
-std::vector<Entry> sum(const std::vector<Entry>& a, const std::vector<Entry>& b, long long s) {
-  std::vector<Entry> out;
-  std::size_t i = 0, j = 0;
-  while (i < a.size() || j < b.size()) {
-    if (j == b.size() || (i < a.size() && a[i].first < b[j].first)) {
-      out.push_back(a[i++]);
-    } else if (i == a.size() || b[j].first < a[i].first) {
-      out.push_back({b[j].first, s * b[j].second}), ++j;
-    } else {
-      const long long v = a[i].second + s * b[j].second;
-      if (v != 0) out.push_back({a[i].first, v});
-      ++i, ++j;
-    }
-  }
-  return out;
-}
-
-// Replaces a free generator g by g + b or g - b (b another free generator of its
-// dimension) while that makes it smaller: a unimodular change, so still a basis, of
-// shorter representatives (the last generators found often carry the others).
-void shortenBasis(std::vector<Generator>& gens) {
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (Generator& g : gens) {
-      if (g.torsion != 1) continue;
-      for (const Generator& b : gens) {
-        if (&b == &g || b.dim != g.dim || b.torsion != 1) continue;
-        for (long long s : {1LL, -1LL}) {
-          std::vector<Entry> c = sum(g.chain, b.chain, s);
-          if (weight(c) < weight(g.chain)) g.chain = std::move(c), changed = true;
-        }
-      }
-    }
-  }
 }
 
 // The working complex: down[c] is the boundary of c (the coboundary for cohomology),
@@ -132,7 +90,6 @@ class Reducer {
       g.chain = expand(g.chain.front().first);
       out.generators.push_back(std::move(g));
     }
-    shortenBasis(out.generators);
     return out;
   }
 
@@ -276,7 +233,11 @@ class Reducer {
 Bases computeBases(const CellComplex& cx, bool dual) {
   Reducer r(cx, dual);
   r.run();
-  return r.bases();
+  Bases b = r.bases();
+  shortenChains(cx, dual, b.generators);
+  shortenBasis(b.generators, cx.measure);
+  shortenChains(cx, dual, b.generators);
+  return b;
 }
 
 }  // namespace geovm::mesh::homology

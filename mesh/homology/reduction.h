@@ -5,7 +5,8 @@
 // chains of the original cells. When no coefficient is left, each remaining cell of
 // dimension k is one free generator of H_k (H^k for cohomology, on the transposed
 // complex); coefficients other than +-1 left at the end (torsion) go through an integer
-// Smith normal form of the small remaining complex.
+// Smith normal form of the small remaining complex. The generators are then shortened
+// (shorten.h).
 #pragma once
 #include <vector>
 
