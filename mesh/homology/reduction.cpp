@@ -151,7 +151,7 @@ class Reducer {
     std::vector<int> live;
     for (int c : aliveList()) live.push_back(c);
     long long bestCost = -1;
-    int ba = -1, bb = -1;
+    std::vector<std::pair<int, int>> best;  // every pair of the least cost, one scan
     long long minAbs = 0;
     int ma = -1, mb = -1;
     for (int b : live)
@@ -159,13 +159,17 @@ class Reducer {
         const long long m = std::llabs(e);
         if (m == 1) {
           const long long cost = (long long)(up_[a].size() - 1) * (long long)(down_[b].size() - 1);
-          if (bestCost < 0 || cost < bestCost) bestCost = cost, ba = a, bb = b;
+          if (bestCost < 0 || cost < bestCost) bestCost = cost, best.clear();
+          if (cost == bestCost) best.push_back({a, b});
         } else if (minAbs == 0 || m < minAbs) {
           minAbs = m, ma = a, mb = b;
         }
       }
-    if (ba >= 0) {
-      eliminate(ba, bb);
+    if (!best.empty()) {
+      for (const auto& [a, b] : best) {
+        const long long* e = alive_[a] && alive_[b] ? find(down_[b], a) : nullptr;
+        if (e && std::llabs(*e) == 1) eliminate(a, b);
+      }
       return true;
     }
     if (ma < 0) return false;
