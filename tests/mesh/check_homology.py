@@ -80,14 +80,25 @@ def perm_sign(seq):
     return s
 
 
-def oriented(cell):
-    """(sorted key, sign of the given order relative to the sorted one)."""
-    return tuple(sorted(cell)), perm_sign(cell)
+def oriented(cell, quad=False):
+    """(key, sign of the given order relative to the key's): a simplex's key is its
+    sorted vertices, a quadrangle's its cycle from the smallest vertex, turning towards
+    the smaller neighbour."""
+    if not quad:
+        return tuple(sorted(cell)), perm_sign(cell)
+    i = cell.index(min(cell))
+    c = cell[i:] + cell[:i]
+    if c[1] < c[3]:
+        return tuple(c), 1
+    return (c[0], c[3], c[2], c[1]), -1
 
 
-def boundary(cell, nodes):
-    """Signed faces of an oriented simplex (a tetrahedron oriented by space)."""
+def boundary(cell, nodes, quad=False):
+    """Signed faces of an oriented simplex (a tetrahedron oriented by space) or
+    quadrangle."""
     k = len(cell)
+    if quad:
+        return [(1, [cell[i], cell[(i + 1) % 4]]) for i in range(4)]
     if k == 4 and det3(*[nodes[v] for v in cell]) < 0:
         cell = [cell[1], cell[0], cell[2], cell[3]]
     out = []
@@ -96,8 +107,8 @@ def boundary(cell, nodes):
     return out
 
 
-def add(chain, cell, coef):
-    key, s = oriented(cell)
+def add(chain, cell, coef, quad=False):
+    key, s = oriented(cell, quad)
     chain[key] = chain.get(key, 0) + s * coef
     if chain[key] == 0:
         del chain[key]
@@ -108,6 +119,10 @@ def closure(elements):
     cells = set()
     for v in elements:
         todo = [tuple(sorted(v))]
+        if len(v) == 4 and v[0] < 0:  # a quadrangle (marked): its four edges
+            v = [-x for x in v]
+            cells.add(tuple(sorted(v)))
+            todo = [tuple(sorted((v[i], v[(i + 1) % 4]))) for i in range(4)]
         while todo:
             c = todo.pop()
             if c in cells:
@@ -155,7 +170,7 @@ def physical_cells(elems, groups):
     out = []
     for ty, ph, v in elems:
         if ph in groups and ty in CORNERS:
-            out.append(v[:CORNERS[ty]])
+            out.append([-x for x in v[:4]] if ty == 3 else v[:CORNERS[ty]])
     return out
 
 
@@ -180,8 +195,11 @@ def check_mesh(out, groups, pairings, text):
         dom = [int(x) for x in dom.split(',')] if dom != '0' else None
         sub = [int(x) for x in sub.split(',')] if sub else []
         chain = {}
+        quad = {}
         for v in by_tag[tag]:
-            add(chain, list(v), 1)
+            q = d == 2 and len(v) == 4
+            add(chain, list(v), 1, q)
+            quad[oriented(list(v), q)[0]] = q
         values[name] = chain
         subcells = closure(physical_cells(elems, sub)) if dom is not None else set()
         if dom is None:  # the whole model: its elements of the top dimension
@@ -194,7 +212,7 @@ def check_mesh(out, groups, pairings, text):
         if not co:
             bd = {}
             for key, c in chain.items() if d > 0 else []:
-                for s, f in boundary(list(key), nodes):
+                for s, f in boundary(list(key), nodes, quad[key]):
                     add(bd, f, s * c)
             bad = [f for f in bd if f not in subcells]
             if bad:
