@@ -1,4 +1,4 @@
-geovm_add_gtest(test_mesh SOURCES test_io.cpp test_ops.cpp test_mesher1d.cpp LIBS mesh)
+geovm_add_gtest(test_mesh SOURCES test_io.cpp test_ops.cpp test_mesher1d.cpp test_homology.cpp LIBS mesh)
 target_include_directories(test_mesh PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 # Homology and cohomology (mesh/homology) on small scripts: gmsh 4.8.4's ranks and
 # physical groups (recorded in each script), each chain a relative cycle or cocycle,
