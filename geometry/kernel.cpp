@@ -123,6 +123,16 @@ double Kernel::conicAngle(int curve) const {
   return std::abs(r.max - r.min);
 }
 
+SurfaceForm Kernel::surfaceForm(int surface) const {
+  return surfaceShape(surface)->planar() ? SurfaceForm::Plane : SurfaceForm::Other;
+}
+
+void Kernel::setPointPosition(int tag, const Vec3& x) {
+  (void)x;
+  throw ScriptError(
+      fmt::format("Point {} of the {} kernel cannot be moved by meshing", tag, kernelName()));
+}
+
 BoundingBox Kernel::modelBox() const {
   BoundingBox box;
   for (int t : entityTags(0)) box.add(pointPosition(t));

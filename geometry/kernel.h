@@ -78,6 +78,17 @@ class SurfaceShape {
 // circle or ellipse arc, anything else, or a degenerated curve (a pole: no shape, no mesh).
 enum class CurveForm { Line, Conic, Other, Degenerate };
 
+// What a surface is, for the 2D meshers' choices (as Gmsh's GFace::geomType):
+//   Plane     a piece of a plane, parametrised by a frame of its plane;
+//   Ruled     the built-in kernel's 4-sided filling, on the unit square with its four
+//             boundary curves on the sides v = 0, u = 1, v = 1, u = 0 in order;
+//   Triangle  its 3-sided filling, the same with the third side on the diagonal u = v;
+//   Extruded  the built-in kernel's extrusion of a curve, on the unit square as Ruled;
+//   OnSphere  a plane surface drawn in the (u, v) of a PolarSphere;
+//   Other     anything else.
+// Plane and OnSphere are the surfaces scripts make with `Plane Surface`.
+enum class SurfaceForm { Plane, Ruled, Triangle, Extruded, OnSphere, Other };
+
 // A point as meshing sees it: its tag, position and the mesh size it was defined with
 // (0 if none).
 struct MeshPoint {
@@ -133,8 +144,18 @@ class Kernel {
     return (void)dim, (void)tag, nullptr;
   }
   // Entity (dim, tag) was made by a boundary-layer extrusion: it is placed and meshed
-  // with the surfaces, along the normals of its source's mesh (none by default).
+  // with the surfaces, along the normals of its source's mesh (none by default). For a
+  // point (dim 0): the end of such an extrusion's lateral curve.
   virtual bool boundaryLayerEntity(int dim, int tag) const { return (void)dim, (void)tag, false; }
+
+  // ---- what meshing changes in the kernel (defaults for kernels without it) --------
+  // Brings the entities meshing reads up to date, as Gmsh synchronises its model before
+  // meshing (the built-in kernel: Model::synchronize). Nothing by default.
+  virtual void beforeMeshing() {}
+  // Moves point `tag` to x: meshing a boundary layer places its points there (Gmsh moves
+  // its built-in points so). By default a ScriptError: only the built-in kernel makes
+  // boundary layers.
+  virtual void setPointPosition(int tag, const Vec3& x);
 
   // ---- geometry -----------------------------------------------------------------
   virtual CurveForm curveForm(int curve) const = 0;
@@ -149,6 +170,8 @@ class Kernel {
   virtual ParamRange curveRange(int curve) const { return curveShape(curve)->range(); }
   virtual std::unique_ptr<CurveShape> curveShape(int signedCurve) const = 0;
   virtual std::unique_ptr<SurfaceShape> surfaceShape(int surface) const = 0;
+  // What the surface is (SurfaceForm); by default Plane for a planar shape, else Other.
+  virtual SurfaceForm surfaceForm(int surface) const;
   // Axis-aligned box enclosing the entity (a kernel may sample: Gmsh's built-in
   // kernel samples the curves of the entity's closure).
   virtual BoundingBox entityBox(int dim, int tag) const = 0;

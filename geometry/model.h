@@ -47,13 +47,13 @@
 //   Intersect Curve{..} Surface{s}       intersectCurvesWithSurface(curves, s)
 //   Split Curve{c} Point{..}             splitCurve(c, points, settings)
 //
-// The mesh module evaluates geometry through curveGeom(signed tag) and surfaceGeom(tag)
-// (geometry/geom.h) and reads the attributes in tables() (geometry/entity_tables.h),
-// which the model keeps in step when it copies, deletes or merges entities.
-//
 // The model is the built-in kernel: it implements the Kernel interface
-// (geometry/kernel.h) that a second kernel implements too; Boundary, PointsOf,
-// BoundingBox and entities in a box are the interface's kernel-independent operations.
+// (geometry/kernel.h) that a second kernel implements too, and the mesh module reads it
+// only through that interface (its shapes are the evaluators of geometry/geom.h, made
+// by curveGeom and surfaceGeom) and the attributes in tables()
+// (geometry/entity_tables.h), which the model keeps in step when it copies, deletes or
+// merges entities. Boundary, PointsOf, BoundingBox and entities in a box are the
+// interface's kernel-independent operations.
 #pragma once
 #include <array>
 #include <map>
@@ -126,6 +126,9 @@ class Model final : public Kernel {
   // A closed BSpline does not pass through its first control point.
   bool curvePassesThroughEnds(int curve) const override;
   BoundingBox modelBox() const override { return boundingBox(); }
+  // From surfaceGeom's kind: Plane, OnSphere, Ruled, Triangle or Extruded.
+  SurfaceForm surfaceForm(int surface) const override;
+  void beforeMeshing() override { synchronize(); }
 
   // ---- creation ----------------------------------------------------------------
   void addPoint(int tag, const Vec3& x, double lc = 0.);
@@ -223,7 +226,7 @@ class Model final : public Kernel {
   // ---- point sizes and positions -------------------------------------------------
   // Meshing a boundary layer moves its points to their extruded position, as Gmsh
   // moves its GEO points (the curves through them are not recomputed, as in Gmsh).
-  void setPointPosition(int tag, const Vec3& x);
+  void setPointPosition(int tag, const Vec3& x) override;
   // List setters return the tags they did not find (stdlib warns about them).
   std::vector<int> setMeshSize(const std::vector<int>& points, double lc);
 

@@ -160,9 +160,21 @@ const ExtrusionInfo* Model::extrusion(int dim, int tag) const {
 }
 
 bool Model::boundaryLayerEntity(int dim, int tag) const {
+  if (dim == 0) return point(tag).boundaryLayer;
   if (dim == 1) return curve(tag).boundaryLayer;
   if (dim == 2) return surface(tag).boundaryLayer;
   return false;
+}
+
+SurfaceForm Model::surfaceForm(int surface) const {
+  switch (surfaceGeom(surface).kind) {
+    case SurfaceGeom::Kind::Plane: return SurfaceForm::Plane;
+    case SurfaceGeom::Kind::Ruled: return SurfaceForm::Ruled;
+    case SurfaceGeom::Kind::Triangle: return SurfaceForm::Triangle;
+    case SurfaceGeom::Kind::Extruded: return SurfaceForm::Extruded;
+    case SurfaceGeom::Kind::OnSphere: return SurfaceForm::OnSphere;
+  }
+  return SurfaceForm::Other;
 }
 
 double Model::conicAngle(int c) const {

@@ -93,11 +93,11 @@ std::array<Tag, 4> faceKey(const Tag* v) {
 }
 
 // Second-order surface and volume elements of entity e (dim 2 or 3).
-void elevate(const geo::Model* model, MeshEntity& e, const OrderSettings& s, const NodePos& pos,
+void elevate(const geo::Kernel* k, MeshEntity& e, const OrderSettings& s, const NodePos& pos,
              EdgeNodes& mids, FaceNodes& faces, Tag& nextNode) {
   SurfaceNodeMaker make;
   if (e.dim == 2) {
-    make = surfaceNodeMaker(model, e, s.linear, pos, nextNode);
+    make = surfaceNodeMaker(k, e, s.linear, pos, nextNode);
   } else {
     make = [&e, &pos, &nextNode](std::span<const Tag> nodes) {  // inside a volume: straight
       geo::Vec3 p = geo::Vec3::Zero();
@@ -151,7 +151,8 @@ void elevate(const geo::Model* model, MeshEntity& e, const OrderSettings& s, con
 
 }  // namespace
 
-void setOrder(const geo::Model* model, Mesh& mesh, const OrderSettings& s, Log& log) {
+void setOrder(const geo::Kernel* k, const geo::MeshAttributes* attrs, Mesh& mesh,
+              const OrderSettings& s, Log& log) {
   if (s.order < 1 || s.order > 2)
     throw ScriptError(
         fmt::format("Mesh order {} is not implemented (orders 1 and 2 are)", s.order));
@@ -164,7 +165,7 @@ void setOrder(const geo::Model* model, Mesh& mesh, const OrderSettings& s, Log& 
   FaceNodes faces;
   for (MeshEntity& e : mesh.entities()) {
     if (e.dim != 1) continue;
-    std::vector<Tag> m = curveEdgeNodes(model, e, s.linear, pos, mids, nextNode);
+    std::vector<Tag> m = curveEdgeNodes(k, attrs, e, s.linear, pos, mids, nextNode);
     for (ElementBlock& b : e.blocks) {
       if (b.type != elementTypeId(Family::Line, 1)) continue;
       std::vector<Tag> nodes;
@@ -175,7 +176,7 @@ void setOrder(const geo::Model* model, Mesh& mesh, const OrderSettings& s, Log& 
     }
   }
   for (MeshEntity& e : mesh.entities())
-    if (e.dim >= 2) elevate(model, e, s, pos, mids, faces, nextNode);
+    if (e.dim >= 2) elevate(k, e, s, pos, mids, faces, nextNode);
   log.infof("Done meshing order {}: {} nodes", s.order, mesh.numNodes());
 }
 

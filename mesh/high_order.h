@@ -1,8 +1,9 @@
 // Element order and refinement of a finished mesh, with the new nodes snapped to the
-// geometry: a node on a curve edge at the curve's parameter midpoint (geo::CurveGeom),
-// a node inside a surface at the surface point nearest to the mean of its element's
-// nodes (geo::SurfaceGeom), or at the straight-sided position when `linear` is set
-// (Mesh.SecondOrderLinear) or the entity has no geometry (discrete, or no model).
+// geometry of a kernel (geo::Kernel, with the attributes of its entities): a node on a
+// curve edge at the curve's parameter midpoint (its CurveShape), a node inside a surface
+// at the surface point nearest to the mean of its element's nodes (its SurfaceShape), or
+// at the straight-sided position when `linear` is set (Mesh.SecondOrderLinear) or the
+// entity has no geometry (discrete, not the kernel's, or no kernel).
 //
 //   setOrder      Mesh.ElementOrder / -order N / `SetOrder N;`: 1 (back to first order:
 //                 the high-order nodes are removed) or 2: 3-node lines, 6-node triangles,
@@ -20,7 +21,8 @@
 #include <vector>
 
 #include "common/log.h"
-#include "geometry/model.h"
+#include "geometry/entity_tables.h"
+#include "geometry/kernel.h"
 #include "mesh/mesh_data.h"
 
 namespace geovm::mesh {
@@ -47,23 +49,24 @@ using SurfaceNodeMaker = std::function<Tag(std::span<const Tag> nodes)>;
 // Position of any node existing before the operation (by value: adding nodes moves arrays).
 using NodePos = std::function<geo::Vec3(Tag)>;
 
-// The (u, v) of the point of surface g nearest to p, by Gauss-Newton from uv0 (a
-// nearby node's parameters): cheap where g.project would search the whole patch. Plane
-// and sphere surfaces use their closed form.
-Eigen::Vector2d projectNear(const geo::SurfaceGeom& g, const geo::Vec3& p,
+// The (u, v) of the point of surface g (of form `form`) nearest to p, by Gauss-Newton
+// from uv0 (a nearby node's parameters): cheap where g.project would search the whole
+// patch. Plane and PolarSphere surfaces use their closed form.
+Eigen::Vector2d projectNear(const geo::SurfaceShape& g, geo::SurfaceForm form, const geo::Vec3& p,
                             const Eigen::Vector2d& uv0);
 
 // The positions of the mesh's nodes now (a snapshot).
 NodePos nodePositions(const Mesh& mesh);
 
-// A maker that adds nodes to surface e (of `model`, may be null), numbered from nextNode.
-SurfaceNodeMaker surfaceNodeMaker(const geo::Model* model, MeshEntity& e, bool linear, NodePos pos,
+// A maker that adds nodes to surface e (of kernel k, may be null), numbered from nextNode.
+SurfaceNodeMaker surfaceNodeMaker(const geo::Kernel* k, MeshEntity& e, bool linear, NodePos pos,
                                   Tag& nextNode);
 
-// Adds a node in the middle of each line of curve entity e (recorded in mids) and returns
-// them, one per line.
-std::vector<Tag> curveEdgeNodes(const geo::Model* model, MeshEntity& e, bool linear,
-                                const NodePos& pos, EdgeNodes& mids, Tag& nextNode);
+// Adds a node in the middle of each line of curve entity e (of kernel k, may be null;
+// `attrs`: its ReverseMesh, may be null) recorded in mids, and returns them, one per line.
+std::vector<Tag> curveEdgeNodes(const geo::Kernel* k, const geo::MeshAttributes* attrs,
+                                MeshEntity& e, bool linear, const NodePos& pos, EdgeNodes& mids,
+                                Tag& nextNode);
 
 // Splits the first-order triangles and quadrangles of surface entity e (see refineMesh);
 // edge nodes come from `mids` (made by `make` and recorded when missing), centre nodes
@@ -71,13 +74,15 @@ std::vector<Tag> curveEdgeNodes(const geo::Model* model, MeshEntity& e, bool lin
 void splitSurfaceElements(MeshEntity& e, EdgeNodes& mids, bool toQuads,
                           const SurfaceNodeMaker& make, Tag& nextElement);
 
-void refineMesh(const geo::Model* model, Mesh& mesh, bool toQuads, bool linear, Log& log);
+void refineMesh(const geo::Kernel* k, const geo::MeshAttributes* attrs, Mesh& mesh, bool toQuads,
+                bool linear, Log& log);
 
 struct OrderSettings {
   int order = 2;
   bool incomplete = false;  // Mesh.SecondOrderIncomplete
   bool linear = false;      // Mesh.SecondOrderLinear
 };
-void setOrder(const geo::Model* model, Mesh& mesh, const OrderSettings& s, Log& log);
+void setOrder(const geo::Kernel* k, const geo::MeshAttributes* attrs, Mesh& mesh,
+              const OrderSettings& s, Log& log);
 
 }  // namespace geovm::mesh

@@ -14,23 +14,25 @@
 namespace geovm::mesh {
 namespace {
 
-// One meshing run: the model, the mesh and the settings, and the size fields compiled
-// against them at each step.
+// One meshing run: the kernel and its attributes, the mesh and the settings, and the
+// size fields compiled against them at each step.
 struct Pipeline {
-  geo::Model& model;
+  geo::Kernel& kernel;
+  const geo::MeshAttributes& attrs;
   Mesh& mesh;
   const MeshModelSettings& s;
   Log& log;
 
   bool hasField(int tag) const { return s.fields && s.fields->count(tag); }
 
-  // The background field compiled against the model and the mesh as they are now
+  // The background field compiled against the kernel and the mesh as they are now
   // (nullptr when there is none; a warning when its tag names no field, as Gmsh ignores
   // it then). `warn`: false when compiled a second time in one run (for 2D, after 1D).
   std::shared_ptr<const FieldSet> backgroundFieldSet(bool warn) const {
     if (s.backgroundField <= 0 || !s.fields) return nullptr;
-    FieldContext ctx{model, mesh, geo::modelSize(model), log, s.curves.sizeFactor, warn, s.views};
-    ctx.kernel = s.otherKernel;
+    FieldContext ctx{kernel, attrs,  mesh, geo::modelSize(kernel), log, s.curves.sizeFactor,
+                     warn,   s.views};
+    ctx.otherKernel = s.otherKernel;
     std::vector<int> roots{s.backgroundField};
     auto set = std::make_shared<FieldSet>(FieldSet::compile(*s.fields, ctx, &roots));
     if (!set->has(s.backgroundField)) return nullptr;
@@ -46,7 +48,7 @@ struct Pipeline {
     auto set = backgroundFieldSet(false);  // compiled for 1D already
     if (!set && extendFromBoundary) return {};
     const int bg = s.backgroundField;
-    const double lc = geo::modelSize(model);
+    const double lc = geo::modelSize(kernel);
     return [set, bg, lc, dim](int tag, double x, double y, double z) {
       return set ? std::min(lc, set->value(bg, x, y, z, FieldEntity{dim, tag})) : lc;
     };
@@ -65,15 +67,15 @@ void Pipeline::checkImplemented(int dim) const {
   // A BoundaryLayer field acts in 2D; layered extrusions of its surfaces are meshed as
   // usual, other volumes would need it in 3D.
   if (dim >= 3 && !s.boundaryLayerFields.empty())
-    for (const auto& [tag, v] : model.volumes())
-      if (!v.extrude || !v.extrude->layers.enabled)
+    for (int tag : kernel.entityTags(3))
+      if (const geo::ExtrusionInfo* x = kernel.extrusion(3, tag); !x || !x->layers.enabled)
         throw ScriptError(fmt::format(
             "3D boundary layers (BoundaryLayer Field = {}, volume {}) are not implemented yet",
             s.boundaryLayerFields.front(), tag));
-  if (dim >= 1 && !model.attributes().homologyRequests().empty())
+  if (dim >= 1 && !attrs.homologyRequests().empty())
     throw ScriptError(fmt::format(
         "{} computation (requested by the script, done after meshing) is not implemented yet",
-        model.attributes().homologyRequests().front().type));
+        attrs.homologyRequests().front().type));
   if (dim >= 2) checkBoundaryLayerEnds();
 }
 
@@ -84,9 +86,10 @@ void Pipeline::checkBoundaryLayerEnds() const {
   for (int t : s.boundaryLayerFields) {
     if (!hasField(t)) continue;
     const BoundaryLayerSpec bl = readBoundaryLayer(*s.fields, t, 5);
-    for (const auto& [tag, c] : model.curves()) {
+    for (int tag : kernel.entityTags(1)) {
       if (bl.isCurve(tag)) continue;
-      for (int p : {c.beg, c.end})
+      const auto [beg, end] = kernel.curveEndPoints(tag);
+      for (int p : {beg, end})
         if (std::find(bl.points.begin(), bl.points.end(), p) != bl.points.end())
           throw ScriptError(fmt::format(
               "Curve {}: the boundary layer heights on curves at the layer's end points "
@@ -108,8 +111,8 @@ void Pipeline::meshCurvesStep() {
       return set->value(bg, x, y, z, FieldEntity{1, curve});
     };
   }
-  meshCurves(model, model.attributes(), mesh, cs, log);
-  if (s.otherKernel) meshKernelCurves(*s.otherKernel, model.attributes(), mesh, cs, log);
+  meshCurves(kernel, attrs, mesh, cs, log);
+  if (s.otherKernel) meshKernelCurves(*s.otherKernel, attrs, mesh, cs, log);
   log.infof("Done meshing 1D ({})", clock.note());
 }
 
@@ -124,11 +127,12 @@ void Pipeline::meshSurfacesStep() {
   log.info("Meshing 2D...");
   const Stopwatch clock;
   if (s.otherKernel)
-    meshKernelSurfaces(*s.otherKernel, model.attributes(), mesh, ss, log);
+    meshKernelSurfaces(*s.otherKernel, attrs, mesh, ss, log);
   else
-    meshSurfaces(model, mesh, ss, log);
+    meshSurfaces(kernel, attrs, mesh, ss, log);
   // Boundary layers: as Gmsh, their points stay where meshing placed them.
-  for (const auto& [tag, x] : movedBoundaryLayerPoints(model, mesh)) model.setPointPosition(tag, x);
+  for (const auto& [tag, x] : movedBoundaryLayerPoints(kernel, mesh))
+    kernel.setPointPosition(tag, x);
   log.infof("Done meshing 2D ({})", clock.note());
 }
 
@@ -138,9 +142,9 @@ void Pipeline::meshVolumesStep() {
   VolumeMeshSettings vs = s.volumes;
   vs.field = entitySizeField(3, vs.extendFromBoundary);  // as in 2D
   if (s.otherKernel)
-    meshKernelVolumes(*s.otherKernel, model.attributes(), mesh, vs, log);
+    meshKernelVolumes(*s.otherKernel, attrs, mesh, vs, log);
   else
-    meshVolumes(model, model.attributes(), mesh, vs, log);
+    meshVolumes(kernel, attrs, mesh, vs, log);
   log.infof("Done meshing 3D ({})", clock.note());
 }
 
@@ -149,20 +153,20 @@ void Pipeline::meshVolumesStep() {
 // runs them.
 void Pipeline::finish(int dim) {
   if (dim >= 2 && s.subdivisionAlgorithm != 0)
-    subdivideMesh(&model, mesh, s.subdivisionAlgorithm, s.order.linear, log);
-  if (dim >= 1 && s.order.order > 1) setOrder(&model, mesh, s.order, log);
+    subdivideMesh(&kernel, &attrs, mesh, s.subdivisionAlgorithm, s.order.linear, log);
+  if (dim >= 1 && s.order.order > 1) setOrder(&kernel, &attrs, mesh, s.order, log);
   if (s.renumber) renumberMesh(mesh, s.saveAll, s.firstNodeTag, s.firstElementTag);
 }
 
 }  // namespace
 
-void meshModel(geo::Model& model, Mesh& mesh, const MeshModelSettings& settings, int dim,
-               int& meshedDim, Log& log) {
-  Pipeline p{model, mesh, settings, log};
+void meshModel(geo::Kernel& k, const geo::EntityTables& tables, Mesh& mesh,
+               const MeshModelSettings& settings, int dim, int& meshedDim, Log& log) {
+  Pipeline p{k, tables.mesh, mesh, settings, log};
   p.checkImplemented(dim);
-  model.synchronize();  // as Gmsh before meshing
-  syncEntities(model, model.tables(), mesh);
-  if (settings.otherKernel) syncKernelEntities(*settings.otherKernel, model.tables(), mesh);
+  k.beforeMeshing();  // as Gmsh synchronises its model before meshing
+  syncEntities(k, tables, mesh);
+  if (settings.otherKernel) syncKernelEntities(*settings.otherKernel, tables, mesh);
   meshedDim = 0;
   if (dim >= 1) p.meshCurvesStep(), meshedDim = 1;
   if (dim >= 2) p.meshSurfacesStep(), meshedDim = 2;
@@ -170,13 +174,14 @@ void meshModel(geo::Model& model, Mesh& mesh, const MeshModelSettings& settings,
   p.finish(dim);
 }
 
-void subdivideMesh(const geo::Model* model, Mesh& mesh, int algorithm, bool linear, Log& log) {
+void subdivideMesh(const geo::Kernel* k, const geo::MeshAttributes* attrs, Mesh& mesh,
+                   int algorithm, bool linear, Log& log) {
   if (algorithm == 2 || algorithm == 3)
     throw ScriptError(
         fmt::format("Mesh.SubdivisionAlgorithm = {} ({}) is not implemented (0 and 1 are)",
                     algorithm, algorithm == 2 ? "all hexahedra" : "barycentric"));
   log.info("Refining mesh...");
-  refineMesh(model, mesh, algorithm == 1, linear, log);
+  refineMesh(k, attrs, mesh, algorithm == 1, linear, log);
 }
 
 }  // namespace geovm::mesh

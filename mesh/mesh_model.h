@@ -8,7 +8,8 @@
 #include <vector>
 
 #include "common/log.h"
-#include "geometry/model.h"
+#include "geometry/entity_tables.h"
+#include "geometry/kernel.h"
 #include "mesh/curve_mesher.h"
 #include "mesh/fields/field.h"
 #include "mesh/high_order.h"
@@ -42,15 +43,19 @@ struct MeshModelSettings {
   const geo::Kernel* otherKernel = nullptr;
 };
 
-// Meshes `model` up to `dim` (0 to 3) into `mesh`. `meshedDim` is set to each dimension
+// Meshes the entities of kernel k (the built-in one; `tables`: the attributes and
+// physical groups of both kernels' entities) up to `dim` (0 to 3) into `mesh`. The
+// kernel is brought up to date first (Kernel::beforeMeshing) and its boundary-layer
+// points are moved where 2D meshing placed them. `meshedDim` is set to each dimension
 // as it is reached, so after a failure it names the last one finished. Throws
 // ScriptError for what cannot be meshed.
-void meshModel(geo::Model& model, Mesh& mesh, const MeshModelSettings& settings, int dim,
-               int& meshedDim, Log& log);
+void meshModel(geo::Kernel& k, const geo::EntityTables& tables, Mesh& mesh,
+               const MeshModelSettings& settings, int dim, int& meshedDim, Log& log);
 
 // Mesh.SubdivisionAlgorithm on a finished mesh (`RefineMesh;`, and after meshing when it
 // is not 0): 1 splits into quadrangles (and hexahedra), 0 keeps the element kinds; 2
-// and 3 are not implemented.
-void subdivideMesh(const geo::Model* model, Mesh& mesh, int algorithm, bool linear, Log& log);
+// and 3 are not implemented. New nodes are snapped to kernel k's geometry (may be null).
+void subdivideMesh(const geo::Kernel* k, const geo::MeshAttributes* attrs, Mesh& mesh,
+                   int algorithm, bool linear, Log& log);
 
 }  // namespace geovm::mesh

@@ -11,10 +11,10 @@ std::string progressPrefix(size_t index, size_t count) {
   return count > 1 ? fmt::format("[{:3d}%] ", int(100 * index / count)) : std::string();
 }
 
-std::string surfaceProgress(const geo::Surface& s, const geo::SurfaceAttributes& a,
+std::string surfaceProgress(const geo::Kernel& k, int s, const geo::SurfaceAttributes& a,
                             const SurfaceMeshSettings& settings, size_t index, size_t count) {
   std::string what;
-  if (s.extrude && s.extrude->layers.enabled) {
+  if (layeredExtrusion(k, s)) {
     what = "Extruded";
   } else if (a.transfinite) {
     what = "Transfinite";
@@ -24,9 +24,11 @@ std::string surfaceProgress(const geo::Surface& s, const geo::SurfaceAttributes&
                        : algo == 1 ? "MeshAdapt"
                        : algo == 8 ? "Frontal-Delaunay for Quads"
                                    : "Frontal-Delaunay";
-    what = fmt::format("{}, {}", s.type == geo::SurfaceType::Plane ? "Plane" : "Surface", name);
+    const geo::SurfaceForm f = k.surfaceForm(s);
+    const bool plane = f == geo::SurfaceForm::Plane || f == geo::SurfaceForm::OnSphere;
+    what = fmt::format("{}, {}", plane ? "Plane" : "Surface", name);
   }
-  return progressPrefix(index, count) + fmt::format("Meshing surface {} ({})", s.tag, what);
+  return progressPrefix(index, count) + fmt::format("Meshing surface {} ({})", s, what);
 }
 
 std::string meshReport(const Mesh& mesh, int dim, double seconds) {

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <optional>
 
 #include "common/source_loc.h"
 #include "mesh/element_types.h"
@@ -21,19 +20,16 @@ constexpr int kLine = 1, kTriangle = 2, kQuadrangle = 3;
 
 // Boundary-layer entities have no geometry of their own (they sit on their source): as
 // Gmsh, their new nodes stay straight.
-bool hasCurve(const geo::Model* m, const MeshEntity& e) {
-  return m && !e.discrete && m->curves().count(e.tag) && !m->curve(e.tag).boundaryLayer;
-}
-bool hasSurface(const geo::Model* m, const MeshEntity& e) {
-  return m && !e.discrete && m->surfaces().count(e.tag) && !m->surface(e.tag).boundaryLayer;
+bool hasShape(const geo::Kernel* k, const MeshEntity& e) {
+  return k && !e.discrete && k->hasEntity(e.dim, e.tag) && !k->boundaryLayerEntity(e.dim, e.tag);
 }
 
 }  // namespace
 
-Eigen::Vector2d projectNear(const geo::SurfaceGeom& g, const geo::Vec3& p,
+Eigen::Vector2d projectNear(const geo::SurfaceShape& g, geo::SurfaceForm form, const geo::Vec3& p,
                             const Eigen::Vector2d& uv0) {
-  using K = geo::SurfaceGeom::Kind;
-  if (g.kind == K::Plane || g.kind == K::OnSphere) return g.project(p);
+  if (form == geo::SurfaceForm::Plane || form == geo::SurfaceForm::OnSphere) return g.project(p);
+  const geo::ParamRange ru = g.rangeU(), rv = g.rangeV();
   double u = uv0.x(), v = uv0.y();
   for (int it = 0; it < 20; ++it) {
     const geo::Vec3 r = p - g.point(u, v), a = g.du(u, v), b = g.dv(u, v);
@@ -41,7 +37,8 @@ Eigen::Vector2d projectNear(const geo::SurfaceGeom& g, const geo::Vec3& p,
     m << a.dot(a), a.dot(b), a.dot(b), b.dot(b);
     if (std::abs(m.determinant()) < 1e-300) break;
     const Eigen::Vector2d step = m.inverse() * Eigen::Vector2d(a.dot(r), b.dot(r));
-    const double nu = std::clamp(u + step[0], g.u0, g.u1), nv = std::clamp(v + step[1], g.v0, g.v1);
+    const double nu = std::clamp(u + step[0], ru.min, ru.max),
+                 nv = std::clamp(v + step[1], rv.min, rv.max);
     const bool done = std::abs(nu - u) + std::abs(nv - v) < 1e-14;
     u = nu, v = nv;
     if (done) break;
@@ -61,17 +58,17 @@ NodePos nodePositions(const Mesh& mesh) {
   };
 }
 
-SurfaceNodeMaker surfaceNodeMaker(const geo::Model* model, MeshEntity& e, bool linear, NodePos pos,
+SurfaceNodeMaker surfaceNodeMaker(const geo::Kernel* k, MeshEntity& e, bool linear, NodePos pos,
                                   Tag& nextNode) {
-  std::shared_ptr<geo::SurfaceGeom> g;
-  if (!linear && hasSurface(model, e))
-    g = std::make_shared<geo::SurfaceGeom>(model->surfaceGeom(e.tag));
+  std::shared_ptr<const geo::SurfaceShape> g;
+  geo::SurfaceForm form = geo::SurfaceForm::Other;
+  if (!linear && hasShape(k, e)) g = k->surfaceShape(e.tag), form = k->surfaceForm(e.tag);
   // Parameters of the surface's own nodes: the start of the projections.
   auto uvOf = std::make_shared<std::unordered_map<Tag, Eigen::Vector2d>>();
   if (g && e.hasParams)
     for (size_t i = 0; i < e.nodeTags.size() && 2 * i + 1 < e.params.size(); ++i)
       (*uvOf)[e.nodeTags[i]] = {e.params[2 * i], e.params[2 * i + 1]};
-  return [&e, g, uvOf, pos = std::move(pos), &nextNode](std::span<const Tag> nodes) {
+  return [&e, g, form, uvOf, pos = std::move(pos), &nextNode](std::span<const Tag> nodes) {
     geo::Vec3 p = geo::Vec3::Zero();
     for (Tag t : nodes) p += pos(t);
     p /= double(nodes.size());
@@ -80,7 +77,7 @@ SurfaceNodeMaker surfaceNodeMaker(const geo::Model* model, MeshEntity& e, bool l
       const Tag* known = nullptr;
       for (const Tag& t : nodes)
         if (uvOf->count(t)) known = &t;
-      Eigen::Vector2d q = known ? projectNear(*g, p, uvOf->at(*known)) : g->project(p);
+      Eigen::Vector2d q = known ? projectNear(*g, form, p, uvOf->at(*known)) : g->project(p);
       uv[0] = q.x(), uv[1] = q.y();
       p = g->point(uv[0], uv[1]);
     }
@@ -89,8 +86,9 @@ SurfaceNodeMaker surfaceNodeMaker(const geo::Model* model, MeshEntity& e, bool l
   };
 }
 
-std::vector<Tag> curveEdgeNodes(const geo::Model* model, MeshEntity& e, bool linear,
-                                const NodePos& pos, EdgeNodes& mids, Tag& nextNode) {
+std::vector<Tag> curveEdgeNodes(const geo::Kernel* k, const geo::MeshAttributes* attrs,
+                                MeshEntity& e, bool linear, const NodePos& pos, EdgeNodes& mids,
+                                Tag& nextNode) {
   std::vector<Tag> out;
   const ElementBlock* lines = nullptr;
   for (const ElementBlock& b : e.blocks)
@@ -101,18 +99,19 @@ std::vector<Tag> curveEdgeNodes(const geo::Model* model, MeshEntity& e, bool lin
   if (e.hasParams)
     for (size_t i = 0; i < e.nodeTags.size() && i < e.params.size(); ++i)
       param[e.nodeTags[i]] = e.params[i];
-  std::optional<geo::CurveGeom> g;
+  std::unique_ptr<geo::CurveShape> g;
+  geo::ParamRange range;
   bool reversed = false;
-  if (!linear && hasCurve(model, e)) {
-    g = model->curveGeom(e.tag);
-    reversed = model->attributes().curve(e.tag).reverseMesh;
+  if (!linear && hasShape(k, e)) {
+    g = k->curveShape(e.tag), range = g->range();
+    reversed = attrs && attrs->curve(e.tag).reverseMesh;
   }
   const size_t n = L.size();
   auto paramOf = [&](Tag t, size_t i, int end) {
     auto it = param.find(t);
     if (it != param.end()) return it->second;
-    if (i == 0 && end == 0) return reversed ? g->umax() : g->umin();
-    if (i + 1 == n && end == 1) return reversed ? g->umin() : g->umax();
+    if (i == 0 && end == 0) return reversed ? range.max : range.min;
+    if (i + 1 == n && end == 1) return reversed ? range.min : range.max;
     return g->project(pos(t));
   };
   for (size_t i = 0; i < n; ++i) {
@@ -179,7 +178,8 @@ void splitSurfaceElements(MeshEntity& e, EdgeNodes& mids, bool toQuads,
   }
 }
 
-void refineMesh(const geo::Model* model, Mesh& mesh, bool toQuads, bool linear, Log& log) {
+void refineMesh(const geo::Kernel* k, const geo::MeshAttributes* attrs, Mesh& mesh, bool toQuads,
+                bool linear, Log& log) {
   for (const MeshEntity& e : mesh.entities())
     for (const ElementBlock& b : e.blocks) {
       const ElementType& t = elementType(b.type);
@@ -194,7 +194,7 @@ void refineMesh(const geo::Model* model, Mesh& mesh, bool toQuads, bool linear, 
   EdgeNodes mids;
   for (MeshEntity& e : mesh.entities()) {
     if (e.dim != 1) continue;
-    std::vector<Tag> m = curveEdgeNodes(model, e, linear, pos, mids, nextNode);
+    std::vector<Tag> m = curveEdgeNodes(k, attrs, e, linear, pos, mids, nextNode);
     for (ElementBlock& b : e.blocks) {
       if (b.type != kLine) continue;
       ElementBlock nb{kLine, {}, {}};
@@ -208,7 +208,7 @@ void refineMesh(const geo::Model* model, Mesh& mesh, bool toQuads, bool linear, 
   }
   for (MeshEntity& e : mesh.entities())
     if (e.dim == 2)
-      splitSurfaceElements(e, mids, toQuads, surfaceNodeMaker(model, e, linear, pos, nextNode),
+      splitSurfaceElements(e, mids, toQuads, surfaceNodeMaker(k, e, linear, pos, nextNode),
                            nextElement);
   renumberElements(mesh);
   log.infof("Done refining mesh: {} nodes, {} elements", mesh.numNodes(), mesh.numElements());

@@ -41,7 +41,19 @@ std::vector<Tag> curveChain(const geo::Kernel& k, const Mesh& mesh, int signedCu
   return chain;
 }
 
-size_t meshUnstructuredSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
+std::vector<int> surfaceCurves(const geo::Kernel& k, int surface) {
+  std::vector<int> out;
+  for (const std::vector<int>& wire : k.surfaceWires(surface))
+    out.insert(out.end(), wire.begin(), wire.end());
+  return out;
+}
+
+const geo::ExtrusionInfo* layeredExtrusion(const geo::Kernel& k, int surface) {
+  const geo::ExtrusionInfo* x = k.extrusion(2, surface);
+  return x && x->layers.enabled ? x : nullptr;
+}
+
+size_t meshUnstructuredSurface(SurfaceMeshContext& ctx, int s) {
   return meshParametricSurface(ctx, s);
 }
 
@@ -49,15 +61,15 @@ namespace {
 
 // Warns once per run about each algorithm value some surface asks for that is not
 // implemented (those surfaces are meshed with Frontal-Delaunay).
-void warnAlgorithmFallbacks(const geo::Model& model, const SurfaceMeshSettings& settings,
-                            Log& log) {
+void warnAlgorithmFallbacks(const geo::Kernel& k, const geo::MeshAttributes& attrs,
+                            const SurfaceMeshSettings& settings, Log& log) {
   std::set<std::string> warned;
-  for (const auto& [tag, s] : model.surfaces()) {
-    const geo::SurfaceAttributes& a = model.attributes().surface(tag);
-    if ((s.extrude && s.extrude->layers.enabled) || a.transfinite) continue;
+  for (int tag : k.entityTags(2)) {
+    const geo::SurfaceAttributes& a = attrs.surface(tag);
+    if (layeredExtrusion(k, tag) || a.transfinite) continue;
     const int requested = requestedAlgorithm(a, settings);
     if (requested == 5 || requested == 6 || requested == 3) continue;  // (most surfaces)
-    const bool plane = model.surfaceGeom(tag).kind == geo::SurfaceGeom::Kind::Plane;
+    const bool plane = k.surfaceForm(tag) == geo::SurfaceForm::Plane;
     const AlgorithmChoice c = surfaceAlgorithm(requested, plane);
     if (!c.fallback.empty() && warned.insert(c.fallback).second)
       log.warningf(
@@ -68,11 +80,12 @@ void warnAlgorithmFallbacks(const geo::Model& model, const SurfaceMeshSettings& 
 
 }  // namespace
 
-void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings& settings,
-                  Log& log) {
+void meshSurfaces(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
+                  const SurfaceMeshSettings& settings, Log& log) {
   Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
-  for (const auto& [tag, s] : model.surfaces()) mesh.entity(2, tag);  // no insertion below
-  warnAlgorithmFallbacks(model, settings, log);
+  const std::vector<int> surfaces = k.entityTags(2);
+  for (int tag : surfaces) mesh.entity(2, tag);  // no insertion below
+  warnAlgorithmFallbacks(k, attrs, settings, log);
   const auto start = std::chrono::steady_clock::now();
   size_t index = 0;
   std::set<int> meshed;
@@ -80,47 +93,49 @@ void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings
   // them until none is pending: the top of a layered extrusion waits for its source.
   auto meshSet = [&](const std::set<int>* only, const BoundaryLayerNormals* normals) {
     const NodeIndex boundary(mesh);  // points' and curves' nodes do not move while meshing
-    SurfaceMeshContext ctx{model, mesh, boundary, settings, log, nextNode, nextElement};
+    SurfaceMeshContext ctx{k, attrs, mesh, boundary, settings, log, nextNode, nextElement};
     ctx.normals = normals;
-    for (bool progress = true; progress && meshed.size() < model.surfaces().size();) {
+    for (bool progress = true; progress && meshed.size() < surfaces.size();) {
       progress = false;
-      for (const auto& [tag, s] : model.surfaces()) {
+      for (int tag : surfaces) {
         if (meshed.count(tag) || (only && !only->count(tag))) continue;
-        const bool layered = s.extrude && s.extrude->layers.enabled;
-        if (layered && !extrudedSurfaceReady(s, meshed)) continue;
-        ctx.progress = progressPrefix(index, model.surfaces().size());
-        const geo::SurfaceAttributes& a = model.attributes().surface(tag);
-        log.info(surfaceProgress(s, a, settings, index++, model.surfaces().size()));
+        const bool layered = layeredExtrusion(k, tag) != nullptr;
+        if (layered && !extrudedSurfaceReady(k, tag, meshed)) continue;
+        ctx.progress = progressPrefix(index, surfaces.size());
+        const geo::SurfaceAttributes& a = attrs.surface(tag);
+        log.info(surfaceProgress(k, tag, a, settings, index++, surfaces.size()));
         const bool recombine = a.recombine || settings.recombineAll;
         if (layered) {
-          meshExtrudedSurface(ctx, s);
+          meshExtrudedSurface(ctx, tag);
         } else if (a.transfinite) {
-          meshTransfiniteSurface(ctx, s);
+          meshTransfiniteSurface(ctx, tag);
         } else if (recombine && settings.recombinationAlgorithm >= 2) {
-          meshFullQuadSurface(ctx, s);
+          meshFullQuadSurface(ctx, tag);
         } else {
-          meshUnstructuredSurface(ctx, s);
-          if (recombine) recombineSurface(ctx, s);
+          meshUnstructuredSurface(ctx, tag);
+          if (recombine) recombineSurface(ctx, tag);
         }
         meshed.insert(tag);
         progress = true;
       }
     }
   };
-  if (hasBoundaryLayers(model))
+  if (hasBoundaryLayers(k))
     meshSurfacesWithBoundaryLayers(
-        model, mesh,
+        k, mesh,
         [&](const std::set<int>& only, const BoundaryLayerNormals* n) { meshSet(&only, n); },
         nextNode, nextElement, log);
   else
     meshSet(nullptr, nullptr);
-  for (const auto& [tag, s] : model.surfaces())
-    if (!meshed.count(tag))
+  for (int tag : surfaces)
+    if (!meshed.count(tag)) {
+      const geo::ExtrusionInfo* x = k.extrusion(2, tag);
       throw ScriptError(fmt::format("Surface {}: its extrusion source {} cannot be meshed", tag,
-                                    s.extrude ? s.extrude->source : 0));
+                                    x ? x->source : 0));
+    }
   {
     const NodeIndex boundary(mesh);
-    SurfaceMeshContext ctx{model, mesh, boundary, settings, log, nextNode, nextElement};
+    SurfaceMeshContext ctx{k, attrs, mesh, boundary, settings, log, nextNode, nextElement};
     meshCompoundSurfaces(ctx);  // after their members
   }
   log.info(meshReport(

@@ -9,7 +9,8 @@
 #include <functional>
 
 #include "common/log.h"
-#include "geometry/model.h"
+#include "geometry/entity_tables.h"
+#include "geometry/kernel.h"
 #include "mesh/boundary_layer/boundary_layer_field.h"
 #include "mesh/mesh_data.h"
 #include "mesh/model_sync.h"
@@ -49,10 +50,11 @@ struct SurfaceMeshSettings {
   // Quality and reporting.
 };
 
-// Meshes every surface of `model` into `mesh`, whose points and curves are meshed
-// (meshCurves). Throws ScriptError for a surface it cannot mesh.
-void meshSurfaces(const geo::Model& model, Mesh& mesh, const SurfaceMeshSettings& settings,
-                  Log& log);
+// Meshes every surface of kernel k (the built-in one) into `mesh`, whose points and
+// curves are meshed (meshCurves), with the attributes `attrs` holds for them. Throws
+// ScriptError for a surface it cannot mesh.
+void meshSurfaces(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
+                  const SurfaceMeshSettings& settings, Log& log);
 
 // Meshes every surface of kernel k (the OpenCASCADE one) read through geo::Kernel, with
 // the attributes `attrs` holds for them, in their parameter space; node and element tags

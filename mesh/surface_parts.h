@@ -9,7 +9,8 @@
 #include <vector>
 
 #include "common/log.h"
-#include "geometry/model.h"
+#include "geometry/entity_tables.h"
+#include "geometry/kernel.h"
 #include "mesh/mesh_data.h"
 #include "mesh/surface_mesher.h"
 
@@ -17,11 +18,13 @@ namespace geovm::mesh {
 
 class BoundaryLayerNormals;
 
-// What every surface mesher needs: the model, the mesh being built, the node index of
-// the points' and curves' nodes (built once: meshing a surface does not move them), the
-// settings, the log and the node/element tag counters (advanced by each mesher).
+// What every surface mesher needs: the kernel and the attributes of its entities, the
+// mesh being built, the node index of the points' and curves' nodes (built once: meshing
+// a surface does not move them), the settings, the log and the node/element tag counters
+// (advanced by each mesher).
 struct SurfaceMeshContext {
-  const geo::Model& model;
+  const geo::Kernel& kernel;
+  const geo::MeshAttributes& attrs;
   Mesh& mesh;
   const NodeIndex& boundary;
   const SurfaceMeshSettings& settings;
@@ -37,26 +40,33 @@ struct SurfaceMeshContext {
 // ScriptError when the curve has no mesh).
 std::vector<Tag> curveChain(const geo::Kernel& k, const Mesh& mesh, int signedCurve);
 
+// The curves of a surface's boundary wires, outer wire first (signed, in wire order).
+std::vector<int> surfaceCurves(const geo::Kernel& k, int surface);
+
+// The record of a layered extrusion that made surface s (Layers{}), or nullptr.
+const geo::ExtrusionInfo* layeredExtrusion(const geo::Kernel& k, int surface);
+
 // Each returns the number of elements it made on surface s.
-size_t meshUnstructuredSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
-size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
-size_t meshExtrudedSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
+size_t meshUnstructuredSurface(SurfaceMeshContext& ctx, int s);
+size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, int s);
+size_t meshExtrudedSurface(SurfaceMeshContext& ctx, int s);
 // False for a top ("Copied") surface of a layered extrusion whose source is not in
 // `meshed` yet: as Gmsh, the driver meshes it in a later pass.
-bool extrudedSurfaceReady(const geo::Surface& s, const std::set<int>& meshed);
+bool extrudedSurfaceReady(const geo::Kernel& k, int s, const std::set<int>& meshed);
 
 // Recombines the triangles of surface s (already meshed) into quadrangles, as
 // `Recombine Surface` and Mesh.RecombineAll ask (recombine.cpp).
-void recombineSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
+void recombineSurface(SurfaceMeshContext& ctx, int s);
 // Meshes surface s with all quadrangles (Mesh.RecombinationAlgorithm 2 and 3:
 // recombine_fullquad.cpp).
-size_t meshFullQuadSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
+size_t meshFullQuadSurface(SurfaceMeshContext& ctx, int s);
 
-// The Gmsh-like progress line before meshing surface s, the index-th of count
-// ("[ 40%] Meshing surface 12 (Plane, Frontal-Delaunay)"), and the summary line after
-// meshing dimension dim (element counts, gamma min/mean, wall time): quality_report.cpp.
+// The Gmsh-like progress line before meshing surface s of kernel k, the index-th of
+// count ("[ 40%] Meshing surface 12 (Plane, Frontal-Delaunay)"), and the summary line
+// after meshing dimension dim (element counts, gamma min/mean, wall time):
+// quality_report.cpp.
 std::string progressPrefix(size_t index, size_t count);
-std::string surfaceProgress(const geo::Surface& s, const geo::SurfaceAttributes& a,
+std::string surfaceProgress(const geo::Kernel& k, int s, const geo::SurfaceAttributes& a,
                             const SurfaceMeshSettings& settings, size_t index, size_t count);
 std::string meshReport(const Mesh& mesh, int dim, double seconds);
 

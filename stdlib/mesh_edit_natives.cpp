@@ -24,7 +24,8 @@ namespace {
 
 // `RefineMesh;`: Mesh.SubdivisionAlgorithm's subdivision of the finished mesh.
 void refine(Session& s) {
-  mesh::subdivideMesh(&s.model, s.mesh, int(s.options.number("Mesh.SubdivisionAlgorithm")),
+  mesh::subdivideMesh(&s.model, &s.tables.mesh, s.mesh,
+                      int(s.options.number("Mesh.SubdivisionAlgorithm")),
                       s.options.number("Mesh.SecondOrderLinear") != 0, s.log);
 }
 
@@ -80,7 +81,7 @@ Value SetOrder(vm::VM& vm, Args a) {
   CommandArgs c = decodeCommand(a);
   std::vector<double> v = c.operands.nums("SetOrder");
   if (v.size() != 1) throw ScriptError("SetOrder needs an order");
-  mesh::setOrder(&s.model, s.mesh, orderSettings(s, int(std::lround(v[0]))), s.log);
+  mesh::setOrder(&s.model, &s.tables.mesh, s.mesh, orderSettings(s, int(std::lround(v[0]))), s.log);
   renumberAfterChange(s);
   publishMeshCounts(s);
   return {};

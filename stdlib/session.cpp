@@ -88,7 +88,7 @@ void Session::meshTo(int dim) {
     occ.synchronize();  // its unbound sub-shapes get tags, as Gmsh's synchronisation
     settings.otherKernel = &occ;
   }
-  mesh::meshModel(model, mesh, settings, dim, meshedDim, log);
+  mesh::meshModel(model, tables, mesh, settings, dim, meshedDim, log);
   setOccBoundaryLists(*this);
   log.infof("{} nodes {} elements", mesh.numNodes(), mesh.numElements());
   publishMeshCounts(*this);

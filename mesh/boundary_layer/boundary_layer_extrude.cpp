@@ -90,7 +90,6 @@ double BoundaryLayerNormals::scale(int index, const geo::Vec3& x) const {
 
 namespace {
 
-bool layered(const std::optional<geo::ExtrusionInfo>& x) { return x && x->layers.enabled; }
 bool layered(const geo::ExtrusionInfo* x) { return x && x->layers.enabled; }
 
 // One use of a source entity by a boundary layer (Gmsh's (invert, index, view) set).
@@ -236,11 +235,10 @@ const MeshEntity& pointEntity(const Mesh& mesh, int p) {
 }
 
 // The mesh of boundary-layer curve c: its interior nodes by extrusion along the normals.
-CurveMesh1D extrudedCurveMesh(const geo::Model& model, const Mesh& mesh, const geo::Curve& c,
-                              const LayerPlacement& at) {
+CurveMesh1D extrudedCurveMesh(const geo::Kernel& k, const Mesh& mesh, int c,
+                              const geo::ExtrusionInfo& x, const LayerPlacement& at) {
   CurveMesh1D out;
   out.meshed = true;
-  const geo::ExtrusionInfo& x = *c.extrude;
   if (x.mode == geo::ExtrusionInfo::Extruded) {
     // A lateral curve: its source point at every inner layer boundary, from its begin
     // (parameters: the fraction of the way to the top, as on the straight line).
@@ -253,7 +251,7 @@ CurveMesh1D extrudedCurveMesh(const geo::Model& model, const Mesh& mesh, const g
                                       : at.fractions()[l] / at.fractions().back());
       out.points.push_back({q.x(), q.y(), q.z()});
     }
-    if (c.beg != src) {
+    if (k.curveEndPoints(c).first != src) {
       std::reverse(out.params.begin(), out.params.end());
       for (double& t : out.params) t = 1. - t;
       std::reverse(out.points.begin(), out.points.end());
@@ -264,7 +262,7 @@ CurveMesh1D extrudedCurveMesh(const geo::Model& model, const Mesh& mesh, const g
   const MeshEntity* from = mesh.find(1, std::abs(x.source));
   if (!from)
     throw ScriptError(
-        fmt::format("Unknown source curve {} for boundary layer curve {}", x.source, c.tag));
+        fmt::format("Unknown source curve {} for boundary layer curve {}", x.source, c));
   for (size_t i = 0; i < from->nodeTags.size(); ++i) {
     const geo::Vec3 q = at.top(entityNode(*from, i));
     out.points.push_back({q.x(), q.y(), q.z()});
@@ -272,9 +270,9 @@ CurveMesh1D extrudedCurveMesh(const geo::Model& model, const Mesh& mesh, const g
                                          : double(i + 1) / double(from->nodeTags.size() + 1));
   }
   if (x.source < 0) {
-    const geo::CurveGeom g = model.curveGeom(c.tag);
+    const geo::ParamRange r = k.curveRange(c);
     std::reverse(out.params.begin(), out.params.end());
-    for (double& t : out.params) t = g.umin() + g.umax() - t;
+    for (double& t : out.params) t = r.min + r.max - t;
     std::reverse(out.points.begin(), out.points.end());
   }
   return out;
@@ -284,37 +282,38 @@ CurveMesh1D extrudedCurveMesh(const geo::Model& model, const Mesh& mesh, const g
 
 namespace {
 
-// Calls f(curve, source point, boundary-layer point) for each lateral boundary-layer
-// curve (extruded from a point).
+// Calls f(curve, its extrusion, source point, boundary-layer point) for each lateral
+// boundary-layer curve (extruded from a point).
 template <class F>
-void forEachLateralCurve(const geo::Model& model, F f) {
-  for (const auto& [tag, c] : model.curves()) {
-    if (!c.boundaryLayer || !layered(c.extrude) || c.extrude->mode != geo::ExtrusionInfo::Extruded)
+void forEachLateralCurve(const geo::Kernel& k, F f) {
+  for (int tag : k.entityTags(1)) {
+    const geo::ExtrusionInfo* x = k.extrusion(1, tag);
+    if (!k.boundaryLayerEntity(1, tag) || !layered(x) || x->mode != geo::ExtrusionInfo::Extruded)
       continue;
-    const bool begIsLayer = model.point(c.beg).boundaryLayer;
-    f(c, begIsLayer ? c.end : c.beg, begIsLayer ? c.beg : c.end);
+    const auto [beg, end] = k.curveEndPoints(tag);
+    const bool begIsLayer = k.boundaryLayerEntity(0, beg);
+    f(tag, *x, begIsLayer ? end : beg, begIsLayer ? beg : end);
   }
 }
 
 }  // namespace
 
-std::vector<std::pair<int, geo::Vec3>> movedBoundaryLayerPoints(const geo::Model& model,
+std::vector<std::pair<int, geo::Vec3>> movedBoundaryLayerPoints(const geo::Kernel& k,
                                                                 const Mesh& mesh) {
   std::vector<std::pair<int, geo::Vec3>> out;
-  forEachLateralCurve(model, [&](const geo::Curve&, int, int dest) {
+  forEachLateralCurve(k, [&](int, const geo::ExtrusionInfo&, int, int dest) {
     if (const MeshEntity* e = mesh.find(0, dest); e && e->xyz.size() >= 3)
       out.emplace_back(dest, entityNode(*e, 0));
   });
   return out;
 }
 
-void meshBoundaryLayerCurves(const geo::Model& model, Mesh& mesh,
-                             const BoundaryLayerNormals& normals, Tag& nextNode, Tag& nextElement,
-                             Log& log) {
+void meshBoundaryLayerCurves(const geo::Kernel& k, Mesh& mesh, const BoundaryLayerNormals& normals,
+                             Tag& nextNode, Tag& nextElement, Log& log) {
   // The boundary-layer points go to the top of their lateral curve's source point.
   std::set<int> moved;
-  forEachLateralCurve(model, [&](const geo::Curve& c, int src, int dest) {
-    const LayerPlacement at(*c.extrude, &normals, "curve", c.tag);
+  forEachLateralCurve(k, [&](int c, const geo::ExtrusionInfo& x, int src, int dest) {
+    const LayerPlacement at(x, &normals, "curve", c);
     const geo::Vec3 q = at.top(entityNode(pointEntity(mesh, src), 0));
     MeshEntity& e = mesh.entity(0, dest);
     if (e.xyz.size() < 3) throw ScriptError(fmt::format("Point {} has no mesh", dest));
@@ -323,30 +322,34 @@ void meshBoundaryLayerCurves(const geo::Model& model, Mesh& mesh,
   });
   // As Gmsh, the other curves through moved points would be remeshed on the moved
   // geometry: not done here.
-  for (const auto& [tag, c] : model.curves())
-    if (!c.boundaryLayer && (moved.count(c.beg) || moved.count(c.end)))
+  for (int tag : k.entityTags(1)) {
+    const auto [beg, end] = k.curveEndPoints(tag);
+    if (!k.boundaryLayerEntity(1, tag) && (moved.count(beg) || moved.count(end)))
       throw ScriptError(
           fmt::format("Curve {} ends at a boundary layer point: remeshing it on the extruded "
                       "geometry is not implemented yet",
                       tag));
-  for (const auto& [tag, c] : model.curves()) {
-    if (!c.boundaryLayer || !layered(c.extrude)) continue;
+  }
+  for (int tag : k.entityTags(1)) {
+    const geo::ExtrusionInfo* x = k.extrusion(1, tag);
+    if (!k.boundaryLayerEntity(1, tag) || !layered(x)) continue;
     log.infof("Meshing curve {} (boundary layer)", tag);
-    const LayerPlacement at(*c.extrude, &normals, "curve", tag);
-    const CurveMesh1D m = extrudedCurveMesh(model, mesh, c, at);
-    storeCurveMesh(mesh, tag, pointEntity(mesh, c.beg).nodeTags[0],
-                   pointEntity(mesh, c.end).nodeTags[0], m, nextNode, nextElement);
+    const LayerPlacement at(*x, &normals, "curve", tag);
+    const CurveMesh1D m = extrudedCurveMesh(k, mesh, tag, *x, at);
+    const auto [beg, end] = k.curveEndPoints(tag);
+    storeCurveMesh(mesh, tag, pointEntity(mesh, beg).nodeTags[0],
+                   pointEntity(mesh, end).nodeTags[0], m, nextNode, nextElement);
   }
 }
 
-void meshSurfacesWithBoundaryLayers(const geo::Model& model, Mesh& mesh,
+void meshSurfacesWithBoundaryLayers(const geo::Kernel& k, Mesh& mesh,
                                     const SurfaceSetMesher& meshSet, Tag& nextNode,
                                     Tag& nextElement, Log& log) {
-  meshSet(boundaryLayerSourceSurfaces(model), nullptr);
-  const BoundaryLayerNormals normals = boundaryLayerNormals(model, mesh);
-  meshBoundaryLayerCurves(model, mesh, normals, nextNode, nextElement, log);
+  meshSet(boundaryLayerSourceSurfaces(k), nullptr);
+  const BoundaryLayerNormals normals = boundaryLayerNormals(k, mesh);
+  meshBoundaryLayerCurves(k, mesh, normals, nextNode, nextElement, log);
   std::set<int> others, layers;
-  for (const auto& [tag, s] : model.surfaces()) (s.boundaryLayer ? layers : others).insert(tag);
+  for (int tag : k.entityTags(2)) (k.boundaryLayerEntity(2, tag) ? layers : others).insert(tag);
   meshSet(others, nullptr);
   meshSet(layers, &normals);
 }

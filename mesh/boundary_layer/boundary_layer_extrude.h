@@ -26,7 +26,7 @@
 #include <vector>
 
 #include "common/log.h"
-#include "geometry/model.h"
+#include "geometry/kernel.h"
 #include "mesh/mesh_data.h"
 #include "mesh/structured/extrude_common.h"
 
@@ -88,13 +88,12 @@ std::unique_ptr<BoundaryLayerNormals> boundaryLayerNormalsIfAny(const geo::Kerne
 // boundary-layer curve by extrusion along the normals (node and element counters
 // advance). Throws ScriptError for a curve that would need remeshing because one of its
 // end points moved (not implemented yet).
-void meshBoundaryLayerCurves(const geo::Model& model, Mesh& mesh,
-                             const BoundaryLayerNormals& normals, Tag& nextNode, Tag& nextElement,
-                             Log& log);
+void meshBoundaryLayerCurves(const geo::Kernel& k, Mesh& mesh, const BoundaryLayerNormals& normals,
+                             Tag& nextNode, Tag& nextElement, Log& log);
 
-// The boundary-layer points and the positions their mesh moved them to (the session
-// moves the model's points there after meshing, as Gmsh does).
-std::vector<std::pair<int, geo::Vec3>> movedBoundaryLayerPoints(const geo::Model& model,
+// The boundary-layer points of kernel k and the positions their mesh moved them to (the
+// pipeline moves the kernel's points there after meshing, as Gmsh does).
+std::vector<std::pair<int, geo::Vec3>> movedBoundaryLayerPoints(const geo::Kernel& k,
                                                                 const Mesh& mesh);
 
 // Meshes the surfaces of `tags` not meshed yet, extruding boundary layers along
@@ -105,7 +104,7 @@ using SurfaceSetMesher =
 // The 2D step of a model with boundary layers, in Gmsh's order: the source surfaces,
 // the normal field, the boundary-layer points and curves, the other surfaces, then the
 // boundary-layer surfaces.
-void meshSurfacesWithBoundaryLayers(const geo::Model& model, Mesh& mesh,
+void meshSurfacesWithBoundaryLayers(const geo::Kernel& k, Mesh& mesh,
                                     const SurfaceSetMesher& meshSet, Tag& nextNode,
                                     Tag& nextElement, Log& log);
 

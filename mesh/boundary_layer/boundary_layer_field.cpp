@@ -95,25 +95,25 @@ BoundaryLayerSpec readBoundaryLayer(const FieldDefinition& d, int tag, int defau
   return b;
 }
 
-std::vector<int> boundaryLayerCurves(const geo::Model& model, const BoundaryLayerSpec& bl,
-                                     int surface, std::vector<int>* twoSided) {
+std::vector<int> boundaryLayerCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs,
+                                     const BoundaryLayerSpec& bl, int surface,
+                                     std::vector<int>* twoSided) {
   std::vector<int> out;
-  if (contains(bl.excludedSurfaces, surface) || !model.surfaces().count(surface)) return out;
+  if (contains(bl.excludedSurfaces, surface) || surface < 0 || !k.hasEntity(2, surface)) return out;
   // The curves of each surface, embedded ones included.
   auto curvesOf = [&](int s) {
     std::vector<int> cs;
-    for (int c : model.surfaces().at(s).curves) cs.push_back(std::abs(c));
-    if (auto e = model.attributes().embedded().find({2, s});
-        e != model.attributes().embedded().end())
-      for (const geo::DimTag& d : e->second)
-        if (d.dim == 1) cs.push_back(std::abs(d.tag));
+    for (const std::vector<int>& wire : k.surfaceWires(s))
+      for (int c : wire) cs.push_back(std::abs(c));
+    for (const geo::DimTag& d : attrs.embeddedIn(2, s))
+      if (d.dim == 1) cs.push_back(std::abs(d.tag));
     return cs;
   };
   for (int c : curvesOf(surface)) {
     if (!bl.isCurve(c) || contains(out, c)) continue;
     int faces = 0;
-    for (const auto& [t, s] : model.surfaces()) {
-      if (s.extrude || contains(bl.excludedSurfaces, t)) continue;
+    for (int t : k.entityTags(2)) {
+      if (k.extrusion(2, t) || contains(bl.excludedSurfaces, t)) continue;
       if (contains(curvesOf(t), c)) ++faces;
     }
     if (faces <= 1)
@@ -137,11 +137,11 @@ void tangentMetric(const geo::Vec3& t, double lt, double ln, double m[6]) {
 class BoundaryLayerNode : public FieldNode {
  public:
   explicit BoundaryLayerNode(const FieldReader& r) : bl_(readBoundaryLayer(r.def, r.tag, 5)) {
-    const geo::Model& m = r.ctx.model;
+    const geo::Kernel& m = r.ctx.kernel;
     for (int p : bl_.points)
-      if (!m.points().count(p)) r.ctx.warn(fmt::format("Unknown point {}", p));
+      if (!m.hasEntity(0, p)) r.ctx.warn(fmt::format("Unknown point {}", p));
     for (int c : bl_.curves) {
-      if (!m.curves().count(c)) {
+      if (c < 0 || !m.hasEntity(1, c)) {
         r.ctx.warn(fmt::format("Unknown curve {}", c));
         continue;
       }
@@ -152,19 +152,21 @@ class BoundaryLayerNode : public FieldNode {
     for (const auto& [c, i] : curveIndex_) all.curves.push_back(i);
     for (int p : bl_.points) addPoint(m, p, all);
     // Curves: the end points in PointsList of those that are not layer curves.
-    for (const auto& [c, curve] : m.curves()) {
+    for (int c : m.entityTags(1)) {
       Set& s = sets_[{1, c}];
       if (bl_.isCurve(c)) continue;
-      for (int p : {curve.beg, curve.end})
+      const auto [beg, end] = m.curveEndPoints(c);
+      for (int p : {beg, end})
         if (contains(bl_.points, p)) addPoint(m, p, s);
     }
     // Surfaces: their layer curves and the curves' end points.
-    for (const auto& [t, surf] : m.surfaces()) {
+    for (int t : m.entityTags(2)) {
       Set& s = sets_[{2, t}];
-      for (int c : boundaryLayerCurves(m, bl_, t)) {
+      for (int c : boundaryLayerCurves(m, r.ctx.attrs, bl_, t)) {
         if (!curveIndex_.count(c)) continue;
         s.curves.push_back(curveIndex_.at(c));
-        for (int p : {m.curve(c).beg, m.curve(c).end}) addPoint(m, p, s);
+        const auto [beg, end] = m.curveEndPoints(c);
+        for (int p : {beg, end}) addPoint(m, p, s);
       }
     }
   }
@@ -244,12 +246,13 @@ class BoundaryLayerNode : public FieldNode {
     return std::min(d * (bl_.ratio - 1) + bl_.size, bl_.sizeFar);
   }
 
-  void addCurve(const geo::Model& m, int c) {
-    const geo::CurveGeom g = m.curveGeom(c);
+  void addCurve(const geo::Kernel& m, int c) {
+    const std::unique_ptr<geo::CurveShape> g = m.curveShape(c);
+    const geo::ParamRange r = g->range();
     Curve cv;
     for (int i = 0; i < kSamples; ++i) {
-      const double u = g.umin() + (g.umax() - g.umin()) * i / (kSamples - 1);
-      const geo::Vec3 p = g.point(u), d1 = g.d1(u), d2 = g.d2(u);
+      const double u = r.min + (r.max - r.min) * i / (kSamples - 1);
+      const geo::Vec3 p = g->point(u), d1 = g->d1(u), d2 = g->d2(u);
       cv.xyz.insert(cv.xyz.end(), {p.x(), p.y(), p.z()});
       const double n = d1.norm();
       cv.tangent.push_back(n > 0 ? geo::Vec3(d1 / n) : geo::Vec3::UnitX());
@@ -260,8 +263,8 @@ class BoundaryLayerNode : public FieldNode {
     curves_.push_back(std::move(cv));
   }
 
-  static void addPoint(const geo::Model& m, int p, Set& s) {
-    if (m.points().count(p)) s.points.push_back(m.point(p).x);
+  static void addPoint(const geo::Kernel& m, int p, Set& s) {
+    if (m.hasEntity(0, p)) s.points.push_back(m.pointPosition(p));
   }
 
   const Set& set(const FieldEntity& e) const {

@@ -38,8 +38,9 @@ struct BoundaryLayerSpec {
 // listed ones that no other surface uses (but extruded or excluded ones), as Gmsh's 2D
 // boundary layers; none when the surface is excluded. `twoSided`, when given, gets the
 // listed curves also used by another surface (Gmsh reports them as an error).
-std::vector<int> boundaryLayerCurves(const geo::Model& model, const BoundaryLayerSpec& bl,
-                                     int surface, std::vector<int>* twoSided = nullptr);
+std::vector<int> boundaryLayerCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs,
+                                     const BoundaryLayerSpec& bl, int surface,
+                                     std::vector<int>* twoSided = nullptr);
 
 // Reads field `tag` (a BoundaryLayer field) of `defs`; throws ScriptError when the tag
 // names no field or a field of another type.

@@ -56,7 +56,7 @@ class LayerBuilder {
  public:
   LayerBuilder(const BoundaryLayerDomain& dom, Log& log) : dom_(dom), log_(log), xy_(dom.in.xy) {
     for (size_t p = 0; p < dom.tags.size(); ++p) pointOf_[dom.tags[p]] = int(p);
-    for (const auto& [t, pt] : dom.model.points())
+    for (int t : dom.kernel.entityTags(0))
       if (const MeshEntity* e = dom.mesh.find(0, t); e && !e->nodeTags.empty())
         modelPoint_[e->nodeTags[0]] = t;
   }
@@ -120,13 +120,11 @@ class LayerBuilder {
 void LayerBuilder::collectEdges(const BoundaryLayerSpec& bl, const std::vector<int>& blCurves) {
   // As Gmsh: the embedded curves first, then the boundary's.
   std::vector<int> curves;
-  if (auto e = dom_.model.attributes().embedded().find({2, dom_.surface});
-      e != dom_.model.attributes().embedded().end())
-    for (const geo::DimTag& d : e->second)
-      if (d.dim == 1) curves.push_back(std::abs(d.tag));
-  for (int c : dom_.model.surfaces().at(dom_.surface).curves) curves.push_back(std::abs(c));
+  for (const geo::DimTag& d : dom_.attrs.embeddedIn(2, dom_.surface))
+    if (d.dim == 1) curves.push_back(std::abs(d.tag));
+  for (int c : surfaceCurves(dom_.kernel, dom_.surface)) curves.push_back(std::abs(c));
   for (int c : curves) {
-    std::vector<Tag> chain = curveChain(dom_.model, dom_.mesh, c);
+    std::vector<Tag> chain = curveChain(dom_.kernel, dom_.mesh, c);
     if (chain.size() < 2) continue;
     std::vector<int> pts;
     for (Tag t : chain) pts.push_back(point(t));
@@ -244,7 +242,7 @@ void LayerBuilder::endColumn(int v) {
     return;
   }
   const int c = tangentCurve_[v];
-  std::vector<Tag> chain = curveChain(dom_.model, dom_.mesh, c);
+  std::vector<Tag> chain = curveChain(dom_.kernel, dom_.mesh, c);
   Column col{v, (p(point(chain.back())) - p(v)).unit(), {}};
   for (size_t i = 1; i + 1 < chain.size(); ++i) col.nodes.push_back(point(chain[i]));
   columnsAt_[v].push_back(int(columns_.size()));
@@ -518,13 +516,13 @@ BoundaryLayerResult LayerBuilder::remesh(const Tri2DOptions& opt) {
 
 }  // namespace
 
-std::vector<int> surfaceLayerCurves(const geo::Model& model,
+std::vector<int> surfaceLayerCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs,
                                     const std::vector<BoundaryLayerSpec>& layers, int surface,
                                     Log& log) {
   std::vector<int> out;
   for (const BoundaryLayerSpec& bl : layers) {
     std::vector<int> twoSided;
-    for (int c : boundaryLayerCurves(model, bl, surface, &twoSided)) out.push_back(c);
+    for (int c : boundaryLayerCurves(k, attrs, bl, surface, &twoSided)) out.push_back(c);
     for (int c : twoSided)
       log.errorf("Only 2D Boundary Layers are supported (curve {} is adjacent to several surfaces)",
                  c);
@@ -541,7 +539,8 @@ BoundaryLayerResult meshWithBoundaryLayers(const BoundaryLayerDomain& dom,
   LayerBuilder b(dom, log);
   for (const BoundaryLayerSpec& bl : layers) {
     std::vector<int> twoSided;
-    const std::vector<int> curves = boundaryLayerCurves(dom.model, bl, dom.surface, &twoSided);
+    const std::vector<int> curves =
+        boundaryLayerCurves(dom.kernel, dom.attrs, bl, dom.surface, &twoSided);
     if (!curves.empty()) b.build(bl, curves, first.tris);
   }
   b.filterOverlaps();

@@ -12,7 +12,8 @@
 #include <vector>
 
 #include "common/log.h"
-#include "geometry/model.h"
+#include "geometry/entity_tables.h"
+#include "geometry/kernel.h"
 #include "mesh/boundary_layer/boundary_layer_field.h"
 #include "mesh/mesh_data.h"
 #include "mesh/tri2d/delaunay2d.h"
@@ -22,7 +23,8 @@ namespace geovm::mesh {
 // A surface's domain as the unstructured mesher builds it: the kernel's input (one point
 // per node: plane surfaces only) and the node of each input point.
 struct BoundaryLayerDomain {
-  const geo::Model& model;
+  const geo::Kernel& kernel;
+  const geo::MeshAttributes& attrs;
   const Mesh& mesh;
   int surface;
   const Tri2DInput& in;
@@ -39,7 +41,7 @@ struct BoundaryLayerResult {
 
 // The curves of `layers` that grow a layer into the surface (boundaryLayerCurves), over
 // all the fields; logs Gmsh's error for a listed curve two surfaces share.
-std::vector<int> surfaceLayerCurves(const geo::Model& model,
+std::vector<int> surfaceLayerCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs,
                                     const std::vector<BoundaryLayerSpec>& layers, int surface,
                                     Log& log);
 

@@ -15,7 +15,8 @@
 #include <vector>
 
 #include "common/log.h"
-#include "geometry/model.h"
+#include "geometry/entity_tables.h"
+#include "geometry/kernel.h"
 #include "mesh/mesh_data.h"
 
 namespace geovm::mesh {
@@ -92,11 +93,13 @@ class ViewSampler {
 using ViewSamplers =
     std::function<std::shared_ptr<const ViewSampler>(int index, int tag, std::string& error)>;
 
-// What compiling fields may use: the geometry (points, curves, surfaces, topology), the
-// mesh as it is (curve nodes for Distance, boundary elements for Extend), the model size
-// (Gmsh's default finite-difference steps) and the log for warnings.
+// What compiling fields may use: the geometry (points, curves, surfaces, topology) of
+// the kernel and the attributes of its entities (embedded ones), the mesh as it is
+// (curve nodes for Distance, boundary elements for Extend), the model size (Gmsh's
+// default finite-difference steps) and the log for warnings.
 struct FieldContext {
-  const geo::Model& model;
+  const geo::Kernel& kernel;
+  const geo::MeshAttributes& attrs;
   const Mesh& mesh;
   double modelSize = 1.0;
   Log& log;
@@ -104,7 +107,7 @@ struct FieldContext {
   bool warnings = true;         // false: compile quietly (the same fields compiled again)
   ViewSamplers views{};         // the session's views (PostView fields); empty: none
   // The other kernel (OpenCASCADE), whose points, curves and surfaces fields may name.
-  const geo::Kernel* kernel = nullptr;
+  const geo::Kernel* otherKernel = nullptr;
 
   void warn(const std::string& msg) const {
     if (warnings) log.warning(msg);

@@ -17,20 +17,24 @@ namespace {
 constexpr int kTriangle = 2;  // MSH type: 3-node triangle
 constexpr int kLine = 1;      // MSH type: 2-node line
 
+// Whether kernel k has entity (dim, t) of a field's list, which names entities by their
+// tags as they are (a negative tag names none).
+bool has(const geo::Kernel& k, int dim, int t) { return t >= 0 && k.hasEntity(dim, t); }
+
 void push(std::vector<double>& out, const geo::Vec3& p) {
   out.insert(out.end(), {p.x(), p.y(), p.z()});
 }
 
 // The samples of a curve: its mesh nodes when it is meshed, then (Sampling minus their
 // number) points at equal parameter steps, the end points excluded (as Gmsh).
-// sampleCurve for a curve of the other kernel (ctx.kernel): its mesh nodes when it has
+// sampleCurve for a curve of the other kernel (ctx.otherKernel): its mesh nodes when it has
 // them, and `sampling` points evenly spaced in its parameter, the ends included.
 void sampleKernelCurve(const FieldContext& ctx, int tag, int sampling, std::vector<double>& out,
                        std::vector<double>* tangents) {
   if (const MeshEntity* e = ctx.mesh.find(1, tag); e && !tangents)
     out.insert(out.end(), e->xyz.begin(), e->xyz.end());
-  if (ctx.kernel->curveForm(tag) == geo::CurveForm::Degenerate) return;
-  const std::unique_ptr<geo::CurveShape> c = ctx.kernel->curveShape(tag);
+  if (ctx.otherKernel->curveForm(tag) == geo::CurveForm::Degenerate) return;
+  const std::unique_ptr<geo::CurveShape> c = ctx.otherKernel->curveShape(tag);
   const geo::ParamRange r = c->range();
   const int n = std::max(2, sampling);
   for (int i = 0; i < n; ++i) {
@@ -46,9 +50,10 @@ void sampleKernelCurve(const FieldContext& ctx, int tag, int sampling, std::vect
 
 void sampleCurve(const FieldContext& ctx, int tag, int sampling, std::vector<double>& out,
                  std::vector<double>* tangents) {
-  if (!ctx.model.curves().count(tag) && ctx.kernel)
+  if (!has(ctx.kernel, 1, tag) && ctx.otherKernel)
     return sampleKernelCurve(ctx, tag, sampling, out, tangents);
-  const geo::CurveGeom g = ctx.model.curveGeom(tag);
+  const std::unique_ptr<geo::CurveShape> g = ctx.kernel.curveShape(tag);
+  const geo::ParamRange r = g->range();
   int meshed = 0;
   if (const MeshEntity* e = ctx.mesh.find(1, tag); e && !tangents) {
     out.insert(out.end(), e->xyz.begin(), e->xyz.end());
@@ -58,10 +63,10 @@ void sampleCurve(const FieldContext& ctx, int tag, int sampling, std::vector<dou
   const int first = tangents ? 0 : 1,
             last = tangents ? n : n - 1;  // AttractorAnisoCurve keeps the ends
   for (int i = first; i < last; ++i) {
-    const double u = g.umin() + (g.umax() - g.umin()) * double(i) / (n - 1);
-    push(out, g.point(u));
+    const double u = r.min + (r.max - r.min) * double(i) / (n - 1);
+    push(out, g->point(u));
     if (tangents) {
-      geo::Vec3 t = g.d1(u);
+      geo::Vec3 t = g->d1(u);
       if (t.norm() > 0) t.normalize();
       push(*tangents, t);
     }
@@ -106,8 +111,8 @@ void sampleSurface(const FieldContext& ctx, const NodeIndex& index, int tag, dou
     }
     return;
   }
-  if (!ctx.model.surfaces().count(tag) && ctx.kernel) {  // the other kernel's, unmeshed
-    const std::unique_ptr<geo::SurfaceShape> f = ctx.kernel->surfaceShape(tag);
+  if (!has(ctx.kernel, 2, tag) && ctx.otherKernel) {  // the other kernel's, unmeshed
+    const std::unique_ptr<geo::SurfaceShape> f = ctx.otherKernel->surfaceShape(tag);
     const geo::ParamRange ru = f->rangeU(), rv = f->rangeV();
     const int n = std::max(2, sampling);
     for (int i = 0; i < n; ++i)
@@ -116,24 +121,29 @@ void sampleSurface(const FieldContext& ctx, const NodeIndex& index, int tag, dou
                            rv.min + (rv.max - rv.min) * j / (n - 1)));
     return;
   }
-  const geo::SurfaceGeom g = ctx.model.surfaceGeom(tag);
-  if (g.kind != geo::SurfaceGeom::Kind::Plane) {
+  const std::unique_ptr<geo::SurfaceShape> shape = ctx.kernel.surfaceShape(tag);
+  const geo::SurfaceShape& g = *shape;
+  if (ctx.kernel.surfaceForm(tag) != geo::SurfaceForm::Plane) {
+    const geo::ParamRange ru = g.rangeU(), rv = g.rangeV();
     const int n = std::max(2, sampling);
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
-        push(out, g.point(g.u0 + (g.u1 - g.u0) * i / (n - 1), g.v0 + (g.v1 - g.v0) * j / (n - 1)));
+        push(out, g.point(ru.min + (ru.max - ru.min) * i / (n - 1),
+                          rv.min + (rv.max - rv.min) * j / (n - 1)));
     return;
   }
   std::vector<std::vector<double>> loops;
   double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-  for (const auto& loop : ctx.model.surfaceBoundaryLoops(tag)) {
+  for (const auto& loop : ctx.kernel.surfaceWires(tag)) {
     std::vector<double> l;
     for (int c : loop) {
-      const geo::CurveGeom cg = ctx.model.curveGeom(c);
+      const std::unique_ptr<geo::CurveShape> cg = ctx.kernel.curveShape(c);
+      const geo::ParamRange r = cg->range();
       constexpr int kPerCurve = 64;
       for (int i = 0; i < kPerCurve; ++i) {
-        const geo::Vec3 d = cg.point(double(i) / kPerCurve) - g.origin;
-        const double uv[2] = {d.dot(g.axisU), d.dot(g.axisV)};
+        // In the plane's frame.
+        const Eigen::Vector2d q = g.project(cg->point(r.min + (r.max - r.min) * i / kPerCurve));
+        const double uv[2] = {q[0], q[1]};
         for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], uv[k]), hi[k] = std::max(hi[k], uv[k]);
         l.insert(l.end(), uv, uv + 2);
       }
@@ -147,7 +157,7 @@ void sampleSurface(const FieldContext& ctx, const NodeIndex& index, int tag, dou
   for (int i = 0; i <= nu; ++i)
     for (int j = 0; j <= nv; ++j) {
       const double u = lo[0] + (hi[0] - lo[0]) * i / nu, v = lo[1] + (hi[1] - lo[1]) * j / nv;
-      if (insideLoops(loops, u, v)) push(out, g.origin + u * g.axisU + v * g.axisV);
+      if (insideLoops(loops, u, v)) push(out, g.point(u, v));
     }
 }
 
@@ -167,12 +177,10 @@ class DistanceNode : public FieldNode {
 
 // The tags of `list` that exist in the model or the other kernel (a warning for each
 // other one).
-template <class Map>
-std::vector<int> existing(const FieldReader& r, const char* list, const Map& entities,
-                          const char* what, int dim) {
+std::vector<int> existing(const FieldReader& r, const char* list, const char* what, int dim) {
   std::vector<int> out;
   for (int t : r.tags(list)) {
-    if (entities.count(t) || (r.ctx.kernel && r.ctx.kernel->hasEntity(dim, t)))
+    if (has(r.ctx.kernel, dim, t) || (r.ctx.otherKernel && r.ctx.otherKernel->hasEntity(dim, t)))
       out.push_back(t);
     else
       r.ctx.warn(fmt::format("Unknown {} {}", what, t));
@@ -232,18 +240,13 @@ class AttractorAnisoNode : public FieldNode {
 // --- Entity sets (Restrict, Constant).
 
 // Adds the boundary of entity (dim, tag) down to points.
-void addBoundary(const geo::Model& m, int dim, int tag, std::set<int> out[4]) {
-  if (dim == 3 && m.volumes().count(tag))
-    for (int s : m.volumes().at(tag).surfaces)
-      out[2].insert(std::abs(s)), addBoundary(m, 2, std::abs(s), out);
-  if (dim == 2 && m.surfaces().count(tag))
-    for (int c : m.surfaces().at(tag).curves)
-      out[1].insert(std::abs(c)), addBoundary(m, 1, std::abs(c), out);
-  if (dim == 1 && m.curves().count(tag)) {
-    const geo::Curve& c = m.curves().at(tag);
-    out[0].insert(c.beg);
-    out[0].insert(c.end);
-  }
+void addBoundary(const geo::Kernel& k, int dim, int tag, std::set<int> out[4]) {
+  if (dim < 1 || dim > 3 || !has(k, dim, tag)) return;
+  for (const geo::DimTag& b : geo::entityBoundary(k, {dim, tag}))
+    if (dim == 1)
+      out[0].insert(b.tag);
+    else
+      out[dim - 1].insert(std::abs(b.tag)), addBoundary(k, dim - 1, std::abs(b.tag), out);
 }
 
 struct EntitySet {
@@ -259,17 +262,15 @@ EntitySet entitySet(const FieldReader& r) {
   EntitySet s;
   const char* lists[4] = {"PointsList", "CurvesList", "SurfacesList", "VolumesList"};
   const bool boundary = r.flag("IncludeBoundary"), embedded = r.flag("IncludeEmbedded");
-  const geo::Model& m = r.ctx.model;
+  const geo::Kernel& k = r.ctx.kernel;
   for (int dim = 0; dim < 4; ++dim)
     for (int t : r.tags(lists[dim])) {
       s.tags[dim].insert(t);
-      if (boundary) addBoundary(m, dim, t, s.tags);
+      if (boundary) addBoundary(k, dim, t, s.tags);
       if (!embedded || dim < 2) continue;
-      auto it = m.attributes().embedded().find({dim, t});
-      if (it == m.attributes().embedded().end()) continue;
-      for (const geo::DimTag& d : it->second) {
+      for (const geo::DimTag& d : r.ctx.attrs.embeddedIn(dim, t)) {
         s.tags[d.dim].insert(d.tag);
-        addBoundary(m, d.dim, d.tag, s.tags);
+        addBoundary(k, d.dim, d.tag, s.tags);
       }
     }
   return s;
@@ -313,24 +314,21 @@ class ExtendNode : public FieldNode {
  public:
   explicit ExtendNode(const FieldReader& r)
       : sizeMax_(r.number("SizeMax")), ratio_(std::max(1.0, r.number("Ratio"))) {
-    const geo::Model& m = r.ctx.model;
+    const geo::Kernel& k = r.ctx.kernel;
     const bool embedded = r.flag("IncludeEmbedded");
     const NodeIndex index(r.ctx.mesh);
     for (int dim : {2, 3}) {
       const char* list = dim == 2 ? "SurfacesList" : "VolumesList";
       for (int t : r.tags(list)) {
         std::vector<int> bnd;
-        if (dim == 2 && m.surfaces().count(t))
-          for (int c : m.surfaces().at(t).curves) bnd.push_back(std::abs(c));
-        else if (dim == 3 && m.volumes().count(t))
-          for (int s : m.volumes().at(t).surfaces) bnd.push_back(std::abs(s));
+        if (has(k, dim, t))
+          for (const geo::DimTag& b : geo::entityBoundary(k, {dim, t}))
+            bnd.push_back(std::abs(b.tag));
         else
           r.ctx.warn(fmt::format("Unknown {} {}", dim == 2 ? "surface" : "volume", t));
         if (embedded)
-          if (auto it = m.attributes().embedded().find({dim, t});
-              it != m.attributes().embedded().end())
-            for (const geo::DimTag& d : it->second)
-              if (d.dim == dim - 1) bnd.push_back(d.tag);
+          for (const geo::DimTag& d : r.ctx.attrs.embeddedIn(dim, t))
+            if (d.dim == dim - 1) bnd.push_back(d.tag);
         std::vector<const Boundary*>& use = uses_[{dim, t}];
         for (int b : bnd) use.push_back(&boundary(r, index, dim - 1, b));
       }
@@ -391,14 +389,13 @@ class ExtendNode : public FieldNode {
 }  // namespace
 
 std::unique_ptr<FieldNode> makeDistance(const FieldReader& r) {
-  const geo::Model& m = r.ctx.model;
+  const geo::Kernel& k = r.ctx.kernel;
   const int sampling = r.integer("Sampling");
   std::vector<double> xyz;
-  for (int t : existing(r, "PointsList", m.points(), "point", 0))
-    push(xyz, m.points().count(t) ? m.point(t).x : r.ctx.kernel->pointPosition(t));
-  for (int t : existing(r, "CurvesList", m.curves(), "curve", 1))
-    sampleCurve(r.ctx, t, sampling, xyz, nullptr);
-  const std::vector<int> surfaces = existing(r, "SurfacesList", m.surfaces(), "surface", 2);
+  for (int t : existing(r, "PointsList", "point", 0))
+    push(xyz, has(k, 0, t) ? k.pointPosition(t) : r.ctx.otherKernel->pointPosition(t));
+  for (int t : existing(r, "CurvesList", "curve", 1)) sampleCurve(r.ctx, t, sampling, xyz, nullptr);
+  const std::vector<int> surfaces = existing(r, "SurfacesList", "surface", 2);
   std::optional<NodeIndex> index;  // built once, only when needed
   if (!surfaces.empty()) index.emplace(r.ctx.mesh);
   for (int t : surfaces) {
@@ -414,7 +411,7 @@ std::unique_ptr<FieldNode> makeDistance(const FieldReader& r) {
 
 std::unique_ptr<FieldNode> makeAttractorAnisoCurve(const FieldReader& r) {
   std::vector<double> xyz, tangents;
-  for (int t : existing(r, "CurvesList", r.ctx.model.curves(), "curve", 1))
+  for (int t : existing(r, "CurvesList", "curve", 1))
     sampleCurve(r.ctx, t, r.integer("Sampling"), xyz, &tangents);
   return std::make_unique<AttractorAnisoNode>(r, std::move(xyz), std::move(tangents));
 }

@@ -106,7 +106,7 @@ size_t twoQuadNodesPass(MeshEntity& e) {
 // State of one diamond pass: coordinates of own nodes are read and written in e.xyz.
 class DiamondPass {
  public:
-  DiamondPass(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceGeom* geom)
+  DiamondPass(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceShape* geom)
       : e_(e), coords_(coords), geom_(geom), own_(ownIndex(e)) {}
 
   size_t run() {
@@ -191,7 +191,7 @@ class DiamondPass {
 
   MeshEntity& e_;
   const NodeCoords& coords_;
-  const geo::SurfaceGeom* geom_;
+  const geo::SurfaceShape* geom_;
   std::unordered_map<Tag, size_t> own_;
   std::unordered_map<Tag, std::vector<size_t>> adj_;  // node -> quadrangles
   std::unordered_set<Tag> touched_;
@@ -206,7 +206,7 @@ std::size_t removeTwoQuadNodes(MeshEntity& e) {
   return total;
 }
 
-std::size_t removeDiamonds(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceGeom* geom) {
+std::size_t removeDiamonds(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceShape* geom) {
   size_t total = 0;
   while (size_t n = DiamondPass(e, coords, geom).run()) total += n;
   return total;

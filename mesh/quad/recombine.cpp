@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -327,8 +328,8 @@ std::string recombineReport(const RecombineStats& st, bool blossom) {
       st.eta.mean(), st.eta.count ? st.eta.min : 0.0);
 }
 
-void smoothSurface(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceGeom* geom,
-                   int passes) {
+void smoothSurface(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceShape* geom,
+                   int passes, geo::SurfaceForm form) {
   if (passes <= 0 || e.nodeTags.empty()) return;
   std::unordered_map<Tag, size_t> own;
   for (size_t i = 0; i < e.nodeTags.size(); ++i) own[e.nodeTags[i]] = i;
@@ -383,7 +384,7 @@ void smoothSurface(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceGe
       V3 p = mean;
       const bool hasUV = e.hasParams && e.params.size() >= 2 * (v + 1);
       if (geom) {
-        uv = hasUV ? projectNear(*geom, mean, {e.params[2 * v], e.params[2 * v + 1]})
+        uv = hasUV ? projectNear(*geom, form, mean, {e.params[2 * v], e.params[2 * v + 1]})
                    : geom->project(mean);
         p = geom->point(uv.x(), uv.y());
       }
@@ -400,8 +401,8 @@ void smoothSurface(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceGe
   }
 }
 
-void recombineSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
-  MeshEntity& e = ctx.mesh.entity(2, s.tag);
+void recombineSurface(SurfaceMeshContext& ctx, int s) {
+  MeshEntity& e = ctx.mesh.entity(2, s);
   std::unordered_map<Tag, const double*> own;
   auto indexOwn = [&] {  // again after the clean-up removes nodes
     own.clear();
@@ -412,50 +413,49 @@ void recombineSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
     auto it = own.find(t);
     if (it != own.end()) return it->second;
     if (!ctx.boundary.has(t))
-      throw ScriptError(fmt::format("Surface {}: node {} has no coordinates", s.tag, t));
+      throw ScriptError(fmt::format("Surface {}: node {} has no coordinates", s, t));
     return ctx.boundary.xyz(t);
   };
   // Edges of embedded curves stay edges.
   std::unordered_set<uint64_t> fixedEdges;
   auto key = [](Tag a, Tag b) { return uint64_t(std::min(a, b)) << 32 ^ uint64_t(std::max(a, b)); };
-  auto emb = ctx.model.attributes().embedded().find({2, s.tag});
-  if (emb != ctx.model.attributes().embedded().end())
-    for (const geo::DimTag& d : emb->second)
-      if (d.dim == 1)
-        if (const MeshEntity* ce = ctx.mesh.find(1, std::abs(d.tag)))
-          for (const ElementBlock& b : ce->blocks)
-            for (size_t i = 0; b.type == 1 && i < b.size(); ++i)
-              fixedEdges.insert(key(b.nodes[2 * i], b.nodes[2 * i + 1]));
+  for (const geo::DimTag& d : ctx.attrs.embeddedIn(2, s))
+    if (d.dim == 1)
+      if (const MeshEntity* ce = ctx.mesh.find(1, std::abs(d.tag)))
+        for (const ElementBlock& b : ce->blocks)
+          for (size_t i = 0; b.type == 1 && i < b.size(); ++i)
+            fixedEdges.insert(key(b.nodes[2 * i], b.nodes[2 * i + 1]));
   auto fixed = [&](Tag a, Tag b) { return !fixedEdges.empty() && fixedEdges.count(key(a, b)) > 0; };
   const int algo = ctx.settings.recombinationAlgorithm;
   const bool blossom = algo == 1 || algo == 3;
-  RecombineStats st =
-      recombineTriangles(e, coords, fixed, blossom ? 1 : 0,
-                         ctx.model.attributes().surface(s.tag).recombineAngle, ctx.nextElement);
+  RecombineStats st = recombineTriangles(e, coords, fixed, blossom ? 1 : 0,
+                                         ctx.attrs.surface(s).recombineAngle, ctx.nextElement);
   if (st.oddTriangles)
     ctx.log.warning(fmt::format("Cannot apply Blossom: odd number of triangles ({}) in surface {}",
-                                st.triangles + 2 * st.quads, s.tag));
+                                st.triangles + 2 * st.quads, s));
   if (st.noPerfectMatching)
     ctx.log.warning(fmt::format(
         "Surface {}: the blossom graph has no perfect matching; the largest matching of "
         "convex pairs was taken",
-        s.tag));
-  geo::SurfaceGeom g = ctx.model.surfaceGeom(s.tag);
+        s));
+  const std::unique_ptr<geo::SurfaceShape> shape = ctx.kernel.surfaceShape(s);
+  const geo::SurfaceShape* g = shape.get();
+  const geo::SurfaceForm form = ctx.kernel.surfaceForm(s);
   const int sweeps = kQuadSmoothingSweeps * ctx.settings.smoothing;
-  smoothSurface(e, coords, &g, sweeps);
+  smoothSurface(e, coords, g, sweeps, form);
   // Gmsh's topological clean-up: at least one pass (with its smoothing), more while
   // something was removed, at most Mesh.RecombineOptimizeTopology + 1.
   const int passes = ctx.settings.recombineOptimizeTopology;
   for (int iter = 0; passes > 0;) {
     const size_t twoQuad = removeTwoQuadNodes(e);
     indexOwn();
-    const size_t diamonds = removeDiamonds(e, coords, &g);
+    const size_t diamonds = removeDiamonds(e, coords, g);
     indexOwn();
-    smoothSurface(e, coords, &g, sweeps);
+    smoothSurface(e, coords, g, sweeps, form);
     if ((!twoQuad && !diamonds) || ++iter > passes) break;
   }
   splitBadQuads(e, coords, kMinQuadEta, ctx.nextElement);
-  smoothSurface(e, coords, &g, sweeps);
+  smoothSurface(e, coords, g, sweeps, form);
   quadStatistics(e, coords, st);
   if (blossom && !st.oddTriangles) ctx.log.info(ctx.progress + blossomReport(st));
   ctx.log.info(ctx.progress + recombineReport(st, blossom));

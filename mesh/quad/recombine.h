@@ -13,7 +13,7 @@
 #include <cstddef>
 #include <functional>
 
-#include "geometry/geom.h"
+#include "geometry/kernel.h"
 #include "mesh/mesh_data.h"
 #include "mesh/quality.h"
 
@@ -56,7 +56,7 @@ std::size_t removeTwoQuadNodes(MeshEntity& e);
 // c both belong to exactly three quadrangles (a diamond) is removed by merging c into a at
 // their middle (on `geom` when given), when that raises the worst eta of the quadrangles
 // around them (repeated until none is left); returns the number of diamonds removed.
-std::size_t removeDiamonds(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceGeom* geom);
+std::size_t removeDiamonds(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceShape* geom);
 
 // Sweeps of smoothSurface per Mesh.Smoothing step after recombination: the quadrangles
 // of a recombined triangulation need more relaxation than triangles (on a graded square,
@@ -65,9 +65,10 @@ inline constexpr int kQuadSmoothingSweeps = 5;
 
 // Laplacian smoothing of the nodes of surface entity e (its own nodes; the boundary stays):
 // `passes` sweeps moving each node to the mean of its neighbours along element edges,
-// snapped to the surface `geom` (when given) and refused when it would invert an element.
-void smoothSurface(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceGeom* geom,
-                   int passes);
+// snapped to the surface `geom` (when given; `form` is its SurfaceForm) and refused when
+// it would invert an element.
+void smoothSurface(MeshEntity& e, const NodeCoords& coords, const geo::SurfaceShape* geom,
+                   int passes, geo::SurfaceForm form = geo::SurfaceForm::Other);
 
 // Sets the counts and the quadrangles' eta statistics of st from surface entity e.
 void quadStatistics(const MeshEntity& e, const NodeCoords& coords, RecombineStats& st);

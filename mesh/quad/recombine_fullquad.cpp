@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <set>
 #include <unordered_map>
 
@@ -66,32 +67,30 @@ class HalvedBoundary {
 
 }  // namespace
 
-size_t meshFullQuadSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
+size_t meshFullQuadSurface(SurfaceMeshContext& ctx, int s) {
   std::set<int> curves;
-  for (const auto& loop : ctx.model.surfaceBoundaryLoops(s.tag))
-    for (int c : loop) curves.insert(std::abs(c));
+  for (int c : surfaceCurves(ctx.kernel, s)) curves.insert(std::abs(c));
   EdgeNodes mids;
   const Tag firstElement = ctx.nextElement;
   {
-    HalvedBoundary halved(ctx.mesh, curves, s.tag, mids);
+    HalvedBoundary halved(ctx.mesh, curves, s, mids);
     meshUnstructuredSurface(ctx, s);
   }
-  MeshEntity& e = ctx.mesh.entity(2, s.tag);
+  MeshEntity& e = ctx.mesh.entity(2, s);
   auto pointers = [&]() {
     auto own = std::make_shared<std::unordered_map<Tag, const double*>>();
     for (size_t i = 0; i < e.nodeTags.size(); ++i) (*own)[e.nodeTags[i]] = &e.xyz[3 * i];
-    return NodeCoords([own, &ctx, &s](Tag t) -> const double* {
+    return NodeCoords([own, &ctx, s](Tag t) -> const double* {
       auto it = own->find(t);
       if (it != own->end()) return it->second;
       if (!ctx.boundary.has(t))
-        throw ScriptError(fmt::format("Surface {}: node {} has no coordinates", s.tag, t));
+        throw ScriptError(fmt::format("Surface {}: node {} has no coordinates", s, t));
       return ctx.boundary.xyz(t);
     });
   };
   const int algo = ctx.settings.recombinationAlgorithm;
-  RecombineStats st =
-      recombineTriangles(e, pointers(), nullptr, algo == 3 ? 1 : 0,
-                         ctx.model.attributes().surface(s.tag).recombineAngle, ctx.nextElement);
+  RecombineStats st = recombineTriangles(e, pointers(), nullptr, algo == 3 ? 1 : 0,
+                                         ctx.attrs.surface(s).recombineAngle, ctx.nextElement);
   quadStatistics(e, pointers(), st);
   if (algo == 3) ctx.log.info(ctx.progress + blossomReport(st));
   ctx.log.info(ctx.progress + recombineReport(st, algo == 3));
@@ -106,12 +105,13 @@ size_t meshFullQuadSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
     return geo::Vec3(p[0], p[1], p[2]);
   };
   Tag next = firstElement;
-  splitSurfaceElements(e, mids, true, surfaceNodeMaker(&ctx.model, e, false, pos, ctx.nextNode),
+  splitSurfaceElements(e, mids, true, surfaceNodeMaker(&ctx.kernel, e, false, pos, ctx.nextNode),
                        next);
   ctx.nextElement = next;
-  geo::SurfaceGeom g = ctx.model.surfaceGeom(s.tag);
+  const std::unique_ptr<geo::SurfaceShape> g = ctx.kernel.surfaceShape(s);
   NodeCoords after = pointers();
-  smoothSurface(e, after, &g, kQuadSmoothingSweeps * ctx.settings.smoothing);
+  smoothSurface(e, after, g.get(), kQuadSmoothingSweeps * ctx.settings.smoothing,
+                ctx.kernel.surfaceForm(s));
   quadStatistics(e, after, st);
   ctx.log.info(ctx.progress + recombineReport(st, algo == 3));
   return e.numElements();

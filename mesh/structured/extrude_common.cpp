@@ -128,33 +128,35 @@ void orientSurfaceElements(MeshEntity& e, const CoordsOf& coords, const NormalAt
   }
 }
 
-NormalAt surfaceNormal(const SurfaceMeshContext& ctx, const geo::Surface& s,
-                       const geo::SurfaceGeom& geom) {
-  if (geom.kind != geo::SurfaceGeom::Kind::Plane)
+NormalAt surfaceNormal(const SurfaceMeshContext& ctx, int s,
+                       const std::shared_ptr<const geo::SurfaceShape>& geom) {
+  if (!geom->planar())
     return [geom](const geo::Vec3& x, const double* uv) {
-      Eigen::Vector2d p = uv ? Eigen::Vector2d(uv[0], uv[1]) : geom.project(x);
-      return geom.normal(p[0], p[1]);
+      Eigen::Vector2d p = uv ? Eigen::Vector2d(uv[0], uv[1]) : geom->project(x);
+      return geom->normal(p[0], p[1]);
     };
   double area2 = 0;
-  const auto loops = ctx.model.surfaceBoundaryLoops(s.tag);
+  const auto loops = ctx.kernel.surfaceWires(s);
   if (!loops.empty())
     for (int c : loops[0]) {
-      std::vector<Tag> chain = curveChain(ctx.model, ctx.mesh, c);
+      std::vector<Tag> chain = curveChain(ctx.kernel, ctx.mesh, c);
       for (size_t i = 0; i + 1 < chain.size(); ++i) {
         const double *a = ctx.boundary.xyz(chain[i]), *b = ctx.boundary.xyz(chain[i + 1]);
-        const Eigen::Vector2d pa = geom.project({a[0], a[1], a[2]}),
-                              pb = geom.project({b[0], b[1], b[2]});
+        const Eigen::Vector2d pa = geom->project({a[0], a[1], a[2]}),
+                              pb = geom->project({b[0], b[1], b[2]});
         area2 += pa[0] * pb[1] - pb[0] * pa[1];
       }
     }
-  const geo::Vec3 n = (area2 < 0 ? -1. : 1.) * geom.axisU.cross(geom.axisV);
+  // A plane's tangents are its frame's axes, the same everywhere.
+  const geo::Vec3 n = (area2 < 0 ? -1. : 1.) * geom->du(0, 0).cross(geom->dv(0, 0));
   return [n](const geo::Vec3&, const double*) { return n; };
 }
 
-void orientSurfaceMesh(const SurfaceMeshContext& ctx, const geo::Surface& s,
-                       const geo::SurfaceGeom& geom, MeshEntity& e, const CoordsOf& coords) {
+void orientSurfaceMesh(const SurfaceMeshContext& ctx, int s,
+                       const std::shared_ptr<const geo::SurfaceShape>& geom, MeshEntity& e,
+                       const CoordsOf& coords) {
   orientSurfaceElements(e, coords, surfaceNormal(ctx, s, geom));
-  if (ctx.model.attributes().surface(s.tag).reverseMesh) reverseSurfaceElements(e);
+  if (ctx.attrs.surface(s).reverseMesh) reverseSurfaceElements(e);
 }
 
 }  // namespace geovm::mesh

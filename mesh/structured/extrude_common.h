@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "common/numerics/point_grid.h"
@@ -87,13 +88,14 @@ void orientSurfaceElements(MeshEntity& e, const CoordsOf& coords, const NormalAt
 
 // Gmsh's normal of surface s: du x dv of its parametrisation; for plane surfaces, the
 // plane's normal turned so that the outer loop runs counter-clockwise around it.
-NormalAt surfaceNormal(const SurfaceMeshContext& ctx, const geo::Surface& s,
-                       const geo::SurfaceGeom& geom);
+NormalAt surfaceNormal(const SurfaceMeshContext& ctx, int s,
+                       const std::shared_ptr<const geo::SurfaceShape>& geom);
 
 // Orients surface s's elements (orientSurfaceElements with surfaceNormal), then applies
 // the surface's ReverseMesh.
-void orientSurfaceMesh(const SurfaceMeshContext& ctx, const geo::Surface& s,
-                       const geo::SurfaceGeom& geom, MeshEntity& e, const CoordsOf& coords);
+void orientSurfaceMesh(const SurfaceMeshContext& ctx, int s,
+                       const std::shared_ptr<const geo::SurfaceShape>& geom, MeshEntity& e,
+                       const CoordsOf& coords);
 
 // Reverses every triangle (a,c,b) and quadrangle (a,d,c,b) of e, as Gmsh reverses them.
 void reverseSurfaceElements(MeshEntity& e);

@@ -49,12 +49,12 @@ class Coords {
 };
 
 // The locator of the nodes on the surface's boundary curves and their end points.
-PointLocator boundaryLocator(const SurfaceMeshContext& ctx, const geo::Surface& s, double tol) {
+PointLocator boundaryLocator(const SurfaceMeshContext& ctx, int s, double tol) {
   PointLocator pos(tol);
-  for (int c : s.curves) {
-    const geo::Curve& k = ctx.model.curve(c);
+  for (int c : surfaceCurves(ctx.kernel, s)) {
+    const auto [beg, end] = ctx.kernel.curveEndPoints(std::abs(c));
     for (int d : {1, 0})
-      for (int t : d == 1 ? std::vector<int>{k.tag} : std::vector<int>{k.beg, k.end})
+      for (int t : d == 1 ? std::vector<int>{std::abs(c)} : std::vector<int>{beg, end})
         if (const MeshEntity* e = ctx.mesh.find(d, t)) pos.insertEntity(*e);
   }
   return pos;
@@ -101,9 +101,8 @@ void addCell(SurfaceMeshContext& ctx, MeshEntity& e, const Tag v[4], bool recomb
 }
 
 // A lateral surface swept from curve `source`.
-void sweepCurve(SurfaceMeshContext& ctx, const geo::Surface& s, MeshEntity& e, PointLocator& pos,
-                const LayerPlacement& at) {
-  const geo::ExtrusionInfo& x = *s.extrude;
+void sweepCurve(SurfaceMeshContext& ctx, int s, const geo::ExtrusionInfo& x, MeshEntity& e,
+                PointLocator& pos, const LayerPlacement& at) {
   const MeshEntity* from = ctx.mesh.find(1, std::abs(x.source));
   if (!from) throw ScriptError(fmt::format("Unknown source curve {} for extrusion", x.source));
   for (size_t i = 0; i < from->nodeTags.size(); ++i) {
@@ -114,7 +113,7 @@ void sweepCurve(SurfaceMeshContext& ctx, const geo::Surface& s, MeshEntity& e, P
       pos.insert(ctx.nextNode++, q);
     }
   }
-  const Finder find(pos, s.tag);
+  const Finder find(pos, s);
   const Coords coords(ctx.boundary, *from);
   for (const ElementBlock& b : from->blocks) {
     if (b.type != kLine) continue;
@@ -123,16 +122,15 @@ void sweepCurve(SurfaceMeshContext& ctx, const geo::Surface& s, MeshEntity& e, P
       for (size_t l = 0; l + 1 < at.size(); ++l) {
         const Tag v[4] = {find(at.at(a, l)), find(at.at(c, l)), find(at.at(a, l + 1)),
                           find(at.at(c, l + 1))};
-        addCell(ctx, e, v, x.layers.recombine, s.tag);
+        addCell(ctx, e, v, x.layers.recombine, s);
       }
     }
   }
 }
 
 // A top surface copying surface `source`'s mesh.
-void copySurface(SurfaceMeshContext& ctx, const geo::Surface& s, MeshEntity& e, PointLocator& pos,
-                 const LayerPlacement& at) {
-  const geo::ExtrusionInfo& x = *s.extrude;
+void copySurface(SurfaceMeshContext& ctx, int s, const geo::ExtrusionInfo& x, MeshEntity& e,
+                 PointLocator& pos, const LayerPlacement& at) {
   const MeshEntity* from = ctx.mesh.find(2, std::abs(x.source));
   if (!from) throw ScriptError(fmt::format("Unknown source surface {} for extrusion", x.source));
   for (size_t i = 0; i < from->nodeTags.size(); ++i) {
@@ -140,7 +138,7 @@ void copySurface(SurfaceMeshContext& ctx, const geo::Surface& s, MeshEntity& e, 
     e.addNode(ctx.nextNode, q.x(), q.y(), q.z());
     pos.insert(ctx.nextNode++, q);
   }
-  const Finder find(pos, s.tag);
+  const Finder find(pos, s);
   const Coords coords(ctx.boundary, *from);
   for (int type : {kTriangle, kQuadrangle})
     for (const ElementBlock& b : from->blocks) {
@@ -156,26 +154,28 @@ void copySurface(SurfaceMeshContext& ctx, const geo::Surface& s, MeshEntity& e, 
 
 }  // namespace
 
-bool extrudedSurfaceReady(const geo::Surface& s, const std::set<int>& meshed) {
-  if (!s.extrude || s.extrude->mode != geo::ExtrusionInfo::Copied) return true;
-  return meshed.count(std::abs(s.extrude->source)) > 0;
+bool extrudedSurfaceReady(const geo::Kernel& k, int s, const std::set<int>& meshed) {
+  const geo::ExtrusionInfo* x = k.extrusion(2, s);
+  if (!x || x->mode != geo::ExtrusionInfo::Copied) return true;
+  return meshed.count(std::abs(x->source)) > 0;
 }
 
-size_t meshExtrudedSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
-  checkLayerOptions(*s.extrude, "surface", s.tag);
-  const LayerPlacement at(*s.extrude, ctx.normals, "surface", s.tag);
-  const geo::BoundingBox box = ctx.model.boundingBox();
+size_t meshExtrudedSurface(SurfaceMeshContext& ctx, int s) {
+  const geo::ExtrusionInfo& x = *ctx.kernel.extrusion(2, s);
+  checkLayerOptions(x, "surface", s);
+  const LayerPlacement at(x, ctx.normals, "surface", s);
+  const geo::BoundingBox box = ctx.kernel.modelBox();
   const double size = box.empty() ? 1. : (box.max - box.min).norm();
   PointLocator pos = boundaryLocator(ctx, s, kNodeTolerance * (size > 0 ? size : 1.));
-  MeshEntity& e = ctx.mesh.entity(2, s.tag);
-  if (s.extrude->mode == geo::ExtrusionInfo::Extruded)
-    sweepCurve(ctx, s, e, pos, at);
+  MeshEntity& e = ctx.mesh.entity(2, s);
+  if (x.mode == geo::ExtrusionInfo::Extruded)
+    sweepCurve(ctx, s, x, e, pos, at);
   else
-    copySurface(ctx, s, e, pos, at);
+    copySurface(ctx, s, x, e, pos, at);
   // As Gmsh, a boundary-layer surface keeps the orientation of its extrusion (its
   // geometry sits on its source until meshed: it has no normal of its own).
-  if (s.boundaryLayer) return e.numElements();
-  const geo::SurfaceGeom geom = ctx.model.surfaceGeom(s.tag);
+  if (ctx.kernel.boundaryLayerEntity(2, s)) return e.numElements();
+  const std::shared_ptr<const geo::SurfaceShape> geom = ctx.kernel.surfaceShape(s);
   const Coords coords(ctx.boundary, e);
   orientSurfaceMesh(ctx, s, geom, e, [&](Tag t) { return coords(t); });
   return e.numElements();

@@ -5,7 +5,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
-#include "geometry/geom.h"
+#include "geometry/kernel.h"
 #include "mesh/surface_parts.h"
 
 namespace geovm::mesh {
@@ -42,9 +42,9 @@ std::vector<double> arcFractions(const std::vector<geo::Vec3>& x, int a, int b);
 // "transfinite3"): interior nodes (i, j < i) interpolated along the rays from the first
 // corner; nodes j >= i are the third side's.
 void interpolateTriangleGrid(Grid& g, const Sides& sd, const std::vector<Eigen::Vector2d>& U,
-                             const std::vector<geo::Vec3>& X, const geo::SurfaceGeom& geom);
+                             const std::vector<geo::Vec3>& X, const geo::SurfaceShape& geom);
 // Gmsh's elastic smoother of those grids (n sweeps).
-void smoothTriangleGrid(Grid& g, int sweeps, const geo::SurfaceGeom& geom);
+void smoothTriangleGrid(Grid& g, int sweeps, const geo::SurfaceShape& geom);
 // Their elements: triangles, or quadrangles and triangles by arrangement (-1 Left,
 // 1 Right, +-2 Alternate) with Recombine.
 void makeTriangleGridElements(SurfaceMeshContext& ctx, MeshEntity& e, const Grid& g, bool quads,

@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <unordered_map>
 
 #include "common/source_loc.h"
@@ -169,11 +170,11 @@ Sides orderBoundary(int surface, const std::vector<Tag>& loop, const std::vector
 
 // Interior nodes by transfinite interpolation (grid nodes on the boundary are set).
 void interpolate(Grid& g, const Sides& sd, const std::vector<Eigen::Vector2d>& U,
-                 const std::vector<geo::Vec3>& X, const geo::SurfaceGeom& geom, bool fourSided) {
+                 const std::vector<geo::Vec3>& X, const geo::SurfaceShape& geom, bool fourSided) {
   const int L = g.L, H = g.H, n = int(sd.nodes.size());
   const int N1 = sd.N[0], N2 = sd.N[1], N3 = sd.N[2], N4 = sd.N[3];
   std::vector<double> fu = arcFractions(X, 0, L), fv = arcFractions(X, L, L + H);
-  const bool xyzTri = !fourSided && geom.kind != geo::SurfaceGeom::Kind::Plane;
+  const bool xyzTri = !fourSided && !geom.planar();
   for (int i = 1; i < L; ++i) {
     const double u = fu[i];
     for (int j = 1; j < H; ++j) {
@@ -202,7 +203,7 @@ void interpolate(Grid& g, const Sides& sd, const std::vector<Eigen::Vector2d>& U
 }
 
 // n sweeps of Gmsh's elliptic smoother on the grid's interior (u, v).
-void smooth(Grid& g, int sweeps, const geo::SurfaceGeom& geom) {
+void smooth(Grid& g, int sweeps, const geo::SurfaceShape& geom) {
   auto& P = g.uv;
   for (int it = 0; it < sweeps; ++it)
     for (int i = 1; i < g.L; ++i)
@@ -319,10 +320,11 @@ Grid transfiniteSurfaceGrid(const geo::Kernel& k, const geo::MeshAttributes& att
   return g;
 }
 
-size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
-  const geo::SurfaceGeom geom = ctx.model.surfaceGeom(s.tag);
+size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, int s) {
+  const std::shared_ptr<const geo::SurfaceShape> shape = ctx.kernel.surfaceShape(s);
+  const geo::SurfaceShape& geom = *shape;
   bool fourSided = true;
-  const Sides sd = transfiniteSides(ctx.model, ctx.model.attributes(), ctx.mesh, s.tag, fourSided);
+  const Sides sd = transfiniteSides(ctx.kernel, ctx.attrs, ctx.mesh, s, fourSided);
 
   // Boundary coordinates and (u, v).
   const size_t n = sd.nodes.size();
@@ -354,7 +356,7 @@ size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   else
     interpolate(g, sd, U, X, geom, fourSided);
 
-  const geo::SurfaceAttributes& attrs = ctx.model.attributes().surface(s.tag);
+  const geo::SurfaceAttributes& attrs = ctx.attrs.surface(s);
   int sweeps =
       attrs.smoothing > 0
           ? attrs.smoothing
@@ -362,7 +364,7 @@ size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   if (fourSided && sweeps > 0) smooth(g, sweeps, geom);
   if (triangleGrid && sweeps > 0) smoothTriangleGrid(g, sweeps, geom);
 
-  MeshEntity& e = ctx.mesh.entity(2, s.tag);
+  MeshEntity& e = ctx.mesh.entity(2, s);
   e.hasParams = true;
   for (int i = 1; i < L; ++i)
     for (int j = 1; j < H; ++j) {
@@ -379,7 +381,7 @@ size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
 
   std::unordered_map<Tag, geo::Vec3> where;
   for (size_t k = 0; k < cells; ++k) where.emplace(g.tag[k], g.xyz[k]);
-  orientSurfaceMesh(ctx, s, geom, e, [&](Tag t) { return where.at(t); });
+  orientSurfaceMesh(ctx, s, shape, e, [&](Tag t) { return where.at(t); });
   return e.numElements();
 }
 

@@ -11,11 +11,11 @@
 
 namespace geovm::mesh {
 void interpolateTriangleGrid(Grid& g, const Sides& sd, const std::vector<Eigen::Vector2d>& U,
-                             const std::vector<geo::Vec3>& X, const geo::SurfaceGeom& geom) {
+                             const std::vector<geo::Vec3>& X, const geo::SurfaceShape& geom) {
   const int L = g.L, H = g.H, n = int(sd.nodes.size());
   const int N1 = sd.N[0], N2 = sd.N[1], N3 = sd.N[2];
   const std::vector<double> fu = arcFractions(X, 0, L), fv = arcFractions(X, L, L + H);
-  const bool inXyz = geom.kind != geo::SurfaceGeom::Kind::Plane;  // filled surfaces, as Gmsh
+  const bool inXyz = !geom.planar();  // filled surfaces, as Gmsh
   for (int i = 1; i < L; ++i) {
     const double u = fu[i];
     for (int j = 1; j < H; ++j) {
@@ -51,7 +51,7 @@ void interpolateTriangleGrid(Grid& g, const Sides& sd, const std::vector<Eigen::
 
 // Each sweep moves node (i, j < i) to balance the springs to its six neighbours, by one
 // Newton step in the surface's (u, v) with derivatives by differences (as Gmsh).
-void smoothTriangleGrid(Grid& g, int sweeps, const geo::SurfaceGeom& geom) {
+void smoothTriangleGrid(Grid& g, int sweeps, const geo::SurfaceShape& geom) {
   const double eps = 1e-4;
   for (int it = 0; it < sweeps; ++it)
     for (int i = 1; i < g.L; ++i)

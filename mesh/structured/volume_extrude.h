@@ -3,7 +3,7 @@
 #pragma once
 #include <vector>
 
-#include "geometry/model.h"
+#include "geometry/kernel.h"
 #include "mesh/mesh_data.h"
 #include "mesh/structured/extrude_common.h"
 #include "mesh/volume_mesher.h"

@@ -11,7 +11,8 @@
 #include <vector>
 
 #include "common/log.h"
-#include "geometry/model.h"
+#include "geometry/entity_tables.h"
+#include "geometry/kernel.h"
 #include "mesh/mesh_data.h"
 #include "mesh/volume_mesher.h"
 

@@ -25,24 +25,23 @@ constexpr int kLine = 1;      // MSH type: 2-node line
 constexpr int kTriangle = 2;  // MSH type: 3-node triangle
 constexpr int kCompoundOffset = 100000;
 
-// The members of a compound that are surfaces of the model, in the order given.
-std::vector<int> members(const geo::Model& model, const geo::Compound& c) {
+// The members of a compound that are surfaces of kernel k, in the order given.
+std::vector<int> members(const geo::Kernel& k, const geo::Compound& c) {
   std::vector<int> out;
   for (int t : c.tags)
-    if (model.surfaces().count(std::abs(t)) &&
-        std::find(out.begin(), out.end(), std::abs(t)) == out.end())
+    if (k.hasEntity(2, std::abs(t)) && std::find(out.begin(), out.end(), std::abs(t)) == out.end())
       out.push_back(std::abs(t));
   return out;
 }
 
 // Curve -> the discrete curve of its `Compound Curve` (100000 + the smallest member).
-std::map<int, int> compoundCurveOf(const geo::Model& model) {
+std::map<int, int> compoundCurveOf(const geo::Kernel& k, const geo::MeshAttributes& attrs) {
   std::map<int, int> out;
-  for (const geo::Compound& c : model.attributes().compounds()) {
+  for (const geo::Compound& c : attrs.compounds()) {
     if (c.dim != 1) continue;
     std::vector<int> curves;
     for (int t : c.tags)
-      if (model.curves().count(std::abs(t))) curves.push_back(std::abs(t));
+      if (k.hasEntity(1, std::abs(t))) curves.push_back(std::abs(t));
     if (curves.empty()) continue;
     const int tag = kCompoundOffset + *std::min_element(curves.begin(), curves.end());
     for (int t : curves) out[t] = tag;
@@ -177,11 +176,12 @@ class DiscreteDomain {
 
 // The discrete surface's boundary: the members' curves used by one member only, each
 // replaced by its compound curve if it has one (sorted tags, as Gmsh lists them).
-std::vector<int> compoundBoundary(const geo::Model& model, const std::vector<int>& ms) {
+std::vector<int> compoundBoundary(const geo::Kernel& k, const geo::MeshAttributes& attrs,
+                                  const std::vector<int>& ms) {
   std::map<int, int> uses;
   for (int m : ms)
-    for (int c : model.surface(m).curves) uses[std::abs(c)]++;
-  const std::map<int, int> replaced = compoundCurveOf(model);
+    for (int c : surfaceCurves(k, m)) uses[std::abs(c)]++;
+  const std::map<int, int> replaced = compoundCurveOf(k, attrs);
   std::set<int> out;
   for (const auto& [c, n] : uses)
     if (n == 1) {
@@ -220,14 +220,12 @@ size_t meshCompound(SurfaceMeshContext& ctx, const std::vector<int>& ms, size_t 
                   progressPrefix(index, count), tag);
   ctx.log.info(progressPrefix(index, count) +
                fmt::format("Meshing surface {} (Discrete surface, {})", tag, algoName));
-  const std::vector<int> boundary = compoundBoundary(ctx.model, ms);
+  const std::vector<int> boundary = compoundBoundary(ctx.kernel, ctx.attrs, ms);
   DiscreteDomain dom(ctx, patch, *param);
   for (int c : boundary) dom.addCurve(c, true);
   for (int m : ms) {
-    auto it = ctx.model.attributes().embedded().find({2, m});
-    if (it == ctx.model.attributes().embedded().end()) continue;
-    for (const geo::DimTag& e : it->second) {
-      if (e.dim == 0) dom.addPoint(std::abs(e.tag), ctx.model.point(std::abs(e.tag)).lc);
+    for (const geo::DimTag& e : ctx.attrs.embeddedIn(2, m)) {
+      if (e.dim == 0) dom.addPoint(std::abs(e.tag), ctx.kernel.pointSize(std::abs(e.tag)));
       if (e.dim == 1) dom.addCurve(std::abs(e.tag), false);
     }
   }
@@ -313,9 +311,9 @@ size_t meshCompound(SurfaceMeshContext& ctx, const std::vector<int>& ms, size_t 
 
 }  // namespace
 
-bool isCompoundMember(const geo::Model& model, int tag) {
-  for (const geo::Compound& c : model.attributes().compounds())
-    if (c.dim == 2 && members(model, c).size() > 0 &&
+bool isCompoundMember(const geo::Kernel& k, const geo::MeshAttributes& attrs, int tag) {
+  for (const geo::Compound& c : attrs.compounds())
+    if (c.dim == 2 && members(k, c).size() > 0 &&
         std::find_if(c.tags.begin(), c.tags.end(), [tag](int t) { return std::abs(t) == tag; }) !=
             c.tags.end())
       return true;
@@ -324,13 +322,13 @@ bool isCompoundMember(const geo::Model& model, int tag) {
 
 size_t meshCompoundSurfaces(SurfaceMeshContext& ctx) {
   std::vector<std::vector<int>> todo;
-  for (const geo::Compound& c : ctx.model.attributes().compounds())
+  for (const geo::Compound& c : ctx.attrs.compounds())
     if (c.dim == 2) {
-      std::vector<int> ms = members(ctx.model, c);
+      std::vector<int> ms = members(ctx.kernel, c);
       if (!ms.empty()) todo.push_back(std::move(ms));
     }
-  for (size_t i = 0; i < todo.size(); ++i)
-    meshCompound(ctx, todo[i], ctx.model.surfaces().size(), ctx.model.surfaces().size());
+  const size_t count = ctx.kernel.entityTags(2).size();
+  for (size_t i = 0; i < todo.size(); ++i) meshCompound(ctx, todo[i], count, count);
   if (!todo.empty() && ctx.settings.compoundClassify) {
     // The members' first meshes are gone: as Gmsh, tags are dense again.
     renumberNodes(ctx.mesh);

@@ -15,8 +15,8 @@
 
 namespace geovm::mesh {
 
-// Whether surface `tag` is a member of a compound surface of the model.
-bool isCompoundMember(const geo::Model& model, int tag);
+// Whether surface `tag` of kernel k is a member of a compound surface (`attrs`).
+bool isCompoundMember(const geo::Kernel& k, const geo::MeshAttributes& attrs, int tag);
 
 // Meshes every compound surface of the model (its members are meshed); returns the
 // number of compounds meshed. Throws ScriptError for a compound it cannot mesh.

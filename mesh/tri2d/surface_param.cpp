@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <unordered_map>
 
 #include "common/source_loc.h"
@@ -19,7 +20,7 @@ namespace {
 constexpr int kTriangle = 2;    // MSH type: 3-node triangle
 constexpr int kQuadrangle = 3;  // MSH type: 4-node quadrangle
 
-using Kind = geo::SurfaceGeom::Kind;
+using Form = geo::SurfaceForm;
 
 // A node of a curve's mesh and its parameter on the (signed) curve, 0 at its begin.
 struct ChainNode {
@@ -28,8 +29,8 @@ struct ChainNode {
 };
 
 // The nodes of a signed curve's mesh with their parameters (from the curve's nodes).
-std::vector<ChainNode> chainWithParams(const geo::Model& model, const Mesh& mesh, int c) {
-  std::vector<Tag> chain = curveChain(model, mesh, std::abs(c));
+std::vector<ChainNode> chainWithParams(const geo::Kernel& k, const Mesh& mesh, int c) {
+  std::vector<Tag> chain = curveChain(k, mesh, std::abs(c));
   const MeshEntity* ce = mesh.find(1, std::abs(c));
   std::unordered_map<Tag, double> param;
   if (ce && ce->hasParams)
@@ -56,8 +57,8 @@ std::vector<ChainNode> chainWithParams(const geo::Model& model, const Mesh& mesh
 // embedded segments, and per point the sum and count of its segments' 3D lengths.
 class Domain {
  public:
-  Domain(const SurfaceMeshContext& ctx, const geo::Surface& s, const geo::SurfaceGeom& g)
-      : ctx_(ctx), s_(s), g_(g) {}
+  Domain(const SurfaceMeshContext& ctx, int s, const geo::SurfaceShape& g, geo::SurfaceForm form)
+      : ctx_(ctx), s_(s), g_(g), form_(form) {}
 
   Tri2DInput in;
   std::vector<Tag> tags;  // input point -> mesh node
@@ -70,8 +71,9 @@ class Domain {
 
  private:
   const SurfaceMeshContext& ctx_;
-  const geo::Surface& s_;
-  const geo::SurfaceGeom& g_;
+  const int s_;
+  const geo::SurfaceShape& g_;
+  const geo::SurfaceForm form_;
   std::unordered_map<Tag, int> first_;  // node -> its first input point
   std::vector<int> nextSame_;           // input point -> next one of the same node, or -1
   std::vector<double> len_, cnt_;
@@ -79,7 +81,7 @@ class Domain {
 
   const double* xyz(Tag t) const {
     if (!ctx_.boundary.has(t))
-      throw ScriptError(fmt::format("Surface {}: boundary node {} has no coordinates", s_.tag, t));
+      throw ScriptError(fmt::format("Surface {}: boundary node {} has no coordinates", s_, t));
     return ctx_.boundary.xyz(t);
   }
   Eigen::Vector2d project(Tag t) const {
@@ -100,7 +102,7 @@ Eigen::Vector2d Domain::sideParams(int side, double t) const {
     case 0: return {t, 0.};
     case 1: return {1., t};
     case 2:
-      if (g_.kind == Kind::Triangle && !g_.oldTriangle) return {1. - t, 1. - t};
+      if (form_ == Form::Triangle) return {1. - t, 1. - t};
       return {1. - t, 1.};
     default: return {0., 1. - t};
   }
@@ -119,7 +121,7 @@ int Domain::pointOf(Tag t, const Eigen::Vector2d& uv) {
   if (!fresh) {
     for (int p = it->second; p >= 0; p = nextSame_[p]) {
       const double du = in.xy[2 * p] - uv[0], dv = in.xy[2 * p + 1] - uv[1];
-      if (g_.kind == Kind::Plane || std::abs(du) + std::abs(dv) < 1e-6) return p;
+      if (form_ == Form::Plane || std::abs(du) + std::abs(dv) < 1e-6) return p;
       last = p;
     }
   }
@@ -155,25 +157,20 @@ void Domain::addChain(const std::vector<int>& pts, std::vector<int>& segs, bool 
 }
 
 void Domain::addBoundary() {
-  const geo::Model& model = ctx_.model;
-  const bool sided =
-      g_.kind == Kind::Ruled || g_.kind == Kind::Triangle || g_.kind == Kind::Extruded;
-  std::vector<std::vector<int>> loops = model.surfaceBoundaryLoops(s_.tag);
+  const geo::Kernel& k = ctx_.kernel;
+  const bool sided = form_ == Form::Ruled || form_ == Form::Triangle || form_ == Form::Extruded;
+  std::vector<std::vector<int>> loops = k.surfaceWires(s_);
   int side = 0;
   for (size_t l = 0; l < loops.size(); ++l) {
     std::vector<int> pts;
     for (int c : loops[l]) {
       const int sd = sided && side < 4 ? side : -1;
       ++side;
-      if (g_.kind == Kind::Plane) {
-        for (Tag t : curveChain(model, ctx_.mesh, c)) {
-          const double* x = xyz(t);
-          const geo::Vec3 d = geo::Vec3(x[0], x[1], x[2]) - g_.origin;
-          pts.push_back(pointOf(t, {d.dot(g_.axisU), d.dot(g_.axisV)}));
-        }
+      if (form_ == Form::Plane) {  // in the plane's frame
+        for (Tag t : curveChain(k, ctx_.mesh, c)) pts.push_back(pointOf(t, project(t)));
         continue;
       }
-      for (const ChainNode& n : chainWithParams(model, ctx_.mesh, c))
+      for (const ChainNode& n : chainWithParams(k, ctx_.mesh, c))
         pts.push_back(pointOf(n.tag, boundaryParams(sd, n)));
     }
     // Consecutive curves share their end nodes; the loop closes on its first point.
@@ -186,20 +183,18 @@ void Domain::addBoundary() {
 void Domain::addEmbedded() {
   // As Gmsh, a compound's members are meshed without their embedded entities: the
   // compound's mesh gets them (compound_surface.h).
-  if (isCompoundMember(ctx_.model, s_.tag)) return;
-  auto it = ctx_.model.attributes().embedded().find({2, s_.tag});
-  if (it == ctx_.model.attributes().embedded().end()) return;
-  for (const geo::DimTag& e : it->second) {
+  if (isCompoundMember(ctx_.kernel, ctx_.attrs, s_)) return;
+  for (const geo::DimTag& e : ctx_.attrs.embeddedIn(2, s_)) {
     if (e.dim == 0) {
       const MeshEntity* pe = ctx_.mesh.find(0, std::abs(e.tag));
       if (!pe || pe->nodeTags.empty()) continue;
       const Tag t = pe->nodeTags[0];
       const int p = pointOf(t, project(t));
       if (lc_.size() <= size_t(p)) lc_.resize(p + 1, 0.);
-      lc_[p] = ctx_.model.point(std::abs(e.tag)).lc;
+      lc_[p] = ctx_.kernel.pointSize(std::abs(e.tag));
     } else if (e.dim == 1) {
       std::vector<int> pts;
-      for (Tag t : curveChain(ctx_.model, ctx_.mesh, std::abs(e.tag)))
+      for (Tag t : curveChain(ctx_.kernel, ctx_.mesh, std::abs(e.tag)))
         pts.push_back(pointOf(t, project(t)));
       addChain(pts, in.embeddedSegments, false, false);
     }
@@ -224,9 +219,9 @@ struct ParamScale {
   Eigen::Vector2d uv(double x, double y) const { return {x / su, y / sv}; }
 };
 
-ParamScale paramScale(const geo::SurfaceGeom& g, const std::vector<double>& uv) {
+ParamScale paramScale(const geo::SurfaceShape& g, bool plane, const std::vector<double>& uv) {
   ParamScale k;
-  if (g.kind == Kind::Plane || uv.empty()) return k;
+  if (plane || uv.empty()) return k;
   double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
   for (size_t i = 0; i + 1 < uv.size(); i += 2) {
     u0 = std::min(u0, uv[i]), u1 = std::max(u1, uv[i]);
@@ -253,10 +248,10 @@ ParamScale paramScale(const geo::SurfaceGeom& g, const std::vector<double>& uv) 
 // onto the surface and keep their (u, v). Triangles with two corners on one node (at a
 // side collapsed to a point) are dropped.
 // Quadrangles (4 per element, from a boundary layer) are added after the triangles.
-size_t storeTriangles(SurfaceMeshContext& ctx, const geo::Surface& s, const geo::SurfaceGeom& g,
+size_t storeTriangles(SurfaceMeshContext& ctx, int s, const geo::SurfaceShape& g,
                       const ParamScale& k, const Domain& dom, const Tri2DMesh& out, bool flip,
                       const std::vector<int>& quads = {}) {
-  MeshEntity& e = ctx.mesh.entity(2, s.tag);
+  MeshEntity& e = ctx.mesh.entity(2, s);
   e.hasParams = true;
   std::vector<Tag> node(out.xy.size() / 2);
   const size_t fresh = node.size() > dom.tags.size() ? node.size() - dom.tags.size() : 0;
@@ -298,7 +293,7 @@ size_t storeTriangles(SurfaceMeshContext& ctx, const geo::Surface& s, const geo:
 
 // The first fundamental form of a curved surface, kept positive definite where the
 // parametrisation degenerates (a side collapsed to a point, a pole).
-void firstForm(const geo::SurfaceGeom& g, double u, double v, double m[3]) {
+void firstForm(const geo::SurfaceShape& g, double u, double v, double m[3]) {
   geo::Vec3 a, b;
   g.tangents(u, v, a, b);
   m[0] = a.dot(a);
@@ -356,27 +351,29 @@ Tri2DOptions surfaceKernelOptions(const SurfaceMeshSettings& settings, int reque
   return opt;
 }
 
-size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
+size_t meshParametricSurface(SurfaceMeshContext& ctx, int s) {
   const SurfaceMeshSettings& settings = ctx.settings;
-  const geo::SurfaceGeom g = ctx.model.surfaceGeom(s.tag);
-  const bool plane = g.kind == Kind::Plane;
-  Domain dom(ctx, s, g);
+  const std::unique_ptr<geo::SurfaceShape> shape = ctx.kernel.surfaceShape(s);
+  const geo::SurfaceShape& g = *shape;
+  const geo::SurfaceForm form = ctx.kernel.surfaceForm(s);
+  const bool plane = form == Form::Plane;
+  Domain dom(ctx, s, g, form);
   dom.addBoundary();
   dom.addEmbedded();
   // Sizes are 3D lengths: the boundary's already carry Mesh.MeshSizeFactor, the
   // prescribed ones get it here (the kernel divides it out before clamping).
   dom.setPointSizes(settings.sizeFactor);
 
-  const ParamScale k = paramScale(g, dom.in.xy);
+  const ParamScale k = paramScale(g, plane, dom.in.xy);
   for (size_t i = 0; i + 1 < dom.in.xy.size(); i += 2)
     dom.in.xy[i] *= k.su, dom.in.xy[i + 1] *= k.sv;
 
-  const geo::SurfaceAttributes& attrs = ctx.model.attributes().surface(s.tag);
+  const geo::SurfaceAttributes& attrs = ctx.attrs.surface(s);
   Tri2DOptions opt = surfaceKernelOptions(settings, requestedAlgorithm(attrs, settings), plane,
                                           attrs.meshSizeFromBoundary);
   // Members of a compound surface are meshed finer (Mesh.CompoundMeshSizeFactor): the
   // compound's parametrisation is made from their mesh.
-  const bool member = isCompoundMember(ctx.model, s.tag);
+  const bool member = isCompoundMember(ctx.kernel, ctx.attrs, s);
   const double scale = member ? settings.compoundSizeFactor : 1.0;
   if (member) {
     for (double& h : dom.in.pointSize) h *= scale;
@@ -386,7 +383,7 @@ size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
     opt.size = [&](double x, double y) {
       const Eigen::Vector2d uv = k.uv(x, y);
       const geo::Vec3 p = g.point(uv[0], uv[1]);
-      return settings.field(s.tag, p.x(), p.y(), p.z());
+      return settings.field(s, p.x(), p.y(), p.z());
     };
   // Sizes from 3D lengths between the input points' nodes (the parameter plane is not
   // isometric to a curved surface), scaled for a compound's member.
@@ -404,30 +401,31 @@ size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s) {
   // outer curve loop, a curved one's du x dv (counter-clockwise in (u, v)).
   const bool flip = ((plane && dom.outerArea2 < 0)) != attrs.reverseMesh;
   if (!settings.boundaryLayers.empty() &&
-      !surfaceLayerCurves(ctx.model, settings.boundaryLayers, s.tag, ctx.log).empty()) {
+      !surfaceLayerCurves(ctx.kernel, ctx.attrs, settings.boundaryLayers, s, ctx.log).empty()) {
     if (!plane)
       throw ScriptError(
           fmt::format("Surface {}: 2D boundary layers (BoundaryLayer Field) on a curved surface "
                       "are not implemented yet",
-                      s.tag));
+                      s));
     if ((attrs.recombine || settings.recombineAll) && settings.recombinationAlgorithm >= 2)
       throw ScriptError(
           fmt::format("Surface {}: 2D boundary layers (BoundaryLayer Field) with full-quad "
                       "recombination (Mesh.RecombinationAlgorithm {}) are not implemented yet",
-                      s.tag, settings.recombinationAlgorithm));
+                      s, settings.recombinationAlgorithm));
     try {
-      const BoundaryLayerResult r = meshWithBoundaryLayers(
-          {ctx.model, ctx.mesh, s.tag, dom.in, dom.tags}, settings.boundaryLayers, opt, ctx.log);
+      const BoundaryLayerResult r =
+          meshWithBoundaryLayers({ctx.kernel, ctx.attrs, ctx.mesh, s, dom.in, dom.tags},
+                                 settings.boundaryLayers, opt, ctx.log);
       return storeTriangles(ctx, s, g, k, dom, r.mesh, flip, r.quads);
     } catch (const Tri2DError& e) {
-      throw ScriptError(fmt::format("Surface {} (with a boundary layer): {}", s.tag, e.what()));
+      throw ScriptError(fmt::format("Surface {} (with a boundary layer): {}", s, e.what()));
     }
   }
   Tri2DMesh out;
   try {
     out = triangulate2D(dom.in, opt);
   } catch (const Tri2DError& e) {
-    throw ScriptError(fmt::format("Surface {}: {}", s.tag, e.what()));
+    throw ScriptError(fmt::format("Surface {}: {}", s, e.what()));
   }
   return storeTriangles(ctx, s, g, k, dom, out, flip);
 }

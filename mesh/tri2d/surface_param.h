@@ -38,6 +38,6 @@ Tri2DOptions surfaceKernelOptions(const SurfaceMeshSettings& settings, int reque
 double nodeDistance(const NodeIndex& nodes, Tag a, Tag b);
 
 // Meshes surface s (any kind the unstructured path takes) with triangles; returns their count.
-size_t meshParametricSurface(SurfaceMeshContext& ctx, const geo::Surface& s);
+size_t meshParametricSurface(SurfaceMeshContext& ctx, int s);
 
 }  // namespace geovm::mesh

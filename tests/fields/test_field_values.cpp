@@ -44,7 +44,7 @@ struct Fields {
   }
   void set(int tag, const char* name, FieldValue v) { defs.at(tag).set(name, v, tag); }
   FieldSet compile() {
-    FieldContext ctx{model, mesh, std::sqrt(2.0), log};
+    FieldContext ctx{model, model.attributes(), mesh, std::sqrt(2.0), log};
     return FieldSet::compile(defs, ctx);
   }
 };

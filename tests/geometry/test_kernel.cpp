@@ -190,3 +190,38 @@ TEST(KernelQueries, ConicAngleAndClosedBSpline) {
   EXPECT_TRUE(k.curvePassesThroughEnds(3));
   EXPECT_EQ(k.modelBox().max, Vec3(1, 1, 0));
 }
+
+// The forms of the built-in kernel's surfaces (Kernel::surfaceForm): Gmsh's
+//   Plane Surface(1) (and its extrusion's top 26): Plane; the lateral surface 13 swept
+//   from line 1: Extruded; Surface(5) = {4-sided loop}: Ruled; a 3-sided one: Triangle;
+//   after PolarSphere(1) = {c, p}, a Plane Surface of points on it: OnSphere.
+TEST_F(HollowCube, SurfaceForms) {
+  EXPECT_EQ(k.surfaceForm(1), SurfaceForm::Plane);
+  EXPECT_EQ(k.surfaceForm(26), SurfaceForm::Plane);
+  EXPECT_EQ(k.surfaceForm(13), SurfaceForm::Extruded);
+  EXPECT_FALSE(k.boundaryLayerEntity(0, 1));
+}
+
+TEST(KernelQueries, FillingAndSphereForms) {
+  Model m;
+  const Kernel& k = m;
+  m.addPoint(1, {0, 0, 0}), m.addPoint(2, {1, 0, 0.2}), m.addPoint(3, {1, 1, 0});
+  m.addPoint(4, {0, 1, 0.3});
+  for (int i = 0; i < 4; ++i) m.addCurve(i + 1, CurveType::Line, {i + 1, (i + 1) % 4 + 1});
+  m.addCurve(5, CurveType::Line, {3, 1});
+  m.addCurveLoop(1, {1, 2, 3, 4});
+  m.addCurveLoop(2, {1, 2, 5});
+  m.addSurfaceFilling(5, {1});
+  m.addSurfaceFilling(6, {2});
+  EXPECT_EQ(k.surfaceForm(5), SurfaceForm::Ruled);
+  EXPECT_EQ(k.surfaceForm(6), SurfaceForm::Triangle);
+  m.addPoint(10, {0, 0, 5}), m.addPoint(11, {0, 0, 6});
+  m.addPolarSphere(1, 10, 11);
+  m.addPoint(12, {0, 0, 0}), m.addPoint(13, {0.5, 0, 0}), m.addPoint(14, {0, 0.5, 0});
+  m.addCurve(12, CurveType::Line, {12, 13}), m.addCurve(13, CurveType::Line, {13, 14});
+  m.addCurve(14, CurveType::Line, {14, 12});
+  m.addCurveLoop(3, {12, 13, 14});
+  m.addPlaneSurface(7, {3});
+  EXPECT_EQ(k.surfaceForm(7), SurfaceForm::OnSphere);
+  EXPECT_FALSE(k.surfaceShape(7)->planar());
+}

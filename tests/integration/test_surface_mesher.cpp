@@ -48,7 +48,7 @@ Mesh2D meshIt(int algorithm) {
   mesh::meshCurves(model, model.attributes(), r.mesh, mesh::CurveMeshSettings(), log);
   mesh::SurfaceMeshSettings s;
   s.algorithm = algorithm;
-  mesh::meshSurfaces(model, r.mesh, s, log);
+  mesh::meshSurfaces(model, model.attributes(), r.mesh, s, log);
   for (const auto& e : r.mesh.entities())
     for (size_t i = 0; i < e.nodeTags.size(); ++i)
       r.xyz[e.nodeTags[i]] = {e.xyz[3 * i], e.xyz[3 * i + 1], e.xyz[3 * i + 2]};
@@ -110,7 +110,7 @@ TEST(SurfaceMesher, ClockwiseLoopGivesReversedTriangles) {
   mesh::Mesh mesh;
   mesh::syncEntities(model, model.tables(), mesh);
   mesh::meshCurves(model, model.attributes(), mesh, mesh::CurveMeshSettings(), log);
-  mesh::meshSurfaces(model, mesh, mesh::SurfaceMeshSettings(), log);
+  mesh::meshSurfaces(model, model.attributes(), mesh, mesh::SurfaceMeshSettings(), log);
   std::map<mesh::Tag, std::array<double, 3>> xyz;
   for (const auto& e : mesh.entities())
     for (size_t i = 0; i < e.nodeTags.size(); ++i)

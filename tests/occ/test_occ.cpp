@@ -218,6 +218,16 @@ TEST(OccKernelInterface, TopologyAndShapesAsGmsh) {
   const Eigen::Vector2d uv = s->project(geo::Vec3(0.25, 0.5, 1));
   EXPECT_NEAR((s->point(uv[0], uv[1]) - geo::Vec3(0.25, 0.5, 0)).norm(), 0., 1e-9);
   EXPECT_NEAR(std::abs(s->normal(uv[0], uv[1]).z()), 1., 1e-12);
+  // geo::Kernel's defaults for what only the built-in kernel knows: the forms from
+  // planarity, no move of points by meshing.
+  EXPECT_EQ(k.surfaceForm(1), geo::SurfaceForm::Plane);
+  EXPECT_FALSE(k.boundaryLayerEntity(0, 1));
+  try {
+    t.s.occ.setPointPosition(1, geo::Vec3(1, 1, 1));
+    ADD_FAILURE() << "an OpenCASCADE point was moved";
+  } catch (const ScriptError& e) {
+    EXPECT_STREQ(e.what(), "Point 1 of the OpenCASCADE kernel cannot be moved by meshing");
+  }
 }
 
 // Mesh attributes reach the kernel's curves (the session's tables, keyed by (dim, tag)).

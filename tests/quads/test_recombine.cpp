@@ -56,7 +56,7 @@ struct Job {
     ms.recombinationAlgorithm = s.recombinationAlgorithm;
     mesh::syncEntities(model, model.tables(), mesh);
     mesh::meshCurves(model, model.attributes(), mesh, ms, log);
-    mesh::meshSurfaces(model, mesh, s, log);
+    mesh::meshSurfaces(model, model.attributes(), mesh, s, log);
   }
   Xyz xyz() const {
     Xyz r;
@@ -190,7 +190,7 @@ TEST(RefineMesh, SplitsEveryElement) {
   square(r.model, 0.2);
   r.mesh2D({}, false);
   const size_t tris = r.count(2, 2), lines = r.count(1, 1), nodes = r.mesh.numNodes();
-  mesh::refineMesh(&r.model, r.mesh, false, false, r.log);
+  mesh::refineMesh(&r.model, &r.model.attributes(), r.mesh, false, false, r.log);
   EXPECT_EQ(r.count(2, 2), 4 * tris);
   EXPECT_EQ(r.count(1, 1), 2 * lines);
   // New nodes: one per edge (E = (3 T + B) / 2).
@@ -204,7 +204,7 @@ TEST(RefineMesh, SubdivisionIntoQuadrangles) {
   square(r.model, 0.2);
   r.mesh2D({}, true);
   const size_t tris = r.count(2, 2), quads = r.count(2, 3), lines = r.count(1, 1);
-  mesh::refineMesh(&r.model, r.mesh, true, false, r.log);
+  mesh::refineMesh(&r.model, &r.model.attributes(), r.mesh, true, false, r.log);
   EXPECT_EQ(r.count(2, 2), 0u);
   EXPECT_EQ(r.count(2, 3), 3 * tris + 4 * quads);
   EXPECT_EQ(r.count(1, 1), 2 * lines);
@@ -217,7 +217,7 @@ TEST(Order, SecondOrderNodesOnTheCircle) {
   disk(r.model, radius, 0.4);
   r.mesh2D({}, false);
   const size_t tris = r.count(2, 2);
-  mesh::setOrder(&r.model, r.mesh, {2, false, false}, r.log);
+  mesh::setOrder(&r.model, &r.model.attributes(), r.mesh, {2, false, false}, r.log);
   EXPECT_EQ(r.count(2, 9), tris);
   EXPECT_EQ(r.count(2, 2), 0u);
   const Xyz x = r.xyz();
@@ -244,7 +244,7 @@ TEST(Order, SecondOrderNodesOnTheCircle) {
   EXPECT_EQ(used, lineMids.size());
   // Back to first order: the mid nodes go away.
   const size_t nodes2 = r.mesh.numNodes();
-  mesh::setOrder(&r.model, r.mesh, {1, false, false}, r.log);
+  mesh::setOrder(&r.model, &r.model.attributes(), r.mesh, {1, false, false}, r.log);
   EXPECT_EQ(r.count(2, 2), tris);
   EXPECT_LT(r.mesh.numNodes(), nodes2);
 }
@@ -253,7 +253,7 @@ TEST(Order, LinearAndIncomplete) {
   Job r;
   disk(r.model, 1.0, 0.3);
   r.mesh2D({}, true);
-  mesh::setOrder(&r.model, r.mesh, {2, true, true}, r.log);
+  mesh::setOrder(&r.model, &r.model.attributes(), r.mesh, {2, true, true}, r.log);
   EXPECT_GT(r.count(2, 16), 0u);  // 8-node quadrangles
   EXPECT_EQ(r.count(2, 10), 0u);
   const Xyz x = r.xyz();
@@ -263,7 +263,8 @@ TEST(Order, LinearAndIncomplete) {
       EXPECT_NEAR(p[0], 0.5 * (a[0] + c[0]), 1e-15);  // straight: the chord's midpoint
       EXPECT_LT(std::hypot(p[0], p[1]), 1.0 - 1e-6);
     }
-  EXPECT_THROW(mesh::setOrder(&r.model, r.mesh, {3, false, false}, r.log), ScriptError);
+  EXPECT_THROW(mesh::setOrder(&r.model, &r.model.attributes(), r.mesh, {3, false, false}, r.log),
+               ScriptError);
 }
 
 TEST(Order, VolumeElementsShareEdgeAndFaceNodes) {
@@ -279,7 +280,7 @@ TEST(Order, VolumeElementsShareEdgeAndFaceNodes) {
   v.block(6) = {6, {2}, {2, 9, 3, 6, 10, 7}};
   Log log;
   log.setVerbosity(0);
-  mesh::setOrder(nullptr, m, {2, false, false}, log);
+  mesh::setOrder(nullptr, nullptr, m, {2, false, false}, log);
   EXPECT_EQ(m.numNodes(), 36u);
   const auto& hex = v.blocks[0];
   ASSERT_EQ(hex.type, 12);
@@ -296,23 +297,32 @@ TEST(Order, VolumeElementsShareEdgeAndFaceNodes) {
   ASSERT_EQ(prism.type, 13);
   // The prism's face 0-3-5-2 is the hexahedron's face 1-2-6-5: one shared node.
   EXPECT_EQ(prism.nodes[16], hex.nodes[23]);
-  mesh::setOrder(nullptr, m, {2, true, false}, log);
+  mesh::setOrder(nullptr, nullptr, m, {2, true, false}, log);
   EXPECT_EQ(v.blocks[0].type, 17);
   EXPECT_EQ(v.blocks[1].type, 18);
   EXPECT_EQ(m.numNodes(), 27u);
 }
 
 TEST(Report, ProgressAndSummaryLines) {
-  geo::Surface s;
-  s.tag = 12;
+  geo::Model k;  // a plane surface 12 and a 4-sided filling 13
+  k.addPoint(1, {0, 0, 0}), k.addPoint(2, {1, 0, 0}), k.addPoint(3, {1, 1, 0});
+  k.addPoint(4, {0, 1, 0.5});
+  for (int i = 0; i < 4; ++i) k.addCurve(i + 1, geo::CurveType::Line, {i + 1, (i + 1) % 4 + 1});
+  k.addCurve(5, geo::CurveType::Line, {3, 1});
+  k.addCurveLoop(1, {1, 2, 5}), k.addCurveLoop(2, {1, 2, 3, 4});
+  k.addPlaneSurface(12, {1});
+  k.addSurfaceFilling(13, {2});
+  const int s = 12;
   geo::SurfaceAttributes a;
   mesh::SurfaceMeshSettings settings;
   settings.algorithm = 5;
-  EXPECT_EQ(mesh::surfaceProgress(s, a, settings, 2, 5),
+  EXPECT_EQ(mesh::surfaceProgress(k, s, a, settings, 2, 5),
             "[ 40%] Meshing surface 12 (Plane, Delaunay)");
-  EXPECT_EQ(mesh::surfaceProgress(s, a, settings, 0, 1), "Meshing surface 12 (Plane, Delaunay)");
+  EXPECT_EQ(mesh::surfaceProgress(k, s, a, settings, 0, 1), "Meshing surface 12 (Plane, Delaunay)");
+  EXPECT_EQ(mesh::surfaceProgress(k, 13, a, settings, 0, 1),
+            "Meshing surface 13 (Surface, Delaunay)");
   a.meshAlgorithm = 8;
-  EXPECT_EQ(mesh::surfaceProgress(s, a, settings, 0, 1),
+  EXPECT_EQ(mesh::surfaceProgress(k, s, a, settings, 0, 1),
             "Meshing surface 12 (Plane, Frontal-Delaunay for Quads)");
   Job r;
   square(r.model, 0.2);
@@ -341,7 +351,8 @@ TEST(Order, ProjectNearOnACurvedPatch) {
   m.addSurfaceFilling(1, {1});
   geo::SurfaceGeom g = m.surfaceGeom(1);
   const geo::Vec3 p = g.point(0.3, 0.6) + 1e-3 * g.normal(0.3, 0.6);
-  Eigen::Vector2d uv = mesh::projectNear(g, p, {0.5, 0.5});
+  EXPECT_EQ(m.surfaceForm(1), geo::SurfaceForm::Ruled);
+  Eigen::Vector2d uv = mesh::projectNear(g, m.surfaceForm(1), p, {0.5, 0.5});
   EXPECT_NEAR(uv.x(), 0.3, 1e-9);
   EXPECT_NEAR(uv.y(), 0.6, 1e-9);
   Eigen::Vector2d full = g.project(p);

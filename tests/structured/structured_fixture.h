@@ -42,7 +42,7 @@ inline Meshed meshModel(const geo::Model& model, int dim,
   Meshed r;
   mesh::syncEntities(model, model.tables(), r.mesh);
   mesh::meshCurves(model, model.attributes(), r.mesh, mesh::CurveMeshSettings(), log);
-  if (dim >= 2) mesh::meshSurfaces(model, r.mesh, ss, log);
+  if (dim >= 2) mesh::meshSurfaces(model, model.attributes(), r.mesh, ss, log);
   if (dim >= 3)
     mesh::meshVolumes(model, model.attributes(), r.mesh, mesh::VolumeMeshSettings{}, log);
   for (const auto& e : r.mesh.entities())

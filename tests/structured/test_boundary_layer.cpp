@@ -194,7 +194,7 @@ TEST(BoundaryLayer2D, SecondOrderNodesStayStraight) {
   Meshed r = meshModel(m, 2);
   Log log;
   log.setVerbosity(0);
-  mesh::setOrder(&m, r.mesh, mesh::OrderSettings{}, log);
+  mesh::setOrder(&m, &m.attributes(), r.mesh, mesh::OrderSettings{}, log);
   std::map<mesh::Tag, V3> at;
   for (const auto& e : r.mesh.entities())
     for (size_t k = 0; k < e.nodeTags.size(); ++k)

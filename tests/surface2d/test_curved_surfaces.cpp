@@ -162,7 +162,7 @@ struct InProcess {
   void run(const mesh::SurfaceMeshSettings& s = {}) {
     mesh::syncEntities(model, model.tables(), mesh);
     mesh::meshCurves(model, model.attributes(), mesh, mesh::CurveMeshSettings(), log);
-    mesh::meshSurfaces(model, mesh, s, log);
+    mesh::meshSurfaces(model, model.attributes(), mesh, s, log);
   }
 };
 
