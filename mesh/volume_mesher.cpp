@@ -73,10 +73,13 @@ void meshKernelVolumes(const geo::Kernel& k, const geo::MeshAttributes& attrs, M
   for (size_t i = 0; i < volumes.size(); ++i) {
     const int tag = volumes[i];
     const geo::VolumeAttributes& a = attrs.volume(tag);
+    if (a.transfinite) {
+      const size_t n = meshTransfiniteVolume(k, attrs, mesh, tag, nextNode, nextElement);
+      log.infof("{}Meshing volume {} (Transfinite): {} elements", progressPrefix(i, volumes.size()),
+                tag, n);
+      continue;
+    }
     warnAlgorithm(a, settings, warnedAlgorithm, log);
-    if (a.transfinite)
-      throw ScriptError(fmt::format("Transfinite Volume {} of the {} kernel is not implemented yet",
-                                    tag, k.kernelName()));
     const size_t n = meshUnstructuredVolume(volumeBoundary(k, attrs, tag), mesh, settings, nextNode,
                                             nextElement, log);
     log.infof("{}Meshing volume {} (Delaunay): {} elements", progressPrefix(i, volumes.size()), tag,

@@ -288,6 +288,61 @@ void forEachBoundaryNode(const Grid& g, bool fourSided, F at) {
   for (int j = 1; j < H; ++j) at(0, j, fourSided ? 2 * L + 2 * H - j : 0);
 }
 
+// Each node of the surface's elements -> the nodes it shares an element with.
+std::unordered_map<Tag, std::vector<Tag>> elementNeighbours(const MeshEntity& e) {
+  std::unordered_map<Tag, std::vector<Tag>> out;
+  for (const ElementBlock& b : e.blocks) {
+    const size_t n = size_t(b.nodesPerElement());
+    for (size_t k = 0; n && k + n <= b.nodes.size(); k += n)
+      for (size_t a = 0; a < n; ++a)
+        for (size_t c = 0; c < n; ++c)
+          if (a != c) out[b.nodes[k + a]].push_back(b.nodes[k + c]);
+  }
+  return out;
+}
+
+bool linked(const std::unordered_map<Tag, std::vector<Tag>>& adj, Tag a, Tag b) {
+  auto it = adj.find(a);
+  return it != adj.end() && std::find(it->second.begin(), it->second.end(), b) != it->second.end();
+}
+
+// True when each interior node (i, j) of g shares an element with (i - 1, j) and
+// (i, j - 1): the surface's nodes were created i by i, j by j along this grid's sides.
+bool gridFollowsElements(const Grid& g, const std::unordered_map<Tag, std::vector<Tag>>& adj) {
+  for (int i = 1; i < g.L; ++i)
+    for (int j = 1; j < g.H; ++j) {
+      const Tag t = g.tag[g.at(i, j)];
+      if (!linked(adj, t, g.tag[g.at(i - 1, j)]) || !linked(adj, t, g.tag[g.at(i, j - 1)]))
+        return false;
+    }
+  return true;
+}
+
+// The interior of g from the surface's elements, for meshes whose nodes follow another
+// corner or direction (surfaces of other kernels): node (i, j) is the one node not yet
+// placed that shares an element with both (i - 1, j) and (i, j - 1).
+void fillGridFromElements(Grid& g, const std::unordered_map<Tag, std::vector<Tag>>& adj,
+                          int surface) {
+  std::unordered_map<Tag, char> placed;
+  for (int i = 0; i <= g.L; ++i)
+    for (int j = 0; j <= g.H; ++j)
+      if (i == 0 || j == 0 || i == g.L || j == g.H) placed[g.tag[g.at(i, j)]] = 1;
+  for (int i = 1; i < g.L; ++i)
+    for (int j = 1; j < g.H; ++j) {
+      const Tag a = g.tag[g.at(i - 1, j)], b = g.tag[g.at(i, j - 1)];
+      Tag found = 0;
+      auto it = adj.find(a);
+      if (it != adj.end())
+        for (Tag t : it->second)
+          if (!placed.count(t) && linked(adj, t, b)) found = t;
+      if (!found)
+        throw ScriptError(fmt::format(
+            "Surface {}: its mesh is not the grid of the transfinite algorithm", surface));
+      g.tag[g.at(i, j)] = found;
+      placed[found] = 1;
+    }
+}
+
 }  // namespace
 
 std::vector<double> arcFractions(const std::vector<geo::Vec3>& x, int a, int b) {
@@ -316,6 +371,8 @@ Grid transfiniteSurfaceGrid(const geo::Kernel& k, const geo::MeshAttributes& att
   size_t next = 0;
   for (int i = 1; i < g.L; ++i)
     for (int j = 1; j < g.H; ++j) g.tag[g.at(i, j)] = e->nodeTags[next++];
+  const auto adjacent = elementNeighbours(*e);
+  if (!gridFollowsElements(g, adjacent)) fillGridFromElements(g, adjacent, surface);
   return g;
 }
 

@@ -10,7 +10,9 @@
 //   i, j by j, k by k;
 // - the cells give hexahedra when all the faces are quadrangles, prisms when two
 //   opposite faces are triangles, six tetrahedra when none is (as Gmsh, the triangles of
-//   the faces are assumed to follow the volume's cell diagonals).
+//   the faces are assumed to follow the volume's cell diagonals);
+// - elements of negative volume are reversed, as Gmsh makes every volume element positive
+//   after meshing (whatever the corners' order or the faces' orientation).
 #include "mesh/structured/transfinite_volume.h"
 
 #include <fmt/format.h>
@@ -195,6 +197,27 @@ const Shape* cellShape(const std::vector<const OrientedFace*>& ref, bool degener
   return nullptr;
 }
 
+// Gmsh's sign of an element's volume (GModel::setAllVolumesPositive after meshing): the
+// frame of its first node's edges to nodes 1, 2, 3 (tetrahedra, prisms) or 1, 3, 4
+// (hexahedra); v indexes x.
+bool negativeVolume(int type, const std::array<size_t, 8>& v, const std::vector<geo::Vec3>& x) {
+  const geo::Vec3 o = x[v[0]];
+  const geo::Vec3 a = x[v[1]] - o, b = x[v[type == kHexahedron ? 3 : 2]] - o,
+                  c = x[v[type == kHexahedron ? 4 : 3]] - o;
+  return a.dot(b.cross(c)) < 0;
+}
+
+// Gmsh's reversal of an element (MElement::reverse): nodes 0 and 1 swapped (and 3, 4 on
+// prisms), or 0 and 2, 4 and 6 on hexahedra.
+void reverseElement(int type, std::array<size_t, 8>& v) {
+  if (type == kHexahedron) {
+    std::swap(v[0], v[2]), std::swap(v[4], v[6]);
+    return;
+  }
+  std::swap(v[0], v[1]);
+  if (type == kPrism) std::swap(v[3], v[4]);
+}
+
 }  // namespace
 
 size_t meshTransfiniteVolume(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
@@ -275,13 +298,14 @@ size_t meshTransfiniteVolume(const geo::Kernel& k, const geo::MeshAttributes& at
 
   MeshEntity& e = mesh.entity(3, volume);
   std::vector<Tag> tab(size_t(Ni + 1) * (Nj + 1) * (Nk + 1));
-  auto at = [&](int i, int j, int k) -> Tag& {
-    return tab[(size_t(i) * (Nj + 1) + j) * (Nk + 1) + k];
-  };
+  std::vector<geo::Vec3> xyz(tab.size());
+  auto cell = [&](int i, int j, int k) { return (size_t(i) * (Nj + 1) + j) * (Nk + 1) + k; };
+  auto at = [&](int i, int j, int k) -> Tag& { return tab[cell(i, j, k)]; };
   for (int i = 0; i <= Ni; ++i)
     for (int j = 0; j <= Nj; ++j)
       for (int k = 0; k <= Nk; ++k) {
         Tag& t = at(i, j, k);
+        geo::Vec3& x = xyz[cell(i, j, k)];
         if (i == 0)
           t = face(3, j, k);
         else if (j == 0)
@@ -294,7 +318,10 @@ size_t meshTransfiniteVolume(const geo::Kernel& k, const geo::MeshAttributes& at
           t = face(2, i, k);
         else if (k == Nk)
           t = face(5, i, j);
-        if (t) continue;
+        if (t) {
+          x = X(t);
+          continue;
+        }
         const std::array<geo::Vec3, 6> F = {X(face(0, i, k)), X(face(1, j, k)), X(face(2, i, k)),
                                             X(face(3, j, k)), X(face(4, i, j)), X(face(5, i, j))};
         const std::array<geo::Vec3, 12> E = {
@@ -303,6 +330,7 @@ size_t meshTransfiniteVolume(const geo::Kernel& k, const geo::MeshAttributes& at
             X(face(0, 0, k)), X(face(0, Ni, k)), X(face(2, 0, k)), X(face(2, Ni, k))};
         const geo::Vec3 p = coons(F, E, S, fu[i], fv[j], fw[k]);
         e.addNode(nextNode, p.x(), p.y(), p.z());
+        x = p;
         t = nextNode++;
       }
 
@@ -319,10 +347,13 @@ size_t meshTransfiniteVolume(const geo::Kernel& k, const geo::MeshAttributes& at
       for (int k = 0; k < Nk; ++k)
         for (int m = 0; m < shape.count; ++m) {
           b.tags.push_back(nextElement++);
+          std::array<size_t, 8> v;
           for (size_t c = 0; c < n; ++c) {
             const int corner = shape.corners[m * n + c];
-            b.nodes.push_back(at(i + (corner & 1), j + ((corner >> 1) & 1), k + (corner >> 2)));
+            v[c] = cell(i + (corner & 1), j + ((corner >> 1) & 1), k + (corner >> 2));
           }
+          if (negativeVolume(shape.type, v, xyz)) reverseElement(shape.type, v);
+          for (size_t c = 0; c < n; ++c) b.nodes.push_back(tab[v[c]]);
           ++made;
         }
   }

@@ -257,9 +257,6 @@ TEST(OccErrors, ClearMessagesNotCrashes) {
   EXPECT_EQ(
       failure("Point(1) = {0,0,0}; Point(2) = {1,0,0}; Point(3) = {2,0,0}; Line(1) = {1,2,3};"),
       "Line: an OpenCASCADE line joins 2 points, not 3 (polylines are not supported, as in Gmsh)");
-  // Transfinite volumes of OCC solids are not there yet: a clear error, not a wrong mesh.
-  EXPECT_EQ(failure("Box(1) = {0,0,0, 1,1,1}; Transfinite Volume{1}; Mesh 3;"),
-            "Transfinite Volume 1 of the OpenCASCADE kernel is not implemented yet");
 }
 
 // Nurbs with this kernel: the knot sequence's repeats are multiplicities, the Order the

@@ -238,6 +238,51 @@ TEST(OccVolumeMesh, InternalFaceIsEmbedded) {
   expectClose(m.volume, 1., 1e-9, "volume");
 }
 
+// Volume of the hexahedra of the whole mesh (six tetrahedra around the 0-6 diagonal
+// each, every one of them expected positive).
+double hexahedraVolume(const Meshed& m) {
+  double v = 0;
+  const int tets[6][3] = {{1, 2, 6}, {2, 3, 6}, {3, 7, 6}, {7, 4, 6}, {4, 5, 6}, {5, 1, 6}};
+  for (const mesh::MeshEntity& e : m.s.mesh.entities())
+    for (const mesh::ElementBlock& b : e.blocks)
+      for (size_t i = 0; b.type == 5 && i < b.size(); ++i)
+        for (const auto& t : tets) {
+          const double* o = m.xyz(b.nodes[8 * i]);
+          double d[3][3];
+          for (int r = 0; r < 3; ++r)
+            for (int k = 0; k < 3; ++k) d[r][k] = m.xyz(b.nodes[8 * i + t[r]])[k] - o[k];
+          const double det = d[0][0] * (d[1][1] * d[2][2] - d[1][2] * d[2][1]) -
+                             d[0][1] * (d[1][0] * d[2][2] - d[1][2] * d[2][0]) +
+                             d[0][2] * (d[1][0] * d[2][1] - d[1][1] * d[2][0]);
+          EXPECT_GT(det, 0.) << "hexahedron " << b.tags[i] << " is twisted or inverted";
+          v += det / 6;
+        }
+  return v;
+}
+
+// Transfinite Volume on OpenCASCADE solids: the faces' grids are read from their meshes
+// whatever corner and direction the surface mesher started from.
+TEST(OccVolumeMesh, TransfiniteBox) {
+  Meshed hex(
+      "Box(1) = {0,0,0, 1,2,3};\nTransfinite Curve{:} = 4;\nTransfinite Surface{:};\n"
+      "Recombine Surface{:};\nTransfinite Volume{:};\n",
+      3);
+  // gmsh 4.8.4 -3: 64 nodes, 54 quadrangles, 27 hexahedra, volume 6.
+  EXPECT_EQ(hex.s.mesh.numNodes(), 64u);
+  EXPECT_EQ(count(hex, 3, 1, 5), 27u);
+  expectClose(hexahedraVolume(hex), 6., 1e-9, "volume of the hexahedra");
+  Meshed tet(
+      "Box(1) = {0,0,0, 1,2,3};\nRotate{{1,1,0},{0,0,0},0.7}{ Volume{1}; }\n"
+      "Transfinite Curve{:} = 4;\nTransfinite Surface{:};\nTransfinite Volume{:};\n",
+      3);
+  tet.measure();
+  // gmsh 4.8.4 -3: 64 nodes, 108 triangles, 162 tetrahedra, volume 6.
+  EXPECT_EQ(tet.s.mesh.numNodes(), 64u);
+  EXPECT_EQ(tet.triangles, 108u);
+  EXPECT_EQ(tet.tetrahedra, 162u);
+  expectClose(tet.volume, 6., 1e-9, "volume");
+}
+
 // Line elements of the whole 1D mesh.
 size_t lines(const Meshed& m) {
   size_t n = 0;

@@ -193,6 +193,36 @@ TEST(TransfiniteVolume, GivenCornersOrientTheBlock) {
   EXPECT_EQ(outerFaces(*h), surfaceFaces(r));
 }
 
+TEST(TransfiniteVolume, LeftHandedCornersGivePositiveElementsAsGmsh) {
+  // Corners 1 4 3 2 5 8 7 6: the block's (i, j, k) frame is left-handed. gmsh 4.8.4 -3
+  // reverses such elements (GModel::setAllVolumesPositive after meshing): on this cube
+  // with 4 nodes per curve its 27 hexahedra (162 tetrahedra without Recombine) are all
+  // positive, and its $Elements section is the same as geovm's.
+  geo::Model m = block(kUnitCube, {3, 4, 5}, true);
+  m.tables().mesh.setTransfiniteVolume(m, 1, {1, 4, 3, 2, 5, 8, 7, 6});
+  Meshed r = meshModel(m, 3);
+  const mesh::ElementBlock* h = r.block(3, 1, 5);
+  ASSERT_NE(h, nullptr);
+  ASSERT_EQ(h->size(), 2u * 3u * 4u);
+  double volume = 0;
+  for (size_t e = 0; e < h->size(); ++e) volume += hexVolume(r, &h->nodes[8 * e]);
+  EXPECT_NEAR(volume, 1.0, 1e-12);
+  // Without Recombine: six tetrahedra per cell, each reversed (nodes 0 and 1 swapped).
+  geo::Model t = block(kUnitCube, {3, 4, 5}, false);
+  t.tables().mesh.setTransfiniteVolume(t, 1, {1, 4, 3, 2, 5, 8, 7, 6});
+  Meshed q = meshModel(t, 3);
+  const mesh::ElementBlock* k = q.block(3, 1, 4);
+  ASSERT_NE(k, nullptr);
+  EXPECT_EQ(k->size(), 6u * 2u * 3u * 4u);
+  double tv = 0;
+  for (size_t e = 0; e < k->size(); ++e) {
+    const double v = tetVolume(q, &k->nodes[4 * e]);
+    EXPECT_GT(v, 0) << "tetrahedron " << k->tags[e];
+    tv += v;
+  }
+  EXPECT_NEAR(tv, 1.0, 1e-12);
+}
+
 TEST(TransfiniteVolume, CurvedBlockVolume) {
   // A quarter of the annulus 1 < r < 2, height 1: volume 3 pi / 4.
   const std::vector<geo::Vec3> pts = {{1, 0, 0}, {2, 0, 0}, {0, 2, 0}, {0, 1, 0},
