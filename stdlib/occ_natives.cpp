@@ -600,6 +600,19 @@ Value newreg(vm::VM& vm, Args a) { return newTag(vm, a, "newreg", 99); }
 
 Value numbers(std::vector<double> v) { return Value::makeNumList(std::move(v)); }
 
+// An entity's box for the queries, as Gmsh's: with Geometry.OCCBoundsUseStl, from its
+// faces' triangulation shrunk by the deflection (min > max on flat sides then, which
+// `X In BoundingBox` compares as such and `BoundingBox X{..}` puts back in order); a
+// point's own box for `BoundingBox Point{..}` (`inBox` false).
+geo::BoundingBox queryBounds(const Session& s, int dim, int tag, bool inBox) {
+  const Options& o = s.options;
+  if (o.number("Geometry.OCCBoundsUseStl") == 0 || (dim == 0 && !inBox))
+    return s.occ.boundingBox(dim, tag);
+  return s.occ.stlBoundingBox(dim, tag, o.number("Mesh.StlLinearDeflection"),
+                              o.number("Mesh.StlAngularDeflection"),
+                              o.number("Geometry.OCCDisableStl") == 0);
+}
+
 // geo.query(phrase, all, name, list) on OCC entities; the built-in one otherwise.
 Value query(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
@@ -637,7 +650,7 @@ Value query(vm::VM& vm, Args a) {
     std::vector<double> out;
     for (int t : allTags(s, d)) {
       if (!s.occ.has(d, t)) continue;
-      geo::BoundingBox e = s.occ.boundingBox(d, t);
+      geo::BoundingBox e = queryBounds(s, d, t, true);
       if (e.min.x() >= b[0] && e.min.y() >= b[1] && e.min.z() >= b[2] && e.max.x() <= b[3] &&
           e.max.y() <= b[4] && e.max.z() <= b[5])
         out.push_back(t);
@@ -652,8 +665,8 @@ Value query(vm::VM& vm, Args a) {
   if (op == "BoundingBox") {
     geo::BoundingBox box;
     for (int t : tags) {
-      geo::BoundingBox e = s.occ.boundingBox(qdim, t);
-      if (!e.empty()) box.add(e.min), box.add(e.max);
+      geo::BoundingBox e = queryBounds(s, qdim, t, false);
+      if (e.min.x() < 1e300) box.add(e.min), box.add(e.max);  // a shrunk box stays in
     }
     if (box.empty()) return numbers({});
     return numbers({box.min.x(), box.min.y(), box.min.z(), box.max.x(), box.max.y(), box.max.z()});

@@ -4,7 +4,7 @@
 find_path(OCCT_INCLUDE_DIR Standard_Version.hxx PATHS /usr/include/opencascade REQUIRED)
 set(occt_libs)
 foreach(tk TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKPrim TKBO TKBool
-           TKFillet TKOffset TKShHealing TKSTEP TKSTEPBase TKSTEPAttr TKSTEP209 TKIGES TKXSBase)
+           TKFillet TKMesh TKOffset TKShHealing TKSTEP TKSTEPBase TKSTEPAttr TKSTEP209 TKIGES TKXSBase)
   find_library(OCCT_${tk} ${tk} REQUIRED)
   list(APPEND occt_libs ${OCCT_${tk}})
 endforeach()

@@ -169,6 +169,12 @@ class Kernel final : public geo::Kernel {
   std::vector<DimTag> boundary(const std::vector<DimTag>& ents, bool combined, bool oriented,
                                bool recursive) const;
   BoundingBox boundingBox(int dim, int tag) const;
+  // Gmsh's box with Geometry.OCCBoundsUseStl: the faces triangulated first (deflections
+  // `linear`, `angular`: Mesh.StlLinearDeflection, StlAngularDeflection; not when
+  // `triangulate` is false, Geometry.OCCDisableStl), then the box of the triangulation
+  // shrunk on each side by `linear` and OCCT's confusion tolerance.
+  BoundingBox stlBoundingBox(int dim, int tag, double linear, double angular,
+                             bool triangulate) const;
   double mass(int dim, int tag) const;
   Vec3 centerOfMass(int dim, int tag) const;
   Vec3 point(int tag) const;

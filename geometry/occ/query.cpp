@@ -5,6 +5,7 @@
 #include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
 #include <BRepGProp.hxx>
+#include <BRepMesh_IncrementalMesh.hxx>
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
 #include <Bnd_Box.hxx>
@@ -15,9 +16,11 @@
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Message_PrinterOStream.hxx>
+#include <Precision.hxx>
 #include <STEPControl_Reader.hxx>
 #include <STEPControl_Writer.hxx>
 #include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
 #include <TopoDS_Compound.hxx>
 
 #include <algorithm>
@@ -148,6 +151,27 @@ BoundingBox Kernel::boundingBox(int dim, int tag) const {
     b.Get(x0, y0, z0, x1, y1, z1);
     out.add(Vec3(x0, y0, z0));
     out.add(Vec3(x1, y1, z1));
+    return out;
+  });
+}
+
+BoundingBox Kernel::stlBoundingBox(int dim, int tag, double linear, double angular,
+                                   bool triangulate) const {
+  const TopoDS_Shape& s = impl_->get(dim, tag, "BoundingBox");
+  return guarded("BoundingBox", [&] {
+    if (triangulate)
+      for (TopExp_Explorer f(s, TopAbs_FACE); f.More(); f.Next())
+        BRepMesh_IncrementalMesh(f.Current().Oriented(TopAbs_FORWARD), linear, Standard_False,
+                                 angular, Standard_True);
+    Bnd_Box b;
+    BRepBndLib::Add(s, b);
+    BoundingBox out;
+    if (b.IsVoid()) return out;
+    double x0, y0, z0, x1, y1, z1;
+    b.Get(x0, y0, z0, x1, y1, z1);
+    const double e = linear + Precision::Confusion();  // as Gmsh, even if min > max then
+    out.min = Vec3(x0 + e, y0 + e, z0 + e);
+    out.max = Vec3(x1 - e, y1 - e, z1 - e);
     return out;
   });
 }
