@@ -312,6 +312,19 @@ int sweptShapes(const TopoDS_Compound& c, Sweep& sweep, std::vector<TopoDS_Shape
 
 }  // namespace
 
+// As Gmsh: the top point of each swept point gets the mesh size of the point it comes
+// from (the point itself: sweeps do not copy their input).
+template <class Sweep>
+void copySweptSizes(Kernel::Impl& m, const TopoDS_Shape& c, Sweep& sweep) {
+  for (TopExp_Explorer v(c, TopAbs_VERTEX); v.More(); v.Next()) {
+    const TopoDS_Shape bottom = sweep.FirstShape(v.Current());
+    if (!m.meshSize.IsBound(bottom)) continue;
+    const double lc = m.meshSize.Find(bottom);
+    const TopoDS_Shape top = sweep.LastShape(v.Current());
+    if (!top.IsNull() && !m.meshSize.IsBound(top)) m.meshSize.Bind(top, lc);
+  }
+}
+
 // One sweep per input dimension (Gmsh's order: points first): `make(compound)` returns
 // the result and fills top/body/lateral.
 template <class Make>
@@ -355,6 +368,7 @@ std::vector<DimTag> Kernel::extrude(const std::vector<DimTag>& ents, const Vec3&
                        if (!p.IsDone()) throw ScriptError("Extrude: OpenCASCADE could not extrude");
                        BRepSweep_Prism prism = p.Prism();
                        d = sweptShapes(c, prism, top, body, lat);
+                       copySweptSizes(*impl_, c, prism);
                        return p.Shape();
                      });
 }
@@ -370,6 +384,7 @@ std::vector<DimTag> Kernel::revolve(const std::vector<DimTag>& ents, const Vec3&
                        if (!r.IsDone()) throw ScriptError("Extrude: OpenCASCADE could not revolve");
                        BRepSweep_Revol revol = r.Revol();
                        d = sweptShapes(c, revol, top, body, lat);
+                       copySweptSizes(*impl_, c, revol);
                        return r.Shape();
                      });
 }

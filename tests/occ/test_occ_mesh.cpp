@@ -309,5 +309,23 @@ TEST(OccMeshSizes, KeptThroughBooleansAndCopies) {
   for (int c = 1; c <= 3; ++c) EXPECT_EQ(count(copied, 1, c, 1), 10u) << "curve " << c;
 }
 
+TEST(OccMeshSizes, CopiedToTheTopsOfExtrusions) {
+  // gmsh 4.8.4 -1: 160 lines (a square of points of size 0.1 extruded by 2: 40 lines on
+  // the bottom, 40 on the top, 20 on each side), 68 when the tops had no size.
+  Meshed prism(
+      "Point(1) = {0,0,0,0.1}; Point(2) = {1,0,0,0.1}; Point(3) = {1,1,0,0.1};\n"
+      "Point(4) = {0,1,0,0.1};\nLine(1) = {1,2}; Line(2) = {2,3}; Line(3) = {3,4};\n"
+      "Line(4) = {4,1};\nCurve Loop(1) = {1,2,3,4}; Plane Surface(1) = {1};\n"
+      "Extrude {0,0,2} { Surface{1}; }\n",
+      1);
+  EXPECT_EQ(lines(prism), 160u);
+  // gmsh 4.8.4 -1: 68 lines (a line of size 0.1 revolved by Pi/2).
+  Meshed revolved(
+      "Point(1) = {1,0,0,0.1}; Point(2) = {2,0,0,0.1}; Line(1) = {1,2};\n"
+      "Extrude {{0,0,1}, {0,0,0}, Pi/2} { Curve{1}; }\n",
+      1);
+  EXPECT_EQ(lines(revolved), 68u);
+}
+
 }  // namespace
 }  // namespace geovm::stdlib
