@@ -423,10 +423,23 @@ Value Extrude(vm::VM& vm, Args a) {
     throw ScriptError(
         "Extrude: boundary-layer extrusions of OpenCASCADE entities are not implemented yet");
   auto it = items(c, "Extrude");
-  if (it.size() == 1) return result(c, s.occ.extrude(ents, vec(it[0], "Extrude"), os));
+  // The sweep gives its top points their sources' sizes, as Gmsh; with Layers (not
+  // applied yet) they are left without: Gmsh's layered mesh never reads them, and they
+  // would make the unstructured stand-in much finer than Gmsh's layers.
+  const bool layers = meshItem() && std::string_view(meshItem()) == "Layers";
+  const std::vector<int> before = s.occ.tags(0);
+  auto sweep = [&](std::vector<DimTag> out) {
+    if (layers) {
+      std::vector<int> fresh;
+      for (int t : s.occ.tags(0))
+        if (!std::binary_search(before.begin(), before.end(), t)) fresh.push_back(t);
+      s.occ.setMeshSize(fresh, 0.);
+    }
+    return result(c, out);
+  };
+  if (it.size() == 1) return sweep(s.occ.extrude(ents, vec(it[0], "Extrude"), os));
   if (it.size() == 3 && it[2].size() == 1)
-    return result(c,
-                  s.occ.revolve(ents, vec(it[1], "Extrude"), vec(it[0], "Extrude"), it[2][0], os));
+    return sweep(s.occ.revolve(ents, vec(it[1], "Extrude"), vec(it[0], "Extrude"), it[2][0], os));
   if (it.size() == 4)
     throw ScriptError(
         "Extrude: twisting extrusions are not available with OpenCASCADE (as in Gmsh)");
