@@ -24,12 +24,22 @@ struct Pipeline {
 
   bool hasField(int tag) const { return s.fields && s.fields->count(tag); }
 
+  // Gmsh's model size (the diagonal of the box of every entity): both kernels' entities
+  // (the built-in model alone is empty in an OpenCASCADE script, which made it 1).
+  double wholeModelSize() const {
+    if (!s.otherKernel) return geo::modelSize(model);
+    geo::BoundingBox box = model.modelBox();
+    box.add(s.otherKernel->modelBox());
+    const double size = box.empty() ? 1.0 : (box.max - box.min).norm();
+    return size > 0 ? size : 1.0;
+  }
+
   // The background field compiled against the model and the mesh as they are now
   // (nullptr when there is none; a warning when its tag names no field, as Gmsh ignores
   // it then). `warn`: false when compiled a second time in one run (for 2D, after 1D).
   std::shared_ptr<const FieldSet> backgroundFieldSet(bool warn) const {
     if (s.backgroundField <= 0 || !s.fields) return nullptr;
-    FieldContext ctx{model, mesh, geo::modelSize(model), log, s.curves.sizeFactor, warn, s.views};
+    FieldContext ctx{model, mesh, wholeModelSize(), log, s.curves.sizeFactor, warn, s.views};
     ctx.kernel = s.otherKernel;
     std::vector<int> roots{s.backgroundField};
     auto set = std::make_shared<FieldSet>(FieldSet::compile(*s.fields, ctx, &roots));
@@ -46,7 +56,7 @@ struct Pipeline {
     auto set = backgroundFieldSet(false);  // compiled for 1D already
     if (!set && extendFromBoundary) return {};
     const int bg = s.backgroundField;
-    const double lc = geo::modelSize(model);
+    const double lc = wholeModelSize();
     return [set, bg, lc, dim](int tag, double x, double y, double z) {
       return set ? std::min(lc, set->value(bg, x, y, z, FieldEntity{dim, tag})) : lc;
     };

@@ -214,6 +214,18 @@ TEST(OccSurfaceMesh, TransfiniteRecombinedCylinderSide) {
   expectCount(m.triangles, 280, "triangles");
 }
 
+TEST(OccSurfaceMesh, WithoutExtendFromBoundaryTheModelSizeIsTheDefault) {
+  // The interior size without Mesh.MeshSizeExtendFromBoundary is the model's size (its
+  // box's diagonal, here 141) clamped by MeshSizeMax: gmsh 4.8.4 -2 gives 244 triangles
+  // (geovm gave 19374: the size of the empty built-in model, 1, was used).
+  Meshed m(
+      "Rectangle(1) = {0,0,0, 100, 100};\nMesh.MeshSizeExtendFromBoundary = 0;\n"
+      "Mesh.MeshSizeMax = 10;\n",
+      2);
+  m.measure();
+  expectCount(m.triangles, 244, "triangles");
+}
+
 TEST(OccSurfaceMesh, SizeFromCurvature) {
   Meshed m("Sphere(1) = {0,0,0, 1};\nMesh.MeshSizeFromCurvature = 12;\nMesh.MeshSizeMax = 1;\n", 2);
   m.measure();
