@@ -30,18 +30,13 @@ std::vector<int> flatten(const std::vector<std::vector<int>>& lists) {
 }
 
 // Removes the entities that come from the CAD model (with their mesh), keeping the
-// discrete ones read from mesh files, and the names of the physical groups they use.
+// discrete ones read from mesh files. The physical names stay: Gmsh's model keeps the
+// name of every group once named, also after `Delete Physicals` (and writes them all).
 void dropCadEntities(Mesh& mesh) {
   auto& ents = mesh.entities();
   ents.erase(
       std::remove_if(ents.begin(), ents.end(), [](const MeshEntity& e) { return !e.discrete; }),
       ents.end());
-  std::set<std::pair<int, int>> used;
-  for (const MeshEntity& e : ents)
-    for (int p : e.physicals) used.insert({e.dim, std::abs(p)});
-  auto& names = mesh.physicalNames();
-  for (auto it = names.begin(); it != names.end();)
-    it = used.count(it->first) ? std::next(it) : names.erase(it);
 }
 
 }  // namespace

@@ -410,9 +410,15 @@ Value Delete(vm::VM& vm, Args a) {
   return {};
 }
 
+// Delete Physicals: the groups go, their names stay in the model (Gmsh's model keeps a
+// name once given and writes every one, as the mesh's name table does here).
 Value DeletePhysicals(vm::VM& vm, Args a) {
   decodeCommand(a);
-  Session::of(vm).tables.physicals.removeAll();
+  Session& s = Session::of(vm);
+  for (const auto& [key, g] : s.tables.physicals.all())
+    if (!g.name.empty()) s.mesh.physicalNames()[key] = g.name;
+  s.tables.physicals.removeAll();
+  for (mesh::MeshEntity& e : s.mesh.entities()) e.physicals.clear();  // a mesh's too
   return {};
 }
 

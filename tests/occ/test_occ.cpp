@@ -5,6 +5,8 @@
 // scripts (`gmsh -0 file.geo`, Printf output), as noted at each test.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -233,6 +235,23 @@ TEST(OccMesh, TransfiniteCurvesAsGmsh) {
   EXPECT_EQ(t.s.mesh.find(1, 1)->nodeTags.size(), 5u);
   EXPECT_EQ(t.s.mesh.find(1, 3)->nodeTags.size(), 2u);
   EXPECT_EQ(t.s.mesh.find(1, 2)->nodeTags.size(), 8u);
+}
+
+// `Delete Physicals` removes the groups but not their names, which Gmsh's model keeps
+// and writes: gmsh 4.8.4 -0 writes the four names "my surface" (2 2), "nothing" (2 3),
+// "my volume" (3 1) and "new" (3 4) for this script.
+TEST(OccPhysicals, DeletedGroupsKeepTheirNames) {
+  Script t(
+      "Box(1) = {0,0,0, 1,1,1};\nPhysical Volume(\"my volume\") = 1;\n"
+      "Physical Surface(\"my surface\") = {2, 3};\nPhysical Surface(\"nothing\") = {99};\n"
+      "Delete Physicals;\nPhysical Volume(\"new\") = 1;\n");
+  t.s.meshTo(0);
+  const std::map<std::pair<int, int>, std::string> expected = {
+      {{2, 2}, "my surface"}, {{2, 3}, "nothing"}, {{3, 1}, "my volume"}, {{3, 4}, "new"}};
+  EXPECT_EQ(t.s.mesh.physicalNames(), expected);
+  size_t grouped = 0;  // only volume 1 is in a group
+  for (const mesh::MeshEntity& e : t.s.mesh.entities()) grouped += !e.physicals.empty();
+  EXPECT_EQ(grouped, 1u);
 }
 
 // Runs a script expected to fail and returns the error's message.
