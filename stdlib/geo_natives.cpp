@@ -467,13 +467,32 @@ Value SyncModel(vm::VM& vm, Args a) {
 }
 
 // BoundingBox; recomputes the bounding box from the model, after synchronising it as
-// Gmsh does. A forced box, BoundingBox {xmin, xmax, ...}, is not implemented (it would
-// change the model's characteristic length, hence the geometric tolerance).
+// Gmsh does, and publishes it as General.MinX ... General.MaxZ (Gmsh's GModel::bounds:
+// the built-in points and mesh nodes, the OpenCASCADE entities' boxes; nothing when the
+// model is empty). A forced box, BoundingBox {xmin, xmax, ...}, is not implemented (it
+// would change the model's characteristic length, hence the geometric tolerance).
 Value BoundingBoxCommand(vm::VM& vm, Args a) {
   CommandArgs c = decodeCommand(a);
   if (c.args.present)
     throw ScriptError("'BoundingBox {...}' (a forced bounding box) is not implemented yet");
-  return SyncModel(vm, a);
+  SyncModel(vm, a);
+  Session& s = Session::of(vm);
+  geo::BoundingBox box;
+  for (int t : s.model.tags(0)) box.add(s.model.point(t).x);
+  for (const mesh::MeshEntity& e : s.mesh.entities())
+    for (size_t i = 0; i + 2 < e.xyz.size(); i += 3)
+      box.add(geo::Vec3(e.xyz[i], e.xyz[i + 1], e.xyz[i + 2]));
+  if (!s.occ.empty())
+    for (int d = 0; d <= 3; ++d)
+      for (int t : s.occ.tags(d)) box.add(s.occ.boundingBox(d, t));
+  if (box.empty()) return {};
+  const char* names[6] = {"General.MinX", "General.MinY", "General.MinZ",
+                          "General.MaxX", "General.MaxY", "General.MaxZ"};
+  for (int k = 0; k < 3; ++k) {
+    s.options.setNumber(names[k], box.min[k]);
+    s.options.setNumber(names[k + 3], box.max[k]);
+  }
+  return {};
 }
 
 Value visibility(vm::VM& vm, Args a, bool visible) {
