@@ -26,12 +26,22 @@ struct Pipeline {
 
   bool hasField(int tag) const { return s.fields && s.fields->count(tag); }
 
+  // Gmsh's model size (the diagonal of the box of every entity): both kernels' entities
+  // (the built-in model alone is empty in an OpenCASCADE script, which made it 1).
+  double wholeModelSize() const {
+    if (!s.otherKernel) return geo::modelSize(kernel);
+    geo::BoundingBox box = kernel.modelBox();
+    box.add(s.otherKernel->modelBox());
+    const double size = box.empty() ? 1.0 : (box.max - box.min).norm();
+    return size > 0 ? size : 1.0;
+  }
+
   // The background field compiled against the kernel and the mesh as they are now
   // (nullptr when there is none; a warning when its tag names no field, as Gmsh ignores
   // it then). `warn`: false when compiled a second time in one run (for 2D, after 1D).
   std::shared_ptr<const FieldSet> backgroundFieldSet(bool warn) const {
     if (s.backgroundField <= 0 || !s.fields) return nullptr;
-    FieldContext ctx{kernel, attrs,  mesh, geo::modelSize(kernel), log, s.curves.sizeFactor,
+    FieldContext ctx{kernel, attrs,  mesh, wholeModelSize(), log, s.curves.sizeFactor,
                      warn,   s.views};
     ctx.otherKernel = s.otherKernel;
     std::vector<int> roots{s.backgroundField};
@@ -49,7 +59,7 @@ struct Pipeline {
     auto set = backgroundFieldSet(false);  // compiled for 1D already
     if (!set && extendFromBoundary) return {};
     const int bg = s.backgroundField;
-    const double lc = geo::modelSize(kernel);
+    const double lc = wholeModelSize();
     return [set, bg, lc, dim](int tag, double x, double y, double z) {
       return set ? std::min(lc, set->value(bg, x, y, z, FieldEntity{dim, tag})) : lc;
     };

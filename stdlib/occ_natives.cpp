@@ -424,10 +424,23 @@ Value Extrude(vm::VM& vm, Args a) {
     throw ScriptError(
         "Extrude: boundary-layer extrusions of OpenCASCADE entities are not implemented yet");
   auto it = items(c, "Extrude");
-  if (it.size() == 1) return result(c, s.occ.extrude(ents, vec(it[0], "Extrude"), os));
+  // The sweep gives its top points their sources' sizes, as Gmsh; with Layers (not
+  // applied yet) they are left without: Gmsh's layered mesh never reads them, and they
+  // would make the unstructured stand-in much finer than Gmsh's layers.
+  const bool layers = meshItem() && std::string_view(meshItem()) == "Layers";
+  const std::vector<int> before = s.occ.tags(0);
+  auto sweep = [&](std::vector<DimTag> out) {
+    if (layers) {
+      std::vector<int> fresh;
+      for (int t : s.occ.tags(0))
+        if (!std::binary_search(before.begin(), before.end(), t)) fresh.push_back(t);
+      s.occ.setMeshSize(fresh, 0.);
+    }
+    return result(c, out);
+  };
+  if (it.size() == 1) return sweep(s.occ.extrude(ents, vec(it[0], "Extrude"), os));
   if (it.size() == 3 && it[2].size() == 1)
-    return result(c,
-                  s.occ.revolve(ents, vec(it[1], "Extrude"), vec(it[0], "Extrude"), it[2][0], os));
+    return sweep(s.occ.revolve(ents, vec(it[1], "Extrude"), vec(it[0], "Extrude"), it[2][0], os));
   if (it.size() == 4)
     throw ScriptError(
         "Extrude: twisting extrusions are not available with OpenCASCADE (as in Gmsh)");
@@ -601,6 +614,19 @@ Value newreg(vm::VM& vm, Args a) { return newTag(vm, a, "newreg", 99); }
 
 Value numbers(std::vector<double> v) { return Value::makeNumList(std::move(v)); }
 
+// An entity's box for the queries, as Gmsh's: with Geometry.OCCBoundsUseStl, from its
+// faces' triangulation shrunk by the deflection (min > max on flat sides then, which
+// `X In BoundingBox` compares as such and `BoundingBox X{..}` puts back in order); a
+// point's own box for `BoundingBox Point{..}` (`inBox` false).
+geo::BoundingBox queryBounds(const Session& s, int dim, int tag, bool inBox) {
+  const Options& o = s.options;
+  if (o.number("Geometry.OCCBoundsUseStl") == 0 || (dim == 0 && !inBox))
+    return s.occ.boundingBox(dim, tag);
+  return s.occ.stlBoundingBox(dim, tag, o.number("Mesh.StlLinearDeflection"),
+                              o.number("Mesh.StlAngularDeflection"),
+                              o.number("Geometry.OCCDisableStl") == 0);
+}
+
 // geo.query(phrase, all, name, list) on OCC entities; the built-in one otherwise.
 Value query(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
@@ -641,7 +667,7 @@ Value query(vm::VM& vm, Args a) {
     std::vector<double> out;
     for (int t : allTags(s, d)) {
       if (!s.occ.has(d, t)) continue;
-      geo::BoundingBox e = s.occ.boundingBox(d, t);
+      geo::BoundingBox e = queryBounds(s, d, t, true);
       if (e.min.x() >= b[0] && e.min.y() >= b[1] && e.min.z() >= b[2] && e.max.x() <= b[3] &&
           e.max.y() <= b[4] && e.max.z() <= b[5])
         out.push_back(t);
@@ -656,8 +682,8 @@ Value query(vm::VM& vm, Args a) {
   if (op == "BoundingBox") {
     geo::BoundingBox box;
     for (int t : tags) {
-      geo::BoundingBox e = s.occ.boundingBox(qdim, t);
-      if (!e.empty()) box.add(e.min), box.add(e.max);
+      geo::BoundingBox e = queryBounds(s, qdim, t, false);
+      if (e.min.x() < 1e300) box.add(e.min), box.add(e.max);  // a shrunk box stays in
     }
     if (box.empty()) return numbers({});
     return numbers({box.min.x(), box.min.y(), box.min.z(), box.max.x(), box.max.y(), box.max.z()});

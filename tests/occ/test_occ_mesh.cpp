@@ -214,6 +214,18 @@ TEST(OccSurfaceMesh, TransfiniteRecombinedCylinderSide) {
   expectCount(m.triangles, 280, "triangles");
 }
 
+TEST(OccSurfaceMesh, WithoutExtendFromBoundaryTheModelSizeIsTheDefault) {
+  // The interior size without Mesh.MeshSizeExtendFromBoundary is the model's size (its
+  // box's diagonal, here 141) clamped by MeshSizeMax: gmsh 4.8.4 -2 gives 244 triangles
+  // (geovm gave 19374: the size of the empty built-in model, 1, was used).
+  Meshed m(
+      "Rectangle(1) = {0,0,0, 100, 100};\nMesh.MeshSizeExtendFromBoundary = 0;\n"
+      "Mesh.MeshSizeMax = 10;\n",
+      2);
+  m.measure();
+  expectCount(m.triangles, 244, "triangles");
+}
+
 TEST(OccSurfaceMesh, SizeFromCurvature) {
   Meshed m("Sphere(1) = {0,0,0, 1};\nMesh.MeshSizeFromCurvature = 12;\nMesh.MeshSizeMax = 1;\n", 2);
   m.measure();
@@ -236,6 +248,51 @@ TEST(OccVolumeMesh, InternalFaceIsEmbedded) {
   expectCount(m.triangles, 788, "triangles");
   expectCount(m.tetrahedra, 3518, "tetrahedra");
   expectClose(m.volume, 1., 1e-9, "volume");
+}
+
+// Volume of the hexahedra of the whole mesh (six tetrahedra around the 0-6 diagonal
+// each, every one of them expected positive).
+double hexahedraVolume(const Meshed& m) {
+  double v = 0;
+  const int tets[6][3] = {{1, 2, 6}, {2, 3, 6}, {3, 7, 6}, {7, 4, 6}, {4, 5, 6}, {5, 1, 6}};
+  for (const mesh::MeshEntity& e : m.s.mesh.entities())
+    for (const mesh::ElementBlock& b : e.blocks)
+      for (size_t i = 0; b.type == 5 && i < b.size(); ++i)
+        for (const auto& t : tets) {
+          const double* o = m.xyz(b.nodes[8 * i]);
+          double d[3][3];
+          for (int r = 0; r < 3; ++r)
+            for (int k = 0; k < 3; ++k) d[r][k] = m.xyz(b.nodes[8 * i + t[r]])[k] - o[k];
+          const double det = d[0][0] * (d[1][1] * d[2][2] - d[1][2] * d[2][1]) -
+                             d[0][1] * (d[1][0] * d[2][2] - d[1][2] * d[2][0]) +
+                             d[0][2] * (d[1][0] * d[2][1] - d[1][1] * d[2][0]);
+          EXPECT_GT(det, 0.) << "hexahedron " << b.tags[i] << " is twisted or inverted";
+          v += det / 6;
+        }
+  return v;
+}
+
+// Transfinite Volume on OpenCASCADE solids: the faces' grids are read from their meshes
+// whatever corner and direction the surface mesher started from.
+TEST(OccVolumeMesh, TransfiniteBox) {
+  Meshed hex(
+      "Box(1) = {0,0,0, 1,2,3};\nTransfinite Curve{:} = 4;\nTransfinite Surface{:};\n"
+      "Recombine Surface{:};\nTransfinite Volume{:};\n",
+      3);
+  // gmsh 4.8.4 -3: 64 nodes, 54 quadrangles, 27 hexahedra, volume 6.
+  EXPECT_EQ(hex.s.mesh.numNodes(), 64u);
+  EXPECT_EQ(count(hex, 3, 1, 5), 27u);
+  expectClose(hexahedraVolume(hex), 6., 1e-9, "volume of the hexahedra");
+  Meshed tet(
+      "Box(1) = {0,0,0, 1,2,3};\nRotate{{1,1,0},{0,0,0},0.7}{ Volume{1}; }\n"
+      "Transfinite Curve{:} = 4;\nTransfinite Surface{:};\nTransfinite Volume{:};\n",
+      3);
+  tet.measure();
+  // gmsh 4.8.4 -3: 64 nodes, 108 triangles, 162 tetrahedra, volume 6.
+  EXPECT_EQ(tet.s.mesh.numNodes(), 64u);
+  EXPECT_EQ(tet.triangles, 108u);
+  EXPECT_EQ(tet.tetrahedra, 162u);
+  expectClose(tet.volume, 6., 1e-9, "volume");
 }
 
 // Line elements of the whole 1D mesh.
@@ -262,6 +319,24 @@ TEST(OccMeshSizes, KeptThroughBooleansAndCopies) {
       "Rotate{{0,0,1},{0,0,0},0.3}{ Duplicata{ Curve{1}; } }\n",
       1);
   for (int c = 1; c <= 3; ++c) EXPECT_EQ(count(copied, 1, c, 1), 10u) << "curve " << c;
+}
+
+TEST(OccMeshSizes, CopiedToTheTopsOfExtrusions) {
+  // gmsh 4.8.4 -1: 160 lines (a square of points of size 0.1 extruded by 2: 40 lines on
+  // the bottom, 40 on the top, 20 on each side), 68 when the tops had no size.
+  Meshed prism(
+      "Point(1) = {0,0,0,0.1}; Point(2) = {1,0,0,0.1}; Point(3) = {1,1,0,0.1};\n"
+      "Point(4) = {0,1,0,0.1};\nLine(1) = {1,2}; Line(2) = {2,3}; Line(3) = {3,4};\n"
+      "Line(4) = {4,1};\nCurve Loop(1) = {1,2,3,4}; Plane Surface(1) = {1};\n"
+      "Extrude {0,0,2} { Surface{1}; }\n",
+      1);
+  EXPECT_EQ(lines(prism), 160u);
+  // gmsh 4.8.4 -1: 68 lines (a line of size 0.1 revolved by Pi/2).
+  Meshed revolved(
+      "Point(1) = {1,0,0,0.1}; Point(2) = {2,0,0,0.1}; Line(1) = {1,2};\n"
+      "Extrude {{0,0,1}, {0,0,0}, Pi/2} { Curve{1}; }\n",
+      1);
+  EXPECT_EQ(lines(revolved), 68u);
 }
 
 }  // namespace
