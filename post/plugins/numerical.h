@@ -1,7 +1,7 @@
-// Entry points of the numerical plugins (differentiate.cpp, components.cpp,
-// harmonic.cpp, tensors.cpp, smooth.cpp, spherical.cpp, streamlines.cpp, gauss_points.cpp), kept
-// apart from plugin.h so the plugin families grow without touching the shared header; and the
-// helpers they share to build a list-based view element by element.
+// Entry points of the numerical plugins (differentiate.cpp, components.cpp, harmonic.cpp,
+// tensors.cpp, eigenvectors.cpp, smooth.cpp, spherical.cpp, streamlines.cpp, gauss_points.cpp,
+// extract_edges.cpp), kept apart from plugin.h so the plugin families grow without touching
+// the shared header; and the helpers they share to build a list-based view element by element.
 #pragma once
 #include <memory>
 #include <string>
@@ -14,11 +14,13 @@ namespace geovm::post {
 
 // Their options, with Gmsh 4.8.4's names and defaults (the rows of plugin.cpp's table).
 inline constexpr NumberOption kViewOnlyNum[] = {{"View", -1.}};
+inline constexpr NumberOption kExtractEdgesNum[] = {{"Angle", 40.}, {"IncludeBoundary", 1.}};
 inline constexpr NumberOption kGaussPointsNum[] = {
     {"Order", 0.}, {"Dimension", 2.}, {"PhysicalGroup", 0.}};
 inline constexpr NumberOption kHarmonicToTimeNum[] = {
     {"RealPart", 0.},  {"ImaginaryPart", 1.}, {"NumSteps", 20.}, {"TimeSign", -1.},
     {"Frequency", 1.}, {"NumPeriods", 1.},    {"View", -1.}};
+inline constexpr NumberOption kEigenvectorsNum[] = {{"ScaleByEigenvalues", 1.}, {"View", -1.}};
 inline constexpr NumberOption kLambda2Num[] = {{"Eigenvalue", 2.}, {"View", -1.}};
 inline constexpr NumberOption kModulusPhaseNum[] = {
     {"RealPart", 0.}, {"ImaginaryPart", 1.}, {"View", -1.}};
@@ -50,6 +52,8 @@ inline constexpr NumberOption kParticlesNum[] = {
 void runCurl(const PluginValues& v, PluginHost& host);
 void runDivergence(const PluginValues& v, PluginHost& host);
 void runEigenvalues(const PluginValues& v, PluginHost& host);
+void runEigenvectors(const PluginValues& v, PluginHost& host);
+void runExtractEdges(const PluginValues& v, PluginHost& host);
 void runGaussPoints(const PluginValues& v, PluginHost& host);
 void runGradient(const PluginValues& v, PluginHost& host);
 void runHarmonicToTime(const PluginValues& v, PluginHost& host);
@@ -82,6 +86,31 @@ void interleavedCoords(const E& e, std::vector<double>& out) {
 
 // Names, finalizes and adds a new view "<name>" from file "<name>.pos"; its index.
 int addNamedView(PluginHost& host, const std::shared_ptr<ListData>& out, const std::string& name);
+
+// The tensor elements of `d` mapped to three new views "<name>_Min<what>", "_Mid<what>" and
+// "_Max<what>" on the same elements (scalar lists for offset 0, vector lists for 1):
+// node(tensor, vals) appends to vals[0..2] the values of each at every step and node.
+template <class F>
+void tensorsToMinMidMax(PluginHost& host, const ListData& d, int offset, const std::string& what,
+                        F node) {
+  std::shared_ptr<ListData> out[3] = {std::make_shared<ListData>(), std::make_shared<ListData>(),
+                                      std::make_shared<ListData>()};
+  std::vector<double> coords, vals[3];
+  forEachListElement(d, [&](const ConstListElement& e) {
+    if (e.numComp != 9) return;
+    interleavedCoords(e, coords);
+    for (auto& vv : vals) vv.clear();
+    for (int s = 0; s < e.steps; ++s)
+      for (int n = 0; n < e.nodes; ++n) node(e.value(s, n), vals);
+    for (int k = 0; k < 3; ++k)
+      out[k]->addElement(3 * e.shape + offset, d.lists[e.list].order2, coords, vals[k]);
+  });
+  const char* which[3] = {"_Min", "_Mid", "_Max"};
+  for (int k = 0; k < 3; ++k) {
+    out[k]->time = d.time;
+    addNamedView(host, out[k], d.name + which[k] + what);
+  }
+}
 
 // The view `index` as list data when it is list-based; otherwise an error saying that
 // plugin `plugin` (executed in place) does not work on mesh-based views yet: nullptr.

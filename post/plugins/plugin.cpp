@@ -117,6 +117,8 @@ const PluginSpec kPlugins[] = {
     {"CutSphere", kCutSphereNum, {}, runCutSphere},
     {"Divergence", kViewOnlyNum, {}, runDivergence},
     {"Eigenvalues", kViewOnlyNum, {}, runEigenvalues},
+    {"Eigenvectors", kEigenvectorsNum, {}, runEigenvectors},
+    {"ExtractEdges", kExtractEdgesNum, {}, runExtractEdges},
     {"ExtractElements", kExtractElementsNum, {}, runExtractElements},
     {"GaussPoints", kGaussPointsNum, {}, runGaussPoints},
     {"Gradient", kViewOnlyNum, {}, runGradient},

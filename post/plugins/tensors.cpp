@@ -157,27 +157,11 @@ void runEigenvalues(const PluginValues& v, PluginHost& host) {
   int index = pluginView(host, int(v.number("View")));
   if (index < 0) return;
   std::shared_ptr<const ListData> d = host.listData(index);
-  std::shared_ptr<ListData> out[3] = {std::make_shared<ListData>(), std::make_shared<ListData>(),
-                                      std::make_shared<ListData>()};
-  std::vector<double> coords, vals[3];
-  forEachListElement(*d, [&](const ConstListElement& e) {
-    if (e.numComp != 9) return;
-    interleavedCoords(e, coords);
-    for (auto& vv : vals) vv.clear();
-    for (int s = 0; s < e.steps; ++s)
-      for (int n = 0; n < e.nodes; ++n) {
-        double w[3];
-        eigenvalues(e.value(s, n), w);
-        for (int k = 0; k < 3; ++k) vals[k].push_back(w[2 - k]);  // min, mid, max
-      }
-    for (int k = 0; k < 3; ++k)
-      out[k]->addElement(3 * e.shape, d->lists[e.list].order2, coords, vals[k]);
+  tensorsToMinMidMax(host, *d, 0, "Eigenvalues", [](const double* t, std::vector<double>* vals) {
+    double w[3];
+    eigenvalues(t, w);
+    for (int k = 0; k < 3; ++k) vals[k].push_back(w[2 - k]);  // min, mid, max
   });
-  const char* suffix[3] = {"_MinEigenvalues", "_MidEigenvalues", "_MaxEigenvalues"};
-  for (int k = 0; k < 3; ++k) {
-    out[k]->time = d->time;
-    addNamedView(host, out[k], d->name + suffix[k]);
-  }
 }
 
 }  // namespace geovm::post
