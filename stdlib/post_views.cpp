@@ -77,12 +77,24 @@ void combineViews(Session& s, bool timeSteps, int how) {
   for (const Group& g : groups) {
     if (g.indices.size() < 2) continue;
     std::vector<const post::ListData*> data;
+    std::vector<const post::ModelData*> models;
     for (int i : g.indices) {
-      if (!s.views[i].list())
-        throw ScriptError(fmt::format(
-            "Combine: combining mesh-based views (View[{}] '{}') is not implemented yet", i,
-            s.views[i].name()));
-      data.push_back(s.views[i].list());
+      if (s.views[i].list()) data.push_back(s.views[i].list());
+      if (s.views[i].model()) models.push_back(s.views[i].model());
+    }
+    if (models.size() == g.indices.size()) {  // mesh-based: time steps only, as Gmsh
+      if (!timeSteps) {
+        s.log.error("Combine space is not implemented for this type of data");
+        continue;
+      }
+      auto out = post::combineModelTimeSteps(models, g.label, s.mesh);
+      addView(s, out, out->name + ".msh", copy ? g.indices[0] : -1);
+      removed.insert(g.indices.begin(), g.indices.end());
+      continue;
+    }
+    if (data.size() != g.indices.size()) {
+      s.log.error("Cannot combine hybrid list/mesh-based datasets");
+      continue;
     }
     std::shared_ptr<post::ListData> out;
     try {

@@ -1,4 +1,4 @@
-// Combining list-based views (see combine.h), with Gmsh's rules.
+// Combining views (see combine.h), with Gmsh's rules.
 #include "post/views/combine.h"
 
 #include <algorithm>
@@ -107,6 +107,19 @@ std::shared_ptr<ListData> combineTimeSteps(const std::vector<const ListData*>& v
       std::all_of(out->time.begin(), out->time.end(), [&](double t) { return t == out->time[0]; }))
     out->time.clear();
   finish(*out, label);
+  return out;
+}
+
+std::shared_ptr<ModelData> combineModelTimeSteps(const std::vector<const ModelData*>& views,
+                                                 const std::string& label, const mesh::Mesh& mesh) {
+  auto out = std::make_shared<ModelData>(views[0]->kind);
+  out->schemeName = views[0]->schemeName;
+  out->scheme = views[0]->scheme;
+  for (const ModelData* v : views)
+    for (int j = 0; j < int(v->steps.size()); ++j)
+      if (v->hasStep(j)) out->steps.push_back(v->steps[size_t(j)]);
+  out->name = label + "_Combine";
+  out->finalize(mesh);
   return out;
 }
 
