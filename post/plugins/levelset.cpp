@@ -5,7 +5,9 @@
 // interpolated zero, and the points of a simplex form the new element: a point, a line,
 // a triangle or a quadrangle (3D elements give only triangles and quadrangles, 2D ones
 // only lines), oriented as Gmsh does, with the values of the field view interpolated at
-// the points. ExtractVolume (keeping one side) is not implemented yet.
+// the points. With ExtractVolume (1: keep the side where the level is positive, -1 the
+// negative one) each simplex gives instead the part of it on that side, with Gmsh's
+// rules (extractSimplex).
 #include <fmt/format.h>
 
 #include <cmath>
@@ -32,14 +34,45 @@ struct Cutter {
   Orientation orientation = Orientation::None;
   double ref[3] = {0, 0, 0};
   bool valueIndependent = true;  // the level does not depend on the values (one view)
+  double extract = 0;            // ExtractVolume: 0 cut, 1 or -1 the side kept
 };
 
-// A cut point: its position and where its values come from (v[a] + c (v[b] - v[a])).
+// A cut point: its position, where its values come from (v[a] + c (v[b] - v[a])) and
+// what it is (Gmsh's "ep"): 1 + the simplex edge it cuts, or -(1 + the node) it copies.
 struct CutPoint {
   double x[3];
   int a, b;
   double c;
+  int ep = 0;
 };
+
+// Appends q to p unless a point of p is at the same place (1e-12 in each coordinate).
+void addUnique(std::vector<CutPoint>& p, const CutPoint& q) {
+  for (const CutPoint& o : p)
+    if (std::abs(o.x[0] - q.x[0]) < 1e-12 && std::abs(o.x[1] - q.x[1]) < 1e-12 &&
+        std::abs(o.x[2] - q.x[2]) < 1e-12)
+      return;
+  p.push_back(q);
+}
+
+// The points where the simplex's edges cross the zero level, deduplicated.
+std::vector<CutPoint> cutPoints(const int* n, int nsn, const double* X, const double* Y,
+                                const double* Z, const double* levels) {
+  std::vector<CutPoint> p;
+  for (int e = 0; e < kNumSimplexEdges[nsn]; ++e) {
+    int a = n[kSimplexEdges[nsn][e][0]], b = n[kSimplexEdges[nsn][e][1]];
+    if (levels[a] * levels[b] > 0.) continue;
+    CutPoint q{{X[a], Y[a], Z[a]}, a, b, 0., e + 1};
+    if (levels[a] != levels[b]) {
+      q.c = -levels[a] / (levels[b] - levels[a]);
+      q.x[0] = X[a] + q.c * (X[b] - X[a]);
+      q.x[1] = Y[a] + q.c * (Y[b] - Y[a]);
+      q.x[2] = Z[a] + q.c * (Z[b] - Z[a]);
+    }
+    addUnique(p, q);  // a cut through a node gives the same point on several edges
+  }
+  return p;
+}
 
 // The gradient of the linear function taking values v at the element's first 4 nodes
 // (0 when they are coplanar, as on a hexahedron's first face), which orients
@@ -72,23 +105,7 @@ void gradient(const double* X, const double* Y, const double* Z, const double* v
 std::vector<CutPoint> cutSimplex(const Cutter& cut, const int* n, int nsn, int elementEdges,
                                  int nodes, const double* X, const double* Y, const double* Z,
                                  const double* levels, const double* scalars) {
-  std::vector<CutPoint> p;
-  for (int e = 0; e < kNumSimplexEdges[nsn]; ++e) {
-    int a = n[kSimplexEdges[nsn][e][0]], b = n[kSimplexEdges[nsn][e][1]];
-    if (levels[a] * levels[b] > 0.) continue;
-    CutPoint q{{X[a], Y[a], Z[a]}, a, b, 0.};
-    if (levels[a] != levels[b]) {
-      q.c = -levels[a] / (levels[b] - levels[a]);
-      q.x[0] = X[a] + q.c * (X[b] - X[a]);
-      q.x[1] = Y[a] + q.c * (Y[b] - Y[a]);
-      q.x[2] = Z[a] + q.c * (Z[b] - Z[a]);
-    }
-    bool same = false;  // a cut through a node gives the same point on several edges
-    for (const CutPoint& o : p)
-      same = same || (std::abs(o.x[0] - q.x[0]) < 1e-12 && std::abs(o.x[1] - q.x[1]) < 1e-12 &&
-                      std::abs(o.x[2] - q.x[2]) < 1e-12);
-    if (!same) p.push_back(q);
-  }
+  std::vector<CutPoint> p = cutPoints(n, nsn, X, Y, Z, levels);
   size_t np = p.size();
   if ((elementEdges > 4 && np < 3) || (elementEdges > 1 && np < 2) || np < 1 || np > 4) return {};
   if (np == 4) std::swap(p[2], p[3]);  // no "butterfly" quadrangle
@@ -108,6 +125,72 @@ std::vector<CutPoint> cutSimplex(const Cutter& cut, const int* n, int nsn, int e
       std::reverse(p.begin(), p.end());
   }
   return p;
+}
+
+// Gmsh's prism edges, which its Levelset plugin consults (in place of the tetrahedron's)
+// to order the prisms cut from tetrahedra: kept for the same node order.
+constexpr int kPrismEdges[9][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 4},
+                                   {2, 5}, {3, 4}, {3, 5}, {4, 5}};
+bool onPrismEdge(int edge, int node) {
+  return kPrismEdges[edge][0] == node || kPrismEdges[edge][1] == node;
+}
+
+// Orders a prism of `nbCut` cut points then 6 - nbCut nodes as Gmsh's reorderPrism.
+void reorderPrism(std::vector<CutPoint>& p, int nbCut) {
+  if (nbCut == 3) {  // each node after the cut point of its edge
+    CutPoint nodes[3] = {p[3], p[4], p[5]};
+    for (int i = 0; i < 3; ++i)
+      for (const CutPoint& q : nodes)
+        if (onPrismEdge(p[size_t(i)].ep - 1, -q.ep - 1)) p[size_t(3 + i)] = q;
+  } else if (nbCut == 4) {
+    int p0 = -p[4].ep - 1;
+    bool first = onPrismEdge(p[0].ep - 1, p0), second = onPrismEdge(p[1].ep - 1, p0);
+    std::vector<CutPoint> q = {p[0], first ? p[4] : p[5]};
+    for (int i : {second ? 1 : 3, second ? 3 : 1, first ? 5 : 4, 2}) q.push_back(p[size_t(i)]);
+    p = q;
+  }
+}
+
+// ExtractVolume's piece of one simplex (side `side`: 1 keeps positive levels, -1
+// negative ones), as Gmsh's Levelset: a simplex the level does not cut is kept whole
+// when no node is on the other side; otherwise its cut points (the invalid cases of
+// cutSimplex dropped) followed by its nodes strictly on the kept side, deduplicated and
+// ordered as Gmsh's (quadrangles without butterflies, prisms by reorderPrism). `shape`
+// gets the piece's shape: by its number of points, 4 being a tetrahedron from 3D
+// elements; false for none (7 or more than 8 points).
+bool extractSimplex(double side, const int* n, int nsn, int elementEdges, const double* X,
+                    const double* Y, const double* Z, const double* levels,
+                    std::vector<CutPoint>& p, Shape& shape) {
+  p = cutPoints(n, nsn, X, Y, Z, levels);
+  auto kept = [&](int i, bool strict) {
+    double l = levels[n[i]];
+    return side < 0 ? (strict ? l < 0 : l <= 0) : (strict ? l > 0 : l >= 0);
+  };
+  int edges = elementEdges;
+  if (p.size() <= 1) {
+    for (int i = 0; i < nsn; ++i)
+      if (!kept(i, false)) return false;
+    p.clear();
+    for (int i = 0; i < nsn; ++i)
+      p.push_back({{X[n[i]], Y[n[i]], Z[n[i]]}, n[i], n[i], 0., -(i + 1)});
+    edges = kNumSimplexEdges[nsn];
+  } else {
+    size_t np = p.size();
+    if ((elementEdges > 4 && np < 3) || (elementEdges > 1 && np < 2) || np > 4) return false;
+    if (np == 4) std::swap(p[2], p[3]);
+    int nbCut = int(np);
+    for (int i = 0; i < nsn; ++i)
+      if (kept(i, true)) addUnique(p, {{X[n[i]], Y[n[i]], Z[n[i]]}, n[i], n[i], 0., -(i + 1)});
+    if (p.size() == 4 && elementEdges <= 4) std::swap(p[2], p[3]);
+    if (p.size() == 6) reorderPrism(p, nbCut);
+  }
+  static constexpr int kShape[9] = {-1,       kPoint, kLine, kTriangle,  -1,
+                                    kPyramid, kPrism, -1,    kHexahedron};
+  if (p.size() > 8) return false;
+  int s = p.size() == 4 ? (edges <= 4 ? kQuadrangle : kTetrahedron) : kShape[p.size()];
+  if (s < 0) return false;
+  shape = Shape(s);
+  return true;
 }
 
 // The value of component `comp` of node `node` at step `step` of element `e` of `l`.
@@ -146,8 +229,17 @@ void cutView(const Cutter& cut, const ListData& in, const ListData& field, int l
         levels[i] = cut.level(X[i], Y[i], Z[i], scalars[i]);
       }
       for (int s = 0; s < dec.count; ++s) {
-        std::vector<CutPoint> p =
-            cutSimplex(cut, dec.n[s], dec.nodes, kShapeEdges[shape], nn, X, Y, Z, levels, scalars);
+        std::vector<CutPoint> p;
+        static constexpr Shape kOut[5] = {kPoint, kPoint, kLine, kTriangle, kQuadrangle};
+        Shape piece = kPoint;
+        if (cut.extract == 0) {
+          p = cutSimplex(cut, dec.n[s], dec.nodes, kShapeEdges[shape], nn, X, Y, Z, levels,
+                         scalars);
+          piece = kOut[p.size()];
+        } else if (!extractSimplex(cut.extract, dec.n[s], dec.nodes, kShapeEdges[shape], X, Y, Z,
+                                   levels, p, piece)) {
+          continue;
+        }
         if (p.empty()) continue;
         coords.clear();
         values.clear();
@@ -158,8 +250,7 @@ void cutView(const Cutter& cut, const ListData& in, const ListData& field, int l
               double va = valueAt(w, nc, e, step, q.a, c), vb = valueAt(w, nc, e, step, q.b, c);
               values.push_back(va + q.c * (vb - va));
             }
-        static constexpr Shape kOut[5] = {kPoint, kPoint, kLine, kTriangle, kQuadrangle};
-        out.addElement(3 * kOut[p.size()] + list % 3, false, coords, values);
+        out.addElement(3 * piece + list % 3, false, coords, values);
       }
     }
   }
@@ -208,17 +299,11 @@ void runLevelset(const Cutter& cut, PluginHost& host, int index, int fieldIndex,
   }
 }
 
-void noExtractVolume(const PluginValues& v, const char* plugin) {
-  if (v.number("ExtractVolume") != 0)
-    throw ScriptError(
-        fmt::format("Plugin({}): ExtractVolume (keeping one side) is not implemented yet", plugin));
-}
-
 }  // namespace
 
 void runCutPlane(const PluginValues& v, PluginHost& host) {
-  noExtractVolume(v, "CutPlane");
   Cutter cut;
+  cut.extract = v.number("ExtractVolume");
   double a = v.number("A"), b = v.number("B"), c = v.number("C"), d = v.number("D");
   cut.level = [=](double x, double y, double z, double) { return a * x + b * y + c * z + d; };
   cut.orientation = Orientation::Plane;
@@ -227,8 +312,8 @@ void runCutPlane(const PluginValues& v, PluginHost& host) {
 }
 
 void runCutSphere(const PluginValues& v, PluginHost& host) {
-  noExtractVolume(v, "CutSphere");
   Cutter cut;
+  cut.extract = v.number("ExtractVolume");
   double xc = v.number("Xc"), yc = v.number("Yc"), zc = v.number("Zc"), r = v.number("R");
   cut.level = [=](double x, double y, double z, double) {
     return (x - xc) * (x - xc) + (y - yc) * (y - yc) + (z - zc) * (z - zc) - r * r;
@@ -239,8 +324,8 @@ void runCutSphere(const PluginValues& v, PluginHost& host) {
 }
 
 void runIsosurface(const PluginValues& v, PluginHost& host) {
-  noExtractVolume(v, "Isosurface");
   Cutter cut;
+  cut.extract = v.number("ExtractVolume");
   double value = v.number("Value");
   cut.level = [=](double, double, double, double val) { return val - value; };
   cut.orientation = Orientation::Map;

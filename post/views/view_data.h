@@ -3,6 +3,7 @@
 // (View[i].NbTimeStep, Min, Max, MinVisible, MinX ...), computed once the data is
 // complete.
 #pragma once
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -16,8 +17,11 @@ class DataError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Empty: min the largest double and max its negative, which an empty view's
+// View[i].MinX ... give (as Gmsh's SBoundingBox3d).
 struct BBox {
-  double min[3] = {1e300, 1e300, 1e300}, max[3] = {-1e300, -1e300, -1e300};
+  static constexpr double kBig = std::numeric_limits<double>::max();
+  double min[3] = {kBig, kBig, kBig}, max[3] = {-kBig, -kBig, -kBig};
   bool empty() const { return min[0] > max[0]; }
   void add(double x, double y, double z);
 };
