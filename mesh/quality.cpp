@@ -21,18 +21,41 @@ double gammaTri(const V3& a, const V3& b, const V3& c) {
   return den > 0 ? 16 * area * area / den : 0.0;
 }
 
-// 3 r / R of a tetrahedron: r = 3 V / (sum of face areas), R from the circumcentre.
-double gammaTet(const V3& p0, const V3& p1, const V3& p2, const V3& p3) {
-  const V3 a = p1 - p0, b = p2 - p0, c = p3 - p0;
-  const double det = a.dot(b.cross(c));
+// 3 r / R of a tetrahedron: r = 3 V / S (S the sum of the face areas) and
+// R = |o| / (2 |det|) with o the circumcentre's offset times 2 det, so that
+// 3 r / R = 3 det^2 / (S |o|). Plain doubles: the 3D optimiser calls it millions of times.
+}  // namespace
+
+double tetGamma(const double* p0, const double* p1, const double* p2, const double* p3) {
+  const double a[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
+  const double b[3] = {p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
+  const double c[3] = {p3[0] - p0[0], p3[1] - p0[1], p3[2] - p0[2]};
+  const double e[3] = {p2[0] - p1[0], p2[1] - p1[1], p2[2] - p1[2]};
+  const double f[3] = {p3[0] - p1[0], p3[1] - p1[1], p3[2] - p1[2]};
+  auto cross = [](const double* x, const double* y, double* r) {
+    r[0] = x[1] * y[2] - x[2] * y[1], r[1] = x[2] * y[0] - x[0] * y[2],
+    r[2] = x[0] * y[1] - x[1] * y[0];
+  };
+  auto dot = [](const double* x, const double* y) {
+    return x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+  };
+  double ab[3], bc[3], ca[3], ef[3];
+  cross(a, b, ab), cross(b, c, bc), cross(c, a, ca), cross(e, f, ef);
+  const double det = dot(a, bc);
   if (det == 0) return 0.0;
-  const double faces = 0.5 * (a.cross(b).norm() + b.cross(c).norm() + c.cross(a).norm() +
-                              (p2 - p1).cross(p3 - p1).norm());
-  const double r = std::abs(det) / 2 / faces;  // 3 V / S with V = |det| / 6
-  const V3 o =
-      a.squaredNorm() * b.cross(c) + b.squaredNorm() * c.cross(a) + c.squaredNorm() * a.cross(b);
-  const double R = o.norm() / (2 * std::abs(det));
-  return R > 0 ? 3 * r / R : 0.0;
+  const double faces = 0.5 * (std::sqrt(dot(ab, ab)) + std::sqrt(dot(bc, bc)) +
+                              std::sqrt(dot(ca, ca)) + std::sqrt(dot(ef, ef)));
+  const double la = dot(a, a), lb = dot(b, b), lc = dot(c, c);
+  double o[3];
+  for (int k = 0; k < 3; ++k) o[k] = la * bc[k] + lb * ca[k] + lc * ab[k];
+  const double on = std::sqrt(dot(o, o));
+  return on > 0 && faces > 0 ? 3 * det * det / (faces * on) : 0.0;
+}
+
+namespace {
+
+double gammaTet(const V3& p0, const V3& p1, const V3& p2, const V3& p3) {
+  return tetGamma(p0.data(), p1.data(), p2.data(), p3.data());
 }
 
 // Signed inverse condition number 3 / (|J| |J^-1|) of the map J = E W^-1 from the ideal
@@ -122,7 +145,7 @@ double elementGamma(Family family, const double* xyz) {
         q = std::min(q, gammaTri(at(xyz, (i + 3) % 4), at(xyz, i), at(xyz, (i + 1) % 4)) / ideal);
       return std::min(q, 1.0);
     }
-    case Family::Tetrahedron: return gammaTet(at(xyz, 0), at(xyz, 1), at(xyz, 2), at(xyz, 3));
+    case Family::Tetrahedron: return tetGamma(xyz, xyz + 3, xyz + 6, xyz + 9);
     default: return solidGamma(family, xyz);
   }
 }

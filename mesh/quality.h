@@ -25,6 +25,8 @@ enum class QualityMeasure { Gamma, SICN };
 // xyz holds 3 coordinates per corner, in the MSH node order of the family.
 double elementGamma(Family family, const double* xyz);
 double elementSICN(Family family, const double* xyz, const double* normal = nullptr);
+// Gamma (3 r / R) of the tetrahedron p0 p1 p2 p3, either orientation.
+double tetGamma(const double* p0, const double* p1, const double* p2, const double* p3);
 double elementQuality(QualityMeasure m, Family family, const double* xyz);
 double quadEta(const double* xyz, const double* normal = nullptr);
 

@@ -5,7 +5,9 @@
 //      cavities of its inner shells (a hole point in each), and on which side of each
 //      boundary quadrangle the volume lies (its pyramid's apex goes there);
 //   2. the same with the holes carved and the pyramids' sides: the boundary-conforming
-//      initial mesh (TetGen adds no point but what the boundary recovery needs);
+//      initial mesh (TetGen adds no point but what the boundary recovery needs); without
+//      quadrangles the complex is step 1's, so step 1's tetrahedra of the volume are
+//      that mesh and TetGen runs once;
 //   3. our Delaunay refinement kernel (mesh/delaunay3d) places the interior points at
 //      Gmsh 4.8.4's density; then the optimisation (tet_optimize.cpp).
 // Tetrahedra are stored positively oriented (MSH convention), pyramids over quadrangles.
@@ -87,6 +89,14 @@ void fillTetgenio(const Input& in, tetgenio& io) {
   if (io.numberofholes) io.holelist = tetgenArray<REAL>(in.holes);
 }
 
+// Swaps two corners of each negatively oriented tetrahedron (MSH: orient3d < 0).
+void orientPositively(const std::vector<double>& xyz, std::vector<int>& tets) {
+  for (size_t t = 0; t < tets.size(); t += 4)
+    if (numerics::orient3d(&xyz[3 * size_t(tets[t])], &xyz[3 * size_t(tets[t + 1])],
+                           &xyz[3 * size_t(tets[t + 2])], &xyz[3 * size_t(tets[t + 3])]) > 0)
+      std::swap(tets[t], tets[t + 1]);
+}
+
 double dist(const double* p, const double* q) {
   return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
                    (p[2] - q[2]) * (p[2] - q[2]));
@@ -97,7 +107,41 @@ double dist(const double* p, const double* q) {
 struct Topology {
   std::vector<double> holes;
   std::vector<double> apexes;
+  // Without quadrangles, this run is already the initial mesh of step 2: its points
+  // (those of the volume's tetrahedra) and the volume's tetrahedra (`initial` is set).
+  bool initial = false;
+  std::vector<double> xyz;
+  std::vector<int> tets;
 };
+
+// The initial mesh of a complex without quadrangles from step 1's run `out`: its
+// tetrahedra flagged `material` (the volume's), positively oriented, over the complex's
+// `numInput` points and the Steiner points they use (renumbered in order).
+void keepMaterial(const tetgenio& out, const std::vector<char>& material, size_t numInput,
+                  int volume, Topology& topo) {
+  if (out.numberofpoints < int(numInput))
+    throw ScriptError(fmt::format("3D meshing of volume {}: TetGen merged boundary nodes", volume));
+  std::vector<int> index(size_t(out.numberofpoints), -1);
+  for (size_t i = 0; i < numInput; ++i) index[i] = int(i);
+  int next = int(numInput);
+  for (size_t t = 0; t < material.size(); ++t) {
+    if (!material[t]) continue;
+    for (int k = 0; k < 4; ++k) {
+      int& j = index[size_t(out.tetrahedronlist[4 * t + size_t(k)])];
+      if (j < 0) j = next++;
+      topo.tets.push_back(j);
+    }
+  }
+  if (topo.tets.empty())
+    throw ScriptError(fmt::format(
+        "3D meshing of volume {} made no tetrahedra (is its boundary closed?)", volume));
+  topo.xyz.resize(3 * size_t(next));
+  for (size_t i = 0; i < index.size(); ++i)
+    if (index[i] >= 0)
+      std::copy(&out.pointlist[3 * i], &out.pointlist[3 * i] + 3, &topo.xyz[3 * size_t(index[i])]);
+  orientPositively(topo.xyz, topo.tets);
+  topo.initial = true;
+}
 
 // Step 1 (see the file comment). `shellFaces` are the faces bounding the volume (the
 // quadrangles split along their first diagonal).
@@ -163,10 +207,11 @@ Topology findTopology(const VolumePLC& plc) {
       if (depth[size_t(r)] < 0) depth[size_t(r)] = depth[size_t(queue[k])] + 1, queue.push_back(r);
   Topology topo;
   std::vector<char> holeDone(size_t(regions), 0);
+  std::vector<char> material(size_t(nt), 0);
   for (int t = 0; t < nt; ++t) {
     const int r = region[size_t(t)];
-    const bool material = depth[size_t(r)] >= 0 && depth[size_t(r)] % 2 == 0;
-    if (!material) {
+    material[size_t(t)] = depth[size_t(r)] >= 0 && depth[size_t(r)] % 2 == 0;
+    if (!material[size_t(t)]) {
       if (holeDone[size_t(r)]) continue;
       holeDone[size_t(r)] = 1;
       double c[3] = {0, 0, 0};
@@ -180,6 +225,7 @@ Topology findTopology(const VolumePLC& plc) {
       if (it != shell.end()) it->second = tets[4 * t + i];  // the opposite vertex, inside
     }
   }
+  if (plc.quads.empty()) keepMaterial(out, material, in.xyz.size() / 3, plc.volume, topo);
   // Apexes: above the quadrangle's centre, on the volume's side, at 0.3 times its mean
   // side (the ideal pyramid's 0.71 would make the pyramids on two faces meeting at a
   // right angle overlap; this keeps them apart down to 62 degrees), and at most half as
@@ -258,20 +304,18 @@ void takeTetgenMesh(const tetgenio& out, int volume, size_t numInput, std::vecto
     throw ScriptError(fmt::format("3D meshing of volume {}: TetGen merged boundary nodes", volume));
   xyz.assign(out.pointlist, out.pointlist + 3 * out.numberofpoints);
   tets.assign(out.tetrahedronlist, out.tetrahedronlist + 4 * out.numberoftetrahedra);
-  for (size_t t = 0; t < tets.size(); t += 4)
-    if (numerics::orient3d(&xyz[3 * size_t(tets[t])], &xyz[3 * size_t(tets[t + 1])],
-                           &xyz[3 * size_t(tets[t + 2])], &xyz[3 * size_t(tets[t + 3])]) > 0)
-      std::swap(tets[t], tets[t + 1]);
+  orientPositively(xyz, tets);
 }
 
 // Our kernel (mesh/delaunay3d): TetGen's constrained tetrahedralisation of the complex
 // `in` without quality points, then Delaunay refinement to the sizes at the complex's
 // points (interpolated inside) and the background field's, as Gmsh 4.8.4 does.
 // Steiner points of the recovery take their shortest edge as size, as in Gmsh.
+// `xyz` and `tets` may hold the initial mesh already (step 1's, `initial`).
 void meshWithKernel(const Input& in, const VolumeMeshSettings& settings, int volume, Log& log,
-                    std::vector<double>& xyz, std::vector<int>& tets) {
+                    bool initial, std::vector<double>& xyz, std::vector<int>& tets) {
   const size_t n0 = in.xyz.size() / 3;
-  {
+  if (!initial) {
     tetgenio tin, out;
     fillTetgenio(in, tin);
     tetrahedralizeInChild("pYMQz", tin, out, volume);
@@ -313,7 +357,7 @@ size_t meshUnstructuredVolume(const VolumeBoundary& vb, Mesh& mesh,
                               const VolumeMeshSettings& settings, Tag& nextNode, Tag& nextElement,
                               Log& log) {
   VolumePLC plc = volumePLC(mesh, vb, settings);
-  const Topology topo = findTopology(plc);
+  Topology topo = findTopology(plc);
 
   // The complex of step 2: the pyramids' apexes are points (tag 0 until stored) and
   // their sides replace the quadrangles.
@@ -336,10 +380,10 @@ size_t meshUnstructuredVolume(const VolumeBoundary& vb, Mesh& mesh,
     plc.size.push_back(h);
     in.xyz.insert(in.xyz.end(), &topo.apexes[3 * q], &topo.apexes[3 * q] + 3);
   }
-  std::vector<double> xyz;
-  std::vector<int> tets;
+  std::vector<double> xyz = std::move(topo.xyz);
+  std::vector<int> tets = std::move(topo.tets);
   in.size = plc.size;
-  meshWithKernel(in, settings, vb.volume, log, xyz, tets);
+  meshWithKernel(in, settings, vb.volume, log, topo.initial, xyz, tets);
   if (settings.optimize) {
     const OptimizeStats st = optimizeTets(xyz, tets, plc.numPoints(), in.triangles, in.segments,
                                           settings.optimizeThreshold);

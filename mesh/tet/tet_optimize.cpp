@@ -52,11 +52,7 @@ class Optimizer {
             u[2] * (v[0] * w[1] - v[1] * w[0])) /
            6.0;
   }
-  double gamma(const Tet& t) const {
-    double xyz[12];
-    for (int k = 0; k < 4; ++k) std::copy(p(t[k]), p(t[k]) + 3, xyz + 3 * k);
-    return elementGamma(Family::Tetrahedron, xyz);
-  }
+  double gamma(const Tet& t) const { return tetGamma(p(t[0]), p(t[1]), p(t[2]), p(t[3])); }
 
   // One sweep of flips over the tetrahedra below `threshold`; returns the flips made.
   size_t flipSweep(double threshold) {
@@ -88,6 +84,29 @@ class Optimizer {
           seen[size_t(v)] = 1, moved += relocate(v, q_[i] < liftBelow ? int(i) : -1);
     }
     return moved;
+  }
+
+  // Polishes the tetrahedra below `threshold`, worst first: flips that raise the worst
+  // gamma around them by any amount, then a compass search for each of their free nodes
+  // (moves along the axes, the step halved when no move helps) that keeps every move
+  // raising the worst gamma of the node's ball. Counts its flips and moves in `s`;
+  // returns whether it changed anything.
+  bool polishSweep(double threshold, OptimizeStats& s) {
+    const double keep = gain_;
+    gain_ = 1.0 + 1e-9;
+    const size_t flips = flipSweep(threshold);
+    gain_ = keep;
+    size_t moves = 0;
+    buildBalls();
+    std::vector<std::pair<double, int>> bad;
+    for (size_t i = 0; i < t_.size(); ++i)
+      if (q_[i] < threshold) bad.push_back({q_[i], int(i)});
+    std::sort(bad.begin(), bad.end());
+    for (const auto& entry : bad)
+      for (int v : t_[size_t(entry.second)])
+        if (size_t(v) >= fixed_) moves += compassSearch(v);
+    s.flips += flips, s.relocations += moves;
+    return flips + moves > 0;
   }
 
   void write(std::vector<int>& tets) const {
@@ -136,7 +155,7 @@ class Optimizer {
       q.push_back(gamma(t));
       qNew = std::min(qNew, q.back());
     }
-    if (std::fabs(vNew - vOld) > 1e-10 * vOld || qNew <= qOld * 1.05) return false;
+    if (std::fabs(vNew - vOld) > 1e-10 * vOld || qNew <= qOld * gain_) return false;
     for (int i : old) touched_[size_t(i)] = 1, dead_.push_back(i);
     for (size_t k = 0; k < fresh.size(); ++k)
       t_.push_back(fresh[k]), q_.push_back(q[k]), touched_.push_back(1);
@@ -297,9 +316,7 @@ class Optimizer {
       for (double alpha : {1.0, 0.5, 0.25}) {
         double* x = &x_[3 * size_t(v)];
         for (int d = 0; d < 3; ++d) x[d] = old[d] + alpha * (targets[k][d] - old[d]);
-        double qNew = 1;
-        for (const int* j = first; j != last && qNew > 0; ++j)
-          qNew = volume(t_[size_t(*j)]) > 0 ? std::min(qNew, gamma(t_[size_t(*j)])) : -1;
+        const double qNew = ballQuality(first, last, qOld);
         if (qNew > qOld) {
           for (const int* j = first; j != last; ++j) q_[size_t(*j)] = gamma(t_[size_t(*j)]);
           return true;
@@ -307,6 +324,54 @@ class Optimizer {
       }
     std::copy(old, old + 3, &x_[3 * size_t(v)]);
     return false;
+  }
+
+  // The worst gamma of the tetrahedra first..last (-1 when one is inverted or flat); it
+  // stops as soon as the worst is at most `floor` (the move would be refused).
+  double ballQuality(const int* first, const int* last, double floor = 0) const {
+    double q = 1;
+    for (const int* j = first; j != last && q > floor; ++j)
+      q = volume(t_[size_t(*j)]) > 0 ? std::min(q, gamma(t_[size_t(*j)])) : -1;
+    return q;
+  }
+
+  // Moves free node v along the axes while that raises the worst gamma of its ball: a
+  // step of a fifth of its shortest edge, halved when none of the six moves helps,
+  // down to a fiftieth of that. Returns whether v moved.
+  bool compassSearch(int v) {
+    const auto [first, last] = ball(v);
+    double* x = &x_[3 * size_t(v)];
+    double shortest = HUGE_VAL;
+    for (const int* j = first; j != last; ++j)
+      for (int u : t_[size_t(*j)])
+        if (u != v) {
+          const double* y = p(u);
+          shortest = std::min(
+              shortest, std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
+                                  (x[2] - y[2]) * (x[2] - y[2])));
+        }
+    if (!(shortest < HUGE_VAL)) return false;
+    double q = ballQuality(first, last), step = 0.2 * shortest;
+    bool moved = false;
+    for (int evaluations = 0; step > 0.004 * shortest && evaluations < 120;) {
+      bool better = false;
+      for (int d = 0; d < 3 && !better; ++d)
+        for (double sign : {1.0, -1.0}) {
+          const double old = x[d];
+          x[d] = old + sign * step;
+          ++evaluations;
+          const double qNew = ballQuality(first, last, q * (1 + 1e-9));
+          if (qNew > q * (1 + 1e-9)) {
+            q = qNew, better = moved = true;
+            break;
+          }
+          x[d] = old;
+        }
+      if (!better) step *= 0.5;
+    }
+    if (moved)
+      for (const int* j = first; j != last; ++j) q_[size_t(*j)] = gamma(t_[size_t(*j)]);
+    return moved;
   }
 
   // The apex over the face of t opposite v, on v's side, at the height of a regular
@@ -352,9 +417,13 @@ class Optimizer {
   std::vector<int> ballStart_, ballTets_;
   std::vector<char> touched_;
   std::vector<int> dead_;
+  double gain_ = 1.05;  // a flip must raise the worst gamma by this factor
 };
 
 }  // namespace
+
+// The polish works on the tetrahedra below this times Mesh.OptimizeThreshold.
+constexpr double kPolishAbove = 1.1;
 
 OptimizeStats optimizeTets(std::vector<double>& xyz, std::vector<int>& tets, size_t numFixed,
                            const std::vector<int>& constrainedFaces,
@@ -372,6 +441,10 @@ OptimizeStats optimizeTets(std::vector<double>& xyz, std::vector<int>& tets, siz
       if (f + m == 0) break;
     }
     if (round < 2) s.relocations += opt.relocationSweep(2.0, 0.0);
+  }
+  // Then the few tetrahedra still below (a little above) the threshold, until nothing
+  // changes: the worst gamma ends above the threshold, not just at it.
+  for (int sweep = 0; sweep < 8 && opt.polishSweep(kPolishAbove * threshold, s); ++sweep) {
   }
   opt.write(tets);
   const QualitySummary q = opt.summary();
