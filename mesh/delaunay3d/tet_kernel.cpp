@@ -95,11 +95,40 @@ bool makeStarShaped(const TetMesh& m, int t, const double* p, InsertWork& w) {
   }
 }
 
+// Empties the edge table for an insertion whose shell has `faces` faces (3 edges each,
+// about half as many distinct edges): at least four slots per distinct edge.
+void resetEdges(InsertWork& w, size_t faces) {
+  int bits = 6;
+  while ((size_t(1) << bits) < 2 * 3 * faces) ++bits;
+  if (w.edges.size() < (size_t(1) << bits)) w.edges.resize(size_t(1) << bits);
+  w.edgeShift = 64 - bits;
+  if (++w.edgeStamp == 0) {
+    for (InsertWork::EdgeSlot& e : w.edges) e.stamp = 0;
+    w.edgeStamp = 1;
+  }
+}
+
+// The table's slot of edge `key`: a new empty one (count 0, value -1) when it is not
+// there, unless `insert` is false (then nullptr).
+InsertWork::EdgeSlot* edgeSlot(InsertWork& w, uint64_t key, bool insert = true) {
+  const size_t mask = (size_t(1) << (64 - w.edgeShift)) - 1;
+  for (size_t h = size_t((key * 0x9E3779B97F4A7C15ull) >> w.edgeShift);; h = (h + 1) & mask) {
+    InsertWork::EdgeSlot& e = w.edges[h];
+    if (e.stamp != w.edgeStamp) {
+      if (!insert) return nullptr;
+      e.stamp = w.edgeStamp, e.key = key, e.value = -1, e.count = 0;
+      return &e;
+    }
+    if (e.key == key) return &e;
+  }
+}
+
 // Checks the shell before the cavity is replaced: it is a closed surface (each of its
 // edges on exactly two shell faces), every corner of the cavity is on it, no corner is
 // closer than minDistance to p, and no constrained edge is inside the cavity.
 Insert checkShell(const TetMesh& m, const double* p, double minDistance, InsertWork& w) {
-  w.open.clear();
+  resetEdges(w, w.shell.size());
+  int open = 0;  // edges on one shell face only
   for (int f : w.shell) {
     const int* v = &m.tets[4 * size_t(f >> 2)];
     const int i = f & 3;
@@ -109,15 +138,13 @@ Insert checkShell(const TetMesh& m, const double* p, double minDistance, InsertW
       w.pointMark[size_t(k)] = w.stamp;
       if (dist2(m.point(k), p) < minDistance * minDistance) return Insert::TooClose;
     }
-    w.open.push_back({edgeKey(a, b), 0});
-    w.open.push_back({edgeKey(b, c), 0});
-    w.open.push_back({edgeKey(c, a), 0});
+    for (const uint64_t e : {edgeKey(a, b), edgeKey(b, c), edgeKey(c, a)}) {
+      const int n = ++edgeSlot(w, e)->count;
+      if (n > 2) return Insert::NotStarShaped;
+      open += n == 1 ? 1 : -1;
+    }
   }
-  std::sort(w.open.begin(), w.open.end());
-  for (size_t k = 0; k < w.open.size(); k += 2)
-    if (k + 1 >= w.open.size() || w.open[k].first != w.open[k + 1].first ||
-        (k + 2 < w.open.size() && w.open[k + 2].first == w.open[k].first))
-      return Insert::NotStarShaped;
+  if (open != 0) return Insert::NotStarShaped;
   for (int c : w.cavity) {
     const int* v = &m.tets[4 * size_t(c)];
     for (int k = 0; k < 4; ++k)
@@ -127,8 +154,7 @@ Insert checkShell(const TetMesh& m, const double* p, double minDistance, InsertW
       for (int b = a + 1; b < 4; ++b) {
         const uint64_t e = edgeKey(v[a], v[b]);
         if (!m.constrainedEdges.count(e)) continue;
-        if (!std::binary_search(w.open.begin(), w.open.end(), std::make_pair(e, 0)))
-          return Insert::Lost;
+        if (!edgeSlot(w, e, false)) return Insert::Lost;
       }
   }
   return Insert::Ok;
@@ -294,7 +320,7 @@ Insert insertPoint(TetMesh& m, int t, const double* p, double h, double hBgm, do
     m.freeSlots.push_back(c);
   }
   w.created.clear();
-  w.open.clear();
+  resetEdges(w, made.size());
   for (const NewTet& n : made) {
     const int s = allocateSlot(m);
     std::copy(n.v.begin(), n.v.end(), &m.tets[4 * size_t(s)]);
@@ -308,14 +334,14 @@ Insert insertPoint(TetMesh& m, int t, const double* p, double h, double hBgm, do
       int e[2], j = 0;
       for (int q = 0; q < 4; ++q)
         if (q != k && q != n.face) e[j++] = n.v[size_t(q)];
-      w.open.push_back({edgeKey(e[0], e[1]), 4 * s + k});
+      InsertWork::EdgeSlot* slot = edgeSlot(w, edgeKey(e[0], e[1]));
+      if (slot->value < 0) {
+        slot->value = 4 * s + k;
+      } else {
+        m.nb[size_t(slot->value)] = 4 * s + k, m.nb[4 * size_t(s) + size_t(k)] = slot->value;
+      }
     }
     w.created.push_back(s);
-  }
-  std::sort(w.open.begin(), w.open.end());
-  for (size_t k = 0; k + 1 < w.open.size(); k += 2) {
-    const int a = w.open[k].second, b = w.open[k + 1].second;
-    m.nb[size_t(a)] = b, m.nb[size_t(b)] = a;
   }
   return Insert::Ok;
 }

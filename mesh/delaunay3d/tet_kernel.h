@@ -54,8 +54,18 @@ struct InsertWork {
   std::vector<int> cavity, shell;  // shell: 4*t+i, faces of the cavity's boundary
   std::vector<uint32_t> tetMark, pointMark;
   uint32_t stamp = 0;
-  std::vector<std::pair<uint64_t, int>> open;  // faces of new tetrahedra to pair
-  std::vector<int> created;                    // the tetrahedra the last insertion made
+  // A small hash table of the edges of one insertion's shell (open addressing; slots
+  // of an older stamp are empty): how many shell faces hold each edge, then the new
+  // tetrahedra's faces to pair.
+  struct EdgeSlot {
+    uint64_t key = 0;
+    int value = -1, count = 0;
+    uint32_t stamp = 0;
+  };
+  std::vector<EdgeSlot> edges;
+  uint32_t edgeStamp = 0;
+  int edgeShift = 58;        // the table's 2^(64 - edgeShift) slots in use
+  std::vector<int> created;  // the tetrahedra the last insertion made
   uint64_t rng = 0x9E3779B97F4A7C15ull;
 };
 
