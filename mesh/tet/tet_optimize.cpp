@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <unordered_set>
 
 #include "mesh/quality.h"
@@ -55,13 +56,14 @@ class Optimizer {
   double gamma(const Tet& t) const { return tetGamma(p(t[0]), p(t[1]), p(t[2]), p(t[3])); }
 
   // One sweep of flips over the tetrahedra below `threshold`; returns the flips made.
-  size_t flipSweep(double threshold) {
+  size_t flipSweep(double threshold, size_t limit = SIZE_MAX) {
     buildBalls();
     touched_.assign(t_.size(), 0);
     std::vector<std::pair<double, int>> bad;
     for (size_t i = 0; i < t_.size(); ++i)
       if (q_[i] < threshold) bad.push_back({q_[i], int(i)});
     std::sort(bad.begin(), bad.end());
+    if (bad.size() > limit) bad.resize(limit);
     size_t flips = 0;
     for (const auto& [g, i] : bad) {
       if (touched_[size_t(i)]) continue;
@@ -86,15 +88,15 @@ class Optimizer {
     return moved;
   }
 
-  // Polishes the tetrahedra below `threshold`, worst first: flips that raise the worst
+  // Polishes the `limit` worst tetrahedra below `threshold`: flips that raise the worst
   // gamma around them by any amount, then a compass search for each of their free nodes
   // (moves along the axes, the step halved when no move helps) that keeps every move
   // raising the worst gamma of the node's ball. Counts its flips and moves in `s`;
   // returns whether it changed anything.
-  bool polishSweep(double threshold, OptimizeStats& s) {
+  bool polishSweep(double threshold, size_t limit, OptimizeStats& s) {
     const double keep = gain_;
     gain_ = 1.0 + 1e-9;
-    const size_t flips = flipSweep(threshold);
+    const size_t flips = flipSweep(threshold, limit);
     gain_ = keep;
     size_t moves = 0;
     buildBalls();
@@ -102,9 +104,11 @@ class Optimizer {
     for (size_t i = 0; i < t_.size(); ++i)
       if (q_[i] < threshold) bad.push_back({q_[i], int(i)});
     std::sort(bad.begin(), bad.end());
+    if (bad.size() > limit) bad.resize(limit);
+    std::vector<char> seen(x_.size() / 3, 0);
     for (const auto& entry : bad)
       for (int v : t_[size_t(entry.second)])
-        if (size_t(v) >= fixed_) moves += compassSearch(v);
+        if (size_t(v) >= fixed_ && !seen[size_t(v)]) seen[size_t(v)] = 1, moves += compassSearch(v);
     s.flips += flips, s.relocations += moves;
     return flips + moves > 0;
   }
@@ -353,7 +357,7 @@ class Optimizer {
     if (!(shortest < HUGE_VAL)) return false;
     double q = ballQuality(first, last), step = 0.2 * shortest;
     bool moved = false;
-    for (int evaluations = 0; step > 0.004 * shortest && evaluations < 120;) {
+    for (int evaluations = 0; step > 0.004 * shortest && evaluations < 60;) {
       bool better = false;
       for (int d = 0; d < 3 && !better; ++d)
         for (double sign : {1.0, -1.0}) {
@@ -422,8 +426,11 @@ class Optimizer {
 
 }  // namespace
 
-// The polish works on the tetrahedra below this times Mesh.OptimizeThreshold.
+// The polish works on the (at most kPolishTets) worst tetrahedra below kPolishAbove
+// times Mesh.OptimizeThreshold: it is for the few the sweeps leave, not for volumes
+// (thin layers between fixed boundary nodes) where many stay bad.
 constexpr double kPolishAbove = 1.1;
+constexpr size_t kPolishTets = 300;
 
 OptimizeStats optimizeTets(std::vector<double>& xyz, std::vector<int>& tets, size_t numFixed,
                            const std::vector<int>& constrainedFaces,
@@ -444,7 +451,8 @@ OptimizeStats optimizeTets(std::vector<double>& xyz, std::vector<int>& tets, siz
   }
   // Then the few tetrahedra still below (a little above) the threshold, until nothing
   // changes: the worst gamma ends above the threshold, not just at it.
-  for (int sweep = 0; sweep < 8 && opt.polishSweep(kPolishAbove * threshold, s); ++sweep) {
+  for (int sweep = 0; sweep < 8 && opt.polishSweep(kPolishAbove * threshold, kPolishTets, s);
+       ++sweep) {
   }
   opt.write(tets);
   const QualitySummary q = opt.summary();
