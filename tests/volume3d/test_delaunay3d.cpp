@@ -171,7 +171,8 @@ TEST(Delaunay3dVolumes, UnitCube) {
   std::string log;
   const test::VolumeStats st = soundVolume(kernelMesh("cube.geo", &log), 1, 1.0);
   expectGmshCount(st.tets, 4718);  // gmsh -3: 4718 tetrahedra
-  EXPECT_GT(st.minGamma, 0.25);    // gmsh -3: 0.30
+  // gmsh -3: worst gamma 0.267; the polish lifts ours above Mesh.OptimizeThreshold (0.3).
+  EXPECT_GT(st.minGamma, 0.3);
   EXPECT_NE(log.find("Info    : 3D refinement of volume 1: "), std::string::npos) << log;
   // The first round refines the largest tetrahedra (radius over size above 1).
   EXPECT_NE(log.find("Info    : Volume 1: round 1 - "), std::string::npos) << log;
@@ -187,11 +188,14 @@ TEST(Delaunay3dVolumes, HxtIsTheSameKernelWithoutWarning) {
 }
 
 TEST(Delaunay3dVolumes, Holes) {
-  expectGmshCount(soundVolume(kernelMesh("hole.geo"), 1, 1.0 - 0.4 * 0.4 * 0.4).tets,
-                  5731);  // gmsh -3: 5731
+  // The holes are carved from the one TetGen run that finds them (no quadrangles).
+  const test::VolumeStats cubic = soundVolume(kernelMesh("hole.geo"), 1, 1.0 - 0.4 * 0.4 * 0.4);
+  expectGmshCount(cubic.tets, 5731);  // gmsh -3: 5731
+  EXPECT_GT(cubic.minGamma, 0.301);   // gmsh -3: worst gamma 0.301
   const double sphere = 4.0 / 3.0 * M_PI / 64;
-  expectGmshCount(soundVolume(kernelMesh("sphole.geo"), 1, 1.0 - sphere, 0.002).tets,
-                  8808);  // gmsh -3: 8808 tetrahedra
+  const test::VolumeStats round = soundVolume(kernelMesh("sphole.geo"), 1, 1.0 - sphere, 0.002);
+  expectGmshCount(round.tets, 8808);  // gmsh -3: 8808 tetrahedra
+  EXPECT_GT(round.minGamma, 0.300);   // gmsh -3: worst gamma 0.300
 }
 
 TEST(Delaunay3dVolumes, EmbeddedSurfaceAndPoint) {
