@@ -119,6 +119,9 @@ struct Topology {
 // `numInput` points and the Steiner points they use (renumbered in order).
 void keepMaterial(const tetgenio& out, const std::vector<char>& material, size_t numInput,
                   int volume, Topology& topo) {
+  if (out.numberoftetrahedra == 0)
+    throw ScriptError(fmt::format(
+        "3D meshing of volume {} made no tetrahedra (is its boundary closed?)", volume));
   if (out.numberofpoints < int(numInput))
     throw ScriptError(fmt::format("3D meshing of volume {}: TetGen merged boundary nodes", volume));
   std::vector<int> index(size_t(out.numberofpoints), -1);
