@@ -454,10 +454,11 @@ void Model::addVolume(int tag, const std::vector<int>& shells) {
     if (it == surfaceLoops_.end())
       fail(fmt::format("Unknown surface loop {} in volume {}", shells[i], tag));
     for (int s : it->second.surfaces) {
-      if (!surfaces_.count(std::abs(s)))
-        fail(fmt::format("Unknown surface {} in GEO volume {}", s, tag));
       v.surfaces.push_back(std::abs(s));
-      v.orientations.push_back(sign(s) * sign(shells[i]) * (i ? -1 : 1));
+      // A surface of another kernel or of a merged mesh (Gmsh's SurfacesByTag) keeps the
+      // sign it was given in its loop; the model's own ones combine it with the loop's.
+      v.orientations.push_back(
+          surfaces_.count(std::abs(s)) ? sign(s) * sign(shells[i]) * (i ? -1 : 1) : sign(s));
     }
   }
   volumes_.emplace(tag, std::move(v));

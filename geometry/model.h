@@ -144,6 +144,8 @@ class Model final : public Kernel {
   void addPlaneSurface(int tag, const std::vector<int>& loops);
   void addSurfaceFilling(int tag, const std::vector<int>& loops, int sphereCenter = -1);
   void addSurfaceLoop(int tag, const std::vector<int>& surfaces);
+  // A loop's surface the model does not hold is kept by tag with its loop sign (as
+  // Gmsh's SurfacesByTag: another kernel's or a merged mesh's; the caller checks it).
   void addVolume(int tag, const std::vector<int>& shells);
   // PolarSphere(t) = {centre, p}: later points are (u, v) coordinates on this sphere.
   void addPolarSphere(int tag, int center, int pointOnSphere);

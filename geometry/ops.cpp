@@ -136,7 +136,8 @@ class ModelOps {
         case 1: curve(e.tag); break;
         case 2: surface(e.tag); break;
         case 3:
-          for (int s : m_.volume(e.tag).surfaces) surface(s);
+          for (int s : m_.volume(e.tag).surfaces)
+            if (m_.surfaces_.count(s)) surface(s);  // not another kernel's (as Gmsh)
           break;
         default: fail(fmt::format("Cannot transform an entity of dimension {}", e.dim));
       }
@@ -259,7 +260,8 @@ class ModelOps {
     const int t = v.tag;
     m_.volumes_[t] = v;
     std::vector<int> surfs;
-    for (int sf : src.surfaces) surfs.push_back(dupSurface(sf, s));
+    for (int sf : src.surfaces)  // another kernel's surface is shared, not copied
+      surfs.push_back(m_.surfaces_.count(sf) ? dupSurface(sf, s) : sf);
     m_.volumes_[t].surfaces = surfs;
     return t;
   }
@@ -821,13 +823,15 @@ void Model::remove(const std::vector<DimTag>& ents, bool recursive) {
     lower(3, it->first);
     std::set<int> ss(it->second.surfaces.begin(), it->second.surfaces.end()), cs, pts;
     for (int sf : it->second.surfaces) surfaceUse[sf]--;
-    for (int sf : ss)
+    for (int sf : ss) {
+      if (!surfaces_.count(sf)) continue;  // another kernel's or a merged mesh's
       for (int c : surfaces_.at(sf).curves) {
         cs.insert(std::abs(c));
         const Curve& cv = curves_.at(std::abs(c));
         pts.insert(cv.ctrl.begin(), cv.ctrl.end());
         pts.insert(cv.beg), pts.insert(cv.end);
       }
+    }
     freshEntity(3, it->first);
     volumes_.erase(it);
     if (rec) {

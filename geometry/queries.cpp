@@ -88,17 +88,27 @@ std::pair<int, int> Model::curveEndPoints(int signedCurve) const {
 
 // A shell ends where every curve of the surfaces since the last one is used an even
 // number of times (twice, or a seam within a surface); surfaces left over after the
-// last closed shell form one more (open) shell.
+// last closed shell form one more (open) shell. Surfaces the model does not hold
+// (another kernel's or a merged mesh's, Gmsh's SurfacesByTag) come last, in the last
+// shell, as Gmsh lists them after the others.
 std::vector<std::vector<int>> Model::volumeShells(int tag) const {
   const Volume& v = volume(tag);
   std::vector<std::vector<int>> shells(1);
+  std::vector<int> byTag;
   std::map<int, int> uses;
   int odd = 0;
   for (std::size_t i = 0; i < v.surfaces.size(); i++) {
-    shells.back().push_back(v.orientations[i] * v.surfaces[i]);
-    for (int c : surface(v.surfaces[i]).curves) odd += (uses[std::abs(c)]++ % 2) ? -1 : 1;
-    if (odd == 0 && i + 1 < v.surfaces.size()) shells.emplace_back(), uses.clear();
+    const int s = v.orientations[i] * v.surfaces[i];
+    auto it = surfaces_.find(v.surfaces[i]);
+    if (it == surfaces_.end()) {
+      byTag.push_back(s);
+      continue;
+    }
+    if (odd == 0 && !shells.back().empty()) shells.emplace_back(), uses.clear();
+    shells.back().push_back(s);
+    for (int c : it->second.curves) odd += (uses[std::abs(c)]++ % 2) ? -1 : 1;
   }
+  shells.back().insert(shells.back().end(), byTag.begin(), byTag.end());
   if (shells.back().empty()) shells.pop_back();
   return shells;
 }

@@ -206,7 +206,27 @@ using StmtList = List<Stmt*>;
 // Operators of Unary/Binary and of assignments.
 // PostInc/PostDec: `x++` / `x--` used as values (`Point(p++) = ..`): the old value, then x changes.
 enum class UnOp : uint8_t { Neg, Not, Plus, PostInc, PostDec };
-enum class BinOp : uint8_t { Add, Sub, Mul, Div, Mod, Pow, Lt, Gt, Le, Ge, Eq, Ne, And, Or };
+// BitOr .. Shr: Gmsh's `|`, `&`, `<<`, `>>` on the operands truncated to int.
+enum class BinOp : uint8_t {
+  Add,
+  Sub,
+  Mul,
+  Div,
+  Mod,
+  Pow,
+  Lt,
+  Gt,
+  Le,
+  Ge,
+  Eq,
+  Ne,
+  And,
+  Or,
+  BitOr,
+  BitAnd,
+  Shl,
+  Shr
+};
 // `=`, `+=`, `-=`, `*=`, `/=`. (Commands use Assign, Add, Sub only: `Physical Curve(1) += {..}`.)
 enum class AssignOp : uint8_t { None, Assign, Add, Sub, Mul, Div };
 const char* unOpName(UnOp);          // "-", "!", "+", "++", "--"

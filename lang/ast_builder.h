@@ -281,6 +281,8 @@ struct AstBuilder {
   Command* tagsCommand(const Token& h, ExprList* tags, const Token& close);
   Command* tagsCommand(const Token& h, ExprList* tags, const Token& close, const Token& semi);
   Command* targetPair(const Token& h, const Token& u, EntArgs* t, const Token& v, EntArgs* w);
+  Command* splitCurveOld(const Token& h, const Token& u, Expr* tag, EntArgs* points,
+                         const Token& semi);
   Command* structCommand(const Token& h, Name* n, OnelabOptions* opts, const Token& close);
   Command* structCommand(const Token& h, Name* n, const Token& clause, OnelabOptions* opts,
                          const Token& close);

@@ -219,6 +219,19 @@ Command* AstBuilder::targetPair(const Token& h, const Token& u, EntArgs* t, cons
   return cmdFinishTarget(cmdClauses(c, list<Clause>(*entClause(v, w))));
 }
 
+// `Split Curve(c) {p..};`, Gmsh's deprecated spelling of `Split Curve {c} Point {p..};`,
+// built as that command (a syntax error after any other phrase).
+Command* AstBuilder::splitCurveOld(const Token& h, const Token& u, Expr* tag, EntArgs* points,
+                                   const Token& semi) {
+  Phrase* p = phrase(h, u);
+  if (p->canonical != "Split Curve") errorAt(p->loc);
+  Phrase* point = newPhrase();
+  *point = Phrase{"Point", "Point", points->loc};
+  Command* c = cmdArgs(command(p), entArgsOf(tag));
+  c = cmdClauses(c, list<Clause>(*clause(point, &points->list, true, points->loc)));
+  return cmdEnd(cmdFinishTarget(c), semi);
+}
+
 // Struct NS::S [ member value, ... ] (opts null for `Struct S [ ]`).
 Command* AstBuilder::structCommand(const Token& h, Name* n, OnelabOptions* opts,
                                    const Token& close) {

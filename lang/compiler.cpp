@@ -189,7 +189,13 @@ void Compiler::stepVariable(const VarRef& v, AssignOp op, const Loc& loc) {
   }
 }
 
+// An If; its branches see TestLevel one higher (Gmsh's ImbricatedTest).
 void Compiler::ifStatement(const If& s) {
+  ++ifDepth_;
+  struct Leave {
+    int& depth;
+    ~Leave() { --depth; }
+  } leave{ifDepth_};
   std::vector<uint32_t> ends;
   for (size_t i = 0; i < s.branches.size; ++i) {
     const IfBranch& b = s.branches[i];

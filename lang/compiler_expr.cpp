@@ -49,6 +49,10 @@ Op binaryOp(BinOp op) {
     case BinOp::Ne: return Op::NE;
     case BinOp::And: return Op::AND;
     case BinOp::Or: return Op::OR;
+    case BinOp::BitOr: return Op::BITOR;
+    case BinOp::BitAnd: return Op::BITAND;
+    case BinOp::Shl: return Op::SHL;
+    case BinOp::Shr: return Op::SHR;
   }
   return Op::ADD;
 }
@@ -94,6 +98,10 @@ std::optional<double> fold(BinOp op, double x, double y) {
     case BinOp::Ne: return double(x != y);
     case BinOp::And: return double(x && y);
     case BinOp::Or: return double(x || y);
+    case BinOp::BitOr:
+    case BinOp::BitAnd:
+    case BinOp::Shl:
+    case BinOp::Shr: return vm::bitwise(binaryOp(op), x, y);
   }
   return std::nullopt;
 }
@@ -282,6 +290,12 @@ void Compiler::variableOp(Op op, const Name& n, const Loc& loc,
 
 bool Compiler::predefined(const VarRef& v) {
   if (v.sub != Subscript::None || !v.name.tildes().empty() || !v.name.ns().empty()) return false;
+  // TestLevel: how many If statements enclose this one in its file or macro (Gmsh's
+  // ImbricatedTest, known when compiling; a macro's body does not see its caller's Ifs).
+  if (v.name.base == "TestLevel") {
+    emitWith(Op::CONST, v.loc, {chunk_.addConstant(double(ifDepth_))});
+    return true;
+  }
   // Cpu, Today, newp...: the natives of shape Variable in vm/internal_natives.def.
   for (size_t i = 0; i < size_t(vm::InternalNative::COUNT_); ++i) {
     auto id = vm::InternalNative(i);
@@ -375,6 +389,10 @@ bool Compiler::specialCall(const Call& c) {
   if ((n == "StringToName" || n == "S2N") && c.args.size == 1) {
     expr(c.args[0]);
     emitWith(Op::GET, c.loc, {vm::kDynamicSlot});
+    return true;
+  }
+  if (n == "GetForcedStr" && (c.args.size == 1 || c.args.size == 2)) {
+    forcedString(c, first);
     return true;
   }
   if (n == "GetForced" && (c.args.size == 1 || c.args.size == 2)) {
@@ -534,6 +552,34 @@ void Compiler::structLoad(const OptionRef& o) {
   } else {
     callNative(vm::InternalNative::StructGet, 2, o.loc);
   }
+}
+
+// GetForcedStr(s<, def>): Exists(s) ? (s if one string, else def) : def, def being ""
+// when not given. As Gmsh, a name with a namespace (NS::s) always gives def.
+void Compiler::forcedString(const Call& c, const VarRef* v) {
+  if (!v || v->sub != Subscript::None || !v->name.tildes().empty()) {
+    notImplemented(c.loc, "GetForcedStr of this kind of argument");
+    return;
+  }
+  auto pushDefault = [&] {
+    if (c.args.size == 2)
+      expr(c.args[1]);
+    else
+      emitWith(Op::CONST, c.loc, {chunk_.addStringConstant("")});
+  };
+  if (!v->name.ns().empty()) {
+    pushDefault();
+    return;
+  }
+  variableOp(Op::EXISTS, v->name, c.loc, {});
+  uint32_t missing = emitJump(Op::JUMP_FALSE, c.loc);
+  variableOp(Op::GET, v->name, c.loc, {});
+  pushDefault();
+  callNative(vm::InternalNative::ForcedString, 2, c.loc);
+  uint32_t end = emitJump(Op::JUMP, c.loc);
+  patchJump(missing, here());
+  pushDefault();
+  patchJump(end, here());
 }
 
 // Built-in functions about structures: Exists/GetForced of a member, DimNameSpace,

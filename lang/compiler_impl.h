@@ -68,6 +68,7 @@ class Compiler {
   bool predefined(const VarRef& v);
   void call(const Call& c);
   bool specialCall(const Call& c);
+  void forcedString(const Call& c, const VarRef* v);
   void listLiteral(const ListLit& l);
   void listOf(const ExprList& items, const Loc& loc);
   void range(const Range& r);
@@ -90,6 +91,7 @@ class Compiler {
   vm::VM& vm_;
   vm::Chunk& chunk_;
   int regTop_ = 0;
+  int ifDepth_ = 0;        // If statements around the one being compiled (TestLevel)
   uint32_t lineHint_ = 0;  // the line of the last instruction emitted (LineTable::locate)
 };
 

@@ -18,8 +18,8 @@ const char* unOpName(UnOp op) {
   return n[int(op)];
 }
 const char* binOpName(BinOp op) {
-  static const char* const n[] = {"+", "-",  "*",  "/",  "%",  "^",  "<",
-                                  ">", "<=", ">=", "==", "!=", "&&", "||"};
+  static const char* const n[] = {"+",  "-",  "*",  "/",  "%",  "^", "<", ">",  "<=",
+                                  ">=", "==", "!=", "&&", "||", "|", "&", "<<", ">>"};
   return n[int(op)];
 }
 const char* assignOpName(AssignOp op) {

@@ -52,9 +52,10 @@ using namespace geovm::lang;
 %left OR.
 %left AND.
 %left EQ NE.
-%left LT GT LE GE.
+%left LT GT LE GE LTLT GTGT.
 %left PLUS MINUS.
 %left TIMES DIVIDE MOD.
+%left PIPE AMP.
 %right NOT UMINUS.
 %right POW.
 %right HASH.
@@ -234,6 +235,8 @@ valueclauses(A) ::= . [USING] { A = nullptr; }
 valueclauses(A) ::= USING(U) DEFWORD(W) entargs(T). { A = ps->usingClauses(U, W, T); }
 
 stmt(A) ::= valuecmd(C). { A = C; }
+// Split Curve(c) {p..}; (Gmsh's deprecated form of Split Curve {c} Point {p..};)
+stmt(A) ::= VALUECMD(H) ENT(U) LPAREN expr(T) RPAREN entargs(W) SEMI(S). { A = ps->splitCurveOld(H, U, T, W, S); }
 
 stmt(A) ::= DELETE(H) groups(G). { A = ps->groupsCommand(H, G); }
 stmt(A) ::= DELETE(H) IDENT(W) SEMI(S). { A = ps->wordCommand(H, W, S); }
@@ -329,6 +332,10 @@ expr(A) ::= expr(L) EQ expr(R). { A = ps->binary(BinOp::Eq, L, R); }
 expr(A) ::= expr(L) NE expr(R). { A = ps->binary(BinOp::Ne, L, R); }
 expr(A) ::= expr(L) AND expr(R). { A = ps->binary(BinOp::And, L, R); }
 expr(A) ::= expr(L) OR expr(R). { A = ps->binary(BinOp::Or, L, R); }
+expr(A) ::= expr(L) PIPE expr(R). { A = ps->binary(BinOp::BitOr, L, R); }
+expr(A) ::= expr(L) AMP expr(R). { A = ps->binary(BinOp::BitAnd, L, R); }
+expr(A) ::= expr(L) LTLT expr(R). { A = ps->binary(BinOp::Shl, L, R); }
+expr(A) ::= expr(L) GTGT expr(R). { A = ps->binary(BinOp::Shr, L, R); }
 expr(A) ::= expr(C) QUESTION expr(T) COLON expr(E). { A = ps->ternary(C, T, E); }
 expr(A) ::= FUNC(F) LPAREN optitems(L) RPAREN(R). { A = ps->call(F, L, false, R); }
 expr(A) ::= FUNC(F) LBRACKET optitems(L) RBRACKET(R). { A = ps->call(F, L, true, R); }

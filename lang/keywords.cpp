@@ -49,7 +49,7 @@ const Keyword kKeywords[] = {
     {"Box", TK_DEFWORD, "Box"},
     {"Bump", TK_USINGWORD, "Bump"},
     {"Call", TK_CALL, "Call"},
-    {"Catenary", TK_DEFWORD, "Catenary"},
+    {"Catenary", TK_FUNC, "Catenary"},
     {"CatmullRom", TK_DEFWORD, "Spline"},
     {"Ceil", TK_FUNC, "Ceil"},
     {"CenterOfMass", TK_MASSWORD, "CenterOfMass"},

@@ -132,6 +132,9 @@ int Lexer::next(Token& t) {
       "<=" { TOK(TK_LE); }
       ">=" { TOK(TK_GE); }
       ">>" { TOK(TK_GTGT); }
+      "<<" { TOK(TK_LTLT); }
+      "|" { TOK(TK_PIPE); }
+      "&" { TOK(TK_AMP); }
       * {
         return fail(t, start, "unexpected character '" + printable(std::string_view(start, 1)) + "'");
       }

@@ -25,7 +25,7 @@ int toInt(double d, const char* what) {
     throw ScriptError(fmt::format("{}: {} is not a valid tag or count (at most {})", what,
                                   std::isnan(d) ? "NaN" : fmt::format("{:g}", d),
                                   std::numeric_limits<int>::max()));
-  return int(std::lround(d));
+  return int(d);  // truncated, as Gmsh's (int) casts: Point(2.7) is point 2
 }
 
 std::vector<double> Part::nums(const char* what) const { return vm::flattenNumbers(values, what); }

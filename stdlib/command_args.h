@@ -14,9 +14,9 @@
 
 namespace geovm::stdlib {
 
-// A number used as a tag or a count: rounded to the nearest integer, as geovm always
-// has; NaN or a value outside the int range is an error naming `what` (it wrapped
-// around before: Point(1e10) made point 1410065408).
+// A number used as a tag or a count: truncated toward zero, as Gmsh's (int) casts
+// (Point(2.7) is point 2); NaN or a value outside the int range is an error naming
+// `what` (it wrapped around before: Point(1e10) made point 1410065408).
 int toInt(double d, const char* what);
 
 // One part of a command: the values of its items ('flat' when the items were folded

@@ -149,9 +149,25 @@ Value SurfaceLoop(vm::VM& vm, Args a) {
       [](geo::Model& m, int t, const std::vector<int>& l) { m.addSurfaceLoop(t, l); });
 }
 
+// `Volume(t) = {loops};`. As Gmsh's SetVolumeSurfaces, a loop's surface the built-in
+// model does not hold may be one of the OpenCASCADE kernel or of a merged mesh (a
+// discrete surface): the volume is then bounded by it; any other is an error.
 Value Volume(vm::VM& vm, Args a) {
-  return tagListCommand(vm, a, "Volume", 3,
-                        [](geo::Model& m, int t, const std::vector<int>& l) { m.addVolume(t, l); });
+  Session& s = builtinKernel(vm, "Volume");
+  CommandArgs c = decodeCommand(a);
+  int tag = entityTag(c, "Volume");
+  const std::vector<int> loops = c.rhs.ints("Volume");
+  for (int l : loops) {
+    if (!s.model.exists(-2, l)) continue;  // addVolume reports it
+    for (int sf : s.model.surfaceLoop(l).surfaces) {
+      const int t = std::abs(sf);
+      const mesh::MeshEntity* e = s.mesh.find(2, t);
+      if (!s.model.exists(2, t) && !s.occ.hasEntity(2, t) && !(e && e->discrete))
+        throw ScriptError(fmt::format("Unknown surface {} in GEO volume {}", sf, tag));
+    }
+  }
+  s.model.addVolume(tag, loops);
+  return result(c, {{3, tag}});
 }
 
 // `PolarSphere(t) = {centre, p};`: the points defined after it are (u, v) coordinates
@@ -250,11 +266,13 @@ bool extrudeLayers(const ItemBlock& block, geo::ExtrudeLayers& l) {
   bool any = false;
   for (const Item& it : block) {
     if (it.kind == "Layers") {
-      any = l.enabled = true;
       std::vector<double> n, h;
       if (it.list.size() == 1) {
         n = it.list.nums("Layers");
         if (n.size() != 1) throw ScriptError("Layers needs {n} or {{n1, n2, ...}, {h1, h2, ...}}");
+        // As Gmsh: |n| truncated, and Layers{0} (less than one element) disables layers.
+        n[0] = std::fabs(n[0]);
+        if (n[0] < 1) continue;
         h = {1.};
       } else if (it.list.size() == 2) {
         n = vm::flattenNumbers(it.list.values.subspan(0, 1), "Layers");
@@ -262,6 +280,7 @@ bool extrudeLayers(const ItemBlock& block, geo::ExtrudeLayers& l) {
       } else {
         throw ScriptError("Layers needs {n} or {{n1, n2, ...}, {h1, h2, ...}}");
       }
+      any = l.enabled = true;
       if (n.size() != h.size())
         throw ScriptError(
             fmt::format("Layers: {} element counts for {} heights", n.size(), h.size()));
@@ -271,7 +290,7 @@ bool extrudeLayers(const ItemBlock& block, geo::ExtrudeLayers& l) {
           throw ScriptError(fmt::format("Layers: {} elements in one layer (at most {:g})",
                                         std::isnan(x) ? "NaN" : fmt::format("{:g}", x),
                                         kMaxLayerElements));
-        l.numElements.push_back(std::max(1, int(std::lround(x))));
+        l.numElements.push_back(std::max(1, int(x)));  // truncated, 1 for x <= 0 (Gmsh)
       }
       l.heights = h;
     } else if (it.kind == "Recombine") {
@@ -371,6 +390,21 @@ Value IntersectCurve(vm::VM& vm, Args a) {
   std::vector<geo::DimTag> out;
   for (int t : s.model.intersectCurvesWithSurface(c.args.ints("Intersect Curve"), st[0]))
     out.push_back({0, t});
+  return result(c, out);
+}
+
+// Split Curve {c} Point {p..}; (and the old `Split Curve(c) {p..};`): c, a line, spline or
+// bspline, is replaced by its pieces between the listed points of its control points.
+Value SplitCurve(vm::VM& vm, Args a) {
+  Session& s = builtinKernel(vm, "Split Curve");
+  CommandArgs c = decodeCommand(a);
+  const ClausePart* points = c.clause("Point");
+  const std::vector<int> ct = c.args.ints("Split Curve");
+  if (ct.size() != 1 || !points)
+    throw ScriptError("Split Curve needs one curve: Split Curve {c} Point {..}");
+  std::vector<geo::DimTag> out;
+  for (int t : s.model.splitCurve(ct[0], points->args.ints("Split Curve"), geoSettings(s)))
+    out.push_back({1, t});
   return result(c, out);
 }
 
@@ -637,6 +671,7 @@ const vm::NativeReg kGeoNatives[] = {
     {"geo.Extrude", 1, -1, Extrude},
     {"geo.Boundary", 1, -1, Boundary},
     {"geo.Intersect Curve", 1, -1, IntersectCurve},
+    {"geo.Split Curve", 1, -1, SplitCurve},
     {"geo.CombinedBoundary", 1, -1, CombinedBoundary},
     {"geo.PointsOf", 1, -1, PointsOf},
     {"geo.Delete", 1, -1, Delete},

@@ -224,7 +224,16 @@ Value TextAttributes(vm::VM& vm, Args a) {
   return double((align << 16) | (font << 8) | size);
 }
 
+// GetForcedStr(s<, def>) once s exists (lang/compiler_expr.cpp): s's value when it is
+// one string (a string variable or a list of one string), else def, as Gmsh.
+Value ForcedString(vm::VM&, Args a) {
+  if (a[0].isStr()) return a[0];
+  if (a[0].isStrList() && a[0].strList().size() == 1) return Value::makeStr(a[0].strList()[0]);
+  return a[1];
+}
+
 const vm::NativeReg kStringNatives[] = {
+    {"str.Forced", 2, 2, ForcedString},
     {"TextAttributes", 0, -1, TextAttributes},
     {"StrCat", 0, -1, StrCat},
     {"Str", 0, -1, Str},

@@ -50,6 +50,10 @@ const char* binarySymbol(Op op) {
     case Op::GE: return ">=";
     case Op::AND: return "&&";
     case Op::OR: return "||";
+    case Op::BITOR: return "|";
+    case Op::BITAND: return "&";
+    case Op::SHL: return "<<";
+    case Op::SHR: return ">>";
     default: return "?";
   }
 }
@@ -70,6 +74,10 @@ inline double arith(Op op, double a, double b) {
     case Op::GE: return a >= b;
     case Op::AND: return a && b;
     case Op::OR: return a || b;
+    case Op::BITOR:
+    case Op::BITAND:
+    case Op::SHL:
+    case Op::SHR: return bitwise(op, a, b);
     default: return 0;
   }
 }
@@ -253,6 +261,20 @@ std::optional<long long> integerPart(double x) {
   // +-2^63 are exact doubles, and no double lies strictly between -2^63 - 1 and -2^63.
   if (!(x >= -9223372036854775808.0 && x < 9223372036854775808.0)) return std::nullopt;
   return (long long)x;
+}
+
+double bitwise(Op op, double a, double b) {
+  auto toInt = [](double x) -> int32_t {
+    if (std::isnan(x)) return 0;
+    return int32_t(std::clamp(x, double(INT32_MIN), double(INT32_MAX)));
+  };
+  const int32_t x = toInt(a), y = toInt(b);
+  switch (op) {
+    case Op::BITOR: return double(x | y);
+    case Op::BITAND: return double(x & y);
+    case Op::SHL: return double(int32_t(uint32_t(x) << (uint32_t(y) & 31u)));
+    default: return double(x >> (uint32_t(y) & 31u));
+  }
 }
 
 double remainderOf(double a, double b) {
@@ -816,6 +838,10 @@ void VM::execute(const Chunk& chunk) {
     BINARY(GE)
     BINARY(AND)
     BINARY(OR)
+    BINARY(BITOR)
+    BINARY(BITAND)
+    BINARY(SHL)
+    BINARY(SHR)
 #undef BINARY
 #define BINARY_K(name, base)                        \
   CASE(name) {                                      \
