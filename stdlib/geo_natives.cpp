@@ -149,9 +149,25 @@ Value SurfaceLoop(vm::VM& vm, Args a) {
       [](geo::Model& m, int t, const std::vector<int>& l) { m.addSurfaceLoop(t, l); });
 }
 
+// `Volume(t) = {loops};`. As Gmsh's SetVolumeSurfaces, a loop's surface the built-in
+// model does not hold may be one of the OpenCASCADE kernel or of a merged mesh (a
+// discrete surface): the volume is then bounded by it; any other is an error.
 Value Volume(vm::VM& vm, Args a) {
-  return tagListCommand(vm, a, "Volume", 3,
-                        [](geo::Model& m, int t, const std::vector<int>& l) { m.addVolume(t, l); });
+  Session& s = builtinKernel(vm, "Volume");
+  CommandArgs c = decodeCommand(a);
+  int tag = entityTag(c, "Volume");
+  const std::vector<int> loops = c.rhs.ints("Volume");
+  for (int l : loops) {
+    if (!s.model.exists(-2, l)) continue;  // addVolume reports it
+    for (int sf : s.model.surfaceLoop(l).surfaces) {
+      const int t = std::abs(sf);
+      const mesh::MeshEntity* e = s.mesh.find(2, t);
+      if (!s.model.exists(2, t) && !s.occ.hasEntity(2, t) && !(e && e->discrete))
+        throw ScriptError(fmt::format("Unknown surface {} in GEO volume {}", sf, tag));
+    }
+  }
+  s.model.addVolume(tag, loops);
+  return result(c, {{3, tag}});
 }
 
 // `PolarSphere(t) = {centre, p};`: the points defined after it are (u, v) coordinates
@@ -377,6 +393,21 @@ Value IntersectCurve(vm::VM& vm, Args a) {
   std::vector<geo::DimTag> out;
   for (int t : s.model.intersectCurvesWithSurface(c.args.ints("Intersect Curve"), st[0]))
     out.push_back({0, t});
+  return result(c, out);
+}
+
+// Split Curve {c} Point {p..}; (and the old `Split Curve(c) {p..};`): c, a line, spline or
+// bspline, is replaced by its pieces between the listed points of its control points.
+Value SplitCurve(vm::VM& vm, Args a) {
+  Session& s = builtinKernel(vm, "Split Curve");
+  CommandArgs c = decodeCommand(a);
+  const ClausePart* points = c.clause("Point");
+  const std::vector<int> ct = c.args.ints("Split Curve");
+  if (ct.size() != 1 || !points)
+    throw ScriptError("Split Curve needs one curve: Split Curve {c} Point {..}");
+  std::vector<geo::DimTag> out;
+  for (int t : s.model.splitCurve(ct[0], points->args.ints("Split Curve"), geoSettings(s)))
+    out.push_back({1, t});
   return result(c, out);
 }
 
@@ -668,6 +699,7 @@ const vm::NativeReg kGeoNatives[] = {
     {"geo.Extrude", 1, -1, Extrude},
     {"geo.Boundary", 1, -1, Boundary},
     {"geo.Intersect Curve", 1, -1, IntersectCurve},
+    {"geo.Split Curve", 1, -1, SplitCurve},
     {"geo.CombinedBoundary", 1, -1, CombinedBoundary},
     {"geo.PointsOf", 1, -1, PointsOf},
     {"geo.Delete", 1, -1, Delete},
