@@ -32,17 +32,30 @@ bool Log::openLogFile(const std::string& path) {
   return logFile_ != nullptr;
 }
 
+// A line of the -log file, as Gmsh writes its log: the level's short name ("Info: ",
+// "Warning: ", "Error: ", "Debug: ", "Direct: ") and the message without the progress
+// meter's "[ 40%] " (Gmsh shows it on the terminal only).
+static void writeLogFileLine(std::FILE* f, LogLevel level, std::string_view msg) {
+  const char* name = level == LogLevel::Error     ? "Error: "
+                     : level == LogLevel::Warning ? "Warning: "
+                     : level == LogLevel::Debug   ? "Debug: "
+                     : level == LogLevel::Direct  ? "Direct: "
+                                                  : "Info: ";
+  if (level == LogLevel::Info && msg.size() >= 7 && msg[0] == '[' && msg.substr(4, 3) == "%] ")
+    msg.remove_prefix(7);
+  std::fputs(name, f);
+  std::fwrite(msg.data(), 1, msg.size(), f);
+  std::fputc('\n', f);
+  std::fflush(f);
+}
+
 void Log::emit(LogLevel level, std::string_view prefix, std::string_view msg) {
   bool isErr = level == LogLevel::Error || level == LogLevel::Warning;
+  if (verbosity_ < int(level)) return;
+  if (logFile_) writeLogFileLine(logFile_, level, msg);
   std::string line;
   line.reserve(prefix.size() + msg.size());
   line.append(prefix).append(msg);
-  if (logFile_) {
-    std::fwrite(line.data(), 1, line.size(), logFile_);
-    std::fputc('\n', logFile_);
-    std::fflush(logFile_);
-  }
-  if (verbosity_ < int(level)) return;
   if (!isErr && !prompt_.empty()) {
     line.insert(0, prompt_);
     prompt_.clear();

@@ -12,6 +12,8 @@
 #include <memory>
 #include <set>
 
+#include "mesh/surface_parts.h"
+
 namespace geovm::mesh {
 namespace {
 
@@ -231,6 +233,54 @@ void meshCompoundCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs, 
 
 }  // namespace
 
+namespace {
+
+// Gmsh's name of a built-in curve's kind in its log (GEdge::getTypeString): a conic is
+// a Circle when its speed is constant along its (angle) parameter, else an Ellipse;
+// splines, B-splines, Bezier curves and NURBS are all "Nurb" in the built-in kernel.
+std::string curveTypeName(const geo::Kernel& k, int tag) {
+  switch (k.curveForm(tag)) {
+    case geo::CurveForm::Line: return "Line";
+    case geo::CurveForm::Conic: {
+      const std::unique_ptr<geo::CurveShape> g = k.curveShape(tag);
+      const geo::ParamRange r = g->range();
+      double lo = 1e300, hi = 0;
+      for (double f : {0., 0.25, 0.5, 0.75, 1.}) {
+        const double v = g->d1(r.min + f * (r.max - r.min)).norm();
+        lo = std::min(lo, v), hi = std::max(hi, v);
+      }
+      return hi - lo <= 1e-9 * hi ? "Circle" : "Ellipse";
+    }
+    default: return "Nurb";
+  }
+}
+
+// Gmsh's line before meshing curve `tag`, the index-th of `count` (every curve counts
+// in the progress, as in Gmsh's 1D loop): "(Extruded)" for a curve copied from the
+// layers of its extrusion, "as a copy of curve M" for a periodic one whose master came
+// before (one whose master comes later is meshed, and logged, in Gmsh's second pass,
+// at 100%); none for a degenerate curve.
+void logCurve(const geo::Kernel& k, const geo::MeshAttributes& attrs, int tag, size_t index,
+              size_t count, Log& log) {
+  if (k.curveForm(tag) == geo::CurveForm::Degenerate) return;
+  if (const geo::ExtrusionInfo* x = k.extrusion(1, tag); x && x->layers.enabled) {
+    log.info(progressPrefix(index, count) + fmt::format("Meshing curve {} (Extruded)", tag));
+    return;
+  }
+  for (const geo::PeriodicLink& p : attrs.periodic())
+    if (p.dim == 1 && p.slave == tag) {
+      const int master = std::abs(p.master);
+      log.info(progressPrefix(master < tag ? index : count, count) +
+               fmt::format("Meshing curve {} ({}) as a copy of curve {}", tag,
+                           curveTypeName(k, tag), master));
+      return;
+    }
+  log.info(progressPrefix(index, count) +
+           fmt::format("Meshing curve {} ({})", tag, curveTypeName(k, tag)));
+}
+
+}  // namespace
+
 void meshCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
                 const CurveMeshSettings& s, Log& log) {
   for (MeshEntity& e : mesh.entities())
@@ -267,10 +317,12 @@ void meshCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& me
   const ParityOf parityOf = [&](int tag) {
     return recombined.count(tag) ? (s.recombinationAlgorithm == 2 ? 2 : 1) : 0;
   };
-  for (int tag : curves) {
+  for (size_t i = 0; i < curves.size(); i++) {
+    const int tag = curves[i];
     // As Gmsh, boundary-layer curves are meshed with the surfaces, along the normals of
     // their sources' mesh (boundary_layer_extrude.h): none in 1D.
     if (k.boundaryLayerEntity(1, tag)) continue;
+    if (log.verbosity() >= int(LogLevel::Info)) logCurve(k, attrs, tag, i, curves.size(), log);
     CurveMesh1D m = meshOneCurve(k, attrs, tag, s, modelSize, parityOf);
     if (!m.meshed) {
       log.infof("Curve {} is degenerate: no mesh", tag);

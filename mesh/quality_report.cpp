@@ -2,13 +2,27 @@
 // (element counts, quality, time) at the end of meshing; see surface_parts.h.
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "mesh/quality.h"
 #include "mesh/surface_parts.h"
 
 namespace geovm::mesh {
 
+// Gmsh's progress meter (Msg::ProgressMeter with its default step of 10): after each
+// entity meshed, the percentage shown rises by steps of 10 until it reaches the share
+// of entities done (it stays when the share is still below it), 100 at most; lines
+// printed while `index` of `count` entities are done carry it, when count > 1.
 std::string progressPrefix(size_t index, size_t count) {
-  return count > 1 ? fmt::format("[{:3d}%] ", int(100 * index / count)) : std::string();
+  if (count <= 1) return std::string();
+  int shown = 0;
+  for (size_t done = 1; done <= index; done++) {
+    const double percent = 100. * double(done) / double(count);
+    if (percent < shown && done < count) continue;
+    while (shown < percent) shown += 10;
+    shown = std::min(shown, 100);
+  }
+  return fmt::format("[{:3d}%] ", shown);
 }
 
 std::string surfaceProgress(const geo::Surface& s, const geo::SurfaceAttributes& a,

@@ -103,6 +103,15 @@ mesh::WriteSettings writeSettings(const Session& s) {
   w.modelName = s.modelName;
   w.partOldStyleMsh2 = o.number("Mesh.PartitionOldStyleMsh2") != 0;
   w.partSplitFiles = o.number("Mesh.PartitionSplitMeshFiles") != 0;
+  w.posElementary = o.number("Print.PostElementary") != 0;
+  w.posElement = o.number("Print.PostElement") != 0;
+  w.posSICN = o.number("Print.PostSICN") != 0;
+  w.posSIGE = o.number("Print.PostSIGE") != 0;
+  w.posGamma = o.number("Print.PostGamma") != 0;
+  w.posDisto = o.number("Print.PostDisto") != 0;
+  w.x3dSurfaces = int(o.number("Print.X3dSurfaces"));
+  w.x3dEdges = int(o.number("Print.X3dEdges"));
+  w.x3dVertices = int(o.number("Print.X3dVertices"));
   return w;
 }
 

@@ -19,16 +19,8 @@ using io::forSavedBlocks;
 using io::forSavedNodes;
 using io::Out;
 using io::SaveSet;
+using io::solverGroupName;
 
-// A physical group's name as Gmsh's INP, UNV and SU2 writers give it: its name, else
-// "Physical<Kind><tag>" (`kinds` names dimensions 0 to 3), with spaces made '_'.
-std::string solverGroupName(const Mesh& mesh, int dim, int tag, const char* const kinds[4]) {
-  auto it = mesh.physicalNames().find({dim, tag});
-  std::string name =
-      it != mesh.physicalNames().end() ? it->second : fmt::format("Physical{}{}", kinds[dim], tag);
-  std::replace(name.begin(), name.end(), ' ', '_');
-  return name;
-}
 // INP: PhysicalPoint, PhysicalLine, ...; UNV and SU2 call points' groups PhysicalLine too.
 constexpr const char* kInpKinds[4] = {"Point", "Line", "Surface", "Volume"};
 constexpr const char* kUnvKinds[4] = {"Line", "Line", "Surface", "Volume"};

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <utility>
 #include <vector>
 
 #include "mesh/element_types.h"
@@ -79,6 +80,14 @@ MappedFile::~MappedFile() {
   if (mapped_) munmap(const_cast<char*>(data_), size_);
 }
 
+std::string solverGroupName(const Mesh& mesh, int dim, int tag, const char* const kinds[4]) {
+  auto it = mesh.physicalNames().find({dim, tag});
+  std::string name =
+      it != mesh.physicalNames().end() ? it->second : fmt::format("Physical{}{}", kinds[dim], tag);
+  std::replace(name.begin(), name.end(), ' ', '_');
+  return name;
+}
+
 int lineOf(std::string_view text, size_t pos) {
   pos = std::min(pos, text.size());
   return 1 + int(std::count(text.begin(), text.begin() + pos, '\n'));
@@ -95,10 +104,12 @@ SourceLoc locOf(const std::string& path, std::string_view text, size_t pos) {
 
 namespace {
 
-// Writes MSH 4.1 or 2.2 by Mesh.MshFileVersion (checkWritable refuses the others).
+// Writes MSH 4.1/4.0, 3 or 2.2/1 by Mesh.MshFileVersion (checkWritable refuses the others).
 void writeMshAny(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
-  if (s.mshVersion >= 3)
+  if (s.mshVersion >= 4)
     writeMsh4(mesh, path, s);
+  else if (s.mshVersion >= 3)
+    writeMsh3(mesh, path, s);
   else
     writeMsh2(mesh, path, s);
 }
@@ -128,6 +139,11 @@ const std::vector<FormatRow>& formatTable() {
       {Format::Ir3, "ir3", {"ir3"}, writeIr3, nullptr},
       {Format::Ply2, "ply2", {"ply2"}, writePly2, nullptr},
       {Format::Matlab, "m", {"m"}, writeMatlab, nullptr},
+      {Format::Key, "key", {"key"}, writeKey, nullptr},
+      {Format::Tochnog, "dat", {"dat"}, writeTochnog, nullptr},
+      {Format::Diff, "diff", {"diff"}, writeDiff, nullptr},
+      {Format::X3d, "x3d", {"x3d"}, writeX3d, nullptr},
+      {Format::Pos, "pos", {"pos"}, writePos, nullptr},
   };
   return table;
 }
@@ -153,11 +169,16 @@ Format formatFromExtension(const std::string& path) {
 
 const char* formatName(Format f) {
   if (const FormatRow* r = formatRow(f)) return r->name;
+  // Gmsh's names of the mesh formats geovm does not write (refused by checkWritable)
+  static constexpr std::pair<int, const char*> kUnwritten[] = {
+      {28, "p3d"}, {32, "cgns"}, {33, "med"}, {41, "celum"}, {49, "neu"}};
+  for (const auto& [number, name] : kUnwritten)
+    if (int(f) == number) return name;
   return f == Format::Auto ? "auto" : "unknown";
 }
 
 std::string writtenFormats() {
-  std::string s = "msh (MSH 4.1, 4.0, 2.2 and 1)";
+  std::string s = "msh (MSH 4.1, 4.0, 3, 2.2 and 1)";
   for (const FormatRow& r : formatTable())
     if (r.format != Format::Msh) s += fmt::format(", {}", r.name);
   return s;
@@ -187,15 +208,15 @@ void checkWritable(const std::string& path, const WriteSettings& s) {
   const Format f = writtenFormat(path, s);
   // Gmsh writes MSH 4.0 for 4 (and 4.0), MSH 2.2 for 2.
   const double v = s.mshVersion;
-  if (f == Format::Msh && v != 1 && v != 2 && v != 2.2 && v != 4 && v != 4.1)
+  if (f == Format::Msh && v != 1 && v != 2 && v != 2.2 && v != 3 && v != 4 && v != 4.1)
     throw ScriptError(fmt::format(
-        "MSH file version {:g} is not implemented (writing '{}'; geovm writes MSH 4.1, 4.0, 2.2 "
-        "and 1)",
+        "MSH file version {:g} is not implemented (writing '{}'; geovm writes MSH 4.1, 4.0, 3, "
+        "2.2 and 1)",
         v, path));
 }
 
 void writeMesh(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
-  checkWritable(path, s);  // an MSH version set by a script (1, 3) is refused, not substituted
+  checkWritable(path, s);  // an MSH version set by a script (say 3.5) is refused, not substituted
   formatRow(writtenFormat(path, s))->write(mesh, path, s);
 }
 

@@ -122,6 +122,11 @@ void forSavedNodes(const Mesh& mesh, const SaveSet& set, Fn&& fn) {
       if (set.saved(e.nodeTags[k])) fn(e.nodeTags[k], &e.xyz[3 * k]);
 }
 
+// A physical group's name as Gmsh's solver writers (INP, UNV, SU2, KEY, Tochnog) give
+// it: its name, else "Physical<Kind><tag>" (`kinds` names dimensions 0 to 3), with
+// spaces made '_'.
+std::string solverGroupName(const Mesh& mesh, int dim, int tag, const char* const kinds[4]);
+
 // A file mapped in memory (read only); throws ScriptError when it cannot be read.
 class MappedFile {
  public:

@@ -20,19 +20,24 @@ enum class Format {
   Vtk = 16,
   Vrml = 19,
   Mail = 21,
+  Pos = 26,
   Stl = 27,
   Medit = 30,
   Bdf = 31,
+  Diff = 34,
   Ir3 = 38,
   Inp = 39,
   Ply2 = 40,
   Su2 = 42,
-  Matlab = 50
+  X3d = 46,
+  Tochnog = 47,
+  Matlab = 50,
+  Key = 51
 };
 
 struct WriteSettings {
   int format = 10;                     // Mesh.Format (10: from the file extension)
-  double mshVersion = 4.1;             // Mesh.MshFileVersion: 4.1, 4 (MSH 4.0) or 2.2 (2 accepted)
+  double mshVersion = 4.1;             // Mesh.MshFileVersion: 4.1, 4 (MSH 4.0), 3, 2.2 (2), 1
   bool binary = false;                 // Mesh.Binary
   bool saveAll = false;                // Mesh.SaveAll / -save_all
   bool saveParametric = false;         // Mesh.SaveParametric
@@ -48,10 +53,16 @@ struct WriteSettings {
   bool partOldStyleMsh2 = true;        // Mesh.PartitionOldStyleMsh2: partitioned MSH2 files
                                        // keep the parents' tags, without part boundaries
   bool partSplitFiles = false;         // Mesh.PartitionSplitMeshFiles: name_1.msh ... (4.1)
+  // The mesh as a post-processing view (.pos): which values each element carries
+  // (Print.PostElementary, PostElement, PostSICN, PostSIGE, PostGamma, PostDisto).
+  bool posElementary = true, posElement = false, posSICN = false, posSIGE = false, posGamma = false,
+       posDisto = false;
+  int x3dSurfaces = 1, x3dEdges = 0, x3dVertices = 0;  // Print.X3dSurfaces, X3dEdges, ...
 };
 
 // The format for a file name's extension (.msh, .unv, .vtk, .stl, .mesh, .bdf/.nas,
-// .inp, .su2, .wrl/.vrml, .mail, .ir3, .ply2, .m), or Format::Unknown.
+// .inp, .su2, .wrl/.vrml, .mail, .ir3, .ply2, .m, .key, .dat, .diff, .x3d, .pos), or
+// Format::Unknown.
 Format formatFromExtension(const std::string& path);
 // The name Gmsh prints for a format ("msh", "stl", ...).
 const char* formatName(Format f);
@@ -71,6 +82,7 @@ void writeMesh(const Mesh& mesh, const std::string& path, const WriteSettings& s
 
 // Individual writers (same rules as writeMesh).
 void writeMsh4(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeMsh3(const Mesh& mesh, const std::string& path, const WriteSettings& s);
 void writeMsh2(const Mesh& mesh, const std::string& path, const WriteSettings& s);
 void writeVtk(const Mesh& mesh, const std::string& path, const WriteSettings& s);
 void writeStl(const Mesh& mesh, const std::string& path, const WriteSettings& s);
@@ -84,6 +96,11 @@ void writeVrml(const Mesh& mesh, const std::string& path, const WriteSettings& s
 void writeMail(const Mesh& mesh, const std::string& path, const WriteSettings& s);
 void writeIr3(const Mesh& mesh, const std::string& path, const WriteSettings& s);
 void writeMatlab(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeKey(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeTochnog(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeDiff(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeX3d(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writePos(const Mesh& mesh, const std::string& path, const WriteSettings& s);
 
 // Reads a mesh file into `mesh` (added to what it holds: Merge), by extension or
 // content: MSH (any of 4.1, 2.2, ASCII or binary) or STL (ASCII or binary). The mesh

@@ -1,4 +1,4 @@
-// The MSH writers: format 4.1 (entities with bounding boxes, physical tags and
+// The MSH writers: format 4.1 (and 4.0, 3, 1) (entities with bounding boxes, physical tags and
 // bounding entities, nodes in entity blocks with optional parametric coordinates,
 // elements in entity/type blocks, periodic links) and the legacy format 2.2, both in
 // ASCII and binary, following Gmsh's layout and physical-group saving rules.
@@ -638,7 +638,102 @@ Mesh partitionOf(const Mesh& mesh, int p) {
   return sub;
 }
 
+// MSH 3 (Mesh.MshFileVersion 3), as Gmsh 4.8.4's writer: 2.2's sections plus an
+// $Entities section with the topology (curves' end points, surfaces' and volumes'
+// signed boundaries, physical tags), nodes keeping their tags with a trailing entity
+// field (0: no parametric data), elements with their entity and node count, grouped by
+// family across the entities (volumes, then surfaces, curves and points).
+void entities3(Out& o, const Mesh& mesh) {
+  o.put("$Entities\n");
+  for (int d = 0; d < 4; d++) {
+    o.num(mesh.numEntities(d));
+    o.put(d < 3 ? ' ' : '\n');
+  }
+  for (int d = 0; d < 4; d++)
+    for (const MeshEntity& e : mesh.entities()) {
+      if (e.dim != d) continue;
+      o.put(fmt::format("{} ", e.tag));
+      if (d > 0) {
+        o.put(fmt::format("{} ", e.boundary.size()));
+        for (int b : e.boundary) o.put(fmt::format("{} ", d == 1 ? std::abs(b) : b));
+      }
+      intList(o, e.physicals, false);
+      o.put('\n');
+    }
+  o.put("$EndEntities\n");
+}
+
+void nodes3(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set) {
+  o.put(fmt::format("$Nodes\n{}\n", set.numNodes));
+  const double f = s.scalingFactor;
+  io::forSavedNodes(mesh, set, [&](Tag t, const double* x) {
+    if (s.binary) {
+      o.bin<int>(int(t));
+      const double v[3] = {x[0] * f, x[1] * f, x[2] * f};
+      o.raw(v, sizeof v);
+      o.bin<int>(0);
+      return;
+    }
+    o.num(t);
+    for (int k = 0; k < 3; k++) o.put(' '), o.real(x[k] * f);
+    o.put(" 0\n");
+  });
+  if (s.binary) o.put('\n');
+  o.put("$EndNodes\n");
+}
+
+void elements3(Out& o, const Mesh& mesh, const WriteSettings& s, const SaveSet& set) {
+  o.put(fmt::format("$Elements\n{}\n", set.numElements));
+  const Family order[] = {Family::Tetrahedron, Family::Hexahedron, Family::Prism, Family::Pyramid,
+                          Family::Triangle,    Family::Quadrangle, Family::Line,  Family::Point};
+  const auto& ents = mesh.entities();
+  for (Family fam : order)
+    for (size_t i = 0; i < ents.size(); i++) {
+      if (!set.elems[i]) continue;
+      for (const ElementBlock& b : ents[i].blocks) {
+        if (elementType(b.type).family != fam) continue;
+        const int m = b.nodesPerElement();
+        for (size_t j = 0; j < b.size(); j++) {
+          const Tag* nodes = &b.nodes[size_t(m) * j];
+          if (s.binary) {
+            const int head[4] = {int(b.tags[j]), b.type, ents[i].tag, m};
+            o.raw(head, sizeof head);
+            for (int k = 0; k < m; k++) o.bin<int>(int(nodes[k]));
+            continue;
+          }
+          o.put(fmt::format("{} {} {} {}", b.tags[j], b.type, ents[i].tag, m));
+          for (int k = 0; k < m; k++) o.put(' '), o.num(nodes[k]);
+          o.put('\n');
+        }
+        o.check();
+      }
+    }
+  if (s.binary) o.put('\n');
+  o.put("$EndElements\n");
+}
+
 }  // namespace
+
+void writeMsh3(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
+  if (mesh.numPartitions() > 0)
+    throw ScriptError(
+        fmt::format("writing '{}': partitioned meshes are written in MSH 4.1 or 2.2, not 3", path));
+  if (s.saveParametric)
+    throw ScriptError(fmt::format(
+        "writing '{}': parametric coordinates (Mesh.SaveParametric) are not written in MSH 3 yet",
+        path));
+  const SaveSet set = io::selectForSave(mesh, s.saveAll, true);
+  std::vector<Tag> same(set.dense.size());
+  for (Tag t = 0; t < same.size(); t++) same[t] = t;
+  io::writeFile(path, [&](Out& o) {
+    formatHeader(o, "3", s.binary);
+    physicalNames(o, mesh);
+    entities3(o, mesh);
+    nodes3(o, mesh, s, set);
+    elements3(o, mesh, s, set);
+    periodic(o, mesh, s, set, &same);
+  });
+}
 
 void writeMsh4(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
   if (msh40(s) && s.binary)

@@ -19,26 +19,27 @@ TEST(Driver, Version) {
 }
 
 TEST(Driver, UnwrittenFormatRefusedBeforeMeshing) {
-  // -format msh3 (gmsh writes MSH 3) and an extension geovm does not write stop the
+  // -format neu (gmsh writes Gambit files) and an extension geovm does not write stop the
   // run before the script is read: no "Reading" line, no file.
   std::string dir = tempDir();
   std::ofstream(dir + "/p.geo") << "Point(1) = {0, 0, 0};\n";
-  auto r = run(geovmBin() + " p.geo -1 -format msh3", dir);
+  auto r = run(geovmBin() + " p.geo -1 -format neu", dir);
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(
-      r.err,
-      "Error   : MSH file version 3 is not implemented (writing 'p.msh'; geovm writes MSH 4.1, "
-      "4.0, 2.2 and 1)\n");
+  EXPECT_EQ(r.err.rfind("Error   : mesh format 49 is not implemented (writing 'p.neu'; geovm "
+                        "writes msh (MSH 4.1, 4.0, 3, 2.2 and 1), unv, vtk",
+                        0),
+            0u)
+      << r.err;
   EXPECT_EQ(r.out.find("Reading"), std::string::npos) << r.out;
   r = run(geovmBin() + " p.geo -1 -o p.cgns", dir);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("unknown mesh file extension in 'p.cgns' (geovm writes msh (MSH 4.1, "
-                       "4.0, 2.2 and 1), unv, vtk"),
+                       "4.0, 3, 2.2 and 1), unv, vtk"),
             std::string::npos)
       << r.err;
   struct stat st;
   EXPECT_NE(stat((dir + "/p.cgns").c_str(), &st), 0);
-  EXPECT_NE(stat((dir + "/p.msh").c_str(), &st), 0);
+  EXPECT_NE(stat((dir + "/p.neu").c_str(), &st), 0);
 }
 
 TEST(Driver, Help) {
@@ -73,6 +74,7 @@ TEST(Driver, LogFileGetsMessages) {
   std::string dir = tempDir();
   auto r = run(geovmBin() + " -log run.log missing.geo", dir);
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(readFile(dir + "/run.log").find("Error   : Cannot open file 'missing.geo'"),
+  // As Gmsh's log files: short level names, no padding.
+  EXPECT_NE(readFile(dir + "/run.log").find("Error: Cannot open file 'missing.geo'"),
             std::string::npos);
 }

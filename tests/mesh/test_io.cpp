@@ -4,9 +4,13 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "mesh/box_mesh.h"
 #include "mesh/element_types.h"
@@ -398,6 +402,65 @@ TEST(MeshFormats, SameAsGmshOutput) {
     ours = replaceAll(ours, " " + tmp / f + "\n", " " + f + "\n");  // INP heading: the path
     EXPECT_EQ(ours, theirs) << f;
   }
+}
+
+// LS-DYNA (key), Tochnog (dat), DIFF, X3D, the mesh as a view (pos) and MSH 3 as
+// Gmsh writes them: each data file is gmsh 4.8.4's `gmsh X.msh -0 -o X.<ext>` (in the
+// file's folder: KEY titles name the path given), `-save_all` for _all, `-format msh3`
+// for _v3.msh, `-string "Print.X3dSurfaces=3;Print.X3dVertices=1;"` for box_phys.x3d and
+// `-string "Print.PostElement=1;Print.PostGamma=1;Print.PostSICN=1;"` for
+// box_quality.pos. prism.msh and prism2.msh (hexahedra and prisms, first and second
+// order) are gmsh's meshes of prism.geo.
+TEST(MeshFormats, MoreFormatsSameAsGmshOutput) {
+  TmpDir tmp;
+  std::map<std::string, Mesh> sources;
+  for (const char* m : {"square", "box", "hexes", "box_order2", "prism", "prism2"})
+    readMsh(sources[m], dataFile(std::string(m) + ".msh"));
+  const char* files[] = {"square.key",      "square.dat",      "square.diff",    "square.x3d",
+                         "square.pos",      "box.key",         "box.dat",        "box.diff",
+                         "box.x3d",         "box.pos",         "hexes.key",      "hexes.dat",
+                         "hexes.diff",      "hexes.x3d",       "hexes.pos",      "box_order2.key",
+                         "box_order2.dat",  "box_order2.diff", "square_all.key", "box_phys.x3d",
+                         "box_quality.pos", "prism.key",       "prism.diff",     "prism2.key",
+                         "prism2.x3d",      "prism2.diff",     "prism2.dat",     "prism2.pos",
+                         "square_v3.msh",   "box_v3.msh",      "prism2_v3.msh"};
+  for (std::string f : files) {
+    WriteSettings s;
+    s.saveAll = f.find("_all") != std::string::npos;
+    if (f.find("_v3") != std::string::npos) s.mshVersion = 3;
+    if (f == "box_phys.x3d") s.x3dSurfaces = 3, s.x3dVertices = 1;
+    if (f == "box_quality.pos") s.posElement = s.posGamma = s.posSICN = true;
+    std::string src = f.substr(0, f.find('.'));
+    for (const char* suffix : {"_all", "_phys", "_quality", "_v3"})
+      if (src.size() > strlen(suffix) && src.substr(src.size() - strlen(suffix)) == suffix)
+        src.resize(src.size() - strlen(suffix));
+    writeMesh(sources.at(src), tmp / f, s);
+    std::string ours = readFile(tmp / f), theirs = readFile(dataFile(f));
+    ours = replaceAll(ours, " " + tmp / f + "\n", " " + f + "\n");  // KEY title: the path
+    EXPECT_EQ(ours, theirs) << f;
+  }
+}
+
+TEST(MeshFormats, MoreFormatsRefuseWhatGmshCannotMatch) {
+  TmpDir tmp;
+  Mesh m;
+  readMsh(m, dataFile("square.msh"));
+  WriteSettings s;
+  s.posDisto = true;  // a quality measure geovm does not compute
+  EXPECT_THROW(writeMesh(m, tmp / "x.pos", s), ScriptError);
+  s = WriteSettings{};
+  s.x3dEdges = 1;  // curves from Gmsh's CAD triangulation
+  EXPECT_THROW(writeMesh(m, tmp / "x.x3d", s), ScriptError);
+  s = WriteSettings{};
+  s.binary = true;  // as Gmsh: no binary DIFF
+  EXPECT_THROW(writeMesh(m, tmp / "x.diff", s), ScriptError);
+  struct stat st;
+  EXPECT_NE(stat((tmp / "x.diff").c_str(), &st), 0);
+  EXPECT_EQ(formatFromExtension("a.key"), Format::Key);
+  EXPECT_EQ(formatFromExtension("a.dat"), Format::Tochnog);
+  EXPECT_EQ(formatFromExtension("a.x3d"), Format::X3d);
+  EXPECT_EQ(formatFromExtension("a.pos"), Format::Pos);
+  EXPECT_EQ(formatFromExtension("a.diff"), Format::Diff);
 }
 
 TEST(MeshFormats, DispatchByNumberAndExtension) {

@@ -311,6 +311,13 @@ TEST(Report, ProgressAndSummaryLines) {
   EXPECT_EQ(mesh::surfaceProgress(s, a, settings, 2, 5),
             "[ 40%] Meshing surface 12 (Plane, Delaunay)");
   EXPECT_EQ(mesh::surfaceProgress(s, a, settings, 0, 1), "Meshing surface 12 (Plane, Delaunay)");
+  // Gmsh's progress meter: gmsh 4.8.4 prints t1's 4 curves at 0, 30, 50 and 80%, t2's
+  // 14 surfaces at 0 10 20 30 30 40 50 50 60 70 80 80 90 100%.
+  const char* t1[] = {"[  0%] ", "[ 30%] ", "[ 50%] ", "[ 80%] "};
+  for (size_t i = 0; i < 4; i++) EXPECT_EQ(mesh::progressPrefix(i, 4), t1[i]) << i;
+  const int t2[] = {0, 10, 20, 30, 30, 40, 50, 50, 60, 70, 80, 80, 90, 100};
+  for (size_t i = 0; i < 14; i++)
+    EXPECT_EQ(mesh::progressPrefix(i, 14), fmt::format("[{:3d}%] ", t2[i])) << i;
   a.meshAlgorithm = 8;
   EXPECT_EQ(mesh::surfaceProgress(s, a, settings, 0, 1),
             "Meshing surface 12 (Plane, Frontal-Delaunay for Quads)");
