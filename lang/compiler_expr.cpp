@@ -458,7 +458,8 @@ int Compiler::optionId(const OptionRef& o, uint32_t& view) {
   for (std::string_view p : o.path) name += fmt::format(".{}", p);
   int id = vm_.options() ? vm_.options()->find(name) : -1;
   if (id < 0) {
-    failAtRunTime(o.loc, fmt::format("Unknown option '{}'", name));
+    failAtRunTime(o.loc, fmt::format("Unknown option '{}'{}", name,
+                                     vm_.options() ? vm_.options()->didYouMean(name) : ""));
     return -1;
   }
   if (o.index) {

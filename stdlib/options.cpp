@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cctype>
 
+#include "common/suggest.h"
+
 namespace geovm::stdlib {
 namespace {
 
@@ -117,13 +119,20 @@ int Options::find(std::string_view name) const {
 
 std::string Options::name(int id) const { return defs_[id].name; }
 
+std::string Options::didYouMean(std::string_view name) const {
+  std::vector<std::string_view> names;
+  names.reserve(defs_.size());
+  for (const OptionDef& d : defs_) names.push_back(d.name);
+  return geovm::didYouMean(name, names);
+}
+
 bool Options::isViewOption(int id) const {
   return std::string_view(defs_[id].name).starts_with("View.");
 }
 
 int Options::require(std::string_view name) const {
   int id = find(name);
-  if (id < 0) fail(fmt::format("Unknown option '{}'", name));
+  if (id < 0) fail(fmt::format("Unknown option '{}'{}", name, didYouMean(name)));
   return id;
 }
 

@@ -36,6 +36,7 @@ class Options : public vm::OptionAccess {
   // vm::OptionAccess
   int find(std::string_view name) const override;
   std::string name(int id) const override;
+  std::string didYouMean(std::string_view name) const override;
   bool isColor(int id) const override { return defs_[id].type == OptType::Color; }
   vm::Value get(int id, int view) const override;
   void set(int id, int view, const vm::Value& v) override;

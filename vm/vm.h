@@ -36,6 +36,8 @@ class OptionAccess {
   // The id of an option named "Category.Name" (or "View.Name"), -1 if unknown.
   virtual int find(std::string_view name) const = 0;
   virtual std::string name(int id) const = 0;
+  // " (did you mean 'X'?)" for an unknown name close to an option's, else "".
+  virtual std::string didYouMean(std::string_view name) const = 0;
   // Color options also accept a color name (`Mesh.Color.Points = Red;`).
   virtual bool isColor(int id) const = 0;
   // view: -1 for the option itself (View.X: the defaults of new views), else View[view].
