@@ -126,7 +126,11 @@ struct FormatRow {
 
 const std::vector<FormatRow>& formatTable() {
   static const std::vector<FormatRow> table = {
-      {Format::Msh, "msh", {"msh"}, writeMshAny, readMsh},
+      {Format::Msh,
+       "msh",
+       {"msh", "msh1", "msh2", "msh22", "msh3", "msh4", "msh40", "msh41"},
+       writeMshAny,
+       readMsh},
       {Format::Unv, "unv", {"unv"}, writeUnv, nullptr},
       {Format::Vtk, "vtk", {"vtk"}, writeVtk, nullptr},
       {Format::Stl, "stl", {"stl"}, writeStl, readStl},
@@ -167,11 +171,17 @@ Format formatFromExtension(const std::string& path) {
   return Format::Unknown;
 }
 
+namespace {
+
+// Gmsh's mesh formats geovm does not write (refused by checkWritable): Mesh.Format
+// number and name, which is also the file extension.
+constexpr std::pair<int, const char*> kUnwritten[] = {
+    {28, "p3d"}, {32, "cgns"}, {33, "med"}, {41, "celum"}, {49, "neu"}};
+
+}  // namespace
+
 const char* formatName(Format f) {
   if (const FormatRow* r = formatRow(f)) return r->name;
-  // Gmsh's names of the mesh formats geovm does not write (refused by checkWritable)
-  static constexpr std::pair<int, const char*> kUnwritten[] = {
-      {28, "p3d"}, {32, "cgns"}, {33, "med"}, {41, "celum"}, {49, "neu"}};
   for (const auto& [number, name] : kUnwritten)
     if (int(f) == number) return name;
   return f == Format::Auto ? "auto" : "unknown";
@@ -191,20 +201,44 @@ Format writtenFormat(const std::string& path, const WriteSettings& s) {
   Format f = Format(s.format);
   if (f == Format::Auto) {
     f = formatFromExtension(path);
+    const std::string ext = path.substr(path.find_last_of('.') + 1);
+    for (const auto& [number, name] : kUnwritten)
+      if (f == Format::Unknown && ext == name) f = Format(number);  // refused below
     if (f == Format::Unknown)
       throw ScriptError(fmt::format("unknown mesh file extension in '{}' (geovm writes {})", path,
                                     writtenFormats()));
   }
   if (!formatRow(f))
     throw ScriptError(
-        fmt::format("mesh format {} is not implemented (writing '{}'; geovm writes {})", s.format,
-                    path, writtenFormats()));
+        fmt::format("mesh format {} ({}) is not implemented (writing '{}'; geovm "
+                    "writes {})",
+                    int(f), formatName(f), path, writtenFormats()));
   return f;
 }
 
 }  // namespace
 
-void checkWritable(const std::string& path, const WriteSettings& s) {
+namespace {
+
+// The settings a file is written with: as Gmsh, a .msh1, .msh2, .msh22, .msh3, .msh4,
+// .msh40 or .msh41 name written by its extension sets the MSH version.
+WriteSettings withExtensionVersion(const std::string& path, const WriteSettings& s) {
+  WriteSettings w = s;
+  if (Format(s.format) != Format::Auto || formatFromExtension(path) != Format::Msh) return w;
+  std::string ext = path.substr(path.find_last_of('.') + 1);
+  for (char& c : ext) c = char(std::tolower((unsigned char)c));
+  static constexpr std::pair<const char*, double> kVersions[] = {
+      {"msh1", 1},   {"msh2", 2.2}, {"msh22", 2.2}, {"msh3", 3},
+      {"msh4", 4.1}, {"msh40", 4},  {"msh41", 4.1}};
+  for (const auto& [name, version] : kVersions)
+    if (ext == name) w.mshVersion = version;
+  return w;
+}
+
+}  // namespace
+
+void checkWritable(const std::string& path, const WriteSettings& settings) {
+  const WriteSettings s = withExtensionVersion(path, settings);
   const Format f = writtenFormat(path, s);
   // Gmsh writes MSH 4.0 for 4 (and 4.0), MSH 2.2 for 2.
   const double v = s.mshVersion;
@@ -215,7 +249,8 @@ void checkWritable(const std::string& path, const WriteSettings& s) {
         v, path));
 }
 
-void writeMesh(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
+void writeMesh(const Mesh& mesh, const std::string& path, const WriteSettings& settings) {
+  const WriteSettings s = withExtensionVersion(path, settings);
   checkWritable(path, s);  // an MSH version set by a script (say 3.5) is refused, not substituted
   formatRow(writtenFormat(path, s))->write(mesh, path, s);
 }

@@ -19,13 +19,13 @@ TEST(Driver, Version) {
 }
 
 TEST(Driver, UnwrittenFormatRefusedBeforeMeshing) {
-  // -format neu (gmsh writes Gambit files) and an extension geovm does not write stop the
-  // run before the script is read: no "Reading" line, no file.
+  // -format neu (gmsh writes Gambit files) and the extension of a format geovm does not
+  // write stop the run before the script is read: no "Reading" line, no file.
   std::string dir = tempDir();
   std::ofstream(dir + "/p.geo") << "Point(1) = {0, 0, 0};\n";
   auto r = run(geovmBin() + " p.geo -1 -format neu", dir);
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(r.err.rfind("Error   : mesh format 49 is not implemented (writing 'p.neu'; geovm "
+  EXPECT_EQ(r.err.rfind("Error   : mesh format 49 (neu) is not implemented (writing 'p.neu'; geovm "
                         "writes msh (MSH 4.1, 4.0, 3, 2.2 and 1), unv, vtk",
                         0),
             0u)
@@ -33,8 +33,8 @@ TEST(Driver, UnwrittenFormatRefusedBeforeMeshing) {
   EXPECT_EQ(r.out.find("Reading"), std::string::npos) << r.out;
   r = run(geovmBin() + " p.geo -1 -o p.cgns", dir);
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("unknown mesh file extension in 'p.cgns' (geovm writes msh (MSH 4.1, "
-                       "4.0, 3, 2.2 and 1), unv, vtk"),
+  EXPECT_NE(r.err.find("mesh format 32 (cgns) is not implemented (writing 'p.cgns'; geovm writes "
+                       "msh (MSH 4.1, 4.0, 3, 2.2 and 1), unv, vtk"),
             std::string::npos)
       << r.err;
   struct stat st;

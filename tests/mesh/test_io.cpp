@@ -479,6 +479,18 @@ TEST(MeshFormats, DispatchByNumberAndExtension) {
   EXPECT_THROW(writeMesh(src, tmp / "x.unknown", WriteSettings{}), ScriptError);
   s.format = 32;  // CGNS
   EXPECT_THROW(writeMesh(src, tmp / "x.cgns", s), ScriptError);
+  // As gmsh 4.8.4 (`gmsh square.msh -0 -o x.msh2` ...): the extension gives the version.
+  const std::pair<const char*, const char*> versions[] = {{"x.msh1", "$NOD\n"},
+                                                          {"x.msh2", "$MeshFormat\n2.2 0 8\n"},
+                                                          {"x.msh22", "$MeshFormat\n2.2 0 8\n"},
+                                                          {"x.msh3", "$MeshFormat\n3 0 8\n"},
+                                                          {"x.msh4", "$MeshFormat\n4.1 0 8\n"},
+                                                          {"x.msh40", "$MeshFormat\n4 0 8\n"},
+                                                          {"x.msh41", "$MeshFormat\n4.1 0 8\n"}};
+  for (const auto& [name, head] : versions) {
+    writeMesh(src, tmp / name, WriteSettings{});
+    EXPECT_EQ(readFile(tmp / name).rfind(head, 0), 0u) << name;
+  }
 }
 
 TEST(ElementTypes, TableMatchesGmshNumbering) {
