@@ -1,13 +1,20 @@
-// Writers for three more solver formats, byte for byte as Gmsh 4.8.4 writes them:
-// LS-DYNA keyword files (`key`), Tochnog input files (`dat`) and DIFF/GridFE files
-// (`diff`). All three keep the node tags (Gmsh indexes the nodes without renumbering)
-// and the element tags, and follow Gmsh's own quirks, each said where it is written.
+// Writers for four more solver formats, byte for byte as Gmsh 4.8.4 writes them:
+// LS-DYNA keyword files (`key`), Tochnog input files (`dat`), DIFF/GridFE files
+// (`diff`) and Gambit neutral files (`neu`). All three keep the node tags (Gmsh indexes the nodes
+// without renumbering) and the element tags, and follow Gmsh's own quirks, each said where it is
+// written.
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
+#include <ctime>
+#include <iterator>
+#include <limits>
 #include <map>
 #include <set>
+#include <span>
+#include <unordered_map>
 #include <utility>
 
 #include "mesh/element_types.h"
@@ -409,6 +416,272 @@ void writeDiff(const Mesh& mesh, const std::string& path, const WriteSettings& s
       }
     });
     o.put('\n');
+  });
+}
+
+}  // namespace geovm::mesh
+
+// ------------------------------------------------------------------------ Gambit NEU
+
+namespace geovm::mesh {
+namespace {
+
+// Gambit's element type and, per face of Gmsh's element (MSH face order), Gambit's face
+// number, for the volume families Gmsh writes.
+struct NeuType {
+  unsigned type = 0;
+  std::vector<std::vector<int>> faces;  // corner indices of each face
+  std::vector<unsigned> gambitFace;
+};
+
+const NeuType* neuType(Family f) {
+  static const NeuType tet{6, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {3, 1, 2}}, {1, 2, 4, 3}};
+  static const NeuType hex{
+      4,
+      {{0, 3, 2, 1}, {0, 1, 5, 4}, {0, 4, 7, 3}, {1, 2, 6, 5}, {2, 3, 7, 6}, {4, 5, 6, 7}},
+      {5, 1, 4, 2, 3, 6}};
+  static const NeuType prism{
+      5, {{0, 2, 1}, {3, 4, 5}, {0, 1, 4, 3}, {0, 3, 5, 2}, {1, 2, 5, 4}}, {4, 5, 1, 3, 2}};
+  static const NeuType pyramid{
+      7, {{0, 1, 4}, {3, 0, 4}, {1, 2, 4}, {2, 3, 4}, {0, 3, 2, 1}}, {5, 2, 4, 3, 1}};
+  switch (f) {
+    case Family::Tetrahedron: return &tet;
+    case Family::Hexahedron: return &hex;
+    case Family::Prism: return &prism;
+    case Family::Pyramid: return &pyramid;
+    default: return nullptr;
+  }
+}
+
+// Gambit's boundary condition code of a group name (upper-cased), 0 if none.
+unsigned gambitBoundaryCode(std::string name) {
+  static const char* const kCodes[] = {"UNSPECIFIED",
+                                       "AXIS",
+                                       "CONJUGATE",
+                                       "CONVECTION",
+                                       "CYCLIC",
+                                       "DEAD",
+                                       "ELEMENT_SID",
+                                       "ESPECIES",
+                                       "EXHAUST_FAN",
+                                       "FAN",
+                                       "FREE_SURFACE",
+                                       "GAP",
+                                       "INFLOW",
+                                       "INLET",
+                                       "INLET_VENT",
+                                       "INTAKE_FAN",
+                                       "INTERFACE",
+                                       "INTERIOR",
+                                       "INTERNAL",
+                                       "LIVE",
+                                       "MASS_FLOW_INLET",
+                                       "MELT",
+                                       "MELT_INTERFACE",
+                                       "MOVING_BOUNDARY",
+                                       "NODE",
+                                       "OUTFLOW",
+                                       "OUTLET",
+                                       "OUTLET_VENT",
+                                       "PERIODIC",
+                                       "PLOT",
+                                       "POROUS",
+                                       "POROUS_JUMP",
+                                       "PRESSURE",
+                                       "PRESSURE_FAR_FIELD",
+                                       "PRESSURE_INFLOW",
+                                       "PRESSURE_INLET",
+                                       "PRESSURE_OUTFLOW",
+                                       "PRESSURE_OUTLET",
+                                       "RADIATION",
+                                       "RADIATOR",
+                                       "RECIRCULATION_INLET",
+                                       "RECIRCULATION_OUTLET",
+                                       "SLIP",
+                                       "SREACTION",
+                                       "SURFACE",
+                                       "SYMMETRY",
+                                       "TRACTION",
+                                       "TRAJECTORY",
+                                       "VELOCITY",
+                                       "VELOCITY_INLET",
+                                       "VENT",
+                                       "WALL",
+                                       "SPRING"};
+  for (char& c : name) c = char(std::toupper((unsigned char)c));
+  for (unsigned i = 0; i < std::size(kCodes); i++)
+    if (name == kCodes[i]) return i;
+  return 0;
+}
+
+using FacePair = std::pair<unsigned, unsigned>;  // (volume element, Gambit face)
+
+// The boundary faces of the saved volume elements, by surface element: for each
+// element with 3 or more nodes on surface elements, each face whose corners all lie
+// on exactly one common surface element (Gmsh's search, in its order).
+std::unordered_map<unsigned, std::vector<FacePair>> neuFaces(const Mesh& mesh,
+                                                             const std::vector<char>& saved) {
+  std::unordered_map<unsigned, std::vector<unsigned>> byNode;  // node -> surface elements
+  for (const MeshEntity& e : mesh.entities())
+    if (e.dim == 2)
+      for (Family fam : {Family::Triangle, Family::Quadrangle})
+        forFamily(e, fam, [&](const ElementBlock& b) {
+          const size_t m = size_t(b.nodesPerElement());
+          for (size_t i = 0; i < b.size(); i++)
+            for (size_t k = 0; k < m; k++)
+              byNode[unsigned(b.nodes[m * i + k])].push_back(unsigned(b.tags[i]));
+        });
+  for (auto& [node, elems] : byNode) std::sort(elems.begin(), elems.end());
+  std::unordered_map<unsigned, std::vector<FacePair>> faces;
+  const auto& ents = mesh.entities();
+  for (size_t i = 0; i < ents.size(); i++) {
+    if (ents[i].dim != 3 || !saved[i]) continue;
+    for (Family fam : kGmshFamilyOrder)
+      forFamily(ents[i], fam, [&](const ElementBlock& b) {
+        const NeuType* t = neuType(fam);
+        if (!t) return;
+        const size_t m = size_t(b.nodesPerElement());
+        for (size_t j = 0; j < b.size(); j++) {
+          const Tag* nodes = &b.nodes[m * j];
+          size_t onSurface = 0;
+          for (size_t k = 0; k < m; k++) onSurface += byNode.count(unsigned(nodes[k]));
+          if (onSurface < 3) continue;
+          for (size_t f = 0; f < t->faces.size(); f++) {
+            std::vector<unsigned> common = byNode[unsigned(nodes[t->faces[f][0]])];
+            for (size_t c = 1; c < t->faces[f].size() && !common.empty(); c++) {
+              const std::vector<unsigned>& other = byNode[unsigned(nodes[t->faces[f][c]])];
+              std::vector<unsigned> both;
+              std::set_intersection(common.begin(), common.end(), other.begin(), other.end(),
+                                    std::back_inserter(both));
+              common = std::move(both);
+            }
+            if (common.size() == 1)
+              faces[common[0]].emplace_back(unsigned(b.tags[j]), t->gambitFace[f]);
+          }
+        }
+      });
+  }
+  return faces;
+}
+
+}  // namespace
+
+// Gambit neutral file as Gmsh's writeNEU: the saved nodes, the volume elements numbered
+// from the lowest grouped one, one element group per physical volume and one boundary
+// condition set per physical surface (the volume elements' faces on it, with Gambit's
+// face numbers). Gmsh's iteration orders (hash maps, std::sort of the faces) are
+// reproduced with the same containers. The date line is the time of writing. Without
+// physical volumes Gmsh warns and leaves the file empty: so does this writer.
+void writeNeu(const Mesh& mesh, const std::string& path, const WriteSettings& s) {
+  const auto& ents = mesh.entities();
+  std::vector<char> saved(ents.size(), 0);
+  unsigned numElements = 0, lowest = unsigned(std::numeric_limits<int>::max());
+  std::unordered_map<unsigned, std::vector<unsigned>> groups;
+  std::unordered_map<Tag, unsigned> gambitType;
+  for (size_t i = 0; i < ents.size(); i++) {
+    const MeshEntity& e = ents[i];
+    if (e.dim != 3 || !(s.saveAll || !e.physicals.empty())) continue;
+    saved[i] = 1;
+    for (Family fam : kGmshFamilyOrder)
+      forFamily(e, fam, [&](const ElementBlock& b) {
+        if (!neuType(fam)) return;
+        numElements += unsigned(b.size());
+        for (Tag t : b.tags) gambitType[t] = neuType(fam)->type;
+      });
+    for (int p : e.physicals)
+      for (Family fam : kGmshFamilyOrder)
+        forFamily(e, fam, [&](const ElementBlock& b) {
+          for (Tag t : b.tags) {
+            groups[unsigned(p)].push_back(unsigned(t));
+            if (unsigned(t) < lowest) lowest = unsigned(t) - 1;
+          }
+        });
+  }
+  if (lowest == unsigned(std::numeric_limits<int>::max())) {  // "No 3d-physicals"
+    io::writeFile(path, [](Out&) {});
+    return;
+  }
+  const SaveSet set = io::selectForSave(mesh, s.saveAll, true);
+  const std::unordered_map<unsigned, std::vector<FacePair>> faces = neuFaces(mesh, saved);
+  std::unordered_map<unsigned, std::vector<FacePair>> conditions;
+  int maxPhysical = 0;
+  for (const MeshEntity& e : ents) {
+    if (e.dim != 2) continue;
+    for (int p : e.physicals) {
+      maxPhysical = std::max(maxPhysical, p);
+      for (Family fam : {Family::Triangle, Family::Quadrangle})
+        forFamily(e, fam, [&](const ElementBlock& b) {
+          for (Tag t : b.tags)
+            if (auto it = faces.find(unsigned(t)); it != faces.end())
+              for (const FacePair& f : it->second) conditions[unsigned(p)].push_back(f);
+        });
+    }
+  }
+  const int dim = modelDim(mesh);
+  io::writeFile(path, [&](Out& o) {
+    const std::time_t now = std::time(nullptr);
+    print(o,
+          "        CONTROL INFO 2.0.0\n** GAMBIT NEUTRAL FILE\nGmsh mesh in GAMBIT neutral file "
+          "format\nPROGRAM:                Gambit     VERSION:  2.0.0\n");
+    o.put(std::ctime(&now));
+    print(o, "     NUMNP     NELEM     NGRPS    NBSETS     NDFCD     NDFVL\n");
+    print(o, " {:9} {:9} {:9} {:9} {:9} {:9}\nENDOFSECTION\n   NODAL COORDINATES 2.0.0\n",
+          set.numNodes, numElements, groups.size(), conditions.size(), dim, dim);
+    io::forSavedNodes(mesh, set, [&](Tag t, const double* x) {
+      const double f = s.scalingFactor;
+      print(o, "{:10}{:20.11e}{:20.11e}{:20.11e}\n", t, x[0] * f, x[1] * f, x[2] * f);
+    });
+    o.put("ENDOFSECTION\n      ELEMENTS/CELLS 2.0.0\n");
+    for (size_t i = 0; i < ents.size(); i++) {
+      if (!saved[i]) continue;
+      const int physical = ents[i].physicals.empty() ? 0 : ents[i].physicals[0];
+      for (Family fam : kGmshFamilyOrder)
+        forFamily(ents[i], fam, [&](const ElementBlock& b) {
+          if (!neuType(fam)) return;
+          const size_t m = size_t(b.nodesPerElement());
+          const std::span<const int> perm =
+              physical < 0 ? reversePermutation(b.type) : std::span<const int>{};
+          for (size_t j = 0; j < b.size(); j++) {
+            print(o, "{:8} {:2} {:2} ", unsigned(b.tags[j]) - lowest, neuType(fam)->type, m);
+            for (size_t k = 0; k < m; k++)
+              print(o, "{:8}", b.nodes[m * j + (perm.empty() ? k : size_t(perm[k]))]);
+            o.put('\n');
+          }
+        });
+    }
+    o.put("ENDOFSECTION\n");
+    for (const auto& [tag, elems] : groups) {
+      print(o,
+            "       ELEMENT GROUP 2.0.0\nGROUP: {:10} ELEMENTS: {:10} MATERIAL:          0 "
+            "NFLAGS: {:10}\n",
+            int(tag), elems.size(), 1);
+      auto name = mesh.physicalNames().find({3, int(tag)});
+      print(o, "{:>32}\n       0",
+            name != mesh.physicalNames().end() ? name->second
+                                               : fmt::format("Material group {}", int(tag)));
+      for (size_t i = 0; i < elems.size(); i++) {
+        if (i % 10 == 0) o.put('\n');
+        print(o, "{:8}", int(elems[i] - lowest));
+      }
+      o.put("\nENDOFSECTION\n");
+    }
+    for (int p = 1; p <= maxPhysical; p++) {
+      auto it = conditions.find(unsigned(p));
+      if (it != conditions.end()) {
+        auto name = mesh.physicalNames().find({2, p});
+        const std::string region =
+            name != mesh.physicalNames().end() ? name->second : fmt::format("PhysicalSurface{}", p);
+        print(o, "       BOUNDARY CONDITIONS 2.0.0\n{:>32}{:8}{:8}{:8}{:8}\n", region, 1,
+              it->second.size(), 0, gambitBoundaryCode(region));
+        std::vector<FacePair> list = it->second;
+        std::sort(list.begin(), list.end(),
+                  [](const FacePair& a, const FacePair& b) { return a.first < b.first; });
+        for (const FacePair& f : list)
+          print(o, "{:10} {:5} {:5}\n", int(f.first - lowest),
+                gambitType.count(f.first) ? gambitType.at(f.first) : 0u, f.second);
+      }
+      o.put("ENDOFSECTION\n");
+    }
   });
 }
 

@@ -146,6 +146,7 @@ const std::vector<FormatRow>& formatTable() {
       {Format::Key, "key", {"key"}, writeKey, nullptr},
       {Format::Tochnog, "dat", {"dat"}, writeTochnog, nullptr},
       {Format::Diff, "diff", {"diff"}, writeDiff, nullptr},
+      {Format::Neu, "neu", {"neu"}, writeNeu, nullptr},
       {Format::X3d, "x3d", {"x3d"}, writeX3d, nullptr},
       {Format::Pos, "pos", {"pos"}, writePos, nullptr},
   };
@@ -176,7 +177,7 @@ namespace {
 // Gmsh's mesh formats geovm does not write (refused by checkWritable): Mesh.Format
 // number and name, which is also the file extension.
 constexpr std::pair<int, const char*> kUnwritten[] = {
-    {28, "p3d"}, {32, "cgns"}, {33, "med"}, {41, "celum"}, {49, "neu"}};
+    {28, "p3d"}, {32, "cgns"}, {33, "med"}, {41, "celum"}};
 
 }  // namespace
 

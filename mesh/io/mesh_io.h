@@ -31,6 +31,7 @@ enum class Format {
   Su2 = 42,
   X3d = 46,
   Tochnog = 47,
+  Neu = 49,
   Matlab = 50,
   Key = 51
 };
@@ -98,6 +99,7 @@ void writeIr3(const Mesh& mesh, const std::string& path, const WriteSettings& s)
 void writeMatlab(const Mesh& mesh, const std::string& path, const WriteSettings& s);
 void writeKey(const Mesh& mesh, const std::string& path, const WriteSettings& s);
 void writeTochnog(const Mesh& mesh, const std::string& path, const WriteSettings& s);
+void writeNeu(const Mesh& mesh, const std::string& path, const WriteSettings& s);
 void writeDiff(const Mesh& mesh, const std::string& path, const WriteSettings& s);
 void writeX3d(const Mesh& mesh, const std::string& path, const WriteSettings& s);
 void writePos(const Mesh& mesh, const std::string& path, const WriteSettings& s);

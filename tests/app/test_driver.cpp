@@ -19,13 +19,13 @@ TEST(Driver, Version) {
 }
 
 TEST(Driver, UnwrittenFormatRefusedBeforeMeshing) {
-  // -format neu (gmsh writes Gambit files) and the extension of a format geovm does not
+  // -format p3d (gmsh writes Plot3D files) and the extension of a format geovm does not
   // write stop the run before the script is read: no "Reading" line, no file.
   std::string dir = tempDir();
   std::ofstream(dir + "/p.geo") << "Point(1) = {0, 0, 0};\n";
-  auto r = run(geovmBin() + " p.geo -1 -format neu", dir);
+  auto r = run(geovmBin() + " p.geo -1 -format p3d", dir);
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(r.err.rfind("Error   : mesh format 49 (neu) is not implemented (writing 'p.neu'; geovm "
+  EXPECT_EQ(r.err.rfind("Error   : mesh format 28 (p3d) is not implemented (writing 'p.p3d'; geovm "
                         "writes msh (MSH 4.1, 4.0, 3, 2.2 and 1), unv, vtk",
                         0),
             0u)
@@ -39,7 +39,7 @@ TEST(Driver, UnwrittenFormatRefusedBeforeMeshing) {
       << r.err;
   struct stat st;
   EXPECT_NE(stat((dir + "/p.cgns").c_str(), &st), 0);
-  EXPECT_NE(stat((dir + "/p.neu").c_str(), &st), 0);
+  EXPECT_NE(stat((dir + "/p.p3d").c_str(), &st), 0);
 }
 
 TEST(Driver, Help) {

@@ -441,6 +441,31 @@ TEST(MeshFormats, MoreFormatsSameAsGmshOutput) {
   }
 }
 
+// Gambit neutral files (neu) as gmsh 4.8.4 writes them (`gmsh X.msh -0 -o X.neu`), but
+// for the date line (the time of writing). twovol.msh (gmsh's -3 mesh of twovol.geo)
+// has three physical volumes, listed in gmsh's hash-map order (3, 12, 7), and a
+// surface group named "wall" (Gambit code 51).
+TEST(MeshFormats, GambitSameAsGmshOutput) {
+  TmpDir tmp;
+  auto withoutDate = [](std::string text) {
+    size_t line5 = 0;
+    for (int i = 0; i < 4; i++) line5 = text.find('\n', line5) + 1;
+    return text.erase(line5, text.find('\n', line5) - line5);
+  };
+  for (std::string m : {"box", "box_order2", "prism", "prism2", "twovol"}) {
+    Mesh src;
+    readMsh(src, dataFile(m + ".msh"));
+    writeMesh(src, tmp / (m + ".neu"), WriteSettings{});
+    const std::string theirs = readFile(dataFile(m + ".neu"));
+    EXPECT_EQ(withoutDate(readFile(tmp / (m + ".neu"))), withoutDate(theirs)) << m;
+    EXPECT_EQ(theirs.substr(0, 20), "        CONTROL INFO") << m;
+  }
+  Mesh square;  // no physical volume: gmsh warns and writes an empty file
+  readMsh(square, dataFile("square.msh"));
+  writeMesh(square, tmp / "square.neu", WriteSettings{});
+  EXPECT_EQ(readFile(tmp / "square.neu"), "");
+}
+
 TEST(MeshFormats, MoreFormatsRefuseWhatGmshCannotMatch) {
   TmpDir tmp;
   Mesh m;
