@@ -140,19 +140,27 @@ std::vector<DimTag> Kernel::boundary(const std::vector<DimTag>& ents, bool combi
   return out;
 }
 
+namespace {
+
+// OCCT's box of shape s (enlarged by its tolerances), each side moved in by `shrink`
+// (min > max then on flat sides, kept as such); empty for a void box.
+BoundingBox shapeBox(const TopoDS_Shape& s, double shrink) {
+  Bnd_Box b;
+  BRepBndLib::Add(s, b);
+  BoundingBox out;
+  if (b.IsVoid()) return out;
+  double x0, y0, z0, x1, y1, z1;
+  b.Get(x0, y0, z0, x1, y1, z1);
+  out.min = Vec3(x0 + shrink, y0 + shrink, z0 + shrink);
+  out.max = Vec3(x1 - shrink, y1 - shrink, z1 - shrink);
+  return out;
+}
+
+}  // namespace
+
 BoundingBox Kernel::boundingBox(int dim, int tag) const {
   const TopoDS_Shape& s = impl_->get(dim, tag, "BoundingBox");
-  return guarded("BoundingBox", [&] {
-    Bnd_Box b;
-    BRepBndLib::Add(s, b);
-    BoundingBox out;
-    if (b.IsVoid()) return out;
-    double x0, y0, z0, x1, y1, z1;
-    b.Get(x0, y0, z0, x1, y1, z1);
-    out.add(Vec3(x0, y0, z0));
-    out.add(Vec3(x1, y1, z1));
-    return out;
-  });
+  return guarded("BoundingBox", [&] { return shapeBox(s, 0.); });
 }
 
 BoundingBox Kernel::stlBoundingBox(int dim, int tag, double linear, double angular,
@@ -163,16 +171,7 @@ BoundingBox Kernel::stlBoundingBox(int dim, int tag, double linear, double angul
       for (TopExp_Explorer f(s, TopAbs_FACE); f.More(); f.Next())
         BRepMesh_IncrementalMesh(f.Current().Oriented(TopAbs_FORWARD), linear, Standard_False,
                                  angular, Standard_True);
-    Bnd_Box b;
-    BRepBndLib::Add(s, b);
-    BoundingBox out;
-    if (b.IsVoid()) return out;
-    double x0, y0, z0, x1, y1, z1;
-    b.Get(x0, y0, z0, x1, y1, z1);
-    const double e = linear + Precision::Confusion();  // as Gmsh, even if min > max then
-    out.min = Vec3(x0 + e, y0 + e, z0 + e);
-    out.max = Vec3(x1 - e, y1 - e, z1 - e);
-    return out;
+    return shapeBox(s, linear + Precision::Confusion());  // as Gmsh, even if min > max then
   });
 }
 
