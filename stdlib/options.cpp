@@ -150,7 +150,15 @@ vm::Value Options::stored(int id, int view) const {
   return load(vals, slot, id);
 }
 
+// The view a script's access to option `id` reaches: as Gmsh (whose View option functions
+// take view 0 for View.X), once a view exists View.X is View[0].X; the defaults of new
+// views keep the value they had.
+static int scriptView(const Options& o, int id, int view) {
+  return view < 0 && o.viewCount() > 0 && o.isViewOption(id) ? 0 : view;
+}
+
 vm::Value Options::get(int id, int view) const {
+  view = scriptView(*this, id, view);
   vm::Value v;
   if (hooks_ && hooks_->get(id, view, v)) return v;
   return stored(id, view);
@@ -189,6 +197,7 @@ void Options::store(int id, int view, const vm::Value& v) {
 }
 
 void Options::set(int id, int view, const vm::Value& v) {
+  view = scriptView(*this, id, view);
   if (hooks_ && hooks_->set(id, view, v)) return;
   store(id, view, v);
 }
