@@ -70,7 +70,9 @@ def main():
             out = os.path.join(tmp, f'{n}.msh' if n == 'auto' else f'{n}.out')
             p = subprocess.run([geovm, '-string', SQUARE, '-2', '-format', n, '-o', out, '-v', '1'],
                                capture_output=True, text=True, cwd=tmp)
-            written = p.returncode == 0 and os.path.getsize(out) > 0 if os.path.exists(out) else False
+            # neu: like gmsh 4.8.4, an empty file for a model without physical volumes
+            written = (p.returncode == 0 and (os.path.getsize(out) > 0 or n == 'neu')
+                       if os.path.exists(out) else False)
             if p.returncode == 0 and not written:
                 problems.append(f'-format {n}: exit status 0 but no file written')
             want = 'yes' if written else 'not yet'
