@@ -43,7 +43,11 @@ TEST(Options, DefaultsTypesAndViews) {
   int v = o.addView();
   EXPECT_EQ(o.get(id, v).num(), 7);
   o.set(id, v, 3.);
-  EXPECT_EQ(o.get(id, -1).num(), 7);
+  // Once a view exists, View.X is View[0].X (gmsh 4.8.4), for reading and setting.
+  ASSERT_EQ(v, 0);
+  EXPECT_EQ(o.get(id, -1).num(), 3);
+  o.set(id, -1, 9.);
+  EXPECT_EQ(o.get(id, 0).num(), 9);
   EXPECT_THROW(o.get(id, 5), ScriptError);
   o.resetToDefaults();
   EXPECT_EQ(o.number("Mesh.Algorithm"), 6);
