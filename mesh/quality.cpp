@@ -21,53 +21,55 @@ double gammaTri(const V3& a, const V3& b, const V3& c) {
   return den > 0 ? 16 * area * area / den : 0.0;
 }
 
-// 3 r / R of a tetrahedron: r = 3 V / S (S the sum of the face areas) and
-// R = |o| / (2 |det|) with o the circumcentre's offset times 2 det, so that
-// 3 r / R = 3 det^2 / (S |o|). Plain doubles: the 3D optimiser calls it millions of times.
+double dot3(const double* x, const double* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; }
+
+void cross3(const double* x, const double* y, double* r) {
+  r[0] = x[1] * y[2] - x[2] * y[1], r[1] = x[2] * y[0] - x[0] * y[2],
+  r[2] = x[0] * y[1] - x[1] * y[0];
+}
+
+struct CornerQuality {
+  double gamma, sicn;
+};
+
+// Both measures of the corner at p0 of the tetrahedron p0 p1 p2 p3, from its edges
+// a = p1 - p0, b = p2 - p0, c = p3 - p0 and e = p2 - p1, f = p3 - p1 (inlined everywhere:
+// a caller that wants one measure pays for that one only).
+//   gamma = 3 r / R: r = 3 V / S (S the sum of the face areas) and R = |o| / (2 |det|)
+//     with o the circumcentre's offset times 2 det, so that 3 r / R = 3 det^2 / (S |o|);
+//   sicn = 3 / (|J| |J^-1|) (Frobenius norms) of J = (a b c): J^-1's rows are the
+//     columns' cross products over det, so it is 3 det / (|J| |adj J|).
+[[gnu::always_inline]] inline CornerQuality cornerQuality(const double* a, const double* b,
+                                                          const double* c, const double* e,
+                                                          const double* f) {
+  double ab[3], bc[3], ca[3], ef[3];
+  cross3(a, b, ab), cross3(b, c, bc), cross3(c, a, ca), cross3(e, f, ef);
+  const double det = dot3(a, bc);
+  const double fab = dot3(ab, ab), fbc = dot3(bc, bc), fca = dot3(ca, ca);
+  const double faces =
+      0.5 * (std::sqrt(fab) + std::sqrt(fbc) + std::sqrt(fca) + std::sqrt(dot3(ef, ef)));
+  const double la = dot3(a, a), lb = dot3(b, b), lc = dot3(c, c);
+  double o[3];
+  for (int k = 0; k < 3; ++k) o[k] = la * bc[k] + lb * ca[k] + lc * ab[k];
+  const double on = std::sqrt(dot3(o, o));
+  const double n2 = la + lb + lc, adj2 = fab + fbc + fca;
+  return {det != 0 && on > 0 && faces > 0 ? 3 * det * det / (faces * on) : 0.0,
+          det != 0 && n2 != 0 && adj2 != 0 ? 3 * det / std::sqrt(n2 * adj2) : 0.0};
+}
+
 }  // namespace
 
+// Plain doubles: the 3D optimiser calls it millions of times.
 double tetGamma(const double* p0, const double* p1, const double* p2, const double* p3) {
   const double a[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
   const double b[3] = {p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
   const double c[3] = {p3[0] - p0[0], p3[1] - p0[1], p3[2] - p0[2]};
   const double e[3] = {p2[0] - p1[0], p2[1] - p1[1], p2[2] - p1[2]};
   const double f[3] = {p3[0] - p1[0], p3[1] - p1[1], p3[2] - p1[2]};
-  auto cross = [](const double* x, const double* y, double* r) {
-    r[0] = x[1] * y[2] - x[2] * y[1], r[1] = x[2] * y[0] - x[0] * y[2],
-    r[2] = x[0] * y[1] - x[1] * y[0];
-  };
-  auto dot = [](const double* x, const double* y) {
-    return x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
-  };
-  double ab[3], bc[3], ca[3], ef[3];
-  cross(a, b, ab), cross(b, c, bc), cross(c, a, ca), cross(e, f, ef);
-  const double det = dot(a, bc);
-  if (det == 0) return 0.0;
-  const double faces = 0.5 * (std::sqrt(dot(ab, ab)) + std::sqrt(dot(bc, bc)) +
-                              std::sqrt(dot(ca, ca)) + std::sqrt(dot(ef, ef)));
-  const double la = dot(a, a), lb = dot(b, b), lc = dot(c, c);
-  double o[3];
-  for (int k = 0; k < 3; ++k) o[k] = la * bc[k] + lb * ca[k] + lc * ab[k];
-  const double on = std::sqrt(dot(o, o));
-  return on > 0 && faces > 0 ? 3 * det * det / (faces * on) : 0.0;
+  return cornerQuality(a, b, c, e, f).gamma;
 }
 
 namespace {
-
-double gammaTet(const V3& p0, const V3& p1, const V3& p2, const V3& p3) {
-  return tetGamma(p0.data(), p1.data(), p2.data(), p3.data());
-}
-
-// Signed inverse condition number 3 / (|J| |J^-1|) of the map J = E W^-1 from the ideal
-// corner W to the corner E (both with the corner's three edges as columns).
-double cornerSICN(const M3& E, const M3& Winv) {
-  const M3 J = E * Winv;
-  const double det = J.determinant();
-  const double n = J.norm();
-  if (det == 0 || n == 0) return 0.0;
-  const double ninv = J.inverse().norm();
-  return (det > 0 ? 3.0 : -3.0) / (n * ninv);
-}
 
 // The three neighbours of each corner, ordered so the ideal element's corner frame is
 // right-handed (MSH node order).
@@ -76,53 +78,107 @@ constexpr int kHexCorners[8][4] = {{0, 1, 3, 4}, {1, 2, 0, 5}, {2, 3, 1, 6}, {3,
 constexpr int kPrismCorners[6][4] = {{0, 1, 2, 3}, {1, 2, 0, 4}, {2, 0, 1, 5},
                                      {3, 5, 4, 0}, {4, 3, 5, 1}, {5, 4, 3, 2}};
 constexpr int kPyramidCorners[4][4] = {{0, 1, 3, 4}, {1, 2, 0, 4}, {2, 3, 1, 4}, {3, 0, 2, 4}};
+constexpr int kTetCorner[1][4] = {{0, 1, 2, 3}};
 
+// The corners of a family and its ideal corner W (the corner's edges as columns): SICN
+// maps each corner through W^-1; gamma is relative to the ideal corner tetrahedron's.
 struct CornerSet {
   const int (*corners)[4];
   int count;
-  M3 W;  // the ideal corner's edges as columns
+  double Winv[9];  // row-major
+  double idealGamma;
 };
 
 CornerSet cornerSet(Family f) {
-  M3 W;
+  M3 W = M3::Identity();
+  CornerSet cs{kHexCorners, 8, {}, 1.0};
   switch (f) {
-    case Family::Hexahedron: return {kHexCorners, 8, M3::Identity()};
+    case Family::Hexahedron: break;
     case Family::Prism:
       W << 1, 0.5, 0, 0, std::sqrt(3.0) / 2, 0, 0, 0, 1;
-      return {kPrismCorners, 6, W};
+      cs.corners = kPrismCorners, cs.count = 6;
+      break;
+    case Family::Tetrahedron:
+      W << 1, 0.5, 0.5, 0, std::sqrt(3.0) / 2, std::sqrt(3.0) / 6, 0, 0, std::sqrt(2.0 / 3.0);
+      cs.corners = kTetCorner, cs.count = 1;
+      break;
     default:  // pyramid
       W << 1, 0, 0.5, 0, 1, 0.5, 0, 0, 1 / std::sqrt(2.0);
-      return {kPyramidCorners, 4, W};
+      cs.corners = kPyramidCorners, cs.count = 4;
   }
+  const M3 inv = W.inverse();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) cs.Winv[3 * r + c] = inv(r, c);
+  const double z[3] = {0, 0, 0}, c0[3] = {W(0, 0), W(1, 0), W(2, 0)},
+               c1[3] = {W(0, 1), W(1, 1), W(2, 1)}, c2[3] = {W(0, 2), W(1, 2), W(2, 2)};
+  cs.idealGamma = tetGamma(z, c0, c1, c2);
+  return cs;
 }
 
-M3 cornerEdges(const double* xyz, const int* c) {
-  M3 E;
-  const V3 o = at(xyz, c[0]);
-  for (int k = 0; k < 3; ++k) E.col(k) = at(xyz, c[k + 1]) - o;
-  return E;
+// Gamma and SICN of a hexahedron (W = I), both at once: cornerQuality on the eight
+// corners laid out in arrays, so that the compiler can run them side by side.
+void hexQuality(const double* xyz, double idealGamma, double* gamma, double* sicn) {
+  double v[5][3][8];  // a, b, c, e, f of cornerQuality: [vector][coordinate][corner]
+  for (int i = 0; i < 8; ++i) {
+    const int* c = kHexCorners[i];
+    const double *p0 = xyz + 3 * c[0], *p1 = xyz + 3 * c[1], *p2 = xyz + 3 * c[2],
+                 *p3 = xyz + 3 * c[3];
+    for (int d = 0; d < 3; ++d) {
+      v[0][d][i] = p1[d] - p0[d], v[1][d][i] = p2[d] - p0[d], v[2][d][i] = p3[d] - p0[d];
+      v[3][d][i] = p2[d] - p1[d], v[4][d][i] = p3[d] - p1[d];
+    }
+  }
+  double g[8], q[8];
+  for (int i = 0; i < 8; ++i) {
+    double w[5][3];
+    for (int j = 0; j < 5; ++j)
+      for (int d = 0; d < 3; ++d) w[j][d] = v[j][d][i];
+    const CornerQuality k = cornerQuality(w[0], w[1], w[2], w[3], w[4]);
+    g[i] = k.gamma / idealGamma, q[i] = k.sicn;
+  }
+  double gm = 1.0, qm = 1.0;
+  for (int i = 0; i < 8; ++i) gm = std::min(gm, g[i]), qm = std::min(qm, q[i]);
+  *gamma = std::min(gm, 1.0), *sicn = qm;
 }
 
-// Gamma of a hexahedron, prism or pyramid: minimum corner-tetrahedron gamma, relative
-// to the ideal element's.
-double solidGamma(Family f, const double* xyz) {
-  const CornerSet cs = cornerSet(f);
-  const V3 z = V3::Zero();
-  const double ideal = gammaTet(z, cs.W.col(0), cs.W.col(1), cs.W.col(2));
-  double q = 1.0;
+// Gamma (minimum corner-tetrahedron gamma relative to the ideal element's, at most 1)
+// and SICN (minimum over the corners) of a prism, pyramid or tetrahedron, either or both.
+void solidQuality(const CornerSet& cs, const double* xyz, double* gamma, double* sicn) {
+  double g = 1.0, q = 1.0;
   for (int i = 0; i < cs.count; ++i) {
     const int* c = cs.corners[i];
-    q = std::min(q, gammaTet(at(xyz, c[0]), at(xyz, c[1]), at(xyz, c[2]), at(xyz, c[3])) / ideal);
+    const double *p0 = xyz + 3 * c[0], *p1 = xyz + 3 * c[1];
+    double e[5][3];  // a, b, c, e, f of cornerQuality
+    for (int d = 0; d < 3; ++d) {
+      for (int j = 0; j < 3; ++j) e[j][d] = xyz[3 * c[j + 1] + d] - p0[d];
+      e[3][d] = xyz[3 * c[2] + d] - p1[d], e[4][d] = xyz[3 * c[3] + d] - p1[d];
+    }
+    if (gamma) g = std::min(g, cornerQuality(e[0], e[1], e[2], e[3], e[4]).gamma / cs.idealGamma);
+    if (!sicn) continue;
+    double m[3][3];  // the columns of E W^-1
+    for (int col = 0; col < 3; ++col)
+      for (int d = 0; d < 3; ++d)
+        m[col][d] =
+            e[0][d] * cs.Winv[col] + e[1][d] * cs.Winv[3 + col] + e[2][d] * cs.Winv[6 + col];
+    q = std::min(q, cornerQuality(m[0], m[1], m[2], e[3], e[4]).sicn);
   }
-  return std::min(q, 1.0);
+  if (gamma) *gamma = std::min(g, 1.0);
+  if (sicn) *sicn = q;
+}
+
+double solidGamma(Family f, const double* xyz) {
+  const CornerSet cs = cornerSet(f);
+  double g, q;
+  f == Family::Hexahedron ? hexQuality(xyz, cs.idealGamma, &g, &q)
+                          : solidQuality(cs, xyz, &g, nullptr);
+  return g;
 }
 
 double solidSICN(Family f, const double* xyz) {
   const CornerSet cs = cornerSet(f);
-  const M3 Winv = cs.W.inverse();
-  double q = 1.0;
-  for (int i = 0; i < cs.count; ++i)
-    q = std::min(q, cornerSICN(cornerEdges(xyz, cs.corners[i]), Winv));
+  double g, q;
+  f == Family::Hexahedron ? hexQuality(xyz, cs.idealGamma, &g, &q)
+                          : solidQuality(cs, xyz, nullptr, &q);
   return q;
 }
 
@@ -173,13 +229,7 @@ double elementSICN(Family family, const double* xyz, const double* normal) {
       }
       return q;
     }
-    case Family::Tetrahedron: {
-      M3 W;
-      W << 1, 0.5, 0.5, 0, std::sqrt(3.0) / 2, std::sqrt(3.0) / 6, 0, 0, std::sqrt(2.0 / 3.0);
-      const int c[4] = {0, 1, 2, 3};
-      return cornerSICN(cornerEdges(xyz, c), W.inverse());
-    }
-    default: return solidSICN(family, xyz);
+    default: return solidSICN(family, xyz);  // tetrahedra: one corner
   }
 }
 
@@ -217,13 +267,24 @@ QualityReport meshQuality(const Mesh& mesh, int dim) {
       const int n = t.numNodes;
       r.counts[t.family] += b.size();
       xyz.resize(3 * size_t(t.numCorners));
+      const bool solid = t.family == Family::Hexahedron || t.family == Family::Prism ||
+                         t.family == Family::Pyramid;
+      const CornerSet cs = cornerSet(solid ? t.family : Family::Hexahedron);
       for (size_t i = 0; i < b.size(); ++i) {
         for (int k = 0; k < t.numCorners; ++k) {
           const double* p = nodes.xyz(b.nodes[i * size_t(n) + size_t(k)]);
           std::copy(p, p + 3, xyz.begin() + 3 * k);
         }
-        r.gamma.add(elementGamma(t.family, xyz.data()));
-        r.sicn.add(elementSICN(t.family, xyz.data()));
+        double g, q;
+        if (t.family == Family::Hexahedron) {
+          hexQuality(xyz.data(), cs.idealGamma, &g, &q);
+        } else if (solid) {
+          solidQuality(cs, xyz.data(), &g, &q);
+        } else {
+          g = elementGamma(t.family, xyz.data()), q = elementSICN(t.family, xyz.data());
+        }
+        r.gamma.add(g);
+        r.sicn.add(q);
       }
     }
   }

@@ -39,20 +39,28 @@ size_t PointGrid::slotOf(const Key& k) const {
     if (slots_[i].head < 0 || slots_[i].key == k) return i;
 }
 
-void PointGrid::grow() {
-  std::vector<Slot> old(slots_.size() * 2);
+// Rehashes into a table of at least `cells` slots for cells occupying at most 70% of it
+// (a power of two; the cells' order in queries never depends on the table).
+void PointGrid::grow(size_t cells) {
+  size_t size = slots_.size();
+  while (10 * cells > 7 * size) size *= 2;
+  if (size == slots_.size()) return;
+  std::vector<Slot> old(size);
   old.swap(slots_);
   for (const Slot& s : old)
     if (s.head >= 0) slots_[slotOf(s.key)] = s;
 }
 
 void PointGrid::reserve(size_t n) {
-  entries_.reserve(entries_.size() + n);
-  while (2 * (used_ + n) > slots_.size()) grow();
+  // Geometric growth: callers reserve entity by entity, and an exact reserve each time
+  // would copy every entry again.
+  if (entries_.size() + n > entries_.capacity())
+    entries_.reserve(std::max(entries_.size() + n, 2 * entries_.capacity()));
+  grow(used_ + n);
 }
 
 void PointGrid::insert(std::uint64_t id, const double x[3]) {
-  if (2 * (used_ + 1) > slots_.size()) grow();
+  if (10 * (used_ + 1) > 7 * slots_.size()) grow(used_ + 1);
   const Key k{cell(x[0]), cell(x[1]), cell(x[2])};
   Slot& s = slots_[slotOf(k)];
   const std::int32_t e = std::int32_t(entries_.size());

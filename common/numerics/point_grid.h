@@ -37,6 +37,14 @@ class PointGrid {
     return none;
   }
 
+  // Starts loading the table's memory for a query at x with radius r: a caller that knows
+  // its next queries asks for them a few queries ahead (the table is large and queries
+  // far apart in it, so each would otherwise wait for memory). Changes no result.
+  void prefetch(const double x[3], double r) const {
+    const Key k{cell(x[0] - r), cell(x[1] - r), cell(x[2] - r)};
+    __builtin_prefetch(&slots_[hash(k) & (slots_.size() - 1)]);
+  }
+
   // The point nearest to x in the max-norm within distance r (`none` if there is none).
   // Of equally near points, the one in the last cell visited, the earliest inserted of it.
   std::uint64_t nearest(const double x[3], double r, std::uint64_t none) const;
@@ -58,7 +66,7 @@ class PointGrid {
   static size_t hash(const Key& k);
   size_t slotOf(const Key& k) const;  // the slot holding k, or the empty one where it goes
   std::int32_t headOf(const Key& k) const { return slots_[slotOf(k)].head; }
-  void grow();
+  void grow(size_t cells);
   double cellSize_;
   std::vector<Slot> slots_;
   size_t used_ = 0;

@@ -33,6 +33,11 @@ class PointLocator {
   void reserve(size_t n) { grid_.reserve(n); }
   // The node nearest to x within the tolerance, 0 if none.
   Tag find(const geo::Vec3& x) const;
+  // Announces a coming find(x) (numerics::PointGrid::prefetch).
+  void prefetch(const geo::Vec3& x) const {
+    const double p[3] = {x.x(), x.y(), x.z()};
+    grid_.prefetch(p, tol_);
+  }
 
  private:
   double tol_;

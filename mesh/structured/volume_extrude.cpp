@@ -23,10 +23,17 @@ class VolumeExtruder {
 
   const std::vector<Tag>& column(Tag t) { return columns_.column(t); }
 
+  // Room for the cells of `cells` source elements of the type made from them.
+  void expect(int type, size_t cells) { expected_[type == kTriangle ? 0 : 1] = cells; }
+
   void add(int type, std::initializer_list<Tag> nodes) {
     ElementBlock& b = e_.block(type);
+    if (b.tags.empty() && (type == kPrism || type == kHexahedron)) {
+      const size_t n = expected_[type == kPrism ? 0 : 1] * (columns_.layers() - 1);
+      b.tags.reserve(n), b.nodes.reserve(n * nodes.size());
+    }
     b.tags.push_back(nextElement_++);
-    b.nodes.insert(b.nodes.end(), nodes);
+    for (Tag n : nodes) b.nodes.push_back(n);
   }
 
   // Layers of prisms over triangle t (Gmsh's createPriPyrTet).
@@ -98,6 +105,7 @@ class VolumeExtruder {
   MeshEntity& e_;
   LayerColumns& columns_;
   Tag& nextElement_;
+  size_t expected_[2] = {0, 0};  // source triangles, quadrangles
 };
 
 // As Gmsh after meshing volumes, reverses the elements of negative volume: the sign of
@@ -150,17 +158,31 @@ size_t meshExtrudedVolume(const geo::Kernel& k, Mesh& mesh, int volume, Tag& nex
     throw ScriptError(
         fmt::format("Volume {}: cannot extrude quadrangles without Recombine", volume));
   PointLocator pos(nodeTolerance(k));
-  pos.reserve(from->numNodes() * (at.size() + 4));
   insertVolumeBoundary(k, mesh, volume, pos);
+  const size_t inner = at.size() > 2 ? at.size() - 2 : 0;  // boundaries inside the volume
+  pos.reserve(from->nodeTags.size() * inner);
 
   MeshEntity& e = mesh.entity(3, volume);
   e.clearMesh();
+  // The nodes made here are their columns' nodes (none was within the tolerance, so none
+  // is nearer); where a node was found, column() looks it up again once all exist.
+  std::vector<Tag> made(from->nodeTags.size() * at.size(), 0);
+  e.nodeTags.reserve(from->nodeTags.size() * inner);
+  e.xyz.reserve(3 * from->nodeTags.size() * inner);
+  constexpr size_t kAhead = 4;  // queries prefetched ahead
+  std::vector<geo::Vec3> qs(at.size());
   for (size_t i = 0; i < from->nodeTags.size(); ++i) {
     const geo::Vec3 p(from->xyz[3 * i], from->xyz[3 * i + 1], from->xyz[3 * i + 2]);
     for (size_t l = 1; l + 1 < at.size(); ++l) {
-      const geo::Vec3 q = at.at(p, l);
+      qs[l] = at.at(p, l);
+      if (l <= kAhead) pos.prefetch(qs[l]);
+    }
+    for (size_t l = 1; l + 1 < at.size(); ++l) {
+      if (l + kAhead + 1 < at.size()) pos.prefetch(qs[l + kAhead]);
+      const geo::Vec3& q = qs[l];
       if (pos.find(q)) continue;
       e.addNode(nextNode, q.x(), q.y(), q.z());
+      made[i * at.size() + l] = nextNode;
       pos.insert(nextNode++, q);
     }
   }
@@ -168,7 +190,13 @@ size_t meshExtrudedVolume(const geo::Kernel& k, Mesh& mesh, int volume, Tag& nex
   if (!x.layers.recombine) return 0;
   const NodeIndex nodes(mesh);
   LayerColumns columns(pos, nodes, at, mesh.maxNodeTag(), volume);
+  for (size_t i = 0; i < from->nodeTags.size(); ++i)
+    columns.preset(from->nodeTags[i], std::vector<Tag>(made.begin() + i * at.size(),
+                                                       made.begin() + (i + 1) * at.size()));
+  std::vector<Tag>().swap(made);
   VolumeExtruder ex(volume, e, columns, nextElement);
+  for (const ElementBlock& b : from->blocks)
+    if (b.type == kTriangle || b.type == kQuadrangle) ex.expect(b.type, b.size());
   for (int type : {kTriangle, kQuadrangle})
     for (const ElementBlock& b : from->blocks) {
       if (b.type != type) continue;
@@ -202,24 +230,36 @@ double nodeTolerance(const geo::Kernel& k) {
 
 LayerColumns::LayerColumns(const PointLocator& pos, const NodeIndex& nodes,
                            const LayerPlacement& at, Tag maxTag, int volume)
-    : pos_(pos), nodes_(nodes), at_(at), columns_(maxTag + 1), volume_(volume) {}
+    : pos_(pos),
+      nodes_(nodes),
+      at_(at),
+      columns_(maxTag + 1),
+      complete_(maxTag + 1, false),
+      volume_(volume) {}
+
+void LayerColumns::preset(Tag t, std::vector<Tag> known) {
+  if (t < columns_.size() && !complete_[t]) columns_[t] = std::move(known);
+}
 
 const std::vector<Tag>& LayerColumns::column(Tag t) {
   if (!nodes_.has(t))
     throw ScriptError(fmt::format("Volume {}: source node {} has no coordinates", volume_, t));
   std::vector<Tag>& c = columns_[t];
-  if (!c.empty()) return c;
+  if (complete_[t]) return c;
+  c.resize(at_.size(), 0);
   const double* p = nodes_.xyz(t);
   const geo::Vec3 x(p[0], p[1], p[2]);
   for (size_t l = 0; l < at_.size(); ++l) {
+    if (c[l]) continue;
     const geo::Vec3 q = at_.at(x, l);
     const Tag n = pos_.find(q);
     if (!n)
       throw ScriptError(
           fmt::format("Could not find extruded node ({:.16g}, {:.16g}, {:.16g}) in volume {}",
                       q.x(), q.y(), q.z(), volume_));
-    c.push_back(n);
+    c[l] = n;
   }
+  complete_[t] = true;
   return c;
 }
 

@@ -27,6 +27,9 @@ class LayerColumns {
   LayerColumns(const PointLocator& pos, const NodeIndex& nodes, const LayerPlacement& at,
                Tag maxTag, int volume);
   const std::vector<Tag>& column(Tag t);
+  // Gives node t's column in advance: the nodes known at each boundary, 0 where the
+  // look-up by position is still to be made (column() makes it).
+  void preset(Tag t, std::vector<Tag> known);
   size_t layers() const { return at_.size(); }  // layer boundaries, source included
 
  private:
@@ -34,6 +37,7 @@ class LayerColumns {
   const NodeIndex& nodes_;
   const LayerPlacement& at_;
   std::vector<std::vector<Tag>> columns_;
+  std::vector<bool> complete_;
   int volume_;
 };
 

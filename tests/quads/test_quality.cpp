@@ -2,6 +2,8 @@
 // values of a few distorted ones are checked against their closed forms.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 #include "mesh/quality.h"
@@ -60,6 +62,30 @@ TEST(Quality, Solids) {
   // A 2 x 1 x 1 box: J = diag(2, 1, 1), 3 / (|J| |J^-1|) = 3 / (sqrt6 * 1.5).
   const double box[] = {0, 0, 0, 2, 0, 0, 2, 1, 0, 0, 1, 0, 0, 0, 1, 2, 0, 1, 2, 1, 1, 0, 1, 1};
   EXPECT_NEAR(elementSICN(Family::Hexahedron, box), 3 / (std::sqrt(6.0) * 1.5), 1e-12);
+  // A sheared hexahedron: its gamma is its worst corner tetrahedron's (the corner at node
+  // 2, between nodes 3, 1 and 6, here) over the cube corner's, the same bits as
+  // tetGamma (the hexahedra's corners are computed side by side).
+  const double sheared[] = {0, 0, 0, 1, 0, 0, 1.6, 1, 0, 0.3, 1, 0,
+                            0, 0, 1, 1, 0, 1, 1.6, 1, 1, 0.3, 1, 1.2};
+  double worst = 1;
+  const int corners[8][4] = {{0, 1, 3, 4}, {1, 2, 0, 5}, {2, 3, 1, 6}, {3, 0, 2, 7},
+                             {4, 7, 5, 0}, {5, 4, 6, 1}, {6, 5, 7, 2}, {7, 6, 4, 3}};
+  for (const auto& c : corners)
+    worst = std::min(worst, tetGamma(sheared + 3 * c[0], sheared + 3 * c[1], sheared + 3 * c[2],
+                                     sheared + 3 * c[3]) /
+                                tetGamma(corner, corner + 3, corner + 6, corner + 9));
+  EXPECT_EQ(elementGamma(Family::Hexahedron, sheared), worst);
+  EXPECT_LT(worst, 0.9);
+  // Its SICN: the worst corner's 3 / (|E| |E^-1|), E the corner's edges as columns.
+  double sicn = 1;
+  for (const auto& c : corners) {
+    Eigen::Matrix3d E;
+    for (int k = 0; k < 3; ++k)
+      for (int d = 0; d < 3; ++d) E(d, k) = sheared[3 * c[k + 1] + d] - sheared[3 * c[0] + d];
+    sicn = std::min(sicn, 3 / (E.norm() * E.inverse().norm()));
+  }
+  EXPECT_NEAR(elementSICN(Family::Hexahedron, sheared), sicn, 1e-14);
+  EXPECT_LT(sicn, 0.9);
   const double prism[] = {0, 0, 0, 1, 0, 0, 0.5, s3 / 2, 0, 0, 0, 1, 1, 0, 1, 0.5, s3 / 2, 1};
   EXPECT_NEAR(elementGamma(Family::Prism, prism), 1.0, 1e-12);
   EXPECT_NEAR(elementSICN(Family::Prism, prism), 1.0, 1e-12);
