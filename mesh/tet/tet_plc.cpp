@@ -130,8 +130,13 @@ VolumeBoundary volumeBoundary(const geo::Kernel& k, const geo::MeshAttributes& a
   for (const std::vector<int>& shell : k.volumeShells(volume))
     vb.surfaces.insert(vb.surfaces.end(), shell.begin(), shell.end());
   vb.embedded = k.internalEntities(3, volume);
+  // A surface of the volume's own boundary named as embedded changes nothing (as Gmsh).
+  const auto bounds = [&vb](const geo::DimTag& e) {
+    return e.dim == 2 && std::any_of(vb.surfaces.begin(), vb.surfaces.end(),
+                                     [&e](int s) { return std::abs(s) == e.tag; });
+  };
   for (const geo::DimTag& e : attrs.embeddedIn(3, volume))
-    if (std::find(vb.embedded.begin(), vb.embedded.end(), e) == vb.embedded.end())
+    if (!bounds(e) && std::find(vb.embedded.begin(), vb.embedded.end(), e) == vb.embedded.end())
       vb.embedded.push_back(e);
   vb.pointSize = [&k](int p) { return k.hasEntity(0, p) ? k.pointSize(p) : 0.; };
   return vb;

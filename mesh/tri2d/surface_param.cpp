@@ -184,6 +184,10 @@ void Domain::addEmbedded() {
   // As Gmsh, a compound's members are meshed without their embedded entities: the
   // compound's mesh gets them (compound_surface.h).
   if (isCompoundMember(ctx_.kernel, ctx_.attrs, s_)) return;
+  // A curve of the surface's own boundary named as embedded changes nothing (as Gmsh).
+  std::vector<int> bounding;
+  for (const std::vector<int>& w : ctx_.kernel.surfaceWires(s_))
+    for (int c : w) bounding.push_back(std::abs(c));
   for (const geo::DimTag& e : ctx_.attrs.embeddedIn(2, s_)) {
     if (e.dim == 0) {
       const MeshEntity* pe = ctx_.mesh.find(0, std::abs(e.tag));
@@ -193,6 +197,7 @@ void Domain::addEmbedded() {
       if (lc_.size() <= size_t(p)) lc_.resize(p + 1, 0.);
       lc_[p] = ctx_.kernel.pointSize(std::abs(e.tag));
     } else if (e.dim == 1) {
+      if (std::find(bounding.begin(), bounding.end(), std::abs(e.tag)) != bounding.end()) continue;
       std::vector<int> pts;
       for (Tag t : curveChain(ctx_.kernel, ctx_.mesh, std::abs(e.tag)))
         pts.push_back(pointOf(t, project(t)));

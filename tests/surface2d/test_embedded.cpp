@@ -122,3 +122,32 @@ TEST(SurfaceAlgorithms, InitialMeshOnlyAddsNoNode) {
     EXPECT_NEAR(st.area, 1.0, 1e-9);
   }
 }
+
+// A curve of the surface's own boundary (a point of it, a surface of a volume's boundary)
+// named as embedded changes nothing: gmsh 4.8.4 gives the same counts with and without it
+// (86 nodes, 172 elements in 2D; 142 nodes, 690 elements in 3D), where geovm stopped with
+// "the boundary segments do not form closed loops" and TetGen crashed on the surface.
+TEST(EmbeddedEntities, BoundaryEntitiesNamedAsEmbeddedChangeNothing) {
+  const std::string tri = R"(
+Point(1)={0,0,0,0.1}; Point(2)={1,0,0,0.1}; Point(3)={0,1,0,0.1};
+Line(1)={1,2}; Line(2)={2,3}; Line(3)={3,1};
+Curve Loop(1)={1,2,3}; Plane Surface(1)={1};
+)";
+  const mesh::Mesh plain = test::meshScript(tri);
+  const mesh::Mesh embedded =
+      test::meshScript(tri + "Curve{1} In Surface{1}; Point{2} In Surface{1};");
+  ASSERT_GT(plain.numNodes(), 50u);
+  EXPECT_EQ(embedded.numNodes(), plain.numNodes());
+  EXPECT_EQ(embedded.numElements(), plain.numElements());
+  const std::string box = R"(
+Point(1)={0,0,0,0.3}; Point(2)={1,0,0,0.3}; Point(3)={1,1,0,0.3}; Point(4)={0,1,0,0.3};
+Line(1)={1,2}; Line(2)={2,3}; Line(3)={3,4}; Line(4)={4,1};
+Curve Loop(1)={1,2,3,4}; Plane Surface(1)={1}; Extrude{0,0,1}{Surface{1};}
+)";
+  const mesh::Mesh solid = test::meshScript(box, "-3");
+  const mesh::Mesh inner =
+      test::meshScript(box + "Surface{1} In Volume{1}; Curve{1} In Volume{1};", "-3");
+  ASSERT_GT(solid.numNodes(), 100u);
+  EXPECT_EQ(inner.numNodes(), solid.numNodes());
+  EXPECT_EQ(inner.numElements(), solid.numElements());
+}
