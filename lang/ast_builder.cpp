@@ -643,7 +643,7 @@ Command* AstBuilder::cmdWord(Command* c, const Token& w) {
   c->loc = join(c->loc, w);
   // Delete Model; Delete Meshes; ... are phrases of their own.
   if (c->phrase == "Delete") {
-    static constexpr const char* kDeleteWhat[] = {"Model",     "Meshes",  "Physicals",
+    static constexpr const char* kDeleteWhat[] = {"All",       "Model",   "Meshes", "Physicals",
                                                   "Variables", "Options", "Empty"};
     for (const char* w2 : kDeleteWhat)
       if (c->word() == w2) {
@@ -653,6 +653,17 @@ Command* AstBuilder::cmdWord(Command* c, const Token& w) {
         c->more->word = {};
       }
   }
+  return c;
+}
+
+// `Delete Empty Views`: the phrase of both words ("Delete W1 W2"), which no native but
+// Delete Empty Views has (an unknown one fails when it runs, as Gmsh's error).
+Command* AstBuilder::cmdWords(Command* c, const Token& w, const Token& w2) {
+  std::string_view what =
+      intern(std::string(c->phrase) + " " + std::string(w.view()) + " " + std::string(w2.view()));
+  setPhrase(c, what);
+  setSpelling(c, what);
+  c->loc = join(join(c->loc, w), w2);
   return c;
 }
 

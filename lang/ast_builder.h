@@ -186,6 +186,7 @@ struct AstBuilder {
   Command* cmdOperands(Command* c, ExprList* ops);
   Command* cmdClauses(Command* c, List<Clause>* cl);
   Command* cmdWord(Command* c, const Token& w);
+  Command* cmdWords(Command* c, const Token& w, const Token& w2);
   Command* cmdWordText(Command* c, const Loc& span);
   Command* cmdOptions(Command* c, OnelabOptions* opts);
   Command* cmdEnd(Command* c, const Token& end);
@@ -292,6 +293,8 @@ struct AstBuilder {
   Command* simpleCommand(const Token& h, const Token& semi);
   Command* simpleCommand(const Token& h, const Token& h2, const Token& semi);
   Command* wordCommand(const Token& h, const Token& word, const Token& semi);
+  // `Delete Empty Views;`: two words make the phrase.
+  Command* wordsCommand(const Token& h, const Token& word, const Token& word2, const Token& semi);
   Command* stringCommand(const Token& h, const Token& str, const Token& semi);
   Command* operandsCommand(const Token& h, ExprList* ops, const Token& semi);
   Command* operandsCommand(const Token& h, const Token& h2, Expr* tag, const Token& semi);

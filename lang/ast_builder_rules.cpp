@@ -271,6 +271,11 @@ Command* AstBuilder::wordCommand(const Token& h, const Token& word, const Token&
   return cmdEnd(cmdWord(command(phrase(h)), word), semi);
 }
 
+Command* AstBuilder::wordsCommand(const Token& h, const Token& word, const Token& word2,
+                                  const Token& semi) {
+  return cmdEnd(cmdWords(command(phrase(h)), word, word2), semi);
+}
+
 Command* AstBuilder::stringCommand(const Token& h, const Token& str, const Token& semi) {
   return cmdEnd(cmdOperands(command(phrase(h)), list<Expr*>(string(str))), semi);
 }

@@ -240,6 +240,7 @@ stmt(A) ::= VALUECMD(H) ENT(U) LPAREN expr(T) RPAREN entargs(W) SEMI(S). { A = p
 
 stmt(A) ::= DELETE(H) groups(G). { A = ps->groupsCommand(H, G); }
 stmt(A) ::= DELETE(H) IDENT(W) SEMI(S). { A = ps->wordCommand(H, W, S); }
+stmt(A) ::= DELETE(H) IDENT(W) IDENT(V) SEMI(S). { A = ps->wordsCommand(H, W, V, S); }
 stmt(A) ::= DELETE(H) IDENT(W) groups(G). { A = ps->groupsCommand(H, W, G); }
 stmt(A) ::= DELETE(H) VIEW(V) LBRACKET expr(I) RBRACKET(R) SEMI(S). { A = ps->indexCommand(H, V, I, R, S); }
 stmt(A) ::= DELETE(H) FIELD(F) LBRACKET expr(I) RBRACKET(R) SEMI(S). { A = ps->indexCommand(H, F, I, R, S); }

@@ -148,10 +148,12 @@ void Pipeline::meshVolumesStep() {
   const Stopwatch clock;
   VolumeMeshSettings vs = s.volumes;
   vs.field = entitySizeField(3, vs.extendFromBoundary);  // as in 2D
-  if (s.otherKernel)
+  // Built-in volumes are meshed on the other kernel's surfaces too (Gmsh's Volume{..} on
+  // imported CAD faces); each pass ends with its report line.
+  const bool builtinVolumes = !kernel.entityTags(3).empty();
+  if (s.otherKernel && (!builtinVolumes || !s.otherKernel->entityTags(3).empty()))
     meshKernelVolumes(*s.otherKernel, attrs, mesh, vs, log);
-  else
-    meshVolumes(kernel, attrs, mesh, vs, log);
+  if (!s.otherKernel || builtinVolumes) meshVolumes(kernel, attrs, mesh, vs, log);
   log.infof("Done meshing 3D ({})", clock.note());
 }
 

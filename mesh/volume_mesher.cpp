@@ -48,6 +48,13 @@ void meshVolumes(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& m
     }
     const geo::VolumeAttributes& a = attrs.volume(tag);
     if (a.transfinite) {
+      for (const std::vector<int>& shell : k.volumeShells(tag))
+        for (int f : shell)
+          if (!k.hasEntity(2, std::abs(f)))
+            throw ScriptError(fmt::format(
+                "Volume {}: the transfinite algorithm on surfaces of another kernel (surface {}: "
+                "OpenCASCADE or a merged mesh's) is not implemented yet",
+                tag, std::abs(f)));
       const size_t n = meshTransfiniteVolume(k, attrs, mesh, tag, nextNode, nextElement);
       log.infof("{}Meshing volume {} (Transfinite): {} elements", progress, tag, n);
       continue;

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "stdlib/model_binding.h"
+#include "stdlib/post_binding.h"
 
 namespace geovm::stdlib {
 
@@ -459,6 +460,31 @@ Value DeletePhysicals(vm::VM& vm, Args a) {
   return {};
 }
 
+// Delete All; (Gmsh's ClearProject): every model and view goes for a new, empty model:
+// both kernels, the mesh, the fields, physical groups and mesh attributes. Gmsh's new model
+// has no OpenCASCADE kernel until SetFactory("OpenCASCADE") again: the built-in kernel
+// takes the commands meanwhile. Options and variables stay.
+Value DeleteAll(vm::VM& vm, Args a) {
+  decodeCommand(a);
+  Session& s = Session::of(vm);
+  s.log.info("Clearing all models and views...");
+  s.occ.clear();
+  s.occFactory = false;
+  s.model.clear();
+  s.tables.clear();
+  s.entityColors.clear();
+  s.mesh.clear();
+  s.meshedDim = -1;
+  s.fields = mesh::FieldDefinitions();
+  s.backgroundField = 0;
+  s.boundaryLayerFields.clear();
+  s.levelsets = mesh::LevelSets();
+  while (s.views.size() > 0) removeView(s, s.views.size() - 1);
+  s.buildingView.reset();
+  s.log.info("Done clearing all models and views");
+  return {};
+}
+
 Value DeleteModel(vm::VM& vm, Args a) {
   decodeCommand(a);
   Session& s = Session::of(vm);
@@ -706,6 +732,7 @@ const vm::NativeReg kGeoNatives[] = {
     {"geo.Recursive Delete", 1, -1, Delete},
     {"geo.Delete Physicals", 1, -1, DeletePhysicals},
     {"geo.Delete Model", 1, -1, DeleteModel},
+    {"geo.Delete All", 1, -1, DeleteAll},
     {"geo.NewModel", 1, -1, NewModel},
     {"geo.Coherence", 1, -1, Coherence},
     {"geo.SyncModel", 1, -1, SyncModel},

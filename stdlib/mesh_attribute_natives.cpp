@@ -17,9 +17,12 @@ using Args = std::span<Value>;
 
 namespace {
 
-// The tags of `Cmd{tags}` ({:} gives every entity of `dim`).
-std::vector<int> argTags(Session& s, const CommandArgs& c, int dim, const char* what) {
-  if (c.args.all) return attributeKernel(s).entityTags(dim);
+// The tags of `Cmd{tags}` ({:} gives every entity of `dim`: the attribute kernel's, or
+// with `bothKernels` those of both kernels, for commands taking built-in volumes or
+// surfaces on OpenCASCADE entities).
+std::vector<int> argTags(Session& s, const CommandArgs& c, int dim, const char* what,
+                         bool bothKernels = false) {
+  if (c.args.all) return bothKernels ? allTags(s, dim) : attributeKernel(s).entityTags(dim);
   return c.args.ints(what);
 }
 
@@ -81,12 +84,13 @@ Value TransfiniteSurface(vm::VM& vm, Args a) {
   if (!corners.empty() && corners.size() != 3 && corners.size() != 4)
     throw ScriptError(
         fmt::format("Transfinite Surface needs 3 or 4 corners, not {}", corners.size()));
-  for (int t : argTags(s, c, 2, what)) {
-    if (!attributeKernel(s).hasEntity(2, t)) {
+  for (int t : argTags(s, c, 2, what, true)) {
+    const geo::Kernel& k = attributeKernel(s, 2, t);
+    if (!k.hasEntity(2, t)) {
       s.log.warningf("Unknown surface {}", t);
       continue;
     }
-    s.tables.mesh.setTransfiniteSurface(attributeKernel(s), t, arrangement, corners);
+    s.tables.mesh.setTransfiniteSurface(k, t, arrangement, corners);
   }
   return {};
 }
@@ -99,12 +103,13 @@ Value TransfiniteVolume(vm::VM& vm, Args a) {
   if (!corners.empty() && corners.size() != 6 && corners.size() != 8)
     throw ScriptError(
         fmt::format("Transfinite Volume needs 6 or 8 corners, not {}", corners.size()));
-  for (int t : argTags(s, c, 3, what)) {
-    if (!attributeKernel(s).hasEntity(3, t)) {
+  for (int t : argTags(s, c, 3, what, true)) {
+    const geo::Kernel& k = attributeKernel(s, 3, t);
+    if (!k.hasEntity(3, t)) {
       s.log.warningf("Unknown volume {}", t);
       continue;
     }
-    s.tables.mesh.setTransfiniteVolume(attributeKernel(s), t, corners);
+    s.tables.mesh.setTransfiniteVolume(k, t, corners);
   }
   return {};
 }
@@ -114,21 +119,22 @@ Value perEntity(vm::VM& vm, Args a, int dim, const char* what) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
   std::string_view p = c.phrase;
-  for (int t : argTags(s, c, dim, what)) {
-    if (!attributeKernel(s).hasEntity(dim, std::abs(t))) {
+  for (int t : argTags(s, c, dim, what, dim >= 2)) {
+    const geo::Kernel& k = attributeKernel(s, dim, std::abs(t));
+    if (!k.hasEntity(dim, std::abs(t))) {
       s.log.warningf("Unknown {} {}", dim == 1 ? "curve" : dim == 2 ? "surface" : "volume", t);
       continue;
     }
     if (p.starts_with("Recombine"))
-      s.tables.mesh.setRecombine(attributeKernel(s), dim, t, true, rhsNumber(c, 45., what));
+      s.tables.mesh.setRecombine(k, dim, t, true, rhsNumber(c, 45., what));
     else if (p == "MeshAlgorithm Surface")
-      s.tables.mesh.setMeshAlgorithm(attributeKernel(s), t, int(rhsNumber(c, 0, what)));
+      s.tables.mesh.setMeshAlgorithm(k, t, int(rhsNumber(c, 0, what)));
     else if (p == "MeshSizeFromBoundary Surface")
-      s.tables.mesh.setMeshSizeFromBoundary(attributeKernel(s), t, int(rhsNumber(c, 0, what)));
+      s.tables.mesh.setMeshSizeFromBoundary(k, t, int(rhsNumber(c, 0, what)));
     else if (p == "Smoother Surface")
-      s.tables.mesh.setSmoothing(attributeKernel(s), t, int(rhsNumber(c, 0, what)));
+      s.tables.mesh.setSmoothing(k, t, int(rhsNumber(c, 0, what)));
     else if (p.starts_with("ReverseMesh"))
-      s.tables.mesh.setReverseMesh(attributeKernel(s), dim, std::abs(t), true);
+      s.tables.mesh.setReverseMesh(k, dim, std::abs(t), true);
   }
   return {};
 }
@@ -234,6 +240,24 @@ Value CurveInSurface(vm::VM& vm, Args a) { return embed(vm, a, 1, 2, "Curve In S
 Value PointInVolume(vm::VM& vm, Args a) { return embed(vm, a, 0, 3, "Point In Volume"); }
 Value CurveInVolume(vm::VM& vm, Args a) { return embed(vm, a, 1, 3, "Curve In Volume"); }
 Value SurfaceInVolume(vm::VM& vm, Args a) { return embed(vm, a, 2, 3, "Surface In Volume"); }
+
+// Delete Embedded {Surface{..}; Volume{..};}: the listed hosts keep nothing embedded (as
+// Gmsh's removeEmbedded; other dimensions are ignored, an unknown host is an error).
+Value DeleteEmbedded(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  std::vector<geo::DimTag> hosts;
+  for (const ItemBlock& b : c.blocks)
+    for (const geo::DimTag& e : selection(s, b, "Delete Embedded")) {
+      if (e.dim != 2 && e.dim != 3) continue;
+      if (!attributeKernel(s, e.dim, std::abs(e.tag)).hasEntity(e.dim, std::abs(e.tag)))
+        throw ScriptError(
+            fmt::format("Unknown model {} with tag {}", e.dim == 2 ? "surface" : "volume", e.tag));
+      hosts.push_back(e);
+    }
+  if (!hosts.empty()) s.tables.mesh.removeEmbedded(hosts);
+  return {};
+}
 
 Value compound(vm::VM& vm, Args a, int dim) {
   Session& s = Session::of(vm);
@@ -346,6 +370,7 @@ const vm::NativeReg kMeshAttributeNatives[] = {
     {"geo.Point In Volume", 1, -1, PointInVolume},
     {"geo.Curve In Volume", 1, -1, CurveInVolume},
     {"geo.Surface In Volume", 1, -1, SurfaceInVolume},
+    {"geo.Delete Embedded", 1, -1, DeleteEmbedded},
     {"geo.Compound Curve", 1, -1, CompoundCurve},
     {"geo.Compound Surface", 1, -1, CompoundSurface},
     {"geo.SetMaxTag Point", 1, -1, SetMaxTagPoint},

@@ -76,6 +76,17 @@ Value RefineMesh(vm::VM& vm, Args) {
   return {};
 }
 
+// Delete Meshes; every node and element goes, the model and its entities stay (Gmsh's
+// deleteMesh): the next Mesh N meshes again from scratch.
+Value DeleteMeshes(vm::VM& vm, Args a) {
+  decodeCommand(a);
+  Session& s = Session::of(vm);
+  s.mesh.clearMesh();
+  s.meshedDim = -1;
+  publishMeshCounts(s);
+  return {};
+}
+
 Value SetOrder(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
@@ -165,6 +176,7 @@ Value RenumberMeshElements(vm::VM& vm, Args) {
 // clang-format off
 const vm::NativeReg kMeshEditNatives[] = {
     {"mesh.RefineMesh", 1, -1, RefineMesh},
+    {"mesh.Delete Meshes", 1, -1, DeleteMeshes},
     {"mesh.SetOrder", 1, -1, SetOrder},
     {"mesh.RecombineMesh", 1, -1, RecombineMesh},
     {"mesh.OptimizeMesh", 1, -1, OptimizeMesh},

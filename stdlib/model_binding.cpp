@@ -23,6 +23,12 @@ const geo::Kernel& attributeKernel(Session& s) {
   return s.occ;
 }
 
+const geo::Kernel& attributeKernel(Session& s, int dim, int tag) {
+  const geo::Kernel& k = attributeKernel(s);
+  if (&k != &s.model && !k.hasEntity(dim, tag) && s.model.hasEntity(dim, tag)) return s.model;
+  return k;
+}
+
 int entityTag(const CommandArgs& c, const char* what) {
   if (c.tags.size() != 1) throw ScriptError(fmt::format("{} needs one tag in parentheses", what));
   const vm::Value& v = c.tags.item(0);

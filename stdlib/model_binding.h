@@ -51,6 +51,10 @@ void registerOccReaders(Session& s);
 // in it): the OpenCASCADE one once it has entities (a model of both kernels is not
 // meshed), synchronised first as Gmsh does before such a command; else the built-in one.
 const geo::Kernel& attributeKernel(Session& s);
+// The kernel holding entity (dim, tag): the built-in one for a built-in volume or surface
+// of a model that also has OpenCASCADE entities (Volume{..} on imported CAD faces), else
+// attributeKernel(s).
+const geo::Kernel& attributeKernel(Session& s, int dim, int tag);
 
 // The tag in `Cmd(tag) = ...` (a number).
 int entityTag(const CommandArgs& c, const char* what);

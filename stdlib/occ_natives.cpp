@@ -581,6 +581,17 @@ Value Coherence(vm::VM& vm, Args a) {
   return {};
 }
 
+// HealShapes; (Gmsh 4.12's grammar): every OpenCASCADE entity healed together by the
+// Geometry.OCCFix*/OCCSewFaces/OCCMakeSolids steps and bound anew.
+Value HealShapes(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  decodeCommand(a);
+  if (!s.occFactory)
+    throw ScriptError("HealShapes only available with OpenCASCADE geometry kernel");
+  s.occ.healShapes(occSettings(s), s.log);
+  return {};
+}
+
 // SetFactory: also carries the highest tags over from one kernel to the other, as Gmsh.
 Value SetFactory(vm::VM& vm, Args a) {
   Value r = builtin("geo.SetFactory")(vm, a);
@@ -746,6 +757,7 @@ const vm::NativeReg kOccNatives[] = {
     {"geo.Recursive Delete", 1, -1, Delete},
     {"geo.Delete Model", 1, -1, DeleteModel},
     {"geo.Coherence", 1, -1, Coherence},
+    {"geo.HealShapes", 1, -1, HealShapes},
     {"geo.SetFactory", 1, -1, SetFactory},
     {"geo.query", 4, 4, query},
     {"newp", 0, 0, newp},

@@ -173,6 +173,23 @@ Value DeleteView(vm::VM& vm, Args a) {
   return {};
 }
 
+// Delete Empty Views; the views without data go (list-based: no element and no text;
+// mesh-based: no step with values), last first, as Gmsh.
+Value DeleteEmptyViews(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  decodeCommand(a);
+  for (int i = s.views.size() - 1; i >= 0; --i) {
+    const post::View& v = s.views[i];
+    bool empty = true;
+    if (const post::ListData* l = v.list())
+      empty = l->numElements() == 0 && l->text2d.count == 0 && l->text3d.count == 0;
+    else if (const post::ModelData* m = v.model())
+      for (size_t k = 0; k < m->steps.size() && empty; ++k) empty = !m->hasStep(int(k));
+    if (empty) removeView(s, i);
+  }
+  return {};
+}
+
 Value AliasView(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
@@ -367,6 +384,7 @@ constexpr vm::NativeReg kPostNatives[] = {
     {"post.ViewInterpolation", 0, -1, ViewInterpolation},
     {"post.ViewEnd", 0, 0, ViewEnd},
     {"post.Delete View", 1, -1, DeleteView},
+    {"post.Delete Empty Views", 1, -1, DeleteEmptyViews},
     {"post.Alias View", 1, -1, AliasView},
     {"post.AliasWithOptions View", 1, -1, AliasView},
     {"post.CopyOptions View", 1, -1, CopyOptionsView},

@@ -68,6 +68,11 @@ struct Kernel::Impl {
   void checkFree(int dim, int tag) const;
 };
 
+// Scales `shape` by OCCScaling, then heals it by the steps the settings ask for
+// (OCCFixDegenerated, OCCFixSmallEdges, OCCFixSmallFaces, OCCSewFaces, OCCMakeSolids) with
+// Geometry.Tolerance, logging as Gmsh; imports and HealShapes (heal.cpp).
+TopoDS_Shape scaleAndHeal(TopoDS_Shape shape, double scaling, const OccSettings& s, Log& log);
+
 // Runs an OCCT construction, turning Standard_Failure into a ScriptError naming `what`.
 template <class F>
 auto guarded(const char* what, F&& f) -> decltype(f()) {

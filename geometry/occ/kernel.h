@@ -152,6 +152,9 @@ class Kernel final : public geo::Kernel {
   void remove(const std::vector<DimTag>& ents, bool recursive);
   // Coherence: fragments of every entity of the highest dimension (inputs replaced).
   void removeAllDuplicates(const OccSettings& s, Log& log);
+  // HealShapes: heals every entity together by the Geometry.OCCFix*/OCCSewFaces/
+  // OCCMakeSolids steps (heal.cpp) and binds the result anew (tags restart at 1).
+  std::vector<DimTag> healShapes(const OccSettings& s, Log& log);
 
   // MeshSize{points} = lc: returns the tags that are not points of this kernel.
   std::vector<int> setMeshSize(const std::vector<int>& points, double lc);

@@ -3,7 +3,6 @@
 // files: STEP/IGES/BREP import (with part names) and export.
 #include <BRepAdaptor_Curve.hxx>
 #include <BRepBndLib.hxx>
-#include <BRepBuilderAPI_Transform.hxx>
 #include <BRepGProp.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRepTools.hxx>
@@ -12,6 +11,7 @@
 #include <GProp_GProps.hxx>
 #include <IGESControl_Reader.hxx>
 #include <IGESControl_Writer.hxx>
+#include <Interface_InterfaceModel.hxx>
 #include <Interface_Static.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
@@ -302,21 +302,17 @@ std::vector<DimTag> Kernel::importShapes(const std::string& path, bool highestDi
         Interface_Static::SetCVal("xstep.cascade.unit", s.targetUnit.c_str());
       IGESControl_Reader reader;
       r = readWith(reader, path, "IGES");
+      // What OCCT's IGES reader prints under Gmsh (in OCCT's colours), on standard output.
+      log.direct(fmt::format("\x1b[32;1mTotal number of loaded entities {}.",
+                             reader.Model()->NbEntities()));
+      log.direct("\x1b[0m");
     } else {
       throw ScriptError(fmt::format("Merge: '{}' is not a STEP, IGES or BREP file", path));
     }
     return r;
   });
   if (shape.IsNull()) throw ScriptError(fmt::format("Merge: '{}' holds no shape", path));
-  if (s.scaling != 1.) {
-    gp_Trsf t;
-    t.SetScaleFactor(s.scaling);
-    shape = guarded("Merge", [&] { return BRepBuilderAPI_Transform(shape, t).Shape(); });
-  }
-  if (s.fixDegenerated || s.fixSmallEdges || s.fixSmallFaces || s.sewFaces || s.makeSolids)
-    throw ScriptError(
-        "Merge: shape healing (Geometry.OCCFixDegenerated, OCCFixSmallEdges, OCCFixSmallFaces, "
-        "OCCSewFaces, OCCMakeSolids) is not implemented yet");
+  shape = guarded("Merge", [&] { return scaleAndHeal(shape, s.scaling, s, log); });
   std::vector<DimTag> out;
   impl_->multiBind(shape, -1, out, highestDimOnly, true);
   return out;
