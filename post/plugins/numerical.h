@@ -1,7 +1,8 @@
-// Entry points of the numerical plugins (differentiate.cpp, components.cpp, harmonic.cpp,
-// tensors.cpp, eigenvectors.cpp, smooth.cpp, spherical.cpp, streamlines.cpp, gauss_points.cpp,
-// extract_edges.cpp), kept apart from plugin.h so the plugin families grow without touching
-// the shared header; and the helpers they share to build a list-based view element by element.
+// Entry points of the numerical plugins (crack.cpp, differentiate.cpp, components.cpp,
+// harmonic.cpp, tensors.cpp, eigenvectors.cpp, smooth.cpp, spherical.cpp, streamlines.cpp,
+// gauss_points.cpp, extract_edges.cpp), kept apart from plugin.h so the plugin families grow
+// without touching the shared header; and the helpers they share to build a list-based view element
+// by element.
 #pragma once
 #include <memory>
 #include <string>
@@ -14,6 +15,9 @@ namespace geovm::post {
 
 // Their options, with Gmsh 4.8.4's names and defaults (the rows of plugin.cpp's table).
 inline constexpr NumberOption kViewOnlyNum[] = {{"View", -1.}};
+inline constexpr NumberOption kCrackNum[] = {
+    {"Dimension", 1.}, {"PhysicalGroup", 1.}, {"OpenBoundaryPhysicalGroup", 0.},
+    {"NormalX", 0.},   {"NormalY", 0.},       {"NormalZ", 1.}};
 inline constexpr NumberOption kExtractEdgesNum[] = {{"Angle", 40.}, {"IncludeBoundary", 1.}};
 inline constexpr NumberOption kGaussPointsNum[] = {
     {"Order", 0.}, {"Dimension", 2.}, {"PhysicalGroup", 0.}};
@@ -49,6 +53,7 @@ inline constexpr NumberOption kParticlesNum[] = {
     {"X2", 0.}, {"Y2", 1.}, {"Z2", 0.},  {"NumPointsU", 10.}, {"NumPointsV", 1.}, {"A2", 1.},
     {"A1", 0.}, {"A0", 0.}, {"DT", 0.1}, {"MaxIter", 100.},   {"TimeStep", 0.},   {"View", -1.}};
 
+void runCrack(const PluginValues& v, PluginHost& host);
 void runCurl(const PluginValues& v, PluginHost& host);
 void runDivergence(const PluginValues& v, PluginHost& host);
 void runEigenvalues(const PluginValues& v, PluginHost& host);

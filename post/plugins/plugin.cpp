@@ -109,6 +109,7 @@ constexpr ExpressionDefault kExpression0[] = {{"MathEval", "Sqrt(v0^2+v1^2+v2^2)
 const PluginSpec kPlugins[] = {
     {"AnalyseMeshQuality", kAnalyseMeshQualityNum, {}, runAnalyseMeshQuality},
     {"Annotate", kAnnotateNum, kAnnotateStr, runAnnotate},
+    {"Crack", kCrackNum, {}, runCrack},
     {"Curl", kViewOnlyNum, {}, runCurl},
     {"CutBox", kCutBoxNum, {}, runCutBox},
     {"CutGrid", kCutGridNum, {}, runCutGrid},
