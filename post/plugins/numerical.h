@@ -1,8 +1,8 @@
-// Entry points of the numerical plugins (crack.cpp, differentiate.cpp, components.cpp,
-// harmonic.cpp, tensors.cpp, eigenvectors.cpp, smooth.cpp, spherical.cpp, streamlines.cpp,
-// gauss_points.cpp, extract_edges.cpp), kept apart from plugin.h so the plugin families grow
-// without touching the shared header; and the helpers they share to build a list-based view element
-// by element.
+// Entry points of the numerical plugins (crack.cpp, distance.cpp, differentiate.cpp,
+// components.cpp, harmonic.cpp, tensors.cpp, eigenvectors.cpp, smooth.cpp, spherical.cpp,
+// streamlines.cpp, gauss_points.cpp, extract_edges.cpp), kept apart from plugin.h so the plugin
+// families grow without touching the shared header; and the helpers they share to build a
+// list-based view element by element.
 #pragma once
 #include <memory>
 #include <string>
@@ -18,6 +18,9 @@ inline constexpr NumberOption kViewOnlyNum[] = {{"View", -1.}};
 inline constexpr NumberOption kCrackNum[] = {
     {"Dimension", 1.}, {"PhysicalGroup", 1.}, {"OpenBoundaryPhysicalGroup", 0.},
     {"NormalX", 0.},   {"NormalY", 0.},       {"NormalZ", 1.}};
+inline constexpr NumberOption kDistanceNum[] = {{"PhysicalPoint", 0.},   {"PhysicalLine", 0.},
+                                                {"PhysicalSurface", 0.}, {"DistanceType", 0.},
+                                                {"MinScale", 0.},        {"MaxScale", 0.}};
 inline constexpr NumberOption kExtractEdgesNum[] = {{"Angle", 40.}, {"IncludeBoundary", 1.}};
 inline constexpr NumberOption kGaussPointsNum[] = {
     {"Order", 0.}, {"Dimension", 2.}, {"PhysicalGroup", 0.}};
@@ -55,6 +58,7 @@ inline constexpr NumberOption kParticlesNum[] = {
 
 void runCrack(const PluginValues& v, PluginHost& host);
 void runCurl(const PluginValues& v, PluginHost& host);
+void runDistance(const PluginValues& v, PluginHost& host);
 void runDivergence(const PluginValues& v, PluginHost& host);
 void runEigenvalues(const PluginValues& v, PluginHost& host);
 void runEigenvectors(const PluginValues& v, PluginHost& host);

@@ -116,6 +116,7 @@ const PluginSpec kPlugins[] = {
     {"CutParametric", kCutParametricNum, kCutParametricStr, runCutParametric},
     {"CutPlane", kCutPlaneNum, {}, runCutPlane},
     {"CutSphere", kCutSphereNum, {}, runCutSphere},
+    {"Distance", kDistanceNum, {}, runDistance},
     {"Divergence", kViewOnlyNum, {}, runDivergence},
     {"Eigenvalues", kViewOnlyNum, {}, runEigenvalues},
     {"Eigenvectors", kEigenvectorsNum, {}, runEigenvectors},
