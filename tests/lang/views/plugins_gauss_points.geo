@@ -3,7 +3,7 @@
 // dimension 3 (an unknown group is gmsh's "No entities"): one point per element at its
 // reference centroid holding the element's tag (min/max: the tags), entities by tag and
 // families in Gmsh's order. Values from a gmsh 4.8.4 run of this file; the saved views
-// are byte-identical to gmsh's. Order 1 and above are not implemented: a clear error.
+// are byte-identical to gmsh's.
 Merge "_gauss_points.msh";
 Plugin(GaussPoints).Run;
 Plugin(GaussPoints).Dimension = 3; Plugin(GaussPoints).Run;
@@ -19,5 +19,26 @@ Printf("2: %g %g box %g %g %g %g %g %g", View[2].Min, View[2].Max, View[2].MinX,
 Printf("3: %g %g box %g %g %g %g %g %g", View[3].Min, View[3].Max, View[3].MinX, View[3].MaxX, View[3].MinY, View[3].MaxY, View[3].MinZ, View[3].MaxZ); // expect: 3: 1 11 box 0 3 0 0 0 0
 Printf("4: %g %g box %g %g %g %g %g %g", View[4].Min, View[4].Max, View[4].MinX, View[4].MaxX, View[4].MinY, View[4].MaxY, View[4].MinZ, View[4].MaxZ); // expect: 4: 4 5 box 0.5 1.66667 0 0.333333 0 0.5
 Printf("5: %g %g box %g %g %g %g %g %g", View[5].Min, View[5].Max, View[5].MinX, View[5].MaxX, View[5].MinY, View[5].MaxY, View[5].MinZ, View[5].MaxZ); // expect: 5: 7 8 box 0.5 1.5 0.333333 0.5 0.5 0.5
-Plugin(GaussPoints).PhysicalGroup = 0; Plugin(GaussPoints).Order = 2;
-Plugin(GaussPoints).Run; // expect error: Plugin(GaussPoints): Order 2 is not implemented yet (geovm has Order 0)
+// Orders 1, 3 and 5 (Gmsh's rules: Gauss-Legendre, Solin's triangles and tetrahedra,
+// prisms, pyramids by Gauss-Jacobi). gmsh 4.8.4's parser reads `Order` as its NURBS
+// keyword (a syntax error in a script), so these values come from the same steps run
+// through gmsh 4.8.4's API (gmsh.plugin.setNumber): the saved views equal gmsh's to
+// 1e-12 (to 1.5e-8 at Order 1 on hexahedra: gmsh's rule has 8 digits).
+Plugin(GaussPoints).PhysicalGroup = 0; Plugin(GaussPoints).Order = 1;
+Plugin(GaussPoints).Dimension = 2; Plugin(GaussPoints).Run;
+Plugin(GaussPoints).Dimension = 3; Plugin(GaussPoints).Run;
+Plugin(GaussPoints).Order = 3;
+Plugin(GaussPoints).Dimension = 2; Plugin(GaussPoints).Run;
+Plugin(GaussPoints).Dimension = 3; Plugin(GaussPoints).Run;
+Plugin(GaussPoints).Order = 5; Plugin(GaussPoints).Dimension = 1; Plugin(GaussPoints).Run;
+For i In {6:10}
+  Printf("%g: %g %g box %g %g %g %g %g %g", i, View[i].Min, View[i].Max, View[i].MinX, View[i].MaxX, View[i].MinY, View[i].MaxY, View[i].MinZ, View[i].MaxZ);
+EndFor
+// expect: 6: 4 6 box 0.295876 1.66667 0 0.666667 0 0.920448
+// expect: 7: 7 10 box 0.0917517 2.25 0.146447 0.853553 -0.25 0.788675
+// expect: 8: 4 6 box 0.211325 1.8 0 0.8 0 0.788675
+// expect: 9: 7 10 box 0.211325 2.5 0.166667 0.788675 -0.544152 0.887298
+// expect: 10: 2 3 box 2.1127 2.8873 0 0.887298 0 0
+// Rules Gmsh takes from its own tables of digits are not in geovm: a clear error.
+Plugin(GaussPoints).Order = 4; Plugin(GaussPoints).Dimension = 2;
+Plugin(GaussPoints).Run; // expect error: Plugin(GaussPoints): Order 4 on Triangle 3 is not implemented yet (Gmsh's own tables)
