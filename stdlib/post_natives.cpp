@@ -299,6 +299,8 @@ class SessionPluginHost : public post::PluginHost {
   void setViewOption(int index, const std::string& name, double value) override {
     s_.options.store(s_.options.find("View." + name), index, value);
   }
+  double optionNumber(const std::string& name) override { return s_.options.number(name); }
+  int rand() override { return s_.plugins.rand(); }
   void info(const std::string& m) override { s_.log.info(m); }
   void warning(const std::string& m) override { s_.log.warning(m); }
   void error(const std::string& m) override { s_.log.error(m); }

@@ -1,8 +1,8 @@
 // Entry points of the numerical plugins (crack.cpp, distance.cpp, differentiate.cpp,
 // components.cpp, harmonic.cpp, tensors.cpp, eigenvectors.cpp, smooth.cpp, spherical.cpp,
-// streamlines.cpp, gauss_points.cpp, extract_edges.cpp), kept apart from plugin.h so the plugin
-// families grow without touching the shared header; and the helpers they share to build a
-// list-based view element by element.
+// streamlines.cpp, gauss_points.cpp, extract_edges.cpp, tetrahedralize.cpp), kept apart from
+// plugin.h so the plugin families grow without touching the shared header; and the helpers they
+// share to build a list-based view element by element.
 #pragma once
 #include <memory>
 #include <string>
@@ -75,6 +75,7 @@ void runScal2Vec(const PluginValues& v, PluginHost& host);
 void runSmooth(const PluginValues& v, PluginHost& host);
 void runSphericalRaise(const PluginValues& v, PluginHost& host);
 void runStreamLines(const PluginValues& v, PluginHost& host);
+void runTetrahedralize(const PluginValues& v, PluginHost& host);
 
 // The list of a shape holding `numComp` components per node (1, 3 or 9), or -1 for
 // another count (Gmsh's incrementList gives no list then and the element is skipped).

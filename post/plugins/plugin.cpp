@@ -146,6 +146,7 @@ const PluginSpec kPlugins[] = {
     {"Smooth", kViewOnlyNum, {}, runSmooth},
     {"SphericalRaise", kSphericalRaiseNum, {}, runSphericalRaise},
     {"StreamLines", kStreamLinesNum, {}, runStreamLines},
+    {"Tetrahedralize", kViewOnlyNum, {}, runTetrahedralize},
     {"Transform", kTransformNum, {}, runTransform},
     {"Triangulate", kTriangulateNum, {}, runTriangulate},
     {"Warp", kWarpNum, {}, runWarp},
@@ -230,6 +231,25 @@ void PluginState::run(const std::string& plugin, PluginHost& host) {
     throw ScriptError(fmt::format("Plugin({}): {}", plugin, e.what()));
   }
   host.info(fmt::format("Done running Plugin({})", plugin));
+}
+
+int PluginState::GlibcRand::next() {
+  if (i < 0) {  // seed 1, as a program that never calls srand
+    r[0] = 1;
+    for (int k = 1; k < 31; ++k) {
+      long long x = (16807LL * int(r[k - 1])) % 2147483647LL;
+      r[k] = unsigned(x < 0 ? x + 2147483647LL : x);
+    }
+    for (int k = 31; k < 34; ++k) r[k] = r[k - 31];
+    i = 0;
+    for (int k = 0; k < 310; ++k) next();
+  }
+  // the ring holds the last 34 words: r[i] is word n-34, so n-31 is r[(i+3)%34] and
+  // n-3 is r[(i+31)%34]
+  unsigned v = r[(i + 3) % 34] + r[(i + 31) % 34];
+  r[i] = v;
+  i = (i + 1) % 34;
+  return int(v >> 1);
 }
 
 int pluginView(PluginHost& host, int index) {

@@ -42,6 +42,10 @@ class PluginHost {
   virtual void showEntity(int dim, int tag) = 0;
   // Sets the number option `View.<name>` of view `index` (IntervalsType, ...).
   virtual void setViewOption(int index, const std::string& name, double value) = 0;
+  // The session's number option `name` (Mesh.RandomFactor3D, ...).
+  virtual double optionNumber(const std::string& name) = 0;
+  // The next value of the C library's rand() as Gmsh's calls see it (PluginState::rand).
+  virtual int rand() = 0;
   virtual void info(const std::string& msg) = 0;
   virtual void warning(const std::string& msg) = 0;
   virtual void error(const std::string& msg) = 0;
@@ -82,10 +86,21 @@ class PluginState {
   double number(const std::string& plugin, const std::string& option);
   // Runs the plugin (Gmsh's "Running Plugin(X)..." lines around it).
   void run(const std::string& plugin, PluginHost& host);
+  // The session's sequence of glibc's rand() from its default seed 1, which Gmsh's
+  // Tetrahedralize consumes (Gmsh reseeds it with Mesh.RandomSeed when it meshes, and its
+  // meshers consume it: after meshing the sequences differ).
+  int rand() { return rand_.next(); }
 
  private:
   PluginValues& values(const std::string& plugin);
   std::map<std::string, PluginValues> values_;
+  // glibc's random() (TYPE_3: additive feedback r[i] = r[i-3] + r[i-31] on 34 words
+  // seeded by a Lehmer generator, the first 310 outputs dropped, each output r >> 1).
+  struct GlibcRand {
+    unsigned r[34] = {};
+    int i = -1;
+    int next();
+  } rand_;
 };
 
 // The view a plugin works on: `index`, or the last view when it is negative (Gmsh's
