@@ -1,4 +1,4 @@
-// The level-set natives: `Levelset Plane/Sphere/Ellipsoid/Cylinder/MathEval (t) = ...;`
+// The level-set natives: `Levelset Plane/Sphere/Ellipsoid/Cylinder/MathEval/PostView (t) = ...;`
 // define level sets in the session (mesh/levelset/levelset.h), `Levelset Intersection/Union/Cut/
 // Reverse (t) = {tags};` combine them, and `Levelset CutMesh {t};` / `Levelset
 // CutMeshTri {t};` cut the session's mesh along the zero level set. As in Gmsh, the cut
@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 
 #include "stdlib/model_binding.h"
+#include "stdlib/option_settings.h"
+#include "stdlib/post_binding.h"
 
 namespace geovm::stdlib {
 
@@ -38,6 +40,30 @@ Value MathEval(vm::VM& vm, Args a) {
   return {};
 }
 
+// `Levelset PostView (t) = {i};`: list-based view i's values (Gmsh's non-fatal error when
+// there is no view i: the level set is 1 everywhere; an empty list defines nothing, as
+// Gmsh; mesh-based views are an error).
+Value PostView(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  const int tag = entityTag(c, "Levelset PostView");
+  std::vector<double> v = c.rhs.nums("Levelset PostView");
+  if (v.empty()) return {};
+  const int index = int(v[0]);
+  std::shared_ptr<const mesh::ViewSampler> sampler;
+  if (index < 0 || index >= s.views.size()) {
+    s.log.error(fmt::format("Unknown View[{}] in PostView levelset", index));
+  } else {
+    std::string error;
+    sampler = viewSamplers(s)(index, -1, error);
+    if (!sampler)
+      throw ScriptError(
+          fmt::format("Levelset PostView ({}): {} (not implemented yet)", tag, error));
+  }
+  s.levelsets.addPostView(tag, std::move(sampler));
+  return {};
+}
+
 template <Kind kind>
 Value combination(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
@@ -59,6 +85,7 @@ Value CutMesh(vm::VM& vm, Args a) {
   mesh::cutMesh(s.mesh, s.levelsets, t[0], s.log);
   s.model.clear();
   s.meshedDim = std::max(s.meshedDim, 0);
+  publishMeshCounts(s);  // Mesh.NbNodes ... of the cut mesh, as Gmsh's
   return {};
 }
 
@@ -69,6 +96,7 @@ const vm::NativeReg kLevelsetNatives[] = {
     {"mesh.Levelset Ellipsoid", 1, -1, primitive<&mesh::LevelSets::addEllipsoid>},
     {"mesh.Levelset Cylinder", 1, -1, primitive<&mesh::LevelSets::addCylinder>},
     {"mesh.Levelset MathEval", 1, -1, MathEval},
+    {"mesh.Levelset PostView", 1, -1, PostView},
     {"mesh.Levelset Intersection", 1, -1, combination<Kind::Intersection>},
     {"mesh.Levelset Union", 1, -1, combination<Kind::Union>},
     {"mesh.Levelset Cut", 1, -1, combination<Kind::Cut>},

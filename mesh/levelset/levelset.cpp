@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "common/source_loc.h"
+#include "mesh/fields/field.h"
 #include "mesh/levelset/levelset.h"
 
 namespace geovm::mesh {
@@ -141,6 +142,14 @@ void LevelSets::addMathEval(int tag, const std::string& expression) {
   add(std::move(ls));
 }
 
+void LevelSets::addPostView(int tag, std::shared_ptr<const ViewSampler> view) {
+  LevelSet ls;
+  ls.kind = Kind::PostView;
+  ls.tag = tag;
+  ls.view = std::move(view);
+  add(std::move(ls));
+}
+
 void LevelSets::addCombination(int tag, LevelSet::Kind kind, const std::vector<int>& children) {
   if (children.empty()) throw ScriptError(fmt::format("Levelset {} combines no level set", tag));
   if (kind == Kind::Reverse && children.size() != 1)
@@ -213,6 +222,11 @@ double LevelSets::value(int tag, double x, double y, double z) const {
       return v;
     }
     case Kind::MathEval: return ls.expr->eval(x, y, z, nullptr);
+    case Kind::PostView: {
+      double v = 1.;
+      if (!ls.view || !ls.view->value(x, y, z, v)) v = 1.;
+      return v;
+    }
     default: {
       std::vector<int> prims = primitives(tag);
       std::vector<double> vals(prims.size());

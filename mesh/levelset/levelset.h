@@ -1,4 +1,4 @@
-// Level-set functions (`Levelset Plane/Sphere/Ellipsoid/Cylinder/MathEval`, combined by
+// Level-set functions (`Levelset Plane/Sphere/Ellipsoid/Cylinder/MathEval/PostView`, combined by
 // `Levelset Intersection/Union/Cut/Reverse`) and the cut of a mesh along the zero level
 // set (`Levelset CutMesh {t};`, `Levelset CutMeshTri {t};`), as Gmsh's buildCutGModel:
 // negative values are inside. Each element is copied to the "inside" entity (which
@@ -23,9 +23,11 @@
 
 namespace geovm::mesh {
 
+class ViewSampler;  // mesh/fields/field.h
+
 // One level set: a primitive (a function of x, y, z) or a combination of others.
 struct LevelSet {
-  enum class Kind { Plane, Sphere, Quadric, MathEval, Intersection, Union, Cut, Reverse };
+  enum class Kind { Plane, Sphere, Quadric, MathEval, PostView, Intersection, Union, Cut, Reverse };
   Kind kind = Kind::Plane;
   int tag = 0;
   // Plane: a, b, c, d (a x + b y + c z + d). Sphere: centre, radius.
@@ -33,9 +35,11 @@ struct LevelSet {
   // Quadric (Ellipsoid, Cylinder): x^T A x + B.x + C.
   double A[3][3] = {}, B[3] = {}, C = 0;
   std::shared_ptr<FieldExpression> expr;  // MathEval
-  std::vector<int> children;              // combinations: the tags they combine
+  // PostView: the view's value at the point (step 0), 1 outside it or without a view
+  std::shared_ptr<const ViewSampler> view;
+  std::vector<int> children;  // combinations: the tags they combine
 
-  bool primitive() const { return kind <= Kind::MathEval; }
+  bool primitive() const { return kind <= Kind::PostView; }
 };
 
 // The level sets of a session, by tag.
@@ -50,6 +54,8 @@ class LevelSets {
   // Cylinder {{point}, {axis}, radius}: the infinite cylinder about the axis.
   void addCylinder(int tag, const std::vector<double>& v);
   void addMathEval(int tag, const std::string& expression);
+  // PostView {i}: view i's values (`view` null when view i does not exist: 1 everywhere).
+  void addPostView(int tag, std::shared_ptr<const ViewSampler> view);
   // Intersection (max), Union (min), Cut (the first minus the others), Reverse (-f).
   void addCombination(int tag, LevelSet::Kind kind, const std::vector<int>& children);
 
