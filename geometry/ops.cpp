@@ -12,6 +12,7 @@
 
 #include "common/numerics/point_grid.h"
 #include "geometry/model.h"
+#include "geometry/tolerant_tree.h"
 
 namespace geovm::geo {
 
@@ -272,6 +273,9 @@ class ModelOps {
     std::unordered_map<int, int> points, curves, surfaces;
   };
   Remap coherence(const GeoSettings& s);
+  std::unordered_map<int, int> mergePointsInTreeOrder(const GeoSettings& s, double eps,
+                                                      bool& complete);
+  std::unordered_map<int, int> mergePointsByPosition(const GeoSettings& s, double eps);
   void removeDegenerate();
   template <class F>
   void forEachReference(int dim, F f);
@@ -392,37 +396,113 @@ std::unordered_map<int, int> ModelOps::mergeDuplicates(int dim, Entities& entiti
   return merged;
 }
 
+// Points of different kinds (boundary layer or not, layer index) never merge; Gmsh
+// orders them by kind first.
+namespace {
+int pointKind(const Point& p) { return p.boundaryLayer ? 2 * p.layerIndex + 1 : 2 * p.layerIndex; }
+}  // namespace
+
+// Coherence's point merge as Gmsh's old Coherence makes it: points are visited by
+// ascending tag and looked up in a balanced tree ordered by (kind, x, y, z), each
+// coordinate compared with the tolerance; a point found there is removed, the others
+// are inserted. The ordering is not transitive, so some duplicates are missed, and
+// Gmsh's tags depend on which. Curves' points are then looked up again (a point kept
+// may be replaced by another found first), other references only if removed. A lookup
+// that fails keeps that point and clears `complete` (Gmsh then merges by position).
+std::unordered_map<int, int> ModelOps::mergePointsInTreeOrder(const GeoSettings& s, double eps,
+                                                              bool& complete) {
+  auto cmp = [&](int a, int b) {
+    const Point &p = m_.point(a), &q = m_.point(b);
+    const int ka = pointKind(p), kb = pointKind(q);
+    if (ka % 2 != kb % 2) return ka % 2 - kb % 2;
+    if (ka / 2 != kb / 2) return ka / 2 - kb / 2;
+    for (int i = 0; i < 3; i++) {
+      if (p.x[i] - q.x[i] > eps) return 1;
+      if (p.x[i] - q.x[i] < -eps) return -1;
+    }
+    return 0;
+  };
+  TolerantTree<decltype(cmp)> tree(cmp);
+  std::unordered_map<int, int> removed;
+  for (const auto& [t, p] : m_.points_) {
+    if (int f = tree.find(t); f >= 0)
+      removed[t] = f;
+    else
+      tree.insert(t);
+  }
+  if (removed.empty()) return removed;
+  int maxKept = 0;
+  for (const auto& [t, p] : m_.points_)
+    if (!removed.count(t)) maxKept = t;
+  std::vector<int> touched;
+  auto lookUp = [&](int& x) {
+    if (int f = tree.find(x); f >= 0) {
+      if (f != x) touched.push_back(f);
+      x = f;
+      return;
+    }
+    removed.erase(x);  // kept, as Gmsh puts the point back
+    complete = false;
+  };
+  for (auto& [t, c] : m_.curves_) {
+    lookUp(c.beg), lookUp(c.end);
+    for (int& p : c.ctrl) lookUp(p);
+  }
+  forEachReference(0, [&](int& x) {
+    if (removed.count(x)) lookUp(x);
+  });
+  for (const auto& [from, to] : removed) {
+    m_.pointDeleted(from);
+    m_.points_.erase(from);
+    attrs().erase(0, from);
+  }
+  if (s.oldNewReg) m_.setMaxTag(0, maxKept);
+  m_.pointsMoved();
+  refreshArcs(touched);
+  return removed;
+}
+
+// Merges points within the tolerance of an earlier (lower-tagged) point of the same kind.
+std::unordered_map<int, int> ModelOps::mergePointsByPosition(const GeoSettings& s, double eps) {
+  const double h = eps > 0 ? 2 * eps : 1e-300;
+  constexpr std::uint64_t kNone = ~std::uint64_t(0);
+  numerics::PointGrid grid(h);
+  std::unordered_map<int, int> merged = mergeDuplicates(
+      0, m_.points_,
+      [&](int t, const Point& p) -> std::optional<int> {
+        const double x[3] = {p.x[0], p.x[1], p.x[2]};
+        const int k = pointKind(p);
+        const std::uint64_t found = grid.first(x, h, kNone, [&](std::uint64_t q, const double*) {
+          return pointKind(m_.point(int(q))) == k && samePosition(int(q), t, eps);
+        });
+        if (found != kNone) return int(found);
+        grid.insert(std::uint64_t(t), x);
+        return std::nullopt;
+      },
+      s);
+  if (!merged.empty()) {
+    m_.pointsMoved();
+    std::vector<int> touched;
+    for (const auto& [from, to] : merged) touched.push_back(to);
+    refreshArcs(touched);
+  }
+  return merged;
+}
+
 ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
   Remap r;
   const double eps = tolerance(s);
-  // 1. Points: the first point (lowest tag) of each position is kept.
+  // 1. Points: Gmsh's tree order first, then, if a reference missed the tree, the
+  // first point (lowest tag) of each position among those left.
   {
-    const double h = eps > 0 ? 2 * eps : 1e-300;
-    // Points of different kinds (boundary layer or not, layer index) never merge.
-    auto kind = [](const Point& p) {
-      return p.boundaryLayer ? 2 * p.layerIndex + 1 : 2 * p.layerIndex;
-    };
-    constexpr std::uint64_t kNone = ~std::uint64_t(0);
-    numerics::PointGrid grid(h);
-    r.points = mergeDuplicates(
-        0, m_.points_,
-        [&](int t, const Point& p) -> std::optional<int> {
-          const double x[3] = {p.x[0], p.x[1], p.x[2]};
-          const int k = kind(p);
-          const std::uint64_t found = grid.first(x, h, kNone, [&](std::uint64_t q, const double*) {
-            return kind(m_.point(int(q))) == k && samePosition(int(q), t, eps);
-          });
-          if (found != kNone) return int(found);
-          grid.insert(std::uint64_t(t), x);
-          return std::nullopt;
-        },
-        s);
-    if (!r.points.empty()) {
-      m_.pointsMoved();
-      std::vector<int> touched;
-      for (const auto& [from, to] : r.points) touched.push_back(to);
-      refreshArcs(touched);
-    }
+    bool complete = true;
+    r.points = mergePointsInTreeOrder(s, eps, complete);
+    if (!complete)
+      for (const auto& [from, to] : mergePointsByPosition(s, eps)) {
+        for (auto& [a, b] : r.points)
+          if (b == from) b = to;
+        r.points[from] = to;
+      }
   }
   // 2. Curves: same kind and same control points (either orientation); boundary-layer
   // curves are one kind, told apart by their extrusion source too.
