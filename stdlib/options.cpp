@@ -7,6 +7,7 @@
 #include <cctype>
 
 #include "common/suggest.h"
+#include "stdlib/integer_options.h"
 
 namespace geovm::stdlib {
 namespace {
@@ -179,7 +180,10 @@ void Options::store(Values& vals, size_t slot, int id, const vm::Value& v) const
   const auto& d = defs_[id];
   switch (d.type) {
     case OptType::String: vals.strings[slot] = vm::toString(v, d.name); return;
-    case OptType::Number: vals.numbers[slot] = vm::toNumber(v, d.name); return;
+    case OptType::Number: {
+      vals.numbers[slot] = storedOptionNumber(d.name, vm::toNumber(v, d.name));
+      return;
+    }
     case OptType::Color: {
       if (v.isStr()) {
         uint32_t c;
