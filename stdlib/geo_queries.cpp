@@ -4,6 +4,7 @@
 // The compiler calls geo.query(phrase, all, name, list) (vm/internal_natives.def).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -35,13 +36,18 @@ std::map<int, std::vector<int>> meshFilePhysicals(const Session& s, int dim) {
   return out;
 }
 
+// Physical X{:}: the groups' tags, without sign (a group given a negative tag is the
+// same group: its entities are reversed); Physical X{t}: as Gmsh's model groups, the
+// entities of the groups t and -t that exist in the model, sorted by tag, an entity
+// listed once per group it is in (Gmsh sorts its groups' entities but does not remove
+// those of the two signs).
 Value physicalQuery(Session& s, int dim, bool all, const Value& name, const Value& list) {
   std::vector<double> out;
   const auto& groups = s.tables.physicals.all();
   if (all) {
     std::set<int> tags;
     for (const auto& [key, g] : groups)
-      if (key.first == dim) tags.insert(key.second);
+      if (key.first == dim) tags.insert(std::abs(key.second));
     for (const auto& [tag, entities] : meshFilePhysicals(s, dim)) tags.insert(tag);
     return numbers(std::vector<double>(tags.begin(), tags.end()));
   }
@@ -50,18 +56,31 @@ Value physicalQuery(Session& s, int dim, bool all, const Value& name, const Valu
     return physicalQuery(s, dim, true, name, list);  // Gmsh's old spelling of {:}
   if (name.isStr()) {
     for (const auto& [key, g] : groups)
-      if (key.first == dim && g.name == name.str()) wanted.push_back(key.second);
+      if (key.first == dim && g.name == name.str()) wanted.push_back(std::abs(key.second));
   } else {
     wanted = tagsOf(list);
   }
+  std::set<int> discrete;
+  for (const mesh::MeshEntity& e : s.mesh.entities())
+    if (e.dim == dim) discrete.insert(e.tag);
+  auto exists = [&](int e) {
+    return s.model.exists(dim, e) || s.occ.hasEntity(dim, e) || discrete.count(e);
+  };
   const auto fromFiles = meshFilePhysicals(s, dim);
   for (int t : wanted) {
-    auto f = groups.find({dim, t});
-    if (f != groups.end())
-      for (int e : f->second.entities) out.push_back(e);
+    if (t <= 0) continue;  // Gmsh's groups are known by positive tags only
+    std::vector<int> members;
+    for (int signedTag : {t, -t}) {
+      auto f = groups.find({dim, signedTag});
+      if (f == groups.end()) continue;
+      std::set<int> once;
+      for (int e : f->second.entities)
+        if (exists(std::abs(e)) && once.insert(std::abs(e)).second) members.push_back(std::abs(e));
+    }
     auto m = fromFiles.find(t);
-    if (m != fromFiles.end())
-      for (int e : m->second) out.push_back(e);
+    if (m != fromFiles.end()) members.insert(members.end(), m->second.begin(), m->second.end());
+    std::stable_sort(members.begin(), members.end());
+    out.insert(out.end(), members.begin(), members.end());
   }
   return numbers(out);
 }
