@@ -1,7 +1,8 @@
 // The meshing-attribute commands of manual §2.3 that record data on the model
 // (Transfinite Curve/Surface/Volume, Recombine, MeshAlgorithm, MeshSizeFromBoundary,
 // Smoother, Periodic, Point/Curve/Surface In Surface/Volume, Compound, ReverseMesh,
-// MeshSize / Characteristic Length, SetMaxTag), and `Mesh N;` / `Save "file";`.
+// ReorientMesh Volume, MeshSize / Characteristic Length, SetMaxTag), and `Mesh N;` /
+// `Save "file";`.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -144,6 +145,28 @@ Value MeshSizeFromBoundary(vm::VM& vm, Args a) {
 Value SmootherSurface(vm::VM& vm, Args a) { return perEntity(vm, a, 2, "Smoother Surface"); }
 Value ReverseMeshCurve(vm::VM& vm, Args a) { return perEntity(vm, a, 1, "ReverseMesh Curve"); }
 Value ReverseMeshSurface(vm::VM& vm, Args a) { return perEntity(vm, a, 2, "ReverseMesh Surface"); }
+
+// ReorientMesh Volume{tags}: Gmsh orients the surfaces bounding each volume outward by
+// casting rays through their CAD triangulations, which only OpenCASCADE surfaces have
+// before meshing: for a built-in volume it warns, naming the volume's first surface,
+// and does nothing (gmsh 4.8.4). The OpenCASCADE case needs each face's orientation in
+// the solid against its own, which geometry/occ does not expose yet.
+Value ReorientMeshVolume(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  CommandArgs c = decodeCommand(a);
+  for (int t : argTags(s, c, 3, "ReorientMesh Volume")) {
+    if (s.occ.hasEntity(3, t))
+      throw ScriptError("ReorientMesh Volume on OpenCASCADE volumes is not implemented yet");
+    if (!s.model.exists(3, t)) continue;  // Gmsh skips unknown volumes silently
+    const std::vector<std::vector<int>> shells = s.model.volumeShells(t);
+    if (shells.empty() || shells[0].empty()) continue;
+    s.log.warningf(
+        "No valid STL triangulation found for surface {} - skipping outward orientation "
+        "constraint for volume {}",
+        std::abs(shells[0][0]), t);
+  }
+  return {};
+}
 
 Value MeshSize(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
@@ -338,6 +361,7 @@ const vm::NativeReg kMeshAttributeNatives[] = {
     {"geo.Smoother Surface", 1, -1, SmootherSurface},
     {"geo.ReverseMesh Curve", 1, -1, ReverseMeshCurve},
     {"geo.ReverseMesh Surface", 1, -1, ReverseMeshSurface},
+    {"geo.ReorientMesh Volume", 1, -1, ReorientMeshVolume},
     {"geo.MeshSize", 1, -1, MeshSize},
     {"geo.Periodic Curve", 1, -1, PeriodicCurve},
     {"geo.Periodic Surface", 1, -1, PeriodicSurface},
