@@ -10,6 +10,7 @@
 #include "mesh/boundary_layer/boundary_layer_extrude.h"
 #include "mesh/boundary_layer/boundary_layer_field.h"
 #include "mesh/homology/homology.h"
+#include "mesh/kernel_layers.h"
 #include "mesh/mesh_ops.h"
 
 namespace geovm::mesh {
@@ -119,7 +120,10 @@ void Pipeline::meshCurvesStep() {
     };
   }
   meshCurves(kernel, attrs, mesh, cs, log);
-  if (s.otherKernel) meshKernelCurves(*s.otherKernel, attrs, mesh, cs, log);
+  if (s.otherKernel) {
+    meshKernelCurves(*s.otherKernel, attrs, mesh, cs, log);
+    meshKernelLayeredCurves(*s.otherKernel, mesh);  // (kernel_layers.h)
+  }
   log.infof("Done meshing 1D ({})", clock.note());
 }
 
@@ -133,9 +137,10 @@ void Pipeline::meshSurfacesStep() {
       ss.boundaryLayers.push_back(readBoundaryLayer(*s.fields, t, s.boundaryLayerFanElements));
   log.info("Meshing 2D...");
   const Stopwatch clock;
-  if (s.otherKernel)
+  if (s.otherKernel) {
     meshKernelSurfaces(*s.otherKernel, attrs, mesh, ss, log);
-  else
+    meshKernelLayeredSurfaces(*s.otherKernel, attrs, mesh, ss, log);
+  } else
     meshSurfaces(kernel, attrs, mesh, ss, log);
   // Boundary layers: as Gmsh, their points stay where meshing placed them.
   for (const auto& [tag, x] : movedBoundaryLayerPoints(kernel, mesh))

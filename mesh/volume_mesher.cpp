@@ -72,6 +72,13 @@ void meshKernelVolumes(const geo::Kernel& k, const geo::MeshAttributes& attrs, M
   bool warnedAlgorithm = false;
   for (size_t i = 0; i < volumes.size(); ++i) {
     const int tag = volumes[i];
+    const geo::ExtrusionInfo* x = k.extrusion(3, tag);
+    if (x && x->layers.enabled && x->mode == geo::ExtrusionInfo::Extruded) {
+      const size_t n = meshExtrudedVolume(k, mesh, tag, nextNode, nextElement, nullptr);
+      log.infof("{}Meshing volume {} (extruded): {} elements", progressPrefix(i, volumes.size()),
+                tag, n);
+      continue;
+    }
     const geo::VolumeAttributes& a = attrs.volume(tag);
     if (a.transfinite) {
       const size_t n = meshTransfiniteVolume(k, attrs, mesh, tag, nextNode, nextElement);
@@ -85,6 +92,8 @@ void meshKernelVolumes(const geo::Kernel& k, const geo::MeshAttributes& attrs, M
     log.infof("{}Meshing volume {} (Delaunay): {} elements", progressPrefix(i, volumes.size()), tag,
               n);
   }
+  if (size_t n = subdivideExtrudedVolumes(k, mesh, nullptr, nextElement, log))
+    log.infof("Subdivided extruded volumes: {} tetrahedra", n);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   log.info(meshReport(mesh, 3, seconds));

@@ -261,7 +261,8 @@ Value Duplicata(vm::VM& vm, Args a) {
 // larger count, or NaN, is a mistake that would only exhaust the memory).
 constexpr double kMaxLayerElements = 1e7;
 
-// The mesh items of an extrusion block (Layers, Recombine, QuadTri..., ScaleLastLayer).
+}  // namespace
+
 bool extrudeLayers(const ItemBlock& block, geo::ExtrudeLayers& l) {
   bool any = false;
   for (const Item& it : block) {
@@ -314,6 +315,8 @@ bool extrudeLayers(const ItemBlock& block, geo::ExtrudeLayers& l) {
   }
   return any;
 }
+
+namespace {
 
 Value Extrude(vm::VM& vm, Args a) {
   Session& s = builtinKernel(vm, "Extrude");

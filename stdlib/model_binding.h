@@ -60,6 +60,10 @@ int entityTag(const CommandArgs& c, const char* what);
 // commands (their results). Other items (Layers, Recombine...) are skipped.
 std::vector<geo::DimTag> selection(Session& s, const ItemBlock& block, const char* what);
 
+// The mesh items of an extrusion block (Layers, Recombine, QuadTri..., ScaleLastLayer)
+// into `l`; false if there is none (geo_natives.cpp, for both kernels).
+bool extrudeLayers(const ItemBlock& block, geo::ExtrudeLayers& l);
+
 // The value a command returns: its tags (mode 1), (dim, tag) pairs (mode 2, nested),
 // or nothing (a statement).
 vm::Value result(const CommandArgs& c, const std::vector<geo::DimTag>& ents);

@@ -401,20 +401,13 @@ Value Extrude(vm::VM& vm, Args a) {
   BUILTIN_UNLESS_OCC("geo.Extrude");
   std::vector<DimTag> ents = blockEntities(s, c, 0, "Extrude");
   geo::occ::OccSettings os = occSettings(s);
-  // Layers/Recombine only shape the mesh (the swept entities are the same with or
-  // without them); OCC extrusions are meshed unstructured, which the user is told.
-  auto meshItem = [&]() -> const char* {
-    for (const ItemBlock& b : c.blocks)
-      for (const Item& it : b)
-        if (it.kind == "Layers" || it.kind == "Recombine")
-          return it.kind == "Layers" ? "Layers" : "Recombine";
-    return nullptr;
-  };
-  if (const char* k = meshItem())
-    s.log.warning(vm.currentLoc(), fmt::format("Extrude: {} of OpenCASCADE extrusions are not "
-                                               "applied yet: the extruded entities are meshed "
-                                               "unstructured",
-                                               k));
+  // Layers/Recombine: as Gmsh, the swept shapes record them and the mesh is extruded
+  // layer by layer from the sources' (the swept entities are the same without them;
+  // pipes, Using Wire, record nothing, as in Gmsh).
+  geo::ExtrudeLayers layers;
+  bool mesh = false;
+  for (const ItemBlock& b : c.blocks) mesh = extrudeLayers(b, layers) || mesh;
+  const geo::ExtrudeLayers* l = mesh && layers.enabled ? &layers : nullptr;
   if (const ClausePart* w = c.clause("Using Wire")) {
     std::vector<int> t = w->args.ints("Extrude");
     if (t.size() != 1) throw ScriptError("Extrude: Using Wire needs one wire");
@@ -424,23 +417,13 @@ Value Extrude(vm::VM& vm, Args a) {
     throw ScriptError(
         "Extrude: boundary-layer extrusions of OpenCASCADE entities are not implemented yet");
   auto it = items(c, "Extrude");
-  // The sweep gives its top points their sources' sizes, as Gmsh; with Layers (not
-  // applied yet) they are left without: Gmsh's layered mesh never reads them, and they
-  // would make the unstructured stand-in much finer than Gmsh's layers.
-  const bool layers = meshItem() && std::string_view(meshItem()) == "Layers";
-  const std::vector<int> before = s.occ.tags(0);
-  auto sweep = [&](std::vector<DimTag> out) {
-    if (layers) {
-      std::vector<int> fresh;
-      for (int t : s.occ.tags(0))
-        if (!std::binary_search(before.begin(), before.end(), t)) fresh.push_back(t);
-      s.occ.setMeshSize(fresh, 0.);
-    }
-    return result(c, out);
-  };
-  if (it.size() == 1) return sweep(s.occ.extrude(ents, vec(it[0], "Extrude"), os));
-  if (it.size() == 3 && it[2].size() == 1)
-    return sweep(s.occ.revolve(ents, vec(it[1], "Extrude"), vec(it[0], "Extrude"), it[2][0], os));
+  if (it.size() == 1) return result(c, s.occ.extrude(ents, vec(it[0], "Extrude"), os, l));
+  if (it.size() == 3 && it[2].size() == 1) {
+    if (l && it[2][0] >= 2 * M_PI)
+      s.log.warning(vm.currentLoc(), "Extruded meshes by revolution only for angle < 2*Pi");
+    return result(
+        c, s.occ.revolve(ents, vec(it[1], "Extrude"), vec(it[0], "Extrude"), it[2][0], os, l));
+  }
   if (it.size() == 4)
     throw ScriptError(
         "Extrude: twisting extrusions are not available with OpenCASCADE (as in Gmsh)");

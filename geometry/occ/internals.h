@@ -13,6 +13,7 @@
 #include <TopoDS.hxx>
 #include <TopoDS_Shape.hxx>
 
+#include <map>
 #include <set>
 #include <string>
 #include <utility>
@@ -38,6 +39,21 @@ struct Kernel::Impl {
   // Prescribed mesh sizes of points (the 4th coordinate of Point).
   NCollection_DataMap<TopoDS_Shape, double, TopTools_ShapeMapHasher> meshSize;
   std::vector<std::pair<DimTag, std::string>> names;
+  // A layered extrusion's record on a swept shape (Gmsh's extrusion attributes): how the
+  // mesh of `shape` (dimension dim) comes from that of `source` (dimension sourceDim).
+  // Found again after later operations by the shape or, failing that, its box (within
+  // `tolerance`, Geometry.Tolerance when it was made).
+  struct ExtrudeRecord {
+    int dim = 0;
+    TopoDS_Shape shape;
+    ExtrusionInfo info;  // mode, transform, layers (its source tag set when synchronising)
+    int sourceDim = 0;
+    TopoDS_Shape source;
+    double tolerance = 1e-8;
+  };
+  std::vector<ExtrudeRecord> extrudeRecords;
+  // The records found for the bound entities, by (dim, tag), at the last synchronize().
+  std::map<std::pair<int, int>, ExtrusionInfo> extrusions;
 
   bool isBound(int dim, int tag) const { return tagShape[slot(dim)].IsBound(tag); }
   bool isBound(int dim, const TopoDS_Shape& s) const { return shapeTag[slot(dim)].IsBound(s); }

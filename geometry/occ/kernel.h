@@ -135,9 +135,13 @@ class Kernel final : public geo::Kernel {
   std::vector<DimTag> copy(const std::vector<DimTag>& ents);
   // Extrude (translation), revolve (rotation about axis through p), pipe (along wire):
   // per input entity its top, its body, then (with extrudeReturnLateral) its sides.
-  std::vector<DimTag> extrude(const std::vector<DimTag>& ents, const Vec3& t, const OccSettings& s);
+  // With `layers` (Layers{..}; Recombine;), the swept shapes remember how their mesh is
+  // extruded from their sources', as Gmsh's extrusion attributes (extrusion()).
+  std::vector<DimTag> extrude(const std::vector<DimTag>& ents, const Vec3& t, const OccSettings& s,
+                              const ExtrudeLayers* layers = nullptr);
   std::vector<DimTag> revolve(const std::vector<DimTag>& ents, const Vec3& p, const Vec3& axis,
-                              double angle, const OccSettings& s);
+                              double angle, const OccSettings& s,
+                              const ExtrudeLayers* layers = nullptr);
   std::vector<DimTag> pipe(const std::vector<DimTag>& ents, int wire, const OccSettings& s);
   // ThickSolid: the solid hollowed to a wall of thickness `offset`, open at `excluded`.
   std::vector<DimTag> thickSolid(int tag, int solid, const std::vector<int>& excluded,
@@ -164,7 +168,8 @@ class Kernel final : public geo::Kernel {
   void exportShapes(const std::string& path) const;
 
   // ---- queries ----------------------------------------------------------------------
-  // Binds sub-shapes that have no tag yet (as Gmsh's model synchronisation does).
+  // Binds sub-shapes that have no tag yet (as Gmsh's model synchronisation does), then
+  // gives the bound entities the layered extrusions recorded on their shapes.
   void synchronize();
   std::vector<DimTag> boundary(const std::vector<DimTag>& ents, bool combined, bool oriented,
                                bool recursive) const;
@@ -205,6 +210,8 @@ class Kernel final : public geo::Kernel {
   std::unique_ptr<CurveShape> curveShape(int signedCurve) const override;
   std::unique_ptr<SurfaceShape> surfaceShape(int surface) const override;
   BoundingBox entityBox(int dim, int tag) const override { return boundingBox(dim, tag); }
+  // The layered extrusion that made (dim, tag), as of the last synchronize().
+  const ExtrusionInfo* extrusion(int dim, int tag) const override;
 
   struct Impl;
 

@@ -325,6 +325,34 @@ void copySweptSizes(Kernel::Impl& m, const TopoDS_Shape& c, Sweep& sweep) {
   }
 }
 
+// As Gmsh's extrusion attributes: with Layers, each face of the swept compound records
+// its top (a copy of it) and its volume, each edge its top and its lateral face, each
+// vertex its lateral edge, all with the sweep's transform and `layers`.
+template <class Sweep>
+void recordLayers(Kernel::Impl& m, const TopoDS_Compound& c, Sweep& sweep,
+                  const ExtrudeLayers& layers, const ExtrudeTransform& t, double tolerance) {
+  auto add = [&](int dim, const TopoDS_Shape& shape, ExtrusionInfo::Mode mode, int sourceDim,
+                 const TopoDS_Shape& source) {
+    if (shape.IsNull()) return;
+    Kernel::Impl::ExtrudeRecord r;
+    r.dim = dim, r.shape = shape, r.sourceDim = sourceDim, r.source = source;
+    r.info.mode = mode, r.info.transform = t, r.info.layers = layers;
+    r.tolerance = tolerance;
+    m.extrudeRecords.push_back(std::move(r));
+  };
+  const auto copied = ExtrusionInfo::Copied, extruded = ExtrusionInfo::Extruded;
+  for (TopExp_Explorer e(c, TopAbs_FACE); e.More(); e.Next()) {
+    add(2, sweep.LastShape(e.Current()), copied, 2, sweep.FirstShape(e.Current()));
+    add(3, sweep.Shape(e.Current()), extruded, 2, sweep.FirstShape(e.Current()));
+  }
+  for (TopExp_Explorer e(c, TopAbs_EDGE); e.More(); e.Next()) {
+    add(1, sweep.LastShape(e.Current()), copied, 1, sweep.FirstShape(e.Current()));
+    add(2, sweep.Shape(e.Current()), extruded, 1, sweep.FirstShape(e.Current()));
+  }
+  for (TopExp_Explorer e(c, TopAbs_VERTEX); e.More(); e.Next())
+    add(1, sweep.Shape(e.Current()), extruded, 0, sweep.FirstShape(e.Current()));
+}
+
 // One sweep per input dimension (Gmsh's order: points first): `make(compound)` returns
 // the result and fills top/body/lateral.
 template <class Make>
@@ -360,7 +388,9 @@ std::vector<DimTag> sweepPerDim(Kernel::Impl& m, const std::vector<DimTag>& ents
 }
 
 std::vector<DimTag> Kernel::extrude(const std::vector<DimTag>& ents, const Vec3& t,
-                                    const OccSettings& s) {
+                                    const OccSettings& s, const ExtrudeLayers* layers) {
+  ExtrudeTransform tr;
+  tr.kind = ExtrudeKind::Translate, tr.translation = t;
   return sweepPerDim(*impl_, ents, s, "Extrude",
                      [&](const TopoDS_Compound& c, auto& top, auto& body, auto& lat, int& d) {
                        BRepPrimAPI_MakePrism p(c, gp_Vec(t.x(), t.y(), t.z()), Standard_False);
@@ -369,12 +399,19 @@ std::vector<DimTag> Kernel::extrude(const std::vector<DimTag>& ents, const Vec3&
                        BRepSweep_Prism prism = p.Prism();
                        d = sweptShapes(c, prism, top, body, lat);
                        copySweptSizes(*impl_, c, prism);
+                       if (layers) recordLayers(*impl_, c, prism, *layers, tr, s.tolerance);
                        return p.Shape();
                      });
 }
 
+// As Gmsh, a revolution of 2 pi or more gets no layers (OCCT drops the seam's source
+// edge, so its mesh cannot be swept): the caller warns.
 std::vector<DimTag> Kernel::revolve(const std::vector<DimTag>& ents, const Vec3& pt,
-                                    const Vec3& axis, double angle, const OccSettings& s) {
+                                    const Vec3& axis, double angle, const OccSettings& s,
+                                    const ExtrudeLayers* layers) {
+  ExtrudeTransform tr;
+  tr.kind = ExtrudeKind::Rotate, tr.axis = axis, tr.point = pt, tr.angle = angle;
+  if (angle >= 2 * M_PI) layers = nullptr;
   return sweepPerDim(*impl_, ents, s, "Extrude",
                      [&](const TopoDS_Compound& c, auto& top, auto& body, auto& lat, int& d) {
                        gp_Ax1 ax(gp_Pnt(pt.x(), pt.y(), pt.z()),
@@ -385,6 +422,7 @@ std::vector<DimTag> Kernel::revolve(const std::vector<DimTag>& ents, const Vec3&
                        BRepSweep_Revol revol = r.Revol();
                        d = sweptShapes(c, revol, top, body, lat);
                        copySweptSizes(*impl_, c, revol);
+                       if (layers) recordLayers(*impl_, c, revol, *layers, tr, s.tolerance);
                        return r.Shape();
                      });
 }

@@ -1,6 +1,9 @@
 // The OpenCASCADE kernel's tag bookkeeping (Gmsh's OCC_Internals rules): binding and
 // unbinding shapes and their sub-shapes, the highest tags, multi-binding of results,
-// the model synchronisation that tags unbound sub-shapes, and the entity listing.
+// the model synchronisation that tags unbound sub-shapes (and finds the layered
+// extrusions recorded on their shapes), and the entity listing.
+#include <BRepBndLib.hxx>
+#include <Bnd_Box.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 
 #include <algorithm>
@@ -166,14 +169,21 @@ bool Kernel::has(int dim, int tag) const {
   return dim >= -2 && dim <= 3 && impl_->isBound(dim, tag);
 }
 
-std::vector<int> Kernel::tags(int dim) const {
+namespace {
+
+// The bound tags of dimension dim, ascending.
+std::vector<int> sortedTags(const Kernel::Impl& m, int dim) {
   std::vector<int> out;
-  for (TopTools_DataMapIteratorOfDataMapOfIntegerShape it(impl_->tagShape[slot(dim)]); it.More();
+  for (TopTools_DataMapIteratorOfDataMapOfIntegerShape it(m.tagShape[slot(dim)]); it.More();
        it.Next())
     out.push_back(it.Key());
   std::sort(out.begin(), out.end());
   return out;
 }
+
+}  // namespace
+
+std::vector<int> Kernel::tags(int dim) const { return sortedTags(*impl_, dim); }
 
 bool Kernel::empty() const {
   for (const auto& m : impl_->tagShape)
@@ -204,6 +214,96 @@ std::vector<int> Kernel::setMeshSize(const std::vector<int>& points, double lc) 
   return missing;
 }
 
+namespace {
+
+// A shape's box (OCCT's, without triangulation) as {xmin, ymin, zmin, xmax, ymax, zmax};
+// false for a void box.
+bool boxOf(const TopoDS_Shape& s, double b[6]) {
+  Bnd_Box box;
+  BRepBndLib::Add(s, box, Standard_False);
+  if (box.IsVoid()) return false;
+  box.Get(b[0], b[1], b[2], b[3], b[4], b[5]);
+  return true;
+}
+
+bool sameBox(const double a[6], const double b[6], double tol) {
+  for (int i = 0; i < 6; ++i)
+    if (std::abs(a[i] - b[i]) >= tol) return false;
+  return true;
+}
+
+// A box per shape, computed once: a record's, an entity's.
+struct Boxes {
+  bool ok = false;
+  double b[6] = {0, 0, 0, 0, 0, 0};
+};
+
+// Gives the bound curves, surfaces and volumes their layered extrusions with their
+// sources' tags. As Gmsh's extrusion attributes, a record is found by the entity's very
+// shape, else by its box (an operation since may have replaced the shape by an equal
+// one), and so is its source; a top whose chain of copies leads back to itself gets none.
+void findExtrusions(Kernel::Impl& m) {
+  m.extrusions.clear();
+  if (m.extrudeRecords.empty()) return;
+  std::vector<Boxes> recordBox(m.extrudeRecords.size());
+  for (size_t i = 0; i < recordBox.size(); ++i)
+    recordBox[i].ok = boxOf(m.extrudeRecords[i].shape, recordBox[i].b);
+  std::map<std::pair<int, int>, Boxes> entityBox;
+  auto boxOfEntity = [&](int dim, int tag) -> const Boxes& {
+    auto [it, fresh] = entityBox.try_emplace({dim, tag});
+    if (fresh) it->second.ok = boxOf(m.find(dim, tag), it->second.b);
+    return it->second;
+  };
+  auto recordOf = [&](int dim, int tag) -> const Kernel::Impl::ExtrudeRecord* {
+    const TopoDS_Shape& s = m.find(dim, tag);
+    for (const auto& r : m.extrudeRecords)
+      if (r.dim == dim && r.shape.IsSame(s)) return &r;
+    const Boxes& e = boxOfEntity(dim, tag);
+    for (size_t i = 0; e.ok && i < recordBox.size(); ++i)
+      if (m.extrudeRecords[i].dim == dim && recordBox[i].ok &&
+          sameBox(e.b, recordBox[i].b, m.extrudeRecords[i].tolerance))
+        return &m.extrudeRecords[i];
+    return nullptr;
+  };
+  auto sourceOf = [&](const Kernel::Impl::ExtrudeRecord& r) {
+    if (m.isBound(r.sourceDim, r.source)) return m.find(r.sourceDim, r.source);
+    Boxes b;
+    if (!(b.ok = boxOf(r.source, b.b))) return 0;
+    for (int t : sortedTags(m, r.sourceDim))
+      if (const Boxes& e = boxOfEntity(r.sourceDim, t); e.ok && sameBox(b.b, e.b, r.tolerance))
+        return t;
+    return 0;
+  };
+  for (int d = 1; d <= 3; ++d)
+    for (int tag : sortedTags(m, d)) {
+      const Kernel::Impl::ExtrudeRecord* r = recordOf(d, tag);
+      if (!r) continue;
+      ExtrusionInfo x = r->info;
+      if (!(x.source = sourceOf(*r))) continue;
+      m.extrusions[{d, tag}] = x;
+    }
+  // A copy's chain of sources, followed as far as Gmsh does (Mesh.MaxRetries times).
+  auto cycles = [&](std::pair<int, int> start) {
+    std::pair<int, int> at = start;
+    for (int steps = 0; steps < 10; ++steps) {
+      auto x = m.extrusions.find(at);
+      if (x == m.extrusions.end() || x->second.mode != ExtrusionInfo::Copied) return false;
+      at.second = x->second.source;
+      if (at == start) return true;
+    }
+    return false;
+  };
+  for (auto it = m.extrusions.begin(); it != m.extrusions.end();)
+    it = cycles(it->first) ? m.extrusions.erase(it) : std::next(it);
+}
+
+}  // namespace
+
+const ExtrusionInfo* Kernel::extrusion(int dim, int tag) const {
+  auto it = impl_->extrusions.find({dim, std::abs(tag)});
+  return it == impl_->extrusions.end() ? nullptr : &it->second;
+}
+
 void Kernel::synchronize() {
   Impl& m = *impl_;
   // Every sub-shape of the bound shapes, in Gmsh's exploration order.
@@ -217,6 +317,7 @@ void Kernel::synchronize() {
   for (int d = 0; d <= 3; ++d)
     for (int i = 1; i <= maps[d].Extent(); ++i)
       if (!m.isBound(d, maps[d](i))) m.bind(maps[d](i), d, m.nextTag(d), false);
+  findExtrusions(m);
 }
 
 std::vector<OccEntity> Kernel::entities() const {

@@ -339,5 +339,68 @@ TEST(OccMeshSizes, CopiedToTheTopsOfExtrusions) {
   EXPECT_EQ(lines(revolved), 68u);
 }
 
+// Elements of MSH type `type` over the whole mesh.
+size_t elements(const Meshed& m, int type) {
+  size_t n = 0;
+  for (const mesh::MeshEntity& e : m.s.mesh.entities())
+    for (const mesh::ElementBlock& b : e.blocks)
+      if (b.type == type) n += b.size();
+  return n;
+}
+
+TEST(OccLayers, CurvesSweptIntoStructuredSurfaces) {
+  // gmsh 4.8.4 -2: 55 nodes, 28 lines, 40 quadrangles (10 lines x 4 layers).
+  Meshed quads(
+      "Point(1) = {0,0,0,0.1}; Point(2) = {1,0,0,0.1}; Line(1) = {1,2};\n"
+      "Extrude {0,0.5,0} { Curve{1}; Layers{4}; Recombine; }\n",
+      2);
+  EXPECT_EQ(quads.s.mesh.numNodes(), 55u);
+  EXPECT_EQ(elements(quads, 1), 28u);
+  EXPECT_EQ(elements(quads, 3), 40u);
+  // gmsh 4.8.4 -2: 72 nodes, 32 lines, 110 triangles, area 6.261852884 (a half circle
+  // swept by 2 then 3 elements over heights 0.3 and 1).
+  Meshed tris(
+      "Circle(1) = {0,0,0, 1, 0, Pi};\nExtrude {0,0,2} { Curve{1}; Layers{{2,3},{0.3,1}}; }\n", 2);
+  tris.measure();
+  EXPECT_EQ(tris.s.mesh.numNodes(), 72u);
+  EXPECT_EQ(elements(tris, 1), 32u);
+  EXPECT_EQ(tris.triangles, 110u);
+  expectClose(tris.area, 6.261852884, 1e-8, "area");
+}
+
+TEST(OccLayers, SurfacesSweptIntoStructuredVolumes) {
+  // gmsh 4.8.4 -3: 36 nodes, 32 quadrangles, 12 hexahedra (a 2 x 2 transfinite face
+  // extruded by 1 then 2 layers).
+  Meshed hex(
+      "Rectangle(1) = {0,0,0, 1,2};\nTransfinite Curve{:} = 3; Transfinite Surface{1};\n"
+      "Recombine Surface{1};\nExtrude {0,0,1} { Surface{1}; Layers{{1,2},{0.5,1}}; Recombine; }\n",
+      3);
+  EXPECT_EQ(hex.s.mesh.numNodes(), 36u);
+  EXPECT_EQ(elements(hex, 3), 32u);
+  EXPECT_EQ(elements(hex, 5), 12u);
+  expectClose(hexahedraVolume(hex), 2., 1e-9, "volume of the hexahedra");
+  // gmsh 4.8.4 -3: 196 nodes, 76 triangles, 96 quadrangles, 228 prisms (a rectangle
+  // revolved by Pi/2 in 6 recombined layers).
+  Meshed prisms(
+      "Rectangle(1) = {1,0,0, 1,0.5};\nMeshSize{:} = 0.2;\n"
+      "Extrude {{0,1,0}, {0,0,0}, Pi/2} { Surface{1}; Layers{6}; Recombine; }\n",
+      3);
+  EXPECT_EQ(prisms.s.mesh.numNodes(), 196u);
+  EXPECT_EQ(elements(prisms, 2), 76u);
+  EXPECT_EQ(elements(prisms, 3), 96u);
+  EXPECT_EQ(elements(prisms, 6), 228u);
+  // gmsh 4.8.4 -3: 224 nodes, 316 triangles, 774 tetrahedra, volume 1 (3 layers
+  // without Recombine: the prisms are cut into tetrahedra).
+  Meshed tets(
+      "Rectangle(1) = {0,0,0, 1,2};\nMeshSize{:} = 0.25;\n"
+      "Extrude {0,0,0.5} { Surface{1}; Layers{3}; }\n",
+      3);
+  tets.measure();
+  EXPECT_EQ(tets.s.mesh.numNodes(), 224u);
+  EXPECT_EQ(tets.triangles, 316u);
+  EXPECT_EQ(tets.tetrahedra, 774u);
+  expectClose(tets.volume, 1., 1e-9, "volume");
+}
+
 }  // namespace
 }  // namespace geovm::stdlib
