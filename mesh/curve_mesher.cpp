@@ -132,6 +132,8 @@ CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve,
   size.factor = s.sizeFactor;
   if (s.field)
     size.field = [&s, tag = curveTag](const Point3& p) { return s.field(tag, p[0], p[1], p[2]); };
+  if (s.surfaceCurvature && s.sizeFromCurvature > 0)
+    size.surfaceCurvature = [&s, tag = curveTag](double t) { return s.surfaceCurvature(tag, t); };
   in.size = [&size, &curve](double t, const Point3& p) { return size(curve, t, p); };
   Mesh1DOptions opt = s.curve;
   opt.modelSize = modelSize;

@@ -27,6 +27,9 @@ struct CurveMeshSettings {
   // The background size field's size at a point of a curve (the curve's tag is for
   // fields restricted to entities; empty: no background field).
   std::function<double(int curve, double x, double y, double z)> field;
+  // The largest curvature of the surfaces a curve bounds at its parameter t, for
+  // sizeFromCurvature (surface_curvature.h; empty: the curves' own curvature only).
+  std::function<double(int curve, double t)> surfaceCurvature;
 };
 
 // Meshes every point and curve of kernel k into `mesh` (whose entities come from

@@ -12,6 +12,7 @@
 #include "mesh/homology/homology.h"
 #include "mesh/kernel_layers.h"
 #include "mesh/mesh_ops.h"
+#include "mesh/surface_curvature.h"
 
 namespace geovm::mesh {
 namespace {
@@ -119,8 +120,11 @@ void Pipeline::meshCurvesStep() {
       return set->value(bg, x, y, z, FieldEntity{1, curve});
     };
   }
+  // As Gmsh, curvature sizes curves by the surfaces around them too.
+  if (cs.sizeFromCurvature > 0) cs.surfaceCurvature = boundedSurfacesCurvature(kernel);
   meshCurves(kernel, attrs, mesh, cs, log);
   if (s.otherKernel) {
+    if (cs.sizeFromCurvature > 0) cs.surfaceCurvature = boundedSurfacesCurvature(*s.otherKernel);
     meshKernelCurves(*s.otherKernel, attrs, mesh, cs, log);
     meshKernelLayeredCurves(*s.otherKernel, mesh);  // (kernel_layers.h)
   }

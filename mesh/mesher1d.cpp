@@ -190,6 +190,7 @@ double CurveSizeModel::operator()(const CurveEvaluator& c, double t, const Point
   }
   if (fromCurvature > 0) {
     double k = c.curvature(t);
+    if (surfaceCurvature) k = std::max(k, surfaceCurvature(t));
     if (k > 0) lc = std::min(lc, 2 * M_PI / k / fromCurvature);
   }
   if (field) lc = std::min(lc, field(p));

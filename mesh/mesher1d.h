@@ -94,15 +94,18 @@ int minimumSegments(const CurveMeshInput& in, const Mesh1DOptions& opt);
 // Gmsh's size at a curve point (BGM_MeshSize): the minimum of the model size, the
 // sizes of the end points interpolated linearly in the parameter
 // (Mesh.MeshSizeFromPoints; a tenth of the model size when neither has one), the
-// curvature size 2*pi/(curvature*n)
-// (Mesh.MeshSizeFromCurvature = n), the background field and the entity's own size,
-// clamped to [Mesh.MeshSizeMin, Mesh.MeshSizeMax] and multiplied by the factors.
+// curvature size 2*pi/(curvature*n) (Mesh.MeshSizeFromCurvature = n; the curvature is
+// the largest of the curve's and of the surfaces it bounds there), the background field and the
+// entity's own size, clamped to [Mesh.MeshSizeMin, Mesh.MeshSizeMax] and multiplied by the factors.
 struct CurveSizeModel {
   double modelSize = 1.0;
   double beginSize = kMaxSize, endSize = kMaxSize;
   bool fromPoints = true;
   int fromCurvature = 0;
   std::function<double(const Point3&)> field;  // empty: no background field
+  // With fromCurvature: the largest curvature of the surfaces the curve bounds at
+  // parameter t, which sizes it when above the curve's own (empty: none).
+  std::function<double(double t)> surfaceCurvature;
   double entitySize = kMaxSize;
   double minSize = 0, maxSize = 1e22;
   double entityFactor = 1.0, factor = 1.0;

@@ -321,6 +321,17 @@ TEST(OccMeshSizes, KeptThroughBooleansAndCopies) {
   for (int c = 1; c <= 3; ++c) EXPECT_EQ(count(copied, 1, c, 1), 10u) << "curve " << c;
 }
 
+TEST(OccMeshSizes, CurvatureOfTheSurfacesAroundACurve) {
+  // gmsh 4.8.4 -1: 50 lines, 10 on the straight seam of the lofted cone (sized by the
+  // cone's curvature: 7 from its own length and Mesh.MeshSizeMax alone).
+  Meshed loft(
+      "Circle(1) = {0,0,0, 0.5}; Curve Loop(1) = 1;\nCircle(2) = {0,0,1, 0.2}; Curve Loop(2) = 2;\n"
+      "ThruSections(1) = {1, 2};\nMesh.MeshSizeFromCurvature = 20;\nMesh.MeshSizeMax = 0.3;\n",
+      1);
+  EXPECT_EQ(lines(loft), 50u);
+  EXPECT_EQ(count(loft, 1, 3, 1), 10u);
+}
+
 TEST(OccMeshSizes, CopiedToTheTopsOfExtrusions) {
   // gmsh 4.8.4 -1: 160 lines (a square of points of size 0.1 extruded by 2: 40 lines on
   // the bottom, 40 on the top, 20 on each side), 68 when the tops had no size.
