@@ -59,6 +59,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "common/log.h"
@@ -252,7 +253,6 @@ class Model final : public Kernel {
   std::vector<int> splitCurve(int curve, const std::vector<int>& points, const GeoSettings& s);
 
  private:
-  friend class ModelOps;
   Point& pointRef(int tag);
   // Creates a point at x (no PolarSphere mapping, outside the script box).
   Point& insertPoint(int tag, const Vec3& x, double lc);
@@ -296,6 +296,46 @@ class Model final : public Kernel {
   std::map<int, std::vector<int>> gmshSurfaceCurves_;
   std::map<int, Point> stale_, deletedPoints_;
   void pointDeleted(int tag) { deletedPoints_.insert_or_assign(tag, points_.at(tag)); }
+  MeshAttributes& attrs() { return tables_->mesh; }
+
+  // ---- the steps of transformations, copies, extrusions and Coherence (ops.cpp) ----
+  // Points moved by a transformation of `ents` (each once), in Gmsh's visiting order;
+  // `curves` (if given) receives the curves visited. Throws for an unknown entity.
+  std::vector<int> pointsToMove(const std::vector<DimTag>& ents,
+                                std::vector<int>* curves = nullptr);
+  void applyPasses(const std::vector<DimTag>& ents, const std::vector<AffineMap>& passes,
+                   bool allArcs = false);
+  void refreshArcs(const std::vector<int>& moved);
+  // Gmsh's DuplicateVertex / DuplicateCurve / DuplicateSurface / DuplicateVolume.
+  int dupPoint(int p, const GeoSettings& s);
+  int dupCurve(int signedTag, const GeoSettings& s);
+  int dupSurface(int tag, const GeoSettings& s);
+  int dupVolume(int tag, const GeoSettings& s);
+  // What Coherence merged into what (removed -> kept, signed for curves).
+  struct Remap {
+    std::unordered_map<int, int> points, curves, surfaces;
+  };
+  Remap mergeCoincident(const GeoSettings& s);
+  void removeDegenerate();
+  template <class F>
+  void forEachReference(int dim, F f);
+  template <class Entities, class Match>
+  std::unordered_map<int, int> mergeDuplicates(int dim, Entities& entities, Match duplicateOf,
+                                               const GeoSettings& s);
+  double coherenceTolerance(const GeoSettings& s) const;
+  bool samePosition(int a, int b, double eps) const;
+  // Extrusion of one entity; see extrude. `final` runs Coherence (when AutoCoherence
+  // is set) and maps the returned top through it.
+  int extrudePoint(int p, const ExtrudeTransform& t, const ExtrudeLayers* layers, bool final,
+                   const GeoSettings& s, int* body);
+  int extrudeCurve(int c, const ExtrudeTransform& t, const ExtrudeLayers* layers, bool final,
+                   const GeoSettings& s, Log& log, int* body);
+  int extrudeSurface(int sf, const ExtrudeTransform& t, const ExtrudeLayers* layers,
+                     const GeoSettings& s, Log& log, int* body);
+  void markLayerPoint(int p, const ExtrudeLayers* layers, bool kind);
+  void markLayerCurve(int c, const ExtrudeLayers* layers);
+  static ExtrusionInfo extrusionInfo(ExtrusionInfo::Mode mode, const ExtrudeTransform& t,
+                                     int source, const ExtrudeLayers* layers);
 };
 
 }  // namespace geovm::geo

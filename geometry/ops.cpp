@@ -104,233 +104,201 @@ static std::vector<AffineMap> extrusionSteps(const ExtrudeTransform& t, double f
 }
 
 // ---------------------------------------------------------------------------------
-// ModelOps: the step-by-step machinery, with access to the model's internals.
+// The step-by-step machinery (the model's private members declared in model.h).
 
-class ModelOps {
- public:
-  explicit ModelOps(Model& m) : m_(m) {}
-  MeshAttributes& attrs() { return m_.tables_->mesh; }
-
-  // Points moved by a transformation of `ents` (each once), in Gmsh's visiting order;
-  // `curves` (if given) receives the curves visited.
-  std::vector<int> pointsToMove(const std::vector<DimTag>& ents,
-                                std::vector<int>* curves = nullptr) {
-    std::vector<int> out;
-    std::unordered_map<int, bool> seen;
-    auto add = [&](int p) {
-      if (!seen[p]) seen[p] = true, out.push_back(p);
-    };
-    auto curve = [&](int c) {
-      const Curve& cv = m_.curve(c);
-      if (curves) curves->push_back(std::abs(c));
-      add(cv.beg);
-      add(cv.end);
-      for (int p : cv.ctrl) add(p);
-    };
-    auto surface = [&](int s) {
-      for (int c : m_.surface(s).curves) curve(c);
-    };
-    for (const DimTag& e : ents) {
-      switch (e.dim) {
-        case 0: m_.point(e.tag), add(e.tag); break;
-        case 1: curve(e.tag); break;
-        case 2: surface(e.tag); break;
-        case 3:
-          for (int s : m_.volume(e.tag).surfaces)
-            if (m_.surfaces_.count(s)) surface(s);  // not another kernel's (as Gmsh)
-          break;
-        default: fail(fmt::format("Cannot transform an entity of dimension {}", e.dim));
-      }
-    }
-    return out;
-  }
-
-  // Applies the passes in order; then recomputes the arcs transformed. As Gmsh, the
-  // other arcs through moved points are recomputed only when `allArcs` (the
-  // transformation commands with Geometry.AutoCoherence): that scan visits every curve.
-  void applyPasses(const std::vector<DimTag>& ents, const std::vector<AffineMap>& passes,
-                   bool allArcs = false) {
-    std::vector<int> curves;
-    std::vector<int> pts = pointsToMove(ents, &curves);
-    m_.pointsMoved();
-    for (const AffineMap& m : passes)
-      for (int p : pts) {
-        Point& pt = m_.points_.at(p);
-        pt.x = Affine::apply(m, pt.x);
-      }
-    if (allArcs) {
-      refreshArcs(pts);
-      return;
-    }
-    for (int c : curves) {
-      Curve& cv = m_.curves_.at(c);
-      if (cv.type == CurveType::Circle || cv.type == CurveType::Ellipse) m_.finishCurve(cv, false);
-    }
-  }
-
-  // Recomputes every arc with a control point in `moved` (scans all curves).
-  void refreshArcs(const std::vector<int>& moved) {
-    if (moved.empty()) return;
-    std::unordered_map<int, bool> set;
-    for (int p : moved) set[p] = true;
-    for (auto& [t, c] : m_.curves_) {
-      if (c.type != CurveType::Circle && c.type != CurveType::Ellipse) continue;
-      for (int p : c.ctrl)
-        if (set.count(p)) {
-          m_.finishCurve(c, false);
-          break;
-        }
-    }
-  }
-
-  // Gmsh's DuplicateVertex / DuplicateCurve / DuplicateSurface / DuplicateVolume.
-  int dupPoint(int p, const GeoSettings&) {
-    const Point src = m_.point(p);
-    const int t = m_.maxTag(0) + 1;
-    Point& np = m_.insertPoint(t, src.x, src.lc);
-    np.onSurface = src.onSurface, np.param = src.param;
-    return t;
-  }
-
-  int dupCurve(int signedTag, const GeoSettings& s) {
-    const Curve src = m_.curve(signedTag);
-    Curve c;
-    c.tag = m_.newTag(TagKind::Curve, s);
-    c.type = src.type;
-    c.ctrl = signedTag > 0 ? src.ctrl : reversedCtrl(src);
-    c.beg = signedTag > 0 ? src.beg : src.end;
-    c.end = signedTag > 0 ? src.end : src.beg;
-    // Reversed, a half circle keeps its side: the normal of its plane turns over.
-    c.planeNormal = signedTag > 0 ? src.planeNormal : Vec3(-src.planeNormal);
-    m_.freshEntity(1, c.tag);
-    if (s.copyMeshingMethod) {
-      const CurveAttributes from = attrs().curve(signedTag);
-      CurveAttributes& to = attrs().editCurve(c.tag);
-      to.transfinite = from.transfinite;
-      if (to.transfinite && signedTag < 0) to.transfinite->distribution *= -1;
-      to.reverseMesh = from.reverseMesh;
-    }
-    m_.bumpMax(1, c.tag);
-    // Every control point is copied, then the end points once more (Coherence merges them).
-    for (int& p : c.ctrl) p = dupPoint(p, s);
-    c.beg = dupPoint(c.beg, s);
-    c.end = dupPoint(c.end, s);
-    m_.finishCurve(c, false);
-    const int tag = c.tag;
-    m_.curves_[tag] = std::move(c);
-    return tag;
-  }
-
-  int dupSurface(int tag, const GeoSettings& s) {
-    const Surface src = m_.surface(tag);
-    Surface c;
-    c.tag = m_.newTag(TagKind::Surface, s);
-    c.type = src.type;
-    m_.freshEntity(2, c.tag);
-    if (s.copyMeshingMethod) {
-      const SurfaceAttributes from = attrs().surface(tag);
-      SurfaceAttributes& to = attrs().editSurface(c.tag);
-      to.recombine = from.recombine, to.recombineAngle = from.recombineAngle;
-      to.reverseMesh = from.reverseMesh, to.meshAlgorithm = from.meshAlgorithm;
-      to.meshSizeFromBoundary = from.meshSizeFromBoundary;
-      if (from.transfinite && from.transfinite->corners.empty()) to.transfinite = from.transfinite;
-    }
-    m_.bumpMax(2, c.tag);
-    const int t = c.tag;
-    m_.surfaces_[t] = c;
-    std::vector<int> curves;
-    for (int cv : src.curves) curves.push_back(dupCurve(cv, s));
-    m_.surfaces_[t].curves = curves;
-    return t;
-  }
-
-  int dupVolume(int tag, const GeoSettings& s) {
-    const Volume src = m_.volume(tag);
-    Volume v;
-    v.tag = m_.newTag(TagKind::Volume, s);
-    v.orientations = src.orientations;
-    m_.freshEntity(3, v.tag);
-    if (s.copyMeshingMethod) {
-      const VolumeAttributes from = attrs().volume(tag);
-      VolumeAttributes& to = attrs().editVolume(v.tag);
-      to.recombine = from.recombine;
-      if (from.transfinite && from.transfinite->empty()) to.transfinite = from.transfinite;
-    }
-    m_.bumpMax(3, v.tag);
-    const int t = v.tag;
-    m_.volumes_[t] = v;
-    std::vector<int> surfs;
-    for (int sf : src.surfaces)  // another kernel's surface is shared, not copied
-      surfs.push_back(m_.surfaces_.count(sf) ? dupSurface(sf, s) : sf);
-    m_.volumes_[t].surfaces = surfs;
-    return t;
-  }
-
-  // Old-style Coherence; returns what was merged into what (removed -> kept, signed
-  // for curves).
-  struct Remap {
-    std::unordered_map<int, int> points, curves, surfaces;
+// Points moved by a transformation of `ents` (each once), in Gmsh's visiting order;
+// `curves` (if given) receives the curves visited.
+std::vector<int> Model::pointsToMove(const std::vector<DimTag>& ents, std::vector<int>* curves) {
+  std::vector<int> out;
+  std::unordered_map<int, bool> seen;
+  auto add = [&](int p) {
+    if (!seen[p]) seen[p] = true, out.push_back(p);
   };
-  Remap coherence(const GeoSettings& s);
-  void removeDegenerate();
-  template <class F>
-  void forEachReference(int dim, F f);
-  template <class Entities, class Match>
-  std::unordered_map<int, int> mergeDuplicates(int dim, Entities& entities, Match duplicateOf,
-                                               const GeoSettings& s);
-
-  // Extrusion of one entity; see Model::extrude. `final` runs Coherence (when
-  // AutoCoherence is set) and maps the returned top through it.
-  int extrudePoint(int p, const ExtrudeTransform& t, const ExtrudeLayers* layers, bool final,
-                   const GeoSettings& s, int* body);
-  int extrudeCurve(int c, const ExtrudeTransform& t, const ExtrudeLayers* layers, bool final,
-                   const GeoSettings& s, Log& log, int* body);
-  int extrudeSurface(int sf, const ExtrudeTransform& t, const ExtrudeLayers* layers,
-                     const GeoSettings& s, Log& log, int* body);
-
-  // Boundary layers: a point made or copied by the extrusion gets the layer index (and,
-  // for `kind`, the boundary-layer kind); a copied curve becomes a boundary-layer curve
-  // whose end points are boundary-layer points and whose control points get the index.
-  void markLayerPoint(int p, const ExtrudeLayers* layers, bool kind) {
-    Point& pt = m_.points_.at(p);
-    if (kind) pt.boundaryLayer = true;
-    pt.layerIndex = layers ? layers->boundaryLayerIndex : 0;
+  auto visitCurve = [&](int c) {
+    const Curve& cv = curve(c);
+    if (curves) curves->push_back(std::abs(c));
+    add(cv.beg);
+    add(cv.end);
+    for (int p : cv.ctrl) add(p);
+  };
+  auto visitSurface = [&](int s) {
+    for (int c : surface(s).curves) visitCurve(c);
+  };
+  for (const DimTag& e : ents) {
+    switch (e.dim) {
+      case 0: point(e.tag), add(e.tag); break;
+      case 1: visitCurve(e.tag); break;
+      case 2: visitSurface(e.tag); break;
+      case 3:
+        for (int s : volume(e.tag).surfaces)
+          if (surfaces_.count(s)) visitSurface(s);  // not another kernel's (as Gmsh)
+        break;
+      default: fail(fmt::format("Cannot transform an entity of dimension {}", e.dim));
+    }
   }
-  void markLayerCurve(int c, const ExtrudeLayers* layers) {
-    Curve& cv = m_.curves_.at(c);
-    cv.boundaryLayer = true;
-    markLayerPoint(cv.beg, layers, true);
-    markLayerPoint(cv.end, layers, true);
-    for (int p : cv.ctrl) markLayerPoint(p, layers, false);
-  }
+  return out;
+}
 
-  ExtrusionInfo info(ExtrusionInfo::Mode mode, const ExtrudeTransform& t, int source,
-                     const ExtrudeLayers* layers) {
-    ExtrusionInfo e;
-    e.mode = mode;
-    e.transform = t;
-    e.source = source;
-    if (layers) e.layers = *layers;
-    return e;
+// Applies the passes in order; then recomputes the arcs transformed. As Gmsh, the
+// other arcs through moved points are recomputed only when `allArcs` (the
+// transformation commands with Geometry.AutoCoherence): that scan visits every curve.
+void Model::applyPasses(const std::vector<DimTag>& ents, const std::vector<AffineMap>& passes,
+                        bool allArcs) {
+  std::vector<int> curves;
+  std::vector<int> pts = pointsToMove(ents, &curves);
+  pointsMoved();
+  for (const AffineMap& m : passes)
+    for (int p : pts) {
+      Point& pt = points_.at(p);
+      pt.x = Affine::apply(m, pt.x);
+    }
+  if (allArcs) {
+    refreshArcs(pts);
+    return;
   }
-
-  // Geometry.Tolerance relative to the size of the points the script created (see
-  // Model::scriptBox).
-  double tolerance(const GeoSettings& s) {
-    const BoundingBox& b = m_.scriptBox_;
-    double lc = b.empty() ? 1. : (b.max - b.min).norm();
-    if (lc == 0.) lc = 1.;
-    return s.tolerance * lc;
+  for (int c : curves) {
+    Curve& cv = curves_.at(c);
+    if (cv.type == CurveType::Circle || cv.type == CurveType::Ellipse) finishCurve(cv, false);
   }
+}
 
-  bool samePosition(int a, int b, double eps) {
-    Vec3 d = m_.point(a).x - m_.point(b).x;
-    return std::abs(d[0]) <= eps && std::abs(d[1]) <= eps && std::abs(d[2]) <= eps;
+// Recomputes every arc with a control point in `moved` (scans all curves).
+void Model::refreshArcs(const std::vector<int>& moved) {
+  if (moved.empty()) return;
+  std::unordered_map<int, bool> set;
+  for (int p : moved) set[p] = true;
+  for (auto& [t, c] : curves_) {
+    if (c.type != CurveType::Circle && c.type != CurveType::Ellipse) continue;
+    for (int p : c.ctrl)
+      if (set.count(p)) {
+        finishCurve(c, false);
+        break;
+      }
   }
+}
 
- private:
-  Model& m_;
-};
+// Gmsh's DuplicateVertex / DuplicateCurve / DuplicateSurface / DuplicateVolume.
+int Model::dupPoint(int p, const GeoSettings&) {
+  const Point src = point(p);
+  const int t = maxTag(0) + 1;
+  Point& np = insertPoint(t, src.x, src.lc);
+  np.onSurface = src.onSurface, np.param = src.param;
+  return t;
+}
+
+int Model::dupCurve(int signedTag, const GeoSettings& s) {
+  const Curve src = curve(signedTag);
+  Curve c;
+  c.tag = newTag(TagKind::Curve, s);
+  c.type = src.type;
+  c.ctrl = signedTag > 0 ? src.ctrl : reversedCtrl(src);
+  c.beg = signedTag > 0 ? src.beg : src.end;
+  c.end = signedTag > 0 ? src.end : src.beg;
+  // Reversed, a half circle keeps its side: the normal of its plane turns over.
+  c.planeNormal = signedTag > 0 ? src.planeNormal : Vec3(-src.planeNormal);
+  freshEntity(1, c.tag);
+  if (s.copyMeshingMethod) {
+    const CurveAttributes from = attrs().curve(signedTag);
+    CurveAttributes& to = attrs().editCurve(c.tag);
+    to.transfinite = from.transfinite;
+    if (to.transfinite && signedTag < 0) to.transfinite->distribution *= -1;
+    to.reverseMesh = from.reverseMesh;
+  }
+  bumpMax(1, c.tag);
+  // Every control point is copied, then the end points once more (Coherence merges them).
+  for (int& p : c.ctrl) p = dupPoint(p, s);
+  c.beg = dupPoint(c.beg, s);
+  c.end = dupPoint(c.end, s);
+  finishCurve(c, false);
+  const int tag = c.tag;
+  curves_[tag] = std::move(c);
+  return tag;
+}
+
+int Model::dupSurface(int tag, const GeoSettings& s) {
+  const Surface src = surface(tag);
+  Surface c;
+  c.tag = newTag(TagKind::Surface, s);
+  c.type = src.type;
+  freshEntity(2, c.tag);
+  if (s.copyMeshingMethod) {
+    const SurfaceAttributes from = attrs().surface(tag);
+    SurfaceAttributes& to = attrs().editSurface(c.tag);
+    to.recombine = from.recombine, to.recombineAngle = from.recombineAngle;
+    to.reverseMesh = from.reverseMesh, to.meshAlgorithm = from.meshAlgorithm;
+    to.meshSizeFromBoundary = from.meshSizeFromBoundary;
+    if (from.transfinite && from.transfinite->corners.empty()) to.transfinite = from.transfinite;
+  }
+  bumpMax(2, c.tag);
+  const int t = c.tag;
+  surfaces_[t] = c;
+  std::vector<int> curves;
+  for (int cv : src.curves) curves.push_back(dupCurve(cv, s));
+  surfaces_[t].curves = curves;
+  return t;
+}
+
+int Model::dupVolume(int tag, const GeoSettings& s) {
+  const Volume src = volume(tag);
+  Volume v;
+  v.tag = newTag(TagKind::Volume, s);
+  v.orientations = src.orientations;
+  freshEntity(3, v.tag);
+  if (s.copyMeshingMethod) {
+    const VolumeAttributes from = attrs().volume(tag);
+    VolumeAttributes& to = attrs().editVolume(v.tag);
+    to.recombine = from.recombine;
+    if (from.transfinite && from.transfinite->empty()) to.transfinite = from.transfinite;
+  }
+  bumpMax(3, v.tag);
+  const int t = v.tag;
+  volumes_[t] = v;
+  std::vector<int> surfs;
+  for (int sf : src.surfaces)  // another kernel's surface is shared, not copied
+    surfs.push_back(surfaces_.count(sf) ? dupSurface(sf, s) : sf);
+  volumes_[t].surfaces = surfs;
+  return t;
+}
+
+// Boundary layers: a point made or copied by the extrusion gets the layer index (and,
+// for `kind`, the boundary-layer kind); a copied curve becomes a boundary-layer curve
+// whose end points are boundary-layer points and whose control points get the index.
+void Model::markLayerPoint(int p, const ExtrudeLayers* layers, bool kind) {
+  Point& pt = points_.at(p);
+  if (kind) pt.boundaryLayer = true;
+  pt.layerIndex = layers ? layers->boundaryLayerIndex : 0;
+}
+void Model::markLayerCurve(int c, const ExtrudeLayers* layers) {
+  Curve& cv = curves_.at(c);
+  cv.boundaryLayer = true;
+  markLayerPoint(cv.beg, layers, true);
+  markLayerPoint(cv.end, layers, true);
+  for (int p : cv.ctrl) markLayerPoint(p, layers, false);
+}
+
+ExtrusionInfo Model::extrusionInfo(ExtrusionInfo::Mode mode, const ExtrudeTransform& t, int source,
+                                   const ExtrudeLayers* layers) {
+  ExtrusionInfo e;
+  e.mode = mode;
+  e.transform = t;
+  e.source = source;
+  if (layers) e.layers = *layers;
+  return e;
+}
+
+// Geometry.Tolerance relative to the size of the points the script created (see
+// Model::scriptBox).
+double Model::coherenceTolerance(const GeoSettings& s) const {
+  const BoundingBox& b = scriptBox_;
+  double lc = b.empty() ? 1. : (b.max - b.min).norm();
+  if (lc == 0.) lc = 1.;
+  return s.tolerance * lc;
+}
+
+bool Model::samePosition(int a, int b, double eps) const {
+  Vec3 d = point(a).x - point(b).x;
+  return std::abs(d[0]) <= eps && std::abs(d[1]) <= eps && std::abs(d[2]) <= eps;
+}
 
 // ---------------------------------------------------------------------------------
 // Coherence
@@ -340,29 +308,29 @@ class ModelOps {
 // (an extruded entity's source is one dimension lower, a copied top's is the same
 // dimension), transfinite corners, `In Sphere` centres, physical groups and embeddings.
 template <class F>
-void ModelOps::forEachReference(int dim, F f) {
+void Model::forEachReference(int dim, F f) {
   auto source = [&](std::optional<ExtrusionInfo>& e, int entityDim) {
     if (e && (e->mode == ExtrusionInfo::Extruded ? entityDim - 1 : entityDim) == dim) f(e->source);
   };
-  for (auto& [t, c] : m_.curves_) {
+  for (auto& [t, c] : curves_) {
     if (dim == 0) {
       f(c.beg), f(c.end);
       for (int& p : c.ctrl) f(p);
     }
     source(c.extrude, 1);
   }
-  for (auto& [t, sf] : m_.surfaces_) {
+  for (auto& [t, sf] : surfaces_) {
     if (dim == 0 && sf.inSphereCenter >= 0) f(sf.inSphereCenter);
     if (dim == 1)
       for (int& c : sf.curves) f(c);
     source(sf.extrude, 2);
   }
-  for (auto& [t, v] : m_.volumes_) {
+  for (auto& [t, v] : volumes_) {
     if (dim == 2)
       for (int& x : v.surfaces) f(x);
     source(v.extrude, 3);
   }
-  m_.tables_->physicals.forEachReference(dim, f);
+  tables_->physicals.forEachReference(dim, f);
   attrs().forEachReference(dim, f);
 }
 
@@ -373,8 +341,8 @@ void ModelOps::forEachReference(int dim, F f) {
 // point's tag as it is, other tags keeping their sign); the counter follows the
 // highest remaining tag with Geometry.OldNewReg. Returns removed -> kept.
 template <class Entities, class Match>
-std::unordered_map<int, int> ModelOps::mergeDuplicates(int dim, Entities& entities,
-                                                       Match duplicateOf, const GeoSettings& s) {
+std::unordered_map<int, int> Model::mergeDuplicates(int dim, Entities& entities, Match duplicateOf,
+                                                    const GeoSettings& s) {
   std::unordered_map<int, int> merged;
   for (const auto& [t, e] : entities)
     if (std::optional<int> kept = duplicateOf(t, e)) merged[t] = *kept;
@@ -384,17 +352,17 @@ std::unordered_map<int, int> ModelOps::mergeDuplicates(int dim, Entities& entiti
     if (it != merged.end()) x = dim == 0 ? it->second : sign(x) * it->second;
   });
   for (const auto& [from, to] : merged) {
-    if (dim == 0) m_.pointDeleted(from);
+    if (dim == 0) pointDeleted(from);
     entities.erase(from);
     attrs().erase(dim, from);
   }
-  if (s.oldNewReg) m_.setMaxTag(dim, entities.empty() ? 0 : entities.maxKey());
+  if (s.oldNewReg) setMaxTag(dim, entities.empty() ? 0 : entities.maxKey());
   return merged;
 }
 
-ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
+Model::Remap Model::mergeCoincident(const GeoSettings& s) {
   Remap r;
-  const double eps = tolerance(s);
+  const double eps = coherenceTolerance(s);
   // 1. Points: the first point (lowest tag) of each position is kept.
   {
     const double h = eps > 0 ? 2 * eps : 1e-300;
@@ -405,12 +373,12 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
     constexpr std::uint64_t kNone = ~std::uint64_t(0);
     numerics::PointGrid grid(h);
     r.points = mergeDuplicates(
-        0, m_.points_,
+        0, points_,
         [&](int t, const Point& p) -> std::optional<int> {
           const double x[3] = {p.x[0], p.x[1], p.x[2]};
           const int k = kind(p);
           const std::uint64_t found = grid.first(x, h, kNone, [&](std::uint64_t q, const double*) {
-            return kind(m_.point(int(q))) == k && samePosition(int(q), t, eps);
+            return kind(point(int(q))) == k && samePosition(int(q), t, eps);
           });
           if (found != kNone) return int(found);
           grid.insert(std::uint64_t(t), x);
@@ -418,7 +386,7 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
         },
         s);
     if (!r.points.empty()) {
-      m_.pointsMoved();
+      pointsMoved();
       std::vector<int> touched;
       for (const auto& [from, to] : r.points) touched.push_back(to);
       refreshArcs(touched);
@@ -437,7 +405,7 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
     };
     std::map<std::vector<int>, int> seen;
     r.curves = mergeDuplicates(
-        1, m_.curves_,
+        1, curves_,
         [&](int t, const Curve& c) -> std::optional<int> {
           if (auto it = seen.find(key(c, false)); it != seen.end()) return it->second;
           seen.emplace(key(c, false), t);
@@ -450,7 +418,7 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
   {
     std::map<std::vector<int>, int> seen;
     r.surfaces = mergeDuplicates(
-        2, m_.surfaces_,
+        2, surfaces_,
         [&](int t, const Surface& sf) -> std::optional<int> {
           if (sf.curves.empty()) return std::nullopt;
           std::vector<int> k;
@@ -472,36 +440,36 @@ ModelOps::Remap ModelOps::coherence(const GeoSettings& s) {
 // leave their surfaces and are deleted; a curve bounding a surface on both sides (a
 // seam, +c and -c) leaves it; a surface left without curves is deleted (and leaves its
 // volumes), and a volume left without surfaces too.
-void ModelOps::removeDegenerate() {
+void Model::removeDegenerate() {
   auto degenerate = [&](const Curve& c) {
     for (int p : c.ctrl)
       if (p != c.beg) return false;
     return c.beg == c.end;
   };
   std::unordered_map<int, bool> bad;
-  for (const auto& [t, c] : m_.curves_)
+  for (const auto& [t, c] : curves_)
     if (degenerate(c)) bad[t] = true;
-  for (auto& [t, sf] : m_.surfaces_)
+  for (auto& [t, sf] : surfaces_)
     std::erase_if(sf.curves, [&](int c) { return bad.count(std::abs(c)) > 0; });
-  for (const auto& [t, b] : bad) m_.curves_.erase(t), attrs().erase(1, t);
+  for (const auto& [t, b] : bad) curves_.erase(t), attrs().erase(1, t);
   std::vector<int> emptySurfaces;
-  for (auto& [t, sf] : m_.surfaces_) {
+  for (auto& [t, sf] : surfaces_) {
     std::unordered_map<int, bool> has;
     for (int c : sf.curves) has[c] = true;
     std::erase_if(sf.curves, [&](int c) { return has.count(-c) > 0; });  // seams
     if (sf.curves.empty()) emptySurfaces.push_back(t);
   }
   for (int t : emptySurfaces) {
-    m_.surfaces_.erase(t);
+    surfaces_.erase(t);
     attrs().erase(2, t);
-    for (auto& [vt, v] : m_.volumes_)
+    for (auto& [vt, v] : volumes_)
       for (std::size_t i = v.surfaces.size(); i-- > 0;)
         if (std::abs(v.surfaces[i]) == t) {
           v.surfaces.erase(v.surfaces.begin() + i);
           if (i < v.orientations.size()) v.orientations.erase(v.orientations.begin() + i);
         }
   }
-  erase_if(m_.volumes_, [&](const auto& kv) {
+  erase_if(volumes_, [&](const auto& kv) {
     if (!kv.second.surfaces.empty()) return false;
     attrs().erase(3, kv.first);
     return true;
@@ -511,42 +479,42 @@ void ModelOps::removeDegenerate() {
 // ---------------------------------------------------------------------------------
 // Extrusion
 
-int ModelOps::extrudePoint(int p, const ExtrudeTransform& t, const ExtrudeLayers* layers,
-                           bool final, const GeoSettings& s, int* body) {
+int Model::extrudePoint(int p, const ExtrudeTransform& t, const ExtrudeLayers* layers, bool final,
+                        const GeoSettings& s, int* body) {
   *body = 0;
-  m_.point(p);
+  point(p);
   int top = dupPoint(p, s);
   Curve c;
   if (t.kind == ExtrudeKind::BoundaryLayer) {
     // A boundary-layer point: a copy in place, always joined by a curve.
     markLayerPoint(top, layers, true);
-    c.tag = m_.newTag(TagKind::Curve, s);
-    m_.bumpMax(1, c.tag);
+    c.tag = newTag(TagKind::Curve, s);
+    bumpMax(1, c.tag);
     c.type = CurveType::Line;
     c.ctrl = {p, top};
     c.boundaryLayer = true;
   } else if (t.kind != ExtrudeKind::TranslateRotate) {
     applyPasses({{0, top}}, extrusionSteps(t));
-    if (samePosition(p, top, tolerance(s))) return p;  // on the axis: no curve
-    c.tag = m_.newTag(TagKind::Curve, s);
-    m_.bumpMax(1, c.tag);
+    if (samePosition(p, top, coherenceTolerance(s))) return p;  // on the axis: no curve
+    c.tag = newTag(TagKind::Curve, s);
+    bumpMax(1, c.tag);
     if (t.kind == ExtrudeKind::Translate) {
       c.type = CurveType::Line;
       c.ctrl = {p, top};
     } else {
       // Circle arc about the projection of the point on the axis.
       const int centre = dupPoint(p, s);
-      const Vec3 a = t.axis.normalized(), x = m_.point(p).x;
+      const Vec3 a = t.axis.normalized(), x = point(p).x;
       const double d = (x - t.point).dot(a);
-      m_.points_.at(centre).x = t.point + d * a;
-      m_.pointsMoved();
+      points_.at(centre).x = t.point + d * a;
+      pointsMoved();
       c.type = CurveType::Circle;
       c.ctrl = {p, centre, top};
     }
   } else {
     // A spline through ExtrudeSplinePoints successive partial screw motions.
-    c.tag = m_.newTag(TagKind::Curve, s);
-    m_.bumpMax(1, c.tag);
+    c.tag = newTag(TagKind::Curve, s);
+    bumpMax(1, c.tag);
     c.type = CurveType::Spline;
     c.ctrl = {p};
     const int n = s.extrudeSplinePoints;
@@ -562,28 +530,28 @@ int ModelOps::extrudePoint(int p, const ExtrudeTransform& t, const ExtrudeLayers
   }
   c.beg = p;
   c.end = top;
-  c.extrude = info(ExtrusionInfo::Extruded, t, p, layers);
-  m_.finishCurve(c, true, s.expertMode);
+  c.extrude = extrusionInfo(ExtrusionInfo::Extruded, t, p, layers);
+  finishCurve(c, true, s.expertMode);
   const int bodyTag = c.tag;
-  m_.curves_[bodyTag] = std::move(c);
-  m_.freshEntity(1, bodyTag);
+  curves_[bodyTag] = std::move(c);
+  freshEntity(1, bodyTag);
   *body = bodyTag;
   if (s.autoCoherence && final) {
-    Remap r = coherence(s);
+    Remap r = mergeCoincident(s);
     if (r.points.count(top)) top = r.points[top];
     if (r.curves.count(bodyTag)) *body = 0;
   }
   return top;
 }
 
-int ModelOps::extrudeCurve(int c, const ExtrudeTransform& t, const ExtrudeLayers* layers,
-                           bool final, const GeoSettings& s, Log& log, int* body) {
+int Model::extrudeCurve(int c, const ExtrudeTransform& t, const ExtrudeLayers* layers, bool final,
+                        const GeoSettings& s, Log& log, int* body) {
   *body = 0;
-  const int beg = m_.curveBegin(c), end = m_.curveEnd(c);
+  const int beg = curveBegin(c), end = curveEnd(c);
   if (beg == end)
     log.warning("Extrusion of periodic curves is not supported with the built-in kernel");
   int top = dupCurve(c, s);
-  m_.curves_.at(top).extrude = info(ExtrusionInfo::Copied, t, c, layers);
+  curves_.at(top).extrude = extrusionInfo(ExtrusionInfo::Copied, t, c, layers);
   if (t.kind == ExtrudeKind::BoundaryLayer) markLayerCurve(top, layers);
   applyPasses({{1, top}}, extrusionSteps(t));
   int cb = 0, ce = 0;
@@ -591,42 +559,43 @@ int ModelOps::extrudeCurve(int c, const ExtrudeTransform& t, const ExtrudeLayers
   extrudePoint(end, t, layers, false, s, &ce);
   if (!cb && !ce) return c;
   Surface sf;
-  sf.tag = m_.newTag(TagKind::Surface, s);
+  sf.tag = newTag(TagKind::Surface, s);
   sf.type = (cb && ce) ? SurfaceType::Ruled : SurfaceType::Triangle;
   sf.boundaryLayer = t.kind == ExtrudeKind::BoundaryLayer;
-  sf.extrude = info(ExtrusionInfo::Extruded, t, c, layers);
+  sf.extrude = extrusionInfo(ExtrusionInfo::Extruded, t, c, layers);
   if (!cb)
     sf.curves = {c, ce, -top};
   else if (!ce)
     sf.curves = {-top, -cb, c};
   else
     sf.curves = {c, ce, -top, -cb};
-  m_.bumpMax(2, sf.tag);
+  bumpMax(2, sf.tag);
   const int bodyTag = sf.tag;
-  m_.surfaces_[bodyTag] = std::move(sf);
-  m_.freshEntity(2, bodyTag);
+  surfaces_[bodyTag] = std::move(sf);
+  freshEntity(2, bodyTag);
   *body = bodyTag;
   if (s.autoCoherence && final) {
-    Remap r = coherence(s);
+    Remap r = mergeCoincident(s);
     if (r.curves.count(top)) top = r.curves[top];
     if (r.surfaces.count(bodyTag)) *body = 0;
   }
   return top;
 }
 
-int ModelOps::extrudeSurface(int is, const ExtrudeTransform& t, const ExtrudeLayers* layers,
-                             const GeoSettings& s, Log& log, int* body) {
-  const Surface src = m_.surface(is);
+int Model::extrudeSurface(int is, const ExtrudeTransform& t, const ExtrudeLayers* layers,
+                          const GeoSettings& s, Log& log, int* body) {
+  const Surface src = surface(is);
   int top = dupSurface(std::abs(is), s);
-  Surface& chap = m_.surfaces_.at(top);
-  chap.extrude = info(ExtrusionInfo::Copied, t, is, layers);
+  Surface& chap = surfaces_.at(top);
+  chap.extrude = extrusionInfo(ExtrusionInfo::Copied, t, is, layers);
   for (std::size_t i = 0; i < chap.curves.size(); i++)
-    m_.curves_.at(chap.curves[i]).extrude = info(ExtrusionInfo::Copied, t, src.curves[i], layers);
+    curves_.at(chap.curves[i]).extrude =
+        extrusionInfo(ExtrusionInfo::Copied, t, src.curves[i], layers);
   // The volume counter ignores Geometry.OldNewReg here (Gmsh keeps volume tags low).
   Volume v;
-  v.tag = m_.maxTag(3) + 1;
-  m_.bumpMax(3, v.tag);
-  v.extrude = info(ExtrusionInfo::Extruded, t, is, layers);
+  v.tag = maxTag(3) + 1;
+  bumpMax(3, v.tag);
+  v.extrude = extrusionInfo(ExtrusionInfo::Extruded, t, is, layers);
   v.surfaces = {std::abs(is), top};
   v.orientations = {-1, 1};
   for (int c : src.curves) {
@@ -639,25 +608,25 @@ int ModelOps::extrudeSurface(int is, const ExtrudeTransform& t, const ExtrudeLay
   }
   applyPasses({{2, top}}, extrusionSteps(t));
   if (t.kind == ExtrudeKind::BoundaryLayer) {
-    m_.surfaces_.at(top).boundaryLayer = true;
-    for (int c : m_.surfaces_.at(top).curves) markLayerCurve(std::abs(c), layers);
+    surfaces_.at(top).boundaryLayer = true;
+    for (int c : surfaces_.at(top).curves) markLayerCurve(std::abs(c), layers);
   }
   // The top gets a new tag, allocated after the lateral surfaces.
-  Surface moved = std::move(m_.surfaces_.at(top));
-  m_.surfaces_.erase(top);
-  const int newTop = m_.newTag(TagKind::Surface, s);
+  Surface moved = std::move(surfaces_.at(top));
+  surfaces_.erase(top);
+  const int newTop = newTag(TagKind::Surface, s);
   moved.tag = newTop;
-  m_.setMaxTag(2, newTop);
-  m_.surfaces_[newTop] = std::move(moved);
+  setMaxTag(2, newTop);
+  surfaces_[newTop] = std::move(moved);
   attrs().move(2, top, newTop);
   v.surfaces[1] = newTop;
   top = newTop;
   const int volTag = v.tag;
-  m_.volumes_[volTag] = std::move(v);
-  m_.freshEntity(3, volTag);
+  volumes_[volTag] = std::move(v);
+  freshEntity(3, volTag);
   *body = volTag;
   if (s.autoCoherence) {
-    Remap r = coherence(s);
+    Remap r = mergeCoincident(s);
     if (r.surfaces.count(top)) top = r.surfaces[top];
   }
   return top;
@@ -667,9 +636,8 @@ int ModelOps::extrudeSurface(int is, const ExtrudeTransform& t, const ExtrudeLay
 // Model entry points
 
 void Model::transform(const std::vector<DimTag>& ents, const AffineMap& m, const GeoSettings& s) {
-  ModelOps ops(*this);
-  ops.applyPasses(ents, {m}, s.autoCoherence);
-  if (s.autoCoherence) ops.coherence(s);
+  applyPasses(ents, {m}, s.autoCoherence);
+  if (s.autoCoherence) mergeCoincident(s);
 }
 
 void Model::translate(const std::vector<DimTag>& ents, const Vec3& t, const GeoSettings& s) {
@@ -678,11 +646,10 @@ void Model::translate(const std::vector<DimTag>& ents, const Vec3& t, const GeoS
 
 void Model::rotate(const std::vector<DimTag>& ents, const Vec3& axis, const Vec3& p, double angle,
                    const GeoSettings& s) {
-  ModelOps ops(*this);
-  ops.applyPasses(ents,
-                  {Affine::translation(-p), Affine::rotation(axis, angle), Affine::translation(p)},
-                  s.autoCoherence);
-  if (s.autoCoherence) ops.coherence(s);
+  applyPasses(ents,
+              {Affine::translation(-p), Affine::rotation(axis, angle), Affine::translation(p)},
+              s.autoCoherence);
+  if (s.autoCoherence) mergeCoincident(s);
 }
 
 void Model::dilate(const std::vector<DimTag>& ents, const Vec3& c, const Vec3& f,
@@ -696,15 +663,14 @@ void Model::symmetry(const std::vector<DimTag>& ents, double a, double b, double
 }
 
 std::vector<DimTag> Model::copy(const std::vector<DimTag>& ents, const GeoSettings& s) {
-  ModelOps ops(*this);
-  ops.pointsToMove(ents);  // validates the entities before anything is created
+  pointsToMove(ents);  // validates the entities before anything is created
   std::vector<DimTag> out;
   for (const DimTag& e : ents) {
     switch (e.dim) {
-      case 0: out.push_back({0, ops.dupPoint(e.tag, s)}); break;
-      case 1: out.push_back({1, ops.dupCurve(e.tag, s)}); break;
-      case 2: out.push_back({2, ops.dupSurface(std::abs(e.tag), s)}); break;
-      case 3: out.push_back({3, ops.dupVolume(std::abs(e.tag), s)}); break;
+      case 0: out.push_back({0, dupPoint(e.tag, s)}); break;
+      case 1: out.push_back({1, dupCurve(e.tag, s)}); break;
+      case 2: out.push_back({2, dupSurface(std::abs(e.tag), s)}); break;
+      case 3: out.push_back({3, dupVolume(std::abs(e.tag), s)}); break;
     }
   }
   return out;
@@ -712,17 +678,16 @@ std::vector<DimTag> Model::copy(const std::vector<DimTag>& ents, const GeoSettin
 
 std::vector<DimTag> Model::extrude(const std::vector<DimTag>& ents, const ExtrudeTransform& t,
                                    const ExtrudeLayers* layers, const GeoSettings& s, Log& log) {
-  ModelOps ops(*this);
   std::vector<DimTag> out;
   for (const DimTag& e : ents) {
     int body = 0;
     if (e.dim == 0) {
-      int top = ops.extrudePoint(e.tag, t, layers, true, s, &body);
+      int top = extrudePoint(e.tag, t, layers, true, s, &body);
       out.push_back({0, top});
       if (body) out.push_back({1, body});
     } else if (e.dim == 1) {
       curve(e.tag);
-      int top = ops.extrudeCurve(e.tag, t, layers, true, s, log, &body);
+      int top = extrudeCurve(e.tag, t, layers, true, s, log, &body);
       out.push_back({1, top});
       if (body) {
         out.push_back({2, body});
@@ -733,7 +698,7 @@ std::vector<DimTag> Model::extrude(const std::vector<DimTag>& ents, const Extrud
       }
     } else if (e.dim == 2) {
       surface(e.tag);
-      int top = ops.extrudeSurface(e.tag, t, layers, s, log, &body);
+      int top = extrudeSurface(e.tag, t, layers, s, log, &body);
       out.push_back({2, top});
       out.push_back({3, body});
       if (s.extrudeReturnLateral)
@@ -746,7 +711,7 @@ std::vector<DimTag> Model::extrude(const std::vector<DimTag>& ents, const Extrud
   return out;
 }
 
-void Model::coherence(const GeoSettings& s) { ModelOps(*this).coherence(s); }
+void Model::coherence(const GeoSettings& s) { mergeCoincident(s); }
 
 void Model::mergePoints(const std::vector<int>& tags, const GeoSettings& s) {
   if (tags.size() < 2) return;

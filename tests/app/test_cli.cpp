@@ -141,3 +141,63 @@ TEST(Cli, UsageListsEveryFlag) {
                  "-version",  "-help"})
     EXPECT_NE(u.find(std::string("  ") + f + " "), std::string::npos) << f;
 }
+
+// Every kind of effect the flag table's rows have (app/cli.cpp's Effect), one flag each.
+TEST(Cli, EveryKindOfFlagEffect) {
+  CommandLine cl;
+  std::string err;
+  ASSERT_TRUE(parse({"-new",
+                     "a.geo",
+                     "b.msh",
+                     "-open",
+                     "c.geo",
+                     "-merge",
+                     "d.pos",
+                     "-n",
+                     "-dump_ast",
+                     "-theme",
+                     "gtk+",
+                     "-option",
+                     "o.opt",
+                     "-log",
+                     "x.log",
+                     "-bgm",
+                     "bg.pos",
+                     "-part",
+                     "3",
+                     "-part_weight",
+                     "tet",
+                     "2",
+                     "-optimize_netgen",
+                     "-part_no_topo",
+                     "-refine"},
+                    cl, err))
+      << err;
+  using R = CommandLine::Read;
+  EXPECT_EQ(cl.fileReads, (std::vector<R>{R::NewModel, R::Merge, R::Open, R::Merge}));
+  EXPECT_TRUE(cl.dumpAst);
+  ASSERT_EQ(cl.stringOptions.size(), 1u);
+  EXPECT_EQ(cl.stringOptions[0].first, "General.FltkTheme");
+  EXPECT_EQ(cl.stringOptions[0].second, "gtk+");
+  EXPECT_EQ(cl.optionFiles, (std::vector<std::string>{"o.opt"}));
+  EXPECT_EQ(cl.logFile, "x.log");
+  EXPECT_EQ(cl.bgm, "bg.pos");
+  EXPECT_EQ(cl.partitions, 3);
+  EXPECT_EQ(numberOption(cl, "Mesh.NbPartitions"), 3);
+  EXPECT_EQ(numberOption(cl, "Mesh.PartitionTetWeight"), 2);
+  EXPECT_EQ(numberOption(cl, "Mesh.Optimize"), 1);
+  EXPECT_EQ(numberOption(cl, "Mesh.PartitionCreateTopology"), 0);
+  ASSERT_EQ(cl.warnings.size(), 1u);
+  EXPECT_NE(cl.warnings[0].find("no Netgen optimizer"), std::string::npos);
+  EXPECT_TRUE(cl.refine && cl.save);
+  EXPECT_EQ(cl.meshDim, -1);
+  CommandLine m;
+  EXPECT_FALSE(parse({"-match"}, m, err));
+  EXPECT_EQ(err, "Option '-match': Matching geometries and meshes (-match) is not implemented yet");
+  CommandLine p;
+  EXPECT_FALSE(parse({"-part", "0"}, p, err));
+  EXPECT_EQ(err, "Option '-part': -part needs a number of partitions of at least 1, not '0'");
+  CommandLine s;
+  EXPECT_FALSE(parse({"-max_steps", "-1"}, s, err));
+  EXPECT_EQ(err, "Option '-max_steps': -max_steps needs a whole number of steps, not '-1'");
+}
