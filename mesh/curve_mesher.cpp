@@ -251,7 +251,10 @@ std::string curveTypeName(const geo::Kernel& k, int tag) {
       }
       return hi - lo <= 1e-9 * hi ? "Circle" : "Ellipse";
     }
-    default: return "Nurb";
+    // Gmsh's OpenCASCADE curves say what OpenCASCADE's type is: BSpline for the
+    // splines and B-splines scripts and STEP files make (a Bezier curve is "Bezier" in
+    // Gmsh; the kernel interface does not tell it apart yet).
+    default: return k.kernelName() == "Built-in" ? "Nurb" : "BSpline";
   }
 }
 
@@ -259,10 +262,9 @@ std::string curveTypeName(const geo::Kernel& k, int tag) {
 // in the progress, as in Gmsh's 1D loop): "(Extruded)" for a curve copied from the
 // layers of its extrusion, "as a copy of curve M" for a periodic one whose master came
 // before (one whose master comes later is meshed, and logged, in Gmsh's second pass,
-// at 100%); none for a degenerate curve.
+// at 100%).
 void logCurve(const geo::Kernel& k, const geo::MeshAttributes& attrs, int tag, size_t index,
               size_t count, Log& log) {
-  if (k.curveForm(tag) == geo::CurveForm::Degenerate) return;
   if (const geo::ExtrusionInfo* x = k.extrusion(1, tag); x && x->layers.enabled) {
     log.info(progressPrefix(index, count) + fmt::format("Meshing curve {} (Extruded)", tag));
     return;
@@ -283,8 +285,6 @@ void logCurve(const geo::Kernel& k, const geo::MeshAttributes& attrs, int tag, s
 
 void meshCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
                 const CurveMeshSettings& s, Log& log) {
-  for (MeshEntity& e : mesh.entities())
-    if (!e.discrete) e.clearMesh();  // a merged mesh keeps its nodes and elements
   const double modelSize = geo::modelSize(k);
   Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
   std::map<int, Tag> pointNode;
@@ -322,13 +322,18 @@ void meshCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& me
     // As Gmsh, boundary-layer curves are meshed with the surfaces, along the normals of
     // their sources' mesh (boundary_layer_extrude.h): none in 1D.
     if (k.boundaryLayerEntity(1, tag)) continue;
+    // A degenerated curve (an OpenCASCADE pole) has no shape and no mesh: as Gmsh, it
+    // counts in the progress and logs nothing.
+    const auto [beg, end] = k.curveEndPoints(tag);
+    if (k.curveForm(tag) == geo::CurveForm::Degenerate || !pointNode.count(beg) ||
+        !pointNode.count(end))
+      continue;
     if (log.verbosity() >= int(LogLevel::Info)) logCurve(k, attrs, tag, i, curves.size(), log);
     CurveMesh1D m = meshOneCurve(k, attrs, tag, s, modelSize, parityOf);
     if (!m.meshed) {
       log.infof("Curve {} is degenerate: no mesh", tag);
       continue;
     }
-    const auto [beg, end] = k.curveEndPoints(tag);
     storeCurveMesh(mesh, tag, pointNode.at(beg), pointNode.at(end), m, nextNode, nextElement);
     // ReverseMesh: the same lines from the end point back to the begin point.
     if (attrs.curve(tag).reverseMesh) {

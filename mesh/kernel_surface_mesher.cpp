@@ -337,9 +337,12 @@ double maxCurvature(const geo::SurfaceShape& s, double u, double v, double hu, d
 
 }  // namespace
 
-size_t meshKernelSurface(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
-                         const NodeIndex& nodes, int tag, const SurfaceMeshSettings& settings,
-                         Tag& nextNode, Tag& nextElement) {
+size_t meshCurveImageSurface(SurfaceMeshContext& ctx, int tag) {
+  const geo::Kernel& k = ctx.kernel;
+  const geo::MeshAttributes& attrs = ctx.attrs;
+  Mesh& mesh = ctx.mesh;
+  const NodeIndex& nodes = ctx.boundary;
+  const SurfaceMeshSettings& settings = ctx.settings;
   const std::unique_ptr<geo::SurfaceShape> shape = k.surfaceShape(tag);
   const Scale scale = parameterScale(*shape);
   KernelDomain dom(k, mesh, nodes, tag, scale);
@@ -393,7 +396,7 @@ size_t meshKernelSurface(const geo::Kernel& k, const geo::MeshAttributes& attrs,
     throw ScriptError(fmt::format("Surface {}: {}", tag, e.what()));
   }
   const bool flip = normalAgainstParameters(s) != a.reverseMesh;
-  return storeTriangles(mesh, tag, s, scale, dom, out, flip, nextNode, nextElement);
+  return storeTriangles(mesh, tag, s, scale, dom, out, flip, ctx.nextNode, ctx.nextElement);
 }
 
 namespace {
@@ -475,13 +478,19 @@ std::vector<WireNode> transfiniteLoop(const geo::Kernel& k, const Mesh& mesh,
   return w;
 }
 
+}  // namespace
+
 // Transfinite Surface on a surface of kernel k with 4 corners, as Gmsh: the interior
 // nodes by transfinite interpolation of the boundary nodes' (u, v), the parameters along
 // sides 0 and 1 by 3D length; quadrangles when recombined, else two triangles per cell
 // along the arrangement's diagonal. Opposite sides must have as many nodes.
-size_t meshKernelTransfinite(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
-                             const NodeIndex& nodes, int tag, const SurfaceMeshSettings& settings,
-                             Tag& nextNode, Tag& nextElement) {
+size_t meshCurveImageTransfinite(SurfaceMeshContext& ctx, int tag) {
+  const geo::Kernel& k = ctx.kernel;
+  Mesh& mesh = ctx.mesh;
+  const NodeIndex& nodes = ctx.boundary;
+  const SurfaceMeshSettings& settings = ctx.settings;
+  Tag &nextNode = ctx.nextNode, &nextElement = ctx.nextElement;
+  const geo::MeshAttributes& attrs = ctx.attrs;
   const geo::SurfaceAttributes& a = attrs.surface(tag);
   const std::unique_ptr<geo::SurfaceShape> shape = k.surfaceShape(tag);
   const KernelDomain dom(k, mesh, nodes, tag, Scale{});
@@ -567,9 +576,14 @@ size_t meshKernelTransfinite(const geo::Kernel& k, const geo::MeshAttributes& at
 // `Recombine Surface` and Mesh.RecombineAll on surface `tag` of kernel k (already
 // triangulated): the triangles paired into quadrangles as on built-in surfaces; the
 // smoothing after it (which moves nodes in 3D) only on planes.
-void recombineKernelSurface(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
-                            const NodeIndex& nodes, int tag, const SurfaceMeshSettings& settings,
-                            Tag& nextElement, Log& log) {
+void recombineCurveImageSurface(SurfaceMeshContext& ctx, int tag) {
+  const geo::Kernel& k = ctx.kernel;
+  Mesh& mesh = ctx.mesh;
+  const NodeIndex& nodes = ctx.boundary;
+  const SurfaceMeshSettings& settings = ctx.settings;
+  Tag& nextElement = ctx.nextElement;
+  Log& log = ctx.log;
+  const geo::MeshAttributes& attrs = ctx.attrs;
   MeshEntity& e = mesh.entity(2, tag);
   std::unordered_map<Tag, const double*> own;
   for (size_t i = 0; i < e.nodeTags.size(); ++i) own[e.nodeTags[i]] = &e.xyz[3 * i];
@@ -590,38 +604,7 @@ void recombineKernelSurface(const geo::Kernel& k, const geo::MeshAttributes& att
   if (splitBadQuads(e, coords, kMinQuadEta, nextElement) && plane)
     smoothSurface(e, coords, nullptr, sweeps);
   quadStatistics(e, coords, st);
-  log.info(recombineReport(st, blossom));
-}
-
-}  // namespace
-
-void meshKernelSurfaces(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
-                        const SurfaceMeshSettings& settings, Log& log) {
-  Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
-  const std::vector<int> surfaces = k.entityTags(2);
-  for (int tag : surfaces) mesh.entity(2, tag).clearMesh();  // no insertion below
-  const auto start = std::chrono::steady_clock::now();
-  const NodeIndex nodes(mesh);  // points' and curves' nodes do not move while meshing
-  for (size_t i = 0; i < surfaces.size(); ++i) {
-    const int tag = surfaces[i];
-    const geo::SurfaceAttributes& a = attrs.surface(tag);
-    const AlgorithmChoice c =
-        surfaceAlgorithm(requestedAlgorithm(a, settings), k.surfaceShape(tag)->planar());
-    log.infof("{}Meshing surface {} ({})", progressPrefix(i, surfaces.size()), tag,
-              a.transfinite                              ? "Transfinite"
-              : c.algorithm == Tri2DAlgorithm::Delaunay  ? "Delaunay"
-              : c.algorithm == Tri2DAlgorithm::MeshAdapt ? "MeshAdapt"
-                                                         : "Frontal-Delaunay");
-    if (a.transfinite) {
-      meshKernelTransfinite(k, attrs, mesh, nodes, tag, settings, nextNode, nextElement);
-      continue;
-    }
-    meshKernelSurface(k, attrs, mesh, nodes, tag, settings, nextNode, nextElement);
-    if (a.recombine || settings.recombineAll)
-      recombineKernelSurface(k, attrs, mesh, nodes, tag, settings, nextElement, log);
-  }
-  log.info(meshReport(
-      mesh, 2, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()));
+  log.info(ctx.progress + recombineReport(st, blossom));
 }
 
 }  // namespace geovm::mesh

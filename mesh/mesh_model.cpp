@@ -118,8 +118,12 @@ void Pipeline::meshCurvesStep() {
       return set->value(bg, x, y, z, FieldEntity{1, curve});
     };
   }
+  for (MeshEntity& e : mesh.entities())
+    if (!e.discrete) e.clearMesh();  // a merged mesh keeps its nodes and elements
+  // Each kernel's points and curves in turn (the OpenCASCADE one's tags after the
+  // built-in model's), by the same driver.
   meshCurves(kernel, attrs, mesh, cs, log);
-  if (s.otherKernel) meshKernelCurves(*s.otherKernel, attrs, mesh, cs, log);
+  if (s.otherKernel) meshCurves(*s.otherKernel, attrs, mesh, cs, log);
   log.infof("Done meshing 1D ({})", clock.note());
 }
 
@@ -134,7 +138,7 @@ void Pipeline::meshSurfacesStep() {
   log.info("Meshing 2D...");
   const Stopwatch clock;
   if (s.otherKernel)
-    meshKernelSurfaces(*s.otherKernel, attrs, mesh, ss, log);
+    meshSurfaces(*s.otherKernel, attrs, mesh, ss, log, SurfaceParams::CurveImages);
   else
     meshSurfaces(kernel, attrs, mesh, ss, log);
   // Boundary layers: as Gmsh, their points stay where meshing placed them.

@@ -81,7 +81,8 @@ void warnAlgorithmFallbacks(const geo::Kernel& k, const geo::MeshAttributes& att
 }  // namespace
 
 void meshSurfaces(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
-                  const SurfaceMeshSettings& settings, Log& log) {
+                  const SurfaceMeshSettings& settings, Log& log, SurfaceParams params) {
+  const bool builtIn = params == SurfaceParams::BuiltIn;
   Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
   const std::vector<int> surfaces = k.entityTags(2);
   for (int tag : surfaces) mesh.entity(2, tag);  // no insertion below
@@ -107,13 +108,18 @@ void meshSurfaces(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& 
         const bool recombine = a.recombine || settings.recombineAll;
         if (layered) {
           meshExtrudedSurface(ctx, tag);
-        } else if (a.transfinite) {
+        } else if (a.transfinite && builtIn) {
           meshTransfiniteSurface(ctx, tag);
-        } else if (recombine && settings.recombinationAlgorithm >= 2) {
+        } else if (a.transfinite) {
+          meshCurveImageTransfinite(ctx, tag);
+        } else if (recombine && settings.recombinationAlgorithm >= 2 && builtIn) {
           meshFullQuadSurface(ctx, tag);
-        } else {
+        } else if (builtIn) {
           meshUnstructuredSurface(ctx, tag);
           if (recombine) recombineSurface(ctx, tag);
+        } else {
+          meshCurveImageSurface(ctx, tag);
+          if (recombine) recombineCurveImageSurface(ctx, tag);
         }
         meshed.insert(tag);
         progress = true;

@@ -50,21 +50,20 @@ struct SurfaceMeshSettings {
   // Quality and reporting.
 };
 
-// Meshes every surface of kernel k (the built-in one) into `mesh`, whose points and
-// curves are meshed (meshCurves), with the attributes `attrs` holds for them. Throws
-// ScriptError for a surface it cannot mesh.
-void meshSurfaces(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
-                  const SurfaceMeshSettings& settings, Log& log);
+// How a kernel's surfaces are parametrised, which picks the meshers of their kinds:
+//   BuiltIn      Gmsh's parametrisations of the built-in kernel's surfaces (a frame of
+//                a plane, the fillings' unit square, extrusions): tri2d/surface_param.cpp
+//                and the transfinite, recombination and full-quad meshers;
+//   CurveImages  the kernel's own (u, v), the boundary mapped there by the curves'
+//                images on the surface (Kernel::curveParamOnSurface: seams and poles
+//                of OpenCASCADE faces): kernel_surface_mesher.cpp.
+enum class SurfaceParams { BuiltIn, CurveImages };
 
-// Meshes every surface of kernel k (the OpenCASCADE one) read through geo::Kernel, with
-// the attributes `attrs` holds for them, in their parameter space; node and element tags
-// continue the mesh's (mesh/kernel_surface_mesher.cpp).
-void meshKernelSurfaces(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
-                        const SurfaceMeshSettings& settings, Log& log);
-// One surface of kernel k; `nodes` indexes the points' and curves' nodes. Returns the
-// number of triangles made.
-size_t meshKernelSurface(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
-                         const NodeIndex& nodes, int tag, const SurfaceMeshSettings& settings,
-                         Tag& nextNode, Tag& nextElement);
+// Meshes every surface of kernel k into `mesh`, whose points and curves are meshed
+// (meshCurves), with the attributes `attrs` holds for them; node and element tags
+// continue the mesh's. Throws ScriptError for a surface it cannot mesh.
+void meshSurfaces(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
+                  const SurfaceMeshSettings& settings, Log& log,
+                  SurfaceParams params = SurfaceParams::BuiltIn);
 
 }  // namespace geovm::mesh

@@ -48,6 +48,12 @@ const geo::ExtrusionInfo* layeredExtrusion(const geo::Kernel& k, int surface);
 
 // Each returns the number of elements it made on surface s.
 size_t meshUnstructuredSurface(SurfaceMeshContext& ctx, int s);
+// The meshers of SurfaceParams::CurveImages surfaces (kernel_surface_mesher.cpp): the
+// triangles, the transfinite grid (4 corners) and the recombination (smoothed on
+// planes only).
+size_t meshCurveImageSurface(SurfaceMeshContext& ctx, int s);
+size_t meshCurveImageTransfinite(SurfaceMeshContext& ctx, int s);
+void recombineCurveImageSurface(SurfaceMeshContext& ctx, int s);
 size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, int s);
 size_t meshExtrudedSurface(SurfaceMeshContext& ctx, int s);
 // False for a top ("Copied") surface of a layered extrusion whose source is not in

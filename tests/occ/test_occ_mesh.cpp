@@ -1,4 +1,4 @@
-// Tests of the meshing of OpenCASCADE surfaces and volumes (mesh/kernel_surface_mesher.cpp,
+// Tests of the meshing of OpenCASCADE curves, surfaces and volumes (the common drivers,
 // meshKernelVolumes): boxes, spheres (poles: degenerated curves), cylinders (a periodic
 // side with a seam), booleans and a face with a hole, meshed through geo::Kernel. The
 // expected areas, volumes and element counts come from gmsh 4.8.4 runs of the same
@@ -340,4 +340,59 @@ TEST(OccMeshSizes, CopiedToTheTopsOfExtrusions) {
 }
 
 }  // namespace
+}  // namespace geovm::stdlib
+
+namespace geovm::stdlib {
+namespace {
+
+// The MSH line elements of each curve after meshing `code` in 1D, and the log lines.
+struct Meshed1D {
+  Log log;
+  Session s{log};
+  lang::Runner runner{s.vm, log};
+  std::vector<std::string> lines;
+  explicit Meshed1D(const std::string& code) {
+    log.setSink([this](std::string_view l, bool) { lines.emplace_back(l); });
+    runner.runString("SetFactory(\"OpenCASCADE\");\n" + code, "test.geo");
+    s.meshTo(1);
+  }
+  size_t lineElements(int curve) const {
+    const mesh::MeshEntity* e = s.mesh.find(1, curve);
+    return e ? e->numElements() : 0;
+  }
+  bool logged(const std::string& text) const {
+    for (const std::string& l : lines)
+      if (l.find(text) != std::string::npos) return true;
+    return false;
+  }
+};
+
+}  // namespace
+
+// OpenCASCADE curves go through the common 1D driver: as Gmsh, the curves of a recombined
+// surface get an even number of elements (Blossom), and each curve has its progress line.
+TEST(OccCurveMesh, RecombinedSurfacesCurvesAreEvenAndLogged) {
+  Meshed1D m(
+      "Rectangle(1) = {0, 0, 0, 1, 0.6};\nRectangle(2) = {2, 0, 0, 1, 0.6};\n"
+      "MeshSize{:} = 0.2;\nRecombine Surface{1};\n");
+  // gmsh 4.8.4 (-1): curves 1..4 (recombined rectangle) 6, 4, 6, 4 elements; curves 5..8
+  // 5, 3, 5, 3; log lines "[  0%] Meshing curve 1 (Line)" ... "[ 90%] Meshing curve 8 (Line)".
+  const size_t want[8] = {6, 4, 6, 4, 5, 3, 5, 3};
+  for (int c = 1; c <= 8; ++c) EXPECT_EQ(m.lineElements(c), want[c - 1]) << "curve " << c;
+  EXPECT_TRUE(m.logged("[  0%] Meshing curve 1 (Line)"));
+  EXPECT_TRUE(m.logged("[ 90%] Meshing curve 8 (Line)"));
+}
+
+// A sphere's poles are degenerated curves: no mesh and, as Gmsh, no log line for them;
+// its seam is a Circle.
+TEST(OccCurveMesh, DegeneratedCurvesAreSilent) {
+  Meshed1D m("Sphere(1) = {0, 0, 0, 1};\n");
+  // gmsh 4.8.4 (-1): only "[ 40%] Meshing curve 2 (Circle)" (curves 1 and 3 are poles).
+  EXPECT_TRUE(m.logged("[ 40%] Meshing curve 2 (Circle)"));
+  EXPECT_FALSE(m.logged("curve 1"));
+  EXPECT_FALSE(m.logged("curve 3"));
+  EXPECT_EQ(m.lineElements(1), 0u);
+  EXPECT_GT(m.lineElements(2), 0u);
+}
+
 }  // namespace geovm::stdlib
