@@ -29,24 +29,19 @@ struct CurveMeshSettings {
   std::function<double(int curve, double x, double y, double z)> field;
 };
 
-// Meshes every point and curve of kernel k into `mesh` (whose entities come from
-// syncEntities, model_sync.h), read through geo::Kernel with the attributes `attrs`
-// holds for them: one node and one point element per point (Kernel::meshPoints), then
-// the line elements of each curve (copied from its source's layers for a layered
-// extrusion, Kernel::extrusion), then compound curves, with node and element tags
-// numbered as Gmsh numbers them (points first, then curves by increasing tag).
+// Meshes every point and curve of kernel k (the built-in one, then the OpenCASCADE one:
+// node and element tags continue the mesh's) into `mesh`, whose entities come from
+// syncEntities (model_sync.h) and whose earlier mesh the pipeline has cleared, read
+// through geo::Kernel with the attributes `attrs` holds for them: one node and one
+// point element per point (Kernel::meshPoints), then the line elements of each curve
+// (copied from its source's layers for a layered extrusion, Kernel::extrusion; none for
+// a degenerated curve), then compound curves, with node and element tags numbered as
+// Gmsh numbers them (points first, then curves by increasing tag).
 void meshCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
                 const CurveMeshSettings& settings, Log& log);
 
-// Meshes every point and curve of kernel k (the OpenCASCADE one, after the built-in
-// model's: node and element tags continue the mesh's) read through geo::Kernel, with
-// the attributes `attrs` holds for them (mesh/kernel_curve_mesher.cpp).
-void meshKernelCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
-                      const CurveMeshSettings& settings, Log& log);
-
 // Meshes `curve` (set in `in`) with the sizes of its end points (their `lc`) and the
 // options; `curveTag` is the mesh entity's tag (for fields restricted to curves).
-// Also used for the curves of any kernel (meshKernelCurves).
 CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve,
                                const geo::Point& pb, const geo::Point& pe,
                                const CurveMeshSettings& s, double modelSize, int curveTag);

@@ -56,7 +56,7 @@ struct SurfaceMeshSettings {
 //                and the transfinite, recombination and full-quad meshers;
 //   CurveImages  the kernel's own (u, v), the boundary mapped there by the curves'
 //                images on the surface (Kernel::curveParamOnSurface: seams and poles
-//                of OpenCASCADE faces): kernel_surface_mesher.cpp.
+//                of OpenCASCADE faces): tri2d/curve_image_surface.cpp.
 enum class SurfaceParams { BuiltIn, CurveImages };
 
 // Meshes every surface of kernel k into `mesh`, whose points and curves are meshed

@@ -1,8 +1,9 @@
 // Internal interface between the 2D meshing driver (surface_mesher.cpp) and the
-// per-kind surface meshers: unstructured (plane and curved surfaces, surface_mesher.cpp),
-// transfinite (transfinite_surface.cpp), extruded with layers (extrude_surface.cpp) and
-// the recombination of triangles into quadrangles (recombine.cpp). Each mesher adds the
-// surface's interior nodes and its elements to the surface's mesh entity.
+// per-kind surface meshers: unstructured (tri2d/surface_param.cpp; a kernel's own
+// parametrisation: tri2d/curve_image_surface.cpp), transfinite (structured/), extruded
+// with layers (structured/) and the recombination of triangles into quadrangles (quad/).
+// Each mesher adds the surface's interior nodes and its elements to the surface's mesh
+// entity.
 #pragma once
 #include <set>
 #include <string>
@@ -48,7 +49,7 @@ const geo::ExtrusionInfo* layeredExtrusion(const geo::Kernel& k, int surface);
 
 // Each returns the number of elements it made on surface s.
 size_t meshUnstructuredSurface(SurfaceMeshContext& ctx, int s);
-// The meshers of SurfaceParams::CurveImages surfaces (kernel_surface_mesher.cpp): the
+// The meshers of SurfaceParams::CurveImages surfaces (tri2d/curve_image_surface.cpp): the
 // triangles, the transfinite grid (4 corners) and the recombination (smoothed on
 // planes only).
 size_t meshCurveImageSurface(SurfaceMeshContext& ctx, int s);

@@ -1,9 +1,9 @@
-// Tests of the meshing of OpenCASCADE curves, surfaces and volumes (the common drivers,
-// meshKernelVolumes): boxes, spheres (poles: degenerated curves), cylinders (a periodic
-// side with a seam), booleans and a face with a hole, meshed through geo::Kernel. The
-// expected areas, volumes and element counts come from gmsh 4.8.4 runs of the same
-// scripts (`gmsh x.geo -3 -o x.msh`, measured on the saved mesh), as noted at each test;
-// areas and volumes must agree to 0.5%, element counts to 25%.
+// Tests of the meshing of OpenCASCADE curves, surfaces and volumes (the common 1D and 2D
+// drivers, mesh/tri2d/curve_image_surface.cpp, meshKernelVolumes): boxes, spheres (poles:
+// degenerated curves), cylinders (a periodic side with a seam), booleans and a face with a hole,
+// meshed through geo::Kernel. The expected areas, volumes and element counts come from gmsh 4.8.4
+// runs of the same scripts (`gmsh x.geo -3 -o x.msh`, measured on the saved mesh), as noted at each
+// test; areas and volumes must agree to 0.5%, element counts to 25%.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,16 +1,15 @@
-// 2D meshing of any kernel's surfaces read through geo::Kernel (see surface_mesher.h):
-// the OpenCASCADE kernel's faces, meshed in their parameter space by the same 2D kernel
-// as the built-in surfaces (mesh/tri2d), under the metric J^T J / h^2 the surface
-// induces. The domain comes from the surface's wires of signed curves: each boundary
-// node gets its (u, v) from the curve's image on the surface (curveParamOnSurface), so a
-// seam of a periodic surface gives two input points per node (one per image) and a
-// degenerated curve (a pole) a segment of input points that are all its point's node;
-// triangles with two corners on one node are dropped, as at a collapsed side. Trimmed
+// The meshers of SurfaceParams::CurveImages surfaces (surface_mesher.h), chosen by the
+// common 2D driver: the OpenCASCADE kernel's faces, meshed in their own parameter space
+// by the same 2D kernel as the built-in surfaces (delaunay2d.h), under the metric
+// J^T J / h^2 the surface induces; their transfinite grids and recombination. The domain comes from
+// the surface's wires of signed curves: each boundary node gets its (u, v) from the curve's image
+// on the surface (curveParamOnSurface), so a seam of a periodic surface gives two input points per
+// node (one per image) and a degenerated curve (a pole) a segment of input points that are all its
+// point's node; triangles with two corners on one node are dropped, as at a collapsed side. Trimmed
 // faces and holes are their wires. Triangles are oriented along the surface's normal.
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <unordered_map>
 
