@@ -120,12 +120,16 @@ void Pipeline::meshCurvesStep() {
       return set->value(bg, x, y, z, FieldEntity{1, curve});
     };
   }
-  // As Gmsh, curvature sizes curves by the surfaces around them too.
+  for (MeshEntity& e : mesh.entities())
+    if (!e.discrete) e.clearMesh();  // a merged mesh keeps its nodes and elements
+  // Each kernel's points and curves in turn (the OpenCASCADE one's tags after the
+  // built-in model's), by the same driver; as Gmsh, curvature sizes curves by the
+  // surfaces around them too.
   if (cs.sizeFromCurvature > 0) cs.surfaceCurvature = boundedSurfacesCurvature(kernel);
   meshCurves(kernel, attrs, mesh, cs, log);
   if (s.otherKernel) {
     if (cs.sizeFromCurvature > 0) cs.surfaceCurvature = boundedSurfacesCurvature(*s.otherKernel);
-    meshKernelCurves(*s.otherKernel, attrs, mesh, cs, log);
+    meshCurves(*s.otherKernel, attrs, mesh, cs, log);
     meshKernelLayeredCurves(*s.otherKernel, mesh);  // (kernel_layers.h)
   }
   log.infof("Done meshing 1D ({})", clock.note());
@@ -142,7 +146,7 @@ void Pipeline::meshSurfacesStep() {
   log.info("Meshing 2D...");
   const Stopwatch clock;
   if (s.otherKernel) {
-    meshKernelSurfaces(*s.otherKernel, attrs, mesh, ss, log);
+    meshSurfaces(*s.otherKernel, attrs, mesh, ss, log, SurfaceParams::CurveImages);
     meshKernelLayeredSurfaces(*s.otherKernel, attrs, mesh, ss, log);
   } else
     meshSurfaces(kernel, attrs, mesh, ss, log);
