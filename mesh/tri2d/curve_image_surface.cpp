@@ -15,6 +15,7 @@
 
 #include "common/source_loc.h"
 #include "mesh/quad/recombine.h"
+#include "mesh/surface_curvature.h"
 #include "mesh/surface_parts.h"
 #include "mesh/tri2d/surface_param.h"
 
@@ -311,29 +312,6 @@ void firstForm(const geo::SurfaceShape& s, double u, double v, double m[3]) {
   if (m[0] * m[2] - m[1] * m[1] < 1e-8 * tr * tr) m[0] += 1e-4 * tr, m[2] += 1e-4 * tr;
 }
 
-// The largest principal curvature of the surface at (u, v), from its tangents and the
-// normal's derivatives by central differences (0 where the parametrisation degenerates).
-double maxCurvature(const geo::SurfaceShape& s, double u, double v, double hu, double hv) {
-  auto unitNormal = [&](double a, double b, geo::Vec3* ta = nullptr, geo::Vec3* tb = nullptr) {
-    geo::Vec3 x, y;
-    s.tangents(a, b, x, y);
-    if (ta) *ta = x, *tb = y;
-    const geo::Vec3 n = x.cross(y);
-    const double l = n.norm();
-    return l > 0 ? geo::Vec3(n / l) : n;
-  };
-  geo::Vec3 xu, xv;
-  unitNormal(u, v, &xu, &xv);
-  const geo::Vec3 nu = (unitNormal(u + hu, v) - unitNormal(u - hu, v)) / (2 * hu);
-  const geo::Vec3 nv = (unitNormal(u, v + hv) - unitNormal(u, v - hv)) / (2 * hv);
-  const double E = xu.dot(xu), F = xu.dot(xv), G = xv.dot(xv), det = E * G - F * F;
-  if (!(det > 1e-12 * (E + G) * (E + G))) return 0.;
-  const double L = -xu.dot(nu), M = -0.5 * (xu.dot(nv) + xv.dot(nu)), N = -xv.dot(nv);
-  const double H = (E * N - 2 * F * M + G * L) / (2 * det), K = (L * N - M * M) / det;
-  const double k = std::abs(H) + std::sqrt(std::max(H * H - K, 0.));
-  return std::isfinite(k) ? k : 0.;
-}
-
 }  // namespace
 
 size_t meshCurveImageSurface(SurfaceMeshContext& ctx, int tag) {
@@ -376,7 +354,7 @@ size_t meshCurveImageSurface(SurfaceMeshContext& ctx, int tag) {
         h = settings.field(tag, p.x(), p.y(), p.z());
       }
       if (perTurn > 0)
-        if (const double k = maxCurvature(s, u, v, hu, hv); k > 0) {
+        if (const double k = maxSurfaceCurvature(s, u, v, hu, hv); k > 0) {
           const double c = 2 * M_PI / (perTurn * k);
           h = h > 0 ? std::min(h, c) : c;
         }
