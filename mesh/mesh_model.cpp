@@ -10,7 +10,6 @@
 #include "mesh/boundary_layer/boundary_layer_extrude.h"
 #include "mesh/boundary_layer/boundary_layer_field.h"
 #include "mesh/homology/homology.h"
-#include "mesh/kernel_layers.h"
 #include "mesh/mesh_ops.h"
 #include "mesh/surface_curvature.h"
 
@@ -130,7 +129,6 @@ void Pipeline::meshCurvesStep() {
   if (s.otherKernel) {
     if (cs.sizeFromCurvature > 0) cs.surfaceCurvature = boundedSurfacesCurvature(*s.otherKernel);
     meshCurves(*s.otherKernel, attrs, mesh, cs, log);
-    meshKernelLayeredCurves(*s.otherKernel, mesh);  // (kernel_layers.h)
   }
   log.infof("Done meshing 1D ({})", clock.note());
 }
@@ -145,10 +143,9 @@ void Pipeline::meshSurfacesStep() {
       ss.boundaryLayers.push_back(readBoundaryLayer(*s.fields, t, s.boundaryLayerFanElements));
   log.info("Meshing 2D...");
   const Stopwatch clock;
-  if (s.otherKernel) {
+  if (s.otherKernel)
     meshSurfaces(*s.otherKernel, attrs, mesh, ss, log, SurfaceParams::CurveImages);
-    meshKernelLayeredSurfaces(*s.otherKernel, attrs, mesh, ss, log);
-  } else
+  else
     meshSurfaces(kernel, attrs, mesh, ss, log);
   // Boundary layers: as Gmsh, their points stay where meshing placed them.
   for (const auto& [tag, x] : movedBoundaryLayerPoints(kernel, mesh))
