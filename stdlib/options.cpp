@@ -53,6 +53,16 @@ constexpr std::pair<const char*, const char*> kAliases[] = {
     {"Geometry.SurfaceNumbers", "Geometry.SurfaceLabels"},
     {"Geometry.VolumeNumbers", "Geometry.VolumeLabels"},
     {"Geometry.Color.Lines", "Geometry.Color.Curves"},
+    {"Geometry.LineSelectWidth", "Geometry.CurveSelectWidth"},
+    {"Geometry.DoubleClickedLineCommand", "Geometry.DoubleClickedCurveCommand"},
+    {"Mesh.BoundaryLayerFanPoints", "Mesh.BoundaryLayerFanElements"},
+    {"Mesh.CompoundCharacteristicLengthFactor", "Mesh.CompoundMeshSizeFactor"},
+};
+
+// Two current names of one value in Gmsh 4.8.4 (both in its option list, one setting):
+// the first reads and writes the second.
+constexpr std::pair<const char*, const char*> kSameValue[] = {
+    {"Mesh.MinimumElementsPerTwoPi", "Mesh.MeshSizeFromCurvature"},
 };
 
 std::string lower(std::string_view s) {
@@ -110,6 +120,8 @@ void Options::resetToDefaults() {
 }
 
 int Options::find(std::string_view name) const {
+  for (const auto& [other, value] : kSameValue)
+    if (name == other) return find(value);
   auto it = std::lower_bound(defs_.begin(), defs_.end(), name,
                              [](const OptionDef& d, std::string_view n) { return d.name < n; });
   if (it != defs_.end() && it->name == name) return int(it - defs_.begin());
