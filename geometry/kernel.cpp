@@ -141,10 +141,25 @@ BoundingBox Kernel::modelBox() const {
   return box;
 }
 
-double modelSize(const Kernel& k) {
-  const BoundingBox box = k.modelBox();
-  const double size = box.empty() ? 1.0 : (box.max - box.min).norm();
-  return size > 0 ? size : 1.0;
+double modelSize(const BoundingBox& box, double tolerance) {
+  if (box.empty()) return 1.0;
+  Vec3 r = box.max - box.min;
+  const bool fx = r.x() < tolerance, fy = r.y() < tolerance, fz = r.z() < tolerance;
+  if (fx && fy && fz)
+    r.x() += 2, r.y() += 2;
+  else if (fx && fy)
+    r.x() += 2 * r.z(), r.y() += 2 * r.z();
+  else if (fx && fz)
+    r.x() += 2 * r.y();
+  else if (fy && fz)
+    r.y() += 2 * r.x();
+  else if (fx)
+    r.x() += 2 * std::hypot(r.y(), r.z());
+  else if (fy)
+    r.y() += 2 * std::hypot(r.x(), r.z());
+  return r.norm();
 }
+
+double modelSize(const Kernel& k) { return modelSize(k.modelBox()); }
 
 }  // namespace geovm::geo

@@ -207,8 +207,11 @@ BoundingBox boundingBox(const Kernel& k, const std::vector<DimTag>& ents);
 std::vector<int> entitiesInBox(const Kernel& k, const Vec3& min, const Vec3& max, int dim);
 // The highest of maxEntityTag over all dimensions.
 int maxEntityTag(const Kernel& k);
-// Gmsh's model size (its CTX lc): the diagonal of k.modelBox(), 1 when the box is empty
-// or a single point.
+// Gmsh's model size at meshing time (its CTX lc): the diagonal of the model's box once
+// Gmsh has widened a flat or thin one (FinishUpBoundingBox: a box flat in x or y, or
+// thin in two directions, is widened across them; a point's by 1; within `tolerance`,
+// Geometry.Tolerance's default); 1 when the box is empty.
+double modelSize(const BoundingBox& box, double tolerance = 1e-8);
 double modelSize(const Kernel& k);
 
 }  // namespace geovm::geo

@@ -33,8 +33,7 @@ struct Pipeline {
     if (!s.otherKernel) return geo::modelSize(kernel);
     geo::BoundingBox box = kernel.modelBox();
     box.add(s.otherKernel->modelBox());
-    const double size = box.empty() ? 1.0 : (box.max - box.min).norm();
-    return size > 0 ? size : 1.0;
+    return geo::modelSize(box);
   }
 
   // The background field compiled against the kernel and the mesh as they are now
