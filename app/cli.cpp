@@ -129,7 +129,10 @@ bool wholeNumber(const std::string& arg, double max, const char* flag, const cha
 // Runs a flag's effect on its arguments; false with `err` set when they are refused.
 bool apply(const Effect& e, CommandLine& cl, const Args& a, std::string& err) {
   switch (e.kind) {
-    case Effect::MeshDim: cl.meshDim = int(e.value); return true;
+    case Effect::MeshDim:  // the last of -0..-3, -refine, -check wins, as gmsh's batch mode
+      cl.meshDim = int(e.value);
+      cl.refine = cl.check = false;
+      return true;
     case Effect::SetBool: cl.*e.flag = true; return true;
     case Effect::SetNumber: cl.numberOptions.emplace_back(e.text, e.value); return true;
     case Effect::NumberArg: {
@@ -237,7 +240,22 @@ bool maxMemoryFlag(CommandLine& cl, const Args& a, std::string& err) {
 
 bool refineFlag(CommandLine& cl, const Args&, std::string&) {
   cl.refine = cl.save = true;
+  cl.check = false;
+  cl.barycentric = false;
   cl.meshDim = -1;
+  return true;
+}
+
+bool checkFlag(CommandLine& cl, const Args&, std::string&) {
+  cl.check = true;
+  cl.refine = false;
+  cl.meshDim = -1;
+  return true;
+}
+
+bool barycentricRefineFlag(CommandLine& cl, const Args& a, std::string& err) {
+  refineFlag(cl, a, err);
+  cl.barycentric = true;
   return true;
 }
 
@@ -344,7 +362,7 @@ constexpr Flag kFlags[] = {
     {"-match", 0, "", "Match geometries and meshes", missing("Matching geometries and meshes (-match)")},
     {"-refine", 0, "", "Perform uniform mesh refinement, then exit", custom(refineFlag)},
     {"-barycentric_refine", 0, "", "Perform barycentric mesh refinement, then exit",
-     missing("Barycentric mesh refinement (-barycentric_refine)")},
+     custom(barycentricRefineFlag)},
     {"-reclassify", 1, "angle", "Reclassify surface mesh, then exit",
      missing("Reclassifying a surface mesh (-reclassify)")},
     {"-reparam", 1, "angle", "Reparametrize surface mesh, then exit",
@@ -392,7 +410,7 @@ constexpr Flag kFlags[] = {
     {"-swapangle", 1, "value", "Set the threshold angle (in degrees) between two adjacent faces below which a swap is allowed (Mesh.AllowSwapAngle)",
      numberOption("Mesh.AllowSwapAngle")},
     {"-rand", 1, "value", "Set random perturbation factor (Mesh.RandomFactor)", numberOption("Mesh.RandomFactor")},
-    {"-check", 0, "", "Perform various consistency checks on mesh", missing("Mesh consistency checks (-check)")},
+    {"-check", 0, "", "Perform various consistency checks on mesh", custom(checkFlag)},
     {"-ignore_periocity", 0, "", "Ignore periodic boundaries (Mesh.IgnorePeriodicity)",
      setOption("Mesh.IgnorePeriodicity", 1)},
     {"-link", 1, "int", "Select link mode between views (PostProcessing.Link)", numberOption("PostProcessing.Link")},

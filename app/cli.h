@@ -19,6 +19,8 @@ struct CommandLine {
   std::vector<Read> fileReads;
   Read nextRead = Read::Merge;           // while parsing: how the next file is read
   bool refine = false;                   // -refine: RefineMesh, then the output
+  bool barycentric = false;              // -barycentric_refine: refine by barycentres
+  bool check = false;                    // -check: mesh checks and the variables, no output
   bool combineViews = false;             // -combine: views of one name as time steps
   bool printPid = false;                 // -pid
   bool cpuNotes = false;                 // -cpu: Info lines end with times and memory

@@ -10,14 +10,17 @@
 #include <cstring>
 
 #include <fstream>
+#include <map>
 #include <new>
 
 #include "app/version.h"
+#include "common/atomic_file.h"
 #include "common/memory_limit.h"
 #include "common/paths.h"
 #include "common/stopwatch.h"
 #include "lang/parser.h"
 #include "lang/runner.h"
+#include "mesh/mesh_check.h"
 #include "repl/repl.h"
 #include "stdlib/print.h"
 #include "stdlib/session.h"
@@ -171,14 +174,67 @@ std::string outputPath(const CommandLine& cl, const stdlib::Session& session) {
   return first.substr(0, first.size() - extensionOf(first).size()) + "." + cl.format;
 }
 
-int finishBatch(const CommandLine& cl, stdlib::Session& session, lang::Runner& runner, Log& log) {
+// -check's list of the script variables, as Gmsh's PrintParserSymbols: numbers, then
+// strings, each by name; a list as `a[] = {..}`, several strings as `t[] = Str({..})`.
+std::vector<std::string> variableLines(const stdlib::Session& s) {
+  std::map<std::string, const vm::Value*> nums, strs;
+  for (size_t i = 0; i < s.vm.globalCount(); ++i) {
+    const vm::Global& g = s.vm.global(uint32_t(i));
+    if (g.value.isNumeric()) nums[g.name] = &g.value;
+    if (g.value.isString()) strs[g.name] = &g.value;
+  }
+  std::vector<std::string> out;
+  for (const auto& [name, v] : nums) {
+    if (!v->isNumList()) {
+      out.push_back(fmt::format("{} = {:.12g};", name, v->num()));
+      continue;
+    }
+    std::string line = name + "[] = {";
+    for (size_t i = 0; i < v->numList().size(); ++i)
+      line += fmt::format("{}{:.12g}", i ? ", " : "", v->numList()[i]);
+    out.push_back(line + "};");
+  }
+  for (const auto& [name, v] : strs) {
+    const std::vector<std::string> l = v->toStrVector();
+    if (l.size() == 1) {
+      out.push_back(fmt::format("{} = \"{}\";", name, l[0]));
+      continue;
+    }
+    std::string line = name + "[] = Str({";
+    for (size_t i = 0; i < l.size(); ++i) line += fmt::format("{}\"{}\"", i ? ", " : "", l[i]);
+    out.push_back(line + "});");
+  }
+  return out;
+}
+
+// -check: the mesh's consistency checks (mesh/mesh_check.h; duplicate nodes listed in
+// duplicate_nodes.pos, as Gmsh), then the variables on standard output.
+void runChecks(stdlib::Session& session, Log& log) {
+  const auto dup =
+      mesh::checkMeshCoherence(session.mesh, session.options.number("Geometry.Tolerance"), log);
+  if (!dup.empty()) {
+    std::string pos = "View \"duplicate vertices\"{\n";
+    for (const mesh::DuplicateNode& d : dup)
+      pos +=
+          fmt::format("SP({:.16g},{:.16g},{:.16g}){{{}}};\n", d.xyz[0], d.xyz[1], d.xyz[2], d.tag);
+    const std::string problem = writeFileAtomically("duplicate_nodes.pos", pos + "};\n");
+    if (!problem.empty()) log.error(problem);
+  }
+  for (const std::string& line : variableLines(session)) log.direct(line);
+}
+
+int finishBatch(const CommandLine& cl, stdlib::Session& session, Log& log) {
+  if (cl.check) {  // errors found make the exit status 1, as gmsh's
+    runChecks(session, log);
+    return log.errorCount() ? 1 : 0;
+  }
   if (cl.exitAfterParse || (cl.meshDim < 0 && !cl.save)) return 0;
   try {
     const std::string out = outputPath(cl, session);
     // -0 writing the model as a script meshes nothing (as Gmsh's -0)
     if (cl.meshDim > 0 || (cl.meshDim == 0 && extensionOf(out) != ".geo_unrolled"))
       session.meshTo(cl.meshDim);
-    if (cl.refine) runner.runString("RefineMesh;", "<-refine>");
+    if (cl.refine) session.refineMesh(cl.barycentric);
     // -part N: the number of parts a script may have changed (Mesh.NbPartitions), as gmsh
     const int parts = int(session.options.number("Mesh.NbPartitions"));
     if (cl.partitions > 0 && parts > 1) session.partitionMesh(parts);
@@ -248,7 +304,7 @@ int runScripts(const CommandLine& cl, Log& log) {
   // After the scripts (even failed ones: their state is there to inspect), the session.
   if (wantsRepl(cl)) return repl::runRepl(session, runner, {repl::defaultHistoryFile(), true});
   if (log.errorCount()) return 1;
-  return finishBatch(cl, session, runner, log);
+  return finishBatch(cl, session, log);
 }
 
 // -check_syntax and -dump_ast: parse every input file and run nothing. Returns 1 if

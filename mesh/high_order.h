@@ -77,6 +77,10 @@ void splitSurfaceElements(MeshEntity& e, EdgeNodes& mids, bool toQuads,
 void refineMesh(const geo::Kernel* k, const geo::MeshAttributes* attrs, Mesh& mesh, bool toQuads,
                 bool linear, Log& log);
 
+// -barycentric_refine (Gmsh's BarycentricRefineMesh): tetrahedra split into four at their
+// barycentre when hasVolumes, else triangles into three; see refine.cpp.
+void barycentricRefine(Mesh& mesh, bool hasVolumes, Log& log);
+
 struct OrderSettings {
   int order = 2;
   bool incomplete = false;  // Mesh.SecondOrderIncomplete

@@ -1,6 +1,7 @@
 // Mesh refinement (`RefineMesh;`, Mesh.SubdivisionAlgorithm 1) and the pieces it shares
 // with the element order (high_order.cpp) and the full-quad recombination: nodes made on
-// curve edges and inside surfaces, snapped to the geometry; see high_order.h.
+// curve edges and inside surfaces, snapped to the geometry; see high_order.h. Also the
+// barycentric refinement of -barycentric_refine.
 #include "mesh/high_order.h"
 
 #include <fmt/format.h>
@@ -10,6 +11,7 @@
 #include <memory>
 
 #include "common/source_loc.h"
+#include "common/stopwatch.h"
 #include "mesh/element_types.h"
 #include "mesh/mesh_ops.h"
 
@@ -212,6 +214,50 @@ void refineMesh(const geo::Kernel* k, const geo::MeshAttributes* attrs, Mesh& me
                            nextElement);
   renumberElements(mesh);
   log.infof("Done refining mesh: {} nodes, {} elements", mesh.numNodes(), mesh.numElements());
+}
+
+// -barycentric_refine, as Gmsh's BarycentricRefineMesh: without volumes each triangle
+// becomes three around a new node at its barycentre (on the triangle's surface entity, no
+// parameters), otherwise each tetrahedron becomes four and the triangles stay. Other
+// elements are kept as they are; high-order triangles and tetrahedra give their corners.
+void barycentricRefine(Mesh& mesh, bool hasVolumes, Log& log) {
+  log.info("Barycentrically refining mesh...");
+  const Stopwatch clock;
+  const int dim = hasVolumes ? 3 : 2;
+  const int corners = dim + 1;
+  Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
+  const NodePos pos = nodePositions(mesh);
+  for (MeshEntity& e : mesh.entities()) {
+    if (e.dim != dim) continue;
+    ElementBlock out{dim == 2 ? kTriangle : 4, {}, {}};
+    const Family family = elementType(out.type).family;
+    int first = -1;  // the new block takes the place of the first one split
+    for (size_t bi = 0; bi < e.blocks.size(); ++bi) {
+      ElementBlock& b = e.blocks[bi];
+      if (elementType(b.type).family != family || !b.size()) continue;
+      if (first < 0) first = int(bi);
+      const size_t n = size_t(b.nodesPerElement());
+      for (size_t i = 0; i < b.size(); ++i) {
+        const Tag* v = &b.nodes[n * i];
+        geo::Vec3 c = geo::Vec3::Zero();
+        for (int k = 0; k < corners; ++k) c += pos(v[k]);
+        c /= double(corners);
+        const Tag mid = nextNode++;
+        e.addNode(mid, c.x(), c.y(), c.z());
+        // Gmsh's faces in order: (0 1 c) (1 2 c) (2 0 c), or (0 1 2 c) (1 2 3 c) ...
+        for (int k = 0; k < corners; ++k) {
+          for (int j = 0; j < dim; ++j) out.nodes.push_back(v[(k + j) % corners]);
+          out.nodes.push_back(mid);
+          out.tags.push_back(nextElement++);
+        }
+      }
+      b.tags.clear(), b.nodes.clear();
+    }
+    if (first < 0) continue;
+    e.blocks[size_t(first)] = std::move(out);
+    std::erase_if(e.blocks, [](const ElementBlock& b) { return b.size() == 0; });
+  }
+  log.infof("Done barycentrically refining mesh ({})", clock.note());
 }
 
 }  // namespace geovm::mesh

@@ -22,28 +22,6 @@ using Args = std::span<Value>;
 
 namespace {
 
-// `RefineMesh;`: Mesh.SubdivisionAlgorithm's subdivision of the finished mesh.
-void refine(Session& s) {
-  mesh::subdivideMesh(&s.model, &s.tables.mesh, s.mesh,
-                      int(s.options.number("Mesh.SubdivisionAlgorithm")),
-                      s.options.number("Mesh.SecondOrderLinear") != 0, s.log);
-}
-
-bool saveAll(const Session& s) { return s.options.number("Mesh.SaveAll") != 0; }
-mesh::Tag firstNodeTag(const Session& s) {
-  return mesh::Tag(std::max(1.0, s.options.number("Mesh.FirstNodeTag")));
-}
-mesh::Tag firstElementTag(const Session& s) {
-  return mesh::Tag(std::max(1.0, s.options.number("Mesh.FirstElementTag")));
-}
-
-// As Gmsh after every step that changes the mesh (Mesh.Renumber): nodes and elements
-// numbered continuously, what will be saved first (mesh_ops.h).
-void renumberAfterChange(Session& s) {
-  if (s.options.number("Mesh.Renumber") != 0)
-    mesh::renumberMesh(s.mesh, saveAll(s), firstNodeTag(s), firstElementTag(s));
-}
-
 // Every node's coordinates (pointers valid while no node is added).
 struct AllNodes {
   mesh::NodeIndex index;
@@ -69,10 +47,9 @@ const geo::SurfaceGeom* geomOf(const Session& s, const mesh::MeshEntity& e,
   return g ? &*g : nullptr;
 }
 
+// `RefineMesh;`: Mesh.SubdivisionAlgorithm's subdivision of the finished mesh.
 Value RefineMesh(vm::VM& vm, Args) {
-  refine(Session::of(vm));
-  renumberAfterChange(Session::of(vm));
-  publishMeshCounts(Session::of(vm));
+  Session::of(vm).refineMesh(false);
   return {};
 }
 
@@ -163,13 +140,15 @@ Value OptimizeMesh(vm::VM& vm, Args a) {
 // (whatever Mesh.Renumber says).
 Value RenumberMeshNodes(vm::VM& vm, Args) {
   Session& s = Session::of(vm);
-  mesh::renumberMeshNodes(s.mesh, saveAll(s), firstNodeTag(s));
+  const Numbering n = numbering(s);
+  mesh::renumberMeshNodes(s.mesh, n.saveAll, n.firstNode);
   return {};
 }
 
 Value RenumberMeshElements(vm::VM& vm, Args) {
   Session& s = Session::of(vm);
-  mesh::renumberMeshElements(s.mesh, saveAll(s), firstElementTag(s));
+  const Numbering n = numbering(s);
+  mesh::renumberMeshElements(s.mesh, n.saveAll, n.firstElement);
   return {};
 }
 

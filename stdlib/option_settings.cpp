@@ -7,6 +7,7 @@
 #include <map>
 
 #include "mesh/element_types.h"
+#include "mesh/mesh_ops.h"
 #include "stdlib/command_args.h"
 #include "stdlib/session.h"
 
@@ -167,6 +168,18 @@ mesh::MeshModelSettings meshModelSettings(const Session& s) {
   m.firstNodeTag = mesh::Tag(std::max(1.0, o.number("Mesh.FirstNodeTag")));
   m.firstElementTag = mesh::Tag(std::max(1.0, o.number("Mesh.FirstElementTag")));
   return m;
+}
+
+Numbering numbering(const Session& s) {
+  return {s.options.number("Mesh.SaveAll") != 0,
+          mesh::Tag(std::max(1.0, s.options.number("Mesh.FirstNodeTag"))),
+          mesh::Tag(std::max(1.0, s.options.number("Mesh.FirstElementTag")))};
+}
+
+void renumberAfterChange(Session& s) {
+  const Numbering n = numbering(s);
+  if (s.options.number("Mesh.Renumber") != 0)
+    mesh::renumberMesh(s.mesh, n.saveAll, n.firstNode, n.firstElement);
 }
 
 void publishMeshCounts(Session& s) {

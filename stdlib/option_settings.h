@@ -43,4 +43,14 @@ mesh::MeshModelSettings meshModelSettings(const Session& s);
 // options, which scripts read after `Mesh N;`, e.g. to check the number of tetrahedra).
 void publishMeshCounts(Session& s);
 
+// Mesh.SaveAll, Mesh.FirstNodeTag and Mesh.FirstElementTag: how the mesh is renumbered.
+struct Numbering {
+  bool saveAll = false;
+  mesh::Tag firstNode = 1, firstElement = 1;
+};
+Numbering numbering(const Session& s);
+// As Gmsh after every step that changes the mesh (Mesh.Renumber): nodes and elements
+// numbered continuously, what will be saved first (mesh/mesh_ops.h).
+void renumberAfterChange(Session& s);
+
 }  // namespace geovm::stdlib

@@ -5,6 +5,8 @@
 
 #include "common/atomic_file.h"
 #include "common/paths.h"
+#include "mesh/high_order.h"
+#include "mesh/mesh_model.h"
 #include "mesh/model_sync.h"
 #include "stdlib/geo_unrolled.h"
 #include "stdlib/model_binding.h"
@@ -91,6 +93,20 @@ void Session::meshTo(int dim) {
   mesh::meshModel(model, tables, mesh, settings, dim, meshedDim, log);
   setOccBoundaryLists(*this);
   log.infof("{} nodes {} elements", mesh.numNodes(), mesh.numElements());
+  publishMeshCounts(*this);
+}
+
+void Session::refineMesh(bool barycentric) {
+  if (barycentric) {
+    bool volumes = false;  // Gmsh: tetrahedra are split when the model has volumes
+    for (const mesh::MeshEntity& e : mesh.entities()) volumes = volumes || e.dim == 3;
+    mesh::barycentricRefine(mesh, volumes, log);
+  } else {
+    mesh::subdivideMesh(&model, &tables.mesh, mesh,
+                        int(options.number("Mesh.SubdivisionAlgorithm")),
+                        options.number("Mesh.SecondOrderLinear") != 0, log);
+  }
+  renumberAfterChange(*this);
   publishMeshCounts(*this);
 }
 

@@ -86,6 +86,10 @@ class Session {
   // options and size fields in effect (mesh/mesh_model.h), and sets the Mesh.Nb*
   // statistics. Throws ScriptError for what cannot be meshed.
   void meshTo(int dim);
+  // Refines the finished mesh as `RefineMesh;` and -refine do (Mesh.SubdivisionAlgorithm's
+  // subdivision), or, with `barycentric`, as -barycentric_refine (mesh/high_order.h), then
+  // renumbers it (Mesh.Renumber) and sets the Mesh.Nb* statistics, as Gmsh's refineMesh.
+  void refineMesh(bool barycentric);
   // Partitions the mesh into `numPartitions` parts with the Mesh.Partition* and
   // Mesh.Metis* options (mesh/partition; stdlib/partition_natives.cpp), as gmsh's
   // PartitionMesh and -part do. Throws ScriptError, leaving the mesh as it was.

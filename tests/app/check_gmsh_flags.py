@@ -18,8 +18,8 @@ Physical Surface("plate") = {1};
 """
 
 # Flags refused at start-up because geovm lacks what they need (README, "Command line").
-NOT_IMPLEMENTED = {"-match", "-barycentric_refine", "-reclassify", "-reparam",
-                   "-optimize_ho", "-check", "-listen", "-run", "-watch", "-convert"}
+NOT_IMPLEMENTED = {"-match", "-reclassify", "-reparam",
+                   "-optimize_ho", "-listen", "-run", "-watch", "-convert"}
 
 # Arguments for each flag that takes some (by flag, else by the help's argument word).
 ARGS = {"-format": ["msh22"], "-algo": ["del2d"], "-order": ["2"], "-setnumber": ["lc", "0.5"],
