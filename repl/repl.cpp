@@ -329,6 +329,7 @@ bool Repl::dotCommand(const std::string& line) {
       return guarded([&] { stdlib::printPicture(session_, arg); });
   } else if (cmd == ".reset") {
     session_.clearModel();
+    session_.occFactory = false;  // back to the built-in kernel, as a new session
     return execute("Delete Variables; Delete Options;");
   } else if (cmd == ".load") {
     if (arg.empty()) {

@@ -471,17 +471,8 @@ Value DeleteAll(vm::VM& vm, Args a) {
   decodeCommand(a);
   Session& s = Session::of(vm);
   s.log.info("Clearing all models and views...");
-  s.occ.clear();
+  s.clearModel();
   s.occFactory = false;
-  s.model.clear();
-  s.tables.clear();
-  s.entityColors.clear();
-  s.mesh.clear();
-  s.meshedDim = -1;
-  s.fields = mesh::FieldDefinitions();
-  s.backgroundField = 0;
-  s.boundaryLayerFields.clear();
-  s.levelsets = mesh::LevelSets();
   while (s.views.size() > 0) removeView(s, s.views.size() - 1);
   s.buildingView.reset();
   s.log.info("Done clearing all models and views");

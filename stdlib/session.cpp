@@ -146,10 +146,15 @@ void Session::save(const std::string& path, const mesh::WriteSettings& w) {
 }
 
 void Session::clearModel() {
-  model = geo::Model();
+  occ.clear();
+  model.clear();  // and the session's tables: physical groups, attributes, visibility
   entityColors.clear();
   mesh.clear();
   meshedDim = -1;
+  fields = mesh::FieldDefinitions();  // Gmsh's fields belong to its model
+  backgroundField = 0;
+  boundaryLayerFields.clear();
+  levelsets = mesh::LevelSets();
 }
 
 void Session::checkWritable(const std::string& path) const {

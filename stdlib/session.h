@@ -105,7 +105,9 @@ class Session {
   // The output file of a batch run without -o: `input` with the extension of the format
   // Mesh.Format selects (.msh for "auto").
   std::string defaultOutputPath(const std::string& input) const;
-  // Forgets the model and its mesh (the REPL's .reset).
+  // Forgets the model of both kernels, its mesh, physical groups, attributes and size
+  // fields, as Gmsh's new model (the REPL's .reset, -open, -new, `Delete All;`); the
+  // views and variables stay.
   void clearModel();
 
   // --- The model, the mesh and what meshing reads.

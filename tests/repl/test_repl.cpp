@@ -204,10 +204,20 @@ TEST(ReplPty, NewcomerSessionBuildsMeshesAndSavesASquare) {
   std::string bad = s.enter(".mesh 7");
   EXPECT_NE(bad.find("Error   : .mesh needs a dimension"), std::string::npos) << bad;
   s.enter("Mesh.Algorithm = 5;");
+  s.enter("SetFactory(\"OpenCASCADE\"); Box(1) = {2, 0, 0, 1, 1, 1};");
+  s.enter("Transfinite Curve{1} = 5;");
   s.enter(".reset");
   std::string empty = s.enter(".entities");
   EXPECT_NE(empty.find("Points:   (none)"), std::string::npos) << empty;
   EXPECT_EQ(empty.find("Mesh ("), std::string::npos) << empty;
   EXPECT_NE(s.enter("Mesh.Algorithm").find("\r\n6\r\n"), std::string::npos);
   EXPECT_NE(s.enter(".vars").find("(no variables)"), std::string::npos);
+  // Both kernels are forgotten (the box is not meshed), the built-in kernel takes the
+  // commands again, and its attributes go to the session's tables: a transfinite line
+  // made after the reset gets its 5 nodes (3 nodes per the size without it).
+  s.enter("Mesh 3;");
+  EXPECT_NE(s.enter("Mesh.NbNodes").find("\r\n0\r\n"), std::string::npos) << s.pty.output();
+  s.enter("Point(1) = {0, 0, 0, 0.5}; Point(2) = {1, 0, 0, 0.5}; Line(1) = {1, 2};");
+  s.enter("Transfinite Curve{1} = 5; Mesh 1;");
+  EXPECT_NE(s.enter("Mesh.NbNodes").find("\r\n5\r\n"), std::string::npos) << s.pty.output();
 }
