@@ -5,6 +5,8 @@
 
 #include "common/atomic_file.h"
 #include "common/paths.h"
+#include "mesh/high_order.h"
+#include "mesh/mesh_model.h"
 #include "mesh/model_sync.h"
 #include "stdlib/geo_unrolled.h"
 #include "stdlib/model_binding.h"
@@ -94,6 +96,20 @@ void Session::meshTo(int dim) {
   publishMeshCounts(*this);
 }
 
+void Session::refineMesh(bool barycentric) {
+  if (barycentric) {
+    bool volumes = false;  // Gmsh: tetrahedra are split when the model has volumes
+    for (const mesh::MeshEntity& e : mesh.entities()) volumes = volumes || e.dim == 3;
+    mesh::barycentricRefine(mesh, volumes, log);
+  } else {
+    mesh::subdivideMesh(&model, &tables.mesh, mesh,
+                        int(options.number("Mesh.SubdivisionAlgorithm")),
+                        options.number("Mesh.SecondOrderLinear") != 0, log);
+  }
+  renumberAfterChange(*this);
+  publishMeshCounts(*this);
+}
+
 void Session::save(const std::string& path) { save(path, writeSettings(*this)); }
 
 void Session::save(const std::string& path, const mesh::WriteSettings& w) {
@@ -130,10 +146,15 @@ void Session::save(const std::string& path, const mesh::WriteSettings& w) {
 }
 
 void Session::clearModel() {
-  model = geo::Model();
+  occ.clear();
+  model.clear();  // and the session's tables: physical groups, attributes, visibility
   entityColors.clear();
   mesh.clear();
   meshedDim = -1;
+  fields = mesh::FieldDefinitions();  // Gmsh's fields belong to its model
+  backgroundField = 0;
+  boundaryLayerFields.clear();
+  levelsets = mesh::LevelSets();
 }
 
 void Session::checkWritable(const std::string& path) const {
