@@ -52,7 +52,7 @@ namespace {
 
 gp_Pnt pnt(const Vec3& v) { return gp_Pnt(v.x(), v.y(), v.z()); }
 
-TopoDS_Vertex vertex(const Kernel::Impl& m, int tag, const char* what) {
+TopoDS_Vertex vertex(const EngineImpl::Impl& m, int tag, const char* what) {
   return TopoDS::Vertex(m.get(0, tag, what));
 }
 
@@ -62,14 +62,14 @@ void fail(const char* what, const std::string& why) {
 
 }  // namespace
 
-int Kernel::addPoint(int tag, const Vec3& x, double meshSize) {
+int EngineImpl::addPoint(int tag, const Vec3& x, double meshSize) {
   impl_->checkFree(0, tag);
   TopoDS_Vertex v = guarded("Point", [&] { return BRepBuilderAPI_MakeVertex(pnt(x)).Vertex(); });
   if (meshSize > 0 && meshSize < 1e22) impl_->meshSize.Bind(v, meshSize);
   return impl_->bindNew(v, 0, tag);
 }
 
-int Kernel::addLine(int tag, const std::vector<int>& points) {
+int EngineImpl::addLine(int tag, const std::vector<int>& points) {
   impl_->checkFree(1, tag);
   if (points.size() != 2)
     fail("Line",
@@ -86,7 +86,7 @@ int Kernel::addLine(int tag, const std::vector<int>& points) {
   return impl_->bindNew(e, 1, tag);
 }
 
-int Kernel::addCircleArc(int tag, int start, int center, int end) {
+int EngineImpl::addCircleArc(int tag, int start, int center, int end) {
   impl_->checkFree(1, tag);
   TopoDS_Vertex s = vertex(*impl_, start, "Circle"), c = vertex(*impl_, center, "Circle"),
                 e = vertex(*impl_, end, "Circle");
@@ -104,7 +104,7 @@ int Kernel::addCircleArc(int tag, int start, int center, int end) {
   return impl_->bindNew(edge, 1, tag);
 }
 
-int Kernel::addCircle(int tag, const Vec3& c, double r, double a1, double a2) {
+int EngineImpl::addCircle(int tag, const Vec3& c, double r, double a1, double a2) {
   impl_->checkFree(1, tag);
   if (r <= 0) fail("Circle", "the radius must be positive");
   TopoDS_Edge edge = guarded("Circle", [&] {
@@ -117,7 +117,7 @@ int Kernel::addCircle(int tag, const Vec3& c, double r, double a1, double a2) {
   return impl_->bindNew(edge, 1, tag);
 }
 
-int Kernel::addEllipseArc(int tag, int start, int center, int major, int end, Log& log) {
+int EngineImpl::addEllipseArc(int tag, int start, int center, int major, int end, Log& log) {
   impl_->checkFree(1, tag);
   TopoDS_Vertex s = vertex(*impl_, start, "Ellipse"), c = vertex(*impl_, center, "Ellipse"),
                 mj = vertex(*impl_, major, "Ellipse"), e = vertex(*impl_, end, "Ellipse");
@@ -162,7 +162,7 @@ int Kernel::addEllipseArc(int tag, int start, int center, int major, int end, Lo
   return impl_->bindNew(edge, 1, tag);
 }
 
-int Kernel::addEllipse(int tag, const Vec3& c, double rx, double ry, double a1, double a2) {
+int EngineImpl::addEllipse(int tag, const Vec3& c, double rx, double ry, double a1, double a2) {
   impl_->checkFree(1, tag);
   if (rx <= 0 || ry <= 0) fail("Ellipse", "the radii must be positive");
   if (ry > rx) fail("Ellipse", "the major radius rx must be at least the minor radius ry");
@@ -185,7 +185,7 @@ struct Controls {
   bool periodic = false;
 };
 
-Controls controls(const Kernel::Impl& m, const std::vector<int>& tags, const char* what) {
+Controls controls(const EngineImpl::Impl& m, const std::vector<int>& tags, const char* what) {
   if (tags.size() < 2) fail(what, "needs at least 2 control points");
   Controls c;
   for (int t : tags) c.pts.push_back(BRep_Tool::Pnt(vertex(m, t, what)));
@@ -197,7 +197,7 @@ Controls controls(const Kernel::Impl& m, const std::vector<int>& tags, const cha
 
 }  // namespace
 
-int Kernel::addSpline(int tag, const std::vector<int>& points, const OccSettings& s) {
+int EngineImpl::addSpline(int tag, const std::vector<int>& points, const OccSettings& s) {
   impl_->checkFree(1, tag);
   Controls c = controls(*impl_, points, "Spline");
   TopoDS_Edge edge = guarded("Spline", [&] {
@@ -214,7 +214,7 @@ int Kernel::addSpline(int tag, const std::vector<int>& points, const OccSettings
   return impl_->bindNew(edge, 1, tag);
 }
 
-int Kernel::addBezier(int tag, const std::vector<int>& points) {
+int EngineImpl::addBezier(int tag, const std::vector<int>& points) {
   impl_->checkFree(1, tag);
   Controls c = controls(*impl_, points, "Bezier");
   TopoDS_Edge edge = guarded("Bezier", [&] {
@@ -229,7 +229,7 @@ int Kernel::addBezier(int tag, const std::vector<int>& points) {
 
 // BSpline with Gmsh's defaults: degree 3 (or fewer points - 1), unit weights, uniform
 // knots clamped at the ends (or periodic when the first and last point are the same).
-int Kernel::addBSpline(int tag, const std::vector<int>& points, const OccSettings& s) {
+int EngineImpl::addBSpline(int tag, const std::vector<int>& points, const OccSettings& s) {
   const int np = int(points.size());
   const int d = std::min(3, np - 1);
   std::vector<double> knots;
@@ -283,9 +283,9 @@ void checkBSpline(size_t np, int degree, const std::vector<double>& knots,
 // multiplicities, as Gmsh's Nurbs with this kernel. When the curve does not start and end
 // at its first and last control points, it gets new end points carrying the first
 // point's mesh size.
-int Kernel::addBSpline(int tag, const std::vector<int>& points, int degree,
-                       const std::vector<double>& weights, const std::vector<double>& knots,
-                       const std::vector<int>& mults, const OccSettings& s) {
+int EngineImpl::addBSpline(int tag, const std::vector<int>& points, int degree,
+                           const std::vector<double>& weights, const std::vector<double>& knots,
+                           const std::vector<int>& mults, const OccSettings& s) {
   impl_->checkFree(1, tag);
   Controls c = controls(*impl_, points, "BSpline");
   const int np = int(points.size());
@@ -322,7 +322,7 @@ int Kernel::addBSpline(int tag, const std::vector<int>& points, int degree,
   return impl_->bindNew(edge, 1, tag);
 }
 
-int Kernel::addWire(int tag, const std::vector<int>& curves, bool closed) {
+int EngineImpl::addWire(int tag, const std::vector<int>& curves, bool closed) {
   const char* what = closed ? "Curve Loop" : "Wire";
   impl_->checkFree(-1, tag);
   std::vector<TopoDS_Edge> edges;
@@ -337,7 +337,7 @@ int Kernel::addWire(int tag, const std::vector<int>& curves, bool closed) {
   return impl_->bindNew(wire, -1, tag);
 }
 
-int Kernel::addPlaneSurface(int tag, const std::vector<int>& wires, const OccSettings& s) {
+int EngineImpl::addPlaneSurface(int tag, const std::vector<int>& wires, const OccSettings& s) {
   impl_->checkFree(2, tag);
   if (wires.empty()) fail("Plane Surface", "needs at least one curve loop");
   std::vector<TopoDS_Wire> ws;
@@ -362,8 +362,8 @@ int Kernel::addPlaneSurface(int tag, const std::vector<int>& wires, const OccSet
   return impl_->bindNew(face, 2, tag);
 }
 
-int Kernel::addSurfaceFilling(int tag, int wire, const std::vector<int>& points,
-                              const OccSettings& s) {
+int EngineImpl::addSurfaceFilling(int tag, int wire, const std::vector<int>& points,
+                                  const OccSettings& s) {
   impl_->checkFree(2, tag);
   TopoDS_Wire w = TopoDS::Wire(impl_->get(-1, wire, "Surface"));
   std::vector<gp_Pnt> pts;
@@ -424,7 +424,7 @@ TopoDS_Face curvesFilling(const TopoDS_Wire& w, const OccSettings& s, const char
 
 // `BSpline Surface(t) = {wire};` / `Bezier Surface(t) = {wire};`: the surface through the
 // wire's 2 to 4 curves, all BSplines (or all Beziers), as Gmsh's fillings.
-int Kernel::addCurvesFilling(int tag, int wire, bool bezier, const OccSettings& s) {
+int EngineImpl::addCurvesFilling(int tag, int wire, bool bezier, const OccSettings& s) {
   const char* what = bezier ? "Bezier Surface" : "BSpline Surface";
   impl_->checkFree(2, tag);
   TopoDS_Wire w = TopoDS::Wire(impl_->get(-1, wire, what));
@@ -435,7 +435,7 @@ int Kernel::addCurvesFilling(int tag, int wire, bool bezier, const OccSettings& 
   return impl_->bindNew(face, 2, tag);
 }
 
-int Kernel::addRectangle(int tag, const Vec3& p, double dx, double dy, double r) {
+int EngineImpl::addRectangle(int tag, const Vec3& p, double dx, double dy, double r) {
   impl_->checkFree(2, tag);
   if (!dx || !dy) fail("Rectangle", "the width and height must not be zero");
   TopoDS_Face face = guarded("Rectangle", [&] {
@@ -477,7 +477,7 @@ int Kernel::addRectangle(int tag, const Vec3& p, double dx, double dy, double r)
   return impl_->bindNew(face, 2, tag);
 }
 
-int Kernel::addDisk(int tag, const Vec3& c, double rx, double ry) {
+int EngineImpl::addDisk(int tag, const Vec3& c, double rx, double ry) {
   impl_->checkFree(2, tag);
   if (ry > rx) fail("Disk", "the major radius rx must be at least the minor radius ry");
   if (rx <= 0 || ry <= 0) fail("Disk", "the radii must be positive");
@@ -489,8 +489,8 @@ int Kernel::addDisk(int tag, const Vec3& c, double rx, double ry) {
   return impl_->bindNew(face, 2, tag);
 }
 
-int Kernel::addSurfaceLoop(int tag, const std::vector<int>& surfaces, bool sewing,
-                           const OccSettings& s, Log& log) {
+int EngineImpl::addSurfaceLoop(int tag, const std::vector<int>& surfaces, bool sewing,
+                               const OccSettings& s, Log& log) {
   impl_->checkFree(-2, tag);
   std::vector<TopoDS_Face> faces;
   for (int f : surfaces) faces.push_back(TopoDS::Face(impl_->get(2, std::abs(f), "Surface Loop")));
@@ -529,7 +529,7 @@ int Kernel::addSurfaceLoop(int tag, const std::vector<int>& surfaces, bool sewin
   return impl_->bindNew(shell, -2, tag);
 }
 
-int Kernel::addVolume(int tag, const std::vector<int>& shells, const OccSettings& s) {
+int EngineImpl::addVolume(int tag, const std::vector<int>& shells, const OccSettings& s) {
   impl_->checkFree(3, tag);
   std::vector<TopoDS_Shell> sh;
   for (int t : shells) sh.push_back(TopoDS::Shell(impl_->get(-2, std::abs(t), "Volume")));
@@ -549,7 +549,7 @@ int Kernel::addVolume(int tag, const std::vector<int>& shells, const OccSettings
 
 // A primitive solid from an OCCT maker (its Shape() is one solid).
 template <class Make>
-int primitive(Kernel::Impl& m, int tag, const char* what, Make make) {
+int primitive(EngineImpl::Impl& m, int tag, const char* what, Make make) {
   m.checkFree(3, tag);
   TopoDS_Solid s = guarded(what, [&] {
     auto mk = make();
@@ -560,19 +560,19 @@ int primitive(Kernel::Impl& m, int tag, const char* what, Make make) {
   return m.bindNew(s, 3, tag);
 }
 
-int Kernel::addBox(int tag, const Vec3& p, const Vec3& d) {
+int EngineImpl::addBox(int tag, const Vec3& p, const Vec3& d) {
   if (!d.x() || !d.y() || !d.z()) fail("Box", "degenerate box (a side of length 0)");
   return primitive(*impl_, tag, "Box", [&] { return BRepPrimAPI_MakeBox(pnt(p), pnt(p + d)); });
 }
 
-int Kernel::addSphere(int tag, const Vec3& c, double r, double a1, double a2, double a3) {
+int EngineImpl::addSphere(int tag, const Vec3& c, double r, double a1, double a2, double a3) {
   if (r <= 0) fail("Sphere", "the radius must be positive");
   if (a3 <= 0 || a3 > 2 * M_PI) fail("Sphere", "the angle must be in ]0, 2*Pi]");
   return primitive(*impl_, tag, "Sphere",
                    [&] { return BRepPrimAPI_MakeSphere(pnt(c), r, a1, a2, a3); });
 }
 
-int Kernel::addCylinder(int tag, const Vec3& p, const Vec3& d, double r, double angle) {
+int EngineImpl::addCylinder(int tag, const Vec3& p, const Vec3& d, double r, double angle) {
   double h = d.norm();
   if (!h) fail("Cylinder", "the height must not be zero");
   if (angle <= 0 || angle > 2 * M_PI) fail("Cylinder", "the angle must be in ]0, 2*Pi]");
@@ -582,14 +582,14 @@ int Kernel::addCylinder(int tag, const Vec3& p, const Vec3& d, double r, double 
   });
 }
 
-int Kernel::addTorus(int tag, const Vec3& c, double r1, double r2, double angle) {
+int EngineImpl::addTorus(int tag, const Vec3& c, double r1, double r2, double angle) {
   if (r1 <= 0 || r2 <= 0) fail("Torus", "the radii must be positive");
   return primitive(*impl_, tag, "Torus", [&] {
     return BRepPrimAPI_MakeTorus(gp_Ax2(pnt(c), gp_Dir(0, 0, 1)), r1, r2, angle);
   });
 }
 
-int Kernel::addCone(int tag, const Vec3& p, const Vec3& d, double r1, double r2, double angle) {
+int EngineImpl::addCone(int tag, const Vec3& p, const Vec3& d, double r1, double r2, double angle) {
   double h = d.norm();
   if (!h) fail("Cone", "the height must not be zero");
   if (angle <= 0 || angle > 2 * M_PI) fail("Cone", "the angle must be in ]0, 2*Pi]");
@@ -599,14 +599,14 @@ int Kernel::addCone(int tag, const Vec3& p, const Vec3& d, double r1, double r2,
   });
 }
 
-int Kernel::addWedge(int tag, const Vec3& p, const Vec3& d, double ltx) {
+int EngineImpl::addWedge(int tag, const Vec3& p, const Vec3& d, double ltx) {
   return primitive(*impl_, tag, "Wedge", [&] {
     return BRepPrimAPI_MakeWedge(gp_Ax2(pnt(p), gp_Dir(0, 0, 1)), d.x(), d.y(), d.z(), ltx);
   });
 }
 
-std::vector<DimTag> Kernel::addThruSections(int tag, const std::vector<int>& wires, bool solid,
-                                            bool ruled, const OccSettings& s) {
+std::vector<DimTag> EngineImpl::addThruSections(int tag, const std::vector<int>& wires, bool solid,
+                                                bool ruled, const OccSettings& s) {
   const char* what = ruled ? "Ruled ThruSections" : "ThruSections";
   impl_->checkFree(solid ? 3 : 2, tag);
   if (wires.size() < 2) fail(what, "needs at least 2 curve loops or wires");

@@ -296,7 +296,7 @@ TopoDS_Shape scaleAndHeal(TopoDS_Shape shape, double scaling, const OccSettings&
 // As Gmsh's HealShapes: a compound of every bound entity (the index's order over the
 // points, curves, surfaces and volumes by ascending tag), every tag dropped, the
 // compound healed and bound again from tag 1 (a script's tags after it are Gmsh's).
-std::vector<DimTag> Kernel::healShapes(const OccSettings& s, Log& log) {
+std::vector<DimTag> EngineImpl::healShapes(const OccSettings& s, Log& log) {
   BRep_Builder b;
   TopoDS_Compound all;
   b.MakeCompound(all);

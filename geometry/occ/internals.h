@@ -20,7 +20,8 @@
 #include <vector>
 
 #include "common/source_loc.h"
-#include "geometry/occ/kernel.h"
+#include "geometry/occ/engine.h"
+#include "geometry/occ/exchange.h"
 
 namespace geovm::geo::occ {
 
@@ -30,7 +31,115 @@ inline int slot(int dim) { return dim + 2; }
 TopAbs_ShapeEnum shapeType(int dim);
 const char* dimWord(int dim);  // "point", "curve", ..., "surface loop"
 
-struct Kernel::Impl {
+// The engine the module implements (build.cpp, ops.cpp, query.cpp, tags.cpp, heal.cpp,
+// kernel_interface.cpp): the tag <-> shape maps in Impl.
+class EngineImpl final : public Engine {
+ public:
+  EngineImpl();
+  ~EngineImpl() override;
+  EngineImpl(const EngineImpl&) = delete;
+  EngineImpl& operator=(const EngineImpl&) = delete;
+
+  int maxTag(int dim) const override;
+  void setMaxTag(int dim, int tag) override;
+  bool has(int dim, int tag) const override;
+  std::vector<int> tags(int dim) const override;
+  bool empty() const override;
+  void clear() override;
+  int addPoint(int tag, const Vec3& x, double meshSize) override;
+  int addLine(int tag, const std::vector<int>& points) override;
+  int addCircleArc(int tag, int start, int center, int end) override;
+  int addCircle(int tag, const Vec3& c, double r, double a1, double a2) override;
+  int addEllipseArc(int tag, int start, int center, int major, int end, Log& log) override;
+  int addEllipse(int tag, const Vec3& c, double rx, double ry, double a1, double a2) override;
+  int addSpline(int tag, const std::vector<int>& points, const OccSettings& s) override;
+  int addBezier(int tag, const std::vector<int>& points) override;
+  int addBSpline(int tag, const std::vector<int>& points, const OccSettings& s) override;
+  int addBSpline(int tag, const std::vector<int>& points, int degree,
+                 const std::vector<double>& weights, const std::vector<double>& knots,
+                 const std::vector<int>& mults, const OccSettings& s) override;
+  int addWire(int tag, const std::vector<int>& curves, bool closed) override;
+  int addPlaneSurface(int tag, const std::vector<int>& wires, const OccSettings& s) override;
+  int addSurfaceFilling(int tag, int wire, const std::vector<int>& points,
+                        const OccSettings& s) override;
+  int addCurvesFilling(int tag, int wire, bool bezier, const OccSettings& s) override;
+  int addRectangle(int tag, const Vec3& p, double dx, double dy, double roundedRadius) override;
+  int addDisk(int tag, const Vec3& c, double rx, double ry) override;
+  int addSurfaceLoop(int tag, const std::vector<int>& surfaces, bool sewing, const OccSettings& s,
+                     Log& log) override;
+  int addVolume(int tag, const std::vector<int>& shells, const OccSettings& s) override;
+  int addBox(int tag, const Vec3& p, const Vec3& d) override;
+  int addSphere(int tag, const Vec3& c, double r, double a1, double a2, double a3) override;
+  int addCylinder(int tag, const Vec3& p, const Vec3& d, double r, double angle) override;
+  int addTorus(int tag, const Vec3& c, double r1, double r2, double angle) override;
+  int addCone(int tag, const Vec3& p, const Vec3& d, double r1, double r2, double angle) override;
+  int addWedge(int tag, const Vec3& p, const Vec3& d, double ltx) override;
+  std::vector<DimTag> addThruSections(int tag, const std::vector<int>& wires, bool solid,
+                                      bool ruled, const OccSettings& s) override;
+  std::vector<DimTag> booleanOp(BooleanOp op, int tag, const std::vector<DimTag>& objects,
+                                const std::vector<DimTag>& tools, bool removeObject,
+                                bool removeTool, const OccSettings& s, Log& log) override;
+  void translate(const std::vector<DimTag>& ents, const Vec3& t) override;
+  void rotate(const std::vector<DimTag>& ents, const Vec3& p, const Vec3& axis,
+              double angle) override;
+  void affine(const std::vector<DimTag>& ents, const AffineMap& m) override;
+  std::vector<DimTag> copy(const std::vector<DimTag>& ents) override;
+  std::vector<DimTag> extrude(const std::vector<DimTag>& ents, const Vec3& t, const OccSettings& s,
+                              const ExtrudeLayers* layers) override;
+  std::vector<DimTag> revolve(const std::vector<DimTag>& ents, const Vec3& p, const Vec3& axis,
+                              double angle, const OccSettings& s,
+                              const ExtrudeLayers* layers) override;
+  std::vector<DimTag> pipe(const std::vector<DimTag>& ents, int wire,
+                           const OccSettings& s) override;
+  std::vector<DimTag> thickSolid(int tag, int solid, const std::vector<int>& excluded,
+                                 double offset, const OccSettings& s) override;
+  std::vector<DimTag> fillet(const std::vector<int>& volumes, const std::vector<int>& curves,
+                             const std::vector<double>& radii, bool removeVolume,
+                             const OccSettings& s) override;
+  std::vector<DimTag> chamfer(const std::vector<int>& volumes, const std::vector<int>& curves,
+                              const std::vector<int>& surfaces,
+                              const std::vector<double>& distances, bool removeVolume,
+                              const OccSettings& s) override;
+  void remove(const std::vector<DimTag>& ents, bool recursive) override;
+  void removeAllDuplicates(const OccSettings& s, Log& log) override;
+  std::vector<DimTag> healShapes(const OccSettings& s, Log& log) override;
+  std::vector<int> setMeshSize(const std::vector<int>& points, double lc) override;
+  std::vector<DimTag> importShapes(const std::string& path, bool highestDimOnly,
+                                   const OccSettings& s, Log& log) override;
+  void exportShapes(const std::string& path) const override;
+  void synchronize() override;
+  std::vector<DimTag> boundary(const std::vector<DimTag>& ents, bool combined, bool oriented,
+                               bool recursive) const override;
+  BoundingBox boundingBox(int dim, int tag) const override;
+  BoundingBox stlBoundingBox(int dim, int tag, double linear, double angular,
+                             bool triangulate) const override;
+  double mass(int dim, int tag) const override;
+  Vec3 centerOfMass(int dim, int tag) const override;
+  Vec3 point(int tag) const override;
+  std::vector<OccEntity> entities() const override;
+  const std::vector<std::pair<DimTag, std::string>>& names() const override;
+
+  // geo::Kernel (the answers read from the functions above are Engine's)
+  double pointSize(int tag) const override;
+  std::pair<int, int> curveEndPoints(int signedCurve) const override;
+  std::vector<std::vector<int>> surfaceWires(int surface) const override;
+  std::vector<std::vector<int>> volumeShells(int volume) const override;
+  std::vector<DimTag> internalEntities(int dim, int tag) const override;
+  CurveForm curveForm(int curve) const override;
+  ParamRange curveRange(int curve) const override;
+  Eigen::Vector2d curveParamOnSurface(int surface, int signedCurve, double t,
+                                      int side) const override;
+  std::unique_ptr<CurveShape> curveShape(int signedCurve) const override;
+  std::unique_ptr<SurfaceShape> surfaceShape(int surface) const override;
+  const ExtrusionInfo* extrusion(int dim, int tag) const override;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+struct EngineImpl::Impl {
   TopTools_DataMapOfIntegerShape tagShape[6];
   TopTools_DataMapOfShapeInteger shapeTag[6];
   int maxTag[6] = {0, 0, 0, 0, 0, 0};
@@ -54,6 +163,8 @@ struct Kernel::Impl {
   std::vector<ExtrudeRecord> extrudeRecords;
   // The records found for the bound entities, by (dim, tag), at the last synchronize().
   std::map<std::pair<int, int>, ExtrusionInfo> extrusions;
+  // STEP and IGES files' module (exchange.h), loaded on the first use (query.cpp).
+  std::unique_ptr<Exchange> exchange;
 
   bool isBound(int dim, int tag) const { return tagShape[slot(dim)].IsBound(tag); }
   bool isBound(int dim, const TopoDS_Shape& s) const { return shapeTag[slot(dim)].IsBound(s); }

@@ -22,6 +22,8 @@
 
 namespace geovm::geo::occ {
 
+class Engine;
+
 // The Geometry.* options the kernel reads (stdlib fills them at each call).
 struct OccSettings {
   double tolerance = 1e-8;           // Geometry.Tolerance
@@ -53,28 +55,11 @@ struct OccEntity {
   double meshSize = 0.;
 };
 
-// A curve of the kernel evaluated for the 1D mesher: OCCT's parametrisation on
-// [u0, u1], its kind, its end points' tags, and whether it is degenerated (a pole).
-class OccCurve {
- public:
-  enum Kind { Line, Conic /* circle or ellipse */, Other };
-  OccCurve();
-  ~OccCurve();
-  OccCurve(OccCurve&&) noexcept;
-  Kind kind = Other;
-  double u0 = 0., u1 = 1.;
-  bool degenerated = false;
-  int begin = 0, end = 0;  // point tags at u0 and u1
-  Vec3 point(double u) const;
-  Vec3 d1(double u) const;
-  Vec3 d2(double u) const;
-
-  struct Impl;
-  std::unique_ptr<Impl> impl;
-};
-
 // The kernel implements geo::Kernel (geometry/kernel.h; geometry/occ/kernel_interface.cpp),
 // so the kernel-independent operations and the meshers read it as the built-in one.
+// This class is the executable's side (kernel.cpp): each call goes to the engine
+// (engine.h) of the module libgeovm_occ.so, loaded on the first call that needs
+// OpenCASCADE; before that, the queries answer as an empty kernel without loading it.
 class Kernel final : public geo::Kernel {
  public:
   Kernel();
@@ -187,7 +172,6 @@ class Kernel final : public geo::Kernel {
   Vec3 centerOfMass(int dim, int tag) const;
   Vec3 point(int tag) const;
   std::vector<OccEntity> entities() const;  // every bound entity, by dim then tag
-  OccCurve curve(int tag) const;
   const std::vector<std::pair<DimTag, std::string>>& names() const;
 
   // ---- geo::Kernel ------------------------------------------------------------------
@@ -216,10 +200,14 @@ class Kernel final : public geo::Kernel {
   // The layered extrusion that made (dim, tag), as of the last synchronize().
   const ExtrusionInfo* extrusion(int dim, int tag) const override;
 
-  struct Impl;
+  // Whether the module is loaded (the kernel has been used).
+  bool loaded() const { return engine_ != nullptr; }
 
  private:
-  std::unique_ptr<Impl> impl_;
+  // The engine, the module loaded first if needed (a clear error if it cannot be).
+  Engine& engine() const;
+  mutable std::unique_ptr<Engine> engine_;
+  const std::vector<std::pair<DimTag, std::string>> noNames_;
 };
 
 }  // namespace geovm::geo::occ

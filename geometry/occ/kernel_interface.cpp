@@ -38,7 +38,7 @@ bool internal(const TopoDS_Shape& s) {
 
 // Face `surface` as meshed: an INTERNAL or EXTERNAL face (a face imported alone can be
 // one) read as FORWARD, as Gmsh explores its faces, so its wires are not all inside.
-TopoDS_Face meshedFace(const Kernel::Impl& m, int surface) {
+TopoDS_Face meshedFace(const EngineImpl::Impl& m, int surface) {
   const TopoDS_Face& f = TopoDS::Face(m.get(2, std::abs(surface), "Surface"));
   return internal(f) ? TopoDS::Face(f.Oriented(TopAbs_FORWARD)) : f;
 }
@@ -150,12 +150,12 @@ class FaceShape final : public SurfaceShape {
 
 }  // namespace
 
-double Kernel::pointSize(int tag) const {
+double EngineImpl::pointSize(int tag) const {
   const TopoDS_Shape& v = impl_->get(0, tag, "Point");
   return impl_->meshSize.IsBound(v) ? impl_->meshSize.Find(v) : 0.;
 }
 
-std::pair<int, int> Kernel::curveEndPoints(int signedCurve) const {
+std::pair<int, int> EngineImpl::curveEndPoints(int signedCurve) const {
   const TopoDS_Edge& e = TopoDS::Edge(impl_->get(1, std::abs(signedCurve), "Curve"));
   auto tagOf = [&](const TopoDS_Vertex& v) {
     return !v.IsNull() && impl_->isBound(0, v) ? impl_->find(0, v) : 0;
@@ -167,7 +167,7 @@ std::pair<int, int> Kernel::curveEndPoints(int signedCurve) const {
 
 // The face's wires, the outer one first, each as OCCT's wire explorer walks it (edges
 // in connection order, signed by their orientation in the face).
-std::vector<std::vector<int>> Kernel::surfaceWires(int surface) const {
+std::vector<std::vector<int>> EngineImpl::surfaceWires(int surface) const {
   const TopoDS_Face f = meshedFace(*impl_, surface);
   return guarded("Surface", [&] {
     const TopoDS_Wire outer = BRepTools::OuterWire(f);
@@ -194,7 +194,7 @@ std::vector<std::vector<int>> Kernel::surfaceWires(int surface) const {
 }
 
 // The solid's shells, the outer one first, each with its faces signed by orientation.
-std::vector<std::vector<int>> Kernel::volumeShells(int volume) const {
+std::vector<std::vector<int>> EngineImpl::volumeShells(int volume) const {
   const TopoDS_Solid& s = TopoDS::Solid(impl_->get(3, std::abs(volume), "Volume"));
   return guarded("Volume", [&] {
     const TopoDS_Shell outer = BRepClass3d::OuterShell(s);
@@ -216,7 +216,7 @@ std::vector<std::vector<int>> Kernel::volumeShells(int volume) const {
 
 // The INTERNAL faces (of a solid), edges and vertices (of a face or solid) not under an
 // internal entity of the dimension above, each once, by dimension then first meeting.
-std::vector<DimTag> Kernel::internalEntities(int dim, int tag) const {
+std::vector<DimTag> EngineImpl::internalEntities(int dim, int tag) const {
   if (dim != 2 && dim != 3) return {};
   const TopoDS_Shape& host = impl_->get(dim, std::abs(tag), dim == 2 ? "Surface" : "Volume");
   return guarded(dim == 2 ? "Surface" : "Volume", [&] {
@@ -238,7 +238,7 @@ std::vector<DimTag> Kernel::internalEntities(int dim, int tag) const {
   });
 }
 
-CurveForm Kernel::curveForm(int curve) const {
+CurveForm EngineImpl::curveForm(int curve) const {
   const TopoDS_Edge& e = TopoDS::Edge(impl_->get(1, std::abs(curve), "Curve"));
   if (BRep_Tool::Degenerated(e)) return CurveForm::Degenerate;
   return guarded("Curve", [&] {
@@ -249,15 +249,15 @@ CurveForm Kernel::curveForm(int curve) const {
   });
 }
 
-ParamRange Kernel::curveRange(int curve) const {
+ParamRange EngineImpl::curveRange(int curve) const {
   const TopoDS_Edge& e = TopoDS::Edge(impl_->get(1, std::abs(curve), "Curve"));
   double a = 0., b = 1.;
   BRep_Tool::Range(e, a, b);
   return {a, b};
 }
 
-Eigen::Vector2d Kernel::curveParamOnSurface(int surface, int signedCurve, double t,
-                                            int side) const {
+Eigen::Vector2d EngineImpl::curveParamOnSurface(int surface, int signedCurve, double t,
+                                                int side) const {
   const TopoDS_Face f = meshedFace(*impl_, surface);
   const TopoDS_Edge& e = TopoDS::Edge(impl_->get(1, std::abs(signedCurve), "Curve"));
   return guarded("Surface", [&] {
@@ -275,7 +275,7 @@ Eigen::Vector2d Kernel::curveParamOnSurface(int surface, int signedCurve, double
   });
 }
 
-std::unique_ptr<CurveShape> Kernel::curveShape(int signedCurve) const {
+std::unique_ptr<CurveShape> EngineImpl::curveShape(int signedCurve) const {
   const TopoDS_Edge& e = TopoDS::Edge(impl_->get(1, std::abs(signedCurve), "Curve"));
   if (BRep_Tool::Degenerated(e))
     throw ScriptError(
@@ -283,7 +283,7 @@ std::unique_ptr<CurveShape> Kernel::curveShape(int signedCurve) const {
   return guarded("Curve", [&] { return std::make_unique<EdgeShape>(e, signedCurve < 0); });
 }
 
-std::unique_ptr<SurfaceShape> Kernel::surfaceShape(int surface) const {
+std::unique_ptr<SurfaceShape> EngineImpl::surfaceShape(int surface) const {
   const TopoDS_Face f = meshedFace(*impl_, surface);
   return guarded("Surface", [&] { return std::make_unique<FaceShape>(f); });
 }

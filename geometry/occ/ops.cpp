@@ -30,7 +30,7 @@ namespace geovm::geo::occ {
 
 namespace {
 
-TopoDS_Compound compoundOf(const Kernel::Impl& m, const std::vector<DimTag>& ents,
+TopoDS_Compound compoundOf(const EngineImpl::Impl& m, const std::vector<DimTag>& ents,
                            const char* what) {
   BRep_Builder b;
   TopoDS_Compound c;
@@ -66,7 +66,7 @@ const char* opName(BooleanOp op) {
 // records the inputs' histories.
 // As Gmsh, the images of the inputs' points keep their prescribed mesh sizes.
 template <class Algo>
-void keepMeshSizes(Algo& algo, const TopTools_ListOfShape& shapes, Kernel::Impl& m) {
+void keepMeshSizes(Algo& algo, const TopTools_ListOfShape& shapes, EngineImpl::Impl& m) {
   for (TopTools_ListIteratorOfListOfShape it(shapes); it.More(); it.Next())
     for (TopExp_Explorer v(it.Value(), TopAbs_VERTEX); v.More(); v.Next())
       if (m.meshSize.IsBound(v.Current())) {
@@ -80,7 +80,7 @@ void keepMeshSizes(Algo& algo, const TopTools_ListOfShape& shapes, Kernel::Impl&
 template <class Algo>
 TopoDS_Shape runBoolean(Algo& algo, const TopTools_ListOfShape& objects,
                         const TopTools_ListOfShape* tools, const OccSettings& s,
-                        std::vector<History>& h, const char* what, Kernel::Impl& m) {
+                        std::vector<History>& h, const char* what, EngineImpl::Impl& m) {
   algo.SetRunParallel(s.parallel);
   algo.SetArguments(objects);
   if constexpr (!std::is_same_v<Algo, BRepAlgoAPI_BuilderAlgo>) algo.SetTools(*tools);
@@ -97,9 +97,9 @@ TopoDS_Shape runBoolean(Algo& algo, const TopTools_ListOfShape& objects,
 
 }  // namespace
 
-std::vector<DimTag> Kernel::booleanOp(BooleanOp op, int tag, const std::vector<DimTag>& objects,
-                                      const std::vector<DimTag>& tools, bool removeObject,
-                                      bool removeTool, const OccSettings& s, Log& log) {
+std::vector<DimTag> EngineImpl::booleanOp(BooleanOp op, int tag, const std::vector<DimTag>& objects,
+                                          const std::vector<DimTag>& tools, bool removeObject,
+                                          bool removeTool, const OccSettings& s, Log& log) {
   const char* what = opName(op);
   Impl& m = *impl_;
   if (objects.empty()) return {};
@@ -184,7 +184,7 @@ std::vector<DimTag> Kernel::booleanOp(BooleanOp op, int tag, const std::vector<D
   return filtered;
 }
 
-void Kernel::removeAllDuplicates(const OccSettings& s, Log& log) {
+void EngineImpl::removeAllDuplicates(const OccSettings& s, Log& log) {
   int top = 0;
   for (int d = 3; d >= 0 && !top; --d)
     if (!tags(d).empty()) top = d;
@@ -209,7 +209,7 @@ void simpleShapes(const TopoDS_Shape& s, std::vector<TopoDS_Shape>& out) {
 // Applies `tfo` (BRepBuilderAPI_Transform or _GTransform) to the entities as one
 // compound (shared boundaries moved once) and rebinds each result to its tag.
 template <class Tfo>
-void transformShapes(Kernel& k, Kernel::Impl& m, const std::vector<DimTag>& ents, Tfo& tfo,
+void transformShapes(EngineImpl& k, EngineImpl::Impl& m, const std::vector<DimTag>& ents, Tfo& tfo,
                      const char* what) {
   TopoDS_Compound c = compoundOf(m, ents, what);
   std::vector<TopoDS_Shape> inShapes, outShapes;
@@ -237,15 +237,15 @@ void transformShapes(Kernel& k, Kernel::Impl& m, const std::vector<DimTag>& ents
   }
 }
 
-void Kernel::translate(const std::vector<DimTag>& ents, const Vec3& t) {
+void EngineImpl::translate(const std::vector<DimTag>& ents, const Vec3& t) {
   gp_Trsf tr;
   tr.SetTranslation(gp_Vec(t.x(), t.y(), t.z()));
   BRepBuilderAPI_Transform tfo(tr);
   transformShapes(*this, *impl_, ents, tfo, "Translate");
 }
 
-void Kernel::rotate(const std::vector<DimTag>& ents, const Vec3& p, const Vec3& axis,
-                    double angle) {
+void EngineImpl::rotate(const std::vector<DimTag>& ents, const Vec3& p, const Vec3& axis,
+                        double angle) {
   gp_Trsf tr;
   guarded("Rotate", [&] {
     tr.SetRotation(gp_Ax1(gp_Pnt(p.x(), p.y(), p.z()), gp_Dir(axis.x(), axis.y(), axis.z())),
@@ -256,7 +256,7 @@ void Kernel::rotate(const std::vector<DimTag>& ents, const Vec3& p, const Vec3& 
   transformShapes(*this, *impl_, ents, tfo, "Rotate");
 }
 
-void Kernel::affine(const std::vector<DimTag>& ents, const AffineMap& a) {
+void EngineImpl::affine(const std::vector<DimTag>& ents, const AffineMap& a) {
   gp_GTrsf gt;
   gt.SetVectorialPart(gp_Mat(a[0], a[1], a[2], a[4], a[5], a[6], a[8], a[9], a[10]));
   gt.SetTranslationPart(gp_XYZ(a[3], a[7], a[11]));
@@ -264,7 +264,7 @@ void Kernel::affine(const std::vector<DimTag>& ents, const AffineMap& a) {
   transformShapes(*this, *impl_, ents, tfo, "Affine");
 }
 
-std::vector<DimTag> Kernel::copy(const std::vector<DimTag>& ents) {
+std::vector<DimTag> EngineImpl::copy(const std::vector<DimTag>& ents) {
   std::vector<DimTag> out;
   for (const DimTag& e : ents) {
     const TopoDS_Shape& s = impl_->get(e.dim, std::abs(e.tag), "Duplicata");
@@ -315,7 +315,7 @@ int sweptShapes(const TopoDS_Compound& c, Sweep& sweep, std::vector<TopoDS_Shape
 // As Gmsh: the top point of each swept point gets the mesh size of the point it comes
 // from (the point itself: sweeps do not copy their input).
 template <class Sweep>
-void copySweptSizes(Kernel::Impl& m, const TopoDS_Shape& c, Sweep& sweep) {
+void copySweptSizes(EngineImpl::Impl& m, const TopoDS_Shape& c, Sweep& sweep) {
   for (TopExp_Explorer v(c, TopAbs_VERTEX); v.More(); v.Next()) {
     const TopoDS_Shape bottom = sweep.FirstShape(v.Current());
     if (!m.meshSize.IsBound(bottom)) continue;
@@ -329,12 +329,12 @@ void copySweptSizes(Kernel::Impl& m, const TopoDS_Shape& c, Sweep& sweep) {
 // its top (a copy of it) and its volume, each edge its top and its lateral face, each
 // vertex its lateral edge, all with the sweep's transform and `layers`.
 template <class Sweep>
-void recordLayers(Kernel::Impl& m, const TopoDS_Compound& c, Sweep& sweep,
+void recordLayers(EngineImpl::Impl& m, const TopoDS_Compound& c, Sweep& sweep,
                   const ExtrudeLayers& layers, const ExtrudeTransform& t, double tolerance) {
   auto add = [&](int dim, const TopoDS_Shape& shape, ExtrusionInfo::Mode mode, int sourceDim,
                  const TopoDS_Shape& source) {
     if (shape.IsNull()) return;
-    Kernel::Impl::ExtrudeRecord r;
+    EngineImpl::Impl::ExtrudeRecord r;
     r.dim = dim, r.shape = shape, r.sourceDim = sourceDim, r.source = source;
     r.info.mode = mode, r.info.transform = t, r.info.layers = layers;
     r.tolerance = tolerance;
@@ -356,7 +356,7 @@ void recordLayers(Kernel::Impl& m, const TopoDS_Compound& c, Sweep& sweep,
 // One sweep per input dimension (Gmsh's order: points first): `make(compound)` returns
 // the result and fills top/body/lateral.
 template <class Make>
-std::vector<DimTag> sweepPerDim(Kernel::Impl& m, const std::vector<DimTag>& ents,
+std::vector<DimTag> sweepPerDim(EngineImpl::Impl& m, const std::vector<DimTag>& ents,
                                 const OccSettings& s, const char* what, Make make) {
   std::vector<DimTag> all;
   for (int dim = 0; dim <= 3; ++dim) {
@@ -387,8 +387,8 @@ std::vector<DimTag> sweepPerDim(Kernel::Impl& m, const std::vector<DimTag>& ents
   return all;
 }
 
-std::vector<DimTag> Kernel::extrude(const std::vector<DimTag>& ents, const Vec3& t,
-                                    const OccSettings& s, const ExtrudeLayers* layers) {
+std::vector<DimTag> EngineImpl::extrude(const std::vector<DimTag>& ents, const Vec3& t,
+                                        const OccSettings& s, const ExtrudeLayers* layers) {
   ExtrudeTransform tr;
   tr.kind = ExtrudeKind::Translate, tr.translation = t;
   return sweepPerDim(*impl_, ents, s, "Extrude",
@@ -406,9 +406,9 @@ std::vector<DimTag> Kernel::extrude(const std::vector<DimTag>& ents, const Vec3&
 
 // As Gmsh, a revolution of 2 pi or more gets no layers (OCCT drops the seam's source
 // edge, so its mesh cannot be swept): the caller warns.
-std::vector<DimTag> Kernel::revolve(const std::vector<DimTag>& ents, const Vec3& pt,
-                                    const Vec3& axis, double angle, const OccSettings& s,
-                                    const ExtrudeLayers* layers) {
+std::vector<DimTag> EngineImpl::revolve(const std::vector<DimTag>& ents, const Vec3& pt,
+                                        const Vec3& axis, double angle, const OccSettings& s,
+                                        const ExtrudeLayers* layers) {
   ExtrudeTransform tr;
   tr.kind = ExtrudeKind::Rotate, tr.axis = axis, tr.point = pt, tr.angle = angle;
   if (angle >= 2 * M_PI) layers = nullptr;
@@ -427,7 +427,8 @@ std::vector<DimTag> Kernel::revolve(const std::vector<DimTag>& ents, const Vec3&
                      });
 }
 
-std::vector<DimTag> Kernel::pipe(const std::vector<DimTag>& ents, int wire, const OccSettings& s) {
+std::vector<DimTag> EngineImpl::pipe(const std::vector<DimTag>& ents, int wire,
+                                     const OccSettings& s) {
   TopoDS_Wire w = TopoDS::Wire(impl_->get(-1, wire, "Extrude"));
   return sweepPerDim(*impl_, ents, s, "Extrude",
                      [&](const TopoDS_Compound& c, auto&, auto&, auto&, int& d) {
@@ -443,7 +444,7 @@ std::vector<DimTag> Kernel::pipe(const std::vector<DimTag>& ents, int wire, cons
 namespace {
 
 // Fillet (mode 0) or chamfer (mode 1) of the volumes' edges.
-std::vector<DimTag> filletOrChamfer(Kernel::Impl& m, int mode, const std::vector<int>& volumes,
+std::vector<DimTag> filletOrChamfer(EngineImpl::Impl& m, int mode, const std::vector<int>& volumes,
                                     const std::vector<int>& curves,
                                     const std::vector<int>& surfaces, const std::vector<double>& p,
                                     bool removeVolume, const OccSettings& s) {
@@ -500,23 +501,25 @@ std::vector<DimTag> filletOrChamfer(Kernel::Impl& m, int mode, const std::vector
 
 }  // namespace
 
-std::vector<DimTag> Kernel::fillet(const std::vector<int>& volumes, const std::vector<int>& curves,
-                                   const std::vector<double>& radii, bool removeVolume,
-                                   const OccSettings& s) {
+std::vector<DimTag> EngineImpl::fillet(const std::vector<int>& volumes,
+                                       const std::vector<int>& curves,
+                                       const std::vector<double>& radii, bool removeVolume,
+                                       const OccSettings& s) {
   return filletOrChamfer(*impl_, 0, volumes, curves, {}, radii, removeVolume, s);
 }
 
-std::vector<DimTag> Kernel::chamfer(const std::vector<int>& volumes, const std::vector<int>& curves,
-                                    const std::vector<int>& surfaces,
-                                    const std::vector<double>& distances, bool removeVolume,
-                                    const OccSettings& s) {
+std::vector<DimTag> EngineImpl::chamfer(const std::vector<int>& volumes,
+                                        const std::vector<int>& curves,
+                                        const std::vector<int>& surfaces,
+                                        const std::vector<double>& distances, bool removeVolume,
+                                        const OccSettings& s) {
   return filletOrChamfer(*impl_, 1, volumes, curves, surfaces, distances, removeVolume, s);
 }
 
 // `ThickSolid(t) = {solid, offset, faces..}`: the solid hollowed to a wall of the given
 // thickness, open at the listed faces (OCCT's offset by join, as Gmsh); the input stays.
-std::vector<DimTag> Kernel::thickSolid(int tag, int solid, const std::vector<int>& excluded,
-                                       double offset, const OccSettings& s) {
+std::vector<DimTag> EngineImpl::thickSolid(int tag, int solid, const std::vector<int>& excluded,
+                                           double offset, const OccSettings& s) {
   const char* what = "ThickSolid";
   impl_->checkFree(3, tag);
   TopoDS_Shape sh = impl_->get(3, solid, what);

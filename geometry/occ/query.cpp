@@ -1,7 +1,7 @@
 // The OpenCASCADE kernel's queries (boundaries in the order and orientation of Gmsh's
 // model entities, bounding boxes, masses, centres of mass, point coordinates) and its
 // files: STEP/IGES/BREP import (with part names) and export.
-#include <BRepAdaptor_Curve.hxx>
+#include <dlfcn.h>
 #include <BRepBndLib.hxx>
 #include <BRepGProp.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
@@ -9,19 +9,11 @@
 #include <BRep_Builder.hxx>
 #include <Bnd_Box.hxx>
 #include <GProp_GProps.hxx>
-#include <IGESControl_Reader.hxx>
-#include <IGESControl_Writer.hxx>
-#include <Interface_InterfaceModel.hxx>
-#include <Interface_Static.hxx>
-#include <Message.hxx>
-#include <Message_Messenger.hxx>
-#include <Message_PrinterOStream.hxx>
 #include <Precision.hxx>
-#include <STEPControl_Reader.hxx>
-#include <STEPControl_Writer.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS_Compound.hxx>
+#include <TopoDS_Edge.hxx>
 
 #include <algorithm>
 #include <cstdio>
@@ -40,7 +32,7 @@ namespace {
 // The curves of a face as Gmsh's model lists them: wire by wire (face taken forward),
 // each wire chained from its first curve (taken positively) through shared points;
 // a degenerated curve goes first.
-std::vector<int> faceCurves(const Kernel::Impl& m, const TopoDS_Shape& face, bool oriented) {
+std::vector<int> faceCurves(const EngineImpl::Impl& m, const TopoDS_Shape& face, bool oriented) {
   std::vector<int> out;
   for (TopExp_Explorer w(face.Oriented(TopAbs_FORWARD), TopAbs_WIRE); w.More(); w.Next()) {
     struct E {
@@ -85,7 +77,7 @@ std::vector<int> faceCurves(const Kernel::Impl& m, const TopoDS_Shape& face, boo
   return out;
 }
 
-std::vector<int> subTags(const Kernel::Impl& m, const TopoDS_Shape& s, int dim) {
+std::vector<int> subTags(const EngineImpl::Impl& m, const TopoDS_Shape& s, int dim) {
   std::set<int> tags;
   for (TopExp_Explorer e(s, shapeType(dim)); e.More(); e.Next())
     if (m.isBound(dim, e.Current())) tags.insert(m.find(dim, e.Current()));
@@ -94,8 +86,8 @@ std::vector<int> subTags(const Kernel::Impl& m, const TopoDS_Shape& s, int dim) 
 
 }  // namespace
 
-std::vector<DimTag> Kernel::boundary(const std::vector<DimTag>& ents, bool combined, bool oriented,
-                                     bool recursive) const {
+std::vector<DimTag> EngineImpl::boundary(const std::vector<DimTag>& ents, bool combined,
+                                         bool oriented, bool recursive) const {
   const Impl& m = *impl_;
   std::vector<DimTag> out;
   for (const DimTag& in : ents) {
@@ -158,13 +150,13 @@ BoundingBox shapeBox(const TopoDS_Shape& s, double shrink) {
 
 }  // namespace
 
-BoundingBox Kernel::boundingBox(int dim, int tag) const {
+BoundingBox EngineImpl::boundingBox(int dim, int tag) const {
   const TopoDS_Shape& s = impl_->get(dim, tag, "BoundingBox");
   return guarded("BoundingBox", [&] { return shapeBox(s, 0.); });
 }
 
-BoundingBox Kernel::stlBoundingBox(int dim, int tag, double linear, double angular,
-                                   bool triangulate) const {
+BoundingBox EngineImpl::stlBoundingBox(int dim, int tag, double linear, double angular,
+                                       bool triangulate) const {
   const TopoDS_Shape& s = impl_->get(dim, tag, "BoundingBox");
   return guarded("BoundingBox", [&] {
     if (triangulate)
@@ -187,13 +179,13 @@ GProp_GProps props(const TopoDS_Shape& s, int dim) {
 
 }  // namespace
 
-double Kernel::mass(int dim, int tag) const {
+double EngineImpl::mass(int dim, int tag) const {
   if (dim == 0) return 0.;
   const TopoDS_Shape& s = impl_->get(dim, tag, "Mass");
   return guarded("Mass", [&] { return props(s, dim).Mass(); });
 }
 
-Vec3 Kernel::centerOfMass(int dim, int tag) const {
+Vec3 EngineImpl::centerOfMass(int dim, int tag) const {
   if (dim == 0) return point(tag);
   const TopoDS_Shape& s = impl_->get(dim, tag, "CenterOfMass");
   return guarded("CenterOfMass", [&] {
@@ -202,60 +194,9 @@ Vec3 Kernel::centerOfMass(int dim, int tag) const {
   });
 }
 
-Vec3 Kernel::point(int tag) const {
+Vec3 EngineImpl::point(int tag) const {
   gp_Pnt p = BRep_Tool::Pnt(TopoDS::Vertex(impl_->get(0, tag, "Point")));
   return Vec3(p.X(), p.Y(), p.Z());
-}
-
-// ---- curves for the mesher -------------------------------------------------------------
-
-struct OccCurve::Impl {
-  BRepAdaptor_Curve c;
-};
-
-OccCurve::OccCurve() = default;
-OccCurve::~OccCurve() = default;
-OccCurve::OccCurve(OccCurve&&) noexcept = default;
-
-Vec3 OccCurve::point(double u) const {
-  gp_Pnt p = impl->c.Value(u);
-  return Vec3(p.X(), p.Y(), p.Z());
-}
-
-Vec3 OccCurve::d1(double u) const {
-  gp_Pnt p;
-  gp_Vec v;
-  impl->c.D1(u, p, v);
-  return Vec3(v.X(), v.Y(), v.Z());
-}
-
-Vec3 OccCurve::d2(double u) const {
-  gp_Pnt p;
-  gp_Vec v1, v2;
-  impl->c.D2(u, p, v1, v2);
-  return Vec3(v2.X(), v2.Y(), v2.Z());
-}
-
-OccCurve Kernel::curve(int tag) const {
-  const TopoDS_Edge& e = TopoDS::Edge(impl_->get(1, tag, "Mesh"));
-  OccCurve out;
-  out.degenerated = BRep_Tool::Degenerated(e);
-  TopoDS_Vertex b = TopExp::FirstVertex(e), l = TopExp::LastVertex(e);
-  if (!b.IsNull() && impl_->isBound(0, b)) out.begin = impl_->find(0, b);
-  if (!l.IsNull() && impl_->isBound(0, l)) out.end = impl_->find(0, l);
-  if (out.degenerated) return out;
-  out.impl = std::make_unique<OccCurve::Impl>();
-  guarded("Mesh", [&] {
-    out.impl->c.Initialize(e);
-    return 0;
-  });
-  out.u0 = out.impl->c.FirstParameter();
-  out.u1 = out.impl->c.LastParameter();
-  GeomAbs_CurveType t = out.impl->c.GetType();
-  out.kind = t == GeomAbs_Line                               ? OccCurve::Line
-             : (t == GeomAbs_Circle || t == GeomAbs_Ellipse) ? OccCurve::Conic
-                                                             : OccCurve::Other;
-  return out;
 }
 
 // ---- files -----------------------------------------------------------------------------
@@ -269,22 +210,31 @@ std::string lowerExt(const std::string& path) {
   return e;
 }
 
-template <class Reader>
-TopoDS_Shape readWith(Reader& r, const std::string& path, const char* format) {
-  // OCCT's readers print their diagnostics on standard output, where a script's Printf
-  // output goes: a failed read is reported by the error below instead.
-  Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
-  if (r.ReadFile(path.c_str()) != IFSelect_RetDone)
-    throw ScriptError(fmt::format("Merge: could not read {} file '{}'", format, path));
-  r.NbRootsForTransfer();
-  r.TransferRoots();
-  return r.OneShape();
+// The data exchange module (exchange.h), loaded from the folder of this module the
+// first time a STEP or IGES file is read or written.
+Exchange& exchange(EngineImpl::Impl& m) {
+  if (m.exchange) return *m.exchange;
+  Dl_info self;
+  std::string dir = ".";
+  if (dladdr(reinterpret_cast<void*>(&lowerExt), &self) && self.dli_fname) {
+    dir = self.dli_fname;
+    const size_t slash = dir.rfind('/');
+    dir = slash == std::string::npos ? "." : dir.substr(0, slash);
+  }
+  const std::string path = dir + "/libgeovm_occ_io.so";
+  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
+  auto make = handle ? reinterpret_cast<NewExchangeFn>(dlsym(handle, kNewExchangeSymbol)) : nullptr;
+  if (!make)
+    throw ScriptError(fmt::format("OpenCASCADE's STEP and IGES module could not be loaded ({})",
+                                  handle ? "no entry point" : dlerror()));
+  m.exchange.reset(make());
+  return *m.exchange;
 }
 
 }  // namespace
 
-std::vector<DimTag> Kernel::importShapes(const std::string& path, bool highestDimOnly,
-                                         const OccSettings& s, Log& log) {
+std::vector<DimTag> EngineImpl::importShapes(const std::string& path, bool highestDimOnly,
+                                             const OccSettings& s, Log& log) {
   std::string ext = lowerExt(path);
   TopoDS_Shape shape = guarded("Merge", [&] {
     TopoDS_Shape r;
@@ -292,20 +242,15 @@ std::vector<DimTag> Kernel::importShapes(const std::string& path, bool highestDi
       BRep_Builder b;
       if (!BRepTools::Read(r, path.c_str(), b))
         throw ScriptError(fmt::format("Merge: could not read BREP file '{}'", path));
-    } else if (ext == "step" || ext == "stp") {
-      STEPControl_Reader reader;  // first: it registers the unit parameter (set after it)
-      if (!s.targetUnit.empty())
-        Interface_Static::SetCVal("xstep.cascade.unit", s.targetUnit.c_str());
-      r = readWith(reader, path, "STEP");
-    } else if (ext == "iges" || ext == "igs") {
-      if (!s.targetUnit.empty())
-        Interface_Static::SetCVal("xstep.cascade.unit", s.targetUnit.c_str());
-      IGESControl_Reader reader;
-      r = readWith(reader, path, "IGES");
-      // What OCCT's IGES reader prints under Gmsh (in OCCT's colours), on standard output.
-      log.direct(fmt::format("\x1b[32;1mTotal number of loaded entities {}.",
-                             reader.Model()->NbEntities()));
-      log.direct("\x1b[0m");
+    } else if (ext == "step" || ext == "stp" || ext == "iges" || ext == "igs") {
+      const bool iges = ext[0] == 'i';
+      int loaded = 0;
+      r = exchange(*impl_).read(path, iges, s.targetUnit, loaded);
+      if (iges) {
+        // What OCCT's IGES reader prints under Gmsh (in OCCT's colours), on standard output.
+        log.direct(fmt::format("\x1b[32;1mTotal number of loaded entities {}.", loaded));
+        log.direct("\x1b[0m");
+      }
     } else {
       throw ScriptError(fmt::format("Merge: '{}' is not a STEP, IGES or BREP file", path));
     }
@@ -318,7 +263,7 @@ std::vector<DimTag> Kernel::importShapes(const std::string& path, bool highestDi
   return out;
 }
 
-void Kernel::exportShapes(const std::string& path) const {
+void EngineImpl::exportShapes(const std::string& path) const {
   BRep_Builder b;
   TopoDS_Compound c;
   b.MakeCompound(c);
@@ -341,11 +286,11 @@ void Kernel::exportShapes(const std::string& path) const {
     } else if (ext == "step" || ext == "stp") {
       // OCCT writes STEP to a named file only: a scratch file, then copied.
       std::string scratch = path + ".geovm-step";
-      STEPControl_Writer w;
-      if (w.Transfer(c, STEPControl_AsIs) != IFSelect_RetDone ||
-          w.Write(scratch.c_str()) != IFSelect_RetDone) {
+      try {
+        exchange(*impl_).writeStep(c, scratch);
+      } catch (...) {
         std::remove(scratch.c_str());
-        throw ScriptError(fmt::format("Save: OpenCASCADE could not write '{}'", path));
+        throw;
       }
       std::ifstream in(scratch, std::ios::binary);
       os << in.rdbuf();

@@ -62,18 +62,18 @@ bool contains(const TopoDS_Shape& parent, const TopoDS_Shape& s, TopAbs_ShapeEnu
 
 }  // namespace
 
-const TopoDS_Shape& Kernel::Impl::get(int dim, int tag, const char* what) const {
+const TopoDS_Shape& EngineImpl::Impl::get(int dim, int tag, const char* what) const {
   if (!isBound(dim, tag))
     throw ScriptError(fmt::format("{}: unknown OpenCASCADE {} {}", what, dimWord(dim), tag));
   return find(dim, tag);
 }
 
-void Kernel::Impl::checkFree(int dim, int tag) const {
+void EngineImpl::Impl::checkFree(int dim, int tag) const {
   if (tag >= 0 && isBound(dim, tag))
     throw ScriptError(fmt::format("OpenCASCADE {} with tag {} already exists", dimWord(dim), tag));
 }
 
-void Kernel::Impl::recomputeMax(int dim) {
+void EngineImpl::Impl::recomputeMax(int dim) {
   int m = 0;
   for (TopTools_DataMapIteratorOfDataMapOfIntegerShape it(tagShape[slot(dim)]); it.More();
        it.Next())
@@ -81,7 +81,7 @@ void Kernel::Impl::recomputeMax(int dim) {
   maxTag[slot(dim)] = m;
 }
 
-void Kernel::Impl::bind(const TopoDS_Shape& s, int dim, int tag, bool recursive) {
+void EngineImpl::Impl::bind(const TopoDS_Shape& s, int dim, int tag, bool recursive) {
   if (s.IsNull()) return;
   // A shape keeps its first tag; a tag given again moves to the new shape (the old
   // shape stays findable by shape, as in Gmsh).
@@ -96,7 +96,7 @@ void Kernel::Impl::bind(const TopoDS_Shape& s, int dim, int tag, bool recursive)
       if (!isBound(d, e.Current())) bind(e.Current(), d, nextTag(d), true);
 }
 
-void Kernel::Impl::unbind(const TopoDS_Shape& s, int dim, int tag, bool recursive) {
+void EngineImpl::Impl::unbind(const TopoDS_Shape& s, int dim, int tag, bool recursive) {
   int up = userDim(dim);
   if (up <= 3)
     for (TopTools_DataMapIteratorOfDataMapOfIntegerShape it(tagShape[slot(up)]); it.More();
@@ -112,7 +112,7 @@ void Kernel::Impl::unbind(const TopoDS_Shape& s, int dim, int tag, bool recursiv
       if (isBound(d, e.Current())) unbind(e.Current(), d, find(d, e.Current()), true);
 }
 
-void Kernel::Impl::unbindAll(const TopoDS_Shape& s) {
+void EngineImpl::Impl::unbindAll(const TopoDS_Shape& s) {
   for (int d : {3, -2, 2, -1, 1, 0})
     for (TopExp_Explorer e(s, shapeType(d)); e.More(); e.Next())
       if (isBound(d, e.Current())) {
@@ -122,8 +122,8 @@ void Kernel::Impl::unbindAll(const TopoDS_Shape& s) {
       }
 }
 
-void Kernel::Impl::multiBind(const TopoDS_Shape& s, int tag, std::vector<DimTag>& out,
-                             bool highestDimOnly, bool recursive, bool returnNewOnly) {
+void EngineImpl::Impl::multiBind(const TopoDS_Shape& s, int tag, std::vector<DimTag>& out,
+                                 bool highestDimOnly, bool recursive, bool returnNewOnly) {
   int count = 0;
   for (int dim : {3, 2, 1, 0}) {
     for (TopExp_Explorer e(s, shapeType(dim)); e.More(); e.Next()) {
@@ -148,7 +148,7 @@ void Kernel::Impl::multiBind(const TopoDS_Shape& s, int tag, std::vector<DimTag>
   }
 }
 
-int Kernel::Impl::bindNew(const TopoDS_Shape& s, int dim, int tag) {
+int EngineImpl::Impl::bindNew(const TopoDS_Shape& s, int dim, int tag) {
   if (tag < 0) tag = nextTag(dim);
   bind(s, dim, tag, true);
   return tag;
@@ -156,23 +156,23 @@ int Kernel::Impl::bindNew(const TopoDS_Shape& s, int dim, int tag) {
 
 // ---- Kernel: tags ------------------------------------------------------------------
 
-Kernel::Kernel() : impl_(std::make_unique<Impl>()) {}
-Kernel::~Kernel() = default;
+EngineImpl::EngineImpl() : impl_(std::make_unique<Impl>()) {}
+EngineImpl::~EngineImpl() = default;
 
-int Kernel::maxTag(int dim) const { return dim < -2 || dim > 3 ? 0 : impl_->maxTag[slot(dim)]; }
+int EngineImpl::maxTag(int dim) const { return dim < -2 || dim > 3 ? 0 : impl_->maxTag[slot(dim)]; }
 
-void Kernel::setMaxTag(int dim, int tag) {
+void EngineImpl::setMaxTag(int dim, int tag) {
   if (dim >= -2 && dim <= 3) impl_->bumpMax(dim, tag);
 }
 
-bool Kernel::has(int dim, int tag) const {
+bool EngineImpl::has(int dim, int tag) const {
   return dim >= -2 && dim <= 3 && impl_->isBound(dim, tag);
 }
 
 namespace {
 
 // The bound tags of dimension dim, ascending.
-std::vector<int> sortedTags(const Kernel::Impl& m, int dim) {
+std::vector<int> sortedTags(const EngineImpl::Impl& m, int dim) {
   std::vector<int> out;
   for (TopTools_DataMapIteratorOfDataMapOfIntegerShape it(m.tagShape[slot(dim)]); it.More();
        it.Next())
@@ -183,26 +183,28 @@ std::vector<int> sortedTags(const Kernel::Impl& m, int dim) {
 
 }  // namespace
 
-std::vector<int> Kernel::tags(int dim) const { return sortedTags(*impl_, dim); }
+std::vector<int> EngineImpl::tags(int dim) const { return sortedTags(*impl_, dim); }
 
-bool Kernel::empty() const {
+bool EngineImpl::empty() const {
   for (const auto& m : impl_->tagShape)
     if (!m.IsEmpty()) return false;
   return true;
 }
 
-void Kernel::clear() { impl_ = std::make_unique<Impl>(); }
+void EngineImpl::clear() { impl_ = std::make_unique<Impl>(); }
 
-const std::vector<std::pair<DimTag, std::string>>& Kernel::names() const { return impl_->names; }
+const std::vector<std::pair<DimTag, std::string>>& EngineImpl::names() const {
+  return impl_->names;
+}
 
-void Kernel::remove(const std::vector<DimTag>& ents, bool recursive) {
+void EngineImpl::remove(const std::vector<DimTag>& ents, bool recursive) {
   for (const DimTag& e : ents) {
     const TopoDS_Shape& s = impl_->get(e.dim, std::abs(e.tag), "Delete");
     impl_->unbind(TopoDS_Shape(s), e.dim, std::abs(e.tag), recursive);
   }
 }
 
-std::vector<int> Kernel::setMeshSize(const std::vector<int>& points, double lc) {
+std::vector<int> EngineImpl::setMeshSize(const std::vector<int>& points, double lc) {
   std::vector<int> missing;
   for (int t : points) {
     if (!impl_->isBound(0, t)) {
@@ -242,7 +244,7 @@ struct Boxes {
 // sources' tags. As Gmsh's extrusion attributes, a record is found by the entity's very
 // shape, else by its box (an operation since may have replaced the shape by an equal
 // one), and so is its source; a top whose chain of copies leads back to itself gets none.
-void findExtrusions(Kernel::Impl& m) {
+void findExtrusions(EngineImpl::Impl& m) {
   m.extrusions.clear();
   if (m.extrudeRecords.empty()) return;
   std::vector<Boxes> recordBox(m.extrudeRecords.size());
@@ -254,7 +256,7 @@ void findExtrusions(Kernel::Impl& m) {
     if (fresh) it->second.ok = boxOf(m.find(dim, tag), it->second.b);
     return it->second;
   };
-  auto recordOf = [&](int dim, int tag) -> const Kernel::Impl::ExtrudeRecord* {
+  auto recordOf = [&](int dim, int tag) -> const EngineImpl::Impl::ExtrudeRecord* {
     const TopoDS_Shape& s = m.find(dim, tag);
     for (const auto& r : m.extrudeRecords)
       if (r.dim == dim && r.shape.IsSame(s)) return &r;
@@ -265,7 +267,7 @@ void findExtrusions(Kernel::Impl& m) {
         return &m.extrudeRecords[i];
     return nullptr;
   };
-  auto sourceOf = [&](const Kernel::Impl::ExtrudeRecord& r) {
+  auto sourceOf = [&](const EngineImpl::Impl::ExtrudeRecord& r) {
     if (m.isBound(r.sourceDim, r.source)) return m.find(r.sourceDim, r.source);
     Boxes b;
     if (!(b.ok = boxOf(r.source, b.b))) return 0;
@@ -276,7 +278,7 @@ void findExtrusions(Kernel::Impl& m) {
   };
   for (int d = 1; d <= 3; ++d)
     for (int tag : sortedTags(m, d)) {
-      const Kernel::Impl::ExtrudeRecord* r = recordOf(d, tag);
+      const EngineImpl::Impl::ExtrudeRecord* r = recordOf(d, tag);
       if (!r) continue;
       ExtrusionInfo x = r->info;
       if (!(x.source = sourceOf(*r))) continue;
@@ -299,12 +301,12 @@ void findExtrusions(Kernel::Impl& m) {
 
 }  // namespace
 
-const ExtrusionInfo* Kernel::extrusion(int dim, int tag) const {
+const ExtrusionInfo* EngineImpl::extrusion(int dim, int tag) const {
   auto it = impl_->extrusions.find({dim, std::abs(tag)});
   return it == impl_->extrusions.end() ? nullptr : &it->second;
 }
 
-void Kernel::synchronize() {
+void EngineImpl::synchronize() {
   Impl& m = *impl_;
   // Every sub-shape of the bound shapes, in Gmsh's exploration order.
   TopTools_IndexedMapOfShape maps[4];
@@ -320,7 +322,7 @@ void Kernel::synchronize() {
   findExtrusions(m);
 }
 
-std::vector<OccEntity> Kernel::entities() const {
+std::vector<OccEntity> EngineImpl::entities() const {
   const Impl& m = *impl_;
   std::vector<OccEntity> out;
   for (int d = 0; d <= 3; ++d)
@@ -343,3 +345,8 @@ std::vector<OccEntity> Kernel::entities() const {
 }
 
 }  // namespace geovm::geo::occ
+
+// The module's entry point (engine.h): the executable finds it with dlsym.
+extern "C" __attribute__((visibility("default"))) geovm::geo::occ::Engine* geovm_occ_new_engine() {
+  return new geovm::geo::occ::EngineImpl();
+}
