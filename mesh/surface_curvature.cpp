@@ -1,6 +1,8 @@
 // Surface curvature for the curve mesh sizes (see surface_curvature.h).
 #include "mesh/surface_curvature.h"
 
+#include "geometry/surface_curvature_query.h"
+
 #include <cmath>
 #include <map>
 #include <memory>
@@ -9,6 +11,8 @@
 namespace geovm::mesh {
 
 double maxSurfaceCurvature(const geo::SurfaceShape& s, double u, double v, double hu, double hv) {
+  if (const auto* exact = dynamic_cast<const geo::SurfaceCurvatureQuery*>(&s))
+    return exact->maxCurvature(u, v);
   auto unitNormal = [&](double a, double b, geo::Vec3* ta = nullptr, geo::Vec3* tb = nullptr) {
     geo::Vec3 x, y;
     s.tangents(a, b, x, y);
@@ -21,13 +25,9 @@ double maxSurfaceCurvature(const geo::SurfaceShape& s, double u, double v, doubl
   unitNormal(u, v, &xu, &xv);
   const geo::Vec3 nu = (unitNormal(u + hu, v) - unitNormal(u - hu, v)) / (2 * hu);
   const geo::Vec3 nv = (unitNormal(u, v + hv) - unitNormal(u, v - hv)) / (2 * hv);
-  // Second fundamental form from the normal's derivatives; |k|max = |H| + sqrt(H^2 - K).
-  const double E = xu.dot(xu), F = xu.dot(xv), G = xv.dot(xv), det = E * G - F * F;
-  if (!(det > 1e-12 * (E + G) * (E + G))) return 0.;
-  const double L = -xu.dot(nu), M = -0.5 * (xu.dot(nv) + xv.dot(nu)), N = -xv.dot(nv);
-  const double H = (E * N - 2 * F * M + G * L) / (2 * det), K = (L * N - M * M) / det;
-  const double k = std::abs(H) + std::sqrt(std::max(H * H - K, 0.));
-  return std::isfinite(k) ? k : 0.;
+  // Second fundamental form from the normal's derivatives.
+  return geo::maxPrincipalCurvature(xu.dot(xu), xu.dot(xv), xv.dot(xv), -xu.dot(nu),
+                                    -0.5 * (xu.dot(nv) + xv.dot(nu)), -xv.dot(nv));
 }
 
 namespace {

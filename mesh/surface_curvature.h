@@ -11,7 +11,7 @@ namespace geovm::mesh {
 
 // The largest principal curvature |k| of surface s at (u, v), from its tangents and the
 // normal's derivatives by central differences of steps hu, hv (0 where the
-// parametrisation degenerates).
+// parametrisation degenerates); exactly where s is also a geo::SurfaceCurvatureQuery.
 double maxSurfaceCurvature(const geo::SurfaceShape& s, double u, double v, double hu, double hv);
 
 // For kernel k: (curve, t) -> the largest curvature of the non-planar surfaces bounded

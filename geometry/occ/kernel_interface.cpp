@@ -22,6 +22,7 @@
 #include <limits>
 
 #include "geometry/occ/internals.h"
+#include "geometry/surface_curvature_query.h"
 
 namespace geovm::geo::occ {
 namespace {
@@ -93,7 +94,7 @@ class EdgeShape final : public CurveShape {
 
 // A face's surface over the bounds of its parameter space; its normal is the face's
 // (du x dv, reversed for a face of reversed orientation, as Gmsh's).
-class FaceShape final : public SurfaceShape {
+class FaceShape final : public SurfaceShape, public SurfaceCurvatureQuery {
  public:
   explicit FaceShape(const TopoDS_Face& f) : s_(f), reversed_(f.Orientation() == TopAbs_REVERSED) {
     u_ = {s_.FirstUParameter(), s_.LastUParameter()};
@@ -137,6 +138,21 @@ class FaceShape final : public SurfaceShape {
     return uv;
   }
   bool planar() const override { return s_.GetType() == GeomAbs_Plane; }
+  // From OCCT's second derivatives at (u, v), one evaluation (0 where OCCT has none).
+  double maxCurvature(double u, double v) const override {
+    gp_Pnt p;
+    gp_Vec xu, xv, xuu, xvv, xuv;
+    try {
+      s_.D2(u, v, p, xu, xv, xuu, xvv, xuv);
+    } catch (const Standard_Failure&) {
+      return 0.;
+    }
+    const gp_Vec n = xu.Crossed(xv);
+    const double l = n.Magnitude();
+    if (!(l > 0)) return 0.;
+    return maxPrincipalCurvature(xu.Dot(xu), xu.Dot(xv), xv.Dot(xv), xuu.Dot(n) / l, xuv.Dot(n) / l,
+                                 xvv.Dot(n) / l);
+  }
   bool periodic(int dir) const override { return dir ? s_.IsVPeriodic() : s_.IsUPeriodic(); }
   double period(int dir) const override {
     return !periodic(dir) ? 0. : dir ? s_.VPeriod() : s_.UPeriod();

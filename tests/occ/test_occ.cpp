@@ -340,6 +340,25 @@ TEST(OccSolids, ThickSolidAndCurveFillingsAsGmsh) {
 }
 
 // gmsh 4.8.4 prints "p 8 q 9" for this script.
+TEST(OccFactory, ModuleLoadedOnlyWhenUsed) {
+  // A built-in script (MeshSize and synchronisation ask the kernel too) never loads
+  // libgeovm_occ.so; SetFactory("OpenCASCADE") does.
+  Log log;
+  log.setVerbosity(1);
+  Session s{log};
+  lang::Runner runner{s.vm, log};
+  runner.runString(
+      "Point(1) = {0,0,0};\nMeshSize{1} = 0.1;\nPoint(2) = {1,0,0};\nLine(1) = {1,2};\n",
+      "builtin.geo");
+  s.meshTo(1);
+  EXPECT_FALSE(s.occ.loaded());
+  EXPECT_TRUE(s.occ.empty());
+  EXPECT_TRUE(s.occ.tags(0).empty());
+  runner.runString("SetFactory(\"OpenCASCADE\");\nBox(1) = {0,0,0, 1,1,1};\n", "occ.geo");
+  EXPECT_TRUE(s.occ.loaded());
+  EXPECT_EQ(s.occ.tags(2).size(), 6u);
+}
+
 TEST(OccFactory, SwitchingKernelsCarriesTags) {
   Script t(
       "SetFactory(\"Built-in\");\n"

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "lang/runner.h"
+#include "mesh/surface_curvature.h"
 #include "stdlib/session.h"
 
 namespace geovm::stdlib {
@@ -330,6 +331,30 @@ TEST(OccMeshSizes, CurvatureOfTheSurfacesAroundACurve) {
       1);
   EXPECT_EQ(lines(loft), 50u);
   EXPECT_EQ(count(loft, 1, 3, 1), 10u);
+}
+
+TEST(OccMeshSizes, ExactSurfaceCurvature) {
+  // The faces' curvature comes from OCCT's second derivatives (FaceShape::maxCurvature):
+  // a torus of radii 3 and 1 has |k|max = 1/1 everywhere, a sphere of radius 2 0.5.
+  Meshed m("Torus(1) = {0,0,0, 3, 1};\nSphere(2) = {10,0,0, 2};\n", 0);
+  m.s.occ.synchronize();
+  const geo::Kernel& k = m.s.occ;
+  for (int f : k.entityTags(2)) {
+    const auto shape = k.surfaceShape(f);
+    const double want = f == 1 ? 1. : 0.5;
+    for (double a : {0.3, 1.1, 2.5}) {
+      const geo::ParamRange u = shape->rangeU(), v = shape->rangeV();
+      const double pu = u.min + a / 3 * (u.max - u.min),
+                   pv = v.min + (0.2 + a / 5) * (v.max - v.min);
+      EXPECT_NEAR(mesh::maxSurfaceCurvature(*shape, pu, pv, 1e-5, 1e-5), want, 1e-9)
+          << "surface " << f << " at " << pu << ", " << pv;
+    }
+  }
+  // gmsh 4.8.4 -1 (Mesh.MeshSizeFromCurvature = 20, Mesh.MeshSizeMax = 1): the torus
+  // alone gives 99 nodes and 100 lines, length 31.383660687.
+  Meshed torus(
+      "Torus(1) = {0,0,0, 3, 1};\nMesh.MeshSizeFromCurvature = 20;\nMesh.MeshSizeMax = 1;\n", 1);
+  EXPECT_EQ(lines(torus), 100u);
 }
 
 TEST(OccMeshSizes, CopiedToTheTopsOfExtrusions) {
