@@ -77,6 +77,13 @@ void splitSurfaceElements(MeshEntity& e, EdgeNodes& mids, bool toQuads,
 void refineMesh(const geo::Kernel* k, const geo::MeshAttributes* attrs, Mesh& mesh, bool toQuads,
                 bool linear, Log& log);
 
+// The kernel whose curves and surfaces the new nodes of setOrder and refineMesh go on:
+// `other` (the OpenCASCADE kernel) when it has curves, else `builtin` (a model is of one
+// kernel but for built-in volumes on the other's faces, whose inner nodes are straight).
+inline const geo::Kernel* shapesKernel(const geo::Kernel& builtin, const geo::Kernel* other) {
+  return other && !other->entityTags(1).empty() ? other : &builtin;
+}
+
 struct OrderSettings {
   int order = 2;
   bool incomplete = false;  // Mesh.SecondOrderIncomplete

@@ -170,9 +170,10 @@ void Pipeline::meshVolumesStep() {
 // Mesh.Renumber (nodes and elements numbered continuously, what is saved first) and the
 // homology requests (their chains become physical groups), as Gmsh runs them.
 void Pipeline::finish(int dim) {
+  const geo::Kernel* shapes = shapesKernel(kernel, s.otherKernel);
   if (dim >= 2 && s.subdivisionAlgorithm != 0)
-    subdivideMesh(&kernel, &attrs, mesh, s.subdivisionAlgorithm, s.order.linear, log);
-  if (dim >= 1 && s.order.order > 1) setOrder(&kernel, &attrs, mesh, s.order, log);
+    subdivideMesh(shapes, &attrs, mesh, s.subdivisionAlgorithm, s.order.linear, log);
+  if (dim >= 1 && s.order.order > 1) setOrder(shapes, &attrs, mesh, s.order, log);
   if (s.renumber) renumberMesh(mesh, s.saveAll, s.firstNodeTag, s.firstElementTag);
   if (dim >= 1) homology::computeHomology(mesh, attrs.homologyRequests(), log);
 }

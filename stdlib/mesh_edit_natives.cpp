@@ -24,7 +24,7 @@ namespace {
 
 // `RefineMesh;`: Mesh.SubdivisionAlgorithm's subdivision of the finished mesh.
 void refine(Session& s) {
-  mesh::subdivideMesh(&s.model, &s.tables.mesh, s.mesh,
+  mesh::subdivideMesh(mesh::shapesKernel(s.model, &s.occ), &s.tables.mesh, s.mesh,
                       int(s.options.number("Mesh.SubdivisionAlgorithm")),
                       s.options.number("Mesh.SecondOrderLinear") != 0, s.log);
 }
@@ -92,8 +92,8 @@ Value SetOrder(vm::VM& vm, Args a) {
   CommandArgs c = decodeCommand(a);
   std::vector<double> v = c.operands.nums("SetOrder");
   if (v.size() != 1) throw ScriptError("SetOrder needs an order");
-  mesh::setOrder(&s.model, &s.tables.mesh, s.mesh, orderSettings(s, toInt(v[0], "SetOrder")),
-                 s.log);
+  mesh::setOrder(mesh::shapesKernel(s.model, &s.occ), &s.tables.mesh, s.mesh,
+                 orderSettings(s, toInt(v[0], "SetOrder")), s.log);
   renumberAfterChange(s);
   publishMeshCounts(s);
   return {};

@@ -333,6 +333,68 @@ TEST(OccMeshSizes, CurvatureOfTheSurfacesAroundACurve) {
   EXPECT_EQ(count(loft, 1, 3, 1), 10u);
 }
 
+// Second order on the kernel's geometry: each mesh's curved measures, 3-node lines as two
+// chords through their middle node, 6-node triangles as their four sub-triangles.
+struct CurvedMeasures {
+  double length = 0, area = 0, maxOffSphere = 0;  // the largest | |x| - 1 | of the nodes
+  size_t lines = 0, triangles = 0;
+  explicit CurvedMeasures(const Meshed& m) {
+    std::map<mesh::Tag, geo::Vec3> x;
+    for (const mesh::MeshEntity& e : m.s.mesh.entities())
+      for (size_t i = 0; i < e.nodeTags.size(); ++i) {
+        x[e.nodeTags[i]] = geo::Vec3(e.xyz[3 * i], e.xyz[3 * i + 1], e.xyz[3 * i + 2]);
+        maxOffSphere = std::max(maxOffSphere, std::abs(x[e.nodeTags[i]].norm() - 1));
+      }
+    auto tri = [&](mesh::Tag a, mesh::Tag b, mesh::Tag c) {
+      return 0.5 * (x[b] - x[a]).cross(x[c] - x[a]).norm();
+    };
+    for (const mesh::MeshEntity& e : m.s.mesh.entities())
+      for (const mesh::ElementBlock& b : e.blocks)
+        for (size_t i = 0; i < b.size(); ++i) {
+          const mesh::Tag* v = &b.nodes[b.nodes.size() / b.size() * i];
+          if (b.type == 8) {  // 3-node line: ends, middle
+            length += (x[v[2]] - x[v[0]]).norm() + (x[v[1]] - x[v[2]]).norm(), ++lines;
+          } else if (b.type == 9) {  // 6-node triangle: corners, then edge nodes 01 12 20
+            area += tri(v[0], v[3], v[5]) + tri(v[3], v[1], v[4]) + tri(v[5], v[4], v[2]) +
+                    tri(v[3], v[4], v[5]);
+            ++triangles;
+          }
+        }
+  }
+};
+
+TEST(OccHighOrder, NodesOnTheCurvesAndSurfaces) {
+  // gmsh 4.8.4 -2 -order 2 of a unit sphere (Mesh.MeshSizeMax = 0.5): every node on the
+  // sphere, 10 lines of length 3.138363829, 320 triangles of area 12.504971212 (geovm:
+  // 322; its nodes were straight-sided on OpenCASCADE faces: area 12.307).
+  Meshed sphere("Sphere(1) = {0,0,0, 1};\nMesh.MeshSizeMax = 0.5;\nMesh.ElementOrder = 2;\n", 2);
+  const CurvedMeasures s(sphere);
+  EXPECT_LT(s.maxOffSphere, 1e-12);
+  EXPECT_EQ(s.lines, 10u);
+  expectClose(s.length, 3.138363829, 1e-9, "length");
+  expectCount(s.triangles, 320, "triangles");
+  expectClose(s.area, 12.504971212, 1e-3, "area");
+  // The same by `SetOrder 2;` after `Mesh 2;`.
+  Meshed set("Sphere(1) = {0,0,0, 1};\nMesh.MeshSizeMax = 0.5;\nMesh 2;\nSetOrder 2;\n", 0);
+  EXPECT_LT(CurvedMeasures(set).maxOffSphere, 1e-12);
+  // gmsh 4.8.4 -1 -order 2: a unit circle of 13 lines, length 6.267907373.
+  Meshed circle(
+      "Circle(1) = {0,0,0, 1};\nMeshSize{ PointsOf{ Curve{1}; } } = 0.5;\n"
+      "Mesh.ElementOrder = 2;\n",
+      1);
+  const CurvedMeasures c(circle);
+  EXPECT_EQ(c.lines, 13u);
+  EXPECT_LT(c.maxOffSphere, 1e-12);
+  expectClose(c.length, 6.267907373, 1e-9, "length");
+  // gmsh 4.8.4 -2 -order 2 of a torus of radii 2 and 0.5 (Mesh.MeshSizeMax = 0.4): 48
+  // lines of length 18.825371456, 632 triangles of area 39.293734895 (geovm 626).
+  Meshed torus("Torus(1) = {0,0,0, 2, 0.5};\nMesh.MeshSizeMax = 0.4;\nMesh.ElementOrder = 2;\n", 2);
+  const CurvedMeasures t(torus);
+  expectClose(t.length, 18.825371456, 1e-9, "length");
+  expectCount(t.triangles, 632, "triangles");
+  expectClose(t.area, 39.293734895, 1e-4, "area");
+}
+
 TEST(OccMeshSizes, ExactSurfaceCurvature) {
   // The faces' curvature comes from OCCT's second derivatives (FaceShape::maxCurvature):
   // a torus of radii 3 and 1 has |k|max = 1/1 everywhere, a sphere of radius 2 0.5.
