@@ -102,7 +102,7 @@ void Session::refineMesh(bool barycentric) {
     for (const mesh::MeshEntity& e : mesh.entities()) volumes = volumes || e.dim == 3;
     mesh::barycentricRefine(mesh, volumes, log);
   } else {
-    mesh::subdivideMesh(&model, &tables.mesh, mesh,
+    mesh::subdivideMesh(mesh::shapesKernel(model, &occ), &tables.mesh, mesh,
                         int(options.number("Mesh.SubdivisionAlgorithm")),
                         options.number("Mesh.SecondOrderLinear") != 0, log);
   }
