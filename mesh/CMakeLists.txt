@@ -11,4 +11,9 @@ endforeach()
 # one file that includes it is C++17.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/quad/perfect_matching.cpp
   PROPERTIES COMPILE_OPTIONS "-std=c++17")
+# The quality measures as vector instructions: no errno to set (every square root's
+# argument is a sum of squares) and no trap to keep (a quotient by 0 is discarded); the
+# values are the same bits.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/quality.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 geovm_module(mesh DEPS common geometry ${TETGEN_LIBRARY} ${METIS_LIBRARY} SOURCES ${mesh_sub_srcs})

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/parallel_for.h"
+
 namespace geovm::mesh {
 namespace {
 
@@ -115,8 +117,10 @@ CornerSet cornerSet(Family f) {
   return cs;
 }
 
-// Gamma and SICN of a hexahedron (W = I), both at once: cornerQuality on the eight
-// corners laid out in arrays, so that the compiler can run them side by side.
+// Gamma and SICN of a hexahedron (W = I), both at once: cornerQuality's arithmetic, the
+// same operations in the same order, on the eight corners laid out as arrays so that each
+// step is one loop over the corners the compiler runs side by side (with
+// -fno-math-errno on this file, the square roots too).
 void hexQuality(const double* xyz, double idealGamma, double* gamma, double* sicn) {
   double v[5][3][8];  // a, b, c, e, f of cornerQuality: [vector][coordinate][corner]
   for (int i = 0; i < 8; ++i) {
@@ -128,13 +132,35 @@ void hexQuality(const double* xyz, double idealGamma, double* gamma, double* sic
       v[3][d][i] = p2[d] - p1[d], v[4][d][i] = p3[d] - p1[d];
     }
   }
+  // cross3(x, y) into r, corner by corner.
+  auto cross = [](const double(&x)[3][8], const double(&y)[3][8], double(&r)[3][8]) {
+    for (int i = 0; i < 8; ++i) {
+      r[0][i] = x[1][i] * y[2][i] - x[2][i] * y[1][i];
+      r[1][i] = x[2][i] * y[0][i] - x[0][i] * y[2][i];
+      r[2][i] = x[0][i] * y[1][i] - x[1][i] * y[0][i];
+    }
+  };
+  auto dot = [](const double(&x)[3][8], const double(&y)[3][8], int i) {
+    return x[0][i] * y[0][i] + x[1][i] * y[1][i] + x[2][i] * y[2][i];
+  };
+  const auto &a = v[0], &b = v[1], &c = v[2], &e = v[3], &f = v[4];
+  double ab[3][8], bc[3][8], ca[3][8], ef[3][8];
+  cross(a, b, ab), cross(b, c, bc), cross(c, a, ca), cross(e, f, ef);
   double g[8], q[8];
   for (int i = 0; i < 8; ++i) {
-    double w[5][3];
-    for (int j = 0; j < 5; ++j)
-      for (int d = 0; d < 3; ++d) w[j][d] = v[j][d][i];
-    const CornerQuality k = cornerQuality(w[0], w[1], w[2], w[3], w[4]);
-    g[i] = k.gamma / idealGamma, q[i] = k.sicn;
+    const double det = dot(a, bc, i);
+    const double fab = dot(ab, ab, i), fbc = dot(bc, bc, i), fca = dot(ca, ca, i);
+    const double faces =
+        0.5 * (std::sqrt(fab) + std::sqrt(fbc) + std::sqrt(fca) + std::sqrt(dot(ef, ef, i)));
+    const double la = dot(a, a, i), lb = dot(b, b, i), lc = dot(c, c, i);
+    double o[3];
+    for (int k = 0; k < 3; ++k) o[k] = la * bc[k][i] + lb * ca[k][i] + lc * ab[k][i];
+    const double on = std::sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]);
+    const double n2 = la + lb + lc, adj2 = fab + fbc + fca;
+    // Both quotients taken unconditionally (a 0 or NaN one is then replaced by 0).
+    const double gi = 3 * det * det / (faces * on), qi = 3 * det / std::sqrt(n2 * adj2);
+    g[i] = (det != 0 && on > 0 && faces > 0 ? gi : 0.0) / idealGamma;
+    q[i] = det != 0 && n2 != 0 && adj2 != 0 ? qi : 0.0;
   }
   double gm = 1.0, qm = 1.0;
   for (int i = 0; i < 8; ++i) gm = std::min(gm, g[i]), qm = std::min(qm, q[i]);
@@ -256,36 +282,49 @@ void QualitySummary::add(double q) {
   ++count;
 }
 
-QualityReport meshQuality(const Mesh& mesh, int dim) {
+QualityReport meshQuality(const Mesh& mesh, int dim, int threads) {
   QualityReport r;
   const NodeIndex nodes(mesh);
-  std::vector<double> xyz;
+  std::vector<double> g, q;  // by element, when shared among threads
   for (const MeshEntity& e : mesh.entities()) {
     if (e.dim != dim) continue;
     for (const ElementBlock& b : e.blocks) {
       const ElementType& t = elementType(b.type);
       const int n = t.numNodes;
       r.counts[t.family] += b.size();
-      xyz.resize(3 * size_t(t.numCorners));
       const bool solid = t.family == Family::Hexahedron || t.family == Family::Prism ||
                          t.family == Family::Pyramid;
       const CornerSet cs = cornerSet(solid ? t.family : Family::Hexahedron);
-      for (size_t i = 0; i < b.size(); ++i) {
+      // Element i's gamma and SICN; xyz has room for its corners.
+      auto quality = [&](size_t i, double* xyz, double& gi, double& qi) {
         for (int k = 0; k < t.numCorners; ++k) {
           const double* p = nodes.xyz(b.nodes[i * size_t(n) + size_t(k)]);
-          std::copy(p, p + 3, xyz.begin() + 3 * k);
+          std::copy(p, p + 3, xyz + 3 * k);
         }
-        double g, q;
         if (t.family == Family::Hexahedron) {
-          hexQuality(xyz.data(), cs.idealGamma, &g, &q);
+          hexQuality(xyz, cs.idealGamma, &gi, &qi);
         } else if (solid) {
-          solidQuality(cs, xyz.data(), &g, &q);
+          solidQuality(cs, xyz, &gi, &qi);
         } else {
-          g = elementGamma(t.family, xyz.data()), q = elementSICN(t.family, xyz.data());
+          gi = elementGamma(t.family, xyz), qi = elementSICN(t.family, xyz);
         }
-        r.gamma.add(g);
-        r.sicn.add(q);
+      };
+      constexpr size_t kGrain = 20000;  // elements worth a thread
+      if (threads <= 1 || b.size() < kGrain) {
+        std::vector<double> xyz(3 * size_t(t.numCorners));
+        for (size_t i = 0; i < b.size(); ++i) {
+          double gi, qi;
+          quality(i, xyz.data(), gi, qi);
+          r.gamma.add(gi), r.sicn.add(qi);
+        }
+        continue;
       }
+      g.resize(b.size()), q.resize(b.size());
+      parallelFor(threads, b.size(), kGrain, [&](size_t lo, size_t hi) {
+        std::vector<double> xyz(3 * size_t(t.numCorners));
+        for (size_t i = lo; i < hi; ++i) quality(i, xyz.data(), g[i], q[i]);
+      });
+      for (size_t i = 0; i < b.size(); ++i) r.gamma.add(g[i]), r.sicn.add(q[i]);  // in order
     }
   }
   return r;

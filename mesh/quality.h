@@ -38,11 +38,12 @@ struct QualitySummary {
 };
 
 // Element counts per family and gamma / SICN statistics of the elements of
-// dimension `dim` (every entity of that dimension).
+// dimension `dim` (every entity of that dimension), computed on `threads` threads (the
+// same figures for any number).
 struct QualityReport {
   std::map<Family, std::size_t> counts;
   QualitySummary gamma, sicn;
 };
-QualityReport meshQuality(const Mesh& mesh, int dim);
+QualityReport meshQuality(const Mesh& mesh, int dim, int threads = 1);
 
 }  // namespace geovm::mesh

@@ -26,14 +26,18 @@ class VolumeExtruder {
   // Room for the cells of `cells` source elements of the type made from them.
   void expect(int type, size_t cells) { expected_[type == kTriangle ? 0 : 1] = cells; }
 
+  // The block is looked up again only when the type changes (making a block may move
+  // the others, never the one just returned).
   void add(int type, std::initializer_list<Tag> nodes) {
-    ElementBlock& b = e_.block(type);
-    if (b.tags.empty() && (type == kPrism || type == kHexahedron)) {
-      const size_t n = expected_[type == kPrism ? 0 : 1] * (columns_.layers() - 1);
-      b.tags.reserve(n), b.nodes.reserve(n * nodes.size());
+    if (type != lastType_) {
+      block_ = &e_.block(type), lastType_ = type;
+      if (block_->tags.empty() && (type == kPrism || type == kHexahedron)) {
+        const size_t n = expected_[type == kPrism ? 0 : 1] * (columns_.layers() - 1);
+        block_->tags.reserve(n), block_->nodes.reserve(n * nodes.size());
+      }
     }
-    b.tags.push_back(nextElement_++);
-    for (Tag n : nodes) b.nodes.push_back(n);
+    block_->tags.push_back(nextElement_++);
+    block_->nodes.insert(block_->nodes.end(), nodes);
   }
 
   // Layers of prisms over triangle t (Gmsh's createPriPyrTet).
@@ -106,12 +110,31 @@ class VolumeExtruder {
   LayerColumns& columns_;
   Tag& nextElement_;
   size_t expected_[2] = {0, 0};  // source triangles, quadrangles
+  ElementBlock* block_ = nullptr;
+  int lastType_ = -1;
 };
 
 // As Gmsh after meshing volumes, reverses the elements of negative volume: the sign of
 // the triple product at the first node (tetrahedra, prisms: edges to nodes 1, 2, 3;
 // hexahedra, pyramids: to nodes 1, 3, 4); reversal swaps nodes 0-1 (tetrahedra),
 // 0-1 and 3-4 (prisms), 0-2 and 4-6 (hexahedra), 0-2 (pyramids).
+// Calls f on the mesh entities of the volume's boundary: each surface, its curves and
+// their end points, as often as the shells and wires list them.
+template <class F>
+void forVolumeBoundary(const geo::Kernel& k, const Mesh& mesh, int volume, F&& f) {
+  for (const std::vector<int>& shell : k.volumeShells(volume))
+    for (int s : shell) {
+      if (const MeshEntity* e = mesh.find(2, std::abs(s))) f(*e);
+      for (const std::vector<int>& wire : k.surfaceWires(std::abs(s)))
+        for (int c : wire) {
+          if (const MeshEntity* e = mesh.find(1, std::abs(c))) f(*e);
+          const auto [beg, end] = k.curveEndPoints(std::abs(c));
+          for (int p : {beg, end})
+            if (const MeshEntity* e = mesh.find(0, p)) f(*e);
+        }
+    }
+}
+
 }  // namespace
 
 void orientVolumeElements(MeshEntity& e, const NodeIndex& nodes) {
@@ -158,9 +181,11 @@ size_t meshExtrudedVolume(const geo::Kernel& k, Mesh& mesh, int volume, Tag& nex
     throw ScriptError(
         fmt::format("Volume {}: cannot extrude quadrangles without Recombine", volume));
   PointLocator pos(nodeTolerance(k));
-  insertVolumeBoundary(k, mesh, volume, pos);
   const size_t inner = at.size() > 2 ? at.size() - 2 : 0;  // boundaries inside the volume
-  pos.reserve(from->nodeTags.size() * inner);
+  size_t boundary = 0;  // the table sized once, for the boundary's nodes and the new ones
+  forVolumeBoundary(k, mesh, volume, [&](const MeshEntity& b) { boundary += b.numNodes(); });
+  pos.reserve(boundary + from->nodeTags.size() * inner);
+  insertVolumeBoundary(k, mesh, volume, pos);
 
   MeshEntity& e = mesh.entity(3, volume);
   e.clearMesh();
@@ -181,7 +206,12 @@ size_t meshExtrudedVolume(const geo::Kernel& k, Mesh& mesh, int volume, Tag& nex
       if (l + kAhead + 1 < at.size()) pos.prefetch(qs[l + kAhead]);
       const geo::Vec3& q = qs[l];
       if (pos.find(q)) continue;
-      e.addNode(nextNode, q.x(), q.y(), q.z());
+      if (e.hasParams) {
+        e.addNode(nextNode, q.x(), q.y(), q.z());
+      } else {  // inline: half a million calls on a large block
+        e.nodeTags.push_back(nextNode);
+        e.xyz.insert(e.xyz.end(), {q.x(), q.y(), q.z()});
+      }
       made[i * at.size() + l] = nextNode;
       pos.insert(nextNode++, q);
     }
@@ -209,17 +239,7 @@ size_t meshExtrudedVolume(const geo::Kernel& k, Mesh& mesh, int volume, Tag& nex
 
 // The nodes of the volume's boundary (surfaces, their curves and points).
 void insertVolumeBoundary(const geo::Kernel& k, const Mesh& mesh, int volume, PointLocator& pos) {
-  for (const std::vector<int>& shell : k.volumeShells(volume))
-    for (int s : shell) {
-      if (const MeshEntity* e = mesh.find(2, std::abs(s))) pos.insertEntity(*e);
-      for (const std::vector<int>& wire : k.surfaceWires(std::abs(s)))
-        for (int c : wire) {
-          if (const MeshEntity* e = mesh.find(1, std::abs(c))) pos.insertEntity(*e);
-          const auto [beg, end] = k.curveEndPoints(std::abs(c));
-          for (int p : {beg, end})
-            if (const MeshEntity* e = mesh.find(0, p)) pos.insertEntity(*e);
-        }
-    }
+  forVolumeBoundary(k, mesh, volume, [&](const MeshEntity& e) { pos.insertEntity(e); });
 }
 
 double nodeTolerance(const geo::Kernel& k) {
@@ -230,22 +250,29 @@ double nodeTolerance(const geo::Kernel& k) {
 
 LayerColumns::LayerColumns(const PointLocator& pos, const NodeIndex& nodes,
                            const LayerPlacement& at, Tag maxTag, int volume)
-    : pos_(pos),
-      nodes_(nodes),
-      at_(at),
-      columns_(maxTag + 1),
-      complete_(maxTag + 1, false),
-      volume_(volume) {}
+    : pos_(pos), nodes_(nodes), at_(at), slot_(maxTag + 1, -1), volume_(volume) {}
+
+std::vector<Tag>& LayerColumns::slot(Tag t) {
+  std::int32_t& s = slot_[t];
+  if (s < 0) {
+    s = std::int32_t(columns_.size());
+    columns_.emplace_back();
+    complete_.push_back(false);
+  }
+  return columns_[size_t(s)];
+}
 
 void LayerColumns::preset(Tag t, std::vector<Tag> known) {
-  if (t < columns_.size() && !complete_[t]) columns_[t] = std::move(known);
+  if (t >= slot_.size()) return;
+  std::vector<Tag>& c = slot(t);
+  if (!complete_[size_t(slot_[t])]) c = std::move(known);
 }
 
 const std::vector<Tag>& LayerColumns::column(Tag t) {
-  if (!nodes_.has(t))
+  if (!nodes_.has(t) || t >= slot_.size())
     throw ScriptError(fmt::format("Volume {}: source node {} has no coordinates", volume_, t));
-  std::vector<Tag>& c = columns_[t];
-  if (complete_[t]) return c;
+  std::vector<Tag>& c = slot(t);
+  if (complete_[size_t(slot_[t])]) return c;
   c.resize(at_.size(), 0);
   const double* p = nodes_.xyz(t);
   const geo::Vec3 x(p[0], p[1], p[2]);
@@ -259,7 +286,7 @@ const std::vector<Tag>& LayerColumns::column(Tag t) {
                       q.x(), q.y(), q.z(), volume_));
     c[l] = n;
   }
-  complete_[t] = true;
+  complete_[size_t(slot_[t])] = true;
   return c;
 }
 

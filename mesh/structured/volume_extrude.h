@@ -1,6 +1,8 @@
 // Internal interface of the extruded volume meshers (volume_extrude.cpp: nodes and
 // recombined layers; volume_subdivide.cpp: tetrahedra for layers without Recombine).
 #pragma once
+#include <cstdint>
+#include <deque>
 #include <vector>
 
 #include "geometry/kernel.h"
@@ -21,7 +23,8 @@ void insertVolumeBoundary(const geo::Kernel& k, const Mesh& mesh, int volume, Po
 double nodeTolerance(const geo::Kernel& k);
 
 // The nodes above each source node at every layer boundary, found by position once per
-// node (the references returned stay valid: the table is sized once, up to maxTag).
+// node (the references returned stay valid: columns live in a deque, reached from each
+// tag up to maxTag through a 4-byte slot number, so only the source's nodes cost a column).
 class LayerColumns {
  public:
   LayerColumns(const PointLocator& pos, const NodeIndex& nodes, const LayerPlacement& at,
@@ -36,8 +39,10 @@ class LayerColumns {
   const PointLocator& pos_;
   const NodeIndex& nodes_;
   const LayerPlacement& at_;
-  std::vector<std::vector<Tag>> columns_;
-  std::vector<bool> complete_;
+  std::vector<Tag>& slot(Tag t);    // t's column, made empty and incomplete on first use
+  std::vector<std::int32_t> slot_;  // -1: no column yet
+  std::deque<std::vector<Tag>> columns_;
+  std::vector<char> complete_;  // by slot
   int volume_;
 };
 
