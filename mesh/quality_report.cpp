@@ -45,8 +45,8 @@ std::string surfaceProgress(const geo::Kernel& k, int s, const geo::SurfaceAttri
   return progressPrefix(index, count) + fmt::format("Meshing surface {} ({})", s, what);
 }
 
-std::string meshReport(const Mesh& mesh, int dim, double seconds) {
-  const QualityReport q = meshQuality(mesh, dim);
+std::string meshReport(const Mesh& mesh, int dim, double seconds, int threads) {
+  const QualityReport q = meshQuality(mesh, dim, threads);
   std::string counts;
   const std::pair<Family, const char*> names[] = {
       {Family::Triangle, "triangles"},     {Family::Quadrangle, "quadrangles"},

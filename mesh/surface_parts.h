@@ -75,6 +75,6 @@ size_t meshFullQuadSurface(SurfaceMeshContext& ctx, int s);
 std::string progressPrefix(size_t index, size_t count);
 std::string surfaceProgress(const geo::Kernel& k, int s, const geo::SurfaceAttributes& a,
                             const SurfaceMeshSettings& settings, size_t index, size_t count);
-std::string meshReport(const Mesh& mesh, int dim, double seconds);
+std::string meshReport(const Mesh& mesh, int dim, double seconds, int threads = 1);
 
 }  // namespace geovm::mesh

@@ -68,7 +68,7 @@ void meshVolumes(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& m
     log.infof("Subdivided extruded volumes: {} tetrahedra", n);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  log.info(meshReport(mesh, 3, seconds));
+  log.info(meshReport(mesh, 3, seconds, settings.threads));
 }
 
 void meshKernelVolumes(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
@@ -103,7 +103,7 @@ void meshKernelVolumes(const geo::Kernel& k, const geo::MeshAttributes& attrs, M
     log.infof("Subdivided extruded volumes: {} tetrahedra", n);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  log.info(meshReport(mesh, 3, seconds));
+  log.info(meshReport(mesh, 3, seconds, settings.threads));
 }
 
 }  // namespace geovm::mesh

@@ -21,6 +21,9 @@ struct VolumeMeshSettings {
       false;         // ... = 2: a boundary node's size is its shortest edge, else its longest
   int optimize = 1;  // Mesh.Optimize
   double optimizeThreshold = 0.3;  // Mesh.OptimizeThreshold
+  // Mesh.MaxNumThreads3D, else General.NumThreads (-nt): threads sharing the parts of the
+  // work whose results do not depend on their number (the same mesh for any).
+  int threads = 1;
 
   // The background field's size at a point of a volume (the model size when there is no
   // field and the boundary does not give the size; empty: neither).

@@ -85,6 +85,9 @@ mesh::VolumeMeshSettings volumeMeshSettings(const Session& s) {
   m.shortestBoundaryEdge = o.number("Mesh.MeshSizeExtendFromBoundary") == 2;
   m.optimize = int(o.number("Mesh.Optimize"));
   m.optimizeThreshold = o.number("Mesh.OptimizeThreshold");
+  const double nt = o.number("Mesh.MaxNumThreads3D") > 0 ? o.number("Mesh.MaxNumThreads3D")
+                                                         : o.number("General.NumThreads");
+  m.threads = int(std::clamp(nt, 1.0, 64.0));
   return m;
 }
 

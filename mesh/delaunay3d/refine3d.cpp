@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/parallel_for.h"
+
 namespace geovm::mesh::d3 {
 namespace {
 
@@ -81,12 +83,14 @@ uint64_t hilbertIndex(const double* p, const double* lo, const double* hi, int b
 
 RefineStats refineMesh(TetMesh& m, const SizeAt& bgmAt, bool extendFromBoundary,
                        double radiusFactor, double minDistanceFactor,
-                       const std::function<void(const RefineStats&, size_t candidates)>& progress) {
+                       const std::function<void(const RefineStats&, size_t candidates)>& progress,
+                       int threads) {
   RefineStats st;
   std::vector<uint32_t> generation(m.numSlots(), 0);
   std::vector<char> refused(m.numSlots(), 0);  // the slot's tetrahedron gave a refused point
-  std::vector<Candidate> pool, take;
-  std::vector<int> pending;  // slots to evaluate: all at first, then those just made
+  std::vector<Candidate> pool, take, evaluated;
+  std::vector<char> proposes;  // evaluated[i] is a candidate
+  std::vector<int> pending;    // slots to evaluate: all at first, then those just made
   for (size_t t = 0; t < m.numSlots(); ++t) pending.push_back(int(t));
   InsertWork w;
   double lo[3], hi[3];
@@ -94,21 +98,34 @@ RefineStats refineMesh(TetMesh& m, const SizeAt& bgmAt, bool extendFromBoundary,
   for (size_t i = 0; i < m.numPoints(); ++i)
     for (int d = 0; d < 3; ++d)
       lo[d] = std::min(lo[d], m.xyz[3 * i + d]), hi[d] = std::max(hi[d], m.xyz[3 * i + d]);
+  // Whether slot t's tetrahedron is too large for its corners' sizes: c gets its
+  // circumcentre and ratio (reads the mesh only).
+  auto evaluate = [&](int t, Candidate& c) {
+    if (!m.alive(t) || refused[size_t(t)]) return false;
+    c = Candidate{};
+    const double r = circumcentre(m, t, c.p);
+    const int* v = &m.tets[4 * size_t(t)];
+    const double lc1 = 0.25 * (m.size[size_t(v[0])] + m.size[size_t(v[1])] + m.size[size_t(v[2])] +
+                               m.size[size_t(v[3])]);
+    const double lc2 = 0.25 * (m.sizeBgm[size_t(v[0])] + m.sizeBgm[size_t(v[1])] +
+                               m.sizeBgm[size_t(v[2])] + m.sizeBgm[size_t(v[3])]);
+    const double lc = extendFromBoundary ? std::min(lc1, lc2) : lc2;
+    if (!(r > radiusFactor * lc)) return false;
+    c.tet = t, c.generation = generation[size_t(t)], c.ratio = r / lc;
+    return true;
+  };
+  constexpr size_t kGrain = 2048, kBlock = 16384;  // evaluations worth a thread, at once
   double cut = -1;  // the level: candidates of at least this ratio go in this round
   for (;;) {
-    for (int t : pending) {
-      if (!m.alive(t) || refused[size_t(t)]) continue;
-      Candidate c{};
-      const double r = circumcentre(m, t, c.p);
-      const int* v = &m.tets[4 * size_t(t)];
-      const double lc1 = 0.25 * (m.size[size_t(v[0])] + m.size[size_t(v[1])] +
-                                 m.size[size_t(v[2])] + m.size[size_t(v[3])]);
-      const double lc2 = 0.25 * (m.sizeBgm[size_t(v[0])] + m.sizeBgm[size_t(v[1])] +
-                                 m.sizeBgm[size_t(v[2])] + m.sizeBgm[size_t(v[3])]);
-      const double lc = extendFromBoundary ? std::min(lc1, lc2) : lc2;
-      if (!(r > radiusFactor * lc)) continue;
-      c.tet = t, c.generation = generation[size_t(t)], c.ratio = r / lc;
-      pool.push_back(c);
+    // In blocks, so that the slots of the results stay small.
+    for (size_t b0 = 0; b0 < pending.size(); b0 += kBlock) {
+      const size_t n = std::min(kBlock, pending.size() - b0);
+      evaluated.resize(n), proposes.assign(n, 0);
+      parallelFor(threads, n, kGrain, [&](size_t b, size_t e) {
+        for (size_t i = b; i < e; ++i) proposes[i] = evaluate(pending[b0 + i], evaluated[i]);
+      });
+      for (size_t i = 0; i < n; ++i)
+        if (proposes[i]) pool.push_back(evaluated[i]);
     }
     pending.clear();
     pool.erase(std::remove_if(pool.begin(), pool.end(),
@@ -117,22 +134,21 @@ RefineStats refineMesh(TetMesh& m, const SizeAt& bgmAt, bool extendFromBoundary,
                               }),
                pool.end());
     if (pool.empty()) break;
-    if (cut < 0)
-      for (const Candidate& c : pool) cut = std::max(cut, c.ratio * kLevel);
-    // The levels go down geometrically (Gmsh inserts the worst tetrahedron first).
+    double top = pool[0].ratio;
+    for (const Candidate& c : pool) top = std::max(top, c.ratio);
+    if (cut < 0) cut = top * kLevel;
+    // The levels go down geometrically (Gmsh inserts the worst tetrahedron first), to
+    // the first that some candidate reaches or to radiusFactor.
+    while (!(top >= cut) && !(cut <= radiusFactor)) cut = std::max(radiusFactor, cut * kLevel);
     take.clear();
-    for (;;) {
-      for (const Candidate& c : pool)
-        if (c.ratio >= cut) take.push_back(c);
-      if (!take.empty() || cut <= radiusFactor) break;
-      cut = std::max(radiusFactor, cut * kLevel);
-    }
-    pool.erase(std::remove_if(pool.begin(), pool.end(),
-                              [&](const Candidate& c) { return c.ratio >= cut; }),
-               pool.end());
+    size_t kept = 0;  // the pool without the round's candidates, in order
+    for (const Candidate& c : pool) (c.ratio >= cut ? take.push_back(c) : void(pool[kept++] = c));
+    pool.resize(kept);
     ++st.rounds;
     st.level = cut;
-    for (Candidate& c : take) c.key = hilbertIndex(c.p, lo, hi);
+    parallelFor(threads, take.size(), kGrain, [&](size_t b, size_t e) {
+      for (size_t i = b; i < e; ++i) take[i].key = hilbertIndex(take[i].p, lo, hi);
+    });
     std::sort(take.begin(), take.end(),
               [](const Candidate& a, const Candidate& b) { return a.key < b.key; });
     for (const Candidate& c : take) {

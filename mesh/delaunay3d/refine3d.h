@@ -29,10 +29,13 @@ struct RefineStats {
 // Mesh.MeshSizeExtendFromBoundary), else the mean of their background sizes. A new
 // point's sizes are the boundary sizes interpolated there and `bgmAt`; points closer
 // than minDistanceFactor times their size to an existing point are refused.
-// `progress` (may be empty) hears after each round.
+// `progress` (may be empty) hears after each round. `threads` share the evaluation of
+// the candidates and their Hilbert keys (the insertions stay in order on one): the same
+// mesh for any number.
 RefineStats refineMesh(TetMesh& m, const SizeAt& bgmAt, bool extendFromBoundary,
                        double radiusFactor, double minDistanceFactor,
-                       const std::function<void(const RefineStats&, size_t candidates)>& progress);
+                       const std::function<void(const RefineStats&, size_t candidates)>& progress,
+                       int threads = 1);
 
 // The index of point p (inside the box lo..hi) along a Hilbert curve of 2^bits cells a side.
 uint64_t hilbertIndex(const double* p, const double* lo, const double* hi, int bits = 16);

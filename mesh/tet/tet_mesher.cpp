@@ -346,7 +346,8 @@ void meshWithKernel(const Input& in, const VolumeMeshSettings& settings, int vol
         if (s.rounds % 10 == 1)  // Gmsh-style progress, every 10 rounds
           log.infof("Volume {}: round {} - {} nodes created - radius/size {:.3g} ({} candidates)",
                     volume, s.rounds, s.inserted, s.level, candidates);
-      });
+      },
+      settings.threads);
   log.infof(
       "3D refinement of volume {}: {} nodes inserted in {} rounds, {} refused ({} nodes total)",
       volume, st.inserted, st.rounds, st.refused, m.numPoints());

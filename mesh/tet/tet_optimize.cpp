@@ -126,8 +126,11 @@ class Optimizer {
  private:
   const double* p(int i) const { return &x_[3 * size_t(i)]; }
 
-  // The tetrahedra around each point (compressed rows).
+  // The tetrahedra around each point (compressed rows); kept while no tetrahedron has
+  // been replaced since (relocations move points only).
   void buildBalls() {
+    if (ballsValid_) return;
+    ballsValid_ = true;
     ballStart_.assign(x_.size() / 3 + 1, 0);
     for (const Tet& t : t_)
       for (int v : t) ++ballStart_[size_t(v) + 1];
@@ -160,6 +163,7 @@ class Optimizer {
       qNew = std::min(qNew, q.back());
     }
     if (std::fabs(vNew - vOld) > 1e-10 * vOld || qNew <= qOld * gain_) return false;
+    ballsValid_ = false;
     for (int i : old) touched_[size_t(i)] = 1, dead_.push_back(i);
     for (size_t k = 0; k < fresh.size(); ++k)
       t_.push_back(fresh[k]), q_.push_back(q[k]), touched_.push_back(1);
@@ -405,6 +409,7 @@ class Optimizer {
   }
 
   void compact() {
+    if (!dead_.empty()) ballsValid_ = false;
     std::sort(dead_.begin(), dead_.end(), std::greater<int>());
     for (int i : dead_) {
       t_[size_t(i)] = t_.back(), q_[size_t(i)] = q_.back();
@@ -419,6 +424,7 @@ class Optimizer {
   std::vector<double> q_;  // gamma of each tetrahedron
   std::unordered_set<uint64_t> constrainedFaces_, constrainedEdges_;
   std::vector<int> ballStart_, ballTets_;
+  bool ballsValid_ = false;
   std::vector<char> touched_;
   std::vector<int> dead_;
   double gain_ = 1.05;  // a flip must raise the worst gamma by this factor

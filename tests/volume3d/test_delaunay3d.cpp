@@ -222,3 +222,29 @@ TEST(Delaunay3dVolumes, BackgroundFieldAsGmsh) {
 TEST(Delaunay3dVolumes, PyramidsOverQuadrangles) {
   EXPECT_GT(soundVolume(kernelMesh("quads.geo"), 1, 1.0).pyramids, 50u);
 }
+
+TEST(Delaunay3dVolumes, ThreadsGiveTheSameMesh) {
+  // -nt 2 shares the candidates' evaluation, their Hilbert keys and the quality report
+  // (24,000 tetrahedra: above the report's grain) among threads; the mesh, its tags and
+  // the printed figures are those of -nt 1.
+  const std::string geo = script("cube.geo") + "Mesh.MeshSizeFactor = 0.6;\n";
+  std::string log1, log2;
+  const mesh::Mesh one = test::meshScript3D(geo, "-nt 1", &log1);
+  const mesh::Mesh two = test::meshScript3D(geo, "-nt 2", &log2);
+  const mesh::MeshEntity *a = one.find(3, 1), *b = two.find(3, 1);
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->nodeTags, b->nodeTags);
+  EXPECT_EQ(a->xyz, b->xyz);  // bit for bit
+  ASSERT_EQ(a->blocks.size(), b->blocks.size());
+  for (size_t i = 0; i < a->blocks.size(); ++i) {
+    EXPECT_EQ(a->blocks[i].tags, b->blocks[i].tags);
+    EXPECT_EQ(a->blocks[i].nodes, b->blocks[i].nodes);
+  }
+  expectGmshCount(soundVolume(two, 1, 1.0).tets, 23097);  // gmsh -3: 23097 tetrahedra
+  auto report = [](const std::string& log) {              // the 3D summary without its wall time
+    const size_t at = log.find("3D mesh: ");
+    return at == std::string::npos ? std::string() : log.substr(at, log.find(" (Wall", at) - at);
+  };
+  EXPECT_NE(report(log2), "");
+  EXPECT_EQ(report(log1), report(log2));
+}
