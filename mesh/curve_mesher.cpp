@@ -12,6 +12,7 @@
 #include <memory>
 #include <set>
 
+#include "mesh/fields/field.h"
 #include "mesh/surface_parts.h"
 
 namespace geovm::mesh {
@@ -135,6 +136,22 @@ CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve,
   if (s.surfaceCurvature && s.sizeFromCurvature > 0)
     size.surfaceCurvature = [&s, tag = curveTag](double t) { return s.surfaceCurvature(tag, t); };
   in.size = [&size, &curve](double t, const Point3& p) { return size(curve, t, p); };
+  // Gmsh's BGM_MeshMetric on a curve: the field's metric (scaled by the size factors)
+  // intersected with the isotropic size without the field.
+  CurveSizeModel iso = size;
+  iso.field = {};
+  if (s.metric)
+    in.metricDensity = [&s, &iso, &curve, tag = curveTag](double t, const Point3& p,
+                                                          const Point3& d) {
+      const double h = iso(curve, t, p), f = iso.entityFactor * iso.factor;
+      double m[6], b[6] = {1 / (h * h), 1 / (h * h), 1 / (h * h), 0, 0, 0}, r[6];
+      s.metric(tag, p[0], p[1], p[2], m);
+      for (double& x : m) x /= f * f;
+      intersectMetrics(m, b, r);
+      const double q = r[0] * d[0] * d[0] + r[1] * d[1] * d[1] + r[2] * d[2] * d[2] +
+                       2 * (r[3] * d[0] * d[1] + r[4] * d[0] * d[2] + r[5] * d[1] * d[2]);
+      return std::sqrt(std::max(q, 0.0));
+    };
   Mesh1DOptions opt = s.curve;
   opt.modelSize = modelSize;
   in.tag = curveTag;

@@ -27,6 +27,10 @@ struct CurveMeshSettings {
   // The background size field's size at a point of a curve (the curve's tag is for
   // fields restricted to entities; empty: no background field).
   std::function<double(int curve, double x, double y, double z)> field;
+  // The background field's metric {m11, m22, m33, m12, m13, m23} at a point of a curve,
+  // set when Mesh.Algorithm is 7 (BAMG) and the field is anisotropic: curves are then
+  // meshed in the metric, intersected with the isotropic size (empty: not anisotropic).
+  std::function<void(int curve, double x, double y, double z, double m[6])> metric;
   // The largest curvature of the surfaces a curve bounds at its parameter t, for
   // sizeFromCurvature (surface_curvature.h; empty: the curves' own curvature only).
   std::function<double(int curve, double t)> surfaceCurvature;

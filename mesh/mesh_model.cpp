@@ -65,6 +65,23 @@ struct Pipeline {
     };
   }
 
+  // Gmsh's BGM_MeshMetric on surfaces when the background field is anisotropic: the
+  // field's metric intersected with I / lc^2 (lc the model size within Mesh.MeshSizeMin
+  // and Max), divided by the squared size factor; empty for an isotropic field.
+  std::function<void(int, double, double, double, double[6])> surfaceMetric() const {
+    auto set = backgroundFieldSet(false);
+    const int bg = s.backgroundField;
+    if (!set || set->isotropic(bg)) return {};
+    const double lc = std::min(std::max(wholeModelSize(), s.surfaces.sizeMin), s.surfaces.sizeMax);
+    const double f = s.surfaces.sizeFactor;
+    return [set, bg, lc, f](int tag, double x, double y, double z, double m[6]) {
+      double a[6], b[6] = {1 / (lc * lc), 1 / (lc * lc), 1 / (lc * lc), 0, 0, 0};
+      set->metric(bg, x, y, z, a, FieldEntity{2, tag});
+      intersectMetrics(a, b, m);
+      for (int i = 0; i < 6; ++i) m[i] /= f * f;
+    };
+  }
+
   void checkImplemented(int dim) const;
   void checkBoundaryLayerEnds() const;
   void meshCurvesStep();
@@ -117,6 +134,11 @@ void Pipeline::meshCurvesStep() {
     cs.field = [set, bg](int curve, double x, double y, double z) {
       return set->value(bg, x, y, z, FieldEntity{1, curve});
     };
+    // As Gmsh's meshGEdge: with BAMG (Mesh.Algorithm 7) curves follow the metric.
+    if (s.surfaces.algorithm == 7 && !set->isotropic(bg))
+      cs.metric = [set, bg](int curve, double x, double y, double z, double m[6]) {
+        set->metric(bg, x, y, z, m, FieldEntity{1, curve});
+      };
   }
   for (MeshEntity& e : mesh.entities())
     if (!e.discrete) e.clearMesh();  // a merged mesh keeps its nodes and elements
@@ -135,6 +157,7 @@ void Pipeline::meshCurvesStep() {
 void Pipeline::meshSurfacesStep() {
   SurfaceMeshSettings ss = s.surfaces;
   ss.field = entitySizeField(2, ss.extendFromBoundary);
+  ss.metric = surfaceMetric();
   ss.sizeFromCurvature = s.curves.sizeFromCurvature;
   // 2D boundary layers: a tag naming no field is ignored, as Gmsh.
   for (int t : s.boundaryLayerFields)

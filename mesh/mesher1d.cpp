@@ -258,6 +258,12 @@ CurveMesh1D meshCurve(const CurveMeshInput& in, const Mesh1DOptions& opt) {
     a = integrate([&](double t) { return transfiniteDensity(c, tf, nbpt, m.length, t0, t1, t); },
                   t0, t1, pts, opt.lcIntegrationPrecision);
     N = nbpt;
+  } else if (in.metricDensity) {
+    a = integrate([&](double t) { return in.metricDensity(t, c.point(t), c.firstDerivative(t)); },
+                  t0, t1, pts, opt.lcIntegrationPrecision);
+    filterMin = minimumSegments(in, opt) + 1;
+    checkNodeCount(in, a + 1.99);
+    N = std::max(filterMin, int(a + 1.99));
   } else {
     if (!in.size) throw ScriptError("1D mesher: no size callback");
     integrate([&](double t) { return norm(c.firstDerivative(t)) / in.size(t, c.point(t)); }, t0, t1,
@@ -290,7 +296,8 @@ CurveMesh1D meshCurve(const CurveMeshInput& in, const Mesh1DOptions& opt) {
       }
     }
   }
-  if (!in.transfinite && !m.params.empty()) filterPoints(in, c.point(t0), t0, filterMin - 2, m);
+  if (!in.transfinite && !in.metricDensity && !m.params.empty())
+    filterPoints(in, c.point(t0), t0, filterMin - 2, m);
   return m;
 }
 

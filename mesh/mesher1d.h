@@ -63,6 +63,11 @@ struct CurveMeshInput {
   // The target element size at parameter t and point p (already combining point
   // sizes, fields, curvature, min/max and factors: see CurveSizeModel).
   std::function<double(double t, const Point3& p)> size;
+  // Anisotropic meshing (Mesh.Algorithm 7 with a metric background field): the density
+  // sqrt(d^T M d) at parameter t, point p and derivative d, integrated instead of
+  // |d| / size, with no smoothing of the primitive and no filtering of the nodes, as
+  // Gmsh's meshGEdge does for BAMG (empty: the isotropic size).
+  std::function<double(double t, const Point3& p, const Point3& d)> metricDensity;
   std::optional<TransfiniteCurve> transfinite;
   bool degenerate = false;  // a degenerate curve gets no mesh
   // Recombination asks for an odd number of nodes (1), or Gmsh's stronger rule for the

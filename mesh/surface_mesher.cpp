@@ -69,6 +69,7 @@ void warnAlgorithmFallbacks(const geo::Kernel& k, const geo::MeshAttributes& att
     if (layeredExtrusion(k, tag) || a.transfinite) continue;
     const int requested = requestedAlgorithm(a, settings);
     if (requested == 5 || requested == 6 || requested == 3) continue;  // (most surfaces)
+    if (requested == 7 && settings.metric) continue;  // anisotropic: metric_surface.cpp
     const bool plane = k.surfaceForm(tag) == geo::SurfaceForm::Plane;
     const AlgorithmChoice c = surfaceAlgorithm(requested, plane);
     if (!c.fallback.empty() && warned.insert(c.fallback).second)

@@ -30,6 +30,13 @@ struct SurfaceMeshSettings {
   // Size fields: the background field's size at a point of a surface (the surface's tag
   // is for fields restricted to entities; empty: no background field).
   std::function<double(int surface, double x, double y, double z)> field;
+  // Anisotropic meshing (surfaces asking for algorithm 7, BAMG, under an anisotropic
+  // background field): Gmsh's BGM_MeshMetric at a point, the field's metric
+  // {m11, m22, m33, m12, m13, m23} intersected with the isotropic model size and scaled
+  // by the size factor (empty: the field is isotropic), and the BAMG options.
+  std::function<void(int surface, double x, double y, double z, double m[6])> metric;
+  double anisoMax = 1e33;    // Mesh.AnisoMax
+  double smoothRatio = 1.8;  // Mesh.SmoothRatio
 
   // 2D boundary layers (`BoundaryLayer Field = n;`): the fields, in the script's order.
   std::vector<BoundaryLayerSpec> boundaryLayers;

@@ -65,6 +65,8 @@ mesh::SurfaceMeshSettings surfaceMeshSettings(const Session& s) {
   m.algorithm = int(o.number("Mesh.Algorithm"));
   readSizeOptions(o, m);
   m.smoothing = int(o.number("Mesh.Smoothing"));
+  m.anisoMax = o.number("Mesh.AnisoMax");
+  m.smoothRatio = o.number("Mesh.SmoothRatio");
   // Structured meshes.
   m.transfiniteTri = o.number("Mesh.TransfiniteTri") != 0;
   // Recombination.

@@ -565,23 +565,28 @@ class StructuredNode : public FieldNode {
 
 // PostView: the value of a view, interpolated in its element containing the point;
 // where none contains it, or the value is not positive (CropNegativeValues), it
-// imposes nothing.
+// imposes nothing. A view with tensors makes it anisotropic, as in Gmsh: its metric is
+// the tensor interpolated at the point (zero, hence no constraint, outside the view)
+// and its scalar value that of the view's scalar elements (none: no size).
 class PostViewNode : public FieldNode {
  public:
   explicit PostViewNode(const FieldReader& r) : crop_(r.flag("CropNegativeValues")) {
     std::string error = "no post-processing views";
     if (r.ctx.views) sampler_ = r.ctx.views(r.integer("ViewIndex"), r.integer("ViewTag"), error);
     if (!sampler_) throw ScriptError(fmt::format("Field {}: {}", r.tag, error));
-    if (sampler_->tensorOnly())
-      r.ctx.warn(
-          fmt::format("Field {}: the view holds tensors: anisotropic PostView fields are "
-                      "not implemented yet, it imposes no size",
-                      r.tag));
   }
   double value(double x, double y, double z, const FieldEntity&) const override {
     double v = 0;
     if (!sampler_->value(x, y, z, v)) v = 0;
     return v <= 0 && crop_ ? kNoSize : v;
+  }
+  bool isotropic() const override { return !sampler_->hasTensors(); }
+  void metric(double x, double y, double z, const FieldEntity& e, double m[6]) const override {
+    if (isotropic()) return FieldNode::metric(x, y, z, e, m);
+    double t[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    sampler_->tensor(x, y, z, t);
+    // Gmsh fills a symmetric matrix row by row: the lower triangle's entries stay.
+    m[0] = t[0], m[1] = t[4], m[2] = t[8], m[3] = t[3], m[4] = t[6], m[5] = t[7];
   }
 
  private:
@@ -666,6 +671,11 @@ bool FieldSet::has(int tag) const {
 double FieldSet::value(int tag, double x, double y, double z, const FieldEntity& e) const {
   auto it = byTag_.find(tag);
   return it == byTag_.end() ? kNoSize : eval(it->second, x, y, z, e);
+}
+
+bool FieldSet::isotropic(int tag) const {
+  auto it = byTag_.find(tag);
+  return it == byTag_.end() || !it->second || it->second->isotropic();
 }
 
 void FieldSet::metric(int tag, double x, double y, double z, double m[6],

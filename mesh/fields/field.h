@@ -87,6 +87,11 @@ class ViewSampler {
   virtual bool value(double x, double y, double z, double& v) const = 0;
   // True for a view of tensors only (a metric), which gives no scalar value.
   virtual bool tensorOnly() const { return false; }
+  // True when the view has tensor elements: the PostView field is then anisotropic.
+  virtual bool hasTensors() const { return false; }
+  // The 3x3 tensor (row by row) interpolated at a point; false when no tensor element
+  // contains it.
+  virtual bool tensor(double, double, double, double[9]) const { return false; }
 };
 // The sampler of view `index` (or of the view of tag `tag` when tag >= 0); nullptr with
 // `error` set when there is none.
@@ -114,6 +119,10 @@ struct FieldContext {
   }
 };
 
+// The intersection of two metrics {m11, m22, m33, m12, m13, m23} (Gmsh's): in the basis
+// where a is the identity and b is diagonal, the larger of the two on each axis.
+void intersectMetrics(const double a[6], const double b[6], double out[6]);
+
 class FieldSet {
  public:
   FieldSet();
@@ -134,6 +143,9 @@ class FieldSet {
   // Field `tag`'s metric at (x, y, z): m = {m11, m22, m33, m12, m13, m23} (an isotropic
   // field of value h gives I / h^2).
   void metric(int tag, double x, double y, double z, double m[6], const FieldEntity& e = {}) const;
+  // False when field `tag` gives a metric of its own (MathEvalAniso, a PostView field of
+  // tensors, ...); true for an unknown tag.
+  bool isotropic(int tag) const;
 
  private:
   std::vector<std::unique_ptr<FieldNode>> nodes_;

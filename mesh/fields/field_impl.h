@@ -94,9 +94,8 @@ std::unique_ptr<FieldNode> makeExtend(const FieldReader& r);
 std::unique_ptr<FieldNode> makeBoundaryLayer(const FieldReader& r);
 
 // Metric helpers (field.cpp): the largest size of a metric (1/sqrt of its smallest
-// eigenvalue) and the smallest (1/sqrt of its largest); the intersection of two metrics.
+// eigenvalue) and the smallest (1/sqrt of its largest) (intersectMetrics: field.h).
 double metricMaxSize(const double m[6]);
 double metricMinSize(const double m[6]);
-void intersectMetrics(const double a[6], const double b[6], double out[6]);
 
 }  // namespace geovm::mesh

@@ -366,9 +366,11 @@ size_t meshCurveImageSurface(SurfaceMeshContext& ctx, int tag) {
       firstForm(s, x / scale.su, y / scale.sv, m);
       m[0] /= scale.su * scale.su, m[1] /= scale.su * scale.sv, m[2] /= scale.sv * scale.sv;
     };
+  const bool aniso = setBackgroundMetric(opt, settings, requestedAlgorithm(a, settings), tag, s,
+                                         scale.su, scale.sv);
   Tri2DMesh out;
   try {
-    out = triangulate2D(dom.in, opt);
+    out = aniso ? triangulateInMetric(dom.in, opt) : triangulate2D(dom.in, opt);
   } catch (const Tri2DError& e) {
     throw ScriptError(fmt::format("Surface {}: {}", tag, e.what()));
   }

@@ -426,9 +426,11 @@ size_t meshParametricSurface(SurfaceMeshContext& ctx, int s) {
       throw ScriptError(fmt::format("Surface {} (with a boundary layer): {}", s, e.what()));
     }
   }
+  const bool aniso =
+      setBackgroundMetric(opt, settings, requestedAlgorithm(attrs, settings), s, g, k.su, k.sv);
   Tri2DMesh out;
   try {
-    out = triangulate2D(dom.in, opt);
+    out = aniso ? triangulateInMetric(dom.in, opt) : triangulate2D(dom.in, opt);
   } catch (const Tri2DError& e) {
     throw ScriptError(fmt::format("Surface {}: {}", s, e.what()));
   }

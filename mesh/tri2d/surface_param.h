@@ -34,6 +34,18 @@ inline int requestedAlgorithm(const geo::SurfaceAttributes& a,
 Tri2DOptions surfaceKernelOptions(const SurfaceMeshSettings& settings, int requested, bool plane,
                                   int meshSizeFromBoundary);
 
+// Anisotropic meshing (metric_surface.cpp): for a surface asking for algorithm 7 (BAMG)
+// under an anisotropic background field (settings.metric), installs the field's metric
+// pulled back to the parameter plane scaled by (su, sv) (x = su u, y = sv v), bounded by
+// Mesh.AnisoMax, in place of the sizes; false (opt unchanged) otherwise.
+bool setBackgroundMetric(Tri2DOptions& opt, const SurfaceMeshSettings& settings, int requested,
+                         int tag, const geo::SurfaceShape& g, double su, double sv);
+
+// The triangulation of `in` refined to opt.metric as Gmsh's BAMG loop does it (see
+// metric_surface.cpp): from the isotropic mesh, adapted to the metric sampled at the
+// nodes of the previous mesh, keeping them, until the triangle count settles.
+Tri2DMesh triangulateInMetric(const Tri2DInput& in, const Tri2DOptions& opt);
+
 // The 3D distance between two nodes of the points' and curves' meshes.
 double nodeDistance(const NodeIndex& nodes, Tag a, Tag b);
 

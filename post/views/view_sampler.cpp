@@ -9,22 +9,25 @@ namespace geovm::post {
 
 namespace {
 
-// Simplices of one dimension (nodes per simplex: dim + 1), each node x, y, z, value,
-// and their grid.
+// Simplices of one dimension (nodes per simplex: dim + 1), each node x, y, z and its
+// `values` values (1 for scalars, 9 for tensors), and their grid.
 struct Simplices {
   int nodes = 0;
-  std::vector<double> p;    // 4 doubles per node
+  int values = 1;
+  std::vector<double> p;    // 3 + values doubles per node
   std::vector<double> box;  // 6 per simplex (min xyz, max xyz), expanded by 5%
   double lo[3] = {0, 0, 0}, cell[3] = {1, 1, 1};
   int n[3] = {1, 1, 1};
   std::vector<uint32_t> start, items;  // cell c holds items[start[c] .. start[c + 1])
 
-  size_t count() const { return nodes ? p.size() / (4 * size_t(nodes)) : 0; }
+  size_t width() const { return 3 + size_t(values); }
+  size_t count() const { return nodes ? p.size() / (width() * size_t(nodes)) : 0; }
   int cellOf(int k, double x) const {
     return std::clamp(int(std::floor((x - lo[k]) / cell[k])), 0, n[k] - 1);
   }
   void build();
-  bool find(const double q[3], double tol, double& v) const;
+  // The values interpolated at q (values of them) in the first simplex containing it.
+  bool find(const double q[3], double tol, double* v) const;
 };
 
 void Simplices::build() {
@@ -38,7 +41,7 @@ void Simplices::build() {
     for (int k = 0; k < 3; ++k) b[k] = 1e300, b[3 + k] = -1e300;
     for (int i = 0; i < nodes; ++i)
       for (int k = 0; k < 3; ++k) {
-        double x = p[(s * size_t(nodes) + size_t(i)) * 4 + size_t(k)];
+        double x = p[(s * size_t(nodes) + size_t(i)) * width() + size_t(k)];
         b[k] = std::min(b[k], x);
         b[3 + k] = std::max(b[3 + k], x);
       }
@@ -79,8 +82,9 @@ void Simplices::build() {
 
 // Barycentric coordinates of q in simplex s (its first coordinate omitted: b[0] is
 // 1 - the others); points off a triangle's plane or a line are projected onto it.
-bool barycentric(const double* p, int nodes, const double q[3], double tol, double b[4]) {
-  auto P = [&](int i, int k) { return p[4 * i + k]; };
+bool barycentric(const double* p, int nodes, size_t width, const double q[3], double tol,
+                 double b[4]) {
+  auto P = [&](int i, int k) { return p[width * size_t(i) + size_t(k)]; };
   double e[3][3], d[3];
   for (int k = 0; k < 3; ++k) {
     d[k] = q[k] - P(0, k);
@@ -126,7 +130,7 @@ bool barycentric(const double* p, int nodes, const double q[3], double tol, doub
   return true;
 }
 
-bool Simplices::find(const double q[3], double tol, double& v) const {
+bool Simplices::find(const double q[3], double tol, double* v) const {
   if (!count()) return false;
   size_t c = (size_t(cellOf(2, q[2])) * size_t(n[1]) + size_t(cellOf(1, q[1]))) * size_t(n[0]) +
              size_t(cellOf(0, q[0]));
@@ -135,11 +139,14 @@ bool Simplices::find(const double q[3], double tol, double& v) const {
     const double* b = &box[6 * s];
     if (q[0] < b[0] || q[0] > b[3] || q[1] < b[1] || q[1] > b[4] || q[2] < b[2] || q[2] > b[5])
       continue;
-    const double* p = &this->p[s * size_t(nodes) * 4];
+    const size_t wd = width();
+    const double* p = &this->p[s * size_t(nodes) * wd];
     double w[4];
-    if (!barycentric(p, nodes, q, tol, w)) continue;
-    v = 0;
-    for (int i = 0; i < nodes; ++i) v += w[i] * p[4 * i + 3];
+    if (!barycentric(p, nodes, wd, q, tol, w)) continue;
+    for (int k = 0; k < values; ++k) {
+      v[k] = 0;
+      for (int i = 0; i < nodes; ++i) v[k] += w[i] * p[wd * size_t(i) + 3 + size_t(k)];
+    }
     return true;
   }
   return false;
@@ -148,50 +155,66 @@ bool Simplices::find(const double q[3], double tol, double& v) const {
 class ListSampler : public mesh::ViewSampler {
  public:
   explicit ListSampler(std::shared_ptr<const ListData> d) {
-    for (int dim = 1; dim <= 3; ++dim) simplices_[size_t(dim - 1)].nodes = dim + 1;
-    for (int list = 3; list < kNumLists; list += 3) {  // scalar lists; points carry no size
+    for (int dim = 1; dim <= 3; ++dim) {
+      scalars_[size_t(dim - 1)].nodes = tensors_[size_t(dim - 1)].nodes = dim + 1;
+      tensors_[size_t(dim - 1)].values = 9;
+    }
+    // Scalar lists (3, 6, ...) and tensor lists (5, 8, ...); points carry no size.
+    for (int list = 3; list < kNumLists; ++list) {
       const ElementList& l = d->lists[size_t(list)];
-      if (!l.count || l.order2) continue;
+      if (list % 3 == 1 || !l.count || l.order2) continue;
+      const bool tensor = list % 3 == 2;
       Shape shape = listShape(list);
       const SimplexSplit& sp = kSimplexSplits[shape];
-      Simplices& out = simplices_[size_t(sp.nodes - 2)];
-      int nn = l.nodes;
+      Simplices& out = (tensor ? tensors_ : scalars_)[size_t(sp.nodes - 2)];
+      const int nn = l.nodes, nv = out.values;
       for (size_t e = 0; e < l.count; ++e) {
         const double* x = l.data.data() + e * size_t(l.stride);
         for (int s = 0; s < sp.count; ++s)
           for (int i = 0; i < sp.nodes; ++i) {
             int node = sp.n[s][i];
-            out.p.insert(out.p.end(), {x[node], x[nn + node], x[2 * nn + node], x[3 * nn + node]});
+            out.p.insert(out.p.end(), {x[node], x[nn + node], x[2 * nn + node]});
+            const double* v = x + 3 * nn + nv * node;  // step 0
+            out.p.insert(out.p.end(), v, v + nv);
           }
       }
     }
     bool any = false;
-    for (Simplices& s : simplices_) {
+    for (Simplices& s : scalars_) {
       s.build();
       any = any || s.count();
     }
+    for (Simplices& s : tensors_) {
+      s.build();
+      hasTensors_ = hasTensors_ || s.count();
+    }
     // As Gmsh's scalar query, a view of tensors (a metric) gives no value; any other
-    // view without first-order scalar elements cannot size a mesh.
-    bool tensors = false;
-    for (int list = 2; list < kNumLists; list += 3)
-      tensors = tensors || d->lists[size_t(list)].count;
-    if (!any && !tensors)
+    // view without first-order scalar or tensor elements cannot size a mesh.
+    if (!any && !hasTensors_)
       throw DataError("View '" + d->name + "' has no first-order scalar elements");
     tensorOnly_ = !any;
   }
 
   bool value(double x, double y, double z, double& v) const override {
+    return find(scalars_, x, y, z, &v);
+  }
+  bool tensor(double x, double y, double z, double t[9]) const override {
+    return find(tensors_, x, y, z, t);
+  }
+  bool tensorOnly() const override { return tensorOnly_; }
+  bool hasTensors() const override { return hasTensors_; }
+
+ private:
+  // 3D elements first, then 2D, then 1D, with a tight tolerance and then Gmsh's 5%.
+  static bool find(const std::array<Simplices, 3>& s, double x, double y, double z, double* v) {
     const double q[3] = {x, y, z};
     for (double tol : {1e-6, 0.05})
       for (int dim = 3; dim >= 1; --dim)
-        if (simplices_[size_t(dim - 1)].find(q, tol, v)) return true;
+        if (s[size_t(dim - 1)].find(q, tol, v)) return true;
     return false;
   }
-  bool tensorOnly() const override { return tensorOnly_; }
-
- private:
-  std::array<Simplices, 3> simplices_;
-  bool tensorOnly_ = false;
+  std::array<Simplices, 3> scalars_, tensors_;
+  bool tensorOnly_ = false, hasTensors_ = false;
 };
 
 }  // namespace

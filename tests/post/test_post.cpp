@@ -124,6 +124,29 @@ TEST(ViewSampler, InterpolatesLinearlyInItsElements) {
   EXPECT_THROW(makeViewSampler(empty), DataError);
 }
 
+// Tensor elements (a metric view, as t17's): no scalar value anywhere, the 9 components
+// interpolated linearly in the element, nothing outside; the PostView field on such a view
+// is anisotropic.
+TEST(ViewSampler, InterpolatesTensors) {
+  using namespace geovm::post;
+  auto d = std::make_shared<ListData>();
+  const double tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  double tv[27];
+  for (int n = 0; n < 3; ++n)
+    for (int k = 0; k < 9; ++k) tv[9 * n + k] = (n + 1) * (k + 1);  // node n: (n+1) * (k+1)
+  d->addElement(3 * kTriangle + 2, false, tri, tv);
+  d->finalize();
+  auto s = makeViewSampler(d);
+  EXPECT_TRUE(s->tensorOnly());
+  EXPECT_TRUE(s->hasTensors());
+  double v = 0, t[9];
+  EXPECT_FALSE(s->value(0.25, 0.25, 0, v));
+  ASSERT_TRUE(s->tensor(0.25, 0.25, 0, t));
+  // Weights 0.5, 0.25, 0.25 on nodes 1, 2, 3: (0.5 + 0.5 + 0.75) * (k + 1).
+  for (int k = 0; k < 9; ++k) EXPECT_NEAR(t[k], 1.75 * (k + 1), 1e-12);
+  EXPECT_FALSE(s->tensor(2, 2, 0, t));
+}
+
 // Mesh-based data: records by tag, min/max per step as Gmsh computes them while
 // reading (vector norms), and the list data Save View writes (values at each node of
 // the element for ElementData).
