@@ -158,6 +158,7 @@ void Pipeline::meshSurfacesStep() {
   SurfaceMeshSettings ss = s.surfaces;
   ss.field = entitySizeField(2, ss.extendFromBoundary);
   ss.metric = surfaceMetric();
+  ss.views = s.views;
   ss.sizeFromCurvature = s.curves.sizeFromCurvature;
   // 2D boundary layers: a tag naming no field is ignored, as Gmsh.
   for (int t : s.boundaryLayerFields)
@@ -180,6 +181,7 @@ void Pipeline::meshVolumesStep() {
   const Stopwatch clock;
   VolumeMeshSettings vs = s.volumes;
   vs.field = entitySizeField(3, vs.extendFromBoundary);  // as in 2D
+  vs.views = s.views;
   // Built-in volumes are meshed on the other kernel's surfaces too (Gmsh's Volume{..} on
   // imported CAD faces); each pass ends with its report line.
   const bool builtinVolumes = !kernel.entityTags(3).empty();

@@ -131,7 +131,7 @@ void meshSurfaces(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& 
     meshSurfacesWithBoundaryLayers(
         k, mesh,
         [&](const std::set<int>& only, const BoundaryLayerNormals* n) { meshSet(&only, n); },
-        nextNode, nextElement, log);
+        nextNode, nextElement, log, settings.views);
   else
     meshSet(nullptr, nullptr);
   for (int tag : surfaces)

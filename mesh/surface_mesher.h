@@ -12,6 +12,7 @@
 #include "geometry/entity_tables.h"
 #include "geometry/kernel.h"
 #include "mesh/boundary_layer/boundary_layer_field.h"
+#include "mesh/fields/field.h"
 #include "mesh/mesh_data.h"
 #include "mesh/model_sync.h"
 
@@ -35,6 +36,8 @@ struct SurfaceMeshSettings {
   // {m11, m22, m33, m12, m13, m23} intersected with the isotropic model size and scaled
   // by the size factor (empty: the field is isotropic), and the BAMG options.
   std::function<void(int surface, double x, double y, double z, double m[6])> metric;
+  // The session's views (boundary layers extruded `Using View[i]`; empty: none).
+  ViewSamplers views;
   double anisoMax = 1e33;    // Mesh.AnisoMax
   double smoothRatio = 1.8;  // Mesh.SmoothRatio
 

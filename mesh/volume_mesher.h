@@ -7,6 +7,7 @@
 #include "common/log.h"
 #include "geometry/entity_tables.h"
 #include "geometry/kernel.h"
+#include "mesh/fields/field.h"
 #include "mesh/mesh_data.h"
 
 namespace geovm::mesh {
@@ -14,6 +15,7 @@ namespace geovm::mesh {
 // The Mesh.* options of the 3D meshers.
 struct VolumeMeshSettings {
   int algorithm = 1;        // Mesh.Algorithm3D (1 Delaunay; the others fall back to it)
+  ViewSamplers views;       // the session's views (boundary layers `Using View[i]`)
   double sizeFactor = 1.0;  // Mesh.MeshSizeFactor
   double sizeMin = 0.0, sizeMax = 1e22;
   bool extendFromBoundary = true;  // Mesh.MeshSizeExtendFromBoundary

@@ -31,6 +31,7 @@ int BoundaryLayerNormals::check(int index) {
 
 size_t BoundaryLayerNormals::slot(Field& f, const geo::Vec3& x) {
   if (Tag t = f.pos.find(x)) return size_t(t - 1);
+  f.x.push_back(x);
   f.n.push_back(geo::Vec3::Zero());
   f.count.push_back(0);
   f.s.push_back(1.);
@@ -64,6 +65,17 @@ void BoundaryLayerNormals::normalize() {
   for (Field& f : fields_)
     for (geo::Vec3& n : f.n)
       if (const double l = n.norm(); l > 0) n /= l;
+}
+
+void BoundaryLayerNormals::scaleBy(
+    const std::vector<std::function<bool(const geo::Vec3&, double&)>>& f) {
+  for (Field& field : fields_)
+    for (size_t i = 0; i < field.n.size(); ++i)
+      for (const auto& g : f)
+        if (double d = 1; g(field.x[i], d)) {
+          field.n[i] *= d;
+          break;
+        }
 }
 
 void BoundaryLayerNormals::snapToAxes() {
@@ -123,11 +135,9 @@ Sources collectSources(const geo::Kernel& k, int dim) {
           fmt::format("Boundary layer {} {}: Using View[-5] (normals scaled by the background "
                       "field) is not implemented yet",
                       what, tag));
-    if (l.viewIndex != -1 && l.viewIndex != -3)
+    if (l.viewIndex < -1 && l.viewIndex != -3)
       throw ScriptError(
-          fmt::format("Boundary layer {} {}: Using View[{}] needs post-processing views, which are "
-                      "not implemented yet",
-                      what, tag, l.viewIndex));
+          fmt::format("Boundary layer {} {}: unknown View[{}]", what, tag, l.viewIndex));
     out.box |= l.viewIndex == -3;
     const int src = std::abs(x->source);
     out.uses[src].insert({x->source < 0, l.boundaryLayerIndex, l.viewIndex});
@@ -174,6 +184,32 @@ void addEntityNormals(BoundaryLayerNormals& out, const MeshEntity& e, const Node
     }
 }
 
+// Adds the directions a vector view gives at the nodes of entity e's lines, triangles
+// and quadrangles (each node once per element kind, as Gmsh), and the last layer's
+// scales as for the normals.
+void addViewDirections(BoundaryLayerNormals& out, const MeshEntity& e, const NodeIndex& nodes,
+                       const SourceUse& use, bool skipScale, const ViewSampler& view) {
+  for (int type : {1, 2, 3}) {
+    std::set<Tag> seen;
+    for (const ElementBlock& b : e.blocks) {
+      if (b.type != type) continue;
+      const int n = type == 1 ? 2 : type == 2 ? 3 : 4;
+      std::vector<geo::Vec3> v(n);
+      for (size_t k = 0; k < b.size(); ++k) {
+        for (int j = 0; j < n; ++j) v[j] = nodeAt(nodes, b.nodes[n * k + j]);
+        const double scale = skipScale ? 1. : meanEdgeLength(v);
+        for (int j = 0; j < n; ++j) {
+          if (out.scaled(use.index) && scale != 0.) out.addScale(use.index, v[j], scale);
+          if (!seen.insert(b.nodes[n * k + j]).second) continue;
+          double d[3] = {0, 0, 0};
+          view.vector(v[j].x(), v[j].y(), v[j].z(), d);
+          out.add(use.index, v[j], geo::Vec3(d[0], d[1], d[2]));
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 bool hasBoundaryLayers(const geo::Kernel& k) {
@@ -194,30 +230,59 @@ std::set<int> boundaryLayerSourceSurfaces(const geo::Kernel& k) {
   return out;
 }
 
-BoundaryLayerNormals boundaryLayerNormals(const geo::Kernel& k, const Mesh& mesh) {
+BoundaryLayerNormals boundaryLayerNormals(const geo::Kernel& k, const Mesh& mesh,
+                                          const ViewSamplers& views) {
   Sources faces = collectSources(k, 2);
   const bool inSurfaces = !faces.uses.empty();
   const Sources sources = inSurfaces ? std::move(faces) : collectSources(k, 1);
   BoundaryLayerNormals out(nodeTolerance(k));
   for (int index : sources.scaledIndices) out.setScaled(index);
+  bool normalize = true;
+  std::vector<std::shared_ptr<const ViewSampler>> used;
   const NodeIndex nodes(mesh);
   for (const auto& [src, uses] : sources.uses) {
     const MeshEntity* e = mesh.find(inSurfaces ? 2 : 1, src);
     if (!e)
       throw ScriptError(fmt::format("Unknown source {} {} for boundary layer",
                                     inSurfaces ? "surface" : "curve", src));
-    for (const SourceUse& use : uses)
-      addEntityNormals(out, *e, nodes, use, sources.skipScale.at(src));
+    for (const SourceUse& use : uses) {
+      if (use.view < 0) {
+        addEntityNormals(out, *e, nodes, use, sources.skipScale.at(src));
+        continue;
+      }
+      std::string error = "no post-processing views";
+      std::shared_ptr<const ViewSampler> v = views ? views(use.view, -1, error) : nullptr;
+      if (!v)
+        throw ScriptError(fmt::format("Boundary layer from {} {}: Using View[{}]: {}",
+                                      inSurfaces ? "surface" : "curve", src, use.view, error));
+      used.push_back(v);
+      if (v->hasVectors()) {
+        normalize = false;
+        addViewDirections(out, *e, nodes, use, sources.skipScale.at(src), *v);
+      } else {
+        addEntityNormals(out, *e, nodes, use, sources.skipScale.at(src));
+      }
+    }
   }
-  out.normalize();
-  if (sources.box) out.snapToAxes();
+  // As Gmsh: the normals are made unit (and scaled by the scalar views) unless a vector
+  // view gave directions.
+  if (normalize) {
+    out.normalize();
+    if (sources.box) out.snapToAxes();
+    std::vector<std::function<bool(const geo::Vec3&, double&)>> scale;
+    for (const auto& v : used)
+      scale.push_back(
+          [v](const geo::Vec3& x, double& d) { return v->value(x.x(), x.y(), x.z(), d); });
+    if (!scale.empty()) out.scaleBy(scale);
+  }
   return out;
 }
 
 std::unique_ptr<BoundaryLayerNormals> boundaryLayerNormalsIfAny(const geo::Kernel& k,
-                                                                const Mesh& mesh) {
+                                                                const Mesh& mesh,
+                                                                const ViewSamplers& views) {
   if (!hasBoundaryLayers(k)) return nullptr;
-  return std::make_unique<BoundaryLayerNormals>(boundaryLayerNormals(k, mesh));
+  return std::make_unique<BoundaryLayerNormals>(boundaryLayerNormals(k, mesh, views));
 }
 
 // ---- points and curves ------------------------------------------------------------
@@ -344,9 +409,9 @@ void meshBoundaryLayerCurves(const geo::Kernel& k, Mesh& mesh, const BoundaryLay
 
 void meshSurfacesWithBoundaryLayers(const geo::Kernel& k, Mesh& mesh,
                                     const SurfaceSetMesher& meshSet, Tag& nextNode,
-                                    Tag& nextElement, Log& log) {
+                                    Tag& nextElement, Log& log, const ViewSamplers& views) {
   meshSet(boundaryLayerSourceSurfaces(k), nullptr);
-  const BoundaryLayerNormals normals = boundaryLayerNormals(k, mesh);
+  const BoundaryLayerNormals normals = boundaryLayerNormals(k, mesh, views);
   meshBoundaryLayerCurves(k, mesh, normals, nextNode, nextElement, log);
   std::set<int> others, layers;
   for (int tag : k.entityTags(2)) (k.boundaryLayerEntity(2, tag) ? layers : others).insert(tag);

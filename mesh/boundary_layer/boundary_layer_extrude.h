@@ -27,6 +27,7 @@
 
 #include "common/log.h"
 #include "geometry/kernel.h"
+#include "mesh/fields/field.h"
 #include "mesh/mesh_data.h"
 #include "mesh/structured/extrude_common.h"
 
@@ -41,6 +42,9 @@ class BoundaryLayerNormals {
   void add(int index, const geo::Vec3& x, const geo::Vec3& n);
   void addScale(int index, const geo::Vec3& x, double s);
   void normalize();
+  // Multiplies each normal by the first of the functions that gives a value at its
+  // point (`Using View[i]` with a scalar view: the normals scaled by the view).
+  void scaleBy(const std::vector<std::function<bool(const geo::Vec3&, double&)>>& f);
   // `Using View[-3]`: every normal component becomes -1, 0 or 1 (beyond +-0.1), as Gmsh
   // does to build "boxes" (all the normals of both indices).
   void snapToAxes();
@@ -56,7 +60,7 @@ class BoundaryLayerNormals {
   struct Field {
     explicit Field(double tol) : pos(tol) {}
     PointLocator pos;  // position -> 1 + index in the arrays
-    std::vector<geo::Vec3> n;
+    std::vector<geo::Vec3> x, n;
     std::vector<int> count;
     std::vector<double> s;
     std::vector<int> scaleCount;
@@ -76,13 +80,17 @@ bool hasBoundaryLayers(const geo::Kernel& k);
 std::set<int> boundaryLayerSourceSurfaces(const geo::Kernel& k);
 
 // Computes the normal field from the meshes of the sources: the source surfaces when
-// there are any (3D boundary layers), else the source curves. Throws ScriptError for
-// `Using View[v]` other than View[-3] (post-processing views, the background field of
-// View[-5]) and for a layer index other than 0 or 1.
-BoundaryLayerNormals boundaryLayerNormals(const geo::Kernel& k, const Mesh& mesh);
+// there are any (3D boundary layers), else the source curves. `Using View[i]` (i >= 0,
+// one of `views`), as Gmsh: a view with vectors gives the directions at the nodes (not
+// normalized), a scalar view scales the unit normals by its value there. Throws
+// ScriptError for View[-5] (the background field), other negative views, a missing
+// view, and a layer index other than 0 or 1.
+BoundaryLayerNormals boundaryLayerNormals(const geo::Kernel& k, const Mesh& mesh,
+                                          const ViewSamplers& views = {});
 // The same when the model has boundary layers, else null (the 3D step: volumes).
 std::unique_ptr<BoundaryLayerNormals> boundaryLayerNormalsIfAny(const geo::Kernel& k,
-                                                                const Mesh& mesh);
+                                                                const Mesh& mesh,
+                                                                const ViewSamplers& views = {});
 
 // Moves the boundary-layer points' nodes to their extruded position and meshes every
 // boundary-layer curve by extrusion along the normals (node and element counters
@@ -106,6 +114,6 @@ using SurfaceSetMesher =
 // boundary-layer surfaces.
 void meshSurfacesWithBoundaryLayers(const geo::Kernel& k, Mesh& mesh,
                                     const SurfaceSetMesher& meshSet, Tag& nextNode,
-                                    Tag& nextElement, Log& log);
+                                    Tag& nextElement, Log& log, const ViewSamplers& views = {});
 
 }  // namespace geovm::mesh

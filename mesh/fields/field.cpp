@@ -574,6 +574,9 @@ class PostViewNode : public FieldNode {
     std::string error = "no post-processing views";
     if (r.ctx.views) sampler_ = r.ctx.views(r.integer("ViewIndex"), r.integer("ViewTag"), error);
     if (!sampler_) throw ScriptError(fmt::format("Field {}: {}", r.tag, error));
+    if (!sampler_->hasScalars() && !sampler_->hasTensors())
+      throw ScriptError(
+          fmt::format("Field {}: the view has no first-order scalar elements", r.tag));
   }
   double value(double x, double y, double z, const FieldEntity&) const override {
     double v = 0;

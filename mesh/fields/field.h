@@ -89,6 +89,11 @@ class ViewSampler {
   virtual bool tensorOnly() const { return false; }
   // True when the view has tensor elements: the PostView field is then anisotropic.
   virtual bool hasTensors() const { return false; }
+  // Vector elements (boundary layers extruded along a view's vectors): whether the view
+  // has some, and the vector interpolated at a point (false outside them).
+  virtual bool hasVectors() const { return false; }
+  virtual bool hasScalars() const { return true; }
+  virtual bool vector(double, double, double, double[3]) const { return false; }
   // The 3x3 tensor (row by row) interpolated at a point; false when no tensor element
   // contains it.
   virtual bool tensor(double, double, double, double[9]) const { return false; }

@@ -157,16 +157,19 @@ class ListSampler : public mesh::ViewSampler {
   explicit ListSampler(std::shared_ptr<const ListData> d) {
     for (int dim = 1; dim <= 3; ++dim) {
       scalars_[size_t(dim - 1)].nodes = tensors_[size_t(dim - 1)].nodes = dim + 1;
+      vectors_[size_t(dim - 1)].nodes = dim + 1;
       tensors_[size_t(dim - 1)].values = 9;
+      vectors_[size_t(dim - 1)].values = 3;
     }
-    // Scalar lists (3, 6, ...) and tensor lists (5, 8, ...); points carry no size.
+    // Scalar lists (3, 6, ...), vector lists (4, 7, ...) and tensor lists (5, 8, ...);
+    // points carry no size.
     for (int list = 3; list < kNumLists; ++list) {
       const ElementList& l = d->lists[size_t(list)];
-      if (list % 3 == 1 || !l.count || l.order2) continue;
-      const bool tensor = list % 3 == 2;
+      if (!l.count || l.order2) continue;
       Shape shape = listShape(list);
       const SimplexSplit& sp = kSimplexSplits[shape];
-      Simplices& out = (tensor ? tensors_ : scalars_)[size_t(sp.nodes - 2)];
+      auto& kind = list % 3 == 0 ? scalars_ : list % 3 == 1 ? vectors_ : tensors_;
+      Simplices& out = kind[size_t(sp.nodes - 2)];
       const int nn = l.nodes, nv = out.values;
       for (size_t e = 0; e < l.count; ++e) {
         const double* x = l.data.data() + e * size_t(l.stride);
@@ -188,10 +191,15 @@ class ListSampler : public mesh::ViewSampler {
       s.build();
       hasTensors_ = hasTensors_ || s.count();
     }
-    // As Gmsh's scalar query, a view of tensors (a metric) gives no value; any other
-    // view without first-order scalar or tensor elements cannot size a mesh.
-    if (!any && !hasTensors_)
+    for (Simplices& s : vectors_) {
+      s.build();
+      hasVectors_ = hasVectors_ || s.count();
+    }
+    // As Gmsh's scalar query, a view of tensors (a metric) or of vectors gives no value;
+    // a view without any first-order element is of no use to meshing.
+    if (!any && !hasTensors_ && !hasVectors_)
       throw DataError("View '" + d->name + "' has no first-order scalar elements");
+    hasScalars_ = any;
     tensorOnly_ = !any;
   }
 
@@ -201,8 +209,13 @@ class ListSampler : public mesh::ViewSampler {
   bool tensor(double x, double y, double z, double t[9]) const override {
     return find(tensors_, x, y, z, t);
   }
+  bool vector(double x, double y, double z, double v[3]) const override {
+    return find(vectors_, x, y, z, v);
+  }
   bool tensorOnly() const override { return tensorOnly_; }
   bool hasTensors() const override { return hasTensors_; }
+  bool hasVectors() const override { return hasVectors_; }
+  bool hasScalars() const override { return hasScalars_; }
 
  private:
   // 3D elements first, then 2D, then 1D, with a tight tolerance and then Gmsh's 5%.
@@ -213,8 +226,8 @@ class ListSampler : public mesh::ViewSampler {
         if (s[size_t(dim - 1)].find(q, tol, v)) return true;
     return false;
   }
-  std::array<Simplices, 3> scalars_, tensors_;
-  bool tensorOnly_ = false, hasTensors_ = false;
+  std::array<Simplices, 3> scalars_, vectors_, tensors_;
+  bool tensorOnly_ = false, hasTensors_ = false, hasVectors_ = false, hasScalars_ = false;
 };
 
 }  // namespace

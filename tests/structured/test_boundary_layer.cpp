@@ -310,10 +310,10 @@ TEST(BoundaryLayer, UsingViewBadIndicesAndMovedCurvesStopWithClearErrors) {
   geo::Model view = square(true);
   geo::ExtrudeLayers l = layers({2}, {0.1}, true);
   l.viewIndex = 0;
-  const int top = extrudeLayer(view, {{2, 1}}, l)[0].tag;
+  extrudeLayer(view, {{2, 1}}, l);
+  // No views in the session: the source surface is named.
   expectMeshError(view, 2,
-                  "Boundary layer surface " + std::to_string(top) +
-                      ": Using View[0] needs post-processing views");
+                  "Boundary layer from surface 1: Using View[0]: no post-processing views");
   geo::Model index = square(true);
   extrudeLayer(index, {{2, 1}}, layers({2}, {0.1}, true, 2));
   expectMeshError(index, 2, "Boundary layer index should be 0 or 1 (Using Index[2])");
