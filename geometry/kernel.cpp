@@ -127,6 +127,33 @@ SurfaceForm Kernel::surfaceForm(int surface) const {
   return surfaceShape(surface)->planar() ? SurfaceForm::Plane : SurfaceForm::Other;
 }
 
+std::string Kernel::curveTypeName(int curve) const {
+  switch (curveForm(curve)) {
+    case CurveForm::Line: return "Line";
+    case CurveForm::Conic: {  // a circle when its speed is constant along its parameter
+      const std::unique_ptr<CurveShape> g = curveShape(curve);
+      const ParamRange r = g->range();
+      double lo = 1e300, hi = 0;
+      for (double f : {0., 0.25, 0.5, 0.75, 1.}) {
+        const double v = g->d1(r.min + f * (r.max - r.min)).norm();
+        lo = std::min(lo, v), hi = std::max(hi, v);
+      }
+      return hi - lo <= 1e-9 * hi ? "Circle" : "Ellipse";
+    }
+    case CurveForm::Degenerate: return "Unknown";
+    // splines, B-splines, Bezier curves and NURBS are all "Nurb" in the built-in kernel
+    default: return "Nurb";
+  }
+}
+
+std::string Kernel::surfaceTypeName(int surface) const {
+  switch (surfaceForm(surface)) {
+    case SurfaceForm::Plane: return "Plane";
+    case SurfaceForm::OnSphere: return "Parametric surface";
+    default: return "Surface";
+  }
+}
+
 void Kernel::setPointPosition(int tag, const Vec3& x) {
   (void)x;
   throw ScriptError(

@@ -172,6 +172,18 @@ class Kernel {
   virtual std::unique_ptr<SurfaceShape> surfaceShape(int surface) const = 0;
   // What the surface is (SurfaceForm); by default Plane for a planar shape, else Other.
   virtual SurfaceForm surfaceForm(int surface) const;
+  // Gmsh's name of a curve's or a surface's type in its log lines ("Meshing curve 3
+  // (Bezier)", "Meshing surface 2 (Cylinder, ...)": GEntity::getTypeString). By default
+  // the built-in kernel's names, from curveForm and surfaceForm: Line, Circle (a conic of
+  // constant speed), Ellipse, Nurb; Plane, Parametric surface (OnSphere), Surface.
+  virtual std::string curveTypeName(int curve) const;
+  virtual std::string surfaceTypeName(int surface) const;
+  // How 2D meshing maps the surface's boundary into its (u, v): false (the default) for
+  // Gmsh's parametrisations of the built-in kernel's surfaces (a frame of a plane, the
+  // fillings' unit square, extrusions), true for the kernel's own (u, v) with the
+  // boundary taken from the curves' images on the surface (curveParamOnSurface: the
+  // seams and poles of OpenCASCADE's faces).
+  virtual bool meshedInOwnParameters(int surface) const { return (void)surface, false; }
   // Axis-aligned box enclosing the entity (a kernel may sample: Gmsh's built-in
   // kernel samples the curves of the entity's closure).
   virtual BoundingBox entityBox(int dim, int tag) const = 0;

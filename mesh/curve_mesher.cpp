@@ -233,33 +233,6 @@ void meshCompoundCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs, 
   }
 }
 
-}  // namespace
-
-namespace {
-
-// Gmsh's name of a built-in curve's kind in its log (GEdge::getTypeString): a conic is
-// a Circle when its speed is constant along its (angle) parameter, else an Ellipse;
-// splines, B-splines, Bezier curves and NURBS are all "Nurb" in the built-in kernel.
-std::string curveTypeName(const geo::Kernel& k, int tag) {
-  switch (k.curveForm(tag)) {
-    case geo::CurveForm::Line: return "Line";
-    case geo::CurveForm::Conic: {
-      const std::unique_ptr<geo::CurveShape> g = k.curveShape(tag);
-      const geo::ParamRange r = g->range();
-      double lo = 1e300, hi = 0;
-      for (double f : {0., 0.25, 0.5, 0.75, 1.}) {
-        const double v = g->d1(r.min + f * (r.max - r.min)).norm();
-        lo = std::min(lo, v), hi = std::max(hi, v);
-      }
-      return hi - lo <= 1e-9 * hi ? "Circle" : "Ellipse";
-    }
-    // Gmsh's OpenCASCADE curves say what OpenCASCADE's type is: BSpline for the
-    // splines and B-splines scripts and STEP files make (a Bezier curve is "Bezier" in
-    // Gmsh; the kernel interface does not tell it apart yet).
-    default: return k.kernelName() == "Built-in" ? "Nurb" : "BSpline";
-  }
-}
-
 // Gmsh's line before meshing curve `tag`, the index-th of `count` (every curve counts
 // in the progress, as in Gmsh's 1D loop): "(Extruded)" for a curve copied from the
 // layers of its extrusion, "as a copy of curve M" for a periodic one whose master came
@@ -275,12 +248,12 @@ void logCurve(const geo::Kernel& k, const geo::MeshAttributes& attrs, int tag, s
     if (p.dim == 1 && p.slave == tag) {
       const int master = std::abs(p.master);
       log.info(progressPrefix(master < tag ? index : count, count) +
-               fmt::format("Meshing curve {} ({}) as a copy of curve {}", tag,
-                           curveTypeName(k, tag), master));
+               fmt::format("Meshing curve {} ({}) as a copy of curve {}", tag, k.curveTypeName(tag),
+                           master));
       return;
     }
   log.info(progressPrefix(index, count) +
-           fmt::format("Meshing curve {} ({})", tag, curveTypeName(k, tag)));
+           fmt::format("Meshing curve {} ({})", tag, k.curveTypeName(tag)));
 }
 
 }  // namespace

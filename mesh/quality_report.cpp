@@ -38,9 +38,7 @@ std::string surfaceProgress(const geo::Kernel& k, int s, const geo::SurfaceAttri
                        : algo == 1 ? "MeshAdapt"
                        : algo == 8 ? "Frontal-Delaunay for Quads"
                                    : "Frontal-Delaunay";
-    const geo::SurfaceForm f = k.surfaceForm(s);
-    const bool plane = f == geo::SurfaceForm::Plane || f == geo::SurfaceForm::OnSphere;
-    what = fmt::format("{}, {}", plane ? "Plane" : "Surface", name);
+    what = fmt::format("{}, {}", k.surfaceTypeName(s), name);
   }
   return progressPrefix(index, count) + fmt::format("Meshing surface {} ({})", s, what);
 }

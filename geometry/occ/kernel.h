@@ -205,6 +205,11 @@ class Kernel final : public geo::Kernel {
   std::vector<DimTag> internalEntities(int dim, int tag) const override;
   std::vector<std::pair<DimTag, std::string>> entityNames() const override { return names(); }
   CurveForm curveForm(int curve) const override;
+  // Gmsh's OCCEdge and OCCFace type names: OCCT's class of the edge's curve and of the
+  // face's surface ("Bezier", "BSpline", "Cylinder", "BSpline surface", "Unknown"...).
+  std::string curveTypeName(int curve) const override;
+  std::string surfaceTypeName(int surface) const override;
+  bool meshedInOwnParameters(int surface) const override { return (void)surface, true; }
   ParamRange curveRange(int curve) const override;
   // From the edge's curve on the face (its p-curve): a seam's two images are the edge's
   // forward and reversed p-curves, picked by the sign (side 1 takes the other one).

@@ -10,6 +10,23 @@
 #include <Extrema_ExtPC.hxx>
 #include <Extrema_ExtPS.hxx>
 #include <Geom2d_Curve.hxx>
+#include <Geom_BSplineCurve.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <Geom_BezierCurve.hxx>
+#include <Geom_BezierSurface.hxx>
+#include <Geom_Circle.hxx>
+#include <Geom_ConicalSurface.hxx>
+#include <Geom_CylindricalSurface.hxx>
+#include <Geom_Ellipse.hxx>
+#include <Geom_Hyperbola.hxx>
+#include <Geom_Line.hxx>
+#include <Geom_OffsetCurve.hxx>
+#include <Geom_Parabola.hxx>
+#include <Geom_Plane.hxx>
+#include <Geom_SphericalSurface.hxx>
+#include <Geom_SurfaceOfRevolution.hxx>
+#include <Geom_ToroidalSurface.hxx>
+#include <Geom_TrimmedCurve.hxx>
 #include <TopExp.hxx>
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
@@ -19,6 +36,7 @@
 #include <TopoDS_Wire.hxx>
 
 #include <algorithm>
+#include <initializer_list>
 #include <limits>
 
 #include "geometry/occ/internals.h"
@@ -246,6 +264,52 @@ CurveForm Kernel::curveForm(int curve) const {
     return t == GeomAbs_Line                               ? CurveForm::Line
            : (t == GeomAbs_Circle || t == GeomAbs_Ellipse) ? CurveForm::Conic
                                                            : CurveForm::Other;
+  });
+}
+
+namespace {
+
+// Gmsh's name of the class of OCCT geometry g (OCCEdge and OCCFace::geomType): the name
+// paired with its dynamic type in `names`, "Unknown" for none (or no geometry: a
+// degenerated edge).
+using TypeNames = std::initializer_list<std::pair<Handle(Standard_Type), const char*>>;
+std::string typeName(const Handle(Standard_Transient) & g, TypeNames names) {
+  if (!g.IsNull())
+    for (const auto& [type, name] : names)
+      if (g->DynamicType() == type) return name;
+  return "Unknown";
+}
+
+}  // namespace
+
+std::string Kernel::curveTypeName(int curve) const {
+  const TopoDS_Edge& e = TopoDS::Edge(impl_->get(1, std::abs(curve), "Curve"));
+  return guarded("Curve", [&] {
+    double a = 0., b = 1.;
+    return typeName(BRep_Tool::Curve(e, a, b), {{STANDARD_TYPE(Geom_Circle), "Circle"},
+                                                {STANDARD_TYPE(Geom_Line), "Line"},
+                                                {STANDARD_TYPE(Geom_Parabola), "Parabola"},
+                                                {STANDARD_TYPE(Geom_Hyperbola), "Hyperbola"},
+                                                {STANDARD_TYPE(Geom_TrimmedCurve), "TrimmedCurve"},
+                                                {STANDARD_TYPE(Geom_OffsetCurve), "OffsetCurve"},
+                                                {STANDARD_TYPE(Geom_Ellipse), "Ellipse"},
+                                                {STANDARD_TYPE(Geom_BSplineCurve), "BSpline"},
+                                                {STANDARD_TYPE(Geom_BezierCurve), "Bezier"}});
+  });
+}
+
+std::string Kernel::surfaceTypeName(int surface) const {
+  const TopoDS_Face f = meshedFace(*impl_, surface);
+  return guarded("Surface", [&] {
+    return typeName(BRep_Tool::Surface(f),
+                    {{STANDARD_TYPE(Geom_Plane), "Plane"},
+                     {STANDARD_TYPE(Geom_ToroidalSurface), "Torus"},
+                     {STANDARD_TYPE(Geom_BezierSurface), "Bezier surface"},
+                     {STANDARD_TYPE(Geom_CylindricalSurface), "Cylinder"},
+                     {STANDARD_TYPE(Geom_ConicalSurface), "Cone"},
+                     {STANDARD_TYPE(Geom_SurfaceOfRevolution), "Surface of Revolution"},
+                     {STANDARD_TYPE(Geom_SphericalSurface), "Sphere"},
+                     {STANDARD_TYPE(Geom_BSplineSurface), "BSpline surface"}});
   });
 }
 

@@ -1,5 +1,5 @@
-// Tests of the meshing of OpenCASCADE curves, surfaces and volumes (the common 1D and 2D
-// drivers, mesh/tri2d/curve_image_surface.cpp, meshKernelVolumes): boxes, spheres (poles:
+// Tests of the meshing of OpenCASCADE curves, surfaces and volumes (the common 1D, 2D and 3D
+// drivers, mesh/tri2d/curve_image_surface.cpp): boxes, spheres (poles:
 // degenerated curves), cylinders (a periodic side with a seam), booleans and a face with a hole,
 // meshed through geo::Kernel. The expected areas, volumes and element counts come from gmsh 4.8.4
 // runs of the same scripts (`gmsh x.geo -3 -o x.msh`, measured on the saved mesh), as noted at each
@@ -425,10 +425,10 @@ struct Meshed1D {
   Session s{log};
   lang::Runner runner{s.vm, log};
   std::vector<std::string> lines;
-  explicit Meshed1D(const std::string& code) {
+  explicit Meshed1D(const std::string& code, int dim = 1) {
     log.setSink([this](std::string_view l, bool) { lines.emplace_back(l); });
     runner.runString("SetFactory(\"OpenCASCADE\");\n" + code, "test.geo");
-    s.meshTo(1);
+    s.meshTo(dim);
   }
   size_t lineElements(int curve) const {
     const mesh::MeshEntity* e = s.mesh.find(1, curve);
@@ -467,6 +467,30 @@ TEST(OccCurveMesh, DegeneratedCurvesAreSilent) {
   EXPECT_FALSE(m.logged("curve 3"));
   EXPECT_EQ(m.lineElements(1), 0u);
   EXPECT_GT(m.lineElements(2), 0u);
+}
+
+// The log names each curve and surface by its type as Gmsh's OCCEdge and OCCFace do
+// (geo::Kernel::curveTypeName, surfaceTypeName): OpenCASCADE's class of the geometry.
+TEST(OccCurveMesh, TypeNamesAsGmsh) {
+  Meshed1D m(
+      "Point(1) = {0, 0, 0}; Point(2) = {1, 1, 0}; Point(3) = {2, 0, 0};\n"
+      "Bezier(1) = {1, 2, 3};\nBSpline(2) = {3, 2, 1};\n"
+      "Cylinder(1) = {5, 0, 0, 0, 0, 1, 0.5};\nSphere(2) = {0, 5, 0, 1};\n"
+      "Cone(3) = {3, 5, 0, 0, 0, 1, 0.5, 0.2};\nTorus(4) = {6, 5, 0, 1, 0.3};\n"
+      "Disk(10) = {0, -5, 0, 0.5};\n",
+      2);
+  // gmsh 4.8.4 (-2) on the same lines: the curves and surfaces below with these names.
+  for (const char* line :
+       {"Meshing curve 1 (Bezier)", "Meshing curve 2 (BSpline)", "Meshing curve 3 (Circle)",
+        "Meshing curve 4 (Line)", "Meshing surface 1 (Cylinder, Frontal-Delaunay)",
+        "Meshing surface 2 (Plane, Frontal-Delaunay)",
+        "Meshing surface 4 (Sphere, Frontal-Delaunay)",
+        "Meshing surface 5 (Cone, Frontal-Delaunay)"})
+    EXPECT_TRUE(m.logged(line)) << line;
+  EXPECT_TRUE(m.logged("(Torus, "));
+  // an OpenCASCADE disk's circle is an ellipse of equal radii (gmsh: "(Ellipse)")
+  EXPECT_TRUE(m.logged("(Ellipse)"));
+  EXPECT_FALSE(m.logged("(Surface, "));
 }
 
 }  // namespace geovm::stdlib
