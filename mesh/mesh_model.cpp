@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 
 #include "common/stopwatch.h"
+#include "geometry/kernel_view.h"
 #include "mesh/boundary_layer/boundary_layer_extrude.h"
 #include "mesh/boundary_layer/boundary_layer_field.h"
 #include "mesh/homology/homology.h"
@@ -16,10 +18,14 @@
 namespace geovm::mesh {
 namespace {
 
-// One meshing run: the kernel and its attributes, the mesh and the settings, and the
-// size fields compiled against them at each step.
+// One meshing run: the kernel (the view over both kernels when the model has another
+// kernel's entities) and the attributes, the mesh and the settings, and the size fields
+// compiled against them at each step.
 struct Pipeline {
   geo::Kernel& kernel;
+  // The built-in kernel alone, which the size fields read with the other kernel beside
+  // it (FieldContext::otherKernel).
+  const geo::Kernel& builtin;
   const geo::MeshAttributes& attrs;
   Mesh& mesh;
   const MeshModelSettings& s;
@@ -27,22 +33,16 @@ struct Pipeline {
 
   bool hasField(int tag) const { return s.fields && s.fields->count(tag); }
 
-  // Gmsh's model size (the diagonal of the box of every entity): both kernels' entities
-  // (the built-in model alone is empty in an OpenCASCADE script, which made it 1).
-  double wholeModelSize() const {
-    if (!s.otherKernel) return geo::modelSize(kernel);
-    geo::BoundingBox box = kernel.modelBox();
-    box.add(s.otherKernel->modelBox());
-    return geo::modelSize(box);
-  }
+  // Gmsh's model size (the diagonal of the box of every entity, both kernels' ones).
+  double wholeModelSize() const { return geo::modelSize(kernel); }
 
   // The background field compiled against the kernel and the mesh as they are now
   // (nullptr when there is none; a warning when its tag names no field, as Gmsh ignores
   // it then). `warn`: false when compiled a second time in one run (for 2D, after 1D).
   std::shared_ptr<const FieldSet> backgroundFieldSet(bool warn) const {
     if (s.backgroundField <= 0 || !s.fields) return nullptr;
-    FieldContext ctx{kernel, attrs,  mesh, wholeModelSize(), log, s.curves.sizeFactor,
-                     warn,   s.views};
+    FieldContext ctx{builtin, attrs,  mesh, wholeModelSize(), log, s.curves.sizeFactor,
+                     warn,    s.views};
     ctx.otherKernel = s.otherKernel;
     std::vector<int> roots{s.backgroundField};
     auto set = std::make_shared<FieldSet>(FieldSet::compile(*s.fields, ctx, &roots));
@@ -120,15 +120,9 @@ void Pipeline::meshCurvesStep() {
   }
   for (MeshEntity& e : mesh.entities())
     if (!e.discrete) e.clearMesh();  // a merged mesh keeps its nodes and elements
-  // Each kernel's points and curves in turn (the OpenCASCADE one's tags after the
-  // built-in model's), by the same driver; as Gmsh, curvature sizes curves by the
-  // surfaces around them too.
+  // As Gmsh, curvature sizes curves by the surfaces around them too.
   if (cs.sizeFromCurvature > 0) cs.surfaceCurvature = boundedSurfacesCurvature(kernel);
   meshCurves(kernel, attrs, mesh, cs, log);
-  if (s.otherKernel) {
-    if (cs.sizeFromCurvature > 0) cs.surfaceCurvature = boundedSurfacesCurvature(*s.otherKernel);
-    meshCurves(*s.otherKernel, attrs, mesh, cs, log);
-  }
   log.infof("Done meshing 1D ({})", clock.note());
 }
 
@@ -142,10 +136,7 @@ void Pipeline::meshSurfacesStep() {
       ss.boundaryLayers.push_back(readBoundaryLayer(*s.fields, t, s.boundaryLayerFanElements));
   log.info("Meshing 2D...");
   const Stopwatch clock;
-  if (s.otherKernel)
-    meshSurfaces(*s.otherKernel, attrs, mesh, ss, log, SurfaceParams::CurveImages);
-  else
-    meshSurfaces(kernel, attrs, mesh, ss, log);
+  meshSurfaces(kernel, attrs, mesh, ss, log);
   // Boundary layers: as Gmsh, their points stay where meshing placed them.
   for (const auto& [tag, x] : movedBoundaryLayerPoints(kernel, mesh))
     kernel.setPointPosition(tag, x);
@@ -157,12 +148,9 @@ void Pipeline::meshVolumesStep() {
   const Stopwatch clock;
   VolumeMeshSettings vs = s.volumes;
   vs.field = entitySizeField(3, vs.extendFromBoundary);  // as in 2D
-  // Built-in volumes are meshed on the other kernel's surfaces too (Gmsh's Volume{..} on
-  // imported CAD faces); each pass ends with its report line.
-  const bool builtinVolumes = !kernel.entityTags(3).empty();
-  if (s.otherKernel && (!builtinVolumes || !s.otherKernel->entityTags(3).empty()))
-    meshKernelVolumes(*s.otherKernel, attrs, mesh, vs, log);
-  if (!s.otherKernel || builtinVolumes) meshVolumes(kernel, attrs, mesh, vs, log);
+  // Built-in volumes on the other kernel's surfaces too (Gmsh's Volume{..} on imported
+  // CAD faces), through the view.
+  meshVolumes(kernel, attrs, mesh, vs, log);
   log.infof("Done meshing 3D ({})", clock.note());
 }
 
@@ -171,8 +159,8 @@ void Pipeline::meshVolumesStep() {
 // homology requests (their chains become physical groups), as Gmsh runs them.
 void Pipeline::finish(int dim) {
   if (dim >= 2 && s.subdivisionAlgorithm != 0)
-    subdivideMesh(&kernel, &attrs, mesh, s.subdivisionAlgorithm, s.order.linear, log);
-  if (dim >= 1 && s.order.order > 1) setOrder(&kernel, &attrs, mesh, s.order, log);
+    subdivideMesh(&builtin, &attrs, mesh, s.subdivisionAlgorithm, s.order.linear, log);
+  if (dim >= 1 && s.order.order > 1) setOrder(&builtin, &attrs, mesh, s.order, log);
   if (s.renumber) renumberMesh(mesh, s.saveAll, s.firstNodeTag, s.firstElementTag);
   if (dim >= 1) homology::computeHomology(mesh, attrs.homologyRequests(), log);
 }
@@ -181,7 +169,9 @@ void Pipeline::finish(int dim) {
 
 void meshModel(geo::Kernel& k, const geo::EntityTables& tables, Mesh& mesh,
                const MeshModelSettings& settings, int dim, int& meshedDim, Log& log) {
-  Pipeline p{k, tables.mesh, mesh, settings, log};
+  std::optional<geo::KernelView> both;
+  if (settings.otherKernel) both.emplace(k, *settings.otherKernel);
+  Pipeline p{both ? static_cast<geo::Kernel&>(*both) : k, k, tables.mesh, mesh, settings, log};
   p.checkImplemented(dim);
   k.beforeMeshing();  // as Gmsh synchronises its model before meshing
   syncEntities(k, tables, mesh);

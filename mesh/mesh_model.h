@@ -37,10 +37,10 @@ struct MeshModelSettings {
   Tag firstNodeTag = 1;                      // Mesh.FirstNodeTag
   Tag firstElementTag = 1;                   // Mesh.FirstElementTag
   // Another kernel (the OpenCASCADE one; nullptr: none) whose entities join the mesh
-  // after the built-in model's (syncKernelEntities, with the model's tables) and are
-  // meshed through geo::Kernel in each step with the same settings (size field
-  // included) and the model's attribute tables.
-  const geo::Kernel* otherKernel = nullptr;
+  // after the built-in model's (syncKernelEntities, with the model's tables): each step
+  // meshes both kernels' entities in one pass through the view over both
+  // (geometry/kernel_view.h), with the same settings and the model's attribute tables.
+  geo::Kernel* otherKernel = nullptr;
 };
 
 // Meshes the entities of kernel k (the built-in one; `tables`: the attributes and

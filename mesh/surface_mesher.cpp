@@ -81,8 +81,7 @@ void warnAlgorithmFallbacks(const geo::Kernel& k, const geo::MeshAttributes& att
 }  // namespace
 
 void meshSurfaces(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
-                  const SurfaceMeshSettings& settings, Log& log, SurfaceParams params) {
-  const bool builtIn = params == SurfaceParams::BuiltIn;
+                  const SurfaceMeshSettings& settings, Log& log) {
   Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
   const std::vector<int> surfaces = k.entityTags(2);
   for (int tag : surfaces) mesh.entity(2, tag);  // no insertion below
@@ -106,6 +105,7 @@ void meshSurfaces(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& 
         const geo::SurfaceAttributes& a = attrs.surface(tag);
         log.info(surfaceProgress(k, tag, a, settings, index++, surfaces.size()));
         const bool recombine = a.recombine || settings.recombineAll;
+        const bool builtIn = !k.meshedInOwnParameters(tag);
         if (layered) {
           meshExtrudedSurface(ctx, tag);
         } else if (a.transfinite && builtIn) {

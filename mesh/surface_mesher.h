@@ -50,20 +50,16 @@ struct SurfaceMeshSettings {
   // Quality and reporting.
 };
 
-// How a kernel's surfaces are parametrised, which picks the meshers of their kinds:
-//   BuiltIn      Gmsh's parametrisations of the built-in kernel's surfaces (a frame of
-//                a plane, the fillings' unit square, extrusions): tri2d/surface_param.cpp
-//                and the transfinite, recombination and full-quad meshers;
-//   CurveImages  the kernel's own (u, v), the boundary mapped there by the curves'
-//                images on the surface (Kernel::curveParamOnSurface: seams and poles
-//                of OpenCASCADE faces): tri2d/curve_image_surface.cpp.
-enum class SurfaceParams { BuiltIn, CurveImages };
-
-// Meshes every surface of kernel k into `mesh`, whose points and curves are meshed
-// (meshCurves), with the attributes `attrs` holds for them; node and element tags
-// continue the mesh's. Throws ScriptError for a surface it cannot mesh.
+// Meshes every surface of kernel k (one kernel, or the view over both:
+// geometry/kernel_view.h) into `mesh`, whose points and curves are meshed (meshCurves),
+// with the attributes `attrs` holds for them; node and element tags continue the mesh's.
+// How a surface is parametrised picks the meshers of its kind
+// (Kernel::meshedInOwnParameters): Gmsh's parametrisations of the built-in kernel's
+// surfaces go to tri2d/surface_param.cpp and the transfinite, recombination and
+// full-quad meshers; a kernel's own (u, v), the boundary mapped there by the curves'
+// images (seams and poles of OpenCASCADE faces), to tri2d/curve_image_surface.cpp.
+// Throws ScriptError for a surface it cannot mesh.
 void meshSurfaces(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
-                  const SurfaceMeshSettings& settings, Log& log,
-                  SurfaceParams params = SurfaceParams::BuiltIn);
+                  const SurfaceMeshSettings& settings, Log& log);
 
 }  // namespace geovm::mesh

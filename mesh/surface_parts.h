@@ -49,7 +49,7 @@ const geo::ExtrusionInfo* layeredExtrusion(const geo::Kernel& k, int surface);
 
 // Each returns the number of elements it made on surface s.
 size_t meshUnstructuredSurface(SurfaceMeshContext& ctx, int s);
-// The meshers of SurfaceParams::CurveImages surfaces (tri2d/curve_image_surface.cpp): the
+// The meshers of the surfaces meshed in their own parameters (tri2d/curve_image_surface.cpp): the
 // triangles, the transfinite grid (4 corners) and the recombination (smoothed on
 // planes only).
 size_t meshCurveImageSurface(SurfaceMeshContext& ctx, int s);

@@ -52,8 +52,8 @@ void meshVolumes(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& m
         for (int f : shell)
           if (!k.hasEntity(2, std::abs(f)))
             throw ScriptError(fmt::format(
-                "Volume {}: the transfinite algorithm on surfaces of another kernel (surface {}: "
-                "OpenCASCADE or a merged mesh's) is not implemented yet",
+                "Volume {}: the transfinite algorithm on surfaces of a merged mesh (surface {}) "
+                "is not implemented yet",
                 tag, std::abs(f)));
       const size_t n = meshTransfiniteVolume(k, attrs, mesh, tag, nextNode, nextElement);
       log.infof("{}Meshing volume {} (Transfinite): {} elements", progress, tag, n);
@@ -65,41 +65,6 @@ void meshVolumes(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& m
     log.infof("{}Meshing volume {} (Delaunay): {} elements", progress, tag, n);
   }
   if (size_t n = subdivideExtrudedVolumes(k, mesh, normals.get(), nextElement, log))
-    log.infof("Subdivided extruded volumes: {} tetrahedra", n);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  log.info(meshReport(mesh, 3, seconds));
-}
-
-void meshKernelVolumes(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
-                       const VolumeMeshSettings& settings, Log& log) {
-  const auto start = std::chrono::steady_clock::now();
-  Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
-  const std::vector<int> volumes = k.entityTags(3);
-  bool warnedAlgorithm = false;
-  for (size_t i = 0; i < volumes.size(); ++i) {
-    const int tag = volumes[i];
-    const geo::ExtrusionInfo* x = k.extrusion(3, tag);
-    if (x && x->layers.enabled && x->mode == geo::ExtrusionInfo::Extruded) {
-      const size_t n = meshExtrudedVolume(k, mesh, tag, nextNode, nextElement, nullptr);
-      log.infof("{}Meshing volume {} (extruded): {} elements", progressPrefix(i, volumes.size()),
-                tag, n);
-      continue;
-    }
-    const geo::VolumeAttributes& a = attrs.volume(tag);
-    if (a.transfinite) {
-      const size_t n = meshTransfiniteVolume(k, attrs, mesh, tag, nextNode, nextElement);
-      log.infof("{}Meshing volume {} (Transfinite): {} elements", progressPrefix(i, volumes.size()),
-                tag, n);
-      continue;
-    }
-    warnAlgorithm(a, settings, warnedAlgorithm, log);
-    const size_t n = meshUnstructuredVolume(volumeBoundary(k, attrs, tag), mesh, settings, nextNode,
-                                            nextElement, log);
-    log.infof("{}Meshing volume {} (Delaunay): {} elements", progressPrefix(i, volumes.size()), tag,
-              n);
-  }
-  if (size_t n = subdivideExtrudedVolumes(k, mesh, nullptr, nextElement, log))
     log.infof("Subdivided extruded volumes: {} tetrahedra", n);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -27,18 +27,14 @@ struct VolumeMeshSettings {
   std::function<double(int volume, double x, double y, double z)> field;
 };
 
-// Meshes every volume of kernel k into `mesh`, whose points, curves and surfaces are
+// Meshes every volume of kernel k (one kernel, or the view over both:
+// geometry/kernel_view.h) into `mesh`, whose points, curves and surfaces are
 // meshed, read through geo::Kernel with the attributes `attrs` holds: a layered
 // extrusion (Kernel::extrusion) by its layers, a transfinite volume by its grid, the
 // others by Delaunay refinement; then the layered ones without Recombine subdivided into
 // tetrahedra. Throws ScriptError for a volume it cannot mesh.
 void meshVolumes(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
                  const VolumeMeshSettings& settings, Log& log);
-
-// Meshes every volume of kernel k (the OpenCASCADE one) read through geo::Kernel into
-// tetrahedra, from its shells' surface meshes and what `attrs` embeds in it.
-void meshKernelVolumes(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
-                       const VolumeMeshSettings& settings, Log& log);
 
 // Meshes one volume made by a layered extrusion of a meshed surface; returns the number
 // of elements made. The node/element tag counters advance. `normals`: those of the

@@ -523,12 +523,14 @@ Value Coherence(vm::VM& vm, Args a) {
 }
 
 // SyncModel; forces Gmsh's synchronisation of the kernels' internal models into the model
-// (what Gmsh otherwise does lazily: before {:} queries, Color, meshing and saving).
+// (what Gmsh otherwise does lazily: before {:} queries, Color, meshing and saving), which
+// publishes the model's box (publishModelBox).
 Value SyncModel(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   decodeCommand(a);
   s.model.synchronize();
   if (!s.occ.empty()) s.occ.synchronize();
+  publishModelBox(s);
   return {};
 }
 
@@ -541,23 +543,7 @@ Value BoundingBoxCommand(vm::VM& vm, Args a) {
   CommandArgs c = decodeCommand(a);
   if (c.args.present)
     throw ScriptError("'BoundingBox {...}' (a forced bounding box) is not implemented yet");
-  SyncModel(vm, a);
-  Session& s = Session::of(vm);
-  geo::BoundingBox box;
-  for (int t : s.model.tags(0)) box.add(s.model.point(t).x);
-  for (const mesh::MeshEntity& e : s.mesh.entities())
-    for (size_t i = 0; i + 2 < e.xyz.size(); i += 3)
-      box.add(geo::Vec3(e.xyz[i], e.xyz[i + 1], e.xyz[i + 2]));
-  if (!s.occ.empty())
-    for (int d = 0; d <= 3; ++d)
-      for (int t : s.occ.tags(d)) box.add(s.occ.boundingBox(d, t));
-  if (box.empty()) return {};
-  const char* names[6] = {"General.MinX", "General.MinY", "General.MinZ",
-                          "General.MaxX", "General.MaxY", "General.MaxZ"};
-  for (int k = 0; k < 3; ++k) {
-    s.options.setNumber(names[k], box.min[k]);
-    s.options.setNumber(names[k + 3], box.max[k]);
-  }
+  SyncModel(vm, a);  // publishes the box
   return {};
 }
 
@@ -626,6 +612,7 @@ Value Color(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
   s.model.synchronize();
+  publishModelBox(s);
   uint32_t packed = 0;
   bool known = true;
   if (c.operands.size() == 1 && c.operands.item(0).isStr()) {

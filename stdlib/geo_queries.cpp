@@ -122,6 +122,7 @@ Value query(vm::VM& vm, Args a) {
     if (all || name.isStr()) {  // `Curve "..."`: Gmsh 4.8.4 gives every tag, whatever the string //
                                 // as Gmsh, after synchronising its model
       s.model.synchronize();
+      publishModelBox(s);
       std::set<int> tags;
       for (int t : s.model.tags(dim)) tags.insert(t);
       if (dim == 0)  // Gmsh's model still holds the deleted points its curves list

@@ -86,7 +86,7 @@ Value TransfiniteSurface(vm::VM& vm, Args a) {
     throw ScriptError(
         fmt::format("Transfinite Surface needs 3 or 4 corners, not {}", corners.size()));
   for (int t : argTags(s, c, 2, what, true)) {
-    const geo::Kernel& k = attributeKernel(s, 2, t);
+    const geo::Kernel& k = attributeKernel(s);
     if (!k.hasEntity(2, t)) {
       s.log.warningf("Unknown surface {}", t);
       continue;
@@ -105,7 +105,7 @@ Value TransfiniteVolume(vm::VM& vm, Args a) {
     throw ScriptError(
         fmt::format("Transfinite Volume needs 6 or 8 corners, not {}", corners.size()));
   for (int t : argTags(s, c, 3, what, true)) {
-    const geo::Kernel& k = attributeKernel(s, 3, t);
+    const geo::Kernel& k = attributeKernel(s);
     if (!k.hasEntity(3, t)) {
       s.log.warningf("Unknown volume {}", t);
       continue;
@@ -121,7 +121,7 @@ Value perEntity(vm::VM& vm, Args a, int dim, const char* what) {
   CommandArgs c = decodeCommand(a);
   std::string_view p = c.phrase;
   for (int t : argTags(s, c, dim, what, dim >= 2)) {
-    const geo::Kernel& k = attributeKernel(s, dim, std::abs(t));
+    const geo::Kernel& k = attributeKernel(s);
     if (!k.hasEntity(dim, std::abs(t))) {
       s.log.warningf("Unknown {} {}", dim == 1 ? "curve" : dim == 2 ? "surface" : "volume", t);
       continue;
@@ -228,7 +228,7 @@ Value periodic(vm::VM& vm, Args a, int dim, const char* what) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
   if (!c.rhs.present) throw ScriptError(fmt::format("{} needs '= {{master tags}}'", what));
-  if (dim == 2 && attributeKernel(s).kernelName() == "OpenCASCADE")
+  if (dim == 2 && !s.occ.empty())
     s.log.warning(vm.currentLoc(),
                   "Periodic Surface on OpenCASCADE faces is not applied yet: the faces are "
                   "meshed independently");
@@ -273,7 +273,7 @@ Value DeleteEmbedded(vm::VM& vm, Args a) {
   for (const ItemBlock& b : c.blocks)
     for (const geo::DimTag& e : selection(s, b, "Delete Embedded")) {
       if (e.dim != 2 && e.dim != 3) continue;
-      if (!attributeKernel(s, e.dim, std::abs(e.tag)).hasEntity(e.dim, std::abs(e.tag)))
+      if (!attributeKernel(s).hasEntity(e.dim, std::abs(e.tag)))
         throw ScriptError(
             fmt::format("Unknown model {} with tag {}", e.dim == 2 ? "surface" : "volume", e.tag));
       hosts.push_back(e);

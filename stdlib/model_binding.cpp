@@ -17,16 +17,33 @@ Session& builtinKernel(vm::VM& vm, const char* command) {
   return s;
 }
 
-const geo::Kernel& attributeKernel(Session& s) {
-  if (s.occ.empty()) return s.model;
-  s.occ.synchronize();
-  return s.occ;
+void publishModelBox(Session& s) {
+  geo::BoundingBox box;
+  for (int t : s.model.tags(0)) box.add(s.model.point(t).x);
+  for (const mesh::MeshEntity& e : s.mesh.entities())
+    for (size_t i = 0; i + 2 < e.xyz.size(); i += 3)
+      box.add(geo::Vec3(e.xyz[i], e.xyz[i + 1], e.xyz[i + 2]));
+  if (!s.occ.empty())
+    for (int d = 0; d <= 3; ++d)
+      for (int t : s.occ.tags(d)) box.add(s.occ.boundingBox(d, t));
+  if (box.empty()) return;
+  const char* names[6] = {"General.MinX", "General.MinY", "General.MinZ",
+                          "General.MaxX", "General.MaxY", "General.MaxZ"};
+  for (int k = 0; k < 3; ++k) {
+    s.options.setNumber(names[k], box.min[k]);
+    s.options.setNumber(names[k + 3], box.max[k]);
+  }
 }
 
-const geo::Kernel& attributeKernel(Session& s, int dim, int tag) {
-  const geo::Kernel& k = attributeKernel(s);
-  if (&k != &s.model && !k.hasEntity(dim, tag) && s.model.hasEntity(dim, tag)) return s.model;
-  return k;
+void synchronizeOcc(Session& s) {
+  s.occ.synchronize();
+  publishModelBox(s);
+}
+
+const geo::Kernel& attributeKernel(Session& s) {
+  if (s.occ.empty()) return s.model;
+  s.occ.synchronize();  // called per tag: the box is published by the {:} queries
+  return s.kernels;
 }
 
 int entityTag(const CommandArgs& c, const char* what) {
@@ -39,7 +56,7 @@ int entityTag(const CommandArgs& c, const char* what) {
 std::vector<int> allTags(Session& s, int dim) {
   std::vector<int> t = s.model.tags(dim);
   if (s.occ.empty()) return t;
-  s.occ.synchronize();
+  synchronizeOcc(s);
   std::vector<int> o = s.occ.tags(dim), out;
   std::set_union(t.begin(), t.end(), o.begin(), o.end(), std::back_inserter(out));
   return out;
@@ -49,7 +66,7 @@ void syncModelEntities(Session& s) {
   s.model.synchronize();
   mesh::syncEntities(s.model, s.model.tables(), s.mesh);
   if (!s.occ.empty()) {
-    s.occ.synchronize();
+    synchronizeOcc(s);
     mesh::syncKernelEntities(s.occ, s.model.tables(), s.mesh);
     setOccBoundaryLists(s);
   }

@@ -29,6 +29,14 @@ std::span<const vm::NativeReg> partitionNatives();  // partition_natives.cpp: Pa
 // (SetFactory("OpenCASCADE") makes geometry commands fail with a clear error).
 Session& builtinKernel(vm::VM& vm, const char* command);
 
+// Publishes the model's bounding box as General.MinX ... General.MaxZ, as each of Gmsh's
+// synchronisations of a kernel and each Merge end by doing (SetBoundingBox: GModel::bounds,
+// the built-in points, mesh nodes and the OpenCASCADE entities' boxes); nothing when the
+// model is empty.
+void publishModelBox(Session& s);
+// The OpenCASCADE kernel's synchronisation into Gmsh's model, and the box published.
+void synchronizeOcc(Session& s);
+
 // Every tag of dimension `dim` in Gmsh's model: both kernels' (ascending).
 std::vector<int> allTags(Session& s, int dim);
 // Fills the session's mesh entities from both kernels, as Gmsh synchronises its model.
@@ -38,9 +46,6 @@ void syncModelEntities(Session& s);
 // over the commands both kernels have and call the built-in ones without
 // SetFactory("OpenCASCADE").
 std::span<const vm::NativeReg> occNatives();
-// Throws the clear "not implemented yet" error for a model with entities of both
-// kernels (occ_mesh_adapter.cpp).
-void checkOccMeshable(const Session& s);
 // The OpenCASCADE entities' bounding entity lists in the mesh as Gmsh's model has them
 // (after mesh::syncKernelEntities).
 void setOccBoundaryLists(Session& s);
@@ -48,13 +53,9 @@ void setOccBoundaryLists(Session& s);
 void registerOccReaders(Session& s);
 
 // The kernel whose entities the mesh-attribute commands name (their tags are checked
-// in it): the OpenCASCADE one once it has entities (a model of both kernels is not
-// meshed), synchronised first as Gmsh does before such a command; else the built-in one.
+// in it): the view over both kernels (Session::kernels) once the OpenCASCADE one has
+// entities, synchronised first as Gmsh does before such a command; else the built-in one.
 const geo::Kernel& attributeKernel(Session& s);
-// The kernel holding entity (dim, tag): the built-in one for a built-in volume or surface
-// of a model that also has OpenCASCADE entities (Volume{..} on imported CAD faces), else
-// attributeKernel(s).
-const geo::Kernel& attributeKernel(Session& s, int dim, int tag);
 
 // The tag in `Cmd(tag) = ...` (a number).
 int entityTag(const CommandArgs& c, const char* what);

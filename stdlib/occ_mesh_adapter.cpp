@@ -1,7 +1,6 @@
-// What stops meshing a model with OpenCASCADE entities before it starts: both kernels'
-// entities at once. Otherwise the OpenCASCADE kernel's entities join the mesh through
-// geo::Kernel in the pipeline itself (mesh::syncKernelEntities, then the kernel curve,
-// surface and volume meshers of mesh/), as the built-in model's do; only the bounding
+// The OpenCASCADE kernel's entities join the mesh through geo::Kernel in the pipeline
+// itself (mesh::syncKernelEntities, then the common drivers of mesh/ over the view of
+// both kernels, geometry/kernel_view.h), as the built-in model's do; only the bounding
 // entity lists the mesh files carry ($Entities) are set here afterwards, in the order
 // and with the signs of Gmsh's model (the kernel's boundary(), Gmsh's rules: a closed
 // curve's loop is positive, signs from connectivity), which the wires' orientations
@@ -11,12 +10,6 @@
 #include "stdlib/model_binding.h"
 
 namespace geovm::stdlib {
-
-void checkOccMeshable(const Session& s) {
-  if (s.occ.empty()) return;
-  if (!s.model.curves().empty() || !s.model.points().empty())
-    throw ScriptError("meshing a model with entities of both kernels is not implemented yet");
-}
 
 void setOccBoundaryLists(Session& s) {
   if (s.occ.empty()) return;

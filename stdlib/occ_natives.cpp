@@ -533,7 +533,7 @@ Value boundaryCommand(vm::VM& vm, Args a, const char* name, bool combined, bool 
   if (inOcc != ents.size())
     throw ScriptError(
         fmt::format("{} of entities of both kernels at once is not implemented yet", name + 4));
-  s.occ.synchronize();
+  synchronizeOcc(s);
   return result(c, s.occ.boundary(ents, combined, true, points));
 }
 
@@ -657,7 +657,7 @@ Value query(vm::VM& vm, Args a) {
     std::vector<double> b = a[3].toNumVector();
     int d = dimOfWord(p.substr(0, p.find(' ')));
     if (b.size() != 6 || d < 0) return builtin("geo.query")(vm, a);
-    s.occ.synchronize();
+    synchronizeOcc(s);
     std::vector<double> out;
     for (int t : allTags(s, d)) {
       if (!s.occ.has(d, t)) continue;

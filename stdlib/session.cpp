@@ -79,15 +79,16 @@ void Session::mergeDataFile(const std::string& path) {
     throw ScriptError(fmt::format("Cannot merge '{}': the {} format is not supported yet", path,
                                   ext.empty() ? "(no extension)" : ext));
   it->second(*this, path);
+  publishModelBox(*this);  // as Gmsh after merging a file (SetBoundingBox)
 }
 
 void Session::meshTo(int dim) {
   mesh::MeshModelSettings settings = meshModelSettings(*this);
-  if (!occ.empty()) {  // the OpenCASCADE kernel's entities join the built-in ones
-    if (dim >= 1) checkOccMeshable(*this);
+  if (!occ.empty()) {   // the OpenCASCADE kernel's entities join the built-in ones
     occ.synchronize();  // its unbound sub-shapes get tags, as Gmsh's synchronisation
     settings.otherKernel = &occ;
   }
+  publishModelBox(*this);  // as Gmsh's synchronisations before meshing
   mesh::meshModel(model, tables, mesh, settings, dim, meshedDim, log);
   setOccBoundaryLists(*this);
   log.infof("{} nodes {} elements", mesh.numNodes(), mesh.numElements());
@@ -130,7 +131,12 @@ void Session::save(const std::string& path, const mesh::WriteSettings& w) {
 }
 
 void Session::clearModel() {
-  model = geo::Model();
+  // Both kernels emptied in place (the model stays bound to `tables`, and `kernels`
+  // to both), with what scripts attached to their entities.
+  occ.clear();
+  occFactory = false;
+  model.clear();
+  tables.clear();
   entityColors.clear();
   mesh.clear();
   meshedDim = -1;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "common/log.h"
+#include "geometry/kernel_view.h"
 #include "geometry/model.h"
 #include "geometry/occ/kernel.h"
 #include "mesh/fields/field.h"
@@ -101,7 +102,8 @@ class Session {
   // The output file of a batch run without -o: `input` with the extension of the format
   // Mesh.Format selects (.msh for "auto").
   std::string defaultOutputPath(const std::string& input) const;
-  // Forgets the model and its mesh (the REPL's .reset).
+  // Forgets the model (both kernels' entities, their attributes, physical groups and
+  // colours) and its mesh: the REPL's .reset, -open and -new.
   void clearModel();
 
   // --- The model, the mesh and what meshing reads.
@@ -113,8 +115,11 @@ class Session {
   geo::Model model{tables};  // the built-in kernel's model (stdlib/geo_natives.cpp)
   mesh::Mesh mesh;           // entities and mesh (meshTo, save, mergeDataFile)
   geo::occ::Kernel occ;      // the OpenCASCADE kernel's entities (stdlib/occ_natives.cpp)
-  bool occFactory = false;   // SetFactory("OpenCASCADE") is in effect
-  int meshedDim = -1;        // the dimension `mesh` was meshed to (-1: not meshed)
+  // Both kernels' entities as one kernel, as Gmsh's model holds them (what the mesh
+  // attribute commands check tags in: stdlib/model_binding.h attributeKernel).
+  geo::KernelView kernels{model, occ};
+  bool occFactory = false;  // SetFactory("OpenCASCADE") is in effect
+  int meshedDim = -1;       // the dimension `mesh` was meshed to (-1: not meshed)
   // Mesh size fields as defined by scripts (stdlib/field_natives.cpp), compiled for
   // the meshers by the meshing pipeline (mesh/mesh_model.cpp).
   mesh::FieldDefinitions fields;

@@ -1,12 +1,13 @@
-// The meshers of SurfaceParams::CurveImages surfaces (surface_mesher.h), chosen by the
-// common 2D driver: the OpenCASCADE kernel's faces, meshed in their own parameter space
-// by the same 2D kernel as the built-in surfaces (delaunay2d.h), under the metric
-// J^T J / h^2 the surface induces; their transfinite grids and recombination. The domain comes from
-// the surface's wires of signed curves: each boundary node gets its (u, v) from the curve's image
-// on the surface (curveParamOnSurface), so a seam of a periodic surface gives two input points per
-// node (one per image) and a degenerated curve (a pole) a segment of input points that are all its
-// point's node; triangles with two corners on one node are dropped, as at a collapsed side. Trimmed
-// faces and holes are their wires. Triangles are oriented along the surface's normal.
+// The meshers of the surfaces a kernel parametrises itself (Kernel::meshedInOwnParameters;
+// surface_mesher.h), chosen by the common 2D driver: the OpenCASCADE kernel's faces, meshed in
+// their own parameter space by the same 2D kernel as the built-in surfaces (delaunay2d.h), under
+// the metric J^T J / h^2 the surface induces; their transfinite grids and recombination. The domain
+// comes from the surface's wires of signed curves: each boundary node gets its (u, v) from the
+// curve's image on the surface (curveParamOnSurface), so a seam of a periodic surface gives two
+// input points per node (one per image) and a degenerated curve (a pole) a segment of input points
+// that are all its point's node; triangles with two corners on one node are dropped, as at a
+// collapsed side. Trimmed faces and holes are their wires. Triangles are oriented along the
+// surface's normal.
 #include <fmt/format.h>
 
 #include <algorithm>

@@ -11,6 +11,7 @@
 #include <set>
 #include <string>
 
+#include "geometry/kernel_view.h"
 #include "lang/runner.h"
 #include "stdlib/session.h"
 
@@ -491,6 +492,34 @@ TEST(OccCurveMesh, TypeNamesAsGmsh) {
   // an OpenCASCADE disk's circle is an ellipse of equal radii (gmsh: "(Ellipse)")
   EXPECT_TRUE(m.logged("(Ellipse)"));
   EXPECT_FALSE(m.logged("(Surface, "));
+}
+
+// The view over both kernels: one geo::Kernel with the entities of each, every query sent
+// to the kernel holding the entity.
+TEST(KernelView, EntitiesOfBothKernels) {
+  Log log;
+  Session s{log};
+  lang::Runner runner{s.vm, log};
+  runner.runString(
+      "Point(1) = {0, 0, 0}; Point(2) = {-1, 0, 0}; Line(1) = {1, 2};\n"
+      "SetFactory(\"OpenCASCADE\");\nRectangle(1) = {1, 0, 0, 2, 1};\n",
+      "test.geo");
+  s.occ.synchronize();
+  geo::KernelView both(s.model, s.occ);
+  // the built-in points 1, 2 and line 1, the rectangle's points 3..6 and curves 2..5
+  // (gmsh 4.8.4: Point{:} and Curve{:} after these lines give 6 points and 5 curves)
+  EXPECT_EQ(both.entityTags(0), (std::vector<int>{1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(both.entityTags(1), (std::vector<int>{1, 2, 3, 4, 5}));
+  EXPECT_EQ(both.entityTags(2), (std::vector<int>{1}));
+  EXPECT_EQ(both.pointPosition(2).x(), -1.);
+  EXPECT_EQ(both.curveEndPoints(1), (std::pair<int, int>{1, 2}));
+  EXPECT_EQ(both.curveTypeName(1), "Line");
+  EXPECT_EQ(both.surfaceTypeName(1), "Plane");
+  EXPECT_TRUE(both.meshedInOwnParameters(1));
+  EXPECT_EQ(both.surfaceWires(1).size(), 1u);
+  EXPECT_NEAR(both.modelBox().min.x(), -1., 1e-9);
+  EXPECT_NEAR(both.modelBox().max.x(), 3., 1e-6);
+  EXPECT_EQ(both.kernelName(), "Built-in and OpenCASCADE");
 }
 
 }  // namespace geovm::stdlib

@@ -204,10 +204,14 @@ TEST(ReplPty, NewcomerSessionBuildsMeshesAndSavesASquare) {
   std::string bad = s.enter(".mesh 7");
   EXPECT_NE(bad.find("Error   : .mesh needs a dimension"), std::string::npos) << bad;
   s.enter("Mesh.Algorithm = 5;");
+  s.enter("SetFactory(\"OpenCASCADE\"); Box(1) = {0, 0, 0, 1, 1, 1};");
   s.enter(".reset");
   std::string empty = s.enter(".entities");
   EXPECT_NE(empty.find("Points:   (none)"), std::string::npos) << empty;
   EXPECT_EQ(empty.find("Mesh ("), std::string::npos) << empty;
   EXPECT_NE(s.enter("Mesh.Algorithm").find("\r\n6\r\n"), std::string::npos);
   EXPECT_NE(s.enter(".vars").find("(no variables)"), std::string::npos);
+  // both kernels were emptied (the OpenCASCADE box too)
+  EXPECT_NE(s.enter("v[] = Volume{:}; Printf(\"volumes %g\", #v[]);").find("volumes 0"),
+            std::string::npos);
 }
