@@ -73,13 +73,14 @@ struct Pipeline {
   void finish(int dim);
 };
 
-// What stops meshing before it starts: 3D boundary layers.
+// What stops meshing before it starts: 3D boundary layers. (The built-in kernel's
+// entities only: an OpenCASCADE boundary layer is not checked, as before the view.)
 void Pipeline::checkImplemented(int dim) const {
   // A BoundaryLayer field acts in 2D; layered extrusions of its surfaces are meshed as
   // usual, other volumes would need it in 3D.
   if (dim >= 3 && !s.boundaryLayerFields.empty())
-    for (int tag : kernel.entityTags(3))
-      if (const geo::ExtrusionInfo* x = kernel.extrusion(3, tag); !x || !x->layers.enabled)
+    for (int tag : builtin.entityTags(3))
+      if (const geo::ExtrusionInfo* x = builtin.extrusion(3, tag); !x || !x->layers.enabled)
         throw ScriptError(fmt::format(
             "3D boundary layers (BoundaryLayer Field = {}, volume {}) are not implemented yet",
             s.boundaryLayerFields.front(), tag));
@@ -93,9 +94,9 @@ void Pipeline::checkBoundaryLayerEnds() const {
   for (int t : s.boundaryLayerFields) {
     if (!hasField(t)) continue;
     const BoundaryLayerSpec bl = readBoundaryLayer(*s.fields, t, 5);
-    for (int tag : kernel.entityTags(1)) {
+    for (int tag : builtin.entityTags(1)) {
       if (bl.isCurve(tag)) continue;
-      const auto [beg, end] = kernel.curveEndPoints(tag);
+      const auto [beg, end] = builtin.curveEndPoints(tag);
       for (int p : {beg, end})
         if (std::find(bl.points.begin(), bl.points.end(), p) != bl.points.end())
           throw ScriptError(fmt::format(
