@@ -126,6 +126,9 @@ class EngineImpl final : public Engine {
   std::vector<std::vector<int>> volumeShells(int volume) const override;
   std::vector<DimTag> internalEntities(int dim, int tag) const override;
   CurveForm curveForm(int curve) const override;
+  std::string curveTypeName(int curve) const override;
+  std::string surfaceTypeName(int surface) const override;
+  bool meshedInOwnParameters(int surface) const override { return (void)surface, true; }
   ParamRange curveRange(int curve) const override;
   Eigen::Vector2d curveParamOnSurface(int surface, int signedCurve, double t,
                                       int side) const override;

@@ -253,6 +253,8 @@ std::vector<DimTag> Kernel::internalEntities(int dim, int tag) const {
   return engine_ ? engine_->internalEntities(dim, tag) : std::vector<DimTag>{};
 }
 CurveForm Kernel::curveForm(int curve) const { return engine().curveForm(curve); }
+std::string Kernel::curveTypeName(int curve) const { return engine().curveTypeName(curve); }
+std::string Kernel::surfaceTypeName(int surface) const { return engine().surfaceTypeName(surface); }
 ParamRange Kernel::curveRange(int curve) const { return engine().curveRange(curve); }
 Eigen::Vector2d Kernel::curveParamOnSurface(int surface, int signedCurve, double t,
                                             int side) const {

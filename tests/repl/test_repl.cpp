@@ -220,4 +220,7 @@ TEST(ReplPty, NewcomerSessionBuildsMeshesAndSavesASquare) {
   s.enter("Point(1) = {0, 0, 0, 0.5}; Point(2) = {1, 0, 0, 0.5}; Line(1) = {1, 2};");
   s.enter("Transfinite Curve{1} = 5; Mesh 1;");
   EXPECT_NE(s.enter("Mesh.NbNodes").find("\r\n5\r\n"), std::string::npos) << s.pty.output();
+  // both kernels were emptied (the OpenCASCADE box too)
+  EXPECT_NE(s.enter("v[] = Volume{:}; Printf(\"volumes %g\", #v[]);").find("volumes 0"),
+            std::string::npos);
 }
