@@ -165,6 +165,7 @@ struct Loc {
   X(DefineConstant) /* DefineConstant[..]; UndefineConstant[..]; */                        \
   X(Print)       /* Printf(..) <> file>; Warning(..); Error(..); */                        \
   X(ViewDef)     /* View "name" { ST(..){..}; T2(..){".."}; TIME{..}; }; */               \
+  X(ViewItemStmt) /* an item of a For or If inside a view body: ST(i,..){..}; */          \
   X(Command)     /* every other command: geometry, mesh, field, plugin, view, general */
 // clang-format on
 
@@ -580,8 +581,11 @@ struct Print : Stmt {
 //  - `TIME {t0, t1, ..};` has type "TIME", coords empty, values the times.
 //  - `INTERPOLATION_SCHEME {{..},{..}} ..;` has type "INTERPOLATION_SCHEME" and values
 //    the braced lists in order (each a ListLit).
+//  - `For ... EndFor` and `If ... EndIf` around items (Gmsh's Loop in Views): `control`
+//    is that For or If statement, whose bodies hold ViewItemStmt statements.
 struct ViewItem {
-  std::string_view type;  // empty for a plain body
+  std::string_view type;  // empty for a plain body or a control
+  Stmt* control = nullptr;
   std::string_view data;  // a plain body's text (lang/view_body.h), decoded by post/
   ExprList coords;
   ExprList values;
@@ -592,6 +596,11 @@ struct ViewDef : Stmt {
   ViewDef() : Stmt(K) {}
   Expr* name = nullptr;
   List<ViewItem> items;
+};
+struct ViewItemStmt : Stmt {
+  static constexpr Kind K = Kind::ViewItemStmt;
+  ViewItemStmt() : Stmt(K) {}
+  ViewItem item;
 };
 
 // ---------------------------------------------------------------------------------------

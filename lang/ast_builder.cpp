@@ -912,4 +912,36 @@ ViewItem* AstBuilder::viewLists(const Token& type, ExprList* lists, const Token&
   return &v;
 }
 
+namespace {
+
+ViewItem* controlItem(Arena& a, Stmt* s) {
+  ViewItem& v = *a.make<ViewItem>();
+  v.control = s;
+  v.loc = s->loc;
+  return &v;
+}
+
+}  // namespace
+
+ViewItem* AstBuilder::viewFor(const Token& kw, Expr* from, Expr* to, Expr* step, StmtList* body,
+                              const Token& end) {
+  return controlItem(a, forRange(kw, from, to, step, body, end));
+}
+
+ViewItem* AstBuilder::viewForIn(const Token& kw, Name* var, Expr* list, StmtList* body,
+                                const Token& end) {
+  return controlItem(a, forIn(kw, var, list, body, end));
+}
+
+ViewItem* AstBuilder::viewIf(const Token& kw, Expr* cond, StmtList* body, List<IfBranch>* elifs,
+                             ElsePart* els, const Token& end) {
+  return controlItem(a, ifStmt(kw, cond, body, elifs, els, end));
+}
+
+Stmt* AstBuilder::viewItemStmt(ViewItem* item) {
+  auto* s = mk<ViewItemStmt>(item->loc);
+  s->item = *item;
+  return s;
+}
+
 }  // namespace geovm::lang

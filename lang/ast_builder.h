@@ -221,6 +221,13 @@ struct AstBuilder {
   ViewItem* viewItem(const Token& type, ExprList* coords, ExprList* values, const Token& semi);
   ViewItem* viewData(const Token& body);  // a plain body (lang/view_body.h)
   ViewItem* viewLists(const Token& type, ExprList* lists, const Token& semi);
+  // For / If around view items (their bodies are ViewItemStmt statements).
+  ViewItem* viewFor(const Token& kw, Expr* from, Expr* to, Expr* step, StmtList* body,
+                    const Token& end);
+  ViewItem* viewForIn(const Token& kw, Name* var, Expr* list, StmtList* body, const Token& end);
+  ViewItem* viewIf(const Token& kw, Expr* cond, StmtList* body, List<IfBranch>* elifs,
+                   ElsePart* els, const Token& end);
+  Stmt* viewItemStmt(ViewItem* item);
 
   std::string_view intern(std::string_view s);
 

@@ -19,49 +19,55 @@ using vm::Op;
 void Compiler::viewDefinition(const ViewDef& v) {
   expr(v.name);
   callNativeDiscard(vm::InternalNative::PostViewBegin, 1, v.loc);
-  for (const ViewItem& it : v.items) {
-    if (it.type.empty()) {  // a plain body
-      uint32_t line, col;
-      prog_.lines.locate(it.loc.begin, line, col, lineHint_);
-      if (prog_.onDisk) {  // no copy: the byte range of the file, mapped when it runs
-        emitWith(Op::CONST, it.loc, {chunk_.addStringConstant(prog_.file)});
-        emitWith(Op::CONST, it.loc,
-                 {chunk_.addConstant(double(it.data.data() - prog_.source.data()))});
-        emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(it.data.size()))});
-        emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(prog_.fileSize))});
-      } else {
-        // One copy of the text (addStringConstant would keep a second one for sharing).
-        emitWith(Op::CONST, it.loc, {chunk_.addConstant(vm::Value::makeStr(std::string(it.data)))});
-        emitWith(Op::CONST, it.loc, {chunk_.addStringConstant(chunk_.file)});
-      }
-      emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(line))});
-      emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(col))});
-      callNativeDiscard(
-          prog_.onDisk ? vm::InternalNative::PostViewDataFile : vm::InternalNative::PostViewData,
-          prog_.onDisk ? 6 : 4, it.loc);
-    } else if (it.type == "TIME") {
-      for (const Expr* e : it.values) expr(e);
-      callNativeDiscard(vm::InternalNative::PostViewTime, it.values.size, it.loc);
-    } else if (it.type == "INTERPOLATION_SCHEME") {
-      uint32_t argc = 0;
-      for (const Expr* m : it.values) {
-        const ListLit* rows = m->as<ListLit>();
-        if (!rows) fail(m->loc, "INTERPOLATION_SCHEME takes braced matrices: {{row}, {row}, ...}");
-        emitWith(Op::CONST, m->loc, {chunk_.addConstant(double(rows->items.size))});
-        for (const Expr* r : rows->items) expr(r);
-        argc += 1 + rows->items.size;
-      }
-      callNativeDiscard(vm::InternalNative::PostViewInterpolation, argc, it.loc);
-    } else {
-      emitWith(Op::CONST, it.loc, {chunk_.addStringConstant(std::string(it.type))});
-      emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(it.coords.size))});
-      for (const Expr* e : it.coords) expr(e);
-      for (const Expr* e : it.values) expr(e);
-      callNativeDiscard(vm::InternalNative::PostViewItem, 2 + it.coords.size + it.values.size,
-                        it.loc);
-    }
-  }
+  for (const ViewItem& it : v.items) viewItem(it);
   callNativeDiscard(vm::InternalNative::PostViewEnd, 0, v.loc);
+}
+
+// One item of a view body; a For or If around items is compiled as the statement it
+// is, its items (ViewItemStmt) coming back here.
+void Compiler::viewItem(const ViewItem& it) {
+  if (it.control) {
+    statement(it.control);
+  } else if (it.type.empty()) {  // a plain body
+    uint32_t line, col;
+    prog_.lines.locate(it.loc.begin, line, col, lineHint_);
+    if (prog_.onDisk) {  // no copy: the byte range of the file, mapped when it runs
+      emitWith(Op::CONST, it.loc, {chunk_.addStringConstant(prog_.file)});
+      emitWith(Op::CONST, it.loc,
+               {chunk_.addConstant(double(it.data.data() - prog_.source.data()))});
+      emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(it.data.size()))});
+      emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(prog_.fileSize))});
+    } else {
+      // One copy of the text (addStringConstant would keep a second one for sharing).
+      emitWith(Op::CONST, it.loc, {chunk_.addConstant(vm::Value::makeStr(std::string(it.data)))});
+      emitWith(Op::CONST, it.loc, {chunk_.addStringConstant(chunk_.file)});
+    }
+    emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(line))});
+    emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(col))});
+    callNativeDiscard(
+        prog_.onDisk ? vm::InternalNative::PostViewDataFile : vm::InternalNative::PostViewData,
+        prog_.onDisk ? 6 : 4, it.loc);
+  } else if (it.type == "TIME") {
+    for (const Expr* e : it.values) expr(e);
+    callNativeDiscard(vm::InternalNative::PostViewTime, it.values.size, it.loc);
+  } else if (it.type == "INTERPOLATION_SCHEME") {
+    uint32_t argc = 0;
+    for (const Expr* m : it.values) {
+      const ListLit* rows = m->as<ListLit>();
+      if (!rows) fail(m->loc, "INTERPOLATION_SCHEME takes braced matrices: {{row}, {row}, ...}");
+      emitWith(Op::CONST, m->loc, {chunk_.addConstant(double(rows->items.size))});
+      for (const Expr* r : rows->items) expr(r);
+      argc += 1 + rows->items.size;
+    }
+    callNativeDiscard(vm::InternalNative::PostViewInterpolation, argc, it.loc);
+  } else {
+    emitWith(Op::CONST, it.loc, {chunk_.addStringConstant(std::string(it.type))});
+    emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(it.coords.size))});
+    for (const Expr* e : it.coords) expr(e);
+    for (const Expr* e : it.values) expr(e);
+    callNativeDiscard(vm::InternalNative::PostViewItem, 2 + it.coords.size + it.values.size,
+                      it.loc);
+  }
 }
 
 // View.ColorTable = {Red, {0, 0, 255}, ...}; View[i].ColorTable = ...:

@@ -129,6 +129,7 @@ void Compiler::statement(const Stmt* s) {
     case Kind::DefineConstant: defineConstant(*s->as<DefineConstant>()); break;
     case Kind::Print: print(*s->as<Print>()); break;
     case Kind::ViewDef: viewDefinition(*s->as<ViewDef>()); break;
+    case Kind::ViewItemStmt: viewItem(s->as<ViewItemStmt>()->item); break;
     case Kind::Command: generalCommand(*s->as<Command>()); break;
     default: fail(s->loc, fmt::format("Unexpected {} statement", kindName(s->kind)));
   }

@@ -58,6 +58,7 @@ class Compiler {
   uint32_t argc_ = 0;                       // values pushed for the module command being compiled
   void structDefinition(const Command& c);  // pushes the tag
   void viewDefinition(const ViewDef& v);    // lang/compile_views.cpp
+  void viewItem(const ViewItem& it);        // lang/compile_views.cpp
   void colorTableStore(const OptionRef& o, AssignOp op, const Expr* value, const Loc& loc);
 
   // Expressions (compiler_expr.cpp).

@@ -114,6 +114,19 @@ class Dumper {
     }
   }
 
+  // A view body's item: a plain body, an element, or a For / If around items.
+  void viewItem(const ViewItem& it, int d) {
+    if (it.control) {
+      node(it.control, d);
+    } else if (it.type.empty()) {
+      line(d, "data " + std::to_string(it.data.size()) + " bytes" + at(it.loc));
+    } else {
+      line(d, "element " + str(it.type) + at(it.loc));
+      if (!it.coords.empty()) exprs(d + 1, "coords", it.coords);
+      exprs(d + 1, "values", it.values);
+    }
+  }
+
   void command(const Command* c, int d) {
     std::string s = "Command " + quote(c->phrase);
     if (c->spelling() != c->phrase) s += " spelled " + quote(c->spelling());
@@ -352,17 +365,10 @@ class Dumper {
         auto* s = n->as<ViewDef>();
         line(d, "ViewDef" + at(s->loc));
         field(d + 1, "name", s->name);
-        for (const ViewItem& it : s->items) {
-          if (it.type.empty()) {
-            line(d + 1, "data " + std::to_string(it.data.size()) + " bytes" + at(it.loc));
-            continue;
-          }
-          line(d + 1, "element " + str(it.type) + at(it.loc));
-          if (!it.coords.empty()) exprs(d + 2, "coords", it.coords);
-          exprs(d + 2, "values", it.values);
-        }
+        for (const ViewItem& it : s->items) viewItem(it, d + 1);
         break;
       }
+      case Kind::ViewItemStmt: viewItem(n->as<ViewItemStmt>()->item, d); break;
       case Kind::Command: command(n->as<Command>(), d); break;
       default: break;
     }

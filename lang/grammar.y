@@ -301,6 +301,20 @@ viewitems(A) ::= viewitems(A) viewitem(I). { A->push(ps->a, *I); }
 viewitem(A) ::= IDENT(T) LPAREN optitems(C) RPAREN LBRACE optitems(V) RBRACE SEMI(S). { A = ps->viewItem(T, C, V, S); }
 viewitem(A) ::= IDENT(T) viewlists(L) SEMI(S). { A = ps->viewLists(T, L, S); }
 viewitem(A) ::= VIEWDATA(T). { A = ps->viewData(T); }
+viewitem(A) ::= FOR(K) LPAREN expr(F) COLON expr(T) RPAREN viewbody(B) ENDFOR(Z). { A = ps->viewFor(K, F, T, nullptr, B, Z); }
+viewitem(A) ::= FOR(K) LPAREN expr(F) COLON expr(T) COLON expr(S) RPAREN viewbody(B) ENDFOR(Z). { A = ps->viewFor(K, F, T, S, B, Z); }
+viewitem(A) ::= FOR(K) name(V) IN expr(L) viewbody(B) ENDFOR(Z). { A = ps->viewForIn(K, V, L, B, Z); }
+viewitem(A) ::= IF(K) LPAREN expr(C) RPAREN viewbody(B) viewelseifs(E) viewelse(L) ENDIF(Z). { A = ps->viewIf(K, C, B, E, L, Z); }
+// The items of a For or If in a view body, each a ViewItemStmt.
+%type viewbody {StmtList*}
+viewbody(A) ::= . { A = ps->list<Stmt*>(); }
+viewbody(A) ::= viewbody(A) viewitem(I). { A->push(ps->a, ps->viewItemStmt(I)); }
+%type viewelseifs {List<IfBranch>*}
+viewelseifs(A) ::= . { A = ps->list<IfBranch>(); }
+viewelseifs(A) ::= viewelseifs(A) ELSEIF(K) LPAREN expr(C) RPAREN viewbody(B). { A->push(ps->a, ps->ifBranch(K, C, B)); }
+%type viewelse {ElsePart*}
+viewelse(A) ::= . { A = ps->elsePart(nullptr, nullptr); }
+viewelse(A) ::= ELSE(K) viewbody(B). { A = ps->elsePart(&K, B); }
 %type viewlists {ExprList*}
 viewlists(A) ::= LBRACE(L) optitems(V) RBRACE(R). { A = ps->firstViewList(L, V, R); }
 viewlists(A) ::= viewlists(A) LBRACE(L) optitems(V) RBRACE(R). { A->push(ps->a, ps->listLit(L, V, R)); }

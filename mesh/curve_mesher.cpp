@@ -42,6 +42,20 @@ class KernelCurve : public CurveEvaluator {
   std::unique_ptr<geo::CurveShape> g_;
 };
 
+// A curve restricted to the parameters [t0, t1] (the part between boundary layer nodes).
+class SubRangeCurve : public CurveEvaluator {
+ public:
+  SubRangeCurve(const CurveEvaluator& c, double t0, double t1) : c_(c), t0_(t0), t1_(t1) {}
+  std::pair<double, double> range() const override { return {t0_, t1_}; }
+  Point3 point(double t) const override { return c_.point(t); }
+  Point3 firstDerivative(double t) const override { return c_.firstDerivative(t); }
+  double curvature(double t) const override { return c_.curvature(t); }
+
+ private:
+  const CurveEvaluator& c_;
+  double t0_, t1_;
+};
+
 // A point of the kernel as the 1D mesher's size rule reads it.
 geo::Point sizedPoint(const geo::Kernel& k, int tag) {
   geo::Point p;
@@ -109,7 +123,25 @@ CurveMesh1D meshOneCurve(const geo::Kernel& k, const geo::MeshAttributes& attrs,
     in.transfinite = TransfiniteCurve{tf->numPoints, tf->distribution, tf->coef};
   in.degenerate = beg == end && form == geo::CurveForm::Line;
   in.recombineParity = parityOf(tag);
-  return meshWithPointSizes(in, curve, sizedPoint(k, beg), sizedPoint(k, end), s, modelSize, tag);
+  const CurveEndNodes ends = s.endNodes ? s.endNodes(tag) : CurveEndNodes{};
+  if (ends.empty())
+    return meshWithPointSizes(in, curve, sizedPoint(k, beg), sizedPoint(k, end), s, modelSize, tag);
+  // As Gmsh: the boundary layer's nodes at the ends, the usual mesh between the innermost
+  // ones (sizes still read on the whole curve), no filter.
+  auto [u0, u1] = curve.range();
+  const SubRangeCurve part(curve, ends.begin.empty() ? u0 : ends.begin.back(),
+                           ends.end.empty() ? u1 : ends.end.back());
+  in.curve = &part;
+  in.filter = false;
+  CurveMesh1D m =
+      meshWithPointSizes(in, curve, sizedPoint(k, beg), sizedPoint(k, end), s, modelSize, tag);
+  std::vector<double> t(ends.begin);
+  t.insert(t.end(), m.params.begin(), m.params.end());
+  t.insert(t.end(), ends.end.rbegin(), ends.end.rend());
+  m.params = t;
+  m.points.clear();
+  for (double u : t) m.points.push_back(curve.point(u));
+  return m;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // numbers them. Settings come as a plain struct (stdlib fills it from the options).
 #pragma once
 #include <functional>
+#include <vector>
 
 #include "common/log.h"
 #include "geometry/entities.h"
@@ -12,6 +13,13 @@
 #include "mesh/mesher1d.h"
 
 namespace geovm::mesh {
+
+// Nodes imposed at a curve's ends: parameters from the begin (end) point inward. The
+// rest of the curve is meshed between the innermost ones, as Gmsh, unfiltered.
+struct CurveEndNodes {
+  std::vector<double> begin, end;
+  bool empty() const { return begin.empty() && end.empty(); }
+};
 
 // The options the 0D/1D meshing steps read.
 struct CurveMeshSettings {
@@ -30,6 +38,9 @@ struct CurveMeshSettings {
   // The largest curvature of the surfaces a curve bounds at its parameter t, for
   // sizeFromCurvature (surface_curvature.h; empty: the curves' own curvature only).
   std::function<double(int curve, double t)> surfaceCurvature;
+  // The extra nodes a 2D boundary layer puts at a curve's ends (Gmsh's
+  // addBoundaryLayerPoints: mesh/boundary_layer/boundary_layer_field.h); empty: none.
+  std::function<CurveEndNodes(int curve)> endNodes;
 };
 
 // Meshes every point and curve of kernel k (the built-in one, then the OpenCASCADE one:

@@ -66,7 +66,6 @@ struct Pipeline {
   }
 
   void checkImplemented(int dim) const;
-  void checkBoundaryLayerEnds() const;
   void meshCurvesStep();
   void meshSurfacesStep();
   void meshVolumesStep();
@@ -83,27 +82,6 @@ void Pipeline::checkImplemented(int dim) const {
         throw ScriptError(fmt::format(
             "3D boundary layers (BoundaryLayer Field = {}, volume {}) are not implemented yet",
             s.boundaryLayerFields.front(), tag));
-  if (dim >= 2) checkBoundaryLayerEnds();
-}
-
-// Gmsh puts a layer's heights on the 1D mesh of the other curves at its end points
-// (PointsList), and its 2D layer then ends on those nodes. The 1D mesher does not do it
-// yet (1D meshes stay as without the field), so such a curve stops 2D meshing.
-void Pipeline::checkBoundaryLayerEnds() const {
-  for (int t : s.boundaryLayerFields) {
-    if (!hasField(t)) continue;
-    const BoundaryLayerSpec bl = readBoundaryLayer(*s.fields, t, 5);
-    for (int tag : kernel.entityTags(1)) {
-      if (bl.isCurve(tag)) continue;
-      const auto [beg, end] = kernel.curveEndPoints(tag);
-      for (int p : {beg, end})
-        if (std::find(bl.points.begin(), bl.points.end(), p) != bl.points.end())
-          throw ScriptError(fmt::format(
-              "Curve {}: the boundary layer heights on curves at the layer's end points "
-              "(point {} in PointsList of Field {}) are not implemented yet",
-              tag, p, t));
-    }
-  }
 }
 
 void Pipeline::meshCurvesStep() {
@@ -118,6 +96,12 @@ void Pipeline::meshCurvesStep() {
       return set->value(bg, x, y, z, FieldEntity{1, curve});
     };
   }
+  // 2D boundary layers put their heights on the curves at their end points (PointsList).
+  std::vector<BoundaryLayerSpec> layers;
+  for (int t : s.boundaryLayerFields)
+    if (hasField(t)) layers.push_back(readBoundaryLayer(*s.fields, t, s.boundaryLayerFanElements));
+  if (!layers.empty())
+    cs.endNodes = [this, layers](int curve) { return layerEndNodes(kernel, layers, curve, log); };
   for (MeshEntity& e : mesh.entities())
     if (!e.discrete) e.clearMesh();  // a merged mesh keeps its nodes and elements
   // Each kernel's points and curves in turn (the OpenCASCADE one's tags after the
@@ -126,6 +110,7 @@ void Pipeline::meshCurvesStep() {
   if (cs.sizeFromCurvature > 0) cs.surfaceCurvature = boundedSurfacesCurvature(kernel);
   meshCurves(kernel, attrs, mesh, cs, log);
   if (s.otherKernel) {
+    cs.endNodes = nullptr;  // the layers' curves are the first kernel's
     if (cs.sizeFromCurvature > 0) cs.surfaceCurvature = boundedSurfacesCurvature(*s.otherKernel);
     meshCurves(*s.otherKernel, attrs, mesh, cs, log);
   }

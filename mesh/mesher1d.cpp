@@ -290,7 +290,8 @@ CurveMesh1D meshCurve(const CurveMeshInput& in, const Mesh1DOptions& opt) {
       }
     }
   }
-  if (!in.transfinite && !m.params.empty()) filterPoints(in, c.point(t0), t0, filterMin - 2, m);
+  if (in.filter && !in.transfinite && !m.params.empty())
+    filterPoints(in, c.point(t0), t0, filterMin - 2, m);
   return m;
 }
 

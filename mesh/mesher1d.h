@@ -68,6 +68,8 @@ struct CurveMeshInput {
   // Recombination asks for an odd number of nodes (1), or Gmsh's stronger rule for the
   // blossom algorithms (2); 0 for none.
   int recombineParity = 0;
+  // Gmsh's filter of too-close nodes (filterPoints); off between boundary layer nodes.
+  bool filter = true;
 };
 
 struct CurveMesh1D {

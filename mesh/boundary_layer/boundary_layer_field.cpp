@@ -23,6 +23,12 @@ bool BoundaryLayerSpec::isCurve(int c) const {
   return std::find(curves.begin(), curves.end(), c) != curves.end();
 }
 
+double BoundaryLayerSpec::wallSize(int point) const {
+  for (size_t i = 0; i + 1 < pointSizes.size(); i += 2)
+    if (int(pointSizes[i]) == point) return pointSizes[i + 1];
+  return size;
+}
+
 bool BoundaryLayerSpec::isFanPoint(int p) const {
   return std::find(fanPoints.begin(), fanPoints.end(), p) != fanPoints.end();
 }
@@ -121,6 +127,69 @@ std::vector<int> boundaryLayerCurves(const geo::Kernel& k, const geo::MeshAttrib
       out.push_back(c);
     else if (twoSided)
       twoSided->push_back(c);
+  }
+  return out;
+}
+
+namespace {
+
+// The heights of a layer's nodes on a curve of chord length `chord` at point `p`
+// (Gmsh's createPoints).
+std::vector<double> endHeights(const BoundaryLayerSpec& bl, int p, double chord) {
+  const double hWall = bl.wallSize(p);
+  std::vector<double> h;
+  if (bl.betaLaw) {
+    const double zlog = std::log((1 + bl.beta) / (bl.beta - 1));
+    std::vector<double> t;
+    for (int i = 0; i < std::clamp(bl.nbLayers, 0, 10000); i++) {
+      const double power = std::exp(zlog * (1. - double(i + 1) / bl.nbLayers));
+      t.push_back(1.0 + bl.beta * (1. - power) / (1. + power));
+    }
+    for (double ti : t) h.push_back(hWall * ti / t[0]);
+    return h;
+  }
+  for (double L = hWall; L <= bl.thickness && L <= chord * .4 && h.size() < 100000;) {
+    h.push_back(L);
+    L += hWall * std::pow(bl.ratio, double(h.size()));
+  }
+  return h;
+}
+
+}  // namespace
+
+CurveEndNodes layerEndNodes(const geo::Kernel& k, const std::vector<BoundaryLayerSpec>& layers,
+                            int curve, Log& log) {
+  CurveEndNodes out;
+  for (const BoundaryLayerSpec& bl : layers)
+    if (bl.isCurve(curve)) return out;
+  const auto [beg, end] = k.curveEndPoints(curve);
+  const geo::Vec3 a = k.pointPosition(beg), b = k.pointPosition(end);
+  const double chord = (b - a).norm();
+  if (!(chord > 0)) return out;
+  const geo::Vec3 dir = (b - a) / chord;
+  const geo::ParamRange r = k.curveRange(curve);
+  // The parameter of the chord's point at distance L from the begin point (the curve
+  // is straight); as Gmsh, the node is in the plane z = 0.
+  auto param = [&](const geo::Vec3& from, const geo::Vec3& d, double L) {
+    const geo::Vec3 x(from.x() + d.x() * L, from.y() + d.y() * L, 0.0);
+    return r.min + (r.max - r.min) * (x - a).dot(b - a) / (chord * chord);
+  };
+  for (const BoundaryLayerSpec& bl : layers) {
+    for (int side = 0; side < 2; ++side) {
+      const int p = side == 0 ? beg : end;
+      if (!contains(bl.points, p)) continue;
+      if (k.curveForm(curve) != geo::CurveForm::Line) {
+        log.errorf("Boundary layer end point {} should lie on a straight line", p);
+        return out;
+      }
+      std::vector<double>& nodes = side == 0 ? out.begin : out.end;
+      if (!nodes.empty()) {
+        log.error("Different boundary layers cannot touch each other");
+        return out;
+      }
+      for (double L : endHeights(bl, p, chord))
+        nodes.push_back(side == 0 ? param(a, dir, L) : param(b, -dir, L));
+    }
   }
   return out;
 }

@@ -5,6 +5,8 @@
 #pragma once
 #include <vector>
 
+#include "common/log.h"
+#include "mesh/curve_mesher.h"
 #include "mesh/fields/field.h"
 
 namespace geovm::mesh {
@@ -29,6 +31,8 @@ struct BoundaryLayerSpec {
   int defaultFanElements = 5;  // Mesh.BoundaryLayerFanElements
 
   bool isCurve(int c) const;
+  // Size, or the point's own height in SizesList ({point, size, ...}).
+  double wallSize(int point) const;
   bool isFanPoint(int p) const;
   // The number of fan elements over a half turn at fan point p.
   int fanSize(int p) const;
@@ -41,6 +45,14 @@ struct BoundaryLayerSpec {
 std::vector<int> boundaryLayerCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs,
                                      const BoundaryLayerSpec& bl, int surface,
                                      std::vector<int>* twoSided = nullptr);
+
+// The nodes a layer puts on curve `curve` at its ends that are in PointsList (Gmsh's
+// addBoundaryLayerPoints, for a curve in no CurvesList): along the chord from the end
+// point, at heights wallSize, then + wallSize Ratio^i while below Thickness and 0.4 of the
+// chord (BetaLaw: NbLayers heights of the beta law). Only a straight curve takes them
+// (else Gmsh's error, and none), and one layer per end.
+CurveEndNodes layerEndNodes(const geo::Kernel& k, const std::vector<BoundaryLayerSpec>& layers,
+                            int curve, Log& log);
 
 // Reads field `tag` (a BoundaryLayer field) of `defs`; throws ScriptError when the tag
 // names no field or a field of another type.
