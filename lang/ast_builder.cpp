@@ -449,6 +449,17 @@ BlockItem* AstBuilder::blockItem(const Token& kw, const Token* kw2, Group* g, Ex
   return b;
 }
 
+GroupItem AstBuilder::holeItem(const Token& kw, Expr* tag, Group* surfaces, Expr* distance) {
+  BlockItem* b = a.make<BlockItem>();
+  b->kind = kw.canonical();
+  b->hasList = true;
+  b->list.push(a, tag);
+  b->list.push(a, distance);
+  for (Expr* e : surfaces->exprs) b->list.push(a, e);
+  b->loc = join(loc(kw), distance->loc);
+  return gitem(nullptr, b);
+}
+
 Clause* AstBuilder::clause(const Phrase* p, ExprList* args, bool braced, const Loc& end) {
   Clause& c = *a.make<Clause>();
   c.name = p->canonical;

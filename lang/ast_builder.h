@@ -150,6 +150,8 @@ struct AstBuilder {
   Group* groupItem(Group* g, Expr* e, BlockItem* item);
   static GroupItem gitem(Expr* e, BlockItem* item) { return GroupItem{e, item}; }
   BlockItem* blockItem(const Token& kw, const Token* kw2, Group* g, Expr* e);
+  // `Hole(n) = {surfaces} Using d;` in an extrusion: kind "Hole", list {n, d, surfaces..}.
+  GroupItem holeItem(const Token& kw, Expr* tag, Group* surfaces, Expr* distance);
   Clause* clause(const Phrase* p, ExprList* args, bool braced, const Loc& end);
   Clause* clauseOfEnt(const Token& in, const Phrase* p, EntArgs* args);
   Clause* usingClause(const Token& u, Expr* e);

@@ -455,6 +455,7 @@ gitem(A) ::= QUADTRI(K) RECOMBLATERALS(W). { A = ps->blockGroupItem(K, &W, nullp
 gitem(A) ::= USING(K) IDENT(W) LBRACKET expr(E) RBRACKET. { A = ps->blockGroupItem(K, &W, nullptr, E); }
 gitem(A) ::= USING(K) VIEW(W) LBRACKET expr(E) RBRACKET. { A = ps->blockGroupItem(K, &W, nullptr, E); }
 gitem(A) ::= SCALELASTLAYER(K). { A = ps->blockGroupItem(K, nullptr, nullptr, nullptr); }
+gitem(A) ::= HOLE(K) LPAREN expr(N) RPAREN ASSIGN braced(G) USING expr(E). { A = ps->holeItem(K, N, G, E); }
 gitem(A) ::= DELETE(K). { A = ps->blockGroupItem(K, nullptr, nullptr, nullptr); }
 gitem(A) ::= DELETE(K) expr(E). { A = ps->blockGroupItem(K, nullptr, nullptr, E); }
 gitem(A) ::= RECURSIVE(K) DELETE(D). { A = ps->blockGroupItem(K, &D, nullptr, nullptr); }
@@ -501,6 +502,7 @@ anyword(A) ::= RECURSIVE(T). { A = T; }
 anyword(A) ::= DELETE(T). { A = T; }
 anyword(A) ::= DUPLICATA(T). { A = T; }
 anyword(A) ::= LAYERS(T). { A = T; }
+anyword(A) ::= HOLE(T). { A = T; }
 anyword(A) ::= RECOMBINE(T). { A = T; }
 anyword(A) ::= QUADTRI(T). { A = T; }
 anyword(A) ::= RECOMBLATERALS(T). { A = T; }

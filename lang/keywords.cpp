@@ -117,6 +117,7 @@ const Keyword kKeywords[] = {
     {"HealShapes", TK_SIMPLECMD, "HealShapes"},
     {"Hide", TK_BLOCKCMD, "Hide"},
     {"Homology", TK_SIMPLECMD, "Homology"},
+    {"Hole", TK_HOLE, "Hole"},
     {"Hypot", TK_FUNC, "Hypot"},
     {"If", TK_IF, "If"},
     {"In", TK_IN, "In"},

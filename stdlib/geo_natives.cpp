@@ -319,6 +319,22 @@ bool extrudeLayers(const ItemBlock& block, geo::ExtrudeLayers& l) {
 
 namespace {
 
+// `Hole(n) = {surfaces} Using d;` among an extrusion's items: as Gmsh's
+// addDiscreteSurface, an empty discrete surface n (a volume's loop may name it). Gmsh
+// carves the hole out of the extruded 3D mesh only when built with ANN, which the
+// reference gmsh 4.8.4 is not ("Gmsh must be compiled with ANN support to carve holes
+// in meshes"); geovm does not carve either (lang/AST.md).
+void addExtrusionHoles(Session& s, const ItemBlock& block) {
+  for (const Item& it : block) {
+    if (it.kind != "Hole") continue;
+    const std::vector<double> v = it.list.nums("Hole");
+    if (v.size() < 2) throw ScriptError("Hole(n) = {surfaces} Using distance;");
+    const int tag = int(v[0]);
+    if (!s.mesh.find(2, tag)) s.mesh.entity(2, tag).discrete = true;
+    s.model.setMaxTag(2, std::max(s.model.maxTag(2), tag));  // as Gmsh's GEO tag counter
+  }
+}
+
 Value Extrude(vm::VM& vm, Args a) {
   Session& s = builtinKernel(vm, "Extrude");
   CommandArgs c = decodeCommand(a);
@@ -349,6 +365,7 @@ Value Extrude(vm::VM& vm, Args a) {
   }
   geo::ExtrudeLayers layers;
   bool mesh = extrudeLayers(c.blocks[0], layers);
+  addExtrusionHoles(s, c.blocks[0]);
   geo::GeoSettings gs = geoSettings(s);
   // As Gmsh, an entity that does not exist gives a 0 in the result (here with a
   // warning); the others are extruded in runs, in order.
