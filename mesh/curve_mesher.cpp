@@ -175,6 +175,55 @@ CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve,
 
 namespace {
 
+// The segment from a to b, parameter 0..1 (a straight curve on moved end points).
+class Segment : public CurveEvaluator {
+ public:
+  Segment(const Point3& a, const Point3& b) : a_(a), b_(b) {}
+  std::pair<double, double> range() const override { return {0., 1.}; }
+  Point3 point(double t) const override {
+    return {a_[0] + t * (b_[0] - a_[0]), a_[1] + t * (b_[1] - a_[1]), a_[2] + t * (b_[2] - a_[2])};
+  }
+  Point3 firstDerivative(double) const override {
+    return {b_[0] - a_[0], b_[1] - a_[1], b_[2] - a_[2]};
+  }
+  double curvature(double) const override { return 0.; }
+
+ private:
+  Point3 a_, b_;
+};
+
+}  // namespace
+
+void remeshStraightCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
+                          const CurveMeshSettings& s, const std::vector<int>& curves, Tag& nextNode,
+                          Tag& nextElement) {
+  const double modelSize = geo::modelSize(k);
+  for (int tag : curves) {
+    if (k.curveForm(tag) != geo::CurveForm::Line)
+      throw ScriptError(
+          fmt::format("Curve {} ends at a boundary layer point: remeshing a curve other than a "
+                      "straight line on the moved points is not implemented yet",
+                      tag));
+    const auto [beg, end] = k.curveEndPoints(tag);
+    const MeshEntity& pb = mesh.entity(0, beg);
+    const MeshEntity& pe = mesh.entity(0, end);
+    if (pb.xyz.size() < 3 || pe.xyz.size() < 3) continue;
+    const Point3 a{pb.xyz[0], pb.xyz[1], pb.xyz[2]}, b{pe.xyz[0], pe.xyz[1], pe.xyz[2]};
+    const Segment seg(a, b);
+    CurveMeshInput in;
+    in.curve = &seg;
+    in.kind = CurveKind::Line;
+    if (const auto& tf = attrs.curve(tag).transfinite)
+      in.transfinite = TransfiniteCurve{tf->numPoints, tf->distribution, tf->coef};
+    geo::Point gb = sizedPoint(k, beg), ge = sizedPoint(k, end);
+    gb.x = geo::Vec3(a[0], a[1], a[2]), ge.x = geo::Vec3(b[0], b[1], b[2]);
+    const CurveMesh1D m = meshWithPointSizes(in, seg, gb, ge, s, modelSize, tag);
+    storeCurveMesh(mesh, tag, pb.nodeTags[0], pe.nodeTags[0], m, nextNode, nextElement);
+  }
+}
+
+namespace {
+
 // A chain of oriented curves as one curve: parameter i..i+1 runs along the i-th.
 class ChainCurve : public CurveEvaluator {
  public:

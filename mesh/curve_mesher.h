@@ -54,6 +54,14 @@ struct CurveMeshSettings {
 void meshCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
                 const CurveMeshSettings& settings, Log& log);
 
+// Meshes again the straight curves `curves` between the current nodes of their end
+// points (which a boundary layer moved: Gmsh remeshes the other curves on its moved GEO
+// points), with the settings of meshCurves; node and element tags continue the mesh's.
+// Throws ScriptError for a curve that is not straight (its moved shape is not computed).
+void remeshStraightCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
+                          const CurveMeshSettings& s, const std::vector<int>& curves, Tag& nextNode,
+                          Tag& nextElement);
+
 // Meshes `curve` (set in `in`) with the sizes of its end points (their `lc`) and the
 // options; `curveTag` is the mesh entity's tag (for fields restricted to curves).
 CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve,

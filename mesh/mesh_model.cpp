@@ -66,6 +66,7 @@ struct Pipeline {
   }
 
   void checkImplemented(int dim) const;
+  CurveMeshSettings curveSettings() const;
   void meshCurvesStep();
   void meshSurfacesStep();
   void meshVolumesStep();
@@ -84,9 +85,8 @@ void Pipeline::checkImplemented(int dim) const {
             s.boundaryLayerFields.front(), tag));
 }
 
-void Pipeline::meshCurvesStep() {
-  log.info("Meshing 1D...");
-  const Stopwatch clock;
+// The 1D settings: the options, the background field and the boundary layers' end nodes.
+CurveMeshSettings Pipeline::curveSettings() const {
   CurveMeshSettings cs = s.curves;
   // The background field (the model size, points and curvature are combined with it by
   // the 1D mesher's CurveSizeModel).
@@ -102,6 +102,13 @@ void Pipeline::meshCurvesStep() {
     if (hasField(t)) layers.push_back(readBoundaryLayer(*s.fields, t, s.boundaryLayerFanElements));
   if (!layers.empty())
     cs.endNodes = [this, layers](int curve) { return layerEndNodes(kernel, layers, curve, log); };
+  return cs;
+}
+
+void Pipeline::meshCurvesStep() {
+  log.info("Meshing 1D...");
+  const Stopwatch clock;
+  CurveMeshSettings cs = curveSettings();
   for (MeshEntity& e : mesh.entities())
     if (!e.discrete) e.clearMesh();  // a merged mesh keeps its nodes and elements
   // Each kernel's points and curves in turn (the OpenCASCADE one's tags after the
@@ -120,6 +127,11 @@ void Pipeline::meshCurvesStep() {
 void Pipeline::meshSurfacesStep() {
   SurfaceMeshSettings ss = s.surfaces;
   ss.field = entitySizeField(2, ss.extendFromBoundary);
+  // Curves through boundary-layer points moved by their layers are meshed again there.
+  ss.remeshCurves = [this, cs = curveSettings()](const std::vector<int>& curves, Tag& node,
+                                                 Tag& element) {
+    remeshStraightCurves(kernel, attrs, mesh, cs, curves, node, element);
+  };
   ss.sizeFromCurvature = s.curves.sizeFromCurvature;
   // 2D boundary layers: a tag naming no field is ignored, as Gmsh.
   for (int t : s.boundaryLayerFields)

@@ -130,7 +130,7 @@ void meshSurfaces(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& 
     meshSurfacesWithBoundaryLayers(
         k, mesh,
         [&](const std::set<int>& only, const BoundaryLayerNormals* n) { meshSet(&only, n); },
-        nextNode, nextElement, log);
+        settings.remeshCurves, nextNode, nextElement, log);
   else
     meshSet(nullptr, nullptr);
   for (int tag : surfaces)

@@ -48,6 +48,10 @@ struct SurfaceMeshSettings {
   double compoundSizeFactor = 0.5;  // Mesh.CompoundMeshSizeFactor
 
   // Quality and reporting.
+
+  // Remeshes straight curves whose end points a boundary layer moved (set by the
+  // pipeline: curve_mesher.h remeshStraightCurves with the 1D settings; empty: an error).
+  std::function<void(const std::vector<int>& curves, Tag& nextNode, Tag& nextElement)> remeshCurves;
 };
 
 // How a kernel's surfaces are parametrised, which picks the meshers of their kinds:

@@ -309,7 +309,8 @@ std::vector<std::pair<int, geo::Vec3>> movedBoundaryLayerPoints(const geo::Kerne
 }
 
 void meshBoundaryLayerCurves(const geo::Kernel& k, Mesh& mesh, const BoundaryLayerNormals& normals,
-                             Tag& nextNode, Tag& nextElement, Log& log) {
+                             const CurveRemesher& remesh, Tag& nextNode, Tag& nextElement,
+                             Log& log) {
   // The boundary-layer points go to the top of their lateral curve's source point.
   std::set<int> moved;
   forEachLateralCurve(k, [&](int c, const geo::ExtrusionInfo& x, int src, int dest) {
@@ -320,16 +321,20 @@ void meshBoundaryLayerCurves(const geo::Kernel& k, Mesh& mesh, const BoundaryLay
     e.xyz[0] = q.x(), e.xyz[1] = q.y(), e.xyz[2] = q.z();
     moved.insert(dest);
   });
-  // As Gmsh, the other curves through moved points would be remeshed on the moved
-  // geometry: not done here.
+  // As Gmsh, the other curves through moved points are remeshed on the moved geometry
+  // (Gmsh remeshes every non-source curve; the others' meshes do not change).
+  std::vector<int> through;
   for (int tag : k.entityTags(1)) {
     const auto [beg, end] = k.curveEndPoints(tag);
     if (!k.boundaryLayerEntity(1, tag) && (moved.count(beg) || moved.count(end)))
-      throw ScriptError(
-          fmt::format("Curve {} ends at a boundary layer point: remeshing it on the extruded "
-                      "geometry is not implemented yet",
-                      tag));
+      through.push_back(tag);
   }
+  if (!through.empty() && !remesh)
+    throw ScriptError(
+        fmt::format("Curve {} ends at a boundary layer point: remeshing it on the extruded "
+                    "geometry is not implemented yet",
+                    through.front()));
+  if (!through.empty()) remesh(through, nextNode, nextElement);
   for (int tag : k.entityTags(1)) {
     const geo::ExtrusionInfo* x = k.extrusion(1, tag);
     if (!k.boundaryLayerEntity(1, tag) || !layered(x)) continue;
@@ -343,11 +348,11 @@ void meshBoundaryLayerCurves(const geo::Kernel& k, Mesh& mesh, const BoundaryLay
 }
 
 void meshSurfacesWithBoundaryLayers(const geo::Kernel& k, Mesh& mesh,
-                                    const SurfaceSetMesher& meshSet, Tag& nextNode,
-                                    Tag& nextElement, Log& log) {
+                                    const SurfaceSetMesher& meshSet, const CurveRemesher& remesh,
+                                    Tag& nextNode, Tag& nextElement, Log& log) {
   meshSet(boundaryLayerSourceSurfaces(k), nullptr);
   const BoundaryLayerNormals normals = boundaryLayerNormals(k, mesh);
-  meshBoundaryLayerCurves(k, mesh, normals, nextNode, nextElement, log);
+  meshBoundaryLayerCurves(k, mesh, normals, remesh, nextNode, nextElement, log);
   std::set<int> others, layers;
   for (int tag : k.entityTags(2)) (k.boundaryLayerEntity(2, tag) ? layers : others).insert(tag);
   meshSet(others, nullptr);

@@ -84,12 +84,18 @@ BoundaryLayerNormals boundaryLayerNormals(const geo::Kernel& k, const Mesh& mesh
 std::unique_ptr<BoundaryLayerNormals> boundaryLayerNormalsIfAny(const geo::Kernel& k,
                                                                 const Mesh& mesh);
 
-// Moves the boundary-layer points' nodes to their extruded position and meshes every
-// boundary-layer curve by extrusion along the normals (node and element counters
-// advance). Throws ScriptError for a curve that would need remeshing because one of its
-// end points moved (not implemented yet).
+// Meshes again the given curves on their moved end points (SurfaceMeshSettings::
+// remeshCurves); node and element counters advance.
+using CurveRemesher =
+    std::function<void(const std::vector<int>& curves, Tag& nextNode, Tag& nextElement)>;
+
+// Moves the boundary-layer points' nodes to their extruded position, remeshes the other
+// curves through them with `remesh` (as Gmsh remeshes its non-source curves on the moved
+// points; without it, such a curve is an error) and meshes every boundary-layer curve by
+// extrusion along the normals (node and element counters advance).
 void meshBoundaryLayerCurves(const geo::Kernel& k, Mesh& mesh, const BoundaryLayerNormals& normals,
-                             Tag& nextNode, Tag& nextElement, Log& log);
+                             const CurveRemesher& remesh, Tag& nextNode, Tag& nextElement,
+                             Log& log);
 
 // The boundary-layer points of kernel k and the positions their mesh moved them to (the
 // pipeline moves the kernel's points there after meshing, as Gmsh does).
@@ -105,7 +111,7 @@ using SurfaceSetMesher =
 // the normal field, the boundary-layer points and curves, the other surfaces, then the
 // boundary-layer surfaces.
 void meshSurfacesWithBoundaryLayers(const geo::Kernel& k, Mesh& mesh,
-                                    const SurfaceSetMesher& meshSet, Tag& nextNode,
-                                    Tag& nextElement, Log& log);
+                                    const SurfaceSetMesher& meshSet, const CurveRemesher& remesh,
+                                    Tag& nextNode, Tag& nextElement, Log& log);
 
 }  // namespace geovm::mesh

@@ -322,11 +322,13 @@ TEST(BoundaryLayer, UsingViewBadIndicesAndMovedCurvesStopWithClearErrors) {
   extrudeLayer(field, {{2, 1}}, l);
   expectMeshError(field, 2,
                   "Using View[-5] (normals scaled by the background field) is not implemented yet");
-  // A line from a boundary-layer point would need remeshing on the moved geometry.
+  // A spline from a boundary-layer point would need its shape on the moved point (a
+  // straight line is meshed again there: tests/lang/meshstats/boundary_layer_remesh.geo).
   geo::Model line = corner();
   auto out = extrudeLayer(line, {{1, 1}}, layers({2}, {0.1}, true));
   line.addPoint(10, {0, -1, 0});
-  line.addCurve(10, geo::CurveType::Line, {line.curveBegin(out[0].tag), 10});
+  line.addPoint(11, {0.5, -2, 0});
+  line.addCurve(10, geo::CurveType::Spline, {line.curveBegin(out[0].tag), 11, 10});
   expectMeshError(line, 2, "Curve 10 ends at a boundary layer point");
 }
 
