@@ -449,6 +449,17 @@ BlockItem* AstBuilder::blockItem(const Token& kw, const Token* kw2, Group* g, Ex
   return b;
 }
 
+GroupItem AstBuilder::holeItem(const Token& kw, Expr* tag, Group* surfaces, Expr* distance) {
+  BlockItem* b = a.make<BlockItem>();
+  b->kind = kw.canonical();
+  b->hasList = true;
+  b->list.push(a, tag);
+  b->list.push(a, distance);
+  for (Expr* e : surfaces->exprs) b->list.push(a, e);
+  b->loc = join(loc(kw), distance->loc);
+  return gitem(nullptr, b);
+}
+
 Clause* AstBuilder::clause(const Phrase* p, ExprList* args, bool braced, const Loc& end) {
   Clause& c = *a.make<Clause>();
   c.name = p->canonical;
@@ -910,6 +921,38 @@ ViewItem* AstBuilder::viewLists(const Token& type, ExprList* lists, const Token&
   }
   v.loc = join(type, semi);
   return &v;
+}
+
+namespace {
+
+ViewItem* controlItem(Arena& a, Stmt* s) {
+  ViewItem& v = *a.make<ViewItem>();
+  v.control = s;
+  v.loc = s->loc;
+  return &v;
+}
+
+}  // namespace
+
+ViewItem* AstBuilder::viewFor(const Token& kw, Expr* from, Expr* to, Expr* step, StmtList* body,
+                              const Token& end) {
+  return controlItem(a, forRange(kw, from, to, step, body, end));
+}
+
+ViewItem* AstBuilder::viewForIn(const Token& kw, Name* var, Expr* list, StmtList* body,
+                                const Token& end) {
+  return controlItem(a, forIn(kw, var, list, body, end));
+}
+
+ViewItem* AstBuilder::viewIf(const Token& kw, Expr* cond, StmtList* body, List<IfBranch>* elifs,
+                             ElsePart* els, const Token& end) {
+  return controlItem(a, ifStmt(kw, cond, body, elifs, els, end));
+}
+
+Stmt* AstBuilder::viewItemStmt(ViewItem* item) {
+  auto* s = mk<ViewItemStmt>(item->loc);
+  s->item = *item;
+  return s;
 }
 
 }  // namespace geovm::lang

@@ -150,6 +150,8 @@ struct AstBuilder {
   Group* groupItem(Group* g, Expr* e, BlockItem* item);
   static GroupItem gitem(Expr* e, BlockItem* item) { return GroupItem{e, item}; }
   BlockItem* blockItem(const Token& kw, const Token* kw2, Group* g, Expr* e);
+  // `Hole(n) = {surfaces} Using d;` in an extrusion: kind "Hole", list {n, d, surfaces..}.
+  GroupItem holeItem(const Token& kw, Expr* tag, Group* surfaces, Expr* distance);
   Clause* clause(const Phrase* p, ExprList* args, bool braced, const Loc& end);
   Clause* clauseOfEnt(const Token& in, const Phrase* p, EntArgs* args);
   Clause* usingClause(const Token& u, Expr* e);
@@ -221,6 +223,13 @@ struct AstBuilder {
   ViewItem* viewItem(const Token& type, ExprList* coords, ExprList* values, const Token& semi);
   ViewItem* viewData(const Token& body);  // a plain body (lang/view_body.h)
   ViewItem* viewLists(const Token& type, ExprList* lists, const Token& semi);
+  // For / If around view items (their bodies are ViewItemStmt statements).
+  ViewItem* viewFor(const Token& kw, Expr* from, Expr* to, Expr* step, StmtList* body,
+                    const Token& end);
+  ViewItem* viewForIn(const Token& kw, Name* var, Expr* list, StmtList* body, const Token& end);
+  ViewItem* viewIf(const Token& kw, Expr* cond, StmtList* body, List<IfBranch>* elifs,
+                   ElsePart* els, const Token& end);
+  Stmt* viewItemStmt(ViewItem* item);
 
   std::string_view intern(std::string_view s);
 

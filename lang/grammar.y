@@ -301,6 +301,20 @@ viewitems(A) ::= viewitems(A) viewitem(I). { A->push(ps->a, *I); }
 viewitem(A) ::= IDENT(T) LPAREN optitems(C) RPAREN LBRACE optitems(V) RBRACE SEMI(S). { A = ps->viewItem(T, C, V, S); }
 viewitem(A) ::= IDENT(T) viewlists(L) SEMI(S). { A = ps->viewLists(T, L, S); }
 viewitem(A) ::= VIEWDATA(T). { A = ps->viewData(T); }
+viewitem(A) ::= FOR(K) LPAREN expr(F) COLON expr(T) RPAREN viewbody(B) ENDFOR(Z). { A = ps->viewFor(K, F, T, nullptr, B, Z); }
+viewitem(A) ::= FOR(K) LPAREN expr(F) COLON expr(T) COLON expr(S) RPAREN viewbody(B) ENDFOR(Z). { A = ps->viewFor(K, F, T, S, B, Z); }
+viewitem(A) ::= FOR(K) name(V) IN expr(L) viewbody(B) ENDFOR(Z). { A = ps->viewForIn(K, V, L, B, Z); }
+viewitem(A) ::= IF(K) LPAREN expr(C) RPAREN viewbody(B) viewelseifs(E) viewelse(L) ENDIF(Z). { A = ps->viewIf(K, C, B, E, L, Z); }
+// The items of a For or If in a view body, each a ViewItemStmt.
+%type viewbody {StmtList*}
+viewbody(A) ::= . { A = ps->list<Stmt*>(); }
+viewbody(A) ::= viewbody(A) viewitem(I). { A->push(ps->a, ps->viewItemStmt(I)); }
+%type viewelseifs {List<IfBranch>*}
+viewelseifs(A) ::= . { A = ps->list<IfBranch>(); }
+viewelseifs(A) ::= viewelseifs(A) ELSEIF(K) LPAREN expr(C) RPAREN viewbody(B). { A->push(ps->a, ps->ifBranch(K, C, B)); }
+%type viewelse {ElsePart*}
+viewelse(A) ::= . { A = ps->elsePart(nullptr, nullptr); }
+viewelse(A) ::= ELSE(K) viewbody(B). { A = ps->elsePart(&K, B); }
 %type viewlists {ExprList*}
 viewlists(A) ::= LBRACE(L) optitems(V) RBRACE(R). { A = ps->firstViewList(L, V, R); }
 viewlists(A) ::= viewlists(A) LBRACE(L) optitems(V) RBRACE(R). { A->push(ps->a, ps->listLit(L, V, R)); }
@@ -441,6 +455,7 @@ gitem(A) ::= QUADTRI(K) RECOMBLATERALS(W). { A = ps->blockGroupItem(K, &W, nullp
 gitem(A) ::= USING(K) IDENT(W) LBRACKET expr(E) RBRACKET. { A = ps->blockGroupItem(K, &W, nullptr, E); }
 gitem(A) ::= USING(K) VIEW(W) LBRACKET expr(E) RBRACKET. { A = ps->blockGroupItem(K, &W, nullptr, E); }
 gitem(A) ::= SCALELASTLAYER(K). { A = ps->blockGroupItem(K, nullptr, nullptr, nullptr); }
+gitem(A) ::= HOLE(K) LPAREN expr(N) RPAREN ASSIGN braced(G) USING expr(E). { A = ps->holeItem(K, N, G, E); }
 gitem(A) ::= DELETE(K). { A = ps->blockGroupItem(K, nullptr, nullptr, nullptr); }
 gitem(A) ::= DELETE(K) expr(E). { A = ps->blockGroupItem(K, nullptr, nullptr, E); }
 gitem(A) ::= RECURSIVE(K) DELETE(D). { A = ps->blockGroupItem(K, &D, nullptr, nullptr); }
@@ -487,6 +502,7 @@ anyword(A) ::= RECURSIVE(T). { A = T; }
 anyword(A) ::= DELETE(T). { A = T; }
 anyword(A) ::= DUPLICATA(T). { A = T; }
 anyword(A) ::= LAYERS(T). { A = T; }
+anyword(A) ::= HOLE(T). { A = T; }
 anyword(A) ::= RECOMBINE(T). { A = T; }
 anyword(A) ::= QUADTRI(T). { A = T; }
 anyword(A) ::= RECOMBLATERALS(T). { A = T; }

@@ -116,6 +116,7 @@ const Keyword kKeywords[] = {
     {"GetValue", TK_FUNC, "GetValue"},
     {"HealShapes", TK_SIMPLECMD, "HealShapes"},
     {"Hide", TK_BLOCKCMD, "Hide"},
+    {"Hole", TK_HOLE, "Hole"},
     {"Homology", TK_SIMPLECMD, "Homology"},
     {"Hypot", TK_FUNC, "Hypot"},
     {"If", TK_IF, "If"},

@@ -43,6 +43,20 @@ class KernelCurve : public CurveEvaluator {
   std::unique_ptr<geo::CurveShape> g_;
 };
 
+// A curve restricted to the parameters [t0, t1] (the part between boundary layer nodes).
+class SubRangeCurve : public CurveEvaluator {
+ public:
+  SubRangeCurve(const CurveEvaluator& c, double t0, double t1) : c_(c), t0_(t0), t1_(t1) {}
+  std::pair<double, double> range() const override { return {t0_, t1_}; }
+  Point3 point(double t) const override { return c_.point(t); }
+  Point3 firstDerivative(double t) const override { return c_.firstDerivative(t); }
+  double curvature(double t) const override { return c_.curvature(t); }
+
+ private:
+  const CurveEvaluator& c_;
+  double t0_, t1_;
+};
+
 // A point of the kernel as the 1D mesher's size rule reads it.
 geo::Point sizedPoint(const geo::Kernel& k, int tag) {
   geo::Point p;
@@ -110,7 +124,25 @@ CurveMesh1D meshOneCurve(const geo::Kernel& k, const geo::MeshAttributes& attrs,
     in.transfinite = TransfiniteCurve{tf->numPoints, tf->distribution, tf->coef};
   in.degenerate = beg == end && form == geo::CurveForm::Line;
   in.recombineParity = parityOf(tag);
-  return meshWithPointSizes(in, curve, sizedPoint(k, beg), sizedPoint(k, end), s, modelSize, tag);
+  const CurveEndNodes ends = s.endNodes ? s.endNodes(tag) : CurveEndNodes{};
+  if (ends.empty())
+    return meshWithPointSizes(in, curve, sizedPoint(k, beg), sizedPoint(k, end), s, modelSize, tag);
+  // As Gmsh: the boundary layer's nodes at the ends, the usual mesh between the innermost
+  // ones (sizes still read on the whole curve), no filter.
+  auto [u0, u1] = curve.range();
+  const SubRangeCurve part(curve, ends.begin.empty() ? u0 : ends.begin.back(),
+                           ends.end.empty() ? u1 : ends.end.back());
+  in.curve = &part;
+  in.filter = false;
+  CurveMesh1D m =
+      meshWithPointSizes(in, curve, sizedPoint(k, beg), sizedPoint(k, end), s, modelSize, tag);
+  std::vector<double> t(ends.begin);
+  t.insert(t.end(), m.params.begin(), m.params.end());
+  t.insert(t.end(), ends.end.rbegin(), ends.end.rend());
+  m.params = t;
+  m.points.clear();
+  for (double u : t) m.points.push_back(curve.point(u));
+  return m;
 }
 
 }  // namespace
@@ -156,6 +188,55 @@ CurveMesh1D meshWithPointSizes(CurveMeshInput& in, const CurveEvaluator& curve,
   opt.modelSize = modelSize;
   in.tag = curveTag;
   return meshCurve(in, opt);
+}
+
+namespace {
+
+// The segment from a to b, parameter 0..1 (a straight curve on moved end points).
+class Segment : public CurveEvaluator {
+ public:
+  Segment(const Point3& a, const Point3& b) : a_(a), b_(b) {}
+  std::pair<double, double> range() const override { return {0., 1.}; }
+  Point3 point(double t) const override {
+    return {a_[0] + t * (b_[0] - a_[0]), a_[1] + t * (b_[1] - a_[1]), a_[2] + t * (b_[2] - a_[2])};
+  }
+  Point3 firstDerivative(double) const override {
+    return {b_[0] - a_[0], b_[1] - a_[1], b_[2] - a_[2]};
+  }
+  double curvature(double) const override { return 0.; }
+
+ private:
+  Point3 a_, b_;
+};
+
+}  // namespace
+
+void remeshStraightCurves(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
+                          const CurveMeshSettings& s, const std::vector<int>& curves, Tag& nextNode,
+                          Tag& nextElement) {
+  const double modelSize = geo::modelSize(k);
+  for (int tag : curves) {
+    if (k.curveForm(tag) != geo::CurveForm::Line)
+      throw ScriptError(
+          fmt::format("Curve {} ends at a boundary layer point: remeshing a curve other than a "
+                      "straight line on the moved points is not implemented yet",
+                      tag));
+    const auto [beg, end] = k.curveEndPoints(tag);
+    const MeshEntity& pb = mesh.entity(0, beg);
+    const MeshEntity& pe = mesh.entity(0, end);
+    if (pb.xyz.size() < 3 || pe.xyz.size() < 3) continue;
+    const Point3 a{pb.xyz[0], pb.xyz[1], pb.xyz[2]}, b{pe.xyz[0], pe.xyz[1], pe.xyz[2]};
+    const Segment seg(a, b);
+    CurveMeshInput in;
+    in.curve = &seg;
+    in.kind = CurveKind::Line;
+    if (const auto& tf = attrs.curve(tag).transfinite)
+      in.transfinite = TransfiniteCurve{tf->numPoints, tf->distribution, tf->coef};
+    geo::Point gb = sizedPoint(k, beg), ge = sizedPoint(k, end);
+    gb.x = geo::Vec3(a[0], a[1], a[2]), ge.x = geo::Vec3(b[0], b[1], b[2]);
+    const CurveMesh1D m = meshWithPointSizes(in, seg, gb, ge, s, modelSize, tag);
+    storeCurveMesh(mesh, tag, pb.nodeTags[0], pe.nodeTags[0], m, nextNode, nextElement);
+  }
 }
 
 namespace {

@@ -83,7 +83,7 @@ struct Pipeline {
   }
 
   void checkImplemented(int dim) const;
-  void checkBoundaryLayerEnds() const;
+  CurveMeshSettings curveSettings() const;
   void meshCurvesStep();
   void meshSurfacesStep();
   void meshVolumesStep();
@@ -101,32 +101,10 @@ void Pipeline::checkImplemented(int dim) const {
         throw ScriptError(fmt::format(
             "3D boundary layers (BoundaryLayer Field = {}, volume {}) are not implemented yet",
             s.boundaryLayerFields.front(), tag));
-  if (dim >= 2) checkBoundaryLayerEnds();
 }
 
-// Gmsh puts a layer's heights on the 1D mesh of the other curves at its end points
-// (PointsList), and its 2D layer then ends on those nodes. The 1D mesher does not do it
-// yet (1D meshes stay as without the field), so such a curve stops 2D meshing.
-void Pipeline::checkBoundaryLayerEnds() const {
-  for (int t : s.boundaryLayerFields) {
-    if (!hasField(t)) continue;
-    const BoundaryLayerSpec bl = readBoundaryLayer(*s.fields, t, 5);
-    for (int tag : builtin.entityTags(1)) {
-      if (bl.isCurve(tag)) continue;
-      const auto [beg, end] = builtin.curveEndPoints(tag);
-      for (int p : {beg, end})
-        if (std::find(bl.points.begin(), bl.points.end(), p) != bl.points.end())
-          throw ScriptError(fmt::format(
-              "Curve {}: the boundary layer heights on curves at the layer's end points "
-              "(point {} in PointsList of Field {}) are not implemented yet",
-              tag, p, t));
-    }
-  }
-}
-
-void Pipeline::meshCurvesStep() {
-  log.info("Meshing 1D...");
-  const Stopwatch clock;
+// The 1D settings: the options, the background field and the boundary layers' end nodes.
+CurveMeshSettings Pipeline::curveSettings() const {
   CurveMeshSettings cs = s.curves;
   // The background field (the model size, points and curvature are combined with it by
   // the 1D mesher's CurveSizeModel).
@@ -141,6 +119,22 @@ void Pipeline::meshCurvesStep() {
         set->metric(bg, x, y, z, m, FieldEntity{1, curve});
       };
   }
+  // 2D boundary layers put their heights on the curves at their end points (PointsList).
+  std::vector<BoundaryLayerSpec> layers;
+  for (int t : s.boundaryLayerFields)
+    if (hasField(t)) layers.push_back(readBoundaryLayer(*s.fields, t, s.boundaryLayerFanElements));
+  if (!layers.empty())
+    cs.endNodes = [this, layers](int curve) {  // the built-in kernel's curves, as before the view
+      return builtin.hasEntity(1, curve) ? layerEndNodes(builtin, layers, curve, log)
+                                         : CurveEndNodes{};
+    };
+  return cs;
+}
+
+void Pipeline::meshCurvesStep() {
+  log.info("Meshing 1D...");
+  const Stopwatch clock;
+  CurveMeshSettings cs = curveSettings();
   for (MeshEntity& e : mesh.entities())
     if (!e.discrete) e.clearMesh();  // a merged mesh keeps its nodes and elements
   // As Gmsh, curvature sizes curves by the surfaces around them too.
@@ -154,6 +148,11 @@ void Pipeline::meshSurfacesStep() {
   ss.field = entitySizeField(2, ss.extendFromBoundary);
   ss.metric = surfaceMetric();
   ss.views = s.views;
+  // Curves through boundary-layer points moved by their layers are meshed again there.
+  ss.remeshCurves = [this, cs = curveSettings()](const std::vector<int>& curves, Tag& node,
+                                                 Tag& element) {
+    remeshStraightCurves(kernel, attrs, mesh, cs, curves, node, element);
+  };
   ss.sizeFromCurvature = s.curves.sizeFromCurvature;
   // 2D boundary layers: a tag naming no field is ignored, as Gmsh.
   for (int t : s.boundaryLayerFields)

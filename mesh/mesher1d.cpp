@@ -296,7 +296,7 @@ CurveMesh1D meshCurve(const CurveMeshInput& in, const Mesh1DOptions& opt) {
       }
     }
   }
-  if (!in.transfinite && !in.metricDensity && !m.params.empty())
+  if (in.filter && !in.transfinite && !in.metricDensity && !m.params.empty())
     filterPoints(in, c.point(t0), t0, filterMin - 2, m);
   return m;
 }
