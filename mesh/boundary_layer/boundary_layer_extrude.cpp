@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
+#include <span>
 #include <tuple>
 
 #include "common/source_loc.h"
@@ -160,9 +162,10 @@ double meanEdgeLength(const std::vector<geo::Vec3>& v) {
   return sum / double(v.size());
 }
 
-// Adds the normals (and scales) of entity e's lines, triangles and quadrangles.
-void addEntityNormals(BoundaryLayerNormals& out, const MeshEntity& e, const NodeIndex& nodes,
-                      const SourceUse& use, bool skipScale) {
+// Calls f(type, nodes, corners) for each line (type 1), then each triangle (2), then
+// each quadrangle (3) of entity e: `nodes` its node tags, `corners` their positions.
+template <class F>
+void forEachSourceElement(const MeshEntity& e, const NodeIndex& nodes, F&& f) {
   for (int type : {1, 2, 3})
     for (const ElementBlock& b : e.blocks) {
       if (b.type != type) continue;
@@ -170,18 +173,27 @@ void addEntityNormals(BoundaryLayerNormals& out, const MeshEntity& e, const Node
       std::vector<geo::Vec3> v(n);
       for (size_t k = 0; k < b.size(); ++k) {
         for (int j = 0; j < n; ++j) v[j] = nodeAt(nodes, b.nodes[n * k + j]);
+        f(type, std::span<const Tag>(&b.nodes[n * k], size_t(n)), v);
+      }
+    }
+}
+
+// Adds the normals (and scales) of entity e's lines, triangles and quadrangles.
+void addEntityNormals(BoundaryLayerNormals& out, const MeshEntity& e, const NodeIndex& nodes,
+                      const SourceUse& use, bool skipScale) {
+  forEachSourceElement(
+      e, nodes, [&](int type, std::span<const Tag>, const std::vector<geo::Vec3>& v) {
         geo::Vec3 normal = type == 1
                                ? geo::Vec3((v[1] - v[0]).normalized().cross(geo::Vec3::UnitZ()))
                                : geo::Vec3((v[1] - v[0]).cross(v[2] - v[0]));
         if (type != 1 && normal.norm() > 0) normal.normalize();
         if (use.invert) normal = -normal;
         const double scale = skipScale ? 1. : meanEdgeLength(v);
-        for (int j = 0; j < n; ++j) {
+        for (size_t j = 0; j < v.size(); ++j) {
           out.add(use.index, v[j], normal);
           if (out.scaled(use.index) && scale != 0.) out.addScale(use.index, v[j], scale);
         }
-      }
-    }
+      });
 }
 
 // Adds the directions a vector view gives at the nodes of entity e's lines, triangles
@@ -189,25 +201,21 @@ void addEntityNormals(BoundaryLayerNormals& out, const MeshEntity& e, const Node
 // scales as for the normals.
 void addViewDirections(BoundaryLayerNormals& out, const MeshEntity& e, const NodeIndex& nodes,
                        const SourceUse& use, bool skipScale, const ViewSampler& view) {
-  for (int type : {1, 2, 3}) {
-    std::set<Tag> seen;
-    for (const ElementBlock& b : e.blocks) {
-      if (b.type != type) continue;
-      const int n = type == 1 ? 2 : type == 2 ? 3 : 4;
-      std::vector<geo::Vec3> v(n);
-      for (size_t k = 0; k < b.size(); ++k) {
-        for (int j = 0; j < n; ++j) v[j] = nodeAt(nodes, b.nodes[n * k + j]);
-        const double scale = skipScale ? 1. : meanEdgeLength(v);
-        for (int j = 0; j < n; ++j) {
-          if (out.scaled(use.index) && scale != 0.) out.addScale(use.index, v[j], scale);
-          if (!seen.insert(b.nodes[n * k + j]).second) continue;
-          double d[3] = {0, 0, 0};
-          view.vector(v[j].x(), v[j].y(), v[j].z(), d);
-          out.add(use.index, v[j], geo::Vec3(d[0], d[1], d[2]));
-        }
-      }
-    }
-  }
+  std::set<Tag> seen;
+  int seenType = 0;
+  forEachSourceElement(e, nodes,
+                       [&](int type, std::span<const Tag> tags, const std::vector<geo::Vec3>& v) {
+                         if (type != seenType) seen.clear(), seenType = type;
+                         const double scale = skipScale ? 1. : meanEdgeLength(v);
+                         for (size_t j = 0; j < v.size(); ++j) {
+                           if (out.scaled(use.index) && scale != 0.)
+                             out.addScale(use.index, v[j], scale);
+                           if (!seen.insert(tags[j]).second) continue;
+                           double d[3] = {0, 0, 0};
+                           view.vector(v[j].x(), v[j].y(), v[j].z(), d);
+                           out.add(use.index, v[j], geo::Vec3(d[0], d[1], d[2]));
+                         }
+                       });
 }
 
 }  // namespace
