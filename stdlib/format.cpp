@@ -6,9 +6,11 @@
 #include <cctype>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <vector>
 
 #include "common/source_loc.h"
+#include "vm/integer.h"
 
 namespace geovm::stdlib {
 namespace {
@@ -79,9 +81,15 @@ std::string convert(std::string spec, char conv, const Arg& a) {
     // drop any length modifier, then use long long (or int for %c)
     std::string head = spec.substr(0, spec.size() - 1);
     while (!head.empty() && std::strchr("hlLqjzt", head.back())) head.pop_back();
-    if (conv == 'c') return cformat(head + "c", int(a.num));
-    if (conv == 'd' || conv == 'i') return cformat(head + "ll" + conv, (long long)a.num);
-    return cformat(head + "ll" + conv, (unsigned long long)(long long)a.num);
+    // The integer part, checked: C leaves NaN, infinities and values beyond 64 bits
+    // undefined (Gmsh prints whatever its registers hold), so they are an error here.
+    const std::optional<long long> v = vm::integerPart(a.num);
+    if (!v)
+      throw ScriptError(
+          fmt::format("'%{}' needs an integer within 64 bits, got {:g}", conv, a.num));
+    if (conv == 'c') return cformat(head + "c", int(static_cast<unsigned char>(*v & 0xff)));
+    if (conv == 'd' || conv == 'i') return cformat(head + "ll" + conv, *v);
+    return cformat(head + "ll" + conv, static_cast<unsigned long long>(*v));
   }
   return cformat(spec, a.num);
 }
