@@ -34,6 +34,14 @@ endif()
 set(GEOVM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 if(GEOVM_SANITIZE)
   add_compile_options(-fsanitize=${GEOVM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # gcc 12's flow warnings are unreliable on sanitized code (the instrumentation hides
+  # what the optimiser proves): LEMON's ArrayMap reported maybe-uninitialized, std::sort
+  # on a one-element range array-bounds. They stay warnings here; the release build,
+  # where they are exact, keeps them errors.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-error=maybe-uninitialized -Wno-error=array-bounds
+                        -Wno-error=stringop-overflow -Wno-error=stringop-overread)
+  endif()
   add_link_options(-fsanitize=${GEOVM_SANITIZE})
 endif()
 

@@ -8,11 +8,9 @@ foreach(sub ${mesh_subdirs})
   list(APPEND mesh_sub_srcs ${s})
 endforeach()
 # LEMON 1.3.1 (liblemon-dev) does not compile as C++20 (std::allocator::construct): the
-# one file that includes it is C++17. Its ArrayMap copies default-constructed arcs, which
-# gcc 12 reports as maybe-uninitialized in the sanitizer build (GEOVM_SANITIZE): a false
-# positive in LEMON's header that -Werror would turn into a failed build.
+# one file that includes it is C++17.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/quad/perfect_matching.cpp
-  PROPERTIES COMPILE_OPTIONS "-std=c++17;-Wno-maybe-uninitialized")
+  PROPERTIES COMPILE_OPTIONS "-std=c++17")
 # The quality measures as vector instructions: no errno to set (every square root's
 # argument is a sum of squares) and no trap to keep (a quotient by 0 is discarded); the
 # values are the same bits.
