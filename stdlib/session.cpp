@@ -22,7 +22,7 @@ namespace {
 void registerMeshReaders(Session& s) {
   auto read = [](Session& s, const std::string& path) {
     s.log.infof("Reading '{}'...", path);
-    mesh::readMesh(s.mesh, path);
+    mesh::readMesh(s.mesh, path, [&s](const std::string& line) { s.log.info(line); });
     if (s.options.number("Mesh.PartitionConvertMsh2") != 0)  // MSH2 partition tags
       mesh::partition::partitionFromTags(s.mesh, partitionSettings(s), s.log);
     s.mesh.partitionTags().clear();
@@ -84,7 +84,7 @@ void Session::mergeDataFile(const std::string& path) {
   publishModelBox(*this);  // as Gmsh after merging a file (SetBoundingBox)
 }
 
-void Session::meshTo(int dim) {
+void Session::meshTo(int dim, bool countsLine) {
   mesh::MeshModelSettings settings = meshModelSettings(*this);
   if (!occ.empty()) {   // the OpenCASCADE kernel's entities join the built-in ones
     occ.synchronize();  // its unbound sub-shapes get tags, as Gmsh's synchronisation
@@ -93,7 +93,7 @@ void Session::meshTo(int dim) {
   publishModelBox(*this);  // as Gmsh's synchronisations before meshing
   mesh::meshModel(model, tables, mesh, settings, dim, meshedDim, log);
   setOccBoundaryLists(*this);
-  log.infof("{} nodes {} elements", mesh.numNodes(), mesh.numElements());
+  if (countsLine) log.infof("{} nodes {} elements", mesh.numNodes(), mesh.numElements());
   publishMeshCounts(*this);
 }
 

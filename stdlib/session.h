@@ -85,8 +85,10 @@ class Session {
 
   // Meshes the model up to `dim` (0 to 3), as `Mesh dim;` and the -N flags do, with the
   // options and size fields in effect (mesh/mesh_model.h), and sets the Mesh.Nb*
-  // statistics. Throws ScriptError for what cannot be meshed.
-  void meshTo(int dim);
+  // statistics. Throws ScriptError for what cannot be meshed. `countsLine`: the
+  // "N nodes M elements" line of Gmsh's GenerateMesh (not printed by a batch -0, which
+  // generates nothing in Gmsh).
+  void meshTo(int dim, bool countsLine = true);
   // Refines the finished mesh as `RefineMesh;` and -refine do (Mesh.SubdivisionAlgorithm's
   // subdivision), or, with `barycentric`, as -barycentric_refine (mesh/high_order.h), then
   // renumbers it (Mesh.Renumber) and sets the Mesh.Nb* statistics, as Gmsh's refineMesh.

@@ -121,7 +121,7 @@ struct FormatRow {
   const char* name;
   std::vector<const char*> extensions;
   void (*write)(const Mesh&, const std::string&, const WriteSettings&);
-  void (*read)(Mesh&, const std::string&);
+  void (*read)(Mesh&, const std::string&, const ReadInfo&);
 };
 
 const std::vector<FormatRow>& formatTable() {
@@ -256,13 +256,13 @@ void writeMesh(const Mesh& mesh, const std::string& path, const WriteSettings& s
   formatRow(writtenFormat(path, s))->write(mesh, path, s);
 }
 
-void readMesh(Mesh& mesh, const std::string& path) {
+void readMesh(Mesh& mesh, const std::string& path, const ReadInfo& info) {
   Format f = formatFromExtension(path);
   const FormatRow* r = formatRow(f);
-  if (r && r->read) return r->read(mesh, path);
+  if (r && r->read) return r->read(mesh, path, info);
   std::string head(io::MappedFile(path).text().substr(0, 64));  // by content
-  if (head.rfind("$MeshFormat", 0) == 0) return readMsh(mesh, path);
-  if (head.rfind("solid", 0) == 0) return readStl(mesh, path);
+  if (head.rfind("$MeshFormat", 0) == 0) return readMsh(mesh, path, info);
+  if (head.rfind("solid", 0) == 0) return readStl(mesh, path, info);
   if (f == Format::Unknown) throw ScriptError(fmt::format("'{}': unknown mesh file format", path));
   throw ScriptError(
       fmt::format("reading '{}': the {} format can be written, not read", path, formatName(f)));

@@ -4,6 +4,7 @@
 // and binary; STL). Errors are thrown as geovm::ScriptError naming the file (and the
 // line, in ASCII files). Every file is written atomically (common/atomic_file.h).
 #pragma once
+#include <functional>
 #include <string>
 
 #include "common/source_loc.h"
@@ -107,8 +108,11 @@ void writePos(const Mesh& mesh, const std::string& path, const WriteSettings& s)
 // Reads a mesh file into `mesh` (added to what it holds: Merge), by extension or
 // content: MSH (any of 4.1, 2.2, ASCII or binary) or STL (ASCII or binary). The mesh
 // becomes discrete entities with their physical groups and names.
-void readMesh(Mesh& mesh, const std::string& path);
-void readMsh(Mesh& mesh, const std::string& path);
-void readStl(Mesh& mesh, const std::string& path);
+// `info` receives the readers' progress lines as Gmsh words them ("9 entities", "12 nodes",
+// "1 facets in solid 0 a"), in the order Gmsh prints them.
+using ReadInfo = std::function<void(const std::string&)>;
+void readMesh(Mesh& mesh, const std::string& path, const ReadInfo& info = {});
+void readMsh(Mesh& mesh, const std::string& path, const ReadInfo& info = {});
+void readStl(Mesh& mesh, const std::string& path, const ReadInfo& info = {});
 
 }  // namespace geovm::mesh

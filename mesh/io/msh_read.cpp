@@ -17,7 +17,8 @@ namespace {
 
 class Reader {
  public:
-  Reader(const std::string& path, std::string_view text) : path_(path), t_(text) {}
+  Reader(const std::string& path, std::string_view text, const ReadInfo& info)
+      : path_(path), t_(text), info_(info) {}
 
   [[noreturn]] void fail(const std::string& what) const {
     if (binary_)  // no line: the file's name goes into the message, beside the offset
@@ -137,13 +138,33 @@ class Reader {
     if (e == std::string_view::npos) fail(fmt::format("missing '{}'", end));
     pos_ = e + end.size();
   }
+  // A progress line, as Gmsh's readers print them.
+  void note(const std::string& line) const {
+    if (info_) info_(line);
+  }
   bool binary_ = false;
   size_t mark_ = 0;       // start of the current record, for errors found after reading it
   size_t nodeCount_ = 0;  // nodes the $Nodes header announced (checked against the size)
   std::string path_;
   std::string_view t_;
   size_t pos_ = 0;
+  const ReadInfo& info_;
 };
+
+// The "[ 30%] " Gmsh puts before a line printed while it reads nodes: the nodes read,
+// in steps of 10%, counted only in files of more than 100,000 nodes (none for one node).
+std::string progressPrefix(size_t read, size_t total) {
+  if (total <= 1) return "";
+  size_t p = 0;
+  if (total > 100000)
+    while (p < 100 && double(p) < 100.0 * double(read) / double(total)) p += 10;
+  return fmt::format("[{:3}%] ", p);
+}
+
+// "1 node", "12 nodes": MSH 4's counts take the singular for one (and none).
+std::string counted(size_t n, const char* one, const char* many) {
+  return fmt::format("{} {}", n, n > 1 ? many : one);
+}
 
 // Node and element tags: strictly positive, and no larger than the file can justify.
 // The mesh keeps tables indexed by node tag (mesh/mesh_data.h), so a tag above
@@ -235,6 +256,7 @@ void readEntities4(Reader& r, Mesh& mesh) {
   if (r.binary_) r.binaryStart();
   size_t num[4];
   for (size_t& n : num) n = count(r, "the number of entities");
+  r.note(counted(num[0] + num[1] + num[2] + num[3], "entity", "entities"));
   for (int d = 0; d < 4; d++)
     for (size_t i = 0; i < num[d]; i++) {
       int tag = r.binary_ ? r.bin<int>("an entity tag") : r.integer<int>("an entity tag");
@@ -255,6 +277,7 @@ void readPartitionedEntities4(Reader& r, Mesh& mesh) {
   const size_t parts = count(r, "the number of partitions");
   if (parts > size_t(1) << 24) r.fail(fmt::format("wrong number of partitions: {}", parts));
   mesh.setNumPartitions(std::max(mesh.numPartitions(), int(parts)));
+  r.note(fmt::format("{} partitions", parts));
   const size_t ghosts = r.fits(count(r, "the number of ghost entities"), 2 * sizeof(int), 2,
                                "number of ghost entities");
   std::vector<std::pair<int, int>> ghost(ghosts);
@@ -264,6 +287,7 @@ void readPartitionedEntities4(Reader& r, Mesh& mesh) {
   }
   size_t num[4];
   for (size_t& n : num) n = count(r, "the number of partitioned entities");
+  r.note(counted(num[0] + num[1] + num[2] + num[3], "partition entity", "partition entities"));
   for (int d = 0; d < 4; d++)
     for (size_t i = 0; i < num[d]; i++) {
       int tag = readInt("an entity tag");
@@ -319,8 +343,10 @@ void readNodes4(Reader& r, Mesh& mesh) {
   if (r.binary_) r.binaryStart();
   size_t blocks = count(r, "the number of node blocks");
   r.nodeCount_ = r.fits(count(r, "the number of nodes"), 32, 4, "number of nodes");
+  r.note(counted(r.nodeCount_, "node", "nodes"));
   count(r, "the minimum node tag");
   count(r, "the maximum node tag");
+  size_t read = 0;  // nodes of the blocks before
   for (size_t b = 0; b < blocks; b++) {
     int h[3];
     for (int& x : h)
@@ -328,7 +354,13 @@ void readNodes4(Reader& r, Mesh& mesh) {
     size_t n =
         r.fits(count(r, "the number of nodes in the block"), 32, 4, "number of nodes in the block");
     if (h[0] < 0 || h[0] > 3) r.fail(fmt::format("wrong entity dimension {}", h[0]));
-    if (!mesh.find(h[0], h[1])) mesh.entity(h[0], h[1]).discrete = true;
+    if (!mesh.find(h[0], h[1])) {  // not in $Entities
+      static const char* const kinds[] = {"point", "curve", "surface", "volume"};
+      r.note(progressPrefix(read, r.nodeCount_) +
+             fmt::format("Creating discrete {} {}", kinds[h[0]], h[1]));
+      mesh.entity(h[0], h[1]).discrete = true;
+    }
+    read += n;
     MeshEntity& e = mesh.entity(h[0], h[1]);
     const int pd = h[2] ? h[0] : 0;
     const size_t w = size_t(3 + pd);
@@ -374,6 +406,7 @@ void readElements4(Reader& r, Mesh& mesh) {
   if (r.binary_) r.binaryStart();
   size_t blocks = count(r, "the number of element blocks");
   size_t total = r.fits(count(r, "the number of elements"), 16, 2, "number of elements");
+  r.note(counted(total, "element", "elements"));
   count(r, "the minimum element tag");
   count(r, "the maximum element tag");
   for (size_t b = 0; b < blocks; b++) {
@@ -472,6 +505,7 @@ struct Msh2Nodes {
 void readNodes2(Reader& r, Msh2Nodes& nodes, const char* end = "$EndNodes") {
   size_t n = r.integer<size_t>("the number of nodes");
   r.nodeCount_ = r.fits(n, 28, 4, "number of nodes");
+  r.note(fmt::format("{} nodes", n));
   if (r.binary_) r.binaryStart();
   for (size_t k = 0; k < n; k++) {
     if (r.binary_) {
@@ -530,6 +564,7 @@ void addElement2(Reader& r, Mesh& mesh, Msh2Nodes& n2, const ElementType& et, Ta
 
 void readElements2(Reader& r, Mesh& mesh, Msh2Nodes& n2) {
   size_t n = r.fits(r.integer<size_t>("the number of elements"), 8, 4, "number of elements");
+  r.note(fmt::format("{} elements", n));
   std::vector<int> tags;
   std::vector<Tag> nodes;
   if (r.binary_) {
@@ -586,6 +621,7 @@ void readElements2(Reader& r, Mesh& mesh, Msh2Nodes& n2) {
 // must be the type's.
 void readElements1(Reader& r, Mesh& mesh, Msh2Nodes& n2) {
   size_t n = r.fits(r.integer<size_t>("the number of elements"), 10, 4, "number of elements");
+  r.note(fmt::format("{} elements", n));
   std::vector<Tag> nodes;
   for (size_t k = 0; k < n; k++) {
     r.mark_ = r.tokenStart();
@@ -619,8 +655,8 @@ void classifyNodes2(Mesh& mesh, const Msh2Nodes& n2) {
   }
 }
 
-void readMshText(Mesh& mesh, const std::string& path, std::string_view text) {
-  Reader r(path, text);
+void readMshText(Mesh& mesh, const std::string& path, std::string_view text, const ReadInfo& info) {
+  Reader r(path, text, info);
   double version = 0;
   bool msh2 = false;
   Msh2Nodes nodes2;
@@ -698,9 +734,9 @@ void readMshText(Mesh& mesh, const std::string& path, std::string_view text) {
 
 }  // namespace
 
-void readMsh(Mesh& mesh, const std::string& path) {
+void readMsh(Mesh& mesh, const std::string& path, const ReadInfo& info) {
   io::MappedFile file(path);
-  readMshText(mesh, path, file.text());
+  readMshText(mesh, path, file.text(), info);
 }
 
 }  // namespace geovm::mesh

@@ -15,7 +15,17 @@ namespace {
 
 struct Solid {
   std::vector<double> xyz;  // 9 per triangle
+  std::string name;         // as Gmsh names it: printable characters only
 };
+
+// Gmsh's name of a solid: the text after "solid " (ASCII) or the header (binary),
+// without the characters outside ' '..'~'.
+std::string solidName(std::string_view raw) {
+  std::string name;
+  for (char c : raw.substr(0, raw.find('\0')))
+    if (c >= 32 && c <= 126) name += c;
+  return name;
+}
 
 // ASCII STL; throws with the line of the first unexpected token.
 std::vector<Solid> parseAscii(const std::string& path, std::string_view t) {
@@ -44,8 +54,10 @@ std::vector<Solid> parseAscii(const std::string& path, std::string_view t) {
     std::string_view w = word();
     if (w.empty()) break;
     if (w != "solid") fail(fmt::format("expected 'solid', found '{}'", w));
-    skipLine();
+    size_t lineEnd = std::min(t.find('\n', last), t.size());
     solids.emplace_back();
+    if (lineEnd > last + 6) solids.back().name = solidName(t.substr(last + 6, lineEnd - last - 6));
+    skipLine();
     for (;;) {
       w = word();
       if (w == "endsolid") {
@@ -76,6 +88,7 @@ std::vector<Solid> parseBinary(const std::string& path, std::string_view t) {
     throw ScriptError(
         fmt::format("'{}': binary STL announces {} triangles but is truncated", path, n));
   Solid s;
+  s.name = solidName(t.substr(0, 80));
   s.xyz.reserve(size_t(n) * 9);
   for (size_t i = 0; i < n; i++) {
     float rec[12];
@@ -101,10 +114,14 @@ bool looksAscii(std::string_view t) {
 
 }  // namespace
 
-void readStl(Mesh& mesh, const std::string& path) {
+void readStl(Mesh& mesh, const std::string& path, const ReadInfo& info) {
   io::MappedFile file(path);
   std::string_view text = file.text();
-  std::vector<Solid> solids = looksAscii(text) ? parseAscii(path, text) : parseBinary(path, text);
+  const bool ascii = looksAscii(text);
+  if (!ascii && info) info("Mesh is in binary format");
+  std::vector<Solid> solids = ascii ? parseAscii(path, text) : parseBinary(path, text);
+  for (size_t i = 0; info && i < solids.size(); i++)
+    info(fmt::format("{} facets in solid {} {}", solids[i].xyz.size() / 9, i, solids[i].name));
   std::vector<double> all;
   for (const Solid& s : solids) all.insert(all.end(), s.xyz.begin(), s.xyz.end());
   BBox box;

@@ -17,6 +17,9 @@ add_test(NAME geo_unrolled
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_geo_unrolled.py $<TARGET_FILE:geovm>
           ${GEOVM_SHARED_DIR}/conformance/corpus/tutorials)
 set_tests_properties(geo_unrolled PROPERTIES TIMEOUT 600)
+# The mesh readers' log lines (N entities / nodes / elements, STL solids) as gmsh 4.8.4's.
+add_test(NAME reader_log
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_reader_log.py $<TARGET_FILE:geovm>)
 # -barycentric_refine and -check against gmsh 4.8.4's files and log lines.
 add_test(NAME batch_modes
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_batch_modes.py $<TARGET_FILE:geovm>)

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <tuple>
 
 #include "mesh/box_mesh.h"
 #include "mesh/element_types.h"
@@ -151,6 +152,35 @@ TEST(MshIo, ReadingMergesIntoTheMesh) {
   EXPECT_EQ(m.find(2, 2)->nodeTags.front(), 13u);
   EXPECT_EQ(m.maxElementTag(), 30u);
   EXPECT_NO_THROW(NodeIndex{m});  // no tag defined twice
+}
+
+// The readers' progress lines: an entity missing from $Entities is created with Gmsh's
+// "[ p%] Creating discrete ..." line, p the nodes read before it in steps of 10% (in files
+// of more than 100,000 nodes). Expected lines from gmsh 4.8.4 reading the same file:
+// "1 entity", "100003 nodes", "[ 10%] Creating discrete curve 7", "[ 60%] Creating
+// discrete curve 8", "1 element".
+TEST(MshIo, ReaderReportsCountsAndCreatedEntitiesAsGmsh) {
+  TmpDir dir;
+  const size_t n = 50001;
+  std::string text =
+      "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Entities\n1 0 0 0\n1 0 0 0 0\n"
+      "$EndEntities\n$Nodes\n3 100003 1 100003\n";
+  size_t tag = 1;
+  for (auto [d, t, cnt] : {std::tuple{0, 1, size_t(1)}, {1, 7, n}, {1, 8, n}}) {
+    text += fmt::format("{} {} 0 {}\n", d, t, cnt);
+    for (size_t i = 0; i < cnt; i++) text += fmt::format("{}\n", tag + i);
+    for (size_t i = 0; i < cnt; i++) text += fmt::format("{} 0 0\n", double(tag + i) * 1e-3);
+    tag += cnt;
+  }
+  text += "$EndNodes\n$Elements\n1 1 1 1\n1 7 1 1\n1 1 2\n$EndElements\n";
+  std::ofstream(dir / "big.msh") << text;
+  std::vector<std::string> lines;
+  Mesh m;
+  readMsh(m, dir / "big.msh", [&](const std::string& l) { lines.push_back(l); });
+  EXPECT_EQ(lines, (std::vector<std::string>{"1 entity", "100003 nodes",
+                                             "[ 10%] Creating discrete curve 7",
+                                             "[ 60%] Creating discrete curve 8", "1 element"}));
+  EXPECT_EQ(m.numNodes(), 100003u);
 }
 
 TEST(MshIo, EntityOnlyModelHasNoNodeSections) {
