@@ -449,8 +449,7 @@ constexpr Flag kFlags[] = {
     {"-noenv", 0, "", "Don't modify the environment at startup (geovm never does)", kNothing},
     {"-nolocale", 0, "", "Don't modify the locale at startup (geovm never does)", kNothing},
     {"-option", 1, "file", "Parse option file at startup", append(&CommandLine::optionFiles)},
-    {"-convert", 0, "files", "Convert files into latest binary formats, then exit",
-     missing("Converting files (-convert)")},
+    {"-convert", 0, "files", "Convert files into latest binary formats, then exit", kNothing},
     {"-cpu", 0, "", "Report CPU times for all operations", setBool(&CommandLine::cpuNotes)},
     {"-help_options", 0, "", "Show all options", setBool(&CommandLine::showOptions)},
     {"-info", 0, "", "Show detailed version information", setBool(&CommandLine::showInfo)},
@@ -501,6 +500,11 @@ bool parseCommandLine(int argc, char** argv, CommandLine& cl, std::string& error
     const Flag* flag = nullptr;
     for (const auto& f : kFlags)
       if (arg == f.name) flag = &f;
+    if (arg == "-convert") {  // as gmsh: every argument after it is a file to convert
+      cl.convert = true;
+      cl.convertFiles.assign(argv + i + 1, argv + argc);
+      return true;
+    }
     if (!flag) {  // the closest flag when it is likely a typo, else the whole list
       std::vector<std::string_view> names;
       for (const auto& f : kFlags) names.push_back(f.name);

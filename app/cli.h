@@ -17,10 +17,13 @@ struct CommandLine {
   // model cleared first: -open), or merged into a new model (-new before it).
   enum class Read { Merge, Open, NewModel };
   std::vector<Read> fileReads;
-  Read nextRead = Read::Merge;           // while parsing: how the next file is read
-  bool refine = false;                   // -refine: RefineMesh, then the output
-  bool barycentric = false;              // -barycentric_refine: refine by barycentres
-  bool check = false;                    // -check: mesh checks and the variables, no output
+  Read nextRead = Read::Merge;  // while parsing: how the next file is read
+  bool refine = false;          // -refine: RefineMesh, then the output
+  bool barycentric = false;     // -barycentric_refine: refine by barycentres
+  bool check = false;           // -check: mesh checks and the variables, no output
+  // -convert: the files after it (all arguments, as gmsh) converted, then exit.
+  bool convert = false;
+  std::vector<std::string> convertFiles;
   bool combineViews = false;             // -combine: views of one name as time steps
   bool printPid = false;                 // -pid
   bool cpuNotes = false;                 // -cpu: Info lines end with times and memory

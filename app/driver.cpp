@@ -22,6 +22,8 @@
 #include "lang/runner.h"
 #include "mesh/mesh_check.h"
 #include "repl/repl.h"
+#include "stdlib/option_settings.h"
+#include "stdlib/post_binding.h"
 #include "stdlib/print.h"
 #include "stdlib/session.h"
 
@@ -233,7 +235,7 @@ int finishBatch(const CommandLine& cl, stdlib::Session& session, Log& log) {
     const std::string out = outputPath(cl, session);
     // -0 writing the model as a script meshes nothing (as Gmsh's -0)
     if (cl.meshDim > 0 || (cl.meshDim == 0 && extensionOf(out) != ".geo_unrolled"))
-      session.meshTo(cl.meshDim);
+      session.meshTo(cl.meshDim, cl.meshDim > 0);
     if (cl.refine) session.refineMesh(cl.barycentric);
     // -part N: the number of parts a script may have changed (Mesh.NbPartitions), as gmsh
     const int parts = int(session.options.number("Mesh.NbPartitions"));
@@ -307,6 +309,40 @@ int runScripts(const CommandLine& cl, Log& log) {
   return finishBatch(cl, session, log);
 }
 
+// -convert FILES, as gmsh's: each file opened in turn (the model cleared first, the views
+// kept), the views it added written to FILE_new in binary POS 1.3 (appended after the
+// first), then its mesh, if it has elements, to FILE_new as binary MSH 4.1 (replacing
+// the views, as gmsh does). An error stops the file, not the others; the status is 1
+// when there was one.
+int convertFiles(const CommandLine& cl, Log& log) {
+  stdlib::Session session(log);
+  lang::Runner runner(session.vm, log);
+  runner.setDataFileHandler([&session](const std::string& path) { session.mergeDataFile(path); });
+  applyCommandLine(cl, session);
+  for (const std::string& f : cl.convertFiles) {
+    const std::string out = f + "_new";
+    try {
+      const int before = session.views.size();
+      readInput(f, CommandLine::Read::Open, runner, session);
+      for (int j = before; j < session.views.size(); j++)
+        stdlib::saveView(session, j, out, 1, j > before);
+      if (session.mesh.numElements() > 0) {
+        mesh::WriteSettings w = stdlib::writeSettings(session);
+        w.format = 1;  // MSH, whatever the name
+        w.mshVersion = 4.1;
+        w.binary = true;
+        session.save(out, w);
+      }
+    } catch (const ScriptError& e) {
+      log.error(e.loc(), e.what());
+    } catch (const lang::SyntaxErrorReported&) {
+    } catch (const vm::ScriptExit& e) {
+      if (e.status != 0) return e.status;
+    }
+  }
+  return log.errorCount() ? 1 : 0;
+}
+
 // -check_syntax and -dump_ast: parse every input file and run nothing. Returns 1 if
 // any file has a syntax error.
 int checkSyntax(const CommandLine& cl, Log& log) {
@@ -351,6 +387,7 @@ int runDriver(const CommandLine& cl, Log& log) {
     if (!checkReadable(f, log)) return 1;
   if (cl.checkSyntax || cl.dumpAst) return checkSyntax(cl, log);
 
+  if (cl.convert) return convertFiles(cl, log);  // no Running/Stopped lines, as gmsh
   if (cl.printPid) {
     std::printf("%d\n", int(getpid()));
     std::fflush(stdout);

@@ -31,8 +31,9 @@ void mergeMshData(Session& s, const std::string& path);
 void mergePosData(Session& s, const std::string& path);
 // Gmsh's PView::combine: time steps or elements; how 0 visible views, 1 all, 2 by name.
 void combineViews(Session& s, bool timeSteps, int how);
-// Writes view `index` in `format` (a PostProcessing.Format value; 10: by extension).
-void saveView(Session& s, int index, const std::string& path, int format);
+// Writes view `index` in `format` (a PostProcessing.Format value; 10: by extension),
+// after what the file holds with `append` (the POS formats).
+void saveView(Session& s, int index, const std::string& path, int format, bool append = false);
 
 // The session's views as size fields read them (the PostView field, Background Mesh
 // View): list-based views only, as in Gmsh.

@@ -111,7 +111,7 @@ void combineViews(Session& s, bool timeSteps, int how) {
     for (auto it = removed.rbegin(); it != removed.rend(); ++it) removeView(s, *it);
 }
 
-void saveView(Session& s, int index, const std::string& path, int format) {
+void saveView(Session& s, int index, const std::string& path, int format, bool append) {
   const post::View& v = s.views[index];
   std::string ext = extensionOf(path);
   if (v.model() && (format == 5 || (format == 10 && ext == ".msh"))) {
@@ -170,9 +170,9 @@ void saveView(Session& s, int index, const std::string& path, int format) {
       s.log.warning("Only parsed .pos files can be exported for this view type");
     f = post::PosFormat::Parsed;
   }
-  std::string err = post::writePos(d, path, f, false);
+  std::string err = post::writePos(d, path, f, append);
   if (!err.empty()) throw ScriptError(err);
-  if (v.model()) s.log.info(fmt::format("Done writing '{}'", path));
+  s.log.info(fmt::format("Done writing '{}'", path));
 }
 
 namespace {
@@ -343,7 +343,7 @@ void mergePosData(Session& s, const std::string& path) {
     std::string_view t = file.text();
     size_t b = t.find_first_not_of(" \t\r\n");
     if (b != std::string_view::npos && t.substr(b, 11) == "$MeshFormat") {
-      mesh::readMsh(s.mesh, path);
+      mesh::readMsh(s.mesh, path, [&s](const std::string& line) { s.log.info(line); });
       mergeMshData(s, path);
       return;
     }

@@ -19,7 +19,7 @@ Physical Surface("plate") = {1};
 
 # Flags refused at start-up because geovm lacks what they need (README, "Command line").
 NOT_IMPLEMENTED = {"-match", "-reclassify", "-reparam",
-                   "-optimize_ho", "-listen", "-run", "-watch", "-convert"}
+                   "-optimize_ho", "-listen", "-run", "-watch"}
 
 # Arguments for each flag that takes some (by flag, else by the help's argument word).
 ARGS = {"-format": ["msh22"], "-algo": ["del2d"], "-order": ["2"], "-setnumber": ["lc", "0.5"],
@@ -93,6 +93,8 @@ def main():
             cmd = [geovm, flag] + args + [model, "-2", "-o", out]
             if flag in ("-o",):
                 cmd = [geovm, model, "-2", flag] + args
+            if flag == "-convert":  # every argument after it is a file (check_batch_modes.py)
+                cmd = [geovm, flag, model]
             r = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp, timeout=120,
                                stdin=subprocess.DEVNULL)
             errors = [l for l in r.stderr.splitlines() if l.startswith("Error")]
