@@ -212,7 +212,7 @@ class Kernel final : public geo::Kernel {
   // The engine, the module loaded first if needed (a clear error if it cannot be).
   Engine& engine() const;
   mutable std::unique_ptr<Engine> engine_;
-  const std::vector<std::pair<DimTag, std::string>> noNames_;
+  const std::vector<std::pair<DimTag, std::string>> noNames_{};
 };
 
 }  // namespace geovm::geo::occ
