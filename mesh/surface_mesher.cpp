@@ -115,12 +115,13 @@ void meshSurfaces(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& 
           meshCurveImageTransfinite(ctx, tag);
         } else if (recombine && settings.recombinationAlgorithm >= 2 && builtIn) {
           meshFullQuadSurface(ctx, tag);
-        } else if (builtIn) {
-          meshUnstructuredSurface(ctx, tag);
-          if (recombine) recombineSurface(ctx, tag);
         } else {
-          meshCurveImageSurface(ctx, tag);
-          if (recombine) recombineCurveImageSurface(ctx, tag);
+          // Either kernel's triangles go through the same recombination and clean-up.
+          if (builtIn)
+            meshUnstructuredSurface(ctx, tag);
+          else
+            meshCurveImageSurface(ctx, tag);
+          if (recombine) recombineSurface(ctx, tag);
         }
         meshed.insert(tag);
         progress = true;

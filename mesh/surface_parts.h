@@ -50,19 +50,18 @@ const geo::ExtrusionInfo* layeredExtrusion(const geo::Kernel& k, int surface);
 // Each returns the number of elements it made on surface s.
 size_t meshUnstructuredSurface(SurfaceMeshContext& ctx, int s);
 // The meshers of the surfaces meshed in their own parameters (tri2d/curve_image_surface.cpp): the
-// triangles, the transfinite grid (4 corners) and the recombination (smoothed on
-// planes only).
+// triangles and the transfinite grid (4 corners); recombineSurface recombines them.
 size_t meshCurveImageSurface(SurfaceMeshContext& ctx, int s);
 size_t meshCurveImageTransfinite(SurfaceMeshContext& ctx, int s);
-void recombineCurveImageSurface(SurfaceMeshContext& ctx, int s);
 size_t meshTransfiniteSurface(SurfaceMeshContext& ctx, int s);
 size_t meshExtrudedSurface(SurfaceMeshContext& ctx, int s);
 // False for a top ("Copied") surface of a layered extrusion whose source is not in
 // `meshed` yet: as Gmsh, the driver meshes it in a later pass.
 bool extrudedSurfaceReady(const geo::Kernel& k, int s, const std::set<int>& meshed);
 
-// Recombines the triangles of surface s (already meshed) into quadrangles, as
-// `Recombine Surface` and Mesh.RecombineAll ask (recombine.cpp).
+// Recombines the triangles of surface s (already meshed, of either kernel) into quadrangles,
+// as `Recombine Surface` and Mesh.RecombineAll ask, with Gmsh's clean-up passes and smoothing
+// on the surface (recombine.cpp).
 void recombineSurface(SurfaceMeshContext& ctx, int s);
 // Meshes surface s with all quadrangles (Mesh.RecombinationAlgorithm 2 and 3:
 // recombine_fullquad.cpp).

@@ -1,7 +1,8 @@
 // The meshers of the surfaces a kernel parametrises itself (Kernel::meshedInOwnParameters;
 // surface_mesher.h), chosen by the common 2D driver: the OpenCASCADE kernel's faces, meshed in
 // their own parameter space by the same 2D kernel as the built-in surfaces (delaunay2d.h), under
-// the metric J^T J / h^2 the surface induces; their transfinite grids and recombination. The domain
+// the metric J^T J / h^2 the surface induces, and their transfinite grids (their recombination is
+// the built-in surfaces' one, recombine.cpp). The domain
 // comes from the surface's wires of signed curves: each boundary node gets its (u, v) from the
 // curve's image on the surface (curveParamOnSurface), so a seam of a periodic surface gives two
 // input points per node (one per image) and a degenerated curve (a pole) a segment of input points
@@ -15,7 +16,6 @@
 #include <unordered_map>
 
 #include "common/source_loc.h"
-#include "mesh/quad/recombine.h"
 #include "mesh/surface_curvature.h"
 #include "mesh/surface_parts.h"
 #include "mesh/tri2d/surface_param.h"
@@ -551,40 +551,6 @@ size_t meshCurveImageTransfinite(SurfaceMeshContext& ctx, int tag) {
       }
     }
   return made;
-}
-
-// `Recombine Surface` and Mesh.RecombineAll on surface `tag` of kernel k (already
-// triangulated): the triangles paired into quadrangles as on built-in surfaces; the
-// smoothing after it (which moves nodes in 3D) only on planes.
-void recombineCurveImageSurface(SurfaceMeshContext& ctx, int tag) {
-  const geo::Kernel& k = ctx.kernel;
-  Mesh& mesh = ctx.mesh;
-  const NodeIndex& nodes = ctx.boundary;
-  const SurfaceMeshSettings& settings = ctx.settings;
-  Tag& nextElement = ctx.nextElement;
-  Log& log = ctx.log;
-  const geo::MeshAttributes& attrs = ctx.attrs;
-  MeshEntity& e = mesh.entity(2, tag);
-  std::unordered_map<Tag, const double*> own;
-  for (size_t i = 0; i < e.nodeTags.size(); ++i) own[e.nodeTags[i]] = &e.xyz[3 * i];
-  const NodeCoords coords = [&](Tag t) -> const double* {
-    auto it = own.find(t);
-    return it != own.end() ? it->second : nodes.xyz(t);
-  };
-  const auto never = [](Tag, Tag) { return false; };
-  const bool blossom = settings.recombinationAlgorithm == 1 || settings.recombinationAlgorithm == 3;
-  RecombineStats st = recombineTriangles(e, coords, never, blossom ? 1 : 0,
-                                         attrs.surface(tag).recombineAngle, nextElement);
-  if (st.oddTriangles)
-    log.warningf("Cannot apply Blossom: odd number of triangles ({}) in surface {}",
-                 st.triangles + 2 * st.quads, tag);
-  const int sweeps = kQuadSmoothingSweeps * settings.smoothing;
-  const bool plane = k.surfaceShape(tag)->planar();
-  if (plane) smoothSurface(e, coords, nullptr, sweeps);
-  if (splitBadQuads(e, coords, kMinQuadEta, nextElement) && plane)
-    smoothSurface(e, coords, nullptr, sweeps);
-  quadStatistics(e, coords, st);
-  log.info(ctx.progress + recombineReport(st, blossom));
 }
 
 }  // namespace geovm::mesh
