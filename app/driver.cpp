@@ -14,13 +14,11 @@
 #include <new>
 
 #include "app/version.h"
-#include "common/atomic_file.h"
 #include "common/memory_limit.h"
 #include "common/paths.h"
 #include "common/stopwatch.h"
 #include "lang/parser.h"
 #include "lang/runner.h"
-#include "mesh/mesh_check.h"
 #include "repl/repl.h"
 #include "stdlib/print.h"
 #include "stdlib/session.h"
@@ -124,14 +122,13 @@ int dumpBytecode(const CommandLine& cl, lang::Runner& runner) {
   return 0;
 }
 
-// One input file (its reader prints Gmsh's "Reading" lines); -open and -new clear the
-// model first.
+// One input file (its reader prints Gmsh's "Reading" lines); -new clears the model first,
+// -open the model and the scripts' variables and macros (Session::openProject).
 void readInput(const std::string& f, CommandLine::Read how, lang::Runner& runner,
                stdlib::Session& session) {
-  if (how != CommandLine::Read::Merge) {
-    session.clearModel();
-    session.modelName.clear();
-  }
+  if (how == CommandLine::Read::Open) session.openProject();
+  if (how == CommandLine::Read::NewModel) session.clearModel();
+  if (how != CommandLine::Read::Merge) session.modelName.clear();
   session.nameModelAfter(f);
   runner.mergeFile(f);
 }
@@ -207,19 +204,10 @@ std::vector<std::string> variableLines(const stdlib::Session& s) {
   return out;
 }
 
-// -check: the mesh's consistency checks (mesh/mesh_check.h; duplicate nodes listed in
-// duplicate_nodes.pos, as Gmsh), then the variables on standard output.
+// -check: the mesh's consistency checks (Session::checkMesh), then the variables on
+// standard output.
 void runChecks(stdlib::Session& session, Log& log) {
-  const auto dup =
-      mesh::checkMeshCoherence(session.mesh, session.options.number("Geometry.Tolerance"), log);
-  if (!dup.empty()) {
-    std::string pos = "View \"duplicate vertices\"{\n";
-    for (const mesh::DuplicateNode& d : dup)
-      pos +=
-          fmt::format("SP({:.16g},{:.16g},{:.16g}){{{}}};\n", d.xyz[0], d.xyz[1], d.xyz[2], d.tag);
-    const std::string problem = writeFileAtomically("duplicate_nodes.pos", pos + "};\n");
-    if (!problem.empty()) log.error(problem);
-  }
+  session.checkMesh();
   for (const std::string& line : variableLines(session)) log.direct(line);
 }
 

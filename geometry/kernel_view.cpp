@@ -53,6 +53,15 @@ void KernelView::setPointPosition(int tag, const Vec3& x) {
   (a_.hasEntity(0, tag) || !b_.hasEntity(0, tag) ? a_ : b_).setPointPosition(tag, x);
 }
 
+BoundingBox KernelView::entityBox(int dim, int tag) const {
+  const Kernel& k = at(dim, tag);
+  if (dim < 2 || &k == &b_) return k.entityBox(dim, tag);
+  BoundingBox box;
+  for (const DimTag& d : entityBoundary(*this, {dim, tag}))
+    if (hasEntity(d.dim, std::abs(d.tag))) box.add(entityBox(d.dim, std::abs(d.tag)));
+  return box;
+}
+
 BoundingBox KernelView::modelBox() const {
   BoundingBox box = a_.modelBox();
   box.add(b_.modelBox());

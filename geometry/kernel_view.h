@@ -67,9 +67,10 @@ class KernelView : public Kernel {
   bool meshedInOwnParameters(int surface) const override {
     return at(2, surface).meshedInOwnParameters(surface);
   }
-  BoundingBox entityBox(int dim, int tag) const override {
-    return at(dim, tag).entityBox(dim, tag);
-  }
+  // The holding kernel's box; for a surface or volume of the first kernel, the union of
+  // its boundary's boxes through the view (as Gmsh's GFace and GRegion::bounds), since
+  // the other kernel's entities may bound it (a built-in volume on OpenCASCADE faces).
+  BoundingBox entityBox(int dim, int tag) const override;
   // The union of both kernels' model boxes.
   BoundingBox modelBox() const override;
   // The surface's kernel maps the curve (one of either kernel) on it.

@@ -136,18 +136,26 @@ BoundingBox Model::entityBox(int dim, int tag) const {
     b.add(point(tag).x);
     return b;
   }
+  // A surface's and a volume's box is that of their boundary's curves; the boundary
+  // entities this model does not hold (discrete ones read from mesh files, the other
+  // kernel's) are left to the caller (mesh::syncEntities, geo::KernelView).
   std::set<int> curves;
   if (dim == 1) curves.insert(std::abs(tag));
+  auto addCurve = [&](int c) {
+    if (hasEntity(1, std::abs(c))) curves.insert(std::abs(c));
+  };
   for (const DimTag& c : entityBoundary(*this, {dim, tag})) {
     if (c.dim == 1)
-      curves.insert(std::abs(c.tag));
-    else if (c.dim == 2)
-      for (const DimTag& cc : entityBoundary(*this, c)) curves.insert(std::abs(cc.tag));
+      addCurve(c.tag);
+    else if (c.dim == 2 && hasEntity(2, std::abs(c.tag)))
+      for (const DimTag& cc : entityBoundary(*this, c)) addCurve(cc.tag);
   }
+  // As Gmsh's GEdge::bounds: 10 points evenly spaced in the parameter, ends included.
   for (int c : curves) {
     CurveGeom g = curveGeom(c);
-    const int n = 20;  // like Gmsh, curves are sampled
-    for (int i = 0; i < n; i++) b.add(g.point(double(i) / (n - 1)));
+    const ParamRange r = g.range();
+    constexpr int n = 10;
+    for (int i = 0; i < n; i++) b.add(g.point(r.min + double(i) / double(n - 1) * (r.max - r.min)));
   }
   return b;
 }

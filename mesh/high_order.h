@@ -81,13 +81,6 @@ void refineMesh(const geo::Kernel* k, const geo::MeshAttributes* attrs, Mesh& me
 // barycentre when hasVolumes, else triangles into three; see refine.cpp.
 void barycentricRefine(Mesh& mesh, bool hasVolumes, Log& log);
 
-// The kernel whose curves and surfaces the new nodes of setOrder and refineMesh go on:
-// `other` (the OpenCASCADE kernel) when it has curves, else `builtin` (a model is of one
-// kernel but for built-in volumes on the other's faces, whose inner nodes are straight).
-inline const geo::Kernel* shapesKernel(const geo::Kernel& builtin, const geo::Kernel* other) {
-  return other && !other->entityTags(1).empty() ? other : &builtin;
-}
-
 struct OrderSettings {
   int order = 2;
   bool incomplete = false;  // Mesh.SecondOrderIncomplete

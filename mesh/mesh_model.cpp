@@ -23,8 +23,7 @@ namespace {
 // compiled against them at each step.
 struct Pipeline {
   geo::Kernel& kernel;
-  // The built-in kernel alone, which the size fields read with the other kernel beside
-  // it (FieldContext::otherKernel).
+  // The built-in kernel alone (its boundary-layer end nodes and checks).
   const geo::Kernel& builtin;
   const geo::MeshAttributes& attrs;
   Mesh& mesh;
@@ -41,9 +40,8 @@ struct Pipeline {
   // it then). `warn`: false when compiled a second time in one run (for 2D, after 1D).
   std::shared_ptr<const FieldSet> backgroundFieldSet(bool warn) const {
     if (s.backgroundField <= 0 || !s.fields) return nullptr;
-    FieldContext ctx{builtin, attrs,  mesh, wholeModelSize(), log, s.curves.sizeFactor,
-                     warn,    s.views};
-    ctx.otherKernel = s.otherKernel;
+    FieldContext ctx{kernel, attrs,  mesh, wholeModelSize(), log, s.curves.sizeFactor,
+                     warn,   s.views};
     std::vector<int> roots{s.backgroundField};
     auto set = std::make_shared<FieldSet>(FieldSet::compile(*s.fields, ctx, &roots));
     if (!set->has(s.backgroundField)) return nullptr;
@@ -183,10 +181,9 @@ void Pipeline::meshVolumesStep() {
 // Mesh.Renumber (nodes and elements numbered continuously, what is saved first) and the
 // homology requests (their chains become physical groups), as Gmsh runs them.
 void Pipeline::finish(int dim) {
-  const geo::Kernel* shapes = shapesKernel(builtin, s.otherKernel);
   if (dim >= 2 && s.subdivisionAlgorithm != 0)
-    subdivideMesh(shapes, &attrs, mesh, s.subdivisionAlgorithm, s.order.linear, log);
-  if (dim >= 1 && s.order.order > 1) setOrder(shapes, &attrs, mesh, s.order, log);
+    subdivideMesh(&kernel, &attrs, mesh, s.subdivisionAlgorithm, s.order.linear, log);
+  if (dim >= 1 && s.order.order > 1) setOrder(&kernel, &attrs, mesh, s.order, log);
   if (s.renumber) renumberMesh(mesh, s.saveAll, s.firstNodeTag, s.firstElementTag);
   if (dim >= 1) homology::computeHomology(mesh, attrs.homologyRequests(), log);
 }
@@ -200,8 +197,7 @@ void meshModel(geo::Kernel& k, const geo::EntityTables& tables, Mesh& mesh,
   Pipeline p{both ? static_cast<geo::Kernel&>(*both) : k, k, tables.mesh, mesh, settings, log};
   p.checkImplemented(dim);
   k.beforeMeshing();  // as Gmsh synchronises its model before meshing
-  syncEntities(k, tables, mesh);
-  if (settings.otherKernel) syncKernelEntities(*settings.otherKernel, tables, mesh);
+  syncEntities(p.kernel, tables, mesh);
   meshedDim = 0;
   if (dim >= 1) p.meshCurvesStep(), meshedDim = 1;
   if (dim >= 2) p.meshSurfacesStep(), meshedDim = 2;

@@ -36,10 +36,10 @@ struct MeshModelSettings {
   bool saveAll = false;                      // Mesh.SaveAll (what is saved is numbered first)
   Tag firstNodeTag = 1;                      // Mesh.FirstNodeTag
   Tag firstElementTag = 1;                   // Mesh.FirstElementTag
-  // Another kernel (the OpenCASCADE one; nullptr: none) whose entities join the mesh
-  // after the built-in model's (syncKernelEntities, with the model's tables): each step
-  // meshes both kernels' entities in one pass through the view over both
-  // (geometry/kernel_view.h), with the same settings and the model's attribute tables.
+  // Another kernel (the OpenCASCADE one; nullptr: none) whose entities join the built-in
+  // model's: the pipeline reads both through the view over them (geometry/kernel_view.h),
+  // synchronising, meshing each dimension in one pass, sizing (fields), subdividing and
+  // raising the order with the same settings and the model's attribute tables.
   geo::Kernel* otherKernel = nullptr;
 };
 

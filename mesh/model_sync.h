@@ -9,18 +9,13 @@
 
 namespace geovm::mesh {
 
-// Replaces the entities of `mesh` (and their mesh) by those of kernel k (the built-in
-// one), read through geo::Kernel: its points (Kernel::meshPoints), a curve's begin and
-// -end point with the box of 21 samples of its shape, a surface's wires' curves and a
-// volume's shells' surfaces with the union of their boundary's boxes; then every
-// physical group and entity name of `tables` (a group keeps the entities that exist).
+// Replaces the entities of `mesh` (and their mesh; the discrete ones read from mesh
+// files stay) by those of kernel k (the built-in one, or the view over both kernels,
+// geometry/kernel_view.h), read through geo::Kernel: its points (Kernel::meshPoints), a
+// curve's begin and -end point, a surface's wires' curves and a volume's shells'
+// surfaces, each with the kernel's box (Kernel::entityBox, Gmsh's GEntity::bounds); then
+// every physical group (keeping the entities that exist) and the entity names, the
+// kernel's own and then those of `tables`.
 void syncEntities(const geo::Kernel& k, const geo::EntityTables& tables, Mesh& mesh);
-
-// Adds the entities of another kernel k (the OpenCASCADE one) after the built-in
-// model's, as Gmsh's model holds both kernels' entities: topology read through
-// geo::Kernel (a curve's begin and -end point, a surface's wires' curves, a volume's
-// shells' surfaces), boxes, the kernel's names, and the physical groups and entity
-// names of `tables` on them. A tag the built-in model holds already is skipped.
-void syncKernelEntities(const geo::Kernel& k, const geo::EntityTables& tables, Mesh& mesh);
 
 }  // namespace geovm::mesh

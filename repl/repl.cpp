@@ -262,8 +262,11 @@ std::string tagList(const std::vector<int>& tags) {
 
 void Repl::printEntities() {
   static const char* const kDims[] = {"Points", "Curves", "Surfaces", "Volumes"};
+  // Both kernels' (the OpenCASCADE sub-shapes not bound to tags yet are not listed: listing
+  // does not synchronise, which would number them).
+  const geo::Kernel& k = session_.entityKernel();
   for (int d = 0; d < 4; ++d)
-    out(fmt::format("{:<10}{}\n", std::string(kDims[d]) + ":", tagList(session_.model.tags(d))));
+    out(fmt::format("{:<10}{}\n", std::string(kDims[d]) + ":", tagList(k.entityTags(d))));
   static const char* const kKinds[] = {"Point", "Curve", "Surface", "Volume"};
   if (!session_.tables.physicals.all().empty()) out("Physical groups:\n");
   for (const auto& [key, g] : session_.tables.physicals.all()) {

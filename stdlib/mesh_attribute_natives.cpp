@@ -85,8 +85,9 @@ Value TransfiniteSurface(vm::VM& vm, Args a) {
   if (!corners.empty() && corners.size() != 3 && corners.size() != 4)
     throw ScriptError(
         fmt::format("Transfinite Surface needs 3 or 4 corners, not {}", corners.size()));
-  for (int t : argTags(s, c, 2, what, true)) {
-    const geo::Kernel& k = attributeKernel(s);
+  const std::vector<int> tags = argTags(s, c, 2, what, true);
+  const geo::Kernel& k = attributeKernel(s);  // synchronised once per command
+  for (int t : tags) {
     if (!k.hasEntity(2, t)) {
       s.log.warningf("Unknown surface {}", t);
       continue;
@@ -104,8 +105,9 @@ Value TransfiniteVolume(vm::VM& vm, Args a) {
   if (!corners.empty() && corners.size() != 6 && corners.size() != 8)
     throw ScriptError(
         fmt::format("Transfinite Volume needs 6 or 8 corners, not {}", corners.size()));
-  for (int t : argTags(s, c, 3, what, true)) {
-    const geo::Kernel& k = attributeKernel(s);
+  const std::vector<int> tags = argTags(s, c, 3, what, true);
+  const geo::Kernel& k = attributeKernel(s);  // synchronised once per command
+  for (int t : tags) {
     if (!k.hasEntity(3, t)) {
       s.log.warningf("Unknown volume {}", t);
       continue;
@@ -120,8 +122,9 @@ Value perEntity(vm::VM& vm, Args a, int dim, const char* what) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
   std::string_view p = c.phrase;
-  for (int t : argTags(s, c, dim, what, dim >= 2)) {
-    const geo::Kernel& k = attributeKernel(s);
+  const std::vector<int> tags = argTags(s, c, dim, what, dim >= 2);
+  const geo::Kernel& k = attributeKernel(s);  // synchronised once per command
+  for (int t : tags) {
     if (!k.hasEntity(dim, std::abs(t))) {
       s.log.warningf("Unknown {} {}", dim == 1 ? "curve" : dim == 2 ? "surface" : "volume", t);
       continue;
@@ -270,10 +273,11 @@ Value DeleteEmbedded(vm::VM& vm, Args a) {
   Session& s = Session::of(vm);
   CommandArgs c = decodeCommand(a);
   std::vector<geo::DimTag> hosts;
+  const geo::Kernel& k = attributeKernel(s);
   for (const ItemBlock& b : c.blocks)
     for (const geo::DimTag& e : selection(s, b, "Delete Embedded")) {
       if (e.dim != 2 && e.dim != 3) continue;
-      if (!attributeKernel(s).hasEntity(e.dim, std::abs(e.tag)))
+      if (!k.hasEntity(e.dim, std::abs(e.tag)))
         throw ScriptError(
             fmt::format("Unknown model {} with tag {}", e.dim == 2 ? "surface" : "volume", e.tag));
       hosts.push_back(e);

@@ -69,7 +69,7 @@ Value SetOrder(vm::VM& vm, Args a) {
   CommandArgs c = decodeCommand(a);
   std::vector<double> v = c.operands.nums("SetOrder");
   if (v.size() != 1) throw ScriptError("SetOrder needs an order");
-  mesh::setOrder(mesh::shapesKernel(s.model, &s.occ), &s.tables.mesh, s.mesh,
+  mesh::setOrder(&s.entityKernel(), &s.tables.mesh, s.mesh,
                  orderSettings(s, toInt(v[0], "SetOrder")), s.log);
   renumberAfterChange(s);
   publishMeshCounts(s);

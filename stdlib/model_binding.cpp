@@ -26,7 +26,7 @@ void publishModelBox(Session& s) {
   if (!s.occ.empty())
     for (int d = 0; d <= 3; ++d)
       for (int t : s.occ.tags(d)) box.add(s.occ.boundingBox(d, t));
-  if (box.empty()) return;
+  if (box.empty()) box.add(geo::Vec3(0, 0, 0));  // Gmsh's General.MinX.. of an empty model
   const char* names[6] = {"General.MinX", "General.MinY", "General.MinZ",
                           "General.MaxX", "General.MaxY", "General.MaxZ"};
   for (int k = 0; k < 3; ++k) {
@@ -42,7 +42,7 @@ void synchronizeOcc(Session& s) {
 
 const geo::Kernel& attributeKernel(Session& s) {
   if (s.occ.empty()) return s.model;
-  s.occ.synchronize();  // called per tag: the box is published by the {:} queries
+  s.occ.synchronize();  // once per command (the box is published by the {:} queries)
   return s.kernels;
 }
 
@@ -64,12 +64,13 @@ std::vector<int> allTags(Session& s, int dim) {
 
 void syncModelEntities(Session& s) {
   s.model.synchronize();
-  mesh::syncEntities(s.model, s.model.tables(), s.mesh);
-  if (!s.occ.empty()) {
-    synchronizeOcc(s);
-    mesh::syncKernelEntities(s.occ, s.model.tables(), s.mesh);
-    setOccBoundaryLists(s);
+  if (s.occ.empty()) {
+    mesh::syncEntities(s.model, s.model.tables(), s.mesh);
+    return;
   }
+  synchronizeOcc(s);
+  mesh::syncEntities(s.kernels, s.model.tables(), s.mesh);
+  setOccBoundaryLists(s);
 }
 
 namespace {

@@ -29,10 +29,11 @@ std::span<const vm::NativeReg> partitionNatives();  // partition_natives.cpp: Pa
 // (SetFactory("OpenCASCADE") makes geometry commands fail with a clear error).
 Session& builtinKernel(vm::VM& vm, const char* command);
 
-// Publishes the model's bounding box as General.MinX ... General.MaxZ, as each of Gmsh's
-// synchronisations of a kernel and each Merge end by doing (SetBoundingBox: GModel::bounds,
-// the built-in points, mesh nodes and the OpenCASCADE entities' boxes); nothing when the
-// model is empty.
+// Publishes the model's bounding box as General.MinX ... General.MaxZ, as Gmsh 4.8.4 reads
+// them (GModel::bounds of its synchronised model: the built-in points, mesh nodes and the
+// OpenCASCADE entities' boxes), after each synchronisation of a kernel and each Merge; 0
+// when the model is empty. (Gmsh's widening of flat boxes and the -1..1 box of an empty
+// model, in SetBoundingBox, are its drawing context's, not these options'.)
 void publishModelBox(Session& s);
 // The OpenCASCADE kernel's synchronisation into Gmsh's model, and the box published.
 void synchronizeOcc(Session& s);
@@ -47,7 +48,7 @@ void syncModelEntities(Session& s);
 // SetFactory("OpenCASCADE").
 std::span<const vm::NativeReg> occNatives();
 // The OpenCASCADE entities' bounding entity lists in the mesh as Gmsh's model has them
-// (after mesh::syncKernelEntities).
+// (after mesh::syncEntities over the view).
 void setOccBoundaryLists(Session& s);
 // Merge "x.step|stp|iges|igs|brep" (occ_natives.cpp).
 void registerOccReaders(Session& s);

@@ -1,5 +1,5 @@
 // The OpenCASCADE kernel's entities join the mesh through geo::Kernel in the pipeline
-// itself (mesh::syncKernelEntities, then the common drivers of mesh/ over the view of
+// itself (mesh::syncEntities, then the common drivers of mesh/, over the view of
 // both kernels, geometry/kernel_view.h), as the built-in model's do; only the bounding
 // entity lists the mesh files carry ($Entities) are set here afterwards, in the order
 // and with the signs of Gmsh's model (the kernel's boundary(), Gmsh's rules: a closed

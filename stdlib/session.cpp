@@ -6,6 +6,7 @@
 #include "common/atomic_file.h"
 #include "common/paths.h"
 #include "mesh/high_order.h"
+#include "mesh/mesh_check.h"
 #include "mesh/mesh_model.h"
 #include "mesh/model_sync.h"
 #include "stdlib/geo_unrolled.h"
@@ -59,6 +60,7 @@ void Session::setNumberFromCommandLine(const std::string& name, double v) {
     return;
   }
   vm.define(name, v, true);
+  commandLineVariables.emplace_back(name, vm::Value(v));
 }
 
 void Session::setStringFromCommandLine(const std::string& name, const std::string& v) {
@@ -67,6 +69,15 @@ void Session::setStringFromCommandLine(const std::string& name, const std::strin
     return;
   }
   vm.define(name, vm::Value::makeStr(v), true);
+  commandLineVariables.emplace_back(name, vm::Value::makeStr(v));
+}
+
+void Session::openProject() {
+  clearModel();
+  vm.deleteAllVariables();
+  for (const auto& [name, v] : commandLineVariables) vm.define(name, v, true);
+  vm.clearMacros();
+  structures = Structures();
 }
 
 void Session::nameModelAfter(const std::string& path) {
@@ -103,12 +114,22 @@ void Session::refineMesh(bool barycentric) {
     for (const mesh::MeshEntity& e : mesh.entities()) volumes = volumes || e.dim == 3;
     mesh::barycentricRefine(mesh, volumes, log);
   } else {
-    mesh::subdivideMesh(mesh::shapesKernel(model, &occ), &tables.mesh, mesh,
+    mesh::subdivideMesh(&entityKernel(), &tables.mesh, mesh,
                         int(options.number("Mesh.SubdivisionAlgorithm")),
                         options.number("Mesh.SecondOrderLinear") != 0, log);
   }
   renumberAfterChange(*this);
   publishMeshCounts(*this);
+}
+
+void Session::checkMesh() {
+  const auto dup = mesh::checkMeshCoherence(mesh, options.number("Geometry.Tolerance"), log);
+  if (dup.empty()) return;
+  std::string pos = "View \"duplicate vertices\"{\n";
+  for (const mesh::DuplicateNode& d : dup)
+    pos += fmt::format("SP({:.16g},{:.16g},{:.16g}){{{}}};\n", d.xyz[0], d.xyz[1], d.xyz[2], d.tag);
+  const std::string problem = writeFileAtomically("duplicate_nodes.pos", pos + "};\n");
+  if (!problem.empty()) log.error(problem);
 }
 
 void Session::save(const std::string& path) { save(path, writeSettings(*this)); }

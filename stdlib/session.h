@@ -59,6 +59,8 @@ class Session {
   vm::VM vm;
   std::map<std::string, OnelabParam> onelab;  // by ONELAB name ("var1", "Parameters/a")
   Structures structures;                      // Struct NS::S [..]
+  // The variables -setnumber/-setstring defined (not options), with their values.
+  std::vector<std::pair<std::string, vm::Value>> commandLineVariables;
 
   // The model's name, as Gmsh's: the base name, without extension, of the first file
   // opened (command line or Merge); it titles VTK files.
@@ -75,6 +77,10 @@ class Session {
   // assignment overwrites it with a warning).
   void setNumberFromCommandLine(const std::string& name, double v);
   void setStringFromCommandLine(const std::string& name, const std::string& v);
+  // Gmsh's OpenProject (-open): clearModel, and the scripts' variables, macros and Struct
+  // namespaces forgotten, but for the variables of -setnumber/-setstring, which get their
+  // command-line values again.
+  void openProject();
 
   // Readers of data files by extension (".msh", ".pos", ".step"...), used by Merge and
   // the command line; the mesh, post and CAD modules register theirs here.
@@ -95,6 +101,9 @@ class Session {
   // Mesh.Metis* options (mesh/partition; stdlib/partition_natives.cpp), as gmsh's
   // PartitionMesh and -part do. Throws ScriptError, leaving the mesh as it was.
   void partitionMesh(int numPartitions);
+  // -check's consistency checks of the mesh, as Gmsh's checkMeshCoherence (mesh/mesh_check.h):
+  // their warnings and errors logged, the duplicate nodes listed in duplicate_nodes.pos.
+  void checkMesh();
   // Writes the mesh (the model's entities alone when it was never meshed) to `path`, in
   // the format Mesh.Format selects (its extension for "auto") or with settings `w`.
   void save(const std::string& path);
@@ -123,6 +132,9 @@ class Session {
   // Both kernels' entities as one kernel, as Gmsh's model holds them (what the mesh
   // attribute commands check tags in: stdlib/model_binding.h attributeKernel).
   geo::KernelView kernels{model, occ};
+  // The kernel holding the model's entities: the built-in one, or `kernels` once the
+  // OpenCASCADE kernel has entities (so that OCCT is not loaded before it is used).
+  geo::Kernel& entityKernel() { return occ.empty() ? static_cast<geo::Kernel&>(model) : kernels; }
   bool occFactory = false;  // SetFactory("OpenCASCADE") is in effect
   int meshedDim = -1;       // the dimension `mesh` was meshed to (-1: not meshed)
   // Mesh size fields as defined by scripts (stdlib/field_natives.cpp), compiled for

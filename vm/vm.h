@@ -85,6 +85,7 @@ class VM {
   // Macros (Macro/Function ... Return).
   void defineMacro(const std::string& name, std::shared_ptr<const Chunk> body);
   bool hasMacro(const std::string& name) const { return macros_.count(name) != 0; }
+  void clearMacros() { macros_.clear(); }  // Gmsh's OpenProject forgets them
 
   // Consulted when an undefined name is read as a scalar (a Struct's name is its tag).
   using NameFallback = std::function<bool(VM&, const std::string& name, Value& out)>;

@@ -104,7 +104,8 @@ using ViewSamplers =
     std::function<std::shared_ptr<const ViewSampler>(int index, int tag, std::string& error)>;
 
 // What compiling fields may use: the geometry (points, curves, surfaces, topology) of
-// the kernel and the attributes of its entities (embedded ones), the mesh as it is
+// the kernel (the view over both kernels for a model with OpenCASCADE entities,
+// geometry/kernel_view.h) and the attributes of its entities (embedded ones), the mesh as it is
 // (curve nodes for Distance, boundary elements for Extend), the model size (Gmsh's
 // default finite-difference steps) and the log for warnings.
 struct FieldContext {
@@ -116,8 +117,6 @@ struct FieldContext {
   double meshSizeFactor = 1.0;  // Mesh.MeshSizeFactor (Extend unscales boundary sizes)
   bool warnings = true;         // false: compile quietly (the same fields compiled again)
   ViewSamplers views{};         // the session's views (PostView fields); empty: none
-  // The other kernel (OpenCASCADE), whose points, curves and surfaces fields may name.
-  const geo::Kernel* otherKernel = nullptr;
 
   void warn(const std::string& msg) const {
     if (warnings) log.warning(msg);

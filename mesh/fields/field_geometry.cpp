@@ -27,38 +27,16 @@ void push(std::vector<double>& out, const geo::Vec3& p) {
 
 // The samples of a curve: its mesh nodes when it is meshed, then (Sampling minus their
 // number) points at equal parameter steps, the end points excluded (as Gmsh).
-// sampleCurve for a curve of the other kernel (ctx.otherKernel): its mesh nodes when it has
-// them, and `sampling` points evenly spaced in its parameter, the ends included.
-void sampleKernelCurve(const FieldContext& ctx, int tag, int sampling, std::vector<double>& out,
-                       std::vector<double>* tangents) {
-  if (const MeshEntity* e = ctx.mesh.find(1, tag); e && !tangents)
-    out.insert(out.end(), e->xyz.begin(), e->xyz.end());
-  if (ctx.otherKernel->curveForm(tag) == geo::CurveForm::Degenerate) return;
-  const std::unique_ptr<geo::CurveShape> c = ctx.otherKernel->curveShape(tag);
-  const geo::ParamRange r = c->range();
-  const int n = std::max(2, sampling);
-  for (int i = 0; i < n; ++i) {
-    const double u = r.min + (r.max - r.min) * double(i) / (n - 1);
-    push(out, c->point(u));
-    if (tangents) {
-      geo::Vec3 t = c->d1(u);
-      if (t.norm() > 0) t.normalize();
-      push(*tangents, t);
-    }
-  }
-}
-
 void sampleCurve(const FieldContext& ctx, int tag, int sampling, std::vector<double>& out,
                  std::vector<double>* tangents) {
-  if (!has(ctx.kernel, 1, tag) && ctx.otherKernel)
-    return sampleKernelCurve(ctx, tag, sampling, out, tangents);
-  const std::unique_ptr<geo::CurveShape> g = ctx.kernel.curveShape(tag);
-  const geo::ParamRange r = g->range();
   int meshed = 0;
   if (const MeshEntity* e = ctx.mesh.find(1, tag); e && !tangents) {
     out.insert(out.end(), e->xyz.begin(), e->xyz.end());
     meshed = int(e->numNodes());
   }
+  if (ctx.kernel.curveForm(tag) == geo::CurveForm::Degenerate) return;  // a pole: no shape
+  const std::unique_ptr<geo::CurveShape> g = ctx.kernel.curveShape(tag);
+  const geo::ParamRange r = g->range();
   const int n = sampling - meshed;
   const int first = tangents ? 0 : 1,
             last = tangents ? n : n - 1;  // AttractorAnisoCurve keeps the ends
@@ -109,16 +87,6 @@ void sampleSurface(const FieldContext& ctx, const NodeIndex& index, int tag, dou
           }
       }
     }
-    return;
-  }
-  if (!has(ctx.kernel, 2, tag) && ctx.otherKernel) {  // the other kernel's, unmeshed
-    const std::unique_ptr<geo::SurfaceShape> f = ctx.otherKernel->surfaceShape(tag);
-    const geo::ParamRange ru = f->rangeU(), rv = f->rangeV();
-    const int n = std::max(2, sampling);
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-        push(out, f->point(ru.min + (ru.max - ru.min) * i / (n - 1),
-                           rv.min + (rv.max - rv.min) * j / (n - 1)));
     return;
   }
   const std::unique_ptr<geo::SurfaceShape> shape = ctx.kernel.surfaceShape(tag);
@@ -180,7 +148,7 @@ class DistanceNode : public FieldNode {
 std::vector<int> existing(const FieldReader& r, const char* list, const char* what, int dim) {
   std::vector<int> out;
   for (int t : r.tags(list)) {
-    if (has(r.ctx.kernel, dim, t) || (r.ctx.otherKernel && r.ctx.otherKernel->hasEntity(dim, t)))
+    if (has(r.ctx.kernel, dim, t))
       out.push_back(t);
     else
       r.ctx.warn(fmt::format("Unknown {} {}", what, t));
@@ -392,8 +360,7 @@ std::unique_ptr<FieldNode> makeDistance(const FieldReader& r) {
   const geo::Kernel& k = r.ctx.kernel;
   const int sampling = r.integer("Sampling");
   std::vector<double> xyz;
-  for (int t : existing(r, "PointsList", "point", 0))
-    push(xyz, has(k, 0, t) ? k.pointPosition(t) : r.ctx.otherKernel->pointPosition(t));
+  for (int t : existing(r, "PointsList", "point", 0)) push(xyz, k.pointPosition(t));
   for (int t : existing(r, "CurvesList", "curve", 1)) sampleCurve(r.ctx, t, sampling, xyz, nullptr);
   const std::vector<int> surfaces = existing(r, "SurfacesList", "surface", 2);
   std::optional<NodeIndex> index;  // built once, only when needed
