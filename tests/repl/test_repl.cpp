@@ -206,12 +206,14 @@ TEST(ReplPty, NewcomerSessionBuildsMeshesAndSavesASquare) {
   s.enter("Mesh.Algorithm = 5;");
   s.enter("SetFactory(\"OpenCASCADE\"); Box(1) = {2, 0, 0, 1, 1, 1};");
   s.enter("Transfinite Curve{1} = 5;");
-  // .entities lists both kernels' entities (gmsh 4.8.4's box: 8 points, 12 curves, 6
-  // surfaces, 1 volume; the transfinite command synchronised them).
+  // .entities lists both kernels' entities: the box's are numbered after the square's
+  // (gmsh 4.8.4 on these lines: 12 points, 7 surfaces, 1 volume, the last tags 12 and 7;
+  // the transfinite command synchronised them).
   std::string both = s.enter(".entities");
-  EXPECT_NE(both.find("Points:   1 2 3 4 5 6 7 8 (8)"), std::string::npos) << both;
-  EXPECT_NE(both.find("(12)"), std::string::npos) << both;
-  EXPECT_NE(both.find("Surfaces: 1 2 3 4 5 6 (6)"), std::string::npos) << both;
+  EXPECT_NE(both.find("Points:   1 2 3 4 5 6 7 8 9 10 11 12 (12)"), std::string::npos) << both;
+  EXPECT_NE(both.find("Curves:   1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 (16)"), std::string::npos)
+      << both;
+  EXPECT_NE(both.find("Surfaces: 1 2 3 4 5 6 7 (7)"), std::string::npos) << both;
   EXPECT_NE(both.find("Volumes:  1 (1)"), std::string::npos) << both;
   s.enter(".reset");
   std::string empty = s.enter(".entities");
