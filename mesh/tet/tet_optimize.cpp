@@ -326,7 +326,7 @@ class Optimizer {
         for (int d = 0; d < 3; ++d) x[d] = old[d] + alpha * (targets[k][d] - old[d]);
         const double qNew = ballQuality(first, last, qOld);
         if (qNew > qOld) {
-          for (const int* j = first; j != last; ++j) q_[size_t(*j)] = gamma(t_[size_t(*j)]);
+          keepBallGamma(first, last, ballGamma_);
           return true;
         }
       }
@@ -336,11 +336,20 @@ class Optimizer {
 
   // The worst gamma of the tetrahedra first..last (-1 when one is inverted or flat); it
   // stops as soon as the worst is at most `floor` (the move would be refused).
-  double ballQuality(const int* first, const int* last, double floor = 0) const {
+  // Each gamma computed goes to ballGamma_ (all of them when the result is above floor).
+  double ballQuality(const int* first, const int* last, double floor = 0) {
+    ballGamma_.resize(size_t(last - first));
     double q = 1;
-    for (const int* j = first; j != last && q > floor; ++j)
-      q = volume(t_[size_t(*j)]) > 0 ? std::min(q, gamma(t_[size_t(*j)])) : -1;
+    for (const int* j = first; j != last && q > floor; ++j) {
+      const double g = volume(t_[size_t(*j)]) > 0 ? gamma(t_[size_t(*j)]) : -1;
+      ballGamma_[size_t(j - first)] = g;
+      q = g < 0 ? -1 : std::min(q, g);
+    }
     return q;
+  }
+  // Stores the gammas of the ball first..last from `gammas` (a full ballQuality's).
+  void keepBallGamma(const int* first, const int* last, const std::vector<double>& gammas) {
+    for (const int* j = first; j != last; ++j) q_[size_t(*j)] = gammas[size_t(j - first)];
   }
 
   // Moves free node v along the axes while that raises the worst gamma of its ball: a
@@ -371,14 +380,14 @@ class Optimizer {
           const double qNew = ballQuality(first, last, q * (1 + 1e-9));
           if (qNew > q * (1 + 1e-9)) {
             q = qNew, better = moved = true;
+            bestGamma_ = ballGamma_;
             break;
           }
           x[d] = old;
         }
       if (!better) step *= 0.5;
     }
-    if (moved)
-      for (const int* j = first; j != last; ++j) q_[size_t(*j)] = gamma(t_[size_t(*j)]);
+    if (moved) keepBallGamma(first, last, bestGamma_);
     return moved;
   }
 
@@ -427,7 +436,8 @@ class Optimizer {
   bool ballsValid_ = false;
   std::vector<char> touched_;
   std::vector<int> dead_;
-  double gain_ = 1.05;  // a flip must raise the worst gamma by this factor
+  double gain_ = 1.05;                         // a flip must raise the worst gamma by this factor
+  std::vector<double> ballGamma_, bestGamma_;  // ballQuality's gammas, the last kept
 };
 
 }  // namespace
