@@ -29,6 +29,51 @@
 #include "mesh/tet/tetgen_child.h"
 
 namespace geovm::mesh {
+
+std::vector<char> curvedSurfacePoints(const std::vector<double>& xyz,
+                                      const std::vector<int>& triangles,
+                                      const std::vector<int>& segments) {
+  const size_t np = xyz.size() / 3, nt = triangles.size() / 3;
+  std::vector<char> curved(np, 0), flat(np, 0);
+  std::unordered_map<uint64_t, std::array<int, 3>> edges;  // edge -> first two triangles, count
+  edges.reserve(3 * nt);
+  for (size_t t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int a = triangles[3 * t + size_t(k)], b = triangles[3 * t + size_t(k + 1) % 3];
+      curved[size_t(a)] = 1;
+      auto& e = edges
+                    .try_emplace((uint64_t(std::min(a, b)) << 32) | uint64_t(std::max(a, b)),
+                                 std::array<int, 3>{-1, -1, 0})
+                    .first->second;
+      if (e[2] < 2) e[size_t(e[2])] = int(t);
+      ++e[2];
+    }
+  auto normal = [&](int t, double* n) {
+    const double* p[3];
+    for (int k = 0; k < 3; ++k) p[k] = &xyz[3 * size_t(triangles[3 * size_t(t) + size_t(k)])];
+    const double u[3] = {p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
+    const double v[3] = {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
+    n[0] = u[1] * v[2] - u[2] * v[1], n[1] = u[2] * v[0] - u[0] * v[2],
+    n[2] = u[0] * v[1] - u[1] * v[0];
+    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (int d = 0; d < 3; ++d) n[d] /= l > 0 ? l : 1;
+  };
+  for (const auto& [key, e] : edges) {
+    double n1[3], n2[3];
+    bool fold = e[2] == 2;
+    if (fold) {
+      normal(e[0], n1), normal(e[1], n2);
+      const double c[3] = {n1[1] * n2[2] - n1[2] * n2[1], n1[2] * n2[0] - n1[0] * n2[2],
+                           n1[0] * n2[1] - n1[1] * n2[0]};
+      fold = c[0] * c[0] + c[1] * c[1] + c[2] * c[2] > 1e-8;  // more than 1e-4 rad apart
+    }
+    if (!fold) flat[size_t(key >> 32)] = flat[size_t(key & 0xffffffffu)] = 1;
+  }
+  for (int i : segments) flat[size_t(i)] = 1;
+  for (size_t i = 0; i < np; ++i) curved[i] = curved[i] && !flat[i];
+  return curved;
+}
+
 namespace {
 
 constexpr int kTetType = 4, kPyramidType = 7;
@@ -102,64 +147,16 @@ double dist(const double* p, const double* q) {
                    (p[2] - q[2]) * (p[2] - q[2]));
 }
 
-// The points TetGen may move off their surface in its input (see runTetgen): those whose
-// every incident edge is a fold between exactly two triangles (no two neighbouring
-// triangles coplanar, no segment), i.e. points inside curved surfaces. A point on a
-// plane face, on a crease between plane faces or on an embedded curve stays put: moving
-// it would make its plane's coplanar points the corners of flat tetrahedra.
-std::vector<char> curvedPoints(const std::vector<double>& xyz, const std::vector<int>& triangles,
-                               const std::vector<int>& segments) {
-  const size_t np = xyz.size() / 3, nt = triangles.size() / 3;
-  std::vector<char> curved(np, 0), flat(np, 0);
-  std::unordered_map<uint64_t, std::array<int, 3>> edges;  // edge -> first two triangles, count
-  edges.reserve(3 * nt);
-  for (size_t t = 0; t < nt; ++t)
-    for (int k = 0; k < 3; ++k) {
-      const int a = triangles[3 * t + size_t(k)], b = triangles[3 * t + size_t(k + 1) % 3];
-      curved[size_t(a)] = 1;
-      auto& e = edges
-                    .try_emplace((uint64_t(std::min(a, b)) << 32) | uint64_t(std::max(a, b)),
-                                 std::array<int, 3>{-1, -1, 0})
-                    .first->second;
-      if (e[2] < 2) e[size_t(e[2])] = int(t);
-      ++e[2];
-    }
-  auto normal = [&](int t, double* n) {
-    const double* p[3];
-    for (int k = 0; k < 3; ++k) p[k] = &xyz[3 * size_t(triangles[3 * size_t(t) + size_t(k)])];
-    const double u[3] = {p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
-    const double v[3] = {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
-    n[0] = u[1] * v[2] - u[2] * v[1], n[1] = u[2] * v[0] - u[0] * v[2],
-    n[2] = u[0] * v[1] - u[1] * v[0];
-    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    for (int d = 0; d < 3; ++d) n[d] /= l > 0 ? l : 1;
-  };
-  for (const auto& [key, e] : edges) {
-    double n1[3], n2[3];
-    bool fold = e[2] == 2;
-    if (fold) {
-      normal(e[0], n1), normal(e[1], n2);
-      const double c[3] = {n1[1] * n2[2] - n1[2] * n2[1], n1[2] * n2[0] - n1[0] * n2[2],
-                           n1[0] * n2[1] - n1[1] * n2[0]};
-      fold = c[0] * c[0] + c[1] * c[1] + c[2] * c[2] > 1e-8;  // more than 1e-4 rad apart
-    }
-    if (!fold) flat[size_t(key >> 32)] = flat[size_t(key & 0xffffffffu)] = 1;
-  }
-  for (int i : segments) flat[size_t(i)] = 1;
-  for (size_t i = 0; i < np; ++i) curved[i] = curved[i] && !flat[i];
-  return curved;
-}
-
 // TetGen's constrained Delaunay tetrahedralisation of `in` with switches `sw`. On a
 // finely meshed sphere every insphere test of five of its points is nearly zero, and
 // TetGen's exact arithmetic took half of sphere_box's run; so the points of curved
-// surfaces (curvedPoints) are first moved along their normal by a billionth of their
+// surfaces (curvedSurfacePoints) are first moved along their normal by a billionth of their
 // mean edge, a different amount each, in TetGen's input only. The output keeps the
 // original coordinates, and is kept only when each tetrahedron has the same nonzero
 // orientation with them (exact orient3d); otherwise TetGen runs again unmoved.
 void runTetgen(const char* sw, const Input& in, int volume, tetgenio& out) {
   const size_t np = in.xyz.size() / 3;
-  const std::vector<char> curved = curvedPoints(in.xyz, in.triangles, in.segments);
+  const std::vector<char> curved = curvedSurfacePoints(in.xyz, in.triangles, in.segments);
   std::vector<double> normal(3 * np, 0.0), edge(np, 0.0);
   std::vector<int> degree(np, 0);
   for (size_t t = 0; t < in.triangles.size(); t += 3) {

@@ -61,6 +61,15 @@ VolumeBoundary volumeBoundary(const geo::Kernel& k, const geo::MeshAttributes& a
 double volumeSize(const VolumeMeshSettings& settings, int volume, const double* p,
                   double boundarySize);
 
+// The points of a triangulated complex (3 point indices per triangle, 2 per segment) that
+// lie inside curved surfaces: every edge at the point is a fold between exactly two
+// triangles more than 1e-4 rad apart, and no segment ends there. Points on plane faces,
+// on creases between plane faces or on curves are not: TetGen's input may move the
+// others off their surface (tet_mesher.cpp, runTetgen) without making flat tetrahedra.
+std::vector<char> curvedSurfacePoints(const std::vector<double>& xyz,
+                                      const std::vector<int>& triangles,
+                                      const std::vector<int>& segments);
+
 // What optimizeTets did, and the gamma of the result.
 struct OptimizeStats {
   size_t flips = 0, relocations = 0;

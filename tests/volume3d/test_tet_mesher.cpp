@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
+#include "mesh/tet/tet_mesher.h"
 #include "volume3d/volume_check.h"
 
 using namespace geovm;
@@ -162,4 +164,39 @@ TEST(TetMesher, OpenShellIsAnError) {
   EXPECT_NE(r.status, 0);
   EXPECT_NE((r.out + r.err).find("volume 2"), std::string::npos) << r.out << r.err;
   std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+TEST(TetMesher, OnlyPointsInsideCurvedSurfacesMayMove) {
+  // TetGen's input moves the points of curved surfaces off them (its exact insphere on
+  // cospherical points took half of a sphere's run): on the cube with a spherical hole,
+  // every node of the sphere's mesh and none of the cube's faces, edges or corners.
+  const mesh::Mesh m = test::meshScript3D(script("sphole.geo"));
+  const mesh::NodeIndex nodes(m);
+  std::map<mesh::Tag, int> index;
+  std::vector<double> xyz;
+  std::vector<int> triangles;
+  for (const mesh::MeshEntity& e : m.entities()) {
+    if (e.dim != 2) continue;
+    for (const auto& b : e.blocks)
+      for (size_t i = 0; b.type == 2 && i < b.nodes.size(); ++i) {
+        auto [it, added] = index.try_emplace(b.nodes[i], int(index.size()));
+        if (added) xyz.insert(xyz.end(), nodes.xyz(it->first), nodes.xyz(it->first) + 3);
+        triangles.push_back(it->second);
+      }
+  }
+  const std::vector<char> curved = mesh::curvedSurfacePoints(xyz, triangles, {});
+  size_t onSphere = 0, moved = 0;
+  for (size_t i = 0; i < curved.size(); ++i) {
+    const double r = std::sqrt(std::pow(xyz[3 * i] - 0.5, 2) + std::pow(xyz[3 * i + 1] - 0.5, 2) +
+                               std::pow(xyz[3 * i + 2] - 0.5, 2));
+    const bool sphere = std::fabs(r - 0.25) < 1e-9;
+    onSphere += sphere, moved += curved[i] != 0;
+    EXPECT_EQ(bool(curved[i]), sphere) << "point " << i << " at radius " << r;
+  }
+  EXPECT_EQ(moved, onSphere);
+  EXPECT_GT(onSphere, 300u);
+  // A segment's ends stay put.
+  size_t first = 0;
+  while (!curved[first]) ++first;
+  EXPECT_FALSE(mesh::curvedSurfacePoints(xyz, triangles, {int(first), int(first)})[first]);
 }
