@@ -10,7 +10,10 @@
 //      that mesh and TetGen runs once;
 //   3. our Delaunay refinement kernel (mesh/delaunay3d) places the interior points at
 //      Gmsh 4.8.4's density; then the optimisation (tet_optimize.cpp).
-// Tetrahedra are stored positively oriented (MSH convention), pyramids over quadrangles.
+// TetGen gets the points inside curved surfaces moved off them by a billionth of their
+// edge (runTetgen: its exact arithmetic on cospherical points), its output the original
+// coordinates back. Tetrahedra are stored positively oriented (MSH convention), pyramids
+// over quadrangles.
 #define TETLIBRARY
 #include <tetgen.h>
 
@@ -30,6 +33,8 @@
 
 namespace geovm::mesh {
 
+// See tet_mesher.h: an edge is a fold when its two triangles' unit normals have a cross
+// product above 1e-4 (squared 1e-8); any other edge, and a segment, pins its ends.
 std::vector<char> curvedSurfacePoints(const std::vector<double>& xyz,
                                       const std::vector<int>& triangles,
                                       const std::vector<int>& segments) {
