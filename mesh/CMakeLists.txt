@@ -17,3 +17,11 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/quad/perfect_matching.cp
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/quality.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 geovm_module(mesh DEPS common geometry ${TETGEN_LIBRARY} ${METIS_LIBRARY} SOURCES ${mesh_sub_srcs})
+# geovm-tetgen: the helper process TetGen runs in (tet/tetgen_child.cpp starts it with
+# posix_spawn, no fork of geovm's address space), beside the executables, installed in
+# lib/geovm. It links TetGen alone; every user of mesh builds it.
+add_executable(geovm-tetgen tet/helper/tetgen_helper.cpp tet/tetgen_wire.cpp)
+target_include_directories(geovm-tetgen PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(geovm-tetgen PRIVATE ${TETGEN_LIBRARY})
+install(TARGETS geovm-tetgen RUNTIME DESTINATION lib/geovm)
+add_dependencies(mesh geovm-tetgen)

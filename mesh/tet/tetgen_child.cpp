@@ -1,11 +1,14 @@
-// TetGen run in a forked child process (see tetgen_child.h for why). The child sends one
-// frame through a pipe: kind, code, length, then the bytes (the result, or a message).
+// TetGen run in a child process (see tetgen_child.h for why): the geovm-tetgen helper
+// started by posix_spawn when it is installed beside the executable, else a fork. The
+// child sends one frame through a pipe: kind, code, length, then the bytes (the result, or
+// a message); tetgen_wire.h packs them.
 #define TETLIBRARY
 #include "mesh/tet/tetgen_child.h"
 
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <signal.h>
+#include <spawn.h>
 #include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
@@ -18,28 +21,19 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <string>
 
 #include "common/source_loc.h"
+#include "mesh/tet/tetgen_wire.h"
+
+extern char** environ;
 
 namespace geovm::mesh {
 namespace {
 
-struct FrameHeader {
-  int32_t kind, code;
-  uint64_t size;
-};
-
-// Writes all of [p, p+n) to fd; false when the pipe failed.
-bool writeAll(int fd, const void* p, size_t n) {
-  const char* c = static_cast<const char*>(p);
-  while (n) {
-    const ssize_t w = ::write(fd, c, n);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) return false;
-    c += w, n -= size_t(w);
-  }
-  return true;
-}
+using tetwire::FrameHeader;
+static_assert(ChildOutcome::Ok == 0 && ChildOutcome::Threw == 1 && ChildOutcome::ThrewInt == 2,
+              "tetwire::runAndSendFrame's kinds");
 
 // The child's side: runs work, sends the frame, leaves without running any exit handler
 // or flushing the (copied) stdio buffers of the parent.
@@ -59,80 +53,8 @@ bool writeAll(int fd, const void* p, size_t n) {
   const int devnull = ::open("/dev/null", O_WRONLY);
   if (devnull >= 0) ::dup2(devnull, STDOUT_FILENO);
   if (errFd >= 0) ::dup2(errFd, STDERR_FILENO);
-  FrameHeader h{ChildOutcome::Ok, 0, 0};
-  std::vector<char> bytes;
-  try {
-    bytes = work();
-  } catch (int code) {
-    h.kind = ChildOutcome::ThrewInt, h.code = code;
-  } catch (const std::exception& e) {
-    h.kind = ChildOutcome::Threw;
-    bytes.assign(e.what(), e.what() + std::strlen(e.what()));
-  } catch (...) {
-    h.kind = ChildOutcome::Threw;
-    const char* what = "unknown exception";
-    bytes.assign(what, what + std::strlen(what));
-  }
-  if (h.kind == ChildOutcome::ThrewInt) bytes.clear();
-  h.size = bytes.size();
-  const bool ok = writeAll(fd, &h, sizeof h) && writeAll(fd, bytes.data(), bytes.size());
+  const bool ok = tetwire::runAndSendFrame(fd, work);
   _exit(ok ? 0 : 120);
-}
-
-// Appends the raw bytes of n values of T.
-template <class T>
-void put(std::vector<char>& b, const T* v, size_t n) {
-  if (!n) return;
-  // resize + memcpy, not insert(): GCC 12 reports a bogus overflow for the inlined insert.
-  const size_t at = b.size();
-  b.resize(at + n * sizeof(T));
-  std::memcpy(b.data() + at, v, n * sizeof(T));
-}
-
-// Reads n values of T at `pos` into a new[] array (TetGen's tetgenio frees with delete[]).
-template <class T>
-T* take(const std::vector<char>& b, size_t& pos, size_t n) {
-  if (pos + n * sizeof(T) > b.size())
-    throw ScriptError("internal error: truncated TetGen output from child");
-  T* a = new T[std::max<size_t>(n, 1)];
-  if (n) std::memcpy(a, b.data() + pos, n * sizeof(T));
-  pos += n * sizeof(T);
-  return a;
-}
-
-template <class T>
-T takeOne(const std::vector<char>& b, size_t& pos) {
-  T* a = take<T>(b, pos, 1);
-  const T v = *a;
-  delete[] a;
-  return v;
-}
-
-// What the callers read from TetGen's output: points, point sizes, tetrahedra, neighbours.
-std::vector<char> packOutput(const tetgenio& out) {
-  std::vector<char> b;
-  const int counts[5] = {out.numberofpoints, out.pointmtrlist ? out.numberofpointmtrs : 0,
-                         out.numberoftetrahedra, out.numberofcorners, out.neighborlist ? 1 : 0};
-  put(b, counts, 5);
-  put(b, out.pointlist, 3 * size_t(counts[0]));
-  put(b, out.pointmtrlist, size_t(counts[0]) * size_t(counts[1]));
-  put(b, out.tetrahedronlist, size_t(counts[2]) * size_t(counts[3]));
-  put(b, out.neighborlist, counts[4] ? 4 * size_t(counts[2]) : 0);
-  return b;
-}
-
-void unpackOutput(const std::vector<char>& b, tetgenio& out) {
-  size_t pos = 0;
-  int counts[5];
-  for (int& c : counts) c = takeOne<int>(b, pos);
-  out.numberofpoints = counts[0];
-  out.pointlist = take<REAL>(b, pos, 3 * size_t(counts[0]));
-  out.numberofpointmtrs = counts[1];
-  if (counts[1]) out.pointmtrlist = take<REAL>(b, pos, size_t(counts[0]) * size_t(counts[1]));
-  out.numberoftetrahedra = counts[2];
-  out.numberofcorners = counts[3];
-  out.tetrahedronlist = take<int>(b, pos, size_t(counts[2]) * size_t(counts[3]));
-  if (counts[4]) out.neighborlist = take<int>(b, pos, 4 * size_t(counts[2]));
 }
 
 // The last non-empty line of what the child wrote to the memory file errFd (at most 300
@@ -154,40 +76,9 @@ std::string lastLine(int errFd) {
   return text;
 }
 
-}  // namespace
-
-ChildOutcome runInChild(const std::function<std::vector<char>()>& work) {
-  int fds[2];
-  if (::pipe(fds) != 0)
-    throw ScriptError(fmt::format("cannot create a pipe: {}", std::strerror(errno)));
-  std::fflush(nullptr);  // nothing buffered may be written again by the child
-  // The child's stderr goes to a memory file the parent reads after it ends (no pipe to
-  // drain while it runs); without one (memfd_create refused) it stays the parent's.
-  const int errFd = ::memfd_create("geovm-tetgen-stderr", MFD_CLOEXEC);
-  const pid_t parent = ::getpid();
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]), ::close(fds[1]);
-    if (errFd >= 0) ::close(errFd);
-    throw ScriptError(fmt::format("cannot start a child process: {}", std::strerror(errno)));
-  }
-  if (pid == 0) {
-    ::close(fds[0]);
-    childMain(fds[1], errFd, parent, work);
-  }
-  ::close(fds[1]);
-  std::vector<char> frame;
-  char buf[1 << 16];
-  for (;;) {
-    const ssize_t r = ::read(fds[0], buf, sizeof buf);
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) break;
-    frame.insert(frame.end(), buf, buf + r);
-  }
-  ::close(fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+// The outcome of a child that exited with `status` after sending `frame`; errFd (closed
+// here) holds what it wrote to stderr.
+ChildOutcome decodeOutcome(std::vector<char>& frame, int status, int errFd) {
   ChildOutcome o;
   o.stderrTail = lastLine(errFd);
   if (errFd >= 0) ::close(errFd);
@@ -214,6 +105,111 @@ ChildOutcome runInChild(const std::function<std::vector<char>()>& work) {
       o.data = std::move(frame);
   }
   return o;
+}
+
+// Reads the child's frame from fd (closed here) to its end, then waits for the child.
+int collect(int fd, pid_t pid, std::vector<char>& frame) {
+  tetwire::readAll(fd, frame);
+  ::close(fd);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return status;
+}
+
+}  // namespace
+
+std::string tetgenHelperPath() {
+  char buf[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) return {};
+  std::string dir(buf, size_t(n));
+  dir.erase(dir.find_last_of('/') == std::string::npos ? 0 : dir.find_last_of('/'));
+  for (const std::string& p : {dir + "/geovm-tetgen", dir + "/../lib/geovm/geovm-tetgen"})
+    if (::access(p.c_str(), X_OK) == 0) return p;
+  return {};
+}
+
+namespace {
+
+// A memory file holding `bytes`, at offset 0; -1 if one cannot be made.
+int memoryFileWith(const std::vector<char>& bytes) {
+  const int fd = ::memfd_create("geovm-tetgen-input", MFD_CLOEXEC);
+  if (fd < 0) return -1;
+  if (!tetwire::writeAll(fd, bytes.data(), bytes.size()) || ::lseek(fd, 0, SEEK_SET) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+// Runs the helper at `path` on the packed input (its standard input, a memory file); its
+// frame comes back on its descriptor 3, its stderr goes to a memory file, its stdout to
+// /dev/null. posix_spawn does not copy geovm's address space (a fork of a process with
+// OCCT loaded cost more than TetGen itself: page tables, then copy-on-write faults in
+// both processes). False when the helper could not be started.
+bool runHelper(const std::string& path, const std::vector<char>& input, ChildOutcome& out) {
+  const int inFd = memoryFileWith(input);
+  if (inFd < 0) return false;
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) {
+    ::close(inFd);
+    return false;
+  }
+  const int errFd = ::memfd_create("geovm-tetgen-stderr", MFD_CLOEXEC);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_adddup2(&fa, inFd, STDIN_FILENO);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  if (errFd >= 0) posix_spawn_file_actions_adddup2(&fa, errFd, STDERR_FILENO);
+  posix_spawn_file_actions_adddup2(&fa, fds[1], 3);
+  const std::string parent = std::to_string(::getpid());
+  char* argv[] = {const_cast<char*>(path.c_str()), const_cast<char*>(parent.c_str()), nullptr};
+  pid_t pid = 0;
+  std::fflush(nullptr);
+  const int rc = posix_spawn(&pid, path.c_str(), &fa, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&fa);
+  ::close(inFd), ::close(fds[1]);
+  if (rc != 0) {
+    ::close(fds[0]);
+    if (errFd >= 0) ::close(errFd);
+    return false;
+  }
+  std::vector<char> frame;
+  const int status = collect(fds[0], pid, frame);
+  if (frame.empty() && WIFEXITED(status) && WEXITSTATUS(status) == 127) {
+    if (errFd >= 0) ::close(errFd);  // the helper could not start (a library missing)
+    return false;
+  }
+  out = decodeOutcome(frame, status, errFd);
+  return true;
+}
+
+}  // namespace
+
+ChildOutcome runInChild(const std::function<std::vector<char>()>& work) {
+  int fds[2];
+  if (::pipe(fds) != 0)
+    throw ScriptError(fmt::format("cannot create a pipe: {}", std::strerror(errno)));
+  std::fflush(nullptr);  // nothing buffered may be written again by the child
+  // The child's stderr goes to a memory file the parent reads after it ends (no pipe to
+  // drain while it runs); without one (memfd_create refused) it stays the parent's.
+  const int errFd = ::memfd_create("geovm-tetgen-stderr", MFD_CLOEXEC);
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]), ::close(fds[1]);
+    if (errFd >= 0) ::close(errFd);
+    throw ScriptError(fmt::format("cannot start a child process: {}", std::strerror(errno)));
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    childMain(fds[1], errFd, parent, work);
+  }
+  ::close(fds[1]);
+  std::vector<char> frame;
+  const int status = collect(fds[0], pid, frame);
+  return decodeOutcome(frame, status, errFd);
 }
 
 void checkTetgenOutcome(const ChildOutcome& o, int volume) {
@@ -243,13 +239,16 @@ void tetrahedralizeInChild(const char* switches, tetgenio& in, tetgenio& out, in
   tetgenbehavior b;
   std::string sw(switches);
   if (!b.parse_commandline(sw.data())) throw ScriptError("internal error: bad TetGen switches");
-  const ChildOutcome o = runInChild([&] {
-    tetgenio result;
-    tetrahedralize(&b, &in, &result, nullptr, nullptr);
-    return packOutput(result);
-  });
+  ChildOutcome o;
+  const std::string helper = tetgenHelperPath();
+  if (helper.empty() || !runHelper(helper, tetwire::packInput(switches, in), o))
+    o = runInChild([&] {
+      tetgenio result;
+      tetrahedralize(&b, &in, &result, nullptr, nullptr);
+      return tetwire::packOutput(result);
+    });
   checkTetgenOutcome(o, volume);
-  unpackOutput(o.data, out);
+  tetwire::unpackOutput(o.data, out);
 }
 
 }  // namespace geovm::mesh

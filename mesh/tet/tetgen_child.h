@@ -1,8 +1,9 @@
-// Runs TetGen in a forked child process. TetGen 1.5 can crash the whole process on bad
-// input (segmentation faults, double frees in its error paths) and reports its own
-// errors by throwing an int: a crash in the child cannot take geovm down, and every
-// failure becomes a ScriptError naming the volume. The child is a copy-on-write fork
-// (cheap: nothing is copied until written) and sends its output back through a pipe.
+// Runs TetGen in a child process. TetGen 1.5 can crash the whole process on bad input
+// (segmentation faults, double frees in its error paths) and reports its own errors by
+// throwing an int: a crash in the child cannot take geovm down, and every failure becomes
+// a ScriptError naming the volume. The child is the geovm-tetgen helper (helper/, started
+// by posix_spawn: geovm's address space is not copied) when it is installed, else a
+// copy-on-write fork; it sends its output back through a pipe.
 #pragma once
 #include <functional>
 #include <string>
@@ -31,8 +32,12 @@ ChildOutcome runInChild(const std::function<std::vector<char>()>& work);
 // Throws ScriptError("3D meshing of volume N failed: ...") unless the outcome is Ok.
 void checkTetgenOutcome(const ChildOutcome& outcome, int volume);
 
-// tetrahedralize(switches, in, out) run through runInChild: on success `out` holds the
-// points, point sizes, tetrahedra and neighbours TetGen made; failures and crashes
+// The geovm-tetgen helper beside the running executable, or in ../lib/geovm (an
+// install); "" when there is none.
+std::string tetgenHelperPath();
+
+// tetrahedralize(switches, in, out) run in the helper (through runInChild without one): on success
+// `out` holds the points, point sizes, tetrahedra and neighbours TetGen made; failures and crashes
 // throw ScriptError naming the volume.
 void tetrahedralizeInChild(const char* switches, tetgenio& in, tetgenio& out, int volume);
 

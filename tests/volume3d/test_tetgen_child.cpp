@@ -2,9 +2,14 @@
 // error exits), an exception or exit() in the child become clear outcomes and
 // ScriptErrors naming the volume; results come back intact. End to end: a script on
 // which TetGen crashes (scripts/overlap.geo, a self-intersecting shell: TetGen detects
-// it, then segfaults freeing its memory) gives an error and exit status 1.
+// it, then segfaults freeing its memory) gives an error and exit status 1. The
+// geovm-tetgen helper (posix_spawn): TetGen's input packed and unpacked intact, a cube
+// tetrahedralised through it.
+#define TETLIBRARY
 #include <gtest/gtest.h>
+#include <tetgen.h>
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +17,7 @@
 
 #include "common/source_loc.h"
 #include "mesh/tet/tetgen_child.h"
+#include "mesh/tet/tetgen_wire.h"
 #include "support/process.h"
 
 using namespace geovm;
@@ -104,6 +110,94 @@ TEST(TetgenChild, CrashingScriptGivesErrorAndStatus1) {
   EXPECT_NE(r.err.find("Error   : "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("3D meshing of volume 1000 failed: TetGen crashed"), std::string::npos)
       << r.err;
+}
+
+// The unit cube's 8 corners and 12 triangles, sizes at the corners, a hole point.
+void fillCube(tetgenio& in) {
+  const double xyz[24] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1};
+  const int tri[36] = {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4,
+                       1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7};
+  in.firstnumber = 0;
+  in.numberofpoints = 8;
+  in.pointlist = new REAL[24];
+  std::copy(xyz, xyz + 24, in.pointlist);
+  in.numberofpointmtrs = 1;
+  in.pointmtrlist = new REAL[8];
+  for (int i = 0; i < 8; ++i) in.pointmtrlist[i] = 0.5 + i;
+  in.numberoffacets = 12;
+  in.facetlist = new tetgenio::facet[12];
+  in.facetmarkerlist = new int[12];
+  for (int f = 0; f < 12; ++f) {
+    tetgenio::init(&in.facetlist[f]);
+    in.facetlist[f].numberofpolygons = 1;
+    in.facetlist[f].polygonlist = new tetgenio::polygon[1];
+    in.facetlist[f].polygonlist[0].numberofvertices = 3;
+    in.facetlist[f].polygonlist[0].vertexlist = new int[3];
+    std::copy(tri + 3 * f, tri + 3 * f + 3, in.facetlist[f].polygonlist[0].vertexlist);
+    in.facetmarkerlist[f] = f + 1;
+  }
+}
+
+TEST(TetgenHelper, InputPackedIntact) {
+  tetgenio in, back;
+  fillCube(in);
+  in.numberofholes = 1;
+  in.holelist = new REAL[3]{5, 6, 7};
+  std::string sw;
+  mesh::tetwire::unpackInput(mesh::tetwire::packInput("pYMQz", in), sw, back);
+  EXPECT_EQ(sw, "pYMQz");
+  ASSERT_EQ(back.numberofpoints, 8);
+  EXPECT_EQ(back.pointlist[23], 1.0);
+  ASSERT_EQ(back.numberofpointmtrs, 1);
+  EXPECT_EQ(back.pointmtrlist[7], 7.5);
+  ASSERT_EQ(back.numberoffacets, 12);
+  EXPECT_EQ(back.facetlist[11].polygonlist[0].numberofvertices, 3);
+  EXPECT_EQ(back.facetlist[11].polygonlist[0].vertexlist[2], 7);
+  EXPECT_EQ(back.facetmarkerlist[11], 12);
+  ASSERT_EQ(back.numberofholes, 1);
+  EXPECT_EQ(back.holelist[2], 7.0);
+  EXPECT_EQ(back.numberofregions, 0);
+  // Bytes cut short are an error, not a read past their end.
+  std::vector<char> cut = mesh::tetwire::packInput("pYMQz", in);
+  cut.resize(cut.size() / 2);
+  tetgenio partial;
+  EXPECT_THROW(mesh::tetwire::unpackInput(cut, sw, partial), ScriptError);
+}
+
+TEST(TetgenHelper, CubeThroughTheHelper) {
+  // The helper is built beside the test programs (build/bin/geovm-tetgen).
+  ASSERT_NE(mesh::tetgenHelperPath(), "");
+  tetgenio in, out;
+  fillCube(in);
+  mesh::tetrahedralizeInChild("pYMQzn", in, out, 1);
+  // The same tetrahedra as TetGen run in a fork of this process.
+  tetgenio in2;
+  fillCube(in2);
+  tetgenbehavior b;
+  char sw[] = "pYMQzn";
+  ASSERT_TRUE(b.parse_commandline(sw));
+  const ChildOutcome o = mesh::runInChild([&] {
+    tetgenio r;
+    tetrahedralize(&b, &in2, &r, nullptr, nullptr);
+    return mesh::tetwire::packOutput(r);
+  });
+  ASSERT_EQ(o.kind, ChildOutcome::Ok);
+  EXPECT_EQ(o.data, mesh::tetwire::packOutput(out));
+  ASSERT_GE(out.numberoftetrahedra, 5);
+  EXPECT_GE(out.numberofpoints, 8);
+  double volume = 0;
+  for (int t = 0; t < out.numberoftetrahedra; ++t) {
+    const double* p[4];
+    for (int k = 0; k < 4; ++k) p[k] = &out.pointlist[3 * out.tetrahedronlist[4 * t + k]];
+    double a[3], b[3], c[3];
+    for (int d = 0; d < 3; ++d)
+      a[d] = p[1][d] - p[0][d], b[d] = p[2][d] - p[0][d], c[d] = p[3][d] - p[0][d];
+    volume += std::fabs(a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                        a[2] * (b[0] * c[1] - b[1] * c[0])) /
+              6;
+  }
+  EXPECT_NEAR(volume, 1.0, 1e-12);
+  ASSERT_NE(out.neighborlist, nullptr);  // the 'n' switch's output came back
 }
 
 }  // namespace
