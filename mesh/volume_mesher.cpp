@@ -13,6 +13,7 @@
 #include "mesh/structured/volume_extrude.h"
 #include "mesh/surface_parts.h"
 #include "mesh/tet/tet_mesher.h"
+#include "mesh/tet/tetgen_child.h"
 
 namespace geovm::mesh {
 namespace {
@@ -31,7 +32,11 @@ void warnAlgorithm(const geo::VolumeAttributes& a, const VolumeMeshSettings& set
 }  // namespace
 
 void meshVolumes(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& mesh,
-                 const VolumeMeshSettings& settings, Log& log) {
+                 const VolumeMeshSettings& givenSettings, Log& log) {
+  // One TetGen helper process for all the volumes (started at the first).
+  TetgenRunner tetgen;
+  VolumeMeshSettings settings = givenSettings;
+  if (!settings.tetgen) settings.tetgen = &tetgen;
   const auto start = std::chrono::steady_clock::now();
   Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
   const auto normals = boundaryLayerNormalsIfAny(k, mesh, settings.views);

@@ -12,6 +12,8 @@
 
 namespace geovm::mesh {
 
+class TetgenRunner;
+
 // The Mesh.* options of the 3D meshers.
 struct VolumeMeshSettings {
   int algorithm = 1;        // Mesh.Algorithm3D (1 Delaunay; the others fall back to it)
@@ -30,6 +32,10 @@ struct VolumeMeshSettings {
   // The background field's size at a point of a volume (the model size when there is no
   // field and the boundary does not give the size; empty: neither).
   std::function<double(int volume, double x, double y, double z)> field;
+
+  // The TetGen helper process the volumes share (tet/tetgen_child.h; meshVolumes sets
+  // it); null: one per tetrahedralisation.
+  TetgenRunner* tetgen = nullptr;
 };
 
 // Meshes every volume of kernel k (one kernel, or the view over both:

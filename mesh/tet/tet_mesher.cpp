@@ -146,9 +146,10 @@ void keepMaterial(const tetgenio& out, const std::vector<char>& material, size_t
   topo.initial = true;
 }
 
-// Step 1 (see the file comment). `shellFaces` are the faces bounding the volume (the
-// quadrangles split along their first diagonal).
-Topology findTopology(const VolumePLC& plc) {
+// Step 1 (see the file comment), TetGen run by `tetgen` (its own when null).
+// `shellFaces` are the faces bounding the volume (the quadrangles split along their
+// first diagonal).
+Topology findTopology(const VolumePLC& plc, TetgenRunner* tetgen) {
   Input in;
   in.xyz = plc.xyz;
   in.triangles = plc.triangles;
@@ -165,7 +166,7 @@ Topology findTopology(const VolumePLC& plc) {
   }
   tetgenio tin, out;
   fillTetgenio(in, tin);
-  tetrahedralizeInChild("pYMQzn", tin, out, plc.volume);
+  tetrahedralizeInChild("pYMQzn", tin, out, plc.volume, tetgen);
   const int nt = out.numberoftetrahedra;
   const int* tets = out.tetrahedronlist;
   const int* nb = out.neighborlist;
@@ -321,7 +322,7 @@ void meshWithKernel(const Input& in, const VolumeMeshSettings& settings, int vol
   if (!initial) {
     tetgenio tin, out;
     fillTetgenio(in, tin);
-    tetrahedralizeInChild("pYMQz", tin, out, volume);
+    tetrahedralizeInChild("pYMQz", tin, out, volume, settings.tetgen);
     takeTetgenMesh(out, volume, n0, xyz, tets);
   }
   std::vector<double> size(xyz.size() / 3, 0.0);
@@ -361,7 +362,7 @@ size_t meshUnstructuredVolume(const VolumeBoundary& vb, Mesh& mesh,
                               const VolumeMeshSettings& settings, Tag& nextNode, Tag& nextElement,
                               Log& log) {
   VolumePLC plc = volumePLC(mesh, vb, settings);
-  Topology topo = findTopology(plc);
+  Topology topo = findTopology(plc, settings.tetgen);
 
   // The complex of step 2: the pyramids' apexes are points (tag 0 until stored) and
   // their sides replace the quadrangles.

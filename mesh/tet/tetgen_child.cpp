@@ -12,6 +12,7 @@
 #include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <tetgen.h>
 #include <unistd.h>
@@ -76,12 +77,11 @@ std::string lastLine(int errFd) {
   return text;
 }
 
-// The outcome of a child that exited with `status` after sending `frame`; errFd (closed
-// here) holds what it wrote to stderr.
-ChildOutcome decodeOutcome(std::vector<char>& frame, int status, int errFd) {
+// The outcome of a child that sent `frame` (0 when it runs on) and ended with `status`;
+// `tail` is the last line it wrote to stderr.
+ChildOutcome decodeOutcome(std::vector<char>& frame, int status, std::string tail) {
   ChildOutcome o;
-  o.stderrTail = lastLine(errFd);
-  if (errFd >= 0) ::close(errFd);
+  o.stderrTail = std::move(tail);
   FrameHeader h{};
   const bool whole = frame.size() >= sizeof h && (std::memcpy(&h, frame.data(), sizeof h), true) &&
                      frame.size() == sizeof h + h.size;
@@ -132,60 +132,110 @@ std::string tetgenHelperPath() {
 
 namespace {
 
-// A memory file holding `bytes`, at offset 0; -1 if one cannot be made.
-int memoryFileWith(const std::vector<char>& bytes) {
-  const int fd = ::memfd_create("geovm-tetgen-input", MFD_CLOEXEC);
-  if (fd < 0) return -1;
-  if (!tetwire::writeAll(fd, bytes.data(), bytes.size()) || ::lseek(fd, 0, SEEK_SET) != 0) {
-    ::close(fd);
-    return -1;
+// Sends all of [p, p+n) on socket fd without SIGPIPE; false when the peer is gone.
+bool sendAll(int fd, const void* p, size_t n) {
+  const char* c = static_cast<const char*>(p);
+  while (n) {
+    const ssize_t w = ::send(fd, c, n, MSG_NOSIGNAL);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    c += w, n -= size_t(w);
   }
-  return fd;
-}
-
-// Runs the helper at `path` on the packed input (its standard input, a memory file); its
-// frame comes back on its descriptor 3, its stderr goes to a memory file, its stdout to
-// /dev/null. posix_spawn does not copy geovm's address space (a fork of a process with
-// OCCT loaded cost more than TetGen itself: page tables, then copy-on-write faults in
-// both processes). False when the helper could not be started.
-bool runHelper(const std::string& path, const std::vector<char>& input, ChildOutcome& out) {
-  const int inFd = memoryFileWith(input);
-  if (inFd < 0) return false;
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) {
-    ::close(inFd);
-    return false;
-  }
-  const int errFd = ::memfd_create("geovm-tetgen-stderr", MFD_CLOEXEC);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_adddup2(&fa, inFd, STDIN_FILENO);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  if (errFd >= 0) posix_spawn_file_actions_adddup2(&fa, errFd, STDERR_FILENO);
-  posix_spawn_file_actions_adddup2(&fa, fds[1], 3);
-  const std::string parent = std::to_string(::getpid());
-  char* argv[] = {const_cast<char*>(path.c_str()), const_cast<char*>(parent.c_str()), nullptr};
-  pid_t pid = 0;
-  std::fflush(nullptr);
-  const int rc = posix_spawn(&pid, path.c_str(), &fa, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&fa);
-  ::close(inFd), ::close(fds[1]);
-  if (rc != 0) {
-    ::close(fds[0]);
-    if (errFd >= 0) ::close(errFd);
-    return false;
-  }
-  std::vector<char> frame;
-  const int status = collect(fds[0], pid, frame);
-  if (frame.empty() && WIFEXITED(status) && WEXITSTATUS(status) == 127) {
-    if (errFd >= 0) ::close(errFd);  // the helper could not start (a library missing)
-    return false;
-  }
-  out = decodeOutcome(frame, status, errFd);
   return true;
 }
 
+// Waits for process pid to end; its status.
+int waitFor(pid_t pid) {
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return status;
+}
+
 }  // namespace
+
+TetgenRunner::~TetgenRunner() { stop(); }
+
+// The helper's descriptor 3 is one end of a socket pair: requests in, frames out. Its
+// stderr goes to a memory file, its stdin and stdout to /dev/null. posix_spawn does not
+// copy geovm's address space (a fork of a process with OCCT loaded cost more than TetGen
+// itself: page tables, then copy-on-write faults in both processes).
+bool TetgenRunner::start() {
+  const std::string path = tetgenHelperPath();
+  if (path.empty()) return false;
+  int sv[2];
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) return false;
+  errFd_ = ::memfd_create("geovm-tetgen-stderr", MFD_CLOEXEC);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  if (errFd_ >= 0) posix_spawn_file_actions_adddup2(&fa, errFd_, STDERR_FILENO);
+  posix_spawn_file_actions_adddup2(&fa, sv[1], 3);
+  const std::string parent = std::to_string(::getpid());
+  char* argv[] = {const_cast<char*>(path.c_str()), const_cast<char*>(parent.c_str()), nullptr};
+  std::fflush(nullptr);
+  const int rc = posix_spawn(&pid_, path.c_str(), &fa, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&fa);
+  ::close(sv[1]);
+  fd_ = sv[0];
+  if (rc != 0) {
+    pid_ = -1;
+    stop();
+    return false;
+  }
+  return true;
+}
+
+void TetgenRunner::stop() {
+  if (fd_ >= 0) ::close(fd_);  // the helper reads the end of its requests and leaves
+  if (pid_ > 0) waitFor(pid_);
+  if (errFd_ >= 0) ::close(errFd_);
+  fd_ = errFd_ = -1, pid_ = -1;
+}
+
+bool TetgenRunner::request(const std::vector<char>& input, ChildOutcome& out) {
+  if (noHelper_ || (pid_ < 0 && !start())) return noHelper_ = true, false;
+  if (errFd_ >= 0 && ::ftruncate(errFd_, 0) == 0) ::lseek(errFd_, 0, SEEK_SET);
+  const uint64_t n = input.size();
+  std::vector<char> frame(sizeof(FrameHeader));
+  FrameHeader h{};
+  const bool whole = sendAll(fd_, &n, sizeof n) && sendAll(fd_, input.data(), input.size()) &&
+                     tetwire::readExact(fd_, frame.data(), frame.size()) &&
+                     (std::memcpy(&h, frame.data(), sizeof h), frame.resize(sizeof h + h.size),
+                      tetwire::readExact(fd_, frame.data() + sizeof h, h.size));
+  if (whole) {
+    out = decodeOutcome(frame, 0, lastLine(errFd_));
+    return true;
+  }
+  // The helper ended: crashed, or could not start (status 127, a library missing: then
+  // TetGen runs in a fork, as without a helper).
+  ::close(fd_);
+  fd_ = -1;
+  const int status = waitFor(pid_);
+  pid_ = -1;
+  std::string tail = lastLine(errFd_);
+  stop();
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) return noHelper_ = true, false;
+  frame.clear();
+  out = decodeOutcome(frame, status, std::move(tail));
+  return true;
+}
+
+void TetgenRunner::tetrahedralize(const char* switches, tetgenio& in, tetgenio& out, int volume) {
+  tetgenbehavior b;
+  std::string sw(switches);
+  if (!b.parse_commandline(sw.data())) throw ScriptError("internal error: bad TetGen switches");
+  ChildOutcome o;
+  if (!request(tetwire::packInput(switches, in), o))
+    o = runInChild([&] {
+      tetgenio result;
+      ::tetrahedralize(&b, &in, &result, nullptr, nullptr);
+      return tetwire::packOutput(result);
+    });
+  checkTetgenOutcome(o, volume);
+  tetwire::unpackOutput(o.data, out);
+}
 
 ChildOutcome runInChild(const std::function<std::vector<char>()>& work) {
   int fds[2];
@@ -209,7 +259,9 @@ ChildOutcome runInChild(const std::function<std::vector<char>()>& work) {
   ::close(fds[1]);
   std::vector<char> frame;
   const int status = collect(fds[0], pid, frame);
-  return decodeOutcome(frame, status, errFd);
+  std::string tail = lastLine(errFd);
+  if (errFd >= 0) ::close(errFd);
+  return decodeOutcome(frame, status, std::move(tail));
 }
 
 void checkTetgenOutcome(const ChildOutcome& o, int volume) {
@@ -235,20 +287,11 @@ void checkTetgenOutcome(const ChildOutcome& o, int volume) {
   }
 }
 
-void tetrahedralizeInChild(const char* switches, tetgenio& in, tetgenio& out, int volume) {
-  tetgenbehavior b;
-  std::string sw(switches);
-  if (!b.parse_commandline(sw.data())) throw ScriptError("internal error: bad TetGen switches");
-  ChildOutcome o;
-  const std::string helper = tetgenHelperPath();
-  if (helper.empty() || !runHelper(helper, tetwire::packInput(switches, in), o))
-    o = runInChild([&] {
-      tetgenio result;
-      tetrahedralize(&b, &in, &result, nullptr, nullptr);
-      return tetwire::packOutput(result);
-    });
-  checkTetgenOutcome(o, volume);
-  tetwire::unpackOutput(o.data, out);
+void tetrahedralizeInChild(const char* switches, tetgenio& in, tetgenio& out, int volume,
+                           TetgenRunner* runner) {
+  if (runner) return runner->tetrahedralize(switches, in, out, volume);
+  TetgenRunner once;
+  once.tetrahedralize(switches, in, out, volume);
 }
 
 }  // namespace geovm::mesh

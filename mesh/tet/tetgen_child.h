@@ -5,6 +5,8 @@
 // by posix_spawn: geovm's address space is not copied) when it is installed, else a
 // copy-on-write fork; it sends its output back through a pipe.
 #pragma once
+#include <sys/types.h>
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -36,9 +38,34 @@ void checkTetgenOutcome(const ChildOutcome& outcome, int volume);
 // install); "" when there is none.
 std::string tetgenHelperPath();
 
-// tetrahedralize(switches, in, out) run in the helper (through runInChild without one): on success
-// `out` holds the points, point sizes, tetrahedra and neighbours TetGen made; failures and crashes
-// throw ScriptError naming the volume.
-void tetrahedralizeInChild(const char* switches, tetgenio& in, tetgenio& out, int volume);
+// The geovm-tetgen helper kept running for several tetrahedralisations (the volumes of
+// one meshing run): started on the first, started again after a crash, stopped by the
+// destructor. Without a helper, each runs in a fork (runInChild). One thread at a time.
+class TetgenRunner {
+ public:
+  TetgenRunner() = default;
+  TetgenRunner(const TetgenRunner&) = delete;
+  TetgenRunner& operator=(const TetgenRunner&) = delete;
+  ~TetgenRunner();
+
+  // tetrahedralize(switches, in, out): on success `out` holds the points, point sizes,
+  // tetrahedra and neighbours TetGen made; failures and crashes throw ScriptError naming
+  // the volume.
+  void tetrahedralize(const char* switches, tetgenio& in, tetgenio& out, int volume);
+
+ private:
+  bool start();
+  void stop();
+  // Sends the packed input, reads the frame; false when there is no helper to run it.
+  bool request(const std::vector<char>& input, ChildOutcome& out);
+
+  pid_t pid_ = -1;
+  int fd_ = -1, errFd_ = -1;
+  bool noHelper_ = false;
+};
+
+// TetgenRunner::tetrahedralize on `runner`, or on a runner of its own when null.
+void tetrahedralizeInChild(const char* switches, tetgenio& in, tetgenio& out, int volume,
+                           TetgenRunner* runner = nullptr);
 
 }  // namespace geovm::mesh

@@ -69,6 +69,17 @@ bool writeAll(int fd, const void* p, size_t n) {
   return true;
 }
 
+bool readExact(int fd, void* p, size_t n) {
+  char* c = static_cast<char*>(p);
+  while (n) {
+    const ssize_t r = ::read(fd, c, n);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return false;
+    c += r, n -= size_t(r);
+  }
+  return true;
+}
+
 void readAll(int fd, std::vector<char>& out) {
   char buf[1 << 16];
   for (;;) {

@@ -20,6 +20,8 @@ struct FrameHeader {
 
 // Writes all of [p, p+n) to fd; false when the pipe failed.
 bool writeAll(int fd, const void* p, size_t n);
+// Reads exactly n bytes from fd into p; false at its end or on an error before.
+bool readExact(int fd, void* p, size_t n);
 // Appends everything readable from fd until its end to `out`.
 void readAll(int fd, std::vector<char>& out);
 

@@ -200,4 +200,48 @@ TEST(TetgenHelper, CubeThroughTheHelper) {
   ASSERT_NE(out.neighborlist, nullptr);  // the 'n' switch's output came back
 }
 
+// Two unit cubes overlapping by half in each direction, as one shell: it intersects itself.
+void fillOverlappingCubes(tetgenio& in) {
+  tetgenio a;
+  fillCube(a);
+  in.firstnumber = 0;
+  in.numberofpoints = 16;
+  in.pointlist = new REAL[48];
+  for (int i = 0; i < 24; ++i)
+    in.pointlist[i] = a.pointlist[i], in.pointlist[24 + i] = a.pointlist[i] + 0.5;
+  in.numberoffacets = 24;
+  in.facetlist = new tetgenio::facet[24];
+  for (int f = 0; f < 24; ++f) {
+    tetgenio::init(&in.facetlist[f]);
+    in.facetlist[f].numberofpolygons = 1;
+    in.facetlist[f].polygonlist = new tetgenio::polygon[1];
+    in.facetlist[f].polygonlist[0].numberofvertices = 3;
+    in.facetlist[f].polygonlist[0].vertexlist = new int[3];
+    for (int k = 0; k < 3; ++k)
+      in.facetlist[f].polygonlist[0].vertexlist[k] =
+          a.facetlist[f % 12].polygonlist[0].vertexlist[k] + (f < 12 ? 0 : 8);
+  }
+}
+
+TEST(TetgenHelper, OneHelperForSeveralVolumesOutlivesAFailure) {
+  mesh::TetgenRunner runner;
+  tetgenio cube, out;
+  fillCube(cube);
+  runner.tetrahedralize("pYMQzn", cube, out, 1);
+  const int tets = out.numberoftetrahedra;
+  ASSERT_GE(tets, 5);
+  tetgenio bad, badOut;
+  fillOverlappingCubes(bad);
+  try {
+    runner.tetrahedralize("pYMQzn", bad, badOut, 7);
+    ADD_FAILURE() << "a self-intersecting shell was tetrahedralised";
+  } catch (const ScriptError& e) {
+    EXPECT_NE(std::string(e.what()).find("3D meshing of volume 7 failed: "), std::string::npos)
+        << e.what();
+  }
+  tetgenio again;
+  runner.tetrahedralize("pYMQzn", cube, again, 2);  // the same helper, or a new one
+  EXPECT_EQ(again.numberoftetrahedra, tets);
+}
+
 }  // namespace
