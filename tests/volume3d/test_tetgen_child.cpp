@@ -112,6 +112,17 @@ TEST(TetgenChild, CrashingScriptGivesErrorAndStatus1) {
       << r.err;
 }
 
+// Facet f of `in`: the triangle v[0..2], each plus `offset`.
+void setTriangle(tetgenio& in, int f, const int* v, int offset) {
+  tetgenio::facet& fc = in.facetlist[f];
+  tetgenio::init(&fc);
+  fc.numberofpolygons = 1;
+  fc.polygonlist = new tetgenio::polygon[1];
+  fc.polygonlist[0].numberofvertices = 3;
+  fc.polygonlist[0].vertexlist = new int[3];
+  for (int k = 0; k < 3; ++k) fc.polygonlist[0].vertexlist[k] = v[k] + offset;
+}
+
 // The unit cube's 8 corners and 12 triangles, sizes at the corners, a hole point.
 void fillCube(tetgenio& in) {
   const double xyz[24] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1};
@@ -128,12 +139,7 @@ void fillCube(tetgenio& in) {
   in.facetlist = new tetgenio::facet[12];
   in.facetmarkerlist = new int[12];
   for (int f = 0; f < 12; ++f) {
-    tetgenio::init(&in.facetlist[f]);
-    in.facetlist[f].numberofpolygons = 1;
-    in.facetlist[f].polygonlist = new tetgenio::polygon[1];
-    in.facetlist[f].polygonlist[0].numberofvertices = 3;
-    in.facetlist[f].polygonlist[0].vertexlist = new int[3];
-    std::copy(tri + 3 * f, tri + 3 * f + 3, in.facetlist[f].polygonlist[0].vertexlist);
+    setTriangle(in, f, tri + 3 * f, 0);
     in.facetmarkerlist[f] = f + 1;
   }
 }
@@ -211,16 +217,8 @@ void fillOverlappingCubes(tetgenio& in) {
     in.pointlist[i] = a.pointlist[i], in.pointlist[24 + i] = a.pointlist[i] + 0.5;
   in.numberoffacets = 24;
   in.facetlist = new tetgenio::facet[24];
-  for (int f = 0; f < 24; ++f) {
-    tetgenio::init(&in.facetlist[f]);
-    in.facetlist[f].numberofpolygons = 1;
-    in.facetlist[f].polygonlist = new tetgenio::polygon[1];
-    in.facetlist[f].polygonlist[0].numberofvertices = 3;
-    in.facetlist[f].polygonlist[0].vertexlist = new int[3];
-    for (int k = 0; k < 3; ++k)
-      in.facetlist[f].polygonlist[0].vertexlist[k] =
-          a.facetlist[f % 12].polygonlist[0].vertexlist[k] + (f < 12 ? 0 : 8);
-  }
+  for (int f = 0; f < 24; ++f)
+    setTriangle(in, f, a.facetlist[f % 12].polygonlist[0].vertexlist, f < 12 ? 0 : 8);
 }
 
 TEST(TetgenHelper, OneHelperForSeveralVolumesOutlivesAFailure) {
