@@ -158,15 +158,18 @@ void unpackInput(const std::vector<char>& b, std::string& switches, tetgenio& in
     in.pointmtrlist = take<REAL>(b, pos, size_t(in.numberofpoints) * size_t(mtrs));
   }
   in.numberoffacets = takeCount(b, pos);
+  // Every facet and polygon is empty before any is read: tetgenio's destructor frees
+  // them all when the bytes end early.
   in.facetlist = new tetgenio::facet[std::max(in.numberoffacets, 1)];
+  for (int f = 0; f < in.numberoffacets; ++f) tetgenio::init(&in.facetlist[f]);
   for (int f = 0; f < in.numberoffacets; ++f) {
     tetgenio::facet& fc = in.facetlist[f];
-    tetgenio::init(&fc);
-    fc.numberofpolygons = takeCount(b, pos);
-    fc.polygonlist = new tetgenio::polygon[std::max(fc.numberofpolygons, 1)];
+    const int polygons = takeCount(b, pos);
+    fc.polygonlist = new tetgenio::polygon[std::max(polygons, 1)];
+    for (int p = 0; p < polygons; ++p) tetgenio::init(&fc.polygonlist[p]);
+    fc.numberofpolygons = polygons;
     for (int p = 0; p < fc.numberofpolygons; ++p) {
       tetgenio::polygon& pg = fc.polygonlist[p];
-      tetgenio::init(&pg);
       pg.numberofvertices = takeCount(b, pos);
       pg.vertexlist = take<int>(b, pos, size_t(pg.numberofvertices));
     }
