@@ -7,11 +7,14 @@
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
+#include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <GProp_GProps.hxx>
 #include <Precision.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
+#include <TopLoc_Location.hxx>
+#include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Edge.hxx>
 
@@ -159,10 +162,14 @@ BoundingBox EngineImpl::stlBoundingBox(int dim, int tag, double linear, double a
                                        bool triangulate) const {
   const TopoDS_Shape& s = impl_->get(dim, tag, "BoundingBox");
   return guarded("BoundingBox", [&] {
+    // A face is triangulated once, as Gmsh's (OCCFace keeps its STL triangles): its
+    // triangulation stays in its shape, and the next boxes reuse it.
+    TopLoc_Location loc;
     if (triangulate)
       for (TopExp_Explorer f(s, TopAbs_FACE); f.More(); f.Next())
-        BRepMesh_IncrementalMesh(f.Current().Oriented(TopAbs_FORWARD), linear, Standard_False,
-                                 angular, Standard_True);
+        if (BRep_Tool::Triangulation(TopoDS::Face(f.Current()), loc).IsNull())
+          BRepMesh_IncrementalMesh(f.Current().Oriented(TopAbs_FORWARD), linear, Standard_False,
+                                   angular, Standard_True);
     return shapeBox(s, linear + Precision::Confusion());  // as Gmsh, even if min > max then
   });
 }

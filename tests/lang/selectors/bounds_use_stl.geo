@@ -29,3 +29,13 @@ p() = Point In BoundingBox{0.995, -0.001, -0.001, 1.005, 0.001, 0.001};
 Printf("points near (1, 0, 0):", p());
 // expect: points near (1, 0, 0): [0]6
 
+// A face is triangulated once (gmsh's OCCFace keeps its STL triangles): a second box of
+// the sphere after the deflection changed reuses its triangles, shrunk by the new one.
+Mesh.StlLinearDeflection = 0.1;
+b() = BoundingBox Volume{2};
+Printf("sphere again %.4f %.4f %.4f %.4f %.4f %.4f", b(0), b(1), b(2), b(3), b(4), b(5));
+// expect: sphere again 2.5883 -0.4117 -0.4154 3.4154 0.4117 0.4154
+Sphere(3) = {6, 0, 0, 0.5};
+b() = BoundingBox Volume{3};
+Printf("new sphere %.4f %.4f %.4f %.4f %.4f %.4f", b(0), b(1), b(2), b(3), b(4), b(5));
+// expect: new sphere 5.5883 -0.4117 -0.4154 6.4154 0.4117 0.4154
