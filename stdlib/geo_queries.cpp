@@ -158,6 +158,15 @@ Value query(vm::VM& vm, Args a) {
   int qdim = dimOfWord(word);
   if (qdim < 0) throw ScriptError(fmt::format("'{}' is not implemented yet", phrase));
   std::vector<int> tags = all ? s.model.tags(qdim) : tagsOf(list);
+  if (op == "Parent") {
+    // Gmsh's getParentTags: the entity each partitioned one is a part of; the others
+    // (and unknown tags) add nothing.
+    std::vector<double> out;
+    for (int t : tags)
+      if (const mesh::MeshEntity* e = s.mesh.find(qdim, t); e && e->parentDim >= 0)
+        out.push_back(e->parentTag);
+    return numbers(out);
+  }
   if (op == "BoundingBox") {
     geo::BoundingBox box = s.model.boundingBox(dimTags(qdim, tags));
     if (box.empty()) return numbers({});

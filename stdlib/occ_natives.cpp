@@ -668,7 +668,7 @@ Value query(vm::VM& vm, Args a) {
     }
     return numbers(out);
   }
-  if (qdim < 0) return builtin("geo.query")(vm, a);
+  if (qdim < 0 || op == "Parent") return builtin("geo.query")(vm, a);  // partition entities
   if (all) tags = allTags(s, qdim);
   bool occ = !tags.empty();
   for (int t : tags) occ = occ && s.occ.has(qdim, t);
