@@ -252,7 +252,10 @@ std::vector<std::vector<int>> EngineImpl::volumeShells(int volume) const {
 // internal entity of the dimension above, each once, by dimension then first meeting.
 std::vector<DimTag> EngineImpl::internalEntities(int dim, int tag) const {
   if (dim != 2 && dim != 3) return {};
-  const TopoDS_Shape& host = impl_->get(dim, std::abs(tag), dim == 2 ? "Surface" : "Volume");
+  // Explored forward, as Gmsh's OCCFace: the host's own orientation (an INTERNAL face of
+  // a file) composed into its sub-shapes' would make every one of them internal.
+  const TopoDS_Shape host =
+      impl_->get(dim, std::abs(tag), dim == 2 ? "Surface" : "Volume").Oriented(TopAbs_FORWARD);
   return guarded(dim == 2 ? "Surface" : "Volume", [&] {
     std::vector<DimTag> out;
     auto add = [&](int d, TopAbs_ShapeEnum type, TopAbs_ShapeEnum avoid) {
