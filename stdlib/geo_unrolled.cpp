@@ -8,8 +8,9 @@
 // Gmsh's quirks are kept so that the files are byte-identical: a surface's curves are
 // written as one loop (holes included), all of a volume's surfaces as one shell, a Beta
 // transfinite coefficient follows the number of points without a space, and a Distance
-// field is named "DistanceField". Entities of the OpenCASCADE kernel are not written
-// (a clear error: Gmsh approximates them by splines).
+// field is named "DistanceField". The OpenCASCADE kernel's entities are written as
+// Gmsh's OCC entities write themselves: lines, arcs of less than Pi, every other curve
+// as a spline through Geometry.NumSubEdges - 1 of its points, faces as loops of their curves.
 #include "stdlib/geo_unrolled.h"
 
 #include <fmt/format.h>
@@ -18,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <set>
 #include <string_view>
 
@@ -42,28 +44,39 @@ std::string g6(double v) {
 // Gmsh's prescribed mesh size of a point: its size, MAX_LC when it has none.
 double pointSize(const geo::Point& p) { return p.lc > 0 ? p.lc : 1e22; }
 
-// The points of Gmsh's model: the built-in kernel's and those only Gmsh's model still
-// holds (geometry/stale_points.cpp), by tag.
-std::map<int, const geo::Point*> modelPoints(const geo::Model& m) {
-  std::map<int, const geo::Point*> pts;
-  for (const auto& [t, p] : m.stalePoints()) pts[t] = &p;
-  for (int t : m.tags(0)) pts[t] = &m.point(t);
+// A point of Gmsh's model: its position and prescribed mesh size.
+struct UnrolledPoint {
+  geo::Vec3 x;
+  double lc;
+};
+
+// The points of Gmsh's model by tag: the built-in kernel's, those only Gmsh's model still
+// holds (geometry/stale_points.cpp) and the OpenCASCADE kernel's (the built-in one's kept
+// when both have a tag, as Gmsh's model keeps the entity added first).
+std::map<int, UnrolledPoint> modelPoints(const Session& s) {
+  const geo::Model& m = s.model;
+  std::map<int, UnrolledPoint> pts;
+  for (const auto& [t, p] : m.stalePoints()) pts[t] = {p.x, pointSize(p)};
+  for (int t : m.tags(0)) pts[t] = {m.point(t).x, pointSize(m.point(t))};
+  for (int t : s.occ.tags(0)) {
+    const double lc = s.occ.pointSize(t);
+    pts.emplace(t, UnrolledPoint{s.occ.point(t), lc > 0 ? lc : 1e22});
+  }
   return pts;
 }
 
-void writePoints(std::string& out, const geo::Model& m) {
-  const auto pts = modelPoints(m);
+void writePoints(std::string& out, const Session& s) {
+  const auto pts = modelPoints(s);
   std::map<double, std::string> params;
   for (const auto& [t, p] : pts) {
-    const double lc = pointSize(*p);
-    if (params.count(lc)) continue;
+    if (params.count(p.lc)) continue;
     std::string name = fmt::format("cl__{}", params.size() + 1);
-    out += fmt::format("{} = {};\n", name, g16(lc));
-    params.emplace(lc, std::move(name));
+    out += fmt::format("{} = {};\n", name, g16(p.lc));
+    params.emplace(p.lc, std::move(name));
   }
   for (const auto& [t, p] : pts)
-    out += fmt::format("Point({}) = {{{}, {}, {}, {}}};\n", t, g16(p->x.x()), g16(p->x.y()),
-                       g16(p->x.z()), params.at(pointSize(*p)));
+    out += fmt::format("Point({}) = {{{}, {}, {}, {}}};\n", t, g16(p.x.x()), g16(p.x.y()),
+                       g16(p.x.z()), params.at(p.lc));
 }
 
 // A Nurbs curve: its points, knots and degree on three lines (no transfinite line, as Gmsh).
@@ -79,6 +92,20 @@ void writeNurbs(std::string& out, const geo::Curve& c) {
     if (j % 5 == 4 && j + 1 != c.knots.size()) out += "\n        ";
   }
   out += fmt::format("}}\n  Order {};\n", int(c.knots.size() - c.ctrl.size()) - 1);
+}
+
+// A curve's Transfinite and Reverse lines (a Beta coefficient printed straight after the
+// number of points, as Gmsh).
+void writeCurveAttributes(std::string& out, int tag, const geo::CurveAttributes& a) {
+  if (const auto& t = a.transfinite) {
+    out += fmt::format("Transfinite Line {{{}}} = {}", t->distribution > 0 ? tag : -tag,
+                       std::max(t->numPoints, 2));  // at least 2, as Gmsh stores it
+    const int kind = std::abs(t->distribution);
+    if (kind == 1) out += " Using Progression ";
+    if (kind == 2) out += " Using Bump ";
+    out += g6(t->coef) + ";\n";
+  }
+  if (a.reverseMesh) out += fmt::format("Reverse Line {{{}}};\n", tag);
 }
 
 // A curve, then its Transfinite and Reverse lines (gmshEdge::writeGEO's layout: a newline
@@ -100,15 +127,44 @@ void writeCurve(std::string& out, const geo::Curve& c, const geo::CurveAttribute
     if (i % 8 == 7) out += "\n";
   }
   out += "};\n";
-  if (const auto& t = a.transfinite) {
-    out += fmt::format("Transfinite Line {{{}}} = {}", t->distribution > 0 ? c.tag : -c.tag,
-                       std::max(t->numPoints, 2));  // at least 2, as Gmsh stores it
-    const int kind = std::abs(t->distribution);
-    if (kind == 1) out += " Using Progression ";
-    if (kind == 2) out += " Using Bump ";
-    out += g6(t->coef) + ";\n";
+  writeCurveAttributes(out, c.tag, a);
+}
+
+// An OpenCASCADE curve as Gmsh's OCCEdge::writeGEO writes it: a line by its end points,
+// a circle arc of less than Pi by its centre (a new point), any other curve (a longer
+// arc, a spline, a degenerated edge) as a spline through Geometry.NumSubEdges (40) - 1
+// points evenly spaced in its parameter.
+void writeOccCurve(std::string& out, const Session& s, int tag) {
+  const geo::occ::Kernel& k = s.occ;
+  const auto [b, e] = k.curveEndPoints(tag);
+  const std::string type = k.curveTypeName(tag);
+  const geo::ParamRange r = k.curveRange(tag);
+  std::unique_ptr<geo::CurveShape> shape;
+  if (k.curveForm(tag) != geo::CurveForm::Degenerate) shape = k.curveShape(tag);
+  if (type == "Line") {
+    out += fmt::format("Line({}) = {{{}, {}}};\n", tag, b, e);
+  } else if (type == "Circle" && shape && r.max - r.min < M_PI) {
+    // The centre of a circle parametrised by its angle: P(t) + P''(t).
+    const double t = 0.5 * (r.min + r.max);
+    const geo::Vec3 c = shape->point(t) + shape->d2(t);
+    out += fmt::format("p{0} = newp;\nPoint(p{0} + 1) = {{{1}, {2}, {3}}};\n", tag, g16(c.x()),
+                       g16(c.y()), g16(c.z()));
+    out += fmt::format("Circle({0}) = {{{1}, p{0} + 1, {2}}};\n", tag, b, e);
+  } else {
+    // Geometry.NumSubEdges times GEdge's one segment
+    const int kSegments = std::max(1, int(s.options.number("Geometry.NumSubEdges")));
+    out += fmt::format("p{} = newp;\n", tag);
+    for (int i = 1; i < kSegments; ++i) {
+      const geo::Vec3 x = shape ? shape->point(r.min + double(i) / kSegments * (r.max - r.min))
+                                : k.point(b);  // a pole
+      out += fmt::format("Point(p{} + {}) = {{{}, {}, {}}};\n", tag, i, g16(x.x()), g16(x.y()),
+                         g16(x.z()));
+    }
+    out += fmt::format("Spline({}) = {{{}", tag, b);
+    for (int i = 1; i < kSegments; ++i) out += fmt::format(", p{} + {}", tag, i);
+    out += fmt::format(", {}}};\n", e);
   }
-  if (a.reverseMesh) out += fmt::format("Reverse Line {{{}}};\n", c.tag);
+  writeCurveAttributes(out, tag, s.tables.mesh.curve(tag));
 }
 
 // `X {e} In Surface|Volume {host};` for what is embedded in host, points sorted by tag (a
@@ -116,7 +172,12 @@ void writeCurve(std::string& out, const geo::Curve& c, const geo::CurveAttribute
 void writeEmbedded(std::string& out, const Session& s, int hostDim, int host) {
   static const char* const kNames[] = {"Point", "Line", "Surface"};
   const char* hostName = hostDim == 2 ? "Surface" : "Volume";
-  const auto& emb = s.tables.mesh.embeddedIn(hostDim, host);
+  std::vector<geo::DimTag> emb;
+  for (const auto& e : s.tables.mesh.embeddedIn(hostDim, host)) emb.push_back({e.dim, e.tag});
+  if (!s.model.exists(hostDim, host) && s.occ.has(hostDim, host)) {  // OCC's internal ones
+    const auto in = s.occ.internalEntities(hostDim, host);
+    emb.insert(emb.end(), in.begin(), in.end());
+  }
   for (int dim = hostDim - 1; dim >= 0; --dim) {
     std::vector<int> tags;
     for (const auto& e : emb)
@@ -136,41 +197,68 @@ std::string corners(const std::vector<int>& c) {
   return s + "}";
 }
 
-void writeSurface(std::string& out, const Session& s, const geo::Surface& f, Log& log) {
-  if (!f.curves.empty()) {
-    out += fmt::format("Curve Loop({}) = ", f.tag);
-    for (size_t i = 0; i < f.curves.size(); ++i)
-      out += fmt::format("{}{}", i ? ", " : "{", f.curves[i]);
+// A surface's curves as one loop and its surface line (Plane Surface when `plane`), then
+// its embedded entities and mesh attributes (GFace::writeGEO's layout).
+void writeSurfaceLines(std::string& out, const Session& s, int tag, const std::vector<int>& curves,
+                       bool plane, Log& log) {
+  if (!curves.empty()) {
+    out += fmt::format("Curve Loop({}) = ", tag);
+    for (size_t i = 0; i < curves.size(); ++i)
+      out += fmt::format("{}{}", i ? ", " : "{", curves[i]);
     out += "};\n";
-    // A plane surface on a PolarSphere is a parametric one for Gmsh, not a Plane, and one
-    // made by a boundary-layer extrusion is of its own kind.
-    if (f.type == geo::SurfaceType::Plane && !f.boundaryLayer &&
-        s.model.surfaceGeom(f.tag).kind != geo::SurfaceGeom::Kind::OnSphere)
-      out += fmt::format("Plane Surface({0}) = {{{0}}};\n", f.tag);
-    else if (f.curves.size() == 3 || f.curves.size() == 4)
-      out += fmt::format("Surface({0}) = {{{0}}};\n", f.tag);
+    if (plane)
+      out += fmt::format("Plane Surface({0}) = {{{0}}};\n", tag);
+    else if (curves.size() == 3 || curves.size() == 4)
+      out += fmt::format("Surface({0}) = {{{0}}};\n", tag);
     else  // Gmsh's error, a warning here: the rest of the file is written all the same
-      log.warningf("Skipping surface {} in export", f.tag);
+      log.warningf("Skipping surface {} in export", tag);
   }
-  writeEmbedded(out, s, 2, f.tag);
-  const geo::SurfaceAttributes& a = s.tables.mesh.surface(f.tag);
+  writeEmbedded(out, s, 2, tag);
+  const geo::SurfaceAttributes& a = s.tables.mesh.surface(tag);
   if (a.transfinite)
-    out += fmt::format("Transfinite Surface {{{}}}{};\n", f.tag, corners(a.transfinite->corners));
-  if (a.recombine) out += fmt::format("Recombine Surface {{{}}};\n", f.tag);
-  if (a.reverseMesh) out += fmt::format("Reverse Surface {{{}}};\n", f.tag);
+    out += fmt::format("Transfinite Surface {{{}}}{};\n", tag, corners(a.transfinite->corners));
+  if (a.recombine) out += fmt::format("Recombine Surface {{{}}};\n", tag);
+  if (a.reverseMesh) out += fmt::format("Reverse Surface {{{}}};\n", tag);
 }
 
-void writeVolume(std::string& out, const Session& s, const geo::Volume& v) {
-  if (!v.surfaces.empty()) {
-    out += fmt::format("Surface Loop({}) = ", v.tag);
-    for (size_t i = 0; i < v.surfaces.size(); ++i)
-      out += fmt::format("{}{}", i ? ", " : "{", std::abs(v.surfaces[i]));
-    out += fmt::format("}};\nVolume({0}) = {{{0}}};\n", v.tag);
+void writeSurface(std::string& out, const Session& s, const geo::Surface& f, Log& log) {
+  // A plane surface on a PolarSphere is a parametric one for Gmsh, not a Plane, and one
+  // made by a boundary-layer extrusion is of its own kind.
+  const bool plane = f.type == geo::SurfaceType::Plane && !f.boundaryLayer &&
+                     s.model.surfaceGeom(f.tag).kind != geo::SurfaceGeom::Kind::OnSphere;
+  writeSurfaceLines(out, s, f.tag, f.curves, plane, log);
+}
+
+// An OpenCASCADE face: the curves of all its wires, signed, as one loop, in the order of
+// Gmsh's model (its GEdgeLoops: the kernel's oriented boundary).
+void writeOccSurface(std::string& out, const Session& s, int tag, Log& log) {
+  std::vector<int> curves;
+  for (const geo::DimTag& c : s.occ.boundary({{2, tag}}, false, true, false))
+    curves.push_back(c.tag);
+  writeSurfaceLines(out, s, tag, curves, s.occ.surfaceTypeName(tag) == "Plane", log);
+}
+
+// A volume's surfaces (unsigned) as one shell, then its embedded entities and attributes.
+void writeVolumeLines(std::string& out, const Session& s, int tag,
+                      const std::vector<int>& surfaces) {
+  if (!surfaces.empty()) {
+    out += fmt::format("Surface Loop({}) = ", tag);
+    for (size_t i = 0; i < surfaces.size(); ++i)
+      out += fmt::format("{}{}", i ? ", " : "{", std::abs(surfaces[i]));
+    out += fmt::format("}};\nVolume({0}) = {{{0}}};\n", tag);
   }
-  writeEmbedded(out, s, 3, v.tag);
-  const geo::VolumeAttributes& a = s.tables.mesh.volume(v.tag);
+  writeEmbedded(out, s, 3, tag);
+  const geo::VolumeAttributes& a = s.tables.mesh.volume(tag);
   if (a.transfinite)
-    out += fmt::format("Transfinite Volume {{{}}}{};\n", v.tag, corners(*a.transfinite));
+    out += fmt::format("Transfinite Volume {{{}}}{};\n", tag, corners(*a.transfinite));
+}
+
+// An OpenCASCADE solid: the faces of its shells in the kernel's order, as Gmsh's model.
+void writeOccVolume(std::string& out, const Session& s, int tag) {
+  std::vector<int> surfaces;
+  for (const geo::DimTag& f : s.occ.boundary({{3, tag}}, false, false, false))
+    surfaces.push_back(f.tag);
+  writeVolumeLines(out, s, tag, surfaces);
 }
 
 // Gmsh's "old-style" labels: for every value of every numeric variable (names in
@@ -198,7 +286,7 @@ void writePhysicals(std::string& out, const Session& s) {
   for (const auto& [key, g] : s.tables.physicals.all()) {
     std::set<int> ents;
     for (int e : g.entities)
-      if (s.model.exists(g.dim, std::abs(e)) ||
+      if (s.model.exists(g.dim, std::abs(e)) || s.occ.has(g.dim, std::abs(e)) ||
           (g.dim == 0 && s.model.stalePoints().count(std::abs(e))))
         ents.insert(std::abs(e));
     if (ents.empty()) continue;  // Gmsh's model has no group without entities
@@ -267,16 +355,24 @@ void writeFields(std::string& out, const Session& s) {
 }  // namespace
 
 std::string geoUnrolledText(const Session& s, Log& log) {
-  if (!s.occ.empty())
-    throw ScriptError(
-        "writing OpenCASCADE entities to a .geo_unrolled file is not implemented yet (the "
-        "built-in kernel's model is written; save the CAD model as .brep or .step)");
   const geo::Model& m = s.model;
+  // Both kernels' entities by tag, dimension by dimension, the built-in one's first when
+  // both have a tag (the entity Gmsh's model keeps).
+  auto tags = [&](int dim) {
+    std::set<int> t;
+    for (int x : m.tags(dim)) t.insert(x);
+    for (int x : s.occ.tags(dim)) t.insert(x);
+    return t;
+  };
   std::string out;
-  writePoints(out, m);
-  for (int t : m.tags(1)) writeCurve(out, m.curve(t), s.tables.mesh.curve(t), log);
-  for (int t : m.tags(2)) writeSurface(out, s, m.surface(t), log);
-  for (int t : m.tags(3)) writeVolume(out, s, m.volume(t));
+  writePoints(out, s);
+  for (int t : tags(1))
+    m.exists(1, t) ? writeCurve(out, m.curve(t), s.tables.mesh.curve(t), log)
+                   : writeOccCurve(out, s, t);
+  for (int t : tags(2))
+    m.exists(2, t) ? writeSurface(out, s, m.surface(t), log) : writeOccSurface(out, s, t, log);
+  for (int t : tags(3))
+    m.exists(3, t) ? writeVolumeLines(out, s, t, m.volume(t).surfaces) : writeOccVolume(out, s, t);
   writePhysicals(out, s);
   writeFields(out, s);
   return out;

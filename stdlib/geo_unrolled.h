@@ -8,7 +8,7 @@
 namespace geovm::stdlib {
 
 // The script, as Gmsh 4.8.4's GModel::writeGEO writes it ("Skipping surface" errors go to
-// `log`). Throws ScriptError for a model with OpenCASCADE entities.
+// `log`), both kernels' entities.
 std::string geoUnrolledText(const Session& s, Log& log);
 // Writes it to `path` (atomically). Throws ScriptError when it cannot.
 void writeGeoUnrolled(const Session& s, const std::string& path, Log& log);

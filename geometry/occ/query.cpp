@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <fstream>
 #include <list>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -32,49 +33,71 @@ namespace geovm::geo::occ {
 
 namespace {
 
-// The curves of a face as Gmsh's model lists them: wire by wire (face taken forward),
-// each wire chained from its first curve (taken positively) through shared points;
-// a degenerated curve goes first.
+// A curve of a wire with its own end points.
+struct WireEdge {
+  int tag;
+  TopoDS_Vertex b, e;
+};
+
+// The next curve of a chain ending at `end` after curve `prev` (Gmsh's GEdgeLoop rules):
+// a curve met twice at `end` (a seam) first, moved to the back of the wire so that its
+// second side comes last; else the first curve at `end` other than `prev`, removed.
+// Returns the signed tag (`end` moved to the curve's other end), 0 when nothing goes on
+// from `end`.
+int nextInChain(std::list<WireEdge>& wire, int prev, TopoDS_Vertex& end) {
+  std::vector<WireEdge> at;
+  for (const WireEdge& x : wire)
+    if (x.b.IsSame(end) || x.e.IsSame(end)) at.push_back(x);
+  auto take = [&](const WireEdge& x, bool keepOne) {
+    wire.remove_if([&](const WireEdge& y) { return y.tag == x.tag; });
+    if (keepOne) wire.push_back(x);
+    const bool forward = x.b.IsSame(end);
+    end = forward ? x.e : x.b;
+    return forward ? x.tag : -x.tag;
+  };
+  for (const WireEdge& x : at)
+    if (std::count_if(at.begin(), at.end(), [&](const WireEdge& y) { return y.tag == x.tag; }) == 2)
+      return take(x, true);
+  for (const WireEdge& x : at)
+    if (x.tag != prev) return take(x, false);
+  return 0;
+}
+
+// The curves of a face as Gmsh's model lists them (its GEdgeLoops): wire by wire (face
+// taken forward), each chained from its first curve (taken positively) through shared
+// points, a new chain started where one stops; a degenerated curve goes first, a second
+// one where the chain reaches its point (more than two: none, as Gmsh).
 std::vector<int> faceCurves(const EngineImpl::Impl& m, const TopoDS_Shape& face, bool oriented) {
   std::vector<int> out;
   for (TopExp_Explorer w(face.Oriented(TopAbs_FORWARD), TopAbs_WIRE); w.More(); w.Next()) {
-    struct E {
-      int tag;
-      TopoDS_Vertex b, e;
-    };
-    std::list<E> wire;
-    std::vector<E> degenerated;
+    std::list<WireEdge> wire;
+    std::vector<WireEdge> degenerated;
     for (TopExp_Explorer x(w.Current(), TopAbs_EDGE); x.More(); x.Next()) {
       const TopoDS_Edge& edge = TopoDS::Edge(x.Current());
       if (edge.Orientation() == TopAbs_INTERNAL || !m.isBound(1, edge)) continue;
-      E e{m.find(1, edge), TopExp::FirstVertex(edge), TopExp::LastVertex(edge)};
+      WireEdge e{m.find(1, edge), TopExp::FirstVertex(edge), TopExp::LastVertex(edge)};
       (BRep_Tool::Degenerated(edge) ? degenerated.push_back(e) : wire.push_back(e));
     }
-    for (auto it = degenerated.rbegin(); it != degenerated.rend(); ++it) wire.push_front(*it);
-    TopoDS_Vertex end;
-    bool first = true;
-    while (!wire.empty()) {
-      int sign = 0;
-      auto it = wire.begin();
-      if (first) {
-        sign = 1;
-      } else {
-        for (; it != wire.end(); ++it) {
-          if (it->b.IsSame(end)) {
-            sign = 1;
-            break;
-          }
-          if (it->e.IsSame(end)) {
-            sign = -1;
-            break;
-          }
+    std::optional<WireEdge> pending;  // the second degenerated curve
+    if (degenerated.size() <= 2 && !degenerated.empty()) wire.push_front(degenerated[0]);
+    if (degenerated.size() == 2) pending = degenerated[1];
+    while (!wire.empty()) {  // one chain
+      int prev = 0;
+      TopoDS_Vertex end;
+      while (!wire.empty()) {
+        int next = 0;
+        if (prev && pending && pending->b.IsSame(end)) {
+          next = pending->tag, end = pending->e, pending.reset();
+        } else if (!prev) {
+          next = wire.front().tag, end = wire.front().e;
+          wire.pop_front();
+        } else {
+          next = nextInChain(wire, std::abs(prev), end);
+          if (!next) break;
         }
-        if (!sign) break;  // not a chain: Gmsh stops the loop here too
+        out.push_back(oriented ? next : std::abs(next));
+        prev = next;
       }
-      end = sign > 0 ? it->e : it->b;
-      out.push_back(oriented ? sign * it->tag : it->tag);
-      wire.erase(it);
-      first = false;
     }
   }
   return out;

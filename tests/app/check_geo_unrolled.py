@@ -6,19 +6,24 @@
   - the round trip: every tutorial geovm writes at -0, read back by geovm and by gmsh
     (both run here), has the same entities (dimension, tag, physical groups, bounding
     entities) as the tutorial itself, from the $Entities of their MSH 4.1 files at -0.
-    The tutorials geovm does not write are listed (OpenCASCADE models: a clear error).
+  - the OpenCASCADE tutorials (not read back: their curves become splines through new
+    points) against the file gmsh 4.8.4 writes for them here, number by number to 1e-12
+    (OCCT's evaluations differ in the last digits).
 Usage: check_geo_unrolled.py GEOVM_BINARY TUTORIALS_DIR"""
 import glob
 import os
+import re
 import shutil
 import subprocess
 import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-# Tutorials whose model geovm does not write as .geo_unrolled (OpenCASCADE entities),
-# and those gmsh 4.8.4 itself cannot run (4.12 syntax): not round-tripped.
-NOT_WRITTEN = {"t16", "t17", "t18", "t19", "t20", "t21"}
+# Tutorials of OpenCASCADE models (their .geo_unrolled compared with gmsh's, not read
+# back), and those whose file gmsh 4.8.4 writes differently: t21's partitioned model
+# keeps the entities partitioning replaced.
+OCC = {"t16", "t17", "t18", "t19", "t20"}
+NOT_WRITTEN = {"t21"}
 # Tutorials geovm does not run (ClassifySurfaces is not implemented yet).
 NOT_RUN = {"t13"}
 
@@ -69,6 +74,22 @@ def physical_names(path):
     return sorted((line.split(" ", 2)[0], line.split(" ", 2)[2]) for line in body[1:int(body[0]) + 1])
 
 
+def close_texts(a, b):
+    """The same text but for numbers differing by at most 1e-12 (relative to 1)."""
+    ta, tb = re.split(r"([-+0-9.e]+)", a), re.split(r"([-+0-9.e]+)", b)
+    if len(ta) != len(tb):
+        return False
+    for x, y in zip(ta, tb):
+        if x == y:
+            continue
+        try:
+            if abs(float(x) - float(y)) > 1e-12 * max(1.0, abs(float(y))):
+                return False
+        except ValueError:
+            return False
+    return True
+
+
 def same_files(geovm, tmp, failures):
     for src in sorted(glob.glob(os.path.join(HERE, "geo_unrolled", "*.geo"))):
         name = os.path.basename(src)[:-4]
@@ -108,8 +129,14 @@ def round_trip(geovm, tutorials, tmp, failures):
                 failures.append(t)
             continue
         if t in NOT_WRITTEN:
-            ok = r.returncode != 0 and "not implemented yet" in r.stdout + r.stderr
-            print(f"{'ok  ' if ok else 'FAIL'} {t}: not written (OpenCASCADE), a clear error")
+            continue
+        if t in OCC:
+            run(["gmsh", t + ".geo", "-0", "-o", "gmsh.geo_unrolled"], tmp)
+            got = open(unrolled).read() if os.path.exists(unrolled) else ""
+            want = open(os.path.join(tmp, "gmsh.geo_unrolled")).read()
+            ok = r.returncode == 0 and close_texts(got, want)
+            print(f"{'ok  ' if ok else 'FAIL'} {t}: OpenCASCADE model, {len(got)} bytes, "
+                  f"gmsh {len(want)}")
             if not ok:
                 failures.append(t)
             continue
