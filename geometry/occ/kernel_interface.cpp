@@ -2,6 +2,7 @@
 // kernel-independent operations and the meshers read: tags, end points, wires and
 // shells with the orientations OCCT gives them, boxes, and curve and surface shapes.
 // A shape is a snapshot over OCCT's adaptors: it keeps its own copy of the edge or face.
+#include <Adaptor3d_IsoCurve.hxx>
 #include <BRepAdaptor_Curve.hxx>
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepClass3d.hxx>
@@ -36,6 +37,7 @@
 #include <TopoDS_Wire.hxx>
 
 #include <algorithm>
+#include <cmath>
 #include <initializer_list>
 #include <limits>
 
@@ -143,6 +145,8 @@ class FaceShape final : public SurfaceShape, public SurfaceCurvatureQuery {
     const Vec3 n = reversed_ ? b.cross(a) : a.cross(b);
     return n.norm() > 0 ? Vec3(n.normalized()) : n;
   }
+  // OCCT's closest extremum inside the parameter bounds; when the foot of p falls outside
+  // them (none inside), the closest point of the bounds' sides and corners.
   Eigen::Vector2d project(const Vec3& p) const override {
     Extrema_ExtPS ext(pnt(p), s_, 1e-9, 1e-9);
     double best = std::numeric_limits<double>::max();
@@ -153,7 +157,7 @@ class FaceShape final : public SurfaceShape, public SurfaceCurvatureQuery {
           best = ext.SquareDistance(i);
           ext.Point(i).Parameter(uv[0], uv[1]);
         }
-    return uv;
+    return best < std::numeric_limits<double>::max() ? uv : projectOnSides(p);
   }
   bool planar() const override { return s_.GetType() == GeomAbs_Plane; }
   // From OCCT's second derivatives at (u, v), one evaluation (0 where OCCT has none).
@@ -177,6 +181,39 @@ class FaceShape final : public SurfaceShape, public SurfaceCurvatureQuery {
   }
 
  private:
+  // The (u, v) of the bounds' rectangle closest to p in space: its four corners and the
+  // extrema of p on its four sides (iso-curves u = min, max and v = min, max).
+  Eigen::Vector2d projectOnSides(const Vec3& p) const {
+    const gp_Pnt q = pnt(p);
+    double best = std::numeric_limits<double>::max();
+    Eigen::Vector2d uv(u_.min, v_.min);
+    auto consider = [&](double u, double v) {
+      const double d = s_.Value(u, v).SquareDistance(q);
+      if (d < best) best = d, uv = {u, v};
+    };
+    for (double u : {u_.min, u_.max})
+      for (double v : {v_.min, v_.max}) consider(u, v);
+    if (!std::isfinite(u_.max - u_.min) || !std::isfinite(v_.max - v_.min)) return uv;
+    try {
+      const Handle(BRepAdaptor_Surface) h = new BRepAdaptor_Surface(s_);
+      for (int side = 0; side < 4; ++side) {
+        const bool isoU = side < 2;  // u fixed, v runs along the side
+        const double fixed = isoU ? (side ? u_.max : u_.min) : (side == 3 ? v_.max : v_.min);
+        const ParamRange& run = isoU ? v_ : u_;
+        const Adaptor3d_IsoCurve iso(h, isoU ? GeomAbs_IsoU : GeomAbs_IsoV, fixed, run.min,
+                                     run.max);
+        const Extrema_ExtPC ext(q, iso, run.min, run.max, 1e-9);
+        if (!ext.IsDone()) continue;
+        for (int i = 1; i <= ext.NbExt(); ++i) {
+          const double w = ext.Point(i).Parameter();
+          isoU ? consider(fixed, w) : consider(w, fixed);
+        }
+      }
+    } catch (const Standard_Failure&) {  // the corners then
+    }
+    return uv;
+  }
+
   BRepAdaptor_Surface s_;
   bool reversed_;
   ParamRange u_, v_;

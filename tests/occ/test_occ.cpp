@@ -232,6 +232,39 @@ TEST(OccKernelInterface, TopologyAndShapesAsGmsh) {
   }
 }
 
+// A point whose foot on the face's surface falls outside the face's parameter bounds
+// projects on the closest point of the bounds' sides (not on a corner: points beyond the
+// same side stay apart). Exact distances: the rectangle's side x = 1 and the cylinder's
+// top rim z = 1 (Gmsh's OCCFace projection gives these points too, geometry alone).
+TEST(OccKernelInterface, ProjectionOutsideTheFaceGoesToTheClosestSidePoint) {
+  Script t(
+      "Rectangle(1) = {0, 0, 0, 1, 2};\n"
+      "Cylinder(2) = {3, 0, 0, 0, 0, 1, 0.5};\n");
+  t.s.occ.synchronize();
+  const geo::Kernel& k = t.s.occ;
+  auto foot = [&](int face, const geo::Vec3& p) {
+    const auto s = k.surfaceShape(face);
+    const Eigen::Vector2d uv = s->project(p);
+    return s->point(uv[0], uv[1]);
+  };
+  const geo::Vec3 a = foot(1, geo::Vec3(2, 0.5, 1)), b = foot(1, geo::Vec3(2, 1.5, 1));
+  EXPECT_NEAR((a - geo::Vec3(1, 0.5, 0)).norm(), 0., 1e-9);
+  EXPECT_NEAR((b - geo::Vec3(1, 1.5, 0)).norm(), 0., 1e-9);
+  EXPECT_NEAR((a - geo::Vec3(2, 0.5, 1)).norm(), std::sqrt(2.), 1e-9);
+  // The cylinder's side (surface 2 of the solid: bottom, side, top are 3 faces).
+  int side = 0;
+  for (int f : k.entityTags(2))
+    if (k.surfaceTypeName(f) == "Cylinder") side = f;
+  ASSERT_GT(side, 0);
+  const geo::Vec3 c = foot(side, geo::Vec3(3.5, 0, 3)), d = foot(side, geo::Vec3(3, 0.5, 3));
+  EXPECT_NEAR((c - geo::Vec3(3.5, 0, 1)).norm(), 0., 1e-9);
+  EXPECT_NEAR((d - geo::Vec3(3, 0.5, 1)).norm(), 0., 1e-9);
+  EXPECT_NEAR((c - geo::Vec3(3.5, 0, 3)).norm(), 2., 1e-9);
+  EXPECT_GT((c - d).norm(), 0.7);  // not the same corner
+  // Inside the bounds, OCCT's extremum as before.
+  EXPECT_NEAR((foot(side, geo::Vec3(3, 1, 0.5)) - geo::Vec3(3, 0.5, 0.5)).norm(), 0., 1e-9);
+}
+
 // Mesh attributes reach the kernel's curves (the session's tables, keyed by (dim, tag)).
 // gmsh 4.8.4 -1: 27 nodes; curve 1 has 5 inner nodes, curve 3 2, curves 2 and 4 8.
 TEST(OccMesh, TransfiniteCurvesAsGmsh) {
