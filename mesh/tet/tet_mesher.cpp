@@ -158,8 +158,10 @@ double dist(const double* p, const double* q) {
 // surfaces (curvedSurfacePoints) are first moved along their normal by a billionth of their
 // mean edge, a different amount each, in TetGen's input only. The output keeps the
 // original coordinates, and is kept only when each tetrahedron has the same nonzero
-// orientation with them (exact orient3d); otherwise TetGen runs again unmoved.
-void runTetgen(const char* sw, const Input& in, int volume, tetgenio& out) {
+// orientation with them (exact orient3d); otherwise TetGen runs again unmoved. Both
+// runs go through `tetgen`, the meshing run's helper process (null: one of its own).
+void runTetgen(const char* sw, const Input& in, int volume, tetgenio& out,
+               TetgenRunner* tetgen) {
   const size_t np = in.xyz.size() / 3;
   const std::vector<char> curved = curvedSurfacePoints(in.xyz, in.triangles, in.segments);
   std::vector<double> normal(3 * np, 0.0), edge(np, 0.0);
@@ -194,7 +196,7 @@ void runTetgen(const char* sw, const Input& in, int volume, tetgenio& out) {
     fillTetgenio(moved, tin);
     bool same = true;
     try {
-      tetrahedralizeInChild(sw, tin, out, volume);
+      tetrahedralizeInChild(sw, tin, out, volume, tetgen);
     } catch (const ScriptError&) {
       same = false;  // the unmoved input decides whether this is the volume's error
     }
@@ -219,7 +221,7 @@ void runTetgen(const char* sw, const Input& in, int volume, tetgenio& out) {
   }
   tetgenio tin;
   fillTetgenio(in, tin);
-  tetrahedralizeInChild(sw, tin, out, volume);
+  tetrahedralizeInChild(sw, tin, out, volume, tetgen);
 }
 
 // What the first step finds: a point inside each cavity, and for each quadrangle the
@@ -266,9 +268,10 @@ void keepMaterial(const tetgenio& out, const std::vector<char>& material, size_t
   topo.initial = true;
 }
 
-// Step 1 (see the file comment). `shellFaces` are the faces bounding the volume (the
-// quadrangles split along their first diagonal).
-Topology findTopology(const VolumePLC& plc) {
+// Step 1 (see the file comment), TetGen run by `tetgen` (its own when null).
+// `shellFaces` are the faces bounding the volume (the quadrangles split along their
+// first diagonal).
+Topology findTopology(const VolumePLC& plc, TetgenRunner* tetgen) {
   Input in;
   in.xyz = plc.xyz;
   in.triangles = plc.triangles;
@@ -284,7 +287,7 @@ Topology findTopology(const VolumePLC& plc) {
     shell[faceKey(v[0], v[2], v[3])] = -1;
   }
   tetgenio out;
-  runTetgen("pYMQzn", in, plc.volume, out);
+  runTetgen("pYMQzn", in, plc.volume, out, tetgen);
   const int nt = out.numberoftetrahedra;
   const int* tets = out.tetrahedronlist;
   const int* nb = out.neighborlist;
@@ -439,7 +442,7 @@ void meshWithKernel(const Input& in, const VolumeMeshSettings& settings, int vol
   const size_t n0 = in.xyz.size() / 3;
   if (!initial) {
     tetgenio out;
-    runTetgen("pYMQz", in, volume, out);
+    runTetgen("pYMQz", in, volume, out, settings.tetgen);
     takeTetgenMesh(out, volume, n0, xyz, tets);
   }
   std::vector<double> size(xyz.size() / 3, 0.0);
@@ -479,7 +482,7 @@ size_t meshUnstructuredVolume(const VolumeBoundary& vb, Mesh& mesh,
                               const VolumeMeshSettings& settings, Tag& nextNode, Tag& nextElement,
                               Log& log) {
   VolumePLC plc = volumePLC(mesh, vb, settings);
-  Topology topo = findTopology(plc);
+  Topology topo = findTopology(plc, settings.tetgen);
 
   // The complex of step 2: the pyramids' apexes are points (tag 0 until stored) and
   // their sides replace the quadrangles.

@@ -1,9 +1,12 @@
-// Runs TetGen in a forked child process. TetGen 1.5 can crash the whole process on bad
-// input (segmentation faults, double frees in its error paths) and reports its own
-// errors by throwing an int: a crash in the child cannot take geovm down, and every
-// failure becomes a ScriptError naming the volume. The child is a copy-on-write fork
-// (cheap: nothing is copied until written) and sends its output back through a pipe.
+// Runs TetGen in a child process. TetGen 1.5 can crash the whole process on bad input
+// (segmentation faults, double frees in its error paths) and reports its own errors by
+// throwing an int: a crash in the child cannot take geovm down, and every failure becomes
+// a ScriptError naming the volume. The child is the geovm-tetgen helper (helper/, started
+// by posix_spawn: geovm's address space is not copied) when it is installed, else a
+// copy-on-write fork; it sends its output back through a pipe.
 #pragma once
+#include <sys/types.h>
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -31,9 +34,38 @@ ChildOutcome runInChild(const std::function<std::vector<char>()>& work);
 // Throws ScriptError("3D meshing of volume N failed: ...") unless the outcome is Ok.
 void checkTetgenOutcome(const ChildOutcome& outcome, int volume);
 
-// tetrahedralize(switches, in, out) run through runInChild: on success `out` holds the
-// points, point sizes, tetrahedra and neighbours TetGen made; failures and crashes
-// throw ScriptError naming the volume.
-void tetrahedralizeInChild(const char* switches, tetgenio& in, tetgenio& out, int volume);
+// The geovm-tetgen helper beside the running executable, or in ../lib/geovm (an
+// install); "" when there is none.
+std::string tetgenHelperPath();
+
+// The geovm-tetgen helper kept running for several tetrahedralisations (the volumes of
+// one meshing run): started on the first, started again after a crash, stopped by the
+// destructor. Without a helper, each runs in a fork (runInChild). One thread at a time.
+class TetgenRunner {
+ public:
+  TetgenRunner() = default;
+  TetgenRunner(const TetgenRunner&) = delete;
+  TetgenRunner& operator=(const TetgenRunner&) = delete;
+  ~TetgenRunner();
+
+  // tetrahedralize(switches, in, out): on success `out` holds the points, point sizes,
+  // tetrahedra and neighbours TetGen made; failures and crashes throw ScriptError naming
+  // the volume.
+  void tetrahedralize(const char* switches, tetgenio& in, tetgenio& out, int volume);
+
+ private:
+  bool start();
+  void stop();
+  // Sends the packed input, reads the frame; false when there is no helper to run it.
+  bool request(const std::vector<char>& input, ChildOutcome& out);
+
+  pid_t pid_ = -1;
+  int fd_ = -1, errFd_ = -1;
+  bool noHelper_ = false;
+};
+
+// TetgenRunner::tetrahedralize on `runner`, or on a runner of its own when null.
+void tetrahedralizeInChild(const char* switches, tetgenio& in, tetgenio& out, int volume,
+                           TetgenRunner* runner = nullptr);
 
 }  // namespace geovm::mesh
