@@ -160,8 +160,7 @@ double dist(const double* p, const double* q) {
 // original coordinates, and is kept only when each tetrahedron has the same nonzero
 // orientation with them (exact orient3d); otherwise TetGen runs again unmoved. Both
 // runs go through `tetgen`, the meshing run's helper process (null: one of its own).
-void runTetgen(const char* sw, const Input& in, int volume, tetgenio& out,
-               TetgenRunner* tetgen) {
+void runTetgen(const char* sw, const Input& in, int volume, tetgenio& out, TetgenRunner* tetgen) {
   const size_t np = in.xyz.size() / 3;
   const std::vector<char> curved = curvedSurfacePoints(in.xyz, in.triangles, in.segments);
   std::vector<double> normal(3 * np, 0.0), edge(np, 0.0);
