@@ -581,7 +581,8 @@ SurfaceGeom Model::surfaceGeom(int tag) const {
   }
   g.kind = s.type == SurfaceType::Ruled ? SurfaceGeom::Kind::Ruled : SurfaceGeom::Kind::Triangle;
   for (int c : s.curves) g.curves.push_back(curveGeom(c));
-  if (s.extrude && s.extrude->mode == ExtrusionInfo::Extruded) {
+  g.oldTriangle = oldRuledSurface_;
+  if (exactExtrusion_ && s.extrude && s.extrude->mode == ExtrusionInfo::Extruded) {
     for (std::size_t i = 0; i < s.curves.size() && i < 4; i++)
       if (s.curves[i] == s.extrude->source) {
         g.kind = SurfaceGeom::Kind::Extruded;

@@ -244,6 +244,14 @@ class Model final : public Kernel {
   // The points deleted from this model that Gmsh's model still holds, by tag.
   const std::map<int, Point>& stalePoints() const { return stale_; }
 
+  // Gmsh reads Geometry.OldRuledSurface (the 3-sided filling's formula) and
+  // Geometry.ExactExtrusion (an extruded surface evaluated by its extrusion, or as a
+  // filling of its curves, which stays right when the surface was transformed after it)
+  // each time it evaluates a surface: stdlib sets them before each command and meshing.
+  void setSurfaceEvaluation(bool oldRuledSurface, bool exactExtrusion) {
+    oldRuledSurface_ = oldRuledSurface, exactExtrusion_ = exactExtrusion;
+  }
+
   // Intersect Curve{..} Surface{s}: for each curve, Gmsh's Newton iteration on
   // surface(u, v) = curve(t) from (0.5, 0.5, 0.5); where it converges (also outside the
   // parameter ranges, as Gmsh), a new point at curve(t) with the curve's interpolated
@@ -285,6 +293,7 @@ class Model final : public Kernel {
   mutable bool bboxValid_ = false;
   void pointsMoved() { bboxValid_ = false; }
   int currentSurface_ = 0;
+  bool oldRuledSurface_ = false, exactExtrusion_ = true;  // setSurfaceEvaluation
   // The sphere all the points lie on (0 if none or mixed).
   int commonSphere(const std::vector<int>& points) const;
   int maxTag_[6] = {0, 0, 0, 0, 0, 0};

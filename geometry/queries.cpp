@@ -176,11 +176,16 @@ bool Model::boundaryLayerEntity(int dim, int tag) const {
   return false;
 }
 
+// Geometry.OldRuledSurface's 3-sided filling lives on the unit square, its side u = 0
+// collapsed to the first corner: the Ruled form with a fourth side of no length (as
+// Gmsh's reparametrisation of its curves and its 0.5, not 0.75, centre of the square).
 SurfaceForm Model::surfaceForm(int surface) const {
-  switch (surfaceGeom(surface).kind) {
+  const SurfaceGeom g = surfaceGeom(surface);
+  switch (g.kind) {
     case SurfaceGeom::Kind::Plane: return SurfaceForm::Plane;
     case SurfaceGeom::Kind::Ruled: return SurfaceForm::Ruled;
-    case SurfaceGeom::Kind::Triangle: return SurfaceForm::Triangle;
+    case SurfaceGeom::Kind::Triangle:
+      return g.oldTriangle ? SurfaceForm::Ruled : SurfaceForm::Triangle;
     case SurfaceGeom::Kind::Extruded: return SurfaceForm::Extruded;
     case SurfaceGeom::Kind::OnSphere: return SurfaceForm::OnSphere;
   }
@@ -254,7 +259,7 @@ static void integrals(const Model& m, int dim, int tag, double& mass, Vec3& firs
       first = s * (g.origin * a + g.axisU * mo.m[1] + g.axisV * mo.m[2]);
       return;
     }
-    const bool tri = g.kind == SurfaceGeom::Kind::Triangle;
+    const bool tri = g.kind == SurfaceGeom::Kind::Triangle && !g.oldTriangle;
     integrate1(16, [&](double u, double wu) {
       integrate1(16, [&](double t, double wv) {
         const double v = tri ? t * u : t, jac = tri ? u : 1.;
@@ -284,7 +289,7 @@ static void integrals(const Model& m, int dim, int tag, double& mass, Vec3& firs
       }
       continue;
     }
-    const bool tri = g.kind == SurfaceGeom::Kind::Triangle;
+    const bool tri = g.kind == SurfaceGeom::Kind::Triangle && !g.oldTriangle;
     integrate1(16, [&](double u, double wu) {
       integrate1(16, [&](double t, double wv) {
         const double vv = tri ? t * u : t, jac = (tri ? u : 1.) * wu * wv * ori;

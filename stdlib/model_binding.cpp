@@ -9,6 +9,7 @@ namespace geovm::stdlib {
 
 Session& builtinKernel(vm::VM& vm, const char* command) {
   Session& s = Session::of(vm);
+  applySurfaceEvaluation(s);
   if (s.occFactory)
     throw ScriptError(
         fmt::format("'{}' with SetFactory(\"OpenCASCADE\"): the OpenCASCADE kernel is not "

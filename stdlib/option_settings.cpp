@@ -28,6 +28,11 @@ geo::GeoSettings geoSettings(const Session& s) {
   return g;
 }
 
+void applySurfaceEvaluation(Session& s) {
+  const geo::GeoSettings g = geoSettings(s);
+  s.model.setSurfaceEvaluation(g.oldRuledSurface, g.exactExtrusion);
+}
+
 namespace {
 
 // The size options the 2D and 3D meshers share.

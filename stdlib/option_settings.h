@@ -17,6 +17,9 @@ class Session;
 
 // Geometry.* options (and General.ExpertMode), read at each call.
 geo::GeoSettings geoSettings(const Session& s);
+// Geometry.OldRuledSurface and Geometry.ExactExtrusion given to the built-in model, which
+// reads them when it evaluates a surface (as Gmsh, at each use, not at its creation).
+void applySurfaceEvaluation(Session& s);
 // Mesh.* options of the 0D/1D meshers.
 mesh::CurveMeshSettings curveMeshSettings(const Session& s);
 // Mesh.* options of the 2D meshers.

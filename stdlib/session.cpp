@@ -86,6 +86,7 @@ void Session::mergeDataFile(const std::string& path) {
 
 void Session::meshTo(int dim) {
   mesh::MeshModelSettings settings = meshModelSettings(*this);
+  applySurfaceEvaluation(*this);
   if (!occ.empty()) {   // the OpenCASCADE kernel's entities join the built-in ones
     occ.synchronize();  // its unbound sub-shapes get tags, as Gmsh's synchronisation
     settings.otherKernel = &occ;

@@ -274,3 +274,52 @@ Curve Loop(1)={1,2,3,4}; Plane Surface(1)={1};
   EXPECT_NEAR(st.area, 2.11083, 0.002 * 2.11083);  // gmsh -2: 2.11083, outward
   expectCountNear(st.triangles, 576);              // gmsh -2: 576 triangles
 }
+
+TEST(CurvedSurfaces, OldRuledSurfaceTriangle) {
+  // Geometry.OldRuledSurface = 1: the 3-sided filling's old formula on the unit square,
+  // its side u = 0 collapsed to the first corner (not the triangle u >= v of the default
+  // formula, whose area on this boundary is 0.851686 in gmsh -2).
+  const std::string script = R"(
+Geometry.OldRuledSurface = 1;
+Point(1) = {0, 0, 0, 0.05}; Point(2) = {1, 0, 0, 0.05}; Point(3) = {0, 1, 0, 0.05};
+Point(4) = {0.5, 0, 0.4, 0.05}; Point(5) = {0.5, 0.5, -0.3, 0.05}; Point(6) = {0, 0.5, 0.2, 0.05};
+Spline(1) = {1, 4, 2}; Spline(2) = {2, 5, 3}; Spline(3) = {3, 6, 1};
+Curve Loop(1) = {1, 2, 3};
+Surface(1) = {1};
+)";
+  mesh::Mesh m = test::meshScript(script);
+  test::SurfaceStats st = test::checkSurface(m, 1, [](const Vec&) { return Vec{0, 0, 1}; });
+  EXPECT_EQ(st.problems, "");
+  EXPECT_NEAR(st.area, 0.822246, 0.002 * 0.822246);  // gmsh 4.8.4 -2: 0.822246
+  expectCountNear(st.triangles, 810);                // gmsh -2: 810 triangles
+}
+
+TEST(CurvedSurfaces, InexactExtrusionAfterTranslation) {
+  // Geometry.ExactExtrusion = 0: the surface of revolution is a filling of its curves, so
+  // translating it after the extrusion keeps a quarter cylinder (gmsh 4.8.4 -2: 1.570317,
+  // pi / 2, 382 triangles), where the exact formula would still turn about the old axis.
+  mesh::Mesh m = test::meshScript(R"(
+Point(1) = {1, 0, 0, 0.1}; Point(2) = {1, 0, 1, 0.1}; Line(1) = {1, 2};
+e[] = Extrude {{0, 0, 1}, {0, 0, 0}, Pi/2} { Curve{1}; };
+Geometry.ExactExtrusion = 0;
+Translate {2, 0, 0} { Surface{e[1]}; }
+)");
+  test::SurfaceStats st = test::checkSurface(m, 5, [](const Vec& p) {
+    return Vec{2 - p[0], -p[1], 0};
+  });
+  EXPECT_EQ(st.problems, "");
+  EXPECT_NEAR(st.area, 1.570317, 0.002 * 1.570317);
+  expectCountNear(st.triangles, 382);
+  // A cone (3 sides, the axis point collapsed): gmsh -2: 1.095141, 288 triangles.
+  mesh::Mesh c = test::meshScript(R"(
+Geometry.ExactExtrusion = 0;
+Point(1) = {0, 0, 0, 0.1}; Point(2) = {1, 0, 1, 0.1}; Line(1) = {1, 2};
+e[] = Extrude {{0, 0, 1}, {0, 0, 0}, Pi/2} { Curve{1}; };
+)");
+  test::SurfaceStats sc = test::checkSurface(c, 4, [](const Vec& p) {
+    return Vec{-p[0], -p[1], std::hypot(p[0], p[1])};
+  });
+  EXPECT_EQ(sc.problems, "");
+  EXPECT_NEAR(sc.area, 1.095141, 0.002 * 1.095141);
+  expectCountNear(sc.triangles, 288);
+}
