@@ -33,6 +33,7 @@ Value Point(vm::VM& vm, Args a) {
   if (x.size() != 3 && x.size() != 4)
     throw ScriptError(fmt::format(
         "Point {} needs 3 coordinates and an optional mesh size, not {} values", tag, x.size()));
+  scalePoint(s, x);
   s.model.addPoint(tag, geo::Vec3(x[0], x[1], x[2]), x.size() == 4 ? x[3] : 0.);
   return result(c, {{0, tag}});
 }

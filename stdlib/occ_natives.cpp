@@ -86,6 +86,7 @@ Value Point(vm::VM& vm, Args a) {
   int tag = tagOrNew(c, "Point");
   std::vector<double> x = c.rhs.nums("Point");
   arity(x, 3, 4, "Point");
+  scalePoint(s, x);
   s.occ.addPoint(tag, v3(x, 0), x.size() == 4 ? x[3] : 0.);
   return result(c, {{0, tag}});
 }

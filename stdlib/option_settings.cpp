@@ -33,6 +33,11 @@ void applySurfaceEvaluation(Session& s) {
   s.model.setSurfaceEvaluation(g.oldRuledSurface, g.exactExtrusion);
 }
 
+void scalePoint(const Session& s, std::vector<double>& xyzlc) {
+  const double f = s.options.number("Geometry.ScalingFactor");
+  for (double& x : xyzlc) x *= f;
+}
+
 namespace {
 
 // The size options the 2D and 3D meshers share.

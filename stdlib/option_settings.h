@@ -3,6 +3,7 @@
 // plain structs), and the Mesh.Nb* statistics written back after meshing.
 #pragma once
 #include <memory>
+#include <vector>
 
 #include "geometry/model.h"
 #include "mesh/high_order.h"
@@ -20,6 +21,9 @@ geo::GeoSettings geoSettings(const Session& s);
 // Geometry.OldRuledSurface and Geometry.ExactExtrusion given to the built-in model, which
 // reads them when it evaluates a surface (as Gmsh, at each use, not at its creation).
 void applySurfaceEvaluation(Session& s);
+// Point(t) = {x, y, z<, lc>}: Gmsh multiplies the coordinates and the size by
+// Geometry.ScalingFactor (its value when the statement runs; both kernels).
+void scalePoint(const Session& s, std::vector<double>& xyzlc);
 // Mesh.* options of the 0D/1D meshers.
 mesh::CurveMeshSettings curveMeshSettings(const Session& s);
 // Mesh.* options of the 2D meshers.
