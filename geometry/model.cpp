@@ -165,6 +165,11 @@ void Model::addPolarSphere(int tag, int center, int pointOnSphere) {
   currentSurface_ = tag;
 }
 
+void Model::setCurrentSurface(int tag) {
+  if (tag && !spheres_.count(tag)) fail(fmt::format("gmshSurface {} does not exist", tag));
+  currentSurface_ = tag;
+}
+
 int Model::commonSphere(const std::vector<int>& pts) const {
   int s = -1;
   for (int p : pts) {

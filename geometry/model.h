@@ -154,6 +154,9 @@ class Model final : public Kernel {
   // PolarSphere(t) = {centre, p}: later points are (u, v) coordinates on this sphere.
   void addPolarSphere(int tag, int center, int pointOnSphere);
   int currentSurface() const { return currentSurface_; }  // 0 when points are 3D
+  // `Coordinates Surface t;` (t a PolarSphere: later points are on it again) and
+  // `Euclidian Coordinates;` (t = 0: later points are 3D).
+  void setCurrentSurface(int tag);
   const std::map<int, PolarSphere>& polarSpheres() const { return spheres_; }
 
   // ---- tags ----------------------------------------------------------------------

@@ -172,6 +172,24 @@ Value Volume(vm::VM& vm, Args a) {
   return result(c, {{3, tag}});
 }
 
+// `Euclidian Coordinates;` and `Coordinates Surface t;`: later points in 3D, or on the
+// PolarSphere t again (Gmsh.y's myGmshSurface).
+Value EuclidianCoordinates(vm::VM& vm, Args a) {
+  Session& s = builtinKernel(vm, "Euclidian Coordinates");
+  decodeCommand(a);
+  s.model.setCurrentSurface(0);
+  return {};
+}
+
+Value CoordinatesSurface(vm::VM& vm, Args a) {
+  Session& s = builtinKernel(vm, "Coordinates Surface");
+  CommandArgs c = decodeCommand(a);
+  if (c.operands.size() != 1 || !c.operands.item(0).isNum())
+    throw ScriptError("Coordinates Surface needs a surface tag");
+  s.model.setCurrentSurface(toInt(c.operands.item(0).num(), "Coordinates Surface"));
+  return {};
+}
+
 // `PolarSphere(t) = {centre, p};`: the points defined after it are (u, v) coordinates
 // on that sphere. It creates no model entity (the script gets an empty list).
 Value PolarSphere(vm::VM& vm, Args a) {
@@ -733,6 +751,8 @@ const vm::NativeReg kGeoNatives[] = {
     {"geo.Delete All", 1, -1, DeleteAll},
     {"geo.NewModel", 1, -1, NewModel},
     {"geo.Coherence", 1, -1, Coherence},
+    {"geo.Euclidian Coordinates", 1, -1, EuclidianCoordinates},
+    {"geo.Coordinates Surface", 1, -1, CoordinatesSurface},
     {"geo.SyncModel", 1, -1, SyncModel},
     {"geo.BoundingBox", 1, -1, BoundingBoxCommand},
     {"geo.Hide", 1, -1, Hide},

@@ -1,5 +1,6 @@
 // Commands that change a finished mesh: `RefineMesh;`, `SetOrder N;`, `RecombineMesh;`,
-// `OptimizeMesh "Laplace2D";`, `RenumberMeshNodes;`, `RenumberMeshElements;` (the steps
+// `OptimizeMesh "Laplace2D";`, `RenumberMeshNodes;`, `RenumberMeshElements;`,
+// `Coherence Mesh;` (the steps
 // Gmsh runs after meshing are in mesh/mesh_model.cpp).
 #include <fmt/format.h>
 
@@ -152,8 +153,30 @@ Value RenumberMeshElements(vm::VM& vm, Args) {
   return {};
 }
 
+// `Coherence Mesh;`: Gmsh's removeDuplicateMeshVertices. Nodes within Geometry.Tolerance
+// times the box diagonal (in each coordinate) of an earlier node, in entity order of
+// increasing dimension, are replaced by it in every element; tags are not renumbered.
+Value CoherenceMesh(vm::VM& vm, Args a) {
+  Session& s = Session::of(vm);
+  decodeCommand(a);
+  const double tol =
+      mesh::defaultCoherenceTolerance(s.mesh, s.options.number("Geometry.Tolerance"));
+  s.log.info("Removing duplicate mesh nodes...");
+  const size_t n = mesh::coherenceMesh(s.mesh, tol);
+  s.log.infof("Found {} duplicate nodes ", n);
+  if (!n) {
+    s.log.info("No duplicate nodes found");
+  } else {
+    s.log.infof("Removed {} duplicate mesh node{}", n, n > 1 ? "s" : "");
+    s.log.info("Done removing duplicate mesh nodes");
+  }
+  publishMeshCounts(s);
+  return {};
+}
+
 // clang-format off
 const vm::NativeReg kMeshEditNatives[] = {
+    {"mesh.Coherence Mesh", 1, -1, CoherenceMesh},
     {"mesh.RefineMesh", 1, -1, RefineMesh},
     {"mesh.Delete Meshes", 1, -1, DeleteMeshes},
     {"mesh.SetOrder", 1, -1, SetOrder},
