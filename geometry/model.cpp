@@ -165,6 +165,11 @@ void Model::addPolarSphere(int tag, int center, int pointOnSphere) {
   currentSurface_ = tag;
 }
 
+void Model::setCurrentSurface(int tag) {
+  if (tag && !spheres_.count(tag)) fail(fmt::format("gmshSurface {} does not exist", tag));
+  currentSurface_ = tag;
+}
+
 int Model::commonSphere(const std::vector<int>& pts) const {
   int s = -1;
   for (int p : pts) {
@@ -581,7 +586,8 @@ SurfaceGeom Model::surfaceGeom(int tag) const {
   }
   g.kind = s.type == SurfaceType::Ruled ? SurfaceGeom::Kind::Ruled : SurfaceGeom::Kind::Triangle;
   for (int c : s.curves) g.curves.push_back(curveGeom(c));
-  if (s.extrude && s.extrude->mode == ExtrusionInfo::Extruded) {
+  g.oldTriangle = oldRuledSurface_;
+  if (exactExtrusion_ && s.extrude && s.extrude->mode == ExtrusionInfo::Extruded) {
     for (std::size_t i = 0; i < s.curves.size() && i < 4; i++)
       if (s.curves[i] == s.extrude->source) {
         g.kind = SurfaceGeom::Kind::Extruded;

@@ -33,6 +33,7 @@ Value Point(vm::VM& vm, Args a) {
   if (x.size() != 3 && x.size() != 4)
     throw ScriptError(fmt::format(
         "Point {} needs 3 coordinates and an optional mesh size, not {} values", tag, x.size()));
+  scalePoint(s, x);
   s.model.addPoint(tag, geo::Vec3(x[0], x[1], x[2]), x.size() == 4 ? x[3] : 0.);
   return result(c, {{0, tag}});
 }
@@ -169,6 +170,24 @@ Value Volume(vm::VM& vm, Args a) {
   }
   s.model.addVolume(tag, loops);
   return result(c, {{3, tag}});
+}
+
+// `Euclidian Coordinates;` and `Coordinates Surface t;`: later points in 3D, or on the
+// PolarSphere t again (Gmsh.y's myGmshSurface).
+Value EuclidianCoordinates(vm::VM& vm, Args a) {
+  Session& s = builtinKernel(vm, "Euclidian Coordinates");
+  decodeCommand(a);
+  s.model.setCurrentSurface(0);
+  return {};
+}
+
+Value CoordinatesSurface(vm::VM& vm, Args a) {
+  Session& s = builtinKernel(vm, "Coordinates Surface");
+  CommandArgs c = decodeCommand(a);
+  if (c.operands.size() != 1 || !c.operands.item(0).isNum())
+    throw ScriptError("Coordinates Surface needs a surface tag");
+  s.model.setCurrentSurface(toInt(c.operands.item(0).num(), "Coordinates Surface"));
+  return {};
 }
 
 // `PolarSphere(t) = {centre, p};`: the points defined after it are (u, v) coordinates
@@ -732,6 +751,8 @@ const vm::NativeReg kGeoNatives[] = {
     {"geo.Delete All", 1, -1, DeleteAll},
     {"geo.NewModel", 1, -1, NewModel},
     {"geo.Coherence", 1, -1, Coherence},
+    {"geo.Euclidian Coordinates", 1, -1, EuclidianCoordinates},
+    {"geo.Coordinates Surface", 1, -1, CoordinatesSurface},
     {"geo.SyncModel", 1, -1, SyncModel},
     {"geo.BoundingBox", 1, -1, BoundingBoxCommand},
     {"geo.Hide", 1, -1, Hide},

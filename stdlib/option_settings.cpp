@@ -28,6 +28,16 @@ geo::GeoSettings geoSettings(const Session& s) {
   return g;
 }
 
+void applySurfaceEvaluation(Session& s) {
+  const geo::GeoSettings g = geoSettings(s);
+  s.model.setSurfaceEvaluation(g.oldRuledSurface, g.exactExtrusion);
+}
+
+void scalePoint(const Session& s, std::vector<double>& xyzlc) {
+  const double f = s.options.number("Geometry.ScalingFactor");
+  for (double& x : xyzlc) x *= f;
+}
+
 namespace {
 
 // The size options the 2D and 3D meshers share.
