@@ -11,6 +11,10 @@ inline constexpr size_t kHugePageSize = size_t(2) << 20;  // 2 MiB
 // Advises the whole huge pages inside [p, p + size) (none if the range holds none).
 void adviseHugePages(const void* p, size_t size);
 
+// Gives the whole huge pages inside [p, p + size) back to the system (they read as zeros
+// afterwards): for a large buffer read once, front to back.
+void releaseHugePages(const void* p, size_t size);
+
 // `size` bytes (a multiple of kHugePageSize) aligned on a huge page and advised, to be
 // released with std::free; nullptr when the allocation fails.
 void* allocateHugePages(size_t size);

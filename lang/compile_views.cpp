@@ -1,13 +1,13 @@
 // The bytecode compiler (see compiler.h): parsed views, `View "name" { ... };`.
 //
 // A view becomes a sequence of natives (stdlib/post_natives.cpp): post.ViewBegin(name),
-// then per item either post.ViewDataFile(file, offset, length, file size, line, column)
-// for a plain body of a file (its byte range, decoded by post/io/ from the file when the
-// script runs: lang/view_body.h), post.ViewData(text, file, line, column) for one of a
-// string (the REPL, -dump of strings), or, for items
-// with expressions, post.ViewItem(type, number of coordinates, coordinates..., values...),
-// post.ViewTime(values...) and post.ViewInterpolation(rows, row..., rows, row...), and
-// last post.ViewEnd(), which adds the view.
+// then per item either post.ViewDataFile(file, offset, length, file size, line, column,
+// once) for a plain body of a file (its byte range, decoded by post/io/ when the script
+// runs: lang/view_body.h; `once` outside loops, where the body is decoded from the text
+// the runner hands over with the chunk, and only once), post.ViewData(text, file, line, column) for
+// one of a string (the REPL, -dump of strings), or, for items with expressions, post.ViewItem(type,
+// number of coordinates, coordinates..., values...), post.ViewTime(values...) and
+// post.ViewInterpolation(rows, row..., rows, row...), and last post.ViewEnd(), which adds the view.
 #include <fmt/format.h>
 
 #include "lang/compiler_impl.h"
@@ -44,9 +44,14 @@ void Compiler::viewItem(const ViewItem& it) {
     }
     emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(line))});
     emitWith(Op::CONST, it.loc, {chunk_.addConstant(double(col))});
+    if (prog_.onDisk) {
+      bool once = regTop_ == 0;  // not inside a For loop of this chunk
+      chunk_.wantsText = chunk_.wantsText || once;
+      emitWith(Op::CONST, it.loc, {chunk_.addConstant(once ? 1. : 0.)});
+    }
     callNativeDiscard(
         prog_.onDisk ? vm::InternalNative::PostViewDataFile : vm::InternalNative::PostViewData,
-        prog_.onDisk ? 6 : 4, it.loc);
+        prog_.onDisk ? 7 : 4, it.loc);
   } else if (it.type == "TIME") {
     for (const Expr* e : it.values) expr(e);
     callNativeDiscard(vm::InternalNative::PostViewTime, it.values.size, it.loc);

@@ -50,7 +50,12 @@ void Runner::runFile(const std::string& path) {
   auto program = parseFile(path, log_);
   if (!program) throw SyntaxErrorReported{};
   auto chunk = compile(*program, vm_);
-  program.reset();  // the chunk is self-contained: a large .pos file's text goes now
+  if (chunk->wantsText) {  // its view bodies are decoded from the text already read
+    auto text = std::make_shared<SourceText>(std::move(program->source));
+    chunk->text = std::string_view(text->data(), text->size() - 1);
+    chunk->textOwner = std::move(text);
+  }
+  program.reset();  // the rest of the program (the tree) goes now
   vm_.run(std::move(chunk));
   log_.infof("Done reading '{}'", path);
 }

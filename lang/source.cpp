@@ -27,6 +27,13 @@ SourceText::~SourceText() {
   if (owned_) std::free(data_);
 }
 
+SourceText::SourceText(SourceText&& o) noexcept
+    : data_(o.data_), size_(o.size_), cap_(o.cap_), owned_(o.owned_) {
+  o.data_ = const_cast<char*>("");
+  o.size_ = o.cap_ = 0;
+  o.owned_ = false;
+}
+
 void SourceText::reserve(size_t cap) {
   if (cap <= cap_) return;
   char* p;

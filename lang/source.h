@@ -17,6 +17,7 @@ class SourceText {
   SourceText() = default;
   SourceText(const SourceText&) = delete;
   SourceText& operator=(const SourceText&) = delete;
+  SourceText(SourceText&& o) noexcept;  // takes o's buffer, o is left empty
   ~SourceText();
   // The text followed by its NUL: data()[size() - 1] == 0.
   const char* data() const { return data_; }

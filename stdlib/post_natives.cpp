@@ -73,13 +73,19 @@ Value ViewData(vm::VM& vm, Args a) {
   return {};
 }
 
-// post.ViewDataFile(file, offset, length, file size, line, column): a plain body of a
-// file, decoded from the file mapped in memory.
+// post.ViewDataFile(file, offset, length, file size, line, column, once): a plain body
+// of a file, decoded once (outside loops) from the text the script was parsed from when
+// the runner handed it over with the chunk, else from the file mapped in memory.
 Value ViewDataFile(vm::VM& vm, Args a) {
   const std::string& file = a[0].str();
+  size_t offset = size_t(a[1].num()), length = size_t(a[2].num());
+  uint64_t size = uint64_t(a[3].num());
+  std::string_view text = vm.currentText();
   try {
-    post::readPlainBodyFile(file, size_t(a[1].num()), size_t(a[2].num()), uint64_t(a[3].num()),
-                            building(Session::of(vm)));
+    if (a[6].num() != 0 && !text.empty() && text.size() == size)
+      post::readPlainBodyOnce(text, offset, length, building(Session::of(vm)));
+    else
+      post::readPlainBodyFile(file, offset, length, size, building(Session::of(vm)));
   } catch (const post::TextError& e) {
     bodyError(e, file, int(a[4].num()), int(a[5].num()));
   } catch (const std::runtime_error& e) {
@@ -380,7 +386,7 @@ constexpr vm::NativeReg kPostNatives[] = {
     {"post.ColorTable", 1, -1, ColorTable},
     {"post.ViewBegin", 1, 1, ViewBegin},
     {"post.ViewData", 4, 4, ViewData},
-    {"post.ViewDataFile", 6, 6, ViewDataFile},
+    {"post.ViewDataFile", 7, 7, ViewDataFile},
     {"post.ViewItem", 2, -1, ViewItem},
     {"post.ViewTime", 0, -1, ViewTime},
     {"post.ViewInterpolation", 0, -1, ViewInterpolation},

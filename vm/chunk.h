@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -37,6 +38,11 @@ struct Chunk {
   std::vector<Value> constants;                  // added through addConstant/addStringConstant only
   std::vector<std::shared_ptr<Chunk>> children;  // macro bodies defined in this chunk
   int numRegisters = 0;                          // loop registers (3 per nested For)
+  // The text of the file, for the plain view bodies decoded from it once when they run
+  // (post.ViewDataFile): the compiler sets wantsText, the runner hands its buffer over.
+  bool wantsText = false;
+  std::shared_ptr<const void> textOwner;
+  std::string_view text;
 
   struct LinePos {
     uint32_t offset;  // first word of the instruction

@@ -379,6 +379,10 @@ std::string VM::scriptPath(const std::string& path, const std::string& fromFile,
 
 std::string VM::currentFile() const { return frames_.empty() ? "" : frames_.back().chunk->file; }
 
+std::string_view VM::currentText() const {
+  return frames_.empty() ? std::string_view() : frames_.back().chunk->text;
+}
+
 uint32_t VM::dynamicSlot(Value name) { return slot(toString(name, "Variable name")); }
 
 void VM::unknownVariable(uint32_t s) const {

@@ -130,6 +130,8 @@ class VM {
   SourceLoc currentLoc() const;
   // The file of the running chunk ("" when nothing runs).
   std::string currentFile() const;
+  // The text of the running chunk's file when it was handed over (Chunk::text), else "".
+  std::string_view currentText() const;
 
   // Names of slots and natives, for the disassembler.
   const Names& names() const { return names_; }

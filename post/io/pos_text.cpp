@@ -1,6 +1,7 @@
 // The reader of plain parsed-view bodies (see pos_text.h).
 #include "post/io/pos_text.h"
 
+#include "common/huge_pages.h"
 #include "common/mapped_file.h"
 
 #include <algorithm>
@@ -268,6 +269,18 @@ void readPlainBodyFile(const std::string& path, size_t offset, size_t length, ui
   std::string_view body = f.text().substr(offset, length);
   // The text read goes as the reading advances: the pages decoded are dropped.
   BodyProgress release = [&](size_t upTo) { f.release(offset, offset + upTo); };
+  try {
+    readPlainBody(body, data, release);
+  } catch (TextError& e) {
+    e.locate(body);
+    throw;
+  }
+}
+
+void readPlainBodyOnce(std::string_view text, size_t offset, size_t length, ListData& data) {
+  if (offset + length > text.size()) throw std::runtime_error("a view body outside its file");
+  std::string_view body = text.substr(offset, length);
+  BodyProgress release = [&](size_t upTo) { releaseHugePages(body.data(), upTo); };
   try {
     readPlainBody(body, data, release);
   } catch (TextError& e) {

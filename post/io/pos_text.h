@@ -37,4 +37,9 @@ void readPlainBody(std::string_view body, ListData& data, const BodyProgress& pr
 void readPlainBodyFile(const std::string& path, size_t offset, size_t length, uint64_t fileSize,
                        ListData& data);
 
+// The same from `text`, the file's bytes already in memory (the parser's buffer, handed
+// over with the compiled script): the body is read once, and the whole huge pages of it
+// decoded are given back as the reading advances (they read as zeros afterwards).
+void readPlainBodyOnce(std::string_view text, size_t offset, size_t length, ListData& data);
+
 }  // namespace geovm::post

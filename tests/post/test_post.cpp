@@ -4,6 +4,10 @@
 // in tests/lang/views).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <cstring>
+
+#include "common/huge_pages.h"
 #include "post/io/pos_text.h"
 #include "post/io/pos_write.h"
 #include "post/views/combine.h"
@@ -11,6 +15,8 @@
 #include "post/views/view_sampler.h"
 
 using namespace geovm::post;
+using geovm::allocateHugePages;
+using geovm::kHugePageSize;
 
 namespace {
 
@@ -62,6 +68,31 @@ TEST(Reader, ErrorsCarryTheirOffset) {
   ListData v;
   readPlainBody("ST(0,0,0,1,0,0,0,1,0){1,2};", v);
   EXPECT_THROW(v.finalize(), DataError);  // 2 values for 3 nodes
+}
+
+// A body read once from a buffer of huge pages (the parser's text, handed over): the
+// pages decoded are given back as the reading advances, and every value is still read.
+TEST(ListData, BodyReadOnceFromHugePages) {
+  std::string body;
+  for (int i = 0; i < 500000; ++i)
+    body += "SP(" + std::to_string(i) + ",0.5,-1e-3){" + std::to_string(i % 7) + "};\n";
+  const std::string text = "View \"v\" {\n" + body + "};\n";
+  size_t cap = (text.size() + kHugePageSize) / kHugePageSize * kHugePageSize;
+  char* buf = static_cast<char*>(allocateHugePages(cap));
+  ASSERT_NE(buf, nullptr);
+  std::memcpy(buf, text.data(), text.size());
+  ListData d;
+  readPlainBodyOnce(std::string_view(buf, text.size()), text.find('{') + 1, body.size(), d);
+  d.finalize();
+  ASSERT_GT(body.size(), 4 * kHugePageSize);  // past the first release, at 8 MB
+  EXPECT_EQ(buf[2 * kHugePageSize], 0);       // released on the way: it reads as zero now
+  std::free(buf);
+  const ElementList& sp = d.lists[0];
+  ASSERT_EQ(sp.count, 500000u);
+  EXPECT_DOUBLE_EQ(sp.data[4 * 499999], 499999);
+  EXPECT_DOUBLE_EQ(sp.data[4 * 499999 + 3], 499999 % 7);
+  EXPECT_DOUBLE_EQ(d.bbox.min[2], -1e-3);
+  EXPECT_DOUBLE_EQ(d.max, 6);
 }
 
 TEST(Writer, ParsedTextReadsBack) {
