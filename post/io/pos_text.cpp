@@ -247,7 +247,7 @@ class BodyReader {
     }
   }
 
-  static constexpr size_t kProgressStep = size_t(8) << 20;
+  static constexpr size_t kProgressStep = size_t(4) << 20;
   Tokens t_;
   ListData& data_;
   BodyProgress progress_;
@@ -280,7 +280,36 @@ void readPlainBodyFile(const std::string& path, size_t offset, size_t length, ui
 void readPlainBodyOnce(std::string_view text, size_t offset, size_t length, ListData& data) {
   if (offset + length > text.size()) throw std::runtime_error("a view body outside its file");
   std::string_view body = text.substr(offset, length);
-  BodyProgress release = [&](size_t upTo) { releaseHugePages(body.data(), upTo); };
+  // The whole huge pages of the text decoded so far go, as the reading advances, into the
+  // room of the list with the most of it, after the pages already moved there (they stay
+  // resident once: the text's bytes are overwritten by the data's).
+  const auto pageDown = [](const void* p) {
+    const auto a = reinterpret_cast<std::uintptr_t>(p);
+    return reinterpret_cast<char*>(a / kHugePageSize * kHugePageSize);
+  };
+  const char* done = body.data();
+  const double* roomOf = nullptr;
+  char* movedTo = nullptr;
+  BodyProgress release = [&](size_t upTo) {
+    std::vector<double>* room = &data.lists[0].data;
+    for (ElementList& l : data.lists)
+      if (l.data.capacity() - l.data.size() > room->capacity() - room->size()) room = &l.data;
+    if (room->data() != roomOf) roomOf = room->data(), movedTo = nullptr;
+    char* end = reinterpret_cast<char*>(room->data() + room->capacity());
+    // Past the pages moved before, the writer is on fresh pages: the next ones go a margin
+    // ahead of it (the data may grow a little faster than the text is read).
+    char* writer = reinterpret_cast<char*>(room->data() + room->size());
+    char* at = movedTo > writer ? movedTo : writer + 2 * kHugePageSize;
+    const char* to = pageDown(body.data() + upTo);
+    if (to <= done) return;
+    if (at < end) {
+      size_t moved = moveHugePages(done, size_t(to - done), at, size_t(end - at));
+      if (moved) movedTo = pageDown(at + kHugePageSize - 1) + moved;
+    } else {
+      releaseHugePages(done, size_t(to - done));
+    }
+    done = to;
+  };
   try {
     readPlainBody(body, data, release);
   } catch (TextError& e) {

@@ -38,8 +38,10 @@ void readPlainBodyFile(const std::string& path, size_t offset, size_t length, ui
                        ListData& data);
 
 // The same from `text`, the file's bytes already in memory (the parser's buffer, handed
-// over with the compiled script): the body is read once, and the whole huge pages of it
-// decoded are given back as the reading advances (they read as zeros afterwards).
+// over with the compiled script; malloc'd memory): the body is read once, and the whole
+// huge pages of it decoded become the room of the list being filled as the reading
+// advances (common/huge_pages.h's moveHugePages: the data's pages are the text's, never
+// zero-filled), or are given back; either way they read as zeros afterwards.
 void readPlainBodyOnce(std::string_view text, size_t offset, size_t length, ListData& data);
 
 }  // namespace geovm::post
