@@ -65,6 +65,15 @@ struct Pipeline {
     };
   }
 
+  // The background field's value at a point, outside any entity (empty: no field), for
+  // boundary layers `Using View[-5]`.
+  std::function<double(double, double, double)> backgroundSize() const {
+    auto set = backgroundFieldSet(false);
+    if (!set) return {};
+    const int bg = s.backgroundField;
+    return [set, bg](double x, double y, double z) { return set->value(bg, x, y, z, {}); };
+  }
+
   // Gmsh's BGM_MeshMetric on surfaces when the background field is anisotropic: the
   // field's metric intersected with I / lc^2 (lc the model size within Mesh.MeshSizeMin
   // and Max), divided by the squared size factor; empty for an isotropic field.
@@ -148,6 +157,7 @@ void Pipeline::meshSurfacesStep() {
   ss.field = entitySizeField(2, ss.extendFromBoundary);
   ss.metric = surfaceMetric();
   ss.views = s.views;
+  ss.backgroundSize = backgroundSize();
   // Curves through boundary-layer points moved by their layers are meshed again there.
   ss.remeshCurves = [this, cs = curveSettings()](const std::vector<int>& curves, Tag& node,
                                                  Tag& element) {
@@ -173,6 +183,7 @@ void Pipeline::meshVolumesStep() {
   VolumeMeshSettings vs = s.volumes;
   vs.field = entitySizeField(3, vs.extendFromBoundary);  // as in 2D
   vs.views = s.views;
+  vs.backgroundSize = backgroundSize();
   // Built-in volumes on the other kernel's surfaces too (Gmsh's Volume{..} on imported
   // CAD faces), through the view.
   meshVolumes(kernel, attrs, mesh, vs, log);

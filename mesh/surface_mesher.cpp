@@ -131,7 +131,7 @@ void meshSurfaces(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& 
     meshSurfacesWithBoundaryLayers(
         k, mesh,
         [&](const std::set<int>& only, const BoundaryLayerNormals* n) { meshSet(&only, n); },
-        settings.remeshCurves, nextNode, nextElement, log, settings.views);
+        settings.remeshCurves, nextNode, nextElement, log, settings.views, settings.backgroundSize);
   else
     meshSet(nullptr, nullptr);
   for (int tag : surfaces)

@@ -36,8 +36,10 @@ struct SurfaceMeshSettings {
   // {m11, m22, m33, m12, m13, m23} intersected with the isotropic model size and scaled
   // by the size factor (empty: the field is isotropic), and the BAMG options.
   std::function<void(int surface, double x, double y, double z, double m[6])> metric;
-  // The session's views (boundary layers extruded `Using View[i]`; empty: none).
+  // The session's views (boundary layers extruded `Using View[i]`; empty: none), and the
+  // background field's value at a point (`Using View[-5]`; empty: no background field).
   ViewSamplers views;
+  std::function<double(double x, double y, double z)> backgroundSize;
   double anisoMax = 1e33;    // Mesh.AnisoMax
   double smoothRatio = 1.8;  // Mesh.SmoothRatio
 

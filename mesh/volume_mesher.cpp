@@ -34,7 +34,7 @@ void meshVolumes(const geo::Kernel& k, const geo::MeshAttributes& attrs, Mesh& m
                  const VolumeMeshSettings& settings, Log& log) {
   const auto start = std::chrono::steady_clock::now();
   Tag nextNode = mesh.maxNodeTag() + 1, nextElement = mesh.maxElementTag() + 1;
-  const auto normals = boundaryLayerNormalsIfAny(k, mesh, settings.views);
+  const auto normals = boundaryLayerNormalsIfAny(k, mesh, settings.views, settings.backgroundSize);
   bool warnedAlgorithm = false;
   const std::vector<int> volumes = k.entityTags(3);
   for (size_t i = 0; i < volumes.size(); ++i) {

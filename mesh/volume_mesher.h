@@ -14,8 +14,11 @@ namespace geovm::mesh {
 
 // The Mesh.* options of the 3D meshers.
 struct VolumeMeshSettings {
-  int algorithm = 1;        // Mesh.Algorithm3D (1 Delaunay; the others fall back to it)
-  ViewSamplers views;       // the session's views (boundary layers `Using View[i]`)
+  int algorithm = 1;   // Mesh.Algorithm3D (1 Delaunay; the others fall back to it)
+  ViewSamplers views;  // the session's views (boundary layers `Using View[i]`)
+  // The background field's value at a point (boundary layers `Using View[-5]`; empty: no
+  // background field).
+  std::function<double(double x, double y, double z)> backgroundSize;
   double sizeFactor = 1.0;  // Mesh.MeshSizeFactor
   double sizeMin = 0.0, sizeMax = 1e22;
   bool extendFromBoundary = true;  // Mesh.MeshSizeExtendFromBoundary

@@ -121,6 +121,7 @@ struct Sources {
   std::map<int, bool> skipScale;            // source tag -> its elements scale by 1
   std::set<int> scaledIndices;              // indices with ScaleLastLayer
   bool box = false;                         // some use has View[-3]
+  bool byField = false;                     // some use has View[-5]
 };
 
 // The sources of dimension dim: those of the boundary-layer tops (copied entities).
@@ -132,15 +133,11 @@ Sources collectSources(const geo::Kernel& k, int dim) {
     if (!k.boundaryLayerEntity(dim, tag) || !layered(x) || x->mode != geo::ExtrusionInfo::Copied)
       continue;
     const geo::ExtrudeLayers& l = x->layers;
-    if (l.viewIndex == -5)
-      throw ScriptError(
-          fmt::format("Boundary layer {} {}: Using View[-5] (normals scaled by the background "
-                      "field) is not implemented yet",
-                      what, tag));
-    if (l.viewIndex < -1 && l.viewIndex != -3)
+    if (l.viewIndex < -1 && l.viewIndex != -3 && l.viewIndex != -5)
       throw ScriptError(
           fmt::format("Boundary layer {} {}: unknown View[{}]", what, tag, l.viewIndex));
     out.box |= l.viewIndex == -3;
+    out.byField |= l.viewIndex == -5;
     const int src = std::abs(x->source);
     out.uses[src].insert({x->source < 0, l.boundaryLayerIndex, l.viewIndex});
     out.skipScale[src] = !l.scaleLast;
@@ -239,7 +236,7 @@ std::set<int> boundaryLayerSourceSurfaces(const geo::Kernel& k) {
 }
 
 BoundaryLayerNormals boundaryLayerNormals(const geo::Kernel& k, const Mesh& mesh,
-                                          const ViewSamplers& views) {
+                                          const ViewSamplers& views, const BackgroundSize& field) {
   Sources faces = collectSources(k, 2);
   const bool inSurfaces = !faces.uses.empty();
   const Sources sources = inSurfaces ? std::move(faces) : collectSources(k, 1);
@@ -272,11 +269,16 @@ BoundaryLayerNormals boundaryLayerNormals(const geo::Kernel& k, const Mesh& mesh
       }
     }
   }
-  // As Gmsh: the normals are made unit (and scaled by the scalar views) unless a vector
-  // view gave directions.
+  // As Gmsh: the normals are made unit (snapped to the axes, scaled by the background
+  // field, then by the scalar views) unless a vector view gave directions.
   if (normalize) {
     out.normalize();
     if (sources.box) out.snapToAxes();
+    if (sources.byField && field)
+      out.scaleBy({[&field](const geo::Vec3& x, double& d) {
+        d = field(x.x(), x.y(), x.z());
+        return true;
+      }});
     std::vector<std::function<bool(const geo::Vec3&, double&)>> scale;
     for (const auto& v : used)
       scale.push_back(
@@ -288,9 +290,10 @@ BoundaryLayerNormals boundaryLayerNormals(const geo::Kernel& k, const Mesh& mesh
 
 std::unique_ptr<BoundaryLayerNormals> boundaryLayerNormalsIfAny(const geo::Kernel& k,
                                                                 const Mesh& mesh,
-                                                                const ViewSamplers& views) {
+                                                                const ViewSamplers& views,
+                                                                const BackgroundSize& field) {
   if (!hasBoundaryLayers(k)) return nullptr;
-  return std::make_unique<BoundaryLayerNormals>(boundaryLayerNormals(k, mesh, views));
+  return std::make_unique<BoundaryLayerNormals>(boundaryLayerNormals(k, mesh, views, field));
 }
 
 // ---- points and curves ------------------------------------------------------------
@@ -423,9 +426,9 @@ void meshBoundaryLayerCurves(const geo::Kernel& k, Mesh& mesh, const BoundaryLay
 void meshSurfacesWithBoundaryLayers(const geo::Kernel& k, Mesh& mesh,
                                     const SurfaceSetMesher& meshSet, const CurveRemesher& remesh,
                                     Tag& nextNode, Tag& nextElement, Log& log,
-                                    const ViewSamplers& views) {
+                                    const ViewSamplers& views, const BackgroundSize& field) {
   meshSet(boundaryLayerSourceSurfaces(k), nullptr);
-  const BoundaryLayerNormals normals = boundaryLayerNormals(k, mesh, views);
+  const BoundaryLayerNormals normals = boundaryLayerNormals(k, mesh, views, field);
   meshBoundaryLayerCurves(k, mesh, normals, remesh, nextNode, nextElement, log);
   std::set<int> others, layers;
   for (int tag : k.entityTags(2)) (k.boundaryLayerEntity(2, tag) ? layers : others).insert(tag);

@@ -79,18 +79,24 @@ bool hasBoundaryLayers(const geo::Kernel& k);
 // boundary layers and the surfaces their meshes copy (empty for 2D boundary layers).
 std::set<int> boundaryLayerSourceSurfaces(const geo::Kernel& k);
 
+// The background field's value at a point (empty: no background field).
+using BackgroundSize = std::function<double(double x, double y, double z)>;
+
 // Computes the normal field from the meshes of the sources: the source surfaces when
 // there are any (3D boundary layers), else the source curves. `Using View[i]` (i >= 0,
 // one of `views`), as Gmsh: a view with vectors gives the directions at the nodes (not
-// normalized), a scalar view scales the unit normals by its value there. Throws
-// ScriptError for View[-5] (the background field), other negative views, a missing
-// view, and a layer index other than 0 or 1.
+// normalized), a scalar view scales the unit normals by its value there; View[-3] snaps
+// the unit normals to the axes and View[-5] scales them by the background field's value
+// (`field`; unscaled when there is none). Throws ScriptError for other negative views, a
+// missing view, and a layer index other than 0 or 1.
 BoundaryLayerNormals boundaryLayerNormals(const geo::Kernel& k, const Mesh& mesh,
-                                          const ViewSamplers& views = {});
+                                          const ViewSamplers& views = {},
+                                          const BackgroundSize& field = {});
 // The same when the model has boundary layers, else null (the 3D step: volumes).
 std::unique_ptr<BoundaryLayerNormals> boundaryLayerNormalsIfAny(const geo::Kernel& k,
                                                                 const Mesh& mesh,
-                                                                const ViewSamplers& views = {});
+                                                                const ViewSamplers& views = {},
+                                                                const BackgroundSize& field = {});
 
 // Meshes again the given curves on their moved end points (SurfaceMeshSettings::
 // remeshCurves); node and element counters advance.
@@ -121,6 +127,7 @@ using SurfaceSetMesher =
 void meshSurfacesWithBoundaryLayers(const geo::Kernel& k, Mesh& mesh,
                                     const SurfaceSetMesher& meshSet, const CurveRemesher& remesh,
                                     Tag& nextNode, Tag& nextElement, Log& log,
-                                    const ViewSamplers& views = {});
+                                    const ViewSamplers& views = {},
+                                    const BackgroundSize& field = {});
 
 }  // namespace geovm::mesh

@@ -317,11 +317,12 @@ TEST(BoundaryLayer, UsingViewBadIndicesAndMovedCurvesStopWithClearErrors) {
   geo::Model index = square(true);
   extrudeLayer(index, {{2, 1}}, layers({2}, {0.1}, true, 2));
   expectMeshError(index, 2, "Boundary layer index should be 0 or 1 (Using Index[2])");
-  geo::Model field = square(true);
-  l.viewIndex = -5;
-  extrudeLayer(field, {{2, 1}}, l);
-  expectMeshError(field, 2,
-                  "Using View[-5] (normals scaled by the background field) is not implemented yet");
+  // Gmsh knows View[-3] (normals snapped to the axes) and View[-5] (scaled by the
+  // background field: tests/lang/meshstats/boundary_layer_field.geo) only.
+  geo::Model unknown = square(true);
+  l.viewIndex = -4;
+  extrudeLayer(unknown, {{2, 1}}, l);
+  expectMeshError(unknown, 2, ": unknown View[-4]");
   // A spline from a boundary-layer point would need its shape on the moved point (a
   // straight line is meshed again there: tests/lang/meshstats/boundary_layer_remesh.geo).
   geo::Model line = corner();
