@@ -151,7 +151,7 @@ void runAnalyseMeshQuality(const PluginValues& v, PluginHost& host) {
   const mesh::Mesh& m = host.mesh();
   int modelDim = 0;
   for (const mesh::MeshEntity& e : m.entities()) modelDim = std::max(modelDim, e.dim);
-  int asked = int(v.number("DimensionOfElements"));
+  int asked = v.integer("DimensionOfElements");
   if (asked < 0 || asked > 4) asked = modelDim;
   std::vector<ElementQuality> d;
   for (int dim = 1; dim <= 3 && dim <= modelDim; ++dim) {

@@ -55,9 +55,9 @@ int fontAlign(const std::string& a, PluginHost& host) {
 }  // namespace
 
 void runAnnotate(const PluginValues& v, PluginHost& host) {
-  int index = pluginView(host, int(v.number("View")));
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
-  int size = int(v.number("FontSize"));
+  int size = v.integer("FontSize");
   int font = fontIndex(v.string("Font"), host), align = fontAlign(v.string("Align"), host);
   double style = double((align << 16) | (font << 8) | size);
   bool threeD = v.number("ThreeD") != 0;

@@ -60,17 +60,17 @@ void combineScalars(const char* plugin, const std::vector<int>& views, const std
 }  // namespace
 
 void runScal2Vec(const PluginValues& v, PluginHost& host) {
-  std::vector<int> views = {int(v.number("ViewX")), int(v.number("ViewY")), int(v.number("ViewZ"))};
+  std::vector<int> views = {v.integer("ViewX"), v.integer("ViewY"), v.integer("ViewZ")};
   combineScalars("Scal2Vec", views, v.string("NameNewView"), host);
 }
 
 void runScal2Tens(const PluginValues& v, PluginHost& host) {
-  int numComp = int(v.number("NumberOfComponents"));
+  int numComp = v.integer("NumberOfComponents");
   if (numComp < 1 || numComp > 9)
     return host.error(fmt::format(
         "Scal2Tens plugin: NumberOfComponents must be between 1 and 9 (not '{}')", numComp));
   std::vector<int> views;
-  for (int c = 0; c < numComp; ++c) views.push_back(int(v.number(fmt::format("View{}", c))));
+  for (int c = 0; c < numComp; ++c) views.push_back(v.integer(fmt::format("View{}", c)));
   combineScalars("Scal2Tens", views, v.string("NameNewView"), host);
 }
 

@@ -195,8 +195,8 @@ std::set<Tag> innerCrackNodes(int dim, const std::vector<ElementRef>& crack,
 }  // namespace
 
 void runCrack(const PluginValues& v, PluginHost& host) {
-  int dim = int(v.number("Dimension")), physical = int(v.number("PhysicalGroup"));
-  int open = int(v.number("OpenBoundaryPhysicalGroup"));
+  int dim = v.integer("Dimension"), physical = v.integer("PhysicalGroup");
+  int open = v.integer("OpenBoundaryPhysicalGroup");
   double normal1d[3] = {v.number("NormalX"), v.number("NormalY"), v.number("NormalZ")};
   if (dim != 1 && dim != 2) return host.error("Crack dimension should be 1 or 2");
   mesh::Mesh& m = host.editMesh();

@@ -164,9 +164,8 @@ void addBox(ListData& out, const BoxGrid& g, bool connect, bool boundary) {
 }  // namespace
 
 void runCutBox(const PluginValues& v, PluginHost& host) {
-  int n[3] = {int(v.number("NumPointsU")), int(v.number("NumPointsV")),
-              int(v.number("NumPointsW"))};
-  int index = pluginView(host, int(v.number("View")));
+  int n[3] = {v.integer("NumPointsU"), v.integer("NumPointsV"), v.integer("NumPointsW")};
+  int index = pluginView(host, v.integer("View"));
   if (index < 0 || n[0] <= 0 || n[1] <= 0 || n[2] <= 0) return;
   std::shared_ptr<const ListData> d = host.listData(index);
   double X[4][3];

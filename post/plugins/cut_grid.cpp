@@ -69,7 +69,7 @@ void runCutGrid(const PluginValues& v, PluginHost& host) {
         fmt::format("Plugin(CutGrid): a grid of {:g} x {:g} points (at most {:g} in all)", nuv, nvv,
                     kMaxGridPoints));
   int nu = int(nuv), nv = int(nvv);
-  int index = pluginView(host, int(v.number("View")));
+  int index = pluginView(host, v.integer("View"));
   if (index < 0 || nu <= 0 || nv <= 0) return;
   std::shared_ptr<const ListData> d = host.listData(index);
   double X[3][3];
@@ -98,7 +98,7 @@ void runCutGrid(const PluginValues& v, PluginHost& host) {
 }
 
 void runProbe(const PluginValues& v, PluginHost& host) {
-  int index = pluginView(host, int(v.number("View")));
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
   std::shared_ptr<const ListData> d = host.listData(index);
   double p[3] = {v.number("X"), v.number("Y"), v.number("Z")};

@@ -61,9 +61,9 @@ void addElement(ListData& out, int list, const std::vector<std::array<double, 3>
 }  // namespace
 
 void runCutParametric(const PluginValues& v, PluginHost& host) {
-  int index = pluginView(host, int(v.number("View")));
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
-  int nu = int(v.number("NumPointsU")), nv = int(v.number("NumPointsV"));
+  int nu = v.integer("NumPointsU"), nv = v.integer("NumPointsV");
   bool connect = v.number("ConnectPoints") != 0 && (nu >= 2 || nv >= 2);
   std::vector<std::array<double, 3>> pts;
   if (nu <= 0 || nv <= 0 || !parametricPoints(v, host, nu, nv, pts)) return;

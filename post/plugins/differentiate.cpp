@@ -49,7 +49,7 @@ void appendDerivative(Derivative kind, const ConstListElement& e, const NodeJaco
 }
 
 void runDerivative(Derivative kind, const char* suffix, const PluginValues& v, PluginHost& host) {
-  int index = pluginView(host, int(v.number("View")));
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
   std::shared_ptr<const ListData> d = host.listData(index);
   auto out = std::make_shared<ListData>();

@@ -234,8 +234,8 @@ bool pdeDistances(const mesh::Mesh& m, const mesh::NodeIndex& nodes,
 }  // namespace
 
 void runDistance(const PluginValues& v, PluginHost& host) {
-  int ids[3] = {int(v.number("PhysicalPoint")), int(v.number("PhysicalLine")),
-                int(v.number("PhysicalSurface"))};
+  int ids[3] = {v.integer("PhysicalPoint"), v.integer("PhysicalLine"),
+                v.integer("PhysicalSurface")};
   double minScale = v.number("MinScale"), maxScale = v.number("MaxScale");
   const mesh::Mesh& m = host.mesh();
   if (!m.numNodes()) return host.error("Plugin(Distance) needs a mesh");

@@ -48,8 +48,8 @@ bool eigenvectors(const double* t, double w[3], Eigen::Matrix3d& vecs, bool& com
 }  // namespace
 
 void runEigenvectors(const PluginValues& v, PluginHost& host) {
-  bool scale = int(v.number("ScaleByEigenvalues")) != 0;
-  int index = pluginView(host, int(v.number("View")));
+  bool scale = v.integer("ScaleByEigenvalues") != 0;
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
   std::shared_ptr<const ListData> d = host.listData(index);
   int numComplex = 0;

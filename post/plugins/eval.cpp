@@ -86,9 +86,9 @@ void differentGrids(PluginHost& host) {
 }  // namespace
 
 void runMathEval(const PluginValues& v, PluginHost& host) {
-  int index = pluginView(host, int(v.number("View")));
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
-  int otherIndex = int(v.number("OtherView"));
+  int otherIndex = v.integer("OtherView");
   if (otherIndex >= 0 && otherIndex >= host.numViews()) {
     host.error(fmt::format("MathEval plugin could not find other view {}", otherIndex));
     return;
@@ -99,7 +99,7 @@ void runMathEval(const PluginValues& v, PluginHost& host) {
     return host.error("Plugin(MathEval).PhysicalRegion is not implemented yet");
   std::shared_ptr<const ListData> d1 = host.listData(index), d2 = host.listData(otherIndex);
   int steps = d1->numTimeSteps;
-  int otherTs = otherStep(host, int(v.number("OtherTimeStep")), steps, otherIndex);
+  int otherTs = otherStep(host, v.integer("OtherTimeStep"), steps, otherIndex);
 
   std::vector<std::string> expr(9);
   for (int i = 0; i < 9; ++i) expr[size_t(i)] = v.string(fmt::format("Expression{}", i));
@@ -114,7 +114,7 @@ void runMathEval(const PluginValues& v, PluginHost& host) {
   std::vector<mesh::FieldExpression> f;
   if (!compileAll(expr, kMathEvalVars, f, host)) return;
 
-  int timeStep = int(v.number("TimeStep"));
+  int timeStep = v.integer("TimeStep");
   if (timeStep > steps - 1) {
     host.error(fmt::format("Invalid time step ({}) in View[{}]: using all steps instead", timeStep,
                            index));
@@ -190,19 +190,19 @@ void modifyModel(ModelData& d, const ModelData* other, int timeStep, int otherTs
                  PluginHost& host);
 
 void runModifyComponents(const PluginValues& v, PluginHost& host) {
-  int index = pluginView(host, int(v.number("View")));
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
   View& view = host.view(index);
   int steps = view.data->numTimeSteps;
-  int timeStep = int(v.number("TimeStep"));
+  int timeStep = v.integer("TimeStep");
   if (timeStep > steps - 1) {
     host.error(
         fmt::format("Invalid time step ({}) in View[{}]: using step 0 instead", timeStep, index));
     timeStep = 0;
   }
-  int otherIndex = otherViewOf(host, int(v.number("OtherView")), index);
+  int otherIndex = otherViewOf(host, v.integer("OtherView"), index);
   View& other = host.view(otherIndex);
-  int otherTs = otherStep(host, int(v.number("OtherTimeStep")), steps, otherIndex);
+  int otherTs = otherStep(host, v.integer("OtherTimeStep"), steps, otherIndex);
   if (v.number("ForceInterpolation") != 0) return differentGrids(host);
   std::vector<std::string> expr(9);
   std::vector<bool> set(9);

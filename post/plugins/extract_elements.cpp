@@ -13,8 +13,8 @@ namespace geovm::post {
 
 void runExtractElements(const PluginValues& v, PluginHost& host) {
   double minVal = v.number("MinVal"), maxVal = v.number("MaxVal");
-  int thisStep = int(v.number("TimeStep")), dimension = int(v.number("Dimension"));
-  int index = pluginView(host, int(v.number("View")));
+  int thisStep = v.integer("TimeStep"), dimension = v.integer("Dimension");
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
   std::shared_ptr<const ListData> d = shownListData(host, index, v.number("Visible") != 0);
   if (thisStep > d->numTimeSteps - 1) {

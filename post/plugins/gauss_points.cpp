@@ -136,8 +136,8 @@ bool chosen(const mesh::MeshEntity& e, int dim, int physical) {
 }  // namespace
 
 void runGaussPoints(const PluginValues& v, PluginHost& host) {
-  int order = int(v.number("Order")), dim = int(v.number("Dimension"));
-  int physical = int(v.number("PhysicalGroup"));
+  int order = v.integer("Order"), dim = v.integer("Dimension");
+  int physical = v.integer("PhysicalGroup");
   const mesh::Mesh& m = host.mesh();
   std::vector<const mesh::MeshEntity*> entities;
   for (const mesh::MeshEntity& e : m.entities())

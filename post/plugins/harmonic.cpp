@@ -79,8 +79,8 @@ void modulusPhaseModel(ModelData& d, int re, int im, const mesh::Mesh& m) {
 }  // namespace
 
 void runModulusPhase(const PluginValues& v, PluginHost& host) {
-  int re = int(v.number("RealPart")), im = int(v.number("ImaginaryPart"));
-  int index = pluginView(host, int(v.number("View")));
+  int re = v.integer("RealPart"), im = v.integer("ImaginaryPart");
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
   if (!checkParts(host, re, im, host.view(index).data->numTimeSteps)) return;
   View& view = host.view(index);
@@ -99,10 +99,10 @@ void runModulusPhase(const PluginValues& v, PluginHost& host) {
 }
 
 void runHarmonicToTime(const PluginValues& v, PluginHost& host) {
-  int re = int(v.number("RealPart")), im = int(v.number("ImaginaryPart"));
-  int steps = int(v.number("NumSteps")), periods = int(v.number("NumPeriods"));
+  int re = v.integer("RealPart"), im = v.integer("ImaginaryPart");
+  int steps = v.integer("NumSteps"), periods = v.integer("NumPeriods");
   double sign = v.number("TimeSign") > 0 ? 1. : -1., frequency = v.number("Frequency");
-  int index = pluginView(host, int(v.number("View")));
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
   std::shared_ptr<const ListData> d = host.listData(index);
   if (!checkParts(host, re, im, d->numTimeSteps)) return;

@@ -68,9 +68,9 @@ std::shared_ptr<ListData> integrateOverTime(const ListData& d, int from, int dim
 }  // namespace
 
 void runIntegrate(const PluginValues& v, PluginHost& host) {
-  int index = pluginView(host, int(v.number("View")));
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
-  int overTime = int(v.number("OverTime")), dimension = int(v.number("Dimension"));
+  int overTime = v.integer("OverTime"), dimension = v.integer("Dimension");
   bool visible = v.number("Visible") != 0;
   const View& view = host.view(index);
   std::shared_ptr<const ListData> d = shownListData(host, index, visible);

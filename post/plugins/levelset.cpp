@@ -308,7 +308,7 @@ void runCutPlane(const PluginValues& v, PluginHost& host) {
   cut.level = [=](double x, double y, double z, double) { return a * x + b * y + c * z + d; };
   cut.orientation = Orientation::Plane;
   cut.ref[0] = a, cut.ref[1] = b, cut.ref[2] = c;
-  runLevelset(cut, host, int(v.number("View")), -1, -1);
+  runLevelset(cut, host, v.integer("View"), -1, -1);
 }
 
 void runCutSphere(const PluginValues& v, PluginHost& host) {
@@ -320,7 +320,7 @@ void runCutSphere(const PluginValues& v, PluginHost& host) {
   };
   cut.orientation = Orientation::Sphere;
   cut.ref[0] = xc, cut.ref[1] = yc, cut.ref[2] = zc;
-  runLevelset(cut, host, int(v.number("View")), -1, -1);
+  runLevelset(cut, host, v.integer("View"), -1, -1);
 }
 
 void runIsosurface(const PluginValues& v, PluginHost& host) {
@@ -330,8 +330,7 @@ void runIsosurface(const PluginValues& v, PluginHost& host) {
   cut.level = [=](double, double, double, double val) { return val - value; };
   cut.orientation = Orientation::Map;
   cut.valueIndependent = false;
-  runLevelset(cut, host, int(v.number("View")), int(v.number("OtherView")),
-              int(v.number("OtherTimeStep")));
+  runLevelset(cut, host, v.integer("View"), v.integer("OtherView"), v.integer("OtherTimeStep"));
 }
 
 }  // namespace geovm::post

@@ -149,8 +149,8 @@ void meshEdges(
 }  // namespace
 
 void runMeshSubEntities(const PluginValues& v, PluginHost& host) {
-  int inDim = int(v.number("InputDimension")), inPhysical = int(v.number("InputPhysicalGroup"));
-  int outDim = int(v.number("OuputDimension")), outPhysical = int(v.number("OuputPhysicalGroup"));
+  int inDim = v.integer("InputDimension"), inPhysical = v.integer("InputPhysicalGroup");
+  int outDim = v.integer("OuputDimension"), outPhysical = v.integer("OuputPhysicalGroup");
   if (inDim < 0 || inDim > 3 || outDim < 0 || outDim > 3 || outDim > inDim)
     return host.error("Bad dimensions");
   mesh::Mesh& m = host.editMesh();

@@ -47,7 +47,7 @@ double entityMeasure(const mesh::MeshEntity& ent, const mesh::NodeIndex& nodes) 
 }  // namespace
 
 void runMeshVolume(const PluginValues& v, PluginHost& host) {
-  int physical = int(v.number("PhysicalGroup")), dim = int(v.number("Dimension"));
+  int physical = v.integer("PhysicalGroup"), dim = v.integer("Dimension");
   const mesh::Mesh& m = host.mesh();
   if (!m.numNodes()) return host.error("Plugin(MeshVolume) needs a mesh");
   mesh::NodeIndex nodes(m);

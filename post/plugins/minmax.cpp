@@ -13,7 +13,7 @@
 namespace geovm::post {
 
 void runMinMax(const PluginValues& v, PluginHost& host) {
-  int index = pluginView(host, int(v.number("View")));
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
   bool overTime = v.number("OverTime") != 0, argument = v.number("Argument") != 0;
   const View& view = host.view(index);

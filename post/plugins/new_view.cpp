@@ -13,9 +13,9 @@
 namespace geovm::post {
 
 void runNewView(const PluginValues& v, PluginHost& host) {
-  int numComp = int(v.number("NumComp"));
+  int numComp = v.integer("NumComp");
   double value = v.number("Value");
-  int phys = int(v.number("PhysicalGroup"));
+  int phys = v.integer("PhysicalGroup");
   const std::string& type = v.string("Type");
   const mesh::Mesh& m = host.mesh();
   if (m.numElements() == 0)

@@ -176,6 +176,14 @@ double PluginValues::number(std::string_view name) const {
   throw ScriptError(fmt::format("Plugin({}): no number option '{}'", spec->name, name));
 }
 
+int PluginValues::integer(std::string_view name) const {
+  const double x = number(name);
+  if (!(x > -2147483649.0 && x < 2147483648.0))  // NaN too
+    throw ScriptError(fmt::format("Plugin({}): option {} = {:g} is not an integer of the int range",
+                                  spec->name, name, x));
+  return int(x);
+}
+
 const std::string& PluginValues::string(std::string_view name) const {
   for (size_t i = 0; i < spec->strings.size(); ++i)
     if (name == spec->strings[i].name) return str[i];

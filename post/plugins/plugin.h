@@ -65,6 +65,10 @@ struct PluginValues {
   std::vector<double> num;
   std::vector<std::string> str;
   double number(std::string_view name) const;
+  // A number option used as an integer (a view index, a count, a flag): its value
+  // truncated toward zero, as Gmsh's (int) cast; an error for a value that has no int
+  // (not finite or beyond the int range), where the cast would be undefined.
+  int integer(std::string_view name) const;
   const std::string& string(std::string_view name) const;
   const struct PluginSpec* spec = nullptr;
 };

@@ -58,8 +58,8 @@ int partOf(const std::array<double, 3>& c, const std::array<std::vector<double>,
 }  // namespace
 
 void runSimplePartition(const PluginValues& v, PluginHost& host) {
-  const std::array<int, 3> slices = {int(v.number("NumSlicesX")), int(v.number("NumSlicesY")),
-                                     int(v.number("NumSlicesZ"))};
+  const std::array<int, 3> slices = {v.integer("NumSlicesX"), v.integer("NumSlicesY"),
+                                     v.integer("NumSlicesZ")};
   const bool topology = v.number("CreateTopology") != 0;
   if (host.mesh().numElements() == 0) {
     host.error("Plugin(SimplePartition) requires a mesh");

@@ -100,7 +100,7 @@ void skinOfMesh(PluginHost& host, bool visible) {
 
 void runSkin(const PluginValues& v, PluginHost& host) {
   if (v.number("FromMesh") != 0) return skinOfMesh(host, v.number("Visible") != 0);
-  int index = pluginView(host, int(v.number("View")));
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
   bool visible = v.number("Visible") != 0;
   std::shared_ptr<const ListData> d = shownListData(host, index, visible);

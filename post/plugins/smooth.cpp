@@ -82,7 +82,7 @@ void smoothModel(ModelData& d, const mesh::Mesh& m) {
 }  // namespace
 
 void runSmooth(const PluginValues& v, PluginHost& host) {
-  int index = pluginView(host, int(v.number("View")));
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
   if (ModelData* md = host.view(index).model()) return smoothModel(*md, host.mesh());
   ListData* d = host.view(index).list();

@@ -21,8 +21,8 @@ namespace geovm::post {
 void runSphericalRaise(const PluginValues& v, PluginHost& host) {
   double c[3] = {v.number("Xc"), v.number("Yc"), v.number("Zc")};
   double raise = v.number("Raise"), offset = v.number("Offset");
-  int timeStep = int(v.number("TimeStep"));
-  int index = pluginView(host, int(v.number("View")));
+  int timeStep = v.integer("TimeStep");
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
   if (timeStep < 0 || timeStep > host.view(index).data->numTimeSteps - 1)
     return host.error(fmt::format("Invalid TimeStep ({}) in view", timeStep));
@@ -80,7 +80,7 @@ void projectStep(ListData& d, int step, double box[4]) {
 }  // namespace
 
 void runLongitudeLatitude(const PluginValues& v, PluginHost& host) {
-  int index = pluginView(host, int(v.number("View")));
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
   ListData* d = inPlaceList(host, index, "LongitudeLatitude");
   if (!d) return;

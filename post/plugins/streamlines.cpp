@@ -25,7 +25,7 @@ namespace {
 
 // The grid point (iu, iv).
 void gridPoint(const PluginValues& v, int iu, int iv, double X[3]) {
-  int nu = int(v.number("NumPointsU")), nv = int(v.number("NumPointsV"));
+  int nu = v.integer("NumPointsU"), nv = v.integer("NumPointsV");
   double u = nu > 1 ? double(iu) / (nu - 1.) : 0., w = nv > 1 ? double(iv) / (nv - 1.) : 0.;
   const char* names[3][3] = {{"X0", "Y0", "Z0"}, {"X1", "Y1", "Z1"}, {"X2", "Y2", "Z2"}};
   for (int k = 0; k < 3; ++k) {
@@ -60,11 +60,11 @@ void rungeKutta(const ViewProbe& probe, int step, double dt, double X[3]) {
 
 void runStreamLines(const PluginValues& v, PluginHost& host) {
   double dt = v.number("DT");
-  int maxIter = int(v.number("MaxIter")), timeStep = int(v.number("TimeStep"));
-  int nu = int(v.number("NumPointsU")), nv = int(v.number("NumPointsV"));
-  int index = pluginView(host, int(v.number("View")));
+  int maxIter = v.integer("MaxIter"), timeStep = v.integer("TimeStep");
+  int nu = v.integer("NumPointsU"), nv = v.integer("NumPointsV");
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
-  int otherIndex = int(v.number("OtherView"));
+  int otherIndex = v.integer("OtherView");
   if (otherIndex >= 0 && (otherIndex = pluginView(host, otherIndex)) < 0) return;
   std::shared_ptr<const ListData> d = host.listData(index);
   std::shared_ptr<const ListData> o = otherIndex >= 0 ? host.listData(otherIndex) : nullptr;
@@ -117,9 +117,9 @@ namespace geovm::post {
 
 void runParticles(const PluginValues& v, PluginHost& host) {
   double a2 = v.number("A2"), a1 = v.number("A1"), a0 = v.number("A0"), dt = v.number("DT");
-  int maxIter = int(v.number("MaxIter")), timeStep = int(v.number("TimeStep"));
-  int nu = int(v.number("NumPointsU")), nv = int(v.number("NumPointsV"));
-  int index = pluginView(host, int(v.number("View")));
+  int maxIter = v.integer("MaxIter"), timeStep = v.integer("TimeStep");
+  int nu = v.integer("NumPointsU"), nv = v.integer("NumPointsV");
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
   std::shared_ptr<const ListData> d = host.listData(index);
   if (timeStep > d->numTimeSteps - 1) {

@@ -124,8 +124,8 @@ void velocityGradient(const ConstListElement& e, int step, double g[9]) {
 }  // namespace
 
 void runLambda2(const PluginValues& v, PluginHost& host) {
-  int which = int(v.number("Eigenvalue"));
-  int index = pluginView(host, int(v.number("View")));
+  int which = v.integer("Eigenvalue");
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
   const ListData* d = host.view(index).list();
   if (!d) return host.error("This plugin can only be run on list-based views (`.pos' files)");
@@ -154,7 +154,7 @@ void runLambda2(const PluginValues& v, PluginHost& host) {
 }
 
 void runEigenvalues(const PluginValues& v, PluginHost& host) {
-  int index = pluginView(host, int(v.number("View")));
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
   std::shared_ptr<const ListData> d = host.listData(index);
   tensorsToMinMidMax(host, *d, 0, "Eigenvalues", [](const double* t, std::vector<double>* vals) {

@@ -118,7 +118,7 @@ std::vector<int> delaunay(const std::vector<ViewPoint>& pts) {
 }  // namespace
 
 void runTetrahedralize(const PluginValues& v, PluginHost& host) {
-  int index = pluginView(host, int(v.number("View")));
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
   auto d = host.listData(index);
   std::vector<ViewPoint> pts = viewPoints(*d);

@@ -64,7 +64,7 @@ void meanPlaneNormal(const std::vector<PointValues>& pts, double n[3]) {
 }  // namespace
 
 void runTriangulate(const PluginValues& v, PluginHost& host) {
-  int index = pluginView(host, int(v.number("View")));
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
   std::shared_ptr<const ListData> d = host.listData(index);
   std::vector<PointValues> pts;

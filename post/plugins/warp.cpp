@@ -262,8 +262,8 @@ void warpModelView(ModelData& d1, const ModelData* d2, mesh::Mesh& m, double fac
 
 void runWarp(const PluginValues& v, PluginHost& host) {
   double factor = v.number("Factor");
-  int timeStep = int(v.number("TimeStep"));
-  int iView = int(v.number("View")), otherView = int(v.number("OtherView"));
+  int timeStep = v.integer("TimeStep");
+  int iView = v.integer("View"), otherView = v.integer("OtherView");
   int i1 = pluginView(host, iView);
   if (i1 < 0) return;
   if (otherView < 0) otherView = iView;
@@ -329,7 +329,7 @@ void runWarp(const PluginValues& v, PluginHost& host) {
 // only reorients mesh-based views in Gmsh, so a list-based view keeps its node order),
 // or on the mesh's nodes under a mesh-based view (transformModelView).
 void runTransform(const PluginValues& v, PluginHost& host) {
-  int index = pluginView(host, int(v.number("View")));
+  int index = pluginView(host, v.integer("View"));
   if (index < 0) return;
   double A[3][3], T[3] = {v.number("Tx"), v.number("Ty"), v.number("Tz")};
   for (int i = 0; i < 3; ++i)
