@@ -77,6 +77,9 @@ def full_disk(bin_, d, problems):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--bin', required=True)
+    # AddressSanitizer builds: its interceptors read the shadow of the whole mapped input
+    # (1/8 of its size, 256 MB for 2 GiB), so the peak-memory bound is not checked.
+    ap.add_argument('--sanitized', action='store_true')
     a = ap.parse_args()
     problems = []
     with tempfile.TemporaryDirectory() as d:
@@ -88,7 +91,7 @@ def main():
         want = f"Error   : '{nul}', line 1, column 1: unexpected character (NUL byte)"
         if rc != 1 or errors != [want]:
             problems.append(f'2 GiB of NUL bytes: status {rc}, errors {errors}, expected [{want}]')
-        if rss_mb > 200:
+        if rss_mb > 200 and not a.sanitized:
             problems.append(f'2 GiB of NUL bytes: peak memory {rss_mb:.0f} MB (the file was read)')
         big = os.path.join(d, 'big.geo')
         with open(big, 'wb') as f:

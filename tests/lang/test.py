@@ -53,13 +53,14 @@ DIRECTIVES = [
 LOOKS_LIKE = re.compile(r'//\s*(expect\b|args\b)')
 
 
-def cases(root, filt):
+def cases(root, filt, exclude=None):
     for dirpath, dirnames, files in os.walk(root):
         dirnames[:] = sorted(d for d in dirnames if d != 'out' and d != '__pycache__')
         for f in sorted(files):
             if f.endswith(CASE_EXT) and not f.startswith('_'):
                 p = os.path.join(dirpath, f)
-                if not filt or re.search(filt, os.path.relpath(p, root)):
+                rel = os.path.relpath(p, root)
+                if (not filt or re.search(filt, rel)) and not (exclude and re.search(exclude, rel)):
                     yield p
 
 
@@ -213,12 +214,13 @@ def main():
     ap.add_argument('--dir', default=os.path.dirname(os.path.abspath(__file__)),
                     help='the folder of the cases (default: this one)')
     ap.add_argument('--filter', help='only the cases whose path (below --dir) matches')
+    ap.add_argument('--exclude', help='leave out the cases whose path (below --dir) matches')
     ap.add_argument('--update', action='store_true', help='rewrite the golden files')
     ap.add_argument('-v', '--verbose', action='store_true', help='name every case run')
     a = ap.parse_args()
     bin_, root = os.path.abspath(a.bin), os.path.abspath(a.dir)
     failed = total = 0
-    for c in cases(root, a.filter):
+    for c in cases(root, a.filter, a.exclude):
         total += 1
         problems = check(bin_, c, root, a.update)
         if problems:
