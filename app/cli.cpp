@@ -449,7 +449,8 @@ constexpr Flag kFlags[] = {
     {"-noenv", 0, "", "Don't modify the environment at startup (geovm never does)", kNothing},
     {"-nolocale", 0, "", "Don't modify the locale at startup (geovm never does)", kNothing},
     {"-option", 1, "file", "Parse option file at startup", append(&CommandLine::optionFiles)},
-    {"-convert", 0, "files", "Convert files into latest binary formats, then exit", kNothing},
+    {"-convert", 0, "files", "Convert files into latest binary formats, then exit",
+     setBool(&CommandLine::convert)},
     {"-cpu", 0, "", "Report CPU times for all operations", setBool(&CommandLine::cpuNotes)},
     {"-help_options", 0, "", "Show all options", setBool(&CommandLine::showOptions)},
     {"-info", 0, "", "Show detailed version information", setBool(&CommandLine::showInfo)},
@@ -500,11 +501,6 @@ bool parseCommandLine(int argc, char** argv, CommandLine& cl, std::string& error
     const Flag* flag = nullptr;
     for (const auto& f : kFlags)
       if (arg == f.name) flag = &f;
-    if (arg == "-convert") {  // as gmsh: every argument after it is a file to convert
-      cl.convert = true;
-      cl.convertFiles.assign(argv + i + 1, argv + argc);
-      return true;
-    }
     if (!flag) {  // the closest flag when it is likely a typo, else the whole list
       std::vector<std::string_view> names;
       for (const auto& f : kFlags) names.push_back(f.name);
@@ -525,6 +521,10 @@ bool parseCommandLine(int argc, char** argv, CommandLine& cl, std::string& error
     if (!apply(flag->effect, cl, a, err)) {
       error = fmt::format("Option '{}': {}", arg, err);
       return false;
+    }
+    if (cl.convert) {  // -convert: as gmsh, every argument after it is a file to convert
+      cl.convertFiles.assign(argv + i + 1, argv + argc);
+      return true;
     }
   }
   return true;
